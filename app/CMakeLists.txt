@@ -1,0 +1,8 @@
+find_package(CLI11 2.1 REQUIRED)
+add_executable(mien-cli cli/main.cpp cli/commands.cpp)
+target_link_libraries(mien-cli PRIVATE mien::io mien::sample mien::spatial CLI11::CLI11 mien_warnings)
+
+if(MIEN_BUILD_GUI)
+  add_executable(mien gui/main.cpp)
+  target_link_libraries(mien PRIVATE mien_widgets mien_warnings)
+endif()

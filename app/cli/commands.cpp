@@ -1,0 +1,158 @@
+#include "app/cli/commands.h"
+
+#include "core/base/errors.h"
+#include "core/io/atomic_file.h"
+#include "core/io/landmarks_io.h"
+#include "core/io/scene_info.h"
+#include "core/io/scene_io.h"
+#include "core/sample/sample_head.h"
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <mutex>
+
+namespace mien::cli {
+
+namespace {
+
+// Prints progress on stderr once work has taken more than a second.
+class ConsoleProgress : public Progress {
+ public:
+  ConsoleProgress() : m_start(std::chrono::steady_clock::now()) {}
+  ~ConsoleProgress() override {
+    if (m_shown) std::fputs("\n", stderr);
+  }
+  ConsoleProgress(const ConsoleProgress&) = delete;
+  ConsoleProgress& operator=(const ConsoleProgress&) = delete;
+  void report(double fraction, const std::string& stage) override {
+    const std::lock_guard lock(m_mutex);
+    const auto elapsed = std::chrono::steady_clock::now() - m_start;
+    if (elapsed < std::chrono::seconds(1)) return;
+    const int pct = static_cast<int>(fraction * 100);
+    if (pct == m_last && stage == m_stage) return;
+    m_last = pct;
+    m_stage = stage;
+    m_shown = true;
+    std::fprintf(stderr, "\r%-24s %3d%%", stage.c_str(), pct);
+    std::fflush(stderr);
+  }
+
+ private:
+  std::chrono::steady_clock::time_point m_start;
+  std::mutex m_mutex;
+  int m_last = -1;
+  std::string m_stage;
+  bool m_shown = false;
+};
+
+template <typename F>
+int guarded(F&& body) {
+  try {
+    return body();
+  } catch (const IoError& e) {
+    std::cerr << "mien-cli: " << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const InvalidInput& e) {
+    std::cerr << "mien-cli: " << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const Cancelled&) {
+    std::cerr << "mien-cli: cancelled\n";
+    return kExitInternal;
+  } catch (const std::bad_alloc&) {
+    std::cerr << "mien-cli: out of memory\n";
+    return kExitInternal;
+  } catch (const std::exception& e) {
+    std::cerr << "mien-cli: internal error: " << e.what() << "\n";
+    return kExitInternal;
+  }
+}
+
+void printWarnings(const std::string& file, const std::vector<std::string>& warnings) {
+  for (const auto& w : warnings) std::cerr << "mien-cli: warning: " << file << ": " << w << "\n";
+}
+
+SampleHeadOptions sampleOptions(SampleTessellation tess, int vertices) {
+  SampleHeadOptions o;
+  o.tessellation = tess;
+  o.vertices = vertices;
+  if (tess == SampleTessellation::Target) {
+    // A different character: broader, shorter face, wider mouth, smaller nose.
+    o.identity.headWidth = 1.06;
+    o.identity.headHeight = 0.95;
+    o.identity.eyeSpacing = 1.05;
+    o.identity.noseLength = 0.85;
+    o.identity.mouthWidth = 1.1;
+    o.identity.jawWidth = 1.08;
+    o.identity.chin = 1.2;
+  }
+  return o;
+}
+
+}  // namespace
+
+int info(const std::string& file, bool json) {
+  return guarded([&] {
+    ConsoleProgress progress;
+    const ImportResult r = importScene(file, {}, &progress);
+    std::cout << (json ? sceneInfoJson(file, r) + "\n" : sceneInfoText(file, r));
+    return kExitOk;
+  });
+}
+
+int convert(const std::string& in, const std::string& out) {
+  return guarded([&] {
+    ConsoleProgress progress;
+    SubProgress read(&progress, 0.0, 0.5);
+    const ImportResult r = importScene(in, {}, read.get());
+    printWarnings(in, r.warnings);
+    SubProgress write(&progress, 0.5, 1.0);
+    const ExportResult w = exportScene(r.scene, out, {}, write.get());
+    printWarnings(out, w.warnings);
+    return kExitOk;
+  });
+}
+
+int sample(const SampleArgs& args) {
+  return guarded([&] {
+    const auto tess = args.variant == "target" ? SampleTessellation::Target : SampleTessellation::Template;
+    const SampleHead head = makeSampleHead(sampleOptions(tess, args.vertices));
+    ConsoleProgress progress;
+    printWarnings(args.out, exportScene(head.scene, args.out, {}, &progress).warnings);
+    return kExitOk;
+  });
+}
+
+int demo(const std::string& outDir, int vertices) {
+  return guarded([&] {
+    namespace fs = std::filesystem;
+    std::error_code ec;
+    fs::create_directories(outDir, ec);
+    if (ec || !fs::is_directory(outDir)) throw IoError(outDir, "cannot create the output folder");
+    ConsoleProgress progress;
+    std::vector<std::string> written;
+    const std::pair<const char*, SampleTessellation> variants[] = {{"template", SampleTessellation::Template},
+                                                                  {"target", SampleTessellation::Target}};
+    for (size_t i = 0; i < 2; ++i) {
+      SubProgress sub(&progress, i * 0.5, (i + 1) * 0.5);
+      const auto& [name, tess] = variants[i];
+      const SampleHead head = makeSampleHead(sampleOptions(tess, vertices));
+      const std::string base = (fs::path(outDir) / (std::string("sample_") + name)).string();
+      exportScene(head.scene, base + ".glb", {}, sub.get());
+      written.push_back(base + ".glb");
+      exportScene(head.scene, base + ".obj");
+      written.push_back(base + ".obj");
+      saveLandmarks(base + "_landmarks.json", {"mien-face-25", head.landmarks});
+      written.push_back(base + "_landmarks.json");
+      const ImportResult back = importScene(base + ".glb");
+      writeFileAtomic(base + "_info.json", sceneInfoJson(base + ".glb", back) + "\n");
+      written.push_back(base + "_info.json");
+    }
+    std::cout << "Mien demo: wrote " << written.size() << " files to " << fs::absolute(outDir).string() << "\n";
+    for (const auto& w : written) std::cout << "  " << w << "\n";
+    return kExitOk;
+  });
+}
+
+}  // namespace mien::cli

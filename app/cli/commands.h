@@ -1,0 +1,25 @@
+#pragma once
+/// \file The mien-cli commands. Each returns the process exit code:
+/// 0 ok, 2 usage, 3 bad input (missing, unreadable, empty or malformed file; invalid mesh), 4 internal.
+
+#include <string>
+
+namespace mien::cli {
+
+constexpr int kExitOk = 0;
+constexpr int kExitUsage = 2;
+constexpr int kExitBadInput = 3;
+constexpr int kExitInternal = 4;
+
+struct SampleArgs {
+  std::string out;
+  std::string variant = "template";
+  int vertices = 6000;
+};
+
+int info(const std::string& file, bool json);
+int convert(const std::string& in, const std::string& out);
+int sample(const SampleArgs& args);
+int demo(const std::string& outDir, int vertices);
+
+}  // namespace mien::cli

@@ -1,0 +1,97 @@
+#include "core/io/atomic_file.h"
+
+#include "core/base/errors.h"
+
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <vector>
+
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+namespace mien {
+
+namespace {
+std::string errnoText() { return std::strerror(errno); }
+}  // namespace
+
+void writeFileAtomic(const std::string& path, std::string_view bytes) {
+  namespace fs = std::filesystem;
+  const fs::path target(path);
+  fs::path dir = target.parent_path();
+  if (dir.empty()) dir = ".";
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec)) throw IoError(path, "folder does not exist");
+  if (fs::is_directory(target, ec)) throw IoError(path, "is a folder");
+
+  std::string tmpl = (dir / ("." + target.filename().string() + ".tmp-XXXXXX")).string();
+  std::vector<char> name(tmpl.begin(), tmpl.end());
+  name.push_back('\0');
+  const int fd = ::mkstemp(name.data());
+  if (fd < 0) throw IoError(path, "cannot create a file in the folder (" + errnoText() + ")");
+  const std::string tmp(name.data());
+  auto fail = [&](const std::string& why) {
+    ::close(fd);
+    ::unlink(tmp.c_str());
+    throw IoError(path, why);
+  };
+  const char* p = bytes.data();
+  std::size_t left = bytes.size();
+  while (left > 0) {
+    const ssize_t n = ::write(fd, p, left);
+    if (n < 0) {
+      if (errno == EINTR) continue;
+      fail("write failed (" + errnoText() + ")");
+    }
+    p += n;
+    left -= static_cast<std::size_t>(n);
+  }
+  // Keep the permissions an existing file had; new files get the usual 0644 less the umask.
+  struct stat st {};
+  mode_t mode = 0644;
+  if (::stat(path.c_str(), &st) == 0) mode = st.st_mode & 07777;
+  else {
+    const mode_t mask = ::umask(0);
+    ::umask(mask);
+    mode &= ~mask;
+  }
+  ::fchmod(fd, mode);
+  if (::fsync(fd) != 0) fail("flush to disk failed (" + errnoText() + ")");
+  if (::close(fd) != 0) {
+    ::unlink(tmp.c_str());
+    throw IoError(path, "close failed (" + errnoText() + ")");
+  }
+  if (::rename(tmp.c_str(), path.c_str()) != 0) {
+    const std::string why = errnoText();
+    ::unlink(tmp.c_str());
+    throw IoError(path, "cannot replace the file (" + why + ")");
+  }
+  // Make the rename itself durable.
+  const int dfd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY);
+  if (dfd >= 0) {
+    ::fsync(dfd);
+    ::close(dfd);
+  }
+}
+
+std::string readFile(const std::string& path, std::size_t maxBytes) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (!fs::exists(path, ec)) throw IoError(path, "file does not exist");
+  if (fs::is_directory(path, ec)) throw IoError(path, "is a folder, not a file");
+  const auto size = fs::file_size(path, ec);
+  if (ec) throw IoError(path, "cannot read the file size (" + ec.message() + ")");
+  if (size > maxBytes) throw IoError(path, "file is larger than the limit of " + std::to_string(maxBytes >> 20) + " MiB");
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw IoError(path, "cannot open the file for reading");
+  std::string bytes(size, '\0');
+  in.read(bytes.data(), static_cast<std::streamsize>(size));
+  if (static_cast<std::size_t>(in.gcount()) != size) throw IoError(path, "read failed");
+  return bytes;
+}
+
+}  // namespace mien

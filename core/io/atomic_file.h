@@ -1,0 +1,20 @@
+#pragma once
+/// \file Atomic file writes: the bytes go to a temporary file beside the target, are flushed to disk,
+/// and replace the target by rename. A failed or cancelled write leaves the previous file untouched
+/// and no partial file behind.
+
+#include <string>
+#include <string_view>
+
+namespace mien {
+
+/// Writes `bytes` to `path` atomically.
+/// \throws IoError when the folder is missing or unwritable, or the disk is full
+void writeFileAtomic(const std::string& path, std::string_view bytes);
+
+/// Reads a whole file.
+/// \param maxBytes files larger than this are refused (a clear error instead of exhausting memory)
+/// \throws IoError when the file is missing, unreadable, a folder, or larger than maxBytes
+std::string readFile(const std::string& path, std::size_t maxBytes = std::size_t{4} << 30);
+
+}  // namespace mien

@@ -1,0 +1,716 @@
+// glTF 2.0 through tinygltf (Debian's libtinygltf). Assimp 5.2's glTF exporter drops morph-weight
+// animation and needs a property for morph names; tinygltf gives full control of the document.
+//
+// Export: glTF vertices are per corner (a UV seam splits a vertex), so each mesh is split by
+// (vertex, UV, normal) and a `_MIEN_VERTEX` attribute records the source vertex of every glTF vertex;
+// Mien's reader welds on it, so a round trip keeps the vertex count and order. Morph target names go
+// in `mesh.extras.targetNames` (read by Blender and three.js). Skinned mesh nodes sit at the scene
+// root (the glTF spec ignores their parent transforms), next to the joint hierarchy.
+#include "core/base/errors.h"
+#include "core/io/formats.h"
+
+#include <tiny_gltf.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <map>
+#include <numeric>
+#include <set>
+#include <sstream>
+#include <unordered_map>
+
+namespace mien::detail {
+
+namespace {
+
+constexpr const char* kVertexIdAttribute = "_MIEN_VERTEX";
+
+// ---------------------------------------------------------------------------------------- writing
+
+class GltfBuilder {
+ public:
+  tinygltf::Model model;
+
+  GltfBuilder() {
+    model.asset.version = "2.0";
+    model.asset.generator = "Mien";
+    model.buffers.emplace_back();
+  }
+
+  int addView(const void* data, size_t bytes, int target) {
+    auto& buf = model.buffers[0].data;
+    while (buf.size() % 4 != 0) buf.push_back(0);
+    tinygltf::BufferView view;
+    view.buffer = 0;
+    view.byteOffset = buf.size();
+    view.byteLength = bytes;
+    if (target) view.target = target;
+    const auto* p = static_cast<const unsigned char*>(data);
+    buf.insert(buf.end(), p, p + bytes);
+    model.bufferViews.push_back(view);
+    return static_cast<int>(model.bufferViews.size()) - 1;
+  }
+
+  template <typename T>
+  int addAccessor(const std::vector<T>& values, int componentType, int type, int components, int target,
+                  bool withBounds, bool normalized = false) {
+    tinygltf::Accessor a;
+    a.bufferView = addView(values.data(), values.size() * sizeof(T), target);
+    a.componentType = componentType;
+    a.type = type;
+    a.count = values.size() / static_cast<size_t>(components);
+    a.normalized = normalized;
+    if (withBounds && a.count > 0) {
+      a.minValues.assign(static_cast<size_t>(components), std::numeric_limits<double>::infinity());
+      a.maxValues.assign(static_cast<size_t>(components), -std::numeric_limits<double>::infinity());
+      for (size_t i = 0; i < values.size(); ++i) {
+        const auto c = i % static_cast<size_t>(components);
+        a.minValues[c] = std::min(a.minValues[c], static_cast<double>(values[i]));
+        a.maxValues[c] = std::max(a.maxValues[c], static_cast<double>(values[i]));
+      }
+    }
+    model.accessors.push_back(a);
+    return static_cast<int>(model.accessors.size()) - 1;
+  }
+};
+
+struct SplitMesh {
+  std::vector<int> source;   // glTF vertex -> mesh vertex
+  std::vector<int> corner;   // glTF vertex -> a corner that produced it (for UV/normal)
+  std::vector<std::uint32_t> indices;
+};
+
+SplitMesh splitByCorner(const MeshPart& m, bool uvs, const MatrixX3d& cornerNormals) {
+  SplitMesh s;
+  const int corners = m.faces.corners();
+  // Key: vertex, then the exact bits of its per-corner attributes.
+  std::map<std::vector<double>, int> ids;
+  std::vector<int> cornerOut(static_cast<size_t>(corners));
+  std::vector<double> key;
+  for (int k = 0; k < corners; ++k) {
+    const int v = m.faces.indices[static_cast<size_t>(k)];
+    key.assign(1, static_cast<double>(v));
+    if (uvs) key.insert(key.end(), {m.cornerUVs(k, 0), m.cornerUVs(k, 1)});
+    if (cornerNormals.rows() > 0) key.insert(key.end(), {cornerNormals(k, 0), cornerNormals(k, 1), cornerNormals(k, 2)});
+    auto [it, inserted] = ids.emplace(key, static_cast<int>(s.source.size()));
+    if (inserted) {
+      s.source.push_back(v);
+      s.corner.push_back(k);
+    }
+    cornerOut[static_cast<size_t>(k)] = it->second;
+  }
+  MatrixX3i triCorner;
+  (void)m.faces.triangulate(nullptr, &triCorner);
+  s.indices.reserve(static_cast<size_t>(triCorner.size()));
+  for (Eigen::Index t = 0; t < triCorner.rows(); ++t)
+    for (int j = 0; j < 3; ++j) s.indices.push_back(static_cast<std::uint32_t>(cornerOut[static_cast<size_t>(triCorner(t, j))]));
+  return s;
+}
+
+void appendVec3(std::vector<float>& out, const Vec3& v) {
+  out.push_back(static_cast<float>(v.x()));
+  out.push_back(static_cast<float>(v.y()));
+  out.push_back(static_cast<float>(v.z()));
+}
+
+}  // namespace
+
+std::string writeGltf(const Scene& scene, bool binary, const ExportOptions& options, Progress* progress, ExportResult& result) {
+  (void)result;
+  GltfBuilder b;
+  tinygltf::Scene gscene;
+  gscene.name = "Scene";
+
+  // Joints first, so a joint's node index is its joint index.
+  const auto& joints = scene.skeleton.joints;
+  for (const auto& j : joints) {
+    tinygltf::Node n;
+    n.name = j.name;
+    const Quat q = j.rotation.normalized();
+    if (!j.translation.isZero()) n.translation = {j.translation.x(), j.translation.y(), j.translation.z()};
+    if (!q.isApprox(Quat::Identity())) n.rotation = {q.x(), q.y(), q.z(), q.w()};
+    if (!j.scale.isOnes()) n.scale = {j.scale.x(), j.scale.y(), j.scale.z()};
+    b.model.nodes.push_back(n);
+  }
+  for (size_t i = 0; i < joints.size(); ++i) {
+    if (joints[i].parent >= 0) b.model.nodes[static_cast<size_t>(joints[i].parent)].children.push_back(static_cast<int>(i));
+    else gscene.nodes.push_back(static_cast<int>(i));
+  }
+  int skinIndex = -1;
+  if (!joints.empty()) {
+    tinygltf::Skin skin;
+    skin.name = "skin";
+    const auto global = scene.skeleton.globalBind();
+    std::vector<float> ibm;
+    for (size_t i = 0; i < joints.size(); ++i) {
+      skin.joints.push_back(static_cast<int>(i));
+      const Mat4 inv = global[i].inverse().matrix();
+      for (int c = 0; c < 4; ++c)
+        for (int r = 0; r < 4; ++r) ibm.push_back(static_cast<float>(inv(r, c)));  // column-major
+    }
+    skin.inverseBindMatrices = b.addAccessor(ibm, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_MAT4, 16, 0, false);
+    for (size_t i = 0; i < joints.size(); ++i)
+      if (joints[i].parent < 0) {
+        skin.skeleton = static_cast<int>(i);
+        break;
+      }
+    b.model.skins.push_back(skin);
+    skinIndex = 0;
+  }
+
+  std::vector<int> meshNode(scene.meshes.size(), -1);
+  for (size_t mi = 0; mi < scene.meshes.size(); ++mi) {
+    checkpoint(progress, static_cast<double>(mi) / static_cast<double>(scene.meshes.size()), "encoding glTF");
+    const MeshPart& m = scene.meshes[mi];
+    if (m.faces.empty()) continue;
+    const bool uvs = options.uvs && m.cornerUVs.rows() == m.faces.corners();
+    MatrixX3d cornerN;
+    if (options.normals) cornerN = m.cornerNormals;
+    const SplitMesh s = splitByCorner(m, uvs, cornerN);
+    const MatrixX3d smooth = options.normals && cornerN.rows() == 0 ? smoothNormals(m.positions, m.faces) : MatrixX3d();
+
+    tinygltf::Primitive prim;
+    prim.mode = TINYGLTF_MODE_TRIANGLES;
+    std::vector<float> pos, nrm, uv, ids;
+    for (size_t i = 0; i < s.source.size(); ++i) {
+      appendVec3(pos, m.positions.row(s.source[i]).transpose());
+      if (options.normals) {
+        const Vec3 n = cornerN.rows() > 0 ? Vec3(cornerN.row(s.corner[i]).transpose()) : Vec3(smooth.row(s.source[i]).transpose());
+        appendVec3(nrm, n.norm() > 0 ? Vec3(n.normalized()) : Vec3(0, 1, 0));
+      }
+      if (uvs) {
+        uv.push_back(static_cast<float>(m.cornerUVs(s.corner[i], 0)));
+        uv.push_back(static_cast<float>(1.0 - m.cornerUVs(s.corner[i], 1)));  // glTF's v runs downwards
+      }
+      ids.push_back(static_cast<float>(s.source[i]));
+    }
+    prim.attributes["POSITION"] = b.addAccessor(pos, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3, 3, TINYGLTF_TARGET_ARRAY_BUFFER, true);
+    if (options.normals)
+      prim.attributes["NORMAL"] = b.addAccessor(nrm, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3, 3, TINYGLTF_TARGET_ARRAY_BUFFER, false);
+    if (uvs)
+      prim.attributes["TEXCOORD_0"] = b.addAccessor(uv, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC2, 2, TINYGLTF_TARGET_ARRAY_BUFFER, false);
+    if (options.sourceVertexIds)
+      prim.attributes[kVertexIdAttribute] =
+          b.addAccessor(ids, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_SCALAR, 1, TINYGLTF_TARGET_ARRAY_BUFFER, false);
+    if (!m.skin.empty() && skinIndex >= 0) {
+      std::vector<std::uint16_t> js;
+      std::vector<float> ws;
+      const int fallback = skinIndex >= 0 ? b.model.skins[0].skeleton : 0;
+      std::vector<std::pair<float, int>> inf;
+      for (int src : s.source) {
+        inf.clear();
+        for (int k = m.skin.offsets[static_cast<size_t>(src)]; k < m.skin.offsets[static_cast<size_t>(src) + 1]; ++k)
+          if (m.skin.weights[static_cast<size_t>(k)] > 0) inf.emplace_back(m.skin.weights[static_cast<size_t>(k)], m.skin.joints[static_cast<size_t>(k)]);
+        std::sort(inf.begin(), inf.end(), [](auto& a, auto& c) { return a.first > c.first || (a.first == c.first && a.second < c.second); });
+        if (inf.size() > 4) inf.resize(4);
+        float sum = 0;
+        for (auto& [w, j] : inf) sum += w;
+        if (inf.empty() || !(sum > 0)) {
+          inf.assign(1, {1.0f, std::max(0, fallback)});
+          sum = 1;
+        }
+        for (size_t k = 0; k < 4; ++k) {
+          js.push_back(static_cast<std::uint16_t>(k < inf.size() ? inf[k].second : 0));
+          ws.push_back(k < inf.size() ? inf[k].first / sum : 0.0f);
+        }
+      }
+      prim.attributes["JOINTS_0"] = b.addAccessor(js, TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT, TINYGLTF_TYPE_VEC4, 4, TINYGLTF_TARGET_ARRAY_BUFFER, false);
+      prim.attributes["WEIGHTS_0"] = b.addAccessor(ws, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC4, 4, TINYGLTF_TARGET_ARRAY_BUFFER, false);
+    }
+    prim.indices = b.addAccessor(s.indices, TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT, TINYGLTF_TYPE_SCALAR, 1, TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER, false);
+
+    tinygltf::Mesh mesh;
+    mesh.name = m.name;
+    tinygltf::Value::Array names;
+    for (const auto& t : m.morphTargets) {
+      std::vector<float> d;
+      for (int src : s.source) appendVec3(d, t.deltas.row(src).transpose());
+      prim.targets.push_back({{"POSITION", b.addAccessor(d, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3, 3, TINYGLTF_TARGET_ARRAY_BUFFER, true)}});
+      names.emplace_back(t.name);
+      mesh.weights.push_back(0.0);
+    }
+    mesh.primitives.push_back(prim);
+    if (!names.empty()) {
+      tinygltf::Value::Object extras;
+      extras["targetNames"] = tinygltf::Value(names);
+      mesh.extras = tinygltf::Value(extras);
+    }
+    b.model.meshes.push_back(mesh);
+
+    tinygltf::Node node;
+    node.name = m.name;
+    node.mesh = static_cast<int>(b.model.meshes.size()) - 1;
+    if (!m.skin.empty() && skinIndex >= 0) node.skin = skinIndex;
+    b.model.nodes.push_back(node);
+    meshNode[mi] = static_cast<int>(b.model.nodes.size()) - 1;
+    gscene.nodes.push_back(meshNode[mi]);
+  }
+
+  for (const auto& anim : scene.animations) {
+    tinygltf::Animation ga;
+    ga.name = anim.name;
+    auto addSampler = [&](const std::vector<double>& times, const std::vector<float>& values, int type, int comps) {
+      std::vector<float> t(times.begin(), times.end());
+      tinygltf::AnimationSampler smp;
+      smp.input = b.addAccessor(t, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_SCALAR, 1, 0, true);
+      smp.output = b.addAccessor(values, TINYGLTF_COMPONENT_TYPE_FLOAT, type, comps, 0, false);
+      smp.interpolation = "LINEAR";
+      ga.samplers.push_back(smp);
+      return static_cast<int>(ga.samplers.size()) - 1;
+    };
+    auto addChannel = [&](int sampler, int node, const char* path) {
+      tinygltf::AnimationChannel ch;
+      ch.sampler = sampler;
+      ch.target_node = node;
+      ch.target_path = path;
+      ga.channels.push_back(ch);
+    };
+    for (const auto& c : anim.jointChannels) {
+      if (c.times.empty()) continue;
+      if (!c.translations.empty()) {
+        std::vector<float> v;
+        for (const auto& x : c.translations) appendVec3(v, x);
+        addChannel(addSampler(c.times, v, TINYGLTF_TYPE_VEC3, 3), c.joint, "translation");
+      }
+      if (!c.rotations.empty()) {
+        std::vector<float> v;
+        for (const auto& q0 : c.rotations) {
+          const Quat q = q0.normalized();
+          for (double x : {q.x(), q.y(), q.z(), q.w()}) v.push_back(static_cast<float>(x));
+        }
+        addChannel(addSampler(c.times, v, TINYGLTF_TYPE_VEC4, 4), c.joint, "rotation");
+      }
+      if (!c.scales.empty()) {
+        std::vector<float> v;
+        for (const auto& x : c.scales) appendVec3(v, x);
+        addChannel(addSampler(c.times, v, TINYGLTF_TYPE_VEC3, 3), c.joint, "scale");
+      }
+    }
+    for (const auto& c : anim.morphChannels) {
+      if (c.times.empty() || meshNode[static_cast<size_t>(c.mesh)] < 0 || c.weights.cols() == 0) continue;
+      std::vector<float> v;
+      for (Eigen::Index k = 0; k < c.weights.rows(); ++k)
+        for (Eigen::Index t = 0; t < c.weights.cols(); ++t) v.push_back(static_cast<float>(c.weights(k, t)));
+      addChannel(addSampler(c.times, v, TINYGLTF_TYPE_SCALAR, 1), meshNode[static_cast<size_t>(c.mesh)], "weights");
+    }
+    if (!ga.channels.empty()) b.model.animations.push_back(ga);
+  }
+
+  b.model.scenes.push_back(gscene);
+  b.model.defaultScene = 0;
+  if (b.model.buffers[0].data.empty()) b.model.buffers.clear();
+  while (!b.model.buffers.empty() && b.model.buffers[0].data.size() % 4 != 0) b.model.buffers[0].data.push_back(0);
+  tinygltf::TinyGLTF writer;
+  std::ostringstream out;
+  if (!writer.WriteGltfSceneToStream(&b.model, out, !binary, binary)) throw IoError("glTF", "encoding failed");
+  return out.str();
+}
+
+// ---------------------------------------------------------------------------------------- reading
+
+namespace {
+
+bool skipImages(tinygltf::Image*, const int, std::string*, std::string*, int, int, const unsigned char*, int, void*) {
+  return true;  // Mien does not use textures; leave images undecoded
+}
+
+class AccessorReader {
+ public:
+  AccessorReader(const tinygltf::Model& model, const std::string& path) : m_model(model), m_path(path) {}
+
+  // All elements of an accessor as doubles, `components` per element (sparse accessors included).
+  std::vector<double> read(int index, int expectComponents) const {
+    if (index < 0 || index >= static_cast<int>(m_model.accessors.size())) fail("refers to a missing accessor");
+    const auto& a = m_model.accessors[static_cast<size_t>(index)];
+    const int comps = tinygltf::GetNumComponentsInType(static_cast<uint32_t>(a.type));
+    if (comps != expectComponents) fail("accessor " + std::to_string(index) + " has the wrong element type");
+    const int csize = tinygltf::GetComponentSizeInBytes(static_cast<uint32_t>(a.componentType));
+    if (csize <= 0) fail("accessor " + std::to_string(index) + " has an unknown component type");
+    if (a.count > (std::size_t{1} << 28)) fail("accessor " + std::to_string(index) + " is implausibly large");
+    std::vector<double> out(a.count * static_cast<size_t>(comps), 0.0);
+    if (a.bufferView >= 0) readView(a.bufferView, a.byteOffset, a.count, comps, a.componentType, a.normalized, out.data());
+    if (a.sparse.isSparse) {
+      const auto n = static_cast<size_t>(a.sparse.count);
+      std::vector<double> idx(n), val(n * static_cast<size_t>(comps));
+      readView(a.sparse.indices.bufferView, static_cast<size_t>(a.sparse.indices.byteOffset), n, 1, a.sparse.indices.componentType, false, idx.data());
+      readView(a.sparse.values.bufferView, static_cast<size_t>(a.sparse.values.byteOffset), n, comps, a.componentType, a.normalized, val.data());
+      for (size_t i = 0; i < n; ++i) {
+        const auto e = static_cast<size_t>(idx[i]);
+        if (e >= a.count) fail("sparse accessor index out of range");
+        for (int c = 0; c < comps; ++c) out[e * static_cast<size_t>(comps) + static_cast<size_t>(c)] = val[i * static_cast<size_t>(comps) + static_cast<size_t>(c)];
+      }
+    }
+    return out;
+  }
+  size_t count(int index) const { return m_model.accessors.at(static_cast<size_t>(index)).count; }
+
+  [[noreturn]] void fail(const std::string& what) const { throw IoError(m_path, what); }
+
+ private:
+  void readView(int viewIndex, size_t offset, size_t count, int comps, int ctype, bool normalized, double* out) const {
+    if (viewIndex < 0 || viewIndex >= static_cast<int>(m_model.bufferViews.size())) fail("refers to a missing buffer view");
+    const auto& view = m_model.bufferViews[static_cast<size_t>(viewIndex)];
+    if (view.buffer < 0 || view.buffer >= static_cast<int>(m_model.buffers.size())) fail("refers to a missing buffer");
+    const auto& buf = m_model.buffers[static_cast<size_t>(view.buffer)].data;
+    const int csize = tinygltf::GetComponentSizeInBytes(static_cast<uint32_t>(ctype));
+    const size_t elem = static_cast<size_t>(csize * comps);
+    const size_t stride = view.byteStride ? view.byteStride : elem;
+    if (count == 0) return;
+    const size_t begin = view.byteOffset + offset;
+    const size_t last = begin + stride * (count - 1) + elem;
+    if (last > buf.size() || offset + stride * (count - 1) + elem > view.byteLength) fail("accessor reads past the end of its buffer");
+    for (size_t i = 0; i < count; ++i) {
+      const unsigned char* p = buf.data() + begin + i * stride;
+      for (int c = 0; c < comps; ++c) out[i * static_cast<size_t>(comps) + static_cast<size_t>(c)] = component(p + c * csize, ctype, normalized);
+    }
+  }
+
+  static double component(const unsigned char* p, int type, bool normalized) {
+    auto get = [p](auto v) {
+      std::memcpy(&v, p, sizeof v);
+      return v;
+    };
+    switch (type) {
+      case TINYGLTF_COMPONENT_TYPE_FLOAT: return get(float{});
+      case TINYGLTF_COMPONENT_TYPE_DOUBLE: return get(double{});
+      case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: return normalized ? get(std::uint8_t{}) / 255.0 : get(std::uint8_t{});
+      case TINYGLTF_COMPONENT_TYPE_BYTE: return normalized ? std::max(get(std::int8_t{}) / 127.0, -1.0) : get(std::int8_t{});
+      case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: return normalized ? get(std::uint16_t{}) / 65535.0 : get(std::uint16_t{});
+      case TINYGLTF_COMPONENT_TYPE_SHORT: return normalized ? std::max(get(std::int16_t{}) / 32767.0, -1.0) : get(std::int16_t{});
+      case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT: return get(std::uint32_t{});
+      case TINYGLTF_COMPONENT_TYPE_INT: return get(std::int32_t{});
+      default: return 0.0;
+    }
+  }
+
+  const tinygltf::Model& m_model;
+  const std::string& m_path;
+};
+
+Affine3 nodeLocal(const tinygltf::Node& n) {
+  Affine3 a = Affine3::Identity();
+  if (n.matrix.size() == 16) {
+    Mat4 m;
+    for (int c = 0; c < 4; ++c)
+      for (int r = 0; r < 4; ++r) m(r, c) = n.matrix[static_cast<size_t>(c * 4 + r)];
+    a.matrix() = m;
+    return a;
+  }
+  if (n.translation.size() == 3) a.translate(Vec3(n.translation[0], n.translation[1], n.translation[2]));
+  if (n.rotation.size() == 4) a.rotate(Quat(n.rotation[3], n.rotation[0], n.rotation[1], n.rotation[2]).normalized());
+  if (n.scale.size() == 3) a.scale(Vec3(n.scale[0], n.scale[1], n.scale[2]));
+  return a;
+}
+
+void decompose(const Affine3& a, Joint& j) {
+  j.translation = a.translation();
+  Mat3 rot, scl;
+  a.computeRotationScaling(&rot, &scl);
+  j.rotation = Quat(rot).normalized();
+  j.scale = scl.diagonal();
+}
+
+}  // namespace
+
+ImportResult readGltf(const std::string& path, const std::string& bytes, bool binary, const ImportOptions& options) {
+  (void)options;
+  tinygltf::TinyGLTF loader;
+  loader.SetImageLoader(skipImages, nullptr);
+  tinygltf::Model model;
+  std::string err, warn;
+  if (bytes.size() > 0xffffffffu) throw IoError(path, "file is too large for glTF");
+  const std::string baseDir = std::filesystem::path(path).parent_path().string();
+  const bool ok = binary ? loader.LoadBinaryFromMemory(&model, &err, &warn, reinterpret_cast<const unsigned char*>(bytes.data()),
+                                                       static_cast<unsigned int>(bytes.size()), baseDir)
+                         : loader.LoadASCIIFromString(&model, &err, &warn, bytes.data(), static_cast<unsigned int>(bytes.size()), baseDir);
+  if (!ok) {
+    std::string first = err.substr(0, err.find('\n'));
+    throw IoError(path, "not a valid glTF file (" + (first.empty() ? std::string("parse error") : first) + ")");
+  }
+  ImportResult result;
+  const AccessorReader reader(model, path);
+  const auto nNodes = model.nodes.size();
+
+  // Node hierarchy, global transforms, parent-before-child order from the scene roots.
+  std::vector<int> parent(nNodes, -1);
+  for (size_t i = 0; i < nNodes; ++i)
+    for (int c : model.nodes[i].children) {
+      if (c < 0 || static_cast<size_t>(c) >= nNodes || parent[static_cast<size_t>(c)] >= 0 || c == static_cast<int>(i))
+        throw IoError(path, "node hierarchy is broken (a child is missing, shared or cyclic)");
+      parent[static_cast<size_t>(c)] = static_cast<int>(i);
+    }
+  std::vector<int> order;
+  std::vector<Affine3> global(nNodes, Affine3::Identity());
+  std::vector<int> stack;
+  for (size_t i = nNodes; i-- > 0;)
+    if (parent[i] < 0) stack.push_back(static_cast<int>(i));
+  while (!stack.empty()) {
+    const int n = stack.back();
+    stack.pop_back();
+    order.push_back(n);
+    const auto& node = model.nodes[static_cast<size_t>(n)];
+    global[static_cast<size_t>(n)] = (parent[static_cast<size_t>(n)] >= 0 ? global[static_cast<size_t>(parent[static_cast<size_t>(n)])] : Affine3::Identity()) * nodeLocal(node);
+    for (auto it = node.children.rbegin(); it != node.children.rend(); ++it) stack.push_back(*it);
+  }
+  if (order.size() != nNodes) throw IoError(path, "node hierarchy has a cycle");
+
+  // Skeleton: every node used as a joint by any skin.
+  std::vector<int> jointOf(nNodes, -1);
+  std::set<int> jointNodes;
+  for (const auto& skin : model.skins)
+    for (int j : skin.joints) {
+      if (j < 0 || static_cast<size_t>(j) >= nNodes) throw IoError(path, "skin refers to a missing joint node");
+      jointNodes.insert(j);
+    }
+  for (int n : order) {
+    if (!jointNodes.count(n)) continue;
+    Joint j;
+    j.name = model.nodes[static_cast<size_t>(n)].name.empty() ? "joint" + std::to_string(n) : model.nodes[static_cast<size_t>(n)].name;
+    int p = parent[static_cast<size_t>(n)];
+    while (p >= 0 && jointOf[static_cast<size_t>(p)] < 0) p = parent[static_cast<size_t>(p)];
+    j.parent = p >= 0 ? jointOf[static_cast<size_t>(p)] : -1;
+    const Affine3 local = p >= 0 ? Affine3(global[static_cast<size_t>(p)].inverse() * global[static_cast<size_t>(n)]) : global[static_cast<size_t>(n)];
+    decompose(local, j);
+    jointOf[static_cast<size_t>(n)] = static_cast<int>(result.scene.skeleton.joints.size());
+    result.scene.skeleton.joints.push_back(j);
+  }
+
+  // Meshes: one MeshPart per mesh node; primitives are concatenated.
+  std::vector<std::vector<int>> partsOfNode(nNodes);
+  for (int n : order) {
+    const auto& node = model.nodes[static_cast<size_t>(n)];
+    if (node.mesh < 0) continue;
+    if (static_cast<size_t>(node.mesh) >= model.meshes.size()) throw IoError(path, "node refers to a missing mesh");
+    const auto& gmesh = model.meshes[static_cast<size_t>(node.mesh)];
+    const tinygltf::Skin* skin = node.skin >= 0 && static_cast<size_t>(node.skin) < model.skins.size() ? &model.skins[static_cast<size_t>(node.skin)] : nullptr;
+    const Affine3 xf = skin ? Affine3::Identity() : global[static_cast<size_t>(n)];
+    const Mat3 nxf = xf.linear().inverse().transpose();
+    MeshPart part;
+    part.name = !gmesh.name.empty() ? gmesh.name : (!node.name.empty() ? node.name : "mesh" + std::to_string(node.mesh));
+    std::vector<std::string> targetNames;
+    if (gmesh.extras.Has("targetNames") && gmesh.extras.Get("targetNames").IsArray())
+      for (size_t i = 0; i < gmesh.extras.Get("targetNames").ArrayLen(); ++i) {
+        const auto& v = gmesh.extras.Get("targetNames").Get(static_cast<int>(i));
+        targetNames.push_back(v.IsString() ? v.Get<std::string>() : "target" + std::to_string(i));
+      }
+    std::vector<double> P, N, UV, W, J, ID;
+    std::vector<std::vector<double>> T;
+    std::vector<int> corners;
+    bool hasN = true, hasUV = true, hasSkin = skin != nullptr, hasId = true;
+    size_t base = 0;
+    size_t targetCount = 0;
+    bool firstPrim = true;
+    for (const auto& prim : gmesh.primitives) {
+      if (prim.mode != TINYGLTF_MODE_TRIANGLES && prim.mode != -1) {
+        result.warnings.push_back("mesh '" + part.name + "': a primitive that is not triangles was skipped");
+        continue;
+      }
+      const auto pit = prim.attributes.find("POSITION");
+      if (pit == prim.attributes.end()) throw IoError(path, "mesh '" + part.name + "' has a primitive without positions");
+      const auto p = reader.read(pit->second, 3);
+      const size_t nv = p.size() / 3;
+      P.insert(P.end(), p.begin(), p.end());
+      auto attr = [&](const char* name, int comps, std::vector<double>& dst, bool& has) {
+        const auto it = prim.attributes.find(name);
+        if (it == prim.attributes.end() || !has) {
+          has = false;
+          return;
+        }
+        const auto v = reader.read(it->second, comps);
+        if (v.size() != nv * static_cast<size_t>(comps)) throw IoError(path, std::string("attribute ") + name + " has the wrong count");
+        dst.insert(dst.end(), v.begin(), v.end());
+      };
+      attr("NORMAL", 3, N, hasN);
+      attr("TEXCOORD_0", 2, UV, hasUV);
+      attr("JOINTS_0", 4, J, hasSkin);
+      attr("WEIGHTS_0", 4, W, hasSkin);
+      attr(kVertexIdAttribute, 1, ID, hasId);
+      if (firstPrim) {
+        targetCount = prim.targets.size();
+        T.resize(targetCount);
+      } else if (prim.targets.size() != targetCount) {
+        throw IoError(path, "mesh '" + part.name + "' has primitives with different morph target counts");
+      }
+      for (size_t t = 0; t < targetCount; ++t) {
+        const auto it = prim.targets[t].find("POSITION");
+        std::vector<double> d = it != prim.targets[t].end() ? reader.read(it->second, 3) : std::vector<double>(nv * 3, 0.0);
+        if (d.size() != nv * 3) throw IoError(path, "morph target has the wrong vertex count");
+        T[t].insert(T[t].end(), d.begin(), d.end());
+      }
+      firstPrim = false;
+      if (prim.indices >= 0) {
+        const auto idx = reader.read(prim.indices, 1);
+        if (idx.size() % 3 != 0) throw IoError(path, "triangle index count is not a multiple of 3");
+        for (double i : idx) {
+          if (!(i >= 0 && i < static_cast<double>(nv))) throw IoError(path, "triangle index out of range");
+          corners.push_back(static_cast<int>(base + static_cast<size_t>(i)));
+        }
+      } else {
+        if (nv % 3 != 0) throw IoError(path, "unindexed triangle list with a vertex count not a multiple of 3");
+        for (size_t i = 0; i < nv; ++i) corners.push_back(static_cast<int>(base + i));
+      }
+      base += nv;
+    }
+    if (base == 0) continue;
+
+    // Weld the split vertices back onto the source vertices Mien recorded, when present and sane.
+    std::vector<int> toSource(base);
+    int sourceCount = static_cast<int>(base);
+    if (hasId) {
+      double maxId = -1;
+      bool sane = true;
+      for (double id : ID) {
+        sane &= id >= 0 && id == std::floor(id) && id < static_cast<double>(base);
+        maxId = std::max(maxId, id);
+      }
+      if (sane) {
+        sourceCount = static_cast<int>(maxId) + 1;
+        std::vector<char> seen(static_cast<size_t>(sourceCount), 0);
+        for (size_t i = 0; i < base; ++i) {
+          toSource[i] = static_cast<int>(ID[i]);
+          seen[static_cast<size_t>(toSource[i])] = 1;
+        }
+        if (std::find(seen.begin(), seen.end(), 0) != seen.end()) sane = false;
+      }
+      if (!sane) {
+        result.warnings.push_back("mesh '" + part.name + "': ignored a malformed " + kVertexIdAttribute + " attribute");
+        sourceCount = static_cast<int>(base);
+      }
+      hasId = sane;
+    }
+    if (!hasId) std::iota(toSource.begin(), toSource.end(), 0);
+    std::vector<int> rep(static_cast<size_t>(sourceCount), -1);  // first glTF vertex of each source vertex
+    for (size_t i = 0; i < base; ++i)
+      if (rep[static_cast<size_t>(toSource[i])] < 0) rep[static_cast<size_t>(toSource[i])] = static_cast<int>(i);
+
+    part.positions.resize(sourceCount, 3);
+    for (int v = 0; v < sourceCount; ++v) {
+      const auto r = static_cast<size_t>(rep[static_cast<size_t>(v)]);
+      part.positions.row(v) = (xf * Vec3(P[3 * r], P[3 * r + 1], P[3 * r + 2])).transpose();
+    }
+    part.faces.reserve(static_cast<int>(corners.size() / 3), static_cast<int>(corners.size()));
+    for (size_t k = 0; k < corners.size(); k += 3)
+      part.faces.add({toSource[static_cast<size_t>(corners[k])], toSource[static_cast<size_t>(corners[k + 1])], toSource[static_cast<size_t>(corners[k + 2])]});
+    const auto nc = static_cast<Eigen::Index>(corners.size());
+    if (hasUV) {
+      part.cornerUVs.resize(nc, 2);
+      for (Eigen::Index k = 0; k < nc; ++k) {
+        const auto g = static_cast<size_t>(corners[static_cast<size_t>(k)]);
+        part.cornerUVs.row(k) << UV[2 * g], 1.0 - UV[2 * g + 1];
+      }
+    }
+    if (hasN) {
+      part.cornerNormals.resize(nc, 3);
+      for (Eigen::Index k = 0; k < nc; ++k) {
+        const auto g = static_cast<size_t>(corners[static_cast<size_t>(k)]);
+        Vec3 nn = nxf * Vec3(N[3 * g], N[3 * g + 1], N[3 * g + 2]);
+        part.cornerNormals.row(k) = (nn.norm() > 0 ? Vec3(nn.normalized()) : Vec3(0, 1, 0)).transpose();
+      }
+    }
+    for (size_t t = 0; t < targetCount; ++t) {
+      MorphTarget mt;
+      mt.name = t < targetNames.size() ? targetNames[t] : "target" + std::to_string(t);
+      mt.deltas.resize(sourceCount, 3);
+      for (int v = 0; v < sourceCount; ++v) {
+        const auto r = static_cast<size_t>(rep[static_cast<size_t>(v)]);
+        mt.deltas.row(v) = (xf.linear() * Vec3(T[t][3 * r], T[t][3 * r + 1], T[t][3 * r + 2])).transpose();
+      }
+      part.morphTargets.push_back(std::move(mt));
+    }
+    if (hasSkin && !J.empty()) {
+      part.skin.offsets.push_back(0);
+      for (int v = 0; v < sourceCount; ++v) {
+        const auto r = static_cast<size_t>(rep[static_cast<size_t>(v)]);
+        for (size_t k = 0; k < 4; ++k) {
+          const double w = W[4 * r + k];
+          if (!(w > 0)) continue;
+          const auto ji = static_cast<size_t>(J[4 * r + k]);
+          if (ji >= skin->joints.size()) throw IoError(path, "skin weight refers to a missing joint");
+          part.skin.joints.push_back(jointOf[static_cast<size_t>(skin->joints[ji])]);
+          part.skin.weights.push_back(static_cast<float>(w));
+        }
+        part.skin.offsets.push_back(static_cast<int>(part.skin.joints.size()));
+      }
+    }
+    partsOfNode[static_cast<size_t>(n)].push_back(static_cast<int>(result.scene.meshes.size()));
+    result.scene.meshes.push_back(std::move(part));
+  }
+
+  // Animations: joint TRS channels merged per joint (resampled onto the union of key times where the
+  // paths were keyed apart), morph-weight channels per mesh.
+  for (const auto& ga : model.animations) {
+    Animation anim;
+    anim.name = ga.name.empty() ? "animation" + std::to_string(result.scene.animations.size()) : ga.name;
+    struct PathKeys {
+      std::vector<double> times;
+      std::vector<double> values;
+    };
+    std::map<int, std::map<std::string, PathKeys>> jointPaths;
+    for (const auto& ch : ga.channels) {
+      if (ch.sampler < 0 || static_cast<size_t>(ch.sampler) >= ga.samplers.size() || ch.target_node < 0 || static_cast<size_t>(ch.target_node) >= nNodes)
+        throw IoError(path, "animation '" + anim.name + "' has a channel with a missing sampler or node");
+      const auto& smp = ga.samplers[static_cast<size_t>(ch.sampler)];
+      PathKeys k;
+      k.times = reader.read(smp.input, 1);
+      for (size_t i = 0; i < k.times.size(); ++i)
+        if (!std::isfinite(k.times[i]) || (i > 0 && !(k.times[i] > k.times[i - 1])))
+          throw IoError(path, "animation '" + anim.name + "' has key times that are not increasing");
+      const int comps = ch.target_path == "rotation" ? 4 : ch.target_path == "weights" ? 1 : 3;
+      k.values = reader.read(smp.output, comps);
+      const size_t perKey = k.times.empty() ? 0 : k.values.size() / k.times.size();
+      const bool cubic = smp.interpolation == "CUBICSPLINE";
+      if (k.times.empty() || k.values.size() % k.times.size() != 0) throw IoError(path, "animation sampler has mismatched input and output counts");
+      if (cubic) {  // keep the values, drop the tangents
+        std::vector<double> v;
+        const size_t third = perKey / 3;
+        for (size_t i = 0; i < k.times.size(); ++i)
+          v.insert(v.end(), k.values.begin() + static_cast<long>(i * perKey + third), k.values.begin() + static_cast<long>(i * perKey + 2 * third));
+        k.values = std::move(v);
+      }
+      if (ch.target_path == "weights") {
+        for (int partIndex : partsOfNode[static_cast<size_t>(ch.target_node)]) {
+          const auto targets = static_cast<Eigen::Index>(result.scene.meshes[static_cast<size_t>(partIndex)].morphTargets.size());
+          if (targets == 0 || static_cast<Eigen::Index>(k.values.size()) != targets * static_cast<Eigen::Index>(k.times.size()))
+            throw IoError(path, "animation '" + anim.name + "' has morph weights that do not match the mesh's targets");
+          MorphChannel mc;
+          mc.mesh = partIndex;
+          mc.times = k.times;
+          mc.weights = Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(k.values.data(), static_cast<Eigen::Index>(k.times.size()), targets);
+          anim.morphChannels.push_back(std::move(mc));
+        }
+      } else if (jointOf[static_cast<size_t>(ch.target_node)] >= 0) {
+        if (k.values.size() != k.times.size() * static_cast<size_t>(comps)) throw IoError(path, "animation sampler output has the wrong size");
+        jointPaths[jointOf[static_cast<size_t>(ch.target_node)]][ch.target_path] = std::move(k);
+      } else {
+        result.warnings.push_back("animation '" + anim.name + "': a channel on a node that is not a joint was skipped");
+      }
+    }
+    for (auto& [joint, paths] : jointPaths) {
+      JointChannel jc;
+      jc.joint = joint;
+      std::set<double> all;
+      for (auto& [name, k] : paths) all.insert(k.times.begin(), k.times.end());
+      jc.times.assign(all.begin(), all.end());
+      for (auto& [name, k] : paths) {
+        if (name == "rotation") {
+          std::vector<Quat> q;
+          for (size_t i = 0; i < k.times.size(); ++i) q.emplace_back(k.values[4 * i + 3], k.values[4 * i], k.values[4 * i + 1], k.values[4 * i + 2]);
+          jc.rotations = resample(k.times, q, jc.times, [](const Quat& a, const Quat& c, double f) { return a.slerp(f, c); });
+        } else {
+          std::vector<Vec3> v;
+          for (size_t i = 0; i < k.times.size(); ++i) v.emplace_back(k.values[3 * i], k.values[3 * i + 1], k.values[3 * i + 2]);
+          auto r = resample(k.times, v, jc.times, [](const Vec3& a, const Vec3& c, double f) -> Vec3 { return a + f * (c - a); });
+          (name == "translation" ? jc.translations : jc.scales) = std::move(r);
+        }
+      }
+      anim.jointChannels.push_back(std::move(jc));
+    }
+    if (anim.channelCount() > 0) result.scene.animations.push_back(std::move(anim));
+  }
+  if (!warn.empty()) result.warnings.push_back(warn.substr(0, warn.find('\n')));
+  return result;
+}
+
+}  // namespace mien::detail

@@ -1,0 +1,225 @@
+// Wavefront OBJ, read and written by Mien rather than Assimp: Assimp's reader splits vertices per
+// face corner and renumbers them, while riggers' per-vertex data (landmark ids, ground-truth meshes,
+// ICT-FaceKit's vertex ranges) refer to the file's `v` lines. Here vertex i is the i-th `v` line,
+// polygons stay polygons, and `vt`/`vn` are kept per face corner.
+#include "core/base/errors.h"
+#include "core/io/formats.h"
+
+#include <algorithm>
+#include <charconv>
+#include <cstring>
+#include <cmath>
+#include <filesystem>
+#include <map>
+#include <sstream>
+
+namespace mien::detail {
+
+namespace {
+
+struct Cursor {
+  const char* p;
+  const char* end;
+  void skipSpace() {
+    while (p < end && (*p == ' ' || *p == '\t' || *p == '\r')) ++p;
+  }
+  bool atEnd() {
+    skipSpace();
+    return p >= end;
+  }
+};
+
+bool parseDouble(Cursor& c, double& out) {
+  c.skipSpace();
+  if (c.p < c.end && *c.p == '+') ++c.p;  // from_chars refuses a leading '+'
+  const auto r = std::from_chars(c.p, c.end, out);
+  if (r.ec != std::errc()) return false;
+  c.p = r.ptr;
+  return true;
+}
+
+bool parseInt(Cursor& c, long& out) {
+  const auto r = std::from_chars(c.p, c.end, out);
+  if (r.ec != std::errc()) return false;
+  c.p = r.ptr;
+  return true;
+}
+
+// Resolves a 1-based (or negative, relative) OBJ index against `count` elements seen so far.
+bool resolve(long idx, long count, long& out) {
+  if (idx > 0) out = idx - 1;
+  else if (idx < 0) out = count + idx;
+  else return false;
+  return out >= 0 && out < count;
+}
+
+}  // namespace
+
+ImportResult readObj(const std::string& path, std::string_view bytes, const ImportOptions& options, Progress* progress) {
+  ImportResult result;
+  MeshPart mesh;
+  mesh.name = std::filesystem::path(path).stem().string();
+  std::vector<double> pos, uv, nrm;
+  std::vector<long> cornerUv, cornerNrm;
+  bool anyUv = false, anyNrm = false;
+  std::vector<int> face;
+  long lineNo = 0;
+  int ignored = 0;
+  const char* p = bytes.data();
+  const char* end = p + bytes.size();
+  auto bad = [&](const std::string& what) { throw IoError(path, "line " + std::to_string(lineNo) + ": " + what); };
+  while (p < end) {
+    const char* lineEnd = static_cast<const char*>(std::memchr(p, '\n', static_cast<size_t>(end - p)));
+    if (!lineEnd) lineEnd = end;
+    ++lineNo;
+    if ((lineNo & 0xffff) == 0) checkpoint(progress, static_cast<double>(p - bytes.data()) / static_cast<double>(bytes.size()), "parsing OBJ");
+    Cursor c{p, lineEnd};
+    p = lineEnd + 1;
+    c.skipSpace();
+    if (c.p >= c.end || *c.p == '#') continue;
+    const char* kw = c.p;
+    while (c.p < c.end && *c.p != ' ' && *c.p != '\t' && *c.p != '\r') ++c.p;
+    const std::string_view key(kw, static_cast<size_t>(c.p - kw));
+    if (key == "v") {
+      double x, y, z;
+      if (!parseDouble(c, x) || !parseDouble(c, y) || !parseDouble(c, z)) bad("vertex needs three numbers");
+      pos.insert(pos.end(), {x, y, z});
+      if (pos.size() / 3 > static_cast<size_t>(options.maxVertices))
+        throw IoError(path, "more than the limit of " + std::to_string(options.maxVertices) + " vertices");
+    } else if (key == "vt") {
+      double u, v = 0;
+      if (!parseDouble(c, u)) bad("texture coordinate needs a number");
+      parseDouble(c, v);
+      uv.insert(uv.end(), {u, v});
+    } else if (key == "vn") {
+      double x, y, z;
+      if (!parseDouble(c, x) || !parseDouble(c, y) || !parseDouble(c, z)) bad("normal needs three numbers");
+      nrm.insert(nrm.end(), {x, y, z});
+    } else if (key == "f") {
+      face.clear();
+      const size_t cornerBase = cornerUv.size();
+      while (!c.atEnd()) {
+        long vi = 0, ti = 0, ni = 0, r = 0;
+        if (!parseInt(c, vi)) bad("face corner is not an index");
+        if (!resolve(vi, static_cast<long>(pos.size() / 3), r)) bad("face refers to vertex " + std::to_string(vi) + " which does not exist");
+        face.push_back(static_cast<int>(r));
+        long tr = -1, nr = -1;
+        if (c.p < c.end && *c.p == '/') {
+          ++c.p;
+          if (c.p < c.end && *c.p != '/') {
+            if (!parseInt(c, ti) || !resolve(ti, static_cast<long>(uv.size() / 2), tr)) bad("face refers to a missing texture coordinate");
+            anyUv = true;
+          }
+          if (c.p < c.end && *c.p == '/') {
+            ++c.p;
+            if (!parseInt(c, ni) || !resolve(ni, static_cast<long>(nrm.size() / 3), nr)) bad("face refers to a missing normal");
+            anyNrm = true;
+          }
+        }
+        if (c.p < c.end && *c.p != ' ' && *c.p != '\t' && *c.p != '\r') bad("malformed face corner");
+        cornerUv.push_back(tr);
+        cornerNrm.push_back(nr);
+      }
+      if (face.size() < 3) bad("face has fewer than 3 corners");
+      (void)cornerBase;
+      mesh.faces.add(face);
+    } else if (key == "o" || key == "g" || key == "s" || key == "usemtl" || key == "mtllib") {
+      // Groups, smoothing and materials do not change geometry; Mien keeps one mesh per OBJ.
+    } else if (key == "l" || key == "p") {
+      ++ignored;
+    } else {
+      ++ignored;
+    }
+  }
+  if (pos.empty()) throw IoError(path, "contains no vertices");
+  if (mesh.faces.empty()) throw IoError(path, "contains no faces");
+  mesh.positions = Eigen::Map<const MatrixX3d>(pos.data(), static_cast<Eigen::Index>(pos.size() / 3), 3);
+  const auto corners = static_cast<Eigen::Index>(cornerUv.size());
+  if (anyUv) {
+    mesh.cornerUVs = MatrixX2d::Zero(corners, 2);
+    for (Eigen::Index k = 0; k < corners; ++k)
+      if (cornerUv[static_cast<size_t>(k)] >= 0)
+        mesh.cornerUVs.row(k) << uv[2 * static_cast<size_t>(cornerUv[static_cast<size_t>(k)])],
+            uv[2 * static_cast<size_t>(cornerUv[static_cast<size_t>(k)]) + 1];
+  }
+  if (anyNrm) {
+    const MatrixX3d smooth = smoothNormals(mesh.positions, mesh.faces);
+    mesh.cornerNormals.resize(corners, 3);
+    for (Eigen::Index k = 0; k < corners; ++k) {
+      const long n = cornerNrm[static_cast<size_t>(k)];
+      if (n >= 0) {
+        Vec3 v(nrm[3 * static_cast<size_t>(n)], nrm[3 * static_cast<size_t>(n) + 1], nrm[3 * static_cast<size_t>(n) + 2]);
+        mesh.cornerNormals.row(k) = (v.norm() > 0 ? Vec3(v.normalized()) : Vec3(0, 1, 0)).transpose();
+      } else {
+        mesh.cornerNormals.row(k) = smooth.row(mesh.faces.indices[static_cast<size_t>(k)]);
+      }
+    }
+  }
+  if (ignored > 0) result.warnings.push_back(std::to_string(ignored) + " OBJ lines of unsupported kinds (lines, points, curves) were ignored");
+  result.scene.meshes.push_back(std::move(mesh));
+  return result;
+}
+
+namespace {
+void appendNumber(std::string& out, double v) {
+  char buf[32];
+  const auto r = std::to_chars(buf, buf + sizeof buf, v);  // shortest round-trip form
+  out.append(buf, r.ptr);
+}
+}  // namespace
+
+std::string writeObj(const Scene& scene, const ExportOptions& options, ExportResult& result) {
+  std::string out;
+  out.reserve(static_cast<size_t>(scene.totalVertices()) * 40);
+  out += "# written by Mien\n";
+  long vBase = 0, tBase = 0;
+  for (const auto& m : scene.meshes) {
+    out += "o " + (m.name.empty() ? std::string("mesh") : m.name) + "\n";
+    for (Eigen::Index i = 0; i < m.positions.rows(); ++i) {
+      out += "v ";
+      appendNumber(out, m.positions(i, 0));
+      out += ' ';
+      appendNumber(out, m.positions(i, 1));
+      out += ' ';
+      appendNumber(out, m.positions(i, 2));
+      out += '\n';
+    }
+    const bool withUv = options.uvs && m.cornerUVs.rows() > 0;
+    std::vector<long> cornerUv;
+    if (withUv) {  // one vt per distinct UV value
+      std::map<std::pair<double, double>, long> ids;
+      cornerUv.resize(static_cast<size_t>(m.cornerUVs.rows()));
+      for (Eigen::Index k = 0; k < m.cornerUVs.rows(); ++k) {
+        const auto key = std::make_pair(m.cornerUVs(k, 0), m.cornerUVs(k, 1));
+        auto [it, inserted] = ids.emplace(key, static_cast<long>(ids.size()));
+        if (inserted) {
+          out += "vt ";
+          appendNumber(out, key.first);
+          out += ' ';
+          appendNumber(out, key.second);
+          out += '\n';
+        }
+        cornerUv[static_cast<size_t>(k)] = it->second;
+      }
+    }
+    for (int f = 0; f < m.faces.size(); ++f) {
+      out += 'f';
+      for (int k = m.faces.offsets[static_cast<size_t>(f)]; k < m.faces.offsets[static_cast<size_t>(f) + 1]; ++k) {
+        out += ' ';
+        out += std::to_string(vBase + m.faces.indices[static_cast<size_t>(k)] + 1);
+        if (withUv) out += "/" + std::to_string(tBase + cornerUv[static_cast<size_t>(k)] + 1);
+      }
+      out += '\n';
+    }
+    vBase += m.vertexCount();
+    if (withUv) tBase += static_cast<long>(*std::max_element(cornerUv.begin(), cornerUv.end())) + 1;
+    if (!m.morphTargets.empty())
+      result.warnings.push_back("OBJ cannot hold morph targets: " + std::to_string(m.morphTargets.size()) + " of mesh '" + m.name + "' were not written");
+    if (!m.skin.empty()) result.warnings.push_back("OBJ cannot hold skin weights: those of mesh '" + m.name + "' were not written");
+  }
+  if (scene.meshes.size() > 1) result.warnings.push_back("OBJ keeps one vertex list: the meshes are read back as one");
+  if (!scene.animations.empty()) result.warnings.push_back("OBJ cannot hold animations: they were not written");
+  return out;
+}
+
+}  // namespace mien::detail

@@ -1,0 +1,59 @@
+#pragma once
+/// \file Reading and writing scene files. The format comes from the file extension
+/// (case-insensitive). Readers per format (chosen so vertex i is the file's i-th vertex):
+///   .obj          Mien's reader (polygons, per-corner UVs and normals; `v` line i = vertex i)
+///   .gltf .glb    tinygltf (skins, named morph targets, joint and morph-weight animation;
+///                 files Mien wrote are welded back to their source vertices)
+///   .fbx .dae .ply .stl .off   Assimp
+/// Writers: .gltf/.glb (tinygltf), .obj (Mien), .ply/.stl/.dae (Assimp). Every write is atomic.
+
+#include "core/base/progress.h"
+#include "core/mesh/scene.h"
+
+#include <string>
+#include <vector>
+
+namespace mien {
+
+struct ImportOptions {
+  /// Largest file accepted, in bytes (a clear error beyond it).
+  std::size_t maxFileBytes = std::size_t{2} << 30;
+  /// Largest total vertex count accepted.
+  int maxVertices = 20'000'000;
+};
+
+struct ImportResult {
+  Scene scene;
+  std::string format;                 ///< "obj", "gltf", "glb", "fbx", ...
+  std::vector<std::string> warnings;  ///< what was read but could not be kept (unsupported parts)
+};
+
+/// Reads a scene file.
+/// \throws IoError for a missing, unreadable, empty or malformed file, an unknown extension, or a
+///         file with no mesh; Cancelled when `progress` was cancelled
+ImportResult importScene(const std::string& path, const ImportOptions& options = {}, Progress* progress = nullptr);
+
+struct ExportOptions {
+  bool normals = true;          ///< write normals (computed smooth when the mesh has none)
+  bool uvs = true;              ///< write UVs when the mesh has them
+  bool sourceVertexIds = true;  ///< glTF: the `_MIEN_VERTEX` attribute that lets Mien weld seams back
+};
+
+struct ExportResult {
+  std::vector<std::string> warnings;  ///< what the format could not hold (e.g. morph targets in OBJ)
+};
+
+/// Writes a scene file atomically.
+/// \throws IoError for an unknown extension or an unwritable path; InvalidInput for an inconsistent
+///         scene (see validateScene) or one with no vertices; Cancelled (nothing is written)
+ExportResult exportScene(const Scene& scene, const std::string& path, const ExportOptions& options = {},
+                         Progress* progress = nullptr);
+
+/// Lower-case extension without the dot ("glb"); empty when there is none.
+std::string fileExtension(const std::string& path);
+
+/// Extensions importScene reads and exportScene writes.
+const std::vector<std::string>& importFormats();
+const std::vector<std::string>& exportFormats();
+
+}  // namespace mien

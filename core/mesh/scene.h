@@ -1,0 +1,112 @@
+#pragma once
+/// \file The in-memory content of a scene file: meshes with their morph targets and skin
+/// weights, one skeleton, and animations. Plain data; `core/io` reads and writes it, the
+/// algorithm modules consume and produce it. Conventions: +Y up, the face looks along +Z,
+/// the subject's left is +X; positions are in the file's units (Mien's samples use cm).
+
+#include "core/base/types.h"
+#include "core/mesh/polygons.h"
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace mien {
+
+/// A blend shape: per-vertex offsets from the base positions.
+struct MorphTarget {
+  std::string name;
+  MatrixX3d deltas;  ///< #V by 3, added to the base positions at weight 1
+};
+
+/// Per-vertex joint influences, compressed: vertex v has `joints/weights[offsets[v] .. offsets[v+1])`.
+struct SkinWeights {
+  std::vector<int> offsets;     ///< #V+1, empty when the mesh is not skinned
+  std::vector<int> joints;      ///< joint index into Scene::skeleton
+  std::vector<float> weights;   ///< influence weights; normalised to sum 1 per vertex on export
+  [[nodiscard]] bool empty() const { return offsets.empty(); }
+};
+
+/// One mesh of a scene. Vertex i is the file's i-th vertex where the format defines one (OBJ `v`
+/// lines, PLY/OFF vertex records, glTF written by Mien); attributes that may differ per face corner
+/// (UVs, split normals) are stored per corner of `faces`.
+struct MeshPart {
+  std::string name;
+  MatrixX3d positions;       ///< #V by 3 in bind pose
+  PolygonList faces;         ///< polygons over `positions`
+  MatrixX2d cornerUVs;       ///< #corners by 2, or empty
+  MatrixX3d cornerNormals;   ///< #corners by 3 unit normals, or empty (then computed on export)
+  std::vector<MorphTarget> morphTargets;
+  SkinWeights skin;
+
+  [[nodiscard]] int vertexCount() const { return static_cast<int>(positions.rows()); }
+};
+
+/// A joint of the skeleton, with its bind pose relative to its parent.
+struct Joint {
+  std::string name;
+  int parent = -1;                 ///< index of the parent joint (always smaller), -1 for a root
+  Vec3 translation = Vec3::Zero(); ///< local bind translation
+  Quat rotation = Quat::Identity();///< local bind rotation
+  Vec3 scale = Vec3::Ones();       ///< local bind scale
+  [[nodiscard]] Affine3 local() const;
+};
+
+/// Joints in parent-before-child order.
+struct Skeleton {
+  std::vector<Joint> joints;
+  [[nodiscard]] bool empty() const { return joints.empty(); }
+  [[nodiscard]] int find(const std::string& name) const;
+  /// Bind-pose joint-to-scene transforms, one per joint.
+  [[nodiscard]] std::vector<Affine3> globalBind() const;
+};
+
+/// Keyframed TRS of one joint; each key array is empty or as long as `times`.
+struct JointChannel {
+  int joint = -1;
+  std::vector<double> times;        ///< seconds, increasing
+  std::vector<Vec3> translations;
+  std::vector<Quat> rotations;
+  std::vector<Vec3> scales;
+};
+
+/// Keyframed morph weights of one mesh.
+struct MorphChannel {
+  int mesh = -1;
+  std::vector<double> times;        ///< seconds, increasing
+  Eigen::MatrixXd weights;          ///< #times by #morph targets of the mesh
+};
+
+struct Animation {
+  std::string name;
+  std::vector<JointChannel> jointChannels;
+  std::vector<MorphChannel> morphChannels;
+  /// Last key time over all channels (seconds).
+  [[nodiscard]] double duration() const;
+  [[nodiscard]] int channelCount() const {
+    return static_cast<int>(jointChannels.size() + morphChannels.size());
+  }
+};
+
+/// A named point on a mesh, by vertex or by position.
+struct Landmark {
+  std::string name;
+  int vertex = -1;            ///< vertex id, or -1 when given by position only
+  Vec3 position = Vec3::Zero();
+};
+
+struct Scene {
+  std::vector<MeshPart> meshes;
+  Skeleton skeleton;
+  std::vector<Animation> animations;
+
+  [[nodiscard]] Box3 bounds() const;
+  [[nodiscard]] int totalVertices() const;
+};
+
+/// Checks that every array of the scene has the size it claims (face indices in range, attribute
+/// counts, morph sizes, skin joint ids, finite values in channels).
+/// \throws InvalidInput naming the first inconsistency
+void validateScene(const Scene& scene);
+
+}  // namespace mien

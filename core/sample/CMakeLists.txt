@@ -1,0 +1,1 @@
+mien_core_module(sample SOURCES sample_head.cpp DEPS mien::mesh)

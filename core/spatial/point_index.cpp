@@ -1,0 +1,104 @@
+#include "core/spatial/point_index.h"
+
+#include "core/base/errors.h"
+
+#include <flann/flann.hpp>
+
+#include <cmath>
+
+namespace mien {
+
+struct PointIndex::Impl {
+  MatrixX3d points;  // FLANN keeps a pointer to its dataset matrix: the storage lives here
+  std::unique_ptr<flann::Index<flann::L2_Simple<double>>> index;
+  int threads = 0;
+
+  flann::SearchParams params() const {
+    flann::SearchParams p(flann::FLANN_CHECKS_UNLIMITED, 0.0f, true);
+    p.cores = threads;  // 0 = as many as OpenMP offers
+    return p;
+  }
+};
+
+PointIndex::PointIndex(const MatrixX3d& points, const PointIndexOptions& options) : m_impl(std::make_unique<Impl>()) {
+  if (points.rows() == 0) throw InvalidInput("point index: empty point set");
+  if (!points.allFinite()) throw InvalidInput("point index: non-finite coordinates");
+  m_impl->points = points;
+  m_impl->threads = options.threads;
+  flann::Matrix<double> data(m_impl->points.data(), static_cast<size_t>(points.rows()), 3);
+  m_impl->index = std::make_unique<flann::Index<flann::L2_Simple<double>>>(
+      data, flann::KDTreeSingleIndexParams(std::max(1, options.leafSize), true));
+  m_impl->index->buildIndex();
+}
+
+PointIndex::~PointIndex() = default;
+PointIndex::PointIndex(PointIndex&&) noexcept = default;
+PointIndex& PointIndex::operator=(PointIndex&&) noexcept = default;
+
+int PointIndex::size() const { return static_cast<int>(m_impl->points.rows()); }
+
+int PointIndex::nearest(const Vec3& query, double* distance) const {
+  double q[3] = {query.x(), query.y(), query.z()};
+  int idx = -1;
+  double d2 = 0.0;
+  flann::Matrix<double> qm(q, 1, 3);
+  flann::Matrix<int> im(&idx, 1, 1);
+  flann::Matrix<double> dm(&d2, 1, 1);
+  flann::SearchParams p = m_impl->params();
+  p.cores = 1;
+  m_impl->index->knnSearch(qm, im, dm, 1, p);
+  if (distance) *distance = std::sqrt(d2);
+  return idx;
+}
+
+std::vector<int> PointIndex::nearest(const MatrixX3d& queries, std::vector<double>* distances) const {
+  std::vector<int> idx(static_cast<size_t>(queries.rows()), -1);
+  std::vector<double> d2(static_cast<size_t>(queries.rows()), 0.0);
+  if (queries.rows() == 0) {
+    if (distances) distances->clear();
+    return idx;
+  }
+  MatrixX3d q = queries;  // FLANN takes a non-const pointer
+  flann::Matrix<double> qm(q.data(), static_cast<size_t>(q.rows()), 3);
+  flann::Matrix<int> im(idx.data(), idx.size(), 1);
+  flann::Matrix<double> dm(d2.data(), d2.size(), 1);
+  m_impl->index->knnSearch(qm, im, dm, 1, m_impl->params());
+  if (distances) {
+    distances->resize(d2.size());
+    for (size_t i = 0; i < d2.size(); ++i) (*distances)[i] = std::sqrt(d2[i]);
+  }
+  return idx;
+}
+
+KnnResult PointIndex::knn(const MatrixX3d& queries, int k) const {
+  k = std::clamp(k, 1, size());
+  KnnResult r;
+  r.indices.resize(queries.rows(), k);
+  r.distances.resize(queries.rows(), k);
+  if (queries.rows() == 0) return r;
+  MatrixX3d q = queries;
+  flann::Matrix<double> qm(q.data(), static_cast<size_t>(q.rows()), 3);
+  flann::Matrix<int> im(r.indices.data(), static_cast<size_t>(q.rows()), static_cast<size_t>(k));
+  flann::Matrix<double> dm(r.distances.data(), static_cast<size_t>(q.rows()), static_cast<size_t>(k));
+  m_impl->index->knnSearch(qm, im, dm, static_cast<size_t>(k), m_impl->params());
+  r.distances = r.distances.cwiseSqrt();
+  return r;
+}
+
+std::vector<int> PointIndex::radius(const Vec3& query, double radius, std::vector<double>* distances) const {
+  if (!(radius >= 0.0) || !std::isfinite(radius)) throw InvalidInput("point index: radius must be finite and non-negative");
+  double q[3] = {query.x(), query.y(), query.z()};
+  flann::Matrix<double> qm(q, 1, 3);
+  std::vector<std::vector<int>> idx;
+  std::vector<std::vector<double>> d2;
+  flann::SearchParams p = m_impl->params();
+  p.cores = 1;
+  m_impl->index->radiusSearch(qm, idx, d2, static_cast<float>(radius * radius), p);
+  if (distances) {
+    distances->clear();
+    for (double v : d2[0]) distances->push_back(std::sqrt(v));
+  }
+  return idx[0];
+}
+
+}  // namespace mien

@@ -1,0 +1,46 @@
+find_package(GTest 1.12 REQUIRED)
+include(GoogleTest)
+
+add_library(mien_test_support STATIC support/fixtures.cpp support/temp_dir.cpp)
+target_include_directories(mien_test_support PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(mien_test_support PUBLIC mien::io mien::sample GTest::gtest PRIVATE mien_warnings)
+target_compile_definitions(mien_test_support PUBLIC
+  MIEN_SHARED_DATA="${MIEN_SHARED_DATA}"
+  MIEN_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+
+# mien_test(NAME SOURCES ... [LIBS ...] [LABELS ...])
+function(mien_test name)
+  cmake_parse_arguments(T "" "" "SOURCES;LIBS;LABELS" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  target_link_libraries(${name} PRIVATE mien_test_support GTest::gtest_main mien_warnings ${T_LIBS})
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${T_LABELS}")
+endfunction()
+
+mien_test(core_base_test SOURCES core/base/progress_test.cpp LABELS unit)
+mien_test(core_mesh_test SOURCES core/mesh/polygons_test.cpp core/mesh/face_mesh_test.cpp core/mesh/cleanup_test.cpp
+  core/mesh/scene_test.cpp LABELS unit)
+mien_test(core_spatial_test SOURCES core/spatial/point_index_test.cpp core/spatial/triangle_index_test.cpp
+  LIBS mien::spatial LABELS unit)
+mien_test(core_sample_test SOURCES core/sample/sample_head_test.cpp LIBS mien::spatial LABELS unit)
+mien_test(core_io_test SOURCES core/io/atomic_file_test.cpp core/io/obj_format_test.cpp core/io/gltf_format_test.cpp
+  core/io/assimp_import_test.cpp core/io/round_trip_test.cpp core/io/landmarks_io_test.cpp core/io/bad_input_test.cpp
+  LABELS unit)
+
+if(MIEN_HAVE_SHARED_DATA)
+  mien_test(real_mesh_test SOURCES core/io/real_mesh_test.cpp LIBS mien::spatial LABELS real-data)
+endif()
+
+# The command-line tool, run as a user would (exit codes, messages, no partial files).
+add_executable(cli_test app/cli_test.cpp)
+target_link_libraries(cli_test PRIVATE mien_test_support GTest::gtest_main mien_warnings)
+target_compile_definitions(cli_test PRIVATE MIEN_CLI="$<TARGET_FILE:mien-cli>")
+add_dependencies(cli_test mien-cli)
+gtest_discover_tests(cli_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "cli")
+
+add_subdirectory(dcc)
+if(MIEN_BUILD_GUI)
+  add_subdirectory(widgets)
+endif()
+if(MIEN_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

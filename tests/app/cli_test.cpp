@@ -1,0 +1,103 @@
+// mien-cli run as a user runs it: exit codes, one-line errors naming the file, no partial output.
+#include "tests/support/fixtures.h"
+#include "tests/support/temp_dir.h"
+
+#include <nlohmann/json.hpp>
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <sys/wait.h>
+
+namespace mien {
+
+namespace {
+struct CliRun {
+  int code = -1;
+  std::string out, err;
+};
+
+CliRun run(const std::string& args, const test::TempDir& dir) {
+  const std::string errFile = dir.file(".stderr");
+  const std::string cmd = std::string(MIEN_CLI) + " " + args + " 2>" + errFile;
+  CliRun r;
+  FILE* p = ::popen(cmd.c_str(), "r");
+  std::array<char, 4096> buf{};
+  size_t n;
+  while ((n = std::fread(buf.data(), 1, buf.size(), p)) > 0) r.out.append(buf.data(), n);
+  const int status = ::pclose(p);
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+  FILE* e = std::fopen(errFile.c_str(), "r");
+  while ((n = std::fread(buf.data(), 1, buf.size(), e)) > 0) r.err.append(buf.data(), n);
+  std::fclose(e);
+  std::filesystem::remove(errFile);
+  return r;
+}
+std::string q(const std::string& s) { return "'" + s + "'"; }
+}  // namespace
+
+TEST(Cli, SampleInfoConvertDemo) {
+  test::TempDir dir;
+  const std::string glb = dir.file("head.glb");
+  ASSERT_EQ(run("sample --out " + q(glb) + " --variant target --vertices 3000", dir).code, 0);
+  const CliRun info = run("info --json " + q(glb), dir);
+  ASSERT_EQ(info.code, 0) << info.err;
+  const auto j = nlohmann::json::parse(info.out);
+  ASSERT_EQ(j["meshes"].size(), 3u);
+  EXPECT_EQ(j["meshes"][0]["name"], "head");
+  EXPECT_EQ(j["meshes"][0]["morphTargets"].size(), 6u);
+  EXPECT_TRUE(j.contains("bones"));
+  EXPECT_TRUE(j.contains("animations"));
+  EXPECT_TRUE(j["problems"].is_array());
+  const CliRun conv = run("convert " + q(glb) + " " + q(dir.file("head.obj")), dir);
+  EXPECT_EQ(conv.code, 0) << conv.err;
+  EXPECT_NE(conv.err.find("morph targets"), std::string::npos);  // OBJ cannot hold them: a warning
+  const CliRun demo = run("demo --out " + q(dir.file("demo")) + " --vertices 2500", dir);
+  ASSERT_EQ(demo.code, 0) << demo.err;
+  EXPECT_TRUE(std::filesystem::exists(dir.file("demo/sample_template.glb")));
+  EXPECT_TRUE(std::filesystem::exists(dir.file("demo/sample_target_landmarks.json")));
+  EXPECT_NE(demo.out.find("demo"), std::string::npos);
+}
+
+TEST(Cli, UsageErrorsExitTwo) {
+  test::TempDir dir;
+  EXPECT_EQ(run("", dir).code, 2);
+  EXPECT_EQ(run("frobnicate", dir).code, 2);
+  EXPECT_EQ(run("info", dir).code, 2);
+  EXPECT_EQ(run("sample --out x.glb --variant banana", dir).code, 2);
+  EXPECT_EQ(run("sample --out x.glb --vertices 5", dir).code, 2);
+  EXPECT_EQ(run("--help", dir).code, 0);
+}
+
+TEST(Cli, BadInputExitsThreeWithOneLineNamingTheFile) {
+  test::TempDir dir;
+  for (const auto& e : std::filesystem::directory_iterator(test::testData("bad"))) {
+    if (e.path().extension() == ".md") continue;
+    const std::string out = dir.file("out.glb");
+    for (const std::string& cmd : {"info " + q(e.path().string()), "convert " + q(e.path().string()) + " " + q(out)}) {
+      const CliRun r = run(cmd, dir);
+      EXPECT_EQ(r.code, 3) << cmd << "\n" << r.err;
+      EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+      EXPECT_NE(r.err.find(e.path().filename().string()), std::string::npos) << r.err;
+      EXPECT_FALSE(std::filesystem::exists(out));
+    }
+  }
+  const CliRun missing = run("info " + q(dir.file("nope.obj")), dir);
+  EXPECT_EQ(missing.code, 3);
+  EXPECT_NE(missing.err.find("does not exist"), std::string::npos);
+}
+
+TEST(Cli, UnwritableOutputExitsThreeAndLeavesNothing) {
+  test::TempDir dir;
+  const CliRun r = run("sample --out " + q(dir.file("no/such/dir/x.glb")), dir);
+  EXPECT_EQ(r.code, 3);
+  EXPECT_NE(r.err.find("folder does not exist"), std::string::npos);
+  const CliRun ext = run("sample --out " + q(dir.file("x.unknown")), dir);
+  EXPECT_EQ(ext.code, 3);
+  EXPECT_EQ(dir.entries(), std::vector<std::string>{});
+}
+
+}  // namespace mien

@@ -1,0 +1,129 @@
+#include "core/base/errors.h"
+#include "core/io/atomic_file.h"
+#include "core/io/scene_io.h"
+#include "core/sample/sample_head.h"
+#include "tests/support/fixtures.h"
+#include "tests/support/temp_dir.h"
+
+#include <gtest/gtest.h>
+
+namespace mien {
+
+namespace {
+double tolerance(const Scene& s) { return 1e-6 * s.bounds().diagonal(); }
+
+void expectSameScene(const Scene& a, const Scene& b) {
+  ASSERT_EQ(a.meshes.size(), b.meshes.size());
+  const double tol = tolerance(a);
+  for (size_t i = 0; i < a.meshes.size(); ++i) {
+    const MeshPart& x = a.meshes[i];
+    const MeshPart& y = b.meshes[i];
+    EXPECT_EQ(x.name, y.name);
+    ASSERT_EQ(x.vertexCount(), y.vertexCount()) << x.name;
+    EXPECT_LE((x.positions - y.positions).cwiseAbs().maxCoeff(), tol);
+    EXPECT_EQ(x.faces.triangulate(), y.faces.triangulate());
+    ASSERT_EQ(x.morphTargets.size(), y.morphTargets.size());
+    for (size_t t = 0; t < x.morphTargets.size(); ++t) {
+      EXPECT_EQ(x.morphTargets[t].name, y.morphTargets[t].name);
+      EXPECT_LE((x.morphTargets[t].deltas - y.morphTargets[t].deltas).cwiseAbs().maxCoeff(), tol);
+    }
+    if (x.cornerUVs.rows() > 0) {
+      ASSERT_EQ(y.cornerUVs.rows(), y.faces.corners());
+      // Corners are renumbered by triangulation; compare per triangle corner.
+      MatrixX3i cx, cy;
+      (void)x.faces.triangulate(nullptr, &cx);
+      (void)y.faces.triangulate(nullptr, &cy);
+      for (Eigen::Index t = 0; t < cx.rows(); ++t)
+        for (int k = 0; k < 3; ++k) EXPECT_LE((x.cornerUVs.row(cx(t, k)) - y.cornerUVs.row(cy(t, k))).norm(), 1e-6);
+    }
+  }
+}
+}  // namespace
+
+TEST(GltfFormat, SampleHeadRoundTripKeepsVerticesNamesAndUVs) {
+  test::TempDir dir;
+  const SampleHead head = makeSampleHead();
+  for (const char* ext : {"glb", "gltf"}) {
+    const std::string p = dir.file(std::string("head.") + ext);
+    exportScene(head.scene, p);
+    const ImportResult r = importScene(p);
+    EXPECT_EQ(r.format, ext);
+    expectSameScene(head.scene, r.scene);
+  }
+}
+
+TEST(GltfFormat, SkinAndAnimationsRoundTrip) {
+  test::TempDir dir;
+  const Scene s = test::riggedColumn();
+  exportScene(s, dir.file("c.glb"));
+  const Scene r = importScene(dir.file("c.glb")).scene;
+  expectSameScene(s, r);
+  ASSERT_EQ(r.skeleton.joints.size(), 3u);
+  EXPECT_EQ(r.skeleton.joints[2].name, "tip");
+  EXPECT_EQ(r.skeleton.joints[2].parent, 1);
+  const auto g = r.skeleton.globalBind();
+  EXPECT_TRUE(g[2].translation().isApprox(Vec3(0, 4, 0), 1e-6));
+  const auto& skin = r.meshes[0].skin;
+  ASSERT_FALSE(skin.empty());
+  for (int v = 0; v < r.meshes[0].vertexCount(); ++v) {
+    float sum = 0;
+    for (int k = skin.offsets[static_cast<size_t>(v)]; k < skin.offsets[static_cast<size_t>(v) + 1]; ++k) sum += skin.weights[static_cast<size_t>(k)];
+    EXPECT_NEAR(sum, 1.0f, 1e-6f);
+  }
+  ASSERT_EQ(r.animations.size(), 1u);
+  const Animation& a = r.animations[0];
+  EXPECT_EQ(a.name, "bend");
+  EXPECT_NEAR(a.duration(), 1.0, 1e-6);
+  ASSERT_EQ(a.jointChannels.size(), 1u);
+  EXPECT_EQ(a.jointChannels[0].joint, 1);
+  EXPECT_EQ(a.jointChannels[0].rotations.size(), 25u);
+  EXPECT_TRUE(a.jointChannels[0].rotations[12].isApprox(s.animations[0].jointChannels[0].rotations[12], 1e-6));
+  ASSERT_EQ(a.morphChannels.size(), 1u);
+  EXPECT_NEAR(a.morphChannels[0].weights(1, 0), 1.0, 1e-6);
+}
+
+TEST(GltfFormat, MoreThanFourInfluencesAreCutToTheStrongestAndNormalised) {
+  test::TempDir dir;
+  Scene s = test::riggedColumn();
+  for (int j = 3; j < 7; ++j) s.skeleton.joints.push_back({"extra" + std::to_string(j), 0, Vec3(0, 1, 0)});
+  auto& skin = s.meshes[0].skin;
+  skin = {};
+  skin.offsets.push_back(0);
+  for (int v = 0; v < s.meshes[0].vertexCount(); ++v) {
+    for (int j = 0; j < 7; ++j) {
+      skin.joints.push_back(j);
+      skin.weights.push_back(static_cast<float>(j + 1));
+    }
+    skin.offsets.push_back(static_cast<int>(skin.joints.size()));
+  }
+  exportScene(s, dir.file("w.glb"));
+  const auto r = importScene(dir.file("w.glb")).scene.meshes[0].skin;
+  EXPECT_EQ(r.offsets[1] - r.offsets[0], 4);
+  float sum = 0;
+  for (int k = 0; k < 4; ++k) {
+    EXPECT_GE(r.joints[static_cast<size_t>(k)], 3);
+    sum += r.weights[static_cast<size_t>(k)];
+  }
+  EXPECT_NEAR(sum, 1.0f, 1e-6f);
+}
+
+TEST(GltfFormat, CorruptFilesGiveClearErrors) {
+  test::TempDir dir;
+  exportScene(makeSampleHead().scene, dir.file("ok.glb"));
+  const std::string good = readFile(dir.file("ok.glb"));
+  const std::string p = dir.file("bad.glb");
+  writeFileAtomic(p, good.substr(0, good.size() / 2));  // truncated
+  EXPECT_THROW(importScene(p), IoError);
+  std::string magic = good;
+  magic[0] = 'X';
+  writeFileAtomic(p, magic);
+  EXPECT_THROW(importScene(p), IoError);
+  writeFileAtomic(dir.file("bad.gltf"), "{\"asset\": {\"version\": \"2.0\"}, \"meshes\": [{\"primitives\": [{\"attributes\": {\"POSITION\": 7}}]}], \"nodes\": [{\"mesh\": 0}]}");
+  EXPECT_THROW(importScene(dir.file("bad.gltf")), IoError);
+  writeFileAtomic(dir.file("empty.gltf"), "{\"asset\": {\"version\": \"2.0\"}}");
+  EXPECT_THROW(importScene(dir.file("empty.gltf")), IoError);
+  writeFileAtomic(dir.file("junk.gltf"), "this is not json");
+  EXPECT_THROW(importScene(dir.file("junk.gltf")), IoError);
+}
+
+}  // namespace mien

@@ -1,0 +1,64 @@
+// Every writable format read back by Mien, from the sample head: positions within 1e-6 of the
+// bounding-box diagonal, and the topology each format can hold.
+#include "core/base/errors.h"
+#include "core/io/scene_io.h"
+#include "core/sample/sample_head.h"
+#include "tests/support/temp_dir.h"
+
+#include <gtest/gtest.h>
+
+namespace mien {
+
+class RoundTrip : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(RoundTrip, SampleHeadComesBack) {
+  test::TempDir dir;
+  Scene s;
+  s.meshes.push_back(makeSampleHead().scene.meshes[0]);
+  const std::string p = dir.file("head." + GetParam());
+  exportScene(s, p);
+  const ImportResult r = importScene(p);
+  ASSERT_EQ(r.scene.meshes.size(), 1u);
+  const MeshPart& a = s.meshes[0];
+  const MeshPart& b = r.scene.meshes[0];
+  const double tol = 1e-6 * s.bounds().diagonal();
+  EXPECT_EQ(b.faces.triangulate().rows(), a.faces.triangulate().rows());
+  const bool keepsIdentity = GetParam() == "obj" || GetParam() == "glb" || GetParam() == "gltf" || GetParam() == "ply";
+  if (keepsIdentity) {
+    ASSERT_EQ(b.vertexCount(), a.vertexCount());
+    EXPECT_LE((a.positions - b.positions).cwiseAbs().maxCoeff(), tol);
+  } else {
+    // Formats without vertex identity: every vertex must come back somewhere.
+    EXPECT_EQ(b.vertexCount(), a.vertexCount());
+    EXPECT_NEAR(r.scene.bounds().diagonal(), s.bounds().diagonal(), tol);
+  }
+  if (GetParam() == "obj" || GetParam() == "ply") {
+    EXPECT_EQ(b.faces.size(), a.faces.size());  // quads kept
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Formats, RoundTrip, ::testing::Values("glb", "gltf", "obj", "ply", "stl", "dae"));
+
+TEST(RoundTrip, UnknownFormatsAreRefusedWithoutWriting) {
+  test::TempDir dir;
+  Scene s;
+  s.meshes.push_back(makeSampleHead().scene.meshes[0]);
+  EXPECT_THROW(exportScene(s, dir.file("head.xyz")), IoError);
+  EXPECT_THROW(exportScene(s, dir.file("head")), IoError);
+  EXPECT_THROW(exportScene(Scene{}, dir.file("empty.glb")), InvalidInput);
+  Scene nan = s;
+  nan.meshes[0].positions(0, 0) = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_THROW(exportScene(nan, dir.file("nan.glb")), InvalidInput);
+  EXPECT_THROW(exportScene(s, dir.file("no/such/folder/head.glb")), IoError);
+  EXPECT_TRUE(dir.entries().empty());
+}
+
+TEST(RoundTrip, CancelledExportLeavesNoFile) {
+  test::TempDir dir;
+  Progress p;
+  p.cancel();
+  EXPECT_THROW(exportScene(makeSampleHead().scene, dir.file("c.glb"), {}, &p), Cancelled);
+  EXPECT_TRUE(dir.entries().empty());
+}
+
+}  // namespace mien

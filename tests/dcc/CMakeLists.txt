@@ -1,0 +1,1 @@
+# DCC tool checks (Blender, Khronos validator) are added below.

@@ -1,0 +1,24 @@
+#pragma once
+/// \file Procedural test meshes and helpers shared by the tests.
+
+#include "core/mesh/scene.h"
+
+#include <string>
+
+namespace mien::test {
+
+/// Unit cube as 6 quads (8 vertices), outward-facing.
+MeshPart cubeQuads(const std::string& name = "cube");
+/// An n by n grid of quads in the z = 0 plane over [0,1]^2, with per-corner UVs.
+MeshPart gridQuads(int n, const std::string& name = "grid");
+/// A UV sphere (triangles and quads), radius r.
+MeshPart uvSphere(int stacks, int slices, double r = 1.0);
+/// A small skinned, animated scene: a 3-joint chain bending a quad column, one morph target and an
+/// animation of both the joints and the morph weight.
+Scene riggedColumn();
+/// Path of a real mesh in ../shared/data (the test is only registered when it exists).
+std::string sharedData(const std::string& relative);
+/// Path of a file in tests/data.
+std::string testData(const std::string& relative);
+
+}  // namespace mien::test
