@@ -59,9 +59,9 @@ endif()
 
 add_subdirectory(core)
 if(MIEN_BUILD_GUI)
-  find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets OpenGL OpenGLWidgets LinguistTools)
+  find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets OpenGL OpenGLWidgets Concurrent LinguistTools)
   set(CMAKE_AUTOMOC ON)
-  #add_subdirectory(widgets)
+  add_subdirectory(widgets)
 endif()
 add_subdirectory(app)
 

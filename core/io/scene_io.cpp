@@ -3,6 +3,7 @@
 #include "core/base/errors.h"
 #include "core/io/atomic_file.h"
 #include "core/io/formats.h"
+#include "core/mesh/normals.h"
 
 #include <algorithm>
 #include <cctype>
@@ -29,20 +30,7 @@ const std::vector<std::string>& exportFormats() {
 }
 
 namespace detail {
-MatrixX3d smoothNormals(const MatrixX3d& V, const PolygonList& F) {
-  MatrixX3d N = MatrixX3d::Zero(V.rows(), 3);
-  const MatrixX3i T = F.triangulate();
-  for (Eigen::Index t = 0; t < T.rows(); ++t) {
-    const Vec3 a = V.row(T(t, 0)), b = V.row(T(t, 1)), c = V.row(T(t, 2));
-    const Vec3 n = (b - a).cross(c - a);
-    for (int k = 0; k < 3; ++k) N.row(T(t, k)) += n.transpose();
-  }
-  for (Eigen::Index i = 0; i < N.rows(); ++i) {
-    const double len = N.row(i).norm();
-    N.row(i) = len > 0 ? Vec3(N.row(i).transpose() / len).transpose() : Eigen::RowVector3d(0, 1, 0);
-  }
-  return N;
-}
+MatrixX3d smoothNormals(const MatrixX3d& V, const PolygonList& F) { return vertexNormals(V, F, Vec3(0, 1, 0)); }
 }  // namespace detail
 
 namespace {

@@ -1,6 +1,7 @@
 #include "core/mesh/face_mesh.h"
 
 #include "core/base/errors.h"
+#include "core/mesh/normals.h"
 #include "core/mesh/openmesh_access.h"
 
 #include <numeric>
@@ -116,21 +117,7 @@ PolygonList FaceMesh::polygons() const {
 
 MatrixX3i FaceMesh::triangles(std::vector<int>* triToFace) const { return polygons().triangulate(triToFace); }
 
-MatrixX3d FaceMesh::vertexNormals() const {
-  const MatrixX3d V = positions();
-  const MatrixX3i T = triangles();
-  MatrixX3d N = MatrixX3d::Zero(V.rows(), 3);
-  for (Eigen::Index t = 0; t < T.rows(); ++t) {
-    const Vec3 a = V.row(T(t, 0)), b = V.row(T(t, 1)), c = V.row(T(t, 2));
-    const Vec3 n = (b - a).cross(c - a);  // length = twice the area: area weighting for free
-    for (int k = 0; k < 3; ++k) N.row(T(t, k)) += n.transpose();
-  }
-  for (Eigen::Index i = 0; i < N.rows(); ++i) {
-    const double len = N.row(i).norm();
-    if (len > 0.0) N.row(i) /= len;
-  }
-  return N;
-}
+MatrixX3d FaceMesh::vertexNormals() const { return mien::vertexNormals(positions(), polygons()); }
 
 Box3 FaceMesh::bounds() const {
   Box3 b;

@@ -1,0 +1,19 @@
+add_library(mien_widgets STATIC
+  viewport/camera.cpp viewport/camera.h
+  viewport/mesh_drawable.cpp viewport/mesh_drawable.h
+  viewport/viewport.cpp viewport/viewport.h
+  main_window.cpp main_window.h)
+# qt_add_resources makes an object library for a static target, so no Q_INIT_RESOURCE is needed.
+qt_add_resources(mien_widgets mien_shaders
+  PREFIX /
+  BASE ${PROJECT_SOURCE_DIR}/resources
+  FILES ${PROJECT_SOURCE_DIR}/resources/shaders/shaded.vert ${PROJECT_SOURCE_DIR}/resources/shaders/shaded.frag
+        ${PROJECT_SOURCE_DIR}/resources/shaders/flat.frag)
+target_include_directories(mien_widgets PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(mien_widgets
+  PUBLIC Qt6::Widgets Qt6::OpenGLWidgets Qt6::Concurrent mien::io mien::sample mien::spatial
+  PRIVATE Qt6::OpenGL mien_warnings)
+qt_add_translations(mien_widgets
+  TS_FILES ${PROJECT_SOURCE_DIR}/translations/mien_de.ts
+  RESOURCE_PREFIX /i18n
+  LUPDATE_OPTIONS -no-obsolete)

@@ -1,0 +1,96 @@
+#include "widgets/viewport/mesh_drawable.h"
+
+#include "core/mesh/normals.h"
+
+#include <QOpenGLContext>
+#include <QOpenGLFunctions_3_3_Core>
+#include <QOpenGLVersionFunctionsFactory>
+
+#include <algorithm>
+#include <vector>
+
+namespace mien::widgets {
+
+namespace {
+QOpenGLFunctions_3_3_Core* gl() {
+  return QOpenGLVersionFunctionsFactory::get<QOpenGLFunctions_3_3_Core>(QOpenGLContext::currentContext());
+}
+}  // namespace
+
+MeshDrawable::MeshDrawable(const MeshPart& mesh) {
+  const MatrixX3d N = vertexNormals(mesh.positions, mesh.faces, Vec3(0, 1, 0));
+  std::vector<float> data;
+  data.reserve(static_cast<size_t>(mesh.positions.rows()) * 6);
+  for (Eigen::Index i = 0; i < mesh.positions.rows(); ++i) {
+    for (int k = 0; k < 3; ++k) data.push_back(static_cast<float>(mesh.positions(i, k)));
+    for (int k = 0; k < 3; ++k) data.push_back(static_cast<float>(N(i, k)));
+  }
+  const MatrixX3i T = mesh.faces.triangulate();
+  std::vector<unsigned> idx(T.data(), T.data() + T.size());
+  m_triangles = static_cast<int>(T.rows());
+  // Polygon edges (not triangulation diagonals) for the wireframe overlay.
+  std::vector<std::pair<unsigned, unsigned>> pairs;
+  pairs.reserve(static_cast<size_t>(mesh.faces.corners()));
+  for (int f = 0; f < mesh.faces.size(); ++f) {
+    const auto face = mesh.faces.face(f);
+    for (size_t k = 0; k < face.size(); ++k) {
+      const auto a = static_cast<unsigned>(face[k]), b = static_cast<unsigned>(face[(k + 1) % face.size()]);
+      pairs.emplace_back(std::min(a, b), std::max(a, b));
+    }
+  }
+  std::sort(pairs.begin(), pairs.end());
+  pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
+  std::vector<unsigned> edges;
+  edges.reserve(pairs.size() * 2);
+  for (const auto& [a, b] : pairs) edges.insert(edges.end(), {a, b});
+  m_edgeIndexCount = static_cast<int>(edges.size());
+
+  auto* f = gl();
+  m_vao.create();
+  m_vao.bind();
+  m_vertices.create();
+  m_vertices.bind();
+  m_vertices.allocate(data.data(), static_cast<int>(data.size() * sizeof(float)));
+  f->glEnableVertexAttribArray(0);
+  f->glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), nullptr);
+  f->glEnableVertexAttribArray(1);
+  f->glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), reinterpret_cast<void*>(3 * sizeof(float)));
+  m_indices.create();
+  m_indices.bind();
+  m_indices.allocate(idx.data(), static_cast<int>(idx.size() * sizeof(unsigned)));
+  m_vao.release();
+
+  m_edgeVao.create();
+  m_edgeVao.bind();
+  m_vertices.bind();
+  f->glEnableVertexAttribArray(0);
+  f->glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), nullptr);
+  f->glEnableVertexAttribArray(1);
+  f->glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), reinterpret_cast<void*>(3 * sizeof(float)));
+  m_edgeIndices.create();
+  m_edgeIndices.bind();
+  m_edgeIndices.allocate(edges.data(), static_cast<int>(edges.size() * sizeof(unsigned)));
+  m_edgeVao.release();
+}
+
+MeshDrawable::~MeshDrawable() {
+  m_vao.destroy();
+  m_edgeVao.destroy();
+  m_vertices.destroy();
+  m_indices.destroy();
+  m_edgeIndices.destroy();
+}
+
+void MeshDrawable::draw() {
+  m_vao.bind();
+  gl()->glDrawElements(GL_TRIANGLES, m_triangles * 3, GL_UNSIGNED_INT, nullptr);
+  m_vao.release();
+}
+
+void MeshDrawable::drawEdges() {
+  m_edgeVao.bind();
+  gl()->glDrawElements(GL_LINES, m_edgeIndexCount, GL_UNSIGNED_INT, nullptr);
+  m_edgeVao.release();
+}
+
+}  // namespace mien::widgets

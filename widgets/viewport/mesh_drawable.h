@@ -1,0 +1,38 @@
+#pragma once
+/// \file GPU buffers of one mesh: positions, normals and triangle indices. Created and freed while
+/// the viewport's GL context is current.
+
+#include "core/mesh/scene.h"
+
+#include <QOpenGLBuffer>
+#include <QOpenGLVertexArrayObject>
+#include <QVector3D>
+
+namespace mien::widgets {
+
+class MeshDrawable {
+ public:
+  /// Uploads the mesh (fan-triangulated, smooth normals). Needs a current context.
+  explicit MeshDrawable(const MeshPart& mesh);
+  ~MeshDrawable();
+  MeshDrawable(const MeshDrawable&) = delete;
+  MeshDrawable& operator=(const MeshDrawable&) = delete;
+
+  void draw();
+  void drawEdges();
+  [[nodiscard]] int triangleCount() const { return m_triangles; }
+  [[nodiscard]] QVector3D color() const { return m_color; }
+  void setColor(const QVector3D& c) { m_color = c; }
+
+ private:
+  QOpenGLVertexArrayObject m_vao;
+  QOpenGLBuffer m_vertices{QOpenGLBuffer::VertexBuffer};
+  QOpenGLBuffer m_indices{QOpenGLBuffer::IndexBuffer};
+  QOpenGLVertexArrayObject m_edgeVao;
+  QOpenGLBuffer m_edgeIndices{QOpenGLBuffer::IndexBuffer};
+  int m_triangles = 0;
+  int m_edgeIndexCount = 0;
+  QVector3D m_color{0.78f, 0.72f, 0.66f};
+};
+
+}  // namespace mien::widgets

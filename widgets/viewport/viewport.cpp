@@ -1,0 +1,194 @@
+#include "widgets/viewport/viewport.h"
+
+#include "widgets/viewport/mesh_drawable.h"
+
+#include <QKeyEvent>
+#include <QMouseEvent>
+#include <QOpenGLContext>
+#include <QOpenGLFunctions_3_3_Core>
+#include <QOpenGLVersionFunctionsFactory>
+#include <QWheelEvent>
+
+#include <cmath>
+#include <numeric>
+
+namespace mien::widgets {
+
+namespace {
+QOpenGLFunctions_3_3_Core* gl() {
+  return QOpenGLVersionFunctionsFactory::get<QOpenGLFunctions_3_3_Core>(QOpenGLContext::currentContext());
+}
+const QVector3D kPalette[] = {{0.80f, 0.70f, 0.62f}, {0.92f, 0.92f, 0.95f}, {0.92f, 0.92f, 0.95f}, {0.55f, 0.65f, 0.80f}};
+}  // namespace
+
+Viewport::Viewport(QWidget* parent) : QOpenGLWidget(parent) {
+  QSurfaceFormat fmt;
+  fmt.setVersion(3, 3);
+  fmt.setProfile(QSurfaceFormat::CoreProfile);
+  fmt.setDepthBufferSize(24);
+  fmt.setSamples(4);
+  setFormat(fmt);
+  setFocusPolicy(Qt::StrongFocus);
+  setMinimumSize(320, 240);
+  setToolTip(tr("Orbit: Alt+left drag or middle drag. Pan: Alt+middle or Shift+middle drag. "
+                "Zoom: wheel or Alt+right drag. F frames the scene."));
+}
+
+Viewport::~Viewport() {
+  makeCurrent();
+  releaseGL();
+  doneCurrent();
+}
+
+void Viewport::releaseGL() {
+  m_drawables.clear();
+  m_shaded.reset();
+  m_flat.reset();
+}
+
+void Viewport::setScene(const Scene& scene, bool frame) {
+  m_scene = scene;
+  m_sceneDirty = true;
+  if (frame) frameAll();
+  update();
+}
+
+double Viewport::meanFrameMs() const {
+  if (m_frameMs.empty()) return 0.0;
+  return std::accumulate(m_frameMs.begin(), m_frameMs.end(), 0.0) / static_cast<double>(m_frameMs.size());
+}
+
+void Viewport::frameAll() {
+  const Box3 b = m_scene.bounds();
+  if (b.empty()) return;
+  const Vec3 c = b.center();
+  m_camera.frame(QVector3D(static_cast<float>(c.x()), static_cast<float>(c.y()), static_cast<float>(c.z())),
+                 static_cast<float>(0.5 * b.diagonal()));
+  update();
+}
+
+void Viewport::setWireframe(bool on) {
+  m_wireframe = on;
+  update();
+}
+void Viewport::setOrthographic(bool on) {
+  m_camera.setOrthographic(on);
+  update();
+}
+void Viewport::viewFront() {
+  m_camera.setView(Camera::View::Front);
+  update();
+}
+void Viewport::viewSide() {
+  m_camera.setView(Camera::View::Side);
+  update();
+}
+void Viewport::viewTop() {
+  m_camera.setView(Camera::View::Top);
+  update();
+}
+
+void Viewport::initializeGL() {
+  connect(context(), &QOpenGLContext::aboutToBeDestroyed, this, [this] {
+    makeCurrent();
+    releaseGL();
+    doneCurrent();
+  });
+  auto program = [](const char* vert, const char* frag) {
+    auto p = std::make_unique<QOpenGLShaderProgram>();
+    if (!p->addShaderFromSourceFile(QOpenGLShader::Vertex, vert) || !p->addShaderFromSourceFile(QOpenGLShader::Fragment, frag) ||
+        !p->link()) {
+      qCritical("viewport: shader program %s + %s failed: %s", vert, frag, qPrintable(p->log()));
+      return std::unique_ptr<QOpenGLShaderProgram>();
+    }
+    return p;
+  };
+  m_shaded = program(":/shaders/shaded.vert", ":/shaders/shaded.frag");
+  m_flat = program(":/shaders/shaded.vert", ":/shaders/flat.frag");
+  m_sceneDirty = true;
+}
+
+void Viewport::rebuildDrawables() {
+  m_drawables.clear();
+  for (size_t i = 0; i < m_scene.meshes.size(); ++i) {
+    if (m_scene.meshes[i].faces.empty()) continue;
+    auto d = std::make_unique<MeshDrawable>(m_scene.meshes[i]);
+    d->setColor(kPalette[std::min<size_t>(i, 3)]);
+    m_drawables.push_back(std::move(d));
+  }
+  m_sceneDirty = false;
+}
+
+void Viewport::resizeGL(int, int) {}
+
+void Viewport::paintGL() {
+  m_frameTimer.start();
+  auto* f = gl();
+  if (m_sceneDirty) rebuildDrawables();
+  f->glClearColor(0.20f, 0.21f, 0.23f, 1.0f);
+  f->glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  f->glEnable(GL_DEPTH_TEST);
+  if (!m_shaded || !m_flat) return;  // shaders failed to build: logged once in initializeGL()
+  const float aspect = height() > 0 ? static_cast<float>(width()) / static_cast<float>(height()) : 1.0f;
+  const QMatrix4x4 view = m_camera.view(), proj = m_camera.projection(aspect);
+  m_shaded->bind();
+  m_shaded->setUniformValue("uView", view);
+  m_shaded->setUniformValue("uProjection", proj);
+  if (m_wireframe) {
+    f->glEnable(GL_POLYGON_OFFSET_FILL);
+    f->glPolygonOffset(1.0f, 1.0f);
+  }
+  for (auto& d : m_drawables) {
+    m_shaded->setUniformValue("uColor", d->color());
+    d->draw();
+  }
+  f->glDisable(GL_POLYGON_OFFSET_FILL);
+  if (m_wireframe) {
+    m_flat->bind();
+    m_flat->setUniformValue("uView", view);
+    m_flat->setUniformValue("uProjection", proj);
+    m_flat->setUniformValue("uColor", QVector3D(0.12f, 0.12f, 0.14f));
+    for (auto& d : m_drawables) d->drawEdges();
+  }
+  f->glFinish();  // so the frame time measures the drawing, not just its submission
+  m_frameMs.push_back(static_cast<double>(m_frameTimer.nsecsElapsed()) / 1e6);
+  if (m_frameMs.size() > 60) m_frameMs.erase(m_frameMs.begin());
+  emit frameDrawn();
+}
+
+void Viewport::mousePressEvent(QMouseEvent* e) {
+  m_lastPos = e->position().toPoint();
+  const bool alt = e->modifiers() & Qt::AltModifier, shift = e->modifiers() & Qt::ShiftModifier;
+  if (e->button() == Qt::MiddleButton) m_drag = (alt || shift) ? Drag::Pan : Drag::Orbit;
+  else if (alt && e->button() == Qt::LeftButton) m_drag = Drag::Orbit;
+  else if (alt && e->button() == Qt::RightButton) m_drag = Drag::Zoom;
+  else m_drag = Drag::None;
+}
+
+void Viewport::mouseMoveEvent(QMouseEvent* e) {
+  const QPoint p = e->position().toPoint();
+  const QPoint d = p - m_lastPos;
+  m_lastPos = p;
+  const float h = static_cast<float>(std::max(1, height()));
+  switch (m_drag) {
+    case Drag::Orbit: m_camera.orbit(-d.x() * 0.01f, d.y() * 0.01f); break;
+    case Drag::Pan: m_camera.pan(d.x() / h, d.y() / h); break;
+    case Drag::Zoom: m_camera.zoom(std::exp(-d.x() * 0.01f)); break;
+    case Drag::None: return;
+  }
+  update();
+}
+
+void Viewport::mouseReleaseEvent(QMouseEvent*) { m_drag = Drag::None; }
+
+void Viewport::wheelEvent(QWheelEvent* e) {
+  m_camera.zoom(std::pow(0.999f, static_cast<float>(e->angleDelta().y())));
+  update();
+}
+
+void Viewport::keyPressEvent(QKeyEvent* e) {
+  if (e->key() == Qt::Key_F) frameAll();
+  else QOpenGLWidget::keyPressEvent(e);
+}
+
+}  // namespace mien::widgets
