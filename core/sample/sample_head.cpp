@@ -292,6 +292,18 @@ void snapOpeningRims(const HeadShape& shape, const PolygonList& all, const Polyg
   }
 }
 
+constexpr double kJawOpenDegrees = 12.0;
+
+Vec3 jawHinge(const SampleIdentity& id) { return {0, 1.0 * id.headHeight, -0.5 * id.headDepth}; }
+
+// How much a skin point follows the jaw: all of the lower face below the mouth line, falling off
+// beside the mouth corners, under the chin toward the neck, and toward the back of the head.
+double jawWeight(const HeadShape& shape, const HeadCoords& h, const Vec3& p) {
+  const double spread = 1.5 * std::max(0.0, std::abs(h.X) - shape.mouthHalfWidth());
+  double w = smoothstep(kMouthY + 0.3 + spread, kMouthY - 0.6 - spread, h.Y);
+  return w * smoothstep(-12.5, -9.5, h.Y) * smoothstep(-1.0, 4.0, p.z() / shape.identity().headDepth);
+}
+
 MatrixX3d expressionDeltas(const std::string& name, const MatrixX3d& V, const std::vector<HeadCoords>& hc, const HeadShape& shape) {
   const SampleIdentity& id = shape.identity();
   MatrixX3d D = MatrixX3d::Zero(V.rows(), 3);
@@ -302,13 +314,9 @@ MatrixX3d expressionDeltas(const std::string& name, const MatrixX3d& V, const st
     const double X = h.X, Y = h.Y;
     Vec3 d = Vec3::Zero();
     if (name == "jawOpen") {
-      // Rotation about the jaw hinge in front of the ears; the lower face follows with a weight that
-      // falls off beside the mouth corners, under the chin and toward the back.
-      const double spread = 1.5 * std::max(0.0, std::abs(X) - mw);
-      double w = smoothstep(kMouthY + 0.3 + spread, kMouthY - 0.6 - spread, Y);
-      w *= smoothstep(-12.5, -9.5, Y) * smoothstep(-1.0, 4.0, p.z() / id.headDepth);
-      const Vec3 hinge(0, 1.0 * id.headHeight, -0.5 * id.headDepth);
-      const Eigen::AngleAxisd rot(12.0 * kPi / 180.0, Vec3::UnitX());
+      const double w = jawWeight(shape, h, p);
+      const Vec3 hinge = jawHinge(id);
+      const Eigen::AngleAxisd rot(kJawOpenDegrees * kPi / 180.0, Vec3::UnitX());
       d = w * (rot * (p - hinge) + hinge - p);
     } else if (name == "mouthSmile_L" || name == "mouthSmile_R") {
       const double side = name.back() == 'L' ? 1.0 : -1.0;
@@ -355,6 +363,77 @@ MeshPart makeEyeball(const std::string& name, const Vec3& center, double radius,
     for (int j = 0; j < slices; ++j) m.faces.add({v(i, j), v(i + 1, j), v(i + 1, j + 1), v(i, j + 1)});
   for (int j = 0; j < slices; ++j) m.faces.add({last, v(stacks - 1, j + 1), v(stacks - 1, j)});
   return m;
+}
+
+// A small rig: root at the base of the neck, neck, head, jaw at the hinge, and one joint per eyeball;
+// skin weights blend neck and head along the neck and follow the jaw field; a two-second clip nods
+// and turns the head, opens the jaw, smiles and blinks (joint and morph-weight channels together).
+void addSampleRig(Scene& scene, const std::vector<double>& jaw, const std::vector<Vec3>& eyes, const SampleIdentity& id) {
+  enum { kRoot, kNeck, kHead, kJaw, kEyeL, kEyeR };
+  const Vec3 root(0, -16.5, -0.4 * id.headDepth), neck(0, -11.5, -0.4 * id.headDepth), headJ(0, -6.0 * id.headHeight, -1.0 * id.headDepth);
+  const Vec3 hinge = jawHinge(id);
+  auto& joints = scene.skeleton.joints;
+  joints.push_back({"root", -1, root});
+  joints.push_back({"neck", kRoot, neck - root});
+  joints.push_back({"head", kNeck, headJ - neck});
+  joints.push_back({"jaw", kHead, hinge - headJ});
+  const bool withEyes = eyes.size() == 2;
+  if (withEyes) {
+    joints.push_back({"eye_L", kHead, eyes[0] - headJ});
+    joints.push_back({"eye_R", kHead, eyes[1] - headJ});
+  }
+  MeshPart& skin = scene.meshes[0];
+  skin.skin.offsets.assign(1, 0);
+  for (Eigen::Index v = 0; v < skin.positions.rows(); ++v) {
+    const double y = skin.positions(v, 1);
+    const double wHead = smoothstep(-11.5, -7.5 * id.headHeight, y);
+    const double wRoot = 1 - smoothstep(-17.0, -14.5, y);
+    const double wJaw = wHead * jaw[static_cast<size_t>(v)];
+    const double weights[] = {wRoot * (1 - wHead), (1 - wRoot) * (1 - wHead), wHead - wJaw, wJaw};
+    for (int j = 0; j < 4; ++j)
+      if (weights[j] > 1e-4) {
+        skin.skin.joints.push_back(j);
+        skin.skin.weights.push_back(static_cast<float>(weights[j]));
+      }
+    skin.skin.offsets.push_back(static_cast<int>(skin.skin.joints.size()));
+  }
+  if (withEyes)
+    for (int e = 0; e < 2; ++e) {
+      MeshPart& eye = scene.meshes[static_cast<size_t>(1 + e)];
+      eye.skin.offsets.resize(static_cast<size_t>(eye.vertexCount()) + 1);
+      for (int v = 0; v <= eye.vertexCount(); ++v) eye.skin.offsets[static_cast<size_t>(v)] = v;
+      eye.skin.joints.assign(static_cast<size_t>(eye.vertexCount()), e == 0 ? kEyeL : kEyeR);
+      eye.skin.weights.assign(static_cast<size_t>(eye.vertexCount()), 1.0f);
+    }
+
+  Animation clip;
+  clip.name = "demo";
+  constexpr int kFrames = 61;  // 2 s at 30 fps
+  JointChannel headCh{kHead, {}, {}, {}, {}}, jawCh{kJaw, {}, {}, {}, {}};
+  MorphChannel morph;
+  morph.mesh = 0;
+  morph.weights = Eigen::MatrixXd::Zero(kFrames, static_cast<Eigen::Index>(skin.morphTargets.size()));
+  for (int f = 0; f < kFrames; ++f) {
+    const double t = f / 30.0;
+    const double nod = 0.12 * std::sin(2 * kPi * t / 2.0), turn = 0.25 * std::sin(kPi * t / 2.0);
+    headCh.times.push_back(t);
+    headCh.rotations.push_back(Quat(Eigen::AngleAxisd(turn, Vec3::UnitY()) * Eigen::AngleAxisd(nod, Vec3::UnitX())));
+    jawCh.times.push_back(t);
+    const double open = smoothstep(0.2, 0.6, t) * (1 - smoothstep(1.2, 1.6, t));
+    jawCh.rotations.push_back(Quat(Eigen::AngleAxisd(open * kJawOpenDegrees * kPi / 180.0, Vec3::UnitX())));
+    morph.times.push_back(t);
+    for (size_t k = 0; k < skin.morphTargets.size(); ++k) {
+      const std::string& n = skin.morphTargets[k].name;
+      double w = 0;
+      if (n.rfind("eyeBlink", 0) == 0) w = std::exp(-std::pow((t - 1.0) / 0.08, 2));
+      if (n.rfind("mouthSmile", 0) == 0) w = smoothstep(0.8, 1.2, t) * (1 - smoothstep(1.6, 2.0, t));
+      morph.weights(f, static_cast<Eigen::Index>(k)) = w;
+    }
+  }
+  clip.jointChannels.push_back(std::move(headCh));
+  clip.jointChannels.push_back(std::move(jawCh));
+  if (!skin.morphTargets.empty()) clip.morphChannels.push_back(std::move(morph));
+  scene.animations.push_back(std::move(clip));
 }
 
 }  // namespace
@@ -477,7 +556,10 @@ SampleHead makeSampleHead(const SampleHeadOptions& options) {
   snap("earlobe_L", shape.earPoint(1.0, -2.6));
   snap("earlobe_R", shape.earPoint(-1.0, -2.6));
 
+  std::vector<double> jaw(hc.size());
+  for (size_t i = 0; i < hc.size(); ++i) jaw[i] = jawWeight(shape, hc[i], skin.positions.row(static_cast<Eigen::Index>(i)));
   head.scene.meshes.push_back(std::move(skin));
+  std::vector<Vec3> eyeCenters;
   if (options.eyeballs) {
     const int stacks = std::clamp(static_cast<int>(std::sqrt(options.vertices) / 5), 8, 96);
     for (double side : {1.0, -1.0}) {
@@ -485,8 +567,10 @@ SampleHead makeSampleHead(const SampleHeadOptions& options) {
       const Vec3 lid = shape.facePoint(side * ex, kEyeY, &h);
       const Vec3 center = lid - Vec3(0, 0, kEyeballRadius - 0.1);
       head.scene.meshes.push_back(makeEyeball(side > 0 ? "eye_L" : "eye_R", center, kEyeballRadius, stacks));
+      eyeCenters.push_back(center);
     }
   }
+  if (options.rig) addSampleRig(head.scene, jaw, eyeCenters, id);
   return head;
 }
 

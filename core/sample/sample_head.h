@@ -36,6 +36,7 @@ struct SampleHeadOptions {
   SampleIdentity identity;
   bool eyeballs = true;         ///< add the two eyeballs as separate meshes
   bool expressions = true;      ///< add the morph targets (jawOpen, mouthSmile_L/R, eyeBlink_L/R, browInnerUp)
+  bool rig = true;              ///< add a small skeleton (root, neck, head, jaw, eyes), skin weights and a 2 s clip
 };
 
 struct SampleHead {

@@ -9,12 +9,22 @@
 
 namespace mien {
 
+namespace {
+// The sample skin alone, without the rig (whose joints a lone mesh cannot carry).
+MeshPart sampleSkin() {
+  SampleHeadOptions o;
+  o.rig = false;
+  return makeSampleHead(o).scene.meshes[0];
+}
+}  // namespace
+
+
 class RoundTrip : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(RoundTrip, SampleHeadComesBack) {
   test::TempDir dir;
   Scene s;
-  s.meshes.push_back(makeSampleHead().scene.meshes[0]);
+  s.meshes.push_back(sampleSkin());
   const std::string p = dir.file("head." + GetParam());
   exportScene(s, p);
   const ImportResult r = importScene(p);
@@ -42,7 +52,7 @@ INSTANTIATE_TEST_SUITE_P(Formats, RoundTrip, ::testing::Values("glb", "gltf", "o
 TEST(RoundTrip, UnknownFormatsAreRefusedWithoutWriting) {
   test::TempDir dir;
   Scene s;
-  s.meshes.push_back(makeSampleHead().scene.meshes[0]);
+  s.meshes.push_back(sampleSkin());
   EXPECT_THROW(exportScene(s, dir.file("head.xyz")), IoError);
   EXPECT_THROW(exportScene(s, dir.file("head")), IoError);
   EXPECT_THROW(exportScene(Scene{}, dir.file("empty.glb")), InvalidInput);

@@ -127,3 +127,38 @@ TEST(SampleHead, RejectsBadOptions) {
 }
 
 }  // namespace mien
+
+namespace mien {
+
+TEST(SampleHead, RigWeightsAreNormalisedAndTheJawFollowsTheJawField) {
+  const SampleHead h = makeSampleHead();
+  const Skeleton& sk = h.scene.skeleton;
+  ASSERT_EQ(sk.joints.size(), 6u);
+  EXPECT_EQ(sk.joints[static_cast<size_t>(sk.find("jaw"))].parent, sk.find("head"));
+  const MeshPart& s = skin(h);
+  ASSERT_EQ(s.skin.offsets.size(), static_cast<size_t>(s.vertexCount()) + 1);
+  const int jaw = sk.find("jaw");
+  const auto& jawOpen = s.morphTargets[0];
+  const Vec3 hinge = sk.globalBind()[static_cast<size_t>(jaw)].translation();
+  for (int v = 0; v < s.vertexCount(); ++v) {
+    double sum = 0, wJaw = 0;
+    for (int k = s.skin.offsets[static_cast<size_t>(v)]; k < s.skin.offsets[static_cast<size_t>(v) + 1]; ++k) {
+      sum += s.skin.weights[static_cast<size_t>(k)];
+      if (s.skin.joints[static_cast<size_t>(k)] == jaw) wJaw += s.skin.weights[static_cast<size_t>(k)];
+    }
+    EXPECT_NEAR(sum, 1.0, 1e-3) << v;
+    // Above the neck, rotating the jaw joint by the jawOpen angle reproduces the jawOpen shape.
+    if (s.positions(v, 1) > -7.0) {
+      const Vec3 p = s.positions.row(v);
+      const Eigen::AngleAxisd rot(12.0 * 3.14159265358979323846 / 180.0, Vec3::UnitX());
+      const Vec3 skinned = p + wJaw * (rot * (p - hinge) + hinge - p);
+      EXPECT_LT((skinned - (p + Vec3(jawOpen.deltas.row(v)))).norm(), 1e-3) << v;
+    }
+  }
+  ASSERT_EQ(h.scene.animations.size(), 1u);
+  EXPECT_NEAR(h.scene.animations[0].duration(), 2.0, 1e-9);
+  EXPECT_EQ(h.scene.animations[0].morphChannels.size(), 1u);
+  EXPECT_NO_THROW(validateScene(h.scene));
+}
+
+}  // namespace mien

@@ -1,0 +1,41 @@
+# Runs inside Blender (blender -b --python blender_dump.py -- IN OUT.json): imports a glTF/GLB or FBX
+# file into an empty scene and writes what a rigger would check: per mesh object the vertex and polygon
+# counts, shape keys, vertex groups with their weight sums; bones; animation frame ranges.
+import json
+import sys
+
+import numpy as np
+
+np.bool = bool  # Blender 3.4's glTF importer uses np.bool, removed from Debian's numpy 1.24
+import bpy  # noqa: E402
+
+src, dst = sys.argv[sys.argv.index("--") + 1:][:2]
+bpy.ops.wm.read_factory_settings(use_empty=True)
+if src.lower().endswith(".fbx"):
+    bpy.ops.import_scene.fbx(filepath=src)
+else:
+    bpy.ops.import_scene.gltf(filepath=src)
+
+out = {"meshes": {}, "bones": 0, "actions": [], "fps": bpy.context.scene.render.fps}
+for obj in bpy.context.scene.objects:
+    if obj.type == "ARMATURE":
+        out["bones"] += len(obj.data.bones)
+    if obj.type != "MESH":
+        continue
+    me = obj.data
+    groups = {g.index: g.name for g in obj.vertex_groups}
+    sums = {name: 0.0 for name in groups.values()}
+    for v in me.vertices:
+        for g in v.groups:
+            sums[groups[g.group]] += g.weight
+    keys = [k.name for k in me.shape_keys.key_blocks[1:]] if me.shape_keys else []
+    out["meshes"][me.name] = {
+        "vertices": len(me.vertices),
+        "polygons": len(me.polygons),
+        "shapeKeys": keys,
+        "vertexGroups": sums,
+    }
+for a in bpy.data.actions:
+    out["actions"].append({"name": a.name, "frameRange": list(a.frame_range)})
+with open(dst, "w") as f:
+    json.dump(out, f, indent=1)

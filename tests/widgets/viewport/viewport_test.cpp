@@ -1,0 +1,53 @@
+#include "widgets/viewport/viewport.h"
+
+#include "core/sample/sample_head.h"
+
+#include <QSignalSpy>
+#include <QTest>
+
+#include <gtest/gtest.h>
+
+namespace mien::widgets {
+
+namespace {
+// Share of pixels that differ from the background colour.
+double coverage(const QImage& img) {
+  const QRgb bg = img.pixel(2, 2);
+  long n = 0;
+  for (int y = 0; y < img.height(); ++y)
+    for (int x = 0; x < img.width(); ++x) n += img.pixel(x, y) != bg;
+  return static_cast<double>(n) / (img.width() * img.height());
+}
+}  // namespace
+
+TEST(Viewport, DrawsTheSampleHeadFramed) {
+  Viewport v;
+  v.resize(400, 400);
+  v.show();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(&v));
+  v.setScene(makeSampleHead().scene);
+  const QImage img = v.grabFramebuffer();
+  const double c = coverage(img);
+  EXPECT_GT(c, 0.10);  // the head fills a good part of the view...
+  EXPECT_LT(c, 0.90);  // ...and is framed, not cropped
+  const QColor centre = img.pixelColor(200, 200);
+  EXPECT_GT(centre.red(), centre.blue());  // skin colour, lit
+  EXPECT_GT(v.meanFrameMs(), 0.0);
+}
+
+TEST(Viewport, WireframeAddsEdgesAndEmptySceneIsBlank) {
+  Viewport v;
+  v.resize(300, 300);
+  v.show();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(&v));
+  EXPECT_LT(coverage(v.grabFramebuffer()), 0.001);
+  SampleHeadOptions o;
+  o.eyeballs = false;
+  v.setScene(makeSampleHead(o).scene);
+  const QImage shaded = v.grabFramebuffer();
+  v.setWireframe(true);
+  const QImage wire = v.grabFramebuffer();
+  EXPECT_NE(shaded, wire);
+}
+
+}  // namespace mien::widgets
