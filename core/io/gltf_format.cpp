@@ -76,6 +76,27 @@ class GltfBuilder {
   }
 };
 
+// An output stream buffer that appends to a reserved string: no growth copies, and the result is
+// moved out instead of copied as std::ostringstream::str() would.
+class StringSink : public std::streambuf {
+ public:
+  explicit StringSink(size_t reserve) { m_data.reserve(reserve); }
+  std::string take() { return std::move(m_data); }
+
+ protected:
+  int_type overflow(int_type c) override {
+    if (c != traits_type::eof()) m_data.push_back(static_cast<char>(c));
+    return c;
+  }
+  std::streamsize xsputn(const char* s, std::streamsize n) override {
+    m_data.append(s, static_cast<size_t>(n));
+    return n;
+  }
+
+ private:
+  std::string m_data;
+};
+
 struct SplitMesh {
   std::vector<int> source;   // glTF vertex -> mesh vertex
   std::vector<int> corner;   // glTF vertex -> a corner that produced it (for UV/normal)
@@ -85,21 +106,33 @@ struct SplitMesh {
 SplitMesh splitByCorner(const MeshPart& m, bool uvs, const MatrixX3d& cornerNormals) {
   SplitMesh s;
   const int corners = m.faces.corners();
-  // Key: vertex, then the exact bits of its per-corner attributes.
-  std::map<std::vector<double>, int> ids;
+  const int nv = m.vertexCount();
+  // Corners grouped by vertex; within a vertex, corners with bit-identical attributes share a glTF
+  // vertex. A vertex has a handful of corners, so the linear scan per vertex is O(corners) overall.
+  std::vector<int> start(static_cast<size_t>(nv) + 1, 0), byVertex(static_cast<size_t>(corners));
+  for (int v : m.faces.indices) ++start[static_cast<size_t>(v) + 1];
+  for (int v = 0; v < nv; ++v) start[static_cast<size_t>(v) + 1] += start[static_cast<size_t>(v)];
+  std::vector<int> fill(start.begin(), start.end() - 1);
+  for (int k = 0; k < corners; ++k) byVertex[static_cast<size_t>(fill[static_cast<size_t>(m.faces.indices[static_cast<size_t>(k)])]++)] = k;
+  const bool normals = cornerNormals.rows() > 0;
+  auto same = [&](int a, int b) {
+    return (!uvs || m.cornerUVs.row(a) == m.cornerUVs.row(b)) && (!normals || cornerNormals.row(a) == cornerNormals.row(b));
+  };
   std::vector<int> cornerOut(static_cast<size_t>(corners));
-  std::vector<double> key;
-  for (int k = 0; k < corners; ++k) {
-    const int v = m.faces.indices[static_cast<size_t>(k)];
-    key.assign(1, static_cast<double>(v));
-    if (uvs) key.insert(key.end(), {m.cornerUVs(k, 0), m.cornerUVs(k, 1)});
-    if (cornerNormals.rows() > 0) key.insert(key.end(), {cornerNormals(k, 0), cornerNormals(k, 1), cornerNormals(k, 2)});
-    auto [it, inserted] = ids.emplace(key, static_cast<int>(s.source.size()));
-    if (inserted) {
-      s.source.push_back(v);
-      s.corner.push_back(k);
+  for (int v = 0; v < nv; ++v) {
+    const int first = static_cast<int>(s.source.size());
+    for (int i = start[static_cast<size_t>(v)]; i < start[static_cast<size_t>(v) + 1]; ++i) {
+      const int k = byVertex[static_cast<size_t>(i)];
+      int out = -1;
+      for (int o = first; o < static_cast<int>(s.source.size()) && out < 0; ++o)
+        if (same(k, s.corner[static_cast<size_t>(o)])) out = o;
+      if (out < 0) {
+        out = static_cast<int>(s.source.size());
+        s.source.push_back(v);
+        s.corner.push_back(k);
+      }
+      cornerOut[static_cast<size_t>(k)] = out;
     }
-    cornerOut[static_cast<size_t>(k)] = it->second;
   }
   MatrixX3i triCorner;
   (void)m.faces.triangulate(nullptr, &triCorner);
@@ -120,6 +153,12 @@ void appendVec3(std::vector<float>& out, const Vec3& v) {
 std::string writeGltf(const Scene& scene, bool binary, const ExportOptions& options, Progress* progress, ExportResult& result) {
   (void)result;
   GltfBuilder b;
+  // Reserve the binary buffer once (upper bound: every corner its own glTF vertex), so the large
+  // arrays are not copied again and again as the buffer grows.
+  size_t estimate = 0;
+  for (const auto& m : scene.meshes)
+    estimate += static_cast<size_t>(m.faces.corners()) * (4 * (3 + 3 + 2 + 1 + 4 + 3 * m.morphTargets.size()) + 8 + 4);
+  b.model.buffers[0].data.reserve(estimate + (std::size_t{1} << 16));
   tinygltf::Scene gscene;
   gscene.name = "Scene";
 
@@ -303,9 +342,10 @@ std::string writeGltf(const Scene& scene, bool binary, const ExportOptions& opti
   if (b.model.buffers[0].data.empty()) b.model.buffers.clear();
   while (!b.model.buffers.empty() && b.model.buffers[0].data.size() % 4 != 0) b.model.buffers[0].data.push_back(0);
   tinygltf::TinyGLTF writer;
-  std::ostringstream out;
+  StringSink sink(b.model.buffers.empty() ? 0 : b.model.buffers[0].data.size() * (binary ? 1 : 2) + (std::size_t{1} << 20));
+  std::ostream out(&sink);
   if (!writer.WriteGltfSceneToStream(&b.model, out, !binary, binary)) throw IoError("glTF", "encoding failed");
-  return out.str();
+  return sink.take();
 }
 
 // ---------------------------------------------------------------------------------------- reading

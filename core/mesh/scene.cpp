@@ -53,8 +53,10 @@ int Scene::totalVertices() const {
 }
 
 namespace {
-void require(bool ok, const std::string& what) {
-  if (!ok) throw InvalidInput("scene: " + what);
+// The message is built only on failure: validation runs over every index of large meshes.
+template <typename Message>
+void require(bool ok, Message&& what) {
+  if (!ok) throw InvalidInput("scene: " + std::string(what()));
 }
 bool increasing(const std::vector<double>& t) {
   for (size_t i = 0; i < t.size(); ++i) {
@@ -69,48 +71,43 @@ void validateScene(const Scene& scene) {
   const int nj = static_cast<int>(scene.skeleton.joints.size());
   for (int j = 0; j < nj; ++j) {
     const int p = scene.skeleton.joints[static_cast<size_t>(j)].parent;
-    require(p < j, "joint '" + scene.skeleton.joints[static_cast<size_t>(j)].name + "' comes before its parent");
+    require(p < j, [&] { return "joint '" + scene.skeleton.joints[static_cast<size_t>(j)].name + "' comes before its parent"; });
   }
   for (const auto& m : scene.meshes) {
     const std::string where = "mesh '" + m.name + "'";
     const int nv = m.vertexCount();
     require(m.faces.offsets.size() >= 1 && m.faces.offsets.front() == 0 &&
-                m.faces.offsets.back() == m.faces.corners(),
-            where + " has a broken face list");
-    for (int f = 0; f < m.faces.size(); ++f) require(m.faces.faceSize(f) >= 3, where + " has a face with fewer than 3 corners");
-    for (int v : m.faces.indices) require(v >= 0 && v < nv, where + " has a face index out of range");
-    require(m.cornerUVs.rows() == 0 || m.cornerUVs.rows() == m.faces.corners(), where + " has UVs for the wrong number of corners");
-    require(m.cornerNormals.rows() == 0 || m.cornerNormals.rows() == m.faces.corners(),
-            where + " has normals for the wrong number of corners");
+                m.faces.offsets.back() == m.faces.corners(), [&] { return where + " has a broken face list"; });
+    for (int f = 0; f < m.faces.size(); ++f) require(m.faces.faceSize(f) >= 3, [&] { return where + " has a face with fewer than 3 corners"; });
+    for (int v : m.faces.indices) require(v >= 0 && v < nv, [&] { return where + " has a face index out of range"; });
+    require(m.cornerUVs.rows() == 0 || m.cornerUVs.rows() == m.faces.corners(), [&] { return where + " has UVs for the wrong number of corners"; });
+    require(m.cornerNormals.rows() == 0 || m.cornerNormals.rows() == m.faces.corners(), [&] { return where + " has normals for the wrong number of corners"; });
     for (const auto& t : m.morphTargets)
-      require(t.deltas.rows() == nv, where + " morph target '" + t.name + "' has the wrong vertex count");
+      require(t.deltas.rows() == nv, [&] { return where + " morph target '" + t.name + "' has the wrong vertex count"; });
     if (!m.skin.empty()) {
-      require(static_cast<int>(m.skin.offsets.size()) == nv + 1, where + " has skin weights for the wrong vertex count");
+      require(static_cast<int>(m.skin.offsets.size()) == nv + 1, [&] { return where + " has skin weights for the wrong vertex count"; });
       require(m.skin.joints.size() == m.skin.weights.size() &&
-                  m.skin.offsets.back() == static_cast<int>(m.skin.joints.size()),
-              where + " has a broken skin weight list");
-      for (int j : m.skin.joints) require(j >= 0 && j < nj, where + " has a skin weight on a missing joint");
-      for (float w : m.skin.weights) require(std::isfinite(w) && w >= 0.0f, where + " has a negative or non-finite skin weight");
+                  m.skin.offsets.back() == static_cast<int>(m.skin.joints.size()), [&] { return where + " has a broken skin weight list"; });
+      for (int j : m.skin.joints) require(j >= 0 && j < nj, [&] { return where + " has a skin weight on a missing joint"; });
+      for (float w : m.skin.weights) require(std::isfinite(w) && w >= 0.0f, [&] { return where + " has a negative or non-finite skin weight"; });
     }
   }
   for (const auto& a : scene.animations) {
     const std::string where = "animation '" + a.name + "'";
     for (const auto& c : a.jointChannels) {
-      require(c.joint >= 0 && c.joint < nj, where + " animates a missing joint");
-      require(increasing(c.times), where + " has key times that are not increasing");
+      require(c.joint >= 0 && c.joint < nj, [&] { return where + " animates a missing joint"; });
+      require(increasing(c.times), [&] { return where + " has key times that are not increasing"; });
       const size_t n = c.times.size();
       require((c.translations.empty() || c.translations.size() == n) && (c.rotations.empty() || c.rotations.size() == n) &&
-                  (c.scales.empty() || c.scales.size() == n),
-              where + " has key arrays of the wrong length");
+                  (c.scales.empty() || c.scales.size() == n), [&] { return where + " has key arrays of the wrong length"; });
     }
     for (const auto& c : a.morphChannels) {
-      require(c.mesh >= 0 && c.mesh < static_cast<int>(scene.meshes.size()), where + " animates a missing mesh");
-      require(increasing(c.times), where + " has key times that are not increasing");
+      require(c.mesh >= 0 && c.mesh < static_cast<int>(scene.meshes.size()), [&] { return where + " animates a missing mesh"; });
+      require(increasing(c.times), [&] { return where + " has key times that are not increasing"; });
       const auto& mesh = scene.meshes[static_cast<size_t>(c.mesh)];
       require(c.weights.rows() == static_cast<Eigen::Index>(c.times.size()) &&
-                  c.weights.cols() == static_cast<Eigen::Index>(mesh.morphTargets.size()),
-              where + " has a morph weight table of the wrong size");
-      require(c.weights.allFinite(), where + " has non-finite morph weights");
+                  c.weights.cols() == static_cast<Eigen::Index>(mesh.morphTargets.size()), [&] { return where + " has a morph weight table of the wrong size"; });
+      require(c.weights.allFinite(), [&] { return where + " has non-finite morph weights"; });
     }
   }
 }
