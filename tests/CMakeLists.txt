@@ -22,9 +22,9 @@ mien_test(core_mesh_test SOURCES core/mesh/polygons_test.cpp core/mesh/face_mesh
 mien_test(core_spatial_test SOURCES core/spatial/point_index_test.cpp core/spatial/triangle_index_test.cpp
   LIBS mien::spatial LABELS unit)
 mien_test(core_sample_test SOURCES core/sample/sample_head_test.cpp LIBS mien::spatial LABELS unit)
-mien_test(core_io_test SOURCES core/io/atomic_file_test.cpp core/io/obj_format_test.cpp core/io/gltf_format_test.cpp
+mien_test(core_io_test SOURCES core/io/atomic_file_test.cpp core/io/obj_format_test.cpp core/io/gltf_format_test.cpp core/io/fbx_format_test.cpp
   core/io/assimp_import_test.cpp core/io/round_trip_test.cpp core/io/landmarks_io_test.cpp core/io/bad_input_test.cpp
-  LABELS unit)
+  LIBS mien::spatial LABELS unit)
 
 if(MIEN_HAVE_SHARED_DATA)
   mien_test(real_mesh_test SOURCES core/io/real_mesh_test.cpp LIBS mien::spatial LABELS real-data)

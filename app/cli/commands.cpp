@@ -141,12 +141,17 @@ int demo(const std::string& outDir, int vertices) {
       const std::string base = (fs::path(outDir) / (std::string("sample_") + name)).string();
       exportScene(head.scene, base + ".glb", {}, sub.get());
       written.push_back(base + ".glb");
+      exportScene(head.scene, base + ".fbx");
+      written.push_back(base + ".fbx");
       exportScene(head.scene, base + ".obj");
       written.push_back(base + ".obj");
       saveLandmarks(base + "_landmarks.json", {"mien-face-25", head.landmarks});
       written.push_back(base + "_landmarks.json");
-      const ImportResult back = importScene(base + ".glb");
-      writeFileAtomic(base + "_info.json", sceneInfoJson(base + ".glb", back) + "\n");
+      // The report describes the scene as generated, so checks of the exported files compare with it.
+      ImportResult generated;
+      generated.scene = head.scene;
+      generated.format = "sample";
+      writeFileAtomic(base + "_info.json", sceneInfoJson(std::string("sample ") + name, generated) + "\n");
       written.push_back(base + "_info.json");
     }
     std::cout << "Mien demo: wrote " << written.size() << " files to " << fs::absolute(outDir).string() << "\n";

@@ -30,6 +30,21 @@ nlohmann::json describe(const std::string& file, const ImportResult& r, const Cl
     mj["corners"] = m.faces.corners();
     mj["uvs"] = m.cornerUVs.rows() > 0;
     mj["skinned"] = !m.skin.empty();
+    // Per joint, the sum of its normalised weights over the vertices: what a DCC tool shows as the
+    // vertex group's total, and a quick check that a round trip kept the skinning.
+    mj["weightSums"] = json::object();
+    if (!m.skin.empty()) {
+      std::vector<double> sums(r.scene.skeleton.joints.size(), 0.0);
+      for (int v = 0; v < m.vertexCount(); ++v) {
+        double total = 0;
+        for (int k = m.skin.offsets[static_cast<size_t>(v)]; k < m.skin.offsets[static_cast<size_t>(v) + 1]; ++k) total += m.skin.weights[static_cast<size_t>(k)];
+        if (!(total > 0)) continue;
+        for (int k = m.skin.offsets[static_cast<size_t>(v)]; k < m.skin.offsets[static_cast<size_t>(v) + 1]; ++k)
+          sums[static_cast<size_t>(m.skin.joints[static_cast<size_t>(k)])] += m.skin.weights[static_cast<size_t>(k)] / total;
+      }
+      for (size_t b = 0; b < sums.size(); ++b)
+        if (sums[b] > 0) mj["weightSums"][r.scene.skeleton.joints[b].name] = sums[b];
+    }
     mj["morphTargets"] = json::array();
     for (const auto& t : m.morphTargets) mj["morphTargets"].push_back(t.name);
     mj["problems"] = inspectMesh(m.positions, m.faces, cleanup).problems();

@@ -9,7 +9,7 @@
 namespace mien {
 
 /// JSON summary. Keys: `file`, `format`, `meshes[].{name,vertices,faces,polygons,triangles,corners,
-/// morphTargets[],skinned,problems[]}`, `bones[]`, `animations[].{name,duration,channels}`,
+/// morphTargets[],skinned,weightSums{joint: sum},problems[]}`, `bones[]`, `animations[].{name,duration,channels}`,
 /// `bounds.{min,max,diagonal}`, `problems[]` (every mesh's cleanup report, prefixed by mesh name),
 /// `warnings[]` (what the reader could not keep).
 std::string sceneInfoJson(const std::string& file, const ImportResult& imported, const CleanupOptions& cleanup = {});

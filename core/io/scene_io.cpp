@@ -25,7 +25,7 @@ const std::vector<std::string>& importFormats() {
 }
 
 const std::vector<std::string>& exportFormats() {
-  static const std::vector<std::string> f{"glb", "gltf", "obj", "ply", "stl", "dae"};
+  static const std::vector<std::string> f{"glb", "gltf", "fbx", "obj", "ply", "stl", "dae"};
   return f;
 }
 
@@ -90,6 +90,8 @@ ExportResult exportScene(const Scene& scene, const std::string& path, const Expo
   std::string bytes;
   if (ext == "obj") {
     bytes = detail::writeObj(scene, options, result);
+  } else if (ext == "fbx") {
+    bytes = detail::writeFbx(scene, result);
   } else if (ext == "glb" || ext == "gltf") {
     SubProgress sub(progress, 0.0, 0.9);
     bytes = detail::writeGltf(scene, ext == "glb", options, sub.get(), result);

@@ -2,11 +2,13 @@
 # Label `dcc`. The tools come from scripts/install-deps --test; a missing tool fails its test with a
 # message saying how to install it, it is never skipped.
 set(DCC_DIR ${CMAKE_CURRENT_BINARY_DIR}/files)
-set(DCC_FILES ${DCC_DIR}/sample_template.glb ${DCC_DIR}/sample_target.glb ${DCC_DIR}/sample_template.gltf)
-set(make_files "rm -rf '${DCC_DIR}' && '$<TARGET_FILE:mien-cli>' demo --out '${DCC_DIR}' --vertices 4000 && '$<TARGET_FILE:mien-cli>' convert '${DCC_DIR}/sample_template.glb' '${DCC_DIR}/sample_template.gltf'")
+set(GLTF_FILES ${DCC_DIR}/sample_template.glb ${DCC_DIR}/sample_target.glb ${DCC_DIR}/sample_template.gltf)
+set(FBX_FILES ${DCC_DIR}/sample_template.fbx ${DCC_DIR}/sample_target.fbx)
+set(cli "'$<TARGET_FILE:mien-cli>'")
+set(make_files "rm -rf '${DCC_DIR}' && ${cli} demo --out '${DCC_DIR}' --vertices 4000 && ${cli} convert '${DCC_DIR}/sample_template.glb' '${DCC_DIR}/sample_template.gltf'")
 if(MIEN_HAVE_SHARED_DATA)
   string(APPEND make_files " && '$<TARGET_FILE:mien-cli>' convert '${MIEN_SHARED_DATA}/ict-facekit/generic_neutral_mesh.obj' '${DCC_DIR}/ict_neutral.glb'")
-  list(APPEND DCC_FILES ${DCC_DIR}/ict_neutral.glb)
+  list(APPEND GLTF_FILES ${DCC_DIR}/ict_neutral.glb)
 endif()
 add_test(NAME dcc_make_files COMMAND sh -c "${make_files}")
 set_tests_properties(dcc_make_files PROPERTIES FIXTURES_SETUP dcc_files LABELS dcc)
@@ -23,9 +25,9 @@ endfunction()
 find_program(NODE_EXECUTABLE node)
 set(VALIDATOR_DIR ${PROJECT_SOURCE_DIR}/.tools/node_modules/gltf-validator)
 mien_tool_test(dcc_gltf_validator "${NODE_EXECUTABLE}" "node not found: run scripts/install-deps --test"
-  ${NODE_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/validate_gltf.mjs ${VALIDATOR_DIR} ${DCC_FILES})
+  ${NODE_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/validate_gltf.mjs ${VALIDATOR_DIR} ${GLTF_FILES})
 
 find_program(BLENDER_EXECUTABLE blender)
 find_program(SYSTEM_PYTHON python3)
 mien_tool_test(dcc_blender_import "${BLENDER_EXECUTABLE}" "blender not found: run scripts/install-deps --test"
-  ${SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_blender.py ${BLENDER_EXECUTABLE} ${DCC_FILES})
+  ${SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_blender.py ${BLENDER_EXECUTABLE} ${GLTF_FILES} ${FBX_FILES})

@@ -3,7 +3,8 @@
 holds, read independently here: vertices, polygons, bones, vertex groups and their weight sums, shape
 keys with their names, the animation frame range. Exits 1 on any difference.
 
-Usage: check_blender.py BLENDER FILE..."""
+Usage: check_blender.py BLENDER FILE...
+An FBX file is compared with STEM_info.json beside it: the report of the scene it was written from."""
 import json
 import math
 import os
@@ -85,11 +86,22 @@ def blender_env():
     return env
 
 
+def expected_from_info(path):
+    """For an FBX file: what Mien wrote it from, as `mien-cli info --json` printed it (STEM_info.json, as mien-cli demo writes it)."""
+    info = json.load(open(os.path.splitext(path)[0] + "_info.json"))
+    meshes = {}
+    for m in info["meshes"]:
+        meshes[m["name"]] = {"vertices": m["vertices"], "polygons": m["faces"], "shapeKeys": m["morphTargets"],
+                             "vertexGroups": m.get("weightSums", {})}
+    duration = max([a["duration"] for a in info["animations"]] or [0.0])
+    return {"meshes": meshes, "bones": len(info["bones"]), "duration": duration, "animated": bool(info["animations"])}
+
+
 def main():
     blender, files = sys.argv[1], sys.argv[2:]
     failures = []
     for path in files:
-        want = expected(path)
+        want = expected_from_info(path) if path.lower().endswith(".fbx") else expected(path)
         with tempfile.TemporaryDirectory() as tmp:
             out = os.path.join(tmp, "dump.json")
             run = subprocess.run([blender, "-b", "--factory-startup", "--python", os.path.join(HERE, "blender_dump.py"), "--", path, out],

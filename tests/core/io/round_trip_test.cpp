@@ -3,6 +3,7 @@
 #include "core/base/errors.h"
 #include "core/io/scene_io.h"
 #include "core/sample/sample_head.h"
+#include "core/spatial/point_index.h"
 #include "tests/support/temp_dir.h"
 
 #include <gtest/gtest.h>
@@ -38,16 +39,19 @@ TEST_P(RoundTrip, SampleHeadComesBack) {
     ASSERT_EQ(b.vertexCount(), a.vertexCount());
     EXPECT_LE((a.positions - b.positions).cwiseAbs().maxCoeff(), tol);
   } else {
-    // Formats without vertex identity: every vertex must come back somewhere.
-    EXPECT_EQ(b.vertexCount(), a.vertexCount());
-    EXPECT_NEAR(r.scene.bounds().diagonal(), s.bounds().diagonal(), tol);
+    // Formats without vertex identity: every vertex comes back somewhere, and nothing else does.
+    std::vector<double> d;
+    (void)PointIndex(a.positions).nearest(b.positions, &d);
+    EXPECT_LE(*std::max_element(d.begin(), d.end()), tol);
+    (void)PointIndex(b.positions).nearest(a.positions, &d);
+    EXPECT_LE(*std::max_element(d.begin(), d.end()), tol);
   }
-  if (GetParam() == "obj" || GetParam() == "ply") {
+  if (GetParam() == "obj" || GetParam() == "ply" || GetParam() == "fbx") {
     EXPECT_EQ(b.faces.size(), a.faces.size());  // quads kept
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Formats, RoundTrip, ::testing::Values("glb", "gltf", "obj", "ply", "stl", "dae"));
+INSTANTIATE_TEST_SUITE_P(Formats, RoundTrip, ::testing::Values("glb", "gltf", "fbx", "obj", "ply", "stl", "dae"));
 
 TEST(RoundTrip, UnknownFormatsAreRefusedWithoutWriting) {
   test::TempDir dir;

@@ -1,0 +1,556 @@
+// Binary FBX 7.4, written by Mien. Assimp 5.2's binary FBX exporter writes files without the
+// nested-block terminators (upstream issue #4686) that neither Assimp nor Blender can read, and its
+// ASCII exporter crashes on partial bone channels, so the format is written here: the node-record
+// layout of the FBX binary container, then the objects Maya, Blender, Unreal and Unity read for a
+// skinned, blend-shaped, animated mesh (Geometry, Model, LimbNode, Skin/Cluster, BlendShape/Channel/
+// Shape, BindPose, AnimationStack/Layer/CurveNode/Curve) and their Connections.
+//
+// Axes and units are declared in GlobalSettings: Y up, Z front, X right-handed, 1 unit = 1 cm
+// (UnitScaleFactor 1), as Mien's data are. Polygons are written as they are (quads stay quads) with
+// the control points in vertex order, so vertex i of the mesh is control point i of the file.
+// Rotations are written as XYZ Euler angles in degrees (FBX's default rotation order), unwrapped
+// along animation curves so no key flips by 360 degrees.
+#include "core/base/errors.h"
+#include "core/io/formats.h"
+
+#include <cmath>
+#include <algorithm>
+#include <cstring>
+#include <list>
+#include <map>
+#include <variant>
+
+namespace mien::detail {
+
+namespace {
+
+constexpr std::int64_t kKtimePerSecond = 46186158000LL;
+constexpr double kPi = 3.14159265358979323846;
+
+// ---------------------------------------------------------------------- the binary node container
+
+struct Raw {
+  std::string bytes;
+};
+
+struct Node {
+  using Array = std::variant<std::vector<double>, std::vector<float>, std::vector<std::int32_t>, std::vector<std::int64_t>>;
+  using Prop = std::variant<bool, std::int16_t, std::int32_t, std::int64_t, float, double, std::string, Raw, Array>;
+  std::string name;
+  std::vector<Prop> props;
+  std::list<Node> children;  // a list: adding a child keeps references to its siblings valid
+  // Nodes the format always closes with a terminator, even without children.
+  bool alwaysTerminate = false;
+
+  Node& add(std::string n) {
+    children.push_back(Node{std::move(n), {}, {}, false});
+    return children.back();
+  }
+  template <typename... T>
+  Node& add(std::string n, T&&... values) {
+    Node& c = add(std::move(n));
+    (c.props.emplace_back(Prop(std::forward<T>(values))), ...);
+    return c;
+  }
+};
+
+class Encoder {
+ public:
+  void pod(const void* p, size_t n) { m_out.append(static_cast<const char*>(p), n); }
+  template <typename T>
+  void put(T v) {
+    pod(&v, sizeof v);
+  }
+  size_t tell() const { return m_out.size(); }
+  void patch32(size_t at, std::uint32_t v) { std::memcpy(m_out.data() + at, &v, 4); }
+  std::string& bytes() { return m_out; }
+
+  void prop(const Node::Prop& p) {
+    std::visit(
+        [this](const auto& v) {
+          using T = std::decay_t<decltype(v)>;
+          if constexpr (std::is_same_v<T, bool>) {
+            put<char>('C');
+            put<std::uint8_t>(v ? 1 : 0);
+          } else if constexpr (std::is_same_v<T, std::int16_t>) {
+            put<char>('Y');
+            put(v);
+          } else if constexpr (std::is_same_v<T, std::int32_t>) {
+            put<char>('I');
+            put(v);
+          } else if constexpr (std::is_same_v<T, std::int64_t>) {
+            put<char>('L');
+            put(v);
+          } else if constexpr (std::is_same_v<T, float>) {
+            put<char>('F');
+            put(v);
+          } else if constexpr (std::is_same_v<T, double>) {
+            put<char>('D');
+            put(v);
+          } else if constexpr (std::is_same_v<T, std::string>) {
+            put<char>('S');
+            put(static_cast<std::uint32_t>(v.size()));
+            pod(v.data(), v.size());
+          } else if constexpr (std::is_same_v<T, Raw>) {
+            put<char>('R');
+            put(static_cast<std::uint32_t>(v.bytes.size()));
+            pod(v.bytes.data(), v.bytes.size());
+          } else {
+            array(v);
+          }
+        },
+        p);
+  }
+
+  void array(const Node::Array& a) {
+    std::visit(
+        [this](const auto& v) {
+          using E = typename std::decay_t<decltype(v)>::value_type;
+          const char code = std::is_same_v<E, double> ? 'd' : std::is_same_v<E, float> ? 'f' : std::is_same_v<E, std::int32_t> ? 'i' : 'l';
+          put<char>(code);
+          put(static_cast<std::uint32_t>(v.size()));
+          put<std::uint32_t>(0);  // encoding: raw
+          put(static_cast<std::uint32_t>(v.size() * sizeof(E)));
+          pod(v.data(), v.size() * sizeof(E));
+        },
+        a);
+  }
+
+  // One node record: end offset, property count, property bytes, name, properties, children, and
+  // the 13-byte terminator that closes a nested list (and nodes without properties).
+  void node(const Node& n, bool last) {
+    const size_t start = tell();
+    put<std::uint32_t>(0);
+    put(static_cast<std::uint32_t>(n.props.size()));
+    put<std::uint32_t>(0);
+    put(static_cast<std::uint8_t>(n.name.size()));
+    pod(n.name.data(), n.name.size());
+    const size_t propsStart = tell();
+    for (const auto& p : n.props) prop(p);
+    patch32(start + 8, static_cast<std::uint32_t>(tell() - propsStart));
+    if (!n.children.empty()) {
+      for (auto it = n.children.begin(); it != n.children.end(); ++it) node(*it, std::next(it) == n.children.end());
+      terminator();
+    } else if ((n.props.empty() || n.alwaysTerminate) && !last) {
+      terminator();
+    }
+    if (tell() > 0xffffffffu) throw IoError("FBX", "file exceeds the 4 GiB limit of FBX 7.4");
+    patch32(start, static_cast<std::uint32_t>(tell()));
+  }
+  void terminator() { m_out.append(13, '\0'); }
+
+ private:
+  std::string m_out;
+};
+
+// ---------------------------------------------------------------------------------- FBX objects
+
+std::string objectName(const std::string& name, const char* cls) { return name + std::string("\x00\x01", 2) + cls; }
+
+Node& p70(Node& parent) { return parent.add("Properties70"); }
+void pInt(Node& p, const char* name, std::int32_t v) { p.add("P", std::string(name), std::string("int"), std::string("Integer"), std::string(""), v); }
+void pDouble(Node& p, const char* name, double v) { p.add("P", std::string(name), std::string("double"), std::string("Number"), std::string(""), v); }
+void pEnum(Node& p, const char* name, std::int32_t v) { p.add("P", std::string(name), std::string("enum"), std::string(""), std::string(""), v); }
+void pTime(Node& p, const char* name, std::int64_t v) { p.add("P", std::string(name), std::string("KTime"), std::string("Time"), std::string(""), v); }
+void pVec(Node& p, const char* name, const Vec3& v) {
+  p.add("P", std::string(name), std::string(name), std::string(""), std::string("A"), v.x(), v.y(), v.z());
+}
+void pNumberA(Node& p, const char* name, double v) { p.add("P", std::string(name), std::string("Number"), std::string(""), std::string("A"), v); }
+
+std::vector<double> matrixColumnMajor(const Affine3& a) {
+  std::vector<double> m(16);
+  for (int c = 0; c < 4; ++c)
+    for (int r = 0; r < 4; ++r) m[static_cast<size_t>(c * 4 + r)] = a.matrix()(r, c);
+  return m;
+}
+
+// XYZ Euler angles (degrees) of q: R = Rz * Ry * Rx. Of the two equivalent solutions, the one
+// nearest to `previous` (after unwrapping by whole turns) so curves stay continuous.
+Vec3 eulerXYZ(const Quat& q, const Vec3& previous) {
+  const Vec3 zyx = q.normalized().toRotationMatrix().eulerAngles(2, 1, 0);
+  const Vec3 a(zyx[2], zyx[1], zyx[0]);
+  const Vec3 b(a.x() + kPi, kPi - a.y(), a.z() + kPi);
+  auto unwrap = [&](Vec3 v) {
+    for (int k = 0; k < 3; ++k) v[k] += 2 * kPi * std::round((previous[k] * kPi / 180.0 - v[k]) / (2 * kPi));
+    return Vec3(v * 180.0 / kPi);
+  };
+  const Vec3 ua = unwrap(a), ub = unwrap(b);
+  return (ua - previous).squaredNorm() <= (ub - previous).squaredNorm() ? ua : ub;
+}
+
+class FbxDocument {
+ public:
+  explicit FbxDocument(const Scene& scene) : m_scene(scene) {}
+
+  std::string encode(ExportResult& result) {
+    (void)result;
+    Node root;
+    header(root);
+    Node& objects = root.add("Objects");
+    Node& connections = root.add("Connections");
+    m_objects = &objects;
+    m_connections = &connections;
+
+    const auto& joints = m_scene.skeleton.joints;
+    const auto globalBind = m_scene.skeleton.globalBind();
+    std::vector<std::int64_t> jointModel(joints.size());
+    for (size_t j = 0; j < joints.size(); ++j) {
+      const std::int64_t id = next();
+      jointModel[j] = id;
+      Node& m = objects.add("Model", id, objectName(joints[j].name, "Model"), std::string("LimbNode"));
+      m.add("Version", std::int32_t{232});
+      Node& p = p70(m);
+      pVec(p, "Lcl Translation", joints[j].translation);
+      pVec(p, "Lcl Rotation", eulerXYZ(joints[j].rotation, Vec3::Zero()));
+      pVec(p, "Lcl Scaling", joints[j].scale);
+      m.add("Shading", true);
+      m.add("Culling", std::string("CullingOff"));
+      const std::int64_t attr = next();
+      objects.add("NodeAttribute", attr, objectName(joints[j].name, "NodeAttribute"), std::string("LimbNode")).add("TypeFlags", std::string("Skeleton"));
+      connect(attr, id);
+      connect(id, joints[j].parent >= 0 ? jointModel[static_cast<size_t>(joints[j].parent)] : 0);
+    }
+
+    Node* pose = nullptr;
+    std::int32_t poseNodes = 0;
+    if (!joints.empty()) {
+      pose = &objects.add("Pose", next(), objectName("", "Pose"), std::string("BindPose"));
+      pose->add("Type", std::string("BindPose"));
+      pose->add("Version", std::int32_t{100});
+      pose->add("NbPoseNodes", std::int32_t{0});
+      for (size_t j = 0; j < joints.size(); ++j) {
+        Node& pn = pose->add("PoseNode");
+        pn.add("Node", jointModel[j]);
+        pn.add("Matrix", Node::Array(matrixColumnMajor(globalBind[j])));
+        ++poseNodes;
+      }
+    }
+
+    std::vector<std::vector<std::int64_t>> channels(m_scene.meshes.size());
+    for (size_t mi = 0; mi < m_scene.meshes.size(); ++mi) {
+      const MeshPart& mesh = m_scene.meshes[mi];
+      if (mesh.faces.empty()) continue;
+      const std::int64_t model = next();
+      Node& m = objects.add("Model", model, objectName(mesh.name, "Model"), std::string("Mesh"));
+      m.add("Version", std::int32_t{232});
+      Node& mp = p70(m);
+      pVec(mp, "Lcl Translation", Vec3::Zero());
+      pVec(mp, "Lcl Rotation", Vec3::Zero());
+      pVec(mp, "Lcl Scaling", Vec3::Ones());
+      m.add("Shading", true);
+      m.add("Culling", std::string("CullingOff"));
+      connect(model, 0);
+      const std::int64_t geometry = next();
+      geometryNode(mesh, geometry);
+      connect(geometry, model);
+      if (pose) {
+        Node& pn = pose->add("PoseNode");
+        pn.add("Node", model);
+        pn.add("Matrix", Node::Array(matrixColumnMajor(Affine3::Identity())));
+        ++poseNodes;
+      }
+      if (!mesh.skin.empty() && !joints.empty()) skinNodes(mesh, geometry, jointModel, globalBind);
+      if (!mesh.morphTargets.empty()) channels[mi] = blendShapeNodes(mesh, geometry);
+    }
+    if (pose)
+      for (auto& c : pose->children)
+        if (c.name == "NbPoseNodes") c.props[0] = poseNodes;
+
+    for (const auto& anim : m_scene.animations) animationNodes(anim, jointModel, channels);
+    definitions(root);
+
+    Encoder e;
+    const char magic[] = "Kaydara FBX Binary  \x00\x1a\x00";
+    e.pod(magic, sizeof magic - 1);
+    e.put<std::uint32_t>(7400);
+    for (const Node& n : root.children) e.node(n, false);
+    e.terminator();
+    const unsigned char footId[16] = {0xfa, 0xbc, 0xab, 0x09, 0xd0, 0xc8, 0xd4, 0x66, 0xb1, 0x76, 0xfb, 0x83, 0x1c, 0xf7, 0x26, 0x7e};
+    e.pod(footId, 16);
+    e.put<std::uint32_t>(0);
+    const size_t pad = ((e.tell() + 15) & ~size_t{15}) - e.tell();
+    e.bytes().append(pad == 0 ? 16 : pad, '\0');
+    e.put<std::uint32_t>(7400);
+    e.bytes().append(120, '\0');
+    const unsigned char footMagic[16] = {0xf8, 0x5a, 0x8c, 0x6a, 0xde, 0xf5, 0xd9, 0x7e, 0xec, 0xe9, 0x0c, 0xe3, 0x75, 0x8f, 0x29, 0x0b};
+    e.pod(footMagic, 16);
+    return std::move(e.bytes());
+  }
+
+ private:
+  std::int64_t next() { return m_nextId++; }
+  void connect(std::int64_t child, std::int64_t parent) { m_connections->add("C", std::string("OO"), child, parent); }
+  void connectProperty(std::int64_t child, std::int64_t parent, const char* prop) {
+    m_connections->add("C", std::string("OP"), child, parent, std::string(prop));
+  }
+
+  void header(Node& root) {
+    Node& h = root.add("FBXHeaderExtension");
+    h.add("FBXHeaderVersion", std::int32_t{1003});
+    h.add("FBXVersion", std::int32_t{7400});
+    h.add("EncryptionType", std::int32_t{0});
+    Node& ts = h.add("CreationTimeStamp");
+    ts.add("Version", std::int32_t{1000});
+    for (const char* f : {"Year", "Month", "Day", "Hour", "Minute", "Second", "Millisecond"}) ts.add(f, std::int32_t{f[0] == 'Y' ? 1970 : (f[0] == 'M' && f[1] == 'o') || f[0] == 'D' ? 1 : 0});
+    h.add("Creator", std::string("Mien"));
+    // A fixed file id and creation time keep the output byte-for-byte reproducible.
+    root.add("FileId", Raw{std::string("\x28\xb3\x2a\xeb\xb6\x24\xcc\xc2\xbf\xc8\xb0\x2a\xa9\x2b\xfc\xf1", 16)});
+    root.add("CreationTime", std::string("1970-01-01 10:00:00:000"));
+    root.add("Creator", std::string("Mien"));
+    Node& gs = root.add("GlobalSettings");
+    gs.add("Version", std::int32_t{1000});
+    Node& p = p70(gs);
+    pInt(p, "UpAxis", 1);
+    pInt(p, "UpAxisSign", 1);
+    pInt(p, "FrontAxis", 2);
+    pInt(p, "FrontAxisSign", 1);
+    pInt(p, "CoordAxis", 0);
+    pInt(p, "CoordAxisSign", 1);
+    pInt(p, "OriginalUpAxis", 1);
+    pInt(p, "OriginalUpAxisSign", 1);
+    pDouble(p, "UnitScaleFactor", 1.0);
+    pDouble(p, "OriginalUnitScaleFactor", 1.0);
+    pEnum(p, "TimeMode", 6);  // 30 frames per second
+    pDouble(p, "CustomFrameRate", 30.0);
+    double end = 0;
+    for (const auto& a : m_scene.animations) end = std::max(end, a.duration());
+    pTime(p, "TimeSpanStart", 0);
+    pTime(p, "TimeSpanStop", static_cast<std::int64_t>(std::llround(end * kKtimePerSecond)));
+    Node& docs = root.add("Documents");
+    docs.add("Count", std::int32_t{1});
+    Node& doc = docs.add("Document", next(), std::string(""), std::string("Scene"));
+    p70(doc);
+    doc.add("RootNode", std::int64_t{0});
+    root.add("References");
+  }
+
+  void definitions(Node& root) {
+    // Definitions list how many objects of each type follow; readers use it for templates only.
+    Node defs{"Definitions", {}, {}, false};
+    defs.add("Version", std::int32_t{100});
+    std::map<std::string, int> types;
+    for (const auto& o : m_objects->children) ++types[o.name];
+    int total = 1;
+    for (const auto& [t, n] : types) total += n;
+    defs.add("Count", std::int32_t{total});
+    defs.add("ObjectType", std::string("GlobalSettings")).add("Count", std::int32_t{1});
+    for (const auto& [t, n] : types) defs.add("ObjectType", t).add("Count", std::int32_t{n});
+    // Definitions goes before Objects.
+    auto it = std::find_if(root.children.begin(), root.children.end(), [](const Node& n) { return n.name == "Objects"; });
+    root.children.insert(it, std::move(defs));
+  }
+
+  void geometryNode(const MeshPart& mesh, std::int64_t id) {
+    Node& g = m_objects->add("Geometry", id, objectName(mesh.name, "Geometry"), std::string("Mesh"));
+    std::vector<double> v(static_cast<size_t>(mesh.positions.size()));
+    for (Eigen::Index i = 0; i < mesh.positions.rows(); ++i)
+      for (int k = 0; k < 3; ++k) v[static_cast<size_t>(3 * i + k)] = mesh.positions(i, k);
+    g.add("Vertices", Node::Array(std::move(v)));
+    std::vector<std::int32_t> pvi;
+    pvi.reserve(static_cast<size_t>(mesh.faces.corners()));
+    for (int f = 0; f < mesh.faces.size(); ++f) {
+      const auto face = mesh.faces.face(f);
+      for (size_t k = 0; k < face.size(); ++k) pvi.push_back(k + 1 == face.size() ? ~face[k] : face[k]);
+    }
+    g.add("PolygonVertexIndex", Node::Array(std::move(pvi)));
+    g.add("GeometryVersion", std::int32_t{124});
+    const MatrixX3d smooth = mesh.cornerNormals.rows() == 0 ? smoothNormals(mesh.positions, mesh.faces) : MatrixX3d();
+    std::vector<double> n;
+    n.reserve(static_cast<size_t>(mesh.faces.corners()) * 3);
+    for (int k = 0; k < mesh.faces.corners(); ++k) {
+      const Eigen::RowVector3d nk = mesh.cornerNormals.rows() > 0 ? Eigen::RowVector3d(mesh.cornerNormals.row(k))
+                                                                  : Eigen::RowVector3d(smooth.row(mesh.faces.indices[static_cast<size_t>(k)]));
+      n.insert(n.end(), {nk.x(), nk.y(), nk.z()});
+    }
+    Node& ln = g.add("LayerElementNormal", std::int32_t{0});
+    ln.add("Version", std::int32_t{101});
+    ln.add("Name", std::string(""));
+    ln.add("MappingInformationType", std::string("ByPolygonVertex"));
+    ln.add("ReferenceInformationType", std::string("Direct"));
+    ln.add("Normals", Node::Array(std::move(n)));
+    const bool uvs = mesh.cornerUVs.rows() == mesh.faces.corners() && mesh.faces.corners() > 0;
+    if (uvs) {
+      // Distinct UV values, indexed per corner.
+      std::map<std::pair<double, double>, std::int32_t> ids;
+      std::vector<double> uv;
+      std::vector<std::int32_t> index;
+      for (Eigen::Index k = 0; k < mesh.cornerUVs.rows(); ++k) {
+        const auto key = std::make_pair(mesh.cornerUVs(k, 0), mesh.cornerUVs(k, 1));
+        auto [it, inserted] = ids.emplace(key, static_cast<std::int32_t>(ids.size()));
+        if (inserted) uv.insert(uv.end(), {key.first, key.second});
+        index.push_back(it->second);
+      }
+      Node& lu = g.add("LayerElementUV", std::int32_t{0});
+      lu.add("Version", std::int32_t{101});
+      lu.add("Name", std::string("UVMap"));
+      lu.add("MappingInformationType", std::string("ByPolygonVertex"));
+      lu.add("ReferenceInformationType", std::string("IndexToDirect"));
+      lu.add("UV", Node::Array(std::move(uv)));
+      lu.add("UVIndex", Node::Array(std::move(index)));
+    }
+    Node& layer = g.add("Layer", std::int32_t{0});
+    layer.add("Version", std::int32_t{100});
+    Node& le = layer.add("LayerElement");
+    le.add("Type", std::string("LayerElementNormal"));
+    le.add("TypedIndex", std::int32_t{0});
+    if (uvs) {
+      Node& lu = layer.add("LayerElement");
+      lu.add("Type", std::string("LayerElementUV"));
+      lu.add("TypedIndex", std::int32_t{0});
+    }
+  }
+
+  void skinNodes(const MeshPart& mesh, std::int64_t geometry, const std::vector<std::int64_t>& jointModel, const std::vector<Affine3>& globalBind) {
+    const std::int64_t skin = next();
+    Node& s = m_objects->add("Deformer", skin, objectName(mesh.name, "Deformer"), std::string("Skin"));
+    s.add("Version", std::int32_t{101});
+    s.add("Link_DeformAcuracy", 50.0);
+    connect(skin, geometry);
+    const auto nj = jointModel.size();
+    std::vector<std::vector<std::int32_t>> idx(nj);
+    std::vector<std::vector<double>> w(nj);
+    for (int v = 0; v < mesh.vertexCount(); ++v) {
+      double sum = 0;
+      for (int k = mesh.skin.offsets[static_cast<size_t>(v)]; k < mesh.skin.offsets[static_cast<size_t>(v) + 1]; ++k) sum += mesh.skin.weights[static_cast<size_t>(k)];
+      if (!(sum > 0)) continue;
+      for (int k = mesh.skin.offsets[static_cast<size_t>(v)]; k < mesh.skin.offsets[static_cast<size_t>(v) + 1]; ++k) {
+        const auto j = static_cast<size_t>(mesh.skin.joints[static_cast<size_t>(k)]);
+        idx[j].push_back(v);
+        w[j].push_back(mesh.skin.weights[static_cast<size_t>(k)] / sum);
+      }
+    }
+    for (size_t j = 0; j < nj; ++j) {
+      if (idx[j].empty()) continue;
+      const std::int64_t cluster = next();
+      Node& c = m_objects->add("Deformer", cluster, objectName(m_scene.skeleton.joints[j].name, "SubDeformer"), std::string("Cluster"));
+      c.add("Version", std::int32_t{100});
+      c.add("UserData", std::string(""), std::string(""));
+      c.add("Indexes", Node::Array(std::move(idx[j])));
+      c.add("Weights", Node::Array(std::move(w[j])));
+      // Transform is stored in bone space: inverse(bone bind) * mesh bind (the mesh sits at the origin).
+      c.add("Transform", Node::Array(matrixColumnMajor(globalBind[j].inverse())));
+      c.add("TransformLink", Node::Array(matrixColumnMajor(globalBind[j])));
+      connect(cluster, skin);
+      connect(jointModel[j], cluster);
+    }
+  }
+
+  std::vector<std::int64_t> blendShapeNodes(const MeshPart& mesh, std::int64_t geometry) {
+    const std::int64_t bs = next();
+    m_objects->add("Deformer", bs, objectName(mesh.name, "Deformer"), std::string("BlendShape")).add("Version", std::int32_t{100});
+    connect(bs, geometry);
+    std::vector<std::int64_t> channels;
+    for (const auto& t : mesh.morphTargets) {
+      const std::int64_t ch = next();
+      Node& c = m_objects->add("Deformer", ch, objectName(t.name, "SubDeformer"), std::string("BlendShapeChannel"));
+      c.add("Version", std::int32_t{100});
+      c.add("DeformPercent", 0.0);
+      c.add("FullWeights", Node::Array(std::vector<double>{100.0}));
+      connect(ch, bs);
+      channels.push_back(ch);
+      std::vector<std::int32_t> idx;
+      std::vector<double> d;
+      for (Eigen::Index v = 0; v < t.deltas.rows(); ++v)
+        if (t.deltas.row(v).squaredNorm() > 0) {
+          idx.push_back(static_cast<std::int32_t>(v));
+          d.insert(d.end(), {t.deltas(v, 0), t.deltas(v, 1), t.deltas(v, 2)});
+        }
+      if (idx.empty()) {  // an empty shape still needs one entry to be read as a shape
+        idx.push_back(0);
+        d.insert(d.end(), {0.0, 0.0, 0.0});
+      }
+      const std::int64_t shape = next();
+      Node& s = m_objects->add("Geometry", shape, objectName(t.name, "Geometry"), std::string("Shape"));
+      s.add("Version", std::int32_t{100});
+      const size_t n = d.size();
+      s.add("Indexes", Node::Array(std::move(idx)));
+      s.add("Vertices", Node::Array(std::move(d)));
+      s.add("Normals", Node::Array(std::vector<double>(n, 0.0)));  // Assimp reads a shape only with normal deltas
+      connect(shape, ch);
+    }
+    return channels;
+  }
+
+  void curve(std::int64_t curveNode, const char* prop, const std::vector<double>& times, const std::vector<float>& values) {
+    const std::int64_t id = next();
+    Node& c = m_objects->add("AnimationCurve", id, objectName("", "AnimCurve"), std::string(""));
+    c.add("Default", values.empty() ? 0.0 : static_cast<double>(values.front()));
+    c.add("KeyVer", std::int32_t{4008});
+    std::vector<std::int64_t> kt;
+    for (double t : times) kt.push_back(static_cast<std::int64_t>(std::llround(t * kKtimePerSecond)));
+    c.add("KeyTime", Node::Array(std::move(kt)));
+    c.add("KeyValueFloat", Node::Array(values));
+    c.add("KeyAttrFlags", Node::Array(std::vector<std::int32_t>{(1 << 2) | (1 << 8)}));  // linear, auto tangents
+    c.add("KeyAttrDataFloat", Node::Array(std::vector<float>{0, 0, 0, 0}));
+    c.add("KeyAttrRefCount", Node::Array(std::vector<std::int32_t>{static_cast<std::int32_t>(times.size())}));
+    connectProperty(id, curveNode, prop);
+  }
+
+  std::int64_t curveNode(const char* name, std::int64_t layer) {
+    const std::int64_t id = next();
+    m_objects->add("AnimationCurveNode", id, objectName(name, "AnimCurveNode"), std::string(""));
+    connect(id, layer);
+    return id;
+  }
+
+  void vec3Curves(const char* name, const char* target, std::int64_t model, std::int64_t layer, const std::vector<double>& times,
+                  const std::vector<Vec3>& values) {
+    const std::int64_t cn = curveNode(name, layer);
+    Node& p = p70(m_objects->children.back());
+    const char* axes[] = {"d|X", "d|Y", "d|Z"};
+    for (int k = 0; k < 3; ++k) {
+      pNumberA(p, axes[k], values.front()[k]);
+      std::vector<float> v;
+      for (const auto& x : values) v.push_back(static_cast<float>(x[k]));
+      curve(cn, axes[k], times, v);
+    }
+    connectProperty(cn, model, target);
+  }
+
+  void animationNodes(const Animation& anim, const std::vector<std::int64_t>& jointModel, const std::vector<std::vector<std::int64_t>>& channels) {
+    const std::int64_t stack = next();
+    Node& s = m_objects->add("AnimationStack", stack, objectName(anim.name, "AnimStack"), std::string(""));
+    s.alwaysTerminate = true;
+    Node& sp = p70(s);
+    const auto stop = static_cast<std::int64_t>(std::llround(anim.duration() * kKtimePerSecond));
+    pTime(sp, "LocalStop", stop);
+    pTime(sp, "ReferenceStop", stop);
+    const std::int64_t layer = next();
+    m_objects->add("AnimationLayer", layer, objectName("BaseLayer", "AnimLayer"), std::string("")).alwaysTerminate = true;
+    connect(layer, stack);
+    for (const auto& c : anim.jointChannels) {
+      if (c.times.empty()) continue;
+      const std::int64_t model = jointModel[static_cast<size_t>(c.joint)];
+      if (!c.translations.empty()) vec3Curves("T", "Lcl Translation", model, layer, c.times, c.translations);
+      if (!c.rotations.empty()) {
+        std::vector<Vec3> euler;
+        Vec3 prev = Vec3::Zero();
+        for (const auto& q : c.rotations) euler.push_back(prev = eulerXYZ(q, prev));
+        vec3Curves("R", "Lcl Rotation", model, layer, c.times, euler);
+      }
+      if (!c.scales.empty()) vec3Curves("S", "Lcl Scaling", model, layer, c.times, c.scales);
+    }
+    for (const auto& c : anim.morphChannels) {
+      const auto& chans = channels[static_cast<size_t>(c.mesh)];
+      for (size_t t = 0; t < chans.size() && static_cast<Eigen::Index>(t) < c.weights.cols(); ++t) {
+        const std::int64_t cn = curveNode("DeformPercent", layer);
+        pNumberA(p70(m_objects->children.back()), "d|DeformPercent", 100.0 * c.weights(0, static_cast<Eigen::Index>(t)));
+        std::vector<float> v;
+        for (Eigen::Index k = 0; k < c.weights.rows(); ++k) v.push_back(static_cast<float>(100.0 * c.weights(k, static_cast<Eigen::Index>(t))));
+        curve(cn, "d|DeformPercent", c.times, v);
+        connectProperty(cn, chans[t], "DeformPercent");
+      }
+    }
+  }
+
+  const Scene& m_scene;
+  Node* m_objects = nullptr;
+  Node* m_connections = nullptr;
+  std::int64_t m_nextId = 1000000;
+};
+
+}  // namespace
+
+std::string writeFbx(const Scene& scene, ExportResult& result) { return FbxDocument(scene).encode(result); }
+
+}  // namespace mien::detail
