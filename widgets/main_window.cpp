@@ -90,7 +90,7 @@ void MainWindow::createMenus() {
   sample->setStatusTip(tr("Show the built-in procedural sample head"));
   QAction* exp = file->addAction(tr("&Export..."), this, &MainWindow::exportAs);
   exp->setShortcut(QKeySequence(tr("Ctrl+E")));
-  exp->setStatusTip(tr("Write the scene as glTF/GLB, OBJ, PLY, STL or DAE"));
+  exp->setStatusTip(tr("Write the scene as glTF/GLB, FBX, OBJ, PLY, STL or DAE"));
   file->addSeparator();
   QAction* quit = file->addAction(tr("&Quit"), qApp, &QApplication::closeAllWindows);
   quit->setShortcut(QKeySequence::Quit);

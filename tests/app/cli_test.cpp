@@ -101,3 +101,21 @@ TEST(Cli, UnwritableOutputExitsThreeAndLeavesNothing) {
 }
 
 }  // namespace mien
+
+namespace mien {
+
+// A one-million-vertex head through the command line (label `slow`).
+TEST(CliSlow, MillionVertexHeadConvertsAndReports) {
+  test::TempDir dir;
+  const CliRun s = run("sample --out " + q(dir.file("big.obj")) + " --vertices 1000000", dir);
+  ASSERT_EQ(s.code, 0) << s.err;
+  const CliRun info = run("info --json " + q(dir.file("big.obj")), dir);
+  ASSERT_EQ(info.code, 0) << info.err;
+  const auto j = nlohmann::json::parse(info.out);
+  EXPECT_GT(j["meshes"][0]["vertices"].get<int>(), 900000);
+  const CliRun conv = run("convert " + q(dir.file("big.obj")) + " " + q(dir.file("big.glb")), dir);
+  EXPECT_EQ(conv.code, 0) << conv.err;
+  EXPECT_GT(std::filesystem::file_size(dir.file("big.glb")), 30u << 20);
+}
+
+}  // namespace mien

@@ -9,6 +9,7 @@
 #include <QSignalSpy>
 #include <QTest>
 #include <QTimer>
+#include <QTranslator>
 
 #include <gtest/gtest.h>
 
@@ -68,6 +69,17 @@ TEST(MainWindow, ABadFileKeepsTheSceneAndSaysWhy) {
   EXPECT_FALSE(args.at(0).toBool());
   EXPECT_TRUE(args.at(1).toString().contains("broken.obj"));
   EXPECT_EQ(w.viewport()->scene().meshes.size(), 3u);  // the sample is still shown
+}
+
+}  // namespace mien::widgets
+
+namespace mien::widgets {
+
+TEST(Translations, GermanIsBuiltIn) {
+  QTranslator t;
+  ASSERT_TRUE(t.load(QStringLiteral(":/i18n/mien_de.qm")));
+  EXPECT_EQ(t.translate("mien::widgets::MainWindow", "&File"), QStringLiteral("&Datei"));
+  EXPECT_EQ(t.translate("mien::widgets::MainWindow", "Cancel"), QStringLiteral("Abbrechen"));
 }
 
 }  // namespace mien::widgets

@@ -76,3 +76,42 @@ TEST(RoundTrip, CancelledExportLeavesNoFile) {
 }
 
 }  // namespace mien
+
+namespace mien {
+
+// Every reader against every writer: the sample skin written as A, converted to B through Mien's
+// import, read back; every vertex position survives both hops.
+class FormatPair : public ::testing::TestWithParam<std::tuple<std::string, std::string>> {};
+
+TEST_P(FormatPair, ConvertKeepsGeometry) {
+  const auto& [from, to] = GetParam();
+  test::TempDir dir;
+  SampleHeadOptions o;
+  o.vertices = 2000;
+  o.rig = false;
+  Scene s;
+  s.meshes.push_back(makeSampleHead(o).scene.meshes[0]);
+  exportScene(s, dir.file("a." + from));
+  const ImportResult mid = importScene(dir.file("a." + from));
+  exportScene(mid.scene, dir.file("b." + to));
+  const ImportResult out = importScene(dir.file("b." + to));
+  const double tol = 1e-5 * s.bounds().diagonal();  // float formats on both hops
+  MatrixX3d all(out.scene.totalVertices(), 3);
+  Eigen::Index row = 0;
+  for (const auto& m : out.scene.meshes) {
+    all.middleRows(row, m.vertexCount()) = m.positions;
+    row += m.vertexCount();
+  }
+  std::vector<double> d;
+  (void)PointIndex(all).nearest(s.meshes[0].positions, &d);
+  EXPECT_LE(*std::max_element(d.begin(), d.end()), tol) << from << " -> " << to;
+  (void)PointIndex(s.meshes[0].positions).nearest(all, &d);
+  EXPECT_LE(*std::max_element(d.begin(), d.end()), tol) << from << " -> " << to;
+}
+
+INSTANTIATE_TEST_SUITE_P(AllPairs, FormatPair,
+                         ::testing::Combine(::testing::Values("glb", "gltf", "fbx", "obj", "ply", "stl", "dae"),
+                                            ::testing::Values("glb", "gltf", "fbx", "obj", "ply", "stl", "dae")),
+                         [](const auto& info) { return std::get<0>(info.param) + "_to_" + std::get<1>(info.param); });
+
+}  // namespace mien

@@ -1,0 +1,65 @@
+#!/usr/bin/env python3
+"""Fills translations/mien_de.ts with the German texts below (run after `ninja mien_widgets_lupdate`
+adds new source strings). Strings without an entry stay unfinished and show in English."""
+import os
+import sys
+import xml.etree.ElementTree as ET
+
+GERMAN = {
+    "Mien": "Mien",
+    "Cancel": "Abbrechen",
+    "Stop the running job; the project stays as it was": "Laufenden Auftrag anhalten; das Projekt bleibt unverändert",
+    "Cancelled": "Abgebrochen",
+    "&File": "&Datei",
+    "&Open...": "Ö&ffnen...",
+    "Open mesh or scene": "Netz oder Szene öffnen",
+    "Meshes and scenes": "Netze und Szenen",
+    "Import a head mesh or scene (OBJ, glTF, FBX, DAE, PLY, STL, OFF)": "Kopfnetz oder Szene importieren (OBJ, glTF, FBX, DAE, PLY, STL, OFF)",
+    "Open &Sample Head": "&Beispielkopf öffnen",
+    "Show the built-in procedural sample head": "Den eingebauten prozeduralen Beispielkopf zeigen",
+    "&Export...": "&Exportieren...",
+    "Ctrl+E": "Ctrl+E",
+    "Write the scene as glTF/GLB, FBX, OBJ, PLY, STL or DAE": "Die Szene als glTF/GLB, FBX, OBJ, PLY, STL oder DAE schreiben",
+    "&Quit": "&Beenden",
+    "&View": "&Ansicht",
+    "&Frame All": "&Alles einpassen",
+    "&Wireframe on Shaded": "&Drahtgitter über Schattierung",
+    "&Orthographic": "&Orthografisch",
+    "Front View": "Vorderansicht",
+    "Side View": "Seitenansicht",
+    "Top View": "Draufsicht",
+    "&Help": "&Hilfe",
+    "&About Mien": "Ü&ber Mien",
+    "About Mien": "Über Mien",
+    "Mien: facial rigging and expression retargeting.\nNavigation: Alt+left or middle drag orbits, Alt+middle or Shift+middle pans, the wheel or Alt+right zooms, F frames.":
+        "Mien: Gesichts-Rigging und Übertragung von Ausdrücken.\nNavigation: Alt+links oder mittlere Maustaste ziehen dreht, Alt+Mitte oder Umschalt+Mitte verschiebt, das Mausrad oder Alt+rechts zoomt, F passt ein.",
+    "%1 meshes, %2 vertices, %3 faces": "%1 Netze, %2 Punkte, %3 Flächen",
+    "Mien - %1": "Mien - %1",
+    "Showing %1": "Zeige %1",
+    "Another job is running": "Ein anderer Auftrag läuft",
+    "Building sample": "Beispiel wird erzeugt",
+    "sample head": "Beispielkopf",
+    "Importing": "Importiere",
+    "Nothing to export": "Nichts zu exportieren",
+    "Export scene": "Szene exportieren",
+    "Scene files": "Szenendateien",
+    "Exporting": "Exportiere",
+    "Exported %1": "%1 exportiert",
+    "Orbit: Alt+left drag or middle drag. Pan: Alt+middle or Shift+middle drag. Zoom: wheel or Alt+right drag. F frames the scene.":
+        "Drehen: Alt+links oder Mitte ziehen. Verschieben: Alt+Mitte oder Umschalt+Mitte ziehen. Zoomen: Mausrad oder Alt+rechts ziehen. F passt die Szene ein.",
+}
+
+path = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "translations", "mien_de.ts")
+tree = ET.parse(path)
+missing = 0
+for msg in tree.iter("message"):
+    src = msg.find("source").text or ""
+    tr = msg.find("translation")
+    if src in GERMAN:
+        tr.text = GERMAN[src]
+        tr.attrib.pop("type", None)
+    else:
+        missing += 1
+        print("untranslated: %r" % src, file=sys.stderr)
+tree.write(path, encoding="utf-8", xml_declaration=True)
+print("mien_de.ts: %d untranslated" % missing)
