@@ -5,4 +5,5 @@ target_link_libraries(mien-cli PRIVATE mien::io mien::sample mien::spatial CLI11
 if(MIEN_BUILD_GUI)
   add_executable(mien gui/main.cpp)
   target_link_libraries(mien PRIVATE mien_widgets mien_warnings)
+  set_target_properties(mien PROPERTIES AUTOMOC ON)
 endif()

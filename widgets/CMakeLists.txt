@@ -3,6 +3,7 @@ add_library(mien_widgets STATIC
   viewport/mesh_drawable.cpp viewport/mesh_drawable.h
   viewport/viewport.cpp viewport/viewport.h
   main_window.cpp main_window.h)
+set_target_properties(mien_widgets PROPERTIES AUTOMOC ON)
 # qt_add_resources makes an object library for a static target, so no Q_INIT_RESOURCE is needed.
 qt_add_resources(mien_widgets mien_shaders
   PREFIX /

@@ -2,4 +2,5 @@
 add_executable(widgets_test viewport/camera_test.cpp viewport/viewport_test.cpp main_window_test.cpp)
 target_link_libraries(widgets_test PRIVATE mien_widgets mien_test_support GTest::gtest Qt6::Test mien_warnings)
 target_sources(widgets_test PRIVATE qt_main.cpp)
+set_target_properties(widgets_test PROPERTIES AUTOMOC ON)
 gtest_discover_tests(widgets_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "gl" ENVIRONMENT "QT_QPA_PLATFORM=xcb")
