@@ -24,6 +24,7 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(OpenMesh REQUIRED)              # Debian ships no version file
 find_package(assimp 5.2 REQUIRED)
 find_package(Threads REQUIRED)
+find_package(ZLIB REQUIRED)               # FBX arrays are zlib-compressed
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(PkgConfig REQUIRED)
 # FLANN's C++ API is header-only; its compressed-index code needs lz4 and nothing else.

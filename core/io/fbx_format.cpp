@@ -11,137 +11,22 @@
 // Rotations are written as XYZ Euler angles in degrees (FBX's default rotation order), unwrapped
 // along animation curves so no key flips by 360 degrees.
 #include "core/base/errors.h"
+#include "core/io/fbx_nodes.h"
 #include "core/io/formats.h"
 
 #include <cmath>
 #include <algorithm>
 #include <cstring>
-#include <list>
 #include <map>
-#include <variant>
 
 namespace mien::detail {
 
 namespace {
 
-constexpr std::int64_t kKtimePerSecond = 46186158000LL;
+using fbx::Node;
+using fbx::Raw;
+
 constexpr double kPi = 3.14159265358979323846;
-
-// ---------------------------------------------------------------------- the binary node container
-
-struct Raw {
-  std::string bytes;
-};
-
-struct Node {
-  using Array = std::variant<std::vector<double>, std::vector<float>, std::vector<std::int32_t>, std::vector<std::int64_t>>;
-  using Prop = std::variant<bool, std::int16_t, std::int32_t, std::int64_t, float, double, std::string, Raw, Array>;
-  std::string name;
-  std::vector<Prop> props;
-  std::list<Node> children;  // a list: adding a child keeps references to its siblings valid
-  // Nodes the format always closes with a terminator, even without children.
-  bool alwaysTerminate = false;
-
-  Node& add(std::string n) {
-    children.push_back(Node{std::move(n), {}, {}, false});
-    return children.back();
-  }
-  template <typename... T>
-  Node& add(std::string n, T&&... values) {
-    Node& c = add(std::move(n));
-    (c.props.emplace_back(Prop(std::forward<T>(values))), ...);
-    return c;
-  }
-};
-
-class Encoder {
- public:
-  void pod(const void* p, size_t n) { m_out.append(static_cast<const char*>(p), n); }
-  template <typename T>
-  void put(T v) {
-    pod(&v, sizeof v);
-  }
-  size_t tell() const { return m_out.size(); }
-  void patch32(size_t at, std::uint32_t v) { std::memcpy(m_out.data() + at, &v, 4); }
-  std::string& bytes() { return m_out; }
-
-  void prop(const Node::Prop& p) {
-    std::visit(
-        [this](const auto& v) {
-          using T = std::decay_t<decltype(v)>;
-          if constexpr (std::is_same_v<T, bool>) {
-            put<char>('C');
-            put<std::uint8_t>(v ? 1 : 0);
-          } else if constexpr (std::is_same_v<T, std::int16_t>) {
-            put<char>('Y');
-            put(v);
-          } else if constexpr (std::is_same_v<T, std::int32_t>) {
-            put<char>('I');
-            put(v);
-          } else if constexpr (std::is_same_v<T, std::int64_t>) {
-            put<char>('L');
-            put(v);
-          } else if constexpr (std::is_same_v<T, float>) {
-            put<char>('F');
-            put(v);
-          } else if constexpr (std::is_same_v<T, double>) {
-            put<char>('D');
-            put(v);
-          } else if constexpr (std::is_same_v<T, std::string>) {
-            put<char>('S');
-            put(static_cast<std::uint32_t>(v.size()));
-            pod(v.data(), v.size());
-          } else if constexpr (std::is_same_v<T, Raw>) {
-            put<char>('R');
-            put(static_cast<std::uint32_t>(v.bytes.size()));
-            pod(v.bytes.data(), v.bytes.size());
-          } else {
-            array(v);
-          }
-        },
-        p);
-  }
-
-  void array(const Node::Array& a) {
-    std::visit(
-        [this](const auto& v) {
-          using E = typename std::decay_t<decltype(v)>::value_type;
-          const char code = std::is_same_v<E, double> ? 'd' : std::is_same_v<E, float> ? 'f' : std::is_same_v<E, std::int32_t> ? 'i' : 'l';
-          put<char>(code);
-          put(static_cast<std::uint32_t>(v.size()));
-          put<std::uint32_t>(0);  // encoding: raw
-          put(static_cast<std::uint32_t>(v.size() * sizeof(E)));
-          pod(v.data(), v.size() * sizeof(E));
-        },
-        a);
-  }
-
-  // One node record: end offset, property count, property bytes, name, properties, children, and
-  // the 13-byte terminator that closes a nested list (and nodes without properties).
-  void node(const Node& n, bool last) {
-    const size_t start = tell();
-    put<std::uint32_t>(0);
-    put(static_cast<std::uint32_t>(n.props.size()));
-    put<std::uint32_t>(0);
-    put(static_cast<std::uint8_t>(n.name.size()));
-    pod(n.name.data(), n.name.size());
-    const size_t propsStart = tell();
-    for (const auto& p : n.props) prop(p);
-    patch32(start + 8, static_cast<std::uint32_t>(tell() - propsStart));
-    if (!n.children.empty()) {
-      for (auto it = n.children.begin(); it != n.children.end(); ++it) node(*it, std::next(it) == n.children.end());
-      terminator();
-    } else if ((n.props.empty() || n.alwaysTerminate) && !last) {
-      terminator();
-    }
-    if (tell() > 0xffffffffu) throw IoError("FBX", "file exceeds the 4 GiB limit of FBX 7.4");
-    patch32(start, static_cast<std::uint32_t>(tell()));
-  }
-  void terminator() { m_out.append(13, '\0'); }
-
- private:
-  std::string m_out;
-};
 
 // ---------------------------------------------------------------------------------- FBX objects
 
@@ -259,7 +144,7 @@ class FbxDocument {
     for (const auto& anim : m_scene.animations) animationNodes(anim, jointModel, channels);
     definitions(root);
 
-    Encoder e;
+    fbx::Encoder e;
     const char magic[] = "Kaydara FBX Binary  \x00\x1a\x00";
     e.pod(magic, sizeof magic - 1);
     e.put<std::uint32_t>(7400);
@@ -315,7 +200,7 @@ class FbxDocument {
     double end = 0;
     for (const auto& a : m_scene.animations) end = std::max(end, a.duration());
     pTime(p, "TimeSpanStart", 0);
-    pTime(p, "TimeSpanStop", static_cast<std::int64_t>(std::llround(end * kKtimePerSecond)));
+    pTime(p, "TimeSpanStop", static_cast<std::int64_t>(std::llround(end * fbx::kKtimePerSecond)));
     Node& docs = root.add("Documents");
     docs.add("Count", std::int32_t{1});
     Node& doc = docs.add("Document", next(), std::string(""), std::string("Scene"));
@@ -477,7 +362,7 @@ class FbxDocument {
     c.add("Default", values.empty() ? 0.0 : static_cast<double>(values.front()));
     c.add("KeyVer", std::int32_t{4008});
     std::vector<std::int64_t> kt;
-    for (double t : times) kt.push_back(static_cast<std::int64_t>(std::llround(t * kKtimePerSecond)));
+    for (double t : times) kt.push_back(static_cast<std::int64_t>(std::llround(t * fbx::kKtimePerSecond)));
     c.add("KeyTime", Node::Array(std::move(kt)));
     c.add("KeyValueFloat", Node::Array(values));
     c.add("KeyAttrFlags", Node::Array(std::vector<std::int32_t>{(1 << 2) | (1 << 8)}));  // linear, auto tangents
@@ -512,7 +397,7 @@ class FbxDocument {
     Node& s = m_objects->add("AnimationStack", stack, objectName(anim.name, "AnimStack"), std::string(""));
     s.alwaysTerminate = true;
     Node& sp = p70(s);
-    const auto stop = static_cast<std::int64_t>(std::llround(anim.duration() * kKtimePerSecond));
+    const auto stop = static_cast<std::int64_t>(std::llround(anim.duration() * fbx::kKtimePerSecond));
     pTime(sp, "LocalStop", stop);
     pTime(sp, "ReferenceStop", stop);
     const std::int64_t layer = next();

@@ -15,6 +15,9 @@ std::string writeObj(const Scene& scene, const ExportOptions& options, ExportRes
 ImportResult readGltf(const std::string& path, const std::string& bytes, bool binary, const ImportOptions& options);
 std::string writeGltf(const Scene& scene, bool binary, const ExportOptions& options, Progress* progress, ExportResult& result);
 
+/// Binary FBX 7.x read by Mien, ASCII FBX through Assimp (fbx_reader.cpp).
+ImportResult readFbx(const std::string& path, const std::string& bytes, const ImportOptions& options);
+
 /// Binary FBX 7.4 (fbx_format.cpp).
 std::string writeFbx(const Scene& scene, ExportResult& result);
 

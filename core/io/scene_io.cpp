@@ -68,6 +68,8 @@ ImportResult importScene(const std::string& path, const ImportOptions& options, 
     r = detail::readObj(path, bytes, options, sub.get());
   } else if (ext == "gltf" || ext == "glb") {
     r = detail::readGltf(path, bytes, ext == "glb", options);
+  } else if (ext == "fbx") {
+    r = detail::readFbx(path, bytes, options);
   } else {
     r = detail::readWithAssimp(path, bytes, options);
   }

@@ -31,3 +31,8 @@ find_program(BLENDER_EXECUTABLE blender)
 find_program(SYSTEM_PYTHON python3)
 mien_tool_test(dcc_blender_import "${BLENDER_EXECUTABLE}" "blender not found: run scripts/install-deps --test"
   ${SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_blender.py ${BLENDER_EXECUTABLE} ${GLTF_FILES} ${FBX_FILES})
+
+# The reverse direction: FBX written by Blender's exporter, read by Mien.
+mien_tool_test(dcc_blender_fbx_to_mien "${BLENDER_EXECUTABLE}" "blender not found: run scripts/install-deps --test"
+  ${SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_blender_fbx.py ${BLENDER_EXECUTABLE} $<TARGET_FILE:mien-cli>
+  ${DCC_DIR}/sample_template.glb ${DCC_DIR}/sample_target.fbx)

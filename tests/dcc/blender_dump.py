@@ -1,4 +1,4 @@
-# Runs inside Blender (blender -b --python blender_dump.py -- IN OUT.json): imports a glTF/GLB or FBX
+# Runs inside Blender (blender -b --python blender_dump.py -- IN OUT.json [EXPORT.fbx]): imports a glTF/GLB or FBX
 # file into an empty scene and writes what a rigger would check: per mesh object the vertex and polygon
 # counts, shape keys, vertex groups with their weight sums; bones; animation frame ranges.
 import json
@@ -9,7 +9,9 @@ import numpy as np
 np.bool = bool  # Blender 3.4's glTF importer uses np.bool, removed from Debian's numpy 1.24
 import bpy  # noqa: E402
 
-src, dst = sys.argv[sys.argv.index("--") + 1:][:2]
+args = sys.argv[sys.argv.index("--") + 1:]
+src, dst = args[:2]
+export_fbx = args[2] if len(args) > 2 else None  # optional: write what was imported as FBX with Blender's exporter
 bpy.ops.wm.read_factory_settings(use_empty=True)
 if src.lower().endswith(".fbx"):
     bpy.ops.import_scene.fbx(filepath=src)
@@ -30,6 +32,7 @@ for obj in bpy.context.scene.objects:
             sums[groups[g.group]] += g.weight
     keys = [k.name for k in me.shape_keys.key_blocks[1:]] if me.shape_keys else []
     out["meshes"][me.name] = {
+        "object": obj.name,
         "vertices": len(me.vertices),
         "polygons": len(me.polygons),
         "shapeKeys": keys,
@@ -37,5 +40,7 @@ for obj in bpy.context.scene.objects:
     }
 for a in bpy.data.actions:
     out["actions"].append({"name": a.name, "frameRange": list(a.frame_range)})
+if export_fbx:
+    bpy.ops.export_scene.fbx(filepath=export_fbx, add_leaf_bones=False, bake_anim=True)
 with open(dst, "w") as f:
     json.dump(out, f, indent=1)

@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include <cstring>
+#include <map>
 #include <set>
 
 namespace mien {
@@ -67,36 +68,64 @@ TEST(FbxFormat, BinaryContainerIsWellFormed) {
   EXPECT_EQ(readFile(dir.file("h2.fbx")), bytes);
 }
 
-TEST(FbxFormat, ReadsBackWithMeshesMorphsSkeletonAndAnimation) {
+TEST(FbxFormat, RoundTripKeepsVerticesPolygonsMorphsSkinAndAnimation) {
   test::TempDir dir;
   const SampleHead head = makeSampleHead();
   exportScene(head.scene, dir.file("h.fbx"));
   const ImportResult r = importScene(dir.file("h.fbx"));
-  ASSERT_EQ(r.scene.meshes.size(), 3u);
-  const MeshPart& a = head.scene.meshes[0];
-  const MeshPart* b = nullptr;
-  for (const auto& m : r.scene.meshes)
-    if (m.name == "head") b = &m;
-  ASSERT_NE(b, nullptr);
-  EXPECT_EQ(b->faces.size(), a.faces.size());  // quads stay quads
-  std::vector<std::string> names;
-  for (const auto& t : b->morphTargets) names.push_back(t.name);
-  std::vector<std::string> want;
-  for (const auto& t : a.morphTargets) want.push_back(t.name);
-  EXPECT_EQ(names, want);
-  // The reader splits vertices at UV seams; every position it has must be one of ours and back.
+  EXPECT_TRUE(r.warnings.empty()) << r.warnings.front();
+  ASSERT_EQ(r.scene.meshes.size(), head.scene.meshes.size());
   const double tol = 1e-6 * head.scene.bounds().diagonal();
-  std::vector<double> d;
-  (void)PointIndex(a.positions).nearest(b->positions, &d);
-  EXPECT_LE(*std::max_element(d.begin(), d.end()), tol);
-  (void)PointIndex(b->positions).nearest(a.positions, &d);
-  EXPECT_LE(*std::max_element(d.begin(), d.end()), tol);
-  std::set<std::string> bones;
-  for (const auto& j : r.scene.skeleton.joints) bones.insert(j.name);
-  for (const auto& j : head.scene.skeleton.joints) EXPECT_TRUE(bones.count(j.name)) << j.name;
-  ASSERT_FALSE(r.scene.animations.empty());
-  EXPECT_NEAR(r.scene.animations[0].duration(), 2.0, 1e-3);
-  EXPECT_FALSE(b->skin.empty());
+  for (size_t i = 0; i < head.scene.meshes.size(); ++i) {
+    const MeshPart& a = head.scene.meshes[i];
+    const MeshPart& b = r.scene.meshes[i];
+    EXPECT_EQ(b.name, a.name);
+    ASSERT_EQ(b.vertexCount(), a.vertexCount()) << a.name;  // control point i = vertex i
+    EXPECT_LE((a.positions - b.positions).cwiseAbs().maxCoeff(), tol);
+    EXPECT_EQ(b.faces, a.faces);  // quads stay quads, in order
+    if (a.cornerUVs.rows() > 0) {
+      EXPECT_LE((a.cornerUVs - b.cornerUVs).cwiseAbs().maxCoeff(), 1e-12);
+    }
+    ASSERT_EQ(b.morphTargets.size(), a.morphTargets.size());
+    for (size_t t = 0; t < a.morphTargets.size(); ++t) {
+      EXPECT_EQ(b.morphTargets[t].name, a.morphTargets[t].name);
+      EXPECT_LE((a.morphTargets[t].deltas - b.morphTargets[t].deltas).cwiseAbs().maxCoeff(), tol);
+    }
+    ASSERT_FALSE(b.skin.empty());
+    for (int v = 0; v < a.vertexCount(); v += 7) {
+      std::map<int, double> wa, wb;
+      double sa = 0;
+      for (int k = a.skin.offsets[static_cast<size_t>(v)]; k < a.skin.offsets[static_cast<size_t>(v) + 1]; ++k) sa += a.skin.weights[static_cast<size_t>(k)];
+      for (int k = a.skin.offsets[static_cast<size_t>(v)]; k < a.skin.offsets[static_cast<size_t>(v) + 1]; ++k)
+        wa[a.skin.joints[static_cast<size_t>(k)]] += a.skin.weights[static_cast<size_t>(k)] / sa;
+      for (int k = b.skin.offsets[static_cast<size_t>(v)]; k < b.skin.offsets[static_cast<size_t>(v) + 1]; ++k)
+        wb[b.skin.joints[static_cast<size_t>(k)]] += b.skin.weights[static_cast<size_t>(k)];
+      ASSERT_EQ(wa.size(), wb.size()) << v;
+      for (const auto& [j, w] : wa) EXPECT_NEAR(wb[j], w, 1e-6);
+    }
+  }
+  ASSERT_EQ(r.scene.skeleton.joints.size(), head.scene.skeleton.joints.size());
+  const auto ga = head.scene.skeleton.globalBind(), gb = r.scene.skeleton.globalBind();
+  for (size_t j = 0; j < ga.size(); ++j) {
+    EXPECT_EQ(r.scene.skeleton.joints[j].name, head.scene.skeleton.joints[j].name);
+    EXPECT_TRUE(gb[j].matrix().isApprox(ga[j].matrix(), 1e-9)) << j;
+  }
+  ASSERT_EQ(r.scene.animations.size(), 1u);
+  const Animation& a = head.scene.animations[0];
+  const Animation& b = r.scene.animations[0];
+  EXPECT_EQ(b.name, a.name);
+  EXPECT_NEAR(b.duration(), a.duration(), 1e-9);
+  ASSERT_EQ(b.jointChannels.size(), a.jointChannels.size());
+  for (size_t c = 0; c < a.jointChannels.size(); ++c) {
+    const auto& ca = a.jointChannels[c];
+    const auto& cb = b.jointChannels[c];
+    EXPECT_EQ(cb.joint, ca.joint);
+    ASSERT_EQ(cb.times.size(), ca.times.size());
+    for (size_t k = 0; k < ca.times.size(); ++k)
+      EXPECT_LT(cb.rotations[k].angularDistance(ca.rotations[k]), 1e-5) << c << " key " << k;  // float keys
+  }
+  ASSERT_EQ(b.morphChannels.size(), 1u);
+  EXPECT_LE((b.morphChannels[0].weights - a.morphChannels[0].weights).cwiseAbs().maxCoeff(), 1e-6);
 }
 
 TEST(FbxFormat, RiggedColumnBindPoseSurvives) {

@@ -34,7 +34,7 @@ TEST_P(RoundTrip, SampleHeadComesBack) {
   const MeshPart& b = r.scene.meshes[0];
   const double tol = 1e-6 * s.bounds().diagonal();
   EXPECT_EQ(b.faces.triangulate().rows(), a.faces.triangulate().rows());
-  const bool keepsIdentity = GetParam() == "obj" || GetParam() == "glb" || GetParam() == "gltf" || GetParam() == "ply";
+  const bool keepsIdentity = GetParam() == "obj" || GetParam() == "glb" || GetParam() == "gltf" || GetParam() == "ply" || GetParam() == "fbx";
   if (keepsIdentity) {
     ASSERT_EQ(b.vertexCount(), a.vertexCount());
     EXPECT_LE((a.positions - b.positions).cwiseAbs().maxCoeff(), tol);
