@@ -1,5 +1,6 @@
 #include "widgets/main_window.h"
 
+#include "core/base/build_config.h"
 #include "core/base/errors.h"
 #include "core/io/scene_io.h"
 #include "core/sample/sample_head.h"
@@ -116,7 +117,8 @@ void MainWindow::createMenus() {
     QMessageBox::about(this, tr("About Mien"),
                        tr("Mien: facial rigging and expression retargeting.\n"
                           "Navigation: Alt+left or middle drag orbits, Alt+middle or Shift+middle pans, "
-                          "the wheel or Alt+right zooms, F frames."));
+                          "the wheel or Alt+right zooms, F frames.") +
+                           QStringLiteral("\n\nMien " MIEN_VERSION_STRING "\n" MIEN_LIBRARIES_STRING ", Qt ") + QString::fromLatin1(qVersion()));
   });
 }
 

@@ -12,7 +12,7 @@ int main(int argc, char** argv) {
   using namespace mien::cli;
   CLI::App app{"Mien " MIEN_VERSION_STRING " - facial rigging and expression retargeting, headless"};
   app.require_subcommand(1);
-  app.set_version_flag("--version", std::string(MIEN_VERSION_STRING));
+  app.set_version_flag("--version", std::string("Mien " MIEN_VERSION_STRING " (" MIEN_LIBRARIES_STRING ")"));
 
   std::string file, in, out;
   bool json = false;

@@ -70,6 +70,9 @@ TEST(Cli, UsageErrorsExitTwo) {
   EXPECT_EQ(run("sample --out x.glb --variant banana", dir).code, 2);
   EXPECT_EQ(run("sample --out x.glb --vertices 5", dir).code, 2);
   EXPECT_EQ(run("--help", dir).code, 0);
+  const CliRun version = run("--version", dir);
+  EXPECT_EQ(version.code, 0);
+  EXPECT_NE(version.out.find("OpenMesh"), std::string::npos) << version.out;
 }
 
 TEST(Cli, BadInputExitsThreeWithOneLineNamingTheFile) {
