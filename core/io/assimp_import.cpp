@@ -42,13 +42,6 @@ void collect(const aiNode* n, int parent, const Affine3& parentGlobal, std::vect
   for (unsigned i = 0; i < n->mNumChildren; ++i) collect(n->mChildren[i], me, g, out);
 }
 
-void decompose(const Affine3& a, Joint& j) {
-  j.translation = a.translation();
-  Mat3 rot, scl;
-  a.computeRotationScaling(&rot, &scl);
-  j.rotation = Quat(rot).normalized();
-  j.scale = scl.diagonal();
-}
 
 // Assimp trusts a PLY header's element counts and loops over them even when the file is far shorter,
 // which turns a corrupt header into minutes of work. Check the counts against the bytes present.
@@ -134,7 +127,7 @@ ImportResult readWithAssimp(const std::string& path, const std::string& bytes, c
     int p = nodes[i].parent;
     while (p >= 0 && jointOf[static_cast<size_t>(p)] < 0) p = nodes[static_cast<size_t>(p)].parent;
     j.parent = p >= 0 ? jointOf[static_cast<size_t>(p)] : -1;
-    decompose(p >= 0 ? Affine3(nodes[static_cast<size_t>(p)].global.inverse() * nodes[i].global) : nodes[i].global, j);
+    j.setLocal(p >= 0 ? Affine3(nodes[static_cast<size_t>(p)].global.inverse() * nodes[i].global) : nodes[i].global);
     jointOf[i] = static_cast<int>(result.scene.skeleton.joints.size());
     result.scene.skeleton.joints.push_back(j);
   }

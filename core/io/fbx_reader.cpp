@@ -76,13 +76,6 @@ Affine3 fromColumnMajor(const std::vector<double>& m) {
   return a;
 }
 
-void decompose(const Affine3& a, Vec3& t, Quat& r, Vec3& s) {
-  t = a.translation();
-  Mat3 rot, scl;
-  a.computeRotationScaling(&rot, &scl);
-  r = Quat(rot).normalized();
-  s = scl.diagonal();
-}
 
 struct Object {
   const Node* node = nullptr;
@@ -241,7 +234,7 @@ class FbxScene {
       j.parent = p != 0 && m_jointIndex.count(p) ? m_jointIndex.at(p) : -1;
       const Affine3 g = bind.count(m) ? bind.at(m) : worldTransform(m);
       const Affine3 local = j.parent >= 0 ? Affine3(global[static_cast<size_t>(j.parent)].inverse() * g) : g;
-      decompose(local, j.translation, j.rotation, j.scale);
+      j.setLocal(local);
       m_jointIndex[m] = static_cast<int>(result.scene.skeleton.joints.size());
       global.push_back(g);
       result.scene.skeleton.joints.push_back(j);
@@ -483,7 +476,7 @@ class FbxScene {
         const Vec3 T = sample("Lcl Translation", Vec3::Zero(), t), R = sample("Lcl Rotation", Vec3::Zero(), t), S = sample("Lcl Scaling", Vec3::Ones(), t);
         Vec3 tt, ss;
         Quat rr;
-        decompose(above * localTransform(model, &T, &R, &S), tt, rr, ss);
+        decomposeTransform(above * localTransform(model, &T, &R, &S), tt, rr, ss);
         jc.times.push_back(t);
         jc.translations.push_back(tt);
         jc.rotations.push_back(rr);

@@ -444,13 +444,6 @@ Affine3 nodeLocal(const tinygltf::Node& n) {
   return a;
 }
 
-void decompose(const Affine3& a, Joint& j) {
-  j.translation = a.translation();
-  Mat3 rot, scl;
-  a.computeRotationScaling(&rot, &scl);
-  j.rotation = Quat(rot).normalized();
-  j.scale = scl.diagonal();
-}
 
 }  // namespace
 
@@ -512,7 +505,7 @@ ImportResult readGltf(const std::string& path, const std::string& bytes, bool bi
     while (p >= 0 && jointOf[static_cast<size_t>(p)] < 0) p = parent[static_cast<size_t>(p)];
     j.parent = p >= 0 ? jointOf[static_cast<size_t>(p)] : -1;
     const Affine3 local = p >= 0 ? Affine3(global[static_cast<size_t>(p)].inverse() * global[static_cast<size_t>(n)]) : global[static_cast<size_t>(n)];
-    decompose(local, j);
+    j.setLocal(local);
     jointOf[static_cast<size_t>(n)] = static_cast<int>(result.scene.skeleton.joints.size());
     result.scene.skeleton.joints.push_back(j);
   }

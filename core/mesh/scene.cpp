@@ -15,6 +15,16 @@ Affine3 Joint::local() const {
   return a;
 }
 
+void decomposeTransform(const Affine3& a, Vec3& translation, Quat& rotation, Vec3& scale) {
+  translation = a.translation();
+  Mat3 rot, scl;
+  a.computeRotationScaling(&rot, &scl);
+  rotation = Quat(rot).normalized();
+  scale = scl.diagonal();
+}
+
+void Joint::setLocal(const Affine3& transform) { decomposeTransform(transform, translation, rotation, scale); }
+
 int Skeleton::find(const std::string& name) const {
   for (size_t i = 0; i < joints.size(); ++i)
     if (joints[i].name == name) return static_cast<int>(i);

@@ -50,7 +50,12 @@ struct Joint {
   Quat rotation = Quat::Identity();///< local bind rotation
   Vec3 scale = Vec3::Ones();       ///< local bind scale
   [[nodiscard]] Affine3 local() const;
+  /// Sets translation, rotation and scale from a transform (shear is dropped).
+  void setLocal(const Affine3& transform);
 };
+
+/// Splits a transform into translation, rotation and (axis-aligned) scale.
+void decomposeTransform(const Affine3& a, Vec3& translation, Quat& rotation, Vec3& scale);
 
 /// Joints in parent-before-child order.
 struct Skeleton {
