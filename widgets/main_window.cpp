@@ -118,7 +118,8 @@ void MainWindow::createMenus() {
                        tr("Mien: facial rigging and expression retargeting.\n"
                           "Navigation: Alt+left or middle drag orbits, Alt+middle or Shift+middle pans, "
                           "the wheel or Alt+right zooms, F frames.") +
-                           QStringLiteral("\n\nMien " MIEN_VERSION_STRING "\n" MIEN_LIBRARIES_STRING ", Qt ") + QString::fromLatin1(qVersion()));
+                           QStringLiteral("\n\nMien " MIEN_VERSION_STRING "\n" MIEN_LIBRARIES_STRING ", Qt ") +
+                           QString::fromLatin1(qVersion()));
   });
 }
 
@@ -139,7 +140,8 @@ void MainWindow::startJob(const QString& label, std::function<JobResult(Progress
   m_jobReplacesScene = replacesScene;
   QProgressBar* bar = m_progressBar;
   m_progress = std::make_unique<Progress>([bar](double f, const std::string&) {
-    QMetaObject::invokeMethod(bar, [bar, f] { bar->setValue(static_cast<int>(f * 1000)); }, Qt::QueuedConnection);
+    QMetaObject::invokeMethod(
+        bar, [bar, f] { bar->setValue(static_cast<int>(f * 1000)); }, Qt::QueuedConnection);
   });
   m_progressBar->setValue(0);
   m_progressBar->setFormat(label + QStringLiteral(" %p%"));
@@ -158,18 +160,24 @@ void MainWindow::startJob(const QString& label, std::function<JobResult(Progress
 }
 
 void MainWindow::openSample() {
-  startJob(tr("Building sample"), [](Progress*) {
-    return JobResult{true, MainWindow::tr("sample head"), makeSampleHead().scene};
-  }, true);
+  startJob(
+      tr("Building sample"),
+      [](Progress*) {
+        return JobResult{true, MainWindow::tr("sample head"), makeSampleHead().scene};
+      },
+      true);
 }
 
 void MainWindow::openFile(const QString& path) {
   const std::string p = path.toStdString();
   const QString name = QFileInfo(path).fileName();
-  startJob(tr("Importing"), [p, name](Progress* progress) {
-    ImportResult r = importScene(p, {}, progress);
-    return JobResult{true, name, std::move(r.scene)};
-  }, true);
+  startJob(
+      tr("Importing"),
+      [p, name](Progress* progress) {
+        ImportResult r = importScene(p, {}, progress);
+        return JobResult{true, name, std::move(r.scene)};
+      },
+      true);
 }
 
 void MainWindow::exportAs() {
@@ -182,10 +190,13 @@ void MainWindow::exportAs() {
   if (path.isEmpty()) return;
   const Scene scene = m_viewport->scene();
   const std::string p = path.toStdString();
-  startJob(tr("Exporting"), [scene, p, path](Progress* progress) {
-    exportScene(scene, p, {}, progress);
-    return JobResult{true, MainWindow::tr("Exported %1").arg(path), {}};
-  }, false);
+  startJob(
+      tr("Exporting"),
+      [scene, p, path](Progress* progress) {
+        exportScene(scene, p, {}, progress);
+        return JobResult{true, MainWindow::tr("Exported %1").arg(path), {}};
+      },
+      false);
 }
 
 void MainWindow::dragEnterEvent(QDragEnterEvent* e) {

@@ -133,7 +133,7 @@ int demo(const std::string& outDir, int vertices) {
     ConsoleProgress progress;
     std::vector<std::string> written;
     const std::pair<const char*, SampleTessellation> variants[] = {{"template", SampleTessellation::Template},
-                                                                  {"target", SampleTessellation::Target}};
+                                                                   {"target", SampleTessellation::Target}};
     for (size_t i = 0; i < 2; ++i) {
       SubProgress sub(&progress, i * 0.5, (i + 1) * 0.5);
       const auto& [name, tess] = variants[i];

@@ -19,7 +19,8 @@ int main(int argc, char** argv) {
   QApplication::setApplicationVersion(QStringLiteral(MIEN_VERSION_STRING));
 
   QTranslator qtTranslator, mienTranslator;
-  if (qtTranslator.load(QLocale(), QStringLiteral("qtbase"), QStringLiteral("_"), QLibraryInfo::path(QLibraryInfo::TranslationsPath)))
+  if (qtTranslator.load(QLocale(), QStringLiteral("qtbase"), QStringLiteral("_"),
+                        QLibraryInfo::path(QLibraryInfo::TranslationsPath)))
     QApplication::installTranslator(&qtTranslator);
   if (mienTranslator.load(QLocale(), QStringLiteral("mien"), QStringLiteral("_"), QStringLiteral(":/i18n")))
     QApplication::installTranslator(&mienTranslator);
@@ -44,8 +45,10 @@ int main(int argc, char** argv) {
   window.show();
   if (parser.isSet(wire)) window.viewport()->setWireframe(true);
   const QStringList files = parser.positionalArguments();
-  if (!files.isEmpty()) window.openFile(files.first());
-  else window.openSample();  // the sample is the default scene, with or without --sample
+  if (!files.isEmpty())
+    window.openFile(files.first());
+  else
+    window.openSample();  // the sample is the default scene, with or without --sample
 
   if (parser.isSet(shot) || parser.isSet(frames)) {
     const QString shotPath = parser.value(shot);

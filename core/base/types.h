@@ -41,8 +41,8 @@ struct Box3 {
 
 /// A point on a triangulated surface: triangle index and barycentric coordinates (sum 1).
 struct SurfacePoint {
-  int face = -1;                  ///< triangle index into the triangulation, -1 when invalid
-  Vec3 bary = Vec3::Zero();       ///< weights of the triangle's corners 0, 1, 2
+  int face = -1;             ///< triangle index into the triangulation, -1 when invalid
+  Vec3 bary = Vec3::Zero();  ///< weights of the triangle's corners 0, 1, 2
   [[nodiscard]] bool valid() const { return face >= 0; }
 };
 

@@ -5,10 +5,10 @@
 #include "core/io/formats.h"
 #include "core/mesh/cleanup.h"
 
-#include <assimp/Exporter.hpp>
-#include <assimp/Importer.hpp>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
+#include <assimp/Exporter.hpp>
+#include <assimp/Importer.hpp>
 
 #include <cmath>
 #include <map>
@@ -42,20 +42,20 @@ void collect(const aiNode* n, int parent, const Affine3& parentGlobal, std::vect
   for (unsigned i = 0; i < n->mNumChildren; ++i) collect(n->mChildren[i], me, g, out);
 }
 
-
 // Assimp trusts a PLY header's element counts and loops over them even when the file is far shorter,
 // which turns a corrupt header into minutes of work. Check the counts against the bytes present.
 void checkPlyHeader(const std::string& path, const std::string& bytes) {
   const auto end = bytes.find("end_header");
-  if (bytes.rfind("ply", 0) != 0 || end == std::string::npos) throw IoError(path, "not a PLY file (no 'ply' magic or no end_header)");
+  if (bytes.rfind("ply", 0) != 0 || end == std::string::npos)
+    throw IoError(path, "not a PLY file (no 'ply' magic or no end_header)");
   std::istringstream header(bytes.substr(0, end));
   std::string line;
   bool ascii = false;
   double minBytes = 0, current = 0;
   long long count = 0;
   auto close = [&] { minBytes += static_cast<double>(count) * current; };
-  const std::map<std::string, int> sizes{{"char", 1}, {"uchar", 1}, {"int8", 1}, {"uint8", 1}, {"short", 2}, {"ushort", 2},
-                                         {"int16", 2}, {"uint16", 2}, {"int", 4}, {"uint", 4}, {"int32", 4}, {"uint32", 4},
+  const std::map<std::string, int> sizes{{"char", 1},  {"uchar", 1},   {"int8", 1},   {"uint8", 1},  {"short", 2}, {"ushort", 2},
+                                         {"int16", 2}, {"uint16", 2},  {"int", 4},    {"uint", 4},   {"int32", 4}, {"uint32", 4},
                                          {"float", 4}, {"float32", 4}, {"double", 8}, {"float64", 8}};
   while (std::getline(header, line)) {
     std::istringstream l(line);
@@ -160,7 +160,8 @@ ImportResult readWithAssimp(const std::string& path, const std::string& bytes, c
         std::vector<int> c(face.mIndices, face.mIndices + face.mNumIndices);
         part.faces.add(c);
       }
-      if (dropped) result.warnings.push_back("mesh '" + part.name + "': " + std::to_string(dropped) + " points or lines were skipped");
+      if (dropped)
+        result.warnings.push_back("mesh '" + part.name + "': " + std::to_string(dropped) + " points or lines were skipped");
       const auto nc = static_cast<Eigen::Index>(part.faces.corners());
       if (am->HasTextureCoords(0)) {
         part.cornerUVs.resize(nc, 2);
@@ -257,7 +258,8 @@ ImportResult readWithAssimp(const std::string& path, const std::string& bytes, c
       }
       for (auto* t : {&tt, &tr, &ts})
         for (size_t i = 1; i < t->size(); ++i)
-          if (!((*t)[i] > (*t)[i - 1])) throw IoError(path, "animation '" + anim.name + "' has key times that are not increasing");
+          if (!((*t)[i] > (*t)[i - 1]))
+            throw IoError(path, "animation '" + anim.name + "' has key times that are not increasing");
       all.insert(tt.begin(), tt.end());
       all.insert(tr.begin(), tr.end());
       all.insert(ts.begin(), ts.end());
@@ -265,7 +267,8 @@ ImportResult readWithAssimp(const std::string& path, const std::string& bytes, c
       jc.times.assign(all.begin(), all.end());
       auto lerp = [](const Vec3& x, const Vec3& y, double f) -> Vec3 { return x + f * (y - x); };
       if (!vt.empty()) jc.translations = resample(tt, vt, jc.times, lerp);
-      if (!vr.empty()) jc.rotations = resample(tr, vr, jc.times, [](const Quat& x, const Quat& y, double f) { return x.slerp(f, y); });
+      if (!vr.empty())
+        jc.rotations = resample(tr, vr, jc.times, [](const Quat& x, const Quat& y, double f) { return x.slerp(f, y); });
       if (!vs.empty()) jc.scales = resample(ts, vs, jc.times, lerp);
       anim.jointChannels.push_back(std::move(jc));
     }
@@ -318,7 +321,8 @@ std::string writeWithAssimp(const Scene& scene, const std::string& format, Expor
     am->mNormals = new aiVector3D[am->mNumVertices];
     const MatrixX3d N = smoothNormals(m.positions, m.faces);
     for (unsigned v = 0; v < am->mNumVertices; ++v) {
-      am->mVertices[v] = aiVector3D(static_cast<ai_real>(m.positions(v, 0)), static_cast<ai_real>(m.positions(v, 1)), static_cast<ai_real>(m.positions(v, 2)));
+      am->mVertices[v] = aiVector3D(static_cast<ai_real>(m.positions(v, 0)), static_cast<ai_real>(m.positions(v, 1)),
+                                    static_cast<ai_real>(m.positions(v, 2)));
       am->mNormals[v] = aiVector3D(static_cast<ai_real>(N(v, 0)), static_cast<ai_real>(N(v, 1)), static_cast<ai_real>(N(v, 2)));
     }
     // STL holds triangles only; the other formats keep polygons.
@@ -336,8 +340,11 @@ std::string writeWithAssimp(const Scene& scene, const std::string& format, Expor
       types |= face.mNumIndices == 3 ? aiPrimitiveType_TRIANGLE : aiPrimitiveType_POLYGON;
     }
     am->mPrimitiveTypes = types;
-    if (!m.morphTargets.empty()) result.warnings.push_back("." + format + " export does not carry morph targets: those of '" + m.name + "' were not written");
-    if (!m.skin.empty()) result.warnings.push_back("." + format + " export does not carry skin weights: those of '" + m.name + "' were not written");
+    if (!m.morphTargets.empty())
+      result.warnings.push_back("." + format + " export does not carry morph targets: those of '" + m.name +
+                                "' were not written");
+    if (!m.skin.empty())
+      result.warnings.push_back("." + format + " export does not carry skin weights: those of '" + m.name + "' were not written");
   }
   if (!scene.animations.empty()) result.warnings.push_back("." + format + " export does not carry animations");
   const char* id = format == "ply" ? "plyb" : format == "stl" ? "stlb" : "collada";

@@ -53,7 +53,8 @@ void writeFileAtomic(const std::string& path, std::string_view bytes) {
   // Keep the permissions an existing file had; new files get the usual 0644 less the umask.
   struct stat st {};
   mode_t mode = 0644;
-  if (::stat(path.c_str(), &st) == 0) mode = st.st_mode & 07777;
+  if (::stat(path.c_str(), &st) == 0)
+    mode = st.st_mode & 07777;
   else {
     const mode_t mask = ::umask(0);
     ::umask(mask);

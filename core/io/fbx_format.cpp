@@ -14,8 +14,8 @@
 #include "core/io/fbx_nodes.h"
 #include "core/io/formats.h"
 
-#include <cmath>
 #include <algorithm>
+#include <cmath>
 #include <cstring>
 #include <map>
 
@@ -33,14 +33,24 @@ constexpr double kPi = 3.14159265358979323846;
 std::string objectName(const std::string& name, const char* cls) { return name + std::string("\x00\x01", 2) + cls; }
 
 Node& p70(Node& parent) { return parent.add("Properties70"); }
-void pInt(Node& p, const char* name, std::int32_t v) { p.add("P", std::string(name), std::string("int"), std::string("Integer"), std::string(""), v); }
-void pDouble(Node& p, const char* name, double v) { p.add("P", std::string(name), std::string("double"), std::string("Number"), std::string(""), v); }
-void pEnum(Node& p, const char* name, std::int32_t v) { p.add("P", std::string(name), std::string("enum"), std::string(""), std::string(""), v); }
-void pTime(Node& p, const char* name, std::int64_t v) { p.add("P", std::string(name), std::string("KTime"), std::string("Time"), std::string(""), v); }
+void pInt(Node& p, const char* name, std::int32_t v) {
+  p.add("P", std::string(name), std::string("int"), std::string("Integer"), std::string(""), v);
+}
+void pDouble(Node& p, const char* name, double v) {
+  p.add("P", std::string(name), std::string("double"), std::string("Number"), std::string(""), v);
+}
+void pEnum(Node& p, const char* name, std::int32_t v) {
+  p.add("P", std::string(name), std::string("enum"), std::string(""), std::string(""), v);
+}
+void pTime(Node& p, const char* name, std::int64_t v) {
+  p.add("P", std::string(name), std::string("KTime"), std::string("Time"), std::string(""), v);
+}
 void pVec(Node& p, const char* name, const Vec3& v) {
   p.add("P", std::string(name), std::string(name), std::string(""), std::string("A"), v.x(), v.y(), v.z());
 }
-void pNumberA(Node& p, const char* name, double v) { p.add("P", std::string(name), std::string("Number"), std::string(""), std::string("A"), v); }
+void pNumberA(Node& p, const char* name, double v) {
+  p.add("P", std::string(name), std::string("Number"), std::string(""), std::string("A"), v);
+}
 
 std::vector<double> matrixColumnMajor(const Affine3& a) {
   std::vector<double> m(16);
@@ -91,7 +101,8 @@ class FbxDocument {
       m.add("Shading", true);
       m.add("Culling", std::string("CullingOff"));
       const std::int64_t attr = next();
-      objects.add("NodeAttribute", attr, objectName(joints[j].name, "NodeAttribute"), std::string("LimbNode")).add("TypeFlags", std::string("Skeleton"));
+      objects.add("NodeAttribute", attr, objectName(joints[j].name, "NodeAttribute"), std::string("LimbNode"))
+          .add("TypeFlags", std::string("Skeleton"));
       connect(attr, id);
       connect(id, joints[j].parent >= 0 ? jointModel[static_cast<size_t>(joints[j].parent)] : 0);
     }
@@ -150,14 +161,16 @@ class FbxDocument {
     e.put<std::uint32_t>(7400);
     for (const Node& n : root.children) e.node(n, false);
     e.terminator();
-    const unsigned char footId[16] = {0xfa, 0xbc, 0xab, 0x09, 0xd0, 0xc8, 0xd4, 0x66, 0xb1, 0x76, 0xfb, 0x83, 0x1c, 0xf7, 0x26, 0x7e};
+    const unsigned char footId[16] = {0xfa, 0xbc, 0xab, 0x09, 0xd0, 0xc8, 0xd4, 0x66,
+                                      0xb1, 0x76, 0xfb, 0x83, 0x1c, 0xf7, 0x26, 0x7e};
     e.pod(footId, 16);
     e.put<std::uint32_t>(0);
     const size_t pad = ((e.tell() + 15) & ~size_t{15}) - e.tell();
     e.bytes().append(pad == 0 ? 16 : pad, '\0');
     e.put<std::uint32_t>(7400);
     e.bytes().append(120, '\0');
-    const unsigned char footMagic[16] = {0xf8, 0x5a, 0x8c, 0x6a, 0xde, 0xf5, 0xd9, 0x7e, 0xec, 0xe9, 0x0c, 0xe3, 0x75, 0x8f, 0x29, 0x0b};
+    const unsigned char footMagic[16] = {0xf8, 0x5a, 0x8c, 0x6a, 0xde, 0xf5, 0xd9, 0x7e,
+                                         0xec, 0xe9, 0x0c, 0xe3, 0x75, 0x8f, 0x29, 0x0b};
     e.pod(footMagic, 16);
     return std::move(e.bytes());
   }
@@ -176,7 +189,8 @@ class FbxDocument {
     h.add("EncryptionType", std::int32_t{0});
     Node& ts = h.add("CreationTimeStamp");
     ts.add("Version", std::int32_t{1000});
-    for (const char* f : {"Year", "Month", "Day", "Hour", "Minute", "Second", "Millisecond"}) ts.add(f, std::int32_t{f[0] == 'Y' ? 1970 : (f[0] == 'M' && f[1] == 'o') || f[0] == 'D' ? 1 : 0});
+    for (const char* f : {"Year", "Month", "Day", "Hour", "Minute", "Second", "Millisecond"})
+      ts.add(f, std::int32_t{f[0] == 'Y' ? 1970 : (f[0] == 'M' && f[1] == 'o') || f[0] == 'D' ? 1 : 0});
     h.add("Creator", std::string("Mien"));
     // A fixed file id and creation time keep the output byte-for-byte reproducible.
     root.add("FileId", Raw{std::string("\x28\xb3\x2a\xeb\xb6\x24\xcc\xc2\xbf\xc8\xb0\x2a\xa9\x2b\xfc\xf1", 16)});
@@ -243,8 +257,9 @@ class FbxDocument {
     std::vector<double> n;
     n.reserve(static_cast<size_t>(mesh.faces.corners()) * 3);
     for (int k = 0; k < mesh.faces.corners(); ++k) {
-      const Eigen::RowVector3d nk = mesh.cornerNormals.rows() > 0 ? Eigen::RowVector3d(mesh.cornerNormals.row(k))
-                                                                  : Eigen::RowVector3d(smooth.row(mesh.faces.indices[static_cast<size_t>(k)]));
+      const Eigen::RowVector3d nk = mesh.cornerNormals.rows() > 0
+                                        ? Eigen::RowVector3d(mesh.cornerNormals.row(k))
+                                        : Eigen::RowVector3d(smooth.row(mesh.faces.indices[static_cast<size_t>(k)]));
       n.insert(n.end(), {nk.x(), nk.y(), nk.z()});
     }
     Node& ln = g.add("LayerElementNormal", std::int32_t{0});
@@ -285,7 +300,8 @@ class FbxDocument {
     }
   }
 
-  void skinNodes(const MeshPart& mesh, std::int64_t geometry, const std::vector<std::int64_t>& jointModel, const std::vector<Affine3>& globalBind) {
+  void skinNodes(const MeshPart& mesh, std::int64_t geometry, const std::vector<std::int64_t>& jointModel,
+                 const std::vector<Affine3>& globalBind) {
     const std::int64_t skin = next();
     Node& s = m_objects->add("Deformer", skin, objectName(mesh.name, "Deformer"), std::string("Skin"));
     s.add("Version", std::int32_t{101});
@@ -296,7 +312,8 @@ class FbxDocument {
     std::vector<std::vector<double>> w(nj);
     for (int v = 0; v < mesh.vertexCount(); ++v) {
       double sum = 0;
-      for (int k = mesh.skin.offsets[static_cast<size_t>(v)]; k < mesh.skin.offsets[static_cast<size_t>(v) + 1]; ++k) sum += mesh.skin.weights[static_cast<size_t>(k)];
+      for (int k = mesh.skin.offsets[static_cast<size_t>(v)]; k < mesh.skin.offsets[static_cast<size_t>(v) + 1]; ++k)
+        sum += mesh.skin.weights[static_cast<size_t>(k)];
       if (!(sum > 0)) continue;
       for (int k = mesh.skin.offsets[static_cast<size_t>(v)]; k < mesh.skin.offsets[static_cast<size_t>(v) + 1]; ++k) {
         const auto j = static_cast<size_t>(mesh.skin.joints[static_cast<size_t>(k)]);
@@ -307,7 +324,8 @@ class FbxDocument {
     for (size_t j = 0; j < nj; ++j) {
       if (idx[j].empty()) continue;
       const std::int64_t cluster = next();
-      Node& c = m_objects->add("Deformer", cluster, objectName(m_scene.skeleton.joints[j].name, "SubDeformer"), std::string("Cluster"));
+      Node& c =
+          m_objects->add("Deformer", cluster, objectName(m_scene.skeleton.joints[j].name, "SubDeformer"), std::string("Cluster"));
       c.add("Version", std::int32_t{100});
       c.add("UserData", std::string(""), std::string(""));
       c.add("Indexes", Node::Array(std::move(idx[j])));
@@ -322,7 +340,8 @@ class FbxDocument {
 
   std::vector<std::int64_t> blendShapeNodes(const MeshPart& mesh, std::int64_t geometry) {
     const std::int64_t bs = next();
-    m_objects->add("Deformer", bs, objectName(mesh.name, "Deformer"), std::string("BlendShape")).add("Version", std::int32_t{100});
+    m_objects->add("Deformer", bs, objectName(mesh.name, "Deformer"), std::string("BlendShape"))
+        .add("Version", std::int32_t{100});
     connect(bs, geometry);
     std::vector<std::int64_t> channels;
     for (const auto& t : mesh.morphTargets) {
@@ -392,7 +411,8 @@ class FbxDocument {
     connectProperty(cn, model, target);
   }
 
-  void animationNodes(const Animation& anim, const std::vector<std::int64_t>& jointModel, const std::vector<std::vector<std::int64_t>>& channels) {
+  void animationNodes(const Animation& anim, const std::vector<std::int64_t>& jointModel,
+                      const std::vector<std::vector<std::int64_t>>& channels) {
     const std::int64_t stack = next();
     Node& s = m_objects->add("AnimationStack", stack, objectName(anim.name, "AnimStack"), std::string(""));
     s.alwaysTerminate = true;
@@ -421,7 +441,8 @@ class FbxDocument {
         const std::int64_t cn = curveNode("DeformPercent", layer);
         pNumberA(p70(m_objects->children.back()), "d|DeformPercent", 100.0 * c.weights(0, static_cast<Eigen::Index>(t)));
         std::vector<float> v;
-        for (Eigen::Index k = 0; k < c.weights.rows(); ++k) v.push_back(static_cast<float>(100.0 * c.weights(k, static_cast<Eigen::Index>(t))));
+        for (Eigen::Index k = 0; k < c.weights.rows(); ++k)
+          v.push_back(static_cast<float>(100.0 * c.weights(k, static_cast<Eigen::Index>(t))));
         curve(cn, "d|DeformPercent", c.times, v);
         connectProperty(cn, chans[t], "DeformPercent");
       }

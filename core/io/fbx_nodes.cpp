@@ -22,8 +22,10 @@ double Node::number(size_t i, double fallback) const {
   return std::visit(
       [fallback](const auto& v) -> double {
         using T = std::decay_t<decltype(v)>;
-        if constexpr (std::is_arithmetic_v<T>) return static_cast<double>(v);
-        else return fallback;
+        if constexpr (std::is_arithmetic_v<T>)
+          return static_cast<double>(v);
+        else
+          return fallback;
       },
       props[i]);
 }
@@ -100,7 +102,10 @@ void Encoder::array(const Node::Array& a) {
   std::visit(
       [this](const auto& v) {
         using E = typename std::decay_t<decltype(v)>::value_type;
-        const char code = std::is_same_v<E, double> ? 'd' : std::is_same_v<E, float> ? 'f' : std::is_same_v<E, std::int32_t> ? 'i' : 'l';
+        const char code = std::is_same_v<E, double>         ? 'd'
+                          : std::is_same_v<E, float>        ? 'f'
+                          : std::is_same_v<E, std::int32_t> ? 'i'
+                                                            : 'l';
         put<char>(code);
         put(static_cast<std::uint32_t>(v.size()));
         put<std::uint32_t>(0);  // encoding: raw
@@ -193,12 +198,18 @@ class Parser {
       return v;
     };
     switch (type) {
-      case 'C': return take(std::uint8_t{}) != 0;
-      case 'Y': return take(std::int16_t{});
-      case 'I': return take(std::int32_t{});
-      case 'L': return take(std::int64_t{});
-      case 'F': return take(float{});
-      case 'D': return take(double{});
+      case 'C':
+        return take(std::uint8_t{}) != 0;
+      case 'Y':
+        return take(std::int16_t{});
+      case 'I':
+        return take(std::int32_t{});
+      case 'L':
+        return take(std::int64_t{});
+      case 'F':
+        return take(float{});
+      case 'D':
+        return take(double{});
       case 'S':
       case 'R': {
         const std::uint32_t n = take(std::uint32_t{});
@@ -208,21 +219,27 @@ class Parser {
         if (type == 'S') return s;
         return Raw{std::move(s)};
       }
-      case 'd': return Node::Array(array<double>(p, end));
-      case 'f': return Node::Array(array<float>(p, end));
-      case 'i': return Node::Array(array<std::int32_t>(p, end));
-      case 'l': return Node::Array(array<std::int64_t>(p, end));
+      case 'd':
+        return Node::Array(array<double>(p, end));
+      case 'f':
+        return Node::Array(array<float>(p, end));
+      case 'i':
+        return Node::Array(array<std::int32_t>(p, end));
+      case 'l':
+        return Node::Array(array<std::int64_t>(p, end));
       case 'b': {  // bool arrays: kept as int32
         const auto bytes = array<std::uint8_t>(p, end);
         return Node::Array(std::vector<std::int32_t>(bytes.begin(), bytes.end()));
       }
-      default: fail(std::string("unknown property type '") + type + "'");
+      default:
+        fail(std::string("unknown property type '") + type + "'");
     }
   }
 
   template <typename E>
   std::vector<E> array(size_t& p, size_t end) {
-    const std::uint32_t count = read<std::uint32_t>(p, end), encoding = read<std::uint32_t>(p + 4, end), stored = read<std::uint32_t>(p + 8, end);
+    const std::uint32_t count = read<std::uint32_t>(p, end), encoding = read<std::uint32_t>(p + 4, end),
+                        stored = read<std::uint32_t>(p + 8, end);
     p += 12;
     if (p + stored > end) fail("array runs past its record");
     if (static_cast<std::uint64_t>(count) * sizeof(E) > (std::uint64_t{1} << 31)) fail("array is implausibly large");
@@ -233,7 +250,9 @@ class Parser {
       std::memcpy(out.data(), m_bytes.data() + p, want);
     } else if (encoding == 1) {
       uLongf len = static_cast<uLongf>(want);
-      if (::uncompress(reinterpret_cast<Bytef*>(out.data()), &len, reinterpret_cast<const Bytef*>(m_bytes.data() + p), stored) != Z_OK || len != want)
+      if (::uncompress(reinterpret_cast<Bytef*>(out.data()), &len, reinterpret_cast<const Bytef*>(m_bytes.data() + p), stored) !=
+              Z_OK ||
+          len != want)
         fail("compressed array does not inflate to its count");
     } else {
       fail("unknown array encoding");

@@ -59,12 +59,18 @@ Mat3 eulerMatrix(const Vec3& degrees, int order) {
   const Mat3 y = Eigen::AngleAxisd(degrees.y() * kDegree, Vec3::UnitY()).toRotationMatrix();
   const Mat3 z = Eigen::AngleAxisd(degrees.z() * kDegree, Vec3::UnitZ()).toRotationMatrix();
   switch (order) {  // the first axis named is applied first
-    case 1: return y * z * x;  // XZY
-    case 2: return x * z * y;  // YZX
-    case 3: return z * x * y;  // YXZ
-    case 4: return y * x * z;  // ZXY
-    case 5: return x * y * z;  // ZYX
-    default: return z * y * x; // XYZ
+    case 1:
+      return y * z * x;  // XZY
+    case 2:
+      return x * z * y;  // YZX
+    case 3:
+      return z * x * y;  // YXZ
+    case 4:
+      return y * x * z;  // ZXY
+    case 5:
+      return x * y * z;  // ZYX
+    default:
+      return z * y * x;  // XYZ
   }
 }
 
@@ -76,12 +82,11 @@ Affine3 fromColumnMajor(const std::vector<double>& m) {
   return a;
 }
 
-
 struct Object {
   const Node* node = nullptr;
-  std::string kind;   // record name: Model, Geometry, Deformer, ...
-  std::string name;   // plain name
-  std::string type;   // third property: Mesh, LimbNode, Skin, Cluster, BlendShape, Shape, ...
+  std::string kind;  // record name: Model, Geometry, Deformer, ...
+  std::string name;  // plain name
+  std::string type;  // third property: Mesh, LimbNode, Skin, Cluster, BlendShape, Shape, ...
 };
 
 struct Link {
@@ -124,7 +129,8 @@ class FbxScene {
     const auto it = m_objects.find(id);
     return it == m_objects.end() ? nullptr : &it->second;
   }
-  std::vector<std::int64_t> linked(const std::map<std::int64_t, std::vector<Link>>& links, std::int64_t id, const char* kind, const char* type = nullptr) const {
+  std::vector<std::int64_t> linked(const std::map<std::int64_t, std::vector<Link>>& links, std::int64_t id, const char* kind,
+                                   const char* type = nullptr) const {
     std::vector<std::int64_t> out;
     const auto it = links.find(id);
     if (it == links.end()) return out;
@@ -134,8 +140,12 @@ class FbxScene {
     }
     return out;
   }
-  std::vector<std::int64_t> parentsOfKind(std::int64_t id, const char* kind, const char* type = nullptr) const { return linked(m_parents, id, kind, type); }
-  std::vector<std::int64_t> childrenOfKind(std::int64_t id, const char* kind, const char* type = nullptr) const { return linked(m_children, id, kind, type); }
+  std::vector<std::int64_t> parentsOfKind(std::int64_t id, const char* kind, const char* type = nullptr) const {
+    return linked(m_parents, id, kind, type);
+  }
+  std::vector<std::int64_t> childrenOfKind(std::int64_t id, const char* kind, const char* type = nullptr) const {
+    return linked(m_children, id, kind, type);
+  }
   std::int64_t parentModel(std::int64_t model) const {
     const auto p = parentsOfKind(model, "Model");
     return p.empty() ? 0 : p.front();
@@ -148,9 +158,11 @@ class FbxScene {
       const auto it = p.find(n);
       return it == p.end() || it->second.empty() ? d : it->second[0];
     };
-    const int up = static_cast<int>(get("UpAxis", 1)), front = static_cast<int>(get("FrontAxis", 2)), coord = static_cast<int>(get("CoordAxis", 0));
+    const int up = static_cast<int>(get("UpAxis", 1)), front = static_cast<int>(get("FrontAxis", 2)),
+              coord = static_cast<int>(get("CoordAxis", 0));
     const double upS = get("UpAxisSign", 1), frontS = get("FrontAxisSign", 1), coordS = get("CoordAxisSign", 1);
-    if (up < 0 || up > 2 || front < 0 || front > 2 || coord < 0 || coord > 2 || up == front || up == coord || front == coord) return Affine3::Identity();
+    if (up < 0 || up > 2 || front < 0 || front > 2 || coord < 0 || coord > 2 || up == front || up == coord || front == coord)
+      return Affine3::Identity();
     Mat3 fileToMien = Mat3::Zero();  // row k of Mien's axes (X, Y, Z) reads file axis coord/up/front
     fileToMien(0, coord) = coordS >= 0 ? 1 : -1;
     fileToMien(1, up) = upS >= 0 ? 1 : -1;
@@ -250,7 +262,10 @@ class FbxScene {
     const auto nv = static_cast<Eigen::Index>(v.size() / 3);
     const Affine3 place = worldTransform(model) * geometricTransform(model);
     part.positions.resize(nv, 3);
-    for (Eigen::Index i = 0; i < nv; ++i) part.positions.row(i) = (place * Vec3(v[3 * static_cast<size_t>(i)], v[3 * static_cast<size_t>(i) + 1], v[3 * static_cast<size_t>(i) + 2])).transpose();
+    for (Eigen::Index i = 0; i < nv; ++i)
+      part.positions.row(i) =
+          (place * Vec3(v[3 * static_cast<size_t>(i)], v[3 * static_cast<size_t>(i) + 1], v[3 * static_cast<size_t>(i) + 2]))
+              .transpose();
     const std::vector<std::int64_t> pvi = g.integers("PolygonVertexIndex");
     std::vector<int> cornerOfPvi;  // corner index of every polygon vertex, -1 when its polygon was dropped
     std::vector<int> polygonOfCorner;
@@ -271,15 +286,20 @@ class FbxScene {
       } else {
         ++dropped;
       }
-      for (size_t c = 0; c < pendingPvi.size(); ++c) cornerOfPvi.push_back(pending.size() >= 3 ? part.faces.corners() - static_cast<int>(pending.size()) + static_cast<int>(c) : -1);
+      for (size_t c = 0; c < pendingPvi.size(); ++c)
+        cornerOfPvi.push_back(pending.size() >= 3 ? part.faces.corners() - static_cast<int>(pending.size()) + static_cast<int>(c)
+                                                  : -1);
       pending.clear();
       pendingPvi.clear();
       ++polygon;
     }
     if (!pending.empty()) fail("mesh '" + part.name + "' ends inside a polygon");
-    if (dropped) result.warnings.push_back("mesh '" + part.name + "': " + std::to_string(dropped) + " polygons with fewer than 3 corners were skipped");
+    if (dropped)
+      result.warnings.push_back("mesh '" + part.name + "': " + std::to_string(dropped) +
+                                " polygons with fewer than 3 corners were skipped");
     const Mat3 nrm = place.linear().inverse().transpose();
-    part.cornerNormals = cornerAttribute<3>(g, "LayerElementNormal", "Normals", "NormalsIndex", part, cornerOfPvi, polygonOfCorner);
+    part.cornerNormals =
+        cornerAttribute<3>(g, "LayerElementNormal", "Normals", "NormalsIndex", part, cornerOfPvi, polygonOfCorner);
     for (Eigen::Index k = 0; k < part.cornerNormals.rows(); ++k) {
       Vec3 n = nrm * Vec3(part.cornerNormals.row(k).transpose());
       part.cornerNormals.row(k) = (n.norm() > 0 ? Vec3(n.normalized()) : Vec3(0, 1, 0)).transpose();
@@ -319,11 +339,16 @@ class FbxScene {
       const int c = cornerOfPvi[k];
       if (c < 0) continue;
       size_t element = 0;
-      if (mapping == "ByPolygonVertex") element = k;
-      else if (mapping == "ByVertice" || mapping == "ByVertex" || mapping == "ByControlPoint") element = static_cast<size_t>(part.faces.indices[static_cast<size_t>(c)]);
-      else if (mapping == "ByPolygon") element = static_cast<size_t>(polygonOfCorner[static_cast<size_t>(c)]);
-      else if (mapping == "AllSame") element = 0;
-      else return {};
+      if (mapping == "ByPolygonVertex")
+        element = k;
+      else if (mapping == "ByVertice" || mapping == "ByVertex" || mapping == "ByControlPoint")
+        element = static_cast<size_t>(part.faces.indices[static_cast<size_t>(c)]);
+      else if (mapping == "ByPolygon")
+        element = static_cast<size_t>(polygonOfCorner[static_cast<size_t>(c)]);
+      else if (mapping == "AllSame")
+        element = 0;
+      else
+        return {};
       if (!fetch(element, c)) return {};
     }
     return out;
@@ -334,11 +359,13 @@ class FbxScene {
       for (std::int64_t ch : childrenOfKind(bs, "Deformer", "BlendShapeChannel")) {
         const auto shapes = childrenOfKind(ch, "Geometry", "Shape");
         if (shapes.empty()) continue;
-        if (shapes.size() > 1) result.warnings.push_back("blend shape '" + object(ch)->name + "': in-between shapes were skipped");
+        if (shapes.size() > 1)
+          result.warnings.push_back("blend shape '" + object(ch)->name + "': in-between shapes were skipped");
         const Node& s = *object(shapes.back())->node;
         const auto idx = s.integers("Indexes");
         const auto d = s.doubles("Vertices");
-        if (d.size() != idx.size() * 3) fail("blend shape '" + object(ch)->name + "' has indexes and vertices of different lengths");
+        if (d.size() != idx.size() * 3)
+          fail("blend shape '" + object(ch)->name + "' has indexes and vertices of different lengths");
         MorphTarget t;
         t.name = object(shapes.back())->name.empty() ? object(ch)->name : object(shapes.back())->name;
         t.deltas = MatrixX3d::Zero(part.vertexCount(), 3);
@@ -364,7 +391,8 @@ class FbxScene {
         const auto w = c.doubles("Weights");
         if (idx.size() != w.size()) fail("skin cluster '" + object(cl)->name + "' has indexes and weights of different lengths");
         for (size_t k = 0; k < idx.size(); ++k) {
-          if (idx[k] < 0 || idx[k] >= part.vertexCount()) fail("skin cluster '" + object(cl)->name + "' refers to a vertex out of range");
+          if (idx[k] < 0 || idx[k] >= part.vertexCount())
+            fail("skin cluster '" + object(cl)->name + "' refers to a vertex out of range");
           if (!(w[k] > 0) || !std::isfinite(w[k])) continue;
           inf[static_cast<size_t>(idx[k])].emplace_back(joint, static_cast<float>(w[k]));
           any = true;
@@ -419,7 +447,8 @@ class FbxScene {
   void readAnimation(std::int64_t stack, ImportResult& result) {
     const auto layers = childrenOfKind(stack, "AnimationLayer");
     if (layers.empty()) return;
-    if (layers.size() > 1) result.warnings.push_back("animation '" + object(stack)->name + "': only the first of its layers was read");
+    if (layers.size() > 1)
+      result.warnings.push_back("animation '" + object(stack)->name + "': only the first of its layers was read");
     Animation anim;
     anim.name = object(stack)->name.empty() ? "animation" : object(stack)->name;
     struct Trs {
@@ -432,7 +461,8 @@ class FbxScene {
       const auto it = m_parents.find(cn);
       if (it == m_parents.end()) continue;
       for (const auto& l : it->second) {
-        if (m_jointIndex.count(l.other) && (l.property == "Lcl Translation" || l.property == "Lcl Rotation" || l.property == "Lcl Scaling")) {
+        if (m_jointIndex.count(l.other) &&
+            (l.property == "Lcl Translation" || l.property == "Lcl Rotation" || l.property == "Lcl Scaling")) {
           Trs& trs = joints[l.other];
           trs.curves[l.property] = curvesOf(cn, trs.statics[l.property]);
         } else if (m_channelTarget.count(l.other) && l.property == "DeformPercent") {
@@ -473,7 +503,8 @@ class FbxScene {
       JointChannel jc;
       jc.joint = m_jointIndex.at(model);
       for (double t : all) {
-        const Vec3 T = sample("Lcl Translation", Vec3::Zero(), t), R = sample("Lcl Rotation", Vec3::Zero(), t), S = sample("Lcl Scaling", Vec3::Ones(), t);
+        const Vec3 T = sample("Lcl Translation", Vec3::Zero(), t), R = sample("Lcl Rotation", Vec3::Zero(), t),
+                   S = sample("Lcl Scaling", Vec3::Ones(), t);
         Vec3 tt, ss;
         Quat rr;
         decomposeTransform(above * localTransform(model, &T, &R, &S), tt, rr, ss);

@@ -27,7 +27,8 @@ std::string writeWithAssimp(const Scene& scene, const std::string& format, Expor
 /// Values of a keyframed track at the times `at`: linear between keys, held before the first and
 /// after the last. `times` is increasing and as long as `values`.
 template <typename T, typename Lerp>
-std::vector<T> resample(const std::vector<double>& times, const std::vector<T>& values, const std::vector<double>& at, Lerp lerp) {
+std::vector<T> resample(const std::vector<double>& times, const std::vector<T>& values, const std::vector<double>& at,
+                        Lerp lerp) {
   std::vector<T> out;
   out.reserve(at.size());
   for (double t : at) {

@@ -54,8 +54,8 @@ class GltfBuilder {
   }
 
   template <typename T>
-  int addAccessor(const std::vector<T>& values, int componentType, int type, int components, int target,
-                  bool withBounds, bool normalized = false) {
+  int addAccessor(const std::vector<T>& values, int componentType, int type, int components, int target, bool withBounds,
+                  bool normalized = false) {
     tinygltf::Accessor a;
     a.bufferView = addView(values.data(), values.size() * sizeof(T), target);
     a.componentType = componentType;
@@ -98,8 +98,8 @@ class StringSink : public std::streambuf {
 };
 
 struct SplitMesh {
-  std::vector<int> source;   // glTF vertex -> mesh vertex
-  std::vector<int> corner;   // glTF vertex -> a corner that produced it (for UV/normal)
+  std::vector<int> source;  // glTF vertex -> mesh vertex
+  std::vector<int> corner;  // glTF vertex -> a corner that produced it (for UV/normal)
   std::vector<std::uint32_t> indices;
 };
 
@@ -113,7 +113,8 @@ SplitMesh splitByCorner(const MeshPart& m, bool uvs, const MatrixX3d& cornerNorm
   for (int v : m.faces.indices) ++start[static_cast<size_t>(v) + 1];
   for (int v = 0; v < nv; ++v) start[static_cast<size_t>(v) + 1] += start[static_cast<size_t>(v)];
   std::vector<int> fill(start.begin(), start.end() - 1);
-  for (int k = 0; k < corners; ++k) byVertex[static_cast<size_t>(fill[static_cast<size_t>(m.faces.indices[static_cast<size_t>(k)])]++)] = k;
+  for (int k = 0; k < corners; ++k)
+    byVertex[static_cast<size_t>(fill[static_cast<size_t>(m.faces.indices[static_cast<size_t>(k)])]++)] = k;
   const bool normals = cornerNormals.rows() > 0;
   auto same = [&](int a, int b) {
     return (!uvs || m.cornerUVs.row(a) == m.cornerUVs.row(b)) && (!normals || cornerNormals.row(a) == cornerNormals.row(b));
@@ -174,8 +175,10 @@ std::string writeGltf(const Scene& scene, bool binary, const ExportOptions& opti
     b.model.nodes.push_back(n);
   }
   for (size_t i = 0; i < joints.size(); ++i) {
-    if (joints[i].parent >= 0) b.model.nodes[static_cast<size_t>(joints[i].parent)].children.push_back(static_cast<int>(i));
-    else gscene.nodes.push_back(static_cast<int>(i));
+    if (joints[i].parent >= 0)
+      b.model.nodes[static_cast<size_t>(joints[i].parent)].children.push_back(static_cast<int>(i));
+    else
+      gscene.nodes.push_back(static_cast<int>(i));
   }
   int skinIndex = -1;
   if (!joints.empty()) {
@@ -216,7 +219,8 @@ std::string writeGltf(const Scene& scene, bool binary, const ExportOptions& opti
     for (size_t i = 0; i < s.source.size(); ++i) {
       appendVec3(pos, m.positions.row(s.source[i]).transpose());
       if (options.normals) {
-        const Vec3 n = cornerN.rows() > 0 ? Vec3(cornerN.row(s.corner[i]).transpose()) : Vec3(smooth.row(s.source[i]).transpose());
+        const Vec3 n =
+            cornerN.rows() > 0 ? Vec3(cornerN.row(s.corner[i]).transpose()) : Vec3(smooth.row(s.source[i]).transpose());
         appendVec3(nrm, n.norm() > 0 ? Vec3(n.normalized()) : Vec3(0, 1, 0));
       }
       if (uvs) {
@@ -225,11 +229,14 @@ std::string writeGltf(const Scene& scene, bool binary, const ExportOptions& opti
       }
       ids.push_back(static_cast<float>(s.source[i]));
     }
-    prim.attributes["POSITION"] = b.addAccessor(pos, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3, 3, TINYGLTF_TARGET_ARRAY_BUFFER, true);
+    prim.attributes["POSITION"] =
+        b.addAccessor(pos, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3, 3, TINYGLTF_TARGET_ARRAY_BUFFER, true);
     if (options.normals)
-      prim.attributes["NORMAL"] = b.addAccessor(nrm, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3, 3, TINYGLTF_TARGET_ARRAY_BUFFER, false);
+      prim.attributes["NORMAL"] =
+          b.addAccessor(nrm, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3, 3, TINYGLTF_TARGET_ARRAY_BUFFER, false);
     if (uvs)
-      prim.attributes["TEXCOORD_0"] = b.addAccessor(uv, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC2, 2, TINYGLTF_TARGET_ARRAY_BUFFER, false);
+      prim.attributes["TEXCOORD_0"] =
+          b.addAccessor(uv, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC2, 2, TINYGLTF_TARGET_ARRAY_BUFFER, false);
     if (options.sourceVertexIds)
       prim.attributes[kVertexIdAttribute] =
           b.addAccessor(ids, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_SCALAR, 1, TINYGLTF_TARGET_ARRAY_BUFFER, false);
@@ -241,8 +248,10 @@ std::string writeGltf(const Scene& scene, bool binary, const ExportOptions& opti
       for (int src : s.source) {
         inf.clear();
         for (int k = m.skin.offsets[static_cast<size_t>(src)]; k < m.skin.offsets[static_cast<size_t>(src) + 1]; ++k)
-          if (m.skin.weights[static_cast<size_t>(k)] > 0) inf.emplace_back(m.skin.weights[static_cast<size_t>(k)], m.skin.joints[static_cast<size_t>(k)]);
-        std::sort(inf.begin(), inf.end(), [](auto& a, auto& c) { return a.first > c.first || (a.first == c.first && a.second < c.second); });
+          if (m.skin.weights[static_cast<size_t>(k)] > 0)
+            inf.emplace_back(m.skin.weights[static_cast<size_t>(k)], m.skin.joints[static_cast<size_t>(k)]);
+        std::sort(inf.begin(), inf.end(),
+                  [](auto& a, auto& c) { return a.first > c.first || (a.first == c.first && a.second < c.second); });
         if (inf.size() > 4) inf.resize(4);
         float sum = 0;
         for (auto& [w, j] : inf) sum += w;
@@ -255,10 +264,13 @@ std::string writeGltf(const Scene& scene, bool binary, const ExportOptions& opti
           ws.push_back(k < inf.size() ? inf[k].first / sum : 0.0f);
         }
       }
-      prim.attributes["JOINTS_0"] = b.addAccessor(js, TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT, TINYGLTF_TYPE_VEC4, 4, TINYGLTF_TARGET_ARRAY_BUFFER, false);
-      prim.attributes["WEIGHTS_0"] = b.addAccessor(ws, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC4, 4, TINYGLTF_TARGET_ARRAY_BUFFER, false);
+      prim.attributes["JOINTS_0"] =
+          b.addAccessor(js, TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT, TINYGLTF_TYPE_VEC4, 4, TINYGLTF_TARGET_ARRAY_BUFFER, false);
+      prim.attributes["WEIGHTS_0"] =
+          b.addAccessor(ws, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC4, 4, TINYGLTF_TARGET_ARRAY_BUFFER, false);
     }
-    prim.indices = b.addAccessor(s.indices, TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT, TINYGLTF_TYPE_SCALAR, 1, TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER, false);
+    prim.indices = b.addAccessor(s.indices, TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT, TINYGLTF_TYPE_SCALAR, 1,
+                                 TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER, false);
 
     tinygltf::Mesh mesh;
     mesh.name = m.name;
@@ -266,7 +278,8 @@ std::string writeGltf(const Scene& scene, bool binary, const ExportOptions& opti
     for (const auto& t : m.morphTargets) {
       std::vector<float> d;
       for (int src : s.source) appendVec3(d, t.deltas.row(src).transpose());
-      prim.targets.push_back({{"POSITION", b.addAccessor(d, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3, 3, TINYGLTF_TARGET_ARRAY_BUFFER, true)}});
+      prim.targets.push_back({{"POSITION", b.addAccessor(d, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3, 3,
+                                                         TINYGLTF_TARGET_ARRAY_BUFFER, true)}});
       names.emplace_back(t.name);
       mesh.weights.push_back(0.0);
     }
@@ -374,12 +387,16 @@ class AccessorReader {
     if (a.sparse.isSparse) {
       const auto n = static_cast<size_t>(a.sparse.count);
       std::vector<double> idx(n), val(n * static_cast<size_t>(comps));
-      readView(a.sparse.indices.bufferView, static_cast<size_t>(a.sparse.indices.byteOffset), n, 1, a.sparse.indices.componentType, false, idx.data());
-      readView(a.sparse.values.bufferView, static_cast<size_t>(a.sparse.values.byteOffset), n, comps, a.componentType, a.normalized, val.data());
+      readView(a.sparse.indices.bufferView, static_cast<size_t>(a.sparse.indices.byteOffset), n, 1,
+               a.sparse.indices.componentType, false, idx.data());
+      readView(a.sparse.values.bufferView, static_cast<size_t>(a.sparse.values.byteOffset), n, comps, a.componentType,
+               a.normalized, val.data());
       for (size_t i = 0; i < n; ++i) {
         const auto e = static_cast<size_t>(idx[i]);
         if (e >= a.count) fail("sparse accessor index out of range");
-        for (int c = 0; c < comps; ++c) out[e * static_cast<size_t>(comps) + static_cast<size_t>(c)] = val[i * static_cast<size_t>(comps) + static_cast<size_t>(c)];
+        for (int c = 0; c < comps; ++c)
+          out[e * static_cast<size_t>(comps) + static_cast<size_t>(c)] =
+              val[i * static_cast<size_t>(comps) + static_cast<size_t>(c)];
       }
     }
     return out;
@@ -400,10 +417,12 @@ class AccessorReader {
     if (count == 0) return;
     const size_t begin = view.byteOffset + offset;
     const size_t last = begin + stride * (count - 1) + elem;
-    if (last > buf.size() || offset + stride * (count - 1) + elem > view.byteLength) fail("accessor reads past the end of its buffer");
+    if (last > buf.size() || offset + stride * (count - 1) + elem > view.byteLength)
+      fail("accessor reads past the end of its buffer");
     for (size_t i = 0; i < count; ++i) {
       const unsigned char* p = buf.data() + begin + i * stride;
-      for (int c = 0; c < comps; ++c) out[i * static_cast<size_t>(comps) + static_cast<size_t>(c)] = component(p + c * csize, ctype, normalized);
+      for (int c = 0; c < comps; ++c)
+        out[i * static_cast<size_t>(comps) + static_cast<size_t>(c)] = component(p + c * csize, ctype, normalized);
     }
   }
 
@@ -413,15 +432,24 @@ class AccessorReader {
       return v;
     };
     switch (type) {
-      case TINYGLTF_COMPONENT_TYPE_FLOAT: return get(float{});
-      case TINYGLTF_COMPONENT_TYPE_DOUBLE: return get(double{});
-      case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: return normalized ? get(std::uint8_t{}) / 255.0 : get(std::uint8_t{});
-      case TINYGLTF_COMPONENT_TYPE_BYTE: return normalized ? std::max(get(std::int8_t{}) / 127.0, -1.0) : get(std::int8_t{});
-      case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: return normalized ? get(std::uint16_t{}) / 65535.0 : get(std::uint16_t{});
-      case TINYGLTF_COMPONENT_TYPE_SHORT: return normalized ? std::max(get(std::int16_t{}) / 32767.0, -1.0) : get(std::int16_t{});
-      case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT: return get(std::uint32_t{});
-      case TINYGLTF_COMPONENT_TYPE_INT: return get(std::int32_t{});
-      default: return 0.0;
+      case TINYGLTF_COMPONENT_TYPE_FLOAT:
+        return get(float{});
+      case TINYGLTF_COMPONENT_TYPE_DOUBLE:
+        return get(double{});
+      case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE:
+        return normalized ? get(std::uint8_t{}) / 255.0 : get(std::uint8_t{});
+      case TINYGLTF_COMPONENT_TYPE_BYTE:
+        return normalized ? std::max(get(std::int8_t{}) / 127.0, -1.0) : get(std::int8_t{});
+      case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT:
+        return normalized ? get(std::uint16_t{}) / 65535.0 : get(std::uint16_t{});
+      case TINYGLTF_COMPONENT_TYPE_SHORT:
+        return normalized ? std::max(get(std::int16_t{}) / 32767.0, -1.0) : get(std::int16_t{});
+      case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT:
+        return get(std::uint32_t{});
+      case TINYGLTF_COMPONENT_TYPE_INT:
+        return get(std::int32_t{});
+      default:
+        return 0.0;
     }
   }
 
@@ -444,7 +472,6 @@ Affine3 nodeLocal(const tinygltf::Node& n) {
   return a;
 }
 
-
 }  // namespace
 
 ImportResult readGltf(const std::string& path, const std::string& bytes, bool binary, const ImportOptions& options) {
@@ -455,9 +482,10 @@ ImportResult readGltf(const std::string& path, const std::string& bytes, bool bi
   std::string err, warn;
   if (bytes.size() > 0xffffffffu) throw IoError(path, "file is too large for glTF");
   const std::string baseDir = std::filesystem::path(path).parent_path().string();
-  const bool ok = binary ? loader.LoadBinaryFromMemory(&model, &err, &warn, reinterpret_cast<const unsigned char*>(bytes.data()),
-                                                       static_cast<unsigned int>(bytes.size()), baseDir)
-                         : loader.LoadASCIIFromString(&model, &err, &warn, bytes.data(), static_cast<unsigned int>(bytes.size()), baseDir);
+  const bool ok =
+      binary ? loader.LoadBinaryFromMemory(&model, &err, &warn, reinterpret_cast<const unsigned char*>(bytes.data()),
+                                           static_cast<unsigned int>(bytes.size()), baseDir)
+             : loader.LoadASCIIFromString(&model, &err, &warn, bytes.data(), static_cast<unsigned int>(bytes.size()), baseDir);
   if (!ok) {
     std::string first = err.substr(0, err.find('\n'));
     throw IoError(path, "not a valid glTF file (" + (first.empty() ? std::string("parse error") : first) + ")");
@@ -484,7 +512,10 @@ ImportResult readGltf(const std::string& path, const std::string& bytes, bool bi
     stack.pop_back();
     order.push_back(n);
     const auto& node = model.nodes[static_cast<size_t>(n)];
-    global[static_cast<size_t>(n)] = (parent[static_cast<size_t>(n)] >= 0 ? global[static_cast<size_t>(parent[static_cast<size_t>(n)])] : Affine3::Identity()) * nodeLocal(node);
+    global[static_cast<size_t>(n)] =
+        (parent[static_cast<size_t>(n)] >= 0 ? global[static_cast<size_t>(parent[static_cast<size_t>(n)])]
+                                             : Affine3::Identity()) *
+        nodeLocal(node);
     for (auto it = node.children.rbegin(); it != node.children.rend(); ++it) stack.push_back(*it);
   }
   if (order.size() != nNodes) throw IoError(path, "node hierarchy has a cycle");
@@ -500,11 +531,13 @@ ImportResult readGltf(const std::string& path, const std::string& bytes, bool bi
   for (int n : order) {
     if (!jointNodes.count(n)) continue;
     Joint j;
-    j.name = model.nodes[static_cast<size_t>(n)].name.empty() ? "joint" + std::to_string(n) : model.nodes[static_cast<size_t>(n)].name;
+    j.name =
+        model.nodes[static_cast<size_t>(n)].name.empty() ? "joint" + std::to_string(n) : model.nodes[static_cast<size_t>(n)].name;
     int p = parent[static_cast<size_t>(n)];
     while (p >= 0 && jointOf[static_cast<size_t>(p)] < 0) p = parent[static_cast<size_t>(p)];
     j.parent = p >= 0 ? jointOf[static_cast<size_t>(p)] : -1;
-    const Affine3 local = p >= 0 ? Affine3(global[static_cast<size_t>(p)].inverse() * global[static_cast<size_t>(n)]) : global[static_cast<size_t>(n)];
+    const Affine3 local = p >= 0 ? Affine3(global[static_cast<size_t>(p)].inverse() * global[static_cast<size_t>(n)])
+                                 : global[static_cast<size_t>(n)];
     j.setLocal(local);
     jointOf[static_cast<size_t>(n)] = static_cast<int>(result.scene.skeleton.joints.size());
     result.scene.skeleton.joints.push_back(j);
@@ -517,7 +550,9 @@ ImportResult readGltf(const std::string& path, const std::string& bytes, bool bi
     if (node.mesh < 0) continue;
     if (static_cast<size_t>(node.mesh) >= model.meshes.size()) throw IoError(path, "node refers to a missing mesh");
     const auto& gmesh = model.meshes[static_cast<size_t>(node.mesh)];
-    const tinygltf::Skin* skin = node.skin >= 0 && static_cast<size_t>(node.skin) < model.skins.size() ? &model.skins[static_cast<size_t>(node.skin)] : nullptr;
+    const tinygltf::Skin* skin = node.skin >= 0 && static_cast<size_t>(node.skin) < model.skins.size()
+                                     ? &model.skins[static_cast<size_t>(node.skin)]
+                                     : nullptr;
     const Affine3 xf = skin ? Affine3::Identity() : global[static_cast<size_t>(n)];
     const Mat3 nxf = xf.linear().inverse().transpose();
     MeshPart part;
@@ -552,7 +587,8 @@ ImportResult readGltf(const std::string& path, const std::string& bytes, bool bi
           return;
         }
         const auto v = reader.read(it->second, comps);
-        if (v.size() != nv * static_cast<size_t>(comps)) throw IoError(path, std::string("attribute ") + name + " has the wrong count");
+        if (v.size() != nv * static_cast<size_t>(comps))
+          throw IoError(path, std::string("attribute ") + name + " has the wrong count");
         dst.insert(dst.end(), v.begin(), v.end());
       };
       attr("NORMAL", 3, N, hasN);
@@ -625,7 +661,8 @@ ImportResult readGltf(const std::string& path, const std::string& bytes, bool bi
     }
     part.faces.reserve(static_cast<int>(corners.size() / 3), static_cast<int>(corners.size()));
     for (size_t k = 0; k < corners.size(); k += 3)
-      part.faces.add({toSource[static_cast<size_t>(corners[k])], toSource[static_cast<size_t>(corners[k + 1])], toSource[static_cast<size_t>(corners[k + 2])]});
+      part.faces.add({toSource[static_cast<size_t>(corners[k])], toSource[static_cast<size_t>(corners[k + 1])],
+                      toSource[static_cast<size_t>(corners[k + 2])]});
     const auto nc = static_cast<Eigen::Index>(corners.size());
     if (hasUV) {
       part.cornerUVs.resize(nc, 2);
@@ -682,7 +719,8 @@ ImportResult readGltf(const std::string& path, const std::string& bytes, bool bi
     };
     std::map<int, std::map<std::string, PathKeys>> jointPaths;
     for (const auto& ch : ga.channels) {
-      if (ch.sampler < 0 || static_cast<size_t>(ch.sampler) >= ga.samplers.size() || ch.target_node < 0 || static_cast<size_t>(ch.target_node) >= nNodes)
+      if (ch.sampler < 0 || static_cast<size_t>(ch.sampler) >= ga.samplers.size() || ch.target_node < 0 ||
+          static_cast<size_t>(ch.target_node) >= nNodes)
         throw IoError(path, "animation '" + anim.name + "' has a channel with a missing sampler or node");
       const auto& smp = ga.samplers[static_cast<size_t>(ch.sampler)];
       PathKeys k;
@@ -694,12 +732,14 @@ ImportResult readGltf(const std::string& path, const std::string& bytes, bool bi
       k.values = reader.read(smp.output, comps);
       const size_t perKey = k.times.empty() ? 0 : k.values.size() / k.times.size();
       const bool cubic = smp.interpolation == "CUBICSPLINE";
-      if (k.times.empty() || k.values.size() % k.times.size() != 0) throw IoError(path, "animation sampler has mismatched input and output counts");
+      if (k.times.empty() || k.values.size() % k.times.size() != 0)
+        throw IoError(path, "animation sampler has mismatched input and output counts");
       if (cubic) {  // keep the values, drop the tangents
         std::vector<double> v;
         const size_t third = perKey / 3;
         for (size_t i = 0; i < k.times.size(); ++i)
-          v.insert(v.end(), k.values.begin() + static_cast<long>(i * perKey + third), k.values.begin() + static_cast<long>(i * perKey + 2 * third));
+          v.insert(v.end(), k.values.begin() + static_cast<long>(i * perKey + third),
+                   k.values.begin() + static_cast<long>(i * perKey + 2 * third));
         k.values = std::move(v);
       }
       if (ch.target_path == "weights") {
@@ -710,11 +750,13 @@ ImportResult readGltf(const std::string& path, const std::string& bytes, bool bi
           MorphChannel mc;
           mc.mesh = partIndex;
           mc.times = k.times;
-          mc.weights = Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(k.values.data(), static_cast<Eigen::Index>(k.times.size()), targets);
+          mc.weights = Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(
+              k.values.data(), static_cast<Eigen::Index>(k.times.size()), targets);
           anim.morphChannels.push_back(std::move(mc));
         }
       } else if (jointOf[static_cast<size_t>(ch.target_node)] >= 0) {
-        if (k.values.size() != k.times.size() * static_cast<size_t>(comps)) throw IoError(path, "animation sampler output has the wrong size");
+        if (k.values.size() != k.times.size() * static_cast<size_t>(comps))
+          throw IoError(path, "animation sampler output has the wrong size");
         jointPaths[jointOf[static_cast<size_t>(ch.target_node)]][ch.target_path] = std::move(k);
       } else {
         result.warnings.push_back("animation '" + anim.name + "': a channel on a node that is not a joint was skipped");
@@ -729,7 +771,8 @@ ImportResult readGltf(const std::string& path, const std::string& bytes, bool bi
       for (auto& [name, k] : paths) {
         if (name == "rotation") {
           std::vector<Quat> q;
-          for (size_t i = 0; i < k.times.size(); ++i) q.emplace_back(k.values[4 * i + 3], k.values[4 * i], k.values[4 * i + 1], k.values[4 * i + 2]);
+          for (size_t i = 0; i < k.times.size(); ++i)
+            q.emplace_back(k.values[4 * i + 3], k.values[4 * i], k.values[4 * i + 1], k.values[4 * i + 2]);
           jc.rotations = resample(k.times, q, jc.times, [](const Quat& a, const Quat& c, double f) { return a.slerp(f, c); });
         } else {
           std::vector<Vec3> v;

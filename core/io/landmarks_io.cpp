@@ -19,7 +19,8 @@ LandmarkSet loadLandmarks(const std::string& path) {
     throw IoError(path, std::string("not valid JSON (") + e.what() + ")");
   }
   auto bad = [&](const std::string& why) { throw IoError(path, why); };
-  if (!j.is_object() || !j.contains("landmarks") || !j["landmarks"].is_array()) bad("expected an object with a \"landmarks\" array");
+  if (!j.is_object() || !j.contains("landmarks") || !j["landmarks"].is_array())
+    bad("expected an object with a \"landmarks\" array");
   LandmarkSet set;
   if (j.contains("schema")) {
     if (!j["schema"].is_string()) bad("\"schema\" must be a string");
@@ -59,8 +60,10 @@ void saveLandmarks(const std::string& path, const LandmarkSet& set) {
   j["landmarks"] = nlohmann::json::array();
   for (const auto& l : set.landmarks) {
     nlohmann::json e{{"name", l.name}};
-    if (l.vertex >= 0) e["vertex"] = l.vertex;
-    else e["position"] = {l.position.x(), l.position.y(), l.position.z()};
+    if (l.vertex >= 0)
+      e["vertex"] = l.vertex;
+    else
+      e["position"] = {l.position.x(), l.position.y(), l.position.z()};
     j["landmarks"].push_back(e);
   }
   writeFileAtomic(path, j.dump(2) + "\n");

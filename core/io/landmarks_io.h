@@ -10,7 +10,7 @@
 namespace mien {
 
 struct LandmarkSet {
-  std::string schema;              ///< e.g. "mien-face-25"; free text
+  std::string schema;  ///< e.g. "mien-face-25"; free text
   std::vector<Landmark> landmarks;
 };
 

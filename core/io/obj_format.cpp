@@ -7,8 +7,8 @@
 
 #include <algorithm>
 #include <charconv>
-#include <cstring>
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <map>
 #include <sstream>
@@ -47,9 +47,12 @@ bool parseInt(Cursor& c, long& out) {
 
 // Resolves a 1-based (or negative, relative) OBJ index against `count` elements seen so far.
 bool resolve(long idx, long count, long& out) {
-  if (idx > 0) out = idx - 1;
-  else if (idx < 0) out = count + idx;
-  else return false;
+  if (idx > 0)
+    out = idx - 1;
+  else if (idx < 0)
+    out = count + idx;
+  else
+    return false;
   return out >= 0 && out < count;
 }
 
@@ -72,7 +75,8 @@ ImportResult readObj(const std::string& path, std::string_view bytes, const Impo
     const char* lineEnd = static_cast<const char*>(std::memchr(p, '\n', static_cast<size_t>(end - p)));
     if (!lineEnd) lineEnd = end;
     ++lineNo;
-    if ((lineNo & 0xffff) == 0) checkpoint(progress, static_cast<double>(p - bytes.data()) / static_cast<double>(bytes.size()), "parsing OBJ");
+    if ((lineNo & 0xffff) == 0)
+      checkpoint(progress, static_cast<double>(p - bytes.data()) / static_cast<double>(bytes.size()), "parsing OBJ");
     Cursor c{p, lineEnd};
     p = lineEnd + 1;
     c.skipSpace();
@@ -101,13 +105,15 @@ ImportResult readObj(const std::string& path, std::string_view bytes, const Impo
       while (!c.atEnd()) {
         long vi = 0, ti = 0, ni = 0, r = 0;
         if (!parseInt(c, vi)) bad("face corner is not an index");
-        if (!resolve(vi, static_cast<long>(pos.size() / 3), r)) bad("face refers to vertex " + std::to_string(vi) + " which does not exist");
+        if (!resolve(vi, static_cast<long>(pos.size() / 3), r))
+          bad("face refers to vertex " + std::to_string(vi) + " which does not exist");
         face.push_back(static_cast<int>(r));
         long tr = -1, nr = -1;
         if (c.p < c.end && *c.p == '/') {
           ++c.p;
           if (c.p < c.end && *c.p != '/') {
-            if (!parseInt(c, ti) || !resolve(ti, static_cast<long>(uv.size() / 2), tr)) bad("face refers to a missing texture coordinate");
+            if (!parseInt(c, ti) || !resolve(ti, static_cast<long>(uv.size() / 2), tr))
+              bad("face refers to a missing texture coordinate");
             anyUv = true;
           }
           if (c.p < c.end && *c.p == '/') {
@@ -155,7 +161,8 @@ ImportResult readObj(const std::string& path, std::string_view bytes, const Impo
       }
     }
   }
-  if (ignored > 0) result.warnings.push_back(std::to_string(ignored) + " OBJ lines of unsupported kinds (lines, points, curves) were ignored");
+  if (ignored > 0)
+    result.warnings.push_back(std::to_string(ignored) + " OBJ lines of unsupported kinds (lines, points, curves) were ignored");
   result.scene.meshes.push_back(std::move(mesh));
   return result;
 }
@@ -214,8 +221,10 @@ std::string writeObj(const Scene& scene, const ExportOptions& options, ExportRes
     vBase += m.vertexCount();
     if (withUv) tBase += static_cast<long>(*std::max_element(cornerUv.begin(), cornerUv.end())) + 1;
     if (!m.morphTargets.empty())
-      result.warnings.push_back("OBJ cannot hold morph targets: " + std::to_string(m.morphTargets.size()) + " of mesh '" + m.name + "' were not written");
-    if (!m.skin.empty()) result.warnings.push_back("OBJ cannot hold skin weights: those of mesh '" + m.name + "' were not written");
+      result.warnings.push_back("OBJ cannot hold morph targets: " + std::to_string(m.morphTargets.size()) + " of mesh '" +
+                                m.name + "' were not written");
+    if (!m.skin.empty())
+      result.warnings.push_back("OBJ cannot hold skin weights: those of mesh '" + m.name + "' were not written");
   }
   if (scene.meshes.size() > 1) result.warnings.push_back("OBJ keeps one vertex list: the meshes are read back as one");
   if (!scene.animations.empty()) result.warnings.push_back("OBJ cannot hold animations: they were not written");

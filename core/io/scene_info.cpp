@@ -37,7 +37,8 @@ nlohmann::json describe(const std::string& file, const ImportResult& r, const Cl
       std::vector<double> sums(r.scene.skeleton.joints.size(), 0.0);
       for (int v = 0; v < m.vertexCount(); ++v) {
         double total = 0;
-        for (int k = m.skin.offsets[static_cast<size_t>(v)]; k < m.skin.offsets[static_cast<size_t>(v) + 1]; ++k) total += m.skin.weights[static_cast<size_t>(k)];
+        for (int k = m.skin.offsets[static_cast<size_t>(v)]; k < m.skin.offsets[static_cast<size_t>(v) + 1]; ++k)
+          total += m.skin.weights[static_cast<size_t>(k)];
         if (!(total > 0)) continue;
         for (int k = m.skin.offsets[static_cast<size_t>(v)]; k < m.skin.offsets[static_cast<size_t>(v) + 1]; ++k)
           sums[static_cast<size_t>(m.skin.joints[static_cast<size_t>(k)])] += m.skin.weights[static_cast<size_t>(k)] / total;
@@ -54,9 +55,11 @@ nlohmann::json describe(const std::string& file, const ImportResult& r, const Cl
   j["bones"] = json::array();
   for (const auto& b : r.scene.skeleton.joints) j["bones"].push_back(b.name);
   j["animations"] = json::array();
-  for (const auto& a : r.scene.animations) j["animations"].push_back({{"name", a.name}, {"duration", a.duration()}, {"channels", a.channelCount()}});
+  for (const auto& a : r.scene.animations)
+    j["animations"].push_back({{"name", a.name}, {"duration", a.duration()}, {"channels", a.channelCount()}});
   const Box3 b = r.scene.bounds();
-  j["bounds"] = {{"min", {b.min.x(), b.min.y(), b.min.z()}}, {"max", {b.max.x(), b.max.y(), b.max.z()}}, {"diagonal", b.diagonal()}};
+  j["bounds"] = {
+      {"min", {b.min.x(), b.min.y(), b.min.z()}}, {"max", {b.max.x(), b.max.y(), b.max.z()}}, {"diagonal", b.diagonal()}};
   j["warnings"] = r.warnings;
   return j;
 }
@@ -73,8 +76,8 @@ std::string sceneInfoText(const std::string& file, const ImportResult& imported,
   out << file << " (" << imported.format << ")\n";
   for (const auto& m : j["meshes"]) {
     out << "  mesh " << m["name"].get<std::string>() << ": " << m["vertices"] << " vertices, " << m["faces"] << " faces ("
-        << m["polygons"] << " polygons), " << m["morphTargets"].size() << " morph targets" << (m["skinned"].get<bool>() ? ", skinned" : "")
-        << "\n";
+        << m["polygons"] << " polygons), " << m["morphTargets"].size() << " morph targets"
+        << (m["skinned"].get<bool>() ? ", skinned" : "") << "\n";
     if (!m["morphTargets"].empty()) {
       out << "    morph targets:";
       for (const auto& t : m["morphTargets"]) out << " " << t.get<std::string>();
@@ -83,10 +86,11 @@ std::string sceneInfoText(const std::string& file, const ImportResult& imported,
   }
   out << "  bones: " << j["bones"].size() << "\n";
   for (const auto& a : j["animations"])
-    out << "  animation " << a["name"].get<std::string>() << ": " << a["duration"].get<double>() << " s, " << a["channels"] << " channels\n";
+    out << "  animation " << a["name"].get<std::string>() << ": " << a["duration"].get<double>() << " s, " << a["channels"]
+        << " channels\n";
   const auto& b = j["bounds"];
-  out << "  bounds: [" << b["min"][0] << ", " << b["min"][1] << ", " << b["min"][2] << "] to [" << b["max"][0] << ", " << b["max"][1]
-      << ", " << b["max"][2] << "], diagonal " << b["diagonal"] << "\n";
+  out << "  bounds: [" << b["min"][0] << ", " << b["min"][1] << ", " << b["min"][2] << "] to [" << b["max"][0] << ", "
+      << b["max"][1] << ", " << b["max"][2] << "], diagonal " << b["diagonal"] << "\n";
   for (const auto& p : j["problems"]) out << "  problem: " << p.get<std::string>() << "\n";
   for (const auto& w : j["warnings"]) out << "  warning: " << w.get<std::string>() << "\n";
   return out.str();

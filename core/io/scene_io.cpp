@@ -44,7 +44,8 @@ void checkImported(const std::string& path, ImportResult& r, const ImportOptions
   }
   if (total == 0) throw IoError(path, "contains no vertices");
   if (total > options.maxVertices)
-    throw IoError(path, "has " + std::to_string(total) + " vertices, more than the limit of " + std::to_string(options.maxVertices));
+    throw IoError(path,
+                  "has " + std::to_string(total) + " vertices, more than the limit of " + std::to_string(options.maxVertices));
   try {
     validateScene(r.scene);
   } catch (const InvalidInput& e) {

@@ -55,7 +55,9 @@ std::vector<int> components(const MatrixX3d& V, const PolygonList& F, std::vecto
   return comp;
 }
 
-bool finiteRow(const MatrixX3d& V, Eigen::Index i) { return std::isfinite(V(i, 0)) && std::isfinite(V(i, 1)) && std::isfinite(V(i, 2)); }
+bool finiteRow(const MatrixX3d& V, Eigen::Index i) {
+  return std::isfinite(V(i, 0)) && std::isfinite(V(i, 1)) && std::isfinite(V(i, 2));
+}
 
 double diagonalOfFinite(const MatrixX3d& V) {
   Box3 b;
@@ -85,9 +87,8 @@ std::vector<int> firstCopies(const MatrixX3d& V) {
   std::vector<int> first(order.size());
   for (size_t k = 0; k < order.size(); ++k) {
     const int i = order[k];
-    first[static_cast<size_t>(i)] = (k > 0 && key(order[k - 1]) == key(i) && finiteRow(V, i))
-                                        ? first[static_cast<size_t>(order[k - 1])]
-                                        : i;
+    first[static_cast<size_t>(i)] =
+        (k > 0 && key(order[k - 1]) == key(i) && finiteRow(V, i)) ? first[static_cast<size_t>(order[k - 1])] : i;
   }
   return first;
 }
@@ -198,8 +199,8 @@ CleanupResult cleanMesh(const MatrixX3d& V, const PolygonList& F, const CleanupO
   out.oldToNew.assign(nv, -1);
   for (size_t v = 0; v < nv; ++v) {
     const bool isRepresentative = target[v] == static_cast<int>(v);
-    const bool keep = isRepresentative && finiteRow(V, static_cast<Eigen::Index>(v)) && !dangling[v] &&
-                      (used[v] || !options.removeUnused);
+    const bool keep =
+        isRepresentative && finiteRow(V, static_cast<Eigen::Index>(v)) && !dangling[v] && (used[v] || !options.removeUnused);
     if (keep) {
       out.oldToNew[v] = static_cast<int>(out.newToOld.size());
       out.newToOld.push_back(static_cast<int>(v));

@@ -32,7 +32,7 @@ struct CleanupReport {
   int components = 0;                  ///< connected components (isolated vertices excluded)
   int danglingComponents = 0;
   int danglingVertices = 0;
-  int isolatedVertices = 0;            ///< vertices no face uses
+  int isolatedVertices = 0;  ///< vertices no face uses
 
   /// One line per problem found, structured English ("3 degenerate faces"); empty when clean.
   [[nodiscard]] std::vector<std::string> problems() const;
@@ -44,12 +44,12 @@ struct CleanupReport {
 CleanupReport inspectMesh(const MatrixX3d& V, const PolygonList& F, const CleanupOptions& options = {});
 
 struct CleanupResult {
-  MatrixX3d positions;           ///< cleaned #V' by 3
-  PolygonList faces;             ///< cleaned faces
-  std::vector<int> newToOld;     ///< #V': source vertex of every kept vertex
-  std::vector<int> oldToNew;     ///< #V: new index of every source vertex, -1 when removed
-  std::vector<int> keptFaces;    ///< source face of every kept face
-  CleanupReport before;          ///< report of the input
+  MatrixX3d positions;         ///< cleaned #V' by 3
+  PolygonList faces;           ///< cleaned faces
+  std::vector<int> newToOld;   ///< #V': source vertex of every kept vertex
+  std::vector<int> oldToNew;   ///< #V: new index of every source vertex, -1 when removed
+  std::vector<int> keptFaces;  ///< source face of every kept face
+  CleanupReport before;        ///< report of the input
 };
 
 /// Removes what `options` asks for. Faces touching a non-finite vertex are always removed.

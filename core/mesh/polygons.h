@@ -20,9 +20,7 @@ struct PolygonList {
   [[nodiscard]] bool empty() const { return size() == 0; }
   [[nodiscard]] int corners() const { return static_cast<int>(indices.size()); }
   [[nodiscard]] int faceSize(int f) const { return offsets[f + 1] - offsets[f]; }
-  [[nodiscard]] std::span<const int> face(int f) const {
-    return {indices.data() + offsets[f], static_cast<size_t>(faceSize(f))};
-  }
+  [[nodiscard]] std::span<const int> face(int f) const { return {indices.data() + offsets[f], static_cast<size_t>(faceSize(f))}; }
   void add(std::span<const int> face);
   void add(std::initializer_list<int> face) { add(std::span<const int>(face.begin(), face.size())); }
   void reserve(int faces, int corners);

@@ -86,20 +86,25 @@ void validateScene(const Scene& scene) {
   for (const auto& m : scene.meshes) {
     const std::string where = "mesh '" + m.name + "'";
     const int nv = m.vertexCount();
-    require(m.faces.offsets.size() >= 1 && m.faces.offsets.front() == 0 &&
-                m.faces.offsets.back() == m.faces.corners(), [&] { return where + " has a broken face list"; });
-    for (int f = 0; f < m.faces.size(); ++f) require(m.faces.faceSize(f) >= 3, [&] { return where + " has a face with fewer than 3 corners"; });
+    require(m.faces.offsets.size() >= 1 && m.faces.offsets.front() == 0 && m.faces.offsets.back() == m.faces.corners(),
+            [&] { return where + " has a broken face list"; });
+    for (int f = 0; f < m.faces.size(); ++f)
+      require(m.faces.faceSize(f) >= 3, [&] { return where + " has a face with fewer than 3 corners"; });
     for (int v : m.faces.indices) require(v >= 0 && v < nv, [&] { return where + " has a face index out of range"; });
-    require(m.cornerUVs.rows() == 0 || m.cornerUVs.rows() == m.faces.corners(), [&] { return where + " has UVs for the wrong number of corners"; });
-    require(m.cornerNormals.rows() == 0 || m.cornerNormals.rows() == m.faces.corners(), [&] { return where + " has normals for the wrong number of corners"; });
+    require(m.cornerUVs.rows() == 0 || m.cornerUVs.rows() == m.faces.corners(),
+            [&] { return where + " has UVs for the wrong number of corners"; });
+    require(m.cornerNormals.rows() == 0 || m.cornerNormals.rows() == m.faces.corners(),
+            [&] { return where + " has normals for the wrong number of corners"; });
     for (const auto& t : m.morphTargets)
       require(t.deltas.rows() == nv, [&] { return where + " morph target '" + t.name + "' has the wrong vertex count"; });
     if (!m.skin.empty()) {
-      require(static_cast<int>(m.skin.offsets.size()) == nv + 1, [&] { return where + " has skin weights for the wrong vertex count"; });
-      require(m.skin.joints.size() == m.skin.weights.size() &&
-                  m.skin.offsets.back() == static_cast<int>(m.skin.joints.size()), [&] { return where + " has a broken skin weight list"; });
+      require(static_cast<int>(m.skin.offsets.size()) == nv + 1,
+              [&] { return where + " has skin weights for the wrong vertex count"; });
+      require(m.skin.joints.size() == m.skin.weights.size() && m.skin.offsets.back() == static_cast<int>(m.skin.joints.size()),
+              [&] { return where + " has a broken skin weight list"; });
       for (int j : m.skin.joints) require(j >= 0 && j < nj, [&] { return where + " has a skin weight on a missing joint"; });
-      for (float w : m.skin.weights) require(std::isfinite(w) && w >= 0.0f, [&] { return where + " has a negative or non-finite skin weight"; });
+      for (float w : m.skin.weights)
+        require(std::isfinite(w) && w >= 0.0f, [&] { return where + " has a negative or non-finite skin weight"; });
     }
   }
   for (const auto& a : scene.animations) {
@@ -109,14 +114,16 @@ void validateScene(const Scene& scene) {
       require(increasing(c.times), [&] { return where + " has key times that are not increasing"; });
       const size_t n = c.times.size();
       require((c.translations.empty() || c.translations.size() == n) && (c.rotations.empty() || c.rotations.size() == n) &&
-                  (c.scales.empty() || c.scales.size() == n), [&] { return where + " has key arrays of the wrong length"; });
+                  (c.scales.empty() || c.scales.size() == n),
+              [&] { return where + " has key arrays of the wrong length"; });
     }
     for (const auto& c : a.morphChannels) {
       require(c.mesh >= 0 && c.mesh < static_cast<int>(scene.meshes.size()), [&] { return where + " animates a missing mesh"; });
       require(increasing(c.times), [&] { return where + " has key times that are not increasing"; });
       const auto& mesh = scene.meshes[static_cast<size_t>(c.mesh)];
       require(c.weights.rows() == static_cast<Eigen::Index>(c.times.size()) &&
-                  c.weights.cols() == static_cast<Eigen::Index>(mesh.morphTargets.size()), [&] { return where + " has a morph weight table of the wrong size"; });
+                  c.weights.cols() == static_cast<Eigen::Index>(mesh.morphTargets.size()),
+              [&] { return where + " has a morph weight table of the wrong size"; });
       require(c.weights.allFinite(), [&] { return where + " has non-finite morph weights"; });
     }
   }

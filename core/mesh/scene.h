@@ -21,9 +21,9 @@ struct MorphTarget {
 
 /// Per-vertex joint influences, compressed: vertex v has `joints/weights[offsets[v] .. offsets[v+1])`.
 struct SkinWeights {
-  std::vector<int> offsets;     ///< #V+1, empty when the mesh is not skinned
-  std::vector<int> joints;      ///< joint index into Scene::skeleton
-  std::vector<float> weights;   ///< influence weights; normalised to sum 1 per vertex on export
+  std::vector<int> offsets;    ///< #V+1, empty when the mesh is not skinned
+  std::vector<int> joints;     ///< joint index into Scene::skeleton
+  std::vector<float> weights;  ///< influence weights; normalised to sum 1 per vertex on export
   [[nodiscard]] bool empty() const { return offsets.empty(); }
 };
 
@@ -32,10 +32,10 @@ struct SkinWeights {
 /// (UVs, split normals) are stored per corner of `faces`.
 struct MeshPart {
   std::string name;
-  MatrixX3d positions;       ///< #V by 3 in bind pose
-  PolygonList faces;         ///< polygons over `positions`
-  MatrixX2d cornerUVs;       ///< #corners by 2, or empty
-  MatrixX3d cornerNormals;   ///< #corners by 3 unit normals, or empty (then computed on export)
+  MatrixX3d positions;      ///< #V by 3 in bind pose
+  PolygonList faces;        ///< polygons over `positions`
+  MatrixX2d cornerUVs;      ///< #corners by 2, or empty
+  MatrixX3d cornerNormals;  ///< #corners by 3 unit normals, or empty (then computed on export)
   std::vector<MorphTarget> morphTargets;
   SkinWeights skin;
 
@@ -45,10 +45,10 @@ struct MeshPart {
 /// A joint of the skeleton, with its bind pose relative to its parent.
 struct Joint {
   std::string name;
-  int parent = -1;                 ///< index of the parent joint (always smaller), -1 for a root
-  Vec3 translation = Vec3::Zero(); ///< local bind translation
-  Quat rotation = Quat::Identity();///< local bind rotation
-  Vec3 scale = Vec3::Ones();       ///< local bind scale
+  int parent = -1;                   ///< index of the parent joint (always smaller), -1 for a root
+  Vec3 translation = Vec3::Zero();   ///< local bind translation
+  Quat rotation = Quat::Identity();  ///< local bind rotation
+  Vec3 scale = Vec3::Ones();         ///< local bind scale
   [[nodiscard]] Affine3 local() const;
   /// Sets translation, rotation and scale from a transform (shear is dropped).
   void setLocal(const Affine3& transform);
@@ -69,7 +69,7 @@ struct Skeleton {
 /// Keyframed TRS of one joint; each key array is empty or as long as `times`.
 struct JointChannel {
   int joint = -1;
-  std::vector<double> times;        ///< seconds, increasing
+  std::vector<double> times;  ///< seconds, increasing
   std::vector<Vec3> translations;
   std::vector<Quat> rotations;
   std::vector<Vec3> scales;
@@ -78,8 +78,8 @@ struct JointChannel {
 /// Keyframed morph weights of one mesh.
 struct MorphChannel {
   int mesh = -1;
-  std::vector<double> times;        ///< seconds, increasing
-  Eigen::MatrixXd weights;          ///< #times by #morph targets of the mesh
+  std::vector<double> times;  ///< seconds, increasing
+  Eigen::MatrixXd weights;    ///< #times by #morph targets of the mesh
 };
 
 struct Animation {
@@ -88,15 +88,13 @@ struct Animation {
   std::vector<MorphChannel> morphChannels;
   /// Last key time over all channels (seconds).
   [[nodiscard]] double duration() const;
-  [[nodiscard]] int channelCount() const {
-    return static_cast<int>(jointChannels.size() + morphChannels.size());
-  }
+  [[nodiscard]] int channelCount() const { return static_cast<int>(jointChannels.size() + morphChannels.size()); }
 };
 
 /// A named point on a mesh, by vertex or by position.
 struct Landmark {
   std::string name;
-  int vertex = -1;            ///< vertex id, or -1 when given by position only
+  int vertex = -1;  ///< vertex id, or -1 when given by position only
   Vec3 position = Vec3::Zero();
 };
 

@@ -57,9 +57,9 @@ struct Section {
 
 // Where a vertex sits on the head, in the coordinates the features and expressions are written in.
 struct HeadCoords {
-  double X = 0, Y = 0;   // canonical face coordinates (identity scaling undone)
-  double phi = 0;        // angle around the vertical axis, 0 = front
-  double front = 0;      // 1 on the face, 0 from the sides back
+  double X = 0, Y = 0;  // canonical face coordinates (identity scaling undone)
+  double phi = 0;       // angle around the vertical axis, 0 = front
+  double front = 0;     // 1 on the face, 0 from the sides back
 };
 
 class HeadShape {
@@ -184,8 +184,9 @@ class HeadShape {
     const double a = (std::abs(h.phi) - kEarPhi) * c.rx / std::max(m_id.headWidth, 1e-9);
     const double b = Y - kEarY;
     const double r = std::hypot(a / kEarHalfWidth, b / kEarHalfHeight);
-    if (r < 1.6) d += 1.8 * std::pow(std::max(0.0, 1 - r * r), 2) + 0.3 * std::exp(-std::pow((r - 0.75) / 0.12, 2)) -
-                      0.5 * std::exp(-std::pow(r / 0.35, 2));
+    if (r < 1.6)
+      d += 1.8 * std::pow(std::max(0.0, 1 - r * r), 2) + 0.3 * std::exp(-std::pow((r - 0.75) / 0.12, 2)) -
+           0.5 * std::exp(-std::pow(r / 0.35, 2));
     return d;
   }
 
@@ -304,7 +305,8 @@ double jawWeight(const HeadShape& shape, const HeadCoords& h, const Vec3& p) {
   return w * smoothstep(-12.5, -9.5, h.Y) * smoothstep(-1.0, 4.0, p.z() / shape.identity().headDepth);
 }
 
-MatrixX3d expressionDeltas(const std::string& name, const MatrixX3d& V, const std::vector<HeadCoords>& hc, const HeadShape& shape) {
+MatrixX3d expressionDeltas(const std::string& name, const MatrixX3d& V, const std::vector<HeadCoords>& hc,
+                           const HeadShape& shape) {
   const SampleIdentity& id = shape.identity();
   MatrixX3d D = MatrixX3d::Zero(V.rows(), 3);
   const double mw = shape.mouthHalfWidth(), ex = shape.eyeX();
@@ -370,7 +372,8 @@ MeshPart makeEyeball(const std::string& name, const Vec3& center, double radius,
 // and turns the head, opens the jaw, smiles and blinks (joint and morph-weight channels together).
 void addSampleRig(Scene& scene, const std::vector<double>& jaw, const std::vector<Vec3>& eyes, const SampleIdentity& id) {
   enum { kRoot, kNeck, kHead, kJaw, kEyeL, kEyeR };
-  const Vec3 root(0, -16.5, -0.4 * id.headDepth), neck(0, -11.5, -0.4 * id.headDepth), headJ(0, -6.0 * id.headHeight, -1.0 * id.headDepth);
+  const Vec3 root(0, -16.5, -0.4 * id.headDepth), neck(0, -11.5, -0.4 * id.headDepth),
+      headJ(0, -6.0 * id.headHeight, -1.0 * id.headDepth);
   const Vec3 hinge = jawHinge(id);
   auto& joints = scene.skeleton.joints;
   joints.push_back({"root", -1, root});
@@ -440,11 +443,10 @@ void addSampleRig(Scene& scene, const std::vector<double>& jaw, const std::vecto
 
 const std::vector<std::string>& sampleLandmarkNames() {
   static const std::vector<std::string> names{
-      "eye_inner_L",  "eye_outer_L",  "eyelid_upper_L", "eyelid_lower_L", "eye_inner_R", "eye_outer_R",
-      "eyelid_upper_R", "eyelid_lower_R", "mouth_corner_L", "mouth_corner_R", "lip_upper", "lip_lower",
-      "nose_tip",     "nose_wing_L",  "nose_wing_R",    "nose_bridge",    "chin",        "brow_inner_L",
-      "brow_inner_R", "brow_outer_L", "brow_outer_R",   "jaw_angle_L",    "jaw_angle_R", "earlobe_L",
-      "earlobe_R"};
+      "eye_inner_L",    "eye_outer_L",    "eyelid_upper_L", "eyelid_lower_L", "eye_inner_R",  "eye_outer_R",  "eyelid_upper_R",
+      "eyelid_lower_R", "mouth_corner_L", "mouth_corner_R", "lip_upper",      "lip_lower",    "nose_tip",     "nose_wing_L",
+      "nose_wing_R",    "nose_bridge",    "chin",           "brow_inner_L",   "brow_inner_R", "brow_outer_L", "brow_outer_R",
+      "jaw_angle_L",    "jaw_angle_R",    "earlobe_L",      "earlobe_R"};
   return names;
 }
 

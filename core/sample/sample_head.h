@@ -15,14 +15,14 @@ namespace mien {
 
 /// Identity parameters: proportions relative to the default head (1 = default).
 struct SampleIdentity {
-  double headWidth = 1.0;      ///< ear-to-ear (default 15.6 cm)
-  double headDepth = 1.0;      ///< front-to-back (default 19.6 cm)
-  double headHeight = 1.0;     ///< crown-to-chin (default 21 cm)
-  double eyeSpacing = 1.0;     ///< distance between the eyes (default 6.4 cm)
-  double noseLength = 1.0;     ///< how far the nose tip projects (default 2.7 cm above the face)
-  double mouthWidth = 1.0;     ///< mouth-corner distance (default 4.8 cm)
-  double jawWidth = 1.0;       ///< width of the lower face
-  double chin = 1.0;           ///< chin projection
+  double headWidth = 1.0;   ///< ear-to-ear (default 15.6 cm)
+  double headDepth = 1.0;   ///< front-to-back (default 19.6 cm)
+  double headHeight = 1.0;  ///< crown-to-chin (default 21 cm)
+  double eyeSpacing = 1.0;  ///< distance between the eyes (default 6.4 cm)
+  double noseLength = 1.0;  ///< how far the nose tip projects (default 2.7 cm above the face)
+  double mouthWidth = 1.0;  ///< mouth-corner distance (default 4.8 cm)
+  double jawWidth = 1.0;    ///< width of the lower face
+  double chin = 1.0;        ///< chin projection
 };
 
 enum class SampleTessellation {
@@ -32,15 +32,15 @@ enum class SampleTessellation {
 
 struct SampleHeadOptions {
   SampleTessellation tessellation = SampleTessellation::Template;
-  int vertices = 6000;          ///< approximate skin vertex count, 2000 to 2,000,000
+  int vertices = 6000;  ///< approximate skin vertex count, 2000 to 2,000,000
   SampleIdentity identity;
-  bool eyeballs = true;         ///< add the two eyeballs as separate meshes
-  bool expressions = true;      ///< add the morph targets (jawOpen, mouthSmile_L/R, eyeBlink_L/R, browInnerUp)
-  bool rig = true;              ///< add a small skeleton (root, neck, head, jaw, eyes), skin weights and a 2 s clip
+  bool eyeballs = true;     ///< add the two eyeballs as separate meshes
+  bool expressions = true;  ///< add the morph targets (jawOpen, mouthSmile_L/R, eyeBlink_L/R, browInnerUp)
+  bool rig = true;          ///< add a small skeleton (root, neck, head, jaw, eyes), skin weights and a 2 s clip
 };
 
 struct SampleHead {
-  Scene scene;                   ///< meshes[0] is the skin ("head"); then "eye_L", "eye_R"
+  Scene scene;                      ///< meshes[0] is the skin ("head"); then "eye_L", "eye_R"
   std::vector<Landmark> landmarks;  ///< on the skin mesh, by vertex, known by construction
 };
 

@@ -11,14 +11,14 @@
 namespace mien {
 
 struct PointIndexOptions {
-  int leafSize = 12;   ///< points per k-d tree leaf
-  int threads = 0;     ///< threads for batch queries; 0 = all cores
+  int leafSize = 12;  ///< points per k-d tree leaf
+  int threads = 0;    ///< threads for batch queries; 0 = all cores
 };
 
 /// k nearest neighbours of a batch: row q holds the k nearest points of query q, nearest first.
 struct KnnResult {
-  Eigen::Matrix<int, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> indices;     ///< #Q by k
-  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> distances;///< #Q by k, Euclidean
+  Eigen::Matrix<int, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> indices;       ///< #Q by k
+  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> distances;  ///< #Q by k, Euclidean
 };
 
 class PointIndex {

@@ -11,9 +11,9 @@
 namespace mien {
 
 struct SurfaceHit {
-  SurfacePoint point;       ///< triangle and barycentric coordinates
+  SurfacePoint point;  ///< triangle and barycentric coordinates
   Vec3 position = Vec3::Zero();
-  double distance = 0.0;    ///< to the query point, or along the ray (in ray-direction units)
+  double distance = 0.0;  ///< to the query point, or along the ray (in ray-direction units)
 };
 
 class TriangleIndex {
@@ -33,9 +33,9 @@ class TriangleIndex {
  private:
   struct Node {
     Box3 box;
-    int left = -1;   ///< child index, or -1 for a leaf
+    int left = -1;  ///< child index, or -1 for a leaf
     int right = -1;
-    int begin = 0;   ///< leaf: range into m_order
+    int begin = 0;  ///< leaf: range into m_order
     int end = 0;
   };
   int build(int begin, int end, std::vector<Vec3>& centroids);

@@ -42,7 +42,9 @@ const MatrixX3d& queryPoints() {
 struct Cloud {
   const MatrixX3d& p;
   [[nodiscard]] size_t kdtree_get_point_count() const { return static_cast<size_t>(p.rows()); }
-  [[nodiscard]] double kdtree_get_pt(size_t i, size_t d) const { return p(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(d)); }
+  [[nodiscard]] double kdtree_get_pt(size_t i, size_t d) const {
+    return p(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(d));
+  }
   template <class Box>
   bool kdtree_get_bbox(Box&) const {
     return false;
@@ -125,7 +127,8 @@ class RatioReporter : public benchmark::ConsoleReporter {
         if (name.rfind(prefix, 0) == 0) return rate;
       return 0.0;
     };
-    const double mien = find("BM_MienPointIndex/"), mien1 = find("BM_MienPointIndexOneThread"), nano = find("BM_NanoflannOneThread");
+    const double mien = find("BM_MienPointIndex/"), mien1 = find("BM_MienPointIndexOneThread"),
+                 nano = find("BM_NanoflannOneThread");
     if (mien > 0 && nano > 0) {
       std::printf("\nnearest-vertex mapping, 100k queries onto 400k points (mesh order):\n");
       std::printf("  Mien (FLANN, all cores):   %.2f M queries/s\n", mien / 1e6);

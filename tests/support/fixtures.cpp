@@ -30,7 +30,8 @@ MeshPart gridQuads(int n, const std::string& name) {
       m.faces.add({a, a + 1, a + n + 2, a + n + 1});
     }
   m.cornerUVs.resize(m.faces.corners(), 2);
-  for (int k = 0; k < m.faces.corners(); ++k) m.cornerUVs.row(k) = m.positions.row(m.faces.indices[static_cast<size_t>(k)]).head<2>();
+  for (int k = 0; k < m.faces.corners(); ++k)
+    m.cornerUVs.row(k) = m.positions.row(m.faces.indices[static_cast<size_t>(k)]).head<2>();
   return m;
 }
 
@@ -43,7 +44,8 @@ MeshPart uvSphere(int stacks, int slices, double r) {
   for (int i = 1; i < stacks; ++i)
     for (int j = 0; j < slices; ++j) {
       const double th = pi * i / stacks, ph = 2 * pi * j / slices;
-      m.positions.row(1 + (i - 1) * slices + j) << r * std::sin(th) * std::sin(ph), r * std::cos(th), r * std::sin(th) * std::cos(ph);
+      m.positions.row(1 + (i - 1) * slices + j) << r * std::sin(th) * std::sin(ph), r * std::cos(th),
+          r * std::sin(th) * std::cos(ph);
     }
   const int last = 1 + (stacks - 1) * slices;
   m.positions.row(last) << 0, -r, 0;

@@ -15,9 +15,18 @@ void Camera::frame(const QVector3D& center, float radius) {
 
 void Camera::setView(View view) {
   switch (view) {
-    case View::Front: m_yaw = 0; m_pitch = 0; break;
-    case View::Side: m_yaw = static_cast<float>(M_PI / 2); m_pitch = 0; break;
-    case View::Top: m_yaw = 0; m_pitch = static_cast<float>(M_PI / 2 - 1e-3); break;
+    case View::Front:
+      m_yaw = 0;
+      m_pitch = 0;
+      break;
+    case View::Side:
+      m_yaw = static_cast<float>(M_PI / 2);
+      m_pitch = 0;
+      break;
+    case View::Top:
+      m_yaw = 0;
+      m_pitch = static_cast<float>(M_PI / 2 - 1e-3);
+      break;
   }
 }
 

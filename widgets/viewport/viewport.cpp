@@ -30,8 +30,9 @@ Viewport::Viewport(QWidget* parent) : QOpenGLWidget(parent) {
   setFormat(fmt);
   setFocusPolicy(Qt::StrongFocus);
   setMinimumSize(320, 240);
-  setToolTip(tr("Orbit: Alt+left drag or middle drag. Pan: Alt+middle or Shift+middle drag. "
-                "Zoom: wheel or Alt+right drag. F frames the scene."));
+  setToolTip(
+      tr("Orbit: Alt+left drag or middle drag. Pan: Alt+middle or Shift+middle drag. "
+         "Zoom: wheel or Alt+right drag. F frames the scene."));
 }
 
 Viewport::~Viewport() {
@@ -159,10 +160,14 @@ void Viewport::paintGL() {
 void Viewport::mousePressEvent(QMouseEvent* e) {
   m_lastPos = e->position().toPoint();
   const bool alt = e->modifiers() & Qt::AltModifier, shift = e->modifiers() & Qt::ShiftModifier;
-  if (e->button() == Qt::MiddleButton) m_drag = (alt || shift) ? Drag::Pan : Drag::Orbit;
-  else if (alt && e->button() == Qt::LeftButton) m_drag = Drag::Orbit;
-  else if (alt && e->button() == Qt::RightButton) m_drag = Drag::Zoom;
-  else m_drag = Drag::None;
+  if (e->button() == Qt::MiddleButton)
+    m_drag = (alt || shift) ? Drag::Pan : Drag::Orbit;
+  else if (alt && e->button() == Qt::LeftButton)
+    m_drag = Drag::Orbit;
+  else if (alt && e->button() == Qt::RightButton)
+    m_drag = Drag::Zoom;
+  else
+    m_drag = Drag::None;
 }
 
 void Viewport::mouseMoveEvent(QMouseEvent* e) {
@@ -171,10 +176,17 @@ void Viewport::mouseMoveEvent(QMouseEvent* e) {
   m_lastPos = p;
   const float h = static_cast<float>(std::max(1, height()));
   switch (m_drag) {
-    case Drag::Orbit: m_camera.orbit(-d.x() * 0.01f, d.y() * 0.01f); break;
-    case Drag::Pan: m_camera.pan(d.x() / h, d.y() / h); break;
-    case Drag::Zoom: m_camera.zoom(std::exp(-d.x() * 0.01f)); break;
-    case Drag::None: return;
+    case Drag::Orbit:
+      m_camera.orbit(-d.x() * 0.01f, d.y() * 0.01f);
+      break;
+    case Drag::Pan:
+      m_camera.pan(d.x() / h, d.y() / h);
+      break;
+    case Drag::Zoom:
+      m_camera.zoom(std::exp(-d.x() * 0.01f));
+      break;
+    case Drag::None:
+      return;
   }
   update();
 }
@@ -187,8 +199,10 @@ void Viewport::wheelEvent(QWheelEvent* e) {
 }
 
 void Viewport::keyPressEvent(QKeyEvent* e) {
-  if (e->key() == Qt::Key_F) frameAll();
-  else QOpenGLWidget::keyPressEvent(e);
+  if (e->key() == Qt::Key_F)
+    frameAll();
+  else
+    QOpenGLWidget::keyPressEvent(e);
 }
 
 }  // namespace mien::widgets

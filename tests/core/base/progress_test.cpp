@@ -1,5 +1,5 @@
-#include "core/base/errors.h"
 #include "core/base/progress.h"
+#include "core/base/errors.h"
 #include "core/base/rng.h"
 
 #include <gtest/gtest.h>

@@ -5,8 +5,8 @@
 #include "core/io/atomic_file.h"
 #include "core/io/scene_io.h"
 #include "core/sample/sample_head.h"
-#include "tests/support/temp_dir.h"
 #include "tests/support/fixtures.h"
+#include "tests/support/temp_dir.h"
 
 #include <gtest/gtest.h>
 

@@ -61,7 +61,8 @@ TEST(FbxFormat, BinaryContainerIsWellFormed) {
   for (const char* n : {"FBXHeaderExtension", "FileId", "GlobalSettings", "Documents", "Definitions", "Objects", "Connections"})
     EXPECT_NE(std::find(top.begin(), top.end(), n), top.end()) << n;
   // The footer ends with the fixed 16-byte magic.
-  const unsigned char magic[16] = {0xf8, 0x5a, 0x8c, 0x6a, 0xde, 0xf5, 0xd9, 0x7e, 0xec, 0xe9, 0x0c, 0xe3, 0x75, 0x8f, 0x29, 0x0b};
+  const unsigned char magic[16] = {0xf8, 0x5a, 0x8c, 0x6a, 0xde, 0xf5, 0xd9, 0x7e,
+                                   0xec, 0xe9, 0x0c, 0xe3, 0x75, 0x8f, 0x29, 0x0b};
   EXPECT_EQ(std::memcmp(bytes.data() + bytes.size() - 16, magic, 16), 0);
   // Writing the same scene twice gives the same bytes.
   exportScene(makeSampleHead().scene, dir.file("h2.fbx"));
@@ -95,7 +96,8 @@ TEST(FbxFormat, RoundTripKeepsVerticesPolygonsMorphsSkinAndAnimation) {
     for (int v = 0; v < a.vertexCount(); v += 7) {
       std::map<int, double> wa, wb;
       double sa = 0;
-      for (int k = a.skin.offsets[static_cast<size_t>(v)]; k < a.skin.offsets[static_cast<size_t>(v) + 1]; ++k) sa += a.skin.weights[static_cast<size_t>(k)];
+      for (int k = a.skin.offsets[static_cast<size_t>(v)]; k < a.skin.offsets[static_cast<size_t>(v) + 1]; ++k)
+        sa += a.skin.weights[static_cast<size_t>(k)];
       for (int k = a.skin.offsets[static_cast<size_t>(v)]; k < a.skin.offsets[static_cast<size_t>(v) + 1]; ++k)
         wa[a.skin.joints[static_cast<size_t>(k)]] += a.skin.weights[static_cast<size_t>(k)] / sa;
       for (int k = b.skin.offsets[static_cast<size_t>(v)]; k < b.skin.offsets[static_cast<size_t>(v) + 1]; ++k)

@@ -67,7 +67,8 @@ TEST(GltfFormat, SkinAndAnimationsRoundTrip) {
   ASSERT_FALSE(skin.empty());
   for (int v = 0; v < r.meshes[0].vertexCount(); ++v) {
     float sum = 0;
-    for (int k = skin.offsets[static_cast<size_t>(v)]; k < skin.offsets[static_cast<size_t>(v) + 1]; ++k) sum += skin.weights[static_cast<size_t>(k)];
+    for (int k = skin.offsets[static_cast<size_t>(v)]; k < skin.offsets[static_cast<size_t>(v) + 1]; ++k)
+      sum += skin.weights[static_cast<size_t>(k)];
     EXPECT_NEAR(sum, 1.0f, 1e-6f);
   }
   ASSERT_EQ(r.animations.size(), 1u);
@@ -118,7 +119,9 @@ TEST(GltfFormat, CorruptFilesGiveClearErrors) {
   magic[0] = 'X';
   writeFileAtomic(p, magic);
   EXPECT_THROW(importScene(p), IoError);
-  writeFileAtomic(dir.file("bad.gltf"), "{\"asset\": {\"version\": \"2.0\"}, \"meshes\": [{\"primitives\": [{\"attributes\": {\"POSITION\": 7}}]}], \"nodes\": [{\"mesh\": 0}]}");
+  writeFileAtomic(dir.file("bad.gltf"),
+                  "{\"asset\": {\"version\": \"2.0\"}, \"meshes\": [{\"primitives\": [{\"attributes\": {\"POSITION\": 7}}]}], "
+                  "\"nodes\": [{\"mesh\": 0}]}");
   EXPECT_THROW(importScene(dir.file("bad.gltf")), IoError);
   writeFileAtomic(dir.file("empty.gltf"), "{\"asset\": {\"version\": \"2.0\"}}");
   EXPECT_THROW(importScene(dir.file("empty.gltf")), IoError);

@@ -19,7 +19,6 @@ MeshPart sampleSkin() {
 }
 }  // namespace
 
-
 class RoundTrip : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(RoundTrip, SampleHeadComesBack) {
@@ -34,7 +33,8 @@ TEST_P(RoundTrip, SampleHeadComesBack) {
   const MeshPart& b = r.scene.meshes[0];
   const double tol = 1e-6 * s.bounds().diagonal();
   EXPECT_EQ(b.faces.triangulate().rows(), a.faces.triangulate().rows());
-  const bool keepsIdentity = GetParam() == "obj" || GetParam() == "glb" || GetParam() == "gltf" || GetParam() == "ply" || GetParam() == "fbx";
+  const bool keepsIdentity =
+      GetParam() == "obj" || GetParam() == "glb" || GetParam() == "gltf" || GetParam() == "ply" || GetParam() == "fbx";
   if (keepsIdentity) {
     ASSERT_EQ(b.vertexCount(), a.vertexCount());
     EXPECT_LE((a.positions - b.positions).cwiseAbs().maxCoeff(), tol);

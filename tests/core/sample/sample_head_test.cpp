@@ -75,7 +75,8 @@ TEST(SampleHead, ExpressionsMoveTheRightParts) {
   const MeshPart& s = skin(h);
   std::vector<std::string> names;
   for (const auto& t : s.morphTargets) names.push_back(t.name);
-  EXPECT_EQ(names, (std::vector<std::string>{"jawOpen", "mouthSmile_L", "mouthSmile_R", "eyeBlink_L", "eyeBlink_R", "browInnerUp"}));
+  EXPECT_EQ(names,
+            (std::vector<std::string>{"jawOpen", "mouthSmile_L", "mouthSmile_R", "eyeBlink_L", "eyeBlink_R", "browInnerUp"}));
   auto delta = [&](const std::string& shape, const std::string& lm) -> Vec3 {
     for (const auto& t : s.morphTargets)
       if (t.name == shape) return t.deltas.row(landmark(h, lm).vertex);
