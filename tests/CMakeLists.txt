@@ -46,3 +46,15 @@ endif()
 if(MIEN_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
+
+# The checked-in style (.clang-format): a source file that strays from it fails this test.
+find_program(CLANG_FORMAT_EXECUTABLE NAMES clang-format clang-format-14)
+file(GLOB_RECURSE MIEN_STYLE_SOURCES CONFIGURE_DEPENDS
+  ${PROJECT_SOURCE_DIR}/core/*.cpp ${PROJECT_SOURCE_DIR}/core/*.h ${PROJECT_SOURCE_DIR}/app/*.cpp ${PROJECT_SOURCE_DIR}/app/*.h
+  ${PROJECT_SOURCE_DIR}/widgets/*.cpp ${PROJECT_SOURCE_DIR}/widgets/*.h ${PROJECT_SOURCE_DIR}/tests/*.cpp ${PROJECT_SOURCE_DIR}/tests/*.h)
+if(CLANG_FORMAT_EXECUTABLE)
+  add_test(NAME style_clang_format COMMAND ${CLANG_FORMAT_EXECUTABLE} --dry-run --Werror ${MIEN_STYLE_SOURCES})
+else()
+  add_test(NAME style_clang_format COMMAND sh -c "echo 'clang-format not found: run scripts/install-deps --test' >&2; exit 1")
+endif()
+set_tests_properties(style_clang_format PROPERTIES LABELS style)

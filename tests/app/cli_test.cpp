@@ -122,3 +122,24 @@ TEST(CliSlow, MillionVertexHeadConvertsAndReports) {
 }
 
 }  // namespace mien
+
+namespace mien {
+
+TEST(Cli, NonManifoldAndDuplicateProblemsAreReportedNotRefused) {
+  test::TempDir dir;
+  // Three triangles on one edge, and a vertex duplicated exactly.
+  test::writeText(dir.file("fan.obj"),
+                  "v 0 0 0\nv 1 0 0\nv 0.5 1 0\nv 0.5 -1 0\nv 0.5 0 1\nv 0 0 0\nf 1 2 3\nf 2 1 4\nf 1 2 5\n");
+  const CliRun r = run("info --json " + q(dir.file("fan.obj")), dir);
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  std::string all;
+  for (const auto& p : j["problems"]) all += p.get<std::string>() + "\n";
+  EXPECT_NE(all.find("non-manifold"), std::string::npos) << all;
+  EXPECT_NE(all.find("duplicate"), std::string::npos) << all;
+  EXPECT_NE(all.find("isolated"), std::string::npos) << all;
+  // It still converts: the report informs, it does not block.
+  EXPECT_EQ(run("convert " + q(dir.file("fan.obj")) + " " + q(dir.file("fan.glb")), dir).code, 0);
+}
+
+}  // namespace mien
