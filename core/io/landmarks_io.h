@@ -12,6 +12,7 @@ namespace mien {
 struct LandmarkSet {
   std::string schema;  ///< e.g. "mien-face-25"; free text
   std::vector<Landmark> landmarks;
+  friend bool operator==(const LandmarkSet&, const LandmarkSet&) = default;
 };
 
 /// \throws IoError when the file is missing or malformed (not JSON, wrong types, duplicate names,

@@ -55,52 +55,59 @@ void checkImported(const std::string& path, ImportResult& r, const ImportOptions
 
 }  // namespace
 
+ImportResult decodeScene(const std::string& bytes, const std::string& format, const std::string& name,
+                         const ImportOptions& options, Progress* progress) {
+  if (std::find(importFormats().begin(), importFormats().end(), format) == importFormats().end())
+    throw IoError(name, format.empty() ? "has no file extension to tell its format" : "unsupported format '." + format + "'");
+  if (bytes.empty()) throw IoError(name, "file is empty");
+  checkpoint(progress, 0.1, "parsing");
+  ImportResult r;
+  if (format == "obj") {
+    SubProgress sub(progress, 0.1, 0.95);
+    r = detail::readObj(name, bytes, options, sub.get());
+  } else if (format == "gltf" || format == "glb") {
+    r = detail::readGltf(name, bytes, format == "glb", options);
+  } else if (format == "fbx") {
+    r = detail::readFbx(name, bytes, options);
+  } else {
+    r = detail::readWithAssimp(name, bytes, options);
+  }
+  r.format = format;
+  checkImported(name, r, options);
+  checkpoint(progress, 1.0, "done");
+  return r;
+}
+
 ImportResult importScene(const std::string& path, const ImportOptions& options, Progress* progress) {
   const std::string ext = fileExtension(path);
   if (std::find(importFormats().begin(), importFormats().end(), ext) == importFormats().end())
     throw IoError(path, ext.empty() ? "has no file extension to tell its format" : "unsupported format '." + ext + "'");
   checkpoint(progress, 0.0, "reading");
-  const std::string bytes = readFile(path, options.maxFileBytes);
-  if (bytes.empty()) throw IoError(path, "file is empty");
-  checkpoint(progress, 0.1, "parsing");
-  ImportResult r;
-  if (ext == "obj") {
-    SubProgress sub(progress, 0.1, 0.95);
-    r = detail::readObj(path, bytes, options, sub.get());
-  } else if (ext == "gltf" || ext == "glb") {
-    r = detail::readGltf(path, bytes, ext == "glb", options);
-  } else if (ext == "fbx") {
-    r = detail::readFbx(path, bytes, options);
-  } else {
-    r = detail::readWithAssimp(path, bytes, options);
-  }
-  r.format = ext;
-  checkImported(path, r, options);
-  checkpoint(progress, 1.0, "done");
-  return r;
+  return decodeScene(readFile(path, options.maxFileBytes), ext, path, options, progress);
+}
+
+std::string encodeScene(const Scene& scene, const std::string& format, ExportResult& result, const ExportOptions& options,
+                        Progress* progress) {
+  if (std::find(exportFormats().begin(), exportFormats().end(), format) == exportFormats().end())
+    throw IoError("." + format, "cannot write this format");
+  validateScene(scene);
+  if (scene.totalVertices() == 0) throw InvalidInput("scene: nothing to export (no vertices)");
+  for (const auto& m : scene.meshes)
+    if (!m.positions.allFinite()) throw InvalidInput("scene: mesh '" + m.name + "' has NaN or infinite coordinates");
+  checkpoint(progress, 0.0, "encoding");
+  if (format == "obj") return detail::writeObj(scene, options, result);
+  if (format == "fbx") return detail::writeFbx(scene, result);
+  if (format == "glb" || format == "gltf") return detail::writeGltf(scene, format == "glb", options, progress, result);
+  return detail::writeWithAssimp(scene, format, result);
 }
 
 ExportResult exportScene(const Scene& scene, const std::string& path, const ExportOptions& options, Progress* progress) {
   const std::string ext = fileExtension(path);
   if (std::find(exportFormats().begin(), exportFormats().end(), ext) == exportFormats().end())
     throw IoError(path, ext.empty() ? "has no file extension to tell the format to write" : "cannot write format '." + ext + "'");
-  validateScene(scene);
-  if (scene.totalVertices() == 0) throw InvalidInput("scene: nothing to export (no vertices)");
-  for (const auto& m : scene.meshes)
-    if (!m.positions.allFinite()) throw InvalidInput("scene: mesh '" + m.name + "' has NaN or infinite coordinates");
   ExportResult result;
-  checkpoint(progress, 0.0, "encoding");
-  std::string bytes;
-  if (ext == "obj") {
-    bytes = detail::writeObj(scene, options, result);
-  } else if (ext == "fbx") {
-    bytes = detail::writeFbx(scene, result);
-  } else if (ext == "glb" || ext == "gltf") {
-    SubProgress sub(progress, 0.0, 0.9);
-    bytes = detail::writeGltf(scene, ext == "glb", options, sub.get(), result);
-  } else {
-    bytes = detail::writeWithAssimp(scene, ext, result);
-  }
+  SubProgress sub(progress, 0.0, 0.9);
+  const std::string bytes = encodeScene(scene, ext, result, options, sub.get());
   checkpoint(progress, 0.9, "writing");
   writeFileAtomic(path, bytes);
   checkpoint(progress, 1.0, "done");

@@ -49,6 +49,17 @@ struct ExportResult {
 ExportResult exportScene(const Scene& scene, const std::string& path, const ExportOptions& options = {},
                          Progress* progress = nullptr);
 
+/// Reads a scene from bytes in memory (a project's embedded mesh, a network buffer).
+/// \param format lower-case extension naming the format ("glb") \param name used in error messages
+/// \throws IoError as importScene
+ImportResult decodeScene(const std::string& bytes, const std::string& format, const std::string& name,
+                         const ImportOptions& options = {}, Progress* progress = nullptr);
+
+/// Encodes a scene in memory; `exportScene` is this plus an atomic write.
+/// \throws IoError for a format Mien cannot write; InvalidInput as exportScene
+std::string encodeScene(const Scene& scene, const std::string& format, ExportResult& result, const ExportOptions& options = {},
+                        Progress* progress = nullptr);
+
 /// Lower-case extension without the dot ("glb"); empty when there is none.
 std::string fileExtension(const std::string& path);
 

@@ -96,6 +96,9 @@ struct Landmark {
   std::string name;
   int vertex = -1;  ///< vertex id, or -1 when given by position only
   Vec3 position = Vec3::Zero();
+  friend bool operator==(const Landmark& a, const Landmark& b) {
+    return a.name == b.name && a.vertex == b.vertex && a.position == b.position;
+  }
 };
 
 struct Scene {

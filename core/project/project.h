@@ -1,0 +1,40 @@
+#pragma once
+/// \file The project: what a rigger works on, as immutable artifacts shared between undo states.
+/// Meshes are referenced by path (or embedded), each with a role ("template", "target", ...);
+/// landmarks are kept per role; stage options are named values. Feature stages add their results
+/// here as they land.
+
+#include "core/io/landmarks_io.h"
+#include "core/mesh/scene.h"
+
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace mien {
+
+struct SourceMesh {
+  std::string role;                    ///< "template", "target", or a studio's own name
+  std::string path;                    ///< where it was read from; may be empty for embedded meshes
+  bool embedded = false;               ///< saved inside the project file rather than referenced
+  std::shared_ptr<const Scene> scene;  ///< the content; shared, never changed in place
+
+  /// Same role, path, embedding and the very same scene object (artifacts are immutable).
+  friend bool operator==(const SourceMesh&, const SourceMesh&) = default;
+};
+
+struct Project {
+  std::vector<SourceMesh> meshes;
+  std::map<std::string, LandmarkSet> landmarks;  ///< by mesh role
+  std::map<std::string, std::string> options;    ///< stage options by name ("fit.iterations" = "20")
+
+  /// The mesh with this role, or null.
+  [[nodiscard]] const SourceMesh* find(const std::string& role) const;
+  /// Replaces the mesh with the same role, or adds it.
+  void setMesh(SourceMesh mesh);
+
+  friend bool operator==(const Project&, const Project&) = default;
+};
+
+}  // namespace mien

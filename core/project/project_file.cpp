@@ -1,0 +1,204 @@
+#include "core/project/project_file.h"
+
+#include "core/base/errors.h"
+#include "core/io/atomic_file.h"
+#include "core/io/scene_io.h"
+
+#include <nlohmann/json.hpp>
+
+#include <array>
+#include <filesystem>
+
+namespace mien {
+
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+constexpr char kAlphabet[] = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+
+std::string base64Encode(const std::string& in) {
+  std::string out;
+  out.reserve((in.size() + 2) / 3 * 4);
+  for (size_t i = 0; i < in.size(); i += 3) {
+    const auto b0 = static_cast<unsigned char>(in[i]);
+    const auto b1 = i + 1 < in.size() ? static_cast<unsigned char>(in[i + 1]) : 0u;
+    const auto b2 = i + 2 < in.size() ? static_cast<unsigned char>(in[i + 2]) : 0u;
+    const unsigned v = (b0 << 16) | (b1 << 8) | b2;
+    out += kAlphabet[(v >> 18) & 63];
+    out += kAlphabet[(v >> 12) & 63];
+    out += i + 1 < in.size() ? kAlphabet[(v >> 6) & 63] : '=';
+    out += i + 2 < in.size() ? kAlphabet[v & 63] : '=';
+  }
+  return out;
+}
+
+bool base64Decode(const std::string& in, std::string& out) {
+  std::array<int, 256> map{};
+  map.fill(-1);
+  for (int i = 0; i < 64; ++i) map[static_cast<unsigned char>(kAlphabet[i])] = i;
+  if (in.size() % 4 != 0) return false;
+  out.clear();
+  out.reserve(in.size() / 4 * 3);
+  for (size_t i = 0; i < in.size(); i += 4) {
+    int v[4];
+    for (int k = 0; k < 4; ++k) {
+      const char c = in[i + static_cast<size_t>(k)];
+      v[k] = c == '=' ? 0 : map[static_cast<unsigned char>(c)];
+      if (v[k] < 0 || (c == '=' && i + 4 != in.size())) return false;
+    }
+    const unsigned n = (static_cast<unsigned>(v[0]) << 18) | (static_cast<unsigned>(v[1]) << 12) |
+                       (static_cast<unsigned>(v[2]) << 6) | static_cast<unsigned>(v[3]);
+    out += static_cast<char>((n >> 16) & 255);
+    if (in[i + 2] != '=') out += static_cast<char>((n >> 8) & 255);
+    if (in[i + 3] != '=') out += static_cast<char>(n & 255);
+  }
+  return true;
+}
+
+json landmarksJson(const LandmarkSet& set) {
+  json j{{"schema", set.schema}, {"landmarks", json::array()}};
+  for (const auto& l : set.landmarks) {
+    json e{{"name", l.name}};
+    if (l.vertex >= 0)
+      e["vertex"] = l.vertex;
+    else
+      e["position"] = {l.position.x(), l.position.y(), l.position.z()};
+    j["landmarks"].push_back(e);
+  }
+  return j;
+}
+
+LandmarkSet landmarksFrom(const json& j, const std::string& path) {
+  auto bad = [&](const std::string& why) -> LandmarkSet { throw IoError(path, "damaged project: " + why); };
+  if (!j.is_object() || !j.contains("landmarks") || !j["landmarks"].is_array()) return bad("a landmark set is malformed");
+  LandmarkSet set;
+  set.schema = j.value("schema", "");
+  for (const auto& e : j["landmarks"]) {
+    if (!e.is_object() || !e.contains("name") || !e["name"].is_string()) return bad("a landmark has no name");
+    Landmark l;
+    l.name = e["name"].get<std::string>();
+    if (e.contains("vertex")) {
+      if (!e["vertex"].is_number_integer() || e["vertex"].get<long long>() < 0)
+        return bad("landmark '" + l.name + "' has a bad vertex id");
+      l.vertex = e["vertex"].get<int>();
+    } else if (e.contains("position") && e["position"].is_array() && e["position"].size() == 3) {
+      for (int k = 0; k < 3; ++k) {
+        if (!e["position"][static_cast<size_t>(k)].is_number()) return bad("landmark '" + l.name + "' has a bad position");
+        l.position[k] = e["position"][static_cast<size_t>(k)].get<double>();
+      }
+    } else {
+      return bad("landmark '" + l.name + "' has neither vertex nor position");
+    }
+    set.landmarks.push_back(l);
+  }
+  return set;
+}
+
+std::string storedPath(const std::string& meshPath, const fs::path& projectDir) {
+  std::error_code ec;
+  const fs::path abs = fs::weakly_canonical(fs::absolute(meshPath), ec);
+  const fs::path dir = fs::weakly_canonical(fs::absolute(projectDir), ec);
+  const fs::path rel = abs.lexically_relative(dir);
+  if (!rel.empty() && *rel.begin() != "..") return rel.generic_string();
+  return abs.generic_string();
+}
+
+}  // namespace
+
+void saveProject(const std::string& path, const Project& project, Progress* progress) {
+  const fs::path dir = fs::path(path).parent_path().empty() ? fs::path(".") : fs::path(path).parent_path();
+  json j{{"format", "mien-project"},
+         {"version", kProjectFormatVersion},
+         {"meshes", json::array()},
+         {"landmarks", json::object()},
+         {"options", project.options}};
+  for (size_t i = 0; i < project.meshes.size(); ++i) {
+    checkpoint(progress, static_cast<double>(i) / static_cast<double>(project.meshes.size() + 1), "saving project");
+    const SourceMesh& m = project.meshes[i];
+    json e{{"role", m.role}};
+    if (!m.path.empty()) e["path"] = storedPath(m.path, dir);
+    if (m.embedded) {
+      if (!m.scene) throw InvalidInput("project: embedded mesh '" + m.role + "' has no content");
+      ExportResult ignored;
+      e["embedded"] = "glb";
+      e["data"] = base64Encode(encodeScene(*m.scene, "glb", ignored));
+    } else if (m.path.empty()) {
+      throw InvalidInput("project: mesh '" + m.role + "' is neither referenced nor embedded");
+    }
+    j["meshes"].push_back(e);
+  }
+  for (const auto& [role, set] : project.landmarks) j["landmarks"][role] = landmarksJson(set);
+  writeFileAtomic(path, j.dump(1) + "\n");
+  checkpoint(progress, 1.0, "saved");
+}
+
+Project loadProject(const std::string& path, Progress* progress) {
+  checkpoint(progress, 0.0, "reading project");
+  const std::string text = readFile(path, std::size_t{4} << 30);
+  json j;
+  try {
+    j = json::parse(text);
+  } catch (const json::exception&) {
+    throw IoError(path, "damaged project: not valid JSON");
+  }
+  if (!j.is_object() || j.value("format", "") != "mien-project") throw IoError(path, "not a Mien project file");
+  if (!j.contains("version") || !j["version"].is_number_integer()) throw IoError(path, "damaged project: no format version");
+  const int version = j["version"].get<int>();
+  if (version > kProjectFormatVersion)
+    throw IoError(path, "project format version " + std::to_string(version) + " is newer than this Mien reads (" +
+                            std::to_string(kProjectFormatVersion) + "); open it with a newer Mien");
+  if (version < 1) throw IoError(path, "damaged project: format version " + std::to_string(version));
+  const fs::path dir = fs::path(path).parent_path();
+  Project p;
+  const json meshes = j.value("meshes", json::array());
+  if (!meshes.is_array()) throw IoError(path, "damaged project: \"meshes\" is not a list");
+  for (size_t i = 0; i < meshes.size(); ++i) {
+    SubProgress sub(progress, 0.05 + 0.9 * static_cast<double>(i) / static_cast<double>(meshes.size()),
+                    0.05 + 0.9 * static_cast<double>(i + 1) / static_cast<double>(meshes.size()));
+    const json& e = meshes[i];
+    if (!e.is_object() || !e.contains("role") || !e["role"].is_string())
+      throw IoError(path, "damaged project: a mesh has no role");
+    SourceMesh m;
+    m.role = e["role"].get<std::string>();
+    if (e.contains("path")) {
+      if (!e["path"].is_string()) throw IoError(path, "damaged project: mesh '" + m.role + "' has a bad path");
+      const fs::path stored(e["path"].get<std::string>());
+      m.path = (stored.is_absolute() ? stored : dir / stored).lexically_normal().string();
+    }
+    if (e.contains("embedded")) {
+      std::string bytes;
+      if (e["embedded"] != "glb" || !e.contains("data") || !e["data"].is_string() ||
+          !base64Decode(e["data"].get<std::string>(), bytes))
+        throw IoError(path, "damaged project: embedded mesh '" + m.role + "' is malformed");
+      m.embedded = true;
+      m.scene =
+          std::make_shared<const Scene>(decodeScene(bytes, "glb", path + " (embedded " + m.role + ")", {}, sub.get()).scene);
+    } else if (!m.path.empty()) {
+      try {
+        m.scene = std::make_shared<const Scene>(importScene(m.path, {}, sub.get()).scene);
+      } catch (const IoError& err) {
+        throw IoError(path, "referenced mesh '" + m.role + "' cannot be read: " + err.what());
+      }
+    } else {
+      throw IoError(path, "damaged project: mesh '" + m.role + "' is neither referenced nor embedded");
+    }
+    p.meshes.push_back(std::move(m));
+  }
+  if (j.contains("landmarks")) {
+    if (!j["landmarks"].is_object()) throw IoError(path, "damaged project: \"landmarks\" is not an object");
+    for (const auto& [role, set] : j["landmarks"].items()) p.landmarks[role] = landmarksFrom(set, path);
+  }
+  if (j.contains("options")) {
+    if (!j["options"].is_object()) throw IoError(path, "damaged project: \"options\" is not an object");
+    for (const auto& [k, v] : j["options"].items()) {
+      if (!v.is_string()) throw IoError(path, "damaged project: option '" + k + "' is not a string");
+      p.options[k] = v.get<std::string>();
+    }
+  }
+  checkpoint(progress, 1.0, "project read");
+  return p;
+}
+
+}  // namespace mien

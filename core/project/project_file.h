@@ -1,0 +1,32 @@
+#pragma once
+/// \file Project files (`.mien`): JSON, versioned.
+///
+///     {"format": "mien-project", "version": 1,
+///      "meshes": [{"role": "template", "path": "heads/ict.obj"} |
+///                 {"role": "target", "embedded": "glb", "data": "<base64 GLB>"}],
+///      "landmarks": {"template": {"schema": ..., "landmarks": [...]}},
+///      "options": {"name": "value"}}
+///
+/// Referenced paths are stored relative to the project file when they lie below its folder, so a
+/// project folder can be moved as a whole. Saving is atomic.
+
+#include "core/base/progress.h"
+#include "core/project/project.h"
+
+#include <string>
+
+namespace mien {
+
+/// The newest project format version this build reads and writes.
+constexpr int kProjectFormatVersion = 1;
+
+/// Writes the project (embedded meshes as GLB inside the file).
+/// \throws IoError when the path is unwritable; InvalidInput for an embedded mesh with no scene
+void saveProject(const std::string& path, const Project& project, Progress* progress = nullptr);
+
+/// Reads a project and the meshes it references or embeds.
+/// \throws IoError for a missing or damaged file, a newer format version (naming both versions), or a
+///         referenced mesh that cannot be read (naming it); Cancelled
+Project loadProject(const std::string& path, Progress* progress = nullptr);
+
+}  // namespace mien

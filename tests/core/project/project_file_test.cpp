@@ -1,0 +1,121 @@
+#include "core/project/project_file.h"
+
+#include "core/base/errors.h"
+#include "core/io/atomic_file.h"
+#include "core/io/scene_io.h"
+#include "core/sample/sample_head.h"
+#include "tests/support/temp_dir.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+namespace mien {
+
+namespace {
+Project sampleProject(const test::TempDir& dir) {
+  SampleHeadOptions o;
+  o.vertices = 2000;
+  const SampleHead t = makeSampleHead(o);
+  exportScene(t.scene, dir.file("template.glb"));
+  o.tessellation = SampleTessellation::Target;
+  const SampleHead g = makeSampleHead(o);
+  Project p;
+  p.setMesh({"template", dir.file("template.glb"), false, std::make_shared<const Scene>(t.scene)});
+  p.setMesh({"target", "", true, std::make_shared<const Scene>(g.scene)});
+  p.landmarks["template"] = {"mien-face-25", t.landmarks};
+  p.landmarks["target"] = {"mien-face-25", {{"custom", -1, Vec3(1, 2, 3)}}};
+  p.options["fit.iterations"] = "20";
+  return p;
+}
+}  // namespace
+
+TEST(ProjectFile, SaveLoadRoundTrip) {
+  test::TempDir dir;
+  const Project p = sampleProject(dir);
+  saveProject(dir.file("p.mien"), p);
+  const Project q = loadProject(dir.file("p.mien"));
+  ASSERT_EQ(q.meshes.size(), 2u);
+  EXPECT_EQ(q.meshes[0].role, "template");
+  EXPECT_FALSE(q.meshes[0].embedded);
+  EXPECT_EQ(std::filesystem::path(q.meshes[0].path), std::filesystem::path(dir.file("template.glb")));
+  EXPECT_TRUE(q.meshes[1].embedded);
+  for (size_t i = 0; i < 2; ++i) {
+    ASSERT_TRUE(q.meshes[i].scene);
+    EXPECT_EQ(q.meshes[i].scene->totalVertices(), p.meshes[i].scene->totalVertices());
+    EXPECT_LE((q.meshes[i].scene->meshes[0].positions - p.meshes[i].scene->meshes[0].positions).cwiseAbs().maxCoeff(), 1e-5);
+  }
+  // Landmarks by vertex are stored by id (their position follows the mesh); by position, as given.
+  auto expected = p.landmarks;
+  for (auto& [role, set] : expected)
+    for (auto& l : set.landmarks)
+      if (l.vertex >= 0) l.position.setZero();
+  EXPECT_EQ(q.landmarks, expected);
+  EXPECT_EQ(q.options, p.options);
+  // The reference is stored relative to the project, so the folder can move.
+  EXPECT_NE(readFile(dir.file("p.mien")).find("\"path\": \"template.glb\""), std::string::npos);
+}
+
+TEST(ProjectFile, MovedFolderStillLoads) {
+  test::TempDir dir;
+  std::filesystem::create_directory(dir.file("a"));
+  Project p = sampleProject(dir);
+  std::filesystem::rename(dir.file("template.glb"), dir.file("a/template.glb"));
+  p.meshes[0].path = dir.file("a/template.glb");
+  saveProject(dir.file("a/p.mien"), p);
+  std::filesystem::rename(dir.file("a"), dir.file("b"));
+  const Project q = loadProject(dir.file("b/p.mien"));
+  EXPECT_EQ(q.meshes[0].scene->totalVertices(), p.meshes[0].scene->totalVertices());
+}
+
+TEST(ProjectFile, NewerDamagedAndMissingGiveClearErrors) {
+  test::TempDir dir;
+  const auto expectError = [&](const std::string& text, const std::string& expect) {
+    test::writeText(dir.file("x.mien"), text);
+    try {
+      (void)loadProject(dir.file("x.mien"));
+      ADD_FAILURE() << "accepted: " << text;
+    } catch (const IoError& e) {
+      EXPECT_NE(std::string(e.what()).find(expect), std::string::npos) << e.what();
+    }
+  };
+  expectError("{\"format\": \"mien-project\", \"version\": 99, \"meshes\": []}", "version 99 is newer");
+  expectError("{\"format\": \"mien-project\", \"version\": 1, \"meshes\": [{\"role\": 3}]}", "damaged");
+  expectError(
+      "{\"format\": \"mien-project\", \"version\": 1, \"meshes\": [{\"role\": \"t\", \"embedded\": \"glb\", \"data\": \"@@@\"}]}",
+      "malformed");
+  expectError("{\"format\": \"mien-project\", \"version\": 1, \"meshes\": [{\"role\": \"t\", \"path\": \"gone.obj\"}]}",
+              "cannot be read");
+  expectError("{\"format\": \"something-else\"}", "not a Mien project");
+  expectError("{\"format\": \"mien-project\", \"ver", "not valid JSON");
+  expectError("{\"format\": \"mien-project\", \"version\": 1, \"options\": {\"a\": 1}}", "option 'a'");
+  EXPECT_THROW(loadProject(dir.file("nope.mien")), IoError);
+}
+
+TEST(ProjectFile, FailedSaveKeepsThePreviousFile) {
+  test::TempDir dir;
+  const Project p = sampleProject(dir);
+  saveProject(dir.file("p.mien"), p);
+  const std::string before = readFile(dir.file("p.mien"));
+  Project broken = p;
+  broken.meshes.push_back({"ghost", "", true, nullptr});
+  EXPECT_THROW(saveProject(dir.file("p.mien"), broken), InvalidInput);
+  EXPECT_EQ(readFile(dir.file("p.mien")), before);
+  EXPECT_THROW(saveProject(dir.file("no/such/p.mien"), p), IoError);
+}
+
+TEST(Project, SetMeshReplacesByRoleAndEqualityIsByArtifact) {
+  Project p;
+  auto s = std::make_shared<const Scene>();
+  p.setMesh({"template", "a.obj", false, s});
+  p.setMesh({"template", "b.obj", false, s});
+  EXPECT_EQ(p.meshes.size(), 1u);
+  EXPECT_EQ(p.find("template")->path, "b.obj");
+  EXPECT_EQ(p.find("target"), nullptr);
+  Project q = p;
+  EXPECT_EQ(p, q);
+  q.meshes[0].scene = std::make_shared<const Scene>();
+  EXPECT_NE(p, q);
+}
+
+}  // namespace mien
