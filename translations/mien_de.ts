@@ -3,204 +3,395 @@
 <context>
     <name>mien::widgets::MainWindow</name>
     <message>
-        <location filename="../widgets/main_window.cpp" line="33" />
-        <location filename="../widgets/main_window.cpp" line="58" />
+        <location filename="../widgets/main_window.cpp" line="74" />
+        <location filename="../widgets/main_window.cpp" line="353" />
         <source>Mien</source>
         <translation>Mien</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="43" />
+        <location filename="../widgets/main_window.cpp" line="60" />
         <source>Cancel</source>
         <translation>Abbrechen</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="44" />
+        <location filename="../widgets/main_window.cpp" line="61" />
         <source>Stop the running job; the project stays as it was</source>
         <translation>Laufenden Auftrag anhalten; das Projekt bleibt unverändert</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="58" />
-        <location filename="../widgets/main_window.cpp" line="151" />
+        <location filename="../widgets/main_window.cpp" line="74" />
+        <location filename="../widgets/main_window.cpp" line="269" />
         <source>Cancelled</source>
         <translation>Abgebrochen</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="81" />
+        <location filename="../widgets/main_window.cpp" line="94" />
+        <source>Select vertex %1</source>
+        <translation>Punkt %1 auswählen</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="118" />
+        <source>Undo History</source>
+        <translation>Verlauf</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="121" />
+        <source>&lt;start&gt;</source>
+        <translation>&lt;Anfang&gt;</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="122" />
+        <source>Every change to the project; click a step to go back to it</source>
+        <translation>Jede Änderung am Projekt; ein Klick auf einen Schritt kehrt zu ihm zurück</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="128" />
+        <source>Main</source>
+        <translation>Haupt</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="132" />
         <source>&amp;File</source>
         <translation>&amp;Datei</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="82" />
+        <location filename="../widgets/main_window.cpp" line="133" />
         <source>&amp;Open...</source>
         <translation>Ö&amp;ffnen...</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="83" />
-        <source>Open mesh or scene</source>
-        <translation>Netz oder Szene öffnen</translation>
+        <location filename="../widgets/main_window.cpp" line="137" />
+        <source>Open mesh, scene or project</source>
+        <translation>Netz, Szene oder Projekt öffnen</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="84" />
-        <source>Meshes and scenes</source>
-        <translation>Netze und Szenen</translation>
+        <location filename="../widgets/main_window.cpp" line="138" />
+        <source>Meshes, scenes and projects</source>
+        <translation>Netze, Szenen und Projekte</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="88" />
-        <source>Import a head mesh or scene (OBJ, glTF, FBX, DAE, PLY, STL, OFF)</source>
-        <translation>Kopfnetz oder Szene importieren (OBJ, glTF, FBX, DAE, PLY, STL, OFF)</translation>
+        <location filename="../widgets/main_window.cpp" line="142" />
+        <source>Open a head mesh or scene (OBJ, glTF, FBX, DAE, PLY, STL, OFF) or a Mien project</source>
+        <translation>Ein Kopfnetz oder eine Szene (OBJ, glTF, FBX, DAE, PLY, STL, OFF) oder ein Mien-Projekt öffnen</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="89" />
+        <location filename="../widgets/main_window.cpp" line="143" />
         <source>Open &amp;Sample Head</source>
         <translation>&amp;Beispielkopf öffnen</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="90" />
+        <location filename="../widgets/main_window.cpp" line="146" />
         <source>Show the built-in procedural sample head</source>
         <translation>Den eingebauten prozeduralen Beispielkopf zeigen</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="91" />
+        <location filename="../widgets/main_window.cpp" line="147" />
+        <source>&amp;Save Project</source>
+        <translation>Projekt &amp;speichern</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="149" />
+        <source>Save the project (.mien): meshes by reference, landmarks and options</source>
+        <translation>Das Projekt speichern (.mien): Netze als Verweis, Landmarken und Einstellungen</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="150" />
+        <source>Save Project &amp;As...</source>
+        <translation>Projekt speichern &amp;unter...</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="152" />
+        <location filename="../widgets/main_window.cpp" line="327" />
+        <source>Save project</source>
+        <translation>Projekt speichern</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="152" />
+        <location filename="../widgets/main_window.cpp" line="327" />
+        <source>Mien projects (*.mien)</source>
+        <translation>Mien-Projekte (*.mien)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="156" />
         <source>&amp;Export...</source>
         <translation>&amp;Exportieren...</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="92" />
+        <location filename="../widgets/main_window.cpp" line="157" />
         <source>Ctrl+E</source>
         <translation>Ctrl+E</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="93" />
+        <location filename="../widgets/main_window.cpp" line="158" />
         <source>Write the scene as glTF/GLB, FBX, OBJ, PLY, STL or DAE</source>
         <translation>Die Szene als glTF/GLB, FBX, OBJ, PLY, STL oder DAE schreiben</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="95" />
+        <location filename="../widgets/main_window.cpp" line="160" />
         <source>&amp;Quit</source>
         <translation>&amp;Beenden</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="98" />
+        <location filename="../widgets/main_window.cpp" line="163" />
+        <source>&amp;Edit</source>
+        <translation>&amp;Bearbeiten</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="164" />
+        <source>&amp;Undo</source>
+        <translation>&amp;Rückgängig</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="166" />
+        <source>&amp;Redo</source>
+        <translation>&amp;Wiederholen</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="171" />
+        <source>Clear &amp;Selection</source>
+        <translation>Auswahl &amp;aufheben</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="174" />
+        <source>Clear selection</source>
+        <translation>Auswahl aufheben</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="178" />
         <source>&amp;View</source>
         <translation>&amp;Ansicht</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="99" />
+        <location filename="../widgets/main_window.cpp" line="179" />
         <source>&amp;Frame All</source>
         <translation>&amp;Alles einpassen</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="101" />
+        <location filename="../widgets/main_window.cpp" line="181" />
         <source>&amp;Wireframe on Shaded</source>
         <translation>&amp;Drahtgitter über Schattierung</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="105" />
+        <location filename="../widgets/main_window.cpp" line="185" />
         <source>&amp;Orthographic</source>
         <translation>&amp;Orthografisch</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="110" />
+        <location filename="../widgets/main_window.cpp" line="190" />
         <source>Front View</source>
         <translation>Vorderansicht</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="111" />
+        <location filename="../widgets/main_window.cpp" line="191" />
         <source>Side View</source>
         <translation>Seitenansicht</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="112" />
+        <location filename="../widgets/main_window.cpp" line="192" />
         <source>Top View</source>
         <translation>Draufsicht</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="114" />
+        <location filename="../widgets/main_window.cpp" line="194" />
+        <source>&amp;Panels</source>
+        <translation>&amp;Bedienfelder</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="196" />
+        <source>&amp;Reset Layout</source>
+        <translation>Anordnung &amp;zurücksetzen</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="198" />
         <source>&amp;Help</source>
         <translation>&amp;Hilfe</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="115" />
+        <location filename="../widgets/main_window.cpp" line="199" />
         <source>&amp;About Mien</source>
         <translation>Ü&amp;ber Mien</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="116" />
+        <location filename="../widgets/main_window.cpp" line="200" />
         <source>About Mien</source>
         <translation>Über Mien</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="117" />
+        <location filename="../widgets/main_window.cpp" line="201" />
         <source>Mien: facial rigging and expression retargeting.
 Navigation: Alt+left or middle drag orbits, Alt+middle or Shift+middle pans, the wheel or Alt+right zooms, F frames.</source>
         <translation>Mien: Gesichts-Rigging und Übertragung von Ausdrücken.
 Navigation: Alt+links oder mittlere Maustaste ziehen dreht, Alt+Mitte oder Umschalt+Mitte verschiebt, das Mausrad oder Alt+rechts zoomt, F passt ein.</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="127" />
+        <location filename="../widgets/main_window.cpp" line="229" />
         <source>%1 meshes, %2 vertices, %3 faces</source>
         <translation>%1 Netze, %2 Punkte, %3 Flächen</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="128" />
-        <source>Mien - %1</source>
-        <translation>Mien - %1</translation>
+        <location filename="../widgets/main_window.cpp" line="237" />
+        <source>Nothing selected</source>
+        <translation>Nichts ausgewählt</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="129" />
-        <source>Showing %1</source>
-        <translation>Zeige %1</translation>
+        <location filename="../widgets/main_window.cpp" line="239" />
+        <source>Vertex %1 selected</source>
+        <translation>Punkt %1 ausgewählt</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="134" />
+        <location filename="../widgets/main_window.cpp" line="241" />
+        <source>%1 vertices selected</source>
+        <translation>%1 Punkte ausgewählt</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="246" />
+        <source>Untitled</source>
+        <translation>Unbenannt</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="247" />
+        <source>%1%2 - Mien</source>
+        <translation>%1%2 - Mien</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="353" />
+        <source>The project has unsaved changes. Discard them?</source>
+        <translation>Das Projekt hat ungesicherte Änderungen. Verwerfen?</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="252" />
         <source>Another job is running</source>
         <translation>Ein anderer Auftrag läuft</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="159" />
+        <location filename="../widgets/main_window.cpp" line="277" />
         <source>Building sample</source>
         <translation>Beispiel wird erzeugt</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="160" />
+        <location filename="../widgets/main_window.cpp" line="279" />
+        <source>Showing the sample head</source>
+        <translation>Zeige den Beispielkopf</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="283" />
         <source>sample head</source>
         <translation>Beispielkopf</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="167" />
+        <location filename="../widgets/main_window.cpp" line="292" />
+        <source>Opening project</source>
+        <translation>Öffne Projekt</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="294" />
+        <location filename="../widgets/main_window.cpp" line="303" />
+        <source>Opened %1</source>
+        <translation>%1 geöffnet</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="301" />
         <source>Importing</source>
         <translation>Importiere</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="175" />
+        <location filename="../widgets/main_window.cpp" line="306" />
+        <source>Open %1</source>
+        <translation>%1 öffnen</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="315" />
+        <source>Saving</source>
+        <translation>Speichere</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="317" />
+        <source>Saved %1</source>
+        <translation>%1 gespeichert</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="337" />
         <source>Nothing to export</source>
         <translation>Nichts zu exportieren</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="178" />
+        <location filename="../widgets/main_window.cpp" line="340" />
         <source>Export scene</source>
         <translation>Szene exportieren</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="179" />
+        <location filename="../widgets/main_window.cpp" line="341" />
         <source>Scene files</source>
         <translation>Szenendateien</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="183" />
+        <location filename="../widgets/main_window.cpp" line="345" />
         <source>Exporting</source>
         <translation>Exportiere</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="185" />
+        <location filename="../widgets/main_window.cpp" line="347" />
         <source>Exported %1</source>
         <translation>%1 exportiert</translation>
     </message>
 </context>
 <context>
+    <name>mien::widgets::SceneDock</name>
+    <message>
+        <location filename="../widgets/docks/scene_dock.cpp" line="11" />
+        <source>Scene</source>
+        <translation>Szene</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/scene_dock.cpp" line="15" />
+        <source>Item</source>
+        <translation>Element</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/scene_dock.cpp" line="15" />
+        <source>Details</source>
+        <translation>Details</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/scene_dock.cpp" line="17" />
+        <source>Meshes of the project by role, with their parts, blend shapes, bones and animations</source>
+        <translation>Die Netze des Projekts nach Rolle, mit ihren Teilen, Blendshapes, Knochen und Animationen</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/scene_dock.cpp" line="28" />
+        <source>embedded</source>
+        <translation>eingebettet</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/scene_dock.cpp" line="32" />
+        <source>%1 vertices, %2 faces</source>
+        <translation>%1 Punkte, %2 Flächen</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/scene_dock.cpp" line="34" />
+        <source>Blend shapes</source>
+        <translation>Blendshapes</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/scene_dock.cpp" line="39" />
+        <source>Bones</source>
+        <translation>Knochen</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/scene_dock.cpp" line="44" />
+        <source>Animation %1</source>
+        <translation>Animation %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/scene_dock.cpp" line="44" />
+        <source>%1 s</source>
+        <translation>%1 s</translation>
+    </message>
+</context>
+<context>
     <name>mien::widgets::Viewport</name>
     <message>
-        <location filename="../widgets/viewport/viewport.cpp" line="33" />
+        <location filename="../widgets/viewport/viewport.cpp" line="35" />
         <source>Orbit: Alt+left drag or middle drag. Pan: Alt+middle or Shift+middle drag. Zoom: wheel or Alt+right drag. F frames the scene.</source>
         <translation>Drehen: Alt+links oder Mitte ziehen. Verschieben: Alt+Mitte oder Umschalt+Mitte ziehen. Zoomen: Mausrad oder Alt+rechts ziehen. F passt die Szene ein.</translation>
     </message>

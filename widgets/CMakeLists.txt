@@ -2,6 +2,8 @@ add_library(mien_widgets STATIC
   viewport/camera.cpp viewport/camera.h
   viewport/mesh_drawable.cpp viewport/mesh_drawable.h
   viewport/viewport.cpp viewport/viewport.h
+  document/document.cpp document/document.h document/commands.cpp document/commands.h
+  docks/scene_dock.cpp docks/scene_dock.h
   main_window.cpp main_window.h)
 set_target_properties(mien_widgets PROPERTIES AUTOMOC ON)
 # qt_add_resources makes an object library for a static target, so no Q_INIT_RESOURCE is needed.
@@ -12,7 +14,7 @@ qt_add_resources(mien_widgets mien_shaders
         ${PROJECT_SOURCE_DIR}/resources/shaders/flat.frag)
 target_include_directories(mien_widgets PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(mien_widgets
-  PUBLIC Qt6::Widgets Qt6::OpenGLWidgets Qt6::Concurrent mien::io mien::sample mien::spatial
+  PUBLIC Qt6::Widgets Qt6::OpenGLWidgets Qt6::Concurrent mien::project mien::io mien::sample mien::spatial
   PRIVATE Qt6::OpenGL mien_warnings)
 qt_add_translations(mien_widgets
   TS_FILES ${PROJECT_SOURCE_DIR}/translations/mien_de.ts

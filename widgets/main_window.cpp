@@ -3,11 +3,17 @@
 #include "core/base/build_config.h"
 #include "core/base/errors.h"
 #include "core/io/scene_io.h"
+#include "core/project/project_file.h"
 #include "core/sample/sample_head.h"
+#include "widgets/docks/scene_dock.h"
+#include "widgets/document/commands.h"
+#include "widgets/document/document.h"
 #include "widgets/viewport/viewport.h"
 
 #include <QAction>
 #include <QApplication>
+#include <QCloseEvent>
+#include <QDockWidget>
 #include <QDragEnterEvent>
 #include <QFileDialog>
 #include <QFileInfo>
@@ -17,7 +23,10 @@
 #include <QMimeData>
 #include <QProgressBar>
 #include <QPushButton>
+#include <QSettings>
 #include <QStatusBar>
+#include <QToolBar>
+#include <QUndoView>
 #include <QtConcurrent>
 
 namespace mien::widgets {
@@ -28,18 +37,25 @@ QString formatFilter(const std::vector<std::string>& exts, const QString& label)
   for (const auto& e : exts) globs << QStringLiteral("*.") + QString::fromStdString(e);
   return label + QStringLiteral(" (") + globs.join(' ') + QStringLiteral(")");
 }
+bool isProjectFile(const QString& path) {
+  return QFileInfo(path).suffix().compare(QStringLiteral("mien"), Qt::CaseInsensitive) == 0;
+}
 }  // namespace
 
 MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
-  setWindowTitle(tr("Mien"));
+  setObjectName(QStringLiteral("MainWindow"));
   setAcceptDrops(true);
+  setDockOptions(AnimatedDocks | AllowNestedDocks | AllowTabbedDocks);
+  m_doc = new Document(this);
   m_viewport = new Viewport(this);
   setCentralWidget(m_viewport);
   m_counts = new QLabel(this);
+  m_selection = new QLabel(this);
+  statusBar()->addPermanentWidget(m_selection);
   statusBar()->addPermanentWidget(m_counts);
   m_progressBar = new QProgressBar(this);
   m_progressBar->setRange(0, 1000);
-  m_progressBar->setMaximumWidth(200);
+  m_progressBar->setMaximumWidth(220);
   m_progressBar->hide();
   m_cancel = new QPushButton(tr("Cancel"), this);
   m_cancel->setToolTip(tr("Stop the running job; the project stays as it was"));
@@ -54,21 +70,37 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     m_progressBar->hide();
     m_cancel->hide();
     m_progress.reset();
+    statusBar()->showMessage(r.message, 10000);
+    if (!r.ok && r.message != tr("Cancelled")) QMessageBox::warning(this, tr("Mien"), r.message);
+    if (r.ok && r.apply) r.apply();
     if (!r.ok) {
-      statusBar()->showMessage(r.message, 10000);
-      if (r.message != tr("Cancelled")) QMessageBox::warning(this, tr("Mien"), r.message);
       emit sceneLoaded(false, r.message);
-      return;
-    }
-    if (m_jobReplacesScene) {
-      showScene(r.scene, r.message);
-      emit sceneLoaded(true, r.message);
-    } else {
-      statusBar()->showMessage(r.message, 10000);
+      emit projectSaved(false, r.message);
     }
   });
-  createMenus();
-  resize(1280, 800);
+  connect(m_doc, &Document::projectChanged, this, &MainWindow::showPrimary);
+  connect(m_doc, &Document::selectionChanged, this, &MainWindow::updateSelectionStatus);
+  connect(m_doc, &Document::modifiedChanged, this, &MainWindow::updateTitle);
+  connect(m_doc, &Document::filePathChanged, this, &MainWindow::updateTitle);
+  connect(m_viewport, &Viewport::vertexPicked, this, [this](int part, int vertex, bool extend) {
+    const SourceMesh* mesh = m_doc->primaryMesh();
+    if (!mesh) return;
+    Selection next{mesh->role, part, {vertex}};
+    const Selection& now = m_doc->selection();
+    if (extend && now.role == next.role && now.part == part) {
+      next.vertices = now.vertices;
+      if (std::find(next.vertices.begin(), next.vertices.end(), vertex) == next.vertices.end()) next.vertices.push_back(vertex);
+    }
+    m_doc->undoStack()->push(new SelectionCommand(m_doc, next, false, tr("Select vertex %1").arg(vertex)));
+  });
+  createDocks();
+  createActions();
+  resize(1400, 860);
+  m_defaultState = saveState();
+  QSettings settings;
+  restoreGeometry(settings.value(QStringLiteral("window/geometry")).toByteArray());
+  restoreState(settings.value(QStringLiteral("window/state")).toByteArray());
+  updateTitle();
 }
 
 MainWindow::~MainWindow() {
@@ -76,25 +108,72 @@ MainWindow::~MainWindow() {
   m_watcher.waitForFinished();
 }
 
+QList<QDockWidget*> MainWindow::docks() const { return findChildren<QDockWidget*>(); }
+
 bool MainWindow::busy() const { return m_watcher.isRunning(); }
 
-void MainWindow::createMenus() {
+void MainWindow::createDocks() {
+  m_sceneDock = new SceneDock(m_doc, this);
+  addDockWidget(Qt::RightDockWidgetArea, m_sceneDock);
+  m_undoDock = new QDockWidget(tr("Undo History"), this);
+  m_undoDock->setObjectName(QStringLiteral("UndoDock"));
+  auto* view = new QUndoView(m_doc->undoStack(), m_undoDock);
+  view->setEmptyLabel(tr("<start>"));
+  view->setToolTip(tr("Every change to the project; click a step to go back to it"));
+  m_undoDock->setWidget(view);
+  addDockWidget(Qt::RightDockWidgetArea, m_undoDock);
+}
+
+void MainWindow::createActions() {
+  QToolBar* tools = addToolBar(tr("Main"));
+  tools->setObjectName(QStringLiteral("MainToolBar"));
+  tools->setToolButtonStyle(Qt::ToolButtonTextOnly);
+
   QMenu* file = menuBar()->addMenu(tr("&File"));
   QAction* open = file->addAction(tr("&Open..."), this, [this] {
-    const QString path = QFileDialog::getOpenFileName(this, tr("Open mesh or scene"), QString(),
-                                                      formatFilter(importFormats(), tr("Meshes and scenes")));
+    if (!confirmDiscard()) return;
+    std::vector<std::string> exts = importFormats();
+    exts.push_back("mien");
+    const QString path = QFileDialog::getOpenFileName(this, tr("Open mesh, scene or project"), QString(),
+                                                      formatFilter(exts, tr("Meshes, scenes and projects")));
     if (!path.isEmpty()) openFile(path);
   });
   open->setShortcut(QKeySequence::Open);
-  open->setStatusTip(tr("Import a head mesh or scene (OBJ, glTF, FBX, DAE, PLY, STL, OFF)"));
-  QAction* sample = file->addAction(tr("Open &Sample Head"), this, &MainWindow::openSample);
+  open->setStatusTip(tr("Open a head mesh or scene (OBJ, glTF, FBX, DAE, PLY, STL, OFF) or a Mien project"));
+  QAction* sample = file->addAction(tr("Open &Sample Head"), this, [this] {
+    if (confirmDiscard()) openSample();
+  });
   sample->setStatusTip(tr("Show the built-in procedural sample head"));
+  QAction* saveAct = file->addAction(tr("&Save Project"), this, &MainWindow::save);
+  saveAct->setShortcut(QKeySequence::Save);
+  saveAct->setStatusTip(tr("Save the project (.mien): meshes by reference, landmarks and options"));
+  QAction* saveAsAct = file->addAction(tr("Save Project &As..."), this, [this] {
+    const QString path =
+        QFileDialog::getSaveFileName(this, tr("Save project"), QStringLiteral("project.mien"), tr("Mien projects (*.mien)"));
+    if (!path.isEmpty()) saveProjectAs(path);
+  });
+  saveAsAct->setShortcut(QKeySequence::SaveAs);
   QAction* exp = file->addAction(tr("&Export..."), this, &MainWindow::exportAs);
   exp->setShortcut(QKeySequence(tr("Ctrl+E")));
   exp->setStatusTip(tr("Write the scene as glTF/GLB, FBX, OBJ, PLY, STL or DAE"));
   file->addSeparator();
-  QAction* quit = file->addAction(tr("&Quit"), qApp, &QApplication::closeAllWindows);
+  QAction* quit = file->addAction(tr("&Quit"), this, &QWidget::close);
   quit->setShortcut(QKeySequence::Quit);
+
+  QMenu* edit = menuBar()->addMenu(tr("&Edit"));
+  QAction* undo = m_doc->undoStack()->createUndoAction(this, tr("&Undo"));
+  undo->setShortcut(QKeySequence::Undo);
+  QAction* redo = m_doc->undoStack()->createRedoAction(this, tr("&Redo"));
+  redo->setShortcut(QKeySequence::Redo);
+  edit->addAction(undo);
+  edit->addAction(redo);
+  edit->addSeparator();
+  edit->addAction(tr("Clear &Selection"), this,
+                  [this] {
+                    if (!m_doc->selection().empty())
+                      m_doc->undoStack()->push(new SelectionCommand(m_doc, {}, false, tr("Clear selection")));
+                  })
+      ->setShortcut(QKeySequence(Qt::Key_Escape));
 
   QMenu* view = menuBar()->addMenu(tr("&View"));
   QAction* frame = view->addAction(tr("&Frame All"), m_viewport, &Viewport::frameAll);
@@ -111,6 +190,10 @@ void MainWindow::createMenus() {
   view->addAction(tr("Front View"), m_viewport, &Viewport::viewFront)->setShortcut(QKeySequence(Qt::Key_1));
   view->addAction(tr("Side View"), m_viewport, &Viewport::viewSide)->setShortcut(QKeySequence(Qt::Key_3));
   view->addAction(tr("Top View"), m_viewport, &Viewport::viewTop)->setShortcut(QKeySequence(Qt::Key_7));
+  view->addSeparator();
+  QMenu* panels = view->addMenu(tr("&Panels"));
+  for (QDockWidget* d : {static_cast<QDockWidget*>(m_sceneDock), m_undoDock}) panels->addAction(d->toggleViewAction());
+  view->addAction(tr("&Reset Layout"), this, &MainWindow::resetLayout);
 
   QMenu* help = menuBar()->addMenu(tr("&Help"));
   help->addAction(tr("&About Mien"), this, [this] {
@@ -121,23 +204,54 @@ void MainWindow::createMenus() {
                            QStringLiteral("\n\nMien " MIEN_VERSION_STRING "\n" MIEN_LIBRARIES_STRING ", Qt ") +
                            QString::fromLatin1(qVersion()));
   });
+
+  for (QAction* a : {open, saveAct, exp}) tools->addAction(a);
+  tools->addSeparator();
+  tools->addAction(undo);
+  tools->addAction(redo);
+  tools->addSeparator();
+  tools->addAction(frame);
+  tools->addAction(wire);
 }
 
-void MainWindow::showScene(const Scene& scene, const QString& title) {
+void MainWindow::resetLayout() {
+  restoreState(m_defaultState);
+  for (QDockWidget* d : docks()) d->show();
+}
+
+void MainWindow::showPrimary() {
+  const SourceMesh* mesh = m_doc->primaryMesh();
+  const Scene empty;
+  const Scene& scene = mesh && mesh->scene ? *mesh->scene : empty;
   m_viewport->setScene(scene);
   int faces = 0;
   for (const auto& m : scene.meshes) faces += m.faces.size();
   m_counts->setText(tr("%1 meshes, %2 vertices, %3 faces").arg(scene.meshes.size()).arg(scene.totalVertices()).arg(faces));
-  setWindowTitle(tr("Mien - %1").arg(title));
-  statusBar()->showMessage(tr("Showing %1").arg(title), 5000);
+  updateSelectionStatus();
 }
 
-void MainWindow::startJob(const QString& label, std::function<JobResult(Progress*)> work, bool replacesScene) {
+void MainWindow::updateSelectionStatus() {
+  const Selection& s = m_doc->selection();
+  m_viewport->setHighlight(s.part, s.vertices);
+  if (s.empty()) {
+    m_selection->setText(tr("Nothing selected"));
+  } else if (s.vertices.size() == 1) {
+    m_selection->setText(tr("Vertex %1 selected").arg(s.vertices.front()));
+  } else {
+    m_selection->setText(tr("%1 vertices selected").arg(s.vertices.size()));
+  }
+}
+
+void MainWindow::updateTitle() {
+  const QString name = m_doc->filePath().isEmpty() ? tr("Untitled") : QFileInfo(m_doc->filePath()).fileName();
+  setWindowTitle(tr("%1%2 - Mien").arg(name, m_doc->isModified() ? QStringLiteral("*") : QString()));
+}
+
+void MainWindow::startJob(const QString& label, std::function<JobResult(Progress*)> work) {
   if (busy()) {
     statusBar()->showMessage(tr("Another job is running"), 5000);
     return;
   }
-  m_jobReplacesScene = replacesScene;
   QProgressBar* bar = m_progressBar;
   m_progress = std::make_unique<Progress>([bar](double f, const std::string&) {
     QMetaObject::invokeMethod(
@@ -160,43 +274,96 @@ void MainWindow::startJob(const QString& label, std::function<JobResult(Progress
 }
 
 void MainWindow::openSample() {
-  startJob(
-      tr("Building sample"),
-      [](Progress*) {
-        return JobResult{true, MainWindow::tr("sample head"), makeSampleHead().scene};
-      },
-      true);
+  startJob(tr("Building sample"), [this](Progress*) {
+    auto scene = std::make_shared<const Scene>(makeSampleHead().scene);
+    return JobResult{true, tr("Showing the sample head"), [this, scene] {
+                       Project p;
+                       p.setMesh({"template", "", true, scene});
+                       m_doc->reset(std::move(p), QString());
+                       emit sceneLoaded(true, tr("sample head"));
+                     }};
+  });
 }
 
 void MainWindow::openFile(const QString& path) {
   const std::string p = path.toStdString();
   const QString name = QFileInfo(path).fileName();
-  startJob(
-      tr("Importing"),
-      [p, name](Progress* progress) {
-        ImportResult r = importScene(p, {}, progress);
-        return JobResult{true, name, std::move(r.scene)};
-      },
-      true);
+  if (isProjectFile(path)) {
+    startJob(tr("Opening project"), [this, p, path, name](Progress* progress) {
+      auto project = std::make_shared<Project>(loadProject(p, progress));
+      return JobResult{true, tr("Opened %1").arg(name), [this, project, path, name] {
+                         m_doc->reset(std::move(*project), path);
+                         emit sceneLoaded(true, name);
+                       }};
+    });
+    return;
+  }
+  startJob(tr("Importing"), [this, p, name](Progress* progress) {
+    auto scene = std::make_shared<const Scene>(importScene(p, {}, progress).scene);
+    return JobResult{true, tr("Opened %1").arg(name), [this, scene, p, name] {
+                       Project next = m_doc->project();
+                       next.setMesh({"template", p, false, scene});
+                       m_doc->undoStack()->push(new ProjectCommand(m_doc, std::move(next), tr("Open %1").arg(name)));
+                       emit sceneLoaded(true, name);
+                     }};
+  });
+}
+
+void MainWindow::saveProjectAs(const QString& path) {
+  const Project project = m_doc->project();
+  const std::string p = path.toStdString();
+  startJob(tr("Saving"), [this, project, p, path](Progress* progress) {
+    saveProject(p, project, progress);
+    return JobResult{true, tr("Saved %1").arg(path), [this, path] {
+                       m_doc->markSaved(path);
+                       emit projectSaved(true, path);
+                     }};
+  });
+}
+
+void MainWindow::save() {
+  if (m_doc->filePath().isEmpty()) {
+    const QString path =
+        QFileDialog::getSaveFileName(this, tr("Save project"), QStringLiteral("project.mien"), tr("Mien projects (*.mien)"));
+    if (!path.isEmpty()) saveProjectAs(path);
+    return;
+  }
+  saveProjectAs(m_doc->filePath());
 }
 
 void MainWindow::exportAs() {
-  if (m_viewport->scene().meshes.empty()) {
+  const SourceMesh* mesh = m_doc->primaryMesh();
+  if (!mesh || !mesh->scene) {
     statusBar()->showMessage(tr("Nothing to export"), 5000);
     return;
   }
   const QString path = QFileDialog::getSaveFileName(this, tr("Export scene"), QStringLiteral("head.glb"),
                                                     formatFilter(exportFormats(), tr("Scene files")));
   if (path.isEmpty()) return;
-  const Scene scene = m_viewport->scene();
+  const std::shared_ptr<const Scene> scene = mesh->scene;
   const std::string p = path.toStdString();
-  startJob(
-      tr("Exporting"),
-      [scene, p, path](Progress* progress) {
-        exportScene(scene, p, {}, progress);
-        return JobResult{true, MainWindow::tr("Exported %1").arg(path), {}};
-      },
-      false);
+  startJob(tr("Exporting"), [scene, p, path](Progress* progress) {
+    exportScene(*scene, p, {}, progress);
+    return JobResult{true, MainWindow::tr("Exported %1").arg(path), {}};
+  });
+}
+
+bool MainWindow::confirmDiscard() {
+  if (!m_doc->isModified()) return true;
+  const auto answer = QMessageBox::question(this, tr("Mien"), tr("The project has unsaved changes. Discard them?"),
+                                            QMessageBox::Discard | QMessageBox::Cancel, QMessageBox::Cancel);
+  return answer == QMessageBox::Discard;
+}
+
+void MainWindow::closeEvent(QCloseEvent* e) {
+  if (!confirmDiscard()) {
+    e->ignore();
+    return;
+  }
+  QSettings settings;
+  settings.setValue(QStringLiteral("window/geometry"), saveGeometry());
+  settings.setValue(QStringLiteral("window/state"), saveState());
+  e->accept();
 }
 
 void MainWindow::dragEnterEvent(QDragEnterEvent* e) {
@@ -205,7 +372,7 @@ void MainWindow::dragEnterEvent(QDragEnterEvent* e) {
 
 void MainWindow::dropEvent(QDropEvent* e) {
   const auto urls = e->mimeData()->urls();
-  if (!urls.isEmpty() && urls.first().isLocalFile()) openFile(urls.first().toLocalFile());
+  if (!urls.isEmpty() && urls.first().isLocalFile() && confirmDiscard()) openFile(urls.first().toLocalFile());
 }
 
 }  // namespace mien::widgets

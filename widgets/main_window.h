@@ -1,21 +1,27 @@
 #pragma once
-/// \file The workstation's main window: menus, the viewport, a status bar with the mesh counts and
-/// the progress of background work. Import and export run off the GUI thread and can be cancelled.
+/// \file The workstation's main window: menus, toolbar, the viewport, dockable panels (Scene, Undo
+/// History), a status bar with counts, selection and job progress. Import, export, project load and
+/// save run off the GUI thread with progress and Cancel; only their results reach the Document, as
+/// undo commands. The dock layout is saved and restored with QSettings.
 
 #include "core/base/progress.h"
-#include "core/mesh/scene.h"
+#include "core/project/project.h"
 
 #include <QFutureWatcher>
 #include <QMainWindow>
 
+#include <functional>
 #include <memory>
 
 class QLabel;
 class QProgressBar;
 class QPushButton;
+class QUndoView;
 
 namespace mien::widgets {
 
+class Document;
+class SceneDock;
 class Viewport;
 
 class MainWindow : public QMainWindow {
@@ -25,18 +31,28 @@ class MainWindow : public QMainWindow {
   ~MainWindow() override;
 
   Viewport* viewport() const { return m_viewport; }
-  /// Shows the built-in sample head (template variant).
+  Document* document() const { return m_doc; }
+  /// The dock widgets, for the View menu and tests.
+  [[nodiscard]] QList<QDockWidget*> docks() const;
+  /// Shows the built-in sample head (template variant) as the template mesh.
   void openSample();
-  /// Imports a file in the background; errors are shown in a message box and in the status bar.
+  /// Opens a mesh (as the template) or a `.mien` project in the background.
   void openFile(const QString& path);
-  /// True while an import or export runs.
+  /// Saves the project to `path` in the background. Embedded meshes are written into the file.
+  void saveProjectAs(const QString& path);
+  /// True while a job runs.
   [[nodiscard]] bool busy() const;
+  /// Restores the default dock layout.
+  void resetLayout();
 
  signals:
   /// Emitted after a file or the sample was shown (ok) or failed (with the message).
   void sceneLoaded(bool ok, const QString& message);
+  /// Emitted after a save finished.
+  void projectSaved(bool ok, const QString& message);
 
  protected:
+  void closeEvent(QCloseEvent* e) override;
   void dragEnterEvent(QDragEnterEvent* e) override;
   void dropEvent(QDropEvent* e) override;
 
@@ -44,20 +60,29 @@ class MainWindow : public QMainWindow {
   struct JobResult {
     bool ok = false;
     QString message;
-    Scene scene;
+    std::function<void()> apply;  // runs on the GUI thread when the job succeeded
   };
-  void createMenus();
-  void showScene(const Scene& scene, const QString& title);
-  void startJob(const QString& label, std::function<JobResult(Progress*)> work, bool replacesScene);
+  void createActions();
+  void createDocks();
+  void startJob(const QString& label, std::function<JobResult(Progress*)> work);
   void exportAs();
+  void save();
+  void showPrimary();
+  void updateTitle();
+  void updateSelectionStatus();
+  bool confirmDiscard();
 
+  Document* m_doc = nullptr;
   Viewport* m_viewport = nullptr;
+  SceneDock* m_sceneDock = nullptr;
+  QDockWidget* m_undoDock = nullptr;
   QLabel* m_counts = nullptr;
+  QLabel* m_selection = nullptr;
   QProgressBar* m_progressBar = nullptr;
   QPushButton* m_cancel = nullptr;
+  QByteArray m_defaultState;
   QFutureWatcher<JobResult> m_watcher;
   std::unique_ptr<Progress> m_progress;
-  bool m_jobReplacesScene = false;
 };
 
 }  // namespace mien::widgets

@@ -38,13 +38,26 @@ int main(int argc, char** argv) {
   QCommandLineOption frames(QStringLiteral("frame-stats"),
                             QApplication::translate("main", "Draw N orbiting frames, print the mean frame time, then quit"),
                             QStringLiteral("n"));
-  parser.addOptions({sample, shot, wire, frames});
+  QCommandLineOption open(QStringLiteral("open"), QApplication::translate("main", "Mesh, scene or project file to open"),
+                          QStringLiteral("file"));
+  QCommandLineOption size(QStringLiteral("size"), QApplication::translate("main", "Window size, e.g. 1600x1000"),
+                          QStringLiteral("WxH"));
+  parser.addOptions({sample, open, shot, size, wire, frames});
   parser.process(app);
 
   mien::widgets::MainWindow window;
+  if (parser.isSet(size)) {
+    const QStringList wh = parser.value(size).split(QLatin1Char('x'));
+    if (wh.size() != 2 || wh[0].toInt() < 200 || wh[1].toInt() < 200) {
+      std::fprintf(stderr, "mien: --size takes WxH, each at least 200\n");
+      return 2;
+    }
+    window.resize(wh[0].toInt(), wh[1].toInt());
+  }
   window.show();
   if (parser.isSet(wire)) window.viewport()->setWireframe(true);
-  const QStringList files = parser.positionalArguments();
+  QStringList files = parser.positionalArguments();
+  if (parser.isSet(open)) files.prepend(parser.value(open));
   if (!files.isEmpty())
     window.openFile(files.first());
   else
@@ -68,12 +81,16 @@ int main(int argc, char** argv) {
           return;
         }
         if (frameCount > 0) std::printf("mean frame time: %.2f ms\n", viewport->meanFrameMs());
-        if (!shotPath.isEmpty() && !window.grab().save(shotPath)) {
-          std::fprintf(stderr, "mien: cannot write %s\n", shotPath.toLocal8Bit().constData());
-          QApplication::exit(3);
-          return;
-        }
-        QApplication::exit(0);
+        QObject::disconnect(viewport, &mien::widgets::Viewport::frameDrawn, viewport, nullptr);
+        // Grab after this paint has finished: grabbing inside it would repaint recursively.
+        QTimer::singleShot(0, &window, [&window, shotPath] {
+          if (!shotPath.isEmpty() && !window.grab().save(shotPath)) {
+            std::fprintf(stderr, "mien: cannot write %s\n", shotPath.toLocal8Bit().constData());
+            QApplication::exit(3);
+            return;
+          }
+          QApplication::exit(0);
+        });
       });
       viewport->update();
     });

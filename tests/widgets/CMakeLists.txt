@@ -1,5 +1,5 @@
 # Widget tests. `gl` tests need a display: scripts/test runs ctest under xvfb-run.
-add_executable(widgets_test viewport/camera_test.cpp viewport/viewport_test.cpp main_window_test.cpp)
+add_executable(widgets_test viewport/camera_test.cpp viewport/viewport_test.cpp main_window_test.cpp document/commands_test.cpp)
 target_link_libraries(widgets_test PRIVATE mien_widgets mien_test_support GTest::gtest Qt6::Test mien_warnings)
 target_sources(widgets_test PRIVATE qt_main.cpp)
 set_target_properties(widgets_test PROPERTIES AUTOMOC ON)

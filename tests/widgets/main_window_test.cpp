@@ -3,7 +3,10 @@
 #include "core/io/scene_io.h"
 #include "core/sample/sample_head.h"
 #include "tests/support/temp_dir.h"
+#include "widgets/document/document.h"
 #include "widgets/viewport/viewport.h"
+
+#include <QDockWidget>
 
 #include <QMessageBox>
 #include <QSignalSpy>
@@ -50,7 +53,12 @@ TEST(MainWindow, OpensTheSampleAndAFile) {
   ASSERT_TRUE(loaded.wait(20000));
   EXPECT_TRUE(loaded.takeFirst().at(0).toBool());
   EXPECT_EQ(w.viewport()->scene().meshes.size(), 1u);
-  EXPECT_TRUE(w.windowTitle().contains("head.obj"));
+  ASSERT_NE(w.document()->primaryMesh(), nullptr);
+  EXPECT_EQ(w.document()->primaryMesh()->path, p);
+  EXPECT_TRUE(w.document()->isModified());
+  EXPECT_TRUE(w.windowTitle().contains("*"));
+  w.document()->undoStack()->undo();  // back to the sample
+  EXPECT_EQ(w.viewport()->scene().meshes.size(), 3u);
 }
 
 TEST(MainWindow, ABadFileKeepsTheSceneAndSaysWhy) {
@@ -80,6 +88,74 @@ TEST(Translations, GermanIsBuiltIn) {
   ASSERT_TRUE(t.load(QStringLiteral(":/i18n/mien_de.qm")));
   EXPECT_EQ(t.translate("mien::widgets::MainWindow", "&File"), QStringLiteral("&Datei"));
   EXPECT_EQ(t.translate("mien::widgets::MainWindow", "Cancel"), QStringLiteral("Abbrechen"));
+}
+
+}  // namespace mien::widgets
+
+namespace mien::widgets {
+
+TEST(MainWindow, HasTheDocksAndPicksTheVertexUnderTheCursorWithUndo) {
+  MainWindow w;
+  w.resize(1200, 800);
+  w.show();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(&w));
+  QStringList names;
+  for (QDockWidget* d : w.docks()) names << d->objectName();
+  EXPECT_TRUE(names.contains("SceneDock"));
+  EXPECT_TRUE(names.contains("UndoDock"));
+  QSignalSpy loaded(&w, &MainWindow::sceneLoaded);
+  w.openSample();
+  ASSERT_TRUE(loaded.wait(20000));
+  Viewport* v = w.viewport();
+  v->viewFront();
+  v->frameAll();
+  // Click where the nose tip of the sample is drawn: the picked vertex must be the nose tip or a
+  // neighbour on the surface.
+  const SampleHead head = makeSampleHead();
+  int noseVertex = -1;
+  for (const auto& l : head.landmarks)
+    if (l.name == "nose_tip") noseVertex = l.vertex;
+  const Vec3 nose = head.scene.meshes[0].positions.row(noseVertex);
+  const QPoint at = v->project(nose).toPoint();
+  const auto hit = v->pick(at);
+  ASSERT_TRUE(hit.has_value());
+  EXPECT_EQ(hit->first, 0);
+  EXPECT_LT((Vec3(head.scene.meshes[0].positions.row(hit->second)) - nose).norm(), 0.6);  // within a cell of the nose tip
+  QTest::mouseClick(v, Qt::LeftButton, {}, at);
+  ASSERT_FALSE(w.document()->selection().empty());
+  EXPECT_EQ(w.document()->selection().vertices.front(), hit->second);
+  w.document()->undoStack()->undo();
+  EXPECT_TRUE(w.document()->selection().empty());
+  w.document()->undoStack()->redo();
+  EXPECT_EQ(w.document()->selection().vertices.front(), hit->second);
+  EXPECT_EQ(v->pick(QPoint(3, 3)), std::nullopt);  // the background
+}
+
+TEST(MainWindow, SavesAndReopensAProject) {
+  test::TempDir dir;
+  MainWindow w;
+  w.show();
+  QSignalSpy loaded(&w, &MainWindow::sceneLoaded);
+  QSignalSpy saved(&w, &MainWindow::projectSaved);
+  const std::string obj = dir.file("head.obj");
+  Scene s;
+  s.meshes.push_back(sampleSkin());
+  exportScene(s, obj);
+  w.openFile(QString::fromStdString(obj));
+  ASSERT_TRUE(loaded.wait(20000));
+  const QString project = QString::fromStdString(dir.file("p.mien"));
+  w.saveProjectAs(project);
+  ASSERT_TRUE(saved.wait(20000));
+  EXPECT_TRUE(saved.takeFirst().at(0).toBool());
+  EXPECT_FALSE(w.document()->isModified());
+  EXPECT_EQ(w.document()->filePath(), project);
+  MainWindow other;
+  QSignalSpy otherLoaded(&other, &MainWindow::sceneLoaded);
+  other.openFile(project);
+  ASSERT_TRUE(otherLoaded.wait(20000));
+  ASSERT_NE(other.document()->primaryMesh(), nullptr);
+  EXPECT_EQ(other.document()->primaryMesh()->scene->totalVertices(), s.totalVertices());
+  EXPECT_EQ(other.document()->undoStack()->count(), 0);
 }
 
 }  // namespace mien::widgets

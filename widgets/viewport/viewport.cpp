@@ -1,5 +1,6 @@
 #include "widgets/viewport/viewport.h"
 
+#include "core/spatial/triangle_index.h"
 #include "widgets/viewport/mesh_drawable.h"
 
 #include <QKeyEvent>
@@ -36,6 +37,8 @@ Viewport::Viewport(QWidget* parent) : QOpenGLWidget(parent) {
 }
 
 Viewport::~Viewport() {
+  // The context outlives this object's members (QOpenGLWidget destroys it later): stop listening first.
+  if (context()) disconnect(context(), nullptr, this, nullptr);
   makeCurrent();
   releaseGL();
   doneCurrent();
@@ -43,6 +46,8 @@ Viewport::~Viewport() {
 
 void Viewport::releaseGL() {
   m_drawables.clear();
+  if (m_pointsVao.isCreated()) m_pointsVao.destroy();
+  if (m_points.isCreated()) m_points.destroy();
   m_shaded.reset();
   m_flat.reset();
 }
@@ -50,6 +55,11 @@ void Viewport::releaseGL() {
 void Viewport::setScene(const Scene& scene, bool frame) {
   m_scene = scene;
   m_sceneDirty = true;
+  m_pickIndex.clear();
+  m_pickIndex.resize(m_scene.meshes.size());
+  m_pickTriangles.assign(m_scene.meshes.size(), {});
+  m_highlight.clear();
+  m_highlightDirty = true;
   if (frame) frameAll();
   update();
 }
@@ -57,6 +67,47 @@ void Viewport::setScene(const Scene& scene, bool frame) {
 double Viewport::meanFrameMs() const {
   if (m_frameMs.empty()) return 0.0;
   return std::accumulate(m_frameMs.begin(), m_frameMs.end(), 0.0) / static_cast<double>(m_frameMs.size());
+}
+
+std::optional<std::pair<int, int>> Viewport::pick(const QPoint& pixel) {
+  if (width() <= 0 || height() <= 0) return std::nullopt;
+  const float aspect = static_cast<float>(width()) / static_cast<float>(height());
+  QVector3D o, d;
+  m_camera.ray(2.0f * static_cast<float>(pixel.x()) / static_cast<float>(width()) - 1.0f,
+               1.0f - 2.0f * static_cast<float>(pixel.y()) / static_cast<float>(height()), aspect, o, d);
+  const Vec3 origin(o.x(), o.y(), o.z()), dir(d.x(), d.y(), d.z());
+  std::optional<std::pair<int, int>> best;
+  double bestDistance = std::numeric_limits<double>::infinity();
+  for (size_t i = 0; i < m_scene.meshes.size(); ++i) {
+    const MeshPart& m = m_scene.meshes[i];
+    if (m.faces.empty()) continue;
+    if (!m_pickIndex[i]) {
+      m_pickTriangles[i] = m.faces.triangulate();
+      m_pickIndex[i] = std::make_unique<TriangleIndex>(m.positions, m_pickTriangles[i]);
+    }
+    const auto hit = m_pickIndex[i]->raycast(origin, dir);
+    if (!hit || hit->distance >= bestDistance) continue;
+    bestDistance = hit->distance;
+    int corner = 0;
+    hit->point.bary.maxCoeff(&corner);
+    best = std::make_pair(static_cast<int>(i), m_pickTriangles[i](hit->point.face, corner));
+  }
+  return best;
+}
+
+void Viewport::setHighlight(int part, const std::vector<int>& vertices) {
+  m_highlightPart = part;
+  m_highlight = vertices;
+  m_highlightDirty = true;
+  update();
+}
+
+QPointF Viewport::project(const Vec3& world) const {
+  const float aspect = height() > 0 ? static_cast<float>(width()) / static_cast<float>(height()) : 1.0f;
+  const QVector3D ndc =
+      (m_camera.projection(aspect) * m_camera.view())
+          .map(QVector3D(static_cast<float>(world.x()), static_cast<float>(world.y()), static_cast<float>(world.z())));
+  return {(ndc.x() + 1.0) * 0.5 * width(), (1.0 - ndc.y()) * 0.5 * height()};
 }
 
 void Viewport::frameAll() {
@@ -151,6 +202,38 @@ void Viewport::paintGL() {
     m_flat->setUniformValue("uColor", QVector3D(0.12f, 0.12f, 0.14f));
     for (auto& d : m_drawables) d->drawEdges();
   }
+  if (m_highlightDirty) {
+    std::vector<float> pts;
+    if (m_highlightPart >= 0 && m_highlightPart < static_cast<int>(m_scene.meshes.size())) {
+      const MatrixX3d& V = m_scene.meshes[static_cast<size_t>(m_highlightPart)].positions;
+      for (int v : m_highlight)
+        if (v >= 0 && v < V.rows())
+          for (int k = 0; k < 3; ++k) pts.push_back(static_cast<float>(V(v, k)));
+    }
+    if (!m_pointsVao.isCreated()) m_pointsVao.create();
+    m_pointsVao.bind();
+    if (!m_points.isCreated()) m_points.create();
+    m_points.bind();
+    m_points.allocate(pts.data(), static_cast<int>(pts.size() * sizeof(float)));
+    f->glEnableVertexAttribArray(0);
+    f->glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 3 * sizeof(float), nullptr);
+    f->glDisableVertexAttribArray(1);
+    m_pointsVao.release();
+    m_pointCount = static_cast<int>(pts.size() / 3);
+    m_highlightDirty = false;
+  }
+  if (m_pointCount > 0) {
+    m_flat->bind();
+    m_flat->setUniformValue("uView", view);
+    m_flat->setUniformValue("uProjection", proj);
+    m_flat->setUniformValue("uColor", QVector3D(1.0f, 0.55f, 0.1f));
+    f->glDisable(GL_DEPTH_TEST);  // selected vertices stay visible through the surface
+    f->glPointSize(7.0f);
+    m_pointsVao.bind();
+    f->glDrawArrays(GL_POINTS, 0, m_pointCount);
+    m_pointsVao.release();
+    f->glEnable(GL_DEPTH_TEST);
+  }
   f->glFinish();  // so the frame time measures the drawing, not just its submission
   m_frameMs.push_back(static_cast<double>(m_frameTimer.nsecsElapsed()) / 1e6);
   if (m_frameMs.size() > 60) m_frameMs.erase(m_frameMs.begin());
@@ -159,6 +242,7 @@ void Viewport::paintGL() {
 
 void Viewport::mousePressEvent(QMouseEvent* e) {
   m_lastPos = e->position().toPoint();
+  m_pressPos = m_lastPos;
   const bool alt = e->modifiers() & Qt::AltModifier, shift = e->modifiers() & Qt::ShiftModifier;
   if (e->button() == Qt::MiddleButton)
     m_drag = (alt || shift) ? Drag::Pan : Drag::Orbit;
@@ -191,7 +275,14 @@ void Viewport::mouseMoveEvent(QMouseEvent* e) {
   update();
 }
 
-void Viewport::mouseReleaseEvent(QMouseEvent*) { m_drag = Drag::None; }
+void Viewport::mouseReleaseEvent(QMouseEvent* e) {
+  const bool click = m_drag == Drag::None && e->button() == Qt::LeftButton && !(e->modifiers() & Qt::AltModifier) &&
+                     (e->position().toPoint() - m_pressPos).manhattanLength() <= 3;
+  m_drag = Drag::None;
+  if (!click) return;
+  if (const auto hit = pick(e->position().toPoint()))
+    emit vertexPicked(hit->first, hit->second, (e->modifiers() & (Qt::ShiftModifier | Qt::ControlModifier)) != 0);
+}
 
 void Viewport::wheelEvent(QWheelEvent* e) {
   m_camera.zoom(std::pow(0.999f, static_cast<float>(e->angleDelta().y())));

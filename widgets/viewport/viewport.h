@@ -10,12 +10,23 @@
 #include <QOpenGLShaderProgram>
 #include <QOpenGLWidget>
 
+#include <QOpenGLBuffer>
+#include <QOpenGLVertexArrayObject>
+
 #include <memory>
+#include <optional>
 #include <vector>
 
 namespace mien::widgets {
 
 class MeshDrawable;
+}  // namespace mien::widgets
+
+namespace mien {
+class TriangleIndex;
+}
+
+namespace mien::widgets {
 
 class Viewport : public QOpenGLWidget {
   Q_OBJECT
@@ -30,6 +41,15 @@ class Viewport : public QOpenGLWidget {
   /// Mean time of the last frames drawn, in milliseconds (0 before the first frame).
   [[nodiscard]] double meanFrameMs() const;
 
+  /// The mesh vertex under a pixel (widget coordinates): a CPU ray cast through a triangle index per
+  /// mesh part (built on the first pick), then the hit triangle's nearest corner.
+  /// \return (part, vertex), or nothing when the ray misses
+  [[nodiscard]] std::optional<std::pair<int, int>> pick(const QPoint& pixel);
+  /// Marks vertices of one part (drawn as points over the surface).
+  void setHighlight(int part, const std::vector<int>& vertices);
+  /// Where a world position lands in widget pixels.
+  [[nodiscard]] QPointF project(const Vec3& world) const;
+
  public slots:
   void frameAll();
   void setWireframe(bool on);
@@ -40,6 +60,8 @@ class Viewport : public QOpenGLWidget {
 
  signals:
   void frameDrawn();
+  /// A left click without Alt hit a vertex; `extend` when Shift or Ctrl was held.
+  void vertexPicked(int part, int vertex, bool extend);
 
  protected:
   void initializeGL() override;
@@ -65,6 +87,15 @@ class Viewport : public QOpenGLWidget {
   bool m_wireframe = false;
   Drag m_drag = Drag::None;
   QPoint m_lastPos;
+  std::vector<std::unique_ptr<TriangleIndex>> m_pickIndex;  // per part, built on demand
+  std::vector<MatrixX3i> m_pickTriangles;                   // the triangles each index was built on
+  int m_highlightPart = -1;
+  std::vector<int> m_highlight;
+  bool m_highlightDirty = false;
+  QOpenGLVertexArrayObject m_pointsVao;
+  QOpenGLBuffer m_points{QOpenGLBuffer::VertexBuffer};
+  int m_pointCount = 0;
+  QPoint m_pressPos;
   std::vector<double> m_frameMs;
   QElapsedTimer m_frameTimer;
 };
