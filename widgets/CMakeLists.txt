@@ -2,7 +2,7 @@ add_library(mien_widgets STATIC
   viewport/camera.cpp viewport/camera.h
   viewport/mesh_drawable.cpp viewport/mesh_drawable.h
   viewport/viewport.cpp viewport/viewport.h
-  document/document.cpp document/document.h document/commands.cpp document/commands.h
+  document/document.cpp document/document.h document/commands.cpp document/commands.h document/autosave.cpp document/autosave.h
   docks/scene_dock.cpp docks/scene_dock.h
   main_window.cpp main_window.h)
 set_target_properties(mien_widgets PROPERTIES AUTOMOC ON)

@@ -6,6 +6,7 @@
 #include "core/project/project_file.h"
 #include "core/sample/sample_head.h"
 #include "widgets/docks/scene_dock.h"
+#include "widgets/document/autosave.h"
 #include "widgets/document/commands.h"
 #include "widgets/document/document.h"
 #include "widgets/viewport/viewport.h"
@@ -47,6 +48,9 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   setAcceptDrops(true);
   setDockOptions(AnimatedDocks | AllowNestedDocks | AllowTabbedDocks);
   m_doc = new Document(this);
+  bool intervalOk = false;
+  const int seconds = qEnvironmentVariableIntValue("MIEN_AUTOSAVE_SECONDS", &intervalOk);
+  m_autosave = new Autosave(m_doc, Autosave::defaultPath(), intervalOk && seconds > 0 ? seconds * 1000 : 60000, this);
   m_viewport = new Viewport(this);
   setCentralWidget(m_viewport);
   m_counts = new QLabel(this);
@@ -360,10 +364,26 @@ void MainWindow::closeEvent(QCloseEvent* e) {
     e->ignore();
     return;
   }
+  m_autosave->discard();  // a clean exit: nothing to recover next time
   QSettings settings;
   settings.setValue(QStringLiteral("window/geometry"), saveGeometry());
   settings.setValue(QStringLiteral("window/state"), saveState());
   e->accept();
+}
+
+bool MainWindow::recoveryAvailable() const { return QFileInfo::exists(m_autosave->recoveryPath()); }
+
+void MainWindow::restoreRecovery() {
+  const QString path = m_autosave->recoveryPath();
+  startJob(tr("Restoring"), [this, path](Progress* progress) {
+    auto project = std::make_shared<Project>(loadProject(path.toStdString(), progress));
+    return JobResult{true, tr("Restored the unsaved work"), [this, project] {
+                       // Restored work is unsaved work: one undo step away from an empty project.
+                       m_doc->reset({}, QString());
+                       m_doc->undoStack()->push(new ProjectCommand(m_doc, std::move(*project), tr("Restore unsaved work")));
+                       emit sceneLoaded(true, tr("restored work"));
+                     }};
+  });
 }
 
 void MainWindow::dragEnterEvent(QDragEnterEvent* e) {

@@ -20,6 +20,7 @@ class QUndoView;
 
 namespace mien::widgets {
 
+class Autosave;
 class Document;
 class SceneDock;
 class Viewport;
@@ -44,6 +45,12 @@ class MainWindow : public QMainWindow {
   [[nodiscard]] bool busy() const;
   /// Restores the default dock layout.
   void resetLayout();
+  /// Autosave of this window's document (recovery file, interval).
+  Autosave* autosave() const { return m_autosave; }
+  /// A recovery file from a session that ended without saving or a clean exit exists.
+  [[nodiscard]] bool recoveryAvailable() const;
+  /// Opens the recovery file as an unsaved project (Save asks where to write it).
+  void restoreRecovery();
 
  signals:
   /// Emitted after a file or the sample was shown (ok) or failed (with the message).
@@ -73,6 +80,7 @@ class MainWindow : public QMainWindow {
   bool confirmDiscard();
 
   Document* m_doc = nullptr;
+  Autosave* m_autosave = nullptr;
   Viewport* m_viewport = nullptr;
   SceneDock* m_sceneDock = nullptr;
   QDockWidget* m_undoDock = nullptr;

@@ -1,5 +1,6 @@
 // mien: the workstation. Wiring only: application, translations, command line, the main window.
 #include "core/base/build_config.h"
+#include "widgets/document/autosave.h"
 #include "widgets/main_window.h"
 #include "widgets/viewport/viewport.h"
 
@@ -7,6 +8,7 @@
 #include <QCommandLineParser>
 #include <QLibraryInfo>
 #include <QLocale>
+#include <QMessageBox>
 #include <QTimer>
 #include <QTranslator>
 
@@ -56,6 +58,18 @@ int main(int argc, char** argv) {
   }
   window.show();
   if (parser.isSet(wire)) window.viewport()->setWireframe(true);
+  // A recovery file left by a session that did not end cleanly: offer it back first.
+  if (window.recoveryAvailable() && !parser.isSet(shot) && !parser.isSet(frames)) {
+    const auto answer =
+        QMessageBox::question(&window, QApplication::translate("main", "Mien"),
+                              QApplication::translate("main", "Mien did not close cleanly last time. Restore the unsaved work?"),
+                              QMessageBox::Yes | QMessageBox::No, QMessageBox::Yes);
+    if (answer == QMessageBox::Yes) {
+      window.restoreRecovery();
+      return QApplication::exec();
+    }
+    window.autosave()->discard();
+  }
   QStringList files = parser.positionalArguments();
   if (parser.isSet(open)) files.prepend(parser.value(open));
   if (!files.isEmpty())
