@@ -49,6 +49,7 @@ GERMAN = {
     "<start>": "<Anfang>",
     "Undo History": "Verlauf",
     "Restoring": "Stelle wieder her",
+    "Open &Recent": "&Zuletzt geöffnet",
     "Restored the unsaved work": "Ungesicherte Arbeit wiederhergestellt",
     "Restore unsaved work": "Ungesicherte Arbeit wiederherstellen",
     "restored work": "wiederhergestellte Arbeit",

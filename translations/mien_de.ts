@@ -4,7 +4,7 @@
     <name>mien::widgets::MainWindow</name>
     <message>
         <location filename="../widgets/main_window.cpp" line="78" />
-        <location filename="../widgets/main_window.cpp" line="357" />
+        <location filename="../widgets/main_window.cpp" line="385" />
         <source>Mien</source>
         <translation>Mien</translation>
     </message>
@@ -20,7 +20,7 @@
     </message>
     <message>
         <location filename="../widgets/main_window.cpp" line="78" />
-        <location filename="../widgets/main_window.cpp" line="273" />
+        <location filename="../widgets/main_window.cpp" line="298" />
         <source>Cancelled</source>
         <translation>Abgebrochen</translation>
     </message>
@@ -76,281 +76,286 @@
     </message>
     <message>
         <location filename="../widgets/main_window.cpp" line="147" />
+        <source>Open &amp;Recent</source>
+        <translation>&amp;Zuletzt geöffnet</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="149" />
         <source>Open &amp;Sample Head</source>
         <translation>&amp;Beispielkopf öffnen</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="150" />
+        <location filename="../widgets/main_window.cpp" line="152" />
         <source>Show the built-in procedural sample head</source>
         <translation>Den eingebauten prozeduralen Beispielkopf zeigen</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="151" />
+        <location filename="../widgets/main_window.cpp" line="153" />
         <source>&amp;Save Project</source>
         <translation>Projekt &amp;speichern</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="153" />
+        <location filename="../widgets/main_window.cpp" line="155" />
         <source>Save the project (.mien): meshes by reference, landmarks and options</source>
         <translation>Das Projekt speichern (.mien): Netze als Verweis, Landmarken und Einstellungen</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="154" />
+        <location filename="../widgets/main_window.cpp" line="156" />
         <source>Save Project &amp;As...</source>
         <translation>Projekt speichern &amp;unter...</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="156" />
-        <location filename="../widgets/main_window.cpp" line="331" />
+        <location filename="../widgets/main_window.cpp" line="158" />
+        <location filename="../widgets/main_window.cpp" line="359" />
         <source>Save project</source>
         <translation>Projekt speichern</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="156" />
-        <location filename="../widgets/main_window.cpp" line="331" />
+        <location filename="../widgets/main_window.cpp" line="158" />
+        <location filename="../widgets/main_window.cpp" line="359" />
         <source>Mien projects (*.mien)</source>
         <translation>Mien-Projekte (*.mien)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="160" />
+        <location filename="../widgets/main_window.cpp" line="162" />
         <source>&amp;Export...</source>
         <translation>&amp;Exportieren...</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="161" />
+        <location filename="../widgets/main_window.cpp" line="163" />
         <source>Ctrl+E</source>
         <translation>Ctrl+E</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="162" />
+        <location filename="../widgets/main_window.cpp" line="164" />
         <source>Write the scene as glTF/GLB, FBX, OBJ, PLY, STL or DAE</source>
         <translation>Die Szene als glTF/GLB, FBX, OBJ, PLY, STL oder DAE schreiben</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="164" />
+        <location filename="../widgets/main_window.cpp" line="166" />
         <source>&amp;Quit</source>
         <translation>&amp;Beenden</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="167" />
+        <location filename="../widgets/main_window.cpp" line="169" />
         <source>&amp;Edit</source>
         <translation>&amp;Bearbeiten</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="168" />
+        <location filename="../widgets/main_window.cpp" line="170" />
         <source>&amp;Undo</source>
         <translation>&amp;Rückgängig</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="170" />
+        <location filename="../widgets/main_window.cpp" line="172" />
         <source>&amp;Redo</source>
         <translation>&amp;Wiederholen</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="175" />
+        <location filename="../widgets/main_window.cpp" line="177" />
         <source>Clear &amp;Selection</source>
         <translation>Auswahl &amp;aufheben</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="178" />
+        <location filename="../widgets/main_window.cpp" line="180" />
         <source>Clear selection</source>
         <translation>Auswahl aufheben</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="182" />
+        <location filename="../widgets/main_window.cpp" line="184" />
         <source>&amp;View</source>
         <translation>&amp;Ansicht</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="183" />
+        <location filename="../widgets/main_window.cpp" line="185" />
         <source>&amp;Frame All</source>
         <translation>&amp;Alles einpassen</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="185" />
+        <location filename="../widgets/main_window.cpp" line="187" />
         <source>&amp;Wireframe on Shaded</source>
         <translation>&amp;Drahtgitter über Schattierung</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="189" />
+        <location filename="../widgets/main_window.cpp" line="191" />
         <source>&amp;Orthographic</source>
         <translation>&amp;Orthografisch</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="194" />
+        <location filename="../widgets/main_window.cpp" line="196" />
         <source>Front View</source>
         <translation>Vorderansicht</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="195" />
+        <location filename="../widgets/main_window.cpp" line="197" />
         <source>Side View</source>
         <translation>Seitenansicht</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="196" />
+        <location filename="../widgets/main_window.cpp" line="198" />
         <source>Top View</source>
         <translation>Draufsicht</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="198" />
+        <location filename="../widgets/main_window.cpp" line="200" />
         <source>&amp;Panels</source>
         <translation>&amp;Bedienfelder</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="200" />
+        <location filename="../widgets/main_window.cpp" line="202" />
         <source>&amp;Reset Layout</source>
         <translation>Anordnung &amp;zurücksetzen</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="202" />
+        <location filename="../widgets/main_window.cpp" line="204" />
         <source>&amp;Help</source>
         <translation>&amp;Hilfe</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="203" />
+        <location filename="../widgets/main_window.cpp" line="205" />
         <source>&amp;About Mien</source>
         <translation>Ü&amp;ber Mien</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="204" />
+        <location filename="../widgets/main_window.cpp" line="206" />
         <source>About Mien</source>
         <translation>Über Mien</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="205" />
+        <location filename="../widgets/main_window.cpp" line="207" />
         <source>Mien: facial rigging and expression retargeting.
 Navigation: Alt+left or middle drag orbits, Alt+middle or Shift+middle pans, the wheel or Alt+right zooms, F frames.</source>
         <translation>Mien: Gesichts-Rigging und Übertragung von Ausdrücken.
 Navigation: Alt+links oder mittlere Maustaste ziehen dreht, Alt+Mitte oder Umschalt+Mitte verschiebt, das Mausrad oder Alt+rechts zoomt, F passt ein.</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="233" />
+        <location filename="../widgets/main_window.cpp" line="258" />
         <source>%1 meshes, %2 vertices, %3 faces</source>
         <translation>%1 Netze, %2 Punkte, %3 Flächen</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="241" />
+        <location filename="../widgets/main_window.cpp" line="266" />
         <source>Nothing selected</source>
         <translation>Nichts ausgewählt</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="243" />
+        <location filename="../widgets/main_window.cpp" line="268" />
         <source>Vertex %1 selected</source>
         <translation>Punkt %1 ausgewählt</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="245" />
+        <location filename="../widgets/main_window.cpp" line="270" />
         <source>%1 vertices selected</source>
         <translation>%1 Punkte ausgewählt</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="250" />
+        <location filename="../widgets/main_window.cpp" line="275" />
         <source>Untitled</source>
         <translation>Unbenannt</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="251" />
+        <location filename="../widgets/main_window.cpp" line="276" />
         <source>%1%2 - Mien</source>
         <translation>%1%2 - Mien</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="357" />
+        <location filename="../widgets/main_window.cpp" line="385" />
         <source>The project has unsaved changes. Discard them?</source>
         <translation>Das Projekt hat ungesicherte Änderungen. Verwerfen?</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="378" />
+        <location filename="../widgets/main_window.cpp" line="406" />
         <source>Restoring</source>
         <translation>Stelle wieder her</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="380" />
+        <location filename="../widgets/main_window.cpp" line="408" />
         <source>Restored the unsaved work</source>
         <translation>Ungesicherte Arbeit wiederhergestellt</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="383" />
+        <location filename="../widgets/main_window.cpp" line="411" />
         <source>Restore unsaved work</source>
         <translation>Ungesicherte Arbeit wiederherstellen</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="384" />
+        <location filename="../widgets/main_window.cpp" line="412" />
         <source>restored work</source>
         <translation>wiederhergestellte Arbeit</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="256" />
+        <location filename="../widgets/main_window.cpp" line="281" />
         <source>Another job is running</source>
         <translation>Ein anderer Auftrag läuft</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="281" />
+        <location filename="../widgets/main_window.cpp" line="306" />
         <source>Building sample</source>
         <translation>Beispiel wird erzeugt</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="283" />
+        <location filename="../widgets/main_window.cpp" line="308" />
         <source>Showing the sample head</source>
         <translation>Zeige den Beispielkopf</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="287" />
+        <location filename="../widgets/main_window.cpp" line="312" />
         <source>sample head</source>
         <translation>Beispielkopf</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="296" />
+        <location filename="../widgets/main_window.cpp" line="321" />
         <source>Opening project</source>
         <translation>Öffne Projekt</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="298" />
-        <location filename="../widgets/main_window.cpp" line="307" />
+        <location filename="../widgets/main_window.cpp" line="323" />
+        <location filename="../widgets/main_window.cpp" line="333" />
         <source>Opened %1</source>
         <translation>%1 geöffnet</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="305" />
+        <location filename="../widgets/main_window.cpp" line="331" />
         <source>Importing</source>
         <translation>Importiere</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="310" />
+        <location filename="../widgets/main_window.cpp" line="336" />
         <source>Open %1</source>
         <translation>%1 öffnen</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="319" />
+        <location filename="../widgets/main_window.cpp" line="346" />
         <source>Saving</source>
         <translation>Speichere</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="321" />
+        <location filename="../widgets/main_window.cpp" line="348" />
         <source>Saved %1</source>
         <translation>%1 gespeichert</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="341" />
+        <location filename="../widgets/main_window.cpp" line="369" />
         <source>Nothing to export</source>
         <translation>Nichts zu exportieren</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="344" />
+        <location filename="../widgets/main_window.cpp" line="372" />
         <source>Export scene</source>
         <translation>Szene exportieren</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="345" />
+        <location filename="../widgets/main_window.cpp" line="373" />
         <source>Scene files</source>
         <translation>Szenendateien</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="349" />
+        <location filename="../widgets/main_window.cpp" line="377" />
         <source>Exporting</source>
         <translation>Exportiere</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="351" />
+        <location filename="../widgets/main_window.cpp" line="379" />
         <source>Exported %1</source>
         <translation>%1 exportiert</translation>
     </message>

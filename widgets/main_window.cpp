@@ -144,6 +144,8 @@ void MainWindow::createActions() {
   });
   open->setShortcut(QKeySequence::Open);
   open->setStatusTip(tr("Open a head mesh or scene (OBJ, glTF, FBX, DAE, PLY, STL, OFF) or a Mien project"));
+  m_recentMenu = file->addMenu(tr("Open &Recent"));
+  rebuildRecentMenu();
   QAction* sample = file->addAction(tr("Open &Sample Head"), this, [this] {
     if (confirmDiscard()) openSample();
   });
@@ -216,6 +218,29 @@ void MainWindow::createActions() {
   tools->addSeparator();
   tools->addAction(frame);
   tools->addAction(wire);
+}
+
+void MainWindow::addRecent(const QString& path) {
+  QSettings settings;
+  QStringList recent = settings.value(QStringLiteral("files/recent")).toStringList();
+  const QString abs = QFileInfo(path).absoluteFilePath();
+  recent.removeAll(abs);
+  recent.prepend(abs);
+  while (recent.size() > 10) recent.removeLast();
+  settings.setValue(QStringLiteral("files/recent"), recent);
+  rebuildRecentMenu();
+}
+
+void MainWindow::rebuildRecentMenu() {
+  m_recentMenu->clear();
+  const QStringList recent = QSettings().value(QStringLiteral("files/recent")).toStringList();
+  for (const QString& path : recent) {
+    QAction* a = m_recentMenu->addAction(QFileInfo(path).fileName(), this, [this, path] {
+      if (confirmDiscard()) openFile(path);
+    });
+    a->setStatusTip(path);
+  }
+  m_recentMenu->setEnabled(!recent.isEmpty());
 }
 
 void MainWindow::resetLayout() {
@@ -297,6 +322,7 @@ void MainWindow::openFile(const QString& path) {
       auto project = std::make_shared<Project>(loadProject(p, progress));
       return JobResult{true, tr("Opened %1").arg(name), [this, project, path, name] {
                          m_doc->reset(std::move(*project), path);
+                         addRecent(path);
                          emit sceneLoaded(true, name);
                        }};
     });
@@ -308,6 +334,7 @@ void MainWindow::openFile(const QString& path) {
                        Project next = m_doc->project();
                        next.setMesh({"template", p, false, scene});
                        m_doc->undoStack()->push(new ProjectCommand(m_doc, std::move(next), tr("Open %1").arg(name)));
+                       addRecent(QString::fromStdString(p));
                        emit sceneLoaded(true, name);
                      }};
   });
@@ -320,6 +347,7 @@ void MainWindow::saveProjectAs(const QString& path) {
     saveProject(p, project, progress);
     return JobResult{true, tr("Saved %1").arg(path), [this, path] {
                        m_doc->markSaved(path);
+                       addRecent(path);
                        emit projectSaved(true, path);
                      }};
   });

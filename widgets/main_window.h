@@ -78,6 +78,8 @@ class MainWindow : public QMainWindow {
   void updateTitle();
   void updateSelectionStatus();
   bool confirmDiscard();
+  void addRecent(const QString& path);
+  void rebuildRecentMenu();
 
   Document* m_doc = nullptr;
   Autosave* m_autosave = nullptr;
@@ -89,6 +91,7 @@ class MainWindow : public QMainWindow {
   QProgressBar* m_progressBar = nullptr;
   QPushButton* m_cancel = nullptr;
   QByteArray m_defaultState;
+  QMenu* m_recentMenu = nullptr;
   QFutureWatcher<JobResult> m_watcher;
   std::unique_ptr<Progress> m_progress;
 };

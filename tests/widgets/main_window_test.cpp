@@ -8,7 +8,9 @@
 
 #include <QDockWidget>
 
+#include <QFileInfo>
 #include <QMessageBox>
+#include <QSettings>
 #include <QSignalSpy>
 #include <QTest>
 #include <QTimer>
@@ -149,6 +151,7 @@ TEST(MainWindow, SavesAndReopensAProject) {
   EXPECT_TRUE(saved.takeFirst().at(0).toBool());
   EXPECT_FALSE(w.document()->isModified());
   EXPECT_EQ(w.document()->filePath(), project);
+  EXPECT_EQ(QSettings().value("files/recent").toStringList().value(0), QFileInfo(project).absoluteFilePath());
   MainWindow other;
   QSignalSpy otherLoaded(&other, &MainWindow::sceneLoaded);
   other.openFile(project);
