@@ -4,7 +4,7 @@
     <name>mien::widgets::MainWindow</name>
     <message>
         <location filename="../widgets/main_window.cpp" line="78" />
-        <location filename="../widgets/main_window.cpp" line="385" />
+        <location filename="../widgets/main_window.cpp" line="415" />
         <source>Mien</source>
         <translation>Mien</translation>
     </message>
@@ -20,7 +20,7 @@
     </message>
     <message>
         <location filename="../widgets/main_window.cpp" line="78" />
-        <location filename="../widgets/main_window.cpp" line="298" />
+        <location filename="../widgets/main_window.cpp" line="328" />
         <source>Cancelled</source>
         <translation>Abgebrochen</translation>
     </message>
@@ -106,13 +106,13 @@
     </message>
     <message>
         <location filename="../widgets/main_window.cpp" line="158" />
-        <location filename="../widgets/main_window.cpp" line="359" />
+        <location filename="../widgets/main_window.cpp" line="389" />
         <source>Save project</source>
         <translation>Projekt speichern</translation>
     </message>
     <message>
         <location filename="../widgets/main_window.cpp" line="158" />
-        <location filename="../widgets/main_window.cpp" line="359" />
+        <location filename="../widgets/main_window.cpp" line="389" />
         <source>Mien projects (*.mien)</source>
         <translation>Mien-Projekte (*.mien)</translation>
     </message>
@@ -182,180 +182,220 @@
         <translation>&amp;Orthografisch</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="196" />
+        <location filename="../widgets/main_window.cpp" line="195" />
+        <source>&amp;X-Ray</source>
+        <translation>&amp;Röntgenansicht</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="198" />
+        <source>See through surfaces to what lies behind them</source>
+        <translation>Durch Oberflächen auf das Dahinterliegende sehen</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="200" />
+        <source>&amp;Normals</source>
+        <translation>&amp;Normalen</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="204" />
+        <source>&amp;Colour By</source>
+        <translation>&amp;Einfärben nach</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="205" />
+        <source>Colour the surface by a per-vertex quantity, with a legend</source>
+        <translation>Die Oberfläche nach einer Größe je Punkt einfärben, mit Legende</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="209" />
         <source>Front View</source>
         <translation>Vorderansicht</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="197" />
+        <location filename="../widgets/main_window.cpp" line="210" />
         <source>Side View</source>
         <translation>Seitenansicht</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="198" />
+        <location filename="../widgets/main_window.cpp" line="211" />
         <source>Top View</source>
         <translation>Draufsicht</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="200" />
+        <location filename="../widgets/main_window.cpp" line="213" />
         <source>&amp;Panels</source>
         <translation>&amp;Bedienfelder</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="202" />
+        <location filename="../widgets/main_window.cpp" line="215" />
         <source>&amp;Reset Layout</source>
         <translation>Anordnung &amp;zurücksetzen</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="204" />
+        <location filename="../widgets/main_window.cpp" line="217" />
         <source>&amp;Help</source>
         <translation>&amp;Hilfe</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="205" />
+        <location filename="../widgets/main_window.cpp" line="218" />
         <source>&amp;About Mien</source>
         <translation>Ü&amp;ber Mien</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="206" />
+        <location filename="../widgets/main_window.cpp" line="219" />
         <source>About Mien</source>
         <translation>Über Mien</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="207" />
+        <location filename="../widgets/main_window.cpp" line="220" />
         <source>Mien: facial rigging and expression retargeting.
 Navigation: Alt+left or middle drag orbits, Alt+middle or Shift+middle pans, the wheel or Alt+right zooms, F frames.</source>
         <translation>Mien: Gesichts-Rigging und Übertragung von Ausdrücken.
 Navigation: Alt+links oder mittlere Maustaste ziehen dreht, Alt+Mitte oder Umschalt+Mitte verschiebt, das Mausrad oder Alt+rechts zoomt, F passt ein.</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="258" />
+        <location filename="../widgets/main_window.cpp" line="261" />
+        <source>Nothing</source>
+        <translation>Nichts</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="267" />
+        <source>Blend Shape %1</source>
+        <translation>Blendshape %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="271" />
+        <source>%1: offset</source>
+        <translation>%1: Versatz</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="288" />
         <source>%1 meshes, %2 vertices, %3 faces</source>
         <translation>%1 Netze, %2 Punkte, %3 Flächen</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="266" />
+        <location filename="../widgets/main_window.cpp" line="296" />
         <source>Nothing selected</source>
         <translation>Nichts ausgewählt</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="268" />
+        <location filename="../widgets/main_window.cpp" line="298" />
         <source>Vertex %1 selected</source>
         <translation>Punkt %1 ausgewählt</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="270" />
+        <location filename="../widgets/main_window.cpp" line="300" />
         <source>%1 vertices selected</source>
         <translation>%1 Punkte ausgewählt</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="275" />
+        <location filename="../widgets/main_window.cpp" line="305" />
         <source>Untitled</source>
         <translation>Unbenannt</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="276" />
+        <location filename="../widgets/main_window.cpp" line="306" />
         <source>%1%2 - Mien</source>
         <translation>%1%2 - Mien</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="385" />
+        <location filename="../widgets/main_window.cpp" line="415" />
         <source>The project has unsaved changes. Discard them?</source>
         <translation>Das Projekt hat ungesicherte Änderungen. Verwerfen?</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="406" />
+        <location filename="../widgets/main_window.cpp" line="436" />
         <source>Restoring</source>
         <translation>Stelle wieder her</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="408" />
+        <location filename="../widgets/main_window.cpp" line="438" />
         <source>Restored the unsaved work</source>
         <translation>Ungesicherte Arbeit wiederhergestellt</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="411" />
+        <location filename="../widgets/main_window.cpp" line="441" />
         <source>Restore unsaved work</source>
         <translation>Ungesicherte Arbeit wiederherstellen</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="412" />
+        <location filename="../widgets/main_window.cpp" line="442" />
         <source>restored work</source>
         <translation>wiederhergestellte Arbeit</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="281" />
+        <location filename="../widgets/main_window.cpp" line="311" />
         <source>Another job is running</source>
         <translation>Ein anderer Auftrag läuft</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="306" />
+        <location filename="../widgets/main_window.cpp" line="336" />
         <source>Building sample</source>
         <translation>Beispiel wird erzeugt</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="308" />
+        <location filename="../widgets/main_window.cpp" line="338" />
         <source>Showing the sample head</source>
         <translation>Zeige den Beispielkopf</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="312" />
+        <location filename="../widgets/main_window.cpp" line="342" />
         <source>sample head</source>
         <translation>Beispielkopf</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="321" />
+        <location filename="../widgets/main_window.cpp" line="351" />
         <source>Opening project</source>
         <translation>Öffne Projekt</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="323" />
-        <location filename="../widgets/main_window.cpp" line="333" />
+        <location filename="../widgets/main_window.cpp" line="353" />
+        <location filename="../widgets/main_window.cpp" line="363" />
         <source>Opened %1</source>
         <translation>%1 geöffnet</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="331" />
+        <location filename="../widgets/main_window.cpp" line="361" />
         <source>Importing</source>
         <translation>Importiere</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="336" />
+        <location filename="../widgets/main_window.cpp" line="366" />
         <source>Open %1</source>
         <translation>%1 öffnen</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="346" />
+        <location filename="../widgets/main_window.cpp" line="376" />
         <source>Saving</source>
         <translation>Speichere</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="348" />
+        <location filename="../widgets/main_window.cpp" line="378" />
         <source>Saved %1</source>
         <translation>%1 gespeichert</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="369" />
+        <location filename="../widgets/main_window.cpp" line="399" />
         <source>Nothing to export</source>
         <translation>Nichts zu exportieren</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="372" />
+        <location filename="../widgets/main_window.cpp" line="402" />
         <source>Export scene</source>
         <translation>Szene exportieren</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="373" />
+        <location filename="../widgets/main_window.cpp" line="403" />
         <source>Scene files</source>
         <translation>Szenendateien</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="377" />
+        <location filename="../widgets/main_window.cpp" line="407" />
         <source>Exporting</source>
         <translation>Exportiere</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="379" />
+        <location filename="../widgets/main_window.cpp" line="409" />
         <source>Exported %1</source>
         <translation>%1 exportiert</translation>
     </message>
@@ -416,7 +456,7 @@ Navigation: Alt+links oder mittlere Maustaste ziehen dreht, Alt+Mitte oder Umsch
 <context>
     <name>mien::widgets::Viewport</name>
     <message>
-        <location filename="../widgets/viewport/viewport.cpp" line="35" />
+        <location filename="../widgets/viewport/viewport.cpp" line="38" />
         <source>Orbit: Alt+left drag or middle drag. Pan: Alt+middle or Shift+middle drag. Zoom: wheel or Alt+right drag. F frames the scene.</source>
         <translation>Drehen: Alt+links oder Mitte ziehen. Verschieben: Alt+Mitte oder Umschalt+Mitte ziehen. Zoomen: Mausrad oder Alt+rechts ziehen. F passt die Szene ein.</translation>
     </message>

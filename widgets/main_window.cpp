@@ -192,6 +192,19 @@ void MainWindow::createActions() {
   ortho->setCheckable(true);
   ortho->setShortcut(QKeySequence(Qt::Key_5));
   connect(ortho, &QAction::toggled, m_viewport, &Viewport::setOrthographic);
+  QAction* xray = view->addAction(tr("&X-Ray"));
+  xray->setCheckable(true);
+  xray->setShortcut(QKeySequence(Qt::Key_X));
+  xray->setStatusTip(tr("See through surfaces to what lies behind them"));
+  connect(xray, &QAction::toggled, m_viewport, &Viewport::setXRay);
+  QAction* normals = view->addAction(tr("&Normals"));
+  normals->setCheckable(true);
+  normals->setShortcut(QKeySequence(Qt::Key_N));
+  connect(normals, &QAction::toggled, m_viewport, &Viewport::setShowNormals);
+  m_colourMenu = view->addMenu(tr("&Colour By"));
+  m_colourMenu->setStatusTip(tr("Colour the surface by a per-vertex quantity, with a legend"));
+  connect(m_doc, &Document::projectChanged, this, &MainWindow::rebuildColourMenu);
+  rebuildColourMenu();
   view->addSeparator();
   view->addAction(tr("Front View"), m_viewport, &Viewport::viewFront)->setShortcut(QKeySequence(Qt::Key_1));
   view->addAction(tr("Side View"), m_viewport, &Viewport::viewSide)->setShortcut(QKeySequence(Qt::Key_3));
@@ -241,6 +254,23 @@ void MainWindow::rebuildRecentMenu() {
     a->setStatusTip(path);
   }
   m_recentMenu->setEnabled(!recent.isEmpty());
+}
+
+void MainWindow::rebuildColourMenu() {
+  m_colourMenu->clear();
+  m_colourMenu->addAction(tr("Nothing"), this, [this] { m_viewport->setScalarField(-1, {}, {}); });
+  const SourceMesh* mesh = m_doc->primaryMesh();
+  if (!mesh || !mesh->scene || mesh->scene->meshes.empty()) return;
+  const MeshPart& part = mesh->scene->meshes.front();
+  for (size_t t = 0; t < part.morphTargets.size(); ++t) {
+    const QString name = QString::fromStdString(part.morphTargets[t].name);
+    m_colourMenu->addAction(tr("Blend Shape %1").arg(name), this, [this, scene = mesh->scene, t, name] {
+      const MatrixX3d& d = scene->meshes.front().morphTargets[t].deltas;
+      std::vector<float> magnitude(static_cast<size_t>(d.rows()));
+      for (Eigen::Index v = 0; v < d.rows(); ++v) magnitude[static_cast<size_t>(v)] = static_cast<float>(d.row(v).norm());
+      m_viewport->setScalarField(0, std::move(magnitude), tr("%1: offset").arg(name));
+    });
+  }
 }
 
 void MainWindow::resetLayout() {

@@ -92,6 +92,8 @@ class MainWindow : public QMainWindow {
   QPushButton* m_cancel = nullptr;
   QByteArray m_defaultState;
   QMenu* m_recentMenu = nullptr;
+  QMenu* m_colourMenu = nullptr;
+  void rebuildColourMenu();
   QFutureWatcher<JobResult> m_watcher;
   std::unique_ptr<Progress> m_progress;
 };

@@ -44,6 +44,7 @@ MeshDrawable::MeshDrawable(const MeshPart& mesh) {
   edges.reserve(pairs.size() * 2);
   for (const auto& [a, b] : pairs) edges.insert(edges.end(), {a, b});
   m_edgeIndexCount = static_cast<int>(edges.size());
+  m_vertexCount = static_cast<int>(mesh.positions.rows());
 
   auto* f = gl();
   m_vao.create();
@@ -59,6 +60,7 @@ MeshDrawable::MeshDrawable(const MeshPart& mesh) {
   m_indices.bind();
   m_indices.allocate(idx.data(), static_cast<int>(idx.size() * sizeof(unsigned)));
   m_vao.release();
+  m_positionsNormals = std::move(data);
 
   m_edgeVao.create();
   m_edgeVao.bind();
@@ -73,9 +75,57 @@ MeshDrawable::MeshDrawable(const MeshPart& mesh) {
   m_edgeVao.release();
 }
 
+void MeshDrawable::setScalars(const std::vector<float>& values) {
+  auto* f = gl();
+  m_vao.bind();
+  if (values.size() == static_cast<size_t>(m_vertexCount) && m_vertexCount > 0) {
+    if (!m_scalars.isCreated()) m_scalars.create();
+    m_scalars.bind();
+    m_scalars.allocate(values.data(), static_cast<int>(values.size() * sizeof(float)));
+    f->glEnableVertexAttribArray(2);
+    f->glVertexAttribPointer(2, 1, GL_FLOAT, GL_FALSE, sizeof(float), nullptr);
+    m_hasScalars = true;
+  } else {
+    f->glDisableVertexAttribArray(2);
+    m_hasScalars = false;
+  }
+  m_vao.release();
+}
+
+void MeshDrawable::drawNormals(float length) {
+  auto* f = gl();
+  if (length != m_normalLength) {
+    std::vector<float> lines;
+    lines.reserve(static_cast<size_t>(m_vertexCount) * 12);
+    for (int v = 0; v < m_vertexCount; ++v) {
+      const float* pn = m_positionsNormals.data() + 6 * v;
+      lines.insert(lines.end(), {pn[0], pn[1], pn[2], pn[3], pn[4], pn[5]});
+      lines.insert(lines.end(), {pn[0] + length * pn[3], pn[1] + length * pn[4], pn[2] + length * pn[5], pn[3], pn[4], pn[5]});
+    }
+    if (!m_normalVao.isCreated()) m_normalVao.create();
+    m_normalVao.bind();
+    if (!m_normalLines.isCreated()) m_normalLines.create();
+    m_normalLines.bind();
+    m_normalLines.allocate(lines.data(), static_cast<int>(lines.size() * sizeof(float)));
+    f->glEnableVertexAttribArray(0);
+    f->glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), nullptr);
+    f->glEnableVertexAttribArray(1);
+    f->glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), reinterpret_cast<void*>(3 * sizeof(float)));
+    m_normalVao.release();
+    m_normalLength = length;
+    m_normalVertices = 2 * m_vertexCount;
+  }
+  m_normalVao.bind();
+  f->glDrawArrays(GL_LINES, 0, m_normalVertices);
+  m_normalVao.release();
+}
+
 MeshDrawable::~MeshDrawable() {
   m_vao.destroy();
   m_edgeVao.destroy();
+  if (m_normalVao.isCreated()) m_normalVao.destroy();
+  if (m_normalLines.isCreated()) m_normalLines.destroy();
+  if (m_scalars.isCreated()) m_scalars.destroy();
   m_vertices.destroy();
   m_indices.destroy();
   m_edgeIndices.destroy();

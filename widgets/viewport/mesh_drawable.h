@@ -20,6 +20,11 @@ class MeshDrawable {
 
   void draw();
   void drawEdges();
+  /// Normals as line segments of the given length (built on first use).
+  void drawNormals(float length);
+  /// Per-vertex scalars at attribute 2 (#V values); an empty list removes them.
+  void setScalars(const std::vector<float>& values);
+  [[nodiscard]] bool hasScalars() const { return m_hasScalars; }
   [[nodiscard]] int triangleCount() const { return m_triangles; }
   [[nodiscard]] QVector3D color() const { return m_color; }
   void setColor(const QVector3D& c) { m_color = c; }
@@ -30,6 +35,14 @@ class MeshDrawable {
   QOpenGLBuffer m_indices{QOpenGLBuffer::IndexBuffer};
   QOpenGLVertexArrayObject m_edgeVao;
   QOpenGLBuffer m_edgeIndices{QOpenGLBuffer::IndexBuffer};
+  QOpenGLBuffer m_scalars{QOpenGLBuffer::VertexBuffer};
+  QOpenGLVertexArrayObject m_normalVao;
+  QOpenGLBuffer m_normalLines{QOpenGLBuffer::VertexBuffer};
+  std::vector<float> m_positionsNormals;  // kept for building the normal lines on demand
+  float m_normalLength = -1;
+  int m_normalVertices = 0;
+  bool m_hasScalars = false;
+  int m_vertexCount = 0;
   int m_triangles = 0;
   int m_edgeIndexCount = 0;
   QVector3D m_color{0.78f, 0.72f, 0.66f};

@@ -4,10 +4,13 @@
 #include "widgets/viewport/mesh_drawable.h"
 
 #include <QKeyEvent>
+#include <QLinearGradient>
 #include <QMouseEvent>
 #include <QOpenGLContext>
 #include <QOpenGLFunctions_3_3_Core>
 #include <QOpenGLVersionFunctionsFactory>
+#include <QPainter>
+#include <QVector2D>
 #include <QWheelEvent>
 
 #include <cmath>
@@ -127,6 +130,46 @@ void Viewport::setOrthographic(bool on) {
   m_camera.setOrthographic(on);
   update();
 }
+void Viewport::setXRay(bool on) {
+  m_xray = on;
+  update();
+}
+void Viewport::setShowNormals(bool on) {
+  m_showNormals = on;
+  update();
+}
+
+void Viewport::setScalarField(int part, std::vector<float> values, const QString& label) {
+  m_scalarPart = part;
+  m_scalars = std::move(values);
+  m_scalarLabel = label;
+  if (!m_scalars.empty()) {
+    const auto [lo, hi] = std::minmax_element(m_scalars.begin(), m_scalars.end());
+    m_scalarMin = *lo;
+    m_scalarMax = *hi;
+  }
+  m_scalarsDirty = true;
+  update();
+}
+
+void Viewport::paintLegend() {
+  if (m_scalars.empty()) return;
+  QPainter painter(this);
+  painter.setRenderHint(QPainter::Antialiasing);
+  const int w = 18, h = std::min(220, height() / 2), x = width() - w - 70, y = height() - h - 30;
+  QLinearGradient g(0, y + h, 0, y);
+  // The same ramp as the shader.
+  g.setColorAt(0.0, QColor::fromRgbF(0.267f, 0.005f, 0.329f));
+  g.setColorAt(0.5, QColor::fromRgbF(0.128f, 0.567f, 0.551f));
+  g.setColorAt(1.0, QColor::fromRgbF(0.993f, 0.906f, 0.144f));
+  painter.fillRect(x, y, w, h, g);
+  painter.setPen(QColor(230, 230, 230));
+  painter.drawRect(x, y, w, h);
+  painter.drawText(x + w + 6, y + 10, QString::number(m_scalarMax, 'g', 4));
+  painter.drawText(x + w + 6, y + h, QString::number(m_scalarMin, 'g', 4));
+  painter.drawText(QRect(x - 80, y - 24, w + 140, 20), Qt::AlignCenter, m_scalarLabel);
+}
+
 void Viewport::viewFront() {
   m_camera.setView(Camera::View::Front);
   update();
@@ -162,13 +205,23 @@ void Viewport::initializeGL() {
 
 void Viewport::rebuildDrawables() {
   m_drawables.clear();
+  m_normalLengths.clear();
   for (size_t i = 0; i < m_scene.meshes.size(); ++i) {
-    if (m_scene.meshes[i].faces.empty()) continue;
-    auto d = std::make_unique<MeshDrawable>(m_scene.meshes[i]);
+    const MeshPart& m = m_scene.meshes[i];
+    if (m.faces.empty()) continue;
+    double sum = 0;
+    for (int f = 0; f < m.faces.size(); ++f) {
+      const auto face = m.faces.face(f);
+      for (size_t k = 0; k < face.size(); ++k)
+        sum += (m.positions.row(face[k]) - m.positions.row(face[(k + 1) % face.size()])).norm();
+    }
+    m_normalLengths.push_back(static_cast<float>(sum / std::max(1, m.faces.corners())));
+    auto d = std::make_unique<MeshDrawable>(m);
     d->setColor(kPalette[std::min<size_t>(i, 3)]);
     m_drawables.push_back(std::move(d));
   }
   m_sceneDirty = false;
+  m_scalarsDirty = true;
 }
 
 void Viewport::resizeGL(int, int) {}
@@ -177,6 +230,15 @@ void Viewport::paintGL() {
   m_frameTimer.start();
   auto* f = gl();
   if (m_sceneDirty) rebuildDrawables();
+  if (m_scalarsDirty) {
+    // Drawables exist only for parts with faces: map part index to drawable index.
+    size_t d = 0;
+    for (size_t i = 0; i < m_scene.meshes.size(); ++i) {
+      if (m_scene.meshes[i].faces.empty()) continue;
+      m_drawables[d++]->setScalars(static_cast<int>(i) == m_scalarPart ? m_scalars : std::vector<float>{});
+    }
+    m_scalarsDirty = false;
+  }
   f->glClearColor(0.20f, 0.21f, 0.23f, 1.0f);
   f->glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   f->glEnable(GL_DEPTH_TEST);
@@ -190,10 +252,20 @@ void Viewport::paintGL() {
     f->glEnable(GL_POLYGON_OFFSET_FILL);
     f->glPolygonOffset(1.0f, 1.0f);
   }
+  m_shaded->setUniformValue("uAlpha", m_xray ? 0.35f : 1.0f);
+  m_shaded->setUniformValue("uRange", QVector2D(m_scalarMin, m_scalarMax));
+  if (m_xray) {
+    f->glEnable(GL_BLEND);
+    f->glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+    f->glDepthMask(GL_FALSE);
+  }
   for (auto& d : m_drawables) {
     m_shaded->setUniformValue("uColor", d->color());
+    m_shaded->setUniformValue("uUseScalar", d->hasScalars());
     d->draw();
   }
+  f->glDepthMask(GL_TRUE);
+  f->glDisable(GL_BLEND);
   f->glDisable(GL_POLYGON_OFFSET_FILL);
   if (m_wireframe) {
     m_flat->bind();
@@ -201,6 +273,13 @@ void Viewport::paintGL() {
     m_flat->setUniformValue("uProjection", proj);
     m_flat->setUniformValue("uColor", QVector3D(0.12f, 0.12f, 0.14f));
     for (auto& d : m_drawables) d->drawEdges();
+  }
+  if (m_showNormals) {
+    m_flat->bind();
+    m_flat->setUniformValue("uView", view);
+    m_flat->setUniformValue("uProjection", proj);
+    m_flat->setUniformValue("uColor", QVector3D(0.35f, 0.65f, 1.0f));
+    for (size_t i = 0; i < m_drawables.size(); ++i) m_drawables[i]->drawNormals(m_normalLengths[i]);
   }
   if (m_highlightDirty) {
     std::vector<float> pts;
@@ -235,6 +314,7 @@ void Viewport::paintGL() {
     f->glEnable(GL_DEPTH_TEST);
   }
   f->glFinish();  // so the frame time measures the drawing, not just its submission
+  paintLegend();
   m_frameMs.push_back(static_cast<double>(m_frameTimer.nsecsElapsed()) / 1e6);
   if (m_frameMs.size() > 60) m_frameMs.erase(m_frameMs.begin());
   emit frameDrawn();

@@ -47,6 +47,8 @@ class Viewport : public QOpenGLWidget {
   [[nodiscard]] std::optional<std::pair<int, int>> pick(const QPoint& pixel);
   /// Marks vertices of one part (drawn as points over the surface).
   void setHighlight(int part, const std::vector<int>& vertices);
+  /// Colours one part by per-vertex scalars (#V values) with a legend titled `label`; empty clears.
+  void setScalarField(int part, std::vector<float> values, const QString& label);
   /// Where a world position lands in widget pixels.
   [[nodiscard]] QPointF project(const Vec3& world) const;
 
@@ -54,6 +56,10 @@ class Viewport : public QOpenGLWidget {
   void frameAll();
   void setWireframe(bool on);
   void setOrthographic(bool on);
+  /// See-through surfaces, for what lies behind (eyeballs in their sockets, the mouth bag).
+  void setXRay(bool on);
+  /// Vertex normals as short lines (one mean edge length long).
+  void setShowNormals(bool on);
   void viewFront();
   void viewSide();
   void viewTop();
@@ -85,6 +91,15 @@ class Viewport : public QOpenGLWidget {
   std::unique_ptr<QOpenGLShaderProgram> m_flat;
   Camera m_camera;
   bool m_wireframe = false;
+  bool m_xray = false;
+  bool m_showNormals = false;
+  std::vector<float> m_normalLengths;  // mean edge length per drawable
+  int m_scalarPart = -1;
+  std::vector<float> m_scalars;
+  QString m_scalarLabel;
+  float m_scalarMin = 0, m_scalarMax = 1;
+  bool m_scalarsDirty = false;
+  void paintLegend();
   Drag m_drag = Drag::None;
   QPoint m_lastPos;
   std::vector<std::unique_ptr<TriangleIndex>> m_pickIndex;  // per part, built on demand

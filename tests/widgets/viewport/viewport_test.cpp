@@ -51,3 +51,33 @@ TEST(Viewport, WireframeAddsEdgesAndEmptySceneIsBlank) {
 }
 
 }  // namespace mien::widgets
+
+namespace mien::widgets {
+
+TEST(Viewport, ColourMapLegendXRayAndNormalsChangeThePicture) {
+  Viewport v;
+  v.resize(500, 500);
+  v.show();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(&v));
+  const SampleHead head = makeSampleHead();
+  v.setScene(head.scene);
+  const QImage plain = v.grabFramebuffer();
+  const MatrixX3d& d = head.scene.meshes[0].morphTargets[0].deltas;  // jawOpen
+  std::vector<float> magnitude(static_cast<size_t>(d.rows()));
+  for (Eigen::Index i = 0; i < d.rows(); ++i) magnitude[static_cast<size_t>(i)] = static_cast<float>(d.row(i).norm());
+  v.setScalarField(0, magnitude, "jawOpen");
+  const QImage coloured = v.grabFramebuffer();
+  EXPECT_NE(coloured, plain);
+  // The legend bar sits at the lower right, where the background was.
+  const QColor legendTop = coloured.pixelColor(500 - 70 - 9, 500 - 30 - 200);
+  EXPECT_NE(legendTop, plain.pixelColor(500 - 70 - 9, 500 - 30 - 200));
+  v.setScalarField(-1, {}, {});
+  EXPECT_EQ(v.grabFramebuffer(), plain);
+  v.setXRay(true);
+  EXPECT_NE(v.grabFramebuffer(), plain);
+  v.setXRay(false);
+  v.setShowNormals(true);
+  EXPECT_NE(v.grabFramebuffer(), plain);
+}
+
+}  // namespace mien::widgets
