@@ -15,6 +15,13 @@ namespace {
 QOpenGLFunctions_3_3_Core* gl() {
   return QOpenGLVersionFunctionsFactory::get<QOpenGLFunctions_3_3_Core>(QOpenGLContext::currentContext());
 }
+// Attributes 0 (position) and 1 (normal) from the bound buffer of interleaved x y z nx ny nz floats.
+void positionNormalLayout(QOpenGLFunctions_3_3_Core* f) {
+  f->glEnableVertexAttribArray(0);
+  f->glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), nullptr);
+  f->glEnableVertexAttribArray(1);
+  f->glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), reinterpret_cast<void*>(3 * sizeof(float)));
+}
 }  // namespace
 
 MeshDrawable::MeshDrawable(const MeshPart& mesh) {
@@ -52,10 +59,7 @@ MeshDrawable::MeshDrawable(const MeshPart& mesh) {
   m_vertices.create();
   m_vertices.bind();
   m_vertices.allocate(data.data(), static_cast<int>(data.size() * sizeof(float)));
-  f->glEnableVertexAttribArray(0);
-  f->glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), nullptr);
-  f->glEnableVertexAttribArray(1);
-  f->glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), reinterpret_cast<void*>(3 * sizeof(float)));
+  positionNormalLayout(f);
   m_indices.create();
   m_indices.bind();
   m_indices.allocate(idx.data(), static_cast<int>(idx.size() * sizeof(unsigned)));
@@ -65,10 +69,7 @@ MeshDrawable::MeshDrawable(const MeshPart& mesh) {
   m_edgeVao.create();
   m_edgeVao.bind();
   m_vertices.bind();
-  f->glEnableVertexAttribArray(0);
-  f->glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), nullptr);
-  f->glEnableVertexAttribArray(1);
-  f->glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), reinterpret_cast<void*>(3 * sizeof(float)));
+  positionNormalLayout(f);
   m_edgeIndices.create();
   m_edgeIndices.bind();
   m_edgeIndices.allocate(edges.data(), static_cast<int>(edges.size() * sizeof(unsigned)));
@@ -107,10 +108,7 @@ void MeshDrawable::drawNormals(float length) {
     if (!m_normalLines.isCreated()) m_normalLines.create();
     m_normalLines.bind();
     m_normalLines.allocate(lines.data(), static_cast<int>(lines.size() * sizeof(float)));
-    f->glEnableVertexAttribArray(0);
-    f->glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), nullptr);
-    f->glEnableVertexAttribArray(1);
-    f->glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), reinterpret_cast<void*>(3 * sizeof(float)));
+    positionNormalLayout(f);
     m_normalVao.release();
     m_normalLength = length;
     m_normalVertices = 2 * m_vertexCount;
