@@ -47,7 +47,7 @@ class MainWindow : public QMainWindow {
   void resetLayout();
   /// Autosave of this window's document (recovery file, interval).
   Autosave* autosave() const { return m_autosave; }
-  /// A recovery file from a session that ended without saving or a clean exit exists.
+  /// A recovery file from a run that ended without saving or a clean exit exists.
   [[nodiscard]] bool recoveryAvailable() const;
   /// Opens the recovery file as an unsaved project (Save asks where to write it).
   void restoreRecovery();

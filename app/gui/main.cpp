@@ -58,7 +58,7 @@ int main(int argc, char** argv) {
   }
   window.show();
   if (parser.isSet(wire)) window.viewport()->setWireframe(true);
-  // A recovery file left by a session that did not end cleanly: offer it back first.
+  // A recovery file left by a run of Mien that did not end cleanly: offer it back first.
   if (window.recoveryAvailable() && !parser.isSet(shot) && !parser.isSet(frames)) {
     const auto answer =
         QMessageBox::question(&window, QApplication::translate("main", "Mien"),

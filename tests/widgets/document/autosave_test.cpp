@@ -50,7 +50,7 @@ TEST(Autosave, WritesWhileModifiedAndRemovesAfterSave) {
   EXPECT_FALSE(QFileInfo::exists(autosave.recoveryPath()));
 }
 
-TEST(Autosave, AKilledSessionIsRestoredOnTheNextStart) {
+TEST(Autosave, AKilledRunIsRestoredOnTheNextStart) {
   test::TempDir dir;
   const std::string head = writeHead(dir);
   QProcess child;
