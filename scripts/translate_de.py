@@ -78,6 +78,8 @@ GERMAN = {
     "&Quit": "&Beenden",
     "&View": "&Ansicht",
     "&Frame All": "&Alles einpassen",
+    "&Frame Selected": "Auswahl &einpassen",
+    "Frame the selection, or everything when nothing is selected": "Die Auswahl einpassen, oder alles, wenn nichts ausgewählt ist",
     "&Wireframe on Shaded": "&Drahtgitter über Schattierung",
     "&Orthographic": "&Orthografisch",
     "Front View": "Vorderansicht",

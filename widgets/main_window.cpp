@@ -182,7 +182,8 @@ void MainWindow::createActions() {
       ->setShortcut(QKeySequence(Qt::Key_Escape));
 
   QMenu* view = menuBar()->addMenu(tr("&View"));
-  QAction* frame = view->addAction(tr("&Frame All"), m_viewport, &Viewport::frameAll);
+  QAction* frame = view->addAction(tr("&Frame Selected"), m_viewport, &Viewport::frameSelected);
+  frame->setStatusTip(tr("Frame the selection, or everything when nothing is selected"));
   frame->setShortcut(QKeySequence(Qt::Key_F));
   QAction* wire = view->addAction(tr("&Wireframe on Shaded"));
   wire->setCheckable(true);

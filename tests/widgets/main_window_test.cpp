@@ -131,6 +131,9 @@ TEST(MainWindow, HasTheDocksAndPicksTheVertexUnderTheCursorWithUndo) {
   w.document()->undoStack()->redo();
   EXPECT_EQ(w.document()->selection().vertices.front(), hit->second);
   EXPECT_EQ(v->pick(QPoint(3, 3)), std::nullopt);  // the background
+  const float before = v->camera().distance();
+  v->frameSelected();  // F: close in on the selected vertex
+  EXPECT_LT(v->camera().distance(), 0.5f * before);
 }
 
 TEST(MainWindow, SavesAndReopensAProject) {

@@ -122,6 +122,24 @@ void Viewport::frameAll() {
   update();
 }
 
+void Viewport::frameSelected() {
+  if (m_highlightPart < 0 || m_highlightPart >= static_cast<int>(m_scene.meshes.size()) || m_highlight.empty()) {
+    frameAll();
+    return;
+  }
+  const MatrixX3d& V = m_scene.meshes[static_cast<size_t>(m_highlightPart)].positions;
+  Box3 b;
+  for (int v : m_highlight)
+    if (v >= 0 && v < V.rows()) b.extend(V.row(v).transpose());
+  if (b.empty()) return;
+  // A single vertex still gets a useful view: a tenth of the scene around it.
+  const double radius = std::max(0.5 * b.diagonal(), 0.05 * m_scene.bounds().diagonal());
+  const Vec3 c = b.center();
+  m_camera.frame(QVector3D(static_cast<float>(c.x()), static_cast<float>(c.y()), static_cast<float>(c.z())),
+                 static_cast<float>(radius));
+  update();
+}
+
 void Viewport::setWireframe(bool on) {
   m_wireframe = on;
   update();

@@ -54,6 +54,8 @@ class Viewport : public QOpenGLWidget {
 
  public slots:
   void frameAll();
+  /// Frames the highlighted vertices when there are any, else everything (the F key).
+  void frameSelected();
   void setWireframe(bool on);
   void setOrthographic(bool on);
   /// See-through surfaces, for what lies behind (eyeballs in their sockets, the mouth bag).
