@@ -18,7 +18,7 @@ endfunction()
 
 mien_test(core_base_test SOURCES core/base/progress_test.cpp LABELS unit)
 mien_test(core_mesh_test SOURCES core/mesh/polygons_test.cpp core/mesh/face_mesh_test.cpp core/mesh/cleanup_test.cpp
-  core/mesh/scene_test.cpp LABELS unit)
+  core/mesh/scene_test.cpp core/mesh/vertex_clustering_test.cpp LIBS mien::sample LABELS unit)
 mien_test(core_spatial_test SOURCES core/spatial/point_index_test.cpp core/spatial/triangle_index_test.cpp
   LIBS mien::spatial LABELS unit)
 mien_test(core_sample_test SOURCES core/sample/sample_head_test.cpp LIBS mien::spatial LABELS unit)

@@ -1,5 +1,6 @@
 #include "widgets/viewport/viewport.h"
 
+#include "core/mesh/vertex_clustering.h"
 #include "core/spatial/triangle_index.h"
 #include "widgets/viewport/mesh_drawable.h"
 
@@ -10,6 +11,7 @@
 #include <QOpenGLFunctions_3_3_Core>
 #include <QOpenGLVersionFunctionsFactory>
 #include <QPainter>
+#include <QTimer>
 #include <QVector2D>
 #include <QWheelEvent>
 
@@ -148,6 +150,15 @@ void Viewport::setOrthographic(bool on) {
   m_camera.setOrthographic(on);
   update();
 }
+bool Viewport::interacting() const {
+  return m_forceInteractive || m_drag != Drag::None || (m_sinceWheel.isValid() && m_sinceWheel.elapsed() < 300);
+}
+
+void Viewport::setInteractive(bool on) {
+  m_forceInteractive = on;
+  update();
+}
+
 void Viewport::setXRay(bool on) {
   m_xray = on;
   update();
@@ -223,6 +234,7 @@ void Viewport::initializeGL() {
 
 void Viewport::rebuildDrawables() {
   m_drawables.clear();
+  m_proxies.clear();
   m_normalLengths.clear();
   for (size_t i = 0; i < m_scene.meshes.size(); ++i) {
     const MeshPart& m = m_scene.meshes[i];
@@ -235,6 +247,19 @@ void Viewport::rebuildDrawables() {
     }
     m_normalLengths.push_back(static_cast<float>(sum / std::max(1, m.faces.corners())));
     auto d = std::make_unique<MeshDrawable>(m);
+    // Software GL draws about two million triangles a second: above a few hundred thousand, navigate
+    // on a clustered proxy and draw the full mesh when the camera rests.
+    constexpr int kProxyAbove = 300000, kProxyTriangles = 30000;
+    std::unique_ptr<MeshDrawable> proxy;
+    if (d->triangleCount() > kProxyAbove) {
+      const ClusteredMesh c = clusterVertices(m.positions, m.faces.triangulate(), kProxyTriangles);
+      MeshPart coarse;
+      coarse.positions = c.positions;
+      coarse.faces = PolygonList::fromTriangles(c.triangles);
+      proxy = std::make_unique<MeshDrawable>(coarse);
+      proxy->setColor(kPalette[std::min<size_t>(i, 3)]);
+    }
+    m_proxies.push_back(std::move(proxy));
     d->setColor(kPalette[std::min<size_t>(i, 3)]);
     m_drawables.push_back(std::move(d));
   }
@@ -277,7 +302,9 @@ void Viewport::paintGL() {
     f->glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
     f->glDepthMask(GL_FALSE);
   }
-  for (auto& d : m_drawables) {
+  const bool fast = interacting();
+  for (size_t i = 0; i < m_drawables.size(); ++i) {
+    MeshDrawable* d = fast && m_proxies[i] && !m_drawables[i]->hasScalars() ? m_proxies[i].get() : m_drawables[i].get();
     m_shaded->setUniformValue("uColor", d->color());
     m_shaded->setUniformValue("uUseScalar", d->hasScalars());
     d->draw();
@@ -376,13 +403,17 @@ void Viewport::mouseMoveEvent(QMouseEvent* e) {
 void Viewport::mouseReleaseEvent(QMouseEvent* e) {
   const bool click = m_drag == Drag::None && e->button() == Qt::LeftButton && !(e->modifiers() & Qt::AltModifier) &&
                      (e->position().toPoint() - m_pressPos).manhattanLength() <= 3;
+  const bool wasNavigating = m_drag != Drag::None;
   m_drag = Drag::None;
+  if (wasNavigating) update();  // back to full detail
   if (!click) return;
   if (const auto hit = pick(e->position().toPoint()))
     emit vertexPicked(hit->first, hit->second, (e->modifiers() & (Qt::ShiftModifier | Qt::ControlModifier)) != 0);
 }
 
 void Viewport::wheelEvent(QWheelEvent* e) {
+  m_sinceWheel.start();
+  QTimer::singleShot(350, this, [this] { update(); });  // the full-detail frame once the wheel rests
   m_camera.zoom(std::pow(0.999f, static_cast<float>(e->angleDelta().y())));
   update();
 }

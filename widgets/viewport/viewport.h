@@ -40,6 +40,7 @@ class Viewport : public QOpenGLWidget {
   Camera& camera() { return m_camera; }
   /// Mean time of the last frames drawn, in milliseconds (0 before the first frame).
   [[nodiscard]] double meanFrameMs() const;
+  void clearFrameStats() { m_frameMs.clear(); }
 
   /// The mesh vertex under a pixel (widget coordinates): a CPU ray cast through a triangle index per
   /// mesh part (built on the first pick), then the hit triangle's nearest corner.
@@ -58,6 +59,8 @@ class Viewport : public QOpenGLWidget {
   void frameSelected();
   void setWireframe(bool on);
   void setOrthographic(bool on);
+  /// Draws large meshes through their coarse proxies, as while the camera moves (for measuring).
+  void setInteractive(bool on);
   /// See-through surfaces, for what lies behind (eyeballs in their sockets, the mouth bag).
   void setXRay(bool on);
   /// Vertex normals as short lines (one mean edge length long).
@@ -89,6 +92,10 @@ class Viewport : public QOpenGLWidget {
   Scene m_scene;
   bool m_sceneDirty = false;
   std::vector<std::unique_ptr<MeshDrawable>> m_drawables;
+  std::vector<std::unique_ptr<MeshDrawable>> m_proxies;  // coarse stand-ins for large parts, or null
+  bool m_forceInteractive = false;
+  QElapsedTimer m_sinceWheel;
+  [[nodiscard]] bool interacting() const;
   std::unique_ptr<QOpenGLShaderProgram> m_shaded;
   std::unique_ptr<QOpenGLShaderProgram> m_flat;
   Camera m_camera;

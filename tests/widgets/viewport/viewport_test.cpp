@@ -81,3 +81,25 @@ TEST(Viewport, ColourMapLegendXRayAndNormalsChangeThePicture) {
 }
 
 }  // namespace mien::widgets
+
+namespace mien::widgets {
+
+TEST(Viewport, LargeMeshesNavigateOnAProxyThatLooksTheSame) {
+  Viewport v;
+  v.resize(400, 400);
+  v.show();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(&v));
+  SampleHeadOptions o;
+  o.vertices = 200000;  // 400k triangles: above the proxy threshold
+  o.eyeballs = o.expressions = o.rig = false;
+  v.setScene(makeSampleHead(o).scene);
+  const QImage rest = v.grabFramebuffer();
+  v.setInteractive(true);
+  const QImage moving = v.grabFramebuffer();
+  v.setInteractive(false);
+  EXPECT_NE(rest, moving);                              // a different mesh is drawn...
+  EXPECT_NEAR(coverage(moving), coverage(rest), 0.01);  // ...with the same silhouette
+  EXPECT_EQ(v.grabFramebuffer(), rest);                 // and full detail comes back
+}
+
+}  // namespace mien::widgets
