@@ -1,6 +1,59 @@
 <?xml version='1.0' encoding='utf-8'?>
 <TS version="2.1" language="de_DE">
 <context>
+    <name>main</name>
+    <message>
+        <location filename="../app/gui/main.cpp" line="31" />
+        <source>Facial rigging and expression retargeting workstation</source>
+        <translation>Arbeitsplatz für Gesichts-Rigging und die Übertragung von Ausdrücken</translation>
+    </message>
+    <message>
+        <location filename="../app/gui/main.cpp" line="34" />
+        <source>Mesh or scene file to open</source>
+        <translation>Zu öffnende Netz- oder Szenendatei</translation>
+    </message>
+    <message>
+        <location filename="../app/gui/main.cpp" line="35" />
+        <source>Open the built-in sample head</source>
+        <translation>Den eingebauten Beispielkopf öffnen</translation>
+    </message>
+    <message>
+        <location filename="../app/gui/main.cpp" line="37" />
+        <source>Save a picture of the window once the scene is shown, then quit</source>
+        <translation>Ein Bild des Fensters speichern, sobald die Szene gezeigt ist, dann beenden</translation>
+    </message>
+    <message>
+        <location filename="../app/gui/main.cpp" line="39" />
+        <source>Start with the wireframe overlay</source>
+        <translation>Mit dem Drahtgitter beginnen</translation>
+    </message>
+    <message>
+        <location filename="../app/gui/main.cpp" line="41" />
+        <source>Draw N orbiting frames at rest and N while navigating, print both mean frame times, then quit</source>
+        <translation>N kreisende Bilder in Ruhe und N beim Navigieren zeichnen, beide mittleren Bildzeiten ausgeben, dann beenden</translation>
+    </message>
+    <message>
+        <location filename="../app/gui/main.cpp" line="43" />
+        <source>Mesh, scene or project file to open</source>
+        <translation>Zu öffnende Netz-, Szenen- oder Projektdatei</translation>
+    </message>
+    <message>
+        <location filename="../app/gui/main.cpp" line="45" />
+        <source>Window size, e.g. 1600x1000</source>
+        <translation>Fenstergröße, z. B. 1600x1000</translation>
+    </message>
+    <message>
+        <location filename="../app/gui/main.cpp" line="64" />
+        <source>Mien</source>
+        <translation>Mien</translation>
+    </message>
+    <message>
+        <location filename="../app/gui/main.cpp" line="65" />
+        <source>Mien did not close cleanly last time. Restore the unsaved work?</source>
+        <translation>Mien wurde zuletzt nicht sauber beendet. Die ungesicherte Arbeit wiederherstellen?</translation>
+    </message>
+</context>
+<context>
     <name>mien::widgets::MainWindow</name>
     <message>
         <location filename="../widgets/main_window.cpp" line="78" />
@@ -461,7 +514,7 @@ Navigation: Alt+links oder mittlere Maustaste ziehen dreht, Alt+Mitte oder Umsch
 <context>
     <name>mien::widgets::Viewport</name>
     <message>
-        <location filename="../widgets/viewport/viewport.cpp" line="38" />
+        <location filename="../widgets/viewport/viewport.cpp" line="40" />
         <source>Orbit: Alt+left drag or middle drag. Pan: Alt+middle or Shift+middle drag. Zoom: wheel or Alt+right drag. F frames the scene.</source>
         <translation>Drehen: Alt+links oder Mitte ziehen. Verschieben: Alt+Mitte oder Umschalt+Mitte ziehen. Zoomen: Mausrad oder Alt+rechts ziehen. F passt die Szene ein.</translation>
     </message>

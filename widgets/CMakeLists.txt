@@ -16,7 +16,10 @@ target_include_directories(mien_widgets PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(mien_widgets
   PUBLIC Qt6::Widgets Qt6::OpenGLWidgets Qt6::Concurrent mien::project mien::io mien::sample mien::spatial
   PRIVATE Qt6::OpenGL mien_warnings)
+# The application's own strings (command line, recovery prompt) are translated with the widgets'.
+get_target_property(mien_widgets_sources mien_widgets SOURCES)
 qt_add_translations(mien_widgets
   TS_FILES ${PROJECT_SOURCE_DIR}/translations/mien_de.ts
+  SOURCES ${mien_widgets_sources} ${PROJECT_SOURCE_DIR}/app/gui/main.cpp
   RESOURCE_PREFIX /i18n
   LUPDATE_OPTIONS -no-obsolete)

@@ -15,6 +15,12 @@
 #include <cstdio>
 
 int main(int argc, char** argv) {
+  // --help and --version need no window: answer them without a display too.
+  const bool noDisplay = qEnvironmentVariableIsEmpty("DISPLAY") && qEnvironmentVariableIsEmpty("WAYLAND_DISPLAY");
+  for (int i = 1; i < argc && noDisplay && qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM"); ++i) {
+    const QByteArray a(argv[i]);
+    if (a == "--help" || a == "-h" || a == "--version" || a == "-v") qputenv("QT_QPA_PLATFORM", "offscreen");
+  }
   QApplication app(argc, argv);
   QApplication::setApplicationName(QStringLiteral("Mien"));
   QApplication::setOrganizationName(QStringLiteral("Mien"));
@@ -37,9 +43,11 @@ int main(int argc, char** argv) {
                           QApplication::translate("main", "Save a picture of the window once the scene is shown, then quit"),
                           QStringLiteral("png"));
   QCommandLineOption wire(QStringLiteral("wireframe"), QApplication::translate("main", "Start with the wireframe overlay"));
-  QCommandLineOption frames(QStringLiteral("frame-stats"),
-                            QApplication::translate("main", "Draw N orbiting frames, print the mean frame time, then quit"),
-                            QStringLiteral("n"));
+  QCommandLineOption frames(
+      QStringLiteral("frame-stats"),
+      QApplication::translate("main",
+                              "Draw N orbiting frames at rest and N while navigating, print both mean frame times, then quit"),
+      QStringLiteral("n"));
   QCommandLineOption open(QStringLiteral("open"), QApplication::translate("main", "Mesh, scene or project file to open"),
                           QStringLiteral("file"));
   QCommandLineOption size(QStringLiteral("size"), QApplication::translate("main", "Window size, e.g. 1600x1000"),
