@@ -112,6 +112,7 @@ GERMAN = {
     "Scene files": "Szenendateien",
     "Exporting": "Exportiere",
     "Exported %1": "%1 exportiert",
+    "Exported %1 (%2)": "%1 exportiert (%2)",
     "Orbit: Alt+left drag or middle drag. Pan: Alt+middle or Shift+middle drag. Zoom: wheel or Alt+right drag. F frames the scene.":
         "Drehen: Alt+links oder Mitte ziehen. Verschieben: Alt+Mitte oder Umschalt+Mitte ziehen. Zoomen: Mausrad oder Alt+rechts ziehen. F passt die Szene ein.",
 }

@@ -407,7 +407,10 @@ void MainWindow::exportAs() {
   const std::string p = path.toStdString();
   startJob(tr("Exporting"), [scene, p, path](Progress* progress) {
     exportScene(*scene, p, {}, progress);
-    return JobResult{true, MainWindow::tr("Exported %1").arg(path), {}};
+    // Read the file back, as the DCC tool will, and say what came back.
+    const ExportCheck check = checkExport(*scene, p);
+    if (!check.ok) throw IoError(p, "exported, but " + check.summary);
+    return JobResult{true, MainWindow::tr("Exported %1 (%2)").arg(path, QString::fromStdString(check.summary)), {}};
   });
 }
 

@@ -101,6 +101,60 @@ std::string encodeScene(const Scene& scene, const std::string& format, ExportRes
   return detail::writeWithAssimp(scene, format, result);
 }
 
+ExportCheck checkExport(const Scene& written, const std::string& path) {
+  ExportCheck check;
+  ImportResult back;
+  try {
+    back = importScene(path);
+  } catch (const Error& e) {
+    check.summary = std::string("cannot read the file back: ") + e.what();
+    return check;
+  }
+  const std::string ext = fileExtension(path);
+  const bool identity = ext == "glb" || ext == "gltf" || ext == "fbx" || ext == "ply";
+  const double tol = 1e-5 * std::max(written.bounds().diagonal(), 1e-300);
+  std::vector<std::string> problems;
+  int shapes = 0;
+  if (ext == "obj" || ext == "stl" || ext == "ply" || ext == "dae") {
+    // Geometry-only formats (OBJ keeps one vertex list): compare totals and bounds.
+    if (back.scene.totalVertices() != written.totalVertices() && ext != "dae")
+      problems.push_back(std::to_string(back.scene.totalVertices()) + " vertices read back, " +
+                         std::to_string(written.totalVertices()) + " written");
+    const Box3 a = written.bounds(), b = back.scene.bounds();
+    if ((a.min - b.min).norm() > tol || (a.max - b.max).norm() > tol) problems.emplace_back("the bounds differ");
+  } else {
+    if (back.scene.meshes.size() != written.meshes.size()) {
+      problems.push_back(std::to_string(back.scene.meshes.size()) + " meshes read back, " +
+                         std::to_string(written.meshes.size()) + " written");
+    } else {
+      for (size_t i = 0; i < written.meshes.size(); ++i) {
+        const MeshPart& a = written.meshes[i];
+        const MeshPart& b = back.scene.meshes[i];
+        if (b.vertexCount() != a.vertexCount()) {
+          problems.push_back("mesh '" + a.name + "': " + std::to_string(b.vertexCount()) + " vertices read back, " +
+                             std::to_string(a.vertexCount()) + " written");
+          continue;
+        }
+        if (identity && a.vertexCount() > 0 && (a.positions - b.positions).cwiseAbs().maxCoeff() > tol)
+          problems.push_back("mesh '" + a.name + "': positions moved");
+        if (b.morphTargets.size() != a.morphTargets.size()) problems.push_back("mesh '" + a.name + "': blend shapes lost");
+        shapes += static_cast<int>(b.morphTargets.size());
+      }
+    }
+    if (back.scene.skeleton.joints.size() != written.skeleton.joints.size()) problems.emplace_back("the skeleton differs");
+  }
+  check.ok = problems.empty();
+  if (check.ok) {
+    check.summary = "read back: " + std::to_string(back.scene.meshes.size()) + " meshes, " +
+                    std::to_string(back.scene.totalVertices()) + " vertices, " + std::to_string(shapes) + " blend shapes, " +
+                    std::to_string(back.scene.skeleton.joints.size()) + " bones";
+  } else {
+    check.summary = "read back differs: " + problems.front() +
+                    (problems.size() > 1 ? " (and " + std::to_string(problems.size() - 1) + " more)" : "");
+  }
+  return check;
+}
+
 ExportResult exportScene(const Scene& scene, const std::string& path, const ExportOptions& options, Progress* progress) {
   const std::string ext = fileExtension(path);
   if (std::find(exportFormats().begin(), exportFormats().end(), ext) == exportFormats().end())

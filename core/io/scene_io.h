@@ -49,6 +49,18 @@ struct ExportResult {
 ExportResult exportScene(const Scene& scene, const std::string& path, const ExportOptions& options = {},
                          Progress* progress = nullptr);
 
+/// The result of reading an exported file back.
+struct ExportCheck {
+  bool ok = false;      ///< every mesh came back with its vertices (within 1e-5 of the diagonal) and morph targets
+  std::string summary;  ///< one line for the user: what was read back, or what differs
+};
+
+/// Reads `path` back and compares it with the scene that was written to it: mesh count, vertex
+/// count and positions per mesh (for formats that keep vertex identity), morph target names, bones.
+/// Formats without vertex identity (STL, DAE) are compared by vertex count and bounds.
+/// Never throws for a mismatch; an unreadable file is a failed check.
+ExportCheck checkExport(const Scene& written, const std::string& path);
+
 /// Reads a scene from bytes in memory (a project's embedded mesh, a network buffer).
 /// \param format lower-case extension naming the format ("glb") \param name used in error messages
 /// \throws IoError as importScene

@@ -115,3 +115,29 @@ INSTANTIATE_TEST_SUITE_P(AllPairs, FormatPair,
                          [](const auto& info) { return std::get<0>(info.param) + "_to_" + std::get<1>(info.param); });
 
 }  // namespace mien
+
+namespace mien {
+
+TEST(ExportCheck, ReportsWhatCameBackAndCatchesDifferences) {
+  test::TempDir dir;
+  const Scene s = makeSampleHead().scene;
+  for (const char* ext : {"glb", "fbx", "obj", "stl"}) {
+    const std::string p = dir.file(std::string("h.") + ext);
+    exportScene(s, p);
+    const ExportCheck c = checkExport(s, p);
+    EXPECT_TRUE(c.ok) << ext << ": " << c.summary;
+    EXPECT_NE(c.summary.find("read back"), std::string::npos);
+  }
+  Scene other = s;
+  other.meshes[0].positions(0, 0) += 1.0;  // not what the file holds
+  EXPECT_FALSE(checkExport(other, dir.file("h.glb")).ok);
+  other = s;
+  other.meshes.pop_back();
+  EXPECT_FALSE(checkExport(other, dir.file("h.fbx")).ok);
+  test::writeText(dir.file("broken.glb"), "nope");
+  const ExportCheck broken = checkExport(s, dir.file("broken.glb"));
+  EXPECT_FALSE(broken.ok);
+  EXPECT_NE(broken.summary.find("cannot read"), std::string::npos);
+}
+
+}  // namespace mien
