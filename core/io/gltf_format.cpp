@@ -243,7 +243,7 @@ std::string writeGltf(const Scene& scene, bool binary, const ExportOptions& opti
     if (!m.skin.empty() && skinIndex >= 0) {
       std::vector<std::uint16_t> js;
       std::vector<float> ws;
-      const int fallback = skinIndex >= 0 ? b.model.skins[0].skeleton : 0;
+      const int fallback = b.model.skins[0].skeleton;  // unweighted vertices follow the root joint
       std::vector<std::pair<float, int>> inf;
       for (int src : s.source) {
         inf.clear();

@@ -101,7 +101,6 @@ ImportResult readObj(const std::string& path, std::string_view bytes, const Impo
       nrm.insert(nrm.end(), {x, y, z});
     } else if (key == "f") {
       face.clear();
-      const size_t cornerBase = cornerUv.size();
       while (!c.atEnd()) {
         long vi = 0, ti = 0, ni = 0, r = 0;
         if (!parseInt(c, vi)) bad("face corner is not an index");
@@ -127,7 +126,6 @@ ImportResult readObj(const std::string& path, std::string_view bytes, const Impo
         cornerNrm.push_back(nr);
       }
       if (face.size() < 3) bad("face has fewer than 3 corners");
-      (void)cornerBase;
       mesh.faces.add(face);
     } else if (key == "o" || key == "g" || key == "s" || key == "usemtl" || key == "mtllib") {
       // Groups, smoothing and materials do not change geometry; Mien keeps one mesh per OBJ.

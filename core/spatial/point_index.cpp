@@ -52,22 +52,9 @@ int PointIndex::nearest(const Vec3& query, double* distance) const {
 }
 
 std::vector<int> PointIndex::nearest(const MatrixX3d& queries, std::vector<double>* distances) const {
-  std::vector<int> idx(static_cast<size_t>(queries.rows()), -1);
-  std::vector<double> d2(static_cast<size_t>(queries.rows()), 0.0);
-  if (queries.rows() == 0) {
-    if (distances) distances->clear();
-    return idx;
-  }
-  MatrixX3d q = queries;  // FLANN takes a non-const pointer
-  flann::Matrix<double> qm(q.data(), static_cast<size_t>(q.rows()), 3);
-  flann::Matrix<int> im(idx.data(), idx.size(), 1);
-  flann::Matrix<double> dm(d2.data(), d2.size(), 1);
-  m_impl->index->knnSearch(qm, im, dm, 1, m_impl->params());
-  if (distances) {
-    distances->resize(d2.size());
-    for (size_t i = 0; i < d2.size(); ++i) (*distances)[i] = std::sqrt(d2[i]);
-  }
-  return idx;
+  const KnnResult r = knn(queries, 1);
+  if (distances) distances->assign(r.distances.data(), r.distances.data() + r.distances.size());
+  return {r.indices.data(), r.indices.data() + r.indices.size()};
 }
 
 KnnResult PointIndex::knn(const MatrixX3d& queries, int k) const {
@@ -76,10 +63,10 @@ KnnResult PointIndex::knn(const MatrixX3d& queries, int k) const {
   r.indices.resize(queries.rows(), k);
   r.distances.resize(queries.rows(), k);
   if (queries.rows() == 0) return r;
-  MatrixX3d q = queries;
-  flann::Matrix<double> qm(q.data(), static_cast<size_t>(q.rows()), 3);
-  flann::Matrix<int> im(r.indices.data(), static_cast<size_t>(q.rows()), static_cast<size_t>(k));
-  flann::Matrix<double> dm(r.distances.data(), static_cast<size_t>(q.rows()), static_cast<size_t>(k));
+  // FLANN's matrix type wants a mutable pointer but only reads the queries: no copy is needed.
+  flann::Matrix<double> qm(const_cast<double*>(queries.data()), static_cast<size_t>(queries.rows()), 3);
+  flann::Matrix<int> im(r.indices.data(), static_cast<size_t>(queries.rows()), static_cast<size_t>(k));
+  flann::Matrix<double> dm(r.distances.data(), static_cast<size_t>(queries.rows()), static_cast<size_t>(k));
   m_impl->index->knnSearch(qm, im, dm, static_cast<size_t>(k), m_impl->params());
   r.distances = r.distances.cwiseSqrt();
   return r;

@@ -28,6 +28,13 @@ MeshPart sampleSkin() {
   return makeSampleHead(o).scene.meshes[0];
 }
 
+// Opens the sample head in the window and waits for it; true when it was shown.
+bool openSampleAndWait(MainWindow& w) {
+  QSignalSpy loaded(&w, &MainWindow::sceneLoaded);
+  w.openSample();
+  return loaded.wait(20000) && loaded.first().at(0).toBool();
+}
+
 // Closes the warning box a failed import opens, so the test does not block.
 void closeMessageBoxesSoon() {
   QTimer::singleShot(200, [] {
@@ -40,10 +47,8 @@ void closeMessageBoxesSoon() {
 TEST(MainWindow, OpensTheSampleAndAFile) {
   MainWindow w;
   w.show();
+  ASSERT_TRUE(openSampleAndWait(w));
   QSignalSpy loaded(&w, &MainWindow::sceneLoaded);
-  w.openSample();
-  ASSERT_TRUE(loaded.wait(20000));
-  EXPECT_TRUE(loaded.takeFirst().at(0).toBool());
   EXPECT_EQ(w.viewport()->scene().meshes.size(), 3u);
 
   test::TempDir dir;
@@ -66,10 +71,8 @@ TEST(MainWindow, OpensTheSampleAndAFile) {
 TEST(MainWindow, ABadFileKeepsTheSceneAndSaysWhy) {
   MainWindow w;
   w.show();
+  ASSERT_TRUE(openSampleAndWait(w));
   QSignalSpy loaded(&w, &MainWindow::sceneLoaded);
-  w.openSample();
-  ASSERT_TRUE(loaded.wait(20000));
-  loaded.clear();
   test::TempDir dir;
   test::writeText(dir.file("broken.obj"), "v 0 0 0\nf 1 2 3\n");
   closeMessageBoxesSoon();
@@ -105,9 +108,7 @@ TEST(MainWindow, HasTheDocksAndPicksTheVertexUnderTheCursorWithUndo) {
   for (QDockWidget* d : w.docks()) names << d->objectName();
   EXPECT_TRUE(names.contains("SceneDock"));
   EXPECT_TRUE(names.contains("UndoDock"));
-  QSignalSpy loaded(&w, &MainWindow::sceneLoaded);
-  w.openSample();
-  ASSERT_TRUE(loaded.wait(20000));
+  ASSERT_TRUE(openSampleAndWait(w));
   Viewport* v = w.viewport();
   v->viewFront();
   v->frameAll();

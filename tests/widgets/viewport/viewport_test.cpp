@@ -10,6 +10,13 @@
 namespace mien::widgets {
 
 namespace {
+// Shows the viewport as a size by size window and waits until it can draw.
+bool showSquare(Viewport& v, int size) {
+  v.resize(size, size);
+  v.show();
+  return QTest::qWaitForWindowExposed(&v);
+}
+
 // Share of pixels that differ from the background colour.
 double coverage(const QImage& img) {
   const QRgb bg = img.pixel(2, 2);
@@ -22,9 +29,7 @@ double coverage(const QImage& img) {
 
 TEST(Viewport, DrawsTheSampleHeadFramed) {
   Viewport v;
-  v.resize(400, 400);
-  v.show();
-  ASSERT_TRUE(QTest::qWaitForWindowExposed(&v));
+  ASSERT_TRUE(showSquare(v, 400));
   v.setScene(makeSampleHead().scene);
   const QImage img = v.grabFramebuffer();
   const double c = coverage(img);
@@ -37,9 +42,7 @@ TEST(Viewport, DrawsTheSampleHeadFramed) {
 
 TEST(Viewport, WireframeAddsEdgesAndEmptySceneIsBlank) {
   Viewport v;
-  v.resize(300, 300);
-  v.show();
-  ASSERT_TRUE(QTest::qWaitForWindowExposed(&v));
+  ASSERT_TRUE(showSquare(v, 300));
   EXPECT_LT(coverage(v.grabFramebuffer()), 0.001);
   SampleHeadOptions o;
   o.eyeballs = false;
@@ -56,9 +59,7 @@ namespace mien::widgets {
 
 TEST(Viewport, ColourMapLegendXRayAndNormalsChangeThePicture) {
   Viewport v;
-  v.resize(500, 500);
-  v.show();
-  ASSERT_TRUE(QTest::qWaitForWindowExposed(&v));
+  ASSERT_TRUE(showSquare(v, 500));
   const SampleHead head = makeSampleHead();
   v.setScene(head.scene);
   const QImage plain = v.grabFramebuffer();
@@ -86,9 +87,7 @@ namespace mien::widgets {
 
 TEST(Viewport, LargeMeshesNavigateOnAProxyThatLooksTheSame) {
   Viewport v;
-  v.resize(400, 400);
-  v.show();
-  ASSERT_TRUE(QTest::qWaitForWindowExposed(&v));
+  ASSERT_TRUE(showSquare(v, 400));
   SampleHeadOptions o;
   o.vertices = 200000;  // 400k triangles: above the proxy threshold
   o.eyeballs = o.expressions = o.rig = false;
