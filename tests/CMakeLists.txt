@@ -18,7 +18,7 @@ endfunction()
 
 mien_test(core_base_test SOURCES core/base/progress_test.cpp LABELS unit)
 mien_test(core_mesh_test SOURCES core/mesh/polygons_test.cpp core/mesh/face_mesh_test.cpp core/mesh/cleanup_test.cpp
-  core/mesh/scene_test.cpp core/mesh/vertex_clustering_test.cpp LIBS mien::sample LABELS unit)
+  core/mesh/scene_test.cpp core/mesh/vertex_clustering_test.cpp core/mesh/transform_scene_test.cpp LIBS mien::sample LABELS unit)
 mien_test(core_spatial_test SOURCES core/spatial/point_index_test.cpp core/spatial/triangle_index_test.cpp
   LIBS mien::spatial LABELS unit)
 mien_test(core_sample_test SOURCES core/sample/sample_head_test.cpp LIBS mien::spatial LABELS unit)
@@ -42,8 +42,15 @@ gtest_discover_tests(cli_test TEST_FILTER "CliSlow.*" DISCOVERY_TIMEOUT 60 PROPE
 
 add_subdirectory(dcc)
 if(MIEN_BUILD_GUI)
-  find_package(Qt6 6.4 REQUIRED COMPONENTS Test)
+  find_package(Qt6 6.4 REQUIRED COMPONENTS Test LinguistTools)
   add_subdirectory(widgets)
+  # Every user-visible string is in the German and Chinese files, translated: lupdate reads the
+  # sources afresh and the script compares.
+  find_package(Python3 REQUIRED COMPONENTS Interpreter)
+  add_test(NAME translations_complete
+    COMMAND sh -c "\"$0\" -silent -no-obsolete \"$1/widgets\" \"$1/app/gui\" -ts \"$2/fresh_zh_CN.ts\" && \"$3\" \"$1/scripts/translate.py\" --check --against \"$2/fresh_zh_CN.ts\""
+            $<TARGET_FILE:Qt6::lupdate> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR} ${Python3_EXECUTABLE})
+  set_tests_properties(translations_complete PROPERTIES LABELS "style")
 endif()
 if(MIEN_BUILD_BENCH)
   add_subdirectory(bench)

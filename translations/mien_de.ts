@@ -3,459 +3,787 @@
 <context>
     <name>main</name>
     <message>
-        <location filename="../app/gui/main.cpp" line="37" />
+        <location filename="../app/gui/main.cpp" line="41" />
         <source>Facial rigging and expression retargeting workstation</source>
         <translation>Arbeitsplatz für Gesichts-Rigging und die Übertragung von Ausdrücken</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="40" />
+        <location filename="../app/gui/main.cpp" line="44" />
         <source>Mesh or scene file to open</source>
         <translation>Zu öffnende Netz- oder Szenendatei</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="41" />
+        <location filename="../app/gui/main.cpp" line="45" />
         <source>Open the built-in sample head</source>
         <translation>Den eingebauten Beispielkopf öffnen</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="43" />
+        <location filename="../app/gui/main.cpp" line="47" />
         <source>Save a picture of the window once the scene is shown, then quit</source>
         <translation>Ein Bild des Fensters speichern, sobald die Szene gezeigt ist, dann beenden</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="45" />
+        <location filename="../app/gui/main.cpp" line="49" />
         <source>Start with the wireframe overlay</source>
         <translation>Mit dem Drahtgitter beginnen</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="48" />
+        <location filename="../app/gui/main.cpp" line="52" />
         <source>Draw N orbiting frames at rest and N while navigating, print both mean frame times, then quit</source>
         <translation>N kreisende Bilder in Ruhe und N beim Navigieren zeichnen, beide mittleren Bildzeiten ausgeben, dann beenden</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="51" />
+        <location filename="../app/gui/main.cpp" line="55" />
         <source>Mesh, scene or project file to open</source>
         <translation>Zu öffnende Netz-, Szenen- oder Projektdatei</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="53" />
+        <location filename="../app/gui/main.cpp" line="57" />
         <source>Window size, e.g. 1600x1000</source>
         <translation>Fenstergröße, z. B. 1600x1000</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="72" />
+        <location filename="../app/gui/main.cpp" line="76" />
         <source>Mien</source>
         <translation>Mien</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="73" />
+        <location filename="../app/gui/main.cpp" line="77" />
         <source>Mien did not close cleanly last time. Restore the unsaved work?</source>
         <translation>Mien wurde zuletzt nicht sauber beendet. Die ungesicherte Arbeit wiederherstellen?</translation>
     </message>
 </context>
 <context>
+    <name>mien::widgets::BrushSelectTool</name>
+    <message>
+        <location filename="../widgets/viewport/selection_tools.cpp" line="57" />
+        <location filename="../widgets/viewport/selection_tools.cpp" line="149" />
+        <source>Brush select</source>
+        <translation>Pinselauswahl</translation>
+    </message>
+    <message>
+        <location filename="../widgets/viewport/selection_tools.cpp" line="60" />
+        <source>Drag to paint vertices into the selection, Ctrl+drag erases; [ and ] resize the brush (%1 px)</source>
+        <translation>Ziehen malt Punkte in die Auswahl, Strg+Ziehen radiert; [ und ] ändern die Pinselgröße (%1 px)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/viewport/selection_tools.cpp" line="149" />
+        <source>Brush deselect</source>
+        <translation>Pinsel abwählen</translation>
+    </message>
+</context>
+<context>
+    <name>mien::widgets::ExportDialog</name>
+    <message>
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="118" />
+        <source>Export %1</source>
+        <translation>%1 exportieren</translation>
+    </message>
+    <message>
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="123" />
+        <source>Mesh</source>
+        <translation>Netz</translation>
+    </message>
+    <message>
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="125" />
+        <source>Normals</source>
+        <translation>Normalen</translation>
+    </message>
+    <message>
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="126" />
+        <source>Write vertex normals (smooth ones are computed when the mesh has none)</source>
+        <translation>Punktnormalen schreiben (glatte werden berechnet, wenn das Netz keine hat)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="127" />
+        <source>UVs</source>
+        <translation>UVs</translation>
+    </message>
+    <message>
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="128" />
+        <source>Write texture coordinates when the mesh has them</source>
+        <translation>Texturkoordinaten schreiben, wenn das Netz welche hat</translation>
+    </message>
+    <message>
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="129" />
+        <source>Source vertex ids (glTF)</source>
+        <translation>Quellpunkt-Nummern (glTF)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="131" />
+        <source>The _MIEN_VERTEX attribute: lets Mien weld the file's UV seams back to the original vertices</source>
+        <translation>Das Attribut _MIEN_VERTEX: damit verschweißt Mien die UV-Nähte der Datei wieder zu den ursprünglichen Punkten</translation>
+    </message>
+    <message>
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="140" />
+        <source>Write</source>
+        <translation>Schreiben</translation>
+    </message>
+    <message>
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="143" />
+        <source>The file is read back after writing and the result is reported.</source>
+        <translation>Die Datei wird nach dem Schreiben zurückgelesen und das Ergebnis gemeldet.</translation>
+    </message>
+</context>
+<context>
+    <name>mien::widgets::ImportDialog</name>
+    <message>
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="22" />
+        <source>Centimetres</source>
+        <translation>Zentimeter</translation>
+    </message>
+    <message>
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="23" />
+        <source>Metres</source>
+        <translation>Meter</translation>
+    </message>
+    <message>
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="24" />
+        <source>Millimetres</source>
+        <translation>Millimeter</translation>
+    </message>
+    <message>
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="25" />
+        <source>Inches</source>
+        <translation>Zoll</translation>
+    </message>
+    <message>
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="26" />
+        <source>Custom</source>
+        <translation>Eigener Wert</translation>
+    </message>
+    <message>
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="37" />
+        <source>Every coordinate is multiplied by this on writing</source>
+        <translation>Jede Koordinate wird beim Schreiben damit multipliziert</translation>
+    </message>
+    <message>
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="38" />
+        <source>Every coordinate is multiplied by this on reading</source>
+        <translation>Jede Koordinate wird beim Lesen damit multipliziert</translation>
+    </message>
+    <message>
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="45" />
+        <source>Y up (Maya, Unity, glTF)</source>
+        <translation>Y oben (Maya, Unity, glTF)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="46" />
+        <source>Z up (Blender, 3ds Max, Unreal)</source>
+        <translation>Z oben (Blender, 3ds Max, Unreal)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="47" />
+        <source>The up axis the file gets</source>
+        <translation>Die Hochachse, die die Datei bekommt</translation>
+    </message>
+    <message>
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="47" />
+        <source>The up axis the file was made with</source>
+        <translation>Die Hochachse, mit der die Datei erstellt wurde</translation>
+    </message>
+    <message>
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="54" />
+        <source>Write in</source>
+        <translation>Schreiben in</translation>
+    </message>
+    <message>
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="54" />
+        <source>File units</source>
+        <translation>Einheiten der Datei</translation>
+    </message>
+    <message>
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="55" />
+        <source>Scale</source>
+        <translation>Maßstab</translation>
+    </message>
+    <message>
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="56" />
+        <source>Up axis</source>
+        <translation>Hochachse</translation>
+    </message>
+    <message>
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="77" />
+        <source>Template</source>
+        <translation>Vorlage</translation>
+    </message>
+    <message>
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="78" />
+        <source>Target</source>
+        <translation>Ziel</translation>
+    </message>
+    <message>
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="83" />
+        <source>Import %1</source>
+        <translation>%1 importieren</translation>
+    </message>
+    <message>
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="88" />
+        <source>Template: the face with the expressions to copy. Target: the new character head.</source>
+        <translation>Vorlage: das Gesicht mit den zu kopierenden Ausdrücken. Ziel: der neue Charakterkopf.</translation>
+    </message>
+    <message>
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="89" />
+        <source>Import as</source>
+        <translation>Importieren als</translation>
+    </message>
+    <message>
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="91" />
+        <source>Embed in the project file</source>
+        <translation>In die Projektdatei einbetten</translation>
+    </message>
+    <message>
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="92" />
+        <source>Store the mesh inside the .mien file instead of a reference to this file</source>
+        <translation>Das Netz in der .mien-Datei speichern statt eines Verweises auf diese Datei</translation>
+    </message>
+</context>
+<context>
     <name>mien::widgets::MainWindow</name>
     <message>
-        <location filename="../widgets/main_window.cpp" line="78" />
-        <location filename="../widgets/main_window.cpp" line="419" />
+        <location filename="../widgets/main_window.cpp" line="88" />
+        <location filename="../widgets/main_window.cpp" line="466" />
         <source>Mien</source>
         <translation>Mien</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="64" />
+        <location filename="../widgets/main_window.cpp" line="74" />
         <source>Cancel</source>
         <translation>Abbrechen</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="65" />
+        <location filename="../widgets/main_window.cpp" line="75" />
         <source>Stop the running job; the project stays as it was</source>
         <translation>Laufenden Auftrag anhalten; das Projekt bleibt unverändert</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="78" />
-        <location filename="../widgets/main_window.cpp" line="329" />
+        <location filename="../widgets/main_window.cpp" line="88" />
+        <location filename="../widgets/main_window.cpp" line="346" />
         <source>Cancelled</source>
         <translation>Abgebrochen</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="98" />
-        <source>Select vertex %1</source>
-        <translation>Punkt %1 auswählen</translation>
-    </message>
-    <message>
-        <location filename="../widgets/main_window.cpp" line="122" />
+        <location filename="../widgets/main_window.cpp" line="123" />
         <source>Undo History</source>
         <translation>Verlauf</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="125" />
+        <location filename="../widgets/main_window.cpp" line="126" />
         <source>&lt;start&gt;</source>
         <translation>&lt;Anfang&gt;</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="126" />
+        <location filename="../widgets/main_window.cpp" line="127" />
         <source>Every change to the project; click a step to go back to it</source>
         <translation>Jede Änderung am Projekt; ein Klick auf einen Schritt kehrt zu ihm zurück</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="132" />
+        <location filename="../widgets/main_window.cpp" line="133" />
         <source>Main</source>
         <translation>Haupt</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="136" />
+        <location filename="../widgets/main_window.cpp" line="137" />
         <source>&amp;File</source>
         <translation>&amp;Datei</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="137" />
+        <location filename="../widgets/main_window.cpp" line="138" />
         <source>&amp;Open...</source>
         <translation>Ö&amp;ffnen...</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="141" />
+        <location filename="../widgets/main_window.cpp" line="142" />
         <source>Open mesh, scene or project</source>
         <translation>Netz, Szene oder Projekt öffnen</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="142" />
+        <location filename="../widgets/main_window.cpp" line="143" />
         <source>Meshes, scenes and projects</source>
         <translation>Netze, Szenen und Projekte</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="146" />
+        <location filename="../widgets/main_window.cpp" line="147" />
         <source>Open a head mesh or scene (OBJ, glTF, FBX, DAE, PLY, STL, OFF) or a Mien project</source>
         <translation>Ein Kopfnetz oder eine Szene (OBJ, glTF, FBX, DAE, PLY, STL, OFF) oder ein Mien-Projekt öffnen</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="147" />
+        <location filename="../widgets/main_window.cpp" line="148" />
+        <source>&amp;Import...</source>
+        <translation>&amp;Importieren...</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="149" />
+        <source>Ctrl+I</source>
+        <translation>Ctrl+I</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="150" />
+        <source>Add a mesh to the project as the template or the target, with its units and up axis</source>
+        <translation>Ein Netz als Vorlage oder Ziel zum Projekt hinzufügen, mit seinen Einheiten und seiner Hochachse</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="151" />
         <source>Open &amp;Recent</source>
         <translation>&amp;Zuletzt geöffnet</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="149" />
+        <location filename="../widgets/main_window.cpp" line="153" />
         <source>Open &amp;Sample Head</source>
         <translation>&amp;Beispielkopf öffnen</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="152" />
+        <location filename="../widgets/main_window.cpp" line="156" />
         <source>Show the built-in procedural sample head</source>
         <translation>Den eingebauten prozeduralen Beispielkopf zeigen</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="153" />
+        <location filename="../widgets/main_window.cpp" line="157" />
         <source>&amp;Save Project</source>
         <translation>Projekt &amp;speichern</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="155" />
+        <location filename="../widgets/main_window.cpp" line="159" />
         <source>Save the project (.mien): meshes by reference, landmarks and options</source>
         <translation>Das Projekt speichern (.mien): Netze als Verweis, Landmarken und Einstellungen</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="156" />
+        <location filename="../widgets/main_window.cpp" line="160" />
         <source>Save Project &amp;As...</source>
         <translation>Projekt speichern &amp;unter...</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="158" />
-        <location filename="../widgets/main_window.cpp" line="390" />
+        <location filename="../widgets/main_window.cpp" line="162" />
+        <location filename="../widgets/main_window.cpp" line="422" />
         <source>Save project</source>
         <translation>Projekt speichern</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="158" />
-        <location filename="../widgets/main_window.cpp" line="390" />
+        <location filename="../widgets/main_window.cpp" line="162" />
+        <location filename="../widgets/main_window.cpp" line="422" />
         <source>Mien projects (*.mien)</source>
         <translation>Mien-Projekte (*.mien)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="162" />
+        <location filename="../widgets/main_window.cpp" line="166" />
         <source>&amp;Export...</source>
         <translation>&amp;Exportieren...</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="163" />
+        <location filename="../widgets/main_window.cpp" line="167" />
         <source>Ctrl+E</source>
         <translation>Ctrl+E</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="164" />
+        <location filename="../widgets/main_window.cpp" line="168" />
         <source>Write the scene as glTF/GLB, FBX, OBJ, PLY, STL or DAE</source>
         <translation>Die Szene als glTF/GLB, FBX, OBJ, PLY, STL oder DAE schreiben</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="166" />
+        <location filename="../widgets/main_window.cpp" line="170" />
+        <source>&amp;Preferences...</source>
+        <translation>&amp;Einstellungen...</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="173" />
         <source>&amp;Quit</source>
         <translation>&amp;Beenden</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="169" />
+        <location filename="../widgets/main_window.cpp" line="176" />
         <source>&amp;Edit</source>
         <translation>&amp;Bearbeiten</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="170" />
+        <location filename="../widgets/main_window.cpp" line="177" />
         <source>&amp;Undo</source>
         <translation>&amp;Rückgängig</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="172" />
+        <location filename="../widgets/main_window.cpp" line="179" />
         <source>&amp;Redo</source>
         <translation>&amp;Wiederholen</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="177" />
+        <location filename="../widgets/main_window.cpp" line="184" />
         <source>Clear &amp;Selection</source>
         <translation>Auswahl &amp;aufheben</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="180" />
+        <location filename="../widgets/main_window.cpp" line="187" />
         <source>Clear selection</source>
         <translation>Auswahl aufheben</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="184" />
+        <location filename="../widgets/main_window.cpp" line="191" />
         <source>&amp;View</source>
         <translation>&amp;Ansicht</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="188" />
+        <location filename="../widgets/main_window_view.cpp" line="38" />
+        <source>Frame &amp;All</source>
+        <translation>&amp;Alles einpassen</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window_view.cpp" line="39" />
         <source>&amp;Wireframe on Shaded</source>
         <translation>&amp;Drahtgitter über Schattierung</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="192" />
+        <location filename="../widgets/main_window_view.cpp" line="40" />
         <source>&amp;Orthographic</source>
         <translation>&amp;Orthografisch</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="196" />
+        <location filename="../widgets/main_window_view.cpp" line="41" />
         <source>&amp;X-Ray</source>
         <translation>&amp;Röntgenansicht</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="199" />
+        <location filename="../widgets/main_window_view.cpp" line="41" />
         <source>See through surfaces to what lies behind them</source>
         <translation>Durch Oberflächen auf das Dahinterliegende sehen</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="201" />
+        <location filename="../widgets/main_window_view.cpp" line="42" />
         <source>&amp;Normals</source>
         <translation>&amp;Normalen</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="205" />
+        <location filename="../widgets/main_window_view.cpp" line="43" />
         <source>&amp;Colour By</source>
         <translation>&amp;Einfärben nach</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="206" />
+        <location filename="../widgets/main_window_view.cpp" line="44" />
         <source>Colour the surface by a per-vertex quantity, with a legend</source>
         <translation>Die Oberfläche nach einer Größe je Punkt einfärben, mit Legende</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="210" />
+        <location filename="../widgets/main_window_view.cpp" line="48" />
         <source>Front View</source>
         <translation>Vorderansicht</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="211" />
+        <location filename="../widgets/main_window_view.cpp" line="49" />
         <source>Side View</source>
         <translation>Seitenansicht</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="212" />
+        <location filename="../widgets/main_window_view.cpp" line="50" />
         <source>Top View</source>
         <translation>Draufsicht</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="214" />
+        <location filename="../widgets/main_window_view.cpp" line="52" />
+        <source>&amp;Split View</source>
+        <translation>&amp;Geteilte Ansicht</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window_view.cpp" line="54" />
+        <source>Ctrl+T</source>
+        <translation>Ctrl+T</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window_view.cpp" line="55" />
+        <source>Template and target side by side</source>
+        <translation>Vorlage und Ziel nebeneinander</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window_view.cpp" line="57" />
+        <source>&amp;Link Cameras</source>
+        <translation>Kameras &amp;koppeln</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window_view.cpp" line="60" />
+        <source>Ctrl+L</source>
+        <translation>Ctrl+L</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window_view.cpp" line="61" />
+        <source>Navigating one view moves the other the same way</source>
+        <translation>Die Navigation in einer Ansicht bewegt die andere genauso</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window_view.cpp" line="64" />
         <source>&amp;Panels</source>
         <translation>&amp;Bedienfelder</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="216" />
+        <location filename="../widgets/main_window_view.cpp" line="66" />
         <source>&amp;Reset Layout</source>
         <translation>Anordnung &amp;zurücksetzen</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="218" />
+        <location filename="../widgets/main_window_view.cpp" line="74" />
+        <source>&amp;Tools</source>
+        <translation>&amp;Werkzeuge</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window_view.cpp" line="77" />
+        <source>Select &amp;Vertices</source>
+        <translation>&amp;Punkte auswählen</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window_view.cpp" line="77" />
+        <source>Select F&amp;aces</source>
+        <translation>&amp;Flächen auswählen</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window_view.cpp" line="77" />
+        <source>&amp;Brush Select</source>
+        <translation>&amp;Pinselauswahl</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="195" />
         <source>&amp;Help</source>
         <translation>&amp;Hilfe</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="219" />
+        <location filename="../widgets/main_window.cpp" line="196" />
         <source>&amp;About Mien</source>
         <translation>Ü&amp;ber Mien</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="220" />
+        <location filename="../widgets/main_window.cpp" line="197" />
         <source>About Mien</source>
         <translation>Über Mien</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="221" />
+        <location filename="../widgets/main_window.cpp" line="198" />
         <source>Mien: facial rigging and expression retargeting.
 Navigation: Alt+left or middle drag orbits, Alt+middle or Shift+middle pans, the wheel or Alt+right zooms, F frames.</source>
         <translation>Mien: Gesichts-Rigging und Übertragung von Ausdrücken.
 Navigation: Alt+links oder mittlere Maustaste ziehen dreht, Alt+Mitte oder Umschalt+Mitte verschiebt, das Mausrad oder Alt+rechts zoomt, F passt ein.</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="262" />
+        <location filename="../widgets/main_window.cpp" line="238" />
         <source>Nothing</source>
         <translation>Nichts</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="268" />
+        <location filename="../widgets/main_window.cpp" line="244" />
         <source>Blend Shape %1</source>
         <translation>Blendshape %1</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="272" />
+        <location filename="../widgets/main_window.cpp" line="248" />
         <source>%1: offset</source>
         <translation>%1: Versatz</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="289" />
+        <location filename="../widgets/main_window.cpp" line="276" />
         <source>%1 meshes, %2 vertices, %3 faces</source>
         <translation>%1 Netze, %2 Punkte, %3 Flächen</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="297" />
+        <location filename="../widgets/main_window.cpp" line="280" />
+        <source> | target: %1 vertices, %2 faces</source>
+        <translation> | Ziel: %1 Punkte, %2 Flächen</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="295" />
         <source>Nothing selected</source>
         <translation>Nichts ausgewählt</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="299" />
+        <location filename="../widgets/main_window.cpp" line="297" />
+        <source>Face %1 selected</source>
+        <translation>Fläche %1 ausgewählt</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="298" />
+        <source>%1 faces selected</source>
+        <translation>%1 Flächen ausgewählt</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="300" />
         <source>Vertex %1 selected</source>
         <translation>Punkt %1 ausgewählt</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="301" />
+        <location filename="../widgets/main_window.cpp" line="302" />
         <source>%1 vertices selected</source>
         <translation>%1 Punkte ausgewählt</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="306" />
+        <location filename="../widgets/main_window.cpp" line="323" />
         <source>Untitled</source>
         <translation>Unbenannt</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="307" />
+        <location filename="../widgets/main_window.cpp" line="324" />
         <source>%1%2 - Mien</source>
         <translation>%1%2 - Mien</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="413" />
+        <location filename="../widgets/main_window.cpp" line="391" />
+        <source>Import %1 as %2</source>
+        <translation>%1 als %2 importieren</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="399" />
+        <source>Import mesh or scene</source>
+        <translation>Netz oder Szene importieren</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="400" />
+        <source>Meshes and scenes</source>
+        <translation>Netze und Szenen</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="447" />
+        <source>Nothing to export: the project has no %1</source>
+        <translation>Nichts zu exportieren: das Projekt hat kein %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="459" />
         <source>Exported %1 (%2)</source>
         <translation>%1 exportiert (%2)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="419" />
+        <location filename="../widgets/main_window.cpp" line="466" />
         <source>The project has unsaved changes. Discard them?</source>
         <translation>Das Projekt hat ungesicherte Änderungen. Verwerfen?</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="440" />
+        <location filename="../widgets/main_window.cpp" line="487" />
         <source>Restoring</source>
         <translation>Stelle wieder her</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="442" />
+        <location filename="../widgets/main_window.cpp" line="489" />
         <source>Restored the unsaved work</source>
         <translation>Ungesicherte Arbeit wiederhergestellt</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="445" />
+        <location filename="../widgets/main_window.cpp" line="492" />
         <source>Restore unsaved work</source>
         <translation>Ungesicherte Arbeit wiederherstellen</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="446" />
+        <location filename="../widgets/main_window.cpp" line="493" />
         <source>restored work</source>
         <translation>wiederhergestellte Arbeit</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="312" />
+        <location filename="../widgets/main_window.cpp" line="329" />
         <source>Another job is running</source>
         <translation>Ein anderer Auftrag läuft</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="185" />
+        <location filename="../widgets/main_window_view.cpp" line="36" />
         <source>&amp;Frame Selected</source>
         <translation>Auswahl &amp;einpassen</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="186" />
+        <location filename="../widgets/main_window_view.cpp" line="37" />
         <source>Frame the selection, or everything when nothing is selected</source>
         <translation>Die Auswahl einpassen, oder alles, wenn nichts ausgewählt ist</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="337" />
+        <location filename="../widgets/main_window.cpp" line="354" />
         <source>Building sample</source>
         <translation>Beispiel wird erzeugt</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="339" />
+        <location filename="../widgets/main_window.cpp" line="356" />
         <source>Showing the sample head</source>
         <translation>Zeige den Beispielkopf</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="343" />
+        <location filename="../widgets/main_window.cpp" line="360" />
         <source>sample head</source>
         <translation>Beispielkopf</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="352" />
+        <location filename="../widgets/main_window.cpp" line="369" />
         <source>Opening project</source>
         <translation>Öffne Projekt</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="354" />
-        <location filename="../widgets/main_window.cpp" line="364" />
+        <location filename="../widgets/main_window.cpp" line="371" />
+        <location filename="../widgets/main_window.cpp" line="387" />
         <source>Opened %1</source>
         <translation>%1 geöffnet</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="362" />
+        <location filename="../widgets/main_window.cpp" line="385" />
         <source>Importing</source>
         <translation>Importiere</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="367" />
-        <source>Open %1</source>
-        <translation>%1 öffnen</translation>
-    </message>
-    <message>
-        <location filename="../widgets/main_window.cpp" line="377" />
+        <location filename="../widgets/main_window.cpp" line="409" />
         <source>Saving</source>
         <translation>Speichere</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="379" />
+        <location filename="../widgets/main_window.cpp" line="411" />
         <source>Saved %1</source>
         <translation>%1 gespeichert</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="400" />
+        <location filename="../widgets/main_window.cpp" line="434" />
         <source>Nothing to export</source>
         <translation>Nichts zu exportieren</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="403" />
+        <location filename="../widgets/main_window.cpp" line="437" />
         <source>Export scene</source>
         <translation>Szene exportieren</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="404" />
+        <location filename="../widgets/main_window.cpp" line="438" />
         <source>Scene files</source>
         <translation>Szenendateien</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="408" />
+        <location filename="../widgets/main_window.cpp" line="454" />
         <source>Exporting</source>
         <translation>Exportiere</translation>
+    </message>
+</context>
+<context>
+    <name>mien::widgets::PreferencesDialog</name>
+    <message>
+        <location filename="../widgets/dialogs/preferences_dialog.cpp" line="20" />
+        <source>Preferences</source>
+        <translation>Einstellungen</translation>
+    </message>
+    <message>
+        <location filename="../widgets/dialogs/preferences_dialog.cpp" line="23" />
+        <source>System default</source>
+        <translation>Systemvorgabe</translation>
+    </message>
+    <message>
+        <location filename="../widgets/dialogs/preferences_dialog.cpp" line="30" />
+        <source>The language of menus and panels; takes effect when Mien starts next</source>
+        <translation>Die Sprache der Menüs und Bedienfelder; gilt ab dem nächsten Start von Mien</translation>
+    </message>
+    <message>
+        <location filename="../widgets/dialogs/preferences_dialog.cpp" line="31" />
+        <source>Language</source>
+        <translation>Sprache</translation>
+    </message>
+    <message>
+        <location filename="../widgets/dialogs/preferences_dialog.cpp" line="34" />
+        <source> s</source>
+        <translation> s</translation>
+    </message>
+    <message>
+        <location filename="../widgets/dialogs/preferences_dialog.cpp" line="36" />
+        <source>How often unsaved work is written to the recovery file</source>
+        <translation>Wie oft ungesicherte Arbeit in die Wiederherstellungsdatei geschrieben wird</translation>
+    </message>
+    <message>
+        <location filename="../widgets/dialogs/preferences_dialog.cpp" line="37" />
+        <source>Autosave every</source>
+        <translation>Automatisch sichern alle</translation>
+    </message>
+    <message>
+        <location filename="../widgets/dialogs/preferences_dialog.cpp" line="38" />
+        <source>A new language applies from the next start.</source>
+        <translation>Eine neue Sprache gilt ab dem nächsten Start.</translation>
     </message>
 </context>
 <context>
@@ -512,9 +840,65 @@ Navigation: Alt+links oder mittlere Maustaste ziehen dreht, Alt+Mitte oder Umsch
     </message>
 </context>
 <context>
+    <name>mien::widgets::SelectTool</name>
+    <message>
+        <location filename="../widgets/viewport/selection_tools.cpp" line="25" />
+        <source>Select vertices</source>
+        <translation>Punkte auswählen</translation>
+    </message>
+    <message>
+        <location filename="../widgets/viewport/selection_tools.cpp" line="25" />
+        <source>Select faces</source>
+        <translation>Flächen auswählen</translation>
+    </message>
+    <message>
+        <location filename="../widgets/viewport/selection_tools.cpp" line="27" />
+        <source>Click to select; Shift+click adds, Ctrl+click removes, a click on empty space clears</source>
+        <translation>Klicken wählt aus; Umschalt+Klick fügt hinzu, Strg+Klick entfernt, ein Klick ins Leere hebt die Auswahl auf</translation>
+    </message>
+    <message>
+        <location filename="../widgets/viewport/selection_tools.cpp" line="37" />
+        <source>Clear selection</source>
+        <translation>Auswahl aufheben</translation>
+    </message>
+    <message>
+        <location filename="../widgets/viewport/selection_tools.cpp" line="50" />
+        <source>Deselect vertex %1</source>
+        <translation>Punkt %1 abwählen</translation>
+    </message>
+    <message>
+        <location filename="../widgets/viewport/selection_tools.cpp" line="50" />
+        <source>Select vertex %1</source>
+        <translation>Punkt %1 auswählen</translation>
+    </message>
+    <message>
+        <location filename="../widgets/viewport/selection_tools.cpp" line="51" />
+        <source>Deselect face %1</source>
+        <translation>Fläche %1 abwählen</translation>
+    </message>
+    <message>
+        <location filename="../widgets/viewport/selection_tools.cpp" line="51" />
+        <source>Select face %1</source>
+        <translation>Fläche %1 auswählen</translation>
+    </message>
+</context>
+<context>
+    <name>mien::widgets::SplitView</name>
+    <message>
+        <location filename="../widgets/viewport/split_view.cpp" line="49" />
+        <source>Template</source>
+        <translation>Vorlage</translation>
+    </message>
+    <message>
+        <location filename="../widgets/viewport/split_view.cpp" line="50" />
+        <source>Target</source>
+        <translation>Ziel</translation>
+    </message>
+</context>
+<context>
     <name>mien::widgets::Viewport</name>
     <message>
-        <location filename="../widgets/viewport/viewport.cpp" line="40" />
+        <location filename="../widgets/viewport/viewport.cpp" line="44" />
         <source>Orbit: Alt+left drag or middle drag. Pan: Alt+middle or Shift+middle drag. Zoom: wheel or Alt+right drag. F frames the scene.</source>
         <translation>Drehen: Alt+links oder Mitte ziehen. Verschieben: Alt+Mitte oder Umschalt+Mitte ziehen. Zoomen: Mausrad oder Alt+rechts ziehen. F passt die Szene ein.</translation>
     </message>

@@ -1,10 +1,12 @@
 add_library(mien_widgets STATIC
   viewport/camera.cpp viewport/camera.h
   viewport/mesh_drawable.cpp viewport/mesh_drawable.h
-  viewport/viewport.cpp viewport/viewport.h
+  viewport/viewport.cpp viewport/viewport.h viewport/tool.h viewport/selection_tools.cpp viewport/selection_tools.h
+  viewport/split_view.cpp viewport/split_view.h
+  dialogs/io_dialogs.cpp dialogs/io_dialogs.h dialogs/preferences_dialog.cpp dialogs/preferences_dialog.h
   document/document.cpp document/document.h document/commands.cpp document/commands.h document/autosave.cpp document/autosave.h
   docks/scene_dock.cpp docks/scene_dock.h
-  main_window.cpp main_window.h)
+  main_window.cpp main_window_view.cpp main_window.h)
 set_target_properties(mien_widgets PROPERTIES AUTOMOC ON)
 # qt_add_resources makes an object library for a static target, so no Q_INIT_RESOURCE is needed.
 qt_add_resources(mien_widgets mien_shaders
@@ -19,7 +21,7 @@ target_link_libraries(mien_widgets
 # The application's own strings (command line, recovery prompt) are translated with the widgets'.
 get_target_property(mien_widgets_sources mien_widgets SOURCES)
 qt_add_translations(mien_widgets
-  TS_FILES ${PROJECT_SOURCE_DIR}/translations/mien_de.ts
+  TS_FILES ${PROJECT_SOURCE_DIR}/translations/mien_de.ts ${PROJECT_SOURCE_DIR}/translations/mien_zh_CN.ts
   SOURCES ${mien_widgets_sources} ${PROJECT_SOURCE_DIR}/app/gui/main.cpp
   RESOURCE_PREFIX /i18n
   LUPDATE_OPTIONS -no-obsolete)

@@ -5,10 +5,13 @@
 #include "core/io/scene_io.h"
 #include "core/project/project_file.h"
 #include "core/sample/sample_head.h"
+#include "widgets/dialogs/preferences_dialog.h"
 #include "widgets/docks/scene_dock.h"
 #include "widgets/document/autosave.h"
 #include "widgets/document/commands.h"
 #include "widgets/document/document.h"
+#include "widgets/viewport/selection_tools.h"
+#include "widgets/viewport/split_view.h"
 #include "widgets/viewport/viewport.h"
 
 #include <QAction>
@@ -50,11 +53,19 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   m_doc = new Document(this);
   bool intervalOk = false;
   const int seconds = qEnvironmentVariableIntValue("MIEN_AUTOSAVE_SECONDS", &intervalOk);
-  m_autosave = new Autosave(m_doc, Autosave::defaultPath(), intervalOk && seconds > 0 ? seconds * 1000 : 60000, this);
-  m_viewport = new Viewport(this);
-  setCentralWidget(m_viewport);
+  m_autosave =
+      new Autosave(m_doc, Autosave::defaultPath(), (intervalOk && seconds > 0 ? seconds : autosaveSeconds()) * 1000, this);
+  m_split = new SplitView(this);
+  m_viewport = m_split->left();
+  setCentralWidget(m_split);
+  m_tools[0] = new SelectTool(m_doc, SelectTool::Mode::Vertices, this);
+  m_tools[1] = new SelectTool(m_doc, SelectTool::Mode::Faces, this);
+  m_tools[2] = new BrushSelectTool(m_doc, this);
+  for (ViewportTool* t : m_tools) connect(t, &ViewportTool::changed, this, &MainWindow::updateToolStatus);
   m_counts = new QLabel(this);
   m_selection = new QLabel(this);
+  m_toolLabel = new QLabel(this);
+  statusBar()->addPermanentWidget(m_toolLabel);
   statusBar()->addPermanentWidget(m_selection);
   statusBar()->addPermanentWidget(m_counts);
   m_progressBar = new QProgressBar(this);
@@ -80,25 +91,16 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     if (!r.ok) {
       emit sceneLoaded(false, r.message);
       emit projectSaved(false, r.message);
+      emit exported(false, r.message);
     }
   });
   connect(m_doc, &Document::projectChanged, this, &MainWindow::showPrimary);
   connect(m_doc, &Document::selectionChanged, this, &MainWindow::updateSelectionStatus);
   connect(m_doc, &Document::modifiedChanged, this, &MainWindow::updateTitle);
   connect(m_doc, &Document::filePathChanged, this, &MainWindow::updateTitle);
-  connect(m_viewport, &Viewport::vertexPicked, this, [this](int part, int vertex, bool extend) {
-    const SourceMesh* mesh = m_doc->primaryMesh();
-    if (!mesh) return;
-    Selection next{mesh->role, part, {vertex}};
-    const Selection& now = m_doc->selection();
-    if (extend && now.role == next.role && now.part == part) {
-      next.vertices = now.vertices;
-      if (std::find(next.vertices.begin(), next.vertices.end(), vertex) == next.vertices.end()) next.vertices.push_back(vertex);
-    }
-    m_doc->undoStack()->push(new SelectionCommand(m_doc, next, false, tr("Select vertex %1").arg(vertex)));
-  });
   createDocks();
   createActions();
+  setTool(Tool::SelectVertices);
   resize(1400, 860);
   m_defaultState = saveState();
   QSettings settings;
@@ -144,6 +146,9 @@ void MainWindow::createActions() {
   });
   open->setShortcut(QKeySequence::Open);
   open->setStatusTip(tr("Open a head mesh or scene (OBJ, glTF, FBX, DAE, PLY, STL, OFF) or a Mien project"));
+  QAction* importAct = file->addAction(tr("&Import..."), this, &MainWindow::importAs);
+  importAct->setShortcut(QKeySequence(tr("Ctrl+I")));
+  importAct->setStatusTip(tr("Add a mesh to the project as the template or the target, with its units and up axis"));
   m_recentMenu = file->addMenu(tr("Open &Recent"));
   rebuildRecentMenu();
   QAction* sample = file->addAction(tr("Open &Sample Head"), this, [this] {
@@ -162,6 +167,9 @@ void MainWindow::createActions() {
   QAction* exp = file->addAction(tr("&Export..."), this, &MainWindow::exportAs);
   exp->setShortcut(QKeySequence(tr("Ctrl+E")));
   exp->setStatusTip(tr("Write the scene as glTF/GLB, FBX, OBJ, PLY, STL or DAE"));
+  file->addSeparator();
+  file->addAction(tr("&Preferences..."), this, [this] { PreferencesDialog(this).exec(); })
+      ->setShortcut(QKeySequence::Preferences);
   file->addSeparator();
   QAction* quit = file->addAction(tr("&Quit"), this, &QWidget::close);
   quit->setShortcut(QKeySequence::Quit);
@@ -182,38 +190,8 @@ void MainWindow::createActions() {
       ->setShortcut(QKeySequence(Qt::Key_Escape));
 
   QMenu* view = menuBar()->addMenu(tr("&View"));
-  QAction* frame = view->addAction(tr("&Frame Selected"), m_viewport, &Viewport::frameSelected);
-  frame->setStatusTip(tr("Frame the selection, or everything when nothing is selected"));
-  frame->setShortcut(QKeySequence(Qt::Key_F));
-  QAction* wire = view->addAction(tr("&Wireframe on Shaded"));
-  wire->setCheckable(true);
-  wire->setShortcut(QKeySequence(Qt::Key_W));
-  connect(wire, &QAction::toggled, m_viewport, &Viewport::setWireframe);
-  QAction* ortho = view->addAction(tr("&Orthographic"));
-  ortho->setCheckable(true);
-  ortho->setShortcut(QKeySequence(Qt::Key_5));
-  connect(ortho, &QAction::toggled, m_viewport, &Viewport::setOrthographic);
-  QAction* xray = view->addAction(tr("&X-Ray"));
-  xray->setCheckable(true);
-  xray->setShortcut(QKeySequence(Qt::Key_X));
-  xray->setStatusTip(tr("See through surfaces to what lies behind them"));
-  connect(xray, &QAction::toggled, m_viewport, &Viewport::setXRay);
-  QAction* normals = view->addAction(tr("&Normals"));
-  normals->setCheckable(true);
-  normals->setShortcut(QKeySequence(Qt::Key_N));
-  connect(normals, &QAction::toggled, m_viewport, &Viewport::setShowNormals);
-  m_colourMenu = view->addMenu(tr("&Colour By"));
-  m_colourMenu->setStatusTip(tr("Colour the surface by a per-vertex quantity, with a legend"));
-  connect(m_doc, &Document::projectChanged, this, &MainWindow::rebuildColourMenu);
-  rebuildColourMenu();
-  view->addSeparator();
-  view->addAction(tr("Front View"), m_viewport, &Viewport::viewFront)->setShortcut(QKeySequence(Qt::Key_1));
-  view->addAction(tr("Side View"), m_viewport, &Viewport::viewSide)->setShortcut(QKeySequence(Qt::Key_3));
-  view->addAction(tr("Top View"), m_viewport, &Viewport::viewTop)->setShortcut(QKeySequence(Qt::Key_7));
-  view->addSeparator();
-  QMenu* panels = view->addMenu(tr("&Panels"));
-  for (QDockWidget* d : {static_cast<QDockWidget*>(m_sceneDock), m_undoDock}) panels->addAction(d->toggleViewAction());
-  view->addAction(tr("&Reset Layout"), this, &MainWindow::resetLayout);
+  createViewActions(view, tools);
+  createToolActions(tools);
 
   QMenu* help = menuBar()->addMenu(tr("&Help"));
   help->addAction(tr("&About Mien"), this, [this] {
@@ -225,13 +203,12 @@ void MainWindow::createActions() {
                            QString::fromLatin1(qVersion()));
   });
 
-  for (QAction* a : {open, saveAct, exp}) tools->addAction(a);
-  tools->addSeparator();
-  tools->addAction(undo);
-  tools->addAction(redo);
-  tools->addSeparator();
-  tools->addAction(frame);
-  tools->addAction(wire);
+  const QList<QAction*> leading = tools->actions();
+  QAction* first = leading.isEmpty() ? nullptr : leading.first();
+  tools->insertActions(first, {open, importAct, saveAct, exp});
+  tools->insertSeparator(first);
+  tools->insertActions(first, {undo, redo});
+  tools->insertSeparator(first);
 }
 
 void MainWindow::addRecent(const QString& path) {
@@ -280,26 +257,67 @@ void MainWindow::resetLayout() {
 }
 
 void MainWindow::showPrimary() {
-  const SourceMesh* mesh = m_doc->primaryMesh();
+  const Project& p = m_doc->project();
+  const SourceMesh* left = m_doc->primaryMesh();
+  const SourceMesh* right = p.find("target");
+  if (left == right) left = nullptr;
   const Scene empty;
-  const Scene& scene = mesh && mesh->scene ? *mesh->scene : empty;
-  m_viewport->setScene(scene);
+  const Scene& a = left && left->scene ? *left->scene : empty;
+  const Scene& b = right && right->scene ? *right->scene : empty;
+  // Only a changed mesh is sent to its view (and framed): landmark and option edits keep the camera.
+  const std::shared_ptr<const Scene> shownA = left ? left->scene : nullptr, shownB = right ? right->scene : nullptr;
+  if (shownA != m_shown[0] || !shownA) m_viewport->setScene(a);
+  if (shownB != m_shown[1] || !shownB) m_split->right()->setScene(b);
+  m_shown[0] = shownA;
+  m_shown[1] = shownB;
+  m_viewport->setRole(left ? left->role : "template");
+  if (right && !m_split->isSplit()) m_splitAction->setChecked(true);
   int faces = 0;
-  for (const auto& m : scene.meshes) faces += m.faces.size();
-  m_counts->setText(tr("%1 meshes, %2 vertices, %3 faces").arg(scene.meshes.size()).arg(scene.totalVertices()).arg(faces));
+  for (const auto& m : a.meshes) faces += m.faces.size();
+  QString counts = tr("%1 meshes, %2 vertices, %3 faces").arg(a.meshes.size()).arg(a.totalVertices()).arg(faces);
+  if (right) {
+    int targetFaces = 0;
+    for (const auto& m : b.meshes) targetFaces += m.faces.size();
+    counts += tr(" | target: %1 vertices, %2 faces").arg(b.totalVertices()).arg(targetFaces);
+  }
+  m_counts->setText(counts);
   updateSelectionStatus();
 }
 
 void MainWindow::updateSelectionStatus() {
   const Selection& s = m_doc->selection();
-  m_viewport->setHighlight(s.part, s.vertices);
+  for (Viewport* v : m_split->viewports()) {
+    if (v->role() == s.role)
+      v->setHighlight(s.part, s.vertices, s.faces);
+    else
+      v->setHighlight(-1, {});
+  }
   if (s.empty()) {
     m_selection->setText(tr("Nothing selected"));
+  } else if (!s.faces.empty()) {
+    m_selection->setText(s.faces.size() == 1 ? tr("Face %1 selected").arg(s.faces.front())
+                                             : tr("%1 faces selected").arg(s.faces.size()));
   } else if (s.vertices.size() == 1) {
     m_selection->setText(tr("Vertex %1 selected").arg(s.vertices.front()));
   } else {
     m_selection->setText(tr("%1 vertices selected").arg(s.vertices.size()));
   }
+}
+
+void MainWindow::setTool(Tool tool) {
+  const int i = static_cast<int>(tool);
+  for (Viewport* v : m_split->viewports()) v->setTool(m_tools[i]);
+  if (m_toolActions[i]) m_toolActions[i]->setChecked(true);
+  updateToolStatus();
+}
+
+ViewportTool* MainWindow::tool(Tool tool) const { return m_tools[static_cast<int>(tool)]; }
+
+void MainWindow::updateToolStatus() {
+  ViewportTool* t = m_viewport->tool();
+  m_toolLabel->setText(t ? t->name() : QString());
+  m_toolLabel->setToolTip(t ? t->hint() : QString());
+  if (t && !t->hint().isEmpty()) statusBar()->showMessage(t->hint(), 8000);
 }
 
 void MainWindow::updateTitle() {
@@ -335,11 +353,22 @@ void MainWindow::startJob(const QString& label, std::function<JobResult(Progress
 
 void MainWindow::openSample() {
   startJob(tr("Building sample"), [this](Progress*) {
-    auto scene = std::make_shared<const Scene>(makeSampleHead().scene);
-    return JobResult{true, tr("Showing the sample head"), [this, scene] {
-                       Project p;
-                       p.setMesh({"template", "", true, scene});
-                       m_doc->reset(std::move(p), QString());
+    // The template with its expressions and rig, and a target character of another topology and
+    // identity without either: the starting point of an expression transfer.
+    const SampleHead tmpl = makeSampleHead();
+    SampleHeadOptions o;
+    o.tessellation = SampleTessellation::Target;
+    o.identity = sampleTargetIdentity();
+    o.expressions = false;
+    o.rig = false;
+    const SampleHead target = makeSampleHead(o);
+    auto project = std::make_shared<Project>();
+    project->setMesh({"template", "", true, std::make_shared<const Scene>(tmpl.scene)});
+    project->setMesh({"target", "", true, std::make_shared<const Scene>(target.scene)});
+    project->landmarks["template"] = {"mien-face-25", tmpl.landmarks};
+    project->landmarks["target"] = {"mien-face-25", target.landmarks};
+    return JobResult{true, tr("Showing the sample head"), [this, project] {
+                       m_doc->reset(std::move(*project), QString());
                        emit sceneLoaded(true, tr("sample head"));
                      }};
   });
@@ -359,16 +388,31 @@ void MainWindow::openFile(const QString& path) {
     });
     return;
   }
-  startJob(tr("Importing"), [this, p, name](Progress* progress) {
-    auto scene = std::make_shared<const Scene>(importScene(p, {}, progress).scene);
-    return JobResult{true, tr("Opened %1").arg(name), [this, scene, p, name] {
+  importFile(path, ImportSettings{});
+}
+
+void MainWindow::importFile(const QString& path, const ImportSettings& settings) {
+  const std::string p = path.toStdString();
+  const QString name = QFileInfo(path).fileName();
+  startJob(tr("Importing"), [this, p, name, settings](Progress* progress) {
+    auto scene = std::make_shared<const Scene>(importScene(p, settings.options, progress).scene);
+    return JobResult{true, tr("Opened %1").arg(name), [this, scene, p, name, settings] {
                        Project next = m_doc->project();
-                       next.setMesh({"template", p, false, scene});
-                       m_doc->undoStack()->push(new ProjectCommand(m_doc, std::move(next), tr("Open %1").arg(name)));
+                       next.setMesh({settings.role, p, settings.embed, scene});
+                       m_doc->undoStack()->push(
+                           new ProjectCommand(m_doc, std::move(next), tr("Import %1 as %2").arg(name, roleLabel(settings.role))));
                        addRecent(QString::fromStdString(p));
                        emit sceneLoaded(true, name);
                      }};
   });
+}
+
+void MainWindow::importAs() {
+  const QString path = QFileDialog::getOpenFileName(this, tr("Import mesh or scene"), QString(),
+                                                    formatFilter(importFormats(), tr("Meshes and scenes")));
+  if (path.isEmpty()) return;
+  ImportDialog dialog(path, this);
+  if (dialog.exec() == QDialog::Accepted) importFile(path, dialog.settings());
 }
 
 void MainWindow::saveProjectAs(const QString& path) {
@@ -395,22 +439,37 @@ void MainWindow::save() {
 }
 
 void MainWindow::exportAs() {
-  const SourceMesh* mesh = m_doc->primaryMesh();
-  if (!mesh || !mesh->scene) {
+  std::vector<std::string> roles;
+  for (const SourceMesh& m : m_doc->project().meshes)
+    if (m.scene) roles.push_back(m.role);
+  if (roles.empty()) {
     statusBar()->showMessage(tr("Nothing to export"), 5000);
     return;
   }
   const QString path = QFileDialog::getSaveFileName(this, tr("Export scene"), QStringLiteral("head.glb"),
                                                     formatFilter(exportFormats(), tr("Scene files")));
   if (path.isEmpty()) return;
+  ExportDialog dialog(path, roles, this);
+  if (dialog.exec() == QDialog::Accepted) exportTo(path, dialog.settings());
+}
+
+void MainWindow::exportTo(const QString& path, const ExportSettings& settings) {
+  const SourceMesh* mesh = m_doc->project().find(settings.role);
+  if (!mesh || !mesh->scene) {
+    const QString message = tr("Nothing to export: the project has no %1").arg(roleLabel(settings.role));
+    statusBar()->showMessage(message, 5000);
+    emit exported(false, message);
+    return;
+  }
   const std::shared_ptr<const Scene> scene = mesh->scene;
   const std::string p = path.toStdString();
-  startJob(tr("Exporting"), [scene, p, path](Progress* progress) {
-    exportScene(*scene, p, {}, progress);
+  startJob(tr("Exporting"), [this, scene, p, path, settings](Progress* progress) {
+    exportScene(*scene, p, settings.options, progress);
     // Read the file back, as the DCC tool will, and say what came back.
-    const ExportCheck check = checkExport(*scene, p);
+    const ExportCheck check = checkExport(*scene, p, settings.options);
     if (!check.ok) throw IoError(p, "exported, but " + check.summary);
-    return JobResult{true, MainWindow::tr("Exported %1 (%2)").arg(path, QString::fromStdString(check.summary)), {}};
+    const QString message = MainWindow::tr("Exported %1 (%2)").arg(path, QString::fromStdString(check.summary));
+    return JobResult{true, message, [this, message] { emit exported(true, message); }};
   });
 }
 

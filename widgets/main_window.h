@@ -6,6 +6,7 @@
 
 #include "core/base/progress.h"
 #include "core/project/project.h"
+#include "widgets/dialogs/io_dialogs.h"
 
 #include <QFutureWatcher>
 #include <QMainWindow>
@@ -23,7 +24,9 @@ namespace mien::widgets {
 class Autosave;
 class Document;
 class SceneDock;
+class SplitView;
 class Viewport;
+class ViewportTool;
 
 class MainWindow : public QMainWindow {
   Q_OBJECT
@@ -31,7 +34,16 @@ class MainWindow : public QMainWindow {
   explicit MainWindow(QWidget* parent = nullptr);
   ~MainWindow() override;
 
+  /// The template viewport (the left one of the split view).
   Viewport* viewport() const { return m_viewport; }
+  /// The template | target views.
+  SplitView* splitView() const { return m_split; }
+  /// The tools of the toolbar, for tests: select vertices, select faces, brush select.
+  enum class Tool { SelectVertices, SelectFaces, Brush };
+  void setTool(Tool tool);
+  /// Turns the wireframe overlay on or off in every view (as View > Wireframe on Shaded does).
+  void setWireframe(bool on);
+  [[nodiscard]] ViewportTool* tool(Tool tool) const;
   Document* document() const { return m_doc; }
   /// The dock widgets, for the View menu and tests.
   [[nodiscard]] QList<QDockWidget*> docks() const;
@@ -39,6 +51,10 @@ class MainWindow : public QMainWindow {
   void openSample();
   /// Opens a mesh (as the template) or a `.mien` project in the background.
   void openFile(const QString& path);
+  /// Imports a mesh into the project with the given role, units and up axis (one undo step).
+  void importFile(const QString& path, const ImportSettings& settings);
+  /// Exports a mesh of the project in the background and reads the file back (see `exported`).
+  void exportTo(const QString& path, const ExportSettings& settings);
   /// Saves the project to `path` in the background. Embedded meshes are written into the file.
   void saveProjectAs(const QString& path);
   /// True while a job runs.
@@ -57,6 +73,8 @@ class MainWindow : public QMainWindow {
   void sceneLoaded(bool ok, const QString& message);
   /// Emitted after a save finished.
   void projectSaved(bool ok, const QString& message);
+  /// Emitted after an export and its read-back check (ok) or a failure (with the message).
+  void exported(bool ok, const QString& message);
 
  protected:
   void closeEvent(QCloseEvent* e) override;
@@ -73,6 +91,10 @@ class MainWindow : public QMainWindow {
   void createDocks();
   void startJob(const QString& label, std::function<JobResult(Progress*)> work);
   void exportAs();
+  void importAs();
+  void createViewActions(QMenu* view, QToolBar* tools);
+  void createToolActions(QToolBar* tools);
+  void updateToolStatus();
   void save();
   void showPrimary();
   void updateTitle();
@@ -84,6 +106,13 @@ class MainWindow : public QMainWindow {
   Document* m_doc = nullptr;
   Autosave* m_autosave = nullptr;
   Viewport* m_viewport = nullptr;
+  SplitView* m_split = nullptr;
+  ViewportTool* m_tools[3] = {};
+  QAction* m_toolActions[3] = {};
+  QAction* m_splitAction = nullptr;
+  QAction* m_wireAction = nullptr;
+  QLabel* m_toolLabel = nullptr;
+  std::shared_ptr<const Scene> m_shown[2];  // what the template and target views show
   SceneDock* m_sceneDock = nullptr;
   QDockWidget* m_undoDock = nullptr;
   QLabel* m_counts = nullptr;

@@ -77,16 +77,7 @@ SampleHeadOptions sampleOptions(SampleTessellation tess, int vertices) {
   SampleHeadOptions o;
   o.tessellation = tess;
   o.vertices = vertices;
-  if (tess == SampleTessellation::Target) {
-    // A different character: broader, shorter face, wider mouth, smaller nose.
-    o.identity.headWidth = 1.06;
-    o.identity.headHeight = 0.95;
-    o.identity.eyeSpacing = 1.05;
-    o.identity.noseLength = 0.85;
-    o.identity.mouthWidth = 1.1;
-    o.identity.jawWidth = 1.08;
-    o.identity.chin = 1.2;
-  }
+  if (tess == SampleTessellation::Target) o.identity = sampleTargetIdentity();  // a different character
   return o;
 }
 

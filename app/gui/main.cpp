@@ -1,5 +1,6 @@
 // mien: the workstation. Wiring only: application, translations, command line, the main window.
 #include "core/base/build_config.h"
+#include "widgets/dialogs/preferences_dialog.h"
 #include "widgets/document/autosave.h"
 #include "widgets/main_window.h"
 #include "widgets/viewport/viewport.h"
@@ -9,6 +10,8 @@
 #include <QLibraryInfo>
 #include <QLocale>
 #include <QMessageBox>
+#include <QPainter>
+#include <QPixmap>
 #include <QTimer>
 #include <QTranslator>
 
@@ -26,11 +29,14 @@ int main(int argc, char** argv) {
   QApplication::setOrganizationName(QStringLiteral("Mien"));
   QApplication::setApplicationVersion(QStringLiteral(MIEN_VERSION_STRING));
 
+  // The language chosen in Preferences, else the system's.
+  const QLocale locale = mien::widgets::interfaceLocale();
+  QLocale::setDefault(locale);
   QTranslator qtTranslator, mienTranslator;
-  if (qtTranslator.load(QLocale(), QStringLiteral("qtbase"), QStringLiteral("_"),
+  if (qtTranslator.load(locale, QStringLiteral("qtbase"), QStringLiteral("_"),
                         QLibraryInfo::path(QLibraryInfo::TranslationsPath)))
     QApplication::installTranslator(&qtTranslator);
-  if (mienTranslator.load(QLocale(), QStringLiteral("mien"), QStringLiteral("_"), QStringLiteral(":/i18n")))
+  if (mienTranslator.load(locale, QStringLiteral("mien"), QStringLiteral("_"), QStringLiteral(":/i18n")))
     QApplication::installTranslator(&mienTranslator);
 
   QCommandLineParser parser;
@@ -65,7 +71,7 @@ int main(int argc, char** argv) {
     window.resize(wh[0].toInt(), wh[1].toInt());
   }
   window.show();
-  if (parser.isSet(wire)) window.viewport()->setWireframe(true);
+  if (parser.isSet(wire)) window.setWireframe(true);
   // A recovery file left by a run of Mien that did not end cleanly: offer it back first.
   if (window.recoveryAvailable() && !parser.isSet(shot) && !parser.isSet(frames)) {
     const auto answer =
@@ -119,7 +125,14 @@ int main(int argc, char** argv) {
         QObject::disconnect(viewport, &mien::widgets::Viewport::frameDrawn, viewport, nullptr);
         // Grab after this paint has finished: grabbing inside it would repaint recursively.
         QTimer::singleShot(0, &window, [&window, shotPath] {
-          if (!shotPath.isEmpty() && !window.grab().save(shotPath)) {
+          // The window, with each viewport's own rendering (its overlays included) drawn over it.
+          QPixmap shot = window.grab();
+          {
+            QPainter painter(&shot);
+            for (auto* v : window.findChildren<mien::widgets::Viewport*>())
+              if (v->isVisible()) painter.drawImage(QRect(v->mapTo(&window, QPoint(0, 0)), v->size()), v->grabFramebuffer());
+          }
+          if (!shotPath.isEmpty() && !shot.save(shotPath)) {
             std::fprintf(stderr, "mien: cannot write %s\n", shotPath.toLocal8Bit().constData());
             QApplication::exit(3);
             return;

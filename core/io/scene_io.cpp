@@ -74,6 +74,13 @@ ImportResult decodeScene(const std::string& bytes, const std::string& format, co
   }
   r.format = format;
   checkImported(name, r, options);
+  if (options.scale != 1.0 || options.upAxis != UpAxis::Y) {
+    try {
+      transformScene(r.scene, options.scale, upAxisRotation(options.upAxis, UpAxis::Y));
+    } catch (const InvalidInput& e) {
+      throw IoError(name, std::string("import options: ") + e.what());
+    }
+  }
   checkpoint(progress, 1.0, "done");
   return r;
 }
@@ -95,17 +102,28 @@ std::string encodeScene(const Scene& scene, const std::string& format, ExportRes
   for (const auto& m : scene.meshes)
     if (!m.positions.allFinite()) throw InvalidInput("scene: mesh '" + m.name + "' has NaN or infinite coordinates");
   checkpoint(progress, 0.0, "encoding");
+  if (options.scale != 1.0 || options.upAxis != UpAxis::Y) {
+    Scene converted = scene;
+    transformScene(converted, options.scale, upAxisRotation(UpAxis::Y, options.upAxis));
+    ExportOptions plain = options;
+    plain.scale = 1.0;
+    plain.upAxis = UpAxis::Y;
+    return encodeScene(converted, format, result, plain, progress);
+  }
   if (format == "obj") return detail::writeObj(scene, options, result);
   if (format == "fbx") return detail::writeFbx(scene, result);
   if (format == "glb" || format == "gltf") return detail::writeGltf(scene, format == "glb", options, progress, result);
   return detail::writeWithAssimp(scene, format, result);
 }
 
-ExportCheck checkExport(const Scene& written, const std::string& path) {
+ExportCheck checkExport(const Scene& written, const std::string& path, const ExportOptions& options) {
   ExportCheck check;
   ImportResult back;
   try {
-    back = importScene(path);
+    ImportOptions undo;
+    undo.scale = 1.0 / options.scale;
+    undo.upAxis = options.upAxis;
+    back = importScene(path, undo);
   } catch (const Error& e) {
     check.summary = std::string("cannot read the file back: ") + e.what();
     return check;

@@ -9,6 +9,7 @@
 
 #include "core/base/progress.h"
 #include "core/mesh/scene.h"
+#include "core/mesh/transform_scene.h"
 
 #include <string>
 #include <vector>
@@ -20,6 +21,10 @@ struct ImportOptions {
   std::size_t maxFileBytes = std::size_t{2} << 30;
   /// Largest total vertex count accepted.
   int maxVertices = 20'000'000;
+  /// Uniform scale applied after reading (100 reads a file in metres as centimetres).
+  double scale = 1.0;
+  /// The file's up axis; Z-up files are turned to Mien's +Y up.
+  UpAxis upAxis = UpAxis::Y;
 };
 
 struct ImportResult {
@@ -37,6 +42,8 @@ struct ExportOptions {
   bool normals = true;          ///< write normals (computed smooth when the mesh has none)
   bool uvs = true;              ///< write UVs when the mesh has them
   bool sourceVertexIds = true;  ///< glTF: the `_MIEN_VERTEX` attribute that lets Mien weld seams back
+  double scale = 1.0;           ///< uniform scale applied before writing (0.01 writes centimetres as metres)
+  UpAxis upAxis = UpAxis::Y;    ///< the up axis the file gets (Z for tools that expect Z-up)
 };
 
 struct ExportResult {
@@ -58,8 +65,9 @@ struct ExportCheck {
 /// Reads `path` back and compares it with the scene that was written to it: mesh count, vertex
 /// count and positions per mesh (for formats that keep vertex identity), morph target names, bones.
 /// Formats without vertex identity (STL, DAE) are compared by vertex count and bounds.
-/// Never throws for a mismatch; an unreadable file is a failed check.
-ExportCheck checkExport(const Scene& written, const std::string& path);
+/// Never throws for a mismatch; an unreadable file is a failed check. `options` are those the file was
+/// written with: its scale and up axis are undone on reading back.
+ExportCheck checkExport(const Scene& written, const std::string& path, const ExportOptions& options = {});
 
 /// Reads a scene from bytes in memory (a project's embedded mesh, a network buffer).
 /// \param format lower-case extension naming the format ("glb") \param name used in error messages

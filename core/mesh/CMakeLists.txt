@@ -1,4 +1,4 @@
 mien_core_module(mesh
-  SOURCES polygons.cpp normals.cpp face_mesh.cpp vertex_clustering.cpp cleanup.cpp scene.cpp
+  SOURCES polygons.cpp normals.cpp face_mesh.cpp vertex_clustering.cpp cleanup.cpp scene.cpp transform_scene.cpp
   DEPS mien::base OpenMeshCore)
 target_compile_definitions(mien_core_mesh PUBLIC _USE_MATH_DEFINES)

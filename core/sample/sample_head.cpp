@@ -576,4 +576,16 @@ SampleHead makeSampleHead(const SampleHeadOptions& options) {
   return head;
 }
 
+SampleIdentity sampleTargetIdentity() {
+  SampleIdentity id;
+  id.headWidth = 1.06;
+  id.headHeight = 0.95;
+  id.eyeSpacing = 1.05;
+  id.noseLength = 0.85;
+  id.mouthWidth = 1.1;
+  id.jawWidth = 1.08;
+  id.chin = 1.2;
+  return id;
+}
+
 }  // namespace mien

@@ -48,6 +48,10 @@ struct SampleHead {
 /// \throws InvalidInput when `vertices` is out of range or an identity factor is not in [0.5, 2]
 SampleHead makeSampleHead(const SampleHeadOptions& options = {});
 
+/// The identity of the sample target character: a broader, shorter face, wider mouth, smaller nose
+/// and stronger chin than the template's.
+SampleIdentity sampleTargetIdentity();
+
 /// The names of the landmarks the sample head carries, in order.
 const std::vector<std::string>& sampleLandmarkNames();
 

@@ -37,10 +37,15 @@ bool openSampleAndWait(MainWindow& w) {
 
 // Closes the warning box a failed import opens, so the test does not block.
 void closeMessageBoxesSoon() {
-  QTimer::singleShot(200, [] {
+  // Keeps closing warning boxes for a while: the box opens whenever the job finishes.
+  auto* timer = new QTimer(qApp);
+  timer->setInterval(100);
+  QObject::connect(timer, &QTimer::timeout, [] {
     for (QWidget* w : QApplication::topLevelWidgets())
       if (auto* box = qobject_cast<QMessageBox*>(w)) box->accept();
   });
+  QTimer::singleShot(20000, timer, [timer] { timer->deleteLater(); });
+  timer->start();
 }
 }  // namespace
 

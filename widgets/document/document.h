@@ -14,12 +14,13 @@
 
 namespace mien::widgets {
 
-/// Selected vertices of one mesh part of one role's scene.
+/// Selected vertices or faces of one mesh part of one role's scene.
 struct Selection {
   std::string role;
   int part = -1;
-  std::vector<int> vertices;
-  [[nodiscard]] bool empty() const { return vertices.empty(); }
+  std::vector<int> vertices;  ///< vertex ids, in the order they were picked
+  std::vector<int> faces;     ///< polygon ids (face selection), in the order they were picked
+  [[nodiscard]] bool empty() const { return vertices.empty() && faces.empty(); }
   friend bool operator==(const Selection&, const Selection&) = default;
 };
 

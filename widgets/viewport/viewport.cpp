@@ -1,10 +1,13 @@
 #include "widgets/viewport/viewport.h"
 
+#include "core/mesh/normals.h"
 #include "core/mesh/vertex_clustering.h"
 #include "core/spatial/triangle_index.h"
 #include "widgets/viewport/mesh_drawable.h"
+#include "widgets/viewport/tool.h"
 
 #include <QKeyEvent>
+#include <QLineF>
 #include <QLinearGradient>
 #include <QMouseEvent>
 #include <QOpenGLContext>
@@ -35,7 +38,8 @@ Viewport::Viewport(QWidget* parent) : QOpenGLWidget(parent) {
   fmt.setSamples(4);
   setFormat(fmt);
   setFocusPolicy(Qt::StrongFocus);
-  setMinimumSize(320, 240);
+  setMouseTracking(true);  // tools show hover feedback (the brush circle)
+  setMinimumSize(240, 200);
   setToolTip(
       tr("Orbit: Alt+left drag or middle drag. Pan: Alt+middle or Shift+middle drag. "
          "Zoom: wheel or Alt+right drag. F frames the scene."));
@@ -53,6 +57,8 @@ void Viewport::releaseGL() {
   m_drawables.clear();
   if (m_pointsVao.isCreated()) m_pointsVao.destroy();
   if (m_points.isCreated()) m_points.destroy();
+  if (m_facesVao.isCreated()) m_facesVao.destroy();
+  if (m_faceBuffer.isCreated()) m_faceBuffer.destroy();
   m_shaded.reset();
   m_flat.reset();
 }
@@ -63,7 +69,10 @@ void Viewport::setScene(const Scene& scene, bool frame) {
   m_pickIndex.clear();
   m_pickIndex.resize(m_scene.meshes.size());
   m_pickTriangles.assign(m_scene.meshes.size(), {});
+  m_pickTriFace.assign(m_scene.meshes.size(), {});
+  m_vertexNormals.assign(m_scene.meshes.size(), {});
   m_highlight.clear();
+  m_highlightFaces.clear();
   m_highlightDirty = true;
   if (frame) frameAll();
   update();
@@ -75,34 +84,73 @@ double Viewport::meanFrameMs() const {
 }
 
 std::optional<std::pair<int, int>> Viewport::pick(const QPoint& pixel) {
+  const auto hit = pickSurface(pixel);
+  if (!hit) return std::nullopt;
+  return std::make_pair(hit->part, hit->vertex);
+}
+
+std::optional<PickHit> Viewport::pickSurface(const QPoint& pixel) {
   if (width() <= 0 || height() <= 0) return std::nullopt;
   const float aspect = static_cast<float>(width()) / static_cast<float>(height());
   QVector3D o, d;
   m_camera.ray(2.0f * static_cast<float>(pixel.x()) / static_cast<float>(width()) - 1.0f,
                1.0f - 2.0f * static_cast<float>(pixel.y()) / static_cast<float>(height()), aspect, o, d);
   const Vec3 origin(o.x(), o.y(), o.z()), dir(d.x(), d.y(), d.z());
-  std::optional<std::pair<int, int>> best;
-  double bestDistance = std::numeric_limits<double>::infinity();
+  std::optional<PickHit> best;
   for (size_t i = 0; i < m_scene.meshes.size(); ++i) {
     const MeshPart& m = m_scene.meshes[i];
     if (m.faces.empty()) continue;
     if (!m_pickIndex[i]) {
-      m_pickTriangles[i] = m.faces.triangulate();
+      m_pickTriangles[i] = m.faces.triangulate(&m_pickTriFace[i]);
       m_pickIndex[i] = std::make_unique<TriangleIndex>(m.positions, m_pickTriangles[i]);
     }
     const auto hit = m_pickIndex[i]->raycast(origin, dir);
-    if (!hit || hit->distance >= bestDistance) continue;
-    bestDistance = hit->distance;
+    if (!hit || (best && hit->distance >= best->distance)) continue;
+    PickHit h;
+    h.part = static_cast<int>(i);
+    h.point = hit->point;
+    h.distance = hit->distance;
+    h.position = origin + hit->distance * dir.normalized();
     int corner = 0;
     hit->point.bary.maxCoeff(&corner);
-    best = std::make_pair(static_cast<int>(i), m_pickTriangles[i](hit->point.face, corner));
+    h.vertex = m_pickTriangles[i](hit->point.face, corner);
+    h.face = m_pickTriFace[i][static_cast<size_t>(hit->point.face)];
+    best = h;
   }
   return best;
 }
 
-void Viewport::setHighlight(int part, const std::vector<int>& vertices) {
+double Viewport::worldPerPixel(const Vec3& at) const {
+  // Project a unit step along the camera's right axis: the pixels it spans at this depth.
+  const QVector4D right = m_camera.view().row(0);
+  const Vec3 step = Vec3(right.x(), right.y(), right.z()).normalized();
+  const double pixels = QLineF(project(at), project(at + step)).length();
+  return pixels > 1e-12 ? 1.0 / pixels : 0.0;
+}
+
+const MatrixX3d& Viewport::vertexNormals(int part) {
+  auto& n = m_vertexNormals.at(static_cast<size_t>(part));
+  const MeshPart& m = m_scene.meshes.at(static_cast<size_t>(part));
+  if (n.rows() != m.positions.rows()) n = mien::vertexNormals(m.positions, m.faces, Vec3(0, 0, 1));
+  return n;
+}
+
+void Viewport::setCaption(const QString& caption) {
+  m_caption = caption;
+  update();
+}
+
+void Viewport::setTool(ViewportTool* tool) {
+  if (m_tool) disconnect(m_tool, nullptr, this, nullptr);
+  m_tool = tool;
+  if (m_tool) connect(m_tool, &ViewportTool::changed, this, qOverload<>(&QWidget::update));
+  update();
+}
+
+void Viewport::setHighlight(int part, const std::vector<int>& vertices, const std::vector<int>& faces) {
   m_highlightPart = part;
   m_highlight = vertices;
+  m_highlightFaces = faces;
   m_highlightDirty = true;
   update();
 }
@@ -121,24 +169,31 @@ void Viewport::frameAll() {
   const Vec3 c = b.center();
   m_camera.frame(QVector3D(static_cast<float>(c.x()), static_cast<float>(c.y()), static_cast<float>(c.z())),
                  static_cast<float>(0.5 * b.diagonal()));
+  emit cameraChanged();
   update();
 }
 
 void Viewport::frameSelected() {
-  if (m_highlightPart < 0 || m_highlightPart >= static_cast<int>(m_scene.meshes.size()) || m_highlight.empty()) {
+  if (m_highlightPart < 0 || m_highlightPart >= static_cast<int>(m_scene.meshes.size()) ||
+      (m_highlight.empty() && m_highlightFaces.empty())) {
     frameAll();
     return;
   }
-  const MatrixX3d& V = m_scene.meshes[static_cast<size_t>(m_highlightPart)].positions;
+  const MeshPart& m = m_scene.meshes[static_cast<size_t>(m_highlightPart)];
+  const MatrixX3d& V = m.positions;
   Box3 b;
   for (int v : m_highlight)
     if (v >= 0 && v < V.rows()) b.extend(V.row(v).transpose());
+  for (int face : m_highlightFaces)
+    if (face >= 0 && face < m.faces.size())
+      for (int v : m.faces.face(face)) b.extend(V.row(v).transpose());
   if (b.empty()) return;
   // A single vertex still gets a useful view: a tenth of the scene around it.
   const double radius = std::max(0.5 * b.diagonal(), 0.05 * m_scene.bounds().diagonal());
   const Vec3 c = b.center();
   m_camera.frame(QVector3D(static_cast<float>(c.x()), static_cast<float>(c.y()), static_cast<float>(c.z())),
                  static_cast<float>(radius));
+  emit cameraChanged();
   update();
 }
 
@@ -148,6 +203,7 @@ void Viewport::setWireframe(bool on) {
 }
 void Viewport::setOrthographic(bool on) {
   m_camera.setOrthographic(on);
+  emit cameraChanged();
   update();
 }
 bool Viewport::interacting() const {
@@ -201,14 +257,17 @@ void Viewport::paintLegend() {
 
 void Viewport::viewFront() {
   m_camera.setView(Camera::View::Front);
+  emit cameraChanged();
   update();
 }
 void Viewport::viewSide() {
   m_camera.setView(Camera::View::Side);
+  emit cameraChanged();
   update();
 }
 void Viewport::viewTop() {
   m_camera.setView(Camera::View::Top);
+  emit cameraChanged();
   update();
 }
 
@@ -269,6 +328,41 @@ void Viewport::rebuildDrawables() {
 
 void Viewport::resizeGL(int, int) {}
 
+void Viewport::uploadHighlight() {
+  auto* f = gl();
+  std::vector<float> pts, tris;
+  if (m_highlightPart >= 0 && m_highlightPart < static_cast<int>(m_scene.meshes.size())) {
+    const MeshPart& m = m_scene.meshes[static_cast<size_t>(m_highlightPart)];
+    const MatrixX3d& V = m.positions;
+    for (int v : m_highlight)
+      if (v >= 0 && v < V.rows())
+        for (int k = 0; k < 3; ++k) pts.push_back(static_cast<float>(V(v, k)));
+    for (int face : m_highlightFaces) {
+      if (face < 0 || face >= m.faces.size()) continue;
+      const auto c = m.faces.face(face);
+      for (size_t t = 1; t + 1 < c.size(); ++t)
+        for (int corner : {c[0], c[t], c[t + 1]})
+          for (int k = 0; k < 3; ++k) tris.push_back(static_cast<float>(V(corner, k)));
+    }
+  }
+  auto upload = [f](QOpenGLVertexArrayObject& vao, QOpenGLBuffer& buffer, const std::vector<float>& data) {
+    if (!vao.isCreated()) vao.create();
+    vao.bind();
+    if (!buffer.isCreated()) buffer.create();
+    buffer.bind();
+    buffer.allocate(data.data(), static_cast<int>(data.size() * sizeof(float)));
+    f->glEnableVertexAttribArray(0);
+    f->glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 3 * sizeof(float), nullptr);
+    f->glDisableVertexAttribArray(1);
+    vao.release();
+  };
+  upload(m_pointsVao, m_points, pts);
+  upload(m_facesVao, m_faceBuffer, tris);
+  m_pointCount = static_cast<int>(pts.size() / 3);
+  m_faceVertexCount = static_cast<int>(tris.size() / 3);
+  m_highlightDirty = false;
+}
+
 void Viewport::paintGL() {
   m_frameTimer.start();
   auto* f = gl();
@@ -326,25 +420,22 @@ void Viewport::paintGL() {
     m_flat->setUniformValue("uColor", QVector3D(0.35f, 0.65f, 1.0f));
     for (size_t i = 0; i < m_drawables.size(); ++i) m_drawables[i]->drawNormals(m_normalLengths[i]);
   }
-  if (m_highlightDirty) {
-    std::vector<float> pts;
-    if (m_highlightPart >= 0 && m_highlightPart < static_cast<int>(m_scene.meshes.size())) {
-      const MatrixX3d& V = m_scene.meshes[static_cast<size_t>(m_highlightPart)].positions;
-      for (int v : m_highlight)
-        if (v >= 0 && v < V.rows())
-          for (int k = 0; k < 3; ++k) pts.push_back(static_cast<float>(V(v, k)));
-    }
-    if (!m_pointsVao.isCreated()) m_pointsVao.create();
-    m_pointsVao.bind();
-    if (!m_points.isCreated()) m_points.create();
-    m_points.bind();
-    m_points.allocate(pts.data(), static_cast<int>(pts.size() * sizeof(float)));
-    f->glEnableVertexAttribArray(0);
-    f->glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 3 * sizeof(float), nullptr);
-    f->glDisableVertexAttribArray(1);
-    m_pointsVao.release();
-    m_pointCount = static_cast<int>(pts.size() / 3);
-    m_highlightDirty = false;
+  if (m_highlightDirty) uploadHighlight();
+  if (m_faceVertexCount > 0) {
+    m_flat->bind();
+    m_flat->setUniformValue("uView", view);
+    m_flat->setUniformValue("uProjection", proj);
+    m_flat->setUniformValue("uColor", QVector3D(1.0f, 0.55f, 0.1f));
+    f->glEnable(GL_POLYGON_OFFSET_FILL);
+    f->glPolygonOffset(-1.0f, -1.0f);  // over the surface it tints
+    f->glEnable(GL_BLEND);
+    f->glBlendFunc(GL_CONSTANT_ALPHA, GL_ONE_MINUS_CONSTANT_ALPHA);
+    f->glBlendColor(0, 0, 0, 0.55f);
+    m_facesVao.bind();
+    f->glDrawArrays(GL_TRIANGLES, 0, m_faceVertexCount);
+    m_facesVao.release();
+    f->glDisable(GL_BLEND);
+    f->glDisable(GL_POLYGON_OFFSET_FILL);
   }
   if (m_pointCount > 0) {
     m_flat->bind();
@@ -352,7 +443,7 @@ void Viewport::paintGL() {
     m_flat->setUniformValue("uProjection", proj);
     m_flat->setUniformValue("uColor", QVector3D(1.0f, 0.55f, 0.1f));
     f->glDisable(GL_DEPTH_TEST);  // selected vertices stay visible through the surface
-    f->glPointSize(7.0f);
+    f->glPointSize(static_cast<float>(7.0 * devicePixelRatioF()));
     m_pointsVao.bind();
     f->glDrawArrays(GL_POINTS, 0, m_pointCount);
     m_pointsVao.release();
@@ -360,12 +451,24 @@ void Viewport::paintGL() {
   }
   f->glFinish();  // so the frame time measures the drawing, not just its submission
   paintLegend();
+  if (!m_caption.isEmpty() || m_tool) {
+    QPainter painter(this);
+    if (!m_caption.isEmpty()) {
+      painter.setPen(QColor(200, 200, 205));
+      QFont font = painter.font();
+      font.setBold(true);
+      painter.setFont(font);
+      painter.drawText(QPoint(12, 22), m_caption);
+    }
+    if (m_tool) m_tool->paintOverlay(*this, painter);
+  }
   m_frameMs.push_back(static_cast<double>(m_frameTimer.nsecsElapsed()) / 1e6);
   if (m_frameMs.size() > 60) m_frameMs.erase(m_frameMs.begin());
   emit frameDrawn();
 }
 
 void Viewport::mousePressEvent(QMouseEvent* e) {
+  emit activated();
   m_lastPos = e->position().toPoint();
   m_pressPos = m_lastPos;
   const bool alt = e->modifiers() & Qt::AltModifier, shift = e->modifiers() & Qt::ShiftModifier;
@@ -377,6 +480,7 @@ void Viewport::mousePressEvent(QMouseEvent* e) {
     m_drag = Drag::Zoom;
   else
     m_drag = Drag::None;
+  if (m_drag == Drag::None && e->button() == Qt::LeftButton && m_tool) m_tool->mousePress(*this, *e);
 }
 
 void Viewport::mouseMoveEvent(QMouseEvent* e) {
@@ -395,33 +499,45 @@ void Viewport::mouseMoveEvent(QMouseEvent* e) {
       m_camera.zoom(std::exp(-d.x() * 0.01f));
       break;
     case Drag::None:
+      if (m_tool) m_tool->mouseMove(*this, *e);
       return;
   }
+  emit cameraChanged();
   update();
 }
 
 void Viewport::mouseReleaseEvent(QMouseEvent* e) {
-  const bool click = m_drag == Drag::None && e->button() == Qt::LeftButton && !(e->modifiers() & Qt::AltModifier) &&
-                     (e->position().toPoint() - m_pressPos).manhattanLength() <= 3;
   const bool wasNavigating = m_drag != Drag::None;
   m_drag = Drag::None;
-  if (wasNavigating) update();  // back to full detail
-  if (!click) return;
-  if (const auto hit = pick(e->position().toPoint()))
-    emit vertexPicked(hit->first, hit->second, (e->modifiers() & (Qt::ShiftModifier | Qt::ControlModifier)) != 0);
+  if (wasNavigating) {
+    update();  // back to full detail
+    return;
+  }
+  if (e->button() == Qt::LeftButton && m_tool) m_tool->mouseRelease(*this, *e);
+}
+
+void Viewport::leaveEvent(QEvent* e) {
+  if (m_tool) m_tool->leave(*this);
+  QOpenGLWidget::leaveEvent(e);
+}
+
+void Viewport::focusInEvent(QFocusEvent* e) {
+  emit activated();
+  QOpenGLWidget::focusInEvent(e);
 }
 
 void Viewport::wheelEvent(QWheelEvent* e) {
   m_sinceWheel.start();
   QTimer::singleShot(350, this, [this] { update(); });  // the full-detail frame once the wheel rests
   m_camera.zoom(std::pow(0.999f, static_cast<float>(e->angleDelta().y())));
+  emit cameraChanged();
   update();
 }
 
 void Viewport::keyPressEvent(QKeyEvent* e) {
-  if (e->key() == Qt::Key_F)
-    frameAll();
-  else
+  if (e->key() == Qt::Key_F && e->modifiers() == Qt::NoModifier)
+    frameSelected();
+  else if (!m_tool || !m_tool->keyPress(*this, *e))
     QOpenGLWidget::keyPressEvent(e);
 }
 

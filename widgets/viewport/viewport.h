@@ -20,6 +20,7 @@
 namespace mien::widgets {
 
 class MeshDrawable;
+class ViewportTool;
 }  // namespace mien::widgets
 
 namespace mien {
@@ -27,6 +28,16 @@ class TriangleIndex;
 }
 
 namespace mien::widgets {
+
+/// What a ray through a pixel hit.
+struct PickHit {
+  int part = -1;                 ///< mesh part
+  int vertex = -1;               ///< the hit triangle's corner nearest the hit point
+  int face = -1;                 ///< the hit polygon (index into the part's PolygonList)
+  Vec3 position = Vec3::Zero();  ///< the hit point, world units
+  SurfacePoint point;            ///< triangle (of the part's fan triangulation) and barycentrics
+  double distance = 0.0;         ///< along the ray from the eye
+};
 
 class Viewport : public QOpenGLWidget {
   Q_OBJECT
@@ -46,8 +57,23 @@ class Viewport : public QOpenGLWidget {
   /// mesh part (built on the first pick), then the hit triangle's nearest corner.
   /// \return (part, vertex), or nothing when the ray misses
   [[nodiscard]] std::optional<std::pair<int, int>> pick(const QPoint& pixel);
-  /// Marks vertices of one part (drawn as points over the surface).
-  void setHighlight(int part, const std::vector<int>& vertices);
+  /// The surface under a pixel, nearest the eye over all parts.
+  [[nodiscard]] std::optional<PickHit> pickSurface(const QPoint& pixel);
+  /// World units per logical pixel at a world position (for screen-sized brushes).
+  [[nodiscard]] double worldPerPixel(const Vec3& at) const;
+  /// Area-weighted vertex normals of a part (computed on first use, #V by 3).
+  [[nodiscard]] const MatrixX3d& vertexNormals(int part);
+  /// The project role this viewport shows ("template", "target"): tools select in it.
+  void setRole(const std::string& role) { m_role = role; }
+  [[nodiscard]] const std::string& role() const { return m_role; }
+  /// A caption drawn in the top-left corner ("Template").
+  void setCaption(const QString& caption);
+  /// The tool that receives mouse and key events other than navigation; null for navigation only.
+  /// Not owned.
+  void setTool(ViewportTool* tool);
+  [[nodiscard]] ViewportTool* tool() const { return m_tool; }
+  /// Marks vertices (points over the surface) and faces (a tint) of one part.
+  void setHighlight(int part, const std::vector<int>& vertices, const std::vector<int>& faces = {});
   /// Colours one part by per-vertex scalars (#V values) with a legend titled `label`; empty clears.
   void setScalarField(int part, std::vector<float> values, const QString& label);
   /// Where a world position lands in widget pixels.
@@ -71,8 +97,10 @@ class Viewport : public QOpenGLWidget {
 
  signals:
   void frameDrawn();
-  /// A left click without Alt hit a vertex; `extend` when Shift or Ctrl was held.
-  void vertexPicked(int part, int vertex, bool extend);
+  /// The camera moved (navigation, framing, a canonical view): linked views follow.
+  void cameraChanged();
+  /// The user clicked or focused this viewport.
+  void activated();
 
  protected:
   void initializeGL() override;
@@ -83,6 +111,8 @@ class Viewport : public QOpenGLWidget {
   void mouseReleaseEvent(QMouseEvent* e) override;
   void wheelEvent(QWheelEvent* e) override;
   void keyPressEvent(QKeyEvent* e) override;
+  void leaveEvent(QEvent* e) override;
+  void focusInEvent(QFocusEvent* e) override;
 
  private:
   enum class Drag { None, Orbit, Pan, Zoom };
@@ -113,9 +143,19 @@ class Viewport : public QOpenGLWidget {
   QPoint m_lastPos;
   std::vector<std::unique_ptr<TriangleIndex>> m_pickIndex;  // per part, built on demand
   std::vector<MatrixX3i> m_pickTriangles;                   // the triangles each index was built on
+  std::vector<std::vector<int>> m_pickTriFace;              // their source polygons
   int m_highlightPart = -1;
   std::vector<int> m_highlight;
+  std::vector<int> m_highlightFaces;
   bool m_highlightDirty = false;
+  QOpenGLVertexArrayObject m_facesVao;
+  QOpenGLBuffer m_faceBuffer{QOpenGLBuffer::VertexBuffer};
+  int m_faceVertexCount = 0;
+  void uploadHighlight();
+  std::vector<MatrixX3d> m_vertexNormals;  // per part, empty until asked for
+  std::string m_role = "template";
+  QString m_caption;
+  ViewportTool* m_tool = nullptr;
   QOpenGLVertexArrayObject m_pointsVao;
   QOpenGLBuffer m_points{QOpenGLBuffer::VertexBuffer};
   int m_pointCount = 0;

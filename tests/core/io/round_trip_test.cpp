@@ -141,3 +141,34 @@ TEST(ExportCheck, ReportsWhatCameBackAndCatchesDifferences) {
 }
 
 }  // namespace mien
+
+namespace mien {
+
+TEST(ExportOptions, ScaleAndUpAxisAreWrittenAndUndoneOnImport) {
+  test::TempDir dir;
+  const Scene s = makeSampleHead().scene;
+  ExportOptions out;
+  out.scale = 0.01;  // centimetres to metres
+  out.upAxis = UpAxis::Z;
+  for (const char* ext : {"glb", "fbx", "obj"}) {
+    const std::string p = dir.file(std::string("z.") + ext);
+    exportScene(s, p, out);
+    // As written: a tenth of a metre tall head lying along Z.
+    const Box3 raw = importScene(p).scene.bounds();
+    const Box3 orig = s.bounds();
+    EXPECT_NEAR(raw.max.z() - raw.min.z(), 0.01 * (orig.max.y() - orig.min.y()), 1e-6) << ext;
+    EXPECT_TRUE(checkExport(s, p, out).ok) << ext << ": " << checkExport(s, p, out).summary;
+    EXPECT_FALSE(checkExport(s, p).ok) << ext;  // read without undoing the options, it differs
+    ImportOptions in;
+    in.scale = 100.0;
+    in.upAxis = UpAxis::Z;
+    const Scene back = importScene(p, in).scene;
+    EXPECT_LT((back.bounds().min - orig.min).norm(), 1e-4 * orig.diagonal()) << ext;
+    EXPECT_LT((back.bounds().max - orig.max).norm(), 1e-4 * orig.diagonal()) << ext;
+  }
+  ImportOptions bad;
+  bad.scale = -2.0;
+  EXPECT_THROW(importScene(dir.file("z.glb"), bad), IoError);
+}
+
+}  // namespace mien

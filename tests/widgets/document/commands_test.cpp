@@ -37,16 +37,16 @@ TEST(Commands, UndoThenRedoRestoresAnEqualProject) {
 
 TEST(Commands, ContinuingSelectionsMergeIntoOneStep) {
   Document doc;
-  doc.undoStack()->push(new SelectionCommand(&doc, {"template", 0, {1}}, false, "select"));
-  doc.undoStack()->push(new SelectionCommand(&doc, {"template", 0, {1, 2}}, true, "brush"));
-  doc.undoStack()->push(new SelectionCommand(&doc, {"template", 0, {1, 2, 3}}, true, "brush"));
+  doc.undoStack()->push(new SelectionCommand(&doc, {"template", 0, {1}, {}}, false, "select"));
+  doc.undoStack()->push(new SelectionCommand(&doc, {"template", 0, {1, 2}, {}}, true, "brush"));
+  doc.undoStack()->push(new SelectionCommand(&doc, {"template", 0, {1, 2, 3}, {}}, true, "brush"));
   EXPECT_EQ(doc.undoStack()->count(), 1);
   EXPECT_EQ(doc.selection().vertices, (std::vector<int>{1, 2, 3}));
   doc.undoStack()->undo();
   EXPECT_TRUE(doc.selection().empty());
   doc.undoStack()->redo();
   EXPECT_EQ(doc.selection().vertices, (std::vector<int>{1, 2, 3}));
-  doc.undoStack()->push(new SelectionCommand(&doc, {"template", 0, {7}}, false, "select"));
+  doc.undoStack()->push(new SelectionCommand(&doc, {"template", 0, {7}, {}}, false, "select"));
   EXPECT_EQ(doc.undoStack()->count(), 2);
 }
 

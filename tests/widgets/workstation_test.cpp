@@ -1,0 +1,195 @@
+// The workstation as a user drives it: import a template and a target into the split view, link the
+// cameras, pick tools, export with options and the read-back check, translations and preferences.
+#include "core/io/scene_io.h"
+#include "core/sample/sample_head.h"
+#include "tests/support/temp_dir.h"
+#include "widgets/dialogs/preferences_dialog.h"
+#include "widgets/document/document.h"
+#include "widgets/main_window.h"
+#include "widgets/viewport/split_view.h"
+#include "widgets/viewport/tool.h"
+#include "widgets/viewport/viewport.h"
+
+#include <QFileInfo>
+#include <QLabel>
+#include <QMessageBox>
+#include <QSettings>
+#include <QSignalSpy>
+#include <QTest>
+#include <QTimer>
+#include <QTranslator>
+
+#include <gtest/gtest.h>
+
+namespace mien::widgets {
+
+namespace {
+std::string writeHead(const test::TempDir& dir, const std::string& name, SampleTessellation tessellation) {
+  SampleHeadOptions o;
+  o.tessellation = tessellation;
+  o.rig = false;
+  o.eyeballs = false;
+  Scene s = makeSampleHead(o).scene;
+  const std::string p = dir.file(name);
+  exportScene(s, p);
+  return p;
+}
+
+bool importAndWait(MainWindow& w, const std::string& path, const ImportSettings& settings) {
+  QSignalSpy loaded(&w, &MainWindow::sceneLoaded);
+  w.importFile(QString::fromStdString(path), settings);
+  return loaded.wait(20000) && loaded.first().at(0).toBool();
+}
+
+void closeMessageBoxesSoon() {
+  // Keeps closing warning boxes for a while: the box opens whenever the job finishes.
+  auto* timer = new QTimer(qApp);
+  timer->setInterval(100);
+  QObject::connect(timer, &QTimer::timeout, [] {
+    for (QWidget* w : QApplication::topLevelWidgets())
+      if (auto* box = qobject_cast<QMessageBox*>(w)) box->accept();
+  });
+  QTimer::singleShot(20000, timer, [timer] { timer->deleteLater(); });
+  timer->start();
+}
+}  // namespace
+
+TEST(Workstation, TemplateAndTargetSideBySideWithLinkedCameras) {
+  test::TempDir dir;
+  const std::string tmpl = writeHead(dir, "template.obj", SampleTessellation::Template);
+  const std::string target = writeHead(dir, "target.glb", SampleTessellation::Target);
+  MainWindow w;
+  w.resize(1400, 800);
+  w.show();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(&w));
+  ASSERT_TRUE(importAndWait(w, tmpl, {}));
+  EXPECT_FALSE(w.splitView()->isSplit());
+  ImportSettings asTarget;
+  asTarget.role = "target";
+  ASSERT_TRUE(importAndWait(w, target, asTarget));
+  SplitView* split = w.splitView();
+  EXPECT_TRUE(split->isSplit());  // a target opens the split view
+  EXPECT_EQ(split->left()->scene().totalVertices(), w.document()->project().find("template")->scene->totalVertices());
+  EXPECT_EQ(split->right()->scene().totalVertices(), w.document()->project().find("target")->scene->totalVertices());
+  EXPECT_NE(split->left()->scene().totalVertices(), split->right()->scene().totalVertices());
+  EXPECT_EQ(w.document()->undoStack()->count(), 2);
+
+  // Orbiting the target view with Alt+drag moves the template view with it.
+  Viewport* right = split->right();
+  const QPoint c = right->rect().center();
+  QTest::mousePress(right, Qt::LeftButton, Qt::AltModifier, c);
+  QMouseEvent move(QEvent::MouseMove, QPointF(c + QPoint(80, 20)), right->mapToGlobal(QPointF(c + QPoint(80, 20))), Qt::NoButton,
+                   Qt::LeftButton, Qt::AltModifier);
+  QApplication::sendEvent(right, &move);
+  QTest::mouseRelease(right, Qt::LeftButton, Qt::AltModifier, c + QPoint(80, 20));
+  EXPECT_LT((split->left()->camera().eye() - right->camera().eye()).length(), 1e-4f);
+  const QVector3D linkedEye = split->left()->camera().eye();
+  // Unlinked, the views move on their own.
+  split->setLinked(false);
+  right->viewSide();
+  EXPECT_LT((split->left()->camera().eye() - linkedEye).length(), 1e-4f);
+  EXPECT_GT((right->camera().eye() - linkedEye).length(), 1.0f);
+
+  // Selecting in the target view selects on the target.
+  w.setTool(MainWindow::Tool::SelectVertices);
+  right->viewFront();
+  right->frameAll();
+  QTest::mouseClick(right, Qt::LeftButton, {}, right->rect().center());
+  EXPECT_EQ(w.document()->selection().role, "target");
+  EXPECT_FALSE(w.document()->selection().vertices.empty());
+
+  // The window with both views is not blank on either side.
+  const QImage shot = w.grab().toImage();
+  EXPECT_FALSE(shot.isNull());
+  const QImage l = split->left()->grabFramebuffer(), r = right->grabFramebuffer();
+  EXPECT_NE(l.pixel(l.width() / 2, l.height() / 2), l.pixel(2, 2));
+  EXPECT_NE(r.pixel(r.width() / 2, r.height() / 2), r.pixel(2, 2));
+  // Each view says what it shows, in its top-left corner.
+  auto captionPixels = [](const QImage& img) {
+    int n = 0;
+    for (int y = 8; y < 28; ++y)
+      for (int x = 10; x < 90; ++x) n += qGray(img.pixel(x, y)) > 150;
+    return n;
+  };
+  EXPECT_GT(captionPixels(l), 10);
+  EXPECT_GT(captionPixels(r), 10);
+
+  // Undo the target import: the target view empties, the template stays.
+  w.document()->undoStack()->undo();  // the selection
+  w.document()->undoStack()->undo();  // the import
+  EXPECT_EQ(w.document()->project().find("target"), nullptr);
+  EXPECT_EQ(right->scene().totalVertices(), 0);
+  EXPECT_GT(split->left()->scene().totalVertices(), 0);
+}
+
+TEST(Workstation, ToolsSwitchByShortcutAndShowInTheStatusBar) {
+  MainWindow w;
+  w.show();
+  w.activateWindow();
+  ASSERT_TRUE(QTest::qWaitForWindowActive(&w));
+  EXPECT_EQ(w.viewport()->tool(), w.tool(MainWindow::Tool::SelectVertices));
+  QTest::keyClick(&w, Qt::Key_B);
+  EXPECT_EQ(w.viewport()->tool(), w.tool(MainWindow::Tool::Brush));
+  EXPECT_EQ(w.splitView()->right()->tool(), w.tool(MainWindow::Tool::Brush));
+  QTest::keyClick(&w, Qt::Key_G);
+  EXPECT_EQ(w.viewport()->tool(), w.tool(MainWindow::Tool::SelectFaces));
+  bool shown = false;
+  for (QLabel* label : w.findChildren<QLabel*>()) shown = shown || label->text() == w.tool(MainWindow::Tool::SelectFaces)->name();
+  EXPECT_TRUE(shown);
+}
+
+TEST(Workstation, ImportAndExportWithUnitsAndUpAxis) {
+  test::TempDir dir;
+  const std::string tmpl = writeHead(dir, "template.obj", SampleTessellation::Template);
+  MainWindow w;
+  w.show();
+  ImportSettings metres;
+  metres.options.scale = 0.01;  // read the centimetre file as if it had been metres the other way
+  ASSERT_TRUE(importAndWait(w, tmpl, metres));
+  const Box3 small = w.document()->project().find("template")->scene->bounds();
+  const Box3 original = importScene(tmpl).scene.bounds();
+  EXPECT_NEAR(small.diagonal(), 0.01 * original.diagonal(), 1e-9 * original.diagonal());
+
+  QSignalSpy exported(&w, &MainWindow::exported);
+  ExportSettings out;
+  out.options.upAxis = UpAxis::Z;
+  const QString glb = QString::fromStdString(dir.file("out.glb"));
+  w.exportTo(glb, out);
+  ASSERT_TRUE(exported.wait(20000));
+  auto args = exported.takeFirst();
+  EXPECT_TRUE(args.at(0).toBool()) << args.at(1).toString().toStdString();
+  EXPECT_TRUE(args.at(1).toString().contains("read back"));
+  const Box3 zUp = importScene(glb.toStdString()).scene.bounds();
+  EXPECT_NEAR(zUp.max.z() - zUp.min.z(), small.max.y() - small.min.y(), 1e-6);
+
+  // No target in the project: a clear refusal and no file.
+  ExportSettings target;
+  target.role = "target";
+  w.exportTo(QString::fromStdString(dir.file("none.glb")), target);
+  ASSERT_EQ(exported.count(), 1);
+  EXPECT_FALSE(exported.takeFirst().at(0).toBool());
+  EXPECT_FALSE(QFileInfo::exists(QString::fromStdString(dir.file("none.glb"))));
+
+  // An unwritable place: the error reaches the user and nothing is left behind.
+  closeMessageBoxesSoon();
+  w.exportTo(QString::fromStdString(dir.file("missing/dir/out.glb")), out);
+  ASSERT_TRUE(exported.wait(20000));
+  EXPECT_FALSE(exported.takeFirst().at(0).toBool());
+  EXPECT_FALSE(QFileInfo::exists(QString::fromStdString(dir.file("missing"))));
+}
+
+TEST(Translations, SimplifiedChineseIsBuiltInAndPreferencesChooseTheLanguage) {
+  QTranslator t;
+  ASSERT_TRUE(t.load(QStringLiteral(":/i18n/mien_zh_CN.qm")));
+  EXPECT_EQ(t.translate("mien::widgets::MainWindow", "&File"), QStringLiteral("文件(&F)"));
+  EXPECT_EQ(t.translate("mien::widgets::MainWindow", "Cancel"), QStringLiteral("取消"));
+  QSettings settings;
+  settings.setValue("ui/language", "zh_CN");
+  EXPECT_EQ(interfaceLocale().name(), QStringLiteral("zh_CN"));
+  settings.setValue("ui/language", "de");
+  EXPECT_EQ(interfaceLocale().language(), QLocale::German);
+  settings.remove("ui/language");
+  EXPECT_EQ(interfaceLocale(), QLocale::system());
+}
+
+}  // namespace mien::widgets

@@ -1,0 +1,906 @@
+<?xml version='1.0' encoding='utf-8'?>
+<TS version="2.1" language="zh_CN">
+<context>
+    <name>main</name>
+    <message>
+        <location filename="../app/gui/main.cpp" line="41" />
+        <source>Facial rigging and expression retargeting workstation</source>
+        <translation>面部绑定与表情重定向工作站</translation>
+    </message>
+    <message>
+        <location filename="../app/gui/main.cpp" line="44" />
+        <source>Mesh or scene file to open</source>
+        <translation>要打开的网格或场景文件</translation>
+    </message>
+    <message>
+        <location filename="../app/gui/main.cpp" line="45" />
+        <source>Open the built-in sample head</source>
+        <translation>打开内置示例头部</translation>
+    </message>
+    <message>
+        <location filename="../app/gui/main.cpp" line="47" />
+        <source>Save a picture of the window once the scene is shown, then quit</source>
+        <translation>场景显示后保存窗口截图，然后退出</translation>
+    </message>
+    <message>
+        <location filename="../app/gui/main.cpp" line="49" />
+        <source>Start with the wireframe overlay</source>
+        <translation>启动时显示线框叠加</translation>
+    </message>
+    <message>
+        <location filename="../app/gui/main.cpp" line="52" />
+        <source>Draw N orbiting frames at rest and N while navigating, print both mean frame times, then quit</source>
+        <translation>静止时和导航时各绘制 N 帧环绕画面，输出两者的平均帧时间，然后退出</translation>
+    </message>
+    <message>
+        <location filename="../app/gui/main.cpp" line="55" />
+        <source>Mesh, scene or project file to open</source>
+        <translation>要打开的网格、场景或项目文件</translation>
+    </message>
+    <message>
+        <location filename="../app/gui/main.cpp" line="57" />
+        <source>Window size, e.g. 1600x1000</source>
+        <translation>窗口大小，例如 1600x1000</translation>
+    </message>
+    <message>
+        <location filename="../app/gui/main.cpp" line="76" />
+        <source>Mien</source>
+        <translation>Mien</translation>
+    </message>
+    <message>
+        <location filename="../app/gui/main.cpp" line="77" />
+        <source>Mien did not close cleanly last time. Restore the unsaved work?</source>
+        <translation>Mien 上次未正常关闭。是否恢复未保存的工作？</translation>
+    </message>
+</context>
+<context>
+    <name>mien::widgets::BrushSelectTool</name>
+    <message>
+        <location filename="../widgets/viewport/selection_tools.cpp" line="57" />
+        <location filename="../widgets/viewport/selection_tools.cpp" line="149" />
+        <source>Brush select</source>
+        <translation>笔刷选择</translation>
+    </message>
+    <message>
+        <location filename="../widgets/viewport/selection_tools.cpp" line="60" />
+        <source>Drag to paint vertices into the selection, Ctrl+drag erases; [ and ] resize the brush (%1 px)</source>
+        <translation>拖动将顶点涂入选区，Ctrl+拖动擦除；[ 和 ] 调整笔刷大小（%1 像素）</translation>
+    </message>
+    <message>
+        <location filename="../widgets/viewport/selection_tools.cpp" line="149" />
+        <source>Brush deselect</source>
+        <translation>笔刷取消选择</translation>
+    </message>
+</context>
+<context>
+    <name>mien::widgets::ExportDialog</name>
+    <message>
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="118" />
+        <source>Export %1</source>
+        <translation>导出 %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="123" />
+        <source>Mesh</source>
+        <translation>网格</translation>
+    </message>
+    <message>
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="125" />
+        <source>Normals</source>
+        <translation>法线</translation>
+    </message>
+    <message>
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="126" />
+        <source>Write vertex normals (smooth ones are computed when the mesh has none)</source>
+        <translation>写入顶点法线（网格没有法线时计算平滑法线）</translation>
+    </message>
+    <message>
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="127" />
+        <source>UVs</source>
+        <translation>UV</translation>
+    </message>
+    <message>
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="128" />
+        <source>Write texture coordinates when the mesh has them</source>
+        <translation>网格有纹理坐标时写入</translation>
+    </message>
+    <message>
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="129" />
+        <source>Source vertex ids (glTF)</source>
+        <translation>源顶点编号（glTF）</translation>
+    </message>
+    <message>
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="131" />
+        <source>The _MIEN_VERTEX attribute: lets Mien weld the file's UV seams back to the original vertices</source>
+        <translation>_MIEN_VERTEX 属性：使 Mien 能把文件中的 UV 接缝焊接回原始顶点</translation>
+    </message>
+    <message>
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="140" />
+        <source>Write</source>
+        <translation>写入</translation>
+    </message>
+    <message>
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="143" />
+        <source>The file is read back after writing and the result is reported.</source>
+        <translation>写入后会重新读取文件并报告结果。</translation>
+    </message>
+</context>
+<context>
+    <name>mien::widgets::ImportDialog</name>
+    <message>
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="22" />
+        <source>Centimetres</source>
+        <translation>厘米</translation>
+    </message>
+    <message>
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="23" />
+        <source>Metres</source>
+        <translation>米</translation>
+    </message>
+    <message>
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="24" />
+        <source>Millimetres</source>
+        <translation>毫米</translation>
+    </message>
+    <message>
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="25" />
+        <source>Inches</source>
+        <translation>英寸</translation>
+    </message>
+    <message>
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="26" />
+        <source>Custom</source>
+        <translation>自定义</translation>
+    </message>
+    <message>
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="37" />
+        <source>Every coordinate is multiplied by this on writing</source>
+        <translation>写入时每个坐标都乘以此值</translation>
+    </message>
+    <message>
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="38" />
+        <source>Every coordinate is multiplied by this on reading</source>
+        <translation>读取时每个坐标都乘以此值</translation>
+    </message>
+    <message>
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="45" />
+        <source>Y up (Maya, Unity, glTF)</source>
+        <translation>Y 轴向上（Maya、Unity、glTF）</translation>
+    </message>
+    <message>
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="46" />
+        <source>Z up (Blender, 3ds Max, Unreal)</source>
+        <translation>Z 轴向上（Blender、3ds Max、Unreal）</translation>
+    </message>
+    <message>
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="47" />
+        <source>The up axis the file gets</source>
+        <translation>文件使用的向上轴</translation>
+    </message>
+    <message>
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="47" />
+        <source>The up axis the file was made with</source>
+        <translation>制作文件时使用的向上轴</translation>
+    </message>
+    <message>
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="54" />
+        <source>Write in</source>
+        <translation>写入单位</translation>
+    </message>
+    <message>
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="54" />
+        <source>File units</source>
+        <translation>文件单位</translation>
+    </message>
+    <message>
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="55" />
+        <source>Scale</source>
+        <translation>缩放</translation>
+    </message>
+    <message>
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="56" />
+        <source>Up axis</source>
+        <translation>向上轴</translation>
+    </message>
+    <message>
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="77" />
+        <source>Template</source>
+        <translation>模板</translation>
+    </message>
+    <message>
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="78" />
+        <source>Target</source>
+        <translation>目标</translation>
+    </message>
+    <message>
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="83" />
+        <source>Import %1</source>
+        <translation>导入 %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="88" />
+        <source>Template: the face with the expressions to copy. Target: the new character head.</source>
+        <translation>模板：带有待复制表情的面部。目标：新的角色头部。</translation>
+    </message>
+    <message>
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="89" />
+        <source>Import as</source>
+        <translation>导入为</translation>
+    </message>
+    <message>
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="91" />
+        <source>Embed in the project file</source>
+        <translation>嵌入项目文件</translation>
+    </message>
+    <message>
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="92" />
+        <source>Store the mesh inside the .mien file instead of a reference to this file</source>
+        <translation>将网格存入 .mien 文件，而不是引用此文件</translation>
+    </message>
+</context>
+<context>
+    <name>mien::widgets::MainWindow</name>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="74" />
+        <source>Cancel</source>
+        <translation>取消</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="75" />
+        <source>Stop the running job; the project stays as it was</source>
+        <translation>停止正在运行的任务；项目保持原样</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="88" />
+        <location filename="../widgets/main_window.cpp" line="346" />
+        <source>Cancelled</source>
+        <translation>已取消</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="88" />
+        <location filename="../widgets/main_window.cpp" line="466" />
+        <source>Mien</source>
+        <translation>Mien</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="123" />
+        <source>Undo History</source>
+        <translation>撤销历史</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="126" />
+        <source>&lt;start&gt;</source>
+        <translation>&lt;开始&gt;</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="127" />
+        <source>Every change to the project; click a step to go back to it</source>
+        <translation>项目的每一次更改；点击某一步可回到该步</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="133" />
+        <source>Main</source>
+        <translation>主工具栏</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="137" />
+        <source>&amp;File</source>
+        <translation>文件(&amp;F)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="138" />
+        <source>&amp;Open...</source>
+        <translation>打开(&amp;O)...</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="142" />
+        <source>Open mesh, scene or project</source>
+        <translation>打开网格、场景或项目</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="143" />
+        <source>Meshes, scenes and projects</source>
+        <translation>网格、场景和项目</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="147" />
+        <source>Open a head mesh or scene (OBJ, glTF, FBX, DAE, PLY, STL, OFF) or a Mien project</source>
+        <translation>打开头部网格或场景（OBJ、glTF、FBX、DAE、PLY、STL、OFF）或 Mien 项目</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="148" />
+        <source>&amp;Import...</source>
+        <translation>导入(&amp;I)...</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="149" />
+        <source>Ctrl+I</source>
+        <translation>Ctrl+I</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="150" />
+        <source>Add a mesh to the project as the template or the target, with its units and up axis</source>
+        <translation>将网格作为模板或目标加入项目，并指定其单位和向上轴</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="151" />
+        <source>Open &amp;Recent</source>
+        <translation>最近打开(&amp;R)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="153" />
+        <source>Open &amp;Sample Head</source>
+        <translation>打开示例头部(&amp;S)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="156" />
+        <source>Show the built-in procedural sample head</source>
+        <translation>显示内置的程序化示例头部</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="157" />
+        <source>&amp;Save Project</source>
+        <translation>保存项目(&amp;S)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="159" />
+        <source>Save the project (.mien): meshes by reference, landmarks and options</source>
+        <translation>保存项目（.mien）：网格引用、特征点和选项</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="160" />
+        <source>Save Project &amp;As...</source>
+        <translation>项目另存为(&amp;A)...</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="162" />
+        <location filename="../widgets/main_window.cpp" line="422" />
+        <source>Save project</source>
+        <translation>保存项目</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="162" />
+        <location filename="../widgets/main_window.cpp" line="422" />
+        <source>Mien projects (*.mien)</source>
+        <translation>Mien 项目 (*.mien)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="166" />
+        <source>&amp;Export...</source>
+        <translation>导出(&amp;E)...</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="167" />
+        <source>Ctrl+E</source>
+        <translation>Ctrl+E</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="168" />
+        <source>Write the scene as glTF/GLB, FBX, OBJ, PLY, STL or DAE</source>
+        <translation>将场景写为 glTF/GLB、FBX、OBJ、PLY、STL 或 DAE</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="170" />
+        <source>&amp;Preferences...</source>
+        <translation>首选项(&amp;P)...</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="173" />
+        <source>&amp;Quit</source>
+        <translation>退出(&amp;Q)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="176" />
+        <source>&amp;Edit</source>
+        <translation>编辑(&amp;E)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="177" />
+        <source>&amp;Undo</source>
+        <translation>撤销(&amp;U)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="179" />
+        <source>&amp;Redo</source>
+        <translation>重做(&amp;R)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="184" />
+        <source>Clear &amp;Selection</source>
+        <translation>清除选择(&amp;S)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="187" />
+        <source>Clear selection</source>
+        <translation>清除选择</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="191" />
+        <source>&amp;View</source>
+        <translation>视图(&amp;V)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="195" />
+        <source>&amp;Help</source>
+        <translation>帮助(&amp;H)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="196" />
+        <source>&amp;About Mien</source>
+        <translation>关于 Mien(&amp;A)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="197" />
+        <source>About Mien</source>
+        <translation>关于 Mien</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="198" />
+        <source>Mien: facial rigging and expression retargeting.
+Navigation: Alt+left or middle drag orbits, Alt+middle or Shift+middle pans, the wheel or Alt+right zooms, F frames.</source>
+        <translation>Mien：面部绑定与表情重定向。
+导航：Alt+左键或中键拖动旋转，Alt+中键或 Shift+中键拖动平移，滚轮或 Alt+右键缩放，F 键框选。</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="238" />
+        <source>Nothing</source>
+        <translation>无</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="244" />
+        <source>Blend Shape %1</source>
+        <translation>混合形状 %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="248" />
+        <source>%1: offset</source>
+        <translation>%1：偏移</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="276" />
+        <source>%1 meshes, %2 vertices, %3 faces</source>
+        <translation>%1 个网格，%2 个顶点，%3 个面</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="280" />
+        <source> | target: %1 vertices, %2 faces</source>
+        <translation> | 目标：%1 个顶点，%2 个面</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="295" />
+        <source>Nothing selected</source>
+        <translation>未选择任何内容</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="297" />
+        <source>Face %1 selected</source>
+        <translation>已选择面 %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="298" />
+        <source>%1 faces selected</source>
+        <translation>已选择 %1 个面</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="300" />
+        <source>Vertex %1 selected</source>
+        <translation>已选择顶点 %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="302" />
+        <source>%1 vertices selected</source>
+        <translation>已选择 %1 个顶点</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="323" />
+        <source>Untitled</source>
+        <translation>未命名</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="324" />
+        <source>%1%2 - Mien</source>
+        <translation>%1%2 - Mien</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="329" />
+        <source>Another job is running</source>
+        <translation>另一个任务正在运行</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="354" />
+        <source>Building sample</source>
+        <translation>正在生成示例</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="356" />
+        <source>Showing the sample head</source>
+        <translation>正在显示示例头部</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="360" />
+        <source>sample head</source>
+        <translation>示例头部</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="369" />
+        <source>Opening project</source>
+        <translation>正在打开项目</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="371" />
+        <location filename="../widgets/main_window.cpp" line="387" />
+        <source>Opened %1</source>
+        <translation>已打开 %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="385" />
+        <source>Importing</source>
+        <translation>正在导入</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="391" />
+        <source>Import %1 as %2</source>
+        <translation>将 %1 导入为%2</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="399" />
+        <source>Import mesh or scene</source>
+        <translation>导入网格或场景</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="400" />
+        <source>Meshes and scenes</source>
+        <translation>网格和场景</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="409" />
+        <source>Saving</source>
+        <translation>正在保存</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="411" />
+        <source>Saved %1</source>
+        <translation>已保存 %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="434" />
+        <source>Nothing to export</source>
+        <translation>没有可导出的内容</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="437" />
+        <source>Export scene</source>
+        <translation>导出场景</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="438" />
+        <source>Scene files</source>
+        <translation>场景文件</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="447" />
+        <source>Nothing to export: the project has no %1</source>
+        <translation>没有可导出的内容：项目中没有%1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="454" />
+        <source>Exporting</source>
+        <translation>正在导出</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="459" />
+        <source>Exported %1 (%2)</source>
+        <translation>已导出 %1（%2）</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="466" />
+        <source>The project has unsaved changes. Discard them?</source>
+        <translation>项目有未保存的更改。要放弃吗？</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="487" />
+        <source>Restoring</source>
+        <translation>正在恢复</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="489" />
+        <source>Restored the unsaved work</source>
+        <translation>已恢复未保存的工作</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="492" />
+        <source>Restore unsaved work</source>
+        <translation>恢复未保存的工作</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="493" />
+        <source>restored work</source>
+        <translation>已恢复的工作</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window_view.cpp" line="36" />
+        <source>&amp;Frame Selected</source>
+        <translation>框选所选(&amp;F)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window_view.cpp" line="37" />
+        <source>Frame the selection, or everything when nothing is selected</source>
+        <translation>框选所选内容；未选择时框选全部</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window_view.cpp" line="38" />
+        <source>Frame &amp;All</source>
+        <translation>框选全部(&amp;A)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window_view.cpp" line="39" />
+        <source>&amp;Wireframe on Shaded</source>
+        <translation>着色加线框(&amp;W)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window_view.cpp" line="40" />
+        <source>&amp;Orthographic</source>
+        <translation>正交投影(&amp;O)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window_view.cpp" line="41" />
+        <source>&amp;X-Ray</source>
+        <translation>X 光(&amp;X)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window_view.cpp" line="41" />
+        <source>See through surfaces to what lies behind them</source>
+        <translation>透过表面查看其后方的内容</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window_view.cpp" line="42" />
+        <source>&amp;Normals</source>
+        <translation>法线(&amp;N)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window_view.cpp" line="43" />
+        <source>&amp;Colour By</source>
+        <translation>着色依据(&amp;C)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window_view.cpp" line="44" />
+        <source>Colour the surface by a per-vertex quantity, with a legend</source>
+        <translation>按逐顶点数值为表面着色，并显示图例</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window_view.cpp" line="48" />
+        <source>Front View</source>
+        <translation>前视图</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window_view.cpp" line="49" />
+        <source>Side View</source>
+        <translation>侧视图</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window_view.cpp" line="50" />
+        <source>Top View</source>
+        <translation>顶视图</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window_view.cpp" line="52" />
+        <source>&amp;Split View</source>
+        <translation>分屏视图(&amp;S)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window_view.cpp" line="54" />
+        <source>Ctrl+T</source>
+        <translation>Ctrl+T</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window_view.cpp" line="55" />
+        <source>Template and target side by side</source>
+        <translation>模板与目标并排显示</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window_view.cpp" line="57" />
+        <source>&amp;Link Cameras</source>
+        <translation>联动相机(&amp;L)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window_view.cpp" line="60" />
+        <source>Ctrl+L</source>
+        <translation>Ctrl+L</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window_view.cpp" line="61" />
+        <source>Navigating one view moves the other the same way</source>
+        <translation>在一个视图中导航时另一个视图同步移动</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window_view.cpp" line="64" />
+        <source>&amp;Panels</source>
+        <translation>面板(&amp;P)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window_view.cpp" line="66" />
+        <source>&amp;Reset Layout</source>
+        <translation>重置布局(&amp;R)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window_view.cpp" line="74" />
+        <source>&amp;Tools</source>
+        <translation>工具(&amp;T)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window_view.cpp" line="77" />
+        <source>Select &amp;Vertices</source>
+        <translation>选择顶点(&amp;V)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window_view.cpp" line="77" />
+        <source>Select F&amp;aces</source>
+        <translation>选择面(&amp;A)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window_view.cpp" line="77" />
+        <source>&amp;Brush Select</source>
+        <translation>笔刷选择(&amp;B)</translation>
+    </message>
+</context>
+<context>
+    <name>mien::widgets::PreferencesDialog</name>
+    <message>
+        <location filename="../widgets/dialogs/preferences_dialog.cpp" line="20" />
+        <source>Preferences</source>
+        <translation>首选项</translation>
+    </message>
+    <message>
+        <location filename="../widgets/dialogs/preferences_dialog.cpp" line="23" />
+        <source>System default</source>
+        <translation>系统默认</translation>
+    </message>
+    <message>
+        <location filename="../widgets/dialogs/preferences_dialog.cpp" line="30" />
+        <source>The language of menus and panels; takes effect when Mien starts next</source>
+        <translation>菜单和面板的语言；下次启动 Mien 时生效</translation>
+    </message>
+    <message>
+        <location filename="../widgets/dialogs/preferences_dialog.cpp" line="31" />
+        <source>Language</source>
+        <translation>语言</translation>
+    </message>
+    <message>
+        <location filename="../widgets/dialogs/preferences_dialog.cpp" line="34" />
+        <source> s</source>
+        <translation> 秒</translation>
+    </message>
+    <message>
+        <location filename="../widgets/dialogs/preferences_dialog.cpp" line="36" />
+        <source>How often unsaved work is written to the recovery file</source>
+        <translation>未保存的工作写入恢复文件的频率</translation>
+    </message>
+    <message>
+        <location filename="../widgets/dialogs/preferences_dialog.cpp" line="37" />
+        <source>Autosave every</source>
+        <translation>自动保存间隔</translation>
+    </message>
+    <message>
+        <location filename="../widgets/dialogs/preferences_dialog.cpp" line="38" />
+        <source>A new language applies from the next start.</source>
+        <translation>新语言将在下次启动时生效。</translation>
+    </message>
+</context>
+<context>
+    <name>mien::widgets::SceneDock</name>
+    <message>
+        <location filename="../widgets/docks/scene_dock.cpp" line="11" />
+        <source>Scene</source>
+        <translation>场景</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/scene_dock.cpp" line="15" />
+        <source>Item</source>
+        <translation>项目</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/scene_dock.cpp" line="15" />
+        <source>Details</source>
+        <translation>详情</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/scene_dock.cpp" line="17" />
+        <source>Meshes of the project by role, with their parts, blend shapes, bones and animations</source>
+        <translation>按角色列出项目中的网格，及其部件、混合形状、骨骼和动画</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/scene_dock.cpp" line="28" />
+        <source>embedded</source>
+        <translation>已嵌入</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/scene_dock.cpp" line="32" />
+        <source>%1 vertices, %2 faces</source>
+        <translation>%1 个顶点，%2 个面</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/scene_dock.cpp" line="34" />
+        <source>Blend shapes</source>
+        <translation>混合形状</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/scene_dock.cpp" line="39" />
+        <source>Bones</source>
+        <translation>骨骼</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/scene_dock.cpp" line="44" />
+        <source>Animation %1</source>
+        <translation>动画 %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/scene_dock.cpp" line="44" />
+        <source>%1 s</source>
+        <translation>%1 秒</translation>
+    </message>
+</context>
+<context>
+    <name>mien::widgets::SelectTool</name>
+    <message>
+        <location filename="../widgets/viewport/selection_tools.cpp" line="25" />
+        <source>Select vertices</source>
+        <translation>选择顶点</translation>
+    </message>
+    <message>
+        <location filename="../widgets/viewport/selection_tools.cpp" line="25" />
+        <source>Select faces</source>
+        <translation>选择面</translation>
+    </message>
+    <message>
+        <location filename="../widgets/viewport/selection_tools.cpp" line="27" />
+        <source>Click to select; Shift+click adds, Ctrl+click removes, a click on empty space clears</source>
+        <translation>单击选择；Shift+单击添加，Ctrl+单击移除，单击空白处清除</translation>
+    </message>
+    <message>
+        <location filename="../widgets/viewport/selection_tools.cpp" line="37" />
+        <source>Clear selection</source>
+        <translation>清除选择</translation>
+    </message>
+    <message>
+        <location filename="../widgets/viewport/selection_tools.cpp" line="50" />
+        <source>Deselect vertex %1</source>
+        <translation>取消选择顶点 %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/viewport/selection_tools.cpp" line="50" />
+        <source>Select vertex %1</source>
+        <translation>选择顶点 %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/viewport/selection_tools.cpp" line="51" />
+        <source>Deselect face %1</source>
+        <translation>取消选择面 %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/viewport/selection_tools.cpp" line="51" />
+        <source>Select face %1</source>
+        <translation>选择面 %1</translation>
+    </message>
+</context>
+<context>
+    <name>mien::widgets::SplitView</name>
+    <message>
+        <location filename="../widgets/viewport/split_view.cpp" line="49" />
+        <source>Template</source>
+        <translation>模板</translation>
+    </message>
+    <message>
+        <location filename="../widgets/viewport/split_view.cpp" line="50" />
+        <source>Target</source>
+        <translation>目标</translation>
+    </message>
+</context>
+<context>
+    <name>mien::widgets::Viewport</name>
+    <message>
+        <location filename="../widgets/viewport/viewport.cpp" line="44" />
+        <source>Orbit: Alt+left drag or middle drag. Pan: Alt+middle or Shift+middle drag. Zoom: wheel or Alt+right drag. F frames the scene.</source>
+        <translation>旋转：Alt+左键拖动或中键拖动。平移：Alt+中键或 Shift+中键拖动。缩放：滚轮或 Alt+右键拖动。F 键框选场景。</translation>
+    </message>
+</context>
+</TS>

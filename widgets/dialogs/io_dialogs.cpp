@@ -1,0 +1,169 @@
+#include "widgets/dialogs/io_dialogs.h"
+
+#include <QCheckBox>
+#include <QComboBox>
+#include <QCoreApplication>
+#include <QDialogButtonBox>
+#include <QDoubleSpinBox>
+#include <QFileInfo>
+#include <QFormLayout>
+#include <QLabel>
+#include <QSettings>
+
+namespace mien::widgets {
+
+namespace {
+
+// Units offered, as the factor from the file's unit to Mien's centimetres.
+struct Unit {
+  const char* name;
+  double toCentimetres;
+};
+constexpr Unit kUnits[] = {{QT_TRANSLATE_NOOP("mien::widgets::ImportDialog", "Centimetres"), 1.0},
+                           {QT_TRANSLATE_NOOP("mien::widgets::ImportDialog", "Metres"), 100.0},
+                           {QT_TRANSLATE_NOOP("mien::widgets::ImportDialog", "Millimetres"), 0.1},
+                           {QT_TRANSLATE_NOOP("mien::widgets::ImportDialog", "Inches"), 2.54},
+                           {QT_TRANSLATE_NOOP("mien::widgets::ImportDialog", "Custom"), 0.0}};
+
+// The shared "units + scale + up axis" rows; `toFile` inverts the factor (export).
+void addUnitRows(QDialog* dialog, QFormLayout* form, QComboBox*& units, QDoubleSpinBox*& scale, QComboBox*& up,
+                 const QString& key, bool toFile) {
+  units = new QComboBox(dialog);
+  for (const Unit& u : kUnits)
+    units->addItem(QCoreApplication::translate("mien::widgets::ImportDialog", u.name), u.toCentimetres);
+  scale = new QDoubleSpinBox(dialog);
+  scale->setDecimals(6);
+  scale->setRange(1e-6, 1e6);
+  scale->setValue(1.0);
+  scale->setToolTip(toFile ? ImportDialog::tr("Every coordinate is multiplied by this on writing")
+                           : ImportDialog::tr("Every coordinate is multiplied by this on reading"));
+  QObject::connect(units, &QComboBox::currentIndexChanged, dialog, [units, scale, toFile](int) {
+    const double f = units->currentData().toDouble();
+    scale->setEnabled(f == 0.0);
+    if (f > 0.0) scale->setValue(toFile ? 1.0 / f : f);
+  });
+  up = new QComboBox(dialog);
+  up->addItem(ImportDialog::tr("Y up (Maya, Unity, glTF)"), 0);
+  up->addItem(ImportDialog::tr("Z up (Blender, 3ds Max, Unreal)"), 1);
+  up->setToolTip(toFile ? ImportDialog::tr("The up axis the file gets") : ImportDialog::tr("The up axis the file was made with"));
+  QSettings settings;
+  units->setCurrentIndex(std::clamp(settings.value(key + QStringLiteral("/units"), 0).toInt(), 0, units->count() - 1));
+  scale->setEnabled(units->currentData().toDouble() == 0.0);
+  const double f = units->currentData().toDouble();
+  scale->setValue(f > 0.0 ? (toFile ? 1.0 / f : f) : settings.value(key + QStringLiteral("/scale"), 1.0).toDouble());
+  up->setCurrentIndex(settings.value(key + QStringLiteral("/up"), 0).toInt() == 1 ? 1 : 0);
+  form->addRow(toFile ? ImportDialog::tr("Write in") : ImportDialog::tr("File units"), units);
+  form->addRow(ImportDialog::tr("Scale"), scale);
+  form->addRow(ImportDialog::tr("Up axis"), up);
+}
+
+void saveUnitRows(const QComboBox* units, const QDoubleSpinBox* scale, const QComboBox* up, const QString& key) {
+  QSettings settings;
+  settings.setValue(key + QStringLiteral("/units"), units->currentIndex());
+  settings.setValue(key + QStringLiteral("/scale"), scale->value());
+  settings.setValue(key + QStringLiteral("/up"), up->currentIndex());
+}
+
+QDialogButtonBox* addButtons(QDialog* dialog, QFormLayout* form) {
+  auto* buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel, dialog);
+  QObject::connect(buttons, &QDialogButtonBox::accepted, dialog, &QDialog::accept);
+  QObject::connect(buttons, &QDialogButtonBox::rejected, dialog, &QDialog::reject);
+  form->addRow(buttons);
+  return buttons;
+}
+
+}  // namespace
+
+QString roleLabel(const std::string& role) {
+  if (role == "template") return ImportDialog::tr("Template");
+  if (role == "target") return ImportDialog::tr("Target");
+  return QString::fromStdString(role);
+}
+
+ImportDialog::ImportDialog(const QString& path, QWidget* parent) : QDialog(parent) {
+  setWindowTitle(tr("Import %1").arg(QFileInfo(path).fileName()));
+  auto* form = new QFormLayout(this);
+  m_role = new QComboBox(this);
+  m_role->addItem(roleLabel("template"), QStringLiteral("template"));
+  m_role->addItem(roleLabel("target"), QStringLiteral("target"));
+  m_role->setToolTip(tr("Template: the face with the expressions to copy. Target: the new character head."));
+  form->addRow(tr("Import as"), m_role);
+  addUnitRows(this, form, m_units, m_scale, m_up, QStringLiteral("import"), false);
+  m_embed = new QCheckBox(tr("Embed in the project file"), this);
+  m_embed->setToolTip(tr("Store the mesh inside the .mien file instead of a reference to this file"));
+  form->addRow(QString(), m_embed);
+  QSettings settings;
+  m_role->setCurrentIndex(settings.value(QStringLiteral("import/role"), 0).toInt() == 1 ? 1 : 0);
+  m_embed->setChecked(settings.value(QStringLiteral("import/embed"), false).toBool());
+  addButtons(this, form);
+}
+
+ImportSettings ImportDialog::settings() const {
+  ImportSettings s;
+  s.role = m_role->currentData().toString().toStdString();
+  s.options.scale = m_scale->value();
+  s.options.upAxis = m_up->currentIndex() == 1 ? UpAxis::Z : UpAxis::Y;
+  s.embed = m_embed->isChecked();
+  return s;
+}
+
+void ImportDialog::accept() {
+  saveUnitRows(m_units, m_scale, m_up, QStringLiteral("import"));
+  QSettings settings;
+  settings.setValue(QStringLiteral("import/role"), m_role->currentIndex());
+  settings.setValue(QStringLiteral("import/embed"), m_embed->isChecked());
+  QDialog::accept();
+}
+
+ExportDialog::ExportDialog(const QString& path, const std::vector<std::string>& roles, QWidget* parent) : QDialog(parent) {
+  setWindowTitle(tr("Export %1").arg(QFileInfo(path).fileName()));
+  const QString ext = QFileInfo(path).suffix().toLower();
+  auto* form = new QFormLayout(this);
+  m_role = new QComboBox(this);
+  for (const auto& r : roles) m_role->addItem(roleLabel(r), QString::fromStdString(r));
+  form->addRow(tr("Mesh"), m_role);
+  addUnitRows(this, form, m_units, m_scale, m_up, QStringLiteral("export"), true);
+  m_normals = new QCheckBox(tr("Normals"), this);
+  m_normals->setToolTip(tr("Write vertex normals (smooth ones are computed when the mesh has none)"));
+  m_uvs = new QCheckBox(tr("UVs"), this);
+  m_uvs->setToolTip(tr("Write texture coordinates when the mesh has them"));
+  m_vertexIds = new QCheckBox(tr("Source vertex ids (glTF)"), this);
+  m_vertexIds->setToolTip(tr("The _MIEN_VERTEX attribute: lets Mien weld the file's UV seams back to the original vertices"));
+  const bool gltf = ext == QLatin1String("glb") || ext == QLatin1String("gltf");
+  const bool geometryOnly = ext == QLatin1String("stl");
+  QSettings settings;
+  m_normals->setChecked(settings.value(QStringLiteral("export/normals"), true).toBool());
+  m_uvs->setChecked(settings.value(QStringLiteral("export/uvs"), true).toBool());
+  m_vertexIds->setChecked(gltf && settings.value(QStringLiteral("export/vertexIds"), true).toBool());
+  m_vertexIds->setEnabled(gltf);
+  m_uvs->setEnabled(!geometryOnly);
+  form->addRow(tr("Write"), m_normals);
+  form->addRow(QString(), m_uvs);
+  form->addRow(QString(), m_vertexIds);
+  auto* note = new QLabel(tr("The file is read back after writing and the result is reported."), this);
+  note->setWordWrap(true);
+  form->addRow(note);
+  addButtons(this, form);
+}
+
+ExportSettings ExportDialog::settings() const {
+  ExportSettings s;
+  s.role = m_role->currentData().toString().toStdString();
+  s.options.scale = m_scale->value();
+  s.options.upAxis = m_up->currentIndex() == 1 ? UpAxis::Z : UpAxis::Y;
+  s.options.normals = m_normals->isChecked();
+  s.options.uvs = m_uvs->isChecked();
+  s.options.sourceVertexIds = m_vertexIds->isChecked();
+  return s;
+}
+
+void ExportDialog::accept() {
+  saveUnitRows(m_units, m_scale, m_up, QStringLiteral("export"));
+  QSettings settings;
+  settings.setValue(QStringLiteral("export/normals"), m_normals->isChecked());
+  settings.setValue(QStringLiteral("export/uvs"), m_uvs->isChecked());
+  if (m_vertexIds->isEnabled()) settings.setValue(QStringLiteral("export/vertexIds"), m_vertexIds->isChecked());
+  QDialog::accept();
+}
+
+}  // namespace mien::widgets
