@@ -1,0 +1,47 @@
+#pragma once
+/// \file The landmark displacement field (Lin 2011 §5.4): template landmarks P_i move to the target
+/// landmarks F_i by D_i = F_i - P_i, and every other vertex moves by an interpolation of the D_i.
+///
+/// The seed prints the weight W(j,i) = dis(j,i) / Σ dis(j,i), which grows with distance (a far
+/// landmark would pull hardest). Its intent is the opposite, and that is what is implemented:
+///  - `Shepard`: normalised inverse-distance weights, W(j,i) = dis(j,i)^-p / Σ_k dis(j,k)^-p
+///    (p = 2 by default); exact at the landmarks, flat ("spotty") around them.
+///  - `ThinPlate` (default): a radial basis interpolant with the 3-D biharmonic kernel φ(r) = r plus
+///    an affine term (Bookstein's thin-plate spline in 3-D), solved once with an LU factorisation.
+///    Exact at the landmarks, smooth, and it reproduces any affine motion exactly, so a template that
+///    differs from the target by a scale or shear deforms without distortion.
+
+#include "core/base/types.h"
+
+namespace mien {
+
+enum class FieldKernel { Shepard, ThinPlate };
+
+struct FieldOptions {
+  FieldKernel kernel = FieldKernel::ThinPlate;
+  double shepardPower = 2.0;    ///< p of the inverse-distance weights, > 0
+  double regularization = 0.0;  ///< thin-plate smoothing λ (0 interpolates exactly), in units² of the input
+};
+
+/// An interpolated displacement field, built once from the landmarks and evaluated anywhere.
+class DisplacementField {
+ public:
+  /// \param centres #N by 3 landmark positions (template) \param displacements #N by 3 (target - template)
+  /// \throws InvalidInput for no landmarks, different counts, non-finite values, a bad power, or
+  ///         (thin-plate) fewer than 4 landmarks or landmarks all in one plane
+  DisplacementField(const MatrixX3d& centres, const MatrixX3d& displacements, const FieldOptions& options = {});
+  [[nodiscard]] Vec3 operator()(const Vec3& p) const;
+  /// Every row of a #Q by 3 matrix, in parallel.
+  [[nodiscard]] MatrixX3d evaluate(const MatrixX3d& points) const;
+
+ private:
+  MatrixX3d m_centres, m_displacements;
+  FieldOptions m_options;
+  Eigen::MatrixXd m_weights;  // thin-plate: (N + 4) by 3, kernel weights then the affine part
+};
+
+/// The displacement of every point (#Q by 3). \throws InvalidInput as DisplacementField
+MatrixX3d interpolateDisplacements(const MatrixX3d& centres, const MatrixX3d& displacements, const MatrixX3d& points,
+                                   const FieldOptions& options = {});
+
+}  // namespace mien

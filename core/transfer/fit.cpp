@@ -1,0 +1,188 @@
+#include "core/transfer/fit.h"
+
+#include "core/base/errors.h"
+#include "core/mesh/face_mesh.h"
+#include "core/mesh/normals.h"
+#include "core/spatial/point_index.h"
+#include "core/spatial/triangle_index.h"
+
+#include <chrono>
+#include <set>
+
+namespace mien {
+
+namespace {
+double secondsSince(std::chrono::steady_clock::time_point t) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+}
+}  // namespace
+
+FitResult fitTemplate(const MatrixX3d& templateV, const PolygonList& templateF, const std::vector<Landmark>& templateLandmarks,
+                      const MatrixX3d& targetV, const PolygonList& targetF, const std::vector<Landmark>& targetLandmarks,
+                      const FitOptions& options, Progress* progress) {
+  const auto start = std::chrono::steady_clock::now();
+  const Eigen::Index n = templateV.rows();
+  if (n == 0 || templateF.empty()) throw InvalidInput("fit: the template has no faces");
+  if (targetV.rows() == 0 || targetF.empty()) throw InvalidInput("fit: the target has no faces");
+  if (!options.mask.empty() && static_cast<Eigen::Index>(options.mask.size()) != n)
+    throw InvalidInput("fit: the mask needs one flag per template vertex");
+  const MatrixX3i templateT = templateF.triangulate(), targetT = targetF.triangulate();
+  FitResult r;
+  {
+    Box3 b;
+    for (Eigen::Index i = 0; i < targetV.rows(); ++i) b.extend(targetV.row(i).transpose());
+    r.targetDiagonal = b.diagonal();
+  }
+
+  auto t = std::chrono::steady_clock::now();
+  checkpoint(progress, 0.0, "pairing landmarks");
+  r.landmarks = pairLandmarks(templateLandmarks, templateV, templateT, targetLandmarks, targetV, targetT);
+  if (r.landmarks.pairs.size() < 3)
+    throw InvalidInput("fit: needs at least 3 landmarks named alike on the template and the target, found " +
+                       std::to_string(r.landmarks.pairs.size()));
+  r.times.pair = secondsSince(t);
+
+  t = std::chrono::steady_clock::now();
+  checkpoint(progress, 0.05, "aligning");
+  r.alignment = alignSimilarity(r.landmarks.templatePositions(), r.landmarks.targetPositions(), options.align);
+  r.aligned = r.alignment.transform.apply(templateV);
+  r.times.align = secondsSince(t);
+
+  t = std::chrono::steady_clock::now();
+  checkpoint(progress, 0.1, "displacement field");
+  const MatrixX3d alignedLandmarks = r.alignment.transform.apply(r.landmarks.templatePositions());
+  const DisplacementField field(alignedLandmarks, r.landmarks.targetPositions() - alignedLandmarks, options.field);
+  r.deformed = r.aligned + field.evaluate(r.aligned);
+  r.times.field = secondsSince(t);
+
+  // The fitted part.
+  const FaceMesh templateMesh(templateV, templateF);
+  int componentCount = 0;
+  const std::vector<int> component = templateMesh.connectedComponents(&componentCount);
+  const TriangleIndex targetSurface(targetV, targetT);
+  if (!options.mask.empty()) {
+    r.mask = options.mask;
+  } else {
+    std::set<int> withLandmark;
+    for (const auto& p : r.landmarks.pairs) withLandmark.insert(component[static_cast<size_t>(p.templateVertex)]);
+    const MatrixX3d templateNormals = vertexNormals(r.deformed, templateF, Vec3(0, 0, 1));
+    const MatrixX3d targetNormals = vertexNormals(targetV, targetF, Vec3(0, 0, 1));
+    r.mask.assign(static_cast<size_t>(n), 0);
+    const double limit = options.maskDistance * r.targetDiagonal;
+#pragma omp parallel for schedule(dynamic, 256)
+    for (Eigen::Index i = 0; i < n; ++i) {
+      if (!withLandmark.count(component[static_cast<size_t>(i)])) continue;
+      const SurfaceHit hit = targetSurface.closestPoint(r.deformed.row(i).transpose());
+      if (hit.distance > limit) continue;
+      Vec3 tn = Vec3::Zero();
+      for (int k = 0; k < 3; ++k) tn += hit.point.bary(k) * targetNormals.row(targetT(hit.point.face, k)).transpose();
+      if (tn.normalized().dot(templateNormals.row(i).transpose()) < options.maskFacing) continue;
+      r.mask[static_cast<size_t>(i)] = 1;
+    }
+    for (const auto& p : r.landmarks.pairs) r.mask[static_cast<size_t>(p.templateVertex)] = 1;  // landmarks always fit
+  }
+  for (char m : r.mask) r.maskedVertices += m != 0;
+  if (r.maskedVertices == 0) throw InvalidInput("fit: no template vertex lies on the target (check the landmarks)");
+
+  t = std::chrono::steady_clock::now();
+  checkpoint(progress, 0.2, "mapping onto the target");
+  // Only the fitted part is mapped; the rest keeps its deformed position as the refine's start.
+  {
+    std::vector<Eigen::Index> rows;
+    for (Eigen::Index i = 0; i < n; ++i)
+      if (r.mask[static_cast<size_t>(i)]) rows.push_back(i);
+    MatrixX3d q(static_cast<Eigen::Index>(rows.size()), 3);
+    for (size_t k = 0; k < rows.size(); ++k) q.row(static_cast<Eigen::Index>(k)) = r.deformed.row(rows[k]);
+    const MapResult part = mapToTarget(q, targetV, targetT, options.map);
+    r.map.positions = r.deformed;
+    r.map.points.assign(static_cast<size_t>(n), {});
+    r.map.nearestVertex.assign(static_cast<size_t>(n), -1);
+    for (size_t k = 0; k < rows.size(); ++k) {
+      r.map.positions.row(rows[k]) = part.positions.row(static_cast<Eigen::Index>(k));
+      r.map.points[static_cast<size_t>(rows[k])] = part.points[k];
+      r.map.nearestVertex[static_cast<size_t>(rows[k])] = part.nearestVertex[k];
+    }
+    r.map.meanDistance = part.meanDistance;
+    r.map.maxDistance = part.maxDistance;
+  }
+  r.times.map = secondsSince(t);
+
+  t = std::chrono::steady_clock::now();
+  SubProgress refineProgress(progress, 0.3, 0.9);
+  r.refine = refineCorrespondence(r.deformed, templateF, r.map.positions, r.mask, targetV, targetT, options.refine,
+                                  refineProgress.get());
+  r.fitted = r.refine.positions;
+  r.times.refine = secondsSince(t);
+
+  // Components without a fitted vertex follow rigidly.
+  checkpoint(progress, 0.9, "carrying the other parts");
+  std::vector<int> fittedCount(static_cast<size_t>(componentCount), 0);
+  for (Eigen::Index i = 0; i < n; ++i)
+    fittedCount[static_cast<size_t>(component[static_cast<size_t>(i)])] += r.mask[static_cast<size_t>(i)] != 0;
+  std::vector<Eigen::Index> maskedRows;
+  for (Eigen::Index i = 0; i < n; ++i)
+    if (r.mask[static_cast<size_t>(i)]) maskedRows.push_back(i);
+  MatrixX3d maskedDeformed(static_cast<Eigen::Index>(maskedRows.size()), 3);
+  for (size_t k = 0; k < maskedRows.size(); ++k) maskedDeformed.row(static_cast<Eigen::Index>(k)) = r.deformed.row(maskedRows[k]);
+  const PointIndex maskedIndex(maskedDeformed);
+  for (int c = 0; c < componentCount; ++c) {
+    if (fittedCount[static_cast<size_t>(c)] > 0) continue;
+    std::vector<Eigen::Index> rows;
+    for (Eigen::Index i = 0; i < n; ++i)
+      if (component[static_cast<size_t>(i)] == c) rows.push_back(i);
+    MatrixX3d from(static_cast<Eigen::Index>(rows.size()), 3), to(static_cast<Eigen::Index>(rows.size()), 3);
+    for (size_t k = 0; k < rows.size(); ++k) from.row(static_cast<Eigen::Index>(k)) = r.deformed.row(rows[k]);
+    const KnnResult near = maskedIndex.knn(from, 8);
+    for (size_t k = 0; k < rows.size(); ++k) {
+      Vec3 correction = Vec3::Zero();
+      const Eigen::Index kk = near.indices.cols();
+      for (Eigen::Index j = 0; j < kk; ++j) {
+        const Eigen::Index m = maskedRows[static_cast<size_t>(near.indices(static_cast<Eigen::Index>(k), j))];
+        correction += (r.fitted.row(m) - r.deformed.row(m)).transpose();
+      }
+      to.row(static_cast<Eigen::Index>(k)) = r.deformed.row(rows[k]) + correction.transpose() / static_cast<double>(kk);
+    }
+    MatrixX3d source(static_cast<Eigen::Index>(rows.size()), 3);
+    for (size_t k = 0; k < rows.size(); ++k) source.row(static_cast<Eigen::Index>(k)) = r.aligned.row(rows[k]);
+    Similarity s;
+    try {
+      s = alignSimilarity(source, to).transform;
+    } catch (const InvalidInput&) {  // a point or a line: move it along
+      s.translation = (to.colwise().mean() - source.colwise().mean()).transpose();
+    }
+    for (size_t k = 0; k < rows.size(); ++k)
+      r.fitted.row(rows[k]) = s.apply(Vec3(source.row(static_cast<Eigen::Index>(k)).transpose())).transpose();
+    ++r.rigidComponents;
+  }
+
+  // Residual: how well the fitted part covers the target near it.
+  {
+    std::vector<int> fittedTriangles;
+    for (Eigen::Index f = 0; f < templateT.rows(); ++f)
+      if (r.mask[static_cast<size_t>(templateT(f, 0))] && r.mask[static_cast<size_t>(templateT(f, 1))] &&
+          r.mask[static_cast<size_t>(templateT(f, 2))])
+        fittedTriangles.push_back(static_cast<int>(f));
+    if (!fittedTriangles.empty()) {
+      MatrixX3i F(static_cast<Eigen::Index>(fittedTriangles.size()), 3);
+      for (size_t k = 0; k < fittedTriangles.size(); ++k) F.row(static_cast<Eigen::Index>(k)) = templateT.row(fittedTriangles[k]);
+      const TriangleIndex fittedSurface(r.fitted, F);
+      const double near = options.maskDistance * r.targetDiagonal;
+      double sum = 0.0;
+      long count = 0;
+      for (Eigen::Index j = 0; j < targetV.rows(); ++j) {
+        const double d = fittedSurface.closestPoint(targetV.row(j).transpose()).distance;
+        if (d > near) continue;  // target regions the template does not cover (shoulders, the back of a bust)
+        sum += d;
+        ++count;
+        r.residualMax = std::max(r.residualMax, d);
+      }
+      r.residualMean = count > 0 ? sum / static_cast<double>(count) / r.targetDiagonal : 0.0;
+      r.residualMax /= r.targetDiagonal;
+    }
+  }
+  r.times.total = secondsSince(start);
+  checkpoint(progress, 1.0, "fitted");
+  return r;
+}
+
+}  // namespace mien

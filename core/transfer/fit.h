@@ -1,0 +1,67 @@
+#pragma once
+/// \file Fitting the template to the target: Lin 2011 §5.4's "new mesh representation" (the template's
+/// topology with the target's shape). Stages, each a function of its own header: pair landmarks ->
+/// align (similarity) -> displacement field -> map onto the target -> neighbour-order check -> refine.
+///
+/// Parts: real templates carry pieces a target lacks (mouth socket, eye sockets, eyeballs, teeth,
+/// lashes). Only the fitted part (the mask) is mapped onto the target. By default the mask is found
+/// automatically: vertices of the template components that hold a landmark, lying within
+/// `maskDistance` of the target after the displacement field and facing the same way as the target
+/// surface there. Masked-out vertices joined to the fitted part follow it through the refine's shape
+/// term; components with no fitted vertex (eyeballs, teeth) follow rigidly: each gets the similarity
+/// that best carries it onto where its nearest fitted vertices moved.
+
+#include "core/base/progress.h"
+#include "core/mesh/polygons.h"
+#include "core/mesh/scene.h"
+#include "core/transfer/align.h"
+#include "core/transfer/displacement_field.h"
+#include "core/transfer/map_to_target.h"
+#include "core/transfer/pair_landmarks.h"
+#include "core/transfer/refine.h"
+
+#include <vector>
+
+namespace mien {
+
+struct FitOptions {
+  AlignOptions align;
+  FieldOptions field;
+  MapOptions map;
+  RefineOptions refine;
+  /// The fitted part, one flag per template vertex; empty: found automatically.
+  std::vector<char> mask;
+  double maskDistance = 0.04;  ///< automatic mask: largest distance to the target, fraction of its bounding-box diagonal
+  double maskFacing = 0.3;     ///< automatic mask: least cosine between template and target normals
+};
+
+/// Seconds spent per stage.
+struct FitTimes {
+  double pair = 0, align = 0, field = 0, map = 0, refine = 0, total = 0;
+};
+
+struct FitResult {
+  PairedLandmarks landmarks;
+  AlignResult alignment;   ///< template -> target similarity, landmark RMS
+  MatrixX3d aligned;       ///< #V by 3: the template after the similarity
+  MatrixX3d deformed;      ///< #V by 3: after the displacement field (landmarks on the target's)
+  MapResult map;           ///< the deformed template mapped onto the target
+  RefineResult refine;     ///< violations before/after, solver
+  MatrixX3d fitted;        ///< #V by 3: the result, template topology, target shape
+  std::vector<char> mask;  ///< #V: the fitted part
+  int maskedVertices = 0;
+  int rigidComponents = 0;      ///< components carried rigidly
+  double targetDiagonal = 0.0;  ///< bounding-box diagonal of the target, the unit of the residuals
+  double residualMean = 0.0;    ///< target vertices near the fitted part: mean distance to it (fraction of the diagonal)
+  double residualMax = 0.0;     ///< ... and the largest
+  FitTimes times;
+};
+
+/// \param templateV #V by 3, templateF its polygons, templateLandmarks on it; likewise the target
+/// \throws InvalidInput for fewer than 3 (thin-plate: 4) paired landmarks or inconsistent input;
+///         SolverFailure; Cancelled (nothing is changed: the inputs are values)
+FitResult fitTemplate(const MatrixX3d& templateV, const PolygonList& templateF, const std::vector<Landmark>& templateLandmarks,
+                      const MatrixX3d& targetV, const PolygonList& targetF, const std::vector<Landmark>& targetLandmarks,
+                      const FitOptions& options = {}, Progress* progress = nullptr);
+
+}  // namespace mien

@@ -1,0 +1,41 @@
+#pragma once
+/// \file The neighbour-order constraint of Lin 2011 §5.4 (Fig. 5.4): a mapped vertex w_i must keep the
+/// cyclic order of its template neighbours around it, seen on the target surface. Neighbours that
+/// land on the same point are allowed (the seed: "if w7 and w8 overlap, then there is no problem").
+///
+/// Two tests, on the template's topology with the mapped positions:
+///  - order: the template neighbours of v, projected onto the target's tangent plane at w_v, must turn
+///    around it in the template's (counter-clockwise) order, once for an interior vertex;
+///  - orientation: every (fan) triangle's normal must agree with the target surface normal.
+/// A vertex that fails either is a violation (a fold-over).
+
+#include "core/base/types.h"
+#include "core/mesh/polygons.h"
+
+#include <vector>
+
+namespace mien {
+
+struct OrderCheckOptions {
+  /// Vertices to check (#V flags, nonzero = check); empty checks all. Triangles are checked when all
+  /// their corners are.
+  std::vector<char> mask;
+  /// Neighbours closer than this to w_v, relative to the mean mapped edge length, count as overlapping.
+  double overlap = 1e-6;
+};
+
+struct OrderCheckResult {
+  std::vector<int> violations;        ///< vertices that break the order or touch a flipped triangle, sorted
+  std::vector<int> orderChanged;      ///< vertices whose neighbours turn the wrong way (or twice), sorted
+  std::vector<int> flippedTriangles;  ///< fan triangles (PolygonList::triangulate order) facing against the target
+  int degenerateTriangles = 0;        ///< triangles collapsed to (nearly) zero area: allowed, reported
+  [[nodiscard]] int count() const { return static_cast<int>(violations.size()); }
+};
+
+/// \param templateV #V by 3 template positions (for its one-rings) \param faces template polygons
+/// \param mapped #V by 3 mapped positions \param normals #V by 3 target surface normals at the mapped points
+/// \throws InvalidInput for mismatched sizes or non-finite values
+OrderCheckResult checkNeighbourOrder(const MatrixX3d& templateV, const PolygonList& faces, const MatrixX3d& mapped,
+                                     const MatrixX3d& normals, const OrderCheckOptions& options = {});
+
+}  // namespace mien

@@ -1,0 +1,68 @@
+#pragma once
+/// \file Refining the correspondence: the mapped template is pulled onto the target surface while it
+/// keeps the template's local shape, and every fold-over (neighbour-order violation, see
+/// neighbour_order.h) is removed.
+///
+/// Energy over the fitted positions x (template topology):
+///   E(x) = w_shape Σ_edges |(x_i - x_j) - (d_i - d_j)|²  +  Σ_i m_i |x_i - c_i(x)|²  +  w_anchor Σ_(i unmasked) |x_i - d_i|²
+/// with d the deformed template (after the displacement field), c_i(x) the closest target point of
+/// x_i, and m_i = 1 on the fitted part (the mask). It is minimised by alternating closest points and
+/// a sparse linear solve (Eigen's SimplicialLDLT; the shape weight is relaxed over the iterations, as
+/// in non-rigid ICP), then the fitted part is projected onto the surface. Remaining fold-overs are
+/// untangled by moving each violating vertex (and its ring) to the centroid of its neighbours and
+/// projecting again, until none is left or the round limit is reached; the result says which.
+
+#include "core/base/progress.h"
+#include "core/base/types.h"
+#include "core/mesh/polygons.h"
+#include "core/transfer/neighbour_order.h"
+
+#include <string>
+#include <vector>
+
+namespace mien {
+
+enum class RefineSolver {
+  Auto,   ///< Ceres when Mien is built with it, else Eigen
+  Ceres,  ///< fails with SolverFailure when Mien is built without Ceres
+  Eigen,
+  None,  ///< no refine: the mapped positions are returned as they are (violations reported)
+};
+
+struct RefineOptions {
+  RefineSolver solver = RefineSolver::Auto;
+  int iterations = 8;          ///< closest-point / solve rounds
+  double shapeWeight = 4.0;    ///< w_shape at the first round; relaxed to shapeWeight / 8 at the last
+  double anchorWeight = 1e-3;  ///< w_anchor for vertices outside the mask
+  int untangleRounds = 50;     ///< fold-over removal rounds after the solve
+};
+
+struct RefineResult {
+  MatrixX3d positions;               ///< #V by 3; masked vertices lie on the target
+  std::vector<SurfacePoint> points;  ///< #V: target surface point of each masked vertex (invalid outside the mask)
+  OrderCheckResult before;           ///< violations of the mapped positions given
+  OrderCheckResult after;            ///< violations of the result
+  int iterations = 0;                ///< solve rounds done
+  int untangleRounds = 0;            ///< untangle rounds done
+  std::string solver;                ///< "eigen", "ceres" or "none"
+};
+
+/// \param deformed #V by 3 template after alignment and displacement field \param faces template polygons
+/// \param mapped #V by 3 initial positions on the target \param mask #V flags of the fitted part (empty: all)
+/// \param targetV, targetF the target (#W by 3, #T by 3 triangles)
+/// \throws InvalidInput for inconsistent sizes; SolverFailure when the linear system cannot be solved or
+///         Ceres is asked for without being built in; Cancelled
+RefineResult refineCorrespondence(const MatrixX3d& deformed, const PolygonList& faces, const MatrixX3d& mapped,
+                                  const std::vector<char>& mask, const MatrixX3d& targetV, const MatrixX3i& targetF,
+                                  const RefineOptions& options = {}, Progress* progress = nullptr);
+
+/// Target surface normals (interpolated vertex normals) at surface points; zero for invalid points.
+MatrixX3d surfaceNormalsAt(const MatrixX3d& targetV, const MatrixX3i& targetF, const std::vector<SurfacePoint>& points);
+
+namespace detail {
+RefineResult refineEigen(const MatrixX3d& deformed, const PolygonList& faces, const MatrixX3d& mapped,
+                         const std::vector<char>& mask, const MatrixX3d& targetV, const MatrixX3i& targetF,
+                         const RefineOptions& options, Progress* progress);
+}  // namespace detail
+
+}  // namespace mien
