@@ -32,6 +32,8 @@ mien_test(core_project_test SOURCES core/project/project_file_test.cpp LIBS mien
 
 if(MIEN_HAVE_SHARED_DATA)
   mien_test(real_mesh_test SOURCES core/io/real_mesh_test.cpp LIBS mien::spatial LABELS real-data)
+  mien_test(ict_transfer_test SOURCES core/transfer/ict_transfer_test.cpp LIBS mien::transfer nlohmann_json::nlohmann_json
+    LABELS real-data)
 endif()
 
 # The command-line tool, run as a user would (exit codes, messages, no partial files).

@@ -1,5 +1,8 @@
 #include "app/cli/commands.h"
 
+#include "app/cli/cli_support.h"
+#include "app/cli/transfer_command.h"
+
 #include "core/base/errors.h"
 #include "core/io/atomic_file.h"
 #include "core/io/landmarks_io.h"
@@ -16,58 +19,6 @@
 namespace mien::cli {
 
 namespace {
-
-// Prints progress on stderr once work has taken more than a second.
-class ConsoleProgress : public Progress {
- public:
-  ConsoleProgress() : m_start(std::chrono::steady_clock::now()) {}
-  ~ConsoleProgress() override {
-    if (m_shown) std::fputs("\n", stderr);
-  }
-  ConsoleProgress(const ConsoleProgress&) = delete;
-  ConsoleProgress& operator=(const ConsoleProgress&) = delete;
-  void report(double fraction, const std::string& stage) override {
-    const std::lock_guard lock(m_mutex);
-    const auto elapsed = std::chrono::steady_clock::now() - m_start;
-    if (elapsed < std::chrono::seconds(1)) return;
-    const int pct = static_cast<int>(fraction * 100);
-    if (pct == m_last && stage == m_stage) return;
-    m_last = pct;
-    m_stage = stage;
-    m_shown = true;
-    std::fprintf(stderr, "\r%-24s %3d%%", stage.c_str(), pct);
-    std::fflush(stderr);
-  }
-
- private:
-  std::chrono::steady_clock::time_point m_start;
-  std::mutex m_mutex;
-  int m_last = -1;
-  std::string m_stage;
-  bool m_shown = false;
-};
-
-template <typename F>
-int guarded(F&& body) {
-  try {
-    return body();
-  } catch (const IoError& e) {
-    std::cerr << "mien-cli: " << e.what() << "\n";
-    return kExitBadInput;
-  } catch (const InvalidInput& e) {
-    std::cerr << "mien-cli: " << e.what() << "\n";
-    return kExitBadInput;
-  } catch (const Cancelled&) {
-    std::cerr << "mien-cli: cancelled\n";
-    return kExitInternal;
-  } catch (const std::bad_alloc&) {
-    std::cerr << "mien-cli: out of memory\n";
-    return kExitInternal;
-  } catch (const std::exception& e) {
-    std::cerr << "mien-cli: internal error: " << e.what() << "\n";
-    return kExitInternal;
-  }
-}
 
 void printWarnings(const std::string& file, const std::vector<std::string>& warnings) {
   for (const auto& w : warnings) std::cerr << "mien-cli: warning: " << file << ": " << w << "\n";
@@ -145,6 +96,19 @@ int demo(const std::string& outDir, int vertices) {
       writeFileAtomic(base + "_info.json", sceneInfoJson(std::string("sample ") + name, generated) + "\n");
       written.push_back(base + "_info.json");
     }
+    // The main job: the template's expressions onto the target (its OBJ: a bare head, as a scan would be).
+    TransferArgs t;
+    const std::string dir = fs::path(outDir).string();
+    t.templatePath = (fs::path(dir) / "sample_template.glb").string();
+    t.expressionsFrom = t.templatePath;
+    t.targetPath = (fs::path(dir) / "sample_target.obj").string();
+    t.templateLandmarks = (fs::path(dir) / "sample_template_landmarks.json").string();
+    t.targetLandmarks = (fs::path(dir) / "sample_target_landmarks.json").string();
+    t.out = (fs::path(dir) / "sample_target_transferred.glb").string();
+    t.report = (fs::path(dir) / "sample_target_transferred_report.json").string();
+    if (const int code = transfer(t); code != kExitOk) return code;
+    written.push_back(t.out);
+    written.push_back(t.report);
     std::cout << "Mien demo: wrote " << written.size() << " files to " << fs::absolute(outDir).string() << "\n";
     for (const auto& w : written) std::cout << "  " << w << "\n";
     return kExitOk;

@@ -1,6 +1,7 @@
 // mien-cli: the headless entry point. Parsing with CLI11 (Debian's libcli11-dev): subcommands, help
 // and error messages come from a maintained library instead of hand-written option code.
 #include "app/cli/commands.h"
+#include "app/cli/transfer_command.h"
 
 #include "core/base/build_config.h"
 
@@ -37,6 +38,32 @@ int main(int argc, char** argv) {
   cDemo->add_option("--out", demoOut, "output folder (created)");
   cDemo->add_option("--vertices", demoVertices, "approximate skin vertex count")->check(CLI::Range(2000, 2000000));
 
+  TransferArgs t;
+  auto* cTransfer =
+      app.add_subcommand("transfer", "Fit the template to the target from landmarks and copy the template's expressions onto it");
+  cTransfer->add_option("--template", t.templatePath, "template mesh (its first mesh is fitted)")->required();
+  cTransfer->add_option("--target", t.targetPath, "target head")->required();
+  cTransfer->add_option("--template-landmarks", t.templateLandmarks, "landmark JSON for the template")->required();
+  cTransfer->add_option("--target-landmarks", t.targetLandmarks, "landmark JSON for the target")->required();
+  auto* exprFiles = cTransfer->add_option(
+      "--expressions", t.expressions, "expression meshes: absolute positions on the template's topology, named after the file");
+  auto* exprFrom = cTransfer->add_option("--expressions-from", t.expressionsFrom,
+                                         "a scene whose first mesh carries the expressions as morph targets");
+  exprFiles->excludes(exprFrom);
+  cTransfer->add_option("--out", t.out, "output scene (glb, gltf, fbx, ...): one morph target per expression")->required();
+  cTransfer
+      ->add_option("--topology", t.topology, "target: the target's own mesh gets the expressions; template: the fitted template")
+      ->check(CLI::IsMember({"target", "template"}));
+  cTransfer
+      ->add_option("--refine", t.refine, "eigen: remove fold-overs while keeping the template's shape; none: keep the mapping")
+      ->check(CLI::IsMember({"eigen", "none"}));
+  cTransfer
+      ->add_option("--map", t.map, "closest: closest point on the target surface; nearest: nearest target vertex (the seed's)")
+      ->check(CLI::IsMember({"closest", "nearest"}));
+  cTransfer->add_option("--field", t.field, "landmark displacement interpolation: thin-plate or shepard (inverse distance)")
+      ->check(CLI::IsMember({"thin-plate", "shepard"}));
+  cTransfer->add_option("--report", t.report, "write a JSON report: per-stage times, landmark RMS, residuals, violations");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -47,5 +74,6 @@ int main(int argc, char** argv) {
   if (*cConvert) return convert(in, out);
   if (*cSample) return sample(sampleArgs);
   if (*cDemo) return demo(demoOut, demoVertices);
+  if (*cTransfer) return transfer(t);
   return kExitUsage;
 }

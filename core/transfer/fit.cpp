@@ -69,6 +69,10 @@ FitResult fitTemplate(const MatrixX3d& templateV, const PolygonList& templateF, 
     const MatrixX3d targetNormals = vertexNormals(targetV, targetF, Vec3(0, 0, 1));
     r.mask.assign(static_cast<size_t>(n), 0);
     const double limit = options.maskDistance * r.targetDiagonal;
+    // Visibility: a vertex whose outward normal runs into the template itself (inside the mouth, the
+    // eye sockets) cannot be on a surface the target shows.
+    const TriangleIndex self(r.deformed, templateT);
+    const double lift = 1e-3 * r.targetDiagonal, reach = 0.1 * r.targetDiagonal;
 #pragma omp parallel for schedule(dynamic, 256)
     for (Eigen::Index i = 0; i < n; ++i) {
       if (!withLandmark.count(component[static_cast<size_t>(i)])) continue;
@@ -76,7 +80,10 @@ FitResult fitTemplate(const MatrixX3d& templateV, const PolygonList& templateF, 
       if (hit.distance > limit) continue;
       Vec3 tn = Vec3::Zero();
       for (int k = 0; k < 3; ++k) tn += hit.point.bary(k) * targetNormals.row(targetT(hit.point.face, k)).transpose();
-      if (tn.normalized().dot(templateNormals.row(i).transpose()) < options.maskFacing) continue;
+      const Vec3 nrm = templateNormals.row(i).transpose();
+      if (tn.normalized().dot(nrm) < options.maskFacing) continue;
+      const auto blocked = self.raycast(r.deformed.row(i).transpose() + lift * nrm, nrm);
+      if (blocked && blocked->distance < reach) continue;
       r.mask[static_cast<size_t>(i)] = 1;
     }
     for (const auto& p : r.landmarks.pairs) r.mask[static_cast<size_t>(p.templateVertex)] = 1;  // landmarks always fit

@@ -6,10 +6,11 @@
 /// Parts: real templates carry pieces a target lacks (mouth socket, eye sockets, eyeballs, teeth,
 /// lashes). Only the fitted part (the mask) is mapped onto the target. By default the mask is found
 /// automatically: vertices of the template components that hold a landmark, lying within
-/// `maskDistance` of the target after the displacement field and facing the same way as the target
-/// surface there. Masked-out vertices joined to the fitted part follow it through the refine's shape
-/// term; components with no fitted vertex (eyeballs, teeth) follow rigidly: each gets the similarity
-/// that best carries it onto where its nearest fitted vertices moved.
+/// `maskDistance` of the target after the displacement field, facing the same way as the target
+/// surface there, and visible: a ray along the vertex normal does not run into the template itself
+/// within a tenth of the target's diagonal (which leaves out the mouth and eye sockets). Masked-out vertices joined to the fitted
+/// part follow it through the refine's shape term; components with no fitted vertex (eyeballs, teeth) follow rigidly: each gets
+/// the similarity that best carries it onto where its nearest fitted vertices moved.
 
 #include "core/base/progress.h"
 #include "core/mesh/polygons.h"

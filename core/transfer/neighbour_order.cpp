@@ -44,38 +44,62 @@ OrderCheckResult checkNeighbourOrder(const MatrixX3d& templateV, const PolygonLi
   }
 
   constexpr double kTwoPi = 2.0 * std::numbers::pi;
-  for (int v = 0; v < n; ++v) {
-    if (!checked(v)) continue;
-    const std::vector<int> ring = mesh.oneRing(v);
-    if (ring.size() < 2) continue;
-    Vec3 nrm = normals.row(v).transpose();
-    if (nrm.norm() < 1e-12) continue;
-    nrm.normalize();
-    // A tangent frame at w_v.
-    const Vec3 e1 = (std::abs(nrm.x()) < 0.9 ? Vec3::UnitX() : Vec3::UnitY()).cross(nrm).normalized();
-    const Vec3 e2 = nrm.cross(e1);
-    const Vec3 p = mapped.row(v).transpose();
-    std::vector<double> angles;
-    for (int u : ring) {
-      const Vec3 d = mapped.row(u).transpose() - p;
-      const Vec3 tangent = d - d.dot(nrm) * nrm;
-      if (tangent.norm() <= eps) continue;  // overlapping neighbours are allowed
-      angles.push_back(std::atan2(tangent.dot(e2), tangent.dot(e1)));
+  const MatrixX3d templateNormals = mesh.vertexNormals();
+  // Signed turns between consecutive ring neighbours around a centre, in the tangent plane of `normal`;
+  // NaN for a neighbour that overlaps the centre (allowed, skipped).
+  auto turns = [&](const MatrixX3d& P, int v, const std::vector<int>& ring, const Vec3& normal, bool closed, double tol) {
+    const Vec3 e1 = (std::abs(normal.x()) < 0.9 ? Vec3::UnitX() : Vec3::UnitY()).cross(normal).normalized();
+    const Vec3 e2 = normal.cross(e1);
+    std::vector<double> angle(ring.size(), std::nan(""));
+    for (size_t k = 0; k < ring.size(); ++k) {
+      const Vec3 d = (P.row(ring[k]) - P.row(v)).transpose();
+      const Vec3 t = d - d.dot(normal) * normal;
+      if (t.norm() > tol) angle[k] = std::atan2(t.dot(e2), t.dot(e1));
     }
-    if (angles.size() < 2) continue;
-    const bool closed = !mesh.isBoundaryVertex(v);
-    double total = 0.0;
-    bool wrong = false;
-    const size_t steps = closed ? angles.size() : angles.size() - 1;
+    std::vector<double> out;
+    const size_t steps = closed ? ring.size() : ring.size() - 1;
     for (size_t k = 0; k < steps; ++k) {
-      double d = angles[(k + 1) % angles.size()] - angles[k];
+      const double a0 = angle[k], a1 = angle[(k + 1) % ring.size()];
+      double d = a1 - a0;
       while (d <= -std::numbers::pi) d += kTwoPi;
       while (d > std::numbers::pi) d -= kTwoPi;
-      if (d < -1e-9) wrong = true;
-      total += d;
+      out.push_back(std::isnan(a0) || std::isnan(a1) ? std::nan("") : d);
     }
-    if (closed && total > kTwoPi + 1e-6) wrong = true;  // the neighbours go round twice
-    if (closed && total < 1e-6 && angles.size() >= 3) wrong = true;
+    return out;
+  };
+  for (int v = 0; v < n; ++v) {
+    if (!checked(v)) continue;
+    std::vector<int> ring;
+    const std::vector<int> full = mesh.oneRing(v);
+    for (int u : full)
+      if (checked(u)) ring.push_back(u);  // neighbours outside the fitted part are not on the target
+    if (ring.size() < 2) continue;
+    Vec3 nm = normals.row(v).transpose(), nt = templateNormals.row(v).transpose();
+    if (nm.norm() < 1e-12 || nt.norm() < 1e-12) continue;
+    nm.normalize();
+    nt.normalize();
+    const bool closed = !mesh.isBoundaryVertex(v) && ring.size() == full.size();
+    // The template's own turns are the reference: where its surface is so curved that its neighbours
+    // already turn back in the tangent plane (nostril rims, eyelid margins), that is no change.
+    const std::vector<double> ref = turns(templateV, v, ring, nt, closed, 0.0);
+    const std::vector<double> now = turns(mapped, v, ring, nm, closed, eps);
+    bool wrong = false;
+    double totalRef = 0.0, totalNow = 0.0;
+    bool complete = true;
+    for (size_t k = 0; k < ref.size(); ++k) {
+      if (std::isnan(now[k]) || std::isnan(ref[k])) {
+        complete = false;
+        continue;
+      }
+      // A turn of about half a circle reads as +π or -π: take the reading nearest the template's.
+      double turn = now[k];
+      if (turn - ref[k] > std::numbers::pi) turn -= kTwoPi;
+      if (turn - ref[k] < -std::numbers::pi) turn += kTwoPi;
+      if (ref[k] > 1e-9 && turn < -1e-9) wrong = true;
+      totalRef += ref[k];
+      totalNow += turn;
+    }
+    if (closed && complete && std::abs(totalNow - totalRef) > std::numbers::pi) wrong = true;  // wound round another time
     if (wrong) {
       r.orderChanged.push_back(v);
       bad[static_cast<size_t>(v)] = 1;

@@ -34,7 +34,7 @@ struct RefineOptions {
   int iterations = 8;          ///< closest-point / solve rounds
   double shapeWeight = 4.0;    ///< w_shape at the first round; relaxed to shapeWeight / 8 at the last
   double anchorWeight = 1e-3;  ///< w_anchor for vertices outside the mask
-  int untangleRounds = 50;     ///< fold-over removal rounds after the solve
+  int untangleRounds = 100;    ///< fold-over removal rounds after the solve
 };
 
 struct RefineResult {

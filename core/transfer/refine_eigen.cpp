@@ -93,21 +93,31 @@ RefineResult refineEigen(const MatrixX3d& deformed, const PolygonList& faces, co
   for (int rounds = 0; rounds < options.untangleRounds && r.after.count() > 0; ++rounds) {
     checkpoint(progress, 0.8 + 0.2 * rounds / std::max(1, options.untangleRounds), "removing fold-overs");
     std::vector<char> move(static_cast<size_t>(n), 0);
-    for (int v : r.after.violations) {
-      move[static_cast<size_t>(v)] = 1;
-      if (rings[static_cast<size_t>(v)].empty()) rings[static_cast<size_t>(v)] = mesh.oneRing(v);
-      // The ring moves too from the second round on: a fold is often wider than one vertex.
-      if (rounds > 0)
-        for (int u : rings[static_cast<size_t>(v)])
-          if (fitted(u)) move[static_cast<size_t>(u)] = 1;
+    for (int v : r.after.violations) move[static_cast<size_t>(v)] = 1;
+    // A fold is often wider than one vertex: the region grows by a ring every few rounds.
+    const int grow = 1 + rounds / 5;
+    for (int g = 0; g < grow; ++g) {
+      std::vector<char> next = move;
+      for (int v = 0; v < n; ++v) {
+        if (!move[static_cast<size_t>(v)]) continue;
+        auto& ring = rings[static_cast<size_t>(v)];
+        if (ring.empty()) ring = mesh.oneRing(v);
+        for (int u : ring)
+          if (fitted(u)) next[static_cast<size_t>(u)] = 1;
+      }
+      move.swap(next);
     }
+    // Each moved vertex goes where its neighbours put it with the template's local shape (the mean of
+    // x_u + d_v - d_u; in later rounds blended toward their plain centroid, which always unfolds), then
+    // back onto the surface.
+    const double shape = rounds < options.untangleRounds / 2 ? 1.0 : 0.0;
     for (int v = 0; v < n; ++v) {
       if (!move[static_cast<size_t>(v)] || !fitted(v)) continue;
       auto& ring = rings[static_cast<size_t>(v)];
       if (ring.empty()) ring = mesh.oneRing(v);
       if (ring.empty()) continue;
       Vec3 c = Vec3::Zero();
-      for (int u : ring) c += x.row(u).transpose();
+      for (int u : ring) c += (x.row(u) + shape * (deformed.row(v) - deformed.row(u))).transpose();
       c /= static_cast<double>(ring.size());
       const SurfaceHit hit = surface.closestPoint(c);
       x.row(v) = hit.position.transpose();

@@ -11,6 +11,7 @@
 #include <array>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 
 namespace mien {
 
@@ -140,6 +141,86 @@ TEST(Cli, NonManifoldAndDuplicateProblemsAreReportedNotRefused) {
   EXPECT_NE(all.find("isolated"), std::string::npos) << all;
   // It still converts: the report informs, it does not block.
   EXPECT_EQ(run("convert " + q(dir.file("fan.obj")) + " " + q(dir.file("fan.glb")), dir).code, 0);
+}
+
+}  // namespace mien
+
+namespace mien {
+
+namespace {
+// The sample files `demo` writes, for the transfer tests.
+std::string demoFolder(const test::TempDir& dir) {
+  const std::string out = dir.file("demo");
+  if (!std::filesystem::exists(out + "/sample_template.glb")) run("demo --out " + q(out) + " --vertices 2500", dir);
+  return out;
+}
+}  // namespace
+
+TEST(Cli, TransferWritesOneMorphPerExpressionAndAReport) {
+  test::TempDir dir;
+  const std::string d = demoFolder(dir);
+  const std::string common = "transfer --template " + q(d + "/sample_template.glb") + " --template-landmarks " +
+                             q(d + "/sample_template_landmarks.json") + " --target " + q(d + "/sample_target.obj") +
+                             " --target-landmarks " + q(d + "/sample_target_landmarks.json");
+  // Expressions as files of absolute positions on the template, named after the file. The template
+  // OBJ holds the head and both eyeballs in one mesh: the eyeballs are carried rigidly.
+  const std::string expr = dir.file("smile.obj");
+  std::filesystem::copy_file(d + "/sample_template.obj", expr);
+  const std::string objTemplate = "transfer --template " + q(d + "/sample_template.obj") + " --template-landmarks " +
+                                  q(d + "/sample_template_landmarks.json") + " --target " + q(d + "/sample_target.obj") +
+                                  " --target-landmarks " + q(d + "/sample_target_landmarks.json");
+  const std::string report = dir.file("r.json");
+  const CliRun r =
+      run(objTemplate + " --expressions " + q(expr) + " --out " + q(dir.file("out.glb")) + " --report " + q(report), dir);
+  ASSERT_EQ(r.code, 0) << r.err;
+  const CliRun info = run("info --json " + q(dir.file("out.glb")), dir);
+  const auto j = nlohmann::json::parse(info.out);
+  EXPECT_EQ(j["meshes"][0]["morphTargets"].size(), 1u);
+  EXPECT_EQ(j["meshes"][0]["morphTargets"][0], "smile");
+  const auto rep = nlohmann::json::parse(std::ifstream(report));
+  EXPECT_EQ(rep["fit"]["violations_after_refine"], 0);
+  EXPECT_EQ(rep["landmarks"]["paired"], 25);
+  EXPECT_EQ(rep["fit"]["rigid_components"], 2);  // the eyeballs
+  for (const char* stage : {"align", "field", "map", "refine", "total"}) EXPECT_TRUE(rep["seconds"].contains(stage)) << stage;
+  // From a scene's morph targets, onto the template topology.
+  const CliRun t = run(
+      common + " --expressions-from " + q(d + "/sample_template.glb") + " --topology template --out " + q(dir.file("fitted.glb")),
+      dir);
+  ASSERT_EQ(t.code, 0) << t.err;
+  const auto fitted = nlohmann::json::parse(run("info --json " + q(dir.file("fitted.glb")), dir).out);
+  EXPECT_EQ(fitted["meshes"][0]["morphTargets"].size(), 6u);
+  // The demo's transfer result is there too.
+  EXPECT_TRUE(std::filesystem::exists(d + "/sample_target_transferred.glb"));
+}
+
+TEST(Cli, TransferRefusesBadInputAndWritesNothing) {
+  test::TempDir dir;
+  const std::string d = demoFolder(dir);
+  const std::string out = dir.file("never.glb");
+  const std::string base = "transfer --template " + q(d + "/sample_template.glb") + " --target " + q(d + "/sample_target.obj") +
+                           " --out " + q(out) + " --expressions-from " + q(d + "/sample_template.glb");
+  const std::string lmA = " --template-landmarks " + q(d + "/sample_template_landmarks.json");
+  const std::string lmB = " --target-landmarks " + q(d + "/sample_target_landmarks.json");
+  test::writeText(dir.file("two.json"),
+                  R"({"schema":"x","landmarks":[{"name":"nose_tip","vertex":1},{"name":"chin","vertex":2}]})");
+  test::writeText(dir.file("broken.json"), "{nope");
+  const std::vector<std::string> bad = {
+      base + lmA + " --target-landmarks " + q(dir.file("missing.json")),  // no such file
+      base + lmA + " --target-landmarks " + q(dir.file("broken.json")),   // not JSON
+      base + lmA + " --target-landmarks " + q(dir.file("two.json")),      // too few pairs
+      "transfer --template " + q(d + "/sample_template.glb") + " --target " + q(d + "/sample_target.obj") + lmA + lmB +
+          " --out " + q(out) + " --expressions " + q(d + "/sample_target.obj"),  // not on the template's topology
+      "transfer --template " + q(d + "/sample_target.obj") + " --target " + q(d + "/sample_target.obj") + lmA + lmB + " --out " +
+          q(out) + " --expressions-from " + q(d + "/sample_target.obj"),  // no morph targets
+  };
+  for (const auto& cmd : bad) {
+    const CliRun r = run(cmd, dir);
+    EXPECT_EQ(r.code, 3) << cmd << "\n" << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    EXPECT_FALSE(std::filesystem::exists(out)) << cmd;
+  }
+  EXPECT_EQ(run(base + lmA + lmB + " --topology sideways", dir).code, 2);
+  EXPECT_EQ(run(base + lmA + lmB + " --expressions " + q(d + "/sample_template.obj"), dir).code, 2);  // both sources
 }
 
 }  // namespace mien

@@ -1,0 +1,70 @@
+#pragma once
+/// \file What the mien-cli commands share: console progress and the mapping of errors to exit codes.
+
+#include "app/cli/commands.h"
+#include "core/base/errors.h"
+#include "core/base/progress.h"
+
+#include <chrono>
+#include <cstdio>
+#include <iostream>
+#include <mutex>
+#include <new>
+#include <string>
+
+namespace mien::cli {
+
+// Prints progress on stderr once work has taken more than a second.
+class ConsoleProgress : public Progress {
+ public:
+  ConsoleProgress() : m_start(std::chrono::steady_clock::now()) {}
+  ~ConsoleProgress() override {
+    if (m_shown) std::fputs("\n", stderr);
+  }
+  ConsoleProgress(const ConsoleProgress&) = delete;
+  ConsoleProgress& operator=(const ConsoleProgress&) = delete;
+  void report(double fraction, const std::string& stage) override {
+    const std::lock_guard lock(m_mutex);
+    const auto elapsed = std::chrono::steady_clock::now() - m_start;
+    if (elapsed < std::chrono::seconds(1)) return;
+    const int pct = static_cast<int>(fraction * 100);
+    if (pct == m_last && stage == m_stage) return;
+    m_last = pct;
+    m_stage = stage;
+    m_shown = true;
+    std::fprintf(stderr, "\r%-24s %3d%%", stage.c_str(), pct);
+    std::fflush(stderr);
+  }
+
+ private:
+  std::chrono::steady_clock::time_point m_start;
+  std::mutex m_mutex;
+  int m_last = -1;
+  std::string m_stage;
+  bool m_shown = false;
+};
+
+/// Runs a command body; errors become one line on stderr and an exit code.
+template <typename F>
+int guarded(F&& body) {
+  try {
+    return body();
+  } catch (const IoError& e) {
+    std::cerr << "mien-cli: " << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const InvalidInput& e) {
+    std::cerr << "mien-cli: " << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const Cancelled&) {
+    std::cerr << "mien-cli: cancelled\n";
+    return kExitInternal;
+  } catch (const std::bad_alloc&) {
+    std::cerr << "mien-cli: out of memory\n";
+    return kExitInternal;
+  } catch (const std::exception& e) {
+    std::cerr << "mien-cli: internal error: " << e.what() << "\n";
+    return kExitInternal;
+  }
+}
+
+}  // namespace mien::cli

@@ -1,0 +1,166 @@
+#include "app/cli/transfer_command.h"
+
+#include "app/cli/cli_support.h"
+#include "core/base/errors.h"
+#include "core/io/atomic_file.h"
+#include "core/io/landmarks_io.h"
+#include "core/io/scene_io.h"
+#include "core/transfer/copy_expressions.h"
+#include "core/transfer/fit.h"
+
+#include <nlohmann/json.hpp>
+
+#include <chrono>
+#include <filesystem>
+#include <iostream>
+
+namespace mien::cli {
+
+namespace {
+
+struct Expression {
+  std::string name;
+  MatrixX3d deltas;  // on the template's first mesh
+};
+
+double seconds(std::chrono::steady_clock::time_point since) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
+}
+
+std::vector<Expression> readExpressions(const TransferArgs& args, const MeshPart& tmpl) {
+  std::vector<Expression> out;
+  for (const std::string& path : args.expressions) {
+    const Scene s = importScene(path).scene;
+    const MeshPart& m = s.meshes.front();
+    if (m.vertexCount() != tmpl.vertexCount())
+      throw IoError(path, "has " + std::to_string(m.vertexCount()) + " vertices; the template mesh has " +
+                              std::to_string(tmpl.vertexCount()) + " (an expression must be on the template's topology)");
+    out.push_back({std::filesystem::path(path).stem().string(), m.positions - tmpl.positions});
+  }
+  if (!args.expressionsFrom.empty()) {
+    const Scene s = importScene(args.expressionsFrom).scene;
+    const MeshPart& m = s.meshes.front();
+    if (m.vertexCount() != tmpl.vertexCount())
+      throw IoError(args.expressionsFrom, "its first mesh has " + std::to_string(m.vertexCount()) +
+                                              " vertices; the template mesh has " + std::to_string(tmpl.vertexCount()));
+    if (m.morphTargets.empty()) throw IoError(args.expressionsFrom, "its first mesh has no morph targets");
+    for (const MorphTarget& t : m.morphTargets) out.push_back({t.name, t.deltas});
+  }
+  if (out.empty()) throw InvalidInput("transfer: no expressions given (--expressions or --expressions-from)");
+  return out;
+}
+
+}  // namespace
+
+int transfer(const TransferArgs& args) {
+  return guarded([&] {
+    const auto start = std::chrono::steady_clock::now();
+    ConsoleProgress progress;
+    // Everything is read and checked before any work, so a bad input costs nothing.
+    const std::string ext = fileExtension(args.out);
+    if (std::find(exportFormats().begin(), exportFormats().end(), ext) == exportFormats().end())
+      throw IoError(args.out, "cannot write format '." + ext + "'");
+    const Scene tmplScene = importScene(args.templatePath).scene;
+    const Scene targetScene = importScene(args.targetPath).scene;
+    const MeshPart& tmpl = tmplScene.meshes.front();
+    const MeshPart& target = targetScene.meshes.front();
+    if (tmpl.faces.empty()) throw IoError(args.templatePath, "its first mesh has no faces");
+    if (target.faces.empty()) throw IoError(args.targetPath, "its first mesh has no faces");
+    const LandmarkSet a = loadLandmarks(args.templateLandmarks), b = loadLandmarks(args.targetLandmarks);
+    const std::vector<Expression> expressions = readExpressions(args, tmpl);
+    const double readSeconds = seconds(start);
+
+    FitOptions fit;
+    fit.map.method = args.map == "nearest" ? MapMethod::NearestVertex : MapMethod::ClosestPoint;
+    fit.field.kernel = args.field == "shepard" ? FieldKernel::Shepard : FieldKernel::ThinPlate;
+    fit.refine.solver = args.refine == "none" ? RefineSolver::None : RefineSolver::Eigen;
+    SubProgress fitProgress(&progress, 0.0, 0.6);
+    FitResult r;
+    try {
+      r = fitTemplate(tmpl.positions, tmpl.faces, a.landmarks, target.positions, target.faces, b.landmarks, fit,
+                      fitProgress.get());
+    } catch (const InvalidInput& e) {
+      throw InvalidInput(std::string(e.what()) + " (" + args.templateLandmarks + ", " + args.targetLandmarks + ")");
+    }
+
+    // The expressions, on the chosen topology.
+    const bool onTarget = args.topology == "target";
+    Scene out;
+    if (onTarget) {
+      out = targetScene;
+    } else {
+      MeshPart fitted = tmpl;
+      fitted.positions = r.fitted;
+      fitted.cornerNormals.resize(0, 3);  // the shape changed: normals are computed on export
+      fitted.morphTargets.clear();
+      fitted.skin = {};
+      out.meshes.push_back(std::move(fitted));
+    }
+    MeshPart& dest = out.meshes.front();
+    const auto readoutStart = std::chrono::steady_clock::now();
+    std::unique_ptr<TargetReadout> readout;
+    if (onTarget) readout = std::make_unique<TargetReadout>(r, tmpl.faces, target.positions);
+    const double readoutSeconds = seconds(readoutStart);
+    nlohmann::json perExpression = nlohmann::json::array();
+    for (size_t e = 0; e < expressions.size(); ++e) {
+      checkpoint(&progress, 0.6 + 0.3 * static_cast<double>(e) / static_cast<double>(expressions.size()), "copying expressions");
+      const auto t = std::chrono::steady_clock::now();
+      MatrixX3d d = copyExpressionDelta(r, tmpl.faces, expressions[e].deltas);
+      if (onTarget) d = readout->apply(d);
+      std::erase_if(dest.morphTargets, [&](const MorphTarget& m) { return m.name == expressions[e].name; });
+      dest.morphTargets.push_back({expressions[e].name, std::move(d)});
+      perExpression.push_back({{"name", expressions[e].name}, {"seconds", seconds(t)}});
+    }
+    checkpoint(&progress, 0.9, "writing");
+    const auto writeStart = std::chrono::steady_clock::now();
+    exportScene(out, args.out);
+    const double writeSeconds = seconds(writeStart);
+
+    const double pct = 100.0;
+    nlohmann::json report = {
+        {"template", {{"file", args.templatePath}, {"vertices", tmpl.vertexCount()}, {"faces", tmpl.faces.size()}}},
+        {"target", {{"file", args.targetPath}, {"vertices", target.vertexCount()}, {"faces", target.faces.size()}}},
+        {"output", {{"file", args.out}, {"topology", args.topology}, {"expressions", expressions.size()}}},
+        {"options", {{"map", args.map}, {"field", args.field}, {"refine", r.refine.solver}, {"method", "delta"}}},
+        {"landmarks",
+         {{"paired", r.landmarks.pairs.size()},
+          {"only_in_template", r.landmarks.onlyInTemplate},
+          {"only_in_target", r.landmarks.onlyInTarget},
+          {"rms_after_alignment", r.alignment.rms},
+          {"rms_after_alignment_percent_of_diagonal", pct * r.alignment.rms / r.targetDiagonal},
+          {"scale", r.alignment.transform.scale}}},
+        {"fit",
+         {{"masked_vertices", r.maskedVertices},
+          {"rigid_components", r.rigidComponents},
+          {"map_distance_mean_percent", pct * r.map.meanDistance / r.targetDiagonal},
+          {"residual_mean_percent", pct * r.residualMean},
+          {"residual_max_percent", pct * r.residualMax},
+          {"violations_before_refine", r.refine.before.count()},
+          {"violations_after_refine", r.refine.after.count()},
+          {"flipped_triangles_after_refine", r.refine.after.flippedTriangles.size()},
+          {"untangle_rounds", r.refine.untangleRounds}}},
+        {"seconds",
+         {{"read", readSeconds},
+          {"pair", r.times.pair},
+          {"align", r.times.align},
+          {"field", r.times.field},
+          {"map", r.times.map},
+          {"refine", r.times.refine},
+          {"fit_total", r.times.total},
+          {"target_readout", readoutSeconds},
+          {"write", writeSeconds},
+          {"total", seconds(start)}}},
+        {"expressions", perExpression}};
+    if (!args.report.empty()) writeFileAtomic(args.report, report.dump(2) + "\n");
+    std::cout << "Transferred " << expressions.size() << " expressions onto " << args.out << " (" << args.topology
+              << " topology): landmark RMS " << r.alignment.rms << ", violations " << r.refine.before.count() << " -> "
+              << r.refine.after.count() << ", residual mean " << pct * r.residualMean << " % of the diagonal, " << seconds(start)
+              << " s\n";
+    if (!r.landmarks.onlyInTemplate.empty() || !r.landmarks.onlyInTarget.empty())
+      std::cerr << "mien-cli: warning: " << r.landmarks.onlyInTemplate.size() << " template and "
+                << r.landmarks.onlyInTarget.size() << " target landmarks have no partner of the same name\n";
+    return kExitOk;
+  });
+}
+
+}  // namespace mien::cli

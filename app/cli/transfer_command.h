@@ -1,0 +1,21 @@
+#pragma once
+/// \file `mien-cli transfer`: fit the template to the target from landmark files and copy expressions.
+
+#include <string>
+#include <vector>
+
+namespace mien::cli {
+
+struct TransferArgs {
+  std::string templatePath, targetPath, templateLandmarks, targetLandmarks, out, report;
+  std::vector<std::string> expressions;  ///< files of absolute positions on the template's topology
+  std::string expressionsFrom;           ///< or a scene whose first mesh carries the morph targets
+  std::string topology = "target";       ///< target | template
+  std::string refine = "eigen";          ///< eigen | none
+  std::string map = "closest";           ///< closest | nearest (the seed's nearest vertex)
+  std::string field = "thin-plate";      ///< thin-plate | shepard
+};
+
+int transfer(const TransferArgs& args);
+
+}  // namespace mien::cli

@@ -1,0 +1,151 @@
+// Expression transfer on real data (../shared/data/ict-facekit): the generic neutral template with its
+// 68 landmark vertices, onto an ICT identity re-tessellated to another topology by quadric
+// decimation of its skin (face, head, neck). Decimation keeps the surviving vertices where they
+// were, so the ground truth on the target is exact: identity + (expression - neutral) at each
+// surviving vertex. The figures are printed; the assertions are the bars.
+#include "core/io/atomic_file.h"
+#include "core/io/scene_io.h"
+#include "core/mesh/decimate.h"
+#include "core/transfer/copy_expressions.h"
+#include "core/transfer/fit.h"
+#include "tests/support/fixtures.h"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+
+namespace mien {
+
+namespace {
+
+constexpr int kSkinVertices = 11248;  // ICT: face 0-9408, head and neck 9409-11247 (README of the data)
+
+struct Ict {
+  MeshPart neutral;
+  std::vector<Landmark> landmarks;                        // 68 vertex ids
+  std::vector<std::pair<std::string, MatrixX3d>> deltas;  // expression - neutral
+  MatrixX3d identity;                                     // identity000
+};
+
+const Ict& ict() {
+  static const Ict data = [] {
+    Ict d;
+    d.neutral = importScene(test::sharedData("ict-facekit/generic_neutral_mesh.obj")).scene.meshes[0];
+    d.identity = importScene(test::sharedData("ict-facekit/identity000.obj")).scene.meshes[0].positions;
+    const auto j = nlohmann::json::parse(readFile(test::sharedData("ict-facekit/vertex_indices.json")));
+    int k = 0;
+    for (int v : j["idx_to_landmark_verts"]) d.landmarks.push_back({"ict_" + std::to_string(k++), v, Vec3::Zero()});
+    // Every expression file in the folder (the list is not fixed).
+    std::vector<std::string> files;
+    for (const auto& e : std::filesystem::directory_iterator(test::sharedData("ict-facekit"))) {
+      const std::string stem = e.path().stem().string();
+      if (e.path().extension() == ".obj" && stem != "generic_neutral_mesh" && stem.rfind("identity", 0) != 0)
+        files.push_back(e.path().string());
+    }
+    std::sort(files.begin(), files.end());
+    for (const auto& f : files)
+      d.deltas.emplace_back(std::filesystem::path(f).stem().string(),
+                            importScene(f).scene.meshes[0].positions - d.neutral.positions);
+    return d;
+  }();
+  return data;
+}
+
+struct Target {
+  MatrixX3d V;
+  PolygonList F;
+  std::vector<int> source;  // ICT vertex of each target vertex
+  std::vector<Landmark> landmarks;
+};
+
+// The identity's skin, decimated to `vertices`; landmarks by position (snapped on the new surface).
+Target makeTarget(const MatrixX3d& identity, int vertices) {
+  const Ict& d = ict();
+  PolygonList skin;
+  for (int f = 0; f < d.neutral.faces.size(); ++f) {
+    const auto c = d.neutral.faces.face(f);
+    if (std::all_of(c.begin(), c.end(), [](int v) { return v < kSkinVertices; })) skin.add(std::vector<int>(c.begin(), c.end()));
+  }
+  const DecimateResult dec = decimate(identity.topRows(kSkinVertices), skin, {vertices});
+  Target t{dec.positions, PolygonList::fromTriangles(dec.triangles), dec.sourceVertex, {}};
+  for (const Landmark& l : d.landmarks) t.landmarks.push_back({l.name, -1, identity.row(l.vertex).transpose()});
+  return t;
+}
+
+struct Figures {
+  double relative = 0, mean = 0, p95 = 0, max = 0;
+  int violations = 0;
+  int masked = 0;
+  double seconds = 0;
+};
+
+// Transfers every expression onto the target's topology and compares with the ground truth.
+Figures measure(const Target& target, const FitOptions& options) {
+  const Ict& d = ict();
+  const FitResult r =
+      fitTemplate(d.neutral.positions, d.neutral.faces, d.landmarks, target.V, target.F, target.landmarks, options);
+  const TargetReadout readout(r, d.neutral.faces, target.V);
+  Figures f;
+  f.violations = r.refine.after.count();
+  f.masked = r.maskedVertices;
+  f.seconds = r.times.total;
+  std::vector<double> errors;
+  double sumErr = 0, sumMotion = 0;
+  for (const auto& [name, delta] : d.deltas) {
+    const MatrixX3d out = readout.apply(copyExpressionDelta(r, d.neutral.faces, delta));
+    for (Eigen::Index k = 0; k < target.V.rows(); ++k) {
+      const int src = target.source[static_cast<size_t>(k)];
+      const double e = (out.row(k) - delta.row(src)).norm();  // out - gt, both on the same neutral vertex
+      errors.push_back(e / r.targetDiagonal);
+      sumErr += e;
+      sumMotion += delta.row(src).norm();
+    }
+  }
+  std::sort(errors.begin(), errors.end());
+  f.relative = sumErr / sumMotion;
+  for (double e : errors) f.mean += e;
+  f.mean /= static_cast<double>(errors.size());
+  f.p95 = errors[static_cast<size_t>(0.95 * static_cast<double>(errors.size() - 1))];
+  f.max = errors.back();
+  return f;
+}
+
+void print(const char* label, const Figures& f) {
+  std::printf(
+      "%-34s relative %5.1f %%  vertex error mean %.4f %%  p95 %.4f %%  max %.3f %% of the diagonal  violations %d"
+      "  fitted vertices %d  fit %.2f s\n",
+      label, 100 * f.relative, 100 * f.mean, 100 * f.p95, 100 * f.max, f.violations, f.masked, f.seconds);
+}
+
+void compareMethods(const MatrixX3d& identity, const char* title) {
+  const Target target = makeTarget(identity, 4000);
+  std::printf("%s: template %d vertices -> target %d vertices (decimated skin), %zu expressions\n", title,
+              ict().neutral.vertexCount(), static_cast<int>(target.V.rows()), ict().deltas.size());
+  FitOptions seed;
+  seed.map.method = MapMethod::NearestVertex;
+  seed.refine.solver = RefineSolver::None;
+  FitOptions closest;
+  closest.refine.solver = RefineSolver::None;
+  FitOptions refined;
+  const Figures a = measure(target, seed), b = measure(target, closest), c = measure(target, refined);
+  print("nearest vertex (seed), no refine", a);
+  print("closest point, no refine", b);
+  print("closest point + refine (Mien)", c);
+  EXPECT_EQ(c.violations, 0);
+  EXPECT_LE(c.relative, 0.5 * a.relative);
+  EXPECT_LT(c.relative, 1.0);  // better than leaving the face neutral
+}
+
+}  // namespace
+
+TEST(IctTransfer, OntoADecimatedIdentity) { compareMethods(ict().identity, "ICT identity000"); }
+
+TEST(IctTransfer, OntoAnExaggeratedIdentity) {
+  const MatrixX3d exaggerated = ict().neutral.positions + 2.5 * (ict().identity - ict().neutral.positions);
+  compareMethods(exaggerated, "ICT neutral + 2.5 x (identity000 - neutral)");
+}
+
+}  // namespace mien
