@@ -2,7 +2,8 @@
 # Label `dcc`. The tools come from scripts/install-deps --test; a missing tool fails its test with a
 # message saying how to install it, it is never skipped.
 set(DCC_DIR ${CMAKE_CURRENT_BINARY_DIR}/files)
-set(GLTF_FILES ${DCC_DIR}/sample_template.glb ${DCC_DIR}/sample_target.glb ${DCC_DIR}/sample_template.gltf)
+set(GLTF_FILES ${DCC_DIR}/sample_template.glb ${DCC_DIR}/sample_target.glb ${DCC_DIR}/sample_template.gltf
+  ${DCC_DIR}/sample_target_transferred.glb)
 set(FBX_FILES ${DCC_DIR}/sample_template.fbx ${DCC_DIR}/sample_target.fbx)
 set(cli "'$<TARGET_FILE:mien-cli>'")
 set(make_files "rm -rf '${DCC_DIR}' && ${cli} demo --out '${DCC_DIR}' --vertices 4000 && ${cli} convert '${DCC_DIR}/sample_template.glb' '${DCC_DIR}/sample_template.gltf'")

@@ -1,0 +1,93 @@
+// Fit + expression transfer: the template fitted to a target and every expression copied onto the
+// target's own vertices, as `mien-cli transfer` does. Sample heads always; the ICT-FaceKit template
+// (26,719 vertices, 12 expressions) onto an ICT identity (26,719 vertices) when ../shared/data exists.
+#include "core/io/atomic_file.h"
+#include "core/io/scene_io.h"
+#include "core/sample/sample_head.h"
+#include "core/transfer/copy_expressions.h"
+#include "core/transfer/fit.h"
+
+#include <benchmark/benchmark.h>
+#include <nlohmann/json.hpp>
+
+#include <filesystem>
+
+namespace {
+
+struct Case {
+  mien::MeshPart tmpl, target;
+  std::vector<mien::Landmark> tmplLandmarks, targetLandmarks;
+  std::vector<mien::MatrixX3d> deltas;
+};
+
+void run(benchmark::State& state, const Case& c) {
+  for (auto _ : state) {
+    const mien::FitResult r =
+        mien::fitTemplate(c.tmpl.positions, c.tmpl.faces, c.tmplLandmarks, c.target.positions, c.target.faces, c.targetLandmarks);
+    const mien::TargetReadout readout(r, c.tmpl.faces, c.target.positions);
+    for (const auto& d : c.deltas) benchmark::DoNotOptimize(readout.apply(mien::copyExpressionDelta(r, c.tmpl.faces, d)));
+  }
+  state.counters["template_vertices"] = static_cast<double>(c.tmpl.vertexCount());
+  state.counters["target_vertices"] = static_cast<double>(c.target.vertexCount());
+  state.counters["expressions"] = static_cast<double>(c.deltas.size());
+}
+
+void BM_SampleTransfer(benchmark::State& state) {
+  static const Case c = [] {
+    Case k;
+    mien::SampleHeadOptions a;
+    a.rig = false;
+    a.eyeballs = false;
+    a.vertices = 27000;
+    const mien::SampleHead t = mien::makeSampleHead(a);
+    mien::SampleHeadOptions b = a;
+    b.tessellation = mien::SampleTessellation::Target;
+    b.identity = mien::sampleTargetIdentity();
+    b.expressions = false;
+    const mien::SampleHead g = mien::makeSampleHead(b);
+    k.tmpl = t.scene.meshes[0];
+    k.target = g.scene.meshes[0];
+    k.tmplLandmarks = t.landmarks;
+    k.targetLandmarks = g.landmarks;
+    // Twelve expressions: the six of the sample and their halves.
+    for (const auto& m : k.tmpl.morphTargets) {
+      k.deltas.push_back(m.deltas);
+      k.deltas.push_back(0.5 * m.deltas);
+    }
+    return k;
+  }();
+  run(state, c);
+}
+BENCHMARK(BM_SampleTransfer)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+void BM_IctTransfer(benchmark::State& state) {
+  const std::string dir = std::string(MIEN_SHARED_DATA) + "/ict-facekit";
+  if (!std::filesystem::exists(dir + "/generic_neutral_mesh.obj")) {
+    state.SkipWithError("../shared/data/ict-facekit is not here");
+    return;
+  }
+  static const Case c = [&] {
+    Case k;
+    k.tmpl = mien::importScene(dir + "/generic_neutral_mesh.obj").scene.meshes[0];
+    k.target = mien::importScene(dir + "/identity000.obj").scene.meshes[0];
+    const auto j = nlohmann::json::parse(mien::readFile(dir + "/vertex_indices.json"));
+    int n = 0;
+    for (int v : j["idx_to_landmark_verts"]) {
+      const std::string name = "ict_" + std::to_string(n++);
+      k.tmplLandmarks.push_back({name, v, mien::Vec3::Zero()});
+      k.targetLandmarks.push_back({name, v, mien::Vec3::Zero()});
+    }
+    for (const auto& e : std::filesystem::directory_iterator(dir)) {
+      const std::string stem = e.path().stem().string();
+      if (e.path().extension() == ".obj" && stem != "generic_neutral_mesh" && stem.rfind("identity", 0) != 0)
+        k.deltas.push_back(mien::importScene(e.path().string()).scene.meshes[0].positions - k.tmpl.positions);
+    }
+    return k;
+  }();
+  run(state, c);
+}
+BENCHMARK(BM_IctTransfer)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+}  // namespace
+
+BENCHMARK_MAIN();
