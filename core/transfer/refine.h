@@ -23,8 +23,8 @@
 namespace mien {
 
 enum class RefineSolver {
-  Auto,   ///< Ceres when Mien is built with it, else Eigen
-  Ceres,  ///< fails with SolverFailure when Mien is built without Ceres
+  Auto,   ///< the best solver available: Eigen for now (the Ceres solve is still to come)
+  Ceres,  ///< not available yet: fails with SolverFailure
   Eigen,
   None,  ///< no refine: the mapped positions are returned as they are (violations reported)
 };

@@ -3,6 +3,7 @@
 #include "core/io/scene_io.h"
 #include "core/sample/sample_head.h"
 #include "tests/support/temp_dir.h"
+#include "tests/widgets/widget_test_support.h"
 #include "widgets/document/document.h"
 #include "widgets/viewport/viewport.h"
 
@@ -33,19 +34,6 @@ bool openSampleAndWait(MainWindow& w) {
   QSignalSpy loaded(&w, &MainWindow::sceneLoaded);
   w.openSample();
   return loaded.wait(20000) && loaded.first().at(0).toBool();
-}
-
-// Closes the warning box a failed import opens, so the test does not block.
-void closeMessageBoxesSoon() {
-  // Keeps closing warning boxes for a while: the box opens whenever the job finishes.
-  auto* timer = new QTimer(qApp);
-  timer->setInterval(100);
-  QObject::connect(timer, &QTimer::timeout, [] {
-    for (QWidget* w : QApplication::topLevelWidgets())
-      if (auto* box = qobject_cast<QMessageBox*>(w)) box->accept();
-  });
-  QTimer::singleShot(20000, timer, [timer] { timer->deleteLater(); });
-  timer->start();
 }
 }  // namespace
 
@@ -80,7 +68,7 @@ TEST(MainWindow, ABadFileKeepsTheSceneAndSaysWhy) {
   QSignalSpy loaded(&w, &MainWindow::sceneLoaded);
   test::TempDir dir;
   test::writeText(dir.file("broken.obj"), "v 0 0 0\nf 1 2 3\n");
-  closeMessageBoxesSoon();
+  test::closeMessageBoxesSoon();
   w.openFile(QString::fromStdString(dir.file("broken.obj")));
   ASSERT_TRUE(loaded.wait(20000));
   const auto args = loaded.takeFirst();

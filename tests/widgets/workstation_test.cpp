@@ -3,6 +3,7 @@
 #include "core/io/scene_io.h"
 #include "core/sample/sample_head.h"
 #include "tests/support/temp_dir.h"
+#include "tests/widgets/widget_test_support.h"
 #include "widgets/dialogs/preferences_dialog.h"
 #include "widgets/document/document.h"
 #include "widgets/main_window.h"
@@ -39,18 +40,6 @@ bool importAndWait(MainWindow& w, const std::string& path, const ImportSettings&
   QSignalSpy loaded(&w, &MainWindow::sceneLoaded);
   w.importFile(QString::fromStdString(path), settings);
   return loaded.wait(20000) && loaded.first().at(0).toBool();
-}
-
-void closeMessageBoxesSoon() {
-  // Keeps closing warning boxes for a while: the box opens whenever the job finishes.
-  auto* timer = new QTimer(qApp);
-  timer->setInterval(100);
-  QObject::connect(timer, &QTimer::timeout, [] {
-    for (QWidget* w : QApplication::topLevelWidgets())
-      if (auto* box = qobject_cast<QMessageBox*>(w)) box->accept();
-  });
-  QTimer::singleShot(20000, timer, [timer] { timer->deleteLater(); });
-  timer->start();
 }
 }  // namespace
 
@@ -171,7 +160,7 @@ TEST(Workstation, ImportAndExportWithUnitsAndUpAxis) {
   EXPECT_FALSE(QFileInfo::exists(QString::fromStdString(dir.file("none.glb"))));
 
   // An unwritable place: the error reaches the user and nothing is left behind.
-  closeMessageBoxesSoon();
+  test::closeMessageBoxesSoon();
   w.exportTo(QString::fromStdString(dir.file("missing/dir/out.glb")), out);
   ASSERT_TRUE(exported.wait(20000));
   EXPECT_FALSE(exported.takeFirst().at(0).toBool());
