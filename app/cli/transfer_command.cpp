@@ -100,12 +100,15 @@ int transfer(const TransferArgs& args) {
     const auto readoutStart = std::chrono::steady_clock::now();
     std::unique_ptr<TargetReadout> readout;
     if (onTarget) readout = std::make_unique<TargetReadout>(r, tmpl.faces, target.positions);
+    std::unique_ptr<DeformationTransfer> gradients;
+    if (args.method == "deformation") gradients = std::make_unique<DeformationTransfer>(r, tmpl.faces);
     const double readoutSeconds = seconds(readoutStart);
     nlohmann::json perExpression = nlohmann::json::array();
     for (size_t e = 0; e < expressions.size(); ++e) {
       checkpoint(&progress, 0.6 + 0.3 * static_cast<double>(e) / static_cast<double>(expressions.size()), "copying expressions");
       const auto t = std::chrono::steady_clock::now();
-      MatrixX3d d = copyExpressionDelta(r, tmpl.faces, expressions[e].deltas);
+      MatrixX3d d =
+          gradients ? gradients->apply(expressions[e].deltas) : copyExpressionDelta(r, tmpl.faces, expressions[e].deltas);
       if (onTarget) d = readout->apply(d);
       std::erase_if(dest.morphTargets, [&](const MorphTarget& m) { return m.name == expressions[e].name; });
       dest.morphTargets.push_back({expressions[e].name, std::move(d)});
@@ -121,7 +124,7 @@ int transfer(const TransferArgs& args) {
         {"template", {{"file", args.templatePath}, {"vertices", tmpl.vertexCount()}, {"faces", tmpl.faces.size()}}},
         {"target", {{"file", args.targetPath}, {"vertices", target.vertexCount()}, {"faces", target.faces.size()}}},
         {"output", {{"file", args.out}, {"topology", args.topology}, {"expressions", expressions.size()}}},
-        {"options", {{"map", args.map}, {"field", args.field}, {"refine", r.refine.solver}, {"method", "delta"}}},
+        {"options", {{"map", args.map}, {"field", args.field}, {"refine", r.refine.solver}, {"method", args.method}}},
         {"landmarks",
          {{"paired", r.landmarks.pairs.size()},
           {"only_in_template", r.landmarks.onlyInTemplate},
@@ -147,7 +150,7 @@ int transfer(const TransferArgs& args) {
           {"map", r.times.map},
           {"refine", r.times.refine},
           {"fit_total", r.times.total},
-          {"target_readout", readoutSeconds},
+          {"target_readout_and_transfer_setup", readoutSeconds},
           {"write", writeSeconds},
           {"total", seconds(start)}}},
         {"expressions", perExpression}};

@@ -12,6 +12,7 @@ struct TransferArgs {
   std::string expressionsFrom;           ///< or a scene whose first mesh carries the morph targets
   std::string topology = "target";       ///< target | template
   std::string refine = "eigen";          ///< eigen | none
+  std::string method = "delta";          ///< delta | deformation
   std::string map = "closest";           ///< closest | nearest (the seed's nearest vertex)
   std::string field = "thin-plate";      ///< thin-plate | shepard
 };

@@ -7,6 +7,16 @@
 /// fitted mesh over the aligned template's), so a smaller nose gets a smaller sneer. This is the
 /// seed's "proportional" application, made local.
 ///
+/// `DeformationTransfer` (Sumner & Popović 2004, in the edge form of Botsch et al. 2006): each template
+/// triangle's deformation gradient Q_t (neutral -> expression, with the usual fourth vertex along the
+/// normal) is applied to the fitted triangle's edges, and the fitted vertices solve, in the least-squares
+/// sense and weighted by area, for edges x_b - x_a = Q_t (f_b - f_a). The system depends only on the
+/// fitted mesh and the region the expression moves: the sparsity pattern is analysed once (Eigen
+/// SimplicialLDLT) and each expression is one factorisation and solve. Local rotations and scale come
+/// out of the gradients, so no size ratio is needed. Vertices the expression leaves in place are held
+/// (as Sumner & Popović fix the unmoved region) and the moving ones are pulled weakly toward the delta
+/// copy, which fixes the free translation.
+///
 /// On the target's own topology (`TargetReadout`), each target vertex reads the fitted surface at its
 /// closest point: the offsets of the fitted triangle's corners blended by barycentric weight. Target
 /// regions the template does not cover (shoulders, the back of a bust) fade to no motion between
@@ -31,6 +41,28 @@ struct CopyOptions {
 /// \throws InvalidInput for a size that does not match the fit
 MatrixX3d copyExpressionDelta(const FitResult& fit, const PolygonList& templateF, const MatrixX3d& templateDeltas,
                               const CopyOptions& options = {});
+
+struct DeformationTransferOptions {
+  double anchorWeight = 1e-3;  ///< pull of moving vertices toward the delta copy, relative to the mean edge weight
+  double stillWeight = 10.0;   ///< hold of the vertices the expression leaves in place, same unit
+};
+
+/// Deformation transfer onto the fitted template: built once per fit, applied per expression.
+class DeformationTransfer {
+ public:
+  /// 	hrows InvalidInput for a fit without triangles; SolverFailure when the system cannot be factorised
+  DeformationTransfer(const FitResult& fit, const PolygonList& templateF, const DeformationTransferOptions& options = {});
+  ~DeformationTransfer();
+  DeformationTransfer(const DeformationTransfer&) = delete;
+  DeformationTransfer& operator=(const DeformationTransfer&) = delete;
+  /// The offsets (#V by 3) that give the fitted template the expression `templateDeltas` (#V by 3, template frame).
+  /// 	hrows InvalidInput for a size mismatch or non-finite offsets; SolverFailure
+  [[nodiscard]] MatrixX3d apply(const MatrixX3d& templateDeltas) const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> m_impl;
+};
 
 /// Reads fitted-template offsets onto the target's own vertices. Built once per fit (a triangle index
 /// of the fitted part and one closest point per target vertex), applied per expression.

@@ -189,6 +189,11 @@ TEST(Cli, TransferWritesOneMorphPerExpressionAndAReport) {
   ASSERT_EQ(t.code, 0) << t.err;
   const auto fitted = nlohmann::json::parse(run("info --json " + q(dir.file("fitted.glb")), dir).out);
   EXPECT_EQ(fitted["meshes"][0]["morphTargets"].size(), 6u);
+  EXPECT_EQ(
+      run(common + " --expressions-from " + q(d + "/sample_template.glb") + " --method sideways --out " + q(dir.file("x.glb")),
+          dir)
+          .code,
+      2);
   // The demo's transfer result is there too.
   EXPECT_TRUE(std::filesystem::exists(d + "/sample_target_transferred.glb"));
 }

@@ -106,14 +106,20 @@ TEST(Fit, SampleTemplateOntoADifferentTopologyTargetWithoutFoldOvers) {
 
   // Expressions: the sample target's own procedural expressions are the reference.
   const TargetReadout readout(r, a.faces, b.positions);
+  const DeformationTransfer gradients(r, a.faces);
   for (const char* name : {"jawOpen", "mouthSmile_L", "browInnerUp"}) {
-    const MatrixX3d fitted = copyExpressionDelta(r, a.faces, morph(a, name)->deltas);
-    const MatrixX3d onTarget = readout.apply(fitted);
     const MatrixX3d& truth = morph(b, name)->deltas;
-    const double err = (onTarget - truth).rowwise().norm().sum(), motion = truth.rowwise().norm().sum();
-    std::cout << name << ": relative error on the target's topology " << 100.0 * err / motion << " %\n";
-    EXPECT_LT(err / motion, 0.35) << name;  // far better than leaving the face neutral (100 %)
+    const double motion = truth.rowwise().norm().sum();
+    const double delta = (readout.apply(copyExpressionDelta(r, a.faces, morph(a, name)->deltas)) - truth).rowwise().norm().sum();
+    const double deformation = (readout.apply(gradients.apply(morph(a, name)->deltas)) - truth).rowwise().norm().sum();
+    std::cout << name << ": relative error on the target's topology, delta " << 100.0 * delta / motion
+              << " %, deformation transfer " << 100.0 * deformation / motion << " %\n";
+    EXPECT_LT(delta / motion, 0.35) << name;  // far better than leaving the face neutral (100 %)
+    EXPECT_LT(deformation / motion, 0.35) << name;
   }
+  // Zero offsets stay zero, and a bad size is refused.
+  EXPECT_LT(gradients.apply(MatrixX3d::Zero(a.vertexCount(), 3)).cwiseAbs().maxCoeff(), 1e-9 * r.targetDiagonal);
+  EXPECT_THROW((void)gradients.apply(MatrixX3d::Zero(3, 3)), InvalidInput);
 }
 
 TEST(Fit, RefusesTooFewPairedLandmarksAndABadMask) {

@@ -16,6 +16,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
+#include <memory>
 
 namespace mien {
 
@@ -83,11 +84,13 @@ struct Figures {
 };
 
 // Transfers every expression onto the target's topology and compares with the ground truth.
-Figures measure(const Target& target, const FitOptions& options) {
+Figures measure(const Target& target, const FitOptions& options, bool deformation = false) {
   const Ict& d = ict();
   const FitResult r =
       fitTemplate(d.neutral.positions, d.neutral.faces, d.landmarks, target.V, target.F, target.landmarks, options);
   const TargetReadout readout(r, d.neutral.faces, target.V);
+  std::unique_ptr<DeformationTransfer> transfer;
+  if (deformation) transfer = std::make_unique<DeformationTransfer>(r, d.neutral.faces);
   Figures f;
   f.violations = r.refine.after.count();
   f.masked = r.maskedVertices;
@@ -95,7 +98,7 @@ Figures measure(const Target& target, const FitOptions& options) {
   std::vector<double> errors;
   double sumErr = 0, sumMotion = 0;
   for (const auto& [name, delta] : d.deltas) {
-    const MatrixX3d out = readout.apply(copyExpressionDelta(r, d.neutral.faces, delta));
+    const MatrixX3d out = readout.apply(transfer ? transfer->apply(delta) : copyExpressionDelta(r, d.neutral.faces, delta));
     for (Eigen::Index k = 0; k < target.V.rows(); ++k) {
       const int src = target.source[static_cast<size_t>(k)];
       const double e = (out.row(k) - delta.row(src)).norm();  // out - gt, both on the same neutral vertex
@@ -130,12 +133,15 @@ void compareMethods(const MatrixX3d& identity, const char* title) {
   FitOptions closest;
   closest.refine.solver = RefineSolver::None;
   FitOptions refined;
-  const Figures a = measure(target, seed), b = measure(target, closest), c = measure(target, refined);
+  const Figures a = measure(target, seed), b = measure(target, closest), c = measure(target, refined),
+                e = measure(target, refined, true);
   print("nearest vertex (seed), no refine", a);
   print("closest point, no refine", b);
   print("closest point + refine (Mien)", c);
+  print("  + deformation transfer", e);
   EXPECT_EQ(c.violations, 0);
   EXPECT_LE(c.relative, 0.5 * a.relative);
+  EXPECT_LE(e.relative, 0.5 * a.relative);
   EXPECT_LT(c.relative, 1.0);  // better than leaving the face neutral
 }
 
