@@ -1,6 +1,7 @@
 #include "app/cli/transfer_command.h"
 
 #include "app/cli/cli_support.h"
+#include "core/base/build_config.h"
 #include "core/base/errors.h"
 #include "core/io/atomic_file.h"
 #include "core/io/landmarks_io.h"
@@ -53,6 +54,10 @@ std::vector<Expression> readExpressions(const TransferArgs& args, const MeshPart
 }  // namespace
 
 int transfer(const TransferArgs& args) {
+  if (args.refine == "ceres" && !MIEN_HAVE_CERES) {
+    std::cerr << "mien-cli: --refine ceres: this build of Mien has no Ceres (configure with -DMIEN_WITH_CERES=ON)\n";
+    return kExitUsage;
+  }
   return guarded([&] {
     const auto start = std::chrono::steady_clock::now();
     ConsoleProgress progress;
@@ -73,7 +78,9 @@ int transfer(const TransferArgs& args) {
     FitOptions fit;
     fit.map.method = args.map == "nearest" ? MapMethod::NearestVertex : MapMethod::ClosestPoint;
     fit.field.kernel = args.field == "shepard" ? FieldKernel::Shepard : FieldKernel::ThinPlate;
-    fit.refine.solver = args.refine == "none" ? RefineSolver::None : RefineSolver::Eigen;
+    fit.refine.solver = args.refine == "none"    ? RefineSolver::None
+                        : args.refine == "ceres" ? RefineSolver::Ceres
+                                                 : RefineSolver::Eigen;
     SubProgress fitProgress(&progress, 0.0, 0.6);
     FitResult r;
     try {

@@ -11,7 +11,7 @@ struct TransferArgs {
   std::vector<std::string> expressions;  ///< files of absolute positions on the template's topology
   std::string expressionsFrom;           ///< or a scene whose first mesh carries the morph targets
   std::string topology = "target";       ///< target | template
-  std::string refine = "eigen";          ///< eigen | none
+  std::string refine = "eigen";          ///< eigen | ceres | none
   std::string method = "delta";          ///< delta | deformation
   std::string map = "closest";           ///< closest | nearest (the seed's nearest vertex)
   std::string field = "thin-plate";      ///< thin-plate | shepard

@@ -2,11 +2,90 @@
 // refine_eigen.cpp (and refine_ceres.cpp when built with Ceres).
 #include "core/transfer/refine.h"
 
+#include "core/base/build_config.h"
 #include "core/base/errors.h"
+#include "core/mesh/face_mesh.h"
 #include "core/mesh/normals.h"
 #include "core/spatial/triangle_index.h"
 
+#include <algorithm>
+#include <set>
+
 namespace mien {
+
+namespace detail {
+
+std::vector<std::pair<int, int>> uniqueEdges(const PolygonList& faces) {
+  std::set<std::pair<int, int>> edges;
+  for (int f = 0; f < faces.size(); ++f) {
+    const auto c = faces.face(f);
+    for (size_t k = 0; k < c.size(); ++k) {
+      const int a = c[k], b = c[(k + 1) % c.size()];
+      if (a != b) edges.insert({std::min(a, b), std::max(a, b)});
+    }
+  }
+  return {edges.begin(), edges.end()};
+}
+
+void projectAndUntangle(const MatrixX3d& deformed, const PolygonList& faces, const std::vector<char>& mask,
+                        const MatrixX3d& targetV, const MatrixX3i& targetF, const TriangleIndex& surface, MatrixX3d x,
+                        const RefineOptions& options, Progress* progress, RefineResult& r) {
+  const Eigen::Index n = deformed.rows();
+  auto fitted = [&](Eigen::Index i) { return mask.empty() || mask[static_cast<size_t>(i)] != 0; };
+  r.points.assign(static_cast<size_t>(n), {});
+#pragma omp parallel for schedule(dynamic, 256)
+  for (Eigen::Index i = 0; i < n; ++i) {
+    if (!fitted(i)) continue;
+    const SurfaceHit hit = surface.closestPoint(x.row(i).transpose());
+    x.row(i) = hit.position.transpose();
+    r.points[static_cast<size_t>(i)] = hit.point;
+  }
+  // Then untangle what is still folded.
+  const FaceMesh mesh(deformed, faces);
+  OrderCheckOptions check;
+  check.mask = mask;
+  r.after = checkNeighbourOrder(deformed, faces, x, surfaceNormalsAt(targetV, targetF, r.points), check);
+  std::vector<std::vector<int>> rings(static_cast<size_t>(n));
+  for (int rounds = 0; rounds < options.untangleRounds && r.after.count() > 0; ++rounds) {
+    checkpoint(progress, static_cast<double>(rounds) / std::max(1, options.untangleRounds), "removing fold-overs");
+    std::vector<char> move(static_cast<size_t>(n), 0);
+    for (int v : r.after.violations) move[static_cast<size_t>(v)] = 1;
+    // A fold is often wider than one vertex: the region grows by a ring every few rounds.
+    const int grow = 1 + rounds / 5;
+    for (int g = 0; g < grow; ++g) {
+      std::vector<char> next = move;
+      for (int v = 0; v < n; ++v) {
+        if (!move[static_cast<size_t>(v)]) continue;
+        auto& ring = rings[static_cast<size_t>(v)];
+        if (ring.empty()) ring = mesh.oneRing(v);
+        for (int u : ring)
+          if (fitted(u)) next[static_cast<size_t>(u)] = 1;
+      }
+      move.swap(next);
+    }
+    // Each moved vertex goes where its neighbours put it with the template's local shape (the mean of
+    // x_u + d_v - d_u; in later rounds blended toward their plain centroid, which always unfolds), then
+    // back onto the surface.
+    const double shape = rounds < options.untangleRounds / 2 ? 1.0 : 0.0;
+    for (int v = 0; v < n; ++v) {
+      if (!move[static_cast<size_t>(v)] || !fitted(v)) continue;
+      auto& ring = rings[static_cast<size_t>(v)];
+      if (ring.empty()) ring = mesh.oneRing(v);
+      if (ring.empty()) continue;
+      Vec3 c = Vec3::Zero();
+      for (int u : ring) c += (x.row(u) + shape * (deformed.row(v) - deformed.row(u))).transpose();
+      c /= static_cast<double>(ring.size());
+      const SurfaceHit hit = surface.closestPoint(c);
+      x.row(v) = hit.position.transpose();
+      r.points[static_cast<size_t>(v)] = hit.point;
+    }
+    r.after = checkNeighbourOrder(deformed, faces, x, surfaceNormalsAt(targetV, targetF, r.points), check);
+    ++r.untangleRounds;
+  }
+  r.positions = x;
+}
+
+}  // namespace detail
 
 MatrixX3d surfaceNormalsAt(const MatrixX3d& targetV, const MatrixX3i& targetF, const std::vector<SurfacePoint>& points) {
   const MatrixX3d N = vertexNormals(targetV, PolygonList::fromTriangles(targetF), Vec3(0, 0, 1));
@@ -32,11 +111,9 @@ RefineResult refineCorrespondence(const MatrixX3d& deformed, const PolygonList& 
   if (options.iterations < 0 || options.untangleRounds < 0 || !(options.shapeWeight > 0.0) || !(options.anchorWeight > 0.0))
     throw InvalidInput("refine: iterations and rounds must be >= 0, weights > 0");
   RefineSolver solver = options.solver;
-  if (solver == RefineSolver::Auto || solver == RefineSolver::Ceres) {
-    // The Ceres solve is not part of this build yet: Auto uses Eigen, an explicit request fails.
-    if (solver == RefineSolver::Ceres) throw SolverFailure("refine: the Ceres solver is not available in this build");
-    solver = RefineSolver::Eigen;
-  }
+  if (solver == RefineSolver::Auto) solver = MIEN_HAVE_CERES ? RefineSolver::Ceres : RefineSolver::Eigen;
+  if (solver == RefineSolver::Ceres && !MIEN_HAVE_CERES)
+    throw SolverFailure("refine: this build of Mien has no Ceres (configure with MIEN_WITH_CERES=ON); use the Eigen solver");
   if (solver == RefineSolver::None) {
     RefineResult r;
     r.solver = "none";
@@ -51,7 +128,20 @@ RefineResult refineCorrespondence(const MatrixX3d& deformed, const PolygonList& 
     r.before = r.after = checkNeighbourOrder(deformed, faces, mapped, surfaceNormalsAt(targetV, targetF, r.points), check);
     return r;
   }
-  RefineResult r = detail::refineEigen(deformed, faces, mapped, mask, targetV, targetF, options, progress);
+  const TriangleIndex surface(targetV, targetF);
+  RefineResult r;
+  SubProgress solveProgress(progress, 0.0, 0.8);
+#if MIEN_HAVE_CERES
+  const bool ceres = solver == RefineSolver::Ceres;
+#else
+  const bool ceres = false;
+#endif
+  r.solver = ceres ? "ceres" : "eigen";
+  const MatrixX3d solved =
+      ceres ? detail::solveCeres(deformed, faces, mapped, mask, surface, options, solveProgress.get(), r.iterations)
+            : detail::solveEigen(deformed, faces, mapped, mask, surface, options, solveProgress.get(), r.iterations);
+  SubProgress untangleProgress(progress, 0.8, 1.0);
+  detail::projectAndUntangle(deformed, faces, mask, targetV, targetF, surface, solved, options, untangleProgress.get(), r);
   {
     std::vector<SurfacePoint> at(static_cast<size_t>(n));
     const TriangleIndex surface(targetV, targetF);

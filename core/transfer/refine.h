@@ -6,9 +6,14 @@
 /// Energy over the fitted positions x (template topology):
 ///   E(x) = w_shape Σ_edges |(x_i - x_j) - (d_i - d_j)|²  +  Σ_i m_i |x_i - c_i(x)|²  +  w_anchor Σ_(i unmasked) |x_i - d_i|²
 /// with d the deformed template (after the displacement field), c_i(x) the closest target point of
-/// x_i, and m_i = 1 on the fitted part (the mask). It is minimised by alternating closest points and
-/// a sparse linear solve (Eigen's SimplicialLDLT; the shape weight is relaxed over the iterations, as
-/// in non-rigid ICP), then the fitted part is projected onto the surface. Remaining fold-overs are
+/// x_i, and m_i = 1 on the fitted part (the mask). Both solvers alternate closest points with a solve
+/// and relax the shape weight over the iterations, as in non-rigid ICP:
+///  - Eigen (refine_eigen.cpp): the energy above is quadratic per round: one sparse SimplicialLDLT solve.
+///  - Ceres (refine_ceres.cpp): the data term is point-to-plane (the fit may slide along the target),
+///    and every fitted triangle gets a barrier residual that grows as its area along the target normal
+///    falls below a fifth of the template's, so triangles are kept from inverting during the solve
+///    (Levenberg-Marquardt, sparse normal Cholesky).
+/// Then the fitted part is projected onto the surface. Remaining fold-overs are
 /// untangled by moving each violating vertex (and its ring) to the centroid of its neighbours and
 /// projecting again, until none is left or the round limit is reached; the result says which.
 
@@ -23,14 +28,16 @@
 namespace mien {
 
 enum class RefineSolver {
-  Auto,   ///< the best solver available: Eigen for now (the Ceres solve is still to come)
-  Ceres,  ///< not available yet: fails with SolverFailure
+  Auto,   ///< Ceres when Mien is built with it (MIEN_WITH_CERES), else Eigen
+  Ceres,  ///< fails with SolverFailure when Mien is built without Ceres
   Eigen,
   None,  ///< no refine: the mapped positions are returned as they are (violations reported)
 };
 
 struct RefineOptions {
-  RefineSolver solver = RefineSolver::Auto;
+  /// Eigen by default: the fastest (about 0.5 s onto a 27k-vertex ICT head); Ceres is slower (about
+  /// 6 s) and a little more accurate (see the README's figures).
+  RefineSolver solver = RefineSolver::Eigen;
   int iterations = 8;          ///< closest-point / solve rounds
   double shapeWeight = 4.0;    ///< w_shape at the first round; relaxed to shapeWeight / 8 at the last
   double anchorWeight = 1e-3;  ///< w_anchor for vertices outside the mask
@@ -59,10 +66,21 @@ RefineResult refineCorrespondence(const MatrixX3d& deformed, const PolygonList& 
 /// Target surface normals (interpolated vertex normals) at surface points; zero for invalid points.
 MatrixX3d surfaceNormalsAt(const MatrixX3d& targetV, const MatrixX3i& targetF, const std::vector<SurfacePoint>& points);
 
+class TriangleIndex;
+
 namespace detail {
-RefineResult refineEigen(const MatrixX3d& deformed, const PolygonList& faces, const MatrixX3d& mapped,
-                         const std::vector<char>& mask, const MatrixX3d& targetV, const MatrixX3i& targetF,
-                         const RefineOptions& options, Progress* progress);
+/// Unique undirected edges of the polygons.
+std::vector<std::pair<int, int>> uniqueEdges(const PolygonList& faces);
+/// The solve stage (data + shape), before projection: refine_eigen.cpp and refine_ceres.cpp.
+MatrixX3d solveEigen(const MatrixX3d& deformed, const PolygonList& faces, const MatrixX3d& mapped, const std::vector<char>& mask,
+                     const TriangleIndex& surface, const RefineOptions& options, Progress* progress, int& iterations);
+MatrixX3d solveCeres(const MatrixX3d& deformed, const PolygonList& faces, const MatrixX3d& mapped, const std::vector<char>& mask,
+                     const TriangleIndex& surface, const RefineOptions& options, Progress* progress, int& iterations);
+/// Projects the fitted part of `x` onto the target and untangles remaining fold-overs; fills
+/// `r.positions`, `r.points`, `r.after` and `r.untangleRounds`.
+void projectAndUntangle(const MatrixX3d& deformed, const PolygonList& faces, const std::vector<char>& mask,
+                        const MatrixX3d& targetV, const MatrixX3i& targetF, const TriangleIndex& surface, MatrixX3d x,
+                        const RefineOptions& options, Progress* progress, RefineResult& r);
 }  // namespace detail
 
 }  // namespace mien

@@ -1,4 +1,5 @@
 // mien-cli run as a user runs it: exit codes, one-line errors naming the file, no partial output.
+#include "core/base/build_config.h"
 #include "tests/support/fixtures.h"
 #include "tests/support/temp_dir.h"
 
@@ -183,9 +184,10 @@ TEST(Cli, TransferWritesOneMorphPerExpressionAndAReport) {
   EXPECT_EQ(rep["fit"]["rigid_components"], 2);  // the eyeballs
   for (const char* stage : {"align", "field", "map", "refine", "total"}) EXPECT_TRUE(rep["seconds"].contains(stage)) << stage;
   // From a scene's morph targets, onto the template topology.
-  const CliRun t = run(
-      common + " --expressions-from " + q(d + "/sample_template.glb") + " --topology template --out " + q(dir.file("fitted.glb")),
-      dir);
+  const CliRun t =
+      run(common + " --expressions-from " + q(d + "/sample_template.glb") + " --method deformation --refine " +
+              std::string(MIEN_HAVE_CERES ? "ceres" : "eigen") + " --topology template --out " + q(dir.file("fitted.glb")),
+          dir);
   ASSERT_EQ(t.code, 0) << t.err;
   const auto fitted = nlohmann::json::parse(run("info --json " + q(dir.file("fitted.glb")), dir).out);
   EXPECT_EQ(fitted["meshes"][0]["morphTargets"].size(), 6u);

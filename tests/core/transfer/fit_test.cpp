@@ -31,6 +31,19 @@ const MorphTarget* morph(const MeshPart& m, const std::string& name) {
 }
 }  // namespace
 
+// The same tests for both refine solvers (Ceres when Mien is built with it).
+class FitSolver : public ::testing::TestWithParam<RefineSolver> {};
+
+std::vector<RefineSolver> solvers() {
+  std::vector<RefineSolver> s{RefineSolver::Eigen};
+  if (MIEN_HAVE_CERES) s.push_back(RefineSolver::Ceres);
+  return s;
+}
+
+INSTANTIATE_TEST_SUITE_P(Solvers, FitSolver, ::testing::ValuesIn(solvers()), [](const auto& info) {
+  return info.param == RefineSolver::Ceres ? std::string("ceres") : std::string("eigen");
+});
+
 TEST(NeighbourOrder, AGridMappedOntoItselfKeepsItsOrderAndAFoldIsFound) {
   const MeshPart grid = test::gridQuads(8);
   const MatrixX3d N = MatrixX3d::Zero(grid.vertexCount(), 3).rowwise() + Vec3(0, 0, 1).transpose();
@@ -53,10 +66,13 @@ TEST(NeighbourOrder, AGridMappedOntoItselfKeepsItsOrderAndAFoldIsFound) {
             static_cast<size_t>(grid.faces.triangulate().rows()));
 }
 
-TEST(Fit, TemplateOntoItselfIsTheIdentity) {
+TEST_P(FitSolver, TemplateOntoItselfIsTheIdentity) {
   const SampleHead head = sample(SampleTessellation::Template, false);
   const MeshPart& skin = head.scene.meshes[0];
-  const FitResult r = fitTemplate(skin.positions, skin.faces, head.landmarks, skin.positions, skin.faces, head.landmarks);
+  FitOptions options;
+  options.refine.solver = GetParam();
+  const FitResult r =
+      fitTemplate(skin.positions, skin.faces, head.landmarks, skin.positions, skin.faces, head.landmarks, options);
   const double diag = r.targetDiagonal;
   EXPECT_LT(r.alignment.rms, 1e-9 * diag);
   EXPECT_LT((r.fitted - skin.positions).rowwise().norm().maxCoeff(), 1e-6 * diag);
@@ -77,16 +93,18 @@ TEST(Fit, RecoversASimilarityMovedCopyExactly) {
   EXPECT_LT((r.fitted - moved).rowwise().norm().maxCoeff(), 1e-6 * r.targetDiagonal);
 }
 
-TEST(Fit, SampleTemplateOntoADifferentTopologyTargetWithoutFoldOvers) {
+TEST_P(FitSolver, SampleTemplateOntoADifferentTopologyTargetWithoutFoldOvers) {
   const SampleHead tmpl = sample(SampleTessellation::Template);
   const SampleHead target = sample(SampleTessellation::Target);
   const MeshPart& a = tmpl.scene.meshes[0];
   const MeshPart& b = target.scene.meshes[0];
   ASSERT_NE(a.vertexCount(), b.vertexCount());
-  const FitResult r = fitTemplate(a.positions, a.faces, tmpl.landmarks, b.positions, b.faces, target.landmarks);
+  FitOptions options;
+  options.refine.solver = GetParam();
+  const FitResult r = fitTemplate(a.positions, a.faces, tmpl.landmarks, b.positions, b.faces, target.landmarks, options);
   EXPECT_EQ(r.landmarks.pairs.size(), 25u);
   EXPECT_EQ(r.refine.after.count(), 0) << "violations before refine: " << r.refine.before.count();
-  EXPECT_EQ(r.refine.solver, "eigen");
+  EXPECT_EQ(r.refine.solver, GetParam() == RefineSolver::Ceres ? "ceres" : "eigen");
   std::cout << "violations " << r.refine.before.count() << " -> " << r.refine.after.count() << ", masked " << r.maskedVertices
             << "/" << a.vertexCount() << ", residual mean " << 100 * r.residualMean << " % max " << 100 * r.residualMax
             << " % of the diagonal, landmark RMS " << r.alignment.rms << ", untangle rounds " << r.refine.untangleRounds << "\n";

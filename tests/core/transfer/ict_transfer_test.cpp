@@ -3,6 +3,7 @@
 // decimation of its skin (face, head, neck). Decimation keeps the surviving vertices where they
 // were, so the ground truth on the target is exact: identity + (expression - neutral) at each
 // surviving vertex. The figures are printed; the assertions are the bars.
+#include "core/base/build_config.h"
 #include "core/io/atomic_file.h"
 #include "core/io/scene_io.h"
 #include "core/mesh/decimate.h"
@@ -133,12 +134,21 @@ void compareMethods(const MatrixX3d& identity, const char* title) {
   FitOptions closest;
   closest.refine.solver = RefineSolver::None;
   FitOptions refined;
+  refined.refine.solver = RefineSolver::Eigen;
+  FitOptions ceres;
+  ceres.refine.solver = RefineSolver::Ceres;
   const Figures a = measure(target, seed), b = measure(target, closest), c = measure(target, refined),
                 e = measure(target, refined, true);
   print("nearest vertex (seed), no refine", a);
   print("closest point, no refine", b);
-  print("closest point + refine (Mien)", c);
+  print("closest point + Eigen refine", c);
   print("  + deformation transfer", e);
+  if (MIEN_HAVE_CERES) {
+    const Figures g = measure(target, ceres);
+    print("closest point + Ceres refine", g);
+    EXPECT_EQ(g.violations, 0);
+    EXPECT_LE(g.relative, 0.5 * a.relative);
+  }
   EXPECT_EQ(c.violations, 0);
   EXPECT_LE(c.relative, 0.5 * a.relative);
   EXPECT_LE(e.relative, 0.5 * a.relative);
