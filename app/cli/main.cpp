@@ -55,8 +55,14 @@ int main(int argc, char** argv) {
       ->add_option("--topology", t.topology, "target: the target's own mesh gets the expressions; template: the fitted template")
       ->check(CLI::IsMember({"target", "template"}));
   cTransfer
-      ->add_option("--refine", t.refine, "eigen: remove fold-overs while keeping the template's shape; none: keep the mapping")
-      ->check(CLI::IsMember({"eigen", "none"}));
+      ->add_option("--refine", t.refine,
+                   "eigen: remove fold-overs while keeping the template's shape (fast); ceres: the same with a barrier "
+                   "against inverted triangles (slower, a little more accurate); none: keep the mapping")
+      ->check(CLI::IsMember({"eigen", "ceres", "none"}));
+  cTransfer
+      ->add_option("--method", t.method,
+                   "delta: offsets turned and scaled locally (the seed's); deformation: deformation transfer (Sumner & Popovic)")
+      ->check(CLI::IsMember({"delta", "deformation"}));
   cTransfer
       ->add_option("--map", t.map, "closest: closest point on the target surface; nearest: nearest target vertex (the seed's)")
       ->check(CLI::IsMember({"closest", "nearest"}));
