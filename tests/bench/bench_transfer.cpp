@@ -7,6 +7,8 @@
 #include "core/transfer/copy_expressions.h"
 #include "core/transfer/fit.h"
 
+#include "core/transfer/refine.h"
+
 #include <benchmark/benchmark.h>
 #include <nlohmann/json.hpp>
 
@@ -20,12 +22,20 @@ struct Case {
   std::vector<mien::MatrixX3d> deltas;
 };
 
+// range(0): refine solver (0 Eigen, 1 Ceres); range(1): copy method (0 delta, 1 deformation transfer).
 void run(benchmark::State& state, const Case& c) {
+  mien::FitOptions options;
+  options.refine.solver = state.range(0) == 1 ? mien::RefineSolver::Ceres : mien::RefineSolver::Eigen;
   for (auto _ : state) {
-    const mien::FitResult r =
-        mien::fitTemplate(c.tmpl.positions, c.tmpl.faces, c.tmplLandmarks, c.target.positions, c.target.faces, c.targetLandmarks);
+    const mien::FitResult r = mien::fitTemplate(c.tmpl.positions, c.tmpl.faces, c.tmplLandmarks, c.target.positions,
+                                                c.target.faces, c.targetLandmarks, options);
     const mien::TargetReadout readout(r, c.tmpl.faces, c.target.positions);
-    for (const auto& d : c.deltas) benchmark::DoNotOptimize(readout.apply(mien::copyExpressionDelta(r, c.tmpl.faces, d)));
+    if (state.range(1) == 1) {
+      const mien::DeformationTransfer gradients(r, c.tmpl.faces);
+      for (const auto& d : c.deltas) benchmark::DoNotOptimize(readout.apply(gradients.apply(d)));
+    } else {
+      for (const auto& d : c.deltas) benchmark::DoNotOptimize(readout.apply(mien::copyExpressionDelta(r, c.tmpl.faces, d)));
+    }
   }
   state.counters["template_vertices"] = static_cast<double>(c.tmpl.vertexCount());
   state.counters["target_vertices"] = static_cast<double>(c.target.vertexCount());
@@ -58,7 +68,13 @@ void BM_SampleTransfer(benchmark::State& state) {
   }();
   run(state, c);
 }
-BENCHMARK(BM_SampleTransfer)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_SampleTransfer)
+    ->ArgNames({"ceres", "deformation"})
+    ->Args({0, 0})
+    ->Args({0, 1})
+    ->Args({1, 0})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 void BM_IctTransfer(benchmark::State& state) {
   const std::string dir = std::string(MIEN_SHARED_DATA) + "/ict-facekit";
@@ -86,7 +102,13 @@ void BM_IctTransfer(benchmark::State& state) {
   }();
   run(state, c);
 }
-BENCHMARK(BM_IctTransfer)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_IctTransfer)
+    ->ArgNames({"ceres", "deformation"})
+    ->Args({0, 0})
+    ->Args({0, 1})
+    ->Args({1, 0})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 }  // namespace
 
