@@ -380,6 +380,86 @@ CHINESE = {
         "旋转：Alt+左键拖动或中键拖动。平移：Alt+中键或 Shift+中键拖动。缩放：滚轮或 Alt+右键拖动。F 键框选场景。",
 }
 
+GERMAN.update({
+    "Place the active view's missing landmarks from the other mesh, by the alignment of the pairs placed":
+        "Die fehlenden Landmarken der aktiven Ansicht vom anderen Netz übernehmen, ausgerichtet an den gesetzten Paaren",
+    "Read a landmark file (JSON) for the active view's mesh": "Eine Landmarkendatei (JSON) für das Netz der aktiven Ansicht lesen",
+    "Write the active view's landmarks as JSON": "Die Landmarken der aktiven Ansicht als JSON schreiben",
+    "%n landmark(s) placed from the mirror side": ("%n Landmarke von der Spiegelseite gesetzt", "%n Landmarken von der Spiegelseite gesetzt"),
+    "%n landmark(s) suggested from the alignment": ("%n Landmarke aus der Ausrichtung vorgeschlagen", "%n Landmarken aus der Ausrichtung vorgeschlagen"),
+    "Choose a landmark in the Landmarks panel, then click the surface": "Eine Landmarke im Bedienfeld Landmarken wählen, dann auf die Oberfläche klicken",
+    "Click to place %1; drag a marker to move it": "Klicken setzt %1; eine Markierung ziehen verschiebt sie",
+    "Every landmark is placed on the %1": "Alle Landmarken sind gesetzt (%1)",
+    "Export landmarks": "Landmarken exportieren",
+    "Export...": "Exportieren...",
+    "Import landmarks for the %1": "Landmarken importieren (%1)",
+    "Import landmarks": "Landmarken importieren",
+    "Import...": "Importieren...",
+    "Landmark files (*.json)": "Landmarkendateien (*.json)",
+    "Landmark": "Landmarke",
+    "Landmarks": "Landmarken",
+    "Mirror %n landmark(s)": ("%n Landmarke spiegeln", "%n Landmarken spiegeln"),
+    "Mirror": "Spiegeln",
+    "Not placed": "Nicht gesetzt",
+    "Place %1 on the %2": "%1 setzen (%2)",
+    "Place &Landmarks": "&Landmarken setzen",
+    "Place at least three landmarks on both meshes first": "Zuerst mindestens drei Landmarken auf beiden Netzen setzen",
+    "Place landmarks": "Landmarken setzen",
+    "Place missing landmarks of the active view from their mirror partners": "Fehlende Landmarken der aktiven Ansicht von ihren Spiegelpartnern setzen",
+    "Placed (vertex %1)": "Gesetzt (Punkt %1)",
+    "Remove %1": "%1 entfernen",
+    "Remove the active landmark from the active view": "Die aktive Landmarke aus der aktiven Ansicht entfernen",
+    "Remove": "Entfernen",
+    "Suggest %n landmark(s)": ("%n Landmarke vorschlagen", "%n Landmarken vorschlagen"),
+    "Suggest": "Vorschlagen",
+    "Template: %1 placed, target: %2 placed": "Vorlage: %1 gesetzt, Ziel: %2 gesetzt",
+    "The %1 has no landmarks to export": "Keine Landmarken zu exportieren (%1)",
+    "The active landmark is placed by the next click in a view (Place Landmarks tool, L)":
+        "Die aktive Landmarke wird mit dem nächsten Klick in eine Ansicht gesetzt (Werkzeug Landmarken setzen, L)",
+    "position": "Position",
+    "Start with the Place Landmarks tool": "Mit dem Werkzeug Landmarken setzen beginnen",
+})
+
+CHINESE.update({
+    "Place the active view's missing landmarks from the other mesh, by the alignment of the pairs placed":
+        "根据已放置特征点对的对齐，从另一个网格为当前视图补齐缺失的特征点",
+    "Read a landmark file (JSON) for the active view's mesh": "为当前视图的网格读取特征点文件（JSON）",
+    "Write the active view's landmarks as JSON": "将当前视图的特征点写为 JSON",
+    "%n landmark(s) placed from the mirror side": ("已从镜像侧放置 %n 个特征点",),
+    "%n landmark(s) suggested from the alignment": ("已根据对齐建议 %n 个特征点",),
+    "Choose a landmark in the Landmarks panel, then click the surface": "在特征点面板中选择一个特征点，然后点击表面",
+    "Click to place %1; drag a marker to move it": "点击放置 %1；拖动标记可移动它",
+    "Every landmark is placed on the %1": "%1上的所有特征点均已放置",
+    "Export landmarks": "导出特征点",
+    "Export...": "导出...",
+    "Import landmarks for the %1": "为%1导入特征点",
+    "Import landmarks": "导入特征点",
+    "Import...": "导入...",
+    "Landmark files (*.json)": "特征点文件 (*.json)",
+    "Landmark": "特征点",
+    "Landmarks": "特征点",
+    "Mirror %n landmark(s)": ("镜像 %n 个特征点",),
+    "Mirror": "镜像",
+    "Not placed": "未放置",
+    "Place %1 on the %2": "在%2上放置 %1",
+    "Place &Landmarks": "放置特征点(&L)",
+    "Place at least three landmarks on both meshes first": "请先在两个网格上各放置至少三个特征点",
+    "Place landmarks": "放置特征点",
+    "Place missing landmarks of the active view from their mirror partners": "根据镜像对应点为当前视图放置缺失的特征点",
+    "Placed (vertex %1)": "已放置（顶点 %1）",
+    "Remove %1": "移除 %1",
+    "Remove the active landmark from the active view": "从当前视图移除当前特征点",
+    "Remove": "移除",
+    "Suggest %n landmark(s)": ("建议 %n 个特征点",),
+    "Suggest": "建议",
+    "Template: %1 placed, target: %2 placed": "模板：已放置 %1 个，目标：已放置 %2 个",
+    "The %1 has no landmarks to export": "%1没有可导出的特征点",
+    "The active landmark is placed by the next click in a view (Place Landmarks tool, L)":
+        "下一次在视图中点击时放置当前特征点（放置特征点工具，L）",
+    "position": "位置",
+    "Start with the Place Landmarks tool": "启动时使用放置特征点工具",
+})
+
 HERE = os.path.dirname(os.path.abspath(__file__))
 FILES = {"mien_de.ts": GERMAN, "mien_zh_CN.ts": CHINESE}
 
@@ -395,12 +475,22 @@ def main():
             src = msg.find("source").text or ""
             tr = msg.find("translation")
             if src in table:
+                want = table[src]
+                forms = list(want) if isinstance(want, tuple) else None
                 if check:
-                    if tr.get("type") in ("unfinished", "vanished", "obsolete") or (tr.text or "") != table[src]:
+                    have = [f.text or "" for f in tr.findall("numerusform")] if forms else (tr.text or "")
+                    if tr.get("type") in ("unfinished", "vanished", "obsolete") or have != (forms if forms else want):
                         print("%s: not up to date: %r" % (name, src), file=sys.stderr)
                         missing += 1
                 else:
-                    tr.text = table[src]
+                    if forms:  # plural forms (%n): one <numerusform> per form of the language
+                        for f in tr.findall("numerusform"):
+                            tr.remove(f)
+                        tr.text = None
+                        for text in forms:
+                            ET.SubElement(tr, "numerusform").text = text
+                    else:
+                        tr.text = want
                     tr.attrib.pop("type", None)
             else:
                 missing += 1

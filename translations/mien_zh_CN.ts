@@ -3,52 +3,57 @@
 <context>
     <name>main</name>
     <message>
-        <location filename="../app/gui/main.cpp" line="41" />
+        <location filename="../app/gui/main.cpp" line="43" />
         <source>Facial rigging and expression retargeting workstation</source>
         <translation>面部绑定与表情重定向工作站</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="44" />
+        <location filename="../app/gui/main.cpp" line="46" />
         <source>Mesh or scene file to open</source>
         <translation>要打开的网格或场景文件</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="45" />
+        <location filename="../app/gui/main.cpp" line="47" />
         <source>Open the built-in sample head</source>
         <translation>打开内置示例头部</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="47" />
+        <location filename="../app/gui/main.cpp" line="49" />
         <source>Save a picture of the window once the scene is shown, then quit</source>
         <translation>场景显示后保存窗口截图，然后退出</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="49" />
+        <location filename="../app/gui/main.cpp" line="51" />
         <source>Start with the wireframe overlay</source>
         <translation>启动时显示线框叠加</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="52" />
+        <location filename="../app/gui/main.cpp" line="53" />
+        <source>Start with the Place Landmarks tool</source>
+        <translation>启动时使用放置特征点工具</translation>
+    </message>
+    <message>
+        <location filename="../app/gui/main.cpp" line="56" />
         <source>Draw N orbiting frames at rest and N while navigating, print both mean frame times, then quit</source>
         <translation>静止时和导航时各绘制 N 帧环绕画面，输出两者的平均帧时间，然后退出</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="55" />
+        <location filename="../app/gui/main.cpp" line="59" />
         <source>Mesh, scene or project file to open</source>
         <translation>要打开的网格、场景或项目文件</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="57" />
+        <location filename="../app/gui/main.cpp" line="61" />
         <source>Window size, e.g. 1600x1000</source>
         <translation>窗口大小，例如 1600x1000</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="76" />
+        <location filename="../app/gui/main.cpp" line="81" />
         <source>Mien</source>
         <translation>Mien</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="77" />
+        <location filename="../app/gui/main.cpp" line="82" />
         <source>Mien did not close cleanly last time. Restore the unsaved work?</source>
         <translation>Mien 上次未正常关闭。是否恢复未保存的工作？</translation>
     </message>
@@ -56,18 +61,18 @@
 <context>
     <name>mien::widgets::BrushSelectTool</name>
     <message>
-        <location filename="../widgets/viewport/selection_tools.cpp" line="57" />
-        <location filename="../widgets/viewport/selection_tools.cpp" line="149" />
+        <location filename="../widgets/viewport/selection_tools.cpp" line="59" />
+        <location filename="../widgets/viewport/selection_tools.cpp" line="152" />
         <source>Brush select</source>
         <translation>笔刷选择</translation>
     </message>
     <message>
-        <location filename="../widgets/viewport/selection_tools.cpp" line="60" />
+        <location filename="../widgets/viewport/selection_tools.cpp" line="62" />
         <source>Drag to paint vertices into the selection, Ctrl+drag erases; [ and ] resize the brush (%1 px)</source>
         <translation>拖动将顶点涂入选区，Ctrl+拖动擦除；[ 和 ] 调整笔刷大小（%1 像素）</translation>
     </message>
     <message>
-        <location filename="../widgets/viewport/selection_tools.cpp" line="149" />
+        <location filename="../widgets/viewport/selection_tools.cpp" line="152" />
         <source>Brush deselect</source>
         <translation>笔刷取消选择</translation>
     </message>
@@ -75,37 +80,37 @@
 <context>
     <name>mien::widgets::ExportDialog</name>
     <message>
-        <location filename="../widgets/dialogs/io_dialogs.cpp" line="118" />
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="119" />
         <source>Export %1</source>
         <translation>导出 %1</translation>
     </message>
     <message>
-        <location filename="../widgets/dialogs/io_dialogs.cpp" line="123" />
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="124" />
         <source>Mesh</source>
         <translation>网格</translation>
     </message>
     <message>
-        <location filename="../widgets/dialogs/io_dialogs.cpp" line="125" />
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="126" />
         <source>Normals</source>
         <translation>法线</translation>
     </message>
     <message>
-        <location filename="../widgets/dialogs/io_dialogs.cpp" line="126" />
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="127" />
         <source>Write vertex normals (smooth ones are computed when the mesh has none)</source>
         <translation>写入顶点法线（网格没有法线时计算平滑法线）</translation>
     </message>
     <message>
-        <location filename="../widgets/dialogs/io_dialogs.cpp" line="127" />
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="128" />
         <source>UVs</source>
         <translation>UV</translation>
     </message>
     <message>
-        <location filename="../widgets/dialogs/io_dialogs.cpp" line="128" />
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="129" />
         <source>Write texture coordinates when the mesh has them</source>
         <translation>网格有纹理坐标时写入</translation>
     </message>
     <message>
-        <location filename="../widgets/dialogs/io_dialogs.cpp" line="129" />
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="130" />
         <source>Source vertex ids (glTF)</source>
         <translation>源顶点编号（glTF）</translation>
     </message>
@@ -153,467 +158,645 @@
         <translation>自定义</translation>
     </message>
     <message>
-        <location filename="../widgets/dialogs/io_dialogs.cpp" line="37" />
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="38" />
         <source>Every coordinate is multiplied by this on writing</source>
         <translation>写入时每个坐标都乘以此值</translation>
     </message>
     <message>
-        <location filename="../widgets/dialogs/io_dialogs.cpp" line="38" />
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="39" />
         <source>Every coordinate is multiplied by this on reading</source>
         <translation>读取时每个坐标都乘以此值</translation>
     </message>
     <message>
-        <location filename="../widgets/dialogs/io_dialogs.cpp" line="45" />
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="46" />
         <source>Y up (Maya, Unity, glTF)</source>
         <translation>Y 轴向上（Maya、Unity、glTF）</translation>
     </message>
     <message>
-        <location filename="../widgets/dialogs/io_dialogs.cpp" line="46" />
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="47" />
         <source>Z up (Blender, 3ds Max, Unreal)</source>
         <translation>Z 轴向上（Blender、3ds Max、Unreal）</translation>
     </message>
     <message>
-        <location filename="../widgets/dialogs/io_dialogs.cpp" line="47" />
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="48" />
         <source>The up axis the file gets</source>
         <translation>文件使用的向上轴</translation>
     </message>
     <message>
-        <location filename="../widgets/dialogs/io_dialogs.cpp" line="47" />
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="48" />
         <source>The up axis the file was made with</source>
         <translation>制作文件时使用的向上轴</translation>
     </message>
     <message>
-        <location filename="../widgets/dialogs/io_dialogs.cpp" line="54" />
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="55" />
         <source>Write in</source>
         <translation>写入单位</translation>
     </message>
     <message>
-        <location filename="../widgets/dialogs/io_dialogs.cpp" line="54" />
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="55" />
         <source>File units</source>
         <translation>文件单位</translation>
     </message>
     <message>
-        <location filename="../widgets/dialogs/io_dialogs.cpp" line="55" />
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="56" />
         <source>Scale</source>
         <translation>缩放</translation>
     </message>
     <message>
-        <location filename="../widgets/dialogs/io_dialogs.cpp" line="56" />
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="57" />
         <source>Up axis</source>
         <translation>向上轴</translation>
     </message>
     <message>
-        <location filename="../widgets/dialogs/io_dialogs.cpp" line="77" />
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="78" />
         <source>Template</source>
         <translation>模板</translation>
     </message>
     <message>
-        <location filename="../widgets/dialogs/io_dialogs.cpp" line="78" />
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="79" />
         <source>Target</source>
         <translation>目标</translation>
     </message>
     <message>
-        <location filename="../widgets/dialogs/io_dialogs.cpp" line="83" />
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="84" />
         <source>Import %1</source>
         <translation>导入 %1</translation>
     </message>
     <message>
-        <location filename="../widgets/dialogs/io_dialogs.cpp" line="88" />
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="89" />
         <source>Template: the face with the expressions to copy. Target: the new character head.</source>
         <translation>模板：带有待复制表情的面部。目标：新的角色头部。</translation>
     </message>
     <message>
-        <location filename="../widgets/dialogs/io_dialogs.cpp" line="89" />
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="90" />
         <source>Import as</source>
         <translation>导入为</translation>
     </message>
     <message>
-        <location filename="../widgets/dialogs/io_dialogs.cpp" line="91" />
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="92" />
         <source>Embed in the project file</source>
         <translation>嵌入项目文件</translation>
     </message>
     <message>
-        <location filename="../widgets/dialogs/io_dialogs.cpp" line="92" />
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="93" />
         <source>Store the mesh inside the .mien file instead of a reference to this file</source>
         <translation>将网格存入 .mien 文件，而不是引用此文件</translation>
     </message>
 </context>
 <context>
-    <name>mien::widgets::MainWindow</name>
+    <name>mien::widgets::LandmarkDock</name>
     <message>
-        <location filename="../widgets/main_window.cpp" line="74" />
-        <source>Cancel</source>
-        <translation>取消</translation>
+        <location filename="../widgets/docks/landmark_dock.cpp" line="59" />
+        <source>Landmarks</source>
+        <translation>特征点</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="75" />
-        <source>Stop the running job; the project stays as it was</source>
-        <translation>停止正在运行的任务；项目保持原样</translation>
+        <location filename="../widgets/docks/landmark_dock.cpp" line="66" />
+        <source>Landmark</source>
+        <translation>特征点</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="88" />
-        <location filename="../widgets/main_window.cpp" line="346" />
-        <source>Cancelled</source>
-        <translation>已取消</translation>
+        <location filename="../widgets/docks/landmark_dock.cpp" line="69" />
+        <source>The active landmark is placed by the next click in a view (Place Landmarks tool, L)</source>
+        <translation>下一次在视图中点击时放置当前特征点（放置特征点工具，L）</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="88" />
-        <location filename="../widgets/main_window.cpp" line="466" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="78" />
+        <source>Mirror</source>
+        <translation>镜像</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/landmark_dock.cpp" line="78" />
+        <source>Place missing landmarks of the active view from their mirror partners</source>
+        <translation>根据镜像对应点为当前视图放置缺失的特征点</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/landmark_dock.cpp" line="80" />
+        <source>Suggest</source>
+        <translation>建议</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/landmark_dock.cpp" line="80" />
+        <source>Place the active view's missing landmarks from the other mesh, by the alignment of the pairs placed</source>
+        <translation>根据已放置特征点对的对齐，从另一个网格为当前视图补齐缺失的特征点</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/landmark_dock.cpp" line="81" />
+        <source>Remove</source>
+        <translation>移除</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/landmark_dock.cpp" line="81" />
+        <source>Remove the active landmark from the active view</source>
+        <translation>从当前视图移除当前特征点</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/landmark_dock.cpp" line="84" />
+        <source>Import...</source>
+        <translation>导入...</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/landmark_dock.cpp" line="85" />
+        <source>Read a landmark file (JSON) for the active view's mesh</source>
+        <translation>为当前视图的网格读取特征点文件（JSON）</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/landmark_dock.cpp" line="86" />
+        <source>Export...</source>
+        <translation>导出...</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/landmark_dock.cpp" line="87" />
+        <source>Write the active view's landmarks as JSON</source>
+        <translation>将当前视图的特征点写为 JSON</translation>
+    </message>
+    <message numerus="yes">
+        <location filename="../widgets/docks/landmark_dock.cpp" line="106" />
+        <source>%n landmark(s) placed from the mirror side</source>
+        <translation><numerusform>已从镜像侧放置 %n 个特征点</numerusform></translation>
+    </message>
+    <message numerus="yes">
+        <location filename="../widgets/docks/landmark_dock.cpp" line="110" />
+        <source>%n landmark(s) suggested from the alignment</source>
+        <translation><numerusform>已根据对齐建议 %n 个特征点</numerusform></translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/landmark_dock.cpp" line="111" />
+        <source>Place at least three landmarks on both meshes first</source>
+        <translation>请先在两个网格上各放置至少三个特征点</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/landmark_dock.cpp" line="121" />
+        <source>Remove %1</source>
+        <translation>移除 %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/landmark_dock.cpp" line="124" />
+        <source>Import landmarks</source>
+        <translation>导入特征点</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/landmark_dock.cpp" line="124" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="132" />
+        <source>Landmark files (*.json)</source>
+        <translation>特征点文件 (*.json)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/landmark_dock.cpp" line="127" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="135" />
         <source>Mien</source>
         <translation>Mien</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="123" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="130" />
+        <source>Export landmarks</source>
+        <translation>导出特征点</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/landmark_dock.cpp" line="171" />
+        <source>position</source>
+        <translation>位置</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/landmark_dock.cpp" line="172" />
+        <source>Placed (vertex %1)</source>
+        <translation>已放置（顶点 %1）</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/landmark_dock.cpp" line="172" />
+        <source>Not placed</source>
+        <translation>未放置</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/landmark_dock.cpp" line="182" />
+        <source>Template: %1 placed, target: %2 placed</source>
+        <translation>模板：已放置 %1 个，目标：已放置 %2 个</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/landmark_dock.cpp" line="224" />
+        <source>Every landmark is placed on the %1</source>
+        <translation>%1上的所有特征点均已放置</translation>
+    </message>
+    <message numerus="yes">
+        <location filename="../widgets/docks/landmark_dock.cpp" line="239" />
+        <source>Mirror %n landmark(s)</source>
+        <translation><numerusform>镜像 %n 个特征点</numerusform></translation>
+    </message>
+    <message numerus="yes">
+        <location filename="../widgets/docks/landmark_dock.cpp" line="258" />
+        <source>Suggest %n landmark(s)</source>
+        <translation><numerusform>建议 %n 个特征点</numerusform></translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/landmark_dock.cpp" line="269" />
+        <source>Import landmarks for the %1</source>
+        <translation>为%1导入特征点</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/landmark_dock.cpp" line="278" />
+        <source>The %1 has no landmarks to export</source>
+        <translation>%1没有可导出的特征点</translation>
+    </message>
+</context>
+<context>
+    <name>mien::widgets::LandmarkTool</name>
+    <message>
+        <location filename="../widgets/viewport/landmark_tool.cpp" line="15" />
+        <source>Place landmarks</source>
+        <translation>放置特征点</translation>
+    </message>
+    <message>
+        <location filename="../widgets/viewport/landmark_tool.cpp" line="18" />
+        <source>Choose a landmark in the Landmarks panel, then click the surface</source>
+        <translation>在特征点面板中选择一个特征点，然后点击表面</translation>
+    </message>
+    <message>
+        <location filename="../widgets/viewport/landmark_tool.cpp" line="19" />
+        <source>Click to place %1; drag a marker to move it</source>
+        <translation>点击放置 %1；拖动标记可移动它</translation>
+    </message>
+    <message>
+        <location filename="../widgets/viewport/landmark_tool.cpp" line="43" />
+        <source>Place %1 on the %2</source>
+        <translation>在%2上放置 %1</translation>
+    </message>
+</context>
+<context>
+    <name>mien::widgets::MainWindow</name>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="78" />
+        <source>Cancel</source>
+        <translation>取消</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="79" />
+        <source>Stop the running job; the project stays as it was</source>
+        <translation>停止正在运行的任务；项目保持原样</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="92" />
+        <location filename="../widgets/main_window.cpp" line="352" />
+        <source>Cancelled</source>
+        <translation>已取消</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="92" />
+        <location filename="../widgets/main_window.cpp" line="483" />
+        <source>Mien</source>
+        <translation>Mien</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="127" />
         <source>Undo History</source>
         <translation>撤销历史</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="126" />
+        <location filename="../widgets/main_window.cpp" line="130" />
         <source>&lt;start&gt;</source>
         <translation>&lt;开始&gt;</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="127" />
+        <location filename="../widgets/main_window.cpp" line="131" />
         <source>Every change to the project; click a step to go back to it</source>
         <translation>项目的每一次更改；点击某一步可回到该步</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="133" />
+        <location filename="../widgets/main_window.cpp" line="139" />
         <source>Main</source>
         <translation>主工具栏</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="137" />
+        <location filename="../widgets/main_window.cpp" line="143" />
         <source>&amp;File</source>
         <translation>文件(&amp;F)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="138" />
+        <location filename="../widgets/main_window.cpp" line="144" />
         <source>&amp;Open...</source>
         <translation>打开(&amp;O)...</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="142" />
+        <location filename="../widgets/main_window.cpp" line="148" />
         <source>Open mesh, scene or project</source>
         <translation>打开网格、场景或项目</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="143" />
+        <location filename="../widgets/main_window.cpp" line="149" />
         <source>Meshes, scenes and projects</source>
         <translation>网格、场景和项目</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="147" />
+        <location filename="../widgets/main_window.cpp" line="153" />
         <source>Open a head mesh or scene (OBJ, glTF, FBX, DAE, PLY, STL, OFF) or a Mien project</source>
         <translation>打开头部网格或场景（OBJ、glTF、FBX、DAE、PLY、STL、OFF）或 Mien 项目</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="148" />
+        <location filename="../widgets/main_window.cpp" line="154" />
         <source>&amp;Import...</source>
         <translation>导入(&amp;I)...</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="149" />
+        <location filename="../widgets/main_window.cpp" line="155" />
         <source>Ctrl+I</source>
         <translation>Ctrl+I</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="150" />
+        <location filename="../widgets/main_window.cpp" line="156" />
         <source>Add a mesh to the project as the template or the target, with its units and up axis</source>
         <translation>将网格作为模板或目标加入项目，并指定其单位和向上轴</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="151" />
+        <location filename="../widgets/main_window.cpp" line="157" />
         <source>Open &amp;Recent</source>
         <translation>最近打开(&amp;R)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="153" />
+        <location filename="../widgets/main_window.cpp" line="159" />
         <source>Open &amp;Sample Head</source>
         <translation>打开示例头部(&amp;S)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="156" />
+        <location filename="../widgets/main_window.cpp" line="162" />
         <source>Show the built-in procedural sample head</source>
         <translation>显示内置的程序化示例头部</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="157" />
+        <location filename="../widgets/main_window.cpp" line="163" />
         <source>&amp;Save Project</source>
         <translation>保存项目(&amp;S)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="159" />
+        <location filename="../widgets/main_window.cpp" line="165" />
         <source>Save the project (.mien): meshes by reference, landmarks and options</source>
         <translation>保存项目（.mien）：网格引用、特征点和选项</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="160" />
+        <location filename="../widgets/main_window.cpp" line="166" />
         <source>Save Project &amp;As...</source>
         <translation>项目另存为(&amp;A)...</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="162" />
-        <location filename="../widgets/main_window.cpp" line="422" />
+        <location filename="../widgets/main_window.cpp" line="168" />
+        <location filename="../widgets/main_window.cpp" line="439" />
         <source>Save project</source>
         <translation>保存项目</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="162" />
-        <location filename="../widgets/main_window.cpp" line="422" />
+        <location filename="../widgets/main_window.cpp" line="168" />
+        <location filename="../widgets/main_window.cpp" line="439" />
         <source>Mien projects (*.mien)</source>
         <translation>Mien 项目 (*.mien)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="166" />
+        <location filename="../widgets/main_window.cpp" line="172" />
         <source>&amp;Export...</source>
         <translation>导出(&amp;E)...</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="167" />
+        <location filename="../widgets/main_window.cpp" line="173" />
         <source>Ctrl+E</source>
         <translation>Ctrl+E</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="168" />
+        <location filename="../widgets/main_window.cpp" line="174" />
         <source>Write the scene as glTF/GLB, FBX, OBJ, PLY, STL or DAE</source>
         <translation>将场景写为 glTF/GLB、FBX、OBJ、PLY、STL 或 DAE</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="170" />
+        <location filename="../widgets/main_window.cpp" line="176" />
         <source>&amp;Preferences...</source>
         <translation>首选项(&amp;P)...</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="173" />
+        <location filename="../widgets/main_window.cpp" line="179" />
         <source>&amp;Quit</source>
         <translation>退出(&amp;Q)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="176" />
+        <location filename="../widgets/main_window.cpp" line="182" />
         <source>&amp;Edit</source>
         <translation>编辑(&amp;E)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="177" />
+        <location filename="../widgets/main_window.cpp" line="183" />
         <source>&amp;Undo</source>
         <translation>撤销(&amp;U)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="179" />
+        <location filename="../widgets/main_window.cpp" line="185" />
         <source>&amp;Redo</source>
         <translation>重做(&amp;R)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="184" />
+        <location filename="../widgets/main_window.cpp" line="190" />
         <source>Clear &amp;Selection</source>
         <translation>清除选择(&amp;S)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="187" />
+        <location filename="../widgets/main_window.cpp" line="193" />
         <source>Clear selection</source>
         <translation>清除选择</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="191" />
+        <location filename="../widgets/main_window.cpp" line="197" />
         <source>&amp;View</source>
         <translation>视图(&amp;V)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="195" />
+        <location filename="../widgets/main_window.cpp" line="201" />
         <source>&amp;Help</source>
         <translation>帮助(&amp;H)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="196" />
+        <location filename="../widgets/main_window.cpp" line="202" />
         <source>&amp;About Mien</source>
         <translation>关于 Mien(&amp;A)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="197" />
+        <location filename="../widgets/main_window.cpp" line="203" />
         <source>About Mien</source>
         <translation>关于 Mien</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="198" />
+        <location filename="../widgets/main_window.cpp" line="204" />
         <source>Mien: facial rigging and expression retargeting.
 Navigation: Alt+left or middle drag orbits, Alt+middle or Shift+middle pans, the wheel or Alt+right zooms, F frames.</source>
         <translation>Mien：面部绑定与表情重定向。
 导航：Alt+左键或中键拖动旋转，Alt+中键或 Shift+中键拖动平移，滚轮或 Alt+右键缩放，F 键框选。</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="238" />
+        <location filename="../widgets/main_window.cpp" line="244" />
         <source>Nothing</source>
         <translation>无</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="244" />
+        <location filename="../widgets/main_window.cpp" line="250" />
         <source>Blend Shape %1</source>
         <translation>混合形状 %1</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="248" />
+        <location filename="../widgets/main_window.cpp" line="254" />
         <source>%1: offset</source>
         <translation>%1：偏移</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="276" />
+        <location filename="../widgets/main_window.cpp" line="282" />
         <source>%1 meshes, %2 vertices, %3 faces</source>
         <translation>%1 个网格，%2 个顶点，%3 个面</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="280" />
+        <location filename="../widgets/main_window.cpp" line="286" />
         <source> | target: %1 vertices, %2 faces</source>
         <translation> | 目标：%1 个顶点，%2 个面</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="295" />
+        <location filename="../widgets/main_window.cpp" line="301" />
         <source>Nothing selected</source>
         <translation>未选择任何内容</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="297" />
+        <location filename="../widgets/main_window.cpp" line="303" />
         <source>Face %1 selected</source>
         <translation>已选择面 %1</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="298" />
+        <location filename="../widgets/main_window.cpp" line="304" />
         <source>%1 faces selected</source>
         <translation>已选择 %1 个面</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="300" />
+        <location filename="../widgets/main_window.cpp" line="306" />
         <source>Vertex %1 selected</source>
         <translation>已选择顶点 %1</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="302" />
+        <location filename="../widgets/main_window.cpp" line="308" />
         <source>%1 vertices selected</source>
         <translation>已选择 %1 个顶点</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="323" />
+        <location filename="../widgets/main_window.cpp" line="329" />
         <source>Untitled</source>
         <translation>未命名</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="324" />
+        <location filename="../widgets/main_window.cpp" line="330" />
         <source>%1%2 - Mien</source>
         <translation>%1%2 - Mien</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="329" />
+        <location filename="../widgets/main_window.cpp" line="335" />
         <source>Another job is running</source>
         <translation>另一个任务正在运行</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="354" />
+        <location filename="../widgets/main_window.cpp" line="360" />
         <source>Building sample</source>
         <translation>正在生成示例</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="356" />
+        <location filename="../widgets/main_window.cpp" line="375" />
         <source>Showing the sample head</source>
         <translation>正在显示示例头部</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="360" />
+        <location filename="../widgets/main_window.cpp" line="377" />
         <source>sample head</source>
         <translation>示例头部</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="369" />
+        <location filename="../widgets/main_window.cpp" line="386" />
         <source>Opening project</source>
         <translation>正在打开项目</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="371" />
-        <location filename="../widgets/main_window.cpp" line="387" />
+        <location filename="../widgets/main_window.cpp" line="388" />
+        <location filename="../widgets/main_window.cpp" line="404" />
         <source>Opened %1</source>
         <translation>已打开 %1</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="385" />
+        <location filename="../widgets/main_window.cpp" line="402" />
         <source>Importing</source>
         <translation>正在导入</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="391" />
+        <location filename="../widgets/main_window.cpp" line="408" />
         <source>Import %1 as %2</source>
         <translation>将 %1 导入为%2</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="399" />
+        <location filename="../widgets/main_window.cpp" line="416" />
         <source>Import mesh or scene</source>
         <translation>导入网格或场景</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="400" />
+        <location filename="../widgets/main_window.cpp" line="417" />
         <source>Meshes and scenes</source>
         <translation>网格和场景</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="409" />
+        <location filename="../widgets/main_window.cpp" line="426" />
         <source>Saving</source>
         <translation>正在保存</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="411" />
+        <location filename="../widgets/main_window.cpp" line="428" />
         <source>Saved %1</source>
         <translation>已保存 %1</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="434" />
+        <location filename="../widgets/main_window.cpp" line="451" />
         <source>Nothing to export</source>
         <translation>没有可导出的内容</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="437" />
+        <location filename="../widgets/main_window.cpp" line="454" />
         <source>Export scene</source>
         <translation>导出场景</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="438" />
+        <location filename="../widgets/main_window.cpp" line="455" />
         <source>Scene files</source>
         <translation>场景文件</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="447" />
+        <location filename="../widgets/main_window.cpp" line="464" />
         <source>Nothing to export: the project has no %1</source>
         <translation>没有可导出的内容：项目中没有%1</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="454" />
+        <location filename="../widgets/main_window.cpp" line="471" />
         <source>Exporting</source>
         <translation>正在导出</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="459" />
+        <location filename="../widgets/main_window.cpp" line="476" />
         <source>Exported %1 (%2)</source>
         <translation>已导出 %1（%2）</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="466" />
+        <location filename="../widgets/main_window.cpp" line="483" />
         <source>The project has unsaved changes. Discard them?</source>
         <translation>项目有未保存的更改。要放弃吗？</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="487" />
+        <location filename="../widgets/main_window.cpp" line="504" />
         <source>Restoring</source>
         <translation>正在恢复</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="489" />
+        <location filename="../widgets/main_window.cpp" line="506" />
         <source>Restored the unsaved work</source>
         <translation>已恢复未保存的工作</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="492" />
+        <location filename="../widgets/main_window.cpp" line="509" />
         <source>Restore unsaved work</source>
         <translation>恢复未保存的工作</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="493" />
+        <location filename="../widgets/main_window.cpp" line="510" />
         <source>restored work</source>
         <translation>已恢复的工作</translation>
     </message>
@@ -638,109 +821,114 @@ Navigation: Alt+left or middle drag orbits, Alt+middle or Shift+middle pans, the
         <translation>着色加线框(&amp;W)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window_view.cpp" line="40" />
+        <location filename="../widgets/main_window_view.cpp" line="41" />
         <source>&amp;Orthographic</source>
         <translation>正交投影(&amp;O)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window_view.cpp" line="41" />
+        <location filename="../widgets/main_window_view.cpp" line="42" />
         <source>&amp;X-Ray</source>
         <translation>X 光(&amp;X)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window_view.cpp" line="41" />
+        <location filename="../widgets/main_window_view.cpp" line="43" />
         <source>See through surfaces to what lies behind them</source>
         <translation>透过表面查看其后方的内容</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window_view.cpp" line="42" />
+        <location filename="../widgets/main_window_view.cpp" line="44" />
         <source>&amp;Normals</source>
         <translation>法线(&amp;N)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window_view.cpp" line="43" />
+        <location filename="../widgets/main_window_view.cpp" line="45" />
         <source>&amp;Colour By</source>
         <translation>着色依据(&amp;C)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window_view.cpp" line="44" />
+        <location filename="../widgets/main_window_view.cpp" line="46" />
         <source>Colour the surface by a per-vertex quantity, with a legend</source>
         <translation>按逐顶点数值为表面着色，并显示图例</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window_view.cpp" line="48" />
+        <location filename="../widgets/main_window_view.cpp" line="50" />
         <source>Front View</source>
         <translation>前视图</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window_view.cpp" line="49" />
+        <location filename="../widgets/main_window_view.cpp" line="51" />
         <source>Side View</source>
         <translation>侧视图</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window_view.cpp" line="50" />
+        <location filename="../widgets/main_window_view.cpp" line="52" />
         <source>Top View</source>
         <translation>顶视图</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window_view.cpp" line="52" />
+        <location filename="../widgets/main_window_view.cpp" line="54" />
         <source>&amp;Split View</source>
         <translation>分屏视图(&amp;S)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window_view.cpp" line="54" />
+        <location filename="../widgets/main_window_view.cpp" line="56" />
         <source>Ctrl+T</source>
         <translation>Ctrl+T</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window_view.cpp" line="55" />
+        <location filename="../widgets/main_window_view.cpp" line="57" />
         <source>Template and target side by side</source>
         <translation>模板与目标并排显示</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window_view.cpp" line="57" />
+        <location filename="../widgets/main_window_view.cpp" line="59" />
         <source>&amp;Link Cameras</source>
         <translation>联动相机(&amp;L)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window_view.cpp" line="60" />
+        <location filename="../widgets/main_window_view.cpp" line="62" />
         <source>Ctrl+L</source>
         <translation>Ctrl+L</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window_view.cpp" line="61" />
+        <location filename="../widgets/main_window_view.cpp" line="63" />
         <source>Navigating one view moves the other the same way</source>
         <translation>在一个视图中导航时另一个视图同步移动</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window_view.cpp" line="64" />
+        <location filename="../widgets/main_window_view.cpp" line="66" />
         <source>&amp;Panels</source>
         <translation>面板(&amp;P)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window_view.cpp" line="66" />
+        <location filename="../widgets/main_window_view.cpp" line="69" />
         <source>&amp;Reset Layout</source>
         <translation>重置布局(&amp;R)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window_view.cpp" line="74" />
+        <location filename="../widgets/main_window_view.cpp" line="79" />
         <source>&amp;Tools</source>
         <translation>工具(&amp;T)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window_view.cpp" line="77" />
+        <location filename="../widgets/main_window_view.cpp" line="83" />
         <source>Select &amp;Vertices</source>
         <translation>选择顶点(&amp;V)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window_view.cpp" line="77" />
+        <location filename="../widgets/main_window_view.cpp" line="83" />
         <source>Select F&amp;aces</source>
         <translation>选择面(&amp;A)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window_view.cpp" line="77" />
+        <location filename="../widgets/main_window_view.cpp" line="83" />
         <source>&amp;Brush Select</source>
         <translation>笔刷选择(&amp;B)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window_view.cpp" line="83" />
+        <source>Place &amp;Landmarks</source>
+        <translation>放置特征点(&amp;L)</translation>
     </message>
 </context>
 <context>
@@ -852,32 +1040,32 @@ Navigation: Alt+left or middle drag orbits, Alt+middle or Shift+middle pans, the
         <translation>选择面</translation>
     </message>
     <message>
-        <location filename="../widgets/viewport/selection_tools.cpp" line="27" />
+        <location filename="../widgets/viewport/selection_tools.cpp" line="28" />
         <source>Click to select; Shift+click adds, Ctrl+click removes, a click on empty space clears</source>
         <translation>单击选择；Shift+单击添加，Ctrl+单击移除，单击空白处清除</translation>
     </message>
     <message>
-        <location filename="../widgets/viewport/selection_tools.cpp" line="37" />
+        <location filename="../widgets/viewport/selection_tools.cpp" line="39" />
         <source>Clear selection</source>
         <translation>清除选择</translation>
     </message>
     <message>
-        <location filename="../widgets/viewport/selection_tools.cpp" line="50" />
+        <location filename="../widgets/viewport/selection_tools.cpp" line="52" />
         <source>Deselect vertex %1</source>
         <translation>取消选择顶点 %1</translation>
     </message>
     <message>
-        <location filename="../widgets/viewport/selection_tools.cpp" line="50" />
+        <location filename="../widgets/viewport/selection_tools.cpp" line="52" />
         <source>Select vertex %1</source>
         <translation>选择顶点 %1</translation>
     </message>
     <message>
-        <location filename="../widgets/viewport/selection_tools.cpp" line="51" />
+        <location filename="../widgets/viewport/selection_tools.cpp" line="53" />
         <source>Deselect face %1</source>
         <translation>取消选择面 %1</translation>
     </message>
     <message>
-        <location filename="../widgets/viewport/selection_tools.cpp" line="51" />
+        <location filename="../widgets/viewport/selection_tools.cpp" line="53" />
         <source>Select face %1</source>
         <translation>选择面 %1</translation>
     </message>

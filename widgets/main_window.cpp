@@ -6,10 +6,12 @@
 #include "core/project/project_file.h"
 #include "core/sample/sample_head.h"
 #include "widgets/dialogs/preferences_dialog.h"
+#include "widgets/docks/landmark_dock.h"
 #include "widgets/docks/scene_dock.h"
 #include "widgets/document/autosave.h"
 #include "widgets/document/commands.h"
 #include "widgets/document/document.h"
+#include "widgets/viewport/landmark_tool.h"
 #include "widgets/viewport/selection_tools.h"
 #include "widgets/viewport/split_view.h"
 #include "widgets/viewport/viewport.h"
@@ -61,6 +63,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   m_tools[0] = new SelectTool(m_doc, SelectTool::Mode::Vertices, this);
   m_tools[1] = new SelectTool(m_doc, SelectTool::Mode::Faces, this);
   m_tools[2] = new BrushSelectTool(m_doc, this);
+  m_tools[3] = new LandmarkTool(m_doc, this);
   for (ViewportTool* t : m_tools) connect(t, &ViewportTool::changed, this, &MainWindow::updateToolStatus);
   m_counts = new QLabel(this);
   m_selection = new QLabel(this);
@@ -128,6 +131,8 @@ void MainWindow::createDocks() {
   view->setToolTip(tr("Every change to the project; click a step to go back to it"));
   m_undoDock->setWidget(view);
   addDockWidget(Qt::RightDockWidgetArea, m_undoDock);
+  m_landmarkDock = new LandmarkDock(m_doc, static_cast<LandmarkTool*>(m_tools[3]), m_split, this);
+  addDockWidget(Qt::LeftDockWidgetArea, m_landmarkDock);
 }
 
 void MainWindow::createActions() {

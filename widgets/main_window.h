@@ -38,8 +38,8 @@ class MainWindow : public QMainWindow {
   Viewport* viewport() const { return m_viewport; }
   /// The template | target views.
   SplitView* splitView() const { return m_split; }
-  /// The tools of the toolbar, for tests: select vertices, select faces, brush select.
-  enum class Tool { SelectVertices, SelectFaces, Brush };
+  /// The tools of the toolbar, for tests: select vertices, select faces, brush select, place landmarks.
+  enum class Tool { SelectVertices, SelectFaces, Brush, Landmarks };
   void setTool(Tool tool);
   /// Turns the wireframe overlay on or off in every view (as View > Wireframe on Shaded does).
   void setWireframe(bool on);
@@ -107,8 +107,10 @@ class MainWindow : public QMainWindow {
   Autosave* m_autosave = nullptr;
   Viewport* m_viewport = nullptr;
   SplitView* m_split = nullptr;
-  ViewportTool* m_tools[3] = {};
-  QAction* m_toolActions[3] = {};
+  static constexpr int kToolCount = 4;
+  ViewportTool* m_tools[kToolCount] = {};
+  QAction* m_toolActions[kToolCount] = {};
+  QDockWidget* m_landmarkDock = nullptr;
   QAction* m_splitAction = nullptr;
   QAction* m_wireAction = nullptr;
   QLabel* m_toolLabel = nullptr;

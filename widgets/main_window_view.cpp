@@ -64,7 +64,8 @@ void MainWindow::createViewActions(QMenu* view, QToolBar* tools) {
   connect(link, &QAction::toggled, m_split, &SplitView::setLinked);
   view->addSeparator();
   QMenu* panels = view->addMenu(tr("&Panels"));
-  for (QDockWidget* d : {static_cast<QDockWidget*>(m_sceneDock), m_undoDock}) panels->addAction(d->toggleViewAction());
+  for (QDockWidget* d : {static_cast<QDockWidget*>(m_sceneDock), m_undoDock, m_landmarkDock})
+    panels->addAction(d->toggleViewAction());
   view->addAction(tr("&Reset Layout"), this, &MainWindow::resetLayout);
   tools->addAction(frame);
   tools->addAction(wire);
@@ -77,9 +78,10 @@ void MainWindow::setWireframe(bool on) { m_wireAction->setChecked(on); }
 void MainWindow::createToolActions(QToolBar* tools) {
   QMenu* menu = menuBar()->addMenu(tr("&Tools"));
   auto* group = new QActionGroup(this);
-  const QKeySequence keys[] = {QKeySequence(Qt::Key_V), QKeySequence(Qt::Key_G), QKeySequence(Qt::Key_B)};
-  const QString texts[] = {tr("Select &Vertices"), tr("Select F&aces"), tr("&Brush Select")};
-  for (int i = 0; i < 3; ++i) {
+  const QKeySequence keys[] = {QKeySequence(Qt::Key_V), QKeySequence(Qt::Key_G), QKeySequence(Qt::Key_B),
+                               QKeySequence(Qt::Key_L)};
+  const QString texts[] = {tr("Select &Vertices"), tr("Select F&aces"), tr("&Brush Select"), tr("Place &Landmarks")};
+  for (int i = 0; i < kToolCount; ++i) {
     QAction* a = menu->addAction(texts[i]);
     a->setCheckable(true);
     a->setShortcut(keys[i]);

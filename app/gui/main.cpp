@@ -49,6 +49,8 @@ int main(int argc, char** argv) {
                           QApplication::translate("main", "Save a picture of the window once the scene is shown, then quit"),
                           QStringLiteral("png"));
   QCommandLineOption wire(QStringLiteral("wireframe"), QApplication::translate("main", "Start with the wireframe overlay"));
+  QCommandLineOption landmarksTool(QStringLiteral("landmarks"),
+                                   QApplication::translate("main", "Start with the Place Landmarks tool"));
   QCommandLineOption frames(
       QStringLiteral("frame-stats"),
       QApplication::translate("main",
@@ -58,7 +60,7 @@ int main(int argc, char** argv) {
                           QStringLiteral("file"));
   QCommandLineOption size(QStringLiteral("size"), QApplication::translate("main", "Window size, e.g. 1600x1000"),
                           QStringLiteral("WxH"));
-  parser.addOptions({sample, open, shot, size, wire, frames});
+  parser.addOptions({sample, open, shot, size, wire, landmarksTool, frames});
   parser.process(app);
 
   mien::widgets::MainWindow window;
@@ -72,6 +74,7 @@ int main(int argc, char** argv) {
   }
   window.show();
   if (parser.isSet(wire)) window.setWireframe(true);
+  if (parser.isSet(landmarksTool)) window.setTool(mien::widgets::MainWindow::Tool::Landmarks);
   // A recovery file left by a run of Mien that did not end cleanly: offer it back first.
   if (window.recoveryAvailable() && !parser.isSet(shot) && !parser.isSet(frames)) {
     const auto answer =

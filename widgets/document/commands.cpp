@@ -2,10 +2,16 @@
 
 namespace mien::widgets {
 
-ProjectCommand::ProjectCommand(Document* doc, Project next, const QString& text)
-    : QUndoCommand(text), m_doc(doc), m_other(std::move(next)) {}
+ProjectCommand::ProjectCommand(Document* doc, Project next, const QString& text, int mergeId, bool continuing)
+    : QUndoCommand(text), m_doc(doc), m_other(std::move(next)), m_mergeId(mergeId), m_continuing(continuing) {}
 void ProjectCommand::redo() { m_doc->swapProject(m_other); }
 void ProjectCommand::undo() { m_doc->swapProject(m_other); }
+
+bool ProjectCommand::mergeWith(const QUndoCommand* other) {
+  // Both have been redone: the document holds the newer state and this command the state before
+  // itself, which is what undoing the merged step must bring back. Nothing to copy.
+  return static_cast<const ProjectCommand*>(other)->m_continuing;
+}
 
 SelectionCommand::SelectionCommand(Document* doc, Selection next, bool continuing, const QString& text)
     : QUndoCommand(text), m_doc(doc), m_other(next), m_final(std::move(next)), m_continuing(continuing) {}

@@ -9,15 +9,22 @@
 namespace mien::widgets {
 
 /// Replaces the whole project (artifacts are shared, so this is cheap): open a mesh, set landmarks, ...
+/// A command with a merge id that is `continuing` (a landmark drag after its first step) merges into
+/// the one before with the same id, so a whole drag is one undo step.
 class ProjectCommand : public QUndoCommand {
  public:
-  ProjectCommand(Document* doc, Project next, const QString& text);
+  static constexpr int kLandmarkDragId = 2;
+  ProjectCommand(Document* doc, Project next, const QString& text, int mergeId = -1, bool continuing = false);
   void redo() override;
   void undo() override;
+  [[nodiscard]] int id() const override { return m_mergeId; }
+  bool mergeWith(const QUndoCommand* other) override;
 
  private:
   Document* m_doc;
   Project m_other;
+  int m_mergeId;
+  bool m_continuing;
 };
 
 /// Changes the selection. Commands marked `continuing` (a brush stroke after its first dab) merge into

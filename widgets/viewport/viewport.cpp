@@ -73,6 +73,7 @@ void Viewport::setScene(const Scene& scene, bool frame) {
   m_vertexNormals.assign(m_scene.meshes.size(), {});
   m_highlight.clear();
   m_highlightFaces.clear();
+  m_markers.clear();
   m_highlightDirty = true;
   if (frame) frameAll();
   update();
@@ -138,6 +139,39 @@ const MatrixX3d& Viewport::vertexNormals(int part) {
 void Viewport::setCaption(const QString& caption) {
   m_caption = caption;
   update();
+}
+
+void Viewport::setMarkers(std::vector<ViewportMarker> markers) {
+  m_markers = std::move(markers);
+  update();
+}
+
+int Viewport::markerAt(const QPoint& pixel, double radius) const {
+  int best = -1;
+  double bestDistance = radius;
+  for (size_t i = 0; i < m_markers.size(); ++i) {
+    const double d = QLineF(project(m_markers[i].position), QPointF(pixel)).length();
+    if (d <= bestDistance) {
+      bestDistance = d;
+      best = static_cast<int>(i);
+    }
+  }
+  return best;
+}
+
+void Viewport::paintMarkers(QPainter& painter) {
+  painter.setRenderHint(QPainter::Antialiasing);
+  for (const ViewportMarker& m : m_markers) {
+    const QPointF at = project(m.position);
+    const double r = m.emphasised ? 6.0 : 4.0;
+    painter.setPen(QPen(QColor(20, 20, 24), 1.5));
+    painter.setBrush(m.color);
+    painter.drawEllipse(at, r, r);
+    if (m.emphasised || m_markers.size() <= 12) {  // a full set would bury the face in text
+      painter.setPen(m.emphasised ? QColor(255, 255, 255) : QColor(210, 210, 215));
+      painter.drawText(at + QPointF(r + 3, -r), m.label);
+    }
+  }
 }
 
 void Viewport::setTool(ViewportTool* tool) {
@@ -451,8 +485,9 @@ void Viewport::paintGL() {
   }
   f->glFinish();  // so the frame time measures the drawing, not just its submission
   paintLegend();
-  if (!m_caption.isEmpty() || m_tool) {
+  if (!m_caption.isEmpty() || m_tool || !m_markers.empty()) {
     QPainter painter(this);
+    paintMarkers(painter);
     if (!m_caption.isEmpty()) {
       painter.setPen(QColor(200, 200, 205));
       QFont font = painter.font();

@@ -6,6 +6,7 @@
 #include "core/mesh/scene.h"
 #include "widgets/viewport/camera.h"
 
+#include <QColor>
 #include <QElapsedTimer>
 #include <QOpenGLShaderProgram>
 #include <QOpenGLWidget>
@@ -39,6 +40,14 @@ struct PickHit {
   double distance = 0.0;         ///< along the ray from the eye
 };
 
+/// A labelled point drawn over the picture (landmarks).
+struct ViewportMarker {
+  Vec3 position = Vec3::Zero();
+  QString label;
+  QColor color;
+  bool emphasised = false;  ///< the active one: larger, with its label always shown
+};
+
 class Viewport : public QOpenGLWidget {
   Q_OBJECT
  public:
@@ -68,6 +77,11 @@ class Viewport : public QOpenGLWidget {
   [[nodiscard]] const std::string& role() const { return m_role; }
   /// A caption drawn in the top-left corner ("Template").
   void setCaption(const QString& caption);
+  /// Markers drawn over the surface (always visible), with labels.
+  void setMarkers(std::vector<ViewportMarker> markers);
+  [[nodiscard]] const std::vector<ViewportMarker>& markers() const { return m_markers; }
+  /// The marker drawn nearest a pixel within `radius` logical pixels, or -1.
+  [[nodiscard]] int markerAt(const QPoint& pixel, double radius = 8.0) const;
   /// The tool that receives mouse and key events other than navigation; null for navigation only.
   /// Not owned.
   void setTool(ViewportTool* tool);
@@ -155,6 +169,8 @@ class Viewport : public QOpenGLWidget {
   std::vector<MatrixX3d> m_vertexNormals;  // per part, empty until asked for
   std::string m_role = "template";
   QString m_caption;
+  std::vector<ViewportMarker> m_markers;
+  void paintMarkers(QPainter& painter);
   ViewportTool* m_tool = nullptr;
   QOpenGLVertexArrayObject m_pointsVao;
   QOpenGLBuffer m_points{QOpenGLBuffer::VertexBuffer};

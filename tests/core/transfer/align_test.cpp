@@ -123,3 +123,60 @@ TEST(LandmarkSchema, BuiltInHasTheSeedsFeaturePointsWithMirrors) {
 }
 
 }  // namespace mien
+
+#include "core/sample/sample_head.h"
+#include "core/transfer/suggest_landmarks.h"
+
+namespace mien {
+
+namespace {
+const Landmark* named(const std::vector<Landmark>& ls, const std::string& n) {
+  for (const auto& l : ls)
+    if (l.name == n) return &l;
+  return nullptr;
+}
+}  // namespace
+
+TEST(SuggestLandmarks, FromTheAlignmentOfAFewPairs) {
+  SampleHeadOptions o;
+  o.rig = false;
+  const SampleHead a = makeSampleHead(o);
+  o.tessellation = SampleTessellation::Target;
+  o.identity = sampleTargetIdentity();
+  const SampleHead b = makeSampleHead(o);
+  const MeshPart& ma = a.scene.meshes[0];
+  const MeshPart& mb = b.scene.meshes[0];
+  const MatrixX3i Fa = ma.faces.triangulate(), Fb = mb.faces.triangulate();
+  // Two placed: not enough to go by.
+  std::vector<Landmark> placed{*named(b.landmarks, "nose_tip"), *named(b.landmarks, "chin")};
+  EXPECT_TRUE(suggestFromAlignment(placed, mb.positions, Fb, a.landmarks, ma.positions, Fa).empty());
+  placed.push_back(*named(b.landmarks, "eye_outer_L"));
+  placed.push_back(*named(b.landmarks, "eye_outer_R"));
+  const std::vector<Landmark> s = suggestFromAlignment(placed, mb.positions, Fb, a.landmarks, ma.positions, Fa);
+  EXPECT_EQ(s.size(), a.landmarks.size() - 4);
+  // Each suggestion lands near the true landmark of the target (a different face: a few centimetres).
+  const double diag = b.scene.bounds().diagonal();
+  for (const Landmark& l : s) {
+    ASSERT_GE(l.vertex, 0);
+    EXPECT_LT((l.position - named(b.landmarks, l.name)->position).norm(), 0.08 * diag) << l.name;
+  }
+}
+
+TEST(SuggestLandmarks, FromTheMirror) {
+  SampleHeadOptions o;
+  o.rig = false;
+  const SampleHead a = makeSampleHead(o);
+  const MeshPart& m = a.scene.meshes[0];
+  std::vector<Landmark> left;
+  for (const auto& l : a.landmarks)
+    if (l.name.back() != 'R') left.push_back(l);  // the left side and the midline
+  const std::vector<Landmark> s = suggestFromMirror(left, builtinLandmarkSchema(), m.positions, m.faces.triangulate());
+  int right = 0;
+  for (const auto& l : a.landmarks) right += l.name.back() == 'R';
+  EXPECT_EQ(static_cast<int>(s.size()), right);
+  const double diag = a.scene.bounds().diagonal();
+  for (const Landmark& l : s) EXPECT_LT((l.position - named(a.landmarks, l.name)->position).norm(), 0.02 * diag) << l.name;
+  EXPECT_TRUE(suggestFromMirror(a.landmarks, builtinLandmarkSchema(), m.positions, m.faces.triangulate()).empty());
+}
+
+}  // namespace mien

@@ -1,0 +1,161 @@
+// The Landmarks panel and the Place Landmarks tool, driven as a rigger does: click, drag, mirror,
+// suggest, import and export, each one undo step.
+#include "widgets/docks/landmark_dock.h"
+
+#include "core/io/landmarks_io.h"
+#include "core/sample/sample_head.h"
+#include "tests/support/temp_dir.h"
+#include "widgets/document/document.h"
+#include "widgets/main_window.h"
+#include "widgets/viewport/landmark_tool.h"
+#include "widgets/viewport/split_view.h"
+#include "widgets/viewport/viewport.h"
+
+#include <QFileInfo>
+#include <QSignalSpy>
+#include <QTest>
+
+#include <gtest/gtest.h>
+
+namespace mien::widgets {
+
+namespace {
+struct Heads {
+  SampleHead tmpl, target;
+  Heads() {
+    SampleHeadOptions o;
+    o.rig = false;
+    tmpl = makeSampleHead(o);
+    o.tessellation = SampleTessellation::Target;
+    o.identity = sampleTargetIdentity();
+    target = makeSampleHead(o);
+  }
+};
+
+const Landmark* named(const std::vector<Landmark>& ls, const std::string& n) {
+  for (const auto& l : ls)
+    if (l.name == n) return &l;
+  return nullptr;
+}
+
+const Landmark* placed(const Document& doc, const std::string& role, const std::string& n) {
+  const auto it = doc.project().landmarks.find(role);
+  return it == doc.project().landmarks.end() ? nullptr : named(it->second.landmarks, n);
+}
+
+// A window showing both heads without landmarks, the tool active, front views.
+struct Fixture {
+  Heads heads;
+  MainWindow w;
+  LandmarkDock* dock = nullptr;
+  Fixture() {
+    w.resize(1400, 800);
+    w.show();
+    EXPECT_TRUE(QTest::qWaitForWindowExposed(&w));
+    Project p;
+    p.setMesh({"template", "", true, std::make_shared<const Scene>(heads.tmpl.scene)});
+    p.setMesh({"target", "", true, std::make_shared<const Scene>(heads.target.scene)});
+    w.document()->reset(std::move(p), QString());
+    w.setTool(MainWindow::Tool::Landmarks);
+    dock = w.findChild<LandmarkDock*>();
+    for (Viewport* v : w.splitView()->viewports()) {
+      v->viewFront();
+      v->frameAll();
+    }
+    w.splitView()->setLinked(false);
+  }
+  QPoint at(Viewport* v, const SampleHead& h, const char* name) const {
+    return v->project(h.scene.meshes[0].positions.row(named(h.landmarks, name)->vertex)).toPoint();
+  }
+};
+}  // namespace
+
+TEST(LandmarkDock, AClickPlacesTheActiveLandmarkAndTheNextOneBecomesActive) {
+  Fixture f;
+  ASSERT_NE(f.dock, nullptr);
+  Viewport* left = f.w.splitView()->left();
+  f.dock->setActive("nose_tip");
+  EXPECT_EQ(static_cast<LandmarkTool*>(f.w.tool(MainWindow::Tool::Landmarks))->active(), "nose_tip");
+  QTest::mouseClick(left, Qt::LeftButton, {}, f.at(left, f.heads.tmpl, "nose_tip"));
+  const Landmark* nose = placed(*f.w.document(), "template", "nose_tip");
+  ASSERT_NE(nose, nullptr);
+  const Vec3 truth = f.heads.tmpl.scene.meshes[0].positions.row(named(f.heads.tmpl.landmarks, "nose_tip")->vertex);
+  EXPECT_LT((nose->position - truth).norm(), 0.6);
+  EXPECT_EQ(f.w.document()->undoStack()->count(), 1);
+  // The next landmark of the schema not yet placed on the template is active now.
+  const auto* tool = static_cast<LandmarkTool*>(f.w.tool(MainWindow::Tool::Landmarks));
+  EXPECT_EQ(tool->active(), "nose_wing_L");
+  EXPECT_EQ(left->markers().size(), 1u);
+
+  // Dragging the marker moves the landmark; the whole drag is one undo step.
+  const QPoint from = left->project(nose->position).toPoint();
+  const int vertexBefore = nose->vertex;
+  QTest::mousePress(left, Qt::LeftButton, {}, from);
+  for (int i = 1; i <= 6; ++i) {
+    const QPoint p = from + QPoint(0, 6 * i);
+    QMouseEvent move(QEvent::MouseMove, QPointF(p), left->mapToGlobal(QPointF(p)), Qt::NoButton, Qt::LeftButton, {});
+    QApplication::sendEvent(left, &move);
+  }
+  QTest::mouseRelease(left, Qt::LeftButton, {}, from + QPoint(0, 36));
+  EXPECT_NE(placed(*f.w.document(), "template", "nose_tip")->vertex, vertexBefore);
+  EXPECT_EQ(f.w.document()->undoStack()->count(), 2);
+  EXPECT_EQ(tool->active(), "nose_tip");  // grabbing a marker makes its landmark active
+  f.w.document()->undoStack()->undo();
+  EXPECT_EQ(placed(*f.w.document(), "template", "nose_tip")->vertex, vertexBefore);
+  f.w.document()->undoStack()->undo();
+  EXPECT_EQ(placed(*f.w.document(), "template", "nose_tip"), nullptr);
+}
+
+TEST(LandmarkDock, MirrorAndSuggestFillTheRest) {
+  Fixture f;
+  Viewport* right = f.w.splitView()->right();
+  // Four landmarks on the target by clicking, the template's all imported from a file.
+  for (const char* name : {"nose_tip", "chin", "eye_outer_L", "eye_outer_R"}) {
+    f.dock->setActive(name);
+    QTest::mouseClick(right, Qt::LeftButton, {}, f.at(right, f.heads.target, name));
+    ASSERT_NE(placed(*f.w.document(), "target", name), nullptr) << name;
+  }
+  test::TempDir dir;
+  saveLandmarks(dir.file("t.json"), {"mien-face-25", f.heads.tmpl.landmarks});
+  EXPECT_TRUE(f.dock->importFile("template", QString::fromStdString(dir.file("t.json"))).isEmpty());
+  const int steps = f.w.document()->undoStack()->count();
+  const int added = f.dock->suggestFromOther("target");
+  EXPECT_EQ(added, static_cast<int>(f.heads.tmpl.landmarks.size()) - 4);
+  EXPECT_EQ(f.w.document()->undoStack()->count(), steps + 1);
+  const double diag = f.heads.target.scene.bounds().diagonal();
+  for (const auto& l : f.heads.target.landmarks)
+    EXPECT_LT((placed(*f.w.document(), "target", l.name)->position - l.position).norm(), 0.08 * diag) << l.name;
+  // Mirror: remove the right-side landmarks of the template by importing only the left ones.
+  std::vector<Landmark> left;
+  for (const auto& l : f.heads.tmpl.landmarks)
+    if (l.name.back() != 'R') left.push_back(l);
+  saveLandmarks(dir.file("left.json"), {"mien-face-25", left});
+  EXPECT_TRUE(f.dock->importFile("template", QString::fromStdString(dir.file("left.json"))).isEmpty());
+  EXPECT_EQ(placed(*f.w.document(), "template", "eye_outer_R"), nullptr);
+  EXPECT_GT(f.dock->suggestMirror("template"), 5);
+  EXPECT_NE(placed(*f.w.document(), "template", "eye_outer_R"), nullptr);
+  EXPECT_EQ(f.dock->suggestMirror("template"), 0);  // nothing left to mirror
+}
+
+TEST(LandmarkDock, ImportRefusesBadFilesAndExportRoundTrips) {
+  Fixture f;
+  test::TempDir dir;
+  test::writeText(dir.file("broken.json"), "{\"schema\": 1");
+  const Project before = f.w.document()->project();
+  EXPECT_FALSE(f.dock->importFile("template", QString::fromStdString(dir.file("broken.json"))).isEmpty());
+  test::writeText(dir.file("range.json"), R"({"schema":"x","landmarks":[{"name":"nose_tip","vertex":99999999}]})");
+  const QString range = f.dock->importFile("template", QString::fromStdString(dir.file("range.json")));
+  EXPECT_TRUE(range.contains("99999999")) << range.toStdString();
+  EXPECT_TRUE(f.w.document()->project() == before);                                                       // nothing changed
+  EXPECT_FALSE(f.dock->exportFile("template", QString::fromStdString(dir.file("none.json"))).isEmpty());  // no landmarks yet
+  saveLandmarks(dir.file("t.json"), {"mien-face-25", f.heads.tmpl.landmarks});
+  ASSERT_TRUE(f.dock->importFile("template", QString::fromStdString(dir.file("t.json"))).isEmpty());
+  ASSERT_TRUE(f.dock->exportFile("template", QString::fromStdString(dir.file("out.json"))).isEmpty());
+  const LandmarkSet back = loadLandmarks(dir.file("out.json"));
+  EXPECT_EQ(back.landmarks.size(), f.heads.tmpl.landmarks.size());
+  EXPECT_EQ(back.schema, "mien-face-25");
+  // Every schema landmark shows as placed in the template column.
+  EXPECT_EQ(f.dock->names().size(), 25u);
+}
+
+}  // namespace mien::widgets

@@ -1,0 +1,288 @@
+#include "widgets/docks/landmark_dock.h"
+
+#include "core/base/errors.h"
+#include "core/io/landmarks_io.h"
+#include "core/transfer/landmark_schema.h"
+#include "core/transfer/pair_landmarks.h"
+#include "core/transfer/suggest_landmarks.h"
+#include "widgets/dialogs/io_dialogs.h"
+#include "widgets/document/commands.h"
+#include "widgets/document/document.h"
+#include "widgets/viewport/landmark_tool.h"
+#include "widgets/viewport/split_view.h"
+#include "widgets/viewport/viewport.h"
+
+#include <QFileDialog>
+#include <QHBoxLayout>
+#include <QHeaderView>
+#include <QLabel>
+#include <QMessageBox>
+#include <QPushButton>
+#include <QTreeWidget>
+#include <QVBoxLayout>
+
+#include <algorithm>
+#include <set>
+
+namespace mien::widgets {
+
+namespace {
+const char* const kRoles[] = {"template", "target"};
+
+const LandmarkSet* setOf(const Project& p, const std::string& role) {
+  const auto it = p.landmarks.find(role);
+  return it == p.landmarks.end() ? nullptr : &it->second;
+}
+
+const Landmark* findLandmark(const LandmarkSet* set, const std::string& name) {
+  if (!set) return nullptr;
+  for (const auto& l : set->landmarks)
+    if (l.name == name) return &l;
+  return nullptr;
+}
+
+// The first mesh of a role, as the landmark functions want it.
+struct Surface {
+  MatrixX3d V;
+  MatrixX3i F;
+};
+bool surfaceOf(const Project& p, const std::string& role, Surface& s) {
+  const SourceMesh* m = p.find(role);
+  if (!m || !m->scene || m->scene->meshes.empty() || m->scene->meshes[0].faces.empty()) return false;
+  s.V = m->scene->meshes[0].positions;
+  s.F = m->scene->meshes[0].faces.triangulate();
+  return true;
+}
+}  // namespace
+
+LandmarkDock::LandmarkDock(Document* doc, LandmarkTool* tool, SplitView* views, QWidget* parent)
+    : QDockWidget(tr("Landmarks"), parent), m_doc(doc), m_tool(tool), m_views(views) {
+  setObjectName(QStringLiteral("LandmarkDock"));
+  auto* body = new QWidget(this);
+  auto* layout = new QVBoxLayout(body);
+  layout->setContentsMargins(4, 4, 4, 4);
+  m_list = new QTreeWidget(body);
+  m_list->setColumnCount(3);
+  m_list->setHeaderLabels({tr("Landmark"), roleLabel("template"), roleLabel("target")});
+  m_list->header()->setSectionResizeMode(0, QHeaderView::ResizeToContents);
+  m_list->setMinimumWidth(260);
+  m_list->setRootIsDecorated(false);
+  m_list->setToolTip(tr("The active landmark is placed by the next click in a view (Place Landmarks tool, L)"));
+  layout->addWidget(m_list);
+  auto* row = new QHBoxLayout;
+  auto button = [&](const QString& text, const QString& tip) {
+    auto* b = new QPushButton(text, body);
+    b->setToolTip(tip);
+    row->addWidget(b);
+    return b;
+  };
+  QPushButton* mirror = button(tr("Mirror"), tr("Place missing landmarks of the active view from their mirror partners"));
+  QPushButton* suggest = button(
+      tr("Suggest"), tr("Place the active view's missing landmarks from the other mesh, by the alignment of the pairs placed"));
+  QPushButton* remove = button(tr("Remove"), tr("Remove the active landmark from the active view"));
+  layout->addLayout(row);
+  auto* files = new QHBoxLayout;
+  auto* importButton = new QPushButton(tr("Import..."), body);
+  importButton->setToolTip(tr("Read a landmark file (JSON) for the active view's mesh"));
+  auto* exportButton = new QPushButton(tr("Export..."), body);
+  exportButton->setToolTip(tr("Write the active view's landmarks as JSON"));
+  files->addWidget(importButton);
+  files->addWidget(exportButton);
+  layout->addLayout(files);
+  m_status = new QLabel(body);
+  m_status->setWordWrap(true);
+  layout->addWidget(m_status);
+  setWidget(body);
+
+  connect(m_list, &QTreeWidget::currentItemChanged, this, [this](QTreeWidgetItem* item) {
+    if (m_rebuilding || !item) return;
+    m_tool->setActive(item->text(0).toStdString());
+    updateMarkers();
+  });
+  connect(m_tool, &LandmarkTool::placed, this,
+          [this](const QString& role, const QString& name) { advanceAfter(role.toStdString(), name.toStdString()); });
+  connect(m_tool, &LandmarkTool::grabbed, this, [this](const QString&, const QString& name) { setActive(name.toStdString()); });
+  connect(mirror, &QPushButton::clicked, this, [this] {
+    const int n = suggestMirror(activeRole());
+    m_status->setText(tr("%n landmark(s) placed from the mirror side", nullptr, n));
+  });
+  connect(suggest, &QPushButton::clicked, this, [this] {
+    const int n = suggestFromOther(activeRole());
+    m_status->setText(n > 0 ? tr("%n landmark(s) suggested from the alignment", nullptr, n)
+                            : tr("Place at least three landmarks on both meshes first"));
+  });
+  connect(remove, &QPushButton::clicked, this, [this] {
+    const std::string role = activeRole(), name = m_tool->active();
+    Project next = m_doc->project();
+    auto it = next.landmarks.find(role);
+    if (it == next.landmarks.end()) return;
+    const size_t before = it->second.landmarks.size();
+    std::erase_if(it->second.landmarks, [&](const Landmark& l) { return l.name == name; });
+    if (it->second.landmarks.size() == before) return;
+    m_doc->undoStack()->push(new ProjectCommand(m_doc, std::move(next), tr("Remove %1").arg(QString::fromStdString(name))));
+  });
+  connect(importButton, &QPushButton::clicked, this, [this] {
+    const QString path = QFileDialog::getOpenFileName(this, tr("Import landmarks"), QString(), tr("Landmark files (*.json)"));
+    if (path.isEmpty()) return;
+    const QString error = importFile(activeRole(), path);
+    if (!error.isEmpty()) QMessageBox::warning(this, tr("Mien"), error);
+  });
+  connect(exportButton, &QPushButton::clicked, this, [this] {
+    const QString path = QFileDialog::getSaveFileName(this, tr("Export landmarks"),
+                                                      QString::fromStdString(activeRole()) + QStringLiteral("_landmarks.json"),
+                                                      tr("Landmark files (*.json)"));
+    if (path.isEmpty()) return;
+    const QString error = exportFile(activeRole(), path);
+    if (!error.isEmpty()) QMessageBox::warning(this, tr("Mien"), error);
+  });
+  connect(m_doc, &Document::projectChanged, this, &LandmarkDock::rebuild);
+  connect(m_views, &SplitView::activeChanged, this, &LandmarkDock::updateMarkers);
+  rebuild();
+}
+
+std::string LandmarkDock::activeRole() const { return m_views->active()->role(); }
+
+std::vector<std::string> LandmarkDock::names() const {
+  std::vector<std::string> out;
+  std::set<std::string> seen;
+  for (const auto& e : builtinLandmarkSchema().entries)
+    if (seen.insert(e.name).second) out.push_back(e.name);
+  for (const char* role : kRoles)
+    if (const LandmarkSet* s = setOf(m_doc->project(), role))
+      for (const auto& l : s->landmarks)
+        if (seen.insert(l.name).second) out.push_back(l.name);
+  return out;
+}
+
+void LandmarkDock::rebuild() {
+  m_rebuilding = true;
+  const std::string active = m_tool->active();
+  m_list->clear();
+  const Project& p = m_doc->project();
+  int placed[2] = {0, 0};
+  QTreeWidgetItem* current = nullptr;
+  for (const std::string& name : names()) {
+    auto* item = new QTreeWidgetItem(m_list);
+    item->setText(0, QString::fromStdString(name));
+    const int schemaIndex = builtinLandmarkSchema().find(name);
+    if (schemaIndex >= 0)
+      item->setToolTip(0, QString::fromStdString(builtinLandmarkSchema().entries[static_cast<size_t>(schemaIndex)].description));
+    for (int r = 0; r < 2; ++r) {
+      const Landmark* l = findLandmark(setOf(p, kRoles[r]), name);
+      item->setText(1 + r, l ? (l->vertex >= 0 ? QString::number(l->vertex) : tr("position")) : QStringLiteral("–"));
+      item->setToolTip(1 + r, l ? tr("Placed (vertex %1)").arg(l->vertex) : tr("Not placed"));
+      placed[r] += l != nullptr;
+    }
+    if (name == active) current = item;
+  }
+  if (!current && m_list->topLevelItemCount() > 0) current = m_list->topLevelItem(0);
+  if (current) {
+    m_list->setCurrentItem(current);
+    m_tool->setActive(current->text(0).toStdString());
+  }
+  m_status->setText(tr("Template: %1 placed, target: %2 placed").arg(placed[0]).arg(placed[1]));
+  m_rebuilding = false;
+  updateMarkers();
+}
+
+void LandmarkDock::updateMarkers() {
+  const Project& p = m_doc->project();
+  for (Viewport* v : m_views->viewports()) {
+    std::vector<ViewportMarker> markers;
+    if (const LandmarkSet* s = setOf(p, v->role())) {
+      const SourceMesh* mesh = p.find(v->role());
+      const bool shown = mesh && mesh->scene && !mesh->scene->meshes.empty();
+      for (const auto& l : s->landmarks) {
+        Vec3 at = l.position;
+        if (shown && l.vertex >= 0 && l.vertex < mesh->scene->meshes[0].vertexCount())
+          at = mesh->scene->meshes[0].positions.row(l.vertex).transpose();
+        const bool active = l.name == m_tool->active();
+        markers.push_back({at, QString::fromStdString(l.name), active ? QColor(255, 200, 40) : QColor(80, 200, 255), active});
+      }
+    }
+    v->setMarkers(std::move(markers));
+  }
+}
+
+void LandmarkDock::setActive(const std::string& name) {
+  for (int i = 0; i < m_list->topLevelItemCount(); ++i)
+    if (m_list->topLevelItem(i)->text(0).toStdString() == name) m_list->setCurrentItem(m_list->topLevelItem(i));
+}
+
+void LandmarkDock::advanceAfter(const std::string& role, const std::string& name) {
+  // The next landmark not yet placed on this role, after the one just placed (wrapping round).
+  const std::vector<std::string> order = names();
+  const LandmarkSet* set = setOf(m_doc->project(), role);
+  const auto at = std::find(order.begin(), order.end(), name);
+  const size_t start = at == order.end() ? 0 : static_cast<size_t>(at - order.begin());
+  for (size_t k = 1; k <= order.size(); ++k) {
+    const std::string& candidate = order[(start + k) % order.size()];
+    if (!findLandmark(set, candidate)) {
+      setActive(candidate);
+      return;
+    }
+  }
+  m_status->setText(tr("Every landmark is placed on the %1").arg(roleLabel(role)));
+}
+
+int LandmarkDock::suggestMirror(const std::string& role) {
+  Surface s;
+  if (!surfaceOf(m_doc->project(), role, s)) return 0;
+  const LandmarkSet* set = setOf(m_doc->project(), role);
+  const std::vector<Landmark> added =
+      suggestFromMirror(set ? set->landmarks : std::vector<Landmark>{}, builtinLandmarkSchema(), s.V, s.F);
+  if (added.empty()) return 0;
+  Project next = m_doc->project();
+  LandmarkSet& target = next.landmarks[role];
+  if (target.schema.empty()) target.schema = builtinLandmarkSchema().name;
+  target.landmarks.insert(target.landmarks.end(), added.begin(), added.end());
+  m_doc->undoStack()->push(
+      new ProjectCommand(m_doc, std::move(next), tr("Mirror %n landmark(s)", nullptr, static_cast<int>(added.size()))));
+  return static_cast<int>(added.size());
+}
+
+int LandmarkDock::suggestFromOther(const std::string& role) {
+  const std::string other = role == "template" ? "target" : "template";
+  Surface here, there;
+  if (!surfaceOf(m_doc->project(), role, here) || !surfaceOf(m_doc->project(), other, there)) return 0;
+  const LandmarkSet* mine = setOf(m_doc->project(), role);
+  const LandmarkSet* theirs = setOf(m_doc->project(), other);
+  if (!theirs) return 0;
+  const std::vector<Landmark> added =
+      suggestFromAlignment(mine ? mine->landmarks : std::vector<Landmark>{}, here.V, here.F, theirs->landmarks, there.V, there.F);
+  if (added.empty()) return 0;
+  Project next = m_doc->project();
+  LandmarkSet& target = next.landmarks[role];
+  if (target.schema.empty()) target.schema = theirs->schema;
+  target.landmarks.insert(target.landmarks.end(), added.begin(), added.end());
+  m_doc->undoStack()->push(
+      new ProjectCommand(m_doc, std::move(next), tr("Suggest %n landmark(s)", nullptr, static_cast<int>(added.size()))));
+  return static_cast<int>(added.size());
+}
+
+QString LandmarkDock::importFile(const std::string& role, const QString& path) {
+  try {
+    LandmarkSet set = loadLandmarks(path.toStdString());
+    Surface s;
+    if (surfaceOf(m_doc->project(), role, s)) set.landmarks = snapLandmarks(set.landmarks, s.V, s.F);  // also checks vertex ids
+    Project next = m_doc->project();
+    next.landmarks[role] = std::move(set);
+    m_doc->undoStack()->push(new ProjectCommand(m_doc, std::move(next), tr("Import landmarks for the %1").arg(roleLabel(role))));
+    return {};
+  } catch (const Error& e) {
+    return QString::fromStdString(e.what());
+  }
+}
+
+QString LandmarkDock::exportFile(const std::string& role, const QString& path) const {
+  const LandmarkSet* set = setOf(m_doc->project(), role);
+  if (!set || set->landmarks.empty()) return tr("The %1 has no landmarks to export").arg(roleLabel(role));
+  try {
+    saveLandmarks(path.toStdString(), *set);
+    return {};
+  } catch (const Error& e) {
+    return QString::fromStdString(e.what());
+  }
+}
+
+}  // namespace mien::widgets

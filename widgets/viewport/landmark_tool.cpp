@@ -1,0 +1,79 @@
+#include "widgets/viewport/landmark_tool.h"
+
+#include "core/transfer/landmark_schema.h"
+#include "widgets/dialogs/io_dialogs.h"
+#include "widgets/document/commands.h"
+#include "widgets/document/document.h"
+#include "widgets/viewport/viewport.h"
+
+#include <QMouseEvent>
+
+namespace mien::widgets {
+
+LandmarkTool::LandmarkTool(Document* doc, QObject* parent) : ViewportTool(parent), m_doc(doc) {}
+
+QString LandmarkTool::name() const { return tr("Place landmarks"); }
+
+QString LandmarkTool::hint() const {
+  return m_active.empty() ? tr("Choose a landmark in the Landmarks panel, then click the surface")
+                          : tr("Click to place %1; drag a marker to move it").arg(QString::fromStdString(m_active));
+}
+
+void LandmarkTool::setActive(const std::string& name) {
+  m_active = name;
+  emit changed();
+}
+
+bool LandmarkTool::moveTo(Viewport& view, const QPoint& pixel, const std::string& name, bool continuing) {
+  const auto hit = view.pickSurface(pixel);
+  if (!hit || hit->part != 0 || name.empty()) return false;  // landmarks live on the first mesh (the skin)
+  Project next = m_doc->project();
+  LandmarkSet& set = next.landmarks[view.role()];
+  if (set.schema.empty()) set.schema = builtinLandmarkSchema().name;
+  const Vec3 position = view.scene().meshes[0].positions.row(hit->vertex).transpose();
+  bool found = false;
+  for (Landmark& l : set.landmarks)
+    if (l.name == name) {
+      if (l.vertex == hit->vertex) return true;  // no change
+      l.vertex = hit->vertex;
+      l.position = position;
+      found = true;
+    }
+  if (!found) set.landmarks.push_back({name, hit->vertex, position});
+  const QString text = tr("Place %1 on the %2").arg(QString::fromStdString(name), roleLabel(view.role()));
+  m_doc->undoStack()->push(new ProjectCommand(m_doc, std::move(next), text, ProjectCommand::kLandmarkDragId, continuing));
+  return true;
+}
+
+void LandmarkTool::mousePress(Viewport& view, QMouseEvent& e) {
+  if (e.button() != Qt::LeftButton) return;
+  const int marker = view.markerAt(e.position().toPoint());
+  m_dragMoved = false;
+  if (marker >= 0) {
+    // Markers are drawn in the order of the role's landmark list.
+    const auto it = m_doc->project().landmarks.find(view.role());
+    if (it != m_doc->project().landmarks.end() && marker < static_cast<int>(it->second.landmarks.size())) {
+      m_dragging = it->second.landmarks[static_cast<size_t>(marker)].name;
+      emit grabbed(QString::fromStdString(view.role()), QString::fromStdString(m_dragging));
+      return;
+    }
+  }
+  m_dragging.clear();
+}
+
+void LandmarkTool::mouseMove(Viewport& view, QMouseEvent& e) {
+  if (m_dragging.empty() || !(e.buttons() & Qt::LeftButton)) return;
+  if (moveTo(view, e.position().toPoint(), m_dragging, m_dragMoved)) m_dragMoved = true;
+}
+
+void LandmarkTool::mouseRelease(Viewport& view, QMouseEvent& e) {
+  if (e.button() != Qt::LeftButton) return;
+  const bool wasDrag = !m_dragging.empty();
+  m_dragging.clear();
+  if (wasDrag) return;
+  const std::string name = m_active;
+  if (moveTo(view, e.position().toPoint(), name, false))
+    emit placed(QString::fromStdString(view.role()), QString::fromStdString(name));
+}
+
+}  // namespace mien::widgets
