@@ -460,6 +460,125 @@ CHINESE.update({
     "Start with the Place Landmarks tool": "启动时使用放置特征点工具",
 })
 
+GERMAN.update({
+    "Correspondence": "Korrespondenz",
+    "Closest point": "Nächster Flächenpunkt",
+    "Nearest vertex (seed)": "Nächster Punkt (Vorlage der Arbeit)",
+    "Closest point on the target surface, or the seed's nearest target vertex": "Nächster Punkt auf der Zieloberfläche oder der nächste Zielpunkt wie in der Arbeit",
+    "Thin-plate": "Dünnplatten-Spline",
+    "Shepard": "Shepard",
+    "How landmark motion spreads to the other vertices": "Wie sich die Bewegung der Landmarken auf die übrigen Punkte verteilt",
+    "Eigen (fast)": "Eigen (schnell)",
+    "Ceres (barrier)": "Ceres (Barriere)",
+    "None": "Keine",
+    "Remove fold-overs while keeping the template's shape; Ceres adds a barrier against inverted triangles":
+        "Überfaltungen entfernen und die Form der Vorlage bewahren; Ceres fügt eine Barriere gegen umgeklappte Dreiecke hinzu",
+    "Map": "Abbildung",
+    "Field": "Feld",
+    "Refine": "Verfeinern",
+    "Fit": "Anpassen",
+    "Fit the template to the target: align, displacement field, map, order check, refine (Ctrl+Shift+F)":
+        "Die Vorlage an das Ziel anpassen: ausrichten, Verschiebungsfeld, abbilden, Reihenfolge prüfen, verfeinern (Strg+Umschalt+F)",
+    "Ctrl+Shift+F": "Ctrl+Shift+F",
+    "Show the fitted template in the target view": "Die angepasste Vorlage in der Zielansicht zeigen",
+    "Colour the target by its distance to the fit": "Das Ziel nach seinem Abstand zur Anpassung einfärben",
+    "Fold-overs left (click to frame):": "Verbleibende Überfaltungen (Klick passt ein):",
+    "Import a template and a target first": "Zuerst eine Vorlage und ein Ziel importieren",
+    "Fitting": "Passe an",
+    "Fitted: %1 fold-overs before the refine, %2 after": "Angepasst: %1 Überfaltungen vor dem Verfeinern, %2 danach",
+    "Not fitted yet. Place landmarks on both meshes (at least four named alike), then Fit.":
+        "Noch nicht angepasst. Landmarken auf beiden Netzen setzen (mindestens vier gleichnamige), dann Anpassen.",
+    "%1 landmark pairs, RMS %2 after alignment\n%3 of %4 template vertices fitted, %5 carried rigidly\nfold-overs: %6 before the refine, %7 after (%8)\nresidual: mean %9 %, max %10 % of the target's diagonal\n%11 s":
+        "%1 Landmarkenpaare, RMS %2 nach dem Ausrichten\n%3 von %4 Vorlagenpunkten angepasst, %5 starr mitgeführt\nÜberfaltungen: %6 vor dem Verfeinern, %7 danach (%8)\nRestabstand: Mittel %9 %, Maximum %10 % der Zieldiagonale\n%11 s",
+    "\nStale: a mesh or a landmark changed since. Fit again.": "\nVeraltet: seitdem hat sich ein Netz oder eine Landmarke geändert. Erneut anpassen.",
+    "vertex %1": "Punkt %1",
+    "distance to the fit (fraction of the diagonal)": "Abstand zur Anpassung (Anteil der Diagonale)",
+    "Result (target with the transferred expressions)": "Ergebnis (Ziel mit den übertragenen Ausdrücken)",
+    "Transfer": "Übertragung",
+    "Delta (seed)": "Versatz (wie in der Arbeit)",
+    "Deformation transfer": "Deformationsübertragung",
+    "Delta: the template's offsets, turned and scaled locally. Deformation transfer: its triangles' deformations":
+        "Versatz: die Versätze der Vorlage, lokal gedreht und skaliert. Deformationsübertragung: die Verformungen ihrer Dreiecke",
+    "Method": "Verfahren",
+    "Transfer All Expressions": "Alle Ausdrücke übertragen",
+    "Copy every blend shape of the template onto the target as the project's result mesh":
+        "Alle Blendshapes der Vorlage als Ergebnisnetz des Projekts auf das Ziel kopieren",
+    "The expressions; the weight previews the selected one on both views": "Die Ausdrücke; das Gewicht zeigt den gewählten in beiden Ansichten",
+    "Weight of the selected expression on the template and the result": "Gewicht des gewählten Ausdrucks auf Vorlage und Ergebnis",
+    "Play": "Abspielen",
+    "Play neutral -> expression -> neutral": "Neutral -> Ausdruck -> neutral abspielen",
+    "Colour by motion": "Nach Bewegung einfärben",
+    "Colour both meshes by how far each vertex moves in the selected expression": "Beide Netze danach einfärben, wie weit sich jeder Punkt im gewählten Ausdruck bewegt",
+    "Result: %1 expressions on the target (export it with File > Export, mesh Result)":
+        "Ergebnis: %1 Ausdrücke auf dem Ziel (Export über Datei > Exportieren, Netz Ergebnis)",
+    "Fit first, then transfer the expressions": "Zuerst anpassen, dann die Ausdrücke übertragen",
+    "The fit is missing or stale: Fit in the Correspondence panel first": "Die Anpassung fehlt oder ist veraltet: zuerst im Bedienfeld Korrespondenz anpassen",
+    "Transferring": "Übertrage",
+    "Transferred %1 expressions": "%1 Ausdrücke übertragen",
+    "Transfer %1 expressions": "%1 Ausdrücke übertragen",
+    "%1: motion": "%1: Bewegung",
+    "Fit, transfer every expression and preview this one on the template and the result":
+        "Anpassen, alle Ausdrücke übertragen und diesen auf Vorlage und Ergebnis zeigen",
+})
+
+CHINESE.update({
+    "Correspondence": "对应关系",
+    "Closest point": "最近表面点",
+    "Nearest vertex (seed)": "最近顶点（论文方法）",
+    "Closest point on the target surface, or the seed's nearest target vertex": "目标表面上的最近点，或论文中的最近目标顶点",
+    "Thin-plate": "薄板样条",
+    "Shepard": "Shepard",
+    "How landmark motion spreads to the other vertices": "特征点的位移如何扩散到其他顶点",
+    "Eigen (fast)": "Eigen（快速）",
+    "Ceres (barrier)": "Ceres（屏障）",
+    "None": "无",
+    "Remove fold-overs while keeping the template's shape; Ceres adds a barrier against inverted triangles":
+        "在保持模板形状的同时消除折叠；Ceres 额外加入防止三角形翻转的屏障",
+    "Map": "映射",
+    "Field": "位移场",
+    "Refine": "优化",
+    "Fit": "拟合",
+    "Fit the template to the target: align, displacement field, map, order check, refine (Ctrl+Shift+F)":
+        "将模板拟合到目标：对齐、位移场、映射、顺序检查、优化（Ctrl+Shift+F）",
+    "Ctrl+Shift+F": "Ctrl+Shift+F",
+    "Show the fitted template in the target view": "在目标视图中显示拟合后的模板",
+    "Colour the target by its distance to the fit": "按到拟合结果的距离为目标着色",
+    "Fold-overs left (click to frame):": "剩余折叠（点击可框选）：",
+    "Import a template and a target first": "请先导入模板和目标",
+    "Fitting": "正在拟合",
+    "Fitted: %1 fold-overs before the refine, %2 after": "拟合完成：优化前 %1 处折叠，优化后 %2 处",
+    "Not fitted yet. Place landmarks on both meshes (at least four named alike), then Fit.":
+        "尚未拟合。请在两个网格上放置特征点（至少四个同名），然后拟合。",
+    "%1 landmark pairs, RMS %2 after alignment\n%3 of %4 template vertices fitted, %5 carried rigidly\nfold-overs: %6 before the refine, %7 after (%8)\nresidual: mean %9 %, max %10 % of the target's diagonal\n%11 s":
+        "%1 对特征点，对齐后 RMS %2\n已拟合 %3/%4 个模板顶点，%5 个部件刚性跟随\n折叠：优化前 %6 处，优化后 %7 处（%8）\n残差：平均 %9 %，最大 %10 %（目标对角线）\n%11 秒",
+    "\nStale: a mesh or a landmark changed since. Fit again.": "\n已过期：此后网格或特征点有改动。请重新拟合。",
+    "vertex %1": "顶点 %1",
+    "distance to the fit (fraction of the diagonal)": "到拟合结果的距离（对角线比例）",
+    "Result (target with the transferred expressions)": "结果（带有迁移表情的目标）",
+    "Transfer": "迁移",
+    "Delta (seed)": "位移（论文方法）",
+    "Deformation transfer": "形变迁移",
+    "Delta: the template's offsets, turned and scaled locally. Deformation transfer: its triangles' deformations":
+        "位移：模板的偏移，经局部旋转和缩放。形变迁移：模板三角形的形变",
+    "Method": "方法",
+    "Transfer All Expressions": "迁移全部表情",
+    "Copy every blend shape of the template onto the target as the project's result mesh": "将模板的所有混合形状复制到目标，作为项目的结果网格",
+    "The expressions; the weight previews the selected one on both views": "表情列表；权重在两个视图中预览所选表情",
+    "Weight of the selected expression on the template and the result": "所选表情在模板和结果上的权重",
+    "Play": "播放",
+    "Play neutral -> expression -> neutral": "播放 中性 -> 表情 -> 中性",
+    "Colour by motion": "按运动着色",
+    "Colour both meshes by how far each vertex moves in the selected expression": "按所选表情中每个顶点的移动距离为两个网格着色",
+    "Result: %1 expressions on the target (export it with File > Export, mesh Result)": "结果：目标上有 %1 个表情（通过 文件 > 导出，网格选择“结果”导出）",
+    "Fit first, then transfer the expressions": "请先拟合，再迁移表情",
+    "The fit is missing or stale: Fit in the Correspondence panel first": "拟合缺失或已过期：请先在对应关系面板中拟合",
+    "Transferring": "正在迁移",
+    "Transferred %1 expressions": "已迁移 %1 个表情",
+    "Transfer %1 expressions": "迁移 %1 个表情",
+    "%1: motion": "%1：运动",
+    "Fit, transfer every expression and preview this one on the template and the result": "拟合、迁移全部表情，并在模板和结果上预览此表情",
+})
+
 HERE = os.path.dirname(os.path.abspath(__file__))
 FILES = {"mien_de.ts": GERMAN, "mien_zh_CN.ts": CHINESE}
 

@@ -3,57 +3,62 @@
 <context>
     <name>main</name>
     <message>
-        <location filename="../app/gui/main.cpp" line="43" />
+        <location filename="../app/gui/main.cpp" line="45" />
         <source>Facial rigging and expression retargeting workstation</source>
         <translation>Arbeitsplatz für Gesichts-Rigging und die Übertragung von Ausdrücken</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="46" />
+        <location filename="../app/gui/main.cpp" line="48" />
         <source>Mesh or scene file to open</source>
         <translation>Zu öffnende Netz- oder Szenendatei</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="47" />
+        <location filename="../app/gui/main.cpp" line="49" />
         <source>Open the built-in sample head</source>
         <translation>Den eingebauten Beispielkopf öffnen</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="49" />
+        <location filename="../app/gui/main.cpp" line="51" />
         <source>Save a picture of the window once the scene is shown, then quit</source>
         <translation>Ein Bild des Fensters speichern, sobald die Szene gezeigt ist, dann beenden</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="51" />
+        <location filename="../app/gui/main.cpp" line="53" />
         <source>Start with the wireframe overlay</source>
         <translation>Mit dem Drahtgitter beginnen</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="53" />
+        <location filename="../app/gui/main.cpp" line="56" />
+        <source>Fit, transfer every expression and preview this one on the template and the result</source>
+        <translation>Anpassen, alle Ausdrücke übertragen und diesen auf Vorlage und Ergebnis zeigen</translation>
+    </message>
+    <message>
+        <location filename="../app/gui/main.cpp" line="59" />
         <source>Start with the Place Landmarks tool</source>
         <translation>Mit dem Werkzeug Landmarken setzen beginnen</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="56" />
+        <location filename="../app/gui/main.cpp" line="62" />
         <source>Draw N orbiting frames at rest and N while navigating, print both mean frame times, then quit</source>
         <translation>N kreisende Bilder in Ruhe und N beim Navigieren zeichnen, beide mittleren Bildzeiten ausgeben, dann beenden</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="59" />
+        <location filename="../app/gui/main.cpp" line="65" />
         <source>Mesh, scene or project file to open</source>
         <translation>Zu öffnende Netz-, Szenen- oder Projektdatei</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="61" />
+        <location filename="../app/gui/main.cpp" line="67" />
         <source>Window size, e.g. 1600x1000</source>
         <translation>Fenstergröße, z. B. 1600x1000</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="81" />
+        <location filename="../app/gui/main.cpp" line="87" />
         <source>Mien</source>
         <translation>Mien</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="82" />
+        <location filename="../app/gui/main.cpp" line="88" />
         <source>Mien did not close cleanly last time. Restore the unsaved work?</source>
         <translation>Mien wurde zuletzt nicht sauber beendet. Die ungesicherte Arbeit wiederherstellen?</translation>
     </message>
@@ -78,54 +83,208 @@
     </message>
 </context>
 <context>
+    <name>mien::widgets::CorrespondenceDock</name>
+    <message>
+        <location filename="../widgets/docks/transfer_docks.cpp" line="57" />
+        <source>Correspondence</source>
+        <translation>Korrespondenz</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/transfer_docks.cpp" line="63" />
+        <source>Closest point</source>
+        <translation>Nächster Flächenpunkt</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/transfer_docks.cpp" line="63" />
+        <source>Nearest vertex (seed)</source>
+        <translation>Nächster Punkt (Vorlage der Arbeit)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/transfer_docks.cpp" line="64" />
+        <source>Closest point on the target surface, or the seed's nearest target vertex</source>
+        <translation>Nächster Punkt auf der Zieloberfläche oder der nächste Zielpunkt wie in der Arbeit</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/transfer_docks.cpp" line="65" />
+        <source>Thin-plate</source>
+        <translation>Dünnplatten-Spline</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/transfer_docks.cpp" line="65" />
+        <source>Shepard</source>
+        <translation>Shepard</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/transfer_docks.cpp" line="65" />
+        <source>How landmark motion spreads to the other vertices</source>
+        <translation>Wie sich die Bewegung der Landmarken auf die übrigen Punkte verteilt</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/transfer_docks.cpp" line="66" />
+        <source>Eigen (fast)</source>
+        <translation>Eigen (schnell)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/transfer_docks.cpp" line="66" />
+        <source>Ceres (barrier)</source>
+        <translation>Ceres (Barriere)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/transfer_docks.cpp" line="66" />
+        <source>None</source>
+        <translation>Keine</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/transfer_docks.cpp" line="67" />
+        <source>Remove fold-overs while keeping the template's shape; Ceres adds a barrier against inverted triangles</source>
+        <translation>Überfaltungen entfernen und die Form der Vorlage bewahren; Ceres fügt eine Barriere gegen umgeklappte Dreiecke hinzu</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/transfer_docks.cpp" line="68" />
+        <source>Map</source>
+        <translation>Abbildung</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/transfer_docks.cpp" line="69" />
+        <source>Field</source>
+        <translation>Feld</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/transfer_docks.cpp" line="70" />
+        <source>Refine</source>
+        <translation>Verfeinern</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/transfer_docks.cpp" line="72" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="152" />
+        <source>Fit</source>
+        <translation>Anpassen</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/transfer_docks.cpp" line="73" />
+        <source>Fit the template to the target: align, displacement field, map, order check, refine (Ctrl+Shift+F)</source>
+        <translation>Die Vorlage an das Ziel anpassen: ausrichten, Verschiebungsfeld, abbilden, Reihenfolge prüfen, verfeinern (Strg+Umschalt+F)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/transfer_docks.cpp" line="74" />
+        <source>Ctrl+Shift+F</source>
+        <translation>Ctrl+Shift+F</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/transfer_docks.cpp" line="79" />
+        <source>Show the fitted template in the target view</source>
+        <translation>Die angepasste Vorlage in der Zielansicht zeigen</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/transfer_docks.cpp" line="80" />
+        <source>Colour the target by its distance to the fit</source>
+        <translation>Das Ziel nach seinem Abstand zur Anpassung einfärben</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/transfer_docks.cpp" line="83" />
+        <source>Fold-overs left (click to frame):</source>
+        <translation>Verbleibende Überfaltungen (Klick passt ein):</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/transfer_docks.cpp" line="109" />
+        <source>Import a template and a target first</source>
+        <translation>Zuerst eine Vorlage und ein Ziel importieren</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/transfer_docks.cpp" line="124" />
+        <source>Fitting</source>
+        <translation>Passe an</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/transfer_docks.cpp" line="146" />
+        <source>Fitted: %1 fold-overs before the refine, %2 after</source>
+        <translation>Angepasst: %1 Überfaltungen vor dem Verfeinern, %2 danach</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/transfer_docks.cpp" line="164" />
+        <source>Not fitted yet. Place landmarks on both meshes (at least four named alike), then Fit.</source>
+        <translation>Noch nicht angepasst. Landmarken auf beiden Netzen setzen (mindestens vier gleichnamige), dann Anpassen.</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/transfer_docks.cpp" line="173" />
+        <source>%1 landmark pairs, RMS %2 after alignment
+%3 of %4 template vertices fitted, %5 carried rigidly
+fold-overs: %6 before the refine, %7 after (%8)
+residual: mean %9 %, max %10 % of the target's diagonal
+%11 s</source>
+        <translation>%1 Landmarkenpaare, RMS %2 nach dem Ausrichten
+%3 von %4 Vorlagenpunkten angepasst, %5 starr mitgeführt
+Überfaltungen: %6 vor dem Verfeinern, %7 danach (%8)
+Restabstand: Mittel %9 %, Maximum %10 % der Zieldiagonale
+%11 s</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/transfer_docks.cpp" line="186" />
+        <source>
+Stale: a mesh or a landmark changed since. Fit again.</source>
+        <translation>
+Veraltet: seitdem hat sich ein Netz oder eine Landmarke geändert. Erneut anpassen.</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/transfer_docks.cpp" line="189" />
+        <source>vertex %1</source>
+        <translation>Punkt %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/transfer_docks.cpp" line="211" />
+        <source>distance to the fit (fraction of the diagonal)</source>
+        <translation>Abstand zur Anpassung (Anteil der Diagonale)</translation>
+    </message>
+</context>
+<context>
     <name>mien::widgets::ExportDialog</name>
     <message>
-        <location filename="../widgets/dialogs/io_dialogs.cpp" line="119" />
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="120" />
         <source>Export %1</source>
         <translation>%1 exportieren</translation>
     </message>
     <message>
-        <location filename="../widgets/dialogs/io_dialogs.cpp" line="124" />
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="125" />
         <source>Mesh</source>
         <translation>Netz</translation>
     </message>
     <message>
-        <location filename="../widgets/dialogs/io_dialogs.cpp" line="126" />
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="127" />
         <source>Normals</source>
         <translation>Normalen</translation>
     </message>
     <message>
-        <location filename="../widgets/dialogs/io_dialogs.cpp" line="127" />
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="128" />
         <source>Write vertex normals (smooth ones are computed when the mesh has none)</source>
         <translation>Punktnormalen schreiben (glatte werden berechnet, wenn das Netz keine hat)</translation>
     </message>
     <message>
-        <location filename="../widgets/dialogs/io_dialogs.cpp" line="128" />
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="129" />
         <source>UVs</source>
         <translation>UVs</translation>
     </message>
     <message>
-        <location filename="../widgets/dialogs/io_dialogs.cpp" line="129" />
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="130" />
         <source>Write texture coordinates when the mesh has them</source>
         <translation>Texturkoordinaten schreiben, wenn das Netz welche hat</translation>
     </message>
     <message>
-        <location filename="../widgets/dialogs/io_dialogs.cpp" line="130" />
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="131" />
         <source>Source vertex ids (glTF)</source>
         <translation>Quellpunkt-Nummern (glTF)</translation>
     </message>
     <message>
-        <location filename="../widgets/dialogs/io_dialogs.cpp" line="131" />
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="132" />
         <source>The _MIEN_VERTEX attribute: lets Mien weld the file's UV seams back to the original vertices</source>
         <translation>Das Attribut _MIEN_VERTEX: damit verschweißt Mien die UV-Nähte der Datei wieder zu den ursprünglichen Punkten</translation>
     </message>
     <message>
-        <location filename="../widgets/dialogs/io_dialogs.cpp" line="140" />
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="141" />
         <source>Write</source>
         <translation>Schreiben</translation>
     </message>
     <message>
-        <location filename="../widgets/dialogs/io_dialogs.cpp" line="143" />
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="144" />
         <source>The file is read back after writing and the result is reported.</source>
         <translation>Die Datei wird nach dem Schreiben zurückgelesen und das Ergebnis gemeldet.</translation>
     </message>
@@ -218,27 +377,32 @@
         <translation>Ziel</translation>
     </message>
     <message>
-        <location filename="../widgets/dialogs/io_dialogs.cpp" line="84" />
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="80" />
+        <source>Result (target with the transferred expressions)</source>
+        <translation>Ergebnis (Ziel mit den übertragenen Ausdrücken)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="85" />
         <source>Import %1</source>
         <translation>%1 importieren</translation>
     </message>
     <message>
-        <location filename="../widgets/dialogs/io_dialogs.cpp" line="89" />
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="90" />
         <source>Template: the face with the expressions to copy. Target: the new character head.</source>
         <translation>Vorlage: das Gesicht mit den zu kopierenden Ausdrücken. Ziel: der neue Charakterkopf.</translation>
     </message>
     <message>
-        <location filename="../widgets/dialogs/io_dialogs.cpp" line="90" />
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="91" />
         <source>Import as</source>
         <translation>Importieren als</translation>
     </message>
     <message>
-        <location filename="../widgets/dialogs/io_dialogs.cpp" line="92" />
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="93" />
         <source>Embed in the project file</source>
         <translation>In die Projektdatei einbetten</translation>
     </message>
     <message>
-        <location filename="../widgets/dialogs/io_dialogs.cpp" line="93" />
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="94" />
         <source>Store the mesh inside the .mien file instead of a reference to this file</source>
         <translation>Das Netz in der .mien-Datei speichern statt eines Verweises auf diese Datei</translation>
     </message>
@@ -256,144 +420,144 @@
         <translation>Landmarke</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="69" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="70" />
         <source>The active landmark is placed by the next click in a view (Place Landmarks tool, L)</source>
         <translation>Die aktive Landmarke wird mit dem nächsten Klick in eine Ansicht gesetzt (Werkzeug Landmarken setzen, L)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="78" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="79" />
         <source>Mirror</source>
         <translation>Spiegeln</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="78" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="79" />
         <source>Place missing landmarks of the active view from their mirror partners</source>
         <translation>Fehlende Landmarken der aktiven Ansicht von ihren Spiegelpartnern setzen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="80" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="81" />
         <source>Suggest</source>
         <translation>Vorschlagen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="80" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="81" />
         <source>Place the active view's missing landmarks from the other mesh, by the alignment of the pairs placed</source>
         <translation>Die fehlenden Landmarken der aktiven Ansicht vom anderen Netz übernehmen, ausgerichtet an den gesetzten Paaren</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="81" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="82" />
         <source>Remove</source>
         <translation>Entfernen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="81" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="82" />
         <source>Remove the active landmark from the active view</source>
         <translation>Die aktive Landmarke aus der aktiven Ansicht entfernen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="84" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="85" />
         <source>Import...</source>
         <translation>Importieren...</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="85" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="86" />
         <source>Read a landmark file (JSON) for the active view's mesh</source>
         <translation>Eine Landmarkendatei (JSON) für das Netz der aktiven Ansicht lesen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="86" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="87" />
         <source>Export...</source>
         <translation>Exportieren...</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="87" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="88" />
         <source>Write the active view's landmarks as JSON</source>
         <translation>Die Landmarken der aktiven Ansicht als JSON schreiben</translation>
     </message>
     <message numerus="yes">
-        <location filename="../widgets/docks/landmark_dock.cpp" line="106" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="107" />
         <source>%n landmark(s) placed from the mirror side</source>
         <translation><numerusform>%n Landmarke von der Spiegelseite gesetzt</numerusform><numerusform>%n Landmarken von der Spiegelseite gesetzt</numerusform></translation>
     </message>
     <message numerus="yes">
-        <location filename="../widgets/docks/landmark_dock.cpp" line="110" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="111" />
         <source>%n landmark(s) suggested from the alignment</source>
         <translation><numerusform>%n Landmarke aus der Ausrichtung vorgeschlagen</numerusform><numerusform>%n Landmarken aus der Ausrichtung vorgeschlagen</numerusform></translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="111" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="112" />
         <source>Place at least three landmarks on both meshes first</source>
         <translation>Zuerst mindestens drei Landmarken auf beiden Netzen setzen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="121" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="122" />
         <source>Remove %1</source>
         <translation>%1 entfernen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="124" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="125" />
         <source>Import landmarks</source>
         <translation>Landmarken importieren</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="124" />
-        <location filename="../widgets/docks/landmark_dock.cpp" line="132" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="125" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="133" />
         <source>Landmark files (*.json)</source>
         <translation>Landmarkendateien (*.json)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="127" />
-        <location filename="../widgets/docks/landmark_dock.cpp" line="135" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="128" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="136" />
         <source>Mien</source>
         <translation>Mien</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="130" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="131" />
         <source>Export landmarks</source>
         <translation>Landmarken exportieren</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="171" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="172" />
         <source>position</source>
         <translation>Position</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="172" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="173" />
         <source>Placed (vertex %1)</source>
         <translation>Gesetzt (Punkt %1)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="172" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="173" />
         <source>Not placed</source>
         <translation>Nicht gesetzt</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="182" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="183" />
         <source>Template: %1 placed, target: %2 placed</source>
         <translation>Vorlage: %1 gesetzt, Ziel: %2 gesetzt</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="224" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="225" />
         <source>Every landmark is placed on the %1</source>
         <translation>Alle Landmarken sind gesetzt (%1)</translation>
     </message>
     <message numerus="yes">
-        <location filename="../widgets/docks/landmark_dock.cpp" line="239" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="240" />
         <source>Mirror %n landmark(s)</source>
         <translation><numerusform>%n Landmarke spiegeln</numerusform><numerusform>%n Landmarken spiegeln</numerusform></translation>
     </message>
     <message numerus="yes">
-        <location filename="../widgets/docks/landmark_dock.cpp" line="258" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="259" />
         <source>Suggest %n landmark(s)</source>
         <translation><numerusform>%n Landmarke vorschlagen</numerusform><numerusform>%n Landmarken vorschlagen</numerusform></translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="269" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="270" />
         <source>Import landmarks for the %1</source>
         <translation>Landmarken importieren (%1)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="278" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="279" />
         <source>The %1 has no landmarks to export</source>
         <translation>Keine Landmarken zu exportieren (%1)</translation>
     </message>
@@ -416,7 +580,7 @@
         <translation>Klicken setzt %1; eine Markierung ziehen verschiebt sie</translation>
     </message>
     <message>
-        <location filename="../widgets/viewport/landmark_tool.cpp" line="43" />
+        <location filename="../widgets/viewport/landmark_tool.cpp" line="54" />
         <source>Place %1 on the %2</source>
         <translation>%1 setzen (%2)</translation>
     </message>
@@ -424,181 +588,181 @@
 <context>
     <name>mien::widgets::MainWindow</name>
     <message>
-        <location filename="../widgets/main_window.cpp" line="92" />
-        <location filename="../widgets/main_window.cpp" line="483" />
+        <location filename="../widgets/main_window.cpp" line="93" />
+        <location filename="../widgets/main_window.cpp" line="494" />
         <source>Mien</source>
         <translation>Mien</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="78" />
+        <location filename="../widgets/main_window.cpp" line="79" />
         <source>Cancel</source>
         <translation>Abbrechen</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="79" />
+        <location filename="../widgets/main_window.cpp" line="80" />
         <source>Stop the running job; the project stays as it was</source>
         <translation>Laufenden Auftrag anhalten; das Projekt bleibt unverändert</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="92" />
-        <location filename="../widgets/main_window.cpp" line="352" />
+        <location filename="../widgets/main_window.cpp" line="93" />
+        <location filename="../widgets/main_window.cpp" line="363" />
         <source>Cancelled</source>
         <translation>Abgebrochen</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="127" />
+        <location filename="../widgets/main_window.cpp" line="128" />
         <source>Undo History</source>
         <translation>Verlauf</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="130" />
+        <location filename="../widgets/main_window.cpp" line="131" />
         <source>&lt;start&gt;</source>
         <translation>&lt;Anfang&gt;</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="131" />
+        <location filename="../widgets/main_window.cpp" line="132" />
         <source>Every change to the project; click a step to go back to it</source>
         <translation>Jede Änderung am Projekt; ein Klick auf einen Schritt kehrt zu ihm zurück</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="139" />
+        <location filename="../widgets/main_window.cpp" line="150" />
         <source>Main</source>
         <translation>Haupt</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="143" />
+        <location filename="../widgets/main_window.cpp" line="154" />
         <source>&amp;File</source>
         <translation>&amp;Datei</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="144" />
+        <location filename="../widgets/main_window.cpp" line="155" />
         <source>&amp;Open...</source>
         <translation>Ö&amp;ffnen...</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="148" />
+        <location filename="../widgets/main_window.cpp" line="159" />
         <source>Open mesh, scene or project</source>
         <translation>Netz, Szene oder Projekt öffnen</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="149" />
+        <location filename="../widgets/main_window.cpp" line="160" />
         <source>Meshes, scenes and projects</source>
         <translation>Netze, Szenen und Projekte</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="153" />
+        <location filename="../widgets/main_window.cpp" line="164" />
         <source>Open a head mesh or scene (OBJ, glTF, FBX, DAE, PLY, STL, OFF) or a Mien project</source>
         <translation>Ein Kopfnetz oder eine Szene (OBJ, glTF, FBX, DAE, PLY, STL, OFF) oder ein Mien-Projekt öffnen</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="154" />
+        <location filename="../widgets/main_window.cpp" line="165" />
         <source>&amp;Import...</source>
         <translation>&amp;Importieren...</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="155" />
+        <location filename="../widgets/main_window.cpp" line="166" />
         <source>Ctrl+I</source>
         <translation>Ctrl+I</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="156" />
+        <location filename="../widgets/main_window.cpp" line="167" />
         <source>Add a mesh to the project as the template or the target, with its units and up axis</source>
         <translation>Ein Netz als Vorlage oder Ziel zum Projekt hinzufügen, mit seinen Einheiten und seiner Hochachse</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="157" />
+        <location filename="../widgets/main_window.cpp" line="168" />
         <source>Open &amp;Recent</source>
         <translation>&amp;Zuletzt geöffnet</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="159" />
+        <location filename="../widgets/main_window.cpp" line="170" />
         <source>Open &amp;Sample Head</source>
         <translation>&amp;Beispielkopf öffnen</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="162" />
+        <location filename="../widgets/main_window.cpp" line="173" />
         <source>Show the built-in procedural sample head</source>
         <translation>Den eingebauten prozeduralen Beispielkopf zeigen</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="163" />
+        <location filename="../widgets/main_window.cpp" line="174" />
         <source>&amp;Save Project</source>
         <translation>Projekt &amp;speichern</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="165" />
+        <location filename="../widgets/main_window.cpp" line="176" />
         <source>Save the project (.mien): meshes by reference, landmarks and options</source>
         <translation>Das Projekt speichern (.mien): Netze als Verweis, Landmarken und Einstellungen</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="166" />
+        <location filename="../widgets/main_window.cpp" line="177" />
         <source>Save Project &amp;As...</source>
         <translation>Projekt speichern &amp;unter...</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="168" />
-        <location filename="../widgets/main_window.cpp" line="439" />
+        <location filename="../widgets/main_window.cpp" line="179" />
+        <location filename="../widgets/main_window.cpp" line="450" />
         <source>Save project</source>
         <translation>Projekt speichern</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="168" />
-        <location filename="../widgets/main_window.cpp" line="439" />
+        <location filename="../widgets/main_window.cpp" line="179" />
+        <location filename="../widgets/main_window.cpp" line="450" />
         <source>Mien projects (*.mien)</source>
         <translation>Mien-Projekte (*.mien)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="172" />
+        <location filename="../widgets/main_window.cpp" line="183" />
         <source>&amp;Export...</source>
         <translation>&amp;Exportieren...</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="173" />
+        <location filename="../widgets/main_window.cpp" line="184" />
         <source>Ctrl+E</source>
         <translation>Ctrl+E</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="174" />
+        <location filename="../widgets/main_window.cpp" line="185" />
         <source>Write the scene as glTF/GLB, FBX, OBJ, PLY, STL or DAE</source>
         <translation>Die Szene als glTF/GLB, FBX, OBJ, PLY, STL oder DAE schreiben</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="176" />
+        <location filename="../widgets/main_window.cpp" line="187" />
         <source>&amp;Preferences...</source>
         <translation>&amp;Einstellungen...</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="179" />
+        <location filename="../widgets/main_window.cpp" line="190" />
         <source>&amp;Quit</source>
         <translation>&amp;Beenden</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="182" />
+        <location filename="../widgets/main_window.cpp" line="193" />
         <source>&amp;Edit</source>
         <translation>&amp;Bearbeiten</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="183" />
+        <location filename="../widgets/main_window.cpp" line="194" />
         <source>&amp;Undo</source>
         <translation>&amp;Rückgängig</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="185" />
+        <location filename="../widgets/main_window.cpp" line="196" />
         <source>&amp;Redo</source>
         <translation>&amp;Wiederholen</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="190" />
+        <location filename="../widgets/main_window.cpp" line="201" />
         <source>Clear &amp;Selection</source>
         <translation>Auswahl &amp;aufheben</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="193" />
+        <location filename="../widgets/main_window.cpp" line="204" />
         <source>Clear selection</source>
         <translation>Auswahl aufheben</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="197" />
+        <location filename="../widgets/main_window.cpp" line="208" />
         <source>&amp;View</source>
         <translation>&amp;Ansicht</translation>
     </message>
@@ -693,169 +857,169 @@
         <translation>&amp;Bedienfelder</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window_view.cpp" line="69" />
+        <location filename="../widgets/main_window_view.cpp" line="70" />
         <source>&amp;Reset Layout</source>
         <translation>Anordnung &amp;zurücksetzen</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window_view.cpp" line="79" />
+        <location filename="../widgets/main_window_view.cpp" line="80" />
         <source>&amp;Tools</source>
         <translation>&amp;Werkzeuge</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window_view.cpp" line="83" />
+        <location filename="../widgets/main_window_view.cpp" line="84" />
         <source>Select &amp;Vertices</source>
         <translation>&amp;Punkte auswählen</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window_view.cpp" line="83" />
+        <location filename="../widgets/main_window_view.cpp" line="84" />
         <source>Select F&amp;aces</source>
         <translation>&amp;Flächen auswählen</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window_view.cpp" line="83" />
+        <location filename="../widgets/main_window_view.cpp" line="84" />
         <source>&amp;Brush Select</source>
         <translation>&amp;Pinselauswahl</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window_view.cpp" line="83" />
+        <location filename="../widgets/main_window_view.cpp" line="84" />
         <source>Place &amp;Landmarks</source>
         <translation>&amp;Landmarken setzen</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="201" />
+        <location filename="../widgets/main_window.cpp" line="212" />
         <source>&amp;Help</source>
         <translation>&amp;Hilfe</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="202" />
+        <location filename="../widgets/main_window.cpp" line="213" />
         <source>&amp;About Mien</source>
         <translation>Ü&amp;ber Mien</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="203" />
+        <location filename="../widgets/main_window.cpp" line="214" />
         <source>About Mien</source>
         <translation>Über Mien</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="204" />
+        <location filename="../widgets/main_window.cpp" line="215" />
         <source>Mien: facial rigging and expression retargeting.
 Navigation: Alt+left or middle drag orbits, Alt+middle or Shift+middle pans, the wheel or Alt+right zooms, F frames.</source>
         <translation>Mien: Gesichts-Rigging und Übertragung von Ausdrücken.
 Navigation: Alt+links oder mittlere Maustaste ziehen dreht, Alt+Mitte oder Umschalt+Mitte verschiebt, das Mausrad oder Alt+rechts zoomt, F passt ein.</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="244" />
+        <location filename="../widgets/main_window.cpp" line="255" />
         <source>Nothing</source>
         <translation>Nichts</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="250" />
+        <location filename="../widgets/main_window.cpp" line="261" />
         <source>Blend Shape %1</source>
         <translation>Blendshape %1</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="254" />
+        <location filename="../widgets/main_window.cpp" line="265" />
         <source>%1: offset</source>
         <translation>%1: Versatz</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="282" />
+        <location filename="../widgets/main_window.cpp" line="293" />
         <source>%1 meshes, %2 vertices, %3 faces</source>
         <translation>%1 Netze, %2 Punkte, %3 Flächen</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="286" />
+        <location filename="../widgets/main_window.cpp" line="297" />
         <source> | target: %1 vertices, %2 faces</source>
         <translation> | Ziel: %1 Punkte, %2 Flächen</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="301" />
+        <location filename="../widgets/main_window.cpp" line="312" />
         <source>Nothing selected</source>
         <translation>Nichts ausgewählt</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="303" />
+        <location filename="../widgets/main_window.cpp" line="314" />
         <source>Face %1 selected</source>
         <translation>Fläche %1 ausgewählt</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="304" />
+        <location filename="../widgets/main_window.cpp" line="315" />
         <source>%1 faces selected</source>
         <translation>%1 Flächen ausgewählt</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="306" />
+        <location filename="../widgets/main_window.cpp" line="317" />
         <source>Vertex %1 selected</source>
         <translation>Punkt %1 ausgewählt</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="308" />
+        <location filename="../widgets/main_window.cpp" line="319" />
         <source>%1 vertices selected</source>
         <translation>%1 Punkte ausgewählt</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="329" />
+        <location filename="../widgets/main_window.cpp" line="340" />
         <source>Untitled</source>
         <translation>Unbenannt</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="330" />
+        <location filename="../widgets/main_window.cpp" line="341" />
         <source>%1%2 - Mien</source>
         <translation>%1%2 - Mien</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="408" />
+        <location filename="../widgets/main_window.cpp" line="419" />
         <source>Import %1 as %2</source>
         <translation>%1 als %2 importieren</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="416" />
+        <location filename="../widgets/main_window.cpp" line="427" />
         <source>Import mesh or scene</source>
         <translation>Netz oder Szene importieren</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="417" />
+        <location filename="../widgets/main_window.cpp" line="428" />
         <source>Meshes and scenes</source>
         <translation>Netze und Szenen</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="464" />
+        <location filename="../widgets/main_window.cpp" line="475" />
         <source>Nothing to export: the project has no %1</source>
         <translation>Nichts zu exportieren: das Projekt hat kein %1</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="476" />
+        <location filename="../widgets/main_window.cpp" line="487" />
         <source>Exported %1 (%2)</source>
         <translation>%1 exportiert (%2)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="483" />
+        <location filename="../widgets/main_window.cpp" line="494" />
         <source>The project has unsaved changes. Discard them?</source>
         <translation>Das Projekt hat ungesicherte Änderungen. Verwerfen?</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="504" />
+        <location filename="../widgets/main_window.cpp" line="515" />
         <source>Restoring</source>
         <translation>Stelle wieder her</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="506" />
+        <location filename="../widgets/main_window.cpp" line="517" />
         <source>Restored the unsaved work</source>
         <translation>Ungesicherte Arbeit wiederhergestellt</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="509" />
+        <location filename="../widgets/main_window.cpp" line="520" />
         <source>Restore unsaved work</source>
         <translation>Ungesicherte Arbeit wiederherstellen</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="510" />
+        <location filename="../widgets/main_window.cpp" line="521" />
         <source>restored work</source>
         <translation>wiederhergestellte Arbeit</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="335" />
+        <location filename="../widgets/main_window.cpp" line="346" />
         <source>Another job is running</source>
         <translation>Ein anderer Auftrag läuft</translation>
     </message>
@@ -870,63 +1034,63 @@ Navigation: Alt+links oder mittlere Maustaste ziehen dreht, Alt+Mitte oder Umsch
         <translation>Die Auswahl einpassen, oder alles, wenn nichts ausgewählt ist</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="360" />
+        <location filename="../widgets/main_window.cpp" line="371" />
         <source>Building sample</source>
         <translation>Beispiel wird erzeugt</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="375" />
+        <location filename="../widgets/main_window.cpp" line="386" />
         <source>Showing the sample head</source>
         <translation>Zeige den Beispielkopf</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="377" />
+        <location filename="../widgets/main_window.cpp" line="388" />
         <source>sample head</source>
         <translation>Beispielkopf</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="386" />
+        <location filename="../widgets/main_window.cpp" line="397" />
         <source>Opening project</source>
         <translation>Öffne Projekt</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="388" />
-        <location filename="../widgets/main_window.cpp" line="404" />
+        <location filename="../widgets/main_window.cpp" line="399" />
+        <location filename="../widgets/main_window.cpp" line="415" />
         <source>Opened %1</source>
         <translation>%1 geöffnet</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="402" />
+        <location filename="../widgets/main_window.cpp" line="413" />
         <source>Importing</source>
         <translation>Importiere</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="426" />
+        <location filename="../widgets/main_window.cpp" line="437" />
         <source>Saving</source>
         <translation>Speichere</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="428" />
+        <location filename="../widgets/main_window.cpp" line="439" />
         <source>Saved %1</source>
         <translation>%1 gespeichert</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="451" />
+        <location filename="../widgets/main_window.cpp" line="462" />
         <source>Nothing to export</source>
         <translation>Nichts zu exportieren</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="454" />
+        <location filename="../widgets/main_window.cpp" line="465" />
         <source>Export scene</source>
         <translation>Szene exportieren</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="455" />
+        <location filename="../widgets/main_window.cpp" line="466" />
         <source>Scene files</source>
         <translation>Szenendateien</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="471" />
+        <location filename="../widgets/main_window.cpp" line="482" />
         <source>Exporting</source>
         <translation>Exportiere</translation>
     </message>
@@ -1081,6 +1245,110 @@ Navigation: Alt+links oder mittlere Maustaste ziehen dreht, Alt+Mitte oder Umsch
         <location filename="../widgets/viewport/split_view.cpp" line="50" />
         <source>Target</source>
         <translation>Ziel</translation>
+    </message>
+</context>
+<context>
+    <name>mien::widgets::TransferDock</name>
+    <message>
+        <location filename="../widgets/docks/transfer_docks.cpp" line="218" />
+        <source>Transfer</source>
+        <translation>Übertragung</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/transfer_docks.cpp" line="225" />
+        <source>Delta (seed)</source>
+        <translation>Versatz (wie in der Arbeit)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/transfer_docks.cpp" line="225" />
+        <source>Deformation transfer</source>
+        <translation>Deformationsübertragung</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/transfer_docks.cpp" line="226" />
+        <source>Delta: the template's offsets, turned and scaled locally. Deformation transfer: its triangles' deformations</source>
+        <translation>Versatz: die Versätze der Vorlage, lokal gedreht und skaliert. Deformationsübertragung: die Verformungen ihrer Dreiecke</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/transfer_docks.cpp" line="227" />
+        <source>Method</source>
+        <translation>Verfahren</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/transfer_docks.cpp" line="229" />
+        <source>Transfer All Expressions</source>
+        <translation>Alle Ausdrücke übertragen</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/transfer_docks.cpp" line="230" />
+        <source>Copy every blend shape of the template onto the target as the project's result mesh</source>
+        <translation>Alle Blendshapes der Vorlage als Ergebnisnetz des Projekts auf das Ziel kopieren</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/transfer_docks.cpp" line="233" />
+        <source>The expressions; the weight previews the selected one on both views</source>
+        <translation>Die Ausdrücke; das Gewicht zeigt den gewählten in beiden Ansichten</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/transfer_docks.cpp" line="238" />
+        <source>Weight of the selected expression on the template and the result</source>
+        <translation>Gewicht des gewählten Ausdrucks auf Vorlage und Ergebnis</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/transfer_docks.cpp" line="239" />
+        <source>Play</source>
+        <translation>Abspielen</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/transfer_docks.cpp" line="241" />
+        <source>Play neutral -&gt; expression -&gt; neutral</source>
+        <translation>Neutral -&gt; Ausdruck -&gt; neutral abspielen</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/transfer_docks.cpp" line="245" />
+        <source>Colour by motion</source>
+        <translation>Nach Bewegung einfärben</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/transfer_docks.cpp" line="246" />
+        <source>Colour both meshes by how far each vertex moves in the selected expression</source>
+        <translation>Beide Netze danach einfärben, wie weit sich jeder Punkt im gewählten Ausdruck bewegt</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/transfer_docks.cpp" line="285" />
+        <source>Result: %1 expressions on the target (export it with File &gt; Export, mesh Result)</source>
+        <translation>Ergebnis: %1 Ausdrücke auf dem Ziel (Export über Datei &gt; Exportieren, Netz Ergebnis)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/transfer_docks.cpp" line="287" />
+        <source>Fit first, then transfer the expressions</source>
+        <translation>Zuerst anpassen, dann die Ausdrücke übertragen</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/transfer_docks.cpp" line="293" />
+        <source>The fit is missing or stale: Fit in the Correspondence panel first</source>
+        <translation>Die Anpassung fehlt oder ist veraltet: zuerst im Bedienfeld Korrespondenz anpassen</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/transfer_docks.cpp" line="299" />
+        <source>Transferring</source>
+        <translation>Übertrage</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/transfer_docks.cpp" line="315" />
+        <source>Transferred %1 expressions</source>
+        <translation>%1 Ausdrücke übertragen</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/transfer_docks.cpp" line="318" />
+        <source>Transfer %1 expressions</source>
+        <translation>%1 Ausdrücke übertragen</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/transfer_docks.cpp" line="333" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="345" />
+        <source>%1: motion</source>
+        <translation>%1: Bewegung</translation>
     </message>
 </context>
 <context>

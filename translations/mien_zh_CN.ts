@@ -3,57 +3,62 @@
 <context>
     <name>main</name>
     <message>
-        <location filename="../app/gui/main.cpp" line="43" />
+        <location filename="../app/gui/main.cpp" line="45" />
         <source>Facial rigging and expression retargeting workstation</source>
         <translation>面部绑定与表情重定向工作站</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="46" />
+        <location filename="../app/gui/main.cpp" line="48" />
         <source>Mesh or scene file to open</source>
         <translation>要打开的网格或场景文件</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="47" />
+        <location filename="../app/gui/main.cpp" line="49" />
         <source>Open the built-in sample head</source>
         <translation>打开内置示例头部</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="49" />
+        <location filename="../app/gui/main.cpp" line="51" />
         <source>Save a picture of the window once the scene is shown, then quit</source>
         <translation>场景显示后保存窗口截图，然后退出</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="51" />
+        <location filename="../app/gui/main.cpp" line="53" />
         <source>Start with the wireframe overlay</source>
         <translation>启动时显示线框叠加</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="53" />
+        <location filename="../app/gui/main.cpp" line="56" />
+        <source>Fit, transfer every expression and preview this one on the template and the result</source>
+        <translation>拟合、迁移全部表情，并在模板和结果上预览此表情</translation>
+    </message>
+    <message>
+        <location filename="../app/gui/main.cpp" line="59" />
         <source>Start with the Place Landmarks tool</source>
         <translation>启动时使用放置特征点工具</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="56" />
+        <location filename="../app/gui/main.cpp" line="62" />
         <source>Draw N orbiting frames at rest and N while navigating, print both mean frame times, then quit</source>
         <translation>静止时和导航时各绘制 N 帧环绕画面，输出两者的平均帧时间，然后退出</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="59" />
+        <location filename="../app/gui/main.cpp" line="65" />
         <source>Mesh, scene or project file to open</source>
         <translation>要打开的网格、场景或项目文件</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="61" />
+        <location filename="../app/gui/main.cpp" line="67" />
         <source>Window size, e.g. 1600x1000</source>
         <translation>窗口大小，例如 1600x1000</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="81" />
+        <location filename="../app/gui/main.cpp" line="87" />
         <source>Mien</source>
         <translation>Mien</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="82" />
+        <location filename="../app/gui/main.cpp" line="88" />
         <source>Mien did not close cleanly last time. Restore the unsaved work?</source>
         <translation>Mien 上次未正常关闭。是否恢复未保存的工作？</translation>
     </message>
@@ -78,54 +83,208 @@
     </message>
 </context>
 <context>
+    <name>mien::widgets::CorrespondenceDock</name>
+    <message>
+        <location filename="../widgets/docks/transfer_docks.cpp" line="57" />
+        <source>Correspondence</source>
+        <translation>对应关系</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/transfer_docks.cpp" line="63" />
+        <source>Closest point</source>
+        <translation>最近表面点</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/transfer_docks.cpp" line="63" />
+        <source>Nearest vertex (seed)</source>
+        <translation>最近顶点（论文方法）</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/transfer_docks.cpp" line="64" />
+        <source>Closest point on the target surface, or the seed's nearest target vertex</source>
+        <translation>目标表面上的最近点，或论文中的最近目标顶点</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/transfer_docks.cpp" line="65" />
+        <source>Thin-plate</source>
+        <translation>薄板样条</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/transfer_docks.cpp" line="65" />
+        <source>Shepard</source>
+        <translation>Shepard</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/transfer_docks.cpp" line="65" />
+        <source>How landmark motion spreads to the other vertices</source>
+        <translation>特征点的位移如何扩散到其他顶点</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/transfer_docks.cpp" line="66" />
+        <source>Eigen (fast)</source>
+        <translation>Eigen（快速）</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/transfer_docks.cpp" line="66" />
+        <source>Ceres (barrier)</source>
+        <translation>Ceres（屏障）</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/transfer_docks.cpp" line="66" />
+        <source>None</source>
+        <translation>无</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/transfer_docks.cpp" line="67" />
+        <source>Remove fold-overs while keeping the template's shape; Ceres adds a barrier against inverted triangles</source>
+        <translation>在保持模板形状的同时消除折叠；Ceres 额外加入防止三角形翻转的屏障</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/transfer_docks.cpp" line="68" />
+        <source>Map</source>
+        <translation>映射</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/transfer_docks.cpp" line="69" />
+        <source>Field</source>
+        <translation>位移场</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/transfer_docks.cpp" line="70" />
+        <source>Refine</source>
+        <translation>优化</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/transfer_docks.cpp" line="72" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="152" />
+        <source>Fit</source>
+        <translation>拟合</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/transfer_docks.cpp" line="73" />
+        <source>Fit the template to the target: align, displacement field, map, order check, refine (Ctrl+Shift+F)</source>
+        <translation>将模板拟合到目标：对齐、位移场、映射、顺序检查、优化（Ctrl+Shift+F）</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/transfer_docks.cpp" line="74" />
+        <source>Ctrl+Shift+F</source>
+        <translation>Ctrl+Shift+F</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/transfer_docks.cpp" line="79" />
+        <source>Show the fitted template in the target view</source>
+        <translation>在目标视图中显示拟合后的模板</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/transfer_docks.cpp" line="80" />
+        <source>Colour the target by its distance to the fit</source>
+        <translation>按到拟合结果的距离为目标着色</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/transfer_docks.cpp" line="83" />
+        <source>Fold-overs left (click to frame):</source>
+        <translation>剩余折叠（点击可框选）：</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/transfer_docks.cpp" line="109" />
+        <source>Import a template and a target first</source>
+        <translation>请先导入模板和目标</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/transfer_docks.cpp" line="124" />
+        <source>Fitting</source>
+        <translation>正在拟合</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/transfer_docks.cpp" line="146" />
+        <source>Fitted: %1 fold-overs before the refine, %2 after</source>
+        <translation>拟合完成：优化前 %1 处折叠，优化后 %2 处</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/transfer_docks.cpp" line="164" />
+        <source>Not fitted yet. Place landmarks on both meshes (at least four named alike), then Fit.</source>
+        <translation>尚未拟合。请在两个网格上放置特征点（至少四个同名），然后拟合。</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/transfer_docks.cpp" line="173" />
+        <source>%1 landmark pairs, RMS %2 after alignment
+%3 of %4 template vertices fitted, %5 carried rigidly
+fold-overs: %6 before the refine, %7 after (%8)
+residual: mean %9 %, max %10 % of the target's diagonal
+%11 s</source>
+        <translation>%1 对特征点，对齐后 RMS %2
+已拟合 %3/%4 个模板顶点，%5 个部件刚性跟随
+折叠：优化前 %6 处，优化后 %7 处（%8）
+残差：平均 %9 %，最大 %10 %（目标对角线）
+%11 秒</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/transfer_docks.cpp" line="186" />
+        <source>
+Stale: a mesh or a landmark changed since. Fit again.</source>
+        <translation>
+已过期：此后网格或特征点有改动。请重新拟合。</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/transfer_docks.cpp" line="189" />
+        <source>vertex %1</source>
+        <translation>顶点 %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/transfer_docks.cpp" line="211" />
+        <source>distance to the fit (fraction of the diagonal)</source>
+        <translation>到拟合结果的距离（对角线比例）</translation>
+    </message>
+</context>
+<context>
     <name>mien::widgets::ExportDialog</name>
     <message>
-        <location filename="../widgets/dialogs/io_dialogs.cpp" line="119" />
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="120" />
         <source>Export %1</source>
         <translation>导出 %1</translation>
     </message>
     <message>
-        <location filename="../widgets/dialogs/io_dialogs.cpp" line="124" />
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="125" />
         <source>Mesh</source>
         <translation>网格</translation>
     </message>
     <message>
-        <location filename="../widgets/dialogs/io_dialogs.cpp" line="126" />
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="127" />
         <source>Normals</source>
         <translation>法线</translation>
     </message>
     <message>
-        <location filename="../widgets/dialogs/io_dialogs.cpp" line="127" />
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="128" />
         <source>Write vertex normals (smooth ones are computed when the mesh has none)</source>
         <translation>写入顶点法线（网格没有法线时计算平滑法线）</translation>
     </message>
     <message>
-        <location filename="../widgets/dialogs/io_dialogs.cpp" line="128" />
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="129" />
         <source>UVs</source>
         <translation>UV</translation>
     </message>
     <message>
-        <location filename="../widgets/dialogs/io_dialogs.cpp" line="129" />
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="130" />
         <source>Write texture coordinates when the mesh has them</source>
         <translation>网格有纹理坐标时写入</translation>
     </message>
     <message>
-        <location filename="../widgets/dialogs/io_dialogs.cpp" line="130" />
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="131" />
         <source>Source vertex ids (glTF)</source>
         <translation>源顶点编号（glTF）</translation>
     </message>
     <message>
-        <location filename="../widgets/dialogs/io_dialogs.cpp" line="131" />
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="132" />
         <source>The _MIEN_VERTEX attribute: lets Mien weld the file's UV seams back to the original vertices</source>
         <translation>_MIEN_VERTEX 属性：使 Mien 能把文件中的 UV 接缝焊接回原始顶点</translation>
     </message>
     <message>
-        <location filename="../widgets/dialogs/io_dialogs.cpp" line="140" />
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="141" />
         <source>Write</source>
         <translation>写入</translation>
     </message>
     <message>
-        <location filename="../widgets/dialogs/io_dialogs.cpp" line="143" />
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="144" />
         <source>The file is read back after writing and the result is reported.</source>
         <translation>写入后会重新读取文件并报告结果。</translation>
     </message>
@@ -218,27 +377,32 @@
         <translation>目标</translation>
     </message>
     <message>
-        <location filename="../widgets/dialogs/io_dialogs.cpp" line="84" />
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="80" />
+        <source>Result (target with the transferred expressions)</source>
+        <translation>结果（带有迁移表情的目标）</translation>
+    </message>
+    <message>
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="85" />
         <source>Import %1</source>
         <translation>导入 %1</translation>
     </message>
     <message>
-        <location filename="../widgets/dialogs/io_dialogs.cpp" line="89" />
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="90" />
         <source>Template: the face with the expressions to copy. Target: the new character head.</source>
         <translation>模板：带有待复制表情的面部。目标：新的角色头部。</translation>
     </message>
     <message>
-        <location filename="../widgets/dialogs/io_dialogs.cpp" line="90" />
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="91" />
         <source>Import as</source>
         <translation>导入为</translation>
     </message>
     <message>
-        <location filename="../widgets/dialogs/io_dialogs.cpp" line="92" />
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="93" />
         <source>Embed in the project file</source>
         <translation>嵌入项目文件</translation>
     </message>
     <message>
-        <location filename="../widgets/dialogs/io_dialogs.cpp" line="93" />
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="94" />
         <source>Store the mesh inside the .mien file instead of a reference to this file</source>
         <translation>将网格存入 .mien 文件，而不是引用此文件</translation>
     </message>
@@ -256,144 +420,144 @@
         <translation>特征点</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="69" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="70" />
         <source>The active landmark is placed by the next click in a view (Place Landmarks tool, L)</source>
         <translation>下一次在视图中点击时放置当前特征点（放置特征点工具，L）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="78" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="79" />
         <source>Mirror</source>
         <translation>镜像</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="78" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="79" />
         <source>Place missing landmarks of the active view from their mirror partners</source>
         <translation>根据镜像对应点为当前视图放置缺失的特征点</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="80" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="81" />
         <source>Suggest</source>
         <translation>建议</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="80" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="81" />
         <source>Place the active view's missing landmarks from the other mesh, by the alignment of the pairs placed</source>
         <translation>根据已放置特征点对的对齐，从另一个网格为当前视图补齐缺失的特征点</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="81" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="82" />
         <source>Remove</source>
         <translation>移除</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="81" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="82" />
         <source>Remove the active landmark from the active view</source>
         <translation>从当前视图移除当前特征点</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="84" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="85" />
         <source>Import...</source>
         <translation>导入...</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="85" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="86" />
         <source>Read a landmark file (JSON) for the active view's mesh</source>
         <translation>为当前视图的网格读取特征点文件（JSON）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="86" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="87" />
         <source>Export...</source>
         <translation>导出...</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="87" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="88" />
         <source>Write the active view's landmarks as JSON</source>
         <translation>将当前视图的特征点写为 JSON</translation>
     </message>
     <message numerus="yes">
-        <location filename="../widgets/docks/landmark_dock.cpp" line="106" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="107" />
         <source>%n landmark(s) placed from the mirror side</source>
         <translation><numerusform>已从镜像侧放置 %n 个特征点</numerusform></translation>
     </message>
     <message numerus="yes">
-        <location filename="../widgets/docks/landmark_dock.cpp" line="110" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="111" />
         <source>%n landmark(s) suggested from the alignment</source>
         <translation><numerusform>已根据对齐建议 %n 个特征点</numerusform></translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="111" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="112" />
         <source>Place at least three landmarks on both meshes first</source>
         <translation>请先在两个网格上各放置至少三个特征点</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="121" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="122" />
         <source>Remove %1</source>
         <translation>移除 %1</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="124" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="125" />
         <source>Import landmarks</source>
         <translation>导入特征点</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="124" />
-        <location filename="../widgets/docks/landmark_dock.cpp" line="132" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="125" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="133" />
         <source>Landmark files (*.json)</source>
         <translation>特征点文件 (*.json)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="127" />
-        <location filename="../widgets/docks/landmark_dock.cpp" line="135" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="128" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="136" />
         <source>Mien</source>
         <translation>Mien</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="130" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="131" />
         <source>Export landmarks</source>
         <translation>导出特征点</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="171" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="172" />
         <source>position</source>
         <translation>位置</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="172" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="173" />
         <source>Placed (vertex %1)</source>
         <translation>已放置（顶点 %1）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="172" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="173" />
         <source>Not placed</source>
         <translation>未放置</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="182" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="183" />
         <source>Template: %1 placed, target: %2 placed</source>
         <translation>模板：已放置 %1 个，目标：已放置 %2 个</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="224" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="225" />
         <source>Every landmark is placed on the %1</source>
         <translation>%1上的所有特征点均已放置</translation>
     </message>
     <message numerus="yes">
-        <location filename="../widgets/docks/landmark_dock.cpp" line="239" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="240" />
         <source>Mirror %n landmark(s)</source>
         <translation><numerusform>镜像 %n 个特征点</numerusform></translation>
     </message>
     <message numerus="yes">
-        <location filename="../widgets/docks/landmark_dock.cpp" line="258" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="259" />
         <source>Suggest %n landmark(s)</source>
         <translation><numerusform>建议 %n 个特征点</numerusform></translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="269" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="270" />
         <source>Import landmarks for the %1</source>
         <translation>为%1导入特征点</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="278" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="279" />
         <source>The %1 has no landmarks to export</source>
         <translation>%1没有可导出的特征点</translation>
     </message>
@@ -416,7 +580,7 @@
         <translation>点击放置 %1；拖动标记可移动它</translation>
     </message>
     <message>
-        <location filename="../widgets/viewport/landmark_tool.cpp" line="43" />
+        <location filename="../widgets/viewport/landmark_tool.cpp" line="54" />
         <source>Place %1 on the %2</source>
         <translation>在%2上放置 %1</translation>
     </message>
@@ -424,379 +588,379 @@
 <context>
     <name>mien::widgets::MainWindow</name>
     <message>
-        <location filename="../widgets/main_window.cpp" line="78" />
+        <location filename="../widgets/main_window.cpp" line="79" />
         <source>Cancel</source>
         <translation>取消</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="79" />
+        <location filename="../widgets/main_window.cpp" line="80" />
         <source>Stop the running job; the project stays as it was</source>
         <translation>停止正在运行的任务；项目保持原样</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="92" />
-        <location filename="../widgets/main_window.cpp" line="352" />
+        <location filename="../widgets/main_window.cpp" line="93" />
+        <location filename="../widgets/main_window.cpp" line="363" />
         <source>Cancelled</source>
         <translation>已取消</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="92" />
-        <location filename="../widgets/main_window.cpp" line="483" />
+        <location filename="../widgets/main_window.cpp" line="93" />
+        <location filename="../widgets/main_window.cpp" line="494" />
         <source>Mien</source>
         <translation>Mien</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="127" />
+        <location filename="../widgets/main_window.cpp" line="128" />
         <source>Undo History</source>
         <translation>撤销历史</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="130" />
+        <location filename="../widgets/main_window.cpp" line="131" />
         <source>&lt;start&gt;</source>
         <translation>&lt;开始&gt;</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="131" />
+        <location filename="../widgets/main_window.cpp" line="132" />
         <source>Every change to the project; click a step to go back to it</source>
         <translation>项目的每一次更改；点击某一步可回到该步</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="139" />
+        <location filename="../widgets/main_window.cpp" line="150" />
         <source>Main</source>
         <translation>主工具栏</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="143" />
+        <location filename="../widgets/main_window.cpp" line="154" />
         <source>&amp;File</source>
         <translation>文件(&amp;F)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="144" />
+        <location filename="../widgets/main_window.cpp" line="155" />
         <source>&amp;Open...</source>
         <translation>打开(&amp;O)...</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="148" />
+        <location filename="../widgets/main_window.cpp" line="159" />
         <source>Open mesh, scene or project</source>
         <translation>打开网格、场景或项目</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="149" />
+        <location filename="../widgets/main_window.cpp" line="160" />
         <source>Meshes, scenes and projects</source>
         <translation>网格、场景和项目</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="153" />
+        <location filename="../widgets/main_window.cpp" line="164" />
         <source>Open a head mesh or scene (OBJ, glTF, FBX, DAE, PLY, STL, OFF) or a Mien project</source>
         <translation>打开头部网格或场景（OBJ、glTF、FBX、DAE、PLY、STL、OFF）或 Mien 项目</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="154" />
+        <location filename="../widgets/main_window.cpp" line="165" />
         <source>&amp;Import...</source>
         <translation>导入(&amp;I)...</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="155" />
+        <location filename="../widgets/main_window.cpp" line="166" />
         <source>Ctrl+I</source>
         <translation>Ctrl+I</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="156" />
+        <location filename="../widgets/main_window.cpp" line="167" />
         <source>Add a mesh to the project as the template or the target, with its units and up axis</source>
         <translation>将网格作为模板或目标加入项目，并指定其单位和向上轴</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="157" />
+        <location filename="../widgets/main_window.cpp" line="168" />
         <source>Open &amp;Recent</source>
         <translation>最近打开(&amp;R)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="159" />
+        <location filename="../widgets/main_window.cpp" line="170" />
         <source>Open &amp;Sample Head</source>
         <translation>打开示例头部(&amp;S)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="162" />
+        <location filename="../widgets/main_window.cpp" line="173" />
         <source>Show the built-in procedural sample head</source>
         <translation>显示内置的程序化示例头部</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="163" />
+        <location filename="../widgets/main_window.cpp" line="174" />
         <source>&amp;Save Project</source>
         <translation>保存项目(&amp;S)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="165" />
+        <location filename="../widgets/main_window.cpp" line="176" />
         <source>Save the project (.mien): meshes by reference, landmarks and options</source>
         <translation>保存项目（.mien）：网格引用、特征点和选项</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="166" />
+        <location filename="../widgets/main_window.cpp" line="177" />
         <source>Save Project &amp;As...</source>
         <translation>项目另存为(&amp;A)...</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="168" />
-        <location filename="../widgets/main_window.cpp" line="439" />
+        <location filename="../widgets/main_window.cpp" line="179" />
+        <location filename="../widgets/main_window.cpp" line="450" />
         <source>Save project</source>
         <translation>保存项目</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="168" />
-        <location filename="../widgets/main_window.cpp" line="439" />
+        <location filename="../widgets/main_window.cpp" line="179" />
+        <location filename="../widgets/main_window.cpp" line="450" />
         <source>Mien projects (*.mien)</source>
         <translation>Mien 项目 (*.mien)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="172" />
+        <location filename="../widgets/main_window.cpp" line="183" />
         <source>&amp;Export...</source>
         <translation>导出(&amp;E)...</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="173" />
+        <location filename="../widgets/main_window.cpp" line="184" />
         <source>Ctrl+E</source>
         <translation>Ctrl+E</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="174" />
+        <location filename="../widgets/main_window.cpp" line="185" />
         <source>Write the scene as glTF/GLB, FBX, OBJ, PLY, STL or DAE</source>
         <translation>将场景写为 glTF/GLB、FBX、OBJ、PLY、STL 或 DAE</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="176" />
+        <location filename="../widgets/main_window.cpp" line="187" />
         <source>&amp;Preferences...</source>
         <translation>首选项(&amp;P)...</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="179" />
+        <location filename="../widgets/main_window.cpp" line="190" />
         <source>&amp;Quit</source>
         <translation>退出(&amp;Q)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="182" />
+        <location filename="../widgets/main_window.cpp" line="193" />
         <source>&amp;Edit</source>
         <translation>编辑(&amp;E)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="183" />
+        <location filename="../widgets/main_window.cpp" line="194" />
         <source>&amp;Undo</source>
         <translation>撤销(&amp;U)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="185" />
+        <location filename="../widgets/main_window.cpp" line="196" />
         <source>&amp;Redo</source>
         <translation>重做(&amp;R)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="190" />
+        <location filename="../widgets/main_window.cpp" line="201" />
         <source>Clear &amp;Selection</source>
         <translation>清除选择(&amp;S)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="193" />
+        <location filename="../widgets/main_window.cpp" line="204" />
         <source>Clear selection</source>
         <translation>清除选择</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="197" />
+        <location filename="../widgets/main_window.cpp" line="208" />
         <source>&amp;View</source>
         <translation>视图(&amp;V)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="201" />
+        <location filename="../widgets/main_window.cpp" line="212" />
         <source>&amp;Help</source>
         <translation>帮助(&amp;H)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="202" />
+        <location filename="../widgets/main_window.cpp" line="213" />
         <source>&amp;About Mien</source>
         <translation>关于 Mien(&amp;A)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="203" />
+        <location filename="../widgets/main_window.cpp" line="214" />
         <source>About Mien</source>
         <translation>关于 Mien</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="204" />
+        <location filename="../widgets/main_window.cpp" line="215" />
         <source>Mien: facial rigging and expression retargeting.
 Navigation: Alt+left or middle drag orbits, Alt+middle or Shift+middle pans, the wheel or Alt+right zooms, F frames.</source>
         <translation>Mien：面部绑定与表情重定向。
 导航：Alt+左键或中键拖动旋转，Alt+中键或 Shift+中键拖动平移，滚轮或 Alt+右键缩放，F 键框选。</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="244" />
+        <location filename="../widgets/main_window.cpp" line="255" />
         <source>Nothing</source>
         <translation>无</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="250" />
+        <location filename="../widgets/main_window.cpp" line="261" />
         <source>Blend Shape %1</source>
         <translation>混合形状 %1</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="254" />
+        <location filename="../widgets/main_window.cpp" line="265" />
         <source>%1: offset</source>
         <translation>%1：偏移</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="282" />
+        <location filename="../widgets/main_window.cpp" line="293" />
         <source>%1 meshes, %2 vertices, %3 faces</source>
         <translation>%1 个网格，%2 个顶点，%3 个面</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="286" />
+        <location filename="../widgets/main_window.cpp" line="297" />
         <source> | target: %1 vertices, %2 faces</source>
         <translation> | 目标：%1 个顶点，%2 个面</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="301" />
+        <location filename="../widgets/main_window.cpp" line="312" />
         <source>Nothing selected</source>
         <translation>未选择任何内容</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="303" />
+        <location filename="../widgets/main_window.cpp" line="314" />
         <source>Face %1 selected</source>
         <translation>已选择面 %1</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="304" />
+        <location filename="../widgets/main_window.cpp" line="315" />
         <source>%1 faces selected</source>
         <translation>已选择 %1 个面</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="306" />
+        <location filename="../widgets/main_window.cpp" line="317" />
         <source>Vertex %1 selected</source>
         <translation>已选择顶点 %1</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="308" />
+        <location filename="../widgets/main_window.cpp" line="319" />
         <source>%1 vertices selected</source>
         <translation>已选择 %1 个顶点</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="329" />
+        <location filename="../widgets/main_window.cpp" line="340" />
         <source>Untitled</source>
         <translation>未命名</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="330" />
+        <location filename="../widgets/main_window.cpp" line="341" />
         <source>%1%2 - Mien</source>
         <translation>%1%2 - Mien</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="335" />
+        <location filename="../widgets/main_window.cpp" line="346" />
         <source>Another job is running</source>
         <translation>另一个任务正在运行</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="360" />
+        <location filename="../widgets/main_window.cpp" line="371" />
         <source>Building sample</source>
         <translation>正在生成示例</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="375" />
+        <location filename="../widgets/main_window.cpp" line="386" />
         <source>Showing the sample head</source>
         <translation>正在显示示例头部</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="377" />
+        <location filename="../widgets/main_window.cpp" line="388" />
         <source>sample head</source>
         <translation>示例头部</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="386" />
+        <location filename="../widgets/main_window.cpp" line="397" />
         <source>Opening project</source>
         <translation>正在打开项目</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="388" />
-        <location filename="../widgets/main_window.cpp" line="404" />
+        <location filename="../widgets/main_window.cpp" line="399" />
+        <location filename="../widgets/main_window.cpp" line="415" />
         <source>Opened %1</source>
         <translation>已打开 %1</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="402" />
+        <location filename="../widgets/main_window.cpp" line="413" />
         <source>Importing</source>
         <translation>正在导入</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="408" />
+        <location filename="../widgets/main_window.cpp" line="419" />
         <source>Import %1 as %2</source>
         <translation>将 %1 导入为%2</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="416" />
+        <location filename="../widgets/main_window.cpp" line="427" />
         <source>Import mesh or scene</source>
         <translation>导入网格或场景</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="417" />
+        <location filename="../widgets/main_window.cpp" line="428" />
         <source>Meshes and scenes</source>
         <translation>网格和场景</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="426" />
+        <location filename="../widgets/main_window.cpp" line="437" />
         <source>Saving</source>
         <translation>正在保存</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="428" />
+        <location filename="../widgets/main_window.cpp" line="439" />
         <source>Saved %1</source>
         <translation>已保存 %1</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="451" />
+        <location filename="../widgets/main_window.cpp" line="462" />
         <source>Nothing to export</source>
         <translation>没有可导出的内容</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="454" />
+        <location filename="../widgets/main_window.cpp" line="465" />
         <source>Export scene</source>
         <translation>导出场景</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="455" />
+        <location filename="../widgets/main_window.cpp" line="466" />
         <source>Scene files</source>
         <translation>场景文件</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="464" />
+        <location filename="../widgets/main_window.cpp" line="475" />
         <source>Nothing to export: the project has no %1</source>
         <translation>没有可导出的内容：项目中没有%1</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="471" />
+        <location filename="../widgets/main_window.cpp" line="482" />
         <source>Exporting</source>
         <translation>正在导出</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="476" />
+        <location filename="../widgets/main_window.cpp" line="487" />
         <source>Exported %1 (%2)</source>
         <translation>已导出 %1（%2）</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="483" />
+        <location filename="../widgets/main_window.cpp" line="494" />
         <source>The project has unsaved changes. Discard them?</source>
         <translation>项目有未保存的更改。要放弃吗？</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="504" />
+        <location filename="../widgets/main_window.cpp" line="515" />
         <source>Restoring</source>
         <translation>正在恢复</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="506" />
+        <location filename="../widgets/main_window.cpp" line="517" />
         <source>Restored the unsaved work</source>
         <translation>已恢复未保存的工作</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="509" />
+        <location filename="../widgets/main_window.cpp" line="520" />
         <source>Restore unsaved work</source>
         <translation>恢复未保存的工作</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="510" />
+        <location filename="../widgets/main_window.cpp" line="521" />
         <source>restored work</source>
         <translation>已恢复的工作</translation>
     </message>
@@ -901,32 +1065,32 @@ Navigation: Alt+left or middle drag orbits, Alt+middle or Shift+middle pans, the
         <translation>面板(&amp;P)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window_view.cpp" line="69" />
+        <location filename="../widgets/main_window_view.cpp" line="70" />
         <source>&amp;Reset Layout</source>
         <translation>重置布局(&amp;R)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window_view.cpp" line="79" />
+        <location filename="../widgets/main_window_view.cpp" line="80" />
         <source>&amp;Tools</source>
         <translation>工具(&amp;T)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window_view.cpp" line="83" />
+        <location filename="../widgets/main_window_view.cpp" line="84" />
         <source>Select &amp;Vertices</source>
         <translation>选择顶点(&amp;V)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window_view.cpp" line="83" />
+        <location filename="../widgets/main_window_view.cpp" line="84" />
         <source>Select F&amp;aces</source>
         <translation>选择面(&amp;A)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window_view.cpp" line="83" />
+        <location filename="../widgets/main_window_view.cpp" line="84" />
         <source>&amp;Brush Select</source>
         <translation>笔刷选择(&amp;B)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window_view.cpp" line="83" />
+        <location filename="../widgets/main_window_view.cpp" line="84" />
         <source>Place &amp;Landmarks</source>
         <translation>放置特征点(&amp;L)</translation>
     </message>
@@ -1081,6 +1245,110 @@ Navigation: Alt+left or middle drag orbits, Alt+middle or Shift+middle pans, the
         <location filename="../widgets/viewport/split_view.cpp" line="50" />
         <source>Target</source>
         <translation>目标</translation>
+    </message>
+</context>
+<context>
+    <name>mien::widgets::TransferDock</name>
+    <message>
+        <location filename="../widgets/docks/transfer_docks.cpp" line="218" />
+        <source>Transfer</source>
+        <translation>迁移</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/transfer_docks.cpp" line="225" />
+        <source>Delta (seed)</source>
+        <translation>位移（论文方法）</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/transfer_docks.cpp" line="225" />
+        <source>Deformation transfer</source>
+        <translation>形变迁移</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/transfer_docks.cpp" line="226" />
+        <source>Delta: the template's offsets, turned and scaled locally. Deformation transfer: its triangles' deformations</source>
+        <translation>位移：模板的偏移，经局部旋转和缩放。形变迁移：模板三角形的形变</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/transfer_docks.cpp" line="227" />
+        <source>Method</source>
+        <translation>方法</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/transfer_docks.cpp" line="229" />
+        <source>Transfer All Expressions</source>
+        <translation>迁移全部表情</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/transfer_docks.cpp" line="230" />
+        <source>Copy every blend shape of the template onto the target as the project's result mesh</source>
+        <translation>将模板的所有混合形状复制到目标，作为项目的结果网格</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/transfer_docks.cpp" line="233" />
+        <source>The expressions; the weight previews the selected one on both views</source>
+        <translation>表情列表；权重在两个视图中预览所选表情</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/transfer_docks.cpp" line="238" />
+        <source>Weight of the selected expression on the template and the result</source>
+        <translation>所选表情在模板和结果上的权重</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/transfer_docks.cpp" line="239" />
+        <source>Play</source>
+        <translation>播放</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/transfer_docks.cpp" line="241" />
+        <source>Play neutral -&gt; expression -&gt; neutral</source>
+        <translation>播放 中性 -&gt; 表情 -&gt; 中性</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/transfer_docks.cpp" line="245" />
+        <source>Colour by motion</source>
+        <translation>按运动着色</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/transfer_docks.cpp" line="246" />
+        <source>Colour both meshes by how far each vertex moves in the selected expression</source>
+        <translation>按所选表情中每个顶点的移动距离为两个网格着色</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/transfer_docks.cpp" line="285" />
+        <source>Result: %1 expressions on the target (export it with File &gt; Export, mesh Result)</source>
+        <translation>结果：目标上有 %1 个表情（通过 文件 &gt; 导出，网格选择“结果”导出）</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/transfer_docks.cpp" line="287" />
+        <source>Fit first, then transfer the expressions</source>
+        <translation>请先拟合，再迁移表情</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/transfer_docks.cpp" line="293" />
+        <source>The fit is missing or stale: Fit in the Correspondence panel first</source>
+        <translation>拟合缺失或已过期：请先在对应关系面板中拟合</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/transfer_docks.cpp" line="299" />
+        <source>Transferring</source>
+        <translation>正在迁移</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/transfer_docks.cpp" line="315" />
+        <source>Transferred %1 expressions</source>
+        <translation>已迁移 %1 个表情</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/transfer_docks.cpp" line="318" />
+        <source>Transfer %1 expressions</source>
+        <translation>迁移 %1 个表情</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/transfer_docks.cpp" line="333" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="345" />
+        <source>%1: motion</source>
+        <translation>%1：运动</translation>
     </message>
 </context>
 <context>

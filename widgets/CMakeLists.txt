@@ -7,6 +7,7 @@ add_library(mien_widgets STATIC
   dialogs/io_dialogs.cpp dialogs/io_dialogs.h dialogs/preferences_dialog.cpp dialogs/preferences_dialog.h
   document/document.cpp document/document.h document/commands.cpp document/commands.h document/autosave.cpp document/autosave.h
   docks/scene_dock.cpp docks/scene_dock.h docks/landmark_dock.cpp docks/landmark_dock.h
+  docks/transfer_docks.cpp docks/transfer_docks.h document/job.h
   main_window.cpp main_window_view.cpp main_window.h)
 set_target_properties(mien_widgets PROPERTIES AUTOMOC ON)
 # qt_add_resources makes an object library for a static target, so no Q_INIT_RESOURCE is needed.

@@ -8,6 +8,7 @@
 #include "widgets/dialogs/preferences_dialog.h"
 #include "widgets/docks/landmark_dock.h"
 #include "widgets/docks/scene_dock.h"
+#include "widgets/docks/transfer_docks.h"
 #include "widgets/document/autosave.h"
 #include "widgets/document/commands.h"
 #include "widgets/document/document.h"
@@ -133,6 +134,16 @@ void MainWindow::createDocks() {
   addDockWidget(Qt::RightDockWidgetArea, m_undoDock);
   m_landmarkDock = new LandmarkDock(m_doc, static_cast<LandmarkTool*>(m_tools[3]), m_split, this);
   addDockWidget(Qt::LeftDockWidgetArea, m_landmarkDock);
+  const JobRunner run = [this](const QString& label, std::function<JobResult(Progress*)> work) {
+    runJob(label, std::move(work));
+  };
+  m_correspondenceDock = new CorrespondenceDock(m_doc, m_split, run, this);
+  addDockWidget(Qt::LeftDockWidgetArea, m_correspondenceDock);
+  m_transferDock = new TransferDock(m_doc, m_split, run, this);
+  addDockWidget(Qt::LeftDockWidgetArea, m_transferDock);
+  tabifyDockWidget(m_landmarkDock, m_correspondenceDock);
+  tabifyDockWidget(m_correspondenceDock, m_transferDock);
+  m_landmarkDock->raise();
 }
 
 void MainWindow::createActions() {
@@ -330,7 +341,7 @@ void MainWindow::updateTitle() {
   setWindowTitle(tr("%1%2 - Mien").arg(name, m_doc->isModified() ? QStringLiteral("*") : QString()));
 }
 
-void MainWindow::startJob(const QString& label, std::function<JobResult(Progress*)> work) {
+void MainWindow::runJob(const QString& label, std::function<JobResult(Progress*)> work) {
   if (busy()) {
     statusBar()->showMessage(tr("Another job is running"), 5000);
     return;
@@ -357,7 +368,7 @@ void MainWindow::startJob(const QString& label, std::function<JobResult(Progress
 }
 
 void MainWindow::openSample() {
-  startJob(tr("Building sample"), [this](Progress*) {
+  runJob(tr("Building sample"), [this](Progress*) {
     // The template with its expressions and rig, and a target character of another topology and
     // identity without either: the starting point of an expression transfer.
     const SampleHead tmpl = makeSampleHead();
@@ -383,7 +394,7 @@ void MainWindow::openFile(const QString& path) {
   const std::string p = path.toStdString();
   const QString name = QFileInfo(path).fileName();
   if (isProjectFile(path)) {
-    startJob(tr("Opening project"), [this, p, path, name](Progress* progress) {
+    runJob(tr("Opening project"), [this, p, path, name](Progress* progress) {
       auto project = std::make_shared<Project>(loadProject(p, progress));
       return JobResult{true, tr("Opened %1").arg(name), [this, project, path, name] {
                          m_doc->reset(std::move(*project), path);
@@ -399,7 +410,7 @@ void MainWindow::openFile(const QString& path) {
 void MainWindow::importFile(const QString& path, const ImportSettings& settings) {
   const std::string p = path.toStdString();
   const QString name = QFileInfo(path).fileName();
-  startJob(tr("Importing"), [this, p, name, settings](Progress* progress) {
+  runJob(tr("Importing"), [this, p, name, settings](Progress* progress) {
     auto scene = std::make_shared<const Scene>(importScene(p, settings.options, progress).scene);
     return JobResult{true, tr("Opened %1").arg(name), [this, scene, p, name, settings] {
                        Project next = m_doc->project();
@@ -423,7 +434,7 @@ void MainWindow::importAs() {
 void MainWindow::saveProjectAs(const QString& path) {
   const Project project = m_doc->project();
   const std::string p = path.toStdString();
-  startJob(tr("Saving"), [this, project, p, path](Progress* progress) {
+  runJob(tr("Saving"), [this, project, p, path](Progress* progress) {
     saveProject(p, project, progress);
     return JobResult{true, tr("Saved %1").arg(path), [this, path] {
                        m_doc->markSaved(path);
@@ -468,7 +479,7 @@ void MainWindow::exportTo(const QString& path, const ExportSettings& settings) {
   }
   const std::shared_ptr<const Scene> scene = mesh->scene;
   const std::string p = path.toStdString();
-  startJob(tr("Exporting"), [this, scene, p, path, settings](Progress* progress) {
+  runJob(tr("Exporting"), [this, scene, p, path, settings](Progress* progress) {
     exportScene(*scene, p, settings.options, progress);
     // Read the file back, as the DCC tool will, and say what came back.
     const ExportCheck check = checkExport(*scene, p, settings.options);
@@ -501,7 +512,7 @@ bool MainWindow::recoveryAvailable() const { return QFileInfo::exists(m_autosave
 
 void MainWindow::restoreRecovery() {
   const QString path = m_autosave->recoveryPath();
-  startJob(tr("Restoring"), [this, path](Progress* progress) {
+  runJob(tr("Restoring"), [this, path](Progress* progress) {
     auto project = std::make_shared<Project>(loadProject(path.toStdString(), progress));
     return JobResult{true, tr("Restored the unsaved work"), [this, project] {
                        // Restored work is unsaved work: one undo step away from an empty project.

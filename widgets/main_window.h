@@ -7,6 +7,7 @@
 #include "core/base/progress.h"
 #include "core/project/project.h"
 #include "widgets/dialogs/io_dialogs.h"
+#include "widgets/document/job.h"
 
 #include <QFutureWatcher>
 #include <QMainWindow>
@@ -59,6 +60,9 @@ class MainWindow : public QMainWindow {
   void saveProjectAs(const QString& path);
   /// True while a job runs.
   [[nodiscard]] bool busy() const;
+  using JobResult = widgets::JobResult;
+  /// Runs `work` off the GUI thread with the status bar's progress and Cancel; one job at a time.
+  void runJob(const QString& label, std::function<JobResult(Progress*)> work);
   /// Restores the default dock layout.
   void resetLayout();
   /// Autosave of this window's document (recovery file, interval).
@@ -82,14 +86,8 @@ class MainWindow : public QMainWindow {
   void dropEvent(QDropEvent* e) override;
 
  private:
-  struct JobResult {
-    bool ok = false;
-    QString message;
-    std::function<void()> apply;  // runs on the GUI thread when the job succeeded
-  };
   void createActions();
   void createDocks();
-  void startJob(const QString& label, std::function<JobResult(Progress*)> work);
   void exportAs();
   void importAs();
   void createViewActions(QMenu* view, QToolBar* tools);
@@ -111,6 +109,8 @@ class MainWindow : public QMainWindow {
   ViewportTool* m_tools[kToolCount] = {};
   QAction* m_toolActions[kToolCount] = {};
   QDockWidget* m_landmarkDock = nullptr;
+  QDockWidget* m_correspondenceDock = nullptr;
+  QDockWidget* m_transferDock = nullptr;
   QAction* m_splitAction = nullptr;
   QAction* m_wireAction = nullptr;
   QLabel* m_toolLabel = nullptr;

@@ -106,7 +106,7 @@ int transfer(const TransferArgs& args) {
     MeshPart& dest = out.meshes.front();
     const auto readoutStart = std::chrono::steady_clock::now();
     std::unique_ptr<TargetReadout> readout;
-    if (onTarget) readout = std::make_unique<TargetReadout>(r, tmpl.faces, target.positions);
+    if (onTarget) readout = std::make_unique<TargetReadout>(r, tmpl.faces, target.positions, target.faces);
     std::unique_ptr<DeformationTransfer> gradients;
     if (args.method == "deformation") gradients = std::make_unique<DeformationTransfer>(r, tmpl.faces);
     const double readoutSeconds = seconds(readoutStart);

@@ -1,6 +1,7 @@
 // mien: the workstation. Wiring only: application, translations, command line, the main window.
 #include "core/base/build_config.h"
 #include "widgets/dialogs/preferences_dialog.h"
+#include "widgets/docks/transfer_docks.h"
 #include "widgets/document/autosave.h"
 #include "widgets/main_window.h"
 #include "widgets/viewport/viewport.h"
@@ -8,6 +9,7 @@
 #include <QApplication>
 #include <QCommandLineParser>
 #include <QLibraryInfo>
+#include <QListWidget>
 #include <QLocale>
 #include <QMessageBox>
 #include <QPainter>
@@ -49,6 +51,10 @@ int main(int argc, char** argv) {
                           QApplication::translate("main", "Save a picture of the window once the scene is shown, then quit"),
                           QStringLiteral("png"));
   QCommandLineOption wire(QStringLiteral("wireframe"), QApplication::translate("main", "Start with the wireframe overlay"));
+  QCommandLineOption previewOption(
+      QStringLiteral("preview"),
+      QApplication::translate("main", "Fit, transfer every expression and preview this one on the template and the result"),
+      QStringLiteral("expression"));
   QCommandLineOption landmarksTool(QStringLiteral("landmarks"),
                                    QApplication::translate("main", "Start with the Place Landmarks tool"));
   QCommandLineOption frames(
@@ -60,7 +66,7 @@ int main(int argc, char** argv) {
                           QStringLiteral("file"));
   QCommandLineOption size(QStringLiteral("size"), QApplication::translate("main", "Window size, e.g. 1600x1000"),
                           QStringLiteral("WxH"));
-  parser.addOptions({sample, open, shot, size, wire, landmarksTool, frames});
+  parser.addOptions({sample, open, shot, size, wire, landmarksTool, previewOption, frames});
   parser.process(app);
 
   mien::widgets::MainWindow window;
@@ -94,10 +100,36 @@ int main(int argc, char** argv) {
   else
     window.openSample();  // the sample is the default scene, with or without --sample
 
+  // --preview: fit, transfer, then show the expression (each step waits for the one before).
+  if (parser.isSet(previewOption)) {
+    auto* correspondence = window.findChild<mien::widgets::CorrespondenceDock*>();
+    auto* transfer = window.findChild<mien::widgets::TransferDock*>();
+    const QString expression = parser.value(previewOption);
+    QObject::connect(&window, &mien::widgets::MainWindow::sceneLoaded, correspondence, [correspondence](bool ok) {
+      if (ok) correspondence->fit();
+    });
+    QObject::connect(correspondence, &mien::widgets::CorrespondenceDock::fitted, transfer, [transfer](bool ok) {
+      if (ok) transfer->transferAll();
+    });
+    QObject::connect(transfer, &mien::widgets::TransferDock::transferred, transfer, [transfer, expression](bool ok) {
+      const auto items = transfer->expressions()->findItems(expression, Qt::MatchExactly);
+      if (!ok || items.isEmpty()) {
+        std::fprintf(stderr, "mien: --preview: no expression '%s' was transferred\n", expression.toLocal8Bit().constData());
+        QApplication::exit(3);
+        return;
+      }
+      transfer->raise();
+      transfer->expressions()->setCurrentItem(items.first());
+      transfer->preview(1.0);
+    });
+  }
+
   if (parser.isSet(shot) || parser.isSet(frames)) {
     const QString shotPath = parser.value(shot);
     const int frameCount = parser.isSet(frames) ? parser.value(frames).toInt() : 0;
-    QObject::connect(&window, &mien::widgets::MainWindow::sceneLoaded, &window, [&](bool ok, const QString& message) {
+    // The picture is taken once the scene is shown, or, with --preview, once the expression is.
+    auto* ready = parser.isSet(previewOption) ? static_cast<QObject*>(window.findChild<mien::widgets::TransferDock*>()) : &window;
+    auto start = [&window, shotPath, frameCount](bool ok, const QString& message) {
       if (!ok) {
         std::fprintf(stderr, "mien: %s\n", message.toLocal8Bit().constData());
         QApplication::exit(3);
@@ -106,7 +138,7 @@ int main(int argc, char** argv) {
       auto* viewport = window.viewport();
       auto remaining = std::make_shared<int>(std::max(frameCount, 2));
       auto navigating = std::make_shared<bool>(false);
-      QObject::connect(viewport, &mien::widgets::Viewport::frameDrawn, viewport, [&, viewport, remaining, navigating] {
+      QObject::connect(viewport, &mien::widgets::Viewport::frameDrawn, viewport, [&window, shotPath, frameCount, viewport, remaining, navigating] {
         if (--*remaining > 0) {
           viewport->camera().orbit(0.02f, 0.0f);
           QTimer::singleShot(0, viewport, [viewport] { viewport->update(); });
@@ -144,7 +176,13 @@ int main(int argc, char** argv) {
         });
       });
       viewport->update();
-    });
+    };
+    if (parser.isSet(previewOption))
+      QObject::connect(
+          window.findChild<mien::widgets::TransferDock*>(), &mien::widgets::TransferDock::transferred, ready,
+          [start](bool ok) { QTimer::singleShot(0, [start, ok] { start(ok, QStringLiteral("the transfer failed")); }); });
+    else
+      QObject::connect(&window, &mien::widgets::MainWindow::sceneLoaded, ready, start);
   }
   return QApplication::exec();
 }

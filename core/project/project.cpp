@@ -17,4 +17,16 @@ void Project::setMesh(SourceMesh mesh) {
   meshes.push_back(std::move(mesh));
 }
 
+bool Project::fitIsCurrent() const {
+  if (!fit.result) return false;
+  const SourceMesh* t = find("template");
+  const SourceMesh* g = find("target");
+  auto landmarksOf = [this](const std::string& role) {
+    const auto it = landmarks.find(role);
+    return it == landmarks.end() ? LandmarkSet{} : it->second;
+  };
+  return t && g && t->scene == fit.templateScene && g->scene == fit.targetScene && landmarksOf("template") == fit.templateLandmarks &&
+         landmarksOf("target") == fit.targetLandmarks;
+}
+
 }  // namespace mien

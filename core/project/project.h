@@ -6,6 +6,7 @@
 
 #include "core/io/landmarks_io.h"
 #include "core/mesh/scene.h"
+#include "core/transfer/fit.h"
 
 #include <map>
 #include <memory>
@@ -28,6 +29,18 @@ struct Project {
   std::vector<SourceMesh> meshes;
   std::map<std::string, LandmarkSet> landmarks;  ///< by mesh role
   std::map<std::string, std::string> options;    ///< stage options by name ("fit.iterations" = "20")
+  /// The last fit of the template to the target, with the inputs it was computed from (so a change of
+  /// mesh or landmarks shows it is stale). Not saved in project files: Fit recomputes it in a second.
+  struct Fit {
+    std::shared_ptr<const FitResult> result;
+    std::shared_ptr<const Scene> templateScene, targetScene;
+    LandmarkSet templateLandmarks, targetLandmarks;
+    std::vector<float> targetResidual;  ///< per target vertex: distance to the fitted part, fraction of the diagonal
+    friend bool operator==(const Fit&, const Fit&) = default;
+  };
+  Fit fit;
+  /// True when a fit exists and was computed from the current template, target and landmarks.
+  [[nodiscard]] bool fitIsCurrent() const;
 
   /// The mesh with this role, or null.
   [[nodiscard]] const SourceMesh* find(const std::string& role) const;

@@ -2,6 +2,8 @@
 
 #include "core/base/errors.h"
 #include "core/mesh/face_mesh.h"
+#include "core/mesh/normals.h"
+#include "core/spatial/point_index.h"
 #include "core/spatial/triangle_index.h"
 
 #include <Eigen/SparseCholesky>
@@ -32,8 +34,8 @@ MatrixX3d copyExpressionDelta(const FitResult& fit, const PolygonList& templateF
   return out;
 }
 
-TargetReadout::TargetReadout(const FitResult& fit, const PolygonList& templateF, const MatrixX3d& targetV, double coverNear,
-                             double coverFar) {
+TargetReadout::TargetReadout(const FitResult& fit, const PolygonList& templateF, const MatrixX3d& targetV,
+                             const PolygonList& targetF, double coverNear, double coverFar) {
   if (!(coverNear >= 0.0) || !(coverFar > coverNear)) throw InvalidInput("target readout: needs 0 <= coverNear < coverFar");
   const MatrixX3i T = templateF.triangulate();
   std::vector<int> keep;
@@ -50,16 +52,69 @@ TargetReadout::TargetReadout(const FitResult& fit, const PolygonList& templateF,
   m_points.assign(static_cast<size_t>(w), {});
   m_weight.assign(static_cast<size_t>(w), 0.0);
   const double near = coverNear * fit.targetDiagonal, far = coverFar * fit.targetDiagonal;
-  int covered = 0;
-#pragma omp parallel for schedule(dynamic, 256) reduction(+ : covered)
+  // For the facing test: target and fitted normals, the fitted triangles around each vertex, and an
+  // index of the fitted vertices.
+  const bool facing = !targetF.empty();
+  MatrixX3d targetN, fittedN;
+  std::vector<std::vector<int>> around;
+  std::vector<int> fittedRows;
+  std::unique_ptr<PointIndex> fittedIndex;
+  if (facing) {
+    targetN = vertexNormals(targetV, targetF, Vec3(0, 0, 1));
+    fittedN = vertexNormals(fit.fitted, PolygonList::fromTriangles(m_triangles), Vec3(0, 0, 1));
+    around.resize(static_cast<size_t>(fit.fitted.rows()));
+    for (Eigen::Index f = 0; f < m_triangles.rows(); ++f)
+      for (int k = 0; k < 3; ++k) around[static_cast<size_t>(m_triangles(f, k))].push_back(static_cast<int>(f));
+    for (Eigen::Index v = 0; v < fit.fitted.rows(); ++v)
+      if (!around[static_cast<size_t>(v)].empty()) fittedRows.push_back(static_cast<int>(v));
+    MatrixX3d P(static_cast<Eigen::Index>(fittedRows.size()), 3);
+    for (size_t k = 0; k < fittedRows.size(); ++k) P.row(static_cast<Eigen::Index>(k)) = fit.fitted.row(fittedRows[k]);
+    fittedIndex = std::make_unique<PointIndex>(P);
+  }
+  int covered = 0, redirected = 0;
+#pragma omp parallel for schedule(dynamic, 256) reduction(+ : covered, redirected)
   for (Eigen::Index j = 0; j < w; ++j) {
-    const SurfaceHit hit = surface.closestPoint(targetV.row(j).transpose());
+    const Vec3 q = targetV.row(j).transpose();
+    SurfaceHit hit = surface.closestPoint(q);
+    if (facing) {
+      const Vec3 n = targetN.row(j).transpose();
+      Vec3 at = Vec3::Zero();
+      for (int k = 0; k < 3; ++k) at += hit.point.bary(k) * fittedN.row(m_triangles(hit.point.face, k)).transpose();
+      if (n.dot(at) < 0.3 * at.norm()) {
+        // The nearest fitted triangle around a nearby vertex that faces this vertex's way.
+        const KnnResult near16 = fittedIndex->knn(q.transpose(), 16);
+        double best = std::numeric_limits<double>::infinity();
+        SurfaceHit found;
+        for (Eigen::Index c = 0; c < near16.indices.cols(); ++c) {
+          const int v = fittedRows[static_cast<size_t>(near16.indices(0, c))];
+          if (fittedN.row(v).dot(n) < 0.5) continue;
+          for (int f : around[static_cast<size_t>(v)]) {
+            Vec3 bary;
+            const Vec3 p = closestPointOnTriangle(q, fit.fitted.row(m_triangles(f, 0)).transpose(),
+                                                  fit.fitted.row(m_triangles(f, 1)).transpose(),
+                                                  fit.fitted.row(m_triangles(f, 2)).transpose(), bary);
+            const double d = (p - q).norm();
+            if (d < best) {
+              best = d;
+              found.point = {f, bary};
+              found.position = p;
+              found.distance = d;
+            }
+          }
+        }
+        if (found.point.valid()) {
+          hit = found;
+          ++redirected;
+        }
+      }
+    }
     m_points[static_cast<size_t>(j)] = hit.point;
     const double t = std::clamp((hit.distance - near) / (far - near), 0.0, 1.0);
     m_weight[static_cast<size_t>(j)] = 1.0 - t * t * (3.0 - 2.0 * t);
     covered += hit.distance <= near;
   }
   m_covered = covered;
+  m_redirected = redirected;
 }
 
 MatrixX3d TargetReadout::apply(const MatrixX3d& fittedDeltas) const {

@@ -18,7 +18,10 @@
 /// copy, which fixes the free translation.
 ///
 /// On the target's own topology (`TargetReadout`), each target vertex reads the fitted surface at its
-/// closest point: the offsets of the fitted triangle's corners blended by barycentric weight. Target
+/// closest point: the offsets of the fitted triangle's corners blended by barycentric weight. Where the
+/// closest point faces the other way (across a closed mouth, the upper lip's underside is nearest the
+/// lower lip's top), the vertex reads the nearest fitted triangle that faces its way instead, so the
+/// lips do not swap motions. Target
 /// regions the template does not cover (shoulders, the back of a bust) fade to no motion between
 /// `coverNear` and `coverFar` of the target's diagonal.
 
@@ -68,19 +71,23 @@ class DeformationTransfer {
 /// of the fitted part and one closest point per target vertex), applied per expression.
 class TargetReadout {
  public:
+  /// \param targetF the target's polygons, for its normals (empty: no facing test)
   /// \param coverNear, coverFar the fade of uncovered target regions, fractions of the target diagonal
-  TargetReadout(const FitResult& fit, const PolygonList& templateF, const MatrixX3d& targetV, double coverNear = 0.01,
-                double coverFar = 0.04);
+  TargetReadout(const FitResult& fit, const PolygonList& templateF, const MatrixX3d& targetV, const PolygonList& targetF = {},
+                double coverNear = 0.01, double coverFar = 0.04);
   /// #W by 3 target offsets from #V by 3 fitted-template offsets.
   [[nodiscard]] MatrixX3d apply(const MatrixX3d& fittedDeltas) const;
   /// Target vertices that get full motion (within coverNear of the fitted part).
   [[nodiscard]] int coveredVertices() const { return m_covered; }
+  /// Target vertices that read a facing triangle other than their closest one.
+  [[nodiscard]] int redirectedVertices() const { return m_redirected; }
 
  private:
   MatrixX3i m_triangles;               // fitted-part triangles (template vertex ids)
   std::vector<SurfacePoint> m_points;  // per target vertex, on m_triangles
   std::vector<double> m_weight;        // per target vertex, the cover fade
   int m_covered = 0;
+  int m_redirected = 0;
 };
 
 }  // namespace mien

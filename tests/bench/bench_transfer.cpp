@@ -29,7 +29,7 @@ void run(benchmark::State& state, const Case& c) {
   for (auto _ : state) {
     const mien::FitResult r = mien::fitTemplate(c.tmpl.positions, c.tmpl.faces, c.tmplLandmarks, c.target.positions,
                                                 c.target.faces, c.targetLandmarks, options);
-    const mien::TargetReadout readout(r, c.tmpl.faces, c.target.positions);
+    const mien::TargetReadout readout(r, c.tmpl.faces, c.target.positions, c.target.faces);
     if (state.range(1) == 1) {
       const mien::DeformationTransfer gradients(r, c.tmpl.faces);
       for (const auto& d : c.deltas) benchmark::DoNotOptimize(readout.apply(gradients.apply(d)));

@@ -77,6 +77,7 @@ QDialogButtonBox* addButtons(QDialog* dialog, QFormLayout* form) {
 QString roleLabel(const std::string& role) {
   if (role == "template") return ImportDialog::tr("Template");
   if (role == "target") return ImportDialog::tr("Target");
+  if (role == "result") return ImportDialog::tr("Result (target with the transferred expressions)");
   return QString::fromStdString(role);
 }
 

@@ -25,21 +25,32 @@ void LandmarkTool::setActive(const std::string& name) {
 }
 
 bool LandmarkTool::moveTo(Viewport& view, const QPoint& pixel, const std::string& name, bool continuing) {
+  if (name.empty() || view.scene().meshes.empty()) return false;
+  // Landmarks live on the first mesh (the skin). A ray that meets another part first (an eyeball) or
+  // slips through an opening onto the inside of the head (a back face) snaps to the skin vertex drawn
+  // nearest the pointer instead.
   const auto hit = view.pickSurface(pixel);
-  if (!hit || hit->part != 0 || name.empty()) return false;  // landmarks live on the first mesh (the skin)
+  int vertex = -1;
+  if (hit && hit->part == 0) {
+    const QVector3D e = view.camera().eye();
+    const Vec3 toEye = Vec3(e.x(), e.y(), e.z()) - hit->position;
+    if (view.vertexNormals(0).row(hit->vertex).dot(toEye) > 0.0) vertex = hit->vertex;
+  }
+  if (vertex < 0) vertex = view.nearestFacingVertex(0, pixel, 12.0);
+  if (vertex < 0) return false;
   Project next = m_doc->project();
   LandmarkSet& set = next.landmarks[view.role()];
   if (set.schema.empty()) set.schema = builtinLandmarkSchema().name;
-  const Vec3 position = view.scene().meshes[0].positions.row(hit->vertex).transpose();
+  const Vec3 position = view.scene().meshes[0].positions.row(vertex).transpose();
   bool found = false;
   for (Landmark& l : set.landmarks)
     if (l.name == name) {
-      if (l.vertex == hit->vertex) return true;  // no change
-      l.vertex = hit->vertex;
+      if (l.vertex == vertex) return true;  // no change
+      l.vertex = vertex;
       l.position = position;
       found = true;
     }
-  if (!found) set.landmarks.push_back({name, hit->vertex, position});
+  if (!found) set.landmarks.push_back({name, vertex, position});
   const QString text = tr("Place %1 on the %2").arg(QString::fromStdString(name), roleLabel(view.role()));
   m_doc->undoStack()->push(new ProjectCommand(m_doc, std::move(next), text, ProjectCommand::kLandmarkDragId, continuing));
   return true;

@@ -73,7 +73,6 @@ void Viewport::setScene(const Scene& scene, bool frame) {
   m_vertexNormals.assign(m_scene.meshes.size(), {});
   m_highlight.clear();
   m_highlightFaces.clear();
-  m_markers.clear();
   m_highlightDirty = true;
   if (frame) frameAll();
   update();
@@ -117,6 +116,31 @@ std::optional<PickHit> Viewport::pickSurface(const QPoint& pixel) {
     h.vertex = m_pickTriangles[i](hit->point.face, corner);
     h.face = m_pickTriFace[i][static_cast<size_t>(hit->point.face)];
     best = h;
+  }
+  return best;
+}
+
+int Viewport::nearestFacingVertex(int part, const QPoint& pixel, double maxPixels) {
+  if (part < 0 || part >= static_cast<int>(m_scene.meshes.size())) return -1;
+  const MatrixX3d& V = m_scene.meshes[static_cast<size_t>(part)].positions;
+  const MatrixX3d& N = vertexNormals(part);
+  const QVector3D e = m_camera.eye(), t = m_camera.target();
+  const Vec3 eye(e.x(), e.y(), e.z()), forward = Vec3(t.x() - e.x(), t.y() - e.y(), t.z() - e.z()).normalized();
+  int best = -1;
+  double bestPixels = maxPixels, bestDepth = std::numeric_limits<double>::infinity();
+  for (Eigen::Index v = 0; v < V.rows(); ++v) {
+    const Vec3 p = V.row(v).transpose();
+    const Vec3 toEye = m_camera.orthographic() ? Vec3(-forward) : Vec3(eye - p);
+    if (N.row(v).dot(toEye) <= 0.0) continue;
+    const double px = QLineF(project(p), QPointF(pixel)).length();
+    if (px > maxPixels) continue;
+    const double depth = (p - eye).dot(forward);
+    // Nearest on screen, ties (within a pixel) to the one in front.
+    if (px < bestPixels - 1.0 || (px <= bestPixels + 1.0 && depth < bestDepth)) {
+      best = static_cast<int>(v);
+      bestPixels = std::min(bestPixels, px);
+      bestDepth = depth;
+    }
   }
   return best;
 }

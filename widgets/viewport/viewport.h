@@ -68,6 +68,10 @@ class Viewport : public QOpenGLWidget {
   [[nodiscard]] std::optional<std::pair<int, int>> pick(const QPoint& pixel);
   /// The surface under a pixel, nearest the eye over all parts.
   [[nodiscard]] std::optional<PickHit> pickSurface(const QPoint& pixel);
+  /// The vertex of `part` facing the camera that is drawn nearest a pixel (within `maxPixels`),
+  /// nearest the eye among those as near; -1 when none. For snapping where a ray would slip through
+  /// an opening (an eye corner on the rim of the eye hole).
+  [[nodiscard]] int nearestFacingVertex(int part, const QPoint& pixel, double maxPixels);
   /// World units per logical pixel at a world position (for screen-sized brushes).
   [[nodiscard]] double worldPerPixel(const Vec3& at) const;
   /// Area-weighted vertex normals of a part (computed on first use, #V by 3).

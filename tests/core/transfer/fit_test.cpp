@@ -123,7 +123,7 @@ TEST_P(FitSolver, SampleTemplateOntoADifferentTopologyTargetWithoutFoldOvers) {
     EXPECT_LT((Vec3(r.fitted.row(p.templateVertex).transpose()) - p.targetPosition).norm(), 0.01 * r.targetDiagonal) << p.name;
 
   // Expressions: the sample target's own procedural expressions are the reference.
-  const TargetReadout readout(r, a.faces, b.positions);
+  const TargetReadout readout(r, a.faces, b.positions, b.faces);
   const DeformationTransfer gradients(r, a.faces);
   for (const char* name : {"jawOpen", "mouthSmile_L", "browInnerUp"}) {
     const MatrixX3d& truth = morph(b, name)->deltas;

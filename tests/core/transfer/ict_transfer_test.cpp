@@ -89,7 +89,7 @@ Figures measure(const Target& target, const FitOptions& options, bool deformatio
   const Ict& d = ict();
   const FitResult r =
       fitTemplate(d.neutral.positions, d.neutral.faces, d.landmarks, target.V, target.F, target.landmarks, options);
-  const TargetReadout readout(r, d.neutral.faces, target.V);
+  const TargetReadout readout(r, d.neutral.faces, target.V, target.F);
   std::unique_ptr<DeformationTransfer> transfer;
   if (deformation) transfer = std::make_unique<DeformationTransfer>(r, d.neutral.faces);
   Figures f;

@@ -114,6 +114,8 @@ TEST(LandmarkDock, MirrorAndSuggestFillTheRest) {
     f.dock->setActive(name);
     QTest::mouseClick(right, Qt::LeftButton, {}, f.at(right, f.heads.target, name));
     ASSERT_NE(placed(*f.w.document(), "target", name), nullptr) << name;
+    EXPECT_LT((placed(*f.w.document(), "target", name)->position - named(f.heads.target.landmarks, name)->position).norm(), 0.6)
+        << name;
   }
   test::TempDir dir;
   saveLandmarks(dir.file("t.json"), {"mien-face-25", f.heads.tmpl.landmarks});

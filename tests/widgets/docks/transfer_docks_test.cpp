@@ -1,0 +1,117 @@
+// The Correspondence and Transfer panels on the sample project: Fit in the background as one undo
+// step, staleness, the fitted view, transfer of every expression, preview and export of the result.
+#include "widgets/docks/transfer_docks.h"
+
+#include "tests/support/temp_dir.h"
+#include "widgets/document/commands.h"
+#include "widgets/document/document.h"
+#include "widgets/main_window.h"
+#include "widgets/viewport/split_view.h"
+#include "widgets/viewport/viewport.h"
+
+#include <QLabel>
+#include <QListWidget>
+#include <QSignalSpy>
+#include <QTest>
+
+#include <gtest/gtest.h>
+
+namespace mien::widgets {
+
+namespace {
+bool openSampleAndWait(MainWindow& w) {
+  QSignalSpy loaded(&w, &MainWindow::sceneLoaded);
+  w.openSample();
+  return loaded.wait(20000) && loaded.first().at(0).toBool();
+}
+}  // namespace
+
+TEST(CorrespondenceDock, FitIsOneUndoStepAndGoesStaleWhenALandmarkMoves) {
+  MainWindow w;
+  w.resize(1400, 800);
+  w.show();
+  ASSERT_TRUE(openSampleAndWait(w));
+  auto* dock = w.findChild<CorrespondenceDock*>();
+  ASSERT_NE(dock, nullptr);
+  EXPECT_FALSE(w.document()->project().fit.result);
+  QSignalSpy fitted(dock, &CorrespondenceDock::fitted);
+  dock->fit();
+  ASSERT_TRUE(fitted.wait(30000));
+  ASSERT_TRUE(fitted.first().at(0).toBool());
+  const Project& p = w.document()->project();
+  ASSERT_TRUE(p.fit.result);
+  EXPECT_TRUE(p.fitIsCurrent());
+  EXPECT_EQ(p.fit.result->refine.after.count(), 0);
+  EXPECT_EQ(dock->violations()->count(), 0);
+  EXPECT_EQ(w.document()->undoStack()->count(), 1);
+  EXPECT_TRUE(dock->summary()->text().contains("fold-overs"));
+  EXPECT_EQ(p.fit.targetResidual.size(), static_cast<size_t>(p.find("target")->scene->meshes[0].vertexCount()));
+
+  // The fitted template in the target view, and back.
+  Viewport* right = w.splitView()->right();
+  dock->setShowFitted(true);
+  EXPECT_EQ(right->scene().meshes[0].vertexCount(), p.find("template")->scene->meshes[0].vertexCount());
+  dock->setShowFitted(false);
+  EXPECT_EQ(right->scene().meshes[0].vertexCount(), p.find("target")->scene->meshes[0].vertexCount());
+
+  // Moving a landmark makes the fit stale; undo makes it current again.
+  Project moved = w.document()->project();
+  moved.landmarks["target"].landmarks[0].vertex += 1;
+  w.document()->undoStack()->push(new ProjectCommand(w.document(), std::move(moved), "move"));
+  EXPECT_FALSE(w.document()->project().fitIsCurrent());
+  EXPECT_TRUE(dock->summary()->text().contains("Stale"));
+  w.document()->undoStack()->undo();
+  EXPECT_TRUE(w.document()->project().fitIsCurrent());
+  w.document()->undoStack()->undo();  // the fit itself
+  EXPECT_FALSE(w.document()->project().fit.result);
+}
+
+TEST(TransferDock, TransfersEveryExpressionPreviewsAndExports) {
+  MainWindow w;
+  w.resize(1400, 800);
+  w.show();
+  ASSERT_TRUE(openSampleAndWait(w));
+  auto* transfer = w.findChild<TransferDock*>();
+  auto* correspondence = w.findChild<CorrespondenceDock*>();
+  ASSERT_NE(transfer, nullptr);
+  QSignalSpy done(transfer, &TransferDock::transferred);
+  transfer->transferAll();  // no fit yet: refused with a message
+  ASSERT_EQ(done.count(), 1);
+  EXPECT_FALSE(done.takeFirst().at(0).toBool());
+  QSignalSpy fitted(correspondence, &CorrespondenceDock::fitted);
+  correspondence->fit();
+  ASSERT_TRUE(fitted.wait(30000));
+  transfer->transferAll();
+  ASSERT_TRUE(done.wait(30000));
+  ASSERT_TRUE(done.first().at(0).toBool());
+  const SourceMesh* result = w.document()->project().find("result");
+  ASSERT_NE(result, nullptr);
+  const MeshPart& r = result->scene->meshes[0];
+  EXPECT_EQ(r.morphTargets.size(), w.document()->project().find("template")->scene->meshes[0].morphTargets.size());
+  EXPECT_EQ(r.vertexCount(), w.document()->project().find("target")->scene->meshes[0].vertexCount());
+  for (const auto& m : r.morphTargets)
+    EXPECT_GT(m.deltas.rowwise().norm().maxCoeff(), 0.1) << m.name;  // each one moves something
+  EXPECT_EQ(w.document()->undoStack()->count(), 2);
+
+  // Preview: jawOpen at full weight moves the result in the target view.
+  const auto items = transfer->expressions()->findItems("jawOpen", Qt::MatchExactly);
+  ASSERT_EQ(items.size(), 1);
+  transfer->expressions()->setCurrentItem(items.first());
+  transfer->preview(1.0);
+  Viewport* right = w.splitView()->right();
+  const double moved = (right->scene().meshes[0].positions - r.positions).rowwise().norm().maxCoeff();
+  EXPECT_GT(moved, 0.5);
+  transfer->preview(0.0);
+  EXPECT_LT((right->scene().meshes[0].positions - r.positions).cwiseAbs().maxCoeff(), 1e-12);
+
+  // The result exports like any mesh of the project.
+  test::TempDir dir;
+  QSignalSpy exported(&w, &MainWindow::exported);
+  ExportSettings settings;
+  settings.role = "result";
+  w.exportTo(QString::fromStdString(dir.file("result.glb")), settings);
+  ASSERT_TRUE(exported.wait(20000));
+  EXPECT_TRUE(exported.first().at(0).toBool()) << exported.first().at(1).toString().toStdString();
+}
+
+}  // namespace mien::widgets

@@ -1,0 +1,351 @@
+#include "widgets/docks/transfer_docks.h"
+
+#include "core/spatial/triangle_index.h"
+#include "core/transfer/copy_expressions.h"
+#include "core/transfer/fit.h"
+#include "widgets/document/commands.h"
+#include "widgets/document/document.h"
+#include "widgets/viewport/split_view.h"
+#include "widgets/viewport/viewport.h"
+
+#include <QCheckBox>
+#include <QComboBox>
+#include <QFormLayout>
+#include <QLabel>
+#include <QListWidget>
+#include <QPushButton>
+#include <QSlider>
+#include <QVBoxLayout>
+
+#include <cmath>
+#include <numbers>
+
+namespace mien::widgets {
+
+namespace {
+LandmarkSet landmarksOf(const Project& p, const std::string& role) {
+  const auto it = p.landmarks.find(role);
+  return it == p.landmarks.end() ? LandmarkSet{} : it->second;
+}
+
+QComboBox* combo(QWidget* parent, const QStringList& items, const QString& tip) {
+  auto* c = new QComboBox(parent);
+  c->addItems(items);
+  c->setToolTip(tip);
+  return c;
+}
+
+// A scene with the first mesh's positions moved by `weight` times one of its morph targets.
+std::shared_ptr<Scene> posed(const Scene& scene, int morph, double weight) {
+  auto s = std::make_shared<Scene>(scene);
+  MeshPart& m = s->meshes.front();
+  if (morph >= 0 && morph < static_cast<int>(m.morphTargets.size()))
+    m.positions += weight * m.morphTargets[static_cast<size_t>(morph)].deltas;
+  return s;
+}
+
+std::vector<float> motion(const MeshPart& m, int morph) {
+  std::vector<float> out(static_cast<size_t>(m.vertexCount()), 0.0f);
+  if (morph < 0 || morph >= static_cast<int>(m.morphTargets.size())) return out;
+  const MatrixX3d& d = m.morphTargets[static_cast<size_t>(morph)].deltas;
+  for (Eigen::Index v = 0; v < d.rows(); ++v) out[static_cast<size_t>(v)] = static_cast<float>(d.row(v).norm());
+  return out;
+}
+}  // namespace
+
+CorrespondenceDock::CorrespondenceDock(Document* doc, SplitView* views, JobRunner run, QWidget* parent)
+    : QDockWidget(tr("Correspondence"), parent), m_doc(doc), m_views(views), m_run(std::move(run)) {
+  setObjectName(QStringLiteral("CorrespondenceDock"));
+  auto* body = new QWidget(this);
+  auto* layout = new QVBoxLayout(body);
+  layout->setContentsMargins(4, 4, 4, 4);
+  auto* form = new QFormLayout;
+  m_map = combo(body, {tr("Closest point"), tr("Nearest vertex (seed)")},
+                tr("Closest point on the target surface, or the seed's nearest target vertex"));
+  m_field = combo(body, {tr("Thin-plate"), tr("Shepard")}, tr("How landmark motion spreads to the other vertices"));
+  m_refine = combo(body, {tr("Eigen (fast)"), tr("Ceres (barrier)"), tr("None")},
+                   tr("Remove fold-overs while keeping the template's shape; Ceres adds a barrier against inverted triangles"));
+  form->addRow(tr("Map"), m_map);
+  form->addRow(tr("Field"), m_field);
+  form->addRow(tr("Refine"), m_refine);
+  layout->addLayout(form);
+  auto* fitButton = new QPushButton(tr("Fit"), body);
+  fitButton->setToolTip(tr("Fit the template to the target: align, displacement field, map, order check, refine (Ctrl+Shift+F)"));
+  fitButton->setShortcut(QKeySequence(tr("Ctrl+Shift+F")));
+  layout->addWidget(fitButton);
+  m_summary = new QLabel(body);
+  m_summary->setWordWrap(true);
+  layout->addWidget(m_summary);
+  m_showFitted = new QCheckBox(tr("Show the fitted template in the target view"), body);
+  m_colour = new QCheckBox(tr("Colour the target by its distance to the fit"), body);
+  layout->addWidget(m_showFitted);
+  layout->addWidget(m_colour);
+  layout->addWidget(new QLabel(tr("Fold-overs left (click to frame):"), body));
+  m_violations = new QListWidget(body);
+  layout->addWidget(m_violations);
+  setWidget(body);
+  connect(fitButton, &QPushButton::clicked, this, &CorrespondenceDock::fit);
+  connect(m_showFitted, &QCheckBox::toggled, this, &CorrespondenceDock::refresh);
+  connect(m_colour, &QCheckBox::toggled, this, &CorrespondenceDock::refresh);
+  connect(m_doc, &Document::projectChanged, this, &CorrespondenceDock::refresh);
+  connect(m_violations, &QListWidget::currentRowChanged, this, [this](int row) {
+    if (row < 0) return;
+    const int vertex = m_violations->item(row)->data(Qt::UserRole).toInt();
+    setShowFitted(true);
+    Viewport* v = m_views->right();
+    v->setHighlight(0, {vertex});
+    v->frameSelected();
+  });
+  refresh();
+}
+
+void CorrespondenceDock::setShowFitted(bool on) { m_showFitted->setChecked(on); }
+
+void CorrespondenceDock::fit() {
+  const Project p = m_doc->project();
+  const SourceMesh* t = p.find("template");
+  const SourceMesh* g = p.find("target");
+  if (!t || !g || !t->scene || !g->scene) {
+    m_summary->setText(tr("Import a template and a target first"));
+    emit fitted(false);
+    return;
+  }
+  FitOptions options;
+  options.map.method = m_map->currentIndex() == 1 ? MapMethod::NearestVertex : MapMethod::ClosestPoint;
+  options.field.kernel = m_field->currentIndex() == 1 ? FieldKernel::Shepard : FieldKernel::ThinPlate;
+  options.refine.solver = m_refine->currentIndex() == 1   ? RefineSolver::Ceres
+                          : m_refine->currentIndex() == 2 ? RefineSolver::None
+                                                          : RefineSolver::Eigen;
+  Project::Fit inputs;
+  inputs.templateScene = t->scene;
+  inputs.targetScene = g->scene;
+  inputs.templateLandmarks = landmarksOf(p, "template");
+  inputs.targetLandmarks = landmarksOf(p, "target");
+  m_run(tr("Fitting"), [this, inputs, options](Progress* progress) mutable {
+    const MeshPart& a = inputs.templateScene->meshes.front();
+    const MeshPart& b = inputs.targetScene->meshes.front();
+    auto result = std::make_shared<FitResult>(fitTemplate(a.positions, a.faces, inputs.templateLandmarks.landmarks, b.positions,
+                                                          b.faces, inputs.targetLandmarks.landmarks, options, progress));
+    // The target's distance to the fitted part, for the colour map.
+    const MatrixX3i T = a.faces.triangulate();
+    std::vector<int> keep;
+    for (Eigen::Index f = 0; f < T.rows(); ++f)
+      if (result->mask[static_cast<size_t>(T(f, 0))] && result->mask[static_cast<size_t>(T(f, 1))] &&
+          result->mask[static_cast<size_t>(T(f, 2))])
+        keep.push_back(static_cast<int>(f));
+    MatrixX3i F(static_cast<Eigen::Index>(keep.size()), 3);
+    for (size_t k = 0; k < keep.size(); ++k) F.row(static_cast<Eigen::Index>(k)) = T.row(keep[k]);
+    inputs.targetResidual.assign(static_cast<size_t>(b.vertexCount()), 0.0f);
+    if (F.rows() > 0) {
+      const TriangleIndex fittedSurface(result->fitted, F);
+      for (Eigen::Index j = 0; j < b.positions.rows(); ++j)
+        inputs.targetResidual[static_cast<size_t>(j)] =
+            static_cast<float>(fittedSurface.closestPoint(b.positions.row(j).transpose()).distance / result->targetDiagonal);
+    }
+    inputs.result = result;
+    const QString message = tr("Fitted: %1 fold-overs before the refine, %2 after")
+                                .arg(result->refine.before.count())
+                                .arg(result->refine.after.count());
+    return JobResult{true, message, [this, inputs] {
+                       Project next = m_doc->project();
+                       next.fit = inputs;
+                       m_doc->undoStack()->push(new ProjectCommand(m_doc, std::move(next), tr("Fit")));
+                       emit fitted(true);
+                     }};
+  });
+}
+
+void CorrespondenceDock::refresh() {
+  const Project& p = m_doc->project();
+  m_violations->clear();
+  Viewport* right = m_views->right();
+  const SourceMesh* target = p.find("target");
+  if (!p.fit.result) {
+    m_summary->setText(tr("Not fitted yet. Place landmarks on both meshes (at least four named alike), then Fit."));
+    if (m_showingFitted && target && target->scene) right->setScene(*target->scene, false);
+    m_showingFitted = false;
+    if (m_colouring) right->setScalarField(-1, {}, {});
+    m_colouring = false;
+    return;
+  }
+  const FitResult& r = *p.fit.result;
+  QString text =
+      tr("%1 landmark pairs, RMS %2 after alignment\n%3 of %4 template vertices fitted, %5 carried rigidly\n"
+         "fold-overs: %6 before the refine, %7 after (%8)\nresidual: mean %9 %, max %10 % of the target's diagonal\n%11 s")
+          .arg(r.landmarks.pairs.size())
+          .arg(r.alignment.rms, 0, 'g', 3)
+          .arg(r.maskedVertices)
+          .arg(r.fitted.rows())
+          .arg(r.rigidComponents)
+          .arg(r.refine.before.count())
+          .arg(r.refine.after.count())
+          .arg(QString::fromStdString(r.refine.solver))
+          .arg(100.0 * r.residualMean, 0, 'f', 3)
+          .arg(100.0 * r.residualMax, 0, 'f', 2)
+          .arg(r.times.total, 0, 'f', 2);
+  if (!p.fitIsCurrent()) text += tr("\nStale: a mesh or a landmark changed since. Fit again.");
+  m_summary->setText(text);
+  for (int v : r.refine.after.violations) {
+    auto* item = new QListWidgetItem(tr("vertex %1").arg(v), m_violations);
+    item->setData(Qt::UserRole, v);
+  }
+  // The target view: the target (optionally coloured by the residual) or the fitted template. Scenes
+  // are only sent when what is shown changes (a new scene resets the view's highlight).
+  const bool wantFitted = m_showFitted->isChecked() && p.fitIsCurrent();
+  if (wantFitted && (!m_showingFitted || m_shownFit != p.fit.result.get())) {
+    Scene fitted;
+    MeshPart part = p.fit.templateScene->meshes.front();
+    part.positions = r.fitted;
+    part.morphTargets.clear();
+    part.skin = {};
+    part.cornerNormals.resize(0, 3);
+    fitted.meshes.push_back(std::move(part));
+    right->setScene(fitted, false);
+  } else if (!wantFitted && m_showingFitted && target && target->scene) {
+    right->setScene(*target->scene, false);
+  }
+  m_showingFitted = wantFitted;
+  m_shownFit = p.fit.result.get();
+  const bool colour = m_colour->isChecked() && !wantFitted && p.fitIsCurrent();
+  if (colour)
+    right->setScalarField(0, p.fit.targetResidual, tr("distance to the fit (fraction of the diagonal)"));
+  else if (m_colouring)
+    right->setScalarField(-1, {}, {});
+  m_colouring = colour;
+}
+
+TransferDock::TransferDock(Document* doc, SplitView* views, JobRunner run, QWidget* parent)
+    : QDockWidget(tr("Transfer"), parent), m_doc(doc), m_views(views), m_run(std::move(run)) {
+  setObjectName(QStringLiteral("TransferDock"));
+  auto* body = new QWidget(this);
+  auto* layout = new QVBoxLayout(body);
+  layout->setContentsMargins(4, 4, 4, 4);
+  auto* form = new QFormLayout;
+  m_method =
+      combo(body, {tr("Delta (seed)"), tr("Deformation transfer")},
+            tr("Delta: the template's offsets, turned and scaled locally. Deformation transfer: its triangles' deformations"));
+  form->addRow(tr("Method"), m_method);
+  layout->addLayout(form);
+  auto* all = new QPushButton(tr("Transfer All Expressions"), body);
+  all->setToolTip(tr("Copy every blend shape of the template onto the target as the project's result mesh"));
+  layout->addWidget(all);
+  m_list = new QListWidget(body);
+  m_list->setToolTip(tr("The expressions; the weight previews the selected one on both views"));
+  layout->addWidget(m_list);
+  auto* row = new QHBoxLayout;
+  m_weight = new QSlider(Qt::Horizontal, body);
+  m_weight->setRange(0, 100);
+  m_weight->setToolTip(tr("Weight of the selected expression on the template and the result"));
+  m_play = new QPushButton(tr("Play"), body);
+  m_play->setCheckable(true);
+  m_play->setToolTip(tr("Play neutral -> expression -> neutral"));
+  row->addWidget(m_weight);
+  row->addWidget(m_play);
+  layout->addLayout(row);
+  m_colour = new QCheckBox(tr("Colour by motion"), body);
+  m_colour->setToolTip(tr("Colour both meshes by how far each vertex moves in the selected expression"));
+  layout->addWidget(m_colour);
+  m_status = new QLabel(body);
+  m_status->setWordWrap(true);
+  layout->addWidget(m_status);
+  setWidget(body);
+  connect(all, &QPushButton::clicked, this, &TransferDock::transferAll);
+  connect(m_weight, &QSlider::valueChanged, this, [this](int v) { preview(v / 100.0); });
+  connect(m_list, &QListWidget::currentRowChanged, this, [this] { preview(m_weight->value() / 100.0); });
+  connect(m_colour, &QCheckBox::toggled, this, [this] { preview(m_weight->value() / 100.0); });
+  m_timer.setInterval(33);
+  connect(&m_timer, &QTimer::timeout, this, [this] {
+    m_phase += 0.033 / 2.0;  // two seconds a cycle
+    if (m_phase >= 1.0) m_phase -= 1.0;
+    m_weight->setValue(static_cast<int>(std::lround(100.0 * std::sin(std::numbers::pi * m_phase))));
+  });
+  connect(m_play, &QPushButton::toggled, this, [this](bool on) {
+    m_phase = 0.0;
+    if (on)
+      m_timer.start();
+    else
+      m_timer.stop();
+  });
+  connect(m_doc, &Document::projectChanged, this, &TransferDock::refresh);
+  refresh();
+}
+
+void TransferDock::refresh() {
+  const QString current = m_list->currentItem() ? m_list->currentItem()->text() : QString();
+  m_list->clear();
+  const SourceMesh* t = m_doc->project().find("template");
+  if (t && t->scene && !t->scene->meshes.empty())
+    for (const auto& m : t->scene->meshes.front().morphTargets) m_list->addItem(QString::fromStdString(m.name));
+  const auto found = m_list->findItems(current, Qt::MatchExactly);
+  if (!found.isEmpty())
+    m_list->setCurrentItem(found.first());
+  else if (m_list->count() > 0)
+    m_list->setCurrentRow(0);
+  const SourceMesh* result = m_doc->project().find("result");
+  m_status->setText(result ? tr("Result: %1 expressions on the target (export it with File > Export, mesh Result)")
+                                 .arg(result->scene->meshes.front().morphTargets.size())
+                           : tr("Fit first, then transfer the expressions"));
+}
+
+void TransferDock::transferAll() {
+  const Project p = m_doc->project();
+  if (!p.fitIsCurrent()) {
+    m_status->setText(tr("The fit is missing or stale: Fit in the Correspondence panel first"));
+    emit transferred(false);
+    return;
+  }
+  const bool deformation = m_method->currentIndex() == 1;
+  const Project::Fit fit = p.fit;
+  m_run(tr("Transferring"), [this, fit, deformation](Progress* progress) {
+    const MeshPart& tmpl = fit.templateScene->meshes.front();
+    auto out = std::make_shared<Scene>(*fit.targetScene);
+    MeshPart& dest = out->meshes.front();
+    const TargetReadout readout(*fit.result, tmpl.faces, dest.positions, dest.faces);
+    std::unique_ptr<DeformationTransfer> gradients;
+    if (deformation) gradients = std::make_unique<DeformationTransfer>(*fit.result, tmpl.faces);
+    for (size_t e = 0; e < tmpl.morphTargets.size(); ++e) {
+      checkpoint(progress, static_cast<double>(e) / static_cast<double>(tmpl.morphTargets.size()), "copying expressions");
+      const MorphTarget& m = tmpl.morphTargets[e];
+      MatrixX3d d = gradients ? gradients->apply(m.deltas) : copyExpressionDelta(*fit.result, tmpl.faces, m.deltas);
+      std::erase_if(dest.morphTargets, [&](const MorphTarget& t) { return t.name == m.name; });
+      dest.morphTargets.push_back({m.name, readout.apply(d)});
+    }
+    const int count = static_cast<int>(tmpl.morphTargets.size());
+    return JobResult{
+        true, tr("Transferred %1 expressions").arg(count), [this, out, count] {
+          Project next = m_doc->project();
+          next.setMesh({"result", "", true, out});
+          m_doc->undoStack()->push(new ProjectCommand(m_doc, std::move(next), tr("Transfer %1 expressions").arg(count)));
+          emit transferred(true);
+        }};
+  });
+}
+
+void TransferDock::preview(double weight) {
+  const int morph = m_list->currentRow();
+  const SourceMesh* t = m_doc->project().find("template");
+  const SourceMesh* result = m_doc->project().find("result");
+  if (!t || !t->scene || morph < 0) return;
+  Viewport* left = m_views->left();
+  left->setScene(*posed(*t->scene, morph, weight), false);
+  const QString name = m_list->item(morph)->text();
+  if (m_colour->isChecked())
+    left->setScalarField(0, motion(t->scene->meshes.front(), morph), tr("%1: motion").arg(name));
+  else
+    left->setScalarField(-1, {}, {});
+  if (result && result->scene) {
+    // The result has the same expression names; find this one.
+    const auto& targets = result->scene->meshes.front().morphTargets;
+    int r = -1;
+    for (size_t i = 0; i < targets.size(); ++i)
+      if (QString::fromStdString(targets[i].name) == name) r = static_cast<int>(i);
+    Viewport* right = m_views->right();
+    right->setScene(*posed(*result->scene, r, weight), false);
+    if (m_colour->isChecked())
+      right->setScalarField(0, motion(result->scene->meshes.front(), r), tr("%1: motion").arg(name));
+    else
+      right->setScalarField(-1, {}, {});
+  }
+}
+
+}  // namespace mien::widgets

@@ -1,0 +1,99 @@
+#pragma once
+/// \file The Correspondence and Transfer panels.
+///
+/// Correspondence: one Fit button runs the whole fit (pair landmarks -> align -> displacement field ->
+/// map -> neighbour-order check -> refine) in the background and stores the result in the project as one
+/// undo step. It shows the landmark RMS, the fitted vertex count, the fold-overs before and after the
+/// refine and the residual, says when the fit is stale (a mesh or a landmark changed), colours the
+/// target by the distance to the fitted template, shows the fitted template in the target view on
+/// request, and lists the remaining violations (a click frames one).
+///
+/// Transfer: copies every template expression onto the target (delta or deformation transfer) as the
+/// project's "result" mesh, one undo step; a weight slider (and Play, neutral -> expression -> neutral)
+/// previews an expression on the template and the result side by side, coloured by how far each vertex
+/// moves.
+
+#include "widgets/document/job.h"
+
+#include <QDockWidget>
+#include <QTimer>
+
+#include <functional>
+#include <memory>
+
+class QCheckBox;
+class QComboBox;
+class QLabel;
+class QListWidget;
+class QPushButton;
+class QSlider;
+
+namespace mien {
+struct Scene;
+}
+
+namespace mien::widgets {
+
+class Document;
+class SplitView;
+
+class CorrespondenceDock : public QDockWidget {
+  Q_OBJECT
+ public:
+  CorrespondenceDock(Document* doc, SplitView* views, JobRunner run, QWidget* parent = nullptr);
+  /// Starts the fit with the panel's options (in the background).
+  void fit();
+  [[nodiscard]] QListWidget* violations() const { return m_violations; }
+  [[nodiscard]] QLabel* summary() const { return m_summary; }
+  /// Shows the fitted template in the target view instead of the target.
+  void setShowFitted(bool on);
+
+ signals:
+  void fitted(bool ok);
+
+ private:
+  void refresh();
+  Document* m_doc;
+  SplitView* m_views;
+  JobRunner m_run;
+  QComboBox* m_map;
+  QComboBox* m_field;
+  QComboBox* m_refine;
+  QCheckBox* m_showFitted;
+  QCheckBox* m_colour;
+  QLabel* m_summary;
+  QListWidget* m_violations;
+  bool m_showingFitted = false;  // the target view shows the fitted template
+  bool m_colouring = false;      // the target view shows this panel's colour map
+  const void* m_shownFit = nullptr;
+};
+
+class TransferDock : public QDockWidget {
+  Q_OBJECT
+ public:
+  TransferDock(Document* doc, SplitView* views, JobRunner run, QWidget* parent = nullptr);
+  /// Copies every template expression onto the target (in the background); needs a current fit.
+  void transferAll();
+  [[nodiscard]] QListWidget* expressions() const { return m_list; }
+  /// Previews the selected expression at a weight in [0, 1] on both views.
+  void preview(double weight);
+
+ signals:
+  void transferred(bool ok);
+
+ private:
+  void refresh();
+  Document* m_doc;
+  SplitView* m_views;
+  JobRunner m_run;
+  QComboBox* m_method;
+  QPushButton* m_play;
+  QListWidget* m_list;
+  QSlider* m_weight;
+  QCheckBox* m_colour;
+  QLabel* m_status;
+  QTimer m_timer;
+  double m_phase = 0.0;
+};
+
+}  // namespace mien::widgets
