@@ -138,43 +138,45 @@ int main(int argc, char** argv) {
       auto* viewport = window.viewport();
       auto remaining = std::make_shared<int>(std::max(frameCount, 2));
       auto navigating = std::make_shared<bool>(false);
-      QObject::connect(viewport, &mien::widgets::Viewport::frameDrawn, viewport, [&window, shotPath, frameCount, viewport, remaining, navigating] {
-        if (--*remaining > 0) {
-          viewport->camera().orbit(0.02f, 0.0f);
-          QTimer::singleShot(0, viewport, [viewport] { viewport->update(); });
-          return;
-        }
-        if (frameCount > 0 && !*navigating) {
-          // Second round: the same orbit drawn as while the user drags the camera.
-          std::printf("mean frame time at rest: %.2f ms\n", viewport->meanFrameMs());
-          *navigating = true;
-          *remaining = frameCount;
-          viewport->clearFrameStats();
-          viewport->setInteractive(true);
-          return;
-        }
-        if (frameCount > 0) {
-          std::printf("mean frame time while navigating: %.2f ms\n", viewport->meanFrameMs());
-          viewport->setInteractive(false);
-        }
-        QObject::disconnect(viewport, &mien::widgets::Viewport::frameDrawn, viewport, nullptr);
-        // Grab after this paint has finished: grabbing inside it would repaint recursively.
-        QTimer::singleShot(0, &window, [&window, shotPath] {
-          // The window, with each viewport's own rendering (its overlays included) drawn over it.
-          QPixmap shot = window.grab();
-          {
-            QPainter painter(&shot);
-            for (auto* v : window.findChildren<mien::widgets::Viewport*>())
-              if (v->isVisible()) painter.drawImage(QRect(v->mapTo(&window, QPoint(0, 0)), v->size()), v->grabFramebuffer());
-          }
-          if (!shotPath.isEmpty() && !shot.save(shotPath)) {
-            std::fprintf(stderr, "mien: cannot write %s\n", shotPath.toLocal8Bit().constData());
-            QApplication::exit(3);
-            return;
-          }
-          QApplication::exit(0);
-        });
-      });
+      QObject::connect(viewport, &mien::widgets::Viewport::frameDrawn, viewport,
+                       [&window, shotPath, frameCount, viewport, remaining, navigating] {
+                         if (--*remaining > 0) {
+                           viewport->camera().orbit(0.02f, 0.0f);
+                           QTimer::singleShot(0, viewport, [viewport] { viewport->update(); });
+                           return;
+                         }
+                         if (frameCount > 0 && !*navigating) {
+                           // Second round: the same orbit drawn as while the user drags the camera.
+                           std::printf("mean frame time at rest: %.2f ms\n", viewport->meanFrameMs());
+                           *navigating = true;
+                           *remaining = frameCount;
+                           viewport->clearFrameStats();
+                           viewport->setInteractive(true);
+                           return;
+                         }
+                         if (frameCount > 0) {
+                           std::printf("mean frame time while navigating: %.2f ms\n", viewport->meanFrameMs());
+                           viewport->setInteractive(false);
+                         }
+                         QObject::disconnect(viewport, &mien::widgets::Viewport::frameDrawn, viewport, nullptr);
+                         // Grab after this paint has finished: grabbing inside it would repaint recursively.
+                         QTimer::singleShot(0, &window, [&window, shotPath] {
+                           // The window, with each viewport's own rendering (its overlays included) drawn over it.
+                           QPixmap shot = window.grab();
+                           {
+                             QPainter painter(&shot);
+                             for (auto* v : window.findChildren<mien::widgets::Viewport*>())
+                               if (v->isVisible())
+                                 painter.drawImage(QRect(v->mapTo(&window, QPoint(0, 0)), v->size()), v->grabFramebuffer());
+                           }
+                           if (!shotPath.isEmpty() && !shot.save(shotPath)) {
+                             std::fprintf(stderr, "mien: cannot write %s\n", shotPath.toLocal8Bit().constData());
+                             QApplication::exit(3);
+                             return;
+                           }
+                           QApplication::exit(0);
+                         });
+                       });
       viewport->update();
     };
     if (parser.isSet(previewOption))

@@ -25,8 +25,8 @@ bool Project::fitIsCurrent() const {
     const auto it = landmarks.find(role);
     return it == landmarks.end() ? LandmarkSet{} : it->second;
   };
-  return t && g && t->scene == fit.templateScene && g->scene == fit.targetScene && landmarksOf("template") == fit.templateLandmarks &&
-         landmarksOf("target") == fit.targetLandmarks;
+  return t && g && t->scene == fit.templateScene && g->scene == fit.targetScene &&
+         landmarksOf("template") == fit.templateLandmarks && landmarksOf("target") == fit.targetLandmarks;
 }
 
 }  // namespace mien
