@@ -579,6 +579,45 @@ CHINESE.update({
     "Fit, transfer every expression and preview this one on the template and the result": "拟合、迁移全部表情，并在模板和结果上预览此表情",
 })
 
+GERMAN.update({
+    "Colour the template by the fitted part": "Die Vorlage nach dem angepassten Teil einfärben",
+    "1 where the template is fitted to the target, 0 where it follows (mouth and eye sockets, separate parts)":
+        "1, wo die Vorlage an das Ziel angepasst wird, 0, wo sie mitgeführt wird (Mund- und Augenhöhlen, getrennte Teile)",
+    "Exclude Selection": "Auswahl ausschließen",
+    "Leave the vertices selected on the template (brush: B) out of the fit": "Die auf der Vorlage ausgewählten Punkte (Pinsel: B) nicht anpassen",
+    "Include Selection": "Auswahl einschließen",
+    "Fit the vertices selected on the template even where the automatic mask left them out":
+        "Die auf der Vorlage ausgewählten Punkte anpassen, auch wo die automatische Maske sie ausließ",
+    "Clear Edits": "Änderungen verwerfen",
+    "Back to the automatic mask": "Zurück zur automatischen Maske",
+    "Select template vertices first (brush select, B, in the template view)": "Zuerst Punkte der Vorlage auswählen (Pinselauswahl, B, in der Vorlagenansicht)",
+    "Exclude %1 vertices from the fit": "%1 Punkte von der Anpassung ausschließen",
+    "Include %1 vertices in the fit": "%1 Punkte in die Anpassung einschließen",
+    "Clear the fit mask edits": "Änderungen der Anpassungsmaske verwerfen",
+    "\nStale: a mesh, a landmark or the mask changed since. Fit again.": "\nVeraltet: seitdem hat sich ein Netz, eine Landmarke oder die Maske geändert. Erneut anpassen.",
+    "\nMask edits: %1 vertices excluded, %2 included": "\nMaskenänderungen: %1 Punkte ausgeschlossen, %2 eingeschlossen",
+    "fitted part": "angepasster Teil",
+})
+
+CHINESE.update({
+    "Colour the template by the fitted part": "按拟合部分为模板着色",
+    "1 where the template is fitted to the target, 0 where it follows (mouth and eye sockets, separate parts)":
+        "1 表示模板拟合到目标的部分，0 表示跟随的部分（口腔、眼窝、独立部件）",
+    "Exclude Selection": "排除所选",
+    "Leave the vertices selected on the template (brush: B) out of the fit": "将模板上所选的顶点（笔刷：B）排除在拟合之外",
+    "Include Selection": "包含所选",
+    "Fit the vertices selected on the template even where the automatic mask left them out": "即使自动遮罩排除了，也拟合模板上所选的顶点",
+    "Clear Edits": "清除修改",
+    "Back to the automatic mask": "恢复自动遮罩",
+    "Select template vertices first (brush select, B, in the template view)": "请先选择模板顶点（在模板视图中使用笔刷选择，B）",
+    "Exclude %1 vertices from the fit": "从拟合中排除 %1 个顶点",
+    "Include %1 vertices in the fit": "将 %1 个顶点纳入拟合",
+    "Clear the fit mask edits": "清除拟合遮罩的修改",
+    "\nStale: a mesh, a landmark or the mask changed since. Fit again.": "\n已过期：此后网格、特征点或遮罩有改动。请重新拟合。",
+    "\nMask edits: %1 vertices excluded, %2 included": "\n遮罩修改：排除 %1 个顶点，包含 %2 个",
+    "fitted part": "拟合部分",
+})
+
 HERE = os.path.dirname(os.path.abspath(__file__))
 FILES = {"mien_de.ts": GERMAN, "mien_zh_CN.ts": CHINESE}
 

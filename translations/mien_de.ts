@@ -85,128 +85,189 @@
 <context>
     <name>mien::widgets::CorrespondenceDock</name>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="57" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="60" />
         <source>Correspondence</source>
         <translation>Korrespondenz</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="63" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="66" />
         <source>Closest point</source>
         <translation>Nächster Flächenpunkt</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="63" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="66" />
         <source>Nearest vertex (seed)</source>
         <translation>Nächster Punkt (Vorlage der Arbeit)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="64" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="67" />
         <source>Closest point on the target surface, or the seed's nearest target vertex</source>
         <translation>Nächster Punkt auf der Zieloberfläche oder der nächste Zielpunkt wie in der Arbeit</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="65" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="68" />
         <source>Thin-plate</source>
         <translation>Dünnplatten-Spline</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="65" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="68" />
         <source>Shepard</source>
         <translation>Shepard</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="65" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="68" />
         <source>How landmark motion spreads to the other vertices</source>
         <translation>Wie sich die Bewegung der Landmarken auf die übrigen Punkte verteilt</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="66" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="69" />
         <source>Eigen (fast)</source>
         <translation>Eigen (schnell)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="66" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="69" />
         <source>Ceres (barrier)</source>
         <translation>Ceres (Barriere)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="66" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="69" />
         <source>None</source>
         <translation>Keine</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="67" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="70" />
         <source>Remove fold-overs while keeping the template's shape; Ceres adds a barrier against inverted triangles</source>
         <translation>Überfaltungen entfernen und die Form der Vorlage bewahren; Ceres fügt eine Barriere gegen umgeklappte Dreiecke hinzu</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="68" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="71" />
         <source>Map</source>
         <translation>Abbildung</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="69" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="72" />
         <source>Field</source>
         <translation>Feld</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="70" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="73" />
         <source>Refine</source>
         <translation>Verfeinern</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="72" />
-        <location filename="../widgets/docks/transfer_docks.cpp" line="152" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="75" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="208" />
         <source>Fit</source>
         <translation>Anpassen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="73" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="76" />
         <source>Fit the template to the target: align, displacement field, map, order check, refine (Ctrl+Shift+F)</source>
         <translation>Die Vorlage an das Ziel anpassen: ausrichten, Verschiebungsfeld, abbilden, Reihenfolge prüfen, verfeinern (Strg+Umschalt+F)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="74" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="77" />
         <source>Ctrl+Shift+F</source>
         <translation>Ctrl+Shift+F</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="79" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="82" />
         <source>Show the fitted template in the target view</source>
         <translation>Die angepasste Vorlage in der Zielansicht zeigen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="80" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="83" />
         <source>Colour the target by its distance to the fit</source>
         <translation>Das Ziel nach seinem Abstand zur Anpassung einfärben</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="83" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="86" />
+        <source>Colour the template by the fitted part</source>
+        <translation>Die Vorlage nach dem angepassten Teil einfärben</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/transfer_docks.cpp" line="88" />
+        <source>1 where the template is fitted to the target, 0 where it follows (mouth and eye sockets, separate parts)</source>
+        <translation>1, wo die Vorlage an das Ziel angepasst wird, 0, wo sie mitgeführt wird (Mund- und Augenhöhlen, getrennte Teile)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/transfer_docks.cpp" line="91" />
+        <source>Exclude Selection</source>
+        <translation>Auswahl ausschließen</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/transfer_docks.cpp" line="92" />
+        <source>Leave the vertices selected on the template (brush: B) out of the fit</source>
+        <translation>Die auf der Vorlage ausgewählten Punkte (Pinsel: B) nicht anpassen</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/transfer_docks.cpp" line="93" />
+        <source>Include Selection</source>
+        <translation>Auswahl einschließen</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/transfer_docks.cpp" line="94" />
+        <source>Fit the vertices selected on the template even where the automatic mask left them out</source>
+        <translation>Die auf der Vorlage ausgewählten Punkte anpassen, auch wo die automatische Maske sie ausließ</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/transfer_docks.cpp" line="95" />
+        <source>Clear Edits</source>
+        <translation>Änderungen verwerfen</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/transfer_docks.cpp" line="96" />
+        <source>Back to the automatic mask</source>
+        <translation>Zurück zur automatischen Maske</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/transfer_docks.cpp" line="102" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="105" />
+        <source>Select template vertices first (brush select, B, in the template view)</source>
+        <translation>Zuerst Punkte der Vorlage auswählen (Pinselauswahl, B, in der Vorlagenansicht)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/transfer_docks.cpp" line="109" />
         <source>Fold-overs left (click to frame):</source>
         <translation>Verbleibende Überfaltungen (Klick passt ein):</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="109" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="144" />
+        <source>Exclude %1 vertices from the fit</source>
+        <translation>%1 Punkte von der Anpassung ausschließen</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/transfer_docks.cpp" line="144" />
+        <source>Include %1 vertices in the fit</source>
+        <translation>%1 Punkte in die Anpassung einschließen</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/transfer_docks.cpp" line="153" />
+        <source>Clear the fit mask edits</source>
+        <translation>Änderungen der Anpassungsmaske verwerfen</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/transfer_docks.cpp" line="161" />
         <source>Import a template and a target first</source>
         <translation>Zuerst eine Vorlage und ein Ziel importieren</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="124" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="180" />
         <source>Fitting</source>
         <translation>Passe an</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="146" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="202" />
         <source>Fitted: %1 fold-overs before the refine, %2 after</source>
         <translation>Angepasst: %1 Überfaltungen vor dem Verfeinern, %2 danach</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="164" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="220" />
         <source>Not fitted yet. Place landmarks on both meshes (at least four named alike), then Fit.</source>
         <translation>Noch nicht angepasst. Landmarken auf beiden Netzen setzen (mindestens vier gleichnamige), dann Anpassen.</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="173" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="229" />
         <source>%1 landmark pairs, RMS %2 after alignment
 %3 of %4 template vertices fitted, %5 carried rigidly
 fold-overs: %6 before the refine, %7 after (%8)
@@ -219,19 +280,31 @@ Restabstand: Mittel %9 %, Maximum %10 % der Zieldiagonale
 %11 s</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="186" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="242" />
         <source>
-Stale: a mesh or a landmark changed since. Fit again.</source>
+Stale: a mesh, a landmark or the mask changed since. Fit again.</source>
         <translation>
-Veraltet: seitdem hat sich ein Netz oder eine Landmarke geändert. Erneut anpassen.</translation>
+Veraltet: seitdem hat sich ein Netz, eine Landmarke oder die Maske geändert. Erneut anpassen.</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="189" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="244" />
+        <source>
+Mask edits: %1 vertices excluded, %2 included</source>
+        <translation>
+Maskenänderungen: %1 Punkte ausgeschlossen, %2 eingeschlossen</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/transfer_docks.cpp" line="248" />
+        <source>fitted part</source>
+        <translation>angepasster Teil</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/transfer_docks.cpp" line="256" />
         <source>vertex %1</source>
         <translation>Punkt %1</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="211" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="278" />
         <source>distance to the fit (fraction of the diagonal)</source>
         <translation>Abstand zur Anpassung (Anteil der Diagonale)</translation>
     </message>
@@ -1250,103 +1323,103 @@ Navigation: Alt+links oder mittlere Maustaste ziehen dreht, Alt+Mitte oder Umsch
 <context>
     <name>mien::widgets::TransferDock</name>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="218" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="285" />
         <source>Transfer</source>
         <translation>Übertragung</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="225" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="292" />
         <source>Delta (seed)</source>
         <translation>Versatz (wie in der Arbeit)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="225" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="292" />
         <source>Deformation transfer</source>
         <translation>Deformationsübertragung</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="226" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="293" />
         <source>Delta: the template's offsets, turned and scaled locally. Deformation transfer: its triangles' deformations</source>
         <translation>Versatz: die Versätze der Vorlage, lokal gedreht und skaliert. Deformationsübertragung: die Verformungen ihrer Dreiecke</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="227" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="294" />
         <source>Method</source>
         <translation>Verfahren</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="229" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="296" />
         <source>Transfer All Expressions</source>
         <translation>Alle Ausdrücke übertragen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="230" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="297" />
         <source>Copy every blend shape of the template onto the target as the project's result mesh</source>
         <translation>Alle Blendshapes der Vorlage als Ergebnisnetz des Projekts auf das Ziel kopieren</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="233" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="300" />
         <source>The expressions; the weight previews the selected one on both views</source>
         <translation>Die Ausdrücke; das Gewicht zeigt den gewählten in beiden Ansichten</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="238" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="305" />
         <source>Weight of the selected expression on the template and the result</source>
         <translation>Gewicht des gewählten Ausdrucks auf Vorlage und Ergebnis</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="239" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="306" />
         <source>Play</source>
         <translation>Abspielen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="241" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="308" />
         <source>Play neutral -&gt; expression -&gt; neutral</source>
         <translation>Neutral -&gt; Ausdruck -&gt; neutral abspielen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="245" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="312" />
         <source>Colour by motion</source>
         <translation>Nach Bewegung einfärben</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="246" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="313" />
         <source>Colour both meshes by how far each vertex moves in the selected expression</source>
         <translation>Beide Netze danach einfärben, wie weit sich jeder Punkt im gewählten Ausdruck bewegt</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="285" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="352" />
         <source>Result: %1 expressions on the target (export it with File &gt; Export, mesh Result)</source>
         <translation>Ergebnis: %1 Ausdrücke auf dem Ziel (Export über Datei &gt; Exportieren, Netz Ergebnis)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="287" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="354" />
         <source>Fit first, then transfer the expressions</source>
         <translation>Zuerst anpassen, dann die Ausdrücke übertragen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="293" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="360" />
         <source>The fit is missing or stale: Fit in the Correspondence panel first</source>
         <translation>Die Anpassung fehlt oder ist veraltet: zuerst im Bedienfeld Korrespondenz anpassen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="299" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="366" />
         <source>Transferring</source>
         <translation>Übertrage</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="315" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="382" />
         <source>Transferred %1 expressions</source>
         <translation>%1 Ausdrücke übertragen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="318" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="385" />
         <source>Transfer %1 expressions</source>
         <translation>%1 Ausdrücke übertragen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="333" />
-        <location filename="../widgets/docks/transfer_docks.cpp" line="345" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="400" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="412" />
         <source>%1: motion</source>
         <translation>%1: Bewegung</translation>
     </message>

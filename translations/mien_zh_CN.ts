@@ -85,128 +85,189 @@
 <context>
     <name>mien::widgets::CorrespondenceDock</name>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="57" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="60" />
         <source>Correspondence</source>
         <translation>对应关系</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="63" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="66" />
         <source>Closest point</source>
         <translation>最近表面点</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="63" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="66" />
         <source>Nearest vertex (seed)</source>
         <translation>最近顶点（论文方法）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="64" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="67" />
         <source>Closest point on the target surface, or the seed's nearest target vertex</source>
         <translation>目标表面上的最近点，或论文中的最近目标顶点</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="65" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="68" />
         <source>Thin-plate</source>
         <translation>薄板样条</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="65" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="68" />
         <source>Shepard</source>
         <translation>Shepard</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="65" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="68" />
         <source>How landmark motion spreads to the other vertices</source>
         <translation>特征点的位移如何扩散到其他顶点</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="66" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="69" />
         <source>Eigen (fast)</source>
         <translation>Eigen（快速）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="66" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="69" />
         <source>Ceres (barrier)</source>
         <translation>Ceres（屏障）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="66" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="69" />
         <source>None</source>
         <translation>无</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="67" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="70" />
         <source>Remove fold-overs while keeping the template's shape; Ceres adds a barrier against inverted triangles</source>
         <translation>在保持模板形状的同时消除折叠；Ceres 额外加入防止三角形翻转的屏障</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="68" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="71" />
         <source>Map</source>
         <translation>映射</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="69" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="72" />
         <source>Field</source>
         <translation>位移场</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="70" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="73" />
         <source>Refine</source>
         <translation>优化</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="72" />
-        <location filename="../widgets/docks/transfer_docks.cpp" line="152" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="75" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="208" />
         <source>Fit</source>
         <translation>拟合</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="73" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="76" />
         <source>Fit the template to the target: align, displacement field, map, order check, refine (Ctrl+Shift+F)</source>
         <translation>将模板拟合到目标：对齐、位移场、映射、顺序检查、优化（Ctrl+Shift+F）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="74" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="77" />
         <source>Ctrl+Shift+F</source>
         <translation>Ctrl+Shift+F</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="79" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="82" />
         <source>Show the fitted template in the target view</source>
         <translation>在目标视图中显示拟合后的模板</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="80" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="83" />
         <source>Colour the target by its distance to the fit</source>
         <translation>按到拟合结果的距离为目标着色</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="83" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="86" />
+        <source>Colour the template by the fitted part</source>
+        <translation>按拟合部分为模板着色</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/transfer_docks.cpp" line="88" />
+        <source>1 where the template is fitted to the target, 0 where it follows (mouth and eye sockets, separate parts)</source>
+        <translation>1 表示模板拟合到目标的部分，0 表示跟随的部分（口腔、眼窝、独立部件）</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/transfer_docks.cpp" line="91" />
+        <source>Exclude Selection</source>
+        <translation>排除所选</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/transfer_docks.cpp" line="92" />
+        <source>Leave the vertices selected on the template (brush: B) out of the fit</source>
+        <translation>将模板上所选的顶点（笔刷：B）排除在拟合之外</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/transfer_docks.cpp" line="93" />
+        <source>Include Selection</source>
+        <translation>包含所选</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/transfer_docks.cpp" line="94" />
+        <source>Fit the vertices selected on the template even where the automatic mask left them out</source>
+        <translation>即使自动遮罩排除了，也拟合模板上所选的顶点</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/transfer_docks.cpp" line="95" />
+        <source>Clear Edits</source>
+        <translation>清除修改</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/transfer_docks.cpp" line="96" />
+        <source>Back to the automatic mask</source>
+        <translation>恢复自动遮罩</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/transfer_docks.cpp" line="102" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="105" />
+        <source>Select template vertices first (brush select, B, in the template view)</source>
+        <translation>请先选择模板顶点（在模板视图中使用笔刷选择，B）</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/transfer_docks.cpp" line="109" />
         <source>Fold-overs left (click to frame):</source>
         <translation>剩余折叠（点击可框选）：</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="109" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="144" />
+        <source>Exclude %1 vertices from the fit</source>
+        <translation>从拟合中排除 %1 个顶点</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/transfer_docks.cpp" line="144" />
+        <source>Include %1 vertices in the fit</source>
+        <translation>将 %1 个顶点纳入拟合</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/transfer_docks.cpp" line="153" />
+        <source>Clear the fit mask edits</source>
+        <translation>清除拟合遮罩的修改</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/transfer_docks.cpp" line="161" />
         <source>Import a template and a target first</source>
         <translation>请先导入模板和目标</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="124" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="180" />
         <source>Fitting</source>
         <translation>正在拟合</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="146" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="202" />
         <source>Fitted: %1 fold-overs before the refine, %2 after</source>
         <translation>拟合完成：优化前 %1 处折叠，优化后 %2 处</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="164" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="220" />
         <source>Not fitted yet. Place landmarks on both meshes (at least four named alike), then Fit.</source>
         <translation>尚未拟合。请在两个网格上放置特征点（至少四个同名），然后拟合。</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="173" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="229" />
         <source>%1 landmark pairs, RMS %2 after alignment
 %3 of %4 template vertices fitted, %5 carried rigidly
 fold-overs: %6 before the refine, %7 after (%8)
@@ -219,19 +280,31 @@ residual: mean %9 %, max %10 % of the target's diagonal
 %11 秒</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="186" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="242" />
         <source>
-Stale: a mesh or a landmark changed since. Fit again.</source>
+Stale: a mesh, a landmark or the mask changed since. Fit again.</source>
         <translation>
-已过期：此后网格或特征点有改动。请重新拟合。</translation>
+已过期：此后网格、特征点或遮罩有改动。请重新拟合。</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="189" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="244" />
+        <source>
+Mask edits: %1 vertices excluded, %2 included</source>
+        <translation>
+遮罩修改：排除 %1 个顶点，包含 %2 个</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/transfer_docks.cpp" line="248" />
+        <source>fitted part</source>
+        <translation>拟合部分</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/transfer_docks.cpp" line="256" />
         <source>vertex %1</source>
         <translation>顶点 %1</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="211" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="278" />
         <source>distance to the fit (fraction of the diagonal)</source>
         <translation>到拟合结果的距离（对角线比例）</translation>
     </message>
@@ -1250,103 +1323,103 @@ Navigation: Alt+left or middle drag orbits, Alt+middle or Shift+middle pans, the
 <context>
     <name>mien::widgets::TransferDock</name>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="218" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="285" />
         <source>Transfer</source>
         <translation>迁移</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="225" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="292" />
         <source>Delta (seed)</source>
         <translation>位移（论文方法）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="225" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="292" />
         <source>Deformation transfer</source>
         <translation>形变迁移</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="226" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="293" />
         <source>Delta: the template's offsets, turned and scaled locally. Deformation transfer: its triangles' deformations</source>
         <translation>位移：模板的偏移，经局部旋转和缩放。形变迁移：模板三角形的形变</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="227" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="294" />
         <source>Method</source>
         <translation>方法</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="229" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="296" />
         <source>Transfer All Expressions</source>
         <translation>迁移全部表情</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="230" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="297" />
         <source>Copy every blend shape of the template onto the target as the project's result mesh</source>
         <translation>将模板的所有混合形状复制到目标，作为项目的结果网格</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="233" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="300" />
         <source>The expressions; the weight previews the selected one on both views</source>
         <translation>表情列表；权重在两个视图中预览所选表情</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="238" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="305" />
         <source>Weight of the selected expression on the template and the result</source>
         <translation>所选表情在模板和结果上的权重</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="239" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="306" />
         <source>Play</source>
         <translation>播放</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="241" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="308" />
         <source>Play neutral -&gt; expression -&gt; neutral</source>
         <translation>播放 中性 -&gt; 表情 -&gt; 中性</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="245" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="312" />
         <source>Colour by motion</source>
         <translation>按运动着色</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="246" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="313" />
         <source>Colour both meshes by how far each vertex moves in the selected expression</source>
         <translation>按所选表情中每个顶点的移动距离为两个网格着色</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="285" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="352" />
         <source>Result: %1 expressions on the target (export it with File &gt; Export, mesh Result)</source>
         <translation>结果：目标上有 %1 个表情（通过 文件 &gt; 导出，网格选择“结果”导出）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="287" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="354" />
         <source>Fit first, then transfer the expressions</source>
         <translation>请先拟合，再迁移表情</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="293" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="360" />
         <source>The fit is missing or stale: Fit in the Correspondence panel first</source>
         <translation>拟合缺失或已过期：请先在对应关系面板中拟合</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="299" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="366" />
         <source>Transferring</source>
         <translation>正在迁移</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="315" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="382" />
         <source>Transferred %1 expressions</source>
         <translation>已迁移 %1 个表情</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="318" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="385" />
         <source>Transfer %1 expressions</source>
         <translation>迁移 %1 个表情</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="333" />
-        <location filename="../widgets/docks/transfer_docks.cpp" line="345" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="400" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="412" />
         <source>%1: motion</source>
         <translation>%1：运动</translation>
     </message>

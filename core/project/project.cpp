@@ -26,7 +26,8 @@ bool Project::fitIsCurrent() const {
     return it == landmarks.end() ? LandmarkSet{} : it->second;
   };
   return t && g && t->scene == fit.templateScene && g->scene == fit.targetScene &&
-         landmarksOf("template") == fit.templateLandmarks && landmarksOf("target") == fit.targetLandmarks;
+         landmarksOf("template") == fit.templateLandmarks && landmarksOf("target") == fit.targetLandmarks &&
+         maskExclude == fit.maskExclude && maskInclude == fit.maskInclude;
 }
 
 }  // namespace mien

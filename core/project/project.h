@@ -35,11 +35,14 @@ struct Project {
     std::shared_ptr<const FitResult> result;
     std::shared_ptr<const Scene> templateScene, targetScene;
     LandmarkSet templateLandmarks, targetLandmarks;
-    std::vector<float> targetResidual;  ///< per target vertex: distance to the fitted part, fraction of the diagonal
+    std::vector<float> targetResidual;          ///< per target vertex: distance to the fitted part, fraction of the diagonal
+    std::vector<int> maskExclude, maskInclude;  ///< the mask edits it was computed with
     friend bool operator==(const Fit&, const Fit&) = default;
   };
   Fit fit;
-  /// True when a fit exists and was computed from the current template, target and landmarks.
+  /// The user's edits of the template's fit mask (template vertex ids), saved with the project.
+  std::vector<int> maskExclude, maskInclude;
+  /// True when a fit exists and was computed from the current template, target, landmarks and mask edits.
   [[nodiscard]] bool fitIsCurrent() const;
 
   /// The mesh with this role, or null.

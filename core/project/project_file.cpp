@@ -109,11 +109,9 @@ std::string storedPath(const std::string& meshPath, const fs::path& projectDir) 
 
 void saveProject(const std::string& path, const Project& project, Progress* progress) {
   const fs::path dir = fs::path(path).parent_path().empty() ? fs::path(".") : fs::path(path).parent_path();
-  json j{{"format", "mien-project"},
-         {"version", kProjectFormatVersion},
-         {"meshes", json::array()},
-         {"landmarks", json::object()},
-         {"options", project.options}};
+  json j{{"format", "mien-project"},   {"version", kProjectFormatVersion},
+         {"meshes", json::array()},    {"landmarks", json::object()},
+         {"options", project.options}, {"fit_mask", {{"exclude", project.maskExclude}, {"include", project.maskInclude}}}};
   for (size_t i = 0; i < project.meshes.size(); ++i) {
     checkpoint(progress, static_cast<double>(i) / static_cast<double>(project.meshes.size() + 1), "saving project");
     const SourceMesh& m = project.meshes[i];
@@ -196,6 +194,21 @@ Project loadProject(const std::string& path, Progress* progress) {
       if (!v.is_string()) throw IoError(path, "damaged project: option '" + k + "' is not a string");
       p.options[k] = v.get<std::string>();
     }
+  }
+  if (j.contains("fit_mask")) {
+    const json& m = j["fit_mask"];
+    auto ids = [&](const char* key, std::vector<int>& out) {
+      if (!m.contains(key)) return;
+      if (!m[key].is_array()) throw IoError(path, std::string("damaged project: \"fit_mask.") + key + "\" is not a list");
+      for (const auto& v : m[key]) {
+        if (!v.is_number_integer() || v.get<long long>() < 0 || v.get<long long>() > 2'000'000'000)
+          throw IoError(path, std::string("damaged project: \"fit_mask.") + key + "\" holds something that is not a vertex id");
+        out.push_back(v.get<int>());
+      }
+    };
+    if (!m.is_object()) throw IoError(path, "damaged project: \"fit_mask\" is not an object");
+    ids("exclude", p.maskExclude);
+    ids("include", p.maskInclude);
   }
   checkpoint(progress, 1.0, "project read");
   return p;

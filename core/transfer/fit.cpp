@@ -88,6 +88,10 @@ FitResult fitTemplate(const MatrixX3d& templateV, const PolygonList& templateF, 
     }
     for (const auto& p : r.landmarks.pairs) r.mask[static_cast<size_t>(p.templateVertex)] = 1;  // landmarks always fit
   }
+  for (int v : options.maskExclude)
+    if (v >= 0 && v < n) r.mask[static_cast<size_t>(v)] = 0;
+  for (int v : options.maskInclude)
+    if (v >= 0 && v < n) r.mask[static_cast<size_t>(v)] = 1;
   for (char m : r.mask) r.maskedVertices += m != 0;
   if (r.maskedVertices == 0) throw InvalidInput("fit: no template vertex lies on the target (check the landmarks)");
 

@@ -32,6 +32,9 @@ struct FitOptions {
   RefineOptions refine;
   /// The fitted part, one flag per template vertex; empty: found automatically.
   std::vector<char> mask;
+  /// The user's edits of the (automatic or given) mask: template vertices taken out of the fit, and
+  /// put into it (painted in the workstation).
+  std::vector<int> maskExclude, maskInclude;
   double maskDistance = 0.04;  ///< automatic mask: largest distance to the target, fraction of its bounding-box diagonal
   double maskFacing = 0.3;     ///< automatic mask: least cosine between template and target normals
 };

@@ -17,8 +17,11 @@
 #include <QSlider>
 #include <QVBoxLayout>
 
+#include <QHBoxLayout>
+
 #include <cmath>
 #include <numbers>
+#include <set>
 
 namespace mien::widgets {
 
@@ -80,6 +83,29 @@ CorrespondenceDock::CorrespondenceDock(Document* doc, SplitView* views, JobRunne
   m_colour = new QCheckBox(tr("Colour the target by its distance to the fit"), body);
   layout->addWidget(m_showFitted);
   layout->addWidget(m_colour);
+  m_showMask = new QCheckBox(tr("Colour the template by the fitted part"), body);
+  m_showMask->setToolTip(
+      tr("1 where the template is fitted to the target, 0 where it follows (mouth and eye sockets, separate parts)"));
+  layout->addWidget(m_showMask);
+  auto* maskRow = new QHBoxLayout;
+  auto* exclude = new QPushButton(tr("Exclude Selection"), body);
+  exclude->setToolTip(tr("Leave the vertices selected on the template (brush: B) out of the fit"));
+  auto* include = new QPushButton(tr("Include Selection"), body);
+  include->setToolTip(tr("Fit the vertices selected on the template even where the automatic mask left them out"));
+  auto* clearEdits = new QPushButton(tr("Clear Edits"), body);
+  clearEdits->setToolTip(tr("Back to the automatic mask"));
+  maskRow->addWidget(exclude);
+  maskRow->addWidget(include);
+  maskRow->addWidget(clearEdits);
+  layout->addLayout(maskRow);
+  connect(exclude, &QPushButton::clicked, this, [this] {
+    if (editMask(true) == 0) m_summary->setText(tr("Select template vertices first (brush select, B, in the template view)"));
+  });
+  connect(include, &QPushButton::clicked, this, [this] {
+    if (editMask(false) == 0) m_summary->setText(tr("Select template vertices first (brush select, B, in the template view)"));
+  });
+  connect(clearEdits, &QPushButton::clicked, this, &CorrespondenceDock::clearMaskEdits);
+  connect(m_showMask, &QCheckBox::toggled, this, &CorrespondenceDock::refresh);
   layout->addWidget(new QLabel(tr("Fold-overs left (click to frame):"), body));
   m_violations = new QListWidget(body);
   layout->addWidget(m_violations);
@@ -101,6 +127,32 @@ CorrespondenceDock::CorrespondenceDock(Document* doc, SplitView* views, JobRunne
 
 void CorrespondenceDock::setShowFitted(bool on) { m_showFitted->setChecked(on); }
 
+int CorrespondenceDock::editMask(bool exclude) {
+  const Selection& s = m_doc->selection();
+  if (s.role != "template" || s.part != 0 || s.vertices.empty()) return 0;
+  Project next = m_doc->project();
+  std::vector<int>& add = exclude ? next.maskExclude : next.maskInclude;
+  std::vector<int>& remove = exclude ? next.maskInclude : next.maskExclude;
+  const std::set<int> chosen(s.vertices.begin(), s.vertices.end());
+  std::erase_if(remove, [&](int v) { return chosen.count(v) > 0; });
+  std::set<int> merged(add.begin(), add.end());
+  merged.insert(chosen.begin(), chosen.end());
+  add.assign(merged.begin(), merged.end());
+  const int n = static_cast<int>(chosen.size());
+  m_doc->undoStack()->push(
+      new ProjectCommand(m_doc, std::move(next),
+                         exclude ? tr("Exclude %1 vertices from the fit").arg(n) : tr("Include %1 vertices in the fit").arg(n)));
+  return n;
+}
+
+void CorrespondenceDock::clearMaskEdits() {
+  if (m_doc->project().maskExclude.empty() && m_doc->project().maskInclude.empty()) return;
+  Project next = m_doc->project();
+  next.maskExclude.clear();
+  next.maskInclude.clear();
+  m_doc->undoStack()->push(new ProjectCommand(m_doc, std::move(next), tr("Clear the fit mask edits")));
+}
+
 void CorrespondenceDock::fit() {
   const Project p = m_doc->project();
   const SourceMesh* t = p.find("template");
@@ -116,7 +168,11 @@ void CorrespondenceDock::fit() {
   options.refine.solver = m_refine->currentIndex() == 1   ? RefineSolver::Ceres
                           : m_refine->currentIndex() == 2 ? RefineSolver::None
                                                           : RefineSolver::Eigen;
+  options.maskExclude = p.maskExclude;
+  options.maskInclude = p.maskInclude;
   Project::Fit inputs;
+  inputs.maskExclude = p.maskExclude;
+  inputs.maskInclude = p.maskInclude;
   inputs.templateScene = t->scene;
   inputs.targetScene = g->scene;
   inputs.templateLandmarks = landmarksOf(p, "template");
@@ -183,7 +239,18 @@ void CorrespondenceDock::refresh() {
           .arg(100.0 * r.residualMean, 0, 'f', 3)
           .arg(100.0 * r.residualMax, 0, 'f', 2)
           .arg(r.times.total, 0, 'f', 2);
-  if (!p.fitIsCurrent()) text += tr("\nStale: a mesh or a landmark changed since. Fit again.");
+  if (!p.fitIsCurrent()) text += tr("\nStale: a mesh, a landmark or the mask changed since. Fit again.");
+  if (!p.maskExclude.empty() || !p.maskInclude.empty())
+    text += tr("\nMask edits: %1 vertices excluded, %2 included").arg(p.maskExclude.size()).arg(p.maskInclude.size());
+  Viewport* left = m_views->left();
+  if (m_showMask->isChecked() && p.fitIsCurrent()) {
+    std::vector<float> mask(r.mask.begin(), r.mask.end());
+    left->setScalarField(0, std::move(mask), tr("fitted part"));
+    m_maskShown = true;
+  } else if (m_maskShown) {
+    left->setScalarField(-1, {}, {});
+    m_maskShown = false;
+  }
   m_summary->setText(text);
   for (int v : r.refine.after.violations) {
     auto* item = new QListWidgetItem(tr("vertex %1").arg(v), m_violations);

@@ -47,6 +47,11 @@ class CorrespondenceDock : public QDockWidget {
   [[nodiscard]] QLabel* summary() const { return m_summary; }
   /// Shows the fitted template in the target view instead of the target.
   void setShowFitted(bool on);
+  /// Takes the template vertices selected in the template view out of the fit (`exclude`) or puts
+  /// them into it; one undo step. \return how many vertices the edit names (0: no template selection)
+  int editMask(bool exclude);
+  /// Forgets the mask edits (one undo step).
+  void clearMaskEdits();
 
  signals:
   void fitted(bool ok);
@@ -61,10 +66,12 @@ class CorrespondenceDock : public QDockWidget {
   QComboBox* m_refine;
   QCheckBox* m_showFitted;
   QCheckBox* m_colour;
+  QCheckBox* m_showMask;
   QLabel* m_summary;
   QListWidget* m_violations;
   bool m_showingFitted = false;  // the target view shows the fitted template
   bool m_colouring = false;      // the target view shows this panel's colour map
+  bool m_maskShown = false;      // the template view shows the fitted part
   const void* m_shownFit = nullptr;
 };
 

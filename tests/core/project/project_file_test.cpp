@@ -26,6 +26,8 @@ Project sampleProject(const test::TempDir& dir) {
   p.landmarks["template"] = {"mien-face-25", t.landmarks};
   p.landmarks["target"] = {"mien-face-25", {{"custom", -1, Vec3(1, 2, 3)}}};
   p.options["fit.iterations"] = "20";
+  p.maskExclude = {3, 5, 8};
+  p.maskInclude = {13};
   return p;
 }
 }  // namespace
@@ -52,6 +54,8 @@ TEST(ProjectFile, SaveLoadRoundTrip) {
       if (l.vertex >= 0) l.position.setZero();
   EXPECT_EQ(q.landmarks, expected);
   EXPECT_EQ(q.options, p.options);
+  EXPECT_EQ(q.maskExclude, p.maskExclude);
+  EXPECT_EQ(q.maskInclude, p.maskInclude);
   // The reference is stored relative to the project, so the folder can move.
   EXPECT_NE(readFile(dir.file("p.mien")).find("\"path\": \"template.glb\""), std::string::npos);
 }
@@ -116,6 +120,20 @@ TEST(Project, SetMeshReplacesByRoleAndEqualityIsByArtifact) {
   EXPECT_EQ(p, q);
   q.meshes[0].scene = std::make_shared<const Scene>();
   EXPECT_NE(p, q);
+}
+
+TEST(ProjectFile, DamagedFitMaskIsRefused) {
+  test::TempDir dir;
+  for (const char* mask : {R"("fit_mask": [1, 2])", R"("fit_mask": {"exclude": 3})", R"("fit_mask": {"exclude": [-1]})",
+                           R"("fit_mask": {"include": ["a"]})"}) {
+    test::writeText(dir.file("m.mien"), std::string(R"({"format": "mien-project", "version": 1, "meshes": [], )") + mask + "}");
+    try {
+      (void)loadProject(dir.file("m.mien"));
+      ADD_FAILURE() << mask;
+    } catch (const IoError& e) {
+      EXPECT_NE(std::string(e.what()).find("fit_mask"), std::string::npos) << e.what();
+    }
+  }
 }
 
 }  // namespace mien

@@ -140,6 +140,24 @@ TEST_P(FitSolver, SampleTemplateOntoADifferentTopologyTargetWithoutFoldOvers) {
   EXPECT_THROW((void)gradients.apply(MatrixX3d::Zero(3, 3)), InvalidInput);
 }
 
+TEST(Fit, MaskEditsTakeVerticesOutOrPutThemIn) {
+  const SampleHead tmpl = sample(SampleTessellation::Template, false);
+  const SampleHead target = sample(SampleTessellation::Target, false);
+  const MeshPart& a = tmpl.scene.meshes[0];
+  const MeshPart& b = target.scene.meshes[0];
+  const FitResult plain = fitTemplate(a.positions, a.faces, tmpl.landmarks, b.positions, b.faces, target.landmarks);
+  FitOptions o;
+  for (int v = 0; v < 300; ++v) o.maskExclude.push_back(v);
+  o.maskExclude.push_back(a.vertexCount() + 10);  // out of range: ignored
+  const FitResult edited = fitTemplate(a.positions, a.faces, tmpl.landmarks, b.positions, b.faces, target.landmarks, o);
+  EXPECT_EQ(edited.maskedVertices, plain.maskedVertices - 300);
+  for (int v = 0; v < 300; ++v) EXPECT_EQ(edited.mask[static_cast<size_t>(v)], 0);
+  EXPECT_EQ(edited.refine.after.count(), 0);
+  o.maskInclude = {5, 7};
+  const FitResult back = fitTemplate(a.positions, a.faces, tmpl.landmarks, b.positions, b.faces, target.landmarks, o);
+  EXPECT_EQ(back.maskedVertices, plain.maskedVertices - 298);
+}
+
 TEST(Fit, RefusesTooFewPairedLandmarksAndABadMask) {
   const SampleHead head = sample(SampleTessellation::Template, false);
   const MeshPart& skin = head.scene.meshes[0];

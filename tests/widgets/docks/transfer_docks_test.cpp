@@ -64,6 +64,23 @@ TEST(CorrespondenceDock, FitIsOneUndoStepAndGoesStaleWhenALandmarkMoves) {
   EXPECT_TRUE(w.document()->project().fitIsCurrent());
   w.document()->undoStack()->undo();  // the fit itself
   EXPECT_FALSE(w.document()->project().fit.result);
+
+  // Mask edits: nothing selected does nothing; a template selection excluded makes a fit stale and
+  // the next fit leaves those vertices out.
+  EXPECT_EQ(dock->editMask(true), 0);
+  dock->fit();
+  ASSERT_TRUE(fitted.wait(30000));
+  const int before = w.document()->project().fit.result->maskedVertices;
+  std::vector<int> chosen;
+  for (int v = 100; v < 160; ++v) chosen.push_back(v);
+  w.document()->undoStack()->push(new SelectionCommand(w.document(), {"template", 0, chosen, {}}, false, "select"));
+  EXPECT_EQ(dock->editMask(true), 60);
+  EXPECT_FALSE(w.document()->project().fitIsCurrent());
+  dock->fit();
+  ASSERT_TRUE(fitted.wait(30000));
+  EXPECT_EQ(w.document()->project().fit.result->maskedVertices, before - 60);
+  dock->clearMaskEdits();
+  EXPECT_TRUE(w.document()->project().maskExclude.empty());
 }
 
 TEST(TransferDock, TransfersEveryExpressionPreviewsAndExports) {
