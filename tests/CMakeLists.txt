@@ -34,6 +34,7 @@ if(MIEN_HAVE_SHARED_DATA)
   mien_test(real_mesh_test SOURCES core/io/real_mesh_test.cpp LIBS mien::spatial LABELS real-data)
   mien_test(ict_transfer_test SOURCES core/transfer/ict_transfer_test.cpp LIBS mien::transfer nlohmann_json::nlohmann_json
     LABELS real-data)
+  target_compile_definitions(ict_transfer_test PRIVATE MIEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()
 
 # The command-line tool, run as a user would (exit codes, messages, no partial files).

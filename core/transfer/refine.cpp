@@ -142,6 +142,22 @@ RefineResult refineCorrespondence(const MatrixX3d& deformed, const PolygonList& 
             : detail::solveEigen(deformed, faces, mapped, mask, surface, options, solveProgress.get(), r.iterations);
   SubProgress untangleProgress(progress, 0.8, 1.0);
   detail::projectAndUntangle(deformed, faces, mask, targetV, targetF, surface, solved, options, untangleProgress.get(), r);
+  if (ceres && r.after.count() > 0) {
+    // Folds the Ceres result kept through untangling: the Eigen refine from the same start, and the
+    // result with fewer folds is kept (on ICT -> facecap Ceres alone left 19, Eigen none).
+    int more = 0;
+    const MatrixX3d again = detail::solveEigen(deformed, faces, mapped, mask, surface, options, nullptr, more);
+    RefineResult second;
+    detail::projectAndUntangle(deformed, faces, mask, targetV, targetF, surface, again, options, nullptr, second);
+    if (second.after.count() < r.after.count()) {
+      r.positions = std::move(second.positions);
+      r.points = std::move(second.points);
+      r.after = std::move(second.after);
+      r.untangleRounds += second.untangleRounds;
+      r.iterations += more;
+      r.solver = "eigen (Ceres left folds)";
+    }
+  }
   {
     std::vector<SurfacePoint> at(static_cast<size_t>(n));
     const TriangleIndex surface(targetV, targetF);

@@ -51,7 +51,8 @@ struct RefineResult {
   OrderCheckResult after;            ///< violations of the result
   int iterations = 0;                ///< solve rounds done
   int untangleRounds = 0;            ///< untangle rounds done
-  std::string solver;                ///< "eigen", "ceres" or "none"
+  std::string solver;  ///< "eigen", "ceres", "eigen (Ceres left folds)" (the Eigen refine's result, kept because it has fewer
+                       ///< fold-overs) or "none"
 };
 
 /// \param deformed #V by 3 template after alignment and displacement field \param faces template polygons

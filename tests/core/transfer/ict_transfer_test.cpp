@@ -5,6 +5,7 @@
 // surviving vertex. The figures are printed; the assertions are the issue's bars.
 #include "core/base/build_config.h"
 #include "core/io/atomic_file.h"
+#include "core/io/landmarks_io.h"
 #include "core/io/scene_io.h"
 #include "core/mesh/decimate.h"
 #include "core/transfer/copy_expressions.h"
@@ -162,6 +163,56 @@ TEST(IctTransfer, OntoADecimatedIdentity) { compareMethods(ict().identity, "ICT 
 TEST(IctTransfer, OntoAnExaggeratedIdentity) {
   const MatrixX3d exaggerated = ict().neutral.positions + 2.5 * (ict().identity - ict().neutral.positions);
   compareMethods(exaggerated, "ICT neutral + 2.5 x (identity000 - neutral)");
+}
+
+// ICT -> facecap (a different artist head, 2,694 vertices, no neck). Its landmark ids
+// (resources/landmarks/facecap-68.json) were chosen by aligning the ICT face to it (scaled ICP) and
+// taking the facecap vertex nearest each of ICT's 68 landmarks, then checked by eye. facecap's own
+// morph targets are an approximate reference (another artist's shapes): the error is reported only.
+TEST(IctTransfer, OntoFacecap) {
+  const Ict& d = ict();
+  const std::string dir = test::sharedData("facecap");
+  const MeshPart target = importScene(dir + "/facecap_head_neutral.obj").scene.meshes[0];
+  const LandmarkSet landmarks = loadLandmarks(std::string(MIEN_SOURCE_DIR) + "/resources/landmarks/facecap-68.json");
+  ASSERT_EQ(landmarks.landmarks.size(), 68u);
+  for (RefineSolver solver : {RefineSolver::Eigen, RefineSolver::Ceres}) {
+    if (solver == RefineSolver::Ceres && !MIEN_HAVE_CERES) continue;
+    FitOptions o;
+    o.refine.solver = solver;
+    const FitResult r =
+        fitTemplate(d.neutral.positions, d.neutral.faces, d.landmarks, target.positions, target.faces, landmarks.landmarks, o);
+    EXPECT_EQ(r.refine.after.count(), 0);
+    const TargetReadout readout(r, d.neutral.faces, target.positions, target.faces);
+    std::printf(
+        "ICT -> facecap (asked %s, result from %s): landmark RMS %.3f cm, %d fitted vertices, fold-overs %d -> %d, residual mean "
+        "%.3f %%\n",
+        solver == RefineSolver::Ceres ? "ceres" : "eigen", r.refine.solver.c_str(), r.alignment.rms, r.maskedVertices,
+        r.refine.before.count(), r.refine.after.count(), 100 * r.residualMean);
+    double sumErr = 0, sumMotion = 0;
+    for (const auto& e : std::filesystem::directory_iterator(dir)) {
+      const std::string stem = e.path().stem().string();
+      const std::string prefix = "facecap_head_";
+      if (stem.rfind(prefix, 0) != 0 || stem == "facecap_head_neutral") continue;
+      const std::string name = stem.substr(prefix.size());
+      // The ICT offsets of the same expression (facecap's browInnerUp is ICT's _L plus _R).
+      MatrixX3d delta = MatrixX3d::Zero(d.neutral.vertexCount(), 3);
+      int found = 0;
+      for (const auto& [n, dd] : d.deltas)
+        if (n == name || n == name + "_L" || n == name + "_R") {
+          delta += dd;
+          ++found;
+        }
+      if (found == 0) continue;
+      const MatrixX3d truth = importScene(e.path().string()).scene.meshes[0].positions - target.positions;
+      const MatrixX3d out = readout.apply(copyExpressionDelta(r, d.neutral.faces, delta));
+      const double err = (out - truth).rowwise().norm().sum(), motion = truth.rowwise().norm().sum();
+      sumErr += err;
+      sumMotion += motion;
+      std::printf("  %-14s relative error %5.1f %%\n", name.c_str(), 100 * err / motion);
+    }
+    std::printf("  all            relative error %5.1f %%\n", 100 * sumErr / sumMotion);
+    EXPECT_GT(sumMotion, 0.0);
+  }
 }
 
 }  // namespace mien
