@@ -37,16 +37,8 @@ MatrixX3d copyExpressionDelta(const FitResult& fit, const PolygonList& templateF
 TargetReadout::TargetReadout(const FitResult& fit, const PolygonList& templateF, const MatrixX3d& targetV,
                              const PolygonList& targetF, double coverNear, double coverFar) {
   if (!(coverNear >= 0.0) || !(coverFar > coverNear)) throw InvalidInput("target readout: needs 0 <= coverNear < coverFar");
-  const MatrixX3i T = templateF.triangulate();
-  std::vector<int> keep;
-  for (Eigen::Index f = 0; f < T.rows(); ++f) {
-    bool all = true;
-    for (int k = 0; k < 3; ++k) all = all && (fit.mask.empty() || fit.mask[static_cast<size_t>(T(f, k))]);
-    if (all) keep.push_back(static_cast<int>(f));
-  }
-  if (keep.empty()) throw InvalidInput("target readout: the fit has no fitted triangles");
-  m_triangles.resize(static_cast<Eigen::Index>(keep.size()), 3);
-  for (size_t k = 0; k < keep.size(); ++k) m_triangles.row(static_cast<Eigen::Index>(k)) = T.row(keep[k]);
+  m_triangles = fittedTriangles(templateF, fit.mask);
+  if (m_triangles.rows() == 0) throw InvalidInput("target readout: the fit has no fitted triangles");
   const TriangleIndex surface(fit.fitted, m_triangles);
   const Eigen::Index w = targetV.rows();
   m_points.assign(static_cast<size_t>(w), {});

@@ -17,6 +17,17 @@ double secondsSince(std::chrono::steady_clock::time_point t) {
 }
 }  // namespace
 
+MatrixX3i fittedTriangles(const PolygonList& faces, const std::vector<char>& mask) {
+  const MatrixX3i T = faces.triangulate();
+  auto in = [&](int v) { return mask.empty() || mask[static_cast<size_t>(v)] != 0; };
+  std::vector<Eigen::Index> keep;
+  for (Eigen::Index f = 0; f < T.rows(); ++f)
+    if (in(T(f, 0)) && in(T(f, 1)) && in(T(f, 2))) keep.push_back(f);
+  MatrixX3i F(static_cast<Eigen::Index>(keep.size()), 3);
+  for (size_t k = 0; k < keep.size(); ++k) F.row(static_cast<Eigen::Index>(k)) = T.row(keep[k]);
+  return F;
+}
+
 FitResult fitTemplate(const MatrixX3d& templateV, const PolygonList& templateF, const std::vector<Landmark>& templateLandmarks,
                       const MatrixX3d& targetV, const PolygonList& targetF, const std::vector<Landmark>& targetLandmarks,
                       const FitOptions& options, Progress* progress) {
@@ -168,14 +179,8 @@ FitResult fitTemplate(const MatrixX3d& templateV, const PolygonList& templateF, 
 
   // Residual: how well the fitted part covers the target near it.
   {
-    std::vector<int> fittedTriangles;
-    for (Eigen::Index f = 0; f < templateT.rows(); ++f)
-      if (r.mask[static_cast<size_t>(templateT(f, 0))] && r.mask[static_cast<size_t>(templateT(f, 1))] &&
-          r.mask[static_cast<size_t>(templateT(f, 2))])
-        fittedTriangles.push_back(static_cast<int>(f));
-    if (!fittedTriangles.empty()) {
-      MatrixX3i F(static_cast<Eigen::Index>(fittedTriangles.size()), 3);
-      for (size_t k = 0; k < fittedTriangles.size(); ++k) F.row(static_cast<Eigen::Index>(k)) = templateT.row(fittedTriangles[k]);
+    const MatrixX3i F = fittedTriangles(templateF, r.mask);
+    if (F.rows() > 0) {
       const TriangleIndex fittedSurface(r.fitted, F);
       const double near = options.maskDistance * r.targetDiagonal;
       double sum = 0.0;

@@ -61,6 +61,9 @@ struct FitResult {
   FitTimes times;
 };
 
+/// The fan triangles of `faces` whose three corners are in `mask` (#V flags; empty: all), #T' by 3.
+[[nodiscard]] MatrixX3i fittedTriangles(const PolygonList& faces, const std::vector<char>& mask);
+
 /// \param templateV #V by 3, templateF its polygons, templateLandmarks on it; likewise the target
 /// \throws InvalidInput for fewer than 3 (thin-plate: 4) paired landmarks or inconsistent input;
 ///         SolverFailure; Cancelled (nothing is changed: the inputs are values)

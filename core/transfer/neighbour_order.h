@@ -32,9 +32,31 @@ struct OrderCheckResult {
   [[nodiscard]] int count() const { return static_cast<int>(violations.size()); }
 };
 
-/// \param templateV #V by 3 template positions (for its one-rings) \param faces template polygons
-/// \param mapped #V by 3 mapped positions \param normals #V by 3 target surface normals at the mapped points
-/// \throws InvalidInput for mismatched sizes or non-finite values
+/// The check, with what depends only on the template (one-rings, its own turns) computed once, for
+/// callers that check many mapped positions of one template (the refine's untangling rounds).
+class NeighbourOrderCheck {
+ public:
+  /// \param templateV #V by 3 template positions (for its one-rings) \param faces template polygons
+  /// \throws InvalidInput for a mask of the wrong size
+  NeighbourOrderCheck(const MatrixX3d& templateV, const PolygonList& faces, const OrderCheckOptions& options = {});
+  /// \param mapped #V by 3 mapped positions \param normals #V by 3 target surface normals at the mapped points
+  /// \throws InvalidInput for mismatched sizes or non-finite values
+  [[nodiscard]] OrderCheckResult operator()(const MatrixX3d& mapped, const MatrixX3d& normals) const;
+
+ private:
+  struct Ring {
+    std::vector<int> neighbours;  // in the fitted part, counter-clockwise
+    bool closed = false;          // an interior vertex whose whole ring is fitted
+    std::vector<double> turns;    // the template's own turns between consecutive neighbours
+  };
+  Eigen::Index m_vertexCount = 0;
+  MatrixX3i m_triangles;
+  std::vector<char> m_mask;
+  double m_overlap = 0.0;
+  std::vector<Ring> m_rings;  // empty neighbours: not checked
+};
+
+/// One check (see NeighbourOrderCheck). \throws InvalidInput as NeighbourOrderCheck
 OrderCheckResult checkNeighbourOrder(const MatrixX3d& templateV, const PolygonList& faces, const MatrixX3d& mapped,
                                      const MatrixX3d& normals, const OrderCheckOptions& options = {});
 

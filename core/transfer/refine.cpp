@@ -27,9 +27,22 @@ std::vector<std::pair<int, int>> uniqueEdges(const PolygonList& faces) {
   return {edges.begin(), edges.end()};
 }
 
+MatrixX3d normalsAt(const MatrixX3d& targetNormals, const MatrixX3i& targetF, const std::vector<SurfacePoint>& points) {
+  MatrixX3d out = MatrixX3d::Zero(static_cast<Eigen::Index>(points.size()), 3);
+  for (size_t i = 0; i < points.size(); ++i) {
+    const SurfacePoint& p = points[i];
+    if (!p.valid()) continue;
+    Vec3 n = Vec3::Zero();
+    for (int k = 0; k < 3; ++k) n += p.bary(k) * targetNormals.row(targetF(p.face, k)).transpose();
+    out.row(static_cast<Eigen::Index>(i)) = n.normalized().transpose();
+  }
+  return out;
+}
+
 void projectAndUntangle(const MatrixX3d& deformed, const PolygonList& faces, const std::vector<char>& mask,
-                        const MatrixX3d& targetV, const MatrixX3i& targetF, const TriangleIndex& surface, MatrixX3d x,
-                        const RefineOptions& options, Progress* progress, RefineResult& r) {
+                        const MatrixX3i& targetF, const TriangleIndex& surface, const MatrixX3d& targetNormals,
+                        const NeighbourOrderCheck& check, MatrixX3d x, const RefineOptions& options, Progress* progress,
+                        RefineResult& r) {
   const Eigen::Index n = deformed.rows();
   auto fitted = [&](Eigen::Index i) { return mask.empty() || mask[static_cast<size_t>(i)] != 0; };
   r.points.assign(static_cast<size_t>(n), {});
@@ -42,9 +55,7 @@ void projectAndUntangle(const MatrixX3d& deformed, const PolygonList& faces, con
   }
   // Then untangle what is still folded.
   const FaceMesh mesh(deformed, faces);
-  OrderCheckOptions check;
-  check.mask = mask;
-  r.after = checkNeighbourOrder(deformed, faces, x, surfaceNormalsAt(targetV, targetF, r.points), check);
+  r.after = check(x, normalsAt(targetNormals, targetF, r.points));
   std::vector<std::vector<int>> rings(static_cast<size_t>(n));
   for (int rounds = 0; rounds < options.untangleRounds && r.after.count() > 0; ++rounds) {
     checkpoint(progress, static_cast<double>(rounds) / std::max(1, options.untangleRounds), "removing fold-overs");
@@ -79,7 +90,7 @@ void projectAndUntangle(const MatrixX3d& deformed, const PolygonList& faces, con
       x.row(v) = hit.position.transpose();
       r.points[static_cast<size_t>(v)] = hit.point;
     }
-    r.after = checkNeighbourOrder(deformed, faces, x, surfaceNormalsAt(targetV, targetF, r.points), check);
+    r.after = check(x, normalsAt(targetNormals, targetF, r.points));
     ++r.untangleRounds;
   }
   r.positions = x;
@@ -88,16 +99,7 @@ void projectAndUntangle(const MatrixX3d& deformed, const PolygonList& faces, con
 }  // namespace detail
 
 MatrixX3d surfaceNormalsAt(const MatrixX3d& targetV, const MatrixX3i& targetF, const std::vector<SurfacePoint>& points) {
-  const MatrixX3d N = vertexNormals(targetV, PolygonList::fromTriangles(targetF), Vec3(0, 0, 1));
-  MatrixX3d out = MatrixX3d::Zero(static_cast<Eigen::Index>(points.size()), 3);
-  for (size_t i = 0; i < points.size(); ++i) {
-    const SurfacePoint& p = points[i];
-    if (!p.valid()) continue;
-    Vec3 n = Vec3::Zero();
-    for (int k = 0; k < 3; ++k) n += p.bary(k) * N.row(targetF(p.face, k)).transpose();
-    out.row(static_cast<Eigen::Index>(i)) = n.normalized().transpose();
-  }
-  return out;
+  return detail::normalsAt(vertexNormals(targetV, PolygonList::fromTriangles(targetF), Vec3(0, 0, 1)), targetF, points);
 }
 
 RefineResult refineCorrespondence(const MatrixX3d& deformed, const PolygonList& faces, const MatrixX3d& mapped,
@@ -114,22 +116,25 @@ RefineResult refineCorrespondence(const MatrixX3d& deformed, const PolygonList& 
   if (solver == RefineSolver::Auto) solver = MIEN_HAVE_CERES ? RefineSolver::Ceres : RefineSolver::Eigen;
   if (solver == RefineSolver::Ceres && !MIEN_HAVE_CERES)
     throw SolverFailure("refine: this build of Mien has no Ceres (configure with MIEN_WITH_CERES=ON); use the Eigen solver");
+  // Built once for every stage below: the target's index and normals, and the order check.
+  const TriangleIndex surface(targetV, targetF);
+  const MatrixX3d targetNormals = vertexNormals(targetV, PolygonList::fromTriangles(targetF), Vec3(0, 0, 1));
+  OrderCheckOptions checkOptions;
+  checkOptions.mask = mask;
+  const NeighbourOrderCheck check(deformed, faces, checkOptions);
+  RefineResult r;
+  std::vector<SurfacePoint> start(static_cast<size_t>(n));
+  for (Eigen::Index i = 0; i < n; ++i)
+    if (mask.empty() || mask[static_cast<size_t>(i)])
+      start[static_cast<size_t>(i)] = surface.closestPoint(mapped.row(i).transpose()).point;
+  r.before = check(mapped, detail::normalsAt(targetNormals, targetF, start));
   if (solver == RefineSolver::None) {
-    RefineResult r;
     r.solver = "none";
     r.positions = mapped;
-    const TriangleIndex surface(targetV, targetF);
-    r.points.assign(static_cast<size_t>(n), {});
-    for (Eigen::Index i = 0; i < n; ++i)
-      if (mask.empty() || mask[static_cast<size_t>(i)])
-        r.points[static_cast<size_t>(i)] = surface.closestPoint(mapped.row(i).transpose()).point;
-    OrderCheckOptions check;
-    check.mask = mask;
-    r.before = r.after = checkNeighbourOrder(deformed, faces, mapped, surfaceNormalsAt(targetV, targetF, r.points), check);
+    r.points = std::move(start);
+    r.after = r.before;
     return r;
   }
-  const TriangleIndex surface(targetV, targetF);
-  RefineResult r;
   SubProgress solveProgress(progress, 0.0, 0.8);
 #if MIEN_HAVE_CERES
   const bool ceres = solver == RefineSolver::Ceres;
@@ -141,14 +146,15 @@ RefineResult refineCorrespondence(const MatrixX3d& deformed, const PolygonList& 
       ceres ? detail::solveCeres(deformed, faces, mapped, mask, surface, options, solveProgress.get(), r.iterations)
             : detail::solveEigen(deformed, faces, mapped, mask, surface, options, solveProgress.get(), r.iterations);
   SubProgress untangleProgress(progress, 0.8, 1.0);
-  detail::projectAndUntangle(deformed, faces, mask, targetV, targetF, surface, solved, options, untangleProgress.get(), r);
+  detail::projectAndUntangle(deformed, faces, mask, targetF, surface, targetNormals, check, solved, options,
+                             untangleProgress.get(), r);
   if (ceres && r.after.count() > 0) {
     // Folds the Ceres result kept through untangling: the Eigen refine from the same start, and the
     // result with fewer folds is kept (on ICT -> facecap Ceres alone left 19, Eigen none).
     int more = 0;
     const MatrixX3d again = detail::solveEigen(deformed, faces, mapped, mask, surface, options, nullptr, more);
     RefineResult second;
-    detail::projectAndUntangle(deformed, faces, mask, targetV, targetF, surface, again, options, nullptr, second);
+    detail::projectAndUntangle(deformed, faces, mask, targetF, surface, targetNormals, check, again, options, nullptr, second);
     if (second.after.count() < r.after.count()) {
       r.positions = std::move(second.positions);
       r.points = std::move(second.points);
@@ -157,16 +163,6 @@ RefineResult refineCorrespondence(const MatrixX3d& deformed, const PolygonList& 
       r.iterations += more;
       r.solver = "eigen (Ceres left folds)";
     }
-  }
-  {
-    std::vector<SurfacePoint> at(static_cast<size_t>(n));
-    const TriangleIndex surface(targetV, targetF);
-    for (Eigen::Index i = 0; i < n; ++i)
-      if (mask.empty() || mask[static_cast<size_t>(i)])
-        at[static_cast<size_t>(i)] = surface.closestPoint(mapped.row(i).transpose()).point;
-    OrderCheckOptions check;
-    check.mask = mask;
-    r.before = checkNeighbourOrder(deformed, faces, mapped, surfaceNormalsAt(targetV, targetF, at), check);
   }
   return r;
 }

@@ -77,11 +77,14 @@ MatrixX3d solveEigen(const MatrixX3d& deformed, const PolygonList& faces, const 
                      const TriangleIndex& surface, const RefineOptions& options, Progress* progress, int& iterations);
 MatrixX3d solveCeres(const MatrixX3d& deformed, const PolygonList& faces, const MatrixX3d& mapped, const std::vector<char>& mask,
                      const TriangleIndex& surface, const RefineOptions& options, Progress* progress, int& iterations);
+/// Interpolated target normals (#W by 3 vertex normals given) at surface points.
+MatrixX3d normalsAt(const MatrixX3d& targetNormals, const MatrixX3i& targetF, const std::vector<SurfacePoint>& points);
 /// Projects the fitted part of `x` onto the target and untangles remaining fold-overs; fills
 /// `r.positions`, `r.points`, `r.after` and `r.untangleRounds`.
 void projectAndUntangle(const MatrixX3d& deformed, const PolygonList& faces, const std::vector<char>& mask,
-                        const MatrixX3d& targetV, const MatrixX3i& targetF, const TriangleIndex& surface, MatrixX3d x,
-                        const RefineOptions& options, Progress* progress, RefineResult& r);
+                        const MatrixX3i& targetF, const TriangleIndex& surface, const MatrixX3d& targetNormals,
+                        const NeighbourOrderCheck& check, MatrixX3d x, const RefineOptions& options, Progress* progress,
+                        RefineResult& r);
 }  // namespace detail
 
 }  // namespace mien

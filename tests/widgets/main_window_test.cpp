@@ -29,18 +29,12 @@ MeshPart sampleSkin() {
   return makeSampleHead(o).scene.meshes[0];
 }
 
-// Opens the sample head in the window and waits for it; true when it was shown.
-bool openSampleAndWait(MainWindow& w) {
-  QSignalSpy loaded(&w, &MainWindow::sceneLoaded);
-  w.openSample();
-  return loaded.wait(20000) && loaded.first().at(0).toBool();
-}
 }  // namespace
 
 TEST(MainWindow, OpensTheSampleAndAFile) {
   MainWindow w;
   w.show();
-  ASSERT_TRUE(openSampleAndWait(w));
+  ASSERT_TRUE(test::openSampleAndWait(w));
   QSignalSpy loaded(&w, &MainWindow::sceneLoaded);
   EXPECT_EQ(w.viewport()->scene().meshes.size(), 3u);
 
@@ -64,7 +58,7 @@ TEST(MainWindow, OpensTheSampleAndAFile) {
 TEST(MainWindow, ABadFileKeepsTheSceneAndSaysWhy) {
   MainWindow w;
   w.show();
-  ASSERT_TRUE(openSampleAndWait(w));
+  ASSERT_TRUE(test::openSampleAndWait(w));
   QSignalSpy loaded(&w, &MainWindow::sceneLoaded);
   test::TempDir dir;
   test::writeText(dir.file("broken.obj"), "v 0 0 0\nf 1 2 3\n");
@@ -101,7 +95,7 @@ TEST(MainWindow, HasTheDocksAndPicksTheVertexUnderTheCursorWithUndo) {
   for (QDockWidget* d : w.docks()) names << d->objectName();
   EXPECT_TRUE(names.contains("SceneDock"));
   EXPECT_TRUE(names.contains("UndoDock"));
-  ASSERT_TRUE(openSampleAndWait(w));
+  ASSERT_TRUE(test::openSampleAndWait(w));
   Viewport* v = w.viewport();
   v->viewFront();
   v->frameAll();

@@ -1,7 +1,10 @@
 #pragma once
 // Helpers shared by the widget tests.
+#include "widgets/main_window.h"
+
 #include <QApplication>
 #include <QMessageBox>
+#include <QSignalSpy>
 #include <QTimer>
 
 namespace mien::test {
@@ -17,6 +20,13 @@ inline void closeMessageBoxesSoon() {
   });
   QTimer::singleShot(20000, timer, [timer] { timer->deleteLater(); });
   timer->start();
+}
+
+/// Opens the built-in sample in the window and waits for it; true when it was shown.
+inline bool openSampleAndWait(widgets::MainWindow& w) {
+  QSignalSpy loaded(&w, &widgets::MainWindow::sceneLoaded);
+  w.openSample();
+  return loaded.wait(20000) && loaded.first().at(0).toBool();
 }
 
 }  // namespace mien::test

@@ -183,14 +183,7 @@ void CorrespondenceDock::fit() {
     auto result = std::make_shared<FitResult>(fitTemplate(a.positions, a.faces, inputs.templateLandmarks.landmarks, b.positions,
                                                           b.faces, inputs.targetLandmarks.landmarks, options, progress));
     // The target's distance to the fitted part, for the colour map.
-    const MatrixX3i T = a.faces.triangulate();
-    std::vector<int> keep;
-    for (Eigen::Index f = 0; f < T.rows(); ++f)
-      if (result->mask[static_cast<size_t>(T(f, 0))] && result->mask[static_cast<size_t>(T(f, 1))] &&
-          result->mask[static_cast<size_t>(T(f, 2))])
-        keep.push_back(static_cast<int>(f));
-    MatrixX3i F(static_cast<Eigen::Index>(keep.size()), 3);
-    for (size_t k = 0; k < keep.size(); ++k) F.row(static_cast<Eigen::Index>(k)) = T.row(keep[k]);
+    const MatrixX3i F = fittedTriangles(a.faces, result->mask);
     inputs.targetResidual.assign(static_cast<size_t>(b.vertexCount()), 0.0f);
     if (F.rows() > 0) {
       const TriangleIndex fittedSurface(result->fitted, F);

@@ -3,6 +3,7 @@
 #include "widgets/docks/transfer_docks.h"
 
 #include "tests/support/temp_dir.h"
+#include "tests/widgets/widget_test_support.h"
 #include "widgets/document/commands.h"
 #include "widgets/document/document.h"
 #include "widgets/main_window.h"
@@ -18,19 +19,13 @@
 
 namespace mien::widgets {
 
-namespace {
-bool openSampleAndWait(MainWindow& w) {
-  QSignalSpy loaded(&w, &MainWindow::sceneLoaded);
-  w.openSample();
-  return loaded.wait(20000) && loaded.first().at(0).toBool();
-}
-}  // namespace
+namespace {}  // namespace
 
 TEST(CorrespondenceDock, FitIsOneUndoStepAndGoesStaleWhenALandmarkMoves) {
   MainWindow w;
   w.resize(1400, 800);
   w.show();
-  ASSERT_TRUE(openSampleAndWait(w));
+  ASSERT_TRUE(test::openSampleAndWait(w));
   auto* dock = w.findChild<CorrespondenceDock*>();
   ASSERT_NE(dock, nullptr);
   EXPECT_FALSE(w.document()->project().fit.result);
@@ -87,7 +82,7 @@ TEST(TransferDock, TransfersEveryExpressionPreviewsAndExports) {
   MainWindow w;
   w.resize(1400, 800);
   w.show();
-  ASSERT_TRUE(openSampleAndWait(w));
+  ASSERT_TRUE(test::openSampleAndWait(w));
   auto* transfer = w.findChild<TransferDock*>();
   auto* correspondence = w.findChild<CorrespondenceDock*>();
   ASSERT_NE(transfer, nullptr);
