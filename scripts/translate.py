@@ -618,6 +618,56 @@ CHINESE.update({
     "fitted part": "拟合部分",
 })
 
+GERMAN.update({
+    "Fix by hand: tool C, drag in the target view": "Von Hand korrigieren: Werkzeug C, in der Zielansicht ziehen",
+    "Clear Pins": "Nadeln entfernen",
+    "Remove every manual fix and re-fit": "Alle Korrekturen von Hand entfernen und neu anpassen",
+    "Pin vertex %1": "Punkt %1 festheften",
+    "Remove the pin of vertex %1": "Die Nadel von Punkt %1 entfernen",
+    "Clear the pins": "Die Nadeln entfernen",
+    "alignment": "Ausrichtung",
+    "displacement field": "Verschiebungsfeld",
+    "mapping": "Abbildung",
+    "refine": "Verfeinerung",
+    "no": "keiner",
+    " (re-fit from the %1 stage, the earlier ones reused)": " (neu angepasst ab der Stufe %1, die früheren wiederverwendet)",
+    "\n%n pinned vertices (Fix Correspondence tool, C)": ("\n%n festgehefteter Punkt (Werkzeug Korrespondenz korrigieren, C)",
+                                                          "\n%n festgeheftete Punkte (Werkzeug Korrespondenz korrigieren, C)"),
+    "\nStale: a mesh, a landmark, the mask or a pin changed since. Fit again.":
+        "\nVeraltet: seitdem hat sich ein Netz, eine Landmarke, die Maske oder eine Nadel geändert. Erneut anpassen.",
+    "Fix &Correspondence": "&Korrespondenz korrigieren",
+    "Fix correspondence": "Korrespondenz korrigieren",
+    "In the target view: drag a point of the fit to where it belongs; Ctrl+click a pin to remove it":
+        "In der Zielansicht: einen Punkt der Anpassung dorthin ziehen, wo er hingehört; Strg+Klick auf eine Nadel entfernt sie",
+    "Fix the correspondence in the target view": "Die Korrespondenz in der Zielansicht korrigieren",
+    "Fit first (Correspondence panel)": "Zuerst anpassen (Bereich Korrespondenz)",
+    "Press on the surface": "Auf die Oberfläche drücken",
+})
+
+CHINESE.update({
+    "Fix by hand: tool C, drag in the target view": "手动修正：工具 C，在目标视图中拖动",
+    "Clear Pins": "清除图钉",
+    "Remove every manual fix and re-fit": "移除所有手动修正并重新拟合",
+    "Pin vertex %1": "固定顶点 %1",
+    "Remove the pin of vertex %1": "移除顶点 %1 的图钉",
+    "Clear the pins": "清除图钉",
+    "alignment": "对齐",
+    "displacement field": "位移场",
+    "mapping": "映射",
+    "refine": "优化",
+    "no": "无",
+    " (re-fit from the %1 stage, the earlier ones reused)": "（从%1阶段重新拟合，复用之前的阶段）",
+    "\n%n pinned vertices (Fix Correspondence tool, C)": ("\n%n 个固定顶点（修正对应关系工具，C）",),
+    "\nStale: a mesh, a landmark, the mask or a pin changed since. Fit again.": "\n已过期：此后网格、特征点、遮罩或图钉有改动。请重新拟合。",
+    "Fix &Correspondence": "修正对应关系(&C)",
+    "Fix correspondence": "修正对应关系",
+    "In the target view: drag a point of the fit to where it belongs; Ctrl+click a pin to remove it":
+        "在目标视图中：将拟合上的点拖到正确位置；Ctrl+单击图钉将其移除",
+    "Fix the correspondence in the target view": "请在目标视图中修正对应关系",
+    "Fit first (Correspondence panel)": "请先拟合（对应关系面板）",
+    "Press on the surface": "请在表面上按下",
+})
+
 HERE = os.path.dirname(os.path.abspath(__file__))
 FILES = {"mien_de.ts": GERMAN, "mien_zh_CN.ts": CHINESE}
 

@@ -27,7 +27,7 @@ mien_test(core_io_test SOURCES core/io/atomic_file_test.cpp core/io/obj_format_t
   LIBS mien::spatial LABELS unit)
 
 mien_test(core_transfer_test SOURCES core/transfer/align_test.cpp core/transfer/fit_test.cpp
-  LIBS mien::transfer mien::sample LABELS unit)
+  core/transfer/expression_clip_test.cpp LIBS mien::transfer mien::sample mien::io LABELS unit)
 mien_test(core_project_test SOURCES core/project/project_file_test.cpp LIBS mien::project LABELS unit)
 
 if(MIEN_HAVE_SHARED_DATA)

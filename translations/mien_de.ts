@@ -85,189 +85,219 @@
 <context>
     <name>mien::widgets::CorrespondenceDock</name>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="60" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="80" />
         <source>Correspondence</source>
         <translation>Korrespondenz</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="66" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="86" />
         <source>Closest point</source>
         <translation>Nächster Flächenpunkt</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="66" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="86" />
         <source>Nearest vertex (seed)</source>
         <translation>Nächster Punkt (Vorlage der Arbeit)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="67" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="87" />
         <source>Closest point on the target surface, or the seed's nearest target vertex</source>
         <translation>Nächster Punkt auf der Zieloberfläche oder der nächste Zielpunkt wie in der Arbeit</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="68" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="88" />
         <source>Thin-plate</source>
         <translation>Dünnplatten-Spline</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="68" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="88" />
         <source>Shepard</source>
         <translation>Shepard</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="68" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="88" />
         <source>How landmark motion spreads to the other vertices</source>
         <translation>Wie sich die Bewegung der Landmarken auf die übrigen Punkte verteilt</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="69" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="89" />
         <source>Eigen (fast)</source>
         <translation>Eigen (schnell)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="69" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="89" />
         <source>Ceres (barrier)</source>
         <translation>Ceres (Barriere)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="69" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="89" />
         <source>None</source>
         <translation>Keine</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="70" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="90" />
         <source>Remove fold-overs while keeping the template's shape; Ceres adds a barrier against inverted triangles</source>
         <translation>Überfaltungen entfernen und die Form der Vorlage bewahren; Ceres fügt eine Barriere gegen umgeklappte Dreiecke hinzu</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="71" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="91" />
         <source>Map</source>
         <translation>Abbildung</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="72" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="92" />
         <source>Field</source>
         <translation>Feld</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="73" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="93" />
         <source>Refine</source>
         <translation>Verfeinern</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="75" />
-        <location filename="../widgets/docks/transfer_docks.cpp" line="208" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="95" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="188" />
         <source>Fit</source>
         <translation>Anpassen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="76" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="96" />
         <source>Fit the template to the target: align, displacement field, map, order check, refine (Ctrl+Shift+F)</source>
         <translation>Die Vorlage an das Ziel anpassen: ausrichten, Verschiebungsfeld, abbilden, Reihenfolge prüfen, verfeinern (Strg+Umschalt+F)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="77" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="97" />
         <source>Ctrl+Shift+F</source>
         <translation>Ctrl+Shift+F</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="82" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="102" />
         <source>Show the fitted template in the target view</source>
         <translation>Die angepasste Vorlage in der Zielansicht zeigen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="83" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="103" />
         <source>Colour the target by its distance to the fit</source>
         <translation>Das Ziel nach seinem Abstand zur Anpassung einfärben</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="86" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="106" />
         <source>Colour the template by the fitted part</source>
         <translation>Die Vorlage nach dem angepassten Teil einfärben</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="88" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="108" />
         <source>1 where the template is fitted to the target, 0 where it follows (mouth and eye sockets, separate parts)</source>
         <translation>1, wo die Vorlage an das Ziel angepasst wird, 0, wo sie mitgeführt wird (Mund- und Augenhöhlen, getrennte Teile)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="91" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="111" />
         <source>Exclude Selection</source>
         <translation>Auswahl ausschließen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="92" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="112" />
         <source>Leave the vertices selected on the template (brush: B) out of the fit</source>
         <translation>Die auf der Vorlage ausgewählten Punkte (Pinsel: B) nicht anpassen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="93" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="113" />
         <source>Include Selection</source>
         <translation>Auswahl einschließen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="94" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="114" />
         <source>Fit the vertices selected on the template even where the automatic mask left them out</source>
         <translation>Die auf der Vorlage ausgewählten Punkte anpassen, auch wo die automatische Maske sie ausließ</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="95" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="115" />
         <source>Clear Edits</source>
         <translation>Änderungen verwerfen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="96" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="116" />
         <source>Back to the automatic mask</source>
         <translation>Zurück zur automatischen Maske</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="102" />
-        <location filename="../widgets/docks/transfer_docks.cpp" line="105" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="122" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="125" />
         <source>Select template vertices first (brush select, B, in the template view)</source>
         <translation>Zuerst Punkte der Vorlage auswählen (Pinselauswahl, B, in der Vorlagenansicht)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="109" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="130" />
+        <source>Fix by hand: tool C, drag in the target view</source>
+        <translation>Von Hand korrigieren: Werkzeug C, in der Zielansicht ziehen</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/transfer_docks.cpp" line="132" />
+        <source>Clear Pins</source>
+        <translation>Nadeln entfernen</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/transfer_docks.cpp" line="133" />
+        <source>Remove every manual fix and re-fit</source>
+        <translation>Alle Korrekturen von Hand entfernen und neu anpassen</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/transfer_docks.cpp" line="141" />
         <source>Fold-overs left (click to frame):</source>
         <translation>Verbleibende Überfaltungen (Klick passt ein):</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="144" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="176" />
         <source>Exclude %1 vertices from the fit</source>
         <translation>%1 Punkte von der Anpassung ausschließen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="144" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="176" />
         <source>Include %1 vertices in the fit</source>
         <translation>%1 Punkte in die Anpassung einschließen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="153" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="185" />
         <source>Clear the fit mask edits</source>
         <translation>Änderungen der Anpassungsmaske verwerfen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="161" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="194" />
+        <source>Pin vertex %1</source>
+        <translation>Punkt %1 festheften</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/transfer_docks.cpp" line="200" />
+        <source>Remove the pin of vertex %1</source>
+        <translation>Die Nadel von Punkt %1 entfernen</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/transfer_docks.cpp" line="205" />
+        <source>Clear the pins</source>
+        <translation>Die Nadeln entfernen</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/transfer_docks.cpp" line="213" />
         <source>Import a template and a target first</source>
         <translation>Zuerst eine Vorlage und ein Ziel importieren</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="180" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="237" />
         <source>Fitting</source>
         <translation>Passe an</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="202" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="253" />
         <source>Fitted: %1 fold-overs before the refine, %2 after</source>
         <translation>Angepasst: %1 Überfaltungen vor dem Verfeinern, %2 danach</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="220" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="272" />
         <source>Not fitted yet. Place landmarks on both meshes (at least four named alike), then Fit.</source>
         <translation>Noch nicht angepasst. Landmarken auf beiden Netzen setzen (mindestens vier gleichnamige), dann Anpassen.</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="229" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="281" />
         <source>%1 landmark pairs, RMS %2 after alignment
 %3 of %4 template vertices fitted, %5 carried rigidly
 fold-overs: %6 before the refine, %7 after (%8)
@@ -280,31 +310,70 @@ Restabstand: Mittel %9 %, Maximum %10 % der Zieldiagonale
 %11 s</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="242" />
-        <source>
-Stale: a mesh, a landmark or the mask changed since. Fit again.</source>
-        <translation>
-Veraltet: seitdem hat sich ein Netz, eine Landmarke oder die Maske geändert. Erneut anpassen.</translation>
-    </message>
-    <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="244" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="299" />
         <source>
 Mask edits: %1 vertices excluded, %2 included</source>
         <translation>
 Maskenänderungen: %1 Punkte ausgeschlossen, %2 eingeschlossen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="248" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="59" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="303" />
         <source>fitted part</source>
         <translation>angepasster Teil</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="256" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="55" />
+        <source>alignment</source>
+        <translation>Ausrichtung</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/transfer_docks.cpp" line="57" />
+        <source>displacement field</source>
+        <translation>Verschiebungsfeld</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/transfer_docks.cpp" line="61" />
+        <source>mapping</source>
+        <translation>Abbildung</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/transfer_docks.cpp" line="63" />
+        <source>refine</source>
+        <translation>Verfeinerung</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/transfer_docks.cpp" line="67" />
+        <source>no</source>
+        <translation>keiner</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/transfer_docks.cpp" line="295" />
+        <source> (re-fit from the %1 stage, the earlier ones reused)</source>
+        <translation> (neu angepasst ab der Stufe %1, die früheren wiederverwendet)</translation>
+    </message>
+    <message numerus="yes">
+        <location filename="../widgets/docks/transfer_docks.cpp" line="296" />
+        <source>
+%n pinned vertices (Fix Correspondence tool, C)</source>
+        <translation><numerusform>
+%n festgehefteter Punkt (Werkzeug Korrespondenz korrigieren, C)</numerusform><numerusform>
+%n festgeheftete Punkte (Werkzeug Korrespondenz korrigieren, C)</numerusform></translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/transfer_docks.cpp" line="297" />
+        <source>
+Stale: a mesh, a landmark, the mask or a pin changed since. Fit again.</source>
+        <translation>
+Veraltet: seitdem hat sich ein Netz, eine Landmarke, die Maske oder eine Nadel geändert. Erneut anpassen.</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/transfer_docks.cpp" line="311" />
         <source>vertex %1</source>
         <translation>Punkt %1</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="278" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="333" />
         <source>distance to the fit (fraction of the diagonal)</source>
         <translation>Abstand zur Anpassung (Anteil der Diagonale)</translation>
     </message>
@@ -661,181 +730,181 @@ Maskenänderungen: %1 Punkte ausgeschlossen, %2 eingeschlossen</translation>
 <context>
     <name>mien::widgets::MainWindow</name>
     <message>
-        <location filename="../widgets/main_window.cpp" line="93" />
-        <location filename="../widgets/main_window.cpp" line="494" />
+        <location filename="../widgets/main_window.cpp" line="95" />
+        <location filename="../widgets/main_window.cpp" line="496" />
         <source>Mien</source>
         <translation>Mien</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="79" />
+        <location filename="../widgets/main_window.cpp" line="81" />
         <source>Cancel</source>
         <translation>Abbrechen</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="80" />
+        <location filename="../widgets/main_window.cpp" line="82" />
         <source>Stop the running job; the project stays as it was</source>
         <translation>Laufenden Auftrag anhalten; das Projekt bleibt unverändert</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="93" />
-        <location filename="../widgets/main_window.cpp" line="363" />
+        <location filename="../widgets/main_window.cpp" line="95" />
+        <location filename="../widgets/main_window.cpp" line="365" />
         <source>Cancelled</source>
         <translation>Abgebrochen</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="128" />
+        <location filename="../widgets/main_window.cpp" line="130" />
         <source>Undo History</source>
         <translation>Verlauf</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="131" />
+        <location filename="../widgets/main_window.cpp" line="133" />
         <source>&lt;start&gt;</source>
         <translation>&lt;Anfang&gt;</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="132" />
+        <location filename="../widgets/main_window.cpp" line="134" />
         <source>Every change to the project; click a step to go back to it</source>
         <translation>Jede Änderung am Projekt; ein Klick auf einen Schritt kehrt zu ihm zurück</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="150" />
+        <location filename="../widgets/main_window.cpp" line="152" />
         <source>Main</source>
         <translation>Haupt</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="154" />
+        <location filename="../widgets/main_window.cpp" line="156" />
         <source>&amp;File</source>
         <translation>&amp;Datei</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="155" />
+        <location filename="../widgets/main_window.cpp" line="157" />
         <source>&amp;Open...</source>
         <translation>Ö&amp;ffnen...</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="159" />
+        <location filename="../widgets/main_window.cpp" line="161" />
         <source>Open mesh, scene or project</source>
         <translation>Netz, Szene oder Projekt öffnen</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="160" />
+        <location filename="../widgets/main_window.cpp" line="162" />
         <source>Meshes, scenes and projects</source>
         <translation>Netze, Szenen und Projekte</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="164" />
+        <location filename="../widgets/main_window.cpp" line="166" />
         <source>Open a head mesh or scene (OBJ, glTF, FBX, DAE, PLY, STL, OFF) or a Mien project</source>
         <translation>Ein Kopfnetz oder eine Szene (OBJ, glTF, FBX, DAE, PLY, STL, OFF) oder ein Mien-Projekt öffnen</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="165" />
+        <location filename="../widgets/main_window.cpp" line="167" />
         <source>&amp;Import...</source>
         <translation>&amp;Importieren...</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="166" />
+        <location filename="../widgets/main_window.cpp" line="168" />
         <source>Ctrl+I</source>
         <translation>Ctrl+I</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="167" />
+        <location filename="../widgets/main_window.cpp" line="169" />
         <source>Add a mesh to the project as the template or the target, with its units and up axis</source>
         <translation>Ein Netz als Vorlage oder Ziel zum Projekt hinzufügen, mit seinen Einheiten und seiner Hochachse</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="168" />
+        <location filename="../widgets/main_window.cpp" line="170" />
         <source>Open &amp;Recent</source>
         <translation>&amp;Zuletzt geöffnet</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="170" />
+        <location filename="../widgets/main_window.cpp" line="172" />
         <source>Open &amp;Sample Head</source>
         <translation>&amp;Beispielkopf öffnen</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="173" />
+        <location filename="../widgets/main_window.cpp" line="175" />
         <source>Show the built-in procedural sample head</source>
         <translation>Den eingebauten prozeduralen Beispielkopf zeigen</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="174" />
+        <location filename="../widgets/main_window.cpp" line="176" />
         <source>&amp;Save Project</source>
         <translation>Projekt &amp;speichern</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="176" />
+        <location filename="../widgets/main_window.cpp" line="178" />
         <source>Save the project (.mien): meshes by reference, landmarks and options</source>
         <translation>Das Projekt speichern (.mien): Netze als Verweis, Landmarken und Einstellungen</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="177" />
+        <location filename="../widgets/main_window.cpp" line="179" />
         <source>Save Project &amp;As...</source>
         <translation>Projekt speichern &amp;unter...</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="179" />
-        <location filename="../widgets/main_window.cpp" line="450" />
+        <location filename="../widgets/main_window.cpp" line="181" />
+        <location filename="../widgets/main_window.cpp" line="452" />
         <source>Save project</source>
         <translation>Projekt speichern</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="179" />
-        <location filename="../widgets/main_window.cpp" line="450" />
+        <location filename="../widgets/main_window.cpp" line="181" />
+        <location filename="../widgets/main_window.cpp" line="452" />
         <source>Mien projects (*.mien)</source>
         <translation>Mien-Projekte (*.mien)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="183" />
+        <location filename="../widgets/main_window.cpp" line="185" />
         <source>&amp;Export...</source>
         <translation>&amp;Exportieren...</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="184" />
+        <location filename="../widgets/main_window.cpp" line="186" />
         <source>Ctrl+E</source>
         <translation>Ctrl+E</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="185" />
+        <location filename="../widgets/main_window.cpp" line="187" />
         <source>Write the scene as glTF/GLB, FBX, OBJ, PLY, STL or DAE</source>
         <translation>Die Szene als glTF/GLB, FBX, OBJ, PLY, STL oder DAE schreiben</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="187" />
+        <location filename="../widgets/main_window.cpp" line="189" />
         <source>&amp;Preferences...</source>
         <translation>&amp;Einstellungen...</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="190" />
+        <location filename="../widgets/main_window.cpp" line="192" />
         <source>&amp;Quit</source>
         <translation>&amp;Beenden</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="193" />
+        <location filename="../widgets/main_window.cpp" line="195" />
         <source>&amp;Edit</source>
         <translation>&amp;Bearbeiten</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="194" />
+        <location filename="../widgets/main_window.cpp" line="196" />
         <source>&amp;Undo</source>
         <translation>&amp;Rückgängig</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="196" />
+        <location filename="../widgets/main_window.cpp" line="198" />
         <source>&amp;Redo</source>
         <translation>&amp;Wiederholen</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="201" />
+        <location filename="../widgets/main_window.cpp" line="203" />
         <source>Clear &amp;Selection</source>
         <translation>Auswahl &amp;aufheben</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="204" />
+        <location filename="../widgets/main_window.cpp" line="206" />
         <source>Clear selection</source>
         <translation>Auswahl aufheben</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="208" />
+        <location filename="../widgets/main_window.cpp" line="210" />
         <source>&amp;View</source>
         <translation>&amp;Ansicht</translation>
     </message>
@@ -960,139 +1029,144 @@ Maskenänderungen: %1 Punkte ausgeschlossen, %2 eingeschlossen</translation>
         <translation>&amp;Landmarken setzen</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="212" />
+        <location filename="../widgets/main_window_view.cpp" line="85" />
+        <source>Fix &amp;Correspondence</source>
+        <translation>&amp;Korrespondenz korrigieren</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="214" />
         <source>&amp;Help</source>
         <translation>&amp;Hilfe</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="213" />
+        <location filename="../widgets/main_window.cpp" line="215" />
         <source>&amp;About Mien</source>
         <translation>Ü&amp;ber Mien</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="214" />
+        <location filename="../widgets/main_window.cpp" line="216" />
         <source>About Mien</source>
         <translation>Über Mien</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="215" />
+        <location filename="../widgets/main_window.cpp" line="217" />
         <source>Mien: facial rigging and expression retargeting.
 Navigation: Alt+left or middle drag orbits, Alt+middle or Shift+middle pans, the wheel or Alt+right zooms, F frames.</source>
         <translation>Mien: Gesichts-Rigging und Übertragung von Ausdrücken.
 Navigation: Alt+links oder mittlere Maustaste ziehen dreht, Alt+Mitte oder Umschalt+Mitte verschiebt, das Mausrad oder Alt+rechts zoomt, F passt ein.</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="255" />
+        <location filename="../widgets/main_window.cpp" line="257" />
         <source>Nothing</source>
         <translation>Nichts</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="261" />
+        <location filename="../widgets/main_window.cpp" line="263" />
         <source>Blend Shape %1</source>
         <translation>Blendshape %1</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="265" />
+        <location filename="../widgets/main_window.cpp" line="267" />
         <source>%1: offset</source>
         <translation>%1: Versatz</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="293" />
+        <location filename="../widgets/main_window.cpp" line="295" />
         <source>%1 meshes, %2 vertices, %3 faces</source>
         <translation>%1 Netze, %2 Punkte, %3 Flächen</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="297" />
+        <location filename="../widgets/main_window.cpp" line="299" />
         <source> | target: %1 vertices, %2 faces</source>
         <translation> | Ziel: %1 Punkte, %2 Flächen</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="312" />
+        <location filename="../widgets/main_window.cpp" line="314" />
         <source>Nothing selected</source>
         <translation>Nichts ausgewählt</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="314" />
+        <location filename="../widgets/main_window.cpp" line="316" />
         <source>Face %1 selected</source>
         <translation>Fläche %1 ausgewählt</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="315" />
+        <location filename="../widgets/main_window.cpp" line="317" />
         <source>%1 faces selected</source>
         <translation>%1 Flächen ausgewählt</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="317" />
+        <location filename="../widgets/main_window.cpp" line="319" />
         <source>Vertex %1 selected</source>
         <translation>Punkt %1 ausgewählt</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="319" />
+        <location filename="../widgets/main_window.cpp" line="321" />
         <source>%1 vertices selected</source>
         <translation>%1 Punkte ausgewählt</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="340" />
+        <location filename="../widgets/main_window.cpp" line="342" />
         <source>Untitled</source>
         <translation>Unbenannt</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="341" />
+        <location filename="../widgets/main_window.cpp" line="343" />
         <source>%1%2 - Mien</source>
         <translation>%1%2 - Mien</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="419" />
+        <location filename="../widgets/main_window.cpp" line="421" />
         <source>Import %1 as %2</source>
         <translation>%1 als %2 importieren</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="427" />
+        <location filename="../widgets/main_window.cpp" line="429" />
         <source>Import mesh or scene</source>
         <translation>Netz oder Szene importieren</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="428" />
+        <location filename="../widgets/main_window.cpp" line="430" />
         <source>Meshes and scenes</source>
         <translation>Netze und Szenen</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="475" />
+        <location filename="../widgets/main_window.cpp" line="477" />
         <source>Nothing to export: the project has no %1</source>
         <translation>Nichts zu exportieren: das Projekt hat kein %1</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="487" />
+        <location filename="../widgets/main_window.cpp" line="489" />
         <source>Exported %1 (%2)</source>
         <translation>%1 exportiert (%2)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="494" />
+        <location filename="../widgets/main_window.cpp" line="496" />
         <source>The project has unsaved changes. Discard them?</source>
         <translation>Das Projekt hat ungesicherte Änderungen. Verwerfen?</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="515" />
+        <location filename="../widgets/main_window.cpp" line="517" />
         <source>Restoring</source>
         <translation>Stelle wieder her</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="517" />
+        <location filename="../widgets/main_window.cpp" line="519" />
         <source>Restored the unsaved work</source>
         <translation>Ungesicherte Arbeit wiederhergestellt</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="520" />
+        <location filename="../widgets/main_window.cpp" line="522" />
         <source>Restore unsaved work</source>
         <translation>Ungesicherte Arbeit wiederherstellen</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="521" />
+        <location filename="../widgets/main_window.cpp" line="523" />
         <source>restored work</source>
         <translation>wiederhergestellte Arbeit</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="346" />
+        <location filename="../widgets/main_window.cpp" line="348" />
         <source>Another job is running</source>
         <translation>Ein anderer Auftrag läuft</translation>
     </message>
@@ -1107,65 +1181,93 @@ Navigation: Alt+links oder mittlere Maustaste ziehen dreht, Alt+Mitte oder Umsch
         <translation>Die Auswahl einpassen, oder alles, wenn nichts ausgewählt ist</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="371" />
+        <location filename="../widgets/main_window.cpp" line="373" />
         <source>Building sample</source>
         <translation>Beispiel wird erzeugt</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="386" />
+        <location filename="../widgets/main_window.cpp" line="388" />
         <source>Showing the sample head</source>
         <translation>Zeige den Beispielkopf</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="388" />
+        <location filename="../widgets/main_window.cpp" line="390" />
         <source>sample head</source>
         <translation>Beispielkopf</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="397" />
+        <location filename="../widgets/main_window.cpp" line="399" />
         <source>Opening project</source>
         <translation>Öffne Projekt</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="399" />
-        <location filename="../widgets/main_window.cpp" line="415" />
+        <location filename="../widgets/main_window.cpp" line="401" />
+        <location filename="../widgets/main_window.cpp" line="417" />
         <source>Opened %1</source>
         <translation>%1 geöffnet</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="413" />
+        <location filename="../widgets/main_window.cpp" line="415" />
         <source>Importing</source>
         <translation>Importiere</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="437" />
+        <location filename="../widgets/main_window.cpp" line="439" />
         <source>Saving</source>
         <translation>Speichere</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="439" />
+        <location filename="../widgets/main_window.cpp" line="441" />
         <source>Saved %1</source>
         <translation>%1 gespeichert</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="462" />
+        <location filename="../widgets/main_window.cpp" line="464" />
         <source>Nothing to export</source>
         <translation>Nichts zu exportieren</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="465" />
+        <location filename="../widgets/main_window.cpp" line="467" />
         <source>Export scene</source>
         <translation>Szene exportieren</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="466" />
+        <location filename="../widgets/main_window.cpp" line="468" />
         <source>Scene files</source>
         <translation>Szenendateien</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="482" />
+        <location filename="../widgets/main_window.cpp" line="484" />
         <source>Exporting</source>
         <translation>Exportiere</translation>
+    </message>
+</context>
+<context>
+    <name>mien::widgets::PinTool</name>
+    <message>
+        <location filename="../widgets/viewport/pin_tool.cpp" line="15" />
+        <source>Fix correspondence</source>
+        <translation>Korrespondenz korrigieren</translation>
+    </message>
+    <message>
+        <location filename="../widgets/viewport/pin_tool.cpp" line="18" />
+        <source>In the target view: drag a point of the fit to where it belongs; Ctrl+click a pin to remove it</source>
+        <translation>In der Zielansicht: einen Punkt der Anpassung dorthin ziehen, wo er hingehört; Strg+Klick auf eine Nadel entfernt sie</translation>
+    </message>
+    <message>
+        <location filename="../widgets/viewport/pin_tool.cpp" line="32" />
+        <source>Fix the correspondence in the target view</source>
+        <translation>Die Korrespondenz in der Zielansicht korrigieren</translation>
+    </message>
+    <message>
+        <location filename="../widgets/viewport/pin_tool.cpp" line="36" />
+        <source>Fit first (Correspondence panel)</source>
+        <translation>Zuerst anpassen (Bereich Korrespondenz)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/viewport/pin_tool.cpp" line="50" />
+        <source>Press on the surface</source>
+        <translation>Auf die Oberfläche drücken</translation>
     </message>
 </context>
 <context>
@@ -1323,103 +1425,103 @@ Navigation: Alt+links oder mittlere Maustaste ziehen dreht, Alt+Mitte oder Umsch
 <context>
     <name>mien::widgets::TransferDock</name>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="285" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="340" />
         <source>Transfer</source>
         <translation>Übertragung</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="292" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="347" />
         <source>Delta (seed)</source>
         <translation>Versatz (wie in der Arbeit)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="292" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="347" />
         <source>Deformation transfer</source>
         <translation>Deformationsübertragung</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="293" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="348" />
         <source>Delta: the template's offsets, turned and scaled locally. Deformation transfer: its triangles' deformations</source>
         <translation>Versatz: die Versätze der Vorlage, lokal gedreht und skaliert. Deformationsübertragung: die Verformungen ihrer Dreiecke</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="294" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="349" />
         <source>Method</source>
         <translation>Verfahren</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="296" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="351" />
         <source>Transfer All Expressions</source>
         <translation>Alle Ausdrücke übertragen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="297" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="352" />
         <source>Copy every blend shape of the template onto the target as the project's result mesh</source>
         <translation>Alle Blendshapes der Vorlage als Ergebnisnetz des Projekts auf das Ziel kopieren</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="300" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="355" />
         <source>The expressions; the weight previews the selected one on both views</source>
         <translation>Die Ausdrücke; das Gewicht zeigt den gewählten in beiden Ansichten</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="305" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="360" />
         <source>Weight of the selected expression on the template and the result</source>
         <translation>Gewicht des gewählten Ausdrucks auf Vorlage und Ergebnis</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="306" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="361" />
         <source>Play</source>
         <translation>Abspielen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="308" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="363" />
         <source>Play neutral -&gt; expression -&gt; neutral</source>
         <translation>Neutral -&gt; Ausdruck -&gt; neutral abspielen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="312" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="367" />
         <source>Colour by motion</source>
         <translation>Nach Bewegung einfärben</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="313" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="368" />
         <source>Colour both meshes by how far each vertex moves in the selected expression</source>
         <translation>Beide Netze danach einfärben, wie weit sich jeder Punkt im gewählten Ausdruck bewegt</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="352" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="407" />
         <source>Result: %1 expressions on the target (export it with File &gt; Export, mesh Result)</source>
         <translation>Ergebnis: %1 Ausdrücke auf dem Ziel (Export über Datei &gt; Exportieren, Netz Ergebnis)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="354" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="409" />
         <source>Fit first, then transfer the expressions</source>
         <translation>Zuerst anpassen, dann die Ausdrücke übertragen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="360" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="415" />
         <source>The fit is missing or stale: Fit in the Correspondence panel first</source>
         <translation>Die Anpassung fehlt oder ist veraltet: zuerst im Bedienfeld Korrespondenz anpassen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="366" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="421" />
         <source>Transferring</source>
         <translation>Übertrage</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="382" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="445" />
         <source>Transferred %1 expressions</source>
         <translation>%1 Ausdrücke übertragen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="385" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="448" />
         <source>Transfer %1 expressions</source>
         <translation>%1 Ausdrücke übertragen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="400" />
-        <location filename="../widgets/docks/transfer_docks.cpp" line="412" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="463" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="475" />
         <source>%1: motion</source>
         <translation>%1: Bewegung</translation>
     </message>

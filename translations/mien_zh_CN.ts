@@ -85,189 +85,219 @@
 <context>
     <name>mien::widgets::CorrespondenceDock</name>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="60" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="80" />
         <source>Correspondence</source>
         <translation>对应关系</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="66" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="86" />
         <source>Closest point</source>
         <translation>最近表面点</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="66" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="86" />
         <source>Nearest vertex (seed)</source>
         <translation>最近顶点（论文方法）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="67" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="87" />
         <source>Closest point on the target surface, or the seed's nearest target vertex</source>
         <translation>目标表面上的最近点，或论文中的最近目标顶点</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="68" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="88" />
         <source>Thin-plate</source>
         <translation>薄板样条</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="68" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="88" />
         <source>Shepard</source>
         <translation>Shepard</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="68" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="88" />
         <source>How landmark motion spreads to the other vertices</source>
         <translation>特征点的位移如何扩散到其他顶点</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="69" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="89" />
         <source>Eigen (fast)</source>
         <translation>Eigen（快速）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="69" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="89" />
         <source>Ceres (barrier)</source>
         <translation>Ceres（屏障）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="69" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="89" />
         <source>None</source>
         <translation>无</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="70" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="90" />
         <source>Remove fold-overs while keeping the template's shape; Ceres adds a barrier against inverted triangles</source>
         <translation>在保持模板形状的同时消除折叠；Ceres 额外加入防止三角形翻转的屏障</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="71" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="91" />
         <source>Map</source>
         <translation>映射</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="72" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="92" />
         <source>Field</source>
         <translation>位移场</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="73" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="93" />
         <source>Refine</source>
         <translation>优化</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="75" />
-        <location filename="../widgets/docks/transfer_docks.cpp" line="208" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="95" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="188" />
         <source>Fit</source>
         <translation>拟合</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="76" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="96" />
         <source>Fit the template to the target: align, displacement field, map, order check, refine (Ctrl+Shift+F)</source>
         <translation>将模板拟合到目标：对齐、位移场、映射、顺序检查、优化（Ctrl+Shift+F）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="77" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="97" />
         <source>Ctrl+Shift+F</source>
         <translation>Ctrl+Shift+F</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="82" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="102" />
         <source>Show the fitted template in the target view</source>
         <translation>在目标视图中显示拟合后的模板</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="83" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="103" />
         <source>Colour the target by its distance to the fit</source>
         <translation>按到拟合结果的距离为目标着色</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="86" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="106" />
         <source>Colour the template by the fitted part</source>
         <translation>按拟合部分为模板着色</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="88" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="108" />
         <source>1 where the template is fitted to the target, 0 where it follows (mouth and eye sockets, separate parts)</source>
         <translation>1 表示模板拟合到目标的部分，0 表示跟随的部分（口腔、眼窝、独立部件）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="91" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="111" />
         <source>Exclude Selection</source>
         <translation>排除所选</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="92" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="112" />
         <source>Leave the vertices selected on the template (brush: B) out of the fit</source>
         <translation>将模板上所选的顶点（笔刷：B）排除在拟合之外</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="93" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="113" />
         <source>Include Selection</source>
         <translation>包含所选</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="94" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="114" />
         <source>Fit the vertices selected on the template even where the automatic mask left them out</source>
         <translation>即使自动遮罩排除了，也拟合模板上所选的顶点</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="95" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="115" />
         <source>Clear Edits</source>
         <translation>清除修改</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="96" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="116" />
         <source>Back to the automatic mask</source>
         <translation>恢复自动遮罩</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="102" />
-        <location filename="../widgets/docks/transfer_docks.cpp" line="105" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="122" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="125" />
         <source>Select template vertices first (brush select, B, in the template view)</source>
         <translation>请先选择模板顶点（在模板视图中使用笔刷选择，B）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="109" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="130" />
+        <source>Fix by hand: tool C, drag in the target view</source>
+        <translation>手动修正：工具 C，在目标视图中拖动</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/transfer_docks.cpp" line="132" />
+        <source>Clear Pins</source>
+        <translation>清除图钉</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/transfer_docks.cpp" line="133" />
+        <source>Remove every manual fix and re-fit</source>
+        <translation>移除所有手动修正并重新拟合</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/transfer_docks.cpp" line="141" />
         <source>Fold-overs left (click to frame):</source>
         <translation>剩余折叠（点击可框选）：</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="144" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="176" />
         <source>Exclude %1 vertices from the fit</source>
         <translation>从拟合中排除 %1 个顶点</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="144" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="176" />
         <source>Include %1 vertices in the fit</source>
         <translation>将 %1 个顶点纳入拟合</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="153" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="185" />
         <source>Clear the fit mask edits</source>
         <translation>清除拟合遮罩的修改</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="161" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="194" />
+        <source>Pin vertex %1</source>
+        <translation>固定顶点 %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/transfer_docks.cpp" line="200" />
+        <source>Remove the pin of vertex %1</source>
+        <translation>移除顶点 %1 的图钉</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/transfer_docks.cpp" line="205" />
+        <source>Clear the pins</source>
+        <translation>清除图钉</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/transfer_docks.cpp" line="213" />
         <source>Import a template and a target first</source>
         <translation>请先导入模板和目标</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="180" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="237" />
         <source>Fitting</source>
         <translation>正在拟合</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="202" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="253" />
         <source>Fitted: %1 fold-overs before the refine, %2 after</source>
         <translation>拟合完成：优化前 %1 处折叠，优化后 %2 处</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="220" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="272" />
         <source>Not fitted yet. Place landmarks on both meshes (at least four named alike), then Fit.</source>
         <translation>尚未拟合。请在两个网格上放置特征点（至少四个同名），然后拟合。</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="229" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="281" />
         <source>%1 landmark pairs, RMS %2 after alignment
 %3 of %4 template vertices fitted, %5 carried rigidly
 fold-overs: %6 before the refine, %7 after (%8)
@@ -280,31 +310,69 @@ residual: mean %9 %, max %10 % of the target's diagonal
 %11 秒</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="242" />
-        <source>
-Stale: a mesh, a landmark or the mask changed since. Fit again.</source>
-        <translation>
-已过期：此后网格、特征点或遮罩有改动。请重新拟合。</translation>
-    </message>
-    <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="244" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="299" />
         <source>
 Mask edits: %1 vertices excluded, %2 included</source>
         <translation>
 遮罩修改：排除 %1 个顶点，包含 %2 个</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="248" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="59" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="303" />
         <source>fitted part</source>
         <translation>拟合部分</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="256" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="55" />
+        <source>alignment</source>
+        <translation>对齐</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/transfer_docks.cpp" line="57" />
+        <source>displacement field</source>
+        <translation>位移场</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/transfer_docks.cpp" line="61" />
+        <source>mapping</source>
+        <translation>映射</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/transfer_docks.cpp" line="63" />
+        <source>refine</source>
+        <translation>优化</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/transfer_docks.cpp" line="67" />
+        <source>no</source>
+        <translation>无</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/transfer_docks.cpp" line="295" />
+        <source> (re-fit from the %1 stage, the earlier ones reused)</source>
+        <translation>（从%1阶段重新拟合，复用之前的阶段）</translation>
+    </message>
+    <message numerus="yes">
+        <location filename="../widgets/docks/transfer_docks.cpp" line="296" />
+        <source>
+%n pinned vertices (Fix Correspondence tool, C)</source>
+        <translation><numerusform>
+%n 个固定顶点（修正对应关系工具，C）</numerusform></translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/transfer_docks.cpp" line="297" />
+        <source>
+Stale: a mesh, a landmark, the mask or a pin changed since. Fit again.</source>
+        <translation>
+已过期：此后网格、特征点、遮罩或图钉有改动。请重新拟合。</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/transfer_docks.cpp" line="311" />
         <source>vertex %1</source>
         <translation>顶点 %1</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="278" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="333" />
         <source>distance to the fit (fraction of the diagonal)</source>
         <translation>到拟合结果的距离（对角线比例）</translation>
     </message>
@@ -661,379 +729,379 @@ Mask edits: %1 vertices excluded, %2 included</source>
 <context>
     <name>mien::widgets::MainWindow</name>
     <message>
-        <location filename="../widgets/main_window.cpp" line="79" />
+        <location filename="../widgets/main_window.cpp" line="81" />
         <source>Cancel</source>
         <translation>取消</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="80" />
+        <location filename="../widgets/main_window.cpp" line="82" />
         <source>Stop the running job; the project stays as it was</source>
         <translation>停止正在运行的任务；项目保持原样</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="93" />
-        <location filename="../widgets/main_window.cpp" line="363" />
+        <location filename="../widgets/main_window.cpp" line="95" />
+        <location filename="../widgets/main_window.cpp" line="365" />
         <source>Cancelled</source>
         <translation>已取消</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="93" />
-        <location filename="../widgets/main_window.cpp" line="494" />
+        <location filename="../widgets/main_window.cpp" line="95" />
+        <location filename="../widgets/main_window.cpp" line="496" />
         <source>Mien</source>
         <translation>Mien</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="128" />
+        <location filename="../widgets/main_window.cpp" line="130" />
         <source>Undo History</source>
         <translation>撤销历史</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="131" />
+        <location filename="../widgets/main_window.cpp" line="133" />
         <source>&lt;start&gt;</source>
         <translation>&lt;开始&gt;</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="132" />
+        <location filename="../widgets/main_window.cpp" line="134" />
         <source>Every change to the project; click a step to go back to it</source>
         <translation>项目的每一次更改；点击某一步可回到该步</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="150" />
+        <location filename="../widgets/main_window.cpp" line="152" />
         <source>Main</source>
         <translation>主工具栏</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="154" />
+        <location filename="../widgets/main_window.cpp" line="156" />
         <source>&amp;File</source>
         <translation>文件(&amp;F)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="155" />
+        <location filename="../widgets/main_window.cpp" line="157" />
         <source>&amp;Open...</source>
         <translation>打开(&amp;O)...</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="159" />
+        <location filename="../widgets/main_window.cpp" line="161" />
         <source>Open mesh, scene or project</source>
         <translation>打开网格、场景或项目</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="160" />
+        <location filename="../widgets/main_window.cpp" line="162" />
         <source>Meshes, scenes and projects</source>
         <translation>网格、场景和项目</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="164" />
+        <location filename="../widgets/main_window.cpp" line="166" />
         <source>Open a head mesh or scene (OBJ, glTF, FBX, DAE, PLY, STL, OFF) or a Mien project</source>
         <translation>打开头部网格或场景（OBJ、glTF、FBX、DAE、PLY、STL、OFF）或 Mien 项目</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="165" />
+        <location filename="../widgets/main_window.cpp" line="167" />
         <source>&amp;Import...</source>
         <translation>导入(&amp;I)...</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="166" />
+        <location filename="../widgets/main_window.cpp" line="168" />
         <source>Ctrl+I</source>
         <translation>Ctrl+I</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="167" />
+        <location filename="../widgets/main_window.cpp" line="169" />
         <source>Add a mesh to the project as the template or the target, with its units and up axis</source>
         <translation>将网格作为模板或目标加入项目，并指定其单位和向上轴</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="168" />
+        <location filename="../widgets/main_window.cpp" line="170" />
         <source>Open &amp;Recent</source>
         <translation>最近打开(&amp;R)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="170" />
+        <location filename="../widgets/main_window.cpp" line="172" />
         <source>Open &amp;Sample Head</source>
         <translation>打开示例头部(&amp;S)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="173" />
+        <location filename="../widgets/main_window.cpp" line="175" />
         <source>Show the built-in procedural sample head</source>
         <translation>显示内置的程序化示例头部</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="174" />
+        <location filename="../widgets/main_window.cpp" line="176" />
         <source>&amp;Save Project</source>
         <translation>保存项目(&amp;S)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="176" />
+        <location filename="../widgets/main_window.cpp" line="178" />
         <source>Save the project (.mien): meshes by reference, landmarks and options</source>
         <translation>保存项目（.mien）：网格引用、特征点和选项</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="177" />
+        <location filename="../widgets/main_window.cpp" line="179" />
         <source>Save Project &amp;As...</source>
         <translation>项目另存为(&amp;A)...</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="179" />
-        <location filename="../widgets/main_window.cpp" line="450" />
+        <location filename="../widgets/main_window.cpp" line="181" />
+        <location filename="../widgets/main_window.cpp" line="452" />
         <source>Save project</source>
         <translation>保存项目</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="179" />
-        <location filename="../widgets/main_window.cpp" line="450" />
+        <location filename="../widgets/main_window.cpp" line="181" />
+        <location filename="../widgets/main_window.cpp" line="452" />
         <source>Mien projects (*.mien)</source>
         <translation>Mien 项目 (*.mien)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="183" />
+        <location filename="../widgets/main_window.cpp" line="185" />
         <source>&amp;Export...</source>
         <translation>导出(&amp;E)...</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="184" />
+        <location filename="../widgets/main_window.cpp" line="186" />
         <source>Ctrl+E</source>
         <translation>Ctrl+E</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="185" />
+        <location filename="../widgets/main_window.cpp" line="187" />
         <source>Write the scene as glTF/GLB, FBX, OBJ, PLY, STL or DAE</source>
         <translation>将场景写为 glTF/GLB、FBX、OBJ、PLY、STL 或 DAE</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="187" />
+        <location filename="../widgets/main_window.cpp" line="189" />
         <source>&amp;Preferences...</source>
         <translation>首选项(&amp;P)...</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="190" />
+        <location filename="../widgets/main_window.cpp" line="192" />
         <source>&amp;Quit</source>
         <translation>退出(&amp;Q)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="193" />
+        <location filename="../widgets/main_window.cpp" line="195" />
         <source>&amp;Edit</source>
         <translation>编辑(&amp;E)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="194" />
+        <location filename="../widgets/main_window.cpp" line="196" />
         <source>&amp;Undo</source>
         <translation>撤销(&amp;U)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="196" />
+        <location filename="../widgets/main_window.cpp" line="198" />
         <source>&amp;Redo</source>
         <translation>重做(&amp;R)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="201" />
+        <location filename="../widgets/main_window.cpp" line="203" />
         <source>Clear &amp;Selection</source>
         <translation>清除选择(&amp;S)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="204" />
+        <location filename="../widgets/main_window.cpp" line="206" />
         <source>Clear selection</source>
         <translation>清除选择</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="208" />
+        <location filename="../widgets/main_window.cpp" line="210" />
         <source>&amp;View</source>
         <translation>视图(&amp;V)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="212" />
+        <location filename="../widgets/main_window.cpp" line="214" />
         <source>&amp;Help</source>
         <translation>帮助(&amp;H)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="213" />
+        <location filename="../widgets/main_window.cpp" line="215" />
         <source>&amp;About Mien</source>
         <translation>关于 Mien(&amp;A)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="214" />
+        <location filename="../widgets/main_window.cpp" line="216" />
         <source>About Mien</source>
         <translation>关于 Mien</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="215" />
+        <location filename="../widgets/main_window.cpp" line="217" />
         <source>Mien: facial rigging and expression retargeting.
 Navigation: Alt+left or middle drag orbits, Alt+middle or Shift+middle pans, the wheel or Alt+right zooms, F frames.</source>
         <translation>Mien：面部绑定与表情重定向。
 导航：Alt+左键或中键拖动旋转，Alt+中键或 Shift+中键拖动平移，滚轮或 Alt+右键缩放，F 键框选。</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="255" />
+        <location filename="../widgets/main_window.cpp" line="257" />
         <source>Nothing</source>
         <translation>无</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="261" />
+        <location filename="../widgets/main_window.cpp" line="263" />
         <source>Blend Shape %1</source>
         <translation>混合形状 %1</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="265" />
+        <location filename="../widgets/main_window.cpp" line="267" />
         <source>%1: offset</source>
         <translation>%1：偏移</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="293" />
+        <location filename="../widgets/main_window.cpp" line="295" />
         <source>%1 meshes, %2 vertices, %3 faces</source>
         <translation>%1 个网格，%2 个顶点，%3 个面</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="297" />
+        <location filename="../widgets/main_window.cpp" line="299" />
         <source> | target: %1 vertices, %2 faces</source>
         <translation> | 目标：%1 个顶点，%2 个面</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="312" />
+        <location filename="../widgets/main_window.cpp" line="314" />
         <source>Nothing selected</source>
         <translation>未选择任何内容</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="314" />
+        <location filename="../widgets/main_window.cpp" line="316" />
         <source>Face %1 selected</source>
         <translation>已选择面 %1</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="315" />
+        <location filename="../widgets/main_window.cpp" line="317" />
         <source>%1 faces selected</source>
         <translation>已选择 %1 个面</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="317" />
+        <location filename="../widgets/main_window.cpp" line="319" />
         <source>Vertex %1 selected</source>
         <translation>已选择顶点 %1</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="319" />
+        <location filename="../widgets/main_window.cpp" line="321" />
         <source>%1 vertices selected</source>
         <translation>已选择 %1 个顶点</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="340" />
+        <location filename="../widgets/main_window.cpp" line="342" />
         <source>Untitled</source>
         <translation>未命名</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="341" />
+        <location filename="../widgets/main_window.cpp" line="343" />
         <source>%1%2 - Mien</source>
         <translation>%1%2 - Mien</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="346" />
+        <location filename="../widgets/main_window.cpp" line="348" />
         <source>Another job is running</source>
         <translation>另一个任务正在运行</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="371" />
+        <location filename="../widgets/main_window.cpp" line="373" />
         <source>Building sample</source>
         <translation>正在生成示例</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="386" />
+        <location filename="../widgets/main_window.cpp" line="388" />
         <source>Showing the sample head</source>
         <translation>正在显示示例头部</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="388" />
+        <location filename="../widgets/main_window.cpp" line="390" />
         <source>sample head</source>
         <translation>示例头部</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="397" />
+        <location filename="../widgets/main_window.cpp" line="399" />
         <source>Opening project</source>
         <translation>正在打开项目</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="399" />
-        <location filename="../widgets/main_window.cpp" line="415" />
+        <location filename="../widgets/main_window.cpp" line="401" />
+        <location filename="../widgets/main_window.cpp" line="417" />
         <source>Opened %1</source>
         <translation>已打开 %1</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="413" />
+        <location filename="../widgets/main_window.cpp" line="415" />
         <source>Importing</source>
         <translation>正在导入</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="419" />
+        <location filename="../widgets/main_window.cpp" line="421" />
         <source>Import %1 as %2</source>
         <translation>将 %1 导入为%2</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="427" />
+        <location filename="../widgets/main_window.cpp" line="429" />
         <source>Import mesh or scene</source>
         <translation>导入网格或场景</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="428" />
+        <location filename="../widgets/main_window.cpp" line="430" />
         <source>Meshes and scenes</source>
         <translation>网格和场景</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="437" />
+        <location filename="../widgets/main_window.cpp" line="439" />
         <source>Saving</source>
         <translation>正在保存</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="439" />
+        <location filename="../widgets/main_window.cpp" line="441" />
         <source>Saved %1</source>
         <translation>已保存 %1</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="462" />
+        <location filename="../widgets/main_window.cpp" line="464" />
         <source>Nothing to export</source>
         <translation>没有可导出的内容</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="465" />
+        <location filename="../widgets/main_window.cpp" line="467" />
         <source>Export scene</source>
         <translation>导出场景</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="466" />
+        <location filename="../widgets/main_window.cpp" line="468" />
         <source>Scene files</source>
         <translation>场景文件</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="475" />
+        <location filename="../widgets/main_window.cpp" line="477" />
         <source>Nothing to export: the project has no %1</source>
         <translation>没有可导出的内容：项目中没有%1</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="482" />
+        <location filename="../widgets/main_window.cpp" line="484" />
         <source>Exporting</source>
         <translation>正在导出</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="487" />
+        <location filename="../widgets/main_window.cpp" line="489" />
         <source>Exported %1 (%2)</source>
         <translation>已导出 %1（%2）</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="494" />
+        <location filename="../widgets/main_window.cpp" line="496" />
         <source>The project has unsaved changes. Discard them?</source>
         <translation>项目有未保存的更改。要放弃吗？</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="515" />
+        <location filename="../widgets/main_window.cpp" line="517" />
         <source>Restoring</source>
         <translation>正在恢复</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="517" />
+        <location filename="../widgets/main_window.cpp" line="519" />
         <source>Restored the unsaved work</source>
         <translation>已恢复未保存的工作</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="520" />
+        <location filename="../widgets/main_window.cpp" line="522" />
         <source>Restore unsaved work</source>
         <translation>恢复未保存的工作</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="521" />
+        <location filename="../widgets/main_window.cpp" line="523" />
         <source>restored work</source>
         <translation>已恢复的工作</translation>
     </message>
@@ -1166,6 +1234,39 @@ Navigation: Alt+left or middle drag orbits, Alt+middle or Shift+middle pans, the
         <location filename="../widgets/main_window_view.cpp" line="84" />
         <source>Place &amp;Landmarks</source>
         <translation>放置特征点(&amp;L)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window_view.cpp" line="85" />
+        <source>Fix &amp;Correspondence</source>
+        <translation>修正对应关系(&amp;C)</translation>
+    </message>
+</context>
+<context>
+    <name>mien::widgets::PinTool</name>
+    <message>
+        <location filename="../widgets/viewport/pin_tool.cpp" line="15" />
+        <source>Fix correspondence</source>
+        <translation>修正对应关系</translation>
+    </message>
+    <message>
+        <location filename="../widgets/viewport/pin_tool.cpp" line="18" />
+        <source>In the target view: drag a point of the fit to where it belongs; Ctrl+click a pin to remove it</source>
+        <translation>在目标视图中：将拟合上的点拖到正确位置；Ctrl+单击图钉将其移除</translation>
+    </message>
+    <message>
+        <location filename="../widgets/viewport/pin_tool.cpp" line="32" />
+        <source>Fix the correspondence in the target view</source>
+        <translation>请在目标视图中修正对应关系</translation>
+    </message>
+    <message>
+        <location filename="../widgets/viewport/pin_tool.cpp" line="36" />
+        <source>Fit first (Correspondence panel)</source>
+        <translation>请先拟合（对应关系面板）</translation>
+    </message>
+    <message>
+        <location filename="../widgets/viewport/pin_tool.cpp" line="50" />
+        <source>Press on the surface</source>
+        <translation>请在表面上按下</translation>
     </message>
 </context>
 <context>
@@ -1323,103 +1424,103 @@ Navigation: Alt+left or middle drag orbits, Alt+middle or Shift+middle pans, the
 <context>
     <name>mien::widgets::TransferDock</name>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="285" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="340" />
         <source>Transfer</source>
         <translation>迁移</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="292" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="347" />
         <source>Delta (seed)</source>
         <translation>位移（论文方法）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="292" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="347" />
         <source>Deformation transfer</source>
         <translation>形变迁移</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="293" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="348" />
         <source>Delta: the template's offsets, turned and scaled locally. Deformation transfer: its triangles' deformations</source>
         <translation>位移：模板的偏移，经局部旋转和缩放。形变迁移：模板三角形的形变</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="294" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="349" />
         <source>Method</source>
         <translation>方法</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="296" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="351" />
         <source>Transfer All Expressions</source>
         <translation>迁移全部表情</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="297" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="352" />
         <source>Copy every blend shape of the template onto the target as the project's result mesh</source>
         <translation>将模板的所有混合形状复制到目标，作为项目的结果网格</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="300" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="355" />
         <source>The expressions; the weight previews the selected one on both views</source>
         <translation>表情列表；权重在两个视图中预览所选表情</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="305" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="360" />
         <source>Weight of the selected expression on the template and the result</source>
         <translation>所选表情在模板和结果上的权重</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="306" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="361" />
         <source>Play</source>
         <translation>播放</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="308" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="363" />
         <source>Play neutral -&gt; expression -&gt; neutral</source>
         <translation>播放 中性 -&gt; 表情 -&gt; 中性</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="312" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="367" />
         <source>Colour by motion</source>
         <translation>按运动着色</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="313" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="368" />
         <source>Colour both meshes by how far each vertex moves in the selected expression</source>
         <translation>按所选表情中每个顶点的移动距离为两个网格着色</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="352" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="407" />
         <source>Result: %1 expressions on the target (export it with File &gt; Export, mesh Result)</source>
         <translation>结果：目标上有 %1 个表情（通过 文件 &gt; 导出，网格选择“结果”导出）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="354" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="409" />
         <source>Fit first, then transfer the expressions</source>
         <translation>请先拟合，再迁移表情</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="360" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="415" />
         <source>The fit is missing or stale: Fit in the Correspondence panel first</source>
         <translation>拟合缺失或已过期：请先在对应关系面板中拟合</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="366" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="421" />
         <source>Transferring</source>
         <translation>正在迁移</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="382" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="445" />
         <source>Transferred %1 expressions</source>
         <translation>已迁移 %1 个表情</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="385" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="448" />
         <source>Transfer %1 expressions</source>
         <translation>迁移 %1 个表情</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="400" />
-        <location filename="../widgets/docks/transfer_docks.cpp" line="412" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="463" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="475" />
         <source>%1: motion</source>
         <translation>%1：运动</translation>
     </message>

@@ -13,6 +13,7 @@
 #include "widgets/document/commands.h"
 #include "widgets/document/document.h"
 #include "widgets/viewport/landmark_tool.h"
+#include "widgets/viewport/pin_tool.h"
 #include "widgets/viewport/selection_tools.h"
 #include "widgets/viewport/split_view.h"
 #include "widgets/viewport/viewport.h"
@@ -65,6 +66,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   m_tools[1] = new SelectTool(m_doc, SelectTool::Mode::Faces, this);
   m_tools[2] = new BrushSelectTool(m_doc, this);
   m_tools[3] = new LandmarkTool(m_doc, this);
+  m_tools[4] = new PinTool(m_doc, this);
   for (ViewportTool* t : m_tools) connect(t, &ViewportTool::changed, this, &MainWindow::updateToolStatus);
   m_counts = new QLabel(this);
   m_selection = new QLabel(this);
@@ -137,7 +139,7 @@ void MainWindow::createDocks() {
   const JobRunner run = [this](const QString& label, std::function<JobResult(Progress*)> work) {
     runJob(label, std::move(work));
   };
-  m_correspondenceDock = new CorrespondenceDock(m_doc, m_split, run, this);
+  m_correspondenceDock = new CorrespondenceDock(m_doc, m_split, static_cast<PinTool*>(m_tools[4]), run, this);
   addDockWidget(Qt::LeftDockWidgetArea, m_correspondenceDock);
   m_transferDock = new TransferDock(m_doc, m_split, run, this);
   addDockWidget(Qt::LeftDockWidgetArea, m_transferDock);

@@ -79,9 +79,10 @@ void MainWindow::setWireframe(bool on) { m_wireAction->setChecked(on); }
 void MainWindow::createToolActions(QToolBar* tools) {
   QMenu* menu = menuBar()->addMenu(tr("&Tools"));
   auto* group = new QActionGroup(this);
-  const QKeySequence keys[] = {QKeySequence(Qt::Key_V), QKeySequence(Qt::Key_G), QKeySequence(Qt::Key_B),
-                               QKeySequence(Qt::Key_L)};
-  const QString texts[] = {tr("Select &Vertices"), tr("Select F&aces"), tr("&Brush Select"), tr("Place &Landmarks")};
+  const QKeySequence keys[] = {QKeySequence(Qt::Key_V), QKeySequence(Qt::Key_G), QKeySequence(Qt::Key_B), QKeySequence(Qt::Key_L),
+                               QKeySequence(Qt::Key_C)};
+  const QString texts[] = {tr("Select &Vertices"), tr("Select F&aces"), tr("&Brush Select"), tr("Place &Landmarks"),
+                           tr("Fix &Correspondence")};
   for (int i = 0; i < kToolCount; ++i) {
     QAction* a = menu->addAction(texts[i]);
     a->setCheckable(true);

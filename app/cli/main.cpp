@@ -68,6 +68,10 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"closest", "nearest"}));
   cTransfer->add_option("--field", t.field, "landmark displacement interpolation: thin-plate or shepard (inverse distance)")
       ->check(CLI::IsMember({"thin-plate", "shepard"}));
+  cTransfer
+      ->add_option("--animation", t.animation,
+                   "sequence: add a clip playing each expression from neutral and back (linear weights, 1.25 s each); none")
+      ->check(CLI::IsMember({"sequence", "none"}));
   cTransfer->add_option("--report", t.report, "write a JSON report: per-stage times, landmark RMS, residuals, violations");
 
   try {

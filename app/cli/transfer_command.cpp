@@ -7,6 +7,7 @@
 #include "core/io/landmarks_io.h"
 #include "core/io/scene_io.h"
 #include "core/transfer/copy_expressions.h"
+#include "core/transfer/expression_clip.h"
 #include "core/transfer/fit.h"
 
 #include <nlohmann/json.hpp>
@@ -111,15 +112,27 @@ int transfer(const TransferArgs& args) {
     if (args.method == "deformation") gradients = std::make_unique<DeformationTransfer>(r, tmpl.faces);
     const double readoutSeconds = seconds(readoutStart);
     nlohmann::json perExpression = nlohmann::json::array();
+    std::vector<MorphTarget> copied;
     for (size_t e = 0; e < expressions.size(); ++e) {
       checkpoint(&progress, 0.6 + 0.3 * static_cast<double>(e) / static_cast<double>(expressions.size()), "copying expressions");
       const auto t = std::chrono::steady_clock::now();
       MatrixX3d d =
           gradients ? gradients->apply(expressions[e].deltas) : copyExpressionDelta(r, tmpl.faces, expressions[e].deltas);
       if (onTarget) d = readout->apply(d);
-      std::erase_if(dest.morphTargets, [&](const MorphTarget& m) { return m.name == expressions[e].name; });
-      dest.morphTargets.push_back({expressions[e].name, std::move(d)});
+      copied.push_back({expressions[e].name, std::move(d)});
       perExpression.push_back({{"name", expressions[e].name}, {"seconds", seconds(t)}});
+    }
+    // Same-named targets of the target are replaced; its own weight animations keep their meaning.
+    setMorphTargets(out, 0, std::move(copied));
+    double clipSeconds = 0.0;
+    if (args.animation == "sequence") {
+      std::vector<int> order;
+      for (const Expression& e : expressions)
+        for (size_t m = 0; m < dest.morphTargets.size(); ++m)
+          if (dest.morphTargets[m].name == e.name) order.push_back(static_cast<int>(m));
+      Animation clip = expressionClip(out, 0, order);
+      clipSeconds = clip.duration();
+      setAnimation(out, std::move(clip));
     }
     checkpoint(&progress, 0.9, "writing");
     const auto writeStart = std::chrono::steady_clock::now();
@@ -130,7 +143,12 @@ int transfer(const TransferArgs& args) {
     nlohmann::json report = {
         {"template", {{"file", args.templatePath}, {"vertices", tmpl.vertexCount()}, {"faces", tmpl.faces.size()}}},
         {"target", {{"file", args.targetPath}, {"vertices", target.vertexCount()}, {"faces", target.faces.size()}}},
-        {"output", {{"file", args.out}, {"topology", args.topology}, {"expressions", expressions.size()}}},
+        {"output",
+         {{"file", args.out},
+          {"topology", args.topology},
+          {"expressions", expressions.size()},
+          {"animation", args.animation == "sequence" ? nlohmann::json{{"name", "expressions"}, {"seconds", clipSeconds}}
+                                                     : nlohmann::json(nullptr)}}},
         {"options", {{"map", args.map}, {"field", args.field}, {"refine", r.refine.solver}, {"method", args.method}}},
         {"landmarks",
          {{"paired", r.landmarks.pairs.size()},

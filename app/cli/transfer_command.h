@@ -15,6 +15,7 @@ struct TransferArgs {
   std::string method = "delta";          ///< delta | deformation
   std::string map = "closest";           ///< closest | nearest (the seed's nearest vertex)
   std::string field = "thin-plate";      ///< thin-plate | shepard
+  std::string animation = "sequence";    ///< sequence (a neutral -> expression clip) | none
 };
 
 int transfer(const TransferArgs& args);

@@ -129,4 +129,33 @@ void validateScene(const Scene& scene) {
   }
 }
 
+void setMorphTargets(Scene& scene, int mesh, std::vector<MorphTarget> targets) {
+  if (mesh < 0 || mesh >= static_cast<int>(scene.meshes.size()))
+    throw InvalidInput("morph targets: mesh " + std::to_string(mesh) + " is not in the scene");
+  MeshPart& m = scene.meshes[static_cast<size_t>(mesh)];
+  for (const MorphTarget& t : targets)
+    if (t.deltas.rows() != m.vertexCount())
+      throw InvalidInput("morph target '" + t.name + "' has " + std::to_string(t.deltas.rows()) + " offsets for " +
+                         std::to_string(m.vertexCount()) + " vertices");
+  const size_t before = m.morphTargets.size();
+  for (MorphTarget& t : targets) {
+    auto same =
+        std::find_if(m.morphTargets.begin(), m.morphTargets.end(), [&](const MorphTarget& o) { return o.name == t.name; });
+    if (same != m.morphTargets.end())
+      *same = std::move(t);
+    else
+      m.morphTargets.push_back(std::move(t));
+  }
+  // Replaced targets keep their column; new ones are appended at weight 0.
+  const auto count = static_cast<Eigen::Index>(m.morphTargets.size());
+  for (Animation& a : scene.animations)
+    for (MorphChannel& c : a.morphChannels) {
+      if (c.mesh != mesh || c.weights.cols() == count) continue;
+      Eigen::MatrixXd w = Eigen::MatrixXd::Zero(c.weights.rows(), count);
+      w.leftCols(std::min<Eigen::Index>(static_cast<Eigen::Index>(before), c.weights.cols())) =
+          c.weights.leftCols(std::min<Eigen::Index>(static_cast<Eigen::Index>(before), c.weights.cols()));
+      c.weights = std::move(w);
+    }
+}
+
 }  // namespace mien

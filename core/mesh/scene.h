@@ -115,4 +115,10 @@ struct Scene {
 /// \throws InvalidInput naming the first inconsistency
 void validateScene(const Scene& scene);
 
+/// Puts morph targets on a mesh of the scene: one of the same name is replaced in place, a new name is
+/// appended. The scene's morph-weight channels of that mesh keep their meaning: columns follow the
+/// names, and added targets get weight 0.
+/// \throws InvalidInput for a mesh index out of range or a target of the wrong vertex count
+void setMorphTargets(Scene& scene, int mesh, std::vector<MorphTarget> targets);
+
 }  // namespace mien

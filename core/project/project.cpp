@@ -27,7 +27,7 @@ bool Project::fitIsCurrent() const {
   };
   return t && g && t->scene == fit.templateScene && g->scene == fit.targetScene &&
          landmarksOf("template") == fit.templateLandmarks && landmarksOf("target") == fit.targetLandmarks &&
-         maskExclude == fit.maskExclude && maskInclude == fit.maskInclude;
+         maskExclude == fit.maskExclude && maskInclude == fit.maskInclude && fitPins == fit.pins;
 }
 
 }  // namespace mien

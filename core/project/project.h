@@ -37,12 +37,16 @@ struct Project {
     LandmarkSet templateLandmarks, targetLandmarks;
     std::vector<float> targetResidual;          ///< per target vertex: distance to the fitted part, fraction of the diagonal
     std::vector<int> maskExclude, maskInclude;  ///< the mask edits it was computed with
+    std::vector<FitPin> pins;                   ///< the manual fixes it was computed with
     friend bool operator==(const Fit&, const Fit&) = default;
   };
   Fit fit;
   /// The user's edits of the template's fit mask (template vertex ids), saved with the project.
   std::vector<int> maskExclude, maskInclude;
-  /// True when a fit exists and was computed from the current template, target, landmarks and mask edits.
+  /// The user's manual fixes of the correspondence (a template vertex dragged to a target point), saved.
+  std::vector<FitPin> fitPins;
+  /// True when a fit exists and was computed from the current template, target, landmarks, mask edits
+  /// and pins.
   [[nodiscard]] bool fitIsCurrent() const;
 
   /// The mesh with this role, or null.

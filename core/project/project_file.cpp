@@ -6,6 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <array>
 #include <filesystem>
 
@@ -128,6 +129,15 @@ void saveProject(const std::string& path, const Project& project, Progress* prog
     j["meshes"].push_back(e);
   }
   for (const auto& [role, set] : project.landmarks) j["landmarks"][role] = landmarksJson(set);
+  if (!project.fitPins.empty()) {
+    json pins = json::array();
+    for (const FitPin& pin : project.fitPins) {
+      if (!pin.position.allFinite())
+        throw InvalidInput("project: the pin of vertex " + std::to_string(pin.vertex) + " is not finite");
+      pins.push_back({{"vertex", pin.vertex}, {"position", {pin.position.x(), pin.position.y(), pin.position.z()}}});
+    }
+    j["fit_pins"] = pins;
+  }
   writeFileAtomic(path, j.dump(1) + "\n");
   checkpoint(progress, 1.0, "saved");
 }
@@ -209,6 +219,24 @@ Project loadProject(const std::string& path, Progress* progress) {
     if (!m.is_object()) throw IoError(path, "damaged project: \"fit_mask\" is not an object");
     ids("exclude", p.maskExclude);
     ids("include", p.maskInclude);
+  }
+  if (j.contains("fit_pins")) {
+    const json& pins = j["fit_pins"];
+    if (!pins.is_array()) throw IoError(path, "damaged project: \"fit_pins\" is not a list");
+    for (const json& e : pins) {
+      const bool vertexOk = e.is_object() && e.contains("vertex") && e["vertex"].is_number_integer() &&
+                            e["vertex"].get<long long>() >= 0 && e["vertex"].get<long long>() <= 2'000'000'000;
+      const bool positionOk =
+          e.is_object() && e.contains("position") && e["position"].is_array() && e["position"].size() == 3 &&
+          std::all_of(e["position"].begin(), e["position"].end(), [](const json& c) { return c.is_number(); });
+      if (!vertexOk || !positionOk)
+        throw IoError(path, "damaged project: a \"fit_pins\" entry needs a vertex id and a position [x, y, z]");
+      FitPin pin;
+      pin.vertex = e["vertex"].get<int>();
+      pin.position = Vec3(e["position"][0].get<double>(), e["position"][1].get<double>(), e["position"][2].get<double>());
+      if (!pin.position.allFinite()) throw IoError(path, "damaged project: a \"fit_pins\" position is not finite");
+      p.fitPins.push_back(pin);
+    }
   }
   checkpoint(progress, 1.0, "project read");
   return p;

@@ -24,6 +24,7 @@ struct Similarity {
 
 struct AlignOptions {
   bool allowScale = true;  ///< false: rigid (rotation and translation only)
+  friend bool operator==(const AlignOptions&, const AlignOptions&) = default;
 };
 
 struct AlignResult {

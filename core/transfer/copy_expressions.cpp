@@ -107,6 +107,68 @@ TargetReadout::TargetReadout(const FitResult& fit, const PolygonList& templateF,
   }
   m_covered = covered;
   m_redirected = redirected;
+  if (facing) findRigidParts(fit, templateF, targetV, targetF, near);
+}
+
+void TargetReadout::findRigidParts(const FitResult& fit, const PolygonList& templateF, const MatrixX3d& targetV,
+                                   const PolygonList& targetF, double near) {
+  int targetCount = 0;
+  const std::vector<int> targetComponent = FaceMesh(targetV, targetF).connectedComponents(&targetCount);
+  if (targetCount < 2) return;
+  // Template parts carried rigidly: components without a fitted vertex.
+  int templateCount = 0;
+  const std::vector<int> templateComponent = FaceMesh(fit.fitted, templateF).connectedComponents(&templateCount);
+  std::vector<std::vector<int>> templateParts(static_cast<size_t>(templateCount));
+  std::vector<char> hasFitted(static_cast<size_t>(templateCount), 0);
+  for (size_t v = 0; v < templateComponent.size(); ++v) {
+    templateParts[static_cast<size_t>(templateComponent[v])].push_back(static_cast<int>(v));
+    if (fit.mask[v]) hasFitted[static_cast<size_t>(templateComponent[v])] = 1;
+  }
+  auto centre = [](const MatrixX3d& V, const std::vector<int>& rows) {
+    Vec3 c = Vec3::Zero();
+    for (int r : rows) c += V.row(r).transpose();
+    return Vec3(c / static_cast<double>(rows.size()));
+  };
+  std::vector<std::vector<int>> targetParts(static_cast<size_t>(targetCount));
+  for (size_t v = 0; v < targetComponent.size(); ++v)
+    targetParts[static_cast<size_t>(targetComponent[v])].push_back(static_cast<int>(v));
+  size_t largest = 0;
+  for (size_t c = 1; c < targetParts.size(); ++c)
+    if (targetParts[c].size() > targetParts[largest].size()) largest = c;
+  for (size_t c = 0; c < targetParts.size(); ++c) {
+    const std::vector<int>& rows = targetParts[c];
+    if (c == largest || rows.empty()) continue;
+    int coveredHere = 0;
+    for (int v : rows) {
+      const SurfacePoint& p = m_points[static_cast<size_t>(v)];
+      Vec3 at = Vec3::Zero();
+      for (int k = 0; k < 3; ++k) at += p.bary(k) * fit.fitted.row(m_triangles(p.face, k)).transpose();
+      coveredHere += (at - targetV.row(v).transpose()).norm() <= near;
+    }
+    if (2 * coveredHere >= static_cast<int>(rows.size())) continue;  // skin
+    const Vec3 g = centre(targetV, rows);
+    double radius = 0.0;
+    for (int v : rows) radius = std::max(radius, (targetV.row(v).transpose() - g).norm());
+    int best = -1;
+    double bestDistance = radius + 0.02 * fit.targetDiagonal;
+    for (int t = 0; t < templateCount; ++t) {
+      if (hasFitted[static_cast<size_t>(t)]) continue;
+      const double d = (centre(fit.fitted, templateParts[static_cast<size_t>(t)]) - g).norm();
+      if (d < bestDistance) {
+        bestDistance = d;
+        best = t;
+      }
+    }
+    if (best < 0) {
+      ++m_unmatched;
+      continue;
+    }
+    m_rigid.push_back({templateParts[static_cast<size_t>(best)], rows});
+  }
+  if (!m_rigid.empty()) {
+    m_fitted = fit.fitted;
+    m_targetV = targetV;
+  }
 }
 
 MatrixX3d TargetReadout::apply(const MatrixX3d& fittedDeltas) const {
@@ -116,6 +178,30 @@ MatrixX3d TargetReadout::apply(const MatrixX3d& fittedDeltas) const {
     Vec3 d = Vec3::Zero();
     for (int k = 0; k < 3; ++k) d += p.bary(k) * fittedDeltas.row(m_triangles(p.face, k)).transpose();
     out.row(static_cast<Eigen::Index>(j)) = m_weight[j] * d.transpose();
+  }
+  // Separate parts: the rigid motion of their template part.
+  for (const RigidPart& part : m_rigid) {
+    const auto n = static_cast<Eigen::Index>(part.templateRows.size());
+    MatrixX3d from(n, 3), to(n, 3);
+    for (Eigen::Index k = 0; k < n; ++k) {
+      const int v = part.templateRows[static_cast<size_t>(k)];
+      from.row(k) = m_fitted.row(v);
+      to.row(k) = m_fitted.row(v) + fittedDeltas.row(v);
+    }
+    Similarity s;
+    if ((to - from).cwiseAbs().maxCoeff() > 0.0) {
+      try {
+        AlignOptions rigid;
+        rigid.allowScale = false;
+        s = alignSimilarity(from, to, rigid).transform;
+      } catch (const InvalidInput&) {  // a point or a line: moved along
+        s.translation = (to.colwise().mean() - from.colwise().mean()).transpose();
+      }
+    }
+    for (int v : part.targetRows) {
+      const Vec3 x = m_targetV.row(v).transpose();
+      out.row(v) = (s.apply(x) - x).transpose();
+    }
   }
   return out;
 }

@@ -24,6 +24,14 @@
 /// lips do not swap motions. Target
 /// regions the template does not cover (shoulders, the back of a bust) fade to no motion between
 /// `coverNear` and `coverFar` of the target's diagonal.
+///
+/// Separate parts of the target's mesh (eyeballs, teeth joined into one OBJ with the skin): a connected
+/// component other than the largest one, with fewer than half its vertices covered by the fitted
+/// surface, is not skin. When a template part carried rigidly by the fit (see fit.h) lies at it (its
+/// fitted centre within the component's radius plus 2 % of the diagonal), the component moves
+/// rigidly with that part: per expression, the rotation and translation that best carry the part onto
+/// its expression are applied to the component. Components with no such part read the skin as before
+/// (and are counted).
 
 #include "core/mesh/polygons.h"
 #include "core/transfer/fit.h"
@@ -81,8 +89,21 @@ class TargetReadout {
   [[nodiscard]] int coveredVertices() const { return m_covered; }
   /// Target vertices that read a facing triangle other than their closest one.
   [[nodiscard]] int redirectedVertices() const { return m_redirected; }
+  /// Separate target parts that move rigidly with a template part, and those without one.
+  [[nodiscard]] int rigidParts() const { return static_cast<int>(m_rigid.size()); }
+  [[nodiscard]] int unmatchedParts() const { return m_unmatched; }
 
  private:
+  void findRigidParts(const FitResult& fit, const PolygonList& templateF, const MatrixX3d& targetV, const PolygonList& targetF,
+                      double near);
+  struct RigidPart {
+    std::vector<int> templateRows;  // the template part's vertices
+    std::vector<int> targetRows;    // the target component's vertices
+  };
+  MatrixX3d m_fitted;   // the fitted template (for the rigid parts)
+  MatrixX3d m_targetV;  // the target's vertices (for the rigid parts)
+  std::vector<RigidPart> m_rigid;
+  int m_unmatched = 0;
   MatrixX3i m_triangles;               // fitted-part triangles (template vertex ids)
   std::vector<SurfacePoint> m_points;  // per target vertex, on m_triangles
   std::vector<double> m_weight;        // per target vertex, the cover fade

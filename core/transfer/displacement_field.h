@@ -21,6 +21,7 @@ struct FieldOptions {
   FieldKernel kernel = FieldKernel::ThinPlate;
   double shepardPower = 2.0;    ///< p of the inverse-distance weights, > 0
   double regularization = 0.0;  ///< thin-plate smoothing λ (0 interpolates exactly), in units² of the input
+  friend bool operator==(const FieldOptions&, const FieldOptions&) = default;
 };
 
 /// An interpolated displacement field, built once from the landmarks and evaluated anywhere.

@@ -28,17 +28,52 @@ MatrixX3i fittedTriangles(const PolygonList& faces, const std::vector<char>& mas
   return F;
 }
 
+const char* fitStageName(FitStage stage) {
+  switch (stage) {
+    case FitStage::Align:
+      return "align";
+    case FitStage::Field:
+      return "field";
+    case FitStage::Mask:
+      return "mask";
+    case FitStage::Map:
+      return "map";
+    case FitStage::Refine:
+      return "refine";
+    case FitStage::None:
+      break;
+  }
+  return "none";
+}
+
 FitResult fitTemplate(const MatrixX3d& templateV, const PolygonList& templateF, const std::vector<Landmark>& templateLandmarks,
                       const MatrixX3d& targetV, const PolygonList& targetF, const std::vector<Landmark>& targetLandmarks,
-                      const FitOptions& options, Progress* progress) {
+                      const FitOptions& options, Progress* progress, const FitResult* previous) {
   const auto start = std::chrono::steady_clock::now();
   const Eigen::Index n = templateV.rows();
   if (n == 0 || templateF.empty()) throw InvalidInput("fit: the template has no faces");
   if (targetV.rows() == 0 || targetF.empty()) throw InvalidInput("fit: the target has no faces");
   if (!options.mask.empty() && static_cast<Eigen::Index>(options.mask.size()) != n)
     throw InvalidInput("fit: the mask needs one flag per template vertex");
+  for (const FitPin& pin : options.refine.pins)
+    if (pin.vertex < 0 || pin.vertex >= n)
+      throw InvalidInput("fit: a pin names vertex " + std::to_string(pin.vertex) + ", out of range");
   const MatrixX3i templateT = templateF.triangulate(), targetT = targetF.triangulate();
+  // Which stages can be taken from the previous result: each needs its own inputs and every earlier
+  // stage unchanged.
+  const bool same = previous && previous->fitted.rows() == n && previous->targetVertices == targetV.rows() &&
+                    previous->templateLandmarks == templateLandmarks && previous->targetLandmarks == targetLandmarks;
+  const FitOptions* was = same ? &previous->options : nullptr;
+  const bool keepAlign = was && was->align == options.align;
+  const bool keepField = keepAlign && was->field == options.field;
+  const bool keepMask = keepField && was->mask == options.mask && was->maskExclude == options.maskExclude &&
+                        was->maskInclude == options.maskInclude && was->maskDistance == options.maskDistance &&
+                        was->maskFacing == options.maskFacing;
   FitResult r;
+  r.options = options;
+  r.templateLandmarks = templateLandmarks;
+  r.targetLandmarks = targetLandmarks;
+  r.targetVertices = targetV.rows();
   {
     Box3 b;
     for (Eigen::Index i = 0; i < targetV.rows(); ++i) b.extend(targetV.row(i).transpose());
@@ -46,34 +81,54 @@ FitResult fitTemplate(const MatrixX3d& templateV, const PolygonList& templateF, 
   }
 
   auto t = std::chrono::steady_clock::now();
-  checkpoint(progress, 0.0, "pairing landmarks");
-  r.landmarks = pairLandmarks(templateLandmarks, templateV, templateT, targetLandmarks, targetV, targetT);
-  if (r.landmarks.pairs.size() < 3)
-    throw InvalidInput("fit: needs at least 3 landmarks named alike on the template and the target, found " +
-                       std::to_string(r.landmarks.pairs.size()));
-  r.times.pair = secondsSince(t);
+  r.firstRun = FitStage::None;
+  auto run = [&r](FitStage s) {
+    if (r.firstRun == FitStage::None) r.firstRun = s;
+  };
+  if (keepAlign) {
+    r.landmarks = previous->landmarks;
+    r.alignment = previous->alignment;
+    r.aligned = previous->aligned;
+  } else {
+    run(FitStage::Align);
+    checkpoint(progress, 0.0, "pairing landmarks");
+    r.landmarks = pairLandmarks(templateLandmarks, templateV, templateT, targetLandmarks, targetV, targetT);
+    if (r.landmarks.pairs.size() < 3)
+      throw InvalidInput("fit: needs at least 3 landmarks named alike on the template and the target, found " +
+                         std::to_string(r.landmarks.pairs.size()));
+    r.times.pair = secondsSince(t);
 
-  t = std::chrono::steady_clock::now();
-  checkpoint(progress, 0.05, "aligning");
-  r.alignment = alignSimilarity(r.landmarks.templatePositions(), r.landmarks.targetPositions(), options.align);
-  r.aligned = r.alignment.transform.apply(templateV);
-  r.times.align = secondsSince(t);
+    t = std::chrono::steady_clock::now();
+    checkpoint(progress, 0.05, "aligning");
+    r.alignment = alignSimilarity(r.landmarks.templatePositions(), r.landmarks.targetPositions(), options.align);
+    r.aligned = r.alignment.transform.apply(templateV);
+    r.times.align = secondsSince(t);
+  }
 
-  t = std::chrono::steady_clock::now();
-  checkpoint(progress, 0.1, "displacement field");
-  const MatrixX3d alignedLandmarks = r.alignment.transform.apply(r.landmarks.templatePositions());
-  const DisplacementField field(alignedLandmarks, r.landmarks.targetPositions() - alignedLandmarks, options.field);
-  r.deformed = r.aligned + field.evaluate(r.aligned);
-  r.times.field = secondsSince(t);
+  if (keepField) {
+    r.deformed = previous->deformed;
+  } else {
+    run(FitStage::Field);
+    t = std::chrono::steady_clock::now();
+    checkpoint(progress, 0.1, "displacement field");
+    const MatrixX3d alignedLandmarks = r.alignment.transform.apply(r.landmarks.templatePositions());
+    const DisplacementField field(alignedLandmarks, r.landmarks.targetPositions() - alignedLandmarks, options.field);
+    r.deformed = r.aligned + field.evaluate(r.aligned);
+    r.times.field = secondsSince(t);
+  }
 
   // The fitted part.
   const FaceMesh templateMesh(templateV, templateF);
   int componentCount = 0;
   const std::vector<int> component = templateMesh.connectedComponents(&componentCount);
-  const TriangleIndex targetSurface(targetV, targetT);
-  if (!options.mask.empty()) {
+  if (keepMask) {
+    r.mask = previous->baseMask;
+  } else if (!options.mask.empty()) {
+    run(FitStage::Mask);
     r.mask = options.mask;
   } else {
+    run(FitStage::Mask);
+    const TriangleIndex targetSurface(targetV, targetT);
     std::set<int> withLandmark;
     for (const auto& p : r.landmarks.pairs) withLandmark.insert(component[static_cast<size_t>(p.templateVertex)]);
     const MatrixX3d templateNormals = vertexNormals(r.deformed, templateF, Vec3(0, 0, 1));
@@ -99,17 +154,33 @@ FitResult fitTemplate(const MatrixX3d& templateV, const PolygonList& templateF, 
     }
     for (const auto& p : r.landmarks.pairs) r.mask[static_cast<size_t>(p.templateVertex)] = 1;  // landmarks always fit
   }
-  for (int v : options.maskExclude)
-    if (v >= 0 && v < n) r.mask[static_cast<size_t>(v)] = 0;
-  for (int v : options.maskInclude)
-    if (v >= 0 && v < n) r.mask[static_cast<size_t>(v)] = 1;
+  if (!keepMask) {
+    for (int v : options.maskExclude)
+      if (v >= 0 && v < n) r.mask[static_cast<size_t>(v)] = 0;
+    for (int v : options.maskInclude)
+      if (v >= 0 && v < n) r.mask[static_cast<size_t>(v)] = 1;
+  }
+  r.baseMask = r.mask;
+  for (const FitPin& pin : options.refine.pins) r.mask[static_cast<size_t>(pin.vertex)] = 1;  // a pinned vertex is fitted
   for (char m : r.mask) r.maskedVertices += m != 0;
   if (r.maskedVertices == 0) throw InvalidInput("fit: no template vertex lies on the target (check the landmarks)");
 
+  const bool keepMap = keepMask && r.mask == previous->mask && was->map == options.map;
+  const bool keepRefine = keepMap && was->refine == options.refine;
+  if (keepRefine) {  // nothing changed
+    FitResult same = *previous;
+    same.firstRun = FitStage::None;
+    same.times = {};
+    same.times.total = secondsSince(start);
+    return same;
+  }
   t = std::chrono::steady_clock::now();
   checkpoint(progress, 0.2, "mapping onto the target");
   // Only the fitted part is mapped; the rest keeps its deformed position as the refine's start.
-  {
+  if (keepMap) {
+    r.map = previous->map;
+  } else {
+    run(FitStage::Map);
     std::vector<Eigen::Index> rows;
     for (Eigen::Index i = 0; i < n; ++i)
       if (r.mask[static_cast<size_t>(i)]) rows.push_back(i);
@@ -129,6 +200,7 @@ FitResult fitTemplate(const MatrixX3d& templateV, const PolygonList& templateF, 
   }
   r.times.map = secondsSince(t);
 
+  run(FitStage::Refine);
   t = std::chrono::steady_clock::now();
   SubProgress refineProgress(progress, 0.3, 0.9);
   r.refine = refineCorrespondence(r.deformed, templateF, r.map.positions, r.mask, targetV, targetT, options.refine,

@@ -11,6 +11,11 @@
 /// within a tenth of the target's diagonal (which leaves out the mouth and eye sockets). Masked-out vertices joined to the fitted
 /// part follow it through the refine's shape term; components with no fitted vertex (eyeballs, teeth) follow rigidly: each gets
 /// the similarity that best carries it onto where its nearest fitted vertices moved.
+///
+/// Manual fixes: `options.refine.pins` put template vertices at chosen target points (they join the
+/// mask). Re-fitting: given the previous result of the same template and target, `fitTemplate` reruns
+/// only the stages after the first one whose inputs changed (landmarks and the options of each stage are
+/// compared), so adding a pin or switching the refine solver costs one refine.
 
 #include "core/base/progress.h"
 #include "core/mesh/polygons.h"
@@ -39,7 +44,12 @@ struct FitOptions {
   double maskFacing = 0.3;     ///< automatic mask: least cosine between template and target normals
 };
 
-/// Seconds spent per stage.
+/// The stages of the fit in order; `FitResult::firstRun` names the first one computed (the ones
+/// before it were taken from the previous result).
+enum class FitStage { Align, Field, Mask, Map, Refine, None };
+[[nodiscard]] const char* fitStageName(FitStage stage);
+
+/// Seconds spent per stage (0 for a reused stage).
 struct FitTimes {
   double pair = 0, align = 0, field = 0, map = 0, refine = 0, total = 0;
 };
@@ -59,16 +69,24 @@ struct FitResult {
   double residualMean = 0.0;    ///< target vertices near the fitted part: mean distance to it (fraction of the diagonal)
   double residualMax = 0.0;     ///< ... and the largest
   FitTimes times;
+  FitStage firstRun = FitStage::Align;  ///< stages before this one were reused
+  // What the result was computed from, for the re-fit.
+  FitOptions options;
+  std::vector<Landmark> templateLandmarks, targetLandmarks;
+  std::vector<char> baseMask;  ///< the mask before the pins joined it
+  Eigen::Index targetVertices = 0;
 };
 
 /// The fan triangles of `faces` whose three corners are in `mask` (#V flags; empty: all), #T' by 3.
 [[nodiscard]] MatrixX3i fittedTriangles(const PolygonList& faces, const std::vector<char>& mask);
 
 /// \param templateV #V by 3, templateF its polygons, templateLandmarks on it; likewise the target
+/// \param previous a fit of the same template and target meshes (the caller's to guarantee; vertex
+///        counts are checked), whose unchanged stages are reused; null: everything is computed
 /// \throws InvalidInput for fewer than 3 (thin-plate: 4) paired landmarks or inconsistent input;
 ///         SolverFailure; Cancelled (nothing is changed: the inputs are values)
 FitResult fitTemplate(const MatrixX3d& templateV, const PolygonList& templateF, const std::vector<Landmark>& templateLandmarks,
                       const MatrixX3d& targetV, const PolygonList& targetF, const std::vector<Landmark>& targetLandmarks,
-                      const FitOptions& options = {}, Progress* progress = nullptr);
+                      const FitOptions& options = {}, Progress* progress = nullptr, const FitResult* previous = nullptr);
 
 }  // namespace mien

@@ -18,6 +18,7 @@ enum class MapMethod {
 
 struct MapOptions {
   MapMethod method = MapMethod::ClosestPoint;
+  friend bool operator==(const MapOptions&, const MapOptions&) = default;
 };
 
 struct MapResult {

@@ -53,6 +53,14 @@ void projectAndUntangle(const MatrixX3d& deformed, const PolygonList& faces, con
     x.row(i) = hit.position.transpose();
     r.points[static_cast<size_t>(i)] = hit.point;
   }
+  // Pins (already on the target) are exact and stay where they are.
+  std::vector<char> pinned(static_cast<size_t>(n), 0);
+  for (const FitPin& pin : options.pins) {
+    const SurfaceHit hit = surface.closestPoint(pin.position);
+    x.row(pin.vertex) = hit.position.transpose();
+    r.points[static_cast<size_t>(pin.vertex)] = hit.point;
+    pinned[static_cast<size_t>(pin.vertex)] = 1;
+  }
   // Then untangle what is still folded.
   const FaceMesh mesh(deformed, faces);
   r.after = check(x, normalsAt(targetNormals, targetF, r.points));
@@ -79,7 +87,7 @@ void projectAndUntangle(const MatrixX3d& deformed, const PolygonList& faces, con
     // back onto the surface.
     const double shape = rounds < options.untangleRounds / 2 ? 1.0 : 0.0;
     for (int v = 0; v < n; ++v) {
-      if (!move[static_cast<size_t>(v)] || !fitted(v)) continue;
+      if (!move[static_cast<size_t>(v)] || !fitted(v) || pinned[static_cast<size_t>(v)]) continue;
       auto& ring = rings[static_cast<size_t>(v)];
       if (ring.empty()) ring = mesh.oneRing(v);
       if (ring.empty()) continue;
@@ -118,6 +126,16 @@ RefineResult refineCorrespondence(const MatrixX3d& deformed, const PolygonList& 
     throw SolverFailure("refine: this build of Mien has no Ceres (configure with MIEN_WITH_CERES=ON); use the Eigen solver");
   // Built once for every stage below: the target's index and normals, and the order check.
   const TriangleIndex surface(targetV, targetF);
+  RefineOptions o = options;  // the pins projected onto the target
+  for (FitPin& pin : o.pins) {
+    if (pin.vertex < 0 || pin.vertex >= n)
+      throw InvalidInput("refine: a pin names vertex " + std::to_string(pin.vertex) + ", out of range");
+    if (!mask.empty() && !mask[static_cast<size_t>(pin.vertex)])
+      throw InvalidInput("refine: pinned vertex " + std::to_string(pin.vertex) + " is outside the fitted part");
+    if (!pin.position.allFinite())
+      throw InvalidInput("refine: the pin of vertex " + std::to_string(pin.vertex) + " is not finite");
+    pin.position = surface.closestPoint(pin.position).position;
+  }
   const MatrixX3d targetNormals = vertexNormals(targetV, PolygonList::fromTriangles(targetF), Vec3(0, 0, 1));
   OrderCheckOptions checkOptions;
   checkOptions.mask = mask;
@@ -142,19 +160,18 @@ RefineResult refineCorrespondence(const MatrixX3d& deformed, const PolygonList& 
   const bool ceres = false;
 #endif
   r.solver = ceres ? "ceres" : "eigen";
-  const MatrixX3d solved =
-      ceres ? detail::solveCeres(deformed, faces, mapped, mask, surface, options, solveProgress.get(), r.iterations)
-            : detail::solveEigen(deformed, faces, mapped, mask, surface, options, solveProgress.get(), r.iterations);
+  const MatrixX3d solved = ceres
+                               ? detail::solveCeres(deformed, faces, mapped, mask, surface, o, solveProgress.get(), r.iterations)
+                               : detail::solveEigen(deformed, faces, mapped, mask, surface, o, solveProgress.get(), r.iterations);
   SubProgress untangleProgress(progress, 0.8, 1.0);
-  detail::projectAndUntangle(deformed, faces, mask, targetF, surface, targetNormals, check, solved, options,
-                             untangleProgress.get(), r);
+  detail::projectAndUntangle(deformed, faces, mask, targetF, surface, targetNormals, check, solved, o, untangleProgress.get(), r);
   if (ceres && r.after.count() > 0) {
     // Folds the Ceres result kept through untangling: the Eigen refine from the same start, and the
     // result with fewer folds is kept (on ICT -> facecap Ceres alone left 19, Eigen none).
     int more = 0;
-    const MatrixX3d again = detail::solveEigen(deformed, faces, mapped, mask, surface, options, nullptr, more);
+    const MatrixX3d again = detail::solveEigen(deformed, faces, mapped, mask, surface, o, nullptr, more);
     RefineResult second;
-    detail::projectAndUntangle(deformed, faces, mask, targetF, surface, targetNormals, check, again, options, nullptr, second);
+    detail::projectAndUntangle(deformed, faces, mask, targetF, surface, targetNormals, check, again, o, nullptr, second);
     if (second.after.count() < r.after.count()) {
       r.positions = std::move(second.positions);
       r.points = std::move(second.points);

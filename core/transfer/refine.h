@@ -27,6 +27,15 @@
 
 namespace mien {
 
+/// A rigger's fix of the correspondence: this template vertex goes to this point, projected onto the
+/// target. Pinned vertices are held there by a strong data term in the solve and are never moved while
+/// fold-overs are untangled; their neighbours follow through the shape term.
+struct FitPin {
+  int vertex = -1;
+  Vec3 position = Vec3::Zero();
+  friend bool operator==(const FitPin& a, const FitPin& b) { return a.vertex == b.vertex && a.position == b.position; }
+};
+
 enum class RefineSolver {
   Auto,   ///< Ceres when Mien is built with it (MIEN_WITH_CERES), else Eigen
   Ceres,  ///< fails with SolverFailure when Mien is built without Ceres
@@ -42,6 +51,9 @@ struct RefineOptions {
   double shapeWeight = 4.0;    ///< w_shape at the first round; relaxed to shapeWeight / 8 at the last
   double anchorWeight = 1e-3;  ///< w_anchor for vertices outside the mask
   int untangleRounds = 100;    ///< fold-over removal rounds after the solve
+  std::vector<FitPin> pins;    ///< manual fixes; each vertex must be in the mask
+  double pinWeight = 100.0;    ///< data weight of a pinned vertex (fitted vertices have 1)
+  friend bool operator==(const RefineOptions&, const RefineOptions&) = default;
 };
 
 struct RefineResult {
@@ -58,7 +70,8 @@ struct RefineResult {
 /// \param deformed #V by 3 template after alignment and displacement field \param faces template polygons
 /// \param mapped #V by 3 initial positions on the target \param mask #V flags of the fitted part (empty: all)
 /// \param targetV, targetF the target (#W by 3, #T by 3 triangles)
-/// \throws InvalidInput for inconsistent sizes; SolverFailure when the linear system cannot be solved or
+/// \throws InvalidInput for inconsistent sizes, a pin on a vertex out of range or outside the mask, or a
+///         non-finite pin; SolverFailure when the linear system cannot be solved or
 ///         Ceres is asked for without being built in; Cancelled
 RefineResult refineCorrespondence(const MatrixX3d& deformed, const PolygonList& faces, const MatrixX3d& mapped,
                                   const std::vector<char>& mask, const MatrixX3d& targetV, const MatrixX3i& targetF,

@@ -66,6 +66,8 @@ MatrixX3d solveCeres(const MatrixX3d& deformed, const PolygonList& faces, const 
   // Levenberg-Marquardt follows the nonlinear terms within a round, so fewer closest-point rounds
   // than the Eigen solve's are needed: a third of them.
   const int rounds = std::max(1, (options.iterations + 2) / 3);
+  std::vector<const FitPin*> pinOf(static_cast<size_t>(n), nullptr);
+  for (const FitPin& pin : options.pins) pinOf[static_cast<size_t>(pin.vertex)] = &pin;
   for (int it = 0; it < rounds; ++it) {
     checkpoint(progress, static_cast<double>(it) / rounds, "refining the fit (Ceres)");
     const double t = rounds > 1 ? static_cast<double>(it) / (rounds - 1) : 1.0;
@@ -76,7 +78,11 @@ MatrixX3d solveCeres(const MatrixX3d& deformed, const PolygonList& faces, const 
     for (Eigen::Index i = 0; i < n; ++i) {
       double* xi = x.row(i).data();
       problem.AddParameterBlock(xi, 3);
-      if (fitted(i)) {
+      if (const FitPin* pin = pinOf[static_cast<size_t>(i)]) {
+        problem.AddResidualBlock(new ceres::AutoDiffCostFunction<DataCost, 4, 3>(
+                                     new DataCost{pin->position, Vec3::Zero(), std::sqrt(options.pinWeight)}),
+                                 nullptr, xi);
+      } else if (fitted(i)) {
         const SurfaceHit hit = surface.closestPoint(x.row(i).transpose());
         Vec3 normal = templateNormals.row(i).transpose();
         problem.AddResidualBlock(new ceres::AutoDiffCostFunction<DataCost, 4, 3>(new DataCost{hit.position, normal, 0.2}),

@@ -29,6 +29,7 @@ MatrixX3d solveEigen(const MatrixX3d& deformed, const PolygonList& faces, const 
   const MatrixX3d shapeRhs = E.transpose() * (E * deformed);
   Eigen::VectorXd dataWeight(n);
   for (Eigen::Index i = 0; i < n; ++i) dataWeight(i) = fitted(i) ? 1.0 : options.anchorWeight;
+  for (const FitPin& pin : options.pins) dataWeight(pin.vertex) = options.pinWeight;
 
   MatrixX3d x = mapped;
   MatrixX3d closest(n, 3);
@@ -40,6 +41,7 @@ MatrixX3d solveEigen(const MatrixX3d& deformed, const PolygonList& faces, const 
       else
         closest.row(i) = deformed.row(i);
     }
+    for (const FitPin& pin : options.pins) closest.row(pin.vertex) = pin.position.transpose();
   };
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver;
   for (int it = 0; it < options.iterations; ++it) {

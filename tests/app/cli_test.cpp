@@ -178,6 +178,10 @@ TEST(Cli, TransferWritesOneMorphPerExpressionAndAReport) {
   const auto j = nlohmann::json::parse(info.out);
   EXPECT_EQ(j["meshes"][0]["morphTargets"].size(), 1u);
   EXPECT_EQ(j["meshes"][0]["morphTargets"][0], "smile");
+  // The neutral -> expression clip (one expression: 0.5 s up, 0.25 s held, 0.5 s down).
+  ASSERT_EQ(j["animations"].size(), 1u);
+  EXPECT_EQ(j["animations"][0]["name"], "expressions");
+  EXPECT_NEAR(j["animations"][0]["duration"].get<double>(), 1.25, 1e-6);
   const auto rep = nlohmann::json::parse(std::ifstream(report));
   EXPECT_EQ(rep["fit"]["violations_after_refine"], 0);
   EXPECT_EQ(rep["landmarks"]["paired"], 25);
@@ -191,6 +195,10 @@ TEST(Cli, TransferWritesOneMorphPerExpressionAndAReport) {
   ASSERT_EQ(t.code, 0) << t.err;
   const auto fitted = nlohmann::json::parse(run("info --json " + q(dir.file("fitted.glb")), dir).out);
   EXPECT_EQ(fitted["meshes"][0]["morphTargets"].size(), 6u);
+  EXPECT_NEAR(fitted["animations"][0]["duration"].get<double>(), 6 * 1.25, 1e-6);
+  // No clip on request.
+  ASSERT_EQ(run(objTemplate + " --expressions " + q(expr) + " --animation none --out " + q(dir.file("still.glb")), dir).code, 0);
+  EXPECT_TRUE(nlohmann::json::parse(run("info --json " + q(dir.file("still.glb")), dir).out)["animations"].empty());
   EXPECT_EQ(
       run(common + " --expressions-from " + q(d + "/sample_template.glb") + " --method sideways --out " + q(dir.file("x.glb")),
           dir)

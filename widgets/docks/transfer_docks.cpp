@@ -2,9 +2,11 @@
 
 #include "core/spatial/triangle_index.h"
 #include "core/transfer/copy_expressions.h"
+#include "core/transfer/expression_clip.h"
 #include "core/transfer/fit.h"
 #include "widgets/document/commands.h"
 #include "widgets/document/document.h"
+#include "widgets/viewport/pin_tool.h"
 #include "widgets/viewport/split_view.h"
 #include "widgets/viewport/viewport.h"
 
@@ -47,6 +49,24 @@ std::shared_ptr<Scene> posed(const Scene& scene, int morph, double weight) {
   return s;
 }
 
+QString stageLabel(FitStage stage) {
+  switch (stage) {
+    case FitStage::Align:
+      return CorrespondenceDock::tr("alignment");
+    case FitStage::Field:
+      return CorrespondenceDock::tr("displacement field");
+    case FitStage::Mask:
+      return CorrespondenceDock::tr("fitted part");
+    case FitStage::Map:
+      return CorrespondenceDock::tr("mapping");
+    case FitStage::Refine:
+      return CorrespondenceDock::tr("refine");
+    case FitStage::None:
+      break;
+  }
+  return CorrespondenceDock::tr("no");
+}
+
 std::vector<float> motion(const MeshPart& m, int morph) {
   std::vector<float> out(static_cast<size_t>(m.vertexCount()), 0.0f);
   if (morph < 0 || morph >= static_cast<int>(m.morphTargets.size())) return out;
@@ -56,7 +76,7 @@ std::vector<float> motion(const MeshPart& m, int morph) {
 }
 }  // namespace
 
-CorrespondenceDock::CorrespondenceDock(Document* doc, SplitView* views, JobRunner run, QWidget* parent)
+CorrespondenceDock::CorrespondenceDock(Document* doc, SplitView* views, PinTool* pins, JobRunner run, QWidget* parent)
     : QDockWidget(tr("Correspondence"), parent), m_doc(doc), m_views(views), m_run(std::move(run)) {
   setObjectName(QStringLiteral("CorrespondenceDock"));
   auto* body = new QWidget(this);
@@ -106,6 +126,18 @@ CorrespondenceDock::CorrespondenceDock(Document* doc, SplitView* views, JobRunne
   });
   connect(clearEdits, &QPushButton::clicked, this, &CorrespondenceDock::clearMaskEdits);
   connect(m_showMask, &QCheckBox::toggled, this, &CorrespondenceDock::refresh);
+  auto* pinRow = new QHBoxLayout;
+  auto* pinHint = new QLabel(tr("Fix by hand: tool C, drag in the target view"), body);
+  pinHint->setWordWrap(true);
+  auto* clearPins = new QPushButton(tr("Clear Pins"), body);
+  clearPins->setToolTip(tr("Remove every manual fix and re-fit"));
+  pinRow->addWidget(pinHint, 1);
+  pinRow->addWidget(clearPins);
+  layout->addLayout(pinRow);
+  connect(clearPins, &QPushButton::clicked, this, &CorrespondenceDock::clearPins);
+  connect(pins, &PinTool::pinDropped, this, [this](int vertex, double x, double y, double z) { pin(vertex, Vec3(x, y, z)); });
+  connect(pins, &PinTool::pinRemoved, this, &CorrespondenceDock::unpin);
+  connect(pins, &PinTool::refused, m_summary, &QLabel::setText);
   layout->addWidget(new QLabel(tr("Fold-overs left (click to frame):"), body));
   m_violations = new QListWidget(body);
   layout->addWidget(m_violations);
@@ -153,7 +185,27 @@ void CorrespondenceDock::clearMaskEdits() {
   m_doc->undoStack()->push(new ProjectCommand(m_doc, std::move(next), tr("Clear the fit mask edits")));
 }
 
-void CorrespondenceDock::fit() {
+void CorrespondenceDock::fit() { runFit(m_doc->project().fitPins, tr("Fit")); }
+
+void CorrespondenceDock::pin(int vertex, const Vec3& position) {
+  std::vector<FitPin> pins = m_doc->project().fitPins;
+  std::erase_if(pins, [&](const FitPin& p) { return p.vertex == vertex; });
+  pins.push_back({vertex, position});
+  runFit(std::move(pins), tr("Pin vertex %1").arg(vertex));
+}
+
+void CorrespondenceDock::unpin(int vertex) {
+  std::vector<FitPin> pins = m_doc->project().fitPins;
+  if (std::erase_if(pins, [&](const FitPin& p) { return p.vertex == vertex; }) == 0) return;
+  runFit(std::move(pins), tr("Remove the pin of vertex %1").arg(vertex));
+}
+
+void CorrespondenceDock::clearPins() {
+  if (m_doc->project().fitPins.empty()) return;
+  runFit({}, tr("Clear the pins"));
+}
+
+void CorrespondenceDock::runFit(std::vector<FitPin> pins, const QString& undoText) {
   const Project p = m_doc->project();
   const SourceMesh* t = p.find("template");
   const SourceMesh* g = p.find("target");
@@ -170,18 +222,24 @@ void CorrespondenceDock::fit() {
                                                           : RefineSolver::Eigen;
   options.maskExclude = p.maskExclude;
   options.maskInclude = p.maskInclude;
+  options.refine.pins = pins;
+  // The last fit of these very meshes: its unchanged stages are reused.
+  std::shared_ptr<const FitResult> previous;
+  if (p.fit.result && p.fit.templateScene == t->scene && p.fit.targetScene == g->scene) previous = p.fit.result;
   Project::Fit inputs;
+  inputs.pins = pins;
   inputs.maskExclude = p.maskExclude;
   inputs.maskInclude = p.maskInclude;
   inputs.templateScene = t->scene;
   inputs.targetScene = g->scene;
   inputs.templateLandmarks = landmarksOf(p, "template");
   inputs.targetLandmarks = landmarksOf(p, "target");
-  m_run(tr("Fitting"), [this, inputs, options](Progress* progress) mutable {
+  m_run(tr("Fitting"), [this, inputs, options, previous, undoText](Progress* progress) mutable {
     const MeshPart& a = inputs.templateScene->meshes.front();
     const MeshPart& b = inputs.targetScene->meshes.front();
-    auto result = std::make_shared<FitResult>(fitTemplate(a.positions, a.faces, inputs.templateLandmarks.landmarks, b.positions,
-                                                          b.faces, inputs.targetLandmarks.landmarks, options, progress));
+    auto result =
+        std::make_shared<FitResult>(fitTemplate(a.positions, a.faces, inputs.templateLandmarks.landmarks, b.positions, b.faces,
+                                                inputs.targetLandmarks.landmarks, options, progress, previous.get()));
     // The target's distance to the fitted part, for the colour map.
     const MatrixX3i F = fittedTriangles(a.faces, result->mask);
     inputs.targetResidual.assign(static_cast<size_t>(b.vertexCount()), 0.0f);
@@ -195,10 +253,11 @@ void CorrespondenceDock::fit() {
     const QString message = tr("Fitted: %1 fold-overs before the refine, %2 after")
                                 .arg(result->refine.before.count())
                                 .arg(result->refine.after.count());
-    return JobResult{true, message, [this, inputs] {
+    return JobResult{true, message, [this, inputs, undoText] {
                        Project next = m_doc->project();
                        next.fit = inputs;
-                       m_doc->undoStack()->push(new ProjectCommand(m_doc, std::move(next), tr("Fit")));
+                       next.fitPins = inputs.pins;
+                       m_doc->undoStack()->push(new ProjectCommand(m_doc, std::move(next), undoText));
                        emit fitted(true);
                      }};
   });
@@ -232,7 +291,10 @@ void CorrespondenceDock::refresh() {
           .arg(100.0 * r.residualMean, 0, 'f', 3)
           .arg(100.0 * r.residualMax, 0, 'f', 2)
           .arg(r.times.total, 0, 'f', 2);
-  if (!p.fitIsCurrent()) text += tr("\nStale: a mesh, a landmark or the mask changed since. Fit again.");
+  if (r.firstRun != FitStage::Align)
+    text += tr(" (re-fit from the %1 stage, the earlier ones reused)").arg(stageLabel(r.firstRun));
+  if (!p.fitPins.empty()) text += tr("\n%n pinned vertices (Fix Correspondence tool, C)", "", static_cast<int>(p.fitPins.size()));
+  if (!p.fitIsCurrent()) text += tr("\nStale: a mesh, a landmark, the mask or a pin changed since. Fit again.");
   if (!p.maskExclude.empty() || !p.maskInclude.empty())
     text += tr("\nMask edits: %1 vertices excluded, %2 included").arg(p.maskExclude.size()).arg(p.maskInclude.size());
   Viewport* left = m_views->left();
@@ -363,13 +425,21 @@ void TransferDock::transferAll() {
     const TargetReadout readout(*fit.result, tmpl.faces, dest.positions, dest.faces);
     std::unique_ptr<DeformationTransfer> gradients;
     if (deformation) gradients = std::make_unique<DeformationTransfer>(*fit.result, tmpl.faces);
+    std::vector<MorphTarget> copied;
     for (size_t e = 0; e < tmpl.morphTargets.size(); ++e) {
       checkpoint(progress, static_cast<double>(e) / static_cast<double>(tmpl.morphTargets.size()), "copying expressions");
       const MorphTarget& m = tmpl.morphTargets[e];
       MatrixX3d d = gradients ? gradients->apply(m.deltas) : copyExpressionDelta(*fit.result, tmpl.faces, m.deltas);
-      std::erase_if(dest.morphTargets, [&](const MorphTarget& t) { return t.name == m.name; });
-      dest.morphTargets.push_back({m.name, readout.apply(d)});
+      copied.push_back({m.name, readout.apply(d)});
     }
+    // The target's own same-named shapes are replaced, and a clip plays the copied ones in turn
+    // (neutral -> expression -> neutral), so the exported result is animated.
+    setMorphTargets(*out, 0, std::move(copied));
+    std::vector<int> order;
+    for (const MorphTarget& m : tmpl.morphTargets)
+      for (size_t k = 0; k < dest.morphTargets.size(); ++k)
+        if (dest.morphTargets[k].name == m.name) order.push_back(static_cast<int>(k));
+    if (!order.empty()) setAnimation(*out, expressionClip(*out, 0, order));
     const int count = static_cast<int>(tmpl.morphTargets.size());
     return JobResult{
         true, tr("Transferred %1 expressions").arg(count), [this, out, count] {

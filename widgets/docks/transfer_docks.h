@@ -6,13 +6,17 @@
 /// undo step. It shows the landmark RMS, the fitted vertex count, the fold-overs before and after the
 /// refine and the residual, says when the fit is stale (a mesh or a landmark changed), colours the
 /// target by the distance to the fitted template, shows the fitted template in the target view on
-/// request, and lists the remaining violations (a click frames one).
+/// request, and lists the remaining violations (a click frames one). A re-fit reuses the stages before
+/// the first change (switching the refine solver reruns only the refine). Manual fixes: with the Fix
+/// Correspondence tool (C), a point of the fit dragged in the target view is pinned there and the fit
+/// re-run from the refine, one undo step per pin.
 ///
 /// Transfer: copies every template expression onto the target (delta or deformation transfer) as the
 /// project's "result" mesh, one undo step; a weight slider (and Play, neutral -> expression -> neutral)
 /// previews an expression on the template and the result side by side, coloured by how far each vertex
 /// moves.
 
+#include "core/transfer/refine.h"
 #include "widgets/document/job.h"
 
 #include <QDockWidget>
@@ -20,6 +24,7 @@
 
 #include <functional>
 #include <memory>
+#include <vector>
 
 class QCheckBox;
 class QComboBox;
@@ -36,13 +41,20 @@ namespace mien::widgets {
 
 class Document;
 class SplitView;
+class PinTool;
 
 class CorrespondenceDock : public QDockWidget {
   Q_OBJECT
  public:
-  CorrespondenceDock(Document* doc, SplitView* views, JobRunner run, QWidget* parent = nullptr);
+  CorrespondenceDock(Document* doc, SplitView* views, PinTool* pins, JobRunner run, QWidget* parent = nullptr);
   /// Starts the fit with the panel's options (in the background).
   void fit();
+  /// Pins a template vertex at a target point (replacing its pin) and re-fits; one undo step.
+  void pin(int vertex, const Vec3& position);
+  /// Removes a vertex's pin and re-fits; one undo step.
+  void unpin(int vertex);
+  /// Removes every pin and re-fits.
+  void clearPins();
   [[nodiscard]] QListWidget* violations() const { return m_violations; }
   [[nodiscard]] QLabel* summary() const { return m_summary; }
   /// Shows the fitted template in the target view instead of the target.
@@ -58,6 +70,7 @@ class CorrespondenceDock : public QDockWidget {
 
  private:
   void refresh();
+  void runFit(std::vector<FitPin> pins, const QString& undoText);
   Document* m_doc;
   SplitView* m_views;
   JobRunner m_run;

@@ -46,4 +46,35 @@ TEST(Scene, ValidateCatchesInconsistencies) {
   }
 }
 
+TEST(Scene, SetMorphTargetsReplacesByNameAndKeepsTheWeightChannelsMeaningful) {
+  Scene s = test::riggedColumn();
+  MeshPart& m = s.meshes[0];
+  ASSERT_FALSE(m.morphTargets.empty());
+  const std::string first = m.morphTargets[0].name;
+  const auto before = static_cast<Eigen::Index>(m.morphTargets.size());
+  // A channel on the mesh: weight 0.5 on the first target at every key.
+  MorphChannel c;
+  c.mesh = 0;
+  c.times = {0.0, 1.0};
+  c.weights = Eigen::MatrixXd::Zero(2, before);
+  c.weights.col(0).setConstant(0.5);
+  s.animations[0].morphChannels.push_back(c);
+  const MatrixX3d ones = MatrixX3d::Ones(m.vertexCount(), 3);
+  setMorphTargets(s, 0, {{first, ones}, {"added", 2.0 * ones}});
+  ASSERT_EQ(static_cast<Eigen::Index>(s.meshes[0].morphTargets.size()), before + 1);
+  EXPECT_EQ(s.meshes[0].morphTargets[0].name, first);
+  EXPECT_EQ(s.meshes[0].morphTargets[0].deltas, ones);  // replaced in place
+  EXPECT_EQ(s.meshes[0].morphTargets.back().name, "added");
+  const MorphChannel& after = s.animations[0].morphChannels.back();
+  ASSERT_EQ(after.weights.cols(), before + 1);
+  EXPECT_DOUBLE_EQ(after.weights(1, 0), 0.5);
+  EXPECT_DOUBLE_EQ(after.weights(1, before), 0.0);
+  EXPECT_NO_THROW(validateScene(s));
+  // Wrong sizes and meshes are refused, and nothing changes.
+  const Scene kept = s;
+  EXPECT_THROW(setMorphTargets(s, 0, {{"bad", MatrixX3d::Ones(2, 3)}}), InvalidInput);
+  EXPECT_THROW(setMorphTargets(s, 3, {{"x", ones}}), InvalidInput);
+  EXPECT_EQ(s.meshes[0].morphTargets.size(), kept.meshes[0].morphTargets.size());
+}
+
 }  // namespace mien

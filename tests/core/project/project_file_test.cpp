@@ -28,6 +28,7 @@ Project sampleProject(const test::TempDir& dir) {
   p.options["fit.iterations"] = "20";
   p.maskExclude = {3, 5, 8};
   p.maskInclude = {13};
+  p.fitPins = {{7, Vec3(0.5, -1.25, 3.0)}, {11, Vec3(0.0, 2.0, -0.125)}};
   return p;
 }
 }  // namespace
@@ -56,6 +57,7 @@ TEST(ProjectFile, SaveLoadRoundTrip) {
   EXPECT_EQ(q.options, p.options);
   EXPECT_EQ(q.maskExclude, p.maskExclude);
   EXPECT_EQ(q.maskInclude, p.maskInclude);
+  EXPECT_EQ(q.fitPins, p.fitPins);
   // The reference is stored relative to the project, so the folder can move.
   EXPECT_NE(readFile(dir.file("p.mien")).find("\"path\": \"template.glb\""), std::string::npos);
 }
@@ -120,6 +122,21 @@ TEST(Project, SetMeshReplacesByRoleAndEqualityIsByArtifact) {
   EXPECT_EQ(p, q);
   q.meshes[0].scene = std::make_shared<const Scene>();
   EXPECT_NE(p, q);
+}
+
+TEST(ProjectFile, DamagedFitPinsAreRefused) {
+  test::TempDir dir;
+  for (const char* pins : {R"("fit_pins": {"vertex": 1})", R"("fit_pins": [{"vertex": -1, "position": [0, 0, 0]}])",
+                           R"("fit_pins": [{"vertex": 2, "position": [0, 0]}])", R"("fit_pins": [{"position": [0, 0, 0]}])",
+                           R"("fit_pins": [{"vertex": 2, "position": [0, "a", 0]}])"}) {
+    test::writeText(dir.file("m.mien"), std::string(R"({"format": "mien-project", "version": 1, "meshes": [], )") + pins + "}");
+    try {
+      (void)loadProject(dir.file("m.mien"));
+      ADD_FAILURE() << pins;
+    } catch (const IoError& e) {
+      EXPECT_NE(std::string(e.what()).find("fit_pins"), std::string::npos) << e.what();
+    }
+  }
 }
 
 TEST(ProjectFile, DamagedFitMaskIsRefused) {

@@ -2,6 +2,7 @@
 
 #include "core/base/build_config.h"
 #include "core/base/errors.h"
+#include "core/mesh/face_mesh.h"
 #include "core/sample/sample_head.h"
 #include "core/spatial/triangle_index.h"
 #include "core/transfer/copy_expressions.h"
@@ -11,6 +12,8 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
+#include <cmath>
+#include <functional>
 #include <iostream>
 
 namespace mien {
@@ -156,6 +159,201 @@ TEST(Fit, MaskEditsTakeVerticesOutOrPutThemIn) {
   o.maskInclude = {5, 7};
   const FitResult back = fitTemplate(a.positions, a.faces, tmpl.landmarks, b.positions, b.faces, target.landmarks, o);
   EXPECT_EQ(back.maskedVertices, plain.maskedVertices - 298);
+}
+
+TEST(Fit, ReFitRerunsOnlyTheStagesAfterTheFirstChange) {
+  const SampleHead tmpl = sample(SampleTessellation::Template, false);
+  const SampleHead target = sample(SampleTessellation::Target, false);
+  const MeshPart& a = tmpl.scene.meshes[0];
+  const MeshPart& b = target.scene.meshes[0];
+  auto fit = [&](const FitOptions& o, const FitResult* previous, const std::vector<Landmark>* landmarks = nullptr) {
+    return fitTemplate(a.positions, a.faces, tmpl.landmarks, b.positions, b.faces, landmarks ? *landmarks : target.landmarks, o,
+                       nullptr, previous);
+  };
+  const FitResult first = fit({}, nullptr);
+  EXPECT_EQ(first.firstRun, FitStage::Align);
+  EXPECT_EQ(fit({}, &first).firstRun, FitStage::None);
+  EXPECT_EQ(fit({}, &first).fitted, first.fitted);
+  // Each change reruns from its own stage on, and the result is the one a full fit gives.
+  struct Change {
+    const char* what;
+    std::function<void(FitOptions&)> edit;
+    FitStage from;
+  };
+  const std::vector<Change> changes{
+      {"refine", [](FitOptions& o) { o.refine.iterations = 5; }, FitStage::Refine},
+      {"map", [](FitOptions& o) { o.map.method = MapMethod::NearestVertex; }, FitStage::Map},
+      {"mask",
+       [](FitOptions& o) {
+         o.maskExclude = {1, 2, 3};
+       },
+       FitStage::Mask},
+      {"field", [](FitOptions& o) { o.field.kernel = FieldKernel::Shepard; }, FitStage::Field},
+      {"align", [](FitOptions& o) { o.align.allowScale = false; }, FitStage::Align},
+  };
+  for (const Change& c : changes) {
+    FitOptions o;
+    c.edit(o);
+    const FitResult again = fit(o, &first);
+    EXPECT_EQ(again.firstRun, c.from) << c.what;
+    const FitResult full = fit(o, nullptr);
+    EXPECT_LT((again.fitted - full.fitted).cwiseAbs().maxCoeff(), 1e-12 * first.targetDiagonal) << c.what;
+    EXPECT_EQ(again.mask, full.mask) << c.what;
+    EXPECT_EQ(again.refine.after.count(), full.refine.after.count()) << c.what;
+  }
+  // A moved landmark reruns everything.
+  std::vector<Landmark> moved = target.landmarks;
+  moved[3].vertex = (moved[3].vertex + 1) % b.vertexCount();
+  EXPECT_EQ(fit({}, &first, &moved).firstRun, FitStage::Align);
+  // A previous fit of other meshes is not reused.
+  const FitResult self = fitTemplate(a.positions, a.faces, tmpl.landmarks, a.positions, a.faces, tmpl.landmarks);
+  EXPECT_EQ(fit({}, &self).firstRun, FitStage::Align);
+}
+
+TEST_P(FitSolver, APinHoldsAVertexWhereItWasDroppedAndTheFitStaysFoldFree) {
+  const SampleHead tmpl = sample(SampleTessellation::Template, false);
+  const SampleHead target = sample(SampleTessellation::Target, false);
+  const MeshPart& a = tmpl.scene.meshes[0];
+  const MeshPart& b = target.scene.meshes[0];
+  FitOptions o;
+  o.refine.solver = GetParam();
+  const FitResult first = fitTemplate(a.positions, a.faces, tmpl.landmarks, b.positions, b.faces, target.landmarks, o);
+  // Drag the fitted vertex of a landmark-free spot (a cheek) a little sideways over the target.
+  const TriangleIndex surface(b.positions, b.faces.triangulate());
+  int v = -1;
+  for (int i = 0; i < a.vertexCount() && v < 0; ++i)
+    if (first.mask[static_cast<size_t>(i)] && a.positions(i, 0) > 0.3 * first.targetDiagonal / 3 && a.positions(i, 2) > 0) v = i;
+  ASSERT_GE(v, 0);
+  const Vec3 from = first.fitted.row(v).transpose();
+  const Vec3 drop = surface.closestPoint(from + Vec3(0, 0.01 * first.targetDiagonal, 0)).position;
+  o.refine.pins = {{v, drop}};
+  const FitResult pinned =
+      fitTemplate(a.positions, a.faces, tmpl.landmarks, b.positions, b.faces, target.landmarks, o, nullptr, &first);
+  EXPECT_EQ(pinned.firstRun, FitStage::Refine);
+  EXPECT_LT((Vec3(pinned.fitted.row(v).transpose()) - drop).norm(), 1e-9 * first.targetDiagonal);
+  EXPECT_EQ(pinned.refine.after.count(), 0);
+  // The neighbours follow the same way (the shape term), less than the pin itself.
+  const FaceMesh mesh(a.positions, a.faces);
+  double along = 0.0;
+  for (int u : mesh.oneRing(v)) along += (pinned.fitted.row(u) - first.fitted.row(u)).dot((drop - from).transpose());
+  along /= static_cast<double>(mesh.oneRing(v).size()) * (drop - from).squaredNorm();
+  EXPECT_GT(along, 0.2);
+  EXPECT_LT(along, 1.0);
+  // A pin outside the automatic mask puts its vertex into the fit.
+  int outside = -1;
+  for (int i = 0; i < a.vertexCount() && outside < 0; ++i)
+    if (!first.mask[static_cast<size_t>(i)]) outside = i;
+  if (outside >= 0) {
+    o.refine.pins = {{outside, first.fitted.row(outside).transpose()}};
+    const FitResult in =
+        fitTemplate(a.positions, a.faces, tmpl.landmarks, b.positions, b.faces, target.landmarks, o, nullptr, &first);
+    EXPECT_EQ(in.mask[static_cast<size_t>(outside)], 1);
+    EXPECT_EQ(in.firstRun, FitStage::Map);
+  }
+  // Bad pins are refused.
+  o.refine.pins = {{a.vertexCount(), drop}};
+  EXPECT_THROW(fitTemplate(a.positions, a.faces, tmpl.landmarks, b.positions, b.faces, target.landmarks, o), InvalidInput);
+  o.refine.pins = {{v, Vec3(std::nan(""), 0, 0)}};
+  EXPECT_THROW(fitTemplate(a.positions, a.faces, tmpl.landmarks, b.positions, b.faces, target.landmarks, o), InvalidInput);
+}
+
+namespace {
+// All meshes of a scene as one (as an OBJ holds the head and its eyeballs); morph targets of the first
+// mesh kept, zero on the others.
+MeshPart mergedParts(const Scene& s, std::vector<int>& partOf) {
+  MeshPart out;
+  Eigen::Index total = 0;
+  for (const auto& m : s.meshes) total += m.vertexCount();
+  out.positions.resize(total, 3);
+  partOf.clear();
+  Eigen::Index at = 0;
+  for (size_t p = 0; p < s.meshes.size(); ++p) {
+    const MeshPart& m = s.meshes[p];
+    out.positions.middleRows(at, m.vertexCount()) = m.positions;
+    for (int f = 0; f < m.faces.size(); ++f) {
+      std::vector<int> face(m.faces.face(f).begin(), m.faces.face(f).end());
+      for (int& v : face) v += static_cast<int>(at);
+      out.faces.add(face);
+    }
+    for (int v = 0; v < m.vertexCount(); ++v) partOf.push_back(static_cast<int>(p));
+    at += m.vertexCount();
+  }
+  for (const auto& t : s.meshes[0].morphTargets) {
+    MatrixX3d d = MatrixX3d::Zero(total, 3);
+    d.topRows(t.deltas.rows()) = t.deltas;
+    out.morphTargets.push_back({t.name, d});
+  }
+  return out;
+}
+}  // namespace
+
+TEST(TargetReadout, SeparatePartsOfTheTargetMeshMoveRigidlyWithTheTemplatesParts) {
+  const SampleHead tmpl = sample(SampleTessellation::Template);
+  const SampleHead target = sample(SampleTessellation::Target);
+  std::vector<int> tmplPart, targetPart;
+  const MeshPart a = mergedParts(tmpl.scene, tmplPart);
+  const MeshPart b = mergedParts(target.scene, targetPart);
+  ASSERT_EQ(tmpl.scene.meshes.size(), 3u);  // the skin and two eyeballs
+  const FitResult r = fitTemplate(a.positions, a.faces, tmpl.landmarks, b.positions, b.faces, target.landmarks);
+  EXPECT_EQ(r.rigidComponents, 2);
+  const TargetReadout readout(r, a.faces, b.positions, b.faces);
+  EXPECT_EQ(readout.rigidParts(), 2);
+  EXPECT_EQ(readout.unmatchedParts(), 0);
+  // A look to the side: both template eyeballs turn 20 degrees about their centres.
+  MatrixX3d look = MatrixX3d::Zero(a.vertexCount(), 3);
+  const Eigen::AngleAxisd turn(20.0 * 3.14159265358979 / 180.0, Vec3::UnitY());
+  for (int part : {1, 2}) {
+    Vec3 c = Vec3::Zero();
+    int count = 0;
+    for (int v = 0; v < a.vertexCount(); ++v)
+      if (tmplPart[static_cast<size_t>(v)] == part) {
+        c += a.positions.row(v).transpose();
+        ++count;
+      }
+    c /= count;
+    for (int v = 0; v < a.vertexCount(); ++v)
+      if (tmplPart[static_cast<size_t>(v)] == part) {
+        const Vec3 x = a.positions.row(v).transpose();
+        look.row(v) = (turn * (x - c) + c - x).transpose();
+      }
+  }
+  const MatrixX3d onTarget = readout.apply(copyExpressionDelta(r, a.faces, look));
+  // Each target eyeball turns rigidly by the same angle; the skin stays.
+  for (int part : {1, 2}) {
+    std::vector<Eigen::Index> rows;
+    for (int v = 0; v < b.vertexCount(); ++v)
+      if (targetPart[static_cast<size_t>(v)] == part) rows.push_back(v);
+    MatrixX3d from(static_cast<Eigen::Index>(rows.size()), 3), to(static_cast<Eigen::Index>(rows.size()), 3);
+    for (size_t k = 0; k < rows.size(); ++k) {
+      from.row(static_cast<Eigen::Index>(k)) = b.positions.row(rows[k]);
+      to.row(static_cast<Eigen::Index>(k)) = b.positions.row(rows[k]) + onTarget.row(rows[k]);
+    }
+    AlignOptions rigid;
+    rigid.allowScale = false;
+    const AlignResult fitToMotion = alignSimilarity(from, to, rigid);
+    EXPECT_LT(fitToMotion.rms, 1e-9 * r.targetDiagonal) << "part " << part;  // rigid: no shear
+    const double angle = Eigen::AngleAxisd(fitToMotion.transform.rotation).angle() * 180.0 / 3.14159265358979;
+    EXPECT_NEAR(angle, 20.0, 1.0) << "part " << part;
+  }
+  for (int v = 0; v < b.vertexCount(); ++v)
+    if (targetPart[static_cast<size_t>(v)] == 0) {
+      ASSERT_LT(onTarget.row(v).norm(), 1e-9) << v;
+    }
+  // A blink moves the lids over the eyeballs; the target's eyeballs, although close under the lids,
+  // do not take the lids' motion.
+  const MorphTarget* blink = morph(a, "eyeBlink_L");
+  ASSERT_NE(blink, nullptr);
+  const MatrixX3d blinked = readout.apply(copyExpressionDelta(r, a.faces, blink->deltas));
+  double eyeMotion = 0.0, lidMotion = 0.0;
+  for (int v = 0; v < b.vertexCount(); ++v) {
+    const double m = blinked.row(v).norm();
+    if (targetPart[static_cast<size_t>(v)] == 0)
+      lidMotion = std::max(lidMotion, m);
+    else
+      eyeMotion = std::max(eyeMotion, m);
+  }
+  EXPECT_GT(lidMotion, 0.01 * r.targetDiagonal);
+  EXPECT_LT(eyeMotion, 1e-9 * r.targetDiagonal);
 }
 
 TEST(Fit, RefusesTooFewPairedLandmarksAndABadMask) {

@@ -2,6 +2,7 @@
 // step, staleness, the fitted view, transfer of every expression, preview and export of the result.
 #include "widgets/docks/transfer_docks.h"
 
+#include "core/io/scene_io.h"
 #include "tests/support/temp_dir.h"
 #include "tests/widgets/widget_test_support.h"
 #include "widgets/document/commands.h"
@@ -78,6 +79,60 @@ TEST(CorrespondenceDock, FitIsOneUndoStepAndGoesStaleWhenALandmarkMoves) {
   EXPECT_TRUE(w.document()->project().maskExclude.empty());
 }
 
+TEST(CorrespondenceDock, DraggingAPointOfTheFitPinsItAndReFitsFromTheRefine) {
+  MainWindow w;
+  w.resize(1400, 800);
+  w.show();
+  ASSERT_TRUE(test::openSampleAndWait(w));
+  auto* dock = w.findChild<CorrespondenceDock*>();
+  QSignalSpy fitted(dock, &CorrespondenceDock::fitted);
+  Viewport* right = w.splitView()->right();
+  w.setTool(MainWindow::Tool::Pins);
+  // Before a fit the tool refuses and says why.
+  const QPoint centre(right->width() / 2, right->height() / 2);
+  QTest::mouseClick(right, Qt::LeftButton, {}, centre);
+  EXPECT_TRUE(dock->summary()->text().contains("Fit first"));
+  dock->fit();
+  ASSERT_TRUE(fitted.wait(30000));
+  dock->setShowFitted(true);
+  right->frameAll();
+  QCoreApplication::processEvents();
+  const int steps = w.document()->undoStack()->count();
+  const auto before = w.document()->project().fit.result;
+  // Drag from the middle of the face 30 pixels up, in real mouse events.
+  QTest::mousePress(right, Qt::LeftButton, {}, centre);
+  for (int i = 1; i <= 6; ++i) {
+    const QPoint p = centre - QPoint(0, 5 * i);
+    QMouseEvent move(QEvent::MouseMove, QPointF(p), right->mapToGlobal(QPointF(p)), Qt::NoButton, Qt::LeftButton, {});
+    QApplication::sendEvent(right, &move);
+  }
+  QTest::mouseRelease(right, Qt::LeftButton, {}, centre - QPoint(0, 30));
+  ASSERT_TRUE(fitted.wait(30000));
+  const Project& p = w.document()->project();
+  ASSERT_EQ(p.fitPins.size(), 1u);
+  const FitPin pin = p.fitPins[0];
+  EXPECT_TRUE(p.fitIsCurrent());
+  EXPECT_EQ(p.fit.result->firstRun, FitStage::Refine);
+  EXPECT_EQ(p.fit.result->refine.after.count(), 0);
+  const double diag = p.fit.result->targetDiagonal;
+  // The vertex moved up to where it was dropped (on the target surface).
+  const Vec3 was = before->fitted.row(pin.vertex).transpose(), now = p.fit.result->fitted.row(pin.vertex).transpose();
+  EXPECT_GT((now - was).norm(), 0.005 * diag);
+  EXPECT_LT((now - pin.position).norm(), 0.002 * diag);
+  EXPECT_TRUE(dock->summary()->text().contains("pinned"));
+  EXPECT_EQ(w.document()->undoStack()->count(), steps + 1);
+  // Undo takes the pin and its fit back at once.
+  w.document()->undoStack()->undo();
+  EXPECT_TRUE(w.document()->project().fitPins.empty());
+  EXPECT_EQ(w.document()->project().fit.result, before);
+  w.document()->undoStack()->redo();
+  // Ctrl+click on the pin removes it.
+  QTest::mouseClick(right, Qt::LeftButton, Qt::ControlModifier, right->project(pin.position).toPoint());
+  ASSERT_TRUE(fitted.wait(30000));
+  EXPECT_TRUE(w.document()->project().fitPins.empty());
+  EXPECT_TRUE(w.document()->project().fitIsCurrent());
+}
+
 TEST(TransferDock, TransfersEveryExpressionPreviewsAndExports) {
   MainWindow w;
   w.resize(1400, 800);
@@ -104,6 +159,14 @@ TEST(TransferDock, TransfersEveryExpressionPreviewsAndExports) {
   for (const auto& m : r.morphTargets)
     EXPECT_GT(m.deltas.rowwise().norm().maxCoeff(), 0.1) << m.name;  // each one moves something
   EXPECT_EQ(w.document()->undoStack()->count(), 2);
+  // The result plays the copied expressions in turn (neutral -> expression -> neutral).
+  const Animation* clip = nullptr;
+  for (const auto& a : result->scene->animations)
+    if (a.name == "expressions") clip = &a;
+  ASSERT_NE(clip, nullptr);
+  ASSERT_EQ(clip->morphChannels.size(), 1u);
+  EXPECT_EQ(clip->morphChannels[0].weights.cols(), static_cast<Eigen::Index>(r.morphTargets.size()));
+  EXPECT_NO_THROW(validateScene(*result->scene));
 
   // Preview: jawOpen at full weight moves the result in the target view.
   const auto items = transfer->expressions()->findItems("jawOpen", Qt::MatchExactly);
@@ -124,6 +187,10 @@ TEST(TransferDock, TransfersEveryExpressionPreviewsAndExports) {
   w.exportTo(QString::fromStdString(dir.file("result.glb")), settings);
   ASSERT_TRUE(exported.wait(20000));
   EXPECT_TRUE(exported.first().at(0).toBool()) << exported.first().at(1).toString().toStdString();
+  const Scene back = importScene(dir.file("result.glb")).scene;
+  bool animated = false;
+  for (const auto& a : back.animations) animated = animated || (a.name == "expressions" && !a.morphChannels.empty());
+  EXPECT_TRUE(animated);
 }
 
 }  // namespace mien::widgets
