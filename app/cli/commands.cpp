@@ -108,6 +108,10 @@ int demo(const std::string& outDir, int vertices) {
     t.report = (fs::path(dir) / "sample_target_transferred_report.json").string();
     if (const int code = transfer(t); code != kExitOk) return code;
     written.push_back(t.out);
+    // The same result as FBX, for Maya, Unreal and Unity.
+    const std::string fbx = (fs::path(dir) / "sample_target_transferred.fbx").string();
+    exportScene(importScene(t.out).scene, fbx);
+    written.push_back(fbx);
     written.push_back(t.report);
     std::cout << "Mien demo: wrote " << written.size() << " files to " << fs::absolute(outDir).string() << "\n";
     for (const auto& w : written) std::cout << "  " << w << "\n";

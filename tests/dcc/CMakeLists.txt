@@ -4,9 +4,9 @@
 set(DCC_DIR ${CMAKE_CURRENT_BINARY_DIR}/files)
 set(GLTF_FILES ${DCC_DIR}/sample_template.glb ${DCC_DIR}/sample_target.glb ${DCC_DIR}/sample_template.gltf
   ${DCC_DIR}/sample_target_transferred.glb)
-set(FBX_FILES ${DCC_DIR}/sample_template.fbx ${DCC_DIR}/sample_target.fbx)
+set(FBX_FILES ${DCC_DIR}/sample_template.fbx ${DCC_DIR}/sample_target.fbx ${DCC_DIR}/sample_target_transferred.fbx)
 set(cli "'$<TARGET_FILE:mien-cli>'")
-set(make_files "rm -rf '${DCC_DIR}' && ${cli} demo --out '${DCC_DIR}' --vertices 4000 && ${cli} convert '${DCC_DIR}/sample_template.glb' '${DCC_DIR}/sample_template.gltf'")
+set(make_files "rm -rf '${DCC_DIR}' && ${cli} demo --out '${DCC_DIR}' --vertices 4000 && ${cli} convert '${DCC_DIR}/sample_template.glb' '${DCC_DIR}/sample_template.gltf' && ${cli} info --json '${DCC_DIR}/sample_target_transferred.glb' > '${DCC_DIR}/sample_target_transferred_info.json'")
 if(MIEN_HAVE_SHARED_DATA)
   string(APPEND make_files " && '$<TARGET_FILE:mien-cli>' convert '${MIEN_SHARED_DATA}/ict-facekit/generic_neutral_mesh.obj' '${DCC_DIR}/ict_neutral.glb'")
   list(APPEND GLTF_FILES ${DCC_DIR}/ict_neutral.glb)
