@@ -1,0 +1,3 @@
+mien_core_module(rig
+  SOURCES clustering.cpp
+  DEPS mien::spatial)
