@@ -42,6 +42,9 @@ void MainWindow::createViewActions(QMenu* view, QToolBar* tools) {
   toggle(tr("&X-Ray"), QKeySequence(Qt::Key_X), &Viewport::setXRay)
       ->setStatusTip(tr("See through surfaces to what lies behind them"));
   toggle(tr("&Normals"), QKeySequence(Qt::Key_N), &Viewport::setShowNormals);
+  QAction* bones = toggle(tr("&Bones"), QKeySequence(Qt::Key_J), &Viewport::setShowBones);
+  bones->setChecked(true);
+  bones->setStatusTip(tr("Draw the skeleton over the surface"));
   m_colourMenu = view->addMenu(tr("&Colour By"));
   m_colourMenu->setStatusTip(tr("Colour the surface by a per-vertex quantity, with a legend"));
   connect(m_doc, &Document::projectChanged, this, &MainWindow::rebuildColourMenu);

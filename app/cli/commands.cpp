@@ -1,6 +1,7 @@
 #include "app/cli/commands.h"
 
 #include "app/cli/cli_support.h"
+#include "app/cli/rig_command.h"
 #include "app/cli/transfer_command.h"
 
 #include "core/base/errors.h"
@@ -108,6 +109,19 @@ int demo(const std::string& outDir, int vertices) {
     t.report = (fs::path(dir) / "sample_target_transferred_report.json").string();
     if (const int code = transfer(t); code != kExitOk) return code;
     written.push_back(t.out);
+    // The sample head rigged automatically, with its clips (chew, blink, head turn), as GLB and FBX.
+    for (const char* ext : {".glb", ".fbx"}) {
+      RigArgs rigging;
+      rigging.in = (fs::path(dir) / "sample_template.obj").string();
+      rigging.landmarks = t.templateLandmarks;
+      rigging.out = (fs::path(dir) / (std::string("sample_rig") + ext)).string();
+      if (std::string(ext) == ".glb") rigging.report = (fs::path(dir) / "sample_rig_report.json").string();
+      if (std::string(ext) == ".fbx") rigging.info = (fs::path(dir) / "sample_rig_info.json").string();
+      if (const int code = rig(rigging); code != kExitOk) return code;
+      written.push_back(rigging.out);
+      if (!rigging.report.empty()) written.push_back(rigging.report);
+      if (!rigging.info.empty()) written.push_back(rigging.info);
+    }
     // The same result as FBX, for Maya, Unreal and Unity.
     const std::string fbx = (fs::path(dir) / "sample_target_transferred.fbx").string();
     exportScene(importScene(t.out).scene, fbx);

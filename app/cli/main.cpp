@@ -1,6 +1,7 @@
 // mien-cli: the headless entry point. Parsing with CLI11 (Debian's libcli11-dev): subcommands, help
 // and error messages come from a maintained library instead of hand-written option code.
 #include "app/cli/commands.h"
+#include "app/cli/rig_command.h"
 #include "app/cli/transfer_command.h"
 
 #include "core/base/build_config.h"
@@ -74,6 +75,26 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"sequence", "none"}));
   cTransfer->add_option("--report", t.report, "write a JSON report: per-stage times, landmark RMS, residuals, violations");
 
+  RigArgs rigArgs;
+  auto* cRig = app.add_subcommand("rig", "Place head, neck, jaw, eye and facial bones on a static head, weight and export it");
+  cRig->add_option("in", rigArgs.in, "the head (its first mesh is the skin)")->required();
+  cRig->add_option("--out", rigArgs.out, "the rig: glb, gltf or fbx")->required();
+  cRig->add_option("--landmarks", rigArgs.landmarks,
+                   "landmark JSON on the head: the frame, eyes, jaw and denser regions come from it");
+  cRig->add_option("--bones", rigArgs.bones, "facial bones (k-means groups on the facial mask)")->check(CLI::Range(1, 2000));
+  cRig->add_option("--density", rigArgs.density, "relative bone density of regions, e.g. eyes=2,mouth=2 (default both 2)");
+  cRig->add_option("--weights", rigArgs.weights, "smooth: bone heat, at most 4 influences; rigid: the seed's one bone per vertex")
+      ->check(CLI::IsMember({"smooth", "rigid"}));
+  cRig->add_option("--skinning", rigArgs.skinning,
+                   "lbs: linear blend skinning; dq: dual quaternions (written to FBX; glTF is linear)")
+      ->check(CLI::IsMember({"lbs", "dq"}));
+  cRig->add_option("--animation", rigArgs.animation, "clips to add: chew, blink, turn, all (those the rig can play) or none")
+      ->check(CLI::IsMember({"chew", "blink", "turn", "all", "none"}));
+  cRig->add_option("--up", rigArgs.up, "the head's up axis when the landmarks do not give it")->check(CLI::IsMember({"y", "z"}));
+  cRig->add_option("--seed", rigArgs.seed, "seed of the k-means restarts");
+  cRig->add_option("--report", rigArgs.report,
+                   "write a JSON report: bones with parents, positions and vertex counts, weights, islands, timings");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -85,5 +106,6 @@ int main(int argc, char** argv) {
   if (*cSample) return sample(sampleArgs);
   if (*cDemo) return demo(demoOut, demoVertices);
   if (*cTransfer) return transfer(t);
+  if (*cRig) return rig(rigArgs);
   return kExitUsage;
 }

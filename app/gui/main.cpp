@@ -66,7 +66,9 @@ int main(int argc, char** argv) {
                           QStringLiteral("file"));
   QCommandLineOption size(QStringLiteral("size"), QApplication::translate("main", "Window size, e.g. 1600x1000"),
                           QStringLiteral("WxH"));
-  parser.addOptions({sample, open, shot, size, wire, landmarksTool, previewOption, frames});
+  QCommandLineOption viewOption(QStringLiteral("view"), QApplication::translate("main", "Start from the front, side or top view"),
+                                QStringLiteral("front|side|top"));
+  parser.addOptions({sample, open, shot, size, wire, landmarksTool, previewOption, frames, viewOption});
   parser.process(app);
 
   mien::widgets::MainWindow window;
@@ -92,6 +94,22 @@ int main(int argc, char** argv) {
       return QApplication::exec();
     }
     window.autosave()->discard();
+  }
+  if (parser.isSet(viewOption)) {
+    const QString v = parser.value(viewOption);
+    if (v != QLatin1String("front") && v != QLatin1String("side") && v != QLatin1String("top")) {
+      std::fprintf(stderr, "mien: --view takes front, side or top\n");
+      return 2;
+    }
+    QObject::connect(&window, &mien::widgets::MainWindow::sceneLoaded, &window, [&window, v](bool ok) {
+      if (!ok) return;
+      if (v == QLatin1String("side"))
+        window.viewport()->viewSide();
+      else if (v == QLatin1String("top"))
+        window.viewport()->viewTop();
+      else
+        window.viewport()->viewFront();
+    });
   }
   QStringList files = parser.positionalArguments();
   if (parser.isSet(open)) files.prepend(parser.value(open));

@@ -75,7 +75,7 @@ Vec3 eulerXYZ(const Quat& q, const Vec3& previous) {
 
 class FbxDocument {
  public:
-  explicit FbxDocument(const Scene& scene) : m_scene(scene) {}
+  FbxDocument(const Scene& scene, bool dualQuaternion) : m_scene(scene), m_dualQuaternion(dualQuaternion) {}
 
   std::string encode(ExportResult& result) {
     (void)result;
@@ -306,6 +306,7 @@ class FbxDocument {
     Node& s = m_objects->add("Deformer", skin, objectName(mesh.name, "Deformer"), std::string("Skin"));
     s.add("Version", std::int32_t{101});
     s.add("Link_DeformAcuracy", 50.0);
+    s.add("SkinningType", std::string(m_dualQuaternion ? "DualQuaternion" : "Linear"));
     connect(skin, geometry);
     const auto nj = jointModel.size();
     std::vector<std::vector<std::int32_t>> idx(nj);
@@ -450,6 +451,7 @@ class FbxDocument {
   }
 
   const Scene& m_scene;
+  bool m_dualQuaternion = false;
   Node* m_objects = nullptr;
   Node* m_connections = nullptr;
   std::int64_t m_nextId = 1000000;
@@ -457,6 +459,8 @@ class FbxDocument {
 
 }  // namespace
 
-std::string writeFbx(const Scene& scene, ExportResult& result) { return FbxDocument(scene).encode(result); }
+std::string writeFbx(const Scene& scene, ExportResult& result, bool dualQuaternion) {
+  return FbxDocument(scene, dualQuaternion).encode(result);
+}
 
 }  // namespace mien::detail

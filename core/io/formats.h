@@ -19,7 +19,7 @@ std::string writeGltf(const Scene& scene, bool binary, const ExportOptions& opti
 ImportResult readFbx(const std::string& path, const std::string& bytes, const ImportOptions& options);
 
 /// Binary FBX 7.4 (fbx_format.cpp).
-std::string writeFbx(const Scene& scene, ExportResult& result);
+std::string writeFbx(const Scene& scene, ExportResult& result, bool dualQuaternion = false);
 
 ImportResult readWithAssimp(const std::string& path, const std::string& bytes, const ImportOptions& options);
 std::string writeWithAssimp(const Scene& scene, const std::string& format, ExportResult& result);

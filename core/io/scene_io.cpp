@@ -111,7 +111,9 @@ std::string encodeScene(const Scene& scene, const std::string& format, ExportRes
     return encodeScene(converted, format, result, plain, progress);
   }
   if (format == "obj") return detail::writeObj(scene, options, result);
-  if (format == "fbx") return detail::writeFbx(scene, result);
+  if (format == "fbx") return detail::writeFbx(scene, result, options.dualQuaternionSkinning);
+  if (options.dualQuaternionSkinning)
+    result.warnings.push_back("." + format + " defines linear skinning only: dual-quaternion skinning is not written");
   if (format == "glb" || format == "gltf") return detail::writeGltf(scene, format == "glb", options, progress, result);
   return detail::writeWithAssimp(scene, format, result);
 }

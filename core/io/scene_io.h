@@ -44,6 +44,9 @@ struct ExportOptions {
   bool sourceVertexIds = true;  ///< glTF: the `_MIEN_VERTEX` attribute that lets Mien weld seams back
   double scale = 1.0;           ///< uniform scale applied before writing (0.01 writes centimetres as metres)
   UpAxis upAxis = UpAxis::Y;    ///< the up axis the file gets (Z for tools that expect Z-up)
+  /// FBX: the skin deformer asks for dual-quaternion skinning (Maya, MotionBuilder and Blender honour
+  /// it); glTF defines linear skinning only, so a glTF file gets a warning instead.
+  bool dualQuaternionSkinning = false;
 };
 
 struct ExportResult {

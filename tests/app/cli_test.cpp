@@ -238,4 +238,71 @@ TEST(Cli, TransferRefusesBadInputAndWritesNothing) {
   EXPECT_EQ(run(base + lmA + lmB + " --expressions " + q(d + "/sample_template.obj"), dir).code, 2);  // both sources
 }
 
+TEST(Cli, RigWritesABonedWeightedAnimatedHeadAndAReport) {
+  test::TempDir dir;
+  const std::string d = demoFolder(dir);
+  const std::string report = dir.file("rig.json");
+  const CliRun r =
+      run("rig " + q(d + "/sample_template.obj") + " --landmarks " + q(d + "/sample_template_landmarks.json") +
+              " --bones 20 --density eyes=3,mouth=1.5 --weights rigid --out " + q(dir.file("rig.glb")) + " --report " + q(report),
+          dir);
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto info = nlohmann::json::parse(run("info --json " + q(dir.file("rig.glb")), dir).out);
+  EXPECT_EQ(info["bones"].size(), 28u);  // root, neck, head, head_end, jaw, jaw_end, two eyes, 20 facial
+  EXPECT_EQ(info["animations"].size(), 3u);
+  const auto rep = nlohmann::json::parse(std::ifstream(report));
+  EXPECT_EQ(rep["bones"].size(), 28u);
+  EXPECT_EQ(rep["options"]["eye_density"], 3.0);
+  bool headUnderNeck = false;
+  for (const auto& b : rep["bones"])
+    if (b["name"] == "head") headUnderNeck = b["parent"] == "neck";
+  EXPECT_TRUE(headUnderNeck);
+  for (const auto& w : rep["weights"]) {
+    EXPECT_EQ(w["unweighted"], 0);
+    EXPECT_EQ(w["max_influences"], 1);  // rigid
+  }
+  EXPECT_EQ(rep["islands"].size(), 2u);  // the eyeballs of the OBJ, bound to the eye bones
+  EXPECT_EQ(rep["islands"][0]["bound_to"], "eye_L");
+  EXPECT_EQ(rep["clips"].size(), 3u);
+  // Without landmarks: a rig all the same, with the notes saying what is missing, and only the clip it can play.
+  const CliRun bare =
+      run("rig " + q(d + "/sample_template.obj") + " --out " + q(dir.file("bare.fbx")) + " --skinning dq --animation all", dir);
+  ASSERT_EQ(bare.code, 0) << bare.err;
+  EXPECT_NE(bare.err.find("no jaw bone"), std::string::npos) << bare.err;
+  std::ifstream fbx(dir.file("bare.fbx"), std::ios::binary);
+  const std::string bytes((std::istreambuf_iterator<char>(fbx)), std::istreambuf_iterator<char>());
+  EXPECT_NE(bytes.find("DualQuaternion"), std::string::npos);
+  const CliRun glbDq =
+      run("rig " + q(d + "/sample_template.obj") + " --out " + q(dir.file("dq.glb")) + " --skinning dq --animation none", dir);
+  ASSERT_EQ(glbDq.code, 0) << glbDq.err;
+  EXPECT_NE(glbDq.err.find("linear skinning only"), std::string::npos) << glbDq.err;
+}
+
+TEST(Cli, RigRefusesBadInputAndWritesNothing) {
+  test::TempDir dir;
+  const std::string d = demoFolder(dir);
+  const std::string out = dir.file("never.glb");
+  const std::string in = q(d + "/sample_template.obj");
+  test::writeText(dir.file("broken.json"), "{nope");
+  const std::vector<std::string> bad = {
+      "rig " + q(dir.file("missing.obj")) + " --out " + q(out),
+      "rig " + in + " --out " + q(out) + " --landmarks " + q(dir.file("broken.json")),
+      "rig " + in + " --out " + q(out) + " --density eyes=two",
+      "rig " + in + " --out " + q(out) + " --density nose=2",
+      "rig " + in + " --out " + q(out) + " --density eyes=0",
+      "rig " + in + " --out " + q(out) + " --bones 2000 --landmarks " + q(d + "/sample_template_landmarks.json"),
+      "rig " + in + " --out " + q(out) + " --animation blink",  // no eyelid landmarks: the clip asked for cannot be made
+      "rig " + in + " --out " + q(dir.file("never.obj")),       // no skeleton in OBJ
+  };
+  for (const auto& cmd : bad) {
+    const CliRun r = run(cmd, dir);
+    EXPECT_EQ(r.code, 3) << cmd << "\n" << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    EXPECT_FALSE(std::filesystem::exists(out)) << cmd;
+  }
+  EXPECT_FALSE(std::filesystem::exists(dir.file("never.obj")));
+  EXPECT_EQ(run("rig " + in + " --out " + q(out) + " --weights fuzzy", dir).code, 2);
+  EXPECT_EQ(run("rig " + in + " --out " + q(out) + " --bones 0", dir).code, 2);
+}
+
 }  // namespace mien

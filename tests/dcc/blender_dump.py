@@ -27,9 +27,16 @@ for obj in bpy.context.scene.objects:
     me = obj.data
     groups = {g.index: g.name for g in obj.vertex_groups}
     sums = {name: 0.0 for name in groups.values()}
+    lone = 0  # skinned meshes: vertices in no group
+    per_vertex = []
     for v in me.vertices:
+        total = 0.0
         for g in v.groups:
             sums[groups[g.group]] += g.weight
+            total += g.weight
+        per_vertex.append(total)
+        lone += not v.groups
+    rng = [min(per_vertex), max(per_vertex)] if per_vertex else [0.0, 0.0]
     keys = [k.name for k in me.shape_keys.key_blocks[1:]] if me.shape_keys else []
     out["meshes"][me.name] = {
         "object": obj.name,
@@ -37,6 +44,8 @@ for obj in bpy.context.scene.objects:
         "polygons": len(me.polygons),
         "shapeKeys": keys,
         "vertexGroups": sums,
+        "ungrouped": lone if groups else 0,
+        "weightSumRange": rng if groups else [1.0, 1.0],
     }
 for a in bpy.data.actions:
     out["actions"].append({"name": a.name, "frameRange": list(a.frame_range)})

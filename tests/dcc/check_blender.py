@@ -119,6 +119,13 @@ def main():
             for key in ("vertices", "polygons", "shapeKeys"):
                 if g[key] != w[key]:
                     failures.append("%s: mesh '%s' %s: file %s, Blender %s" % (name, mesh, key, w[key], g[key]))
+            if w["vertexGroups"]:
+                # Every vertex of a skinned mesh is in a group, and its weights sum to 1.
+                if g.get("ungrouped", 0):
+                    failures.append("%s: mesh '%s': %d vertices in no vertex group" % (name, mesh, g["ungrouped"]))
+                lo, hi = g.get("weightSumRange", [1.0, 1.0])
+                if abs(lo - 1.0) > 1e-3 or abs(hi - 1.0) > 1e-3:
+                    failures.append("%s: mesh '%s': per-vertex weight sums from %.4f to %.4f" % (name, mesh, lo, hi))
             for group, total in w["vertexGroups"].items():
                 have = g["vertexGroups"].get(group, 0.0)
                 if not math.isclose(have, total, rel_tol=1e-4, abs_tol=1e-3):

@@ -295,6 +295,25 @@ void Viewport::setScalarField(int part, std::vector<float> values, const QString
   update();
 }
 
+void Viewport::setShowBones(bool on) {
+  m_showBones = on;
+  update();
+}
+
+void Viewport::paintBones(QPainter& painter) {
+  const auto& joints = m_scene.skeleton.joints;
+  if (joints.empty()) return;
+  const std::vector<Affine3> bind = m_scene.skeleton.globalBind();
+  painter.setRenderHint(QPainter::Antialiasing);
+  painter.setPen(QPen(QColor(255, 170, 40, 220), 1.5));
+  for (size_t j = 0; j < joints.size(); ++j)
+    if (joints[j].parent >= 0)
+      painter.drawLine(project(bind[static_cast<size_t>(joints[j].parent)].translation()), project(bind[j].translation()));
+  painter.setPen(QPen(QColor(40, 25, 0), 1.0));
+  painter.setBrush(QColor(255, 200, 60));
+  for (const Affine3& g : bind) painter.drawEllipse(project(g.translation()), 3.0, 3.0);
+}
+
 void Viewport::paintLegend() {
   if (m_scalars.empty()) return;
   QPainter painter(this);
@@ -509,8 +528,9 @@ void Viewport::paintGL() {
   }
   f->glFinish();  // so the frame time measures the drawing, not just its submission
   paintLegend();
-  if (!m_caption.isEmpty() || m_tool || !m_markers.empty()) {
+  if (!m_caption.isEmpty() || m_tool || !m_markers.empty() || (m_showBones && !m_scene.skeleton.empty())) {
     QPainter painter(this);
+    if (m_showBones) paintBones(painter);
     paintMarkers(painter);
     if (!m_caption.isEmpty()) {
       painter.setPen(QColor(200, 200, 205));

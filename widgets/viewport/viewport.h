@@ -109,6 +109,9 @@ class Viewport : public QOpenGLWidget {
   void setXRay(bool on);
   /// Vertex normals as short lines (one mean edge length long).
   void setShowNormals(bool on);
+  /// The skeleton in its bind pose, drawn over the surface: a line from each joint to its parent and a
+  /// dot per joint (on by default).
+  void setShowBones(bool on);
   void viewFront();
   void viewSide();
   void viewTop();
@@ -150,6 +153,7 @@ class Viewport : public QOpenGLWidget {
   bool m_wireframe = false;
   bool m_xray = false;
   bool m_showNormals = false;
+  bool m_showBones = true;
   std::vector<float> m_normalLengths;  // mean edge length per drawable
   int m_scalarPart = -1;
   std::vector<float> m_scalars;
@@ -157,6 +161,7 @@ class Viewport : public QOpenGLWidget {
   float m_scalarMin = 0, m_scalarMax = 1;
   bool m_scalarsDirty = false;
   void paintLegend();
+  void paintBones(QPainter& painter);
   Drag m_drag = Drag::None;
   QPoint m_lastPos;
   std::vector<std::unique_ptr<TriangleIndex>> m_pickIndex;  // per part, built on demand

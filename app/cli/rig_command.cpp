@@ -1,0 +1,175 @@
+#include "app/cli/rig_command.h"
+
+#include "app/cli/cli_support.h"
+#include "core/io/atomic_file.h"
+#include "core/io/landmarks_io.h"
+#include "core/io/scene_info.h"
+#include "core/io/scene_io.h"
+#include "core/rig/auto_rig.h"
+#include "core/rig/rig_clips.h"
+
+#include <nlohmann/json.hpp>
+
+#include <chrono>
+#include <sstream>
+
+namespace mien::cli {
+
+namespace {
+
+// "eyes=2,mouth=3" -> the options' densities.
+void parseDensity(const std::string& text, AutoRigOptions& o) {
+  std::stringstream in(text);
+  std::string item;
+  while (std::getline(in, item, ',')) {
+    const auto eq = item.find('=');
+    double value = 0.0;
+    try {
+      if (eq == std::string::npos) throw std::invalid_argument(item);
+      size_t used = 0;
+      value = std::stod(item.substr(eq + 1), &used);
+      if (used != item.size() - eq - 1) throw std::invalid_argument(item);
+    } catch (const std::exception&) {
+      throw InvalidInput("--density: '" + item + "' is not REGION=NUMBER (regions: eyes, mouth)");
+    }
+    const std::string region = item.substr(0, eq);
+    if (!(value > 0.0) || value > 100.0) throw InvalidInput("--density: " + region + " must be in (0, 100]");
+    if (region == "eyes")
+      o.eyeDensity = value;
+    else if (region == "mouth")
+      o.mouthDensity = value;
+    else
+      throw InvalidInput("--density: unknown region '" + region + "' (regions: eyes, mouth)");
+  }
+}
+
+}  // namespace
+
+int rig(const RigArgs& args) {
+  return guarded([&] {
+    const auto start = std::chrono::steady_clock::now();
+    ConsoleProgress progress;
+    const std::string ext = fileExtension(args.out);
+    if (std::find(exportFormats().begin(), exportFormats().end(), ext) == exportFormats().end())
+      throw IoError(args.out, "cannot write format '." + ext + "'");
+    if (ext != "glb" && ext != "gltf" && ext != "fbx")
+      throw IoError(args.out, "a rig needs glTF, GLB or FBX ('." + ext + "' holds no skeleton)");
+    AutoRigOptions o;
+    o.bones = args.bones;
+    parseDensity(args.density, o);
+    o.weights = args.weights == "rigid" ? WeightMode::Rigid : WeightMode::Smooth;
+    o.up = args.up == "z" ? UpAxis::Z : UpAxis::Y;
+    o.kmeans.seed = args.seed;
+    const Scene scene = importScene(args.in).scene;
+    const std::vector<Landmark> marks =
+        args.landmarks.empty() ? std::vector<Landmark>{} : loadLandmarks(args.landmarks).landmarks;
+    SubProgress rigProgress(&progress, 0.0, 0.8);
+    AutoRigResult r = autoRig(scene, marks, o, rigProgress.get());
+    // The clips.
+    std::vector<RigClip> clips;
+    if (args.animation == "chew" || args.animation == "all") clips.push_back(RigClip::Chew);
+    if (args.animation == "blink" || args.animation == "all") clips.push_back(RigClip::Blink);
+    if (args.animation == "turn" || args.animation == "all") clips.push_back(RigClip::HeadTurn);
+    nlohmann::json clipReport = nlohmann::json::array();
+    for (RigClip c : clips) {
+      try {
+        Animation a = rigClip(r, marks, c);
+        clipReport.push_back({{"name", a.name}, {"seconds", a.duration()}, {"channels", a.channelCount()}});
+        r.scene.animations.push_back(std::move(a));
+      } catch (const InvalidInput& e) {
+        if (args.animation != "all") throw;
+        r.notes.push_back(std::string("clip left out: ") + e.what());
+      }
+    }
+    checkpoint(&progress, 0.85, "writing");
+    ExportOptions eo;
+    eo.dualQuaternionSkinning = args.skinning == "dq";
+    const ExportResult written = exportScene(r.scene, args.out, eo);
+
+    const auto bind = r.scene.skeleton.globalBind();
+    std::vector<int> counts(r.scene.skeleton.joints.size(), 0);
+    for (const MeshPart& m : r.scene.meshes)
+      for (int v = 0; v < m.vertexCount(); ++v) {
+        // A vertex counts for its strongest influence.
+        int best = -1;
+        float w = -1.0f;
+        for (int k = m.skin.offsets[static_cast<size_t>(v)]; k < m.skin.offsets[static_cast<size_t>(v) + 1]; ++k)
+          if (m.skin.weights[static_cast<size_t>(k)] > w) {
+            w = m.skin.weights[static_cast<size_t>(k)];
+            best = m.skin.joints[static_cast<size_t>(k)];
+          }
+        if (best >= 0) ++counts[static_cast<size_t>(best)];
+      }
+    nlohmann::json bones = nlohmann::json::array();
+    for (size_t j = 0; j < r.scene.skeleton.joints.size(); ++j) {
+      const Joint& joint = r.scene.skeleton.joints[j];
+      const Vec3 at = bind[j].translation();
+      bones.push_back(
+          {{"name", joint.name},
+           {"parent", joint.parent >= 0 ? nlohmann::json(r.scene.skeleton.joints[static_cast<size_t>(joint.parent)].name)
+                                        : nlohmann::json(nullptr)},
+           {"position", {at.x(), at.y(), at.z()}},
+           {"vertices", counts[j]}});
+    }
+    nlohmann::json weights = nlohmann::json::array();
+    int unweighted = 0, maxInfluences = 0;
+    for (const MeshPart& m : r.scene.meshes) {
+      const WeightStats s = weightStats(m.skin, m.vertexCount());
+      unweighted += s.unweighted;
+      maxInfluences = std::max(maxInfluences, s.maxInfluences);
+      weights.push_back({{"mesh", m.name},
+                         {"vertices", s.vertices},
+                         {"max_influences", s.maxInfluences},
+                         {"unweighted", s.unweighted},
+                         {"min_sum", s.minSum},
+                         {"max_sum", s.maxSum}});
+    }
+    nlohmann::json parts = nlohmann::json::array();
+    for (const BoundPart& p : r.parts)
+      parts.push_back(
+          {{"mesh", r.scene.meshes[static_cast<size_t>(p.mesh)].name}, {"vertices", p.vertices}, {"bound_to", p.binding}});
+    const nlohmann::json report = {
+        {"input", args.in},
+        {"output", args.out},
+        {"options",
+         {{"bones", args.bones},
+          {"eye_density", o.eyeDensity},
+          {"mouth_density", o.mouthDensity},
+          {"weights", args.weights},
+          {"skinning", args.skinning},
+          {"seed", args.seed}}},
+        {"frame",
+         {{"from_landmarks", r.frameFromLandmarks},
+          {"up", {r.up.x(), r.up.y(), r.up.z()}},
+          {"front", {r.front.x(), r.front.y(), r.front.z()}}}},
+        {"bones", bones},
+        {"facial_kmeans",
+         {{"iterations", r.facial.iterations},
+          {"converged", r.facial.converged},
+          {"error", r.facial.error},
+          {"restart", r.facial.restart}}},
+        {"weights", weights},
+        {"islands", parts},
+        {"clips", clipReport},
+        {"notes", r.notes},
+        {"warnings", written.warnings},
+        {"seconds",
+         {{"rig", r.seconds}, {"total", std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()}}}};
+    if (!args.report.empty()) writeFileAtomic(args.report, report.dump(2) + "\n");
+    if (!args.info.empty()) {
+      ImportResult rigged;
+      rigged.scene = r.scene;
+      rigged.format = "rig";
+      writeFileAtomic(args.info, sceneInfoJson(args.out, rigged) + "\n");
+    }
+    std::cout << "Rigged " << args.in << ": " << r.scene.skeleton.joints.size() << " joints (" << r.facialJoints.size()
+              << " facial), " << (args.weights == "rigid" ? "rigid" : "smooth") << " weights, at most " << maxInfluences
+              << " influences, " << unweighted << " unweighted vertices, " << r.parts.size() << " separate parts bound, "
+              << clipReport.size() << " clips; wrote " << args.out << "\n";
+    for (const auto& n : r.notes) std::cerr << "mien-cli: note: " << n << "\n";
+    for (const auto& w : written.warnings) std::cerr << "mien-cli: warning: " << w << "\n";
+    return kExitOk;
+  });
+}
+
+}  // namespace mien::cli

@@ -1,0 +1,439 @@
+#include "core/rig/auto_rig.h"
+
+#include "core/base/errors.h"
+#include "core/mesh/face_mesh.h"
+#include "core/spatial/point_index.h"
+#include "core/spatial/triangle_index.h"
+
+#include <Eigen/Eigenvalues>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <optional>
+
+namespace mien {
+
+namespace {
+
+// Landmark positions by name, read off the skin mesh for vertex landmarks.
+class Marks {
+ public:
+  Marks(const std::vector<Landmark>& landmarks, const MatrixX3d& V) {
+    for (const Landmark& l : landmarks)
+      m_at[l.name] = l.vertex >= 0 && l.vertex < V.rows() ? Vec3(V.row(l.vertex).transpose()) : l.position;
+  }
+  [[nodiscard]] std::optional<Vec3> get(const std::string& name) const {
+    const auto it = m_at.find(name);
+    return it == m_at.end() ? std::nullopt : std::optional<Vec3>(it->second);
+  }
+  // The mean of those names that are present.
+  [[nodiscard]] std::optional<Vec3> mean(const std::vector<std::string>& names) const {
+    Vec3 s = Vec3::Zero();
+    int n = 0;
+    for (const auto& name : names)
+      if (auto p = get(name)) {
+        s += *p;
+        ++n;
+      }
+    return n > 0 ? std::optional<Vec3>(s / n) : std::nullopt;
+  }
+
+ private:
+  std::map<std::string, Vec3> m_at;
+};
+
+std::optional<Vec3> eyeCentre(const Marks& m, const char* side) {
+  const std::string s(side);
+  return m.mean({"eye_inner" + s, "eye_outer" + s, "eyelid_upper" + s, "eyelid_lower" + s});
+}
+
+// Groups of a cut, renumbered by the mean of `key` (largest first).
+std::vector<int> byMean(const std::vector<int>& labels, const std::vector<double>& key, int groups) {
+  std::vector<double> sum(static_cast<size_t>(groups), 0.0);
+  std::vector<int> count(static_cast<size_t>(groups), 0);
+  for (size_t i = 0; i < labels.size(); ++i) {
+    sum[static_cast<size_t>(labels[i])] += key[i];
+    ++count[static_cast<size_t>(labels[i])];
+  }
+  std::vector<int> order(static_cast<size_t>(groups));
+  for (int g = 0; g < groups; ++g) order[static_cast<size_t>(g)] = g;
+  std::sort(order.begin(), order.end(), [&](int a, int b) {
+    return sum[static_cast<size_t>(a)] / count[static_cast<size_t>(a)] >
+           sum[static_cast<size_t>(b)] / count[static_cast<size_t>(b)];
+  });
+  std::vector<int> rank(static_cast<size_t>(groups));
+  for (int r = 0; r < groups; ++r) rank[static_cast<size_t>(order[static_cast<size_t>(r)])] = r;
+  std::vector<int> out(labels.size());
+  for (size_t i = 0; i < labels.size(); ++i) out[i] = rank[static_cast<size_t>(labels[i])];
+  return out;
+}
+
+struct Piece {
+  int mesh = 0;
+  std::vector<int> vertices;
+};
+
+}  // namespace
+
+AutoRigResult autoRig(const Scene& input, const std::vector<Landmark>& landmarks, const AutoRigOptions& options,
+                      Progress* progress) {
+  const auto start = std::chrono::steady_clock::now();
+  if (input.meshes.empty() || input.meshes[0].faces.empty()) throw InvalidInput("auto-rig: the first mesh has no faces");
+  if (options.bones < 1) throw InvalidInput("auto-rig: needs at least one facial bone");
+  if (!(options.eyeDensity > 0.0) || !(options.mouthDensity > 0.0)) throw InvalidInput("auto-rig: densities must be > 0");
+  validateScene(input);
+  AutoRigResult r;
+  r.scene = input;
+  const MeshPart& skin = input.meshes[0];
+  const MatrixX3d& V = skin.positions;
+  const Eigen::Index nv = V.rows();
+  const Marks marks(landmarks, V);
+
+  // The skin: the largest connected piece of the first mesh; the rest are parts.
+  int componentCount = 0;
+  const std::vector<int> component = FaceMesh(V, skin.faces).connectedComponents(&componentCount);
+  std::vector<int> componentSize(static_cast<size_t>(componentCount), 0);
+  for (int c : component) ++componentSize[static_cast<size_t>(c)];
+  const int skinComponent =
+      static_cast<int>(std::max_element(componentSize.begin(), componentSize.end()) - componentSize.begin());
+  std::vector<int> skinRows;
+  for (Eigen::Index v = 0; v < nv; ++v)
+    if (component[static_cast<size_t>(v)] == skinComponent) skinRows.push_back(static_cast<int>(v));
+  Box3 box;
+  for (int v : skinRows) box.extend(V.row(v).transpose());
+  const Vec3 centre = box.center();
+  const double diagonal = box.diagonal();
+
+  // Frame.
+  checkpoint(progress, 0.0, "head frame");
+  const auto eyeL = eyeCentre(marks, "_L"), eyeR = eyeCentre(marks, "_R");
+  const auto mouth = marks.mean({"mouth_corner_L", "mouth_corner_R", "lip_upper", "lip_lower"});
+  const auto nose = marks.get("nose_tip");
+  if (options.frameFromLandmarks && eyeL && eyeR && mouth && nose) {
+    r.up = (0.5 * (*eyeL + *eyeR) - *mouth).normalized();
+    Vec3 f = *nose - centre;
+    f -= f.dot(r.up) * r.up;
+    r.front = f.normalized();
+    r.frameFromLandmarks = true;
+  } else {
+    r.up = options.up == UpAxis::Y ? Vec3(Vec3::UnitY()) : Vec3(Vec3::UnitZ());
+    r.front = options.up == UpAxis::Y ? Vec3(Vec3::UnitZ()) : Vec3(-Vec3::UnitY());
+    if (options.frameFromLandmarks) r.notes.push_back("frame from the up axis: the eyes, mouth and nose tip are not all marked");
+  }
+  const Vec3 side = r.up.cross(r.front);  // the subject's left
+  auto height = [&](const Vec3& p) { return (p - centre).dot(r.up); };
+  auto depth = [&](const Vec3& p) { return (p - centre).dot(r.front); };
+
+  // Head groups (§4.3.1): depth into three, the middle into two along the height.
+  checkpoint(progress, 0.05, "grouping the head");
+  std::vector<double> z(skinRows.size()), y(skinRows.size());
+  for (size_t i = 0; i < skinRows.size(); ++i) {
+    const Vec3 p = V.row(skinRows[i]).transpose();
+    z[i] = depth(p);
+    y[i] = height(p);
+  }
+  if (skinRows.size() < 3) throw InvalidInput("auto-rig: the skin needs at least 3 vertices");
+  r.depthGroups = averageLinkage1D(z);
+  const std::vector<int> depthGroup = byMean(r.depthGroups.cut(3), z, 3);  // 0 front ... 2 back
+  r.depthGroup.assign(static_cast<size_t>(nv), -1);
+  std::vector<int> middle;
+  std::vector<double> middleY;
+  for (size_t i = 0; i < skinRows.size(); ++i) {
+    r.depthGroup[static_cast<size_t>(skinRows[i])] = depthGroup[i];
+    if (depthGroup[i] == 1) {
+      middle.push_back(skinRows[i]);
+      middleY.push_back(y[i]);
+    }
+  }
+  if (middle.size() < 2) throw InvalidInput("auto-rig: the head's middle part is too small to place head and neck bones");
+  r.middleGroups = averageLinkage1D(middleY);
+  const std::vector<int> upperLower = byMean(r.middleGroups.cut(2), middleY, 2);  // 0 upper, 1 lower
+  Vec3 upperSum = Vec3::Zero(), lowerSum = Vec3::Zero();
+  int upperCount = 0, lowerCount = 0;
+  double upperBottom = std::numeric_limits<double>::infinity(), lowerTop = -std::numeric_limits<double>::infinity();
+  for (size_t i = 0; i < middle.size(); ++i) {
+    const Vec3 p = V.row(middle[i]).transpose();
+    if (upperLower[i] == 0) {
+      upperSum += p;
+      ++upperCount;
+      upperBottom = std::min(upperBottom, middleY[i]);
+    } else {
+      lowerSum += p;
+      ++lowerCount;
+      lowerTop = std::max(lowerTop, middleY[i]);
+    }
+  }
+  r.upperMiddleMean = upperSum / upperCount;
+  r.lowerMiddleMean = lowerSum / lowerCount;
+  // The neck's direction: the lower group's principal axis when it is elongated and roughly upright.
+  {
+    Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+    for (size_t i = 0; i < middle.size(); ++i)
+      if (upperLower[i] == 1) {
+        const Vec3 d = V.row(middle[i]).transpose() - r.lowerMiddleMean;
+        cov += d * d.transpose();
+      }
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(cov);
+    Vec3 axis = eig.eigenvectors().col(2);
+    if (axis.dot(r.up) < 0.0) axis = -axis;
+    const double ratio = eig.eigenvalues()(2) / std::max(eig.eigenvalues()(1), 1e-30);
+    r.neckDirection = ratio > 2.0 && axis.dot(r.up) > 0.7 ? axis : r.up;
+  }
+  // The neck bone N0 -> N1 along the neck's direction through the lower mean, from the bottom of the
+  // lower group to where it meets the upper one; the head bone N1 -> H1 from there through the upper
+  // mean to the top of the head.
+  const double boundary = 0.5 * (upperBottom + lowerTop);
+  const double lowerBottom = *std::min_element(middleY.begin(), middleY.end());
+  const double topOfHead = *std::max_element(y.begin(), y.end());
+  const double rise = std::max(r.neckDirection.dot(r.up), 0.2);
+  const Vec3 n1 = r.lowerMiddleMean + (boundary - height(r.lowerMiddleMean)) / rise * r.neckDirection;
+  const Vec3 n0 = r.lowerMiddleMean - std::max(height(r.lowerMiddleMean) - lowerBottom, 0.02 * diagonal) / rise * r.neckDirection;
+  Vec3 headAxis = (r.upperMiddleMean - n1).normalized();
+  if (!(headAxis.dot(r.up) > 0.2)) headAxis = r.up;
+  const Vec3 h1 = n1 + std::max(topOfHead - height(n1), 0.02 * diagonal) / headAxis.dot(r.up) * headAxis;
+
+  // Eyes, mouth, jaw from the landmarks.
+  const double eyeDistance = eyeL && eyeR ? (*eyeL - *eyeR).norm() : 0.3 * box.size().dot(side.cwiseAbs());
+  const auto cornerL = marks.get("mouth_corner_L"), cornerR = marks.get("mouth_corner_R");
+  const auto chin = marks.get("chin");
+  const auto jawL = marks.get("jaw_angle_L"), jawR = marks.get("jaw_angle_R");
+  const auto earL = marks.get("earlobe_L"), earR = marks.get("earlobe_R");
+  std::optional<Vec3> pivot, jawEnd;
+  if (jawL && jawR && (chin || marks.get("lip_lower"))) {
+    const Vec3 angles = 0.5 * (*jawL + *jawR);
+    pivot = earL && earR ? Vec3(angles + 0.7 * (0.5 * (*earL + *earR) - angles)) : Vec3(angles + 0.25 * eyeDistance * r.up);
+    jawEnd = chin ? *chin : *marks.get("lip_lower");
+  } else {
+    r.notes.push_back("no jaw bone: needs the jaw_angle_L/R and chin (or lip_lower) landmarks");
+  }
+  const double mouthLine = mouth ? height(*mouth) : -std::numeric_limits<double>::infinity();
+
+  // The facial mask: the front group above the chin.
+  const double chinCut = chin ? height(*chin) - 0.03 * box.size().dot(r.up.cwiseAbs()) : height(r.lowerMiddleMean);
+  std::vector<int> mask;
+  for (size_t i = 0; i < skinRows.size(); ++i)
+    if (depthGroup[i] == 0 && y[i] >= chinCut) mask.push_back(skinRows[i]);
+  if (static_cast<int>(mask.size()) < options.bones)
+    throw InvalidInput("auto-rig: " + std::to_string(options.bones) +
+                       " facial bones need at least as many facial-mask vertices, the mask has " + std::to_string(mask.size()));
+
+  // Facial bones (§4.3.2): k-means with the region densities as weights.
+  checkpoint(progress, 0.15, "facial bones");
+  Eigen::MatrixXd maskPoints(static_cast<Eigen::Index>(mask.size()), 3);
+  KMeansOptions km = options.kmeans;
+  km.weights.assign(mask.size(), 1.0);
+  int denser = 0;
+  for (size_t i = 0; i < mask.size(); ++i) {
+    const Vec3 p = V.row(mask[i]).transpose();
+    maskPoints.row(static_cast<Eigen::Index>(i)) = p.transpose();
+    bool eye = false, mouthRegion = false;
+    for (const auto& e : {eyeL, eyeR})
+      if (e && (p - *e).norm() < 0.35 * eyeDistance) eye = true;
+    if (cornerL && cornerR) mouthRegion = BoneSegment{0, *cornerR, *cornerL}.distance(p) < 0.3 * eyeDistance;
+    if (eye) km.weights[i] = options.eyeDensity;
+    if (mouthRegion) km.weights[i] = std::max(km.weights[i], options.mouthDensity);
+    denser += eye || mouthRegion;
+  }
+  if (denser == 0 && (options.eyeDensity != 1.0 || options.mouthDensity != 1.0))
+    r.notes.push_back("uniform bone density: no eye or mouth landmarks to find the denser regions");
+  SubProgress kmProgress(progress, 0.15, 0.35);
+  r.facial = kmeans(maskPoints, options.bones, km, kmProgress.get());
+  r.facialGroup.assign(static_cast<size_t>(nv), -1);
+  for (size_t i = 0; i < mask.size(); ++i) r.facialGroup[static_cast<size_t>(mask[i])] = r.facial.labels[i];
+
+  // Parts other than the skin, and the eyeballs among them.
+  std::vector<Piece> pieces;
+  {
+    std::map<int, size_t> ofComponent;
+    for (Eigen::Index v = 0; v < nv; ++v) {
+      const int c = component[static_cast<size_t>(v)];
+      if (c == skinComponent) continue;
+      auto [it, added] = ofComponent.try_emplace(c, pieces.size());
+      if (added) pieces.push_back({0, {}});
+      pieces[it->second].vertices.push_back(static_cast<int>(v));
+    }
+    for (size_t m = 1; m < input.meshes.size(); ++m) {
+      const MeshPart& part = input.meshes[m];
+      int count = 0;
+      const std::vector<int> comp = part.faces.empty() ? std::vector<int>(static_cast<size_t>(part.vertexCount()), 0)
+                                                       : FaceMesh(part.positions, part.faces).connectedComponents(&count);
+      std::map<int, size_t> of;
+      for (int v = 0; v < part.vertexCount(); ++v) {
+        auto [it, added] = of.try_emplace(comp[static_cast<size_t>(v)], pieces.size());
+        if (added) pieces.push_back({static_cast<int>(m), {}});
+        pieces[it->second].vertices.push_back(v);
+      }
+    }
+  }
+  auto piecePoints = [&](const Piece& p) {
+    MatrixX3d P(static_cast<Eigen::Index>(p.vertices.size()), 3);
+    for (size_t k = 0; k < p.vertices.size(); ++k)
+      P.row(static_cast<Eigen::Index>(k)) = input.meshes[static_cast<size_t>(p.mesh)].positions.row(p.vertices[k]);
+    return P;
+  };
+  std::vector<int> eyeOf(pieces.size(), -1);  // 0 left, 1 right
+  Vec3 eyeBallCentre[2] = {Vec3::Zero(), Vec3::Zero()};
+  const std::optional<Vec3> eyes[2] = {eyeL, eyeR};
+  for (int e = 0; e < 2; ++e) {
+    if (!eyes[e]) continue;
+    size_t bestSize = 0;
+    for (size_t k = 0; k < pieces.size(); ++k) {
+      const MatrixX3d P = piecePoints(pieces[k]);
+      if (P.rows() < 8) continue;
+      const Vec3 c = P.colwise().mean().transpose();
+      const Eigen::VectorXd d = (P.rowwise() - c.transpose()).rowwise().norm();
+      const double mean = d.mean(), spread = std::sqrt((d.array() - mean).square().mean());
+      if (!(mean > 0.0) || spread > 0.2 * mean || (c - *eyes[e]).norm() > 0.6 * eyeDistance) continue;
+      eyeOf[k] = e;
+      if (pieces[k].vertices.size() > bestSize) {
+        bestSize = pieces[k].vertices.size();
+        eyeBallCentre[e] = c;
+      }
+    }
+    if (bestSize == 0)
+      r.notes.push_back(std::string("no ") + (e == 0 ? "left" : "right") + " eye bone: no eyeball part at the eye's landmarks");
+  }
+  if (!eyeL || !eyeR) r.notes.push_back("eye bones need the eye landmarks");
+
+  // The skeleton.
+  auto& joints = r.scene.skeleton.joints;
+  joints.clear();
+  std::vector<Vec3> world;
+  auto add = [&](const std::string& name, int parent, const Vec3& at) {
+    Joint j;
+    j.name = name;
+    j.parent = parent;
+    j.translation = parent >= 0 ? Vec3(at - world[static_cast<size_t>(parent)]) : at;
+    joints.push_back(j);
+    world.push_back(at);
+    return static_cast<int>(joints.size()) - 1;
+  };
+  const int root = add("root", -1, n0 - 0.1 * (n1 - n0));
+  r.neckJoint = add("neck", root, n0);
+  r.headJoint = add("head", r.neckJoint, n1);
+  add("head_end", r.headJoint, h1);
+  if (pivot) {
+    r.jawJoint = add("jaw", r.headJoint, *pivot);
+    add("jaw_end", r.jawJoint, *jawEnd);
+  }
+  for (int e = 0; e < 2; ++e)
+    if (eyeBallCentre[e] != Vec3::Zero()) r.eyeJoints[e] = add(e == 0 ? "eye_L" : "eye_R", r.headJoint, eyeBallCentre[e]);
+  for (int g = 0; g < options.bones; ++g) {
+    const Vec3 at = r.facial.centres.row(g).transpose();
+    const bool lower = r.jawJoint >= 0 && height(at) < mouthLine - 0.05 * eyeDistance;
+    char name[32];
+    std::snprintf(name, sizeof name, "face_%02d", g);
+    r.facialJoints.push_back(add(name, lower ? r.jawJoint : r.headJoint, at));
+  }
+
+  // Skin weights of the skin piece.
+  checkpoint(progress, 0.4, "skin weights");
+  std::vector<BoneSegment> structural{{r.neckJoint, n0, n1}, {r.headJoint, n1, h1}};
+  if (r.jawJoint >= 0) structural.push_back({r.jawJoint, *pivot, *jawEnd});
+  std::vector<int> skinIndex(static_cast<size_t>(nv), -1);
+  for (size_t i = 0; i < skinRows.size(); ++i) skinIndex[static_cast<size_t>(skinRows[i])] = static_cast<int>(i);
+  SkinWeights skinWeights;  // over skinRows
+  if (options.weights == WeightMode::Rigid) {
+    std::vector<int> joint(skinRows.size());
+    for (size_t i = 0; i < skinRows.size(); ++i) {
+      const int v = skinRows[i];
+      if (r.facialGroup[static_cast<size_t>(v)] >= 0) {
+        joint[i] = r.facialJoints[static_cast<size_t>(r.facialGroup[static_cast<size_t>(v)])];
+        continue;
+      }
+      double best = std::numeric_limits<double>::infinity();
+      for (const BoneSegment& b : structural) {
+        const double d = b.distance(V.row(v).transpose());
+        if (d < best) {
+          best = d;
+          joint[i] = b.joint;
+        }
+      }
+    }
+    skinWeights = rigidWeights(joint);
+  } else {
+    std::vector<BoneSegment> bones = structural;
+    for (int g = 0; g < options.bones; ++g) {
+      const Vec3 at = r.facial.centres.row(g).transpose();
+      bones.push_back({r.facialJoints[static_cast<size_t>(g)], at, at});
+    }
+    MatrixX3d S(static_cast<Eigen::Index>(skinRows.size()), 3);
+    for (size_t i = 0; i < skinRows.size(); ++i) S.row(static_cast<Eigen::Index>(i)) = V.row(skinRows[i]);
+    const MatrixX3i T = skin.faces.triangulate();
+    std::vector<Eigen::Index> keep;
+    for (Eigen::Index f = 0; f < T.rows(); ++f)
+      if (skinIndex[static_cast<size_t>(T(f, 0))] >= 0) keep.push_back(f);
+    MatrixX3i ST(static_cast<Eigen::Index>(keep.size()), 3);
+    for (size_t k = 0; k < keep.size(); ++k)
+      for (int c = 0; c < 3; ++c) ST(static_cast<Eigen::Index>(k), c) = skinIndex[static_cast<size_t>(T(keep[k], c))];
+    SubProgress heatProgress(progress, 0.4, 0.9);
+    skinWeights = heatWeights(S, ST, bones, options.heat, heatProgress.get());
+  }
+
+  // Every piece that is not skin, bound explicitly.
+  checkpoint(progress, 0.9, "binding the other parts");
+  MatrixX3d skinPoints(static_cast<Eigen::Index>(skinRows.size()), 3);
+  for (size_t i = 0; i < skinRows.size(); ++i) skinPoints.row(static_cast<Eigen::Index>(i)) = V.row(skinRows[i]);
+  const PointIndex skinIndexTree(skinPoints);
+  std::vector<std::vector<std::vector<std::pair<int, float>>>> perMesh(input.meshes.size());
+  for (size_t m = 0; m < input.meshes.size(); ++m) perMesh[m].resize(static_cast<size_t>(input.meshes[m].vertexCount()));
+  for (size_t i = 0; i < skinRows.size(); ++i)
+    for (int k = skinWeights.offsets[i]; k < skinWeights.offsets[i + 1]; ++k)
+      perMesh[0][static_cast<size_t>(skinRows[i])].push_back(
+          {skinWeights.joints[static_cast<size_t>(k)], skinWeights.weights[static_cast<size_t>(k)]});
+  for (size_t k = 0; k < pieces.size(); ++k) {
+    const Piece& piece = pieces[k];
+    const MatrixX3d P = piecePoints(piece);
+    BoundPart bound{piece.mesh, static_cast<int>(piece.vertices.size()), ""};
+    auto& out = perMesh[static_cast<size_t>(piece.mesh)];
+    if (eyeOf[k] >= 0 && r.eyeJoints[eyeOf[k]] >= 0) {
+      bound.binding = eyeOf[k] == 0 ? "eye_L" : "eye_R";
+      for (int v : piece.vertices) out[static_cast<size_t>(v)] = {{r.eyeJoints[eyeOf[k]], 1.0f}};
+    } else {
+      const KnnResult near = skinIndexTree.knn(P, 1);
+      int close = 0;
+      for (Eigen::Index i = 0; i < P.rows(); ++i) close += near.distances(i, 0) < 0.01 * diagonal;
+      if (3 * close >= static_cast<int>(P.rows())) {
+        bound.binding = "skin";
+        for (size_t i = 0; i < piece.vertices.size(); ++i) {
+          const size_t source = static_cast<size_t>(near.indices(static_cast<Eigen::Index>(i), 0));
+          std::vector<std::pair<int, float>> w;
+          for (int j = skinWeights.offsets[source]; j < skinWeights.offsets[source + 1]; ++j)
+            w.push_back({skinWeights.joints[static_cast<size_t>(j)], skinWeights.weights[static_cast<size_t>(j)]});
+          out[static_cast<size_t>(piece.vertices[i])] = w;
+        }
+      } else {
+        const Vec3 c = P.colwise().mean().transpose();
+        const bool lower = r.jawJoint >= 0 && height(c) < mouthLine;
+        bound.binding = lower ? "jaw" : "head";
+        for (int v : piece.vertices) out[static_cast<size_t>(v)] = {{lower ? r.jawJoint : r.headJoint, 1.0f}};
+      }
+    }
+    r.parts.push_back(bound);
+  }
+  for (size_t m = 0; m < input.meshes.size(); ++m) {
+    SkinWeights w;
+    w.offsets.assign(1, 0);
+    for (const auto& list : perMesh[m]) {
+      for (const auto& [j, value] : list) {
+        w.joints.push_back(j);
+        w.weights.push_back(value);
+      }
+      w.offsets.push_back(static_cast<int>(w.joints.size()));
+    }
+    r.scene.meshes[m].skin = std::move(w);
+  }
+  // Clips that key joints belonged to the skeleton this rig replaces.
+  for (Animation& a : r.scene.animations) a.jointChannels.clear();
+  std::erase_if(r.scene.animations, [](const Animation& a) { return a.channelCount() == 0; });
+  if (!input.skeleton.empty()) r.notes.push_back("the scene's own skeleton was replaced");
+  validateScene(r.scene);
+  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  checkpoint(progress, 1.0, "rigged");
+  return r;
+}
+
+}  // namespace mien

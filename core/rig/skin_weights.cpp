@@ -1,0 +1,180 @@
+#include "core/rig/skin_weights.h"
+
+#include "core/base/errors.h"
+
+#include <Eigen/SparseCholesky>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numeric>
+
+namespace mien {
+
+double BoneSegment::distance(const Vec3& p) const {
+  const Vec3 ab = b - a;
+  const double len2 = ab.squaredNorm();
+  const double t = len2 > 0.0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
+  return (a + t * ab - p).norm();
+}
+
+SkinWeights heatWeights(const MatrixX3d& V, const MatrixX3i& F, const std::vector<BoneSegment>& bones, const HeatOptions& options,
+                        Progress* progress) {
+  const Eigen::Index n = V.rows();
+  if (bones.empty()) throw InvalidInput("bone heat: no bones");
+  if (options.maxInfluences < 1) throw InvalidInput("bone heat: needs at least one influence per vertex");
+  if (n > 0 && F.size() > 0 && (F.minCoeff() < 0 || F.maxCoeff() >= n))
+    throw InvalidInput("bone heat: a face index is out of range");
+  // Cotangent stiffness and lumped areas.
+  std::vector<Eigen::Triplet<double>> t;
+  t.reserve(static_cast<size_t>(F.rows()) * 12);
+  Eigen::VectorXd area = Eigen::VectorXd::Zero(n);
+  double meanEdge = 0.0;
+  for (Eigen::Index f = 0; f < F.rows(); ++f) {
+    const int idx[3] = {F(f, 0), F(f, 1), F(f, 2)};
+    const Vec3 p[3] = {V.row(idx[0]).transpose(), V.row(idx[1]).transpose(), V.row(idx[2]).transpose()};
+    const double a2 = (p[1] - p[0]).cross(p[2] - p[0]).norm();
+    for (int k = 0; k < 3; ++k) area(idx[k]) += a2 / 6.0;
+    meanEdge += (p[1] - p[0]).norm();
+    if (!(a2 > 0.0)) continue;
+    for (int k = 0; k < 3; ++k) {
+      const int i = idx[(k + 1) % 3], j = idx[(k + 2) % 3];
+      const Vec3 u = p[(k + 1) % 3] - p[k], v = p[(k + 2) % 3] - p[k];
+      const double cot = std::max(0.0, u.dot(v) / a2);
+      const double w = 0.5 * cot;
+      t.emplace_back(i, j, -w);
+      t.emplace_back(j, i, -w);
+      t.emplace_back(i, i, w);
+      t.emplace_back(j, j, w);
+    }
+  }
+  meanEdge = F.rows() > 0 ? meanEdge / static_cast<double>(F.rows()) : 1.0;
+  // Nearest bone per vertex; H = 1 / d², bounded where a bone touches the surface.
+  std::vector<int> nearest(static_cast<size_t>(n), 0);
+  Eigen::VectorXd heat(n);
+  const double floor = std::max(1e-3 * meanEdge, 1e-12);
+#pragma omp parallel for schedule(static)
+  for (Eigen::Index v = 0; v < n; ++v) {
+    const Vec3 p = V.row(v).transpose();
+    double best = std::numeric_limits<double>::infinity();
+    for (size_t b = 0; b < bones.size(); ++b) {
+      const double d = bones[b].distance(p);
+      if (d < best) {
+        best = d;
+        nearest[static_cast<size_t>(v)] = static_cast<int>(b);
+      }
+    }
+    const double d = std::max(best, floor);
+    // Vertices without area (isolated) still get heat, so they are never left out.
+    heat(v) = std::max(area(v), floor * floor) / (d * d);
+  }
+  for (Eigen::Index v = 0; v < n; ++v) t.emplace_back(static_cast<int>(v), static_cast<int>(v), heat(v));
+  Eigen::SparseMatrix<double> A(n, n);
+  A.setFromTriplets(t.begin(), t.end());
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver(A);
+  if (solver.info() != Eigen::Success) throw SolverFailure("bone heat: the system could not be factorised");
+  // Per bone: solve, then keep the largest influences per vertex.
+  const int keep = options.maxInfluences;
+  std::vector<std::vector<std::pair<float, int>>> best(static_cast<size_t>(n));
+  Eigen::VectorXd rhs(n);
+  for (size_t b = 0; b < bones.size(); ++b) {
+    checkpoint(progress, static_cast<double>(b) / static_cast<double>(bones.size()), "bone heat");
+    for (Eigen::Index v = 0; v < n; ++v) rhs(v) = nearest[static_cast<size_t>(v)] == static_cast<int>(b) ? heat(v) : 0.0;
+    const Eigen::VectorXd w = solver.solve(rhs);
+    if (solver.info() != Eigen::Success || !w.allFinite()) throw SolverFailure("bone heat: the solve failed");
+    for (Eigen::Index v = 0; v < n; ++v) {
+      const auto value = static_cast<float>(w(v));
+      if (!(value > 0.0f)) continue;
+      auto& list = best[static_cast<size_t>(v)];
+      if (static_cast<int>(list.size()) < keep) {
+        list.push_back({value, bones[b].joint});
+      } else {
+        auto low = std::min_element(list.begin(), list.end());
+        if (value > low->first) *low = {value, bones[b].joint};
+      }
+    }
+  }
+  SkinWeights out;
+  out.offsets.assign(1, 0);
+  for (Eigen::Index v = 0; v < n; ++v) {
+    auto& list = best[static_cast<size_t>(v)];
+    // Influences of one joint (a joint with several segments) add up.
+    std::sort(list.begin(), list.end(), [](const auto& x, const auto& y) { return x.second < y.second; });
+    std::vector<std::pair<float, int>> merged;
+    for (const auto& e : list) {
+      if (!merged.empty() && merged.back().second == e.second)
+        merged.back().first += e.first;
+      else
+        merged.push_back(e);
+    }
+    const float total = std::accumulate(merged.begin(), merged.end(), 0.0f, [](float s, const auto& e) { return s + e.first; });
+    std::erase_if(merged, [&](const auto& e) { return !(e.first > static_cast<float>(options.minWeight) * total); });
+    float sum = 0.0f;
+    for (const auto& e : merged) sum += e.first;
+    if (merged.empty() || !(sum > 0.0f)) {  // cannot happen with H > 0, but never leave a vertex out
+      merged = {{1.0f, bones[static_cast<size_t>(nearest[static_cast<size_t>(v)])].joint}};
+      sum = 1.0f;
+    }
+    std::sort(merged.begin(), merged.end(), [](const auto& x, const auto& y) { return x.first > y.first; });
+    for (const auto& e : merged) {
+      out.joints.push_back(e.second);
+      out.weights.push_back(e.first / sum);
+    }
+    out.offsets.push_back(static_cast<int>(out.joints.size()));
+  }
+  return out;
+}
+
+SkinWeights rigidWeights(const std::vector<int>& jointOfVertex) {
+  SkinWeights out;
+  out.offsets.resize(jointOfVertex.size() + 1);
+  std::iota(out.offsets.begin(), out.offsets.end(), 0);
+  for (int j : jointOfVertex)
+    if (j < 0) throw InvalidInput("rigid weights: a vertex has no joint");
+  out.joints = jointOfVertex;
+  out.weights.assign(jointOfVertex.size(), 1.0f);
+  return out;
+}
+
+SkinWeights copiedWeights(const SkinWeights& from, const std::vector<int>& source) {
+  SkinWeights out;
+  out.offsets.assign(1, 0);
+  for (int s : source) {
+    if (s < 0 || s + 1 >= static_cast<int>(from.offsets.size()))
+      throw InvalidInput("copied weights: a source vertex is out of range");
+    for (int k = from.offsets[static_cast<size_t>(s)]; k < from.offsets[static_cast<size_t>(s) + 1]; ++k) {
+      out.joints.push_back(from.joints[static_cast<size_t>(k)]);
+      out.weights.push_back(from.weights[static_cast<size_t>(k)]);
+    }
+    out.offsets.push_back(static_cast<int>(out.joints.size()));
+  }
+  return out;
+}
+
+WeightStats weightStats(const SkinWeights& w, int vertexCount) {
+  WeightStats s;
+  s.vertices = vertexCount;
+  s.minSum = std::numeric_limits<double>::infinity();
+  s.maxSum = 0.0;
+  if (w.empty()) {
+    s.unweighted = vertexCount;
+    s.minSum = 0.0;
+    return s;
+  }
+  for (int v = 0; v < vertexCount && v + 1 < static_cast<int>(w.offsets.size()); ++v) {
+    const int begin = w.offsets[static_cast<size_t>(v)], end = w.offsets[static_cast<size_t>(v) + 1];
+    s.maxInfluences = std::max(s.maxInfluences, end - begin);
+    double sum = 0.0;
+    for (int k = begin; k < end; ++k) {
+      sum += w.weights[static_cast<size_t>(k)];
+      s.negative = s.negative || w.weights[static_cast<size_t>(k)] < 0.0f;
+    }
+    if (end == begin || !(sum > 0.0)) ++s.unweighted;
+    s.minSum = std::min(s.minSum, sum);
+    s.maxSum = std::max(s.maxSum, sum);
+  }
+  if (static_cast<int>(w.offsets.size()) < vertexCount + 1) s.unweighted += vertexCount + 1 - static_cast<int>(w.offsets.size());
+  return s;
+}
+
+}  // namespace mien
