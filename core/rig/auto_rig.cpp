@@ -71,6 +71,31 @@ std::vector<int> byMean(const std::vector<int>& labels, const std::vector<double
   return out;
 }
 
+// The least-squares sphere through points (|p|² = 2 c·p + k, linear in c and k): centre, radius and
+// the RMS of the distances' deviation from the radius. Nothing for fewer than 4 points.
+struct Sphere {
+  Vec3 centre = Vec3::Zero();
+  double radius = 0.0, rms = 0.0;
+};
+std::optional<Sphere> fitSphere(const MatrixX3d& P) {
+  if (P.rows() < 4) return std::nullopt;
+  Eigen::MatrixXd A(P.rows(), 4);
+  Eigen::VectorXd b(P.rows());
+  for (Eigen::Index i = 0; i < P.rows(); ++i) {
+    A.row(i) << 2.0 * P(i, 0), 2.0 * P(i, 1), 2.0 * P(i, 2), 1.0;
+    b(i) = P.row(i).squaredNorm();
+  }
+  const Eigen::Vector4d x = A.colPivHouseholderQr().solve(b);
+  Sphere s;
+  s.centre = x.head<3>();
+  const double r2 = x(3) + s.centre.squaredNorm();
+  if (!(r2 > 0.0) || !x.allFinite()) return std::nullopt;
+  s.radius = std::sqrt(r2);
+  const Eigen::VectorXd d = (P.rowwise() - s.centre.transpose()).rowwise().norm().array() - s.radius;
+  s.rms = std::sqrt(d.squaredNorm() / static_cast<double>(P.rows()));
+  return s;
+}
+
 struct Piece {
   int mesh = 0;
   std::vector<int> vertices;
@@ -283,10 +308,13 @@ AutoRigResult autoRig(const Scene& input, const std::vector<Landmark>& landmarks
     for (size_t k = 0; k < pieces.size(); ++k) {
       const MatrixX3d P = piecePoints(pieces[k]);
       if (P.rows() < 8) continue;
-      const Vec3 c = P.colwise().mean().transpose();
-      const Eigen::VectorXd d = (P.rowwise() - c.transpose()).rowwise().norm();
-      const double mean = d.mean(), spread = std::sqrt((d.array() - mean).square().mean());
-      if (!(mean > 0.0) || spread > 0.2 * mean || (c - *eyes[e]).norm() > 0.6 * eyeDistance) continue;
+      const std::optional<Sphere> sphere = fitSphere(P);
+      if (!sphere || sphere->rms > 0.05 * sphere->radius || sphere->radius > 0.5 * eyeDistance) continue;
+      // A ball, not a strip on one (lashes, the lacrimal film): as wide as the sphere every way.
+      const Vec3 extent = P.colwise().maxCoeff() - P.colwise().minCoeff();
+      if (extent.minCoeff() < 1.2 * sphere->radius) continue;
+      const Vec3 c = sphere->centre;
+      if ((c - *eyes[e]).norm() > 0.6 * eyeDistance) continue;
       eyeOf[k] = e;
       if (pieces[k].vertices.size() > bestSize) {
         bestSize = pieces[k].vertices.size();

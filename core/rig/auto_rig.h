@@ -22,8 +22,10 @@
 /// the jaw when they lie below the mouth, so turning the head turns the face (Fig. 4.8) and opening the
 /// jaw carries the chin.
 ///
-/// Eyes and jaw (beyond the seed's text): a bone at the centre of each eyeball (separate, near-spherical
-/// parts nearest each eye's landmarks); the jaw pivot between the ear and the jaw angle (70 % from the
+/// Eyes and jaw (beyond the seed's text): a bone at the centre of each eyeball (separate parts near
+/// each eye's landmarks that a least-squares sphere fits within 5 % of its radius and that are balls,
+/// at least 1.2 radii wide every way, unlike lashes: eyeball and cornea; the bone at the centre of the
+/// largest); the jaw pivot between the ear and the jaw angle (70 % from the
 /// jaw angles toward the earlobes, on the midline), the jaw bone from there to the chin. Without the
 /// landmarks, there are no eye or jaw bones, and the result says so.
 ///

@@ -5,10 +5,17 @@
 #include "core/spatial/point_index.h"
 
 #include <algorithm>
+#include <cstdlib>
+#include <new>
 #include <cmath>
 #include <limits>
 #include <numeric>
 #include <queue>
+#include <type_traits>
+
+#ifdef __linux__
+#include <sys/mman.h>
+#endif
 
 namespace mien {
 
@@ -48,48 +55,71 @@ Dendrogram labelled(int n, std::vector<RawMerge> raw) {
   return d;
 }
 
-// Condensed upper triangle of pair distances.
+// Condensed upper triangle of pair distances: row i holds (i, i+1) .. (i, n-1).
+// The storage is left uninitialised (every entry is written before it is read) and, on Linux, asks for
+// huge pages: at 20,000 points zeroing 1.6 GB and faulting it in 4 KB pages cost as much as the
+// clustering itself.
 template <typename T>
 class Condensed {
  public:
-  explicit Condensed(int n) : m_n(n), m_d(static_cast<size_t>(n) * static_cast<size_t>(n - 1) / 2) {}
+  explicit Condensed(int n) : m_row(static_cast<size_t>(n)) {
+    const size_t count = static_cast<size_t>(n) * static_cast<size_t>(n > 0 ? n - 1 : 0) / 2;
+    constexpr size_t kHuge = size_t{2} << 20;
+    const size_t bytes = std::max(kHuge, (count * sizeof(T) + kHuge - 1) / kHuge * kHuge);
+    m_d = static_cast<T*>(std::aligned_alloc(kHuge, bytes));
+    if (!m_d) throw std::bad_alloc();
+#ifdef MADV_HUGEPAGE
+    madvise(m_d, bytes, MADV_HUGEPAGE);
+#endif
+    for (int i = 0; i < n; ++i) m_row[static_cast<size_t>(i)] = static_cast<size_t>(i) * (2 * static_cast<size_t>(n) - static_cast<size_t>(i) - 1) / 2;
+  }
+  ~Condensed() { std::free(m_d); }
+  Condensed(const Condensed&) = delete;
+  Condensed& operator=(const Condensed&) = delete;
   T& at(int i, int j) {
     if (i > j) std::swap(i, j);
-    return m_d[static_cast<size_t>(i) * (2 * static_cast<size_t>(m_n) - static_cast<size_t>(i) - 1) / 2 +
-               static_cast<size_t>(j - i - 1)];
+    return m_d[m_row[static_cast<size_t>(i)] + static_cast<size_t>(j - i - 1)];
   }
+  // Row i's entry for j > i, without the swap.
+  T* row(int i) { return m_d + m_row[static_cast<size_t>(i)] - static_cast<size_t>(i) - 1; }
 
  private:
-  int m_n;
-  std::vector<T> m_d;
+  std::vector<size_t> m_row;
+  T* m_d = nullptr;
 };
 
 // Nearest-neighbour chain (Murtagh 1983) with the Lance-Williams update of average linkage:
 // d(k, i ∪ j) = (ni d(k, i) + nj d(k, j)) / (ni + nj). Exact for reducible linkages such as this one.
+// The live groups are kept in a sorted list, so a nearest-neighbour search visits only them, in slot
+// order (ties go to the previous group in the chain, then to the lowest slot).
 template <typename T>
 Dendrogram nnChain(int n, Condensed<T>& d, Progress* progress) {
-  std::vector<char> active(static_cast<size_t>(n), 1);
+  std::vector<int> live(static_cast<size_t>(n));
+  std::iota(live.begin(), live.end(), 0);
   std::vector<int> size(static_cast<size_t>(n), 1);
   std::vector<int> chain;
   std::vector<RawMerge> raw;
   raw.reserve(static_cast<size_t>(n > 0 ? n - 1 : 0));
-  int next = 0;  // lowest slot that may still be active
   while (static_cast<int>(raw.size()) < n - 1) {
-    if (chain.empty()) {
-      while (!active[static_cast<size_t>(next)]) ++next;
-      chain.push_back(next);
-    }
+    if (chain.empty()) chain.push_back(live.front());
     const int a = chain.back();
     const int previous = chain.size() >= 2 ? chain[chain.size() - 2] : -1;
-    // The nearest active group; the previous one in the chain wins ties, then the lowest slot.
     int b = previous;
     double best = previous >= 0 ? static_cast<double>(d.at(a, previous)) : std::numeric_limits<double>::infinity();
-    for (int k = 0; k < n; ++k) {
-      if (k == a || !active[static_cast<size_t>(k)]) continue;
-      const double v = static_cast<double>(d.at(a, k));
+    const T* rowA = d.row(a);
+    const auto split = std::lower_bound(live.begin(), live.end(), a);
+    for (auto it = live.begin(); it != split; ++it) {  // groups before a: down a column
+      const double v = static_cast<double>(d.row(*it)[a]);
       if (v < best) {
         best = v;
-        b = k;
+        b = *it;
+      }
+    }
+    for (auto it = split + 1; it < live.end(); ++it) {  // after a: along its row
+      const double v = static_cast<double>(rowA[*it]);
+      if (v < best) {
+        best = v;
+        b = *it;
       }
     }
     if (b != previous) {
@@ -102,17 +132,20 @@ Dendrogram nnChain(int n, Condensed<T>& d, Progress* progress) {
     const int keep = std::min(a, b), gone = std::max(a, b);
     raw.push_back({a, b, best});
     const double na = size[static_cast<size_t>(keep)], nb = size[static_cast<size_t>(gone)];
-    for (int k = 0; k < n; ++k) {
-      if (k == keep || k == gone || !active[static_cast<size_t>(k)]) continue;
-      d.at(k, keep) = static_cast<T>((na * static_cast<double>(d.at(k, keep)) + nb * static_cast<double>(d.at(k, gone))) / (na + nb));
+    T* rowKeep = d.row(keep);
+    T* rowGone = d.row(gone);
+    for (int k : live) {
+      if (k == keep || k == gone) continue;
+      T& dk = k > keep ? rowKeep[k] : d.row(k)[keep];
+      const T dg = k > gone ? rowGone[k] : d.row(k)[gone];
+      dk = static_cast<T>((na * static_cast<double>(dk) + nb * static_cast<double>(dg)) / (na + nb));
     }
-    active[static_cast<size_t>(gone)] = 0;
+    live.erase(std::lower_bound(live.begin(), live.end(), gone));
     size[static_cast<size_t>(keep)] += size[static_cast<size_t>(gone)];
     if ((raw.size() & 255) == 0) checkpoint(progress, static_cast<double>(raw.size()) / n, "average linkage");
   }
   return labelled(n, std::move(raw));
 }
-
 
 }  // namespace
 
@@ -159,9 +192,30 @@ Dendrogram averageLinkagePoints(const Eigen::MatrixXd& points, const LinkageOpti
   if (n > options.maxPoints)
     throw InvalidInput("average linkage: " + std::to_string(n) + " points are more than " + std::to_string(options.maxPoints) +
                        " (memory grows with the square); group along one axis or use k-means");
-  Condensed<float> d(n);
-  for (int i = 0; i < n; ++i)
-    for (int j = i + 1; j < n; ++j) d.at(i, j) = static_cast<float>((points.row(i) - points.row(j)).norm());
+  using RowMajor = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+  const RowMajor X = points;
+  auto fill = [&](auto& d) {
+    const auto dim = static_cast<int>(X.cols());
+    const double* x = X.data();
+#pragma omp parallel for schedule(dynamic, 64)
+    for (int i = 0; i < n; ++i) {
+      auto* row = d.row(i);
+      const double* p = x + static_cast<ptrdiff_t>(i) * dim;
+      for (int j = i + 1; j < n; ++j) {
+        const double* q = x + static_cast<ptrdiff_t>(j) * dim;
+        double s2 = 0.0;
+        for (int c = 0; c < dim; ++c) s2 += (p[c] - q[c]) * (p[c] - q[c]);
+        row[j] = static_cast<std::remove_reference_t<decltype(*row)>>(std::sqrt(s2));
+      }
+    }
+  };
+  if (options.singlePrecision) {
+    Condensed<float> d(n);
+    fill(d);
+    return nnChain(n, d, progress);
+  }
+  Condensed<double> d(n);
+  fill(d);
   return nnChain(n, d, progress);
 }
 
@@ -227,11 +281,11 @@ double averageGroupDistance(const Eigen::MatrixXd& points, const std::vector<int
   return s / (static_cast<double>(a.size()) * static_cast<double>(b.size()));
 }
 
-Eigen::MatrixXd kmeansInitialCentres(const Eigen::MatrixXd& points, int k, const KMeansOptions& options, int restart) {
+namespace {
+
+// Density of each point (times its weight), for the choice of initial centres.
+std::vector<double> pointDensity(const Eigen::MatrixXd& points, const KMeansOptions& options) {
   const auto n = static_cast<int>(points.rows());
-  if (k < 1 || k > n) throw InvalidInput("k-means: k = " + std::to_string(k) + " needs 1 <= k <= " + std::to_string(n) + " points");
-  if (!options.weights.empty() && static_cast<int>(options.weights.size()) != n)
-    throw InvalidInput("k-means: one weight per point is needed");
   // Density: inverse mean distance to the nearest neighbours (3-D through the FLANN index; other
   // dimensions by brute force, which only tests use).
   std::vector<double> density(static_cast<size_t>(n), 1.0);
@@ -248,7 +302,13 @@ Eigen::MatrixXd kmeansInitialCentres(const Eigen::MatrixXd& points, int k, const
   }
   for (int i = 0; i < n; ++i)
     if (!options.weights.empty()) density[static_cast<size_t>(i)] *= options.weights[static_cast<size_t>(i)];
-  Rng rng(options.seed + 0x9E3779B97F4A7C15ull * static_cast<std::uint64_t>(restart));
+  return density;
+}
+
+Eigen::MatrixXd initialCentres(const Eigen::MatrixXd& points, int k, const std::vector<double>& density, std::uint64_t seed,
+                               int restart) {
+  const auto n = static_cast<int>(points.rows());
+  Rng rng(seed + 0x9E3779B97F4A7C15ull * static_cast<std::uint64_t>(restart));
   auto draw = [&](const std::vector<double>& score) {
     const double total = std::accumulate(score.begin(), score.end(), 0.0);
     if (restart == 0 || !(total > 0.0))
@@ -274,51 +334,86 @@ Eigen::MatrixXd kmeansInitialCentres(const Eigen::MatrixXd& points, int k, const
   return centres;
 }
 
+void checkK(const Eigen::MatrixXd& points, int k, const KMeansOptions& options) {
+  const auto n = static_cast<int>(points.rows());
+  if (k < 1 || k > n) throw InvalidInput("k-means: k = " + std::to_string(k) + " needs 1 <= k <= " + std::to_string(n) + " points");
+  if (!options.weights.empty() && static_cast<int>(options.weights.size()) != n)
+    throw InvalidInput("k-means: one weight per point is needed");
+}
+
+}  // namespace
+
+Eigen::MatrixXd kmeansInitialCentres(const Eigen::MatrixXd& points, int k, const KMeansOptions& options, int restart) {
+  checkK(points, k, options);
+  return initialCentres(points, k, pointDensity(points, options), options.seed, restart);
+}
+
 KMeansResult kmeansFrom(const Eigen::MatrixXd& points, const Eigen::MatrixXd& initial, int maxIterations,
                         const std::vector<double>& weights, Progress* progress) {
   const auto n = static_cast<int>(points.rows());
   const auto k = static_cast<int>(initial.rows());
+  const auto d = static_cast<int>(points.cols());
   if (k == 0 || initial.cols() != points.cols()) throw InvalidInput("k-means: the centres must be given in the points' dimension");
   if (!weights.empty() && static_cast<int>(weights.size()) != n) throw InvalidInput("k-means: one weight per point is needed");
+  // Row-major copies: the loops below walk points and centres one row at a time.
+  using RowMajor = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+  const RowMajor X = points;
+  RowMajor C = initial;
+  const double* x = X.data();
   auto weight = [&](int i) { return weights.empty() ? 1.0 : weights[static_cast<size_t>(i)]; };
+  auto dist2 = [d](const double* a, const double* b) {
+    double s = 0.0;
+    for (int j = 0; j < d; ++j) s += (a[j] - b[j]) * (a[j] - b[j]);
+    return s;
+  };
   KMeansResult r;
-  r.centres = initial;
-  r.labels.assign(static_cast<size_t>(n), 0);
+  std::vector<int>& label = r.labels;
+  label.assign(static_cast<size_t>(n), 0);
   std::vector<double> upper(static_cast<size_t>(n)), lower(static_cast<size_t>(n));
-  // Every point's exact nearest and second nearest centre, once.
+  // A point's exact nearest and second nearest centre.
   auto assignFully = [&](int i) {
+    const double* p = x + static_cast<ptrdiff_t>(i) * d;
     double d1 = std::numeric_limits<double>::infinity(), d2 = d1;
     int best = 0;
     for (int c = 0; c < k; ++c) {
-      const double d = (points.row(i) - r.centres.row(c)).squaredNorm();
-      if (d < d1) {
+      const double e = dist2(p, C.data() + static_cast<ptrdiff_t>(c) * d);
+      if (e < d1) {
         d2 = d1;
-        d1 = d;
+        d1 = e;
         best = c;
-      } else if (d < d2) {
-        d2 = d;
+      } else if (e < d2) {
+        d2 = e;
       }
     }
     r.distanceEvaluations += k;
-    r.labels[static_cast<size_t>(i)] = best;
+    label[static_cast<size_t>(i)] = best;
     upper[static_cast<size_t>(i)] = std::sqrt(d1);
     lower[static_cast<size_t>(i)] = std::sqrt(d2);
   };
   for (int i = 0; i < n; ++i) assignFully(i);
-  const auto d = points.cols();
-  Eigen::MatrixXd sums(k, d);
+  RowMajor sums(k, d);
   std::vector<double> mass(static_cast<size_t>(k));
   std::vector<double> half(static_cast<size_t>(k)), moved(static_cast<size_t>(k));
+  auto error = [&] {
+    double e = 0.0;
+    for (int i = 0; i < n; ++i)
+      e += weight(i) * dist2(x + static_cast<ptrdiff_t>(i) * d, C.data() + static_cast<ptrdiff_t>(label[static_cast<size_t>(i)]) * d);
+    return e;
+  };
   for (int it = 0; it < maxIterations; ++it) {
     checkpoint(progress, static_cast<double>(it) / std::max(1, maxIterations), "k-means");
     // New centres: weighted means of their groups.
     sums.setZero();
     std::fill(mass.begin(), mass.end(), 0.0);
     for (int i = 0; i < n; ++i) {
-      sums.row(r.labels[static_cast<size_t>(i)]) += weight(i) * points.row(i);
-      mass[static_cast<size_t>(r.labels[static_cast<size_t>(i)])] += weight(i);
+      const int c = label[static_cast<size_t>(i)];
+      const double w = weight(i);
+      double* s = sums.data() + static_cast<ptrdiff_t>(c) * d;
+      const double* p = x + static_cast<ptrdiff_t>(i) * d;
+      for (int j = 0; j < d; ++j) s[j] += w * p[j];
+      mass[static_cast<size_t>(c)] += w;
     }
-    Eigen::MatrixXd next = r.centres;
+    RowMajor next = C;
     for (int c = 0; c < k; ++c)
       if (mass[static_cast<size_t>(c)] > 0.0) next.row(c) = sums.row(c) / mass[static_cast<size_t>(c)];
     // An empty group takes the point farthest from its centre (which only lowers the error).
@@ -327,14 +422,14 @@ KMeansResult kmeansFrom(const Eigen::MatrixXd& points, const Eigen::MatrixXd& in
       int far = 0;
       double worst = -1.0;
       for (int i = 0; i < n; ++i) {
-        const double e = weight(i) * (points.row(i) - next.row(r.labels[static_cast<size_t>(i)])).squaredNorm();
+        const double e = weight(i) * dist2(x + static_cast<ptrdiff_t>(i) * d, next.data() + static_cast<ptrdiff_t>(label[static_cast<size_t>(i)]) * d);
         if (e > worst) {
           worst = e;
           far = i;
         }
       }
-      next.row(c) = points.row(far);
-      r.labels[static_cast<size_t>(far)] = c;
+      next.row(c) = X.row(far);
+      label[static_cast<size_t>(far)] = c;
       mass[static_cast<size_t>(c)] = weight(far);
       upper[static_cast<size_t>(far)] = 0.0;  // at its centre now; the bound to the others is unknown
       lower[static_cast<size_t>(far)] = 0.0;
@@ -342,7 +437,7 @@ KMeansResult kmeansFrom(const Eigen::MatrixXd& points, const Eigen::MatrixXd& in
     double maxMove = 0.0, secondMove = 0.0;
     int maxMover = -1;
     for (int c = 0; c < k; ++c) {
-      moved[static_cast<size_t>(c)] = (next.row(c) - r.centres.row(c)).norm();
+      moved[static_cast<size_t>(c)] = std::sqrt(dist2(next.data() + static_cast<ptrdiff_t>(c) * d, C.data() + static_cast<ptrdiff_t>(c) * d));
       if (moved[static_cast<size_t>(c)] > maxMove) {
         secondMove = maxMove;
         maxMove = moved[static_cast<size_t>(c)];
@@ -351,38 +446,38 @@ KMeansResult kmeansFrom(const Eigen::MatrixXd& points, const Eigen::MatrixXd& in
         secondMove = moved[static_cast<size_t>(c)];
       }
     }
-    r.centres = next;
-    double error = 0.0;
-    for (int i = 0; i < n; ++i) error += weight(i) * (points.row(i) - r.centres.row(r.labels[static_cast<size_t>(i)])).squaredNorm();
-    r.errorHistory.push_back(error);
+    C = std::move(next);
+    r.errorHistory.push_back(error());
     r.iterations = it + 1;
     // Hamerly: bounds follow the centres' motion; half the distance to the nearest other centre.
     for (int c = 0; c < k; ++c) {
       double nearest = std::numeric_limits<double>::infinity();
       for (int o = 0; o < k; ++o)
-        if (o != c) nearest = std::min(nearest, (r.centres.row(c) - r.centres.row(o)).norm());
-      half[static_cast<size_t>(c)] = 0.5 * nearest;
+        if (o != c) nearest = std::min(nearest, dist2(C.data() + static_cast<ptrdiff_t>(c) * d, C.data() + static_cast<ptrdiff_t>(o) * d));
+      half[static_cast<size_t>(c)] = 0.5 * std::sqrt(nearest);
     }
     int changed = 0;
     for (int i = 0; i < n; ++i) {
-      const int a = r.labels[static_cast<size_t>(i)];
-      upper[static_cast<size_t>(i)] += moved[static_cast<size_t>(a)];
-      lower[static_cast<size_t>(i)] -= a == maxMover ? secondMove : maxMove;
-      const double bound = std::max(half[static_cast<size_t>(a)], lower[static_cast<size_t>(i)]);
-      if (upper[static_cast<size_t>(i)] <= bound) continue;
-      upper[static_cast<size_t>(i)] = (points.row(i) - r.centres.row(a)).norm();
+      const int a = label[static_cast<size_t>(i)];
+      double& u = upper[static_cast<size_t>(i)];
+      double& l = lower[static_cast<size_t>(i)];
+      u += moved[static_cast<size_t>(a)];
+      l -= a == maxMover ? secondMove : maxMove;
+      const double bound = std::max(half[static_cast<size_t>(a)], l);
+      if (u <= bound) continue;
+      u = std::sqrt(dist2(x + static_cast<ptrdiff_t>(i) * d, C.data() + static_cast<ptrdiff_t>(a) * d));
       ++r.distanceEvaluations;
-      if (upper[static_cast<size_t>(i)] <= bound) continue;
+      if (u <= bound) continue;
       assignFully(i);
-      changed += r.labels[static_cast<size_t>(i)] != a;
+      changed += label[static_cast<size_t>(i)] != a;
     }
     if (changed == 0) {
       r.converged = true;
       break;
     }
   }
-  r.error = 0.0;
-  for (int i = 0; i < n; ++i) r.error += weight(i) * (points.row(i) - r.centres.row(r.labels[static_cast<size_t>(i)])).squaredNorm();
+  r.centres = C;
+  r.error = error();
   return r;
 }
 
@@ -391,10 +486,13 @@ KMeansResult kmeans(const Eigen::MatrixXd& points, int k, const KMeansOptions& o
   for (double w : options.weights)
     if (!(w > 0.0) || !std::isfinite(w)) throw InvalidInput("k-means: weights must be positive and finite");
   if (options.restarts < 1 || options.maxIterations < 1) throw InvalidInput("k-means: needs at least one restart and one iteration");
+  checkK(points, k, options);
+  const std::vector<double> density = pointDensity(points, options);  // once for every restart
   KMeansResult best;
   for (int run = 0; run < options.restarts; ++run) {
     SubProgress sub(progress, static_cast<double>(run) / options.restarts, static_cast<double>(run + 1) / options.restarts);
-    KMeansResult r = kmeansFrom(points, kmeansInitialCentres(points, k, options, run), options.maxIterations, options.weights, sub.get());
+    KMeansResult r =
+        kmeansFrom(points, initialCentres(points, k, density, options.seed, run), options.maxIterations, options.weights, sub.get());
     r.restart = run;
     if (run == 0 || r.error < best.error) best = std::move(r);
   }

@@ -8,9 +8,11 @@
 /// count is chosen afterwards ("go back to see the operation of each merge to choose the group
 /// number"). Three entry points, all exact:
 ///  - a distance matrix (the seed's Table 4.1): nearest-neighbour chain over a copy, O(n²) time and memory;
-///  - points in any dimension: the same over single-precision pair distances, O(n²) time and n²/2 floats
-///    of memory (800 MB at 20,000 points, half of what fastcluster's double matrix takes). Refused above
-///    `maxPoints` (30,000 by default); group larger sets along one axis or with k-means;
+///  - points in any dimension: the same over the pair distances, O(n²) time and n²/2 doubles of memory
+///    (1.6 GB at 20,000 points, as fastcluster), or n²/2 floats with `singlePrecision` (half of it;
+///    heights then agree to about 1e-5 relative, but near-ties may merge in another order and change
+///    the upper tree). Refused above `maxPoints` (30,000 by default); group larger sets along one axis
+///    or with k-means;
 ///  - values on one axis (the seed groups the head along its depth): there, groups are always intervals
 ///    of the sorted values and the average distance of two disjoint intervals is the difference of their
 ///    means, so only neighbouring intervals can be closest (d(A, C) = d(A, B) + d(B, C) for A < B < C)
@@ -55,7 +57,8 @@ struct Dendrogram {
 [[nodiscard]] Dendrogram averageLinkage(const Eigen::MatrixXd& distances, Progress* progress = nullptr);
 
 struct LinkageOptions {
-  int maxPoints = 30000;  ///< larger point sets are refused (memory grows with n²)
+  int maxPoints = 30000;         ///< larger point sets are refused (memory grows with n²)
+  bool singlePrecision = false;  ///< store the distances as floats: half the memory, not exact
 };
 
 /// \param points n by d (Euclidean distances between rows)

@@ -1,5 +1,5 @@
 # Google Benchmark programs. Not part of ctest (tests never time anything); run them by hand:
-#   build/tests/bench/bench_spatial    build/tests/bench/bench_io    build/tests/bench/bench_transfer
+#   build/tests/bench/bench_spatial    build/tests/bench/bench_io    build/tests/bench/bench_transfer    build/tests/bench/bench_rig
 find_package(benchmark 1.7 REQUIRED)
 add_executable(bench_spatial bench_spatial.cpp)
 target_link_libraries(bench_spatial PRIVATE mien::spatial mien::sample benchmark::benchmark mien_warnings)
@@ -9,3 +9,5 @@ target_compile_definitions(bench_io PRIVATE MIEN_SHARED_DATA="${MIEN_SHARED_DATA
 add_executable(bench_transfer bench_transfer.cpp)
 target_link_libraries(bench_transfer PRIVATE mien::transfer mien::io mien::sample nlohmann_json::nlohmann_json benchmark::benchmark mien_warnings)
 target_compile_definitions(bench_transfer PRIVATE MIEN_SHARED_DATA="${MIEN_SHARED_DATA}")
+add_executable(bench_rig bench_rig.cpp)
+target_link_libraries(bench_rig PRIVATE mien::rig mien::sample benchmark::benchmark mien_warnings)

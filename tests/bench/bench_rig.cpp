@@ -1,0 +1,129 @@
+// The rig's hot paths: k-means iterations (Hamerly's bounds), average linkage over points (NN-chain)
+// and on one axis (the whole-head depth grouping), the automatic rig of a 27k-vertex head, and the
+// re-placement of facial bones when the density slider moves. Points are vertices of the built-in
+// sample head, chosen with a fixed seed; with MIEN_BENCH_DUMP=DIR the points, initial centres,
+// iteration counts and merge heights are written there for tests/bench/compare_clustering.py, which
+// runs scikit-learn and fastcluster on the very same data.
+#include "core/base/rng.h"
+#include "core/rig/auto_rig.h"
+#include "core/rig/clustering.h"
+#include "core/sample/sample_head.h"
+
+#include <benchmark/benchmark.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+
+namespace {
+
+const mien::SampleHead& bigHead() {
+  static const mien::SampleHead head = [] {
+    mien::SampleHeadOptions o;
+    o.vertices = 30000;
+    o.rig = false;
+    return mien::makeSampleHead(o);
+  }();
+  return head;
+}
+
+// n vertices of the sample head's skin, a fixed random choice.
+Eigen::MatrixXd points(int n) {
+  const mien::MatrixX3d& V = bigHead().scene.meshes[0].positions;
+  std::vector<int> order(static_cast<size_t>(V.rows()));
+  for (size_t i = 0; i < order.size(); ++i) order[i] = static_cast<int>(i);
+  mien::Rng rng(42);
+  for (size_t i = order.size() - 1; i > 0; --i) std::swap(order[i], order[rng.index(i + 1)]);
+  Eigen::MatrixXd P(n, 3);
+  for (int i = 0; i < n; ++i) P.row(i) = V.row(order[static_cast<size_t>(i)]);
+  return P;
+}
+
+void dump(const std::string& name, const Eigen::MatrixXd& M) {
+  const char* dir = std::getenv("MIEN_BENCH_DUMP");
+  if (!dir) return;
+  std::filesystem::create_directories(dir);
+  std::ofstream out(std::filesystem::path(dir) / name);
+  out << std::setprecision(17);
+  for (Eigen::Index i = 0; i < M.rows(); ++i) {
+    for (Eigen::Index j = 0; j < M.cols(); ++j) out << (j ? "," : "") << M(i, j);
+    out << "\n";
+  }
+}
+
+constexpr int kCentres = 32;
+constexpr int kIterations = 30;
+
+void BM_KMeansIterations(benchmark::State& state) {
+  const auto n = static_cast<int>(state.range(0));
+  const Eigen::MatrixXd P = points(n);
+  const Eigen::MatrixXd C = mien::kmeansInitialCentres(P, kCentres);
+  mien::KMeansResult r;
+  for (auto _ : state) {
+    r = mien::kmeansFrom(P, C, kIterations);
+    benchmark::DoNotOptimize(r.error);
+  }
+  state.counters["iterations"] = r.iterations;
+  state.counters["error"] = r.error;
+  state.counters["distance_fraction"] = static_cast<double>(r.distanceEvaluations) / (static_cast<double>(n) * kCentres * (r.iterations + 1));
+  dump("kmeans_points_" + std::to_string(n) + ".csv", P);
+  dump("kmeans_centres_" + std::to_string(n) + ".csv", C);
+  dump("kmeans_result_" + std::to_string(n) + ".csv", Eigen::RowVector2d(r.iterations, r.error));
+}
+BENCHMARK(BM_KMeansIterations)->Arg(2000)->Arg(10000)->Arg(20000)->Unit(benchmark::kMillisecond);
+
+void BM_AverageLinkagePoints(benchmark::State& state) {
+  const auto n = static_cast<int>(state.range(0));
+  const Eigen::MatrixXd P = points(n);
+  mien::Dendrogram d;
+  for (auto _ : state) {
+    d = mien::averageLinkagePoints(P);
+    benchmark::DoNotOptimize(d.merges.data());
+  }
+  state.counters["matrix_MB"] = static_cast<double>(n) * (n - 1) / 2 * 8 / 1e6;
+  state.counters["top_height"] = d.merges.back().height;
+  dump("linkage_points_" + std::to_string(n) + ".csv", P);
+  Eigen::MatrixXd h(static_cast<Eigen::Index>(d.merges.size()), 1);
+  for (size_t i = 0; i < d.merges.size(); ++i) h(static_cast<Eigen::Index>(i), 0) = d.merges[i].height;
+  dump("linkage_heights_" + std::to_string(n) + ".csv", h);
+}
+BENCHMARK(BM_AverageLinkagePoints)->Arg(2000)->Arg(10000)->Arg(20000)->Unit(benchmark::kMillisecond)->Iterations(1);
+
+void BM_AverageLinkage1D(benchmark::State& state) {
+  const auto n = static_cast<size_t>(state.range(0));
+  mien::Rng rng(7);
+  std::vector<double> depth(n);
+  for (double& v : depth) v = rng.uniform(-10.0, 10.0);
+  for (auto _ : state) benchmark::DoNotOptimize(mien::averageLinkage1D(depth).merges.data());
+  state.counters["points"] = static_cast<double>(n);
+}
+BENCHMARK(BM_AverageLinkage1D)->Arg(1000000)->Unit(benchmark::kMillisecond);
+
+// One click: the whole automatic rig of a 27k-vertex sample head (smooth weights).
+void BM_AutoRig(benchmark::State& state) {
+  const mien::SampleHead& head = bigHead();
+  mien::AutoRigOptions o;
+  o.weights = state.range(0) == 1 ? mien::WeightMode::Rigid : mien::WeightMode::Smooth;
+  for (auto _ : state) benchmark::DoNotOptimize(mien::autoRig(head.scene, head.landmarks, o).scene.skeleton.joints.size());
+  state.counters["vertices"] = head.scene.totalVertices();
+}
+BENCHMARK(BM_AutoRig)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+
+// The density slider: new facial bones on the facial mask (k-means with its restarts), no weights.
+void BM_FacialBonesReplace(benchmark::State& state) {
+  const mien::SampleHead& head = bigHead();
+  const mien::AutoRigResult r = mien::autoRig(head.scene, head.landmarks);
+  std::vector<int> mask;
+  for (size_t v = 0; v < r.facialGroup.size(); ++v)
+    if (r.facialGroup[v] >= 0) mask.push_back(static_cast<int>(v));
+  Eigen::MatrixXd P(static_cast<Eigen::Index>(mask.size()), 3);
+  for (size_t i = 0; i < mask.size(); ++i) P.row(static_cast<Eigen::Index>(i)) = head.scene.meshes[0].positions.row(mask[i]);
+  for (auto _ : state) benchmark::DoNotOptimize(mien::kmeans(P, static_cast<int>(state.range(0))).error);
+  state.counters["mask_vertices"] = static_cast<double>(mask.size());
+}
+BENCHMARK(BM_FacialBonesReplace)->Arg(16)->Arg(32)->Arg(64)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();
