@@ -3,64 +3,257 @@
 <context>
     <name>main</name>
     <message>
-        <location filename="../app/gui/main.cpp" line="45" />
+        <location filename="../app/gui/main.cpp" line="46" />
         <source>Facial rigging and expression retargeting workstation</source>
         <translation>Arbeitsplatz für Gesichts-Rigging und die Übertragung von Ausdrücken</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="48" />
+        <location filename="../app/gui/main.cpp" line="49" />
         <source>Mesh or scene file to open</source>
         <translation>Zu öffnende Netz- oder Szenendatei</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="49" />
+        <location filename="../app/gui/main.cpp" line="50" />
         <source>Open the built-in sample head</source>
         <translation>Den eingebauten Beispielkopf öffnen</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="51" />
+        <location filename="../app/gui/main.cpp" line="52" />
         <source>Save a picture of the window once the scene is shown, then quit</source>
         <translation>Ein Bild des Fensters speichern, sobald die Szene gezeigt ist, dann beenden</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="53" />
+        <location filename="../app/gui/main.cpp" line="54" />
         <source>Start with the wireframe overlay</source>
         <translation>Mit dem Drahtgitter beginnen</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="56" />
+        <location filename="../app/gui/main.cpp" line="57" />
         <source>Fit, transfer every expression and preview this one on the template and the result</source>
         <translation>Anpassen, alle Ausdrücke übertragen und diesen auf Vorlage und Ergebnis zeigen</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="59" />
+        <location filename="../app/gui/main.cpp" line="60" />
         <source>Start with the Place Landmarks tool</source>
         <translation>Mit dem Werkzeug Landmarken setzen beginnen</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="62" />
+        <location filename="../app/gui/main.cpp" line="63" />
         <source>Draw N orbiting frames at rest and N while navigating, print both mean frame times, then quit</source>
         <translation>N kreisende Bilder in Ruhe und N beim Navigieren zeichnen, beide mittleren Bildzeiten ausgeben, dann beenden</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="65" />
+        <location filename="../app/gui/main.cpp" line="66" />
         <source>Mesh, scene or project file to open</source>
         <translation>Zu öffnende Netz-, Szenen- oder Projektdatei</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="67" />
+        <location filename="../app/gui/main.cpp" line="68" />
         <source>Window size, e.g. 1600x1000</source>
         <translation>Fenstergröße, z. B. 1600x1000</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="87" />
+        <location filename="../app/gui/main.cpp" line="70" />
+        <source>Start from the front, side or top view</source>
+        <translation>Mit der Vorder-, Seiten- oder Draufsicht beginnen</translation>
+    </message>
+    <message>
+        <location filename="../app/gui/main.cpp" line="72" />
+        <source>Rig the head automatically and show the rig</source>
+        <translation>Den Kopf automatisch riggen und das Rig zeigen</translation>
+    </message>
+    <message>
+        <location filename="../app/gui/main.cpp" line="91" />
         <source>Mien</source>
         <translation>Mien</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="88" />
+        <location filename="../app/gui/main.cpp" line="92" />
         <source>Mien did not close cleanly last time. Restore the unsaved work?</source>
         <translation>Mien wurde zuletzt nicht sauber beendet. Die ungesicherte Arbeit wiederherstellen?</translation>
+    </message>
+</context>
+<context>
+    <name>mien::widgets::BonesDock</name>
+    <message>
+        <location filename="../widgets/docks/bones_dock.cpp" line="36" />
+        <source>Bones</source>
+        <translation>Knochen</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/bones_dock.cpp" line="46" />
+        <source>Facial bones: k-means groups on the facial mask (seed §4.3.2); releasing the slider re-rigs</source>
+        <translation>Gesichtsknochen: k-Means-Gruppen auf der Gesichtsmaske (Vorlage §4.3.2); Loslassen des Reglers riggt neu</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/bones_dock.cpp" line="51" />
+        <source>Facial bones</source>
+        <translation>Gesichtsknochen</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/bones_dock.cpp" line="60" />
+        <source>How much denser the bones are around the eyes (1: like the rest of the face)</source>
+        <translation>Wie viel dichter die Knochen um die Augen liegen (1: wie im übrigen Gesicht)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/bones_dock.cpp" line="61" />
+        <source>How much denser the bones are around the mouth (1: like the rest of the face)</source>
+        <translation>Wie viel dichter die Knochen um den Mund liegen (1: wie im übrigen Gesicht)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/bones_dock.cpp" line="62" />
+        <source>Eye density</source>
+        <translation>Dichte an den Augen</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/bones_dock.cpp" line="63" />
+        <source>Mouth density</source>
+        <translation>Dichte am Mund</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/bones_dock.cpp" line="65" />
+        <source>Smooth (bone heat)</source>
+        <translation>Weich (Bone Heat)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/bones_dock.cpp" line="65" />
+        <source>Rigid (seed)</source>
+        <translation>Starr (Vorlage)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/bones_dock.cpp" line="66" />
+        <source>Smooth: bone heat, at most 4 influences. Rigid: each vertex follows one bone, as the seed groups them</source>
+        <translation>Weich: Bone Heat, höchstens 4 Einflüsse. Starr: jeder Punkt folgt einem Knochen, wie die Vorlage gruppiert</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/bones_dock.cpp" line="67" />
+        <source>Weights</source>
+        <translation>Gewichte</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/bones_dock.cpp" line="69" />
+        <source>Linear blend</source>
+        <translation>Linear</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/bones_dock.cpp" line="69" />
+        <source>Dual quaternion</source>
+        <translation>Duale Quaternionen</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/bones_dock.cpp" line="70" />
+        <source>How the preview deforms the mesh; dual quaternions keep volume under twist</source>
+        <translation>Wie die Vorschau das Netz verformt; duale Quaternionen erhalten das Volumen bei Verdrehung</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/bones_dock.cpp" line="71" />
+        <source>Skinning</source>
+        <translation>Skinning</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/bones_dock.cpp" line="73" />
+        <source>Auto-Rig</source>
+        <translation>Auto-Rig</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/bones_dock.cpp" line="74" />
+        <source>Place head, neck, jaw, eye and facial bones on the mesh of the template view and weight it (Ctrl+Shift+R)</source>
+        <translation>Kopf-, Hals-, Kiefer-, Augen- und Gesichtsknochen auf das Netz der Vorlagenansicht setzen und gewichten (Strg+Umschalt+R)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/bones_dock.cpp" line="75" />
+        <source>Ctrl+Shift+R</source>
+        <translation>Ctrl+Shift+R</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/bones_dock.cpp" line="77" />
+        <source>Show the rig in the template view</source>
+        <translation>Das Rig in der Vorlagenansicht zeigen</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/bones_dock.cpp" line="84" />
+        <source>Joint</source>
+        <translation>Gelenk</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/bones_dock.cpp" line="84" />
+        <source>Vertices</source>
+        <translation>Punkte</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/bones_dock.cpp" line="86" />
+        <source>The joint hierarchy; select a joint to see its weights and pose it</source>
+        <translation>Die Gelenkhierarchie; ein Gelenk auswählen, um seine Gewichte zu sehen und es zu posieren</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/bones_dock.cpp" line="89" />
+        <source>Turn X</source>
+        <translation>Drehen X</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/bones_dock.cpp" line="89" />
+        <source>Turn Y</source>
+        <translation>Drehen Y</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/bones_dock.cpp" line="89" />
+        <source>Turn Z</source>
+        <translation>Drehen Z</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/bones_dock.cpp" line="93" />
+        <source>Turn the selected joint about the scene's axis, in degrees (preview only)</source>
+        <translation>Das ausgewählte Gelenk um die Achse der Szene drehen, in Grad (nur Vorschau)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/bones_dock.cpp" line="101" />
+        <source>The rig's clips: chew (seed Fig. 4.11-4.12), blink (Fig. 4.13), head turn (Fig. 4.8)</source>
+        <translation>Die Clips des Rigs: Kauen (Vorlage Abb. 4.11-4.12), Blinzeln (Abb. 4.13), Kopfdrehung (Abb. 4.8)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/bones_dock.cpp" line="102" />
+        <source>Play</source>
+        <translation>Abspielen</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/bones_dock.cpp" line="153" />
+        <source>Open or import a head first</source>
+        <translation>Zuerst einen Kopf öffnen oder importieren</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/bones_dock.cpp" line="166" />
+        <source>Rigging</source>
+        <translation>Riggen</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/bones_dock.cpp" line="179" />
+        <source>Rigged: %1 joints</source>
+        <translation>Geriggt: %1 Gelenke</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/bones_dock.cpp" line="185" />
+        <source>Auto-rig: %1 joints, %2 facial bones</source>
+        <translation>Auto-Rig: %1 Gelenke, %2 Gesichtsknochen</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/bones_dock.cpp" line="197" />
+        <source>No rig yet: Auto-Rig places the bones on the mesh of the template view</source>
+        <translation>Noch kein Rig: Auto-Rig setzt die Knochen auf das Netz der Vorlagenansicht</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/bones_dock.cpp" line="239" />
+        <source>Rig: %1 joints (%2 facial), %3 clips</source>
+        <translation>Rig: %1 Gelenke (%2 im Gesicht), %3 Clips</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/bones_dock.cpp" line="240" />
+        <source>Note: %1</source>
+        <translation>Hinweis: %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/bones_dock.cpp" line="263" />
+        <source>weight of %1</source>
+        <translation>Gewicht von %1</translation>
     </message>
 </context>
 <context>
@@ -381,52 +574,52 @@ Veraltet: seitdem hat sich ein Netz, eine Landmarke, die Maske oder eine Nadel g
 <context>
     <name>mien::widgets::ExportDialog</name>
     <message>
-        <location filename="../widgets/dialogs/io_dialogs.cpp" line="120" />
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="121" />
         <source>Export %1</source>
         <translation>%1 exportieren</translation>
     </message>
     <message>
-        <location filename="../widgets/dialogs/io_dialogs.cpp" line="125" />
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="126" />
         <source>Mesh</source>
         <translation>Netz</translation>
     </message>
     <message>
-        <location filename="../widgets/dialogs/io_dialogs.cpp" line="127" />
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="128" />
         <source>Normals</source>
         <translation>Normalen</translation>
     </message>
     <message>
-        <location filename="../widgets/dialogs/io_dialogs.cpp" line="128" />
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="129" />
         <source>Write vertex normals (smooth ones are computed when the mesh has none)</source>
         <translation>Punktnormalen schreiben (glatte werden berechnet, wenn das Netz keine hat)</translation>
     </message>
     <message>
-        <location filename="../widgets/dialogs/io_dialogs.cpp" line="129" />
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="130" />
         <source>UVs</source>
         <translation>UVs</translation>
     </message>
     <message>
-        <location filename="../widgets/dialogs/io_dialogs.cpp" line="130" />
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="131" />
         <source>Write texture coordinates when the mesh has them</source>
         <translation>Texturkoordinaten schreiben, wenn das Netz welche hat</translation>
     </message>
     <message>
-        <location filename="../widgets/dialogs/io_dialogs.cpp" line="131" />
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="132" />
         <source>Source vertex ids (glTF)</source>
         <translation>Quellpunkt-Nummern (glTF)</translation>
     </message>
     <message>
-        <location filename="../widgets/dialogs/io_dialogs.cpp" line="132" />
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="133" />
         <source>The _MIEN_VERTEX attribute: lets Mien weld the file's UV seams back to the original vertices</source>
         <translation>Das Attribut _MIEN_VERTEX: damit verschweißt Mien die UV-Nähte der Datei wieder zu den ursprünglichen Punkten</translation>
     </message>
     <message>
-        <location filename="../widgets/dialogs/io_dialogs.cpp" line="141" />
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="142" />
         <source>Write</source>
         <translation>Schreiben</translation>
     </message>
     <message>
-        <location filename="../widgets/dialogs/io_dialogs.cpp" line="144" />
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="145" />
         <source>The file is read back after writing and the result is reported.</source>
         <translation>Die Datei wird nach dem Schreiben zurückgelesen und das Ergebnis gemeldet.</translation>
     </message>
@@ -524,27 +717,32 @@ Veraltet: seitdem hat sich ein Netz, eine Landmarke, die Maske oder eine Nadel g
         <translation>Ergebnis (Ziel mit den übertragenen Ausdrücken)</translation>
     </message>
     <message>
-        <location filename="../widgets/dialogs/io_dialogs.cpp" line="85" />
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="81" />
+        <source>Rig (the automatic rig, with its clips)</source>
+        <translation>Rig (das automatische Rig mit seinen Clips)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="86" />
         <source>Import %1</source>
         <translation>%1 importieren</translation>
     </message>
     <message>
-        <location filename="../widgets/dialogs/io_dialogs.cpp" line="90" />
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="91" />
         <source>Template: the face with the expressions to copy. Target: the new character head.</source>
         <translation>Vorlage: das Gesicht mit den zu kopierenden Ausdrücken. Ziel: der neue Charakterkopf.</translation>
     </message>
     <message>
-        <location filename="../widgets/dialogs/io_dialogs.cpp" line="91" />
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="92" />
         <source>Import as</source>
         <translation>Importieren als</translation>
     </message>
     <message>
-        <location filename="../widgets/dialogs/io_dialogs.cpp" line="93" />
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="94" />
         <source>Embed in the project file</source>
         <translation>In die Projektdatei einbetten</translation>
     </message>
     <message>
-        <location filename="../widgets/dialogs/io_dialogs.cpp" line="94" />
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="95" />
         <source>Store the mesh inside the .mien file instead of a reference to this file</source>
         <translation>Das Netz in der .mien-Datei speichern statt eines Verweises auf diese Datei</translation>
     </message>
@@ -730,181 +928,181 @@ Veraltet: seitdem hat sich ein Netz, eine Landmarke, die Maske oder eine Nadel g
 <context>
     <name>mien::widgets::MainWindow</name>
     <message>
-        <location filename="../widgets/main_window.cpp" line="95" />
-        <location filename="../widgets/main_window.cpp" line="496" />
+        <location filename="../widgets/main_window.cpp" line="96" />
+        <location filename="../widgets/main_window.cpp" line="500" />
         <source>Mien</source>
         <translation>Mien</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="81" />
+        <location filename="../widgets/main_window.cpp" line="82" />
         <source>Cancel</source>
         <translation>Abbrechen</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="82" />
+        <location filename="../widgets/main_window.cpp" line="83" />
         <source>Stop the running job; the project stays as it was</source>
         <translation>Laufenden Auftrag anhalten; das Projekt bleibt unverändert</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="95" />
-        <location filename="../widgets/main_window.cpp" line="365" />
+        <location filename="../widgets/main_window.cpp" line="96" />
+        <location filename="../widgets/main_window.cpp" line="369" />
         <source>Cancelled</source>
         <translation>Abgebrochen</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="130" />
+        <location filename="../widgets/main_window.cpp" line="131" />
         <source>Undo History</source>
         <translation>Verlauf</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="133" />
+        <location filename="../widgets/main_window.cpp" line="134" />
         <source>&lt;start&gt;</source>
         <translation>&lt;Anfang&gt;</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="134" />
+        <location filename="../widgets/main_window.cpp" line="135" />
         <source>Every change to the project; click a step to go back to it</source>
         <translation>Jede Änderung am Projekt; ein Klick auf einen Schritt kehrt zu ihm zurück</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="152" />
+        <location filename="../widgets/main_window.cpp" line="156" />
         <source>Main</source>
         <translation>Haupt</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="156" />
+        <location filename="../widgets/main_window.cpp" line="160" />
         <source>&amp;File</source>
         <translation>&amp;Datei</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="157" />
+        <location filename="../widgets/main_window.cpp" line="161" />
         <source>&amp;Open...</source>
         <translation>Ö&amp;ffnen...</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="161" />
+        <location filename="../widgets/main_window.cpp" line="165" />
         <source>Open mesh, scene or project</source>
         <translation>Netz, Szene oder Projekt öffnen</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="162" />
+        <location filename="../widgets/main_window.cpp" line="166" />
         <source>Meshes, scenes and projects</source>
         <translation>Netze, Szenen und Projekte</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="166" />
+        <location filename="../widgets/main_window.cpp" line="170" />
         <source>Open a head mesh or scene (OBJ, glTF, FBX, DAE, PLY, STL, OFF) or a Mien project</source>
         <translation>Ein Kopfnetz oder eine Szene (OBJ, glTF, FBX, DAE, PLY, STL, OFF) oder ein Mien-Projekt öffnen</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="167" />
+        <location filename="../widgets/main_window.cpp" line="171" />
         <source>&amp;Import...</source>
         <translation>&amp;Importieren...</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="168" />
+        <location filename="../widgets/main_window.cpp" line="172" />
         <source>Ctrl+I</source>
         <translation>Ctrl+I</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="169" />
+        <location filename="../widgets/main_window.cpp" line="173" />
         <source>Add a mesh to the project as the template or the target, with its units and up axis</source>
         <translation>Ein Netz als Vorlage oder Ziel zum Projekt hinzufügen, mit seinen Einheiten und seiner Hochachse</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="170" />
+        <location filename="../widgets/main_window.cpp" line="174" />
         <source>Open &amp;Recent</source>
         <translation>&amp;Zuletzt geöffnet</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="172" />
+        <location filename="../widgets/main_window.cpp" line="176" />
         <source>Open &amp;Sample Head</source>
         <translation>&amp;Beispielkopf öffnen</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="175" />
+        <location filename="../widgets/main_window.cpp" line="179" />
         <source>Show the built-in procedural sample head</source>
         <translation>Den eingebauten prozeduralen Beispielkopf zeigen</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="176" />
+        <location filename="../widgets/main_window.cpp" line="180" />
         <source>&amp;Save Project</source>
         <translation>Projekt &amp;speichern</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="178" />
+        <location filename="../widgets/main_window.cpp" line="182" />
         <source>Save the project (.mien): meshes by reference, landmarks and options</source>
         <translation>Das Projekt speichern (.mien): Netze als Verweis, Landmarken und Einstellungen</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="179" />
+        <location filename="../widgets/main_window.cpp" line="183" />
         <source>Save Project &amp;As...</source>
         <translation>Projekt speichern &amp;unter...</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="181" />
-        <location filename="../widgets/main_window.cpp" line="452" />
+        <location filename="../widgets/main_window.cpp" line="185" />
+        <location filename="../widgets/main_window.cpp" line="456" />
         <source>Save project</source>
         <translation>Projekt speichern</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="181" />
-        <location filename="../widgets/main_window.cpp" line="452" />
+        <location filename="../widgets/main_window.cpp" line="185" />
+        <location filename="../widgets/main_window.cpp" line="456" />
         <source>Mien projects (*.mien)</source>
         <translation>Mien-Projekte (*.mien)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="185" />
+        <location filename="../widgets/main_window.cpp" line="189" />
         <source>&amp;Export...</source>
         <translation>&amp;Exportieren...</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="186" />
+        <location filename="../widgets/main_window.cpp" line="190" />
         <source>Ctrl+E</source>
         <translation>Ctrl+E</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="187" />
+        <location filename="../widgets/main_window.cpp" line="191" />
         <source>Write the scene as glTF/GLB, FBX, OBJ, PLY, STL or DAE</source>
         <translation>Die Szene als glTF/GLB, FBX, OBJ, PLY, STL oder DAE schreiben</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="189" />
+        <location filename="../widgets/main_window.cpp" line="193" />
         <source>&amp;Preferences...</source>
         <translation>&amp;Einstellungen...</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="192" />
+        <location filename="../widgets/main_window.cpp" line="196" />
         <source>&amp;Quit</source>
         <translation>&amp;Beenden</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="195" />
+        <location filename="../widgets/main_window.cpp" line="199" />
         <source>&amp;Edit</source>
         <translation>&amp;Bearbeiten</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="196" />
+        <location filename="../widgets/main_window.cpp" line="200" />
         <source>&amp;Undo</source>
         <translation>&amp;Rückgängig</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="198" />
+        <location filename="../widgets/main_window.cpp" line="202" />
         <source>&amp;Redo</source>
         <translation>&amp;Wiederholen</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="203" />
+        <location filename="../widgets/main_window.cpp" line="207" />
         <source>Clear &amp;Selection</source>
         <translation>Auswahl &amp;aufheben</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="206" />
+        <location filename="../widgets/main_window.cpp" line="210" />
         <source>Clear selection</source>
         <translation>Auswahl aufheben</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="210" />
+        <location filename="../widgets/main_window.cpp" line="214" />
         <source>&amp;View</source>
         <translation>&amp;Ansicht</translation>
     </message>
@@ -940,233 +1138,243 @@ Veraltet: seitdem hat sich ein Netz, eine Landmarke, die Maske oder eine Nadel g
     </message>
     <message>
         <location filename="../widgets/main_window_view.cpp" line="45" />
+        <source>&amp;Bones</source>
+        <translation>&amp;Knochen</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window_view.cpp" line="47" />
+        <source>Draw the skeleton over the surface</source>
+        <translation>Das Skelett über der Oberfläche zeichnen</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window_view.cpp" line="48" />
         <source>&amp;Colour By</source>
         <translation>&amp;Einfärben nach</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window_view.cpp" line="46" />
+        <location filename="../widgets/main_window_view.cpp" line="49" />
         <source>Colour the surface by a per-vertex quantity, with a legend</source>
         <translation>Die Oberfläche nach einer Größe je Punkt einfärben, mit Legende</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window_view.cpp" line="50" />
+        <location filename="../widgets/main_window_view.cpp" line="53" />
         <source>Front View</source>
         <translation>Vorderansicht</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window_view.cpp" line="51" />
+        <location filename="../widgets/main_window_view.cpp" line="54" />
         <source>Side View</source>
         <translation>Seitenansicht</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window_view.cpp" line="52" />
+        <location filename="../widgets/main_window_view.cpp" line="55" />
         <source>Top View</source>
         <translation>Draufsicht</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window_view.cpp" line="54" />
+        <location filename="../widgets/main_window_view.cpp" line="57" />
         <source>&amp;Split View</source>
         <translation>&amp;Geteilte Ansicht</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window_view.cpp" line="56" />
+        <location filename="../widgets/main_window_view.cpp" line="59" />
         <source>Ctrl+T</source>
         <translation>Ctrl+T</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window_view.cpp" line="57" />
+        <location filename="../widgets/main_window_view.cpp" line="60" />
         <source>Template and target side by side</source>
         <translation>Vorlage und Ziel nebeneinander</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window_view.cpp" line="59" />
+        <location filename="../widgets/main_window_view.cpp" line="62" />
         <source>&amp;Link Cameras</source>
         <translation>Kameras &amp;koppeln</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window_view.cpp" line="62" />
+        <location filename="../widgets/main_window_view.cpp" line="65" />
         <source>Ctrl+L</source>
         <translation>Ctrl+L</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window_view.cpp" line="63" />
+        <location filename="../widgets/main_window_view.cpp" line="66" />
         <source>Navigating one view moves the other the same way</source>
         <translation>Die Navigation in einer Ansicht bewegt die andere genauso</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window_view.cpp" line="66" />
+        <location filename="../widgets/main_window_view.cpp" line="69" />
         <source>&amp;Panels</source>
         <translation>&amp;Bedienfelder</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window_view.cpp" line="70" />
+        <location filename="../widgets/main_window_view.cpp" line="73" />
         <source>&amp;Reset Layout</source>
         <translation>Anordnung &amp;zurücksetzen</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window_view.cpp" line="80" />
+        <location filename="../widgets/main_window_view.cpp" line="83" />
         <source>&amp;Tools</source>
         <translation>&amp;Werkzeuge</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window_view.cpp" line="84" />
+        <location filename="../widgets/main_window_view.cpp" line="87" />
         <source>Select &amp;Vertices</source>
         <translation>&amp;Punkte auswählen</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window_view.cpp" line="84" />
+        <location filename="../widgets/main_window_view.cpp" line="87" />
         <source>Select F&amp;aces</source>
         <translation>&amp;Flächen auswählen</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window_view.cpp" line="84" />
+        <location filename="../widgets/main_window_view.cpp" line="87" />
         <source>&amp;Brush Select</source>
         <translation>&amp;Pinselauswahl</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window_view.cpp" line="84" />
+        <location filename="../widgets/main_window_view.cpp" line="87" />
         <source>Place &amp;Landmarks</source>
         <translation>&amp;Landmarken setzen</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window_view.cpp" line="85" />
+        <location filename="../widgets/main_window_view.cpp" line="88" />
         <source>Fix &amp;Correspondence</source>
         <translation>&amp;Korrespondenz korrigieren</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="214" />
+        <location filename="../widgets/main_window.cpp" line="218" />
         <source>&amp;Help</source>
         <translation>&amp;Hilfe</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="215" />
+        <location filename="../widgets/main_window.cpp" line="219" />
         <source>&amp;About Mien</source>
         <translation>Ü&amp;ber Mien</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="216" />
+        <location filename="../widgets/main_window.cpp" line="220" />
         <source>About Mien</source>
         <translation>Über Mien</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="217" />
+        <location filename="../widgets/main_window.cpp" line="221" />
         <source>Mien: facial rigging and expression retargeting.
 Navigation: Alt+left or middle drag orbits, Alt+middle or Shift+middle pans, the wheel or Alt+right zooms, F frames.</source>
         <translation>Mien: Gesichts-Rigging und Übertragung von Ausdrücken.
 Navigation: Alt+links oder mittlere Maustaste ziehen dreht, Alt+Mitte oder Umschalt+Mitte verschiebt, das Mausrad oder Alt+rechts zoomt, F passt ein.</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="257" />
+        <location filename="../widgets/main_window.cpp" line="261" />
         <source>Nothing</source>
         <translation>Nichts</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="263" />
+        <location filename="../widgets/main_window.cpp" line="267" />
         <source>Blend Shape %1</source>
         <translation>Blendshape %1</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="267" />
+        <location filename="../widgets/main_window.cpp" line="271" />
         <source>%1: offset</source>
         <translation>%1: Versatz</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="295" />
+        <location filename="../widgets/main_window.cpp" line="299" />
         <source>%1 meshes, %2 vertices, %3 faces</source>
         <translation>%1 Netze, %2 Punkte, %3 Flächen</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="299" />
+        <location filename="../widgets/main_window.cpp" line="303" />
         <source> | target: %1 vertices, %2 faces</source>
         <translation> | Ziel: %1 Punkte, %2 Flächen</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="314" />
+        <location filename="../widgets/main_window.cpp" line="318" />
         <source>Nothing selected</source>
         <translation>Nichts ausgewählt</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="316" />
+        <location filename="../widgets/main_window.cpp" line="320" />
         <source>Face %1 selected</source>
         <translation>Fläche %1 ausgewählt</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="317" />
+        <location filename="../widgets/main_window.cpp" line="321" />
         <source>%1 faces selected</source>
         <translation>%1 Flächen ausgewählt</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="319" />
+        <location filename="../widgets/main_window.cpp" line="323" />
         <source>Vertex %1 selected</source>
         <translation>Punkt %1 ausgewählt</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="321" />
+        <location filename="../widgets/main_window.cpp" line="325" />
         <source>%1 vertices selected</source>
         <translation>%1 Punkte ausgewählt</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="342" />
+        <location filename="../widgets/main_window.cpp" line="346" />
         <source>Untitled</source>
         <translation>Unbenannt</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="343" />
+        <location filename="../widgets/main_window.cpp" line="347" />
         <source>%1%2 - Mien</source>
         <translation>%1%2 - Mien</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="421" />
+        <location filename="../widgets/main_window.cpp" line="425" />
         <source>Import %1 as %2</source>
         <translation>%1 als %2 importieren</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="429" />
+        <location filename="../widgets/main_window.cpp" line="433" />
         <source>Import mesh or scene</source>
         <translation>Netz oder Szene importieren</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="430" />
+        <location filename="../widgets/main_window.cpp" line="434" />
         <source>Meshes and scenes</source>
         <translation>Netze und Szenen</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="477" />
+        <location filename="../widgets/main_window.cpp" line="481" />
         <source>Nothing to export: the project has no %1</source>
         <translation>Nichts zu exportieren: das Projekt hat kein %1</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="489" />
+        <location filename="../widgets/main_window.cpp" line="493" />
         <source>Exported %1 (%2)</source>
         <translation>%1 exportiert (%2)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="496" />
+        <location filename="../widgets/main_window.cpp" line="500" />
         <source>The project has unsaved changes. Discard them?</source>
         <translation>Das Projekt hat ungesicherte Änderungen. Verwerfen?</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="517" />
+        <location filename="../widgets/main_window.cpp" line="521" />
         <source>Restoring</source>
         <translation>Stelle wieder her</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="519" />
+        <location filename="../widgets/main_window.cpp" line="523" />
         <source>Restored the unsaved work</source>
         <translation>Ungesicherte Arbeit wiederhergestellt</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="522" />
+        <location filename="../widgets/main_window.cpp" line="526" />
         <source>Restore unsaved work</source>
         <translation>Ungesicherte Arbeit wiederherstellen</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="523" />
+        <location filename="../widgets/main_window.cpp" line="527" />
         <source>restored work</source>
         <translation>wiederhergestellte Arbeit</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="348" />
+        <location filename="../widgets/main_window.cpp" line="352" />
         <source>Another job is running</source>
         <translation>Ein anderer Auftrag läuft</translation>
     </message>
@@ -1181,63 +1389,63 @@ Navigation: Alt+links oder mittlere Maustaste ziehen dreht, Alt+Mitte oder Umsch
         <translation>Die Auswahl einpassen, oder alles, wenn nichts ausgewählt ist</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="373" />
+        <location filename="../widgets/main_window.cpp" line="377" />
         <source>Building sample</source>
         <translation>Beispiel wird erzeugt</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="388" />
+        <location filename="../widgets/main_window.cpp" line="392" />
         <source>Showing the sample head</source>
         <translation>Zeige den Beispielkopf</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="390" />
+        <location filename="../widgets/main_window.cpp" line="394" />
         <source>sample head</source>
         <translation>Beispielkopf</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="399" />
+        <location filename="../widgets/main_window.cpp" line="403" />
         <source>Opening project</source>
         <translation>Öffne Projekt</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="401" />
-        <location filename="../widgets/main_window.cpp" line="417" />
+        <location filename="../widgets/main_window.cpp" line="405" />
+        <location filename="../widgets/main_window.cpp" line="421" />
         <source>Opened %1</source>
         <translation>%1 geöffnet</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="415" />
+        <location filename="../widgets/main_window.cpp" line="419" />
         <source>Importing</source>
         <translation>Importiere</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="439" />
+        <location filename="../widgets/main_window.cpp" line="443" />
         <source>Saving</source>
         <translation>Speichere</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="441" />
+        <location filename="../widgets/main_window.cpp" line="445" />
         <source>Saved %1</source>
         <translation>%1 gespeichert</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="464" />
+        <location filename="../widgets/main_window.cpp" line="468" />
         <source>Nothing to export</source>
         <translation>Nichts zu exportieren</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="467" />
+        <location filename="../widgets/main_window.cpp" line="471" />
         <source>Export scene</source>
         <translation>Szene exportieren</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="468" />
+        <location filename="../widgets/main_window.cpp" line="472" />
         <source>Scene files</source>
         <translation>Szenendateien</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="484" />
+        <location filename="../widgets/main_window.cpp" line="488" />
         <source>Exporting</source>
         <translation>Exportiere</translation>
     </message>

@@ -3,64 +3,257 @@
 <context>
     <name>main</name>
     <message>
-        <location filename="../app/gui/main.cpp" line="45" />
+        <location filename="../app/gui/main.cpp" line="46" />
         <source>Facial rigging and expression retargeting workstation</source>
         <translation>面部绑定与表情重定向工作站</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="48" />
+        <location filename="../app/gui/main.cpp" line="49" />
         <source>Mesh or scene file to open</source>
         <translation>要打开的网格或场景文件</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="49" />
+        <location filename="../app/gui/main.cpp" line="50" />
         <source>Open the built-in sample head</source>
         <translation>打开内置示例头部</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="51" />
+        <location filename="../app/gui/main.cpp" line="52" />
         <source>Save a picture of the window once the scene is shown, then quit</source>
         <translation>场景显示后保存窗口截图，然后退出</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="53" />
+        <location filename="../app/gui/main.cpp" line="54" />
         <source>Start with the wireframe overlay</source>
         <translation>启动时显示线框叠加</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="56" />
+        <location filename="../app/gui/main.cpp" line="57" />
         <source>Fit, transfer every expression and preview this one on the template and the result</source>
         <translation>拟合、迁移全部表情，并在模板和结果上预览此表情</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="59" />
+        <location filename="../app/gui/main.cpp" line="60" />
         <source>Start with the Place Landmarks tool</source>
         <translation>启动时使用放置特征点工具</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="62" />
+        <location filename="../app/gui/main.cpp" line="63" />
         <source>Draw N orbiting frames at rest and N while navigating, print both mean frame times, then quit</source>
         <translation>静止时和导航时各绘制 N 帧环绕画面，输出两者的平均帧时间，然后退出</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="65" />
+        <location filename="../app/gui/main.cpp" line="66" />
         <source>Mesh, scene or project file to open</source>
         <translation>要打开的网格、场景或项目文件</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="67" />
+        <location filename="../app/gui/main.cpp" line="68" />
         <source>Window size, e.g. 1600x1000</source>
         <translation>窗口大小，例如 1600x1000</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="87" />
+        <location filename="../app/gui/main.cpp" line="70" />
+        <source>Start from the front, side or top view</source>
+        <translation>从正视、侧视或顶视开始</translation>
+    </message>
+    <message>
+        <location filename="../app/gui/main.cpp" line="72" />
+        <source>Rig the head automatically and show the rig</source>
+        <translation>自动绑定头部并显示绑定</translation>
+    </message>
+    <message>
+        <location filename="../app/gui/main.cpp" line="91" />
         <source>Mien</source>
         <translation>Mien</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="88" />
+        <location filename="../app/gui/main.cpp" line="92" />
         <source>Mien did not close cleanly last time. Restore the unsaved work?</source>
         <translation>Mien 上次未正常关闭。是否恢复未保存的工作？</translation>
+    </message>
+</context>
+<context>
+    <name>mien::widgets::BonesDock</name>
+    <message>
+        <location filename="../widgets/docks/bones_dock.cpp" line="36" />
+        <source>Bones</source>
+        <translation>骨骼</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/bones_dock.cpp" line="46" />
+        <source>Facial bones: k-means groups on the facial mask (seed §4.3.2); releasing the slider re-rigs</source>
+        <translation>面部骨骼：面部遮罩上的 k 均值分组（原文 §4.3.2）；松开滑块即重新绑定</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/bones_dock.cpp" line="51" />
+        <source>Facial bones</source>
+        <translation>面部骨骼</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/bones_dock.cpp" line="60" />
+        <source>How much denser the bones are around the eyes (1: like the rest of the face)</source>
+        <translation>眼部周围骨骼的加密倍数（1：与面部其他部分相同）</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/bones_dock.cpp" line="61" />
+        <source>How much denser the bones are around the mouth (1: like the rest of the face)</source>
+        <translation>嘴部周围骨骼的加密倍数（1：与面部其他部分相同）</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/bones_dock.cpp" line="62" />
+        <source>Eye density</source>
+        <translation>眼部密度</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/bones_dock.cpp" line="63" />
+        <source>Mouth density</source>
+        <translation>嘴部密度</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/bones_dock.cpp" line="65" />
+        <source>Smooth (bone heat)</source>
+        <translation>平滑（骨骼热扩散）</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/bones_dock.cpp" line="65" />
+        <source>Rigid (seed)</source>
+        <translation>刚性（原文）</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/bones_dock.cpp" line="66" />
+        <source>Smooth: bone heat, at most 4 influences. Rigid: each vertex follows one bone, as the seed groups them</source>
+        <translation>平滑：骨骼热扩散，最多 4 个影响。刚性：每个顶点跟随一根骨骼，按原文分组</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/bones_dock.cpp" line="67" />
+        <source>Weights</source>
+        <translation>权重</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/bones_dock.cpp" line="69" />
+        <source>Linear blend</source>
+        <translation>线性混合</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/bones_dock.cpp" line="69" />
+        <source>Dual quaternion</source>
+        <translation>对偶四元数</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/bones_dock.cpp" line="70" />
+        <source>How the preview deforms the mesh; dual quaternions keep volume under twist</source>
+        <translation>预览如何变形网格；对偶四元数在扭转时保持体积</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/bones_dock.cpp" line="71" />
+        <source>Skinning</source>
+        <translation>蒙皮</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/bones_dock.cpp" line="73" />
+        <source>Auto-Rig</source>
+        <translation>自动绑定</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/bones_dock.cpp" line="74" />
+        <source>Place head, neck, jaw, eye and facial bones on the mesh of the template view and weight it (Ctrl+Shift+R)</source>
+        <translation>在模板视图的网格上放置头、颈、下颌、眼和面部骨骼并计算权重（Ctrl+Shift+R）</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/bones_dock.cpp" line="75" />
+        <source>Ctrl+Shift+R</source>
+        <translation>Ctrl+Shift+R</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/bones_dock.cpp" line="77" />
+        <source>Show the rig in the template view</source>
+        <translation>在模板视图中显示绑定</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/bones_dock.cpp" line="84" />
+        <source>Joint</source>
+        <translation>关节</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/bones_dock.cpp" line="84" />
+        <source>Vertices</source>
+        <translation>顶点</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/bones_dock.cpp" line="86" />
+        <source>The joint hierarchy; select a joint to see its weights and pose it</source>
+        <translation>关节层级；选择一个关节以查看其权重并摆姿势</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/bones_dock.cpp" line="89" />
+        <source>Turn X</source>
+        <translation>绕 X 旋转</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/bones_dock.cpp" line="89" />
+        <source>Turn Y</source>
+        <translation>绕 Y 旋转</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/bones_dock.cpp" line="89" />
+        <source>Turn Z</source>
+        <translation>绕 Z 旋转</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/bones_dock.cpp" line="93" />
+        <source>Turn the selected joint about the scene's axis, in degrees (preview only)</source>
+        <translation>绕场景坐标轴旋转所选关节，单位为度（仅预览）</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/bones_dock.cpp" line="101" />
+        <source>The rig's clips: chew (seed Fig. 4.11-4.12), blink (Fig. 4.13), head turn (Fig. 4.8)</source>
+        <translation>绑定的动画片段：咀嚼（原文图 4.11-4.12）、眨眼（图 4.13）、转头（图 4.8）</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/bones_dock.cpp" line="102" />
+        <source>Play</source>
+        <translation>播放</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/bones_dock.cpp" line="153" />
+        <source>Open or import a head first</source>
+        <translation>请先打开或导入头部模型</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/bones_dock.cpp" line="166" />
+        <source>Rigging</source>
+        <translation>正在绑定</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/bones_dock.cpp" line="179" />
+        <source>Rigged: %1 joints</source>
+        <translation>已绑定：%1 个关节</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/bones_dock.cpp" line="185" />
+        <source>Auto-rig: %1 joints, %2 facial bones</source>
+        <translation>自动绑定：%1 个关节，%2 根面部骨骼</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/bones_dock.cpp" line="197" />
+        <source>No rig yet: Auto-Rig places the bones on the mesh of the template view</source>
+        <translation>尚无绑定：自动绑定会在模板视图的网格上放置骨骼</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/bones_dock.cpp" line="239" />
+        <source>Rig: %1 joints (%2 facial), %3 clips</source>
+        <translation>绑定：%1 个关节（%2 个面部），%3 个片段</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/bones_dock.cpp" line="240" />
+        <source>Note: %1</source>
+        <translation>注意：%1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/bones_dock.cpp" line="263" />
+        <source>weight of %1</source>
+        <translation>%1 的权重</translation>
     </message>
 </context>
 <context>
@@ -380,52 +573,52 @@ Stale: a mesh, a landmark, the mask or a pin changed since. Fit again.</source>
 <context>
     <name>mien::widgets::ExportDialog</name>
     <message>
-        <location filename="../widgets/dialogs/io_dialogs.cpp" line="120" />
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="121" />
         <source>Export %1</source>
         <translation>导出 %1</translation>
     </message>
     <message>
-        <location filename="../widgets/dialogs/io_dialogs.cpp" line="125" />
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="126" />
         <source>Mesh</source>
         <translation>网格</translation>
     </message>
     <message>
-        <location filename="../widgets/dialogs/io_dialogs.cpp" line="127" />
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="128" />
         <source>Normals</source>
         <translation>法线</translation>
     </message>
     <message>
-        <location filename="../widgets/dialogs/io_dialogs.cpp" line="128" />
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="129" />
         <source>Write vertex normals (smooth ones are computed when the mesh has none)</source>
         <translation>写入顶点法线（网格没有法线时计算平滑法线）</translation>
     </message>
     <message>
-        <location filename="../widgets/dialogs/io_dialogs.cpp" line="129" />
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="130" />
         <source>UVs</source>
         <translation>UV</translation>
     </message>
     <message>
-        <location filename="../widgets/dialogs/io_dialogs.cpp" line="130" />
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="131" />
         <source>Write texture coordinates when the mesh has them</source>
         <translation>网格有纹理坐标时写入</translation>
     </message>
     <message>
-        <location filename="../widgets/dialogs/io_dialogs.cpp" line="131" />
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="132" />
         <source>Source vertex ids (glTF)</source>
         <translation>源顶点编号（glTF）</translation>
     </message>
     <message>
-        <location filename="../widgets/dialogs/io_dialogs.cpp" line="132" />
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="133" />
         <source>The _MIEN_VERTEX attribute: lets Mien weld the file's UV seams back to the original vertices</source>
         <translation>_MIEN_VERTEX 属性：使 Mien 能把文件中的 UV 接缝焊接回原始顶点</translation>
     </message>
     <message>
-        <location filename="../widgets/dialogs/io_dialogs.cpp" line="141" />
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="142" />
         <source>Write</source>
         <translation>写入</translation>
     </message>
     <message>
-        <location filename="../widgets/dialogs/io_dialogs.cpp" line="144" />
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="145" />
         <source>The file is read back after writing and the result is reported.</source>
         <translation>写入后会重新读取文件并报告结果。</translation>
     </message>
@@ -523,27 +716,32 @@ Stale: a mesh, a landmark, the mask or a pin changed since. Fit again.</source>
         <translation>结果（带有迁移表情的目标）</translation>
     </message>
     <message>
-        <location filename="../widgets/dialogs/io_dialogs.cpp" line="85" />
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="81" />
+        <source>Rig (the automatic rig, with its clips)</source>
+        <translation>绑定（自动绑定及其动画片段）</translation>
+    </message>
+    <message>
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="86" />
         <source>Import %1</source>
         <translation>导入 %1</translation>
     </message>
     <message>
-        <location filename="../widgets/dialogs/io_dialogs.cpp" line="90" />
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="91" />
         <source>Template: the face with the expressions to copy. Target: the new character head.</source>
         <translation>模板：带有待复制表情的面部。目标：新的角色头部。</translation>
     </message>
     <message>
-        <location filename="../widgets/dialogs/io_dialogs.cpp" line="91" />
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="92" />
         <source>Import as</source>
         <translation>导入为</translation>
     </message>
     <message>
-        <location filename="../widgets/dialogs/io_dialogs.cpp" line="93" />
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="94" />
         <source>Embed in the project file</source>
         <translation>嵌入项目文件</translation>
     </message>
     <message>
-        <location filename="../widgets/dialogs/io_dialogs.cpp" line="94" />
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="95" />
         <source>Store the mesh inside the .mien file instead of a reference to this file</source>
         <translation>将网格存入 .mien 文件，而不是引用此文件</translation>
     </message>
@@ -729,379 +927,379 @@ Stale: a mesh, a landmark, the mask or a pin changed since. Fit again.</source>
 <context>
     <name>mien::widgets::MainWindow</name>
     <message>
-        <location filename="../widgets/main_window.cpp" line="81" />
+        <location filename="../widgets/main_window.cpp" line="82" />
         <source>Cancel</source>
         <translation>取消</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="82" />
+        <location filename="../widgets/main_window.cpp" line="83" />
         <source>Stop the running job; the project stays as it was</source>
         <translation>停止正在运行的任务；项目保持原样</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="95" />
-        <location filename="../widgets/main_window.cpp" line="365" />
+        <location filename="../widgets/main_window.cpp" line="96" />
+        <location filename="../widgets/main_window.cpp" line="369" />
         <source>Cancelled</source>
         <translation>已取消</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="95" />
-        <location filename="../widgets/main_window.cpp" line="496" />
+        <location filename="../widgets/main_window.cpp" line="96" />
+        <location filename="../widgets/main_window.cpp" line="500" />
         <source>Mien</source>
         <translation>Mien</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="130" />
+        <location filename="../widgets/main_window.cpp" line="131" />
         <source>Undo History</source>
         <translation>撤销历史</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="133" />
+        <location filename="../widgets/main_window.cpp" line="134" />
         <source>&lt;start&gt;</source>
         <translation>&lt;开始&gt;</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="134" />
+        <location filename="../widgets/main_window.cpp" line="135" />
         <source>Every change to the project; click a step to go back to it</source>
         <translation>项目的每一次更改；点击某一步可回到该步</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="152" />
+        <location filename="../widgets/main_window.cpp" line="156" />
         <source>Main</source>
         <translation>主工具栏</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="156" />
+        <location filename="../widgets/main_window.cpp" line="160" />
         <source>&amp;File</source>
         <translation>文件(&amp;F)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="157" />
+        <location filename="../widgets/main_window.cpp" line="161" />
         <source>&amp;Open...</source>
         <translation>打开(&amp;O)...</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="161" />
+        <location filename="../widgets/main_window.cpp" line="165" />
         <source>Open mesh, scene or project</source>
         <translation>打开网格、场景或项目</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="162" />
+        <location filename="../widgets/main_window.cpp" line="166" />
         <source>Meshes, scenes and projects</source>
         <translation>网格、场景和项目</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="166" />
+        <location filename="../widgets/main_window.cpp" line="170" />
         <source>Open a head mesh or scene (OBJ, glTF, FBX, DAE, PLY, STL, OFF) or a Mien project</source>
         <translation>打开头部网格或场景（OBJ、glTF、FBX、DAE、PLY、STL、OFF）或 Mien 项目</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="167" />
+        <location filename="../widgets/main_window.cpp" line="171" />
         <source>&amp;Import...</source>
         <translation>导入(&amp;I)...</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="168" />
+        <location filename="../widgets/main_window.cpp" line="172" />
         <source>Ctrl+I</source>
         <translation>Ctrl+I</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="169" />
+        <location filename="../widgets/main_window.cpp" line="173" />
         <source>Add a mesh to the project as the template or the target, with its units and up axis</source>
         <translation>将网格作为模板或目标加入项目，并指定其单位和向上轴</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="170" />
+        <location filename="../widgets/main_window.cpp" line="174" />
         <source>Open &amp;Recent</source>
         <translation>最近打开(&amp;R)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="172" />
+        <location filename="../widgets/main_window.cpp" line="176" />
         <source>Open &amp;Sample Head</source>
         <translation>打开示例头部(&amp;S)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="175" />
+        <location filename="../widgets/main_window.cpp" line="179" />
         <source>Show the built-in procedural sample head</source>
         <translation>显示内置的程序化示例头部</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="176" />
+        <location filename="../widgets/main_window.cpp" line="180" />
         <source>&amp;Save Project</source>
         <translation>保存项目(&amp;S)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="178" />
+        <location filename="../widgets/main_window.cpp" line="182" />
         <source>Save the project (.mien): meshes by reference, landmarks and options</source>
         <translation>保存项目（.mien）：网格引用、特征点和选项</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="179" />
+        <location filename="../widgets/main_window.cpp" line="183" />
         <source>Save Project &amp;As...</source>
         <translation>项目另存为(&amp;A)...</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="181" />
-        <location filename="../widgets/main_window.cpp" line="452" />
+        <location filename="../widgets/main_window.cpp" line="185" />
+        <location filename="../widgets/main_window.cpp" line="456" />
         <source>Save project</source>
         <translation>保存项目</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="181" />
-        <location filename="../widgets/main_window.cpp" line="452" />
+        <location filename="../widgets/main_window.cpp" line="185" />
+        <location filename="../widgets/main_window.cpp" line="456" />
         <source>Mien projects (*.mien)</source>
         <translation>Mien 项目 (*.mien)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="185" />
+        <location filename="../widgets/main_window.cpp" line="189" />
         <source>&amp;Export...</source>
         <translation>导出(&amp;E)...</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="186" />
+        <location filename="../widgets/main_window.cpp" line="190" />
         <source>Ctrl+E</source>
         <translation>Ctrl+E</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="187" />
+        <location filename="../widgets/main_window.cpp" line="191" />
         <source>Write the scene as glTF/GLB, FBX, OBJ, PLY, STL or DAE</source>
         <translation>将场景写为 glTF/GLB、FBX、OBJ、PLY、STL 或 DAE</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="189" />
+        <location filename="../widgets/main_window.cpp" line="193" />
         <source>&amp;Preferences...</source>
         <translation>首选项(&amp;P)...</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="192" />
+        <location filename="../widgets/main_window.cpp" line="196" />
         <source>&amp;Quit</source>
         <translation>退出(&amp;Q)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="195" />
+        <location filename="../widgets/main_window.cpp" line="199" />
         <source>&amp;Edit</source>
         <translation>编辑(&amp;E)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="196" />
+        <location filename="../widgets/main_window.cpp" line="200" />
         <source>&amp;Undo</source>
         <translation>撤销(&amp;U)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="198" />
+        <location filename="../widgets/main_window.cpp" line="202" />
         <source>&amp;Redo</source>
         <translation>重做(&amp;R)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="203" />
+        <location filename="../widgets/main_window.cpp" line="207" />
         <source>Clear &amp;Selection</source>
         <translation>清除选择(&amp;S)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="206" />
+        <location filename="../widgets/main_window.cpp" line="210" />
         <source>Clear selection</source>
         <translation>清除选择</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="210" />
+        <location filename="../widgets/main_window.cpp" line="214" />
         <source>&amp;View</source>
         <translation>视图(&amp;V)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="214" />
+        <location filename="../widgets/main_window.cpp" line="218" />
         <source>&amp;Help</source>
         <translation>帮助(&amp;H)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="215" />
+        <location filename="../widgets/main_window.cpp" line="219" />
         <source>&amp;About Mien</source>
         <translation>关于 Mien(&amp;A)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="216" />
+        <location filename="../widgets/main_window.cpp" line="220" />
         <source>About Mien</source>
         <translation>关于 Mien</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="217" />
+        <location filename="../widgets/main_window.cpp" line="221" />
         <source>Mien: facial rigging and expression retargeting.
 Navigation: Alt+left or middle drag orbits, Alt+middle or Shift+middle pans, the wheel or Alt+right zooms, F frames.</source>
         <translation>Mien：面部绑定与表情重定向。
 导航：Alt+左键或中键拖动旋转，Alt+中键或 Shift+中键拖动平移，滚轮或 Alt+右键缩放，F 键框选。</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="257" />
+        <location filename="../widgets/main_window.cpp" line="261" />
         <source>Nothing</source>
         <translation>无</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="263" />
+        <location filename="../widgets/main_window.cpp" line="267" />
         <source>Blend Shape %1</source>
         <translation>混合形状 %1</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="267" />
+        <location filename="../widgets/main_window.cpp" line="271" />
         <source>%1: offset</source>
         <translation>%1：偏移</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="295" />
+        <location filename="../widgets/main_window.cpp" line="299" />
         <source>%1 meshes, %2 vertices, %3 faces</source>
         <translation>%1 个网格，%2 个顶点，%3 个面</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="299" />
+        <location filename="../widgets/main_window.cpp" line="303" />
         <source> | target: %1 vertices, %2 faces</source>
         <translation> | 目标：%1 个顶点，%2 个面</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="314" />
+        <location filename="../widgets/main_window.cpp" line="318" />
         <source>Nothing selected</source>
         <translation>未选择任何内容</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="316" />
+        <location filename="../widgets/main_window.cpp" line="320" />
         <source>Face %1 selected</source>
         <translation>已选择面 %1</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="317" />
+        <location filename="../widgets/main_window.cpp" line="321" />
         <source>%1 faces selected</source>
         <translation>已选择 %1 个面</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="319" />
+        <location filename="../widgets/main_window.cpp" line="323" />
         <source>Vertex %1 selected</source>
         <translation>已选择顶点 %1</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="321" />
+        <location filename="../widgets/main_window.cpp" line="325" />
         <source>%1 vertices selected</source>
         <translation>已选择 %1 个顶点</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="342" />
+        <location filename="../widgets/main_window.cpp" line="346" />
         <source>Untitled</source>
         <translation>未命名</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="343" />
+        <location filename="../widgets/main_window.cpp" line="347" />
         <source>%1%2 - Mien</source>
         <translation>%1%2 - Mien</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="348" />
+        <location filename="../widgets/main_window.cpp" line="352" />
         <source>Another job is running</source>
         <translation>另一个任务正在运行</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="373" />
+        <location filename="../widgets/main_window.cpp" line="377" />
         <source>Building sample</source>
         <translation>正在生成示例</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="388" />
+        <location filename="../widgets/main_window.cpp" line="392" />
         <source>Showing the sample head</source>
         <translation>正在显示示例头部</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="390" />
+        <location filename="../widgets/main_window.cpp" line="394" />
         <source>sample head</source>
         <translation>示例头部</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="399" />
+        <location filename="../widgets/main_window.cpp" line="403" />
         <source>Opening project</source>
         <translation>正在打开项目</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="401" />
-        <location filename="../widgets/main_window.cpp" line="417" />
+        <location filename="../widgets/main_window.cpp" line="405" />
+        <location filename="../widgets/main_window.cpp" line="421" />
         <source>Opened %1</source>
         <translation>已打开 %1</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="415" />
+        <location filename="../widgets/main_window.cpp" line="419" />
         <source>Importing</source>
         <translation>正在导入</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="421" />
+        <location filename="../widgets/main_window.cpp" line="425" />
         <source>Import %1 as %2</source>
         <translation>将 %1 导入为%2</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="429" />
+        <location filename="../widgets/main_window.cpp" line="433" />
         <source>Import mesh or scene</source>
         <translation>导入网格或场景</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="430" />
+        <location filename="../widgets/main_window.cpp" line="434" />
         <source>Meshes and scenes</source>
         <translation>网格和场景</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="439" />
+        <location filename="../widgets/main_window.cpp" line="443" />
         <source>Saving</source>
         <translation>正在保存</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="441" />
+        <location filename="../widgets/main_window.cpp" line="445" />
         <source>Saved %1</source>
         <translation>已保存 %1</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="464" />
+        <location filename="../widgets/main_window.cpp" line="468" />
         <source>Nothing to export</source>
         <translation>没有可导出的内容</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="467" />
+        <location filename="../widgets/main_window.cpp" line="471" />
         <source>Export scene</source>
         <translation>导出场景</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="468" />
+        <location filename="../widgets/main_window.cpp" line="472" />
         <source>Scene files</source>
         <translation>场景文件</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="477" />
+        <location filename="../widgets/main_window.cpp" line="481" />
         <source>Nothing to export: the project has no %1</source>
         <translation>没有可导出的内容：项目中没有%1</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="484" />
+        <location filename="../widgets/main_window.cpp" line="488" />
         <source>Exporting</source>
         <translation>正在导出</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="489" />
+        <location filename="../widgets/main_window.cpp" line="493" />
         <source>Exported %1 (%2)</source>
         <translation>已导出 %1（%2）</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="496" />
+        <location filename="../widgets/main_window.cpp" line="500" />
         <source>The project has unsaved changes. Discard them?</source>
         <translation>项目有未保存的更改。要放弃吗？</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="517" />
+        <location filename="../widgets/main_window.cpp" line="521" />
         <source>Restoring</source>
         <translation>正在恢复</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="519" />
+        <location filename="../widgets/main_window.cpp" line="523" />
         <source>Restored the unsaved work</source>
         <translation>已恢复未保存的工作</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="522" />
+        <location filename="../widgets/main_window.cpp" line="526" />
         <source>Restore unsaved work</source>
         <translation>恢复未保存的工作</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="523" />
+        <location filename="../widgets/main_window.cpp" line="527" />
         <source>restored work</source>
         <translation>已恢复的工作</translation>
     </message>
@@ -1147,96 +1345,106 @@ Navigation: Alt+left or middle drag orbits, Alt+middle or Shift+middle pans, the
     </message>
     <message>
         <location filename="../widgets/main_window_view.cpp" line="45" />
+        <source>&amp;Bones</source>
+        <translation>骨骼(&amp;B)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window_view.cpp" line="47" />
+        <source>Draw the skeleton over the surface</source>
+        <translation>在表面上绘制骨架</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window_view.cpp" line="48" />
         <source>&amp;Colour By</source>
         <translation>着色依据(&amp;C)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window_view.cpp" line="46" />
+        <location filename="../widgets/main_window_view.cpp" line="49" />
         <source>Colour the surface by a per-vertex quantity, with a legend</source>
         <translation>按逐顶点数值为表面着色，并显示图例</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window_view.cpp" line="50" />
+        <location filename="../widgets/main_window_view.cpp" line="53" />
         <source>Front View</source>
         <translation>前视图</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window_view.cpp" line="51" />
+        <location filename="../widgets/main_window_view.cpp" line="54" />
         <source>Side View</source>
         <translation>侧视图</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window_view.cpp" line="52" />
+        <location filename="../widgets/main_window_view.cpp" line="55" />
         <source>Top View</source>
         <translation>顶视图</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window_view.cpp" line="54" />
+        <location filename="../widgets/main_window_view.cpp" line="57" />
         <source>&amp;Split View</source>
         <translation>分屏视图(&amp;S)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window_view.cpp" line="56" />
+        <location filename="../widgets/main_window_view.cpp" line="59" />
         <source>Ctrl+T</source>
         <translation>Ctrl+T</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window_view.cpp" line="57" />
+        <location filename="../widgets/main_window_view.cpp" line="60" />
         <source>Template and target side by side</source>
         <translation>模板与目标并排显示</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window_view.cpp" line="59" />
+        <location filename="../widgets/main_window_view.cpp" line="62" />
         <source>&amp;Link Cameras</source>
         <translation>联动相机(&amp;L)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window_view.cpp" line="62" />
+        <location filename="../widgets/main_window_view.cpp" line="65" />
         <source>Ctrl+L</source>
         <translation>Ctrl+L</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window_view.cpp" line="63" />
+        <location filename="../widgets/main_window_view.cpp" line="66" />
         <source>Navigating one view moves the other the same way</source>
         <translation>在一个视图中导航时另一个视图同步移动</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window_view.cpp" line="66" />
+        <location filename="../widgets/main_window_view.cpp" line="69" />
         <source>&amp;Panels</source>
         <translation>面板(&amp;P)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window_view.cpp" line="70" />
+        <location filename="../widgets/main_window_view.cpp" line="73" />
         <source>&amp;Reset Layout</source>
         <translation>重置布局(&amp;R)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window_view.cpp" line="80" />
+        <location filename="../widgets/main_window_view.cpp" line="83" />
         <source>&amp;Tools</source>
         <translation>工具(&amp;T)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window_view.cpp" line="84" />
+        <location filename="../widgets/main_window_view.cpp" line="87" />
         <source>Select &amp;Vertices</source>
         <translation>选择顶点(&amp;V)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window_view.cpp" line="84" />
+        <location filename="../widgets/main_window_view.cpp" line="87" />
         <source>Select F&amp;aces</source>
         <translation>选择面(&amp;A)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window_view.cpp" line="84" />
+        <location filename="../widgets/main_window_view.cpp" line="87" />
         <source>&amp;Brush Select</source>
         <translation>笔刷选择(&amp;B)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window_view.cpp" line="84" />
+        <location filename="../widgets/main_window_view.cpp" line="87" />
         <source>Place &amp;Landmarks</source>
         <translation>放置特征点(&amp;L)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window_view.cpp" line="85" />
+        <location filename="../widgets/main_window_view.cpp" line="88" />
         <source>Fix &amp;Correspondence</source>
         <translation>修正对应关系(&amp;C)</translation>
     </message>

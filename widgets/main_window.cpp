@@ -6,6 +6,7 @@
 #include "core/project/project_file.h"
 #include "core/sample/sample_head.h"
 #include "widgets/dialogs/preferences_dialog.h"
+#include "widgets/docks/bones_dock.h"
 #include "widgets/docks/landmark_dock.h"
 #include "widgets/docks/scene_dock.h"
 #include "widgets/docks/transfer_docks.h"
@@ -144,7 +145,10 @@ void MainWindow::createDocks() {
   m_transferDock = new TransferDock(m_doc, m_split, run, this);
   addDockWidget(Qt::LeftDockWidgetArea, m_transferDock);
   tabifyDockWidget(m_landmarkDock, m_correspondenceDock);
+  m_bonesDock = new BonesDock(m_doc, m_split, run, this);
+  addDockWidget(Qt::LeftDockWidgetArea, m_bonesDock);
   tabifyDockWidget(m_correspondenceDock, m_transferDock);
+  tabifyDockWidget(m_transferDock, m_bonesDock);
   m_landmarkDock->raise();
 }
 

@@ -111,6 +111,7 @@ class MainWindow : public QMainWindow {
   QDockWidget* m_landmarkDock = nullptr;
   QDockWidget* m_correspondenceDock = nullptr;
   QDockWidget* m_transferDock = nullptr;
+  QDockWidget* m_bonesDock = nullptr;
   QAction* m_splitAction = nullptr;
   QAction* m_wireAction = nullptr;
   QLabel* m_toolLabel = nullptr;

@@ -1,6 +1,7 @@
 // mien: the workstation. Wiring only: application, translations, command line, the main window.
 #include "core/base/build_config.h"
 #include "widgets/dialogs/preferences_dialog.h"
+#include "widgets/docks/bones_dock.h"
 #include "widgets/docks/transfer_docks.h"
 #include "widgets/document/autosave.h"
 #include "widgets/main_window.h"
@@ -68,7 +69,9 @@ int main(int argc, char** argv) {
                           QStringLiteral("WxH"));
   QCommandLineOption viewOption(QStringLiteral("view"), QApplication::translate("main", "Start from the front, side or top view"),
                                 QStringLiteral("front|side|top"));
-  parser.addOptions({sample, open, shot, size, wire, landmarksTool, previewOption, frames, viewOption});
+  QCommandLineOption rigOption(QStringLiteral("auto-rig"),
+                               QApplication::translate("main", "Rig the head automatically and show the rig"));
+  parser.addOptions({sample, open, shot, size, wire, landmarksTool, previewOption, frames, viewOption, rigOption});
   parser.process(app);
 
   mien::widgets::MainWindow window;
@@ -142,11 +145,24 @@ int main(int argc, char** argv) {
     });
   }
 
+  if (parser.isSet(rigOption)) {
+    auto* bones = window.findChild<mien::widgets::BonesDock*>();
+    QObject::connect(&window, &mien::widgets::MainWindow::sceneLoaded, bones, [bones](bool ok) {
+      if (!ok) return;
+      bones->raise();
+      bones->autoRig();
+    });
+  }
+
   if (parser.isSet(shot) || parser.isSet(frames)) {
     const QString shotPath = parser.value(shot);
     const int frameCount = parser.isSet(frames) ? parser.value(frames).toInt() : 0;
     // The picture is taken once the scene is shown, or, with --preview, once the expression is.
-    auto* ready = parser.isSet(previewOption) ? static_cast<QObject*>(window.findChild<mien::widgets::TransferDock*>()) : &window;
+    QObject* ready = &window;
+    if (parser.isSet(previewOption))
+      ready = window.findChild<mien::widgets::TransferDock*>();
+    else if (parser.isSet(rigOption))
+      ready = window.findChild<mien::widgets::BonesDock*>();
     auto start = [&window, shotPath, frameCount](bool ok, const QString& message) {
       if (!ok) {
         std::fprintf(stderr, "mien: %s\n", message.toLocal8Bit().constData());
@@ -201,6 +217,9 @@ int main(int argc, char** argv) {
       QObject::connect(
           window.findChild<mien::widgets::TransferDock*>(), &mien::widgets::TransferDock::transferred, ready,
           [start](bool ok) { QTimer::singleShot(0, [start, ok] { start(ok, QStringLiteral("the transfer failed")); }); });
+    else if (parser.isSet(rigOption))
+      QObject::connect(window.findChild<mien::widgets::BonesDock*>(), &mien::widgets::BonesDock::rigged, ready,
+                       [start](bool ok) { QTimer::singleShot(0, [start, ok] { start(ok, QStringLiteral("the rig failed")); }); });
     else
       QObject::connect(&window, &mien::widgets::MainWindow::sceneLoaded, ready, start);
   }

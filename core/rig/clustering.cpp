@@ -5,10 +5,10 @@
 #include "core/spatial/point_index.h"
 
 #include <algorithm>
-#include <cstdlib>
-#include <new>
 #include <cmath>
+#include <cstdlib>
 #include <limits>
+#include <new>
 #include <numeric>
 #include <queue>
 #include <type_traits>
@@ -35,7 +35,8 @@ Dendrogram labelled(int n, std::vector<RawMerge> raw) {
   std::iota(parent.begin(), parent.end(), 0);
   std::iota(label.begin(), label.end(), 0);
   auto find = [&](int x) {
-    while (parent[static_cast<size_t>(x)] != x) x = parent[static_cast<size_t>(x)] = parent[static_cast<size_t>(parent[static_cast<size_t>(x)])];
+    while (parent[static_cast<size_t>(x)] != x)
+      x = parent[static_cast<size_t>(x)] = parent[static_cast<size_t>(parent[static_cast<size_t>(x)])];
     return x;
   };
   Dendrogram d;
@@ -71,7 +72,8 @@ class Condensed {
 #ifdef MADV_HUGEPAGE
     madvise(m_d, bytes, MADV_HUGEPAGE);
 #endif
-    for (int i = 0; i < n; ++i) m_row[static_cast<size_t>(i)] = static_cast<size_t>(i) * (2 * static_cast<size_t>(n) - static_cast<size_t>(i) - 1) / 2;
+    for (int i = 0; i < n; ++i)
+      m_row[static_cast<size_t>(i)] = static_cast<size_t>(i) * (2 * static_cast<size_t>(n) - static_cast<size_t>(i) - 1) / 2;
   }
   ~Condensed() { std::free(m_d); }
   Condensed(const Condensed&) = delete;
@@ -150,7 +152,8 @@ Dendrogram nnChain(int n, Condensed<T>& d, Progress* progress) {
 }  // namespace
 
 std::vector<int> Dendrogram::cut(int groups) const {
-  if (groups < 1 || groups > points) throw InvalidInput("dendrogram: cannot cut " + std::to_string(points) + " points into " + std::to_string(groups) + " groups");
+  if (groups < 1 || groups > points)
+    throw InvalidInput("dendrogram: cannot cut " + std::to_string(points) + " points into " + std::to_string(groups) + " groups");
   std::vector<int> parent(static_cast<size_t>(2 * points), -1);
   const int done = points - groups;
   for (int i = 0; i < done; ++i) {
@@ -171,7 +174,8 @@ std::vector<int> Dendrogram::cut(int groups) const {
 
 Dendrogram averageLinkage(const Eigen::MatrixXd& distances, Progress* progress) {
   const auto n = static_cast<int>(distances.rows());
-  if (n == 0 || distances.cols() != n) throw InvalidInput("average linkage: needs a square distance matrix of at least one point");
+  if (n == 0 || distances.cols() != n)
+    throw InvalidInput("average linkage: needs a square distance matrix of at least one point");
   Condensed<double> d(n);
   for (int i = 0; i < n; ++i) {
     if (distances(i, i) != 0.0) throw InvalidInput("average linkage: the distance matrix needs a zero diagonal");
@@ -226,7 +230,8 @@ Dendrogram averageLinkage1D(const std::vector<double>& values) {
     if (!std::isfinite(v)) throw InvalidInput("average linkage: the values are not all finite");
   std::vector<int> order(static_cast<size_t>(n));
   std::iota(order.begin(), order.end(), 0);
-  std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return values[static_cast<size_t>(a)] < values[static_cast<size_t>(b)]; });
+  std::stable_sort(order.begin(), order.end(),
+                   [&](int a, int b) { return values[static_cast<size_t>(a)] < values[static_cast<size_t>(b)]; });
   // Intervals of the sorted order, as a linked list; each knows its sum, count and a representative point.
   std::vector<int> left(static_cast<size_t>(n)), right(static_cast<size_t>(n)), count(static_cast<size_t>(n), 1);
   std::vector<double> sum(static_cast<size_t>(n));
@@ -311,8 +316,7 @@ Eigen::MatrixXd initialCentres(const Eigen::MatrixXd& points, int k, const std::
   Rng rng(seed + 0x9E3779B97F4A7C15ull * static_cast<std::uint64_t>(restart));
   auto draw = [&](const std::vector<double>& score) {
     const double total = std::accumulate(score.begin(), score.end(), 0.0);
-    if (restart == 0 || !(total > 0.0))
-      return static_cast<int>(std::max_element(score.begin(), score.end()) - score.begin());
+    if (restart == 0 || !(total > 0.0)) return static_cast<int>(std::max_element(score.begin(), score.end()) - score.begin());
     double r = rng.uniform() * total;
     for (int i = 0; i < n; ++i) {
       r -= score[static_cast<size_t>(i)];
@@ -336,7 +340,8 @@ Eigen::MatrixXd initialCentres(const Eigen::MatrixXd& points, int k, const std::
 
 void checkK(const Eigen::MatrixXd& points, int k, const KMeansOptions& options) {
   const auto n = static_cast<int>(points.rows());
-  if (k < 1 || k > n) throw InvalidInput("k-means: k = " + std::to_string(k) + " needs 1 <= k <= " + std::to_string(n) + " points");
+  if (k < 1 || k > n)
+    throw InvalidInput("k-means: k = " + std::to_string(k) + " needs 1 <= k <= " + std::to_string(n) + " points");
   if (!options.weights.empty() && static_cast<int>(options.weights.size()) != n)
     throw InvalidInput("k-means: one weight per point is needed");
 }
@@ -353,7 +358,8 @@ KMeansResult kmeansFrom(const Eigen::MatrixXd& points, const Eigen::MatrixXd& in
   const auto n = static_cast<int>(points.rows());
   const auto k = static_cast<int>(initial.rows());
   const auto d = static_cast<int>(points.cols());
-  if (k == 0 || initial.cols() != points.cols()) throw InvalidInput("k-means: the centres must be given in the points' dimension");
+  if (k == 0 || initial.cols() != points.cols())
+    throw InvalidInput("k-means: the centres must be given in the points' dimension");
   if (!weights.empty() && static_cast<int>(weights.size()) != n) throw InvalidInput("k-means: one weight per point is needed");
   // Row-major copies: the loops below walk points and centres one row at a time.
   using RowMajor = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
@@ -397,7 +403,8 @@ KMeansResult kmeansFrom(const Eigen::MatrixXd& points, const Eigen::MatrixXd& in
   auto error = [&] {
     double e = 0.0;
     for (int i = 0; i < n; ++i)
-      e += weight(i) * dist2(x + static_cast<ptrdiff_t>(i) * d, C.data() + static_cast<ptrdiff_t>(label[static_cast<size_t>(i)]) * d);
+      e += weight(i) *
+           dist2(x + static_cast<ptrdiff_t>(i) * d, C.data() + static_cast<ptrdiff_t>(label[static_cast<size_t>(i)]) * d);
     return e;
   };
   for (int it = 0; it < maxIterations; ++it) {
@@ -422,7 +429,8 @@ KMeansResult kmeansFrom(const Eigen::MatrixXd& points, const Eigen::MatrixXd& in
       int far = 0;
       double worst = -1.0;
       for (int i = 0; i < n; ++i) {
-        const double e = weight(i) * dist2(x + static_cast<ptrdiff_t>(i) * d, next.data() + static_cast<ptrdiff_t>(label[static_cast<size_t>(i)]) * d);
+        const double e = weight(i) * dist2(x + static_cast<ptrdiff_t>(i) * d,
+                                           next.data() + static_cast<ptrdiff_t>(label[static_cast<size_t>(i)]) * d);
         if (e > worst) {
           worst = e;
           far = i;
@@ -437,7 +445,8 @@ KMeansResult kmeansFrom(const Eigen::MatrixXd& points, const Eigen::MatrixXd& in
     double maxMove = 0.0, secondMove = 0.0;
     int maxMover = -1;
     for (int c = 0; c < k; ++c) {
-      moved[static_cast<size_t>(c)] = std::sqrt(dist2(next.data() + static_cast<ptrdiff_t>(c) * d, C.data() + static_cast<ptrdiff_t>(c) * d));
+      moved[static_cast<size_t>(c)] =
+          std::sqrt(dist2(next.data() + static_cast<ptrdiff_t>(c) * d, C.data() + static_cast<ptrdiff_t>(c) * d));
       if (moved[static_cast<size_t>(c)] > maxMove) {
         secondMove = maxMove;
         maxMove = moved[static_cast<size_t>(c)];
@@ -453,7 +462,8 @@ KMeansResult kmeansFrom(const Eigen::MatrixXd& points, const Eigen::MatrixXd& in
     for (int c = 0; c < k; ++c) {
       double nearest = std::numeric_limits<double>::infinity();
       for (int o = 0; o < k; ++o)
-        if (o != c) nearest = std::min(nearest, dist2(C.data() + static_cast<ptrdiff_t>(c) * d, C.data() + static_cast<ptrdiff_t>(o) * d));
+        if (o != c)
+          nearest = std::min(nearest, dist2(C.data() + static_cast<ptrdiff_t>(c) * d, C.data() + static_cast<ptrdiff_t>(o) * d));
       half[static_cast<size_t>(c)] = 0.5 * std::sqrt(nearest);
     }
     int changed = 0;
@@ -485,14 +495,15 @@ KMeansResult kmeans(const Eigen::MatrixXd& points, int k, const KMeansOptions& o
   if (!points.allFinite()) throw InvalidInput("k-means: the points are not all finite");
   for (double w : options.weights)
     if (!(w > 0.0) || !std::isfinite(w)) throw InvalidInput("k-means: weights must be positive and finite");
-  if (options.restarts < 1 || options.maxIterations < 1) throw InvalidInput("k-means: needs at least one restart and one iteration");
+  if (options.restarts < 1 || options.maxIterations < 1)
+    throw InvalidInput("k-means: needs at least one restart and one iteration");
   checkK(points, k, options);
   const std::vector<double> density = pointDensity(points, options);  // once for every restart
   KMeansResult best;
   for (int run = 0; run < options.restarts; ++run) {
     SubProgress sub(progress, static_cast<double>(run) / options.restarts, static_cast<double>(run + 1) / options.restarts);
-    KMeansResult r =
-        kmeansFrom(points, initialCentres(points, k, density, options.seed, run), options.maxIterations, options.weights, sub.get());
+    KMeansResult r = kmeansFrom(points, initialCentres(points, k, density, options.seed, run), options.maxIterations,
+                                options.weights, sub.get());
     r.restart = run;
     if (run == 0 || r.error < best.error) best = std::move(r);
   }

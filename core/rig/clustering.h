@@ -74,22 +74,22 @@ struct LinkageOptions {
 [[nodiscard]] double averageGroupDistance(const Eigen::MatrixXd& points, const std::vector<int>& a, const std::vector<int>& b);
 
 struct KMeansOptions {
-  int restarts = 8;                   ///< runs from different initial centres; the lowest error is kept
-  int maxIterations = 300;            ///< per run; a run that reaches it is reported as not converged
-  std::uint64_t seed = 1;             ///< for the restarts' initial centres
-  std::vector<double> weights;        ///< per point, > 0 (empty: all 1)
-  int densityNeighbours = 16;         ///< density of a point: inverse mean distance to this many neighbours
+  int restarts = 8;             ///< runs from different initial centres; the lowest error is kept
+  int maxIterations = 300;      ///< per run; a run that reaches it is reported as not converged
+  std::uint64_t seed = 1;       ///< for the restarts' initial centres
+  std::vector<double> weights;  ///< per point, > 0 (empty: all 1)
+  int densityNeighbours = 16;   ///< density of a point: inverse mean distance to this many neighbours
 };
 
 struct KMeansResult {
-  Eigen::MatrixXd centres;           ///< k by d
-  std::vector<int> labels;           ///< per point, 0..k-1
-  double error = 0.0;                ///< Σ w |v - centre|²
-  int iterations = 0;                ///< of the kept run
-  bool converged = false;            ///< the kept run ended with no point changing group
-  std::vector<double> errorHistory;  ///< the kept run's error after each iteration (non-increasing)
-  int restart = 0;                   ///< which restart was kept
-  long long distanceEvaluations = 0; ///< point-centre distances computed by the kept run (Hamerly's saving)
+  Eigen::MatrixXd centres;            ///< k by d
+  std::vector<int> labels;            ///< per point, 0..k-1
+  double error = 0.0;                 ///< Σ w |v - centre|²
+  int iterations = 0;                 ///< of the kept run
+  bool converged = false;             ///< the kept run ended with no point changing group
+  std::vector<double> errorHistory;   ///< the kept run's error after each iteration (non-increasing)
+  int restart = 0;                    ///< which restart was kept
+  long long distanceEvaluations = 0;  ///< point-centre distances computed by the kept run (Hamerly's saving)
 };
 
 /// \param points n by d \param k groups, 1 <= k <= n

@@ -66,7 +66,8 @@ void BM_KMeansIterations(benchmark::State& state) {
   }
   state.counters["iterations"] = r.iterations;
   state.counters["error"] = r.error;
-  state.counters["distance_fraction"] = static_cast<double>(r.distanceEvaluations) / (static_cast<double>(n) * kCentres * (r.iterations + 1));
+  state.counters["distance_fraction"] =
+      static_cast<double>(r.distanceEvaluations) / (static_cast<double>(n) * kCentres * (r.iterations + 1));
   dump("kmeans_points_" + std::to_string(n) + ".csv", P);
   dump("kmeans_centres_" + std::to_string(n) + ".csv", C);
   dump("kmeans_result_" + std::to_string(n) + ".csv", Eigen::RowVector2d(r.iterations, r.error));

@@ -78,6 +78,7 @@ QString roleLabel(const std::string& role) {
   if (role == "template") return ImportDialog::tr("Template");
   if (role == "target") return ImportDialog::tr("Target");
   if (role == "result") return ImportDialog::tr("Result (target with the transferred expressions)");
+  if (role == "rig") return ImportDialog::tr("Rig (the automatic rig, with its clips)");
   return QString::fromStdString(role);
 }
 

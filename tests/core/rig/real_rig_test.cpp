@@ -21,12 +21,31 @@ namespace mien {
 namespace {
 // Multi-PIE 68 (0-based; 36-41 the subject's right eye, 42-47 the left) -> mien-face-25.
 const std::map<std::string, int>& multiPieNames() {
-  static const std::map<std::string, int> names{
-      {"eye_outer_R", 36}, {"eye_inner_R", 39},   {"eyelid_upper_R", 37}, {"eyelid_lower_R", 41}, {"eye_inner_L", 42},
-      {"eye_outer_L", 45}, {"eyelid_upper_L", 44}, {"eyelid_lower_L", 46}, {"mouth_corner_R", 48}, {"mouth_corner_L", 54},
-      {"lip_upper", 51},   {"lip_lower", 57},      {"nose_tip", 30},       {"nose_wing_R", 31},    {"nose_wing_L", 35},
-      {"nose_bridge", 27}, {"chin", 8},            {"brow_outer_R", 17},   {"brow_inner_R", 21},   {"brow_inner_L", 22},
-      {"brow_outer_L", 26}, {"jaw_angle_R", 3},    {"jaw_angle_L", 13},    {"earlobe_R", 0},       {"earlobe_L", 16}};
+  static const std::map<std::string, int> names{{"eye_outer_R", 36},
+                                                {"eye_inner_R", 39},
+                                                {"eyelid_upper_R", 37},
+                                                {"eyelid_lower_R", 41},
+                                                {"eye_inner_L", 42},
+                                                {"eye_outer_L", 45},
+                                                {"eyelid_upper_L", 44},
+                                                {"eyelid_lower_L", 46},
+                                                {"mouth_corner_R", 48},
+                                                {"mouth_corner_L", 54},
+                                                {"lip_upper", 51},
+                                                {"lip_lower", 57},
+                                                {"nose_tip", 30},
+                                                {"nose_wing_R", 31},
+                                                {"nose_wing_L", 35},
+                                                {"nose_bridge", 27},
+                                                {"chin", 8},
+                                                {"brow_outer_R", 17},
+                                                {"brow_inner_R", 21},
+                                                {"brow_inner_L", 22},
+                                                {"brow_outer_L", 26},
+                                                {"jaw_angle_R", 3},
+                                                {"jaw_angle_L", 13},
+                                                {"earlobe_R", 0},
+                                                {"earlobe_L", 16}};
   return names;
 }
 
@@ -75,14 +94,16 @@ TEST(RealRig, IctHeadGetsEyeJawAndFacialBonesWithEveryPieceBound) {
   EXPECT_GE(bindings["jaw"] + bindings["head"] + bindings["skin"], 3);  // teeth, gums, tongue, lashes ...
   // The eye bones sit at the left and right of the face, near the eye landmarks' height.
   const auto bind = r.scene.skeleton.globalBind();
-  const Vec3 eyeL = bind[static_cast<size_t>(r.eyeJoints[0])].translation(), eyeR = bind[static_cast<size_t>(r.eyeJoints[1])].translation();
+  const Vec3 eyeL = bind[static_cast<size_t>(r.eyeJoints[0])].translation(),
+             eyeR = bind[static_cast<size_t>(r.eyeJoints[1])].translation();
   EXPECT_GT(eyeL.x(), 1.0);
   EXPECT_LT(eyeR.x(), -1.0);
   expectValidWeights(r.scene);
   // The head bone turns everything above the neck; the jaw opens the chin.
   const Skeleton& sk = r.scene.skeleton;
   std::vector<Affine3> local = bindLocals(sk);
-  local[static_cast<size_t>(r.jawJoint)] = local[static_cast<size_t>(r.jawJoint)] * Affine3(Quat(Eigen::AngleAxisd(0.3, r.up.cross(r.front))));
+  local[static_cast<size_t>(r.jawJoint)] =
+      local[static_cast<size_t>(r.jawJoint)] * Affine3(Quat(Eigen::AngleAxisd(0.3, r.up.cross(r.front))));
   const MatrixX3d opened = skinPositions(r.scene.meshes[0], sk, globalPose(sk, local));
   int chin = -1;
   for (const auto& l : marks)
@@ -97,7 +118,8 @@ TEST(RealRig, LeePerrySmithBustWithoutLandmarks) {
             << r.scene.skeleton.joints.size() << " joints\n";
   for (const auto& n : r.notes) std::cout << "  note: " << n << "\n";
   const auto bind = r.scene.skeleton.globalBind();
-  const Vec3 neck = bind[static_cast<size_t>(r.neckJoint)].translation(), head = bind[static_cast<size_t>(r.headJoint)].translation();
+  const Vec3 neck = bind[static_cast<size_t>(r.neckJoint)].translation(),
+             head = bind[static_cast<size_t>(r.headJoint)].translation();
   EXPECT_GT(head.y(), neck.y());
   EXPECT_GT(r.neckDirection.dot(Vec3::UnitY()), 0.7);
   // The facial bones are in front of the head joint (the face looks along +Z).

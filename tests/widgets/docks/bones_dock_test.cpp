@@ -1,0 +1,82 @@
+// The Bones panel on the sample head: Auto-Rig in the background as one undo step, the joint tree,
+// weights colour map, posing preview, clips, re-rig from the bone-count slider, and the rig's export.
+#include "widgets/docks/bones_dock.h"
+
+#include "core/io/scene_io.h"
+#include "tests/support/temp_dir.h"
+#include "tests/widgets/widget_test_support.h"
+#include "widgets/document/document.h"
+#include "widgets/main_window.h"
+#include "widgets/viewport/split_view.h"
+#include "widgets/viewport/viewport.h"
+
+#include <QLabel>
+#include <QSignalSpy>
+#include <QTreeWidget>
+#include <QUndoStack>
+
+#include <gtest/gtest.h>
+
+namespace mien::widgets {
+
+TEST(BonesDock, AutoRigIsOneUndoStepAndThePanelPosesAndPlaysTheRig) {
+  MainWindow w;
+  w.resize(1400, 800);
+  w.show();
+  ASSERT_TRUE(test::openSampleAndWait(w));
+  auto* dock = w.findChild<BonesDock*>();
+  ASSERT_NE(dock, nullptr);
+  EXPECT_TRUE(dock->status()->text().contains("No rig yet"));
+  QSignalSpy rigged(dock, &BonesDock::rigged);
+  dock->autoRig();
+  ASSERT_TRUE(rigged.wait(30000));
+  ASSERT_TRUE(rigged.first().at(0).toBool());
+  const SourceMesh* rig = w.document()->project().find("rig");
+  ASSERT_NE(rig, nullptr);
+  EXPECT_EQ(rig->scene->skeleton.joints.size(), 40u);  // 8 structural + 32 facial
+  EXPECT_EQ(w.document()->undoStack()->count(), 1);
+  EXPECT_TRUE(dock->status()->text().contains("40 joints"));
+  // The view shows the rig; the tree holds every joint, nested under root.
+  Viewport* left = w.splitView()->left();
+  EXPECT_EQ(left->scene().skeleton.joints.size(), 40u);
+  ASSERT_EQ(dock->joints()->topLevelItemCount(), 1);
+  EXPECT_EQ(dock->joints()->topLevelItem(0)->text(0), "root");
+  // Selecting the jaw colours by its weights and turning it opens the mouth in the preview.
+  const auto jaw = dock->joints()->findItems("jaw", Qt::MatchExactly | Qt::MatchRecursive);
+  ASSERT_EQ(jaw.size(), 1);
+  dock->joints()->setCurrentItem(jaw.first());
+  const MatrixX3d rest = rig->scene->meshes[0].positions;
+  dock->poseSelected(25.0, 0.0, 0.0);
+  const double moved = (left->scene().meshes[0].positions - rest).rowwise().norm().maxCoeff();
+  EXPECT_GT(moved, 1.0);
+  dock->poseSelected(0.0, 0.0, 0.0);
+  EXPECT_LT((left->scene().meshes[0].positions - rest).cwiseAbs().maxCoeff(), 1e-9);
+  // A clip at its middle moves the head.
+  dock->showClip("head_turn", 0.75);
+  EXPECT_GT((left->scene().meshes[0].positions - rest).rowwise().norm().maxCoeff(), 1.0);
+  // Fewer bones from the slider re-rig, as a second undo step; undo brings the first rig back.
+  dock->setBoneCount(12);
+  ASSERT_TRUE(rigged.wait(30000));
+  EXPECT_EQ(w.document()->project().find("rig")->scene->skeleton.joints.size(), 20u);
+  EXPECT_EQ(w.document()->undoStack()->count(), 2);
+  w.document()->undoStack()->undo();
+  EXPECT_EQ(w.document()->project().find("rig")->scene->skeleton.joints.size(), 40u);
+  // The rig exports like any mesh of the project, with its bones and clips.
+  test::TempDir dir;
+  QSignalSpy exported(&w, &MainWindow::exported);
+  ExportSettings settings;
+  settings.role = "rig";
+  w.exportTo(QString::fromStdString(dir.file("rig.glb")), settings);
+  ASSERT_TRUE(exported.wait(20000));
+  ASSERT_TRUE(exported.first().at(0).toBool()) << exported.first().at(1).toString().toStdString();
+  const Scene back = importScene(dir.file("rig.glb")).scene;
+  EXPECT_EQ(back.skeleton.joints.size(), 40u);
+  EXPECT_GE(back.animations.size(), 3u);
+  // Undoing the rig leaves the panel empty and the view on the head again.
+  w.document()->undoStack()->undo();
+  EXPECT_EQ(w.document()->project().find("rig"), nullptr);
+  EXPECT_TRUE(dock->status()->text().contains("No rig yet"));
+  EXPECT_EQ(left->scene().skeleton.joints.size(), w.document()->project().find("template")->scene->skeleton.joints.size());
+}
+
+}  // namespace mien::widgets

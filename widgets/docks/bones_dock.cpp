@@ -1,0 +1,306 @@
+#include "widgets/docks/bones_dock.h"
+
+#include "core/base/errors.h"
+#include "core/rig/auto_rig.h"
+#include "core/rig/rig_clips.h"
+#include "core/rig/skinning.h"
+#include "widgets/document/commands.h"
+#include "widgets/document/document.h"
+#include "widgets/viewport/split_view.h"
+#include "widgets/viewport/viewport.h"
+
+#include <QCheckBox>
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QFormLayout>
+#include <QHBoxLayout>
+#include <QHeaderView>
+#include <QLabel>
+#include <QPushButton>
+#include <QSlider>
+#include <QTreeWidget>
+#include <QVBoxLayout>
+
+#include <Eigen/Geometry>
+
+#include <map>
+#include <numbers>
+
+namespace mien::widgets {
+
+namespace {
+const SourceMesh* rigOf(const Project& p) { return p.find("rig"); }
+}  // namespace
+
+BonesDock::BonesDock(Document* doc, SplitView* views, JobRunner run, QWidget* parent)
+    : QDockWidget(tr("Bones"), parent), m_doc(doc), m_views(views), m_run(std::move(run)) {
+  setObjectName(QStringLiteral("BonesDock"));
+  auto* body = new QWidget(this);
+  auto* layout = new QVBoxLayout(body);
+  layout->setContentsMargins(4, 4, 4, 4);
+  auto* form = new QFormLayout;
+  auto* bonesRow = new QHBoxLayout;
+  m_bones = new QSlider(Qt::Horizontal, body);
+  m_bones->setRange(4, 128);
+  m_bones->setValue(32);
+  m_bones->setToolTip(tr("Facial bones: k-means groups on the facial mask (seed §4.3.2); releasing the slider re-rigs"));
+  m_bonesLabel = new QLabel(QString::number(m_bones->value()), body);
+  m_bonesLabel->setMinimumWidth(28);
+  bonesRow->addWidget(m_bones, 1);
+  bonesRow->addWidget(m_bonesLabel);
+  form->addRow(tr("Facial bones"), bonesRow);
+  auto density = [body](const QString& tip) {
+    auto* s = new QDoubleSpinBox(body);
+    s->setRange(0.1, 20.0);
+    s->setSingleStep(0.5);
+    s->setValue(2.0);
+    s->setToolTip(tip);
+    return s;
+  };
+  m_eyes = density(tr("How much denser the bones are around the eyes (1: like the rest of the face)"));
+  m_mouth = density(tr("How much denser the bones are around the mouth (1: like the rest of the face)"));
+  form->addRow(tr("Eye density"), m_eyes);
+  form->addRow(tr("Mouth density"), m_mouth);
+  m_weights = new QComboBox(body);
+  m_weights->addItems({tr("Smooth (bone heat)"), tr("Rigid (seed)")});
+  m_weights->setToolTip(
+      tr("Smooth: bone heat, at most 4 influences. Rigid: each vertex follows one bone, as the seed groups them"));
+  form->addRow(tr("Weights"), m_weights);
+  m_skinning = new QComboBox(body);
+  m_skinning->addItems({tr("Linear blend"), tr("Dual quaternion")});
+  m_skinning->setToolTip(tr("How the preview deforms the mesh; dual quaternions keep volume under twist"));
+  form->addRow(tr("Skinning"), m_skinning);
+  layout->addLayout(form);
+  auto* rig = new QPushButton(tr("Auto-Rig"), body);
+  rig->setToolTip(
+      tr("Place head, neck, jaw, eye and facial bones on the mesh of the template view and weight it (Ctrl+Shift+R)"));
+  rig->setShortcut(QKeySequence(tr("Ctrl+Shift+R")));
+  layout->addWidget(rig);
+  m_show = new QCheckBox(tr("Show the rig in the template view"), body);
+  m_show->setChecked(true);
+  layout->addWidget(m_show);
+  m_status = new QLabel(body);
+  m_status->setWordWrap(true);
+  layout->addWidget(m_status);
+  m_joints = new QTreeWidget(body);
+  m_joints->setHeaderLabels({tr("Joint"), tr("Vertices")});
+  m_joints->header()->setSectionResizeMode(0, QHeaderView::ResizeToContents);
+  m_joints->setToolTip(tr("The joint hierarchy; select a joint to see its weights and pose it"));
+  layout->addWidget(m_joints, 1);
+  auto* pose = new QFormLayout;
+  const QString axes[3] = {tr("Turn X"), tr("Turn Y"), tr("Turn Z")};
+  for (int a = 0; a < 3; ++a) {
+    m_rotate[a] = new QSlider(Qt::Horizontal, body);
+    m_rotate[a]->setRange(-60, 60);
+    m_rotate[a]->setToolTip(tr("Turn the selected joint about the scene's axis, in degrees (preview only)"));
+    pose->addRow(axes[a], m_rotate[a]);
+    connect(m_rotate[a], &QSlider::valueChanged, this,
+            [this] { poseSelected(m_rotate[0]->value(), m_rotate[1]->value(), m_rotate[2]->value()); });
+  }
+  layout->addLayout(pose);
+  auto* clipRow = new QHBoxLayout;
+  m_clips = new QComboBox(body);
+  m_clips->setToolTip(tr("The rig's clips: chew (seed Fig. 4.11-4.12), blink (Fig. 4.13), head turn (Fig. 4.8)"));
+  m_play = new QPushButton(tr("Play"), body);
+  m_play->setCheckable(true);
+  clipRow->addWidget(m_clips, 1);
+  clipRow->addWidget(m_play);
+  layout->addLayout(clipRow);
+  setWidget(body);
+
+  connect(rig, &QPushButton::clicked, this, &BonesDock::autoRig);
+  connect(m_bones, &QSlider::valueChanged, this, [this](int v) {
+    m_bonesLabel->setText(QString::number(v));
+    if (!m_bones->isSliderDown() && rigOf(m_doc->project())) autoRig();  // keyboard and clicks on the groove
+  });
+  connect(m_bones, &QSlider::sliderReleased, this, [this] {
+    if (rigOf(m_doc->project())) autoRig();
+  });
+  connect(m_show, &QCheckBox::toggled, this, &BonesDock::refresh);
+  connect(m_joints, &QTreeWidget::currentItemChanged, this, [this] {
+    for (QSlider* s : m_rotate) {
+      const QSignalBlocker block(s);
+      s->setValue(0);
+    }
+    colourBySelectedJoint();
+  });
+  m_timer.setInterval(33);
+  connect(&m_timer, &QTimer::timeout, this, [this] {
+    m_clock += 0.033;
+    showClip(m_clips->currentText(), m_clock);
+  });
+  connect(m_play, &QPushButton::toggled, this, [this](bool on) {
+    m_clock = 0.0;
+    if (on)
+      m_timer.start();
+    else {
+      m_timer.stop();
+      m_shownRig = nullptr;
+      refresh();
+    }
+  });
+  connect(m_doc, &Document::projectChanged, this, &BonesDock::refresh);
+  refresh();
+}
+
+int BonesDock::boneCount() const { return m_bones->value(); }
+
+void BonesDock::setBoneCount(int bones) { m_bones->setValue(bones); }
+
+void BonesDock::autoRig() {
+  const Project p = m_doc->project();
+  const std::string role = m_views->left()->role();
+  const SourceMesh* source = p.find(role == "rig" ? "template" : role);
+  if (!source || !source->scene || source->scene->meshes.empty()) {
+    m_status->setText(tr("Open or import a head first"));
+    emit rigged(false);
+    return;
+  }
+  AutoRigOptions o;
+  o.bones = m_bones->value();
+  o.eyeDensity = m_eyes->value();
+  o.mouthDensity = m_mouth->value();
+  o.weights = m_weights->currentIndex() == 1 ? WeightMode::Rigid : WeightMode::Smooth;
+  const auto it = p.landmarks.find(source->role);
+  const std::vector<Landmark> marks = it == p.landmarks.end() ? std::vector<Landmark>{} : it->second.landmarks;
+  const std::shared_ptr<const Scene> scene = source->scene;
+  const std::string sourceRole = source->role;
+  m_run(tr("Rigging"), [this, scene, marks, o, sourceRole](Progress* progress) {
+    AutoRigResult r = mien::autoRig(*scene, marks, o, progress);
+    for (RigClip c : {RigClip::Chew, RigClip::Blink, RigClip::HeadTurn}) {
+      try {
+        r.scene.animations.push_back(rigClip(r, marks, c));
+      } catch (const InvalidInput& e) {
+        r.notes.push_back(std::string("clip left out: ") + e.what());
+      }
+    }
+    QStringList notes;
+    for (const auto& n : r.notes) notes << QString::fromStdString(n);
+    auto done = std::make_shared<const Scene>(std::move(r.scene));
+    const int joints = static_cast<int>(done->skeleton.joints.size());
+    return JobResult{true, tr("Rigged: %1 joints").arg(joints), [this, done, notes, joints, sourceRole, o] {
+                       Project next = m_doc->project();
+                       next.setMesh({"rig", "", true, done});
+                       next.options["rig.source"] = sourceRole;
+                       m_notes = notes;
+                       m_doc->undoStack()->push(new ProjectCommand(
+                           m_doc, std::move(next), tr("Auto-rig: %1 joints, %2 facial bones").arg(joints).arg(o.bones)));
+                       emit rigged(true);
+                     }};
+  });
+}
+
+void BonesDock::refresh() {
+  const SourceMesh* rig = rigOf(m_doc->project());
+  Viewport* left = m_views->left();
+  if (!rig || !rig->scene) {
+    m_joints->clear();
+    m_clips->clear();
+    m_status->setText(tr("No rig yet: Auto-Rig places the bones on the mesh of the template view"));
+    if (m_showing) {
+      if (const SourceMesh* primary = m_doc->primaryMesh(); primary && primary->scene) left->setScene(*primary->scene, false);
+      left->setScalarField(-1, {}, {});
+    }
+    m_showing = false;
+    m_shownRig = nullptr;
+    return;
+  }
+  const Scene& s = *rig->scene;
+  if (m_shownRig != rig->scene.get()) {
+    // The hierarchy, with the vertices each joint leads (its strongest influence).
+    std::vector<int> count(s.skeleton.joints.size(), 0);
+    for (const MeshPart& m : s.meshes)
+      for (int v = 0; v < m.vertexCount() && !m.skin.empty(); ++v) {
+        int best = -1;
+        float w = -1.0f;
+        for (int k = m.skin.offsets[static_cast<size_t>(v)]; k < m.skin.offsets[static_cast<size_t>(v) + 1]; ++k)
+          if (m.skin.weights[static_cast<size_t>(k)] > w) {
+            w = m.skin.weights[static_cast<size_t>(k)];
+            best = m.skin.joints[static_cast<size_t>(k)];
+          }
+        if (best >= 0) ++count[static_cast<size_t>(best)];
+      }
+    m_joints->clear();
+    std::vector<QTreeWidgetItem*> items;
+    for (size_t j = 0; j < s.skeleton.joints.size(); ++j) {
+      const Joint& joint = s.skeleton.joints[j];
+      auto* item =
+          joint.parent >= 0 ? new QTreeWidgetItem(items[static_cast<size_t>(joint.parent)]) : new QTreeWidgetItem(m_joints);
+      item->setText(0, QString::fromStdString(joint.name));
+      item->setText(1, QString::number(count[j]));
+      item->setData(0, Qt::UserRole, static_cast<int>(j));
+      items.push_back(item);
+    }
+    m_joints->expandToDepth(2);
+    const QString clip = m_clips->currentText();
+    m_clips->clear();
+    for (const Animation& a : s.animations) m_clips->addItem(QString::fromStdString(a.name));
+    if (const int i = m_clips->findText(clip); i >= 0) m_clips->setCurrentIndex(i);
+  }
+  int facial = 0;
+  for (const Joint& j : s.skeleton.joints) facial += j.name.rfind("face_", 0) == 0;
+  QString text = tr("Rig: %1 joints (%2 facial), %3 clips").arg(s.skeleton.joints.size()).arg(facial).arg(s.animations.size());
+  for (const QString& n : m_notes) text += QStringLiteral("\n") + tr("Note: %1").arg(n);
+  m_status->setText(text);
+  const bool show = m_show->isChecked();
+  if (show && m_shownRig != rig->scene.get()) left->setScene(s, false);
+  if (!show && m_showing) {
+    if (const SourceMesh* primary = m_doc->primaryMesh(); primary && primary->scene) left->setScene(*primary->scene, false);
+    left->setScalarField(-1, {}, {});
+  }
+  m_showing = show;
+  m_shownRig = rig->scene.get();
+  if (show) colourBySelectedJoint();
+}
+
+void BonesDock::colourBySelectedJoint() {
+  const SourceMesh* rig = rigOf(m_doc->project());
+  QTreeWidgetItem* item = m_joints->currentItem();
+  if (!rig || !rig->scene || !item || !m_show->isChecked()) return;
+  const int joint = item->data(0, Qt::UserRole).toInt();
+  const MeshPart& m = rig->scene->meshes.front();
+  std::vector<float> w(static_cast<size_t>(m.vertexCount()), 0.0f);
+  for (int v = 0; v < m.vertexCount() && !m.skin.empty(); ++v)
+    for (int k = m.skin.offsets[static_cast<size_t>(v)]; k < m.skin.offsets[static_cast<size_t>(v) + 1]; ++k)
+      if (m.skin.joints[static_cast<size_t>(k)] == joint) w[static_cast<size_t>(v)] = m.skin.weights[static_cast<size_t>(k)];
+  m_views->left()->setScalarField(0, std::move(w), tr("weight of %1").arg(item->text(0)));
+}
+
+void BonesDock::showPosed(const std::shared_ptr<const Scene>& scene, const std::vector<Eigen::Affine3d>& local) {
+  Scene posed = *scene;
+  const auto pose = globalPose(posed.skeleton, local);
+  const SkinningMethod method = m_skinning->currentIndex() == 1 ? SkinningMethod::DualQuaternion : SkinningMethod::Linear;
+  for (MeshPart& m : posed.meshes)
+    if (!m.skin.empty()) m.positions = skinPositions(m, posed.skeleton, pose, method);
+  Viewport* left = m_views->left();
+  left->setScene(posed, false);
+  m_shownRig = nullptr;  // the view shows a pose, not the rig itself
+  m_showing = true;
+  colourBySelectedJoint();
+}
+
+void BonesDock::poseSelected(double side, double up, double front) {
+  const SourceMesh* rig = rigOf(m_doc->project());
+  QTreeWidgetItem* item = m_joints->currentItem();
+  if (!rig || !rig->scene || !item) return;
+  const int joint = item->data(0, Qt::UserRole).toInt();
+  std::vector<Eigen::Affine3d> local = bindLocals(rig->scene->skeleton);
+  const double k = std::numbers::pi / 180.0;
+  const Quat q = Eigen::AngleAxisd(up * k, Vec3::UnitY()) * Eigen::AngleAxisd(side * k, Vec3::UnitX()) *
+                 Eigen::AngleAxisd(front * k, Vec3::UnitZ());
+  local[static_cast<size_t>(joint)] = local[static_cast<size_t>(joint)] * Eigen::Affine3d(q);
+  showPosed(rig->scene, local);
+}
+
+void BonesDock::showClip(const QString& name, double t) {
+  const SourceMesh* rig = rigOf(m_doc->project());
+  if (!rig || !rig->scene) return;
+  for (const Animation& a : rig->scene->animations)
+    if (QString::fromStdString(a.name) == name) {
+      const double d = a.duration();
+      showPosed(rig->scene, sampleClip(rig->scene->skeleton, a, d > 0.0 ? std::fmod(t, d) : 0.0));
+      return;
+    }
+}
+
+}  // namespace mien::widgets
