@@ -73,6 +73,8 @@ int main(int argc, char** argv) {
       ->add_option("--animation", t.animation,
                    "sequence: add a clip playing each expression from neutral and back (linear weights, 1.25 s each); none")
       ->check(CLI::IsMember({"sequence", "none"}));
+  cTransfer->add_flag("--clean", t.clean,
+                      "remove dangling pieces (components under 2 % of the largest) from both meshes before the fit");
   cTransfer->add_option("--report", t.report, "write a JSON report: per-stage times, landmark RMS, residuals, violations");
 
   RigArgs rigArgs;

@@ -6,6 +6,7 @@
 #include "core/io/atomic_file.h"
 #include "core/io/landmarks_io.h"
 #include "core/io/scene_io.h"
+#include "core/mesh/cleanup.h"
 #include "core/transfer/copy_expressions.h"
 #include "core/transfer/expression_clip.h"
 #include "core/transfer/fit.h"
@@ -66,14 +67,57 @@ int transfer(const TransferArgs& args) {
     const std::string ext = fileExtension(args.out);
     if (std::find(exportFormats().begin(), exportFormats().end(), ext) == exportFormats().end())
       throw IoError(args.out, "cannot write format '." + ext + "'");
-    const Scene tmplScene = importScene(args.templatePath).scene;
+    Scene tmplScene = importScene(args.templatePath).scene;
     const Scene targetScene = importScene(args.targetPath).scene;
+    if (tmplScene.meshes.front().faces.empty()) throw IoError(args.templatePath, "its first mesh has no faces");
+    if (targetScene.meshes.front().faces.empty()) throw IoError(args.targetPath, "its first mesh has no faces");
+    LandmarkSet a = loadLandmarks(args.templateLandmarks), b = loadLandmarks(args.targetLandmarks);
+    std::vector<Expression> expressions = readExpressions(args, tmplScene.meshes.front());
+    // --clean (seed §5.4: "pre-defined models have extra dangling mesh pieces"): small pieces are taken
+    // off both first meshes before the fit; the index maps carry landmarks and expressions over, and the
+    // result back onto every vertex of the target file (the removed ones do not move).
+    Scene targetClean = targetScene;
+    std::vector<int> targetKept;  // cleaned target vertex -> file vertex
+    int removedTemplate = 0, removedTarget = 0;
+    if (args.clean) {
+      CleanupOptions c;
+      c.weldDuplicates = false;
+      c.removeDegenerate = false;
+      auto clean = [&](MeshPart& m, LandmarkSet& marks, const std::string& file) {
+        const CleanupResult r = cleanMesh(m.positions, m.faces, c);
+        for (Landmark& l : marks.landmarks) {
+          if (l.vertex < 0 || l.vertex >= m.vertexCount()) continue;
+          if (r.oldToNew[static_cast<size_t>(l.vertex)] < 0)
+            throw InvalidInput("transfer: landmark '" + l.name + "' of " + file +
+                               " lies on a dangling piece that --clean removes");
+          l.vertex = r.oldToNew[static_cast<size_t>(l.vertex)];
+        }
+        MeshPart out;
+        out.name = m.name;
+        out.positions = r.positions;
+        out.faces = r.faces;
+        for (const MorphTarget& t : m.morphTargets) {
+          MatrixX3d d(static_cast<Eigen::Index>(r.newToOld.size()), 3);
+          for (size_t k = 0; k < r.newToOld.size(); ++k) d.row(static_cast<Eigen::Index>(k)) = t.deltas.row(r.newToOld[k]);
+          out.morphTargets.push_back({t.name, d});
+        }
+        const int removed = m.vertexCount() - out.vertexCount();
+        m = std::move(out);
+        return std::make_pair(removed, r.newToOld);
+      };
+      const auto [tRemoved, tMap] = clean(tmplScene.meshes.front(), a, args.templateLandmarks);
+      removedTemplate = tRemoved;
+      for (Expression& e : expressions) {
+        MatrixX3d d(static_cast<Eigen::Index>(tMap.size()), 3);
+        for (size_t k = 0; k < tMap.size(); ++k) d.row(static_cast<Eigen::Index>(k)) = e.deltas.row(tMap[k]);
+        e.deltas = std::move(d);
+      }
+      const auto [gRemoved, gMap] = clean(targetClean.meshes.front(), b, args.targetLandmarks);
+      removedTarget = gRemoved;
+      targetKept = gMap;
+    }
     const MeshPart& tmpl = tmplScene.meshes.front();
-    const MeshPart& target = targetScene.meshes.front();
-    if (tmpl.faces.empty()) throw IoError(args.templatePath, "its first mesh has no faces");
-    if (target.faces.empty()) throw IoError(args.targetPath, "its first mesh has no faces");
-    const LandmarkSet a = loadLandmarks(args.templateLandmarks), b = loadLandmarks(args.targetLandmarks);
-    const std::vector<Expression> expressions = readExpressions(args, tmpl);
+    const MeshPart& target = targetClean.meshes.front();
     const double readSeconds = seconds(start);
 
     FitOptions fit;
@@ -119,6 +163,11 @@ int transfer(const TransferArgs& args) {
       MatrixX3d d =
           gradients ? gradients->apply(expressions[e].deltas) : copyExpressionDelta(r, tmpl.faces, expressions[e].deltas);
       if (onTarget) d = readout->apply(d);
+      if (onTarget && args.clean) {  // back onto every vertex of the target file
+        MatrixX3d full = MatrixX3d::Zero(targetScene.meshes.front().vertexCount(), 3);
+        for (size_t k = 0; k < targetKept.size(); ++k) full.row(targetKept[k]) = d.row(static_cast<Eigen::Index>(k));
+        d = std::move(full);
+      }
       copied.push_back({expressions[e].name, std::move(d)});
       perExpression.push_back({{"name", expressions[e].name}, {"seconds", seconds(t)}});
     }
@@ -150,6 +199,8 @@ int transfer(const TransferArgs& args) {
           {"animation", args.animation == "sequence" ? nlohmann::json{{"name", "expressions"}, {"seconds", clipSeconds}}
                                                      : nlohmann::json(nullptr)}}},
         {"options", {{"map", args.map}, {"field", args.field}, {"refine", r.refine.solver}, {"method", args.method}}},
+        {"clean",
+         {{"requested", args.clean}, {"template_vertices_removed", removedTemplate}, {"target_vertices_removed", removedTarget}}},
         {"landmarks",
          {{"paired", r.landmarks.pairs.size()},
           {"only_in_template", r.landmarks.onlyInTemplate},

@@ -16,6 +16,7 @@ struct TransferArgs {
   std::string map = "closest";           ///< closest | nearest (the seed's nearest vertex)
   std::string field = "thin-plate";      ///< thin-plate | shepard
   std::string animation = "sequence";    ///< sequence (a neutral -> expression clip) | none
+  bool clean = false;                    ///< remove dangling pieces from both first meshes before the fit
 };
 
 int transfer(const TransferArgs& args);

@@ -1,5 +1,7 @@
 // mien-cli run as a user runs it: exit codes, one-line errors naming the file, no partial output.
 #include "core/base/build_config.h"
+#include "core/io/atomic_file.h"
+#include "core/io/scene_io.h"
 #include "tests/support/fixtures.h"
 #include "tests/support/temp_dir.h"
 
@@ -206,6 +208,42 @@ TEST(Cli, TransferWritesOneMorphPerExpressionAndAReport) {
       2);
   // The demo's transfer result is there too.
   EXPECT_TRUE(std::filesystem::exists(d + "/sample_target_transferred.glb"));
+}
+
+TEST(Cli, TransferCleanTakesDanglingPiecesOffAndKeepsTheTargetsVertices) {
+  test::TempDir dir;
+  const std::string d = demoFolder(dir);
+  // The target OBJ with a stray triangle floating in front of the face.
+  const Scene plain = importScene(d + "/sample_target.obj").scene;
+  const int n = plain.meshes[0].vertexCount();
+  test::writeText(dir.file("stray.obj"), readFile(d + "/sample_target.obj") + "v 0 0 14\nv 0.5 0 14\nv 0 0.5 14\nf " +
+                                             std::to_string(n + 1) + " " + std::to_string(n + 2) + " " + std::to_string(n + 3) +
+                                             "\n");
+  const std::string base = "transfer --template " + q(d + "/sample_template.glb") + " --template-landmarks " +
+                           q(d + "/sample_template_landmarks.json") + " --target " + q(dir.file("stray.obj")) +
+                           " --expressions-from " + q(d + "/sample_template.glb") + " --clean";
+  const CliRun r = run(base + " --target-landmarks " + q(d + "/sample_target_landmarks.json") + " --out " +
+                           q(dir.file("out.glb")) + " --report " + q(dir.file("r.json")),
+                       dir);
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto rep = nlohmann::json::parse(std::ifstream(dir.file("r.json")));
+  EXPECT_EQ(rep["clean"]["target_vertices_removed"], 3);
+  const Scene out = importScene(dir.file("out.glb")).scene;
+  ASSERT_EQ(out.meshes[0].vertexCount(), n + 3);  // every vertex of the file, in its order
+  ASSERT_EQ(out.meshes[0].morphTargets.size(), 6u);
+  for (const auto& m : out.meshes[0].morphTargets) {
+    EXPECT_EQ(m.deltas.bottomRows(3).cwiseAbs().maxCoeff(), 0.0) << m.name;  // the stray piece stays
+    EXPECT_GT(m.deltas.topRows(n).rowwise().norm().maxCoeff(), 0.1) << m.name;
+  }
+  // A landmark on a piece that --clean removes is refused, and nothing is written.
+  auto marks = nlohmann::json::parse(std::ifstream(d + "/sample_target_landmarks.json"));
+  marks["landmarks"][0]["vertex"] = n;
+  marks["landmarks"][0].erase("position");
+  test::writeText(dir.file("bad.json"), marks.dump());
+  const CliRun bad = run(base + " --target-landmarks " + q(dir.file("bad.json")) + " --out " + q(dir.file("never.glb")), dir);
+  EXPECT_EQ(bad.code, 3) << bad.err;
+  EXPECT_NE(bad.err.find("dangling"), std::string::npos) << bad.err;
+  EXPECT_FALSE(std::filesystem::exists(dir.file("never.glb")));
 }
 
 TEST(Cli, TransferRefusesBadInputAndWritesNothing) {
