@@ -10,7 +10,6 @@
 #include <limits>
 #include <new>
 #include <numeric>
-#include <queue>
 #include <type_traits>
 
 #ifdef __linux__
@@ -235,45 +234,86 @@ Dendrogram averageLinkage1D(const std::vector<double>& values) {
   // Intervals of the sorted order, as a linked list; each knows its sum, count and a representative point.
   std::vector<int> left(static_cast<size_t>(n)), right(static_cast<size_t>(n)), count(static_cast<size_t>(n), 1);
   std::vector<double> sum(static_cast<size_t>(n));
-  std::vector<int> version(static_cast<size_t>(n), 0);
-  std::vector<char> alive(static_cast<size_t>(n), 1);
   for (int i = 0; i < n; ++i) {
     left[static_cast<size_t>(i)] = i - 1;
     right[static_cast<size_t>(i)] = i + 1 < n ? i + 1 : -1;
     sum[static_cast<size_t>(i)] = values[static_cast<size_t>(order[static_cast<size_t>(i)])];
   }
   auto mean = [&](int i) { return sum[static_cast<size_t>(i)] / count[static_cast<size_t>(i)]; };
-  // (distance, position of the left interval, its version, the right one's version): smallest first,
-  // then leftmost.
-  struct Pair {
-    double distance;
-    int at, leftVersion, rightVersion;
-    bool operator>(const Pair& o) const { return distance != o.distance ? distance > o.distance : at > o.at; }
+  // An indexed binary heap of neighbouring pairs, keyed by (distance, position of the left interval),
+  // one entry per interval that has a right neighbour: a merge updates two keys in place.
+  std::vector<double> key(static_cast<size_t>(n), 0.0);
+  std::vector<int> heap, slot(static_cast<size_t>(n), -1);
+  auto less = [&](int a, int b) { return key[static_cast<size_t>(a)] != key[static_cast<size_t>(b)] ? key[static_cast<size_t>(a)] < key[static_cast<size_t>(b)] : a < b; };
+  auto place = [&](size_t at, int id) {
+    heap[at] = id;
+    slot[static_cast<size_t>(id)] = static_cast<int>(at);
   };
-  std::priority_queue<Pair, std::vector<Pair>, std::greater<>> queue;
-  auto push = [&](int i) {
-    const int j = right[static_cast<size_t>(i)];
-    if (i >= 0 && j >= 0) queue.push({mean(j) - mean(i), i, version[static_cast<size_t>(i)], version[static_cast<size_t>(j)]});
+  auto up = [&](size_t at) {
+    const int id = heap[at];
+    while (at > 0 && less(id, heap[(at - 1) / 2])) {
+      place(at, heap[(at - 1) / 2]);
+      at = (at - 1) / 2;
+    }
+    place(at, id);
   };
-  for (int i = 0; i + 1 < n; ++i) push(i);
+  auto down = [&](size_t at) {
+    const int id = heap[at];
+    for (;;) {
+      size_t child = 2 * at + 1;
+      if (child >= heap.size()) break;
+      if (child + 1 < heap.size() && less(heap[child + 1], heap[child])) ++child;
+      if (!less(heap[child], id)) break;
+      place(at, heap[child]);
+      at = child;
+    }
+    place(at, id);
+  };
+  auto update = [&](int i) {  // i's key changed, or i is new
+    key[static_cast<size_t>(i)] = mean(right[static_cast<size_t>(i)]) - mean(i);
+    if (slot[static_cast<size_t>(i)] < 0) {
+      heap.push_back(i);
+      up(heap.size() - 1);
+      return;
+    }
+    up(static_cast<size_t>(slot[static_cast<size_t>(i)]));
+    down(static_cast<size_t>(slot[static_cast<size_t>(i)]));
+  };
+  auto remove = [&](int i) {
+    const int at = slot[static_cast<size_t>(i)];
+    if (at < 0) return;
+    slot[static_cast<size_t>(i)] = -1;
+    const int last = heap.back();
+    heap.pop_back();
+    if (last == i) return;
+    place(static_cast<size_t>(at), last);
+    up(static_cast<size_t>(at));
+    down(static_cast<size_t>(slot[static_cast<size_t>(last)]));
+  };
+  heap.reserve(static_cast<size_t>(n));
+  for (int i = 0; i + 1 < n; ++i) {
+    key[static_cast<size_t>(i)] = mean(i + 1) - mean(i);
+    heap.push_back(i);
+    slot[static_cast<size_t>(i)] = i;
+  }
+  for (size_t at = heap.size() / 2; at-- > 0;) down(at);
   std::vector<RawMerge> raw;
   raw.reserve(static_cast<size_t>(n - 1));
-  while (!queue.empty()) {
-    const Pair p = queue.top();
-    queue.pop();
-    const int i = p.at;
-    if (!alive[static_cast<size_t>(i)] || version[static_cast<size_t>(i)] != p.leftVersion) continue;
+  while (!heap.empty()) {
+    const int i = heap.front();
     const int j = right[static_cast<size_t>(i)];
-    if (j < 0 || version[static_cast<size_t>(j)] != p.rightVersion) continue;
-    raw.push_back({order[static_cast<size_t>(i)], order[static_cast<size_t>(j)], std::max(0.0, p.distance)});
+    raw.push_back({order[static_cast<size_t>(i)], order[static_cast<size_t>(j)], std::max(0.0, key[static_cast<size_t>(i)])});
     sum[static_cast<size_t>(i)] += sum[static_cast<size_t>(j)];
     count[static_cast<size_t>(i)] += count[static_cast<size_t>(j)];
-    alive[static_cast<size_t>(j)] = 0;
+    remove(j);
     right[static_cast<size_t>(i)] = right[static_cast<size_t>(j)];
-    if (right[static_cast<size_t>(i)] >= 0) left[static_cast<size_t>(right[static_cast<size_t>(i)])] = i;
-    ++version[static_cast<size_t>(i)];
-    push(i);
-    if (left[static_cast<size_t>(i)] >= 0) push(left[static_cast<size_t>(i)]);
+    if (right[static_cast<size_t>(i)] >= 0) {
+      left[static_cast<size_t>(right[static_cast<size_t>(i)])] = i;
+      update(i);
+    } else {
+      remove(i);
+    }
+    if (left[static_cast<size_t>(i)] >= 0) update(left[static_cast<size_t>(i)]);
   }
   return labelled(n, std::move(raw));
 }

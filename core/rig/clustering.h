@@ -16,7 +16,7 @@
 ///  - values on one axis (the seed groups the head along its depth): there, groups are always intervals
 ///    of the sorted values and the average distance of two disjoint intervals is the difference of their
 ///    means, so only neighbouring intervals can be closest (d(A, C) = d(A, B) + d(B, C) for A < B < C)
-///    and a priority queue over neighbouring pairs gives the exact dendrogram in O(n log n).
+///    and an indexed heap over neighbouring pairs gives the exact dendrogram in O(n log n).
 /// Ties merge the pair found first (lowest positions); merges are listed in height order with SciPy's
 /// labelling (points are 0..n-1, the group made by merge i is n + i), so results compare one to one
 /// with SciPy and fastcluster.
