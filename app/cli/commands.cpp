@@ -109,10 +109,12 @@ int demo(const std::string& outDir, int vertices) {
     t.report = (fs::path(dir) / "sample_target_transferred_report.json").string();
     if (const int code = transfer(t); code != kExitOk) return code;
     written.push_back(t.out);
-    // The sample head rigged automatically, with its clips (chew, blink, head turn), as GLB and FBX.
+    // The sample head rigged automatically, with its clips (chew, blink, head turn) and bone poses
+    // fitted to its six expressions (clip "shapes"), as GLB and FBX.
     for (const char* ext : {".glb", ".fbx"}) {
       RigArgs rigging;
-      rigging.in = (fs::path(dir) / "sample_template.obj").string();
+      rigging.in = (fs::path(dir) / "sample_template.glb").string();
+      rigging.fitShapes = true;
       rigging.landmarks = t.templateLandmarks;
       rigging.out = (fs::path(dir) / (std::string("sample_rig") + ext)).string();
       if (std::string(ext) == ".glb") rigging.report = (fs::path(dir) / "sample_rig_report.json").string();

@@ -94,6 +94,9 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"chew", "blink", "turn", "all", "none"}));
   cRig->add_option("--up", rigArgs.up, "the head's up axis when the landmarks do not give it")->check(CLI::IsMember({"y", "z"}));
   cRig->add_option("--seed", rigArgs.seed, "seed of the k-means restarts");
+  cRig->add_flag(
+      "--fit-shapes", rigArgs.fitShapes,
+      "fit bone poses to the head's blend shapes: the RMS error per shape in the report, a clip 'shapes' playing them");
   cRig->add_option("--report", rigArgs.report,
                    "write a JSON report: bones with parents, positions and vertex counts, weights, islands, timings");
 

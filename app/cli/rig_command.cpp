@@ -6,6 +6,7 @@
 #include "core/io/scene_info.h"
 #include "core/io/scene_io.h"
 #include "core/rig/auto_rig.h"
+#include "core/rig/fit_bones.h"
 #include "core/rig/rig_clips.h"
 
 #include <nlohmann/json.hpp>
@@ -81,6 +82,49 @@ int rig(const RigArgs& args) {
         r.notes.push_back(std::string("clip left out: ") + e.what());
       }
     }
+    // Bone poses fitted to the blend shapes, reported and played in turn by a clip "shapes".
+    nlohmann::json shapeFit = nlohmann::json::array();
+    if (args.fitShapes) {
+      const MeshPart& skin = r.scene.meshes.front();
+      if (skin.morphTargets.empty()) throw InvalidInput("--fit-shapes: the head's first mesh has no blend shapes");
+      Animation clip;
+      clip.name = "shapes";
+      const auto& joints = r.scene.skeleton.joints;
+      std::vector<JointChannel> channels(joints.size());
+      for (size_t j = 0; j < joints.size(); ++j) channels[j].joint = static_cast<int>(j);
+      auto key = [&](double t, const std::vector<Affine3>& local) {
+        for (size_t j = 0; j < joints.size(); ++j) {
+          Vec3 tr, sc;
+          Quat q;
+          decomposeTransform(local[j], tr, q, sc);
+          channels[j].times.push_back(t);
+          channels[j].translations.push_back(tr);
+          channels[j].rotations.push_back(q);
+        }
+      };
+      const std::vector<Affine3> bind = [&] {
+        std::vector<Affine3> out;
+        for (const Joint& j : joints) out.push_back(j.local());
+        return out;
+      }();
+      double t = 0.0;
+      key(t, bind);
+      for (size_t s = 0; s < skin.morphTargets.size(); ++s) {
+        checkpoint(&progress, 0.8 + 0.05 * static_cast<double>(s) / static_cast<double>(skin.morphTargets.size()),
+                   "fitting bones to shapes");
+        const BoneFitResult f = fitBonesToShape(skin, r.scene.skeleton, skin.morphTargets[s].deltas);
+        shapeFit.push_back({{"name", skin.morphTargets[s].name},
+                            {"rms", f.rms},
+                            {"motion_rms", f.motionRms},
+                            {"relative", f.motionRms > 0 ? f.rms / f.motionRms : 0.0},
+                            {"max", f.maxError}});
+        key(t + 0.5, f.local);
+        t += 1.0;
+        key(t, bind);
+      }
+      for (JointChannel& c : channels) clip.jointChannels.push_back(std::move(c));
+      r.scene.animations.push_back(std::move(clip));
+    }
     checkpoint(&progress, 0.85, "writing");
     ExportOptions eo;
     eo.dualQuaternionSkinning = args.skinning == "dq";
@@ -151,6 +195,7 @@ int rig(const RigArgs& args) {
         {"weights", weights},
         {"islands", parts},
         {"clips", clipReport},
+        {"shape_fit", shapeFit},
         {"notes", r.notes},
         {"warnings", written.warnings},
         {"seconds",

@@ -14,7 +14,8 @@ struct RigArgs {
   std::string animation = "all";   ///< chew | blink | turn | all | none
   std::string up = "y";            ///< y | z, when the landmarks do not give the frame
   unsigned long long seed = 1;
-  std::string info;  ///< not a CLI option: `demo` writes the rigged scene's summary here, for the checks of the FBX
+  bool fitShapes = false;  ///< fit bone poses to the first mesh's blend shapes
+  std::string info;        ///< not a CLI option: `demo` writes the rigged scene's summary here, for the checks of the FBX
 };
 
 int rig(const RigArgs& args);

@@ -244,7 +244,10 @@ Dendrogram averageLinkage1D(const std::vector<double>& values) {
   // one entry per interval that has a right neighbour: a merge updates two keys in place.
   std::vector<double> key(static_cast<size_t>(n), 0.0);
   std::vector<int> heap, slot(static_cast<size_t>(n), -1);
-  auto less = [&](int a, int b) { return key[static_cast<size_t>(a)] != key[static_cast<size_t>(b)] ? key[static_cast<size_t>(a)] < key[static_cast<size_t>(b)] : a < b; };
+  auto less = [&](int a, int b) {
+    return key[static_cast<size_t>(a)] != key[static_cast<size_t>(b)] ? key[static_cast<size_t>(a)] < key[static_cast<size_t>(b)]
+                                                                      : a < b;
+  };
   auto place = [&](size_t at, int id) {
     heap[at] = id;
     slot[static_cast<size_t>(id)] = static_cast<int>(at);

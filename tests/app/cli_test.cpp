@@ -316,6 +316,29 @@ TEST(Cli, RigWritesABonedWeightedAnimatedHeadAndAReport) {
   EXPECT_NE(glbDq.err.find("linear skinning only"), std::string::npos) << glbDq.err;
 }
 
+TEST(Cli, RigFitsBonePosesToTheBlendShapes) {
+  test::TempDir dir;
+  const std::string d = demoFolder(dir);
+  const CliRun r =
+      run("rig " + q(d + "/sample_template.glb") + " --landmarks " + q(d + "/sample_template_landmarks.json") +
+              " --fit-shapes --animation none --out " + q(dir.file("fit.glb")) + " --report " + q(dir.file("fit.json")),
+          dir);
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto rep = nlohmann::json::parse(std::ifstream(dir.file("fit.json")));
+  ASSERT_EQ(rep["shape_fit"].size(), 6u);  // the sample's six expressions
+  for (const auto& s : rep["shape_fit"]) {
+    EXPECT_LE(s["relative"].get<double>(), 1.0) << s["name"];
+    EXPECT_GT(s["motion_rms"].get<double>(), 0.0) << s["name"];
+  }
+  const auto info = nlohmann::json::parse(run("info --json " + q(dir.file("fit.glb")), dir).out);
+  bool shapes = false;
+  for (const auto& a : info["animations"]) shapes = shapes || (a["name"] == "shapes" && a["duration"].get<double>() > 5.9);
+  EXPECT_TRUE(shapes);
+  // A head without blend shapes cannot be fitted.
+  EXPECT_EQ(run("rig " + q(d + "/sample_target.obj") + " --fit-shapes --out " + q(dir.file("never.glb")), dir).code, 3);
+  EXPECT_FALSE(std::filesystem::exists(dir.file("never.glb")));
+}
+
 TEST(Cli, RigRefusesBadInputAndWritesNothing) {
   test::TempDir dir;
   const std::string d = demoFolder(dir);
