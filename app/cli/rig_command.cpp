@@ -131,19 +131,7 @@ int rig(const RigArgs& args) {
     const ExportResult written = exportScene(r.scene, args.out, eo);
 
     const auto bind = r.scene.skeleton.globalBind();
-    std::vector<int> counts(r.scene.skeleton.joints.size(), 0);
-    for (const MeshPart& m : r.scene.meshes)
-      for (int v = 0; v < m.vertexCount(); ++v) {
-        // A vertex counts for its strongest influence.
-        int best = -1;
-        float w = -1.0f;
-        for (int k = m.skin.offsets[static_cast<size_t>(v)]; k < m.skin.offsets[static_cast<size_t>(v) + 1]; ++k)
-          if (m.skin.weights[static_cast<size_t>(k)] > w) {
-            w = m.skin.weights[static_cast<size_t>(k)];
-            best = m.skin.joints[static_cast<size_t>(k)];
-          }
-        if (best >= 0) ++counts[static_cast<size_t>(best)];
-      }
+    const std::vector<int> counts = leadingJointCounts(r.scene);
     nlohmann::json bones = nlohmann::json::array();
     for (size_t j = 0; j < r.scene.skeleton.joints.size(); ++j) {
       const Joint& joint = r.scene.skeleton.joints[j];

@@ -151,6 +151,24 @@ SkinWeights copiedWeights(const SkinWeights& from, const std::vector<int>& sourc
   return out;
 }
 
+std::vector<int> leadingJointCounts(const Scene& scene) {
+  std::vector<int> counts(scene.skeleton.joints.size(), 0);
+  for (const MeshPart& m : scene.meshes) {
+    if (m.skin.empty()) continue;
+    for (int v = 0; v < m.vertexCount() && v + 1 < static_cast<int>(m.skin.offsets.size()); ++v) {
+      int best = -1;
+      float w = -1.0f;
+      for (int k = m.skin.offsets[static_cast<size_t>(v)]; k < m.skin.offsets[static_cast<size_t>(v) + 1]; ++k)
+        if (m.skin.weights[static_cast<size_t>(k)] > w) {
+          w = m.skin.weights[static_cast<size_t>(k)];
+          best = m.skin.joints[static_cast<size_t>(k)];
+        }
+      if (best >= 0 && best < static_cast<int>(counts.size())) ++counts[static_cast<size_t>(best)];
+    }
+  }
+  return counts;
+}
+
 WeightStats weightStats(const SkinWeights& w, int vertexCount) {
   WeightStats s;
   s.vertices = vertexCount;

@@ -44,6 +44,10 @@ struct HeatOptions {
 /// Every vertex takes the weights of another (`source[v]` in `from`): a part that follows the skin.
 [[nodiscard]] SkinWeights copiedWeights(const SkinWeights& from, const std::vector<int>& source);
 
+/// Per joint of the scene's skeleton: how many vertices (over every skinned mesh) have it as their
+/// strongest influence.
+[[nodiscard]] std::vector<int> leadingJointCounts(const Scene& scene);
+
 struct WeightStats {
   int vertices = 0;
   int maxInfluences = 0;

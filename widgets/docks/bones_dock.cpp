@@ -208,18 +208,7 @@ void BonesDock::refresh() {
   const Scene& s = *rig->scene;
   if (m_shownRig != rig->scene.get()) {
     // The hierarchy, with the vertices each joint leads (its strongest influence).
-    std::vector<int> count(s.skeleton.joints.size(), 0);
-    for (const MeshPart& m : s.meshes)
-      for (int v = 0; v < m.vertexCount() && !m.skin.empty(); ++v) {
-        int best = -1;
-        float w = -1.0f;
-        for (int k = m.skin.offsets[static_cast<size_t>(v)]; k < m.skin.offsets[static_cast<size_t>(v) + 1]; ++k)
-          if (m.skin.weights[static_cast<size_t>(k)] > w) {
-            w = m.skin.weights[static_cast<size_t>(k)];
-            best = m.skin.joints[static_cast<size_t>(k)];
-          }
-        if (best >= 0) ++count[static_cast<size_t>(best)];
-      }
+    const std::vector<int> count = leadingJointCounts(s);
     m_joints->clear();
     std::vector<QTreeWidgetItem*> items;
     for (size_t j = 0; j < s.skeleton.joints.size(); ++j) {

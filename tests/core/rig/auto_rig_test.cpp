@@ -9,6 +9,7 @@
 
 #include <Eigen/Geometry>
 #include <iostream>
+#include <numeric>
 
 namespace mien {
 
@@ -82,6 +83,11 @@ TEST(AutoRig, PlacesHeadNeckJawEyesAndFacialBonesOnTheSampleHead) {
     EXPECT_NEAR(w.minSum, 1.0, 1e-5) << m.name;
     EXPECT_NEAR(w.maxSum, 1.0, 1e-5) << m.name;
   }
+  // Every vertex has one leading joint; the eye bones lead exactly their eyeballs.
+  const std::vector<int> leading = leadingJointCounts(s);
+  EXPECT_EQ(std::accumulate(leading.begin(), leading.end(), 0), s.totalVertices());
+  EXPECT_EQ(leading[static_cast<size_t>(r.eyeJoints[0])], s.meshes[1].vertexCount());
+  EXPECT_EQ(leading[static_cast<size_t>(r.eyeJoints[1])], s.meshes[2].vertexCount());
   // The eyeballs are bound to their eye bones, and said so.
   ASSERT_EQ(r.parts.size(), 2u);
   EXPECT_EQ(r.parts[0].binding, "eye_L");
