@@ -752,6 +752,24 @@ CHINESE.update({
     'Draw the skeleton over the surface': '在表面上绘制骨架',
 })
 
+GERMAN.update({
+    "Depth groups of the head (seed: 3): the front one is the facial mask, the back one the back of the head":
+        "Tiefengruppen des Kopfes (Vorlage: 3): die vorderste ist die Gesichtsmaske, die hinterste der Hinterkopf",
+    "Head groups": "Kopfgruppen",
+    "Depth grouping of the head (seed §4.3.1): the height of each merge, by the groups it leaves; click a bar to choose the group count":
+        "Tiefengruppierung des Kopfes (Vorlage §4.3.1): die Höhe jeder Vereinigung nach den Gruppen, die sie übrig lässt; ein Klick auf einen Balken wählt die Gruppenzahl",
+    "dendrogram after Auto-Rig": "Dendrogramm nach Auto-Rig",
+})
+
+CHINESE.update({
+    "Depth groups of the head (seed: 3): the front one is the facial mask, the back one the back of the head":
+        "头部的深度分组（原文：3）：最前一组为面部遮罩，最后一组为后脑",
+    "Head groups": "头部分组",
+    "Depth grouping of the head (seed §4.3.1): the height of each merge, by the groups it leaves; click a bar to choose the group count":
+        "头部的深度分组（原文 §4.3.1）：每次合并的高度，按合并后剩余的组数排列；点击柱形选择组数",
+    "dendrogram after Auto-Rig": "自动绑定后显示树状图",
+})
+
 HERE = os.path.dirname(os.path.abspath(__file__))
 FILES = {"mien_de.ts": GERMAN, "mien_zh_CN.ts": CHINESE}
 

@@ -58,17 +58,17 @@
         <translation>Mit der Vorder-, Seiten- oder Draufsicht beginnen</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="72" />
+        <location filename="../app/gui/main.cpp" line="73" />
         <source>Rig the head automatically and show the rig</source>
         <translation>Den Kopf automatisch riggen und das Rig zeigen</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="91" />
+        <location filename="../app/gui/main.cpp" line="92" />
         <source>Mien</source>
         <translation>Mien</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="92" />
+        <location filename="../app/gui/main.cpp" line="93" />
         <source>Mien did not close cleanly last time. Restore the unsaved work?</source>
         <translation>Mien wurde zuletzt nicht sauber beendet. Die ungesicherte Arbeit wiederherstellen?</translation>
     </message>
@@ -76,182 +76,192 @@
 <context>
     <name>mien::widgets::BonesDock</name>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="36" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="79" />
         <source>Bones</source>
         <translation>Knochen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="46" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="89" />
         <source>Facial bones: k-means groups on the facial mask (seed §4.3.2); releasing the slider re-rigs</source>
         <translation>Gesichtsknochen: k-Means-Gruppen auf der Gesichtsmaske (Vorlage §4.3.2); Loslassen des Reglers riggt neu</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="51" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="94" />
         <source>Facial bones</source>
         <translation>Gesichtsknochen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="60" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="106" />
+        <source>Depth groups of the head (seed: 3): the front one is the facial mask, the back one the back of the head</source>
+        <translation>Tiefengruppen des Kopfes (Vorlage: 3): die vorderste ist die Gesichtsmaske, die hinterste der Hinterkopf</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/bones_dock.cpp" line="107" />
+        <source>Head groups</source>
+        <translation>Kopfgruppen</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/bones_dock.cpp" line="108" />
         <source>How much denser the bones are around the eyes (1: like the rest of the face)</source>
         <translation>Wie viel dichter die Knochen um die Augen liegen (1: wie im übrigen Gesicht)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="61" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="109" />
         <source>How much denser the bones are around the mouth (1: like the rest of the face)</source>
         <translation>Wie viel dichter die Knochen um den Mund liegen (1: wie im übrigen Gesicht)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="62" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="110" />
         <source>Eye density</source>
         <translation>Dichte an den Augen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="63" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="111" />
         <source>Mouth density</source>
         <translation>Dichte am Mund</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="65" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="113" />
         <source>Smooth (bone heat)</source>
         <translation>Weich (Bone Heat)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="65" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="113" />
         <source>Rigid (seed)</source>
         <translation>Starr (Vorlage)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="66" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="115" />
         <source>Smooth: bone heat, at most 4 influences. Rigid: each vertex follows one bone, as the seed groups them</source>
         <translation>Weich: Bone Heat, höchstens 4 Einflüsse. Starr: jeder Punkt folgt einem Knochen, wie die Vorlage gruppiert</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="67" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="116" />
         <source>Weights</source>
         <translation>Gewichte</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="69" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="118" />
         <source>Linear blend</source>
         <translation>Linear</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="69" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="118" />
         <source>Dual quaternion</source>
         <translation>Duale Quaternionen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="70" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="119" />
         <source>How the preview deforms the mesh; dual quaternions keep volume under twist</source>
         <translation>Wie die Vorschau das Netz verformt; duale Quaternionen erhalten das Volumen bei Verdrehung</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="71" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="120" />
         <source>Skinning</source>
         <translation>Skinning</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="73" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="124" />
         <source>Auto-Rig</source>
         <translation>Auto-Rig</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="74" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="126" />
         <source>Place head, neck, jaw, eye and facial bones on the mesh of the template view and weight it (Ctrl+Shift+R)</source>
         <translation>Kopf-, Hals-, Kiefer-, Augen- und Gesichtsknochen auf das Netz der Vorlagenansicht setzen und gewichten (Strg+Umschalt+R)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="75" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="127" />
         <source>Ctrl+Shift+R</source>
         <translation>Ctrl+Shift+R</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="77" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="129" />
         <source>Show the rig in the template view</source>
         <translation>Das Rig in der Vorlagenansicht zeigen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="84" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="136" />
         <source>Joint</source>
         <translation>Gelenk</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="84" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="136" />
         <source>Vertices</source>
         <translation>Punkte</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="86" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="138" />
         <source>The joint hierarchy; select a joint to see its weights and pose it</source>
         <translation>Die Gelenkhierarchie; ein Gelenk auswählen, um seine Gewichte zu sehen und es zu posieren</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="89" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="141" />
         <source>Turn X</source>
         <translation>Drehen X</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="89" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="141" />
         <source>Turn Y</source>
         <translation>Drehen Y</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="89" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="141" />
         <source>Turn Z</source>
         <translation>Drehen Z</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="93" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="145" />
         <source>Turn the selected joint about the scene's axis, in degrees (preview only)</source>
         <translation>Das ausgewählte Gelenk um die Achse der Szene drehen, in Grad (nur Vorschau)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="101" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="153" />
         <source>The rig's clips: chew (seed Fig. 4.11-4.12), blink (Fig. 4.13), head turn (Fig. 4.8)</source>
         <translation>Die Clips des Rigs: Kauen (Vorlage Abb. 4.11-4.12), Blinzeln (Abb. 4.13), Kopfdrehung (Abb. 4.8)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="102" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="154" />
         <source>Play</source>
         <translation>Abspielen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="153" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="211" />
         <source>Open or import a head first</source>
         <translation>Zuerst einen Kopf öffnen oder importieren</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="166" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="225" />
         <source>Rigging</source>
         <translation>Riggen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="179" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="242" />
         <source>Rigged: %1 joints</source>
         <translation>Geriggt: %1 Gelenke</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="185" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="250" />
         <source>Auto-rig: %1 joints, %2 facial bones</source>
         <translation>Auto-Rig: %1 Gelenke, %2 Gesichtsknochen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="197" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="262" />
         <source>No rig yet: Auto-Rig places the bones on the mesh of the template view</source>
         <translation>Noch kein Rig: Auto-Rig setzt die Knochen auf das Netz der Vorlagenansicht</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="239" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="296" />
         <source>Rig: %1 joints (%2 facial), %3 clips</source>
         <translation>Rig: %1 Gelenke (%2 im Gesicht), %3 Clips</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="240" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="297" />
         <source>Note: %1</source>
         <translation>Hinweis: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="263" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="320" />
         <source>weight of %1</source>
         <translation>Gewicht von %1</translation>
     </message>
@@ -569,6 +579,19 @@ Veraltet: seitdem hat sich ein Netz, eine Landmarke, die Maske oder eine Nadel g
         <location filename="../widgets/docks/transfer_docks.cpp" line="333" />
         <source>distance to the fit (fraction of the diagonal)</source>
         <translation>Abstand zur Anpassung (Anteil der Diagonale)</translation>
+    </message>
+</context>
+<context>
+    <name>mien::widgets::DendrogramView</name>
+    <message>
+        <location filename="../widgets/docks/bones_dock.cpp" line="41" />
+        <source>Depth grouping of the head (seed §4.3.1): the height of each merge, by the groups it leaves; click a bar to choose the group count</source>
+        <translation>Tiefengruppierung des Kopfes (Vorlage §4.3.1): die Höhe jeder Vereinigung nach den Gruppen, die sie übrig lässt; ein Klick auf einen Balken wählt die Gruppenzahl</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/bones_dock.cpp" line="56" />
+        <source>dendrogram after Auto-Rig</source>
+        <translation>Dendrogramm nach Auto-Rig</translation>
     </message>
 </context>
 <context>

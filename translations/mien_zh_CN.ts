@@ -58,17 +58,17 @@
         <translation>从正视、侧视或顶视开始</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="72" />
+        <location filename="../app/gui/main.cpp" line="73" />
         <source>Rig the head automatically and show the rig</source>
         <translation>自动绑定头部并显示绑定</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="91" />
+        <location filename="../app/gui/main.cpp" line="92" />
         <source>Mien</source>
         <translation>Mien</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="92" />
+        <location filename="../app/gui/main.cpp" line="93" />
         <source>Mien did not close cleanly last time. Restore the unsaved work?</source>
         <translation>Mien 上次未正常关闭。是否恢复未保存的工作？</translation>
     </message>
@@ -76,182 +76,192 @@
 <context>
     <name>mien::widgets::BonesDock</name>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="36" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="79" />
         <source>Bones</source>
         <translation>骨骼</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="46" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="89" />
         <source>Facial bones: k-means groups on the facial mask (seed §4.3.2); releasing the slider re-rigs</source>
         <translation>面部骨骼：面部遮罩上的 k 均值分组（原文 §4.3.2）；松开滑块即重新绑定</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="51" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="94" />
         <source>Facial bones</source>
         <translation>面部骨骼</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="60" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="106" />
+        <source>Depth groups of the head (seed: 3): the front one is the facial mask, the back one the back of the head</source>
+        <translation>头部的深度分组（原文：3）：最前一组为面部遮罩，最后一组为后脑</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/bones_dock.cpp" line="107" />
+        <source>Head groups</source>
+        <translation>头部分组</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/bones_dock.cpp" line="108" />
         <source>How much denser the bones are around the eyes (1: like the rest of the face)</source>
         <translation>眼部周围骨骼的加密倍数（1：与面部其他部分相同）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="61" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="109" />
         <source>How much denser the bones are around the mouth (1: like the rest of the face)</source>
         <translation>嘴部周围骨骼的加密倍数（1：与面部其他部分相同）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="62" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="110" />
         <source>Eye density</source>
         <translation>眼部密度</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="63" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="111" />
         <source>Mouth density</source>
         <translation>嘴部密度</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="65" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="113" />
         <source>Smooth (bone heat)</source>
         <translation>平滑（骨骼热扩散）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="65" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="113" />
         <source>Rigid (seed)</source>
         <translation>刚性（原文）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="66" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="115" />
         <source>Smooth: bone heat, at most 4 influences. Rigid: each vertex follows one bone, as the seed groups them</source>
         <translation>平滑：骨骼热扩散，最多 4 个影响。刚性：每个顶点跟随一根骨骼，按原文分组</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="67" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="116" />
         <source>Weights</source>
         <translation>权重</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="69" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="118" />
         <source>Linear blend</source>
         <translation>线性混合</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="69" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="118" />
         <source>Dual quaternion</source>
         <translation>对偶四元数</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="70" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="119" />
         <source>How the preview deforms the mesh; dual quaternions keep volume under twist</source>
         <translation>预览如何变形网格；对偶四元数在扭转时保持体积</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="71" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="120" />
         <source>Skinning</source>
         <translation>蒙皮</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="73" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="124" />
         <source>Auto-Rig</source>
         <translation>自动绑定</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="74" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="126" />
         <source>Place head, neck, jaw, eye and facial bones on the mesh of the template view and weight it (Ctrl+Shift+R)</source>
         <translation>在模板视图的网格上放置头、颈、下颌、眼和面部骨骼并计算权重（Ctrl+Shift+R）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="75" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="127" />
         <source>Ctrl+Shift+R</source>
         <translation>Ctrl+Shift+R</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="77" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="129" />
         <source>Show the rig in the template view</source>
         <translation>在模板视图中显示绑定</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="84" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="136" />
         <source>Joint</source>
         <translation>关节</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="84" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="136" />
         <source>Vertices</source>
         <translation>顶点</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="86" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="138" />
         <source>The joint hierarchy; select a joint to see its weights and pose it</source>
         <translation>关节层级；选择一个关节以查看其权重并摆姿势</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="89" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="141" />
         <source>Turn X</source>
         <translation>绕 X 旋转</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="89" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="141" />
         <source>Turn Y</source>
         <translation>绕 Y 旋转</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="89" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="141" />
         <source>Turn Z</source>
         <translation>绕 Z 旋转</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="93" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="145" />
         <source>Turn the selected joint about the scene's axis, in degrees (preview only)</source>
         <translation>绕场景坐标轴旋转所选关节，单位为度（仅预览）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="101" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="153" />
         <source>The rig's clips: chew (seed Fig. 4.11-4.12), blink (Fig. 4.13), head turn (Fig. 4.8)</source>
         <translation>绑定的动画片段：咀嚼（原文图 4.11-4.12）、眨眼（图 4.13）、转头（图 4.8）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="102" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="154" />
         <source>Play</source>
         <translation>播放</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="153" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="211" />
         <source>Open or import a head first</source>
         <translation>请先打开或导入头部模型</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="166" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="225" />
         <source>Rigging</source>
         <translation>正在绑定</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="179" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="242" />
         <source>Rigged: %1 joints</source>
         <translation>已绑定：%1 个关节</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="185" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="250" />
         <source>Auto-rig: %1 joints, %2 facial bones</source>
         <translation>自动绑定：%1 个关节，%2 根面部骨骼</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="197" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="262" />
         <source>No rig yet: Auto-Rig places the bones on the mesh of the template view</source>
         <translation>尚无绑定：自动绑定会在模板视图的网格上放置骨骼</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="239" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="296" />
         <source>Rig: %1 joints (%2 facial), %3 clips</source>
         <translation>绑定：%1 个关节（%2 个面部），%3 个片段</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="240" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="297" />
         <source>Note: %1</source>
         <translation>注意：%1</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="263" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="320" />
         <source>weight of %1</source>
         <translation>%1 的权重</translation>
     </message>
@@ -568,6 +578,19 @@ Stale: a mesh, a landmark, the mask or a pin changed since. Fit again.</source>
         <location filename="../widgets/docks/transfer_docks.cpp" line="333" />
         <source>distance to the fit (fraction of the diagonal)</source>
         <translation>到拟合结果的距离（对角线比例）</translation>
+    </message>
+</context>
+<context>
+    <name>mien::widgets::DendrogramView</name>
+    <message>
+        <location filename="../widgets/docks/bones_dock.cpp" line="41" />
+        <source>Depth grouping of the head (seed §4.3.1): the height of each merge, by the groups it leaves; click a bar to choose the group count</source>
+        <translation>头部的深度分组（原文 §4.3.1）：每次合并的高度，按合并后剩余的组数排列；点击柱形选择组数</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/bones_dock.cpp" line="56" />
+        <source>dendrogram after Auto-Rig</source>
+        <translation>自动绑定后显示树状图</translation>
     </message>
 </context>
 <context>

@@ -108,6 +108,8 @@ AutoRigResult autoRig(const Scene& input, const std::vector<Landmark>& landmarks
   const auto start = std::chrono::steady_clock::now();
   if (input.meshes.empty() || input.meshes[0].faces.empty()) throw InvalidInput("auto-rig: the first mesh has no faces");
   if (options.bones < 1) throw InvalidInput("auto-rig: needs at least one facial bone");
+  if (options.headGroups < 3 || options.headGroups > 64)
+    throw InvalidInput("auto-rig: the head is grouped into 3 to 64 depth groups");
   if (!(options.eyeDensity > 0.0) || !(options.mouthDensity > 0.0)) throw InvalidInput("auto-rig: densities must be > 0");
   validateScene(input);
   AutoRigResult r;
@@ -162,7 +164,11 @@ AutoRigResult autoRig(const Scene& input, const std::vector<Landmark>& landmarks
   }
   if (skinRows.size() < 3) throw InvalidInput("auto-rig: the skin needs at least 3 vertices");
   r.depthGroups = averageLinkage1D(z);
-  const std::vector<int> depthGroup = byMean(r.depthGroups.cut(3), z, 3);  // 0 front ... 2 back
+  // Cut at the chosen count: the front group is the facial mask, the back one the back of the head,
+  // every group between them the middle part.
+  const int groups = std::min(options.headGroups, static_cast<int>(skinRows.size()));
+  std::vector<int> depthGroup = byMean(r.depthGroups.cut(groups), z, groups);  // 0 front ... groups-1 back
+  for (int& g : depthGroup) g = g == 0 ? 0 : g == groups - 1 ? 2 : 1;
   r.depthGroup.assign(static_cast<size_t>(nv), -1);
   std::vector<int> middle;
   std::vector<double> middleY;

@@ -6,7 +6,9 @@
 /// from the scene's up axis (+Y up looks along +Z; +Z up looks along -Y, as Blender's files do).
 ///
 /// Head and neck (§4.3.1, Fig. 4.2-4.3): the skin's vertices are grouped along the depth axis by
-/// average linkage into three groups: facial mask (front), middle, back. The middle group is grouped
+/// average linkage into three groups: facial mask (front), middle, back (or into `headGroups` groups,
+/// read off the dendrogram: the front one is the mask, the back one the back, those between the
+/// middle). The middle group is grouped
 /// again, along the height axis, into two. The head bone runs from where the two meet up through the
 /// mean of the upper middle group to the top of the head; the neck bone runs through the mean of the
 /// lower middle group along the neck's direction (its principal axis, turned up; `up` when the part is
@@ -51,6 +53,7 @@ enum class WeightMode { Rigid, Smooth };
 
 struct AutoRigOptions {
   int bones = 32;             ///< facial bones (k-means groups)
+  int headGroups = 3;         ///< depth groups of the head (seed: 3); the front one is the facial mask, the back one the back
   double eyeDensity = 2.0;    ///< weight of the eye regions in k-means (1: no preference)
   double mouthDensity = 2.0;  ///< weight of the mouth region
   WeightMode weights = WeightMode::Smooth;
@@ -71,7 +74,7 @@ struct AutoRigResult {
   Scene scene;  ///< the input with the skeleton and skin weights on every mesh
   Vec3 up = Vec3::UnitY(), front = Vec3::UnitZ();
   bool frameFromLandmarks = false;
-  Dendrogram depthGroups;        ///< the skin along its depth (cut at 3)
+  Dendrogram depthGroups;        ///< the skin along its depth (cut at `headGroups`)
   Dendrogram middleGroups;       ///< the middle group along the height (cut at 2)
   std::vector<int> depthGroup;   ///< per skin-mesh vertex: 0 facial mask, 1 middle, 2 back, -1 not skin
   std::vector<int> facialGroup;  ///< per skin-mesh vertex: its k-means group, -1 outside the mask

@@ -16,13 +16,17 @@
 #include <QHBoxLayout>
 #include <QHeaderView>
 #include <QLabel>
+#include <QMouseEvent>
+#include <QPainter>
 #include <QPushButton>
 #include <QSlider>
+#include <QSpinBox>
 #include <QTreeWidget>
 #include <QVBoxLayout>
 
 #include <Eigen/Geometry>
 
+#include <algorithm>
 #include <map>
 #include <numbers>
 
@@ -31,6 +35,46 @@ namespace mien::widgets {
 namespace {
 const SourceMesh* rigOf(const Project& p) { return p.find("rig"); }
 }  // namespace
+
+DendrogramView::DendrogramView(QWidget* parent) : QWidget(parent) {
+  setMinimumHeight(70);
+  setToolTip(
+      tr("Depth grouping of the head (seed §4.3.1): the height of each merge, by the groups it leaves; click a bar to "
+         "choose the group count"));
+}
+
+void DendrogramView::setHeights(std::vector<double> heights, int chosen) {
+  m_heights = std::move(heights);
+  m_chosen = chosen;
+  update();
+}
+
+void DendrogramView::paintEvent(QPaintEvent*) {
+  QPainter p(this);
+  p.fillRect(rect(), palette().base());
+  if (m_heights.empty()) {
+    p.setPen(palette().color(QPalette::PlaceholderText));
+    p.drawText(rect(), Qt::AlignCenter, tr("dendrogram after Auto-Rig"));
+    return;
+  }
+  const double top = *std::max_element(m_heights.begin(), m_heights.end());
+  const int n = static_cast<int>(m_heights.size());
+  const double w = static_cast<double>(width() - 8) / n;
+  for (int k = 1; k <= n; ++k) {
+    const double h = top > 0 ? m_heights[static_cast<size_t>(k - 1)] / top * (height() - 22) : 0.0;
+    const QRectF bar(4 + (k - 1) * w + 1, height() - 16 - h, w - 2, h);
+    p.fillRect(bar, k == m_chosen ? QColor(255, 170, 40) : palette().color(QPalette::Mid));
+    p.setPen(palette().color(QPalette::Text));
+    p.drawText(QRectF(4 + (k - 1) * w, height() - 15, w, 14), Qt::AlignCenter, QString::number(k));
+  }
+}
+
+void DendrogramView::mousePressEvent(QMouseEvent* e) {
+  if (m_heights.empty()) return;
+  const double w = static_cast<double>(width() - 8) / static_cast<double>(m_heights.size());
+  const int k = 1 + static_cast<int>((e->position().x() - 4) / w);
+  if (k >= 3 && k <= static_cast<int>(m_heights.size())) emit chosen(k);
+}
 
 BonesDock::BonesDock(Document* doc, SplitView* views, JobRunner run, QWidget* parent)
     : QDockWidget(tr("Bones"), parent), m_doc(doc), m_views(views), m_run(std::move(run)) {
@@ -57,6 +101,12 @@ BonesDock::BonesDock(Document* doc, SplitView* views, JobRunner run, QWidget* pa
     s->setToolTip(tip);
     return s;
   };
+  m_headGroups = new QSpinBox(body);
+  m_headGroups->setRange(3, 12);
+  m_headGroups->setValue(3);
+  m_headGroups->setToolTip(
+      tr("Depth groups of the head (seed: 3): the front one is the facial mask, the back one the back of the head"));
+  form->addRow(tr("Head groups"), m_headGroups);
   m_eyes = density(tr("How much denser the bones are around the eyes (1: like the rest of the face)"));
   m_mouth = density(tr("How much denser the bones are around the mouth (1: like the rest of the face)"));
   form->addRow(tr("Eye density"), m_eyes);
@@ -71,6 +121,8 @@ BonesDock::BonesDock(Document* doc, SplitView* views, JobRunner run, QWidget* pa
   m_skinning->setToolTip(tr("How the preview deforms the mesh; dual quaternions keep volume under twist"));
   form->addRow(tr("Skinning"), m_skinning);
   layout->addLayout(form);
+  m_dendrogram = new DendrogramView(body);
+  layout->addWidget(m_dendrogram);
   auto* rig = new QPushButton(tr("Auto-Rig"), body);
   rig->setToolTip(
       tr("Place head, neck, jaw, eye and facial bones on the mesh of the template view and weight it (Ctrl+Shift+R)"));
@@ -117,6 +169,10 @@ BonesDock::BonesDock(Document* doc, SplitView* views, JobRunner run, QWidget* pa
     if (rigOf(m_doc->project())) autoRig();
   });
   connect(m_show, &QCheckBox::toggled, this, &BonesDock::refresh);
+  connect(m_headGroups, &QSpinBox::valueChanged, this, [this] {
+    if (rigOf(m_doc->project())) autoRig();
+  });
+  connect(m_dendrogram, &DendrogramView::chosen, this, &BonesDock::setHeadGroups);
   connect(m_joints, &QTreeWidget::currentItemChanged, this, [this] {
     for (QSlider* s : m_rotate) {
       const QSignalBlocker block(s);
@@ -145,6 +201,8 @@ BonesDock::BonesDock(Document* doc, SplitView* views, JobRunner run, QWidget* pa
 
 int BonesDock::boneCount() const { return m_bones->value(); }
 
+void BonesDock::setHeadGroups(int groups) { m_headGroups->setValue(groups); }
+
 void BonesDock::setBoneCount(int bones) { m_bones->setValue(bones); }
 
 void BonesDock::autoRig() {
@@ -161,6 +219,7 @@ void BonesDock::autoRig() {
   o.eyeDensity = m_eyes->value();
   o.mouthDensity = m_mouth->value();
   o.weights = m_weights->currentIndex() == 1 ? WeightMode::Rigid : WeightMode::Smooth;
+  o.headGroups = m_headGroups->value();
   const auto it = p.landmarks.find(source->role);
   const std::vector<Landmark> marks = it == p.landmarks.end() ? std::vector<Landmark>{} : it->second.landmarks;
   const std::shared_ptr<const Scene> scene = source->scene;
@@ -176,9 +235,15 @@ void BonesDock::autoRig() {
     }
     QStringList notes;
     for (const auto& n : r.notes) notes << QString::fromStdString(n);
+    // The top of the depth dendrogram: the merge leaving k groups is merge #points - k.
+    std::vector<double> heights;
+    const auto& merges = r.depthGroups.merges;
+    for (size_t k = 1; k <= std::min<size_t>(12, merges.size()); ++k) heights.push_back(merges[merges.size() - k].height);
     auto done = std::make_shared<const Scene>(std::move(r.scene));
     const int joints = static_cast<int>(done->skeleton.joints.size());
-    return JobResult{true, tr("Rigged: %1 joints").arg(joints), [this, done, notes, joints, sourceRole, o] {
+    return JobResult{true, tr("Rigged: %1 joints").arg(joints), [this, done, notes, joints, sourceRole, o, heights] {
+                       m_dendrogram->setHeights(heights, o.headGroups);
+                       m_dendrogramFor = done.get();
                        Project next = m_doc->project();
                        next.setMesh({"rig", "", true, done});
                        next.options["rig.source"] = sourceRole;
@@ -197,6 +262,7 @@ void BonesDock::refresh() {
     m_joints->clear();
     m_clips->clear();
     m_status->setText(tr("No rig yet: Auto-Rig places the bones on the mesh of the template view"));
+    m_dendrogram->setHeights({}, m_headGroups->value());
     if (m_showing) {
       if (const SourceMesh* primary = m_doc->primaryMesh(); primary && primary->scene) left->setScene(*primary->scene, false);
       left->setScalarField(-1, {}, {});
@@ -206,6 +272,7 @@ void BonesDock::refresh() {
     return;
   }
   const Scene& s = *rig->scene;
+  if (m_dendrogramFor != rig->scene.get()) m_dendrogram->setHeights({}, m_headGroups->value());  // another rig (undo)
   if (m_shownRig != rig->scene.get()) {
     // The hierarchy, with the vertices each joint leads (its strongest influence).
     const std::vector<int> count = leadingJointCounts(s);

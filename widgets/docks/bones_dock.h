@@ -25,6 +25,7 @@ class QDoubleSpinBox;
 class QLabel;
 class QPushButton;
 class QSlider;
+class QSpinBox;
 class QTreeWidget;
 
 namespace mien {
@@ -35,6 +36,29 @@ namespace mien::widgets {
 
 class Document;
 class SplitView;
+
+/// The top of a dendrogram: for each group count k (1..N) the height of the merge that left k groups,
+/// as bars; a big step between neighbouring bars is a natural count. The chosen count is marked, and a
+/// click on a bar chooses it.
+class DendrogramView : public QWidget {
+  Q_OBJECT
+ public:
+  explicit DendrogramView(QWidget* parent = nullptr);
+  /// `heights[k - 1]`: the merge height that leaves k groups (k = 1 first, the largest).
+  void setHeights(std::vector<double> heights, int chosen);
+  [[nodiscard]] const std::vector<double>& heights() const { return m_heights; }
+
+ signals:
+  void chosen(int groups);
+
+ protected:
+  void paintEvent(QPaintEvent* e) override;
+  void mousePressEvent(QMouseEvent* e) override;
+
+ private:
+  std::vector<double> m_heights;
+  int m_chosen = 3;
+};
 
 class BonesDock : public QDockWidget {
   Q_OBJECT
@@ -47,6 +71,9 @@ class BonesDock : public QDockWidget {
   [[nodiscard]] int boneCount() const;
   [[nodiscard]] QTreeWidget* joints() const { return m_joints; }
   [[nodiscard]] QLabel* status() const { return m_status; }
+  [[nodiscard]] DendrogramView* dendrogram() const { return m_dendrogram; }
+  /// The number of depth groups of the head (the dendrogram's cut); re-rigs when a rig exists.
+  void setHeadGroups(int groups);
   /// Turns the selected joint by Euler angles (degrees, about the rig's side, up and front axes) in the
   /// preview.
   void poseSelected(double side, double up, double front);
@@ -64,6 +91,9 @@ class BonesDock : public QDockWidget {
   SplitView* m_views;
   JobRunner m_run;
   QSlider* m_bones;
+  QSpinBox* m_headGroups;
+  DendrogramView* m_dendrogram;
+  const void* m_dendrogramFor = nullptr;  // the rig the plot belongs to
   QLabel* m_bonesLabel;
   QDoubleSpinBox* m_eyes;
   QDoubleSpinBox* m_mouth;

@@ -170,6 +170,15 @@ TEST(AutoRig, IsReproducibleAndTheDensityOptionsPlaceMoreBonesWhereAsked) {
   EXPECT_GT(nearEyes(eyes), nearEyes(even));
   o.bones = 48;
   EXPECT_EQ(autoRig(head.scene, head.landmarks, o).facialJoints.size(), 48u);
+  // More depth groups from the dendrogram: a thinner facial mask at the front.
+  auto maskSize = [](const AutoRigResult& r) { return std::count(r.depthGroup.begin(), r.depthGroup.end(), 0); };
+  o.bones = 24;
+  o.headGroups = 5;
+  const AutoRigResult five = autoRig(head.scene, head.landmarks, o);
+  EXPECT_LT(maskSize(five), maskSize(even));
+  EXPECT_GT(maskSize(five), 24);
+  o.headGroups = 2;
+  EXPECT_THROW((void)autoRig(head.scene, head.landmarks, o), InvalidInput);
 }
 
 TEST(AutoRig, WorksOnAZUpHeadWithAndWithoutLandmarks) {

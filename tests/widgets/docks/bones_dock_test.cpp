@@ -12,6 +12,7 @@
 
 #include <QLabel>
 #include <QSignalSpy>
+#include <QTest>
 #include <QTreeWidget>
 #include <QUndoStack>
 
@@ -77,6 +78,34 @@ TEST(BonesDock, AutoRigIsOneUndoStepAndThePanelPosesAndPlaysTheRig) {
   EXPECT_EQ(w.document()->project().find("rig"), nullptr);
   EXPECT_TRUE(dock->status()->text().contains("No rig yet"));
   EXPECT_EQ(left->scene().skeleton.joints.size(), w.document()->project().find("template")->scene->skeleton.joints.size());
+}
+
+TEST(BonesDock, TheDendrogramShowsTheDepthMergesAndAClickChoosesTheHeadGroups) {
+  MainWindow w;
+  w.resize(1400, 800);
+  w.show();
+  ASSERT_TRUE(test::openSampleAndWait(w));
+  auto* dock = w.findChild<BonesDock*>();
+  dock->raise();
+  EXPECT_TRUE(dock->dendrogram()->heights().empty());
+  QSignalSpy rigged(dock, &BonesDock::rigged);
+  dock->autoRig();
+  ASSERT_TRUE(rigged.wait(30000));
+  const std::vector<double> heights = dock->dendrogram()->heights();
+  ASSERT_EQ(heights.size(), 12u);
+  for (size_t k = 1; k < heights.size(); ++k) EXPECT_LE(heights[k], heights[k - 1]);  // fewer groups, higher merges
+  // A click on the bar of 5 groups re-rigs with 5 depth groups, as a new undo step.
+  QCoreApplication::processEvents();
+  DendrogramView* view = dock->dendrogram();
+  ASSERT_GT(view->width(), 40);
+  const double bar = (view->width() - 8) / 12.0;
+  QTest::mouseClick(view, Qt::LeftButton, {}, QPoint(static_cast<int>(4 + 4.5 * bar), view->height() / 2));
+  ASSERT_TRUE(rigged.wait(30000));
+  EXPECT_EQ(w.document()->undoStack()->count(), 2);
+  EXPECT_EQ(w.document()->project().find("rig")->scene->skeleton.joints.size(), 40u);
+  // Undo goes back to the first rig, whose plot this is not: the plot is cleared rather than wrong.
+  w.document()->undoStack()->undo();
+  EXPECT_TRUE(dock->dendrogram()->heights().empty());
 }
 
 }  // namespace mien::widgets
