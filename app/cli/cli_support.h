@@ -4,7 +4,9 @@
 #include "app/cli/commands.h"
 #include "core/base/errors.h"
 #include "core/base/progress.h"
+#include "core/io/scene_io.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <iostream>
@@ -43,6 +45,15 @@ class ConsoleProgress : public Progress {
   std::string m_stage;
   bool m_shown = false;
 };
+
+/// The extension of an output path, checked against the formats Mien writes.
+/// \throws IoError naming the path when Mien cannot write that format
+inline std::string writableFormat(const std::string& path) {
+  const std::string ext = fileExtension(path);
+  if (std::find(exportFormats().begin(), exportFormats().end(), ext) == exportFormats().end())
+    throw IoError(path, "cannot write format '." + ext + "'");
+  return ext;
+}
 
 /// Runs a command body; errors become one line on stderr and an exit code.
 template <typename F>

@@ -50,9 +50,7 @@ int rig(const RigArgs& args) {
   return guarded([&] {
     const auto start = std::chrono::steady_clock::now();
     ConsoleProgress progress;
-    const std::string ext = fileExtension(args.out);
-    if (std::find(exportFormats().begin(), exportFormats().end(), ext) == exportFormats().end())
-      throw IoError(args.out, "cannot write format '." + ext + "'");
+    const std::string ext = writableFormat(args.out);
     if (ext != "glb" && ext != "gltf" && ext != "fbx")
       throw IoError(args.out, "a rig needs glTF, GLB or FBX ('." + ext + "' holds no skeleton)");
     AutoRigOptions o;

@@ -64,9 +64,7 @@ int transfer(const TransferArgs& args) {
     const auto start = std::chrono::steady_clock::now();
     ConsoleProgress progress;
     // Everything is read and checked before any work, so a bad input costs nothing.
-    const std::string ext = fileExtension(args.out);
-    if (std::find(exportFormats().begin(), exportFormats().end(), ext) == exportFormats().end())
-      throw IoError(args.out, "cannot write format '." + ext + "'");
+    (void)writableFormat(args.out);
     Scene tmplScene = importScene(args.templatePath).scene;
     const Scene targetScene = importScene(args.targetPath).scene;
     if (tmplScene.meshes.front().faces.empty()) throw IoError(args.templatePath, "its first mesh has no faces");

@@ -4,6 +4,7 @@
 #include "core/rig/rig_clips.h"
 #include "core/rig/skinning.h"
 #include "core/sample/sample_head.h"
+#include "tests/core/rig/rig_test_support.h"
 
 #include <gtest/gtest.h>
 
@@ -75,14 +76,7 @@ TEST(AutoRig, PlacesHeadNeckJawEyesAndFacialBonesOnTheSampleHead) {
             << " iterations, error " << r.facial.error << "\n";
   for (int g : counts) EXPECT_GT(g, 0);
   // Weights: every vertex of every mesh, non-negative, at most 4, summing to 1.
-  for (const MeshPart& m : s.meshes) {
-    const WeightStats w = weightStats(m.skin, m.vertexCount());
-    EXPECT_EQ(w.unweighted, 0) << m.name;
-    EXPECT_FALSE(w.negative) << m.name;
-    EXPECT_LE(w.maxInfluences, 4) << m.name;
-    EXPECT_NEAR(w.minSum, 1.0, 1e-5) << m.name;
-    EXPECT_NEAR(w.maxSum, 1.0, 1e-5) << m.name;
-  }
+  test::expectValidWeights(s);
   // Every vertex has one leading joint; the eye bones lead exactly their eyeballs.
   const std::vector<int> leading = leadingJointCounts(s);
   EXPECT_EQ(std::accumulate(leading.begin(), leading.end(), 0), s.totalVertices());

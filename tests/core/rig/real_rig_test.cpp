@@ -5,6 +5,7 @@
 #include "core/rig/auto_rig.h"
 #include "core/rig/rig_clips.h"
 #include "core/rig/skinning.h"
+#include "tests/core/rig/rig_test_support.h"
 #include "tests/support/fixtures.h"
 
 #include <gtest/gtest.h>
@@ -58,16 +59,6 @@ std::vector<Landmark> ictLandmarks() {
   return out;
 }
 
-void expectValidWeights(const Scene& s) {
-  for (const MeshPart& m : s.meshes) {
-    const WeightStats w = weightStats(m.skin, m.vertexCount());
-    EXPECT_EQ(w.unweighted, 0) << m.name;
-    EXPECT_FALSE(w.negative) << m.name;
-    EXPECT_LE(w.maxInfluences, 4) << m.name;
-    EXPECT_NEAR(w.minSum, 1.0, 1e-5) << m.name;
-    EXPECT_NEAR(w.maxSum, 1.0, 1e-5) << m.name;
-  }
-}
 }  // namespace
 
 TEST(RealRig, IctHeadGetsEyeJawAndFacialBonesWithEveryPieceBound) {
@@ -98,7 +89,7 @@ TEST(RealRig, IctHeadGetsEyeJawAndFacialBonesWithEveryPieceBound) {
              eyeR = bind[static_cast<size_t>(r.eyeJoints[1])].translation();
   EXPECT_GT(eyeL.x(), 1.0);
   EXPECT_LT(eyeR.x(), -1.0);
-  expectValidWeights(r.scene);
+  test::expectValidWeights(r.scene);
   // The head bone turns everything above the neck; the jaw opens the chin.
   const Skeleton& sk = r.scene.skeleton;
   std::vector<Affine3> local = bindLocals(sk);
@@ -124,7 +115,7 @@ TEST(RealRig, LeePerrySmithBustWithoutLandmarks) {
   EXPECT_GT(r.neckDirection.dot(Vec3::UnitY()), 0.7);
   // The facial bones are in front of the head joint (the face looks along +Z).
   for (int f : r.facialJoints) EXPECT_GT(bind[static_cast<size_t>(f)].translation().z(), head.z());
-  expectValidWeights(r.scene);
+  test::expectValidWeights(r.scene);
 }
 
 }  // namespace mien
