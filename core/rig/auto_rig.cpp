@@ -101,7 +101,44 @@ struct Piece {
   std::vector<int> vertices;
 };
 
+// Facial joints face_00.. at the centres, children of the head joint, or of the jaw below the rig's
+// jaw height; appended to the skeleton. Returns their indices.
+std::vector<int> appendFacialJoints(Skeleton& skeleton, const Eigen::MatrixXd& centres, const AutoRigResult& r) {
+  const std::vector<Affine3> bind = skeleton.globalBind();
+  std::vector<int> added;
+  for (Eigen::Index g = 0; g < centres.rows(); ++g) {
+    const Vec3 at = centres.row(g).transpose();
+    const bool lower = r.jawJoint >= 0 && (at - r.heightOrigin).dot(r.up) < r.jawHeight;
+    const int parent = lower ? r.jawJoint : r.headJoint;
+    Joint j;
+    char name[32];
+    std::snprintf(name, sizeof name, "face_%02d", static_cast<int>(g));
+    j.name = name;
+    j.parent = parent;
+    j.translation = bind[static_cast<size_t>(parent)].inverse() * at;
+    skeleton.joints.push_back(j);
+    added.push_back(static_cast<int>(skeleton.joints.size()) - 1);
+  }
+  return added;
+}
+
 }  // namespace
+
+Skeleton placeFacialBones(const AutoRigResult& rig, int bones, KMeansOptions kmeans, Progress* progress) {
+  const auto n = static_cast<int>(rig.facialPoints.rows());
+  if (n == 0 || rig.headJoint < 0) throw InvalidInput("facial bones: the rig has no facial mask");
+  if (bones < 1 || bones > n)
+    throw InvalidInput("facial bones: " + std::to_string(bones) + " bones for a facial mask of " + std::to_string(n) +
+                       " vertices");
+  kmeans.weights = rig.facialDensity;
+  const KMeansResult groups = mien::kmeans(rig.facialPoints, bones, kmeans, progress);
+  Skeleton s = rig.scene.skeleton;
+  int keep = static_cast<int>(s.joints.size());
+  for (int j : rig.facialJoints) keep = std::min(keep, j);
+  s.joints.resize(static_cast<size_t>(keep));
+  appendFacialJoints(s, groups.centres, rig);
+  return s;
+}
 
 AutoRigResult autoRig(const Scene& input, const std::vector<Landmark>& landmarks, const AutoRigOptions& options,
                       Progress* progress) {
@@ -270,6 +307,8 @@ AutoRigResult autoRig(const Scene& input, const std::vector<Landmark>& landmarks
   }
   if (denser == 0 && (options.eyeDensity != 1.0 || options.mouthDensity != 1.0))
     r.notes.push_back("uniform bone density: no eye or mouth landmarks to find the denser regions");
+  r.facialPoints = maskPoints;
+  r.facialDensity = km.weights;
   SubProgress kmProgress(progress, 0.15, 0.35);
   r.facial = kmeans(maskPoints, options.bones, km, kmProgress.get());
   r.facialGroup.assign(static_cast<size_t>(nv), -1);
@@ -355,13 +394,9 @@ AutoRigResult autoRig(const Scene& input, const std::vector<Landmark>& landmarks
   }
   for (int e = 0; e < 2; ++e)
     if (eyeBallCentre[e] != Vec3::Zero()) r.eyeJoints[e] = add(e == 0 ? "eye_L" : "eye_R", r.headJoint, eyeBallCentre[e]);
-  for (int g = 0; g < options.bones; ++g) {
-    const Vec3 at = r.facial.centres.row(g).transpose();
-    const bool lower = r.jawJoint >= 0 && height(at) < mouthLine - 0.05 * eyeDistance;
-    char name[32];
-    std::snprintf(name, sizeof name, "face_%02d", g);
-    r.facialJoints.push_back(add(name, lower ? r.jawJoint : r.headJoint, at));
-  }
+  r.heightOrigin = centre;
+  r.jawHeight = mouthLine - 0.05 * eyeDistance;
+  r.facialJoints = appendFacialJoints(r.scene.skeleton, r.facial.centres, r);
 
   // Skin weights of the skin piece.
   checkpoint(progress, 0.4, "skin weights");

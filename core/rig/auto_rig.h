@@ -44,6 +44,7 @@
 #include "core/rig/clustering.h"
 #include "core/rig/skin_weights.h"
 
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -81,9 +82,13 @@ struct AutoRigResult {
   Vec3 upperMiddleMean = Vec3::Zero(), lowerMiddleMean = Vec3::Zero(), neckDirection = Vec3::UnitY();
   KMeansResult facial;  ///< the facial bones' grouping
   int headJoint = -1, neckJoint = -1, jawJoint = -1, eyeJoints[2] = {-1, -1};
-  std::vector<int> facialJoints;   ///< joint of each k-means group
-  std::vector<BoundPart> parts;    ///< every piece that is not the skin
-  std::vector<std::string> notes;  ///< what could not be placed, and why
+  std::vector<int> facialJoints;                                ///< joint of each k-means group (the last joints of the skeleton)
+  Eigen::MatrixXd facialPoints;                                 ///< the facial mask's vertices (rows), as k-means saw them
+  std::vector<double> facialDensity;                            ///< their k-means weights (the region densities)
+  Vec3 heightOrigin = Vec3::Zero();                             ///< heights are (p - heightOrigin)·up
+  double jawHeight = -std::numeric_limits<double>::infinity();  ///< facial bones below it hang on the jaw
+  std::vector<BoundPart> parts;                                 ///< every piece that is not the skin
+  std::vector<std::string> notes;                               ///< what could not be placed, and why
   double seconds = 0.0;
 };
 
@@ -92,5 +97,13 @@ struct AutoRigResult {
 ///         densities <= 0; SolverFailure; Cancelled
 [[nodiscard]] AutoRigResult autoRig(const Scene& scene, const std::vector<Landmark>& landmarks,
                                     const AutoRigOptions& options = {}, Progress* progress = nullptr);
+
+/// The density slider's live step: the rig's skeleton with its facial bones placed anew for `bones`
+/// groups of the same facial mask and densities (k-means, `kmeans` options; weights are the rig's),
+/// parented as autoRig parents them. The meshes' weights still name the old joints: a preview only,
+/// for the bone overlay while the slider moves; autoRig makes the rig.
+/// \throws InvalidInput for a rig without a facial mask or a count outside 1..mask vertices; Cancelled
+[[nodiscard]] Skeleton placeFacialBones(const AutoRigResult& rig, int bones, KMeansOptions kmeans = {},
+                                        Progress* progress = nullptr);
 
 }  // namespace mien

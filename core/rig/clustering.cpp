@@ -109,7 +109,10 @@ Dendrogram nnChain(int n, Condensed<T>& d, Progress* progress) {
     double best = previous >= 0 ? static_cast<double>(d.at(a, previous)) : std::numeric_limits<double>::infinity();
     const T* rowA = d.row(a);
     const auto split = std::lower_bound(live.begin(), live.end(), a);
+    // Down a column the entries lie in other rows, one cache miss each: ask for them ahead.
+    constexpr ptrdiff_t kAhead = 16;
     for (auto it = live.begin(); it != split; ++it) {  // groups before a: down a column
+      if (split - it > kAhead) __builtin_prefetch(d.row(*(it + kAhead)) + a);
       const double v = static_cast<double>(d.row(*it)[a]);
       if (v < best) {
         best = v;
@@ -135,7 +138,13 @@ Dendrogram nnChain(int n, Condensed<T>& d, Progress* progress) {
     const double na = size[static_cast<size_t>(keep)], nb = size[static_cast<size_t>(gone)];
     T* rowKeep = d.row(keep);
     T* rowGone = d.row(gone);
-    for (int k : live) {
+    for (size_t i = 0; i < live.size(); ++i) {
+      const int k = live[i];
+      if (i + kAhead < live.size()) {
+        const int ahead = live[i + kAhead];
+        if (ahead < keep) __builtin_prefetch(d.row(ahead) + keep);
+        if (ahead < gone) __builtin_prefetch(d.row(ahead) + gone);
+      }
       if (k == keep || k == gone) continue;
       T& dk = k > keep ? rowKeep[k] : d.row(k)[keep];
       const T dg = k > gone ? rowGone[k] : d.row(k)[gone];

@@ -5,9 +5,11 @@
 // iteration counts and merge heights are written there for tests/bench/compare_clustering.py, which
 // runs scikit-learn and fastcluster on the very same data.
 #include "core/base/rng.h"
+#include "core/io/scene_io.h"
 #include "core/rig/auto_rig.h"
 #include "core/rig/clustering.h"
 #include "core/sample/sample_head.h"
+#include "tests/support/ict_landmarks.h"
 
 #include <benchmark/benchmark.h>
 
@@ -111,19 +113,38 @@ void BM_AutoRig(benchmark::State& state) {
 }
 BENCHMARK(BM_AutoRig)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
-// The density slider: new facial bones on the facial mask (k-means with its restarts), no weights.
-void BM_FacialBonesReplace(benchmark::State& state) {
-  const mien::SampleHead& head = bigHead();
-  const mien::AutoRigResult r = mien::autoRig(head.scene, head.landmarks);
-  std::vector<int> mask;
-  for (size_t v = 0; v < r.facialGroup.size(); ++v)
-    if (r.facialGroup[v] >= 0) mask.push_back(static_cast<int>(v));
-  Eigen::MatrixXd P(static_cast<Eigen::Index>(mask.size()), 3);
-  for (size_t i = 0; i < mask.size(); ++i) P.row(static_cast<Eigen::Index>(i)) = head.scene.meshes[0].positions.row(mask[i]);
-  for (auto _ : state) benchmark::DoNotOptimize(mien::kmeans(P, static_cast<int>(state.range(0))).error);
-  state.counters["mask_vertices"] = static_cast<double>(mask.size());
+// The density slider: new facial bones on the facial mask (placeFacialBones: k-means with the region
+// densities and `restarts` restarts; the panel uses 2 while the slider moves, 8 on release), no
+// weights. On the sample head, and on the ICT-FaceKit neutral (26,719 vertices) when ../shared is here.
+void placeBones(benchmark::State& state, const mien::AutoRigResult& r) {
+  mien::KMeansOptions km;
+  km.restarts = static_cast<int>(state.range(1));
+  for (auto _ : state) benchmark::DoNotOptimize(mien::placeFacialBones(r, static_cast<int>(state.range(0)), km).joints.size());
+  state.counters["mask_vertices"] = static_cast<double>(r.facialPoints.rows());
 }
-BENCHMARK(BM_FacialBonesReplace)->Arg(16)->Arg(32)->Arg(64)->Unit(benchmark::kMillisecond);
+void BM_FacialBonesReplace(benchmark::State& state) {
+  static const mien::AutoRigResult r = mien::autoRig(bigHead().scene, bigHead().landmarks);
+  placeBones(state, r);
+}
+BENCHMARK(BM_FacialBonesReplace)
+    ->ArgNames({"bones", "restarts"})
+    ->ArgsProduct({{16, 32, 64}, {2, 8}})
+    ->Unit(benchmark::kMillisecond);
+
+void BM_IctFacialBonesReplace(benchmark::State& state) {
+  const std::string dir = std::string(MIEN_SHARED_DATA) + "/ict-facekit";
+  if (!std::filesystem::exists(dir + "/generic_neutral_mesh.obj")) {
+    state.SkipWithError("../shared/data/ict-facekit is not here");
+    return;
+  }
+  static const mien::AutoRigResult r = mien::autoRig(mien::importScene(dir + "/generic_neutral_mesh.obj").scene,
+                                                     mien::test::ictLandmarks(dir + "/vertex_indices.json"));
+  placeBones(state, r);
+}
+BENCHMARK(BM_IctFacialBonesReplace)
+    ->ArgNames({"bones", "restarts"})
+    ->ArgsProduct({{16, 32, 64}, {2, 8}})
+    ->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

@@ -163,7 +163,11 @@ BonesDock::BonesDock(Document* doc, SplitView* views, JobRunner run, QWidget* pa
   connect(rig, &QPushButton::clicked, this, &BonesDock::autoRig);
   connect(m_bones, &QSlider::valueChanged, this, [this](int v) {
     m_bonesLabel->setText(QString::number(v));
-    if (!m_bones->isSliderDown() && rigOf(m_doc->project())) autoRig();  // keyboard and clicks on the groove
+    if (!rigOf(m_doc->project())) return;
+    if (m_bones->isSliderDown())
+      previewBoneCount(v);
+    else
+      autoRig();  // keyboard and clicks on the groove
   });
   connect(m_bones, &QSlider::sliderReleased, this, [this] {
     if (rigOf(m_doc->project())) autoRig();
@@ -240,10 +244,15 @@ void BonesDock::autoRig() {
     const auto& merges = r.depthGroups.merges;
     for (size_t k = 1; k <= std::min<size_t>(12, merges.size()); ++k) heights.push_back(merges[merges.size() - k].height);
     auto done = std::make_shared<const Scene>(std::move(r.scene));
+    r.scene = Scene{};
+    r.scene.skeleton = done->skeleton;  // what placeFacialBones needs of the rig, without its meshes
+    auto placement = std::make_shared<const AutoRigResult>(std::move(r));
     const int joints = static_cast<int>(done->skeleton.joints.size());
-    return JobResult{true, tr("Rigged: %1 joints").arg(joints), [this, done, notes, joints, sourceRole, o, heights] {
+    return JobResult{true, tr("Rigged: %1 joints").arg(joints), [this, done, placement, notes, joints, sourceRole, o, heights] {
                        m_dendrogram->setHeights(heights, o.headGroups);
                        m_dendrogramFor = done.get();
+                       m_placement = placement;
+                       m_placementFor = done.get();
                        Project next = m_doc->project();
                        next.setMesh({"rig", "", true, done});
                        next.options["rig.source"] = sourceRole;
@@ -320,6 +329,28 @@ void BonesDock::colourBySelectedJoint() {
     for (int k = m.skin.offsets[static_cast<size_t>(v)]; k < m.skin.offsets[static_cast<size_t>(v) + 1]; ++k)
       if (m.skin.joints[static_cast<size_t>(k)] == joint) w[static_cast<size_t>(v)] = m.skin.weights[static_cast<size_t>(k)];
   m_views->left()->setScalarField(0, std::move(w), tr("weight of %1").arg(item->text(0)));
+}
+
+bool BonesDock::previewBoneCount(int bones) {
+  const SourceMesh* rig = rigOf(m_doc->project());
+  if (!rig || !rig->scene || !m_placement || m_placementFor != rig->scene.get()) return false;
+  KMeansOptions quick;
+  quick.restarts = 2;  // the release re-rigs with the full 8
+  Scene preview;
+  try {
+    preview.skeleton = placeFacialBones(*m_placement, bones, quick);
+  } catch (const Error& e) {
+    m_status->setText(tr("Cannot place %1 facial bones: %2").arg(bones).arg(QString::fromStdString(e.what())));
+    return false;
+  }
+  preview.meshes = rig->scene->meshes;
+  for (MeshPart& m : preview.meshes) m.skin = {};  // its weights name the old joints
+  m_views->left()->setScene(preview, false);
+  m_views->left()->setScalarField(-1, {}, {});
+  m_shownRig = nullptr;
+  m_showing = true;
+  m_status->setText(tr("%1 facial bones (preview): release the slider to rig").arg(bones));
+  return true;
 }
 
 void BonesDock::showPosed(const std::shared_ptr<const Scene>& scene, const std::vector<Eigen::Affine3d>& local) {

@@ -3,10 +3,11 @@
 ///
 /// Auto-Rig (one click, in the background, one undo step) rigs the left view's mesh with the panel's
 /// facial bone count, eye and mouth densities and weight mode, using that mesh's landmarks, and keeps
-/// the result as the project's "rig" mesh (File > Export, mesh Rig). Releasing the bone-count slider
-/// re-rigs. The panel lists the joint hierarchy; selecting a joint colours the rig by its weights, and
-/// three sliders turn it (linear or dual-quaternion skinning) as a preview; the rig's clips (chew,
-/// blink, head turn) play in the view. Notes say what the rig could not place and why.
+/// the result as the project's "rig" mesh (File > Export, mesh Rig). While the bone-count slider
+/// moves, the facial bones are re-placed live in the view (k-means only, two restarts: under 100 ms
+/// on a 27k-vertex head); releasing it re-rigs with weights. The panel lists the joint hierarchy; selecting a joint colours the
+/// rig by its weights, and three sliders turn it (linear or dual-quaternion skinning) as a preview; the rig's clips (chew, blink,
+/// head turn) play in the view. Notes say what the rig could not place and why.
 
 #include "core/base/types.h"
 #include "widgets/document/job.h"
@@ -30,7 +31,8 @@ class QTreeWidget;
 
 namespace mien {
 struct Scene;
-}
+struct AutoRigResult;
+}  // namespace mien
 
 namespace mien::widgets {
 
@@ -79,6 +81,10 @@ class BonesDock : public QDockWidget {
   void poseSelected(double side, double up, double front);
   /// Shows the rig's clip `name` at time t (seconds) in the preview.
   void showClip(const QString& name, double t);
+  /// The live step of the bone-count slider: the rig with `bones` facial bones placed anew (no
+  /// weights) in the view. False when there is no rig of this panel's to re-place.
+  bool previewBoneCount(int bones);
+  [[nodiscard]] QSlider* boneSlider() const { return m_bones; }
 
  signals:
   void rigged(bool ok);
@@ -110,6 +116,8 @@ class BonesDock : public QDockWidget {
   QStringList m_notes;
   bool m_showing = false;
   const void* m_shownRig = nullptr;
+  std::shared_ptr<const AutoRigResult> m_placement;  // the grouping behind the rig (no meshes)
+  const void* m_placementFor = nullptr;              // the rig scene it belongs to
 };
 
 }  // namespace mien::widgets

@@ -175,6 +175,41 @@ TEST(AutoRig, IsReproducibleAndTheDensityOptionsPlaceMoreBonesWhereAsked) {
   EXPECT_THROW((void)autoRig(head.scene, head.landmarks, o), InvalidInput);
 }
 
+// The density slider's live step places the bones autoRig would place, and only re-places the face.
+TEST(AutoRig, PlaceFacialBonesGivesAutoRigsBonesForAnyCount) {
+  const SampleHead head = plainSample();
+  AutoRigOptions o;
+  o.bones = 20;
+  const AutoRigResult r = autoRig(head.scene, head.landmarks, o);
+  const Skeleton same = placeFacialBones(r, 20, o.kmeans);
+  ASSERT_EQ(same.joints.size(), r.scene.skeleton.joints.size());
+  for (size_t j = 0; j < same.joints.size(); ++j) {
+    EXPECT_EQ(same.joints[j].name, r.scene.skeleton.joints[j].name);
+    EXPECT_EQ(same.joints[j].parent, r.scene.skeleton.joints[j].parent);
+    EXPECT_LT((same.joints[j].translation - r.scene.skeleton.joints[j].translation).norm(), 1e-9) << same.joints[j].name;
+  }
+  o.bones = 40;
+  const AutoRigResult forty = autoRig(head.scene, head.landmarks, o);
+  const Skeleton placed = placeFacialBones(r, 40, o.kmeans);
+  ASSERT_EQ(placed.joints.size(), forty.scene.skeleton.joints.size());
+  const auto a = placed.globalBind(), b = forty.scene.skeleton.globalBind();
+  for (size_t j = 0; j < placed.joints.size(); ++j) {
+    EXPECT_EQ(placed.joints[j].name, forty.scene.skeleton.joints[j].name);
+    EXPECT_EQ(placed.joints[j].parent, forty.scene.skeleton.joints[j].parent);
+    EXPECT_LT((a[j].translation() - b[j].translation()).norm(), 1e-9) << placed.joints[j].name;
+  }
+  // Fewer restarts (the live preview's choice) still give 40 bones on the mask, under the head or jaw.
+  KMeansOptions quick = o.kmeans;
+  quick.restarts = 2;
+  const Skeleton fast = placeFacialBones(r, 40, quick);
+  ASSERT_EQ(fast.joints.size(), placed.joints.size());
+  for (size_t j = static_cast<size_t>(r.facialJoints.front()); j < fast.joints.size(); ++j)
+    EXPECT_TRUE(fast.joints[j].parent == r.headJoint || fast.joints[j].parent == r.jawJoint);
+  EXPECT_THROW((void)placeFacialBones(r, 0), InvalidInput);
+  EXPECT_THROW((void)placeFacialBones(r, static_cast<int>(r.facialPoints.rows()) + 1), InvalidInput);
+  EXPECT_THROW((void)placeFacialBones(AutoRigResult{}, 8), InvalidInput);
+}
+
 TEST(AutoRig, WorksOnAZUpHeadWithAndWithoutLandmarks) {
   SampleHead head = plainSample();
   Scene z = head.scene;

@@ -7,6 +7,7 @@
 #include "core/rig/skinning.h"
 #include "tests/core/rig/rig_test_support.h"
 #include "tests/support/fixtures.h"
+#include "tests/support/ict_landmarks.h"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -20,45 +21,7 @@
 namespace mien {
 
 namespace {
-// Multi-PIE 68 (0-based; 36-41 the subject's right eye, 42-47 the left) -> mien-face-25.
-const std::map<std::string, int>& multiPieNames() {
-  static const std::map<std::string, int> names{{"eye_outer_R", 36},
-                                                {"eye_inner_R", 39},
-                                                {"eyelid_upper_R", 37},
-                                                {"eyelid_lower_R", 41},
-                                                {"eye_inner_L", 42},
-                                                {"eye_outer_L", 45},
-                                                {"eyelid_upper_L", 44},
-                                                {"eyelid_lower_L", 46},
-                                                {"mouth_corner_R", 48},
-                                                {"mouth_corner_L", 54},
-                                                {"lip_upper", 51},
-                                                {"lip_lower", 57},
-                                                {"nose_tip", 30},
-                                                {"nose_wing_R", 31},
-                                                {"nose_wing_L", 35},
-                                                {"nose_bridge", 27},
-                                                {"chin", 8},
-                                                {"brow_outer_R", 17},
-                                                {"brow_inner_R", 21},
-                                                {"brow_inner_L", 22},
-                                                {"brow_outer_L", 26},
-                                                {"jaw_angle_R", 3},
-                                                {"jaw_angle_L", 13},
-                                                {"earlobe_R", 0},
-                                                {"earlobe_L", 16}};
-  return names;
-}
-
-std::vector<Landmark> ictLandmarks() {
-  std::ifstream in(test::sharedData("ict-facekit/vertex_indices.json"));
-  const auto j = nlohmann::json::parse(in);
-  const std::vector<int> ids = j["idx_to_landmark_verts"].get<std::vector<int>>();
-  std::vector<Landmark> out;
-  for (const auto& [name, k] : multiPieNames()) out.push_back({name, ids.at(static_cast<size_t>(k)), Vec3::Zero()});
-  return out;
-}
-
+std::vector<Landmark> ictLandmarks() { return test::ictLandmarks(test::sharedData("ict-facekit/vertex_indices.json")); }
 }  // namespace
 
 TEST(RealRig, IctHeadGetsEyeJawAndFacialBonesWithEveryPieceBound) {

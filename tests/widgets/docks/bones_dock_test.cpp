@@ -55,9 +55,25 @@ TEST(BonesDock, AutoRigIsOneUndoStepAndThePanelPosesAndPlaysTheRig) {
   // A clip at its middle moves the head.
   dock->showClip("head_turn", 0.75);
   EXPECT_GT((left->scene().meshes[0].positions - rest).rowwise().norm().maxCoeff(), 1.0);
-  // Fewer bones from the slider re-rig, as a second undo step; undo brings the first rig back.
-  dock->setBoneCount(12);
+  // Dragging the slider re-places the facial bones live in the view, without a rig or an undo step;
+  // releasing it re-rigs.
+  QSlider* slider = dock->boneSlider();
+  slider->setSliderDown(true);
+  slider->setValue(20);
+  EXPECT_EQ(left->scene().skeleton.joints.size(), 28u);
+  slider->setValue(50);
+  EXPECT_EQ(left->scene().skeleton.joints.size(), 58u);
+  EXPECT_TRUE(dock->status()->text().contains("preview"));
+  EXPECT_EQ(w.document()->undoStack()->count(), 1);
+  EXPECT_EQ(w.document()->project().find("rig")->scene->skeleton.joints.size(), 40u);
+  EXPECT_FALSE(dock->previewBoneCount(0));  // refused with the reason, the view left as it was
+  EXPECT_TRUE(dock->status()->text().contains("Cannot place 0"));
+  EXPECT_EQ(left->scene().skeleton.joints.size(), 58u);
+  slider->setValue(12);
+  slider->setSliderDown(false);  // the release
   ASSERT_TRUE(rigged.wait(30000));
+  // Fewer bones from the slider re-rig, as a second undo step; undo brings the first rig back.
+  rigged.clear();
   EXPECT_EQ(w.document()->project().find("rig")->scene->skeleton.joints.size(), 20u);
   EXPECT_EQ(w.document()->undoStack()->count(), 2);
   w.document()->undoStack()->undo();
