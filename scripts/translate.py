@@ -770,6 +770,31 @@ CHINESE.update({
     "dendrogram after Auto-Rig": "自动绑定后显示树状图",
 })
 
+GERMAN.update({
+    "With --auto-rig: select this joint and the Pose Bones tool": "Mit --auto-rig: dieses Gelenk und das Werkzeug Knochen posieren wählen",
+    "Cannot place %1 facial bones: %2": "%1 Gesichtsknochen lassen sich nicht platzieren: %2",
+    "%1 facial bones (preview): release the slider to rig": "%1 Gesichtsknochen (Vorschau): Schieberegler loslassen, um zu riggen",
+    "&Pose Bones": "Knochen &posieren",
+    "Pose bones": "Knochen posieren",
+    "Select a joint in the Bones panel, then drag a ring around it to turn it (red X, green Y, blue Z)":
+        "Ein Gelenk im Knochen-Bedienfeld wählen, dann einen Ring darum ziehen, um es zu drehen (rot X, grün Y, blau Z)",
+    "Select a joint in the Bones panel, with the rig shown in the template view":
+        "Ein Gelenk im Knochen-Bedienfeld wählen, mit dem Rig in der Vorlagenansicht",
+})
+
+CHINESE.update({
+    "With --auto-rig: select this joint and the Pose Bones tool": "配合 --auto-rig：选中此关节并启用“摆放骨骼”工具",
+    "Cannot place %1 facial bones: %2": "无法放置 %1 根面部骨骼：%2",
+    "%1 facial bones (preview): release the slider to rig": "%1 根面部骨骼（预览）：松开滑块以绑定",
+    "&Pose Bones": "摆放骨骼(&P)",
+    "Pose bones": "摆放骨骼",
+    "Select a joint in the Bones panel, then drag a ring around it to turn it (red X, green Y, blue Z)":
+        "在骨骼面板中选择一个关节，然后拖动其周围的圆环来旋转（红 X，绿 Y，蓝 Z）",
+    "Select a joint in the Bones panel, with the rig shown in the template view":
+        "请在骨骼面板中选择一个关节，并在模板视图中显示绑定",
+})
+
+
 HERE = os.path.dirname(os.path.abspath(__file__))
 FILES = {"mien_de.ts": GERMAN, "mien_zh_CN.ts": CHINESE}
 

@@ -15,6 +15,7 @@
 #include "widgets/document/document.h"
 #include "widgets/viewport/landmark_tool.h"
 #include "widgets/viewport/pin_tool.h"
+#include "widgets/viewport/pose_tool.h"
 #include "widgets/viewport/selection_tools.h"
 #include "widgets/viewport/split_view.h"
 #include "widgets/viewport/viewport.h"
@@ -68,6 +69,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   m_tools[2] = new BrushSelectTool(m_doc, this);
   m_tools[3] = new LandmarkTool(m_doc, this);
   m_tools[4] = new PinTool(m_doc, this);
+  m_tools[5] = new PoseTool(this);
   for (ViewportTool* t : m_tools) connect(t, &ViewportTool::changed, this, &MainWindow::updateToolStatus);
   m_counts = new QLabel(this);
   m_selection = new QLabel(this);
@@ -145,7 +147,9 @@ void MainWindow::createDocks() {
   m_transferDock = new TransferDock(m_doc, m_split, run, this);
   addDockWidget(Qt::LeftDockWidgetArea, m_transferDock);
   tabifyDockWidget(m_landmarkDock, m_correspondenceDock);
-  m_bonesDock = new BonesDock(m_doc, m_split, run, this);
+  auto* bones = new BonesDock(m_doc, m_split, run, this);
+  bones->setPoseTool(static_cast<PoseTool*>(m_tools[5]));
+  m_bonesDock = bones;
   addDockWidget(Qt::LeftDockWidgetArea, m_bonesDock);
   tabifyDockWidget(m_correspondenceDock, m_transferDock);
   tabifyDockWidget(m_transferDock, m_bonesDock);

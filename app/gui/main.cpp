@@ -17,6 +17,7 @@
 #include <QPixmap>
 #include <QTimer>
 #include <QTranslator>
+#include <QTreeWidget>
 
 #include <cstdio>
 
@@ -71,7 +72,10 @@ int main(int argc, char** argv) {
                                 QStringLiteral("front|side|top"));
   QCommandLineOption rigOption(QStringLiteral("auto-rig"),
                                QApplication::translate("main", "Rig the head automatically and show the rig"));
-  parser.addOptions({sample, open, shot, size, wire, landmarksTool, previewOption, frames, viewOption, rigOption});
+  QCommandLineOption poseOption(QStringLiteral("pose"),
+                                QApplication::translate("main", "With --auto-rig: select this joint and the Pose Bones tool"),
+                                QStringLiteral("joint"));
+  parser.addOptions({sample, open, shot, size, wire, landmarksTool, previewOption, frames, viewOption, rigOption, poseOption});
   parser.process(app);
 
   mien::widgets::MainWindow window;
@@ -152,6 +156,18 @@ int main(int argc, char** argv) {
       bones->raise();
       bones->autoRig();
     });
+    if (parser.isSet(poseOption)) {
+      const QString joint = parser.value(poseOption);
+      QObject::connect(bones, &mien::widgets::BonesDock::rigged, bones, [bones, joint, &window](bool ok) {
+        const auto items = bones->joints()->findItems(joint, Qt::MatchExactly | Qt::MatchRecursive);
+        if (!ok || items.isEmpty()) {
+          std::fprintf(stderr, "mien: no joint %s in the rig\n", joint.toLocal8Bit().constData());
+          return;
+        }
+        bones->joints()->setCurrentItem(items.first());
+        window.setTool(mien::widgets::MainWindow::Tool::Pose);
+      });
+    }
   }
 
   if (parser.isSet(shot) || parser.isSet(frames)) {

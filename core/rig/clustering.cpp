@@ -110,7 +110,7 @@ Dendrogram nnChain(int n, Condensed<T>& d, Progress* progress) {
     const T* rowA = d.row(a);
     const auto split = std::lower_bound(live.begin(), live.end(), a);
     // Down a column the entries lie in other rows, one cache miss each: ask for them ahead.
-    constexpr ptrdiff_t kAhead = 16;
+    constexpr ptrdiff_t kAhead = 32;
     for (auto it = live.begin(); it != split; ++it) {  // groups before a: down a column
       if (split - it > kAhead) __builtin_prefetch(d.row(*(it + kAhead)) + a);
       const double v = static_cast<double>(d.row(*it)[a]);
@@ -136,6 +136,7 @@ Dendrogram nnChain(int n, Condensed<T>& d, Progress* progress) {
     const int keep = std::min(a, b), gone = std::max(a, b);
     raw.push_back({a, b, best});
     const double na = size[static_cast<size_t>(keep)], nb = size[static_cast<size_t>(gone)];
+    const double wa = na / (na + nb), wb = nb / (na + nb);
     T* rowKeep = d.row(keep);
     T* rowGone = d.row(gone);
     for (size_t i = 0; i < live.size(); ++i) {
@@ -148,7 +149,7 @@ Dendrogram nnChain(int n, Condensed<T>& d, Progress* progress) {
       if (k == keep || k == gone) continue;
       T& dk = k > keep ? rowKeep[k] : d.row(k)[keep];
       const T dg = k > gone ? rowGone[k] : d.row(k)[gone];
-      dk = static_cast<T>((na * static_cast<double>(dk) + nb * static_cast<double>(dg)) / (na + nb));
+      dk = static_cast<T>(wa * static_cast<double>(dk) + wb * static_cast<double>(dg));
     }
     live.erase(std::lower_bound(live.begin(), live.end(), gone));
     size[static_cast<size_t>(keep)] += size[static_cast<size_t>(gone)];

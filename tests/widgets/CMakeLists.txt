@@ -1,12 +1,18 @@
 # Widget tests. `gl` tests need a display: scripts/test runs ctest under xvfb-run.
 add_executable(widgets_test viewport/viewport_test.cpp viewport/selection_tools_test.cpp main_window_test.cpp
-  workstation_test.cpp docks/landmark_dock_test.cpp docks/transfer_docks_test.cpp docks/bones_dock_test.cpp document/autosave_test.cpp)
+  workstation_test.cpp docks/landmark_dock_test.cpp docks/transfer_docks_test.cpp docks/bones_dock_test.cpp document/autosave_test.cpp
+  real_data_test.cpp)
 target_link_libraries(widgets_test PRIVATE mien_widgets mien_test_support GTest::gtest Qt6::Test mien_warnings)
 target_sources(widgets_test PRIVATE qt_main.cpp)
 set_target_properties(widgets_test PROPERTIES AUTOMOC ON)
 target_compile_definitions(widgets_test PRIVATE MIEN_GUI="$<TARGET_FILE:mien>")
 add_dependencies(widgets_test mien)
-gtest_discover_tests(widgets_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "gl" TIMEOUT 300 ENVIRONMENT "QT_QPA_PLATFORM=xcb")
+gtest_discover_tests(widgets_test TEST_FILTER "-RealData.*" DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "gl" TIMEOUT 300
+  ENVIRONMENT "QT_QPA_PLATFORM=xcb")
+if(MIEN_HAVE_SHARED_DATA)  # the real heads of ../shared/data
+  gtest_discover_tests(widgets_test TEST_FILTER "RealData.*" DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "gl;real-data" TIMEOUT 300
+    ENVIRONMENT "QT_QPA_PLATFORM=xcb")
+endif()
 
 # Document, commands and camera need no display: they run on the offscreen platform.
 add_executable(document_test document/commands_test.cpp viewport/camera_test.cpp qt_main.cpp)

@@ -6,6 +6,7 @@
 #include "core/rig/skinning.h"
 #include "widgets/document/commands.h"
 #include "widgets/document/document.h"
+#include "widgets/viewport/pose_tool.h"
 #include "widgets/viewport/split_view.h"
 #include "widgets/viewport/viewport.h"
 
@@ -329,6 +330,40 @@ void BonesDock::colourBySelectedJoint() {
     for (int k = m.skin.offsets[static_cast<size_t>(v)]; k < m.skin.offsets[static_cast<size_t>(v) + 1]; ++k)
       if (m.skin.joints[static_cast<size_t>(k)] == joint) w[static_cast<size_t>(v)] = m.skin.weights[static_cast<size_t>(k)];
   m_views->left()->setScalarField(0, std::move(w), tr("weight of %1").arg(item->text(0)));
+}
+
+void BonesDock::setPoseTool(PoseTool* tool) {
+  tool->setGizmo([this](const Viewport& view) { return gizmo(view); });
+  connect(tool, &PoseTool::started, this, [this](int) {
+    for (int a = 0; a < 3; ++a) m_dragStart[a] = m_rotate[a]->value();
+  });
+  connect(tool, &PoseTool::dragged, this, [this](int axis, double degrees) {
+    m_rotate[axis]->setValue(m_dragStart[axis] + static_cast<int>(std::lround(degrees)));  // the slider clamps
+  });
+  connect(tool, &PoseTool::refused, this, [this](const QString& why) { m_status->setText(why); });
+  connect(m_joints, &QTreeWidget::currentItemChanged, tool, &ViewportTool::changed);
+}
+
+std::optional<PoseGizmo> BonesDock::gizmo(const Viewport& view) const {
+  const SourceMesh* rig = rigOf(m_doc->project());
+  const QTreeWidgetItem* item = m_joints->currentItem();
+  if (&view != m_views->left() || !m_showing || !rig || !rig->scene || !item) return std::nullopt;
+  const Skeleton& s = rig->scene->skeleton;
+  const int joint = item->data(0, Qt::UserRole).toInt();
+  if (joint < 0 || joint >= static_cast<int>(s.joints.size())) return std::nullopt;
+  const Affine3 bind = s.globalBind()[static_cast<size_t>(joint)];
+  const Eigen::Matrix3d frame = bind.rotation();
+  const double k = std::numbers::pi / 180.0;
+  // poseSelected turns by Ry(y) Rx(x) Rz(z) in the bind frame: the gimbal axes of that order.
+  const Eigen::Matrix3d ry = Eigen::AngleAxisd(m_rotate[1]->value() * k, Vec3::UnitY()).toRotationMatrix();
+  const Eigen::Matrix3d rx = Eigen::AngleAxisd(m_rotate[0]->value() * k, Vec3::UnitX()).toRotationMatrix();
+  PoseGizmo g;
+  g.centre = bind.translation();
+  g.axes = {(frame * ry * Vec3::UnitX()).normalized(), (frame * Vec3::UnitY()).normalized(),
+            (frame * ry * rx * Vec3::UnitZ()).normalized()};
+  const Box3 box = rig->scene->bounds();
+  g.radius = 0.08 * box.diagonal();
+  return g;
 }
 
 bool BonesDock::previewBoneCount(int bones) {

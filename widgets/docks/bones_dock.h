@@ -18,6 +18,7 @@
 #include <QStringList>
 
 #include <memory>
+#include <optional>
 #include <vector>
 
 class QCheckBox;
@@ -37,7 +38,10 @@ struct AutoRigResult;
 namespace mien::widgets {
 
 class Document;
+class PoseTool;
 class SplitView;
+class Viewport;
+struct PoseGizmo;
 
 /// The top of a dendrogram: for each group count k (1..N) the height of the merge that left k groups,
 /// as bars; a big step between neighbouring bars is a natural count. The chosen count is marked, and a
@@ -85,6 +89,11 @@ class BonesDock : public QDockWidget {
   /// weights) in the view. False when there is no rig of this panel's to re-place.
   bool previewBoneCount(int bones);
   [[nodiscard]] QSlider* boneSlider() const { return m_bones; }
+  [[nodiscard]] QSlider* turnSlider(int axis) const { return m_rotate[axis]; }
+  /// Tools > Pose Bones: its rings sit on the selected joint and drive the turn sliders.
+  void setPoseTool(PoseTool* tool);
+  /// The rings for the selected joint in `view` (the template view showing the rig), or nothing.
+  [[nodiscard]] std::optional<PoseGizmo> gizmo(const Viewport& view) const;
 
  signals:
   void rigged(bool ok);
@@ -116,6 +125,7 @@ class BonesDock : public QDockWidget {
   QStringList m_notes;
   bool m_showing = false;
   const void* m_shownRig = nullptr;
+  int m_dragStart[3] = {0, 0, 0};                    // the turn sliders when a ring drag started
   std::shared_ptr<const AutoRigResult> m_placement;  // the grouping behind the rig (no meshes)
   const void* m_placementFor = nullptr;              // the rig scene it belongs to
 };

@@ -58,6 +58,7 @@ class Viewport : public QOpenGLWidget {
   void setScene(const Scene& scene, bool frame = true);
   [[nodiscard]] const Scene& scene() const { return m_scene; }
   Camera& camera() { return m_camera; }
+  [[nodiscard]] const Camera& camera() const { return m_camera; }
   /// Mean time of the last frames drawn, in milliseconds (0 before the first frame).
   [[nodiscard]] double meanFrameMs() const;
   void clearFrameStats() { m_frameMs.clear(); }

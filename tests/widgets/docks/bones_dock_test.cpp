@@ -7,11 +7,15 @@
 #include "tests/widgets/widget_test_support.h"
 #include "widgets/document/document.h"
 #include "widgets/main_window.h"
+#include "widgets/viewport/pose_tool.h"
 #include "widgets/viewport/split_view.h"
 #include "widgets/viewport/viewport.h"
 
+#include <QApplication>
 #include <QLabel>
+#include <QMouseEvent>
 #include <QSignalSpy>
+#include <QSlider>
 #include <QTest>
 #include <QTreeWidget>
 #include <QUndoStack>
@@ -94,6 +98,61 @@ TEST(BonesDock, AutoRigIsOneUndoStepAndThePanelPosesAndPlaysTheRig) {
   EXPECT_EQ(w.document()->project().find("rig"), nullptr);
   EXPECT_TRUE(dock->status()->text().contains("No rig yet"));
   EXPECT_EQ(left->scene().skeleton.joints.size(), w.document()->project().find("template")->scene->skeleton.joints.size());
+}
+
+// Tools > Pose Bones: the rings sit on the selected joint; dragging the Z ring (seen head-on from
+// the front) a quarter of the way round turns the joint by that angle, through the Z turn slider.
+TEST(BonesDock, DraggingARingOfThePoseGizmoTurnsTheSelectedJoint) {
+  MainWindow w;
+  w.resize(1400, 800);
+  w.show();
+  ASSERT_TRUE(test::openSampleAndWait(w));
+  auto* dock = w.findChild<BonesDock*>();
+  QSignalSpy rigged(dock, &BonesDock::rigged);
+  dock->autoRig();
+  ASSERT_TRUE(rigged.wait(30000));
+  w.setTool(MainWindow::Tool::Pose);
+  auto* tool = static_cast<PoseTool*>(w.tool(MainWindow::Tool::Pose));
+  Viewport* left = w.splitView()->left();
+  left->viewFront();
+  QCoreApplication::processEvents();
+  // No joint selected: no rings, and a press says what to do.
+  dock->joints()->setCurrentItem(nullptr);
+  EXPECT_FALSE(dock->gizmo(*left));
+  QSignalSpy refused(tool, &PoseTool::refused);
+  QTest::mouseClick(left, Qt::LeftButton, {}, QPoint(left->width() / 2, left->height() / 2));
+  EXPECT_EQ(refused.count(), 1);
+  const auto jaw = dock->joints()->findItems("jaw", Qt::MatchExactly | Qt::MatchRecursive);
+  ASSERT_EQ(jaw.size(), 1);
+  dock->joints()->setCurrentItem(jaw.first());
+  ASSERT_TRUE(dock->gizmo(*left));
+  EXPECT_FALSE(dock->gizmo(*w.splitView()->right()));  // only in the view showing the rig
+  const std::vector<QPointF> ring = tool->ringOnScreen(*left, 2);
+  ASSERT_EQ(ring.size(), 65u);
+  // A press off the rings does nothing (inside the Z ring, off the X and Y rings seen edge-on).
+  const QPointF centre = left->project(dock->gizmo(*left)->centre);
+  const double radius = QLineF(centre, ring[0]).length();
+  ASSERT_GT(radius, 30.0);
+  const QPoint inside = (centre + QPointF(0.35 * radius, 0.35 * radius)).toPoint();
+  QTest::mousePress(left, Qt::LeftButton, {}, inside);
+  EXPECT_EQ(tool->active(), -1);
+  QTest::mouseRelease(left, Qt::LeftButton, {}, inside);
+  const MatrixX3d rest = left->scene().meshes[0].positions;
+  QTest::mousePress(left, Qt::LeftButton, {}, ring[0].toPoint());
+  ASSERT_EQ(tool->active(), 2);
+  for (int i = 1; i <= 8; ++i) {  // 8 of 64 steps: 45 degrees along the ring
+    const QPointF p = ring[static_cast<size_t>(i)];
+    QMouseEvent move(QEvent::MouseMove, p, left->mapToGlobal(p), Qt::NoButton, Qt::LeftButton, {});
+    QApplication::sendEvent(left, &move);
+  }
+  QTest::mouseRelease(left, Qt::LeftButton, {}, ring[8].toPoint());
+  EXPECT_EQ(tool->active(), -1);
+  EXPECT_NEAR(dock->turnSlider(2)->value(), 45, 3);
+  EXPECT_EQ(dock->turnSlider(0)->value(), 0);
+  EXPECT_EQ(dock->turnSlider(1)->value(), 0);
+  EXPECT_GT((left->scene().meshes[0].positions - rest).rowwise().norm().maxCoeff(), 1.0);
+  // The other rings follow the turn (gimbal): the X ring's axis is still X after a Z turn, the Y one too.
+  EXPECT_NEAR(dock->gizmo(*left)->axes[0].dot(Vec3::UnitX()), 1.0, 1e-9);
 }
 
 TEST(BonesDock, TheDendrogramShowsTheDepthMergesAndAClickChoosesTheHeadGroups) {

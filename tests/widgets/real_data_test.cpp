@@ -1,0 +1,66 @@
+// Widget tests on the real heads of ../shared/data (registered only when it is here, label real-data).
+#include "core/io/scene_io.h"
+#include "tests/core/rig/rig_test_support.h"
+#include "tests/support/fixtures.h"
+#include "tests/support/temp_dir.h"
+#include "tests/widgets/widget_test_support.h"
+#include "widgets/docks/bones_dock.h"
+#include "widgets/document/document.h"
+#include "widgets/main_window.h"
+
+#include <QElapsedTimer>
+#include <QSignalSpy>
+#include <QUndoStack>
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <iostream>
+
+namespace mien::widgets {
+
+// A static head to a posable rig in a file, in three actions: open the ICT-FaceKit neutral (26,719
+// vertices, eyeballs, teeth and lashes as separate pieces), Auto-Rig, export GLB. The time is printed
+// (the README's figure), not asserted.
+TEST(RealData, AStaticHeadBecomesAnExportedRigInThreeActions) {
+  MainWindow w;
+  w.resize(1400, 800);
+  w.show();
+  test::TempDir dir;
+  const std::string out = dir.file("ict_rig.glb");
+  auto* dock = w.findChild<BonesDock*>();
+  ASSERT_NE(dock, nullptr);
+  QSignalSpy loaded(&w, &MainWindow::sceneLoaded);
+  QSignalSpy rigged(dock, &BonesDock::rigged);
+  QSignalSpy exported(&w, &MainWindow::exported);
+  QElapsedTimer clock;
+  clock.start();
+  w.openFile(QString::fromStdString(test::sharedData("ict-facekit/generic_neutral_mesh.obj")));  // 1
+  ASSERT_TRUE(loaded.wait(60000));
+  ASSERT_TRUE(loaded.first().at(0).toBool()) << loaded.first().at(1).toString().toStdString();
+  const double openSeconds = clock.elapsed() / 1e3;
+  const int steps = w.document()->undoStack()->count();
+  dock->autoRig();  // 2
+  ASSERT_TRUE(rigged.wait(60000));
+  ASSERT_TRUE(rigged.first().at(0).toBool());
+  const double rigSeconds = clock.elapsed() / 1e3 - openSeconds;
+  ExportSettings settings;
+  settings.role = "rig";
+  w.exportTo(QString::fromStdString(out), settings);  // 3
+  ASSERT_TRUE(exported.wait(60000));
+  ASSERT_TRUE(exported.first().at(0).toBool()) << exported.first().at(1).toString().toStdString();
+  const double total = clock.elapsed() / 1e3;
+  std::cout << "ICT static head -> exported rig: open " << openSeconds << " s, auto-rig " << rigSeconds << " s, export "
+            << total - openSeconds - rigSeconds << " s; total " << total << " s\n";
+  // The file holds the rig: every vertex weighted, the facial bones, and a clip that poses the head.
+  const Scene back = importScene(out).scene;
+  EXPECT_GE(back.skeleton.joints.size(), 36u);  // root, neck, head, head_end + 32 facial (no landmarks: no eyes, no jaw)
+  EXPECT_GE(back.skeleton.find("face_31"), 0);
+  test::expectValidWeights(back);
+  bool turns = false;
+  for (const Animation& a : back.animations) turns |= a.name == "head_turn" && !a.jointChannels.empty();
+  EXPECT_TRUE(turns);
+  EXPECT_EQ(w.document()->undoStack()->count(), steps + 1);  // the rig is one undo step
+}
+
+}  // namespace mien::widgets
