@@ -1,0 +1,287 @@
+#include "core/detail/detail_layer.h"
+
+#include "core/base/errors.h"
+#include "core/base/rng.h"
+#include "core/detail/subdivide_region.h"
+#include "core/mesh/face_mesh.h"
+
+#include <Eigen/Geometry>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+
+namespace mien {
+
+namespace {
+double smoothstep(double u) {
+  u = std::clamp(u, 0.0, 1.0);
+  return u * u * (3.0 - 2.0 * u);
+}
+}  // namespace
+
+std::vector<int> validVertices(int count, double percent, int repeats, std::uint64_t seed, std::int64_t period) {
+  if (count < 1) throw InvalidInput("valid vertices: the region has no vertices");
+  if (!(percent > 0.0 && percent <= 100.0)) throw InvalidInput("valid vertices: the percentage must be in (0, 100]");
+  if (repeats < 1) throw InvalidInput("valid vertices: repeats must be >= 1");
+  const int n = std::max(1, static_cast<int>(std::lround(count * percent / 100.0)));
+  if (n >= count) {
+    std::vector<int> all(static_cast<size_t>(count));
+    for (int i = 0; i < count; ++i) all[static_cast<size_t>(i)] = i;
+    return all;
+  }
+  const int r = std::min(repeats, n);
+  const double k = static_cast<double>(count) / n, kr = r * k;
+  // One stream per (seed, period): splitmix of both, so neighbouring periods are unrelated.
+  std::uint64_t z = seed + 0x9e3779b97f4a7c15ULL * static_cast<std::uint64_t>(period + 1);
+  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+  Rng rng(z ^ (z >> 31));
+  // r distinct whole starts below k_r (so no two picks coincide), in increasing order.
+  const auto span = static_cast<std::uint64_t>(std::ceil(kr));
+  std::vector<double> starts;
+  while (static_cast<int>(starts.size()) < r) {
+    const auto s = static_cast<double>(rng.index(span));
+    if (std::find(starts.begin(), starts.end(), s) == starts.end()) starts.push_back(s);
+  }
+  std::sort(starts.begin(), starts.end());
+  std::vector<int> chosen;
+  for (int step = 0; static_cast<int>(chosen.size()) < n; ++step) {
+    bool any = false;
+    for (double s : starts) {
+      const auto at = static_cast<int>(std::floor(s + step * kr));
+      if (at >= count) continue;
+      any = true;
+      chosen.push_back(at);
+      if (static_cast<int>(chosen.size()) == n) break;
+    }
+    if (!any) break;
+  }
+  std::sort(chosen.begin(), chosen.end());
+  chosen.erase(std::unique(chosen.begin(), chosen.end()), chosen.end());
+  return chosen;
+}
+
+DetailEvaluator::DetailEvaluator(const MeshPart& mesh, const DetailRegion& spec)
+    : m_region(checkedRegion(mesh, spec.region)), m_options(spec.options), m_patterns(spec.patterns) {
+  const DetailOptions& o = m_options;
+  if (!(o.dampingWidth > 0.0)) throw InvalidInput("detail: the damping width must be > 0");
+  if (!(o.validPercent > 0.0 && o.validPercent <= 100.0)) throw InvalidInput("detail: the valid percentage must be in (0, 100]");
+  if (o.repeats < 1) throw InvalidInput("detail: repeats must be >= 1");
+  if (!(o.period > 0.0)) throw InvalidInput("detail: the animation period must be > 0");
+  for (const DetailPattern& p : m_patterns) {
+    if (!std::isfinite(p.amplitude) || !std::isfinite(p.t0) || !std::isfinite(p.t1))
+      throw InvalidInput("detail: pattern amplitude and times must be finite");
+    if (p.motion.kind != MotionKind::None && !(p.motion.spread > 0.0)) throw InvalidInput("detail: motion spread must be > 0");
+    m_functions.emplace_back(p.kind, p.params, p.formula);
+  }
+  const auto n = static_cast<Eigen::Index>(m_region.vertices.size());
+  const FaceMesh fm(mesh.positions, mesh.faces);
+  const MatrixX3d normals = fm.vertexNormals();
+  m_scale = fm.bounds().diagonal();
+  m_normals.resize(n, 3);
+  Vec3 centroid = Vec3::Zero(), normal = Vec3::Zero();
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const int v = m_region.vertices[static_cast<size_t>(i)];
+    Vec3 nv = normals.row(v).transpose();
+    if (nv.norm() > 0.0) nv.normalize();
+    m_normals.row(i) = nv.transpose();
+    centroid += mesh.positions.row(v).transpose();
+    normal += normals.row(v).transpose();
+  }
+  centroid /= static_cast<double>(n);
+  if (normal.norm() == 0.0) throw InvalidInput("detail: region '" + m_region.name + "' has no normal (no faces)");
+  normal.normalize();
+  const PatternLayer& L = spec.layer;
+  Vec3 ey = L.up - L.up.dot(normal) * normal;
+  if (ey.norm() < 1e-6) ey = normal.unitOrthogonal();
+  ey.normalize();
+  Vec3 ex = ey.cross(normal).normalized();
+  const Eigen::AngleAxisd turn(L.rotation * std::numbers::pi / 180.0, normal);
+  ex = turn * ex;
+  ey = turn * ey;
+  const Vec3 c = L.autoCentre ? centroid : L.centre;
+  std::vector<double> u(static_cast<size_t>(n)), w(static_cast<size_t>(n));
+  double hx = 0.0, hy = 0.0;
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const Vec3 d = mesh.positions.row(m_region.vertices[static_cast<size_t>(i)]).transpose() - c;
+    u[static_cast<size_t>(i)] = d.dot(ex);
+    w[static_cast<size_t>(i)] = d.dot(ey);
+    hx = std::max(hx, std::abs(u[static_cast<size_t>(i)]));
+    hy = std::max(hy, std::abs(w[static_cast<size_t>(i)]));
+  }
+  const double sx = L.sizeX > 0.0 ? L.sizeX : (hx > 0.0 ? hx : 1.0), sy = L.sizeY > 0.0 ? L.sizeY : (hy > 0.0 ? hy : 1.0);
+  m_x.resize(static_cast<size_t>(n));
+  m_y.resize(static_cast<size_t>(n));
+  for (size_t i = 0; i < static_cast<size_t>(n); ++i) {
+    m_x[i] = u[i] / sx - L.offsetX;
+    m_y[i] = w[i] / sy - L.offsetY;
+  }
+  // Damping by the distance along the surface to the border.
+  const std::vector<double> d = borderDistance(mesh, m_region);
+  double far = 0.0;
+  for (double v : d)
+    if (v < std::numeric_limits<double>::max()) far = std::max(far, v);
+  m_damping.resize(d.size());
+  for (size_t i = 0; i < d.size(); ++i)
+    m_damping[i] = far > 0.0 && d[i] < std::numeric_limits<double>::max() ? smoothstep(d[i] / (o.dampingWidth * far)) : 1.0;
+  // Each pattern's delay along its sweep.
+  for (const DetailPattern& p : m_patterns) {
+    std::vector<double> delay(static_cast<size_t>(n), 0.0);
+    if (p.motion.kind != MotionKind::None) {
+      const double a = p.motion.direction * std::numbers::pi / 180.0;
+      for (size_t i = 0; i < delay.size(); ++i)
+        delay[i] = p.motion.kind == MotionKind::Linear ? m_x[i] * std::cos(a) + m_y[i] * std::sin(a)
+                                                       : std::hypot(m_x[i] - p.motion.originX, m_y[i] - p.motion.originY);
+      const auto [lo, hi] = std::minmax_element(delay.begin(), delay.end());
+      const double a0 = *lo, span = *hi - *lo;
+      for (double& v : delay) v = span > 0.0 ? (v - a0) / span : 0.0;
+    }
+    m_delay.push_back(std::move(delay));
+  }
+}
+
+std::vector<double> DetailEvaluator::offsets(double seconds, double duration, double intensity) const {
+  const size_t n = m_region.vertices.size();
+  std::vector<double> out(n, 0.0), f(n);
+  const double phase = duration > 0.0 ? std::clamp(seconds / duration, 0.0, 1.0) : 0.0;
+  const double s = std::clamp(intensity, 0.0, 1.0);
+  for (size_t k = 0; k < m_patterns.size(); ++k) {
+    const DetailPattern& p = m_patterns[k];
+    if (!p.enabled || s == 0.0) continue;
+    const double t = p.t0 + (p.t1 - p.t0) * phase;
+    m_functions[k].evaluate(m_x.data(), m_y.data(), static_cast<int>(n), t, f.data());
+    const double amp = p.amplitude * m_scale;
+    const std::vector<double>& delay = m_delay[k];
+    for (size_t i = 0; i < n; ++i) {
+      const double reveal =
+          p.motion.kind == MotionKind::None ? s : smoothstep((s * (1.0 + p.motion.spread) - delay[i]) / p.motion.spread);
+      out[i] += amp * reveal * f[i];
+    }
+  }
+  const auto period = static_cast<std::int64_t>(std::floor(seconds / m_options.period));
+  std::vector<char> valid(n, 1);
+  if (m_options.validPercent < 100.0) {
+    std::fill(valid.begin(), valid.end(), 0);
+    for (int i : validVertices(static_cast<int>(n), m_options.validPercent, m_options.repeats, m_options.seed, period))
+      valid[static_cast<size_t>(i)] = 1;
+  }
+  for (size_t i = 0; i < n; ++i) out[i] = valid[i] ? out[i] * m_damping[i] : 0.0;
+  return out;
+}
+
+MatrixX3d DetailEvaluator::displaced(const MatrixX3d& rest, double seconds, double duration, double intensity) const {
+  MatrixX3d out = rest;
+  const std::vector<double> o = offsets(seconds, duration, intensity);
+  for (size_t i = 0; i < o.size(); ++i) out.row(m_region.vertices[i]) += o[i] * m_normals.row(static_cast<Eigen::Index>(i));
+  return out;
+}
+
+double rampIntensity(double seconds, double duration) {
+  if (!(duration > 0.0)) return 1.0;
+  const double u = std::clamp(seconds / duration, 0.0, 1.0);
+  return smoothstep(std::min(u / 0.4, (1.0 - u) / 0.4));
+}
+
+DetailBakeResult bakeDetail(const Scene& scene, const std::vector<DetailRegion>& regions, const DetailBakeOptions& options,
+                            Progress* progress) {
+  if (options.mesh < 0 || options.mesh >= static_cast<int>(scene.meshes.size()))
+    throw InvalidInput("detail: no mesh " + std::to_string(options.mesh) + " in the scene");
+  if (options.frames < 1 || options.frames > 10000) throw InvalidInput("detail: frames must be 1..10000");
+  if (!(options.fps > 0.0) || !std::isfinite(options.fps)) throw InvalidInput("detail: fps must be > 0");
+  if (options.levels < 0 || options.levels > 4) throw InvalidInput("detail: subdivision levels must be 0..4");
+  if (regions.empty()) throw InvalidInput("detail: no region");
+  const MeshPart& input = scene.meshes[static_cast<size_t>(options.mesh)];
+  // The driver's weight over the scene's first clip that keys it.
+  int driverTarget = -1;
+  const MorphChannel* driverChannel = nullptr;
+  if (!options.driver.empty()) {
+    for (size_t t = 0; t < input.morphTargets.size(); ++t)
+      if (input.morphTargets[t].name == options.driver) driverTarget = static_cast<int>(t);
+    if (driverTarget < 0)
+      throw InvalidInput("detail: the mesh has no morph target '" + options.driver + "' to drive the patterns");
+    for (const Animation& a : scene.animations) {
+      for (const MorphChannel& c : a.morphChannels)
+        if (c.mesh == options.mesh && !c.times.empty()) driverChannel = &c;
+      if (driverChannel) break;
+    }
+    if (!driverChannel) throw InvalidInput("detail: no clip keys the weight of '" + options.driver + "'");
+  }
+  DetailBakeResult out;
+  out.scene = scene;
+  std::vector<DetailRegion> specs = regions;
+  MeshPart mesh = input;
+  if (options.levels > 0) {
+    VertexRegion all{"detail", {}};
+    for (const DetailRegion& r : regions) {
+      const VertexRegion c = checkedRegion(input, r.region);
+      all.vertices.insert(all.vertices.end(), c.vertices.begin(), c.vertices.end());
+    }
+    SubProgress sub(progress, 0.0, 0.3);
+    const RegionSubdivision s = subdivideRegion(input, all, options.levels, sub.get());
+    for (DetailRegion& r : specs) r.region = refinedRegion(s, checkedRegion(input, r.region));
+    mesh = s.mesh;
+    out.addedVertices = mesh.vertexCount() - input.vertexCount();
+  }
+  std::vector<DetailEvaluator> evaluators;
+  for (const DetailRegion& r : specs) evaluators.emplace_back(mesh, r);
+  const double duration = options.frames / options.fps;
+  auto intensityAt = [&](double seconds) {
+    if (!driverChannel) return rampIntensity(seconds, duration);
+    const auto& times = driverChannel->times;
+    const auto col = static_cast<Eigen::Index>(driverTarget);
+    if (col >= driverChannel->weights.cols()) return 0.0;
+    if (seconds <= times.front()) return driverChannel->weights(0, col);
+    for (size_t k = 1; k < times.size(); ++k)
+      if (seconds <= times[k]) {
+        const double u = (seconds - times[k - 1]) / (times[k] - times[k - 1]);
+        return (1.0 - u) * driverChannel->weights(static_cast<Eigen::Index>(k - 1), col) +
+               u * driverChannel->weights(static_cast<Eigen::Index>(k), col);
+      }
+    return driverChannel->weights(static_cast<Eigen::Index>(times.size() - 1), col);
+  };
+  std::vector<MorphTarget> targets = mesh.morphTargets;
+  const size_t own = targets.size();
+  for (int f = 0; f < options.frames; ++f) {
+    checkpoint(progress, 0.3 + 0.7 * f / options.frames, "detail frames");
+    const double seconds = f / options.fps;
+    const double s = intensityAt(seconds);
+    MatrixX3d pos = mesh.positions;
+    int valid = 0;
+    for (const DetailEvaluator& e : evaluators) {
+      pos = e.displaced(pos, seconds, duration, s);
+      const std::vector<double> o = e.offsets(seconds, duration, s);
+      for (double v : o) {
+        valid += v != 0.0;
+        out.peakOffset = std::max(out.peakOffset, std::abs(v));
+      }
+    }
+    out.validPerFrame.push_back(valid);
+    char name[32];
+    std::snprintf(name, sizeof name, "detail_%03d", f);
+    targets.push_back({name, pos - mesh.positions});
+  }
+  mesh.morphTargets.clear();
+  out.scene.meshes[static_cast<size_t>(options.mesh)] = mesh;
+  // The subdivided mesh's own targets first (same names, so the scene's channels keep them), then ours.
+  out.scene.meshes[static_cast<size_t>(options.mesh)].morphTargets.assign(targets.begin(),
+                                                                          targets.begin() + static_cast<long>(own));
+  setMorphTargets(out.scene, options.mesh, targets);
+  Animation clip;
+  clip.name = "detail";
+  MorphChannel ch;
+  ch.mesh = options.mesh;
+  ch.weights = Eigen::MatrixXd::Zero(options.frames, static_cast<Eigen::Index>(targets.size()));
+  for (int f = 0; f < options.frames; ++f) {
+    ch.times.push_back(f / options.fps);
+    ch.weights(f, static_cast<Eigen::Index>(own) + f) = 1.0;
+  }
+  clip.morphChannels.push_back(std::move(ch));
+  out.scene.animations.push_back(std::move(clip));
+  if (driverChannel) out.notes.push_back("intensity follows the weight of '" + options.driver + "'");
+  checkpoint(progress, 1.0, "detail frames");
+  return out;
+}
+
+}  // namespace mien

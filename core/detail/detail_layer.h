@@ -1,0 +1,138 @@
+#pragma once
+/// \file A region's pattern layer and its animation (Lin 2011 §2.3.1-2.3.2).
+///
+/// Layer: a 2-D frame on the region's tangent plane (the area-weighted mean normal of the region),
+/// centred at the region's centroid or a chosen point, its y axis the projection of `up`, turned by
+/// `rotation` degrees about the normal and scaled so the region spans −1..1 on each axis (or by
+/// chosen world sizes): "moving the layer refines the location". A vertex at (x, y) moves along its
+/// rest normal by the sum of the layer's patterns, each `amplitude × bbox diagonal × (f − rest) / K`
+/// (pattern.h), times
+/// - the damping: smoothstep of the distance along the surface to the region's border over
+///   `dampingWidth` × the largest such distance, so every pattern is 0 on the border and grows
+///   smoothly inside it (no seam, no crease);
+/// - the reveal of the pattern's motion (Fig. 2.3, 2.5): with intensity s from 0 to 1 a pattern
+///   appears from its start (a line across the layer, or a point) and sweeps along its direction;
+///   as s falls back it is erased from the far end back to the start. Each vertex's delay is its
+///   place along the sweep, 0..1; it shows smoothstep((s·(1 + spread) − delay) / spread) of the
+///   pattern;
+/// - validity (§2.3.2): of the region's N vertices only n = N × validPercent / 100 move in each
+///   animation period, chosen by the seed's systematic sampling (validVertices), re-chosen every
+///   period; the others stay at rest ("null").
+
+#include "core/base/progress.h"
+#include "core/detail/pattern.h"
+#include "core/detail/region.h"
+
+#include <cstdint>
+#include <vector>
+
+namespace mien {
+
+struct PatternLayer {
+  bool autoCentre = true;               ///< centre at the region's centroid
+  Vec3 centre = Vec3::Zero();           ///< world, when not autoCentre
+  Vec3 up = Vec3::UnitY();              ///< the layer's y axis is up projected on the tangent plane
+  double rotation = 0.0;                ///< degrees about the normal (counter-clockwise seen from outside)
+  double offsetX = 0.0, offsetY = 0.0;  ///< moves the layer, in layer units
+  double sizeX = 0.0, sizeY = 0.0;      ///< world half-extents of the unit square; 0: fitted to the region
+};
+
+enum class MotionKind { None, Linear, Radial };
+
+struct PatternMotion {
+  MotionKind kind = MotionKind::None;
+  double direction = 90.0;              ///< Linear: sweep direction in the layer, degrees from +x (90: upward)
+  double originX = 0.0, originY = 0.0;  ///< Radial: the start point, layer units
+  double spread = 0.3;                  ///< how much of the sweep a vertex takes to fade in, > 0
+};
+
+struct DetailPattern {
+  PatternKind kind = PatternKind::ForeheadWrinkles;
+  PatternParams params = defaultParams(PatternKind::ForeheadWrinkles);
+  std::string formula;        ///< for PatternKind::Formula
+  double amplitude = 0.003;   ///< peak offset as a fraction of the mesh's bounding-box diagonal; < 0 sinks
+  double t0 = 0.0, t1 = 1.0;  ///< the pattern's time t over the clip
+  PatternMotion motion;
+  bool enabled = true;
+};
+
+struct DetailOptions {
+  double dampingWidth = 0.35;   ///< fraction of the largest border distance over which patterns fade in
+  double validPercent = 100.0;  ///< 0 < p <= 100
+  int repeats = 1;              ///< r of the systematic sampling (>= 1)
+  double period = 0.1;          ///< seconds per animation period (valid vertices re-chosen each)
+  std::uint64_t seed = 1;
+};
+
+struct DetailRegion {
+  VertexRegion region;
+  PatternLayer layer;
+  std::vector<DetailPattern> patterns;
+  DetailOptions options;
+};
+
+/// The seed's systematic sampling (§2.3.2): n = round(N × percent / 100) of N list positions; k = N / n,
+/// k_r = r·k; r distinct random whole starts in [0, k_r), then each start + k_r, + 2 k_r, ... (rounded
+/// down) up to N. Every whole window [j·k_r, (j+1)·k_r) holds r of them; a last, partial window may
+/// hold fewer, so the count is n within r. Seeded by (seed, period): the same period gives the
+/// same choice. \returns sorted list positions \throws InvalidInput for N < 1, percent outside (0, 100],
+/// r < 1
+[[nodiscard]] std::vector<int> validVertices(int count, double percent, int repeats, std::uint64_t seed, std::int64_t period);
+
+/// Evaluates one region's layer; keeps what does not change over time (coordinates, normals, damping,
+/// delays, compiled patterns).
+class DetailEvaluator {
+ public:
+  /// \throws InvalidInput for a bad region or options, a pattern that does not compile
+  DetailEvaluator(const MeshPart& mesh, const DetailRegion& spec);
+  [[nodiscard]] const VertexRegion& region() const { return m_region; }
+  /// Layer coordinates of the region's vertices (region order).
+  [[nodiscard]] const std::vector<double>& x() const { return m_x; }
+  [[nodiscard]] const std::vector<double>& y() const { return m_y; }
+  [[nodiscard]] const std::vector<double>& damping() const { return m_damping; }
+  /// The offset along the normal of every region vertex (region order) at clip time `seconds` of a clip
+  /// `duration` long with intensity `intensity` (0..1).
+  [[nodiscard]] std::vector<double> offsets(double seconds, double duration, double intensity) const;
+  /// The mesh's positions with the offsets applied (#V by 3; vertices outside the region unchanged).
+  [[nodiscard]] MatrixX3d displaced(const MatrixX3d& rest, double seconds, double duration, double intensity) const;
+
+ private:
+  VertexRegion m_region;
+  DetailOptions m_options;
+  std::vector<DetailPattern> m_patterns;
+  std::vector<PatternFunction> m_functions;
+  std::vector<std::vector<double>> m_delay;  // per pattern, per region vertex
+  std::vector<double> m_x, m_y, m_damping;
+  MatrixX3d m_normals;   // per region vertex
+  double m_scale = 1.0;  // bbox diagonal
+};
+
+/// A sample head's intensity over a clip: 0 → 1 over the first 40 %, held, and back to 0 over the last
+/// 40 % (the pattern appears and is erased).
+[[nodiscard]] double rampIntensity(double seconds, double duration);
+
+struct DetailBakeOptions {
+  int mesh = 0;     ///< which mesh of the scene
+  int levels = 1;   ///< local subdivision of the regions before the patterns (0: none)
+  int frames = 24;  ///< baked frames, one morph target each
+  double fps = 24.0;
+  std::string driver;  ///< a morph target of the mesh whose weight in the scene's first clip drives the
+                       ///< intensity (empty: rampIntensity)
+};
+
+struct DetailBakeResult {
+  Scene scene;  ///< with the mesh subdivided, morph targets detail_000.. and a clip "detail"
+  int addedVertices = 0;
+  std::vector<int> validPerFrame;  ///< how many region vertices moved in each frame
+  double peakOffset = 0.0;         ///< the largest offset baked, mesh units
+  std::vector<std::string> notes;
+};
+
+/// Bakes the regions' patterns of one mesh into morph targets with a morph-weight animation: frame f
+/// at f / fps seconds is morph target detail_f at weight 1, the others 0 (linear keys, so frames blend).
+/// The mesh's own morph targets, weights and clips are kept (through the subdivision's parents).
+/// \throws InvalidInput for a bad mesh index, frames < 1, fps <= 0, an unknown driver, bad regions
+[[nodiscard]] DetailBakeResult bakeDetail(const Scene& scene, const std::vector<DetailRegion>& regions,
+                                          const DetailBakeOptions& options = {}, Progress* progress = nullptr);
+
+}  // namespace mien

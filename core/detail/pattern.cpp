@@ -1,0 +1,212 @@
+#include "core/detail/pattern.h"
+
+#include "core/base/errors.h"
+
+#include <muParser.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+namespace mien {
+
+namespace {
+constexpr double kLogFloor = 1e-9;
+constexpr double kMinPouchTime = 1e-3;
+
+// atan(y/x) as printed, with its limits where y/x is undefined.
+double atanOfRatio(double y, double x) {
+  if (x == 0.0) return y > 0.0 ? std::numbers::pi / 2 : (y < 0.0 ? -std::numbers::pi / 2 : 0.0);
+  return std::atan(y / x);
+}
+double guardedLog(double v) { return std::log(std::max(v, kLogFloor)); }
+// For formulas: atan of a ratio that was 0/0 (NaN) is the origin's 0; ±inf gives ±π/2 by itself.
+double formulaAtan(double v) { return std::isnan(v) ? 0.0 : std::atan(v); }
+
+const std::pair<PatternKind, const char*> kNames[] = {{PatternKind::ForeheadWrinkles, "forehead"},
+                                                      {PatternKind::EyeCornerWrinkles, "eye-corner"},
+                                                      {PatternKind::CheekWrinkles, "cheek"},
+                                                      {PatternKind::Frown, "frown"},
+                                                      {PatternKind::Dimple, "dimple"},
+                                                      {PatternKind::EyePouch, "eye-pouch"},
+                                                      {PatternKind::Formula, "formula"}};
+}  // namespace
+
+std::string patternName(PatternKind kind) {
+  for (const auto& [k, n] : kNames)
+    if (k == kind) return n;
+  return "formula";
+}
+
+PatternKind patternKind(const std::string& name) {
+  std::string known;
+  for (const auto& [k, n] : kNames) {
+    if (name == n) return k;
+    known += known.empty() ? n : std::string(", ") + n;
+  }
+  throw InvalidInput("unknown pattern '" + name + "' (known: " + known + ")");
+}
+
+PatternParams defaultParams(PatternKind kind) {
+  PatternParams p;
+  switch (kind) {
+    case PatternKind::ForeheadWrinkles:
+      p.alpha = 1.0;
+      p.beta = 6.0;
+      break;
+    case PatternKind::EyeCornerWrinkles:
+      p.alpha = 1.0;
+      p.beta = -12.0;  // a ridge along r = t·sin(γθ) that falls off on both sides
+      p.gamma = 5.0;
+      break;
+    case PatternKind::CheekWrinkles:
+      p.alpha = 1.0;
+      p.beta = 18.0;
+      break;
+    case PatternKind::Frown:
+      p.alpha = 1.0;
+      p.beta = 0.02;
+      break;
+    case PatternKind::Dimple:
+      break;
+    case PatternKind::EyePouch:
+      p.alpha = 4.0;
+      p.beta = 3.0;
+      p.gamma = 2.0;
+      break;
+    case PatternKind::Formula:
+      break;
+  }
+  return p;
+}
+
+double patternValue(PatternKind kind, const PatternParams& p, double x, double y, double t) {
+  const double r2 = x * x + y * y;
+  switch (kind) {
+    case PatternKind::ForeheadWrinkles: {
+      const double theta = atanOfRatio(y, x);
+      const double inner = t * std::sin(theta) - std::sin(p.beta * theta);
+      return std::exp(p.alpha * std::abs(std::sin(r2 - inner * inner)));
+    }
+    case PatternKind::EyeCornerWrinkles:
+      return p.alpha * std::exp(p.beta * std::abs(std::sqrt(r2) - t * std::sin(p.gamma * atanOfRatio(y, x))));
+    case PatternKind::CheekWrinkles:
+      return p.alpha * std::sin(p.beta * std::sqrt(r2) + t);
+    case PatternKind::Frown: {
+      double d = p.beta + t;
+      if (std::abs(d) < 1e-9) d = d < 0.0 ? -1e-9 : 1e-9;
+      return p.alpha * std::sin(x * y / d);
+    }
+    case PatternKind::Dimple:
+      return guardedLog(r2 + t);
+    case PatternKind::EyePouch:
+      return std::pow(std::abs(std::cos(x + p.alpha * t) + std::cos(y + p.beta * t)), p.gamma) / std::max(t, kMinPouchTime);
+    case PatternKind::Formula:
+      break;
+  }
+  throw InvalidInput("patternValue: a formula pattern needs a PatternFunction");
+}
+
+struct PatternFunction::Compiled {
+  mu::Parser parser;
+  double x = 0.0, y = 0.0, t = 0.0, alpha = 0.0, beta = 0.0, gamma = 0.0;
+  std::map<std::string, double> named;
+};
+
+PatternFunction::PatternFunction(PatternKind kind, PatternParams params, const std::string& formula)
+    : m_kind(kind), m_params(std::move(params)), m_formula(formula) {
+  if (kind == PatternKind::Formula) {
+    if (formula.find_first_not_of(" \t") == std::string::npos) throw InvalidInput("pattern formula: empty");
+    m_compiled = std::make_shared<Compiled>();
+    Compiled& c = *m_compiled;
+    c.alpha = m_params.alpha;
+    c.beta = m_params.beta;
+    c.gamma = m_params.gamma;
+    c.named = m_params.named;
+    try {
+      c.parser.DefineVar("x", &c.x);
+      c.parser.DefineVar("y", &c.y);
+      c.parser.DefineVar("t", &c.t);
+      c.parser.DefineVar("alpha", &c.alpha);
+      c.parser.DefineVar("beta", &c.beta);
+      c.parser.DefineVar("gamma", &c.gamma);
+      for (auto& [name, value] : c.named) c.parser.DefineVar(name, &value);
+      c.parser.DefineFun("atan", formulaAtan);
+      c.parser.DefineFun("log", guardedLog);
+      c.parser.DefineFun("ln", guardedLog);
+      c.parser.SetExpr(formula);
+      (void)c.parser.Eval();  // parses now, so a bad formula is refused here
+    } catch (const mu::Parser::exception_type& e) {
+      throw InvalidInput("pattern formula '" + formula + "': " + e.GetMsg() +
+                         (e.GetPos() >= 0 ? " (at character " + std::to_string(e.GetPos() + 1) + ")" : std::string()));
+    }
+  } else if (!formula.empty()) {
+    throw InvalidInput("pattern '" + patternName(kind) + "' is built in and takes no formula");
+  }
+  // K: the largest |f − rest| over the unit disk at t = 1.
+  constexpr int kGrid = 65;
+  double k = 0.0;
+  bool anyFinite = false;
+  for (int i = 0; i < kGrid; ++i)
+    for (int j = 0; j < kGrid; ++j) {
+      const double x = -1.0 + 2.0 * i / (kGrid - 1), y = -1.0 + 2.0 * j / (kGrid - 1);
+      if (x * x + y * y > 1.0) continue;
+      const double v = value(x, y, 1.0) - rest(1.0);
+      if (!std::isfinite(v)) continue;
+      anyFinite = true;
+      k = std::max(k, std::abs(v));
+    }
+  if (!anyFinite)
+    throw InvalidInput("pattern '" + (kind == PatternKind::Formula ? formula : patternName(kind)) +
+                       "' is not finite anywhere on the layer's unit disk at t = 1");
+  m_scale = k > 0.0 ? k : 1.0;
+}
+
+double PatternFunction::value(double x, double y, double t) const {
+  if (m_kind != PatternKind::Formula) return patternValue(m_kind, m_params, x, y, t);
+  Compiled& c = *m_compiled;
+  c.x = x;
+  c.y = y;
+  c.t = t;
+  try {
+    return c.parser.Eval();
+  } catch (const mu::Parser::exception_type&) {
+    return std::numeric_limits<double>::quiet_NaN();
+  }
+}
+
+double PatternFunction::rest(double t) const {
+  switch (m_kind) {
+    case PatternKind::ForeheadWrinkles:
+      return 1.0;
+    case PatternKind::Dimple:
+      return guardedLog(1.0 + t);
+    default:
+      return 0.0;
+  }
+}
+
+double PatternFunction::normalised(double x, double y, double t) const {
+  const double v = (value(x, y, t) - rest(t)) / m_scale;
+  return std::isfinite(v) ? v : 0.0;
+}
+
+void PatternFunction::evaluate(const double* x, const double* y, int n, double t, double* out) const {
+  const double r = rest(t), s = 1.0 / m_scale;
+  if (m_kind == PatternKind::Formula) {
+    for (int i = 0; i < n; ++i) {
+      const double v = (value(x[i], y[i], t) - r) * s;
+      out[i] = std::isfinite(v) ? v : 0.0;
+    }
+    return;
+  }
+  const PatternKind kind = m_kind;
+  const PatternParams& p = m_params;
+#pragma omp parallel for schedule(static) if (n > 20000)
+  for (int i = 0; i < n; ++i) {
+    const double v = (patternValue(kind, p, x[i], y[i], t) - r) * s;
+    out[i] = std::isfinite(v) ? v : 0.0;
+  }
+}
+
+}  // namespace mien

@@ -1,0 +1,271 @@
+// Regions, their local subdivision, the valid-vertex sampler, the pattern layer with damping and
+// motion, and the bake into morph targets (Lin 2011 §2.3).
+#include "core/detail/detail_layer.h"
+#include "core/base/errors.h"
+#include "core/detail/subdivide_region.h"
+#include "core/mesh/face_mesh.h"
+#include "core/sample/sample_head.h"
+#include "core/spatial/triangle_index.h"
+#include "tests/support/fixtures.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <set>
+
+namespace mien {
+
+namespace {
+// A 20 by 20 quad grid over [0,1]² with UVs = (x, y) and a morph target linear in position.
+MeshPart grid() {
+  MeshPart m = test::gridQuads(20);
+  m.morphTargets.push_back({"lift", MatrixX3d::Zero(m.vertexCount(), 3)});
+  m.morphTargets[0].deltas.col(2) = 0.1 * m.positions.col(0) + 0.2 * m.positions.col(1);
+  return m;
+}
+VertexRegion centreDisk(const MeshPart& m) { return regionAround(m, Vec3(0.5, 0.5, 0.0), 0.3, "disk"); }
+}  // namespace
+
+TEST(Region, BallGrowShrinkMirrorBorderAndDistance) {
+  const MeshPart m = grid();
+  const VertexRegion r = centreDisk(m);
+  EXPECT_GT(r.vertices.size(), 100u);
+  for (int v : r.vertices) EXPECT_LE((m.positions.row(v) - Eigen::RowVector3d(0.5, 0.5, 0)).norm(), 0.3 + 1e-12);
+  const VertexRegion grown = growRegion(m, r, 1), shrunk = shrinkRegion(m, r, 1);
+  EXPECT_GT(grown.vertices.size(), r.vertices.size());
+  EXPECT_LT(shrunk.vertices.size(), r.vertices.size());
+  EXPECT_TRUE(std::includes(grown.vertices.begin(), grown.vertices.end(), r.vertices.begin(), r.vertices.end()));
+  EXPECT_TRUE(std::includes(r.vertices.begin(), r.vertices.end(), shrunk.vertices.begin(), shrunk.vertices.end()));
+  // Mirrored through x = 0.5 the centred disk is itself; a disk on the left becomes one on the right.
+  EXPECT_EQ(mirrorRegion(m, r, "m", Vec3(0.5, 0, 0)).vertices, r.vertices);
+  const VertexRegion left = regionAround(m, Vec3(0.25, 0.5, 0), 0.15, "left");
+  const VertexRegion right = mirrorRegion(m, left, "right", Vec3(0.5, 0, 0));
+  EXPECT_EQ(right.vertices, regionAround(m, Vec3(0.75, 0.5, 0), 0.15, "r").vertices);
+  // Border: the ring of vertices with a neighbour outside; distance 0 there and growing inward.
+  const std::vector<bool> border = regionBorder(m, r);
+  const std::vector<double> d = borderDistance(m, r);
+  int onBorder = 0;
+  for (size_t i = 0; i < d.size(); ++i) {
+    if (border[i]) {
+      EXPECT_EQ(d[i], 0.0);
+      ++onBorder;
+    } else {
+      EXPECT_GT(d[i], 0.0);
+    }
+  }
+  EXPECT_GT(onBorder, 8);
+  EXPECT_GT(*std::max_element(d.begin(), d.end()), 0.2);
+  // Bad input.
+  EXPECT_THROW((void)regionAround(m, Vec3(0.5, 0.5, 0), 0.0, "x"), InvalidInput);
+  EXPECT_THROW((void)regionAround(m, Vec3(5, 5, 5), 0.1, "x"), InvalidInput);
+  EXPECT_THROW((void)checkedRegion(m, {"x", {}}), InvalidInput);
+  EXPECT_THROW((void)checkedRegion(m, {"x", {0, 9999}}), InvalidInput);
+  EXPECT_THROW((void)shrinkRegion(m, r, 50), InvalidInput);
+  EXPECT_THROW((void)mirrorRegion(m, r, "m", Vec3(5, 0, 0)), InvalidInput);
+}
+
+TEST(SubdivideRegion, RefinesOnlyTheRegionWithoutCracksAndCarriesEverythingThroughParents) {
+  const MeshPart m = grid();
+  const VertexRegion r = centreDisk(m);
+  const RegionSubdivision s = subdivideRegion(m, r, 2);
+  EXPECT_GT(s.mesh.vertexCount(), m.vertexCount() + 1000);
+  EXPECT_GT(s.closureFaces, 0);
+  // Every input vertex is where it was, with its index.
+  EXPECT_EQ((s.mesh.positions.topRows(m.vertexCount()) - m.positions).cwiseAbs().maxCoeff(), 0.0);
+  // No cracks: the refined grid has one boundary loop, as the input, and every edge at most two faces.
+  EXPECT_EQ(FaceMesh(s.mesh.positions, s.mesh.faces).boundaryLoops().size(), 1u);
+  EXPECT_TRUE(FaceMesh(s.mesh.positions, s.mesh.faces).rejectedFaces().empty());
+  // Parents: rows sum to 1; positions, the morph target and UVs are the parents' blend (all linear in
+  // position here, so they must match exactly).
+  for (Eigen::Index v = 0; v < s.parents.rows(); ++v) EXPECT_NEAR(s.parents.row(v).sum(), 1.0, 1e-12);
+  ASSERT_EQ(s.mesh.morphTargets.size(), 1u);
+  const Eigen::VectorXd expected = 0.1 * s.mesh.positions.col(0) + 0.2 * s.mesh.positions.col(1);
+  EXPECT_LT((s.mesh.morphTargets[0].deltas.col(2) - expected).cwiseAbs().maxCoeff(), 1e-12);
+  ASSERT_EQ(s.mesh.cornerUVs.rows(), s.mesh.faces.corners());
+  for (int c = 0; c < s.mesh.faces.corners(); ++c) {
+    const int v = s.mesh.faces.indices[static_cast<size_t>(c)];
+    EXPECT_LT((s.mesh.cornerUVs.row(c) - s.mesh.positions.row(v).head<2>()).norm(), 1e-12);
+  }
+  // Outside the region nothing was split: faces far away are the input's.
+  const VertexRegion refined = refinedRegion(s, r);
+  EXPECT_EQ(refined.vertices, s.region.vertices);
+  EXPECT_THROW((void)subdivideRegion(m, r, 0), InvalidInput);
+  EXPECT_THROW((void)subdivideRegion(m, r, 5), InvalidInput);
+  EXPECT_THROW((void)subdivideRegion(m, {"one", {0}}, 1), InvalidInput);  // no whole face
+}
+
+TEST(SubdivideRegion, KeepsACurvedSurfaceAndCarriesSkinWeights) {
+  MeshPart sphere = test::uvSphere(16, 24);
+  const VertexRegion cap = regionAround(sphere, Vec3(0, 0, 1), 0.6, "cap");
+  sphere.skin.offsets.push_back(0);
+  for (int v = 0; v < sphere.vertexCount(); ++v) {
+    const double w = 0.5 + 0.5 * sphere.positions(v, 2);
+    sphere.skin.joints.insert(sphere.skin.joints.end(), {0, 1});
+    sphere.skin.weights.insert(sphere.skin.weights.end(), {static_cast<float>(w), static_cast<float>(1.0 - w)});
+    sphere.skin.offsets.push_back(static_cast<int>(sphere.skin.joints.size()));
+  }
+  const RegionSubdivision s = subdivideRegion(sphere, cap, 1);
+  EXPECT_EQ(FaceMesh(s.mesh.positions, s.mesh.faces).boundaryLoops().size(), 0u);  // still closed
+  // New vertices lie on the input surface (midpoints and centres of its faces).
+  const FaceMesh input(sphere.positions, sphere.faces);
+  const TriangleIndex surface(sphere.positions, input.triangles());
+  for (Eigen::Index v = sphere.vertexCount(); v < s.mesh.positions.rows(); ++v)
+    EXPECT_LT(surface.closestPoint(s.mesh.positions.row(v).transpose()).distance, 1e-9);
+  // Weights: the parents' blend, normalised.
+  ASSERT_EQ(s.mesh.skin.offsets.size(), static_cast<size_t>(s.mesh.vertexCount() + 1));
+  for (int v = 0; v < s.mesh.vertexCount(); ++v) {
+    double sum = 0.0;
+    for (int k = s.mesh.skin.offsets[static_cast<size_t>(v)]; k < s.mesh.skin.offsets[static_cast<size_t>(v) + 1]; ++k)
+      sum += s.mesh.skin.weights[static_cast<size_t>(k)];
+    EXPECT_NEAR(sum, 1.0, 1e-6);
+  }
+}
+
+TEST(ValidVertices, SystematicSamplingCoversEveryWindowAndIsReproducible) {
+  const int count = 1000;
+  for (int r : {1, 3}) {
+    const std::vector<int> v = validVertices(count, 20.0, r, 7, 0);
+    EXPECT_NEAR(static_cast<double>(v.size()), 200.0, r);
+    EXPECT_TRUE(std::adjacent_find(v.begin(), v.end()) == v.end());  // distinct
+    const double kr = r * 5.0;                                       // k = N / n = 5
+    const auto whole = static_cast<size_t>(count / kr);
+    std::vector<int> perWindow(whole + 1, 0);
+    for (int i : v) ++perWindow[static_cast<size_t>(i / kr)];
+    for (size_t w = 0; w < whole; ++w) EXPECT_EQ(perWindow[w], r) << "window " << w;
+    EXPECT_EQ(v, validVertices(count, 20.0, r, 7, 0));
+    // Re-chosen each period and by seed (k_r = 5 or 15 start choices: over 8 periods some differ).
+    std::set<std::vector<int>> periods, seeds;
+    for (int k = 0; k < 8; ++k) {
+      periods.insert(validVertices(count, 20.0, r, 7, k));
+      seeds.insert(validVertices(count, 20.0, r, 7 + static_cast<std::uint64_t>(k), 0));
+    }
+    EXPECT_GE(periods.size(), 3u);
+    EXPECT_GE(seeds.size(), 3u);
+  }
+  EXPECT_EQ(validVertices(10, 100.0, 1, 1, 0).size(), 10u);
+  EXPECT_THROW((void)validVertices(0, 50, 1, 1, 0), InvalidInput);
+  EXPECT_THROW((void)validVertices(10, 0, 1, 1, 0), InvalidInput);
+  EXPECT_THROW((void)validVertices(10, 101, 1, 1, 0), InvalidInput);
+  EXPECT_THROW((void)validVertices(10, 50, 0, 1, 0), InvalidInput);
+}
+
+TEST(DetailLayer, DampedToZeroOnTheBorderRevealedAlongTheMotionAndOnlyValidVerticesMove) {
+  const RegionSubdivision s = subdivideRegion(grid(), centreDisk(grid()), 1);
+  DetailRegion spec;
+  spec.region = s.region;
+  DetailPattern p;
+  p.kind = PatternKind::CheekWrinkles;
+  p.params = defaultParams(p.kind);
+  p.amplitude = 0.01;
+  spec.patterns.push_back(p);
+  const DetailEvaluator e(s.mesh, spec);
+  const std::vector<bool> border = regionBorder(s.mesh, e.region());
+  const std::vector<double> full = e.offsets(0.5, 1.0, 1.0);
+  double peak = 0.0;
+  for (size_t i = 0; i < full.size(); ++i) {
+    if (border[i]) {
+      EXPECT_EQ(full[i], 0.0);
+    }
+    EXPECT_GE(e.damping()[i], 0.0);
+    EXPECT_LE(e.damping()[i], 1.0);
+    peak = std::max(peak, std::abs(full[i]));
+  }
+  EXPECT_GT(peak, 0.3 * 0.01 * std::sqrt(2.0));    // the diagonal of the unit grid is √2
+  EXPECT_LE(peak, 1.001 * 0.01 * std::sqrt(2.0));  // the corners of the layer's square lie outside its unit disk
+  // Damping is continuous: between neighbours it changes at most by the smoothstep's slope (1.5) over
+  // the damping width times their distance along the edge.
+  const std::vector<double> toBorder = borderDistance(s.mesh, e.region());
+  const double width = 0.35 * *std::max_element(toBorder.begin(), toBorder.end());
+  const auto nb = vertexNeighbours(s.mesh.faces, s.mesh.vertexCount());
+  std::vector<int> slot(static_cast<size_t>(s.mesh.vertexCount()), -1);
+  for (size_t i = 0; i < e.region().vertices.size(); ++i) slot[static_cast<size_t>(e.region().vertices[i])] = static_cast<int>(i);
+  for (size_t i = 0; i < e.region().vertices.size(); ++i)
+    for (int w : nb[static_cast<size_t>(e.region().vertices[i])])
+      if (slot[static_cast<size_t>(w)] >= 0) {
+        const double edge = (s.mesh.positions.row(e.region().vertices[i]) - s.mesh.positions.row(w)).norm();
+        EXPECT_LE(std::abs(e.damping()[i] - e.damping()[static_cast<size_t>(slot[static_cast<size_t>(w)])]),
+                  1.5 * edge / width + 1e-12);
+      }
+  // Intensity 0: nothing moves; vertices outside the region never move.
+  for (double o : e.offsets(0.5, 1.0, 0.0)) EXPECT_EQ(o, 0.0);
+  const MeshPart base = s.mesh;
+  const MatrixX3d moved = e.displaced(base.positions, 0.5, 1.0, 1.0);
+  std::vector<char> in(static_cast<size_t>(base.vertexCount()), 0);
+  for (int v : e.region().vertices) in[static_cast<size_t>(v)] = 1;
+  for (int v = 0; v < base.vertexCount(); ++v)
+    if (!in[static_cast<size_t>(v)]) {
+      EXPECT_EQ((moved.row(v) - base.positions.row(v)).norm(), 0.0);
+    }
+  // A linear upward sweep: half-way, the lower part shows the pattern and the upper part not yet.
+  spec.patterns[0].motion.kind = MotionKind::Linear;
+  spec.patterns[0].motion.direction = 90.0;
+  const DetailEvaluator sweep(s.mesh, spec);
+  const std::vector<double> half = sweep.offsets(0.5, 1.0, 0.35);  // the front at 0.35 × 1.3 < 0.5
+  int lowShown = 0, highShown = 0;
+  for (size_t i = 0; i < half.size(); ++i) {
+    if (half[i] == 0.0) continue;
+    (sweep.y()[i] < 0.0 ? lowShown : highShown) += 1;
+  }
+  EXPECT_GT(lowShown, 20);
+  EXPECT_EQ(highShown, 0);
+  // 30 % valid vertices: about that share moves in a period, another share in the next.
+  spec.patterns[0].motion.kind = MotionKind::None;
+  spec.options.validPercent = 30.0;
+  const DetailEvaluator sparse(s.mesh, spec);
+  auto moving = [&](double seconds) {
+    std::set<size_t> out;
+    const std::vector<double> o = sparse.offsets(seconds, 1.0, 1.0);
+    for (size_t i = 0; i < o.size(); ++i)
+      if (o[i] != 0.0) out.insert(i);
+    return out;
+  };
+  const auto a = moving(0.05), b = moving(0.15);
+  EXPECT_LE(a.size(), static_cast<size_t>(0.31 * e.region().vertices.size()));
+  EXPECT_GT(a.size(), static_cast<size_t>(0.2 * e.region().vertices.size()));
+  EXPECT_NE(a, b);
+  // Bad options.
+  spec.options.validPercent = 0.0;
+  EXPECT_THROW(DetailEvaluator(s.mesh, spec), InvalidInput);
+  spec.options.validPercent = 100.0;
+  spec.options.dampingWidth = 0.0;
+  EXPECT_THROW(DetailEvaluator(s.mesh, spec), InvalidInput);
+}
+
+TEST(DetailBake, BakesFramesIntoMorphTargetsWithAClipAndKeepsTheSampleHeadsShapes) {
+  SampleHeadOptions o;
+  o.rig = false;
+  const SampleHead head = makeSampleHead(o);
+  const MeshPart& skin = head.scene.meshes[0];
+  const Vec3 brow = [&] {
+    for (const Landmark& l : head.landmarks)
+      if (l.name == "nose_bridge") return Vec3(skin.positions.row(l.vertex).transpose());
+    return Vec3(Vec3::Zero());
+  }();
+  const double size = FaceMesh(skin.positions, skin.faces).bounds().diagonal();
+  DetailRegion forehead;
+  forehead.region = regionAround(skin, brow + Vec3(0, 0.12 * size, 0), 0.12 * size, "forehead");
+  DetailPattern p;
+  forehead.patterns.push_back(p);
+  DetailBakeOptions b;
+  b.frames = 6;
+  b.fps = 12.0;
+  const DetailBakeResult r = bakeDetail(head.scene, {forehead}, b);
+  const MeshPart& out = r.scene.meshes[0];
+  EXPECT_GT(r.addedVertices, 0);
+  ASSERT_EQ(out.morphTargets.size(), skin.morphTargets.size() + 6);
+  for (size_t t = 0; t < skin.morphTargets.size(); ++t) EXPECT_EQ(out.morphTargets[t].name, skin.morphTargets[t].name);
+  EXPECT_EQ(out.morphTargets.back().name, "detail_005");
+  ASSERT_FALSE(r.scene.animations.empty());
+  const Animation& clip = r.scene.animations.back();
+  EXPECT_EQ(clip.name, "detail");
+  ASSERT_EQ(clip.morphChannels.size(), 1u);
+  EXPECT_EQ(clip.morphChannels[0].weights.cols(), static_cast<Eigen::Index>(out.morphTargets.size()));
+  EXPECT_GT(r.peakOffset, 0.0);
+  EXPECT_EQ(r.validPerFrame.front(), 0);  // intensity 0 at the start of the ramp
+  EXPECT_THROW((void)bakeDetail(head.scene, {forehead}, DetailBakeOptions{0, 1, 0, 24, ""}), InvalidInput);
+  EXPECT_THROW((void)bakeDetail(head.scene, {forehead}, DetailBakeOptions{3, 1, 6, 24, ""}), InvalidInput);
+  EXPECT_THROW((void)bakeDetail(head.scene, {forehead}, DetailBakeOptions{0, 1, 6, 24, "noSuchShape"}), InvalidInput);
+  EXPECT_THROW((void)bakeDetail(head.scene, {}, b), InvalidInput);
+}
+
+}  // namespace mien
