@@ -13,6 +13,7 @@
 #include <mutex>
 #include <new>
 #include <string>
+#include <vector>
 
 namespace mien::cli {
 
@@ -53,6 +54,11 @@ inline std::string writableFormat(const std::string& path) {
   if (std::find(exportFormats().begin(), exportFormats().end(), ext) == exportFormats().end())
     throw IoError(path, "cannot write format '." + ext + "'");
   return ext;
+}
+
+/// Export or import warnings, one line each on stderr.
+inline void printWarnings(const std::string& file, const std::vector<std::string>& warnings) {
+  for (const auto& w : warnings) std::cerr << "mien-cli: warning: " << file << ": " << w << "\n";
 }
 
 /// Runs a command body; errors become one line on stderr and an exit code.

@@ -1,6 +1,7 @@
 #include "app/cli/commands.h"
 
 #include "app/cli/cli_support.h"
+#include "app/cli/detail_command.h"
 #include "app/cli/rig_command.h"
 #include "app/cli/transfer_command.h"
 
@@ -9,6 +10,8 @@
 #include "core/io/landmarks_io.h"
 #include "core/io/scene_info.h"
 #include "core/io/scene_io.h"
+
+#include <nlohmann/json.hpp>
 #include "core/sample/sample_head.h"
 
 #include <chrono>
@@ -20,10 +23,6 @@
 namespace mien::cli {
 
 namespace {
-
-void printWarnings(const std::string& file, const std::vector<std::string>& warnings) {
-  for (const auto& w : warnings) std::cerr << "mien-cli: warning: " << file << ": " << w << "\n";
-}
 
 SampleHeadOptions sampleOptions(SampleTessellation tess, int vertices) {
   SampleHeadOptions o;
@@ -123,6 +122,47 @@ int demo(const std::string& outDir, int vertices) {
       written.push_back(rigging.out);
       if (!rigging.report.empty()) written.push_back(rigging.report);
       if (!rigging.info.empty()) written.push_back(rigging.info);
+    }
+    // Detail patterns on the template (seed ch. 2): forehead wrinkles sweeping up, a frown between the
+    // brows and dimples beside the mouth corners, from a region file placed by the landmarks (sizes
+    // relative to the head, so it works at any --vertices).
+    {
+      const Scene tmpl = importScene(t.templatePath).scene;
+      const double size = tmpl.bounds().diagonal();
+      const nlohmann::json regions = {
+          {"regions",
+           {{{"name", "forehead"},
+             {"landmark", "nose_bridge"},
+             {"offset", {0.0, 0.14 * size, 0.0}},
+             {"radius", 0.11 * size},
+             {"layer", {{"offset", {0.0, -0.9}}}},  // the rings' centre below the forehead: folds across the brow
+             {"patterns", {{{"pattern", "forehead"}, {"amplitude", 0.0025}, {"motion", "linear"}, {"direction", 90}}}}},
+            {{"name", "frown"},
+             {"landmark", "nose_bridge"},
+             {"offset", {0.0, 0.045 * size, 0.0}},
+             {"radius", 0.04 * size},
+             {"patterns", {{{"pattern", "frown"}, {"beta", 0.02}, {"amplitude", -0.002}}}}},
+            {{"name", "dimple_L"},
+             {"landmark", "mouth_corner_L"},
+             {"offset", {0.035 * size, 0.0, 0.0}},
+             {"radius", 0.035 * size},
+             {"patterns", {{{"pattern", "dimple"}, {"amplitude", 0.002}}}}},
+            {{"name", "dimple_R"},
+             {"landmark", "mouth_corner_R"},
+             {"offset", {-0.035 * size, 0.0, 0.0}},
+             {"radius", 0.035 * size},
+             {"patterns", {{{"pattern", "dimple"}, {"amplitude", 0.002}}}}}}}};
+      DetailArgs dt;
+      dt.in = t.templatePath;
+      dt.landmarks = t.templateLandmarks;
+      dt.region = (fs::path(dir) / "sample_detail_regions.json").string();
+      writeFileAtomic(dt.region, regions.dump(2) + "\n");
+      written.push_back(dt.region);
+      dt.out = (fs::path(dir) / "sample_detail.glb").string();
+      dt.report = (fs::path(dir) / "sample_detail_report.json").string();
+      if (const int code = detail(dt); code != kExitOk) return code;
+      written.push_back(dt.out);
+      written.push_back(dt.report);
     }
     // The same result as FBX, for Maya, Unreal and Unity.
     const std::string fbx = (fs::path(dir) / "sample_target_transferred.fbx").string();

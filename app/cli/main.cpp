@@ -1,6 +1,7 @@
 // mien-cli: the headless entry point. Parsing with CLI11 (Debian's libcli11-dev): subcommands, help
 // and error messages come from a maintained library instead of hand-written option code.
 #include "app/cli/commands.h"
+#include "app/cli/detail_command.h"
 #include "app/cli/rig_command.h"
 #include "app/cli/transfer_command.h"
 
@@ -100,6 +101,38 @@ int main(int argc, char** argv) {
   cRig->add_option("--report", rigArgs.report,
                    "write a JSON report: bones with parents, positions and vertex counts, weights, islands, timings");
 
+  DetailArgs d;
+  auto* cDetail = app.add_subcommand(
+      "detail", "Animated wrinkles, dimples and eye-pouch trembling on regions of a head, baked to morph targets");
+  cDetail->add_option("in", d.in, "the head")->required();
+  cDetail->add_option("--region", d.region, "the regions (JSON: vertices, or a ball at a point or landmark; optional patterns)")
+      ->required();
+  cDetail->add_option("--out", d.out, "the result: glb, gltf or fbx")->required();
+  cDetail->add_option("--landmarks", d.landmarks, "landmarks of the head, for regions placed at a landmark");
+  cDetail->add_option("--pattern", d.pattern,
+                      "built-in pattern for regions without their own: forehead, eye-corner, cheek, frown, dimple, eye-pouch");
+  cDetail->add_option("--formula", d.formula, "or a formula in x, y, t, alpha, beta, gamma (muparser syntax)");
+  cDetail->add_option("--alpha", d.alpha, "the pattern's alpha");
+  cDetail->add_option("--beta", d.beta, "the pattern's beta");
+  cDetail->add_option("--gamma", d.gamma, "the pattern's gamma");
+  cDetail->add_option("--extent", d.extent, "the pattern's units across the region (default per pattern)")
+      ->check(CLI::Range(1e-3, 1e3));
+  cDetail
+      ->add_option("--amplitude", d.amplitude, "peak offset as a fraction of the head's bounding-box diagonal (negative sinks)")
+      ->check(CLI::Range(-0.1, 0.1));
+  cDetail->add_option("--motion", d.motion, "how the pattern appears as the expression grows")
+      ->check(CLI::IsMember({"none", "up", "down", "left", "right", "radial"}));
+  cDetail->add_option("--frames", d.frames, "baked frames (one morph target each)")->check(CLI::Range(1, 10000));
+  cDetail->add_option("--fps", d.fps, "frames per second")->check(CLI::Range(0.1, 1000.0));
+  cDetail->add_option("--valid-percent", d.validPercent, "share of a region's vertices that move in each period (seed 2.3.2)")
+      ->check(CLI::Range(0.1, 100.0));
+  cDetail->add_option("--repeats", d.repeats, "r of the systematic sampling")->check(CLI::Range(1, 1000));
+  cDetail->add_option("--seed", d.seed, "seed of the valid-vertex sampling");
+  cDetail->add_option("--levels", d.levels, "local subdivision levels of the regions")->check(CLI::Range(0, 4));
+  cDetail->add_option("--mesh", d.mesh, "which mesh of the scene (default the first)");
+  cDetail->add_option("--driver", d.driver, "a blend shape whose weight in the scene's first clip drives the intensity");
+  cDetail->add_option("--report", d.report, "write a JSON report: regions, patterns, subdivision, frames, offsets, timings");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -112,5 +145,6 @@ int main(int argc, char** argv) {
   if (*cDemo) return demo(demoOut, demoVertices);
   if (*cTransfer) return transfer(t);
   if (*cRig) return rig(rigArgs);
+  if (*cDetail) return detail(d);
   return kExitUsage;
 }

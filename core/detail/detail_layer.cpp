@@ -225,7 +225,10 @@ DetailBakeResult bakeDetail(const Scene& scene, const std::vector<DetailRegion>&
     out.addedVertices = mesh.vertexCount() - input.vertexCount();
   }
   std::vector<DetailEvaluator> evaluators;
-  for (const DetailRegion& r : specs) evaluators.emplace_back(mesh, r);
+  for (const DetailRegion& r : specs) {
+    evaluators.emplace_back(mesh, r);
+    out.regions.push_back(evaluators.back().region());
+  }
   const double duration = options.frames / options.fps;
   auto intensityAt = [&](double seconds) {
     if (!driverChannel) return rampIntensity(seconds, duration);

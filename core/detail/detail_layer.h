@@ -113,7 +113,7 @@ class DetailEvaluator {
 
 struct DetailBakeOptions {
   int mesh = 0;     ///< which mesh of the scene
-  int levels = 1;   ///< local subdivision of the regions before the patterns (0: none)
+  int levels = 2;   ///< local subdivision of the regions before the patterns (0: none)
   int frames = 24;  ///< baked frames, one morph target each
   double fps = 24.0;
   std::string driver;  ///< a morph target of the mesh whose weight in the scene's first clip drives the
@@ -121,7 +121,8 @@ struct DetailBakeOptions {
 };
 
 struct DetailBakeResult {
-  Scene scene;  ///< with the mesh subdivided, morph targets detail_000.. and a clip "detail"
+  Scene scene;                        ///< with the mesh subdivided, morph targets detail_000.. and a clip "detail"
+  std::vector<VertexRegion> regions;  ///< the regions on the subdivided mesh
   int addedVertices = 0;
   std::vector<int> validPerFrame;  ///< how many region vertices moved in each frame
   double peakOffset = 0.0;         ///< the largest offset baked, mesh units

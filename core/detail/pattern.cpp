@@ -53,11 +53,13 @@ PatternParams defaultParams(PatternKind kind) {
     case PatternKind::ForeheadWrinkles:
       p.alpha = 1.0;
       p.beta = 6.0;
+      p.extent = 3.0;
       break;
     case PatternKind::EyeCornerWrinkles:
       p.alpha = 1.0;
       p.beta = -12.0;  // a ridge along r = t·sin(γθ) that falls off on both sides
       p.gamma = 5.0;
+      p.extent = 1.5;
       break;
     case PatternKind::CheekWrinkles:
       p.alpha = 1.0;
@@ -66,13 +68,16 @@ PatternParams defaultParams(PatternKind kind) {
     case PatternKind::Frown:
       p.alpha = 1.0;
       p.beta = 0.02;
+      p.extent = 3.0;
       break;
     case PatternKind::Dimple:
+      p.extent = 2.0;
       break;
     case PatternKind::EyePouch:
       p.alpha = 4.0;
       p.beta = 3.0;
       p.gamma = 2.0;
+      p.extent = 4.0;
       break;
     case PatternKind::Formula:
       break;
@@ -143,6 +148,7 @@ PatternFunction::PatternFunction(PatternKind kind, PatternParams params, const s
   } else if (!formula.empty()) {
     throw InvalidInput("pattern '" + patternName(kind) + "' is built in and takes no formula");
   }
+  if (!(m_params.extent > 0.0) || !std::isfinite(m_params.extent)) throw InvalidInput("pattern extent must be > 0");
   // K: the largest |f − rest| over the unit disk at t = 1.
   constexpr int kGrid = 65;
   double k = 0.0;
@@ -151,7 +157,7 @@ PatternFunction::PatternFunction(PatternKind kind, PatternParams params, const s
     for (int j = 0; j < kGrid; ++j) {
       const double x = -1.0 + 2.0 * i / (kGrid - 1), y = -1.0 + 2.0 * j / (kGrid - 1);
       if (x * x + y * y > 1.0) continue;
-      const double v = value(x, y, 1.0) - rest(1.0);
+      const double v = value(x * m_params.extent, y * m_params.extent, 1.0) - rest(1.0);
       if (!std::isfinite(v)) continue;
       anyFinite = true;
       k = std::max(k, std::abs(v));
@@ -180,23 +186,24 @@ double PatternFunction::rest(double t) const {
     case PatternKind::ForeheadWrinkles:
       return 1.0;
     case PatternKind::Dimple:
-      return guardedLog(1.0 + t);
+      return guardedLog(m_params.extent * m_params.extent + t);
     default:
       return 0.0;
   }
 }
 
-double PatternFunction::normalised(double x, double y, double t) const {
-  const double v = (value(x, y, t) - rest(t)) / m_scale;
-  return std::isfinite(v) ? v : 0.0;
+double PatternFunction::normalised(double u, double v, double t) const {
+  const double e = m_params.extent;
+  const double z = (value(u * e, v * e, t) - rest(t)) / m_scale;
+  return std::isfinite(z) ? z : 0.0;
 }
 
-void PatternFunction::evaluate(const double* x, const double* y, int n, double t, double* out) const {
-  const double r = rest(t), s = 1.0 / m_scale;
+void PatternFunction::evaluate(const double* u, const double* v, int n, double t, double* out) const {
+  const double r = rest(t), s = 1.0 / m_scale, e = m_params.extent;
   if (m_kind == PatternKind::Formula) {
     for (int i = 0; i < n; ++i) {
-      const double v = (value(x[i], y[i], t) - r) * s;
-      out[i] = std::isfinite(v) ? v : 0.0;
+      const double z = (value(u[i] * e, v[i] * e, t) - r) * s;
+      out[i] = std::isfinite(z) ? z : 0.0;
     }
     return;
   }
@@ -204,8 +211,8 @@ void PatternFunction::evaluate(const double* x, const double* y, int n, double t
   const PatternParams& p = m_params;
 #pragma omp parallel for schedule(static) if (n > 20000)
   for (int i = 0; i < n; ++i) {
-    const double v = (patternValue(kind, p, x[i], y[i], t) - r) * s;
-    out[i] = std::isfinite(v) ? v : 0.0;
+    const double z = (patternValue(kind, p, u[i] * e, v[i] * e, t) - r) * s;
+    out[i] = std::isfinite(z) ? z : 0.0;
   }
 }
 

@@ -23,9 +23,15 @@
 /// - the eye pouch's 1/t uses max(t, 1e-3);
 /// - the frown's x·y / (β + t) uses β + t pushed away from 0 to ±1e-9.
 ///
+/// Scale: the seed draws its functions over a few of their own units (Fig. 2.1-2.11), so a layer's
+/// unit square (the region's extent) spans `extent` units of x and y: 3 for the forehead (rings of
+/// sin(x² + y²) that cross the brow as folds), 1.5 for the eye corner (petals: crow's feet), 1 for
+/// the cheek (its β = 18 gives the rings), 3 for the frown (the cross of sin(x·y)), 2 for the dimple
+/// and 4 for the eye pouch (a few bumps); 1 for formulas.
+///
 /// Normalisation: the printed functions have very different ranges (e^α grows fast; log and 1/t are
 /// unbounded), so a layer displaces by `amplitude × (f − rest) / K`: `rest` is the level of the flat
-/// skin (1 for the forehead's e^0, log(1 + t) for the dimple, whose rim is then the layer's unit
+/// skin (1 for the forehead's e^0, log(extent² + t) for the dimple, whose rim is then the layer's unit
 /// circle, 0 otherwise, and for formulas), and K the largest │f − rest│ over the layer's unit disk at
 /// t = 1, computed once per parameter set on a 65 × 65 grid (1 when that is 0). A multiplier such as
 /// the cheek's α is therefore one knob with the amplitude; parameters inside the functions (β, γ, and
@@ -50,6 +56,7 @@ struct PatternParams {
   double alpha = 1.0;
   double beta = 1.0;
   double gamma = 1.0;
+  double extent = 1.0;  ///< the pattern's (x, y) at the layer's unit: how many of the function's units span the region
   std::map<std::string, double> named;  ///< further parameters of a formula
 };
 
@@ -71,12 +78,13 @@ class PatternFunction {
   [[nodiscard]] PatternKind kind() const { return m_kind; }
   [[nodiscard]] const PatternParams& params() const { return m_params; }
   [[nodiscard]] const std::string& formula() const { return m_formula; }
-  /// f(x, y, t) as printed (or as typed).
+  /// f(x, y, t) as printed (or as typed), in the function's own units.
   [[nodiscard]] double value(double x, double y, double t) const;
-  /// (f − rest) / K: about −1..1 over the unit disk at t = 1.
-  [[nodiscard]] double normalised(double x, double y, double t) const;
-  /// normalised() at n points: out[i] for (x[i], y[i]) at time t. Non-finite values become 0.
-  void evaluate(const double* x, const double* y, int n, double t, double* out) const;
+  /// (f(u·extent, v·extent, t) − rest) / K at layer coordinates (u, v): about −1..1 over the unit disk
+  /// at t = 1.
+  [[nodiscard]] double normalised(double u, double v, double t) const;
+  /// normalised() at n layer points: out[i] for (u[i], v[i]) at time t. Non-finite values become 0.
+  void evaluate(const double* u, const double* v, int n, double t, double* out) const;
   [[nodiscard]] double normaliser() const { return m_scale; }
 
  private:

@@ -15,7 +15,7 @@ const double kPoints[][3] = {{0.3, 0.4, 0.5}, {-0.7, 0.2, 1.0}, {0.5, -0.5, 2.0}
 }
 
 TEST(Pattern, EachBuiltInIsItsPrintedFormula) {
-  const PatternParams p{1.3, 2.2, 3.1, {}};
+  const PatternParams p{1.3, 2.2, 3.1, 1.0, {}};
   const double a = p.alpha, b = p.beta, g = p.gamma;
   for (const auto& q : kPoints) {
     const double x = q[0], y = q[1], t = q[2];
@@ -36,7 +36,7 @@ TEST(Pattern, EachBuiltInIsItsPrintedFormula) {
 TEST(Pattern, DomainGuardsGiveFiniteValuesWhereThePrintedFormIsUndefined) {
   const PatternParams p = defaultParams(PatternKind::ForeheadWrinkles);
   // arctan(y/x) at x = 0: the limit ±π/2, and 0 at the origin.
-  const double atX0 = patternValue(PatternKind::EyeCornerWrinkles, PatternParams{1, 1, 1, {}}, 0.0, 0.5, 1.0);
+  const double atX0 = patternValue(PatternKind::EyeCornerWrinkles, PatternParams{1, 1, 1, 1, {}}, 0.0, 0.5, 1.0);
   EXPECT_NEAR(atX0, std::exp(std::abs(0.5 - std::sin(std::numbers::pi / 2))), 1e-12);
   for (PatternKind k : {PatternKind::ForeheadWrinkles, PatternKind::EyeCornerWrinkles, PatternKind::CheekWrinkles,
                         PatternKind::Frown, PatternKind::Dimple, PatternKind::EyePouch}) {
@@ -47,7 +47,7 @@ TEST(Pattern, DomainGuardsGiveFiniteValuesWhereThePrintedFormIsUndefined) {
   }
   // The dimple's log at its centre at t = 0, the frown with β + t = 0.
   EXPECT_NEAR(patternValue(PatternKind::Dimple, p, 0, 0, 0), std::log(1e-9), 1e-9);
-  EXPECT_TRUE(std::isfinite(patternValue(PatternKind::Frown, PatternParams{1, -1, 1, {}}, 0.5, 0.5, 1.0)));
+  EXPECT_TRUE(std::isfinite(patternValue(PatternKind::Frown, PatternParams{1, -1, 1, 1, {}}, 0.5, 0.5, 1.0)));
 }
 
 TEST(Pattern, NamesRoundTripAndUnknownNamesAreRefused) {

@@ -1,0 +1,29 @@
+#pragma once
+/// \file `mien-cli detail`: animated detail patterns on regions of a head (core/detail), baked into
+/// morph targets with a morph-weight clip.
+
+#include <optional>
+#include <string>
+
+namespace mien::cli {
+
+struct DetailArgs {
+  std::string in, out, region, landmarks, report;
+  std::string pattern;  ///< a built-in pattern for regions without patterns of their own
+  std::string formula;  ///< or a formula in x, y, t, alpha, beta, gamma
+  std::optional<double> alpha, beta, gamma, extent;
+  double amplitude = 0.003;     ///< fraction of the mesh's bounding-box diagonal
+  std::string motion = "none";  ///< none | up | down | left | right | radial
+  int frames = 24;
+  double fps = 24.0;
+  std::optional<double> validPercent;
+  std::optional<int> repeats;
+  std::optional<unsigned long long> seed;
+  int levels = 2;  ///< local subdivision levels (0: none)
+  int mesh = 0;
+  std::string driver;  ///< a blend shape whose weight in the first clip drives the intensity
+};
+
+int detail(const DetailArgs& args);
+
+}  // namespace mien::cli
