@@ -163,6 +163,13 @@ int demo(const std::string& outDir, int vertices) {
       if (const int code = detail(dt); code != kExitOk) return code;
       written.push_back(dt.out);
       written.push_back(dt.report);
+      // As FBX too, with the summary its checks compare against.
+      ImportResult baked = importScene(dt.out);
+      const std::string fbx = (fs::path(dir) / "sample_detail.fbx").string();
+      exportScene(baked.scene, fbx);
+      written.push_back(fbx);
+      writeFileAtomic((fs::path(dir) / "sample_detail_info.json").string(), sceneInfoJson(dt.out, baked) + "\n");
+      written.push_back((fs::path(dir) / "sample_detail_info.json").string());
     }
     // The same result as FBX, for Maya, Unreal and Unity.
     const std::string fbx = (fs::path(dir) / "sample_target_transferred.fbx").string();

@@ -213,9 +213,10 @@ DetailBakeResult bakeDetail(const Scene& scene, const std::vector<DetailRegion>&
   std::vector<DetailRegion> specs = regions;
   MeshPart mesh = input;
   if (options.levels > 0) {
-    VertexRegion all{"detail", {}};
+    VertexRegion all{"", {}};
     for (const DetailRegion& r : regions) {
       const VertexRegion c = checkedRegion(input, r.region);
+      all.name += (all.name.empty() ? "" : " + ") + r.region.name;
       all.vertices.insert(all.vertices.end(), c.vertices.begin(), c.vertices.end());
     }
     SubProgress sub(progress, 0.0, 0.3);

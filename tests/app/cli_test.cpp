@@ -367,3 +367,100 @@ TEST(Cli, RigRefusesBadInputAndWritesNothing) {
 }
 
 }  // namespace mien
+
+namespace mien {
+
+TEST(Cli, DetailBakesPatternsOnRegionsIntoMorphTargetsAndAReport) {
+  test::TempDir dir;
+  const std::string d = demoFolder(dir);
+  // The demo's own detail: four regions placed at landmarks, its report and its file.
+  const auto demo = nlohmann::json::parse(std::ifstream(d + "/sample_detail_report.json"));
+  ASSERT_EQ(demo["regions"].size(), 4u);
+  for (const auto& r : demo["regions"]) EXPECT_GT(r["vertices_subdivided"].get<int>(), r["vertices"].get<int>()) << r["name"];
+  const auto demoInfo = nlohmann::json::parse(run("info --json " + q(d + "/sample_detail.glb"), dir).out);
+  bool clip = false;
+  for (const auto& a : demoInfo["animations"]) clip = clip || a["name"] == "detail";
+  EXPECT_TRUE(clip);
+  // A region by vertices with the command line's formula, 30 % valid vertices, no subdivision.
+  test::writeText(
+      dir.file("region.json"),
+      R"({"name": "patch", "vertices": [100, 101, 102, 103, 104, 105, 106, 107, 108, 109, 110, 111, 112, 113, 114, 115, 116, 117, 118, 119, 120]})");
+  const CliRun r =
+      run("detail " + q(d + "/sample_template.glb") + " --region " + q(dir.file("region.json")) +
+              " --formula 'alpha * sin(8 * x) * t' --alpha 2 --frames 5 --fps 10 --valid-percent 30 --levels 0 --out " +
+              q(dir.file("patch.glb")) + " --report " + q(dir.file("patch.json")),
+          dir);
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto rep = nlohmann::json::parse(std::ifstream(dir.file("patch.json")));
+  EXPECT_EQ(rep["regions"][0]["vertices"], 21);
+  EXPECT_EQ(rep["regions"][0]["patterns"][0]["pattern"], "formula");
+  EXPECT_EQ(rep["subdivision"]["added_vertices"], 0);
+  EXPECT_LE(rep["moving_vertices_per_frame"]["max"].get<int>(), 7);  // 30 % of 21, rounded
+  const auto info = nlohmann::json::parse(run("info --json " + q(dir.file("patch.glb")), dir).out);
+  size_t targets = 0;
+  for (const auto& m : info["meshes"])
+    if (m["name"] == "head") targets = m["morphTargets"].size();
+  EXPECT_EQ(targets, 6u + 5u);  // the sample's six expressions and one per frame
+  // A ball at a landmark, subdivided, as FBX.
+  test::writeText(dir.file("cheek.json"), R"({"name": "cheek", "landmark": "mouth_corner_L", "radius": 2.5})");
+  const CliRun fbx =
+      run("detail " + q(d + "/sample_template.glb") + " --region " + q(dir.file("cheek.json")) + " --landmarks " +
+              q(d + "/sample_template_landmarks.json") + " --pattern cheek --frames 3 --out " + q(dir.file("cheek.fbx")),
+          dir);
+  ASSERT_EQ(fbx.code, 0) << fbx.err;
+  const auto back = nlohmann::json::parse(run("info --json " + q(dir.file("cheek.fbx")), dir).out);
+  const auto plain = nlohmann::json::parse(run("info --json " + q(d + "/sample_template.glb"), dir).out);
+  EXPECT_GT(back["meshes"][0]["vertices"].get<int>(), plain["meshes"][0]["vertices"].get<int>());  // subdivided
+  EXPECT_EQ(back["meshes"][0]["morphTargets"].size(), 6u + 3u);
+  // A vertex list that holds no whole face cannot be subdivided: said so, with the region's name.
+  const CliRun strip = run("detail " + q(d + "/sample_template.glb") + " --region " + q(dir.file("region.json")) +
+                               " --pattern cheek --out " + q(dir.file("strip.glb")),
+                           dir);
+  EXPECT_EQ(strip.code, 3);
+  EXPECT_NE(strip.err.find("'patch' holds no whole face"), std::string::npos) << strip.err;
+  EXPECT_FALSE(std::filesystem::exists(dir.file("strip.glb")));
+}
+
+TEST(Cli, DetailRefusesBadInputAndWritesNothing) {
+  test::TempDir dir;
+  const std::string d = demoFolder(dir);
+  const std::string out = dir.file("never.glb");
+  const std::string in = q(d + "/sample_template.glb");
+  test::writeText(dir.file("broken.json"), "{nope");
+  test::writeText(dir.file("ok.json"), R"({"name": "p", "vertices": [100, 101, 102, 103]})");
+  test::writeText(dir.file("far.json"), R"({"name": "far", "centre": [500, 0, 0], "radius": 1})");
+  test::writeText(dir.file("outside.json"), R"({"name": "p", "vertices": [100, 99999999]})");
+  test::writeText(dir.file("badpattern.json"), R"({"name": "p", "vertices": [1, 2], "patterns": [{"pattern": "wrinkly"}]})");
+  test::writeText(dir.file("badformula.json"),
+                  R"({"name": "p", "vertices": [1, 2], "patterns": [{"pattern": "formula", "formula": "sin(x"}]})");
+  test::writeText(dir.file("nolandmark.json"), R"({"name": "p", "landmark": "nose_tip", "radius": 1})");
+  const std::string ok = " --region " + q(dir.file("ok.json"));
+  const std::vector<std::string> bad = {
+      "detail " + q(dir.file("missing.glb")) + ok + " --pattern cheek --out " + q(out),
+      "detail " + in + " --region " + q(dir.file("missing.json")) + " --pattern cheek --out " + q(out),
+      "detail " + in + " --region " + q(dir.file("broken.json")) + " --pattern cheek --out " + q(out),
+      "detail " + in + " --region " + q(dir.file("far.json")) + " --pattern cheek --out " + q(out),
+      "detail " + in + " --region " + q(dir.file("outside.json")) + " --pattern cheek --out " + q(out),
+      "detail " + in + " --region " + q(dir.file("badpattern.json")) + " --out " + q(out),
+      "detail " + in + " --region " + q(dir.file("badformula.json")) + " --out " + q(out),
+      "detail " + in + " --region " + q(dir.file("nolandmark.json")) + " --pattern cheek --out " + q(out),
+      "detail " + in + ok + " --out " + q(out),                                    // no pattern anywhere
+      "detail " + in + ok + " --pattern wrinkly --out " + q(out),                  // unknown pattern
+      "detail " + in + ok + " --formula 'q + x' --out " + q(out),                  // unknown variable
+      "detail " + in + ok + " --pattern cheek --formula x --out " + q(out),        // both
+      "detail " + in + ok + " --pattern cheek --mesh 7 --out " + q(out),           // no such mesh
+      "detail " + in + ok + " --pattern cheek --driver nothing --out " + q(out),   // no such blend shape
+      "detail " + in + ok + " --pattern cheek --out " + q(dir.file("never.obj")),  // OBJ holds no animation
+  };
+  for (const auto& cmd : bad) {
+    const CliRun r = run(cmd, dir);
+    EXPECT_EQ(r.code, 3) << cmd << "\n" << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    EXPECT_FALSE(std::filesystem::exists(out)) << cmd;
+  }
+  EXPECT_FALSE(std::filesystem::exists(dir.file("never.obj")));
+  EXPECT_EQ(run("detail " + in + ok + " --pattern cheek --frames 0 --out " + q(out), dir).code, 2);
+  EXPECT_EQ(run("detail " + in + ok + " --pattern cheek --motion sideways --out " + q(out), dir).code, 2);
+}
+
+}  // namespace mien
