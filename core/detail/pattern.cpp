@@ -1,6 +1,7 @@
 #include "core/detail/pattern.h"
 
 #include "core/base/errors.h"
+#include "core/detail/pattern_kernel.h"
 
 #include <muParser.h>
 
@@ -14,11 +15,6 @@ namespace {
 constexpr double kLogFloor = 1e-9;
 constexpr double kMinPouchTime = 1e-3;
 
-// atan(y/x) as printed, with its limits where y/x is undefined.
-double atanOfRatio(double y, double x) {
-  if (x == 0.0) return y > 0.0 ? std::numbers::pi / 2 : (y < 0.0 ? -std::numbers::pi / 2 : 0.0);
-  return std::atan(y / x);
-}
 double guardedLog(double v) { return std::log(std::max(v, kLogFloor)); }
 // For formulas: atan of a ratio that was 0/0 (NaN) is the origin's 0; ±inf gives ±π/2 by itself.
 double formulaAtan(double v) { return std::isnan(v) ? 0.0 : std::atan(v); }
@@ -85,31 +81,42 @@ PatternParams defaultParams(PatternKind kind) {
   return p;
 }
 
-double patternValue(PatternKind kind, const PatternParams& p, double x, double y, double t) {
-  const double r2 = x * x + y * y;
+// The printed functions (in double; bulk evaluation runs the float kernels of pattern_kernel.h).
+template <typename T>
+T printed(PatternKind kind, const PatternParams& params, T x, T y, T t) {
+  const T a = static_cast<T>(params.alpha), b = static_cast<T>(params.beta), g = static_cast<T>(params.gamma);
+  const T r2 = x * x + y * y;
+  auto atanRatio = [](T yy, T xx) {
+    if (xx == T(0)) return yy > T(0) ? T(std::numbers::pi / 2) : (yy < T(0) ? T(-std::numbers::pi / 2) : T(0));
+    return std::atan(yy / xx);
+  };
   switch (kind) {
     case PatternKind::ForeheadWrinkles: {
-      const double theta = atanOfRatio(y, x);
-      const double inner = t * std::sin(theta) - std::sin(p.beta * theta);
-      return std::exp(p.alpha * std::abs(std::sin(r2 - inner * inner)));
+      const T theta = atanRatio(y, x);
+      const T inner = t * std::sin(theta) - std::sin(b * theta);
+      return std::exp(a * std::abs(std::sin(r2 - inner * inner)));
     }
     case PatternKind::EyeCornerWrinkles:
-      return p.alpha * std::exp(p.beta * std::abs(std::sqrt(r2) - t * std::sin(p.gamma * atanOfRatio(y, x))));
+      return a * std::exp(b * std::abs(std::sqrt(r2) - t * std::sin(g * atanRatio(y, x))));
     case PatternKind::CheekWrinkles:
-      return p.alpha * std::sin(p.beta * std::sqrt(r2) + t);
+      return a * std::sin(b * std::sqrt(r2) + t);
     case PatternKind::Frown: {
-      double d = p.beta + t;
-      if (std::abs(d) < 1e-9) d = d < 0.0 ? -1e-9 : 1e-9;
-      return p.alpha * std::sin(x * y / d);
+      T d = b + t;
+      if (std::abs(d) < T(1e-9)) d = d < T(0) ? T(-1e-9) : T(1e-9);
+      return a * std::sin(x * y / d);
     }
     case PatternKind::Dimple:
-      return guardedLog(r2 + t);
+      return std::log(std::max(r2 + t, T(kLogFloor)));
     case PatternKind::EyePouch:
-      return std::pow(std::abs(std::cos(x + p.alpha * t) + std::cos(y + p.beta * t)), p.gamma) / std::max(t, kMinPouchTime);
+      return std::pow(std::abs(std::cos(x + a * t) + std::cos(y + b * t)), g) / std::max(t, T(kMinPouchTime));
     case PatternKind::Formula:
       break;
   }
   throw InvalidInput("patternValue: a formula pattern needs a PatternFunction");
+}
+
+double patternValue(PatternKind kind, const PatternParams& p, double x, double y, double t) {
+  return printed<double>(kind, p, x, y, t);
 }
 
 struct PatternFunction::Compiled {
@@ -207,11 +214,9 @@ void PatternFunction::evaluate(const double* u, const double* v, int n, double t
     }
     return;
   }
-  const PatternKind kind = m_kind;
-  const PatternParams& p = m_params;
-#pragma omp parallel for schedule(static) if (n > 20000)
+  detail_kernel::patternKernel(m_kind, m_params, u, v, n, t, out);
   for (int i = 0; i < n; ++i) {
-    const double z = (patternValue(kind, p, u[i] * e, v[i] * e, t) - r) * s;
+    const double z = (out[i] - r) * s;
     out[i] = std::isfinite(z) ? z : 0.0;
   }
 }

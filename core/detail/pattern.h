@@ -84,6 +84,8 @@ class PatternFunction {
   /// at t = 1.
   [[nodiscard]] double normalised(double u, double v, double t) const;
   /// normalised() at n layer points: out[i] for (u[i], v[i]) at time t. Non-finite values become 0.
+  /// Built-in patterns are computed in float here, vectorised (pattern_kernel.h; the offsets are
+  /// thousandths of the head, far above float's resolution), on all cores above 20,000 points.
   void evaluate(const double* u, const double* v, int n, double t, double* out) const;
   [[nodiscard]] double normaliser() const { return m_scale; }
 

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 namespace mien {
@@ -109,12 +110,50 @@ TEST(Pattern, NormalisedPeakIsOneOverTheUnitDiskAtTimeOne) {
     const double xs[3] = {0.1, -0.4, 0.0}, ys[3] = {0.2, 0.3, 0.0};
     double out[3];
     f.evaluate(xs, ys, 3, 0.7, out);
-    for (int i = 0; i < 3; ++i) EXPECT_DOUBLE_EQ(out[i], f.normalised(xs[i], ys[i], 0.7));
+    for (int i = 0; i < 3; ++i) EXPECT_NEAR(out[i], f.normalised(xs[i], ys[i], 0.7), 1e-4);  // bulk runs in float
   }
   // The flat skin is the rest level: the dimple's rim (the unit circle) and the forehead's e^0 give 0.
   const PatternFunction dimple(PatternKind::Dimple, {});
   EXPECT_NEAR(dimple.normalised(1.0, 0.0, 0.5), 0.0, 1e-12);
   EXPECT_LT(dimple.normalised(0.0, 0.0, 0.5), -0.5);  // a dent at the centre
+}
+
+}  // namespace mien
+
+#include "core/detail/pattern_kernel.h"
+
+namespace mien {
+
+// Every compiled copy of the bulk kernel the machine can run gives the printed values, within float.
+TEST(PatternKernel, EachInstructionSetAgreesWithThePrintedFormulas) {
+  for (float z : {-1e6f, -3.0f, -1.0f, -0.3f, 0.0f, 1e-4f, 0.5f, 1.0f, 2.0f, 40.0f})
+    EXPECT_NEAR(detail_kernel::fastAtan(z), std::atan(z), 1e-5) << z;
+  EXPECT_NEAR(detail_kernel::fastAtan(std::numeric_limits<float>::infinity()), std::numbers::pi / 2, 1e-6);
+  std::vector<double> u, v;
+  for (int i = 0; i < 1500; ++i) {  // more than one block, and the axes (x = 0, the origin)
+    u.push_back(i % 50 == 0 ? 0.0 : std::sin(0.37 * i));
+    v.push_back(i == 0 ? 0.0 : std::cos(0.23 * i));
+  }
+  using Kernel = void (*)(PatternKind, const PatternParams&, const double*, const double*, int, double, double*);
+  std::vector<std::pair<const char*, Kernel>> kernels{{"baseline", detail_kernel::patternKernelBaseline}};
+#if defined(__x86_64__)
+  if (__builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma"))
+    kernels.emplace_back("avx2", detail_kernel::patternKernelAvx2);
+  if (__builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512dq"))
+    kernels.emplace_back("avx512", detail_kernel::patternKernelAvx512);
+#endif
+  for (PatternKind k : {PatternKind::ForeheadWrinkles, PatternKind::EyeCornerWrinkles, PatternKind::CheekWrinkles,
+                        PatternKind::Frown, PatternKind::Dimple, PatternKind::EyePouch}) {
+    const PatternParams p = defaultParams(k);
+    for (const auto& [name, kernel] : kernels) {
+      std::vector<double> out(u.size());
+      kernel(k, p, u.data(), v.data(), static_cast<int>(u.size()), 0.6, out.data());
+      for (size_t i = 0; i < u.size(); ++i) {
+        const double want = patternValue(k, p, u[i] * p.extent, v[i] * p.extent, 0.6);
+        EXPECT_NEAR(out[i], want, 2e-4 * std::max(1.0, std::abs(want))) << patternName(k) << " " << name << " at " << i;
+      }
+    }
+  }
 }
 
 }  // namespace mien
