@@ -3,77 +3,87 @@
 <context>
     <name>main</name>
     <message>
-        <location filename="../app/gui/main.cpp" line="47" />
+        <location filename="../app/gui/main.cpp" line="49" />
         <source>Facial rigging and expression retargeting workstation</source>
         <translation>Arbeitsplatz für Gesichts-Rigging und die Übertragung von Ausdrücken</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="50" />
+        <location filename="../app/gui/main.cpp" line="52" />
         <source>Mesh or scene file to open</source>
         <translation>Zu öffnende Netz- oder Szenendatei</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="51" />
+        <location filename="../app/gui/main.cpp" line="53" />
         <source>Open the built-in sample head</source>
         <translation>Den eingebauten Beispielkopf öffnen</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="53" />
+        <location filename="../app/gui/main.cpp" line="55" />
         <source>Save a picture of the window once the scene is shown, then quit</source>
         <translation>Ein Bild des Fensters speichern, sobald die Szene gezeigt ist, dann beenden</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="55" />
+        <location filename="../app/gui/main.cpp" line="57" />
         <source>Start with the wireframe overlay</source>
         <translation>Mit dem Drahtgitter beginnen</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="58" />
+        <location filename="../app/gui/main.cpp" line="60" />
         <source>Fit, transfer every expression and preview this one on the template and the result</source>
         <translation>Anpassen, alle Ausdrücke übertragen und diesen auf Vorlage und Ergebnis zeigen</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="61" />
+        <location filename="../app/gui/main.cpp" line="63" />
         <source>Start with the Place Landmarks tool</source>
         <translation>Mit dem Werkzeug Landmarken setzen beginnen</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="64" />
+        <location filename="../app/gui/main.cpp" line="66" />
         <source>Draw N orbiting frames at rest and N while navigating, print both mean frame times, then quit</source>
         <translation>N kreisende Bilder in Ruhe und N beim Navigieren zeichnen, beide mittleren Bildzeiten ausgeben, dann beenden</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="67" />
+        <location filename="../app/gui/main.cpp" line="69" />
         <source>Mesh, scene or project file to open</source>
         <translation>Zu öffnende Netz-, Szenen- oder Projektdatei</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="69" />
+        <location filename="../app/gui/main.cpp" line="71" />
         <source>Window size, e.g. 1600x1000</source>
         <translation>Fenstergröße, z. B. 1600x1000</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="71" />
+        <location filename="../app/gui/main.cpp" line="73" />
         <source>Start from the front, side or top view</source>
         <translation>Mit der Vorder-, Seiten- oder Draufsicht beginnen</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="74" />
+        <location filename="../app/gui/main.cpp" line="76" />
         <source>Rig the head automatically and show the rig</source>
         <translation>Den Kopf automatisch riggen und das Rig zeigen</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="76" />
+        <location filename="../app/gui/main.cpp" line="78" />
         <source>With --auto-rig: select this joint and the Pose Bones tool</source>
         <translation>Mit --auto-rig: dieses Gelenk und das Werkzeug Knochen posieren wählen</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="96" />
+        <location filename="../app/gui/main.cpp" line="81" />
+        <source>Load detail regions (JSON) onto the head and show them</source>
+        <translation>Detailbereiche (JSON) auf den Kopf laden und zeigen</translation>
+    </message>
+    <message>
+        <location filename="../app/gui/main.cpp" line="84" />
+        <source>With --detail: the time of the clip to show, in seconds</source>
+        <translation>Mit --detail: der zu zeigende Zeitpunkt des Clips, in Sekunden</translation>
+    </message>
+    <message>
+        <location filename="../app/gui/main.cpp" line="105" />
         <source>Mien</source>
         <translation>Mien</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="97" />
+        <location filename="../app/gui/main.cpp" line="106" />
         <source>Mien did not close cleanly last time. Restore the unsaved work?</source>
         <translation>Mien wurde zuletzt nicht sauber beendet. Die ungesicherte Arbeit wiederherstellen?</translation>
     </message>
@@ -610,54 +620,453 @@ Veraltet: seitdem hat sich ein Netz, eine Landmarke, die Maske oder eine Nadel g
     </message>
 </context>
 <context>
+    <name>mien::widgets::DetailDock</name>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="54" />
+        <source>Detail</source>
+        <translation>Detail</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="59" />
+        <source>Regions of the template view's mesh, each with its pattern layer</source>
+        <translation>Bereiche des Netzes der Vorlagenansicht, jeder mit seiner Musterebene</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="63" />
+        <source>Add From Selection</source>
+        <translation>Aus Auswahl hinzufügen</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="64" />
+        <source>A region of the selected vertices (select them with the vertex or brush tools)</source>
+        <translation>Ein Bereich aus den gewählten Vertices (mit den Vertex- oder Pinselwerkzeugen wählen)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="65" />
+        <source>Grow</source>
+        <translation>Erweitern</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="66" />
+        <source>Add a ring of neighbours to the region</source>
+        <translation>Dem Bereich einen Ring von Nachbarn hinzufügen</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="67" />
+        <source>Shrink</source>
+        <translation>Verkleinern</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="68" />
+        <source>Take the border ring off the region</source>
+        <translation>Den Randring vom Bereich entfernen</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="69" />
+        <source>Mirror</source>
+        <translation>Spiegeln</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="70" />
+        <source>Add the region reflected across the middle of the mesh (left to right)</source>
+        <translation>Den an der Mitte des Netzes gespiegelten Bereich hinzufügen (links nach rechts)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="71" />
+        <source>Remove</source>
+        <translation>Entfernen</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="72" />
+        <source>Remove the region</source>
+        <translation>Den Bereich entfernen</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="78" />
+        <source>Forehead wrinkles</source>
+        <translation>Stirnfalten</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="78" />
+        <source>Eye-corner wrinkles</source>
+        <translation>Augenwinkelfalten</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="78" />
+        <source>Cheek wrinkles</source>
+        <translation>Wangenfalten</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="78" />
+        <source>Frown</source>
+        <translation>Stirnrunzeln</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="78" />
+        <source>Dimple</source>
+        <translation>Grübchen</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="79" />
+        <source>Eye pouch</source>
+        <translation>Tränensack</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="79" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="85" />
+        <source>Formula</source>
+        <translation>Formel</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="80" />
+        <source>The seed's pattern functions (section 2.3.1), or your own formula</source>
+        <translation>Die Musterfunktionen der Vorlage (Abschnitt 2.3.1) oder eine eigene Formel</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="81" />
+        <source>Pattern</source>
+        <translation>Muster</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="84" />
+        <source>A formula in x, y, t, alpha, beta, gamma (muparser syntax); Enter applies it</source>
+        <translation>Eine Formel in x, y, t, alpha, beta, gamma (muparser-Syntax); Eingabe wendet sie an</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="86" />
+        <source>The pattern's alpha</source>
+        <translation>Alpha des Musters</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="87" />
+        <source>The pattern's beta</source>
+        <translation>Beta des Musters</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="88" />
+        <source>The pattern's gamma</source>
+        <translation>Gamma des Musters</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="89" />
+        <source>How many of the function's units span the region</source>
+        <translation>Wie viele Einheiten der Funktion den Bereich überspannen</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="90" />
+        <source>Peak offset in thousandths of the mesh's size; negative sinks</source>
+        <translation>Größte Verschiebung in Tausendsteln der Netzgröße; negativ senkt ab</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="91" />
+        <source>Alpha</source>
+        <translation>Alpha</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="92" />
+        <source>Beta</source>
+        <translation>Beta</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="93" />
+        <source>Gamma</source>
+        <translation>Gamma</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="94" />
+        <source>Extent</source>
+        <translation>Ausdehnung</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="95" />
+        <source>Amplitude (‰)</source>
+        <translation>Amplitude (‰)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="97" />
+        <source>None</source>
+        <translation>Keine</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="97" />
+        <source>Up</source>
+        <translation>Nach oben</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="97" />
+        <source>Down</source>
+        <translation>Nach unten</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="97" />
+        <source>Left</source>
+        <translation>Nach links</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="97" />
+        <source>Right</source>
+        <translation>Nach rechts</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="97" />
+        <source>From the centre</source>
+        <translation>Von der Mitte aus</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="98" />
+        <source>How the pattern appears as the expression grows, and is erased in reverse (seed Fig. 2.3)</source>
+        <translation>Wie das Muster erscheint, während der Ausdruck wächst, und rückwärts gelöscht wird (Abb. 2.3)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="99" />
+        <source>Motion</source>
+        <translation>Bewegung</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="100" />
+        <source>Share of the region's vertices that move in each period (seed section 2.3.2)</source>
+        <translation>Anteil der Vertices des Bereichs, die sich in jeder Periode bewegen (Abschnitt 2.3.2)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="101" />
+        <source>Valid vertices (%)</source>
+        <translation>Gültige Vertices (%)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="102" />
+        <source>Turns the pattern layer about the region's normal, in degrees</source>
+        <translation>Dreht die Musterebene um die Normale des Bereichs, in Grad</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="103" />
+        <source>Moves the pattern layer across the region</source>
+        <translation>Verschiebt die Musterebene quer über den Bereich</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="104" />
+        <source>Moves the pattern layer up or down the region</source>
+        <translation>Verschiebt die Musterebene im Bereich nach oben oder unten</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="105" />
+        <source>Layer rotation</source>
+        <translation>Ebenendrehung</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="106" />
+        <source>Layer offset X</source>
+        <translation>Ebenenversatz X</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="107" />
+        <source>Layer offset Y</source>
+        <translation>Ebenenversatz Y</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="114" />
+        <source>Frames of the clip (one morph target each when baked)</source>
+        <translation>Bilder des Clips (beim Backen je ein Morph-Target)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="115" />
+        <source>Frames per second</source>
+        <translation>Bilder pro Sekunde</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="120" />
+        <source>Local subdivision of the regions when baking (each level about 4 times the faces)</source>
+        <translation>Örtliche Unterteilung der Bereiche beim Backen (jede Stufe etwa die vierfache Flächenzahl)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="121" />
+        <source>Frames</source>
+        <translation>Bilder</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="122" />
+        <source>Frame rate</source>
+        <translation>Bildrate</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="123" />
+        <source>Subdivision</source>
+        <translation>Unterteilung</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="126" />
+        <source>Play</source>
+        <translation>Abspielen</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="128" />
+        <source>Play the clip in the template view (Space in this panel)</source>
+        <translation>Den Clip in der Vorlagenansicht abspielen (Leertaste in diesem Bedienfeld)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="129" />
+        <source>Loop</source>
+        <translation>Schleife</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="133" />
+        <source>Scrub through the clip</source>
+        <translation>Durch den Clip fahren</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="138" />
+        <source>Bake</source>
+        <translation>Backen</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="139" />
+        <source>Subdivide the regions and bake the frames into morph targets: the project's Detail mesh</source>
+        <translation>Die Bereiche unterteilen und die Bilder in Morph-Targets backen: das Detail-Netz des Projekts</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="242" />
+        <source>Select at least 3 vertices of the template view's head first (Select Vertices or Brush Select)</source>
+        <translation>Zuerst mindestens 3 Vertices des Kopfes in der Vorlagenansicht wählen (Vertices wählen oder Pinselauswahl)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="256" />
+        <source>Add detail region</source>
+        <translation>Detailbereich hinzufügen</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="264" />
+        <source>Open a head first</source>
+        <translation>Zuerst einen Kopf öffnen</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="272" />
+        <source>Load detail regions</source>
+        <translation>Detailbereiche laden</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="297" />
+        <source>Grow detail region</source>
+        <translation>Detailbereich erweitern</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="297" />
+        <source>Shrink detail region</source>
+        <translation>Detailbereich verkleinern</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="318" />
+        <source>Mirror detail region</source>
+        <translation>Detailbereich spiegeln</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="327" />
+        <source>Remove detail region</source>
+        <translation>Detailbereich entfernen</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="383" />
+        <source>Not applied: %1</source>
+        <translation>Nicht angewendet: %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="386" />
+        <source>Edit detail pattern</source>
+        <translation>Detailmuster bearbeiten</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="397" />
+        <source>%1: %2, %3 vertices</source>
+        <translation>%1: %2, %3 Vertices</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="410" />
+        <source>The saved regions do not fit the template view's mesh</source>
+        <translation>Die gespeicherten Bereiche passen nicht zum Netz der Vorlagenansicht</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="410" />
+        <source>No regions: select vertices, then Add From Selection</source>
+        <translation>Keine Bereiche: Vertices wählen, dann Aus Auswahl hinzufügen</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="417" />
+        <source>%1 regions</source>
+        <translation>%1 Bereiche</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="456" />
+        <source>Add a region first</source>
+        <translation>Zuerst einen Bereich hinzufügen</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="465" />
+        <source>Baking detail</source>
+        <translation>Details werden gebacken</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="469" />
+        <source>Baked %1 frames</source>
+        <translation>%1 Bilder gebacken</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="473" />
+        <source>Bake detail: %1 frames</source>
+        <translation>Details backen: %1 Bilder</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="474" />
+        <source>Baked %1 frames; %2 vertices added by subdivision. Export the mesh Detail.</source>
+        <translation>%1 Bilder gebacken; %2 Vertices durch Unterteilung hinzugefügt. Das Netz Detail exportieren.</translation>
+    </message>
+</context>
+<context>
     <name>mien::widgets::ExportDialog</name>
     <message>
-        <location filename="../widgets/dialogs/io_dialogs.cpp" line="121" />
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="122" />
         <source>Export %1</source>
         <translation>%1 exportieren</translation>
     </message>
     <message>
-        <location filename="../widgets/dialogs/io_dialogs.cpp" line="126" />
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="127" />
         <source>Mesh</source>
         <translation>Netz</translation>
     </message>
     <message>
-        <location filename="../widgets/dialogs/io_dialogs.cpp" line="128" />
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="129" />
         <source>Normals</source>
         <translation>Normalen</translation>
     </message>
     <message>
-        <location filename="../widgets/dialogs/io_dialogs.cpp" line="129" />
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="130" />
         <source>Write vertex normals (smooth ones are computed when the mesh has none)</source>
         <translation>Punktnormalen schreiben (glatte werden berechnet, wenn das Netz keine hat)</translation>
     </message>
     <message>
-        <location filename="../widgets/dialogs/io_dialogs.cpp" line="130" />
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="131" />
         <source>UVs</source>
         <translation>UVs</translation>
     </message>
     <message>
-        <location filename="../widgets/dialogs/io_dialogs.cpp" line="131" />
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="132" />
         <source>Write texture coordinates when the mesh has them</source>
         <translation>Texturkoordinaten schreiben, wenn das Netz welche hat</translation>
     </message>
     <message>
-        <location filename="../widgets/dialogs/io_dialogs.cpp" line="132" />
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="133" />
         <source>Source vertex ids (glTF)</source>
         <translation>Quellpunkt-Nummern (glTF)</translation>
     </message>
     <message>
-        <location filename="../widgets/dialogs/io_dialogs.cpp" line="133" />
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="134" />
         <source>The _MIEN_VERTEX attribute: lets Mien weld the file's UV seams back to the original vertices</source>
         <translation>Das Attribut _MIEN_VERTEX: damit verschweißt Mien die UV-Nähte der Datei wieder zu den ursprünglichen Punkten</translation>
     </message>
     <message>
-        <location filename="../widgets/dialogs/io_dialogs.cpp" line="142" />
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="143" />
         <source>Write</source>
         <translation>Schreiben</translation>
     </message>
     <message>
-        <location filename="../widgets/dialogs/io_dialogs.cpp" line="145" />
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="146" />
         <source>The file is read back after writing and the result is reported.</source>
         <translation>Die Datei wird nach dem Schreiben zurückgelesen und das Ergebnis gemeldet.</translation>
     </message>
@@ -760,27 +1169,32 @@ Veraltet: seitdem hat sich ein Netz, eine Landmarke, die Maske oder eine Nadel g
         <translation>Rig (das automatische Rig mit seinen Clips)</translation>
     </message>
     <message>
-        <location filename="../widgets/dialogs/io_dialogs.cpp" line="86" />
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="82" />
+        <source>Detail (the baked detail patterns, one morph target per frame)</source>
+        <translation>Detail (die gebackenen Detailmuster, ein Morph-Target pro Bild)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="87" />
         <source>Import %1</source>
         <translation>%1 importieren</translation>
     </message>
     <message>
-        <location filename="../widgets/dialogs/io_dialogs.cpp" line="91" />
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="92" />
         <source>Template: the face with the expressions to copy. Target: the new character head.</source>
         <translation>Vorlage: das Gesicht mit den zu kopierenden Ausdrücken. Ziel: der neue Charakterkopf.</translation>
     </message>
     <message>
-        <location filename="../widgets/dialogs/io_dialogs.cpp" line="92" />
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="93" />
         <source>Import as</source>
         <translation>Importieren als</translation>
     </message>
     <message>
-        <location filename="../widgets/dialogs/io_dialogs.cpp" line="94" />
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="95" />
         <source>Embed in the project file</source>
         <translation>In die Projektdatei einbetten</translation>
     </message>
     <message>
-        <location filename="../widgets/dialogs/io_dialogs.cpp" line="95" />
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="96" />
         <source>Store the mesh inside the .mien file instead of a reference to this file</source>
         <translation>Das Netz in der .mien-Datei speichern statt eines Verweises auf diese Datei</translation>
     </message>
@@ -966,181 +1380,181 @@ Veraltet: seitdem hat sich ein Netz, eine Landmarke, die Maske oder eine Nadel g
 <context>
     <name>mien::widgets::MainWindow</name>
     <message>
-        <location filename="../widgets/main_window.cpp" line="98" />
-        <location filename="../widgets/main_window.cpp" line="504" />
+        <location filename="../widgets/main_window.cpp" line="99" />
+        <location filename="../widgets/main_window.cpp" line="508" />
         <source>Mien</source>
         <translation>Mien</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="84" />
+        <location filename="../widgets/main_window.cpp" line="85" />
         <source>Cancel</source>
         <translation>Abbrechen</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="85" />
+        <location filename="../widgets/main_window.cpp" line="86" />
         <source>Stop the running job; the project stays as it was</source>
         <translation>Laufenden Auftrag anhalten; das Projekt bleibt unverändert</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="98" />
-        <location filename="../widgets/main_window.cpp" line="373" />
+        <location filename="../widgets/main_window.cpp" line="99" />
+        <location filename="../widgets/main_window.cpp" line="377" />
         <source>Cancelled</source>
         <translation>Abgebrochen</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="133" />
+        <location filename="../widgets/main_window.cpp" line="134" />
         <source>Undo History</source>
         <translation>Verlauf</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="136" />
+        <location filename="../widgets/main_window.cpp" line="137" />
         <source>&lt;start&gt;</source>
         <translation>&lt;Anfang&gt;</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="137" />
+        <location filename="../widgets/main_window.cpp" line="138" />
         <source>Every change to the project; click a step to go back to it</source>
         <translation>Jede Änderung am Projekt; ein Klick auf einen Schritt kehrt zu ihm zurück</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="160" />
+        <location filename="../widgets/main_window.cpp" line="164" />
         <source>Main</source>
         <translation>Haupt</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="164" />
+        <location filename="../widgets/main_window.cpp" line="168" />
         <source>&amp;File</source>
         <translation>&amp;Datei</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="165" />
+        <location filename="../widgets/main_window.cpp" line="169" />
         <source>&amp;Open...</source>
         <translation>Ö&amp;ffnen...</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="169" />
+        <location filename="../widgets/main_window.cpp" line="173" />
         <source>Open mesh, scene or project</source>
         <translation>Netz, Szene oder Projekt öffnen</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="170" />
+        <location filename="../widgets/main_window.cpp" line="174" />
         <source>Meshes, scenes and projects</source>
         <translation>Netze, Szenen und Projekte</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="174" />
+        <location filename="../widgets/main_window.cpp" line="178" />
         <source>Open a head mesh or scene (OBJ, glTF, FBX, DAE, PLY, STL, OFF) or a Mien project</source>
         <translation>Ein Kopfnetz oder eine Szene (OBJ, glTF, FBX, DAE, PLY, STL, OFF) oder ein Mien-Projekt öffnen</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="175" />
+        <location filename="../widgets/main_window.cpp" line="179" />
         <source>&amp;Import...</source>
         <translation>&amp;Importieren...</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="176" />
+        <location filename="../widgets/main_window.cpp" line="180" />
         <source>Ctrl+I</source>
         <translation>Ctrl+I</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="177" />
+        <location filename="../widgets/main_window.cpp" line="181" />
         <source>Add a mesh to the project as the template or the target, with its units and up axis</source>
         <translation>Ein Netz als Vorlage oder Ziel zum Projekt hinzufügen, mit seinen Einheiten und seiner Hochachse</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="178" />
+        <location filename="../widgets/main_window.cpp" line="182" />
         <source>Open &amp;Recent</source>
         <translation>&amp;Zuletzt geöffnet</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="180" />
+        <location filename="../widgets/main_window.cpp" line="184" />
         <source>Open &amp;Sample Head</source>
         <translation>&amp;Beispielkopf öffnen</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="183" />
+        <location filename="../widgets/main_window.cpp" line="187" />
         <source>Show the built-in procedural sample head</source>
         <translation>Den eingebauten prozeduralen Beispielkopf zeigen</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="184" />
+        <location filename="../widgets/main_window.cpp" line="188" />
         <source>&amp;Save Project</source>
         <translation>Projekt &amp;speichern</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="186" />
+        <location filename="../widgets/main_window.cpp" line="190" />
         <source>Save the project (.mien): meshes by reference, landmarks and options</source>
         <translation>Das Projekt speichern (.mien): Netze als Verweis, Landmarken und Einstellungen</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="187" />
+        <location filename="../widgets/main_window.cpp" line="191" />
         <source>Save Project &amp;As...</source>
         <translation>Projekt speichern &amp;unter...</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="189" />
-        <location filename="../widgets/main_window.cpp" line="460" />
+        <location filename="../widgets/main_window.cpp" line="193" />
+        <location filename="../widgets/main_window.cpp" line="464" />
         <source>Save project</source>
         <translation>Projekt speichern</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="189" />
-        <location filename="../widgets/main_window.cpp" line="460" />
+        <location filename="../widgets/main_window.cpp" line="193" />
+        <location filename="../widgets/main_window.cpp" line="464" />
         <source>Mien projects (*.mien)</source>
         <translation>Mien-Projekte (*.mien)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="193" />
+        <location filename="../widgets/main_window.cpp" line="197" />
         <source>&amp;Export...</source>
         <translation>&amp;Exportieren...</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="194" />
+        <location filename="../widgets/main_window.cpp" line="198" />
         <source>Ctrl+E</source>
         <translation>Ctrl+E</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="195" />
+        <location filename="../widgets/main_window.cpp" line="199" />
         <source>Write the scene as glTF/GLB, FBX, OBJ, PLY, STL or DAE</source>
         <translation>Die Szene als glTF/GLB, FBX, OBJ, PLY, STL oder DAE schreiben</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="197" />
+        <location filename="../widgets/main_window.cpp" line="201" />
         <source>&amp;Preferences...</source>
         <translation>&amp;Einstellungen...</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="200" />
+        <location filename="../widgets/main_window.cpp" line="204" />
         <source>&amp;Quit</source>
         <translation>&amp;Beenden</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="203" />
+        <location filename="../widgets/main_window.cpp" line="207" />
         <source>&amp;Edit</source>
         <translation>&amp;Bearbeiten</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="204" />
+        <location filename="../widgets/main_window.cpp" line="208" />
         <source>&amp;Undo</source>
         <translation>&amp;Rückgängig</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="206" />
+        <location filename="../widgets/main_window.cpp" line="210" />
         <source>&amp;Redo</source>
         <translation>&amp;Wiederholen</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="211" />
+        <location filename="../widgets/main_window.cpp" line="215" />
         <source>Clear &amp;Selection</source>
         <translation>Auswahl &amp;aufheben</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="214" />
+        <location filename="../widgets/main_window.cpp" line="218" />
         <source>Clear selection</source>
         <translation>Auswahl aufheben</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="218" />
+        <location filename="../widgets/main_window.cpp" line="222" />
         <source>&amp;View</source>
         <translation>&amp;Ansicht</translation>
     </message>
@@ -1245,179 +1659,179 @@ Veraltet: seitdem hat sich ein Netz, eine Landmarke, die Maske oder eine Nadel g
         <translation>&amp;Bedienfelder</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window_view.cpp" line="73" />
+        <location filename="../widgets/main_window_view.cpp" line="74" />
         <source>&amp;Reset Layout</source>
         <translation>Anordnung &amp;zurücksetzen</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window_view.cpp" line="83" />
+        <location filename="../widgets/main_window_view.cpp" line="84" />
         <source>&amp;Tools</source>
         <translation>&amp;Werkzeuge</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window_view.cpp" line="87" />
+        <location filename="../widgets/main_window_view.cpp" line="88" />
         <source>Select &amp;Vertices</source>
         <translation>&amp;Punkte auswählen</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window_view.cpp" line="87" />
+        <location filename="../widgets/main_window_view.cpp" line="88" />
         <source>Select F&amp;aces</source>
         <translation>&amp;Flächen auswählen</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window_view.cpp" line="87" />
+        <location filename="../widgets/main_window_view.cpp" line="88" />
         <source>&amp;Brush Select</source>
         <translation>&amp;Pinselauswahl</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window_view.cpp" line="87" />
+        <location filename="../widgets/main_window_view.cpp" line="89" />
         <source>Place &amp;Landmarks</source>
         <translation>&amp;Landmarken setzen</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window_view.cpp" line="88" />
+        <location filename="../widgets/main_window_view.cpp" line="89" />
         <source>Fix &amp;Correspondence</source>
         <translation>&amp;Korrespondenz korrigieren</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window_view.cpp" line="88" />
+        <location filename="../widgets/main_window_view.cpp" line="89" />
         <source>&amp;Pose Bones</source>
         <translation>Knochen &amp;posieren</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="222" />
+        <location filename="../widgets/main_window.cpp" line="226" />
         <source>&amp;Help</source>
         <translation>&amp;Hilfe</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="223" />
+        <location filename="../widgets/main_window.cpp" line="227" />
         <source>&amp;About Mien</source>
         <translation>Ü&amp;ber Mien</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="224" />
+        <location filename="../widgets/main_window.cpp" line="228" />
         <source>About Mien</source>
         <translation>Über Mien</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="225" />
+        <location filename="../widgets/main_window.cpp" line="229" />
         <source>Mien: facial rigging and expression retargeting.
 Navigation: Alt+left or middle drag orbits, Alt+middle or Shift+middle pans, the wheel or Alt+right zooms, F frames.</source>
         <translation>Mien: Gesichts-Rigging und Übertragung von Ausdrücken.
 Navigation: Alt+links oder mittlere Maustaste ziehen dreht, Alt+Mitte oder Umschalt+Mitte verschiebt, das Mausrad oder Alt+rechts zoomt, F passt ein.</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="265" />
+        <location filename="../widgets/main_window.cpp" line="269" />
         <source>Nothing</source>
         <translation>Nichts</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="271" />
+        <location filename="../widgets/main_window.cpp" line="275" />
         <source>Blend Shape %1</source>
         <translation>Blendshape %1</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="275" />
+        <location filename="../widgets/main_window.cpp" line="279" />
         <source>%1: offset</source>
         <translation>%1: Versatz</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="303" />
+        <location filename="../widgets/main_window.cpp" line="307" />
         <source>%1 meshes, %2 vertices, %3 faces</source>
         <translation>%1 Netze, %2 Punkte, %3 Flächen</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="307" />
+        <location filename="../widgets/main_window.cpp" line="311" />
         <source> | target: %1 vertices, %2 faces</source>
         <translation> | Ziel: %1 Punkte, %2 Flächen</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="322" />
+        <location filename="../widgets/main_window.cpp" line="326" />
         <source>Nothing selected</source>
         <translation>Nichts ausgewählt</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="324" />
+        <location filename="../widgets/main_window.cpp" line="328" />
         <source>Face %1 selected</source>
         <translation>Fläche %1 ausgewählt</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="325" />
+        <location filename="../widgets/main_window.cpp" line="329" />
         <source>%1 faces selected</source>
         <translation>%1 Flächen ausgewählt</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="327" />
+        <location filename="../widgets/main_window.cpp" line="331" />
         <source>Vertex %1 selected</source>
         <translation>Punkt %1 ausgewählt</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="329" />
+        <location filename="../widgets/main_window.cpp" line="333" />
         <source>%1 vertices selected</source>
         <translation>%1 Punkte ausgewählt</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="350" />
+        <location filename="../widgets/main_window.cpp" line="354" />
         <source>Untitled</source>
         <translation>Unbenannt</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="351" />
+        <location filename="../widgets/main_window.cpp" line="355" />
         <source>%1%2 - Mien</source>
         <translation>%1%2 - Mien</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="429" />
+        <location filename="../widgets/main_window.cpp" line="433" />
         <source>Import %1 as %2</source>
         <translation>%1 als %2 importieren</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="437" />
+        <location filename="../widgets/main_window.cpp" line="441" />
         <source>Import mesh or scene</source>
         <translation>Netz oder Szene importieren</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="438" />
+        <location filename="../widgets/main_window.cpp" line="442" />
         <source>Meshes and scenes</source>
         <translation>Netze und Szenen</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="485" />
+        <location filename="../widgets/main_window.cpp" line="489" />
         <source>Nothing to export: the project has no %1</source>
         <translation>Nichts zu exportieren: das Projekt hat kein %1</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="497" />
+        <location filename="../widgets/main_window.cpp" line="501" />
         <source>Exported %1 (%2)</source>
         <translation>%1 exportiert (%2)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="504" />
+        <location filename="../widgets/main_window.cpp" line="508" />
         <source>The project has unsaved changes. Discard them?</source>
         <translation>Das Projekt hat ungesicherte Änderungen. Verwerfen?</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="525" />
+        <location filename="../widgets/main_window.cpp" line="529" />
         <source>Restoring</source>
         <translation>Stelle wieder her</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="527" />
+        <location filename="../widgets/main_window.cpp" line="531" />
         <source>Restored the unsaved work</source>
         <translation>Ungesicherte Arbeit wiederhergestellt</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="530" />
+        <location filename="../widgets/main_window.cpp" line="534" />
         <source>Restore unsaved work</source>
         <translation>Ungesicherte Arbeit wiederherstellen</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="531" />
+        <location filename="../widgets/main_window.cpp" line="535" />
         <source>restored work</source>
         <translation>wiederhergestellte Arbeit</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="356" />
+        <location filename="../widgets/main_window.cpp" line="360" />
         <source>Another job is running</source>
         <translation>Ein anderer Auftrag läuft</translation>
     </message>
@@ -1432,63 +1846,63 @@ Navigation: Alt+links oder mittlere Maustaste ziehen dreht, Alt+Mitte oder Umsch
         <translation>Die Auswahl einpassen, oder alles, wenn nichts ausgewählt ist</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="381" />
+        <location filename="../widgets/main_window.cpp" line="385" />
         <source>Building sample</source>
         <translation>Beispiel wird erzeugt</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="396" />
+        <location filename="../widgets/main_window.cpp" line="400" />
         <source>Showing the sample head</source>
         <translation>Zeige den Beispielkopf</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="398" />
+        <location filename="../widgets/main_window.cpp" line="402" />
         <source>sample head</source>
         <translation>Beispielkopf</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="407" />
+        <location filename="../widgets/main_window.cpp" line="411" />
         <source>Opening project</source>
         <translation>Öffne Projekt</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="409" />
-        <location filename="../widgets/main_window.cpp" line="425" />
+        <location filename="../widgets/main_window.cpp" line="413" />
+        <location filename="../widgets/main_window.cpp" line="429" />
         <source>Opened %1</source>
         <translation>%1 geöffnet</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="423" />
+        <location filename="../widgets/main_window.cpp" line="427" />
         <source>Importing</source>
         <translation>Importiere</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="447" />
+        <location filename="../widgets/main_window.cpp" line="451" />
         <source>Saving</source>
         <translation>Speichere</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="449" />
+        <location filename="../widgets/main_window.cpp" line="453" />
         <source>Saved %1</source>
         <translation>%1 gespeichert</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="472" />
+        <location filename="../widgets/main_window.cpp" line="476" />
         <source>Nothing to export</source>
         <translation>Nichts zu exportieren</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="475" />
+        <location filename="../widgets/main_window.cpp" line="479" />
         <source>Export scene</source>
         <translation>Szene exportieren</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="476" />
+        <location filename="../widgets/main_window.cpp" line="480" />
         <source>Scene files</source>
         <translation>Szenendateien</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="492" />
+        <location filename="../widgets/main_window.cpp" line="496" />
         <source>Exporting</source>
         <translation>Exportiere</translation>
     </message>

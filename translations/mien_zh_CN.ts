@@ -3,77 +3,87 @@
 <context>
     <name>main</name>
     <message>
-        <location filename="../app/gui/main.cpp" line="47" />
+        <location filename="../app/gui/main.cpp" line="49" />
         <source>Facial rigging and expression retargeting workstation</source>
         <translation>面部绑定与表情重定向工作站</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="50" />
+        <location filename="../app/gui/main.cpp" line="52" />
         <source>Mesh or scene file to open</source>
         <translation>要打开的网格或场景文件</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="51" />
+        <location filename="../app/gui/main.cpp" line="53" />
         <source>Open the built-in sample head</source>
         <translation>打开内置示例头部</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="53" />
+        <location filename="../app/gui/main.cpp" line="55" />
         <source>Save a picture of the window once the scene is shown, then quit</source>
         <translation>场景显示后保存窗口截图，然后退出</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="55" />
+        <location filename="../app/gui/main.cpp" line="57" />
         <source>Start with the wireframe overlay</source>
         <translation>启动时显示线框叠加</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="58" />
+        <location filename="../app/gui/main.cpp" line="60" />
         <source>Fit, transfer every expression and preview this one on the template and the result</source>
         <translation>拟合、迁移全部表情，并在模板和结果上预览此表情</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="61" />
+        <location filename="../app/gui/main.cpp" line="63" />
         <source>Start with the Place Landmarks tool</source>
         <translation>启动时使用放置特征点工具</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="64" />
+        <location filename="../app/gui/main.cpp" line="66" />
         <source>Draw N orbiting frames at rest and N while navigating, print both mean frame times, then quit</source>
         <translation>静止时和导航时各绘制 N 帧环绕画面，输出两者的平均帧时间，然后退出</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="67" />
+        <location filename="../app/gui/main.cpp" line="69" />
         <source>Mesh, scene or project file to open</source>
         <translation>要打开的网格、场景或项目文件</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="69" />
+        <location filename="../app/gui/main.cpp" line="71" />
         <source>Window size, e.g. 1600x1000</source>
         <translation>窗口大小，例如 1600x1000</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="71" />
+        <location filename="../app/gui/main.cpp" line="73" />
         <source>Start from the front, side or top view</source>
         <translation>从正视、侧视或顶视开始</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="74" />
+        <location filename="../app/gui/main.cpp" line="76" />
         <source>Rig the head automatically and show the rig</source>
         <translation>自动绑定头部并显示绑定</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="76" />
+        <location filename="../app/gui/main.cpp" line="78" />
         <source>With --auto-rig: select this joint and the Pose Bones tool</source>
         <translation>配合 --auto-rig：选中此关节并启用“摆放骨骼”工具</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="96" />
+        <location filename="../app/gui/main.cpp" line="81" />
+        <source>Load detail regions (JSON) onto the head and show them</source>
+        <translation>将细节区域（JSON）加载到头部并显示</translation>
+    </message>
+    <message>
+        <location filename="../app/gui/main.cpp" line="84" />
+        <source>With --detail: the time of the clip to show, in seconds</source>
+        <translation>配合 --detail：要显示的片段时间（秒）</translation>
+    </message>
+    <message>
+        <location filename="../app/gui/main.cpp" line="105" />
         <source>Mien</source>
         <translation>Mien</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="97" />
+        <location filename="../app/gui/main.cpp" line="106" />
         <source>Mien did not close cleanly last time. Restore the unsaved work?</source>
         <translation>Mien 上次未正常关闭。是否恢复未保存的工作？</translation>
     </message>
@@ -609,54 +619,453 @@ Stale: a mesh, a landmark, the mask or a pin changed since. Fit again.</source>
     </message>
 </context>
 <context>
+    <name>mien::widgets::DetailDock</name>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="54" />
+        <source>Detail</source>
+        <translation>细节</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="59" />
+        <source>Regions of the template view's mesh, each with its pattern layer</source>
+        <translation>模板视图网格上的区域，每个区域带有其图案层</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="63" />
+        <source>Add From Selection</source>
+        <translation>从选择添加</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="64" />
+        <source>A region of the selected vertices (select them with the vertex or brush tools)</source>
+        <translation>由所选顶点组成的区域（用顶点或画笔工具选择）</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="65" />
+        <source>Grow</source>
+        <translation>扩大</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="66" />
+        <source>Add a ring of neighbours to the region</source>
+        <translation>为区域添加一圈相邻顶点</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="67" />
+        <source>Shrink</source>
+        <translation>缩小</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="68" />
+        <source>Take the border ring off the region</source>
+        <translation>去掉区域的边界一圈</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="69" />
+        <source>Mirror</source>
+        <translation>镜像</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="70" />
+        <source>Add the region reflected across the middle of the mesh (left to right)</source>
+        <translation>添加沿网格中线镜像的区域（从左到右）</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="71" />
+        <source>Remove</source>
+        <translation>移除</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="72" />
+        <source>Remove the region</source>
+        <translation>移除该区域</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="78" />
+        <source>Forehead wrinkles</source>
+        <translation>额头皱纹</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="78" />
+        <source>Eye-corner wrinkles</source>
+        <translation>眼角皱纹</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="78" />
+        <source>Cheek wrinkles</source>
+        <translation>脸颊皱纹</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="78" />
+        <source>Frown</source>
+        <translation>皱眉</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="78" />
+        <source>Dimple</source>
+        <translation>酒窝</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="79" />
+        <source>Eye pouch</source>
+        <translation>眼袋</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="79" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="85" />
+        <source>Formula</source>
+        <translation>公式</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="80" />
+        <source>The seed's pattern functions (section 2.3.1), or your own formula</source>
+        <translation>论文中的图案函数（第 2.3.1 节），或您自己的公式</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="81" />
+        <source>Pattern</source>
+        <translation>图案</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="84" />
+        <source>A formula in x, y, t, alpha, beta, gamma (muparser syntax); Enter applies it</source>
+        <translation>关于 x、y、t、alpha、beta、gamma 的公式（muparser 语法）；按回车应用</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="86" />
+        <source>The pattern's alpha</source>
+        <translation>图案的 alpha</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="87" />
+        <source>The pattern's beta</source>
+        <translation>图案的 beta</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="88" />
+        <source>The pattern's gamma</source>
+        <translation>图案的 gamma</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="89" />
+        <source>How many of the function's units span the region</source>
+        <translation>区域跨越函数的多少个单位</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="90" />
+        <source>Peak offset in thousandths of the mesh's size; negative sinks</source>
+        <translation>最大偏移，以网格尺寸的千分之一计；负值为下陷</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="91" />
+        <source>Alpha</source>
+        <translation>Alpha</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="92" />
+        <source>Beta</source>
+        <translation>Beta</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="93" />
+        <source>Gamma</source>
+        <translation>Gamma</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="94" />
+        <source>Extent</source>
+        <translation>范围</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="95" />
+        <source>Amplitude (‰)</source>
+        <translation>幅度（‰）</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="97" />
+        <source>None</source>
+        <translation>无</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="97" />
+        <source>Up</source>
+        <translation>向上</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="97" />
+        <source>Down</source>
+        <translation>向下</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="97" />
+        <source>Left</source>
+        <translation>向左</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="97" />
+        <source>Right</source>
+        <translation>向右</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="97" />
+        <source>From the centre</source>
+        <translation>从中心向外</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="98" />
+        <source>How the pattern appears as the expression grows, and is erased in reverse (seed Fig. 2.3)</source>
+        <translation>表情增强时图案如何出现，并反向消除（论文图 2.3）</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="99" />
+        <source>Motion</source>
+        <translation>运动</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="100" />
+        <source>Share of the region's vertices that move in each period (seed section 2.3.2)</source>
+        <translation>每个周期中区域内移动的顶点比例（论文第 2.3.2 节）</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="101" />
+        <source>Valid vertices (%)</source>
+        <translation>有效顶点（%）</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="102" />
+        <source>Turns the pattern layer about the region's normal, in degrees</source>
+        <translation>绕区域法线旋转图案层（度）</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="103" />
+        <source>Moves the pattern layer across the region</source>
+        <translation>在区域内横向移动图案层</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="104" />
+        <source>Moves the pattern layer up or down the region</source>
+        <translation>在区域内上下移动图案层</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="105" />
+        <source>Layer rotation</source>
+        <translation>图层旋转</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="106" />
+        <source>Layer offset X</source>
+        <translation>图层偏移 X</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="107" />
+        <source>Layer offset Y</source>
+        <translation>图层偏移 Y</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="114" />
+        <source>Frames of the clip (one morph target each when baked)</source>
+        <translation>片段的帧数（烘焙时每帧一个变形目标）</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="115" />
+        <source>Frames per second</source>
+        <translation>每秒帧数</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="120" />
+        <source>Local subdivision of the regions when baking (each level about 4 times the faces)</source>
+        <translation>烘焙时对区域进行局部细分（每级约为 4 倍面数）</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="121" />
+        <source>Frames</source>
+        <translation>帧数</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="122" />
+        <source>Frame rate</source>
+        <translation>帧率</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="123" />
+        <source>Subdivision</source>
+        <translation>细分</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="126" />
+        <source>Play</source>
+        <translation>播放</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="128" />
+        <source>Play the clip in the template view (Space in this panel)</source>
+        <translation>在模板视图中播放片段（在此面板中按空格键）</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="129" />
+        <source>Loop</source>
+        <translation>循环</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="133" />
+        <source>Scrub through the clip</source>
+        <translation>拖动浏览片段</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="138" />
+        <source>Bake</source>
+        <translation>烘焙</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="139" />
+        <source>Subdivide the regions and bake the frames into morph targets: the project's Detail mesh</source>
+        <translation>细分区域并将各帧烘焙为变形目标：项目的细节网格</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="242" />
+        <source>Select at least 3 vertices of the template view's head first (Select Vertices or Brush Select)</source>
+        <translation>请先在模板视图的头部选择至少 3 个顶点（选择顶点或画笔选择）</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="256" />
+        <source>Add detail region</source>
+        <translation>添加细节区域</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="264" />
+        <source>Open a head first</source>
+        <translation>请先打开头部模型</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="272" />
+        <source>Load detail regions</source>
+        <translation>加载细节区域</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="297" />
+        <source>Grow detail region</source>
+        <translation>扩大细节区域</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="297" />
+        <source>Shrink detail region</source>
+        <translation>缩小细节区域</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="318" />
+        <source>Mirror detail region</source>
+        <translation>镜像细节区域</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="327" />
+        <source>Remove detail region</source>
+        <translation>移除细节区域</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="383" />
+        <source>Not applied: %1</source>
+        <translation>未应用：%1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="386" />
+        <source>Edit detail pattern</source>
+        <translation>编辑细节图案</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="397" />
+        <source>%1: %2, %3 vertices</source>
+        <translation>%1：%2，%3 个顶点</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="410" />
+        <source>The saved regions do not fit the template view's mesh</source>
+        <translation>已保存的区域与模板视图的网格不匹配</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="410" />
+        <source>No regions: select vertices, then Add From Selection</source>
+        <translation>没有区域：先选择顶点，再点击“从选择添加”</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="417" />
+        <source>%1 regions</source>
+        <translation>%1 个区域</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="456" />
+        <source>Add a region first</source>
+        <translation>请先添加区域</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="465" />
+        <source>Baking detail</source>
+        <translation>正在烘焙细节</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="469" />
+        <source>Baked %1 frames</source>
+        <translation>已烘焙 %1 帧</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="473" />
+        <source>Bake detail: %1 frames</source>
+        <translation>烘焙细节：%1 帧</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="474" />
+        <source>Baked %1 frames; %2 vertices added by subdivision. Export the mesh Detail.</source>
+        <translation>已烘焙 %1 帧；细分增加了 %2 个顶点。请导出“细节”网格。</translation>
+    </message>
+</context>
+<context>
     <name>mien::widgets::ExportDialog</name>
     <message>
-        <location filename="../widgets/dialogs/io_dialogs.cpp" line="121" />
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="122" />
         <source>Export %1</source>
         <translation>导出 %1</translation>
     </message>
     <message>
-        <location filename="../widgets/dialogs/io_dialogs.cpp" line="126" />
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="127" />
         <source>Mesh</source>
         <translation>网格</translation>
     </message>
     <message>
-        <location filename="../widgets/dialogs/io_dialogs.cpp" line="128" />
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="129" />
         <source>Normals</source>
         <translation>法线</translation>
     </message>
     <message>
-        <location filename="../widgets/dialogs/io_dialogs.cpp" line="129" />
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="130" />
         <source>Write vertex normals (smooth ones are computed when the mesh has none)</source>
         <translation>写入顶点法线（网格没有法线时计算平滑法线）</translation>
     </message>
     <message>
-        <location filename="../widgets/dialogs/io_dialogs.cpp" line="130" />
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="131" />
         <source>UVs</source>
         <translation>UV</translation>
     </message>
     <message>
-        <location filename="../widgets/dialogs/io_dialogs.cpp" line="131" />
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="132" />
         <source>Write texture coordinates when the mesh has them</source>
         <translation>网格有纹理坐标时写入</translation>
     </message>
     <message>
-        <location filename="../widgets/dialogs/io_dialogs.cpp" line="132" />
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="133" />
         <source>Source vertex ids (glTF)</source>
         <translation>源顶点编号（glTF）</translation>
     </message>
     <message>
-        <location filename="../widgets/dialogs/io_dialogs.cpp" line="133" />
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="134" />
         <source>The _MIEN_VERTEX attribute: lets Mien weld the file's UV seams back to the original vertices</source>
         <translation>_MIEN_VERTEX 属性：使 Mien 能把文件中的 UV 接缝焊接回原始顶点</translation>
     </message>
     <message>
-        <location filename="../widgets/dialogs/io_dialogs.cpp" line="142" />
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="143" />
         <source>Write</source>
         <translation>写入</translation>
     </message>
     <message>
-        <location filename="../widgets/dialogs/io_dialogs.cpp" line="145" />
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="146" />
         <source>The file is read back after writing and the result is reported.</source>
         <translation>写入后会重新读取文件并报告结果。</translation>
     </message>
@@ -759,27 +1168,32 @@ Stale: a mesh, a landmark, the mask or a pin changed since. Fit again.</source>
         <translation>绑定（自动绑定及其动画片段）</translation>
     </message>
     <message>
-        <location filename="../widgets/dialogs/io_dialogs.cpp" line="86" />
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="82" />
+        <source>Detail (the baked detail patterns, one morph target per frame)</source>
+        <translation>细节（烘焙的细节图案，每帧一个变形目标）</translation>
+    </message>
+    <message>
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="87" />
         <source>Import %1</source>
         <translation>导入 %1</translation>
     </message>
     <message>
-        <location filename="../widgets/dialogs/io_dialogs.cpp" line="91" />
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="92" />
         <source>Template: the face with the expressions to copy. Target: the new character head.</source>
         <translation>模板：带有待复制表情的面部。目标：新的角色头部。</translation>
     </message>
     <message>
-        <location filename="../widgets/dialogs/io_dialogs.cpp" line="92" />
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="93" />
         <source>Import as</source>
         <translation>导入为</translation>
     </message>
     <message>
-        <location filename="../widgets/dialogs/io_dialogs.cpp" line="94" />
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="95" />
         <source>Embed in the project file</source>
         <translation>嵌入项目文件</translation>
     </message>
     <message>
-        <location filename="../widgets/dialogs/io_dialogs.cpp" line="95" />
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="96" />
         <source>Store the mesh inside the .mien file instead of a reference to this file</source>
         <translation>将网格存入 .mien 文件，而不是引用此文件</translation>
     </message>
@@ -965,379 +1379,379 @@ Stale: a mesh, a landmark, the mask or a pin changed since. Fit again.</source>
 <context>
     <name>mien::widgets::MainWindow</name>
     <message>
-        <location filename="../widgets/main_window.cpp" line="84" />
+        <location filename="../widgets/main_window.cpp" line="85" />
         <source>Cancel</source>
         <translation>取消</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="85" />
+        <location filename="../widgets/main_window.cpp" line="86" />
         <source>Stop the running job; the project stays as it was</source>
         <translation>停止正在运行的任务；项目保持原样</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="98" />
-        <location filename="../widgets/main_window.cpp" line="373" />
+        <location filename="../widgets/main_window.cpp" line="99" />
+        <location filename="../widgets/main_window.cpp" line="377" />
         <source>Cancelled</source>
         <translation>已取消</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="98" />
-        <location filename="../widgets/main_window.cpp" line="504" />
+        <location filename="../widgets/main_window.cpp" line="99" />
+        <location filename="../widgets/main_window.cpp" line="508" />
         <source>Mien</source>
         <translation>Mien</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="133" />
+        <location filename="../widgets/main_window.cpp" line="134" />
         <source>Undo History</source>
         <translation>撤销历史</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="136" />
+        <location filename="../widgets/main_window.cpp" line="137" />
         <source>&lt;start&gt;</source>
         <translation>&lt;开始&gt;</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="137" />
+        <location filename="../widgets/main_window.cpp" line="138" />
         <source>Every change to the project; click a step to go back to it</source>
         <translation>项目的每一次更改；点击某一步可回到该步</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="160" />
+        <location filename="../widgets/main_window.cpp" line="164" />
         <source>Main</source>
         <translation>主工具栏</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="164" />
+        <location filename="../widgets/main_window.cpp" line="168" />
         <source>&amp;File</source>
         <translation>文件(&amp;F)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="165" />
+        <location filename="../widgets/main_window.cpp" line="169" />
         <source>&amp;Open...</source>
         <translation>打开(&amp;O)...</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="169" />
+        <location filename="../widgets/main_window.cpp" line="173" />
         <source>Open mesh, scene or project</source>
         <translation>打开网格、场景或项目</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="170" />
+        <location filename="../widgets/main_window.cpp" line="174" />
         <source>Meshes, scenes and projects</source>
         <translation>网格、场景和项目</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="174" />
+        <location filename="../widgets/main_window.cpp" line="178" />
         <source>Open a head mesh or scene (OBJ, glTF, FBX, DAE, PLY, STL, OFF) or a Mien project</source>
         <translation>打开头部网格或场景（OBJ、glTF、FBX、DAE、PLY、STL、OFF）或 Mien 项目</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="175" />
+        <location filename="../widgets/main_window.cpp" line="179" />
         <source>&amp;Import...</source>
         <translation>导入(&amp;I)...</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="176" />
+        <location filename="../widgets/main_window.cpp" line="180" />
         <source>Ctrl+I</source>
         <translation>Ctrl+I</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="177" />
+        <location filename="../widgets/main_window.cpp" line="181" />
         <source>Add a mesh to the project as the template or the target, with its units and up axis</source>
         <translation>将网格作为模板或目标加入项目，并指定其单位和向上轴</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="178" />
+        <location filename="../widgets/main_window.cpp" line="182" />
         <source>Open &amp;Recent</source>
         <translation>最近打开(&amp;R)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="180" />
+        <location filename="../widgets/main_window.cpp" line="184" />
         <source>Open &amp;Sample Head</source>
         <translation>打开示例头部(&amp;S)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="183" />
+        <location filename="../widgets/main_window.cpp" line="187" />
         <source>Show the built-in procedural sample head</source>
         <translation>显示内置的程序化示例头部</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="184" />
+        <location filename="../widgets/main_window.cpp" line="188" />
         <source>&amp;Save Project</source>
         <translation>保存项目(&amp;S)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="186" />
+        <location filename="../widgets/main_window.cpp" line="190" />
         <source>Save the project (.mien): meshes by reference, landmarks and options</source>
         <translation>保存项目（.mien）：网格引用、特征点和选项</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="187" />
+        <location filename="../widgets/main_window.cpp" line="191" />
         <source>Save Project &amp;As...</source>
         <translation>项目另存为(&amp;A)...</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="189" />
-        <location filename="../widgets/main_window.cpp" line="460" />
+        <location filename="../widgets/main_window.cpp" line="193" />
+        <location filename="../widgets/main_window.cpp" line="464" />
         <source>Save project</source>
         <translation>保存项目</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="189" />
-        <location filename="../widgets/main_window.cpp" line="460" />
+        <location filename="../widgets/main_window.cpp" line="193" />
+        <location filename="../widgets/main_window.cpp" line="464" />
         <source>Mien projects (*.mien)</source>
         <translation>Mien 项目 (*.mien)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="193" />
+        <location filename="../widgets/main_window.cpp" line="197" />
         <source>&amp;Export...</source>
         <translation>导出(&amp;E)...</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="194" />
+        <location filename="../widgets/main_window.cpp" line="198" />
         <source>Ctrl+E</source>
         <translation>Ctrl+E</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="195" />
+        <location filename="../widgets/main_window.cpp" line="199" />
         <source>Write the scene as glTF/GLB, FBX, OBJ, PLY, STL or DAE</source>
         <translation>将场景写为 glTF/GLB、FBX、OBJ、PLY、STL 或 DAE</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="197" />
+        <location filename="../widgets/main_window.cpp" line="201" />
         <source>&amp;Preferences...</source>
         <translation>首选项(&amp;P)...</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="200" />
+        <location filename="../widgets/main_window.cpp" line="204" />
         <source>&amp;Quit</source>
         <translation>退出(&amp;Q)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="203" />
+        <location filename="../widgets/main_window.cpp" line="207" />
         <source>&amp;Edit</source>
         <translation>编辑(&amp;E)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="204" />
+        <location filename="../widgets/main_window.cpp" line="208" />
         <source>&amp;Undo</source>
         <translation>撤销(&amp;U)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="206" />
+        <location filename="../widgets/main_window.cpp" line="210" />
         <source>&amp;Redo</source>
         <translation>重做(&amp;R)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="211" />
+        <location filename="../widgets/main_window.cpp" line="215" />
         <source>Clear &amp;Selection</source>
         <translation>清除选择(&amp;S)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="214" />
+        <location filename="../widgets/main_window.cpp" line="218" />
         <source>Clear selection</source>
         <translation>清除选择</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="218" />
+        <location filename="../widgets/main_window.cpp" line="222" />
         <source>&amp;View</source>
         <translation>视图(&amp;V)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="222" />
+        <location filename="../widgets/main_window.cpp" line="226" />
         <source>&amp;Help</source>
         <translation>帮助(&amp;H)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="223" />
+        <location filename="../widgets/main_window.cpp" line="227" />
         <source>&amp;About Mien</source>
         <translation>关于 Mien(&amp;A)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="224" />
+        <location filename="../widgets/main_window.cpp" line="228" />
         <source>About Mien</source>
         <translation>关于 Mien</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="225" />
+        <location filename="../widgets/main_window.cpp" line="229" />
         <source>Mien: facial rigging and expression retargeting.
 Navigation: Alt+left or middle drag orbits, Alt+middle or Shift+middle pans, the wheel or Alt+right zooms, F frames.</source>
         <translation>Mien：面部绑定与表情重定向。
 导航：Alt+左键或中键拖动旋转，Alt+中键或 Shift+中键拖动平移，滚轮或 Alt+右键缩放，F 键框选。</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="265" />
+        <location filename="../widgets/main_window.cpp" line="269" />
         <source>Nothing</source>
         <translation>无</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="271" />
+        <location filename="../widgets/main_window.cpp" line="275" />
         <source>Blend Shape %1</source>
         <translation>混合形状 %1</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="275" />
+        <location filename="../widgets/main_window.cpp" line="279" />
         <source>%1: offset</source>
         <translation>%1：偏移</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="303" />
+        <location filename="../widgets/main_window.cpp" line="307" />
         <source>%1 meshes, %2 vertices, %3 faces</source>
         <translation>%1 个网格，%2 个顶点，%3 个面</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="307" />
+        <location filename="../widgets/main_window.cpp" line="311" />
         <source> | target: %1 vertices, %2 faces</source>
         <translation> | 目标：%1 个顶点，%2 个面</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="322" />
+        <location filename="../widgets/main_window.cpp" line="326" />
         <source>Nothing selected</source>
         <translation>未选择任何内容</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="324" />
+        <location filename="../widgets/main_window.cpp" line="328" />
         <source>Face %1 selected</source>
         <translation>已选择面 %1</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="325" />
+        <location filename="../widgets/main_window.cpp" line="329" />
         <source>%1 faces selected</source>
         <translation>已选择 %1 个面</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="327" />
+        <location filename="../widgets/main_window.cpp" line="331" />
         <source>Vertex %1 selected</source>
         <translation>已选择顶点 %1</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="329" />
+        <location filename="../widgets/main_window.cpp" line="333" />
         <source>%1 vertices selected</source>
         <translation>已选择 %1 个顶点</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="350" />
+        <location filename="../widgets/main_window.cpp" line="354" />
         <source>Untitled</source>
         <translation>未命名</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="351" />
+        <location filename="../widgets/main_window.cpp" line="355" />
         <source>%1%2 - Mien</source>
         <translation>%1%2 - Mien</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="356" />
+        <location filename="../widgets/main_window.cpp" line="360" />
         <source>Another job is running</source>
         <translation>另一个任务正在运行</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="381" />
+        <location filename="../widgets/main_window.cpp" line="385" />
         <source>Building sample</source>
         <translation>正在生成示例</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="396" />
+        <location filename="../widgets/main_window.cpp" line="400" />
         <source>Showing the sample head</source>
         <translation>正在显示示例头部</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="398" />
+        <location filename="../widgets/main_window.cpp" line="402" />
         <source>sample head</source>
         <translation>示例头部</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="407" />
+        <location filename="../widgets/main_window.cpp" line="411" />
         <source>Opening project</source>
         <translation>正在打开项目</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="409" />
-        <location filename="../widgets/main_window.cpp" line="425" />
+        <location filename="../widgets/main_window.cpp" line="413" />
+        <location filename="../widgets/main_window.cpp" line="429" />
         <source>Opened %1</source>
         <translation>已打开 %1</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="423" />
+        <location filename="../widgets/main_window.cpp" line="427" />
         <source>Importing</source>
         <translation>正在导入</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="429" />
+        <location filename="../widgets/main_window.cpp" line="433" />
         <source>Import %1 as %2</source>
         <translation>将 %1 导入为%2</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="437" />
+        <location filename="../widgets/main_window.cpp" line="441" />
         <source>Import mesh or scene</source>
         <translation>导入网格或场景</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="438" />
+        <location filename="../widgets/main_window.cpp" line="442" />
         <source>Meshes and scenes</source>
         <translation>网格和场景</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="447" />
+        <location filename="../widgets/main_window.cpp" line="451" />
         <source>Saving</source>
         <translation>正在保存</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="449" />
+        <location filename="../widgets/main_window.cpp" line="453" />
         <source>Saved %1</source>
         <translation>已保存 %1</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="472" />
+        <location filename="../widgets/main_window.cpp" line="476" />
         <source>Nothing to export</source>
         <translation>没有可导出的内容</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="475" />
+        <location filename="../widgets/main_window.cpp" line="479" />
         <source>Export scene</source>
         <translation>导出场景</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="476" />
+        <location filename="../widgets/main_window.cpp" line="480" />
         <source>Scene files</source>
         <translation>场景文件</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="485" />
+        <location filename="../widgets/main_window.cpp" line="489" />
         <source>Nothing to export: the project has no %1</source>
         <translation>没有可导出的内容：项目中没有%1</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="492" />
+        <location filename="../widgets/main_window.cpp" line="496" />
         <source>Exporting</source>
         <translation>正在导出</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="497" />
+        <location filename="../widgets/main_window.cpp" line="501" />
         <source>Exported %1 (%2)</source>
         <translation>已导出 %1（%2）</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="504" />
+        <location filename="../widgets/main_window.cpp" line="508" />
         <source>The project has unsaved changes. Discard them?</source>
         <translation>项目有未保存的更改。要放弃吗？</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="525" />
+        <location filename="../widgets/main_window.cpp" line="529" />
         <source>Restoring</source>
         <translation>正在恢复</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="527" />
+        <location filename="../widgets/main_window.cpp" line="531" />
         <source>Restored the unsaved work</source>
         <translation>已恢复未保存的工作</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="530" />
+        <location filename="../widgets/main_window.cpp" line="534" />
         <source>Restore unsaved work</source>
         <translation>恢复未保存的工作</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="531" />
+        <location filename="../widgets/main_window.cpp" line="535" />
         <source>restored work</source>
         <translation>已恢复的工作</translation>
     </message>
@@ -1452,42 +1866,42 @@ Navigation: Alt+left or middle drag orbits, Alt+middle or Shift+middle pans, the
         <translation>面板(&amp;P)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window_view.cpp" line="73" />
+        <location filename="../widgets/main_window_view.cpp" line="74" />
         <source>&amp;Reset Layout</source>
         <translation>重置布局(&amp;R)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window_view.cpp" line="83" />
+        <location filename="../widgets/main_window_view.cpp" line="84" />
         <source>&amp;Tools</source>
         <translation>工具(&amp;T)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window_view.cpp" line="87" />
+        <location filename="../widgets/main_window_view.cpp" line="88" />
         <source>Select &amp;Vertices</source>
         <translation>选择顶点(&amp;V)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window_view.cpp" line="87" />
+        <location filename="../widgets/main_window_view.cpp" line="88" />
         <source>Select F&amp;aces</source>
         <translation>选择面(&amp;A)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window_view.cpp" line="87" />
+        <location filename="../widgets/main_window_view.cpp" line="88" />
         <source>&amp;Brush Select</source>
         <translation>笔刷选择(&amp;B)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window_view.cpp" line="87" />
+        <location filename="../widgets/main_window_view.cpp" line="89" />
         <source>Place &amp;Landmarks</source>
         <translation>放置特征点(&amp;L)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window_view.cpp" line="88" />
+        <location filename="../widgets/main_window_view.cpp" line="89" />
         <source>Fix &amp;Correspondence</source>
         <translation>修正对应关系(&amp;C)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window_view.cpp" line="88" />
+        <location filename="../widgets/main_window_view.cpp" line="89" />
         <source>&amp;Pose Bones</source>
         <translation>摆放骨骼(&amp;P)</translation>
     </message>

@@ -7,7 +7,7 @@ add_library(mien_widgets STATIC
   dialogs/io_dialogs.cpp dialogs/io_dialogs.h dialogs/preferences_dialog.cpp dialogs/preferences_dialog.h
   document/document.cpp document/document.h document/commands.cpp document/commands.h document/autosave.cpp document/autosave.h
   docks/scene_dock.cpp docks/scene_dock.h docks/landmark_dock.cpp docks/landmark_dock.h
-  docks/transfer_docks.cpp docks/transfer_docks.h docks/bones_dock.cpp docks/bones_dock.h document/job.h
+  docks/transfer_docks.cpp docks/transfer_docks.h docks/bones_dock.cpp docks/bones_dock.h docks/detail_dock.cpp docks/detail_dock.h document/job.h
   main_window.cpp main_window_view.cpp main_window.h)
 set_target_properties(mien_widgets PROPERTIES AUTOMOC ON)
 # qt_add_resources makes an object library for a static target, so no Q_INIT_RESOURCE is needed.
@@ -18,7 +18,7 @@ qt_add_resources(mien_widgets mien_shaders
         ${PROJECT_SOURCE_DIR}/resources/shaders/flat.frag)
 target_include_directories(mien_widgets PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(mien_widgets
-  PUBLIC Qt6::Widgets Qt6::OpenGLWidgets Qt6::Concurrent mien::project mien::io mien::sample mien::transfer mien::rig mien::spatial
+  PUBLIC Qt6::Widgets Qt6::OpenGLWidgets Qt6::Concurrent mien::project mien::io mien::sample mien::transfer mien::rig mien::detail mien::spatial
   PRIVATE Qt6::OpenGL mien_warnings)
 # The application's own strings (command line, recovery prompt) are translated with the widgets'.
 get_target_property(mien_widgets_sources mien_widgets SOURCES)

@@ -7,6 +7,7 @@
 #include "core/sample/sample_head.h"
 #include "widgets/dialogs/preferences_dialog.h"
 #include "widgets/docks/bones_dock.h"
+#include "widgets/docks/detail_dock.h"
 #include "widgets/docks/landmark_dock.h"
 #include "widgets/docks/scene_dock.h"
 #include "widgets/docks/transfer_docks.h"
@@ -153,6 +154,9 @@ void MainWindow::createDocks() {
   addDockWidget(Qt::LeftDockWidgetArea, m_bonesDock);
   tabifyDockWidget(m_correspondenceDock, m_transferDock);
   tabifyDockWidget(m_transferDock, m_bonesDock);
+  m_detailDock = new DetailDock(m_doc, m_split, run, this);
+  addDockWidget(Qt::LeftDockWidgetArea, m_detailDock);
+  tabifyDockWidget(m_bonesDock, m_detailDock);
   m_landmarkDock->raise();
 }
 

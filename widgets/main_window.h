@@ -112,6 +112,7 @@ class MainWindow : public QMainWindow {
   QDockWidget* m_correspondenceDock = nullptr;
   QDockWidget* m_transferDock = nullptr;
   QDockWidget* m_bonesDock = nullptr;
+  QDockWidget* m_detailDock = nullptr;
   QAction* m_splitAction = nullptr;
   QAction* m_wireAction = nullptr;
   QLabel* m_toolLabel = nullptr;

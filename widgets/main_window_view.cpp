@@ -67,8 +67,8 @@ void MainWindow::createViewActions(QMenu* view, QToolBar* tools) {
   connect(link, &QAction::toggled, m_split, &SplitView::setLinked);
   view->addSeparator();
   QMenu* panels = view->addMenu(tr("&Panels"));
-  for (QDockWidget* d :
-       {static_cast<QDockWidget*>(m_sceneDock), m_undoDock, m_landmarkDock, m_correspondenceDock, m_transferDock, m_bonesDock})
+  for (QDockWidget* d : {static_cast<QDockWidget*>(m_sceneDock), m_undoDock, m_landmarkDock, m_correspondenceDock, m_transferDock,
+                         m_bonesDock, m_detailDock})
     panels->addAction(d->toggleViewAction());
   view->addAction(tr("&Reset Layout"), this, &MainWindow::resetLayout);
   tools->addAction(frame);

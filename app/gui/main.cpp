@@ -2,6 +2,7 @@
 #include "core/base/build_config.h"
 #include "widgets/dialogs/preferences_dialog.h"
 #include "widgets/docks/bones_dock.h"
+#include "widgets/docks/detail_dock.h"
 #include "widgets/docks/transfer_docks.h"
 #include "widgets/document/autosave.h"
 #include "widgets/main_window.h"
@@ -9,6 +10,7 @@
 
 #include <QApplication>
 #include <QCommandLineParser>
+#include <QLabel>
 #include <QLibraryInfo>
 #include <QListWidget>
 #include <QLocale>
@@ -75,7 +77,14 @@ int main(int argc, char** argv) {
   QCommandLineOption poseOption(QStringLiteral("pose"),
                                 QApplication::translate("main", "With --auto-rig: select this joint and the Pose Bones tool"),
                                 QStringLiteral("joint"));
-  parser.addOptions({sample, open, shot, size, wire, landmarksTool, previewOption, frames, viewOption, rigOption, poseOption});
+  QCommandLineOption detailOption(QStringLiteral("detail"),
+                                  QApplication::translate("main", "Load detail regions (JSON) onto the head and show them"),
+                                  QStringLiteral("file"));
+  QCommandLineOption detailTime(QStringLiteral("detail-time"),
+                                QApplication::translate("main", "With --detail: the time of the clip to show, in seconds"),
+                                QStringLiteral("seconds"));
+  parser.addOptions({sample, open, shot, size, wire, landmarksTool, previewOption, frames, viewOption, rigOption, poseOption,
+                     detailOption, detailTime});
   parser.process(app);
 
   mien::widgets::MainWindow window;
@@ -168,6 +177,21 @@ int main(int argc, char** argv) {
         window.setTool(mien::widgets::MainWindow::Tool::Pose);
       });
     }
+  }
+
+  if (parser.isSet(detailOption)) {
+    auto* detail = window.findChild<mien::widgets::DetailDock*>();
+    const QString file = parser.value(detailOption);
+    const double at = parser.isSet(detailTime) ? parser.value(detailTime).toDouble() : 0.5;
+    QObject::connect(&window, &mien::widgets::MainWindow::sceneLoaded, detail, [detail, file, at](bool ok) {
+      if (!ok) return;
+      detail->raise();
+      if (!detail->loadRegionsFile(file)) {
+        std::fprintf(stderr, "mien: %s\n", detail->status()->text().toLocal8Bit().constData());
+        return;
+      }
+      detail->setTime(at);
+    });
   }
 
   if (parser.isSet(shot) || parser.isSet(frames)) {

@@ -184,6 +184,29 @@ double rampIntensity(double seconds, double duration) {
   return smoothstep(std::min(u / 0.4, (1.0 - u) / 0.4));
 }
 
+PreparedDetail prepareDetail(const MeshPart& input, const std::vector<DetailRegion>& regions, int levels, Progress* progress) {
+  if (levels < 0 || levels > 4) throw InvalidInput("detail: subdivision levels must be 0..4");
+  if (regions.empty()) throw InvalidInput("detail: no region");
+  PreparedDetail out;
+  std::vector<DetailRegion> specs = regions;
+  out.mesh = input;
+  if (levels > 0) {
+    VertexRegion all{"", {}};
+    for (const DetailRegion& r : regions) {
+      const VertexRegion c = checkedRegion(input, r.region);
+      all.name += (all.name.empty() ? "" : " + ") + r.region.name;
+      all.vertices.insert(all.vertices.end(), c.vertices.begin(), c.vertices.end());
+    }
+    SubProgress sub(progress, 0.0, 0.3);
+    RegionSubdivision s = subdivideRegion(input, all, levels, sub.get());
+    for (DetailRegion& r : specs) r.region = refinedRegion(s, checkedRegion(input, r.region));
+    out.mesh = std::move(s.mesh);
+    out.addedVertices = out.mesh.vertexCount() - input.vertexCount();
+  }
+  for (const DetailRegion& r : specs) out.evaluators.emplace_back(out.mesh, r);
+  return out;
+}
+
 DetailBakeResult bakeDetail(const Scene& scene, const std::vector<DetailRegion>& regions, const DetailBakeOptions& options,
                             Progress* progress) {
   if (options.mesh < 0 || options.mesh >= static_cast<int>(scene.meshes.size()))
@@ -210,26 +233,11 @@ DetailBakeResult bakeDetail(const Scene& scene, const std::vector<DetailRegion>&
   }
   DetailBakeResult out;
   out.scene = scene;
-  std::vector<DetailRegion> specs = regions;
-  MeshPart mesh = input;
-  if (options.levels > 0) {
-    VertexRegion all{"", {}};
-    for (const DetailRegion& r : regions) {
-      const VertexRegion c = checkedRegion(input, r.region);
-      all.name += (all.name.empty() ? "" : " + ") + r.region.name;
-      all.vertices.insert(all.vertices.end(), c.vertices.begin(), c.vertices.end());
-    }
-    SubProgress sub(progress, 0.0, 0.3);
-    const RegionSubdivision s = subdivideRegion(input, all, options.levels, sub.get());
-    for (DetailRegion& r : specs) r.region = refinedRegion(s, checkedRegion(input, r.region));
-    mesh = s.mesh;
-    out.addedVertices = mesh.vertexCount() - input.vertexCount();
-  }
-  std::vector<DetailEvaluator> evaluators;
-  for (const DetailRegion& r : specs) {
-    evaluators.emplace_back(mesh, r);
-    out.regions.push_back(evaluators.back().region());
-  }
+  PreparedDetail prepared = prepareDetail(input, regions, options.levels, progress);
+  MeshPart& mesh = prepared.mesh;
+  std::vector<DetailEvaluator>& evaluators = prepared.evaluators;
+  out.addedVertices = prepared.addedVertices;
+  for (const DetailEvaluator& e : evaluators) out.regions.push_back(e.region());
   const double duration = options.frames / options.fps;
   auto intensityAt = [&](double seconds) {
     if (!driverChannel) return rampIntensity(seconds, duration);

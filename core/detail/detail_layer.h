@@ -111,6 +111,17 @@ class DetailEvaluator {
 /// 40 % (the pattern appears and is erased).
 [[nodiscard]] double rampIntensity(double seconds, double duration);
 
+/// A mesh ready to animate: its regions subdivided (`levels`, 0 for none) and an evaluator per region
+/// on the result (the live preview and the bake share it).
+struct PreparedDetail {
+  MeshPart mesh;
+  std::vector<DetailEvaluator> evaluators;
+  int addedVertices = 0;
+};
+/// \throws InvalidInput for no regions, bad regions or options, levels outside 0..4
+[[nodiscard]] PreparedDetail prepareDetail(const MeshPart& mesh, const std::vector<DetailRegion>& regions, int levels,
+                                           Progress* progress = nullptr);
+
 struct DetailBakeOptions {
   int mesh = 0;     ///< which mesh of the scene
   int levels = 2;   ///< local subdivision of the regions before the patterns (0: none)

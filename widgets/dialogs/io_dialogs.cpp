@@ -79,6 +79,7 @@ QString roleLabel(const std::string& role) {
   if (role == "target") return ImportDialog::tr("Target");
   if (role == "result") return ImportDialog::tr("Result (target with the transferred expressions)");
   if (role == "rig") return ImportDialog::tr("Rig (the automatic rig, with its clips)");
+  if (role == "detail") return ImportDialog::tr("Detail (the baked detail patterns, one morph target per frame)");
   return QString::fromStdString(role);
 }
 

@@ -138,14 +138,15 @@ TEST(BonesDock, DraggingARingOfThePoseGizmoTurnsTheSelectedJoint) {
   EXPECT_EQ(tool->active(), -1);
   QTest::mouseRelease(left, Qt::LeftButton, {}, inside);
   const MatrixX3d rest = left->scene().meshes[0].positions;
-  QTest::mousePress(left, Qt::LeftButton, {}, ring[0].toPoint());
+  // From a point of the Z ring away from where the X and Y rings (edge-on lines) cross it.
+  QTest::mousePress(left, Qt::LeftButton, {}, ring[4].toPoint());
   ASSERT_EQ(tool->active(), 2);
-  for (int i = 1; i <= 8; ++i) {  // 8 of 64 steps: 45 degrees along the ring
+  for (int i = 5; i <= 12; ++i) {  // 8 of 64 steps: 45 degrees along the ring
     const QPointF p = ring[static_cast<size_t>(i)];
     QMouseEvent move(QEvent::MouseMove, p, left->mapToGlobal(p), Qt::NoButton, Qt::LeftButton, {});
     QApplication::sendEvent(left, &move);
   }
-  QTest::mouseRelease(left, Qt::LeftButton, {}, ring[8].toPoint());
+  QTest::mouseRelease(left, Qt::LeftButton, {}, ring[12].toPoint());
   EXPECT_EQ(tool->active(), -1);
   EXPECT_NEAR(dock->turnSlider(2)->value(), 45, 3);
   EXPECT_EQ(dock->turnSlider(0)->value(), 0);

@@ -1,0 +1,123 @@
+// The Detail panel on the sample head: a region from the selection, pattern edits as undo steps that
+// merge, grow / shrink / mirror, the live preview on the subdivided region, a refused formula, the
+// bake into the project's Detail mesh and its export.
+#include "widgets/docks/detail_dock.h"
+
+#include "core/detail/region.h"
+#include "core/io/scene_io.h"
+#include "core/spatial/point_index.h"
+#include "tests/support/temp_dir.h"
+#include "tests/widgets/widget_test_support.h"
+#include "widgets/document/commands.h"
+#include "widgets/document/document.h"
+#include "widgets/main_window.h"
+#include "widgets/viewport/split_view.h"
+#include "widgets/viewport/viewport.h"
+
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QLabel>
+#include <QLineEdit>
+#include <QListWidget>
+#include <QSignalSpy>
+#include <QSlider>
+#include <QUndoStack>
+
+#include <gtest/gtest.h>
+
+namespace mien::widgets {
+
+TEST(DetailDock, RegionsPatternsPreviewAndBakeWithUndo) {
+  MainWindow w;
+  w.resize(1400, 800);
+  w.show();
+  ASSERT_TRUE(test::openSampleAndWait(w));
+  auto* dock = w.findChild<DetailDock*>();
+  ASSERT_NE(dock, nullptr);
+  dock->raise();
+  Document* doc = w.document();
+  QUndoStack* undo = doc->undoStack();
+  // Without a selection: refused, with the reason.
+  EXPECT_FALSE(dock->addRegionFromSelection());
+  EXPECT_TRUE(dock->status()->text().contains("Select at least 3 vertices"));
+  // A forehead patch selected as the vertex tools would.
+  const MeshPart& head = doc->project().find("template")->scene->meshes[0];
+  const Vec3 top = head.positions.colwise().maxCoeff().transpose();
+  const int forehead = PointIndex(head.positions).nearest(Vec3(0.0, 0.6 * top.y(), top.z()));
+  const VertexRegion patch = regionAround(head, head.positions.row(forehead).transpose(), 0.25 * top.y(), "patch");
+  Selection sel;
+  sel.role = "template";
+  sel.part = 0;
+  sel.vertices = patch.vertices;
+  undo->push(new SelectionCommand(doc, sel, false, "select"));
+  const int before = undo->count();
+  ASSERT_TRUE(dock->addRegionFromSelection());
+  EXPECT_EQ(undo->count(), before + 1);
+  ASSERT_EQ(dock->regions().size(), 1u);
+  EXPECT_EQ(dock->regions()[0].region.vertices, patch.vertices);
+  EXPECT_EQ(dock->regionList()->count(), 1);
+  // The preview shows the subdivided, displaced region in the template view.
+  Viewport* left = w.splitView()->left();
+  dock->setTime(0.5);
+  ASSERT_GT(left->scene().meshes[0].vertexCount(), head.vertexCount());
+  const MatrixX3d shown = left->scene().meshes[0].positions.topRows(head.vertexCount());
+  EXPECT_GT((shown - head.positions).rowwise().norm().maxCoeff(), 1e-4);
+  dock->setTime(0.0);  // intensity 0 at the start: the rest shape
+  EXPECT_LT((left->scene().meshes[0].positions.topRows(head.vertexCount()) - head.positions).cwiseAbs().maxCoeff(), 1e-12);
+  // Edits: a run of amplitude changes is one undo step; another field is another.
+  const int edits = undo->count();
+  dock->amplitudeBox()->setValue(3.0);
+  dock->amplitudeBox()->setValue(3.5);
+  EXPECT_EQ(undo->count(), edits + 1);
+  EXPECT_NEAR(dock->regions()[0].patterns[0].amplitude, 0.0035, 1e-12);
+  dock->validBox()->setValue(40.0);
+  EXPECT_EQ(undo->count(), edits + 2);
+  EXPECT_EQ(dock->regions()[0].options.validPercent, 40.0);
+  undo->undo();
+  EXPECT_EQ(dock->regions()[0].options.validPercent, 100.0);
+  // A formula that does not parse is not applied, and says why.
+  dock->patternBox()->setCurrentIndex(6);  // Formula
+  dock->formulaEdit()->setText("sin(x");
+  emit dock->formulaEdit()->returnPressed();
+  EXPECT_TRUE(dock->status()->text().contains("Not applied")) << dock->status()->text().toStdString();
+  dock->formulaEdit()->setText("alpha * sin(10 * x) * t");
+  emit dock->formulaEdit()->returnPressed();
+  EXPECT_EQ(dock->regions()[0].patterns[0].kind, PatternKind::Formula);
+  EXPECT_EQ(dock->regions()[0].patterns[0].formula, "alpha * sin(10 * x) * t");
+  // Grow, shrink, mirror.
+  dock->regionList()->setCurrentRow(0);
+  dock->growCurrent(1);
+  EXPECT_GT(dock->regions()[0].region.vertices.size(), patch.vertices.size());
+  dock->growCurrent(-1);
+  EXPECT_EQ(dock->regions()[0].region.vertices.size(), patch.vertices.size());
+  dock->mirrorCurrent();
+  ASSERT_EQ(dock->regions().size(), 2u);
+  EXPECT_EQ(dock->regions()[1].region.name, dock->regions()[0].region.name + "_mirror");
+  // Bake: the project's Detail mesh with one morph target per frame, exported like any mesh.
+  QSignalSpy baked(dock, &DetailDock::baked);
+  dock->bake();
+  ASSERT_TRUE(baked.wait(30000));
+  ASSERT_TRUE(baked.first().at(0).toBool());
+  const SourceMesh* detail = doc->project().find("detail");
+  ASSERT_NE(detail, nullptr);
+  EXPECT_EQ(detail->scene->meshes[0].morphTargets.size(), head.morphTargets.size() + 24);
+  test::TempDir dir;
+  QSignalSpy exported(&w, &MainWindow::exported);
+  ExportSettings settings;
+  settings.role = "detail";
+  w.exportTo(QString::fromStdString(dir.file("detail.glb")), settings);
+  ASSERT_TRUE(exported.wait(20000));
+  ASSERT_TRUE(exported.first().at(0).toBool()) << exported.first().at(1).toString().toStdString();
+  EXPECT_EQ(importScene(dir.file("detail.glb")).scene.meshes[0].morphTargets.size(), head.morphTargets.size() + 24);
+  // Undo the bake, then every region away.
+  undo->undo();
+  EXPECT_EQ(doc->project().find("detail"), nullptr);
+  dock->regionList()->setCurrentRow(1);
+  dock->removeCurrent();
+  dock->regionList()->setCurrentRow(0);
+  dock->removeCurrent();
+  EXPECT_TRUE(dock->regions().empty());
+  EXPECT_TRUE(dock->status()->text().contains("No regions"));
+}
+
+}  // namespace mien::widgets

@@ -1,0 +1,486 @@
+#include "widgets/docks/detail_dock.h"
+
+#include "core/base/errors.h"
+#include "core/io/detail_io.h"
+#include "widgets/document/commands.h"
+#include "widgets/document/document.h"
+#include "widgets/viewport/split_view.h"
+#include "widgets/viewport/viewport.h"
+
+#include <QCheckBox>
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QFormLayout>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QLineEdit>
+#include <QListWidget>
+#include <QPushButton>
+#include <QShortcut>
+#include <QSlider>
+#include <QSpinBox>
+#include <QUndoStack>
+#include <QVBoxLayout>
+
+#include <algorithm>
+#include <cmath>
+
+namespace mien::widgets {
+
+namespace {
+constexpr int kDetailEditId = 3;
+const char* const kOption = "detail.regions";
+const PatternKind kKinds[] = {
+    PatternKind::ForeheadWrinkles, PatternKind::EyeCornerWrinkles, PatternKind::CheekWrinkles, PatternKind::Frown,
+    PatternKind::Dimple,           PatternKind::EyePouch,          PatternKind::Formula};
+
+QDoubleSpinBox* spin(QWidget* parent, double lo, double hi, double step, int decimals, const QString& tip) {
+  auto* s = new QDoubleSpinBox(parent);
+  s->setRange(lo, hi);
+  s->setSingleStep(step);
+  s->setDecimals(decimals);
+  s->setToolTip(tip);
+  s->setKeyboardTracking(false);
+  return s;
+}
+
+std::string sourceRole(const Project& p, const std::string& shown) {
+  if (shown == "rig" || shown == "detail" || shown.empty()) return p.find("template") ? "template" : shown;
+  return shown;
+}
+}  // namespace
+
+DetailDock::DetailDock(Document* doc, SplitView* views, JobRunner run, QWidget* parent)
+    : QDockWidget(tr("Detail"), parent), m_doc(doc), m_views(views), m_run(std::move(run)) {
+  setObjectName(QStringLiteral("DetailDock"));
+  auto* body = new QWidget(this);
+  auto* layout = new QVBoxLayout(body);
+  m_list = new QListWidget(body);
+  m_list->setToolTip(tr("Regions of the template view's mesh, each with its pattern layer"));
+  m_list->setMaximumHeight(110);
+  layout->addWidget(m_list);
+  auto* regionRow = new QHBoxLayout;
+  auto* add = new QPushButton(tr("Add From Selection"), body);
+  add->setToolTip(tr("A region of the selected vertices (select them with the vertex or brush tools)"));
+  auto* grow = new QPushButton(tr("Grow"), body);
+  grow->setToolTip(tr("Add a ring of neighbours to the region"));
+  auto* shrink = new QPushButton(tr("Shrink"), body);
+  shrink->setToolTip(tr("Take the border ring off the region"));
+  auto* mirror = new QPushButton(tr("Mirror"), body);
+  mirror->setToolTip(tr("Add the region reflected across the middle of the mesh (left to right)"));
+  auto* remove = new QPushButton(tr("Remove"), body);
+  remove->setToolTip(tr("Remove the region"));
+  for (QPushButton* b : {add, grow, shrink, mirror, remove}) regionRow->addWidget(b);
+  layout->addLayout(regionRow);
+
+  auto* form = new QFormLayout;
+  m_pattern = new QComboBox(body);
+  m_pattern->addItems({tr("Forehead wrinkles"), tr("Eye-corner wrinkles"), tr("Cheek wrinkles"), tr("Frown"), tr("Dimple"),
+                       tr("Eye pouch"), tr("Formula")});
+  m_pattern->setToolTip(tr("The seed's pattern functions (section 2.3.1), or your own formula"));
+  form->addRow(tr("Pattern"), m_pattern);
+  m_formula = new QLineEdit(body);
+  m_formula->setPlaceholderText(QStringLiteral("alpha * sin(beta * sqrt(x^2 + y^2) + t)"));
+  m_formula->setToolTip(tr("A formula in x, y, t, alpha, beta, gamma (muparser syntax); Enter applies it"));
+  form->addRow(tr("Formula"), m_formula);
+  m_alpha = spin(body, -100, 100, 0.1, 3, tr("The pattern's alpha"));
+  m_beta = spin(body, -100, 100, 0.1, 3, tr("The pattern's beta"));
+  m_gamma = spin(body, -100, 100, 0.1, 3, tr("The pattern's gamma"));
+  m_extent = spin(body, 0.01, 100, 0.1, 2, tr("How many of the function's units span the region"));
+  m_amplitude = spin(body, -5, 5, 0.05, 3, tr("Peak offset in thousandths of the mesh's size; negative sinks"));
+  form->addRow(tr("Alpha"), m_alpha);
+  form->addRow(tr("Beta"), m_beta);
+  form->addRow(tr("Gamma"), m_gamma);
+  form->addRow(tr("Extent"), m_extent);
+  form->addRow(tr("Amplitude (‰)"), m_amplitude);
+  m_motion = new QComboBox(body);
+  m_motion->addItems({tr("None"), tr("Up"), tr("Down"), tr("Left"), tr("Right"), tr("From the centre")});
+  m_motion->setToolTip(tr("How the pattern appears as the expression grows, and is erased in reverse (seed Fig. 2.3)"));
+  form->addRow(tr("Motion"), m_motion);
+  m_valid = spin(body, 1, 100, 5, 0, tr("Share of the region's vertices that move in each period (seed section 2.3.2)"));
+  form->addRow(tr("Valid vertices (%)"), m_valid);
+  m_rotation = spin(body, -180, 180, 5, 1, tr("Turns the pattern layer about the region's normal, in degrees"));
+  m_offsetX = spin(body, -2, 2, 0.05, 2, tr("Moves the pattern layer across the region"));
+  m_offsetY = spin(body, -2, 2, 0.05, 2, tr("Moves the pattern layer up or down the region"));
+  form->addRow(tr("Layer rotation"), m_rotation);
+  form->addRow(tr("Layer offset X"), m_offsetX);
+  form->addRow(tr("Layer offset Y"), m_offsetY);
+  layout->addLayout(form);
+
+  auto* clip = new QFormLayout;
+  m_frames = new QSpinBox(body);
+  m_frames->setRange(1, 2000);
+  m_frames->setValue(24);
+  m_frames->setToolTip(tr("Frames of the clip (one morph target each when baked)"));
+  m_fps = spin(body, 1, 240, 1, 1, tr("Frames per second"));
+  m_fps->setValue(24);
+  m_levels = new QSpinBox(body);
+  m_levels->setRange(0, 4);
+  m_levels->setValue(2);
+  m_levels->setToolTip(tr("Local subdivision of the regions when baking (each level about 4 times the faces)"));
+  clip->addRow(tr("Frames"), m_frames);
+  clip->addRow(tr("Frame rate"), m_fps);
+  clip->addRow(tr("Subdivision"), m_levels);
+  layout->addLayout(clip);
+  auto* timeRow = new QHBoxLayout;
+  m_play = new QPushButton(tr("Play"), body);
+  m_play->setCheckable(true);
+  m_play->setToolTip(tr("Play the clip in the template view (Space in this panel)"));
+  m_loop = new QCheckBox(tr("Loop"), body);
+  m_loop->setChecked(true);
+  m_time = new QSlider(Qt::Horizontal, body);
+  m_time->setRange(0, 1000);
+  m_time->setToolTip(tr("Scrub through the clip"));
+  timeRow->addWidget(m_play);
+  timeRow->addWidget(m_loop);
+  timeRow->addWidget(m_time, 1);
+  layout->addLayout(timeRow);
+  auto* bakeButton = new QPushButton(tr("Bake"), body);
+  bakeButton->setToolTip(tr("Subdivide the regions and bake the frames into morph targets: the project's Detail mesh"));
+  layout->addWidget(bakeButton);
+  m_status = new QLabel(body);
+  m_status->setWordWrap(true);
+  layout->addWidget(m_status);
+  layout->addStretch(1);
+  setWidget(body);
+
+  connect(add, &QPushButton::clicked, this, &DetailDock::addRegionFromSelection);
+  connect(grow, &QPushButton::clicked, this, [this] { growCurrent(1); });
+  connect(shrink, &QPushButton::clicked, this, [this] { growCurrent(-1); });
+  connect(mirror, &QPushButton::clicked, this, &DetailDock::mirrorCurrent);
+  connect(remove, &QPushButton::clicked, this, &DetailDock::removeCurrent);
+  connect(bakeButton, &QPushButton::clicked, this, &DetailDock::bake);
+  connect(m_list, &QListWidget::currentRowChanged, this, &DetailDock::loadControls);
+  connect(m_pattern, &QComboBox::currentIndexChanged, this, [this] {
+    if (m_loading) return;
+    // A new kind starts from its own defaults.
+    const PatternParams d = defaultParams(kKinds[m_pattern->currentIndex()]);
+    m_loading = true;
+    m_alpha->setValue(d.alpha);
+    m_beta->setValue(d.beta);
+    m_gamma->setValue(d.gamma);
+    m_extent->setValue(d.extent);
+    if (kKinds[m_pattern->currentIndex()] == PatternKind::Formula && m_formula->text().trimmed().isEmpty())
+      m_formula->setText(m_formula->placeholderText());  // a formula to start from
+    m_loading = false;
+    storeControls(QStringLiteral("pattern"));
+  });
+  connect(m_formula, &QLineEdit::returnPressed, this, [this] { storeControls(QStringLiteral("formula")); });
+  const std::pair<QDoubleSpinBox*, const char*> fields[] = {{m_alpha, "alpha"},       {m_beta, "beta"},     {m_gamma, "gamma"},
+                                                            {m_extent, "extent"},     {m_amplitude, "amp"}, {m_valid, "valid"},
+                                                            {m_rotation, "rotation"}, {m_offsetX, "ox"},    {m_offsetY, "oy"}};
+  for (const auto& [box, name] : fields) {
+    const QString field = QString::fromLatin1(name);
+    connect(box, &QDoubleSpinBox::valueChanged, this, [this, field] { storeControls(field); });
+  }
+  connect(m_motion, &QComboBox::currentIndexChanged, this, [this] { storeControls(QStringLiteral("motion")); });
+  connect(m_time, &QSlider::valueChanged, this, [this](int v) { showAt(duration() * v / 1000.0); });
+  connect(m_levels, &QSpinBox::valueChanged, this, [this] { showAt(duration() * m_time->value() / 1000.0); });
+  m_timer.setInterval(33);
+  connect(&m_timer, &QTimer::timeout, this, [this] {
+    int next = m_time->value() + static_cast<int>(std::lround(1000.0 * 0.033 / std::max(duration(), 1e-3)));
+    if (next > 1000) {
+      if (!m_loop->isChecked()) {
+        m_play->setChecked(false);
+        return;
+      }
+      next = 0;
+    }
+    m_time->setValue(next);
+  });
+  auto* space = new QShortcut(QKeySequence(Qt::Key_Space), body, nullptr, nullptr, Qt::WidgetWithChildrenShortcut);
+  connect(space, &QShortcut::activated, m_play, &QPushButton::toggle);
+  connect(m_play, &QPushButton::toggled, this, [this](bool on) {
+    if (on)
+      m_timer.start();
+    else
+      m_timer.stop();
+  });
+  connect(m_doc, &Document::projectChanged, this, &DetailDock::refresh);
+  refresh();
+}
+
+const MeshPart* DetailDock::mesh() const {
+  const Project& p = m_doc->project();
+  const SourceMesh* s = p.find(sourceRole(p, m_views->left()->role()));
+  if (!s || !s->scene || s->scene->meshes.empty()) return nullptr;
+  return &s->scene->meshes.front();
+}
+
+double DetailDock::duration() const { return m_frames->value() / m_fps->value(); }
+
+std::vector<DetailRegion> DetailDock::regions() const {
+  const Project& p = m_doc->project();
+  const auto it = p.options.find(kOption);
+  const MeshPart* m = mesh();
+  if (it == p.options.end() || !m) return {};
+  try {
+    return parseDetailRegions(it->second, "the project's detail regions", *m);
+  } catch (const Error&) {
+    return {};  // regions of another mesh (the template was replaced): the status says so
+  }
+}
+
+void DetailDock::setRegions(const std::vector<DetailRegion>& regions, const QString& text, const QString& field) {
+  Project next = m_doc->project();
+  if (regions.empty())
+    next.options.erase(kOption);
+  else
+    next.options[kOption] = detailRegionsJson(regions);
+  QUndoStack* undo = m_doc->undoStack();
+  const bool continuing = !field.isEmpty() && field == m_lastField && undo->index() == m_lastIndex;
+  undo->push(new ProjectCommand(m_doc, std::move(next), text, field.isEmpty() ? -1 : kDetailEditId, continuing));
+  m_lastField = field;
+  m_lastIndex = undo->index();
+}
+
+bool DetailDock::addRegionFromSelection() {
+  const MeshPart* m = mesh();
+  const Selection& sel = m_doc->selection();
+  const Project& p = m_doc->project();
+  if (!m || sel.role != sourceRole(p, m_views->left()->role()) || sel.part != 0 || sel.vertices.size() < 3) {
+    m_status->setText(tr("Select at least 3 vertices of the template view's head first (Select Vertices or Brush Select)"));
+    return false;
+  }
+  std::vector<DetailRegion> all = regions();
+  DetailRegion r;
+  r.region = {QStringLiteral("region_%1").arg(all.size() + 1).toStdString(), sel.vertices};
+  try {
+    r.region = checkedRegion(*m, r.region);
+  } catch (const InvalidInput& e) {
+    m_status->setText(QString::fromStdString(e.what()));
+    return false;
+  }
+  r.patterns.push_back(DetailPattern{});
+  all.push_back(r);
+  setRegions(all, tr("Add detail region"));
+  m_list->setCurrentRow(static_cast<int>(all.size()) - 1);
+  return true;
+}
+
+bool DetailDock::loadRegionsFile(const QString& path) {
+  const MeshPart* m = mesh();
+  if (!m) {
+    m_status->setText(tr("Open a head first"));
+    return false;
+  }
+  const Project& p = m_doc->project();
+  const auto marks = p.landmarks.find(sourceRole(p, m_views->left()->role()));
+  try {
+    const std::vector<DetailRegion> loaded =
+        loadDetailRegions(path.toStdString(), *m, marks == p.landmarks.end() ? std::vector<Landmark>{} : marks->second.landmarks);
+    setRegions(loaded, tr("Load detail regions"));
+  } catch (const Error& e) {
+    m_status->setText(QString::fromStdString(e.what()));
+    return false;
+  }
+  return true;
+}
+
+void DetailDock::setTime(double seconds) {
+  m_time->setValue(static_cast<int>(std::lround(1000.0 * std::clamp(seconds / duration(), 0.0, 1.0))));
+  showAt(duration() * m_time->value() / 1000.0);
+}
+
+void DetailDock::growCurrent(int rings) {
+  std::vector<DetailRegion> all = regions();
+  const int i = m_list->currentRow();
+  const MeshPart* m = mesh();
+  if (!m || i < 0 || i >= static_cast<int>(all.size())) return;
+  try {
+    all[static_cast<size_t>(i)].region = rings > 0 ? growRegion(*m, all[static_cast<size_t>(i)].region, rings)
+                                                   : shrinkRegion(*m, all[static_cast<size_t>(i)].region, -rings);
+  } catch (const InvalidInput& e) {
+    m_status->setText(QString::fromStdString(e.what()));
+    return;
+  }
+  setRegions(all, rings > 0 ? tr("Grow detail region") : tr("Shrink detail region"));
+  m_list->setCurrentRow(i);
+}
+
+void DetailDock::mirrorCurrent() {
+  std::vector<DetailRegion> all = regions();
+  const int i = m_list->currentRow();
+  const MeshPart* m = mesh();
+  if (!m || i < 0 || i >= static_cast<int>(all.size())) return;
+  DetailRegion copy = all[static_cast<size_t>(i)];
+  const Vec3 middle = (m->positions.colwise().minCoeff() + m->positions.colwise().maxCoeff()).transpose() / 2.0;
+  try {
+    copy.region = mirrorRegion(*m, copy.region, copy.region.name + "_mirror", middle, Vec3::UnitX());
+  } catch (const InvalidInput& e) {
+    m_status->setText(QString::fromStdString(e.what()));
+    return;
+  }
+  for (DetailPattern& p : copy.patterns) p.motion.direction = 180.0 - p.motion.direction;  // sweeps mirror too
+  copy.layer.rotation = -copy.layer.rotation;
+  copy.layer.offsetX = -copy.layer.offsetX;
+  all.push_back(copy);
+  setRegions(all, tr("Mirror detail region"));
+  m_list->setCurrentRow(static_cast<int>(all.size()) - 1);
+}
+
+void DetailDock::removeCurrent() {
+  std::vector<DetailRegion> all = regions();
+  const int i = m_list->currentRow();
+  if (i < 0 || i >= static_cast<int>(all.size())) return;
+  all.erase(all.begin() + i);
+  setRegions(all, tr("Remove detail region"));
+}
+
+void DetailDock::loadControls() {
+  const std::vector<DetailRegion> all = regions();
+  const int i = m_list->currentRow();
+  if (i < 0 || i >= static_cast<int>(all.size()) || all[static_cast<size_t>(i)].patterns.empty()) return;
+  const DetailRegion& r = all[static_cast<size_t>(i)];
+  const DetailPattern& p = r.patterns.front();
+  m_loading = true;
+  for (int k = 0; k < 7; ++k)
+    if (kKinds[k] == p.kind) m_pattern->setCurrentIndex(k);
+  m_formula->setText(QString::fromStdString(p.formula));
+  m_alpha->setValue(p.params.alpha);
+  m_beta->setValue(p.params.beta);
+  m_gamma->setValue(p.params.gamma);
+  m_extent->setValue(p.params.extent);
+  m_amplitude->setValue(p.amplitude * 1000.0);
+  int motion = 0;
+  if (p.motion.kind == MotionKind::Radial) motion = 5;
+  if (p.motion.kind == MotionKind::Linear)
+    motion = std::abs(p.motion.direction - 90) < 1    ? 1
+             : std::abs(p.motion.direction - 270) < 1 ? 2
+             : std::abs(p.motion.direction - 180) < 1 ? 3
+                                                      : 4;
+  m_motion->setCurrentIndex(motion);
+  m_valid->setValue(r.options.validPercent);
+  m_rotation->setValue(r.layer.rotation);
+  m_offsetX->setValue(r.layer.offsetX);
+  m_offsetY->setValue(r.layer.offsetY);
+  m_loading = false;
+}
+
+void DetailDock::storeControls(const QString& field) {
+  if (m_loading) return;
+  std::vector<DetailRegion> all = regions();
+  const int i = m_list->currentRow();
+  if (i < 0 || i >= static_cast<int>(all.size())) return;
+  DetailRegion& r = all[static_cast<size_t>(i)];
+  if (r.patterns.empty()) r.patterns.emplace_back();
+  DetailPattern& p = r.patterns.front();
+  p.kind = kKinds[m_pattern->currentIndex()];
+  p.formula = p.kind == PatternKind::Formula ? m_formula->text().toStdString() : std::string();
+  p.params.alpha = m_alpha->value();
+  p.params.beta = m_beta->value();
+  p.params.gamma = m_gamma->value();
+  p.params.extent = m_extent->value();
+  p.amplitude = m_amplitude->value() / 1000.0;
+  const int motion = m_motion->currentIndex();
+  p.motion.kind = motion == 0 ? MotionKind::None : motion == 5 ? MotionKind::Radial : MotionKind::Linear;
+  const double directions[] = {90, 90, 270, 180, 0, 0};
+  p.motion.direction = directions[motion];
+  r.options.validPercent = m_valid->value();
+  r.layer.rotation = m_rotation->value();
+  r.layer.offsetX = m_offsetX->value();
+  r.layer.offsetY = m_offsetY->value();
+  try {
+    (void)PatternFunction(p.kind, p.params, p.formula);
+  } catch (const InvalidInput& e) {
+    m_status->setText(tr("Not applied: %1").arg(QString::fromStdString(e.what())));
+    return;
+  }
+  setRegions(all, tr("Edit detail pattern"), field);
+  m_list->setCurrentRow(i);
+}
+
+void DetailDock::refresh() {
+  const std::vector<DetailRegion> all = regions();
+  const int row = m_list->currentRow();
+  {
+    const QSignalBlocker block(m_list);
+    m_list->clear();
+    for (const DetailRegion& r : all)
+      m_list->addItem(tr("%1: %2, %3 vertices")
+                          .arg(QString::fromStdString(r.region.name), m_pattern->itemText([&] {
+                            for (int k = 0; k < 7; ++k)
+                              if (!r.patterns.empty() && kKinds[k] == r.patterns.front().kind) return k;
+                            return 0;
+                          }()))
+                          .arg(r.region.vertices.size()));
+    m_list->setCurrentRow(std::min(row < 0 ? 0 : row, static_cast<int>(all.size()) - 1));
+  }
+  loadControls();
+  const Project& p = m_doc->project();
+  if (all.empty()) {
+    const bool stale = p.options.count(kOption) > 0;
+    m_status->setText(stale ? tr("The saved regions do not fit the template view's mesh")
+                            : tr("No regions: select vertices, then Add From Selection"));
+    if (m_previewing) {
+      if (const SourceMesh* primary = m_doc->primaryMesh(); primary && primary->scene)
+        m_views->left()->setScene(*primary->scene, false);
+      m_previewing = false;
+    }
+    return;
+  }
+  m_status->setText(tr("%1 regions").arg(all.size()));
+  showAt(duration() * m_time->value() / 1000.0);
+}
+
+void DetailDock::showAt(double seconds) {
+  const Project& p = m_doc->project();
+  const SourceMesh* s = p.find(sourceRole(p, m_views->left()->role()));
+  const auto it = p.options.find(kOption);
+  if (!s || !s->scene || s->scene->meshes.empty() || it == p.options.end()) return;
+  // The regions subdivided as the bake will (cached until the regions, the levels or the mesh change).
+  const std::string key = it->second + "#" + std::to_string(m_levels->value());
+  if (key != m_cachedKey || m_cachedScene != s->scene.get()) {
+    m_prepared.reset();
+    try {
+      m_prepared = std::make_unique<PreparedDetail>(prepareDetail(
+          s->scene->meshes.front(), parseDetailRegions(it->second, "the project's detail regions", s->scene->meshes.front()),
+          m_levels->value()));
+    } catch (const Error& e) {
+      m_status->setText(QString::fromStdString(e.what()));
+      return;
+    }
+    m_cachedKey = key;
+    m_cachedScene = s->scene.get();
+  }
+  Scene shown = *s->scene;
+  MeshPart& m = shown.meshes.front();
+  m = m_prepared->mesh;
+  const double d = duration();
+  for (const DetailEvaluator& e : m_prepared->evaluators)
+    m.positions = e.displaced(m.positions, seconds, d, rampIntensity(seconds, d));
+  m_views->left()->setScene(shown, false);
+  m_previewing = true;
+}
+
+void DetailDock::bake() {
+  const Project& p = m_doc->project();
+  const SourceMesh* s = p.find(sourceRole(p, m_views->left()->role()));
+  const std::vector<DetailRegion> all = regions();
+  if (!s || !s->scene || all.empty()) {
+    m_status->setText(tr("Add a region first"));
+    emit baked(false);
+    return;
+  }
+  DetailBakeOptions o;
+  o.levels = m_levels->value();
+  o.frames = m_frames->value();
+  o.fps = m_fps->value();
+  const std::shared_ptr<const Scene> scene = s->scene;
+  m_run(tr("Baking detail"), [this, scene, all, o](Progress* progress) {
+    DetailBakeResult r = bakeDetail(*scene, all, o, progress);
+    auto done = std::make_shared<const Scene>(std::move(r.scene));
+    const int added = r.addedVertices;
+    return JobResult{
+        true, tr("Baked %1 frames").arg(o.frames), [this, done, added, o] {
+          Project next = m_doc->project();
+          next.setMesh({"detail", "", true, done});
+          m_doc->undoStack()->push(new ProjectCommand(m_doc, std::move(next), tr("Bake detail: %1 frames").arg(o.frames)));
+          m_status->setText(
+              tr("Baked %1 frames; %2 vertices added by subdivision. Export the mesh Detail.").arg(o.frames).arg(added));
+          emit baked(true);
+        }};
+  });
+}
+
+}  // namespace mien::widgets

@@ -1,0 +1,105 @@
+#pragma once
+/// \file The Detail panel (Lin 2011 ch. 2): regions of the template view's mesh with their animated
+/// pattern layers, previewed live in that view, baked into morph targets.
+///
+/// A region is made from the current vertex selection (Add From Selection), grown, shrunk or mirrored
+/// across the mesh's middle (x = centre of its bounds); each has one pattern (the seed's six or a
+/// formula) with its α, β, γ, extent, amplitude, motion, the share of valid vertices and the layer's
+/// rotation and offset. Every edit is an undo step (a run of edits to one field merges into one) and the
+/// regions live in the project (option "detail.regions", the JSON of core/io/detail_io.h), so they are
+/// saved with it. Play and the time slider preview the clip in the template view; Bake subdivides the
+/// regions and bakes the frames into the project's "detail" mesh (File > Export, mesh Detail), in the
+/// background, as one undo step.
+
+#include "core/detail/detail_layer.h"
+#include "widgets/document/job.h"
+
+#include <QDockWidget>
+#include <QTimer>
+
+#include <memory>
+#include <vector>
+
+class QCheckBox;
+class QComboBox;
+class QDoubleSpinBox;
+class QLabel;
+class QLineEdit;
+class QListWidget;
+class QPushButton;
+class QSlider;
+class QSpinBox;
+
+namespace mien::widgets {
+
+class Document;
+class SplitView;
+
+class DetailDock : public QDockWidget {
+  Q_OBJECT
+ public:
+  DetailDock(Document* doc, SplitView* views, JobRunner run, QWidget* parent = nullptr);
+  /// The project's regions, read against the template view's mesh (empty when there are none).
+  [[nodiscard]] std::vector<DetailRegion> regions() const;
+  /// A region of the selected vertices of the template view's first mesh, with a forehead pattern.
+  /// False (and the status says why) without such a selection.
+  bool addRegionFromSelection();
+  /// Replaces the regions with those of a detail file (core/io/detail_io.h; landmarks from the
+  /// project's for the template view's mesh). False, with the reason in the status, when it is refused.
+  bool loadRegionsFile(const QString& path);
+  /// Moves the time slider to `seconds` of the clip.
+  void setTime(double seconds);
+  /// Grows (rings > 0) or shrinks the current region.
+  void growCurrent(int rings);
+  void mirrorCurrent();
+  void removeCurrent();
+  /// Shows the clip at `seconds` in the template view.
+  void showAt(double seconds);
+  /// Bakes every region (in the background) into the project's "detail" mesh.
+  void bake();
+  [[nodiscard]] QListWidget* regionList() const { return m_list; }
+  [[nodiscard]] QComboBox* patternBox() const { return m_pattern; }
+  [[nodiscard]] QDoubleSpinBox* amplitudeBox() const { return m_amplitude; }
+  [[nodiscard]] QDoubleSpinBox* validBox() const { return m_valid; }
+  [[nodiscard]] QLineEdit* formulaEdit() const { return m_formula; }
+  [[nodiscard]] QLabel* status() const { return m_status; }
+  [[nodiscard]] QSlider* timeSlider() const { return m_time; }
+
+ signals:
+  void baked(bool ok);
+
+ private:
+  void refresh();
+  void loadControls();
+  /// Writes the current region's pattern from the controls (one undo step; `field` merges a run).
+  void storeControls(const QString& field);
+  void setRegions(const std::vector<DetailRegion>& regions, const QString& text, const QString& field = {});
+  [[nodiscard]] const MeshPart* mesh() const;
+  [[nodiscard]] double duration() const;
+  Document* m_doc;
+  SplitView* m_views;
+  JobRunner m_run;
+  QListWidget* m_list;
+  QComboBox* m_pattern;
+  QLineEdit* m_formula;
+  QDoubleSpinBox *m_alpha, *m_beta, *m_gamma, *m_extent, *m_amplitude, *m_valid, *m_rotation, *m_offsetX, *m_offsetY;
+  QComboBox* m_motion;
+  QSpinBox* m_levels;
+  QSpinBox* m_frames;
+  QDoubleSpinBox* m_fps;
+  QSlider* m_time;
+  QPushButton* m_play;
+  QCheckBox* m_loop;
+  QLabel* m_status;
+  QTimer m_timer;
+  bool m_loading = false;
+  bool m_previewing = false;
+  QString m_lastField;
+  int m_lastIndex = -1;
+  // The live preview: evaluators over the template mesh, rebuilt when the regions change.
+  std::string m_cachedKey;
+  const void* m_cachedScene = nullptr;
+  std::unique_ptr<PreparedDetail> m_prepared;
+};
+
+}  // namespace mien::widgets
