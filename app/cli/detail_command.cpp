@@ -103,7 +103,7 @@ int detail(const DetailArgs& args) {
         {"frames", args.frames},
         {"fps", args.fps},
         {"peak_offset", r.peakOffset},
-        {"moving_vertices_per_frame", {{"min", *minValid}, {"max", *maxValid}}},
+        {"computed_vertices_per_frame", {{"min", *minValid}, {"max", *maxValid}}},
         {"notes", r.notes},
         {"warnings", written.warnings},
         {"seconds",

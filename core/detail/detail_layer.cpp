@@ -142,40 +142,79 @@ DetailEvaluator::DetailEvaluator(const MeshPart& mesh, const DetailRegion& spec)
   }
 }
 
-std::vector<double> DetailEvaluator::offsets(double seconds, double duration, double intensity) const {
-  const size_t n = m_region.vertices.size();
-  std::vector<double> out(n, 0.0), f(n);
+void DetailEvaluator::patternsAt(const std::vector<int>& members, double seconds, double duration, double intensity,
+                                 std::vector<double>& out) const {
+  const size_t m = members.size();
+  if (m == 0) return;
+  std::vector<double> u(m), v(m), f(m), sum(m, 0.0);
+  for (size_t j = 0; j < m; ++j) {
+    u[j] = m_x[static_cast<size_t>(members[j])];
+    v[j] = m_y[static_cast<size_t>(members[j])];
+  }
   const double phase = duration > 0.0 ? std::clamp(seconds / duration, 0.0, 1.0) : 0.0;
   const double s = std::clamp(intensity, 0.0, 1.0);
   for (size_t k = 0; k < m_patterns.size(); ++k) {
     const DetailPattern& p = m_patterns[k];
     if (!p.enabled || s == 0.0) continue;
     const double t = p.t0 + (p.t1 - p.t0) * phase;
-    m_functions[k].evaluate(m_x.data(), m_y.data(), static_cast<int>(n), t, f.data());
+    m_functions[k].evaluate(u.data(), v.data(), static_cast<int>(m), t, f.data());
     const double amp = p.amplitude * m_scale;
     const std::vector<double>& delay = m_delay[k];
-    for (size_t i = 0; i < n; ++i) {
+    for (size_t j = 0; j < m; ++j) {
       const double reveal =
-          p.motion.kind == MotionKind::None ? s : smoothstep((s * (1.0 + p.motion.spread) - delay[i]) / p.motion.spread);
-      out[i] += amp * reveal * f[i];
+          p.motion.kind == MotionKind::None
+              ? s
+              : smoothstep((s * (1.0 + p.motion.spread) - delay[static_cast<size_t>(members[j])]) / p.motion.spread);
+      sum[j] += amp * reveal * f[j];
     }
   }
-  const auto period = static_cast<std::int64_t>(std::floor(seconds / m_options.period));
-  std::vector<char> valid(n, 1);
-  if (m_options.validPercent < 100.0) {
-    std::fill(valid.begin(), valid.end(), 0);
-    for (int i : validVertices(static_cast<int>(n), m_options.validPercent, m_options.repeats, m_options.seed, period))
-      valid[static_cast<size_t>(i)] = 1;
+  for (size_t j = 0; j < m; ++j) out[static_cast<size_t>(members[j])] = sum[j] * m_damping[static_cast<size_t>(members[j])];
+}
+
+std::vector<double> DetailEvaluator::offsets(double seconds, double duration, const std::function<double(double)>& intensity,
+                                             int* recomputed) const {
+  const auto n = static_cast<int>(m_region.vertices.size());
+  std::vector<double> out(static_cast<size_t>(n), 0.0);
+  if (m_options.validPercent >= 100.0) {
+    std::vector<int> all(static_cast<size_t>(n));
+    for (int i = 0; i < n; ++i) all[static_cast<size_t>(i)] = i;
+    patternsAt(all, seconds, duration, intensity(seconds), out);
+    if (recomputed) *recomputed = n;
+    return out;
   }
-  for (size_t i = 0; i < n; ++i) out[i] = valid[i] ? out[i] * m_damping[i] : 0.0;
+  // A null vertex is not computed in this period: it keeps the offset it had when it was last valid
+  // (at the end of that period), or its rest before it ever was.
+  const auto period = static_cast<std::int64_t>(std::floor(seconds / m_options.period));
+  std::vector<char> assigned(static_cast<size_t>(n), 0);
+  int left = n;
+  for (std::int64_t q = period; q >= 0 && q > period - kLookbackPeriods && left > 0; --q) {
+    std::vector<int> members;
+    for (int i : validVertices(n, m_options.validPercent, m_options.repeats, m_options.seed, q))
+      if (!assigned[static_cast<size_t>(i)]) {
+        assigned[static_cast<size_t>(i)] = 1;
+        members.push_back(i);
+      }
+    left -= static_cast<int>(members.size());
+    const double at = q == period ? seconds : std::min(seconds, static_cast<double>(q + 1) * m_options.period);
+    if (q == period && recomputed) *recomputed = static_cast<int>(members.size());
+    patternsAt(members, at, duration, intensity(at), out);
+  }
+  return out;
+}
+
+std::vector<double> DetailEvaluator::offsets(double seconds, double duration, double intensity) const {
+  return offsets(seconds, duration, [intensity](double) { return intensity; });
+}
+
+MatrixX3d DetailEvaluator::displaced(const MatrixX3d& rest, const std::vector<double>& offsets) const {
+  MatrixX3d out = rest;
+  for (size_t i = 0; i < offsets.size(); ++i)
+    out.row(m_region.vertices[i]) += offsets[i] * m_normals.row(static_cast<Eigen::Index>(i));
   return out;
 }
 
 MatrixX3d DetailEvaluator::displaced(const MatrixX3d& rest, double seconds, double duration, double intensity) const {
-  MatrixX3d out = rest;
-  const std::vector<double> o = offsets(seconds, duration, intensity);
-  for (size_t i = 0; i < o.size(); ++i) out.row(m_region.vertices[i]) += o[i] * m_normals.row(static_cast<Eigen::Index>(i));
-  return out;
+  return displaced(rest, offsets(seconds, duration, intensity));
 }
 
 double rampIntensity(double seconds, double duration) {
@@ -239,7 +278,7 @@ DetailBakeResult bakeDetail(const Scene& scene, const std::vector<DetailRegion>&
   out.addedVertices = prepared.addedVertices;
   for (const DetailEvaluator& e : evaluators) out.regions.push_back(e.region());
   const double duration = options.frames / options.fps;
-  auto intensityAt = [&](double seconds) {
+  const std::function<double(double)> intensityAt = [&](double seconds) {
     if (!driverChannel) return rampIntensity(seconds, duration);
     const auto& times = driverChannel->times;
     const auto col = static_cast<Eigen::Index>(driverTarget);
@@ -258,16 +297,14 @@ DetailBakeResult bakeDetail(const Scene& scene, const std::vector<DetailRegion>&
   for (int f = 0; f < options.frames; ++f) {
     checkpoint(progress, 0.3 + 0.7 * f / options.frames, "detail frames");
     const double seconds = f / options.fps;
-    const double s = intensityAt(seconds);
     MatrixX3d pos = mesh.positions;
     int valid = 0;
     for (const DetailEvaluator& e : evaluators) {
-      pos = e.displaced(pos, seconds, duration, s);
-      const std::vector<double> o = e.offsets(seconds, duration, s);
-      for (double v : o) {
-        valid += v != 0.0;
-        out.peakOffset = std::max(out.peakOffset, std::abs(v));
-      }
+      int recomputed = 0;
+      const std::vector<double> o = e.offsets(seconds, duration, intensityAt, &recomputed);
+      pos = e.displaced(pos, o);
+      valid += recomputed;
+      for (double v : o) out.peakOffset = std::max(out.peakOffset, std::abs(v));
     }
     out.validPerFrame.push_back(valid);
     char name[32];

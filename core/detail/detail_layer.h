@@ -15,15 +15,17 @@
 ///   as s falls back it is erased from the far end back to the start. Each vertex's delay is its
 ///   place along the sweep, 0..1; it shows smoothstep((s·(1 + spread) − delay) / spread) of the
 ///   pattern;
-/// - validity (§2.3.2): of the region's N vertices only n = N × validPercent / 100 move in each
-///   animation period, chosen by the seed's systematic sampling (validVertices), re-chosen every
-///   period; the others stay at rest ("null").
+/// - validity (§2.3.2): of the region's N vertices only n = N × validPercent / 100 are computed in
+///   each animation period, chosen by the seed's systematic sampling (validVertices), re-chosen every
+///   period; the others ("null") are not computed and keep the offset of the last period they were
+///   valid in, so the pattern changes patchily over time instead of flickering to rest and back.
 
 #include "core/base/progress.h"
 #include "core/detail/pattern.h"
 #include "core/detail/region.h"
 
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 namespace mien {
@@ -91,12 +93,22 @@ class DetailEvaluator {
   [[nodiscard]] const std::vector<double>& y() const { return m_y; }
   [[nodiscard]] const std::vector<double>& damping() const { return m_damping; }
   /// The offset along the normal of every region vertex (region order) at clip time `seconds` of a clip
-  /// `duration` long with intensity `intensity` (0..1).
+  /// `duration` long, the intensity (0..1) over time given by `intensity`. With fewer than 100 % valid
+  /// vertices, those of this period are computed now and every other keeps the offset it had at the end
+  /// of the last period it was valid in (the seed's null vertices are not computed), or its rest.
+  /// \param recomputed if given, receives how many vertices were computed for this period
+  [[nodiscard]] std::vector<double> offsets(double seconds, double duration, const std::function<double(double)>& intensity,
+                                            int* recomputed = nullptr) const;
+  /// The same at a constant intensity.
   [[nodiscard]] std::vector<double> offsets(double seconds, double duration, double intensity) const;
-  /// The mesh's positions with the offsets applied (#V by 3; vertices outside the region unchanged).
+  /// The mesh's positions with offsets (from offsets()) applied (#V by 3; vertices outside the region unchanged).
+  [[nodiscard]] MatrixX3d displaced(const MatrixX3d& rest, const std::vector<double>& offsets) const;
   [[nodiscard]] MatrixX3d displaced(const MatrixX3d& rest, double seconds, double duration, double intensity) const;
 
  private:
+  static constexpr std::int64_t kLookbackPeriods = 64;  // a vertex null for longer rests
+  void patternsAt(const std::vector<int>& members, double seconds, double duration, double intensity,
+                  std::vector<double>& out) const;
   VertexRegion m_region;
   DetailOptions m_options;
   std::vector<DetailPattern> m_patterns;

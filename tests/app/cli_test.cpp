@@ -395,7 +395,7 @@ TEST(Cli, DetailBakesPatternsOnRegionsIntoMorphTargetsAndAReport) {
   EXPECT_EQ(rep["regions"][0]["vertices"], 21);
   EXPECT_EQ(rep["regions"][0]["patterns"][0]["pattern"], "formula");
   EXPECT_EQ(rep["subdivision"]["added_vertices"], 0);
-  EXPECT_LE(rep["moving_vertices_per_frame"]["max"].get<int>(), 7);  // 30 % of 21, rounded
+  EXPECT_LE(rep["computed_vertices_per_frame"]["max"].get<int>(), 7);  // 30 % of 21, rounded
   const auto info = nlohmann::json::parse(run("info --json " + q(dir.file("patch.glb")), dir).out);
   size_t targets = 0;
   for (const auto& m : info["meshes"])

@@ -448,7 +448,7 @@ void DetailDock::showAt(double seconds) {
   m = m_prepared->mesh;
   const double d = duration();
   for (const DetailEvaluator& e : m_prepared->evaluators)
-    m.positions = e.displaced(m.positions, seconds, d, rampIntensity(seconds, d));
+    m.positions = e.displaced(m.positions, e.offsets(seconds, d, [d](double at) { return rampIntensity(at, d); }));
   m_views->left()->setScene(shown, false);
   m_previewing = true;
 }

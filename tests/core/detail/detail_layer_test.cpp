@@ -222,7 +222,21 @@ TEST(DetailLayer, DampedToZeroOnTheBorderRevealedAlongTheMotionAndOnlyValidVerti
   const auto a = moving(0.05), b = moving(0.15);
   EXPECT_LE(a.size(), static_cast<size_t>(0.31 * e.region().vertices.size()));
   EXPECT_GT(a.size(), static_cast<size_t>(0.2 * e.region().vertices.size()));
-  EXPECT_NE(a, b);
+  EXPECT_GT(b.size(), a.size());  // the period-0 vertices keep their offsets, the period-1 ones join
+  // A null vertex keeps the offset it had at the end of its last valid period (not computed now).
+  const std::vector<int> now = validVertices(static_cast<int>(e.region().vertices.size()), 30.0, 1, 1, 1);
+  const std::vector<double> later = sparse.offsets(0.15, 1.0, 1.0), atEnd = e.offsets(0.1, 1.0, 1.0);
+  int held = 0;
+  for (size_t i : a)
+    if (!std::binary_search(now.begin(), now.end(), static_cast<int>(i))) {
+      EXPECT_NEAR(later[i], atEnd[i], 1e-12);
+      ++held;
+    }
+  EXPECT_GT(held, 10);
+  int recomputed = 0;
+  (void)sparse.offsets(
+      0.15, 1.0, [](double) { return 1.0; }, &recomputed);
+  EXPECT_EQ(recomputed, static_cast<int>(now.size()));
   // Bad options.
   spec.options.validPercent = 0.0;
   EXPECT_THROW(DetailEvaluator(s.mesh, spec), InvalidInput);
@@ -261,7 +275,9 @@ TEST(DetailBake, BakesFramesIntoMorphTargetsWithAClipAndKeepsTheSampleHeadsShape
   ASSERT_EQ(clip.morphChannels.size(), 1u);
   EXPECT_EQ(clip.morphChannels[0].weights.cols(), static_cast<Eigen::Index>(out.morphTargets.size()));
   EXPECT_GT(r.peakOffset, 0.0);
-  EXPECT_EQ(r.validPerFrame.front(), 0);  // intensity 0 at the start of the ramp
+  ASSERT_EQ(r.validPerFrame.size(), 6u);
+  EXPECT_EQ(r.validPerFrame.front(), static_cast<int>(r.regions[0].vertices.size()));       // 100 %: every vertex, every frame
+  EXPECT_EQ(out.morphTargets[skin.morphTargets.size()].deltas.cwiseAbs().maxCoeff(), 0.0);  // intensity 0 at the start
   EXPECT_THROW((void)bakeDetail(head.scene, {forehead}, DetailBakeOptions{0, 1, 0, 24, ""}), InvalidInput);
   EXPECT_THROW((void)bakeDetail(head.scene, {forehead}, DetailBakeOptions{3, 1, 6, 24, ""}), InvalidInput);
   EXPECT_THROW((void)bakeDetail(head.scene, {forehead}, DetailBakeOptions{0, 1, 6, 24, "noSuchShape"}), InvalidInput);
