@@ -961,6 +961,22 @@ CHINESE.update({
     'Detail (the baked detail patterns, one morph target per frame)': '细节（烘焙的细节图案，每帧一个变形目标）',
 })
 
+GERMAN.update({
+    "What drives the intensity: a ramp up and down, a blend shape's weight or a joint's turn in the head's first clip": 'Was die Stärke steuert: eine Rampe auf und ab, das Gewicht einer Blendshape oder die Drehung eines Gelenks im ersten Clip des Kopfes',
+    'Driven by': 'Gesteuert durch',
+    'Ramp (up, hold, down)': 'Rampe (auf, halten, ab)',
+    'Blend shape %1': 'Blendshape %1',
+    'Joint %1': 'Gelenk %1',
+})
+
+CHINESE.update({
+    "What drives the intensity: a ramp up and down, a blend shape's weight or a joint's turn in the head's first clip": '驱动强度的方式：上升再下降的斜坡、混合形状的权重，或头部第一个片段中关节的旋转',
+    'Driven by': '驱动方式',
+    'Ramp (up, hold, down)': '斜坡（上升、保持、下降）',
+    'Blend shape %1': '混合形状 %1',
+    'Joint %1': '关节 %1',
+})
+
 def main():
     check = "--check" in sys.argv[1:]
     failures = 0

@@ -878,142 +878,167 @@ Veraltet: seitdem hat sich ein Netz, eine Landmarke, die Maske oder eine Nadel g
         <translation>Örtliche Unterteilung der Bereiche beim Backen (jede Stufe etwa die vierfache Flächenzahl)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="121" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="123" />
+        <source>What drives the intensity: a ramp up and down, a blend shape's weight or a joint's turn in the head's first clip</source>
+        <translation>Was die Stärke steuert: eine Rampe auf und ab, das Gewicht einer Blendshape oder die Drehung eines Gelenks im ersten Clip des Kopfes</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="124" />
+        <source>Driven by</source>
+        <translation>Gesteuert durch</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="125" />
         <source>Frames</source>
         <translation>Bilder</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="122" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="126" />
         <source>Frame rate</source>
         <translation>Bildrate</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="123" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="127" />
         <source>Subdivision</source>
         <translation>Unterteilung</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="126" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="130" />
         <source>Play</source>
         <translation>Abspielen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="128" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="132" />
         <source>Play the clip in the template view (Space in this panel)</source>
         <translation>Den Clip in der Vorlagenansicht abspielen (Leertaste in diesem Bedienfeld)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="129" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="133" />
         <source>Loop</source>
         <translation>Schleife</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="133" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="137" />
         <source>Scrub through the clip</source>
         <translation>Durch den Clip fahren</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="138" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="142" />
         <source>Bake</source>
         <translation>Backen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="139" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="143" />
         <source>Subdivide the regions and bake the frames into morph targets: the project's Detail mesh</source>
         <translation>Die Bereiche unterteilen und die Bilder in Morph-Targets backen: das Detail-Netz des Projekts</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="242" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="247" />
         <source>Select at least 3 vertices of the template view's head first (Select Vertices or Brush Select)</source>
         <translation>Zuerst mindestens 3 Vertices des Kopfes in der Vorlagenansicht wählen (Vertices wählen oder Pinselauswahl)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="256" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="261" />
         <source>Add detail region</source>
         <translation>Detailbereich hinzufügen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="264" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="269" />
         <source>Open a head first</source>
         <translation>Zuerst einen Kopf öffnen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="272" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="277" />
         <source>Load detail regions</source>
         <translation>Detailbereiche laden</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="297" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="302" />
         <source>Grow detail region</source>
         <translation>Detailbereich erweitern</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="297" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="302" />
         <source>Shrink detail region</source>
         <translation>Detailbereich verkleinern</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="318" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="323" />
         <source>Mirror detail region</source>
         <translation>Detailbereich spiegeln</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="327" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="332" />
         <source>Remove detail region</source>
         <translation>Detailbereich entfernen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="383" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="391" />
         <source>Not applied: %1</source>
         <translation>Nicht angewendet: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="386" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="394" />
         <source>Edit detail pattern</source>
         <translation>Detailmuster bearbeiten</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="397" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="405" />
         <source>%1: %2, %3 vertices</source>
         <translation>%1: %2, %3 Vertices</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="410" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="421" />
+        <source>Ramp (up, hold, down)</source>
+        <translation>Rampe (auf, halten, ab)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="424" />
+        <source>Blend shape %1</source>
+        <translation>Blendshape %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="426" />
+        <source>Joint %1</source>
+        <translation>Gelenk %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="433" />
         <source>The saved regions do not fit the template view's mesh</source>
         <translation>Die gespeicherten Bereiche passen nicht zum Netz der Vorlagenansicht</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="410" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="434" />
         <source>No regions: select vertices, then Add From Selection</source>
         <translation>Keine Bereiche: Vertices wählen, dann Aus Auswahl hinzufügen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="417" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="442" />
         <source>%1 regions</source>
         <translation>%1 Bereiche</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="456" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="487" />
         <source>Add a region first</source>
         <translation>Zuerst einen Bereich hinzufügen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="465" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="497" />
         <source>Baking detail</source>
         <translation>Details werden gebacken</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="469" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="502" />
         <source>Baked %1 frames</source>
         <translation>%1 Bilder gebacken</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="473" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="505" />
         <source>Bake detail: %1 frames</source>
         <translation>Details backen: %1 Bilder</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="474" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="507" />
         <source>Baked %1 frames; %2 vertices added by subdivision. Export the mesh Detail.</source>
         <translation>%1 Bilder gebacken; %2 Vertices durch Unterteilung hinzugefügt. Das Netz Detail exportieren.</translation>
     </message>
@@ -1659,42 +1684,42 @@ Veraltet: seitdem hat sich ein Netz, eine Landmarke, die Maske oder eine Nadel g
         <translation>&amp;Bedienfelder</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window_view.cpp" line="74" />
+        <location filename="../widgets/main_window_view.cpp" line="73" />
         <source>&amp;Reset Layout</source>
         <translation>Anordnung &amp;zurücksetzen</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window_view.cpp" line="84" />
+        <location filename="../widgets/main_window_view.cpp" line="83" />
         <source>&amp;Tools</source>
         <translation>&amp;Werkzeuge</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window_view.cpp" line="88" />
+        <location filename="../widgets/main_window_view.cpp" line="87" />
         <source>Select &amp;Vertices</source>
         <translation>&amp;Punkte auswählen</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window_view.cpp" line="88" />
+        <location filename="../widgets/main_window_view.cpp" line="87" />
         <source>Select F&amp;aces</source>
         <translation>&amp;Flächen auswählen</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window_view.cpp" line="88" />
+        <location filename="../widgets/main_window_view.cpp" line="87" />
         <source>&amp;Brush Select</source>
         <translation>&amp;Pinselauswahl</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window_view.cpp" line="89" />
+        <location filename="../widgets/main_window_view.cpp" line="88" />
         <source>Place &amp;Landmarks</source>
         <translation>&amp;Landmarken setzen</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window_view.cpp" line="89" />
+        <location filename="../widgets/main_window_view.cpp" line="88" />
         <source>Fix &amp;Correspondence</source>
         <translation>&amp;Korrespondenz korrigieren</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window_view.cpp" line="89" />
+        <location filename="../widgets/main_window_view.cpp" line="88" />
         <source>&amp;Pose Bones</source>
         <translation>Knochen &amp;posieren</translation>
     </message>

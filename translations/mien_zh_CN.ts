@@ -877,142 +877,167 @@ Stale: a mesh, a landmark, the mask or a pin changed since. Fit again.</source>
         <translation>烘焙时对区域进行局部细分（每级约为 4 倍面数）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="121" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="123" />
+        <source>What drives the intensity: a ramp up and down, a blend shape's weight or a joint's turn in the head's first clip</source>
+        <translation>驱动强度的方式：上升再下降的斜坡、混合形状的权重，或头部第一个片段中关节的旋转</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="124" />
+        <source>Driven by</source>
+        <translation>驱动方式</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="125" />
         <source>Frames</source>
         <translation>帧数</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="122" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="126" />
         <source>Frame rate</source>
         <translation>帧率</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="123" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="127" />
         <source>Subdivision</source>
         <translation>细分</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="126" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="130" />
         <source>Play</source>
         <translation>播放</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="128" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="132" />
         <source>Play the clip in the template view (Space in this panel)</source>
         <translation>在模板视图中播放片段（在此面板中按空格键）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="129" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="133" />
         <source>Loop</source>
         <translation>循环</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="133" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="137" />
         <source>Scrub through the clip</source>
         <translation>拖动浏览片段</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="138" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="142" />
         <source>Bake</source>
         <translation>烘焙</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="139" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="143" />
         <source>Subdivide the regions and bake the frames into morph targets: the project's Detail mesh</source>
         <translation>细分区域并将各帧烘焙为变形目标：项目的细节网格</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="242" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="247" />
         <source>Select at least 3 vertices of the template view's head first (Select Vertices or Brush Select)</source>
         <translation>请先在模板视图的头部选择至少 3 个顶点（选择顶点或画笔选择）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="256" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="261" />
         <source>Add detail region</source>
         <translation>添加细节区域</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="264" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="269" />
         <source>Open a head first</source>
         <translation>请先打开头部模型</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="272" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="277" />
         <source>Load detail regions</source>
         <translation>加载细节区域</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="297" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="302" />
         <source>Grow detail region</source>
         <translation>扩大细节区域</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="297" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="302" />
         <source>Shrink detail region</source>
         <translation>缩小细节区域</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="318" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="323" />
         <source>Mirror detail region</source>
         <translation>镜像细节区域</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="327" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="332" />
         <source>Remove detail region</source>
         <translation>移除细节区域</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="383" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="391" />
         <source>Not applied: %1</source>
         <translation>未应用：%1</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="386" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="394" />
         <source>Edit detail pattern</source>
         <translation>编辑细节图案</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="397" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="405" />
         <source>%1: %2, %3 vertices</source>
         <translation>%1：%2，%3 个顶点</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="410" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="421" />
+        <source>Ramp (up, hold, down)</source>
+        <translation>斜坡（上升、保持、下降）</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="424" />
+        <source>Blend shape %1</source>
+        <translation>混合形状 %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="426" />
+        <source>Joint %1</source>
+        <translation>关节 %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="433" />
         <source>The saved regions do not fit the template view's mesh</source>
         <translation>已保存的区域与模板视图的网格不匹配</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="410" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="434" />
         <source>No regions: select vertices, then Add From Selection</source>
         <translation>没有区域：先选择顶点，再点击“从选择添加”</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="417" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="442" />
         <source>%1 regions</source>
         <translation>%1 个区域</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="456" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="487" />
         <source>Add a region first</source>
         <translation>请先添加区域</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="465" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="497" />
         <source>Baking detail</source>
         <translation>正在烘焙细节</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="469" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="502" />
         <source>Baked %1 frames</source>
         <translation>已烘焙 %1 帧</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="473" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="505" />
         <source>Bake detail: %1 frames</source>
         <translation>烘焙细节：%1 帧</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="474" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="507" />
         <source>Baked %1 frames; %2 vertices added by subdivision. Export the mesh Detail.</source>
         <translation>已烘焙 %1 帧；细分增加了 %2 个顶点。请导出“细节”网格。</translation>
     </message>
@@ -1866,42 +1891,42 @@ Navigation: Alt+left or middle drag orbits, Alt+middle or Shift+middle pans, the
         <translation>面板(&amp;P)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window_view.cpp" line="74" />
+        <location filename="../widgets/main_window_view.cpp" line="73" />
         <source>&amp;Reset Layout</source>
         <translation>重置布局(&amp;R)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window_view.cpp" line="84" />
+        <location filename="../widgets/main_window_view.cpp" line="83" />
         <source>&amp;Tools</source>
         <translation>工具(&amp;T)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window_view.cpp" line="88" />
+        <location filename="../widgets/main_window_view.cpp" line="87" />
         <source>Select &amp;Vertices</source>
         <translation>选择顶点(&amp;V)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window_view.cpp" line="88" />
+        <location filename="../widgets/main_window_view.cpp" line="87" />
         <source>Select F&amp;aces</source>
         <translation>选择面(&amp;A)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window_view.cpp" line="88" />
+        <location filename="../widgets/main_window_view.cpp" line="87" />
         <source>&amp;Brush Select</source>
         <translation>笔刷选择(&amp;B)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window_view.cpp" line="89" />
+        <location filename="../widgets/main_window_view.cpp" line="88" />
         <source>Place &amp;Landmarks</source>
         <translation>放置特征点(&amp;L)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window_view.cpp" line="89" />
+        <location filename="../widgets/main_window_view.cpp" line="88" />
         <source>Fix &amp;Correspondence</source>
         <translation>修正对应关系(&amp;C)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window_view.cpp" line="89" />
+        <location filename="../widgets/main_window_view.cpp" line="88" />
         <source>&amp;Pose Bones</source>
         <translation>摆放骨骼(&amp;P)</translation>
     </message>

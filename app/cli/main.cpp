@@ -130,7 +130,8 @@ int main(int argc, char** argv) {
   cDetail->add_option("--seed", d.seed, "seed of the valid-vertex sampling");
   cDetail->add_option("--levels", d.levels, "local subdivision levels of the regions")->check(CLI::Range(0, 4));
   cDetail->add_option("--mesh", d.mesh, "which mesh of the scene (default the first)");
-  cDetail->add_option("--driver", d.driver, "a blend shape whose weight in the scene's first clip drives the intensity");
+  cDetail->add_option("--driver", d.driver,
+                      "what drives the intensity: a blend shape's weight in the scene's first clip, or joint:NAME (its turn)");
   cDetail->add_option("--report", d.report, "write a JSON report: regions, patterns, subdivision, frames, offsets, timings");
 
   try {

@@ -223,6 +223,60 @@ double rampIntensity(double seconds, double duration) {
   return smoothstep(std::min(u / 0.4, (1.0 - u) / 0.4));
 }
 
+std::function<double(double)> detailIntensity(const Scene& scene, int meshIndex, const std::string& driver, double duration) {
+  if (driver.empty()) return [duration](double seconds) { return rampIntensity(seconds, duration); };
+  if (meshIndex < 0 || meshIndex >= static_cast<int>(scene.meshes.size()))
+    throw InvalidInput("detail: no mesh " + std::to_string(meshIndex) + " in the scene");
+  const MeshPart& input = scene.meshes[static_cast<size_t>(meshIndex)];
+  const int mesh = meshIndex;
+  // The driver's curve over the scene's first clip that keys it: a blend shape's weight, or a joint's
+  // turn from its bind pose as a share of its largest turn in that clip ("joint:NAME").
+  std::vector<double> driverTimes, driverValues;
+  const std::string jointPrefix = "joint:";
+  if (driver.rfind(jointPrefix, 0) == 0) {
+    const std::string name = driver.substr(jointPrefix.size());
+    const int joint = scene.skeleton.find(name);
+    if (joint < 0) throw InvalidInput("detail: the scene has no joint '" + name + "' to drive the patterns");
+    const Quat bind = scene.skeleton.joints[static_cast<size_t>(joint)].rotation;
+    for (const Animation& a : scene.animations) {
+      for (const JointChannel& c : a.jointChannels)
+        if (c.joint == joint && !c.rotations.empty() && c.times.size() == c.rotations.size()) {
+          driverTimes = c.times;
+          for (const Quat& q : c.rotations) driverValues.push_back(bind.angularDistance(q));
+        }
+      if (!driverTimes.empty()) break;
+    }
+    if (driverTimes.empty()) throw InvalidInput("detail: no clip turns the joint '" + name + "'");
+    const double most = *std::max_element(driverValues.begin(), driverValues.end());
+    for (double& v : driverValues) v = most > 0.0 ? v / most : 0.0;
+  } else {
+    int target = -1;
+    for (size_t t = 0; t < input.morphTargets.size(); ++t)
+      if (input.morphTargets[t].name == driver) target = static_cast<int>(t);
+    if (target < 0)
+      throw InvalidInput("detail: the mesh has no morph target '" + driver + "' to drive the patterns (a joint is 'joint:NAME')");
+    for (const Animation& a : scene.animations) {
+      for (const MorphChannel& c : a.morphChannels)
+        if (c.mesh == mesh && !c.times.empty() && target < c.weights.cols()) {
+          driverTimes = c.times;
+          for (Eigen::Index k = 0; k < c.weights.rows(); ++k) driverValues.push_back(c.weights(k, target));
+        }
+      if (!driverTimes.empty()) break;
+    }
+    if (driverTimes.empty()) throw InvalidInput("detail: no clip keys the weight of '" + driver + "'");
+  }
+  return [times = std::move(driverTimes), values = std::move(driverValues)](double seconds) {
+    if (seconds <= times.front()) return values.front();
+    for (size_t k = 1; k < times.size(); ++k)
+      if (seconds <= times[k]) {
+        const double span = times[k] - times[k - 1];
+        const double u = span > 0.0 ? (seconds - times[k - 1]) / span : 1.0;
+        return (1.0 - u) * values[k - 1] + u * values[k];
+      }
+    return values.back();
+  };
+}
+
 PreparedDetail prepareDetail(const MeshPart& input, const std::vector<DetailRegion>& regions, int levels, Progress* progress) {
   if (levels < 0 || levels > 4) throw InvalidInput("detail: subdivision levels must be 0..4");
   if (regions.empty()) throw InvalidInput("detail: no region");
@@ -255,21 +309,8 @@ DetailBakeResult bakeDetail(const Scene& scene, const std::vector<DetailRegion>&
   if (options.levels < 0 || options.levels > 4) throw InvalidInput("detail: subdivision levels must be 0..4");
   if (regions.empty()) throw InvalidInput("detail: no region");
   const MeshPart& input = scene.meshes[static_cast<size_t>(options.mesh)];
-  // The driver's weight over the scene's first clip that keys it.
-  int driverTarget = -1;
-  const MorphChannel* driverChannel = nullptr;
-  if (!options.driver.empty()) {
-    for (size_t t = 0; t < input.morphTargets.size(); ++t)
-      if (input.morphTargets[t].name == options.driver) driverTarget = static_cast<int>(t);
-    if (driverTarget < 0)
-      throw InvalidInput("detail: the mesh has no morph target '" + options.driver + "' to drive the patterns");
-    for (const Animation& a : scene.animations) {
-      for (const MorphChannel& c : a.morphChannels)
-        if (c.mesh == options.mesh && !c.times.empty()) driverChannel = &c;
-      if (driverChannel) break;
-    }
-    if (!driverChannel) throw InvalidInput("detail: no clip keys the weight of '" + options.driver + "'");
-  }
+  const std::function<double(double)> intensityAt =
+      detailIntensity(scene, options.mesh, options.driver, options.frames / options.fps);
   DetailBakeResult out;
   out.scene = scene;
   PreparedDetail prepared = prepareDetail(input, regions, options.levels, progress);
@@ -278,20 +319,6 @@ DetailBakeResult bakeDetail(const Scene& scene, const std::vector<DetailRegion>&
   out.addedVertices = prepared.addedVertices;
   for (const DetailEvaluator& e : evaluators) out.regions.push_back(e.region());
   const double duration = options.frames / options.fps;
-  const std::function<double(double)> intensityAt = [&](double seconds) {
-    if (!driverChannel) return rampIntensity(seconds, duration);
-    const auto& times = driverChannel->times;
-    const auto col = static_cast<Eigen::Index>(driverTarget);
-    if (col >= driverChannel->weights.cols()) return 0.0;
-    if (seconds <= times.front()) return driverChannel->weights(0, col);
-    for (size_t k = 1; k < times.size(); ++k)
-      if (seconds <= times[k]) {
-        const double u = (seconds - times[k - 1]) / (times[k] - times[k - 1]);
-        return (1.0 - u) * driverChannel->weights(static_cast<Eigen::Index>(k - 1), col) +
-               u * driverChannel->weights(static_cast<Eigen::Index>(k), col);
-      }
-    return driverChannel->weights(static_cast<Eigen::Index>(times.size() - 1), col);
-  };
   std::vector<MorphTarget> targets = mesh.morphTargets;
   const size_t own = targets.size();
   for (int f = 0; f < options.frames; ++f) {
@@ -328,7 +355,7 @@ DetailBakeResult bakeDetail(const Scene& scene, const std::vector<DetailRegion>&
   }
   clip.morphChannels.push_back(std::move(ch));
   out.scene.animations.push_back(std::move(clip));
-  if (driverChannel) out.notes.push_back("intensity follows the weight of '" + options.driver + "'");
+  if (!options.driver.empty()) out.notes.push_back("intensity follows '" + options.driver + "'");
   checkpoint(progress, 1.0, "detail frames");
   return out;
 }

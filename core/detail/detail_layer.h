@@ -139,9 +139,17 @@ struct DetailBakeOptions {
   int levels = 2;   ///< local subdivision of the regions before the patterns (0: none)
   int frames = 24;  ///< baked frames, one morph target each
   double fps = 24.0;
-  std::string driver;  ///< a morph target of the mesh whose weight in the scene's first clip drives the
-                       ///< intensity (empty: rampIntensity)
+  /// What drives the intensity over the clip: a morph target of the mesh (its weight in the scene's
+  /// first clip that keys it), "joint:NAME" (that joint's turn from its bind pose as a share of its
+  /// largest turn in the first clip that turns it, like an engine's wrinkle map on a jaw), or empty
+  /// (rampIntensity).
+  std::string driver;
 };
+
+/// The intensity over a clip `duration` long for a driver (DetailBakeOptions::driver; empty:
+/// rampIntensity). \throws InvalidInput for an unknown blend shape or joint, or one no clip animates
+[[nodiscard]] std::function<double(double)> detailIntensity(const Scene& scene, int mesh, const std::string& driver,
+                                                            double duration);
 
 struct DetailBakeResult {
   Scene scene;                        ///< with the mesh subdivided, morph targets detail_000.. and a clip "detail"

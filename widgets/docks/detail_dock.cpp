@@ -118,6 +118,10 @@ DetailDock::DetailDock(Document* doc, SplitView* views, JobRunner run, QWidget* 
   m_levels->setRange(0, 4);
   m_levels->setValue(2);
   m_levels->setToolTip(tr("Local subdivision of the regions when baking (each level about 4 times the faces)"));
+  m_driver = new QComboBox(body);
+  m_driver->setToolTip(
+      tr("What drives the intensity: a ramp up and down, a blend shape's weight or a joint's turn in the head's first clip"));
+  clip->addRow(tr("Driven by"), m_driver);
   clip->addRow(tr("Frames"), m_frames);
   clip->addRow(tr("Frame rate"), m_fps);
   clip->addRow(tr("Subdivision"), m_levels);
@@ -176,6 +180,7 @@ DetailDock::DetailDock(Document* doc, SplitView* views, JobRunner run, QWidget* 
   connect(m_motion, &QComboBox::currentIndexChanged, this, [this] { storeControls(QStringLiteral("motion")); });
   connect(m_time, &QSlider::valueChanged, this, [this](int v) { showAt(duration() * v / 1000.0); });
   connect(m_levels, &QSpinBox::valueChanged, this, [this] { showAt(duration() * m_time->value() / 1000.0); });
+  connect(m_driver, &QComboBox::currentIndexChanged, this, [this] { showAt(duration() * m_time->value() / 1000.0); });
   m_timer.setInterval(33);
   connect(&m_timer, &QTimer::timeout, this, [this] {
     int next = m_time->value() + static_cast<int>(std::lround(1000.0 * 0.033 / std::max(duration(), 1e-3)));
@@ -408,6 +413,21 @@ void DetailDock::refresh() {
   }
   loadControls();
   const Project& p = m_doc->project();
+  {
+    // Drivers: the ramp, the head's blend shapes, its joints.
+    const QString was = m_driver->currentData().toString();
+    const QSignalBlocker block(m_driver);
+    m_driver->clear();
+    m_driver->addItem(tr("Ramp (up, hold, down)"), QString());
+    if (const SourceMesh* s = p.find(sourceRole(p, m_views->left()->role())); s && s->scene && !s->scene->meshes.empty()) {
+      for (const MorphTarget& t : s->scene->meshes.front().morphTargets)
+        m_driver->addItem(tr("Blend shape %1").arg(QString::fromStdString(t.name)), QString::fromStdString(t.name));
+      for (const Joint& j : s->scene->skeleton.joints)
+        m_driver->addItem(tr("Joint %1").arg(QString::fromStdString(j.name)), QString::fromStdString("joint:" + j.name));
+    }
+    const int keep = m_driver->findData(was);
+    m_driver->setCurrentIndex(keep >= 0 ? keep : 0);
+  }
   if (all.empty()) {
     const bool stale = p.options.count(kOption) > 0;
     m_status->setText(stale ? tr("The saved regions do not fit the template view's mesh")
@@ -447,8 +467,15 @@ void DetailDock::showAt(double seconds) {
   MeshPart& m = shown.meshes.front();
   m = m_prepared->mesh;
   const double d = duration();
+  std::function<double(double)> intensity;
+  try {
+    intensity = detailIntensity(*s->scene, 0, m_driver->currentData().toString().toStdString(), d);
+  } catch (const Error& e) {
+    m_status->setText(QString::fromStdString(e.what()));
+    intensity = [d](double at) { return rampIntensity(at, d); };
+  }
   for (const DetailEvaluator& e : m_prepared->evaluators)
-    m.positions = e.displaced(m.positions, e.offsets(seconds, d, [d](double at) { return rampIntensity(at, d); }));
+    m.positions = e.displaced(m.positions, e.offsets(seconds, d, intensity));
   m_views->left()->setScene(shown, false);
   m_previewing = true;
 }
@@ -466,6 +493,7 @@ void DetailDock::bake() {
   o.levels = m_levels->value();
   o.frames = m_frames->value();
   o.fps = m_fps->value();
+  o.driver = m_driver->currentData().toString().toStdString();
   const std::shared_ptr<const Scene> scene = s->scene;
   m_run(tr("Baking detail"), [this, scene, all, o](Progress* progress) {
     DetailBakeResult r = bakeDetail(*scene, all, o, progress);

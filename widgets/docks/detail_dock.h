@@ -5,7 +5,8 @@
 /// A region is made from the current vertex selection (Add From Selection), grown, shrunk or mirrored
 /// across the mesh's middle (x = centre of its bounds); each has one pattern (the seed's six or a
 /// formula) with its α, β, γ, extent, amplitude, motion, the share of valid vertices and the layer's
-/// rotation and offset. Every edit is an undo step (a run of edits to one field merges into one) and the
+/// rotation and offset; the intensity follows a ramp, a blend shape's weight or a joint's turn in the
+/// head's first clip (Driven by). Every edit is an undo step (a run of edits to one field merges into one) and the
 /// regions live in the project (option "detail.regions", the JSON of core/io/detail_io.h), so they are
 /// saved with it. Play and the time slider preview the clip in the template view; Bake subdivides the
 /// regions and bakes the frames into the project's "detail" mesh (File > Export, mesh Detail), in the
@@ -64,6 +65,7 @@ class DetailDock : public QDockWidget {
   [[nodiscard]] QLineEdit* formulaEdit() const { return m_formula; }
   [[nodiscard]] QLabel* status() const { return m_status; }
   [[nodiscard]] QSlider* timeSlider() const { return m_time; }
+  [[nodiscard]] QComboBox* driverBox() const { return m_driver; }
 
  signals:
   void baked(bool ok);
@@ -85,6 +87,7 @@ class DetailDock : public QDockWidget {
   QDoubleSpinBox *m_alpha, *m_beta, *m_gamma, *m_extent, *m_amplitude, *m_valid, *m_rotation, *m_offsetX, *m_offsetY;
   QComboBox* m_motion;
   QSpinBox* m_levels;
+  QComboBox* m_driver;  // what drives the intensity: the ramp, a blend shape, or "joint:NAME"
   QSpinBox* m_frames;
   QDoubleSpinBox* m_fps;
   QSlider* m_time;

@@ -282,6 +282,44 @@ TEST(DetailBake, BakesFramesIntoMorphTargetsWithAClipAndKeepsTheSampleHeadsShape
   EXPECT_THROW((void)bakeDetail(head.scene, {forehead}, DetailBakeOptions{3, 1, 6, 24, ""}), InvalidInput);
   EXPECT_THROW((void)bakeDetail(head.scene, {forehead}, DetailBakeOptions{0, 1, 6, 24, "noSuchShape"}), InvalidInput);
   EXPECT_THROW((void)bakeDetail(head.scene, {}, b), InvalidInput);
+  EXPECT_THROW((void)bakeDetail(head.scene, {forehead}, DetailBakeOptions{0, 1, 6, 24, "joint:nothing"}), InvalidInput);
+}
+
+// Driven by the face: the sample's demo clip smiles from 0.8 s to 2 s and opens the jaw from 0.2 s to
+// 1.6 s; patterns follow the smile's weight or the jaw's turn, like an engine's wrinkle maps.
+TEST(DetailBake, IntensityFollowsABlendShapeWeightOrAJointTurn) {
+  SampleHeadOptions o;
+  o.rig = true;
+  const SampleHead head = makeSampleHead(o);
+  const MeshPart& skin = head.scene.meshes[0];
+  const double size = FaceMesh(skin.positions, skin.faces).bounds().diagonal();
+  DetailRegion cheek;
+  for (const Landmark& l : head.landmarks)
+    if (l.name == "mouth_corner_L")
+      cheek.region = regionAround(skin, skin.positions.row(l.vertex).transpose(), 0.06 * size, "cheek");
+  ASSERT_FALSE(cheek.region.vertices.empty());
+  DetailPattern p;
+  p.kind = PatternKind::CheekWrinkles;
+  p.params = defaultParams(p.kind);
+  cheek.patterns.push_back(p);
+  auto peak = [&](const DetailBakeResult& r, int frame) {
+    return r.scene.meshes[0].morphTargets[skin.morphTargets.size() + static_cast<size_t>(frame)].deltas.cwiseAbs().maxCoeff();
+  };
+  DetailBakeOptions b;
+  b.levels = 0;
+  b.frames = 20;
+  b.fps = 10.0;  // frame f at f / 10 s
+  b.driver = "mouthSmile_L";
+  const DetailBakeResult smile = bakeDetail(head.scene, {cheek}, b);
+  EXPECT_EQ(peak(smile, 5), 0.0);   // 0.5 s: no smile yet
+  EXPECT_GT(peak(smile, 14), 0.0);  // 1.4 s: full smile
+  EXPECT_EQ(smile.notes.size(), 1u);
+  b.driver = "joint:jaw";
+  const DetailBakeResult jaw = bakeDetail(head.scene, {cheek}, b);
+  EXPECT_EQ(peak(jaw, 0), 0.0);            // closed
+  EXPECT_GT(peak(jaw, 10), 0.0);           // 1.0 s: open
+  EXPECT_EQ(peak(jaw, 19), 0.0);           // 1.9 s: closed again
+  EXPECT_GT(peak(jaw, 10), peak(jaw, 3));  // fully open beats half open
 }
 
 }  // namespace mien

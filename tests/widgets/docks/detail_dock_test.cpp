@@ -84,6 +84,15 @@ TEST(DetailDock, RegionsPatternsPreviewAndBakeWithUndo) {
   emit dock->formulaEdit()->returnPressed();
   EXPECT_EQ(dock->regions()[0].patterns[0].kind, PatternKind::Formula);
   EXPECT_EQ(dock->regions()[0].patterns[0].formula, "alpha * sin(10 * x) * t");
+  // Driven by the jaw's turn in the sample's clip: closed at 0 s, open at 0.9 s.
+  const int jawDriver = dock->driverBox()->findData(QStringLiteral("joint:jaw"));
+  ASSERT_GE(jawDriver, 0);
+  dock->driverBox()->setCurrentIndex(jawDriver);
+  dock->setTime(0.0);
+  EXPECT_LT((left->scene().meshes[0].positions.topRows(head.vertexCount()) - head.positions).cwiseAbs().maxCoeff(), 1e-12);
+  dock->setTime(0.9);
+  EXPECT_GT((left->scene().meshes[0].positions.topRows(head.vertexCount()) - head.positions).rowwise().norm().maxCoeff(), 1e-4);
+  dock->driverBox()->setCurrentIndex(0);
   // Grow, shrink, mirror.
   dock->regionList()->setCurrentRow(0);
   dock->growCurrent(1);
