@@ -68,7 +68,7 @@ void BM_ForeheadFormula(benchmark::State& state) {
 }
 BENCHMARK(BM_ForeheadFormula)->Unit(benchmark::kMillisecond)->UseRealTime();
 
-// One frame on a region of about 100k vertices: offsets of a forehead and a cheek pattern, the
+// One frame on a region of about 100k vertices (of a 200k-vertex head): offsets of a forehead and a cheek pattern, the
 // displaced positions, and vertex normals of the whole mesh.
 void BM_DetailFrame(benchmark::State& state) {
   static const mien::SampleHead head = [] {
@@ -81,7 +81,7 @@ void BM_DetailFrame(benchmark::State& state) {
   static const mien::DetailRegion spec = [&] {
     mien::DetailRegion d;
     const mien::Vec3 front = skin.positions.colwise().mean().transpose() + mien::Vec3(0, 0, 10);
-    d.region = mien::regionAround(skin, front, 14.0, "front");
+    d.region = mien::regionAround(skin, front, 15.5, "front");
     mien::DetailPattern a, b;
     b.kind = mien::PatternKind::CheekWrinkles;
     b.params = mien::defaultParams(b.kind);
