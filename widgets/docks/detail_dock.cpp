@@ -202,6 +202,18 @@ DetailDock::DetailDock(Document* doc, SplitView* views, JobRunner run, QWidget* 
       m_timer.stop();
   });
   connect(m_doc, &Document::projectChanged, this, &DetailDock::refresh);
+  // The preview owns the template view only while the panel is shown (not behind another tab).
+  connect(this, &QDockWidget::visibilityChanged, this, [this](bool shown) {
+    m_shown = shown;
+    if (shown) {
+      refresh();
+    } else if (m_previewing) {
+      m_play->setChecked(false);
+      if (const SourceMesh* primary = m_doc->primaryMesh(); primary && primary->scene)
+        m_views->left()->setScene(*primary->scene, false);
+      m_previewing = false;
+    }
+  });
   refresh();
 }
 
@@ -444,6 +456,7 @@ void DetailDock::refresh() {
 }
 
 void DetailDock::showAt(double seconds) {
+  if (!m_shown) return;  // another panel (a tab in front of this one) has the template view
   const Project& p = m_doc->project();
   const SourceMesh* s = p.find(sourceRole(p, m_views->left()->role()));
   const auto it = p.options.find(kOption);

@@ -8,8 +8,8 @@
 /// rotation and offset; the intensity follows a ramp, a blend shape's weight or a joint's turn in the
 /// head's first clip (Driven by). Every edit is an undo step (a run of edits to one field merges into one) and the
 /// regions live in the project (option "detail.regions", the JSON of core/io/detail_io.h), so they are
-/// saved with it. Play and the time slider preview the clip in the template view; Bake subdivides the
-/// regions and bakes the frames into the project's "detail" mesh (File > Export, mesh Detail), in the
+/// saved with it. While the panel is shown (not behind another tab), Play and the time slider preview the clip in the template
+/// view; Bake subdivides the regions and bakes the frames into the project's "detail" mesh (File > Export, mesh Detail), in the
 /// background, as one undo step.
 
 #include "core/detail/detail_layer.h"
@@ -66,6 +66,8 @@ class DetailDock : public QDockWidget {
   [[nodiscard]] QLabel* status() const { return m_status; }
   [[nodiscard]] QSlider* timeSlider() const { return m_time; }
   [[nodiscard]] QComboBox* driverBox() const { return m_driver; }
+  /// The panel is on screen (not closed, not behind another tab): its preview owns the template view.
+  [[nodiscard]] bool shown() const { return m_shown; }
 
  signals:
   void baked(bool ok);
@@ -97,6 +99,7 @@ class DetailDock : public QDockWidget {
   QTimer m_timer;
   bool m_loading = false;
   bool m_previewing = false;
+  bool m_shown = false;  // the panel is on screen: not closed, not behind another tab
   QString m_lastField;
   int m_lastIndex = -1;
   // The live preview: evaluators over the template mesh, rebuilt when the regions change.

@@ -3,6 +3,8 @@
 // bake into the project's Detail mesh and its export.
 #include "widgets/docks/detail_dock.h"
 
+#include "widgets/docks/bones_dock.h"
+
 #include "core/detail/region.h"
 #include "core/io/scene_io.h"
 #include "core/spatial/point_index.h"
@@ -118,6 +120,14 @@ TEST(DetailDock, RegionsPatternsPreviewAndBakeWithUndo) {
   ASSERT_TRUE(exported.wait(20000));
   ASSERT_TRUE(exported.first().at(0).toBool()) << exported.first().at(1).toString().toStdString();
   EXPECT_EQ(importScene(dir.file("detail.glb")).scene.meshes[0].morphTargets.size(), head.morphTargets.size() + 24);
+  // Behind another tab the panel gives the template view back.
+  w.findChild<BonesDock*>()->raise();
+  QCoreApplication::processEvents();
+  EXPECT_FALSE(dock->shown());
+  EXPECT_EQ(left->scene().meshes[0].vertexCount(), head.vertexCount());
+  dock->raise();
+  QCoreApplication::processEvents();
+  EXPECT_GT(left->scene().meshes[0].vertexCount(), head.vertexCount());
   // Undo the bake, then every region away.
   undo->undo();
   EXPECT_EQ(doc->project().find("detail"), nullptr);
