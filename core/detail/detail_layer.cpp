@@ -306,8 +306,6 @@ DetailBakeResult bakeDetail(const Scene& scene, const std::vector<DetailRegion>&
     throw InvalidInput("detail: no mesh " + std::to_string(options.mesh) + " in the scene");
   if (options.frames < 1 || options.frames > 10000) throw InvalidInput("detail: frames must be 1..10000");
   if (!(options.fps > 0.0) || !std::isfinite(options.fps)) throw InvalidInput("detail: fps must be > 0");
-  if (options.levels < 0 || options.levels > 4) throw InvalidInput("detail: subdivision levels must be 0..4");
-  if (regions.empty()) throw InvalidInput("detail: no region");
   const MeshPart& input = scene.meshes[static_cast<size_t>(options.mesh)];
   const std::function<double(double)> intensityAt =
       detailIntensity(scene, options.mesh, options.driver, options.frames / options.fps);

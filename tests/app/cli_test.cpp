@@ -152,6 +152,16 @@ namespace mien {
 
 namespace {
 // The sample files `demo` writes, for the transfer tests.
+// Each command is refused as bad input: exit code 3, one line on stderr, `out` not written.
+void expectRefused(const std::vector<std::string>& commands, const std::string& out, const test::TempDir& dir) {
+  for (const auto& cmd : commands) {
+    const CliRun r = run(cmd, dir);
+    EXPECT_EQ(r.code, 3) << cmd << "\n" << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    EXPECT_FALSE(std::filesystem::exists(out)) << cmd;
+  }
+}
+
 std::string demoFolder(const test::TempDir& dir) {
   const std::string out = dir.file("demo");
   if (!std::filesystem::exists(out + "/sample_template.glb")) run("demo --out " + q(out) + " --vertices 2500", dir);
@@ -266,12 +276,7 @@ TEST(Cli, TransferRefusesBadInputAndWritesNothing) {
       "transfer --template " + q(d + "/sample_target.obj") + " --target " + q(d + "/sample_target.obj") + lmA + lmB + " --out " +
           q(out) + " --expressions-from " + q(d + "/sample_target.obj"),  // no morph targets
   };
-  for (const auto& cmd : bad) {
-    const CliRun r = run(cmd, dir);
-    EXPECT_EQ(r.code, 3) << cmd << "\n" << r.err;
-    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
-    EXPECT_FALSE(std::filesystem::exists(out)) << cmd;
-  }
+  expectRefused(bad, out, dir);
   EXPECT_EQ(run(base + lmA + lmB + " --topology sideways", dir).code, 2);
   EXPECT_EQ(run(base + lmA + lmB + " --expressions " + q(d + "/sample_template.obj"), dir).code, 2);  // both sources
 }
@@ -355,12 +360,7 @@ TEST(Cli, RigRefusesBadInputAndWritesNothing) {
       "rig " + in + " --out " + q(out) + " --animation blink",  // no eyelid landmarks: the clip asked for cannot be made
       "rig " + in + " --out " + q(dir.file("never.obj")),       // no skeleton in OBJ
   };
-  for (const auto& cmd : bad) {
-    const CliRun r = run(cmd, dir);
-    EXPECT_EQ(r.code, 3) << cmd << "\n" << r.err;
-    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
-    EXPECT_FALSE(std::filesystem::exists(out)) << cmd;
-  }
+  expectRefused(bad, out, dir);
   EXPECT_FALSE(std::filesystem::exists(dir.file("never.obj")));
   EXPECT_EQ(run("rig " + in + " --out " + q(out) + " --weights fuzzy", dir).code, 2);
   EXPECT_EQ(run("rig " + in + " --out " + q(out) + " --bones 0", dir).code, 2);
@@ -452,12 +452,7 @@ TEST(Cli, DetailRefusesBadInputAndWritesNothing) {
       "detail " + in + ok + " --pattern cheek --driver nothing --out " + q(out),   // no such blend shape
       "detail " + in + ok + " --pattern cheek --out " + q(dir.file("never.obj")),  // OBJ holds no animation
   };
-  for (const auto& cmd : bad) {
-    const CliRun r = run(cmd, dir);
-    EXPECT_EQ(r.code, 3) << cmd << "\n" << r.err;
-    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
-    EXPECT_FALSE(std::filesystem::exists(out)) << cmd;
-  }
+  expectRefused(bad, out, dir);
   EXPECT_FALSE(std::filesystem::exists(dir.file("never.obj")));
   EXPECT_EQ(run("detail " + in + ok + " --pattern cheek --frames 0 --out " + q(out), dir).code, 2);
   EXPECT_EQ(run("detail " + in + ok + " --pattern cheek --motion sideways --out " + q(out), dir).code, 2);
