@@ -3,7 +3,7 @@
 #include "core/base/errors.h"
 #include "core/base/rng.h"
 #include "core/detail/subdivide_region.h"
-#include "core/mesh/face_mesh.h"
+#include "core/mesh/normals.h"
 
 #include <Eigen/Geometry>
 
@@ -77,9 +77,9 @@ DetailEvaluator::DetailEvaluator(const MeshPart& mesh, const DetailRegion& spec)
     m_functions.emplace_back(p.kind, p.params, p.formula);
   }
   const auto n = static_cast<Eigen::Index>(m_region.vertices.size());
-  const FaceMesh fm(mesh.positions, mesh.faces);
-  const MatrixX3d normals = fm.vertexNormals();
-  m_scale = fm.bounds().diagonal();
+  // Normals and size straight from the arrays: no halfedge structure of the whole mesh per region.
+  const MatrixX3d normals = vertexNormals(mesh.positions, mesh.faces);
+  m_scale = mesh.positions.rows() > 0 ? (mesh.positions.colwise().maxCoeff() - mesh.positions.colwise().minCoeff()).norm() : 1.0;
   m_normals.resize(n, 3);
   Vec3 centroid = Vec3::Zero(), normal = Vec3::Zero();
   for (Eigen::Index i = 0; i < n; ++i) {
@@ -277,23 +277,33 @@ std::function<double(double)> detailIntensity(const Scene& scene, int meshIndex,
   };
 }
 
-PreparedDetail prepareDetail(const MeshPart& input, const std::vector<DetailRegion>& regions, int levels, Progress* progress) {
+PreparedDetail prepareDetail(const MeshPart& input, const std::vector<DetailRegion>& regions, int levels, Progress* progress,
+                             const PreparedDetail* reuse) {
   if (levels < 0 || levels > 4) throw InvalidInput("detail: subdivision levels must be 0..4");
   if (regions.empty()) throw InvalidInput("detail: no region");
   PreparedDetail out;
+  out.levels = levels;
   std::vector<DetailRegion> specs = regions;
-  out.mesh = input;
-  if (levels > 0) {
-    VertexRegion all{"", {}};
-    for (const DetailRegion& r : regions) {
-      const VertexRegion c = checkedRegion(input, r.region);
-      all.name += (all.name.empty() ? "" : " + ") + r.region.name;
-      all.vertices.insert(all.vertices.end(), c.vertices.begin(), c.vertices.end());
+  VertexRegion all{"", {}};
+  for (DetailRegion& r : specs) {
+    r.region = checkedRegion(input, r.region);
+    all.name += (all.name.empty() ? "" : " + ") + r.region.name;
+    all.vertices.insert(all.vertices.end(), r.region.vertices.begin(), r.region.vertices.end());
+  }
+  std::sort(all.vertices.begin(), all.vertices.end());
+  all.vertices.erase(std::unique(all.vertices.begin(), all.vertices.end()), all.vertices.end());
+  out.subdividedVertices = all.vertices;
+  if (levels == 0) {
+    out.mesh = input;
+  } else {
+    if (reuse && reuse->subdivision && reuse->levels == levels && reuse->subdividedVertices == all.vertices) {
+      out.subdivision = reuse->subdivision;
+    } else {
+      SubProgress sub(progress, 0.0, 0.3);
+      out.subdivision = std::make_shared<const RegionSubdivision>(subdivideRegion(input, all, levels, sub.get()));
     }
-    SubProgress sub(progress, 0.0, 0.3);
-    RegionSubdivision s = subdivideRegion(input, all, levels, sub.get());
-    for (DetailRegion& r : specs) r.region = refinedRegion(s, checkedRegion(input, r.region));
-    out.mesh = std::move(s.mesh);
+    for (DetailRegion& r : specs) r.region = refinedRegion(*out.subdivision, r.region);
+    out.mesh = out.subdivision->mesh;
     out.addedVertices = out.mesh.vertexCount() - input.vertexCount();
   }
   for (const DetailRegion& r : specs) out.evaluators.emplace_back(out.mesh, r);

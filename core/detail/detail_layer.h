@@ -23,9 +23,11 @@
 #include "core/base/progress.h"
 #include "core/detail/pattern.h"
 #include "core/detail/region.h"
+#include "core/detail/subdivide_region.h"
 
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <vector>
 
 namespace mien {
@@ -129,10 +131,17 @@ struct PreparedDetail {
   MeshPart mesh;
   std::vector<DetailEvaluator> evaluators;
   int addedVertices = 0;
+  // What the subdivision was made of, so a later preparation can reuse it.
+  std::shared_ptr<const RegionSubdivision> subdivision;
+  std::vector<int> subdividedVertices;  ///< the union of the regions, sorted
+  int levels = 0;
 };
+/// \param reuse a previous preparation of the same mesh: its subdivision is reused when the regions
+///        cover the same vertices at the same levels (only the patterns or options changed), which is
+///        what the panel's live edits do
 /// \throws InvalidInput for no regions, bad regions or options, levels outside 0..4
 [[nodiscard]] PreparedDetail prepareDetail(const MeshPart& mesh, const std::vector<DetailRegion>& regions, int levels,
-                                           Progress* progress = nullptr);
+                                           Progress* progress = nullptr, const PreparedDetail* reuse = nullptr);
 
 struct DetailBakeOptions {
   int mesh = 0;     ///< which mesh of the scene

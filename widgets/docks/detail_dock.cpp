@@ -464,11 +464,13 @@ void DetailDock::showAt(double seconds) {
   // The regions subdivided as the bake will (cached until the regions, the levels or the mesh change).
   const std::string key = it->second + "#" + std::to_string(m_levels->value());
   if (key != m_cachedKey || m_cachedScene != s->scene.get()) {
+    // Edits of patterns and options keep the subdivision; other regions or another mesh make it anew.
+    std::unique_ptr<PreparedDetail> previous = m_cachedScene == s->scene.get() ? std::move(m_prepared) : nullptr;
     m_prepared.reset();
     try {
       m_prepared = std::make_unique<PreparedDetail>(prepareDetail(
           s->scene->meshes.front(), parseDetailRegions(it->second, "the project's detail regions", s->scene->meshes.front()),
-          m_levels->value()));
+          m_levels->value(), nullptr, previous.get()));
     } catch (const Error& e) {
       m_status->setText(QString::fromStdString(e.what()));
       return;

@@ -245,6 +245,29 @@ TEST(DetailLayer, DampedToZeroOnTheBorderRevealedAlongTheMotionAndOnlyValidVerti
   EXPECT_THROW(DetailEvaluator(s.mesh, spec), InvalidInput);
 }
 
+// The panel's live edits: a preparation with other parameters over the same regions reuses the
+// subdivision and gives what a fresh preparation gives.
+TEST(DetailLayer, PrepareReusesTheSubdivisionWhenOnlyThePatternsChange) {
+  const MeshPart m = grid();
+  DetailRegion r;
+  r.region = centreDisk(m);
+  r.patterns.push_back(DetailPattern{});
+  const PreparedDetail first = prepareDetail(m, {r}, 2);
+  ASSERT_TRUE(first.subdivision);
+  r.patterns[0].amplitude = 0.01;
+  r.options.validPercent = 50.0;
+  const PreparedDetail reused = prepareDetail(m, {r}, 2, nullptr, &first);
+  EXPECT_EQ(reused.subdivision, first.subdivision);  // the very same subdivision
+  const PreparedDetail fresh = prepareDetail(m, {r}, 2);
+  EXPECT_NE(fresh.subdivision, first.subdivision);
+  EXPECT_EQ(reused.evaluators[0].region().vertices, fresh.evaluators[0].region().vertices);
+  EXPECT_EQ(reused.evaluators[0].offsets(0.45, 1.0, 1.0), fresh.evaluators[0].offsets(0.45, 1.0, 1.0));
+  // Other vertices or levels: a new subdivision.
+  EXPECT_NE(prepareDetail(m, {r}, 1, nullptr, &first).subdivision, first.subdivision);
+  r.region = growRegion(m, r.region, 1);
+  EXPECT_NE(prepareDetail(m, {r}, 2, nullptr, &first).subdivision, first.subdivision);
+}
+
 TEST(DetailBake, BakesFramesIntoMorphTargetsWithAClipAndKeepsTheSampleHeadsShapes) {
   SampleHeadOptions o;
   o.rig = false;
