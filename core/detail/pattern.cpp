@@ -81,19 +81,18 @@ PatternParams defaultParams(PatternKind kind) {
   return p;
 }
 
-// The printed functions (in double; bulk evaluation runs the float kernels of pattern_kernel.h).
-template <typename T>
-T printed(PatternKind kind, const PatternParams& params, T x, T y, T t) {
-  const T a = static_cast<T>(params.alpha), b = static_cast<T>(params.beta), g = static_cast<T>(params.gamma);
-  const T r2 = x * x + y * y;
-  auto atanRatio = [](T yy, T xx) {
-    if (xx == T(0)) return yy > T(0) ? T(std::numbers::pi / 2) : (yy < T(0) ? T(-std::numbers::pi / 2) : T(0));
+// The printed functions in double (bulk evaluation runs the float kernels of pattern_kernel.h).
+double patternValue(PatternKind kind, const PatternParams& params, double x, double y, double t) {
+  const double a = params.alpha, b = params.beta, g = params.gamma;
+  const double r2 = x * x + y * y;
+  auto atanRatio = [](double yy, double xx) {
+    if (xx == 0.0) return yy > 0.0 ? std::numbers::pi / 2 : (yy < 0.0 ? -std::numbers::pi / 2 : 0.0);
     return std::atan(yy / xx);
   };
   switch (kind) {
     case PatternKind::ForeheadWrinkles: {
-      const T theta = atanRatio(y, x);
-      const T inner = t * std::sin(theta) - std::sin(b * theta);
+      const double theta = atanRatio(y, x);
+      const double inner = t * std::sin(theta) - std::sin(b * theta);
       return std::exp(a * std::abs(std::sin(r2 - inner * inner)));
     }
     case PatternKind::EyeCornerWrinkles:
@@ -101,22 +100,18 @@ T printed(PatternKind kind, const PatternParams& params, T x, T y, T t) {
     case PatternKind::CheekWrinkles:
       return a * std::sin(b * std::sqrt(r2) + t);
     case PatternKind::Frown: {
-      T d = b + t;
-      if (std::abs(d) < T(1e-9)) d = d < T(0) ? T(-1e-9) : T(1e-9);
+      double d = b + t;
+      if (std::abs(d) < 1e-9) d = d < 0.0 ? -1e-9 : 1e-9;
       return a * std::sin(x * y / d);
     }
     case PatternKind::Dimple:
-      return std::log(std::max(r2 + t, T(kLogFloor)));
+      return std::log(std::max(r2 + t, kLogFloor));
     case PatternKind::EyePouch:
-      return std::pow(std::abs(std::cos(x + a * t) + std::cos(y + b * t)), g) / std::max(t, T(kMinPouchTime));
+      return std::pow(std::abs(std::cos(x + a * t) + std::cos(y + b * t)), g) / std::max(t, kMinPouchTime);
     case PatternKind::Formula:
       break;
   }
   throw InvalidInput("patternValue: a formula pattern needs a PatternFunction");
-}
-
-double patternValue(PatternKind kind, const PatternParams& p, double x, double y, double t) {
-  return printed<double>(kind, p, x, y, t);
 }
 
 struct PatternFunction::Compiled {
