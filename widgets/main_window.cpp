@@ -68,9 +68,10 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   m_tools[0] = new SelectTool(m_doc, SelectTool::Mode::Vertices, this);
   m_tools[1] = new SelectTool(m_doc, SelectTool::Mode::Faces, this);
   m_tools[2] = new BrushSelectTool(m_doc, this);
-  m_tools[3] = new LandmarkTool(m_doc, this);
-  m_tools[4] = new PinTool(m_doc, this);
-  m_tools[5] = new PoseTool(this);
+  m_tools[3] = new LassoSelectTool(m_doc, this);
+  m_tools[4] = new LandmarkTool(m_doc, this);
+  m_tools[5] = new PinTool(m_doc, this);
+  m_tools[6] = new PoseTool(this);
   for (ViewportTool* t : m_tools) connect(t, &ViewportTool::changed, this, &MainWindow::updateToolStatus);
   m_counts = new QLabel(this);
   m_selection = new QLabel(this);
@@ -138,18 +139,18 @@ void MainWindow::createDocks() {
   view->setToolTip(tr("Every change to the project; click a step to go back to it"));
   m_undoDock->setWidget(view);
   addDockWidget(Qt::RightDockWidgetArea, m_undoDock);
-  m_landmarkDock = new LandmarkDock(m_doc, static_cast<LandmarkTool*>(m_tools[3]), m_split, this);
+  m_landmarkDock = new LandmarkDock(m_doc, static_cast<LandmarkTool*>(m_tools[4]), m_split, this);
   addDockWidget(Qt::LeftDockWidgetArea, m_landmarkDock);
   const JobRunner run = [this](const QString& label, std::function<JobResult(Progress*)> work) {
     runJob(label, std::move(work));
   };
-  m_correspondenceDock = new CorrespondenceDock(m_doc, m_split, static_cast<PinTool*>(m_tools[4]), run, this);
+  m_correspondenceDock = new CorrespondenceDock(m_doc, m_split, static_cast<PinTool*>(m_tools[5]), run, this);
   addDockWidget(Qt::LeftDockWidgetArea, m_correspondenceDock);
   m_transferDock = new TransferDock(m_doc, m_split, run, this);
   addDockWidget(Qt::LeftDockWidgetArea, m_transferDock);
   tabifyDockWidget(m_landmarkDock, m_correspondenceDock);
   auto* bones = new BonesDock(m_doc, m_split, run, this);
-  bones->setPoseTool(static_cast<PoseTool*>(m_tools[5]));
+  bones->setPoseTool(static_cast<PoseTool*>(m_tools[6]));
   m_bonesDock = bones;
   addDockWidget(Qt::LeftDockWidgetArea, m_bonesDock);
   tabifyDockWidget(m_correspondenceDock, m_transferDock);

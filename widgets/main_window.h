@@ -40,7 +40,7 @@ class MainWindow : public QMainWindow {
   /// The template | target views.
   SplitView* splitView() const { return m_split; }
   /// The tools of the toolbar, for tests: select vertices, select faces, brush select, place landmarks.
-  enum class Tool { SelectVertices, SelectFaces, Brush, Landmarks, Pins, Pose };
+  enum class Tool { SelectVertices, SelectFaces, Brush, Lasso, Landmarks, Pins, Pose };
   void setTool(Tool tool);
   /// Turns the wireframe overlay on or off in every view (as View > Wireframe on Shaded does).
   void setWireframe(bool on);
@@ -105,7 +105,7 @@ class MainWindow : public QMainWindow {
   Autosave* m_autosave = nullptr;
   Viewport* m_viewport = nullptr;
   SplitView* m_split = nullptr;
-  static constexpr int kToolCount = 6;
+  static constexpr int kToolCount = 7;
   ViewportTool* m_tools[kToolCount] = {};
   QAction* m_toolActions[kToolCount] = {};
   QDockWidget* m_landmarkDock = nullptr;

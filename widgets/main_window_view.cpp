@@ -82,9 +82,9 @@ void MainWindow::setWireframe(bool on) { m_wireAction->setChecked(on); }
 void MainWindow::createToolActions(QToolBar* tools) {
   QMenu* menu = menuBar()->addMenu(tr("&Tools"));
   auto* group = new QActionGroup(this);
-  const QKeySequence keys[] = {QKeySequence(Qt::Key_V), QKeySequence(Qt::Key_G), QKeySequence(Qt::Key_B),
+  const QKeySequence keys[] = {QKeySequence(Qt::Key_V), QKeySequence(Qt::Key_G), QKeySequence(Qt::Key_B), QKeySequence(Qt::Key_O),
                                QKeySequence(Qt::Key_L), QKeySequence(Qt::Key_C), QKeySequence(Qt::Key_R)};
-  const QString texts[] = {tr("Select &Vertices"), tr("Select F&aces"),       tr("&Brush Select"),
+  const QString texts[] = {tr("Select &Vertices"), tr("Select F&aces"),       tr("&Brush Select"), tr("Lass&o Select"),
                            tr("Place &Landmarks"), tr("Fix &Correspondence"), tr("&Pose Bones")};
   for (int i = 0; i < kToolCount; ++i) {
     QAction* a = menu->addAction(texts[i]);

@@ -161,4 +161,99 @@ void BrushSelectTool::paintOverlay(Viewport&, QPainter& painter) {
   painter.drawEllipse(QPointF(m_pos), m_radius, m_radius);
 }
 
+LassoSelectTool::LassoSelectTool(Document* doc, QObject* parent) : ViewportTool(parent), m_doc(doc) {}
+
+QString LassoSelectTool::name() const { return tr("Lasso select"); }
+
+QString LassoSelectTool::hint() const {
+  return tr("Drag a loop around vertices to select them; Shift adds, Ctrl removes, Escape cancels the loop");
+}
+
+void LassoSelectTool::mousePress(Viewport& view, QMouseEvent& e) {
+  if (e.button() != Qt::LeftButton) return;
+  m_drawing = true;
+  m_loop.clear();
+  m_loop << e.position();
+  view.update();
+}
+
+void LassoSelectTool::mouseMove(Viewport& view, QMouseEvent& e) {
+  if (!m_drawing) return;
+  // A point every couple of pixels is plenty for a loop drawn by hand.
+  if (QLineF(m_loop.back(), e.position()).length() < 2.0) return;
+  m_loop << e.position();
+  view.update();
+}
+
+void LassoSelectTool::mouseRelease(Viewport& view, QMouseEvent& e) {
+  if (e.button() != Qt::LeftButton || !m_drawing) return;
+  m_drawing = false;
+  const QPolygonF loop = m_loop;
+  m_loop.clear();
+  view.update();
+  if (loop.size() < 3) return;
+  // The mesh under the loop's first point; else the one already selected in this view; else the first.
+  int part = 0;
+  if (const auto hit = view.pickSurface(loop.front().toPoint()))
+    part = hit->part;
+  else if (m_doc->selection().role == view.role() && m_doc->selection().part >= 0)
+    part = m_doc->selection().part;
+  apply(view, part, loop, e.modifiers());
+}
+
+void LassoSelectTool::apply(Viewport& view, int part, const QPolygonF& polygon, Qt::KeyboardModifiers modifiers) {
+  const Scene& scene = view.scene();
+  if (part < 0 || part >= static_cast<int>(scene.meshes.size()) || polygon.size() < 3) return;
+  const MatrixX3d& V = scene.meshes[static_cast<size_t>(part)].positions;
+  const MatrixX3d& N = view.vertexNormals(part);
+  const QVector3D eyeQ = view.camera().eye(), tq = view.camera().target();
+  const Vec3 eye(eyeQ.x(), eyeQ.y(), eyeQ.z());
+  const bool ortho = view.camera().orthographic();
+  const Vec3 toEyeOrtho = (eye - Vec3(tq.x(), tq.y(), tq.z())).normalized();
+  const QRectF bounds = polygon.boundingRect();
+  std::vector<int> inside;
+  for (Eigen::Index v = 0; v < V.rows(); ++v) {
+    const Vec3 p = V.row(v).transpose();
+    const QPointF at = view.project(p);
+    if (!bounds.contains(at) || !polygon.containsPoint(at, Qt::OddEvenFill)) continue;
+    if (N.row(v).dot(ortho ? toEyeOrtho : Vec3(eye - p)) <= 0.0) continue;  // the far side of the surface
+    inside.push_back(static_cast<int>(v));
+  }
+  const bool add = modifiers & Qt::ShiftModifier, remove = modifiers & Qt::ControlModifier;
+  const Selection& now = m_doc->selection();
+  Selection next{view.role(), part, {}, {}};
+  if ((add || remove) && now.role == next.role && now.part == part) next.vertices = now.vertices;
+  if (remove) {
+    std::vector<char> drop(static_cast<size_t>(V.rows()), 0);
+    for (int v : inside) drop[static_cast<size_t>(v)] = 1;
+    std::erase_if(next.vertices, [&](int v) { return v >= 0 && v < V.rows() && drop[static_cast<size_t>(v)]; });
+  } else {
+    std::vector<char> have(static_cast<size_t>(V.rows()), 0);
+    for (int v : next.vertices)
+      if (v >= 0 && v < V.rows()) have[static_cast<size_t>(v)] = 1;
+    for (int v : inside)
+      if (!have[static_cast<size_t>(v)]) next.vertices.push_back(v);
+  }
+  if (next == now) return;
+  m_doc->undoStack()->push(new SelectionCommand(
+      m_doc, std::move(next), false,
+      remove ? tr("Lasso deselect %1 vertices").arg(inside.size()) : tr("Lasso select %1 vertices").arg(inside.size())));
+}
+
+bool LassoSelectTool::keyPress(Viewport& view, QKeyEvent& e) {
+  if (e.key() != Qt::Key_Escape || !m_drawing) return false;
+  m_drawing = false;
+  m_loop.clear();
+  view.update();
+  return true;
+}
+
+void LassoSelectTool::paintOverlay(Viewport&, QPainter& painter) {
+  if (!m_drawing || m_loop.size() < 2) return;
+  painter.setRenderHint(QPainter::Antialiasing);
+  painter.setPen(QPen(QColor(240, 240, 240, 220), 1.2, Qt::DashLine));
+  painter.setBrush(QColor(120, 170, 255, 40));
+  painter.drawPolygon(m_loop);
+}
+
 }  // namespace mien::widgets

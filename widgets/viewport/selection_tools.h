@@ -1,11 +1,12 @@
 #pragma once
-/// \file Selection tools: click-select of vertices or faces, and a screen-space brush that paints a
-/// vertex selection over the surface facing the camera. They push SelectionCommands on the Document
+/// \file Selection tools: click-select of vertices or faces, a screen-space brush that paints a
+/// vertex selection over the surface facing the camera, and a lasso. They push SelectionCommands on the Document
 /// (a brush stroke merges into one undo step) for the role of the viewport they are used in.
 
 #include "widgets/viewport/tool.h"
 
 #include <QPoint>
+#include <QPolygonF>
 
 #include <vector>
 
@@ -61,6 +62,29 @@ class BrushSelectTool : public ViewportTool {
   QPoint m_pos;
   int m_part = -1;
   std::vector<char> m_mask;  // per vertex of m_part: in the selection
+};
+
+/// Drag a closed loop around vertices to select them: every vertex of the mesh under the loop's first
+/// point whose projection lies inside the loop and whose normal faces the camera. Shift adds to the
+/// selection, Ctrl removes from it; Escape drops the loop being drawn. One undo step per loop.
+class LassoSelectTool : public ViewportTool {
+  Q_OBJECT
+ public:
+  explicit LassoSelectTool(Document* doc, QObject* parent = nullptr);
+  [[nodiscard]] QString name() const override;
+  [[nodiscard]] QString hint() const override;
+  void mousePress(Viewport& view, QMouseEvent& e) override;
+  void mouseMove(Viewport& view, QMouseEvent& e) override;
+  void mouseRelease(Viewport& view, QMouseEvent& e) override;
+  bool keyPress(Viewport& view, QKeyEvent& e) override;
+  void paintOverlay(Viewport& view, QPainter& painter) override;
+  /// Selects with the loop `polygon` (viewport pixels) on `part` as a release would; for scripts and tests.
+  void apply(Viewport& view, int part, const QPolygonF& polygon, Qt::KeyboardModifiers modifiers);
+
+ private:
+  Document* m_doc;
+  QPolygonF m_loop;
+  bool m_drawing = false;
 };
 
 }  // namespace mien::widgets

@@ -113,6 +113,86 @@ TEST(BrushSelectTool, MissingTheSurfacePaintsNothing) {
   EXPECT_EQ(f.doc.undoStack()->count(), 0);
 }
 
+namespace {
+void drag(Viewport& view, const std::vector<QPoint>& points, Qt::KeyboardModifiers mods = {}) {
+  QTest::mousePress(&view, Qt::LeftButton, mods, points.front());
+  for (size_t i = 1; i < points.size(); ++i) {
+    // Steps of a few pixels, as a hand draws.
+    const QPoint a = points[i - 1], b = points[i];
+    for (int k = 1; k <= 8; ++k) {
+      const QPoint p = a + (b - a) * k / 8;
+      QMouseEvent move(QEvent::MouseMove, QPointF(p), view.mapToGlobal(QPointF(p)), Qt::NoButton, Qt::LeftButton, mods);
+      QApplication::sendEvent(&view, &move);
+    }
+  }
+  QTest::mouseRelease(&view, Qt::LeftButton, mods, points.back());
+}
+}  // namespace
+
+TEST(LassoSelectTool, ALoopSelectsTheFacingVerticesInsideIt) {
+  Fixture f;
+  LassoSelectTool lasso(&f.doc);
+  f.view.setTool(&lasso);
+  // A box around the mouth, drawn as a loop.
+  const QPoint l = f.landmark("mouth_corner_R"), r = f.landmark("mouth_corner_L");
+  const int x0 = std::min(l.x(), r.x()) - 6, x1 = std::max(l.x(), r.x()) + 6, y0 = std::min(l.y(), r.y()) - 15,
+            y1 = std::max(l.y(), r.y()) + 15;
+  drag(f.view, {{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}, {x0, y0 + 1}});
+  const Selection inside = f.doc.selection();
+  ASSERT_GT(inside.vertices.size(), 10u);
+  EXPECT_EQ(f.doc.undoStack()->count(), 1);
+  const MatrixX3d& V = f.head.scene.meshes[0].positions;
+  const MatrixX3d& N = f.view.vertexNormals(0);
+  std::vector<char> chosen(static_cast<size_t>(V.rows()), 0);
+  for (int v : inside.vertices) chosen[static_cast<size_t>(v)] = 1;
+  // Exactly the facing vertices drawn inside the box (its edges left out: the loop's points are rounded).
+  for (Eigen::Index v = 0; v < V.rows(); ++v) {
+    const QPointF p = f.view.project(V.row(v).transpose());
+    const bool facing = N(v, 2) > 0.05;
+    if (p.x() > x0 + 1 && p.x() < x1 - 1 && p.y() > y0 + 1 && p.y() < y1 - 1 && facing) {
+      EXPECT_TRUE(chosen[v]) << v;
+    }
+    if (p.x() < x0 - 1 || p.x() > x1 + 1 || p.y() < y0 - 1 || p.y() > y1 + 1) {
+      EXPECT_FALSE(chosen[v]) << v;
+    }
+    if (chosen[v]) {
+      EXPECT_GT(N(v, 2), 0.0) << v;  // never the back of the head
+    }
+  }
+  // Shift adds a second loop, Ctrl takes a loop away; each one undo step.
+  const QPoint nose = f.landmark("nose_tip");
+  drag(f.view, {nose + QPoint(-8, -8), nose + QPoint(8, -8), nose + QPoint(8, 8), nose + QPoint(-8, 8)}, Qt::ShiftModifier);
+  const size_t both = f.doc.selection().vertices.size();
+  EXPECT_GT(both, inside.vertices.size());
+  drag(f.view, {nose + QPoint(-9, -9), nose + QPoint(9, -9), nose + QPoint(9, 9), nose + QPoint(-9, 9)}, Qt::ControlModifier);
+  std::vector<int> a = f.doc.selection().vertices, b = inside.vertices;
+  std::sort(a.begin(), a.end());
+  std::sort(b.begin(), b.end());
+  EXPECT_EQ(a, b);
+  EXPECT_EQ(f.doc.undoStack()->count(), 3);
+  f.doc.undoStack()->undo();
+  EXPECT_EQ(f.doc.selection().vertices.size(), both);
+}
+
+TEST(LassoSelectTool, EscapeOrATinyLoopSelectsNothing) {
+  Fixture f;
+  LassoSelectTool lasso(&f.doc);
+  f.view.setTool(&lasso);
+  const QPoint nose = f.landmark("nose_tip");
+  QTest::mousePress(&f.view, Qt::LeftButton, {}, nose);
+  for (const QPoint d : {QPoint(40, 0), QPoint(40, 40), QPoint(0, 40)}) {
+    QMouseEvent move(QEvent::MouseMove, QPointF(nose + d), f.view.mapToGlobal(QPointF(nose + d)), Qt::NoButton, Qt::LeftButton,
+                     {});
+    QApplication::sendEvent(&f.view, &move);
+  }
+  QTest::keyClick(&f.view, Qt::Key_Escape);
+  QTest::mouseRelease(&f.view, Qt::LeftButton, {}, nose);
+  EXPECT_TRUE(f.doc.selection().empty());
+  QTest::mouseClick(&f.view, Qt::LeftButton, {}, nose);  // a click is no loop
+  EXPECT_TRUE(f.doc.selection().empty());
+  EXPECT_EQ(f.doc.undoStack()->count(), 0);
+}
+
 TEST(Viewport, WorldPerPixelMatchesTheProjection) {
   Fixture f;
   const Vec3 c = f.head.scene.bounds().center();
