@@ -111,7 +111,10 @@ DetailEvaluator::DetailEvaluator(const MeshPart& mesh, const DetailRegion& spec)
     hx = std::max(hx, std::abs(u[static_cast<size_t>(i)]));
     hy = std::max(hy, std::abs(w[static_cast<size_t>(i)]));
   }
-  const double sx = L.sizeX > 0.0 ? L.sizeX : (hx > 0.0 ? hx : 1.0), sy = L.sizeY > 0.0 ? L.sizeY : (hy > 0.0 ? hy : 1.0);
+  if (!(L.scale > 0.0) || !std::isfinite(L.scale))
+    throw InvalidInput("detail: region '" + m_region.name + "': the layer's scale must be a positive number");
+  const double sx = L.scale * (L.sizeX > 0.0 ? L.sizeX : (hx > 0.0 ? hx : 1.0)),
+               sy = L.scale * (L.sizeY > 0.0 ? L.sizeY : (hy > 0.0 ? hy : 1.0));
   m_x.resize(static_cast<size_t>(n));
   m_y.resize(static_cast<size_t>(n));
   for (size_t i = 0; i < static_cast<size_t>(n); ++i) {

@@ -39,6 +39,7 @@ struct PatternLayer {
   double rotation = 0.0;                ///< degrees about the normal (counter-clockwise seen from outside)
   double offsetX = 0.0, offsetY = 0.0;  ///< moves the layer, in layer units
   double sizeX = 0.0, sizeY = 0.0;      ///< world half-extents of the unit square; 0: fitted to the region
+  double scale = 1.0;                   ///< scales the layer (its size) about its centre; > 0
 };
 
 enum class MotionKind { None, Linear, Radial };

@@ -54,8 +54,9 @@ VertexRegion checkedRegion(const MeshPart& mesh, VertexRegion region) {
   region.vertices.erase(std::unique(region.vertices.begin(), region.vertices.end()), region.vertices.end());
   if (region.vertices.empty()) throw InvalidInput("region '" + region.name + "' has no vertices");
   if (region.vertices.front() < 0 || region.vertices.back() >= mesh.vertexCount())
-    throw InvalidInput("region '" + region.name + "': vertex index outside the mesh's " + std::to_string(mesh.vertexCount()) +
-                       " vertices");
+    throw InvalidInput("region '" + region.name + "': vertex index " +
+                       std::to_string(region.vertices.front() < 0 ? region.vertices.front() : region.vertices.back()) +
+                       " is outside the mesh's " + std::to_string(mesh.vertexCount()) + " vertices");
   return region;
 }
 

@@ -139,6 +139,8 @@ DetailRegion readRegion(const Reader& r, const json& o, size_t index, const Mesh
     d.layer.rotation = r.number(l, "rotation", 0.0, where);
     if (l.contains("offset")) std::tie(d.layer.offsetX, d.layer.offsetY) = r.pair(l["offset"], where + ": layer \"offset\"");
     if (l.contains("size")) std::tie(d.layer.sizeX, d.layer.sizeY) = r.pair(l["size"], where + ": layer \"size\"");
+    d.layer.scale = r.number(l, "scale", 1.0, where);
+    if (!(d.layer.scale > 0.0)) r.bad(where + ": layer \"scale\" must be greater than 0");
     if (l.contains("up")) d.layer.up = r.vec3(l["up"], where + ": layer \"up\"");
     if (l.contains("centre")) {
       d.layer.centre = r.vec3(l["centre"], where + ": layer \"centre\"");
@@ -195,6 +197,7 @@ std::string detailRegionsJson(const std::vector<DetailRegion>& regions) {
     json layer = {{"rotation", d.layer.rotation},
                   {"offset", {d.layer.offsetX, d.layer.offsetY}},
                   {"size", {d.layer.sizeX, d.layer.sizeY}},
+                  {"scale", d.layer.scale},
                   {"up", {d.layer.up.x(), d.layer.up.y(), d.layer.up.z()}}};
     if (!d.layer.autoCentre) layer["centre"] = {d.layer.centre.x(), d.layer.centre.y(), d.layer.centre.z()};
     o["layer"] = layer;

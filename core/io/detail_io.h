@@ -8,7 +8,7 @@
 ///    "centre": [x, y, z], "radius": r                      a ball, connected around its centre, or
 ///    "landmark": "nose_bridge", "offset": [dx, dy, dz], "radius": r   a ball at a landmark),
 ///    "damping": 0.35, "valid_percent": 100, "repeats": 1, "period": 0.1, "seed": 1,
-///    "layer": {"rotation": 0, "offset": [0, 0], "size": [0, 0], "up": [0, 1, 0], "centre": [x, y, z]},
+///    "layer": {"rotation": 0, "offset": [0, 0], "size": [0, 0], "scale": 1, "up": [0, 1, 0], "centre": [x, y, z]},
 ///    "patterns": [{"pattern": "forehead" | "eye-corner" | "cheek" | "frown" | "dimple" | "eye-pouch" | "formula",
 ///                  "formula": "alpha * sin(beta * x) * t", "alpha": 1, "beta": 1, "gamma": 1, "extent": 3, "params": {"k": 2},
 ///                  "amplitude": 0.003, "t0": 0, "t1": 1, "enabled": true,

@@ -72,6 +72,21 @@ DetailDock::DetailDock(Document* doc, SplitView* views, JobRunner run, QWidget* 
   remove->setToolTip(tr("Remove the region"));
   for (QPushButton* b : {add, grow, shrink, mirror, remove}) regionRow->addWidget(b);
   layout->addLayout(regionRow);
+  m_patterns = new QListWidget(body);
+  m_patterns->setToolTip(tr("The region's patterns, summed (P = p1 + p2 + ...); untick one to leave it out"));
+  m_patterns->setMaximumHeight(80);
+  layout->addWidget(m_patterns);
+  auto* patternRow = new QHBoxLayout;
+  auto* addPatternButton = new QPushButton(tr("Add Pattern"), body);
+  addPatternButton->setToolTip(tr("Add a pattern to the region"));
+  auto* removePatternButton = new QPushButton(tr("Remove Pattern"), body);
+  removePatternButton->setToolTip(tr("Remove the selected pattern from the region"));
+  auto* upButton = new QPushButton(tr("Up"), body);
+  upButton->setToolTip(tr("Move the selected pattern up the list"));
+  auto* downButton = new QPushButton(tr("Down"), body);
+  downButton->setToolTip(tr("Move the selected pattern down the list"));
+  for (QPushButton* b : {addPatternButton, removePatternButton, upButton, downButton}) patternRow->addWidget(b);
+  layout->addLayout(patternRow);
 
   auto* form = new QFormLayout;
   m_pattern = new QComboBox(body);
@@ -102,9 +117,14 @@ DetailDock::DetailDock(Document* doc, SplitView* views, JobRunner run, QWidget* 
   m_rotation = spin(body, -180, 180, 5, 1, tr("Turns the pattern layer about the region's normal, in degrees"));
   m_offsetX = spin(body, -2, 2, 0.05, 2, tr("Moves the pattern layer across the region"));
   m_offsetY = spin(body, -2, 2, 0.05, 2, tr("Moves the pattern layer up or down the region"));
+  m_size = spin(body, 0.05, 20, 0.05, 2, tr("Scales the pattern layer about its centre (1: fitted to the region)"));
+  m_falloff = spin(body, 0, 1, 0.05, 2,
+                   tr("How far in from the border the patterns fade in, as a share of the region's depth (0: no fade)"));
   form->addRow(tr("Layer rotation"), m_rotation);
   form->addRow(tr("Layer offset X"), m_offsetX);
   form->addRow(tr("Layer offset Y"), m_offsetY);
+  form->addRow(tr("Layer scale"), m_size);
+  form->addRow(tr("Border falloff"), m_falloff);
   layout->addLayout(form);
 
   auto* clip = new QFormLayout;
@@ -154,7 +174,18 @@ DetailDock::DetailDock(Document* doc, SplitView* views, JobRunner run, QWidget* 
   connect(mirror, &QPushButton::clicked, this, &DetailDock::mirrorCurrent);
   connect(remove, &QPushButton::clicked, this, &DetailDock::removeCurrent);
   connect(bakeButton, &QPushButton::clicked, this, &DetailDock::bake);
-  connect(m_list, &QListWidget::currentRowChanged, this, &DetailDock::loadControls);
+  connect(m_list, &QListWidget::currentRowChanged, this, [this] {
+    loadPatterns();
+    loadControls();
+  });
+  connect(m_patterns, &QListWidget::currentRowChanged, this, &DetailDock::loadControls);
+  connect(m_patterns, &QListWidget::itemChanged, this, [this](QListWidgetItem* item) {
+    if (!m_loading) setPatternEnabled(m_patterns->row(item), item->checkState() == Qt::Checked);
+  });
+  connect(addPatternButton, &QPushButton::clicked, this, &DetailDock::addPattern);
+  connect(removePatternButton, &QPushButton::clicked, this, &DetailDock::removePattern);
+  connect(upButton, &QPushButton::clicked, this, [this] { movePattern(-1); });
+  connect(downButton, &QPushButton::clicked, this, [this] { movePattern(1); });
   connect(m_pattern, &QComboBox::currentIndexChanged, this, [this] {
     if (m_loading) return;
     // A new kind starts from its own defaults.
@@ -170,9 +201,10 @@ DetailDock::DetailDock(Document* doc, SplitView* views, JobRunner run, QWidget* 
     storeControls(QStringLiteral("pattern"));
   });
   connect(m_formula, &QLineEdit::returnPressed, this, [this] { storeControls(QStringLiteral("formula")); });
-  const std::pair<QDoubleSpinBox*, const char*> fields[] = {{m_alpha, "alpha"},       {m_beta, "beta"},     {m_gamma, "gamma"},
-                                                            {m_extent, "extent"},     {m_amplitude, "amp"}, {m_valid, "valid"},
-                                                            {m_rotation, "rotation"}, {m_offsetX, "ox"},    {m_offsetY, "oy"}};
+  const std::pair<QDoubleSpinBox*, const char*> fields[] = {{m_alpha, "alpha"},       {m_beta, "beta"},      {m_gamma, "gamma"},
+                                                            {m_extent, "extent"},     {m_amplitude, "amp"},  {m_valid, "valid"},
+                                                            {m_rotation, "rotation"}, {m_offsetX, "ox"},     {m_offsetY, "oy"},
+                                                            {m_size, "scale"},        {m_falloff, "falloff"}};
   for (const auto& [box, name] : fields) {
     const QString field = QString::fromLatin1(name);
     connect(box, &QDoubleSpinBox::valueChanged, this, [this, field] { storeControls(field); });
@@ -344,12 +376,94 @@ void DetailDock::removeCurrent() {
   setRegions(all, tr("Remove detail region"));
 }
 
+int DetailDock::currentPattern() const { return std::max(m_patterns->currentRow(), 0); }
+
+void DetailDock::loadPatterns() {
+  const std::vector<DetailRegion> all = regions();
+  const int i = m_list->currentRow();
+  const int row = m_patterns->currentRow();
+  m_loading = true;
+  {
+    const QSignalBlocker block(m_patterns);
+    m_patterns->clear();
+    if (i >= 0 && i < static_cast<int>(all.size()))
+      for (const DetailPattern& p : all[static_cast<size_t>(i)].patterns) {
+        auto* item = new QListWidgetItem(kindText(p.kind), m_patterns);
+        item->setFlags(item->flags() | Qt::ItemIsUserCheckable);
+        item->setCheckState(p.enabled ? Qt::Checked : Qt::Unchecked);
+      }
+    if (m_patterns->count() > 0) m_patterns->setCurrentRow(std::clamp(row, 0, m_patterns->count() - 1));
+  }
+  m_loading = false;
+}
+
+QString DetailDock::kindText(PatternKind kind) const {
+  for (int k = 0; k < 7; ++k)
+    if (kKinds[k] == kind) return m_pattern->itemText(k);
+  return {};
+}
+
+void DetailDock::addPattern() {
+  std::vector<DetailRegion> all = regions();
+  const int i = m_list->currentRow();
+  if (i < 0 || i >= static_cast<int>(all.size())) {
+    m_status->setText(tr("Add a region first"));
+    return;
+  }
+  all[static_cast<size_t>(i)].patterns.emplace_back();
+  setRegions(all, tr("Add detail pattern"));
+  m_list->setCurrentRow(i);
+  m_patterns->setCurrentRow(m_patterns->count() - 1);
+}
+
+void DetailDock::removePattern() {
+  std::vector<DetailRegion> all = regions();
+  const int i = m_list->currentRow(), k = m_patterns->currentRow();
+  if (i < 0 || i >= static_cast<int>(all.size()) || k < 0 || k >= static_cast<int>(all[static_cast<size_t>(i)].patterns.size()))
+    return;
+  std::vector<DetailPattern>& list = all[static_cast<size_t>(i)].patterns;
+  if (list.size() == 1) {
+    m_status->setText(tr("A region keeps at least one pattern: untick it to leave it out, or remove the region"));
+    return;
+  }
+  list.erase(list.begin() + k);
+  setRegions(all, tr("Remove detail pattern"));
+  m_list->setCurrentRow(i);
+  m_patterns->setCurrentRow(std::min(k, m_patterns->count() - 1));
+}
+
+void DetailDock::movePattern(int step) {
+  std::vector<DetailRegion> all = regions();
+  const int i = m_list->currentRow(), k = m_patterns->currentRow();
+  if (i < 0 || i >= static_cast<int>(all.size())) return;
+  std::vector<DetailPattern>& list = all[static_cast<size_t>(i)].patterns;
+  const int to = k + step;
+  if (k < 0 || to < 0 || to >= static_cast<int>(list.size())) return;
+  std::swap(list[static_cast<size_t>(k)], list[static_cast<size_t>(to)]);
+  setRegions(all, tr("Reorder detail patterns"));
+  m_list->setCurrentRow(i);
+  m_patterns->setCurrentRow(to);
+}
+
+void DetailDock::setPatternEnabled(int index, bool on) {
+  std::vector<DetailRegion> all = regions();
+  const int i = m_list->currentRow();
+  if (i < 0 || i >= static_cast<int>(all.size()) || index < 0 ||
+      index >= static_cast<int>(all[static_cast<size_t>(i)].patterns.size()))
+    return;
+  all[static_cast<size_t>(i)].patterns[static_cast<size_t>(index)].enabled = on;
+  setRegions(all, on ? tr("Enable detail pattern") : tr("Disable detail pattern"));
+  m_list->setCurrentRow(i);
+  m_patterns->setCurrentRow(index);
+}
+
 void DetailDock::loadControls() {
   const std::vector<DetailRegion> all = regions();
   const int i = m_list->currentRow();
   if (i < 0 || i >= static_cast<int>(all.size()) || all[static_cast<size_t>(i)].patterns.empty()) return;
   const DetailRegion& r = all[static_cast<size_t>(i)];
-  const DetailPattern& p = r.patterns.front();
+  const DetailPattern& p =
+      r.patterns[static_cast<size_t>(std::min<int>(currentPattern(), static_cast<int>(r.patterns.size()) - 1))];
   m_loading = true;
   for (int k = 0; k < 7; ++k)
     if (kKinds[k] == p.kind) m_pattern->setCurrentIndex(k);
@@ -371,6 +485,8 @@ void DetailDock::loadControls() {
   m_rotation->setValue(r.layer.rotation);
   m_offsetX->setValue(r.layer.offsetX);
   m_offsetY->setValue(r.layer.offsetY);
+  m_size->setValue(r.layer.scale);
+  m_falloff->setValue(r.options.dampingWidth);
   m_loading = false;
 }
 
@@ -381,7 +497,8 @@ void DetailDock::storeControls(const QString& field) {
   if (i < 0 || i >= static_cast<int>(all.size())) return;
   DetailRegion& r = all[static_cast<size_t>(i)];
   if (r.patterns.empty()) r.patterns.emplace_back();
-  DetailPattern& p = r.patterns.front();
+  const int k = std::min<int>(currentPattern(), static_cast<int>(r.patterns.size()) - 1);
+  DetailPattern& p = r.patterns[static_cast<size_t>(k)];
   p.kind = kKinds[m_pattern->currentIndex()];
   p.formula = p.kind == PatternKind::Formula ? m_formula->text().toStdString() : std::string();
   p.params.alpha = m_alpha->value();
@@ -397,6 +514,8 @@ void DetailDock::storeControls(const QString& field) {
   r.layer.rotation = m_rotation->value();
   r.layer.offsetX = m_offsetX->value();
   r.layer.offsetY = m_offsetY->value();
+  r.layer.scale = m_size->value();
+  r.options.dampingWidth = m_falloff->value();
   try {
     (void)PatternFunction(p.kind, p.params, p.formula);
   } catch (const InvalidInput& e) {
@@ -405,6 +524,7 @@ void DetailDock::storeControls(const QString& field) {
   }
   setRegions(all, tr("Edit detail pattern"), field);
   m_list->setCurrentRow(i);
+  m_patterns->setCurrentRow(k);
 }
 
 void DetailDock::refresh() {
@@ -413,16 +533,18 @@ void DetailDock::refresh() {
   {
     const QSignalBlocker block(m_list);
     m_list->clear();
-    for (const DetailRegion& r : all)
+    for (const DetailRegion& r : all) {
+      QStringList kinds;
+      for (const DetailPattern& p : r.patterns)
+        if (p.enabled) kinds << kindText(p.kind);
       m_list->addItem(tr("%1: %2, %3 vertices")
-                          .arg(QString::fromStdString(r.region.name), m_pattern->itemText([&] {
-                            for (int k = 0; k < 7; ++k)
-                              if (!r.patterns.empty() && kKinds[k] == r.patterns.front().kind) return k;
-                            return 0;
-                          }()))
+                          .arg(QString::fromStdString(r.region.name),
+                               kinds.isEmpty() ? tr("no pattern on") : kinds.join(QStringLiteral(" + ")))
                           .arg(r.region.vertices.size()));
+    }
     m_list->setCurrentRow(std::min(row < 0 ? 0 : row, static_cast<int>(all.size()) - 1));
   }
+  loadPatterns();
   loadControls();
   const Project& p = m_doc->project();
   {

@@ -2,10 +2,13 @@
 /// \file The Detail panel (Lin 2011 ch. 2): regions of the template view's mesh with their animated
 /// pattern layers, previewed live in that view, baked into morph targets.
 ///
-/// A region is made from the current vertex selection (Add From Selection), grown, shrunk or mirrored
-/// across the mesh's middle (x = centre of its bounds); each has one pattern (the seed's six or a
-/// formula) with its α, β, γ, extent, amplitude, motion, the share of valid vertices and the layer's
-/// rotation and offset; the intensity follows a ramp, a blend shape's weight or a joint's turn in the
+/// A region is made from the current vertex selection (Add From Selection; select with the vertex, brush
+/// or lasso tools), grown, shrunk or mirrored across the mesh's middle (x = centre of its bounds); its
+/// border falloff (the damping width) fades the patterns toward the border. Each region holds a list of
+/// patterns (the seed's P = p1 + p2 + ...: add, remove, reorder, enable with the check box), each the
+/// seed's six or a formula with its α, β, γ, extent, amplitude and motion; the region has the share of
+/// valid vertices and the layer's rotation, offset and size (the layer is also moved, turned and scaled
+/// in the view with the layer tool); the intensity follows a ramp, a blend shape's weight or a joint's turn in the
 /// head's first clip (Driven by). Every edit is an undo step (a run of edits to one field merges into one) and the
 /// regions live in the project (option "detail.regions", the JSON of core/io/detail_io.h), so they are
 /// saved with it. While the panel is shown (not behind another tab), Play and the time slider preview the clip in the template
@@ -54,14 +57,22 @@ class DetailDock : public QDockWidget {
   void growCurrent(int rings);
   void mirrorCurrent();
   void removeCurrent();
+  /// The pattern list of the current region: add a forehead pattern, remove, move by `step`, enable.
+  void addPattern();
+  void removePattern();
+  void movePattern(int step);
+  void setPatternEnabled(int index, bool on);
   /// Shows the clip at `seconds` in the template view.
   void showAt(double seconds);
   /// Bakes every region (in the background) into the project's "detail" mesh.
   void bake();
   [[nodiscard]] QListWidget* regionList() const { return m_list; }
+  [[nodiscard]] QListWidget* patternList() const { return m_patterns; }
   [[nodiscard]] QComboBox* patternBox() const { return m_pattern; }
   [[nodiscard]] QDoubleSpinBox* amplitudeBox() const { return m_amplitude; }
   [[nodiscard]] QDoubleSpinBox* validBox() const { return m_valid; }
+  [[nodiscard]] QDoubleSpinBox* layerScaleBox() const { return m_size; }
+  [[nodiscard]] QDoubleSpinBox* falloffBox() const { return m_falloff; }
   [[nodiscard]] QLineEdit* formulaEdit() const { return m_formula; }
   [[nodiscard]] QLabel* status() const { return m_status; }
   [[nodiscard]] QSlider* timeSlider() const { return m_time; }
@@ -75,6 +86,10 @@ class DetailDock : public QDockWidget {
  private:
   void refresh();
   void loadControls();
+  /// Fills the pattern list from the current region (keeps the current row when it still exists).
+  void loadPatterns();
+  [[nodiscard]] int currentPattern() const;
+  [[nodiscard]] QString kindText(PatternKind kind) const;
   /// Writes the current region's pattern from the controls (one undo step; `field` merges a run).
   void storeControls(const QString& field);
   void setRegions(const std::vector<DetailRegion>& regions, const QString& text, const QString& field = {});
@@ -84,9 +99,11 @@ class DetailDock : public QDockWidget {
   SplitView* m_views;
   JobRunner m_run;
   QListWidget* m_list;
+  QListWidget* m_patterns;  // of the current region; checked = enabled
   QComboBox* m_pattern;
   QLineEdit* m_formula;
-  QDoubleSpinBox *m_alpha, *m_beta, *m_gamma, *m_extent, *m_amplitude, *m_valid, *m_rotation, *m_offsetX, *m_offsetY;
+  QDoubleSpinBox *m_alpha, *m_beta, *m_gamma, *m_extent, *m_amplitude, *m_valid, *m_rotation, *m_offsetX, *m_offsetY, *m_size,
+      *m_falloff;
   QComboBox* m_motion;
   QSpinBox* m_levels;
   QComboBox* m_driver;  // what drives the intensity: the ramp, a blend shape, or "joint:NAME"

@@ -139,4 +139,79 @@ TEST(DetailDock, RegionsPatternsPreviewAndBakeWithUndo) {
   EXPECT_TRUE(dock->status()->text().contains("No regions"));
 }
 
+TEST(DetailDock, SeveralPatternsPerRegionAddRemoveReorderEnable) {
+  MainWindow w;
+  w.resize(1400, 800);
+  w.show();
+  ASSERT_TRUE(test::openSampleAndWait(w));
+  auto* dock = w.findChild<DetailDock*>();
+  dock->raise();
+  Document* doc = w.document();
+  QUndoStack* undo = doc->undoStack();
+  const MeshPart& head = doc->project().find("template")->scene->meshes[0];
+  const Vec3 top = head.positions.colwise().maxCoeff().transpose();
+  const int forehead = PointIndex(head.positions).nearest(Vec3(0.0, 0.6 * top.y(), top.z()));
+  Selection sel{"template", 0, regionAround(head, head.positions.row(forehead).transpose(), 0.25 * top.y(), "p").vertices, {}};
+  undo->push(new SelectionCommand(doc, sel, false, "select"));
+  // Without a region there is nothing to add a pattern to.
+  dock->addPattern();
+  EXPECT_TRUE(dock->status()->text().contains("Add a region first"));
+  ASSERT_TRUE(dock->addRegionFromSelection());
+  ASSERT_EQ(dock->patternList()->count(), 1);
+  Viewport* left = w.splitView()->left();
+  dock->setTime(0.5);
+  const MatrixX3d one = left->scene().meshes[0].positions;
+  // A second pattern: a frown; the controls now edit it, not the first.
+  const int steps = undo->count();
+  dock->addPattern();
+  EXPECT_EQ(undo->count(), steps + 1);
+  ASSERT_EQ(dock->regions()[0].patterns.size(), 2u);
+  EXPECT_EQ(dock->patternList()->currentRow(), 1);
+  dock->patternBox()->setCurrentIndex(3);  // Frown
+  dock->amplitudeBox()->setValue(2.0);
+  ASSERT_EQ(dock->regions()[0].patterns.size(), 2u);
+  EXPECT_EQ(dock->regions()[0].patterns[0].kind, PatternKind::ForeheadWrinkles);
+  EXPECT_NEAR(dock->regions()[0].patterns[0].amplitude, DetailPattern{}.amplitude, 1e-12);
+  EXPECT_EQ(dock->regions()[0].patterns[1].kind, PatternKind::Frown);
+  EXPECT_NEAR(dock->regions()[0].patterns[1].amplitude, 0.002, 1e-12);
+  EXPECT_TRUE(dock->regionList()->item(0)->text().contains("+")) << dock->regionList()->item(0)->text().toStdString();
+  // The preview sums both: it differs from the forehead pattern alone.
+  dock->setTime(0.5);
+  const MatrixX3d both = left->scene().meshes[0].positions;
+  ASSERT_EQ(both.rows(), one.rows());
+  EXPECT_GT((both - one).cwiseAbs().maxCoeff(), 1e-6);
+  // Untick the frown: the preview is the forehead pattern's again; one undo step brings it back.
+  dock->patternList()->item(1)->setCheckState(Qt::Unchecked);
+  EXPECT_FALSE(dock->regions()[0].patterns[1].enabled);
+  dock->setTime(0.5);
+  EXPECT_LT((left->scene().meshes[0].positions - one).cwiseAbs().maxCoeff(), 1e-12);
+  undo->undo();
+  EXPECT_TRUE(dock->regions()[0].patterns[1].enabled);
+  EXPECT_EQ(dock->patternList()->item(1)->checkState(), Qt::Checked);
+  // Reorder: the frown goes first; Up at the top does nothing.
+  dock->patternList()->setCurrentRow(1);
+  dock->movePattern(-1);
+  EXPECT_EQ(dock->regions()[0].patterns[0].kind, PatternKind::Frown);
+  EXPECT_EQ(dock->patternList()->currentRow(), 0);
+  const int atTop = undo->count();
+  dock->movePattern(-1);
+  EXPECT_EQ(undo->count(), atTop);
+  // The layer's scale and the border falloff are the region's.
+  dock->setTime(0.5);
+  const MatrixX3d fitted = left->scene().meshes[0].positions;
+  dock->layerScaleBox()->setValue(2.0);
+  dock->falloffBox()->setValue(0.1);
+  EXPECT_EQ(dock->regions()[0].layer.scale, 2.0);
+  EXPECT_EQ(dock->regions()[0].options.dampingWidth, 0.1);
+  dock->setTime(0.5);
+  EXPECT_GT((left->scene().meshes[0].positions - fitted).cwiseAbs().maxCoeff(), 1e-6);
+  // Remove the frown; the last pattern stays (the status says why).
+  dock->removePattern();
+  ASSERT_EQ(dock->regions()[0].patterns.size(), 1u);
+  EXPECT_EQ(dock->regions()[0].patterns[0].kind, PatternKind::ForeheadWrinkles);
+  dock->removePattern();
+  EXPECT_EQ(dock->regions()[0].patterns.size(), 1u);
+  EXPECT_TRUE(dock->status()->text().contains("at least one pattern"));
+}
+
 }  // namespace mien::widgets
