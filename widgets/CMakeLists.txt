@@ -6,6 +6,7 @@ add_library(mien_widgets STATIC
   viewport/split_view.cpp viewport/split_view.h
   dialogs/io_dialogs.cpp dialogs/io_dialogs.h dialogs/preferences_dialog.cpp dialogs/preferences_dialog.h
   document/document.cpp document/document.h document/commands.cpp document/commands.h document/autosave.cpp document/autosave.h
+  document/timeline.cpp document/timeline.h docks/timeline_dock.cpp docks/timeline_dock.h
   docks/scene_dock.cpp docks/scene_dock.h docks/landmark_dock.cpp docks/landmark_dock.h
   docks/transfer_docks.cpp docks/transfer_docks.h docks/bones_dock.cpp docks/bones_dock.h docks/detail_dock.cpp docks/detail_dock.h document/job.h
   main_window.cpp main_window_view.cpp main_window.h)

@@ -10,10 +10,12 @@
 #include "widgets/docks/detail_dock.h"
 #include "widgets/docks/landmark_dock.h"
 #include "widgets/docks/scene_dock.h"
+#include "widgets/docks/timeline_dock.h"
 #include "widgets/docks/transfer_docks.h"
 #include "widgets/document/autosave.h"
 #include "widgets/document/commands.h"
 #include "widgets/document/document.h"
+#include "widgets/document/timeline.h"
 #include "widgets/viewport/landmark_tool.h"
 #include "widgets/viewport/pin_tool.h"
 #include "widgets/viewport/pose_tool.h"
@@ -149,13 +151,16 @@ void MainWindow::createDocks() {
   m_transferDock = new TransferDock(m_doc, m_split, run, this);
   addDockWidget(Qt::LeftDockWidgetArea, m_transferDock);
   tabifyDockWidget(m_landmarkDock, m_correspondenceDock);
-  auto* bones = new BonesDock(m_doc, m_split, run, this);
+  m_timeline = new Timeline(this);
+  m_timelineDock = new TimelineDock(m_timeline, this);
+  addDockWidget(Qt::BottomDockWidgetArea, m_timelineDock);
+  auto* bones = new BonesDock(m_doc, m_split, m_timeline, run, this);
   bones->setPoseTool(static_cast<PoseTool*>(m_tools[6]));
   m_bonesDock = bones;
   addDockWidget(Qt::LeftDockWidgetArea, m_bonesDock);
   tabifyDockWidget(m_correspondenceDock, m_transferDock);
   tabifyDockWidget(m_transferDock, m_bonesDock);
-  m_detailDock = new DetailDock(m_doc, m_split, run, this);
+  m_detailDock = new DetailDock(m_doc, m_split, m_timeline, run, this);
   addDockWidget(Qt::LeftDockWidgetArea, m_detailDock);
   tabifyDockWidget(m_bonesDock, m_detailDock);
   m_landmarkDock->raise();

@@ -26,6 +26,7 @@ class Autosave;
 class Document;
 class SceneDock;
 class SplitView;
+class Timeline;
 class Viewport;
 class ViewportTool;
 
@@ -39,6 +40,8 @@ class MainWindow : public QMainWindow {
   Viewport* viewport() const { return m_viewport; }
   /// The template | target views.
   SplitView* splitView() const { return m_split; }
+  /// The shared clock of the animated previews (its controls: the Timeline panel).
+  [[nodiscard]] Timeline* timeline() const { return m_timeline; }
   /// The tools of the toolbar, for tests: select vertices, select faces, brush select, place landmarks.
   enum class Tool { SelectVertices, SelectFaces, Brush, Lasso, Landmarks, Pins, Pose };
   void setTool(Tool tool);
@@ -113,6 +116,8 @@ class MainWindow : public QMainWindow {
   QDockWidget* m_transferDock = nullptr;
   QDockWidget* m_bonesDock = nullptr;
   QDockWidget* m_detailDock = nullptr;
+  QDockWidget* m_timelineDock = nullptr;
+  Timeline* m_timeline = nullptr;
   QAction* m_splitAction = nullptr;
   QAction* m_wireAction = nullptr;
   QLabel* m_toolLabel = nullptr;

@@ -15,12 +15,12 @@ if(MIEN_HAVE_SHARED_DATA)  # the real heads of ../shared/data
 endif()
 
 # Document, commands and camera need no display: they run on the offscreen platform.
-add_executable(document_test document/commands_test.cpp viewport/camera_test.cpp qt_main.cpp)
+add_executable(document_test document/commands_test.cpp document/timeline_test.cpp viewport/camera_test.cpp qt_main.cpp)
 target_link_libraries(document_test PRIVATE mien_widgets mien_test_support GTest::gtest Qt6::Test mien_warnings)
 set_target_properties(document_test PROPERTIES AUTOMOC ON)
 gtest_discover_tests(document_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "unit" ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
 
 # High-DPI: picking, selection tools and the brush at a device pixel ratio of 2.
 add_test(NAME widgets_high_dpi COMMAND widgets_test
-  --gtest_filter=MainWindow.HasTheDocksAndPicksTheVertexUnderTheCursorWithUndo:SelectTool.*:BrushSelectTool.*:Viewport.WorldPerPixel*)
+  --gtest_filter=MainWindow.HasTheDocksAndPicksTheVertexUnderTheCursorWithUndo:SelectTool.*:BrushSelectTool.*:LassoSelectTool.*:Viewport.WorldPerPixel*)
 set_tests_properties(widgets_high_dpi PROPERTIES LABELS "gl" TIMEOUT 300 ENVIRONMENT "QT_QPA_PLATFORM=xcb;QT_SCALE_FACTOR=2")

@@ -6,6 +6,7 @@
 #include "core/rig/skinning.h"
 #include "widgets/document/commands.h"
 #include "widgets/document/document.h"
+#include "widgets/document/timeline.h"
 #include "widgets/viewport/pose_tool.h"
 #include "widgets/viewport/split_view.h"
 #include "widgets/viewport/viewport.h"
@@ -77,8 +78,8 @@ void DendrogramView::mousePressEvent(QMouseEvent* e) {
   if (k >= 3 && k <= static_cast<int>(m_heights.size())) emit chosen(k);
 }
 
-BonesDock::BonesDock(Document* doc, SplitView* views, JobRunner run, QWidget* parent)
-    : QDockWidget(tr("Bones"), parent), m_doc(doc), m_views(views), m_run(std::move(run)) {
+BonesDock::BonesDock(Document* doc, SplitView* views, Timeline* timeline, JobRunner run, QWidget* parent)
+    : QDockWidget(tr("Bones"), parent), m_doc(doc), m_views(views), m_timeline(timeline), m_run(std::move(run)) {
   setObjectName(QStringLiteral("BonesDock"));
   auto* body = new QWidget(this);
   auto* layout = new QVBoxLayout(body);
@@ -154,8 +155,9 @@ BonesDock::BonesDock(Document* doc, SplitView* views, JobRunner run, QWidget* pa
   auto* clipRow = new QHBoxLayout;
   m_clips = new QComboBox(body);
   m_clips->setToolTip(tr("The rig's clips: chew (seed Fig. 4.11-4.12), blink (Fig. 4.13), head turn (Fig. 4.8)"));
-  m_play = new QPushButton(tr("Play"), body);
+  m_play = new QPushButton(tr("Play Clip"), body);
   m_play->setCheckable(true);
+  m_play->setToolTip(tr("Play the clip in the timeline (it loops; the timeline scrubs it)"));
   clipRow->addWidget(m_clips, 1);
   clipRow->addWidget(m_play);
   layout->addLayout(clipRow);
@@ -185,17 +187,25 @@ BonesDock::BonesDock(Document* doc, SplitView* views, JobRunner run, QWidget* pa
     }
     colourBySelectedJoint();
   });
-  m_timer.setInterval(33);
-  connect(&m_timer, &QTimer::timeout, this, [this] {
-    m_clock += 0.033;
-    showClip(m_clips->currentText(), m_clock);
-  });
   connect(m_play, &QPushButton::toggled, this, [this](bool on) {
-    m_clock = 0.0;
-    if (on)
-      m_timer.start();
-    else {
-      m_timer.stop();
+    if (on) {
+      playClip(m_clips->currentText());
+    } else {
+      m_timeline->release(this);
+      m_shownRig = nullptr;
+      refresh();
+    }
+  });
+  connect(m_clips, &QComboBox::currentTextChanged, this, [this](const QString& clip) {
+    if (m_play->isChecked() && !clip.isEmpty()) playClip(clip);
+  });
+  connect(m_timeline, &Timeline::timeChanged, this, [this](double t) {
+    if (m_timeline->owner() == this) showClip(m_clips->currentText(), t);
+  });
+  connect(m_timeline, &Timeline::claimed, this, [this](QObject* owner) {
+    if (owner != this && m_play->isChecked()) {
+      const QSignalBlocker block(m_play);
+      m_play->setChecked(false);
       m_shownRig = nullptr;
       refresh();
     }
@@ -412,6 +422,26 @@ void BonesDock::poseSelected(double side, double up, double front) {
                  Eigen::AngleAxisd(front * k, Vec3::UnitZ());
   local[static_cast<size_t>(joint)] = local[static_cast<size_t>(joint)] * Eigen::Affine3d(q);
   showPosed(rig->scene, local);
+}
+
+void BonesDock::playClip(const QString& name) {
+  const SourceMesh* rig = rigOf(m_doc->project());
+  if (!rig || !rig->scene) return;
+  for (const Animation& a : rig->scene->animations)
+    if (QString::fromStdString(a.name) == name) {
+      if (m_clips->currentText() != name) {
+        const QSignalBlocker block(m_clips);
+        m_clips->setCurrentIndex(m_clips->findText(name));
+      }
+      const double fps = m_timeline->fps();
+      m_timeline->claim(this, tr("Rig clip %1").arg(name), std::max(1, static_cast<int>(std::lround(a.duration() * fps))), fps);
+      m_timeline->setTime(0.0);
+      showClip(name, 0.0);
+      m_timeline->setPlaying(true);
+      const QSignalBlocker block(m_play);
+      m_play->setChecked(true);
+      return;
+    }
 }
 
 void BonesDock::showClip(const QString& name, double t) {

@@ -13,7 +13,6 @@
 #include "widgets/document/job.h"
 
 #include <QDockWidget>
-#include <QTimer>
 
 #include <QStringList>
 
@@ -40,6 +39,7 @@ namespace mien::widgets {
 class Document;
 class PoseTool;
 class SplitView;
+class Timeline;
 class Viewport;
 struct PoseGizmo;
 
@@ -69,7 +69,7 @@ class DendrogramView : public QWidget {
 class BonesDock : public QDockWidget {
   Q_OBJECT
  public:
-  BonesDock(Document* doc, SplitView* views, JobRunner run, QWidget* parent = nullptr);
+  BonesDock(Document* doc, SplitView* views, Timeline* timeline, JobRunner run, QWidget* parent = nullptr);
   /// Rigs the left view's mesh with the panel's options (in the background).
   void autoRig();
   /// The facial bone count (the slider); re-rigs when a rig exists.
@@ -85,6 +85,9 @@ class BonesDock : public QDockWidget {
   void poseSelected(double side, double up, double front);
   /// Shows the rig's clip `name` at time t (seconds) in the preview.
   void showClip(const QString& name, double t);
+  /// Takes the shared timeline with the clip's length and plays it from the start (Play Clip).
+  void playClip(const QString& name);
+
   /// The live step of the bone-count slider: the rig with `bones` facial bones placed anew (no
   /// weights) in the view. False when there is no rig of this panel's to re-place.
   bool previewBoneCount(int bones);
@@ -104,6 +107,7 @@ class BonesDock : public QDockWidget {
   void colourBySelectedJoint();
   Document* m_doc;
   SplitView* m_views;
+  Timeline* m_timeline;
   JobRunner m_run;
   QSlider* m_bones;
   QSpinBox* m_headGroups;
@@ -120,8 +124,6 @@ class BonesDock : public QDockWidget {
   QComboBox* m_clips;
   QPushButton* m_play;
   QLabel* m_status;
-  QTimer m_timer;
-  double m_clock = 0.0;
   QStringList m_notes;
   bool m_showing = false;
   const void* m_shownRig = nullptr;

@@ -4,6 +4,7 @@
 #include "core/io/detail_io.h"
 #include "widgets/document/commands.h"
 #include "widgets/document/document.h"
+#include "widgets/document/timeline.h"
 #include "widgets/viewport/split_view.h"
 #include "widgets/viewport/viewport.h"
 
@@ -50,8 +51,8 @@ std::string sourceRole(const Project& p, const std::string& shown) {
 }
 }  // namespace
 
-DetailDock::DetailDock(Document* doc, SplitView* views, JobRunner run, QWidget* parent)
-    : QDockWidget(tr("Detail"), parent), m_doc(doc), m_views(views), m_run(std::move(run)) {
+DetailDock::DetailDock(Document* doc, SplitView* views, Timeline* timeline, JobRunner run, QWidget* parent)
+    : QDockWidget(tr("Detail"), parent), m_doc(doc), m_views(views), m_timeline(timeline), m_run(std::move(run)) {
   setObjectName(QStringLiteral("DetailDock"));
   auto* body = new QWidget(this);
   auto* layout = new QVBoxLayout(body);
@@ -128,12 +129,6 @@ DetailDock::DetailDock(Document* doc, SplitView* views, JobRunner run, QWidget* 
   layout->addLayout(form);
 
   auto* clip = new QFormLayout;
-  m_frames = new QSpinBox(body);
-  m_frames->setRange(1, 2000);
-  m_frames->setValue(24);
-  m_frames->setToolTip(tr("Frames of the clip (one morph target each when baked)"));
-  m_fps = spin(body, 1, 240, 1, 1, tr("Frames per second"));
-  m_fps->setValue(24);
   m_levels = new QSpinBox(body);
   m_levels->setRange(0, 4);
   m_levels->setValue(2);
@@ -142,25 +137,11 @@ DetailDock::DetailDock(Document* doc, SplitView* views, JobRunner run, QWidget* 
   m_driver->setToolTip(
       tr("What drives the intensity: a ramp up and down, a blend shape's weight or a joint's turn in the head's first clip"));
   clip->addRow(tr("Driven by"), m_driver);
-  clip->addRow(tr("Frames"), m_frames);
-  clip->addRow(tr("Frame rate"), m_fps);
   clip->addRow(tr("Subdivision"), m_levels);
   layout->addLayout(clip);
-  auto* timeRow = new QHBoxLayout;
-  m_play = new QPushButton(tr("Play"), body);
-  m_play->setCheckable(true);
-  m_play->setToolTip(tr("Play the clip in the template view (Space in this panel)"));
-  m_loop = new QCheckBox(tr("Loop"), body);
-  m_loop->setChecked(true);
-  m_time = new QSlider(Qt::Horizontal, body);
-  m_time->setRange(0, 1000);
-  m_time->setToolTip(tr("Scrub through the clip"));
-  timeRow->addWidget(m_play);
-  timeRow->addWidget(m_loop);
-  timeRow->addWidget(m_time, 1);
-  layout->addLayout(timeRow);
   auto* bakeButton = new QPushButton(tr("Bake"), body);
-  bakeButton->setToolTip(tr("Subdivide the regions and bake the frames into morph targets: the project's Detail mesh"));
+  bakeButton->setToolTip(
+      tr("Subdivide the regions and bake the timeline's frames into morph targets: the project's Detail mesh"));
   layout->addWidget(bakeButton);
   m_status = new QLabel(body);
   m_status->setWordWrap(true);
@@ -210,29 +191,21 @@ DetailDock::DetailDock(Document* doc, SplitView* views, JobRunner run, QWidget* 
     connect(box, &QDoubleSpinBox::valueChanged, this, [this, field] { storeControls(field); });
   }
   connect(m_motion, &QComboBox::currentIndexChanged, this, [this] { storeControls(QStringLiteral("motion")); });
-  connect(m_time, &QSlider::valueChanged, this, [this](int v) { showAt(duration() * v / 1000.0); });
-  connect(m_levels, &QSpinBox::valueChanged, this, [this] { showAt(duration() * m_time->value() / 1000.0); });
-  connect(m_driver, &QComboBox::currentIndexChanged, this, [this] { showAt(duration() * m_time->value() / 1000.0); });
-  m_timer.setInterval(33);
-  connect(&m_timer, &QTimer::timeout, this, [this] {
-    int next = m_time->value() + static_cast<int>(std::lround(1000.0 * 0.033 / std::max(duration(), 1e-3)));
-    if (next > 1000) {
-      if (!m_loop->isChecked()) {
-        m_play->setChecked(false);
-        return;
-      }
-      next = 0;
-    }
-    m_time->setValue(next);
+  connect(m_timeline, &Timeline::timeChanged, this, [this](double t) {
+    if (m_timeline->owner() == this) showAt(t);
   });
-  auto* space = new QShortcut(QKeySequence(Qt::Key_Space), body, nullptr, nullptr, Qt::WidgetWithChildrenShortcut);
-  connect(space, &QShortcut::activated, m_play, &QPushButton::toggle);
-  connect(m_play, &QPushButton::toggled, this, [this](bool on) {
-    if (on)
-      m_timer.start();
-    else
-      m_timer.stop();
+  connect(m_timeline, &Timeline::rangeChanged, this, [this] {
+    if (m_timeline->owner() == this) showAt(m_timeline->time());  // the ramp follows the clip's length
   });
+  connect(m_timeline, &Timeline::claimed, this, [this](QObject* owner) {
+    if (owner == this || !m_previewing) return;
+    // Another panel plays its clip: the template view shows the head as it is.
+    if (const SourceMesh* primary = m_doc->primaryMesh(); primary && primary->scene)
+      m_views->left()->setScene(*primary->scene, false);
+    m_previewing = false;
+  });
+  connect(m_levels, &QSpinBox::valueChanged, this, [this] { showAt(m_timeline->time()); });
+  connect(m_driver, &QComboBox::currentIndexChanged, this, [this] { showAt(m_timeline->time()); });
   connect(m_doc, &Document::projectChanged, this, &DetailDock::refresh);
   // The preview owns the template view only while the panel is shown (not behind another tab).
   connect(this, &QDockWidget::visibilityChanged, this, [this](bool shown) {
@@ -240,7 +213,7 @@ DetailDock::DetailDock(Document* doc, SplitView* views, JobRunner run, QWidget* 
     if (shown) {
       refresh();
     } else if (m_previewing) {
-      m_play->setChecked(false);
+      m_timeline->release(this);
       if (const SourceMesh* primary = m_doc->primaryMesh(); primary && primary->scene)
         m_views->left()->setScene(*primary->scene, false);
       m_previewing = false;
@@ -256,7 +229,7 @@ const MeshPart* DetailDock::mesh() const {
   return &s->scene->meshes.front();
 }
 
-double DetailDock::duration() const { return m_frames->value() / m_fps->value(); }
+double DetailDock::duration() const { return m_timeline->duration(); }
 
 std::vector<DetailRegion> DetailDock::regions() const {
   const Project& p = m_doc->project();
@@ -327,8 +300,9 @@ bool DetailDock::loadRegionsFile(const QString& path) {
 }
 
 void DetailDock::setTime(double seconds) {
-  m_time->setValue(static_cast<int>(std::lround(1000.0 * std::clamp(seconds / duration(), 0.0, 1.0))));
-  showAt(duration() * m_time->value() / 1000.0);
+  if (m_shown && m_timeline->owner() != this) m_timeline->claim(this, tr("Detail"));
+  m_timeline->setTime(seconds);
+  showAt(m_timeline->time());
 }
 
 void DetailDock::growCurrent(int rings) {
@@ -566,6 +540,7 @@ void DetailDock::refresh() {
     const bool stale = p.options.count(kOption) > 0;
     m_status->setText(stale ? tr("The saved regions do not fit the template view's mesh")
                             : tr("No regions: select vertices, then Add From Selection"));
+    m_timeline->release(this);
     if (m_previewing) {
       if (const SourceMesh* primary = m_doc->primaryMesh(); primary && primary->scene)
         m_views->left()->setScene(*primary->scene, false);
@@ -574,11 +549,12 @@ void DetailDock::refresh() {
     return;
   }
   m_status->setText(tr("%1 regions").arg(all.size()));
-  showAt(duration() * m_time->value() / 1000.0);
+  if (m_shown && m_timeline->owner() != this) m_timeline->claim(this, tr("Detail"));
+  showAt(m_timeline->time());
 }
 
 void DetailDock::showAt(double seconds) {
-  if (!m_shown) return;  // another panel (a tab in front of this one) has the template view
+  if (!m_shown || m_timeline->owner() != this) return;  // another panel has the template view
   const Project& p = m_doc->project();
   const SourceMesh* s = p.find(sourceRole(p, m_views->left()->role()));
   const auto it = p.options.find(kOption);
@@ -628,8 +604,8 @@ void DetailDock::bake() {
   }
   DetailBakeOptions o;
   o.levels = m_levels->value();
-  o.frames = m_frames->value();
-  o.fps = m_fps->value();
+  o.frames = m_timeline->frames();
+  o.fps = m_timeline->fps();
   o.driver = m_driver->currentData().toString().toStdString();
   const std::shared_ptr<const Scene> scene = s->scene;
   m_run(tr("Baking detail"), [this, scene, all, o](Progress* progress) {

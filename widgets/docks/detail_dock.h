@@ -11,15 +11,15 @@
 /// in the view with the layer tool); the intensity follows a ramp, a blend shape's weight or a joint's turn in the
 /// head's first clip (Driven by). Every edit is an undo step (a run of edits to one field merges into one) and the
 /// regions live in the project (option "detail.regions", the JSON of core/io/detail_io.h), so they are
-/// saved with it. While the panel is shown (not behind another tab), Play and the time slider preview the clip in the template
-/// view; Bake subdivides the regions and bakes the frames into the project's "detail" mesh (File > Export, mesh Detail), in the
+/// saved with it. While the panel is shown (not behind another tab) it owns the shared timeline
+/// (widgets/document/timeline.h), which plays and scrubs the clip in the template view; Bake
+/// subdivides the regions and bakes the timeline's frames into the project's "detail" mesh (File > Export, mesh Detail), in the
 /// background, as one undo step.
 
 #include "core/detail/detail_layer.h"
 #include "widgets/document/job.h"
 
 #include <QDockWidget>
-#include <QTimer>
 
 #include <memory>
 #include <vector>
@@ -38,11 +38,12 @@ namespace mien::widgets {
 
 class Document;
 class SplitView;
+class Timeline;
 
 class DetailDock : public QDockWidget {
   Q_OBJECT
  public:
-  DetailDock(Document* doc, SplitView* views, JobRunner run, QWidget* parent = nullptr);
+  DetailDock(Document* doc, SplitView* views, Timeline* timeline, JobRunner run, QWidget* parent = nullptr);
   /// The project's regions, read against the template view's mesh (empty when there are none).
   [[nodiscard]] std::vector<DetailRegion> regions() const;
   /// A region of the selected vertices of the template view's first mesh, with a forehead pattern.
@@ -51,7 +52,7 @@ class DetailDock : public QDockWidget {
   /// Replaces the regions with those of a detail file (core/io/detail_io.h; landmarks from the
   /// project's for the template view's mesh). False, with the reason in the status, when it is refused.
   bool loadRegionsFile(const QString& path);
-  /// Moves the time slider to `seconds` of the clip.
+  /// Takes the timeline (when the panel is shown) and moves it to `seconds` of the clip.
   void setTime(double seconds);
   /// Grows (rings > 0) or shrinks the current region.
   void growCurrent(int rings);
@@ -75,7 +76,6 @@ class DetailDock : public QDockWidget {
   [[nodiscard]] QDoubleSpinBox* falloffBox() const { return m_falloff; }
   [[nodiscard]] QLineEdit* formulaEdit() const { return m_formula; }
   [[nodiscard]] QLabel* status() const { return m_status; }
-  [[nodiscard]] QSlider* timeSlider() const { return m_time; }
   [[nodiscard]] QComboBox* driverBox() const { return m_driver; }
   /// The panel is on screen (not closed, not behind another tab): its preview owns the template view.
   [[nodiscard]] bool shown() const { return m_shown; }
@@ -97,6 +97,7 @@ class DetailDock : public QDockWidget {
   [[nodiscard]] double duration() const;
   Document* m_doc;
   SplitView* m_views;
+  Timeline* m_timeline;
   JobRunner m_run;
   QListWidget* m_list;
   QListWidget* m_patterns;  // of the current region; checked = enabled
@@ -107,13 +108,7 @@ class DetailDock : public QDockWidget {
   QComboBox* m_motion;
   QSpinBox* m_levels;
   QComboBox* m_driver;  // what drives the intensity: the ramp, a blend shape, or "joint:NAME"
-  QSpinBox* m_frames;
-  QDoubleSpinBox* m_fps;
-  QSlider* m_time;
-  QPushButton* m_play;
-  QCheckBox* m_loop;
   QLabel* m_status;
-  QTimer m_timer;
   bool m_loading = false;
   bool m_previewing = false;
   bool m_shown = false;  // the panel is on screen: not closed, not behind another tab

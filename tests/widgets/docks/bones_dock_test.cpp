@@ -6,6 +6,7 @@
 #include "tests/support/temp_dir.h"
 #include "tests/widgets/widget_test_support.h"
 #include "widgets/document/document.h"
+#include "widgets/document/timeline.h"
 #include "widgets/main_window.h"
 #include "widgets/viewport/pose_tool.h"
 #include "widgets/viewport/split_view.h"
@@ -59,6 +60,21 @@ TEST(BonesDock, AutoRigIsOneUndoStepAndThePanelPosesAndPlaysTheRig) {
   // A clip at its middle moves the head.
   dock->showClip("head_turn", 0.75);
   EXPECT_GT((left->scene().meshes[0].positions - rest).rowwise().norm().maxCoeff(), 1.0);
+  // Play Clip takes the shared timeline with the clip's length; scrubbing it poses the head.
+  Timeline* timeline = w.timeline();
+  dock->playClip("head_turn");
+  EXPECT_EQ(timeline->owner(), dock);
+  EXPECT_TRUE(timeline->playing());
+  double clipLength = 0.0;
+  for (const Animation& a : rig->scene->animations)
+    if (a.name == "head_turn") clipLength = a.duration();
+  EXPECT_EQ(timeline->frames(), static_cast<int>(std::lround(clipLength * timeline->fps())));
+  timeline->setPlaying(false);
+  timeline->setTime(0.0);
+  const MatrixX3d atStart = left->scene().meshes[0].positions;
+  timeline->setTime(0.75);
+  EXPECT_GT((left->scene().meshes[0].positions - atStart).rowwise().norm().maxCoeff(), 1.0);
+  timeline->release(dock);
   // Dragging the slider re-places the facial bones live in the view, without a rig or an undo step;
   // releasing it re-rigs.
   QSlider* slider = dock->boneSlider();

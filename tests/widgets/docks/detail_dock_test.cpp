@@ -12,6 +12,7 @@
 #include "tests/widgets/widget_test_support.h"
 #include "widgets/document/commands.h"
 #include "widgets/document/document.h"
+#include "widgets/document/timeline.h"
 #include "widgets/main_window.h"
 #include "widgets/viewport/split_view.h"
 #include "widgets/viewport/viewport.h"
@@ -137,6 +138,51 @@ TEST(DetailDock, RegionsPatternsPreviewAndBakeWithUndo) {
   dock->removeCurrent();
   EXPECT_TRUE(dock->regions().empty());
   EXPECT_TRUE(dock->status()->text().contains("No regions"));
+}
+
+TEST(DetailDock, PlaysInTheSharedTimelineAndGivesTheViewBackToAnotherPanel) {
+  MainWindow w;
+  w.resize(1400, 800);
+  w.show();
+  ASSERT_TRUE(test::openSampleAndWait(w));
+  auto* dock = w.findChild<DetailDock*>();
+  dock->raise();
+  QCoreApplication::processEvents();
+  Document* doc = w.document();
+  const MeshPart& head = doc->project().find("template")->scene->meshes[0];
+  const Vec3 top = head.positions.colwise().maxCoeff().transpose();
+  const int forehead = PointIndex(head.positions).nearest(Vec3(0.0, 0.6 * top.y(), top.z()));
+  Selection sel{"template", 0, regionAround(head, head.positions.row(forehead).transpose(), 0.25 * top.y(), "p").vertices, {}};
+  doc->undoStack()->push(new SelectionCommand(doc, sel, false, "select"));
+  Timeline* timeline = w.timeline();
+  EXPECT_EQ(timeline->owner(), nullptr);  // nothing to play yet
+  ASSERT_TRUE(dock->addRegionFromSelection());
+  EXPECT_EQ(timeline->owner(), dock);
+  // Scrubbing the timeline moves the preview; its frames are what Bake makes.
+  Viewport* left = w.splitView()->left();
+  timeline->setTime(0.0);
+  const MatrixX3d rest = left->scene().meshes[0].positions;
+  timeline->setTime(0.5);
+  EXPECT_GT((left->scene().meshes[0].positions - rest).cwiseAbs().maxCoeff(), 1e-6);
+  timeline->setFrames(12);
+  QSignalSpy baked(dock, &DetailDock::baked);
+  dock->bake();
+  ASSERT_TRUE(baked.wait(30000));
+  EXPECT_EQ(doc->project().find("detail")->scene->meshes[0].morphTargets.size(), head.morphTargets.size() + 12);
+  // Another panel takes the timeline: the template view shows the head as it is, and scrubbing
+  // leaves it alone.
+  QObject other;
+  timeline->claim(&other, "Other");
+  EXPECT_EQ(left->scene().meshes[0].vertexCount(), head.vertexCount());
+  timeline->setTime(0.2);
+  EXPECT_EQ(left->scene().meshes[0].vertexCount(), head.vertexCount());
+  // Raising the panel again takes it back.
+  w.findChild<BonesDock*>()->raise();
+  QCoreApplication::processEvents();
+  dock->raise();
+  QCoreApplication::processEvents();
+  EXPECT_EQ(timeline->owner(), dock);
+  EXPECT_GT(left->scene().meshes[0].vertexCount(), head.vertexCount());
 }
 
 TEST(DetailDock, SeveralPatternsPerRegionAddRemoveReorderEnable) {
