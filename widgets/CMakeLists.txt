@@ -2,7 +2,7 @@ add_library(mien_widgets STATIC
   viewport/camera.cpp viewport/camera.h
   viewport/mesh_drawable.cpp viewport/mesh_drawable.h
   viewport/viewport.cpp viewport/viewport.h viewport/tool.h viewport/selection_tools.cpp viewport/selection_tools.h
-  viewport/landmark_tool.cpp viewport/landmark_tool.h viewport/pin_tool.cpp viewport/pin_tool.h viewport/pose_tool.cpp viewport/pose_tool.h
+  viewport/landmark_tool.cpp viewport/landmark_tool.h viewport/pin_tool.cpp viewport/pin_tool.h viewport/pose_tool.cpp viewport/pose_tool.h viewport/layer_tool.cpp viewport/layer_tool.h
   viewport/split_view.cpp viewport/split_view.h
   dialogs/io_dialogs.cpp dialogs/io_dialogs.h dialogs/preferences_dialog.cpp dialogs/preferences_dialog.h
   document/document.cpp document/document.h document/commands.cpp document/commands.h document/autosave.cpp document/autosave.h

@@ -17,6 +17,7 @@
 #include "widgets/document/document.h"
 #include "widgets/document/timeline.h"
 #include "widgets/viewport/landmark_tool.h"
+#include "widgets/viewport/layer_tool.h"
 #include "widgets/viewport/pin_tool.h"
 #include "widgets/viewport/pose_tool.h"
 #include "widgets/viewport/selection_tools.h"
@@ -74,6 +75,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   m_tools[4] = new LandmarkTool(m_doc, this);
   m_tools[5] = new PinTool(m_doc, this);
   m_tools[6] = new PoseTool(this);
+  m_tools[7] = new LayerTool(this);
   for (ViewportTool* t : m_tools) connect(t, &ViewportTool::changed, this, &MainWindow::updateToolStatus);
   m_counts = new QLabel(this);
   m_selection = new QLabel(this);
@@ -160,7 +162,9 @@ void MainWindow::createDocks() {
   addDockWidget(Qt::LeftDockWidgetArea, m_bonesDock);
   tabifyDockWidget(m_correspondenceDock, m_transferDock);
   tabifyDockWidget(m_transferDock, m_bonesDock);
-  m_detailDock = new DetailDock(m_doc, m_split, m_timeline, run, this);
+  auto* detail = new DetailDock(m_doc, m_split, m_timeline, run, this);
+  detail->setLayerTool(static_cast<LayerTool*>(m_tools[7]));
+  m_detailDock = detail;
   addDockWidget(Qt::LeftDockWidgetArea, m_detailDock);
   tabifyDockWidget(m_bonesDock, m_detailDock);
   m_landmarkDock->raise();

@@ -82,10 +82,11 @@ void MainWindow::setWireframe(bool on) { m_wireAction->setChecked(on); }
 void MainWindow::createToolActions(QToolBar* tools) {
   QMenu* menu = menuBar()->addMenu(tr("&Tools"));
   auto* group = new QActionGroup(this);
-  const QKeySequence keys[] = {QKeySequence(Qt::Key_V), QKeySequence(Qt::Key_G), QKeySequence(Qt::Key_B), QKeySequence(Qt::Key_O),
-                               QKeySequence(Qt::Key_L), QKeySequence(Qt::Key_C), QKeySequence(Qt::Key_R)};
+  const QKeySequence keys[] = {QKeySequence(Qt::Key_V), QKeySequence(Qt::Key_G), QKeySequence(Qt::Key_B),
+                               QKeySequence(Qt::Key_O), QKeySequence(Qt::Key_L), QKeySequence(Qt::Key_C),
+                               QKeySequence(Qt::Key_R), QKeySequence(Qt::Key_T)};
   const QString texts[] = {tr("Select &Vertices"), tr("Select F&aces"),       tr("&Brush Select"), tr("Lass&o Select"),
-                           tr("Place &Landmarks"), tr("Fix &Correspondence"), tr("&Pose Bones")};
+                           tr("Place &Landmarks"), tr("Fix &Correspondence"), tr("&Pose Bones"),   tr("Pattern La&yer")};
   for (int i = 0; i < kToolCount; ++i) {
     QAction* a = menu->addAction(texts[i]);
     a->setCheckable(true);

@@ -83,8 +83,10 @@ int main(int argc, char** argv) {
   QCommandLineOption detailTime(QStringLiteral("detail-time"),
                                 QApplication::translate("main", "With --detail: the time of the clip to show, in seconds"),
                                 QStringLiteral("seconds"));
+  QCommandLineOption layerOption(QStringLiteral("layer-gizmo"),
+                                 QApplication::translate("main", "With --detail: show the first region's pattern layer gizmo"));
   parser.addOptions({sample, open, shot, size, wire, landmarksTool, previewOption, frames, viewOption, rigOption, poseOption,
-                     detailOption, detailTime});
+                     detailOption, detailTime, layerOption});
   parser.process(app);
 
   mien::widgets::MainWindow window;
@@ -183,7 +185,8 @@ int main(int argc, char** argv) {
     auto* detail = window.findChild<mien::widgets::DetailDock*>();
     const QString file = parser.value(detailOption);
     const double at = parser.isSet(detailTime) ? parser.value(detailTime).toDouble() : 0.5;
-    QObject::connect(&window, &mien::widgets::MainWindow::sceneLoaded, detail, [detail, file, at](bool ok) {
+    const bool gizmo = parser.isSet(layerOption);
+    QObject::connect(&window, &mien::widgets::MainWindow::sceneLoaded, detail, [&window, detail, file, at, gizmo](bool ok) {
       if (!ok) return;
       detail->raise();
       if (!detail->loadRegionsFile(file)) {
@@ -191,6 +194,7 @@ int main(int argc, char** argv) {
         return;
       }
       detail->setTime(at);
+      if (gizmo) window.setTool(mien::widgets::MainWindow::Tool::Layer);
     });
   }
 

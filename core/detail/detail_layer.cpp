@@ -115,6 +115,7 @@ DetailEvaluator::DetailEvaluator(const MeshPart& mesh, const DetailRegion& spec)
     throw InvalidInput("detail: region '" + m_region.name + "': the layer's scale must be a positive number");
   const double sx = L.scale * (L.sizeX > 0.0 ? L.sizeX : (hx > 0.0 ? hx : 1.0)),
                sy = L.scale * (L.sizeY > 0.0 ? L.sizeY : (hy > 0.0 ? hy : 1.0));
+  m_frame = {c, ex, ey, normal, sx, sy};
   m_x.resize(static_cast<size_t>(n));
   m_y.resize(static_cast<size_t>(n));
   for (size_t i = 0; i < static_cast<size_t>(n); ++i) {

@@ -84,6 +84,15 @@ struct DetailRegion {
 /// r < 1
 [[nodiscard]] std::vector<int> validVertices(int count, double percent, int repeats, std::uint64_t seed, std::int64_t period);
 
+/// Where a region's layer lies: the layer's centre (before its offset), the unit axes of its x and y
+/// in the region's tangent plane (after its rotation), the region's mean normal, and the world
+/// half-extents of the layer's unit square (after its scale). The pattern's origin (x = y = 0) is at
+/// centre + sizeX·offsetX·ex + sizeY·offsetY·ey.
+struct LayerFrame {
+  Vec3 centre = Vec3::Zero(), ex = Vec3::UnitX(), ey = Vec3::UnitY(), normal = Vec3::UnitZ();
+  double sizeX = 1.0, sizeY = 1.0;
+};
+
 /// Evaluates one region's layer; keeps what does not change over time (coordinates, normals, damping,
 /// delays, compiled patterns).
 class DetailEvaluator {
@@ -95,6 +104,7 @@ class DetailEvaluator {
   [[nodiscard]] const std::vector<double>& x() const { return m_x; }
   [[nodiscard]] const std::vector<double>& y() const { return m_y; }
   [[nodiscard]] const std::vector<double>& damping() const { return m_damping; }
+  [[nodiscard]] const LayerFrame& frame() const { return m_frame; }
   /// The offset along the normal of every region vertex (region order) at clip time `seconds` of a clip
   /// `duration` long, the intensity (0..1) over time given by `intensity`. With fewer than 100 % valid
   /// vertices, those of this period are computed now and every other keeps the offset it had at the end
@@ -118,7 +128,8 @@ class DetailEvaluator {
   std::vector<PatternFunction> m_functions;
   std::vector<std::vector<double>> m_delay;  // per pattern, per region vertex
   std::vector<double> m_x, m_y, m_damping;
-  MatrixX3d m_normals;   // per region vertex
+  MatrixX3d m_normals;  // per region vertex
+  LayerFrame m_frame;
   double m_scale = 1.0;  // bbox diagonal
 };
 

@@ -25,6 +25,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 namespace mien::widgets {
 
@@ -591,6 +592,70 @@ void DetailDock::showAt(double seconds) {
     m.positions = e.displaced(m.positions, e.offsets(seconds, d, intensity));
   m_views->left()->setScene(shown, false);
   m_previewing = true;
+}
+
+std::optional<LayerGizmo> DetailDock::layerGizmo() const {
+  const int i = m_list->currentRow();
+  if (!m_shown || !m_previewing || m_timeline->owner() != this || !m_prepared || i < 0 ||
+      i >= static_cast<int>(m_prepared->evaluators.size()))
+    return std::nullopt;
+  const std::vector<DetailRegion> all = regions();
+  if (i >= static_cast<int>(all.size())) return std::nullopt;
+  const LayerFrame& f = m_prepared->evaluators[static_cast<size_t>(i)].frame();
+  const PatternLayer& L = all[static_cast<size_t>(i)].layer;
+  LayerGizmo g;
+  g.centre = f.centre + f.sizeX * L.offsetX * f.ex + f.sizeY * L.offsetY * f.ey;
+  g.axisX = f.sizeX * f.ex;
+  g.axisY = f.sizeY * f.ey;
+  g.normal = f.normal;
+  return g;
+}
+
+void DetailDock::setLayerTool(LayerTool* tool) {
+  tool->setGizmo([this](const Viewport& view) -> std::optional<LayerGizmo> {
+    if (&view != m_views->left()) return std::nullopt;
+    return layerGizmo();
+  });
+  connect(tool, &LayerTool::refused, m_status, &QLabel::setText);
+  connect(m_list, &QListWidget::currentRowChanged, tool, &ViewportTool::changed);
+  connect(tool, &LayerTool::started, this, [this](LayerTool::Mode) {
+    const std::vector<DetailRegion> all = regions();
+    const int i = m_list->currentRow();
+    if (i >= 0 && i < static_cast<int>(all.size())) m_dragStart = all[static_cast<size_t>(i)].layer;
+    m_lastField.clear();  // each drag is its own undo step
+  });
+  connect(tool, &LayerTool::dragged, this, [this](LayerTool::Mode mode, double dx, double dy, double degrees, double ratio) {
+    std::vector<DetailRegion> all = regions();
+    const int i = m_list->currentRow();
+    if (i < 0 || i >= static_cast<int>(all.size())) return;
+    PatternLayer L = m_dragStart;
+    if (mode == LayerTool::Mode::Move) {
+      L.offsetX += dx;
+      L.offsetY += dy;
+    } else if (mode == LayerTool::Mode::Turn) {
+      // The layer turns about the pattern's origin: the offset (in the turned axes) is turned back.
+      const double a = degrees * std::numbers::pi / 180.0;
+      const bool framed = m_prepared && i < static_cast<int>(m_prepared->evaluators.size());
+      const LayerFrame f = framed ? m_prepared->evaluators[static_cast<size_t>(i)].frame() : LayerFrame{};
+      const double fx = f.sizeX, fy = f.sizeY;
+      const double wx = fx * m_dragStart.offsetX, wy = fy * m_dragStart.offsetY;
+      L.offsetX = (wx * std::cos(a) + wy * std::sin(a)) / fx;
+      L.offsetY = (-wx * std::sin(a) + wy * std::cos(a)) / fy;
+      L.rotation = std::remainder(m_dragStart.rotation + degrees, 360.0);
+    } else if (mode == LayerTool::Mode::Scale) {
+      L.scale = std::clamp(m_dragStart.scale * ratio, 0.05, 20.0);
+      L.offsetX *= m_dragStart.scale / L.scale;  // the pattern's origin stays where it is
+      L.offsetY *= m_dragStart.scale / L.scale;
+    }
+    L.offsetX = std::clamp(L.offsetX, -2.0, 2.0);  // the panel's range
+    L.offsetY = std::clamp(L.offsetY, -2.0, 2.0);
+    all[static_cast<size_t>(i)].layer = L;
+    const QString text = mode == LayerTool::Mode::Move   ? tr("Move pattern layer")
+                         : mode == LayerTool::Mode::Turn ? tr("Turn pattern layer")
+                                                         : tr("Scale pattern layer");
+    setRegions(all, text, QStringLiteral("layer-drag"));
+    m_list->setCurrentRow(i);
+  });
 }
 
 void DetailDock::bake() {

@@ -18,6 +18,7 @@
 
 #include "core/detail/detail_layer.h"
 #include "widgets/document/job.h"
+#include "widgets/viewport/layer_tool.h"
 
 #include <QDockWidget>
 
@@ -67,6 +68,10 @@ class DetailDock : public QDockWidget {
   void showAt(double seconds);
   /// Bakes every region (in the background) into the project's "detail" mesh.
   void bake();
+  /// Lets the layer tool show and drag the current region's pattern layer.
+  void setLayerTool(LayerTool* tool);
+  /// The current region's layer as shown in the template view, or nothing.
+  [[nodiscard]] std::optional<LayerGizmo> layerGizmo() const;
   [[nodiscard]] QListWidget* regionList() const { return m_list; }
   [[nodiscard]] QListWidget* patternList() const { return m_patterns; }
   [[nodiscard]] QComboBox* patternBox() const { return m_pattern; }
@@ -113,6 +118,7 @@ class DetailDock : public QDockWidget {
   bool m_previewing = false;
   bool m_shown = false;  // the panel is on screen: not closed, not behind another tab
   QString m_lastField;
+  PatternLayer m_dragStart;  // the layer as it was when the gizmo's drag began
   int m_lastIndex = -1;
   // The live preview: evaluators over the template mesh, rebuilt when the regions change.
   std::string m_cachedKey;

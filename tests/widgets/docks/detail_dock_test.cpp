@@ -14,6 +14,7 @@
 #include "widgets/document/document.h"
 #include "widgets/document/timeline.h"
 #include "widgets/main_window.h"
+#include "widgets/viewport/layer_tool.h"
 #include "widgets/viewport/split_view.h"
 #include "widgets/viewport/viewport.h"
 
@@ -24,9 +25,12 @@
 #include <QListWidget>
 #include <QSignalSpy>
 #include <QSlider>
+#include <QTest>
 #include <QUndoStack>
 
 #include <gtest/gtest.h>
+
+#include <numbers>
 
 namespace mien::widgets {
 
@@ -183,6 +187,86 @@ TEST(DetailDock, PlaysInTheSharedTimelineAndGivesTheViewBackToAnotherPanel) {
   QCoreApplication::processEvents();
   EXPECT_EQ(timeline->owner(), dock);
   EXPECT_GT(left->scene().meshes[0].vertexCount(), head.vertexCount());
+}
+
+namespace {
+void dragInView(Viewport* view, QPointF from, QPointF to, Qt::KeyboardModifiers mods = {}) {
+  QTest::mousePress(view, Qt::LeftButton, mods, from.toPoint());
+  for (int k = 1; k <= 10; ++k) {
+    const QPointF p = from + (to - from) * k / 10.0;
+    QMouseEvent move(QEvent::MouseMove, p, view->mapToGlobal(p), Qt::NoButton, Qt::LeftButton, mods);
+    QApplication::sendEvent(view, &move);
+  }
+  QTest::mouseRelease(view, Qt::LeftButton, mods, to.toPoint());
+}
+}  // namespace
+
+TEST(DetailDock, TheLayerGizmoMovesTurnsAndScalesThePatternLayer) {
+  MainWindow w;
+  w.resize(1400, 800);
+  w.show();
+  ASSERT_TRUE(test::openSampleAndWait(w));
+  auto* dock = w.findChild<DetailDock*>();
+  dock->raise();
+  QCoreApplication::processEvents();
+  Document* doc = w.document();
+  QUndoStack* undo = doc->undoStack();
+  const MeshPart& head = doc->project().find("template")->scene->meshes[0];
+  const Vec3 top = head.positions.colwise().maxCoeff().transpose();
+  const int forehead = PointIndex(head.positions).nearest(Vec3(0.0, 0.6 * top.y(), top.z()));
+  Selection sel{"template", 0, regionAround(head, head.positions.row(forehead).transpose(), 0.25 * top.y(), "p").vertices, {}};
+  undo->push(new SelectionCommand(doc, sel, false, "select"));
+  w.setTool(MainWindow::Tool::Layer);
+  auto* tool = static_cast<LayerTool*>(w.tool(MainWindow::Tool::Layer));
+  Viewport* left = w.splitView()->left();
+  // Without a region the tool says what to do.
+  QSignalSpy refused(tool, &LayerTool::refused);
+  QTest::mouseClick(left, Qt::LeftButton, {}, left->rect().center());
+  EXPECT_EQ(refused.count(), 1);
+  ASSERT_TRUE(dock->addRegionFromSelection());
+  dock->setTime(0.5);
+  left->viewFront();
+  QCoreApplication::processEvents();
+  std::optional<LayerGizmo> g = dock->layerGizmo();
+  ASSERT_TRUE(g.has_value());
+  // Seen from the front the layer's x axis points right on the screen and its y axis up.
+  const QPointF c = left->project(g->centre), ax = left->project(g->centre + g->axisX) - c,
+                ay = left->project(g->centre + g->axisY) - c;
+  ASSERT_GT(ax.x(), 5.0);
+  ASSERT_LT(ay.y(), -5.0);
+  EXPECT_EQ(tool->modeAt(*left, c, {}), LayerTool::Mode::Move);
+  // Move: a drag by a quarter of the half-width to the right is +0.25 in x, one undo step.
+  const int before = undo->count();
+  dragInView(left, c, c + 0.25 * ax);
+  EXPECT_EQ(undo->count(), before + 1);
+  EXPECT_NEAR(dock->regions()[0].layer.offsetX, 0.25, 0.03);
+  EXPECT_NEAR(dock->regions()[0].layer.offsetY, 0.0, 0.03);
+  // The square follows: its centre is where the drag ended.
+  g = dock->layerGizmo();
+  EXPECT_LT(QLineF(left->project(g->centre), c + 0.25 * ax).length(), 3.0);
+  // Turn: Shift+drag a quarter turn counter-clockwise on the screen about the centre.
+  const QPointF c2 = left->project(g->centre);
+  const double r = 0.8 * std::hypot(ax.x(), ax.y());
+  QTest::mousePress(left, Qt::LeftButton, Qt::ShiftModifier, (c2 + QPointF(r, 0)).toPoint());
+  for (int k = 1; k <= 12; ++k) {
+    const double a = std::numbers::pi / 2 * k / 12;
+    const QPointF p = c2 + QPointF(r * std::cos(a), -r * std::sin(a));
+    QMouseEvent move(QEvent::MouseMove, p, left->mapToGlobal(p), Qt::NoButton, Qt::LeftButton, Qt::ShiftModifier);
+    QApplication::sendEvent(left, &move);
+  }
+  QTest::mouseRelease(left, Qt::LeftButton, Qt::ShiftModifier, (c2 + QPointF(0, -r)).toPoint());
+  EXPECT_EQ(undo->count(), before + 2);
+  EXPECT_NEAR(dock->regions()[0].layer.rotation, 90.0, 4.0);
+  // The pattern's origin stayed put while the layer turned about it.
+  EXPECT_LT(QLineF(left->project(dock->layerGizmo()->centre), c2).length(), 3.0);
+  // Scale: Ctrl+drag away to twice the distance doubles the layer.
+  dragInView(left, c2 + QPointF(20, 0), c2 + QPointF(40, 0), Qt::ControlModifier);
+  EXPECT_NEAR(dock->regions()[0].layer.scale, 2.0, 0.1);
+  EXPECT_LT(QLineF(left->project(dock->layerGizmo()->centre), c2).length(), 3.0);
+  EXPECT_NEAR(dock->layerScaleBox()->value(), dock->regions()[0].layer.scale, 0.005);  // the panel follows (2 decimals)
+  EXPECT_EQ(undo->count(), before + 3);
+  undo->undo();
+  EXPECT_NEAR(dock->regions()[0].layer.scale, 1.0, 1e-12);
 }
 
 TEST(DetailDock, SeveralPatternsPerRegionAddRemoveReorderEnable) {
