@@ -22,12 +22,14 @@ mien_test(core_mesh_test SOURCES core/mesh/polygons_test.cpp core/mesh/face_mesh
 mien_test(core_spatial_test SOURCES core/spatial/point_index_test.cpp core/spatial/triangle_index_test.cpp
   LIBS mien::spatial LABELS unit)
 mien_test(core_sample_test SOURCES core/sample/sample_head_test.cpp LIBS mien::spatial LABELS unit)
+find_package(OpenEXR CONFIG REQUIRED)  # the image tests read the maps back
+find_package(PNG REQUIRED)
 mien_test(core_io_test SOURCES core/io/atomic_file_test.cpp core/io/obj_format_test.cpp core/io/gltf_format_test.cpp core/io/fbx_format_test.cpp
-  core/io/assimp_import_test.cpp core/io/round_trip_test.cpp core/io/landmarks_io_test.cpp core/io/bad_input_test.cpp core/io/detail_io_test.cpp
-  LIBS mien::spatial LABELS unit)
+  core/io/assimp_import_test.cpp core/io/round_trip_test.cpp core/io/landmarks_io_test.cpp core/io/bad_input_test.cpp core/io/detail_io_test.cpp core/io/image_io_test.cpp
+  LIBS mien::spatial OpenEXR::OpenEXR PNG::PNG LABELS unit)
 
 mien_test(core_rig_test SOURCES core/rig/clustering_test.cpp core/rig/auto_rig_test.cpp core/rig/fit_bones_test.cpp LIBS mien::rig mien::sample LABELS unit)
-mien_test(core_detail_test SOURCES core/detail/pattern_test.cpp core/detail/detail_layer_test.cpp
+mien_test(core_detail_test SOURCES core/detail/pattern_test.cpp core/detail/detail_layer_test.cpp core/detail/detail_map_test.cpp
   LIBS mien::detail mien::sample LABELS unit)
 mien_test(core_transfer_test SOURCES core/transfer/align_test.cpp core/transfer/fit_test.cpp
   core/transfer/expression_clip_test.cpp LIBS mien::transfer mien::sample mien::io LABELS unit)

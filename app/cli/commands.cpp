@@ -160,8 +160,12 @@ int demo(const std::string& outDir, int vertices) {
       written.push_back(dt.region);
       dt.out = (fs::path(dir) / "sample_detail.glb").string();
       dt.report = (fs::path(dir) / "sample_detail_report.json").string();
+      // And the patterns at the clip's middle as an engine's wrinkle map.
+      dt.normalMap = (fs::path(dir) / "sample_detail_normal.png").string();
+      dt.mapSize = 1024;
       if (const int code = detail(dt); code != kExitOk) return code;
       written.push_back(dt.out);
+      written.push_back(dt.normalMap);
       written.push_back(dt.report);
       // As FBX too, with the summary its checks compare against.
       ImportResult baked = importScene(dt.out);

@@ -3,6 +3,7 @@
 #include "app/cli/cli_support.h"
 #include "core/io/atomic_file.h"
 #include "core/io/detail_io.h"
+#include "core/io/image_io.h"
 #include "core/io/landmarks_io.h"
 #include "core/io/scene_io.h"
 
@@ -10,6 +11,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <filesystem>
 
 namespace mien::cli {
 
@@ -17,9 +19,26 @@ int detail(const DetailArgs& args) {
   return guarded([&] {
     const auto start = std::chrono::steady_clock::now();
     ConsoleProgress progress;
-    const std::string ext = writableFormat(args.out);
-    if (ext != "glb" && ext != "gltf" && ext != "fbx")
-      throw IoError(args.out, "baked detail needs glTF, GLB or FBX ('." + ext + "' holds no morph animation)");
+    if (args.out.empty() && args.normalMap.empty() && args.displacementMap.empty())
+      throw InvalidInput("give --out (morph targets), --normal-map or --displacement-map");
+    if (!args.out.empty()) {
+      const std::string ext = writableFormat(args.out);
+      if (ext != "glb" && ext != "gltf" && ext != "fbx")
+        throw IoError(args.out, "baked detail needs glTF, GLB or FBX ('." + ext + "' holds no morph animation)");
+    }
+    for (const std::string& map : {args.normalMap, args.displacementMap}) {
+      if (map.empty()) continue;
+      const std::string ext = fileExtension(map);
+      if (ext != "png" && ext != "exr") throw IoError(map, "detail maps are written as .png or .exr, not '." + ext + "'");
+      const std::filesystem::path folder = std::filesystem::absolute(map).parent_path();
+      if (!std::filesystem::is_directory(folder)) throw IoError(map, "the folder " + folder.string() + " does not exist");
+    }
+    const double clipLength = args.frames / args.fps;
+    const double mapTime = args.mapTime.value_or(clipLength / 2.0);
+    if (!args.normalMap.empty() || !args.displacementMap.empty())
+      if (!(mapTime >= 0.0 && mapTime <= clipLength))
+        throw InvalidInput("--map-time " + std::to_string(mapTime) + " lies outside the clip (0 to " +
+                           std::to_string(clipLength) + " s)");
     if (!args.pattern.empty() && !args.formula.empty()) throw InvalidInput("give --pattern or --formula, not both");
     const Scene scene = importScene(args.in).scene;
     if (args.mesh < 0 || args.mesh >= static_cast<int>(scene.meshes.size()))
@@ -62,17 +81,63 @@ int detail(const DetailArgs& args) {
       if (args.repeats) r.options.repeats = *args.repeats;
       if (args.seed) r.options.seed = *args.seed;
     }
+    // The maps are made before the morph targets, and every output is checked before any work.
+    DetailMaps maps;
+    double mapSeconds = 0.0;
+    if (!args.normalMap.empty() || !args.displacementMap.empty()) {
+      DetailMapOptions mo;
+      mo.size = args.mapSize;
+      mo.time = mapTime;
+      mo.duration = clipLength;
+      mo.levels = args.levels;
+      mo.flipGreen = args.flipGreen;
+      SubProgress mapProgress(&progress, 0.0, args.out.empty() ? 0.9 : 0.3);
+      const auto mapStart = std::chrono::steady_clock::now();
+      maps = bakeDetailMaps(mesh, regions, mo, mapProgress.get());
+      mapSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - mapStart).count();
+      if (maps.patternTexels == 0)
+        std::cerr << "mien-cli: note: the patterns cover no texel of the maps at " << mapTime
+                  << " s (no UVs under the regions, or the pattern is at rest then)\n";
+    }
+    nlohmann::json mapReport = nlohmann::json::object();
+    const auto writeMaps = [&] {
+      if (args.normalMap.empty() && args.displacementMap.empty()) return;
+      mapReport = {{"size", maps.size},
+                   {"time", mapTime},
+                   {"peak_displacement", maps.peak},
+                   {"pattern_texels", maps.patternTexels},
+                   {"overlapping_texels", maps.overlapTexels},
+                   {"normal_convention", args.flipGreen ? "directx" : "opengl"},
+                   {"seconds", mapSeconds}};
+      if (!args.normalMap.empty()) {
+        writeDetailMap(args.normalMap, maps, DetailMapKind::Normal);
+        mapReport["normal_map"] = args.normalMap;
+      }
+      if (!args.displacementMap.empty()) {
+        mapReport["displacement_map"] = args.displacementMap;
+        mapReport["displacement_scale"] = writeDetailMap(args.displacementMap, maps, DetailMapKind::Displacement);
+      }
+      std::cout << "Detail maps of " << args.in << " at " << mapTime << " s: " << maps.size << " x " << maps.size << " texels, "
+                << maps.patternTexels << " under the patterns (peak " << maps.peak << ")\n";
+    };
+    if (args.out.empty()) {
+      writeMaps();
+      if (!args.report.empty())
+        writeFileAtomic(args.report, nlohmann::json{{"input", args.in}, {"maps", mapReport}}.dump(2) + "\n");
+      return kExitOk;
+    }
     DetailBakeOptions b;
     b.mesh = args.mesh;
     b.levels = args.levels;
     b.frames = args.frames;
     b.fps = args.fps;
     b.driver = args.driver;
-    SubProgress bakeProgress(&progress, 0.0, 0.85);
+    SubProgress bakeProgress(&progress, maps.size > 0 ? 0.3 : 0.0, 0.85);
     const auto bakeStart = std::chrono::steady_clock::now();
     const DetailBakeResult r = bakeDetail(scene, regions, b, bakeProgress.get());
     const double bakeSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - bakeStart).count();
     checkpoint(&progress, 0.85, "writing");
+    writeMaps();
     const ExportResult written = exportScene(r.scene, args.out);
     nlohmann::json regionReport = nlohmann::json::array();
     for (size_t k = 0; k < regions.size(); ++k) {
@@ -105,6 +170,7 @@ int detail(const DetailArgs& args) {
         {"peak_offset", r.peakOffset},
         {"computed_vertices_per_frame", {{"min", *minValid}, {"max", *maxValid}}},
         {"notes", r.notes},
+        {"maps", mapReport},
         {"warnings", written.warnings},
         {"seconds",
          {{"bake", bakeSeconds}, {"total", std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()}}}};

@@ -1,6 +1,7 @@
 #pragma once
 /// \file `mien-cli detail`: animated detail patterns on regions of a head (core/detail), baked into
-/// morph targets with a morph-weight clip.
+/// morph targets with a morph-weight clip, and/or into a normal and a displacement map at one moment
+/// (core/detail/detail_map.h) for engines.
 
 #include <optional>
 #include <string>
@@ -21,7 +22,11 @@ struct DetailArgs {
   std::optional<unsigned long long> seed;
   int levels = 2;  ///< local subdivision levels (0: none)
   int mesh = 0;
-  std::string driver;  ///< a blend shape whose weight in the first clip drives the intensity
+  std::string driver;                      ///< a blend shape whose weight in the first clip drives the intensity
+  std::string normalMap, displacementMap;  ///< .png or .exr files of the patterns at mapTime
+  int mapSize = 1024;
+  std::optional<double> mapTime;  ///< seconds into the clip (default its middle)
+  bool flipGreen = false;         ///< DirectX normal map
 };
 
 int detail(const DetailArgs& args);

@@ -107,7 +107,12 @@ int main(int argc, char** argv) {
   cDetail->add_option("in", d.in, "the head")->required();
   cDetail->add_option("--region", d.region, "the regions (JSON: vertices, or a ball at a point or landmark; optional patterns)")
       ->required();
-  cDetail->add_option("--out", d.out, "the result: glb, gltf or fbx")->required();
+  cDetail->add_option("--out", d.out, "the result: glb, gltf or fbx (morph targets and a clip)");
+  cDetail->add_option("--normal-map", d.normalMap, "a tangent-space normal map of the patterns at --map-time (png or exr)");
+  cDetail->add_option("--displacement-map", d.displacementMap, "a displacement map of the patterns at --map-time (png or exr)");
+  cDetail->add_option("--map-size", d.mapSize, "texels per side of the maps")->check(CLI::Range(16, 8192));
+  cDetail->add_option("--map-time", d.mapTime, "seconds into the clip for the maps (default its middle)");
+  cDetail->add_flag("--flip-green", d.flipGreen, "DirectX normal map (Unreal): green points down the texture");
   cDetail->add_option("--landmarks", d.landmarks, "landmarks of the head, for regions placed at a landmark");
   cDetail->add_option("--pattern", d.pattern,
                       "built-in pattern for regions without their own: forehead, eye-corner, cheek, frown, dimple, eye-pouch");

@@ -1,7 +1,7 @@
 find_package(muparser REQUIRED)  # Debian's libmuparser-dev: user pattern formulas
 find_package(OpenMP REQUIRED)
 mien_core_module(detail
-  SOURCES pattern.cpp pattern_dispatch.cpp region.cpp subdivide_region.cpp detail_layer.cpp
+  SOURCES pattern.cpp pattern_dispatch.cpp region.cpp subdivide_region.cpp detail_layer.cpp detail_map.cpp
   DEPS mien::spatial
   PRIVATE_DEPS muparser::muparser OpenMP::OpenMP_CXX)
 # The pattern kernel three times: the baseline instruction set, AVX2 + FMA and AVX-512, chosen at run time.

@@ -146,33 +146,67 @@ DetailEvaluator::DetailEvaluator(const MeshPart& mesh, const DetailRegion& spec)
   }
 }
 
+std::vector<double> DetailEvaluator::sampleOffsets(const LayerSamples& points, double seconds, double duration,
+                                                   double intensity) const {
+  const size_t m = points.x.size();
+  if (points.y.size() != m || points.damping.size() != m || points.delay.size() != m_patterns.size())
+    throw InvalidInput("detail: layer samples need x, y, damping and one delay per pattern for every point");
+  std::vector<const double*> delays;
+  for (const std::vector<double>& d : points.delay) {
+    if (d.size() != m) throw InvalidInput("detail: layer samples need one delay per pattern for every point");
+    delays.push_back(d.data());
+  }
+  std::vector<double> sum(m, 0.0);
+  combine(points.x.data(), points.y.data(), points.damping.data(), delays, m, seconds, duration, intensity, sum.data());
+  return sum;
+}
+
+void DetailEvaluator::combine(const double* x, const double* y, const double* damping, const std::vector<const double*>& delays,
+                              size_t m, double seconds, double duration, double intensity, double* sum) const {
+  std::fill(sum, sum + m, 0.0);
+  std::vector<double> f(m);
+  const double phase = duration > 0.0 ? std::clamp(seconds / duration, 0.0, 1.0) : 0.0;
+  const double s = std::clamp(intensity, 0.0, 1.0);
+  for (size_t k = 0; k < m_patterns.size() && m > 0; ++k) {
+    const DetailPattern& p = m_patterns[k];
+    if (!p.enabled || s == 0.0) continue;
+    const double t = p.t0 + (p.t1 - p.t0) * phase;
+    m_functions[k].evaluate(x, y, static_cast<int>(m), t, f.data());
+    const double amp = p.amplitude * m_scale;
+    const double* delay = delays[k];
+    for (size_t j = 0; j < m; ++j) {
+      const double reveal =
+          p.motion.kind == MotionKind::None ? s : smoothstep((s * (1.0 + p.motion.spread) - delay[j]) / p.motion.spread);
+      sum[j] += amp * reveal * f[j];
+    }
+  }
+  for (size_t j = 0; j < m; ++j) sum[j] *= damping[j];
+}
+
 void DetailEvaluator::patternsAt(const std::vector<int>& members, double seconds, double duration, double intensity,
                                  std::vector<double>& out) const {
   const size_t m = members.size();
   if (m == 0) return;
-  std::vector<double> u(m), v(m), f(m), sum(m, 0.0);
+  if (m == m_x.size()) {  // every vertex, in order: straight from the arrays
+    std::vector<const double*> delays;
+    for (const std::vector<double>& d : m_delay) delays.push_back(d.data());
+    combine(m_x.data(), m_y.data(), m_damping.data(), delays, m, seconds, duration, intensity, out.data());
+    return;
+  }
+  LayerSamples at;
+  at.x.resize(m);
+  at.y.resize(m);
+  at.damping.resize(m);
+  at.delay.assign(m_patterns.size(), std::vector<double>(m));
   for (size_t j = 0; j < m; ++j) {
-    u[j] = m_x[static_cast<size_t>(members[j])];
-    v[j] = m_y[static_cast<size_t>(members[j])];
+    const auto i = static_cast<size_t>(members[j]);
+    at.x[j] = m_x[i];
+    at.y[j] = m_y[i];
+    at.damping[j] = m_damping[i];
+    for (size_t k = 0; k < m_patterns.size(); ++k) at.delay[k][j] = m_delay[k][i];
   }
-  const double phase = duration > 0.0 ? std::clamp(seconds / duration, 0.0, 1.0) : 0.0;
-  const double s = std::clamp(intensity, 0.0, 1.0);
-  for (size_t k = 0; k < m_patterns.size(); ++k) {
-    const DetailPattern& p = m_patterns[k];
-    if (!p.enabled || s == 0.0) continue;
-    const double t = p.t0 + (p.t1 - p.t0) * phase;
-    m_functions[k].evaluate(u.data(), v.data(), static_cast<int>(m), t, f.data());
-    const double amp = p.amplitude * m_scale;
-    const std::vector<double>& delay = m_delay[k];
-    for (size_t j = 0; j < m; ++j) {
-      const double reveal =
-          p.motion.kind == MotionKind::None
-              ? s
-              : smoothstep((s * (1.0 + p.motion.spread) - delay[static_cast<size_t>(members[j])]) / p.motion.spread);
-      sum[j] += amp * reveal * f[j];
-    }
-  }
-  for (size_t j = 0; j < m; ++j) out[static_cast<size_t>(members[j])] = sum[j] * m_damping[static_cast<size_t>(members[j])];
+  const std::vector<double> sum = sampleOffsets(at, seconds, duration, intensity);
+  for (size_t j = 0; j < m; ++j) out[static_cast<size_t>(members[j])] = sum[j];
 }
 
 std::vector<double> DetailEvaluator::offsets(double seconds, double duration, const std::function<double(double)>& intensity,

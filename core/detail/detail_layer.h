@@ -93,6 +93,13 @@ struct LayerFrame {
   double sizeX = 1.0, sizeY = 1.0;
 };
 
+/// Points of a layer between its vertices (texels of a map): each point's layer coordinates, damping
+/// and, per pattern, its delay along the pattern's sweep (interpolated from the region's vertices).
+struct LayerSamples {
+  std::vector<double> x, y, damping;
+  std::vector<std::vector<double>> delay;  ///< per pattern, per point
+};
+
 /// Evaluates one region's layer; keeps what does not change over time (coordinates, normals, damping,
 /// delays, compiled patterns).
 class DetailEvaluator {
@@ -105,6 +112,13 @@ class DetailEvaluator {
   [[nodiscard]] const std::vector<double>& y() const { return m_y; }
   [[nodiscard]] const std::vector<double>& damping() const { return m_damping; }
   [[nodiscard]] const LayerFrame& frame() const { return m_frame; }
+  /// Pattern k's delay along its sweep, per region vertex (0 for a pattern without motion).
+  [[nodiscard]] const std::vector<double>& delay(int pattern) const { return m_delay[static_cast<size_t>(pattern)]; }
+  [[nodiscard]] int patternCount() const { return static_cast<int>(m_patterns.size()); }
+  /// The offsets along the normal at arbitrary points (every point valid), as offsets() gives them at
+  /// the vertices. 	hrows InvalidInput when the samples' arrays differ in length or miss a pattern's delays
+  [[nodiscard]] std::vector<double> sampleOffsets(const LayerSamples& points, double seconds, double duration,
+                                                  double intensity) const;
   /// The offset along the normal of every region vertex (region order) at clip time `seconds` of a clip
   /// `duration` long, the intensity (0..1) over time given by `intensity`. With fewer than 100 % valid
   /// vertices, those of this period are computed now and every other keeps the offset it had at the end
@@ -122,6 +136,9 @@ class DetailEvaluator {
   static constexpr std::int64_t kLookbackPeriods = 64;  // a vertex null for longer rests
   void patternsAt(const std::vector<int>& members, double seconds, double duration, double intensity,
                   std::vector<double>& out) const;
+  // The patterns summed and damped at m points given by their arrays (delays: one array per pattern).
+  void combine(const double* x, const double* y, const double* damping, const std::vector<const double*>& delays, size_t m,
+               double seconds, double duration, double intensity, double* out) const;
   VertexRegion m_region;
   DetailOptions m_options;
   std::vector<DetailPattern> m_patterns;

@@ -421,6 +421,53 @@ TEST(Cli, DetailBakesPatternsOnRegionsIntoMorphTargetsAndAReport) {
   EXPECT_FALSE(std::filesystem::exists(dir.file("strip.glb")));
 }
 
+TEST(Cli, DetailBakesNormalAndDisplacementMapsForEngines) {
+  test::TempDir dir;
+  const std::string d = demoFolder(dir);
+  const std::string common = "detail " + q(d + "/sample_template.glb") + " --region " + q(d + "/sample_detail_regions.json") +
+                             " --landmarks " + q(d + "/sample_template_landmarks.json") + " --map-size 256";
+  const CliRun r = run(common + " --normal-map " + q(dir.file("n.png")) + " --displacement-map " + q(dir.file("d.exr")) +
+                           " --map-time 0.4 --report " + q(dir.file("maps.json")),
+                       dir);
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto rep = nlohmann::json::parse(std::ifstream(dir.file("maps.json")));
+  EXPECT_EQ(rep["maps"]["size"], 256);
+  EXPECT_EQ(rep["maps"]["time"], 0.4);
+  EXPECT_GT(rep["maps"]["pattern_texels"].get<int>(), 100);
+  EXPECT_GT(rep["maps"]["peak_displacement"].get<double>(), 0.0);
+  EXPECT_EQ(rep["maps"]["normal_convention"], "opengl");
+  // The files are what their names say: a PNG 256 wide, an OpenEXR.
+  const std::string png = readFile(dir.file("n.png")), exr = readFile(dir.file("d.exr"));
+  ASSERT_GT(png.size(), 24u);
+  EXPECT_EQ(png.substr(1, 3), "PNG");
+  EXPECT_EQ(static_cast<unsigned char>(png[18]) * 256 + static_cast<unsigned char>(png[19]), 256);  // IHDR width
+  ASSERT_GT(exr.size(), 4u);
+  EXPECT_EQ(exr.substr(0, 4), std::string("\x76\x2f\x31\x01", 4));
+  // Maps and morph targets from one run; the report has both.
+  const CliRun both = run(common + " --displacement-map " + q(dir.file("d.png")) + " --flip-green --frames 4 --out " +
+                              q(dir.file("both.glb")) + " --report " + q(dir.file("both.json")),
+                          dir);
+  ASSERT_EQ(both.code, 0) << both.err;
+  EXPECT_TRUE(std::filesystem::exists(dir.file("both.glb")));
+  const auto rb = nlohmann::json::parse(std::ifstream(dir.file("both.json")));
+  EXPECT_EQ(rb["maps"]["normal_convention"], "directx");
+  EXPECT_GT(rb["maps"]["displacement_scale"].get<double>(), 0.0);
+  EXPECT_EQ(rb["frames"], 4);
+  // Refused before any work, nothing written.
+  test::writeText(dir.file("bare.obj"), "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 2 0 0\nv 2 1 0\nf 1 2 3 4\nf 2 5 6 3\n");
+  test::writeText(dir.file("all.json"), R"({"name": "all", "vertices": [0, 1, 2, 3, 4, 5]})");
+  const std::string map = dir.file("never.png");
+  expectRefused({common + " --normal-map " + q(dir.file("never.jpg")), common + " --normal-map " + q(map) + " --map-time 99",
+                 common + " --normal-map " + q(dir.file("nowhere/never.png")),
+                 "detail " + q(d + "/sample_template.glb") + " --region " + q(d + "/sample_detail_regions.json") +
+                     " --landmarks " + q(d + "/sample_template_landmarks.json"),  // no output at all
+                 "detail " + q(dir.file("bare.obj")) + " --region " + q(dir.file("all.json")) +
+                     " --pattern dimple --levels 0 --normal-map " + q(map)},  // no UVs
+                map, dir);
+  EXPECT_FALSE(std::filesystem::exists(dir.file("never.jpg")));
+  EXPECT_EQ(run(common + " --normal-map " + q(map) + " --map-size 4", dir).code, 2);
+}
+
 TEST(Cli, DetailRefusesBadInputAndWritesNothing) {
   test::TempDir dir;
   const std::string d = demoFolder(dir);

@@ -120,8 +120,8 @@ DetailDock::DetailDock(Document* doc, SplitView* views, Timeline* timeline, JobR
   m_offsetX = spin(body, -2, 2, 0.05, 2, tr("Moves the pattern layer across the region"));
   m_offsetY = spin(body, -2, 2, 0.05, 2, tr("Moves the pattern layer up or down the region"));
   m_size = spin(body, 0.05, 20, 0.05, 2, tr("Scales the pattern layer about its centre (1: fitted to the region)"));
-  m_falloff = spin(body, 0, 1, 0.05, 2,
-                   tr("How far in from the border the patterns fade in, as a share of the region's depth (0: no fade)"));
+  m_falloff =
+      spin(body, 0.01, 1, 0.05, 2, tr("How far in from the border the patterns fade in, as a share of the region's depth"));
   form->addRow(tr("Layer rotation"), m_rotation);
   form->addRow(tr("Layer offset X"), m_offsetX);
   form->addRow(tr("Layer offset Y"), m_offsetY);

@@ -1,0 +1,50 @@
+#pragma once
+/// \file Detail maps for engines: the regions' patterns at one moment, baked into the mesh's UV space as
+/// a displacement map and a tangent-space normal map (engine wrinkle maps blend such a map in by an
+/// expression's weight, instead of playing morph targets).
+///
+/// The regions are prepared as for the morph-target bake (locally subdivided, `levels`), every vertex
+/// valid (a still picture has no null vertices), and their offsets along the normal at clip time `time`
+/// (of a clip `duration` long) at full intensity are interpolated over each triangle's UVs: the
+/// displacement map holds that offset in world units. The normal map is the displaced surface's normal
+/// in each texel's tangent frame: with h the displacement, T = ∂P/∂u and B = ∂P/∂v the triangle's UV
+/// derivatives, n = normalize(−(∂h/∂u)/|T|, −(∂h/∂v)/|B|, 1), the derivatives of h by central differences
+/// over the map (one-sided beside uncovered texels). Green is +v (the OpenGL convention of glTF,
+/// Blender and Unity; Unreal's DirectX convention flips green: `flipGreen`). Rows run from v = 1 at the
+/// top of the image to v = 0 (UVs with v up, as OBJ, Blender and Mien store them). Texels no triangle
+/// covers are filled from their covered neighbours for `padding` texels (so mip-maps and filtering do
+/// not pull in the background) and are flat beyond.
+
+#include "core/detail/detail_layer.h"
+
+#include <cstdint>
+#include <vector>
+
+namespace mien {
+
+struct DetailMapOptions {
+  int size = 1024;         ///< texels per side (16 to 8192)
+  double time = 0.5;       ///< seconds into the clip
+  double duration = 1.0;   ///< the clip's length (motion sweeps and pattern time run over it)
+  double intensity = 1.0;  ///< 0..1
+  int levels = 2;          ///< local subdivision of the regions (0: none)
+  int padding = 8;         ///< texels filled beyond the UV islands' edges
+  bool flipGreen = false;  ///< DirectX normal maps (Unreal)
+};
+
+struct DetailMaps {
+  int size = 0;
+  std::vector<float> displacement;    ///< size² texels, row-major from the top row, world units along the normal
+  std::vector<float> normal;          ///< size² × 3, tangent-space unit vectors (x, y, z) in [−1, 1]
+  std::vector<std::uint8_t> covered;  ///< size² texels: 1 where a triangle of the mesh lies
+  double peak = 0.0;                  ///< the largest |displacement|
+  int patternTexels = 0;              ///< texels with a displacement other than 0
+  int overlapTexels = 0;              ///< texels two triangles with different displacements cover (overlapping UVs)
+};
+
+/// \throws InvalidInput for a mesh without UVs, options out of range, or bad regions (as prepareDetail)
+/// \throws Cancelled
+[[nodiscard]] DetailMaps bakeDetailMaps(const MeshPart& mesh, const std::vector<DetailRegion>& regions,
+                                        const DetailMapOptions& options = {}, Progress* progress = nullptr);
+
+}  // namespace mien
