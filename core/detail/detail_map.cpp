@@ -8,11 +8,12 @@
 namespace mien {
 
 namespace {
+// 16 bytes a texel: a 2048² map holds 64 MB of these while it is made.
 struct Texel {
-  int tri = -1;                   // the triangle whose UVs hold the texel's centre (the last one drawn)
-  double w[3] = {0, 0, 0};        // its barycentric coordinates there
-  double h = 0.0;                 // displacement
-  double perU = 0.0, perV = 0.0;  // world length of a unit of u and of v here
+  int tri = -1;         // the triangle whose UVs hold the texel's centre (the last one drawn)
+  float w[2] = {0, 0};  // its barycentric coordinates there (the third is 1 − both)
+  float h = 0.0f;       // displacement
+  [[nodiscard]] double weight(int k) const { return k < 2 ? w[k] : 1.0 - static_cast<double>(w[0]) - w[1]; }
 };
 }  // namespace
 
@@ -80,15 +81,12 @@ DetailMaps bakeDetailMaps(const MeshPart& mesh, const std::vector<DetailRegion>&
         constexpr double kInside = 1e-6;  // strictly inside both: the UVs overlap
         if (out.covered[at] && std::min({w0, w1, w2}) > kInside) {
           const Texel& was = map[at];
-          if (std::min({was.w[0], was.w[1], was.w[2]}) > kInside) ++out.overlapTexels;
+          if (std::min({was.weight(0), was.weight(1), was.weight(2)}) > kInside) ++out.overlapTexels;
         }
         Texel& tx = map[at];
         tx.tri = static_cast<int>(t);
-        tx.w[0] = w0;
-        tx.w[1] = w1;
-        tx.w[2] = w2;
-        tx.perU = perU[static_cast<size_t>(t)];
-        tx.perV = perV[static_cast<size_t>(t)];
+        tx.w[0] = static_cast<float>(w0);
+        tx.w[1] = static_cast<float>(w1);
         out.covered[at] = 1;
       }
   }
@@ -117,12 +115,12 @@ DetailMaps bakeDetailMaps(const MeshPart& mesh, const std::vector<DetailRegion>&
       if (inside == 0) continue;
       if (inside < 3) {
         for (int k = 0; k < 3; ++k)
-          if (c[k] >= 0) tx.h += tx.w[k] * atVertices[static_cast<size_t>(c[k])];
+          if (c[k] >= 0) tx.h += static_cast<float>(tx.weight(k) * atVertices[static_cast<size_t>(c[k])]);
         continue;
       }
       const auto lerp = [&](const std::vector<double>& v) {
-        return tx.w[0] * v[static_cast<size_t>(c[0])] + tx.w[1] * v[static_cast<size_t>(c[1])] +
-               tx.w[2] * v[static_cast<size_t>(c[2])];
+        return tx.weight(0) * v[static_cast<size_t>(c[0])] + tx.weight(1) * v[static_cast<size_t>(c[1])] +
+               tx.weight(2) * v[static_cast<size_t>(c[2])];
       };
       samples.x.push_back(lerp(e.x()));
       samples.y.push_back(lerp(e.y()));
@@ -131,7 +129,7 @@ DetailMaps bakeDetailMaps(const MeshPart& mesh, const std::vector<DetailRegion>&
       sampled.push_back(at);
     }
     const std::vector<double> values = e.sampleOffsets(samples, o.time, o.duration, o.intensity);
-    for (size_t j = 0; j < sampled.size(); ++j) map[sampled[j]].h += values[j];
+    for (size_t j = 0; j < sampled.size(); ++j) map[sampled[j]].h += static_cast<float>(values[j]);
   }
   checkpoint(progress, 0.8, "normals");
 
@@ -150,55 +148,81 @@ DetailMaps bakeDetailMaps(const MeshPart& mesh, const std::vector<DetailRegion>&
       const Texel* c = hAt(x, y);
       if (!c) continue;
       const size_t at = static_cast<size_t>(y) * static_cast<size_t>(n) + static_cast<size_t>(x);
-      out.displacement[at] = static_cast<float>(c->h);
-      out.peak = std::max(out.peak, std::abs(c->h));
-      if (c->h != 0.0) ++out.patternTexels;
+      out.displacement[at] = c->h;
+      out.peak = std::max(out.peak, static_cast<double>(std::abs(c->h)));
+      if (c->h != 0.0f) ++out.patternTexels;
       const auto derivative = [&](const Texel* lo, const Texel* hi) {
-        if (lo && hi) return (hi->h - lo->h) / (2.0 * texel);
-        if (hi) return (hi->h - c->h) / texel;
-        if (lo) return (c->h - lo->h) / texel;
+        if (lo && hi) return (static_cast<double>(hi->h) - lo->h) / (2.0 * texel);
+        if (hi) return (static_cast<double>(hi->h) - c->h) / texel;
+        if (lo) return (static_cast<double>(c->h) - lo->h) / texel;
         return 0.0;
       };
       const double du = derivative(hAt(x - 1, y), hAt(x + 1, y));
       const double dv = derivative(hAt(x, y + 1), hAt(x, y - 1));  // v grows up the image
-      Vec3 nt(c->perU > 0.0 ? -du / c->perU : 0.0, c->perV > 0.0 ? -dv / c->perV : 0.0, 1.0);
+      const double pu = perU[static_cast<size_t>(c->tri)], pv = perV[static_cast<size_t>(c->tri)];
+      Vec3 nt(pu > 0.0 ? -du / pu : 0.0, pv > 0.0 ? -dv / pv : 0.0, 1.0);
       nt.normalize();
       if (o.flipGreen) nt.y() = -nt.y();
       for (int k = 0; k < 3; ++k) out.normal[3 * at + static_cast<size_t>(k)] = static_cast<float>(nt[k]);
     }
   checkpoint(progress, 0.9, "padding");
 
-  // Padding: each ring of uncovered texels takes the mean of its filled neighbours.
+  // Padding: each ring of uncovered texels around the filled ones takes the mean of its filled
+  // neighbours; only the ring is visited, so the cost follows the islands' outlines, not the map.
   std::vector<std::uint8_t> filled = out.covered;
-  for (int ring = 0; ring < o.padding; ++ring) {
-    std::vector<std::uint8_t> next = filled;
-    bool any = false;
+  const auto index = [n](int x, int y) { return static_cast<size_t>(y) * static_cast<size_t>(n) + static_cast<size_t>(x); };
+  std::vector<size_t> ring;
+  std::vector<std::uint8_t> queued(texels, 0);
+  const auto enqueueAround = [&](size_t at) {
+    const int x = static_cast<int>(at % static_cast<size_t>(n)), y = static_cast<int>(at / static_cast<size_t>(n));
+    for (int dy = -1; dy <= 1; ++dy)
+      for (int dx = -1; dx <= 1; ++dx) {
+        const int xx = x + dx, yy = y + dy;
+        if (xx < 0 || yy < 0 || xx >= n || yy >= n) continue;
+        const size_t b = index(xx, yy);
+        if (!filled[b] && !queued[b]) {
+          queued[b] = 1;
+          ring.push_back(b);
+        }
+      }
+  };
+  if (o.padding > 0)
     for (int y = 0; y < n; ++y)
       for (int x = 0; x < n; ++x) {
-        const size_t at = static_cast<size_t>(y) * static_cast<size_t>(n) + static_cast<size_t>(x);
-        if (filled[at]) continue;
-        double d = 0.0;
-        Vec3 nv = Vec3::Zero();
-        int count = 0;
-        for (int dy = -1; dy <= 1; ++dy)
-          for (int dx = -1; dx <= 1; ++dx) {
-            const int xx = x + dx, yy = y + dy;
-            if (xx < 0 || yy < 0 || xx >= n || yy >= n) continue;
-            const size_t b = static_cast<size_t>(yy) * static_cast<size_t>(n) + static_cast<size_t>(xx);
-            if (!filled[b]) continue;
-            d += out.displacement[b];
-            nv += Vec3(out.normal[3 * b], out.normal[3 * b + 1], out.normal[3 * b + 2]);
-            ++count;
-          }
-        if (count == 0) continue;
-        out.displacement[at] = static_cast<float>(d / count);
-        nv.normalize();
-        for (int k = 0; k < 3; ++k) out.normal[3 * at + static_cast<size_t>(k)] = static_cast<float>(nv[k]);
-        next[at] = 1;
-        any = true;
+        const size_t at = index(x, y);
+        if (!filled[at]) continue;
+        // Only texels on an island's edge have unfilled neighbours.
+        const bool edge = x == 0 || y == 0 || x == n - 1 || y == n - 1 || !filled[at - 1] || !filled[at + 1] ||
+                          !filled[at - static_cast<size_t>(n)] || !filled[at + static_cast<size_t>(n)] ||
+                          !filled[at - static_cast<size_t>(n) - 1] || !filled[at - static_cast<size_t>(n) + 1] ||
+                          !filled[at + static_cast<size_t>(n) - 1] || !filled[at + static_cast<size_t>(n) + 1];
+        if (edge) enqueueAround(at);
       }
-    filled.swap(next);
-    if (!any) break;
+  for (int step = 0; step < o.padding && !ring.empty(); ++step) {
+    for (const size_t at : ring) {
+      const int x = static_cast<int>(at % static_cast<size_t>(n)), y = static_cast<int>(at / static_cast<size_t>(n));
+      double d = 0.0;
+      Vec3 nv = Vec3::Zero();
+      int count = 0;
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dx = -1; dx <= 1; ++dx) {
+          const int xx = x + dx, yy = y + dy;
+          if (xx < 0 || yy < 0 || xx >= n || yy >= n) continue;
+          const size_t b = index(xx, yy);
+          if (!filled[b]) continue;
+          d += out.displacement[b];
+          nv += Vec3(out.normal[3 * b], out.normal[3 * b + 1], out.normal[3 * b + 2]);
+          ++count;
+        }
+      out.displacement[at] = static_cast<float>(d / count);  // count ≥ 1: the ring touches a filled texel
+      nv.normalize();
+      for (int k = 0; k < 3; ++k) out.normal[3 * at + static_cast<size_t>(k)] = static_cast<float>(nv[k]);
+    }
+    const std::vector<size_t> done = std::move(ring);
+    ring.clear();
+    for (const size_t at : done) filled[at] = 1;
+    if (step + 1 < o.padding)
+      for (const size_t at : done) enqueueAround(at);
   }
   checkpoint(progress, 1.0, "done");
   return out;

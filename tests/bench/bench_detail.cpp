@@ -4,6 +4,7 @@
 // (what the viewport redraws). With MIEN_BENCH_DUMP=DIR the points are written there.
 #include "core/base/rng.h"
 #include "core/detail/detail_layer.h"
+#include "core/detail/detail_map.h"
 #include "core/mesh/normals.h"
 #include "core/sample/sample_head.h"
 
@@ -98,6 +99,36 @@ void BM_DetailFrame(benchmark::State& state) {
   state.counters["fps"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_DetailFrame)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// A normal and displacement map of the sample head's forehead (a 25k-vertex head, its forehead region
+// subdivided twice), at 1024 and 2048 texels square: preparation, rasterisation, the patterns per texel,
+// normals and padding.
+void BM_DetailMaps(benchmark::State& state) {
+  static const mien::SampleHead head = [] {
+    mien::SampleHeadOptions o;
+    o.vertices = 25000;
+    o.rig = false;
+    return mien::makeSampleHead(o);
+  }();
+  const mien::MeshPart& skin = head.scene.meshes[0];
+  mien::DetailRegion d;
+  const mien::Vec3 top = skin.positions.colwise().maxCoeff().transpose();
+  const mien::Vec3 mean = skin.positions.colwise().mean().transpose();
+  const double diagonal = head.scene.bounds().diagonal();
+  d.region = mien::regionAround(skin, mien::Vec3(mean.x(), mean.y() + 0.55 * (top.y() - mean.y()), top.z()), 0.12 * diagonal,
+                                "forehead");
+  d.patterns.emplace_back();
+  mien::DetailMapOptions o;
+  o.size = static_cast<int>(state.range(0));
+  mien::DetailMaps maps;
+  for (auto _ : state) {
+    maps = mien::bakeDetailMaps(skin, {d}, o);
+    benchmark::DoNotOptimize(maps.normal.data());
+  }
+  state.counters["pattern_texels"] = maps.patternTexels;
+  state.counters["region_vertices"] = static_cast<double>(d.region.vertices.size());
+}
+BENCHMARK(BM_DetailMaps)->Arg(1024)->Arg(2048)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace
 

@@ -1,7 +1,9 @@
 #include "widgets/docks/detail_dock.h"
 
 #include "core/base/errors.h"
+#include "core/detail/detail_map.h"
 #include "core/io/detail_io.h"
+#include "core/io/image_io.h"
 #include "widgets/document/commands.h"
 #include "widgets/document/document.h"
 #include "widgets/document/timeline.h"
@@ -10,7 +12,10 @@
 
 #include <QCheckBox>
 #include <QComboBox>
+#include <QDir>
 #include <QDoubleSpinBox>
+#include <QFileDialog>
+#include <QFileInfo>
 #include <QFormLayout>
 #include <QHBoxLayout>
 #include <QLabel>
@@ -143,7 +148,14 @@ DetailDock::DetailDock(Document* doc, SplitView* views, Timeline* timeline, JobR
   auto* bakeButton = new QPushButton(tr("Bake"), body);
   bakeButton->setToolTip(
       tr("Subdivide the regions and bake the timeline's frames into morph targets: the project's Detail mesh"));
-  layout->addWidget(bakeButton);
+  auto* mapsButton = new QPushButton(tr("Bake Maps..."), body);
+  mapsButton->setToolTip(
+      tr("Bake the patterns at the timeline's time into a normal map and a displacement map (PNG or EXR) for "
+         "engines' wrinkle maps"));
+  auto* bakeRow = new QHBoxLayout;
+  bakeRow->addWidget(bakeButton);
+  bakeRow->addWidget(mapsButton);
+  layout->addLayout(bakeRow);
   m_status = new QLabel(body);
   m_status->setWordWrap(true);
   layout->addWidget(m_status);
@@ -156,6 +168,11 @@ DetailDock::DetailDock(Document* doc, SplitView* views, Timeline* timeline, JobR
   connect(mirror, &QPushButton::clicked, this, &DetailDock::mirrorCurrent);
   connect(remove, &QPushButton::clicked, this, &DetailDock::removeCurrent);
   connect(bakeButton, &QPushButton::clicked, this, &DetailDock::bake);
+  connect(mapsButton, &QPushButton::clicked, this, [this] {
+    const QString path = QFileDialog::getSaveFileName(this, tr("Bake detail maps"), QStringLiteral("detail_normal.png"),
+                                                      tr("Images (*.png *.exr)"));
+    if (!path.isEmpty()) bakeMaps(path);
+  });
   connect(m_list, &QListWidget::currentRowChanged, this, [this] {
     loadPatterns();
     loadControls();
@@ -656,6 +673,48 @@ void DetailDock::setLayerTool(LayerTool* tool) {
     setRegions(all, text, QStringLiteral("layer-drag"));
     m_list->setCurrentRow(i);
   });
+}
+
+void DetailDock::bakeMaps(const QString& normalPath, int size) {
+  const Project& p = m_doc->project();
+  const SourceMesh* s = p.find(sourceRole(p, m_views->left()->role()));
+  const std::vector<DetailRegion> all = regions();
+  if (!s || !s->scene || s->scene->meshes.empty() || all.empty()) {
+    m_status->setText(tr("Add a region first"));
+    emit mapsBaked(false);
+    return;
+  }
+  const QFileInfo info(normalPath);
+  const QString suffix = info.suffix().toLower();
+  if (suffix != QLatin1String("png") && suffix != QLatin1String("exr")) {
+    m_status->setText(tr("Detail maps are written as .png or .exr"));
+    emit mapsBaked(false);
+    return;
+  }
+  QString base = info.completeBaseName();
+  if (base.endsWith(QLatin1String("_normal"))) base.chop(7);
+  const QString displacementPath = info.dir().filePath(base + QStringLiteral("_displacement.") + suffix);
+  DetailMapOptions o;
+  o.size = size;
+  o.duration = m_timeline->duration();
+  o.time = std::clamp(m_timeline->time(), 0.0, o.duration);
+  o.levels = m_levels->value();
+  const std::shared_ptr<const Scene> scene = s->scene;
+  const std::string normalFile = normalPath.toStdString(), displacementFile = displacementPath.toStdString();
+  m_run(tr("Baking detail maps"),
+        [this, scene, all, o, normalFile, displacementFile, normalPath, displacementPath](Progress* progress) {
+          const DetailMaps maps = bakeDetailMaps(scene->meshes.front(), all, o, progress);
+          writeDetailMap(normalFile, maps, DetailMapKind::Normal);
+          const double scale = writeDetailMap(displacementFile, maps, DetailMapKind::Displacement);
+          const QString text = tr("Wrote %1 and %2 (%3 texels square; the displacement's full scale is %4 units)")
+                                   .arg(QDir::toNativeSeparators(normalPath), QDir::toNativeSeparators(displacementPath))
+                                   .arg(o.size)
+                                   .arg(scale, 0, 'g', 4);
+          return JobResult{true, text, [this, text] {
+                             m_status->setText(text);
+                             emit mapsBaked(true);
+                           }};
+        });
 }
 
 void DetailDock::bake() {

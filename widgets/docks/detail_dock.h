@@ -68,6 +68,9 @@ class DetailDock : public QDockWidget {
   void showAt(double seconds);
   /// Bakes every region (in the background) into the project's "detail" mesh.
   void bake();
+  /// Bakes the patterns at the timeline's time into a normal map at `normalPath` (.png or .exr) and a
+  /// displacement map beside it (NAME_displacement.EXT), `size` texels square, in the background.
+  void bakeMaps(const QString& normalPath, int size = 2048);
   /// Lets the layer tool show and drag the current region's pattern layer.
   void setLayerTool(LayerTool* tool);
   /// The current region's layer as shown in the template view, or nothing.
@@ -87,6 +90,7 @@ class DetailDock : public QDockWidget {
 
  signals:
   void baked(bool ok);
+  void mapsBaked(bool ok);
 
  private:
   void refresh();

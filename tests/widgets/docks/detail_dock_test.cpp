@@ -30,6 +30,7 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <numbers>
 
 namespace mien::widgets {
@@ -173,6 +174,19 @@ TEST(DetailDock, PlaysInTheSharedTimelineAndGivesTheViewBackToAnotherPanel) {
   dock->bake();
   ASSERT_TRUE(baked.wait(30000));
   EXPECT_EQ(doc->project().find("detail")->scene->meshes[0].morphTargets.size(), head.morphTargets.size() + 12);
+  // Maps of the patterns at the timeline's time, in the background; a wrong extension is refused at once.
+  test::TempDir maps;
+  QSignalSpy mapsBaked(dock, &DetailDock::mapsBaked);
+  dock->bakeMaps(QString::fromStdString(maps.file("face.jpg")), 64);
+  EXPECT_TRUE(dock->status()->text().contains(".png or .exr"));
+  ASSERT_EQ(mapsBaked.count(), 1);
+  EXPECT_FALSE(mapsBaked.takeFirst().at(0).toBool());
+  dock->bakeMaps(QString::fromStdString(maps.file("face_normal.png")), 256);
+  ASSERT_TRUE(mapsBaked.wait(30000));
+  EXPECT_TRUE(mapsBaked.first().at(0).toBool());
+  EXPECT_TRUE(std::filesystem::exists(maps.file("face_normal.png")));
+  EXPECT_TRUE(std::filesystem::exists(maps.file("face_displacement.png")));
+  EXPECT_FALSE(std::filesystem::exists(maps.file("face.jpg")));
   // Another panel takes the timeline: the template view shows the head as it is, and scrubbing
   // leaves it alone.
   QObject other;
