@@ -78,12 +78,17 @@
         <translation>Mit --detail: der zu zeigende Zeitpunkt des Clips, in Sekunden</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="105" />
+        <location filename="../app/gui/main.cpp" line="87" />
+        <source>With --detail: show the first region's pattern layer gizmo</source>
+        <translation>Mit --detail: das Ebenen-Gizmo der ersten Region zeigen</translation>
+    </message>
+    <message>
+        <location filename="../app/gui/main.cpp" line="107" />
         <source>Mien</source>
         <translation>Mien</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="106" />
+        <location filename="../app/gui/main.cpp" line="108" />
         <source>Mien did not close cleanly last time. Restore the unsaved work?</source>
         <translation>Mien wurde zuletzt nicht sauber beendet. Die ungesicherte Arbeit wiederherstellen?</translation>
     </message>
@@ -91,202 +96,212 @@
 <context>
     <name>mien::widgets::BonesDock</name>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="81" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="82" />
         <source>Bones</source>
         <translation>Knochen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="91" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="92" />
         <source>Facial bones: k-means groups on the facial mask (seed §4.3.2); releasing the slider re-rigs</source>
         <translation>Gesichtsknochen: k-Means-Gruppen auf der Gesichtsmaske (Vorlage §4.3.2); Loslassen des Reglers riggt neu</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="96" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="97" />
         <source>Facial bones</source>
         <translation>Gesichtsknochen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="109" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="110" />
         <source>Depth groups of the head (seed: 3): the front one is the facial mask, the back one the back of the head</source>
         <translation>Tiefengruppen des Kopfes (Vorlage: 3): die vorderste ist die Gesichtsmaske, die hinterste der Hinterkopf</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="110" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="111" />
         <source>Head groups</source>
         <translation>Kopfgruppen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="111" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="112" />
         <source>How much denser the bones are around the eyes (1: like the rest of the face)</source>
         <translation>Wie viel dichter die Knochen um die Augen liegen (1: wie im übrigen Gesicht)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="112" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="113" />
         <source>How much denser the bones are around the mouth (1: like the rest of the face)</source>
         <translation>Wie viel dichter die Knochen um den Mund liegen (1: wie im übrigen Gesicht)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="113" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="114" />
         <source>Eye density</source>
         <translation>Dichte an den Augen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="114" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="115" />
         <source>Mouth density</source>
         <translation>Dichte am Mund</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="116" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="117" />
         <source>Smooth (bone heat)</source>
         <translation>Weich (Bone Heat)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="116" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="117" />
         <source>Rigid (seed)</source>
         <translation>Starr (Vorlage)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="118" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="119" />
         <source>Smooth: bone heat, at most 4 influences. Rigid: each vertex follows one bone, as the seed groups them</source>
         <translation>Weich: Bone Heat, höchstens 4 Einflüsse. Starr: jeder Punkt folgt einem Knochen, wie die Vorlage gruppiert</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="119" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="120" />
         <source>Weights</source>
         <translation>Gewichte</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="121" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="122" />
         <source>Linear blend</source>
         <translation>Linear</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="121" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="122" />
         <source>Dual quaternion</source>
         <translation>Duale Quaternionen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="122" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="123" />
         <source>How the preview deforms the mesh; dual quaternions keep volume under twist</source>
         <translation>Wie die Vorschau das Netz verformt; duale Quaternionen erhalten das Volumen bei Verdrehung</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="123" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="124" />
         <source>Skinning</source>
         <translation>Skinning</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="127" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="128" />
         <source>Auto-Rig</source>
         <translation>Auto-Rig</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="129" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="130" />
         <source>Place head, neck, jaw, eye and facial bones on the mesh of the template view and weight it (Ctrl+Shift+R)</source>
         <translation>Kopf-, Hals-, Kiefer-, Augen- und Gesichtsknochen auf das Netz der Vorlagenansicht setzen und gewichten (Strg+Umschalt+R)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="130" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="131" />
         <source>Ctrl+Shift+R</source>
         <translation>Ctrl+Shift+R</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="132" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="133" />
         <source>Show the rig in the template view</source>
         <translation>Das Rig in der Vorlagenansicht zeigen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="139" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="140" />
         <source>Joint</source>
         <translation>Gelenk</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="139" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="140" />
         <source>Vertices</source>
         <translation>Punkte</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="141" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="142" />
         <source>The joint hierarchy; select a joint to see its weights and pose it</source>
         <translation>Die Gelenkhierarchie; ein Gelenk auswählen, um seine Gewichte zu sehen und es zu posieren</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="144" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="145" />
         <source>Turn X</source>
         <translation>Drehen X</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="144" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="145" />
         <source>Turn Y</source>
         <translation>Drehen Y</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="144" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="145" />
         <source>Turn Z</source>
         <translation>Drehen Z</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="148" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="149" />
         <source>Turn the selected joint about the scene's axis, in degrees (preview only)</source>
         <translation>Das ausgewählte Gelenk um die Achse der Szene drehen, in Grad (nur Vorschau)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="156" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="157" />
         <source>The rig's clips: chew (seed Fig. 4.11-4.12), blink (Fig. 4.13), head turn (Fig. 4.8)</source>
         <translation>Die Clips des Rigs: Kauen (Vorlage Abb. 4.11-4.12), Blinzeln (Abb. 4.13), Kopfdrehung (Abb. 4.8)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="157" />
-        <source>Play</source>
-        <translation>Abspielen</translation>
+        <location filename="../widgets/docks/bones_dock.cpp" line="158" />
+        <source>Play Clip</source>
+        <translation>Clip abspielen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="218" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="160" />
+        <source>Play the clip in the timeline (it loops; the timeline scrubs it)</source>
+        <translation>Den Clip in der Zeitleiste abspielen (in Schleife; die Zeitleiste spult ihn)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/bones_dock.cpp" line="437" />
+        <source>Rig clip %1</source>
+        <translation>Rig-Clip %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/bones_dock.cpp" line="228" />
         <source>Open or import a head first</source>
         <translation>Zuerst einen Kopf öffnen oder importieren</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="232" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="242" />
         <source>Rigging</source>
         <translation>Riggen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="252" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="262" />
         <source>Rigged: %1 joints</source>
         <translation>Geriggt: %1 Gelenke</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="262" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="272" />
         <source>Auto-rig: %1 joints, %2 facial bones</source>
         <translation>Auto-Rig: %1 Gelenke, %2 Gesichtsknochen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="274" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="284" />
         <source>No rig yet: Auto-Rig places the bones on the mesh of the template view</source>
         <translation>Noch kein Rig: Auto-Rig setzt die Knochen auf das Netz der Vorlagenansicht</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="308" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="318" />
         <source>Rig: %1 joints (%2 facial), %3 clips</source>
         <translation>Rig: %1 Gelenke (%2 im Gesicht), %3 Clips</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="309" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="319" />
         <source>Note: %1</source>
         <translation>Hinweis: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="332" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="342" />
         <source>weight of %1</source>
         <translation>Gewicht von %1</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="378" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="388" />
         <source>Cannot place %1 facial bones: %2</source>
         <translation>%1 Gesichtsknochen lassen sich nicht platzieren: %2</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="387" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="397" />
         <source>%1 facial bones (preview): release the slider to rig</source>
         <translation>%1 Gesichtsknochen (Vorschau): Schieberegler loslassen, um zu riggen</translation>
     </message>
@@ -609,12 +624,12 @@ Veraltet: seitdem hat sich ein Netz, eine Landmarke, die Maske oder eine Nadel g
 <context>
     <name>mien::widgets::DendrogramView</name>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="43" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="44" />
         <source>Depth grouping of the head (seed §4.3.1): the height of each merge, by the groups it leaves; click a bar to choose the group count</source>
         <translation>Tiefengruppierung des Kopfes (Vorlage §4.3.1): die Höhe jeder Vereinigung nach den Gruppen, die sie übrig lässt; ein Klick auf einen Balken wählt die Gruppenzahl</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="58" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="59" />
         <source>dendrogram after Auto-Rig</source>
         <translation>Dendrogramm nach Auto-Rig</translation>
     </message>
@@ -622,423 +637,529 @@ Veraltet: seitdem hat sich ein Netz, eine Landmarke, die Maske oder eine Nadel g
 <context>
     <name>mien::widgets::DetailDock</name>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="54" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="61" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="321" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="570" />
         <source>Detail</source>
         <translation>Detail</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="59" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="66" />
         <source>Regions of the template view's mesh, each with its pattern layer</source>
         <translation>Bereiche des Netzes der Vorlagenansicht, jeder mit seiner Musterebene</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="63" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="70" />
         <source>Add From Selection</source>
         <translation>Aus Auswahl hinzufügen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="64" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="71" />
         <source>A region of the selected vertices (select them with the vertex or brush tools)</source>
         <translation>Ein Bereich aus den gewählten Vertices (mit den Vertex- oder Pinselwerkzeugen wählen)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="65" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="72" />
         <source>Grow</source>
         <translation>Erweitern</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="66" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="73" />
         <source>Add a ring of neighbours to the region</source>
         <translation>Dem Bereich einen Ring von Nachbarn hinzufügen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="67" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="74" />
         <source>Shrink</source>
         <translation>Verkleinern</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="68" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="75" />
         <source>Take the border ring off the region</source>
         <translation>Den Randring vom Bereich entfernen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="69" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="76" />
         <source>Mirror</source>
         <translation>Spiegeln</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="70" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="77" />
         <source>Add the region reflected across the middle of the mesh (left to right)</source>
         <translation>Den an der Mitte des Netzes gespiegelten Bereich hinzufügen (links nach rechts)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="71" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="78" />
         <source>Remove</source>
         <translation>Entfernen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="72" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="79" />
         <source>Remove the region</source>
         <translation>Den Bereich entfernen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="78" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="83" />
+        <source>The region's patterns, summed (P = p1 + p2 + ...); untick one to leave it out</source>
+        <translation>Die Muster der Region, summiert (P = p1 + p2 + ...); Haken entfernen, um eines auszulassen</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="87" />
+        <source>Add Pattern</source>
+        <translation>Muster hinzufügen</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="88" />
+        <source>Add a pattern to the region</source>
+        <translation>Der Region ein Muster hinzufügen</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="89" />
+        <source>Remove Pattern</source>
+        <translation>Muster entfernen</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="90" />
+        <source>Remove the selected pattern from the region</source>
+        <translation>Das gewählte Muster aus der Region entfernen</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="92" />
+        <source>Move the selected pattern up the list</source>
+        <translation>Das gewählte Muster in der Liste nach oben</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="94" />
+        <source>Move the selected pattern down the list</source>
+        <translation>Das gewählte Muster in der Liste nach unten</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="100" />
         <source>Forehead wrinkles</source>
         <translation>Stirnfalten</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="78" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="100" />
         <source>Eye-corner wrinkles</source>
         <translation>Augenwinkelfalten</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="78" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="100" />
         <source>Cheek wrinkles</source>
         <translation>Wangenfalten</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="78" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="100" />
         <source>Frown</source>
         <translation>Stirnrunzeln</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="78" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="100" />
         <source>Dimple</source>
         <translation>Grübchen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="79" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="101" />
         <source>Eye pouch</source>
         <translation>Tränensack</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="79" />
-        <location filename="../widgets/docks/detail_dock.cpp" line="85" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="101" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="107" />
         <source>Formula</source>
         <translation>Formel</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="80" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="102" />
         <source>The seed's pattern functions (section 2.3.1), or your own formula</source>
         <translation>Die Musterfunktionen der Vorlage (Abschnitt 2.3.1) oder eine eigene Formel</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="81" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="103" />
         <source>Pattern</source>
         <translation>Muster</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="84" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="106" />
         <source>A formula in x, y, t, alpha, beta, gamma (muparser syntax); Enter applies it</source>
         <translation>Eine Formel in x, y, t, alpha, beta, gamma (muparser-Syntax); Eingabe wendet sie an</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="86" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="108" />
         <source>The pattern's alpha</source>
         <translation>Alpha des Musters</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="87" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="109" />
         <source>The pattern's beta</source>
         <translation>Beta des Musters</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="88" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="110" />
         <source>The pattern's gamma</source>
         <translation>Gamma des Musters</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="89" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="111" />
         <source>How many of the function's units span the region</source>
         <translation>Wie viele Einheiten der Funktion den Bereich überspannen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="90" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="112" />
         <source>Peak offset in thousandths of the mesh's size; negative sinks</source>
         <translation>Größte Verschiebung in Tausendsteln der Netzgröße; negativ senkt ab</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="91" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="113" />
         <source>Alpha</source>
         <translation>Alpha</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="92" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="114" />
         <source>Beta</source>
         <translation>Beta</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="93" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="115" />
         <source>Gamma</source>
         <translation>Gamma</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="94" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="116" />
         <source>Extent</source>
         <translation>Ausdehnung</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="95" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="117" />
         <source>Amplitude (‰)</source>
         <translation>Amplitude (‰)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="97" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="119" />
         <source>None</source>
         <translation>Keine</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="97" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="91" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="119" />
         <source>Up</source>
         <translation>Nach oben</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="97" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="93" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="119" />
         <source>Down</source>
         <translation>Nach unten</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="97" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="119" />
         <source>Left</source>
         <translation>Nach links</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="97" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="119" />
         <source>Right</source>
         <translation>Nach rechts</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="97" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="119" />
         <source>From the centre</source>
         <translation>Von der Mitte aus</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="98" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="120" />
         <source>How the pattern appears as the expression grows, and is erased in reverse (seed Fig. 2.3)</source>
         <translation>Wie das Muster erscheint, während der Ausdruck wächst, und rückwärts gelöscht wird (Abb. 2.3)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="99" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="121" />
         <source>Motion</source>
         <translation>Bewegung</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="100" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="122" />
         <source>Share of the region's vertices that move in each period (seed section 2.3.2)</source>
         <translation>Anteil der Vertices des Bereichs, die sich in jeder Periode bewegen (Abschnitt 2.3.2)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="101" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="123" />
         <source>Valid vertices (%)</source>
         <translation>Gültige Vertices (%)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="102" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="124" />
         <source>Turns the pattern layer about the region's normal, in degrees</source>
         <translation>Dreht die Musterebene um die Normale des Bereichs, in Grad</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="103" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="125" />
         <source>Moves the pattern layer across the region</source>
         <translation>Verschiebt die Musterebene quer über den Bereich</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="104" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="126" />
         <source>Moves the pattern layer up or down the region</source>
         <translation>Verschiebt die Musterebene im Bereich nach oben oder unten</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="105" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="127" />
+        <source>Scales the pattern layer about its centre (1: fitted to the region)</source>
+        <translation>Skaliert die Musterebene um ihre Mitte (1: an die Region angepasst)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="129" />
+        <source>How far in from the border the patterns fade in, as a share of the region's depth</source>
+        <translation>Wie weit vom Rand her die Muster einblenden, als Anteil der Tiefe der Region</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="130" />
         <source>Layer rotation</source>
         <translation>Ebenendrehung</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="106" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="131" />
         <source>Layer offset X</source>
         <translation>Ebenenversatz X</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="107" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="132" />
         <source>Layer offset Y</source>
         <translation>Ebenenversatz Y</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="114" />
-        <source>Frames of the clip (one morph target each when baked)</source>
-        <translation>Bilder des Clips (beim Backen je ein Morph-Target)</translation>
-    </message>
-    <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="115" />
-        <source>Frames per second</source>
-        <translation>Bilder pro Sekunde</translation>
-    </message>
-    <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="120" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="141" />
         <source>Local subdivision of the regions when baking (each level about 4 times the faces)</source>
         <translation>Örtliche Unterteilung der Bereiche beim Backen (jede Stufe etwa die vierfache Flächenzahl)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="123" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="144" />
         <source>What drives the intensity: a ramp up and down, a blend shape's weight or a joint's turn in the head's first clip</source>
         <translation>Was die Stärke steuert: eine Rampe auf und ab, das Gewicht einer Blendshape oder die Drehung eines Gelenks im ersten Clip des Kopfes</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="124" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="145" />
         <source>Driven by</source>
         <translation>Gesteuert durch</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="125" />
-        <source>Frames</source>
-        <translation>Bilder</translation>
-    </message>
-    <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="126" />
-        <source>Frame rate</source>
-        <translation>Bildrate</translation>
-    </message>
-    <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="127" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="146" />
         <source>Subdivision</source>
         <translation>Unterteilung</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="130" />
-        <source>Play</source>
-        <translation>Abspielen</translation>
-    </message>
-    <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="132" />
-        <source>Play the clip in the template view (Space in this panel)</source>
-        <translation>Den Clip in der Vorlagenansicht abspielen (Leertaste in diesem Bedienfeld)</translation>
-    </message>
-    <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="133" />
-        <source>Loop</source>
-        <translation>Schleife</translation>
-    </message>
-    <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="137" />
-        <source>Scrub through the clip</source>
-        <translation>Durch den Clip fahren</translation>
-    </message>
-    <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="142" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="148" />
         <source>Bake</source>
         <translation>Backen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="143" />
-        <source>Subdivide the regions and bake the frames into morph targets: the project's Detail mesh</source>
-        <translation>Die Bereiche unterteilen und die Bilder in Morph-Targets backen: das Detail-Netz des Projekts</translation>
-    </message>
-    <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="247" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="282" />
         <source>Select at least 3 vertices of the template view's head first (Select Vertices or Brush Select)</source>
         <translation>Zuerst mindestens 3 Vertices des Kopfes in der Vorlagenansicht wählen (Vertices wählen oder Pinselauswahl)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="261" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="296" />
         <source>Add detail region</source>
         <translation>Detailbereich hinzufügen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="269" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="304" />
         <source>Open a head first</source>
         <translation>Zuerst einen Kopf öffnen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="277" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="312" />
         <source>Load detail regions</source>
         <translation>Detailbereiche laden</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="302" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="338" />
         <source>Grow detail region</source>
         <translation>Detailbereich erweitern</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="302" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="338" />
         <source>Shrink detail region</source>
         <translation>Detailbereich verkleinern</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="323" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="359" />
         <source>Mirror detail region</source>
         <translation>Detailbereich spiegeln</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="332" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="368" />
         <source>Remove detail region</source>
         <translation>Detailbereich entfernen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="391" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="406" />
+        <source>Add detail pattern</source>
+        <translation>Detailmuster hinzufügen</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="418" />
+        <source>A region keeps at least one pattern: untick it to leave it out, or remove the region</source>
+        <translation>Eine Region behält mindestens ein Muster: Haken entfernen, um es auszulassen, oder die Region entfernen</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="422" />
+        <source>Remove detail pattern</source>
+        <translation>Detailmuster entfernen</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="435" />
+        <source>Reorder detail patterns</source>
+        <translation>Detailmuster umordnen</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="447" />
+        <source>Enable detail pattern</source>
+        <translation>Detailmuster einschalten</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="447" />
+        <source>Disable detail pattern</source>
+        <translation>Detailmuster ausschalten</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="514" />
         <source>Not applied: %1</source>
         <translation>Nicht angewendet: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="394" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="517" />
         <source>Edit detail pattern</source>
         <translation>Detailmuster bearbeiten</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="405" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="532" />
         <source>%1: %2, %3 vertices</source>
         <translation>%1: %2, %3 Vertices</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="421" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="534" />
+        <source>no pattern on</source>
+        <translation>kein Muster an</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="547" />
         <source>Ramp (up, hold, down)</source>
         <translation>Rampe (auf, halten, ab)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="424" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="550" />
         <source>Blend shape %1</source>
         <translation>Blendshape %1</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="426" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="552" />
         <source>Joint %1</source>
         <translation>Gelenk %1</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="433" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="559" />
         <source>The saved regions do not fit the template view's mesh</source>
         <translation>Die gespeicherten Bereiche passen nicht zum Netz der Vorlagenansicht</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="434" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="560" />
         <source>No regions: select vertices, then Add From Selection</source>
         <translation>Keine Bereiche: Vertices wählen, dann Aus Auswahl hinzufügen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="442" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="569" />
         <source>%1 regions</source>
         <translation>%1 Bereiche</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="487" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="402" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="683" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="725" />
         <source>Add a region first</source>
         <translation>Zuerst einen Bereich hinzufügen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="497" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="133" />
+        <source>Layer scale</source>
+        <translation>Ebenengröße</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="134" />
+        <source>Border falloff</source>
+        <translation>Randabfall</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="150" />
+        <source>Subdivide the regions and bake the timeline's frames into morph targets: the project's Detail mesh</source>
+        <translation>Regionen unterteilen und die Frames der Zeitleiste in Morph-Ziele backen: das Detail-Netz des Projekts</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="151" />
+        <source>Bake Maps...</source>
+        <translation>Maps backen...</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="153" />
+        <source>Bake the patterns at the timeline's time into a normal map and a displacement map (PNG or EXR) for engines' wrinkle maps</source>
+        <translation>Die Muster zur Zeit der Zeitleiste in eine Normal-Map und eine Displacement-Map (PNG oder EXR) backen, für die Faltenmaps der Engines</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="172" />
+        <source>Bake detail maps</source>
+        <translation>Detail-Maps backen</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="173" />
+        <source>Images (*.png *.exr)</source>
+        <translation>Bilder (*.png *.exr)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="670" />
+        <source>Move pattern layer</source>
+        <translation>Musterebene verschieben</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="671" />
+        <source>Turn pattern layer</source>
+        <translation>Musterebene drehen</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="672" />
+        <source>Scale pattern layer</source>
+        <translation>Musterebene skalieren</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="690" />
+        <source>Detail maps are written as .png or .exr</source>
+        <translation>Detail-Maps werden als .png oder .exr geschrieben</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="704" />
+        <source>Baking detail maps</source>
+        <translation>Detail-Maps werden gebacken</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="709" />
+        <source>Wrote %1 and %2 (%3 texels square; the displacement's full scale is %4 units)</source>
+        <translation>%1 und %2 geschrieben (%3 Texel im Quadrat; voller Ausschlag der Verschiebung: %4 Einheiten)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="735" />
         <source>Baking detail</source>
         <translation>Details werden gebacken</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="502" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="740" />
         <source>Baked %1 frames</source>
         <translation>%1 Bilder gebacken</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="505" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="743" />
         <source>Bake detail: %1 frames</source>
         <translation>Details backen: %1 Bilder</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="507" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="745" />
         <source>Baked %1 frames; %2 vertices added by subdivision. Export the mesh Detail.</source>
         <translation>%1 Bilder gebacken; %2 Vertices durch Unterteilung hinzugefügt. Das Netz Detail exportieren.</translation>
     </message>
@@ -1403,183 +1524,224 @@ Veraltet: seitdem hat sich ein Netz, eine Landmarke, die Maske oder eine Nadel g
     </message>
 </context>
 <context>
+    <name>mien::widgets::LassoSelectTool</name>
+    <message>
+        <location filename="../widgets/viewport/selection_tools.cpp" line="166" />
+        <source>Lasso select</source>
+        <translation>Lasso-Auswahl</translation>
+    </message>
+    <message>
+        <location filename="../widgets/viewport/selection_tools.cpp" line="169" />
+        <source>Drag a loop around vertices to select them; Shift adds, Ctrl removes, Escape cancels the loop</source>
+        <translation>Eine Schleife um Vertices ziehen, um sie zu wählen; Umschalt fügt hinzu, Strg entfernt, Esc bricht ab</translation>
+    </message>
+    <message>
+        <location filename="../widgets/viewport/selection_tools.cpp" line="240" />
+        <source>Lasso deselect %1 vertices</source>
+        <translation>Lasso: %1 Vertices abwählen</translation>
+    </message>
+    <message>
+        <location filename="../widgets/viewport/selection_tools.cpp" line="240" />
+        <source>Lasso select %1 vertices</source>
+        <translation>Lasso: %1 Vertices wählen</translation>
+    </message>
+</context>
+<context>
+    <name>mien::widgets::LayerTool</name>
+    <message>
+        <location filename="../widgets/viewport/layer_tool.cpp" line="30" />
+        <source>Move pattern layer</source>
+        <translation>Musterebene verschieben</translation>
+    </message>
+    <message>
+        <location filename="../widgets/viewport/layer_tool.cpp" line="33" />
+        <source>Drag inside the Detail region's square to move its pattern layer, the ring to turn it, a corner to scale it (Shift turns, Ctrl scales)</source>
+        <translation>Im Quadrat der Detailregion ziehen verschiebt ihre Musterebene, am Ring dreht, an einer Ecke skaliert (Umschalt dreht, Strg skaliert)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/viewport/layer_tool.cpp" line="78" />
+        <source>Choose a region in the Detail panel, with the panel shown, to move its pattern layer</source>
+        <translation>Eine Region im Detail-Bedienfeld wählen (Bedienfeld sichtbar), um ihre Musterebene zu bewegen</translation>
+    </message>
+</context>
+<context>
     <name>mien::widgets::MainWindow</name>
     <message>
-        <location filename="../widgets/main_window.cpp" line="99" />
-        <location filename="../widgets/main_window.cpp" line="508" />
+        <location filename="../widgets/main_window.cpp" line="104" />
+        <location filename="../widgets/main_window.cpp" line="518" />
         <source>Mien</source>
         <translation>Mien</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="85" />
+        <location filename="../widgets/main_window.cpp" line="90" />
         <source>Cancel</source>
         <translation>Abbrechen</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="86" />
+        <location filename="../widgets/main_window.cpp" line="91" />
         <source>Stop the running job; the project stays as it was</source>
         <translation>Laufenden Auftrag anhalten; das Projekt bleibt unverändert</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="99" />
-        <location filename="../widgets/main_window.cpp" line="377" />
+        <location filename="../widgets/main_window.cpp" line="104" />
+        <location filename="../widgets/main_window.cpp" line="387" />
         <source>Cancelled</source>
         <translation>Abgebrochen</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="134" />
+        <location filename="../widgets/main_window.cpp" line="139" />
         <source>Undo History</source>
         <translation>Verlauf</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="137" />
+        <location filename="../widgets/main_window.cpp" line="142" />
         <source>&lt;start&gt;</source>
         <translation>&lt;Anfang&gt;</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="138" />
+        <location filename="../widgets/main_window.cpp" line="143" />
         <source>Every change to the project; click a step to go back to it</source>
         <translation>Jede Änderung am Projekt; ein Klick auf einen Schritt kehrt zu ihm zurück</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="164" />
+        <location filename="../widgets/main_window.cpp" line="174" />
         <source>Main</source>
         <translation>Haupt</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="168" />
+        <location filename="../widgets/main_window.cpp" line="178" />
         <source>&amp;File</source>
         <translation>&amp;Datei</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="169" />
+        <location filename="../widgets/main_window.cpp" line="179" />
         <source>&amp;Open...</source>
         <translation>Ö&amp;ffnen...</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="173" />
+        <location filename="../widgets/main_window.cpp" line="183" />
         <source>Open mesh, scene or project</source>
         <translation>Netz, Szene oder Projekt öffnen</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="174" />
+        <location filename="../widgets/main_window.cpp" line="184" />
         <source>Meshes, scenes and projects</source>
         <translation>Netze, Szenen und Projekte</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="178" />
+        <location filename="../widgets/main_window.cpp" line="188" />
         <source>Open a head mesh or scene (OBJ, glTF, FBX, DAE, PLY, STL, OFF) or a Mien project</source>
         <translation>Ein Kopfnetz oder eine Szene (OBJ, glTF, FBX, DAE, PLY, STL, OFF) oder ein Mien-Projekt öffnen</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="179" />
+        <location filename="../widgets/main_window.cpp" line="189" />
         <source>&amp;Import...</source>
         <translation>&amp;Importieren...</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="180" />
+        <location filename="../widgets/main_window.cpp" line="190" />
         <source>Ctrl+I</source>
         <translation>Ctrl+I</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="181" />
+        <location filename="../widgets/main_window.cpp" line="191" />
         <source>Add a mesh to the project as the template or the target, with its units and up axis</source>
         <translation>Ein Netz als Vorlage oder Ziel zum Projekt hinzufügen, mit seinen Einheiten und seiner Hochachse</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="182" />
+        <location filename="../widgets/main_window.cpp" line="192" />
         <source>Open &amp;Recent</source>
         <translation>&amp;Zuletzt geöffnet</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="184" />
+        <location filename="../widgets/main_window.cpp" line="194" />
         <source>Open &amp;Sample Head</source>
         <translation>&amp;Beispielkopf öffnen</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="187" />
+        <location filename="../widgets/main_window.cpp" line="197" />
         <source>Show the built-in procedural sample head</source>
         <translation>Den eingebauten prozeduralen Beispielkopf zeigen</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="188" />
+        <location filename="../widgets/main_window.cpp" line="198" />
         <source>&amp;Save Project</source>
         <translation>Projekt &amp;speichern</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="190" />
+        <location filename="../widgets/main_window.cpp" line="200" />
         <source>Save the project (.mien): meshes by reference, landmarks and options</source>
         <translation>Das Projekt speichern (.mien): Netze als Verweis, Landmarken und Einstellungen</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="191" />
+        <location filename="../widgets/main_window.cpp" line="201" />
         <source>Save Project &amp;As...</source>
         <translation>Projekt speichern &amp;unter...</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="193" />
-        <location filename="../widgets/main_window.cpp" line="464" />
+        <location filename="../widgets/main_window.cpp" line="203" />
+        <location filename="../widgets/main_window.cpp" line="474" />
         <source>Save project</source>
         <translation>Projekt speichern</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="193" />
-        <location filename="../widgets/main_window.cpp" line="464" />
+        <location filename="../widgets/main_window.cpp" line="203" />
+        <location filename="../widgets/main_window.cpp" line="474" />
         <source>Mien projects (*.mien)</source>
         <translation>Mien-Projekte (*.mien)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="197" />
+        <location filename="../widgets/main_window.cpp" line="207" />
         <source>&amp;Export...</source>
         <translation>&amp;Exportieren...</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="198" />
+        <location filename="../widgets/main_window.cpp" line="208" />
         <source>Ctrl+E</source>
         <translation>Ctrl+E</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="199" />
+        <location filename="../widgets/main_window.cpp" line="209" />
         <source>Write the scene as glTF/GLB, FBX, OBJ, PLY, STL or DAE</source>
         <translation>Die Szene als glTF/GLB, FBX, OBJ, PLY, STL oder DAE schreiben</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="201" />
+        <location filename="../widgets/main_window.cpp" line="211" />
         <source>&amp;Preferences...</source>
         <translation>&amp;Einstellungen...</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="204" />
+        <location filename="../widgets/main_window.cpp" line="214" />
         <source>&amp;Quit</source>
         <translation>&amp;Beenden</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="207" />
+        <location filename="../widgets/main_window.cpp" line="217" />
         <source>&amp;Edit</source>
         <translation>&amp;Bearbeiten</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="208" />
+        <location filename="../widgets/main_window.cpp" line="218" />
         <source>&amp;Undo</source>
         <translation>&amp;Rückgängig</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="210" />
+        <location filename="../widgets/main_window.cpp" line="220" />
         <source>&amp;Redo</source>
         <translation>&amp;Wiederholen</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="215" />
+        <location filename="../widgets/main_window.cpp" line="225" />
         <source>Clear &amp;Selection</source>
         <translation>Auswahl &amp;aufheben</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="218" />
+        <location filename="../widgets/main_window.cpp" line="228" />
         <source>Clear selection</source>
         <translation>Auswahl aufheben</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="222" />
+        <location filename="../widgets/main_window.cpp" line="232" />
         <source>&amp;View</source>
         <translation>&amp;Ansicht</translation>
     </message>
@@ -1694,169 +1856,179 @@ Veraltet: seitdem hat sich ein Netz, eine Landmarke, die Maske oder eine Nadel g
         <translation>&amp;Werkzeuge</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window_view.cpp" line="87" />
+        <location filename="../widgets/main_window_view.cpp" line="88" />
         <source>Select &amp;Vertices</source>
         <translation>&amp;Punkte auswählen</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window_view.cpp" line="87" />
+        <location filename="../widgets/main_window_view.cpp" line="88" />
         <source>Select F&amp;aces</source>
         <translation>&amp;Flächen auswählen</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window_view.cpp" line="87" />
+        <location filename="../widgets/main_window_view.cpp" line="88" />
         <source>&amp;Brush Select</source>
         <translation>&amp;Pinselauswahl</translation>
     </message>
     <message>
         <location filename="../widgets/main_window_view.cpp" line="88" />
+        <source>Lass&amp;o Select</source>
+        <translation>Lass&amp;o-Auswahl</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window_view.cpp" line="89" />
         <source>Place &amp;Landmarks</source>
         <translation>&amp;Landmarken setzen</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window_view.cpp" line="88" />
+        <location filename="../widgets/main_window_view.cpp" line="89" />
         <source>Fix &amp;Correspondence</source>
         <translation>&amp;Korrespondenz korrigieren</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window_view.cpp" line="88" />
+        <location filename="../widgets/main_window_view.cpp" line="89" />
         <source>&amp;Pose Bones</source>
         <translation>Knochen &amp;posieren</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="226" />
+        <location filename="../widgets/main_window_view.cpp" line="89" />
+        <source>Pattern La&amp;yer</source>
+        <translation>Musterebe&amp;ne</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="236" />
         <source>&amp;Help</source>
         <translation>&amp;Hilfe</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="227" />
+        <location filename="../widgets/main_window.cpp" line="237" />
         <source>&amp;About Mien</source>
         <translation>Ü&amp;ber Mien</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="228" />
+        <location filename="../widgets/main_window.cpp" line="238" />
         <source>About Mien</source>
         <translation>Über Mien</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="229" />
+        <location filename="../widgets/main_window.cpp" line="239" />
         <source>Mien: facial rigging and expression retargeting.
 Navigation: Alt+left or middle drag orbits, Alt+middle or Shift+middle pans, the wheel or Alt+right zooms, F frames.</source>
         <translation>Mien: Gesichts-Rigging und Übertragung von Ausdrücken.
 Navigation: Alt+links oder mittlere Maustaste ziehen dreht, Alt+Mitte oder Umschalt+Mitte verschiebt, das Mausrad oder Alt+rechts zoomt, F passt ein.</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="269" />
+        <location filename="../widgets/main_window.cpp" line="279" />
         <source>Nothing</source>
         <translation>Nichts</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="275" />
+        <location filename="../widgets/main_window.cpp" line="285" />
         <source>Blend Shape %1</source>
         <translation>Blendshape %1</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="279" />
+        <location filename="../widgets/main_window.cpp" line="289" />
         <source>%1: offset</source>
         <translation>%1: Versatz</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="307" />
+        <location filename="../widgets/main_window.cpp" line="317" />
         <source>%1 meshes, %2 vertices, %3 faces</source>
         <translation>%1 Netze, %2 Punkte, %3 Flächen</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="311" />
+        <location filename="../widgets/main_window.cpp" line="321" />
         <source> | target: %1 vertices, %2 faces</source>
         <translation> | Ziel: %1 Punkte, %2 Flächen</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="326" />
+        <location filename="../widgets/main_window.cpp" line="336" />
         <source>Nothing selected</source>
         <translation>Nichts ausgewählt</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="328" />
+        <location filename="../widgets/main_window.cpp" line="338" />
         <source>Face %1 selected</source>
         <translation>Fläche %1 ausgewählt</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="329" />
+        <location filename="../widgets/main_window.cpp" line="339" />
         <source>%1 faces selected</source>
         <translation>%1 Flächen ausgewählt</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="331" />
+        <location filename="../widgets/main_window.cpp" line="341" />
         <source>Vertex %1 selected</source>
         <translation>Punkt %1 ausgewählt</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="333" />
+        <location filename="../widgets/main_window.cpp" line="343" />
         <source>%1 vertices selected</source>
         <translation>%1 Punkte ausgewählt</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="354" />
+        <location filename="../widgets/main_window.cpp" line="364" />
         <source>Untitled</source>
         <translation>Unbenannt</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="355" />
+        <location filename="../widgets/main_window.cpp" line="365" />
         <source>%1%2 - Mien</source>
         <translation>%1%2 - Mien</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="433" />
+        <location filename="../widgets/main_window.cpp" line="443" />
         <source>Import %1 as %2</source>
         <translation>%1 als %2 importieren</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="441" />
+        <location filename="../widgets/main_window.cpp" line="451" />
         <source>Import mesh or scene</source>
         <translation>Netz oder Szene importieren</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="442" />
+        <location filename="../widgets/main_window.cpp" line="452" />
         <source>Meshes and scenes</source>
         <translation>Netze und Szenen</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="489" />
+        <location filename="../widgets/main_window.cpp" line="499" />
         <source>Nothing to export: the project has no %1</source>
         <translation>Nichts zu exportieren: das Projekt hat kein %1</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="501" />
+        <location filename="../widgets/main_window.cpp" line="511" />
         <source>Exported %1 (%2)</source>
         <translation>%1 exportiert (%2)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="508" />
+        <location filename="../widgets/main_window.cpp" line="518" />
         <source>The project has unsaved changes. Discard them?</source>
         <translation>Das Projekt hat ungesicherte Änderungen. Verwerfen?</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="529" />
+        <location filename="../widgets/main_window.cpp" line="539" />
         <source>Restoring</source>
         <translation>Stelle wieder her</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="531" />
+        <location filename="../widgets/main_window.cpp" line="541" />
         <source>Restored the unsaved work</source>
         <translation>Ungesicherte Arbeit wiederhergestellt</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="534" />
+        <location filename="../widgets/main_window.cpp" line="544" />
         <source>Restore unsaved work</source>
         <translation>Ungesicherte Arbeit wiederherstellen</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="535" />
+        <location filename="../widgets/main_window.cpp" line="545" />
         <source>restored work</source>
         <translation>wiederhergestellte Arbeit</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="360" />
+        <location filename="../widgets/main_window.cpp" line="370" />
         <source>Another job is running</source>
         <translation>Ein anderer Auftrag läuft</translation>
     </message>
@@ -1871,63 +2043,63 @@ Navigation: Alt+links oder mittlere Maustaste ziehen dreht, Alt+Mitte oder Umsch
         <translation>Die Auswahl einpassen, oder alles, wenn nichts ausgewählt ist</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="385" />
+        <location filename="../widgets/main_window.cpp" line="395" />
         <source>Building sample</source>
         <translation>Beispiel wird erzeugt</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="400" />
+        <location filename="../widgets/main_window.cpp" line="410" />
         <source>Showing the sample head</source>
         <translation>Zeige den Beispielkopf</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="402" />
+        <location filename="../widgets/main_window.cpp" line="412" />
         <source>sample head</source>
         <translation>Beispielkopf</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="411" />
+        <location filename="../widgets/main_window.cpp" line="421" />
         <source>Opening project</source>
         <translation>Öffne Projekt</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="413" />
-        <location filename="../widgets/main_window.cpp" line="429" />
+        <location filename="../widgets/main_window.cpp" line="423" />
+        <location filename="../widgets/main_window.cpp" line="439" />
         <source>Opened %1</source>
         <translation>%1 geöffnet</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="427" />
+        <location filename="../widgets/main_window.cpp" line="437" />
         <source>Importing</source>
         <translation>Importiere</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="451" />
+        <location filename="../widgets/main_window.cpp" line="461" />
         <source>Saving</source>
         <translation>Speichere</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="453" />
+        <location filename="../widgets/main_window.cpp" line="463" />
         <source>Saved %1</source>
         <translation>%1 gespeichert</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="476" />
+        <location filename="../widgets/main_window.cpp" line="486" />
         <source>Nothing to export</source>
         <translation>Nichts zu exportieren</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="479" />
+        <location filename="../widgets/main_window.cpp" line="489" />
         <source>Export scene</source>
         <translation>Szene exportieren</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="480" />
+        <location filename="../widgets/main_window.cpp" line="490" />
         <source>Scene files</source>
         <translation>Szenendateien</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="496" />
+        <location filename="../widgets/main_window.cpp" line="506" />
         <source>Exporting</source>
         <translation>Exportiere</translation>
     </message>
@@ -2128,6 +2300,84 @@ Navigation: Alt+links oder mittlere Maustaste ziehen dreht, Alt+Mitte oder Umsch
         <location filename="../widgets/viewport/split_view.cpp" line="50" />
         <source>Target</source>
         <translation>Ziel</translation>
+    </message>
+</context>
+<context>
+    <name>mien::widgets::TimelineDock</name>
+    <message>
+        <location filename="../widgets/docks/timeline_dock.cpp" line="17" />
+        <source>Timeline</source>
+        <translation>Zeitleiste</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/timeline_dock.cpp" line="34" />
+        <source>To the start</source>
+        <translation>Zum Anfang</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/timeline_dock.cpp" line="35" />
+        <source>A frame back</source>
+        <translation>Ein Frame zurück</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/timeline_dock.cpp" line="36" />
+        <source>Play or pause</source>
+        <translation>Abspielen oder anhalten</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/timeline_dock.cpp" line="38" />
+        <source>A frame on</source>
+        <translation>Ein Frame weiter</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/timeline_dock.cpp" line="40" />
+        <source>Scrub through the clip</source>
+        <translation>Durch den Clip fahren</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/timeline_dock.cpp" line="46" />
+        <source>The frame shown</source>
+        <translation>Der gezeigte Frame</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/timeline_dock.cpp" line="49" />
+        <source>of</source>
+        <translation>von</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/timeline_dock.cpp" line="52" />
+        <source>The clip's length in frames</source>
+        <translation>Die Länge des Clips in Frames</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/timeline_dock.cpp" line="58" />
+        <source> fps</source>
+        <translation> fps</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/timeline_dock.cpp" line="59" />
+        <source>Frames per second</source>
+        <translation>Bilder pro Sekunde</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/timeline_dock.cpp" line="62" />
+        <source>Loop</source>
+        <translation>Schleife</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/timeline_dock.cpp" line="63" />
+        <source>Start over at the end of the clip</source>
+        <translation>Am Ende des Clips von vorn beginnen</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/timeline_dock.cpp" line="100" />
+        <source>Nothing to play</source>
+        <translation>Nichts abzuspielen</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/timeline_dock.cpp" line="108" />
+        <source>%1 s</source>
+        <translation>%1 s</translation>
     </message>
 </context>
 <context>

@@ -78,12 +78,17 @@
         <translation>配合 --detail：要显示的片段时间（秒）</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="105" />
+        <location filename="../app/gui/main.cpp" line="87" />
+        <source>With --detail: show the first region's pattern layer gizmo</source>
+        <translation>与 --detail 一起：显示第一个区域的图案图层控件</translation>
+    </message>
+    <message>
+        <location filename="../app/gui/main.cpp" line="107" />
         <source>Mien</source>
         <translation>Mien</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="106" />
+        <location filename="../app/gui/main.cpp" line="108" />
         <source>Mien did not close cleanly last time. Restore the unsaved work?</source>
         <translation>Mien 上次未正常关闭。是否恢复未保存的工作？</translation>
     </message>
@@ -91,202 +96,212 @@
 <context>
     <name>mien::widgets::BonesDock</name>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="81" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="82" />
         <source>Bones</source>
         <translation>骨骼</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="91" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="92" />
         <source>Facial bones: k-means groups on the facial mask (seed §4.3.2); releasing the slider re-rigs</source>
         <translation>面部骨骼：面部遮罩上的 k 均值分组（原文 §4.3.2）；松开滑块即重新绑定</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="96" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="97" />
         <source>Facial bones</source>
         <translation>面部骨骼</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="109" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="110" />
         <source>Depth groups of the head (seed: 3): the front one is the facial mask, the back one the back of the head</source>
         <translation>头部的深度分组（原文：3）：最前一组为面部遮罩，最后一组为后脑</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="110" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="111" />
         <source>Head groups</source>
         <translation>头部分组</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="111" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="112" />
         <source>How much denser the bones are around the eyes (1: like the rest of the face)</source>
         <translation>眼部周围骨骼的加密倍数（1：与面部其他部分相同）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="112" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="113" />
         <source>How much denser the bones are around the mouth (1: like the rest of the face)</source>
         <translation>嘴部周围骨骼的加密倍数（1：与面部其他部分相同）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="113" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="114" />
         <source>Eye density</source>
         <translation>眼部密度</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="114" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="115" />
         <source>Mouth density</source>
         <translation>嘴部密度</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="116" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="117" />
         <source>Smooth (bone heat)</source>
         <translation>平滑（骨骼热扩散）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="116" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="117" />
         <source>Rigid (seed)</source>
         <translation>刚性（原文）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="118" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="119" />
         <source>Smooth: bone heat, at most 4 influences. Rigid: each vertex follows one bone, as the seed groups them</source>
         <translation>平滑：骨骼热扩散，最多 4 个影响。刚性：每个顶点跟随一根骨骼，按原文分组</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="119" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="120" />
         <source>Weights</source>
         <translation>权重</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="121" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="122" />
         <source>Linear blend</source>
         <translation>线性混合</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="121" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="122" />
         <source>Dual quaternion</source>
         <translation>对偶四元数</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="122" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="123" />
         <source>How the preview deforms the mesh; dual quaternions keep volume under twist</source>
         <translation>预览如何变形网格；对偶四元数在扭转时保持体积</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="123" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="124" />
         <source>Skinning</source>
         <translation>蒙皮</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="127" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="128" />
         <source>Auto-Rig</source>
         <translation>自动绑定</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="129" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="130" />
         <source>Place head, neck, jaw, eye and facial bones on the mesh of the template view and weight it (Ctrl+Shift+R)</source>
         <translation>在模板视图的网格上放置头、颈、下颌、眼和面部骨骼并计算权重（Ctrl+Shift+R）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="130" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="131" />
         <source>Ctrl+Shift+R</source>
         <translation>Ctrl+Shift+R</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="132" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="133" />
         <source>Show the rig in the template view</source>
         <translation>在模板视图中显示绑定</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="139" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="140" />
         <source>Joint</source>
         <translation>关节</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="139" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="140" />
         <source>Vertices</source>
         <translation>顶点</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="141" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="142" />
         <source>The joint hierarchy; select a joint to see its weights and pose it</source>
         <translation>关节层级；选择一个关节以查看其权重并摆姿势</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="144" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="145" />
         <source>Turn X</source>
         <translation>绕 X 旋转</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="144" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="145" />
         <source>Turn Y</source>
         <translation>绕 Y 旋转</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="144" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="145" />
         <source>Turn Z</source>
         <translation>绕 Z 旋转</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="148" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="149" />
         <source>Turn the selected joint about the scene's axis, in degrees (preview only)</source>
         <translation>绕场景坐标轴旋转所选关节，单位为度（仅预览）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="156" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="157" />
         <source>The rig's clips: chew (seed Fig. 4.11-4.12), blink (Fig. 4.13), head turn (Fig. 4.8)</source>
         <translation>绑定的动画片段：咀嚼（原文图 4.11-4.12）、眨眼（图 4.13）、转头（图 4.8）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="157" />
-        <source>Play</source>
-        <translation>播放</translation>
+        <location filename="../widgets/docks/bones_dock.cpp" line="158" />
+        <source>Play Clip</source>
+        <translation>播放片段</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="218" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="160" />
+        <source>Play the clip in the timeline (it loops; the timeline scrubs it)</source>
+        <translation>在时间轴中播放片段（循环；可用时间轴拖动）</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/bones_dock.cpp" line="437" />
+        <source>Rig clip %1</source>
+        <translation>绑定片段 %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/bones_dock.cpp" line="228" />
         <source>Open or import a head first</source>
         <translation>请先打开或导入头部模型</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="232" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="242" />
         <source>Rigging</source>
         <translation>正在绑定</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="252" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="262" />
         <source>Rigged: %1 joints</source>
         <translation>已绑定：%1 个关节</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="262" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="272" />
         <source>Auto-rig: %1 joints, %2 facial bones</source>
         <translation>自动绑定：%1 个关节，%2 根面部骨骼</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="274" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="284" />
         <source>No rig yet: Auto-Rig places the bones on the mesh of the template view</source>
         <translation>尚无绑定：自动绑定会在模板视图的网格上放置骨骼</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="308" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="318" />
         <source>Rig: %1 joints (%2 facial), %3 clips</source>
         <translation>绑定：%1 个关节（%2 个面部），%3 个片段</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="309" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="319" />
         <source>Note: %1</source>
         <translation>注意：%1</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="332" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="342" />
         <source>weight of %1</source>
         <translation>%1 的权重</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="378" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="388" />
         <source>Cannot place %1 facial bones: %2</source>
         <translation>无法放置 %1 根面部骨骼：%2</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="387" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="397" />
         <source>%1 facial bones (preview): release the slider to rig</source>
         <translation>%1 根面部骨骼（预览）：松开滑块以绑定</translation>
     </message>
@@ -608,12 +623,12 @@ Stale: a mesh, a landmark, the mask or a pin changed since. Fit again.</source>
 <context>
     <name>mien::widgets::DendrogramView</name>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="43" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="44" />
         <source>Depth grouping of the head (seed §4.3.1): the height of each merge, by the groups it leaves; click a bar to choose the group count</source>
         <translation>头部的深度分组（原文 §4.3.1）：每次合并的高度，按合并后剩余的组数排列；点击柱形选择组数</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="58" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="59" />
         <source>dendrogram after Auto-Rig</source>
         <translation>自动绑定后显示树状图</translation>
     </message>
@@ -621,423 +636,529 @@ Stale: a mesh, a landmark, the mask or a pin changed since. Fit again.</source>
 <context>
     <name>mien::widgets::DetailDock</name>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="54" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="61" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="321" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="570" />
         <source>Detail</source>
         <translation>细节</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="59" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="66" />
         <source>Regions of the template view's mesh, each with its pattern layer</source>
         <translation>模板视图网格上的区域，每个区域带有其图案层</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="63" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="70" />
         <source>Add From Selection</source>
         <translation>从选择添加</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="64" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="71" />
         <source>A region of the selected vertices (select them with the vertex or brush tools)</source>
         <translation>由所选顶点组成的区域（用顶点或画笔工具选择）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="65" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="72" />
         <source>Grow</source>
         <translation>扩大</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="66" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="73" />
         <source>Add a ring of neighbours to the region</source>
         <translation>为区域添加一圈相邻顶点</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="67" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="74" />
         <source>Shrink</source>
         <translation>缩小</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="68" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="75" />
         <source>Take the border ring off the region</source>
         <translation>去掉区域的边界一圈</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="69" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="76" />
         <source>Mirror</source>
         <translation>镜像</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="70" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="77" />
         <source>Add the region reflected across the middle of the mesh (left to right)</source>
         <translation>添加沿网格中线镜像的区域（从左到右）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="71" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="78" />
         <source>Remove</source>
         <translation>移除</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="72" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="79" />
         <source>Remove the region</source>
         <translation>移除该区域</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="78" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="83" />
+        <source>The region's patterns, summed (P = p1 + p2 + ...); untick one to leave it out</source>
+        <translation>区域的图案，相加（P = p1 + p2 + ...）；取消勾选即可略去</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="87" />
+        <source>Add Pattern</source>
+        <translation>添加图案</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="88" />
+        <source>Add a pattern to the region</source>
+        <translation>为区域添加图案</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="89" />
+        <source>Remove Pattern</source>
+        <translation>移除图案</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="90" />
+        <source>Remove the selected pattern from the region</source>
+        <translation>从区域中移除所选图案</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="92" />
+        <source>Move the selected pattern up the list</source>
+        <translation>将所选图案在列表中上移</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="94" />
+        <source>Move the selected pattern down the list</source>
+        <translation>将所选图案在列表中下移</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="100" />
         <source>Forehead wrinkles</source>
         <translation>额头皱纹</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="78" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="100" />
         <source>Eye-corner wrinkles</source>
         <translation>眼角皱纹</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="78" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="100" />
         <source>Cheek wrinkles</source>
         <translation>脸颊皱纹</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="78" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="100" />
         <source>Frown</source>
         <translation>皱眉</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="78" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="100" />
         <source>Dimple</source>
         <translation>酒窝</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="79" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="101" />
         <source>Eye pouch</source>
         <translation>眼袋</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="79" />
-        <location filename="../widgets/docks/detail_dock.cpp" line="85" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="101" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="107" />
         <source>Formula</source>
         <translation>公式</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="80" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="102" />
         <source>The seed's pattern functions (section 2.3.1), or your own formula</source>
         <translation>论文中的图案函数（第 2.3.1 节），或您自己的公式</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="81" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="103" />
         <source>Pattern</source>
         <translation>图案</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="84" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="106" />
         <source>A formula in x, y, t, alpha, beta, gamma (muparser syntax); Enter applies it</source>
         <translation>关于 x、y、t、alpha、beta、gamma 的公式（muparser 语法）；按回车应用</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="86" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="108" />
         <source>The pattern's alpha</source>
         <translation>图案的 alpha</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="87" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="109" />
         <source>The pattern's beta</source>
         <translation>图案的 beta</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="88" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="110" />
         <source>The pattern's gamma</source>
         <translation>图案的 gamma</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="89" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="111" />
         <source>How many of the function's units span the region</source>
         <translation>区域跨越函数的多少个单位</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="90" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="112" />
         <source>Peak offset in thousandths of the mesh's size; negative sinks</source>
         <translation>最大偏移，以网格尺寸的千分之一计；负值为下陷</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="91" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="113" />
         <source>Alpha</source>
         <translation>Alpha</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="92" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="114" />
         <source>Beta</source>
         <translation>Beta</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="93" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="115" />
         <source>Gamma</source>
         <translation>Gamma</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="94" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="116" />
         <source>Extent</source>
         <translation>范围</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="95" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="117" />
         <source>Amplitude (‰)</source>
         <translation>幅度（‰）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="97" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="119" />
         <source>None</source>
         <translation>无</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="97" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="91" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="119" />
         <source>Up</source>
         <translation>向上</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="97" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="93" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="119" />
         <source>Down</source>
         <translation>向下</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="97" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="119" />
         <source>Left</source>
         <translation>向左</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="97" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="119" />
         <source>Right</source>
         <translation>向右</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="97" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="119" />
         <source>From the centre</source>
         <translation>从中心向外</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="98" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="120" />
         <source>How the pattern appears as the expression grows, and is erased in reverse (seed Fig. 2.3)</source>
         <translation>表情增强时图案如何出现，并反向消除（论文图 2.3）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="99" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="121" />
         <source>Motion</source>
         <translation>运动</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="100" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="122" />
         <source>Share of the region's vertices that move in each period (seed section 2.3.2)</source>
         <translation>每个周期中区域内移动的顶点比例（论文第 2.3.2 节）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="101" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="123" />
         <source>Valid vertices (%)</source>
         <translation>有效顶点（%）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="102" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="124" />
         <source>Turns the pattern layer about the region's normal, in degrees</source>
         <translation>绕区域法线旋转图案层（度）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="103" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="125" />
         <source>Moves the pattern layer across the region</source>
         <translation>在区域内横向移动图案层</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="104" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="126" />
         <source>Moves the pattern layer up or down the region</source>
         <translation>在区域内上下移动图案层</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="105" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="127" />
+        <source>Scales the pattern layer about its centre (1: fitted to the region)</source>
+        <translation>以中心缩放图案图层（1：适配区域）</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="129" />
+        <source>How far in from the border the patterns fade in, as a share of the region's depth</source>
+        <translation>图案从边界向内淡入的距离，占区域深度的比例</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="130" />
         <source>Layer rotation</source>
         <translation>图层旋转</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="106" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="131" />
         <source>Layer offset X</source>
         <translation>图层偏移 X</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="107" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="132" />
         <source>Layer offset Y</source>
         <translation>图层偏移 Y</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="114" />
-        <source>Frames of the clip (one morph target each when baked)</source>
-        <translation>片段的帧数（烘焙时每帧一个变形目标）</translation>
-    </message>
-    <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="115" />
-        <source>Frames per second</source>
-        <translation>每秒帧数</translation>
-    </message>
-    <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="120" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="141" />
         <source>Local subdivision of the regions when baking (each level about 4 times the faces)</source>
         <translation>烘焙时对区域进行局部细分（每级约为 4 倍面数）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="123" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="144" />
         <source>What drives the intensity: a ramp up and down, a blend shape's weight or a joint's turn in the head's first clip</source>
         <translation>驱动强度的方式：上升再下降的斜坡、混合形状的权重，或头部第一个片段中关节的旋转</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="124" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="145" />
         <source>Driven by</source>
         <translation>驱动方式</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="125" />
-        <source>Frames</source>
-        <translation>帧数</translation>
-    </message>
-    <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="126" />
-        <source>Frame rate</source>
-        <translation>帧率</translation>
-    </message>
-    <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="127" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="146" />
         <source>Subdivision</source>
         <translation>细分</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="130" />
-        <source>Play</source>
-        <translation>播放</translation>
-    </message>
-    <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="132" />
-        <source>Play the clip in the template view (Space in this panel)</source>
-        <translation>在模板视图中播放片段（在此面板中按空格键）</translation>
-    </message>
-    <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="133" />
-        <source>Loop</source>
-        <translation>循环</translation>
-    </message>
-    <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="137" />
-        <source>Scrub through the clip</source>
-        <translation>拖动浏览片段</translation>
-    </message>
-    <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="142" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="148" />
         <source>Bake</source>
         <translation>烘焙</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="143" />
-        <source>Subdivide the regions and bake the frames into morph targets: the project's Detail mesh</source>
-        <translation>细分区域并将各帧烘焙为变形目标：项目的细节网格</translation>
-    </message>
-    <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="247" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="282" />
         <source>Select at least 3 vertices of the template view's head first (Select Vertices or Brush Select)</source>
         <translation>请先在模板视图的头部选择至少 3 个顶点（选择顶点或画笔选择）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="261" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="296" />
         <source>Add detail region</source>
         <translation>添加细节区域</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="269" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="304" />
         <source>Open a head first</source>
         <translation>请先打开头部模型</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="277" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="312" />
         <source>Load detail regions</source>
         <translation>加载细节区域</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="302" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="338" />
         <source>Grow detail region</source>
         <translation>扩大细节区域</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="302" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="338" />
         <source>Shrink detail region</source>
         <translation>缩小细节区域</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="323" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="359" />
         <source>Mirror detail region</source>
         <translation>镜像细节区域</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="332" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="368" />
         <source>Remove detail region</source>
         <translation>移除细节区域</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="391" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="406" />
+        <source>Add detail pattern</source>
+        <translation>添加细节图案</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="418" />
+        <source>A region keeps at least one pattern: untick it to leave it out, or remove the region</source>
+        <translation>区域至少保留一个图案：取消勾选以略去，或移除该区域</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="422" />
+        <source>Remove detail pattern</source>
+        <translation>移除细节图案</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="435" />
+        <source>Reorder detail patterns</source>
+        <translation>重新排序细节图案</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="447" />
+        <source>Enable detail pattern</source>
+        <translation>启用细节图案</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="447" />
+        <source>Disable detail pattern</source>
+        <translation>停用细节图案</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="514" />
         <source>Not applied: %1</source>
         <translation>未应用：%1</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="394" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="517" />
         <source>Edit detail pattern</source>
         <translation>编辑细节图案</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="405" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="532" />
         <source>%1: %2, %3 vertices</source>
         <translation>%1：%2，%3 个顶点</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="421" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="534" />
+        <source>no pattern on</source>
+        <translation>无启用的图案</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="547" />
         <source>Ramp (up, hold, down)</source>
         <translation>斜坡（上升、保持、下降）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="424" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="550" />
         <source>Blend shape %1</source>
         <translation>混合形状 %1</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="426" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="552" />
         <source>Joint %1</source>
         <translation>关节 %1</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="433" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="559" />
         <source>The saved regions do not fit the template view's mesh</source>
         <translation>已保存的区域与模板视图的网格不匹配</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="434" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="560" />
         <source>No regions: select vertices, then Add From Selection</source>
         <translation>没有区域：先选择顶点，再点击“从选择添加”</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="442" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="569" />
         <source>%1 regions</source>
         <translation>%1 个区域</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="487" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="402" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="683" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="725" />
         <source>Add a region first</source>
         <translation>请先添加区域</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="497" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="133" />
+        <source>Layer scale</source>
+        <translation>图层缩放</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="134" />
+        <source>Border falloff</source>
+        <translation>边界衰减</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="150" />
+        <source>Subdivide the regions and bake the timeline's frames into morph targets: the project's Detail mesh</source>
+        <translation>细分区域并将时间轴的各帧烘焙为变形目标：项目的“细节”网格</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="151" />
+        <source>Bake Maps...</source>
+        <translation>烘焙贴图...</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="153" />
+        <source>Bake the patterns at the timeline's time into a normal map and a displacement map (PNG or EXR) for engines' wrinkle maps</source>
+        <translation>将时间轴当前时刻的图案烘焙为法线贴图和置换贴图（PNG 或 EXR），用于引擎的皱纹贴图</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="172" />
+        <source>Bake detail maps</source>
+        <translation>烘焙细节贴图</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="173" />
+        <source>Images (*.png *.exr)</source>
+        <translation>图像 (*.png *.exr)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="670" />
+        <source>Move pattern layer</source>
+        <translation>移动图案图层</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="671" />
+        <source>Turn pattern layer</source>
+        <translation>旋转图案图层</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="672" />
+        <source>Scale pattern layer</source>
+        <translation>缩放图案图层</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="690" />
+        <source>Detail maps are written as .png or .exr</source>
+        <translation>细节贴图以 .png 或 .exr 写出</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="704" />
+        <source>Baking detail maps</source>
+        <translation>正在烘焙细节贴图</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="709" />
+        <source>Wrote %1 and %2 (%3 texels square; the displacement's full scale is %4 units)</source>
+        <translation>已写出 %1 和 %2（%3 纹素见方；置换的满量程为 %4 单位）</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="735" />
         <source>Baking detail</source>
         <translation>正在烘焙细节</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="502" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="740" />
         <source>Baked %1 frames</source>
         <translation>已烘焙 %1 帧</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="505" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="743" />
         <source>Bake detail: %1 frames</source>
         <translation>烘焙细节：%1 帧</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="507" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="745" />
         <source>Baked %1 frames; %2 vertices added by subdivision. Export the mesh Detail.</source>
         <translation>已烘焙 %1 帧；细分增加了 %2 个顶点。请导出“细节”网格。</translation>
     </message>
@@ -1402,381 +1523,422 @@ Stale: a mesh, a landmark, the mask or a pin changed since. Fit again.</source>
     </message>
 </context>
 <context>
+    <name>mien::widgets::LassoSelectTool</name>
+    <message>
+        <location filename="../widgets/viewport/selection_tools.cpp" line="166" />
+        <source>Lasso select</source>
+        <translation>套索选择</translation>
+    </message>
+    <message>
+        <location filename="../widgets/viewport/selection_tools.cpp" line="169" />
+        <source>Drag a loop around vertices to select them; Shift adds, Ctrl removes, Escape cancels the loop</source>
+        <translation>拖出一个环圈选中其中的顶点；Shift 添加，Ctrl 移除，Esc 取消</translation>
+    </message>
+    <message>
+        <location filename="../widgets/viewport/selection_tools.cpp" line="240" />
+        <source>Lasso deselect %1 vertices</source>
+        <translation>套索取消选择 %1 个顶点</translation>
+    </message>
+    <message>
+        <location filename="../widgets/viewport/selection_tools.cpp" line="240" />
+        <source>Lasso select %1 vertices</source>
+        <translation>套索选择 %1 个顶点</translation>
+    </message>
+</context>
+<context>
+    <name>mien::widgets::LayerTool</name>
+    <message>
+        <location filename="../widgets/viewport/layer_tool.cpp" line="30" />
+        <source>Move pattern layer</source>
+        <translation>移动图案图层</translation>
+    </message>
+    <message>
+        <location filename="../widgets/viewport/layer_tool.cpp" line="33" />
+        <source>Drag inside the Detail region's square to move its pattern layer, the ring to turn it, a corner to scale it (Shift turns, Ctrl scales)</source>
+        <translation>在细节区域的方框内拖动以移动图案图层，拖动圆环旋转，拖动角点缩放（Shift 旋转，Ctrl 缩放）</translation>
+    </message>
+    <message>
+        <location filename="../widgets/viewport/layer_tool.cpp" line="78" />
+        <source>Choose a region in the Detail panel, with the panel shown, to move its pattern layer</source>
+        <translation>在“细节”面板（保持显示）中选择一个区域以移动其图案图层</translation>
+    </message>
+</context>
+<context>
     <name>mien::widgets::MainWindow</name>
     <message>
-        <location filename="../widgets/main_window.cpp" line="85" />
+        <location filename="../widgets/main_window.cpp" line="90" />
         <source>Cancel</source>
         <translation>取消</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="86" />
+        <location filename="../widgets/main_window.cpp" line="91" />
         <source>Stop the running job; the project stays as it was</source>
         <translation>停止正在运行的任务；项目保持原样</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="99" />
-        <location filename="../widgets/main_window.cpp" line="377" />
+        <location filename="../widgets/main_window.cpp" line="104" />
+        <location filename="../widgets/main_window.cpp" line="387" />
         <source>Cancelled</source>
         <translation>已取消</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="99" />
-        <location filename="../widgets/main_window.cpp" line="508" />
+        <location filename="../widgets/main_window.cpp" line="104" />
+        <location filename="../widgets/main_window.cpp" line="518" />
         <source>Mien</source>
         <translation>Mien</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="134" />
+        <location filename="../widgets/main_window.cpp" line="139" />
         <source>Undo History</source>
         <translation>撤销历史</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="137" />
+        <location filename="../widgets/main_window.cpp" line="142" />
         <source>&lt;start&gt;</source>
         <translation>&lt;开始&gt;</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="138" />
+        <location filename="../widgets/main_window.cpp" line="143" />
         <source>Every change to the project; click a step to go back to it</source>
         <translation>项目的每一次更改；点击某一步可回到该步</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="164" />
+        <location filename="../widgets/main_window.cpp" line="174" />
         <source>Main</source>
         <translation>主工具栏</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="168" />
+        <location filename="../widgets/main_window.cpp" line="178" />
         <source>&amp;File</source>
         <translation>文件(&amp;F)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="169" />
+        <location filename="../widgets/main_window.cpp" line="179" />
         <source>&amp;Open...</source>
         <translation>打开(&amp;O)...</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="173" />
+        <location filename="../widgets/main_window.cpp" line="183" />
         <source>Open mesh, scene or project</source>
         <translation>打开网格、场景或项目</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="174" />
+        <location filename="../widgets/main_window.cpp" line="184" />
         <source>Meshes, scenes and projects</source>
         <translation>网格、场景和项目</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="178" />
+        <location filename="../widgets/main_window.cpp" line="188" />
         <source>Open a head mesh or scene (OBJ, glTF, FBX, DAE, PLY, STL, OFF) or a Mien project</source>
         <translation>打开头部网格或场景（OBJ、glTF、FBX、DAE、PLY、STL、OFF）或 Mien 项目</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="179" />
+        <location filename="../widgets/main_window.cpp" line="189" />
         <source>&amp;Import...</source>
         <translation>导入(&amp;I)...</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="180" />
+        <location filename="../widgets/main_window.cpp" line="190" />
         <source>Ctrl+I</source>
         <translation>Ctrl+I</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="181" />
+        <location filename="../widgets/main_window.cpp" line="191" />
         <source>Add a mesh to the project as the template or the target, with its units and up axis</source>
         <translation>将网格作为模板或目标加入项目，并指定其单位和向上轴</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="182" />
+        <location filename="../widgets/main_window.cpp" line="192" />
         <source>Open &amp;Recent</source>
         <translation>最近打开(&amp;R)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="184" />
+        <location filename="../widgets/main_window.cpp" line="194" />
         <source>Open &amp;Sample Head</source>
         <translation>打开示例头部(&amp;S)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="187" />
+        <location filename="../widgets/main_window.cpp" line="197" />
         <source>Show the built-in procedural sample head</source>
         <translation>显示内置的程序化示例头部</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="188" />
+        <location filename="../widgets/main_window.cpp" line="198" />
         <source>&amp;Save Project</source>
         <translation>保存项目(&amp;S)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="190" />
+        <location filename="../widgets/main_window.cpp" line="200" />
         <source>Save the project (.mien): meshes by reference, landmarks and options</source>
         <translation>保存项目（.mien）：网格引用、特征点和选项</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="191" />
+        <location filename="../widgets/main_window.cpp" line="201" />
         <source>Save Project &amp;As...</source>
         <translation>项目另存为(&amp;A)...</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="193" />
-        <location filename="../widgets/main_window.cpp" line="464" />
+        <location filename="../widgets/main_window.cpp" line="203" />
+        <location filename="../widgets/main_window.cpp" line="474" />
         <source>Save project</source>
         <translation>保存项目</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="193" />
-        <location filename="../widgets/main_window.cpp" line="464" />
+        <location filename="../widgets/main_window.cpp" line="203" />
+        <location filename="../widgets/main_window.cpp" line="474" />
         <source>Mien projects (*.mien)</source>
         <translation>Mien 项目 (*.mien)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="197" />
+        <location filename="../widgets/main_window.cpp" line="207" />
         <source>&amp;Export...</source>
         <translation>导出(&amp;E)...</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="198" />
+        <location filename="../widgets/main_window.cpp" line="208" />
         <source>Ctrl+E</source>
         <translation>Ctrl+E</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="199" />
+        <location filename="../widgets/main_window.cpp" line="209" />
         <source>Write the scene as glTF/GLB, FBX, OBJ, PLY, STL or DAE</source>
         <translation>将场景写为 glTF/GLB、FBX、OBJ、PLY、STL 或 DAE</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="201" />
+        <location filename="../widgets/main_window.cpp" line="211" />
         <source>&amp;Preferences...</source>
         <translation>首选项(&amp;P)...</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="204" />
+        <location filename="../widgets/main_window.cpp" line="214" />
         <source>&amp;Quit</source>
         <translation>退出(&amp;Q)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="207" />
+        <location filename="../widgets/main_window.cpp" line="217" />
         <source>&amp;Edit</source>
         <translation>编辑(&amp;E)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="208" />
+        <location filename="../widgets/main_window.cpp" line="218" />
         <source>&amp;Undo</source>
         <translation>撤销(&amp;U)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="210" />
+        <location filename="../widgets/main_window.cpp" line="220" />
         <source>&amp;Redo</source>
         <translation>重做(&amp;R)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="215" />
+        <location filename="../widgets/main_window.cpp" line="225" />
         <source>Clear &amp;Selection</source>
         <translation>清除选择(&amp;S)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="218" />
+        <location filename="../widgets/main_window.cpp" line="228" />
         <source>Clear selection</source>
         <translation>清除选择</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="222" />
+        <location filename="../widgets/main_window.cpp" line="232" />
         <source>&amp;View</source>
         <translation>视图(&amp;V)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="226" />
+        <location filename="../widgets/main_window.cpp" line="236" />
         <source>&amp;Help</source>
         <translation>帮助(&amp;H)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="227" />
+        <location filename="../widgets/main_window.cpp" line="237" />
         <source>&amp;About Mien</source>
         <translation>关于 Mien(&amp;A)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="228" />
+        <location filename="../widgets/main_window.cpp" line="238" />
         <source>About Mien</source>
         <translation>关于 Mien</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="229" />
+        <location filename="../widgets/main_window.cpp" line="239" />
         <source>Mien: facial rigging and expression retargeting.
 Navigation: Alt+left or middle drag orbits, Alt+middle or Shift+middle pans, the wheel or Alt+right zooms, F frames.</source>
         <translation>Mien：面部绑定与表情重定向。
 导航：Alt+左键或中键拖动旋转，Alt+中键或 Shift+中键拖动平移，滚轮或 Alt+右键缩放，F 键框选。</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="269" />
+        <location filename="../widgets/main_window.cpp" line="279" />
         <source>Nothing</source>
         <translation>无</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="275" />
+        <location filename="../widgets/main_window.cpp" line="285" />
         <source>Blend Shape %1</source>
         <translation>混合形状 %1</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="279" />
+        <location filename="../widgets/main_window.cpp" line="289" />
         <source>%1: offset</source>
         <translation>%1：偏移</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="307" />
+        <location filename="../widgets/main_window.cpp" line="317" />
         <source>%1 meshes, %2 vertices, %3 faces</source>
         <translation>%1 个网格，%2 个顶点，%3 个面</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="311" />
+        <location filename="../widgets/main_window.cpp" line="321" />
         <source> | target: %1 vertices, %2 faces</source>
         <translation> | 目标：%1 个顶点，%2 个面</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="326" />
+        <location filename="../widgets/main_window.cpp" line="336" />
         <source>Nothing selected</source>
         <translation>未选择任何内容</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="328" />
+        <location filename="../widgets/main_window.cpp" line="338" />
         <source>Face %1 selected</source>
         <translation>已选择面 %1</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="329" />
+        <location filename="../widgets/main_window.cpp" line="339" />
         <source>%1 faces selected</source>
         <translation>已选择 %1 个面</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="331" />
+        <location filename="../widgets/main_window.cpp" line="341" />
         <source>Vertex %1 selected</source>
         <translation>已选择顶点 %1</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="333" />
+        <location filename="../widgets/main_window.cpp" line="343" />
         <source>%1 vertices selected</source>
         <translation>已选择 %1 个顶点</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="354" />
+        <location filename="../widgets/main_window.cpp" line="364" />
         <source>Untitled</source>
         <translation>未命名</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="355" />
+        <location filename="../widgets/main_window.cpp" line="365" />
         <source>%1%2 - Mien</source>
         <translation>%1%2 - Mien</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="360" />
+        <location filename="../widgets/main_window.cpp" line="370" />
         <source>Another job is running</source>
         <translation>另一个任务正在运行</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="385" />
+        <location filename="../widgets/main_window.cpp" line="395" />
         <source>Building sample</source>
         <translation>正在生成示例</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="400" />
+        <location filename="../widgets/main_window.cpp" line="410" />
         <source>Showing the sample head</source>
         <translation>正在显示示例头部</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="402" />
+        <location filename="../widgets/main_window.cpp" line="412" />
         <source>sample head</source>
         <translation>示例头部</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="411" />
+        <location filename="../widgets/main_window.cpp" line="421" />
         <source>Opening project</source>
         <translation>正在打开项目</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="413" />
-        <location filename="../widgets/main_window.cpp" line="429" />
+        <location filename="../widgets/main_window.cpp" line="423" />
+        <location filename="../widgets/main_window.cpp" line="439" />
         <source>Opened %1</source>
         <translation>已打开 %1</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="427" />
+        <location filename="../widgets/main_window.cpp" line="437" />
         <source>Importing</source>
         <translation>正在导入</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="433" />
+        <location filename="../widgets/main_window.cpp" line="443" />
         <source>Import %1 as %2</source>
         <translation>将 %1 导入为%2</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="441" />
+        <location filename="../widgets/main_window.cpp" line="451" />
         <source>Import mesh or scene</source>
         <translation>导入网格或场景</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="442" />
+        <location filename="../widgets/main_window.cpp" line="452" />
         <source>Meshes and scenes</source>
         <translation>网格和场景</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="451" />
+        <location filename="../widgets/main_window.cpp" line="461" />
         <source>Saving</source>
         <translation>正在保存</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="453" />
+        <location filename="../widgets/main_window.cpp" line="463" />
         <source>Saved %1</source>
         <translation>已保存 %1</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="476" />
+        <location filename="../widgets/main_window.cpp" line="486" />
         <source>Nothing to export</source>
         <translation>没有可导出的内容</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="479" />
+        <location filename="../widgets/main_window.cpp" line="489" />
         <source>Export scene</source>
         <translation>导出场景</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="480" />
+        <location filename="../widgets/main_window.cpp" line="490" />
         <source>Scene files</source>
         <translation>场景文件</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="489" />
+        <location filename="../widgets/main_window.cpp" line="499" />
         <source>Nothing to export: the project has no %1</source>
         <translation>没有可导出的内容：项目中没有%1</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="496" />
+        <location filename="../widgets/main_window.cpp" line="506" />
         <source>Exporting</source>
         <translation>正在导出</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="501" />
+        <location filename="../widgets/main_window.cpp" line="511" />
         <source>Exported %1 (%2)</source>
         <translation>已导出 %1（%2）</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="508" />
+        <location filename="../widgets/main_window.cpp" line="518" />
         <source>The project has unsaved changes. Discard them?</source>
         <translation>项目有未保存的更改。要放弃吗？</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="529" />
+        <location filename="../widgets/main_window.cpp" line="539" />
         <source>Restoring</source>
         <translation>正在恢复</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="531" />
+        <location filename="../widgets/main_window.cpp" line="541" />
         <source>Restored the unsaved work</source>
         <translation>已恢复未保存的工作</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="534" />
+        <location filename="../widgets/main_window.cpp" line="544" />
         <source>Restore unsaved work</source>
         <translation>恢复未保存的工作</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="535" />
+        <location filename="../widgets/main_window.cpp" line="545" />
         <source>restored work</source>
         <translation>已恢复的工作</translation>
     </message>
@@ -1901,34 +2063,44 @@ Navigation: Alt+left or middle drag orbits, Alt+middle or Shift+middle pans, the
         <translation>工具(&amp;T)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window_view.cpp" line="87" />
+        <location filename="../widgets/main_window_view.cpp" line="88" />
         <source>Select &amp;Vertices</source>
         <translation>选择顶点(&amp;V)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window_view.cpp" line="87" />
+        <location filename="../widgets/main_window_view.cpp" line="88" />
         <source>Select F&amp;aces</source>
         <translation>选择面(&amp;A)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window_view.cpp" line="87" />
+        <location filename="../widgets/main_window_view.cpp" line="88" />
         <source>&amp;Brush Select</source>
         <translation>笔刷选择(&amp;B)</translation>
     </message>
     <message>
         <location filename="../widgets/main_window_view.cpp" line="88" />
+        <source>Lass&amp;o Select</source>
+        <translation>套索选择(&amp;O)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window_view.cpp" line="89" />
         <source>Place &amp;Landmarks</source>
         <translation>放置特征点(&amp;L)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window_view.cpp" line="88" />
+        <location filename="../widgets/main_window_view.cpp" line="89" />
         <source>Fix &amp;Correspondence</source>
         <translation>修正对应关系(&amp;C)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window_view.cpp" line="88" />
+        <location filename="../widgets/main_window_view.cpp" line="89" />
         <source>&amp;Pose Bones</source>
         <translation>摆放骨骼(&amp;P)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window_view.cpp" line="89" />
+        <source>Pattern La&amp;yer</source>
+        <translation>图案图层(&amp;Y)</translation>
     </message>
 </context>
 <context>
@@ -2127,6 +2299,84 @@ Navigation: Alt+left or middle drag orbits, Alt+middle or Shift+middle pans, the
         <location filename="../widgets/viewport/split_view.cpp" line="50" />
         <source>Target</source>
         <translation>目标</translation>
+    </message>
+</context>
+<context>
+    <name>mien::widgets::TimelineDock</name>
+    <message>
+        <location filename="../widgets/docks/timeline_dock.cpp" line="17" />
+        <source>Timeline</source>
+        <translation>时间轴</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/timeline_dock.cpp" line="34" />
+        <source>To the start</source>
+        <translation>到开头</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/timeline_dock.cpp" line="35" />
+        <source>A frame back</source>
+        <translation>后退一帧</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/timeline_dock.cpp" line="36" />
+        <source>Play or pause</source>
+        <translation>播放或暂停</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/timeline_dock.cpp" line="38" />
+        <source>A frame on</source>
+        <translation>前进一帧</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/timeline_dock.cpp" line="40" />
+        <source>Scrub through the clip</source>
+        <translation>拖动浏览片段</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/timeline_dock.cpp" line="46" />
+        <source>The frame shown</source>
+        <translation>当前显示的帧</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/timeline_dock.cpp" line="49" />
+        <source>of</source>
+        <translation>/</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/timeline_dock.cpp" line="52" />
+        <source>The clip's length in frames</source>
+        <translation>片段长度（帧）</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/timeline_dock.cpp" line="58" />
+        <source> fps</source>
+        <translation> fps</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/timeline_dock.cpp" line="59" />
+        <source>Frames per second</source>
+        <translation>每秒帧数</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/timeline_dock.cpp" line="62" />
+        <source>Loop</source>
+        <translation>循环</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/timeline_dock.cpp" line="63" />
+        <source>Start over at the end of the clip</source>
+        <translation>片段结束后从头开始</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/timeline_dock.cpp" line="100" />
+        <source>Nothing to play</source>
+        <translation>无可播放内容</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/timeline_dock.cpp" line="108" />
+        <source>%1 s</source>
+        <translation>%1 秒</translation>
     </message>
 </context>
 <context>
