@@ -91,6 +91,7 @@ int detail(const DetailArgs& args) {
       mo.duration = clipLength;
       mo.levels = args.levels;
       mo.flipGreen = args.flipGreen;
+      mo.udim = args.udim;
       SubProgress mapProgress(&progress, 0.0, args.out.empty() ? 0.9 : 0.3);
       const auto mapStart = std::chrono::steady_clock::now();
       maps = bakeDetailMaps(mesh, regions, mo, mapProgress.get());
@@ -108,6 +109,7 @@ int detail(const DetailArgs& args) {
                    {"pattern_texels", maps.patternTexels},
                    {"overlapping_texels", maps.overlapTexels},
                    {"normal_convention", args.flipGreen ? "directx" : "opengl"},
+                   {"udim", args.udim},
                    {"seconds", mapSeconds}};
       if (!args.normalMap.empty()) {
         writeDetailMap(args.normalMap, maps, DetailMapKind::Normal);

@@ -27,6 +27,7 @@ struct DetailArgs {
   int mapSize = 1024;
   std::optional<double> mapTime;  ///< seconds into the clip (default its middle)
   bool flipGreen = false;         ///< DirectX normal map
+  int udim = 1001;                ///< the UV tile of the maps
 };
 
 int detail(const DetailArgs& args);

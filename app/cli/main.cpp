@@ -113,6 +113,8 @@ int main(int argc, char** argv) {
   cDetail->add_option("--map-size", d.mapSize, "texels per side of the maps")->check(CLI::Range(16, 8192));
   cDetail->add_option("--map-time", d.mapTime, "seconds into the clip for the maps (default its middle)");
   cDetail->add_flag("--flip-green", d.flipGreen, "DirectX normal map (Unreal): green points down the texture");
+  cDetail->add_option("--map-udim", d.udim, "the UV tile the maps cover (1001: u and v in 0 to 1)")
+      ->check(CLI::Range(1001, 1100));
   cDetail->add_option("--landmarks", d.landmarks, "landmarks of the head, for regions placed at a landmark");
   cDetail->add_option("--pattern", d.pattern,
                       "built-in pattern for regions without their own: forehead, eye-corner, cheek, frown, dimple, eye-pouch");

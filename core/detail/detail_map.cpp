@@ -25,6 +25,7 @@ DetailMaps bakeDetailMaps(const MeshPart& mesh, const std::vector<DetailRegion>&
     throw InvalidInput("detail map: the time must lie in the clip (0 to its duration)");
   if (!(o.intensity >= 0.0 && o.intensity <= 1.0)) throw InvalidInput("detail map: the intensity must be 0 to 1");
   if (o.padding < 0 || o.padding > 256) throw InvalidInput("detail map: the padding must be 0 to 256 texels");
+  if (o.udim < 1001 || o.udim > 1100) throw InvalidInput("detail map: the UDIM tile must be 1001 to 1100");
   if (mesh.cornerUVs.rows() != mesh.faces.corners() || mesh.faces.corners() == 0)
     throw InvalidInput("detail map: mesh '" + mesh.name + "' has no UVs to bake into");
   // Still pictures have no null vertices: every vertex is valid.
@@ -44,14 +45,38 @@ DetailMaps bakeDetailMaps(const MeshPart& mesh, const std::vector<DetailRegion>&
   MatrixX3i corner;
   const MatrixX3i tris = m.faces.triangulate(nullptr, &corner);
   std::vector<double> perU(static_cast<size_t>(tris.rows()), 0.0), perV(static_cast<size_t>(tris.rows()), 0.0);
+  // Only the pieces of the mesh the regions lie on: heads often share the UV square between the skin
+  // and other pieces (the mouth's inside, the eyes), which would otherwise paint over the skin.
+  std::vector<int> piece(static_cast<size_t>(m.vertexCount()));
+  for (size_t v = 0; v < piece.size(); ++v) piece[v] = static_cast<int>(v);
+  const auto root = [&piece](int v) {
+    while (piece[static_cast<size_t>(v)] != v)
+      v = piece[static_cast<size_t>(v)] = piece[static_cast<size_t>(piece[static_cast<size_t>(v)])];
+    return v;
+  };
+  for (Eigen::Index t = 0; t < tris.rows(); ++t)
+    for (int k = 1; k < 3; ++k) {
+      const int a = root(tris(t, 0)), b = root(tris(t, k));
+      if (a != b) piece[static_cast<size_t>(std::max(a, b))] = std::min(a, b);
+    }
+  std::vector<char> baked(static_cast<size_t>(m.vertexCount()), 0);  // by piece root
+  for (const DetailEvaluator& e : prepared.evaluators)
+    for (int v : e.region().vertices) baked[static_cast<size_t>(root(v))] = 1;
+  const Eigen::Vector2d tile((o.udim - 1001) % 10, (o.udim - 1001) / 10);
+  constexpr double kTileSlack = 1e-6;
   for (Eigen::Index t = 0; t < tris.rows(); ++t) {
     if ((t & 4095) == 0) checkpoint(progress, 0.3 + 0.3 * static_cast<double>(t) / static_cast<double>(tris.rows()));
+    if (!baked[static_cast<size_t>(root(tris(t, 0)))]) continue;  // a piece without a region
     Eigen::Vector2d uv[3];
     Vec3 p[3];
+    bool inTile = true;
     for (int k = 0; k < 3; ++k) {
-      uv[k] = m.cornerUVs.row(corner(t, k)).transpose();
+      uv[k] = m.cornerUVs.row(corner(t, k)).transpose() - tile;
       p[k] = m.positions.row(tris(t, k)).transpose();
+      inTile = inTile && uv[k].x() >= -kTileSlack && uv[k].x() <= 1.0 + kTileSlack && uv[k].y() >= -kTileSlack &&
+               uv[k].y() <= 1.0 + kTileSlack;
     }
+    if (!inTile) continue;  // another tile, or across tiles
     const Eigen::Vector2d d1 = uv[1] - uv[0], d2 = uv[2] - uv[0];
     const double det = d1.x() * d2.y() - d2.x() * d1.y();
     if (std::abs(det) < 1e-14 || !std::isfinite(det)) continue;  // no area in UV space

@@ -11,7 +11,11 @@
 /// derivatives, n = normalize(−(∂h/∂u)/|T|, −(∂h/∂v)/|B|, 1), the derivatives of h by central differences
 /// over the map (one-sided beside uncovered texels). Green is +v (the OpenGL convention of glTF,
 /// Blender and Unity; Unreal's DirectX convention flips green: `flipGreen`). Rows run from v = 1 at the
-/// top of the image to v = 0 (UVs with v up, as OBJ, Blender and Mien store them). Texels no triangle
+/// top of the image to v = 0 (UVs with v up, as OBJ, Blender and Mien store them). One UV tile is baked
+/// (`udim`, the 0–1 square by default): only triangles with all three corners in it, so the other
+/// tiles of a UDIM layout (eyes, teeth) and triangles across tiles do not paint over it; and only the
+/// connected pieces of the mesh that hold a region (the skin, not an eyeball sharing its UV square).
+/// "covered" marks those pieces' texels. Texels no triangle
 /// covers are filled from their covered neighbours for `padding` texels (so mip-maps and filtering do
 /// not pull in the background) and are flat beyond.
 
@@ -30,6 +34,7 @@ struct DetailMapOptions {
   int levels = 2;          ///< local subdivision of the regions (0: none)
   int padding = 8;         ///< texels filled beyond the UV islands' edges
   bool flipGreen = false;  ///< DirectX normal maps (Unreal)
+  int udim = 1001;         ///< the UV tile baked: 1001 is u, v in [0, 1]; 1002 is u in [1, 2]; 1011 is v in [1, 2]
 };
 
 struct DetailMaps {

@@ -124,6 +124,43 @@ TEST(DetailMap, FinerThanTheTrianglesTheTexelsFollowThePatternNotTheMesh) {
   EXPECT_GE(signChanges, 3);
 }
 
+TEST(DetailMap, OnlyThePiecesWithARegionInTheChosenUdimTileAreBaked) {
+  const MeshPart m = test::gridQuads(20);
+  const DetailRegion r = disk(m, PatternKind::Dimple);
+  DetailMapOptions o;
+  o.size = 128;
+  o.levels = 0;
+  const DetailMaps alone = bakeDetailMaps(m, {r}, o);
+  // A second piece with the same UVs (as a mouth's inside may share the skin's square), inside the
+  // first's bounds (the amplitude follows the mesh's size).
+  MeshPart two = m;
+  const int nv = m.vertexCount();
+  two.positions.conservativeResize(2 * nv, 3);
+  two.positions.bottomRows(nv) = (m.positions.array() - 0.5) * 0.5 + 0.5;
+  two.positions.bottomRows(nv).col(2).setZero();
+  for (int f = 0; f < m.faces.size(); ++f) {
+    std::vector<int> face(m.faces.face(f).begin(), m.faces.face(f).end());
+    for (int& v : face) v += nv;
+    two.faces.add(face);
+  }
+  two.cornerUVs.conservativeResize(2 * m.cornerUVs.rows(), 2);
+  two.cornerUVs.bottomRows(m.cornerUVs.rows()) = m.cornerUVs;
+  const DetailMaps both = bakeDetailMaps(two, {r}, o);
+  EXPECT_EQ(both.overlapTexels, 0);
+  EXPECT_EQ(both.displacement, alone.displacement);
+  EXPECT_EQ(both.normal, alone.normal);
+  // The UVs moved to tile 1002: nothing in 1001, the same map in 1002.
+  MeshPart shifted = m;
+  shifted.cornerUVs.col(0).array() += 1.0;
+  const DetailMaps empty = bakeDetailMaps(shifted, {r}, o);
+  EXPECT_EQ(std::count(empty.covered.begin(), empty.covered.end(), 1), 0);
+  EXPECT_EQ(empty.patternTexels, 0);
+  o.udim = 1002;
+  EXPECT_EQ(bakeDetailMaps(shifted, {r}, o).displacement, alone.displacement);
+  o.udim = 1000;
+  EXPECT_THROW((void)bakeDetailMaps(shifted, {r}, o), InvalidInput);
+}
+
 TEST(DetailMap, BadInputIsRefusedAndOverlappingUvsAreCounted) {
   MeshPart m = test::gridQuads(20);
   const DetailRegion r = disk(m, PatternKind::Dimple);
