@@ -1,3 +1,3 @@
 mien_core_module(tears
-  SOURCES mls.cpp
+  SOURCES mls.cpp drip.cpp
   DEPS mien::detail mien::spatial)
