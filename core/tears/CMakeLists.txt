@@ -1,3 +1,1 @@
-mien_core_module(tears
-  SOURCES mls.cpp drip.cpp
-  DEPS mien::detail mien::spatial)
+mien_core_module(tears SOURCES mls.cpp drip.cpp shed.cpp DEPS mien::detail mien::spatial)
