@@ -3,6 +3,7 @@
 #include "app/cli/cli_support.h"
 #include "app/cli/detail_command.h"
 #include "app/cli/rig_command.h"
+#include "app/cli/tears_command.h"
 #include "app/cli/transfer_command.h"
 
 #include "core/base/errors.h"
@@ -174,6 +175,23 @@ int demo(const std::string& outDir, int vertices) {
       written.push_back(fbx);
       writeFileAtomic((fs::path(dir) / "sample_detail_info.json").string(), sceneInfoJson(dt.out, baked) + "\n");
       written.push_back((fs::path(dir) / "sample_detail_info.json").string());
+    }
+    {
+      // A dripping and a shedding tear from the template's left eye.
+      TearsArgs tr;
+      tr.in = t.templatePath;
+      tr.landmarks = t.templateLandmarks;
+      tr.out = (fs::path(dir) / "sample_tears.glb").string();
+      tr.report = (fs::path(dir) / "sample_tears_report.json").string();
+      if (const int code = tears(tr); code != kExitOk) return code;
+      written.push_back(tr.out);
+      written.push_back(tr.report);
+      ImportResult baked = importScene(tr.out);
+      const std::string fbx = (fs::path(dir) / "sample_tears.fbx").string();
+      exportScene(baked.scene, fbx);
+      written.push_back(fbx);
+      writeFileAtomic((fs::path(dir) / "sample_tears_info.json").string(), sceneInfoJson(tr.out, baked) + "\n");
+      written.push_back((fs::path(dir) / "sample_tears_info.json").string());
     }
     // The same result as FBX, for Maya, Unreal and Unity.
     const std::string fbx = (fs::path(dir) / "sample_target_transferred.fbx").string();

@@ -3,6 +3,7 @@
 #include "app/cli/commands.h"
 #include "app/cli/detail_command.h"
 #include "app/cli/rig_command.h"
+#include "app/cli/tears_command.h"
 #include "app/cli/transfer_command.h"
 
 #include "core/base/build_config.h"
@@ -102,6 +103,20 @@ int main(int argc, char** argv) {
                    "write a JSON report: bones with parents, positions and vertex counts, weights, islands, timings");
 
   DetailArgs d;
+  TearsArgs tearsArgs;
+  auto* cTears = app.add_subcommand("tears", "A dripping and a shedding tear from an eye of a head, baked to morph targets");
+  cTears->add_option("in", tearsArgs.in, "the head")->required();
+  cTears->add_option("--out", tearsArgs.out, "the result: glb, gltf or fbx")->required();
+  cTears->add_option("--eye", tearsArgs.eye, "which eye: L or R")->check(CLI::IsMember({"L", "R"}));
+  cTears->add_option("--kind", tearsArgs.kind, "drip, shed or both")->check(CLI::IsMember({"drip", "shed", "both"}));
+  cTears->add_option("--landmarks", tearsArgs.landmarks, "landmarks of the head (eyelid_lower_L/R or eye_outer_L/R)");
+  cTears->add_option("--vertex", tearsArgs.vertex, "start at this vertex instead of the eye's landmark");
+  cTears->add_option("--frames", tearsArgs.frames, "baked frames")->check(CLI::Range(1, 10000));
+  cTears->add_option("--fps", tearsArgs.fps, "frames per second")->check(CLI::Range(0.1, 1000.0));
+  cTears->add_option("--seed", tearsArgs.seed, "seed of the roughness");
+  cTears->add_option("--mesh", tearsArgs.mesh, "which mesh of the scene is the skin (default the first)");
+  cTears->add_option("--up", tearsArgs.up, "the head's up axis")->check(CLI::IsMember({"y", "z"}));
+  cTears->add_option("--report", tearsArgs.report, "write a JSON report: start, meshes, path, timings");
   auto* cDetail = app.add_subcommand(
       "detail", "Animated wrinkles, dimples and eye-pouch trembling on regions of a head, baked to morph targets");
   cDetail->add_option("in", d.in, "the head")->required();
@@ -154,5 +169,6 @@ int main(int argc, char** argv) {
   if (*cTransfer) return transfer(t);
   if (*cRig) return rig(rigArgs);
   if (*cDetail) return detail(d);
+  if (*cTears) return tears(tearsArgs);
   return kExitUsage;
 }

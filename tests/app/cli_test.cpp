@@ -15,6 +15,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <map>
 
 namespace mien {
 
@@ -466,6 +467,48 @@ TEST(Cli, DetailBakesNormalAndDisplacementMapsForEngines) {
                 map, dir);
   EXPECT_FALSE(std::filesystem::exists(dir.file("never.jpg")));
   EXPECT_EQ(run(common + " --normal-map " + q(map) + " --map-size 4", dir).code, 2);
+}
+
+TEST(Cli, TearsBakesADrippingAndASheddingTearFromAnEye) {
+  test::TempDir dir;
+  const std::string d = demoFolder(dir);
+  // The demo's tears: both meshes, 48 frames each, the clip.
+  const auto demo = nlohmann::json::parse(run("info --json " + q(d + "/sample_tears.glb"), dir).out);
+  std::map<std::string, size_t> targets;
+  for (const auto& m : demo["meshes"]) targets[m["name"]] = m["morphTargets"].size();
+  EXPECT_EQ(targets["tear_drop_L"], 48u);
+  EXPECT_EQ(targets["tear_shed_L"], 48u);
+  bool clip = false;
+  for (const auto& a : demo["animations"]) clip = clip || a["name"] == "tears";
+  EXPECT_TRUE(clip);
+  // The right eye, a shedding tear only, as FBX, with a report.
+  const CliRun r = run("tears " + q(d + "/sample_template.glb") + " --landmarks " + q(d + "/sample_template_landmarks.json") +
+                           " --eye R --kind shed --frames 12 --seed 3 --out " + q(dir.file("shed.fbx")) + " --report " +
+                           q(dir.file("shed.json")),
+                       dir);
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto rep = nlohmann::json::parse(std::ifstream(dir.file("shed.json")));
+  EXPECT_EQ(rep["start"]["from"], "eyelid_lower_R");
+  EXPECT_EQ(rep["shed"]["mesh"], "tear_shed_R");
+  EXPECT_EQ(rep["drip"]["vertices"], 0);
+  EXPECT_GT(rep["shed"]["path_drop"].get<double>(), 0.0);
+  const auto back = nlohmann::json::parse(run("info --json " + q(dir.file("shed.fbx")), dir).out);
+  bool shed = false;
+  for (const auto& m : back["meshes"]) shed = shed || (m["name"] == "tear_shed_R" && m["morphTargets"].size() == 12u);
+  EXPECT_TRUE(shed);
+  // Refused before anything is written.
+  const std::string out = dir.file("never.glb");
+  const std::string in = q(d + "/sample_template.glb"), marks = " --landmarks " + q(d + "/sample_template_landmarks.json");
+  test::writeText(dir.file("nolids.json"), R"({"schema": "mien-face-25", "landmarks": [{"name": "nose_tip", "vertex": 10}]})");
+  expectRefused({"tears " + q(dir.file("missing.glb")) + marks + " --out " + q(out),
+                 "tears " + in + " --out " + q(out),                                                 // no landmarks, no vertex
+                 "tears " + in + " --landmarks " + q(dir.file("nolids.json")) + " --out " + q(out),  // no eye landmark
+                 "tears " + in + " --vertex 99999999 --out " + q(out),                               // outside the mesh
+                 "tears " + in + marks + " --mesh 9 --out " + q(out),                                // no such mesh
+                 "tears " + in + marks + " --out " + q(dir.file("never.obj"))},                      // no animation in OBJ
+                out, dir);
+  EXPECT_FALSE(std::filesystem::exists(dir.file("never.obj")));
+  EXPECT_EQ(run("tears " + in + marks + " --eye C --out " + q(out), dir).code, 2);
 }
 
 TEST(Cli, DetailRefusesBadInputAndWritesNothing) {

@@ -3,9 +3,9 @@
 # message saying how to install it, it is never skipped.
 set(DCC_DIR ${CMAKE_CURRENT_BINARY_DIR}/files)
 set(GLTF_FILES ${DCC_DIR}/sample_template.glb ${DCC_DIR}/sample_target.glb ${DCC_DIR}/sample_template.gltf
-  ${DCC_DIR}/sample_target_transferred.glb ${DCC_DIR}/sample_rig.glb ${DCC_DIR}/sample_detail.glb)
+  ${DCC_DIR}/sample_target_transferred.glb ${DCC_DIR}/sample_rig.glb ${DCC_DIR}/sample_detail.glb ${DCC_DIR}/sample_tears.glb)
 set(FBX_FILES ${DCC_DIR}/sample_template.fbx ${DCC_DIR}/sample_target.fbx ${DCC_DIR}/sample_target_transferred.fbx
-  ${DCC_DIR}/sample_rig.fbx ${DCC_DIR}/sample_detail.fbx)
+  ${DCC_DIR}/sample_rig.fbx ${DCC_DIR}/sample_detail.fbx ${DCC_DIR}/sample_tears.fbx)
 set(cli "'$<TARGET_FILE:mien-cli>'")
 set(make_files "rm -rf '${DCC_DIR}' && ${cli} demo --out '${DCC_DIR}' --vertices 4000 && ${cli} convert '${DCC_DIR}/sample_template.glb' '${DCC_DIR}/sample_template.gltf' && ${cli} info --json '${DCC_DIR}/sample_target_transferred.glb' > '${DCC_DIR}/sample_target_transferred_info.json'")
 if(MIEN_HAVE_SHARED_DATA)

@@ -1,0 +1,85 @@
+#include "app/cli/tears_command.h"
+
+#include "app/cli/cli_support.h"
+#include "core/io/atomic_file.h"
+#include "core/io/landmarks_io.h"
+#include "core/io/scene_io.h"
+#include "core/tears/tear_bake.h"
+
+#include <nlohmann/json.hpp>
+
+#include <chrono>
+
+namespace mien::cli {
+
+int tears(const TearsArgs& args) {
+  return guarded([&] {
+    const auto start = std::chrono::steady_clock::now();
+    ConsoleProgress progress;
+    const std::string ext = writableFormat(args.out);
+    if (ext != "glb" && ext != "gltf" && ext != "fbx")
+      throw IoError(args.out, "baked tears need glTF, GLB or FBX ('." + ext + "' holds no morph animation)");
+    if (args.eye != "L" && args.eye != "R") throw InvalidInput("--eye takes L or R");
+    const Scene scene = importScene(args.in).scene;
+    if (args.mesh < 0 || args.mesh >= static_cast<int>(scene.meshes.size()))
+      throw InvalidInput("--mesh " + std::to_string(args.mesh) + ": the scene has " + std::to_string(scene.meshes.size()) +
+                         " meshes");
+    int vertex = -1;
+    std::string from;
+    if (args.vertex) {
+      vertex = *args.vertex;
+      from = "vertex " + std::to_string(vertex);
+    } else {
+      if (args.landmarks.empty())
+        throw InvalidInput("give --landmarks (with eyelid_lower_" + args.eye + " or eye_outer_" + args.eye + ") or --vertex");
+      for (const std::string& name : {"eyelid_lower_" + args.eye, "eye_outer_" + args.eye})
+        for (const Landmark& l : loadLandmarks(args.landmarks).landmarks)
+          if (vertex < 0 && l.name == name) {
+            vertex = l.vertex >= 0 ? l.vertex : -1;
+            from = name;
+          }
+      if (vertex < 0)
+        throw InvalidInput(args.landmarks + ": no eyelid_lower_" + args.eye + " or eye_outer_" + args.eye +
+                           " landmark by vertex");
+    }
+    TearBakeOptions o;
+    o.mesh = args.mesh;
+    o.frames = args.frames;
+    o.fps = args.fps;
+    o.drip = args.kind != "shed";
+    o.shed = args.kind != "drip";
+    o.side = args.eye;
+    o.shedShape.up = args.up == "z" ? Vec3::UnitZ() : Vec3::UnitY();
+    if (args.seed) o.shedShape.seed = *args.seed;
+    SubProgress bakeProgress(&progress, 0.0, 0.85);
+    const TearBakeResult r = bakeTears(scene, vertex, o, bakeProgress.get());
+    checkpoint(&progress, 0.85, "writing");
+    const ExportResult written = exportScene(r.scene, args.out);
+    const nlohmann::json report = {
+        {"input", args.in},
+        {"output", args.out},
+        {"start", {{"from", from}, {"vertex", vertex}}},
+        {"frames", args.frames},
+        {"fps", args.fps},
+        {"drip", {{"mesh", o.drip ? "tear_drop_" + args.eye : ""}, {"vertices", r.dripVertices}}},
+        {"shed",
+         {{"mesh", o.shed ? "tear_shed_" + args.eye : ""},
+          {"vertices", r.shedVertices},
+          {"path_drop", r.shedPathDrop},
+          {"base_lift", r.minClearance},
+          {"covered", {{"s", o.shedShape.s}, {"c", o.shedShape.c}}}}},
+        {"warnings", written.warnings},
+        {"seconds",
+         {{"build", r.buildSeconds},
+          {"per_frame", r.frameSeconds},
+          {"total", std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()}}}};
+    if (!args.report.empty()) writeFileAtomic(args.report, report.dump(2) + "\n");
+    std::cout << "Tears on " << args.in << " from " << from << ": " << (o.drip ? "a dripping " : "")
+              << (o.drip && o.shed ? "and " : "") << (o.shed ? "a shedding " : "") << "tear, " << args.frames << " frames; wrote "
+              << args.out << "\n";
+    printWarnings(args.out, written.warnings);
+    return kExitOk;
+  });
+}
+
+}  // namespace mien::cli

@@ -1,0 +1,24 @@
+#pragma once
+/// \file `mien-cli tears`: a dripping and a shedding tear (core/tears) from an eye of a head, baked into
+/// morph targets with a clip `tears`.
+
+#include <optional>
+#include <string>
+
+namespace mien::cli {
+
+struct TearsArgs {
+  std::string in, out, landmarks, report;
+  std::string eye = "L";      ///< L or R: starts at eyelid_lower_<eye> (or eye_outer_<eye>)
+  std::string kind = "both";  ///< drip | shed | both
+  std::optional<int> vertex;  ///< a start vertex instead of the landmark
+  int frames = 48;
+  double fps = 24.0;
+  std::optional<unsigned long long> seed;
+  int mesh = 0;
+  std::string up = "y";
+};
+
+int tears(const TearsArgs& args);
+
+}  // namespace mien::cli
