@@ -48,6 +48,9 @@ void pTime(Node& p, const char* name, std::int64_t v) {
 void pVec(Node& p, const char* name, const Vec3& v) {
   p.add("P", std::string(name), std::string(name), std::string(""), std::string("A"), v.x(), v.y(), v.z());
 }
+void pColor(Node& p, const char* name, const Vec3& c) {
+  p.add("P", std::string(name), std::string("Color"), std::string(""), std::string("A"), c.x(), c.y(), c.z());
+}
 void pNumberA(Node& p, const char* name, double v) {
   p.add("P", std::string(name), std::string("Number"), std::string(""), std::string("A"), v);
 }
@@ -139,6 +142,7 @@ class FbxDocument {
       const std::int64_t geometry = next();
       geometryNode(mesh, geometry);
       connect(geometry, model);
+      if (!mesh.material.empty()) materialNode(mesh.material, model);
       if (pose) {
         Node& pn = pose->add("PoseNode");
         pn.add("Node", model);
@@ -223,6 +227,30 @@ class FbxDocument {
     root.add("References");
   }
 
+  // FBX has no transmission: a Phong material whose transparency stands in for it (Maya, Unreal and
+  // Unity read TransparencyFactor / Opacity), glossy as the roughness says.
+  void materialNode(const Material& mat, std::int64_t model) {
+    const std::int64_t id = next();
+    Node& m = m_objects->add("Material", id, objectName(mat.name, "Material"), std::string(""));
+    m.add("Version", std::int32_t{102});
+    m.add("ShadingModel", std::string("phong"));
+    m.add("MultiLayer", std::int32_t{0});
+    Node& p = p70(m);
+    const Vec3 colour = mat.baseColor.head<3>();
+    const double opacity = std::clamp(mat.baseColor[3] * (1.0 - 0.7 * mat.transmission), 0.0, 1.0);
+    pColor(p, "DiffuseColor", colour);
+    pNumberA(p, "DiffuseFactor", 1.0 - mat.metallic);
+    pColor(p, "SpecularColor", Vec3::Ones());
+    pNumberA(p, "SpecularFactor", 1.0 - mat.roughness);
+    pNumberA(p, "Shininess", 2.0 + 126.0 * (1.0 - mat.roughness) * (1.0 - mat.roughness));
+    pNumberA(p, "ShininessExponent", 2.0 + 126.0 * (1.0 - mat.roughness) * (1.0 - mat.roughness));
+    pColor(p, "TransparentColor", Vec3::Ones());
+    pNumberA(p, "TransparencyFactor", 1.0 - opacity);
+    pNumberA(p, "Opacity", opacity);
+    pNumberA(p, "ReflectionFactor", mat.transmission > 0.0 ? 0.3 : 0.0);
+    connect(id, model);
+  }
+
   void definitions(Node& root) {
     // Definitions list how many objects of each type follow; readers use it for templates only.
     Node defs{"Definitions", {}, {}, false};
@@ -288,6 +316,14 @@ class FbxDocument {
       lu.add("UV", Node::Array(std::move(uv)));
       lu.add("UVIndex", Node::Array(std::move(index)));
     }
+    if (!mesh.material.empty()) {
+      Node& lm = g.add("LayerElementMaterial", std::int32_t{0});
+      lm.add("Version", std::int32_t{101});
+      lm.add("Name", std::string(""));
+      lm.add("MappingInformationType", std::string("AllSame"));
+      lm.add("ReferenceInformationType", std::string("IndexToDirect"));
+      lm.add("Materials", Node::Array(std::vector<std::int32_t>{0}));
+    }
     Node& layer = g.add("Layer", std::int32_t{0});
     layer.add("Version", std::int32_t{100});
     Node& le = layer.add("LayerElement");
@@ -297,6 +333,11 @@ class FbxDocument {
       Node& lu = layer.add("LayerElement");
       lu.add("Type", std::string("LayerElementUV"));
       lu.add("TypedIndex", std::int32_t{0});
+    }
+    if (!mesh.material.empty()) {
+      Node& lm = layer.add("LayerElement");
+      lm.add("Type", std::string("LayerElementMaterial"));
+      lm.add("TypedIndex", std::int32_t{0});
     }
   }
 

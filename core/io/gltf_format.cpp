@@ -203,6 +203,7 @@ std::string writeGltf(const Scene& scene, bool binary, const ExportOptions& opti
   }
 
   std::vector<int> meshNode(scene.meshes.size(), -1);
+  std::vector<int> materialOf(scene.meshes.size(), -1);
   for (size_t mi = 0; mi < scene.meshes.size(); ++mi) {
     checkpoint(progress, static_cast<double>(mi) / static_cast<double>(scene.meshes.size()), "encoding glTF");
     const MeshPart& m = scene.meshes[mi];
@@ -282,6 +283,45 @@ std::string writeGltf(const Scene& scene, bool binary, const ExportOptions& opti
                                                          TINYGLTF_TARGET_ARRAY_BUFFER, true)}});
       names.emplace_back(t.name);
       mesh.weights.push_back(0.0);
+    }
+    // Parts with the same material share one glTF material.
+    int shared = -1;
+    for (size_t k = 0; k < mi && shared < 0; ++k) {
+      const Material& o = scene.meshes[k].material;
+      if (!o.empty() && o.name == m.material.name && o.baseColor == m.material.baseColor && o.metallic == m.material.metallic &&
+          o.roughness == m.material.roughness && o.transmission == m.material.transmission && o.ior == m.material.ior)
+        shared = materialOf[k];
+    }
+    if (shared >= 0) {
+      prim.material = shared;
+      materialOf[mi] = shared;
+    } else if (!m.material.empty()) {
+      tinygltf::Material mat;
+      mat.name = m.material.name;
+      const Eigen::Vector4d& c = m.material.baseColor;
+      mat.pbrMetallicRoughness.baseColorFactor = {c[0], c[1], c[2], c[3]};
+      mat.pbrMetallicRoughness.metallicFactor = m.material.metallic;
+      mat.pbrMetallicRoughness.roughnessFactor = m.material.roughness;
+      if (c[3] < 1.0) mat.alphaMode = "BLEND";
+      const auto use = [&b](const std::string& ext) {
+        if (std::find(b.model.extensionsUsed.begin(), b.model.extensionsUsed.end(), ext) == b.model.extensionsUsed.end())
+          b.model.extensionsUsed.push_back(ext);
+      };
+      if (m.material.transmission > 0.0) {
+        tinygltf::Value::Object t;
+        t["transmissionFactor"] = tinygltf::Value(m.material.transmission);
+        mat.extensions["KHR_materials_transmission"] = tinygltf::Value(t);
+        use("KHR_materials_transmission");
+      }
+      if (m.material.ior != 1.5) {
+        tinygltf::Value::Object t;
+        t["ior"] = tinygltf::Value(m.material.ior);
+        mat.extensions["KHR_materials_ior"] = tinygltf::Value(t);
+        use("KHR_materials_ior");
+      }
+      b.model.materials.push_back(mat);
+      prim.material = static_cast<int>(b.model.materials.size()) - 1;
+      materialOf[mi] = prim.material;
     }
     mesh.primitives.push_back(prim);
     if (!names.empty()) {
@@ -571,6 +611,21 @@ ImportResult readGltf(const std::string& path, const std::string& bytes, bool bi
     size_t targetCount = 0;
     bool firstPrim = true;
     for (const auto& prim : gmesh.primitives) {
+      if (prim.material >= 0 && static_cast<size_t>(prim.material) < model.materials.size() && part.material.empty()) {
+        // The first primitive's material stands for the part's.
+        const tinygltf::Material& mat = model.materials[static_cast<size_t>(prim.material)];
+        Material& out = part.material;
+        out.name = mat.name.empty() ? "material" + std::to_string(prim.material) : mat.name;
+        const auto& c = mat.pbrMetallicRoughness.baseColorFactor;
+        if (c.size() == 4) out.baseColor = Eigen::Vector4d(c[0], c[1], c[2], c[3]);
+        out.metallic = mat.pbrMetallicRoughness.metallicFactor;
+        out.roughness = mat.pbrMetallicRoughness.roughnessFactor;
+        if (const auto t = mat.extensions.find("KHR_materials_transmission");
+            t != mat.extensions.end() && t->second.Has("transmissionFactor"))
+          out.transmission = t->second.Get("transmissionFactor").GetNumberAsDouble();
+        if (const auto t = mat.extensions.find("KHR_materials_ior"); t != mat.extensions.end() && t->second.Has("ior"))
+          out.ior = t->second.Get("ior").GetNumberAsDouble();
+      }
       if (prim.mode != TINYGLTF_MODE_TRIANGLES && prim.mode != -1) {
         result.warnings.push_back("mesh '" + part.name + "': a primitive that is not triangles was skipped");
         continue;

@@ -30,6 +30,18 @@ struct SkinWeights {
 /// One mesh of a scene. Vertex i is the file's i-th vertex where the format defines one (OBJ `v`
 /// lines, PLY/OFF vertex records, glTF written by Mien); attributes that may differ per face corner
 /// (UVs, split normals) are stored per corner of `faces`.
+/// A mesh part's surface, metallic-roughness PBR as glTF has it, with transmission and index of
+/// refraction (KHR_materials_transmission, KHR_materials_ior) for water. A part without a material
+/// (empty name) gets the DCC tool's default.
+struct Material {
+  std::string name;
+  Eigen::Vector4d baseColor = Eigen::Vector4d::Ones();  ///< linear RGBA
+  double metallic = 0.0, roughness = 0.5;
+  double transmission = 0.0;  ///< 0 opaque .. 1 fully transmissive (refraction through the surface)
+  double ior = 1.5;
+  [[nodiscard]] bool empty() const { return name.empty(); }
+};
+
 struct MeshPart {
   std::string name;
   MatrixX3d positions;      ///< #V by 3 in bind pose
@@ -38,6 +50,7 @@ struct MeshPart {
   MatrixX3d cornerNormals;  ///< #corners by 3 unit normals, or empty (then computed on export)
   std::vector<MorphTarget> morphTargets;
   SkinWeights skin;
+  Material material;
 
   [[nodiscard]] int vertexCount() const { return static_cast<int>(positions.rows()); }
 };

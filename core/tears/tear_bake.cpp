@@ -9,6 +9,17 @@
 namespace mien {
 
 namespace {
+// Water: clear, glossy, refracting (glTF transmission and ior; the base colour is the fallback).
+Material tearWater() {
+  Material w;
+  w.name = "tear_water";
+  w.baseColor = Eigen::Vector4d(0.92, 0.95, 1.0, 1.0);
+  w.roughness = 0.04;
+  w.transmission = 1.0;
+  w.ior = 1.333;
+  return w;
+}
+
 // One morph target per frame (frame − first frame) and the one-hot weights that play them in turn.
 void addBaked(Scene& out, MeshPart mesh, const std::vector<MatrixX3d>& frames, double fps, Animation& clip) {
   mesh.positions = frames.front();
@@ -68,6 +79,7 @@ TearBakeResult bakeTears(const Scene& scene, int startVertex, const TearBakeOpti
     // The body's height over the skin is the base's lift plus what the top adds; the lift is the least.
     out.minClearance = tear.clearance;
     mesh.name = "tear_shed_" + o.side;
+    mesh.material = tearWater();
     out.shedVertices = mesh.vertexCount();
     addBaked(out.scene, std::move(mesh), frames, o.fps, clip);
   }
@@ -106,6 +118,7 @@ TearBakeResult bakeTears(const Scene& scene, int startVertex, const TearBakeOpti
     }
     MeshPart mesh = rest;
     mesh.name = "tear_drop_" + o.side;
+    mesh.material = tearWater();
     out.dripVertices = mesh.vertexCount();
     addBaked(out.scene, std::move(mesh), frames, o.fps, clip);
   }

@@ -52,6 +52,35 @@ TEST(GltfFormat, SampleHeadRoundTripKeepsVerticesNamesAndUVs) {
   }
 }
 
+TEST(GltfFormat, MaterialsWithTransmissionAndIorRoundTrip) {
+  Scene s;
+  s.meshes.push_back(test::gridQuads(3, "water"));
+  s.meshes.push_back(test::gridQuads(2, "plain"));
+  Material& w = s.meshes[0].material;
+  w.name = "tear_water";
+  w.baseColor = Eigen::Vector4d(0.9, 0.95, 1.0, 1.0);
+  w.roughness = 0.04;
+  w.transmission = 1.0;
+  w.ior = 1.333;
+  test::TempDir dir;
+  exportScene(s, dir.file("m.gltf"));
+  // The extensions are declared as glTF requires, and only the water has a material.
+  const std::string text = readFile(dir.file("m.gltf"));
+  EXPECT_NE(text.find("\"KHR_materials_transmission\""), std::string::npos);
+  EXPECT_NE(text.find("\"KHR_materials_ior\""), std::string::npos);
+  EXPECT_NE(text.find("\"extensionsUsed\""), std::string::npos);
+  const Scene back = importScene(dir.file("m.gltf")).scene;
+  ASSERT_EQ(back.meshes.size(), 2u);
+  const Material& m = back.meshes[0].material;
+  EXPECT_EQ(m.name, "tear_water");
+  EXPECT_NEAR((m.baseColor - w.baseColor).cwiseAbs().maxCoeff(), 0.0, 1e-9);
+  EXPECT_NEAR(m.roughness, 0.04, 1e-9);
+  EXPECT_NEAR(m.metallic, 0.0, 1e-9);
+  EXPECT_NEAR(m.transmission, 1.0, 1e-9);
+  EXPECT_NEAR(m.ior, 1.333, 1e-9);
+  EXPECT_TRUE(back.meshes[1].material.empty());
+}
+
 TEST(GltfFormat, SkinAndAnimationsRoundTrip) {
   test::TempDir dir;
   const Scene s = test::riggedColumn();
