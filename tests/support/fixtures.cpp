@@ -35,6 +35,17 @@ MeshPart gridQuads(int n, const std::string& name) {
   return m;
 }
 
+double signedVolume(const MeshPart& m) {
+  double v = 0.0;
+  for (int f = 0; f < m.faces.size(); ++f) {
+    const auto c = m.faces.face(f);
+    const Vec3 a = m.positions.row(c[0]);
+    for (size_t k = 1; k + 1 < c.size(); ++k)
+      v += a.dot(Vec3(m.positions.row(c[k])).cross(Vec3(m.positions.row(c[k + 1])))) / 6.0;
+  }
+  return v;
+}
+
 MeshPart uvSphere(int stacks, int slices, double r) {
   MeshPart m;
   m.name = "sphere";

@@ -13,6 +13,8 @@ MeshPart cubeQuads(const std::string& name = "cube");
 MeshPart gridQuads(int n, const std::string& name = "grid");
 /// A UV sphere (triangles and quads), radius r.
 MeshPart uvSphere(int stacks, int slices, double r = 1.0);
+/// Signed volume of a closed mesh: positive when its faces wind counter-clockwise seen from outside.
+double signedVolume(const MeshPart& m);
 /// A small skinned, animated scene: a 3-joint chain bending a quad column, one morph target and an
 /// animation of both the joints and the morph weight.
 Scene riggedColumn();

@@ -16,13 +16,6 @@ constexpr int kRingPoints = 72;
 constexpr double kPickPixels = 7.0;
 constexpr double kRingRadius = 1.35;  // of the square's larger half-extent
 
-double distanceToSegment(const QPointF& p, const QPointF& a, const QPointF& b) {
-  const QPointF ab = b - a;
-  const double len2 = QPointF::dotProduct(ab, ab);
-  const double t = len2 > 0.0 ? std::clamp(QPointF::dotProduct(p - a, ab) / len2, 0.0, 1.0) : 0.0;
-  const QPointF q = a + t * ab;
-  return std::hypot(p.x() - q.x(), p.y() - q.y());
-}
 }  // namespace
 
 LayerTool::LayerTool(QObject* parent) : ViewportTool(parent) {}

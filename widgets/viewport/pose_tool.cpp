@@ -22,13 +22,6 @@ void planeOf(const Vec3& axis, Vec3& u, Vec3& v) {
   v = axis.cross(u).normalized();
 }
 
-double distanceToSegment(const QPointF& p, const QPointF& a, const QPointF& b) {
-  const QPointF ab = b - a;
-  const double len2 = QPointF::dotProduct(ab, ab);
-  const double t = len2 > 0.0 ? std::clamp(QPointF::dotProduct(p - a, ab) / len2, 0.0, 1.0) : 0.0;
-  const QPointF q = a + t * ab;
-  return std::hypot(p.x() - q.x(), p.y() - q.y());
-}
 }  // namespace
 
 PoseTool::PoseTool(QObject* parent) : ViewportTool(parent) {}

@@ -4,7 +4,11 @@
 /// picking, painting and posing live in their own classes and the viewport stays small.
 
 #include <QObject>
+#include <QPointF>
 #include <QString>
+
+#include <algorithm>
+#include <cmath>
 
 class QKeyEvent;
 class QMouseEvent;
@@ -13,6 +17,15 @@ class QPainter;
 namespace mien::widgets {
 
 class Viewport;
+
+/// Pixels from `p` to the segment a–b (for picking drawn handles: rings, outlines).
+inline double distanceToSegment(const QPointF& p, const QPointF& a, const QPointF& b) {
+  const QPointF ab = b - a;
+  const double len2 = QPointF::dotProduct(ab, ab);
+  const double t = len2 > 0.0 ? std::clamp(QPointF::dotProduct(p - a, ab) / len2, 0.0, 1.0) : 0.0;
+  const QPointF q = a + t * ab;
+  return std::hypot(p.x() - q.x(), p.y() - q.y());
+}
 
 class ViewportTool : public QObject {
   Q_OBJECT

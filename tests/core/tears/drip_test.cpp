@@ -4,6 +4,7 @@
 #include "core/tears/drip.h"
 
 #include "core/base/errors.h"
+#include "tests/support/fixtures.h"
 
 #include <gtest/gtest.h>
 
@@ -12,20 +13,6 @@
 #include <numbers>
 
 namespace mien {
-
-namespace {
-// Signed volume (positive when the faces wind counter-clockwise seen from outside).
-double volume(const MeshPart& m) {
-  double v = 0.0;
-  for (int f = 0; f < m.faces.size(); ++f) {
-    const auto c = m.faces.face(f);
-    const Vec3 a = m.positions.row(c[0]);
-    for (size_t k = 1; k + 1 < c.size(); ++k)
-      v += a.dot(Vec3(m.positions.row(c[k])).cross(Vec3(m.positions.row(c[k + 1])))) / 6.0;
-  }
-  return v;
-}
-}  // namespace
 
 TEST(Drip, TheFormulaAsPrinted) {
   DripOptions o;
@@ -57,7 +44,7 @@ TEST(Drip, TheDropIsClosedOutwardFiniteAndItsLowerPartIsTheFormulas) {
       EXPECT_EQ(n, 1) << t;
       EXPECT_EQ(edges.count({e.second, e.first}), 1u) << t;
     }
-    EXPECT_GT(volume(m), 0.0) << t;  // normals point out
+    EXPECT_GT(test::signedVolume(m), 0.0) << t;  // normals point out
   }
   // The lower part is the printed sheet: each of its vertices is the formula at its (u, v), at t = 1.
   const MeshPart m = dripMesh(1.0, o);

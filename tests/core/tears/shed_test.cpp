@@ -6,6 +6,7 @@
 #include "core/base/errors.h"
 #include "core/sample/sample_head.h"
 #include "core/spatial/triangle_index.h"
+#include "tests/support/fixtures.h"
 
 #include <gtest/gtest.h>
 
@@ -22,16 +23,6 @@ int landmark(const char* name) {
   for (const Landmark& l : head().landmarks)
     if (l.name == name) return l.vertex;
   return -1;
-}
-double volume(const MeshPart& m) {
-  double v = 0.0;
-  for (int f = 0; f < m.faces.size(); ++f) {
-    const auto c = m.faces.face(f);
-    const Vec3 a = m.positions.row(c[0]);
-    for (size_t k = 1; k + 1 < c.size(); ++k)
-      v += a.dot(Vec3(m.positions.row(c[k])).cross(Vec3(m.positions.row(c[k + 1])))) / 6.0;
-  }
-  return v;
 }
 }  // namespace
 
@@ -74,7 +65,7 @@ TEST(ShedTear, ClosedOutwardAndNeverInsideTheSkinAtAnyFrame) {
       ASSERT_EQ(edges.count({e.second, e.first}), 1u) << covered;
     }
     if (covered > 0.0) {
-      EXPECT_GT(volume(m), 0.0) << covered;
+      EXPECT_GT(test::signedVolume(m), 0.0) << covered;
     }
     // Clearance: every vertex on the outer side of the skin's surface.
     double least = std::numeric_limits<double>::max();

@@ -35,6 +35,15 @@
 
 namespace mien::widgets {
 
+namespace {
+// A patch of the sample head's forehead, as the vertex tools would select it.
+VertexRegion foreheadPatch(const MeshPart& head) {
+  const Vec3 top = head.positions.colwise().maxCoeff().transpose();
+  const int forehead = PointIndex(head.positions).nearest(Vec3(0.0, 0.6 * top.y(), top.z()));
+  return regionAround(head, head.positions.row(forehead).transpose(), 0.25 * top.y(), "patch");
+}
+}  // namespace
+
 TEST(DetailDock, RegionsPatternsPreviewAndBakeWithUndo) {
   MainWindow w;
   w.resize(1400, 800);
@@ -50,9 +59,7 @@ TEST(DetailDock, RegionsPatternsPreviewAndBakeWithUndo) {
   EXPECT_TRUE(dock->status()->text().contains("Select at least 3 vertices"));
   // A forehead patch selected as the vertex tools would.
   const MeshPart& head = doc->project().find("template")->scene->meshes[0];
-  const Vec3 top = head.positions.colwise().maxCoeff().transpose();
-  const int forehead = PointIndex(head.positions).nearest(Vec3(0.0, 0.6 * top.y(), top.z()));
-  const VertexRegion patch = regionAround(head, head.positions.row(forehead).transpose(), 0.25 * top.y(), "patch");
+  const VertexRegion patch = foreheadPatch(head);
   Selection sel;
   sel.role = "template";
   sel.part = 0;
@@ -155,9 +162,7 @@ TEST(DetailDock, PlaysInTheSharedTimelineAndGivesTheViewBackToAnotherPanel) {
   QCoreApplication::processEvents();
   Document* doc = w.document();
   const MeshPart& head = doc->project().find("template")->scene->meshes[0];
-  const Vec3 top = head.positions.colwise().maxCoeff().transpose();
-  const int forehead = PointIndex(head.positions).nearest(Vec3(0.0, 0.6 * top.y(), top.z()));
-  Selection sel{"template", 0, regionAround(head, head.positions.row(forehead).transpose(), 0.25 * top.y(), "p").vertices, {}};
+  Selection sel{"template", 0, foreheadPatch(head).vertices, {}};
   doc->undoStack()->push(new SelectionCommand(doc, sel, false, "select"));
   Timeline* timeline = w.timeline();
   EXPECT_EQ(timeline->owner(), nullptr);  // nothing to play yet
@@ -226,9 +231,7 @@ TEST(DetailDock, TheLayerGizmoMovesTurnsAndScalesThePatternLayer) {
   Document* doc = w.document();
   QUndoStack* undo = doc->undoStack();
   const MeshPart& head = doc->project().find("template")->scene->meshes[0];
-  const Vec3 top = head.positions.colwise().maxCoeff().transpose();
-  const int forehead = PointIndex(head.positions).nearest(Vec3(0.0, 0.6 * top.y(), top.z()));
-  Selection sel{"template", 0, regionAround(head, head.positions.row(forehead).transpose(), 0.25 * top.y(), "p").vertices, {}};
+  Selection sel{"template", 0, foreheadPatch(head).vertices, {}};
   undo->push(new SelectionCommand(doc, sel, false, "select"));
   w.setTool(MainWindow::Tool::Layer);
   auto* tool = static_cast<LayerTool*>(w.tool(MainWindow::Tool::Layer));
@@ -293,9 +296,7 @@ TEST(DetailDock, SeveralPatternsPerRegionAddRemoveReorderEnable) {
   Document* doc = w.document();
   QUndoStack* undo = doc->undoStack();
   const MeshPart& head = doc->project().find("template")->scene->meshes[0];
-  const Vec3 top = head.positions.colwise().maxCoeff().transpose();
-  const int forehead = PointIndex(head.positions).nearest(Vec3(0.0, 0.6 * top.y(), top.z()));
-  Selection sel{"template", 0, regionAround(head, head.positions.row(forehead).transpose(), 0.25 * top.y(), "p").vertices, {}};
+  Selection sel{"template", 0, foreheadPatch(head).vertices, {}};
   undo->push(new SelectionCommand(doc, sel, false, "select"));
   // Without a region there is nothing to add a pattern to.
   dock->addPattern();
