@@ -66,7 +66,7 @@ int tears(const TearsArgs& args) {
          {{"mesh", o.shed ? "tear_shed_" + args.eye : ""},
           {"vertices", r.shedVertices},
           {"path_drop", r.shedPathDrop},
-          {"base_lift", r.minClearance},
+          {"base_lift", r.baseLift},
           {"covered", {{"s", o.shedShape.s}, {"c", o.shedShape.c}}}}},
         {"warnings", written.warnings},
         {"seconds",

@@ -45,27 +45,36 @@ void checkOptions(const ShedOptions& o) {
 }
 }  // namespace
 
-std::vector<int> tearPath(const MeshPart& skin, int start, const Vec3& up, double maxDrop) {
-  if (start < 0 || start >= skin.vertexCount())
-    throw InvalidInput("shedding tear: the start vertex " + std::to_string(start) + " is outside the mesh");
-  if (!(up.norm() > 0.0)) throw InvalidInput("shedding tear: the up axis must not be zero");
-  const Vec3 u = up.normalized();
-  const std::vector<std::vector<int>> next = vertexNeighbours(skin.faces, skin.vertexCount());
-  const double top = skin.positions.row(start).dot(u);
+namespace {
+// The steepest way down from `start` over the neighbours `next` (only through `allowed` vertices when
+// given), until a low point or a drop of `maxDrop`.
+std::vector<int> descend(const MeshPart& skin, const std::vector<std::vector<int>>& next, int start, const Vec3& up,
+                         double maxDrop, const std::vector<char>* allowed = nullptr) {
+  const double top = skin.positions.row(start).dot(up);
   std::vector<int> path{start};
   for (int v = start;;) {
     int best = -1;
-    double lowest = skin.positions.row(v).dot(u);
-    for (int w : next[static_cast<size_t>(v)])
-      if (const double h = skin.positions.row(w).dot(u); h < lowest) {
+    double lowest = skin.positions.row(v).dot(up);
+    for (int w : next[static_cast<size_t>(v)]) {
+      if (allowed && !(*allowed)[static_cast<size_t>(w)]) continue;
+      if (const double h = skin.positions.row(w).dot(up); h < lowest) {
         lowest = h;
         best = w;
       }
+    }
     if (best < 0 || top - lowest > maxDrop) break;  // a local low point, or far enough
     path.push_back(best);
     v = best;
   }
   return path;
+}
+}  // namespace
+
+std::vector<int> tearPath(const MeshPart& skin, int start, const Vec3& up, double maxDrop) {
+  if (start < 0 || start >= skin.vertexCount())
+    throw InvalidInput("shedding tear: the start vertex " + std::to_string(start) + " is outside the mesh");
+  if (!(up.norm() > 0.0)) throw InvalidInput("shedding tear: the up axis must not be zero");
+  return descend(skin, vertexNeighbours(skin.faces, skin.vertexCount()), start, up.normalized(), maxDrop);
 }
 
 namespace {
@@ -182,11 +191,13 @@ ShedTear buildShedTear(const MeshPart& skin, int start, const ShedOptions& o) {
   const Vec3 up = o.up.normalized();
   const Eigen::VectorXd heights = skin.positions * up;
   const double height = heights.maxCoeff() - heights.minCoeff();
-  std::vector<int> path = tearPath(skin, start, up, o.length * height);
+  if (start < 0 || start >= skin.vertexCount())
+    throw InvalidInput("shedding tear: the start vertex " + std::to_string(start) + " is outside the mesh");
+  const std::vector<std::vector<int>> next = vertexNeighbours(skin.faces, skin.vertexCount());
+  std::vector<int> path = descend(skin, next, start, up, o.length * height);
   // The path region: the skin within `width` of the path's polyline, grown from the path.
   const double diagonal = (skin.positions.colwise().maxCoeff() - skin.positions.colwise().minCoeff()).norm();
   const double halfWidth = o.width * diagonal;
-  const std::vector<std::vector<int>> next = vertexNeighbours(skin.faces, skin.vertexCount());
   const auto near = [&](int v) {
     const Vec3 p = skin.positions.row(v).transpose();
     double best = std::numeric_limits<double>::max();
@@ -240,21 +251,8 @@ ShedTear buildShedTear(const MeshPart& skin, const VertexRegion& painted, const 
   // The path stays in the painted region.
   std::vector<char> in(static_cast<size_t>(skin.vertexCount()), 0);
   for (int v : region.vertices) in[static_cast<size_t>(v)] = 1;
-  const std::vector<std::vector<int>> next = vertexNeighbours(skin.faces, skin.vertexCount());
-  std::vector<int> path{start};
-  for (int v = start;;) {
-    int best = -1;
-    double lowest = skin.positions.row(v).dot(up);
-    for (int w : next[static_cast<size_t>(v)])
-      if (in[static_cast<size_t>(w)])
-        if (const double h = skin.positions.row(w).dot(up); h < lowest) {
-          lowest = h;
-          best = w;
-        }
-    if (best < 0) break;
-    path.push_back(best);
-    v = best;
-  }
+  std::vector<int> path =
+      descend(skin, vertexNeighbours(skin.faces, skin.vertexCount()), start, up, std::numeric_limits<double>::max(), &in);
   return build(skin, std::move(path), region, o);
 }
 

@@ -67,7 +67,6 @@ TearBakeResult bakeTears(const Scene& scene, int startVertex, const TearBakeOpti
     out.shedPathDrop = tear.pathDrop;
     std::vector<MatrixX3d> frames;
     MeshPart mesh;
-    out.minClearance = std::numeric_limits<double>::max();
     for (int f = 0; f < o.frames; ++f) {
       checkpoint(progress, 0.1 + 0.5 * f / o.frames, "shedding tear");
       const auto t0 = std::chrono::steady_clock::now();
@@ -76,8 +75,7 @@ TearBakeResult bakeTears(const Scene& scene, int startVertex, const TearBakeOpti
       frames.push_back(m.positions);
       if (f == 0) mesh = std::move(m);
     }
-    // The body's height over the skin is the base's lift plus what the top adds; the lift is the least.
-    out.minClearance = tear.clearance;
+    out.baseLift = tear.clearance;
     mesh.name = "tear_shed_" + o.side;
     mesh.material = tearWater();
     out.shedVertices = mesh.vertexCount();

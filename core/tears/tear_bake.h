@@ -39,7 +39,7 @@ struct TearBakeResult {
   Scene scene;  ///< the input with the tear meshes and the clip added
   int dripVertices = 0, shedVertices = 0;
   double shedPathDrop = 0.0;                      ///< world
-  double minClearance = 0.0;                      ///< the shedding tear's lowest vertex height over its base's lift (≥ 0)
+  double baseLift = 0.0;                          ///< the shedding tear's base above the skin (its least clearance), world
   double buildSeconds = 0.0, frameSeconds = 0.0;  ///< building the shedding tear; making one frame of both
   std::vector<std::string> notes;
 };

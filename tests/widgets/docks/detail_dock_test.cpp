@@ -42,16 +42,23 @@ VertexRegion foreheadPatch(const MeshPart& head) {
   const int forehead = PointIndex(head.positions).nearest(Vec3(0.0, 0.6 * top.y(), top.z()));
   return regionAround(head, head.positions.row(forehead).transpose(), 0.25 * top.y(), "patch");
 }
+// The main window on the sample head with the Detail panel in front; null when either fails.
+DetailDock* showDetailPanel(MainWindow& w) {
+  w.resize(1400, 800);
+  w.show();
+  if (!test::openSampleAndWait(w)) return nullptr;
+  auto* dock = w.findChild<DetailDock*>();
+  if (!dock) return nullptr;
+  dock->raise();
+  QCoreApplication::processEvents();
+  return dock;
+}
 }  // namespace
 
 TEST(DetailDock, RegionsPatternsPreviewAndBakeWithUndo) {
   MainWindow w;
-  w.resize(1400, 800);
-  w.show();
-  ASSERT_TRUE(test::openSampleAndWait(w));
-  auto* dock = w.findChild<DetailDock*>();
+  DetailDock* dock = showDetailPanel(w);
   ASSERT_NE(dock, nullptr);
-  dock->raise();
   Document* doc = w.document();
   QUndoStack* undo = doc->undoStack();
   // Without a selection: refused, with the reason.
@@ -154,12 +161,8 @@ TEST(DetailDock, RegionsPatternsPreviewAndBakeWithUndo) {
 
 TEST(DetailDock, PlaysInTheSharedTimelineAndGivesTheViewBackToAnotherPanel) {
   MainWindow w;
-  w.resize(1400, 800);
-  w.show();
-  ASSERT_TRUE(test::openSampleAndWait(w));
-  auto* dock = w.findChild<DetailDock*>();
-  dock->raise();
-  QCoreApplication::processEvents();
+  DetailDock* dock = showDetailPanel(w);
+  ASSERT_NE(dock, nullptr);
   Document* doc = w.document();
   const MeshPart& head = doc->project().find("template")->scene->meshes[0];
   Selection sel{"template", 0, foreheadPatch(head).vertices, {}};
@@ -222,12 +225,8 @@ void dragInView(Viewport* view, QPointF from, QPointF to, Qt::KeyboardModifiers 
 
 TEST(DetailDock, TheLayerGizmoMovesTurnsAndScalesThePatternLayer) {
   MainWindow w;
-  w.resize(1400, 800);
-  w.show();
-  ASSERT_TRUE(test::openSampleAndWait(w));
-  auto* dock = w.findChild<DetailDock*>();
-  dock->raise();
-  QCoreApplication::processEvents();
+  DetailDock* dock = showDetailPanel(w);
+  ASSERT_NE(dock, nullptr);
   Document* doc = w.document();
   QUndoStack* undo = doc->undoStack();
   const MeshPart& head = doc->project().find("template")->scene->meshes[0];
@@ -288,11 +287,8 @@ TEST(DetailDock, TheLayerGizmoMovesTurnsAndScalesThePatternLayer) {
 
 TEST(DetailDock, SeveralPatternsPerRegionAddRemoveReorderEnable) {
   MainWindow w;
-  w.resize(1400, 800);
-  w.show();
-  ASSERT_TRUE(test::openSampleAndWait(w));
-  auto* dock = w.findChild<DetailDock*>();
-  dock->raise();
+  DetailDock* dock = showDetailPanel(w);
+  ASSERT_NE(dock, nullptr);
   Document* doc = w.document();
   QUndoStack* undo = doc->undoStack();
   const MeshPart& head = doc->project().find("template")->scene->meshes[0];
