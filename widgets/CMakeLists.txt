@@ -16,7 +16,7 @@ qt_add_resources(mien_widgets mien_shaders
   PREFIX /
   BASE ${PROJECT_SOURCE_DIR}/resources
   FILES ${PROJECT_SOURCE_DIR}/resources/shaders/shaded.vert ${PROJECT_SOURCE_DIR}/resources/shaders/shaded.frag
-        ${PROJECT_SOURCE_DIR}/resources/shaders/flat.frag)
+        ${PROJECT_SOURCE_DIR}/resources/shaders/flat.frag ${PROJECT_SOURCE_DIR}/resources/shaders/water.frag)
 target_include_directories(mien_widgets PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(mien_widgets
   PUBLIC Qt6::Widgets Qt6::OpenGLWidgets Qt6::Concurrent mien::project mien::io mien::sample mien::transfer mien::rig mien::detail mien::spatial

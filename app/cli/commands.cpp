@@ -177,8 +177,10 @@ int demo(const std::string& outDir, int vertices) {
       written.push_back((fs::path(dir) / "sample_detail_info.json").string());
     }
     {
-      // A dripping and a shedding tear from the template's left eye.
+      // A dripping and a shedding tear from the template's left eye, on the skin as its clip 'demo' moves
+      // it (the tears join that clip).
       TearsArgs tr;
+      tr.follow = "demo";
       tr.in = t.templatePath;
       tr.landmarks = t.templateLandmarks;
       tr.out = (fs::path(dir) / "sample_tears.glb").string();

@@ -111,11 +111,17 @@ int main(int argc, char** argv) {
   cTears->add_option("--kind", tearsArgs.kind, "drip, shed or both")->check(CLI::IsMember({"drip", "shed", "both"}));
   cTears->add_option("--landmarks", tearsArgs.landmarks, "landmarks of the head (eyelid_lower_L/R or eye_outer_L/R)");
   cTears->add_option("--vertex", tearsArgs.vertex, "start at this vertex instead of the eye's landmark");
-  cTears->add_option("--frames", tearsArgs.frames, "baked frames")->check(CLI::Range(1, 10000));
+  cTears->add_option("--frames", tearsArgs.frames, "baked frames (default 48, or the followed clip's length)")
+      ->check(CLI::Range(1, 10000));
   cTears->add_option("--fps", tearsArgs.fps, "frames per second")->check(CLI::Range(0.1, 1000.0));
   cTears->add_option("--seed", tearsArgs.seed, "seed of the roughness");
   cTears->add_option("--mesh", tearsArgs.mesh, "which mesh of the scene is the skin (default the first)");
   cTears->add_option("--up", tearsArgs.up, "the head's up axis")->check(CLI::IsMember({"y", "z"}));
+  cTears->add_option("--follow", tearsArgs.follow, "a clip of the head: the tears stay on the skin as it plays and join it");
+  cTears
+      ->add_option("--drop-motion", tearsArgs.dropMotion,
+                   "the drop's fall: a joint's motion (node motion) or baked in its shapes")
+      ->check(CLI::IsMember({"joint", "baked"}));
   cTears->add_option("--report", tearsArgs.report, "write a JSON report: start, meshes, path, timings");
   auto* cDetail = app.add_subcommand(
       "detail", "Animated wrinkles, dimples and eye-pouch trembling on regions of a head, baked to morph targets");

@@ -42,15 +42,18 @@ int tears(const TearsArgs& args) {
         throw InvalidInput(args.landmarks + ": no eyelid_lower_" + args.eye + " or eye_outer_" + args.eye +
                            " landmark by vertex");
     }
+    if (args.dropMotion != "joint" && args.dropMotion != "baked") throw InvalidInput("--drop-motion takes joint or baked");
     TearBakeOptions o;
-    o.mesh = args.mesh;
-    o.frames = args.frames;
-    o.fps = args.fps;
+    o.settings.mesh = args.mesh;
+    o.settings.frames = args.frames ? *args.frames : args.follow.empty() ? 48 : 0;  // following: the clip's length
+    o.settings.fps = args.fps;
+    o.settings.follow = args.follow;
+    o.settings.dropMotion = args.dropMotion == "baked" ? DropMotion::Baked : DropMotion::Joint;
     o.drip = args.kind != "shed";
     o.shed = args.kind != "drip";
     o.side = args.eye;
-    o.shedShape.up = args.up == "z" ? Vec3::UnitZ() : Vec3::UnitY();
-    if (args.seed) o.shedShape.seed = *args.seed;
+    o.shedTear.shedShape.up = args.up == "z" ? Vec3::UnitZ() : Vec3::UnitY();
+    if (args.seed) o.shedTear.shedShape.seed = *args.seed;
     SubProgress bakeProgress(&progress, 0.0, 0.85);
     const TearBakeResult r = bakeTears(scene, vertex, o, bakeProgress.get());
     checkpoint(&progress, 0.85, "writing");
@@ -59,7 +62,9 @@ int tears(const TearsArgs& args) {
         {"input", args.in},
         {"output", args.out},
         {"start", {{"from", from}, {"vertex", vertex}}},
-        {"frames", args.frames},
+        {"frames", r.frames},
+        {"clip", args.follow.empty() ? "tears" : args.follow},
+        {"drop_motion", args.dropMotion},
         {"fps", args.fps},
         {"drip", {{"mesh", o.drip ? "tear_drop_" + args.eye : ""}, {"vertices", r.dripVertices}}},
         {"shed",
@@ -67,7 +72,7 @@ int tears(const TearsArgs& args) {
           {"vertices", r.shedVertices},
           {"path_drop", r.shedPathDrop},
           {"base_lift", r.baseLift},
-          {"covered", {{"s", o.shedShape.s}, {"c", o.shedShape.c}}}}},
+          {"covered", {{"s", o.shedTear.shedShape.s}, {"c", o.shedTear.shedShape.c}}}}},
         {"warnings", written.warnings},
         {"seconds",
          {{"build", r.buildSeconds},
@@ -75,7 +80,7 @@ int tears(const TearsArgs& args) {
           {"total", std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()}}}};
     if (!args.report.empty()) writeFileAtomic(args.report, report.dump(2) + "\n");
     std::cout << "Tears on " << args.in << " from " << from << ": " << (o.drip ? "a dripping " : "")
-              << (o.drip && o.shed ? "and " : "") << (o.shed ? "a shedding " : "") << "tear, " << args.frames << " frames; wrote "
+              << (o.drip && o.shed ? "and " : "") << (o.shed ? "a shedding " : "") << "tear, " << r.frames << " frames; wrote "
               << args.out << "\n";
     printWarnings(args.out, written.warnings);
     return kExitOk;

@@ -121,4 +121,41 @@ MatrixX3d skinPositions(const MeshPart& mesh, const Skeleton& skeleton, const st
   return out;
 }
 
+bool clipMovesMesh(const Scene& scene, int mesh, const Animation& clip) {
+  if (mesh < 0 || mesh >= static_cast<int>(scene.meshes.size())) return false;
+  const MeshPart& m = scene.meshes[static_cast<size_t>(mesh)];
+  for (const MorphChannel& c : clip.morphChannels)
+    if (c.mesh == mesh && !c.times.empty() && c.weights.cols() > 0 && !m.morphTargets.empty()) return true;
+  return !m.skin.empty() && !scene.skeleton.joints.empty() && !clip.jointChannels.empty();
+}
+
+MatrixX3d animatedPositions(const Scene& scene, int mesh, const Animation& clip, double t, SkinningMethod method) {
+  if (mesh < 0 || mesh >= static_cast<int>(scene.meshes.size()))
+    throw InvalidInput("animation: mesh " + std::to_string(mesh) + " is not in the scene");
+  const MeshPart& m = scene.meshes[static_cast<size_t>(mesh)];
+  MatrixX3d out = m.positions;
+  for (const MorphChannel& c : clip.morphChannels) {
+    if (c.mesh != mesh || c.times.empty() || c.weights.rows() != static_cast<Eigen::Index>(c.times.size())) continue;
+    size_t k = 0;
+    double u = 0.0;
+    if (t >= c.times.back()) {
+      k = c.times.size() - 1;
+    } else if (t > c.times.front()) {
+      k = static_cast<size_t>(std::upper_bound(c.times.begin(), c.times.end(), t) - c.times.begin()) - 1;
+      u = (t - c.times[k]) / (c.times[k + 1] - c.times[k]);
+    }
+    const size_t k1 = std::min(k + 1, c.times.size() - 1);
+    const Eigen::Index targets = std::min<Eigen::Index>(c.weights.cols(), static_cast<Eigen::Index>(m.morphTargets.size()));
+    for (Eigen::Index i = 0; i < targets; ++i) {
+      const double w = (1.0 - u) * c.weights(static_cast<Eigen::Index>(k), i) + u * c.weights(static_cast<Eigen::Index>(k1), i);
+      const MatrixX3d& d = m.morphTargets[static_cast<size_t>(i)].deltas;
+      if (w != 0.0 && d.rows() == out.rows()) out += w * d;
+    }
+  }
+  if (m.skin.empty() || scene.skeleton.joints.empty() || clip.jointChannels.empty()) return out;
+  MeshPart shaped = m;
+  shaped.positions = std::move(out);
+  return skinPositions(shaped, scene.skeleton, globalPose(scene.skeleton, sampleClip(scene.skeleton, clip, t)), method);
+}
+
 }  // namespace mien

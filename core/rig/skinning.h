@@ -28,4 +28,14 @@ enum class SkinningMethod { Linear, DualQuaternion };
 [[nodiscard]] MatrixX3d skinPositions(const MeshPart& mesh, const Skeleton& skeleton, const std::vector<Affine3>& pose,
                                       SkinningMethod method = SkinningMethod::Linear);
 
+/// Mesh `mesh` of the scene at time t (seconds) of `clip`, as a DCC tool plays it: the morph weights the
+/// clip keys for the mesh (linear between keys, clamped at the ends) applied to its bind shape, then,
+/// when the mesh has skin weights, skinned by the clip's pose. A clip that does not key the mesh leaves
+/// it in its bind shape. \throws InvalidInput for a mesh out of range
+[[nodiscard]] MatrixX3d animatedPositions(const Scene& scene, int mesh, const Animation& clip, double t,
+                                          SkinningMethod method = SkinningMethod::Linear);
+
+/// Whether `clip` moves mesh `mesh`: keys its morph weights, or keys joints when the mesh is skinned.
+[[nodiscard]] bool clipMovesMesh(const Scene& scene, int mesh, const Animation& clip);
+
 }  // namespace mien

@@ -2,14 +2,45 @@
 
 #include "core/base/errors.h"
 #include "core/mesh/normals.h"
+#include "core/rig/skinning.h"
 
 #include <chrono>
 #include <cmath>
+#include <set>
 
 namespace mien {
 
 namespace {
-// Water: clear, glossy, refracting (glTF transmission and ior; the base colour is the fallback).
+using Clock = std::chrono::steady_clock;
+
+// One morph target per frame (frame − first frame) and the one-hot weights that play them in turn.
+void addBaked(Scene& out, MeshPart mesh, const std::vector<MatrixX3d>& frames, const std::vector<double>& times,
+              Animation& clip) {
+  mesh.positions = frames.front();
+  for (size_t f = 0; f < frames.size(); ++f) {
+    char name[64];
+    std::snprintf(name, sizeof name, "%s_%03zu", mesh.name.c_str(), f);
+    mesh.morphTargets.push_back({name, frames[f] - frames.front()});
+  }
+  out.meshes.push_back(std::move(mesh));
+  MorphChannel ch;
+  ch.mesh = static_cast<int>(out.meshes.size()) - 1;
+  const auto n = static_cast<Eigen::Index>(frames.size());
+  ch.weights = Eigen::MatrixXd::Identity(n, n);
+  ch.times = times;
+  clip.morphChannels.push_back(std::move(ch));
+}
+
+void checkFinite(double v, const char* what) {
+  if (!std::isfinite(v)) throw InvalidInput(std::string("tears: ") + what + " must be a finite number");
+}
+}  // namespace
+
+std::string TearSpec::meshName() const {
+  if (!name.empty()) return name;
+  return (kind == TearKind::Drip ? "tear_drop_" : "tear_shed_") + side;
+}
+
 Material tearWater() {
   Material w;
   w.name = "tear_water";
@@ -20,110 +51,231 @@ Material tearWater() {
   return w;
 }
 
-// One morph target per frame (frame − first frame) and the one-hot weights that play them in turn.
-void addBaked(Scene& out, MeshPart mesh, const std::vector<MatrixX3d>& frames, double fps, Animation& clip) {
-  mesh.positions = frames.front();
-  for (size_t f = 0; f < frames.size(); ++f) {
-    char name[48];
-    std::snprintf(name, sizeof name, "%s_%03zu", mesh.name.c_str(), f);
-    mesh.morphTargets.push_back({name, frames[f] - frames.front()});
-  }
-  out.meshes.push_back(std::move(mesh));
-  MorphChannel ch;
-  ch.mesh = static_cast<int>(out.meshes.size()) - 1;
-  ch.weights = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(frames.size()), static_cast<Eigen::Index>(frames.size()));
-  for (size_t f = 0; f < frames.size(); ++f) {
-    ch.times.push_back(static_cast<double>(f) / fps);
-    ch.weights(static_cast<Eigen::Index>(f), static_cast<Eigen::Index>(f)) = 1.0;
-  }
-  clip.morphChannels.push_back(std::move(ch));
-}
-}  // namespace
-
-TearBakeResult bakeTears(const Scene& scene, int startVertex, const TearBakeOptions& o, Progress* progress) {
-  if (o.mesh < 0 || o.mesh >= static_cast<int>(scene.meshes.size()))
-    throw InvalidInput("tears: mesh " + std::to_string(o.mesh) + " is not in the scene (" + std::to_string(scene.meshes.size()) +
-                       " meshes)");
-  if (o.frames < 1 || o.frames > 10000) throw InvalidInput("tears: 1 to 10000 frames");
-  if (!(o.fps > 0.0) || !std::isfinite(o.fps)) throw InvalidInput("tears: the frame rate must be positive");
-  if (!o.drip && !o.shed) throw InvalidInput("tears: neither a dripping nor a shedding tear asked for");
-  if (!(o.dropScale > 0.0) || !(o.dropRate >= 0.0) || !std::isfinite(o.dropT0))
-    throw InvalidInput("tears: the drop's scale must be positive and its rate 0 or more");
-  const MeshPart& skin = scene.meshes[static_cast<size_t>(o.mesh)];
-  if (startVertex < 0 || startVertex >= skin.vertexCount())
-    throw InvalidInput("tears: the start vertex " + std::to_string(startVertex) + " is outside mesh '" + skin.name + "'");
-  TearBakeResult out;
-  out.scene = scene;
-  Animation clip;
-  clip.name = "tears";
-  const double diagonal = (skin.positions.colwise().maxCoeff() - skin.positions.colwise().minCoeff()).norm();
-  const Vec3 up = o.shedShape.up.normalized();
-  std::chrono::duration<double> frameTime{0.0};
-  if (o.shed) {
-    checkpoint(progress, 0.0, "shedding tear");
-    const auto start = std::chrono::steady_clock::now();
-    const ShedTear tear = buildShedTear(skin, startVertex, o.shedShape);
-    out.buildSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    out.shedPathDrop = tear.pathDrop;
-    std::vector<MatrixX3d> frames;
-    MeshPart mesh;
-    for (int f = 0; f < o.frames; ++f) {
-      checkpoint(progress, 0.1 + 0.5 * f / o.frames, "shedding tear");
-      const auto t0 = std::chrono::steady_clock::now();
-      MeshPart m = shedTearMesh(tear, skin.positions, coveredDrop(o.shedShape, f / o.fps));
-      frameTime += std::chrono::steady_clock::now() - t0;
-      frames.push_back(m.positions);
-      if (f == 0) mesh = std::move(m);
-    }
-    out.baseLift = tear.clearance;
-    mesh.name = "tear_shed_" + o.side;
-    mesh.material = tearWater();
-    out.shedVertices = mesh.vertexCount();
-    addBaked(out.scene, std::move(mesh), frames, o.fps, clip);
-  }
-  if (o.drip) {
-    checkpoint(progress, 0.6, "dripping tear");
-    // The drop's frame: z down the fall, x across the face, at the start vertex lifted off the skin.
+TearAnimator::TearAnimator(const MeshPart& skin, const TearSpec& spec) : m_spec(spec) {
+  if (spec.start < 0 || spec.start >= skin.vertexCount())
+    throw InvalidInput("tears: the start vertex " + std::to_string(spec.start) + " is outside mesh '" + skin.name + "' (" +
+                       std::to_string(skin.vertexCount()) + " vertices)");
+  const Vec3 up = spec.shedShape.up;
+  if (!(up.norm() > 0.0) || !up.allFinite()) throw InvalidInput("tears: the up axis must be a non-zero direction");
+  const auto begin = Clock::now();
+  if (spec.kind == TearKind::Shed) {
+    m_shed = std::make_shared<const ShedTear>(
+        spec.painted.empty() ? buildShedTear(skin, spec.start, spec.shedShape)
+                             : buildShedTear(skin, VertexRegion{spec.meshName(), spec.painted}, spec.shedShape));
+  } else {
+    checkFinite(spec.dropT0, "the drop's first time");
+    checkFinite(spec.dropRate, "the drop's rate");
+    if (!(spec.dropScale > 0.0) || !std::isfinite(spec.dropScale) || spec.dropRate < 0.0)
+      throw InvalidInput("tears: the drop's scale must be positive and its rate 0 or more");
+    const MeshPart rest = dripMesh(spec.dropT0, spec.dripShape);  // checks the shape's own parameters
+    // The drop's frame: z down the fall, x across the face, y out of it.
     const MatrixX3d normals = vertexNormals(skin.positions, skin.faces, up);
-    const Vec3 n = normals.row(startVertex).transpose();
-    const Vec3 down = -up;
+    const Vec3 n = normals.row(spec.start).transpose();
+    const Vec3 down = -up.normalized();
     Vec3 across = down.cross(n);
     if (across.norm() < 1e-9) across = down.unitOrthogonal();
     across.normalize();
-    const Vec3 depth = down.cross(across).normalized();
-    Eigen::Matrix3d frame;
-    frame.col(0) = across;
-    frame.col(1) = depth;
-    frame.col(2) = down;
-    const double k = o.dropScale * diagonal;
-    const MeshPart rest = dripMesh(o.dropT0, o.dripShape);
-    // The drop hangs from the start: its top (smallest z) at the start vertex, a drop's height off the skin.
-    const double lift = (rest.positions.col(0).maxCoeff() - rest.positions.col(0).minCoeff()) * 0.5 * k;
-    const Vec3 origin = skin.positions.row(startVertex).transpose() + lift * n;
-    const double topZ = rest.positions.col(2).minCoeff();
-    std::vector<MatrixX3d> frames;
-    for (int f = 0; f < o.frames; ++f) {
-      const auto t0 = std::chrono::steady_clock::now();
-      const MeshPart d = dripMesh(o.dropT0 + o.dropRate * f / o.fps, o.dripShape);
-      MatrixX3d world(d.vertexCount(), 3);
-      for (Eigen::Index i = 0; i < d.vertexCount(); ++i) {
-        Vec3 local = d.positions.row(i).transpose();
-        local.z() -= topZ;  // the first frame's top at the origin; the fall (λ t) carries it down
-        world.row(i) = (origin + k * (frame * local)).transpose();
-      }
-      frameTime += std::chrono::steady_clock::now() - t0;
-      frames.push_back(std::move(world));
-    }
-    MeshPart mesh = rest;
-    mesh.name = "tear_drop_" + o.side;
-    mesh.material = tearWater();
-    out.dripVertices = mesh.vertexCount();
-    addBaked(out.scene, std::move(mesh), frames, o.fps, clip);
+    m_frame.col(0) = across;
+    m_frame.col(1) = down.cross(across).normalized();
+    m_frame.col(2) = down;
+    m_scale = spec.dropScale * (skin.positions.colwise().maxCoeff() - skin.positions.colwise().minCoeff()).norm();
+    // It hangs from the start, a drop's half-width off the skin along the start's normal.
+    m_lift = (rest.positions.col(0).maxCoeff() - rest.positions.col(0).minCoeff()) * 0.5 * m_scale;
+    m_topZ = rest.positions.col(2).minCoeff();
+    m_liftDirection = n.norm() > 0.0 ? Vec3(n.normalized()) : Vec3(m_frame.col(1));
   }
-  out.frameSeconds = frameTime.count() / o.frames;
-  out.scene.animations.push_back(std::move(clip));
+  m_buildSeconds = std::chrono::duration<double>(Clock::now() - begin).count();
+}
+
+Vec3 TearAnimator::origin(const MatrixX3d& skinPositions) const {
+  const Vec3 at = skinPositions.row(m_spec.start).transpose();
+  return m_spec.kind == TearKind::Drip ? Vec3(at + m_lift * m_liftDirection) : at;
+}
+
+Vec3 TearAnimator::fall(double seconds) const {
+  if (m_spec.kind != TearKind::Drip) return Vec3::Zero();
+  return m_scale * m_spec.dripShape.lambda * m_spec.dropRate * seconds * m_frame.col(2);
+}
+
+MeshPart TearAnimator::at(double seconds, const MatrixX3d& skinPositions, bool withFall) const {
+  MeshPart out;
+  if (m_shed) {
+    out = shedTearMesh(*m_shed, skinPositions, coveredDrop(m_spec.shedShape, seconds));
+  } else {
+    if (skinPositions.rows() <= m_spec.start) throw InvalidInput("tears: skin positions of another mesh");
+    const double t = m_spec.dropT0 + m_spec.dropRate * seconds;
+    out = dripMesh(t, m_spec.dripShape);
+    // The printed fall λ·t moves every point alike; without it the drop keeps its first frame's place.
+    const double z0 = m_topZ + (withFall ? 0.0
+                                         : m_spec.dripShape.lambda * (std::max(t, m_spec.dripShape.minT) -
+                                                                      std::max(m_spec.dropT0, m_spec.dripShape.minT)));
+    const Vec3 o = origin(skinPositions);
+    for (Eigen::Index i = 0; i < out.vertexCount(); ++i) {
+      Vec3 local = out.positions.row(i).transpose();
+      local.z() -= z0;
+      out.positions.row(i) = (o + m_scale * (m_frame * local)).transpose();
+    }
+  }
+  out.name = m_spec.meshName();
+  out.material = tearWater();
+  return out;
+}
+
+TearBakeResult bakeTears(const Scene& scene, const std::vector<TearSpec>& tears, const TearBakeSettings& o, Progress* progress) {
+  if (tears.empty()) throw InvalidInput("tears: no tear to bake");
+  if (o.mesh < 0 || o.mesh >= static_cast<int>(scene.meshes.size()))
+    throw InvalidInput("tears: mesh " + std::to_string(o.mesh) + " is not in the scene (" + std::to_string(scene.meshes.size()) +
+                       " meshes)");
+  if (!(o.fps > 0.0) || !std::isfinite(o.fps) || o.fps > 1000.0) throw InvalidInput("tears: the frame rate must be in (0, 1000]");
+  const Animation* follow = nullptr;
+  int followIndex = -1;
+  if (!o.follow.empty()) {
+    for (size_t a = 0; a < scene.animations.size(); ++a)
+      if (scene.animations[a].name == o.follow) {
+        follow = &scene.animations[a];
+        followIndex = static_cast<int>(a);
+      }
+    if (!follow) throw InvalidInput("tears: the scene has no clip '" + o.follow + "' to follow");
+    if (!clipMovesMesh(scene, o.mesh, *follow))
+      throw InvalidInput("tears: the clip '" + o.follow + "' does not move the skin (mesh " + std::to_string(o.mesh) + ")");
+  }
+  const int frames = o.frames > 0 ? o.frames : follow ? static_cast<int>(std::ceil(follow->duration() * o.fps - 1e-9)) + 1 : 0;
+  if (frames < 1 || frames > 10000) throw InvalidInput("tears: 1 to 10000 frames");
+  std::set<std::string> names;
+  for (const MeshPart& m : scene.meshes) names.insert(m.name);
+  for (const Joint& j : scene.skeleton.joints) names.insert(j.name);
+  for (const TearSpec& t : tears) {
+    const std::string name = t.meshName();
+    if (!names.insert(name).second)
+      throw InvalidInput("tears: the name '" + name + "' is taken (two tears, or a mesh or joint of the head)");
+    if (t.kind == TearKind::Drip && o.dropMotion == DropMotion::Joint && !names.insert(name + "_fall").second)
+      throw InvalidInput("tears: the name '" + name + "_fall' is taken");
+  }
+  const MeshPart& skin = scene.meshes[static_cast<size_t>(o.mesh)];
+
+  TearBakeResult out;
+  out.scene = scene;
+  out.frames = frames;
+  std::vector<double> times(static_cast<size_t>(frames));
+  for (int f = 0; f < frames; ++f) times[static_cast<size_t>(f)] = f / o.fps;
+  // The skin at every frame: its rest shape, or as the followed clip places it.
+  std::vector<MatrixX3d> skinAt;
+  if (follow) {
+    skinAt.reserve(static_cast<size_t>(frames));
+    for (int f = 0; f < frames; ++f) {
+      checkpoint(progress, 0.2 * f / frames, "the head's clip");
+      skinAt.push_back(animatedPositions(scene, o.mesh, *follow, times[static_cast<size_t>(f)]));
+    }
+  }
+  auto skinFrame = [&](int f) -> const MatrixX3d& { return follow ? skinAt[static_cast<size_t>(f)] : skin.positions; };
+
+  // The head's root joint (the drops' joints go under it): its bind transform, then per frame.
+  int root = -1;
+  for (size_t j = 0; j < scene.skeleton.joints.size(); ++j)
+    if (scene.skeleton.joints[j].parent < 0) root = root < 0 ? static_cast<int>(j) : -2;
+  if (root == -2) root = -1;  // several roots already: the drops are roots too
+  std::vector<Affine3> rootAt;
+  if (root >= 0) {
+    rootAt.push_back(scene.skeleton.globalBind()[static_cast<size_t>(root)]);
+    for (int f = 0; f < frames; ++f)
+      rootAt.push_back(follow ? globalPose(scene.skeleton, sampleClip(scene.skeleton, *follow,
+                                                                      times[static_cast<size_t>(f)]))[static_cast<size_t>(root)]
+                              : rootAt.front());
+  }
+  Animation own;
+  own.name = "tears";
+  Animation& clip = follow ? out.scene.animations[static_cast<size_t>(followIndex)] : own;
+  std::chrono::duration<double> frameTime{0.0};
+  out.baseLift = std::numeric_limits<double>::infinity();
+  for (size_t k = 0; k < tears.size(); ++k) {
+    const TearSpec& spec = tears[k];
+    const double base = 0.2 + 0.8 * static_cast<double>(k) / static_cast<double>(tears.size());
+    checkpoint(progress, base, spec.meshName());
+    const TearAnimator tear(skin, spec);
+    out.buildSeconds += tear.buildSeconds();
+    const bool jointFall = spec.kind == TearKind::Drip && o.dropMotion == DropMotion::Joint;
+    const Vec3 origin0 = tear.origin(skinFrame(0));
+    std::vector<MatrixX3d> shapes;
+    std::vector<Vec3> place;  // the drop's joint, per frame
+    MeshPart first;
+    for (int f = 0; f < frames; ++f) {
+      checkpoint(progress, base + 0.8 / static_cast<double>(tears.size()) * f / frames, spec.meshName());
+      const auto t0 = Clock::now();
+      MeshPart m = tear.at(times[static_cast<size_t>(f)], skinFrame(f), !jointFall);
+      if (jointFall) {
+        // The shape at the first frame's place; the joint carries it where the skin and the fall take it.
+        const Vec3 moved = tear.origin(skinFrame(f)) - origin0;
+        m.positions.rowwise() -= moved.transpose();
+        place.push_back(origin0 + moved + tear.fall(times[static_cast<size_t>(f)]));
+      }
+      frameTime += Clock::now() - t0;
+      shapes.push_back(m.positions);
+      if (f == 0) first = std::move(m);
+    }
+    if (spec.kind == TearKind::Shed) {
+      out.shedVertices += first.vertexCount();
+      out.shedPathDrop = std::max(out.shedPathDrop, tear.shed()->pathDrop);
+      out.baseLift = std::min(out.baseLift, tear.shed()->clearance);
+    } else {
+      out.dripVertices += first.vertexCount();
+    }
+    if (jointFall) {
+      // Under the head's root joint when it has one (glTF wants one root per skin), keyed so that the
+      // drop's place in the world is `place` whatever the root does.
+      Joint j;
+      j.name = spec.meshName() + "_fall";
+      j.parent = root;
+      const Affine3 rootBind = root >= 0 ? rootAt.front() : Affine3::Identity();
+      j.setLocal(rootBind.inverse() * Eigen::Translation3d(origin0));
+      out.scene.skeleton.joints.push_back(j);
+      const int index = static_cast<int>(out.scene.skeleton.joints.size()) - 1;
+      first.skin.offsets.resize(static_cast<size_t>(first.vertexCount()) + 1);
+      for (int v = 0; v <= first.vertexCount(); ++v) first.skin.offsets[static_cast<size_t>(v)] = v;
+      first.skin.joints.assign(static_cast<size_t>(first.vertexCount()), index);
+      first.skin.weights.assign(static_cast<size_t>(first.vertexCount()), 1.0f);
+      JointChannel ch;
+      ch.joint = index;
+      ch.times = times;
+      for (int f = 0; f < frames; ++f) {
+        const Affine3 parent = root >= 0 ? rootAt[static_cast<size_t>(f + 1)] : Affine3::Identity();
+        Vec3 tr, sc;
+        Quat q;
+        decomposeTransform(parent.inverse() * Eigen::Translation3d(place[static_cast<size_t>(f)]), tr, q, sc);
+        ch.translations.push_back(tr);
+        ch.rotations.push_back(q);
+        ch.scales.push_back(sc);
+      }
+      clip.jointChannels.push_back(std::move(ch));
+    }
+    addBaked(out.scene, std::move(first), shapes, times, clip);
+  }
+  if (!std::isfinite(out.baseLift)) out.baseLift = 0.0;
+  out.frameSeconds = frameTime.count() / frames;
+  if (!follow) out.scene.animations.push_back(std::move(own));
+  validateScene(out.scene);
   checkpoint(progress, 1.0, "tears");
   return out;
+}
+
+TearBakeResult bakeTears(const Scene& scene, int startVertex, const TearBakeOptions& o, Progress* progress) {
+  if (!o.drip && !o.shed) throw InvalidInput("tears: neither a dripping nor a shedding tear asked for");
+  std::vector<TearSpec> tears;
+  if (o.shed) {
+    TearSpec t = o.shedTear;
+    t.kind = TearKind::Shed;
+    t.start = startVertex;
+    t.side = o.side;
+    tears.push_back(std::move(t));
+  }
+  if (o.drip) {
+    TearSpec t = o.dripTear;
+    t.kind = TearKind::Drip;
+    t.start = startVertex;
+    t.side = o.side;
+    t.shedShape.up = o.shedTear.shedShape.up;
+    tears.push_back(std::move(t));
+  }
+  return bakeTears(scene, tears, o.settings, progress);
 }
 
 }  // namespace mien

@@ -1,30 +1,48 @@
 #pragma once
-/// \file Tears on a head, baked for export: a dripping tear (core/tears/drip.h) emitted at a start vertex
-/// (an eye's lower lid or corner) that falls away from the skin, and a shedding tear
-/// (core/tears/shed.h) that runs down from it, each its own mesh (`tear_drop_L`, `tear_shed_L`) with one
-/// morph target per frame and a morph-weight clip `tears` that plays them (as engines and DCC tools
-/// play baked shapes). Sizes are relative to the head: the drop's α and β are in `dropScale` × the
-/// skin's bounding-box diagonal, its fall (λ) as well; the drop's time t runs from `dropT0` by
-/// `dropRate` a second. The shedding tear's covered drop is h = s + c·t over the clip.
+/// \file Tears on a head: each tear a `TearSpec` (a dripping tear, core/tears/drip.h, emitted at a start
+/// vertex, an eye's lower lid or corner, and falling away from the skin; or a shedding tear,
+/// core/tears/shed.h, running down from it along a traced or painted path), animated by a
+/// `TearAnimator` (the panel's live preview) and baked for export by `bakeTears`: each tear its own
+/// mesh (`tear_drop_L`, `tear_shed_L`) with one morph target per frame played by the clip's morph
+/// weights (as engines and DCC tools play baked shapes).
 ///
-/// The rest shape of each tear mesh is its first frame; the tears follow the skin's rest shape (a head
-/// animated in the same clip would need its frames baked first).
+/// Sizes are relative to the head: the drop's α and β are in `dropScale` × the skin's bounding-box
+/// diagonal, its fall (λ) as well; the drop's time t runs from `dropT0` by `dropRate` a second. The
+/// shedding tear's covered drop is h = s + c·t over the clip.
+///
+/// **The drop's fall as node motion**: the printed z = β t cos u + λ t moves every point of the drop by
+/// the same λ t, a translation; with `DropMotion::Joint` it is carried by a joint of its own
+/// (`tear_drop_L`, a root, keyed in translation; the drop is skinned to it with weight 1) and the morph
+/// targets hold only the change of shape, as a hand-animated drop would be set up. glTF writes that
+/// joint as a node with a translation channel. `DropMotion::Baked` leaves the fall in the morph targets
+/// (a mesh with no skin: simplest to import anywhere).
+///
+/// **Following the head**: with `follow` naming a clip of the scene that moves the skin (its morph
+/// weights or its bones, core/rig/skinning.h), the tears are baked on the skin as that clip places it,
+/// frame by frame, over the clip's length, and their channels join that clip, so both play together; the
+/// drop hangs from its start vertex where the skin has moved it (and falls from there). Without it the
+/// tears sit on the skin's rest shape in a clip of their own, `tears`.
 
 #include "core/base/progress.h"
 #include "core/tears/drip.h"
 #include "core/tears/shed.h"
 
+#include <memory>
 #include <string>
 #include <vector>
 
 namespace mien {
 
-struct TearBakeOptions {
-  int mesh = 0;     ///< the skin: which mesh of the scene
-  int frames = 48;  ///< baked frames
-  double fps = 24.0;
-  bool drip = true, shed = true;
-  std::string side = "L";  ///< names the meshes: tear_drop_<side>, tear_shed_<side>
+enum class TearKind { Drip, Shed };
+enum class DropMotion { Joint, Baked };
+
+/// One tear on the skin.
+struct TearSpec {
+  TearKind kind = TearKind::Shed;
+  std::string name;          ///< the mesh's name; empty: tear_drop_<side> or tear_shed_<side>
+  std::string side = "L";    ///< which eye (names the mesh)
+  int start = -1;            ///< the skin vertex it starts at
+  std::vector<int> painted;  ///< a shedding tear's painted path region (skin vertices); empty: traced down from `start`
   DripOptions dripShape = [] {
     DripOptions d;
     d.lambda = 6.0;  // a drop leaves the face quickly
@@ -32,20 +50,78 @@ struct TearBakeOptions {
   }();  ///< α, β, λ in dropScale units; rings and segments
   double dropScale = 0.006;
   double dropT0 = 0.8, dropRate = 1.0;
-  ShedOptions shedShape;
+  ShedOptions shedShape;  ///< its `up` is the head's up axis for either kind
+  /// The mesh's name as baked.
+  [[nodiscard]] std::string meshName() const;
+};
+
+/// The water material the tears carry (transmission 1, ior 1.333, a glossy clear base).
+[[nodiscard]] Material tearWater();
+
+/// A tear ready to animate: a shedding tear built once (steps 1–4), or a drop placed on the skin.
+class TearAnimator {
+ public:
+  /// \throws InvalidInput for a bad start vertex, painted region or parameters (the tear's own checks)
+  TearAnimator(const MeshPart& skin, const TearSpec& spec);
+  /// The tear at `seconds` on the skin as `skinPositions` place it (the rest shape or a deformed one;
+  /// #V of the skin by 3), named and with the water material. With `withFall` false a drop is left
+  /// where it was emitted (its fall is node motion: fall()).
+  [[nodiscard]] MeshPart at(double seconds, const MatrixX3d& skinPositions, bool withFall = true) const;
+  /// A drop's fall at `seconds` from its first frame (world); zero for a shedding tear.
+  [[nodiscard]] Vec3 fall(double seconds) const;
+  /// Where a drop hangs from (world) on the skin as `skinPositions` place it; for a shedding tear its start.
+  [[nodiscard]] Vec3 origin(const MatrixX3d& skinPositions) const;
+  [[nodiscard]] const TearSpec& spec() const { return m_spec; }
+  /// The shedding tear as built (null for a drop).
+  [[nodiscard]] const ShedTear* shed() const { return m_shed.get(); }
+  /// Seconds taken to build it.
+  [[nodiscard]] double buildSeconds() const { return m_buildSeconds; }
+
+ private:
+  TearSpec m_spec;
+  std::shared_ptr<const ShedTear> m_shed;
+  Eigen::Matrix3d m_frame = Eigen::Matrix3d::Identity();  // a drop's axes: across, depth, down
+  Vec3 m_liftDirection = Vec3::UnitZ();                   // a drop's start normal
+  double m_scale = 1.0, m_lift = 0.0, m_topZ = 0.0;
+  double m_buildSeconds = 0.0;
+};
+
+struct TearBakeSettings {
+  int mesh = 0;     ///< the skin: which mesh of the scene
+  int frames = 48;  ///< baked frames (with `follow`: 0 takes the clip's length at `fps`)
+  double fps = 24.0;
+  DropMotion dropMotion = DropMotion::Joint;
+  std::string follow;  ///< a clip of the scene that moves the skin: the tears follow it and join it
 };
 
 struct TearBakeResult {
-  Scene scene;  ///< the input with the tear meshes and the clip added
-  int dripVertices = 0, shedVertices = 0;
-  double shedPathDrop = 0.0;                      ///< world
-  double baseLift = 0.0;                          ///< the shedding tear's base above the skin (its least clearance), world
-  double buildSeconds = 0.0, frameSeconds = 0.0;  ///< building the shedding tear; making one frame of both
+  Scene scene;                                    ///< the input with the tear meshes (and drop joints) and their channels added
+  int dripVertices = 0, shedVertices = 0;         ///< summed over the tears of each kind
+  double shedPathDrop = 0.0;                      ///< the longest shedding tear's path drop, world
+  double baseLift = 0.0;                          ///< the shedding tears' base above the skin (their least clearance), world
+  double buildSeconds = 0.0, frameSeconds = 0.0;  ///< building the tears; making one frame of all of them
+  int frames = 0;
   std::vector<std::string> notes;
 };
 
-/// \throws InvalidInput for a bad mesh index, start vertex, frame count or rate, or tear parameters
+/// Bakes `tears` on the skin. \throws InvalidInput for no tears, a bad mesh index, frame count, rate,
+/// follow clip (absent, or not moving the skin), two tears of one name, or a tear's own bad input
 /// \throws Cancelled
+[[nodiscard]] TearBakeResult bakeTears(const Scene& scene, const std::vector<TearSpec>& tears,
+                                       const TearBakeSettings& settings = {}, Progress* progress = nullptr);
+
+/// The common case: a dripping and/or a shedding tear from one start vertex.
+struct TearBakeOptions {
+  TearBakeSettings settings;
+  bool drip = true, shed = true;
+  std::string side = "L";
+  TearSpec dripTear = [] {
+    TearSpec t;
+    t.kind = TearKind::Drip;
+    return t;
+  }();  ///< its shape and timing (start and side are set from the call)
+  TearSpec shedTear;
+};
 [[nodiscard]] TearBakeResult bakeTears(const Scene& scene, int startVertex, const TearBakeOptions& options = {},
                                        Progress* progress = nullptr);
 

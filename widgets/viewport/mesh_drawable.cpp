@@ -52,6 +52,18 @@ MeshDrawable::MeshDrawable(const MeshPart& mesh) {
   for (const auto& [a, b] : pairs) edges.insert(edges.end(), {a, b});
   m_edgeIndexCount = static_cast<int>(edges.size());
   m_vertexCount = static_cast<int>(mesh.positions.rows());
+  const Material& mat = mesh.material;
+  m_transparent = !mat.empty() && (mat.transmission > 0.0 || mat.baseColor.w() < 1.0);
+  if (m_transparent) {
+    m_color = QVector3D(static_cast<float>(mat.baseColor.x()), static_cast<float>(mat.baseColor.y()),
+                        static_cast<float>(mat.baseColor.z()));
+    m_opacity = static_cast<float>(std::clamp((1.0 - mat.transmission) * mat.baseColor.w(), 0.0, 1.0));
+    m_ior = static_cast<float>(std::max(1.0, mat.ior));
+  }
+  if (m_vertexCount > 0) {
+    const Vec3 c = 0.5 * (mesh.positions.colwise().minCoeff() + mesh.positions.colwise().maxCoeff()).transpose();
+    m_centre = QVector3D(static_cast<float>(c.x()), static_cast<float>(c.y()), static_cast<float>(c.z()));
+  }
 
   auto* f = gl();
   m_vao.create();

@@ -28,6 +28,14 @@ class MeshDrawable {
   [[nodiscard]] int triangleCount() const { return m_triangles; }
   [[nodiscard]] QVector3D color() const { return m_color; }
   void setColor(const QVector3D& c) { m_color = c; }
+  /// The part's material lets light through (transmission > 0 or alpha < 1): drawn as water, after the
+  /// opaque parts, far to near.
+  [[nodiscard]] bool transparent() const { return m_transparent; }
+  /// 1 − transmission, times the base colour's alpha.
+  [[nodiscard]] float opacity() const { return m_opacity; }
+  [[nodiscard]] float ior() const { return m_ior; }
+  /// The centre of the part's bounds (world), for sorting transparent parts.
+  [[nodiscard]] QVector3D centre() const { return m_centre; }
 
  private:
   QOpenGLVertexArrayObject m_vao;
@@ -46,6 +54,9 @@ class MeshDrawable {
   int m_triangles = 0;
   int m_edgeIndexCount = 0;
   QVector3D m_color{0.78f, 0.72f, 0.66f};
+  bool m_transparent = false;
+  float m_opacity = 1.0f, m_ior = 1.5f;
+  QVector3D m_centre;
 };
 
 }  // namespace mien::widgets

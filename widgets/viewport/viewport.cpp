@@ -18,6 +18,7 @@
 #include <QVector2D>
 #include <QWheelEvent>
 
+#include <algorithm>
 #include <cmath>
 #include <numeric>
 
@@ -61,6 +62,7 @@ void Viewport::releaseGL() {
   if (m_faceBuffer.isCreated()) m_faceBuffer.destroy();
   m_shaded.reset();
   m_flat.reset();
+  m_water.reset();
 }
 
 void Viewport::setScene(const Scene& scene, bool frame) {
@@ -365,6 +367,7 @@ void Viewport::initializeGL() {
   };
   m_shaded = program(":/shaders/shaded.vert", ":/shaders/shaded.frag");
   m_flat = program(":/shaders/shaded.vert", ":/shaders/flat.frag");
+  m_water = program(":/shaders/shaded.vert", ":/shaders/water.frag");
   m_sceneDirty = true;
 }
 
@@ -396,7 +399,7 @@ void Viewport::rebuildDrawables() {
       proxy->setColor(kPalette[std::min<size_t>(i, 3)]);
     }
     m_proxies.push_back(std::move(proxy));
-    d->setColor(kPalette[std::min<size_t>(i, 3)]);
+    if (!d->transparent()) d->setColor(kPalette[std::min<size_t>(i, 3)]);
     m_drawables.push_back(std::move(d));
   }
   m_sceneDirty = false;
@@ -475,6 +478,7 @@ void Viewport::paintGL() {
   }
   const bool fast = interacting();
   for (size_t i = 0; i < m_drawables.size(); ++i) {
+    if (m_drawables[i]->transparent() && !m_xray) continue;  // after the skin, so it shows through
     MeshDrawable* d = fast && m_proxies[i] && !m_drawables[i]->hasScalars() ? m_proxies[i].get() : m_drawables[i].get();
     m_shaded->setUniformValue("uColor", d->color());
     m_shaded->setUniformValue("uUseScalar", d->hasScalars());
@@ -483,6 +487,7 @@ void Viewport::paintGL() {
   f->glDepthMask(GL_TRUE);
   f->glDisable(GL_BLEND);
   f->glDisable(GL_POLYGON_OFFSET_FILL);
+  if (!m_xray) paintTransparent(view, proj);
   if (m_wireframe) {
     m_flat->bind();
     m_flat->setUniformValue("uView", view);
@@ -544,6 +549,37 @@ void Viewport::paintGL() {
   m_frameMs.push_back(static_cast<double>(m_frameTimer.nsecsElapsed()) / 1e6);
   if (m_frameMs.size() > 60) m_frameMs.erase(m_frameMs.begin());
   emit frameDrawn();
+}
+
+void Viewport::paintTransparent(const QMatrix4x4& view, const QMatrix4x4& projection) {
+  std::vector<std::pair<float, MeshDrawable*>> water;
+  for (auto& d : m_drawables)
+    if (d->transparent()) water.emplace_back(view.map(d->centre()).z(), d.get());
+  if (water.empty() || !m_water) return;
+  // Far first: view space looks down −z, so the most negative z is the farthest.
+  std::sort(water.begin(), water.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  auto* f = gl();
+  m_water->bind();
+  m_water->setUniformValue("uView", view);
+  m_water->setUniformValue("uProjection", projection);
+  f->glEnable(GL_BLEND);
+  f->glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+  f->glDepthMask(GL_FALSE);
+  f->glEnable(GL_CULL_FACE);
+  for (const auto& [depth, d] : water) {
+    m_water->setUniformValue("uColor", d->color());
+    m_water->setUniformValue("uOpacity", d->opacity());
+    m_water->setUniformValue("uIor", d->ior());
+    // A closed body: its far side, then its near side over it.
+    for (const bool farSide : {true, false}) {
+      f->glCullFace(farSide ? GL_FRONT : GL_BACK);
+      m_water->setUniformValue("uBackFace", farSide ? 1.0f : 0.0f);
+      d->draw();
+    }
+  }
+  f->glDisable(GL_CULL_FACE);
+  f->glDepthMask(GL_TRUE);
+  f->glDisable(GL_BLEND);
 }
 
 void Viewport::mousePressEvent(QMouseEvent* e) {

@@ -150,6 +150,10 @@ class Viewport : public QOpenGLWidget {
   [[nodiscard]] bool interacting() const;
   std::unique_ptr<QOpenGLShaderProgram> m_shaded;
   std::unique_ptr<QOpenGLShaderProgram> m_flat;
+  std::unique_ptr<QOpenGLShaderProgram> m_water;
+  /// The transparent parts (water), after the opaque ones: far to near, each back faces then front
+  /// faces, testing depth against the skin without writing it.
+  void paintTransparent(const QMatrix4x4& view, const QMatrix4x4& projection);
   Camera m_camera;
   bool m_wireframe = false;
   bool m_xray = false;
