@@ -16,6 +16,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <set>
 
 namespace mien {
 
@@ -472,15 +473,28 @@ TEST(Cli, DetailBakesNormalAndDisplacementMapsForEngines) {
 TEST(Cli, TearsBakesADrippingAndASheddingTearFromAnEye) {
   test::TempDir dir;
   const std::string d = demoFolder(dir);
-  // The demo's tears: both meshes, 48 frames each, the clip.
+  // The demo's tears follow the head's 2-second clip 'demo' at 24 fps: both meshes, 49 frames each, in
+  // that clip (no clip of their own); the drop falls on a joint of its own.
   const auto demo = nlohmann::json::parse(run("info --json " + q(d + "/sample_tears.glb"), dir).out);
   std::map<std::string, size_t> targets;
   for (const auto& m : demo["meshes"]) targets[m["name"]] = m["morphTargets"].size();
-  EXPECT_EQ(targets["tear_drop_L"], 48u);
-  EXPECT_EQ(targets["tear_shed_L"], 48u);
-  bool clip = false;
-  for (const auto& a : demo["animations"]) clip = clip || a["name"] == "tears";
-  EXPECT_TRUE(clip);
+  EXPECT_EQ(targets["tear_drop_L"], 49u);
+  EXPECT_EQ(targets["tear_shed_L"], 49u);
+  std::set<std::string> clips, bones;
+  for (const auto& a : demo["animations"]) clips.insert(a["name"].get<std::string>());
+  for (const auto& b : demo["bones"]) bones.insert(b.get<std::string>());
+  EXPECT_EQ(clips, (std::set<std::string>{"demo"}));
+  EXPECT_TRUE(bones.count("tear_drop_L_fall"));
+  // Their own clip on the rest shape, the fall baked into the shapes.
+  const CliRun own = run("tears " + q(d + "/sample_template.glb") + " --landmarks " + q(d + "/sample_template_landmarks.json") +
+                             " --kind drip --drop-motion baked --frames 5 --out " + q(dir.file("drop.glb")),
+                         dir);
+  ASSERT_EQ(own.code, 0) << own.err;
+  const auto dropInfo = nlohmann::json::parse(run("info --json " + q(dir.file("drop.glb")), dir).out);
+  clips.clear();
+  for (const auto& a : dropInfo["animations"]) clips.insert(a["name"].get<std::string>());
+  EXPECT_TRUE(clips.count("tears"));
+  for (const auto& b : dropInfo["bones"]) EXPECT_NE(b.get<std::string>(), "tear_drop_L_fall");
   // The right eye, a shedding tear only, as FBX, with a report.
   const CliRun r = run("tears " + q(d + "/sample_template.glb") + " --landmarks " + q(d + "/sample_template_landmarks.json") +
                            " --eye R --kind shed --frames 12 --seed 3 --out " + q(dir.file("shed.fbx")) + " --report " +
@@ -505,6 +519,7 @@ TEST(Cli, TearsBakesADrippingAndASheddingTearFromAnEye) {
                  "tears " + in + " --landmarks " + q(dir.file("nolids.json")) + " --out " + q(out),  // no eye landmark
                  "tears " + in + " --vertex 99999999 --out " + q(out),                               // outside the mesh
                  "tears " + in + marks + " --mesh 9 --out " + q(out),                                // no such mesh
+                 "tears " + in + marks + " --follow nosuchclip --out " + q(out),                     // no such clip
                  "tears " + in + marks + " --out " + q(dir.file("never.obj"))},                      // no animation in OBJ
                 out, dir);
   EXPECT_FALSE(std::filesystem::exists(dir.file("never.obj")));
