@@ -3,92 +3,102 @@
 <context>
     <name>main</name>
     <message>
-        <location filename="../app/gui/main.cpp" line="49" />
+        <location filename="../app/gui/main.cpp" line="50" />
         <source>Facial rigging and expression retargeting workstation</source>
         <translation>Arbeitsplatz für Gesichts-Rigging und die Übertragung von Ausdrücken</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="52" />
+        <location filename="../app/gui/main.cpp" line="53" />
         <source>Mesh or scene file to open</source>
         <translation>Zu öffnende Netz- oder Szenendatei</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="53" />
+        <location filename="../app/gui/main.cpp" line="54" />
         <source>Open the built-in sample head</source>
         <translation>Den eingebauten Beispielkopf öffnen</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="55" />
+        <location filename="../app/gui/main.cpp" line="56" />
         <source>Save a picture of the window once the scene is shown, then quit</source>
         <translation>Ein Bild des Fensters speichern, sobald die Szene gezeigt ist, dann beenden</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="57" />
+        <location filename="../app/gui/main.cpp" line="58" />
         <source>Start with the wireframe overlay</source>
         <translation>Mit dem Drahtgitter beginnen</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="60" />
+        <location filename="../app/gui/main.cpp" line="61" />
         <source>Fit, transfer every expression and preview this one on the template and the result</source>
         <translation>Anpassen, alle Ausdrücke übertragen und diesen auf Vorlage und Ergebnis zeigen</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="63" />
+        <location filename="../app/gui/main.cpp" line="64" />
         <source>Start with the Place Landmarks tool</source>
         <translation>Mit dem Werkzeug Landmarken setzen beginnen</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="66" />
+        <location filename="../app/gui/main.cpp" line="67" />
         <source>Draw N orbiting frames at rest and N while navigating, print both mean frame times, then quit</source>
         <translation>N kreisende Bilder in Ruhe und N beim Navigieren zeichnen, beide mittleren Bildzeiten ausgeben, dann beenden</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="69" />
+        <location filename="../app/gui/main.cpp" line="70" />
         <source>Mesh, scene or project file to open</source>
         <translation>Zu öffnende Netz-, Szenen- oder Projektdatei</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="71" />
+        <location filename="../app/gui/main.cpp" line="72" />
         <source>Window size, e.g. 1600x1000</source>
         <translation>Fenstergröße, z. B. 1600x1000</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="73" />
+        <location filename="../app/gui/main.cpp" line="74" />
         <source>Start from the front, side or top view</source>
         <translation>Mit der Vorder-, Seiten- oder Draufsicht beginnen</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="76" />
+        <location filename="../app/gui/main.cpp" line="77" />
         <source>Rig the head automatically and show the rig</source>
         <translation>Den Kopf automatisch riggen und das Rig zeigen</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="78" />
+        <location filename="../app/gui/main.cpp" line="79" />
         <source>With --auto-rig: select this joint and the Pose Bones tool</source>
         <translation>Mit --auto-rig: dieses Gelenk und das Werkzeug Knochen posieren wählen</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="81" />
+        <location filename="../app/gui/main.cpp" line="82" />
         <source>Load detail regions (JSON) onto the head and show them</source>
         <translation>Detailbereiche (JSON) auf den Kopf laden und zeigen</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="84" />
+        <location filename="../app/gui/main.cpp" line="85" />
         <source>With --detail: the time of the clip to show, in seconds</source>
         <translation>Mit --detail: der zu zeigende Zeitpunkt des Clips, in Sekunden</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="87" />
+        <location filename="../app/gui/main.cpp" line="88" />
         <source>With --detail: show the first region's pattern layer gizmo</source>
         <translation>Mit --detail: das Ebenen-Gizmo der ersten Region zeigen</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="107" />
+        <location filename="../app/gui/main.cpp" line="91" />
+        <source>Add a shedding tear and a drop at the head's left eye and show them, framed</source>
+        <translation>Eine laufende Träne und einen Tropfen am linken Auge des Kopfes hinzufügen und gerahmt zeigen</translation>
+    </message>
+    <message>
+        <location filename="../app/gui/main.cpp" line="93" />
+        <source>With --tears: the time of the clip to show, in seconds</source>
+        <translation>Mit --tears: der zu zeigende Zeitpunkt des Clips, in Sekunden</translation>
+    </message>
+    <message>
+        <location filename="../app/gui/main.cpp" line="114" />
         <source>Mien</source>
         <translation>Mien</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="108" />
+        <location filename="../app/gui/main.cpp" line="115" />
         <source>Mien did not close cleanly last time. Restore the unsaved work?</source>
         <translation>Mien wurde zuletzt nicht sauber beendet. Die ungesicherte Arbeit wiederherstellen?</translation>
     </message>
@@ -637,529 +647,529 @@ Veraltet: seitdem hat sich ein Netz, eine Landmarke, die Maske oder eine Nadel g
 <context>
     <name>mien::widgets::DetailDock</name>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="61" />
-        <location filename="../widgets/docks/detail_dock.cpp" line="321" />
-        <location filename="../widgets/docks/detail_dock.cpp" line="570" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="48" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="308" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="557" />
         <source>Detail</source>
         <translation>Detail</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="66" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="53" />
         <source>Regions of the template view's mesh, each with its pattern layer</source>
         <translation>Bereiche des Netzes der Vorlagenansicht, jeder mit seiner Musterebene</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="70" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="57" />
         <source>Add From Selection</source>
         <translation>Aus Auswahl hinzufügen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="71" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="58" />
         <source>A region of the selected vertices (select them with the vertex or brush tools)</source>
         <translation>Ein Bereich aus den gewählten Vertices (mit den Vertex- oder Pinselwerkzeugen wählen)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="72" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="59" />
         <source>Grow</source>
         <translation>Erweitern</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="73" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="60" />
         <source>Add a ring of neighbours to the region</source>
         <translation>Dem Bereich einen Ring von Nachbarn hinzufügen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="74" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="61" />
         <source>Shrink</source>
         <translation>Verkleinern</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="75" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="62" />
         <source>Take the border ring off the region</source>
         <translation>Den Randring vom Bereich entfernen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="76" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="63" />
         <source>Mirror</source>
         <translation>Spiegeln</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="77" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="64" />
         <source>Add the region reflected across the middle of the mesh (left to right)</source>
         <translation>Den an der Mitte des Netzes gespiegelten Bereich hinzufügen (links nach rechts)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="78" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="65" />
         <source>Remove</source>
         <translation>Entfernen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="79" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="66" />
         <source>Remove the region</source>
         <translation>Den Bereich entfernen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="83" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="70" />
         <source>The region's patterns, summed (P = p1 + p2 + ...); untick one to leave it out</source>
         <translation>Die Muster der Region, summiert (P = p1 + p2 + ...); Haken entfernen, um eines auszulassen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="87" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="74" />
         <source>Add Pattern</source>
         <translation>Muster hinzufügen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="88" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="75" />
         <source>Add a pattern to the region</source>
         <translation>Der Region ein Muster hinzufügen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="89" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="76" />
         <source>Remove Pattern</source>
         <translation>Muster entfernen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="90" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="77" />
         <source>Remove the selected pattern from the region</source>
         <translation>Das gewählte Muster aus der Region entfernen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="92" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="79" />
         <source>Move the selected pattern up the list</source>
         <translation>Das gewählte Muster in der Liste nach oben</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="94" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="81" />
         <source>Move the selected pattern down the list</source>
         <translation>Das gewählte Muster in der Liste nach unten</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="100" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="87" />
         <source>Forehead wrinkles</source>
         <translation>Stirnfalten</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="100" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="87" />
         <source>Eye-corner wrinkles</source>
         <translation>Augenwinkelfalten</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="100" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="87" />
         <source>Cheek wrinkles</source>
         <translation>Wangenfalten</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="100" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="87" />
         <source>Frown</source>
         <translation>Stirnrunzeln</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="100" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="87" />
         <source>Dimple</source>
         <translation>Grübchen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="101" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="88" />
         <source>Eye pouch</source>
         <translation>Tränensack</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="101" />
-        <location filename="../widgets/docks/detail_dock.cpp" line="107" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="88" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="94" />
         <source>Formula</source>
         <translation>Formel</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="102" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="89" />
         <source>The seed's pattern functions (section 2.3.1), or your own formula</source>
         <translation>Die Musterfunktionen der Vorlage (Abschnitt 2.3.1) oder eine eigene Formel</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="103" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="90" />
         <source>Pattern</source>
         <translation>Muster</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="106" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="93" />
         <source>A formula in x, y, t, alpha, beta, gamma (muparser syntax); Enter applies it</source>
         <translation>Eine Formel in x, y, t, alpha, beta, gamma (muparser-Syntax); Eingabe wendet sie an</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="108" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="95" />
         <source>The pattern's alpha</source>
         <translation>Alpha des Musters</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="109" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="96" />
         <source>The pattern's beta</source>
         <translation>Beta des Musters</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="110" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="97" />
         <source>The pattern's gamma</source>
         <translation>Gamma des Musters</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="111" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="98" />
         <source>How many of the function's units span the region</source>
         <translation>Wie viele Einheiten der Funktion den Bereich überspannen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="112" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="99" />
         <source>Peak offset in thousandths of the mesh's size; negative sinks</source>
         <translation>Größte Verschiebung in Tausendsteln der Netzgröße; negativ senkt ab</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="113" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="100" />
         <source>Alpha</source>
         <translation>Alpha</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="114" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="101" />
         <source>Beta</source>
         <translation>Beta</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="115" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="102" />
         <source>Gamma</source>
         <translation>Gamma</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="116" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="103" />
         <source>Extent</source>
         <translation>Ausdehnung</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="117" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="104" />
         <source>Amplitude (‰)</source>
         <translation>Amplitude (‰)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="119" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="106" />
         <source>None</source>
         <translation>Keine</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="91" />
-        <location filename="../widgets/docks/detail_dock.cpp" line="119" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="78" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="106" />
         <source>Up</source>
         <translation>Nach oben</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="93" />
-        <location filename="../widgets/docks/detail_dock.cpp" line="119" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="80" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="106" />
         <source>Down</source>
         <translation>Nach unten</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="119" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="106" />
         <source>Left</source>
         <translation>Nach links</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="119" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="106" />
         <source>Right</source>
         <translation>Nach rechts</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="119" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="106" />
         <source>From the centre</source>
         <translation>Von der Mitte aus</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="120" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="107" />
         <source>How the pattern appears as the expression grows, and is erased in reverse (seed Fig. 2.3)</source>
         <translation>Wie das Muster erscheint, während der Ausdruck wächst, und rückwärts gelöscht wird (Abb. 2.3)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="121" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="108" />
         <source>Motion</source>
         <translation>Bewegung</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="122" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="109" />
         <source>Share of the region's vertices that move in each period (seed section 2.3.2)</source>
         <translation>Anteil der Vertices des Bereichs, die sich in jeder Periode bewegen (Abschnitt 2.3.2)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="123" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="110" />
         <source>Valid vertices (%)</source>
         <translation>Gültige Vertices (%)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="124" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="111" />
         <source>Turns the pattern layer about the region's normal, in degrees</source>
         <translation>Dreht die Musterebene um die Normale des Bereichs, in Grad</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="125" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="112" />
         <source>Moves the pattern layer across the region</source>
         <translation>Verschiebt die Musterebene quer über den Bereich</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="126" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="113" />
         <source>Moves the pattern layer up or down the region</source>
         <translation>Verschiebt die Musterebene im Bereich nach oben oder unten</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="127" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="114" />
         <source>Scales the pattern layer about its centre (1: fitted to the region)</source>
         <translation>Skaliert die Musterebene um ihre Mitte (1: an die Region angepasst)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="129" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="116" />
         <source>How far in from the border the patterns fade in, as a share of the region's depth</source>
         <translation>Wie weit vom Rand her die Muster einblenden, als Anteil der Tiefe der Region</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="130" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="117" />
         <source>Layer rotation</source>
         <translation>Ebenendrehung</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="131" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="118" />
         <source>Layer offset X</source>
         <translation>Ebenenversatz X</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="132" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="119" />
         <source>Layer offset Y</source>
         <translation>Ebenenversatz Y</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="141" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="128" />
         <source>Local subdivision of the regions when baking (each level about 4 times the faces)</source>
         <translation>Örtliche Unterteilung der Bereiche beim Backen (jede Stufe etwa die vierfache Flächenzahl)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="144" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="131" />
         <source>What drives the intensity: a ramp up and down, a blend shape's weight or a joint's turn in the head's first clip</source>
         <translation>Was die Stärke steuert: eine Rampe auf und ab, das Gewicht einer Blendshape oder die Drehung eines Gelenks im ersten Clip des Kopfes</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="145" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="132" />
         <source>Driven by</source>
         <translation>Gesteuert durch</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="146" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="133" />
         <source>Subdivision</source>
         <translation>Unterteilung</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="148" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="135" />
         <source>Bake</source>
         <translation>Backen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="282" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="269" />
         <source>Select at least 3 vertices of the template view's head first (Select Vertices or Brush Select)</source>
         <translation>Zuerst mindestens 3 Vertices des Kopfes in der Vorlagenansicht wählen (Vertices wählen oder Pinselauswahl)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="296" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="283" />
         <source>Add detail region</source>
         <translation>Detailbereich hinzufügen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="304" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="291" />
         <source>Open a head first</source>
         <translation>Zuerst einen Kopf öffnen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="312" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="299" />
         <source>Load detail regions</source>
         <translation>Detailbereiche laden</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="338" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="325" />
         <source>Grow detail region</source>
         <translation>Detailbereich erweitern</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="338" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="325" />
         <source>Shrink detail region</source>
         <translation>Detailbereich verkleinern</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="359" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="346" />
         <source>Mirror detail region</source>
         <translation>Detailbereich spiegeln</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="368" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="355" />
         <source>Remove detail region</source>
         <translation>Detailbereich entfernen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="406" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="393" />
         <source>Add detail pattern</source>
         <translation>Detailmuster hinzufügen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="418" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="405" />
         <source>A region keeps at least one pattern: untick it to leave it out, or remove the region</source>
         <translation>Eine Region behält mindestens ein Muster: Haken entfernen, um es auszulassen, oder die Region entfernen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="422" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="409" />
         <source>Remove detail pattern</source>
         <translation>Detailmuster entfernen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="435" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="422" />
         <source>Reorder detail patterns</source>
         <translation>Detailmuster umordnen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="447" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="434" />
         <source>Enable detail pattern</source>
         <translation>Detailmuster einschalten</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="447" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="434" />
         <source>Disable detail pattern</source>
         <translation>Detailmuster ausschalten</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="514" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="501" />
         <source>Not applied: %1</source>
         <translation>Nicht angewendet: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="517" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="504" />
         <source>Edit detail pattern</source>
         <translation>Detailmuster bearbeiten</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="532" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="519" />
         <source>%1: %2, %3 vertices</source>
         <translation>%1: %2, %3 Vertices</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="534" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="521" />
         <source>no pattern on</source>
         <translation>kein Muster an</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="547" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="534" />
         <source>Ramp (up, hold, down)</source>
         <translation>Rampe (auf, halten, ab)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="550" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="537" />
         <source>Blend shape %1</source>
         <translation>Blendshape %1</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="552" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="539" />
         <source>Joint %1</source>
         <translation>Gelenk %1</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="559" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="546" />
         <source>The saved regions do not fit the template view's mesh</source>
         <translation>Die gespeicherten Bereiche passen nicht zum Netz der Vorlagenansicht</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="560" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="547" />
         <source>No regions: select vertices, then Add From Selection</source>
         <translation>Keine Bereiche: Vertices wählen, dann Aus Auswahl hinzufügen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="569" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="556" />
         <source>%1 regions</source>
         <translation>%1 Bereiche</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="402" />
-        <location filename="../widgets/docks/detail_dock.cpp" line="683" />
-        <location filename="../widgets/docks/detail_dock.cpp" line="725" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="389" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="670" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="712" />
         <source>Add a region first</source>
         <translation>Zuerst einen Bereich hinzufügen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="133" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="120" />
         <source>Layer scale</source>
         <translation>Ebenengröße</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="134" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="121" />
         <source>Border falloff</source>
         <translation>Randabfall</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="150" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="137" />
         <source>Subdivide the regions and bake the timeline's frames into morph targets: the project's Detail mesh</source>
         <translation>Regionen unterteilen und die Frames der Zeitleiste in Morph-Ziele backen: das Detail-Netz des Projekts</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="151" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="138" />
         <source>Bake Maps...</source>
         <translation>Maps backen...</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="153" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="140" />
         <source>Bake the patterns at the timeline's time into a normal map and a displacement map (PNG or EXR) for engines' wrinkle maps</source>
         <translation>Die Muster zur Zeit der Zeitleiste in eine Normal-Map und eine Displacement-Map (PNG oder EXR) backen, für die Faltenmaps der Engines</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="172" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="159" />
         <source>Bake detail maps</source>
         <translation>Detail-Maps backen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="173" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="160" />
         <source>Images (*.png *.exr)</source>
         <translation>Bilder (*.png *.exr)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="670" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="657" />
         <source>Move pattern layer</source>
         <translation>Musterebene verschieben</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="671" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="658" />
         <source>Turn pattern layer</source>
         <translation>Musterebene drehen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="672" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="659" />
         <source>Scale pattern layer</source>
         <translation>Musterebene skalieren</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="690" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="677" />
         <source>Detail maps are written as .png or .exr</source>
         <translation>Detail-Maps werden als .png oder .exr geschrieben</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="704" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="691" />
         <source>Baking detail maps</source>
         <translation>Detail-Maps werden gebacken</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="709" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="696" />
         <source>Wrote %1 and %2 (%3 texels square; the displacement's full scale is %4 units)</source>
         <translation>%1 und %2 geschrieben (%3 Texel im Quadrat; voller Ausschlag der Verschiebung: %4 Einheiten)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="735" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="722" />
         <source>Baking detail</source>
         <translation>Details werden gebacken</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="740" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="727" />
         <source>Baked %1 frames</source>
         <translation>%1 Bilder gebacken</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="743" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="730" />
         <source>Bake detail: %1 frames</source>
         <translation>Details backen: %1 Bilder</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="745" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="732" />
         <source>Baked %1 frames; %2 vertices added by subdivision. Export the mesh Detail.</source>
         <translation>%1 Bilder gebacken; %2 Vertices durch Unterteilung hinzugefügt. Das Netz Detail exportieren.</translation>
     </message>
@@ -1167,52 +1177,52 @@ Veraltet: seitdem hat sich ein Netz, eine Landmarke, die Maske oder eine Nadel g
 <context>
     <name>mien::widgets::ExportDialog</name>
     <message>
-        <location filename="../widgets/dialogs/io_dialogs.cpp" line="122" />
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="123" />
         <source>Export %1</source>
         <translation>%1 exportieren</translation>
     </message>
     <message>
-        <location filename="../widgets/dialogs/io_dialogs.cpp" line="127" />
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="128" />
         <source>Mesh</source>
         <translation>Netz</translation>
     </message>
     <message>
-        <location filename="../widgets/dialogs/io_dialogs.cpp" line="129" />
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="130" />
         <source>Normals</source>
         <translation>Normalen</translation>
     </message>
     <message>
-        <location filename="../widgets/dialogs/io_dialogs.cpp" line="130" />
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="131" />
         <source>Write vertex normals (smooth ones are computed when the mesh has none)</source>
         <translation>Punktnormalen schreiben (glatte werden berechnet, wenn das Netz keine hat)</translation>
     </message>
     <message>
-        <location filename="../widgets/dialogs/io_dialogs.cpp" line="131" />
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="132" />
         <source>UVs</source>
         <translation>UVs</translation>
     </message>
     <message>
-        <location filename="../widgets/dialogs/io_dialogs.cpp" line="132" />
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="133" />
         <source>Write texture coordinates when the mesh has them</source>
         <translation>Texturkoordinaten schreiben, wenn das Netz welche hat</translation>
     </message>
     <message>
-        <location filename="../widgets/dialogs/io_dialogs.cpp" line="133" />
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="134" />
         <source>Source vertex ids (glTF)</source>
         <translation>Quellpunkt-Nummern (glTF)</translation>
     </message>
     <message>
-        <location filename="../widgets/dialogs/io_dialogs.cpp" line="134" />
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="135" />
         <source>The _MIEN_VERTEX attribute: lets Mien weld the file's UV seams back to the original vertices</source>
         <translation>Das Attribut _MIEN_VERTEX: damit verschweißt Mien die UV-Nähte der Datei wieder zu den ursprünglichen Punkten</translation>
     </message>
     <message>
-        <location filename="../widgets/dialogs/io_dialogs.cpp" line="143" />
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="144" />
         <source>Write</source>
         <translation>Schreiben</translation>
     </message>
     <message>
-        <location filename="../widgets/dialogs/io_dialogs.cpp" line="146" />
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="147" />
         <source>The file is read back after writing and the result is reported.</source>
         <translation>Die Datei wird nach dem Schreiben zurückgelesen und das Ergebnis gemeldet.</translation>
     </message>
@@ -1320,27 +1330,32 @@ Veraltet: seitdem hat sich ein Netz, eine Landmarke, die Maske oder eine Nadel g
         <translation>Detail (die gebackenen Detailmuster, ein Morph-Target pro Bild)</translation>
     </message>
     <message>
-        <location filename="../widgets/dialogs/io_dialogs.cpp" line="87" />
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="83" />
+        <source>Tears (the head with its baked tears)</source>
+        <translation>Tränen (der Kopf mit seinen gebackenen Tränen)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="88" />
         <source>Import %1</source>
         <translation>%1 importieren</translation>
     </message>
     <message>
-        <location filename="../widgets/dialogs/io_dialogs.cpp" line="92" />
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="93" />
         <source>Template: the face with the expressions to copy. Target: the new character head.</source>
         <translation>Vorlage: das Gesicht mit den zu kopierenden Ausdrücken. Ziel: der neue Charakterkopf.</translation>
     </message>
     <message>
-        <location filename="../widgets/dialogs/io_dialogs.cpp" line="93" />
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="94" />
         <source>Import as</source>
         <translation>Importieren als</translation>
     </message>
     <message>
-        <location filename="../widgets/dialogs/io_dialogs.cpp" line="95" />
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="96" />
         <source>Embed in the project file</source>
         <translation>In die Projektdatei einbetten</translation>
     </message>
     <message>
-        <location filename="../widgets/dialogs/io_dialogs.cpp" line="96" />
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="97" />
         <source>Store the mesh inside the .mien file instead of a reference to this file</source>
         <translation>Das Netz in der .mien-Datei speichern statt eines Verweises auf diese Datei</translation>
     </message>
@@ -1549,17 +1564,17 @@ Veraltet: seitdem hat sich ein Netz, eine Landmarke, die Maske oder eine Nadel g
 <context>
     <name>mien::widgets::LayerTool</name>
     <message>
-        <location filename="../widgets/viewport/layer_tool.cpp" line="30" />
+        <location filename="../widgets/viewport/layer_tool.cpp" line="23" />
         <source>Move pattern layer</source>
         <translation>Musterebene verschieben</translation>
     </message>
     <message>
-        <location filename="../widgets/viewport/layer_tool.cpp" line="33" />
+        <location filename="../widgets/viewport/layer_tool.cpp" line="26" />
         <source>Drag inside the Detail region's square to move its pattern layer, the ring to turn it, a corner to scale it (Shift turns, Ctrl scales)</source>
         <translation>Im Quadrat der Detailregion ziehen verschiebt ihre Musterebene, am Ring dreht, an einer Ecke skaliert (Umschalt dreht, Strg skaliert)</translation>
     </message>
     <message>
-        <location filename="../widgets/viewport/layer_tool.cpp" line="78" />
+        <location filename="../widgets/viewport/layer_tool.cpp" line="71" />
         <source>Choose a region in the Detail panel, with the panel shown, to move its pattern layer</source>
         <translation>Eine Region im Detail-Bedienfeld wählen (Bedienfeld sichtbar), um ihre Musterebene zu bewegen</translation>
     </message>
@@ -1567,181 +1582,181 @@ Veraltet: seitdem hat sich ein Netz, eine Landmarke, die Maske oder eine Nadel g
 <context>
     <name>mien::widgets::MainWindow</name>
     <message>
-        <location filename="../widgets/main_window.cpp" line="104" />
-        <location filename="../widgets/main_window.cpp" line="518" />
+        <location filename="../widgets/main_window.cpp" line="105" />
+        <location filename="../widgets/main_window.cpp" line="522" />
         <source>Mien</source>
         <translation>Mien</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="90" />
+        <location filename="../widgets/main_window.cpp" line="91" />
         <source>Cancel</source>
         <translation>Abbrechen</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="91" />
+        <location filename="../widgets/main_window.cpp" line="92" />
         <source>Stop the running job; the project stays as it was</source>
         <translation>Laufenden Auftrag anhalten; das Projekt bleibt unverändert</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="104" />
-        <location filename="../widgets/main_window.cpp" line="387" />
+        <location filename="../widgets/main_window.cpp" line="105" />
+        <location filename="../widgets/main_window.cpp" line="391" />
         <source>Cancelled</source>
         <translation>Abgebrochen</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="139" />
+        <location filename="../widgets/main_window.cpp" line="140" />
         <source>Undo History</source>
         <translation>Verlauf</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="142" />
+        <location filename="../widgets/main_window.cpp" line="143" />
         <source>&lt;start&gt;</source>
         <translation>&lt;Anfang&gt;</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="143" />
+        <location filename="../widgets/main_window.cpp" line="144" />
         <source>Every change to the project; click a step to go back to it</source>
         <translation>Jede Änderung am Projekt; ein Klick auf einen Schritt kehrt zu ihm zurück</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="174" />
+        <location filename="../widgets/main_window.cpp" line="178" />
         <source>Main</source>
         <translation>Haupt</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="178" />
+        <location filename="../widgets/main_window.cpp" line="182" />
         <source>&amp;File</source>
         <translation>&amp;Datei</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="179" />
+        <location filename="../widgets/main_window.cpp" line="183" />
         <source>&amp;Open...</source>
         <translation>Ö&amp;ffnen...</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="183" />
+        <location filename="../widgets/main_window.cpp" line="187" />
         <source>Open mesh, scene or project</source>
         <translation>Netz, Szene oder Projekt öffnen</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="184" />
+        <location filename="../widgets/main_window.cpp" line="188" />
         <source>Meshes, scenes and projects</source>
         <translation>Netze, Szenen und Projekte</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="188" />
+        <location filename="../widgets/main_window.cpp" line="192" />
         <source>Open a head mesh or scene (OBJ, glTF, FBX, DAE, PLY, STL, OFF) or a Mien project</source>
         <translation>Ein Kopfnetz oder eine Szene (OBJ, glTF, FBX, DAE, PLY, STL, OFF) oder ein Mien-Projekt öffnen</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="189" />
+        <location filename="../widgets/main_window.cpp" line="193" />
         <source>&amp;Import...</source>
         <translation>&amp;Importieren...</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="190" />
+        <location filename="../widgets/main_window.cpp" line="194" />
         <source>Ctrl+I</source>
         <translation>Ctrl+I</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="191" />
+        <location filename="../widgets/main_window.cpp" line="195" />
         <source>Add a mesh to the project as the template or the target, with its units and up axis</source>
         <translation>Ein Netz als Vorlage oder Ziel zum Projekt hinzufügen, mit seinen Einheiten und seiner Hochachse</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="192" />
+        <location filename="../widgets/main_window.cpp" line="196" />
         <source>Open &amp;Recent</source>
         <translation>&amp;Zuletzt geöffnet</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="194" />
+        <location filename="../widgets/main_window.cpp" line="198" />
         <source>Open &amp;Sample Head</source>
         <translation>&amp;Beispielkopf öffnen</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="197" />
+        <location filename="../widgets/main_window.cpp" line="201" />
         <source>Show the built-in procedural sample head</source>
         <translation>Den eingebauten prozeduralen Beispielkopf zeigen</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="198" />
+        <location filename="../widgets/main_window.cpp" line="202" />
         <source>&amp;Save Project</source>
         <translation>Projekt &amp;speichern</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="200" />
+        <location filename="../widgets/main_window.cpp" line="204" />
         <source>Save the project (.mien): meshes by reference, landmarks and options</source>
         <translation>Das Projekt speichern (.mien): Netze als Verweis, Landmarken und Einstellungen</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="201" />
+        <location filename="../widgets/main_window.cpp" line="205" />
         <source>Save Project &amp;As...</source>
         <translation>Projekt speichern &amp;unter...</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="203" />
-        <location filename="../widgets/main_window.cpp" line="474" />
+        <location filename="../widgets/main_window.cpp" line="207" />
+        <location filename="../widgets/main_window.cpp" line="478" />
         <source>Save project</source>
         <translation>Projekt speichern</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="203" />
-        <location filename="../widgets/main_window.cpp" line="474" />
+        <location filename="../widgets/main_window.cpp" line="207" />
+        <location filename="../widgets/main_window.cpp" line="478" />
         <source>Mien projects (*.mien)</source>
         <translation>Mien-Projekte (*.mien)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="207" />
+        <location filename="../widgets/main_window.cpp" line="211" />
         <source>&amp;Export...</source>
         <translation>&amp;Exportieren...</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="208" />
+        <location filename="../widgets/main_window.cpp" line="212" />
         <source>Ctrl+E</source>
         <translation>Ctrl+E</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="209" />
+        <location filename="../widgets/main_window.cpp" line="213" />
         <source>Write the scene as glTF/GLB, FBX, OBJ, PLY, STL or DAE</source>
         <translation>Die Szene als glTF/GLB, FBX, OBJ, PLY, STL oder DAE schreiben</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="211" />
+        <location filename="../widgets/main_window.cpp" line="215" />
         <source>&amp;Preferences...</source>
         <translation>&amp;Einstellungen...</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="214" />
+        <location filename="../widgets/main_window.cpp" line="218" />
         <source>&amp;Quit</source>
         <translation>&amp;Beenden</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="217" />
+        <location filename="../widgets/main_window.cpp" line="221" />
         <source>&amp;Edit</source>
         <translation>&amp;Bearbeiten</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="218" />
+        <location filename="../widgets/main_window.cpp" line="222" />
         <source>&amp;Undo</source>
         <translation>&amp;Rückgängig</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="220" />
+        <location filename="../widgets/main_window.cpp" line="224" />
         <source>&amp;Redo</source>
         <translation>&amp;Wiederholen</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="225" />
+        <location filename="../widgets/main_window.cpp" line="229" />
         <source>Clear &amp;Selection</source>
         <translation>Auswahl &amp;aufheben</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="228" />
+        <location filename="../widgets/main_window.cpp" line="232" />
         <source>Clear selection</source>
         <translation>Auswahl aufheben</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="232" />
+        <location filename="../widgets/main_window.cpp" line="236" />
         <source>&amp;View</source>
         <translation>&amp;Ansicht</translation>
     </message>
@@ -1896,139 +1911,139 @@ Veraltet: seitdem hat sich ein Netz, eine Landmarke, die Maske oder eine Nadel g
         <translation>Musterebe&amp;ne</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="236" />
+        <location filename="../widgets/main_window.cpp" line="240" />
         <source>&amp;Help</source>
         <translation>&amp;Hilfe</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="237" />
+        <location filename="../widgets/main_window.cpp" line="241" />
         <source>&amp;About Mien</source>
         <translation>Ü&amp;ber Mien</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="238" />
+        <location filename="../widgets/main_window.cpp" line="242" />
         <source>About Mien</source>
         <translation>Über Mien</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="239" />
+        <location filename="../widgets/main_window.cpp" line="243" />
         <source>Mien: facial rigging and expression retargeting.
 Navigation: Alt+left or middle drag orbits, Alt+middle or Shift+middle pans, the wheel or Alt+right zooms, F frames.</source>
         <translation>Mien: Gesichts-Rigging und Übertragung von Ausdrücken.
 Navigation: Alt+links oder mittlere Maustaste ziehen dreht, Alt+Mitte oder Umschalt+Mitte verschiebt, das Mausrad oder Alt+rechts zoomt, F passt ein.</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="279" />
+        <location filename="../widgets/main_window.cpp" line="283" />
         <source>Nothing</source>
         <translation>Nichts</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="285" />
+        <location filename="../widgets/main_window.cpp" line="289" />
         <source>Blend Shape %1</source>
         <translation>Blendshape %1</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="289" />
+        <location filename="../widgets/main_window.cpp" line="293" />
         <source>%1: offset</source>
         <translation>%1: Versatz</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="317" />
+        <location filename="../widgets/main_window.cpp" line="321" />
         <source>%1 meshes, %2 vertices, %3 faces</source>
         <translation>%1 Netze, %2 Punkte, %3 Flächen</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="321" />
+        <location filename="../widgets/main_window.cpp" line="325" />
         <source> | target: %1 vertices, %2 faces</source>
         <translation> | Ziel: %1 Punkte, %2 Flächen</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="336" />
+        <location filename="../widgets/main_window.cpp" line="340" />
         <source>Nothing selected</source>
         <translation>Nichts ausgewählt</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="338" />
+        <location filename="../widgets/main_window.cpp" line="342" />
         <source>Face %1 selected</source>
         <translation>Fläche %1 ausgewählt</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="339" />
+        <location filename="../widgets/main_window.cpp" line="343" />
         <source>%1 faces selected</source>
         <translation>%1 Flächen ausgewählt</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="341" />
+        <location filename="../widgets/main_window.cpp" line="345" />
         <source>Vertex %1 selected</source>
         <translation>Punkt %1 ausgewählt</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="343" />
+        <location filename="../widgets/main_window.cpp" line="347" />
         <source>%1 vertices selected</source>
         <translation>%1 Punkte ausgewählt</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="364" />
+        <location filename="../widgets/main_window.cpp" line="368" />
         <source>Untitled</source>
         <translation>Unbenannt</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="365" />
+        <location filename="../widgets/main_window.cpp" line="369" />
         <source>%1%2 - Mien</source>
         <translation>%1%2 - Mien</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="443" />
+        <location filename="../widgets/main_window.cpp" line="447" />
         <source>Import %1 as %2</source>
         <translation>%1 als %2 importieren</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="451" />
+        <location filename="../widgets/main_window.cpp" line="455" />
         <source>Import mesh or scene</source>
         <translation>Netz oder Szene importieren</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="452" />
+        <location filename="../widgets/main_window.cpp" line="456" />
         <source>Meshes and scenes</source>
         <translation>Netze und Szenen</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="499" />
+        <location filename="../widgets/main_window.cpp" line="503" />
         <source>Nothing to export: the project has no %1</source>
         <translation>Nichts zu exportieren: das Projekt hat kein %1</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="511" />
+        <location filename="../widgets/main_window.cpp" line="515" />
         <source>Exported %1 (%2)</source>
         <translation>%1 exportiert (%2)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="518" />
+        <location filename="../widgets/main_window.cpp" line="522" />
         <source>The project has unsaved changes. Discard them?</source>
         <translation>Das Projekt hat ungesicherte Änderungen. Verwerfen?</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="539" />
+        <location filename="../widgets/main_window.cpp" line="543" />
         <source>Restoring</source>
         <translation>Stelle wieder her</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="541" />
+        <location filename="../widgets/main_window.cpp" line="545" />
         <source>Restored the unsaved work</source>
         <translation>Ungesicherte Arbeit wiederhergestellt</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="544" />
+        <location filename="../widgets/main_window.cpp" line="548" />
         <source>Restore unsaved work</source>
         <translation>Ungesicherte Arbeit wiederherstellen</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="545" />
+        <location filename="../widgets/main_window.cpp" line="549" />
         <source>restored work</source>
         <translation>wiederhergestellte Arbeit</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="370" />
+        <location filename="../widgets/main_window.cpp" line="374" />
         <source>Another job is running</source>
         <translation>Ein anderer Auftrag läuft</translation>
     </message>
@@ -2043,63 +2058,63 @@ Navigation: Alt+links oder mittlere Maustaste ziehen dreht, Alt+Mitte oder Umsch
         <translation>Die Auswahl einpassen, oder alles, wenn nichts ausgewählt ist</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="395" />
+        <location filename="../widgets/main_window.cpp" line="399" />
         <source>Building sample</source>
         <translation>Beispiel wird erzeugt</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="410" />
+        <location filename="../widgets/main_window.cpp" line="414" />
         <source>Showing the sample head</source>
         <translation>Zeige den Beispielkopf</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="412" />
+        <location filename="../widgets/main_window.cpp" line="416" />
         <source>sample head</source>
         <translation>Beispielkopf</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="421" />
+        <location filename="../widgets/main_window.cpp" line="425" />
         <source>Opening project</source>
         <translation>Öffne Projekt</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="423" />
-        <location filename="../widgets/main_window.cpp" line="439" />
+        <location filename="../widgets/main_window.cpp" line="427" />
+        <location filename="../widgets/main_window.cpp" line="443" />
         <source>Opened %1</source>
         <translation>%1 geöffnet</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="437" />
+        <location filename="../widgets/main_window.cpp" line="441" />
         <source>Importing</source>
         <translation>Importiere</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="461" />
+        <location filename="../widgets/main_window.cpp" line="465" />
         <source>Saving</source>
         <translation>Speichere</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="463" />
+        <location filename="../widgets/main_window.cpp" line="467" />
         <source>Saved %1</source>
         <translation>%1 gespeichert</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="486" />
+        <location filename="../widgets/main_window.cpp" line="490" />
         <source>Nothing to export</source>
         <translation>Nichts zu exportieren</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="489" />
+        <location filename="../widgets/main_window.cpp" line="493" />
         <source>Export scene</source>
         <translation>Szene exportieren</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="490" />
+        <location filename="../widgets/main_window.cpp" line="494" />
         <source>Scene files</source>
         <translation>Szenendateien</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="506" />
+        <location filename="../widgets/main_window.cpp" line="510" />
         <source>Exporting</source>
         <translation>Exportiere</translation>
     </message>
@@ -2135,17 +2150,17 @@ Navigation: Alt+links oder mittlere Maustaste ziehen dreht, Alt+Mitte oder Umsch
 <context>
     <name>mien::widgets::PoseTool</name>
     <message>
-        <location filename="../widgets/viewport/pose_tool.cpp" line="36" />
+        <location filename="../widgets/viewport/pose_tool.cpp" line="29" />
         <source>Pose bones</source>
         <translation>Knochen posieren</translation>
     </message>
     <message>
-        <location filename="../widgets/viewport/pose_tool.cpp" line="39" />
+        <location filename="../widgets/viewport/pose_tool.cpp" line="32" />
         <source>Select a joint in the Bones panel, then drag a ring around it to turn it (red X, green Y, blue Z)</source>
         <translation>Ein Gelenk im Knochen-Bedienfeld wählen, dann einen Ring darum ziehen, um es zu drehen (rot X, grün Y, blau Z)</translation>
     </message>
     <message>
-        <location filename="../widgets/viewport/pose_tool.cpp" line="78" />
+        <location filename="../widgets/viewport/pose_tool.cpp" line="71" />
         <source>Select a joint in the Bones panel, with the rig shown in the template view</source>
         <translation>Ein Gelenk im Knochen-Bedienfeld wählen, mit dem Rig in der Vorlagenansicht</translation>
     </message>
@@ -2300,6 +2315,401 @@ Navigation: Alt+links oder mittlere Maustaste ziehen dreht, Alt+Mitte oder Umsch
         <location filename="../widgets/viewport/split_view.cpp" line="50" />
         <source>Target</source>
         <translation>Ziel</translation>
+    </message>
+</context>
+<context>
+    <name>mien::widgets::TearsDock</name>
+    <message>
+        <location filename="../widgets/docks/tears_dock.cpp" line="43" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="418" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="423" />
+        <source>Tears</source>
+        <translation>Tränen</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/tears_dock.cpp" line="49" />
+        <source>Left eye</source>
+        <translation>Linkes Auge</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/tears_dock.cpp" line="50" />
+        <source>Right eye</source>
+        <translation>Rechtes Auge</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/tears_dock.cpp" line="51" />
+        <source>Where new tears start: the eye's lower-lid landmark, else its outer corner</source>
+        <translation>Wo neue Tränen beginnen: am Landmark des Unterlids, sonst am äußeren Augenwinkel</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/tears_dock.cpp" line="52" />
+        <source>Add Shedding Tear</source>
+        <translation>Laufende Träne hinzufügen</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/tears_dock.cpp" line="53" />
+        <source>A tear that runs down the skin from the eye (seed section 3.3.2)</source>
+        <translation>Eine Träne, die vom Auge über die Haut herabläuft (Abschnitt 3.3.2 der Vorlage)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/tears_dock.cpp" line="54" />
+        <source>Add Drop</source>
+        <translation>Tropfen hinzufügen</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/tears_dock.cpp" line="55" />
+        <source>A dripping tear that hangs from the eye and falls (seed section 3.3.1)</source>
+        <translation>Ein Tropfen, der am Auge hängt und fällt (Abschnitt 3.3.1 der Vorlage)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/tears_dock.cpp" line="61" />
+        <source>The tears of the template view's head</source>
+        <translation>Die Tränen des Kopfes in der Vorlagenansicht</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/tears_dock.cpp" line="65" />
+        <source>Start From Selection</source>
+        <translation>Start aus Auswahl</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/tears_dock.cpp" line="66" />
+        <source>Move the tear's start to the first selected vertex (its path is traced down from there)</source>
+        <translation>Den Start der Träne auf den ersten ausgewählten Vertex setzen (ihr Pfad wird von dort abwärts verfolgt)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/tears_dock.cpp" line="67" />
+        <source>Path From Selection</source>
+        <translation>Pfad aus Auswahl</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/tears_dock.cpp" line="68" />
+        <source>The selected vertices (select, brush or lasso) become the shedding tear's painted path</source>
+        <translation>Die ausgewählten Vertices (Auswahl, Pinsel oder Lasso) werden der gemalte Pfad der laufenden Träne</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/tears_dock.cpp" line="69" />
+        <source>Trace Path</source>
+        <translation>Pfad verfolgen</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/tears_dock.cpp" line="70" />
+        <source>Trace the path down the face from the start again (steepest descent)</source>
+        <translation>Den Pfad vom Start wieder das Gesicht hinab verfolgen (steilster Abstieg)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/tears_dock.cpp" line="71" />
+        <source>Remove</source>
+        <translation>Entfernen</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/tears_dock.cpp" line="72" />
+        <source>Remove the tear</source>
+        <translation>Die Träne entfernen</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/tears_dock.cpp" line="76" />
+        <source>Shedding tear</source>
+        <translation>Laufende Träne</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/tears_dock.cpp" line="78" />
+        <source>How far the path may run down, as a share of the head's height</source>
+        <translation>Wie weit der Pfad hinablaufen darf, als Anteil der Kopfhöhe</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/tears_dock.cpp" line="79" />
+        <source>Half-width of the path, in hundredths of the head's size</source>
+        <translation>Halbe Breite des Pfads, in Hundertsteln der Kopfgröße</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/tears_dock.cpp" line="80" />
+        <source>Thickness of the water, in hundredths of the head's size</source>
+        <translation>Dicke des Wassers, in Hundertsteln der Kopfgröße</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/tears_dock.cpp" line="81" />
+        <source>s: the share of the path covered at the start (h = s + c t)</source>
+        <translation>s: der zu Beginn bedeckte Anteil des Pfads (h = s + c t)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/tears_dock.cpp" line="82" />
+        <source>c: the share of the path the water covers each second (h = s + c t)</source>
+        <translation>c: der Anteil des Pfads, den das Wasser je Sekunde bedeckt (h = s + c t)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/tears_dock.cpp" line="83" />
+        <source>Share of the top vertices raised at random, then smoothed by moving least squares</source>
+        <translation>Anteil der oberen Vertices, die zufällig angehoben und dann mit Moving Least Squares geglättet werden</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/tears_dock.cpp" line="86" />
+        <source>Seed of the roughness: the same seed gives the same tear</source>
+        <translation>Startwert der Rauheit: derselbe Startwert ergibt dieselbe Träne</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/tears_dock.cpp" line="88" />
+        <source>Path length</source>
+        <translation>Pfadlänge</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/tears_dock.cpp" line="89" />
+        <source>Width (%)</source>
+        <translation>Breite (%)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/tears_dock.cpp" line="90" />
+        <source>Thickness (%)</source>
+        <translation>Dicke (%)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/tears_dock.cpp" line="91" />
+        <source>Start cover s</source>
+        <translation>Anfangsbedeckung s</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/tears_dock.cpp" line="92" />
+        <source>Speed c (1/s)</source>
+        <translation>Geschwindigkeit c (1/s)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/tears_dock.cpp" line="93" />
+        <source>Roughness (%)</source>
+        <translation>Rauheit (%)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/tears_dock.cpp" line="94" />
+        <source>Seed</source>
+        <translation>Startwert</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/tears_dock.cpp" line="97" />
+        <source>Drop</source>
+        <translation>Tropfen</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/tears_dock.cpp" line="99" />
+        <source>alpha: the drop's width</source>
+        <translation>alpha: die Breite des Tropfens</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/tears_dock.cpp" line="100" />
+        <source>beta: the drop's height</source>
+        <translation>beta: die Höhe des Tropfens</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/tears_dock.cpp" line="101" />
+        <source>lambda: how fast it falls</source>
+        <translation>lambda: wie schnell er fällt</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/tears_dock.cpp" line="102" />
+        <source>The drop's unit, in hundredths of the head's size</source>
+        <translation>Die Einheit des Tropfens, in Hundertsteln der Kopfgröße</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/tears_dock.cpp" line="103" />
+        <source>The drop's time per second of the clip: how fast it stretches and falls</source>
+        <translation>Die Zeit des Tropfens je Sekunde des Clips: wie schnell er sich dehnt und fällt</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/tears_dock.cpp" line="104" />
+        <source>Width alpha</source>
+        <translation>Breite alpha</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/tears_dock.cpp" line="105" />
+        <source>Height beta</source>
+        <translation>Höhe beta</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/tears_dock.cpp" line="106" />
+        <source>Fall lambda</source>
+        <translation>Fall lambda</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/tears_dock.cpp" line="107" />
+        <source>Size (%)</source>
+        <translation>Größe (%)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/tears_dock.cpp" line="108" />
+        <source>Rate</source>
+        <translation>Rate</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/tears_dock.cpp" line="113" />
+        <source>A clip of the head the tears stay on as it plays (they join it when baked), or the rest shape</source>
+        <translation>Ein Clip des Kopfes, auf dem die Tränen beim Abspielen bleiben (beim Backen kommen sie hinzu), oder die Ruheform</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/tears_dock.cpp" line="114" />
+        <source>Follow</source>
+        <translation>Folgen</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/tears_dock.cpp" line="116" />
+        <source>Bake</source>
+        <translation>Backen</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/tears_dock.cpp" line="118" />
+        <source>Bake the timeline's frames into morph targets (the drop's fall on a joint): the project's Tears mesh</source>
+        <translation>Die Frames der Zeitleiste in Morph-Targets backen (der Fall des Tropfens auf einem Gelenk): das Tränen-Mesh des Projekts</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/tears_dock.cpp" line="153" />
+        <source>Tears on %1</source>
+        <translation>Tränen auf %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/tears_dock.cpp" line="226" />
+        <source>Open a head first</source>
+        <translation>Zuerst einen Kopf öffnen</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/tears_dock.cpp" line="242" />
+        <source>the selected vertex</source>
+        <translation>dem ausgewählten Vertex</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/tears_dock.cpp" line="245" />
+        <source>Place the eyelid_lower_%1 landmark (or eye_outer_%1), or select a vertex to start from</source>
+        <translation>Setzen Sie das Landmark eyelid_lower_%1 (oder eye_outer_%1) oder wählen Sie einen Start-Vertex</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/tears_dock.cpp" line="263" />
+        <source>No tear from %1: %2</source>
+        <translation>Keine Träne von %1: %2</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/tears_dock.cpp" line="267" />
+        <source>Add shedding tear</source>
+        <translation>Laufende Träne hinzufügen</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/tears_dock.cpp" line="267" />
+        <source>Add drop</source>
+        <translation>Tropfen hinzufügen</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/tears_dock.cpp" line="269" />
+        <source>%1 starts at %2</source>
+        <translation>%1 beginnt bei %2</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/tears_dock.cpp" line="278" />
+        <source>Remove tear</source>
+        <translation>Träne entfernen</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/tears_dock.cpp" line="286" />
+        <source>Select a tear and a vertex of the template view's head</source>
+        <translation>Wählen Sie eine Träne und einen Vertex des Kopfes in der Vorlagenansicht</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/tears_dock.cpp" line="291" />
+        <source>Move tear start</source>
+        <translation>Tränenstart verschieben</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/tears_dock.cpp" line="302" />
+        <source>Select a shedding tear first (a drop falls; it has no path)</source>
+        <translation>Wählen Sie zuerst eine laufende Träne (ein Tropfen fällt; er hat keinen Pfad)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/tears_dock.cpp" line="306" />
+        <source>Paint the path first: select at least 3 vertices of the head (brush or lasso)</source>
+        <translation>Malen Sie zuerst den Pfad: wählen Sie mindestens 3 Vertices des Kopfes (Pinsel oder Lasso)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/tears_dock.cpp" line="320" />
+        <source>Not a path: %1</source>
+        <translation>Kein Pfad: %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/tears_dock.cpp" line="324" />
+        <source>Paint tear path</source>
+        <translation>Tränenpfad malen</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/tears_dock.cpp" line="334" />
+        <source>Trace tear path</source>
+        <translation>Tränenpfad verfolgen</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/tears_dock.cpp" line="380" />
+        <source>Edit tear: %1</source>
+        <translation>Träne bearbeiten: %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/tears_dock.cpp" line="391" />
+        <source>%1: %2 from vertex %3%4</source>
+        <translation>%1: %2 ab Vertex %3%4</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/tears_dock.cpp" line="392" />
+        <source>shedding</source>
+        <translation>laufend</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/tears_dock.cpp" line="392" />
+        <source>drop</source>
+        <translation>Tropfen</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/tears_dock.cpp" line="394" />
+        <source>, painted path</source>
+        <translation>, gemalter Pfad</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/tears_dock.cpp" line="403" />
+        <source>Rest shape (a clip of their own)</source>
+        <translation>Ruheform (ein eigener Clip)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/tears_dock.cpp" line="412" />
+        <source>The saved tears do not fit the template view's mesh</source>
+        <translation>Die gespeicherten Tränen passen nicht zum Mesh der Vorlagenansicht</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/tears_dock.cpp" line="413" />
+        <source>No tears: choose an eye, then Add Shedding Tear or Add Drop</source>
+        <translation>Keine Tränen: wählen Sie ein Auge, dann Laufende Träne hinzufügen oder Tropfen hinzufügen</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/tears_dock.cpp" line="461" />
+        <source>%1: %2</source>
+        <translation>%1: %2</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/tears_dock.cpp" line="471" />
+        <source>%1 tears at %2 s</source>
+        <translation>%1 Tränen bei %2 s</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/tears_dock.cpp" line="481" />
+        <source>Add a tear first</source>
+        <translation>Fügen Sie zuerst eine Träne hinzu</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/tears_dock.cpp" line="490" />
+        <source>Baking tears</source>
+        <translation>Tränen werden gebacken</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/tears_dock.cpp" line="495" />
+        <source>Baked %1 frames of tears</source>
+        <translation>%1 Frames Tränen gebacken</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/tears_dock.cpp" line="498" />
+        <source>Bake tears: %1 frames</source>
+        <translation>Tränen backen: %1 Frames</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/tears_dock.cpp" line="499" />
+        <source>Baked %1 frames. Export the mesh Tears.</source>
+        <translation>%1 Frames gebacken. Exportieren Sie das Mesh Tränen.</translation>
     </message>
 </context>
 <context>
@@ -2487,7 +2897,7 @@ Navigation: Alt+links oder mittlere Maustaste ziehen dreht, Alt+Mitte oder Umsch
 <context>
     <name>mien::widgets::Viewport</name>
     <message>
-        <location filename="../widgets/viewport/viewport.cpp" line="44" />
+        <location filename="../widgets/viewport/viewport.cpp" line="45" />
         <source>Orbit: Alt+left drag or middle drag. Pan: Alt+middle or Shift+middle drag. Zoom: wheel or Alt+right drag. F frames the scene.</source>
         <translation>Drehen: Alt+links oder Mitte ziehen. Verschieben: Alt+Mitte oder Umschalt+Mitte ziehen. Zoomen: Mausrad oder Alt+rechts ziehen. F passt die Szene ein.</translation>
     </message>

@@ -3,92 +3,102 @@
 <context>
     <name>main</name>
     <message>
-        <location filename="../app/gui/main.cpp" line="49" />
+        <location filename="../app/gui/main.cpp" line="50" />
         <source>Facial rigging and expression retargeting workstation</source>
         <translation>面部绑定与表情重定向工作站</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="52" />
+        <location filename="../app/gui/main.cpp" line="53" />
         <source>Mesh or scene file to open</source>
         <translation>要打开的网格或场景文件</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="53" />
+        <location filename="../app/gui/main.cpp" line="54" />
         <source>Open the built-in sample head</source>
         <translation>打开内置示例头部</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="55" />
+        <location filename="../app/gui/main.cpp" line="56" />
         <source>Save a picture of the window once the scene is shown, then quit</source>
         <translation>场景显示后保存窗口截图，然后退出</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="57" />
+        <location filename="../app/gui/main.cpp" line="58" />
         <source>Start with the wireframe overlay</source>
         <translation>启动时显示线框叠加</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="60" />
+        <location filename="../app/gui/main.cpp" line="61" />
         <source>Fit, transfer every expression and preview this one on the template and the result</source>
         <translation>拟合、迁移全部表情，并在模板和结果上预览此表情</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="63" />
+        <location filename="../app/gui/main.cpp" line="64" />
         <source>Start with the Place Landmarks tool</source>
         <translation>启动时使用放置特征点工具</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="66" />
+        <location filename="../app/gui/main.cpp" line="67" />
         <source>Draw N orbiting frames at rest and N while navigating, print both mean frame times, then quit</source>
         <translation>静止时和导航时各绘制 N 帧环绕画面，输出两者的平均帧时间，然后退出</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="69" />
+        <location filename="../app/gui/main.cpp" line="70" />
         <source>Mesh, scene or project file to open</source>
         <translation>要打开的网格、场景或项目文件</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="71" />
+        <location filename="../app/gui/main.cpp" line="72" />
         <source>Window size, e.g. 1600x1000</source>
         <translation>窗口大小，例如 1600x1000</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="73" />
+        <location filename="../app/gui/main.cpp" line="74" />
         <source>Start from the front, side or top view</source>
         <translation>从正视、侧视或顶视开始</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="76" />
+        <location filename="../app/gui/main.cpp" line="77" />
         <source>Rig the head automatically and show the rig</source>
         <translation>自动绑定头部并显示绑定</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="78" />
+        <location filename="../app/gui/main.cpp" line="79" />
         <source>With --auto-rig: select this joint and the Pose Bones tool</source>
         <translation>配合 --auto-rig：选中此关节并启用“摆放骨骼”工具</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="81" />
+        <location filename="../app/gui/main.cpp" line="82" />
         <source>Load detail regions (JSON) onto the head and show them</source>
         <translation>将细节区域（JSON）加载到头部并显示</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="84" />
+        <location filename="../app/gui/main.cpp" line="85" />
         <source>With --detail: the time of the clip to show, in seconds</source>
         <translation>配合 --detail：要显示的片段时间（秒）</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="87" />
+        <location filename="../app/gui/main.cpp" line="88" />
         <source>With --detail: show the first region's pattern layer gizmo</source>
         <translation>与 --detail 一起：显示第一个区域的图案图层控件</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="107" />
+        <location filename="../app/gui/main.cpp" line="91" />
+        <source>Add a shedding tear and a drop at the head's left eye and show them, framed</source>
+        <translation>在头部左眼添加一条流淌的泪水和一滴泪滴并居中显示</translation>
+    </message>
+    <message>
+        <location filename="../app/gui/main.cpp" line="93" />
+        <source>With --tears: the time of the clip to show, in seconds</source>
+        <translation>与 --tears 一起：要显示的片段时间（秒）</translation>
+    </message>
+    <message>
+        <location filename="../app/gui/main.cpp" line="114" />
         <source>Mien</source>
         <translation>Mien</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="108" />
+        <location filename="../app/gui/main.cpp" line="115" />
         <source>Mien did not close cleanly last time. Restore the unsaved work?</source>
         <translation>Mien 上次未正常关闭。是否恢复未保存的工作？</translation>
     </message>
@@ -636,529 +646,529 @@ Stale: a mesh, a landmark, the mask or a pin changed since. Fit again.</source>
 <context>
     <name>mien::widgets::DetailDock</name>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="61" />
-        <location filename="../widgets/docks/detail_dock.cpp" line="321" />
-        <location filename="../widgets/docks/detail_dock.cpp" line="570" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="48" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="308" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="557" />
         <source>Detail</source>
         <translation>细节</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="66" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="53" />
         <source>Regions of the template view's mesh, each with its pattern layer</source>
         <translation>模板视图网格上的区域，每个区域带有其图案层</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="70" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="57" />
         <source>Add From Selection</source>
         <translation>从选择添加</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="71" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="58" />
         <source>A region of the selected vertices (select them with the vertex or brush tools)</source>
         <translation>由所选顶点组成的区域（用顶点或画笔工具选择）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="72" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="59" />
         <source>Grow</source>
         <translation>扩大</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="73" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="60" />
         <source>Add a ring of neighbours to the region</source>
         <translation>为区域添加一圈相邻顶点</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="74" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="61" />
         <source>Shrink</source>
         <translation>缩小</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="75" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="62" />
         <source>Take the border ring off the region</source>
         <translation>去掉区域的边界一圈</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="76" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="63" />
         <source>Mirror</source>
         <translation>镜像</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="77" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="64" />
         <source>Add the region reflected across the middle of the mesh (left to right)</source>
         <translation>添加沿网格中线镜像的区域（从左到右）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="78" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="65" />
         <source>Remove</source>
         <translation>移除</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="79" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="66" />
         <source>Remove the region</source>
         <translation>移除该区域</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="83" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="70" />
         <source>The region's patterns, summed (P = p1 + p2 + ...); untick one to leave it out</source>
         <translation>区域的图案，相加（P = p1 + p2 + ...）；取消勾选即可略去</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="87" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="74" />
         <source>Add Pattern</source>
         <translation>添加图案</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="88" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="75" />
         <source>Add a pattern to the region</source>
         <translation>为区域添加图案</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="89" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="76" />
         <source>Remove Pattern</source>
         <translation>移除图案</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="90" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="77" />
         <source>Remove the selected pattern from the region</source>
         <translation>从区域中移除所选图案</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="92" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="79" />
         <source>Move the selected pattern up the list</source>
         <translation>将所选图案在列表中上移</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="94" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="81" />
         <source>Move the selected pattern down the list</source>
         <translation>将所选图案在列表中下移</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="100" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="87" />
         <source>Forehead wrinkles</source>
         <translation>额头皱纹</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="100" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="87" />
         <source>Eye-corner wrinkles</source>
         <translation>眼角皱纹</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="100" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="87" />
         <source>Cheek wrinkles</source>
         <translation>脸颊皱纹</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="100" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="87" />
         <source>Frown</source>
         <translation>皱眉</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="100" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="87" />
         <source>Dimple</source>
         <translation>酒窝</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="101" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="88" />
         <source>Eye pouch</source>
         <translation>眼袋</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="101" />
-        <location filename="../widgets/docks/detail_dock.cpp" line="107" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="88" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="94" />
         <source>Formula</source>
         <translation>公式</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="102" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="89" />
         <source>The seed's pattern functions (section 2.3.1), or your own formula</source>
         <translation>论文中的图案函数（第 2.3.1 节），或您自己的公式</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="103" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="90" />
         <source>Pattern</source>
         <translation>图案</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="106" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="93" />
         <source>A formula in x, y, t, alpha, beta, gamma (muparser syntax); Enter applies it</source>
         <translation>关于 x、y、t、alpha、beta、gamma 的公式（muparser 语法）；按回车应用</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="108" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="95" />
         <source>The pattern's alpha</source>
         <translation>图案的 alpha</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="109" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="96" />
         <source>The pattern's beta</source>
         <translation>图案的 beta</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="110" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="97" />
         <source>The pattern's gamma</source>
         <translation>图案的 gamma</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="111" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="98" />
         <source>How many of the function's units span the region</source>
         <translation>区域跨越函数的多少个单位</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="112" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="99" />
         <source>Peak offset in thousandths of the mesh's size; negative sinks</source>
         <translation>最大偏移，以网格尺寸的千分之一计；负值为下陷</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="113" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="100" />
         <source>Alpha</source>
         <translation>Alpha</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="114" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="101" />
         <source>Beta</source>
         <translation>Beta</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="115" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="102" />
         <source>Gamma</source>
         <translation>Gamma</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="116" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="103" />
         <source>Extent</source>
         <translation>范围</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="117" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="104" />
         <source>Amplitude (‰)</source>
         <translation>幅度（‰）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="119" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="106" />
         <source>None</source>
         <translation>无</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="91" />
-        <location filename="../widgets/docks/detail_dock.cpp" line="119" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="78" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="106" />
         <source>Up</source>
         <translation>向上</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="93" />
-        <location filename="../widgets/docks/detail_dock.cpp" line="119" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="80" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="106" />
         <source>Down</source>
         <translation>向下</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="119" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="106" />
         <source>Left</source>
         <translation>向左</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="119" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="106" />
         <source>Right</source>
         <translation>向右</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="119" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="106" />
         <source>From the centre</source>
         <translation>从中心向外</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="120" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="107" />
         <source>How the pattern appears as the expression grows, and is erased in reverse (seed Fig. 2.3)</source>
         <translation>表情增强时图案如何出现，并反向消除（论文图 2.3）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="121" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="108" />
         <source>Motion</source>
         <translation>运动</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="122" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="109" />
         <source>Share of the region's vertices that move in each period (seed section 2.3.2)</source>
         <translation>每个周期中区域内移动的顶点比例（论文第 2.3.2 节）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="123" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="110" />
         <source>Valid vertices (%)</source>
         <translation>有效顶点（%）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="124" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="111" />
         <source>Turns the pattern layer about the region's normal, in degrees</source>
         <translation>绕区域法线旋转图案层（度）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="125" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="112" />
         <source>Moves the pattern layer across the region</source>
         <translation>在区域内横向移动图案层</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="126" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="113" />
         <source>Moves the pattern layer up or down the region</source>
         <translation>在区域内上下移动图案层</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="127" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="114" />
         <source>Scales the pattern layer about its centre (1: fitted to the region)</source>
         <translation>以中心缩放图案图层（1：适配区域）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="129" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="116" />
         <source>How far in from the border the patterns fade in, as a share of the region's depth</source>
         <translation>图案从边界向内淡入的距离，占区域深度的比例</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="130" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="117" />
         <source>Layer rotation</source>
         <translation>图层旋转</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="131" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="118" />
         <source>Layer offset X</source>
         <translation>图层偏移 X</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="132" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="119" />
         <source>Layer offset Y</source>
         <translation>图层偏移 Y</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="141" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="128" />
         <source>Local subdivision of the regions when baking (each level about 4 times the faces)</source>
         <translation>烘焙时对区域进行局部细分（每级约为 4 倍面数）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="144" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="131" />
         <source>What drives the intensity: a ramp up and down, a blend shape's weight or a joint's turn in the head's first clip</source>
         <translation>驱动强度的方式：上升再下降的斜坡、混合形状的权重，或头部第一个片段中关节的旋转</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="145" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="132" />
         <source>Driven by</source>
         <translation>驱动方式</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="146" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="133" />
         <source>Subdivision</source>
         <translation>细分</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="148" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="135" />
         <source>Bake</source>
         <translation>烘焙</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="282" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="269" />
         <source>Select at least 3 vertices of the template view's head first (Select Vertices or Brush Select)</source>
         <translation>请先在模板视图的头部选择至少 3 个顶点（选择顶点或画笔选择）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="296" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="283" />
         <source>Add detail region</source>
         <translation>添加细节区域</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="304" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="291" />
         <source>Open a head first</source>
         <translation>请先打开头部模型</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="312" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="299" />
         <source>Load detail regions</source>
         <translation>加载细节区域</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="338" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="325" />
         <source>Grow detail region</source>
         <translation>扩大细节区域</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="338" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="325" />
         <source>Shrink detail region</source>
         <translation>缩小细节区域</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="359" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="346" />
         <source>Mirror detail region</source>
         <translation>镜像细节区域</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="368" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="355" />
         <source>Remove detail region</source>
         <translation>移除细节区域</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="406" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="393" />
         <source>Add detail pattern</source>
         <translation>添加细节图案</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="418" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="405" />
         <source>A region keeps at least one pattern: untick it to leave it out, or remove the region</source>
         <translation>区域至少保留一个图案：取消勾选以略去，或移除该区域</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="422" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="409" />
         <source>Remove detail pattern</source>
         <translation>移除细节图案</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="435" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="422" />
         <source>Reorder detail patterns</source>
         <translation>重新排序细节图案</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="447" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="434" />
         <source>Enable detail pattern</source>
         <translation>启用细节图案</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="447" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="434" />
         <source>Disable detail pattern</source>
         <translation>停用细节图案</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="514" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="501" />
         <source>Not applied: %1</source>
         <translation>未应用：%1</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="517" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="504" />
         <source>Edit detail pattern</source>
         <translation>编辑细节图案</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="532" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="519" />
         <source>%1: %2, %3 vertices</source>
         <translation>%1：%2，%3 个顶点</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="534" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="521" />
         <source>no pattern on</source>
         <translation>无启用的图案</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="547" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="534" />
         <source>Ramp (up, hold, down)</source>
         <translation>斜坡（上升、保持、下降）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="550" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="537" />
         <source>Blend shape %1</source>
         <translation>混合形状 %1</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="552" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="539" />
         <source>Joint %1</source>
         <translation>关节 %1</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="559" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="546" />
         <source>The saved regions do not fit the template view's mesh</source>
         <translation>已保存的区域与模板视图的网格不匹配</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="560" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="547" />
         <source>No regions: select vertices, then Add From Selection</source>
         <translation>没有区域：先选择顶点，再点击“从选择添加”</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="569" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="556" />
         <source>%1 regions</source>
         <translation>%1 个区域</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="402" />
-        <location filename="../widgets/docks/detail_dock.cpp" line="683" />
-        <location filename="../widgets/docks/detail_dock.cpp" line="725" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="389" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="670" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="712" />
         <source>Add a region first</source>
         <translation>请先添加区域</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="133" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="120" />
         <source>Layer scale</source>
         <translation>图层缩放</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="134" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="121" />
         <source>Border falloff</source>
         <translation>边界衰减</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="150" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="137" />
         <source>Subdivide the regions and bake the timeline's frames into morph targets: the project's Detail mesh</source>
         <translation>细分区域并将时间轴的各帧烘焙为变形目标：项目的“细节”网格</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="151" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="138" />
         <source>Bake Maps...</source>
         <translation>烘焙贴图...</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="153" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="140" />
         <source>Bake the patterns at the timeline's time into a normal map and a displacement map (PNG or EXR) for engines' wrinkle maps</source>
         <translation>将时间轴当前时刻的图案烘焙为法线贴图和置换贴图（PNG 或 EXR），用于引擎的皱纹贴图</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="172" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="159" />
         <source>Bake detail maps</source>
         <translation>烘焙细节贴图</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="173" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="160" />
         <source>Images (*.png *.exr)</source>
         <translation>图像 (*.png *.exr)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="670" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="657" />
         <source>Move pattern layer</source>
         <translation>移动图案图层</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="671" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="658" />
         <source>Turn pattern layer</source>
         <translation>旋转图案图层</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="672" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="659" />
         <source>Scale pattern layer</source>
         <translation>缩放图案图层</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="690" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="677" />
         <source>Detail maps are written as .png or .exr</source>
         <translation>细节贴图以 .png 或 .exr 写出</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="704" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="691" />
         <source>Baking detail maps</source>
         <translation>正在烘焙细节贴图</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="709" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="696" />
         <source>Wrote %1 and %2 (%3 texels square; the displacement's full scale is %4 units)</source>
         <translation>已写出 %1 和 %2（%3 纹素见方；置换的满量程为 %4 单位）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="735" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="722" />
         <source>Baking detail</source>
         <translation>正在烘焙细节</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="740" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="727" />
         <source>Baked %1 frames</source>
         <translation>已烘焙 %1 帧</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="743" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="730" />
         <source>Bake detail: %1 frames</source>
         <translation>烘焙细节：%1 帧</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="745" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="732" />
         <source>Baked %1 frames; %2 vertices added by subdivision. Export the mesh Detail.</source>
         <translation>已烘焙 %1 帧；细分增加了 %2 个顶点。请导出“细节”网格。</translation>
     </message>
@@ -1166,52 +1176,52 @@ Stale: a mesh, a landmark, the mask or a pin changed since. Fit again.</source>
 <context>
     <name>mien::widgets::ExportDialog</name>
     <message>
-        <location filename="../widgets/dialogs/io_dialogs.cpp" line="122" />
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="123" />
         <source>Export %1</source>
         <translation>导出 %1</translation>
     </message>
     <message>
-        <location filename="../widgets/dialogs/io_dialogs.cpp" line="127" />
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="128" />
         <source>Mesh</source>
         <translation>网格</translation>
     </message>
     <message>
-        <location filename="../widgets/dialogs/io_dialogs.cpp" line="129" />
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="130" />
         <source>Normals</source>
         <translation>法线</translation>
     </message>
     <message>
-        <location filename="../widgets/dialogs/io_dialogs.cpp" line="130" />
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="131" />
         <source>Write vertex normals (smooth ones are computed when the mesh has none)</source>
         <translation>写入顶点法线（网格没有法线时计算平滑法线）</translation>
     </message>
     <message>
-        <location filename="../widgets/dialogs/io_dialogs.cpp" line="131" />
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="132" />
         <source>UVs</source>
         <translation>UV</translation>
     </message>
     <message>
-        <location filename="../widgets/dialogs/io_dialogs.cpp" line="132" />
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="133" />
         <source>Write texture coordinates when the mesh has them</source>
         <translation>网格有纹理坐标时写入</translation>
     </message>
     <message>
-        <location filename="../widgets/dialogs/io_dialogs.cpp" line="133" />
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="134" />
         <source>Source vertex ids (glTF)</source>
         <translation>源顶点编号（glTF）</translation>
     </message>
     <message>
-        <location filename="../widgets/dialogs/io_dialogs.cpp" line="134" />
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="135" />
         <source>The _MIEN_VERTEX attribute: lets Mien weld the file's UV seams back to the original vertices</source>
         <translation>_MIEN_VERTEX 属性：使 Mien 能把文件中的 UV 接缝焊接回原始顶点</translation>
     </message>
     <message>
-        <location filename="../widgets/dialogs/io_dialogs.cpp" line="143" />
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="144" />
         <source>Write</source>
         <translation>写入</translation>
     </message>
     <message>
-        <location filename="../widgets/dialogs/io_dialogs.cpp" line="146" />
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="147" />
         <source>The file is read back after writing and the result is reported.</source>
         <translation>写入后会重新读取文件并报告结果。</translation>
     </message>
@@ -1319,27 +1329,32 @@ Stale: a mesh, a landmark, the mask or a pin changed since. Fit again.</source>
         <translation>细节（烘焙的细节图案，每帧一个变形目标）</translation>
     </message>
     <message>
-        <location filename="../widgets/dialogs/io_dialogs.cpp" line="87" />
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="83" />
+        <source>Tears (the head with its baked tears)</source>
+        <translation>泪水（带有烘焙泪水的头部）</translation>
+    </message>
+    <message>
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="88" />
         <source>Import %1</source>
         <translation>导入 %1</translation>
     </message>
     <message>
-        <location filename="../widgets/dialogs/io_dialogs.cpp" line="92" />
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="93" />
         <source>Template: the face with the expressions to copy. Target: the new character head.</source>
         <translation>模板：带有待复制表情的面部。目标：新的角色头部。</translation>
     </message>
     <message>
-        <location filename="../widgets/dialogs/io_dialogs.cpp" line="93" />
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="94" />
         <source>Import as</source>
         <translation>导入为</translation>
     </message>
     <message>
-        <location filename="../widgets/dialogs/io_dialogs.cpp" line="95" />
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="96" />
         <source>Embed in the project file</source>
         <translation>嵌入项目文件</translation>
     </message>
     <message>
-        <location filename="../widgets/dialogs/io_dialogs.cpp" line="96" />
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="97" />
         <source>Store the mesh inside the .mien file instead of a reference to this file</source>
         <translation>将网格存入 .mien 文件，而不是引用此文件</translation>
     </message>
@@ -1548,17 +1563,17 @@ Stale: a mesh, a landmark, the mask or a pin changed since. Fit again.</source>
 <context>
     <name>mien::widgets::LayerTool</name>
     <message>
-        <location filename="../widgets/viewport/layer_tool.cpp" line="30" />
+        <location filename="../widgets/viewport/layer_tool.cpp" line="23" />
         <source>Move pattern layer</source>
         <translation>移动图案图层</translation>
     </message>
     <message>
-        <location filename="../widgets/viewport/layer_tool.cpp" line="33" />
+        <location filename="../widgets/viewport/layer_tool.cpp" line="26" />
         <source>Drag inside the Detail region's square to move its pattern layer, the ring to turn it, a corner to scale it (Shift turns, Ctrl scales)</source>
         <translation>在细节区域的方框内拖动以移动图案图层，拖动圆环旋转，拖动角点缩放（Shift 旋转，Ctrl 缩放）</translation>
     </message>
     <message>
-        <location filename="../widgets/viewport/layer_tool.cpp" line="78" />
+        <location filename="../widgets/viewport/layer_tool.cpp" line="71" />
         <source>Choose a region in the Detail panel, with the panel shown, to move its pattern layer</source>
         <translation>在“细节”面板（保持显示）中选择一个区域以移动其图案图层</translation>
     </message>
@@ -1566,379 +1581,379 @@ Stale: a mesh, a landmark, the mask or a pin changed since. Fit again.</source>
 <context>
     <name>mien::widgets::MainWindow</name>
     <message>
-        <location filename="../widgets/main_window.cpp" line="90" />
+        <location filename="../widgets/main_window.cpp" line="91" />
         <source>Cancel</source>
         <translation>取消</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="91" />
+        <location filename="../widgets/main_window.cpp" line="92" />
         <source>Stop the running job; the project stays as it was</source>
         <translation>停止正在运行的任务；项目保持原样</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="104" />
-        <location filename="../widgets/main_window.cpp" line="387" />
+        <location filename="../widgets/main_window.cpp" line="105" />
+        <location filename="../widgets/main_window.cpp" line="391" />
         <source>Cancelled</source>
         <translation>已取消</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="104" />
-        <location filename="../widgets/main_window.cpp" line="518" />
+        <location filename="../widgets/main_window.cpp" line="105" />
+        <location filename="../widgets/main_window.cpp" line="522" />
         <source>Mien</source>
         <translation>Mien</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="139" />
+        <location filename="../widgets/main_window.cpp" line="140" />
         <source>Undo History</source>
         <translation>撤销历史</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="142" />
+        <location filename="../widgets/main_window.cpp" line="143" />
         <source>&lt;start&gt;</source>
         <translation>&lt;开始&gt;</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="143" />
+        <location filename="../widgets/main_window.cpp" line="144" />
         <source>Every change to the project; click a step to go back to it</source>
         <translation>项目的每一次更改；点击某一步可回到该步</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="174" />
+        <location filename="../widgets/main_window.cpp" line="178" />
         <source>Main</source>
         <translation>主工具栏</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="178" />
+        <location filename="../widgets/main_window.cpp" line="182" />
         <source>&amp;File</source>
         <translation>文件(&amp;F)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="179" />
+        <location filename="../widgets/main_window.cpp" line="183" />
         <source>&amp;Open...</source>
         <translation>打开(&amp;O)...</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="183" />
+        <location filename="../widgets/main_window.cpp" line="187" />
         <source>Open mesh, scene or project</source>
         <translation>打开网格、场景或项目</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="184" />
+        <location filename="../widgets/main_window.cpp" line="188" />
         <source>Meshes, scenes and projects</source>
         <translation>网格、场景和项目</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="188" />
+        <location filename="../widgets/main_window.cpp" line="192" />
         <source>Open a head mesh or scene (OBJ, glTF, FBX, DAE, PLY, STL, OFF) or a Mien project</source>
         <translation>打开头部网格或场景（OBJ、glTF、FBX、DAE、PLY、STL、OFF）或 Mien 项目</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="189" />
+        <location filename="../widgets/main_window.cpp" line="193" />
         <source>&amp;Import...</source>
         <translation>导入(&amp;I)...</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="190" />
+        <location filename="../widgets/main_window.cpp" line="194" />
         <source>Ctrl+I</source>
         <translation>Ctrl+I</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="191" />
+        <location filename="../widgets/main_window.cpp" line="195" />
         <source>Add a mesh to the project as the template or the target, with its units and up axis</source>
         <translation>将网格作为模板或目标加入项目，并指定其单位和向上轴</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="192" />
+        <location filename="../widgets/main_window.cpp" line="196" />
         <source>Open &amp;Recent</source>
         <translation>最近打开(&amp;R)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="194" />
+        <location filename="../widgets/main_window.cpp" line="198" />
         <source>Open &amp;Sample Head</source>
         <translation>打开示例头部(&amp;S)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="197" />
+        <location filename="../widgets/main_window.cpp" line="201" />
         <source>Show the built-in procedural sample head</source>
         <translation>显示内置的程序化示例头部</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="198" />
+        <location filename="../widgets/main_window.cpp" line="202" />
         <source>&amp;Save Project</source>
         <translation>保存项目(&amp;S)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="200" />
+        <location filename="../widgets/main_window.cpp" line="204" />
         <source>Save the project (.mien): meshes by reference, landmarks and options</source>
         <translation>保存项目（.mien）：网格引用、特征点和选项</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="201" />
+        <location filename="../widgets/main_window.cpp" line="205" />
         <source>Save Project &amp;As...</source>
         <translation>项目另存为(&amp;A)...</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="203" />
-        <location filename="../widgets/main_window.cpp" line="474" />
+        <location filename="../widgets/main_window.cpp" line="207" />
+        <location filename="../widgets/main_window.cpp" line="478" />
         <source>Save project</source>
         <translation>保存项目</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="203" />
-        <location filename="../widgets/main_window.cpp" line="474" />
+        <location filename="../widgets/main_window.cpp" line="207" />
+        <location filename="../widgets/main_window.cpp" line="478" />
         <source>Mien projects (*.mien)</source>
         <translation>Mien 项目 (*.mien)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="207" />
+        <location filename="../widgets/main_window.cpp" line="211" />
         <source>&amp;Export...</source>
         <translation>导出(&amp;E)...</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="208" />
+        <location filename="../widgets/main_window.cpp" line="212" />
         <source>Ctrl+E</source>
         <translation>Ctrl+E</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="209" />
+        <location filename="../widgets/main_window.cpp" line="213" />
         <source>Write the scene as glTF/GLB, FBX, OBJ, PLY, STL or DAE</source>
         <translation>将场景写为 glTF/GLB、FBX、OBJ、PLY、STL 或 DAE</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="211" />
+        <location filename="../widgets/main_window.cpp" line="215" />
         <source>&amp;Preferences...</source>
         <translation>首选项(&amp;P)...</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="214" />
+        <location filename="../widgets/main_window.cpp" line="218" />
         <source>&amp;Quit</source>
         <translation>退出(&amp;Q)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="217" />
+        <location filename="../widgets/main_window.cpp" line="221" />
         <source>&amp;Edit</source>
         <translation>编辑(&amp;E)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="218" />
+        <location filename="../widgets/main_window.cpp" line="222" />
         <source>&amp;Undo</source>
         <translation>撤销(&amp;U)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="220" />
+        <location filename="../widgets/main_window.cpp" line="224" />
         <source>&amp;Redo</source>
         <translation>重做(&amp;R)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="225" />
+        <location filename="../widgets/main_window.cpp" line="229" />
         <source>Clear &amp;Selection</source>
         <translation>清除选择(&amp;S)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="228" />
+        <location filename="../widgets/main_window.cpp" line="232" />
         <source>Clear selection</source>
         <translation>清除选择</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="232" />
+        <location filename="../widgets/main_window.cpp" line="236" />
         <source>&amp;View</source>
         <translation>视图(&amp;V)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="236" />
+        <location filename="../widgets/main_window.cpp" line="240" />
         <source>&amp;Help</source>
         <translation>帮助(&amp;H)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="237" />
+        <location filename="../widgets/main_window.cpp" line="241" />
         <source>&amp;About Mien</source>
         <translation>关于 Mien(&amp;A)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="238" />
+        <location filename="../widgets/main_window.cpp" line="242" />
         <source>About Mien</source>
         <translation>关于 Mien</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="239" />
+        <location filename="../widgets/main_window.cpp" line="243" />
         <source>Mien: facial rigging and expression retargeting.
 Navigation: Alt+left or middle drag orbits, Alt+middle or Shift+middle pans, the wheel or Alt+right zooms, F frames.</source>
         <translation>Mien：面部绑定与表情重定向。
 导航：Alt+左键或中键拖动旋转，Alt+中键或 Shift+中键拖动平移，滚轮或 Alt+右键缩放，F 键框选。</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="279" />
+        <location filename="../widgets/main_window.cpp" line="283" />
         <source>Nothing</source>
         <translation>无</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="285" />
+        <location filename="../widgets/main_window.cpp" line="289" />
         <source>Blend Shape %1</source>
         <translation>混合形状 %1</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="289" />
+        <location filename="../widgets/main_window.cpp" line="293" />
         <source>%1: offset</source>
         <translation>%1：偏移</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="317" />
+        <location filename="../widgets/main_window.cpp" line="321" />
         <source>%1 meshes, %2 vertices, %3 faces</source>
         <translation>%1 个网格，%2 个顶点，%3 个面</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="321" />
+        <location filename="../widgets/main_window.cpp" line="325" />
         <source> | target: %1 vertices, %2 faces</source>
         <translation> | 目标：%1 个顶点，%2 个面</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="336" />
+        <location filename="../widgets/main_window.cpp" line="340" />
         <source>Nothing selected</source>
         <translation>未选择任何内容</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="338" />
+        <location filename="../widgets/main_window.cpp" line="342" />
         <source>Face %1 selected</source>
         <translation>已选择面 %1</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="339" />
+        <location filename="../widgets/main_window.cpp" line="343" />
         <source>%1 faces selected</source>
         <translation>已选择 %1 个面</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="341" />
+        <location filename="../widgets/main_window.cpp" line="345" />
         <source>Vertex %1 selected</source>
         <translation>已选择顶点 %1</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="343" />
+        <location filename="../widgets/main_window.cpp" line="347" />
         <source>%1 vertices selected</source>
         <translation>已选择 %1 个顶点</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="364" />
+        <location filename="../widgets/main_window.cpp" line="368" />
         <source>Untitled</source>
         <translation>未命名</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="365" />
+        <location filename="../widgets/main_window.cpp" line="369" />
         <source>%1%2 - Mien</source>
         <translation>%1%2 - Mien</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="370" />
+        <location filename="../widgets/main_window.cpp" line="374" />
         <source>Another job is running</source>
         <translation>另一个任务正在运行</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="395" />
+        <location filename="../widgets/main_window.cpp" line="399" />
         <source>Building sample</source>
         <translation>正在生成示例</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="410" />
+        <location filename="../widgets/main_window.cpp" line="414" />
         <source>Showing the sample head</source>
         <translation>正在显示示例头部</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="412" />
+        <location filename="../widgets/main_window.cpp" line="416" />
         <source>sample head</source>
         <translation>示例头部</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="421" />
+        <location filename="../widgets/main_window.cpp" line="425" />
         <source>Opening project</source>
         <translation>正在打开项目</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="423" />
-        <location filename="../widgets/main_window.cpp" line="439" />
+        <location filename="../widgets/main_window.cpp" line="427" />
+        <location filename="../widgets/main_window.cpp" line="443" />
         <source>Opened %1</source>
         <translation>已打开 %1</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="437" />
+        <location filename="../widgets/main_window.cpp" line="441" />
         <source>Importing</source>
         <translation>正在导入</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="443" />
+        <location filename="../widgets/main_window.cpp" line="447" />
         <source>Import %1 as %2</source>
         <translation>将 %1 导入为%2</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="451" />
+        <location filename="../widgets/main_window.cpp" line="455" />
         <source>Import mesh or scene</source>
         <translation>导入网格或场景</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="452" />
+        <location filename="../widgets/main_window.cpp" line="456" />
         <source>Meshes and scenes</source>
         <translation>网格和场景</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="461" />
+        <location filename="../widgets/main_window.cpp" line="465" />
         <source>Saving</source>
         <translation>正在保存</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="463" />
+        <location filename="../widgets/main_window.cpp" line="467" />
         <source>Saved %1</source>
         <translation>已保存 %1</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="486" />
+        <location filename="../widgets/main_window.cpp" line="490" />
         <source>Nothing to export</source>
         <translation>没有可导出的内容</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="489" />
+        <location filename="../widgets/main_window.cpp" line="493" />
         <source>Export scene</source>
         <translation>导出场景</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="490" />
+        <location filename="../widgets/main_window.cpp" line="494" />
         <source>Scene files</source>
         <translation>场景文件</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="499" />
+        <location filename="../widgets/main_window.cpp" line="503" />
         <source>Nothing to export: the project has no %1</source>
         <translation>没有可导出的内容：项目中没有%1</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="506" />
+        <location filename="../widgets/main_window.cpp" line="510" />
         <source>Exporting</source>
         <translation>正在导出</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="511" />
+        <location filename="../widgets/main_window.cpp" line="515" />
         <source>Exported %1 (%2)</source>
         <translation>已导出 %1（%2）</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="518" />
+        <location filename="../widgets/main_window.cpp" line="522" />
         <source>The project has unsaved changes. Discard them?</source>
         <translation>项目有未保存的更改。要放弃吗？</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="539" />
+        <location filename="../widgets/main_window.cpp" line="543" />
         <source>Restoring</source>
         <translation>正在恢复</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="541" />
+        <location filename="../widgets/main_window.cpp" line="545" />
         <source>Restored the unsaved work</source>
         <translation>已恢复未保存的工作</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="544" />
+        <location filename="../widgets/main_window.cpp" line="548" />
         <source>Restore unsaved work</source>
         <translation>恢复未保存的工作</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="545" />
+        <location filename="../widgets/main_window.cpp" line="549" />
         <source>restored work</source>
         <translation>已恢复的工作</translation>
     </message>
@@ -2134,17 +2149,17 @@ Navigation: Alt+left or middle drag orbits, Alt+middle or Shift+middle pans, the
 <context>
     <name>mien::widgets::PoseTool</name>
     <message>
-        <location filename="../widgets/viewport/pose_tool.cpp" line="36" />
+        <location filename="../widgets/viewport/pose_tool.cpp" line="29" />
         <source>Pose bones</source>
         <translation>摆放骨骼</translation>
     </message>
     <message>
-        <location filename="../widgets/viewport/pose_tool.cpp" line="39" />
+        <location filename="../widgets/viewport/pose_tool.cpp" line="32" />
         <source>Select a joint in the Bones panel, then drag a ring around it to turn it (red X, green Y, blue Z)</source>
         <translation>在骨骼面板中选择一个关节，然后拖动其周围的圆环来旋转（红 X，绿 Y，蓝 Z）</translation>
     </message>
     <message>
-        <location filename="../widgets/viewport/pose_tool.cpp" line="78" />
+        <location filename="../widgets/viewport/pose_tool.cpp" line="71" />
         <source>Select a joint in the Bones panel, with the rig shown in the template view</source>
         <translation>请在骨骼面板中选择一个关节，并在模板视图中显示绑定</translation>
     </message>
@@ -2299,6 +2314,401 @@ Navigation: Alt+left or middle drag orbits, Alt+middle or Shift+middle pans, the
         <location filename="../widgets/viewport/split_view.cpp" line="50" />
         <source>Target</source>
         <translation>目标</translation>
+    </message>
+</context>
+<context>
+    <name>mien::widgets::TearsDock</name>
+    <message>
+        <location filename="../widgets/docks/tears_dock.cpp" line="43" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="418" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="423" />
+        <source>Tears</source>
+        <translation>泪水</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/tears_dock.cpp" line="49" />
+        <source>Left eye</source>
+        <translation>左眼</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/tears_dock.cpp" line="50" />
+        <source>Right eye</source>
+        <translation>右眼</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/tears_dock.cpp" line="51" />
+        <source>Where new tears start: the eye's lower-lid landmark, else its outer corner</source>
+        <translation>新泪水的起点：该眼下眼睑的特征点，否则为外眼角</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/tears_dock.cpp" line="52" />
+        <source>Add Shedding Tear</source>
+        <translation>添加流淌泪水</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/tears_dock.cpp" line="53" />
+        <source>A tear that runs down the skin from the eye (seed section 3.3.2)</source>
+        <translation>从眼睛沿皮肤流下的泪水（原文第 3.3.2 节）</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/tears_dock.cpp" line="54" />
+        <source>Add Drop</source>
+        <translation>添加泪滴</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/tears_dock.cpp" line="55" />
+        <source>A dripping tear that hangs from the eye and falls (seed section 3.3.1)</source>
+        <translation>挂在眼睛上并落下的泪滴（原文第 3.3.1 节）</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/tears_dock.cpp" line="61" />
+        <source>The tears of the template view's head</source>
+        <translation>模板视图中头部的泪水</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/tears_dock.cpp" line="65" />
+        <source>Start From Selection</source>
+        <translation>从选择设置起点</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/tears_dock.cpp" line="66" />
+        <source>Move the tear's start to the first selected vertex (its path is traced down from there)</source>
+        <translation>将泪水起点移到第一个选中的顶点（从该处向下追踪路径）</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/tears_dock.cpp" line="67" />
+        <source>Path From Selection</source>
+        <translation>从选择设置路径</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/tears_dock.cpp" line="68" />
+        <source>The selected vertices (select, brush or lasso) become the shedding tear's painted path</source>
+        <translation>选中的顶点（选择、画笔或套索）成为流淌泪水的绘制路径</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/tears_dock.cpp" line="69" />
+        <source>Trace Path</source>
+        <translation>追踪路径</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/tears_dock.cpp" line="70" />
+        <source>Trace the path down the face from the start again (steepest descent)</source>
+        <translation>重新从起点沿面部向下追踪路径（最速下降）</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/tears_dock.cpp" line="71" />
+        <source>Remove</source>
+        <translation>移除</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/tears_dock.cpp" line="72" />
+        <source>Remove the tear</source>
+        <translation>移除泪水</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/tears_dock.cpp" line="76" />
+        <source>Shedding tear</source>
+        <translation>流淌泪水</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/tears_dock.cpp" line="78" />
+        <source>How far the path may run down, as a share of the head's height</source>
+        <translation>路径最多向下延伸多远，占头部高度的比例</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/tears_dock.cpp" line="79" />
+        <source>Half-width of the path, in hundredths of the head's size</source>
+        <translation>路径的半宽，以头部尺寸的百分之一为单位</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/tears_dock.cpp" line="80" />
+        <source>Thickness of the water, in hundredths of the head's size</source>
+        <translation>水层厚度，以头部尺寸的百分之一为单位</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/tears_dock.cpp" line="81" />
+        <source>s: the share of the path covered at the start (h = s + c t)</source>
+        <translation>s：开始时覆盖的路径比例（h = s + c t）</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/tears_dock.cpp" line="82" />
+        <source>c: the share of the path the water covers each second (h = s + c t)</source>
+        <translation>c：水每秒覆盖的路径比例（h = s + c t）</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/tears_dock.cpp" line="83" />
+        <source>Share of the top vertices raised at random, then smoothed by moving least squares</source>
+        <translation>随机抬高的顶面顶点比例，随后用移动最小二乘平滑</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/tears_dock.cpp" line="86" />
+        <source>Seed of the roughness: the same seed gives the same tear</source>
+        <translation>粗糙度的随机种子：相同种子得到相同泪水</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/tears_dock.cpp" line="88" />
+        <source>Path length</source>
+        <translation>路径长度</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/tears_dock.cpp" line="89" />
+        <source>Width (%)</source>
+        <translation>宽度 (%)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/tears_dock.cpp" line="90" />
+        <source>Thickness (%)</source>
+        <translation>厚度 (%)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/tears_dock.cpp" line="91" />
+        <source>Start cover s</source>
+        <translation>初始覆盖 s</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/tears_dock.cpp" line="92" />
+        <source>Speed c (1/s)</source>
+        <translation>速度 c (1/s)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/tears_dock.cpp" line="93" />
+        <source>Roughness (%)</source>
+        <translation>粗糙度 (%)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/tears_dock.cpp" line="94" />
+        <source>Seed</source>
+        <translation>种子</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/tears_dock.cpp" line="97" />
+        <source>Drop</source>
+        <translation>泪滴</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/tears_dock.cpp" line="99" />
+        <source>alpha: the drop's width</source>
+        <translation>alpha：泪滴的宽度</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/tears_dock.cpp" line="100" />
+        <source>beta: the drop's height</source>
+        <translation>beta：泪滴的高度</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/tears_dock.cpp" line="101" />
+        <source>lambda: how fast it falls</source>
+        <translation>lambda：下落的速度</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/tears_dock.cpp" line="102" />
+        <source>The drop's unit, in hundredths of the head's size</source>
+        <translation>泪滴的单位长度，以头部尺寸的百分之一为单位</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/tears_dock.cpp" line="103" />
+        <source>The drop's time per second of the clip: how fast it stretches and falls</source>
+        <translation>片段每秒对应的泪滴时间：拉长和下落的快慢</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/tears_dock.cpp" line="104" />
+        <source>Width alpha</source>
+        <translation>宽度 alpha</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/tears_dock.cpp" line="105" />
+        <source>Height beta</source>
+        <translation>高度 beta</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/tears_dock.cpp" line="106" />
+        <source>Fall lambda</source>
+        <translation>下落 lambda</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/tears_dock.cpp" line="107" />
+        <source>Size (%)</source>
+        <translation>大小 (%)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/tears_dock.cpp" line="108" />
+        <source>Rate</source>
+        <translation>速率</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/tears_dock.cpp" line="113" />
+        <source>A clip of the head the tears stay on as it plays (they join it when baked), or the rest shape</source>
+        <translation>泪水在播放时附着的头部片段（烘焙时并入该片段），或静止形状</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/tears_dock.cpp" line="114" />
+        <source>Follow</source>
+        <translation>跟随</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/tears_dock.cpp" line="116" />
+        <source>Bake</source>
+        <translation>烘焙</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/tears_dock.cpp" line="118" />
+        <source>Bake the timeline's frames into morph targets (the drop's fall on a joint): the project's Tears mesh</source>
+        <translation>将时间轴的帧烘焙为变形目标（泪滴的下落由关节承载）：项目的泪水网格</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/tears_dock.cpp" line="153" />
+        <source>Tears on %1</source>
+        <translation>%1 上的泪水</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/tears_dock.cpp" line="226" />
+        <source>Open a head first</source>
+        <translation>请先打开头部模型</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/tears_dock.cpp" line="242" />
+        <source>the selected vertex</source>
+        <translation>选中的顶点</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/tears_dock.cpp" line="245" />
+        <source>Place the eyelid_lower_%1 landmark (or eye_outer_%1), or select a vertex to start from</source>
+        <translation>请放置特征点 eyelid_lower_%1（或 eye_outer_%1），或选择一个起始顶点</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/tears_dock.cpp" line="263" />
+        <source>No tear from %1: %2</source>
+        <translation>无法从 %1 生成泪水：%2</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/tears_dock.cpp" line="267" />
+        <source>Add shedding tear</source>
+        <translation>添加流淌泪水</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/tears_dock.cpp" line="267" />
+        <source>Add drop</source>
+        <translation>添加泪滴</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/tears_dock.cpp" line="269" />
+        <source>%1 starts at %2</source>
+        <translation>%1 从 %2 开始</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/tears_dock.cpp" line="278" />
+        <source>Remove tear</source>
+        <translation>移除泪水</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/tears_dock.cpp" line="286" />
+        <source>Select a tear and a vertex of the template view's head</source>
+        <translation>请选择一条泪水和模板视图头部的一个顶点</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/tears_dock.cpp" line="291" />
+        <source>Move tear start</source>
+        <translation>移动泪水起点</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/tears_dock.cpp" line="302" />
+        <source>Select a shedding tear first (a drop falls; it has no path)</source>
+        <translation>请先选择一条流淌泪水（泪滴是下落的，没有路径）</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/tears_dock.cpp" line="306" />
+        <source>Paint the path first: select at least 3 vertices of the head (brush or lasso)</source>
+        <translation>请先绘制路径：至少选择头部的 3 个顶点（画笔或套索）</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/tears_dock.cpp" line="320" />
+        <source>Not a path: %1</source>
+        <translation>不是有效路径：%1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/tears_dock.cpp" line="324" />
+        <source>Paint tear path</source>
+        <translation>绘制泪水路径</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/tears_dock.cpp" line="334" />
+        <source>Trace tear path</source>
+        <translation>追踪泪水路径</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/tears_dock.cpp" line="380" />
+        <source>Edit tear: %1</source>
+        <translation>编辑泪水：%1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/tears_dock.cpp" line="391" />
+        <source>%1: %2 from vertex %3%4</source>
+        <translation>%1：%2，起点顶点 %3%4</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/tears_dock.cpp" line="392" />
+        <source>shedding</source>
+        <translation>流淌</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/tears_dock.cpp" line="392" />
+        <source>drop</source>
+        <translation>泪滴</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/tears_dock.cpp" line="394" />
+        <source>, painted path</source>
+        <translation>，绘制路径</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/tears_dock.cpp" line="403" />
+        <source>Rest shape (a clip of their own)</source>
+        <translation>静止形状（单独的片段）</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/tears_dock.cpp" line="412" />
+        <source>The saved tears do not fit the template view's mesh</source>
+        <translation>保存的泪水与模板视图的网格不匹配</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/tears_dock.cpp" line="413" />
+        <source>No tears: choose an eye, then Add Shedding Tear or Add Drop</source>
+        <translation>没有泪水：选择一只眼睛，然后点击“添加流淌泪水”或“添加泪滴”</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/tears_dock.cpp" line="461" />
+        <source>%1: %2</source>
+        <translation>%1：%2</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/tears_dock.cpp" line="471" />
+        <source>%1 tears at %2 s</source>
+        <translation>%1 条泪水，位于 %2 秒</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/tears_dock.cpp" line="481" />
+        <source>Add a tear first</source>
+        <translation>请先添加泪水</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/tears_dock.cpp" line="490" />
+        <source>Baking tears</source>
+        <translation>正在烘焙泪水</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/tears_dock.cpp" line="495" />
+        <source>Baked %1 frames of tears</source>
+        <translation>已烘焙 %1 帧泪水</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/tears_dock.cpp" line="498" />
+        <source>Bake tears: %1 frames</source>
+        <translation>烘焙泪水：%1 帧</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/tears_dock.cpp" line="499" />
+        <source>Baked %1 frames. Export the mesh Tears.</source>
+        <translation>已烘焙 %1 帧。请导出“泪水”网格。</translation>
     </message>
 </context>
 <context>
@@ -2486,7 +2896,7 @@ Navigation: Alt+left or middle drag orbits, Alt+middle or Shift+middle pans, the
 <context>
     <name>mien::widgets::Viewport</name>
     <message>
-        <location filename="../widgets/viewport/viewport.cpp" line="44" />
+        <location filename="../widgets/viewport/viewport.cpp" line="45" />
         <source>Orbit: Alt+left drag or middle drag. Pan: Alt+middle or Shift+middle drag. Zoom: wheel or Alt+right drag. F frames the scene.</source>
         <translation>旋转：Alt+左键拖动或中键拖动。平移：Alt+中键或 Shift+中键拖动。缩放：滚轮或 Alt+右键拖动。F 键框选场景。</translation>
     </message>

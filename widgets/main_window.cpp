@@ -10,6 +10,7 @@
 #include "widgets/docks/detail_dock.h"
 #include "widgets/docks/landmark_dock.h"
 #include "widgets/docks/scene_dock.h"
+#include "widgets/docks/tears_dock.h"
 #include "widgets/docks/timeline_dock.h"
 #include "widgets/docks/transfer_docks.h"
 #include "widgets/document/autosave.h"
@@ -167,6 +168,9 @@ void MainWindow::createDocks() {
   m_detailDock = detail;
   addDockWidget(Qt::LeftDockWidgetArea, m_detailDock);
   tabifyDockWidget(m_bonesDock, m_detailDock);
+  m_tearsDock = new TearsDock(m_doc, m_split, m_timeline, run, this);
+  addDockWidget(Qt::LeftDockWidgetArea, m_tearsDock);
+  tabifyDockWidget(m_detailDock, m_tearsDock);
   m_landmarkDock->raise();
 }
 

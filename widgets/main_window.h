@@ -116,6 +116,7 @@ class MainWindow : public QMainWindow {
   QDockWidget* m_transferDock = nullptr;
   QDockWidget* m_bonesDock = nullptr;
   QDockWidget* m_detailDock = nullptr;
+  QDockWidget* m_tearsDock = nullptr;
   QDockWidget* m_timelineDock = nullptr;
   Timeline* m_timeline = nullptr;
   QAction* m_splitAction = nullptr;

@@ -111,6 +111,7 @@ int main(int argc, char** argv) {
   cTears->add_option("--kind", tearsArgs.kind, "drip, shed or both")->check(CLI::IsMember({"drip", "shed", "both"}));
   cTears->add_option("--landmarks", tearsArgs.landmarks, "landmarks of the head (eyelid_lower_L/R or eye_outer_L/R)");
   cTears->add_option("--vertex", tearsArgs.vertex, "start at this vertex instead of the eye's landmark");
+  cTears->add_option("--tears", tearsArgs.tearsFile, "the tears from a JSON file (kinds, starts, painted paths, parameters)");
   cTears->add_option("--frames", tearsArgs.frames, "baked frames (default 48, or the followed clip's length)")
       ->check(CLI::Range(1, 10000));
   cTears->add_option("--fps", tearsArgs.fps, "frames per second")->check(CLI::Range(0.1, 1000.0));

@@ -4,6 +4,7 @@
 #include "core/io/atomic_file.h"
 #include "core/io/landmarks_io.h"
 #include "core/io/scene_io.h"
+#include "core/io/tears_io.h"
 #include "core/tears/tear_bake.h"
 
 #include <nlohmann/json.hpp>
@@ -26,7 +27,15 @@ int tears(const TearsArgs& args) {
                          " meshes");
     int vertex = -1;
     std::string from;
-    if (args.vertex) {
+    std::vector<TearSpec> fromFile;
+    if (!args.tearsFile.empty()) {
+      if (args.vertex || !args.landmarks.empty())
+        throw InvalidInput("--tears gives the starts: no --vertex or --landmarks with it");
+      fromFile = loadTearSpecs(args.tearsFile, scene.meshes[static_cast<size_t>(args.mesh)]);
+      if (fromFile.empty()) throw InvalidInput(args.tearsFile + ": no tears in the file");
+      vertex = fromFile.front().start;
+      from = args.tearsFile;
+    } else if (args.vertex) {
       vertex = *args.vertex;
       from = "vertex " + std::to_string(vertex);
     } else {
@@ -55,7 +64,14 @@ int tears(const TearsArgs& args) {
     o.shedTear.shedShape.up = args.up == "z" ? Vec3::UnitZ() : Vec3::UnitY();
     if (args.seed) o.shedTear.shedShape.seed = *args.seed;
     SubProgress bakeProgress(&progress, 0.0, 0.85);
-    const TearBakeResult r = bakeTears(scene, vertex, o, bakeProgress.get());
+    const std::vector<TearSpec> specs = fromFile.empty() ? tearsAt(vertex, o) : fromFile;
+    const TearBakeResult r = bakeTears(scene, specs, o.settings, bakeProgress.get());
+    nlohmann::json listed = nlohmann::json::array();
+    for (const TearSpec& t : specs)
+      listed.push_back({{"mesh", t.meshName()},
+                        {"kind", t.kind == TearKind::Drip ? "drip" : "shed"},
+                        {"start", t.start},
+                        {"painted", !t.painted.empty()}});
     checkpoint(&progress, 0.85, "writing");
     const ExportResult written = exportScene(r.scene, args.out);
     const nlohmann::json report = {
@@ -66,10 +82,10 @@ int tears(const TearsArgs& args) {
         {"clip", args.follow.empty() ? "tears" : args.follow},
         {"drop_motion", args.dropMotion},
         {"fps", args.fps},
-        {"drip", {{"mesh", o.drip ? "tear_drop_" + args.eye : ""}, {"vertices", r.dripVertices}}},
+        {"tears", listed},
+        {"drip", {{"vertices", r.dripVertices}}},
         {"shed",
-         {{"mesh", o.shed ? "tear_shed_" + args.eye : ""},
-          {"vertices", r.shedVertices},
+         {{"vertices", r.shedVertices},
           {"path_drop", r.shedPathDrop},
           {"base_lift", r.baseLift},
           {"covered", {{"s", o.shedTear.shedShape.s}, {"c", o.shedTear.shedShape.c}}}}},
@@ -79,9 +95,8 @@ int tears(const TearsArgs& args) {
           {"per_frame", r.frameSeconds},
           {"total", std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()}}}};
     if (!args.report.empty()) writeFileAtomic(args.report, report.dump(2) + "\n");
-    std::cout << "Tears on " << args.in << " from " << from << ": " << (o.drip ? "a dripping " : "")
-              << (o.drip && o.shed ? "and " : "") << (o.shed ? "a shedding " : "") << "tear, " << r.frames << " frames; wrote "
-              << args.out << "\n";
+    std::cout << "Tears on " << args.in << " from " << from << ": " << specs.size()
+              << (specs.size() == 1 ? " tear, " : " tears, ") << r.frames << " frames; wrote " << args.out << "\n";
     printWarnings(args.out, written.warnings);
     return kExitOk;
   });

@@ -9,6 +9,7 @@ namespace mien::cli {
 
 struct TearsArgs {
   std::string in, out, landmarks, report;
+  std::string tearsFile;      ///< tears from a JSON file (core/io/tears_io.h) instead of one eye's
   std::string eye = "L";      ///< L or R: starts at eyelid_lower_<eye> (or eye_outer_<eye>)
   std::string kind = "both";  ///< drip | shed | both
   std::optional<int> vertex;  ///< a start vertex instead of the landmark

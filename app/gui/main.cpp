@@ -3,6 +3,7 @@
 #include "widgets/dialogs/preferences_dialog.h"
 #include "widgets/docks/bones_dock.h"
 #include "widgets/docks/detail_dock.h"
+#include "widgets/docks/tears_dock.h"
 #include "widgets/docks/transfer_docks.h"
 #include "widgets/document/autosave.h"
 #include "widgets/main_window.h"
@@ -85,8 +86,14 @@ int main(int argc, char** argv) {
                                 QStringLiteral("seconds"));
   QCommandLineOption layerOption(QStringLiteral("layer-gizmo"),
                                  QApplication::translate("main", "With --detail: show the first region's pattern layer gizmo"));
+  QCommandLineOption tearsOption(
+      QStringLiteral("tears"),
+      QApplication::translate("main", "Add a shedding tear and a drop at the head's left eye and show them, framed"));
+  QCommandLineOption tearsTime(QStringLiteral("tears-time"),
+                               QApplication::translate("main", "With --tears: the time of the clip to show, in seconds"),
+                               QStringLiteral("seconds"));
   parser.addOptions({sample, open, shot, size, wire, landmarksTool, previewOption, frames, viewOption, rigOption, poseOption,
-                     detailOption, detailTime, layerOption});
+                     detailOption, detailTime, layerOption, tearsOption, tearsTime});
   parser.process(app);
 
   mien::widgets::MainWindow window;
@@ -195,6 +202,21 @@ int main(int argc, char** argv) {
       }
       detail->setTime(at);
       if (gizmo) window.setTool(mien::widgets::MainWindow::Tool::Layer);
+    });
+  }
+
+  if (parser.isSet(tearsOption)) {
+    auto* tears = window.findChild<mien::widgets::TearsDock*>();
+    const double at = parser.isSet(tearsTime) ? parser.value(tearsTime).toDouble() : 1.0;
+    QObject::connect(&window, &mien::widgets::MainWindow::sceneLoaded, tears, [tears, at](bool ok) {
+      if (!ok) return;
+      tears->raise();
+      if (!tears->addTear(mien::TearKind::Drip) || !tears->addTear(mien::TearKind::Shed)) {
+        std::fprintf(stderr, "mien: %s\n", tears->status()->text().toLocal8Bit().constData());
+        return;
+      }
+      tears->setTime(at);
+      tears->frameCurrent();
     });
   }
 

@@ -87,6 +87,21 @@ TearAnimator::TearAnimator(const MeshPart& skin, const TearSpec& spec) : m_spec(
   m_buildSeconds = std::chrono::duration<double>(Clock::now() - begin).count();
 }
 
+void TearAnimator::setTiming(const TearSpec& spec) {
+  if (!(spec.dropRate >= 0.0) || !std::isfinite(spec.dropRate)) throw InvalidInput("tears: the drop's rate must be 0 or more");
+  checkFinite(spec.shedShape.s, "s");
+  checkFinite(spec.shedShape.c, "c");
+  m_spec.shedShape.s = spec.shedShape.s;
+  m_spec.shedShape.c = spec.shedShape.c;
+  m_spec.dropRate = spec.dropRate;
+}
+
+TearSpec TearAnimator::withoutTiming(TearSpec spec) {
+  spec.shedShape.s = spec.shedShape.c = 0.0;
+  spec.dropRate = 0.0;
+  return spec;
+}
+
 Vec3 TearAnimator::origin(const MatrixX3d& skinPositions) const {
   const Vec3 at = skinPositions.row(m_spec.start).transpose();
   return m_spec.kind == TearKind::Drip ? Vec3(at + m_lift * m_liftDirection) : at;
@@ -257,25 +272,23 @@ TearBakeResult bakeTears(const Scene& scene, const std::vector<TearSpec>& tears,
   return out;
 }
 
-TearBakeResult bakeTears(const Scene& scene, int startVertex, const TearBakeOptions& o, Progress* progress) {
+std::vector<TearSpec> tearsAt(int startVertex, const TearBakeOptions& o) {
   if (!o.drip && !o.shed) throw InvalidInput("tears: neither a dripping nor a shedding tear asked for");
   std::vector<TearSpec> tears;
-  if (o.shed) {
-    TearSpec t = o.shedTear;
-    t.kind = TearKind::Shed;
-    t.start = startVertex;
-    t.side = o.side;
-    tears.push_back(std::move(t));
-  }
-  if (o.drip) {
-    TearSpec t = o.dripTear;
-    t.kind = TearKind::Drip;
+  for (const bool drip : {false, true}) {
+    if (drip ? !o.drip : !o.shed) continue;
+    TearSpec t = drip ? o.dripTear : o.shedTear;
+    t.kind = drip ? TearKind::Drip : TearKind::Shed;
     t.start = startVertex;
     t.side = o.side;
     t.shedShape.up = o.shedTear.shedShape.up;
     tears.push_back(std::move(t));
   }
-  return bakeTears(scene, tears, o.settings, progress);
+  return tears;
+}
+
+TearBakeResult bakeTears(const Scene& scene, int startVertex, const TearBakeOptions& o, Progress* progress) {
+  return bakeTears(scene, tearsAt(startVertex, o), o.settings, progress);
 }
 
 }  // namespace mien

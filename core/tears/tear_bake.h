@@ -72,6 +72,11 @@ class TearAnimator {
   /// Where a drop hangs from (world) on the skin as `skinPositions` place it; for a shedding tear its start.
   [[nodiscard]] Vec3 origin(const MatrixX3d& skinPositions) const;
   [[nodiscard]] const TearSpec& spec() const { return m_spec; }
+  /// Takes the timing of `spec` (a shedding tear's s and c, a drop's rate) without building
+  /// anew: what changes only how the tear plays.
+  void setTiming(const TearSpec& spec);
+  /// `spec` with its timing zeroed: two specs that differ only in timing give the same key.
+  [[nodiscard]] static TearSpec withoutTiming(TearSpec spec);
   /// The shedding tear as built (null for a drop).
   [[nodiscard]] const ShedTear* shed() const { return m_shed.get(); }
   /// Seconds taken to build it.
@@ -122,6 +127,9 @@ struct TearBakeOptions {
   }();  ///< its shape and timing (start and side are set from the call)
   TearSpec shedTear;
 };
+/// The shedding and/or dripping tear of `options` from `startVertex` (the shedding tear first).
+/// \throws InvalidInput when neither is asked for
+[[nodiscard]] std::vector<TearSpec> tearsAt(int startVertex, const TearBakeOptions& options);
 [[nodiscard]] TearBakeResult bakeTears(const Scene& scene, int startVertex, const TearBakeOptions& options = {},
                                        Progress* progress = nullptr);
 

@@ -503,24 +503,40 @@ TEST(Cli, TearsBakesADrippingAndASheddingTearFromAnEye) {
   ASSERT_EQ(r.code, 0) << r.err;
   const auto rep = nlohmann::json::parse(std::ifstream(dir.file("shed.json")));
   EXPECT_EQ(rep["start"]["from"], "eyelid_lower_R");
-  EXPECT_EQ(rep["shed"]["mesh"], "tear_shed_R");
+  ASSERT_EQ(rep["tears"].size(), 1u);
+  EXPECT_EQ(rep["tears"][0]["mesh"], "tear_shed_R");
   EXPECT_EQ(rep["drip"]["vertices"], 0);
   EXPECT_GT(rep["shed"]["path_drop"].get<double>(), 0.0);
   const auto back = nlohmann::json::parse(run("info --json " + q(dir.file("shed.fbx")), dir).out);
   bool shed = false;
   for (const auto& m : back["meshes"]) shed = shed || (m["name"] == "tear_shed_R" && m["morphTargets"].size() == 12u);
   EXPECT_TRUE(shed);
+  // Tears from a file, as the Tears panel keeps them: two drops from given vertices.
+  test::writeText(
+      dir.file("tears.json"),
+      R"({"tears": [{"kind": "drip", "start": 2458, "name": "tear_a"}, {"kind": "drip", "start": 2460, "side": "R"}]})");
+  const CliRun listed = run("tears " + q(d + "/sample_template.glb") + " --tears " + q(dir.file("tears.json")) +
+                                " --frames 3 --out " + q(dir.file("listed.glb")) + " --report " + q(dir.file("listed.json")),
+                            dir);
+  ASSERT_EQ(listed.code, 0) << listed.err;
+  const auto lr = nlohmann::json::parse(std::ifstream(dir.file("listed.json")));
+  ASSERT_EQ(lr["tears"].size(), 2u);
+  EXPECT_EQ(lr["tears"][0]["mesh"], "tear_a");
+  EXPECT_EQ(lr["tears"][1]["mesh"], "tear_drop_R");
   // Refused before anything is written.
   const std::string out = dir.file("never.glb");
   const std::string in = q(d + "/sample_template.glb"), marks = " --landmarks " + q(d + "/sample_template_landmarks.json");
+  test::writeText(dir.file("badtears.json"), R"({"tears": [{"kind": "drip", "start": 99999999}]})");
   test::writeText(dir.file("nolids.json"), R"({"schema": "mien-face-25", "landmarks": [{"name": "nose_tip", "vertex": 10}]})");
   expectRefused({"tears " + q(dir.file("missing.glb")) + marks + " --out " + q(out),
-                 "tears " + in + " --out " + q(out),                                                 // no landmarks, no vertex
-                 "tears " + in + " --landmarks " + q(dir.file("nolids.json")) + " --out " + q(out),  // no eye landmark
-                 "tears " + in + " --vertex 99999999 --out " + q(out),                               // outside the mesh
-                 "tears " + in + marks + " --mesh 9 --out " + q(out),                                // no such mesh
-                 "tears " + in + marks + " --follow nosuchclip --out " + q(out),                     // no such clip
-                 "tears " + in + marks + " --out " + q(dir.file("never.obj"))},                      // no animation in OBJ
+                 "tears " + in + " --out " + q(out),                                                    // no landmarks, no vertex
+                 "tears " + in + " --landmarks " + q(dir.file("nolids.json")) + " --out " + q(out),     // no eye landmark
+                 "tears " + in + " --vertex 99999999 --out " + q(out),                                  // outside the mesh
+                 "tears " + in + marks + " --mesh 9 --out " + q(out),                                   // no such mesh
+                 "tears " + in + marks + " --follow nosuchclip --out " + q(out),                        // no such clip
+                 "tears " + in + " --tears " + q(dir.file("badtears.json")) + " --out " + q(out),       // a start outside
+                 "tears " + in + " --tears " + q(dir.file("tears.json")) + marks + " --out " + q(out),  // two sources of starts
+                 "tears " + in + marks + " --out " + q(dir.file("never.obj"))},                         // no animation in OBJ
                 out, dir);
   EXPECT_FALSE(std::filesystem::exists(dir.file("never.obj")));
   EXPECT_EQ(run("tears " + in + marks + " --eye C --out " + q(out), dir).code, 2);

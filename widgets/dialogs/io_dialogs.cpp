@@ -80,6 +80,7 @@ QString roleLabel(const std::string& role) {
   if (role == "result") return ImportDialog::tr("Result (target with the transferred expressions)");
   if (role == "rig") return ImportDialog::tr("Rig (the automatic rig, with its clips)");
   if (role == "detail") return ImportDialog::tr("Detail (the baked detail patterns, one morph target per frame)");
+  if (role == "tears") return ImportDialog::tr("Tears (the head with its baked tears)");
   return QString::fromStdString(role);
 }
 

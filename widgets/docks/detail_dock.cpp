@@ -4,6 +4,7 @@
 #include "core/detail/detail_map.h"
 #include "core/io/detail_io.h"
 #include "core/io/image_io.h"
+#include "widgets/docks/dock_support.h"
 #include "widgets/document/commands.h"
 #include "widgets/document/document.h"
 #include "widgets/document/timeline.h"
@@ -41,20 +42,6 @@ const PatternKind kKinds[] = {
     PatternKind::ForeheadWrinkles, PatternKind::EyeCornerWrinkles, PatternKind::CheekWrinkles, PatternKind::Frown,
     PatternKind::Dimple,           PatternKind::EyePouch,          PatternKind::Formula};
 
-QDoubleSpinBox* spin(QWidget* parent, double lo, double hi, double step, int decimals, const QString& tip) {
-  auto* s = new QDoubleSpinBox(parent);
-  s->setRange(lo, hi);
-  s->setSingleStep(step);
-  s->setDecimals(decimals);
-  s->setToolTip(tip);
-  s->setKeyboardTracking(false);
-  return s;
-}
-
-std::string sourceRole(const Project& p, const std::string& shown) {
-  if (shown == "rig" || shown == "detail" || shown.empty()) return p.find("template") ? "template" : shown;
-  return shown;
-}
 }  // namespace
 
 DetailDock::DetailDock(Document* doc, SplitView* views, Timeline* timeline, JobRunner run, QWidget* parent)
@@ -105,11 +92,11 @@ DetailDock::DetailDock(Document* doc, SplitView* views, Timeline* timeline, JobR
   m_formula->setPlaceholderText(QStringLiteral("alpha * sin(beta * sqrt(x^2 + y^2) + t)"));
   m_formula->setToolTip(tr("A formula in x, y, t, alpha, beta, gamma (muparser syntax); Enter applies it"));
   form->addRow(tr("Formula"), m_formula);
-  m_alpha = spin(body, -100, 100, 0.1, 3, tr("The pattern's alpha"));
-  m_beta = spin(body, -100, 100, 0.1, 3, tr("The pattern's beta"));
-  m_gamma = spin(body, -100, 100, 0.1, 3, tr("The pattern's gamma"));
-  m_extent = spin(body, 0.01, 100, 0.1, 2, tr("How many of the function's units span the region"));
-  m_amplitude = spin(body, -5, 5, 0.05, 3, tr("Peak offset in thousandths of the mesh's size; negative sinks"));
+  m_alpha = makeSpin(body, -100, 100, 0.1, 3, tr("The pattern's alpha"));
+  m_beta = makeSpin(body, -100, 100, 0.1, 3, tr("The pattern's beta"));
+  m_gamma = makeSpin(body, -100, 100, 0.1, 3, tr("The pattern's gamma"));
+  m_extent = makeSpin(body, 0.01, 100, 0.1, 2, tr("How many of the function's units span the region"));
+  m_amplitude = makeSpin(body, -5, 5, 0.05, 3, tr("Peak offset in thousandths of the mesh's size; negative sinks"));
   form->addRow(tr("Alpha"), m_alpha);
   form->addRow(tr("Beta"), m_beta);
   form->addRow(tr("Gamma"), m_gamma);
@@ -119,14 +106,14 @@ DetailDock::DetailDock(Document* doc, SplitView* views, Timeline* timeline, JobR
   m_motion->addItems({tr("None"), tr("Up"), tr("Down"), tr("Left"), tr("Right"), tr("From the centre")});
   m_motion->setToolTip(tr("How the pattern appears as the expression grows, and is erased in reverse (seed Fig. 2.3)"));
   form->addRow(tr("Motion"), m_motion);
-  m_valid = spin(body, 1, 100, 5, 0, tr("Share of the region's vertices that move in each period (seed section 2.3.2)"));
+  m_valid = makeSpin(body, 1, 100, 5, 0, tr("Share of the region's vertices that move in each period (seed section 2.3.2)"));
   form->addRow(tr("Valid vertices (%)"), m_valid);
-  m_rotation = spin(body, -180, 180, 5, 1, tr("Turns the pattern layer about the region's normal, in degrees"));
-  m_offsetX = spin(body, -2, 2, 0.05, 2, tr("Moves the pattern layer across the region"));
-  m_offsetY = spin(body, -2, 2, 0.05, 2, tr("Moves the pattern layer up or down the region"));
-  m_size = spin(body, 0.05, 20, 0.05, 2, tr("Scales the pattern layer about its centre (1: fitted to the region)"));
+  m_rotation = makeSpin(body, -180, 180, 5, 1, tr("Turns the pattern layer about the region's normal, in degrees"));
+  m_offsetX = makeSpin(body, -2, 2, 0.05, 2, tr("Moves the pattern layer across the region"));
+  m_offsetY = makeSpin(body, -2, 2, 0.05, 2, tr("Moves the pattern layer up or down the region"));
+  m_size = makeSpin(body, 0.05, 20, 0.05, 2, tr("Scales the pattern layer about its centre (1: fitted to the region)"));
   m_falloff =
-      spin(body, 0.01, 1, 0.05, 2, tr("How far in from the border the patterns fade in, as a share of the region's depth"));
+      makeSpin(body, 0.01, 1, 0.05, 2, tr("How far in from the border the patterns fade in, as a share of the region's depth"));
   form->addRow(tr("Layer rotation"), m_rotation);
   form->addRow(tr("Layer offset X"), m_offsetX);
   form->addRow(tr("Layer offset Y"), m_offsetY);
@@ -242,7 +229,7 @@ DetailDock::DetailDock(Document* doc, SplitView* views, Timeline* timeline, JobR
 
 const MeshPart* DetailDock::mesh() const {
   const Project& p = m_doc->project();
-  const SourceMesh* s = p.find(sourceRole(p, m_views->left()->role()));
+  const SourceMesh* s = p.find(headRole(p, m_views->left()->role()));
   if (!s || !s->scene || s->scene->meshes.empty()) return nullptr;
   return &s->scene->meshes.front();
 }
@@ -278,7 +265,7 @@ bool DetailDock::addRegionFromSelection() {
   const MeshPart* m = mesh();
   const Selection& sel = m_doc->selection();
   const Project& p = m_doc->project();
-  if (!m || sel.role != sourceRole(p, m_views->left()->role()) || sel.part != 0 || sel.vertices.size() < 3) {
+  if (!m || sel.role != headRole(p, m_views->left()->role()) || sel.part != 0 || sel.vertices.size() < 3) {
     m_status->setText(tr("Select at least 3 vertices of the template view's head first (Select Vertices or Brush Select)"));
     return false;
   }
@@ -305,7 +292,7 @@ bool DetailDock::loadRegionsFile(const QString& path) {
     return false;
   }
   const Project& p = m_doc->project();
-  const auto marks = p.landmarks.find(sourceRole(p, m_views->left()->role()));
+  const auto marks = p.landmarks.find(headRole(p, m_views->left()->role()));
   try {
     const std::vector<DetailRegion> loaded =
         loadDetailRegions(path.toStdString(), *m, marks == p.landmarks.end() ? std::vector<Landmark>{} : marks->second.landmarks);
@@ -545,7 +532,7 @@ void DetailDock::refresh() {
     const QSignalBlocker block(m_driver);
     m_driver->clear();
     m_driver->addItem(tr("Ramp (up, hold, down)"), QString());
-    if (const SourceMesh* s = p.find(sourceRole(p, m_views->left()->role())); s && s->scene && !s->scene->meshes.empty()) {
+    if (const SourceMesh* s = p.find(headRole(p, m_views->left()->role())); s && s->scene && !s->scene->meshes.empty()) {
       for (const MorphTarget& t : s->scene->meshes.front().morphTargets)
         m_driver->addItem(tr("Blend shape %1").arg(QString::fromStdString(t.name)), QString::fromStdString(t.name));
       for (const Joint& j : s->scene->skeleton.joints)
@@ -574,7 +561,7 @@ void DetailDock::refresh() {
 void DetailDock::showAt(double seconds) {
   if (!m_shown || m_timeline->owner() != this) return;  // another panel has the template view
   const Project& p = m_doc->project();
-  const SourceMesh* s = p.find(sourceRole(p, m_views->left()->role()));
+  const SourceMesh* s = p.find(headRole(p, m_views->left()->role()));
   const auto it = p.options.find(kOption);
   if (!s || !s->scene || s->scene->meshes.empty() || it == p.options.end()) return;
   // The regions subdivided as the bake will (cached until the regions, the levels or the mesh change).
@@ -677,7 +664,7 @@ void DetailDock::setLayerTool(LayerTool* tool) {
 
 void DetailDock::bakeMaps(const QString& normalPath, int size) {
   const Project& p = m_doc->project();
-  const SourceMesh* s = p.find(sourceRole(p, m_views->left()->role()));
+  const SourceMesh* s = p.find(headRole(p, m_views->left()->role()));
   const std::vector<DetailRegion> all = regions();
   if (!s || !s->scene || s->scene->meshes.empty() || all.empty()) {
     m_status->setText(tr("Add a region first"));
@@ -719,7 +706,7 @@ void DetailDock::bakeMaps(const QString& normalPath, int size) {
 
 void DetailDock::bake() {
   const Project& p = m_doc->project();
-  const SourceMesh* s = p.find(sourceRole(p, m_views->left()->role()));
+  const SourceMesh* s = p.find(headRole(p, m_views->left()->role()));
   const std::vector<DetailRegion> all = regions();
   if (!s || !s->scene || all.empty()) {
     m_status->setText(tr("Add a region first"));

@@ -102,3 +102,66 @@ TEST(Viewport, LargeMeshesNavigateOnAProxyThatLooksTheSame) {
 }
 
 }  // namespace mien::widgets
+
+namespace mien::widgets {
+
+namespace {
+// A square facing +z (the front view's camera) at depth z, half-width h.
+MeshPart square(const std::string& name, double z, double h) {
+  MeshPart m;
+  m.name = name;
+  m.positions.resize(4, 3);
+  m.positions << -h, -h, z, h, -h, z, h, h, z, -h, h, z;
+  MatrixX3i f(2, 3);
+  f << 0, 1, 2, 0, 2, 3;
+  m.faces = PolygonList::fromTriangles(f);
+  return m;
+}
+MeshPart water(double z, double h) {
+  MeshPart m = square("tear", z, h);
+  m.material.name = "water";
+  m.material.transmission = 1.0;
+  m.material.ior = 1.333;
+  return m;
+}
+QImage drawn(Viewport& v, const std::vector<MeshPart>& meshes) {
+  Scene s;
+  s.meshes = meshes;
+  v.setScene(s, false);
+  v.camera().setView(Camera::View::Front);
+  v.camera().frame(QVector3D(0, 0, 0), 2.0f);
+  return v.grabFramebuffer();
+}
+}  // namespace
+
+TEST(Viewport, WaterIsSeeThroughInFrontOfTheSkinHiddenBehindItAndDrawnAfterIt) {
+  Viewport v;
+  ASSERT_TRUE(showSquare(v, 200));
+  const QImage skin = drawn(v, {square("skin", 0.0, 1.0)});
+  const QImage alone = drawn(v, {water(0.5, 0.5)});
+  const QImage front = drawn(v, {square("skin", 0.0, 1.0), water(0.5, 0.5)});
+  const QImage behind = drawn(v, {square("skin", 0.0, 1.0), water(-0.5, 0.5)});
+  const QImage first = drawn(v, {water(0.5, 0.5), square("skin", 0.0, 1.0)});
+  const QColor bg = alone.pixelColor(2, 2);
+  const QColor s = skin.pixelColor(100, 100), f = front.pixelColor(100, 100), a = alone.pixelColor(100, 100);
+  EXPECT_NE(a, bg);  // the water shows over the background...
+  EXPECT_NE(f, s);   // ...and over the skin...
+  EXPECT_NE(f, a);   // ...which shows through it: not an opaque sheet
+  // Mostly clear: closer to the skin than to the water over the background.
+  const auto distance = [](const QColor& p, const QColor& q) {
+    return std::abs(p.red() - q.red()) + std::abs(p.green() - q.green()) + std::abs(p.blue() - q.blue());
+  };
+  EXPECT_LT(distance(f, s), distance(f, a) + distance(s, a));
+  EXPECT_EQ(behind, skin);  // hidden by the skin in front of it
+  // Listed before the skin it is still drawn after it: the skin shows through, and outside the water
+  // the picture is the skin's (in its second-part colour, drawn beside an empty first part).
+  MeshPart none = square("none", 0.0, 0.0);
+  const QImage second = drawn(v, {none, square("skin", 0.0, 1.0)});
+  EXPECT_NE(first.pixelColor(100, 100), second.pixelColor(100, 100));
+  EXPECT_NE(first.pixelColor(100, 100), a);
+  ASSERT_EQ(alone.pixelColor(100, 70), bg);  // outside the water, on the skin
+  ASSERT_NE(second.pixelColor(100, 70), bg);
+  EXPECT_EQ(first.pixelColor(100, 70), second.pixelColor(100, 70));
+}
+
+}  // namespace mien::widgets
