@@ -16,6 +16,7 @@
 #include "core/io/fbx_nodes.h"
 #include "core/io/formats.h"
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <set>
@@ -308,7 +309,33 @@ class FbxScene {
     if (uv3.rows() > 0) part.cornerUVs = uv3.leftCols<2>();
     readBlendShapes(geometryId, place, part, result);
     readSkin(geometryId, part);
+    readMaterial(model, part);
     result.scene.meshes.push_back(std::move(part));
+  }
+
+  // The model's first material, Phong or Lambert as DCC tools write them: the diffuse colour as the base
+  // colour, the opacity (or 1 − transparency) as its alpha, the shininess exponent back to a roughness
+  // (the inverse of the writer's 2 + 126 (1 − r)²). FBX has no transmission or index of refraction:
+  // those stay at their defaults and a see-through material comes back as alpha.
+  void readMaterial(std::int64_t model, MeshPart& part) const {
+    const auto materials = childrenOfKind(model, "Material");
+    if (materials.empty()) return;
+    const Object* o = object(materials.front());
+    const auto p = properties(*o->node);
+    auto get = [&](const char* n, double fallback) {
+      const auto it = p.find(n);
+      return it == p.end() || it->second.empty() || !std::isfinite(it->second[0]) ? fallback : it->second[0];
+    };
+    Material m;
+    m.name = o->name.empty() ? "material" : o->name;
+    const Vec3 diffuse = vec(p, "DiffuseColor", vec(p, "Diffuse", Vec3::Ones()));
+    m.baseColor.head<3>() = diffuse.cwiseMax(0.0).cwiseMin(1.0);
+    double opacity = get("Opacity", -1.0);
+    if (opacity < 0.0) opacity = 1.0 - get("TransparencyFactor", 0.0);
+    m.baseColor[3] = std::clamp(opacity, 0.0, 1.0);
+    const double shininess = get("ShininessExponent", get("Shininess", -1.0));
+    if (shininess >= 2.0) m.roughness = std::clamp(1.0 - std::sqrt(std::min(shininess - 2.0, 126.0) / 126.0), 0.0, 1.0);
+    part.material = m;
   }
 
   // A per-corner attribute from a layer element in any of FBX's mappings; #corners by 3 (unused

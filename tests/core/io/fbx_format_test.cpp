@@ -130,6 +130,40 @@ TEST(FbxFormat, RoundTripKeepsVerticesPolygonsMorphsSkinAndAnimation) {
   EXPECT_LE((b.morphChannels[0].weights - a.morphChannels[0].weights).cwiseAbs().maxCoeff(), 1e-6);
 }
 
+TEST(FbxFormat, MaterialsComeBackAsTheirPhongFallback) {
+  Scene s;
+  s.meshes.push_back(test::gridQuads(3, "water"));
+  s.meshes.push_back(test::gridQuads(2, "plain"));
+  s.meshes.push_back(test::gridQuads(2, "skin"));
+  Material& w = s.meshes[0].material;
+  w.name = "tear_water";
+  w.baseColor = Eigen::Vector4d(0.9, 0.95, 1.0, 1.0);
+  w.roughness = 0.04;
+  w.transmission = 1.0;
+  w.ior = 1.333;
+  Material& k = s.meshes[2].material;
+  k.name = "skin";
+  k.baseColor = Eigen::Vector4d(0.8, 0.6, 0.5, 1.0);
+  k.roughness = 0.7;
+  test::TempDir dir;
+  exportScene(s, dir.file("m.fbx"));
+  const Scene back = importScene(dir.file("m.fbx")).scene;
+  ASSERT_EQ(back.meshes.size(), 3u);
+  std::map<std::string, Material> by;
+  for (const MeshPart& m : back.meshes) by[m.name] = m.material;
+  // The water: its colour and gloss; FBX holds no transmission, so it comes back see-through by alpha.
+  EXPECT_EQ(by["water"].name, "tear_water");
+  EXPECT_NEAR((by["water"].baseColor.head<3>() - w.baseColor.head<3>()).cwiseAbs().maxCoeff(), 0.0, 1e-6);
+  EXPECT_NEAR(by["water"].baseColor[3], 0.3, 1e-6);
+  EXPECT_NEAR(by["water"].roughness, 0.04, 1e-6);
+  EXPECT_EQ(by["water"].transmission, 0.0);
+  // An opaque material stays opaque, with its roughness; a part without one stays without.
+  EXPECT_EQ(by["skin"].name, "skin");
+  EXPECT_NEAR(by["skin"].baseColor[3], 1.0, 1e-9);
+  EXPECT_NEAR(by["skin"].roughness, 0.7, 1e-6);
+  EXPECT_TRUE(by["plain"].empty());
+}
+
 TEST(FbxFormat, RiggedColumnBindPoseSurvives) {
   test::TempDir dir;
   const Scene s = test::riggedColumn();
