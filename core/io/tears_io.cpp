@@ -80,6 +80,7 @@ TearSpec readTear(const Reader& r, const json& o, size_t index, const MeshPart& 
     ShedOptions& h = t.shedShape;
     h.length = r.number(s, "length", h.length, w);
     h.width = r.number(s, "width", h.width, w);
+    h.taper = r.number(s, "taper", h.taper, w);
     h.thickness = r.number(s, "thickness", h.thickness, w);
     h.levels = r.integer(s, "levels", h.levels, w);
     h.clearance = r.number(s, "clearance", h.clearance, w);
@@ -145,6 +146,7 @@ std::string tearSpecsJson(const std::vector<TearSpec>& tears) {
               {"shed",
                {{"length", h.length},
                 {"width", h.width},
+                {"taper", h.taper},
                 {"thickness", h.thickness},
                 {"levels", h.levels},
                 {"clearance", h.clearance},

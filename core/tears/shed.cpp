@@ -39,8 +39,9 @@ void checkOptions(const ShedOptions& o) {
     throw InvalidInput("shedding tear: the thickness must be above 0 and at most 0.05");
   if (o.levels < 0 || o.levels > 3) throw InvalidInput("shedding tear: the subdivision levels must be 0 to 3");
   if (!(o.clearance >= 0.0) || !(o.headLength > 0.0 && o.headLength <= 1.0) || !(o.headBulge >= 0.0) ||
-      !(o.roughPercent >= 0.0 && o.roughPercent <= 100.0) || !(o.roughHeight >= 0.0) || !(o.mlsEpsilon > 0.0))
-    throw InvalidInput("shedding tear: clearance, head, roughness and smoothing must be in range");
+      !(o.roughPercent >= 0.0 && o.roughPercent <= 100.0) || !(o.roughHeight >= 0.0) || !(o.mlsEpsilon > 0.0) ||
+      !(o.taper >= 0.0 && o.taper <= 1.0))
+    throw InvalidInput("shedding tear: clearance, head, roughness, smoothing and taper must be in range");
   if (!std::isfinite(o.s) || !std::isfinite(o.c)) throw InvalidInput("shedding tear: s and c must be finite");
 }
 }  // namespace
@@ -78,7 +79,18 @@ std::vector<int> tearPath(const MeshPart& skin, int start, const Vec3& up, doubl
 }
 
 namespace {
-ShedTear build(const MeshPart& skin, std::vector<int> path, VertexRegion region, const ShedOptions& o) {
+// The distance from p to the polyline through `path`'s vertices.
+double polylineDistance(const MeshPart& skin, const std::vector<int>& path, const Vec3& p) {
+  if (path.size() == 1) return (p - skin.positions.row(path[0]).transpose()).norm();
+  double best = std::numeric_limits<double>::max();
+  for (size_t k = 0; k + 1 < path.size(); ++k)
+    best =
+        std::min(best, segmentDistance(p, skin.positions.row(path[k]).transpose(), skin.positions.row(path[k + 1]).transpose()));
+  return best;
+}
+
+// `trim`: keep of the subdivided region the faces with a corner inside the (tapered) strip.
+ShedTear build(const MeshPart& skin, std::vector<int> path, VertexRegion region, const ShedOptions& o, bool trim) {
   const Vec3 up = o.up.normalized();
   const double diagonal = (skin.positions.colwise().maxCoeff() - skin.positions.colwise().minCoeff()).norm();
   ShedTear tear;
@@ -102,11 +114,24 @@ ShedTear build(const MeshPart& skin, std::vector<int> path, VertexRegion region,
   }
   std::vector<char> in(static_cast<size_t>(s.mesh.vertexCount()), 0);
   for (int v : s.region.vertices) in[static_cast<size_t>(v)] = 1;
+  // In the strip: within the half-width, tapered near the start, of the polyline (midpoint subdivision
+  // keeps the path's edges straight, so the faces along it always have a corner on it).
+  std::vector<char> strip(static_cast<size_t>(s.mesh.vertexCount()), 1);
+  if (trim && o.levels > 0) {
+    const double halfWidth = o.width * diagonal;
+    for (int v : s.region.vertices) {
+      const Vec3 p = s.mesh.positions.row(v).transpose();
+      const double along = o.taper > 0.0 ? smoothstep((top - p.dot(up)) / (o.taper * tear.pathDrop)) : 1.0;
+      strip[static_cast<size_t>(v)] =
+          polylineDistance(skin, tear.path, p) <= halfWidth * (1.0 / 3.0 + 2.0 / 3.0 * along) + 1e-9 * diagonal;
+    }
+  }
   std::vector<int> local(static_cast<size_t>(s.mesh.vertexCount()), -1), global;
   PolygonList faces;
   for (int f = 0; f < s.mesh.faces.size(); ++f) {
     const auto c = s.mesh.faces.face(f);
     if (!std::all_of(c.begin(), c.end(), [&](int v) { return in[static_cast<size_t>(v)] != 0; })) continue;
+    if (std::none_of(c.begin(), c.end(), [&](int v) { return strip[static_cast<size_t>(v)] != 0; })) continue;
     std::vector<int> face;
     for (int v : c) {
       if (local[static_cast<size_t>(v)] < 0) {
@@ -198,15 +223,7 @@ ShedTear buildShedTear(const MeshPart& skin, int start, const ShedOptions& o) {
   // The path region: the skin within `width` of the path's polyline, grown from the path.
   const double diagonal = (skin.positions.colwise().maxCoeff() - skin.positions.colwise().minCoeff()).norm();
   const double halfWidth = o.width * diagonal;
-  const auto near = [&](int v) {
-    const Vec3 p = skin.positions.row(v).transpose();
-    double best = std::numeric_limits<double>::max();
-    for (size_t k = 0; k + 1 < path.size(); ++k)
-      best = std::min(best,
-                      segmentDistance(p, skin.positions.row(path[k]).transpose(), skin.positions.row(path[k + 1]).transpose()));
-    if (path.size() == 1) best = (p - skin.positions.row(path[0]).transpose()).norm();
-    return best <= halfWidth;
-  };
+  const auto near = [&](int v) { return polylineDistance(skin, path, skin.positions.row(v).transpose()) <= halfWidth; };
   std::vector<char> seen(static_cast<size_t>(skin.vertexCount()), 0);
   std::queue<int> open;
   VertexRegion region{"tear_path", {}};
@@ -238,7 +255,7 @@ ShedTear buildShedTear(const MeshPart& skin, int start, const ShedOptions& o) {
       }
   }
   std::sort(region.vertices.begin(), region.vertices.end());
-  return build(skin, std::move(path), std::move(region), o);
+  return build(skin, std::move(path), std::move(region), o, true);
 }
 
 ShedTear buildShedTear(const MeshPart& skin, const VertexRegion& painted, const ShedOptions& o) {
@@ -253,7 +270,7 @@ ShedTear buildShedTear(const MeshPart& skin, const VertexRegion& painted, const 
   for (int v : region.vertices) in[static_cast<size_t>(v)] = 1;
   std::vector<int> path =
       descend(skin, vertexNeighbours(skin.faces, skin.vertexCount()), start, up, std::numeric_limits<double>::max(), &in);
-  return build(skin, std::move(path), region, o);
+  return build(skin, std::move(path), region, o, false);  // a painted region is the rigger's strip
 }
 
 double coveredDrop(const ShedOptions& o, double seconds) { return std::clamp(o.s + o.c * seconds, 0.0, 1.0); }

@@ -8,9 +8,12 @@
 ///    `width` of that polyline (connected to it), and at least the faces around the path's vertices, is
 ///    the path region; or a painted region is given. The
 ///    region's faces are extracted and subdivided (`levels`, core/detail/subdivide_region.h): the base
-///    surface. Every base vertex is then put on the skin's own triangles (the closest point: a curved
-///    quad's centre lies off them) and kept as that triangle's barycentric blend (`parents`), so the
-///    base lies on the skin and follows it when it deforms (blend shapes, bones).
+///    surface. A traced path's base keeps, of the subdivided faces, those with a corner within the
+///    strip's half-width of the polyline: so on a coarse mesh the tear is a subdivided face or two wide,
+///    not a whole ring of the skin's faces, and it tapers: a third of `width` at the start (the tear
+///    leaves the lid thin), widening to all of it over `taper` of the path's drop. Every base vertex is then put on the skin's
+///    own triangles (the closest point: a curved quad's centre lies off them) and kept as that triangle's barycentric blend
+///    (`parents`), so the base lies on the skin and follows it when it deforms (blend shapes, bones).
 /// 2. **Body**: a top surface over the base at `thickness` along the base's normals, joined to it by walls
 ///    along the base's outline: one closed, consistently oriented object. The base is lifted `clearance`
 ///    (of the thickness) off the skin, so the tear never enters it.
@@ -36,9 +39,11 @@
 namespace mien {
 
 struct ShedOptions {
-  Vec3 up = Vec3::UnitY();     ///< gravity pulls the other way
-  double length = 0.3;         ///< the path's largest drop, as a fraction of the mesh's height along `up`
-  double width = 0.01;         ///< half-width of the path region, fraction of the mesh's bounding-box diagonal
+  Vec3 up = Vec3::UnitY();  ///< gravity pulls the other way
+  double length = 0.3;      ///< the path's largest drop, as a fraction of the mesh's height along `up`
+  double width = 0.01;      ///< half-width of the path region, fraction of the mesh's bounding-box diagonal
+  double taper = 0.25;  ///< the strip widens from a third of `width` at the start to all of it over this share of the path's drop
+                        ///< (0: no taper)
   double thickness = 0.0012;   ///< of the body, fraction of the diagonal
   int levels = 2;              ///< subdivision of the base surface, 0 to 3
   double clearance = 0.05;     ///< the base's lift off the skin, in thicknesses

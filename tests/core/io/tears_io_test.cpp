@@ -25,6 +25,7 @@ TEST(TearsIo, EveryFieldRoundTripsAndOmittedOnesTakeTheDefaults) {
   a.painted = {17, 18, 19};
   a.shedShape.length = 0.4;
   a.shedShape.width = 0.02;
+  a.shedShape.taper = 0.5;
   a.shedShape.thickness = 0.003;
   a.shedShape.levels = 1;
   a.shedShape.clearance = 0.1;

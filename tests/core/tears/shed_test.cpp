@@ -147,6 +147,50 @@ TEST(ShedTear, FollowsTheSkinsBlendShapes) {
   EXPECT_THROW((void)shedTearMesh(tear, skin.positions.topRows(10), 1.0), InvalidInput);
 }
 
+TEST(ShedTear, ATracedStripIsAsWideAsAskedAndTapersAtTheStart) {
+  const MeshPart& skin = head().scene.meshes[0];
+  const int start = landmark("eyelid_lower_L");
+  const double diagonal = (skin.positions.colwise().maxCoeff() - skin.positions.colwise().minCoeff()).norm();
+  // The farthest base vertex from the path's polyline, over base vertices whose drop is in [lo, hi) of
+  // the path's.
+  const auto spread = [&](const ShedTear& t, double lo, double hi) {
+    double most = 0.0;
+    for (Eigen::Index v = 0; v < t.base.vertexCount(); ++v) {
+      const double d = t.drop[static_cast<size_t>(v)] / t.pathDrop;
+      if (d < lo || d >= hi) continue;
+      const Vec3 p = t.base.positions.row(v).transpose();
+      double best = std::numeric_limits<double>::max();
+      for (size_t k = 0; k + 1 < t.path.size(); ++k) {
+        const Vec3 a = skin.positions.row(t.path[k]).transpose(), b = skin.positions.row(t.path[k + 1]).transpose();
+        const double u = std::clamp((p - a).dot(b - a) / (b - a).squaredNorm(), 0.0, 1.0);
+        best = std::min(best, (p - (a + u * (b - a))).norm());
+      }
+      most = std::max(most, best);
+    }
+    return most;
+  };
+  ShedOptions narrow, wide;
+  narrow.width = 0.002;
+  narrow.taper = 0.0;
+  wide.width = 0.03;
+  wide.taper = 0.0;
+  const ShedTear n = buildShedTear(skin, start, narrow), w = buildShedTear(skin, start, wide);
+  EXPECT_LT(n.base.faces.size(), w.base.faces.size() / 2);
+  EXPECT_LT(spread(n, 0.1, 0.9), 0.5 * spread(w, 0.1, 0.9));
+  EXPECT_GT(spread(w, 0.1, 0.9), 0.8 * wide.width * diagonal);  // the wide one is as wide as asked
+  // Narrow or not, the strip runs the whole path.
+  EXPECT_EQ(n.pathBase.size(), n.path.size());
+  // Tapered: thinner by the lid than halfway down.
+  ShedOptions tapered = wide;
+  tapered.taper = 0.5;
+  const ShedTear t = buildShedTear(skin, start, tapered);
+  EXPECT_LT(spread(t, 0.0, 0.08), 0.7 * spread(t, 0.5, 0.9));
+  EXPECT_LT(spread(t, 0.0, 0.08), 0.7 * spread(w, 0.0, 0.08));
+  // Still one closed, outward body.
+  const MeshPart m = shedTearMesh(t, skin.positions, 1.0);
+  EXPECT_GT(test::signedVolume(m), 0.0);
+}
+
 TEST(ShedTear, BadInputIsRefused) {
   const MeshPart& skin = head().scene.meshes[0];
   EXPECT_THROW((void)buildShedTear(skin, -1), InvalidInput);
@@ -160,7 +204,7 @@ TEST(ShedTear, BadInputIsRefused) {
            [](ShedOptions& o) { o.up = Vec3::Zero(); }, [](ShedOptions& o) { o.width = 0; },
            [](ShedOptions& o) { o.thickness = -1; }, [](ShedOptions& o) { o.levels = 5; },
            [](ShedOptions& o) { o.roughPercent = 101; }, [](ShedOptions& o) { o.length = 2; },
-           [](ShedOptions& o) { o.mlsEpsilon = 0; }}) {
+           [](ShedOptions& o) { o.mlsEpsilon = 0; }, [](ShedOptions& o) { o.taper = 2; }}) {
     ShedOptions o;
     bad(o);
     EXPECT_THROW((void)buildShedTear(skin, start, o), InvalidInput);
