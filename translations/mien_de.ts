@@ -2357,11 +2357,6 @@ Navigation: Alt+links oder mittlere Maustaste ziehen dreht, Alt+Mitte oder Umsch
         <translation>Tropfen hinzufügen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="55" />
-        <source>A dripping tear that hangs from the eye and falls (seed section 3.3.1)</source>
-        <translation>Ein Tropfen, der am Auge hängt und fällt (Abschnitt 3.3.1 der Vorlage)</translation>
-    </message>
-    <message>
         <location filename="../widgets/docks/tears_dock.cpp" line="61" />
         <source>The tears of the template view's head</source>
         <translation>Die Tränen des Kopfes in der Vorlagenansicht</translation>
@@ -2497,9 +2492,14 @@ Navigation: Alt+links oder mittlere Maustaste ziehen dreht, Alt+Mitte oder Umsch
         <translation>beta: die Höhe des Tropfens</translation>
     </message>
     <message>
+        <location filename="../widgets/docks/tears_dock.cpp" line="55" />
+        <source>A drop that leaves the eye, runs down the face and falls from the jaw (seed section 3.3.1)</source>
+        <translation>Ein Tropfen, der das Auge verlässt, das Gesicht hinabläuft und vom Kiefer fällt (Abschnitt 3.3.1 der Vorlage)</translation>
+    </message>
+    <message>
         <location filename="../widgets/docks/tears_dock.cpp" line="101" />
-        <source>lambda: how fast it falls</source>
-        <translation>lambda: wie schnell er fällt</translation>
+        <source>lambda: how fast it runs down and falls</source>
+        <translation>lambda: wie schnell er hinabläuft und fällt</translation>
     </message>
     <message>
         <location filename="../widgets/docks/tears_dock.cpp" line="102" />

@@ -2356,11 +2356,6 @@ Navigation: Alt+left or middle drag orbits, Alt+middle or Shift+middle pans, the
         <translation>添加泪滴</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="55" />
-        <source>A dripping tear that hangs from the eye and falls (seed section 3.3.1)</source>
-        <translation>挂在眼睛上并落下的泪滴（原文第 3.3.1 节）</translation>
-    </message>
-    <message>
         <location filename="../widgets/docks/tears_dock.cpp" line="61" />
         <source>The tears of the template view's head</source>
         <translation>模板视图中头部的泪水</translation>
@@ -2496,9 +2491,14 @@ Navigation: Alt+left or middle drag orbits, Alt+middle or Shift+middle pans, the
         <translation>beta：泪滴的高度</translation>
     </message>
     <message>
+        <location filename="../widgets/docks/tears_dock.cpp" line="55" />
+        <source>A drop that leaves the eye, runs down the face and falls from the jaw (seed section 3.3.1)</source>
+        <translation>离开眼睛、沿面部流下并从下颌滴落的泪滴（原文第 3.3.1 节）</translation>
+    </message>
+    <message>
         <location filename="../widgets/docks/tears_dock.cpp" line="101" />
-        <source>lambda: how fast it falls</source>
-        <translation>lambda：下落的速度</translation>
+        <source>lambda: how fast it runs down and falls</source>
+        <translation>lambda：流下和滴落的速度</translation>
     </message>
     <message>
         <location filename="../widgets/docks/tears_dock.cpp" line="102" />

@@ -82,7 +82,14 @@ TearAnimator::TearAnimator(const MeshPart& skin, const TearSpec& spec) : m_spec(
     // It hangs from the start, a drop's half-width off the skin along the start's normal.
     m_lift = (rest.positions.col(0).maxCoeff() - rest.positions.col(0).minCoeff()) * 0.5 * m_scale;
     m_topZ = rest.positions.col(2).minCoeff();
-    m_liftDirection = n.norm() > 0.0 ? Vec3(n.normalized()) : Vec3(m_frame.col(1));
+    // Its way down: the steepest path to the jaw's edge or the chin, with the skin's normals there.
+    m_path = tearPath(skin, spec.start, up, std::numeric_limits<double>::infinity());
+    m_pathNormals.resize(static_cast<Eigen::Index>(m_path.size()), 3);
+    for (size_t k = 0; k < m_path.size(); ++k) {
+      const Vec3 nk = normals.row(m_path[k]).transpose();
+      m_pathNormals.row(static_cast<Eigen::Index>(k)) =
+          (nk.norm() > 0.0 ? Vec3(nk.normalized()) : Vec3(m_frame.col(1))).transpose();
+    }
   }
   m_buildSeconds = std::chrono::duration<double>(Clock::now() - begin).count();
 }
@@ -102,29 +109,49 @@ TearSpec TearAnimator::withoutTiming(TearSpec spec) {
   return spec;
 }
 
-Vec3 TearAnimator::origin(const MatrixX3d& skinPositions) const {
-  const Vec3 at = skinPositions.row(m_spec.start).transpose();
-  return m_spec.kind == TearKind::Drip ? Vec3(at + m_lift * m_liftDirection) : at;
+double TearAnimator::travel(double seconds) const {
+  if (m_spec.kind != TearKind::Drip) return 0.0;
+  const DripOptions& d = m_spec.dripShape;
+  const double t = m_spec.dropT0 + m_spec.dropRate * seconds;
+  return m_scale * d.lambda * (std::max(t, d.minT) - std::max(m_spec.dropT0, d.minT));
 }
 
-Vec3 TearAnimator::fall(double seconds) const {
-  if (m_spec.kind != TearKind::Drip) return Vec3::Zero();
-  return m_scale * m_spec.dripShape.lambda * m_spec.dropRate * seconds * m_frame.col(2);
+Vec3 TearAnimator::dropPlace(double seconds, const MatrixX3d& skinPositions) const {
+  if (skinPositions.rows() <= m_spec.start) throw InvalidInput("tears: skin positions of another mesh");
+  if (m_spec.kind != TearKind::Drip) return skinPositions.row(m_spec.start).transpose();
+  double left = travel(seconds);
+  // Down the path, on the skin as it is now, a drop's half-width off it...
+  for (size_t k = 0; k + 1 < m_path.size(); ++k) {
+    const Vec3 a = skinPositions.row(m_path[k]).transpose(), b = skinPositions.row(m_path[k + 1]).transpose();
+    const double length = (b - a).norm();
+    if (left < length) {
+      const double u = length > 0.0 ? left / length : 0.0;
+      const Vec3 n =
+          ((1.0 - u) * m_pathNormals.row(static_cast<Eigen::Index>(k)) + u * m_pathNormals.row(static_cast<Eigen::Index>(k + 1)))
+              .transpose()
+              .normalized();
+      return (1.0 - u) * a + u * b + m_lift * n;
+    }
+    left -= length;
+  }
+  // ...then free from the path's end.
+  const Vec3 end = skinPositions.row(m_path.back()).transpose() + m_lift * m_pathNormals.bottomRows<1>().transpose();
+  return end + left * m_frame.col(2);
 }
 
-MeshPart TearAnimator::at(double seconds, const MatrixX3d& skinPositions, bool withFall) const {
+Vec3 TearAnimator::origin(const MatrixX3d& skinPositions) const { return dropPlace(0.0, skinPositions); }
+
+MeshPart TearAnimator::at(double seconds, const MatrixX3d& skinPositions, bool withTravel) const {
   MeshPart out;
   if (m_shed) {
     out = shedTearMesh(*m_shed, skinPositions, coveredDrop(m_spec.shedShape, seconds));
   } else {
-    if (skinPositions.rows() <= m_spec.start) throw InvalidInput("tears: skin positions of another mesh");
     const double t = m_spec.dropT0 + m_spec.dropRate * seconds;
     out = dripMesh(t, m_spec.dripShape);
-    // The printed fall λ·t moves every point alike; without it the drop keeps its first frame's place.
-    const double z0 = m_topZ + (withFall ? 0.0
-                                         : m_spec.dripShape.lambda * (std::max(t, m_spec.dripShape.minT) -
-                                                                      std::max(m_spec.dropT0, m_spec.dripShape.minT)));
-    const Vec3 o = origin(skinPositions);
+    // The printed fall λ·t moves every point alike: it is the drop's travel (dropPlace), taken out of
+    // the shape, which hangs from its place by its first frame's top.
+    const double z0 = m_topZ + travel(seconds) / m_scale;
+    const Vec3 o = dropPlace(withTravel ? seconds : 0.0, skinPositions);
     for (Eigen::Index i = 0; i < out.vertexCount(); ++i) {
       Vec3 local = out.positions.row(i).transpose();
       local.z() -= z0;
@@ -218,10 +245,9 @@ TearBakeResult bakeTears(const Scene& scene, const std::vector<TearSpec>& tears,
       const auto t0 = Clock::now();
       MeshPart m = tear.at(times[static_cast<size_t>(f)], skinFrame(f), !jointFall);
       if (jointFall) {
-        // The shape at the first frame's place; the joint carries it where the skin and the fall take it.
-        const Vec3 moved = tear.origin(skinFrame(f)) - origin0;
-        m.positions.rowwise() -= moved.transpose();
-        place.push_back(origin0 + moved + tear.fall(times[static_cast<size_t>(f)]));
+        // The shape at the first frame's place; the joint carries it where the skin and its travel take it.
+        m.positions.rowwise() -= (tear.origin(skinFrame(f)) - origin0).transpose();
+        place.push_back(tear.dropPlace(times[static_cast<size_t>(f)], skinFrame(f)));
       }
       frameTime += Clock::now() - t0;
       shapes.push_back(m.positions);

@@ -10,12 +10,19 @@
 /// diagonal, its fall (λ) as well; the drop's time t runs from `dropT0` by `dropRate` a second. The
 /// shedding tear's covered drop is h = s + c·t over the clip.
 ///
-/// **The drop's fall as node motion**: the printed z = β t cos u + λ t moves every point of the drop by
-/// the same λ t, a translation; with `DropMotion::Joint` it is carried by a joint of its own
-/// (`tear_drop_L`, a root, keyed in translation; the drop is skinned to it with weight 1) and the morph
-/// targets hold only the change of shape, as a hand-animated drop would be set up. glTF writes that
-/// joint as a node with a translation channel. `DropMotion::Baked` leaves the fall in the morph targets
-/// (a mesh with no skin: simplest to import anywhere).
+/// **Where the drop goes**: the printed z = β t cos u + λ t moves every point of the drop by the same
+/// λ t, a translation: its travel. Falling straight down from the lower lid would take it into the
+/// cheek, which bulges out below the eye; what a rigger expects (and real tears do) is chosen instead:
+/// the drop runs down the face along the steepest path from its start (core/tears/shed.h's tearPath), a
+/// drop's half-width off the skin, its travel measured along the path, and falls free from the path's
+/// end (the jaw's edge or the chin), still at the printed speed.
+///
+/// **The drop's travel as node motion**: with `DropMotion::Joint` it is carried by a joint of its own
+/// (`tear_drop_L_fall`, under the head's root joint when the head has one, keyed in translation; the drop
+/// is skinned to it with weight 1) and the morph targets hold only the change of shape, as a
+/// hand-animated drop would be set up. glTF writes that joint as a node with a translation channel.
+/// `DropMotion::Baked` leaves the travel in the morph targets (a mesh with no skin: simplest to import
+/// anywhere).
 ///
 /// **Following the head**: with `follow` naming a clip of the scene that moves the skin (its morph
 /// weights or its bones, core/rig/skinning.h), the tears are baked on the skin as that clip places it,
@@ -64,13 +71,18 @@ class TearAnimator {
   /// \throws InvalidInput for a bad start vertex, painted region or parameters (the tear's own checks)
   TearAnimator(const MeshPart& skin, const TearSpec& spec);
   /// The tear at `seconds` on the skin as `skinPositions` place it (the rest shape or a deformed one;
-  /// #V of the skin by 3), named and with the water material. With `withFall` false a drop is left
-  /// where it was emitted (its fall is node motion: fall()).
-  [[nodiscard]] MeshPart at(double seconds, const MatrixX3d& skinPositions, bool withFall = true) const;
-  /// A drop's fall at `seconds` from its first frame (world); zero for a shedding tear.
-  [[nodiscard]] Vec3 fall(double seconds) const;
-  /// Where a drop hangs from (world) on the skin as `skinPositions` place it; for a shedding tear its start.
+  /// #V of the skin by 3), named and with the water material. With `withTravel` false a drop is left
+  /// where it was emitted (its travel is node motion: dropPlace()).
+  [[nodiscard]] MeshPart at(double seconds, const MatrixX3d& skinPositions, bool withTravel = true) const;
+  /// How far a drop has travelled at `seconds` (world; the printed λ·t); 0 for a shedding tear.
+  [[nodiscard]] double travel(double seconds) const;
+  /// Where a drop hangs from at `seconds` (world) on the skin as `skinPositions` place it: down its path
+  /// a drop's half-width off the skin, then below the path's end; for a shedding tear its start.
+  [[nodiscard]] Vec3 dropPlace(double seconds, const MatrixX3d& skinPositions) const;
+  /// dropPlace() at the first frame.
   [[nodiscard]] Vec3 origin(const MatrixX3d& skinPositions) const;
+  /// A drop's way down (skin vertices, the start first); empty for a shedding tear (see shed()).
+  [[nodiscard]] const std::vector<int>& dropPath() const { return m_path; }
   [[nodiscard]] const TearSpec& spec() const { return m_spec; }
   /// Takes the timing of `spec` (a shedding tear's s and c, a drop's rate) without building
   /// anew: what changes only how the tear plays.
@@ -86,7 +98,8 @@ class TearAnimator {
   TearSpec m_spec;
   std::shared_ptr<const ShedTear> m_shed;
   Eigen::Matrix3d m_frame = Eigen::Matrix3d::Identity();  // a drop's axes: across, depth, down
-  Vec3 m_liftDirection = Vec3::UnitZ();                   // a drop's start normal
+  std::vector<int> m_path;                                // a drop's way down the skin
+  MatrixX3d m_pathNormals;                                // the skin's rest normals along it
   double m_scale = 1.0, m_lift = 0.0, m_topZ = 0.0;
   double m_buildSeconds = 0.0;
 };

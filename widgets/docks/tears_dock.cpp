@@ -52,7 +52,7 @@ TearsDock::TearsDock(Document* doc, SplitView* views, Timeline* timeline, JobRun
   auto* addShed = new QPushButton(tr("Add Shedding Tear"), body);
   addShed->setToolTip(tr("A tear that runs down the skin from the eye (seed section 3.3.2)"));
   auto* addDrop = new QPushButton(tr("Add Drop"), body);
-  addDrop->setToolTip(tr("A dripping tear that hangs from the eye and falls (seed section 3.3.1)"));
+  addDrop->setToolTip(tr("A drop that leaves the eye, runs down the face and falls from the jaw (seed section 3.3.1)"));
   addRow->addWidget(m_eye);
   addRow->addWidget(addShed);
   addRow->addWidget(addDrop);
@@ -98,7 +98,7 @@ TearsDock::TearsDock(Document* doc, SplitView* views, Timeline* timeline, JobRun
   auto* dropForm = new QFormLayout(m_dropGroup);
   m_alpha = makeSpin(body, 0.05, 10, 0.1, 2, tr("alpha: the drop's width"));
   m_beta = makeSpin(body, 0.05, 10, 0.1, 2, tr("beta: the drop's height"));
-  m_lambda = makeSpin(body, 0, 50, 0.5, 2, tr("lambda: how fast it falls"));
+  m_lambda = makeSpin(body, 0, 50, 0.5, 2, tr("lambda: how fast it runs down and falls"));
   m_scale = makeSpin(body, 0.01, 5, 0.05, 2, tr("The drop's unit, in hundredths of the head's size"));
   m_rate = makeSpin(body, 0, 10, 0.1, 2, tr("The drop's time per second of the clip: how fast it stretches and falls"));
   dropForm->addRow(tr("Width alpha"), m_alpha);
@@ -462,7 +462,7 @@ void TearsDock::showAt(double seconds) {
       continue;
     }
     used[key] = tear;
-    if (static_cast<int>(k) == m_list->currentRow()) marked = tear->shed() ? tear->shed()->path : std::vector<int>{spec.start};
+    if (static_cast<int>(k) == m_list->currentRow()) marked = tear->shed() ? tear->shed()->path : tear->dropPath();
   }
   m_cache = std::move(used);
   m_views->left()->setScene(shown, false);

@@ -70,6 +70,40 @@ TEST(TearBake, TheDropsFallAsJointMotionPlacesItWhereTheBakedFallDoes) {
   EXPECT_LT(shapes.back().deltas.col(1).cwiseAbs().maxCoeff(), 0.5 * fallen.back().deltas.col(1).cwiseAbs().maxCoeff());
 }
 
+TEST(TearBake, TheDropRunsDownTheSkinThenFallsFreeFromThePathsEnd) {
+  const MeshPart& skin = head().scene.meshes[0];
+  TearSpec spec;
+  spec.kind = TearKind::Drip;
+  spec.start = landmark("eyelid_lower_L");
+  spec.dripShape.lambda = 20.0;
+  const TearAnimator drop(skin, spec);
+  const std::vector<int>& path = drop.dropPath();
+  ASSERT_GT(path.size(), 3u);
+  EXPECT_EQ(path.front(), spec.start);
+  double length = 0.0;
+  for (size_t k = 0; k + 1 < path.size(); ++k) length += (skin.positions.row(path[k + 1]) - skin.positions.row(path[k])).norm();
+  const double speed = drop.travel(1.0);
+  ASSERT_GT(speed, 0.0);
+  EXPECT_NEAR(drop.travel(0.5), 0.5 * speed, 1e-9 * speed);  // the printed λ·t
+  const double leaves = length / speed;                      // seconds to the path's end
+  const TriangleIndex surface(skin.positions, skin.faces.triangulate());
+  const double lift = (drop.origin(skin.positions) - skin.positions.row(spec.start).transpose()).norm();
+  ASSERT_GT(lift, 0.0);
+  // On its way down it stays by the skin: a drop's half-width off it, not inside.
+  for (const double u : {0.1, 0.3, 0.5, 0.7, 0.9}) {
+    const Vec3 at = drop.dropPlace(u * leaves, skin.positions);
+    EXPECT_LT(surface.closestPoint(at).distance, 2.0 * lift) << u;
+    EXPECT_GT(surface.closestPoint(at).distance, 0.3 * lift) << u;
+  }
+  // Then it falls straight down from the end.
+  const Vec3 a = drop.dropPlace(1.1 * leaves, skin.positions), b = drop.dropPlace(1.5 * leaves, skin.positions);
+  EXPECT_NEAR((b - a).normalized().dot(-Vec3::UnitY()), 1.0, 1e-9);
+  EXPECT_NEAR((b - a).norm(), 0.4 * length, 1e-6 * length);
+  // The mesh goes with it.
+  const MeshPart m = drop.at(1.5 * leaves, skin.positions);
+  EXPECT_LT(m.positions.col(1).maxCoeff(), a.y());
+}
+
 TEST(TearBake, TearsThatFollowTheHeadsClipStayOnTheMovingSkinAndJoinTheClip) {
   const Scene& scene = head().scene;
   ASSERT_TRUE(clipMovesMesh(scene, 0, clipNamed(scene, "demo")));
