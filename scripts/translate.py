@@ -1253,6 +1253,30 @@ CHINESE.update({
     'Baked %1 frames. Export the mesh Tears.': '已烘焙 %1 帧。请导出“泪水”网格。',
 })
 
+GERMAN.update({
+    'Load tears (JSON) onto the head and show them, framed': 'Tränen (JSON) auf den Kopf laden und gerahmt zeigen',
+    'Load...': 'Laden...',
+    'Replace the tears with those of a tear file (JSON)': 'Die Tränen durch die einer Tränendatei (JSON) ersetzen',
+    'Save...': 'Speichern...',
+    'Write the tears to a file, for mien-cli tears --tears': 'Die Tränen in eine Datei schreiben, für mien-cli tears --tears',
+    'Load tears': 'Tränen laden',
+    'Tear files (*.json)': 'Tränendateien (*.json)',
+    'Save tears': 'Tränen speichern',
+    'Wrote %1': '%1 geschrieben',
+})
+
+CHINESE.update({
+    'Load tears (JSON) onto the head and show them, framed': '将泪水（JSON）加载到头部并居中显示',
+    'Load...': '加载...',
+    'Replace the tears with those of a tear file (JSON)': '用泪水文件（JSON）中的泪水替换当前泪水',
+    'Save...': '保存...',
+    'Write the tears to a file, for mien-cli tears --tears': '将泪水写入文件，供 mien-cli tears --tears 使用',
+    'Load tears': '加载泪水',
+    'Tear files (*.json)': '泪水文件 (*.json)',
+    'Save tears': '保存泪水',
+    'Wrote %1': '已写入 %1',
+})
+
 def main():
     check = "--check" in sys.argv[1:]
     failures = 0

@@ -3,102 +3,107 @@
 <context>
     <name>main</name>
     <message>
-        <location filename="../app/gui/main.cpp" line="50" />
+        <location filename="../app/gui/main.cpp" line="53" />
         <source>Facial rigging and expression retargeting workstation</source>
         <translation>Arbeitsplatz für Gesichts-Rigging und die Übertragung von Ausdrücken</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="53" />
+        <location filename="../app/gui/main.cpp" line="56" />
         <source>Mesh or scene file to open</source>
         <translation>Zu öffnende Netz- oder Szenendatei</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="54" />
+        <location filename="../app/gui/main.cpp" line="57" />
         <source>Open the built-in sample head</source>
         <translation>Den eingebauten Beispielkopf öffnen</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="56" />
+        <location filename="../app/gui/main.cpp" line="59" />
         <source>Save a picture of the window once the scene is shown, then quit</source>
         <translation>Ein Bild des Fensters speichern, sobald die Szene gezeigt ist, dann beenden</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="58" />
+        <location filename="../app/gui/main.cpp" line="61" />
         <source>Start with the wireframe overlay</source>
         <translation>Mit dem Drahtgitter beginnen</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="61" />
+        <location filename="../app/gui/main.cpp" line="64" />
         <source>Fit, transfer every expression and preview this one on the template and the result</source>
         <translation>Anpassen, alle Ausdrücke übertragen und diesen auf Vorlage und Ergebnis zeigen</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="64" />
+        <location filename="../app/gui/main.cpp" line="67" />
         <source>Start with the Place Landmarks tool</source>
         <translation>Mit dem Werkzeug Landmarken setzen beginnen</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="67" />
+        <location filename="../app/gui/main.cpp" line="70" />
         <source>Draw N orbiting frames at rest and N while navigating, print both mean frame times, then quit</source>
         <translation>N kreisende Bilder in Ruhe und N beim Navigieren zeichnen, beide mittleren Bildzeiten ausgeben, dann beenden</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="70" />
+        <location filename="../app/gui/main.cpp" line="73" />
         <source>Mesh, scene or project file to open</source>
         <translation>Zu öffnende Netz-, Szenen- oder Projektdatei</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="72" />
+        <location filename="../app/gui/main.cpp" line="75" />
         <source>Window size, e.g. 1600x1000</source>
         <translation>Fenstergröße, z. B. 1600x1000</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="74" />
+        <location filename="../app/gui/main.cpp" line="77" />
         <source>Start from the front, side or top view</source>
         <translation>Mit der Vorder-, Seiten- oder Draufsicht beginnen</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="77" />
+        <location filename="../app/gui/main.cpp" line="80" />
         <source>Rig the head automatically and show the rig</source>
         <translation>Den Kopf automatisch riggen und das Rig zeigen</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="79" />
+        <location filename="../app/gui/main.cpp" line="82" />
         <source>With --auto-rig: select this joint and the Pose Bones tool</source>
         <translation>Mit --auto-rig: dieses Gelenk und das Werkzeug Knochen posieren wählen</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="82" />
+        <location filename="../app/gui/main.cpp" line="85" />
         <source>Load detail regions (JSON) onto the head and show them</source>
         <translation>Detailbereiche (JSON) auf den Kopf laden und zeigen</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="85" />
+        <location filename="../app/gui/main.cpp" line="88" />
         <source>With --detail: the time of the clip to show, in seconds</source>
         <translation>Mit --detail: der zu zeigende Zeitpunkt des Clips, in Sekunden</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="88" />
+        <location filename="../app/gui/main.cpp" line="91" />
         <source>With --detail: show the first region's pattern layer gizmo</source>
         <translation>Mit --detail: das Ebenen-Gizmo der ersten Region zeigen</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="91" />
+        <location filename="../app/gui/main.cpp" line="94" />
         <source>Add a shedding tear and a drop at the head's left eye and show them, framed</source>
         <translation>Eine laufende Träne und einen Tropfen am linken Auge des Kopfes hinzufügen und gerahmt zeigen</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="93" />
+        <location filename="../app/gui/main.cpp" line="96" />
+        <source>Load tears (JSON) onto the head and show them, framed</source>
+        <translation>Tränen (JSON) auf den Kopf laden und gerahmt zeigen</translation>
+    </message>
+    <message>
+        <location filename="../app/gui/main.cpp" line="99" />
         <source>With --tears: the time of the clip to show, in seconds</source>
         <translation>Mit --tears: der zu zeigende Zeitpunkt des Clips, in Sekunden</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="114" />
+        <location filename="../app/gui/main.cpp" line="120" />
         <source>Mien</source>
         <translation>Mien</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="115" />
+        <location filename="../app/gui/main.cpp" line="121" />
         <source>Mien did not close cleanly last time. Restore the unsaved work?</source>
         <translation>Mien wurde zuletzt nicht sauber beendet. Die ungesicherte Arbeit wiederherstellen?</translation>
     </message>
@@ -2320,394 +2325,437 @@ Navigation: Alt+links oder mittlere Maustaste ziehen dreht, Alt+Mitte oder Umsch
 <context>
     <name>mien::widgets::TearsDock</name>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="43" />
-        <location filename="../widgets/docks/tears_dock.cpp" line="418" />
-        <location filename="../widgets/docks/tears_dock.cpp" line="423" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="46" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="436" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="441" />
         <source>Tears</source>
         <translation>Tränen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="49" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="52" />
         <source>Left eye</source>
         <translation>Linkes Auge</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="50" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="53" />
         <source>Right eye</source>
         <translation>Rechtes Auge</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="51" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="54" />
         <source>Where new tears start: the eye's lower-lid landmark, else its outer corner</source>
         <translation>Wo neue Tränen beginnen: am Landmark des Unterlids, sonst am äußeren Augenwinkel</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="52" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="55" />
         <source>Add Shedding Tear</source>
         <translation>Laufende Träne hinzufügen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="53" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="56" />
         <source>A tear that runs down the skin from the eye (seed section 3.3.2)</source>
         <translation>Eine Träne, die vom Auge über die Haut herabläuft (Abschnitt 3.3.2 der Vorlage)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="54" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="57" />
         <source>Add Drop</source>
         <translation>Tropfen hinzufügen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="61" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="64" />
         <source>The tears of the template view's head</source>
         <translation>Die Tränen des Kopfes in der Vorlagenansicht</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="65" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="68" />
         <source>Start From Selection</source>
         <translation>Start aus Auswahl</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="66" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="69" />
         <source>Move the tear's start to the first selected vertex (its path is traced down from there)</source>
         <translation>Den Start der Träne auf den ersten ausgewählten Vertex setzen (ihr Pfad wird von dort abwärts verfolgt)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="67" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="70" />
         <source>Path From Selection</source>
         <translation>Pfad aus Auswahl</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="68" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="71" />
         <source>The selected vertices (select, brush or lasso) become the shedding tear's painted path</source>
         <translation>Die ausgewählten Vertices (Auswahl, Pinsel oder Lasso) werden der gemalte Pfad der laufenden Träne</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="69" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="72" />
         <source>Trace Path</source>
         <translation>Pfad verfolgen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="70" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="73" />
         <source>Trace the path down the face from the start again (steepest descent)</source>
         <translation>Den Pfad vom Start wieder das Gesicht hinab verfolgen (steilster Abstieg)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="71" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="74" />
         <source>Remove</source>
         <translation>Entfernen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="72" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="75" />
         <source>Remove the tear</source>
         <translation>Die Träne entfernen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="76" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="79" />
         <source>Shedding tear</source>
         <translation>Laufende Träne</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="78" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="81" />
         <source>How far the path may run down, as a share of the head's height</source>
         <translation>Wie weit der Pfad hinablaufen darf, als Anteil der Kopfhöhe</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="79" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="82" />
         <source>Half-width of the path, in hundredths of the head's size</source>
         <translation>Halbe Breite des Pfads, in Hundertsteln der Kopfgröße</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="80" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="83" />
         <source>Thickness of the water, in hundredths of the head's size</source>
         <translation>Dicke des Wassers, in Hundertsteln der Kopfgröße</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="81" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="84" />
         <source>s: the share of the path covered at the start (h = s + c t)</source>
         <translation>s: der zu Beginn bedeckte Anteil des Pfads (h = s + c t)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="82" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="85" />
         <source>c: the share of the path the water covers each second (h = s + c t)</source>
         <translation>c: der Anteil des Pfads, den das Wasser je Sekunde bedeckt (h = s + c t)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="83" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="86" />
         <source>Share of the top vertices raised at random, then smoothed by moving least squares</source>
         <translation>Anteil der oberen Vertices, die zufällig angehoben und dann mit Moving Least Squares geglättet werden</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="86" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="89" />
         <source>Seed of the roughness: the same seed gives the same tear</source>
         <translation>Startwert der Rauheit: derselbe Startwert ergibt dieselbe Träne</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="88" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="91" />
         <source>Path length</source>
         <translation>Pfadlänge</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="89" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="92" />
         <source>Width (%)</source>
         <translation>Breite (%)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="90" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="93" />
         <source>Thickness (%)</source>
         <translation>Dicke (%)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="91" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="94" />
         <source>Start cover s</source>
         <translation>Anfangsbedeckung s</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="92" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="95" />
         <source>Speed c (1/s)</source>
         <translation>Geschwindigkeit c (1/s)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="93" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="96" />
         <source>Roughness (%)</source>
         <translation>Rauheit (%)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="94" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="97" />
         <source>Seed</source>
         <translation>Startwert</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="97" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="100" />
         <source>Drop</source>
         <translation>Tropfen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="99" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="102" />
         <source>alpha: the drop's width</source>
         <translation>alpha: die Breite des Tropfens</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="100" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="103" />
         <source>beta: the drop's height</source>
         <translation>beta: die Höhe des Tropfens</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="55" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="58" />
         <source>A drop that leaves the eye, runs down the face and falls from the jaw (seed section 3.3.1)</source>
         <translation>Ein Tropfen, der das Auge verlässt, das Gesicht hinabläuft und vom Kiefer fällt (Abschnitt 3.3.1 der Vorlage)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="101" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="104" />
         <source>lambda: how fast it runs down and falls</source>
         <translation>lambda: wie schnell er hinabläuft und fällt</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="102" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="105" />
         <source>The drop's unit, in hundredths of the head's size</source>
         <translation>Die Einheit des Tropfens, in Hundertsteln der Kopfgröße</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="103" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="106" />
         <source>The drop's time per second of the clip: how fast it stretches and falls</source>
         <translation>Die Zeit des Tropfens je Sekunde des Clips: wie schnell er sich dehnt und fällt</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="104" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="107" />
         <source>Width alpha</source>
         <translation>Breite alpha</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="105" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="108" />
         <source>Height beta</source>
         <translation>Höhe beta</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="106" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="109" />
         <source>Fall lambda</source>
         <translation>Fall lambda</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="107" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="110" />
         <source>Size (%)</source>
         <translation>Größe (%)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="108" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="111" />
         <source>Rate</source>
         <translation>Rate</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="113" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="116" />
         <source>A clip of the head the tears stay on as it plays (they join it when baked), or the rest shape</source>
         <translation>Ein Clip des Kopfes, auf dem die Tränen beim Abspielen bleiben (beim Backen kommen sie hinzu), oder die Ruheform</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="114" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="117" />
         <source>Follow</source>
         <translation>Folgen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="116" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="119" />
         <source>Bake</source>
         <translation>Backen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="118" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="120" />
         <source>Bake the timeline's frames into morph targets (the drop's fall on a joint): the project's Tears mesh</source>
         <translation>Die Frames der Zeitleiste in Morph-Targets backen (der Fall des Tropfens auf einem Gelenk): das Tränen-Mesh des Projekts</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="153" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="121" />
+        <source>Load...</source>
+        <translation>Laden...</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/tears_dock.cpp" line="122" />
+        <source>Replace the tears with those of a tear file (JSON)</source>
+        <translation>Die Tränen durch die einer Tränendatei (JSON) ersetzen</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/tears_dock.cpp" line="123" />
+        <source>Save...</source>
+        <translation>Speichern...</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/tears_dock.cpp" line="124" />
+        <source>Write the tears to a file, for mien-cli tears --tears</source>
+        <translation>Die Tränen in eine Datei schreiben, für mien-cli tears --tears</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/tears_dock.cpp" line="144" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="503" />
+        <source>Load tears</source>
+        <translation>Tränen laden</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/tears_dock.cpp" line="144" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="148" />
+        <source>Tear files (*.json)</source>
+        <translation>Tränendateien (*.json)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/tears_dock.cpp" line="148" />
+        <source>Save tears</source>
+        <translation>Tränen speichern</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/tears_dock.cpp" line="171" />
         <source>Tears on %1</source>
         <translation>Tränen auf %1</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="226" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="244" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="495" />
         <source>Open a head first</source>
         <translation>Zuerst einen Kopf öffnen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="242" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="260" />
         <source>the selected vertex</source>
         <translation>dem ausgewählten Vertex</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="245" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="263" />
         <source>Place the eyelid_lower_%1 landmark (or eye_outer_%1), or select a vertex to start from</source>
         <translation>Setzen Sie das Landmark eyelid_lower_%1 (oder eye_outer_%1) oder wählen Sie einen Start-Vertex</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="263" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="281" />
         <source>No tear from %1: %2</source>
         <translation>Keine Träne von %1: %2</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="267" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="285" />
         <source>Add shedding tear</source>
         <translation>Laufende Träne hinzufügen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="267" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="285" />
         <source>Add drop</source>
         <translation>Tropfen hinzufügen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="269" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="287" />
         <source>%1 starts at %2</source>
         <translation>%1 beginnt bei %2</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="278" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="296" />
         <source>Remove tear</source>
         <translation>Träne entfernen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="286" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="304" />
         <source>Select a tear and a vertex of the template view's head</source>
         <translation>Wählen Sie eine Träne und einen Vertex des Kopfes in der Vorlagenansicht</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="291" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="309" />
         <source>Move tear start</source>
         <translation>Tränenstart verschieben</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="302" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="320" />
         <source>Select a shedding tear first (a drop falls; it has no path)</source>
         <translation>Wählen Sie zuerst eine laufende Träne (ein Tropfen fällt; er hat keinen Pfad)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="306" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="324" />
         <source>Paint the path first: select at least 3 vertices of the head (brush or lasso)</source>
         <translation>Malen Sie zuerst den Pfad: wählen Sie mindestens 3 Vertices des Kopfes (Pinsel oder Lasso)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="320" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="338" />
         <source>Not a path: %1</source>
         <translation>Kein Pfad: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="324" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="342" />
         <source>Paint tear path</source>
         <translation>Tränenpfad malen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="334" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="352" />
         <source>Trace tear path</source>
         <translation>Tränenpfad verfolgen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="380" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="398" />
         <source>Edit tear: %1</source>
         <translation>Träne bearbeiten: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="391" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="409" />
         <source>%1: %2 from vertex %3%4</source>
         <translation>%1: %2 ab Vertex %3%4</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="392" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="410" />
         <source>shedding</source>
         <translation>laufend</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="392" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="410" />
         <source>drop</source>
         <translation>Tropfen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="394" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="412" />
         <source>, painted path</source>
         <translation>, gemalter Pfad</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="403" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="421" />
         <source>Rest shape (a clip of their own)</source>
         <translation>Ruheform (ein eigener Clip)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="412" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="430" />
         <source>The saved tears do not fit the template view's mesh</source>
         <translation>Die gespeicherten Tränen passen nicht zum Mesh der Vorlagenansicht</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="413" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="431" />
         <source>No tears: choose an eye, then Add Shedding Tear or Add Drop</source>
         <translation>Keine Tränen: wählen Sie ein Auge, dann Laufende Träne hinzufügen oder Tropfen hinzufügen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="461" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="479" />
         <source>%1: %2</source>
         <translation>%1: %2</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="471" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="489" />
         <source>%1 tears at %2 s</source>
         <translation>%1 Tränen bei %2 s</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="481" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="519" />
+        <source>Wrote %1</source>
+        <translation>%1 geschrieben</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/tears_dock.cpp" line="550" />
         <source>Add a tear first</source>
         <translation>Fügen Sie zuerst eine Träne hinzu</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="490" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="559" />
         <source>Baking tears</source>
         <translation>Tränen werden gebacken</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="495" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="564" />
         <source>Baked %1 frames of tears</source>
         <translation>%1 Frames Tränen gebacken</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="498" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="567" />
         <source>Bake tears: %1 frames</source>
         <translation>Tränen backen: %1 Frames</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="499" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="568" />
         <source>Baked %1 frames. Export the mesh Tears.</source>
         <translation>%1 Frames gebacken. Exportieren Sie das Mesh Tränen.</translation>
     </message>

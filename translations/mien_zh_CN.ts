@@ -3,102 +3,107 @@
 <context>
     <name>main</name>
     <message>
-        <location filename="../app/gui/main.cpp" line="50" />
+        <location filename="../app/gui/main.cpp" line="53" />
         <source>Facial rigging and expression retargeting workstation</source>
         <translation>面部绑定与表情重定向工作站</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="53" />
+        <location filename="../app/gui/main.cpp" line="56" />
         <source>Mesh or scene file to open</source>
         <translation>要打开的网格或场景文件</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="54" />
+        <location filename="../app/gui/main.cpp" line="57" />
         <source>Open the built-in sample head</source>
         <translation>打开内置示例头部</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="56" />
+        <location filename="../app/gui/main.cpp" line="59" />
         <source>Save a picture of the window once the scene is shown, then quit</source>
         <translation>场景显示后保存窗口截图，然后退出</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="58" />
+        <location filename="../app/gui/main.cpp" line="61" />
         <source>Start with the wireframe overlay</source>
         <translation>启动时显示线框叠加</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="61" />
+        <location filename="../app/gui/main.cpp" line="64" />
         <source>Fit, transfer every expression and preview this one on the template and the result</source>
         <translation>拟合、迁移全部表情，并在模板和结果上预览此表情</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="64" />
+        <location filename="../app/gui/main.cpp" line="67" />
         <source>Start with the Place Landmarks tool</source>
         <translation>启动时使用放置特征点工具</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="67" />
+        <location filename="../app/gui/main.cpp" line="70" />
         <source>Draw N orbiting frames at rest and N while navigating, print both mean frame times, then quit</source>
         <translation>静止时和导航时各绘制 N 帧环绕画面，输出两者的平均帧时间，然后退出</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="70" />
+        <location filename="../app/gui/main.cpp" line="73" />
         <source>Mesh, scene or project file to open</source>
         <translation>要打开的网格、场景或项目文件</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="72" />
+        <location filename="../app/gui/main.cpp" line="75" />
         <source>Window size, e.g. 1600x1000</source>
         <translation>窗口大小，例如 1600x1000</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="74" />
+        <location filename="../app/gui/main.cpp" line="77" />
         <source>Start from the front, side or top view</source>
         <translation>从正视、侧视或顶视开始</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="77" />
+        <location filename="../app/gui/main.cpp" line="80" />
         <source>Rig the head automatically and show the rig</source>
         <translation>自动绑定头部并显示绑定</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="79" />
+        <location filename="../app/gui/main.cpp" line="82" />
         <source>With --auto-rig: select this joint and the Pose Bones tool</source>
         <translation>配合 --auto-rig：选中此关节并启用“摆放骨骼”工具</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="82" />
+        <location filename="../app/gui/main.cpp" line="85" />
         <source>Load detail regions (JSON) onto the head and show them</source>
         <translation>将细节区域（JSON）加载到头部并显示</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="85" />
+        <location filename="../app/gui/main.cpp" line="88" />
         <source>With --detail: the time of the clip to show, in seconds</source>
         <translation>配合 --detail：要显示的片段时间（秒）</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="88" />
+        <location filename="../app/gui/main.cpp" line="91" />
         <source>With --detail: show the first region's pattern layer gizmo</source>
         <translation>与 --detail 一起：显示第一个区域的图案图层控件</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="91" />
+        <location filename="../app/gui/main.cpp" line="94" />
         <source>Add a shedding tear and a drop at the head's left eye and show them, framed</source>
         <translation>在头部左眼添加一条流淌的泪水和一滴泪滴并居中显示</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="93" />
+        <location filename="../app/gui/main.cpp" line="96" />
+        <source>Load tears (JSON) onto the head and show them, framed</source>
+        <translation>将泪水（JSON）加载到头部并居中显示</translation>
+    </message>
+    <message>
+        <location filename="../app/gui/main.cpp" line="99" />
         <source>With --tears: the time of the clip to show, in seconds</source>
         <translation>与 --tears 一起：要显示的片段时间（秒）</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="114" />
+        <location filename="../app/gui/main.cpp" line="120" />
         <source>Mien</source>
         <translation>Mien</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="115" />
+        <location filename="../app/gui/main.cpp" line="121" />
         <source>Mien did not close cleanly last time. Restore the unsaved work?</source>
         <translation>Mien 上次未正常关闭。是否恢复未保存的工作？</translation>
     </message>
@@ -2319,394 +2324,437 @@ Navigation: Alt+left or middle drag orbits, Alt+middle or Shift+middle pans, the
 <context>
     <name>mien::widgets::TearsDock</name>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="43" />
-        <location filename="../widgets/docks/tears_dock.cpp" line="418" />
-        <location filename="../widgets/docks/tears_dock.cpp" line="423" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="46" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="436" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="441" />
         <source>Tears</source>
         <translation>泪水</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="49" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="52" />
         <source>Left eye</source>
         <translation>左眼</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="50" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="53" />
         <source>Right eye</source>
         <translation>右眼</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="51" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="54" />
         <source>Where new tears start: the eye's lower-lid landmark, else its outer corner</source>
         <translation>新泪水的起点：该眼下眼睑的特征点，否则为外眼角</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="52" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="55" />
         <source>Add Shedding Tear</source>
         <translation>添加流淌泪水</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="53" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="56" />
         <source>A tear that runs down the skin from the eye (seed section 3.3.2)</source>
         <translation>从眼睛沿皮肤流下的泪水（原文第 3.3.2 节）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="54" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="57" />
         <source>Add Drop</source>
         <translation>添加泪滴</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="61" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="64" />
         <source>The tears of the template view's head</source>
         <translation>模板视图中头部的泪水</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="65" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="68" />
         <source>Start From Selection</source>
         <translation>从选择设置起点</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="66" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="69" />
         <source>Move the tear's start to the first selected vertex (its path is traced down from there)</source>
         <translation>将泪水起点移到第一个选中的顶点（从该处向下追踪路径）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="67" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="70" />
         <source>Path From Selection</source>
         <translation>从选择设置路径</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="68" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="71" />
         <source>The selected vertices (select, brush or lasso) become the shedding tear's painted path</source>
         <translation>选中的顶点（选择、画笔或套索）成为流淌泪水的绘制路径</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="69" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="72" />
         <source>Trace Path</source>
         <translation>追踪路径</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="70" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="73" />
         <source>Trace the path down the face from the start again (steepest descent)</source>
         <translation>重新从起点沿面部向下追踪路径（最速下降）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="71" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="74" />
         <source>Remove</source>
         <translation>移除</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="72" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="75" />
         <source>Remove the tear</source>
         <translation>移除泪水</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="76" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="79" />
         <source>Shedding tear</source>
         <translation>流淌泪水</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="78" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="81" />
         <source>How far the path may run down, as a share of the head's height</source>
         <translation>路径最多向下延伸多远，占头部高度的比例</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="79" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="82" />
         <source>Half-width of the path, in hundredths of the head's size</source>
         <translation>路径的半宽，以头部尺寸的百分之一为单位</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="80" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="83" />
         <source>Thickness of the water, in hundredths of the head's size</source>
         <translation>水层厚度，以头部尺寸的百分之一为单位</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="81" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="84" />
         <source>s: the share of the path covered at the start (h = s + c t)</source>
         <translation>s：开始时覆盖的路径比例（h = s + c t）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="82" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="85" />
         <source>c: the share of the path the water covers each second (h = s + c t)</source>
         <translation>c：水每秒覆盖的路径比例（h = s + c t）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="83" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="86" />
         <source>Share of the top vertices raised at random, then smoothed by moving least squares</source>
         <translation>随机抬高的顶面顶点比例，随后用移动最小二乘平滑</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="86" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="89" />
         <source>Seed of the roughness: the same seed gives the same tear</source>
         <translation>粗糙度的随机种子：相同种子得到相同泪水</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="88" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="91" />
         <source>Path length</source>
         <translation>路径长度</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="89" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="92" />
         <source>Width (%)</source>
         <translation>宽度 (%)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="90" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="93" />
         <source>Thickness (%)</source>
         <translation>厚度 (%)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="91" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="94" />
         <source>Start cover s</source>
         <translation>初始覆盖 s</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="92" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="95" />
         <source>Speed c (1/s)</source>
         <translation>速度 c (1/s)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="93" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="96" />
         <source>Roughness (%)</source>
         <translation>粗糙度 (%)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="94" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="97" />
         <source>Seed</source>
         <translation>种子</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="97" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="100" />
         <source>Drop</source>
         <translation>泪滴</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="99" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="102" />
         <source>alpha: the drop's width</source>
         <translation>alpha：泪滴的宽度</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="100" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="103" />
         <source>beta: the drop's height</source>
         <translation>beta：泪滴的高度</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="55" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="58" />
         <source>A drop that leaves the eye, runs down the face and falls from the jaw (seed section 3.3.1)</source>
         <translation>离开眼睛、沿面部流下并从下颌滴落的泪滴（原文第 3.3.1 节）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="101" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="104" />
         <source>lambda: how fast it runs down and falls</source>
         <translation>lambda：流下和滴落的速度</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="102" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="105" />
         <source>The drop's unit, in hundredths of the head's size</source>
         <translation>泪滴的单位长度，以头部尺寸的百分之一为单位</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="103" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="106" />
         <source>The drop's time per second of the clip: how fast it stretches and falls</source>
         <translation>片段每秒对应的泪滴时间：拉长和下落的快慢</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="104" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="107" />
         <source>Width alpha</source>
         <translation>宽度 alpha</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="105" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="108" />
         <source>Height beta</source>
         <translation>高度 beta</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="106" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="109" />
         <source>Fall lambda</source>
         <translation>下落 lambda</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="107" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="110" />
         <source>Size (%)</source>
         <translation>大小 (%)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="108" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="111" />
         <source>Rate</source>
         <translation>速率</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="113" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="116" />
         <source>A clip of the head the tears stay on as it plays (they join it when baked), or the rest shape</source>
         <translation>泪水在播放时附着的头部片段（烘焙时并入该片段），或静止形状</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="114" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="117" />
         <source>Follow</source>
         <translation>跟随</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="116" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="119" />
         <source>Bake</source>
         <translation>烘焙</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="118" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="120" />
         <source>Bake the timeline's frames into morph targets (the drop's fall on a joint): the project's Tears mesh</source>
         <translation>将时间轴的帧烘焙为变形目标（泪滴的下落由关节承载）：项目的泪水网格</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="153" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="121" />
+        <source>Load...</source>
+        <translation>加载...</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/tears_dock.cpp" line="122" />
+        <source>Replace the tears with those of a tear file (JSON)</source>
+        <translation>用泪水文件（JSON）中的泪水替换当前泪水</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/tears_dock.cpp" line="123" />
+        <source>Save...</source>
+        <translation>保存...</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/tears_dock.cpp" line="124" />
+        <source>Write the tears to a file, for mien-cli tears --tears</source>
+        <translation>将泪水写入文件，供 mien-cli tears --tears 使用</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/tears_dock.cpp" line="144" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="503" />
+        <source>Load tears</source>
+        <translation>加载泪水</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/tears_dock.cpp" line="144" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="148" />
+        <source>Tear files (*.json)</source>
+        <translation>泪水文件 (*.json)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/tears_dock.cpp" line="148" />
+        <source>Save tears</source>
+        <translation>保存泪水</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/tears_dock.cpp" line="171" />
         <source>Tears on %1</source>
         <translation>%1 上的泪水</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="226" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="244" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="495" />
         <source>Open a head first</source>
         <translation>请先打开头部模型</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="242" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="260" />
         <source>the selected vertex</source>
         <translation>选中的顶点</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="245" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="263" />
         <source>Place the eyelid_lower_%1 landmark (or eye_outer_%1), or select a vertex to start from</source>
         <translation>请放置特征点 eyelid_lower_%1（或 eye_outer_%1），或选择一个起始顶点</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="263" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="281" />
         <source>No tear from %1: %2</source>
         <translation>无法从 %1 生成泪水：%2</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="267" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="285" />
         <source>Add shedding tear</source>
         <translation>添加流淌泪水</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="267" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="285" />
         <source>Add drop</source>
         <translation>添加泪滴</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="269" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="287" />
         <source>%1 starts at %2</source>
         <translation>%1 从 %2 开始</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="278" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="296" />
         <source>Remove tear</source>
         <translation>移除泪水</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="286" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="304" />
         <source>Select a tear and a vertex of the template view's head</source>
         <translation>请选择一条泪水和模板视图头部的一个顶点</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="291" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="309" />
         <source>Move tear start</source>
         <translation>移动泪水起点</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="302" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="320" />
         <source>Select a shedding tear first (a drop falls; it has no path)</source>
         <translation>请先选择一条流淌泪水（泪滴是下落的，没有路径）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="306" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="324" />
         <source>Paint the path first: select at least 3 vertices of the head (brush or lasso)</source>
         <translation>请先绘制路径：至少选择头部的 3 个顶点（画笔或套索）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="320" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="338" />
         <source>Not a path: %1</source>
         <translation>不是有效路径：%1</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="324" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="342" />
         <source>Paint tear path</source>
         <translation>绘制泪水路径</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="334" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="352" />
         <source>Trace tear path</source>
         <translation>追踪泪水路径</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="380" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="398" />
         <source>Edit tear: %1</source>
         <translation>编辑泪水：%1</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="391" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="409" />
         <source>%1: %2 from vertex %3%4</source>
         <translation>%1：%2，起点顶点 %3%4</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="392" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="410" />
         <source>shedding</source>
         <translation>流淌</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="392" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="410" />
         <source>drop</source>
         <translation>泪滴</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="394" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="412" />
         <source>, painted path</source>
         <translation>，绘制路径</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="403" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="421" />
         <source>Rest shape (a clip of their own)</source>
         <translation>静止形状（单独的片段）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="412" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="430" />
         <source>The saved tears do not fit the template view's mesh</source>
         <translation>保存的泪水与模板视图的网格不匹配</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="413" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="431" />
         <source>No tears: choose an eye, then Add Shedding Tear or Add Drop</source>
         <translation>没有泪水：选择一只眼睛，然后点击“添加流淌泪水”或“添加泪滴”</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="461" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="479" />
         <source>%1: %2</source>
         <translation>%1：%2</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="471" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="489" />
         <source>%1 tears at %2 s</source>
         <translation>%1 条泪水，位于 %2 秒</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="481" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="519" />
+        <source>Wrote %1</source>
+        <translation>已写入 %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/tears_dock.cpp" line="550" />
         <source>Add a tear first</source>
         <translation>请先添加泪水</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="490" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="559" />
         <source>Baking tears</source>
         <translation>正在烘焙泪水</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="495" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="564" />
         <source>Baked %1 frames of tears</source>
         <translation>已烘焙 %1 帧泪水</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="498" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="567" />
         <source>Bake tears: %1 frames</source>
         <translation>烘焙泪水：%1 帧</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="499" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="568" />
         <source>Baked %1 frames. Export the mesh Tears.</source>
         <translation>已烘焙 %1 帧。请导出“泪水”网格。</translation>
     </message>

@@ -6,6 +6,7 @@
 #include "widgets/docks/tears_dock.h"
 #include "widgets/docks/transfer_docks.h"
 #include "widgets/document/autosave.h"
+#include "widgets/document/timeline.h"
 #include "widgets/main_window.h"
 #include "widgets/viewport/viewport.h"
 
@@ -20,7 +21,9 @@
 #include <QPixmap>
 #include <QTimer>
 #include <QTranslator>
+
 #include <QTreeWidget>
+#include <cmath>
 
 #include <cstdio>
 
@@ -89,11 +92,14 @@ int main(int argc, char** argv) {
   QCommandLineOption tearsOption(
       QStringLiteral("tears"),
       QApplication::translate("main", "Add a shedding tear and a drop at the head's left eye and show them, framed"));
+  QCommandLineOption tearsFile(QStringLiteral("tears-file"),
+                               QApplication::translate("main", "Load tears (JSON) onto the head and show them, framed"),
+                               QStringLiteral("file"));
   QCommandLineOption tearsTime(QStringLiteral("tears-time"),
                                QApplication::translate("main", "With --tears: the time of the clip to show, in seconds"),
                                QStringLiteral("seconds"));
   parser.addOptions({sample, open, shot, size, wire, landmarksTool, previewOption, frames, viewOption, rigOption, poseOption,
-                     detailOption, detailTime, layerOption, tearsOption, tearsTime});
+                     detailOption, detailTime, layerOption, tearsOption, tearsFile, tearsTime});
   parser.process(app);
 
   mien::widgets::MainWindow window;
@@ -205,16 +211,22 @@ int main(int argc, char** argv) {
     });
   }
 
-  if (parser.isSet(tearsOption)) {
+  if (parser.isSet(tearsOption) || parser.isSet(tearsFile)) {
     auto* tears = window.findChild<mien::widgets::TearsDock*>();
     const double at = parser.isSet(tearsTime) ? parser.value(tearsTime).toDouble() : 1.0;
-    QObject::connect(&window, &mien::widgets::MainWindow::sceneLoaded, tears, [tears, at](bool ok) {
+    const QString file = parser.value(tearsFile);
+    QObject::connect(&window, &mien::widgets::MainWindow::sceneLoaded, tears, [&window, tears, at, file](bool ok) {
       if (!ok) return;
       tears->raise();
-      if (!tears->addTear(mien::TearKind::Drip) || !tears->addTear(mien::TearKind::Shed)) {
+      const bool added = file.isEmpty() ? tears->addTear(mien::TearKind::Drip) && tears->addTear(mien::TearKind::Shed)
+                                        : tears->loadTearsFile(file);
+      if (!added) {
         std::fprintf(stderr, "mien: %s\n", tears->status()->text().toLocal8Bit().constData());
         return;
       }
+      // A clip long enough to show that moment.
+      mien::widgets::Timeline* clock = window.timeline();
+      if (at > clock->duration()) clock->setFrames(static_cast<int>(std::ceil(at * clock->fps())) + 1);
       tears->setTime(at);
       tears->frameCurrent();
     });

@@ -14,6 +14,7 @@
 #include <numbers>
 #include <numeric>
 #include <queue>
+#include <span>
 
 namespace mien {
 
@@ -114,24 +115,28 @@ ShedTear build(const MeshPart& skin, std::vector<int> path, VertexRegion region,
   }
   std::vector<char> in(static_cast<size_t>(s.mesh.vertexCount()), 0);
   for (int v : s.region.vertices) in[static_cast<size_t>(v)] = 1;
-  // In the strip: within the half-width, tapered near the start, of the polyline (midpoint subdivision
-  // keeps the path's edges straight, so the faces along it always have a corner on it).
-  std::vector<char> strip(static_cast<size_t>(s.mesh.vertexCount()), 1);
-  if (trim && o.levels > 0) {
-    const double halfWidth = o.width * diagonal;
-    for (int v : s.region.vertices) {
+  // In the strip: a face that touches the path's polyline (midpoint subdivision keeps the path's edges
+  // straight, so the faces along it always have a corner on it), or whose centre lies within the
+  // half-width of it, tapered near the start.
+  const double halfWidth = o.width * diagonal;
+  const auto inStrip = [&](std::span<const int> c) {
+    if (!trim || o.levels == 0) return true;
+    Vec3 centre = Vec3::Zero();
+    for (int v : c) {
       const Vec3 p = s.mesh.positions.row(v).transpose();
-      const double along = o.taper > 0.0 ? smoothstep((top - p.dot(up)) / (o.taper * tear.pathDrop)) : 1.0;
-      strip[static_cast<size_t>(v)] =
-          polylineDistance(skin, tear.path, p) <= halfWidth * (1.0 / 3.0 + 2.0 / 3.0 * along) + 1e-9 * diagonal;
+      if (polylineDistance(skin, tear.path, p) <= 1e-6 * diagonal) return true;
+      centre += p;
     }
-  }
+    centre /= static_cast<double>(c.size());
+    const double along = o.taper > 0.0 ? smoothstep((top - centre.dot(up)) / (o.taper * tear.pathDrop)) : 1.0;
+    return polylineDistance(skin, tear.path, centre) <= halfWidth * (1.0 / 3.0 + 2.0 / 3.0 * along);
+  };
   std::vector<int> local(static_cast<size_t>(s.mesh.vertexCount()), -1), global;
   PolygonList faces;
   for (int f = 0; f < s.mesh.faces.size(); ++f) {
     const auto c = s.mesh.faces.face(f);
     if (!std::all_of(c.begin(), c.end(), [&](int v) { return in[static_cast<size_t>(v)] != 0; })) continue;
-    if (std::none_of(c.begin(), c.end(), [&](int v) { return strip[static_cast<size_t>(v)] != 0; })) continue;
+    if (!inStrip(c)) continue;
     std::vector<int> face;
     for (int v : c) {
       if (local[static_cast<size_t>(v)] < 0) {

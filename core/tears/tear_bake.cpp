@@ -82,13 +82,27 @@ TearAnimator::TearAnimator(const MeshPart& skin, const TearSpec& spec) : m_spec(
     // It hangs from the start, a drop's half-width off the skin along the start's normal.
     m_lift = (rest.positions.col(0).maxCoeff() - rest.positions.col(0).minCoeff()) * 0.5 * m_scale;
     m_topZ = rest.positions.col(2).minCoeff();
-    // Its way down: the steepest path to the jaw's edge or the chin, with the skin's normals there.
-    m_path = tearPath(skin, spec.start, up, std::numeric_limits<double>::infinity());
-    m_pathNormals.resize(static_cast<Eigen::Index>(m_path.size()), 3);
-    for (size_t k = 0; k < m_path.size(); ++k) {
-      const Vec3 nk = normals.row(m_path[k]).transpose();
-      m_pathNormals.row(static_cast<Eigen::Index>(k)) =
-          (nk.norm() > 0.0 ? Vec3(nk.normalized()) : Vec3(m_frame.col(1))).transpose();
+    // Its way down: straight down in front of the skin. The skin below the start within a drop's
+    // width of the fall line, by how far below the start it lies: the most it stands out (along the
+    // start's normal, made level) down to each depth, plus the drop's half-width, is the drop's offset
+    // there. So it slides over the cheek while the cheek bulges out, then falls free, never into it.
+    Vec3 out = n - n.dot(down) * down;
+    m_out = out.norm() > 1e-9 ? Vec3(out.normalized()) : Vec3(n.normalized());
+    const Vec3 o = skin.positions.row(spec.start).transpose();
+    std::vector<std::pair<double, double>> below;  // (depth below the start, how far it stands out)
+    for (Eigen::Index v = 0; v < skin.vertexCount(); ++v) {
+      const Vec3 d = skin.positions.row(v).transpose() - o;
+      if (d.dot(down) < 0.0 || std::abs(d.dot(across)) > 2.0 * m_lift) continue;
+      below.emplace_back(d.dot(down), d.dot(m_out));
+    }
+    std::sort(below.begin(), below.end());
+    double most = 0.0;
+    for (const auto& [depth, stands] : below) {
+      most = std::max(most, stands);
+      if (m_envelope.empty() || depth > m_envelope.back().first)
+        m_envelope.emplace_back(depth, most);
+      else
+        m_envelope.back().second = most;
     }
   }
   m_buildSeconds = std::chrono::duration<double>(Clock::now() - begin).count();
@@ -118,25 +132,15 @@ double TearAnimator::travel(double seconds) const {
 
 Vec3 TearAnimator::dropPlace(double seconds, const MatrixX3d& skinPositions) const {
   if (skinPositions.rows() <= m_spec.start) throw InvalidInput("tears: skin positions of another mesh");
-  if (m_spec.kind != TearKind::Drip) return skinPositions.row(m_spec.start).transpose();
-  double left = travel(seconds);
-  // Down the path, on the skin as it is now, a drop's half-width off it...
-  for (size_t k = 0; k + 1 < m_path.size(); ++k) {
-    const Vec3 a = skinPositions.row(m_path[k]).transpose(), b = skinPositions.row(m_path[k + 1]).transpose();
-    const double length = (b - a).norm();
-    if (left < length) {
-      const double u = length > 0.0 ? left / length : 0.0;
-      const Vec3 n =
-          ((1.0 - u) * m_pathNormals.row(static_cast<Eigen::Index>(k)) + u * m_pathNormals.row(static_cast<Eigen::Index>(k + 1)))
-              .transpose()
-              .normalized();
-      return (1.0 - u) * a + u * b + m_lift * n;
-    }
-    left -= length;
-  }
-  // ...then free from the path's end.
-  const Vec3 end = skinPositions.row(m_path.back()).transpose() + m_lift * m_pathNormals.bottomRows<1>().transpose();
-  return end + left * m_frame.col(2);
+  const Vec3 start = skinPositions.row(m_spec.start).transpose();
+  if (m_spec.kind != TearKind::Drip) return start;
+  // Down by its travel; out by the most the skin stands out above its bottom (a drop's width lower).
+  const double fallen = travel(seconds);
+  const double reach = fallen + 2.0 * m_lift;
+  const auto it = std::upper_bound(m_envelope.begin(), m_envelope.end(), reach,
+                                   [](double d, const std::pair<double, double>& e) { return d < e.first; });
+  const double stands = it == m_envelope.begin() ? 0.0 : std::prev(it)->second;
+  return start + fallen * m_frame.col(2) + (std::max(0.0, stands) + m_lift) * m_out;
 }
 
 Vec3 TearAnimator::origin(const MatrixX3d& skinPositions) const { return dropPlace(0.0, skinPositions); }

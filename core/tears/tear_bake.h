@@ -11,11 +11,13 @@
 /// shedding tear's covered drop is h = s + c·t over the clip.
 ///
 /// **Where the drop goes**: the printed z = β t cos u + λ t moves every point of the drop by the same
-/// λ t, a translation: its travel. Falling straight down from the lower lid would take it into the
-/// cheek, which bulges out below the eye; what a rigger expects (and real tears do) is chosen instead:
-/// the drop runs down the face along the steepest path from its start (core/tears/shed.h's tearPath), a
-/// drop's half-width off the skin, its travel measured along the path, and falls free from the path's
-/// end (the jaw's edge or the chin), still at the printed speed.
+/// λ t, a translation: its travel, straight down. The seed's drop "falls quickly to the ground rather
+/// than slowly down the skin"; but from the lower lid a straight fall would pass through the cheek,
+/// which bulges out below the eye. So the fall line is kept in front of the skin: at each depth the drop
+/// stands out from the start (along the start's normal, made level) by the most the skin within a
+/// drop's width of its line stands out down to that depth, plus a drop's half-width. It slides over the
+/// cheek while the cheek bulges, then falls free in front of the face and never moves back in; quick by
+/// default (λ = 30: about a third of the head's size a second).
 ///
 /// **The drop's travel as node motion**: with `DropMotion::Joint` it is carried by a joint of its own
 /// (`tear_drop_L_fall`, under the head's root joint when the head has one, keyed in translation; the drop
@@ -52,7 +54,7 @@ struct TearSpec {
   std::vector<int> painted;  ///< a shedding tear's painted path region (skin vertices); empty: traced down from `start`
   DripOptions dripShape = [] {
     DripOptions d;
-    d.lambda = 6.0;  // a drop leaves the face quickly
+    d.lambda = 30.0;  // quick: about a third of the head's size a second
     return d;
   }();  ///< α, β, λ in dropScale units; rings and segments
   double dropScale = 0.006;
@@ -76,13 +78,12 @@ class TearAnimator {
   [[nodiscard]] MeshPart at(double seconds, const MatrixX3d& skinPositions, bool withTravel = true) const;
   /// How far a drop has travelled at `seconds` (world; the printed λ·t); 0 for a shedding tear.
   [[nodiscard]] double travel(double seconds) const;
-  /// Where a drop hangs from at `seconds` (world) on the skin as `skinPositions` place it: down its path
-  /// a drop's half-width off the skin, then below the path's end; for a shedding tear its start.
+  /// Where a drop hangs from at `seconds` (world) on the skin as `skinPositions` place it: its travel
+  /// below the start, and out in front of the skin below it; for a shedding tear its start.
   [[nodiscard]] Vec3 dropPlace(double seconds, const MatrixX3d& skinPositions) const;
   /// dropPlace() at the first frame.
   [[nodiscard]] Vec3 origin(const MatrixX3d& skinPositions) const;
-  /// A drop's way down (skin vertices, the start first); empty for a shedding tear (see shed()).
-  [[nodiscard]] const std::vector<int>& dropPath() const { return m_path; }
+
   [[nodiscard]] const TearSpec& spec() const { return m_spec; }
   /// Takes the timing of `spec` (a shedding tear's s and c, a drop's rate) without building
   /// anew: what changes only how the tear plays.
@@ -98,8 +99,8 @@ class TearAnimator {
   TearSpec m_spec;
   std::shared_ptr<const ShedTear> m_shed;
   Eigen::Matrix3d m_frame = Eigen::Matrix3d::Identity();  // a drop's axes: across, depth, down
-  std::vector<int> m_path;                                // a drop's way down the skin
-  MatrixX3d m_pathNormals;                                // the skin's rest normals along it
+  Vec3 m_out = Vec3::UnitZ();                             // a drop's way out from the skin (level)
+  std::vector<std::pair<double, double>> m_envelope;      // depth below the start → most the skin stands out down to it
   double m_scale = 1.0, m_lift = 0.0, m_topZ = 0.0;
   double m_buildSeconds = 0.0;
 };

@@ -14,10 +14,10 @@ out vec4 fragColor;
 
 vec3 environment(vec3 r) {
   float up = clamp(r.y * 0.5 + 0.5, 0.0, 1.0);
-  vec3 sky = mix(vec3(0.10, 0.11, 0.13), vec3(0.95, 0.97, 1.0), smoothstep(0.35, 0.9, up));
+  vec3 sky = mix(vec3(0.10, 0.11, 0.13), vec3(0.75, 0.78, 0.82), smoothstep(0.45, 0.95, up));
   // A window-like softbox above and to the side: the bright streak real tears show.
-  float box = smoothstep(0.80, 0.95, dot(r, normalize(vec3(0.45, 0.75, 0.5))));
-  return sky + vec3(1.6) * box;
+  float box = smoothstep(0.93, 0.985, dot(r, normalize(vec3(0.45, 0.75, 0.5))));
+  return sky + vec3(1.2) * box;
 }
 
 void main() {
@@ -29,7 +29,7 @@ void main() {
   float fresnel = f0 + (1.0 - f0) * pow(1.0 - cosv, 5.0);
   vec3 key = normalize(vec3(0.4, 0.6, 1.0));
   vec3 fill = normalize(vec3(-0.6, -0.2, 0.5));
-  float spec = pow(max(dot(n, normalize(key + v)), 0.0), 220.0) * 2.5 + pow(max(dot(n, normalize(fill + v)), 0.0), 120.0) * 0.6;
+  float spec = pow(max(dot(n, normalize(key + v)), 0.0), 400.0) * 2.0 + pow(max(dot(n, normalize(fill + v)), 0.0), 160.0) * 0.5;
   vec3 reflected = environment(reflect(-v, n)) * fresnel;
   float body = mix(0.06, 0.9, clamp(uOpacity, 0.0, 1.0));
   float diff = max(dot(n, key), 0.0) * 0.6 + 0.4;

@@ -1,6 +1,7 @@
 #include "widgets/docks/tears_dock.h"
 
 #include "core/base/errors.h"
+#include "core/io/atomic_file.h"
 #include "core/io/tears_io.h"
 #include "core/rig/skinning.h"
 #include "widgets/docks/dock_support.h"
@@ -11,7 +12,9 @@
 #include "widgets/viewport/viewport.h"
 
 #include <QComboBox>
+#include <QDir>
 #include <QDoubleSpinBox>
+#include <QFileDialog>
 #include <QFormLayout>
 #include <QGroupBox>
 #include <QHBoxLayout>
@@ -116,7 +119,15 @@ TearsDock::TearsDock(Document* doc, SplitView* views, Timeline* timeline, JobRun
   auto* bakeButton = new QPushButton(tr("Bake"), body);
   bakeButton->setToolTip(
       tr("Bake the timeline's frames into morph targets (the drop's fall on a joint): the project's Tears mesh"));
-  layout->addWidget(bakeButton);
+  auto* loadButton = new QPushButton(tr("Load..."), body);
+  loadButton->setToolTip(tr("Replace the tears with those of a tear file (JSON)"));
+  auto* saveButton = new QPushButton(tr("Save..."), body);
+  saveButton->setToolTip(tr("Write the tears to a file, for mien-cli tears --tears"));
+  auto* bakeRow = new QHBoxLayout;
+  bakeRow->addWidget(bakeButton);
+  bakeRow->addWidget(loadButton);
+  bakeRow->addWidget(saveButton);
+  layout->addLayout(bakeRow);
   m_status = new QLabel(body);
   m_status->setWordWrap(true);
   layout->addWidget(m_status);
@@ -130,6 +141,15 @@ TearsDock::TearsDock(Document* doc, SplitView* views, Timeline* timeline, JobRun
   connect(traceButton, &QPushButton::clicked, this, &TearsDock::tracePath);
   connect(removeButton, &QPushButton::clicked, this, &TearsDock::removeCurrent);
   connect(bakeButton, &QPushButton::clicked, this, &TearsDock::bake);
+  connect(loadButton, &QPushButton::clicked, this, [this] {
+    const QString path = QFileDialog::getOpenFileName(this, tr("Load tears"), QString(), tr("Tear files (*.json)"));
+    if (!path.isEmpty()) loadTearsFile(path);
+  });
+  connect(saveButton, &QPushButton::clicked, this, [this] {
+    const QString path =
+        QFileDialog::getSaveFileName(this, tr("Save tears"), QStringLiteral("tears.json"), tr("Tear files (*.json)"));
+    if (!path.isEmpty()) saveTearsFile(path);
+  });
   connect(m_list, &QListWidget::currentRowChanged, this, [this] {
     loadControls();
     showAt(m_timeline->time());  // the current tear's path is marked
@@ -462,7 +482,7 @@ void TearsDock::showAt(double seconds) {
       continue;
     }
     used[key] = tear;
-    if (static_cast<int>(k) == m_list->currentRow()) marked = tear->shed() ? tear->shed()->path : tear->dropPath();
+    if (static_cast<int>(k) == m_list->currentRow()) marked = tear->shed() ? tear->shed()->path : std::vector<int>{spec.start};
   }
   m_cache = std::move(used);
   m_views->left()->setScene(shown, false);
@@ -471,7 +491,59 @@ void TearsDock::showAt(double seconds) {
   m_status->setText(problems.isEmpty() ? tr("%1 tears at %2 s").arg(all.size()).arg(seconds, 0, 'f', 2) : problems.join('\n'));
 }
 
-void TearsDock::frameCurrent() { m_views->left()->frameSelected(); }
+bool TearsDock::loadTearsFile(const QString& path) {
+  const MeshPart* m = mesh();
+  if (!m) {
+    m_status->setText(tr("Open a head first"));
+    return false;
+  }
+  try {
+    const std::vector<TearSpec> loaded = loadTearSpecs(path.toStdString(), *m);
+    std::set<std::string> names;
+    for (const TearSpec& t : loaded)
+      if (!names.insert(t.meshName()).second)
+        throw InvalidInput(path.toStdString() + ": two tears are named '" + t.meshName() + "'");
+    setTears(loaded, tr("Load tears"));
+  } catch (const Error& e) {
+    m_status->setText(QString::fromStdString(e.what()));
+    return false;
+  }
+  if (m_list->count() > 0) m_list->setCurrentRow(m_list->count() - 1);
+  return true;
+}
+
+bool TearsDock::saveTearsFile(const QString& path) {
+  try {
+    writeFileAtomic(path.toStdString(), tearSpecsJson(tears()) + "\n");
+  } catch (const Error& e) {
+    m_status->setText(QString::fromStdString(e.what()));
+    return false;
+  }
+  m_status->setText(tr("Wrote %1").arg(QDir::toNativeSeparators(path)));
+  return true;
+}
+
+void TearsDock::frameCurrent() {
+  // The current tear over the whole clip, with its start.
+  const Project& p = m_doc->project();
+  const SourceMesh* s = p.find(headRole(p, m_views->left()->role()));
+  const std::vector<TearSpec> all = tears();
+  const int i = m_list->currentRow();
+  if (!s || !s->scene || s->scene->meshes.empty() || i < 0 || i >= static_cast<int>(all.size())) return;
+  const MeshPart& skin = s->scene->meshes.front();
+  Box3 box;
+  try {
+    const TearAnimator tear(skin, all[static_cast<size_t>(i)]);
+    for (const double t : {0.0, 0.5 * m_timeline->duration(), m_timeline->duration()}) {
+      const MeshPart m = tear.at(t, skin.positions);
+      for (Eigen::Index v = 0; v < m.vertexCount(); ++v) box.extend(m.positions.row(v).transpose());
+    }
+  } catch (const Error&) {
+    return;  // the status says why
+  }
+  box.extend(skin.positions.row(all[static_cast<size_t>(i)].start).transpose());
+  m_views->left()->frameBox(box);
+}
 
 void TearsDock::bake() {
   const Project& p = m_doc->project();

@@ -56,7 +56,12 @@ class TearsDock : public QDockWidget {
   /// Takes the timeline (when the panel is shown) and shows the tears at `seconds`.
   void setTime(double seconds);
   void showAt(double seconds);
-  /// Frames the template view on the current tear's path (its start for a drop).
+  /// Replaces the tears with those of a tear file (core/io/tears_io.h). False, with the reason in the
+  /// status, when it is refused (nothing changes).
+  bool loadTearsFile(const QString& path);
+  /// Writes the tears to a file (atomically). False, with the reason in the status, when it fails.
+  bool saveTearsFile(const QString& path);
+  /// Frames the template view on the current tear over the timeline's clip.
   void frameCurrent();
   /// Bakes the tears (in the background) into the project's "tears" mesh.
   void bake();

@@ -247,6 +247,10 @@ void Viewport::frameSelected() {
   for (int face : m_highlightFaces)
     if (face >= 0 && face < m.faces.size())
       for (int v : m.faces.face(face)) b.extend(V.row(v).transpose());
+  frameBox(b);
+}
+
+void Viewport::frameBox(const Box3& b) {
   if (b.empty()) return;
   // A single vertex still gets a useful view: a tenth of the scene around it.
   const double radius = std::max(0.5 * b.diagonal(), 0.05 * m_scene.bounds().diagonal());

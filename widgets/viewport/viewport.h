@@ -102,6 +102,8 @@ class Viewport : public QOpenGLWidget {
   void frameAll();
   /// Frames the highlighted vertices when there are any, else everything (the F key).
   void frameSelected();
+  /// Frames a box (at least a twentieth of the scene's size around its centre).
+  void frameBox(const Box3& box);
   void setWireframe(bool on);
   void setOrthographic(bool on);
   /// Draws large meshes through their coarse proxies, as while the camera moves (for measuring).

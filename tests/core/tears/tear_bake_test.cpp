@@ -70,38 +70,48 @@ TEST(TearBake, TheDropsFallAsJointMotionPlacesItWhereTheBakedFallDoes) {
   EXPECT_LT(shapes.back().deltas.col(1).cwiseAbs().maxCoeff(), 0.5 * fallen.back().deltas.col(1).cwiseAbs().maxCoeff());
 }
 
-TEST(TearBake, TheDropRunsDownTheSkinThenFallsFreeFromThePathsEnd) {
+TEST(TearBake, TheDropFallsStraightDownInFrontOfTheSkinNeverIntoIt) {
   const MeshPart& skin = head().scene.meshes[0];
+  const MatrixX3i triangles = skin.faces.triangulate();
+  const TriangleIndex surface(skin.positions, triangles);
+  for (const char* eye : {"eyelid_lower_L", "eye_outer_R"}) {
+    TearSpec spec;
+    spec.kind = TearKind::Drip;
+    spec.start = landmark(eye);
+    const TearAnimator drop(skin, spec);
+    const double speed = drop.travel(1.0);
+    ASSERT_GT(speed, 0.0);
+    EXPECT_NEAR(drop.travel(0.5), 0.5 * speed, 1e-9 * speed);  // the printed λ·t
+    const Vec3 first = drop.origin(skin.positions);
+    const double lift = surface.closestPoint(first).distance;
+    EXPECT_GT(lift, 0.0) << eye;
+    // Down the whole height of the head: always lower, never sideways, never back in, never inside.
+    const double height = skin.positions.col(1).maxCoeff() - skin.positions.col(1).minCoeff();
+    Vec3 previous = first;
+    double out = 0.0;
+    for (int k = 1; k <= 60; ++k) {
+      const Vec3 at = drop.dropPlace(k * height / speed / 60.0, skin.positions);
+      EXPECT_LT(at.y(), previous.y());
+      const Vec3 step = at - first;
+      const Vec3 level(step.x(), 0.0, step.z());
+      EXPECT_GE(level.norm(), out - 1e-9);  // it moves out, never back
+      out = level.norm();
+      const SurfaceHit hit = surface.closestPoint(at);
+      const Vec3 a = skin.positions.row(triangles(hit.point.face, 0)).transpose();
+      const Vec3 b = skin.positions.row(triangles(hit.point.face, 1)).transpose();
+      const Vec3 c = skin.positions.row(triangles(hit.point.face, 2)).transpose();
+      EXPECT_GT((at - hit.position).dot((b - a).cross(c - a)), 0.0) << eye << " step " << k;  // in front of the skin
+      EXPECT_GT(hit.distance, 0.5 * lift) << eye << " step " << k;
+      previous = at;
+    }
+  }
+  // The mesh goes with it.
   TearSpec spec;
   spec.kind = TearKind::Drip;
   spec.start = landmark("eyelid_lower_L");
-  spec.dripShape.lambda = 20.0;
   const TearAnimator drop(skin, spec);
-  const std::vector<int>& path = drop.dropPath();
-  ASSERT_GT(path.size(), 3u);
-  EXPECT_EQ(path.front(), spec.start);
-  double length = 0.0;
-  for (size_t k = 0; k + 1 < path.size(); ++k) length += (skin.positions.row(path[k + 1]) - skin.positions.row(path[k])).norm();
-  const double speed = drop.travel(1.0);
-  ASSERT_GT(speed, 0.0);
-  EXPECT_NEAR(drop.travel(0.5), 0.5 * speed, 1e-9 * speed);  // the printed λ·t
-  const double leaves = length / speed;                      // seconds to the path's end
-  const TriangleIndex surface(skin.positions, skin.faces.triangulate());
-  const double lift = (drop.origin(skin.positions) - skin.positions.row(spec.start).transpose()).norm();
-  ASSERT_GT(lift, 0.0);
-  // On its way down it stays by the skin: a drop's half-width off it, not inside.
-  for (const double u : {0.1, 0.3, 0.5, 0.7, 0.9}) {
-    const Vec3 at = drop.dropPlace(u * leaves, skin.positions);
-    EXPECT_LT(surface.closestPoint(at).distance, 2.0 * lift) << u;
-    EXPECT_GT(surface.closestPoint(at).distance, 0.3 * lift) << u;
-  }
-  // Then it falls straight down from the end.
-  const Vec3 a = drop.dropPlace(1.1 * leaves, skin.positions), b = drop.dropPlace(1.5 * leaves, skin.positions);
-  EXPECT_NEAR((b - a).normalized().dot(-Vec3::UnitY()), 1.0, 1e-9);
-  EXPECT_NEAR((b - a).norm(), 0.4 * length, 1e-6 * length);
-  // The mesh goes with it.
-  const MeshPart m = drop.at(1.5 * leaves, skin.positions);
-  EXPECT_LT(m.positions.col(1).maxCoeff(), a.y());
+  const MeshPart m = drop.at(1.0, skin.positions);
+  EXPECT_LT(m.positions.col(1).mean(), drop.at(0.0, skin.positions).positions.col(1).mean() - 0.5 * drop.travel(1.0));
 }
 
 TEST(TearBake, TearsThatFollowTheHeadsClipStayOnTheMovingSkinAndJoinTheClip) {
