@@ -183,6 +183,8 @@ ShedTear build(const MeshPart& skin, std::vector<int> path, VertexRegion region,
   }
   for (const auto& [e, count] : directed)
     if (!directed.count({e.second, e.first})) tear.outline.push_back(e);
+  tear.rim.assign(static_cast<size_t>(n), 1.0);
+  for (const auto& [a, c] : tear.outline) tear.rim[static_cast<size_t>(a)] = tear.rim[static_cast<size_t>(c)] = 1.0 / 3.0;
   // Step 4: roughness, raised at random top vertices and smoothed by moving least squares over the
   // base's best-fit plane.
   Rng rng(o.seed);
@@ -312,7 +314,8 @@ MeshPart shedTearMesh(const ShedTear& tear, const MatrixX3d& skinPositions, doub
     const double behind = head > 0.0 ? (H - d) / head : 1.0;  // head lengths behind the front
     const double rounding = smoothstep(behind / 0.25);        // the front edge comes down to the base
     const double bead = behind < 1.0 ? tear.options.headBulge * std::pow(std::sin(std::numbers::pi * behind), 2) : 0.0;
-    const double lift = rounding * (tear.thickness * (1.0 + bead) + tear.roughness[static_cast<size_t>(i)]);
+    const double lift =
+        rounding * tear.rim[static_cast<size_t>(i)] * (tear.thickness * (1.0 + bead) + tear.roughness[static_cast<size_t>(i)]);
     const Vec3 nv = normals.row(i).transpose();
     m.positions.row(i) = base.row(i) + tear.clearance * nv.transpose();
     m.positions.row(n + i) = base.row(i) + (tear.clearance + lift) * nv.transpose();

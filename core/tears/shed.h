@@ -15,7 +15,9 @@
 ///    own triangles (the closest point: a curved quad's centre lies off them) and kept as that triangle's barycentric blend
 ///    (`parents`), so the base lies on the skin and follows it when it deforms (blend shapes, bones).
 /// 2. **Body**: a top surface over the base at `thickness` along the base's normals, joined to it by walls
-///    along the base's outline: one closed, consistently oriented object. The base is lifted `clearance`
+///    along the base's outline: one closed, consistently oriented object. On the outline the top comes
+///    down to a third of the height (a water film thins toward its edge), so the walls are low and the
+///    roughness does not saw the silhouette. The base is lifted `clearance`
 ///    (of the thickness) off the skin, so the tear never enters it.
 /// 3. **Head**: at the front of the covered part the body swells into a bead (`headBulge` thicknesses
 ///    more, over `headLength` of the path's drop, a sin² profile: the extruded and smoothed head of
@@ -73,9 +75,11 @@ struct ShedTear {
   std::vector<double> drop;                              ///< per base vertex, its drop below the start
   std::vector<double> roughness;                         ///< per base vertex, the smoothed raise (world, ≥ 0)
   std::vector<char> raised;                              ///< per base vertex: chosen for roughness
-  std::vector<std::pair<int, int>> outline;              ///< the base's boundary edges (a → b as its faces run)
-  double pathDrop = 0.0;                                 ///< the drop from the start to the base's lowest vertex
-  double thickness = 0.0, clearance = 0.0;               ///< world
+  std::vector<double> rim;  ///< per base vertex, the share of the body's height it has: a third on the outline (the water thins
+                            ///< to its edge), else 1
+  std::vector<std::pair<int, int>> outline;  ///< the base's boundary edges (a → b as its faces run)
+  double pathDrop = 0.0;                     ///< the drop from the start to the base's lowest vertex
+  double thickness = 0.0, clearance = 0.0;   ///< world
   ShedOptions options;
 };
 

@@ -186,9 +186,22 @@ TEST(ShedTear, ATracedStripIsAsWideAsAskedAndTapersAtTheStart) {
   const ShedTear t = buildShedTear(skin, start, tapered);
   EXPECT_LT(spread(t, 0.0, 0.08), 0.7 * spread(t, 0.5, 0.9));
   EXPECT_LT(spread(t, 0.0, 0.08), 0.7 * spread(w, 0.0, 0.08));
-  // Still one closed, outward body.
+  // Still one closed, outward body, thinning to a third of its height on the outline.
   const MeshPart m = shedTearMesh(t, skin.positions, 1.0);
   EXPECT_GT(test::signedVolume(m), 0.0);
+  const Eigen::Index nb = t.base.vertexCount();
+  const double most = *std::max_element(t.roughness.begin(), t.roughness.end());
+  std::vector<char> onOutline(static_cast<size_t>(nb), 0);
+  for (const auto& [a, b] : t.outline) onOutline[static_cast<size_t>(a)] = onOutline[static_cast<size_t>(b)] = 1;
+  double interior = 0.0;
+  for (Eigen::Index v = 0; v < nb; ++v) {
+    const double height = (m.positions.row(nb + v) - m.positions.row(v)).norm();
+    if (onOutline[static_cast<size_t>(v)])
+      EXPECT_LE(height, (t.thickness * (1.0 + tapered.headBulge) + most) / 3.0 + 1e-12);
+    else
+      interior = std::max(interior, height);
+  }
+  EXPECT_GE(interior, 0.99 * t.thickness);
 }
 
 TEST(ShedTear, BadInputIsRefused) {
