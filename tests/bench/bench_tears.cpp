@@ -59,7 +59,8 @@ void BM_ShedTearBuild(benchmark::State& state) {
     const mien::TearAnimator tear(h->scene.meshes[0], spec(*h, mien::TearKind::Shed));
     benchmark::DoNotOptimize(tear.shed());
   }
-  state.counters["base_vertices"] = mien::TearAnimator(h->scene.meshes[0], spec(*h, mien::TearKind::Shed)).shed()->base.vertexCount();
+  state.counters["base_vertices"] =
+      mien::TearAnimator(h->scene.meshes[0], spec(*h, mien::TearKind::Shed)).shed()->base.vertexCount();
 }
 BENCHMARK(BM_ShedTearBuild)->ArgName("ict")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
