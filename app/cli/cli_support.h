@@ -4,6 +4,7 @@
 #include "app/cli/commands.h"
 #include "core/base/errors.h"
 #include "core/base/progress.h"
+#include "core/io/landmarks_io.h"
 #include "core/io/scene_io.h"
 
 #include <algorithm>
@@ -49,6 +50,23 @@ class ConsoleProgress : public Progress {
 
 /// The extension of an output path, checked against the formats Mien writes.
 /// \throws IoError naming the path when Mien cannot write that format
+/// A landmark file named on the command line, checked against the mesh it marks: at least one
+/// landmark, and every vertex id inside the mesh. \throws IoError naming the file
+inline void checkLandmarkFile(const std::string& path, const LandmarkSet& set, const MeshPart& mesh) {
+  if (set.landmarks.empty()) throw IoError(path, "holds no landmarks");
+  for (const Landmark& l : set.landmarks)
+    if (l.vertex >= mesh.vertexCount())
+      throw IoError(path, "landmark '" + l.name + "' is vertex " + std::to_string(l.vertex) + ", outside mesh '" + mesh.name +
+                              "' (" + std::to_string(mesh.vertexCount()) + " vertices)");
+}
+/// loadLandmarks and checkLandmarkFile; an empty path gives no landmarks.
+inline std::vector<Landmark> landmarksFor(const std::string& path, const MeshPart& mesh) {
+  if (path.empty()) return {};
+  const LandmarkSet set = loadLandmarks(path);
+  checkLandmarkFile(path, set, mesh);
+  return set.landmarks;
+}
+
 inline std::string writableFormat(const std::string& path) {
   const std::string ext = fileExtension(path);
   if (std::find(exportFormats().begin(), exportFormats().end(), ext) == exportFormats().end())

@@ -45,9 +45,16 @@ int detail(const DetailArgs& args) {
       throw InvalidInput("--mesh " + std::to_string(args.mesh) + ": the scene has " + std::to_string(scene.meshes.size()) +
                          " meshes");
     const MeshPart& mesh = scene.meshes[static_cast<size_t>(args.mesh)];
-    const std::vector<Landmark> marks =
-        args.landmarks.empty() ? std::vector<Landmark>{} : loadLandmarks(args.landmarks).landmarks;
-    std::vector<DetailRegion> regions = loadDetailRegions(args.region, mesh, marks);
+    const std::vector<Landmark> marks = landmarksFor(args.landmarks, mesh);
+    // A region placed at a landmark the landmarks file lacks: the message names both files.
+    std::vector<DetailRegion> regions = [&] {
+      try {
+        return loadDetailRegions(args.region, mesh, marks);
+      } catch (const IoError& e) {
+        if (args.landmarks.empty() || e.problem().find("landmarks given") == std::string::npos) throw;
+        throw IoError(e.path(), e.problem() + " in " + args.landmarks);
+      }
+    }();
     // The command line's pattern for regions without patterns of their own.
     std::optional<DetailPattern> given;
     if (!args.pattern.empty() || !args.formula.empty()) {

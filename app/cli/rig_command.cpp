@@ -60,8 +60,24 @@ int rig(const RigArgs& args) {
     o.up = args.up == "z" ? UpAxis::Z : UpAxis::Y;
     o.kmeans.seed = args.seed;
     const Scene scene = importScene(args.in).scene;
-    const std::vector<Landmark> marks =
-        args.landmarks.empty() ? std::vector<Landmark>{} : loadLandmarks(args.landmarks).landmarks;
+    const std::vector<Landmark> marks = landmarksFor(args.landmarks, scene.meshes.front());
+    if (!args.landmarks.empty()) {
+      // A file given for the rig must name something the rig places bones by.
+      static const char* const used[] = {"eye_inner_L",    "eye_inner_R",
+                                         "eye_outer_L",    "eye_outer_R",
+                                         "eyelid_upper_L", "eyelid_upper_R",
+                                         "eyelid_lower_L", "eyelid_lower_R",
+                                         "mouth_corner_L", "mouth_corner_R",
+                                         "lip_upper",      "lip_lower",
+                                         "nose_tip",       "chin"};
+      const bool any = std::any_of(marks.begin(), marks.end(), [](const Landmark& l) {
+        return std::find(std::begin(used), std::end(used), l.name) != std::end(used);
+      });
+      if (!any)
+        throw IoError(args.landmarks,
+                      "names none of the landmarks the rig uses (the mien-face-25 eye corners and lids, mouth corners, lips, "
+                      "nose tip, chin)");
+    }
     SubProgress rigProgress(&progress, 0.0, 0.8);
     AutoRigResult r = autoRig(scene, marks, o, rigProgress.get());
     // The clips.

@@ -41,8 +41,9 @@ int tears(const TearsArgs& args) {
     } else {
       if (args.landmarks.empty())
         throw InvalidInput("give --landmarks (with eyelid_lower_" + args.eye + " or eye_outer_" + args.eye + ") or --vertex");
+      const std::vector<Landmark> marks = landmarksFor(args.landmarks, scene.meshes[static_cast<size_t>(args.mesh)]);
       for (const std::string& name : {"eyelid_lower_" + args.eye, "eye_outer_" + args.eye})
-        for (const Landmark& l : loadLandmarks(args.landmarks).landmarks)
+        for (const Landmark& l : marks)
           if (vertex < 0 && l.name == name) {
             vertex = l.vertex >= 0 ? l.vertex : -1;
             from = name;
@@ -65,7 +66,15 @@ int tears(const TearsArgs& args) {
     if (args.seed) o.shedTear.shedShape.seed = *args.seed;
     SubProgress bakeProgress(&progress, 0.0, 0.85);
     const std::vector<TearSpec> specs = fromFile.empty() ? tearsAt(vertex, o) : fromFile;
-    const TearBakeResult r = bakeTears(scene, specs, o.settings, bakeProgress.get());
+    // A tear of the file that cannot be built is the file's fault: the message names it.
+    const TearBakeResult r = [&] {
+      try {
+        return bakeTears(scene, specs, o.settings, bakeProgress.get());
+      } catch (const InvalidInput& e) {
+        if (args.tearsFile.empty()) throw;
+        throw IoError(args.tearsFile, e.what());
+      }
+    }();
     nlohmann::json listed = nlohmann::json::array();
     for (const TearSpec& t : specs)
       listed.push_back({{"mesh", t.meshName()},

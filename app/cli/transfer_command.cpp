@@ -70,6 +70,8 @@ int transfer(const TransferArgs& args) {
     if (tmplScene.meshes.front().faces.empty()) throw IoError(args.templatePath, "its first mesh has no faces");
     if (targetScene.meshes.front().faces.empty()) throw IoError(args.targetPath, "its first mesh has no faces");
     LandmarkSet a = loadLandmarks(args.templateLandmarks), b = loadLandmarks(args.targetLandmarks);
+    checkLandmarkFile(args.templateLandmarks, a, tmplScene.meshes.front());
+    checkLandmarkFile(args.targetLandmarks, b, targetScene.meshes.front());
     std::vector<Expression> expressions = readExpressions(args, tmplScene.meshes.front());
     // --clean (seed §5.4: "pre-defined models have extra dangling mesh pieces"): small pieces are taken
     // off both first meshes before the fit; the index maps carry landmarks and expressions over, and the

@@ -115,7 +115,10 @@ DetailRegion readRegion(const Reader& r, const json& o, size_t index, const Mesh
         const Landmark* l = nullptr;
         for (const Landmark& k : landmarks)
           if (k.name == name) l = &k;
-        if (!l) r.bad(where + ": no landmark '" + name + "' (give the landmarks file)");
+        if (!l)
+          r.bad(where + ": no landmark '" + name + "'" +
+                (landmarks.empty() ? std::string(" (give the landmarks file)")
+                                   : " among the " + std::to_string(landmarks.size()) + " landmarks given"));
         centre = l->vertex >= 0 && l->vertex < mesh.vertexCount() ? Vec3(mesh.positions.row(l->vertex).transpose()) : l->position;
         if (o.contains("offset")) centre += r.vec3(o["offset"], where + ": \"offset\"");
       } else {

@@ -15,6 +15,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <map>
 #include <set>
 
@@ -26,9 +27,10 @@ struct CliRun {
   std::string out, err;
 };
 
-CliRun run(const std::string& args, const test::TempDir& dir) {
+// `wrapper` goes before the program (e.g. "timeout 120 ": a hang then exits 124).
+CliRun run(const std::string& args, const test::TempDir& dir, const std::string& wrapper = "") {
   const std::string errFile = dir.file(".stderr");
-  const std::string cmd = std::string(MIEN_CLI) + " " + args + " 2>" + errFile;
+  const std::string cmd = wrapper + std::string(MIEN_CLI) + " " + args + " 2>" + errFile;
   CliRun r;
   FILE* p = ::popen(cmd.c_str(), "r");
   std::array<char, 4096> buf{};
@@ -79,24 +81,6 @@ TEST(Cli, UsageErrorsExitTwo) {
   const CliRun version = run("--version", dir);
   EXPECT_EQ(version.code, 0);
   EXPECT_NE(version.out.find("OpenMesh"), std::string::npos) << version.out;
-}
-
-TEST(Cli, BadInputExitsThreeWithOneLineNamingTheFile) {
-  test::TempDir dir;
-  for (const auto& e : std::filesystem::directory_iterator(test::testData("bad"))) {
-    if (e.path().extension() == ".md") continue;
-    const std::string out = dir.file("out.glb");
-    for (const std::string& cmd : {"info " + q(e.path().string()), "convert " + q(e.path().string()) + " " + q(out)}) {
-      const CliRun r = run(cmd, dir);
-      EXPECT_EQ(r.code, 3) << cmd << "\n" << r.err;
-      EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
-      EXPECT_NE(r.err.find(e.path().filename().string()), std::string::npos) << r.err;
-      EXPECT_FALSE(std::filesystem::exists(out));
-    }
-  }
-  const CliRun missing = run("info " + q(dir.file("nope.obj")), dir);
-  EXPECT_EQ(missing.code, 3);
-  EXPECT_NE(missing.err.find("does not exist"), std::string::npos);
 }
 
 TEST(Cli, UnwritableOutputExitsThreeAndLeavesNothing) {
@@ -170,6 +154,72 @@ std::string demoFolder(const test::TempDir& dir) {
   return out;
 }
 }  // namespace
+
+// The malformed-input corpus (tests/data/bad): every file through every command that takes it exits 3
+// within two minutes with one line naming the file, and leaves nothing in the output folder. Meshes go
+// through info, convert, rig, tears, detail and transfer (as the target); landmarks/ through transfer
+// (either side), rig, tears and detail; regions/ through detail (morph targets, and maps); tears/
+// through tears.
+TEST(Cli, EveryMalformedFileIsRefusedByEveryCommandThatTakesIt) {
+  test::TempDir dir;
+  const std::string d = demoFolder(dir);
+  const std::string T = q(d + "/sample_template.glb"), TL = q(d + "/sample_template_landmarks.json");
+  const std::string G = q(d + "/sample_target.obj"), GL = q(d + "/sample_target_landmarks.json");
+  const std::string outDir = dir.file("out");
+  std::filesystem::create_directories(outDir);
+  const std::string out = q(outDir + "/result.glb");
+  test::writeText(dir.file("region.json"), R"({"name": "r", "vertices": [100, 101, 102, 103]})");
+  test::writeText(dir.file("at_landmark.json"), R"({"name": "r", "landmark": "nose_tip", "radius": 2})");
+  const std::string region = q(dir.file("region.json")), atLandmark = q(dir.file("at_landmark.json"));
+  std::map<std::string, std::function<std::vector<std::string>(const std::string&)>> commands;
+  commands[""] = [&](const std::string& f) {
+    return std::vector<std::string>{"info " + f,
+                                    "convert " + f + " " + out,
+                                    "rig " + f + " --out " + out,
+                                    "tears " + f + " --vertex 0 --out " + out,
+                                    "detail " + f + " --region " + region + " --pattern cheek --out " + out,
+                                    "transfer --template " + T + " --template-landmarks " + TL + " --target " + f +
+                                        " --target-landmarks " + GL + " --expressions-from " + T + " --out " + out};
+  };
+  commands["landmarks"] = [&](const std::string& f) {
+    return std::vector<std::string>{
+        "transfer --template " + T + " --template-landmarks " + f + " --target " + G + " --target-landmarks " + GL +
+            " --expressions-from " + T + " --out " + out,
+        "transfer --template " + T + " --template-landmarks " + TL + " --target " + G + " --target-landmarks " + f +
+            " --expressions-from " + T + " --out " + out,
+        "rig " + T + " --landmarks " + f + " --out " + out, "tears " + T + " --landmarks " + f + " --out " + out,
+        "detail " + T + " --region " + atLandmark + " --landmarks " + f + " --pattern cheek --out " + out};
+  };
+  commands["regions"] = [&](const std::string& f) {
+    return std::vector<std::string>{
+        "detail " + T + " --region " + f + " --landmarks " + TL + " --out " + out,
+        "detail " + T + " --region " + f + " --landmarks " + TL + " --normal-map " + q(outDir + "/n.png")};
+  };
+  commands["tears"] = [&](const std::string& f) {
+    return std::vector<std::string>{"tears " + T + " --tears " + f + " --out " + out};
+  };
+  int files = 0, runs = 0;
+  for (const auto& [folder, make] : commands) {
+    for (const auto& e : std::filesystem::directory_iterator(test::testData(folder.empty() ? "bad" : "bad/" + folder))) {
+      if (e.is_directory() || e.path().extension() == ".md") continue;
+      ++files;
+      for (const std::string& cmd : make(q(e.path().string()))) {
+        ++runs;
+        const CliRun r = run(cmd, dir, "timeout 120 ");
+        EXPECT_EQ(r.code, 3) << cmd << "\n" << r.err;
+        EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << cmd << "\n" << r.err;
+        EXPECT_NE(r.err.find(e.path().filename().string()), std::string::npos) << cmd << "\n" << r.err;
+        EXPECT_TRUE(std::filesystem::is_empty(outDir)) << cmd;
+        for (const auto& left : std::filesystem::directory_iterator(outDir)) std::filesystem::remove_all(left.path());
+      }
+    }
+  }
+  EXPECT_GE(files, 50);
+  EXPECT_GE(runs, 200);
+  const CliRun missing = run("info " + q(dir.file("nope.obj")), dir);
+  EXPECT_EQ(missing.code, 3);
+  EXPECT_NE(missing.err.find("does not exist"), std::string::npos);
+}
 
 TEST(Cli, TransferWritesOneMorphPerExpressionAndAReport) {
   test::TempDir dir;

@@ -19,7 +19,7 @@ TEST(BadInput, EveryCorpusFileIsRefusedCleanly) {
   int count = 0;
   for (const auto& e : std::filesystem::directory_iterator(test::testData("bad"))) {
     const std::string p = e.path().string();
-    if (e.path().extension() == ".md") continue;
+    if (e.is_directory() || e.path().extension() == ".md") continue;  // the subfolders hold other kinds of files
     ++count;
     try {
       (void)importScene(p);
