@@ -1,7 +1,9 @@
 #pragma once
 /// \file Atomic file writes: the bytes go to a temporary file beside the target, are flushed to disk,
 /// and replace the target by rename. A failed or cancelled write leaves the previous file untouched
-/// and no partial file behind.
+/// and no partial file behind; a writer killed outright (SIGKILL, power loss) leaves the previous file
+/// whole, and its temporary file (`.NAME.tmp-PID-XXXXXX`, named after the writer's process) is removed
+/// by the next write of that file once that process is gone.
 
 #include <string>
 #include <string_view>

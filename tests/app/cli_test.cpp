@@ -1,5 +1,6 @@
 // mien-cli run as a user runs it: exit codes, one-line errors naming the file, no partial output.
 #include "core/base/build_config.h"
+#include "core/base/rng.h"
 #include "core/io/atomic_file.h"
 #include "core/io/scene_io.h"
 #include "tests/support/fixtures.h"
@@ -9,15 +10,20 @@
 
 #include <gtest/gtest.h>
 
+#include <fcntl.h>
+#include <signal.h>
 #include <sys/wait.h>
+#include <unistd.h>
 #include <algorithm>
 #include <array>
+#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <functional>
 #include <map>
 #include <set>
+#include <thread>
 
 namespace mien {
 
@@ -98,6 +104,49 @@ TEST(Cli, UnwritableOutputExitsThreeAndLeavesNothing) {
 namespace mien {
 
 // A one-million-vertex head through the command line (label `slow`).
+// Crash safety: mien-cli killed outright (SIGKILL) at random moments while it converts a large head
+// onto an existing file, 100 times. The file is always whole and loadable, the old one or the new
+// one, never a partial file; the temporary files the killed writers left are gone after the next write.
+TEST(CliSlow, KilledWritesNeverLeaveAPartialFile) {
+  test::TempDir dir;
+  const std::string big = dir.file("big.glb"), out = dir.file("out.glb");
+  ASSERT_EQ(run("sample --out " + q(big) + " --vertices 30000", dir).code, 0);
+  ASSERT_EQ(run("sample --out " + q(out) + " --vertices 3000", dir).code, 0);
+  const int oldCount = importScene(out).scene.totalVertices(), newCount = importScene(big).scene.totalVertices();
+  ASSERT_NE(oldCount, newCount);
+  const auto t0 = std::chrono::steady_clock::now();
+  ASSERT_EQ(run("convert " + q(big) + " " + q(dir.file("probe.glb")), dir).code, 0);
+  const double full = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  Rng rng(11);
+  int killed = 0;
+  for (int trial = 0; trial < 100; ++trial) {
+    const pid_t pid = ::fork();
+    ASSERT_GE(pid, 0);
+    if (pid == 0) {
+      const int null = ::open("/dev/null", O_WRONLY);
+      ::dup2(null, 1);
+      ::dup2(null, 2);
+      ::execl(MIEN_CLI, MIEN_CLI, "convert", big.c_str(), out.c_str(), static_cast<char*>(nullptr));
+      ::_exit(127);
+    }
+    std::this_thread::sleep_for(std::chrono::duration<double>(rng.uniform(0.0, 1.1 * full)));
+    ::kill(pid, SIGKILL);
+    int status = 0;
+    ::waitpid(pid, &status, 0);
+    killed += WIFSIGNALED(status) ? 1 : 0;
+    int count = -1;
+    try {
+      count = importScene(out).scene.totalVertices();
+    } catch (const std::exception& e) {
+      ADD_FAILURE() << "trial " << trial << ": " << e.what();
+    }
+    EXPECT_TRUE(count == oldCount || count == newCount) << "trial " << trial << ": " << count;
+  }
+  EXPECT_GT(killed, 50);  // most were killed on the way, not after finishing
+  ASSERT_EQ(run("convert " + q(big) + " " + q(out), dir).code, 0);
+  for (const std::string& name : dir.entries()) EXPECT_EQ(name.rfind(".out.glb.tmp-", 0), std::string::npos) << name;
+}
+
 TEST(CliSlow, MillionVertexHeadConvertsAndReports) {
   test::TempDir dir;
   const CliRun s = run("sample --out " + q(dir.file("big.obj")) + " --vertices 1000000", dir);
