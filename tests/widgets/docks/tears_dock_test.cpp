@@ -7,6 +7,7 @@
 #include "widgets/docks/bones_dock.h"
 
 #include "core/io/scene_io.h"
+#include "core/io/tears_io.h"
 #include "core/rig/skinning.h"
 #include "core/spatial/triangle_index.h"
 #include "tests/support/temp_dir.h"
@@ -171,6 +172,22 @@ TEST(TearsDock, TearsAtAnEyePreviewAsWaterEditWithUndoAndBake) {
   dock->raise();
   QCoreApplication::processEvents();
   EXPECT_EQ(left->scene().meshes.size(), headMeshes + 2);
+  // Tear files: saved, and loaded back in one undo step; a bad file changes nothing.
+  const std::string saved = dir.file("tears.json");
+  ASSERT_TRUE(dock->saveTearsFile(QString::fromStdString(saved)));
+  const std::string kept = tearSpecsJson(dock->tears());
+  test::writeText(dir.file("bad.json"), R"({"tears": [{"kind": "drip", "start": 99999999}]})");
+  EXPECT_FALSE(dock->loadTearsFile(QString::fromStdString(dir.file("bad.json"))));
+  EXPECT_TRUE(dock->status()->text().contains("bad.json"));
+  EXPECT_EQ(tearSpecsJson(dock->tears()), kept);
+  dock->tearList()->setCurrentRow(0);
+  dock->removeCurrent();
+  ASSERT_EQ(dock->tears().size(), 1u);
+  const int loadStep = undo->index();
+  ASSERT_TRUE(dock->loadTearsFile(QString::fromStdString(saved)));
+  EXPECT_EQ(undo->index(), loadStep + 1);
+  EXPECT_EQ(tearSpecsJson(dock->tears()), kept);
+  EXPECT_FALSE(dock->saveTearsFile(QString::fromStdString(dir.file("no/such/folder/t.json"))));
   // Every tear away.
   dock->tearList()->setCurrentRow(1);
   dock->removeCurrent();
