@@ -2,6 +2,7 @@
 
 #include "core/base/errors.h"
 #include "core/io/atomic_file.h"
+#include "core/io/json_reader.h"
 
 #include <nlohmann/json.hpp>
 
@@ -12,29 +13,7 @@ namespace mien {
 namespace {
 using nlohmann::json;
 
-struct Reader {
-  const std::string& source;
-  [[noreturn]] void bad(const std::string& why) const { throw IoError(source, why); }
-  double number(const json& o, const char* key, double fallback, const std::string& where) const {
-    if (!o.contains(key)) return fallback;
-    if (!o[key].is_number() || !std::isfinite(o[key].get<double>())) bad(where + ": \"" + key + "\" must be a finite number");
-    return o[key].get<double>();
-  }
-  Vec3 vec3(const json& v, const std::string& what) const {
-    if (!v.is_array() || v.size() != 3) bad(what + " must be [x, y, z]");
-    Vec3 out;
-    for (int k = 0; k < 3; ++k) {
-      if (!v[static_cast<size_t>(k)].is_number()) bad(what + " must hold numbers");
-      out[k] = v[static_cast<size_t>(k)].get<double>();
-    }
-    if (!out.allFinite()) bad(what + " is not finite");
-    return out;
-  }
-  std::pair<double, double> pair(const json& v, const std::string& what) const {
-    if (!v.is_array() || v.size() != 2 || !v[0].is_number() || !v[1].is_number()) bad(what + " must be [a, b]");
-    return {v[0].get<double>(), v[1].get<double>()};
-  }
-};
+using json_fields::Reader;
 
 DetailPattern readPattern(const Reader& r, const json& o, const std::string& where) {
   if (!o.is_object()) r.bad(where + ": a pattern must be an object");

@@ -2,6 +2,7 @@
 
 #include "core/base/errors.h"
 #include "core/io/atomic_file.h"
+#include "core/io/json_reader.h"
 
 #include <nlohmann/json.hpp>
 
@@ -12,22 +13,7 @@ namespace mien {
 namespace {
 using nlohmann::json;
 
-struct Reader {
-  const std::string& source;
-  [[noreturn]] void bad(const std::string& why) const { throw IoError(source, why); }
-  double number(const json& o, const char* key, double fallback, const std::string& where) const {
-    if (!o.contains(key)) return fallback;
-    if (!o[key].is_number() || !std::isfinite(o[key].get<double>())) bad(where + ": \"" + key + "\" must be a finite number");
-    return o[key].get<double>();
-  }
-  int integer(const json& o, const char* key, int fallback, const std::string& where) const {
-    if (!o.contains(key)) return fallback;
-    if (!o[key].is_number_integer()) bad(where + ": \"" + key + "\" must be a whole number");
-    const auto v = o[key].get<long long>();
-    if (v < -1000000000LL || v > 1000000000LL) bad(where + ": \"" + key + "\" is out of range");
-    return static_cast<int>(v);
-  }
-};
+using json_fields::Reader;
 
 TearSpec readTear(const Reader& r, const json& o, size_t index, const MeshPart& skin) {
   const std::string where = "tear " + std::to_string(index + 1);
@@ -98,11 +84,8 @@ TearSpec readTear(const Reader& r, const json& o, size_t index, const MeshPart& 
       h.seed = s["seed"].get<std::uint64_t>();
     }
     if (s.contains("up")) {
-      const json& u = s["up"];
-      if (!u.is_array() || u.size() != 3 || !u[0].is_number() || !u[1].is_number() || !u[2].is_number())
-        r.bad(w + ": \"up\" must be [x, y, z]");
-      h.up = Vec3(u[0].get<double>(), u[1].get<double>(), u[2].get<double>());
-      if (!h.up.allFinite() || h.up.norm() == 0.0) r.bad(w + ": \"up\" must be a non-zero direction");
+      h.up = r.vec3(s["up"], w + ": \"up\"");
+      if (h.up.norm() == 0.0) r.bad(w + ": \"up\" must be a non-zero direction");
     }
   }
   return t;

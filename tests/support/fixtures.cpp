@@ -117,6 +117,17 @@ Scene riggedColumn() {
 }
 
 std::string sharedData(const std::string& relative) { return std::string(MIEN_SHARED_DATA) + "/" + relative; }
+const SampleHead& sampleHead() {
+  static const SampleHead h = makeSampleHead();
+  return h;
+}
+
+int sampleLandmark(const std::string& name) {
+  for (const Landmark& l : sampleHead().landmarks)
+    if (l.name == name) return l.vertex;
+  return -1;
+}
+
 std::string testData(const std::string& relative) { return std::string(MIEN_TEST_DATA) + "/" + relative; }
 
 }  // namespace mien::test

@@ -2,6 +2,7 @@
 /// \file Procedural test meshes and helpers shared by the tests.
 
 #include "core/mesh/scene.h"
+#include "core/sample/sample_head.h"
 
 #include <string>
 
@@ -18,6 +19,10 @@ double signedVolume(const MeshPart& m);
 /// A small skinned, animated scene: a 3-joint chain bending a quad column, one morph target and an
 /// animation of both the joints and the morph weight.
 Scene riggedColumn();
+/// The built-in sample head at its default options, made once.
+const SampleHead& sampleHead();
+/// The vertex of a landmark of sampleHead() by name, or -1.
+int sampleLandmark(const std::string& name);
 /// Path of a real mesh in ../shared/data (the test is only registered when it exists).
 std::string sharedData(const std::string& relative);
 /// Path of a file in tests/data.

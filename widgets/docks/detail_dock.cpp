@@ -45,7 +45,12 @@ const PatternKind kKinds[] = {
 }  // namespace
 
 DetailDock::DetailDock(Document* doc, SplitView* views, Timeline* timeline, JobRunner run, QWidget* parent)
-    : QDockWidget(tr("Detail"), parent), m_doc(doc), m_views(views), m_timeline(timeline), m_run(std::move(run)) {
+    : QDockWidget(tr("Detail"), parent),
+      m_doc(doc),
+      m_views(views),
+      m_timeline(timeline),
+      m_run(std::move(run)),
+      m_edits(doc, kOption, kDetailEditId) {
   setObjectName(QStringLiteral("DetailDock"));
   auto* body = new QWidget(this);
   auto* layout = new QVBoxLayout(body);
@@ -227,12 +232,7 @@ DetailDock::DetailDock(Document* doc, SplitView* views, Timeline* timeline, JobR
   refresh();
 }
 
-const MeshPart* DetailDock::mesh() const {
-  const Project& p = m_doc->project();
-  const SourceMesh* s = p.find(headRole(p, m_views->left()->role()));
-  if (!s || !s->scene || s->scene->meshes.empty()) return nullptr;
-  return &s->scene->meshes.front();
-}
+const MeshPart* DetailDock::mesh() const { return headMesh(m_doc->project(), m_views->left()->role()); }
 
 double DetailDock::duration() const { return m_timeline->duration(); }
 
@@ -249,16 +249,7 @@ std::vector<DetailRegion> DetailDock::regions() const {
 }
 
 void DetailDock::setRegions(const std::vector<DetailRegion>& regions, const QString& text, const QString& field) {
-  Project next = m_doc->project();
-  if (regions.empty())
-    next.options.erase(kOption);
-  else
-    next.options[kOption] = detailRegionsJson(regions);
-  QUndoStack* undo = m_doc->undoStack();
-  const bool continuing = !field.isEmpty() && field == m_lastField && undo->index() == m_lastIndex;
-  undo->push(new ProjectCommand(m_doc, std::move(next), text, field.isEmpty() ? -1 : kDetailEditId, continuing));
-  m_lastField = field;
-  m_lastIndex = undo->index();
+  m_edits.set(regions.empty() ? std::string() : detailRegionsJson(regions), text, field);
 }
 
 bool DetailDock::addRegionFromSelection() {
@@ -626,7 +617,7 @@ void DetailDock::setLayerTool(LayerTool* tool) {
     const std::vector<DetailRegion> all = regions();
     const int i = m_list->currentRow();
     if (i >= 0 && i < static_cast<int>(all.size())) m_dragStart = all[static_cast<size_t>(i)].layer;
-    m_lastField.clear();  // each drag is its own undo step
+    m_edits.breakRun();  // each drag is its own undo step
   });
   connect(tool, &LayerTool::dragged, this, [this](LayerTool::Mode mode, double dx, double dy, double degrees, double ratio) {
     std::vector<DetailRegion> all = regions();

@@ -17,6 +17,7 @@
 /// background, as one undo step.
 
 #include "core/detail/detail_layer.h"
+#include "widgets/docks/dock_support.h"
 #include "widgets/document/job.h"
 #include "widgets/viewport/layer_tool.h"
 
@@ -121,9 +122,8 @@ class DetailDock : public QDockWidget {
   bool m_loading = false;
   bool m_previewing = false;
   bool m_shown = false;  // the panel is on screen: not closed, not behind another tab
-  QString m_lastField;
+  OptionEdits m_edits;
   PatternLayer m_dragStart;  // the layer as it was when the gizmo's drag began
-  int m_lastIndex = -1;
   // The live preview: evaluators over the template mesh, rebuilt when the regions change.
   std::string m_cachedKey;
   const void* m_cachedScene = nullptr;

@@ -1,11 +1,14 @@
 #pragma once
-/// \file What the panels that edit the template view's head share: a spin box set up the same way, and
-/// the project role of the head a view shows.
+/// \file What the panels that edit the template view's head share: a spin box set up the same way, the
+/// head a view shows, and the undo steps of a panel's project option.
 
 #include "core/project/project.h"
+#include "widgets/document/commands.h"
+#include "widgets/document/document.h"
 
 #include <QDoubleSpinBox>
 #include <QString>
+#include <QUndoStack>
 
 #include <string>
 
@@ -28,5 +31,43 @@ inline std::string headRole(const Project& p, const std::string& shown) {
   if (shown == "rig" || shown == "detail" || shown == "tears" || shown.empty()) return p.find("template") ? "template" : shown;
   return shown;
 }
+
+/// The first mesh of that head, or null when there is none.
+inline const MeshPart* headMesh(const Project& p, const std::string& shown) {
+  const SourceMesh* s = p.find(headRole(p, shown));
+  if (!s || !s->scene || s->scene->meshes.empty()) return nullptr;
+  return &s->scene->meshes.front();
+}
+
+/// Edits of one project option (a panel's JSON: detail regions, tears) as undo steps; a run of edits to
+/// one field (a spin box held down) merges into one step.
+class OptionEdits {
+ public:
+  OptionEdits(Document* doc, std::string option, int mergeId) : m_doc(doc), m_option(std::move(option)), m_mergeId(mergeId) {}
+  /// Sets the option to `json` (empty removes it) as the undo step `text`; a non-empty `field` merges
+  /// with the previous edit of the same field when nothing came between.
+  void set(const std::string& json, const QString& text, const QString& field = {}) {
+    Project next = m_doc->project();
+    if (json.empty())
+      next.options.erase(m_option);
+    else
+      next.options[m_option] = json;
+    QUndoStack* undo = m_doc->undoStack();
+    const bool continuing = !field.isEmpty() && field == m_lastField && undo->index() == m_lastIndex;
+    undo->push(new ProjectCommand(m_doc, std::move(next), text, field.isEmpty() ? -1 : m_mergeId, continuing));
+    m_lastField = field;
+    m_lastIndex = undo->index();
+  }
+  /// The next edit starts a step of its own, even of the same field.
+  void breakRun() { m_lastField.clear(); }
+  [[nodiscard]] const std::string& option() const { return m_option; }
+
+ private:
+  Document* m_doc;
+  std::string m_option;
+  int m_mergeId;
+  QString m_lastField;
+  int m_lastIndex = -1;
+};
 
 }  // namespace mien::widgets

@@ -43,7 +43,12 @@ const Animation* clipNamed(const Scene& scene, const std::string& name) {
 }  // namespace
 
 TearsDock::TearsDock(Document* doc, SplitView* views, Timeline* timeline, JobRunner run, QWidget* parent)
-    : QDockWidget(tr("Tears"), parent), m_doc(doc), m_views(views), m_timeline(timeline), m_run(std::move(run)) {
+    : QDockWidget(tr("Tears"), parent),
+      m_doc(doc),
+      m_views(views),
+      m_timeline(timeline),
+      m_run(std::move(run)),
+      m_edits(doc, kOption, kTearsEditId) {
   setObjectName(QStringLiteral("TearsDock"));
   auto* body = new QWidget(this);
   auto* layout = new QVBoxLayout(body);
@@ -199,12 +204,7 @@ void TearsDock::giveViewBack() {
   m_previewing = false;
 }
 
-const MeshPart* TearsDock::mesh() const {
-  const Project& p = m_doc->project();
-  const SourceMesh* s = p.find(headRole(p, m_views->left()->role()));
-  if (!s || !s->scene || s->scene->meshes.empty()) return nullptr;
-  return &s->scene->meshes.front();
-}
+const MeshPart* TearsDock::mesh() const { return headMesh(m_doc->project(), m_views->left()->role()); }
 
 int TearsDock::selectedVertex() const {
   const Project& p = m_doc->project();
@@ -228,16 +228,7 @@ std::vector<TearSpec> TearsDock::tears() const {
 }
 
 void TearsDock::setTears(const std::vector<TearSpec>& tears, const QString& text, const QString& field) {
-  Project next = m_doc->project();
-  if (tears.empty())
-    next.options.erase(kOption);
-  else
-    next.options[kOption] = tearSpecsJson(tears);
-  QUndoStack* undo = m_doc->undoStack();
-  const bool continuing = !field.isEmpty() && field == m_lastField && undo->index() == m_lastIndex;
-  undo->push(new ProjectCommand(m_doc, std::move(next), text, field.isEmpty() ? -1 : kTearsEditId, continuing));
-  m_lastField = field;
-  m_lastIndex = undo->index();
+  m_edits.set(tears.empty() ? std::string() : tearSpecsJson(tears), text, field);
 }
 
 bool TearsDock::addTear(TearKind kind) {

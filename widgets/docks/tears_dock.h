@@ -17,6 +17,7 @@
 /// background, as one undo step, following the head's clip when Follow names one.
 
 #include "core/tears/tear_bake.h"
+#include "widgets/docks/dock_support.h"
 #include "widgets/document/job.h"
 
 #include <QDockWidget>
@@ -104,8 +105,7 @@ class TearsDock : public QDockWidget {
   bool m_loading = false;
   bool m_previewing = false;
   bool m_shown = false;
-  QString m_lastField;
-  int m_lastIndex = -1;
+  OptionEdits m_edits;
   int m_builds = 0;
   // The live preview: a built tear per spec (keyed by its JSON without timing) for one mesh.
   std::map<std::string, std::shared_ptr<TearAnimator>> m_cache;

@@ -4,16 +4,14 @@
 
 #include "core/base/errors.h"
 #include "core/sample/sample_head.h"
+#include "tests/support/fixtures.h"
 
 #include <gtest/gtest.h>
 
 namespace mien {
 
 namespace {
-const MeshPart& skin() {
-  static const SampleHead h = makeSampleHead();
-  return h.scene.meshes[0];
-}
+const MeshPart& skin() { return test::sampleHead().scene.meshes[0]; }
 }  // namespace
 
 TEST(TearsIo, EveryFieldRoundTripsAndOmittedOnesTakeTheDefaults) {

@@ -15,15 +15,8 @@
 namespace mien {
 
 namespace {
-const SampleHead& head() {
-  static const SampleHead h = makeSampleHead();
-  return h;
-}
-int landmark(const char* name) {
-  for (const Landmark& l : head().landmarks)
-    if (l.name == name) return l.vertex;
-  return -1;
-}
+const SampleHead& head() { return test::sampleHead(); }
+int landmark(const char* name) { return test::sampleLandmark(name); }
 }  // namespace
 
 TEST(ShedTear, ThePathRunsDownFromTheEye) {

@@ -7,21 +7,15 @@
 #include "core/rig/skinning.h"
 #include "core/sample/sample_head.h"
 #include "core/spatial/triangle_index.h"
+#include "tests/support/fixtures.h"
 
 #include <gtest/gtest.h>
 
 namespace mien {
 
 namespace {
-const SampleHead& head() {
-  static const SampleHead h = makeSampleHead();
-  return h;
-}
-int landmark(const char* name) {
-  for (const Landmark& l : head().landmarks)
-    if (l.name == name) return l.vertex;
-  return -1;
-}
+const SampleHead& head() { return test::sampleHead(); }
+int landmark(const char* name) { return test::sampleLandmark(name); }
 int meshIndex(const Scene& s, const std::string& name) {
   for (size_t i = 0; i < s.meshes.size(); ++i)
     if (s.meshes[i].name == name) return static_cast<int>(i);
