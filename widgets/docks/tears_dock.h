@@ -14,7 +14,8 @@
 /// "tears.list", the JSON of core/io/tears_io.h), so they are saved with it. While the panel is shown it
 /// owns the shared timeline, which plays and scrubs the tears in the template view (drawn as water);
 /// Bake writes the timeline's frames into the project's "tears" mesh (File > Export, mesh Tears) in the
-/// background, as one undo step, following the head's clip when Follow names one.
+/// background, as one undo step, following the head's clip when Follow names one. Save and Load write
+/// and read tear files (what `mien-cli tears --tears` takes).
 
 #include "core/tears/tear_bake.h"
 #include "widgets/docks/dock_support.h"
