@@ -267,9 +267,7 @@ bool TearsDock::addTear(TearKind kind) {
   const std::string base = t.meshName();
   for (int k = 2; taken.count(t.meshName()); ++k) t.name = base + "_" + std::to_string(k);
   try {
-    auto built = std::make_shared<TearAnimator>(*m, t);
-    ++m_builds;
-    m_cache[tearSpecsJson({TearAnimator::withoutTiming(t)})] = std::move(built);
+    (void)built(t, *m);
   } catch (const Error& e) {
     m_status->setText(tr("No tear from %1: %2").arg(from, QString::fromStdString(e.what())));
     return false;
@@ -324,9 +322,7 @@ bool TearsDock::pathFromSelection() {
   t.start = *std::max_element(t.painted.begin(), t.painted.end(),
                               [&](int a, int b) { return m->positions.row(a).dot(up) < m->positions.row(b).dot(up); });
   try {
-    auto built = std::make_shared<TearAnimator>(*m, t);
-    ++m_builds;
-    m_cache[tearSpecsJson({TearAnimator::withoutTiming(t)})] = std::move(built);
+    (void)built(t, *m);
   } catch (const Error& e) {
     m_status->setText(tr("Not a path: %1").arg(QString::fromStdString(e.what())));
     return false;
@@ -443,39 +439,29 @@ void TearsDock::showAt(double seconds) {
   if (!s || !s->scene || s->scene->meshes.empty()) return;
   const std::vector<TearSpec> all = tears();
   if (all.empty()) return;
-  if (m_cachedScene != s->scene.get()) {
-    m_cache.clear();
-    m_cachedScene = s->scene.get();
-  }
   Scene shown = *s->scene;
   // The head as the followed clip places it, or at rest.
   if (const Animation* clip = clipNamed(*s->scene, m_follow->currentData().toString().toStdString()))
     for (size_t m = 0; m < shown.meshes.size(); ++m)
       shown.meshes[m].positions = animatedPositions(*s->scene, static_cast<int>(m), *clip, seconds);
   const MatrixX3d skin = shown.meshes.front().positions;
-  std::map<std::string, std::shared_ptr<TearAnimator>> used;
+  std::set<const TearAnimator*> used;
   QStringList problems;
   std::vector<int> marked;
   for (size_t k = 0; k < all.size(); ++k) {
     const TearSpec& spec = all[k];
-    const std::string key = tearSpecsJson({TearAnimator::withoutTiming(spec)});
     std::shared_ptr<TearAnimator> tear;
-    if (const auto it = m_cache.find(key); it != m_cache.end()) tear = it->second;
     try {
-      if (!tear) {
-        tear = std::make_shared<TearAnimator>(s->scene->meshes.front(), spec);
-        ++m_builds;
-      }
-      tear->setTiming(spec);
+      tear = built(spec, s->scene->meshes.front());
       shown.meshes.push_back(tear->at(seconds, skin));
     } catch (const Error& e) {
       problems << tr("%1: %2").arg(QString::fromStdString(spec.meshName()), QString::fromStdString(e.what()));
       continue;
     }
-    used[key] = tear;
+    used.insert(tear.get());
     if (static_cast<int>(k) == m_list->currentRow()) marked = tear->shed() ? tear->shed()->path : std::vector<int>{spec.start};
   }
-  m_cache = std::move(used);
+  std::erase_if(m_cache, [&](const auto& entry) { return !used.count(entry.second.get()); });  // tears no longer there
   m_views->left()->setScene(shown, false);
   m_views->left()->setHighlight(0, marked);
   m_previewing = true;
@@ -514,6 +500,26 @@ bool TearsDock::saveTearsFile(const QString& path) {
   return true;
 }
 
+std::shared_ptr<TearAnimator> TearsDock::built(const TearSpec& spec, const MeshPart& skin) {
+  if (m_cachedSkin != &skin) {  // another head: nothing built before fits it
+    m_cache.clear();
+    m_cachedSkin = &skin;
+  }
+  const std::string key = tearSpecsJson({TearAnimator::withoutTiming(spec)});
+  std::shared_ptr<TearAnimator>& tear = m_cache[key];
+  if (!tear) {
+    try {
+      tear = std::make_shared<TearAnimator>(skin, spec);
+    } catch (...) {
+      m_cache.erase(key);
+      throw;
+    }
+    ++m_builds;
+  }
+  tear->setTiming(spec);
+  return tear;
+}
+
 void TearsDock::frameCurrent() {
   // The current tear over the whole clip, with its start.
   const Project& p = m_doc->project();
@@ -524,9 +530,9 @@ void TearsDock::frameCurrent() {
   const MeshPart& skin = s->scene->meshes.front();
   Box3 box;
   try {
-    const TearAnimator tear(skin, all[static_cast<size_t>(i)]);
+    const std::shared_ptr<TearAnimator> tear = built(all[static_cast<size_t>(i)], skin);
     for (const double t : {0.0, 0.5 * m_timeline->duration(), m_timeline->duration()}) {
-      const MeshPart m = tear.at(t, skin.positions);
+      const MeshPart m = tear->at(t, skin.positions);
       for (Eigen::Index v = 0; v < m.vertexCount(); ++v) box.extend(m.positions.row(v).transpose());
     }
   } catch (const Error&) {

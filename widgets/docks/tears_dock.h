@@ -108,9 +108,11 @@ class TearsDock : public QDockWidget {
   bool m_shown = false;
   OptionEdits m_edits;
   int m_builds = 0;
-  // The live preview: a built tear per spec (keyed by its JSON without timing) for one mesh.
-  std::map<std::string, std::shared_ptr<TearAnimator>> m_cache;
-  const void* m_cachedScene = nullptr;
+  /// The tear of `spec` on `skin`, built once (keyed by its JSON without timing) and re-timed.
+  /// \throws Error when it cannot be built
+  std::shared_ptr<TearAnimator> built(const TearSpec& spec, const MeshPart& skin);
+  std::map<std::string, std::shared_ptr<TearAnimator>> m_cache;  // the live preview's built tears, for one skin
+  const void* m_cachedSkin = nullptr;
 };
 
 }  // namespace mien::widgets

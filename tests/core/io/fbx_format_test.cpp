@@ -2,6 +2,7 @@
 #include "core/io/scene_io.h"
 #include "core/sample/sample_head.h"
 #include "core/spatial/point_index.h"
+#include "core/tears/tear_bake.h"
 #include "tests/support/fixtures.h"
 #include "tests/support/temp_dir.h"
 
@@ -135,12 +136,7 @@ TEST(FbxFormat, MaterialsComeBackAsTheirPhongFallback) {
   s.meshes.push_back(test::gridQuads(3, "water"));
   s.meshes.push_back(test::gridQuads(2, "plain"));
   s.meshes.push_back(test::gridQuads(2, "skin"));
-  Material& w = s.meshes[0].material;
-  w.name = "tear_water";
-  w.baseColor = Eigen::Vector4d(0.9, 0.95, 1.0, 1.0);
-  w.roughness = 0.04;
-  w.transmission = 1.0;
-  w.ior = 1.333;
+  const Material& w = s.meshes[0].material = tearWater();  // clear, glossy, refracting
   Material& k = s.meshes[2].material;
   k.name = "skin";
   k.baseColor = Eigen::Vector4d(0.8, 0.6, 0.5, 1.0);

@@ -2,6 +2,7 @@
 #include "core/io/atomic_file.h"
 #include "core/io/scene_io.h"
 #include "core/sample/sample_head.h"
+#include "core/tears/tear_bake.h"
 #include "tests/support/fixtures.h"
 #include "tests/support/temp_dir.h"
 
@@ -56,12 +57,7 @@ TEST(GltfFormat, MaterialsWithTransmissionAndIorRoundTrip) {
   Scene s;
   s.meshes.push_back(test::gridQuads(3, "water"));
   s.meshes.push_back(test::gridQuads(2, "plain"));
-  Material& w = s.meshes[0].material;
-  w.name = "tear_water";
-  w.baseColor = Eigen::Vector4d(0.9, 0.95, 1.0, 1.0);
-  w.roughness = 0.04;
-  w.transmission = 1.0;
-  w.ior = 1.333;
+  const Material& w = s.meshes[0].material = tearWater();  // clear, glossy, refracting
   test::TempDir dir;
   exportScene(s, dir.file("m.gltf"));
   // The extensions are declared as glTF requires, and only the water has a material.
