@@ -1,5 +1,5 @@
 # One static library per module, linked one way (DESIGN.md):
-# base <- mesh <- spatial <- {transfer, rig, detail <- tears} <- sample <- io <- project
+# base <- mesh <- spatial <- {transfer, rig, detail <- tears} <- anim <- sample <- io <- project
 function(mien_core_module name)
   cmake_parse_arguments(M "" "" "SOURCES;DEPS;PRIVATE_DEPS" ${ARGN})
   add_library(mien_core_${name} STATIC ${M_SOURCES})
@@ -16,6 +16,7 @@ add_subdirectory(transfer)
 add_subdirectory(rig)
 add_subdirectory(detail)
 add_subdirectory(tears)
+add_subdirectory(anim)
 add_subdirectory(sample)
 add_subdirectory(io)
 add_subdirectory(project)

@@ -25,7 +25,7 @@ mien_test(core_sample_test SOURCES core/sample/sample_head_test.cpp LIBS mien::s
 find_package(OpenEXR CONFIG REQUIRED)  # the image tests read the maps back
 find_package(PNG REQUIRED)
 mien_test(core_io_test SOURCES core/io/atomic_file_test.cpp core/io/obj_format_test.cpp core/io/gltf_format_test.cpp core/io/fbx_format_test.cpp
-  core/io/assimp_import_test.cpp core/io/round_trip_test.cpp core/io/landmarks_io_test.cpp core/io/bad_input_test.cpp core/io/detail_io_test.cpp core/io/tears_io_test.cpp core/io/image_io_test.cpp
+  core/io/assimp_import_test.cpp core/io/round_trip_test.cpp core/io/landmarks_io_test.cpp core/io/bad_input_test.cpp core/io/detail_io_test.cpp core/io/tears_io_test.cpp core/io/performance_io_test.cpp core/io/image_io_test.cpp
   LIBS mien::spatial OpenEXR::OpenEXR PNG::PNG LABELS unit)
 
 mien_test(core_rig_test SOURCES core/rig/clustering_test.cpp core/rig/auto_rig_test.cpp core/rig/fit_bones_test.cpp LIBS mien::rig mien::sample LABELS unit)
@@ -35,6 +35,8 @@ mien_test(core_detail_test SOURCES core/detail/pattern_test.cpp core/detail/deta
   LIBS mien::detail mien::sample LABELS unit)
 mien_test(core_transfer_test SOURCES core/transfer/align_test.cpp core/transfer/fit_test.cpp
   core/transfer/expression_clip_test.cpp LIBS mien::transfer mien::sample mien::io LABELS unit)
+mien_test(core_anim_test SOURCES core/anim/handle_deform_test.cpp core/anim/shape_edit_test.cpp core/anim/performance_test.cpp
+  LIBS mien::anim mien::sample LABELS unit)
 mien_test(core_project_test SOURCES core/project/project_file_test.cpp LIBS mien::project LABELS unit)
 
 if(MIEN_HAVE_SHARED_DATA)

@@ -327,6 +327,18 @@ std::string writeGltf(const Scene& scene, bool binary, const ExportOptions& opti
     if (!names.empty()) {
       tinygltf::Value::Object extras;
       extras["targetNames"] = tinygltf::Value(names);
+      if (!m.combinations.empty()) {
+        tinygltf::Value::Array combos;
+        for (const MorphCombination& c : m.combinations) {
+          tinygltf::Value::Object o;
+          o["target"] = tinygltf::Value(c.target);
+          tinygltf::Value::Array drivers;
+          for (const std::string& d : c.drivers) drivers.emplace_back(d);
+          o["drivers"] = tinygltf::Value(drivers);
+          combos.emplace_back(o);
+        }
+        extras["mienCombinations"] = tinygltf::Value(combos);
+      }
       mesh.extras = tinygltf::Value(extras);
     }
     b.model.meshes.push_back(mesh);
@@ -743,6 +755,30 @@ ImportResult readGltf(const std::string& path, const std::string& bytes, bool bi
         mt.deltas.row(v) = (xf.linear() * Vec3(T[t][3 * r], T[t][3 * r + 1], T[t][3 * r + 2])).transpose();
       }
       part.morphTargets.push_back(std::move(mt));
+    }
+    // Corrective shapes written by Mien; a rule that names shapes the mesh lacks is dropped with a warning.
+    if (gmesh.extras.Has("mienCombinations") && gmesh.extras.Get("mienCombinations").IsArray()) {
+      const auto& combos = gmesh.extras.Get("mienCombinations");
+      for (size_t i = 0; i < combos.ArrayLen(); ++i) {
+        const auto& o = combos.Get(static_cast<int>(i));
+        MorphCombination c;
+        if (o.Has("target") && o.Get("target").IsString()) c.target = o.Get("target").Get<std::string>();
+        if (o.Has("drivers") && o.Get("drivers").IsArray())
+          for (size_t k = 0; k < o.Get("drivers").ArrayLen(); ++k)
+            if (o.Get("drivers").Get(static_cast<int>(k)).IsString())
+              c.drivers.push_back(o.Get("drivers").Get(static_cast<int>(k)).Get<std::string>());
+        auto named = [&](const std::string& n) {
+          return std::any_of(part.morphTargets.begin(), part.morphTargets.end(),
+                             [&](const MorphTarget& t) { return t.name == n; });
+        };
+        const bool ok =
+            named(c.target) && c.drivers.size() >= 2 &&
+            std::all_of(c.drivers.begin(), c.drivers.end(), [&](const std::string& d) { return d != c.target && named(d); });
+        if (ok)
+          part.combinations.push_back(std::move(c));
+        else
+          result.warnings.push_back("mesh '" + part.name + "': a corrective-shape rule names missing shapes; it was dropped");
+      }
     }
     if (hasSkin && !J.empty()) {
       part.skin.offsets.push_back(0);

@@ -97,6 +97,15 @@ void validateScene(const Scene& scene) {
             [&] { return where + " has normals for the wrong number of corners"; });
     for (const auto& t : m.morphTargets)
       require(t.deltas.rows() == nv, [&] { return where + " morph target '" + t.name + "' has the wrong vertex count"; });
+    for (const auto& c : m.combinations) {
+      auto has = [&](const std::string& name) {
+        return std::any_of(m.morphTargets.begin(), m.morphTargets.end(), [&](const MorphTarget& t) { return t.name == name; });
+      };
+      require(has(c.target), [&] { return where + " has a combination for a missing morph target '" + c.target + "'"; });
+      require(c.drivers.size() >= 2, [&] { return where + " combination '" + c.target + "' has fewer than two drivers"; });
+      for (const auto& d : c.drivers)
+        require(d != c.target && has(d), [&] { return where + " combination '" + c.target + "' has a bad driver '" + d + "'"; });
+    }
     if (!m.skin.empty()) {
       require(static_cast<int>(m.skin.offsets.size()) == nv + 1,
               [&] { return where + " has skin weights for the wrong vertex count"; });

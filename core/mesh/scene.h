@@ -19,6 +19,16 @@ struct MorphTarget {
   MatrixX3d deltas;  ///< #V by 3, added to the base positions at weight 1
 };
 
+/// A corrective (combination) shape: morph target `target` is on by the product of the weights of its
+/// `drivers` (e.g. jawOpen × mouthSmile_L), as riggers build them with drivers or combination nodes.
+/// glTF and FBX have no drivers, so every clip Mien writes keys the target's weight as that product;
+/// the rule itself travels in glTF as `mesh.extras.mienCombinations` and in project files.
+struct MorphCombination {
+  std::string target;                ///< the corrective morph target's name
+  std::vector<std::string> drivers;  ///< two or more other morph targets of the same mesh
+  friend bool operator==(const MorphCombination&, const MorphCombination&) = default;
+};
+
 /// Per-vertex joint influences, compressed: vertex v has `joints/weights[offsets[v] .. offsets[v+1])`.
 struct SkinWeights {
   std::vector<int> offsets;    ///< #V+1, empty when the mesh is not skinned
@@ -49,6 +59,7 @@ struct MeshPart {
   MatrixX2d cornerUVs;      ///< #corners by 2, or empty
   MatrixX3d cornerNormals;  ///< #corners by 3 unit normals, or empty (then computed on export)
   std::vector<MorphTarget> morphTargets;
+  std::vector<MorphCombination> combinations;  ///< corrective shapes among `morphTargets`
   SkinWeights skin;
   Material material;
 

@@ -1,6 +1,7 @@
 #include "core/rig/skin_weights.h"
 
 #include "core/base/errors.h"
+#include "core/mesh/laplacian.h"
 
 #include <Eigen/SparseCholesky>
 
@@ -25,29 +26,17 @@ SkinWeights heatWeights(const MatrixX3d& V, const MatrixX3i& F, const std::vecto
   if (options.maxInfluences < 1) throw InvalidInput("bone heat: needs at least one influence per vertex");
   if (n > 0 && F.size() > 0 && (F.minCoeff() < 0 || F.maxCoeff() >= n))
     throw InvalidInput("bone heat: a face index is out of range");
-  // Cotangent stiffness and lumped areas.
+  // Cotangent stiffness (negative cotangents dropped: the solve then keeps weights in [0, 1]) and
+  // lumped areas.
+  const Eigen::SparseMatrix<double> stiffness = cotanLaplacian(V, F, {.clampNegative = true});
+  const Eigen::VectorXd area = lumpedMass(V, F);
   std::vector<Eigen::Triplet<double>> t;
-  t.reserve(static_cast<size_t>(F.rows()) * 12);
-  Eigen::VectorXd area = Eigen::VectorXd::Zero(n);
+  t.reserve(static_cast<size_t>(stiffness.nonZeros() + n));
+  for (int k = 0; k < stiffness.outerSize(); ++k)
+    for (Eigen::SparseMatrix<double>::InnerIterator it(stiffness, k); it; ++it)
+      t.emplace_back(static_cast<int>(it.row()), static_cast<int>(it.col()), it.value());
   double meanEdge = 0.0;
-  for (Eigen::Index f = 0; f < F.rows(); ++f) {
-    const int idx[3] = {F(f, 0), F(f, 1), F(f, 2)};
-    const Vec3 p[3] = {V.row(idx[0]).transpose(), V.row(idx[1]).transpose(), V.row(idx[2]).transpose()};
-    const double a2 = (p[1] - p[0]).cross(p[2] - p[0]).norm();
-    for (int k = 0; k < 3; ++k) area(idx[k]) += a2 / 6.0;
-    meanEdge += (p[1] - p[0]).norm();
-    if (!(a2 > 0.0)) continue;
-    for (int k = 0; k < 3; ++k) {
-      const int i = idx[(k + 1) % 3], j = idx[(k + 2) % 3];
-      const Vec3 u = p[(k + 1) % 3] - p[k], v = p[(k + 2) % 3] - p[k];
-      const double cot = std::max(0.0, u.dot(v) / a2);
-      const double w = 0.5 * cot;
-      t.emplace_back(i, j, -w);
-      t.emplace_back(j, i, -w);
-      t.emplace_back(i, i, w);
-      t.emplace_back(j, j, w);
-    }
-  }
+  for (Eigen::Index f = 0; f < F.rows(); ++f) meanEdge += (V.row(F(f, 1)) - V.row(F(f, 0))).norm();
   meanEdge = F.rows() > 0 ? meanEdge / static_cast<double>(F.rows()) : 1.0;
   // Nearest bone per vertex; H = 1 / d², bounded where a bone touches the surface.
   std::vector<int> nearest(static_cast<size_t>(n), 0);

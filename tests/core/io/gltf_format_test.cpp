@@ -77,6 +77,31 @@ TEST(GltfFormat, MaterialsWithTransmissionAndIorRoundTrip) {
   EXPECT_TRUE(back.meshes[1].material.empty());
 }
 
+TEST(GltfFormat, CorrectiveShapeRulesRoundTripAndBrokenOnesAreDropped) {
+  Scene s;
+  s.meshes.push_back(test::gridQuads(3, "face"));
+  const auto n = s.meshes[0].vertexCount();
+  for (const char* name : {"jawOpen", "mouthSmile_L", "fix"})
+    s.meshes[0].morphTargets.push_back({name, MatrixX3d::Constant(n, 3, 0.01)});
+  s.meshes[0].combinations.push_back({"fix", {"jawOpen", "mouthSmile_L"}});
+  test::TempDir dir;
+  exportScene(s, dir.file("c.glb"));
+  const ImportResult back = importScene(dir.file("c.glb"));
+  ASSERT_EQ(back.scene.meshes[0].combinations.size(), 1u);
+  EXPECT_EQ(back.scene.meshes[0].combinations[0], s.meshes[0].combinations[0]);
+  // A file whose rule names a shape that is not there loads without the rule, and says so.
+  exportScene(s, dir.file("c.gltf"));
+  std::string text = readFile(dir.file("c.gltf"));
+  const auto at = text.find("\"mouthSmile_L\"", text.find("\"drivers\""));
+  ASSERT_NE(at, std::string::npos);
+  text.replace(at, 14, "\"ghost\"");
+  writeFileAtomic(dir.file("c.gltf"), text);
+  const ImportResult broken = importScene(dir.file("c.gltf"));
+  EXPECT_TRUE(broken.scene.meshes[0].combinations.empty());
+  ASSERT_FALSE(broken.warnings.empty());
+  EXPECT_NE(broken.warnings.back().find("corrective"), std::string::npos);
+}
+
 TEST(GltfFormat, SkinAndAnimationsRoundTrip) {
   test::TempDir dir;
   const Scene s = test::riggedColumn();

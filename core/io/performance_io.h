@@ -1,0 +1,40 @@
+#pragma once
+/// \file Captured performances as CSV, in the two layouts face-capture tools write:
+///
+/// - **Per-frame weights with a time column** (Face Cap, the facecap sample, most exporters): a header
+///   `time_s,browInnerUp,browDown_L,...` and one row per frame; the time column may be called `time`,
+///   `time_s`, `seconds`, `timestamp` (seconds) or `frame` (frame numbers, at `frameRate`).
+/// - **Epic's Live Link Face**: `Timecode,BlendshapeCount,EyeBlinkLeft,...` with SMPTE-style timecodes
+///   `HH:MM:SS:FF` or `HH:MM:SS:FF.fff` (FF frames at `timecodeRate`, with a sub-frame fraction); the
+///   count column is skipped. Its head and eye rotation columns (`HeadYaw`, `LeftEyePitch`, ...) are
+///   read as channels like the others and match no blend shape, so the report lists them.
+///
+/// Rows whose time equals the previous row's (a capture that stalled) are dropped and counted; times
+/// that go back are an error.
+
+#include "core/anim/performance.h"
+
+#include <string>
+
+namespace mien {
+
+struct PerformanceReadOptions {
+  double frameRate = 30.0;     ///< frames per second of a `frame` column
+  double timecodeRate = 60.0;  ///< frames per second of Live Link timecodes (the app records at 60)
+};
+
+struct PerformanceFile {
+  Performance take;
+  std::string layout;   ///< "weights" or "live-link"
+  int droppedRows = 0;  ///< rows that repeated the previous time
+};
+
+/// Limits: 64 MiB of text, 4096 channels.
+/// \throws IoError naming the source and line for an empty or malformed file: no header, no time
+///         column, a duplicate or empty channel name, a row with the wrong number of fields, a value
+///         that is not a finite number, a bad timecode, times that go back
+[[nodiscard]] PerformanceFile parsePerformance(const std::string& text, const std::string& source,
+                                               const PerformanceReadOptions& options = {});
+[[nodiscard]] PerformanceFile loadPerformance(const std::string& path, const PerformanceReadOptions& options = {});
+
+}  // namespace mien
