@@ -34,7 +34,7 @@ mien_test(core_tears_test SOURCES core/tears/mls_test.cpp core/tears/drip_test.c
 mien_test(core_detail_test SOURCES core/detail/pattern_test.cpp core/detail/detail_layer_test.cpp core/detail/detail_map_test.cpp
   LIBS mien::detail mien::sample LABELS unit)
 mien_test(core_transfer_test SOURCES core/transfer/align_test.cpp core/transfer/fit_test.cpp
-  core/transfer/expression_clip_test.cpp LIBS mien::transfer mien::sample mien::io LABELS unit)
+  core/transfer/expression_clip_test.cpp core/transfer/displacement_field_test.cpp LIBS mien::transfer mien::sample mien::io LABELS unit)
 mien_test(core_anim_test SOURCES core/anim/handle_deform_test.cpp core/anim/shape_edit_test.cpp core/anim/performance_test.cpp
   LIBS mien::anim mien::sample LABELS unit)
 mien_test(core_project_test SOURCES core/project/project_file_test.cpp LIBS mien::project LABELS unit)

@@ -48,8 +48,6 @@ class ConsoleProgress : public Progress {
   bool m_shown = false;
 };
 
-/// The extension of an output path, checked against the formats Mien writes.
-/// \throws IoError naming the path when Mien cannot write that format
 /// A landmark file named on the command line, checked against the mesh it marks: at least one
 /// landmark, and every vertex id inside the mesh. \throws IoError naming the file
 inline void checkLandmarkFile(const std::string& path, const LandmarkSet& set, const MeshPart& mesh) {
@@ -67,6 +65,8 @@ inline std::vector<Landmark> landmarksFor(const std::string& path, const MeshPar
   return set.landmarks;
 }
 
+/// The extension of an output path, checked against the formats Mien writes.
+/// \throws IoError naming the path when Mien cannot write that format
 inline std::string writableFormat(const std::string& path) {
   const std::string ext = fileExtension(path);
   if (std::find(exportFormats().begin(), exportFormats().end(), ext) == exportFormats().end())

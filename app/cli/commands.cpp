@@ -1,5 +1,6 @@
 #include "app/cli/commands.h"
 
+#include "app/cli/animate_command.h"
 #include "app/cli/cli_support.h"
 #include "app/cli/detail_command.h"
 #include "app/cli/rig_command.h"
@@ -9,11 +10,13 @@
 #include "core/base/errors.h"
 #include "core/io/atomic_file.h"
 #include "core/io/landmarks_io.h"
+#include "core/io/performance_io.h"
 #include "core/io/scene_info.h"
 #include "core/io/scene_io.h"
 
 #include <nlohmann/json.hpp>
 #include "core/sample/sample_head.h"
+#include "core/sample/sample_performance.h"
 
 #include <chrono>
 #include <cstdio>
@@ -200,6 +203,26 @@ int demo(const std::string& outDir, int vertices) {
     exportScene(importScene(t.out).scene, fbx);
     written.push_back(fbx);
     written.push_back(t.report);
+    // The transferred target driven by a short built-in performance (its CSV written beside it, in the
+    // layout captures use), as GLB and FBX.
+    {
+      AnimateArgs an;
+      an.in = t.out;
+      an.weights = (fs::path(dir) / "sample_performance.csv").string();
+      writeFileAtomic(an.weights, performanceCsv(samplePerformance()));
+      written.push_back(an.weights);
+      for (const char* ext : {".glb", ".fbx"}) {
+        an.out = (fs::path(dir) / (std::string("sample_target_performance") + ext)).string();
+        an.report = std::string(ext) == ".glb" ? (fs::path(dir) / "sample_target_performance_report.json").string() : "";
+        if (const int code = animate(an); code != kExitOk) return code;
+        written.push_back(an.out);
+        if (!an.report.empty()) written.push_back(an.report);
+      }
+      const std::string info = (fs::path(dir) / "sample_target_performance_info.json").string();
+      const std::string glb = (fs::path(dir) / "sample_target_performance.glb").string();
+      writeFileAtomic(info, sceneInfoJson(glb, importScene(glb)) + "\n");
+      written.push_back(info);
+    }
     std::cout << "Mien demo: wrote " << written.size() << " files to " << fs::absolute(outDir).string() << "\n";
     for (const auto& w : written) std::cout << "  " << w << "\n";
     return kExitOk;

@@ -1,5 +1,6 @@
 // mien-cli: the headless entry point. Parsing with CLI11 (Debian's libcli11-dev): subcommands, help
 // and error messages come from a maintained library instead of hand-written option code.
+#include "app/cli/animate_command.h"
 #include "app/cli/commands.h"
 #include "app/cli/detail_command.h"
 #include "app/cli/rig_command.h"
@@ -49,7 +50,9 @@ int main(int argc, char** argv) {
   cTransfer->add_option("--template-landmarks", t.templateLandmarks, "landmark JSON for the template")->required();
   cTransfer->add_option("--target-landmarks", t.targetLandmarks, "landmark JSON for the target")->required();
   auto* exprFiles = cTransfer->add_option(
-      "--expressions", t.expressions, "expression meshes: absolute positions on the template's topology, named after the file");
+      "--expressions", t.expressions,
+      "expression meshes: absolute positions on the template's topology, named after the file (less a prefix shared with the "
+      "template's file name: facecap_head_jawOpen beside facecap_head_neutral is jawOpen)");
   auto* exprFrom = cTransfer->add_option("--expressions-from", t.expressionsFrom,
                                          "a scene whose first mesh carries the expressions as morph targets");
   exprFiles->excludes(exprFrom);
@@ -163,6 +166,26 @@ int main(int argc, char** argv) {
                       "what drives the intensity: a blend shape's weight in the scene's first clip, or joint:NAME (its turn)");
   cDetail->add_option("--report", d.report, "write a JSON report: regions, patterns, subdivision, frames, offsets, timings");
 
+  AnimateArgs an;
+  auto* cAnimate = app.add_subcommand(
+      "animate", "Drive a head's blend shapes with a captured performance (CSV weights or Live Link Face) and export the clip");
+  cAnimate->add_option("in", an.in, "the head with blend shapes (the template, or a target after transfer)")->required();
+  cAnimate->add_option("--weights", an.weights, "the take: CSV with a time column and ARKit-named weights, or Live Link Face CSV")
+      ->required();
+  cAnimate->add_option("--out", an.out, "the result: glb, gltf or fbx, with the take as a morph-weight clip")->required();
+  cAnimate->add_option("--fps", an.fps, "resample the keys at this rate (default: one key per captured frame)")
+      ->check(CLI::Range(1.0, 1000.0));
+  cAnimate->add_option("--smooth", an.smooth, "Gaussian smoothing of every channel, sigma in seconds (e.g. 0.03)")
+      ->check(CLI::Range(0.0, 10.0));
+  cAnimate->add_option("--gain", an.gains, "scale a channel (or shape): NAME=GAIN, repeatable (jawOpen=1.2)");
+  cAnimate->add_option("--mesh", an.mesh, "drive only this mesh of the scene (default every mesh with shapes)");
+  cAnimate->add_option("--clip", an.clip, "the clip's name (an existing clip of that name is replaced)");
+  cAnimate->add_option("--frame-rate", an.frameRate, "frames per second of a 'frame' time column")
+      ->check(CLI::Range(1.0, 1000.0));
+  cAnimate->add_option("--timecode-rate", an.timecodeRate, "frames per second of Live Link timecodes (the app records at 60)")
+      ->check(CLI::Range(1.0, 1000.0));
+  cAnimate->add_option("--report", an.report, "write a JSON report: matched and unmatched channels, near misses, keys, timings");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -177,5 +200,6 @@ int main(int argc, char** argv) {
   if (*cRig) return rig(rigArgs);
   if (*cDetail) return detail(d);
   if (*cTears) return tears(tearsArgs);
+  if (*cAnimate) return animate(an);
   return kExitUsage;
 }

@@ -30,6 +30,19 @@ double seconds(std::chrono::steady_clock::time_point since) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
 }
 
+// The expression's name from its file: the stem, less the prefix that it shares with the template's
+// file up to an underscore ("facecap_head_jawOpen.obj" beside "facecap_head_neutral.obj" is
+// "jawOpen"), so the shapes carry the names captures and engines use.
+std::string expressionName(const std::string& path, const std::string& templatePath) {
+  const std::string stem = std::filesystem::path(path).stem().string();
+  const std::string base = std::filesystem::path(templatePath).stem().string();
+  size_t common = 0;
+  while (common < stem.size() && common < base.size() && stem[common] == base[common]) ++common;
+  const size_t cut = stem.rfind('_', common == 0 ? 0 : common - 1);
+  if (common == 0 || cut == std::string::npos || cut + 1 >= stem.size()) return stem;
+  return stem.substr(cut + 1);
+}
+
 std::vector<Expression> readExpressions(const TransferArgs& args, const MeshPart& tmpl) {
   std::vector<Expression> out;
   for (const std::string& path : args.expressions) {
@@ -38,7 +51,7 @@ std::vector<Expression> readExpressions(const TransferArgs& args, const MeshPart
     if (m.vertexCount() != tmpl.vertexCount())
       throw IoError(path, "has " + std::to_string(m.vertexCount()) + " vertices; the template mesh has " +
                               std::to_string(tmpl.vertexCount()) + " (an expression must be on the template's topology)");
-    out.push_back({std::filesystem::path(path).stem().string(), m.positions - tmpl.positions});
+    out.push_back({expressionName(path, args.templatePath), m.positions - tmpl.positions});
   }
   if (!args.expressionsFrom.empty()) {
     const Scene s = importScene(args.expressionsFrom).scene;

@@ -7,6 +7,7 @@
 #include <cctype>
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <set>
 #include <string_view>
 #include <vector>
@@ -150,6 +151,23 @@ PerformanceFile parsePerformance(const std::string& text, const std::string& sou
 
 PerformanceFile loadPerformance(const std::string& path, const PerformanceReadOptions& options) {
   return parsePerformance(readFile(path, kMaxBytes), path, options);
+}
+
+std::string performanceCsv(const Performance& take) {
+  std::string out = "time_s";
+  for (const std::string& c : take.channels) out += "," + c;
+  out += "\n";
+  char buf[32];
+  for (size_t f = 0; f < take.times.size(); ++f) {
+    std::snprintf(buf, sizeof buf, "%.6g", take.times[f]);
+    out += buf;
+    for (Eigen::Index c = 0; c < take.weights.cols(); ++c) {
+      std::snprintf(buf, sizeof buf, ",%.6g", take.weights(static_cast<Eigen::Index>(f), c));
+      out += buf;
+    }
+    out += "\n";
+  }
+  return out;
 }
 
 }  // namespace mien

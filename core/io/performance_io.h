@@ -37,4 +37,7 @@ struct PerformanceFile {
                                                const PerformanceReadOptions& options = {});
 [[nodiscard]] PerformanceFile loadPerformance(const std::string& path, const PerformanceReadOptions& options = {});
 
+/// CSV text of a take in the first layout (`time_s,<channels>`), which parsePerformance reads back.
+[[nodiscard]] std::string performanceCsv(const Performance& take);
+
 }  // namespace mien

@@ -4,17 +4,56 @@
 
 #include <Eigen/LU>
 
+#include <algorithm>
 #include <cmath>
+#include <vector>
 
 namespace mien {
 
-DisplacementField::DisplacementField(const MatrixX3d& centres, const MatrixX3d& displacements, const FieldOptions& options)
-    : m_centres(centres), m_displacements(displacements), m_options(options) {
+namespace {
+
+// Landmarks on the same point (two clicks on one vertex, or a coarse mesh where two landmarks snap to one
+// vertex) make the thin-plate system singular; they become one centre with their mean displacement.
+void mergeCoincident(MatrixX3d& centres, MatrixX3d& displacements) {
   const Eigen::Index n = centres.rows();
-  if (n == 0) throw InvalidInput("displacement field: no landmarks");
-  if (displacements.rows() != n) throw InvalidInput("displacement field: landmark and displacement counts differ");
-  if (!centres.allFinite() || !displacements.allFinite())
+  double extent = 0.0;
+  for (Eigen::Index i = 0; i < n; ++i) extent = std::max(extent, (centres.row(i) - centres.row(0)).norm());
+  const double tol = 1e-9 * std::max(extent, 1e-300);
+  std::vector<Eigen::Index> keep;
+  std::vector<int> count;
+  MatrixX3d c(n, 3), d(n, 3);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    size_t k = 0;
+    while (k < keep.size() && (centres.row(i) - c.row(static_cast<Eigen::Index>(k))).norm() > tol) ++k;
+    if (k == keep.size()) {
+      keep.push_back(i);
+      count.push_back(0);
+      c.row(static_cast<Eigen::Index>(k)) = centres.row(i);
+      d.row(static_cast<Eigen::Index>(k)).setZero();
+    }
+    d.row(static_cast<Eigen::Index>(k)) += displacements.row(i);
+    ++count[k];
+  }
+  if (keep.size() == static_cast<size_t>(n)) return;
+  const auto m = static_cast<Eigen::Index>(keep.size());
+  for (Eigen::Index k = 0; k < m; ++k) d.row(k) /= count[static_cast<size_t>(k)];
+  centres = c.topRows(m);
+  displacements = d.topRows(m);
+}
+
+}  // namespace
+
+DisplacementField::DisplacementField(const MatrixX3d& centresIn, const MatrixX3d& displacementsIn, const FieldOptions& options)
+    : m_centres(centresIn), m_displacements(displacementsIn), m_options(options) {
+  if (m_centres.rows() == 0) throw InvalidInput("displacement field: no landmarks");
+  if (m_displacements.rows() != m_centres.rows())
+    throw InvalidInput("displacement field: landmark and displacement counts differ");
+  if (!m_centres.allFinite() || !m_displacements.allFinite())
     throw InvalidInput("displacement field: a landmark or displacement is NaN or infinite");
+  mergeCoincident(m_centres, m_displacements);
+  const MatrixX3d& centres = m_centres;
+  const MatrixX3d& displacements = m_displacements;
+  const Eigen::Index n = centres.rows();
   if (options.kernel == FieldKernel::Shepard) {
     if (!(options.shepardPower > 0.0) || !std::isfinite(options.shepardPower))
       throw InvalidInput("displacement field: the Shepard power must be above zero");

@@ -29,7 +29,9 @@ class DisplacementField {
  public:
   /// \param centres #N by 3 landmark positions (template) \param displacements #N by 3 (target - template)
   /// \throws InvalidInput for no landmarks, different counts, non-finite values, a bad power, or
-  ///         (thin-plate) fewer than 4 landmarks or landmarks all in one plane
+  ///         (thin-plate) fewer than 4 distinct landmarks or landmarks all in one plane. Landmarks on the
+  ///         same point (two names snapped to one vertex of a coarse mesh) count as one, with their
+  ///         mean displacement.
   DisplacementField(const MatrixX3d& centres, const MatrixX3d& displacements, const FieldOptions& options = {});
   [[nodiscard]] Vec3 operator()(const Vec3& p) const;
   /// Every row of a #Q by 3 matrix, in parallel.

@@ -181,6 +181,14 @@ RefineResult refineCorrespondence(const MatrixX3d& deformed, const PolygonList& 
       r.solver = "eigen (Ceres left folds)";
     }
   }
+  if (o.pins.empty() && r.after.count() > r.before.count()) {
+    // The refine must never leave more folds than it was given (a coarse template onto a dense head
+    // with many inner parts can be pulled into them): the mapping is kept as it was.
+    r.positions = mapped;
+    r.points = std::move(start);
+    r.after = r.before;
+    r.solver += " (added folds: the mapping was kept)";
+  }
   return r;
 }
 

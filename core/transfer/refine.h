@@ -64,7 +64,9 @@ struct RefineResult {
   int iterations = 0;                ///< solve rounds done
   int untangleRounds = 0;            ///< untangle rounds done
   std::string solver;  ///< "eigen", "ceres", "eigen (Ceres left folds)" (the Eigen refine's result, kept because it has fewer
-                       ///< fold-overs) or "none"
+                       ///< fold-overs) or "none"; with " (added folds: the mapping was kept)" when the refined
+                       ///< result had more fold-overs than the mapping it started from (then `positions` is
+                       ///< that mapping; never with pins, which the mapping does not honour)
 };
 
 /// \param deformed #V by 3 template after alignment and displacement field \param faces template polygons

@@ -17,6 +17,7 @@
 #include <algorithm>
 #include <array>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -74,6 +75,17 @@ TEST(Cli, SampleInfoConvertDemo) {
   EXPECT_TRUE(std::filesystem::exists(dir.file("demo/sample_template.glb")));
   EXPECT_TRUE(std::filesystem::exists(dir.file("demo/sample_target_landmarks.json")));
   EXPECT_NE(demo.out.find("demo"), std::string::npos);
+  // The transferred target driven by the built-in performance, in both formats.
+  for (const char* file : {"demo/sample_target_performance.glb", "demo/sample_target_performance.fbx"}) {
+    const auto perf = nlohmann::json::parse(run("info --json " + q(dir.file(file)), dir).out);
+    bool found = false;
+    for (const auto& a : perf["animations"])
+      if (a["name"] == "performance") {
+        found = true;
+        EXPECT_NEAR(a["duration"].get<double>(), 4.0, 1e-3) << file;
+      }
+    EXPECT_TRUE(found) << file;
+  }
 }
 
 TEST(Cli, UsageErrorsExitTwo) {
@@ -214,6 +226,7 @@ TEST(Cli, EveryMalformedFileIsRefusedByEveryCommandThatTakesIt) {
   const std::string d = demoFolder(dir);
   const std::string T = q(d + "/sample_template.glb"), TL = q(d + "/sample_template_landmarks.json");
   const std::string G = q(d + "/sample_target.obj"), GL = q(d + "/sample_target_landmarks.json");
+  const std::string P = q(d + "/sample_performance.csv");
   const std::string outDir = dir.file("out");
   std::filesystem::create_directories(outDir);
   const std::string out = q(outDir + "/result.glb");
@@ -228,7 +241,11 @@ TEST(Cli, EveryMalformedFileIsRefusedByEveryCommandThatTakesIt) {
                                     "tears " + f + " --vertex 0 --out " + out,
                                     "detail " + f + " --region " + region + " --pattern cheek --out " + out,
                                     "transfer --template " + T + " --template-landmarks " + TL + " --target " + f +
-                                        " --target-landmarks " + GL + " --expressions-from " + T + " --out " + out};
+                                        " --target-landmarks " + GL + " --expressions-from " + T + " --out " + out,
+                                    "animate " + f + " --weights " + P + " --out " + out};
+  };
+  commands["performance"] = [&](const std::string& f) {
+    return std::vector<std::string>{"animate " + T + " --weights " + f + " --out " + out};
   };
   commands["landmarks"] = [&](const std::string& f) {
     return std::vector<std::string>{
@@ -263,11 +280,60 @@ TEST(Cli, EveryMalformedFileIsRefusedByEveryCommandThatTakesIt) {
       }
     }
   }
-  EXPECT_GE(files, 50);
-  EXPECT_GE(runs, 200);
+  EXPECT_GE(files, 75);
+  EXPECT_GE(runs, 290);
   const CliRun missing = run("info " + q(dir.file("nope.obj")), dir);
   EXPECT_EQ(missing.code, 3);
   EXPECT_NE(missing.err.find("does not exist"), std::string::npos);
+}
+
+TEST(Cli, AnimateDrivesTheShapesAndReportsWhatDidNotMatch) {
+  test::TempDir dir;
+  const std::string d = demoFolder(dir);
+  const std::string head = q(d + "/sample_target_transferred.glb");
+  // A Live Link Face take: PascalCase names, timecodes, the count column, head rotation, one typo.
+  std::string csv = "Timecode,BlendshapeCount,JawOpen,EyeBlinkLeft,MouthSmlieRight,HeadYaw\n";
+  for (int f = 0; f < 60; ++f) {
+    char row[160];
+    std::snprintf(row, sizeof row, "01:02:03:%02d.000,61,%.3f,%.3f,0.5,0.1\n", f, 0.5 + 0.5 * std::sin(0.2 * f),
+                  f % 20 < 3 ? 1.0 : 0.0);
+    csv += row;
+  }
+  test::writeText(dir.file("take.csv"), csv);
+  const std::string out = dir.file("take.glb"), report = dir.file("take.json");
+  const CliRun r = run("animate " + head + " --weights " + q(dir.file("take.csv")) + " --out " + q(out) + " --report " +
+                           q(report) + " --gain jawOpen=1.5 --fps 30",
+                       dir);
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("2 of 4 channels drive shapes"), std::string::npos) << r.out;
+  EXPECT_NE(r.err.find("'MouthSmlieRight' drives nothing; did you mean 'mouthSmile_R'?"), std::string::npos) << r.err;
+  const auto rep = nlohmann::json::parse(std::ifstream(report));
+  EXPECT_EQ(rep["layout"], "live-link");
+  EXPECT_EQ(rep["captured_frames"], 60);
+  EXPECT_EQ(rep["keys"], 30);  // 59 frames at 60 fps is 0.983 s: 30 keys at 30 fps
+  EXPECT_EQ(rep["near_misses"]["MouthSmlieRight"], "mouthSmile_R");
+  EXPECT_EQ(rep["unmatched_channels"].size(), 2u);
+  const auto info = nlohmann::json::parse(run("info --json " + q(out), dir).out);
+  bool found = false;
+  for (const auto& a : info["animations"])
+    if (a["name"] == "performance") {
+      found = true;
+      EXPECT_NEAR(a["duration"].get<double>(), 29.0 / 30.0, 1e-6);
+    }
+  EXPECT_TRUE(found);
+  // Refusals: a take that drives nothing, a format without animation, a bad gain; nothing written.
+  test::writeText(dir.file("nothing.csv"), "time_s,HeadYaw\n0,0.1\n0.1,0.2\n");
+  const std::string bad = dir.file("bad.glb");
+  for (const std::string& args : {"--weights " + q(dir.file("nothing.csv")) + " --out " + q(bad),
+                                  "--weights " + q(dir.file("take.csv")) + " --out " + q(dir.file("bad.obj")),
+                                  "--weights " + q(dir.file("take.csv")) + " --out " + q(bad) + " --gain jawOpen",
+                                  "--weights " + q(dir.file("take.csv")) + " --out " + q(bad) + " --gain jawOpen=big"}) {
+    const CliRun b = run("animate " + head + " " + args, dir);
+    EXPECT_EQ(b.code, 3) << args << "\n" << b.err;
+    EXPECT_EQ(std::count(b.err.begin(), b.err.end(), '\n'), 1) << b.err;
+  }
+  EXPECT_FALSE(std::filesystem::exists(bad));
+  EXPECT_FALSE(std::filesystem::exists(dir.file("bad.obj")));
 }
 
 TEST(Cli, TransferWritesOneMorphPerExpressionAndAReport) {

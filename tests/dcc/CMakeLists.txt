@@ -3,14 +3,19 @@
 # message saying how to install it, it is never skipped.
 set(DCC_DIR ${CMAKE_CURRENT_BINARY_DIR}/files)
 set(GLTF_FILES ${DCC_DIR}/sample_template.glb ${DCC_DIR}/sample_target.glb ${DCC_DIR}/sample_template.gltf
-  ${DCC_DIR}/sample_target_transferred.glb ${DCC_DIR}/sample_rig.glb ${DCC_DIR}/sample_detail.glb ${DCC_DIR}/sample_tears.glb)
+  ${DCC_DIR}/sample_target_transferred.glb ${DCC_DIR}/sample_rig.glb ${DCC_DIR}/sample_detail.glb ${DCC_DIR}/sample_tears.glb
+  ${DCC_DIR}/sample_target_performance.glb)
 set(FBX_FILES ${DCC_DIR}/sample_template.fbx ${DCC_DIR}/sample_target.fbx ${DCC_DIR}/sample_target_transferred.fbx
-  ${DCC_DIR}/sample_rig.fbx ${DCC_DIR}/sample_detail.fbx ${DCC_DIR}/sample_tears.fbx)
+  ${DCC_DIR}/sample_rig.fbx ${DCC_DIR}/sample_detail.fbx ${DCC_DIR}/sample_tears.fbx ${DCC_DIR}/sample_target_performance.fbx)
 set(cli "'$<TARGET_FILE:mien-cli>'")
 set(make_files "rm -rf '${DCC_DIR}' && ${cli} demo --out '${DCC_DIR}' --vertices 4000 && ${cli} convert '${DCC_DIR}/sample_template.glb' '${DCC_DIR}/sample_template.gltf' && ${cli} info --json '${DCC_DIR}/sample_target_transferred.glb' > '${DCC_DIR}/sample_target_transferred_info.json'")
 if(MIEN_HAVE_SHARED_DATA)
   string(APPEND make_files " && '$<TARGET_FILE:mien-cli>' convert '${MIEN_SHARED_DATA}/ict-facekit/generic_neutral_mesh.obj' '${DCC_DIR}/ict_neutral.glb'")
   list(APPEND GLTF_FILES ${DCC_DIR}/ict_neutral.glb)
+  # facecap's captured take driving the ICT head, which got facecap's shapes by transfer (scripts/facecap-take).
+  string(APPEND make_files " && sh '${PROJECT_SOURCE_DIR}/scripts/facecap-take' '$<TARGET_FILE:mien-cli>' '${MIEN_SHARED_DATA}' '${DCC_DIR}'")
+  list(APPEND GLTF_FILES ${DCC_DIR}/ict_facecap_take.glb)
+  list(APPEND FBX_FILES ${DCC_DIR}/ict_facecap_take.fbx)
 endif()
 add_test(NAME dcc_make_files COMMAND sh -c "${make_files}")
 set_tests_properties(dcc_make_files PROPERTIES FIXTURES_SETUP dcc_files LABELS dcc)
@@ -38,3 +43,11 @@ mien_tool_test(dcc_blender_import "${BLENDER_EXECUTABLE}" "blender not found: ru
 mien_tool_test(dcc_blender_fbx_to_mien "${BLENDER_EXECUTABLE}" "blender not found: run scripts/install-deps --test"
   ${SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_blender_fbx.py ${BLENDER_EXECUTABLE} $<TARGET_FILE:mien-cli>
   ${DCC_DIR}/sample_template.glb ${DCC_DIR}/sample_target.fbx)
+
+if(MIEN_HAVE_SHARED_DATA)
+  # The take plays in Blender: every shape key of the transferred shapes keyed at all 335 captured
+  # frames, with the captured weights.
+  mien_tool_test(dcc_blender_take "${BLENDER_EXECUTABLE}" "blender not found: run scripts/install-deps --test"
+    ${SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_blender_take.py ${BLENDER_EXECUTABLE}
+    ${MIEN_SHARED_DATA}/facecap/facecap_take001_weights.csv ${DCC_DIR}/ict_facecap_take.glb ${DCC_DIR}/ict_facecap_take.fbx)
+endif()
