@@ -1,6 +1,6 @@
 # Google Benchmark programs. Not part of ctest (tests never time anything); run them by hand:
 #   build/tests/bench/bench_spatial    build/tests/bench/bench_io    build/tests/bench/bench_transfer    build/tests/bench/bench_rig
-#   build/tests/bench/bench_detail    build/tests/bench/bench_tears
+#   build/tests/bench/bench_detail    build/tests/bench/bench_tears    build/tests/bench/bench_anim
 find_package(benchmark 1.7 REQUIRED)
 add_executable(bench_spatial bench_spatial.cpp)
 target_link_libraries(bench_spatial PRIVATE mien::spatial mien::sample benchmark::benchmark mien_warnings)
@@ -20,3 +20,7 @@ add_executable(bench_tears bench_tears.cpp)
 target_link_libraries(bench_tears PRIVATE mien::tears mien::io mien::sample nlohmann_json::nlohmann_json benchmark::benchmark mien_warnings)
 target_include_directories(bench_tears PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(bench_tears PRIVATE MIEN_SHARED_DATA="${MIEN_SHARED_DATA}")
+add_executable(bench_anim bench_anim.cpp)
+target_link_libraries(bench_anim PRIVATE mien::anim mien::io mien::sample nlohmann_json::nlohmann_json benchmark::benchmark mien_warnings)
+target_include_directories(bench_anim PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_definitions(bench_anim PRIVATE MIEN_SHARED_DATA="${MIEN_SHARED_DATA}")
