@@ -8,6 +8,7 @@
 #include "widgets/dialogs/preferences_dialog.h"
 #include "widgets/docks/bones_dock.h"
 #include "widgets/docks/detail_dock.h"
+#include "widgets/docks/expressions_dock.h"
 #include "widgets/docks/landmark_dock.h"
 #include "widgets/docks/scene_dock.h"
 #include "widgets/docks/tears_dock.h"
@@ -21,6 +22,7 @@
 #include "widgets/viewport/layer_tool.h"
 #include "widgets/viewport/pin_tool.h"
 #include "widgets/viewport/pose_tool.h"
+#include "widgets/viewport/sculpt_tool.h"
 #include "widgets/viewport/selection_tools.h"
 #include "widgets/viewport/split_view.h"
 #include "widgets/viewport/viewport.h"
@@ -77,6 +79,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   m_tools[5] = new PinTool(m_doc, this);
   m_tools[6] = new PoseTool(this);
   m_tools[7] = new LayerTool(this);
+  m_tools[8] = new SculptTool(this);
   for (ViewportTool* t : m_tools) connect(t, &ViewportTool::changed, this, &MainWindow::updateToolStatus);
   m_counts = new QLabel(this);
   m_selection = new QLabel(this);
@@ -171,6 +174,12 @@ void MainWindow::createDocks() {
   m_tearsDock = new TearsDock(m_doc, m_split, m_timeline, run, this);
   addDockWidget(Qt::LeftDockWidgetArea, m_tearsDock);
   tabifyDockWidget(m_detailDock, m_tearsDock);
+  auto* expressions = new ExpressionsDock(m_doc, m_split, m_timeline, static_cast<SculptTool*>(m_tools[8]), this);
+  connect(expressions, &ExpressionsDock::sculptToolWanted, this,
+          [this](bool on) { setTool(on ? Tool::Sculpt : Tool::SelectVertices); });
+  m_expressionsDock = expressions;
+  addDockWidget(Qt::LeftDockWidgetArea, m_expressionsDock);
+  tabifyDockWidget(m_tearsDock, m_expressionsDock);
   m_landmarkDock->raise();
 }
 

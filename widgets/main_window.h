@@ -43,7 +43,7 @@ class MainWindow : public QMainWindow {
   /// The shared clock of the animated previews (its controls: the Timeline panel).
   [[nodiscard]] Timeline* timeline() const { return m_timeline; }
   /// The tools of the toolbar, for tests: select vertices, select faces, brush select, place landmarks.
-  enum class Tool { SelectVertices, SelectFaces, Brush, Lasso, Landmarks, Pins, Pose, Layer };
+  enum class Tool { SelectVertices, SelectFaces, Brush, Lasso, Landmarks, Pins, Pose, Layer, Sculpt };
   void setTool(Tool tool);
   /// Turns the wireframe overlay on or off in every view (as View > Wireframe on Shaded does).
   void setWireframe(bool on);
@@ -108,7 +108,7 @@ class MainWindow : public QMainWindow {
   Autosave* m_autosave = nullptr;
   Viewport* m_viewport = nullptr;
   SplitView* m_split = nullptr;
-  static constexpr int kToolCount = 8;
+  static constexpr int kToolCount = 9;
   ViewportTool* m_tools[kToolCount] = {};
   QAction* m_toolActions[kToolCount] = {};
   QDockWidget* m_landmarkDock = nullptr;
@@ -117,6 +117,7 @@ class MainWindow : public QMainWindow {
   QDockWidget* m_bonesDock = nullptr;
   QDockWidget* m_detailDock = nullptr;
   QDockWidget* m_tearsDock = nullptr;
+  QDockWidget* m_expressionsDock = nullptr;
   QDockWidget* m_timelineDock = nullptr;
   Timeline* m_timeline = nullptr;
   QAction* m_splitAction = nullptr;

@@ -84,9 +84,10 @@ void MainWindow::createToolActions(QToolBar* tools) {
   auto* group = new QActionGroup(this);
   const QKeySequence keys[] = {QKeySequence(Qt::Key_V), QKeySequence(Qt::Key_G), QKeySequence(Qt::Key_B),
                                QKeySequence(Qt::Key_O), QKeySequence(Qt::Key_L), QKeySequence(Qt::Key_C),
-                               QKeySequence(Qt::Key_R), QKeySequence(Qt::Key_T)};
-  const QString texts[] = {tr("Select &Vertices"), tr("Select F&aces"),       tr("&Brush Select"), tr("Lass&o Select"),
-                           tr("Place &Landmarks"), tr("Fix &Correspondence"), tr("&Pose Bones"),   tr("Pattern La&yer")};
+                               QKeySequence(Qt::Key_R), QKeySequence(Qt::Key_T), QKeySequence(Qt::Key_S)};
+  const QString texts[] = {tr("Select &Vertices"), tr("Select F&aces"),    tr("&Brush Select"),
+                           tr("Lass&o Select"),    tr("Place &Landmarks"), tr("Fix &Correspondence"),
+                           tr("&Pose Bones"),      tr("Pattern La&yer"),   tr("&Sculpt Expression")};
   for (int i = 0; i < kToolCount; ++i) {
     QAction* a = menu->addAction(texts[i]);
     a->setCheckable(true);

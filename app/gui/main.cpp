@@ -3,6 +3,7 @@
 #include "widgets/dialogs/preferences_dialog.h"
 #include "widgets/docks/bones_dock.h"
 #include "widgets/docks/detail_dock.h"
+#include "widgets/docks/expressions_dock.h"
 #include "widgets/docks/tears_dock.h"
 #include "widgets/docks/transfer_docks.h"
 #include "widgets/document/autosave.h"
@@ -98,8 +99,18 @@ int main(int argc, char** argv) {
   QCommandLineOption tearsTime(QStringLiteral("tears-time"),
                                QApplication::translate("main", "With --tears: the time of the clip to show, in seconds"),
                                QStringLiteral("seconds"));
-  parser.addOptions({sample, open, shot, size, wire, landmarksTool, previewOption, frames, viewOption, rigOption, poseOption,
-                     detailOption, detailTime, layerOption, tearsOption, tearsFile, tearsTime});
+  QCommandLineOption expressionsOption(QStringLiteral("expressions"),
+                                       QApplication::translate("main", "Show the Expressions panel with the head's shapes"));
+  QCommandLineOption takeFile(QStringLiteral("take"),
+                              QApplication::translate("main", "Drive the head's shapes with a captured take (CSV) and show it"),
+                              QStringLiteral("file"));
+  QCommandLineOption takeTime(QStringLiteral("take-time"),
+                              QApplication::translate("main", "With --take: the time of the take to show, in seconds"),
+                              QStringLiteral("seconds"));
+  parser.addOptions({sample,        open,        shot,        size,      wire,       landmarksTool,
+                     previewOption, frames,      viewOption,  rigOption, poseOption, detailOption,
+                     detailTime,    layerOption, tearsOption, tearsFile, tearsTime,  expressionsOption,
+                     takeFile,      takeTime});
   parser.process(app);
 
   mien::widgets::MainWindow window;
@@ -229,6 +240,24 @@ int main(int argc, char** argv) {
       if (at > clock->duration()) clock->setFrames(static_cast<int>(std::ceil(at * clock->fps())) + 1);
       tears->setTime(at);
       tears->frameCurrent();
+    });
+  }
+
+  if (parser.isSet(expressionsOption) || parser.isSet(takeFile)) {
+    auto* expressions = window.findChild<mien::widgets::ExpressionsDock*>();
+    const double at = parser.isSet(takeTime) ? parser.value(takeTime).toDouble() : 0.0;
+    const QString file = parser.value(takeFile);
+    QObject::connect(&window, &mien::widgets::MainWindow::sceneLoaded, expressions, [&window, expressions, at, file](bool ok) {
+      if (!ok) return;
+      expressions->raise();
+      if (file.isEmpty()) return;
+      if (!expressions->loadTake(file)) {
+        std::fprintf(stderr, "mien: %s\n", expressions->status()->text().toLocal8Bit().constData());
+        return;
+      }
+      expressions->setPlaying(true);
+      window.timeline()->setPlaying(false);
+      window.timeline()->setTime(at);
     });
   }
 

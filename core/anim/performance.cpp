@@ -72,6 +72,20 @@ Eigen::MatrixXd smoothed(const std::vector<double>& times, const Eigen::MatrixXd
 
 }  // namespace
 
+const std::vector<std::string>& arkitShapeNames() {
+  static const std::vector<std::string> names = {
+      "eyeBlink_L",     "eyeLookDown_L",    "eyeLookIn_L",      "eyeLookOut_L",    "eyeLookUp_L",     "eyeSquint_L",
+      "eyeWide_L",      "eyeBlink_R",       "eyeLookDown_R",    "eyeLookIn_R",     "eyeLookOut_R",    "eyeLookUp_R",
+      "eyeSquint_R",    "eyeWide_R",        "jawForward",       "jawLeft",         "jawRight",        "jawOpen",
+      "mouthClose",     "mouthFunnel",      "mouthPucker",      "mouthLeft",       "mouthRight",      "mouthSmile_L",
+      "mouthSmile_R",   "mouthFrown_L",     "mouthFrown_R",     "mouthDimple_L",   "mouthDimple_R",   "mouthStretch_L",
+      "mouthStretch_R", "mouthRollLower",   "mouthRollUpper",   "mouthShrugLower", "mouthShrugUpper", "mouthPress_L",
+      "mouthPress_R",   "mouthLowerDown_L", "mouthLowerDown_R", "mouthUpperUp_L",  "mouthUpperUp_R",  "browDown_L",
+      "browDown_R",     "browInnerUp",      "browOuterUp_L",    "browOuterUp_R",   "cheekPuff",       "cheekSquint_L",
+      "cheekSquint_R",  "noseSneer_L",      "noseSneer_R",      "tongueOut"};
+  return names;
+}
+
 std::string normalisedShapeName(const std::string& name) {
   std::string s = name;
   // A namespace or node prefix: Maya's "blendShape1.jawOpen", "head:jawOpen", "Face|jawOpen".

@@ -67,6 +67,10 @@ struct DriveResult {
 ///         shape, bad smoothing/fps/gain values
 [[nodiscard]] DriveResult drivePerformance(const Scene& scene, const Performance& take, const DriveOptions& options = {});
 
+/// Apple ARKit's 52 blend shapes, in the spelling of glTF captures and ICT-FaceKit (`eyeBlink_L`), in
+/// ARKit's order (eyes, jaw, mouth, brows, cheeks, nose, tongue).
+[[nodiscard]] const std::vector<std::string>& arkitShapeNames();
+
 /// The normalised form names are compared in (see the file comment).
 [[nodiscard]] std::string normalisedShapeName(const std::string& name);
 

@@ -117,6 +117,69 @@ void addCorrectiveShape(Scene& scene, int mesh, const std::string& name, const s
       if (c.mesh == mesh) applyCombinations(m, c.weights);
 }
 
+namespace {
+
+MeshPart& meshAt(Scene& scene, int mesh, int index, const char* what) {
+  if (mesh < 0 || mesh >= static_cast<int>(scene.meshes.size()))
+    throw InvalidInput(std::string(what) + ": mesh " + std::to_string(mesh) + " is not in the scene");
+  MeshPart& m = scene.meshes[static_cast<size_t>(mesh)];
+  if (index < 0 || index >= static_cast<int>(m.morphTargets.size()))
+    throw InvalidInput(std::string(what) + ": mesh '" + m.name + "' has no shape " + std::to_string(index));
+  return m;
+}
+
+}  // namespace
+
+void removeMorphTarget(Scene& scene, int mesh, int index) {
+  MeshPart& m = meshAt(scene, mesh, index, "remove shape");
+  const std::string name = m.morphTargets[static_cast<size_t>(index)].name;
+  m.morphTargets.erase(m.morphTargets.begin() + index);
+  std::erase_if(m.combinations, [&](const MorphCombination& c) {
+    return c.target == name || std::find(c.drivers.begin(), c.drivers.end(), name) != c.drivers.end();
+  });
+  for (Animation& a : scene.animations)
+    for (MorphChannel& c : a.morphChannels) {
+      if (c.mesh != mesh || index >= c.weights.cols()) continue;
+      Eigen::MatrixXd w(c.weights.rows(), c.weights.cols() - 1);
+      w << c.weights.leftCols(index), c.weights.rightCols(c.weights.cols() - index - 1);
+      c.weights = std::move(w);
+    }
+}
+
+void moveMorphTarget(Scene& scene, int mesh, int from, int to) {
+  MeshPart& m = meshAt(scene, mesh, from, "move shape");
+  if (to < 0 || to >= static_cast<int>(m.morphTargets.size()))
+    throw InvalidInput("move shape: position " + std::to_string(to) + " is out of range");
+  if (from == to) return;
+  MorphTarget t = std::move(m.morphTargets[static_cast<size_t>(from)]);
+  m.morphTargets.erase(m.morphTargets.begin() + from);
+  m.morphTargets.insert(m.morphTargets.begin() + to, std::move(t));
+  for (Animation& a : scene.animations)
+    for (MorphChannel& c : a.morphChannels) {
+      if (c.mesh != mesh || c.weights.cols() != static_cast<Eigen::Index>(m.morphTargets.size())) continue;
+      const Eigen::VectorXd col = c.weights.col(from);
+      if (from < to)
+        for (int k = from; k < to; ++k) c.weights.col(k) = c.weights.col(k + 1);
+      else
+        for (int k = from; k > to; --k) c.weights.col(k) = c.weights.col(k - 1);
+      c.weights.col(to) = col;
+    }
+}
+
+void renameMorphTarget(Scene& scene, int mesh, int index, const std::string& name) {
+  MeshPart& m = meshAt(scene, mesh, index, "rename shape");
+  if (name.empty()) throw InvalidInput("rename shape: the name is empty");
+  const std::string old = m.morphTargets[static_cast<size_t>(index)].name;
+  if (old == name) return;
+  if (findMorphTarget(m, name) >= 0) throw InvalidInput("rename shape: '" + name + "' is the name of another shape");
+  m.morphTargets[static_cast<size_t>(index)].name = name;
+  for (MorphCombination& c : m.combinations) {
+    if (c.target == old) c.target = name;
+    for (std::string& d : c.drivers)
+      if (d == old) d = name;
+  }
+}
+
 void applyCombinations(const MeshPart& mesh, Eigen::Ref<Eigen::VectorXd> weights) {
   for (const MorphCombination& c : mesh.combinations) {
     const int t = findMorphTarget(mesh, c.target);

@@ -70,6 +70,19 @@ void applyCombinations(const MeshPart& mesh, Eigen::MatrixXd& weights);
 /// \throws InvalidInput for a weight count other than the mesh's morph target count
 [[nodiscard]] MatrixX3d shapePositions(const MeshPart& mesh, const Eigen::VectorXd& weights);
 
+/// Removes morph target `index` of a mesh: its column leaves every clip of the mesh, and combination
+/// rules that name it (as target or driver) go with it.
+/// \throws InvalidInput for a mesh or index out of range
+void removeMorphTarget(Scene& scene, int mesh, int index);
+
+/// Moves morph target `from` to position `to` (the others keep their order); clips follow.
+/// \throws InvalidInput for a mesh or index out of range
+void moveMorphTarget(Scene& scene, int mesh, int from, int to);
+
+/// Renames a morph target, and its combination rules with it.
+/// \throws InvalidInput for a mesh or index out of range, an empty name or one another shape has
+void renameMorphTarget(Scene& scene, int mesh, int index, const std::string& name);
+
 /// Index of the morph target of that name, or -1.
 [[nodiscard]] int findMorphTarget(const MeshPart& mesh, const std::string& name);
 

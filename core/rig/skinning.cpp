@@ -129,11 +129,11 @@ bool clipMovesMesh(const Scene& scene, int mesh, const Animation& clip) {
   return !m.skin.empty() && !scene.skeleton.joints.empty() && !clip.jointChannels.empty();
 }
 
-MatrixX3d animatedPositions(const Scene& scene, int mesh, const Animation& clip, double t, SkinningMethod method) {
+Eigen::VectorXd morphWeightsAt(const Scene& scene, int mesh, const Animation& clip, double t) {
   if (mesh < 0 || mesh >= static_cast<int>(scene.meshes.size()))
     throw InvalidInput("animation: mesh " + std::to_string(mesh) + " is not in the scene");
   const MeshPart& m = scene.meshes[static_cast<size_t>(mesh)];
-  MatrixX3d out = m.positions;
+  Eigen::VectorXd w = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(m.morphTargets.size()));
   for (const MorphChannel& c : clip.morphChannels) {
     if (c.mesh != mesh || c.times.empty() || c.weights.rows() != static_cast<Eigen::Index>(c.times.size())) continue;
     size_t k = 0;
@@ -145,12 +145,20 @@ MatrixX3d animatedPositions(const Scene& scene, int mesh, const Animation& clip,
       u = (t - c.times[k]) / (c.times[k + 1] - c.times[k]);
     }
     const size_t k1 = std::min(k + 1, c.times.size() - 1);
-    const Eigen::Index targets = std::min<Eigen::Index>(c.weights.cols(), static_cast<Eigen::Index>(m.morphTargets.size()));
-    for (Eigen::Index i = 0; i < targets; ++i) {
-      const double w = (1.0 - u) * c.weights(static_cast<Eigen::Index>(k), i) + u * c.weights(static_cast<Eigen::Index>(k1), i);
-      const MatrixX3d& d = m.morphTargets[static_cast<size_t>(i)].deltas;
-      if (w != 0.0 && d.rows() == out.rows()) out += w * d;
-    }
+    const Eigen::Index targets = std::min<Eigen::Index>(c.weights.cols(), w.size());
+    for (Eigen::Index i = 0; i < targets; ++i)
+      w(i) += (1.0 - u) * c.weights(static_cast<Eigen::Index>(k), i) + u * c.weights(static_cast<Eigen::Index>(k1), i);
+  }
+  return w;
+}
+
+MatrixX3d animatedPositions(const Scene& scene, int mesh, const Animation& clip, double t, SkinningMethod method) {
+  const Eigen::VectorXd w = morphWeightsAt(scene, mesh, clip, t);
+  const MeshPart& m = scene.meshes[static_cast<size_t>(mesh)];
+  MatrixX3d out = m.positions;
+  for (Eigen::Index i = 0; i < w.size(); ++i) {
+    const MatrixX3d& d = m.morphTargets[static_cast<size_t>(i)].deltas;
+    if (w(i) != 0.0 && d.rows() == out.rows()) out += w(i) * d;
   }
   if (m.skin.empty() || scene.skeleton.joints.empty() || clip.jointChannels.empty()) return out;
   MeshPart shaped = m;

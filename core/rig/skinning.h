@@ -35,6 +35,10 @@ enum class SkinningMethod { Linear, DualQuaternion };
 [[nodiscard]] MatrixX3d animatedPositions(const Scene& scene, int mesh, const Animation& clip, double t,
                                           SkinningMethod method = SkinningMethod::Linear);
 
+/// The morph weights (#targets of the mesh) the clip keys for mesh `mesh` at time t, as
+/// animatedPositions applies them. \throws InvalidInput for a mesh out of range
+[[nodiscard]] Eigen::VectorXd morphWeightsAt(const Scene& scene, int mesh, const Animation& clip, double t);
+
 /// Whether `clip` moves mesh `mesh`: keys its morph weights, or keys joints when the mesh is skinned.
 [[nodiscard]] bool clipMovesMesh(const Scene& scene, int mesh, const Animation& clip);
 

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <set>
 
 namespace mien {
 namespace {
@@ -30,6 +31,17 @@ TEST(Performance, NamesMatchAcrossTheTwoARKitSpellings) {
   EXPECT_EQ(normalisedShapeName("head:JAWOPEN"), "jawopen");
   EXPECT_NE(normalisedShapeName("mouthRollUpper"), normalisedShapeName("mouthRollUppe_R"));
   EXPECT_NE(normalisedShapeName("eyeBlink_L"), normalisedShapeName("eyeBlink_R"));
+}
+
+TEST(Performance, TheARKitNamesAreTheFiftyTwoOfTheFacecapTake) {
+  const auto& names = arkitShapeNames();
+  EXPECT_EQ(names.size(), 52u);
+  std::set<std::string> unique;
+  for (const auto& n : names) unique.insert(normalisedShapeName(n));
+  EXPECT_EQ(unique.size(), 52u);
+  // The Live Link spelling of each maps onto it.
+  EXPECT_TRUE(unique.count(normalisedShapeName("MouthLowerDownLeft")));
+  EXPECT_TRUE(unique.count(normalisedShapeName("TongueOut")));
 }
 
 TEST(Performance, DrivesTheShapesItNamesAndReportsTheRest) {

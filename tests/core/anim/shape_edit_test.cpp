@@ -183,5 +183,36 @@ TEST(CorrectiveShape, RefusesBadDrivers) {
   EXPECT_THROW(validateScene(scene), InvalidInput);
 }
 
+TEST(ShapeList, RemoveMoveAndRenameKeepClipsAndRulesConsistent) {
+  Scene scene = test::sampleHead().scene;
+  ASSERT_FALSE(scene.animations.empty());
+  addCorrectiveShape(scene, 0, "fix", {"jawOpen", "mouthSmile_L"}, scene.meshes[0].positions);
+  auto column = [&](const std::string& name) {
+    for (const Animation& a : scene.animations)
+      for (const MorphChannel& c : a.morphChannels)
+        if (c.mesh == 0) return Eigen::VectorXd(c.weights.col(findMorphTarget(scene.meshes[0], name)));
+    return Eigen::VectorXd();
+  };
+  const Eigen::VectorXd blink = column("eyeBlink_L");
+  ASSERT_GT(blink.size(), 0);  // the sample's clip keys the shapes
+  moveMorphTarget(scene, 0, findMorphTarget(scene.meshes[0], "eyeBlink_L"), 0);
+  EXPECT_EQ(scene.meshes[0].morphTargets[0].name, "eyeBlink_L");
+  EXPECT_EQ(column("eyeBlink_L"), blink);
+  EXPECT_NO_THROW(validateScene(scene));
+  renameMorphTarget(scene, 0, findMorphTarget(scene.meshes[0], "jawOpen"), "jawDrop");
+  EXPECT_EQ(scene.meshes[0].combinations[0].drivers[0], "jawDrop");
+  EXPECT_THROW(renameMorphTarget(scene, 0, 0, "mouthSmile_R"), InvalidInput);
+  EXPECT_THROW(renameMorphTarget(scene, 0, 0, ""), InvalidInput);
+  const size_t n = scene.meshes[0].morphTargets.size();
+  removeMorphTarget(scene, 0, findMorphTarget(scene.meshes[0], "mouthSmile_L"));  // a driver: its rule goes too
+  EXPECT_EQ(scene.meshes[0].morphTargets.size(), n - 1);
+  EXPECT_TRUE(scene.meshes[0].combinations.empty());
+  EXPECT_EQ(column("eyeBlink_L"), blink);
+  EXPECT_NO_THROW(validateScene(scene));
+  EXPECT_THROW(removeMorphTarget(scene, 0, 99), InvalidInput);
+  EXPECT_THROW(moveMorphTarget(scene, 0, 0, 99), InvalidInput);
+  EXPECT_THROW(moveMorphTarget(scene, 3, 0, 0), InvalidInput);
+}
+
 }  // namespace
 }  // namespace mien
