@@ -3,107 +3,122 @@
 <context>
     <name>main</name>
     <message>
-        <location filename="../app/gui/main.cpp" line="53" />
+        <location filename="../app/gui/main.cpp" line="54" />
         <source>Facial rigging and expression retargeting workstation</source>
         <translation>Arbeitsplatz für Gesichts-Rigging und die Übertragung von Ausdrücken</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="56" />
+        <location filename="../app/gui/main.cpp" line="57" />
         <source>Mesh or scene file to open</source>
         <translation>Zu öffnende Netz- oder Szenendatei</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="57" />
+        <location filename="../app/gui/main.cpp" line="58" />
         <source>Open the built-in sample head</source>
         <translation>Den eingebauten Beispielkopf öffnen</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="59" />
+        <location filename="../app/gui/main.cpp" line="60" />
         <source>Save a picture of the window once the scene is shown, then quit</source>
         <translation>Ein Bild des Fensters speichern, sobald die Szene gezeigt ist, dann beenden</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="61" />
+        <location filename="../app/gui/main.cpp" line="62" />
         <source>Start with the wireframe overlay</source>
         <translation>Mit dem Drahtgitter beginnen</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="64" />
+        <location filename="../app/gui/main.cpp" line="65" />
         <source>Fit, transfer every expression and preview this one on the template and the result</source>
         <translation>Anpassen, alle Ausdrücke übertragen und diesen auf Vorlage und Ergebnis zeigen</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="67" />
+        <location filename="../app/gui/main.cpp" line="68" />
         <source>Start with the Place Landmarks tool</source>
         <translation>Mit dem Werkzeug Landmarken setzen beginnen</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="70" />
+        <location filename="../app/gui/main.cpp" line="71" />
         <source>Draw N orbiting frames at rest and N while navigating, print both mean frame times, then quit</source>
         <translation>N kreisende Bilder in Ruhe und N beim Navigieren zeichnen, beide mittleren Bildzeiten ausgeben, dann beenden</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="73" />
+        <location filename="../app/gui/main.cpp" line="74" />
         <source>Mesh, scene or project file to open</source>
         <translation>Zu öffnende Netz-, Szenen- oder Projektdatei</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="75" />
+        <location filename="../app/gui/main.cpp" line="76" />
         <source>Window size, e.g. 1600x1000</source>
         <translation>Fenstergröße, z. B. 1600x1000</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="77" />
+        <location filename="../app/gui/main.cpp" line="78" />
         <source>Start from the front, side or top view</source>
         <translation>Mit der Vorder-, Seiten- oder Draufsicht beginnen</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="80" />
+        <location filename="../app/gui/main.cpp" line="81" />
         <source>Rig the head automatically and show the rig</source>
         <translation>Den Kopf automatisch riggen und das Rig zeigen</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="82" />
+        <location filename="../app/gui/main.cpp" line="83" />
         <source>With --auto-rig: select this joint and the Pose Bones tool</source>
         <translation>Mit --auto-rig: dieses Gelenk und das Werkzeug Knochen posieren wählen</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="85" />
+        <location filename="../app/gui/main.cpp" line="86" />
         <source>Load detail regions (JSON) onto the head and show them</source>
         <translation>Detailbereiche (JSON) auf den Kopf laden und zeigen</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="88" />
+        <location filename="../app/gui/main.cpp" line="89" />
         <source>With --detail: the time of the clip to show, in seconds</source>
         <translation>Mit --detail: der zu zeigende Zeitpunkt des Clips, in Sekunden</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="91" />
+        <location filename="../app/gui/main.cpp" line="92" />
         <source>With --detail: show the first region's pattern layer gizmo</source>
         <translation>Mit --detail: das Ebenen-Gizmo der ersten Region zeigen</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="94" />
+        <location filename="../app/gui/main.cpp" line="95" />
         <source>Add a shedding tear and a drop at the head's left eye and show them, framed</source>
         <translation>Eine laufende Träne und einen Tropfen am linken Auge des Kopfes hinzufügen und gerahmt zeigen</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="96" />
+        <location filename="../app/gui/main.cpp" line="97" />
         <source>Load tears (JSON) onto the head and show them, framed</source>
         <translation>Tränen (JSON) auf den Kopf laden und gerahmt zeigen</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="99" />
+        <location filename="../app/gui/main.cpp" line="100" />
         <source>With --tears: the time of the clip to show, in seconds</source>
         <translation>Mit --tears: der zu zeigende Zeitpunkt des Clips, in Sekunden</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="120" />
+        <location filename="../app/gui/main.cpp" line="103" />
+        <source>Show the Expressions panel with the head's shapes</source>
+        <translation>Das Ausdrücke-Fenster mit den Formen des Kopfes zeigen</translation>
+    </message>
+    <message>
+        <location filename="../app/gui/main.cpp" line="105" />
+        <source>Drive the head's shapes with a captured take (CSV) and show it</source>
+        <translation>Die Formen des Kopfes mit einer aufgenommenen Performance (CSV) antreiben und zeigen</translation>
+    </message>
+    <message>
+        <location filename="../app/gui/main.cpp" line="108" />
+        <source>With --take: the time of the take to show, in seconds</source>
+        <translation>Mit --take: der zu zeigende Zeitpunkt der Aufnahme, in Sekunden</translation>
+    </message>
+    <message>
+        <location filename="../app/gui/main.cpp" line="131" />
         <source>Mien</source>
         <translation>Mien</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="121" />
+        <location filename="../app/gui/main.cpp" line="132" />
         <source>Mien did not close cleanly last time. Restore the unsaved work?</source>
         <translation>Mien wurde zuletzt nicht sauber beendet. Die ungesicherte Arbeit wiederherstellen?</translation>
     </message>
@@ -111,212 +126,242 @@
 <context>
     <name>mien::widgets::BonesDock</name>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="82" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="83" />
         <source>Bones</source>
         <translation>Knochen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="92" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="93" />
         <source>Facial bones: k-means groups on the facial mask (seed §4.3.2); releasing the slider re-rigs</source>
         <translation>Gesichtsknochen: k-Means-Gruppen auf der Gesichtsmaske (Vorlage §4.3.2); Loslassen des Reglers riggt neu</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="97" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="98" />
         <source>Facial bones</source>
         <translation>Gesichtsknochen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="110" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="111" />
         <source>Depth groups of the head (seed: 3): the front one is the facial mask, the back one the back of the head</source>
         <translation>Tiefengruppen des Kopfes (Vorlage: 3): die vorderste ist die Gesichtsmaske, die hinterste der Hinterkopf</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="111" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="112" />
         <source>Head groups</source>
         <translation>Kopfgruppen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="112" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="113" />
         <source>How much denser the bones are around the eyes (1: like the rest of the face)</source>
         <translation>Wie viel dichter die Knochen um die Augen liegen (1: wie im übrigen Gesicht)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="113" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="114" />
         <source>How much denser the bones are around the mouth (1: like the rest of the face)</source>
         <translation>Wie viel dichter die Knochen um den Mund liegen (1: wie im übrigen Gesicht)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="114" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="115" />
         <source>Eye density</source>
         <translation>Dichte an den Augen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="115" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="116" />
         <source>Mouth density</source>
         <translation>Dichte am Mund</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="117" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="118" />
         <source>Smooth (bone heat)</source>
         <translation>Weich (Bone Heat)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="117" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="118" />
         <source>Rigid (seed)</source>
         <translation>Starr (Vorlage)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="119" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="120" />
         <source>Smooth: bone heat, at most 4 influences. Rigid: each vertex follows one bone, as the seed groups them</source>
         <translation>Weich: Bone Heat, höchstens 4 Einflüsse. Starr: jeder Punkt folgt einem Knochen, wie die Vorlage gruppiert</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="120" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="121" />
         <source>Weights</source>
         <translation>Gewichte</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="122" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="123" />
         <source>Linear blend</source>
         <translation>Linear</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="122" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="123" />
         <source>Dual quaternion</source>
         <translation>Duale Quaternionen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="123" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="124" />
         <source>How the preview deforms the mesh; dual quaternions keep volume under twist</source>
         <translation>Wie die Vorschau das Netz verformt; duale Quaternionen erhalten das Volumen bei Verdrehung</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="124" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="125" />
         <source>Skinning</source>
         <translation>Skinning</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="128" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="129" />
         <source>Auto-Rig</source>
         <translation>Auto-Rig</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="130" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="131" />
         <source>Place head, neck, jaw, eye and facial bones on the mesh of the template view and weight it (Ctrl+Shift+R)</source>
         <translation>Kopf-, Hals-, Kiefer-, Augen- und Gesichtsknochen auf das Netz der Vorlagenansicht setzen und gewichten (Strg+Umschalt+R)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="131" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="132" />
         <source>Ctrl+Shift+R</source>
         <translation>Ctrl+Shift+R</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="133" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="134" />
         <source>Show the rig in the template view</source>
         <translation>Das Rig in der Vorlagenansicht zeigen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="140" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="141" />
         <source>Joint</source>
         <translation>Gelenk</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="140" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="141" />
         <source>Vertices</source>
         <translation>Punkte</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="142" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="143" />
         <source>The joint hierarchy; select a joint to see its weights and pose it</source>
         <translation>Die Gelenkhierarchie; ein Gelenk auswählen, um seine Gewichte zu sehen und es zu posieren</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="145" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="146" />
         <source>Turn X</source>
         <translation>Drehen X</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="145" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="146" />
         <source>Turn Y</source>
         <translation>Drehen Y</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="145" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="146" />
         <source>Turn Z</source>
         <translation>Drehen Z</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="149" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="150" />
         <source>Turn the selected joint about the scene's axis, in degrees (preview only)</source>
         <translation>Das ausgewählte Gelenk um die Achse der Szene drehen, in Grad (nur Vorschau)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="157" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="156" />
+        <source>Save Pose as Shape</source>
+        <translation>Pose als Form speichern</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/bones_dock.cpp" line="158" />
+        <source>Keep the pose of the turn sliders as a blend shape of the rig (for the Expressions panel and export)</source>
+        <translation>Die Pose der Drehregler als Blendshape des Rigs behalten (für das Ausdrücke-Fenster und den Export)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/bones_dock.cpp" line="163" />
         <source>The rig's clips: chew (seed Fig. 4.11-4.12), blink (Fig. 4.13), head turn (Fig. 4.8)</source>
         <translation>Die Clips des Rigs: Kauen (Vorlage Abb. 4.11-4.12), Blinzeln (Abb. 4.13), Kopfdrehung (Abb. 4.8)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="158" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="164" />
         <source>Play Clip</source>
         <translation>Clip abspielen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="160" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="166" />
         <source>Play the clip in the timeline (it loops; the timeline scrubs it)</source>
         <translation>Den Clip in der Zeitleiste abspielen (in Schleife; die Zeitleiste spult ihn)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="437" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="438" />
+        <source>Select a joint and turn it first: the pose becomes the shape</source>
+        <translation>Zuerst ein Gelenk wählen und drehen: die Pose wird die Form</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/bones_dock.cpp" line="445" />
+        <source>The rig has no skinned mesh</source>
+        <translation>Das Rig hat kein gebundenes Netz</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/bones_dock.cpp" line="459" />
+        <source>Save pose as shape %1</source>
+        <translation>Pose als Form %1 speichern</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/bones_dock.cpp" line="460" />
+        <source>Saved the pose as the rig's shape %1</source>
+        <translation>Pose als Form %1 des Rigs gespeichert</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/bones_dock.cpp" line="474" />
         <source>Rig clip %1</source>
         <translation>Rig-Clip %1</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="228" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="234" />
         <source>Open or import a head first</source>
         <translation>Zuerst einen Kopf öffnen oder importieren</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="242" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="248" />
         <source>Rigging</source>
         <translation>Riggen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="262" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="268" />
         <source>Rigged: %1 joints</source>
         <translation>Geriggt: %1 Gelenke</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="272" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="278" />
         <source>Auto-rig: %1 joints, %2 facial bones</source>
         <translation>Auto-Rig: %1 Gelenke, %2 Gesichtsknochen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="284" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="290" />
         <source>No rig yet: Auto-Rig places the bones on the mesh of the template view</source>
         <translation>Noch kein Rig: Auto-Rig setzt die Knochen auf das Netz der Vorlagenansicht</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="318" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="324" />
         <source>Rig: %1 joints (%2 facial), %3 clips</source>
         <translation>Rig: %1 Gelenke (%2 im Gesicht), %3 Clips</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="319" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="325" />
         <source>Note: %1</source>
         <translation>Hinweis: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="342" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="348" />
         <source>weight of %1</source>
         <translation>Gewicht von %1</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="388" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="394" />
         <source>Cannot place %1 facial bones: %2</source>
         <translation>%1 Gesichtsknochen lassen sich nicht platzieren: %2</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="397" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="403" />
         <source>%1 facial bones (preview): release the slider to rig</source>
         <translation>%1 Gesichtsknochen (Vorschau): Schieberegler loslassen, um zu riggen</translation>
     </message>
@@ -639,12 +684,12 @@ Veraltet: seitdem hat sich ein Netz, eine Landmarke, die Maske oder eine Nadel g
 <context>
     <name>mien::widgets::DendrogramView</name>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="44" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="45" />
         <source>Depth grouping of the head (seed §4.3.1): the height of each merge, by the groups it leaves; click a bar to choose the group count</source>
         <translation>Tiefengruppierung des Kopfes (Vorlage §4.3.1): die Höhe jeder Vereinigung nach den Gruppen, die sie übrig lässt; ein Klick auf einen Balken wählt die Gruppenzahl</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="59" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="60" />
         <source>dendrogram after Auto-Rig</source>
         <translation>Dendrogramm nach Auto-Rig</translation>
     </message>
@@ -653,528 +698,528 @@ Veraltet: seitdem hat sich ein Netz, eine Landmarke, die Maske oder eine Nadel g
     <name>mien::widgets::DetailDock</name>
     <message>
         <location filename="../widgets/docks/detail_dock.cpp" line="48" />
-        <location filename="../widgets/docks/detail_dock.cpp" line="308" />
-        <location filename="../widgets/docks/detail_dock.cpp" line="557" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="299" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="548" />
         <source>Detail</source>
         <translation>Detail</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="53" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="58" />
         <source>Regions of the template view's mesh, each with its pattern layer</source>
         <translation>Bereiche des Netzes der Vorlagenansicht, jeder mit seiner Musterebene</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="57" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="62" />
         <source>Add From Selection</source>
         <translation>Aus Auswahl hinzufügen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="58" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="63" />
         <source>A region of the selected vertices (select them with the vertex or brush tools)</source>
         <translation>Ein Bereich aus den gewählten Vertices (mit den Vertex- oder Pinselwerkzeugen wählen)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="59" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="64" />
         <source>Grow</source>
         <translation>Erweitern</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="60" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="65" />
         <source>Add a ring of neighbours to the region</source>
         <translation>Dem Bereich einen Ring von Nachbarn hinzufügen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="61" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="66" />
         <source>Shrink</source>
         <translation>Verkleinern</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="62" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="67" />
         <source>Take the border ring off the region</source>
         <translation>Den Randring vom Bereich entfernen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="63" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="68" />
         <source>Mirror</source>
         <translation>Spiegeln</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="64" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="69" />
         <source>Add the region reflected across the middle of the mesh (left to right)</source>
         <translation>Den an der Mitte des Netzes gespiegelten Bereich hinzufügen (links nach rechts)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="65" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="70" />
         <source>Remove</source>
         <translation>Entfernen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="66" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="71" />
         <source>Remove the region</source>
         <translation>Den Bereich entfernen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="70" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="75" />
         <source>The region's patterns, summed (P = p1 + p2 + ...); untick one to leave it out</source>
         <translation>Die Muster der Region, summiert (P = p1 + p2 + ...); Haken entfernen, um eines auszulassen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="74" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="79" />
         <source>Add Pattern</source>
         <translation>Muster hinzufügen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="75" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="80" />
         <source>Add a pattern to the region</source>
         <translation>Der Region ein Muster hinzufügen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="76" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="81" />
         <source>Remove Pattern</source>
         <translation>Muster entfernen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="77" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="82" />
         <source>Remove the selected pattern from the region</source>
         <translation>Das gewählte Muster aus der Region entfernen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="79" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="84" />
         <source>Move the selected pattern up the list</source>
         <translation>Das gewählte Muster in der Liste nach oben</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="81" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="86" />
         <source>Move the selected pattern down the list</source>
         <translation>Das gewählte Muster in der Liste nach unten</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="87" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="92" />
         <source>Forehead wrinkles</source>
         <translation>Stirnfalten</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="87" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="92" />
         <source>Eye-corner wrinkles</source>
         <translation>Augenwinkelfalten</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="87" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="92" />
         <source>Cheek wrinkles</source>
         <translation>Wangenfalten</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="87" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="92" />
         <source>Frown</source>
         <translation>Stirnrunzeln</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="87" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="92" />
         <source>Dimple</source>
         <translation>Grübchen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="88" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="93" />
         <source>Eye pouch</source>
         <translation>Tränensack</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="88" />
-        <location filename="../widgets/docks/detail_dock.cpp" line="94" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="93" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="99" />
         <source>Formula</source>
         <translation>Formel</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="89" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="94" />
         <source>The seed's pattern functions (section 2.3.1), or your own formula</source>
         <translation>Die Musterfunktionen der Vorlage (Abschnitt 2.3.1) oder eine eigene Formel</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="90" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="95" />
         <source>Pattern</source>
         <translation>Muster</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="93" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="98" />
         <source>A formula in x, y, t, alpha, beta, gamma (muparser syntax); Enter applies it</source>
         <translation>Eine Formel in x, y, t, alpha, beta, gamma (muparser-Syntax); Eingabe wendet sie an</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="95" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="100" />
         <source>The pattern's alpha</source>
         <translation>Alpha des Musters</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="96" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="101" />
         <source>The pattern's beta</source>
         <translation>Beta des Musters</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="97" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="102" />
         <source>The pattern's gamma</source>
         <translation>Gamma des Musters</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="98" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="103" />
         <source>How many of the function's units span the region</source>
         <translation>Wie viele Einheiten der Funktion den Bereich überspannen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="99" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="104" />
         <source>Peak offset in thousandths of the mesh's size; negative sinks</source>
         <translation>Größte Verschiebung in Tausendsteln der Netzgröße; negativ senkt ab</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="100" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="105" />
         <source>Alpha</source>
         <translation>Alpha</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="101" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="106" />
         <source>Beta</source>
         <translation>Beta</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="102" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="107" />
         <source>Gamma</source>
         <translation>Gamma</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="103" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="108" />
         <source>Extent</source>
         <translation>Ausdehnung</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="104" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="109" />
         <source>Amplitude (‰)</source>
         <translation>Amplitude (‰)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="106" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="111" />
         <source>None</source>
         <translation>Keine</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="78" />
-        <location filename="../widgets/docks/detail_dock.cpp" line="106" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="83" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="111" />
         <source>Up</source>
         <translation>Nach oben</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="80" />
-        <location filename="../widgets/docks/detail_dock.cpp" line="106" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="85" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="111" />
         <source>Down</source>
         <translation>Nach unten</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="106" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="111" />
         <source>Left</source>
         <translation>Nach links</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="106" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="111" />
         <source>Right</source>
         <translation>Nach rechts</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="106" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="111" />
         <source>From the centre</source>
         <translation>Von der Mitte aus</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="107" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="112" />
         <source>How the pattern appears as the expression grows, and is erased in reverse (seed Fig. 2.3)</source>
         <translation>Wie das Muster erscheint, während der Ausdruck wächst, und rückwärts gelöscht wird (Abb. 2.3)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="108" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="113" />
         <source>Motion</source>
         <translation>Bewegung</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="109" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="114" />
         <source>Share of the region's vertices that move in each period (seed section 2.3.2)</source>
         <translation>Anteil der Vertices des Bereichs, die sich in jeder Periode bewegen (Abschnitt 2.3.2)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="110" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="115" />
         <source>Valid vertices (%)</source>
         <translation>Gültige Vertices (%)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="111" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="116" />
         <source>Turns the pattern layer about the region's normal, in degrees</source>
         <translation>Dreht die Musterebene um die Normale des Bereichs, in Grad</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="112" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="117" />
         <source>Moves the pattern layer across the region</source>
         <translation>Verschiebt die Musterebene quer über den Bereich</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="113" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="118" />
         <source>Moves the pattern layer up or down the region</source>
         <translation>Verschiebt die Musterebene im Bereich nach oben oder unten</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="114" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="119" />
         <source>Scales the pattern layer about its centre (1: fitted to the region)</source>
         <translation>Skaliert die Musterebene um ihre Mitte (1: an die Region angepasst)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="116" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="121" />
         <source>How far in from the border the patterns fade in, as a share of the region's depth</source>
         <translation>Wie weit vom Rand her die Muster einblenden, als Anteil der Tiefe der Region</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="117" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="122" />
         <source>Layer rotation</source>
         <translation>Ebenendrehung</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="118" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="123" />
         <source>Layer offset X</source>
         <translation>Ebenenversatz X</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="119" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="124" />
         <source>Layer offset Y</source>
         <translation>Ebenenversatz Y</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="128" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="133" />
         <source>Local subdivision of the regions when baking (each level about 4 times the faces)</source>
         <translation>Örtliche Unterteilung der Bereiche beim Backen (jede Stufe etwa die vierfache Flächenzahl)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="131" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="136" />
         <source>What drives the intensity: a ramp up and down, a blend shape's weight or a joint's turn in the head's first clip</source>
         <translation>Was die Stärke steuert: eine Rampe auf und ab, das Gewicht einer Blendshape oder die Drehung eines Gelenks im ersten Clip des Kopfes</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="132" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="137" />
         <source>Driven by</source>
         <translation>Gesteuert durch</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="133" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="138" />
         <source>Subdivision</source>
         <translation>Unterteilung</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="135" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="140" />
         <source>Bake</source>
         <translation>Backen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="269" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="260" />
         <source>Select at least 3 vertices of the template view's head first (Select Vertices or Brush Select)</source>
         <translation>Zuerst mindestens 3 Vertices des Kopfes in der Vorlagenansicht wählen (Vertices wählen oder Pinselauswahl)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="283" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="274" />
         <source>Add detail region</source>
         <translation>Detailbereich hinzufügen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="291" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="282" />
         <source>Open a head first</source>
         <translation>Zuerst einen Kopf öffnen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="299" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="290" />
         <source>Load detail regions</source>
         <translation>Detailbereiche laden</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="325" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="316" />
         <source>Grow detail region</source>
         <translation>Detailbereich erweitern</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="325" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="316" />
         <source>Shrink detail region</source>
         <translation>Detailbereich verkleinern</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="346" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="337" />
         <source>Mirror detail region</source>
         <translation>Detailbereich spiegeln</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="355" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="346" />
         <source>Remove detail region</source>
         <translation>Detailbereich entfernen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="393" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="384" />
         <source>Add detail pattern</source>
         <translation>Detailmuster hinzufügen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="405" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="396" />
         <source>A region keeps at least one pattern: untick it to leave it out, or remove the region</source>
         <translation>Eine Region behält mindestens ein Muster: Haken entfernen, um es auszulassen, oder die Region entfernen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="409" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="400" />
         <source>Remove detail pattern</source>
         <translation>Detailmuster entfernen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="422" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="413" />
         <source>Reorder detail patterns</source>
         <translation>Detailmuster umordnen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="434" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="425" />
         <source>Enable detail pattern</source>
         <translation>Detailmuster einschalten</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="434" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="425" />
         <source>Disable detail pattern</source>
         <translation>Detailmuster ausschalten</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="501" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="492" />
         <source>Not applied: %1</source>
         <translation>Nicht angewendet: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="504" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="495" />
         <source>Edit detail pattern</source>
         <translation>Detailmuster bearbeiten</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="519" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="510" />
         <source>%1: %2, %3 vertices</source>
         <translation>%1: %2, %3 Vertices</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="521" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="512" />
         <source>no pattern on</source>
         <translation>kein Muster an</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="534" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="525" />
         <source>Ramp (up, hold, down)</source>
         <translation>Rampe (auf, halten, ab)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="537" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="528" />
         <source>Blend shape %1</source>
         <translation>Blendshape %1</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="539" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="530" />
         <source>Joint %1</source>
         <translation>Gelenk %1</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="546" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="537" />
         <source>The saved regions do not fit the template view's mesh</source>
         <translation>Die gespeicherten Bereiche passen nicht zum Netz der Vorlagenansicht</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="547" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="538" />
         <source>No regions: select vertices, then Add From Selection</source>
         <translation>Keine Bereiche: Vertices wählen, dann Aus Auswahl hinzufügen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="556" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="547" />
         <source>%1 regions</source>
         <translation>%1 Bereiche</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="389" />
-        <location filename="../widgets/docks/detail_dock.cpp" line="670" />
-        <location filename="../widgets/docks/detail_dock.cpp" line="712" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="380" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="661" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="703" />
         <source>Add a region first</source>
         <translation>Zuerst einen Bereich hinzufügen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="120" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="125" />
         <source>Layer scale</source>
         <translation>Ebenengröße</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="121" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="126" />
         <source>Border falloff</source>
         <translation>Randabfall</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="137" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="142" />
         <source>Subdivide the regions and bake the timeline's frames into morph targets: the project's Detail mesh</source>
         <translation>Regionen unterteilen und die Frames der Zeitleiste in Morph-Ziele backen: das Detail-Netz des Projekts</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="138" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="143" />
         <source>Bake Maps...</source>
         <translation>Maps backen...</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="140" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="145" />
         <source>Bake the patterns at the timeline's time into a normal map and a displacement map (PNG or EXR) for engines' wrinkle maps</source>
         <translation>Die Muster zur Zeit der Zeitleiste in eine Normal-Map und eine Displacement-Map (PNG oder EXR) backen, für die Faltenmaps der Engines</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="159" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="164" />
         <source>Bake detail maps</source>
         <translation>Detail-Maps backen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="160" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="165" />
         <source>Images (*.png *.exr)</source>
         <translation>Bilder (*.png *.exr)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="657" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="648" />
         <source>Move pattern layer</source>
         <translation>Musterebene verschieben</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="658" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="649" />
         <source>Turn pattern layer</source>
         <translation>Musterebene drehen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="659" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="650" />
         <source>Scale pattern layer</source>
         <translation>Musterebene skalieren</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="677" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="668" />
         <source>Detail maps are written as .png or .exr</source>
         <translation>Detail-Maps werden als .png oder .exr geschrieben</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="691" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="682" />
         <source>Baking detail maps</source>
         <translation>Detail-Maps werden gebacken</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="696" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="687" />
         <source>Wrote %1 and %2 (%3 texels square; the displacement's full scale is %4 units)</source>
         <translation>%1 und %2 geschrieben (%3 Texel im Quadrat; voller Ausschlag der Verschiebung: %4 Einheiten)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="722" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="713" />
         <source>Baking detail</source>
         <translation>Details werden gebacken</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="727" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="718" />
         <source>Baked %1 frames</source>
         <translation>%1 Bilder gebacken</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="730" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="721" />
         <source>Bake detail: %1 frames</source>
         <translation>Details backen: %1 Bilder</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="732" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="723" />
         <source>Baked %1 frames; %2 vertices added by subdivision. Export the mesh Detail.</source>
         <translation>%1 Bilder gebacken; %2 Vertices durch Unterteilung hinzugefügt. Das Netz Detail exportieren.</translation>
     </message>
@@ -1230,6 +1275,379 @@ Veraltet: seitdem hat sich ein Netz, eine Landmarke, die Maske oder eine Nadel g
         <location filename="../widgets/dialogs/io_dialogs.cpp" line="147" />
         <source>The file is read back after writing and the result is reported.</source>
         <translation>Die Datei wird nach dem Schreiben zurückgelesen und das Ergebnis gemeldet.</translation>
+    </message>
+</context>
+<context>
+    <name>mien::widgets::ExpressionsDock</name>
+    <message>
+        <location filename="../widgets/docks/expressions_dock.cpp" line="72" />
+        <source>Expressions</source>
+        <translation>Ausdrücke</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/expressions_dock.cpp" line="79" />
+        <source>Shape</source>
+        <translation>Form</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/expressions_dock.cpp" line="79" />
+        <source>Weight</source>
+        <translation>Gewicht</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/expressions_dock.cpp" line="85" />
+        <source>The head's blend shapes: double-click a name to rename it; the sliders mix them in the view</source>
+        <translation>Die Blendshapes des Kopfes: Doppelklick auf einen Namen benennt um; die Regler mischen sie in der Ansicht</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/expressions_dock.cpp" line="94" />
+        <source>Add</source>
+        <translation>Hinzufügen</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/expressions_dock.cpp" line="94" />
+        <source>A new empty shape to sculpt</source>
+        <translation>Eine neue leere Form zum Modellieren</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/expressions_dock.cpp" line="95" />
+        <source>ARKit-52</source>
+        <translation>ARKit-52</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/expressions_dock.cpp" line="95" />
+        <source>Add the ARKit blend shapes the head lacks (empty), named as captures and engines expect</source>
+        <translation>Die fehlenden ARKit-Blendshapes (leer) hinzufügen, benannt wie Aufnahmen und Engines es erwarten</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/expressions_dock.cpp" line="96" />
+        <source>Duplicate</source>
+        <translation>Duplizieren</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/expressions_dock.cpp" line="96" />
+        <source>A copy of the current shape</source>
+        <translation>Eine Kopie der aktuellen Form</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/expressions_dock.cpp" line="97" />
+        <source>Delete</source>
+        <translation>Löschen</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/expressions_dock.cpp" line="97" />
+        <source>Delete the current shape (its clip channels and corrective rules go with it)</source>
+        <translation>Die aktuelle Form löschen (ihre Clip-Kanäle und Korrekturregeln gehen mit)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/expressions_dock.cpp" line="98" />
+        <source>Up</source>
+        <translation>Nach oben</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/expressions_dock.cpp" line="98" />
+        <source>Move the current shape up the list</source>
+        <translation>Die aktuelle Form in der Liste nach oben verschieben</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/expressions_dock.cpp" line="99" />
+        <source>Down</source>
+        <translation>Nach unten</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/expressions_dock.cpp" line="99" />
+        <source>Move the current shape down the list</source>
+        <translation>Die aktuelle Form in der Liste nach unten verschieben</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/expressions_dock.cpp" line="109" />
+        <source>Sculpt</source>
+        <translation>Modellieren</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/expressions_dock.cpp" line="109" />
+        <source>Drag the head in the template view to shape the current shape (tool S)</source>
+        <translation>Den Kopf in der Vorlagenansicht ziehen, um die aktuelle Form zu formen (Werkzeug S)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/expressions_dock.cpp" line="112" />
+        <source>How far the surface follows a drag, as a fraction of the head's width</source>
+        <translation>Wie weit die Oberfläche dem Ziehen folgt, als Anteil der Kopfbreite</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/expressions_dock.cpp" line="114" />
+        <source>Radius</source>
+        <translation>Radius</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/expressions_dock.cpp" line="116" />
+        <source>Smooth (biharmonic)</source>
+        <translation>Glatt (biharmonisch)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/expressions_dock.cpp" line="116" />
+        <source>Soft (harmonic)</source>
+        <translation>Weich (harmonisch)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/expressions_dock.cpp" line="117" />
+        <source>Smooth keeps the surface round at the grabbed point; soft falls off faster, with a crease</source>
+        <translation>Glatt hält die Oberfläche am gegriffenen Punkt rund; weich fällt schneller ab, mit einer Falte</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/expressions_dock.cpp" line="118" />
+        <source>Falloff</source>
+        <translation>Abfall</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/expressions_dock.cpp" line="119" />
+        <source>Symmetric (mirror across the middle)</source>
+        <translation>Symmetrisch (über die Mitte spiegeln)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/expressions_dock.cpp" line="121" />
+        <source>Edits on one side are mirrored to the other (by closest point, for heads that are not exactly symmetric)</source>
+        <translation>Änderungen auf einer Seite werden auf die andere gespiegelt (nach nächstem Punkt, für nicht exakt symmetrische Köpfe)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/expressions_dock.cpp" line="124" />
+        <source>Split L/R</source>
+        <translation>L/R teilen</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/expressions_dock.cpp" line="124" />
+        <source>Replace the current shape by its left and right halves, blended across the middle</source>
+        <translation>Die aktuelle Form durch ihre linke und rechte Hälfte ersetzen, über die Mitte überblendet</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/expressions_dock.cpp" line="125" />
+        <source>Mirror</source>
+        <translation>Spiegeln</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/expressions_dock.cpp" line="125" />
+        <source>The current shape on the other side of the face (_L to _R)</source>
+        <translation>Die aktuelle Form auf der anderen Gesichtsseite (_L zu _R)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/expressions_dock.cpp" line="127" />
+        <source>Corrective</source>
+        <translation>Korrektur</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/expressions_dock.cpp" line="127" />
+        <source>A shape that turns on when the shapes whose sliders are up are all on: sculpt the fix</source>
+        <translation>Eine Form, die angeht, wenn alle Formen mit erhobenem Regler an sind: die Korrektur modellieren</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/expressions_dock.cpp" line="133" />
+        <source>Width of the blend across the middle when splitting, as a fraction of the head's width</source>
+        <translation>Breite des Übergangs über die Mitte beim Teilen, als Anteil der Kopfbreite</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/expressions_dock.cpp" line="135" />
+        <source>Split blend</source>
+        <translation>Übergang beim Teilen</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/expressions_dock.cpp" line="140" />
+        <source>Load Take...</source>
+        <translation>Aufnahme laden...</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/expressions_dock.cpp" line="141" />
+        <source>A captured performance (CSV of weights, or Live Link Face): its channels drive the shapes of the same names</source>
+        <translation>Eine aufgenommene Performance (CSV mit Gewichten oder Live Link Face): ihre Kanäle treiben die gleichnamigen Formen</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/expressions_dock.cpp" line="142" />
+        <source>Play Take</source>
+        <translation>Aufnahme abspielen</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/expressions_dock.cpp" line="142" />
+        <source>Play the performance in the timeline</source>
+        <translation>Die Performance in der Zeitleiste abspielen</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/expressions_dock.cpp" line="144" />
+        <source>Smoothing of the take's channels (Gaussian sigma, seconds)</source>
+        <translation>Glättung der Kanäle der Aufnahme (Gauß-Sigma, Sekunden)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/expressions_dock.cpp" line="147" />
+        <source>Smooth (s)</source>
+        <translation>Glätten (s)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/expressions_dock.cpp" line="168" />
+        <source>Load Take</source>
+        <translation>Aufnahme laden</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/expressions_dock.cpp" line="168" />
+        <source>Captured performances (*.csv);;All files (*)</source>
+        <translation>Aufgenommene Performances (*.csv);;Alle Dateien (*)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/expressions_dock.cpp" line="235" />
+        <source>Shapes of %1 (%2)</source>
+        <translation>Formen von %1 (%2)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/expressions_dock.cpp" line="251" />
+        <source>Corrective: on by %1</source>
+        <translation>Korrekturform: an durch %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/expressions_dock.cpp" line="253" />
+        <source>Follows its drivers</source>
+        <translation>Folgt seinen Treibern</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/expressions_dock.cpp" line="264" />
+        <source>Open a head with blend shapes (or add some)</source>
+        <translation>Einen Kopf mit Blendshapes öffnen (oder welche hinzufügen)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/expressions_dock.cpp" line="337" />
+        <source>Add shape %1</source>
+        <translation>Form %1 hinzufügen</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/expressions_dock.cpp" line="353" />
+        <source>The head has every ARKit shape already</source>
+        <translation>Der Kopf hat bereits alle ARKit-Formen</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/expressions_dock.cpp" line="358" />
+        <source>Add %1 ARKit shapes</source>
+        <translation>%1 ARKit-Formen hinzufügen</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/expressions_dock.cpp" line="359" />
+        <source>Added %1 empty ARKit shapes: sculpt them, or transfer them from a template</source>
+        <translation>%1 leere ARKit-Formen hinzugefügt: modellieren oder von einer Vorlage übertragen</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/expressions_dock.cpp" line="375" />
+        <source>Duplicate shape as %1</source>
+        <translation>Form als %1 duplizieren</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/expressions_dock.cpp" line="387" />
+        <source>Delete shape %1</source>
+        <translation>Form %1 löschen</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/expressions_dock.cpp" line="398" />
+        <source>Move shape %1</source>
+        <translation>Form %1 verschieben</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/expressions_dock.cpp" line="419" />
+        <source>Rename shape %1 to %2</source>
+        <translation>Form %1 in %2 umbenennen</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/expressions_dock.cpp" line="443" />
+        <source>%1 is part of the corrective %2: delete that first</source>
+        <translation>%1 gehört zur Korrekturform %2: diese zuerst löschen</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/expressions_dock.cpp" line="452" />
+        <source>The head has %1 or %2 already</source>
+        <translation>Der Kopf hat %1 oder %2 bereits</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/expressions_dock.cpp" line="476" />
+        <source>Split shape %1</source>
+        <translation>Form %1 teilen</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/expressions_dock.cpp" line="478" />
+        <source>Split %1 into %1_L and %1_R</source>
+        <translation>%1 in %1_L und %1_R geteilt</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/expressions_dock.cpp" line="491" />
+        <source>Mirror shape to %1</source>
+        <translation>Form nach %1 spiegeln</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/expressions_dock.cpp" line="493" />
+        <source>%1 replaced by the mirror</source>
+        <translation>%1 durch die Spiegelung ersetzt</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/expressions_dock.cpp" line="493" />
+        <source>Added %1, the mirror</source>
+        <translation>%1 (die Spiegelung) hinzugefügt</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/expressions_dock.cpp" line="513" />
+        <source>Raise the sliders of the two (or more) shapes the corrective fixes, then press Corrective</source>
+        <translation>Die Regler der zwei (oder mehr) Formen hochziehen, die die Korrektur behebt, dann Korrektur drücken</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/expressions_dock.cpp" line="517" />
+        <source>%1 exists: sculpt it with its drivers on</source>
+        <translation>%1 existiert: mit eingeschalteten Treibern modellieren</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/expressions_dock.cpp" line="525" />
+        <source>Add corrective %1</source>
+        <translation>Korrekturform %1 hinzufügen</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/expressions_dock.cpp" line="527" />
+        <source>%1 turns on with its drivers: sculpt the fix now (they are at 1)</source>
+        <translation>%1 schaltet sich mit seinen Treibern ein: jetzt die Korrektur modellieren (sie stehen auf 1)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/expressions_dock.cpp" line="536" />
+        <source>Choose (or add) the shape to sculpt</source>
+        <translation>Die zu modellierende Form wählen (oder hinzufügen)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/expressions_dock.cpp" line="586" />
+        <source>Sculpting %1: %2 grabbed, %3 following</source>
+        <translation>Modelliere %1: %2 gegriffen, %3 folgen</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/expressions_dock.cpp" line="622" />
+        <source>Sculpt %1</source>
+        <translation>%1 modellieren</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/expressions_dock.cpp" line="640" />
+        <source>Cannot use %1: %2</source>
+        <translation>%1 nicht verwendbar: %2</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/expressions_dock.cpp" line="645" />
+        <source>Load take %1</source>
+        <translation>Aufnahme %1 laden</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/expressions_dock.cpp" line="646" />
+        <source>%1: %2 of %3 channels drive shapes, %4 frames over %5 s</source>
+        <translation>%1: %2 von %3 Kanälen treiben Formen, %4 Frames über %5 s</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/expressions_dock.cpp" line="655" />
+        <source>Not matched: %1</source>
+        <translation>Nicht zugeordnet: %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/expressions_dock.cpp" line="659" />
+        <source>Did you mean %1 for %2?</source>
+        <translation>Meinten Sie %1 für %2?</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/expressions_dock.cpp" line="675" />
+        <source>Take</source>
+        <translation>Aufnahme</translation>
     </message>
 </context>
 <context>
@@ -1587,181 +2005,181 @@ Veraltet: seitdem hat sich ein Netz, eine Landmarke, die Maske oder eine Nadel g
 <context>
     <name>mien::widgets::MainWindow</name>
     <message>
-        <location filename="../widgets/main_window.cpp" line="105" />
-        <location filename="../widgets/main_window.cpp" line="522" />
+        <location filename="../widgets/main_window.cpp" line="108" />
+        <location filename="../widgets/main_window.cpp" line="531" />
         <source>Mien</source>
         <translation>Mien</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="91" />
+        <location filename="../widgets/main_window.cpp" line="94" />
         <source>Cancel</source>
         <translation>Abbrechen</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="92" />
+        <location filename="../widgets/main_window.cpp" line="95" />
         <source>Stop the running job; the project stays as it was</source>
         <translation>Laufenden Auftrag anhalten; das Projekt bleibt unverändert</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="105" />
-        <location filename="../widgets/main_window.cpp" line="391" />
+        <location filename="../widgets/main_window.cpp" line="108" />
+        <location filename="../widgets/main_window.cpp" line="400" />
         <source>Cancelled</source>
         <translation>Abgebrochen</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="140" />
+        <location filename="../widgets/main_window.cpp" line="143" />
         <source>Undo History</source>
         <translation>Verlauf</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="143" />
+        <location filename="../widgets/main_window.cpp" line="146" />
         <source>&lt;start&gt;</source>
         <translation>&lt;Anfang&gt;</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="144" />
+        <location filename="../widgets/main_window.cpp" line="147" />
         <source>Every change to the project; click a step to go back to it</source>
         <translation>Jede Änderung am Projekt; ein Klick auf einen Schritt kehrt zu ihm zurück</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="178" />
+        <location filename="../widgets/main_window.cpp" line="187" />
         <source>Main</source>
         <translation>Haupt</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="182" />
+        <location filename="../widgets/main_window.cpp" line="191" />
         <source>&amp;File</source>
         <translation>&amp;Datei</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="183" />
+        <location filename="../widgets/main_window.cpp" line="192" />
         <source>&amp;Open...</source>
         <translation>Ö&amp;ffnen...</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="187" />
+        <location filename="../widgets/main_window.cpp" line="196" />
         <source>Open mesh, scene or project</source>
         <translation>Netz, Szene oder Projekt öffnen</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="188" />
+        <location filename="../widgets/main_window.cpp" line="197" />
         <source>Meshes, scenes and projects</source>
         <translation>Netze, Szenen und Projekte</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="192" />
+        <location filename="../widgets/main_window.cpp" line="201" />
         <source>Open a head mesh or scene (OBJ, glTF, FBX, DAE, PLY, STL, OFF) or a Mien project</source>
         <translation>Ein Kopfnetz oder eine Szene (OBJ, glTF, FBX, DAE, PLY, STL, OFF) oder ein Mien-Projekt öffnen</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="193" />
+        <location filename="../widgets/main_window.cpp" line="202" />
         <source>&amp;Import...</source>
         <translation>&amp;Importieren...</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="194" />
+        <location filename="../widgets/main_window.cpp" line="203" />
         <source>Ctrl+I</source>
         <translation>Ctrl+I</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="195" />
+        <location filename="../widgets/main_window.cpp" line="204" />
         <source>Add a mesh to the project as the template or the target, with its units and up axis</source>
         <translation>Ein Netz als Vorlage oder Ziel zum Projekt hinzufügen, mit seinen Einheiten und seiner Hochachse</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="196" />
+        <location filename="../widgets/main_window.cpp" line="205" />
         <source>Open &amp;Recent</source>
         <translation>&amp;Zuletzt geöffnet</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="198" />
+        <location filename="../widgets/main_window.cpp" line="207" />
         <source>Open &amp;Sample Head</source>
         <translation>&amp;Beispielkopf öffnen</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="201" />
+        <location filename="../widgets/main_window.cpp" line="210" />
         <source>Show the built-in procedural sample head</source>
         <translation>Den eingebauten prozeduralen Beispielkopf zeigen</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="202" />
+        <location filename="../widgets/main_window.cpp" line="211" />
         <source>&amp;Save Project</source>
         <translation>Projekt &amp;speichern</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="204" />
+        <location filename="../widgets/main_window.cpp" line="213" />
         <source>Save the project (.mien): meshes by reference, landmarks and options</source>
         <translation>Das Projekt speichern (.mien): Netze als Verweis, Landmarken und Einstellungen</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="205" />
+        <location filename="../widgets/main_window.cpp" line="214" />
         <source>Save Project &amp;As...</source>
         <translation>Projekt speichern &amp;unter...</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="207" />
-        <location filename="../widgets/main_window.cpp" line="478" />
+        <location filename="../widgets/main_window.cpp" line="216" />
+        <location filename="../widgets/main_window.cpp" line="487" />
         <source>Save project</source>
         <translation>Projekt speichern</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="207" />
-        <location filename="../widgets/main_window.cpp" line="478" />
+        <location filename="../widgets/main_window.cpp" line="216" />
+        <location filename="../widgets/main_window.cpp" line="487" />
         <source>Mien projects (*.mien)</source>
         <translation>Mien-Projekte (*.mien)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="211" />
+        <location filename="../widgets/main_window.cpp" line="220" />
         <source>&amp;Export...</source>
         <translation>&amp;Exportieren...</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="212" />
+        <location filename="../widgets/main_window.cpp" line="221" />
         <source>Ctrl+E</source>
         <translation>Ctrl+E</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="213" />
+        <location filename="../widgets/main_window.cpp" line="222" />
         <source>Write the scene as glTF/GLB, FBX, OBJ, PLY, STL or DAE</source>
         <translation>Die Szene als glTF/GLB, FBX, OBJ, PLY, STL oder DAE schreiben</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="215" />
+        <location filename="../widgets/main_window.cpp" line="224" />
         <source>&amp;Preferences...</source>
         <translation>&amp;Einstellungen...</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="218" />
+        <location filename="../widgets/main_window.cpp" line="227" />
         <source>&amp;Quit</source>
         <translation>&amp;Beenden</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="221" />
+        <location filename="../widgets/main_window.cpp" line="230" />
         <source>&amp;Edit</source>
         <translation>&amp;Bearbeiten</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="222" />
+        <location filename="../widgets/main_window.cpp" line="231" />
         <source>&amp;Undo</source>
         <translation>&amp;Rückgängig</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="224" />
+        <location filename="../widgets/main_window.cpp" line="233" />
         <source>&amp;Redo</source>
         <translation>&amp;Wiederholen</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="229" />
+        <location filename="../widgets/main_window.cpp" line="238" />
         <source>Clear &amp;Selection</source>
         <translation>Auswahl &amp;aufheben</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="232" />
+        <location filename="../widgets/main_window.cpp" line="241" />
         <source>Clear selection</source>
         <translation>Auswahl aufheben</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="236" />
+        <location filename="../widgets/main_window.cpp" line="245" />
         <source>&amp;View</source>
         <translation>&amp;Ansicht</translation>
     </message>
@@ -1891,7 +2309,7 @@ Veraltet: seitdem hat sich ein Netz, eine Landmarke, die Maske oder eine Nadel g
         <translation>&amp;Pinselauswahl</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window_view.cpp" line="88" />
+        <location filename="../widgets/main_window_view.cpp" line="89" />
         <source>Lass&amp;o Select</source>
         <translation>Lass&amp;o-Auswahl</translation>
     </message>
@@ -1906,149 +2324,154 @@ Veraltet: seitdem hat sich ein Netz, eine Landmarke, die Maske oder eine Nadel g
         <translation>&amp;Korrespondenz korrigieren</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window_view.cpp" line="89" />
+        <location filename="../widgets/main_window_view.cpp" line="90" />
         <source>&amp;Pose Bones</source>
         <translation>Knochen &amp;posieren</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window_view.cpp" line="89" />
+        <location filename="../widgets/main_window_view.cpp" line="90" />
         <source>Pattern La&amp;yer</source>
         <translation>Musterebe&amp;ne</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="240" />
+        <location filename="../widgets/main_window_view.cpp" line="90" />
+        <source>&amp;Sculpt Expression</source>
+        <translation>Ausdruck &amp;modellieren</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="249" />
         <source>&amp;Help</source>
         <translation>&amp;Hilfe</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="241" />
+        <location filename="../widgets/main_window.cpp" line="250" />
         <source>&amp;About Mien</source>
         <translation>Ü&amp;ber Mien</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="242" />
+        <location filename="../widgets/main_window.cpp" line="251" />
         <source>About Mien</source>
         <translation>Über Mien</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="243" />
+        <location filename="../widgets/main_window.cpp" line="252" />
         <source>Mien: facial rigging and expression retargeting.
 Navigation: Alt+left or middle drag orbits, Alt+middle or Shift+middle pans, the wheel or Alt+right zooms, F frames.</source>
         <translation>Mien: Gesichts-Rigging und Übertragung von Ausdrücken.
 Navigation: Alt+links oder mittlere Maustaste ziehen dreht, Alt+Mitte oder Umschalt+Mitte verschiebt, das Mausrad oder Alt+rechts zoomt, F passt ein.</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="283" />
+        <location filename="../widgets/main_window.cpp" line="292" />
         <source>Nothing</source>
         <translation>Nichts</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="289" />
+        <location filename="../widgets/main_window.cpp" line="298" />
         <source>Blend Shape %1</source>
         <translation>Blendshape %1</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="293" />
+        <location filename="../widgets/main_window.cpp" line="302" />
         <source>%1: offset</source>
         <translation>%1: Versatz</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="321" />
+        <location filename="../widgets/main_window.cpp" line="330" />
         <source>%1 meshes, %2 vertices, %3 faces</source>
         <translation>%1 Netze, %2 Punkte, %3 Flächen</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="325" />
+        <location filename="../widgets/main_window.cpp" line="334" />
         <source> | target: %1 vertices, %2 faces</source>
         <translation> | Ziel: %1 Punkte, %2 Flächen</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="340" />
+        <location filename="../widgets/main_window.cpp" line="349" />
         <source>Nothing selected</source>
         <translation>Nichts ausgewählt</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="342" />
+        <location filename="../widgets/main_window.cpp" line="351" />
         <source>Face %1 selected</source>
         <translation>Fläche %1 ausgewählt</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="343" />
+        <location filename="../widgets/main_window.cpp" line="352" />
         <source>%1 faces selected</source>
         <translation>%1 Flächen ausgewählt</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="345" />
+        <location filename="../widgets/main_window.cpp" line="354" />
         <source>Vertex %1 selected</source>
         <translation>Punkt %1 ausgewählt</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="347" />
+        <location filename="../widgets/main_window.cpp" line="356" />
         <source>%1 vertices selected</source>
         <translation>%1 Punkte ausgewählt</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="368" />
+        <location filename="../widgets/main_window.cpp" line="377" />
         <source>Untitled</source>
         <translation>Unbenannt</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="369" />
+        <location filename="../widgets/main_window.cpp" line="378" />
         <source>%1%2 - Mien</source>
         <translation>%1%2 - Mien</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="447" />
+        <location filename="../widgets/main_window.cpp" line="456" />
         <source>Import %1 as %2</source>
         <translation>%1 als %2 importieren</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="455" />
+        <location filename="../widgets/main_window.cpp" line="464" />
         <source>Import mesh or scene</source>
         <translation>Netz oder Szene importieren</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="456" />
+        <location filename="../widgets/main_window.cpp" line="465" />
         <source>Meshes and scenes</source>
         <translation>Netze und Szenen</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="503" />
+        <location filename="../widgets/main_window.cpp" line="512" />
         <source>Nothing to export: the project has no %1</source>
         <translation>Nichts zu exportieren: das Projekt hat kein %1</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="515" />
+        <location filename="../widgets/main_window.cpp" line="524" />
         <source>Exported %1 (%2)</source>
         <translation>%1 exportiert (%2)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="522" />
+        <location filename="../widgets/main_window.cpp" line="531" />
         <source>The project has unsaved changes. Discard them?</source>
         <translation>Das Projekt hat ungesicherte Änderungen. Verwerfen?</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="543" />
+        <location filename="../widgets/main_window.cpp" line="552" />
         <source>Restoring</source>
         <translation>Stelle wieder her</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="545" />
+        <location filename="../widgets/main_window.cpp" line="554" />
         <source>Restored the unsaved work</source>
         <translation>Ungesicherte Arbeit wiederhergestellt</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="548" />
+        <location filename="../widgets/main_window.cpp" line="557" />
         <source>Restore unsaved work</source>
         <translation>Ungesicherte Arbeit wiederherstellen</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="549" />
+        <location filename="../widgets/main_window.cpp" line="558" />
         <source>restored work</source>
         <translation>wiederhergestellte Arbeit</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="374" />
+        <location filename="../widgets/main_window.cpp" line="383" />
         <source>Another job is running</source>
         <translation>Ein anderer Auftrag läuft</translation>
     </message>
@@ -2063,63 +2486,63 @@ Navigation: Alt+links oder mittlere Maustaste ziehen dreht, Alt+Mitte oder Umsch
         <translation>Die Auswahl einpassen, oder alles, wenn nichts ausgewählt ist</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="399" />
+        <location filename="../widgets/main_window.cpp" line="408" />
         <source>Building sample</source>
         <translation>Beispiel wird erzeugt</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="414" />
+        <location filename="../widgets/main_window.cpp" line="423" />
         <source>Showing the sample head</source>
         <translation>Zeige den Beispielkopf</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="416" />
+        <location filename="../widgets/main_window.cpp" line="425" />
         <source>sample head</source>
         <translation>Beispielkopf</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="425" />
+        <location filename="../widgets/main_window.cpp" line="434" />
         <source>Opening project</source>
         <translation>Öffne Projekt</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="427" />
-        <location filename="../widgets/main_window.cpp" line="443" />
+        <location filename="../widgets/main_window.cpp" line="436" />
+        <location filename="../widgets/main_window.cpp" line="452" />
         <source>Opened %1</source>
         <translation>%1 geöffnet</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="441" />
+        <location filename="../widgets/main_window.cpp" line="450" />
         <source>Importing</source>
         <translation>Importiere</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="465" />
+        <location filename="../widgets/main_window.cpp" line="474" />
         <source>Saving</source>
         <translation>Speichere</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="467" />
+        <location filename="../widgets/main_window.cpp" line="476" />
         <source>Saved %1</source>
         <translation>%1 gespeichert</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="490" />
+        <location filename="../widgets/main_window.cpp" line="499" />
         <source>Nothing to export</source>
         <translation>Nichts zu exportieren</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="493" />
+        <location filename="../widgets/main_window.cpp" line="502" />
         <source>Export scene</source>
         <translation>Szene exportieren</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="494" />
+        <location filename="../widgets/main_window.cpp" line="503" />
         <source>Scene files</source>
         <translation>Szenendateien</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="510" />
+        <location filename="../widgets/main_window.cpp" line="519" />
         <source>Exporting</source>
         <translation>Exportiere</translation>
     </message>
@@ -2267,6 +2690,29 @@ Navigation: Alt+links oder mittlere Maustaste ziehen dreht, Alt+Mitte oder Umsch
     </message>
 </context>
 <context>
+    <name>mien::widgets::SculptTool</name>
+    <message>
+        <location filename="../widgets/viewport/sculpt_tool.cpp" line="12" />
+        <source>Sculpt expression</source>
+        <translation>Ausdruck modellieren</translation>
+    </message>
+    <message>
+        <location filename="../widgets/viewport/sculpt_tool.cpp" line="15" />
+        <source>Drag a point of the head (or of the selection) to shape the expression; the circle is the region that follows</source>
+        <translation>Einen Punkt des Kopfes (oder der Auswahl) ziehen, um den Ausdruck zu formen; der Kreis ist der Bereich, der folgt</translation>
+    </message>
+    <message>
+        <location filename="../widgets/viewport/sculpt_tool.cpp" line="27" />
+        <source>Sculpt in the template view</source>
+        <translation>In der Vorlagenansicht modellieren</translation>
+    </message>
+    <message>
+        <location filename="../widgets/viewport/sculpt_tool.cpp" line="32" />
+        <source>Press on the head</source>
+        <translation>Auf den Kopf drücken</translation>
+    </message>
+</context>
+<context>
     <name>mien::widgets::SelectTool</name>
     <message>
         <location filename="../widgets/viewport/selection_tools.cpp" line="25" />
@@ -2326,411 +2772,411 @@ Navigation: Alt+links oder mittlere Maustaste ziehen dreht, Alt+Mitte oder Umsch
     <name>mien::widgets::TearsDock</name>
     <message>
         <location filename="../widgets/docks/tears_dock.cpp" line="46" />
-        <location filename="../widgets/docks/tears_dock.cpp" line="436" />
-        <location filename="../widgets/docks/tears_dock.cpp" line="441" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="425" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="430" />
         <source>Tears</source>
         <translation>Tränen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="52" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="57" />
         <source>Left eye</source>
         <translation>Linkes Auge</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="53" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="58" />
         <source>Right eye</source>
         <translation>Rechtes Auge</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="54" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="59" />
         <source>Where new tears start: the eye's lower-lid landmark, else its outer corner</source>
         <translation>Wo neue Tränen beginnen: am Landmark des Unterlids, sonst am äußeren Augenwinkel</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="55" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="60" />
         <source>Add Shedding Tear</source>
         <translation>Laufende Träne hinzufügen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="56" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="61" />
         <source>A tear that runs down the skin from the eye (seed section 3.3.2)</source>
         <translation>Eine Träne, die vom Auge über die Haut herabläuft (Abschnitt 3.3.2 der Vorlage)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="57" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="62" />
         <source>Add Drop</source>
         <translation>Tropfen hinzufügen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="64" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="69" />
         <source>The tears of the template view's head</source>
         <translation>Die Tränen des Kopfes in der Vorlagenansicht</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="68" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="73" />
         <source>Start From Selection</source>
         <translation>Start aus Auswahl</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="69" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="74" />
         <source>Move the tear's start to the first selected vertex (its path is traced down from there)</source>
         <translation>Den Start der Träne auf den ersten ausgewählten Vertex setzen (ihr Pfad wird von dort abwärts verfolgt)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="70" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="75" />
         <source>Path From Selection</source>
         <translation>Pfad aus Auswahl</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="71" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="76" />
         <source>The selected vertices (select, brush or lasso) become the shedding tear's painted path</source>
         <translation>Die ausgewählten Vertices (Auswahl, Pinsel oder Lasso) werden der gemalte Pfad der laufenden Träne</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="72" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="77" />
         <source>Trace Path</source>
         <translation>Pfad verfolgen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="73" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="78" />
         <source>Trace the path down the face from the start again (steepest descent)</source>
         <translation>Den Pfad vom Start wieder das Gesicht hinab verfolgen (steilster Abstieg)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="74" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="79" />
         <source>Remove</source>
         <translation>Entfernen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="75" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="80" />
         <source>Remove the tear</source>
         <translation>Die Träne entfernen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="79" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="84" />
         <source>Shedding tear</source>
         <translation>Laufende Träne</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="81" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="86" />
         <source>How far the path may run down, as a share of the head's height</source>
         <translation>Wie weit der Pfad hinablaufen darf, als Anteil der Kopfhöhe</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="82" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="87" />
         <source>Half-width of the path, in hundredths of the head's size</source>
         <translation>Halbe Breite des Pfads, in Hundertsteln der Kopfgröße</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="83" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="88" />
         <source>Thickness of the water, in hundredths of the head's size</source>
         <translation>Dicke des Wassers, in Hundertsteln der Kopfgröße</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="84" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="89" />
         <source>s: the share of the path covered at the start (h = s + c t)</source>
         <translation>s: der zu Beginn bedeckte Anteil des Pfads (h = s + c t)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="85" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="90" />
         <source>c: the share of the path the water covers each second (h = s + c t)</source>
         <translation>c: der Anteil des Pfads, den das Wasser je Sekunde bedeckt (h = s + c t)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="86" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="91" />
         <source>Share of the top vertices raised at random, then smoothed by moving least squares</source>
         <translation>Anteil der oberen Vertices, die zufällig angehoben und dann mit Moving Least Squares geglättet werden</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="89" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="94" />
         <source>Seed of the roughness: the same seed gives the same tear</source>
         <translation>Startwert der Rauheit: derselbe Startwert ergibt dieselbe Träne</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="91" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="96" />
         <source>Path length</source>
         <translation>Pfadlänge</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="92" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="97" />
         <source>Width (%)</source>
         <translation>Breite (%)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="93" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="98" />
         <source>Thickness (%)</source>
         <translation>Dicke (%)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="94" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="99" />
         <source>Start cover s</source>
         <translation>Anfangsbedeckung s</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="95" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="100" />
         <source>Speed c (1/s)</source>
         <translation>Geschwindigkeit c (1/s)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="96" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="101" />
         <source>Roughness (%)</source>
         <translation>Rauheit (%)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="97" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="102" />
         <source>Seed</source>
         <translation>Startwert</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="100" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="105" />
         <source>Drop</source>
         <translation>Tropfen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="102" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="107" />
         <source>alpha: the drop's width</source>
         <translation>alpha: die Breite des Tropfens</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="103" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="108" />
         <source>beta: the drop's height</source>
         <translation>beta: die Höhe des Tropfens</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="58" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="63" />
         <source>A drop that leaves the eye, runs down the face and falls from the jaw (seed section 3.3.1)</source>
         <translation>Ein Tropfen, der das Auge verlässt, das Gesicht hinabläuft und vom Kiefer fällt (Abschnitt 3.3.1 der Vorlage)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="104" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="109" />
         <source>lambda: how fast it runs down and falls</source>
         <translation>lambda: wie schnell er hinabläuft und fällt</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="105" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="110" />
         <source>The drop's unit, in hundredths of the head's size</source>
         <translation>Die Einheit des Tropfens, in Hundertsteln der Kopfgröße</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="106" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="111" />
         <source>The drop's time per second of the clip: how fast it stretches and falls</source>
         <translation>Die Zeit des Tropfens je Sekunde des Clips: wie schnell er sich dehnt und fällt</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="107" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="112" />
         <source>Width alpha</source>
         <translation>Breite alpha</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="108" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="113" />
         <source>Height beta</source>
         <translation>Höhe beta</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="109" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="114" />
         <source>Fall lambda</source>
         <translation>Fall lambda</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="110" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="115" />
         <source>Size (%)</source>
         <translation>Größe (%)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="111" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="116" />
         <source>Rate</source>
         <translation>Rate</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="116" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="121" />
         <source>A clip of the head the tears stay on as it plays (they join it when baked), or the rest shape</source>
         <translation>Ein Clip des Kopfes, auf dem die Tränen beim Abspielen bleiben (beim Backen kommen sie hinzu), oder die Ruheform</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="117" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="122" />
         <source>Follow</source>
         <translation>Folgen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="119" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="124" />
         <source>Bake</source>
         <translation>Backen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="120" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="126" />
         <source>Bake the timeline's frames into morph targets (the drop's fall on a joint): the project's Tears mesh</source>
         <translation>Die Frames der Zeitleiste in Morph-Targets backen (der Fall des Tropfens auf einem Gelenk): das Tränen-Mesh des Projekts</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="121" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="127" />
         <source>Load...</source>
         <translation>Laden...</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="122" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="128" />
         <source>Replace the tears with those of a tear file (JSON)</source>
         <translation>Die Tränen durch die einer Tränendatei (JSON) ersetzen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="123" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="129" />
         <source>Save...</source>
         <translation>Speichern...</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="124" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="130" />
         <source>Write the tears to a file, for mien-cli tears --tears</source>
         <translation>Die Tränen in eine Datei schreiben, für mien-cli tears --tears</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="144" />
-        <location filename="../widgets/docks/tears_dock.cpp" line="503" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="150" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="483" />
         <source>Load tears</source>
         <translation>Tränen laden</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="144" />
-        <location filename="../widgets/docks/tears_dock.cpp" line="148" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="150" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="155" />
         <source>Tear files (*.json)</source>
         <translation>Tränendateien (*.json)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="148" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="155" />
         <source>Save tears</source>
         <translation>Tränen speichern</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="171" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="178" />
         <source>Tears on %1</source>
         <translation>Tränen auf %1</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="244" />
-        <location filename="../widgets/docks/tears_dock.cpp" line="495" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="237" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="474" />
         <source>Open a head first</source>
         <translation>Zuerst einen Kopf öffnen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="260" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="253" />
         <source>the selected vertex</source>
         <translation>dem ausgewählten Vertex</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="263" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="256" />
         <source>Place the eyelid_lower_%1 landmark (or eye_outer_%1), or select a vertex to start from</source>
         <translation>Setzen Sie das Landmark eyelid_lower_%1 (oder eye_outer_%1) oder wählen Sie einen Start-Vertex</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="281" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="272" />
         <source>No tear from %1: %2</source>
         <translation>Keine Träne von %1: %2</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="285" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="276" />
         <source>Add shedding tear</source>
         <translation>Laufende Träne hinzufügen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="285" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="276" />
         <source>Add drop</source>
         <translation>Tropfen hinzufügen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="287" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="278" />
         <source>%1 starts at %2</source>
         <translation>%1 beginnt bei %2</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="296" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="287" />
         <source>Remove tear</source>
         <translation>Träne entfernen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="304" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="295" />
         <source>Select a tear and a vertex of the template view's head</source>
         <translation>Wählen Sie eine Träne und einen Vertex des Kopfes in der Vorlagenansicht</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="309" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="300" />
         <source>Move tear start</source>
         <translation>Tränenstart verschieben</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="320" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="311" />
         <source>Select a shedding tear first (a drop falls; it has no path)</source>
         <translation>Wählen Sie zuerst eine laufende Träne (ein Tropfen fällt; er hat keinen Pfad)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="324" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="315" />
         <source>Paint the path first: select at least 3 vertices of the head (brush or lasso)</source>
         <translation>Malen Sie zuerst den Pfad: wählen Sie mindestens 3 Vertices des Kopfes (Pinsel oder Lasso)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="338" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="327" />
         <source>Not a path: %1</source>
         <translation>Kein Pfad: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="342" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="331" />
         <source>Paint tear path</source>
         <translation>Tränenpfad malen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="352" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="341" />
         <source>Trace tear path</source>
         <translation>Tränenpfad verfolgen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="398" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="387" />
         <source>Edit tear: %1</source>
         <translation>Träne bearbeiten: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="409" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="398" />
         <source>%1: %2 from vertex %3%4</source>
         <translation>%1: %2 ab Vertex %3%4</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="410" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="399" />
         <source>shedding</source>
         <translation>laufend</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="410" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="399" />
         <source>drop</source>
         <translation>Tropfen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="412" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="401" />
         <source>, painted path</source>
         <translation>, gemalter Pfad</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="421" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="410" />
         <source>Rest shape (a clip of their own)</source>
         <translation>Ruheform (ein eigener Clip)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="430" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="419" />
         <source>The saved tears do not fit the template view's mesh</source>
         <translation>Die gespeicherten Tränen passen nicht zum Mesh der Vorlagenansicht</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="431" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="420" />
         <source>No tears: choose an eye, then Add Shedding Tear or Add Drop</source>
         <translation>Keine Tränen: wählen Sie ein Auge, dann Laufende Träne hinzufügen oder Tropfen hinzufügen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="479" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="458" />
         <source>%1: %2</source>
         <translation>%1: %2</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="489" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="468" />
         <source>%1 tears at %2 s</source>
         <translation>%1 Tränen bei %2 s</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="519" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="499" />
         <source>Wrote %1</source>
         <translation>%1 geschrieben</translation>
     </message>

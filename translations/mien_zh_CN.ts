@@ -3,107 +3,122 @@
 <context>
     <name>main</name>
     <message>
-        <location filename="../app/gui/main.cpp" line="53" />
+        <location filename="../app/gui/main.cpp" line="54" />
         <source>Facial rigging and expression retargeting workstation</source>
         <translation>面部绑定与表情重定向工作站</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="56" />
+        <location filename="../app/gui/main.cpp" line="57" />
         <source>Mesh or scene file to open</source>
         <translation>要打开的网格或场景文件</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="57" />
+        <location filename="../app/gui/main.cpp" line="58" />
         <source>Open the built-in sample head</source>
         <translation>打开内置示例头部</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="59" />
+        <location filename="../app/gui/main.cpp" line="60" />
         <source>Save a picture of the window once the scene is shown, then quit</source>
         <translation>场景显示后保存窗口截图，然后退出</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="61" />
+        <location filename="../app/gui/main.cpp" line="62" />
         <source>Start with the wireframe overlay</source>
         <translation>启动时显示线框叠加</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="64" />
+        <location filename="../app/gui/main.cpp" line="65" />
         <source>Fit, transfer every expression and preview this one on the template and the result</source>
         <translation>拟合、迁移全部表情，并在模板和结果上预览此表情</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="67" />
+        <location filename="../app/gui/main.cpp" line="68" />
         <source>Start with the Place Landmarks tool</source>
         <translation>启动时使用放置特征点工具</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="70" />
+        <location filename="../app/gui/main.cpp" line="71" />
         <source>Draw N orbiting frames at rest and N while navigating, print both mean frame times, then quit</source>
         <translation>静止时和导航时各绘制 N 帧环绕画面，输出两者的平均帧时间，然后退出</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="73" />
+        <location filename="../app/gui/main.cpp" line="74" />
         <source>Mesh, scene or project file to open</source>
         <translation>要打开的网格、场景或项目文件</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="75" />
+        <location filename="../app/gui/main.cpp" line="76" />
         <source>Window size, e.g. 1600x1000</source>
         <translation>窗口大小，例如 1600x1000</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="77" />
+        <location filename="../app/gui/main.cpp" line="78" />
         <source>Start from the front, side or top view</source>
         <translation>从正视、侧视或顶视开始</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="80" />
+        <location filename="../app/gui/main.cpp" line="81" />
         <source>Rig the head automatically and show the rig</source>
         <translation>自动绑定头部并显示绑定</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="82" />
+        <location filename="../app/gui/main.cpp" line="83" />
         <source>With --auto-rig: select this joint and the Pose Bones tool</source>
         <translation>配合 --auto-rig：选中此关节并启用“摆放骨骼”工具</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="85" />
+        <location filename="../app/gui/main.cpp" line="86" />
         <source>Load detail regions (JSON) onto the head and show them</source>
         <translation>将细节区域（JSON）加载到头部并显示</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="88" />
+        <location filename="../app/gui/main.cpp" line="89" />
         <source>With --detail: the time of the clip to show, in seconds</source>
         <translation>配合 --detail：要显示的片段时间（秒）</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="91" />
+        <location filename="../app/gui/main.cpp" line="92" />
         <source>With --detail: show the first region's pattern layer gizmo</source>
         <translation>与 --detail 一起：显示第一个区域的图案图层控件</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="94" />
+        <location filename="../app/gui/main.cpp" line="95" />
         <source>Add a shedding tear and a drop at the head's left eye and show them, framed</source>
         <translation>在头部左眼添加一条流淌的泪水和一滴泪滴并居中显示</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="96" />
+        <location filename="../app/gui/main.cpp" line="97" />
         <source>Load tears (JSON) onto the head and show them, framed</source>
         <translation>将泪水（JSON）加载到头部并居中显示</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="99" />
+        <location filename="../app/gui/main.cpp" line="100" />
         <source>With --tears: the time of the clip to show, in seconds</source>
         <translation>与 --tears 一起：要显示的片段时间（秒）</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="120" />
+        <location filename="../app/gui/main.cpp" line="103" />
+        <source>Show the Expressions panel with the head's shapes</source>
+        <translation>显示带有头部形状的表情面板</translation>
+    </message>
+    <message>
+        <location filename="../app/gui/main.cpp" line="105" />
+        <source>Drive the head's shapes with a captured take (CSV) and show it</source>
+        <translation>用捕捉的表演（CSV）驱动头部的形状并显示</translation>
+    </message>
+    <message>
+        <location filename="../app/gui/main.cpp" line="108" />
+        <source>With --take: the time of the take to show, in seconds</source>
+        <translation>与 --take 一起使用：要显示的表演时间（秒）</translation>
+    </message>
+    <message>
+        <location filename="../app/gui/main.cpp" line="131" />
         <source>Mien</source>
         <translation>Mien</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="121" />
+        <location filename="../app/gui/main.cpp" line="132" />
         <source>Mien did not close cleanly last time. Restore the unsaved work?</source>
         <translation>Mien 上次未正常关闭。是否恢复未保存的工作？</translation>
     </message>
@@ -111,212 +126,242 @@
 <context>
     <name>mien::widgets::BonesDock</name>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="82" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="83" />
         <source>Bones</source>
         <translation>骨骼</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="92" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="93" />
         <source>Facial bones: k-means groups on the facial mask (seed §4.3.2); releasing the slider re-rigs</source>
         <translation>面部骨骼：面部遮罩上的 k 均值分组（原文 §4.3.2）；松开滑块即重新绑定</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="97" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="98" />
         <source>Facial bones</source>
         <translation>面部骨骼</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="110" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="111" />
         <source>Depth groups of the head (seed: 3): the front one is the facial mask, the back one the back of the head</source>
         <translation>头部的深度分组（原文：3）：最前一组为面部遮罩，最后一组为后脑</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="111" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="112" />
         <source>Head groups</source>
         <translation>头部分组</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="112" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="113" />
         <source>How much denser the bones are around the eyes (1: like the rest of the face)</source>
         <translation>眼部周围骨骼的加密倍数（1：与面部其他部分相同）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="113" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="114" />
         <source>How much denser the bones are around the mouth (1: like the rest of the face)</source>
         <translation>嘴部周围骨骼的加密倍数（1：与面部其他部分相同）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="114" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="115" />
         <source>Eye density</source>
         <translation>眼部密度</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="115" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="116" />
         <source>Mouth density</source>
         <translation>嘴部密度</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="117" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="118" />
         <source>Smooth (bone heat)</source>
         <translation>平滑（骨骼热扩散）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="117" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="118" />
         <source>Rigid (seed)</source>
         <translation>刚性（原文）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="119" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="120" />
         <source>Smooth: bone heat, at most 4 influences. Rigid: each vertex follows one bone, as the seed groups them</source>
         <translation>平滑：骨骼热扩散，最多 4 个影响。刚性：每个顶点跟随一根骨骼，按原文分组</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="120" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="121" />
         <source>Weights</source>
         <translation>权重</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="122" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="123" />
         <source>Linear blend</source>
         <translation>线性混合</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="122" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="123" />
         <source>Dual quaternion</source>
         <translation>对偶四元数</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="123" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="124" />
         <source>How the preview deforms the mesh; dual quaternions keep volume under twist</source>
         <translation>预览如何变形网格；对偶四元数在扭转时保持体积</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="124" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="125" />
         <source>Skinning</source>
         <translation>蒙皮</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="128" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="129" />
         <source>Auto-Rig</source>
         <translation>自动绑定</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="130" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="131" />
         <source>Place head, neck, jaw, eye and facial bones on the mesh of the template view and weight it (Ctrl+Shift+R)</source>
         <translation>在模板视图的网格上放置头、颈、下颌、眼和面部骨骼并计算权重（Ctrl+Shift+R）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="131" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="132" />
         <source>Ctrl+Shift+R</source>
         <translation>Ctrl+Shift+R</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="133" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="134" />
         <source>Show the rig in the template view</source>
         <translation>在模板视图中显示绑定</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="140" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="141" />
         <source>Joint</source>
         <translation>关节</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="140" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="141" />
         <source>Vertices</source>
         <translation>顶点</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="142" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="143" />
         <source>The joint hierarchy; select a joint to see its weights and pose it</source>
         <translation>关节层级；选择一个关节以查看其权重并摆姿势</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="145" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="146" />
         <source>Turn X</source>
         <translation>绕 X 旋转</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="145" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="146" />
         <source>Turn Y</source>
         <translation>绕 Y 旋转</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="145" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="146" />
         <source>Turn Z</source>
         <translation>绕 Z 旋转</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="149" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="150" />
         <source>Turn the selected joint about the scene's axis, in degrees (preview only)</source>
         <translation>绕场景坐标轴旋转所选关节，单位为度（仅预览）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="157" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="156" />
+        <source>Save Pose as Shape</source>
+        <translation>将姿势保存为形状</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/bones_dock.cpp" line="158" />
+        <source>Keep the pose of the turn sliders as a blend shape of the rig (for the Expressions panel and export)</source>
+        <translation>将旋转滑块的姿势保存为绑定的混合形状（用于表情面板和导出）</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/bones_dock.cpp" line="163" />
         <source>The rig's clips: chew (seed Fig. 4.11-4.12), blink (Fig. 4.13), head turn (Fig. 4.8)</source>
         <translation>绑定的动画片段：咀嚼（原文图 4.11-4.12）、眨眼（图 4.13）、转头（图 4.8）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="158" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="164" />
         <source>Play Clip</source>
         <translation>播放片段</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="160" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="166" />
         <source>Play the clip in the timeline (it loops; the timeline scrubs it)</source>
         <translation>在时间轴中播放片段（循环；可用时间轴拖动）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="437" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="438" />
+        <source>Select a joint and turn it first: the pose becomes the shape</source>
+        <translation>请先选择并旋转一个关节：该姿势将成为形状</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/bones_dock.cpp" line="445" />
+        <source>The rig has no skinned mesh</source>
+        <translation>绑定没有蒙皮网格</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/bones_dock.cpp" line="459" />
+        <source>Save pose as shape %1</source>
+        <translation>将姿势保存为形状 %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/bones_dock.cpp" line="460" />
+        <source>Saved the pose as the rig's shape %1</source>
+        <translation>已将姿势保存为绑定的形状 %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/bones_dock.cpp" line="474" />
         <source>Rig clip %1</source>
         <translation>绑定片段 %1</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="228" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="234" />
         <source>Open or import a head first</source>
         <translation>请先打开或导入头部模型</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="242" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="248" />
         <source>Rigging</source>
         <translation>正在绑定</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="262" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="268" />
         <source>Rigged: %1 joints</source>
         <translation>已绑定：%1 个关节</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="272" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="278" />
         <source>Auto-rig: %1 joints, %2 facial bones</source>
         <translation>自动绑定：%1 个关节，%2 根面部骨骼</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="284" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="290" />
         <source>No rig yet: Auto-Rig places the bones on the mesh of the template view</source>
         <translation>尚无绑定：自动绑定会在模板视图的网格上放置骨骼</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="318" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="324" />
         <source>Rig: %1 joints (%2 facial), %3 clips</source>
         <translation>绑定：%1 个关节（%2 个面部），%3 个片段</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="319" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="325" />
         <source>Note: %1</source>
         <translation>注意：%1</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="342" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="348" />
         <source>weight of %1</source>
         <translation>%1 的权重</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="388" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="394" />
         <source>Cannot place %1 facial bones: %2</source>
         <translation>无法放置 %1 根面部骨骼：%2</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="397" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="403" />
         <source>%1 facial bones (preview): release the slider to rig</source>
         <translation>%1 根面部骨骼（预览）：松开滑块以绑定</translation>
     </message>
@@ -638,12 +683,12 @@ Stale: a mesh, a landmark, the mask or a pin changed since. Fit again.</source>
 <context>
     <name>mien::widgets::DendrogramView</name>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="44" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="45" />
         <source>Depth grouping of the head (seed §4.3.1): the height of each merge, by the groups it leaves; click a bar to choose the group count</source>
         <translation>头部的深度分组（原文 §4.3.1）：每次合并的高度，按合并后剩余的组数排列；点击柱形选择组数</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="59" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="60" />
         <source>dendrogram after Auto-Rig</source>
         <translation>自动绑定后显示树状图</translation>
     </message>
@@ -652,528 +697,528 @@ Stale: a mesh, a landmark, the mask or a pin changed since. Fit again.</source>
     <name>mien::widgets::DetailDock</name>
     <message>
         <location filename="../widgets/docks/detail_dock.cpp" line="48" />
-        <location filename="../widgets/docks/detail_dock.cpp" line="308" />
-        <location filename="../widgets/docks/detail_dock.cpp" line="557" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="299" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="548" />
         <source>Detail</source>
         <translation>细节</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="53" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="58" />
         <source>Regions of the template view's mesh, each with its pattern layer</source>
         <translation>模板视图网格上的区域，每个区域带有其图案层</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="57" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="62" />
         <source>Add From Selection</source>
         <translation>从选择添加</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="58" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="63" />
         <source>A region of the selected vertices (select them with the vertex or brush tools)</source>
         <translation>由所选顶点组成的区域（用顶点或画笔工具选择）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="59" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="64" />
         <source>Grow</source>
         <translation>扩大</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="60" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="65" />
         <source>Add a ring of neighbours to the region</source>
         <translation>为区域添加一圈相邻顶点</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="61" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="66" />
         <source>Shrink</source>
         <translation>缩小</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="62" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="67" />
         <source>Take the border ring off the region</source>
         <translation>去掉区域的边界一圈</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="63" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="68" />
         <source>Mirror</source>
         <translation>镜像</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="64" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="69" />
         <source>Add the region reflected across the middle of the mesh (left to right)</source>
         <translation>添加沿网格中线镜像的区域（从左到右）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="65" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="70" />
         <source>Remove</source>
         <translation>移除</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="66" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="71" />
         <source>Remove the region</source>
         <translation>移除该区域</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="70" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="75" />
         <source>The region's patterns, summed (P = p1 + p2 + ...); untick one to leave it out</source>
         <translation>区域的图案，相加（P = p1 + p2 + ...）；取消勾选即可略去</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="74" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="79" />
         <source>Add Pattern</source>
         <translation>添加图案</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="75" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="80" />
         <source>Add a pattern to the region</source>
         <translation>为区域添加图案</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="76" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="81" />
         <source>Remove Pattern</source>
         <translation>移除图案</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="77" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="82" />
         <source>Remove the selected pattern from the region</source>
         <translation>从区域中移除所选图案</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="79" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="84" />
         <source>Move the selected pattern up the list</source>
         <translation>将所选图案在列表中上移</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="81" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="86" />
         <source>Move the selected pattern down the list</source>
         <translation>将所选图案在列表中下移</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="87" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="92" />
         <source>Forehead wrinkles</source>
         <translation>额头皱纹</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="87" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="92" />
         <source>Eye-corner wrinkles</source>
         <translation>眼角皱纹</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="87" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="92" />
         <source>Cheek wrinkles</source>
         <translation>脸颊皱纹</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="87" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="92" />
         <source>Frown</source>
         <translation>皱眉</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="87" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="92" />
         <source>Dimple</source>
         <translation>酒窝</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="88" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="93" />
         <source>Eye pouch</source>
         <translation>眼袋</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="88" />
-        <location filename="../widgets/docks/detail_dock.cpp" line="94" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="93" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="99" />
         <source>Formula</source>
         <translation>公式</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="89" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="94" />
         <source>The seed's pattern functions (section 2.3.1), or your own formula</source>
         <translation>论文中的图案函数（第 2.3.1 节），或您自己的公式</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="90" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="95" />
         <source>Pattern</source>
         <translation>图案</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="93" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="98" />
         <source>A formula in x, y, t, alpha, beta, gamma (muparser syntax); Enter applies it</source>
         <translation>关于 x、y、t、alpha、beta、gamma 的公式（muparser 语法）；按回车应用</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="95" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="100" />
         <source>The pattern's alpha</source>
         <translation>图案的 alpha</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="96" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="101" />
         <source>The pattern's beta</source>
         <translation>图案的 beta</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="97" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="102" />
         <source>The pattern's gamma</source>
         <translation>图案的 gamma</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="98" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="103" />
         <source>How many of the function's units span the region</source>
         <translation>区域跨越函数的多少个单位</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="99" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="104" />
         <source>Peak offset in thousandths of the mesh's size; negative sinks</source>
         <translation>最大偏移，以网格尺寸的千分之一计；负值为下陷</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="100" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="105" />
         <source>Alpha</source>
         <translation>Alpha</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="101" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="106" />
         <source>Beta</source>
         <translation>Beta</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="102" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="107" />
         <source>Gamma</source>
         <translation>Gamma</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="103" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="108" />
         <source>Extent</source>
         <translation>范围</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="104" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="109" />
         <source>Amplitude (‰)</source>
         <translation>幅度（‰）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="106" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="111" />
         <source>None</source>
         <translation>无</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="78" />
-        <location filename="../widgets/docks/detail_dock.cpp" line="106" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="83" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="111" />
         <source>Up</source>
         <translation>向上</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="80" />
-        <location filename="../widgets/docks/detail_dock.cpp" line="106" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="85" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="111" />
         <source>Down</source>
         <translation>向下</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="106" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="111" />
         <source>Left</source>
         <translation>向左</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="106" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="111" />
         <source>Right</source>
         <translation>向右</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="106" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="111" />
         <source>From the centre</source>
         <translation>从中心向外</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="107" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="112" />
         <source>How the pattern appears as the expression grows, and is erased in reverse (seed Fig. 2.3)</source>
         <translation>表情增强时图案如何出现，并反向消除（论文图 2.3）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="108" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="113" />
         <source>Motion</source>
         <translation>运动</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="109" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="114" />
         <source>Share of the region's vertices that move in each period (seed section 2.3.2)</source>
         <translation>每个周期中区域内移动的顶点比例（论文第 2.3.2 节）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="110" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="115" />
         <source>Valid vertices (%)</source>
         <translation>有效顶点（%）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="111" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="116" />
         <source>Turns the pattern layer about the region's normal, in degrees</source>
         <translation>绕区域法线旋转图案层（度）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="112" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="117" />
         <source>Moves the pattern layer across the region</source>
         <translation>在区域内横向移动图案层</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="113" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="118" />
         <source>Moves the pattern layer up or down the region</source>
         <translation>在区域内上下移动图案层</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="114" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="119" />
         <source>Scales the pattern layer about its centre (1: fitted to the region)</source>
         <translation>以中心缩放图案图层（1：适配区域）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="116" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="121" />
         <source>How far in from the border the patterns fade in, as a share of the region's depth</source>
         <translation>图案从边界向内淡入的距离，占区域深度的比例</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="117" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="122" />
         <source>Layer rotation</source>
         <translation>图层旋转</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="118" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="123" />
         <source>Layer offset X</source>
         <translation>图层偏移 X</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="119" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="124" />
         <source>Layer offset Y</source>
         <translation>图层偏移 Y</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="128" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="133" />
         <source>Local subdivision of the regions when baking (each level about 4 times the faces)</source>
         <translation>烘焙时对区域进行局部细分（每级约为 4 倍面数）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="131" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="136" />
         <source>What drives the intensity: a ramp up and down, a blend shape's weight or a joint's turn in the head's first clip</source>
         <translation>驱动强度的方式：上升再下降的斜坡、混合形状的权重，或头部第一个片段中关节的旋转</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="132" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="137" />
         <source>Driven by</source>
         <translation>驱动方式</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="133" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="138" />
         <source>Subdivision</source>
         <translation>细分</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="135" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="140" />
         <source>Bake</source>
         <translation>烘焙</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="269" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="260" />
         <source>Select at least 3 vertices of the template view's head first (Select Vertices or Brush Select)</source>
         <translation>请先在模板视图的头部选择至少 3 个顶点（选择顶点或画笔选择）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="283" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="274" />
         <source>Add detail region</source>
         <translation>添加细节区域</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="291" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="282" />
         <source>Open a head first</source>
         <translation>请先打开头部模型</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="299" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="290" />
         <source>Load detail regions</source>
         <translation>加载细节区域</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="325" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="316" />
         <source>Grow detail region</source>
         <translation>扩大细节区域</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="325" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="316" />
         <source>Shrink detail region</source>
         <translation>缩小细节区域</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="346" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="337" />
         <source>Mirror detail region</source>
         <translation>镜像细节区域</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="355" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="346" />
         <source>Remove detail region</source>
         <translation>移除细节区域</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="393" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="384" />
         <source>Add detail pattern</source>
         <translation>添加细节图案</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="405" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="396" />
         <source>A region keeps at least one pattern: untick it to leave it out, or remove the region</source>
         <translation>区域至少保留一个图案：取消勾选以略去，或移除该区域</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="409" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="400" />
         <source>Remove detail pattern</source>
         <translation>移除细节图案</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="422" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="413" />
         <source>Reorder detail patterns</source>
         <translation>重新排序细节图案</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="434" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="425" />
         <source>Enable detail pattern</source>
         <translation>启用细节图案</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="434" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="425" />
         <source>Disable detail pattern</source>
         <translation>停用细节图案</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="501" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="492" />
         <source>Not applied: %1</source>
         <translation>未应用：%1</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="504" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="495" />
         <source>Edit detail pattern</source>
         <translation>编辑细节图案</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="519" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="510" />
         <source>%1: %2, %3 vertices</source>
         <translation>%1：%2，%3 个顶点</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="521" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="512" />
         <source>no pattern on</source>
         <translation>无启用的图案</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="534" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="525" />
         <source>Ramp (up, hold, down)</source>
         <translation>斜坡（上升、保持、下降）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="537" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="528" />
         <source>Blend shape %1</source>
         <translation>混合形状 %1</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="539" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="530" />
         <source>Joint %1</source>
         <translation>关节 %1</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="546" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="537" />
         <source>The saved regions do not fit the template view's mesh</source>
         <translation>已保存的区域与模板视图的网格不匹配</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="547" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="538" />
         <source>No regions: select vertices, then Add From Selection</source>
         <translation>没有区域：先选择顶点，再点击“从选择添加”</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="556" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="547" />
         <source>%1 regions</source>
         <translation>%1 个区域</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="389" />
-        <location filename="../widgets/docks/detail_dock.cpp" line="670" />
-        <location filename="../widgets/docks/detail_dock.cpp" line="712" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="380" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="661" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="703" />
         <source>Add a region first</source>
         <translation>请先添加区域</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="120" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="125" />
         <source>Layer scale</source>
         <translation>图层缩放</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="121" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="126" />
         <source>Border falloff</source>
         <translation>边界衰减</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="137" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="142" />
         <source>Subdivide the regions and bake the timeline's frames into morph targets: the project's Detail mesh</source>
         <translation>细分区域并将时间轴的各帧烘焙为变形目标：项目的“细节”网格</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="138" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="143" />
         <source>Bake Maps...</source>
         <translation>烘焙贴图...</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="140" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="145" />
         <source>Bake the patterns at the timeline's time into a normal map and a displacement map (PNG or EXR) for engines' wrinkle maps</source>
         <translation>将时间轴当前时刻的图案烘焙为法线贴图和置换贴图（PNG 或 EXR），用于引擎的皱纹贴图</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="159" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="164" />
         <source>Bake detail maps</source>
         <translation>烘焙细节贴图</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="160" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="165" />
         <source>Images (*.png *.exr)</source>
         <translation>图像 (*.png *.exr)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="657" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="648" />
         <source>Move pattern layer</source>
         <translation>移动图案图层</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="658" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="649" />
         <source>Turn pattern layer</source>
         <translation>旋转图案图层</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="659" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="650" />
         <source>Scale pattern layer</source>
         <translation>缩放图案图层</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="677" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="668" />
         <source>Detail maps are written as .png or .exr</source>
         <translation>细节贴图以 .png 或 .exr 写出</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="691" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="682" />
         <source>Baking detail maps</source>
         <translation>正在烘焙细节贴图</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="696" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="687" />
         <source>Wrote %1 and %2 (%3 texels square; the displacement's full scale is %4 units)</source>
         <translation>已写出 %1 和 %2（%3 纹素见方；置换的满量程为 %4 单位）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="722" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="713" />
         <source>Baking detail</source>
         <translation>正在烘焙细节</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="727" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="718" />
         <source>Baked %1 frames</source>
         <translation>已烘焙 %1 帧</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="730" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="721" />
         <source>Bake detail: %1 frames</source>
         <translation>烘焙细节：%1 帧</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="732" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="723" />
         <source>Baked %1 frames; %2 vertices added by subdivision. Export the mesh Detail.</source>
         <translation>已烘焙 %1 帧；细分增加了 %2 个顶点。请导出“细节”网格。</translation>
     </message>
@@ -1229,6 +1274,379 @@ Stale: a mesh, a landmark, the mask or a pin changed since. Fit again.</source>
         <location filename="../widgets/dialogs/io_dialogs.cpp" line="147" />
         <source>The file is read back after writing and the result is reported.</source>
         <translation>写入后会重新读取文件并报告结果。</translation>
+    </message>
+</context>
+<context>
+    <name>mien::widgets::ExpressionsDock</name>
+    <message>
+        <location filename="../widgets/docks/expressions_dock.cpp" line="72" />
+        <source>Expressions</source>
+        <translation>表情</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/expressions_dock.cpp" line="79" />
+        <source>Shape</source>
+        <translation>形状</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/expressions_dock.cpp" line="79" />
+        <source>Weight</source>
+        <translation>权重</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/expressions_dock.cpp" line="85" />
+        <source>The head's blend shapes: double-click a name to rename it; the sliders mix them in the view</source>
+        <translation>头部的混合形状：双击名称可重命名；滑块在视图中混合它们</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/expressions_dock.cpp" line="94" />
+        <source>Add</source>
+        <translation>添加</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/expressions_dock.cpp" line="94" />
+        <source>A new empty shape to sculpt</source>
+        <translation>一个新的空形状，用于雕刻</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/expressions_dock.cpp" line="95" />
+        <source>ARKit-52</source>
+        <translation>ARKit-52</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/expressions_dock.cpp" line="95" />
+        <source>Add the ARKit blend shapes the head lacks (empty), named as captures and engines expect</source>
+        <translation>添加头部缺少的 ARKit 混合形状（空），按捕捉和引擎期望的名称命名</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/expressions_dock.cpp" line="96" />
+        <source>Duplicate</source>
+        <translation>复制</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/expressions_dock.cpp" line="96" />
+        <source>A copy of the current shape</source>
+        <translation>当前形状的副本</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/expressions_dock.cpp" line="97" />
+        <source>Delete</source>
+        <translation>删除</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/expressions_dock.cpp" line="97" />
+        <source>Delete the current shape (its clip channels and corrective rules go with it)</source>
+        <translation>删除当前形状（其片段通道和修正规则一并删除）</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/expressions_dock.cpp" line="98" />
+        <source>Up</source>
+        <translation>向上</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/expressions_dock.cpp" line="98" />
+        <source>Move the current shape up the list</source>
+        <translation>将当前形状在列表中上移</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/expressions_dock.cpp" line="99" />
+        <source>Down</source>
+        <translation>向下</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/expressions_dock.cpp" line="99" />
+        <source>Move the current shape down the list</source>
+        <translation>将当前形状在列表中下移</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/expressions_dock.cpp" line="109" />
+        <source>Sculpt</source>
+        <translation>雕刻</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/expressions_dock.cpp" line="109" />
+        <source>Drag the head in the template view to shape the current shape (tool S)</source>
+        <translation>在模板视图中拖动头部以塑造当前形状（工具 S）</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/expressions_dock.cpp" line="112" />
+        <source>How far the surface follows a drag, as a fraction of the head's width</source>
+        <translation>拖动时表面跟随的范围（头部宽度的比例）</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/expressions_dock.cpp" line="114" />
+        <source>Radius</source>
+        <translation>半径</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/expressions_dock.cpp" line="116" />
+        <source>Smooth (biharmonic)</source>
+        <translation>平滑（双调和）</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/expressions_dock.cpp" line="116" />
+        <source>Soft (harmonic)</source>
+        <translation>柔和（调和）</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/expressions_dock.cpp" line="117" />
+        <source>Smooth keeps the surface round at the grabbed point; soft falls off faster, with a crease</source>
+        <translation>平滑使抓取点处的表面保持圆润；柔和衰减更快，会有折痕</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/expressions_dock.cpp" line="118" />
+        <source>Falloff</source>
+        <translation>衰减</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/expressions_dock.cpp" line="119" />
+        <source>Symmetric (mirror across the middle)</source>
+        <translation>对称（沿中线镜像）</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/expressions_dock.cpp" line="121" />
+        <source>Edits on one side are mirrored to the other (by closest point, for heads that are not exactly symmetric)</source>
+        <translation>一侧的编辑镜像到另一侧（按最近点，适用于不完全对称的头部）</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/expressions_dock.cpp" line="124" />
+        <source>Split L/R</source>
+        <translation>拆分左/右</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/expressions_dock.cpp" line="124" />
+        <source>Replace the current shape by its left and right halves, blended across the middle</source>
+        <translation>用左右两半替换当前形状，在中线处过渡</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/expressions_dock.cpp" line="125" />
+        <source>Mirror</source>
+        <translation>镜像</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/expressions_dock.cpp" line="125" />
+        <source>The current shape on the other side of the face (_L to _R)</source>
+        <translation>当前形状在脸的另一侧（_L 到 _R）</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/expressions_dock.cpp" line="127" />
+        <source>Corrective</source>
+        <translation>修正</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/expressions_dock.cpp" line="127" />
+        <source>A shape that turns on when the shapes whose sliders are up are all on: sculpt the fix</source>
+        <translation>当滑块抬起的形状全部开启时才开启的形状：雕刻修正</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/expressions_dock.cpp" line="133" />
+        <source>Width of the blend across the middle when splitting, as a fraction of the head's width</source>
+        <translation>拆分时中线过渡的宽度（头部宽度的比例）</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/expressions_dock.cpp" line="135" />
+        <source>Split blend</source>
+        <translation>拆分过渡</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/expressions_dock.cpp" line="140" />
+        <source>Load Take...</source>
+        <translation>加载表演...</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/expressions_dock.cpp" line="141" />
+        <source>A captured performance (CSV of weights, or Live Link Face): its channels drive the shapes of the same names</source>
+        <translation>捕捉的表演（权重 CSV 或 Live Link Face）：其通道驱动同名的形状</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/expressions_dock.cpp" line="142" />
+        <source>Play Take</source>
+        <translation>播放表演</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/expressions_dock.cpp" line="142" />
+        <source>Play the performance in the timeline</source>
+        <translation>在时间轴中播放表演</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/expressions_dock.cpp" line="144" />
+        <source>Smoothing of the take's channels (Gaussian sigma, seconds)</source>
+        <translation>表演通道的平滑（高斯 sigma，秒）</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/expressions_dock.cpp" line="147" />
+        <source>Smooth (s)</source>
+        <translation>平滑（秒）</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/expressions_dock.cpp" line="168" />
+        <source>Load Take</source>
+        <translation>加载表演</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/expressions_dock.cpp" line="168" />
+        <source>Captured performances (*.csv);;All files (*)</source>
+        <translation>捕捉的表演 (*.csv);;所有文件 (*)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/expressions_dock.cpp" line="235" />
+        <source>Shapes of %1 (%2)</source>
+        <translation>%1 的形状（%2）</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/expressions_dock.cpp" line="251" />
+        <source>Corrective: on by %1</source>
+        <translation>修正形状：由 %1 开启</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/expressions_dock.cpp" line="253" />
+        <source>Follows its drivers</source>
+        <translation>跟随其驱动形状</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/expressions_dock.cpp" line="264" />
+        <source>Open a head with blend shapes (or add some)</source>
+        <translation>打开带有混合形状的头部（或添加一些）</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/expressions_dock.cpp" line="337" />
+        <source>Add shape %1</source>
+        <translation>添加形状 %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/expressions_dock.cpp" line="353" />
+        <source>The head has every ARKit shape already</source>
+        <translation>头部已具备所有 ARKit 形状</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/expressions_dock.cpp" line="358" />
+        <source>Add %1 ARKit shapes</source>
+        <translation>添加 %1 个 ARKit 形状</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/expressions_dock.cpp" line="359" />
+        <source>Added %1 empty ARKit shapes: sculpt them, or transfer them from a template</source>
+        <translation>已添加 %1 个空的 ARKit 形状：雕刻它们，或从模板传递</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/expressions_dock.cpp" line="375" />
+        <source>Duplicate shape as %1</source>
+        <translation>复制形状为 %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/expressions_dock.cpp" line="387" />
+        <source>Delete shape %1</source>
+        <translation>删除形状 %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/expressions_dock.cpp" line="398" />
+        <source>Move shape %1</source>
+        <translation>移动形状 %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/expressions_dock.cpp" line="419" />
+        <source>Rename shape %1 to %2</source>
+        <translation>将形状 %1 重命名为 %2</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/expressions_dock.cpp" line="443" />
+        <source>%1 is part of the corrective %2: delete that first</source>
+        <translation>%1 属于修正形状 %2：请先删除它</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/expressions_dock.cpp" line="452" />
+        <source>The head has %1 or %2 already</source>
+        <translation>头部已有 %1 或 %2</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/expressions_dock.cpp" line="476" />
+        <source>Split shape %1</source>
+        <translation>拆分形状 %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/expressions_dock.cpp" line="478" />
+        <source>Split %1 into %1_L and %1_R</source>
+        <translation>已将 %1 拆分为 %1_L 和 %1_R</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/expressions_dock.cpp" line="491" />
+        <source>Mirror shape to %1</source>
+        <translation>将形状镜像为 %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/expressions_dock.cpp" line="493" />
+        <source>%1 replaced by the mirror</source>
+        <translation>%1 已被镜像替换</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/expressions_dock.cpp" line="493" />
+        <source>Added %1, the mirror</source>
+        <translation>已添加镜像 %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/expressions_dock.cpp" line="513" />
+        <source>Raise the sliders of the two (or more) shapes the corrective fixes, then press Corrective</source>
+        <translation>抬起修正所针对的两个（或更多）形状的滑块，然后按“修正”</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/expressions_dock.cpp" line="517" />
+        <source>%1 exists: sculpt it with its drivers on</source>
+        <translation>%1 已存在：在其驱动形状开启时雕刻它</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/expressions_dock.cpp" line="525" />
+        <source>Add corrective %1</source>
+        <translation>添加修正形状 %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/expressions_dock.cpp" line="527" />
+        <source>%1 turns on with its drivers: sculpt the fix now (they are at 1)</source>
+        <translation>%1 随其驱动形状开启：现在雕刻修正（驱动形状为 1）</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/expressions_dock.cpp" line="536" />
+        <source>Choose (or add) the shape to sculpt</source>
+        <translation>选择（或添加）要雕刻的形状</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/expressions_dock.cpp" line="586" />
+        <source>Sculpting %1: %2 grabbed, %3 following</source>
+        <translation>正在雕刻 %1：抓取 %2 个，跟随 %3 个</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/expressions_dock.cpp" line="622" />
+        <source>Sculpt %1</source>
+        <translation>雕刻 %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/expressions_dock.cpp" line="640" />
+        <source>Cannot use %1: %2</source>
+        <translation>无法使用 %1：%2</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/expressions_dock.cpp" line="645" />
+        <source>Load take %1</source>
+        <translation>加载表演 %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/expressions_dock.cpp" line="646" />
+        <source>%1: %2 of %3 channels drive shapes, %4 frames over %5 s</source>
+        <translation>%1：%3 个通道中有 %2 个驱动形状，%4 帧，共 %5 秒</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/expressions_dock.cpp" line="655" />
+        <source>Not matched: %1</source>
+        <translation>未匹配：%1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/expressions_dock.cpp" line="659" />
+        <source>Did you mean %1 for %2?</source>
+        <translation>%2 是否指 %1？</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/expressions_dock.cpp" line="675" />
+        <source>Take</source>
+        <translation>表演</translation>
     </message>
 </context>
 <context>
@@ -1586,379 +2004,379 @@ Stale: a mesh, a landmark, the mask or a pin changed since. Fit again.</source>
 <context>
     <name>mien::widgets::MainWindow</name>
     <message>
-        <location filename="../widgets/main_window.cpp" line="91" />
+        <location filename="../widgets/main_window.cpp" line="94" />
         <source>Cancel</source>
         <translation>取消</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="92" />
+        <location filename="../widgets/main_window.cpp" line="95" />
         <source>Stop the running job; the project stays as it was</source>
         <translation>停止正在运行的任务；项目保持原样</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="105" />
-        <location filename="../widgets/main_window.cpp" line="391" />
+        <location filename="../widgets/main_window.cpp" line="108" />
+        <location filename="../widgets/main_window.cpp" line="400" />
         <source>Cancelled</source>
         <translation>已取消</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="105" />
-        <location filename="../widgets/main_window.cpp" line="522" />
+        <location filename="../widgets/main_window.cpp" line="108" />
+        <location filename="../widgets/main_window.cpp" line="531" />
         <source>Mien</source>
         <translation>Mien</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="140" />
+        <location filename="../widgets/main_window.cpp" line="143" />
         <source>Undo History</source>
         <translation>撤销历史</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="143" />
+        <location filename="../widgets/main_window.cpp" line="146" />
         <source>&lt;start&gt;</source>
         <translation>&lt;开始&gt;</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="144" />
+        <location filename="../widgets/main_window.cpp" line="147" />
         <source>Every change to the project; click a step to go back to it</source>
         <translation>项目的每一次更改；点击某一步可回到该步</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="178" />
+        <location filename="../widgets/main_window.cpp" line="187" />
         <source>Main</source>
         <translation>主工具栏</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="182" />
+        <location filename="../widgets/main_window.cpp" line="191" />
         <source>&amp;File</source>
         <translation>文件(&amp;F)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="183" />
+        <location filename="../widgets/main_window.cpp" line="192" />
         <source>&amp;Open...</source>
         <translation>打开(&amp;O)...</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="187" />
+        <location filename="../widgets/main_window.cpp" line="196" />
         <source>Open mesh, scene or project</source>
         <translation>打开网格、场景或项目</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="188" />
+        <location filename="../widgets/main_window.cpp" line="197" />
         <source>Meshes, scenes and projects</source>
         <translation>网格、场景和项目</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="192" />
+        <location filename="../widgets/main_window.cpp" line="201" />
         <source>Open a head mesh or scene (OBJ, glTF, FBX, DAE, PLY, STL, OFF) or a Mien project</source>
         <translation>打开头部网格或场景（OBJ、glTF、FBX、DAE、PLY、STL、OFF）或 Mien 项目</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="193" />
+        <location filename="../widgets/main_window.cpp" line="202" />
         <source>&amp;Import...</source>
         <translation>导入(&amp;I)...</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="194" />
+        <location filename="../widgets/main_window.cpp" line="203" />
         <source>Ctrl+I</source>
         <translation>Ctrl+I</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="195" />
+        <location filename="../widgets/main_window.cpp" line="204" />
         <source>Add a mesh to the project as the template or the target, with its units and up axis</source>
         <translation>将网格作为模板或目标加入项目，并指定其单位和向上轴</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="196" />
+        <location filename="../widgets/main_window.cpp" line="205" />
         <source>Open &amp;Recent</source>
         <translation>最近打开(&amp;R)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="198" />
+        <location filename="../widgets/main_window.cpp" line="207" />
         <source>Open &amp;Sample Head</source>
         <translation>打开示例头部(&amp;S)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="201" />
+        <location filename="../widgets/main_window.cpp" line="210" />
         <source>Show the built-in procedural sample head</source>
         <translation>显示内置的程序化示例头部</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="202" />
+        <location filename="../widgets/main_window.cpp" line="211" />
         <source>&amp;Save Project</source>
         <translation>保存项目(&amp;S)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="204" />
+        <location filename="../widgets/main_window.cpp" line="213" />
         <source>Save the project (.mien): meshes by reference, landmarks and options</source>
         <translation>保存项目（.mien）：网格引用、特征点和选项</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="205" />
+        <location filename="../widgets/main_window.cpp" line="214" />
         <source>Save Project &amp;As...</source>
         <translation>项目另存为(&amp;A)...</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="207" />
-        <location filename="../widgets/main_window.cpp" line="478" />
+        <location filename="../widgets/main_window.cpp" line="216" />
+        <location filename="../widgets/main_window.cpp" line="487" />
         <source>Save project</source>
         <translation>保存项目</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="207" />
-        <location filename="../widgets/main_window.cpp" line="478" />
+        <location filename="../widgets/main_window.cpp" line="216" />
+        <location filename="../widgets/main_window.cpp" line="487" />
         <source>Mien projects (*.mien)</source>
         <translation>Mien 项目 (*.mien)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="211" />
+        <location filename="../widgets/main_window.cpp" line="220" />
         <source>&amp;Export...</source>
         <translation>导出(&amp;E)...</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="212" />
+        <location filename="../widgets/main_window.cpp" line="221" />
         <source>Ctrl+E</source>
         <translation>Ctrl+E</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="213" />
+        <location filename="../widgets/main_window.cpp" line="222" />
         <source>Write the scene as glTF/GLB, FBX, OBJ, PLY, STL or DAE</source>
         <translation>将场景写为 glTF/GLB、FBX、OBJ、PLY、STL 或 DAE</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="215" />
+        <location filename="../widgets/main_window.cpp" line="224" />
         <source>&amp;Preferences...</source>
         <translation>首选项(&amp;P)...</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="218" />
+        <location filename="../widgets/main_window.cpp" line="227" />
         <source>&amp;Quit</source>
         <translation>退出(&amp;Q)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="221" />
+        <location filename="../widgets/main_window.cpp" line="230" />
         <source>&amp;Edit</source>
         <translation>编辑(&amp;E)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="222" />
+        <location filename="../widgets/main_window.cpp" line="231" />
         <source>&amp;Undo</source>
         <translation>撤销(&amp;U)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="224" />
+        <location filename="../widgets/main_window.cpp" line="233" />
         <source>&amp;Redo</source>
         <translation>重做(&amp;R)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="229" />
+        <location filename="../widgets/main_window.cpp" line="238" />
         <source>Clear &amp;Selection</source>
         <translation>清除选择(&amp;S)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="232" />
+        <location filename="../widgets/main_window.cpp" line="241" />
         <source>Clear selection</source>
         <translation>清除选择</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="236" />
+        <location filename="../widgets/main_window.cpp" line="245" />
         <source>&amp;View</source>
         <translation>视图(&amp;V)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="240" />
+        <location filename="../widgets/main_window.cpp" line="249" />
         <source>&amp;Help</source>
         <translation>帮助(&amp;H)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="241" />
+        <location filename="../widgets/main_window.cpp" line="250" />
         <source>&amp;About Mien</source>
         <translation>关于 Mien(&amp;A)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="242" />
+        <location filename="../widgets/main_window.cpp" line="251" />
         <source>About Mien</source>
         <translation>关于 Mien</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="243" />
+        <location filename="../widgets/main_window.cpp" line="252" />
         <source>Mien: facial rigging and expression retargeting.
 Navigation: Alt+left or middle drag orbits, Alt+middle or Shift+middle pans, the wheel or Alt+right zooms, F frames.</source>
         <translation>Mien：面部绑定与表情重定向。
 导航：Alt+左键或中键拖动旋转，Alt+中键或 Shift+中键拖动平移，滚轮或 Alt+右键缩放，F 键框选。</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="283" />
+        <location filename="../widgets/main_window.cpp" line="292" />
         <source>Nothing</source>
         <translation>无</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="289" />
+        <location filename="../widgets/main_window.cpp" line="298" />
         <source>Blend Shape %1</source>
         <translation>混合形状 %1</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="293" />
+        <location filename="../widgets/main_window.cpp" line="302" />
         <source>%1: offset</source>
         <translation>%1：偏移</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="321" />
+        <location filename="../widgets/main_window.cpp" line="330" />
         <source>%1 meshes, %2 vertices, %3 faces</source>
         <translation>%1 个网格，%2 个顶点，%3 个面</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="325" />
+        <location filename="../widgets/main_window.cpp" line="334" />
         <source> | target: %1 vertices, %2 faces</source>
         <translation> | 目标：%1 个顶点，%2 个面</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="340" />
+        <location filename="../widgets/main_window.cpp" line="349" />
         <source>Nothing selected</source>
         <translation>未选择任何内容</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="342" />
+        <location filename="../widgets/main_window.cpp" line="351" />
         <source>Face %1 selected</source>
         <translation>已选择面 %1</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="343" />
+        <location filename="../widgets/main_window.cpp" line="352" />
         <source>%1 faces selected</source>
         <translation>已选择 %1 个面</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="345" />
+        <location filename="../widgets/main_window.cpp" line="354" />
         <source>Vertex %1 selected</source>
         <translation>已选择顶点 %1</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="347" />
+        <location filename="../widgets/main_window.cpp" line="356" />
         <source>%1 vertices selected</source>
         <translation>已选择 %1 个顶点</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="368" />
+        <location filename="../widgets/main_window.cpp" line="377" />
         <source>Untitled</source>
         <translation>未命名</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="369" />
+        <location filename="../widgets/main_window.cpp" line="378" />
         <source>%1%2 - Mien</source>
         <translation>%1%2 - Mien</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="374" />
+        <location filename="../widgets/main_window.cpp" line="383" />
         <source>Another job is running</source>
         <translation>另一个任务正在运行</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="399" />
+        <location filename="../widgets/main_window.cpp" line="408" />
         <source>Building sample</source>
         <translation>正在生成示例</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="414" />
+        <location filename="../widgets/main_window.cpp" line="423" />
         <source>Showing the sample head</source>
         <translation>正在显示示例头部</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="416" />
+        <location filename="../widgets/main_window.cpp" line="425" />
         <source>sample head</source>
         <translation>示例头部</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="425" />
+        <location filename="../widgets/main_window.cpp" line="434" />
         <source>Opening project</source>
         <translation>正在打开项目</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="427" />
-        <location filename="../widgets/main_window.cpp" line="443" />
+        <location filename="../widgets/main_window.cpp" line="436" />
+        <location filename="../widgets/main_window.cpp" line="452" />
         <source>Opened %1</source>
         <translation>已打开 %1</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="441" />
+        <location filename="../widgets/main_window.cpp" line="450" />
         <source>Importing</source>
         <translation>正在导入</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="447" />
+        <location filename="../widgets/main_window.cpp" line="456" />
         <source>Import %1 as %2</source>
         <translation>将 %1 导入为%2</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="455" />
+        <location filename="../widgets/main_window.cpp" line="464" />
         <source>Import mesh or scene</source>
         <translation>导入网格或场景</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="456" />
+        <location filename="../widgets/main_window.cpp" line="465" />
         <source>Meshes and scenes</source>
         <translation>网格和场景</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="465" />
+        <location filename="../widgets/main_window.cpp" line="474" />
         <source>Saving</source>
         <translation>正在保存</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="467" />
+        <location filename="../widgets/main_window.cpp" line="476" />
         <source>Saved %1</source>
         <translation>已保存 %1</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="490" />
+        <location filename="../widgets/main_window.cpp" line="499" />
         <source>Nothing to export</source>
         <translation>没有可导出的内容</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="493" />
+        <location filename="../widgets/main_window.cpp" line="502" />
         <source>Export scene</source>
         <translation>导出场景</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="494" />
+        <location filename="../widgets/main_window.cpp" line="503" />
         <source>Scene files</source>
         <translation>场景文件</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="503" />
+        <location filename="../widgets/main_window.cpp" line="512" />
         <source>Nothing to export: the project has no %1</source>
         <translation>没有可导出的内容：项目中没有%1</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="510" />
+        <location filename="../widgets/main_window.cpp" line="519" />
         <source>Exporting</source>
         <translation>正在导出</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="515" />
+        <location filename="../widgets/main_window.cpp" line="524" />
         <source>Exported %1 (%2)</source>
         <translation>已导出 %1（%2）</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="522" />
+        <location filename="../widgets/main_window.cpp" line="531" />
         <source>The project has unsaved changes. Discard them?</source>
         <translation>项目有未保存的更改。要放弃吗？</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="543" />
+        <location filename="../widgets/main_window.cpp" line="552" />
         <source>Restoring</source>
         <translation>正在恢复</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="545" />
+        <location filename="../widgets/main_window.cpp" line="554" />
         <source>Restored the unsaved work</source>
         <translation>已恢复未保存的工作</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="548" />
+        <location filename="../widgets/main_window.cpp" line="557" />
         <source>Restore unsaved work</source>
         <translation>恢复未保存的工作</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="549" />
+        <location filename="../widgets/main_window.cpp" line="558" />
         <source>restored work</source>
         <translation>已恢复的工作</translation>
     </message>
@@ -2098,7 +2516,7 @@ Navigation: Alt+left or middle drag orbits, Alt+middle or Shift+middle pans, the
         <translation>笔刷选择(&amp;B)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window_view.cpp" line="88" />
+        <location filename="../widgets/main_window_view.cpp" line="89" />
         <source>Lass&amp;o Select</source>
         <translation>套索选择(&amp;O)</translation>
     </message>
@@ -2113,14 +2531,19 @@ Navigation: Alt+left or middle drag orbits, Alt+middle or Shift+middle pans, the
         <translation>修正对应关系(&amp;C)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window_view.cpp" line="89" />
+        <location filename="../widgets/main_window_view.cpp" line="90" />
         <source>&amp;Pose Bones</source>
         <translation>摆放骨骼(&amp;P)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window_view.cpp" line="89" />
+        <location filename="../widgets/main_window_view.cpp" line="90" />
         <source>Pattern La&amp;yer</source>
         <translation>图案图层(&amp;Y)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window_view.cpp" line="90" />
+        <source>&amp;Sculpt Expression</source>
+        <translation>雕刻表情(&amp;S)</translation>
     </message>
 </context>
 <context>
@@ -2266,6 +2689,29 @@ Navigation: Alt+left or middle drag orbits, Alt+middle or Shift+middle pans, the
     </message>
 </context>
 <context>
+    <name>mien::widgets::SculptTool</name>
+    <message>
+        <location filename="../widgets/viewport/sculpt_tool.cpp" line="12" />
+        <source>Sculpt expression</source>
+        <translation>雕刻表情</translation>
+    </message>
+    <message>
+        <location filename="../widgets/viewport/sculpt_tool.cpp" line="15" />
+        <source>Drag a point of the head (or of the selection) to shape the expression; the circle is the region that follows</source>
+        <translation>拖动头部（或选区）上的一点来塑造表情；圆圈是跟随的区域</translation>
+    </message>
+    <message>
+        <location filename="../widgets/viewport/sculpt_tool.cpp" line="27" />
+        <source>Sculpt in the template view</source>
+        <translation>请在模板视图中雕刻</translation>
+    </message>
+    <message>
+        <location filename="../widgets/viewport/sculpt_tool.cpp" line="32" />
+        <source>Press on the head</source>
+        <translation>请在头部上按下</translation>
+    </message>
+</context>
+<context>
     <name>mien::widgets::SelectTool</name>
     <message>
         <location filename="../widgets/viewport/selection_tools.cpp" line="25" />
@@ -2325,411 +2771,411 @@ Navigation: Alt+left or middle drag orbits, Alt+middle or Shift+middle pans, the
     <name>mien::widgets::TearsDock</name>
     <message>
         <location filename="../widgets/docks/tears_dock.cpp" line="46" />
-        <location filename="../widgets/docks/tears_dock.cpp" line="436" />
-        <location filename="../widgets/docks/tears_dock.cpp" line="441" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="425" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="430" />
         <source>Tears</source>
         <translation>泪水</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="52" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="57" />
         <source>Left eye</source>
         <translation>左眼</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="53" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="58" />
         <source>Right eye</source>
         <translation>右眼</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="54" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="59" />
         <source>Where new tears start: the eye's lower-lid landmark, else its outer corner</source>
         <translation>新泪水的起点：该眼下眼睑的特征点，否则为外眼角</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="55" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="60" />
         <source>Add Shedding Tear</source>
         <translation>添加流淌泪水</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="56" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="61" />
         <source>A tear that runs down the skin from the eye (seed section 3.3.2)</source>
         <translation>从眼睛沿皮肤流下的泪水（原文第 3.3.2 节）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="57" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="62" />
         <source>Add Drop</source>
         <translation>添加泪滴</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="64" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="69" />
         <source>The tears of the template view's head</source>
         <translation>模板视图中头部的泪水</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="68" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="73" />
         <source>Start From Selection</source>
         <translation>从选择设置起点</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="69" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="74" />
         <source>Move the tear's start to the first selected vertex (its path is traced down from there)</source>
         <translation>将泪水起点移到第一个选中的顶点（从该处向下追踪路径）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="70" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="75" />
         <source>Path From Selection</source>
         <translation>从选择设置路径</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="71" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="76" />
         <source>The selected vertices (select, brush or lasso) become the shedding tear's painted path</source>
         <translation>选中的顶点（选择、画笔或套索）成为流淌泪水的绘制路径</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="72" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="77" />
         <source>Trace Path</source>
         <translation>追踪路径</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="73" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="78" />
         <source>Trace the path down the face from the start again (steepest descent)</source>
         <translation>重新从起点沿面部向下追踪路径（最速下降）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="74" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="79" />
         <source>Remove</source>
         <translation>移除</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="75" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="80" />
         <source>Remove the tear</source>
         <translation>移除泪水</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="79" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="84" />
         <source>Shedding tear</source>
         <translation>流淌泪水</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="81" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="86" />
         <source>How far the path may run down, as a share of the head's height</source>
         <translation>路径最多向下延伸多远，占头部高度的比例</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="82" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="87" />
         <source>Half-width of the path, in hundredths of the head's size</source>
         <translation>路径的半宽，以头部尺寸的百分之一为单位</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="83" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="88" />
         <source>Thickness of the water, in hundredths of the head's size</source>
         <translation>水层厚度，以头部尺寸的百分之一为单位</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="84" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="89" />
         <source>s: the share of the path covered at the start (h = s + c t)</source>
         <translation>s：开始时覆盖的路径比例（h = s + c t）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="85" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="90" />
         <source>c: the share of the path the water covers each second (h = s + c t)</source>
         <translation>c：水每秒覆盖的路径比例（h = s + c t）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="86" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="91" />
         <source>Share of the top vertices raised at random, then smoothed by moving least squares</source>
         <translation>随机抬高的顶面顶点比例，随后用移动最小二乘平滑</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="89" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="94" />
         <source>Seed of the roughness: the same seed gives the same tear</source>
         <translation>粗糙度的随机种子：相同种子得到相同泪水</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="91" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="96" />
         <source>Path length</source>
         <translation>路径长度</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="92" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="97" />
         <source>Width (%)</source>
         <translation>宽度 (%)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="93" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="98" />
         <source>Thickness (%)</source>
         <translation>厚度 (%)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="94" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="99" />
         <source>Start cover s</source>
         <translation>初始覆盖 s</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="95" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="100" />
         <source>Speed c (1/s)</source>
         <translation>速度 c (1/s)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="96" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="101" />
         <source>Roughness (%)</source>
         <translation>粗糙度 (%)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="97" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="102" />
         <source>Seed</source>
         <translation>种子</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="100" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="105" />
         <source>Drop</source>
         <translation>泪滴</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="102" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="107" />
         <source>alpha: the drop's width</source>
         <translation>alpha：泪滴的宽度</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="103" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="108" />
         <source>beta: the drop's height</source>
         <translation>beta：泪滴的高度</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="58" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="63" />
         <source>A drop that leaves the eye, runs down the face and falls from the jaw (seed section 3.3.1)</source>
         <translation>离开眼睛、沿面部流下并从下颌滴落的泪滴（原文第 3.3.1 节）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="104" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="109" />
         <source>lambda: how fast it runs down and falls</source>
         <translation>lambda：流下和滴落的速度</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="105" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="110" />
         <source>The drop's unit, in hundredths of the head's size</source>
         <translation>泪滴的单位长度，以头部尺寸的百分之一为单位</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="106" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="111" />
         <source>The drop's time per second of the clip: how fast it stretches and falls</source>
         <translation>片段每秒对应的泪滴时间：拉长和下落的快慢</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="107" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="112" />
         <source>Width alpha</source>
         <translation>宽度 alpha</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="108" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="113" />
         <source>Height beta</source>
         <translation>高度 beta</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="109" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="114" />
         <source>Fall lambda</source>
         <translation>下落 lambda</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="110" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="115" />
         <source>Size (%)</source>
         <translation>大小 (%)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="111" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="116" />
         <source>Rate</source>
         <translation>速率</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="116" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="121" />
         <source>A clip of the head the tears stay on as it plays (they join it when baked), or the rest shape</source>
         <translation>泪水在播放时附着的头部片段（烘焙时并入该片段），或静止形状</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="117" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="122" />
         <source>Follow</source>
         <translation>跟随</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="119" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="124" />
         <source>Bake</source>
         <translation>烘焙</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="120" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="126" />
         <source>Bake the timeline's frames into morph targets (the drop's fall on a joint): the project's Tears mesh</source>
         <translation>将时间轴的帧烘焙为变形目标（泪滴的下落由关节承载）：项目的泪水网格</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="121" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="127" />
         <source>Load...</source>
         <translation>加载...</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="122" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="128" />
         <source>Replace the tears with those of a tear file (JSON)</source>
         <translation>用泪水文件（JSON）中的泪水替换当前泪水</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="123" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="129" />
         <source>Save...</source>
         <translation>保存...</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="124" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="130" />
         <source>Write the tears to a file, for mien-cli tears --tears</source>
         <translation>将泪水写入文件，供 mien-cli tears --tears 使用</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="144" />
-        <location filename="../widgets/docks/tears_dock.cpp" line="503" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="150" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="483" />
         <source>Load tears</source>
         <translation>加载泪水</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="144" />
-        <location filename="../widgets/docks/tears_dock.cpp" line="148" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="150" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="155" />
         <source>Tear files (*.json)</source>
         <translation>泪水文件 (*.json)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="148" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="155" />
         <source>Save tears</source>
         <translation>保存泪水</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="171" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="178" />
         <source>Tears on %1</source>
         <translation>%1 上的泪水</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="244" />
-        <location filename="../widgets/docks/tears_dock.cpp" line="495" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="237" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="474" />
         <source>Open a head first</source>
         <translation>请先打开头部模型</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="260" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="253" />
         <source>the selected vertex</source>
         <translation>选中的顶点</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="263" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="256" />
         <source>Place the eyelid_lower_%1 landmark (or eye_outer_%1), or select a vertex to start from</source>
         <translation>请放置特征点 eyelid_lower_%1（或 eye_outer_%1），或选择一个起始顶点</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="281" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="272" />
         <source>No tear from %1: %2</source>
         <translation>无法从 %1 生成泪水：%2</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="285" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="276" />
         <source>Add shedding tear</source>
         <translation>添加流淌泪水</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="285" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="276" />
         <source>Add drop</source>
         <translation>添加泪滴</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="287" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="278" />
         <source>%1 starts at %2</source>
         <translation>%1 从 %2 开始</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="296" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="287" />
         <source>Remove tear</source>
         <translation>移除泪水</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="304" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="295" />
         <source>Select a tear and a vertex of the template view's head</source>
         <translation>请选择一条泪水和模板视图头部的一个顶点</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="309" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="300" />
         <source>Move tear start</source>
         <translation>移动泪水起点</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="320" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="311" />
         <source>Select a shedding tear first (a drop falls; it has no path)</source>
         <translation>请先选择一条流淌泪水（泪滴是下落的，没有路径）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="324" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="315" />
         <source>Paint the path first: select at least 3 vertices of the head (brush or lasso)</source>
         <translation>请先绘制路径：至少选择头部的 3 个顶点（画笔或套索）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="338" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="327" />
         <source>Not a path: %1</source>
         <translation>不是有效路径：%1</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="342" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="331" />
         <source>Paint tear path</source>
         <translation>绘制泪水路径</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="352" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="341" />
         <source>Trace tear path</source>
         <translation>追踪泪水路径</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="398" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="387" />
         <source>Edit tear: %1</source>
         <translation>编辑泪水：%1</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="409" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="398" />
         <source>%1: %2 from vertex %3%4</source>
         <translation>%1：%2，起点顶点 %3%4</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="410" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="399" />
         <source>shedding</source>
         <translation>流淌</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="410" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="399" />
         <source>drop</source>
         <translation>泪滴</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="412" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="401" />
         <source>, painted path</source>
         <translation>，绘制路径</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="421" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="410" />
         <source>Rest shape (a clip of their own)</source>
         <translation>静止形状（单独的片段）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="430" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="419" />
         <source>The saved tears do not fit the template view's mesh</source>
         <translation>保存的泪水与模板视图的网格不匹配</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="431" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="420" />
         <source>No tears: choose an eye, then Add Shedding Tear or Add Drop</source>
         <translation>没有泪水：选择一只眼睛，然后点击“添加流淌泪水”或“添加泪滴”</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="479" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="458" />
         <source>%1: %2</source>
         <translation>%1：%2</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="489" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="468" />
         <source>%1 tears at %2 s</source>
         <translation>%1 条泪水，位于 %2 秒</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="519" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="499" />
         <source>Wrote %1</source>
         <translation>已写入 %1</translation>
     </message>

@@ -1,12 +1,17 @@
 // Widget tests on the real heads of ../shared/data (registered only when it is here, label real-data).
+#include <QTableWidget>
 #include "core/io/scene_io.h"
 #include "tests/core/rig/rig_test_support.h"
 #include "tests/support/fixtures.h"
+#include "tests/support/ict_landmarks.h"
 #include "tests/support/temp_dir.h"
 #include "tests/widgets/widget_test_support.h"
 #include "widgets/docks/bones_dock.h"
+#include "widgets/docks/expressions_dock.h"
 #include "widgets/document/document.h"
 #include "widgets/main_window.h"
+#include "widgets/viewport/split_view.h"
+#include "widgets/viewport/viewport.h"
 
 #include <QElapsedTimer>
 #include <QSignalSpy>
@@ -61,6 +66,53 @@ TEST(RealData, AStaticHeadBecomesAnExportedRigInThreeActions) {
   for (const Animation& a : back.animations) turns |= a.name == "head_turn" && !a.jointChannels.empty();
   EXPECT_TRUE(turns);
   EXPECT_EQ(w.document()->undoStack()->count(), steps + 1);  // the rig is one undo step
+}
+
+// Sculpting on the ICT head (26,719 vertices) in the Expressions panel: a drag at the left mouth
+// corner, symmetric, reaches the mirrored corner; the panel's whole update (solve and view) is timed
+// and printed (tests never assert a time; bench_anim has the solve alone).
+TEST(RealData, SculptingTheIctHeadIsInteractive) {
+  MainWindow w;
+  w.resize(1400, 800);
+  w.show();
+  QSignalSpy loaded(&w, &MainWindow::sceneLoaded);
+  w.openFile(QString::fromStdString(test::sharedData("ict-facekit/generic_neutral_mesh.obj")));
+  ASSERT_TRUE(loaded.wait(60000));
+  auto* dock = w.findChild<ExpressionsDock*>();
+  ASSERT_NE(dock, nullptr);
+  dock->raise();
+  QCoreApplication::processEvents();
+  dock->addShape();
+  dock->setCurrent(dock->list()->rowCount() - 1);
+  dock->setSymmetric(true);
+  dock->setRadius(0.15);
+  const std::vector<Landmark> marks = test::ictLandmarks(test::sharedData("ict-facekit/vertex_indices.json"));
+  int corner = -1, twin = -1;
+  for (const Landmark& l : marks) {
+    if (l.name == "mouth_corner_L") corner = l.vertex;
+    if (l.name == "mouth_corner_R") twin = l.vertex;
+  }
+  ASSERT_GE(corner, 0);
+  QElapsedTimer clock;
+  clock.start();
+  dock->beginSculpt(corner);
+  const double factorMs = clock.nsecsElapsed() / 1e6;
+  clock.restart();
+  const int updates = 20;
+  QSignalSpy drawn(w.findChild<SplitView*>()->left(), &Viewport::frameDrawn);
+  for (int k = 1; k <= updates; ++k) {
+    dock->dragSculpt(Vec3(0.02 * k, 0.03 * k, 0.0));
+    w.findChild<SplitView*>()->left()->repaint();  // drawn now, as the next frame would draw it
+  }
+  const double updateMs = clock.nsecsElapsed() / 1e6 / updates;
+  dock->endSculpt();
+  std::cout << "ICT sculpt: grab (factorise) " << factorMs << " ms, each drag update (solve and draw) " << updateMs << " ms, "
+            << drawn.count() << " frames drawn\n";
+  const MeshPart& head = w.document()->project().find("template")->scene->meshes[0];
+  const MatrixX3d& d = head.morphTargets.back().deltas;
+  EXPECT_LT((d.row(corner) - Eigen::RowVector3d(0.4, 0.6, 0.0)).norm(), 1e-9);
+  EXPECT_GT(d(twin, 1), 0.3);  // the other corner follows, mirrored
+  EXPECT_LT(d(twin, 0), -0.2);
 }
 
 }  // namespace mien::widgets

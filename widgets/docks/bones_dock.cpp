@@ -1,5 +1,6 @@
 #include "widgets/docks/bones_dock.h"
 
+#include "core/anim/shape_edit.h"
 #include "core/base/errors.h"
 #include "core/rig/auto_rig.h"
 #include "core/rig/rig_clips.h"
@@ -152,6 +153,11 @@ BonesDock::BonesDock(Document* doc, SplitView* views, Timeline* timeline, JobRun
             [this] { poseSelected(m_rotate[0]->value(), m_rotate[1]->value(), m_rotate[2]->value()); });
   }
   layout->addLayout(pose);
+  m_savePose = new QPushButton(tr("Save Pose as Shape"), body);
+  m_savePose->setToolTip(
+      tr("Keep the pose of the turn sliders as a blend shape of the rig (for the Expressions panel and export)"));
+  layout->addWidget(m_savePose);
+  connect(m_savePose, &QPushButton::clicked, this, [this] { savePoseAsShape(); });
   auto* clipRow = new QHBoxLayout;
   m_clips = new QComboBox(body);
   m_clips->setToolTip(tr("The rig's clips: chew (seed Fig. 4.11-4.12), blink (Fig. 4.13), head turn (Fig. 4.8)"));
@@ -421,7 +427,38 @@ void BonesDock::poseSelected(double side, double up, double front) {
   const Quat q = Eigen::AngleAxisd(up * k, Vec3::UnitY()) * Eigen::AngleAxisd(side * k, Vec3::UnitX()) *
                  Eigen::AngleAxisd(front * k, Vec3::UnitZ());
   local[static_cast<size_t>(joint)] = local[static_cast<size_t>(joint)] * Eigen::Affine3d(q);
+  m_pose = (side != 0.0 || up != 0.0 || front != 0.0) ? local : std::vector<Eigen::Affine3d>{};
   showPosed(rig->scene, local);
+}
+
+bool BonesDock::savePoseAsShape(const QString& name) {
+  const SourceMesh* rig = rigOf(m_doc->project());
+  QTreeWidgetItem* item = m_joints->currentItem();
+  if (!rig || !rig->scene || !item || m_pose.size() != rig->scene->skeleton.joints.size()) {
+    m_status->setText(tr("Select a joint and turn it first: the pose becomes the shape"));
+    return false;
+  }
+  int mesh = -1;
+  for (size_t m = 0; m < rig->scene->meshes.size() && mesh < 0; ++m)
+    if (!rig->scene->meshes[m].skin.empty()) mesh = static_cast<int>(m);
+  if (mesh < 0) {
+    m_status->setText(tr("The rig has no skinned mesh"));
+    return false;
+  }
+  Scene next = *rig->scene;
+  std::string shape = name.toStdString();
+  if (shape.empty()) {
+    const std::string base = item->text(0).toStdString() + "_pose";
+    shape = base;
+    for (int k = 2; findMorphTarget(next.meshes[static_cast<size_t>(mesh)], shape) >= 0; ++k) shape = base + std::to_string(k);
+  }
+  setMorphTargets(next, mesh, {shapeFromPose(*rig->scene, mesh, m_pose, shape)});
+  Project p = m_doc->project();
+  p.setMesh({"rig", "", true, std::make_shared<const Scene>(std::move(next))});
+  m_doc->undoStack()->push(
+      new ProjectCommand(m_doc, std::move(p), tr("Save pose as shape %1").arg(QString::fromStdString(shape))));
+  m_status->setText(tr("Saved the pose as the rig's shape %1").arg(QString::fromStdString(shape)));
+  return true;
 }
 
 void BonesDock::playClip(const QString& name) {

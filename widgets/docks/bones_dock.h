@@ -83,6 +83,10 @@ class BonesDock : public QDockWidget {
   /// Turns the selected joint by Euler angles (degrees, about the rig's side, up and front axes) in the
   /// preview.
   void poseSelected(double side, double up, double front);
+  /// The pose the turn sliders show, kept as a blend shape of the rig's skinned head (named `name`, or
+  /// after the joint): the seed's expressions by deformation, made with bones. One undo step; false
+  /// (with the reason in status()) when there is no rig or no turn.
+  bool savePoseAsShape(const QString& name = {});
   /// Shows the rig's clip `name` at time t (seconds) in the preview.
   void showClip(const QString& name, double t);
   /// Takes the shared timeline with the clip's length and plays it from the start (Play Clip).
@@ -123,6 +127,8 @@ class BonesDock : public QDockWidget {
   QSlider* m_rotate[3];
   QComboBox* m_clips;
   QPushButton* m_play;
+  QPushButton* m_savePose;
+  std::vector<Eigen::Affine3d> m_pose;  // the local pose the turn sliders show (empty: none)
   QLabel* m_status;
   QStringList m_notes;
   bool m_showing = false;

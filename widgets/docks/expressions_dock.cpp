@@ -295,9 +295,12 @@ void ExpressionsDock::showMix() {
     any = any || w(static_cast<Eigen::Index>(i)) != 0.0;
   }
   if (!any) {
-    if (&m_views->left()->scene() != h->scene.get()) m_views->left()->setScene(*h->scene, false);
+    // Back to the head as it is, once, when this panel's mix was shown (other panels own the view otherwise).
+    if (m_previewing) m_views->left()->setScene(*h->scene, false);
+    m_previewing = false;
     return;
   }
+  m_previewing = true;
   applyCombinations(m, w);
   MatrixX3d p = m.positions;
   for (size_t i = 0; i < m.morphTargets.size(); ++i) {
@@ -686,6 +689,7 @@ void ExpressionsDock::showTakeAt(double seconds) {
   for (size_t k = 0; k < h->scene->meshes.size(); ++k)
     shown.meshes.push_back(withoutShapes(h->scene->meshes[k], animatedPositions(*h->scene, static_cast<int>(k), *take, seconds)));
   m_views->left()->setScene(shown, false);
+  m_previewing = true;
   // The sliders show the take's weights as it plays (without mixing the view themselves).
   const Eigen::VectorXd w = morphWeightsAt(*h->scene, 0, *take, seconds);
   for (int i = 0; i < m_list->rowCount() && i < w.size(); ++i)

@@ -114,6 +114,7 @@ class ExpressionsDock : public QDockWidget {
   std::shared_ptr<const Scene> m_mirrorFor;
   std::unique_ptr<MirrorMap> m_mirrorMap;
   bool m_refreshing = false;
+  bool m_previewing = false;  // the view shows this panel's mix or take
 };
 
 }  // namespace mien::widgets

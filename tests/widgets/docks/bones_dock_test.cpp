@@ -55,8 +55,24 @@ TEST(BonesDock, AutoRigIsOneUndoStepAndThePanelPosesAndPlaysTheRig) {
   dock->poseSelected(25.0, 0.0, 0.0);
   const double moved = (left->scene().meshes[0].positions - rest).rowwise().norm().maxCoeff();
   EXPECT_GT(moved, 1.0);
+  // That pose kept as a blend shape of the rig: one undo step; the shape is the pose.
+  const MatrixX3d posed = left->scene().meshes[0].positions;
+  const int before = w.document()->undoStack()->count();
+  ASSERT_TRUE(dock->savePoseAsShape());
+  EXPECT_EQ(w.document()->undoStack()->count(), before + 1);
+  {
+    const MeshPart& skin = w.document()->project().find("rig")->scene->meshes[0];
+    ASSERT_FALSE(skin.morphTargets.empty());
+    EXPECT_EQ(skin.morphTargets.back().name, "jaw_pose");
+    EXPECT_LT((skin.positions + skin.morphTargets.back().deltas - posed).cwiseAbs().maxCoeff(), 1e-9);
+  }
+  w.document()->undoStack()->undo();
+  rig = w.document()->project().find("rig");
+  dock->joints()->setCurrentItem(dock->joints()->findItems("jaw", Qt::MatchExactly | Qt::MatchRecursive).first());
   dock->poseSelected(0.0, 0.0, 0.0);
   EXPECT_LT((left->scene().meshes[0].positions - rest).cwiseAbs().maxCoeff(), 1e-9);
+  EXPECT_FALSE(dock->savePoseAsShape());  // no turn: nothing to keep
+  EXPECT_TRUE(dock->status()->text().contains("turn it first"));
   // A clip at its middle moves the head.
   dock->showClip("head_turn", 0.75);
   EXPECT_GT((left->scene().meshes[0].positions - rest).rowwise().norm().maxCoeff(), 1.0);
@@ -84,7 +100,7 @@ TEST(BonesDock, AutoRigIsOneUndoStepAndThePanelPosesAndPlaysTheRig) {
   slider->setValue(50);
   EXPECT_EQ(left->scene().skeleton.joints.size(), 58u);
   EXPECT_TRUE(dock->status()->text().contains("preview"));
-  EXPECT_EQ(w.document()->undoStack()->count(), 1);
+  EXPECT_EQ(w.document()->undoStack()->index(), 1);  // the rig; the preview is no step (the pose shape was undone)
   EXPECT_EQ(w.document()->project().find("rig")->scene->skeleton.joints.size(), 40u);
   EXPECT_FALSE(dock->previewBoneCount(0));  // refused with the reason, the view left as it was
   EXPECT_TRUE(dock->status()->text().contains("Cannot place 0"));
