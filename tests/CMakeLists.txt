@@ -42,6 +42,7 @@ mien_test(core_project_test SOURCES core/project/project_file_test.cpp LIBS mien
 if(MIEN_HAVE_SHARED_DATA)
   mien_test(real_mesh_test SOURCES core/io/real_mesh_test.cpp LIBS mien::spatial LABELS real-data)
   mien_test(real_rig_test SOURCES core/rig/real_rig_test.cpp LIBS mien::rig mien::io nlohmann_json::nlohmann_json LABELS real-data)
+  mien_test(real_performance_test SOURCES core/anim/real_performance_test.cpp LIBS mien::anim mien::io LABELS real-data)
   mien_test(ict_transfer_test SOURCES core/transfer/ict_transfer_test.cpp LIBS mien::transfer nlohmann_json::nlohmann_json
     LABELS real-data)
   target_compile_definitions(ict_transfer_test PRIVATE MIEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
