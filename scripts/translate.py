@@ -1453,6 +1453,22 @@ CHINESE.update({
     'With --take: the time of the take to show, in seconds': '与 --take 一起使用：要显示的表演时间（秒）',
 })
 
+GERMAN.update({
+    'Gains': 'Verstärkungen',
+    "Gains take NAME=NUMBER, not '%1'": "Verstärkungen haben die Form NAME=ZAHL, nicht '%1'",
+    'Gains naming nothing: %1': 'Verstärkungen ohne Ziel: %1',
+    'Scale channels (or shapes) of the take by name: NAME=GAIN, separated by commas': 'Kanäle (oder Formen) der Aufnahme nach Namen skalieren: NAME=FAKTOR, durch Kommas getrennt',
+    'jawOpen=1.2, mouthSmile_L=0.8': 'jawOpen=1.2, mouthSmile_L=0.8',
+})
+
+CHINESE.update({
+    'Gains': '增益',
+    "Gains take NAME=NUMBER, not '%1'": "增益的格式为 名称=数值，而不是 '%1'",
+    'Gains naming nothing: %1': '未对应任何对象的增益：%1',
+    'Scale channels (or shapes) of the take by name: NAME=GAIN, separated by commas': '按名称缩放表演的通道（或形状）：名称=增益，以逗号分隔',
+    'jawOpen=1.2, mouthSmile_L=0.8': 'jawOpen=1.2, mouthSmile_L=0.8',
+})
+
 def main():
     check = "--check" in sys.argv[1:]
     failures = 0

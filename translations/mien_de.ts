@@ -1280,92 +1280,92 @@ Veraltet: seitdem hat sich ein Netz, eine Landmarke, die Maske oder eine Nadel g
 <context>
     <name>mien::widgets::ExpressionsDock</name>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="72" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="73" />
         <source>Expressions</source>
         <translation>Ausdrücke</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="79" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="80" />
         <source>Shape</source>
         <translation>Form</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="79" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="80" />
         <source>Weight</source>
         <translation>Gewicht</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="85" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="86" />
         <source>The head's blend shapes: double-click a name to rename it; the sliders mix them in the view</source>
         <translation>Die Blendshapes des Kopfes: Doppelklick auf einen Namen benennt um; die Regler mischen sie in der Ansicht</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="94" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="95" />
         <source>Add</source>
         <translation>Hinzufügen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="94" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="95" />
         <source>A new empty shape to sculpt</source>
         <translation>Eine neue leere Form zum Modellieren</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="95" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="96" />
         <source>ARKit-52</source>
         <translation>ARKit-52</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="95" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="96" />
         <source>Add the ARKit blend shapes the head lacks (empty), named as captures and engines expect</source>
         <translation>Die fehlenden ARKit-Blendshapes (leer) hinzufügen, benannt wie Aufnahmen und Engines es erwarten</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="96" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="97" />
         <source>Duplicate</source>
         <translation>Duplizieren</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="96" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="97" />
         <source>A copy of the current shape</source>
         <translation>Eine Kopie der aktuellen Form</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="97" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="98" />
         <source>Delete</source>
         <translation>Löschen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="97" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="98" />
         <source>Delete the current shape (its clip channels and corrective rules go with it)</source>
         <translation>Die aktuelle Form löschen (ihre Clip-Kanäle und Korrekturregeln gehen mit)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="98" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="99" />
         <source>Up</source>
         <translation>Nach oben</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="98" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="99" />
         <source>Move the current shape up the list</source>
         <translation>Die aktuelle Form in der Liste nach oben verschieben</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="99" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="100" />
         <source>Down</source>
         <translation>Nach unten</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="99" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="100" />
         <source>Move the current shape down the list</source>
         <translation>Die aktuelle Form in der Liste nach unten verschieben</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="109" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="110" />
         <source>Sculpt</source>
         <translation>Modellieren</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="109" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="110" />
         <source>Drag the head in the template view to shape the current shape (tool S)</source>
         <translation>Den Kopf in der Vorlagenansicht ziehen, um die aktuelle Form zu formen (Werkzeug S)</translation>
     </message>
@@ -1480,172 +1480,197 @@ Veraltet: seitdem hat sich ein Netz, eine Landmarke, die Maske oder eine Nadel g
         <translation>Glätten (s)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="168" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="150" />
+        <source>jawOpen=1.2, mouthSmile_L=0.8</source>
+        <translation>jawOpen=1.2, mouthSmile_L=0.8</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/expressions_dock.cpp" line="151" />
+        <source>Scale channels (or shapes) of the take by name: NAME=GAIN, separated by commas</source>
+        <translation>Kanäle (oder Formen) der Aufnahme nach Namen skalieren: NAME=FAKTOR, durch Kommas getrennt</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/expressions_dock.cpp" line="152" />
+        <source>Gains</source>
+        <translation>Verstärkungen</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/expressions_dock.cpp" line="173" />
         <source>Load Take</source>
         <translation>Aufnahme laden</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="168" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="173" />
         <source>Captured performances (*.csv);;All files (*)</source>
         <translation>Aufgenommene Performances (*.csv);;Alle Dateien (*)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="235" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="240" />
         <source>Shapes of %1 (%2)</source>
         <translation>Formen von %1 (%2)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="251" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="256" />
         <source>Corrective: on by %1</source>
         <translation>Korrekturform: an durch %1</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="253" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="258" />
         <source>Follows its drivers</source>
         <translation>Folgt seinen Treibern</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="264" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="269" />
         <source>Open a head with blend shapes (or add some)</source>
         <translation>Einen Kopf mit Blendshapes öffnen (oder welche hinzufügen)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="337" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="342" />
         <source>Add shape %1</source>
         <translation>Form %1 hinzufügen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="353" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="358" />
         <source>The head has every ARKit shape already</source>
         <translation>Der Kopf hat bereits alle ARKit-Formen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="358" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="363" />
         <source>Add %1 ARKit shapes</source>
         <translation>%1 ARKit-Formen hinzufügen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="359" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="364" />
         <source>Added %1 empty ARKit shapes: sculpt them, or transfer them from a template</source>
         <translation>%1 leere ARKit-Formen hinzugefügt: modellieren oder von einer Vorlage übertragen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="375" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="380" />
         <source>Duplicate shape as %1</source>
         <translation>Form als %1 duplizieren</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="387" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="392" />
         <source>Delete shape %1</source>
         <translation>Form %1 löschen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="398" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="403" />
         <source>Move shape %1</source>
         <translation>Form %1 verschieben</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="419" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="424" />
         <source>Rename shape %1 to %2</source>
         <translation>Form %1 in %2 umbenennen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="443" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="448" />
         <source>%1 is part of the corrective %2: delete that first</source>
         <translation>%1 gehört zur Korrekturform %2: diese zuerst löschen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="452" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="457" />
         <source>The head has %1 or %2 already</source>
         <translation>Der Kopf hat %1 oder %2 bereits</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="476" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="481" />
         <source>Split shape %1</source>
         <translation>Form %1 teilen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="478" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="483" />
         <source>Split %1 into %1_L and %1_R</source>
         <translation>%1 in %1_L und %1_R geteilt</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="491" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="496" />
         <source>Mirror shape to %1</source>
         <translation>Form nach %1 spiegeln</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="493" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="498" />
         <source>%1 replaced by the mirror</source>
         <translation>%1 durch die Spiegelung ersetzt</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="493" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="498" />
         <source>Added %1, the mirror</source>
         <translation>%1 (die Spiegelung) hinzugefügt</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="513" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="518" />
         <source>Raise the sliders of the two (or more) shapes the corrective fixes, then press Corrective</source>
         <translation>Die Regler der zwei (oder mehr) Formen hochziehen, die die Korrektur behebt, dann Korrektur drücken</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="517" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="522" />
         <source>%1 exists: sculpt it with its drivers on</source>
         <translation>%1 existiert: mit eingeschalteten Treibern modellieren</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="525" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="530" />
         <source>Add corrective %1</source>
         <translation>Korrekturform %1 hinzufügen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="527" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="532" />
         <source>%1 turns on with its drivers: sculpt the fix now (they are at 1)</source>
         <translation>%1 schaltet sich mit seinen Treibern ein: jetzt die Korrektur modellieren (sie stehen auf 1)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="536" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="541" />
         <source>Choose (or add) the shape to sculpt</source>
         <translation>Die zu modellierende Form wählen (oder hinzufügen)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="586" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="591" />
         <source>Sculpting %1: %2 grabbed, %3 following</source>
         <translation>Modelliere %1: %2 gegriffen, %3 folgen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="622" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="627" />
         <source>Sculpt %1</source>
         <translation>%1 modellieren</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="640" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="647" />
+        <source>Gains take NAME=NUMBER, not '%1'</source>
+        <translation>Verstärkungen haben die Form NAME=ZAHL, nicht '%1'</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/expressions_dock.cpp" line="655" />
         <source>Cannot use %1: %2</source>
         <translation>%1 nicht verwendbar: %2</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="645" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="660" />
         <source>Load take %1</source>
         <translation>Aufnahme %1 laden</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="646" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="661" />
         <source>%1: %2 of %3 channels drive shapes, %4 frames over %5 s</source>
         <translation>%1: %2 von %3 Kanälen treiben Formen, %4 Frames über %5 s</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="655" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="670" />
         <source>Not matched: %1</source>
         <translation>Nicht zugeordnet: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="659" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="675" />
+        <source>Gains naming nothing: %1</source>
+        <translation>Verstärkungen ohne Ziel: %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/expressions_dock.cpp" line="679" />
         <source>Did you mean %1 for %2?</source>
         <translation>Meinten Sie %1 für %2?</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="675" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="697" />
         <source>Take</source>
         <translation>Aufnahme</translation>
     </message>

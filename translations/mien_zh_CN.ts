@@ -1279,92 +1279,92 @@ Stale: a mesh, a landmark, the mask or a pin changed since. Fit again.</source>
 <context>
     <name>mien::widgets::ExpressionsDock</name>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="72" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="73" />
         <source>Expressions</source>
         <translation>表情</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="79" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="80" />
         <source>Shape</source>
         <translation>形状</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="79" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="80" />
         <source>Weight</source>
         <translation>权重</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="85" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="86" />
         <source>The head's blend shapes: double-click a name to rename it; the sliders mix them in the view</source>
         <translation>头部的混合形状：双击名称可重命名；滑块在视图中混合它们</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="94" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="95" />
         <source>Add</source>
         <translation>添加</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="94" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="95" />
         <source>A new empty shape to sculpt</source>
         <translation>一个新的空形状，用于雕刻</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="95" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="96" />
         <source>ARKit-52</source>
         <translation>ARKit-52</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="95" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="96" />
         <source>Add the ARKit blend shapes the head lacks (empty), named as captures and engines expect</source>
         <translation>添加头部缺少的 ARKit 混合形状（空），按捕捉和引擎期望的名称命名</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="96" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="97" />
         <source>Duplicate</source>
         <translation>复制</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="96" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="97" />
         <source>A copy of the current shape</source>
         <translation>当前形状的副本</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="97" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="98" />
         <source>Delete</source>
         <translation>删除</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="97" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="98" />
         <source>Delete the current shape (its clip channels and corrective rules go with it)</source>
         <translation>删除当前形状（其片段通道和修正规则一并删除）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="98" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="99" />
         <source>Up</source>
         <translation>向上</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="98" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="99" />
         <source>Move the current shape up the list</source>
         <translation>将当前形状在列表中上移</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="99" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="100" />
         <source>Down</source>
         <translation>向下</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="99" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="100" />
         <source>Move the current shape down the list</source>
         <translation>将当前形状在列表中下移</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="109" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="110" />
         <source>Sculpt</source>
         <translation>雕刻</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="109" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="110" />
         <source>Drag the head in the template view to shape the current shape (tool S)</source>
         <translation>在模板视图中拖动头部以塑造当前形状（工具 S）</translation>
     </message>
@@ -1479,172 +1479,197 @@ Stale: a mesh, a landmark, the mask or a pin changed since. Fit again.</source>
         <translation>平滑（秒）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="168" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="150" />
+        <source>jawOpen=1.2, mouthSmile_L=0.8</source>
+        <translation>jawOpen=1.2, mouthSmile_L=0.8</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/expressions_dock.cpp" line="151" />
+        <source>Scale channels (or shapes) of the take by name: NAME=GAIN, separated by commas</source>
+        <translation>按名称缩放表演的通道（或形状）：名称=增益，以逗号分隔</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/expressions_dock.cpp" line="152" />
+        <source>Gains</source>
+        <translation>增益</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/expressions_dock.cpp" line="173" />
         <source>Load Take</source>
         <translation>加载表演</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="168" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="173" />
         <source>Captured performances (*.csv);;All files (*)</source>
         <translation>捕捉的表演 (*.csv);;所有文件 (*)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="235" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="240" />
         <source>Shapes of %1 (%2)</source>
         <translation>%1 的形状（%2）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="251" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="256" />
         <source>Corrective: on by %1</source>
         <translation>修正形状：由 %1 开启</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="253" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="258" />
         <source>Follows its drivers</source>
         <translation>跟随其驱动形状</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="264" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="269" />
         <source>Open a head with blend shapes (or add some)</source>
         <translation>打开带有混合形状的头部（或添加一些）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="337" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="342" />
         <source>Add shape %1</source>
         <translation>添加形状 %1</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="353" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="358" />
         <source>The head has every ARKit shape already</source>
         <translation>头部已具备所有 ARKit 形状</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="358" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="363" />
         <source>Add %1 ARKit shapes</source>
         <translation>添加 %1 个 ARKit 形状</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="359" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="364" />
         <source>Added %1 empty ARKit shapes: sculpt them, or transfer them from a template</source>
         <translation>已添加 %1 个空的 ARKit 形状：雕刻它们，或从模板传递</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="375" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="380" />
         <source>Duplicate shape as %1</source>
         <translation>复制形状为 %1</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="387" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="392" />
         <source>Delete shape %1</source>
         <translation>删除形状 %1</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="398" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="403" />
         <source>Move shape %1</source>
         <translation>移动形状 %1</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="419" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="424" />
         <source>Rename shape %1 to %2</source>
         <translation>将形状 %1 重命名为 %2</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="443" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="448" />
         <source>%1 is part of the corrective %2: delete that first</source>
         <translation>%1 属于修正形状 %2：请先删除它</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="452" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="457" />
         <source>The head has %1 or %2 already</source>
         <translation>头部已有 %1 或 %2</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="476" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="481" />
         <source>Split shape %1</source>
         <translation>拆分形状 %1</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="478" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="483" />
         <source>Split %1 into %1_L and %1_R</source>
         <translation>已将 %1 拆分为 %1_L 和 %1_R</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="491" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="496" />
         <source>Mirror shape to %1</source>
         <translation>将形状镜像为 %1</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="493" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="498" />
         <source>%1 replaced by the mirror</source>
         <translation>%1 已被镜像替换</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="493" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="498" />
         <source>Added %1, the mirror</source>
         <translation>已添加镜像 %1</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="513" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="518" />
         <source>Raise the sliders of the two (or more) shapes the corrective fixes, then press Corrective</source>
         <translation>抬起修正所针对的两个（或更多）形状的滑块，然后按“修正”</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="517" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="522" />
         <source>%1 exists: sculpt it with its drivers on</source>
         <translation>%1 已存在：在其驱动形状开启时雕刻它</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="525" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="530" />
         <source>Add corrective %1</source>
         <translation>添加修正形状 %1</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="527" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="532" />
         <source>%1 turns on with its drivers: sculpt the fix now (they are at 1)</source>
         <translation>%1 随其驱动形状开启：现在雕刻修正（驱动形状为 1）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="536" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="541" />
         <source>Choose (or add) the shape to sculpt</source>
         <translation>选择（或添加）要雕刻的形状</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="586" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="591" />
         <source>Sculpting %1: %2 grabbed, %3 following</source>
         <translation>正在雕刻 %1：抓取 %2 个，跟随 %3 个</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="622" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="627" />
         <source>Sculpt %1</source>
         <translation>雕刻 %1</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="640" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="647" />
+        <source>Gains take NAME=NUMBER, not '%1'</source>
+        <translation>增益的格式为 名称=数值，而不是 '%1'</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/expressions_dock.cpp" line="655" />
         <source>Cannot use %1: %2</source>
         <translation>无法使用 %1：%2</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="645" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="660" />
         <source>Load take %1</source>
         <translation>加载表演 %1</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="646" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="661" />
         <source>%1: %2 of %3 channels drive shapes, %4 frames over %5 s</source>
         <translation>%1：%3 个通道中有 %2 个驱动形状，%4 帧，共 %5 秒</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="655" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="670" />
         <source>Not matched: %1</source>
         <translation>未匹配：%1</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="659" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="675" />
+        <source>Gains naming nothing: %1</source>
+        <translation>未对应任何对象的增益：%1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/expressions_dock.cpp" line="679" />
         <source>Did you mean %1 for %2?</source>
         <translation>%2 是否指 %1？</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="675" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="697" />
         <source>Take</source>
         <translation>表演</translation>
     </message>

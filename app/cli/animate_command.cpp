@@ -9,6 +9,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 
@@ -58,6 +59,15 @@ int animate(const AnimateArgs& args) {
     read.timecodeRate = args.timecodeRate;
     SubProgress reading(&progress, 0.0, 0.4);
     Scene scene = importScene(args.in, {}, reading.get()).scene;
+    // What the head lacks is the head's fault; what the take lacks, the take's.
+    if (args.mesh >= static_cast<int>(scene.meshes.size()))
+      throw InvalidInput("--mesh " + std::to_string(args.mesh) + ": the scene has " + std::to_string(scene.meshes.size()) +
+                         " meshes");
+    const bool shapes = args.mesh >= 0 ? !scene.meshes[static_cast<size_t>(args.mesh)].morphTargets.empty()
+                                       : std::any_of(scene.meshes.begin(), scene.meshes.end(),
+                                                     [](const MeshPart& m) { return !m.morphTargets.empty(); });
+    if (!shapes)
+      throw IoError(args.in, args.mesh >= 0 ? "that mesh has no blend shapes to drive" : "has no blend shapes to drive");
     const PerformanceFile take = loadPerformance(args.weights, read);
     checkpoint(&progress, 0.5, "driving");
     // The take's fault when nothing in it fits the head: the message names it.

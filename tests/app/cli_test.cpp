@@ -334,6 +334,15 @@ TEST(Cli, AnimateDrivesTheShapesAndReportsWhatDidNotMatch) {
   }
   EXPECT_FALSE(std::filesystem::exists(bad));
   EXPECT_FALSE(std::filesystem::exists(dir.file("bad.obj")));
+  // A head without shapes is the head's fault: the message names it, not the take.
+  const CliRun bare =
+      run("animate " + q(d + "/sample_target.obj") + " --weights " + q(dir.file("take.csv")) + " --out " + q(bad), dir);
+  EXPECT_EQ(bare.code, 3);
+  EXPECT_NE(bare.err.find("sample_target.obj"), std::string::npos) << bare.err;
+  EXPECT_NE(bare.err.find("no blend shapes"), std::string::npos) << bare.err;
+  const CliRun mesh = run("animate " + head + " --weights " + q(dir.file("take.csv")) + " --out " + q(bad) + " --mesh 9", dir);
+  EXPECT_EQ(mesh.code, 3);
+  EXPECT_NE(mesh.err.find("--mesh 9"), std::string::npos) << mesh.err;
 }
 
 TEST(Cli, TransferWritesOneMorphPerExpressionAndAReport) {

@@ -105,7 +105,8 @@ void BM_DriveFacecapTake(benchmark::State& state) {
   }
   mien::Scene scene;
   scene.meshes.push_back(h->mesh);
-  for (const char* name : {"jawOpen", "mouthSmile_L", "mouthSmile_R", "eyeBlink_L", "eyeBlink_R", "browInnerUp_L", "browInnerUp_R"})
+  for (const char* name :
+       {"jawOpen", "mouthSmile_L", "mouthSmile_R", "eyeBlink_L", "eyeBlink_R", "browInnerUp_L", "browInnerUp_R"})
     scene.meshes[0].morphTargets.push_back({name, mien::MatrixX3d::Zero(h->mesh.vertexCount(), 3)});
   const mien::Performance p = mien::loadPerformance(take).take;
   mien::DriveOptions o;

@@ -24,6 +24,7 @@
 #include <QGridLayout>
 #include <QHeaderView>
 #include <QLabel>
+#include <QLineEdit>
 #include <QPushButton>
 #include <QSignalBlocker>
 #include <QSlider>
@@ -107,7 +108,6 @@ ExpressionsDock::ExpressionsDock(Document* doc, SplitView* views, Timeline* time
 
   auto* author = new QFormLayout;
   m_sculptButton = button(tr("Sculpt"), tr("Drag the head in the template view to shape the current shape (tool S)"));
-  m_sculptButton->setCheckable(true);
   author->addRow(m_sculptButton);
   m_radius = makeSpin(body, 0.01, 1.0, 0.01, 2, tr("How far the surface follows a drag, as a fraction of the head's width"));
   m_radius->setValue(0.2);
@@ -146,6 +146,11 @@ ExpressionsDock::ExpressionsDock(Document* doc, SplitView* views, Timeline* time
   take->addWidget(m_play, 0, 1);
   take->addWidget(new QLabel(tr("Smooth (s)"), body), 1, 0);
   take->addWidget(m_smooth, 1, 1);
+  m_gains = new QLineEdit(body);
+  m_gains->setPlaceholderText(tr("jawOpen=1.2, mouthSmile_L=0.8"));
+  m_gains->setToolTip(tr("Scale channels (or shapes) of the take by name: NAME=GAIN, separated by commas"));
+  take->addWidget(new QLabel(tr("Gains"), body), 2, 0);
+  take->addWidget(m_gains, 2, 1);
   layout->addLayout(take);
   m_status = new QLabel(body);
   m_status->setWordWrap(true);
@@ -161,7 +166,7 @@ ExpressionsDock::ExpressionsDock(Document* doc, SplitView* views, Timeline* time
   connect(m_split, &QPushButton::clicked, this, &ExpressionsDock::splitCurrent);
   connect(m_mirror, &QPushButton::clicked, this, &ExpressionsDock::mirrorCurrent);
   connect(m_corrective, &QPushButton::clicked, this, &ExpressionsDock::addCorrective);
-  connect(m_sculptButton, &QPushButton::toggled, this, [this](bool on) { emit sculptToolWanted(on); });
+  connect(m_sculptButton, &QPushButton::clicked, this, [this] { emit sculptToolWanted(true); });
   connect(m_radius, &QDoubleSpinBox::valueChanged, this, &ExpressionsDock::updateRadius);
   connect(m_loadTake, &QPushButton::clicked, this, [this] {
     const QString path =
@@ -634,6 +639,16 @@ bool ExpressionsDock::loadTake(const QString& path) {
     DriveOptions o;
     o.mesh = 0;
     o.smooth = m_smooth->value();
+    for (const QString& item : m_gains->text().split(QLatin1Char(','), Qt::SkipEmptyParts)) {
+      const QStringList kv = item.split(QLatin1Char('='));
+      bool ok = kv.size() == 2 && !kv[0].trimmed().isEmpty();
+      const double g = ok ? kv[1].trimmed().toDouble(&ok) : 0.0;
+      if (!ok || !std::isfinite(g)) {
+        m_status->setText(tr("Gains take NAME=NUMBER, not '%1'").arg(item.trimmed()));
+        return false;
+      }
+      o.gains[kv[0].trimmed().toStdString()] = g;
+    }
     o.clipName = kTakeClip;
     driven = drivePerformance(next, file.take, o);
   } catch (const Error& e) {
@@ -654,12 +669,19 @@ bool ExpressionsDock::loadTake(const QString& path) {
     for (const std::string& c : r.unmatchedChannels) names << QString::fromStdString(c);
     text += QStringLiteral("\n") + tr("Not matched: %1").arg(names.join(QStringLiteral(", ")));
   }
+  if (!r.unusedGains.empty()) {
+    QStringList names;
+    for (const std::string& g : r.unusedGains) names << QString::fromStdString(g);
+    text += QStringLiteral("\n") + tr("Gains naming nothing: %1").arg(names.join(QStringLiteral(", ")));
+  }
   for (const auto& [channel, shape] : r.nearMisses)
     text +=
         QStringLiteral("\n") + tr("Did you mean %1 for %2?").arg(QString::fromStdString(shape), QString::fromStdString(channel));
   m_status->setText(text);
   return true;
 }
+
+void ExpressionsDock::setGains(const QString& gains) { m_gains->setText(gains); }
 
 void ExpressionsDock::setPlaying(bool on) {
   const SourceMesh* h = head();

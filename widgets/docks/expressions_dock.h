@@ -26,6 +26,7 @@ class QCheckBox;
 class QComboBox;
 class QDoubleSpinBox;
 class QLabel;
+class QLineEdit;
 class QPushButton;
 class QTableWidget;
 
@@ -69,6 +70,8 @@ class ExpressionsDock : public QDockWidget {
   void addCorrective();
   /// Loads a take and adds it as the head's clip "performance"; false with the reason in status().
   bool loadTake(const QString& path);
+  /// Per-channel gains for the next take, as "jawOpen=1.2, mouthSmile_L=0.8".
+  void setGains(const QString& gains);
   void setPlaying(bool on);
   /// Shows the head at this time of its performance clip.
   void showTakeAt(double seconds);
@@ -83,7 +86,7 @@ class ExpressionsDock : public QDockWidget {
   void setRadius(double fraction);
 
  signals:
-  /// The panel wants the sculpt tool on (true) or gives it back (false).
+  /// The panel wants the sculpt tool on (true), or another tool (false).
   void sculptToolWanted(bool on);
 
  private:
@@ -107,6 +110,7 @@ class ExpressionsDock : public QDockWidget {
   QPushButton *m_loadTake = nullptr, *m_play = nullptr;
   QDoubleSpinBox *m_radius = nullptr, *m_falloff = nullptr, *m_smooth = nullptr;
   QCheckBox* m_symmetric = nullptr;
+  QLineEdit* m_gains = nullptr;
   QComboBox* m_order = nullptr;
   QLabel* m_status = nullptr;
   std::map<std::string, double> m_weights;  // preview weight by shape name

@@ -229,8 +229,13 @@ TEST(ExpressionsDock, LoadsATakePlaysItAndKeepsItInTheProject) {
   take.channels[1] = "EyeBlinkLeft";  // the Live Link spelling matches too
   take.channels[2] = "eyeBlnk_R";     // a typo is reported
   test::writeText(dir.file("take.csv"), performanceCsv(take));
+  dock->setGains("jawOpen=two");  // refused, nothing loaded
+  EXPECT_FALSE(dock->loadTake(QString::fromStdString(dir.file("take.csv"))));
+  EXPECT_TRUE(dock->status()->text().contains("NAME=NUMBER"));
+  dock->setGains("jawOpen=2, tongueOut=3");
   ASSERT_TRUE(dock->loadTake(QString::fromStdString(dir.file("take.csv"))));
   EXPECT_EQ(doc->undoStack()->count(), steps + 1);
+  EXPECT_TRUE(dock->status()->text().contains("Gains naming nothing: tongueOut")) << dock->status()->text().toStdString();
   EXPECT_TRUE(dock->status()->text().contains("5 of 6")) << dock->status()->text().toStdString();
   EXPECT_TRUE(dock->status()->text().contains("Did you mean eyeBlink_R")) << dock->status()->text().toStdString();
   const Scene& scene = *doc->project().find("template")->scene;
@@ -239,6 +244,8 @@ TEST(ExpressionsDock, LoadsATakePlaysItAndKeepsItInTheProject) {
     if (a.name == "performance") clip = &a;
   ASSERT_NE(clip, nullptr);
   EXPECT_NEAR(clip->duration(), 4.0, 1e-9);
+  const Eigen::VectorXd jaw = clip->morphChannels[0].weights.col(findMorphTarget(scene.meshes[0], "jawOpen"));
+  EXPECT_NEAR(jaw.maxCoeff(), 2.0 * take.weights.col(3).maxCoeff(), 1e-9);  // the gain of 2
   // Played in the timeline: the view follows the take.
   dock->setPlaying(true);
   EXPECT_EQ(w.timeline()->owner(), dock);
