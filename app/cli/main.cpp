@@ -1,6 +1,7 @@
 // mien-cli: the headless entry point. Parsing with CLI11 (Debian's libcli11-dev): subcommands, help
 // and error messages come from a maintained library instead of hand-written option code.
 #include "app/cli/animate_command.h"
+#include "app/cli/batch_command.h"
 #include "app/cli/commands.h"
 #include "app/cli/detail_command.h"
 #include "app/cli/rig_command.h"
@@ -186,6 +187,26 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(1.0, 1000.0));
   cAnimate->add_option("--report", an.report, "write a JSON report: matched and unmatched channels, near misses, keys, timings");
 
+  auto* cBatch = app.add_subcommand("batch", "Retarget many heads as independent tasks (plan, run, status, collect)");
+  cBatch->require_subcommand(1);
+  BatchPlanArgs bp;
+  auto* cPlan = cBatch->add_subcommand("plan", "Write one self-contained task per target of a job file, and a manifest");
+  cPlan->add_option("job", bp.job, "the job (JSON: template, targets, stages)")->required();
+  cPlan->add_option("--out", bp.out, "the plan folder (new or empty)")->required();
+  BatchRunArgs br;
+  auto* cRun = cBatch->add_subcommand("run", "Run one task of a plan (a finished task is skipped)");
+  cRun->add_option("dir", br.dir, "the plan folder")->required();
+  cRun->add_option("--task", br.task, "the task index (default: $SLURM_ARRAY_TASK_ID)");
+  cRun->add_flag("--force", br.force, "run a finished task again");
+  BatchStatusArgs bs;
+  auto* cStatus = cBatch->add_subcommand("status", "Count done, failed, running and pending tasks");
+  cStatus->add_option("dir", bs.dir, "the plan folder")->required();
+  cStatus->add_flag("--json", bs.json, "print JSON");
+  BatchCollectArgs bc;
+  auto* cCollect = cBatch->add_subcommand("collect", "Per-target quality and timings in one report; flags targets to look at");
+  cCollect->add_option("dir", bc.dir, "the plan folder")->required();
+  cCollect->add_option("--report", bc.report, "the report (JSON)")->required();
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -201,5 +222,9 @@ int main(int argc, char** argv) {
   if (*cDetail) return detail(d);
   if (*cTears) return tears(tearsArgs);
   if (*cAnimate) return animate(an);
+  if (*cPlan) return batchPlan(bp);
+  if (*cRun) return batchRun(br);
+  if (*cStatus) return batchStatus(bs);
+  if (*cCollect) return batchCollect(bc);
   return kExitUsage;
 }

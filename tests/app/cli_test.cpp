@@ -345,6 +345,122 @@ TEST(Cli, AnimateDrivesTheShapesAndReportsWhatDidNotMatch) {
   EXPECT_NE(mesh.err.find("--mesh 9"), std::string::npos) << mesh.err;
 }
 
+// Batch retargeting without a scheduler: a plan of three targets (two heads of other densities and a
+// truncated one), each task run on its own; finished tasks are skipped, the broken one fails with its
+// log and error and no result, a task killed outright is pending (not running) and completes when run
+// again, and the report flags what needs a look. Bad jobs are refused before anything is written.
+TEST(Cli, BatchPlansRunsSkipsFailsCleanlyAndCollects) {
+  test::TempDir dir;
+  const std::string a = demoFolder(dir), b = dir.file("demo2");
+  ASSERT_EQ(run("demo --out " + q(b) + " --vertices 4000", dir).code, 0);
+  {
+    std::ifstream in(a + "/sample_target.obj");
+    std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    test::writeText(dir.file("broken.obj"), text.substr(0, 2000));
+  }
+  const nlohmann::json job = {
+      {"format", "mien-batch"},
+      {"version", 1},
+      {"template", {{"mesh", a + "/sample_template.glb"}, {"landmarks", a + "/sample_template_landmarks.json"}}},
+      {"targets",
+       {{{"name", "coarse"}, {"mesh", a + "/sample_target.obj"}, {"landmarks", a + "/sample_target_landmarks.json"}},
+        {{"name", "fine"}, {"mesh", b + "/sample_target.obj"}, {"landmarks", b + "/sample_target_landmarks.json"}},
+        {{"name", "broken"}, {"mesh", "broken.obj"}, {"landmarks", a + "/sample_target_landmarks.json"}}}},
+      {"stages", {{"rig", {{"bones", 16}}}, {"formats", {"glb", "fbx"}}}}};
+  test::writeText(dir.file("job.json"), job.dump());
+  const std::string plan = dir.file("plan");
+  const CliRun planned = run("batch plan " + q(dir.file("job.json")) + " --out " + q(plan), dir);
+  ASSERT_EQ(planned.code, 0) << planned.err;
+  EXPECT_NE(planned.out.find("3 tasks"), std::string::npos);
+  EXPECT_EQ(run("batch plan " + q(dir.file("job.json")) + " --out " + q(plan), dir).code, 3);  // a plan is there
+  for (int i : {0, 2}) run("batch run " + q(plan) + " --task " + std::to_string(i), dir);
+  const auto status = nlohmann::json::parse(run("batch status --json " + q(plan), dir).out);
+  EXPECT_EQ(status["done"], 1);
+  EXPECT_EQ(status["failed"], 1);
+  EXPECT_EQ(status["pending"], 1);
+  EXPECT_NE(status["tasks"][2]["message"].get<std::string>().find("broken.obj"), std::string::npos);
+  EXPECT_TRUE(std::filesystem::exists(plan + "/tasks/002/log.txt"));
+  EXPECT_FALSE(std::filesystem::exists(plan + "/tasks/002/out"));
+  EXPECT_TRUE(std::filesystem::exists(plan + "/tasks/000/out/coarse.fbx"));
+  EXPECT_EQ(importScene(plan + "/tasks/000/out/coarse.glb").scene.meshes[0].morphTargets.size(), 6u);
+  // Run again: skipped, the result untouched.
+  const auto stamp = std::filesystem::last_write_time(plan + "/tasks/000/out/done.json");
+  const CliRun again = run("batch run " + q(plan) + " --task 0", dir);
+  EXPECT_EQ(again.code, 0);
+  EXPECT_NE(again.out.find("done already"), std::string::npos);
+  EXPECT_EQ(std::filesystem::last_write_time(plan + "/tasks/000/out/done.json"), stamp);
+  // Task 1 killed outright on the way: pending, never a partial result; run again, it completes.
+  const pid_t pid = ::fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    const int null = ::open("/dev/null", O_WRONLY);
+    ::dup2(null, 1);
+    ::dup2(null, 2);
+    ::execl(MIEN_CLI, MIEN_CLI, "batch", "run", plan.c_str(), "--task", "1", static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  std::this_thread::sleep_for(std::chrono::milliseconds(150));
+  ::kill(pid, SIGKILL);
+  ::waitpid(pid, nullptr, 0);
+  if (!std::filesystem::exists(plan + "/tasks/001/out/done.json")) {
+    EXPECT_FALSE(std::filesystem::exists(plan + "/tasks/001/out"));
+    EXPECT_EQ(nlohmann::json::parse(run("batch status --json " + q(plan), dir).out)["pending"], 1);
+  }
+  const CliRun rerun = run("batch run " + q(plan) + " --task 1", dir);
+  EXPECT_EQ(rerun.code, 0) << rerun.err;
+  for (const auto& e : std::filesystem::directory_iterator(plan + "/tasks/001"))
+    EXPECT_EQ(e.path().filename().string().rfind(".work-", 0), std::string::npos) << e.path();
+  EXPECT_TRUE(std::filesystem::exists(plan + "/tasks/001/out/fine.glb"));
+  // The report: two done with their quality, the broken one flagged.
+  const CliRun collected = run("batch collect " + q(plan) + " --report " + q(dir.file("report.json")), dir);
+  ASSERT_EQ(collected.code, 0) << collected.err;
+  const auto report = nlohmann::json::parse(std::ifstream(dir.file("report.json")));
+  EXPECT_EQ(report["done"], 2);
+  EXPECT_EQ(report["failed"], 1);
+  for (int i : {0, 1}) {
+    const auto& t = report["targets"][i];
+    EXPECT_EQ(t["quality"]["paired_landmarks"], 25);
+    EXPECT_EQ(t["quality"]["fold_overs"], 0);
+    EXPECT_EQ(t["quality"]["facial_bones"], 16);
+    EXPECT_EQ(t["quality"]["unweighted_vertices"], 0);
+    EXPECT_GT(t["seconds"]["transfer"].get<double>(), 0.0);
+  }
+  EXPECT_TRUE(report["targets"][2]["needs_look"].get<bool>());
+  // Refusals: no plan folder written for a bad job.
+  const std::pair<const char*, std::string> bad[] = {
+      {"missing.json", ""},
+      {"not_a_job.json", R"({"format": "other"})"},
+      {"no_targets.json",
+       nlohmann::json({{"format", "mien-batch"}, {"template", job["template"]}, {"targets", nlohmann::json::array()}}).dump()},
+      {"twins.json",
+       [&] {
+         nlohmann::json j = job;
+         j["targets"][1]["name"] = "coarse";
+         return j.dump();
+       }()},
+      {"missing_mesh.json",
+       [&] {
+         nlohmann::json j = job;
+         j["targets"][0]["mesh"] = "nowhere.obj";
+         return j.dump();
+       }()},
+      {"bad_stage.json", [&] {
+         nlohmann::json j = job;
+         j["stages"]["transfer"] = {{"refine", "magic"}};
+         return j.dump();
+       }()}};
+  for (const auto& [name, text] : bad) {
+    if (!text.empty()) test::writeText(dir.file(name), text);
+    const std::string out = dir.file(std::string("plan_") + name);
+    const CliRun r = run("batch plan " + q(dir.file(name)) + " --out " + q(out), dir);
+    EXPECT_EQ(r.code, 3) << name << "\n" << r.err;
+    EXPECT_NE(r.err.find(name), std::string::npos) << r.err;
+    EXPECT_FALSE(std::filesystem::exists(out)) << name;
+  }
+  EXPECT_EQ(run("batch run " + q(dir.file("nowhere")) + " --task 0", dir).code, 3);
+  EXPECT_EQ(run("batch run " + q(plan) + " --task 7", dir).code, 3);
+}
+
 TEST(Cli, TransferWritesOneMorphPerExpressionAndAReport) {
   test::TempDir dir;
   const std::string d = demoFolder(dir);
