@@ -57,6 +57,11 @@ gtest_discover_tests(cli_test TEST_FILTER "Cli.*" DISCOVERY_TIMEOUT 60 PROPERTIE
 gtest_discover_tests(cli_test TEST_FILTER "CliSlow.*" DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "cli;slow")
 
 add_subdirectory(dcc)
+
+# Batch retargeting through a real single-node Slurm that the script starts and stops itself
+# (slurm-wlm and munge from scripts/install-deps --test; a missing one fails the test, saying so).
+add_test(NAME slurm_batch COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/batch/slurm_batch_test.sh $<TARGET_FILE:mien-cli>)
+set_tests_properties(slurm_batch PROPERTIES LABELS "slurm;cli" TIMEOUT 900 RUN_SERIAL TRUE)
 if(MIEN_BUILD_GUI)
   find_package(Qt6 6.4 REQUIRED COMPONENTS Test LinguistTools)
   add_subdirectory(widgets)

@@ -468,4 +468,93 @@ int batchCollect(const BatchCollectArgs& args) {
   });
 }
 
+int batchSubmit(const BatchSubmitArgs& args) {
+  return guarded([&] {
+    const json manifest = manifestOf(args.dir);
+    if (args.attempts < 1 || args.attempts > 10) throw InvalidInput("batch submit: --attempts takes 1 to 10");
+    if (args.maxParallel < 0) throw InvalidInput("batch submit: --max-parallel takes 0 (no limit) or more");
+    std::vector<int> todo;
+    for (const auto& t : manifest["tasks"]) {
+      const int index = t["index"].get<int>();
+      if (stateOf(taskDir(args.dir, index)) != "done") todo.push_back(index);
+    }
+    if (todo.empty()) {
+      std::cout << "Every task of " << args.dir << " is done: nothing to submit\n";
+      return kExitOk;
+    }
+    std::string indices;
+    for (size_t i = 0; i < todo.size(); ++i) {
+      // Runs of consecutive indices as ranges (0-7,9).
+      size_t j = i;
+      while (j + 1 < todo.size() && todo[j + 1] == todo[j] + 1) ++j;
+      indices += (indices.empty() ? "" : ",") + std::to_string(todo[i]) + (j > i ? "-" + std::to_string(todo[j]) : "");
+      i = j;
+    }
+    if (args.maxParallel > 0) indices += "%" + std::to_string(args.maxParallel);
+    const std::string dir = fs::absolute(args.dir).lexically_normal().string();
+    const std::string cli = fs::canonical("/proc/self/exe").string();
+    auto quoted = [](const std::string& s) {
+      std::string q = "'";
+      for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+      return q + "'";
+    };
+    std::string script =
+        "#!/bin/sh\n"
+        "#SBATCH --job-name=mien-batch\n"
+        "#SBATCH --array=" +
+        indices +
+        "\n"
+        "#SBATCH --output=" +
+        dir +
+        "/tasks/slurm-%a.out\n"
+        "#SBATCH --cpus-per-task=1\n"
+        "#SBATCH --requeue\n";
+    if (!args.partition.empty()) script += "#SBATCH --partition=" + args.partition + "\n";
+    script += "# A task killed or failed on the way runs again, up to " + std::to_string(args.attempts) +
+              " times; a finished one is skipped.\n"
+              "attempt=1\n"
+              "while :; do\n"
+              "  " +
+              quoted(cli) + " batch run " + quoted(dir) +
+              " && exit 0\n"
+              "  [ \"$attempt\" -ge " +
+              std::to_string(args.attempts) +
+              " ] && exit 1\n"
+              "  attempt=$((attempt + 1))\n"
+              "  echo \"mien-batch: task $SLURM_ARRAY_TASK_ID: attempt $attempt\"\n"
+              "done\n";
+    std::error_code ec;
+    fs::create_directories(fs::path(dir) / "slurm", ec);
+    int n = 0;
+    while (fs::exists(fs::path(dir) / "slurm" / ("array_" + std::to_string(n) + ".sh"))) ++n;
+    const std::string file = (fs::path(dir) / "slurm" / ("array_" + std::to_string(n) + ".sh")).string();
+    writeFileAtomic(file, script);
+    fs::permissions(file, fs::perms::owner_exec | fs::perms::group_exec, fs::perm_options::add, ec);
+    const std::string command = "sbatch --parsable " + quoted(file);
+    if (args.dryRun) {
+      std::cout << command << "\n";
+      return kExitOk;
+    }
+    FILE* p = ::popen((command + " 2>&1").c_str(), "r");
+    if (!p) throw IoError(file, "cannot run sbatch");
+    std::string output;
+    char buf[512];
+    while (std::fgets(buf, sizeof buf, p)) output += buf;
+    const int status = ::pclose(p);
+    while (!output.empty() && (output.back() == '\n' || output.back() == '\r')) output.pop_back();
+    if (status != 0) {
+      const std::string why = output.empty() ? "sbatch not found or failed" : output.substr(output.rfind('\n') + 1);
+      throw InvalidInput("batch submit: sbatch refused the array: " + why);
+    }
+    const std::string job = output.substr(output.rfind('\n') + 1);
+    json log = json::array();
+    const std::string submissions = (fs::path(dir) / "slurm" / "submissions.json").string();
+    if (fs::exists(submissions)) log = readJson(submissions);
+    log.push_back({{"job", job}, {"array", indices}, {"script", file}, {"tasks", todo.size()}});
+    writeFileAtomic(submissions, log.dump(2) + "\n");
+    std::cout << "Submitted " << todo.size() << " tasks as Slurm job " << job << " (array " << indices << ")\n";
+    return kExitOk;
+  });
+}
+
 }  // namespace mien::cli

@@ -5,7 +5,8 @@
 /// landmarks) and the stages; `plan` writes one self-contained task per target and a manifest; `run`
 /// does one task (idempotent: a finished task is skipped; a failed one leaves its log and error.json
 /// and no result); `status` counts done, failed and pending tasks from the files; `collect` gathers
-/// per-target quality and timings into one report and flags the targets that need a rigger's look.
+/// per-target quality and timings into one report and flags the targets that need a rigger's look;
+/// `submit` sends the tasks that are not done to Slurm as one job array.
 ///
 /// Job file (paths relative to it):
 ///
@@ -39,6 +40,13 @@ struct BatchStatusArgs {
   std::string dir;
   bool json = false;
 };
+struct BatchSubmitArgs {
+  std::string dir;
+  std::string partition;  ///< empty: the cluster's default
+  int maxParallel = 0;    ///< array tasks at a time (0: no limit)
+  int attempts = 2;       ///< runs of a task within its array job before it counts as failed
+  bool dryRun = false;    ///< write the script, print the command, submit nothing
+};
 struct BatchCollectArgs {
   std::string dir, report;
 };
@@ -47,5 +55,9 @@ int batchPlan(const BatchPlanArgs& args);
 int batchRun(const BatchRunArgs& args);
 int batchStatus(const BatchStatusArgs& args);
 int batchCollect(const BatchCollectArgs& args);
+/// Submits every task that is not done as one Slurm job array (`sbatch --array`): per-task logs in
+/// `tasks/slurm-<index>.out`, each task run up to `attempts` times (a task killed or failed on the way is
+/// run again), `--requeue` for node failures. Submitting again sends only what is not done.
+int batchSubmit(const BatchSubmitArgs& args);
 
 }  // namespace mien::cli

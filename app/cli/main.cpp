@@ -202,6 +202,17 @@ int main(int argc, char** argv) {
   auto* cStatus = cBatch->add_subcommand("status", "Count done, failed, running and pending tasks");
   cStatus->add_option("dir", bs.dir, "the plan folder")->required();
   cStatus->add_flag("--json", bs.json, "print JSON");
+  BatchSubmitArgs bsub;
+  bool slurm = false;
+  auto* cSubmit = cBatch->add_subcommand("submit", "Submit the tasks that are not done to Slurm as one job array");
+  cSubmit->add_option("dir", bsub.dir, "the plan folder (on a file system the cluster's nodes share)")->required();
+  cSubmit->add_flag("--slurm", slurm, "submit with sbatch (the scheduler Mien submits to)")->required();
+  cSubmit->add_option("--partition", bsub.partition, "the Slurm partition");
+  cSubmit->add_option("--max-parallel", bsub.maxParallel, "array tasks at a time (default: no limit)")
+      ->check(CLI::Range(0, 100000));
+  cSubmit->add_option("--attempts", bsub.attempts, "runs of a task before it counts as failed (default 2)")
+      ->check(CLI::Range(1, 10));
+  cSubmit->add_flag("--dry-run", bsub.dryRun, "write the array script and print the sbatch command, submit nothing");
   BatchCollectArgs bc;
   auto* cCollect = cBatch->add_subcommand("collect", "Per-target quality and timings in one report; flags targets to look at");
   cCollect->add_option("dir", bc.dir, "the plan folder")->required();
@@ -226,5 +237,6 @@ int main(int argc, char** argv) {
   if (*cRun) return batchRun(br);
   if (*cStatus) return batchStatus(bs);
   if (*cCollect) return batchCollect(bc);
+  if (*cSubmit) return batchSubmit(bsub);
   return kExitUsage;
 }
