@@ -40,7 +40,7 @@ user=$(id -un)
 port=$((20000 + $$ % 20000))
 cat > "$SLURM_CONF" <<CONF
 ClusterName=mientest
-SlurmctldHost=$host
+SlurmctldHost=$host(127.0.0.1)
 SlurmUser=$user
 SlurmdUser=$user
 AuthType=auth/munge
@@ -62,7 +62,7 @@ ReturnToService=2
 SchedulerType=sched/backfill
 JobAcctGatherType=jobacct_gather/none
 AccountingStorageType=accounting_storage/none
-NodeName=$host CPUs=$(nproc) State=UNKNOWN
+NodeName=$host NodeAddr=127.0.0.1 CPUs=$(nproc) State=UNKNOWN
 PartitionName=mien Nodes=ALL Default=YES MaxTime=INFINITE State=UP
 CONF
 slurmctld
