@@ -52,6 +52,28 @@ CliRun run(const std::string& args, const test::TempDir& dir, const std::string&
   return r;
 }
 std::string q(const std::string& s) { return "'" + s + "'"; }
+
+// Starts mien-cli with `args` (its output thrown away), kills it outright (SIGKILL) after `after` and
+// reaps it. True when the signal ended it, false when it had finished first.
+bool killCliAfter(const std::vector<std::string>& args, std::chrono::duration<double> after) {
+  std::vector<char*> argv{const_cast<char*>(MIEN_CLI)};
+  for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+  argv.push_back(nullptr);
+  const pid_t pid = ::fork();
+  if (pid < 0) return false;
+  if (pid == 0) {
+    const int null = ::open("/dev/null", O_WRONLY);
+    ::dup2(null, 1);
+    ::dup2(null, 2);
+    ::execv(MIEN_CLI, argv.data());
+    ::_exit(127);
+  }
+  std::this_thread::sleep_for(after);
+  ::kill(pid, SIGKILL);
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  return WIFSIGNALED(status);
+}
 }  // namespace
 
 TEST(Cli, SampleInfoConvertDemo) {
@@ -132,20 +154,7 @@ TEST(CliSlow, KilledWritesNeverLeaveAPartialFile) {
   Rng rng(11);
   int killed = 0;
   for (int trial = 0; trial < 100; ++trial) {
-    const pid_t pid = ::fork();
-    ASSERT_GE(pid, 0);
-    if (pid == 0) {
-      const int null = ::open("/dev/null", O_WRONLY);
-      ::dup2(null, 1);
-      ::dup2(null, 2);
-      ::execl(MIEN_CLI, MIEN_CLI, "convert", big.c_str(), out.c_str(), static_cast<char*>(nullptr));
-      ::_exit(127);
-    }
-    std::this_thread::sleep_for(std::chrono::duration<double>(rng.uniform(0.0, 1.1 * full)));
-    ::kill(pid, SIGKILL);
-    int status = 0;
-    ::waitpid(pid, &status, 0);
-    killed += WIFSIGNALED(status) ? 1 : 0;
+    killed += killCliAfter({"convert", big, out}, std::chrono::duration<double>(rng.uniform(0.0, 1.1 * full))) ? 1 : 0;
     int count = -1;
     try {
       count = importScene(out).scene.totalVertices();
@@ -390,18 +399,7 @@ TEST(Cli, BatchPlansRunsSkipsFailsCleanlyAndCollects) {
   EXPECT_NE(again.out.find("done already"), std::string::npos);
   EXPECT_EQ(std::filesystem::last_write_time(plan + "/tasks/000/out/done.json"), stamp);
   // Task 1 killed outright on the way: pending, never a partial result; run again, it completes.
-  const pid_t pid = ::fork();
-  ASSERT_GE(pid, 0);
-  if (pid == 0) {
-    const int null = ::open("/dev/null", O_WRONLY);
-    ::dup2(null, 1);
-    ::dup2(null, 2);
-    ::execl(MIEN_CLI, MIEN_CLI, "batch", "run", plan.c_str(), "--task", "1", static_cast<char*>(nullptr));
-    ::_exit(127);
-  }
-  std::this_thread::sleep_for(std::chrono::milliseconds(150));
-  ::kill(pid, SIGKILL);
-  ::waitpid(pid, nullptr, 0);
+  (void)killCliAfter({"batch", "run", plan, "--task", "1"}, std::chrono::milliseconds(150));
   if (!std::filesystem::exists(plan + "/tasks/001/out/done.json")) {
     EXPECT_FALSE(std::filesystem::exists(plan + "/tasks/001/out"));
     EXPECT_EQ(nlohmann::json::parse(run("batch status --json " + q(plan), dir).out)["pending"], 1);
