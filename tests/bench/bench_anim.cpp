@@ -9,7 +9,7 @@
 #include "core/io/performance_io.h"
 #include "core/io/scene_io.h"
 #include "core/sample/sample_head.h"
-#include "tests/support/ict_landmarks.h"
+#include "tests/bench/bench_heads.h"
 
 #include <benchmark/benchmark.h>
 
@@ -23,23 +23,14 @@ struct Head {
   int handle = -1;  // the left mouth corner
 };
 
+Head skinOf(const std::optional<mien::bench::BenchHead>& h) { return {h->scene.meshes[0], h->landmark}; }
+
+// 0: the sample head at 30,000 vertices; 1: the ICT neutral (nothing when ../shared is not here).
 const std::optional<Head>& head(int which) {
-  static const std::optional<Head> sample = [] {
-    mien::SampleHeadOptions o;
-    o.vertices = 30000;
-    const mien::SampleHead s = mien::makeSampleHead(o);
-    Head h{s.scene.meshes[0], -1};
-    for (const mien::Landmark& l : s.landmarks)
-      if (l.name == "mouth_corner_L") h.handle = l.vertex;
-    return std::optional<Head>(h);
-  }();
-  static const std::optional<Head> ict = []() -> std::optional<Head> {
-    const std::string dir = std::string(MIEN_SHARED_DATA) + "/ict-facekit";
-    if (!std::filesystem::exists(dir + "/generic_neutral_mesh.obj")) return std::nullopt;
-    Head h{mien::importScene(dir + "/generic_neutral_mesh.obj").scene.meshes[0], -1};
-    for (const mien::Landmark& l : mien::test::ictLandmarks(dir + "/vertex_indices.json"))
-      if (l.name == "mouth_corner_L") h.handle = l.vertex;
-    return h;
+  static const std::optional<Head> sample = skinOf(mien::bench::loadBenchHead(0, "mouth_corner_L", 30000));
+  static const std::optional<Head> ict = [] {
+    const auto h = mien::bench::loadBenchHead(1, "mouth_corner_L");
+    return h ? std::optional<Head>(skinOf(h)) : std::nullopt;
   }();
   return which == 0 ? sample : ict;
 }

@@ -5,7 +5,7 @@
 #include "core/io/scene_io.h"
 #include "core/sample/sample_head.h"
 #include "core/tears/tear_bake.h"
-#include "tests/support/ict_landmarks.h"
+#include "tests/bench/bench_heads.h"
 
 #include <benchmark/benchmark.h>
 
@@ -14,28 +14,12 @@
 
 namespace {
 
-struct Head {
-  mien::Scene scene;
-  int start = -1;
-};
+using Head = mien::bench::BenchHead;
 
-// 0: the sample head; 1: the ICT neutral (nothing when ../shared is not here).
+// 0: the sample head; 1: the ICT neutral (nothing when ../shared is not here); from the lower left lid.
 const std::optional<Head>& head(int which) {
-  static const std::optional<Head> sample = [] {
-    const mien::SampleHead s = mien::makeSampleHead();
-    Head h{s.scene, -1};
-    for (const mien::Landmark& l : s.landmarks)
-      if (l.name == "eyelid_lower_L") h.start = l.vertex;
-    return std::optional<Head>(h);
-  }();
-  static const std::optional<Head> ict = []() -> std::optional<Head> {
-    const std::string dir = std::string(MIEN_SHARED_DATA) + "/ict-facekit";
-    if (!std::filesystem::exists(dir + "/generic_neutral_mesh.obj")) return std::nullopt;
-    Head h{mien::importScene(dir + "/generic_neutral_mesh.obj").scene, -1};
-    for (const mien::Landmark& l : mien::test::ictLandmarks(dir + "/vertex_indices.json"))
-      if (l.name == "eyelid_lower_L") h.start = l.vertex;
-    return h;
-  }();
+  static const std::optional<Head> sample = mien::bench::loadBenchHead(0, "eyelid_lower_L");
+  static const std::optional<Head> ict = mien::bench::loadBenchHead(1, "eyelid_lower_L");
   return which == 0 ? sample : ict;
 }
 
@@ -48,7 +32,7 @@ const Head* ready(benchmark::State& state) {
 mien::TearSpec spec(const Head& h, mien::TearKind kind) {
   mien::TearSpec t;
   t.kind = kind;
-  t.start = h.start;
+  t.start = h.landmark;
   return t;
 }
 
@@ -85,7 +69,7 @@ void BM_TearsBake48(benchmark::State& state) {
   const Head* h = ready(state);
   if (!h) return;
   for (auto _ : state) {
-    const mien::TearBakeResult r = mien::bakeTears(h->scene, h->start);
+    const mien::TearBakeResult r = mien::bakeTears(h->scene, h->landmark);
     benchmark::DoNotOptimize(r.scene.meshes.size());
   }
 }
