@@ -18,7 +18,8 @@ endfunction()
 
 mien_test(core_base_test SOURCES core/base/progress_test.cpp LABELS unit)
 mien_test(core_mesh_test SOURCES core/mesh/polygons_test.cpp core/mesh/face_mesh_test.cpp core/mesh/cleanup_test.cpp
-  core/mesh/scene_test.cpp core/mesh/vertex_clustering_test.cpp core/mesh/transform_scene_test.cpp LIBS mien::sample LABELS unit)
+  core/mesh/scene_test.cpp core/mesh/vertex_clustering_test.cpp core/mesh/transform_scene_test.cpp
+  core/mesh/landmark_names_test.cpp LIBS mien::sample LABELS unit)
 mien_test(core_spatial_test SOURCES core/spatial/point_index_test.cpp core/spatial/triangle_index_test.cpp
   LIBS mien::spatial LABELS unit)
 mien_test(core_sample_test SOURCES core/sample/sample_head_test.cpp LIBS mien::spatial LABELS unit)
@@ -60,7 +61,13 @@ add_subdirectory(dcc)
 
 # Batch retargeting through a real single-node Slurm that the script starts and stops itself
 # (slurm-wlm and munge from scripts/install-deps --test; a missing one fails the test, saying so).
-add_test(NAME slurm_batch COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/batch/slurm_batch_test.sh $<TARGET_FILE:mien-cli>)
+# With the shared data, the six ICT-FaceKit identities run as a second array (said at configure time otherwise).
+if(MIEN_HAVE_SHARED_DATA)
+  add_test(NAME slurm_batch COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/batch/slurm_batch_test.sh $<TARGET_FILE:mien-cli> ${MIEN_SHARED_DATA})
+else()
+  message(WARNING "Mien: slurm_batch runs the sample heads only: the ICT-FaceKit identities need ${MIEN_SHARED_DATA}")
+  add_test(NAME slurm_batch COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/batch/slurm_batch_test.sh $<TARGET_FILE:mien-cli>)
+endif()
 set_tests_properties(slurm_batch PROPERTIES LABELS "slurm;cli" TIMEOUT 900 RUN_SERIAL TRUE)
 if(MIEN_BUILD_GUI)
   find_package(Qt6 6.4 REQUIRED COMPONENTS Test LinguistTools)

@@ -63,9 +63,13 @@ int convert(const std::string& in, const std::string& out) {
 int sample(const SampleArgs& args) {
   return guarded([&] {
     const auto tess = args.variant == "target" ? SampleTessellation::Target : SampleTessellation::Template;
-    const SampleHead head = makeSampleHead(sampleOptions(tess, args.vertices));
+    SampleHeadOptions options = sampleOptions(tess, args.vertices);
+    options.identity = parseSampleIdentity(args.identity, options.identity);
+    if (args.bare) options.eyeballs = options.expressions = options.rig = false;
+    const SampleHead head = makeSampleHead(options);
     ConsoleProgress progress;
     printWarnings(args.out, exportScene(head.scene, args.out, {}, &progress).warnings);
+    if (!args.landmarks.empty()) saveLandmarks(args.landmarks, {"mien-face-25", head.landmarks});
     return kExitOk;
   });
 }

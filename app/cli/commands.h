@@ -15,6 +15,9 @@ struct SampleArgs {
   std::string out;
   std::string variant = "template";
   int vertices = 6000;
+  std::string identity;   ///< NAME=FACTOR,... over the variant's own identity
+  std::string landmarks;  ///< when set, the landmark JSON is written there too
+  bool bare = false;      ///< the skin alone: no eyeballs, expressions or rig (as a scan would be)
 };
 
 int info(const std::string& file, bool json);

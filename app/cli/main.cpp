@@ -36,6 +36,11 @@ int main(int argc, char** argv) {
   cSample->add_option("--variant", sampleArgs.variant, "template (quads) or target (triangles, other topology)")
       ->check(CLI::IsMember({"template", "target"}));
   cSample->add_option("--vertices", sampleArgs.vertices, "approximate skin vertex count")->check(CLI::Range(2000, 2000000));
+  cSample->add_option("--identity", sampleArgs.identity,
+                      "proportions as NAME=FACTOR,... (headWidth, headDepth, headHeight, eyeSpacing, noseLength, "
+                      "mouthWidth, jawWidth, chin; 0.5 to 2, over the variant's own)");
+  cSample->add_option("--landmarks", sampleArgs.landmarks, "also write the head's 25 landmarks to this JSON file");
+  cSample->add_flag("--bare", sampleArgs.bare, "the skin alone: no eyeballs, expressions or rig");
 
   std::string demoOut = "out";
   int demoVertices = 6000;

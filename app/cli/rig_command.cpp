@@ -5,6 +5,7 @@
 #include "core/io/landmarks_io.h"
 #include "core/io/scene_info.h"
 #include "core/io/scene_io.h"
+#include "core/mesh/landmark_names.h"
 #include "core/rig/auto_rig.h"
 #include "core/rig/fit_bones.h"
 #include "core/rig/rig_clips.h"
@@ -60,7 +61,9 @@ int rig(const RigArgs& args) {
     o.up = args.up == "z" ? UpAxis::Z : UpAxis::Y;
     o.kmeans.seed = args.seed;
     const Scene scene = importScene(args.in).scene;
-    const std::vector<Landmark> marks = landmarksFor(args.landmarks, scene.meshes.front());
+    // A 68-point (Multi-PIE / iBUG) file also names the rig's landmarks.
+    const std::vector<Landmark> marks =
+        withFaceLandmarks(landmarksFor(args.landmarks, scene.meshes.front()), scene.meshes.front().positions);
     if (!args.landmarks.empty()) {
       // A file given for the rig must name something the rig places bones by.
       static const char* const used[] = {"eye_inner_L",    "eye_inner_R",
@@ -76,7 +79,7 @@ int rig(const RigArgs& args) {
       if (!any)
         throw IoError(args.landmarks,
                       "names none of the landmarks the rig uses (the mien-face-25 eye corners and lids, mouth corners, lips, "
-                      "nose tip, chin)");
+                      "nose tip, chin, or the 68-point Multi-PIE set)");
     }
     SubProgress rigProgress(&progress, 0.0, 0.8);
     AutoRigResult r = autoRig(scene, marks, o, rigProgress.get());

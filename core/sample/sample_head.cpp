@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <array>
+#include <charconv>
 #include <cmath>
 
 namespace mien {
@@ -574,6 +575,61 @@ SampleHead makeSampleHead(const SampleHeadOptions& options) {
   }
   if (options.rig) addSampleRig(head.scene, jaw, eyeCenters, id);
   return head;
+}
+
+namespace {
+
+double* identityFactor(SampleIdentity& id, const std::string& name) {
+  double* fields[] = {&id.headWidth,  &id.headDepth,  &id.headHeight, &id.eyeSpacing,
+                      &id.noseLength, &id.mouthWidth, &id.jawWidth,   &id.chin};
+  const auto& names = sampleIdentityNames();
+  for (size_t i = 0; i < names.size(); ++i)
+    if (names[i] == name) return fields[i];
+  return nullptr;
+}
+
+std::string trimmed(const std::string& s) {
+  const auto b = s.find_first_not_of(" \t");
+  if (b == std::string::npos) return {};
+  const auto e = s.find_last_not_of(" \t");
+  return s.substr(b, e - b + 1);
+}
+
+}  // namespace
+
+const std::vector<std::string>& sampleIdentityNames() {
+  static const std::vector<std::string> names{"headWidth",  "headDepth",  "headHeight", "eyeSpacing",
+                                              "noseLength", "mouthWidth", "jawWidth",   "chin"};
+  return names;
+}
+
+SampleIdentity parseSampleIdentity(const std::string& text, const SampleIdentity& base) {
+  SampleIdentity id = base;
+  std::string all;
+  for (const auto& n : sampleIdentityNames()) all += (all.empty() ? "" : ", ") + n;
+  size_t start = 0;
+  while (start <= text.size()) {
+    const size_t comma = std::min(text.find(',', start), text.size());
+    const std::string entry = trimmed(text.substr(start, comma - start));
+    start = comma + 1;
+    if (entry.empty()) {
+      if (comma >= text.size()) break;
+      continue;
+    }
+    const auto eq = entry.find('=');
+    if (eq == std::string::npos) throw InvalidInput("sample identity: '" + entry + "' is not NAME=FACTOR (names: " + all + ")");
+    const std::string name = trimmed(entry.substr(0, eq));
+    const std::string value = trimmed(entry.substr(eq + 1));
+    double* field = identityFactor(id, name);
+    if (!field) throw InvalidInput("sample identity: unknown factor '" + name + "' (names: " + all + ")");
+    double f = 0;  // from_chars: independent of the locale (a GUI may run under a decimal comma)
+    const auto [end, err] = std::from_chars(value.data(), value.data() + value.size(), f);
+    if (err != std::errc() || end != value.data() + value.size() || value.empty())
+      throw InvalidInput("sample identity: '" + value + "' is not a number in '" + entry + "'");
+    if (!(f >= 0.5 && f <= 2.0)) throw InvalidInput("sample identity: " + name + " must be between 0.5 and 2, got " + value);
+    *field = f;
+  }
+  return id;
 }
 
 SampleIdentity sampleTargetIdentity() {

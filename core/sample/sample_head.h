@@ -52,6 +52,14 @@ SampleHead makeSampleHead(const SampleHeadOptions& options = {});
 /// and stronger chin than the template's.
 SampleIdentity sampleTargetIdentity();
 
+/// Sets identity factors from text such as `headWidth=1.1,chin=0.8` (names as in SampleIdentity; entries
+/// separated by commas; factors not named keep their value in `base`).
+/// \throws InvalidInput naming the entry for an unknown name, a malformed number or a factor outside [0.5, 2]
+SampleIdentity parseSampleIdentity(const std::string& text, const SampleIdentity& base = {});
+
+/// The names of the identity factors, in the order of SampleIdentity.
+const std::vector<std::string>& sampleIdentityNames();
+
 /// The names of the landmarks the sample head carries, in order.
 const std::vector<std::string>& sampleLandmarkNames();
 

@@ -110,6 +110,32 @@ TEST(Cli, SampleInfoConvertDemo) {
   }
 }
 
+TEST(Cli, SampleHeadsOfOtherIdentitiesForBatches) {
+  test::TempDir dir;
+  const std::string wide = dir.file("wide.obj");
+  const std::string marks = dir.file("wide_landmarks.json");
+  const CliRun r = run("sample --out " + q(wide) + " --variant target --vertices 2500 --bare --landmarks " + q(marks) +
+                           " --identity headWidth=1.3,noseLength=1.4",
+                       dir);
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto j = nlohmann::json::parse(run("info --json " + q(wide), dir).out);
+  ASSERT_EQ(j["meshes"].size(), 1u);  // bare: the skin alone
+  EXPECT_EQ(j["meshes"][0]["morphTargets"].size(), 0u);
+  ASSERT_EQ(run("sample --out " + q(dir.file("plain.obj")) + " --variant target --vertices 2500 --bare", dir).code, 0);
+  const auto plain = nlohmann::json::parse(run("info --json " + q(dir.file("plain.obj")), dir).out);
+  const auto width = [](const nlohmann::json& info) {
+    return info["bounds"]["max"][0].get<double>() - info["bounds"]["min"][0].get<double>();
+  };
+  EXPECT_GT(width(j), width(plain) * 1.15);
+  const auto lm = nlohmann::json::parse(std::ifstream(marks));
+  EXPECT_EQ(lm["landmarks"].size(), 25u);
+  // A bad identity is a clear error, and nothing is written.
+  const CliRun bad = run("sample --out " + q(dir.file("bad.obj")) + " --identity chin=9", dir);
+  EXPECT_EQ(bad.code, 3);
+  EXPECT_NE(bad.err.find("chin must be between 0.5 and 2"), std::string::npos) << bad.err;
+  EXPECT_FALSE(std::filesystem::exists(dir.file("bad.obj")));
+}
+
 TEST(Cli, UsageErrorsExitTwo) {
   test::TempDir dir;
   EXPECT_EQ(run("", dir).code, 2);

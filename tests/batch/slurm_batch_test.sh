@@ -1,14 +1,16 @@
 #!/bin/sh
 # Batch retargeting on a real single-node Slurm (label `slurm`): this script starts munge, slurmctld and
 # slurmd with a private minimal configuration in a temporary folder (nothing of the machine's own
-# Slurm or munge is touched), plans nine targets (eight sample heads of different densities and one
-# truncated mesh), submits them as one job array with `mien-cli batch submit --slurm`, kills one task
+# Slurm or munge is touched), plans nine targets (eight sample heads of varied identity and tessellation
+# and one truncated mesh), submits them as one job array with `mien-cli batch submit --slurm`, kills one task
 # outright on its way, and checks: the eight good ones finish (the killed one on its second attempt),
 # the broken one fails cleanly with its error and no result, a second submit sends only the failed one,
 # and the report has every target. Prints the throughput (tasks per minute).
-# Usage: slurm_batch_test.sh MIEN_CLI
+# With the shared data folder, it then runs the six ICT-FaceKit identities as a second job array.
+# Usage: slurm_batch_test.sh MIEN_CLI [SHARED_DATA_DIR]
 set -eu
 cli=$1
+data=${2:-}
 for tool in munged slurmctld slurmd sbatch squeue sinfo scontrol; do
   command -v "$tool" > /dev/null || { echo "$tool not found: run scripts/install-deps --test (slurm-wlm, munge)" >&2; exit 1; }
 done
@@ -74,21 +76,27 @@ for i in $(seq 1 30); do
 done
 [ "$up" = 1 ] || fail "the Slurm node did not come up"
 
-# Nine targets: the sample target at eight densities, and a truncated mesh.
+# Nine targets: eight sample heads of varied identity and tessellation (both variants, 2,000 to 5,500
+# vertices, each with other proportions), and a truncated mesh.
 job="$T/job"
 mkdir -p "$job"
+"$cli" sample --out "$job/template.glb" --landmarks "$job/template_landmarks.json" --vertices 2500 > /dev/null ||
+  fail "sample template"
 targets=""
-i=0
-for v in 2000 2500 3000 3500 4000 4500 5000 5500; do
-  "$cli" demo --out "$job/d$v" --vertices "$v" > /dev/null 2>&1 || fail "demo --vertices $v"
-  targets="$targets{\"name\": \"sample_$v\", \"mesh\": \"d$v/sample_target.obj\", \"landmarks\": \"d$v/sample_target_landmarks.json\"},"
-  i=$((i + 1))
+for spec in 2000:target:headWidth=0.9,chin=1.2 2500:template:noseLength=1.3 3000:target:mouthWidth=1.2,jawWidth=1.1 \
+  3500:template:headHeight=1.1,eyeSpacing=0.92 4000:target:headDepth=1.1,noseLength=0.8 \
+  4500:template:headWidth=1.15,mouthWidth=0.9 5000:target:chin=0.8,eyeSpacing=1.08 5500:template:jawWidth=0.9,headHeight=0.92; do
+  v=${spec%%:*}
+  rest=${spec#*:}
+  "$cli" sample --out "$job/s$v.obj" --landmarks "$job/s${v}_landmarks.json" --variant "${rest%%:*}" --vertices "$v" \
+    --bare --identity "${rest#*:}" > /dev/null || fail "sample $spec"
+  targets="$targets{\"name\": \"sample_$v\", \"mesh\": \"s$v.obj\", \"landmarks\": \"s${v}_landmarks.json\"},"
 done
-head -c 3000 "$job/d2000/sample_target.obj" > "$job/broken.obj"
+head -c 3000 "$job/s2000.obj" > "$job/broken.obj"
 cat > "$job/job.json" <<JOB
 {"format": "mien-batch", "version": 1,
- "template": {"mesh": "d2000/sample_template.glb", "landmarks": "d2000/sample_template_landmarks.json"},
- "targets": [$targets {"name": "broken", "mesh": "broken.obj", "landmarks": "d2000/sample_target_landmarks.json"}],
+ "template": {"mesh": "template.glb", "landmarks": "template_landmarks.json"},
+ "targets": [$targets {"name": "broken", "mesh": "broken.obj", "landmarks": "s2000_landmarks.json"}],
  "stages": {"rig": {"bones": 16}, "formats": ["glb", "fbx"]}}
 JOB
 plan="$T/plan"
@@ -146,3 +154,58 @@ assert r["targets"][8]["needs_look"], r["targets"][8]
 PY
 echo "Slurm batch: 8 targets done and 1 failed cleanly in ${seconds} s with 2 tasks at a time on $(nproc) cores:" \
   "$(python3 -c "print(round(8 * 60 / max($seconds, 1), 1))") tasks per minute"
+
+# The ICT-FaceKit identities (when the data folder is given): the generic neutral as the template with
+# six of its ARKit shapes and its 68 Multi-PIE landmarks (vertex_indices.json; the rig reads its names
+# from them), the six identities as targets (26,719 vertices each).
+if [ -z "$data" ]; then
+  echo "ICT identities: not run (no data folder given; CMake passes it when ../shared/data exists)"
+  exit 0
+fi
+ict="$data/ict-facekit"
+[ -f "$ict/identity005.obj" ] || fail "no ICT-FaceKit identities in $ict"
+ijob="$T/ict"
+mkdir -p "$ijob"
+python3 - "$ict" "$ijob" <<'PYJOB'
+import json, os, sys
+ict, out = sys.argv[1], sys.argv[2]
+ids = json.load(open(os.path.join(ict, "vertex_indices.json")))["idx_to_landmark_verts"]
+marks = [{"name": "ict_%d" % k, "vertex": v} for k, v in enumerate(ids)]
+json.dump({"schema": "ict-multipie-68", "landmarks": marks}, open(os.path.join(out, "ict_landmarks.json"), "w"))
+shapes = ["jawOpen", "mouthSmile_L", "mouthSmile_R", "eyeBlink_L", "eyeBlink_R", "browInnerUp_L"]
+job = {"format": "mien-batch", "version": 1,
+       "template": {"mesh": os.path.join(ict, "generic_neutral_mesh.obj"), "landmarks": "ict_landmarks.json",
+                    "expressions": [os.path.join(ict, s + ".obj") for s in shapes]},
+       "targets": [{"name": "ict_identity%03d" % i, "mesh": os.path.join(ict, "identity%03d.obj" % i),
+                    "landmarks": "ict_landmarks.json"} for i in range(6)],
+       "stages": {"rig": {"bones": 16}, "formats": ["glb", "fbx"]}}
+json.dump(job, open(os.path.join(out, "job.json"), "w"), indent=1)
+PYJOB
+iplan="$T/ict_plan"
+"$cli" batch plan "$ijob/job.json" --out "$iplan" || fail "ICT plan"
+start=$(date +%s)
+"$cli" batch submit "$iplan" --slurm --partition mien --max-parallel 2 || fail "ICT submit"
+for i in $(seq 1 600); do
+  [ -z "$(squeue -h 2> /dev/null)" ] && break
+  sleep 1
+done
+[ -z "$(squeue -h)" ] || fail "the ICT array did not finish in 10 minutes"
+iseconds=$(($(date +%s) - start))
+"$cli" batch status "$iplan" | grep -q "6 tasks: 6 done, 0 failed" || fail "the ICT identities did not all finish"
+"$cli" batch collect "$iplan" --report "$T/ict_report.json" || fail "ICT collect"
+python3 - "$T/ict_report.json" <<'PYREPORT' || fail "the ICT report"
+import json, sys
+r = json.load(open(sys.argv[1]))
+assert r["done"] == 6 and r["failed"] == 0, r
+for t in r["targets"]:
+    q = t["quality"]
+    assert q["paired_landmarks"] == 68 and q["fold_overs"] == 0 and q["expressions"] == 6, t
+    assert q["facial_bones"] == 16 and q["unweighted_vertices"] == 0 and not t["needs_look"], t
+    assert not q["rig_notes"], t  # eye and jaw bones from the 68 points: nothing left out
+PYREPORT
+for i in 0 1 2 3 4 5; do
+  n=$(printf %03d "$i")
+  [ -f "$iplan/tasks/$n/out/ict_identity$n.fbx" ] || fail "ICT identity $i has no FBX"
+done
+echo "Slurm batch: the 6 ICT-FaceKit identities (26,719 vertices, 6 shapes, 16 facial bones) in ${iseconds} s with" \
+  "2 tasks at a time on $(nproc) cores: $(python3 -c "print(round(6 * 60 / max($iseconds, 1), 1))") tasks per minute"

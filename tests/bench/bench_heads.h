@@ -31,7 +31,7 @@ inline std::optional<BenchHead> loadBenchHead(int which, const std::string& land
   const std::string dir = std::string(MIEN_SHARED_DATA) + "/ict-facekit";
   if (!std::filesystem::exists(dir + "/generic_neutral_mesh.obj")) return std::nullopt;
   BenchHead h{importScene(dir + "/generic_neutral_mesh.obj").scene, -1};
-  for (const Landmark& l : test::ictLandmarks(dir + "/vertex_indices.json"))
+  for (const Landmark& l : test::ictLandmarks(dir + "/vertex_indices.json", h.scene.meshes.front().positions))
     if (l.name == landmark) h.landmark = l.vertex;
   return h;
 }

@@ -137,8 +137,9 @@ void BM_IctFacialBonesReplace(benchmark::State& state) {
     state.SkipWithError("../shared/data/ict-facekit is not here");
     return;
   }
-  static const mien::AutoRigResult r = mien::autoRig(mien::importScene(dir + "/generic_neutral_mesh.obj").scene,
-                                                     mien::test::ictLandmarks(dir + "/vertex_indices.json"));
+  static const mien::Scene ict = mien::importScene(dir + "/generic_neutral_mesh.obj").scene;
+  static const mien::AutoRigResult r =
+      mien::autoRig(ict, mien::test::ictLandmarks(dir + "/vertex_indices.json", ict.meshes.front().positions));
   placeBones(state, r);
 }
 BENCHMARK(BM_IctFacialBonesReplace)

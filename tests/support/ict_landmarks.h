@@ -3,52 +3,27 @@
 /// mien-face-25 schema, for tests and benchmarks on ../shared/data/ict-facekit.
 
 #include "core/io/atomic_file.h"
+#include "core/mesh/landmark_names.h"
 #include "core/mesh/scene.h"
 
 #include <nlohmann/json.hpp>
 
-#include <map>
 #include <string>
 #include <vector>
 
 namespace mien::test {
 
-/// Multi-PIE 68 (0-based; 36-41 the subject's right eye, 42-47 the left) -> mien-face-25.
-inline const std::map<std::string, int>& multiPieNames() {
-  static const std::map<std::string, int> names{{"eye_outer_R", 36},
-                                                {"eye_inner_R", 39},
-                                                {"eyelid_upper_R", 37},
-                                                {"eyelid_lower_R", 41},
-                                                {"eye_inner_L", 42},
-                                                {"eye_outer_L", 45},
-                                                {"eyelid_upper_L", 44},
-                                                {"eyelid_lower_L", 46},
-                                                {"mouth_corner_R", 48},
-                                                {"mouth_corner_L", 54},
-                                                {"lip_upper", 51},
-                                                {"lip_lower", 57},
-                                                {"nose_tip", 30},
-                                                {"nose_wing_R", 31},
-                                                {"nose_wing_L", 35},
-                                                {"nose_bridge", 27},
-                                                {"chin", 8},
-                                                {"brow_outer_R", 17},
-                                                {"brow_inner_R", 21},
-                                                {"brow_inner_L", 22},
-                                                {"brow_outer_L", 26},
-                                                {"jaw_angle_R", 3},
-                                                {"jaw_angle_L", 13},
-                                                {"earlobe_R", 0},
-                                                {"earlobe_L", 16}};
-  return names;
-}
-
-/// The landmarks of ICT's topology, read from `vertexIndicesJson` (ict-facekit/vertex_indices.json).
-inline std::vector<Landmark> ictLandmarks(const std::string& vertexIndicesJson) {
+/// The mien-face-25 landmarks of ICT's topology, derived (core/mesh/landmark_names.h) from its 68
+/// Multi-PIE vertices in `vertexIndicesJson` (ict-facekit/vertex_indices.json); `positions` (the head's)
+/// choose between the two points of each eyelid, the other names do without.
+inline std::vector<Landmark> ictLandmarks(const std::string& vertexIndicesJson, const MatrixX3d& positions = MatrixX3d()) {
   const auto j = nlohmann::json::parse(readFile(vertexIndicesJson));
   const std::vector<int> ids = j["idx_to_landmark_verts"].get<std::vector<int>>();
+  std::vector<Landmark> marks;
+  for (size_t k = 0; k < ids.size(); ++k) marks.push_back({"ict_" + std::to_string(k), ids[k], Vec3::Zero()});
   std::vector<Landmark> out;
-  for (const auto& [name, k] : multiPieNames()) out.push_back({name, ids.at(static_cast<size_t>(k)), Vec3::Zero()});
+  for (Landmark& l : withFaceLandmarks(marks, positions))
+    if (!parsePoint68(l.name)) out.push_back(std::move(l));
   return out;
 }
 

@@ -2,6 +2,7 @@
 
 #include "core/anim/shape_edit.h"
 #include "core/base/errors.h"
+#include "core/mesh/landmark_names.h"
 #include "core/rig/auto_rig.h"
 #include "core/rig/rig_clips.h"
 #include "core/rig/skinning.h"
@@ -242,8 +243,10 @@ void BonesDock::autoRig() {
   o.weights = m_weights->currentIndex() == 1 ? WeightMode::Rigid : WeightMode::Smooth;
   o.headGroups = m_headGroups->value();
   const auto it = p.landmarks.find(source->role);
-  const std::vector<Landmark> marks = it == p.landmarks.end() ? std::vector<Landmark>{} : it->second.landmarks;
   const std::shared_ptr<const Scene> scene = source->scene;
+  // A 68-point (Multi-PIE / iBUG) set also names the rig's landmarks.
+  const std::vector<Landmark> marks = withFaceLandmarks(it == p.landmarks.end() ? std::vector<Landmark>{} : it->second.landmarks,
+                                                        scene->meshes.front().positions);
   const std::string sourceRole = source->role;
   m_run(tr("Rigging"), [this, scene, marks, o, sourceRole](Progress* progress) {
     AutoRigResult r = mien::autoRig(*scene, marks, o, progress);

@@ -21,12 +21,14 @@
 namespace mien {
 
 namespace {
-std::vector<Landmark> ictLandmarks() { return test::ictLandmarks(test::sharedData("ict-facekit/vertex_indices.json")); }
+std::vector<Landmark> ictLandmarks(const Scene& ict) {
+  return test::ictLandmarks(test::sharedData("ict-facekit/vertex_indices.json"), ict.meshes.front().positions);
+}
 }  // namespace
 
 TEST(RealRig, IctHeadGetsEyeJawAndFacialBonesWithEveryPieceBound) {
   const Scene ict = importScene(test::sharedData("ict-facekit/generic_neutral_mesh.obj")).scene;
-  const std::vector<Landmark> marks = ictLandmarks();
+  const std::vector<Landmark> marks = ictLandmarks(ict);
   const auto start = std::chrono::steady_clock::now();
   const AutoRigResult r = autoRig(ict, marks);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -127,6 +127,37 @@ TEST(SampleHead, RejectsBadOptions) {
   EXPECT_THROW(makeSampleHead(o), InvalidInput);
 }
 
+TEST(SampleHead, IdentityFromTextSetsTheNamedFactorsAndRefusesTheRest) {
+  const SampleIdentity base = sampleTargetIdentity();
+  const SampleIdentity id = parseSampleIdentity(" headWidth=1.25, chin = 0.7 ,", base);
+  EXPECT_EQ(id.headWidth, 1.25);
+  EXPECT_EQ(id.chin, 0.7);
+  EXPECT_EQ(id.mouthWidth, base.mouthWidth);  // not named: kept
+  EXPECT_EQ(id.noseLength, base.noseLength);
+  EXPECT_EQ(parseSampleIdentity("").headWidth, 1.0);
+  EXPECT_EQ(sampleIdentityNames().size(), 8u);
+  for (const auto& name : sampleIdentityNames()) EXPECT_NO_THROW(parseSampleIdentity(name + "=2"));
+  const auto message = [](const std::string& text) {
+    try {
+      parseSampleIdentity(text);
+    } catch (const InvalidInput& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  EXPECT_NE(message("headwidth=1.1").find("unknown factor 'headwidth'"), std::string::npos);
+  EXPECT_NE(message("chin").find("not NAME=FACTOR"), std::string::npos);
+  EXPECT_NE(message("chin=1,1").find("not NAME=FACTOR"), std::string::npos);
+  EXPECT_NE(message("chin=1.1x").find("not a number"), std::string::npos);
+  EXPECT_NE(message("chin=").find("not a number"), std::string::npos);
+  EXPECT_NE(message("chin=nan").find("between 0.5 and 2"), std::string::npos);
+  EXPECT_NE(message("chin=2.5").find("between 0.5 and 2"), std::string::npos);
+  // A parsed identity changes the head it builds.
+  SampleHeadOptions o;
+  o.identity = parseSampleIdentity("headWidth=1.3");
+  EXPECT_GT(makeSampleHead(o).scene.bounds().size().x(), makeSampleHead().scene.bounds().size().x() * 1.2);
+}
+
 }  // namespace mien
 
 namespace mien {

@@ -1,0 +1,100 @@
+#include "core/mesh/landmark_names.h"
+
+#include <algorithm>
+#include <charconv>
+#include <map>
+#include <set>
+
+namespace mien {
+
+namespace {
+
+// mien-face-25 names from the 68-point convention (the subject's right is the jaw line's start). Two
+// sources: the one nearer the eye's centre (an eyelid's middle).
+struct Derived {
+  const char* name;
+  int a, b;  // b = -1 for one source
+};
+constexpr Derived kDerived[] = {
+    {"eye_inner_L", 42, -1},
+    {"eye_outer_L", 45, -1},
+    {"eyelid_upper_L", 43, 44},
+    {"eyelid_lower_L", 46, 47},
+    {"eye_inner_R", 39, -1},
+    {"eye_outer_R", 36, -1},
+    {"eyelid_upper_R", 37, 38},
+    {"eyelid_lower_R", 40, 41},
+    {"mouth_corner_L", 54, -1},
+    {"mouth_corner_R", 48, -1},
+    {"lip_upper", 51, -1},
+    {"lip_lower", 57, -1},
+    {"nose_tip", 30, -1},
+    {"nose_wing_L", 35, -1},
+    {"nose_wing_R", 31, -1},
+    {"nose_bridge", 27, -1},
+    {"chin", 8, -1},
+    {"brow_inner_L", 22, -1},
+    {"brow_inner_R", 21, -1},
+    {"brow_outer_L", 26, -1},
+    {"brow_outer_R", 17, -1},
+    {"jaw_angle_L", 13, -1},
+    {"jaw_angle_R", 3, -1},
+    // The jaw line's ends, where it meets the ear: the rig's jaw pivot leans toward them.
+    {"earlobe_L", 16, -1},
+    {"earlobe_R", 0, -1},
+};
+
+}  // namespace
+
+std::optional<Point68> parsePoint68(const std::string& name) {
+  const auto us = name.rfind('_');
+  const std::string digits = us == std::string::npos ? name : name.substr(us + 1);
+  if (digits.empty() || digits.size() > 2) return std::nullopt;
+  int n = -1;
+  const auto [end, err] = std::from_chars(digits.data(), digits.data() + digits.size(), n);
+  if (err != std::errc() || end != digits.data() + digits.size() || n < 0 || n > 67) return std::nullopt;
+  return Point68{us == std::string::npos ? std::string() : name.substr(0, us), n};
+}
+
+std::vector<Landmark> withFaceLandmarks(const std::vector<Landmark>& marks, const MatrixX3d& positions) {
+  // The prefix with the most distinct indices.
+  std::map<std::string, std::map<int, const Landmark*>> sets;
+  for (const Landmark& l : marks)
+    if (auto p = parsePoint68(l.name)) sets[p->prefix].emplace(p->index, &l);
+  const std::map<int, const Landmark*>* best = nullptr;
+  for (const auto& [prefix, set] : sets)
+    if (!best || set.size() > best->size()) best = &set;
+  if (!best || best->size() < 34) return marks;
+
+  std::set<std::string> have;
+  for (const Landmark& l : marks) have.insert(l.name);
+  const auto at = [&](const Landmark& l) -> Vec3 {
+    return l.vertex >= 0 && l.vertex < positions.rows() ? Vec3(positions.row(l.vertex).transpose()) : l.position;
+  };
+  const auto find = [&](int i) -> const Landmark* {
+    const auto it = best->find(i);
+    return it == best->end() ? nullptr : it->second;
+  };
+  std::vector<Landmark> out = marks;
+  for (const Derived& d : kDerived) {
+    if (have.count(d.name)) continue;
+    const Landmark* a = find(d.a);
+    const Landmark* b = d.b >= 0 ? find(d.b) : nullptr;
+    const Landmark* src = a ? a : b;
+    if (a && b) {
+      // The eye's centre from its corners (right eye 36/39, left 42/45), else the pair's middle.
+      const bool left = d.a >= 42;
+      const Landmark* c0 = find(left ? 42 : 36);
+      const Landmark* c1 = find(left ? 45 : 39);
+      const Vec3 centre = c0 && c1 ? Vec3(0.5 * (at(*c0) + at(*c1))) : Vec3(0.5 * (at(*a) + at(*b)));
+      src = (at(*a) - centre).squaredNorm() <= (at(*b) - centre).squaredNorm() ? a : b;
+    }
+    if (!src) continue;
+    Landmark l = *src;
+    l.name = d.name;
+    out.push_back(std::move(l));
+  }
+  return out;
+}
+
+}  // namespace mien

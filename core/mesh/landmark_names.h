@@ -1,0 +1,35 @@
+#pragma once
+/// \file Landmark naming conventions. Mien's own landmark set, `mien-face-25` (the sample heads' and the
+/// rig's names: eye corners and lids, mouth corners, lips, nose, brows, jaw angles, earlobes), and the
+/// 68-point Multi-PIE / iBUG convention most face trackers and datasets use (ICT-FaceKit's
+/// `vertex_indices.json`, dlib, 300-W): points 0–16 the jaw line from the subject's right to left, 17–26 the
+/// brows, 27–35 the nose, 36–47 the eyes, 48–67 the lips. Landmarks named `<prefix>_<n>` or `<n>`
+/// (n = 0…67, one prefix throughout, e.g. `ict_36`) are read in that convention; the `mien-face-25`
+/// names the rig places its bones by are added from them, so a head marked for a tracker rigs without
+/// being marked again. The jaw line's ends (points 0 and 16, where it meets the ear) stand for the
+/// earlobes. Where the convention has two points for one of Mien's (an eyelid's middle), the
+/// one nearer the eye's centre is taken, keeping every derived landmark on a vertex.
+
+#include "core/mesh/scene.h"
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace mien {
+
+/// The index n of a 68-point landmark name (`ict_36`, `ibug_36`, `36`), with its prefix ("" for none).
+struct Point68 {
+  std::string prefix;
+  int index = -1;
+};
+std::optional<Point68> parsePoint68(const std::string& name);
+
+/// `marks` plus the `mien-face-25` landmarks derived from the 68-point ones, for the names `marks` does
+/// not already have and whose source points are present. Unchanged when `marks` holds no 68-point set
+/// (fewer than 34 of the 68 indices under one prefix, so a few numbered marks are not taken for one); a
+/// derived landmark takes the vertex (or, for position landmarks, the position) of its source.
+/// `positions` are the mesh's, used to resolve vertex landmarks when choosing between two points.
+std::vector<Landmark> withFaceLandmarks(const std::vector<Landmark>& marks, const MatrixX3d& positions);
+
+}  // namespace mien
