@@ -15,7 +15,8 @@ if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
   add_library(mien_detail_kernel_avx512 OBJECT pattern_kernel.cpp)
   target_compile_definitions(mien_detail_kernel_avx512 PRIVATE MIEN_KERNEL_NAME=patternKernelAvx512)
   # GCC 12 warns inside its own avx512fintrin.h when Eigen uses it: not our code.
-  target_compile_options(mien_detail_kernel_avx512 PRIVATE -mavx512f -mavx512dq -mavx2 -mfma -Wno-uninitialized -Wno-maybe-uninitialized)
+  target_compile_options(mien_detail_kernel_avx512 PRIVATE -mavx512f -mavx512dq -mavx2 -mfma -Wno-uninitialized
+    $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
   list(APPEND kernels mien_detail_kernel_avx2 mien_detail_kernel_avx512)
   target_compile_definitions(mien_core_detail PRIVATE MIEN_HAVE_X86_KERNELS)
 endif()

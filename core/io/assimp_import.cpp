@@ -10,11 +10,17 @@
 #include <assimp/Exporter.hpp>
 #include <assimp/Importer.hpp>
 
+#include <algorithm>
+#include <cctype>
 #include <cmath>
+#include <cstdint>
+#include <cstdlib>
+#include <cstring>
 #include <map>
 #include <memory>
 #include <set>
 #include <sstream>
+#include <vector>
 
 namespace mien::detail {
 
@@ -42,49 +48,194 @@ void collect(const aiNode* n, int parent, const Affine3& parentGlobal, std::vect
   for (unsigned i = 0; i < n->mNumChildren; ++i) collect(n->mChildren[i], me, g, out);
 }
 
-// Assimp trusts a PLY header's element counts and loops over them even when the file is far shorter,
-// which turns a corrupt header into minutes of work. Check the counts against the bytes present.
-void checkPlyHeader(const std::string& path, const std::string& bytes) {
+// Assimp trusts a PLY file: it loops over the header's element counts even when the file is far
+// shorter, and indexes its vertex arrays with the faces' indices unchecked (a corrupt index list
+// crashed it). So the file is walked here first, as Assimp will read it: the header's elements and
+// properties, then every element's values (ASCII numbers, or binary of the declared types and byte
+// order), with every face index checked against the vertex count. Nothing is built; any mismatch is
+// a clear error.
+void checkPly(const std::string& path, const std::string& bytes) {
   const auto end = bytes.find("end_header");
   if (bytes.rfind("ply", 0) != 0 || end == std::string::npos)
     throw IoError(path, "not a PLY file (no 'ply' magic or no end_header)");
+  struct Property {
+    std::string name;
+    int size = 0, countSize = 0;  // countSize > 0: a list
+    bool isFloat = false, countSigned = false, isSigned = false;
+  };
+  struct Element {
+    std::string name;
+    long long count = 0;
+    std::vector<Property> properties;
+  };
+  const std::map<std::string, std::pair<int, char>> types{
+      // size, kind: i signed, u unsigned, f float
+      {"char", {1, 'i'}},  {"uchar", {1, 'u'}},   {"int8", {1, 'i'}},   {"uint8", {1, 'u'}},
+      {"short", {2, 'i'}}, {"ushort", {2, 'u'}},  {"int16", {2, 'i'}},  {"uint16", {2, 'u'}},
+      {"int", {4, 'i'}},   {"uint", {4, 'u'}},    {"int32", {4, 'i'}},  {"uint32", {4, 'u'}},
+      {"float", {4, 'f'}}, {"float32", {4, 'f'}}, {"double", {8, 'f'}}, {"float64", {8, 'f'}}};
+  auto type = [&](const std::string& name) {
+    const auto it = types.find(name);
+    if (it == types.end()) throw IoError(path, "PLY header names an unknown type '" + name + "'");
+    return it->second;
+  };
   std::istringstream header(bytes.substr(0, end));
-  std::string line;
-  bool ascii = false;
-  double minBytes = 0, current = 0;
-  long long count = 0;
-  auto close = [&] { minBytes += static_cast<double>(count) * current; };
-  const std::map<std::string, int> sizes{{"char", 1},  {"uchar", 1},   {"int8", 1},   {"uint8", 1},  {"short", 2}, {"ushort", 2},
-                                         {"int16", 2}, {"uint16", 2},  {"int", 4},    {"uint", 4},   {"int32", 4}, {"uint32", 4},
-                                         {"float", 4}, {"float32", 4}, {"double", 8}, {"float64", 8}};
+  std::string line, format;
+  std::vector<Element> elements;
   while (std::getline(header, line)) {
     std::istringstream l(line);
     std::string word;
     l >> word;
     if (word == "format") {
-      l >> word;
-      ascii = word == "ascii";
+      l >> format;
+    } else if (word.empty() || word == "ply" || word == "comment" || word == "obj_info") {
+      continue;
     } else if (word == "element") {
-      close();
-      std::string name;
-      l >> name >> count;
-      if (!l || count < 0) throw IoError(path, "PLY header has a malformed element line");
-      current = 0;
+      Element e;
+      l >> e.name >> e.count;
+      if (!l || e.count < 0) throw IoError(path, "PLY header has a malformed element line");
+      elements.push_back(e);
     } else if (word == "property") {
+      if (elements.empty()) throw IoError(path, "PLY header has a property before any element");
+      Property p;
       l >> word;
       if (word == "list") {
-        std::string countType;
-        l >> countType;
-        current += ascii ? 2 : sizes.count(countType) ? sizes.at(countType) : 1;
+        std::string countType, valueType;
+        l >> countType >> valueType;
+        const auto c = type(countType), v = type(valueType);
+        if (c.second == 'f') throw IoError(path, "PLY list count type must be an integer type");
+        p.countSize = c.first;
+        p.countSigned = c.second == 'i';
+        p.size = v.first;
+        p.isFloat = v.second == 'f';
+        p.isSigned = v.second == 'i';
       } else {
-        current += ascii ? 2 : sizes.count(word) ? sizes.at(word) : 1;
+        const auto v = type(word);
+        p.size = v.first;
+        p.isFloat = v.second == 'f';
+        p.isSigned = v.second == 'i';
+      }
+      l >> p.name;
+      elements.back().properties.push_back(p);
+    } else {
+      throw IoError(path, "PLY header has a line that is not a header line");  // Assimp spun on these
+    }
+  }
+  long long vertices = 0;
+  for (const Element& e : elements) {
+    if (e.count > 0 && e.properties.empty())
+      throw IoError(path, "PLY element '" + e.name + "' has no properties");  // Assimp spun on these
+    if (e.name != "vertex") continue;
+    vertices = e.count;
+    for (const char* axis : {"x", "y", "z"})
+      if (std::none_of(e.properties.begin(), e.properties.end(), [&](const Property& q) { return q.name == axis; }))
+        throw IoError(path, std::string("PLY vertices have no ") + axis + " property");
+  }
+  if (vertices <= 0) throw IoError(path, "PLY header declares no vertices");
+  const bool ascii = format == "ascii", big = format == "binary_big_endian";
+  if (!ascii && !big && format != "binary_little_endian")
+    throw IoError(path, "PLY header has an unknown format '" + format + "'");
+  size_t p = end + 10;  // past "end_header" and its line end
+  while (p < bytes.size() && (bytes[p] == '\r' || bytes[p] == ' ')) ++p;
+  if (p < bytes.size() && bytes[p] == '\n') ++p;
+  const auto shorter = [&] { throw IoError(path, "PLY data is shorter than its header declares (truncated or corrupt)"); };
+  // One value: its integer part (for counts and indices) and whether it is whole.
+  auto next = [&](int size, bool isFloat, bool isSigned) -> double {
+    if (ascii) {
+      while (p < bytes.size() && std::isspace(static_cast<unsigned char>(bytes[p]))) ++p;
+      if (p >= bytes.size()) shorter();
+      const char* b = bytes.data() + p;
+      char* e = nullptr;
+      const double v = std::strtod(b, &e);
+      if (e == b) throw IoError(path, "PLY data holds something that is not a number");
+      p += static_cast<size_t>(e - b);
+      return v;
+    }
+    if (p + static_cast<size_t>(size) > bytes.size()) shorter();
+    unsigned char raw[8] = {};
+    for (int k = 0; k < size; ++k) raw[k] = static_cast<unsigned char>(bytes[p + static_cast<size_t>(big ? size - 1 - k : k)]);
+    p += static_cast<size_t>(size);
+    if (isFloat) {
+      if (size == 4) {
+        float f;
+        std::memcpy(&f, raw, 4);
+        return f;
+      }
+      double d;
+      std::memcpy(&d, raw, 8);
+      return d;
+    }
+    std::uint64_t u = 0;
+    std::memcpy(&u, raw, 8);
+    if (isSigned && size < 8 && (raw[size - 1] & 0x80)) u |= ~std::uint64_t{0} << (8 * size);  // sign-extend
+    return isSigned ? static_cast<double>(static_cast<std::int64_t>(u)) : static_cast<double>(u);
+  };
+  for (const Element& e : elements) {
+    const bool faces = e.name == "face";
+    for (long long i = 0; i < e.count; ++i)
+      for (const Property& prop : e.properties) {
+        if (prop.countSize == 0) {
+          (void)next(prop.size, prop.isFloat, prop.isSigned);
+          continue;
+        }
+        const double n = next(prop.countSize, false, prop.countSigned);
+        if (!(n >= 0 && n <= 1e6) || n != std::floor(n))
+          throw IoError(path, "PLY list in element '" + e.name + "' has a bad length");
+        const bool indices = faces && (prop.name == "vertex_indices" || prop.name == "vertex_index");
+        for (long long k = 0; k < static_cast<long long>(n); ++k) {
+          const double v = next(prop.size, prop.isFloat, prop.isSigned);
+          if (indices && !(v >= 0 && v < static_cast<double>(vertices) && v == std::floor(v)))
+            throw IoError(path, "PLY face " + std::to_string(i) + " refers to a vertex that is not there");
+        }
+      }
+  }
+}
+
+// The same for OFF: Assimp allocates what the header's vertex and face counts say before reading any.
+void checkOffHeader(const std::string& path, const std::string& bytes) {
+  const auto magic = bytes.find("OFF");
+  if (magic == std::string::npos || magic > 4) throw IoError(path, "not an OFF file (no 'OFF' magic)");
+  std::string head = bytes.substr(magic + 3, 4096);
+  for (size_t i = 0; i < head.size(); ++i)  // comments run to the line's end
+    if (head[i] == '#')
+      while (i < head.size() && head[i] != '\n') head[i++] = ' ';
+  std::istringstream counts(head);
+  long long nv = -1, nf = -1;
+  counts >> nv >> nf;
+  if (!counts || nv < 0 || nf < 0) throw IoError(path, "OFF header has no vertex and face counts");
+  // At least "0 0 0\n" per vertex and "1 0\n" per face.
+  if (static_cast<double>(nv) * 6 + static_cast<double>(nf) * 4 > static_cast<double>(bytes.size()) + 16)
+    throw IoError(path, "OFF header declares " + std::to_string(nv) + " vertices and " + std::to_string(nf) +
+                            " faces, more than the file holds (truncated or corrupt)");
+}
+
+// COLLADA: Assimp sizes its tables from the index lists (<p>, <vcount>, <v>) without checking them
+// against the sources, so one stray number allocates gigabytes. Index lists hold whole numbers only,
+// and no index can exceed the document's size (every element it refers to takes at least a byte).
+void checkColladaIndices(const std::string& path, const std::string& bytes) {
+  const double limit = static_cast<double>(bytes.size());
+  for (const char* tag : {"<p>", "<vcount>", "<v>"}) {
+    for (size_t at = bytes.find(tag); at != std::string::npos; at = bytes.find(tag, at + 1)) {
+      const size_t begin = at + std::strlen(tag);
+      const size_t end = bytes.find('<', begin);
+      if (end == std::string::npos) throw IoError(path, std::string("COLLADA ") + tag + " list is not closed");
+      double value = 0;
+      bool inNumber = false;
+      for (size_t i = begin; i < end; ++i) {
+        const char c = bytes[i];
+        if (c >= '0' && c <= '9') {
+          value = (inNumber ? value * 10 : 0) + (c - '0');
+          inNumber = true;
+          if (value > limit)
+            throw IoError(path, std::string("COLLADA ") + tag + " list holds an index past anything the file can hold");
+        } else if (c == ' ' || c == '\n' || c == '\r' || c == '\t') {
+          inNumber = false;
+        } else {
+          throw IoError(path, std::string("COLLADA ") + tag + " list holds '" + c + "', not a whole number");
+        }
       }
     }
   }
-  close();
-  const double available = static_cast<double>(bytes.size() - end);
-  if (minBytes > available + 16)
-    throw IoError(path, "PLY header declares more elements than the file holds (truncated or corrupt)");
 }
 
 }  // namespace
@@ -94,7 +245,9 @@ ImportResult readWithAssimp(const std::string& path, const std::string& bytes, c
   Assimp::Importer importer;
   importer.SetPropertyBool(AI_CONFIG_IMPORT_FBX_PRESERVE_PIVOTS, false);
   const std::string ext = fileExtension(path);
-  if (ext == "ply") checkPlyHeader(path, bytes);
+  if (ext == "ply") checkPly(path, bytes);
+  if (ext == "off") checkOffHeader(path, bytes);
+  if (ext == "dae") checkColladaIndices(path, bytes);
   const unsigned flags = aiProcess_JoinIdenticalVertices | aiProcess_ValidateDataStructure;
   const aiScene* s = importer.ReadFileFromMemory(bytes.data(), bytes.size(), flags, ext.c_str());
   if (!s) {

@@ -243,10 +243,14 @@ class Parser {
     p += 12;
     if (p + stored > end) fail("array runs past its record");
     if (static_cast<std::uint64_t>(count) * sizeof(E) > (std::uint64_t{1} << 31)) fail("array is implausibly large");
-    std::vector<E> out(count);
     const size_t want = static_cast<size_t>(count) * sizeof(E);
+    // The count is checked against the bytes stored before anything is allocated: raw arrays store
+    // exactly their size, and deflate cannot shrink data by more than about 1032 : 1.
+    if (encoding == 0 && stored != want) fail("array size does not match its count");
+    if (encoding == 1 && static_cast<std::uint64_t>(want) > static_cast<std::uint64_t>(stored) * 1032 + 64)
+      fail("compressed array is too short for its count");
+    std::vector<E> out(count);
     if (encoding == 0) {
-      if (stored != want) fail("array size does not match its count");
       std::memcpy(out.data(), m_bytes.data() + p, want);
     } else if (encoding == 1) {
       uLongf len = static_cast<uLongf>(want);

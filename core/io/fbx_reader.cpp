@@ -502,7 +502,9 @@ class FbxScene {
         }
       }
     }
-    for (const auto& [model, trs] : joints) {
+    for (const auto& entry : joints) {
+      const auto& model = entry.first;
+      const auto& trs = entry.second;  // a plain reference: lambdas below capture it (C++20 as clang 14 has it)
       std::set<double> all;
       for (const auto& [prop, axes] : trs.curves)
         for (const auto& [axis, c] : axes) all.insert(c.times.begin(), c.times.end());

@@ -10,8 +10,9 @@
 
 namespace mien {
 
-LandmarkSet loadLandmarks(const std::string& path) {
-  const std::string text = readFile(path, std::size_t{64} << 20);
+LandmarkSet loadLandmarks(const std::string& path) { return parseLandmarks(readFile(path, std::size_t{64} << 20), path); }
+
+LandmarkSet parseLandmarks(const std::string& text, const std::string& path) {
   nlohmann::json j;
   try {
     j = nlohmann::json::parse(text);

@@ -18,6 +18,8 @@ struct LandmarkSet {
 /// \throws IoError when the file is missing or malformed (not JSON, wrong types, duplicate names,
 ///         negative vertex ids, non-finite positions)
 LandmarkSet loadLandmarks(const std::string& path);
+/// The same from text (`source` names it in errors).
+LandmarkSet parseLandmarks(const std::string& text, const std::string& source);
 /// Writes atomically. Landmarks with a vertex id are written by id, the others by position.
 /// \throws IoError when the path is unwritable
 void saveLandmarks(const std::string& path, const LandmarkSet& set);

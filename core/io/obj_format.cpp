@@ -85,18 +85,18 @@ ImportResult readObj(const std::string& path, std::string_view bytes, const Impo
     while (c.p < c.end && *c.p != ' ' && *c.p != '\t' && *c.p != '\r') ++c.p;
     const std::string_view key(kw, static_cast<size_t>(c.p - kw));
     if (key == "v") {
-      double x, y, z;
+      double x = 0, y = 0, z = 0;
       if (!parseDouble(c, x) || !parseDouble(c, y) || !parseDouble(c, z)) bad("vertex needs three numbers");
       pos.insert(pos.end(), {x, y, z});
       if (pos.size() / 3 > static_cast<size_t>(options.maxVertices))
         throw IoError(path, "more than the limit of " + std::to_string(options.maxVertices) + " vertices");
     } else if (key == "vt") {
-      double u, v = 0;
+      double u = 0, v = 0;
       if (!parseDouble(c, u)) bad("texture coordinate needs a number");
       parseDouble(c, v);
       uv.insert(uv.end(), {u, v});
     } else if (key == "vn") {
-      double x, y, z;
+      double x = 0, y = 0, z = 0;
       if (!parseDouble(c, x) || !parseDouble(c, y) || !parseDouble(c, z)) bad("normal needs three numbers");
       nrm.insert(nrm.end(), {x, y, z});
     } else if (key == "f") {

@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <array>
 #include <filesystem>
+#include <limits>
 
 namespace mien {
 
@@ -81,7 +82,8 @@ LandmarkSet landmarksFrom(const json& j, const std::string& path) {
     Landmark l;
     l.name = e["name"].get<std::string>();
     if (e.contains("vertex")) {
-      if (!e["vertex"].is_number_integer() || e["vertex"].get<long long>() < 0)
+      if (!e["vertex"].is_number_integer() || e["vertex"].get<long long>() < 0 ||
+          e["vertex"].get<long long>() > std::numeric_limits<int>::max())
         return bad("landmark '" + l.name + "' has a bad vertex id");
       l.vertex = e["vertex"].get<int>();
     } else if (e.contains("position") && e["position"].is_array() && e["position"].size() == 3) {
@@ -89,6 +91,7 @@ LandmarkSet landmarksFrom(const json& j, const std::string& path) {
         if (!e["position"][static_cast<size_t>(k)].is_number()) return bad("landmark '" + l.name + "' has a bad position");
         l.position[k] = e["position"][static_cast<size_t>(k)].get<double>();
       }
+      if (!l.position.allFinite()) return bad("landmark '" + l.name + "' has a position that is not finite");
     } else {
       return bad("landmark '" + l.name + "' has neither vertex nor position");
     }

@@ -22,6 +22,7 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <iostream>
 #include <map>
 #include <set>
 #include <thread>
@@ -315,8 +316,9 @@ TEST(Cli, EveryMalformedFileIsRefusedByEveryCommandThatTakesIt) {
       }
     }
   }
-  EXPECT_GE(files, 75);
-  EXPECT_GE(runs, 290);
+  std::cout << files << " malformed files, " << runs << " command runs\n";
+  EXPECT_GE(files, 86);
+  EXPECT_GE(runs, 340);
   const CliRun missing = run("info " + q(dir.file("nope.obj")), dir);
   EXPECT_EQ(missing.code, 3);
   EXPECT_NE(missing.err.find("does not exist"), std::string::npos);

@@ -6,6 +6,11 @@ Document::Document(QObject* parent) : QObject(parent) {
   connect(&m_undo, &QUndoStack::cleanChanged, this, [this](bool clean) { emit modifiedChanged(!clean); });
 }
 
+Document::~Document() {
+  m_undo.disconnect(this);
+  blockSignals(true);
+}
+
 const SourceMesh* Document::primaryMesh() const {
   if (const SourceMesh* t = m_project.find("template")) return t;
   return m_project.meshes.empty() ? nullptr : &m_project.meshes.front();

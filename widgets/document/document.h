@@ -28,6 +28,9 @@ class Document : public QObject {
   Q_OBJECT
  public:
   explicit Document(QObject* parent = nullptr);
+  /// Says nothing while it goes: the undo stack's last "clean changed" would otherwise reach windows
+  /// that are themselves being destroyed.
+  ~Document() override;
 
   [[nodiscard]] const Project& project() const { return m_project; }
   [[nodiscard]] const Selection& selection() const { return m_selection; }

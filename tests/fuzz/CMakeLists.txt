@@ -1,0 +1,36 @@
+# libFuzzer targets (MIEN_FUZZ=ON with clang; scripts/fuzz configures, builds, seeds and runs them).
+set(_fuzz_parsers landmarks regions tears performance formula project)
+set(_fuzz_formats obj gltf glb fbx dae ply stl off)
+set(MIEN_FUZZ_TARGETS "" CACHE INTERNAL "")
+function(mien_fuzz_target name)
+  add_executable(fuzz_${name} fuzz_targets.cpp)
+  target_link_libraries(fuzz_${name} PRIVATE mien::project mien::sample mien_warnings)
+  target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer)
+  set(MIEN_FUZZ_TARGETS ${MIEN_FUZZ_TARGETS} fuzz_${name} CACHE INTERNAL "")
+endfunction()
+foreach(p ${_fuzz_parsers})
+  mien_fuzz_target(${p})
+  string(TOUPPER ${p} _up)
+  target_compile_definitions(fuzz_${p} PRIVATE MIEN_FUZZ_${_up})
+endforeach()
+foreach(f ${_fuzz_formats})
+  mien_fuzz_target(import_${f})
+  target_compile_definitions(fuzz_import_${f} PRIVATE MIEN_FUZZ_FORMAT="${f}")
+endforeach()
+add_custom_target(fuzz_all DEPENDS ${MIEN_FUZZ_TARGETS})
+
+# A short run of every target in the test suite (label `fuzz`): seeds made once by a fixture, each
+# target for MIEN_FUZZ_SECONDS on a corpus kept in the build folder (it grows across runs).
+set(MIEN_FUZZ_SECONDS 15 CACHE STRING "Seconds each fuzz target runs in the test suite")
+if(MIEN_BUILD_TESTS)
+  set(_fz ${CMAKE_BINARY_DIR}/fuzz)
+  add_test(NAME fuzz_seeds COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/make_seeds.sh $<TARGET_FILE:mien-cli> ${PROJECT_SOURCE_DIR}
+    ${_fz}/seeds ${MIEN_SHARED_DATA})
+  set_tests_properties(fuzz_seeds PROPERTIES FIXTURES_SETUP fuzz_seeds LABELS fuzz)
+  foreach(t ${MIEN_FUZZ_TARGETS})
+    string(REGEX REPLACE "^fuzz_" "" _name ${t})
+    add_test(NAME ${t} COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/run_fuzz.sh $<TARGET_FILE:${t}> ${MIEN_FUZZ_SECONDS}
+      ${_fz}/corpus/${_name} ${_fz}/seeds/${_name} ${_fz}/findings/${_name})
+    set_tests_properties(${t} PROPERTIES FIXTURES_REQUIRED fuzz_seeds LABELS fuzz TIMEOUT 300)
+  endforeach()
+endif()
