@@ -13,6 +13,7 @@
 #include "core/io/performance_io.h"
 #include "core/io/scene_info.h"
 #include "core/io/scene_io.h"
+#include "core/project/project_file.h"
 
 #include <nlohmann/json.hpp>
 #include "core/sample/sample_head.h"
@@ -23,6 +24,7 @@
 #include <filesystem>
 #include <iostream>
 #include <mutex>
+#include <sstream>
 
 namespace mien::cli {
 
@@ -38,8 +40,50 @@ SampleHeadOptions sampleOptions(SampleTessellation tess, int vertices) {
 
 }  // namespace
 
+namespace {
+
+// A project's summary: its meshes by role (with what each holds), landmark sets, options and fit edits.
+std::string projectInfo(const std::string& file, const Project& p, bool asJson) {
+  nlohmann::json j{{"file", file}, {"format", "mien-project"}, {"meshes", nlohmann::json::array()}};
+  for (const SourceMesh& m : p.meshes) {
+    nlohmann::json e{{"role", m.role}, {"embedded", m.embedded}};
+    if (!m.path.empty()) e["path"] = m.path;
+    if (m.scene) {
+      e["meshes"] = m.scene->meshes.size();
+      e["vertices"] = m.scene->totalVertices();
+      size_t shapes = 0;
+      for (const MeshPart& part : m.scene->meshes) shapes += part.morphTargets.size();
+      e["morphTargets"] = shapes;
+      e["bones"] = m.scene->skeleton.joints.size();
+    }
+    j["meshes"].push_back(e);
+  }
+  j["landmarks"] = nlohmann::json::object();
+  for (const auto& [role, set] : p.landmarks) j["landmarks"][role] = set.landmarks.size();
+  j["options"] = p.options;
+  j["fitPins"] = p.fitPins.size();
+  j["maskEdits"] = p.maskExclude.size() + p.maskInclude.size();
+  if (asJson) return j.dump(1) + "\n";
+  std::ostringstream out;
+  out << file << " (Mien project)\n";
+  for (const auto& e : j["meshes"])
+    out << "  " << e["role"].get<std::string>() << ": " << (e["embedded"].get<bool>() ? "embedded" : e.value("path", "")) << ", "
+        << e.value("vertices", 0) << " vertices, " << e.value("morphTargets", 0) << " morph targets, " << e.value("bones", 0)
+        << " bones\n";
+  for (const auto& [role, n] : j["landmarks"].items()) out << "  landmarks on " << role << ": " << n.get<size_t>() << "\n";
+  out << "  options: " << p.options.size() << ", fit pins: " << p.fitPins.size()
+      << ", mask edits: " << j["maskEdits"].get<size_t>() << "\n";
+  return out.str();
+}
+
+}  // namespace
+
 int info(const std::string& file, bool json) {
   return guarded([&] {
+    if (fileExtension(file) == "mien") {
+      std::cout << projectInfo(file, loadProject(file), json);
+      return kExitOk;
+    }
     ConsoleProgress progress;
     const ImportResult r = importScene(file, {}, &progress);
     std::cout << (json ? sceneInfoJson(file, r) + "\n" : sceneInfoText(file, r));

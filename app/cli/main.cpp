@@ -22,8 +22,9 @@ int main(int argc, char** argv) {
 
   std::string file, in, out;
   bool json = false;
-  auto* cInfo = app.add_subcommand("info", "Summarise a scene file: meshes, morph targets, bones, animations, problems");
-  cInfo->add_option("FILE", file, "scene file (obj, gltf, glb, fbx, dae, ply, stl, off)")->required();
+  auto* cInfo = app.add_subcommand(
+      "info", "Summarise a scene file (meshes, morph targets, bones, animations, problems) or a Mien project (.mien)");
+  cInfo->add_option("FILE", file, "scene file (obj, gltf, glb, fbx, dae, ply, stl, off) or project (mien)")->required();
   cInfo->add_flag("--json", json, "print JSON instead of text");
 
   auto* cConvert = app.add_subcommand("convert", "Convert a scene file; the formats come from the extensions");

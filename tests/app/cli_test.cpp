@@ -137,6 +137,31 @@ TEST(Cli, SampleHeadsOfOtherIdentitiesForBatches) {
   EXPECT_FALSE(std::filesystem::exists(dir.file("bad.obj")));
 }
 
+TEST(Cli, InfoSummarisesAProject) {
+  test::TempDir dir;
+  ASSERT_EQ(
+      run("sample --out " + q(dir.file("head.glb")) + " --vertices 2000 --landmarks " + q(dir.file("marks.json")), dir).code, 0);
+  const auto marks = nlohmann::json::parse(std::ifstream(dir.file("marks.json")));
+  nlohmann::json project{{"format", "mien-project"},
+                         {"version", 1},
+                         {"meshes", {{{"role", "template"}, {"path", "head.glb"}}}},
+                         {"landmarks", {{"template", marks}}},
+                         {"options", {{"fit.iterations", "20"}}}};
+  test::writeText(dir.file("work.mien"), project.dump());
+  const CliRun r = run("info --json " + q(dir.file("work.mien")), dir);
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["format"], "mien-project");
+  ASSERT_EQ(j["meshes"].size(), 1u);
+  EXPECT_EQ(j["meshes"][0]["role"], "template");
+  EXPECT_EQ(j["meshes"][0]["morphTargets"], 6);
+  EXPECT_EQ(j["landmarks"]["template"], 25);
+  EXPECT_EQ(j["options"]["fit.iterations"], "20");
+  const CliRun text = run("info " + q(dir.file("work.mien")), dir);
+  EXPECT_EQ(text.code, 0);
+  EXPECT_NE(text.out.find("landmarks on template: 25"), std::string::npos) << text.out;
+}
+
 TEST(Cli, UsageErrorsExitTwo) {
   test::TempDir dir;
   EXPECT_EQ(run("", dir).code, 2);
@@ -256,7 +281,7 @@ std::string demoFolder(const test::TempDir& dir) {
 // within two minutes with one line naming the file, and leaves nothing in the output folder. Meshes go
 // through info, convert, rig, tears, detail and transfer (as the target); landmarks/ through transfer
 // (either side), rig, tears and detail; regions/ through detail (morph targets, and maps); tears/
-// through tears.
+// through tears; projects/ through info.
 TEST(Cli, EveryMalformedFileIsRefusedByEveryCommandThatTakesIt) {
   test::TempDir dir;
   const std::string d = demoFolder(dir);
@@ -300,6 +325,7 @@ TEST(Cli, EveryMalformedFileIsRefusedByEveryCommandThatTakesIt) {
   commands["tears"] = [&](const std::string& f) {
     return std::vector<std::string>{"tears " + T + " --tears " + f + " --out " + out};
   };
+  commands["projects"] = [&](const std::string& f) { return std::vector<std::string>{"info " + f, "info --json " + f}; };
   int files = 0, runs = 0;
   for (const auto& [folder, make] : commands) {
     for (const auto& e : std::filesystem::directory_iterator(test::testData(folder.empty() ? "bad" : "bad/" + folder))) {
@@ -317,8 +343,8 @@ TEST(Cli, EveryMalformedFileIsRefusedByEveryCommandThatTakesIt) {
     }
   }
   std::cout << files << " malformed files, " << runs << " command runs\n";
-  EXPECT_GE(files, 86);
-  EXPECT_GE(runs, 340);
+  EXPECT_GE(files, 106);
+  EXPECT_GE(runs, 390);
   const CliRun missing = run("info " + q(dir.file("nope.obj")), dir);
   EXPECT_EQ(missing.code, 3);
   EXPECT_NE(missing.err.find("does not exist"), std::string::npos);
