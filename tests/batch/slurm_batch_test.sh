@@ -32,6 +32,14 @@ fail() {
   for f in "$T"/log/*.log; do echo "--- $f" >&2; tail -20 "$f" >&2; done
   exit 1
 }
+# Waits until no job is queued or running (at most 10 minutes).
+drain() {
+  for i in $(seq 1 600); do
+    [ -z "$(squeue -h 2> /dev/null)" ] && return 0
+    sleep 1
+  done
+  fail "the queue did not drain in 10 minutes"
+}
 mkdir -p "$T/state" "$T/spool" "$T/log"
 dd if=/dev/urandom bs=1 count=1024 of="$T/munge.key" 2> /dev/null
 chmod 400 "$T/munge.key"
@@ -115,12 +123,7 @@ for i in $(seq 1 600); do
   sleep 0.1
 done
 [ "$killed" = 1 ] || fail "task 3 finished before it could be killed"
-# Wait for the array to drain.
-for i in $(seq 1 600); do
-  [ -z "$(squeue -h 2> /dev/null)" ] && break
-  sleep 1
-done
-[ -z "$(squeue -h)" ] || fail "the array did not finish in 10 minutes"
+drain  # the array
 seconds=$(($(date +%s) - start))
 status=$("$cli" batch status "$plan") || fail "status"
 echo "$status"
@@ -138,10 +141,7 @@ done
 again=$("$cli" batch submit "$plan" --slurm --partition mien) || fail "second submit"
 echo "$again"
 echo "$again" | grep -q "Submitted 1 tasks" || fail "the second submit should send only the failed task"
-for i in $(seq 1 120); do
-  [ -z "$(squeue -h 2> /dev/null)" ] && break
-  sleep 1
-done
+drain
 "$cli" batch status "$plan" | grep -q "8 done, 1 failed" || fail "the second submit changed the outcome"
 "$cli" batch collect "$plan" --report "$T/report.json" || fail "collect"
 python3 - "$T/report.json" <<'PY' || fail "the report"
@@ -185,11 +185,7 @@ iplan="$T/ict_plan"
 "$cli" batch plan "$ijob/job.json" --out "$iplan" || fail "ICT plan"
 start=$(date +%s)
 "$cli" batch submit "$iplan" --slurm --partition mien --max-parallel 2 || fail "ICT submit"
-for i in $(seq 1 600); do
-  [ -z "$(squeue -h 2> /dev/null)" ] && break
-  sleep 1
-done
-[ -z "$(squeue -h)" ] || fail "the ICT array did not finish in 10 minutes"
+drain
 iseconds=$(($(date +%s) - start))
 "$cli" batch status "$iplan" | grep -q "6 tasks: 6 done, 0 failed" || fail "the ICT identities did not all finish"
 "$cli" batch collect "$iplan" --report "$T/ict_report.json" || fail "ICT collect"
