@@ -55,9 +55,18 @@ void collect(const aiNode* n, int parent, const Affine3& parentGlobal, std::vect
 // order), with every face index checked against the vertex count. Nothing is built; any mismatch is
 // a clear error.
 void checkPly(const std::string& path, const std::string& bytes) {
-  const auto end = bytes.find("end_header");
+  // end_header on a line of its own (Assimp spun on one at the end of a property line).
+  size_t end = std::string::npos;
+  for (size_t at = bytes.find("\nend_header"); at != std::string::npos; at = bytes.find("\nend_header", at + 1)) {
+    size_t after = at + 11;
+    while (after < bytes.size() && (bytes[after] == ' ' || bytes[after] == '\r')) ++after;
+    if (after >= bytes.size() || bytes[after] == '\n') {
+      end = at + 1;
+      break;
+    }
+  }
   if (bytes.rfind("ply", 0) != 0 || end == std::string::npos)
-    throw IoError(path, "not a PLY file (no 'ply' magic or no end_header)");
+    throw IoError(path, "not a PLY file (no 'ply' magic or no end_header line)");
   struct Property {
     std::string name;
     int size = 0, countSize = 0;  // countSize > 0: a list
@@ -181,7 +190,7 @@ void checkPly(const std::string& path, const std::string& bytes) {
         const double n = next(prop.countSize, false, prop.countSigned);
         if (!(n >= 0 && n <= 1e6) || n != std::floor(n))
           throw IoError(path, "PLY list in element '" + e.name + "' has a bad length");
-        const bool indices = faces && (prop.name == "vertex_indices" || prop.name == "vertex_index");
+        const bool indices = faces && !prop.isFloat;  // a face's integer list: its vertex indices, whatever its name
         for (long long k = 0; k < static_cast<long long>(n); ++k) {
           const double v = next(prop.size, prop.isFloat, prop.isSigned);
           if (indices && !(v >= 0 && v < static_cast<double>(vertices) && v == std::floor(v)))

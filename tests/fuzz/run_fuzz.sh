@@ -2,18 +2,20 @@
 # Runs one fuzz target for SECONDS on its corpus (CORPUS, grown in place) and seeds. Any crash,
 # sanitizer report, leak, out-of-memory (2 GB) or hang (10 s for one input) fails, with the input kept
 # in FINDINGS. Prints executions, coverage (edges reached) and the corpus size.
-# Usage: run_fuzz.sh FUZZER SECONDS CORPUS SEEDS FINDINGS
+# SEED (optional, default 0: a random one) fixes libFuzzer's mutations, so a short run repeats.
+# Usage: run_fuzz.sh FUZZER SECONDS CORPUS SEEDS FINDINGS [SEED]
 set -eu
 fuzzer=$1
 seconds=$2
 corpus=$3
 seeds=$4
 findings=$5
+seed=${6:-0}
 name=$(basename "$fuzzer")
 mkdir -p "$corpus" "$findings"
 log=$findings/$name.log
 status=0
-"$fuzzer" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -max_len=1048576 -print_final_stats=1 \
+"$fuzzer" -seed="$seed" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -max_len=1048576 -print_final_stats=1 \
   -artifact_prefix="$findings/" "$corpus" "$seeds" > "$log" 2>&1 || status=$?
 if [ "$status" != 0 ]; then
   echo "$name: FOUND A PROBLEM (exit $status; input in $findings, log $log)"
