@@ -39,6 +39,8 @@ mien_test(core_transfer_test SOURCES core/transfer/align_test.cpp core/transfer/
 mien_test(core_anim_test SOURCES core/anim/handle_deform_test.cpp core/anim/shape_edit_test.cpp core/anim/performance_test.cpp
   LIBS mien::anim mien::sample LABELS unit)
 mien_test(core_project_test SOURCES core/project/project_file_test.cpp LIBS mien::project LABELS unit)
+# A million-vertex head through every long stage, each cancelled half-way (minutes).
+mien_test(large_head_test SOURCES core/large_head_test.cpp LIBS mien::project mien::rig mien::transfer LABELS slow)
 
 if(MIEN_HAVE_SHARED_DATA)
   mien_test(real_mesh_test SOURCES core/io/real_mesh_test.cpp LIBS mien::spatial LABELS real-data)

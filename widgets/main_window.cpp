@@ -105,7 +105,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     m_cancel->hide();
     m_progress.reset();
     statusBar()->showMessage(r.message, 10000);
-    if (!r.ok && r.message != tr("Cancelled")) QMessageBox::warning(this, tr("Mien"), r.message);
+    if (!r.ok && r.message != tr("Cancelled") && m_errorDialogs) QMessageBox::warning(this, tr("Mien"), r.message);
     if (r.ok && r.apply) r.apply();
     if (!r.ok) {
       emit sceneLoaded(false, r.message);

@@ -74,6 +74,9 @@ class MainWindow : public QMainWindow {
   [[nodiscard]] bool recoveryAvailable() const;
   /// Opens the recovery file as an unsaved project (Save asks where to write it).
   void restoreRecovery();
+  /// Whether a failed job also shows a message box (on by default; off for scripted runs, which
+  /// report on stderr). The status bar and the result signals say it either way.
+  void setErrorDialogs(bool on) { m_errorDialogs = on; }
 
  signals:
   /// Emitted after a file or the sample was shown (ok) or failed (with the message).
@@ -106,6 +109,7 @@ class MainWindow : public QMainWindow {
 
   Document* m_doc = nullptr;
   Autosave* m_autosave = nullptr;
+  bool m_errorDialogs = true;
   Viewport* m_viewport = nullptr;
   SplitView* m_split = nullptr;
   static constexpr int kToolCount = 9;

@@ -164,14 +164,17 @@ int transfer(const TransferArgs& args) {
     MeshPart& dest = out.meshes.front();
     const auto readoutStart = std::chrono::steady_clock::now();
     std::unique_ptr<TargetReadout> readout;
-    if (onTarget) readout = std::make_unique<TargetReadout>(r, tmpl.faces, target.positions, target.faces);
+    SubProgress readoutProgress(&progress, 0.6, 0.65);
+    if (onTarget)
+      readout = std::make_unique<TargetReadout>(r, tmpl.faces, target.positions, target.faces, 0.01, 0.04, readoutProgress.get());
     std::unique_ptr<DeformationTransfer> gradients;
     if (args.method == "deformation") gradients = std::make_unique<DeformationTransfer>(r, tmpl.faces);
     const double readoutSeconds = seconds(readoutStart);
     nlohmann::json perExpression = nlohmann::json::array();
     std::vector<MorphTarget> copied;
     for (size_t e = 0; e < expressions.size(); ++e) {
-      checkpoint(&progress, 0.6 + 0.3 * static_cast<double>(e) / static_cast<double>(expressions.size()), "copying expressions");
+      checkpoint(&progress, 0.65 + 0.25 * static_cast<double>(e) / static_cast<double>(expressions.size()),
+                 "copying expressions");
       const auto t = std::chrono::steady_clock::now();
       MatrixX3d d =
           gradients ? gradients->apply(expressions[e].deltas) : copyExpressionDelta(r, tmpl.faces, expressions[e].deltas);

@@ -107,6 +107,18 @@ int main(int argc, char** argv) {
   QCommandLineOption takeTime(QStringLiteral("take-time"),
                               QApplication::translate("main", "With --take: the time of the take to show, in seconds"),
                               QStringLiteral("seconds"));
+  QCommandLineOption saveAsOption(
+      QStringLiteral("save-as"),
+      QApplication::translate("main",
+                              "Save the project to this file once the scene is shown (rigged with --auto-rig), then quit"),
+      QStringLiteral("file"));
+  QCommandLineOption exportOption(
+      QStringLiteral("export"),
+      QApplication::translate("main",
+                              "Export the template to this file once the scene is shown (and saved with --save-as), then quit"),
+      QStringLiteral("file"));
+  parser.addOption(saveAsOption);
+  parser.addOption(exportOption);
   parser.addOptions({sample,        open,        shot,        size,      wire,       landmarksTool,
                      previewOption, frames,      viewOption,  rigOption, poseOption, detailOption,
                      detailTime,    layerOption, tearsOption, tearsFile, tearsTime,  expressionsOption,
@@ -126,7 +138,9 @@ int main(int argc, char** argv) {
   if (parser.isSet(wire)) window.setWireframe(true);
   if (parser.isSet(landmarksTool)) window.setTool(mien::widgets::MainWindow::Tool::Landmarks);
   // A recovery file left by a run of Mien that did not end cleanly: offer it back first.
-  if (window.recoveryAvailable() && !parser.isSet(shot) && !parser.isSet(frames)) {
+  const bool scripted = parser.isSet(saveAsOption) || parser.isSet(exportOption);
+  if (scripted) window.setErrorDialogs(false);  // a scripted run reports on stderr, never waits on a dialog
+  if (window.recoveryAvailable() && !parser.isSet(shot) && !parser.isSet(frames) && !scripted) {
     const auto answer =
         QMessageBox::question(&window, QApplication::translate("main", "Mien"),
                               QApplication::translate("main", "Mien did not close cleanly last time. Restore the unsaved work?"),
@@ -329,6 +343,51 @@ int main(int argc, char** argv) {
                        [start](bool ok) { QTimer::singleShot(0, [start, ok] { start(ok, QStringLiteral("the rig failed")); }); });
     else
       QObject::connect(&window, &mien::widgets::MainWindow::sceneLoaded, ready, start);
+  }
+  // --save-as, then --export: each through the same background jobs as File > Save As and File > Export,
+  // announced on stderr as it starts and as it ends; the exit code says whether both worked.
+  if (scripted) {
+    const QString savePath = parser.value(saveAsOption), exportPath = parser.value(exportOption);
+    QObject* ready = &window;
+    if (parser.isSet(rigOption)) ready = window.findChild<mien::widgets::BonesDock*>();
+    auto fail = [](const QString& message) {
+      std::fprintf(stderr, "mien: %s\n", message.toLocal8Bit().constData());
+      QApplication::exit(3);
+    };
+    auto exportNow = [&window, exportPath, fail] {
+      if (exportPath.isEmpty()) {
+        QApplication::exit(0);
+        return;
+      }
+      QObject::connect(&window, &mien::widgets::MainWindow::exported, &window, [fail](bool ok, const QString& message) {
+        if (!ok) return fail(message);
+        std::fprintf(stderr, "mien: %s\n", message.toLocal8Bit().constData());
+        QApplication::exit(0);
+      });
+      std::fprintf(stderr, "mien: exporting %s\n", exportPath.toLocal8Bit().constData());
+      window.exportTo(exportPath, mien::widgets::ExportSettings{});
+    };
+    auto begin = [&window, savePath, exportNow, fail](bool ok, const QString& message) {
+      if (!ok) return fail(message);
+      if (savePath.isEmpty()) return exportNow();
+      QObject::connect(&window, &mien::widgets::MainWindow::projectSaved, &window,
+                       [savePath, exportNow, fail](bool saved, const QString& what) {
+                         if (!saved) return fail(what);
+                         std::fprintf(stderr, "mien: saved %s\n", savePath.toLocal8Bit().constData());
+                         exportNow();
+                       });
+      std::fprintf(stderr, "mien: saving %s\n", savePath.toLocal8Bit().constData());
+      window.saveProjectAs(savePath);
+    };
+    // Queued: the job that emitted the signal has finished before the next one starts.
+    auto later = [begin](bool ok, const QString& message) {
+      QTimer::singleShot(0, [begin, ok, message] { begin(ok, message); });
+    };
+    if (parser.isSet(rigOption))
+      QObject::connect(window.findChild<mien::widgets::BonesDock*>(), &mien::widgets::BonesDock::rigged, ready,
+                       [later](bool ok) { later(ok, QStringLiteral("the rig failed")); });
+    else
+      QObject::connect(&window, &mien::widgets::MainWindow::sceneLoaded, ready, later);
   }
   return QApplication::exec();
 }

@@ -3,8 +3,12 @@
 /// `Progress*` that may be null; `checkpoint()` is the one call sites use.
 
 #include <atomic>
+#include <chrono>
 #include <functional>
+#include <future>
+#include <memory>
 #include <string>
+#include <thread>
 
 namespace mien {
 
@@ -35,6 +39,22 @@ class Progress {
 /// Reports `fraction` to `progress` (if any) and throws Cancelled when it was cancelled.
 /// \throws Cancelled
 void checkpoint(Progress* progress, double fraction, const std::string& stage = {});
+
+/// Runs `work`, one call of a library that has no checkpoints of its own (a sparse factorisation),
+/// on a thread of its own while this thread waits, checking `progress` every 50 ms. On Cancel this
+/// thread throws Cancelled at once and the work finishes in the background, its result dropped: it
+/// must own everything it touches (capture by value or shared_ptr). A null `progress`: runs here.
+/// \throws Cancelled, or what `work` throws
+template <typename Work>
+auto runCancellable(Progress* progress, double fraction, const std::string& stage, Work work) -> decltype(work()) {
+  using Result = decltype(work());
+  if (!progress) return work();
+  auto task = std::make_shared<std::packaged_task<Result()>>(std::move(work));
+  std::future<Result> done = task->get_future();
+  std::thread([task] { (*task)(); }).detach();
+  while (done.wait_for(std::chrono::milliseconds(50)) != std::future_status::ready) checkpoint(progress, fraction, stage);
+  return done.get();
+}
 
 /// Maps a sub-task's [0, 1] onto [begin, end] of a parent's progress.
 class SubProgress : public Progress {

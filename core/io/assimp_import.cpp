@@ -54,7 +54,7 @@ void collect(const aiNode* n, int parent, const Affine3& parentGlobal, std::vect
 // properties, then every element's values (ASCII numbers, or binary of the declared types and byte
 // order), with every face index checked against the vertex count. Nothing is built; any mismatch is
 // a clear error.
-void checkPly(const std::string& path, const std::string& bytes) {
+void checkPly(const std::string& path, const std::string& bytes, long long maxVertices) {
   // end_header on a line of its own (Assimp spun on one at the end of a property line).
   size_t end = std::string::npos;
   for (size_t at = bytes.find("\nend_header"); at != std::string::npos; at = bytes.find("\nend_header", at + 1)) {
@@ -141,6 +141,9 @@ void checkPly(const std::string& path, const std::string& bytes) {
         throw IoError(path, std::string("PLY vertices have no ") + axis + " property");
   }
   if (vertices <= 0) throw IoError(path, "PLY header declares no vertices");
+  if (vertices > maxVertices)
+    throw IoError(path, "PLY header declares " + std::to_string(vertices) + " vertices, more than the limit of " +
+                            std::to_string(maxVertices));
   const bool ascii = format == "ascii", big = format == "binary_big_endian";
   if (!ascii && !big && format != "binary_little_endian")
     throw IoError(path, "PLY header has an unknown format '" + format + "'");
@@ -201,7 +204,7 @@ void checkPly(const std::string& path, const std::string& bytes) {
 }
 
 // The same for OFF: Assimp allocates what the header's vertex and face counts say before reading any.
-void checkOffHeader(const std::string& path, const std::string& bytes) {
+void checkOffHeader(const std::string& path, const std::string& bytes, long long maxVertices) {
   const auto magic = bytes.find("OFF");
   if (magic == std::string::npos || magic > 4) throw IoError(path, "not an OFF file (no 'OFF' magic)");
   std::string head = bytes.substr(magic + 3, 4096);
@@ -212,6 +215,9 @@ void checkOffHeader(const std::string& path, const std::string& bytes) {
   long long nv = -1, nf = -1;
   counts >> nv >> nf;
   if (!counts || nv < 0 || nf < 0) throw IoError(path, "OFF header has no vertex and face counts");
+  if (nv > maxVertices)
+    throw IoError(
+        path, "OFF header declares " + std::to_string(nv) + " vertices, more than the limit of " + std::to_string(maxVertices));
   // At least "0 0 0\n" per vertex and "1 0\n" per face.
   if (static_cast<double>(nv) * 6 + static_cast<double>(nf) * 4 > static_cast<double>(bytes.size()) + 16)
     throw IoError(path, "OFF header declares " + std::to_string(nv) + " vertices and " + std::to_string(nf) +
@@ -247,15 +253,28 @@ void checkColladaIndices(const std::string& path, const std::string& bytes) {
   }
 }
 
+// A binary STL holds three corners per triangle; its count (after the 80-byte header) gives the
+// vertices before Assimp allocates them.
+void checkStlCount(const std::string& path, const std::string& bytes, long long maxVertices) {
+  if (bytes.size() < 84) return;
+  std::uint32_t triangles = 0;
+  for (int i = 3; i >= 0; --i) triangles = (triangles << 8) | static_cast<unsigned char>(bytes[80 + static_cast<size_t>(i)]);
+  // Binary when the size matches the count (a binary header may begin with "solid" too).
+  const bool binary = bytes.size() == 84 + 50ULL * triangles;
+  if (binary && 3LL * triangles > maxVertices)
+    throw IoError(path, "STL header declares " + std::to_string(triangles) + " triangles (" + std::to_string(3LL * triangles) +
+                            " corners), more than the limit of " + std::to_string(maxVertices) + " vertices");
+}
+
 }  // namespace
 
 ImportResult readWithAssimp(const std::string& path, const std::string& bytes, const ImportOptions& options) {
-  (void)options;
   Assimp::Importer importer;
   importer.SetPropertyBool(AI_CONFIG_IMPORT_FBX_PRESERVE_PIVOTS, false);
   const std::string ext = fileExtension(path);
-  if (ext == "ply") checkPly(path, bytes);
-  if (ext == "off") checkOffHeader(path, bytes);
+  if (ext == "ply") checkPly(path, bytes, options.maxVertices);
+  if (ext == "off") checkOffHeader(path, bytes, options.maxVertices);
+  if (ext == "stl") checkStlCount(path, bytes, options.maxVertices);
   if (ext == "dae") checkColladaIndices(path, bytes);
   const unsigned flags = aiProcess_JoinIdenticalVertices | aiProcess_ValidateDataStructure;
   const aiScene* s = importer.ReadFileFromMemory(bytes.data(), bytes.size(), flags, ext.c_str());

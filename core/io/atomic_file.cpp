@@ -2,6 +2,7 @@
 
 #include "core/base/errors.h"
 
+#include <algorithm>
 #include <cerrno>
 #include <cstdio>
 #include <cstdlib>
@@ -21,7 +22,7 @@ namespace {
 std::string errnoText() { return std::strerror(errno); }
 }  // namespace
 
-void writeFileAtomic(const std::string& path, std::string_view bytes) {
+void writeFileAtomic(const std::string& path, std::string_view bytes, Progress* progress) {
   namespace fs = std::filesystem;
   const fs::path target(path);
   fs::path dir = target.parent_path();
@@ -55,17 +56,37 @@ void writeFileAtomic(const std::string& path, std::string_view bytes) {
     ::unlink(tmp.c_str());
     throw IoError(path, why);
   };
+  // In chunks: between them a cancel is honoured (the temporary file goes, the previous file stays),
+  // and each chunk's writeback starts at once, so the flush at the end has little left to do.
+  constexpr std::size_t kChunk = std::size_t{8} << 20;
+  const auto cancelled = [&](double fraction) {
+    if (!progress) return;
+    progress->report(fraction, "writing");  // a sub-progress learns of its parent's cancel here
+    if (!progress->cancelled()) return;
+    ::close(fd);
+    ::unlink(tmp.c_str());
+    throw Cancelled();
+  };
   const char* p = bytes.data();
   std::size_t left = bytes.size();
   while (left > 0) {
-    const ssize_t n = ::write(fd, p, left);
-    if (n < 0) {
-      if (errno == EINTR) continue;
-      fail("write failed (" + errnoText() + ")");
+    cancelled(static_cast<double>(bytes.size() - left) / static_cast<double>(bytes.size()));
+    const std::size_t chunk = std::min(left, kChunk);
+    const off_t at = static_cast<off_t>(p - bytes.data());
+    std::size_t done = 0;
+    while (done < chunk) {
+      const ssize_t n = ::write(fd, p + done, chunk - done);
+      if (n < 0) {
+        if (errno == EINTR) continue;
+        fail("write failed (" + errnoText() + ")");
+      }
+      done += static_cast<std::size_t>(n);
     }
-    p += n;
-    left -= static_cast<std::size_t>(n);
+    ::sync_file_range(fd, at, static_cast<off_t>(chunk), SYNC_FILE_RANGE_WRITE);
+    p += chunk;
+    left -= chunk;
   }
+  cancelled(1.0);
   // Keep the permissions an existing file had; new files get the usual 0644 less the umask.
   struct stat st {};
   mode_t mode = 0644;

@@ -5,14 +5,18 @@
 /// whole, and its temporary file (`.NAME.tmp-PID-XXXXXX`, named after the writer's process) is removed
 /// by the next write of that file once that process is gone.
 
+#include "core/base/progress.h"
+
 #include <string>
 #include <string_view>
 
 namespace mien {
 
-/// Writes `bytes` to `path` atomically.
-/// \throws IoError when the folder is missing or unwritable, or the disk is full
-void writeFileAtomic(const std::string& path, std::string_view bytes);
+/// Writes `bytes` to `path` atomically. `progress` (may be null) sees the bytes written; a cancel
+/// before the flush removes the temporary file and throws Cancelled (the previous file stays), a
+/// cancel after it is too late and the write completes.
+/// \throws IoError when the folder is missing or unwritable, or the disk is full; Cancelled
+void writeFileAtomic(const std::string& path, std::string_view bytes, Progress* progress = nullptr);
 
 /// Reads a whole file.
 /// \param maxBytes files larger than this are refused (a clear error instead of exhausting memory)

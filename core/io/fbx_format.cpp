@@ -78,7 +78,8 @@ Vec3 eulerXYZ(const Quat& q, const Vec3& previous) {
 
 class FbxDocument {
  public:
-  FbxDocument(const Scene& scene, bool dualQuaternion) : m_scene(scene), m_dualQuaternion(dualQuaternion) {}
+  FbxDocument(const Scene& scene, bool dualQuaternion, Progress* progress)
+      : m_scene(scene), m_dualQuaternion(dualQuaternion), m_progress(progress) {}
 
   std::string encode(ExportResult& result) {
     (void)result;
@@ -128,6 +129,7 @@ class FbxDocument {
     std::vector<std::vector<std::int64_t>> channels(m_scene.meshes.size());
     for (size_t mi = 0; mi < m_scene.meshes.size(); ++mi) {
       const MeshPart& mesh = m_scene.meshes[mi];
+      checkpoint(m_progress, 0.8 * static_cast<double>(mi) / static_cast<double>(m_scene.meshes.size()), "encoding FBX");
       if (mesh.faces.empty()) continue;
       const std::int64_t model = next();
       Node& m = objects.add("Model", model, objectName(mesh.name, "Model"), std::string("Mesh"));
@@ -159,6 +161,7 @@ class FbxDocument {
     for (const auto& anim : m_scene.animations) animationNodes(anim, jointModel, channels);
     definitions(root);
 
+    checkpoint(m_progress, 0.8, "encoding FBX");
     fbx::Encoder e;
     const char magic[] = "Kaydara FBX Binary  \x00\x1a\x00";
     e.pod(magic, sizeof magic - 1);
@@ -273,6 +276,7 @@ class FbxDocument {
     for (Eigen::Index i = 0; i < mesh.positions.rows(); ++i)
       for (int k = 0; k < 3; ++k) v[static_cast<size_t>(3 * i + k)] = mesh.positions(i, k);
     g.add("Vertices", Node::Array(std::move(v)));
+    checkpoint(m_progress, 0.1, "encoding FBX geometry");
     std::vector<std::int32_t> pvi;
     pvi.reserve(static_cast<size_t>(mesh.faces.corners()));
     for (int f = 0; f < mesh.faces.size(); ++f) {
@@ -280,8 +284,10 @@ class FbxDocument {
       for (size_t k = 0; k < face.size(); ++k) pvi.push_back(k + 1 == face.size() ? ~face[k] : face[k]);
     }
     g.add("PolygonVertexIndex", Node::Array(std::move(pvi)));
+    checkpoint(m_progress, 0.2, "encoding FBX geometry");
     g.add("GeometryVersion", std::int32_t{124});
     const MatrixX3d smooth = mesh.cornerNormals.rows() == 0 ? smoothNormals(mesh.positions, mesh.faces) : MatrixX3d();
+    checkpoint(m_progress, 0.25, "encoding FBX geometry");
     std::vector<double> n;
     n.reserve(static_cast<size_t>(mesh.faces.corners()) * 3);
     for (int k = 0; k < mesh.faces.corners(); ++k) {
@@ -296,6 +302,7 @@ class FbxDocument {
     ln.add("MappingInformationType", std::string("ByPolygonVertex"));
     ln.add("ReferenceInformationType", std::string("Direct"));
     ln.add("Normals", Node::Array(std::move(n)));
+    checkpoint(m_progress, 0.3, "encoding FBX geometry");
     const bool uvs = mesh.cornerUVs.rows() == mesh.faces.corners() && mesh.faces.corners() > 0;
     if (uvs) {
       // Distinct UV values, indexed per corner.
@@ -315,6 +322,7 @@ class FbxDocument {
       lu.add("ReferenceInformationType", std::string("IndexToDirect"));
       lu.add("UV", Node::Array(std::move(uv)));
       lu.add("UVIndex", Node::Array(std::move(index)));
+      checkpoint(m_progress, 0.35, "encoding FBX geometry");
     }
     if (!mesh.material.empty()) {
       Node& lm = g.add("LayerElementMaterial", std::int32_t{0});
@@ -365,6 +373,7 @@ class FbxDocument {
     }
     for (size_t j = 0; j < nj; ++j) {
       if (idx[j].empty()) continue;
+      checkpoint(m_progress, 0.4, "encoding FBX skin");
       const std::int64_t cluster = next();
       Node& c =
           m_objects->add("Deformer", cluster, objectName(m_scene.skeleton.joints[j].name, "SubDeformer"), std::string("Cluster"));
@@ -387,6 +396,7 @@ class FbxDocument {
     connect(bs, geometry);
     std::vector<std::int64_t> channels;
     for (const auto& t : mesh.morphTargets) {
+      checkpoint(m_progress, 0.4, "encoding FBX shapes");
       const std::int64_t ch = next();
       Node& c = m_objects->add("Deformer", ch, objectName(t.name, "SubDeformer"), std::string("BlendShapeChannel"));
       c.add("Version", std::int32_t{100});
@@ -493,6 +503,7 @@ class FbxDocument {
 
   const Scene& m_scene;
   bool m_dualQuaternion = false;
+  Progress* m_progress = nullptr;
   Node* m_objects = nullptr;
   Node* m_connections = nullptr;
   std::int64_t m_nextId = 1000000;
@@ -500,8 +511,8 @@ class FbxDocument {
 
 }  // namespace
 
-std::string writeFbx(const Scene& scene, ExportResult& result, bool dualQuaternion) {
-  return FbxDocument(scene, dualQuaternion).encode(result);
+std::string writeFbx(const Scene& scene, ExportResult& result, bool dualQuaternion, Progress* progress) {
+  return FbxDocument(scene, dualQuaternion, progress).encode(result);
 }
 
 }  // namespace mien::detail

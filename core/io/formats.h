@@ -12,14 +12,15 @@ namespace mien::detail {
 ImportResult readObj(const std::string& path, std::string_view bytes, const ImportOptions& options, Progress* progress);
 std::string writeObj(const Scene& scene, const ExportOptions& options, ExportResult& result);
 
-ImportResult readGltf(const std::string& path, const std::string& bytes, bool binary, const ImportOptions& options);
+ImportResult readGltf(const std::string& path, const std::string& bytes, bool binary, const ImportOptions& options,
+                      Progress* progress = nullptr);
 std::string writeGltf(const Scene& scene, bool binary, const ExportOptions& options, Progress* progress, ExportResult& result);
 
 /// Binary FBX 7.x read by Mien, ASCII FBX through Assimp (fbx_reader.cpp).
 ImportResult readFbx(const std::string& path, const std::string& bytes, const ImportOptions& options);
 
 /// Binary FBX 7.4 (fbx_format.cpp).
-std::string writeFbx(const Scene& scene, ExportResult& result, bool dualQuaternion = false);
+std::string writeFbx(const Scene& scene, ExportResult& result, bool dualQuaternion = false, Progress* progress = nullptr);
 
 ImportResult readWithAssimp(const std::string& path, const std::string& bytes, const ImportOptions& options);
 std::string writeWithAssimp(const Scene& scene, const std::string& format, ExportResult& result);

@@ -526,7 +526,8 @@ Affine3 nodeLocal(const tinygltf::Node& n) {
 
 }  // namespace
 
-ImportResult readGltf(const std::string& path, const std::string& bytes, bool binary, const ImportOptions& options) {
+ImportResult readGltf(const std::string& path, const std::string& bytes, bool binary, const ImportOptions& options,
+                      Progress* progress) {
   (void)options;
   tinygltf::TinyGLTF loader;
   loader.SetImageLoader(skipImages, nullptr);
@@ -542,6 +543,15 @@ ImportResult readGltf(const std::string& path, const std::string& bytes, bool bi
     std::string first = err.substr(0, err.find('\n'));
     throw IoError(path, "not a valid glTF file (" + (first.empty() ? std::string("parse error") : first) + ")");
   }
+  // Checkpoints between the steps of each mesh (a fraction of a second apart on a million vertices).
+  checkpoint(progress, 0.3, "reading meshes");
+  size_t meshNodesDone = 0, meshNodes = 0;
+  for (const auto& node : model.nodes) meshNodes += node.mesh >= 0 ? 1 : 0;
+  const auto step = [&](double within, const char* stage) {
+    checkpoint(progress,
+               0.3 + 0.65 * (static_cast<double>(meshNodesDone) + within) / static_cast<double>(std::max<size_t>(meshNodes, 1)),
+               stage);
+  };
   ImportResult result;
   const AccessorReader reader(model, path);
   const auto nNodes = model.nodes.size();
@@ -623,6 +633,7 @@ ImportResult readGltf(const std::string& path, const std::string& bytes, bool bi
     size_t targetCount = 0;
     bool firstPrim = true;
     for (const auto& prim : gmesh.primitives) {
+      step(0.0, "reading meshes");
       if (prim.material >= 0 && static_cast<size_t>(prim.material) < model.materials.size() && part.material.empty()) {
         // The first primitive's material stands for the part's.
         const tinygltf::Material& mat = model.materials[static_cast<size_t>(prim.material)];
@@ -670,6 +681,7 @@ ImportResult readGltf(const std::string& path, const std::string& bytes, bool bi
         throw IoError(path, "mesh '" + part.name + "' has primitives with different morph target counts");
       }
       for (size_t t = 0; t < targetCount; ++t) {
+        step(0.1, "reading morph targets");
         const auto it = prim.targets[t].find("POSITION");
         std::vector<double> d = it != prim.targets[t].end() ? reader.read(it->second, 3) : std::vector<double>(nv * 3, 0.0);
         if (d.size() != nv * 3) throw IoError(path, "morph target has the wrong vertex count");
@@ -692,6 +704,7 @@ ImportResult readGltf(const std::string& path, const std::string& bytes, bool bi
     if (base == 0) continue;
 
     // Weld the split vertices back onto the source vertices Mien recorded, when present and sane.
+    step(0.4, "welding");
     std::vector<int> toSource(base);
     int sourceCount = static_cast<int>(base);
     if (hasId) {
@@ -747,6 +760,7 @@ ImportResult readGltf(const std::string& path, const std::string& bytes, bool bi
       }
     }
     for (size_t t = 0; t < targetCount; ++t) {
+      step(0.7, "reading morph targets");
       MorphTarget mt;
       mt.name = t < targetNames.size() ? targetNames[t] : "target" + std::to_string(t);
       mt.deltas.resize(sourceCount, 3);
@@ -781,6 +795,7 @@ ImportResult readGltf(const std::string& path, const std::string& bytes, bool bi
       }
     }
     if (hasSkin && !J.empty()) {
+      step(0.9, "reading skin weights");
       part.skin.offsets.push_back(0);
       for (int v = 0; v < sourceCount; ++v) {
         const auto r = static_cast<size_t>(rep[static_cast<size_t>(v)]);
@@ -797,6 +812,7 @@ ImportResult readGltf(const std::string& path, const std::string& bytes, bool bi
     }
     partsOfNode[static_cast<size_t>(n)].push_back(static_cast<int>(result.scene.meshes.size()));
     result.scene.meshes.push_back(std::move(part));
+    ++meshNodesDone;
   }
 
   // Animations: joint TRS channels merged per joint (resampled onto the union of key times where the

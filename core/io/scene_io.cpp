@@ -66,7 +66,8 @@ ImportResult decodeScene(const std::string& bytes, const std::string& format, co
     SubProgress sub(progress, 0.1, 0.95);
     r = detail::readObj(name, bytes, options, sub.get());
   } else if (format == "gltf" || format == "glb") {
-    r = detail::readGltf(name, bytes, format == "glb", options);
+    SubProgress sub(progress, 0.1, 0.95);
+    r = detail::readGltf(name, bytes, format == "glb", options, sub.get());
   } else if (format == "fbx") {
     r = detail::readFbx(name, bytes, options);
   } else {
@@ -111,7 +112,7 @@ std::string encodeScene(const Scene& scene, const std::string& format, ExportRes
     return encodeScene(converted, format, result, plain, progress);
   }
   if (format == "obj") return detail::writeObj(scene, options, result);
-  if (format == "fbx") return detail::writeFbx(scene, result, options.dualQuaternionSkinning);
+  if (format == "fbx") return detail::writeFbx(scene, result, options.dualQuaternionSkinning, progress);
   if (options.dualQuaternionSkinning)
     result.warnings.push_back("." + format + " defines linear skinning only: dual-quaternion skinning is not written");
   if (format == "glb" || format == "gltf") return detail::writeGltf(scene, format == "glb", options, progress, result);
@@ -183,8 +184,9 @@ ExportResult exportScene(const Scene& scene, const std::string& path, const Expo
   SubProgress sub(progress, 0.0, 0.9);
   const std::string bytes = encodeScene(scene, ext, result, options, sub.get());
   checkpoint(progress, 0.9, "writing");
-  writeFileAtomic(path, bytes);
-  checkpoint(progress, 1.0, "done");
+  SubProgress writing(progress, 0.9, 1.0);
+  writeFileAtomic(path, bytes, writing.get());
+  if (progress) progress->report(1.0, "done");  // written: a cancel now is too late to undo it
   return result;
 }
 

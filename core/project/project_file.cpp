@@ -10,6 +10,7 @@
 #include <array>
 #include <filesystem>
 #include <limits>
+#include <memory>
 
 namespace mien {
 
@@ -116,8 +117,10 @@ void saveProject(const std::string& path, const Project& project, Progress* prog
   json j{{"format", "mien-project"},   {"version", kProjectFormatVersion},
          {"meshes", json::array()},    {"landmarks", json::object()},
          {"options", project.options}, {"fit_mask", {{"exclude", project.maskExclude}, {"include", project.maskInclude}}}};
+  // Each mesh's share of the progress: 0 .. 0.8; the text and its write: the rest.
+  const double share = 0.8 / static_cast<double>(std::max<size_t>(project.meshes.size(), 1));
   for (size_t i = 0; i < project.meshes.size(); ++i) {
-    checkpoint(progress, static_cast<double>(i) / static_cast<double>(project.meshes.size() + 1), "saving project");
+    checkpoint(progress, share * static_cast<double>(i), "saving project");
     const SourceMesh& m = project.meshes[i];
     json e{{"role", m.role}};
     if (!m.path.empty()) e["path"] = storedPath(m.path, dir);
@@ -125,7 +128,10 @@ void saveProject(const std::string& path, const Project& project, Progress* prog
       if (!m.scene) throw InvalidInput("project: embedded mesh '" + m.role + "' has no content");
       ExportResult ignored;
       e["embedded"] = "glb";
-      e["data"] = base64Encode(encodeScene(*m.scene, "glb", ignored));
+      SubProgress encoding(progress, share * static_cast<double>(i), share * (static_cast<double>(i) + 0.8));
+      const std::string glb = encodeScene(*m.scene, "glb", ignored, {}, encoding.get());
+      checkpoint(progress, share * (static_cast<double>(i) + 0.8), "saving project");
+      e["data"] = base64Encode(glb);
     } else if (m.path.empty()) {
       throw InvalidInput("project: mesh '" + m.role + "' is neither referenced nor embedded");
     }
@@ -141,19 +147,28 @@ void saveProject(const std::string& path, const Project& project, Progress* prog
     }
     j["fit_pins"] = pins;
   }
-  writeFileAtomic(path, j.dump(1) + "\n");
-  checkpoint(progress, 1.0, "saved");
+  checkpoint(progress, 0.85, "saving project");
+  // One call of the JSON library (a second or more with large embedded meshes): cancellable.
+  auto doc = std::make_shared<const json>(std::move(j));
+  const std::string text = runCancellable(progress, 0.85, "saving project", [doc] { return doc->dump(1) + "\n"; });
+  SubProgress writing(progress, 0.9, 1.0);
+  writeFileAtomic(path, text, writing.get());
+  if (progress) progress->report(1.0, "saved");  // written: a cancel now is too late to undo it
 }
 
 Project loadProject(const std::string& path, Progress* progress) {
   checkpoint(progress, 0.0, "reading project");
-  const std::string text = readFile(path, std::size_t{4} << 30);
+  std::string text = readFile(path, std::size_t{4} << 30);
+  checkpoint(progress, 0.01, "reading project");
   json j;
   try {
-    j = json::parse(text);
+    // One call of the JSON library (seconds for a project with large embedded meshes): cancellable.
+    auto shared = std::make_shared<const std::string>(std::move(text));
+    j = runCancellable(progress, 0.01, "reading project", [shared] { return json::parse(*shared); });
   } catch (const json::exception&) {
     throw IoError(path, "damaged project: not valid JSON");
   }
+  checkpoint(progress, 0.05, "reading project");
   if (!j.is_object() || j.value("format", "") != "mien-project") throw IoError(path, "not a Mien project file");
   if (!j.contains("version") || !j["version"].is_number_integer()) throw IoError(path, "damaged project: no format version");
   const int version = j["version"].get<int>();
@@ -181,8 +196,9 @@ Project loadProject(const std::string& path, Progress* progress) {
     if (e.contains("embedded")) {
       std::string bytes;
       if (e["embedded"] != "glb" || !e.contains("data") || !e["data"].is_string() ||
-          !base64Decode(e["data"].get<std::string>(), bytes))
+          !base64Decode(e["data"].get_ref<const std::string&>(), bytes))
         throw IoError(path, "damaged project: embedded mesh '" + m.role + "' is malformed");
+      sub.report(0.05, "reading project");
       m.embedded = true;
       m.scene =
           std::make_shared<const Scene>(decodeScene(bytes, "glb", path + " (embedded " + m.role + ")", {}, sub.get()).scene);

@@ -200,7 +200,8 @@ AutoRigResult autoRig(const Scene& input, const std::vector<Landmark>& landmarks
     y[i] = height(p);
   }
   if (skinRows.size() < 3) throw InvalidInput("auto-rig: the skin needs at least 3 vertices");
-  r.depthGroups = averageLinkage1D(z);
+  SubProgress depthProgress(progress, 0.05, 0.1);
+  r.depthGroups = averageLinkage1D(z, depthProgress.get());
   // Cut at the chosen count: the front group is the facial mask, the back one the back of the head,
   // every group between them the middle part.
   const int groups = std::min(options.headGroups, static_cast<int>(skinRows.size()));
@@ -217,7 +218,8 @@ AutoRigResult autoRig(const Scene& input, const std::vector<Landmark>& landmarks
     }
   }
   if (middle.size() < 2) throw InvalidInput("auto-rig: the head's middle part is too small to place head and neck bones");
-  r.middleGroups = averageLinkage1D(middleY);
+  SubProgress middleProgress(progress, 0.1, 0.15);
+  r.middleGroups = averageLinkage1D(middleY, middleProgress.get());
   const std::vector<int> upperLower = byMean(r.middleGroups.cut(2), middleY, 2);  // 0 upper, 1 lower
   Vec3 upperSum = Vec3::Zero(), lowerSum = Vec3::Zero();
   int upperCount = 0, lowerCount = 0;

@@ -232,7 +232,7 @@ Dendrogram averageLinkagePoints(const Eigen::MatrixXd& points, const LinkageOpti
   return nnChain(n, d, progress);
 }
 
-Dendrogram averageLinkage1D(const std::vector<double>& values) {
+Dendrogram averageLinkage1D(const std::vector<double>& values, Progress* progress) {
   const auto n = static_cast<int>(values.size());
   if (n == 0) throw InvalidInput("average linkage: no values");
   for (double v : values)
@@ -313,6 +313,8 @@ Dendrogram averageLinkage1D(const std::vector<double>& values) {
   std::vector<RawMerge> raw;
   raw.reserve(static_cast<size_t>(n - 1));
   while (!heap.empty()) {
+    if ((raw.size() & 0xffff) == 0)
+      checkpoint(progress, static_cast<double>(raw.size()) / static_cast<double>(n), "grouping the head");
     const int i = heap.front();
     const int j = right[static_cast<size_t>(i)];
     raw.push_back({order[static_cast<size_t>(i)], order[static_cast<size_t>(j)], std::max(0.0, key[static_cast<size_t>(i)])});

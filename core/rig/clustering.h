@@ -68,7 +68,7 @@ struct LinkageOptions {
 
 /// \param values n values on one axis, any n
 /// \throws InvalidInput for no values or non-finite ones
-[[nodiscard]] Dendrogram averageLinkage1D(const std::vector<double>& values);
+[[nodiscard]] Dendrogram averageLinkage1D(const std::vector<double>& values, Progress* progress = nullptr);
 
 /// The average distance between two groups of points (rows of `points`), as the seed defines it.
 [[nodiscard]] double averageGroupDistance(const Eigen::MatrixXd& points, const std::vector<int>& a, const std::vector<int>& b);

@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <numeric>
 
 namespace mien {
@@ -58,9 +59,15 @@ SkinWeights heatWeights(const MatrixX3d& V, const MatrixX3i& F, const std::vecto
     heat(v) = std::max(area(v), floor * floor) / (d * d);
   }
   for (Eigen::Index v = 0; v < n; ++v) t.emplace_back(static_cast<int>(v), static_cast<int>(v), heat(v));
-  Eigen::SparseMatrix<double> A(n, n);
-  A.setFromTriplets(t.begin(), t.end());
-  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver(A);
+  auto A = std::make_shared<Eigen::SparseMatrix<double>>(n, n);
+  A->setFromTriplets(t.begin(), t.end());
+  t = {};
+  // The factorisation is one call (about a minute for a million vertices): waited for, cancellably.
+  checkpoint(progress, 0.02, "bone heat");
+  using Solver = Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>>;
+  const std::shared_ptr<Solver> factor =
+      runCancellable(progress, 0.02, "bone heat", [A] { return std::make_shared<Solver>(*A); });
+  const Solver& solver = *factor;
   if (solver.info() != Eigen::Success) throw SolverFailure("bone heat: the system could not be factorised");
   // Per bone: solve, then keep the largest influences per vertex.
   const int keep = options.maxInfluences;
@@ -69,7 +76,9 @@ SkinWeights heatWeights(const MatrixX3d& V, const MatrixX3i& F, const std::vecto
   for (size_t b = 0; b < bones.size(); ++b) {
     checkpoint(progress, static_cast<double>(b) / static_cast<double>(bones.size()), "bone heat");
     for (Eigen::Index v = 0; v < n; ++v) rhs(v) = nearest[static_cast<size_t>(v)] == static_cast<int>(b) ? heat(v) : 0.0;
-    const Eigen::VectorXd w = solver.solve(rhs);
+    // One solve takes seconds on a million vertices: waited for, cancellably (the factor is shared).
+    const Eigen::VectorXd w = runCancellable(progress, static_cast<double>(b) / static_cast<double>(bones.size()), "bone heat",
+                                             [factor, rhs]() -> Eigen::VectorXd { return factor->solve(rhs); });
     if (solver.info() != Eigen::Success || !w.allFinite()) throw SolverFailure("bone heat: the solve failed");
     for (Eigen::Index v = 0; v < n; ++v) {
       const auto value = static_cast<float>(w(v));

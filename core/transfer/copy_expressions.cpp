@@ -35,7 +35,7 @@ MatrixX3d copyExpressionDelta(const FitResult& fit, const PolygonList& templateF
 }
 
 TargetReadout::TargetReadout(const FitResult& fit, const PolygonList& templateF, const MatrixX3d& targetV,
-                             const PolygonList& targetF, double coverNear, double coverFar) {
+                             const PolygonList& targetF, double coverNear, double coverFar, Progress* progress) {
   if (!(coverNear >= 0.0) || !(coverFar > coverNear)) throw InvalidInput("target readout: needs 0 <= coverNear < coverFar");
   m_triangles = fittedTriangles(templateF, fit.mask);
   if (m_triangles.rows() == 0) throw InvalidInput("target readout: the fit has no fitted triangles");
@@ -64,50 +64,58 @@ TargetReadout::TargetReadout(const FitResult& fit, const PolygonList& templateF,
     fittedIndex = std::make_unique<PointIndex>(P);
   }
   int covered = 0, redirected = 0;
+  // In blocks, with a checkpoint between them (Cancel is honoured there, a fraction of a second apart).
+  constexpr Eigen::Index kBlock = 1 << 16;
+  for (Eigen::Index begin = 0; begin < w; begin += kBlock) {
+    checkpoint(progress, static_cast<double>(begin) / static_cast<double>(w), "reading out the target");
+    const Eigen::Index end = std::min(w, begin + kBlock);
 #pragma omp parallel for schedule(dynamic, 256) reduction(+ : covered, redirected)
-  for (Eigen::Index j = 0; j < w; ++j) {
-    const Vec3 q = targetV.row(j).transpose();
-    SurfaceHit hit = surface.closestPoint(q);
-    if (facing) {
-      const Vec3 n = targetN.row(j).transpose();
-      Vec3 at = Vec3::Zero();
-      for (int k = 0; k < 3; ++k) at += hit.point.bary(k) * fittedN.row(m_triangles(hit.point.face, k)).transpose();
-      if (n.dot(at) < 0.3 * at.norm()) {
-        // The nearest fitted triangle around a nearby vertex that faces this vertex's way.
-        const KnnResult near16 = fittedIndex->knn(q.transpose(), 16);
-        double best = std::numeric_limits<double>::infinity();
-        SurfaceHit found;
-        for (Eigen::Index c = 0; c < near16.indices.cols(); ++c) {
-          const int v = fittedRows[static_cast<size_t>(near16.indices(0, c))];
-          if (fittedN.row(v).dot(n) < 0.5) continue;
-          for (int f : around[static_cast<size_t>(v)]) {
-            Vec3 bary;
-            const Vec3 p = closestPointOnTriangle(q, fit.fitted.row(m_triangles(f, 0)).transpose(),
-                                                  fit.fitted.row(m_triangles(f, 1)).transpose(),
-                                                  fit.fitted.row(m_triangles(f, 2)).transpose(), bary);
-            const double d = (p - q).norm();
-            if (d < best) {
-              best = d;
-              found.point = {f, bary};
-              found.position = p;
-              found.distance = d;
+    for (Eigen::Index j = begin; j < end; ++j) {
+      const Vec3 q = targetV.row(j).transpose();
+      SurfaceHit hit = surface.closestPoint(q);
+      if (facing) {
+        const Vec3 n = targetN.row(j).transpose();
+        Vec3 at = Vec3::Zero();
+        for (int k = 0; k < 3; ++k) at += hit.point.bary(k) * fittedN.row(m_triangles(hit.point.face, k)).transpose();
+        if (n.dot(at) < 0.3 * at.norm()) {
+          // The nearest fitted triangle around a nearby vertex that faces this vertex's way.
+          const KnnResult near16 = fittedIndex->knn(q.transpose(), 16);
+          double best = std::numeric_limits<double>::infinity();
+          SurfaceHit found;
+          for (Eigen::Index c = 0; c < near16.indices.cols(); ++c) {
+            const int v = fittedRows[static_cast<size_t>(near16.indices(0, c))];
+            if (fittedN.row(v).dot(n) < 0.5) continue;
+            for (int f : around[static_cast<size_t>(v)]) {
+              Vec3 bary;
+              const Vec3 p = closestPointOnTriangle(q, fit.fitted.row(m_triangles(f, 0)).transpose(),
+                                                    fit.fitted.row(m_triangles(f, 1)).transpose(),
+                                                    fit.fitted.row(m_triangles(f, 2)).transpose(), bary);
+              const double d = (p - q).norm();
+              if (d < best) {
+                best = d;
+                found.point = {f, bary};
+                found.position = p;
+                found.distance = d;
+              }
             }
           }
-        }
-        if (found.point.valid()) {
-          hit = found;
-          ++redirected;
+          if (found.point.valid()) {
+            hit = found;
+            ++redirected;
+          }
         }
       }
+      m_points[static_cast<size_t>(j)] = hit.point;
+      const double t = std::clamp((hit.distance - near) / (far - near), 0.0, 1.0);
+      m_weight[static_cast<size_t>(j)] = 1.0 - t * t * (3.0 - 2.0 * t);
+      covered += hit.distance <= near;
     }
-    m_points[static_cast<size_t>(j)] = hit.point;
-    const double t = std::clamp((hit.distance - near) / (far - near), 0.0, 1.0);
-    m_weight[static_cast<size_t>(j)] = 1.0 - t * t * (3.0 - 2.0 * t);
-    covered += hit.distance <= near;
   }
+  checkpoint(progress, 0.9, "reading out the target");
   m_covered = covered;
   m_redirected = redirected;
   if (facing) findRigidParts(fit, templateF, targetV, targetF, near);
+  checkpoint(progress, 1.0, "reading out the target");
 }
 
 void TargetReadout::findRigidParts(const FitResult& fit, const PolygonList& templateF, const MatrixX3d& targetV,

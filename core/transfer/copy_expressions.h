@@ -81,8 +81,9 @@ class TargetReadout {
  public:
   /// \param targetF the target's polygons, for its normals (empty: no facing test)
   /// \param coverNear, coverFar the fade of uncovered target regions, fractions of the target diagonal
+  /// \throws Cancelled
   TargetReadout(const FitResult& fit, const PolygonList& templateF, const MatrixX3d& targetV, const PolygonList& targetF = {},
-                double coverNear = 0.01, double coverFar = 0.04);
+                double coverNear = 0.01, double coverFar = 0.04, Progress* progress = nullptr);
   /// #W by 3 target offsets from #V by 3 fitted-template offsets.
   [[nodiscard]] MatrixX3d apply(const MatrixX3d& fittedDeltas) const;
   /// Target vertices that get full motion (within coverNear of the fitted part).

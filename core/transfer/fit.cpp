@@ -186,7 +186,8 @@ FitResult fitTemplate(const MatrixX3d& templateV, const PolygonList& templateF, 
       if (r.mask[static_cast<size_t>(i)]) rows.push_back(i);
     MatrixX3d q(static_cast<Eigen::Index>(rows.size()), 3);
     for (size_t k = 0; k < rows.size(); ++k) q.row(static_cast<Eigen::Index>(k)) = r.deformed.row(rows[k]);
-    const MapResult part = mapToTarget(q, targetV, targetT, options.map);
+    SubProgress mapProgress(progress, 0.2, 0.3);
+    const MapResult part = mapToTarget(q, targetV, targetT, options.map, mapProgress.get());
     r.map.positions = r.deformed;
     r.map.points.assign(static_cast<size_t>(n), {});
     r.map.nearestVertex.assign(static_cast<size_t>(n), -1);

@@ -17,6 +17,7 @@ MapResult mapToTarget(const MatrixX3d& points, const MatrixX3d& targetV, const M
   r.points.assign(static_cast<size_t>(n), {});
   r.nearestVertex.assign(static_cast<size_t>(n), -1);
   const TriangleIndex surface(targetV, targetF);
+  checkpoint(progress, 0.5, "mapping onto the target");
   if (options.method == MapMethod::NearestVertex) {
     const PointIndex index(targetV);
     r.nearestVertex = index.nearest(points);

@@ -125,7 +125,9 @@ RefineResult refineCorrespondence(const MatrixX3d& deformed, const PolygonList& 
   if (solver == RefineSolver::Ceres && !MIEN_HAVE_CERES)
     throw SolverFailure("refine: this build of Mien has no Ceres (configure with MIEN_WITH_CERES=ON); use the Eigen solver");
   // Built once for every stage below: the target's index and normals, and the order check.
+  checkpoint(progress, 0.0, "refining the fit");
   const TriangleIndex surface(targetV, targetF);
+  checkpoint(progress, 0.05, "refining the fit");
   RefineOptions o = options;  // the pins projected onto the target
   for (FitPin& pin : o.pins) {
     if (pin.vertex < 0 || pin.vertex >= n)
@@ -137,6 +139,7 @@ RefineResult refineCorrespondence(const MatrixX3d& deformed, const PolygonList& 
     pin.position = surface.closestPoint(pin.position).position;
   }
   const MatrixX3d targetNormals = vertexNormals(targetV, PolygonList::fromTriangles(targetF), Vec3(0, 0, 1));
+  checkpoint(progress, 0.1, "refining the fit");
   OrderCheckOptions checkOptions;
   checkOptions.mask = mask;
   const NeighbourOrderCheck check(deformed, faces, checkOptions);

@@ -922,3 +922,48 @@ TEST(Cli, DetailRefusesBadInputAndWritesNothing) {
 }
 
 }  // namespace mien
+
+namespace mien {
+
+// The documented file-size limits, met with files one byte past them (sparse, so they cost no disk):
+// every command refuses with exit code 3, one line naming the file and the limit, and writes nothing.
+TEST(Cli, FilesPastTheSizeLimitsAreRefusedNamingTheLimit) {
+  test::TempDir dir;
+  const std::string d = demoFolder(dir);
+  const std::string T = q(d + "/sample_template.glb"), TL = q(d + "/sample_template_landmarks.json");
+  const std::string G = q(d + "/sample_target.obj"), GL = q(d + "/sample_target_landmarks.json");
+  const auto sparse = [&](const std::string& name, std::uintmax_t bytes) {
+    const std::string path = dir.file(name);
+    std::ofstream(path, std::ios::binary).put('{');
+    std::filesystem::resize_file(path, bytes);
+    return q(path);
+  };
+  const std::string out = dir.file("out.glb");
+  const std::uintmax_t MiB = 1 << 20;
+  const std::string mesh = sparse("huge.obj", 2048 * MiB + 1), marks = sparse("huge.json", 64 * MiB + 1);
+  const std::string take = sparse("huge.csv", 64 * MiB + 1), tears = sparse("huge_tears.json", 64 * MiB + 1);
+  const std::string regions = sparse("huge_regions.json", 256 * MiB + 1), project = sparse("huge.mien", 4096 * MiB + 1);
+  const std::vector<std::pair<std::string, std::string>> cases{
+      {"info " + mesh, "2048 MiB"},
+      {"convert " + mesh + " " + q(out), "2048 MiB"},
+      {"transfer --template " + T + " --template-landmarks " + TL + " --target " + mesh + " --target-landmarks " + GL +
+           " --out " + q(out),
+       "2048 MiB"},
+      {"transfer --template " + T + " --template-landmarks " + marks + " --target " + G + " --target-landmarks " + GL +
+           " --out " + q(out),
+       "64 MiB"},
+      {"rig " + T + " --landmarks " + marks + " --out " + q(out), "64 MiB"},
+      {"animate " + T + " --weights " + take + " --out " + q(out), "64 MiB"},
+      {"tears " + T + " --tears " + tears + " --out " + q(out), "64 MiB"},
+      {"detail " + T + " --region " + regions + " --landmarks " + TL + " --out " + q(out), "256 MiB"},
+      {"info " + project, "4096 MiB"}};
+  for (const auto& [cmd, limit] : cases) {
+    const CliRun r = run(cmd, dir);
+    EXPECT_EQ(r.code, 3) << cmd << "\n" << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << cmd << "\n" << r.err;
+    EXPECT_NE(r.err.find("limit of " + limit), std::string::npos) << cmd << "\n" << r.err;
+    EXPECT_FALSE(std::filesystem::exists(out)) << cmd;
+  }
+}
+
+}  // namespace mien

@@ -422,12 +422,14 @@ void TransferDock::transferAll() {
     const MeshPart& tmpl = fit.templateScene->meshes.front();
     auto out = std::make_shared<Scene>(*fit.targetScene);
     MeshPart& dest = out->meshes.front();
-    const TargetReadout readout(*fit.result, tmpl.faces, dest.positions, dest.faces);
+    SubProgress readoutProgress(progress, 0.0, 0.3);
+    const TargetReadout readout(*fit.result, tmpl.faces, dest.positions, dest.faces, 0.01, 0.04, readoutProgress.get());
     std::unique_ptr<DeformationTransfer> gradients;
     if (deformation) gradients = std::make_unique<DeformationTransfer>(*fit.result, tmpl.faces);
     std::vector<MorphTarget> copied;
     for (size_t e = 0; e < tmpl.morphTargets.size(); ++e) {
-      checkpoint(progress, static_cast<double>(e) / static_cast<double>(tmpl.morphTargets.size()), "copying expressions");
+      checkpoint(progress, 0.3 + 0.7 * static_cast<double>(e) / static_cast<double>(tmpl.morphTargets.size()),
+                 "copying expressions");
       const MorphTarget& m = tmpl.morphTargets[e];
       MatrixX3d d = gradients ? gradients->apply(m.deltas) : copyExpressionDelta(*fit.result, tmpl.faces, m.deltas);
       copied.push_back({m.name, readout.apply(d)});

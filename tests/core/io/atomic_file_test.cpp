@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 namespace mien {
 
 TEST(AtomicFile, WritesAndReplacesLeavingNoTemporaries) {
@@ -22,6 +24,38 @@ TEST(AtomicFile, FailureKeepsPreviousFile) {
   EXPECT_THROW(writeFileAtomic(dir.file("missing/x.txt"), "x"), IoError);
   EXPECT_THROW(writeFileAtomic(dir.path(), "x"), IoError);  // a folder
   EXPECT_TRUE(dir.entries().empty());
+}
+
+// A cancel during a write (here: before its first chunk, and after part of a large one) leaves the
+// previous file and no temporary; progress sees the bytes go out.
+TEST(AtomicFile, ACancelledWriteKeepsThePreviousFileAndLeavesNoTemporary) {
+  test::TempDir dir;
+  const std::string p = dir.file("a.bin");
+  writeFileAtomic(p, "previous");
+  Progress cancelled;
+  cancelled.cancel();
+  EXPECT_THROW(writeFileAtomic(p, std::string(1000, 'x'), &cancelled), Cancelled);
+  EXPECT_EQ(readFile(p), "previous");
+  EXPECT_EQ(dir.entries(), std::vector<std::string>{"a.bin"});
+  // Cancelled once 20 MiB of 40 are written.
+  Progress* self = nullptr;
+  double seen = 0.0;
+  Progress halfway([&](double f, const std::string&) {
+    seen = std::max(seen, f);
+    if (f >= 0.5) self->cancel();
+  });
+  self = &halfway;
+  EXPECT_THROW(writeFileAtomic(p, std::string(std::size_t{40} << 20, 'y'), &halfway), Cancelled);
+  EXPECT_GE(seen, 0.5);
+  EXPECT_LT(seen, 1.0);
+  EXPECT_EQ(readFile(p), "previous");
+  EXPECT_EQ(dir.entries(), std::vector<std::string>{"a.bin"});
+  // Not cancelled: written whole, progress up to 1.
+  seen = 0.0;
+  Progress watch([&](double f, const std::string&) { seen = std::max(seen, f); });
+  writeFileAtomic(p, std::string(std::size_t{20} << 20, 'z'), &watch);
+  EXPECT_EQ(seen, 1.0);
+  EXPECT_EQ(readFile(p).size(), std::size_t{20} << 20);
 }
 
 TEST(AtomicFile, ReadFileErrors) {

@@ -71,3 +71,61 @@ TEST_P(Corruption, FlippedAndTruncatedBytesGiveIoErrorsOnly) {
 INSTANTIATE_TEST_SUITE_P(Formats, Corruption, ::testing::Values("fbx", "glb", "obj", "ply"));
 
 }  // namespace mien
+
+namespace mien {
+
+namespace {
+// Expects `fn` to throw an IoError whose message names a limit.
+template <typename F>
+void expectLimitError(F&& fn, const std::string& what) {
+  try {
+    fn();
+    ADD_FAILURE() << what << ": read although it is past the limit";
+  } catch (const IoError& e) {
+    EXPECT_NE(std::string(e.what()).find("limit"), std::string::npos) << what << ": " << e.what();
+  } catch (const std::exception& e) {
+    ADD_FAILURE() << what << ": " << typeid(e).name() << ": " << e.what();
+  }
+}
+}  // namespace
+
+// The import limits (ImportOptions: file size and vertex count) hold for every format, with an
+// error that names the limit; the same file reads with the default limits.
+TEST(Limits, EveryFormatRefusesFilesPastTheVertexAndSizeLimits) {
+  test::TempDir dir;
+  SampleHeadOptions o;
+  o.vertices = 2000;
+  const Scene head = makeSampleHead(o).scene;
+  for (const std::string& ext : exportFormats()) {
+    const std::string path = dir.file("head." + ext);
+    exportScene(head, path);
+    ASSERT_GT(importScene(path).scene.totalVertices(), 1000) << ext;
+    ImportOptions few;
+    few.maxVertices = 500;
+    expectLimitError([&] { (void)importScene(path, few); }, ext + " vertices");
+    ImportOptions small;
+    small.maxFileBytes = 1000;
+    expectLimitError([&] { (void)importScene(path, small); }, ext + " bytes");
+  }
+}
+
+// PLY, OFF and binary STL declare their counts up front: a count past the vertex limit is refused
+// from the header, before anything is allocated for it.
+TEST(Limits, DeclaredCountsPastTheVertexLimitAreRefusedFromTheHeader) {
+  test::TempDir dir;
+  ImportOptions o;
+  o.maxVertices = 100;
+  // Headers only: the body is missing, so without the header check the error would be a truncation.
+  writeFileAtomic(dir.file("many.ply"),
+                  "ply\nformat ascii 1.0\nelement vertex 1000\nproperty float x\nproperty float y\nproperty float z\n"
+                  "end_header\n0 0 0\n");
+  expectLimitError([&] { (void)importScene(dir.file("many.ply"), o); }, "ply");
+  writeFileAtomic(dir.file("many.off"), std::string("OFF\n1000 1 0\n") + std::string(8000, ' '));
+  expectLimitError([&] { (void)importScene(dir.file("many.off"), o); }, "off");
+  std::string stl(84 + 50 * 40, '\0');  // 40 triangles, 120 corners
+  stl[80] = 40;
+  writeFileAtomic(dir.file("many.stl"), stl);
+  expectLimitError([&] { (void)importScene(dir.file("many.stl"), o); }, "stl");
+}
+
+}  // namespace mien
