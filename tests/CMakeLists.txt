@@ -40,7 +40,11 @@ mien_test(core_anim_test SOURCES core/anim/handle_deform_test.cpp core/anim/shap
   LIBS mien::anim mien::sample LABELS unit)
 mien_test(core_project_test SOURCES core/project/project_file_test.cpp LIBS mien::project LABELS unit)
 # A million-vertex head through every long stage, each cancelled half-way (minutes).
-mien_test(large_head_test SOURCES core/large_head_test.cpp LIBS mien::project mien::rig mien::transfer LABELS slow)
+# COST: the longest tests start first, so the parallel run is not left waiting on them at its end.
+add_executable(large_head_test core/large_head_test.cpp)
+target_link_libraries(large_head_test PRIVATE mien_test_support GTest::gtest_main mien_warnings mien::project mien::rig
+  mien::transfer)
+gtest_discover_tests(large_head_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "slow" COST 1000 TIMEOUT 900)
 
 if(MIEN_HAVE_SHARED_DATA)
   mien_test(real_mesh_test SOURCES core/io/real_mesh_test.cpp LIBS mien::spatial LABELS real-data)
@@ -57,7 +61,7 @@ target_link_libraries(cli_test PRIVATE mien_test_support GTest::gtest_main mien_
 target_compile_definitions(cli_test PRIVATE MIEN_CLI="$<TARGET_FILE:mien-cli>")
 add_dependencies(cli_test mien-cli)
 gtest_discover_tests(cli_test TEST_FILTER "Cli.*" DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "cli")
-gtest_discover_tests(cli_test TEST_FILTER "CliSlow.*" DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "cli;slow")
+gtest_discover_tests(cli_test TEST_FILTER "CliSlow.*" DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "slow" COST 500)
 
 add_subdirectory(dcc)
 
