@@ -312,3 +312,25 @@ TEST(GuiSlow, AutosaveBringsBackTheLastEditAfterAKill) {
 }
 
 }  // namespace mien::widgets
+
+namespace mien::widgets {
+
+// The scripted save and export report a failure on stderr with exit code 3, and write nothing.
+TEST(ScriptedRun, SaveAsAndExportFailuresExitWithCode3AndWriteNothing) {
+  test::TempDir dir;
+  const QProcessEnvironment env = childEnvironment(dir);
+  for (const QStringList& args : {QStringList{"--sample", "--save-as", QString::fromStdString(dir.file("missing/work.mien"))},
+                                  QStringList{"--sample", "--export", QString::fromStdString(dir.file("missing/head.glb"))}}) {
+    QProcess child;
+    child.setProcessEnvironment(env);
+    child.start(QStringLiteral(MIEN_GUI), args);
+    ASSERT_TRUE(child.waitForFinished(120000)) << args.join(' ').toStdString();
+    const std::string err = child.readAllStandardError().toStdString();
+    EXPECT_EQ(child.exitStatus(), QProcess::NormalExit);
+    EXPECT_EQ(child.exitCode(), 3) << err;
+    EXPECT_NE(err.find("folder does not exist"), std::string::npos) << err;
+    EXPECT_FALSE(std::filesystem::exists(dir.file("missing"))) << args.join(' ').toStdString();
+  }
+}
+
+}  // namespace mien::widgets
