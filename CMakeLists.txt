@@ -36,6 +36,18 @@ if(MIEN_FUZZ)
   add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
 
+# Build speed: MIEN_DEBUG_INFO=lines keeps only line tables in RelWithDebInfo builds (enough for
+# backtraces and sanitizer reports; a third less compile time on this code, heavy in Eigen templates).
+# scripts/test and scripts/fuzz use it; scripts/build keeps the full debug information. (Precompiled
+# headers were measured too: slower, as each target's header takes longer to make than it saves.)
+set(MIEN_DEBUG_INFO "full" CACHE STRING "Debug information in RelWithDebInfo builds: full or lines")
+set_property(CACHE MIEN_DEBUG_INFO PROPERTY STRINGS full lines)
+if(MIEN_DEBUG_INFO STREQUAL "lines")
+  string(REPLACE "-g" "-g1" CMAKE_CXX_FLAGS_RELWITHDEBINFO "${CMAKE_CXX_FLAGS_RELWITHDEBINFO}")
+elseif(NOT MIEN_DEBUG_INFO STREQUAL "full")
+  message(FATAL_ERROR "MIEN_DEBUG_INFO is full or lines, not ${MIEN_DEBUG_INFO}")
+endif()
+
 # Warnings apply to Mien's own targets only; third-party headers come in as SYSTEM.
 add_library(mien_warnings INTERFACE)
 target_compile_options(mien_warnings INTERFACE -Wall -Wextra -Wpedantic $<$<BOOL:${MIEN_WERROR}>:-Werror>)

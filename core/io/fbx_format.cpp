@@ -162,7 +162,7 @@ class FbxDocument {
     definitions(root);
 
     checkpoint(m_progress, 0.8, "encoding FBX");
-    fbx::Encoder e;
+    fbx::Encoder e(m_progress, 0.8);
     const char magic[] = "Kaydara FBX Binary  \x00\x1a\x00";
     e.pod(magic, sizeof magic - 1);
     e.put<std::uint32_t>(7400);
@@ -310,6 +310,7 @@ class FbxDocument {
       std::vector<double> uv;
       std::vector<std::int32_t> index;
       for (Eigen::Index k = 0; k < mesh.cornerUVs.rows(); ++k) {
+        if ((k & 0x3ffff) == 0) checkpoint(m_progress, 0.3, "encoding FBX geometry");
         const auto key = std::make_pair(mesh.cornerUVs(k, 0), mesh.cornerUVs(k, 1));
         auto [it, inserted] = ids.emplace(key, static_cast<std::int32_t>(ids.size()));
         if (inserted) uv.insert(uv.end(), {key.first, key.second});

@@ -106,6 +106,7 @@ void Encoder::array(const Node::Array& a) {
                           : std::is_same_v<E, float>        ? 'f'
                           : std::is_same_v<E, std::int32_t> ? 'i'
                                                             : 'l';
+        if (v.size() >= (size_t{1} << 18)) checkpoint(m_progress, m_fraction, "writing FBX");
         put<char>(code);
         put(static_cast<std::uint32_t>(v.size()));
         put<std::uint32_t>(0);  // encoding: raw

@@ -3,6 +3,8 @@
 /// fbx_format.cpp and parsed by fbx_reader.cpp. A file is a list of named records, each with typed
 /// properties (scalars, strings, raw bytes, arrays) and nested records.
 
+#include "core/base/progress.h"
+
 #include <cstdint>
 #include <list>
 #include <string>
@@ -56,6 +58,9 @@ struct Node {
 /// Serialises node records (FBX 7.4 layout: 32-bit offsets).
 class Encoder {
  public:
+  Encoder() = default;
+  /// Large arrays are checkpoints of `progress` at `fraction` (Cancel is honoured between them).
+  Encoder(Progress* progress, double fraction) : m_progress(progress), m_fraction(fraction) {}
   void pod(const void* p, size_t n) { m_out.append(static_cast<const char*>(p), n); }
   template <typename T>
   void put(T v) {
@@ -73,6 +78,8 @@ class Encoder {
   void array(const Node::Array& a);
   void patch32(size_t at, std::uint32_t v);
   std::string m_out;
+  Progress* m_progress = nullptr;
+  double m_fraction = 0.0;
 };
 
 /// Parses a binary FBX file into its top-level records.

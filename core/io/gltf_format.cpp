@@ -205,14 +205,18 @@ std::string writeGltf(const Scene& scene, bool binary, const ExportOptions& opti
   std::vector<int> meshNode(scene.meshes.size(), -1);
   std::vector<int> materialOf(scene.meshes.size(), -1);
   for (size_t mi = 0; mi < scene.meshes.size(); ++mi) {
-    checkpoint(progress, static_cast<double>(mi) / static_cast<double>(scene.meshes.size()), "encoding glTF");
+    // A checkpoint between the steps of each mesh (each a fraction of a second on a million vertices).
+    const double at = static_cast<double>(mi) / static_cast<double>(scene.meshes.size());
+    checkpoint(progress, at, "encoding glTF");
     const MeshPart& m = scene.meshes[mi];
     if (m.faces.empty()) continue;
     const bool uvs = options.uvs && m.cornerUVs.rows() == m.faces.corners();
     MatrixX3d cornerN;
     if (options.normals) cornerN = m.cornerNormals;
     const SplitMesh s = splitByCorner(m, uvs, cornerN);
+    checkpoint(progress, at, "encoding glTF");
     const MatrixX3d smooth = options.normals && cornerN.rows() == 0 ? smoothNormals(m.positions, m.faces) : MatrixX3d();
+    checkpoint(progress, at, "encoding glTF");
 
     tinygltf::Primitive prim;
     prim.mode = TINYGLTF_MODE_TRIANGLES;
@@ -241,6 +245,7 @@ std::string writeGltf(const Scene& scene, bool binary, const ExportOptions& opti
     if (options.sourceVertexIds)
       prim.attributes[kVertexIdAttribute] =
           b.addAccessor(ids, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_SCALAR, 1, TINYGLTF_TARGET_ARRAY_BUFFER, false);
+    checkpoint(progress, at, "encoding glTF");
     if (!m.skin.empty() && skinIndex >= 0) {
       std::vector<std::uint16_t> js;
       std::vector<float> ws;
@@ -270,6 +275,7 @@ std::string writeGltf(const Scene& scene, bool binary, const ExportOptions& opti
       prim.attributes["WEIGHTS_0"] =
           b.addAccessor(ws, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC4, 4, TINYGLTF_TARGET_ARRAY_BUFFER, false);
     }
+    checkpoint(progress, at, "encoding glTF");
     prim.indices = b.addAccessor(s.indices, TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT, TINYGLTF_TYPE_SCALAR, 1,
                                  TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER, false);
 
@@ -277,6 +283,7 @@ std::string writeGltf(const Scene& scene, bool binary, const ExportOptions& opti
     mesh.name = m.name;
     tinygltf::Value::Array names;
     for (const auto& t : m.morphTargets) {
+      checkpoint(progress, at, "encoding glTF");
       std::vector<float> d;
       for (int src : s.source) appendVec3(d, t.deltas.row(src).transpose());
       prim.targets.push_back({{"POSITION", b.addAccessor(d, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3, 3,

@@ -25,13 +25,6 @@ class MuteOpenMeshLog {
   bool m_saved;
 };
 
-int findRoot(std::vector<int>& parent, int x) {
-  while (parent[static_cast<size_t>(x)] != x) {
-    parent[static_cast<size_t>(x)] = parent[static_cast<size_t>(parent[static_cast<size_t>(x)])];
-    x = parent[static_cast<size_t>(x)];
-  }
-  return x;
-}
 }  // namespace
 
 FaceMesh::FaceMesh() : m_impl(std::make_unique<Impl>()) {}
@@ -137,27 +130,7 @@ double FaceMesh::meanEdgeLength() const {
 }
 
 std::vector<int> FaceMesh::connectedComponents(int* count) const {
-  const int nv = vertexCount();
-  std::vector<int> parent(static_cast<size_t>(nv));
-  std::iota(parent.begin(), parent.end(), 0);
-  const PolygonList P = polygons();
-  for (int f = 0; f < P.size(); ++f) {
-    const auto face = P.face(f);
-    const int r0 = findRoot(parent, face[0]);
-    for (size_t k = 1; k < face.size(); ++k) {
-      const int rk = findRoot(parent, face[k]);
-      if (rk != r0) parent[static_cast<size_t>(rk)] = r0;
-    }
-  }
-  std::vector<int> label(static_cast<size_t>(nv), -1), id(static_cast<size_t>(nv));
-  int next = 0;
-  for (int v = 0; v < nv; ++v) {
-    const int r = findRoot(parent, v);
-    if (label[static_cast<size_t>(r)] < 0) label[static_cast<size_t>(r)] = next++;
-    id[static_cast<size_t>(v)] = label[static_cast<size_t>(r)];
-  }
-  if (count) *count = next;
-  return id;
+  return mien::connectedComponents(polygons(), vertexCount(), count);
 }
 
 std::vector<std::vector<int>> FaceMesh::boundaryLoops() const {

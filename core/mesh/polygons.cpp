@@ -1,5 +1,7 @@
 #include "core/mesh/polygons.h"
 
+#include <numeric>
+
 namespace mien {
 
 void PolygonList::add(std::span<const int> face) {
@@ -41,6 +43,39 @@ PolygonList PolygonList::fromTriangles(const MatrixX3i& F) {
   out.reserve(static_cast<int>(F.rows()), static_cast<int>(F.rows() * 3));
   for (Eigen::Index i = 0; i < F.rows(); ++i) out.add({F(i, 0), F(i, 1), F(i, 2)});
   return out;
+}
+
+namespace {
+int findRoot(std::vector<int>& parent, int x) {
+  while (parent[static_cast<size_t>(x)] != x) {
+    parent[static_cast<size_t>(x)] = parent[static_cast<size_t>(parent[static_cast<size_t>(x)])];
+    x = parent[static_cast<size_t>(x)];
+  }
+  return x;
+}
+}  // namespace
+
+std::vector<int> connectedComponents(const PolygonList& faces, int vertexCount, int* count) {
+  std::vector<int> parent(static_cast<size_t>(vertexCount));
+  std::iota(parent.begin(), parent.end(), 0);
+  for (int f = 0; f < faces.size(); ++f) {
+    const auto face = faces.face(f);
+    if (face.empty()) continue;
+    const int r0 = findRoot(parent, face[0]);
+    for (size_t k = 1; k < face.size(); ++k) {
+      const int rk = findRoot(parent, face[k]);
+      if (rk != r0) parent[static_cast<size_t>(rk)] = r0;
+    }
+  }
+  std::vector<int> label(static_cast<size_t>(vertexCount), -1), id(static_cast<size_t>(vertexCount));
+  int next = 0;
+  for (int v = 0; v < vertexCount; ++v) {
+    const int r = findRoot(parent, v);
+    if (label[static_cast<size_t>(r)] < 0) label[static_cast<size_t>(r)] = next++;
+    id[static_cast<size_t>(v)] = label[static_cast<size_t>(r)];
+  }
+  if (count) *count = next;
+  return id;
 }
 
 }  // namespace mien

@@ -37,4 +37,9 @@ struct PolygonList {
   friend bool operator==(const PolygonList&, const PolygonList&) = default;
 };
 
+/// The connected component (0, 1, ...) of each of `vertexCount` vertices, vertices sharing a face
+/// being connected (union-find: no mesh structure is built); a vertex in no face is a component of
+/// its own. \param count if given, receives the number of components.
+std::vector<int> connectedComponents(const PolygonList& faces, int vertexCount, int* count = nullptr);
+
 }  // namespace mien

@@ -21,10 +21,14 @@ using nlohmann::json;
 
 constexpr char kAlphabet[] = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
 
-std::string base64Encode(const std::string& in) {
+// Large embedded meshes are hundreds of megabytes: both directions checkpoint every 12 MiB.
+constexpr size_t kBase64Block = size_t{3} << 22;
+
+std::string base64Encode(const std::string& in, Progress* progress, double fraction) {
   std::string out;
   out.reserve((in.size() + 2) / 3 * 4);
   for (size_t i = 0; i < in.size(); i += 3) {
+    if (i % kBase64Block == 0) checkpoint(progress, fraction, "saving project");
     const auto b0 = static_cast<unsigned char>(in[i]);
     const auto b1 = i + 1 < in.size() ? static_cast<unsigned char>(in[i + 1]) : 0u;
     const auto b2 = i + 2 < in.size() ? static_cast<unsigned char>(in[i + 2]) : 0u;
@@ -37,7 +41,7 @@ std::string base64Encode(const std::string& in) {
   return out;
 }
 
-bool base64Decode(const std::string& in, std::string& out) {
+bool base64Decode(const std::string& in, std::string& out, Progress* progress) {
   std::array<int, 256> map{};
   map.fill(-1);
   for (int i = 0; i < 64; ++i) map[static_cast<unsigned char>(kAlphabet[i])] = i;
@@ -45,6 +49,7 @@ bool base64Decode(const std::string& in, std::string& out) {
   out.clear();
   out.reserve(in.size() / 4 * 3);
   for (size_t i = 0; i < in.size(); i += 4) {
+    if (i % (kBase64Block / 3 * 4) == 0) checkpoint(progress, 0.0, "reading project");
     int v[4];
     for (int k = 0; k < 4; ++k) {
       const char c = in[i + static_cast<size_t>(k)];
@@ -131,11 +136,11 @@ void saveProject(const std::string& path, const Project& project, Progress* prog
       SubProgress encoding(progress, share * static_cast<double>(i), share * (static_cast<double>(i) + 0.8));
       const std::string glb = encodeScene(*m.scene, "glb", ignored, {}, encoding.get());
       checkpoint(progress, share * (static_cast<double>(i) + 0.8), "saving project");
-      e["data"] = base64Encode(glb);
+      e["data"] = base64Encode(glb, progress, share * (static_cast<double>(i) + 0.8));
     } else if (m.path.empty()) {
       throw InvalidInput("project: mesh '" + m.role + "' is neither referenced nor embedded");
     }
-    j["meshes"].push_back(e);
+    j["meshes"].push_back(std::move(e));
   }
   for (const auto& [role, set] : project.landmarks) j["landmarks"][role] = landmarksJson(set);
   if (!project.fitPins.empty()) {
@@ -178,7 +183,10 @@ Project loadProject(const std::string& path, Progress* progress) {
   if (version < 1) throw IoError(path, "damaged project: format version " + std::to_string(version));
   const fs::path dir = fs::path(path).parent_path();
   Project p;
-  const json meshes = j.value("meshes", json::array());
+  // A reference, not a copy: the list holds the embedded meshes' text (hundreds of megabytes).
+  const json none = json::array();
+  const auto found = j.find("meshes");
+  const json& meshes = found != j.end() ? *found : none;
   if (!meshes.is_array()) throw IoError(path, "damaged project: \"meshes\" is not a list");
   for (size_t i = 0; i < meshes.size(); ++i) {
     SubProgress sub(progress, 0.05 + 0.9 * static_cast<double>(i) / static_cast<double>(meshes.size()),
@@ -196,7 +204,7 @@ Project loadProject(const std::string& path, Progress* progress) {
     if (e.contains("embedded")) {
       std::string bytes;
       if (e["embedded"] != "glb" || !e.contains("data") || !e["data"].is_string() ||
-          !base64Decode(e["data"].get_ref<const std::string&>(), bytes))
+          !base64Decode(e["data"].get_ref<const std::string&>(), bytes, sub.get()))
         throw IoError(path, "damaged project: embedded mesh '" + m.role + "' is malformed");
       sub.report(0.05, "reading project");
       m.embedded = true;

@@ -449,6 +449,7 @@ AutoRigResult autoRig(const Scene& input, const std::vector<Landmark>& landmarks
   MatrixX3d skinPoints(static_cast<Eigen::Index>(skinRows.size()), 3);
   for (size_t i = 0; i < skinRows.size(); ++i) skinPoints.row(static_cast<Eigen::Index>(i)) = V.row(skinRows[i]);
   const PointIndex skinIndexTree(skinPoints);
+  checkpoint(progress, 0.92, "binding the other parts");
   std::vector<std::vector<std::vector<std::pair<int, float>>>> perMesh(input.meshes.size());
   for (size_t m = 0; m < input.meshes.size(); ++m) perMesh[m].resize(static_cast<size_t>(input.meshes[m].vertexCount()));
   for (size_t i = 0; i < skinRows.size(); ++i)
@@ -485,6 +486,7 @@ AutoRigResult autoRig(const Scene& input, const std::vector<Landmark>& landmarks
     }
     r.parts.push_back(bound);
   }
+  checkpoint(progress, 0.95, "binding the other parts");
   for (size_t m = 0; m < input.meshes.size(); ++m) {
     SkinWeights w;
     w.offsets.assign(1, 0);

@@ -28,14 +28,14 @@ SkinWeights heatWeights(const MatrixX3d& V, const MatrixX3i& F, const std::vecto
   if (n > 0 && F.size() > 0 && (F.minCoeff() < 0 || F.maxCoeff() >= n))
     throw InvalidInput("bone heat: a face index is out of range");
   // Cotangent stiffness (negative cotangents dropped: the solve then keeps weights in [0, 1]) and
-  // lumped areas.
-  const Eigen::SparseMatrix<double> stiffness = cotanLaplacian(V, F, {.clampNegative = true});
+  // lumped areas. The stiffness assembly is one step of seconds on a million vertices: waited for,
+  // cancellably, on copies of the surface.
+  auto surface = std::make_shared<const std::pair<MatrixX3d, MatrixX3i>>(V, F);
+  const Eigen::SparseMatrix<double> stiffness = runCancellable(progress, 0.0, "bone heat: the surface", [surface] {
+    return cotanLaplacian(surface->first, surface->second, {.clampNegative = true});
+  });
   const Eigen::VectorXd area = lumpedMass(V, F);
-  std::vector<Eigen::Triplet<double>> t;
-  t.reserve(static_cast<size_t>(stiffness.nonZeros() + n));
-  for (int k = 0; k < stiffness.outerSize(); ++k)
-    for (Eigen::SparseMatrix<double>::InnerIterator it(stiffness, k); it; ++it)
-      t.emplace_back(static_cast<int>(it.row()), static_cast<int>(it.col()), it.value());
+  checkpoint(progress, 0.01, "bone heat: the surface");
   double meanEdge = 0.0;
   for (Eigen::Index f = 0; f < F.rows(); ++f) meanEdge += (V.row(F(f, 1)) - V.row(F(f, 0))).norm();
   meanEdge = F.rows() > 0 ? meanEdge / static_cast<double>(F.rows()) : 1.0;
@@ -58,10 +58,12 @@ SkinWeights heatWeights(const MatrixX3d& V, const MatrixX3i& F, const std::vecto
     // Vertices without area (isolated) still get heat, so they are never left out.
     heat(v) = std::max(area(v), floor * floor) / (d * d);
   }
-  for (Eigen::Index v = 0; v < n; ++v) t.emplace_back(static_cast<int>(v), static_cast<int>(v), heat(v));
-  auto A = std::make_shared<Eigen::SparseMatrix<double>>(n, n);
-  A->setFromTriplets(t.begin(), t.end());
-  t = {};
+  checkpoint(progress, 0.015, "bone heat: the surface");
+  // A = stiffness + diag(H): a sparse sum (a vertex in no triangle has no diagonal entry to add to).
+  Eigen::SparseMatrix<double> H(n, n);
+  H.reserve(Eigen::VectorXi::Constant(n, 1));
+  for (Eigen::Index v = 0; v < n; ++v) H.insert(v, v) = heat(v);
+  auto A = std::make_shared<Eigen::SparseMatrix<double>>(stiffness + H);
   // The factorisation is one call (about a minute for a million vertices): waited for, cancellably.
   checkpoint(progress, 0.02, "bone heat");
   using Solver = Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>>;

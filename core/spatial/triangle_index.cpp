@@ -186,4 +186,14 @@ Vec3 TriangleIndex::position(const SurfacePoint& p) const {
          p.bary[2] * m_V.row(m_F(p.face, 2)).transpose();
 }
 
+std::shared_ptr<const TriangleIndex> buildTriangleIndex(const MatrixX3d& V, const MatrixX3i& F, Progress* progress,
+                                                        double fraction, const std::string& stage) {
+  if (!progress) return std::make_shared<const TriangleIndex>(V, F);
+  checkpoint(progress, fraction, stage);
+  // The work owns copies of its input: on Cancel it finishes in the background after the caller has gone.
+  auto input = std::make_shared<const std::pair<MatrixX3d, MatrixX3i>>(V, F);
+  return runCancellable(progress, fraction, stage,
+                        [input] { return std::make_shared<const TriangleIndex>(input->first, input->second); });
+}
+
 }  // namespace mien

@@ -3,7 +3,11 @@
 /// FLANN indexes points only; a triangle query needs boxes around triangles, so this is a compact
 /// median-split BVH (the structure libigl's AABB and pmp's TriangleKdTree use).
 
+#include "core/base/progress.h"
 #include "core/base/types.h"
+
+#include <memory>
+#include <string>
 
 #include <optional>
 #include <vector>
@@ -46,6 +50,12 @@ class TriangleIndex {
   std::vector<int> m_order;
   std::vector<Node> m_nodes;
 };
+
+/// Builds the index of `V`, `F` on a thread of its own while this one checks `progress` (runCancellable):
+/// about a second for a million triangles, with Cancel honoured within 50 ms. A null `progress`
+/// builds it here. \throws InvalidInput as the constructor; Cancelled
+std::shared_ptr<const TriangleIndex> buildTriangleIndex(const MatrixX3d& V, const MatrixX3i& F, Progress* progress,
+                                                        double fraction, const std::string& stage);
 
 /// Closest point of triangle (a, b, c) to p, with its barycentric coordinates (Ericson, Real-Time
 /// Collision Detection §5.1.5).

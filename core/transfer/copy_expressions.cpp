@@ -39,6 +39,7 @@ TargetReadout::TargetReadout(const FitResult& fit, const PolygonList& templateF,
   if (!(coverNear >= 0.0) || !(coverFar > coverNear)) throw InvalidInput("target readout: needs 0 <= coverNear < coverFar");
   m_triangles = fittedTriangles(templateF, fit.mask);
   if (m_triangles.rows() == 0) throw InvalidInput("target readout: the fit has no fitted triangles");
+  checkpoint(progress, 0.0, "reading out the target");
   const TriangleIndex surface(fit.fitted, m_triangles);
   const Eigen::Index w = targetV.rows();
   m_points.assign(static_cast<size_t>(w), {});
@@ -53,6 +54,7 @@ TargetReadout::TargetReadout(const FitResult& fit, const PolygonList& templateF,
   std::unique_ptr<PointIndex> fittedIndex;
   if (facing) {
     targetN = vertexNormals(targetV, targetF, Vec3(0, 0, 1));
+    checkpoint(progress, 0.02, "reading out the target");
     fittedN = vertexNormals(fit.fitted, PolygonList::fromTriangles(m_triangles), Vec3(0, 0, 1));
     around.resize(static_cast<size_t>(fit.fitted.rows()));
     for (Eigen::Index f = 0; f < m_triangles.rows(); ++f)
@@ -114,18 +116,19 @@ TargetReadout::TargetReadout(const FitResult& fit, const PolygonList& templateF,
   checkpoint(progress, 0.9, "reading out the target");
   m_covered = covered;
   m_redirected = redirected;
-  if (facing) findRigidParts(fit, templateF, targetV, targetF, near);
+  if (facing) findRigidParts(fit, templateF, targetV, targetF, near, progress);
   checkpoint(progress, 1.0, "reading out the target");
 }
 
 void TargetReadout::findRigidParts(const FitResult& fit, const PolygonList& templateF, const MatrixX3d& targetV,
-                                   const PolygonList& targetF, double near) {
+                                   const PolygonList& targetF, double near, Progress* progress) {
   int targetCount = 0;
-  const std::vector<int> targetComponent = FaceMesh(targetV, targetF).connectedComponents(&targetCount);
+  const std::vector<int> targetComponent = connectedComponents(targetF, static_cast<int>(targetV.rows()), &targetCount);
+  checkpoint(progress, 0.95, "reading out the target");
   if (targetCount < 2) return;
   // Template parts carried rigidly: components without a fitted vertex.
   int templateCount = 0;
-  const std::vector<int> templateComponent = FaceMesh(fit.fitted, templateF).connectedComponents(&templateCount);
+  const std::vector<int> templateComponent = connectedComponents(templateF, static_cast<int>(fit.fitted.rows()), &templateCount);
   std::vector<std::vector<int>> templateParts(static_cast<size_t>(templateCount));
   std::vector<char> hasFitted(static_cast<size_t>(templateCount), 0);
   for (size_t v = 0; v < templateComponent.size(); ++v) {

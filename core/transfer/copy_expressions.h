@@ -96,7 +96,7 @@ class TargetReadout {
 
  private:
   void findRigidParts(const FitResult& fit, const PolygonList& templateF, const MatrixX3d& targetV, const PolygonList& targetF,
-                      double near);
+                      double near, Progress* progress);
   struct RigidPart {
     std::vector<int> templateRows;  // the template part's vertices
     std::vector<int> targetRows;    // the target component's vertices

@@ -85,6 +85,13 @@ FitResult fitTemplate(const MatrixX3d& templateV, const PolygonList& templateF, 
   auto run = [&r](FitStage s) {
     if (r.firstRun == FitStage::None) r.firstRun = s;
   };
+  // The target's surface index, built once (cancellably: about a second for a million triangles) for
+  // the fitted part, the map and the refine.
+  std::shared_ptr<const TriangleIndex> targetIndex;
+  auto targetSurfaceIndex = [&](double fraction, const std::string& stage) -> const TriangleIndex& {
+    if (!targetIndex) targetIndex = buildTriangleIndex(targetV, targetT, progress, fraction, stage);
+    return *targetIndex;
+  };
   if (keepAlign) {
     r.landmarks = previous->landmarks;
     r.alignment = previous->alignment;
@@ -128,11 +135,12 @@ FitResult fitTemplate(const MatrixX3d& templateV, const PolygonList& templateF, 
     r.mask = options.mask;
   } else {
     run(FitStage::Mask);
-    const TriangleIndex targetSurface(targetV, targetT);
+    const TriangleIndex& targetSurface = targetSurfaceIndex(0.15, "finding the fitted part");
     std::set<int> withLandmark;
     for (const auto& p : r.landmarks.pairs) withLandmark.insert(component[static_cast<size_t>(p.templateVertex)]);
     const MatrixX3d templateNormals = vertexNormals(r.deformed, templateF, Vec3(0, 0, 1));
     const MatrixX3d targetNormals = vertexNormals(targetV, targetF, Vec3(0, 0, 1));
+    checkpoint(progress, 0.17, "finding the fitted part");
     r.mask.assign(static_cast<size_t>(n), 0);
     const double limit = options.maskDistance * r.targetDiagonal;
     // Visibility: a vertex whose outward normal runs into the template itself (inside the mouth, the
@@ -187,7 +195,8 @@ FitResult fitTemplate(const MatrixX3d& templateV, const PolygonList& templateF, 
     MatrixX3d q(static_cast<Eigen::Index>(rows.size()), 3);
     for (size_t k = 0; k < rows.size(); ++k) q.row(static_cast<Eigen::Index>(k)) = r.deformed.row(rows[k]);
     SubProgress mapProgress(progress, 0.2, 0.3);
-    const MapResult part = mapToTarget(q, targetV, targetT, options.map, mapProgress.get());
+    const TriangleIndex& surface = targetSurfaceIndex(0.2, "mapping onto the target");
+    const MapResult part = mapToTarget(q, targetV, targetT, surface, options.map, mapProgress.get());
     r.map.positions = r.deformed;
     r.map.points.assign(static_cast<size_t>(n), {});
     r.map.nearestVertex.assign(static_cast<size_t>(n), -1);
@@ -204,8 +213,8 @@ FitResult fitTemplate(const MatrixX3d& templateV, const PolygonList& templateF, 
   run(FitStage::Refine);
   t = std::chrono::steady_clock::now();
   SubProgress refineProgress(progress, 0.3, 0.9);
-  r.refine = refineCorrespondence(r.deformed, templateF, r.map.positions, r.mask, targetV, targetT, options.refine,
-                                  refineProgress.get());
+  r.refine = refineCorrespondence(r.deformed, templateF, r.map.positions, r.mask, targetV, targetT,
+                                  targetSurfaceIndex(0.3, "refining the fit"), options.refine, refineProgress.get());
   r.fitted = r.refine.positions;
   r.times.refine = secondsSince(t);
 

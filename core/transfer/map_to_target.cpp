@@ -10,14 +10,21 @@ MapResult mapToTarget(const MatrixX3d& points, const MatrixX3d& targetV, const M
                       Progress* progress) {
   if (targetV.rows() == 0 || targetF.rows() == 0) throw InvalidInput("map to target: the target has no triangles");
   if (!points.allFinite()) throw InvalidInput("map to target: a template position is NaN or infinite");
+  const auto surface = buildTriangleIndex(targetV, targetF, progress, 0.0, "mapping onto the target");
+  SubProgress rest(progress, 0.5, 1.0);
+  return mapToTarget(points, targetV, targetF, *surface, options, rest.get());
+}
+
+MapResult mapToTarget(const MatrixX3d& points, const MatrixX3d& targetV, const MatrixX3i& targetF, const TriangleIndex& surface,
+                      const MapOptions& options, Progress* progress) {
+  if (targetV.rows() == 0 || targetF.rows() == 0) throw InvalidInput("map to target: the target has no triangles");
+  if (!points.allFinite()) throw InvalidInput("map to target: a template position is NaN or infinite");
   checkpoint(progress, 0.0, "mapping onto the target");
   MapResult r;
   const Eigen::Index n = points.rows();
   r.positions.resize(n, 3);
   r.points.assign(static_cast<size_t>(n), {});
   r.nearestVertex.assign(static_cast<size_t>(n), -1);
-  const TriangleIndex surface(targetV, targetF);
-  checkpoint(progress, 0.5, "mapping onto the target");
   if (options.method == MapMethod::NearestVertex) {
     const PointIndex index(targetV);
     r.nearestVertex = index.nearest(points);

@@ -34,4 +34,9 @@ struct MapResult {
 MapResult mapToTarget(const MatrixX3d& points, const MatrixX3d& targetV, const MatrixX3i& targetF, const MapOptions& options = {},
                       Progress* progress = nullptr);
 
+class TriangleIndex;
+/// The same with the target's surface index built already (`surface` indexes targetV, targetF).
+MapResult mapToTarget(const MatrixX3d& points, const MatrixX3d& targetV, const MatrixX3i& targetF, const TriangleIndex& surface,
+                      const MapOptions& options, Progress* progress);
+
 }  // namespace mien

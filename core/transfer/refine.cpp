@@ -113,6 +113,15 @@ MatrixX3d surfaceNormalsAt(const MatrixX3d& targetV, const MatrixX3i& targetF, c
 RefineResult refineCorrespondence(const MatrixX3d& deformed, const PolygonList& faces, const MatrixX3d& mapped,
                                   const std::vector<char>& mask, const MatrixX3d& targetV, const MatrixX3i& targetF,
                                   const RefineOptions& options, Progress* progress) {
+  if (targetF.rows() == 0) throw InvalidInput("refine: the target has no triangles");
+  const auto surface = buildTriangleIndex(targetV, targetF, progress, 0.0, "refining the fit");
+  SubProgress rest(progress, 0.05, 1.0);
+  return refineCorrespondence(deformed, faces, mapped, mask, targetV, targetF, *surface, options, rest.get());
+}
+
+RefineResult refineCorrespondence(const MatrixX3d& deformed, const PolygonList& faces, const MatrixX3d& mapped,
+                                  const std::vector<char>& mask, const MatrixX3d& targetV, const MatrixX3i& targetF,
+                                  const TriangleIndex& surface, const RefineOptions& options, Progress* progress) {
   const Eigen::Index n = deformed.rows();
   if (mapped.rows() != n) throw InvalidInput("refine: the mapped and template vertex counts differ");
   if (!mask.empty() && static_cast<Eigen::Index>(mask.size()) != n)
@@ -124,10 +133,8 @@ RefineResult refineCorrespondence(const MatrixX3d& deformed, const PolygonList& 
   if (solver == RefineSolver::Auto) solver = MIEN_HAVE_CERES ? RefineSolver::Ceres : RefineSolver::Eigen;
   if (solver == RefineSolver::Ceres && !MIEN_HAVE_CERES)
     throw SolverFailure("refine: this build of Mien has no Ceres (configure with MIEN_WITH_CERES=ON); use the Eigen solver");
-  // Built once for every stage below: the target's index and normals, and the order check.
+  // Built once for every stage below: the target's normals and the order check (the index is given).
   checkpoint(progress, 0.0, "refining the fit");
-  const TriangleIndex surface(targetV, targetF);
-  checkpoint(progress, 0.05, "refining the fit");
   RefineOptions o = options;  // the pins projected onto the target
   for (FitPin& pin : o.pins) {
     if (pin.vertex < 0 || pin.vertex >= n)

@@ -79,6 +79,12 @@ RefineResult refineCorrespondence(const MatrixX3d& deformed, const PolygonList& 
                                   const std::vector<char>& mask, const MatrixX3d& targetV, const MatrixX3i& targetF,
                                   const RefineOptions& options = {}, Progress* progress = nullptr);
 
+class TriangleIndex;
+/// The same with the target's surface index built already (`surface` indexes targetV, targetF).
+RefineResult refineCorrespondence(const MatrixX3d& deformed, const PolygonList& faces, const MatrixX3d& mapped,
+                                  const std::vector<char>& mask, const MatrixX3d& targetV, const MatrixX3i& targetF,
+                                  const TriangleIndex& surface, const RefineOptions& options, Progress* progress);
+
 /// Target surface normals (interpolated vertex normals) at surface points; zero for invalid points.
 MatrixX3d surfaceNormalsAt(const MatrixX3d& targetV, const MatrixX3i& targetF, const std::vector<SurfacePoint>& points);
 

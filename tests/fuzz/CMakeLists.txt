@@ -22,6 +22,7 @@ add_custom_target(fuzz_all DEPENDS ${MIEN_FUZZ_TARGETS})
 # A short run of every target in the test suite (label `fuzz`): seeds made once by a fixture, each
 # target for MIEN_FUZZ_SECONDS on a corpus kept in the build folder (it grows across runs).
 set(MIEN_FUZZ_SECONDS 15 CACHE STRING "Seconds each fuzz target runs in the test suite")
+set(MIEN_FUZZ_SEED 0 CACHE STRING "libFuzzer's seed in the test suite (0: a random one; CI fixes it so its run repeats)")
 if(MIEN_BUILD_TESTS)
   set(_fz ${CMAKE_BINARY_DIR}/fuzz)
   add_test(NAME fuzz_seeds COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/make_seeds.sh $<TARGET_FILE:mien-cli> ${PROJECT_SOURCE_DIR}
@@ -30,7 +31,7 @@ if(MIEN_BUILD_TESTS)
   foreach(t ${MIEN_FUZZ_TARGETS})
     string(REGEX REPLACE "^fuzz_" "" _name ${t})
     add_test(NAME ${t} COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/run_fuzz.sh $<TARGET_FILE:${t}> ${MIEN_FUZZ_SECONDS}
-      ${_fz}/corpus/${_name} ${_fz}/seeds/${_name} ${_fz}/findings/${_name})
+      ${_fz}/corpus/${_name} ${_fz}/seeds/${_name} ${_fz}/findings/${_name} ${MIEN_FUZZ_SEED})
     set_tests_properties(${t} PROPERTIES FIXTURES_REQUIRED fuzz_seeds LABELS fuzz TIMEOUT 300)
   endforeach()
 endif()

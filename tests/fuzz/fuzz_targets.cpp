@@ -35,14 +35,22 @@ namespace {
   return head;
 }
 
-// A private folder for the targets that read files (a project and the meshes it names).
+// A private folder for the targets that read files (a project and the meshes it names), removed when
+// the run ends (libFuzzer returns from main at the end of a -max_total_time run).
+struct ScratchDir {
+  std::filesystem::path path = std::filesystem::temp_directory_path() / ("mien-fuzz-" + std::to_string(::getpid()));
+  ScratchDir() { std::filesystem::create_directories(path); }
+  ~ScratchDir() {
+    std::error_code ignored;
+    std::filesystem::remove_all(path, ignored);
+  }
+  ScratchDir(const ScratchDir&) = delete;
+  ScratchDir& operator=(const ScratchDir&) = delete;
+};
+
 [[maybe_unused]] std::string scratchFile(const std::string& name) {
-  static const std::filesystem::path dir = [] {
-    std::filesystem::path d = std::filesystem::temp_directory_path() / ("mien-fuzz-" + std::to_string(::getpid()));
-    std::filesystem::create_directories(d);
-    return d;
-  }();
-  return (dir / name).string();
+  static const ScratchDir dir;
+  return (dir.path / name).string();
 }
 
 void parse(const std::string& text) {

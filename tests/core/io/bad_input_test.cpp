@@ -120,7 +120,9 @@ TEST(Limits, DeclaredCountsPastTheVertexLimitAreRefusedFromTheHeader) {
                   "ply\nformat ascii 1.0\nelement vertex 1000\nproperty float x\nproperty float y\nproperty float z\n"
                   "end_header\n0 0 0\n");
   expectLimitError([&] { (void)importScene(dir.file("many.ply"), o); }, "ply");
-  writeFileAtomic(dir.file("many.off"), std::string("OFF\n1000 1 0\n") + std::string(8000, ' '));
+  std::string off = "OFF\n1000 1 0\n";
+  off.append(8000, ' ');  // (not operator+: GCC 12 warns wrongly about the temporaries' bounds)
+  writeFileAtomic(dir.file("many.off"), off);
   expectLimitError([&] { (void)importScene(dir.file("many.off"), o); }, "off");
   std::string stl(84 + 50 * 40, '\0');  // 40 triangles, 120 corners
   stl[80] = 40;

@@ -31,4 +31,18 @@ TEST(PolygonList, FromTrianglesRoundTrip) {
   EXPECT_EQ(p.triangulate(), F);
 }
 
+TEST(PolygonList, ConnectedComponentsJoinVerticesSharingAFace) {
+  PolygonList p;
+  p.add({0, 1, 2, 3});  // one quad ...
+  p.add({3, 2, 4});     // ... and a triangle on its edge: one part
+  p.add({6, 7, 8});     // a second part; vertex 5 lies in no face
+  int count = 0;
+  const std::vector<int> c = connectedComponents(p, 9, &count);
+  EXPECT_EQ(count, 3);
+  EXPECT_EQ(c, (std::vector<int>{0, 0, 0, 0, 0, 1, 2, 2, 2}));
+  EXPECT_EQ(connectedComponents(PolygonList{}, 2, &count), (std::vector<int>{0, 1}));
+  EXPECT_EQ(count, 2);
+  EXPECT_TRUE(connectedComponents(PolygonList{}, 0).empty());
+}
+
 }  // namespace mien
