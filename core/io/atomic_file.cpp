@@ -116,7 +116,7 @@ void writeFileAtomic(const std::string& path, std::string_view bytes, Progress* 
   }
 }
 
-std::string readFile(const std::string& path, std::size_t maxBytes) {
+std::string readFile(const std::string& path, std::size_t maxBytes, Progress* progress) {
   namespace fs = std::filesystem;
   std::error_code ec;
   if (!fs::exists(path, ec)) throw IoError(path, "file does not exist");
@@ -127,8 +127,13 @@ std::string readFile(const std::string& path, std::size_t maxBytes) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw IoError(path, "cannot open the file for reading");
   std::string bytes(size, '\0');
-  in.read(bytes.data(), static_cast<std::streamsize>(size));
-  if (static_cast<std::size_t>(in.gcount()) != size) throw IoError(path, "read failed");
+  constexpr std::size_t kPiece = std::size_t{8} << 20;
+  for (std::size_t at = 0; at < size; at += kPiece) {
+    checkpoint(progress, 0.0, "reading");
+    const std::size_t n = std::min(kPiece, static_cast<std::size_t>(size) - at);
+    in.read(bytes.data() + at, static_cast<std::streamsize>(n));
+    if (static_cast<std::size_t>(in.gcount()) != n) throw IoError(path, "read failed");
+  }
   return bytes;
 }
 

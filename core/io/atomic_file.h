@@ -18,9 +18,9 @@ namespace mien {
 /// \throws IoError when the folder is missing or unwritable, or the disk is full; Cancelled
 void writeFileAtomic(const std::string& path, std::string_view bytes, Progress* progress = nullptr);
 
-/// Reads a whole file.
+/// Reads a whole file (in 8 MiB pieces, checking `progress` for Cancel between them).
 /// \param maxBytes files larger than this are refused (a clear error instead of exhausting memory)
-/// \throws IoError when the file is missing, unreadable, a folder, or larger than maxBytes
-std::string readFile(const std::string& path, std::size_t maxBytes = std::size_t{4} << 30);
+/// \throws IoError when the file is missing, unreadable, a folder, or larger than maxBytes; Cancelled
+std::string readFile(const std::string& path, std::size_t maxBytes = std::size_t{4} << 30, Progress* progress = nullptr);
 
 }  // namespace mien

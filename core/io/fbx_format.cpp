@@ -163,6 +163,9 @@ class FbxDocument {
 
     checkpoint(m_progress, 0.8, "encoding FBX");
     fbx::Encoder e(m_progress, 0.8);
+    size_t arrays = 0;
+    for (const Node& n : root.children) arrays += n.arrayBytes();
+    e.reserve(arrays + (size_t{1} << 20));  // and a megabyte for the records themselves (it grows if they need more)
     const char magic[] = "Kaydara FBX Binary  \x00\x1a\x00";
     e.pod(magic, sizeof magic - 1);
     e.put<std::uint32_t>(7400);

@@ -98,6 +98,14 @@ void Encoder::prop(const Node::Prop& p) {
       p);
 }
 
+size_t Node::arrayBytes() const {
+  size_t bytes = 0;
+  for (const Prop& p : props)
+    if (const auto* a = std::get_if<Array>(&p)) std::visit([&bytes](const auto& v) { bytes += v.size() * sizeof(v[0]); }, *a);
+  for (const Node& c : children) bytes += c.arrayBytes();
+  return bytes;
+}
+
 void Encoder::array(const Node::Array& a) {
   std::visit(
       [this](const auto& v) {

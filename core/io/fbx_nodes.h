@@ -53,6 +53,8 @@ struct Node {
   [[nodiscard]] std::vector<double> doubles(std::string_view childName) const;
   /// Property 0 of the named child as an array of integers, or empty.
   [[nodiscard]] std::vector<std::int64_t> integers(std::string_view childName) const;
+  /// Bytes of array data in this record and every record under it.
+  [[nodiscard]] size_t arrayBytes() const;
 };
 
 /// Serialises node records (FBX 7.4 layout: 32-bit offsets).
@@ -67,6 +69,8 @@ class Encoder {
     pod(&v, sizeof v);
   }
   [[nodiscard]] size_t tell() const { return m_out.size(); }
+  /// Room for `bytes` of output at once (no copying as a large file grows).
+  void reserve(size_t bytes) { m_out.reserve(bytes); }
   std::string& bytes() { return m_out; }
   /// One record with its children; `last` marks the last record of its list.
   void node(const Node& n, bool last);

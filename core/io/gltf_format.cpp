@@ -7,6 +7,7 @@
 // in `mesh.extras.targetNames` (read by Blender and three.js). Skinned mesh nodes sit at the scene
 // root (the glTF spec ignores their parent transforms), next to the joint hierarchy.
 #include "core/base/errors.h"
+#include "core/base/progress.h"
 #include "core/io/formats.h"
 
 #include <tiny_gltf.h>
@@ -16,6 +17,7 @@
 #include <cstring>
 #include <filesystem>
 #include <map>
+#include <memory>
 #include <numeric>
 #include <set>
 #include <sstream>
@@ -413,11 +415,17 @@ std::string writeGltf(const Scene& scene, bool binary, const ExportOptions& opti
   b.model.defaultScene = 0;
   if (b.model.buffers[0].data.empty()) b.model.buffers.clear();
   while (!b.model.buffers.empty() && b.model.buffers[0].data.size() % 4 != 0) b.model.buffers[0].data.push_back(0);
-  tinygltf::TinyGLTF writer;
-  StringSink sink(b.model.buffers.empty() ? 0 : b.model.buffers[0].data.size() * (binary ? 1 : 2) + (std::size_t{1} << 20));
-  std::ostream out(&sink);
-  if (!writer.WriteGltfSceneToStream(&b.model, out, !binary, binary)) throw IoError("glTF", "encoding failed");
-  return sink.take();
+  // tinygltf writes the file in one call (about a second for a million-vertex head): waited for,
+  // cancellably, on a model it owns.
+  const size_t reserve = b.model.buffers.empty() ? 0 : b.model.buffers[0].data.size() * (binary ? 1 : 2) + (std::size_t{1} << 20);
+  auto model = std::make_shared<tinygltf::Model>(std::move(b.model));
+  return runCancellable(progress, 1.0, "encoding glTF", [model, reserve, binary] {
+    tinygltf::TinyGLTF writer;
+    StringSink sink(reserve);
+    std::ostream out(&sink);
+    if (!writer.WriteGltfSceneToStream(model.get(), out, !binary, binary)) throw IoError("glTF", "encoding failed");
+    return sink.take();
+  });
 }
 
 // ---------------------------------------------------------------------------------------- reading

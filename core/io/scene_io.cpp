@@ -91,7 +91,7 @@ ImportResult importScene(const std::string& path, const ImportOptions& options, 
   if (std::find(importFormats().begin(), importFormats().end(), ext) == importFormats().end())
     throw IoError(path, ext.empty() ? "has no file extension to tell its format" : "unsupported format '." + ext + "'");
   checkpoint(progress, 0.0, "reading");
-  return decodeScene(readFile(path, options.maxFileBytes), ext, path, options, progress);
+  return decodeScene(readFile(path, options.maxFileBytes, progress), ext, path, options, progress);
 }
 
 std::string encodeScene(const Scene& scene, const std::string& format, ExportResult& result, const ExportOptions& options,

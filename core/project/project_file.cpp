@@ -163,7 +163,7 @@ void saveProject(const std::string& path, const Project& project, Progress* prog
 
 Project loadProject(const std::string& path, Progress* progress) {
   checkpoint(progress, 0.0, "reading project");
-  std::string text = readFile(path, std::size_t{4} << 30);
+  std::string text = readFile(path, std::size_t{4} << 30, progress);
   checkpoint(progress, 0.01, "reading project");
   json j;
   try {

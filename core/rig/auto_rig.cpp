@@ -148,9 +148,11 @@ AutoRigResult autoRig(const Scene& input, const std::vector<Landmark>& landmarks
   if (options.headGroups < 3 || options.headGroups > 64)
     throw InvalidInput("auto-rig: the head is grouped into 3 to 64 depth groups");
   if (!(options.eyeDensity > 0.0) || !(options.mouthDensity > 0.0)) throw InvalidInput("auto-rig: densities must be > 0");
+  checkpoint(progress, 0.0, "reading the head");
   validateScene(input);
   AutoRigResult r;
   r.scene = input;
+  checkpoint(progress, 0.0, "reading the head");
   const MeshPart& skin = input.meshes[0];
   const MatrixX3d& V = skin.positions;
   const Eigen::Index nv = V.rows();
@@ -158,7 +160,8 @@ AutoRigResult autoRig(const Scene& input, const std::vector<Landmark>& landmarks
 
   // The skin: the largest connected piece of the first mesh; the rest are parts.
   int componentCount = 0;
-  const std::vector<int> component = FaceMesh(V, skin.faces).connectedComponents(&componentCount);
+  const std::vector<int> component = connectedComponents(skin.faces, static_cast<int>(nv), &componentCount);
+  checkpoint(progress, 0.0, "reading the head");
   std::vector<int> componentSize(static_cast<size_t>(componentCount), 0);
   for (int c : component) ++componentSize[static_cast<size_t>(c)];
   const int skinComponent =
