@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 #include <mutex>
 #include <new>
@@ -72,6 +73,17 @@ inline std::string writableFormat(const std::string& path) {
   if (std::find(exportFormats().begin(), exportFormats().end(), ext) == exportFormats().end())
     throw IoError(path, "cannot write format '." + ext + "'");
   return ext;
+}
+
+/// Refuses, before anything is written, an output path that cannot take a file: a folder, or a file in a
+/// folder that does not exist (so a command writing two files does not write the first and then fail).
+/// \throws IoError naming the path
+inline void checkOutputPath(const std::string& path) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (fs::is_directory(path, ec)) throw IoError(path, "is a folder, not a file");
+  const fs::path parent = fs::path(path).parent_path();
+  if (!parent.empty() && !fs::is_directory(parent, ec)) throw IoError(path, "its folder does not exist");
 }
 
 /// Export or import warnings, one line each on stderr.

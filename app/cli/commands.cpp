@@ -110,6 +110,7 @@ int sample(const SampleArgs& args) {
     SampleHeadOptions options = sampleOptions(tess, args.vertices);
     options.identity = parseSampleIdentity(args.identity, options.identity);
     if (args.bare) options.eyeballs = options.expressions = options.rig = false;
+    if (!args.landmarks.empty()) checkOutputPath(args.landmarks);  // both files or neither
     const SampleHead head = makeSampleHead(options);
     ConsoleProgress progress;
     printWarnings(args.out, exportScene(head.scene, args.out, {}, &progress).warnings);

@@ -137,6 +137,16 @@ TEST(Cli, SampleHeadsOfOtherIdentitiesForBatches) {
   EXPECT_FALSE(std::filesystem::exists(dir.file("bad.obj")));
 }
 
+TEST(Cli, SampleWritesNeitherFileWhenTheLandmarksCannotBeWritten) {
+  test::TempDir dir;
+  for (const std::string& marks : {dir.file("missing/marks.json"), dir.path()}) {
+    const CliRun r = run("sample --out " + q(dir.file("head.glb")) + " --vertices 2000 --landmarks " + q(marks), dir);
+    EXPECT_EQ(r.code, 3) << r.err;
+    EXPECT_NE(r.err.find(marks), std::string::npos) << r.err;
+    EXPECT_FALSE(std::filesystem::exists(dir.file("head.glb"))) << "the head was written although the landmarks could not be";
+  }
+}
+
 TEST(Cli, InfoSummarisesAProject) {
   test::TempDir dir;
   ASSERT_EQ(
