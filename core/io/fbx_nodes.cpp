@@ -260,7 +260,7 @@ class Parser {
       fail("compressed array is too short for its count");
     std::vector<E> out(count);
     if (encoding == 0) {
-      std::memcpy(out.data(), m_bytes.data() + p, want);
+      if (want > 0) std::memcpy(out.data(), m_bytes.data() + p, want);  // (an empty vector's data() may be null)
     } else if (encoding == 1) {
       uLongf len = static_cast<uLongf>(want);
       if (::uncompress(reinterpret_cast<Bytef*>(out.data()), &len, reinterpret_cast<const Bytef*>(m_bytes.data() + p), stored) !=
