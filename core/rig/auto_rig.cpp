@@ -1,7 +1,6 @@
 #include "core/rig/auto_rig.h"
 
 #include "core/base/errors.h"
-#include "core/mesh/face_mesh.h"
 #include "core/spatial/point_index.h"
 #include "core/spatial/triangle_index.h"
 
@@ -334,7 +333,7 @@ AutoRigResult autoRig(const Scene& input, const std::vector<Landmark>& landmarks
       const MeshPart& part = input.meshes[m];
       int count = 0;
       const std::vector<int> comp = part.faces.empty() ? std::vector<int>(static_cast<size_t>(part.vertexCount()), 0)
-                                                       : FaceMesh(part.positions, part.faces).connectedComponents(&count);
+                                                       : connectedComponents(part.faces, part.vertexCount(), &count);
       std::map<int, size_t> of;
       for (int v = 0; v < part.vertexCount(); ++v) {
         auto [it, added] = of.try_emplace(comp[static_cast<size_t>(v)], pieces.size());
