@@ -15,7 +15,7 @@ set_property(CACHE MIEN_WITH_CERES PROPERTY STRINGS ON OFF AUTO)
 option(MIEN_BUILD_TESTS "Build the test suite" ON)
 option(MIEN_BUILD_BENCH "Build the Google Benchmark programs under tests/bench" ON)
 option(MIEN_WERROR "Treat compiler warnings as errors (CI turns this on)" OFF)
-set(MIEN_SANITIZE "" CACHE STRING "Sanitizers for every target, e.g. address,undefined (scripts/test --sanitize)")
+set(MIEN_SANITIZE "" CACHE STRING "Sanitizers for every target, e.g. address,undefined (scripts/test does)")
 if(MIEN_SANITIZE)
   # Any report is fatal, so a test that triggers one fails; frame pointers keep the stacks readable.
   add_compile_options(-fsanitize=${MIEN_SANITIZE} -fno-sanitize-recover=all -fno-omit-frame-pointer)
@@ -24,6 +24,10 @@ if(MIEN_SANITIZE)
     # GCC's flow analysis under the sanitizers reports uninitialised values inside library templates
     # that the plain build does not (a known false positive); the sanitizers check at run time instead.
     add_compile_options(-Wno-maybe-uninitialized)
+  elseif(CMAKE_CXX_COMPILER_ID STREQUAL "Clang" AND MIEN_SANITIZE MATCHES "undefined")
+    # UndefinedBehaviorSanitizer on Mien's code, not inside the system's header-only libraries, whose
+    # instrumented small functions clang no longer inlines (tests/sanitizers/ubsan_ignore.txt says more).
+    add_compile_options(-fsanitize-ignorelist=${PROJECT_SOURCE_DIR}/tests/sanitizers/ubsan_ignore.txt)
   endif()
   message(STATUS "Mien: sanitizers ${MIEN_SANITIZE}")
 endif()

@@ -225,9 +225,9 @@ void checkOffHeader(const std::string& path, const std::string& bytes, long long
 }
 
 // COLLADA: Assimp sizes its tables from the index lists (<p>, <vcount>, <v>) without checking them
-// against the sources, so one stray number allocates gigabytes. Index lists hold whole numbers only,
-// and no index can exceed the document's size (every element it refers to takes at least a byte).
-void checkColladaIndices(const std::string& path, const std::string& bytes) {
+// against the sources, so one stray number allocates gigabytes (and it fails on empty data arrays, below). Index lists hold whole
+// numbers only, and no index can exceed the document's size (every element it refers to takes at least a byte).
+void checkCollada(const std::string& path, const std::string& bytes) {
   const double limit = static_cast<double>(bytes.size());
   for (const char* tag : {"<p>", "<vcount>", "<v>"}) {
     for (size_t at = bytes.find(tag); at != std::string::npos; at = bytes.find(tag, at + 1)) {
@@ -249,6 +249,33 @@ void checkColladaIndices(const std::string& path, const std::string& bytes) {
           throw IoError(path, std::string("COLLADA ") + tag + " list holds '" + c + "', not a whole number");
         }
       }
+    }
+  }
+  // Assimp 5.2 dereferences a null pointer for a data array of no values (a count of 0, or none:
+  // found by fuzzing), so each must declare a whole, positive count in its start tag.
+  const auto positiveCount = [](const std::string& start) {
+    for (size_t at = start.find("count"); at != std::string::npos; at = start.find("count", at + 1)) {
+      if (at == 0 || !std::isspace(static_cast<unsigned char>(start[at - 1]))) continue;  // not e.g. "xcount"
+      size_t i = at + 5;
+      while (i < start.size() && std::isspace(static_cast<unsigned char>(start[i]))) ++i;
+      if (i >= start.size() || start[i] != '=') continue;
+      ++i;
+      while (i < start.size() && std::isspace(static_cast<unsigned char>(start[i]))) ++i;
+      if (i >= start.size() || (start[i] != '"' && start[i] != '\'')) return false;
+      const char quote = start[i++];
+      bool positive = false;
+      for (; i < start.size() && start[i] >= '0' && start[i] <= '9'; ++i) positive = positive || start[i] != '0';
+      return positive && i < start.size() && start[i] == quote;
+    }
+    return false;
+  };
+  for (const char* tag :
+       {"<float_array", "<int_array", "<bool_array", "<Name_array", "<IDREF_array", "<SIDREF_array", "<token_array"}) {
+    for (size_t at = bytes.find(tag); at != std::string::npos; at = bytes.find(tag, at + 1)) {
+      const size_t end = bytes.find('>', at);
+      if (end == std::string::npos) throw IoError(path, std::string("COLLADA ") + tag + "> is not closed");
+      if (!positiveCount(bytes.substr(at, end - at)))
+        throw IoError(path, std::string("COLLADA ") + tag + "> declares no values (its count is missing, 0 or not a number)");
     }
   }
 }
@@ -275,7 +302,7 @@ ImportResult readWithAssimp(const std::string& path, const std::string& bytes, c
   if (ext == "ply") checkPly(path, bytes, options.maxVertices);
   if (ext == "off") checkOffHeader(path, bytes, options.maxVertices);
   if (ext == "stl") checkStlCount(path, bytes, options.maxVertices);
-  if (ext == "dae") checkColladaIndices(path, bytes);
+  if (ext == "dae") checkCollada(path, bytes);
   const unsigned flags = aiProcess_JoinIdenticalVertices | aiProcess_ValidateDataStructure;
   const aiScene* s = importer.ReadFileFromMemory(bytes.data(), bytes.size(), flags, ext.c_str());
   if (!s) {

@@ -3,7 +3,9 @@
 // project save and load. For each stage: its time, and the longest stretch between two progress
 // checkpoints (Cancel is honoured at a checkpoint, so that stretch is the longest a Cancel can wait);
 // then the stage again, cancelled a third of the way in: it must stop with Cancelled and leave no file behind.
-// Figures are printed (the README quotes them), not asserted: tests never time anything.
+// Figures are printed (the README quotes them), not asserted: tests never time anything. Built with the
+// sanitizers (scripts/test), the head has 250,000 vertices: every stage runs the same code, several
+// times slower, and the plain build (scripts/test --plain) takes the million.
 #include "core/base/errors.h"
 #include "core/base/progress.h"
 #include "core/io/scene_io.h"
@@ -12,6 +14,7 @@
 #include "core/sample/sample_head.h"
 #include "core/transfer/copy_expressions.h"
 #include "core/transfer/fit.h"
+#include "tests/support/sanitizers.h"
 #include "tests/support/temp_dir.h"
 
 #include <gtest/gtest.h>
@@ -80,14 +83,16 @@ bool anyFileLike(const std::string& path) {
 TEST(LargeHead, EveryStageOfAMillionVertexHeadHonoursCancel) {
   test::TempDir dir;
   SampleHeadOptions big;
-  big.vertices = 1'000'000;
+  big.vertices = test::kSanitized ? 250'000 : 1'000'000;
   big.tessellation = SampleTessellation::Target;
   big.identity = sampleTargetIdentity();
   big.expressions = false;
   big.rig = false;
   const SampleHead target = makeSampleHead(big);
   const SampleHead tmpl = makeSampleHead();
-  ASSERT_GT(target.scene.meshes[0].vertexCount(), 900'000);
+  ASSERT_GT(target.scene.meshes[0].vertexCount(), big.vertices * 9 / 10);
+  std::printf("a head of %d vertices%s\n", target.scene.meshes[0].vertexCount(),
+              test::kSanitized ? " (built with the sanitizers: a quarter of the million)" : "");
   exportScene(target.scene, dir.file("head.obj"));
   exportScene(target.scene, dir.file("head.glb"));
 

@@ -49,10 +49,19 @@ cp "$seeds/demo/sample_target.obj" "$seeds/project-head.obj"
   base64 -w0 "$seeds/demo/sample_template.glb"
   printf '"}], "landmarks": {}}\n'
 } > "$seeds/project/embedded.mien"
+# Beside the heads (thousands of vertices, with shapes and rigs), a 3 x 3 grid of quads with UVs in each
+# format: small inputs run hundreds of times faster, so most mutations go into the readers' structure.
+printf 'v 0 0 0\nv 1 0 0\nv 2 0 0\nv 0 1 0\nv 1 1 0.2\nv 2 1 0\nv 0 2 0\nv 1 2 0\nv 2 2 0\n' > "$seeds/grid.obj"
+printf 'vt 0 0\nvt 0.5 0\nvt 1 0\nvt 0 0.5\nvt 0.5 0.5\nvt 1 0.5\nvt 0 1\nvt 0.5 1\nvt 1 1\n' >> "$seeds/grid.obj"
+printf 'f 1/1 2/2 5/5 4/4\nf 2/2 3/3 6/6 5/5\nf 4/4 5/5 8/8 7/7\nf 5/5 6/6 9/9 8/8\n' >> "$seeds/grid.obj"
 for f in obj gltf glb fbx dae ply stl; do
   ASAN_OPTIONS=detect_leaks=0 "$cli" sample --out "$seeds/sample_head.$f" --vertices 2000 > /dev/null 2>&1 ||
     { echo "make_seeds: mien-cli sample .$f failed" >&2; exit 1; }
-  seed "import_$f" "$seeds/sample_head.$f" "$src"/tests/data/bad/*."$f" "$seeds"/demo/*."$f"
+  if [ "$f" != obj ]; then
+    ASAN_OPTIONS=detect_leaks=0 "$cli" convert "$seeds/grid.obj" "$seeds/grid.$f" > /dev/null 2>&1 ||
+      { echo "make_seeds: mien-cli convert to .$f failed" >&2; exit 1; }
+  fi
+  seed "import_$f" "$seeds/sample_head.$f" "$seeds/grid.$f" "$src"/tests/data/bad/*."$f" "$seeds"/demo/*."$f"
 done
 seed import_obj "$data/mediapipe-canonical/canonical_face_model.obj"
 seed import_off "$src"/tests/data/bad/*.off

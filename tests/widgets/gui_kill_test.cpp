@@ -7,6 +7,7 @@
 #include "core/io/scene_io.h"
 #include "core/project/project_file.h"
 #include "core/sample/sample_head.h"
+#include "tests/support/sanitizers.h"
 #include "tests/support/temp_dir.h"
 #include "widgets/document/document.h"
 #include "widgets/main_window.h"
@@ -35,6 +36,10 @@ QProcessEnvironment childEnvironment(const test::TempDir& dir) {
   QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
   env.insert("MIEN_RECOVERY_DIR", QString::fromStdString(dir.file("recovery")));
   env.insert("XDG_CONFIG_HOME", QString::fromStdString(dir.file("config")));  // not the user's settings
+  // A sanitized `mien` loads the GL driver, which exits holding allocations LeakSanitizer cannot
+  // attribute (see qt_main.cpp): as in the widget tests, its other checks stay on, the leak check off.
+  const QString asan = env.value("ASAN_OPTIONS");
+  env.insert("ASAN_OPTIONS", asan.isEmpty() ? QStringLiteral("detect_leaks=0") : asan + QStringLiteral(":detect_leaks=0"));
   return env;
 }
 
@@ -194,11 +199,12 @@ TEST(GuiSlow, KilledSavesAndExportsNeverLeaveAPartialFile) {
       21);
 
   // Exporting: the previous file is the small head, the new one a 200,000-vertex sample template with
-  // its shapes and rig (tens of megabytes: the write takes long enough to be hit).
+  // its shapes and rig (tens of megabytes: the write takes long enough to be hit; built with the
+  // sanitizers, which slow the writer, half of it does).
   const std::string big = dir.file("big.glb");
   {
     SampleHeadOptions o;
-    o.vertices = 200000;
+    o.vertices = test::kSanitized ? 100000 : 200000;
     exportScene(makeSampleHead(o).scene, big);
   }
   const std::string exported = dir.file("head.glb");
