@@ -5,6 +5,17 @@
 
 #include <gtest/gtest.h>
 
+#include <sys/socket.h>
+#include <sys/un.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <string>
+#include <thread>
+
 #if defined(__SANITIZE_ADDRESS__)
 #define MIEN_ASAN 1
 #elif defined(__has_feature)
@@ -19,9 +30,39 @@
 extern "C" const char* __asan_default_options() { return "detect_leaks=0"; }
 #endif
 
+namespace {
+
+// Under xvfb-run one X server serves every GL test, two at a time: a connection attempt has once been
+// refused while the server was busy, and QApplication aborts then. Wait (up to 10 s) until the
+// server's socket takes a connection, so a moment's refusal is not a failed test.
+void waitForXServer() {
+  const char* platform = std::getenv("QT_QPA_PLATFORM");
+  const char* display = std::getenv("DISPLAY");
+  if (!platform || std::strcmp(platform, "xcb") != 0 || !display || display[0] != ':') return;
+  const std::string path = "/tmp/.X11-unix/X" + std::string(display + 1).substr(0, std::string(display + 1).find('.'));
+  sockaddr_un address{};
+  address.sun_family = AF_UNIX;
+  if (path.size() >= sizeof(address.sun_path)) return;
+  std::memcpy(address.sun_path, path.c_str(), path.size() + 1);
+  for (int attempt = 0; attempt < 40; ++attempt) {
+    const int fd = ::socket(AF_UNIX, SOCK_STREAM, 0);
+    if (fd < 0) return;
+    const bool connected = ::connect(fd, reinterpret_cast<const sockaddr*>(&address), sizeof(address)) == 0;
+    ::close(fd);
+    if (connected) {
+      if (attempt > 0) std::fprintf(stderr, "qt_main: the X server took a connection after %d refusals\n", attempt);
+      return;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(250));
+  }
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
   ::testing::InitGoogleTest(&argc, argv);
   if (::testing::GTEST_FLAG(list_tests)) return RUN_ALL_TESTS();
+  waitForXServer();
   QApplication app(argc, argv);
   QStandardPaths::setTestModeEnabled(true);  // settings and recovery files go to a test location
   return RUN_ALL_TESTS();
