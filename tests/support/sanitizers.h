@@ -4,16 +4,18 @@
 // size there and say so: the sanitizers make every step several times slower, and what they check
 // (each memory access, each operation of Mien's code) does not depend on the size.
 
-namespace mien::test {
-
 #if defined(__SANITIZE_ADDRESS__)
-inline constexpr bool kSanitized = true;
+#define MIEN_TEST_ASAN 1
 #elif defined(__has_feature)
 #if __has_feature(address_sanitizer)
-inline constexpr bool kSanitized = true;
-#else
-inline constexpr bool kSanitized = false;
+#define MIEN_TEST_ASAN 1
 #endif
+#endif
+
+namespace mien::test {
+
+#ifdef MIEN_TEST_ASAN
+inline constexpr bool kSanitized = true;
 #else
 inline constexpr bool kSanitized = false;
 #endif

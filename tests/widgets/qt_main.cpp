@@ -3,6 +3,8 @@
 #include <QApplication>
 #include <QStandardPaths>
 
+#include "tests/support/sanitizers.h"
+
 #include <gtest/gtest.h>
 
 #include <sys/socket.h>
@@ -16,14 +18,7 @@
 #include <string>
 #include <thread>
 
-#if defined(__SANITIZE_ADDRESS__)
-#define MIEN_ASAN 1
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer)
-#define MIEN_ASAN 1
-#endif
-#endif
-#ifdef MIEN_ASAN
+#ifdef MIEN_TEST_ASAN
 // In the sanitized test tree: the GL driver (Mesa) is unloaded at exit holding allocations LeakSanitizer
 // cannot attribute to any library, so the widget tests do not check for leaks (AddressSanitizer's other
 // checks and UndefinedBehaviorSanitizer stay on; the core and command-line tests check for leaks).
@@ -32,14 +27,15 @@ extern "C" const char* __asan_default_options() { return "detect_leaks=0"; }
 
 namespace {
 
-// Under xvfb-run one X server serves every GL test, two at a time: a connection attempt has once been
-// refused while the server was busy, and QApplication aborts then. Wait (up to 10 s) until the
-// server's socket takes a connection, so a moment's refusal is not a failed test.
+// Under xvfb-run one X server serves every GL test, two at a time. Once, in a sanitized run, a test
+// program could not connect to it and QApplication aborted. Wait (up to 10 s) until the server's
+// socket takes a connection, so a moment's refusal there is not a failed test.
 void waitForXServer() {
   const char* platform = std::getenv("QT_QPA_PLATFORM");
   const char* display = std::getenv("DISPLAY");
   if (!platform || std::strcmp(platform, "xcb") != 0 || !display || display[0] != ':') return;
-  const std::string path = "/tmp/.X11-unix/X" + std::string(display + 1).substr(0, std::string(display + 1).find('.'));
+  const std::string number(display + 1);
+  const std::string path = "/tmp/.X11-unix/X" + number.substr(0, number.find('.'));
   sockaddr_un address{};
   address.sun_family = AF_UNIX;
   if (path.size() >= sizeof(address.sun_path)) return;
