@@ -71,6 +71,13 @@ target_include_directories(mien_flann SYSTEM INTERFACE ${FLANN_INCLUDE_DIR})
 target_link_libraries(mien_flann INTERFACE PkgConfig::LZ4)
 # tinygltf: Debian ships it as a shared library built on nlohmann-json and stb.
 find_package(TinyGLTF 2.7 REQUIRED)
+# CHOLMOD (SuiteSparse; Ceres is built on it too): the supernodal Cholesky of the bone-heat weights.
+# Debian's SuiteSparse 5 ships no CMake or pkg-config files.
+find_path(CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse REQUIRED)
+find_library(CHOLMOD_LIBRARY cholmod REQUIRED)
+add_library(mien_cholmod INTERFACE)
+target_include_directories(mien_cholmod SYSTEM INTERFACE ${CHOLMOD_INCLUDE_DIR})
+target_link_libraries(mien_cholmod INTERFACE ${CHOLMOD_LIBRARY})
 
 set(MIEN_HAVE_CERES OFF)
 if(NOT MIEN_WITH_CERES STREQUAL "OFF")

@@ -29,7 +29,8 @@ mien_test(core_io_test SOURCES core/io/atomic_file_test.cpp core/io/obj_format_t
   core/io/assimp_import_test.cpp core/io/round_trip_test.cpp core/io/landmarks_io_test.cpp core/io/bad_input_test.cpp core/io/detail_io_test.cpp core/io/tears_io_test.cpp core/io/performance_io_test.cpp core/io/image_io_test.cpp
   LIBS mien::spatial OpenEXR::OpenEXR PNG::PNG LABELS unit)
 
-mien_test(core_rig_test SOURCES core/rig/clustering_test.cpp core/rig/auto_rig_test.cpp core/rig/fit_bones_test.cpp LIBS mien::rig mien::sample LABELS unit)
+mien_test(core_rig_test SOURCES core/rig/clustering_test.cpp core/rig/auto_rig_test.cpp core/rig/fit_bones_test.cpp
+  core/rig/skin_weights_test.cpp LIBS mien::rig mien::sample LABELS unit)
 mien_test(core_tears_test SOURCES core/tears/mls_test.cpp core/tears/drip_test.cpp core/tears/shed_test.cpp core/tears/tear_bake_test.cpp
   LIBS mien::tears mien::sample LABELS unit)
 mien_test(core_detail_test SOURCES core/detail/pattern_test.cpp core/detail/detail_layer_test.cpp core/detail/detail_map_test.cpp

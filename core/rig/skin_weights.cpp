@@ -3,6 +3,7 @@
 #include "core/base/errors.h"
 #include "core/mesh/laplacian.h"
 
+#include <Eigen/CholmodSupport>
 #include <Eigen/SparseCholesky>
 
 #include <algorithm>
@@ -19,6 +20,51 @@ double BoneSegment::distance(const Vec3& p) const {
   const double t = len2 > 0.0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
   return (a + t * ab - p).norm();
 }
+
+namespace {
+
+using SparseMatrix = Eigen::SparseMatrix<double>;
+
+// Bones solved together: a block of right-hand sides (8 columns of a million doubles is 64 MB).
+constexpr Eigen::Index kBonesPerSolve = 8;
+
+// One factorisation of the heat system serves every bone.
+class HeatFactor {
+ public:
+  [[nodiscard]] bool ok() const { return m_supernodal || (m_simplicial && m_simplicial->info() == Eigen::Success); }
+  /// An empty matrix when the solve fails.
+  [[nodiscard]] Eigen::MatrixXd solve(const Eigen::MatrixXd& rhs) const {
+    Eigen::MatrixXd x;
+    if (m_supernodal) {
+      x = m_supernodal->solve(rhs);
+      if (m_supernodal->info() != Eigen::Success) x.resize(0, 0);
+    } else if (m_simplicial) {
+      x = m_simplicial->solve(rhs);
+      if (m_simplicial->info() != Eigen::Success) x.resize(0, 0);
+    }
+    return x;
+  }
+
+  std::unique_ptr<Eigen::CholmodSupernodalLLT<SparseMatrix>> m_supernodal;
+  std::unique_ptr<Eigen::SimplicialLDLT<SparseMatrix>> m_simplicial;
+};
+
+std::shared_ptr<const HeatFactor> factorise(const SparseMatrix& A, HeatSolver solver) {
+  auto f = std::make_shared<HeatFactor>();
+  if (solver == HeatSolver::Supernodal) {
+    f->m_supernodal = std::make_unique<Eigen::CholmodSupernodalLLT<SparseMatrix>>();
+    f->m_supernodal->cholmod().print = 0;  // its failures become a SolverFailure, not text on stdout
+    f->m_supernodal->compute(A);
+    if (f->m_supernodal->info() == Eigen::Success) return f;
+    // Rounding left a pivot that is not positive (A is positive definite in exact arithmetic):
+    // the LDLᵀ below does not need one.
+    f->m_supernodal.reset();
+  }
+  f->m_simplicial = std::make_unique<Eigen::SimplicialLDLT<SparseMatrix>>(A);
+  return f;
+}
+
+}  // namespace
 
 SkinWeights heatWeights(const MatrixX3d& V, const MatrixX3i& F, const std::vector<BoneSegment>& bones, const HeatOptions& options,
                         Progress* progress) {
@@ -64,33 +110,42 @@ SkinWeights heatWeights(const MatrixX3d& V, const MatrixX3i& F, const std::vecto
   H.reserve(Eigen::VectorXi::Constant(n, 1));
   for (Eigen::Index v = 0; v < n; ++v) H.insert(v, v) = heat(v);
   auto A = std::make_shared<Eigen::SparseMatrix<double>>(stiffness + H);
-  // The factorisation is one call (about a minute for a million vertices): waited for, cancellably.
+  // The factorisation is one call (tens of seconds for a million vertices): waited for, cancellably.
   checkpoint(progress, 0.02, "bone heat");
-  using Solver = Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>>;
-  const std::shared_ptr<Solver> factor =
-      runCancellable(progress, 0.02, "bone heat", [A] { return std::make_shared<Solver>(*A); });
-  const Solver& solver = *factor;
-  if (solver.info() != Eigen::Success) throw SolverFailure("bone heat: the system could not be factorised");
-  // Per bone: solve, then keep the largest influences per vertex.
+  const std::shared_ptr<const HeatFactor> factor =
+      runCancellable(progress, 0.02, "bone heat", [A, solver = options.solver] { return factorise(*A, solver); });
+  if (!factor->ok()) throw SolverFailure("bone heat: the system could not be factorised");
+  // Bones a block at a time (one multi-column solve: the supernodal factor then works in dense blocks),
+  // then the largest influences per vertex.
   const int keep = options.maxInfluences;
   std::vector<std::vector<std::pair<float, int>>> best(static_cast<size_t>(n));
-  Eigen::VectorXd rhs(n);
-  for (size_t b = 0; b < bones.size(); ++b) {
-    checkpoint(progress, static_cast<double>(b) / static_cast<double>(bones.size()), "bone heat");
-    for (Eigen::Index v = 0; v < n; ++v) rhs(v) = nearest[static_cast<size_t>(v)] == static_cast<int>(b) ? heat(v) : 0.0;
-    // One solve takes seconds on a million vertices: waited for, cancellably (the factor is shared).
-    const Eigen::VectorXd w = runCancellable(progress, static_cast<double>(b) / static_cast<double>(bones.size()), "bone heat",
-                                             [factor, rhs]() -> Eigen::VectorXd { return factor->solve(rhs); });
-    if (solver.info() != Eigen::Success || !w.allFinite()) throw SolverFailure("bone heat: the solve failed");
+  const auto boneCount = static_cast<Eigen::Index>(bones.size());
+  for (Eigen::Index first = 0; first < boneCount; first += kBonesPerSolve) {
+    const Eigen::Index count = std::min<Eigen::Index>(kBonesPerSolve, boneCount - first);
+    // The factorisation is most of the work: the solves take the second half of the bar.
+    const double done = 0.5 + 0.5 * static_cast<double>(first) / static_cast<double>(boneCount);
+    checkpoint(progress, done, "bone heat");
+    Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(n, count);
     for (Eigen::Index v = 0; v < n; ++v) {
-      const auto value = static_cast<float>(w(v));
-      if (!(value > 0.0f)) continue;
-      auto& list = best[static_cast<size_t>(v)];
-      if (static_cast<int>(list.size()) < keep) {
-        list.push_back({value, bones[b].joint});
-      } else {
-        auto low = std::min_element(list.begin(), list.end());
-        if (value > low->first) *low = {value, bones[b].joint};
+      const Eigen::Index column = nearest[static_cast<size_t>(v)] - first;
+      if (column >= 0 && column < count) rhs(v, column) = heat(v);
+    }
+    // One block takes seconds on a million vertices: waited for, cancellably (the factor is shared).
+    const Eigen::MatrixXd w = runCancellable(progress, done, "bone heat",
+                                             [factor, rhs = std::move(rhs)]() -> Eigen::MatrixXd { return factor->solve(rhs); });
+    if (w.rows() != n || w.cols() != count || !w.allFinite()) throw SolverFailure("bone heat: the solve failed");
+    for (Eigen::Index c = 0; c < count; ++c) {
+      const int joint = bones[static_cast<size_t>(first + c)].joint;
+      for (Eigen::Index v = 0; v < n; ++v) {
+        const auto value = static_cast<float>(w(v, c));
+        if (!(value > 0.0f)) continue;
+        auto& list = best[static_cast<size_t>(v)];
+        if (static_cast<int>(list.size()) < keep) {
+          list.push_back({value, joint});
+        } else {
+          auto low = std::min_element(list.begin(), list.end());
+          if (value > low->first) *low = {value, joint};
+        }
       }
     }
   }

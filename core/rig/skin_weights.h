@@ -8,7 +8,11 @@
 /// each bone i, solve (L + M H) w_i = M H p_i, where L is the cotangent Laplacian (negative cotangents
 /// clamped to 0, so the system stays an M-matrix on poor triangles), M the lumped vertex areas,
 /// H_vv = 1 / d(v)² with d(v) the distance to the nearest bone, and p_i(v) = 1 where bone i is the
-/// nearest. One sparse factorisation (Eigen SimplicialLDLT) serves every bone. Without Baran's
+/// nearest. One sparse factorisation serves every bone: CHOLMOD's supernodal Cholesky (SuiteSparse,
+/// through Eigen's CholmodSupport; A is symmetric positive definite since H > 0), the bones solved
+/// eight at a time. It was Eigen's SimplicialLDLT: measured in bench_rig, the supernodal factor is
+/// faster and grows more slowly with the head; SimplicialLDLT stays as the fallback when rounding
+/// leaves a pivot that is not positive, and as the benchmark's comparison. Without Baran's
 /// visibility test every vertex has a nearest bone, so every connected piece gets weights (Blender's
 /// bone heat leaves islands unweighted when that test fails). Then at most `maxInfluences` largest
 /// weights are kept, tiny ones dropped, and the rest normalised to sum 1.
@@ -28,8 +32,14 @@ struct BoneSegment {
   [[nodiscard]] double distance(const Vec3& p) const;
 };
 
+enum class HeatSolver {
+  Supernodal,  ///< CHOLMOD supernodal LLᵀ (its own choice of AMD or METIS ordering)
+  Simplicial,  ///< Eigen SimplicialLDLT (AMD ordering)
+};
+
 struct HeatOptions {
   int maxInfluences = 4;
+  HeatSolver solver = HeatSolver::Supernodal;
   double minWeight = 1e-3;  ///< smaller weights are dropped before normalising
 };
 

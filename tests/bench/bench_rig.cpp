@@ -1,5 +1,6 @@
 // The rig's hot paths: k-means iterations (Hamerly's bounds), average linkage over points (NN-chain)
-// and on one axis (the whole-head depth grouping), the automatic rig of a 27k-vertex head, and the
+// and on one axis (the whole-head depth grouping), the bone-heat weights of heads up to a million
+// vertices by both factorisations, the automatic rig of a 27k-vertex head, and the
 // re-placement of facial bones when the density slider moves. Points are vertices of the built-in
 // sample head, chosen with a fixed seed; with MIEN_BENCH_DUMP=DIR the points, initial centres,
 // iteration counts and merge heights are written there for tests/bench/compare_clustering.py, which
@@ -112,6 +113,43 @@ void BM_AutoRig(benchmark::State& state) {
   state.counters["vertices"] = head.scene.totalVertices();
 }
 BENCHMARK(BM_AutoRig)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+
+// The bone-heat weights of a large head (the sample target tessellated to N skin vertices, 40 bones
+// like the automatic rig's 32 facial bones and the head, neck, jaw and eye bones), by factorisation:
+// solver 0 is CHOLMOD's supernodal Cholesky (the default), 1 Eigen's SimplicialLDLT (the former one).
+// The counter us_per_vertex shows how each grows with the head.
+void BM_HeatWeights(benchmark::State& state) {
+  mien::SampleHeadOptions o;
+  o.vertices = static_cast<int>(state.range(0));
+  o.tessellation = mien::SampleTessellation::Target;
+  o.identity = mien::sampleTargetIdentity();
+  o.expressions = false;
+  o.rig = false;
+  const mien::SampleHead head = mien::makeSampleHead(o);
+  const mien::MeshPart& skin = head.scene.meshes.front();
+  const mien::MatrixX3i F = skin.faces.triangulate();
+  const mien::Vec3 centre = skin.positions.colwise().mean().transpose();
+  std::vector<mien::BoneSegment> bones;
+  mien::Rng rng(3);
+  for (int b = 0; b < 40; ++b) {
+    const mien::Vec3 p =
+        skin.positions.row(static_cast<Eigen::Index>(rng.index(static_cast<std::uint64_t>(skin.vertexCount())))).transpose();
+    bones.push_back({b, p + 0.15 * (centre - p), p + 0.3 * (centre - p)});
+  }
+  mien::HeatOptions h;
+  h.solver = state.range(1) == 0 ? mien::HeatSolver::Supernodal : mien::HeatSolver::Simplicial;
+  for (auto _ : state) benchmark::DoNotOptimize(mien::heatWeights(skin.positions, F, bones, h).weights.data());
+  state.counters["vertices"] = skin.vertexCount();
+  // Seconds over (vertices x iterations / 1e6): microseconds per vertex.
+  state.counters["us_per_vertex"] = benchmark::Counter(1e-6 * skin.vertexCount() * static_cast<double>(state.iterations()),
+                                                       benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+BENCHMARK(BM_HeatWeights)
+    ->ArgNames({"vertices", "solver"})
+    ->ArgsProduct({{100000, 250000, 500000, 1000000}, {0, 1}})
+    ->Unit(benchmark::kSecond)
+    ->UseRealTime()
+    ->Iterations(1);
 
 // The density slider: new facial bones on the facial mask (placeFacialBones: k-means with the region
 // densities and `restarts` restarts; the panel uses 2 while the slider moves, 8 on release), no
