@@ -18,6 +18,7 @@
 #include <cstring>
 #include <map>
 #include <memory>
+#include <optional>
 #include <set>
 #include <sstream>
 #include <vector>
@@ -251,9 +252,8 @@ void checkCollada(const std::string& path, const std::string& bytes) {
       }
     }
   }
-  // Assimp 5.2 dereferences a null pointer for a data array of no values (a count of 0, or none:
-  // found by fuzzing), so each must declare a whole, positive count in its start tag.
-  const auto positiveCount = [](const std::string& start) {
+  // The value of a start tag's count attribute, when it has a whole one.
+  const auto countOf = [](const std::string& start) -> std::optional<unsigned long long> {
     for (size_t at = start.find("count"); at != std::string::npos; at = start.find("count", at + 1)) {
       if (at == 0 || !std::isspace(static_cast<unsigned char>(start[at - 1]))) continue;  // not e.g. "xcount"
       size_t i = at + 5;
@@ -261,22 +261,49 @@ void checkCollada(const std::string& path, const std::string& bytes) {
       if (i >= start.size() || start[i] != '=') continue;
       ++i;
       while (i < start.size() && std::isspace(static_cast<unsigned char>(start[i]))) ++i;
-      if (i >= start.size() || (start[i] != '"' && start[i] != '\'')) return false;
+      if (i >= start.size() || (start[i] != '"' && start[i] != '\'')) return std::nullopt;
       const char quote = start[i++];
-      bool positive = false;
-      for (; i < start.size() && start[i] >= '0' && start[i] <= '9'; ++i) positive = positive || start[i] != '0';
-      return positive && i < start.size() && start[i] == quote;
+      unsigned long long value = 0;
+      size_t digits = 0;
+      for (; i < start.size() && start[i] >= '0' && start[i] <= '9' && digits < 19; ++i, ++digits)
+        value = value * 10 + static_cast<unsigned long long>(start[i] - '0');
+      if (digits == 0 || i >= start.size() || start[i] != quote) return std::nullopt;
+      return value;
     }
-    return false;
+    return std::nullopt;
   };
+  // Assimp 5.2 dereferences a null pointer for a data array of no values (a count of 0, or none:
+  // found by fuzzing), so each must declare a whole, positive count in its start tag.
   for (const char* tag :
        {"<float_array", "<int_array", "<bool_array", "<Name_array", "<IDREF_array", "<SIDREF_array", "<token_array"}) {
     for (size_t at = bytes.find(tag); at != std::string::npos; at = bytes.find(tag, at + 1)) {
       const size_t end = bytes.find('>', at);
       if (end == std::string::npos) throw IoError(path, std::string("COLLADA ") + tag + "> is not closed");
-      if (!positiveCount(bytes.substr(at, end - at)))
+      const auto count = countOf(bytes.substr(at, end - at));
+      if (!count || *count == 0)
         throw IoError(path, std::string("COLLADA ") + tag + "> declares no values (its count is missing, 0 or not a number)");
     }
+  }
+  // Assimp 5.2 reads a <polylist>'s corner counts from its <vcount> without checking that there are
+  // as many as polygons: none dereferences a null pointer (found by fuzzing), too few read past them.
+  for (size_t at = bytes.find("<polylist"); at != std::string::npos; at = bytes.find("<polylist", at + 1)) {
+    const size_t tagEnd = bytes.find('>', at);
+    if (tagEnd == std::string::npos) throw IoError(path, "COLLADA <polylist> is not closed");
+    const auto polygons = countOf(bytes.substr(at, tagEnd - at));
+    if (!polygons || *polygons == 0 || bytes[tagEnd - 1] == '/') continue;  // Assimp reads no polygons then
+    const size_t close = bytes.find("</polylist", tagEnd);
+    const size_t vcount = bytes.find("<vcount>", tagEnd);
+    if (vcount == std::string::npos || (close != std::string::npos && vcount > close))
+      throw IoError(path, "COLLADA <polylist> of " + std::to_string(*polygons) + " polygons has no <vcount>");
+    const size_t begin = vcount + 8, end = bytes.find('<', begin);  // a whole-number list: checked above
+    unsigned long long entries = 0;
+    for (size_t i = begin; i < end; ++i)
+      if (std::isdigit(static_cast<unsigned char>(bytes[i])) &&
+          (i == begin || !std::isdigit(static_cast<unsigned char>(bytes[i - 1]))))
+        ++entries;
+    if (entries < *polygons)
+      throw IoError(path, "COLLADA <polylist> of " + std::to_string(*polygons) + " polygons has " + std::to_string(entries) +
+                              " corner counts in its <vcount>");
   }
 }
 
