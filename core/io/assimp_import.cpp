@@ -206,12 +206,30 @@ void checkPly(const std::string& path, const std::string& bytes, long long maxVe
 
 // The same for OFF: Assimp allocates what the header's vertex and face counts say before reading any.
 void checkOffHeader(const std::string& path, const std::string& bytes, long long maxVertices) {
-  const auto magic = bytes.find("OFF");
-  if (magic == std::string::npos || magic > 4) throw IoError(path, "not an OFF file (no 'OFF' magic)");
-  std::string head = bytes.substr(magic + 3, 4096);
+  // Read as Assimp reads it: comment lines ('#' to the line's end) may come first, then the magic with
+  // its optional prefixes (ST, C, N, 4, n), then the counts. ("#OFF" on the first line is a comment:
+  // Assimp then took the next numbers for counts, found by fuzzing.)
+  std::string head = bytes.substr(0, 4096);
   for (size_t i = 0; i < head.size(); ++i)  // comments run to the line's end
     if (head[i] == '#')
       while (i < head.size() && head[i] != '\n') head[i++] = ' ';
+  const auto at = [&head](size_t i) { return i < head.size() ? head[i] : '\0'; };
+  size_t i = head.find_first_not_of(" \t\r\n");
+  if (i == std::string::npos) i = head.size();
+  if (at(i) == 'S' && at(i + 1) == 'T') i += 2;
+  if (at(i) == 'C') ++i;
+  if (at(i) == 'N') ++i;
+  if (at(i) == '4') ++i;
+  const bool dimension = at(i) == 'n';
+  if (dimension) ++i;
+  if (head.compare(i, 3, "OFF") != 0) throw IoError(path, "not an OFF file (no 'OFF' magic)");
+  head.erase(0, i + 3);
+  if (dimension) {  // "nOFF" is followed by the number of coordinates
+    std::istringstream dims(head);
+    long long d = 0;
+    if (!(dims >> d) || d < 1 || d > 3) throw IoError(path, "OFF header has no coordinate count from 1 to 3");
+    head.erase(0, static_cast<size_t>(dims.tellg()));
+  }
   std::istringstream counts(head);
   long long nv = -1, nf = -1;
   counts >> nv >> nf;

@@ -130,4 +130,28 @@ TEST(Limits, DeclaredCountsPastTheVertexLimitAreRefusedFromTheHeader) {
   expectLimitError([&] { (void)importScene(dir.file("many.stl"), o); }, "stl");
 }
 
+// OFF headers are read the way Assimp reads them: comment lines first, the magic's prefixes, nOFF's
+// coordinate count. A magic inside a comment is no magic (Assimp took the next numbers for counts).
+TEST(Limits, OffHeadersAreReadTheWayAssimpReadsThem) {
+  test::TempDir dir;
+  for (const std::string& header : {std::string("# made by hand\nOFF # counts next\n# a comment\n3 1 0\n"),
+                                    std::string("  NOFF\n3 1 0\n"), std::string("nOFF 3\n3 1 0\n")}) {
+    const std::string normals = header.find("NOFF") != std::string::npos ? " 0 0 1" : "";
+    std::string text = header;
+    for (const char* v : {"0 0 0", "1 0 0", "0 1 0"}) text += std::string(v) + normals + "\n";
+    text += "3 0 1 2\n";
+    writeFileAtomic(dir.file("ok.off"), text);
+    const ImportResult r = importScene(dir.file("ok.off"));
+    ASSERT_EQ(r.scene.meshes.size(), 1u) << header;
+    EXPECT_EQ(r.scene.meshes[0].vertexCount(), 3) << header;
+  }
+  writeFileAtomic(dir.file("comment.off"), "#OFF 3 1 0\n3000000000 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n");
+  try {
+    (void)importScene(dir.file("comment.off"));
+    ADD_FAILURE() << "an OFF magic in a comment was taken";
+  } catch (const IoError& e) {
+    EXPECT_NE(std::string(e.what()).find("no 'OFF' magic"), std::string::npos) << e.what();
+  }
+}
+
 }  // namespace mien
