@@ -16,9 +16,9 @@
 #include <cstdint>
 #include <cstdlib>
 #include <cstring>
+#include <limits>
 #include <map>
 #include <memory>
-#include <optional>
 #include <set>
 #include <sstream>
 #include <vector>
@@ -270,8 +270,12 @@ void checkCollada(const std::string& path, const std::string& bytes) {
       }
     }
   }
-  // The value of a start tag's count attribute, when it has a whole one.
-  const auto countOf = [](const std::string& start) -> std::optional<unsigned long long> {
+  // A start tag's count attribute as Assimp reads it (pugixml's as_uint): leading spaces, a sign, then
+  // decimal or 0x-hex digits up to the first other character; no attribute or no digits: 0; past the
+  // range, or negative: the largest value. A count written with character references is refused
+  // (pugixml decodes them first).
+  const auto countOf = [&path](const std::string& start) -> unsigned long long {
+    constexpr unsigned long long kMax = std::numeric_limits<unsigned long long>::max();
     for (size_t at = start.find("count"); at != std::string::npos; at = start.find("count", at + 1)) {
       if (at == 0 || !std::isspace(static_cast<unsigned char>(start[at - 1]))) continue;  // not e.g. "xcount"
       size_t i = at + 5;
@@ -279,16 +283,32 @@ void checkCollada(const std::string& path, const std::string& bytes) {
       if (i >= start.size() || start[i] != '=') continue;
       ++i;
       while (i < start.size() && std::isspace(static_cast<unsigned char>(start[i]))) ++i;
-      if (i >= start.size() || (start[i] != '"' && start[i] != '\'')) return std::nullopt;
-      const char quote = start[i++];
-      unsigned long long value = 0;
-      size_t digits = 0;
-      for (; i < start.size() && start[i] >= '0' && start[i] <= '9' && digits < 19; ++i, ++digits)
-        value = value * 10 + static_cast<unsigned long long>(start[i] - '0');
-      if (digits == 0 || i >= start.size() || start[i] != quote) return std::nullopt;
-      return value;
+      if (i >= start.size() || (start[i] != '"' && start[i] != '\'')) return 0;
+      const size_t close = start.find(start[i], i + 1);
+      if (close == std::string::npos) return 0;  // not well-formed: Assimp refuses the document
+      const std::string value = start.substr(i + 1, close - i - 1);
+      if (value.find('&') != std::string::npos)
+        throw IoError(path, "COLLADA count attribute written with character references ('" + value.substr(0, 40) + "')");
+      size_t k = 0;
+      while (k < value.size() && std::isspace(static_cast<unsigned char>(value[k]))) ++k;
+      const bool negative = k < value.size() && value[k] == '-';
+      if (k < value.size() && (value[k] == '-' || value[k] == '+')) ++k;
+      unsigned base = 10;
+      if (k + 1 < value.size() && value[k] == '0' && (value[k + 1] == 'x' || value[k + 1] == 'X')) {
+        base = 16;
+        k += 2;
+      }
+      unsigned long long n = 0;
+      for (; k < value.size(); ++k) {
+        const int c = std::tolower(static_cast<unsigned char>(value[k]));
+        const int digit = c >= '0' && c <= '9' ? c - '0' : (base == 16 && c >= 'a' && c <= 'f' ? c - 'a' + 10 : -1);
+        if (digit < 0) break;
+        const auto d = static_cast<unsigned long long>(digit);
+        n = n > (kMax - d) / base ? kMax : n * base + d;
+      }
+      return negative && n != 0 ? kMax : n;
     }
-    return std::nullopt;
+    return 0;
   };
   // Assimp 5.2 dereferences a null pointer for a data array of no values (a count of 0, or none:
   // found by fuzzing), so each must declare a whole, positive count in its start tag.
@@ -297,8 +317,7 @@ void checkCollada(const std::string& path, const std::string& bytes) {
     for (size_t at = bytes.find(tag); at != std::string::npos; at = bytes.find(tag, at + 1)) {
       const size_t end = bytes.find('>', at);
       if (end == std::string::npos) throw IoError(path, std::string("COLLADA ") + tag + "> is not closed");
-      const auto count = countOf(bytes.substr(at, end - at));
-      if (!count || *count == 0)
+      if (countOf(bytes.substr(at, end - at)) == 0)
         throw IoError(path, std::string("COLLADA ") + tag + "> declares no values (its count is missing, 0 or not a number)");
     }
   }
@@ -307,20 +326,20 @@ void checkCollada(const std::string& path, const std::string& bytes) {
   for (size_t at = bytes.find("<polylist"); at != std::string::npos; at = bytes.find("<polylist", at + 1)) {
     const size_t tagEnd = bytes.find('>', at);
     if (tagEnd == std::string::npos) throw IoError(path, "COLLADA <polylist> is not closed");
-    const auto polygons = countOf(bytes.substr(at, tagEnd - at));
-    if (!polygons || *polygons == 0 || bytes[tagEnd - 1] == '/') continue;  // Assimp reads no polygons then
+    const unsigned long long polygons = countOf(bytes.substr(at, tagEnd - at));
+    if (polygons == 0 || bytes[tagEnd - 1] == '/') continue;  // Assimp reads no polygons then
     const size_t close = bytes.find("</polylist", tagEnd);
     const size_t vcount = bytes.find("<vcount>", tagEnd);
     if (vcount == std::string::npos || (close != std::string::npos && vcount > close))
-      throw IoError(path, "COLLADA <polylist> of " + std::to_string(*polygons) + " polygons has no <vcount>");
+      throw IoError(path, "COLLADA <polylist> of " + std::to_string(polygons) + " polygons has no <vcount>");
     const size_t begin = vcount + 8, end = bytes.find('<', begin);  // a whole-number list: checked above
     unsigned long long entries = 0;
     for (size_t i = begin; i < end; ++i)
       if (std::isdigit(static_cast<unsigned char>(bytes[i])) &&
           (i == begin || !std::isdigit(static_cast<unsigned char>(bytes[i - 1]))))
         ++entries;
-    if (entries < *polygons)
-      throw IoError(path, "COLLADA <polylist> of " + std::to_string(*polygons) + " polygons has " + std::to_string(entries) +
+    if (entries < polygons)
+      throw IoError(path, "COLLADA <polylist> of " + std::to_string(polygons) + " polygons has " + std::to_string(entries) +
                               " corner counts in its <vcount>");
   }
 }

@@ -154,4 +154,22 @@ TEST(Limits, OffHeadersAreReadTheWayAssimpReadsThem) {
   }
 }
 
+// COLLADA counts are read the way Assimp reads them (pugixml: leading spaces, a sign, hex): a data
+// array's " 27" is a count (the file loads), a polygon list's " 4 " still needs four corner counts.
+TEST(Limits, ColladaCountsAreReadTheWayAssimpReadsThem) {
+  test::TempDir dir;
+  std::string text = readFile(test::testData("bad/dae_array_count_zero.dae"));
+  const std::string zero = "id=\"grid-normals-array\" count=\"0\"";
+  ASSERT_NE(text.find(zero), std::string::npos);
+  text.replace(text.find(zero), zero.size(), "id=\"grid-normals-array\" count=\" 27\"");
+  writeFileAtomic(dir.file("spaced.dae"), text);
+  EXPECT_EQ(importScene(dir.file("spaced.dae")).scene.meshes.at(0).vertexCount(), 9);
+  try {
+    (void)importScene(test::testData("bad/dae_polylist_count_with_spaces.dae"));
+    ADD_FAILURE() << "a polygon list without corner counts was read";
+  } catch (const IoError& e) {
+    EXPECT_NE(std::string(e.what()).find("of 4 polygons has no <vcount>"), std::string::npos) << e.what();
+  }
+}
+
 }  // namespace mien
