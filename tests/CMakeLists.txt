@@ -36,7 +36,8 @@ mien_test(core_tears_test SOURCES core/tears/mls_test.cpp core/tears/drip_test.c
 mien_test(core_detail_test SOURCES core/detail/pattern_test.cpp core/detail/detail_layer_test.cpp core/detail/detail_map_test.cpp
   LIBS mien::detail mien::sample LABELS unit)
 mien_test(core_transfer_test SOURCES core/transfer/align_test.cpp core/transfer/fit_test.cpp
-  core/transfer/expression_clip_test.cpp core/transfer/displacement_field_test.cpp LIBS mien::transfer mien::sample mien::io LABELS unit)
+  core/transfer/expression_clip_test.cpp core/transfer/displacement_field_test.cpp core/transfer/openings_test.cpp
+  LIBS mien::transfer mien::sample mien::io LABELS unit)
 mien_test(core_anim_test SOURCES core/anim/handle_deform_test.cpp core/anim/shape_edit_test.cpp core/anim/performance_test.cpp
   LIBS mien::anim mien::sample LABELS unit)
 mien_test(core_project_test SOURCES core/project/project_file_test.cpp LIBS mien::project LABELS unit)
@@ -54,6 +55,14 @@ if(MIEN_HAVE_SHARED_DATA)
   mien_test(ict_transfer_test SOURCES core/transfer/ict_transfer_test.cpp LIBS mien::transfer nlohmann_json::nlohmann_json
     LABELS real-data)
   target_compile_definitions(ict_transfer_test PRIVATE MIEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  # The evaluation of expression transfer on remeshed heads (CGAL's isotropic remeshing, tests only).
+  find_package(CGAL 5.5 REQUIRED)
+  add_library(mien_test_remesh STATIC support/remesh.cpp)
+  target_include_directories(mien_test_remesh PUBLIC ${PROJECT_SOURCE_DIR})
+  target_link_libraries(mien_test_remesh PUBLIC mien::base PRIVATE CGAL::CGAL)
+  mien_test(transfer_eval_test SOURCES core/transfer/transfer_eval_test.cpp LIBS mien::transfer mien_test_remesh
+    nlohmann_json::nlohmann_json LABELS "real-data")
+  target_compile_definitions(transfer_eval_test PRIVATE MIEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()
 
 # The command-line tool, run as a user would (exit codes, messages, no partial files).

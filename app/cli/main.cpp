@@ -85,6 +85,14 @@ int main(int argc, char** argv) {
       ->add_option("--animation", t.animation,
                    "sequence: add a clip playing each expression from neutral and back (linear weights, 1.25 s each); none")
       ->check(CLI::IsMember({"sequence", "none"}));
+  cTransfer->add_option("--shepard-power", t.shepardPower, "p of --field shepard's inverse-distance weights (1: the seed's)")
+      ->check(CLI::PositiveNumber);
+  cTransfer->add_flag("--subdivide-target", t.subdivideTarget,
+                      "split the target's triangles at their midpoints until it has more vertices than the template, before the "
+                      "map (the seed's m > n; with --map nearest --field shepard it is the seed's method)");
+  cTransfer->add_flag("--margins", t.margins,
+                      "pin the template's lid margins and lip line to the target's, as contours (needs the lids' and inner "
+                      "lips' landmarks)");
   cTransfer->add_flag("--clean", t.clean,
                       "remove dangling pieces (components under 2 % of the largest) from both meshes before the fit");
   cTransfer->add_option("--report", t.report, "write a JSON report: per-stage times, landmark RMS, residuals, violations");

@@ -10,6 +10,7 @@
 #include "core/transfer/copy_expressions.h"
 #include "core/transfer/expression_clip.h"
 #include "core/transfer/fit.h"
+#include "core/transfer/target_readout.h"
 
 #include <nlohmann/json.hpp>
 
@@ -64,6 +65,26 @@ std::vector<Expression> readExpressions(const TransferArgs& args, const MeshPart
   }
   if (out.empty()) throw InvalidInput("transfer: no expressions given (--expressions or --expressions-from)");
   return out;
+}
+
+// What the read-out onto the target's topology found: the openings kept to their sides and the
+// separate parts that follow a template part.
+nlohmann::json readoutReport(const TargetReadout& readout) {
+  nlohmann::json openings = nlohmann::json::array();
+  for (const ReadoutOpening& o : readout.openings())
+    openings.push_back({{"name", o.name},
+                        {"paired", o.onTemplate && o.onTarget},
+                        {"on_template", o.onTemplate},
+                        {"on_target", o.onTarget},
+                        {"target_has_boundary_loop", o.targetLoop},
+                        {"target_vertices_with_a_side", o.targetVertices},
+                        {"target_vertices_kept_to_their_side", o.keptToSide},
+                        {"note", o.note}});
+  return {{"covered_vertices", readout.coveredVertices()},
+          {"redirected_vertices", readout.redirectedVertices()},
+          {"parts_following_a_template_part", readout.followingParts()},
+          {"parts_reading_the_skin", readout.unmatchedParts()},
+          {"openings", openings}};
 }
 
 }  // namespace
@@ -136,6 +157,9 @@ int transfer(const TransferArgs& args) {
     FitOptions fit;
     fit.map.method = args.map == "nearest" ? MapMethod::NearestVertex : MapMethod::ClosestPoint;
     fit.field.kernel = args.field == "shepard" ? FieldKernel::Shepard : FieldKernel::ThinPlate;
+    fit.field.shepardPower = args.shepardPower;
+    fit.subdivideTarget = args.subdivideTarget;
+    fit.margins = args.margins;
     fit.refine.solver = args.refine == "none"    ? RefineSolver::None
                         : args.refine == "ceres" ? RefineSolver::Ceres
                                                  : RefineSolver::Eigen;
@@ -166,7 +190,8 @@ int transfer(const TransferArgs& args) {
     std::unique_ptr<TargetReadout> readout;
     SubProgress readoutProgress(&progress, 0.6, 0.65);
     if (onTarget)
-      readout = std::make_unique<TargetReadout>(r, tmpl.faces, target.positions, target.faces, 0.01, 0.04, readoutProgress.get());
+      readout =
+          std::make_unique<TargetReadout>(r, tmpl.faces, target.positions, target.faces, ReadoutOptions{}, readoutProgress.get());
     std::unique_ptr<DeformationTransfer> gradients;
     if (args.method == "deformation") gradients = std::make_unique<DeformationTransfer>(r, tmpl.faces);
     const double readoutSeconds = seconds(readoutStart);
@@ -214,7 +239,16 @@ int transfer(const TransferArgs& args) {
           {"expressions", expressions.size()},
           {"animation", args.animation == "sequence" ? nlohmann::json{{"name", "expressions"}, {"seconds", clipSeconds}}
                                                      : nlohmann::json(nullptr)}}},
-        {"options", {{"map", args.map}, {"field", args.field}, {"refine", r.refine.solver}, {"method", args.method}}},
+        {"options",
+         {{"map", args.map},
+          {"field", args.field},
+          {"shepard_power", args.shepardPower},
+          {"subdivide_target", args.subdivideTarget},
+          {"target_subdivision_levels", r.subdivisionLevels},
+          {"margins", args.margins},
+          {"margin_pins", r.marginPins},
+          {"refine", r.refine.solver},
+          {"method", args.method}}},
         {"clean",
          {{"requested", args.clean}, {"template_vertices_removed", removedTemplate}, {"target_vertices_removed", removedTarget}}},
         {"landmarks",
@@ -246,6 +280,7 @@ int transfer(const TransferArgs& args) {
           {"write", writeSeconds},
           {"total", seconds(start)}}},
         {"expressions", perExpression}};
+    if (readout) report["readout"] = readoutReport(*readout);
     if (!args.report.empty()) writeFileAtomic(args.report, report.dump(2) + "\n");
     std::cout << "Transferred " << expressions.size() << " expressions onto " << args.out << " (" << args.topology
               << " topology): landmark RMS " << r.alignment.rms << ", violations " << r.refine.before.count() << " -> "

@@ -17,6 +17,9 @@ struct TransferArgs {
   std::string field = "thin-plate";      ///< thin-plate | shepard
   std::string animation = "sequence";    ///< sequence (a neutral -> expression clip) | none
   bool clean = false;                    ///< remove dangling pieces from both first meshes before the fit
+  bool subdivideTarget = false;          ///< the seed's "subdivide the target to make m > n" before the map
+  double shepardPower = 1.0;             ///< p of the Shepard field's inverse-distance weights
+  bool margins = false;                  ///< pin the lid margins and lip line as contours
 };
 
 int transfer(const TransferArgs& args);

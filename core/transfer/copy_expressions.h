@@ -17,21 +17,7 @@
 /// (as Sumner & Popović fix the unmoved region) and the moving ones are pulled weakly toward the delta
 /// copy, which fixes the free translation.
 ///
-/// On the target's own topology (`TargetReadout`), each target vertex reads the fitted surface at its
-/// closest point: the offsets of the fitted triangle's corners blended by barycentric weight. Where the
-/// closest point faces the other way (across a closed mouth, the upper lip's underside is nearest the
-/// lower lip's top), the vertex reads the nearest fitted triangle that faces its way instead, so the
-/// lips do not swap motions. Target
-/// regions the template does not cover (shoulders, the back of a bust) fade to no motion between
-/// `coverNear` and `coverFar` of the target's diagonal.
-///
-/// Separate parts of the target's mesh (eyeballs, teeth joined into one OBJ with the skin): a connected
-/// component other than the largest one, with fewer than half its vertices covered by the fitted
-/// surface, is not skin. When a template part carried rigidly by the fit (see fit.h) lies at it (its
-/// fitted centre within the component's radius plus 2 % of the diagonal), the component moves
-/// rigidly with that part: per expression, the rotation and translation that best carry the part onto
-/// its expression are applied to the component. Components with no such part read the skin as before
-/// (and are counted).
+/// Reading the offsets onto the target's own topology is target_readout.h.
 
 #include "core/mesh/polygons.h"
 #include "core/transfer/fit.h"
@@ -61,55 +47,18 @@ struct DeformationTransferOptions {
 /// Deformation transfer onto the fitted template: built once per fit, applied per expression.
 class DeformationTransfer {
  public:
-  /// 	hrows InvalidInput for a fit without triangles; SolverFailure when the system cannot be factorised
+  /// \throws InvalidInput for a fit without triangles; SolverFailure when the system cannot be factorised
   DeformationTransfer(const FitResult& fit, const PolygonList& templateF, const DeformationTransferOptions& options = {});
   ~DeformationTransfer();
   DeformationTransfer(const DeformationTransfer&) = delete;
   DeformationTransfer& operator=(const DeformationTransfer&) = delete;
   /// The offsets (#V by 3) that give the fitted template the expression `templateDeltas` (#V by 3, template frame).
-  /// 	hrows InvalidInput for a size mismatch or non-finite offsets; SolverFailure
+  /// \throws InvalidInput for a size mismatch or non-finite offsets; SolverFailure
   [[nodiscard]] MatrixX3d apply(const MatrixX3d& templateDeltas) const;
 
  private:
   struct Impl;
   std::unique_ptr<Impl> m_impl;
-};
-
-/// Reads fitted-template offsets onto the target's own vertices. Built once per fit (a triangle index
-/// of the fitted part and one closest point per target vertex), applied per expression.
-class TargetReadout {
- public:
-  /// \param targetF the target's polygons, for its normals (empty: no facing test)
-  /// \param coverNear, coverFar the fade of uncovered target regions, fractions of the target diagonal
-  /// \throws Cancelled
-  TargetReadout(const FitResult& fit, const PolygonList& templateF, const MatrixX3d& targetV, const PolygonList& targetF = {},
-                double coverNear = 0.01, double coverFar = 0.04, Progress* progress = nullptr);
-  /// #W by 3 target offsets from #V by 3 fitted-template offsets.
-  [[nodiscard]] MatrixX3d apply(const MatrixX3d& fittedDeltas) const;
-  /// Target vertices that get full motion (within coverNear of the fitted part).
-  [[nodiscard]] int coveredVertices() const { return m_covered; }
-  /// Target vertices that read a facing triangle other than their closest one.
-  [[nodiscard]] int redirectedVertices() const { return m_redirected; }
-  /// Separate target parts that move rigidly with a template part, and those without one.
-  [[nodiscard]] int rigidParts() const { return static_cast<int>(m_rigid.size()); }
-  [[nodiscard]] int unmatchedParts() const { return m_unmatched; }
-
- private:
-  void findRigidParts(const FitResult& fit, const PolygonList& templateF, const MatrixX3d& targetV, const PolygonList& targetF,
-                      double near, Progress* progress);
-  struct RigidPart {
-    std::vector<int> templateRows;  // the template part's vertices
-    std::vector<int> targetRows;    // the target component's vertices
-  };
-  MatrixX3d m_fitted;   // the fitted template (for the rigid parts)
-  MatrixX3d m_targetV;  // the target's vertices (for the rigid parts)
-  std::vector<RigidPart> m_rigid;
-  int m_unmatched = 0;
-  MatrixX3i m_triangles;               // fitted-part triangles (template vertex ids)
-  std::vector<SurfacePoint> m_points;  // per target vertex, on m_triangles
-  std::vector<double> m_weight;        // per target vertex, the cover fade
-  int m_covered = 0;
-  int m_redirected = 0;
 };
 
 }  // namespace mien

@@ -5,7 +5,8 @@
 /// The seed prints the weight W(j,i) = dis(j,i) / Σ dis(j,i), which grows with distance (a far
 /// landmark would pull hardest). Its intent is the opposite, and that is what is implemented:
 ///  - `Shepard`: normalised inverse-distance weights, W(j,i) = dis(j,i)^-p / Σ_k dis(j,k)^-p
-///    (p = 2 by default); exact at the landmarks, flat ("spotty") around them.
+///    (p = 1 by default: the seed's distance to the first power, inverted); exact at the landmarks,
+///    flat ("spotty") around them.
 ///  - `ThinPlate` (default): a radial basis interpolant with the 3-D biharmonic kernel φ(r) = r plus
 ///    an affine term (Bookstein's thin-plate spline in 3-D), solved once with an LU factorisation.
 ///    Exact at the landmarks, smooth, and it reproduces any affine motion exactly, so a template that
@@ -19,7 +20,7 @@ enum class FieldKernel { Shepard, ThinPlate };
 
 struct FieldOptions {
   FieldKernel kernel = FieldKernel::ThinPlate;
-  double shepardPower = 2.0;    ///< p of the inverse-distance weights, > 0
+  double shepardPower = 1.0;    ///< p of the inverse-distance weights, > 0
   double regularization = 0.0;  ///< thin-plate smoothing λ (0 interpolates exactly), in units² of the input
   friend bool operator==(const FieldOptions&, const FieldOptions&) = default;
 };

@@ -3,8 +3,10 @@
 #include "core/base/errors.h"
 #include "core/mesh/face_mesh.h"
 #include "core/mesh/normals.h"
+#include "core/mesh/subdivide.h"
 #include "core/spatial/point_index.h"
 #include "core/spatial/triangle_index.h"
+#include "core/transfer/openings.h"
 
 #include <chrono>
 #include <set>
@@ -27,6 +29,51 @@ MatrixX3i fittedTriangles(const PolygonList& faces, const std::vector<char>& mas
   for (size_t k = 0; k < keep.size(); ++k) F.row(static_cast<Eigen::Index>(k)) = T.row(keep[k]);
   return F;
 }
+
+namespace {
+// Pins along the lid margins and lip lines (FitOptions::margins): each template vertex of a margin goes
+// to the point at the same share of the length between the same two landmarks on the target's margin.
+// A vertex the user pinned keeps the user's pin.
+void addMarginPins(const MatrixX3d& templateV, const PolygonList& templateF, const MatrixX3d& targetV, const PolygonList& targetF,
+                   FitResult& r, std::vector<FitPin>& pins) {
+  std::vector<std::pair<std::string, int>> a, b;
+  for (const LandmarkPair& p : r.landmarks.pairs) {
+    a.emplace_back(p.name, p.templateVertex);
+    b.emplace_back(p.name, p.targetVertex);
+  }
+  const std::vector<MarginCurve> onTemplate = openingMargins(templateV, templateF, a);
+  const std::vector<MarginCurve> onTarget = openingMargins(targetV, targetF, b);
+  std::set<int> pinned;
+  for (const FitPin& p : pins) pinned.insert(p.vertex);
+  auto sideName = [](const MarginCurve& c) { return c.opening + (c.side == OpeningSide::Upper ? " upper" : " lower"); };
+  for (const MarginCurve& t : onTemplate) {
+    const MarginCurve* g = nullptr;
+    for (const MarginCurve& c : onTarget)
+      if (c.opening == t.opening && c.side == t.side && c.marks.size() == t.marks.size()) g = &c;
+    if (!g) {
+      r.marginsMissing.push_back(sideName(t));
+      continue;
+    }
+    for (size_t k = 0; k + 1 < t.marks.size(); ++k) {
+      double total = 0.0;
+      for (size_t i = t.marks[k]; i < t.marks[k + 1]; ++i)
+        total += (templateV.row(t.path[i + 1]) - templateV.row(t.path[i])).norm();
+      double along = 0.0;
+      for (size_t i = t.marks[k]; i <= t.marks[k + 1]; ++i) {
+        if (i > t.marks[k]) along += (templateV.row(t.path[i]) - templateV.row(t.path[i - 1])).norm();
+        if (!pinned.insert(t.path[i]).second) continue;
+        pins.push_back({t.path[i], marginPoint(*g, targetV, k, total > 0.0 ? along / total : 0.0)});
+        ++r.marginPins;
+      }
+    }
+  }
+  for (const MarginCurve& c : onTarget) {
+    bool found = false;
+    for (const MarginCurve& t : onTemplate) found = found || (c.opening == t.opening && c.side == t.side);
+    if (!found) r.marginsMissing.push_back(sideName(c));
+  }
+}
+}  // namespace
 
 const char* fitStageName(FitStage stage) {
   switch (stage) {
@@ -51,6 +98,21 @@ FitResult fitTemplate(const MatrixX3d& templateV, const PolygonList& templateF, 
                       const FitOptions& options, Progress* progress, const FitResult* previous) {
   const auto start = std::chrono::steady_clock::now();
   const Eigen::Index n = templateV.rows();
+  if (options.subdivideTarget && n > 0 && !targetF.empty()) {
+    // The fit onto the split target; the result names the target it was asked for.
+    checkpoint(progress, 0.0, "subdividing the target");
+    const SubdividedMesh split = subdivideUntil(targetV, targetF.triangulate(), n);
+    FitOptions inner = options;
+    inner.subdivideTarget = false;
+    const bool reusable = previous && previous->options.subdivideTarget && previous->targetVertices == split.positions.rows();
+    FitResult r =
+        fitTemplate(templateV, templateF, templateLandmarks, split.positions, PolygonList::fromTriangles(split.triangles),
+                    targetLandmarks, inner, progress, reusable ? previous : nullptr);
+    r.options.subdivideTarget = true;
+    r.subdivisionLevels = split.levels;
+    r.times.total = secondsSince(start);
+    return r;
+  }
   if (n == 0 || templateF.empty()) throw InvalidInput("fit: the template has no faces");
   if (targetV.rows() == 0 || targetF.empty()) throw InvalidInput("fit: the target has no faces");
   if (!options.mask.empty() && static_cast<Eigen::Index>(options.mask.size()) != n)
@@ -68,7 +130,7 @@ FitResult fitTemplate(const MatrixX3d& templateV, const PolygonList& templateF, 
   const bool keepField = keepAlign && was->field == options.field;
   const bool keepMask = keepField && was->mask == options.mask && was->maskExclude == options.maskExclude &&
                         was->maskInclude == options.maskInclude && was->maskDistance == options.maskDistance &&
-                        was->maskFacing == options.maskFacing;
+                        was->maskFacing == options.maskFacing && was->margins == options.margins;
   FitResult r;
   r.options = options;
   r.templateLandmarks = templateLandmarks;
@@ -169,7 +231,9 @@ FitResult fitTemplate(const MatrixX3d& templateV, const PolygonList& templateF, 
       if (v >= 0 && v < n) r.mask[static_cast<size_t>(v)] = 1;
   }
   r.baseMask = r.mask;
-  for (const FitPin& pin : options.refine.pins) r.mask[static_cast<size_t>(pin.vertex)] = 1;  // a pinned vertex is fitted
+  RefineOptions refineOptions = options.refine;
+  if (options.margins) addMarginPins(templateV, templateF, targetV, targetF, r, refineOptions.pins);
+  for (const FitPin& pin : refineOptions.pins) r.mask[static_cast<size_t>(pin.vertex)] = 1;  // a pinned vertex is fitted
   for (char m : r.mask) r.maskedVertices += m != 0;
   if (r.maskedVertices == 0) throw InvalidInput("fit: no template vertex lies on the target (check the landmarks)");
 
@@ -214,7 +278,7 @@ FitResult fitTemplate(const MatrixX3d& templateV, const PolygonList& templateF, 
   t = std::chrono::steady_clock::now();
   SubProgress refineProgress(progress, 0.3, 0.9);
   r.refine = refineCorrespondence(r.deformed, templateF, r.map.positions, r.mask, targetV, targetT,
-                                  targetSurfaceIndex(0.3, "refining the fit"), options.refine, refineProgress.get());
+                                  targetSurfaceIndex(0.3, "refining the fit"), refineOptions, refineProgress.get());
   r.fitted = r.refine.positions;
   r.times.refine = secondsSince(t);
 

@@ -42,6 +42,17 @@ struct FitOptions {
   std::vector<int> maskExclude, maskInclude;
   double maskDistance = 0.04;  ///< automatic mask: largest distance to the target, fraction of its bounding-box diagonal
   double maskFacing = 0.3;     ///< automatic mask: least cosine between template and target normals
+  /// The seed's "subdivide the target model to make m > n" (Lin 2011 §5.4): the target's triangles are
+  /// split at their edges' midpoints until it has more vertices than the template, and the template is
+  /// mapped onto that (its surface is the target's own; landmarks by vertex keep their ids).
+  bool subdivideTarget = false;
+  /// The lid margins and the lip line as contours: each template vertex on one is pinned to the point
+  /// at the same place along the target's (openings.h, openingMargins), so a fitted lid's edge lies on
+  /// the target's lid's edge, not a few millimetres up the other lid. Needs the openings' landmarks on
+  /// both meshes (the lids' and inner lips' of a 68-point set, or the mien-face-25 eye names). Off by
+  /// default: on the README's evaluation (targets cut at the seam of skin and sockets) it closes the
+  /// blinks too far and adds fold-overs.
+  bool margins = false;
 };
 
 /// The stages of the fit in order; `FitResult::firstRun` names the first one computed (the ones
@@ -75,6 +86,9 @@ struct FitResult {
   std::vector<Landmark> templateLandmarks, targetLandmarks;
   std::vector<char> baseMask;  ///< the mask before the pins joined it
   Eigen::Index targetVertices = 0;
+  int subdivisionLevels = 0;                ///< times the target was split (options.subdivideTarget)
+  int marginPins = 0;                       ///< template vertices pinned along the lid margins and lip lines
+  std::vector<std::string> marginsMissing;  ///< margins found on one mesh only ("eye_L upper")
 };
 
 /// The fan triangles of `faces` whose three corners are in `mask` (#V flags; empty: all), #T' by 3.

@@ -6,6 +6,7 @@
 #include "core/sample/sample_head.h"
 #include "core/transfer/copy_expressions.h"
 #include "core/transfer/fit.h"
+#include "core/transfer/target_readout.h"
 
 #include "core/transfer/refine.h"
 

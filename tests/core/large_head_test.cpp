@@ -14,6 +14,7 @@
 #include "core/sample/sample_head.h"
 #include "core/transfer/copy_expressions.h"
 #include "core/transfer/fit.h"
+#include "core/transfer/target_readout.h"
 #include "tests/support/sanitizers.h"
 #include "tests/support/temp_dir.h"
 
@@ -114,7 +115,8 @@ TEST(LargeHead, EveryStageOfAMillionVertexHeadHonoursCancel) {
        },
        ""},
       {"read-out",
-       [&](Progress* p) { readout = std::make_unique<TargetReadout>(fit, t.faces, g.positions, g.faces, 0.01, 0.04, p); }, ""},
+       [&](Progress* p) { readout = std::make_unique<TargetReadout>(fit, t.faces, g.positions, g.faces, ReadoutOptions{}, p); },
+       ""},
       {"copy expressions",
        [&](Progress* p) {
          std::vector<MorphTarget> copied;

@@ -4,6 +4,7 @@
 #include "core/transfer/copy_expressions.h"
 #include "core/transfer/expression_clip.h"
 #include "core/transfer/fit.h"
+#include "core/transfer/target_readout.h"
 #include "widgets/document/commands.h"
 #include "widgets/document/document.h"
 #include "widgets/viewport/pin_tool.h"
@@ -423,7 +424,7 @@ void TransferDock::transferAll() {
     auto out = std::make_shared<Scene>(*fit.targetScene);
     MeshPart& dest = out->meshes.front();
     SubProgress readoutProgress(progress, 0.0, 0.3);
-    const TargetReadout readout(*fit.result, tmpl.faces, dest.positions, dest.faces, 0.01, 0.04, readoutProgress.get());
+    const TargetReadout readout(*fit.result, tmpl.faces, dest.positions, dest.faces, ReadoutOptions{}, readoutProgress.get());
     std::unique_ptr<DeformationTransfer> gradients;
     if (deformation) gradients = std::make_unique<DeformationTransfer>(*fit.result, tmpl.faces);
     std::vector<MorphTarget> copied;

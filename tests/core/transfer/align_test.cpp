@@ -85,8 +85,12 @@ TEST(DisplacementField, ThinPlateReproducesAffineMotionAndShepardStaysInRange) {
   MatrixX3d two(2, 3), moves(2, 3);
   two << 0, 0, 0, 10, 0, 0;
   moves << 1, 0, 0, 0, 0, 0;
+  // At distances 1 and 9 the weights are 1 and 1/9 with the default power 1 (the seed's distance),
+  // 1 and 1/81 with power 2.
   const Vec3 nearFirst = DisplacementField(two, moves, shepard)(Vec3(1, 0, 0));
-  EXPECT_GT(nearFirst.x(), 0.9);
+  EXPECT_NEAR(nearFirst.x(), 0.9, 1e-12);
+  shepard.shepardPower = 2.0;
+  EXPECT_NEAR(DisplacementField(two, moves, shepard)(Vec3(1, 0, 0)).x(), 81.0 / 82.0, 1e-12);
 }
 
 TEST(DisplacementField, RefusesBadInput) {

@@ -7,6 +7,7 @@
 #include "core/spatial/triangle_index.h"
 #include "core/transfer/copy_expressions.h"
 #include "core/transfer/neighbour_order.h"
+#include "core/transfer/target_readout.h"
 #include "tests/support/fixtures.h"
 
 #include <gtest/gtest.h>
@@ -297,7 +298,7 @@ TEST(TargetReadout, SeparatePartsOfTheTargetMeshMoveRigidlyWithTheTemplatesParts
   const FitResult r = fitTemplate(a.positions, a.faces, tmpl.landmarks, b.positions, b.faces, target.landmarks);
   EXPECT_EQ(r.rigidComponents, 2);
   const TargetReadout readout(r, a.faces, b.positions, b.faces);
-  EXPECT_EQ(readout.rigidParts(), 2);
+  EXPECT_EQ(readout.followingParts(), 2);
   EXPECT_EQ(readout.unmatchedParts(), 0);
   // A look to the side: both template eyeballs turn 20 degrees about their centres.
   MatrixX3d look = MatrixX3d::Zero(a.vertexCount(), 3);
@@ -317,8 +318,25 @@ TEST(TargetReadout, SeparatePartsOfTheTargetMeshMoveRigidlyWithTheTemplatesParts
         look.row(v) = (turn * (x - c) + c - x).transpose();
       }
   }
-  const MatrixX3d onTarget = readout.apply(copyExpressionDelta(r, a.faces, look));
-  // Each target eyeball turns rigidly by the same angle; the skin stays.
+  const MatrixX3d fittedLook = copyExpressionDelta(r, a.faces, look);
+  const MatrixX3d onTarget = readout.apply(fittedLook);
+  // Each target eyeball turns by the same angle, as rigidly as the fitted template's eyeball does (the
+  // delta copy's local size ratio leaves a trace of shear there); the skin stays.
+  double templateShear = 0.0;
+  for (int part : {1, 2}) {
+    std::vector<Eigen::Index> rows;
+    for (int v = 0; v < a.vertexCount(); ++v)
+      if (tmplPart[static_cast<size_t>(v)] == part) rows.push_back(v);
+    MatrixX3d from(static_cast<Eigen::Index>(rows.size()), 3), to(static_cast<Eigen::Index>(rows.size()), 3);
+    for (size_t k = 0; k < rows.size(); ++k) {
+      from.row(static_cast<Eigen::Index>(k)) = r.fitted.row(rows[k]);
+      to.row(static_cast<Eigen::Index>(k)) = r.fitted.row(rows[k]) + fittedLook.row(rows[k]);
+    }
+    AlignOptions rigid;
+    rigid.allowScale = false;
+    templateShear = std::max(templateShear, alignSimilarity(from, to, rigid).rms);
+  }
+  EXPECT_LT(templateShear, 2e-3 * r.targetDiagonal);
   for (int part : {1, 2}) {
     std::vector<Eigen::Index> rows;
     for (int v = 0; v < b.vertexCount(); ++v)
@@ -331,7 +349,7 @@ TEST(TargetReadout, SeparatePartsOfTheTargetMeshMoveRigidlyWithTheTemplatesParts
     AlignOptions rigid;
     rigid.allowScale = false;
     const AlignResult fitToMotion = alignSimilarity(from, to, rigid);
-    EXPECT_LT(fitToMotion.rms, 1e-9 * r.targetDiagonal) << "part " << part;  // rigid: no shear
+    EXPECT_LT(fitToMotion.rms, 1.5 * templateShear + 1e-9 * r.targetDiagonal) << "part " << part;
     const double angle = Eigen::AngleAxisd(fitToMotion.transform.rotation).angle() * 180.0 / 3.14159265358979;
     EXPECT_NEAR(angle, 20.0, 1.0) << "part " << part;
   }

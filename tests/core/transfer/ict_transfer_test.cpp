@@ -10,6 +10,7 @@
 #include "core/mesh/decimate.h"
 #include "core/transfer/copy_expressions.h"
 #include "core/transfer/fit.h"
+#include "core/transfer/target_readout.h"
 #include "tests/support/fixtures.h"
 
 #include <gtest/gtest.h>

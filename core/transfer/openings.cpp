@@ -1,0 +1,454 @@
+#include "core/transfer/openings.h"
+
+#include "core/base/errors.h"
+#include "core/mesh/landmark_names.h"
+
+#include <algorithm>
+#include <limits>
+#include <map>
+#include <queue>
+
+namespace mien {
+
+const std::vector<OpeningSpec>& faceOpenings() {
+  static const std::vector<OpeningSpec> specs = {
+      {"eye_L",
+       "eye_inner_L",
+       "eye_outer_L",
+       {"eyelid_upper_L"},
+       {"eyelid_lower_L"},
+       {43, 44},
+       {46, 47},
+       {43, 44},
+       {46, 47},
+       {42, 43, 44, 45},
+       {42, 47, 46, 45},
+       true},
+      {"eye_R",
+       "eye_inner_R",
+       "eye_outer_R",
+       {"eyelid_upper_R"},
+       {"eyelid_lower_R"},
+       {37, 38},
+       {40, 41},
+       {37, 38},
+       {40, 41},
+       {39, 38, 37, 36},
+       {39, 40, 41, 36},
+       true},
+      {"mouth",
+       "mouth_corner_R",
+       "mouth_corner_L",
+       {"lip_upper"},
+       {"lip_lower"},
+       {49, 50, 51, 52, 53, 61, 62, 63},
+       {55, 56, 57, 58, 59, 65, 66, 67},
+       {61, 62, 63},
+       {65, 66, 67},
+       {60, 61, 62, 63, 64},
+       {60, 67, 66, 65, 64},
+       false},
+  };
+  return specs;
+}
+
+int OpeningMap::find(const std::string& name) const {
+  for (size_t k = 0; k < openings.size(); ++k)
+    if (openings[k].name == name) return static_cast<int>(k);
+  return -1;
+}
+
+namespace {
+
+// The mesh's boundary loops from its polygons' edges (an edge of one polygon only), traced through
+// the boundary edges; vertices where several loops touch are left to whichever loop reaches them first.
+std::vector<std::vector<int>> boundaryLoops(const PolygonList& F, int n) {
+  std::vector<std::pair<int, int>> edges;  // (min, max), one per polygon side
+  edges.reserve(static_cast<size_t>(F.corners()));
+  for (int f = 0; f < F.size(); ++f) {
+    const auto c = F.face(f);
+    for (size_t k = 0; k < c.size(); ++k) {
+      const int a = c[k], b = c[(k + 1) % c.size()];
+      edges.emplace_back(std::min(a, b), std::max(a, b));
+    }
+  }
+  std::sort(edges.begin(), edges.end());
+  std::vector<std::vector<int>> next(static_cast<size_t>(n));
+  for (size_t i = 0; i < edges.size();) {
+    size_t j = i;
+    while (j < edges.size() && edges[j] == edges[i]) ++j;
+    if (j - i == 1 && edges[i].first != edges[i].second) {
+      next[static_cast<size_t>(edges[i].first)].push_back(edges[i].second);
+      next[static_cast<size_t>(edges[i].second)].push_back(edges[i].first);
+    }
+    i = j;
+  }
+  std::vector<char> used(static_cast<size_t>(n), 0);
+  std::vector<std::vector<int>> loops;
+  for (int s = 0; s < n; ++s) {
+    if (used[static_cast<size_t>(s)] || next[static_cast<size_t>(s)].size() < 2) continue;
+    std::vector<int> loop{s};
+    used[static_cast<size_t>(s)] = 1;
+    int prev = -1, at = s;
+    for (;;) {
+      int step = -1;
+      for (int u : next[static_cast<size_t>(at)])
+        if (u != prev && !used[static_cast<size_t>(u)]) {
+          step = u;
+          break;
+        }
+      if (step < 0) break;
+      used[static_cast<size_t>(step)] = 1;
+      loop.push_back(step);
+      prev = at;
+      at = step;
+    }
+    if (loop.size() >= 3) loops.push_back(std::move(loop));
+  }
+  return loops;
+}
+
+Vec3 centroid(const MatrixX3d& V, const std::vector<int>& rows) {
+  Vec3 c = Vec3::Zero();
+  for (int r : rows) c += V.row(r).transpose();
+  return rows.empty() ? c : Vec3(c / static_cast<double>(rows.size()));
+}
+
+double distanceToPolyline(const Vec3& p, const MatrixX3d& V, const std::vector<int>& line) {
+  double best = std::numeric_limits<double>::infinity();
+  for (size_t k = 0; k + 1 < line.size(); ++k) {
+    const Vec3 a = V.row(line[k]).transpose(), b = V.row(line[k + 1]).transpose();
+    const Vec3 ab = b - a;
+    const double len2 = ab.squaredNorm();
+    const double t = len2 > 0.0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
+    best = std::min(best, (a + t * ab - p).norm());
+  }
+  if (line.size() == 1) best = (V.row(line[0]).transpose() - p).norm();
+  return best;
+}
+
+}  // namespace
+
+OpeningMap findOpenings(const MatrixX3d& V, const PolygonList& F, const std::vector<std::pair<std::string, int>>& landmarks,
+                        double reach) {
+  const auto n = static_cast<int>(V.rows());
+  OpeningMap out;
+  out.opening.assign(static_cast<size_t>(n), -1);
+  out.side.assign(static_cast<size_t>(n), OpeningSide::None);
+  // Names of both conventions: mien-face-25 directly, 68-point by index (any one prefix).
+  std::vector<Landmark> marks;
+  for (const auto& [name, v] : landmarks) {
+    if (v < 0 || v >= n) throw InvalidInput("openings: landmark '" + name + "' names a vertex out of range");
+    marks.push_back({name, v, V.row(v).transpose()});
+  }
+  std::map<std::string, int> byName;
+  std::map<int, int> by68;
+  for (const Landmark& l : withFaceLandmarks(marks, V)) {
+    byName.emplace(l.name, l.vertex);
+    if (auto p = parsePoint68(l.name)) by68.emplace(p->index, l.vertex);
+  }
+  const std::vector<std::vector<int>> loops = boundaryLoops(F, n);
+
+  // Vertex adjacency with edge lengths, for the distances along the surface.
+  std::vector<std::vector<int>> adjacent(static_cast<size_t>(n));
+  for (int f = 0; f < F.size(); ++f) {
+    const auto c = F.face(f);
+    for (size_t k = 0; k < c.size(); ++k) {
+      const int a = c[k], b = c[(k + 1) % c.size()];
+      if (a == b) continue;
+      adjacent[static_cast<size_t>(a)].push_back(b);
+      adjacent[static_cast<size_t>(b)].push_back(a);
+    }
+  }
+  for (auto& a : adjacent) {
+    std::sort(a.begin(), a.end());
+    a.erase(std::unique(a.begin(), a.end()), a.end());
+  }
+  std::vector<double> distance(static_cast<size_t>(n), std::numeric_limits<double>::infinity());
+
+  for (const OpeningSpec& spec : faceOpenings()) {
+    auto vertexOf = [&](const std::string& name) {
+      const auto it = byName.find(name);
+      return it == byName.end() ? -1 : it->second;
+    };
+    Opening o;
+    o.name = spec.name;
+    o.cornerA = vertexOf(spec.cornerA);
+    o.cornerB = vertexOf(spec.cornerB);
+    std::string lacking;
+    if (o.cornerA < 0) lacking = spec.cornerA;
+    if (o.cornerB < 0) lacking = spec.cornerB;
+    for (const std::string& s : spec.upper)
+      if (int v = vertexOf(s); v >= 0) o.upperSeeds.push_back(v);
+    for (const std::string& s : spec.lower)
+      if (int v = vertexOf(s); v >= 0) o.lowerSeeds.push_back(v);
+    auto add68 = [&](const std::vector<int>& ids, std::vector<int>& into) {
+      for (int i : ids)
+        if (auto it = by68.find(i); it != by68.end() && std::find(into.begin(), into.end(), it->second) == into.end())
+          into.push_back(it->second);
+    };
+    add68(spec.upper68, o.upperSeeds);
+    add68(spec.lower68, o.lowerSeeds);
+    if (o.upperSeeds.empty()) lacking = spec.upper.front();
+    if (o.lowerSeeds.empty()) lacking = spec.lower.front();
+    if (!lacking.empty()) {
+      out.missing.push_back(spec.name + ": no landmark '" + lacking + "'");
+      continue;
+    }
+    const Vec3 a = V.row(o.cornerA).transpose(), b = V.row(o.cornerB).transpose();
+    o.width = (b - a).norm();
+    o.centre = 0.5 * (a + b);
+    if (!(o.width > 0.0)) {
+      out.missing.push_back(spec.name + ": its corners are on one point");
+      continue;
+    }
+    // Margin points for the gap: the inner margin's where the convention has them, else the sides' points.
+    o.upperGap = o.upperSeeds;
+    o.lowerGap = o.lowerSeeds;
+    {
+      std::vector<int> iu, il;
+      add68(spec.innerUpper68, iu);
+      add68(spec.innerLower68, il);
+      if (!iu.empty() && !il.empty()) {
+        o.upperGap = iu;
+        o.lowerGap = il;
+      }
+    }
+    // A boundary loop that passes by both corners and is not much larger than the opening.
+    const double tolerance = 0.25 * o.width;
+    double bestScore = std::numeric_limits<double>::infinity();
+    const std::vector<int>* bestLoop = nullptr;
+    size_t atA = 0, atB = 0;
+    for (const auto& loop : loops) {
+      double da = std::numeric_limits<double>::infinity(), db = da;
+      size_t ia = 0, ib = 0;
+      Box3 box;
+      for (size_t k = 0; k < loop.size(); ++k) {
+        const Vec3 p = V.row(loop[k]).transpose();
+        box.extend(p);
+        if (double d = (p - a).norm(); d < da) da = d, ia = k;
+        if (double d = (p - b).norm(); d < db) db = d, ib = k;
+      }
+      if (da > tolerance || db > tolerance || ia == ib || box.diagonal() > 3.0 * o.width) continue;
+      if (da + db < bestScore) bestScore = da + db, bestLoop = &loop, atA = ia, atB = ib;
+    }
+    if (bestLoop) {
+      const auto& loop = *bestLoop;
+      const size_t m = loop.size();
+      std::vector<int> first, second;  // A -> B one way round, and the other
+      for (size_t k = atA;; k = (k + 1) % m) {
+        first.push_back(loop[k]);
+        if (k == atB) break;
+      }
+      for (size_t k = atA;; k = (k + m - 1) % m) {
+        second.push_back(loop[k]);
+        if (k == atB) break;
+      }
+      const Vec3 up = centroid(V, o.upperSeeds), down = centroid(V, o.lowerSeeds);
+      auto leaning = [&](const std::vector<int>& arc) {  // < 0: nearer the upper side's points
+        double s = 0.0;
+        for (int v : arc) s += (V.row(v).transpose() - up).norm() - (V.row(v).transpose() - down).norm();
+        return s / static_cast<double>(arc.size());
+      };
+      const bool firstUp = leaning(first) < leaning(second);
+      o.upperArc = firstUp ? first : second;
+      o.lowerArc = firstUp ? second : first;
+      // The corners belong to both sides; the arcs' inner vertices join the seeds.
+      for (size_t k = 1; k + 1 < o.upperArc.size(); ++k) o.upperSeeds.push_back(o.upperArc[k]);
+      for (size_t k = 1; k + 1 < o.lowerArc.size(); ++k) o.lowerSeeds.push_back(o.lowerArc[k]);
+    }
+    // The sides grow along the surface from their seeds (one Dijkstra, each vertex taking its nearest
+    // seed's side), as far as `reach` widths.
+    const double limit = reach * o.width;
+    const auto index = static_cast<std::int8_t>(out.openings.size());
+    std::vector<int> touched;
+    using Item = std::pair<double, int>;
+    std::priority_queue<Item, std::vector<Item>, std::greater<>> queue;
+    std::vector<OpeningSide> label(static_cast<size_t>(n), OpeningSide::None);
+    auto seed = [&](const std::vector<int>& rows, OpeningSide s) {
+      for (int v : rows) {
+        if (distance[static_cast<size_t>(v)] == 0.0) continue;  // on both sides: the first keeps it
+        distance[static_cast<size_t>(v)] = 0.0;
+        label[static_cast<size_t>(v)] = s;
+        touched.push_back(v);
+        queue.emplace(0.0, v);
+      }
+    };
+    seed(o.upperSeeds, OpeningSide::Upper);
+    seed(o.lowerSeeds, OpeningSide::Lower);
+    while (!queue.empty()) {
+      const auto [d, v] = queue.top();
+      queue.pop();
+      if (d > distance[static_cast<size_t>(v)]) continue;
+      const Vec3 p = V.row(v).transpose();
+      for (int u : adjacent[static_cast<size_t>(v)]) {
+        const double du = d + (V.row(u).transpose() - p).norm();
+        if (du > limit || du >= distance[static_cast<size_t>(u)]) continue;
+        if (distance[static_cast<size_t>(u)] == std::numeric_limits<double>::infinity()) touched.push_back(u);
+        distance[static_cast<size_t>(u)] = du;
+        label[static_cast<size_t>(u)] = label[static_cast<size_t>(v)];
+        queue.emplace(du, u);
+      }
+    }
+    for (int v : touched) {
+      // A vertex two openings reach (a lid beside the nose's side is far from the mouth) keeps the
+      // first opening's side.
+      if (out.opening[static_cast<size_t>(v)] < 0) {
+        out.opening[static_cast<size_t>(v)] = index;
+        out.side[static_cast<size_t>(v)] = label[static_cast<size_t>(v)];
+      }
+      distance[static_cast<size_t>(v)] = std::numeric_limits<double>::infinity();
+    }
+    out.openings.push_back(std::move(o));
+  }
+  return out;
+}
+
+namespace {
+std::vector<std::vector<int>> adjacency(const PolygonList& F, int n) {
+  std::vector<std::vector<int>> adjacent(static_cast<size_t>(n));
+  for (int f = 0; f < F.size(); ++f) {
+    const auto c = F.face(f);
+    for (size_t k = 0; k < c.size(); ++k) {
+      const int a = c[k], b = c[(k + 1) % c.size()];
+      if (a == b) continue;
+      adjacent[static_cast<size_t>(a)].push_back(b);
+      adjacent[static_cast<size_t>(b)].push_back(a);
+    }
+  }
+  for (auto& a : adjacent) {
+    std::sort(a.begin(), a.end());
+    a.erase(std::unique(a.begin(), a.end()), a.end());
+  }
+  return adjacent;
+}
+
+// The shortest path along edges from `from` to `to` (Dijkstra, stopped at `to`); empty when unreachable.
+std::vector<int> shortestPath(const std::vector<std::vector<int>>& adjacent, const MatrixX3d& V, int from, int to,
+                              std::vector<double>& distance, std::vector<int>& previous) {
+  std::vector<int> touched{from};
+  using Item = std::pair<double, int>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<>> queue;
+  distance[static_cast<size_t>(from)] = 0.0;
+  queue.emplace(0.0, from);
+  bool found = from == to;
+  while (!queue.empty() && !found) {
+    const auto [d, v] = queue.top();
+    queue.pop();
+    if (d > distance[static_cast<size_t>(v)]) continue;
+    if (v == to) {
+      found = true;
+      break;
+    }
+    for (int u : adjacent[static_cast<size_t>(v)]) {
+      const double du = d + (V.row(u) - V.row(v)).norm();
+      if (du >= distance[static_cast<size_t>(u)]) continue;
+      if (distance[static_cast<size_t>(u)] == std::numeric_limits<double>::infinity()) touched.push_back(u);
+      distance[static_cast<size_t>(u)] = du;
+      previous[static_cast<size_t>(u)] = v;
+      queue.emplace(du, u);
+    }
+  }
+  std::vector<int> path;
+  if (found) {
+    for (int v = to; v != from; v = previous[static_cast<size_t>(v)]) path.push_back(v);
+    path.push_back(from);
+    std::reverse(path.begin(), path.end());
+  }
+  for (int v : touched) {
+    distance[static_cast<size_t>(v)] = std::numeric_limits<double>::infinity();
+    previous[static_cast<size_t>(v)] = -1;
+  }
+  return path;
+}
+}  // namespace
+
+std::vector<MarginCurve> openingMargins(const MatrixX3d& V, const PolygonList& F,
+                                        const std::vector<std::pair<std::string, int>>& landmarks) {
+  const auto n = static_cast<int>(V.rows());
+  std::vector<Landmark> marks;
+  for (const auto& [name, v] : landmarks) {
+    if (v < 0 || v >= n) throw InvalidInput("margins: landmark '" + name + "' names a vertex out of range");
+    marks.push_back({name, v, V.row(v).transpose()});
+  }
+  std::map<std::string, int> byName;
+  std::map<int, int> by68;
+  for (const Landmark& l : withFaceLandmarks(marks, V)) {
+    byName.emplace(l.name, l.vertex);
+    if (auto p = parsePoint68(l.name)) by68.emplace(p->index, l.vertex);
+  }
+  const std::vector<std::vector<int>> adjacent = adjacency(F, n);
+  std::vector<double> distance(static_cast<size_t>(n), std::numeric_limits<double>::infinity());
+  std::vector<int> previous(static_cast<size_t>(n), -1);
+  std::vector<MarginCurve> out;
+  for (const OpeningSpec& spec : faceOpenings()) {
+    for (int s = 0; s < 2; ++s) {
+      std::vector<int> sequence;
+      const std::vector<int>& line = s == 0 ? spec.upperLine68 : spec.lowerLine68;
+      bool complete = !line.empty();
+      for (int i : line) {
+        const auto it = by68.find(i);
+        if (it == by68.end()) {
+          complete = false;
+          break;
+        }
+        sequence.push_back(it->second);
+      }
+      if (!complete && spec.lineFromNames) {
+        sequence.clear();
+        const std::string& middle = s == 0 ? spec.upper.front() : spec.lower.front();
+        complete = byName.count(spec.cornerA) && byName.count(middle) && byName.count(spec.cornerB);
+        if (complete) sequence = {byName[spec.cornerA], byName[middle], byName[spec.cornerB]};
+      }
+      if (!complete) continue;
+      MarginCurve curve{spec.name, s == 0 ? OpeningSide::Upper : OpeningSide::Lower, {sequence.front()}, {0}};
+      for (size_t k = 0; k + 1 < sequence.size() && complete; ++k) {
+        const std::vector<int> piece = shortestPath(adjacent, V, sequence[k], sequence[k + 1], distance, previous);
+        if (piece.empty()) complete = false;
+        curve.path.insert(curve.path.end(), piece.begin() + 1, piece.end());
+        curve.marks.push_back(curve.path.size() - 1);
+      }
+      if (complete && curve.path.size() >= 2) out.push_back(std::move(curve));
+    }
+  }
+  return out;
+}
+
+Vec3 marginPoint(const MarginCurve& curve, const MatrixX3d& V, size_t k, double t) {
+  const size_t a = curve.marks[k], b = curve.marks[k + 1];
+  if (a == b) return V.row(curve.path[a]).transpose();
+  double total = 0.0;
+  for (size_t i = a; i < b; ++i) total += (V.row(curve.path[i + 1]) - V.row(curve.path[i])).norm();
+  double want = std::clamp(t, 0.0, 1.0) * total;
+  for (size_t i = a; i < b; ++i) {
+    const Vec3 p = V.row(curve.path[i]).transpose(), q = V.row(curve.path[i + 1]).transpose();
+    const double len = (q - p).norm();
+    if (want <= len || i + 1 == b) return len > 0.0 ? Vec3(p + std::min(want / len, 1.0) * (q - p)) : p;
+    want -= len;
+  }
+  return V.row(curve.path[b]).transpose();
+}
+
+double openingGap(const Opening& o, const MatrixX3d& V) {
+  if (!o.upperArc.empty() && o.upperArc.size() >= 3 && o.lowerArc.size() >= 2) {
+    // The middle half of the upper arc against the whole lower arc.
+    const size_t m = o.upperArc.size();
+    double sum = 0.0;
+    int count = 0;
+    for (size_t k = m / 4; k <= (3 * m) / 4 && k < m; ++k) {
+      sum += distanceToPolyline(V.row(o.upperArc[k]).transpose(), V, o.lowerArc);
+      ++count;
+    }
+    return count ? sum / count : 0.0;
+  }
+  // The margin points: the lower ones ordered from corner A to corner B, with the corners.
+  const Vec3 a = V.row(o.cornerA).transpose(), axis = V.row(o.cornerB).transpose() - a;
+  std::vector<int> lower = o.lowerGap;
+  std::sort(lower.begin(), lower.end(),
+            [&](int p, int q) { return (V.row(p).transpose() - a).dot(axis) < (V.row(q).transpose() - a).dot(axis); });
+  double sum = 0.0;
+  for (int v : o.upperGap) sum += distanceToPolyline(V.row(v).transpose(), V, lower);
+  return o.upperGap.empty() ? 0.0 : sum / static_cast<double>(o.upperGap.size());
+}
+
+}  // namespace mien

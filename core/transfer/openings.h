@@ -1,0 +1,95 @@
+#pragma once
+/// \file The face's openings (both eyes and the mouth) and the two sides of each: upper and lower
+/// lid, upper and lower lip. A lid margin sits a few millimetres from the other lid; a read-out by
+/// closest point crosses the opening there and gives the lower lid the upper lid's blink. Knowing
+/// the sides lets every stage keep each side to its own side.
+///
+/// An opening is named by landmarks: its two corners, and points of its upper and of its lower side
+/// (`mien-face-25`: eye_inner_L, eye_outer_L, eyelid_upper_L, eyelid_lower_L; the mouth corners,
+/// lip_upper, lip_lower; a 68-point Multi-PIE set adds its lid and inner-lip points, e.g. `ict_61`).
+/// Where a boundary loop of the mesh passes by both corners (an eye or mouth hole), it is split at
+/// the corners into two arcs, and each arc joins the side whose points it is nearer. Then every
+/// vertex within `reach` × the opening's width (corner to corner) of the side points, measured
+/// along the surface, takes the side it is nearer along the surface. Along the surface, the way
+/// from one lid to the other runs round a corner (or through a socket behind the lids), so the
+/// division follows the opening whether it is a hole, a sealed lid line or the lining of a mouth
+/// bag.
+
+#include "core/base/types.h"
+#include "core/mesh/polygons.h"
+
+#include <cstdint>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace mien {
+
+enum class OpeningSide : std::int8_t { None = 0, Upper = 1, Lower = 2 };
+
+/// The landmark names of one opening.
+struct OpeningSpec {
+  std::string name;                             ///< "eye_L", "eye_R", "mouth"
+  std::string cornerA, cornerB;                 ///< mien-face-25 names
+  std::vector<std::string> upper, lower;        ///< mien-face-25 names of points on each side
+  std::vector<int> upper68, lower68;            ///< the same sides' points of the 68-point convention
+  std::vector<int> innerUpper68, innerLower68;  ///< the inner margins (lip line), when the convention has them
+  /// The margins as landmark sequences from end to end (68-point indices): the lids' edges from corner
+  /// to corner, the lips' line between the inner corners.
+  std::vector<int> upperLine68, lowerLine68;
+  bool lineFromNames = false;  ///< without a 68-point set: corner, side point, corner (the eyes' names lie on the margin)
+};
+
+/// Eye L, eye R and mouth.
+[[nodiscard]] const std::vector<OpeningSpec>& faceOpenings();
+
+struct Opening {
+  std::string name;
+  int cornerA = -1, cornerB = -1;           ///< vertices
+  std::vector<int> upperSeeds, lowerSeeds;  ///< vertices the sides grow from
+  std::vector<int> upperGap, lowerGap;      ///< the margin points the opening's gap is measured between
+  std::vector<int> upperArc, lowerArc;      ///< the boundary loop's two arcs, corner to corner (empty: no loop)
+  double width = 0.0;                       ///< corner to corner
+  Vec3 centre = Vec3::Zero();               ///< the corners' middle
+};
+
+struct OpeningMap {
+  std::vector<Opening> openings;
+  std::vector<std::int8_t> opening;  ///< per vertex: index into `openings`, -1 for none
+  std::vector<OpeningSide> side;     ///< per vertex
+  std::vector<std::string> missing;  ///< "mouth: no landmark 'lip_lower'" for each opening not found
+  /// Index of the opening named `name`, or -1.
+  [[nodiscard]] int find(const std::string& name) const;
+};
+
+/// The openings of a mesh and the side of every vertex near one.
+/// \param landmarks (name, vertex) on this mesh; names of either convention
+/// \param reach how far the sides reach from their points, in openings' widths
+/// \throws InvalidInput for a vertex out of range
+[[nodiscard]] OpeningMap findOpenings(const MatrixX3d& V, const PolygonList& F,
+                                      const std::vector<std::pair<std::string, int>>& landmarks, double reach = 0.6);
+
+/// A margin (a lid's edge, a lip line) on a mesh: the surface's shortest path through the margin's
+/// landmarks in order (on the rim of a hole or a socket the shortest path keeps to the rim), with the
+/// places of the landmarks along it.
+struct MarginCurve {
+  std::string opening;
+  OpeningSide side = OpeningSide::None;
+  std::vector<int> path;      ///< vertices, end to end
+  std::vector<size_t> marks;  ///< indices into `path` of the landmarks, first 0, last path.size() - 1
+};
+
+/// The margins of every opening whose landmarks are all there (names of either convention).
+/// 	hrows InvalidInput for a vertex out of range
+[[nodiscard]] std::vector<MarginCurve> openingMargins(const MatrixX3d& V, const PolygonList& F,
+                                                      const std::vector<std::pair<std::string, int>>& landmarks);
+
+/// The point at `t` (0..1 of the length) along the part of `curve` between its landmarks `k` and k+1.
+[[nodiscard]] Vec3 marginPoint(const MarginCurve& curve, const MatrixX3d& V, size_t k, double t);
+
+/// The gap of an opening on a posed mesh (`V` + offsets): the mean distance from the upper margin
+/// points to the lower ones' polyline (its boundary loop's arcs where it has one, else its margin
+/// landmarks), in the mesh's units.
+[[nodiscard]] double openingGap(const Opening& o, const MatrixX3d& V);
+
+}  // namespace mien

@@ -1,0 +1,388 @@
+#include "core/transfer/target_readout.h"
+
+#include "core/base/errors.h"
+#include "core/mesh/normals.h"
+#include "core/spatial/point_index.h"
+#include "core/spatial/triangle_index.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <memory>
+
+namespace mien {
+
+namespace {
+
+OpeningSide otherSide(OpeningSide s) {
+  return s == OpeningSide::Upper ? OpeningSide::Lower : s == OpeningSide::Lower ? OpeningSide::Upper : OpeningSide::None;
+}
+
+// The read surface near one opening for one side: the triangles that do not lie wholly on the other side.
+struct SideIndex {
+  std::vector<int> rows;  // into the read triangles
+  std::unique_ptr<TriangleIndex> index;
+};
+
+}  // namespace
+
+TargetReadout::TargetReadout(const FitResult& fit, const PolygonList& templateF, const MatrixX3d& targetV,
+                             const PolygonList& targetF, const ReadoutOptions& options, Progress* progress)
+    : m_options(options) {
+  if (!(options.coverNear >= 0.0) || !(options.coverFar > options.coverNear))
+    throw InvalidInput("target readout: needs 0 <= coverNear < coverFar");
+  if (!(options.openingReach > 0.0) || !(options.rigidTolerance >= 0.0))
+    throw InvalidInput("target readout: needs a positive opening reach and a rigid tolerance of at least 0");
+  const auto n = static_cast<int>(fit.fitted.rows());
+  // The surface read: the fitted part, or every component the fit placed.
+  std::vector<char> read = fit.mask;
+  if (options.wholeComponents && !fit.mask.empty()) {
+    int count = 0;
+    const std::vector<int> component = connectedComponents(templateF, n, &count);
+    std::vector<char> placed(static_cast<size_t>(count), 0);
+    for (int v = 0; v < n; ++v)
+      if (fit.mask[static_cast<size_t>(v)]) placed[static_cast<size_t>(component[static_cast<size_t>(v)])] = 1;
+    for (int v = 0; v < n; ++v) read[static_cast<size_t>(v)] = placed[static_cast<size_t>(component[static_cast<size_t>(v)])];
+  }
+  m_triangles = fittedTriangles(templateF, read);
+  if (m_triangles.rows() == 0) throw InvalidInput("target readout: the fit has no fitted triangles");
+  checkpoint(progress, 0.0, "reading out the target");
+  const TriangleIndex surface(fit.fitted, m_triangles);
+  const Eigen::Index w = targetV.rows();
+  m_points.assign(static_cast<size_t>(w), {});
+  m_weight.assign(static_cast<size_t>(w), 0.0);
+  const double near = options.coverNear * fit.targetDiagonal, far = options.coverFar * fit.targetDiagonal;
+  const bool withTarget = !targetF.empty();
+
+  // Openings on both meshes, paired by name; per target vertex, the template opening it keeps to.
+  std::vector<int> pairedOpening(static_cast<size_t>(w), -1);
+  std::vector<std::vector<SideIndex>> sides;  // [template opening][0 upper, 1 lower]
+  if (options.openings && withTarget) {
+    std::vector<std::pair<std::string, int>> onTemplate, onTarget;
+    for (const LandmarkPair& p : fit.landmarks.pairs) {
+      onTemplate.emplace_back(p.name, p.templateVertex);
+      int v = p.targetVertex;
+      if (v < 0 || v >= w) {  // a vertex of the split target (FitOptions::subdivideTarget): its nearest own vertex
+        Eigen::Index nearest = 0;
+        (targetV.rowwise() - p.targetPosition.transpose()).rowwise().squaredNorm().minCoeff(&nearest);
+        v = static_cast<int>(nearest);
+      }
+      onTarget.emplace_back(p.name, v);
+    }
+    m_templateOpenings = findOpenings(fit.fitted, templateF, onTemplate, options.openingReach);
+    checkpoint(progress, 0.01, "reading out the target");
+    m_targetOpenings = findOpenings(targetV, targetF, onTarget, options.openingReach);
+    checkpoint(progress, 0.02, "reading out the target");
+    sides.resize(m_templateOpenings.openings.size());
+    for (const OpeningSpec& spec : faceOpenings()) {
+      ReadoutOpening r;
+      r.name = spec.name;
+      const int a = m_templateOpenings.find(spec.name), b = m_targetOpenings.find(spec.name);
+      r.onTemplate = a >= 0;
+      r.onTarget = b >= 0;
+      for (const std::string& m : m_templateOpenings.missing)
+        if (m.rfind(spec.name + ":", 0) == 0) r.note = "template " + m.substr(spec.name.size() + 2);
+      for (const std::string& m : m_targetOpenings.missing)
+        if (m.rfind(spec.name + ":", 0) == 0) r.note = "target " + m.substr(spec.name.size() + 2);
+      if (b >= 0) r.targetLoop = !m_targetOpenings.openings[static_cast<size_t>(b)].upperArc.empty();
+      if (a >= 0 && b >= 0) {
+        for (Eigen::Index j = 0; j < w; ++j)
+          if (m_targetOpenings.opening[static_cast<size_t>(j)] == b &&
+              m_targetOpenings.side[static_cast<size_t>(j)] != OpeningSide::None) {
+            pairedOpening[static_cast<size_t>(j)] = a;
+            ++r.targetVertices;
+          }
+        // The read surface near the opening, once per side.
+        const Opening& o = m_targetOpenings.openings[static_cast<size_t>(b)];
+        const double radius = (options.openingReach + 1.0) * o.width;
+        for (int s = 0; s < 2; ++s) {
+          const OpeningSide other = s == 0 ? OpeningSide::Lower : OpeningSide::Upper;
+          SideIndex& side = sides[static_cast<size_t>(a)].emplace_back();
+          for (Eigen::Index f = 0; f < m_triangles.rows(); ++f) {
+            bool across = true;
+            Vec3 c = Vec3::Zero();
+            for (int k = 0; k < 3; ++k) {
+              const int v = m_triangles(f, k);
+              across = across && m_templateOpenings.opening[static_cast<size_t>(v)] == a &&
+                       m_templateOpenings.side[static_cast<size_t>(v)] == other;
+              c += fit.fitted.row(v).transpose() / 3.0;
+            }
+            if (!across && (c - o.centre).norm() <= radius) side.rows.push_back(static_cast<int>(f));
+          }
+          if (!side.rows.empty()) {
+            MatrixX3i sub(static_cast<Eigen::Index>(side.rows.size()), 3);
+            for (size_t k = 0; k < side.rows.size(); ++k) sub.row(static_cast<Eigen::Index>(k)) = m_triangles.row(side.rows[k]);
+            side.index = std::make_unique<TriangleIndex>(fit.fitted, sub);
+          }
+        }
+      }
+      m_openings.push_back(std::move(r));
+    }
+  }
+  // A triangle lies wholly on the other side of template opening `a` from a target vertex of side `s`.
+  auto across = [&](Eigen::Index f, int a, OpeningSide s) {
+    if (a < 0) return false;
+    const OpeningSide other = otherSide(s);
+    for (int k = 0; k < 3; ++k) {
+      const int v = m_triangles(f, k);
+      if (m_templateOpenings.opening[static_cast<size_t>(v)] != a || m_templateOpenings.side[static_cast<size_t>(v)] != other)
+        return false;
+    }
+    return true;
+  };
+
+  // For the facing test: target and fitted normals, the read triangles around each vertex, and an
+  // index of the fitted vertices.
+  MatrixX3d targetN, fittedN;
+  std::vector<std::vector<int>> around;
+  std::vector<int> fittedRows;
+  std::unique_ptr<PointIndex> fittedIndex;
+  if (withTarget) {
+    targetN = vertexNormals(targetV, targetF, Vec3(0, 0, 1));
+    checkpoint(progress, 0.03, "reading out the target");
+    fittedN = vertexNormals(fit.fitted, PolygonList::fromTriangles(m_triangles), Vec3(0, 0, 1));
+    around.resize(static_cast<size_t>(n));
+    for (Eigen::Index f = 0; f < m_triangles.rows(); ++f)
+      for (int k = 0; k < 3; ++k) around[static_cast<size_t>(m_triangles(f, k))].push_back(static_cast<int>(f));
+    for (int v = 0; v < n; ++v)
+      if (!around[static_cast<size_t>(v)].empty()) fittedRows.push_back(v);
+    MatrixX3d P(static_cast<Eigen::Index>(fittedRows.size()), 3);
+    for (size_t k = 0; k < fittedRows.size(); ++k) P.row(static_cast<Eigen::Index>(k)) = fit.fitted.row(fittedRows[k]);
+    fittedIndex = std::make_unique<PointIndex>(P);
+  }
+  std::vector<char> kept(static_cast<size_t>(w), 0);
+  int covered = 0, redirected = 0;
+  // In blocks, with a checkpoint between them (Cancel is honoured there, a fraction of a second apart).
+  constexpr Eigen::Index kBlock = 1 << 16;
+  for (Eigen::Index begin = 0; begin < w; begin += kBlock) {
+    checkpoint(progress, 0.05 + 0.85 * static_cast<double>(begin) / static_cast<double>(w), "reading out the target");
+    const Eigen::Index end = std::min(w, begin + kBlock);
+#pragma omp parallel for schedule(dynamic, 256) reduction(+ : covered, redirected)
+    for (Eigen::Index j = begin; j < end; ++j) {
+      const Vec3 q = targetV.row(j).transpose();
+      SurfaceHit hit = surface.closestPoint(q);
+      const int a = pairedOpening[static_cast<size_t>(j)];
+      const OpeningSide s = a >= 0 ? m_targetOpenings.side[static_cast<size_t>(j)] : OpeningSide::None;
+      if (a >= 0 && across(hit.point.face, a, s)) {
+        const SideIndex& side = sides[static_cast<size_t>(a)][s == OpeningSide::Upper ? 0 : 1];
+        if (side.index) {
+          hit = side.index->closestPoint(q);
+          hit.point.face = side.rows[static_cast<size_t>(hit.point.face)];
+          kept[static_cast<size_t>(j)] = 1;
+        }
+      }
+      if (withTarget) {
+        const Vec3 nrm = targetN.row(j).transpose();
+        Vec3 at = Vec3::Zero();
+        for (int k = 0; k < 3; ++k) at += hit.point.bary(k) * fittedN.row(m_triangles(hit.point.face, k)).transpose();
+        if (nrm.dot(at) < 0.3 * at.norm()) {
+          // The nearest read triangle around a nearby vertex that faces this vertex's way (and keeps to its side).
+          const KnnResult near16 = fittedIndex->knn(q.transpose(), 16);
+          double best = std::numeric_limits<double>::infinity();
+          SurfaceHit found;
+          for (Eigen::Index c = 0; c < near16.indices.cols(); ++c) {
+            const int v = fittedRows[static_cast<size_t>(near16.indices(0, c))];
+            if (fittedN.row(v).dot(nrm) < 0.5) continue;
+            for (int f : around[static_cast<size_t>(v)]) {
+              if (across(f, a, s)) continue;
+              Vec3 bary;
+              const Vec3 p = closestPointOnTriangle(q, fit.fitted.row(m_triangles(f, 0)).transpose(),
+                                                    fit.fitted.row(m_triangles(f, 1)).transpose(),
+                                                    fit.fitted.row(m_triangles(f, 2)).transpose(), bary);
+              const double d = (p - q).norm();
+              if (d < best) {
+                best = d;
+                found.point = {f, bary};
+                found.position = p;
+                found.distance = d;
+              }
+            }
+          }
+          if (found.point.valid()) {
+            hit = found;
+            ++redirected;
+          }
+        }
+      }
+      m_points[static_cast<size_t>(j)] = hit.point;
+      const double t = std::clamp((hit.distance - near) / (far - near), 0.0, 1.0);
+      m_weight[static_cast<size_t>(j)] = 1.0 - t * t * (3.0 - 2.0 * t);
+      covered += hit.distance <= near;
+    }
+  }
+  checkpoint(progress, 0.9, "reading out the target");
+  m_covered = covered;
+  m_redirected = redirected;
+  for (ReadoutOpening& r : m_openings) {
+    const int a = m_templateOpenings.find(r.name);
+    for (Eigen::Index j = 0; j < w; ++j)
+      r.keptToSide += kept[static_cast<size_t>(j)] && pairedOpening[static_cast<size_t>(j)] == a;
+  }
+  if (withTarget) findParts(fit, templateF, targetV, targetF, near, progress);
+  checkpoint(progress, 1.0, "reading out the target");
+}
+
+void TargetReadout::findParts(const FitResult& fit, const PolygonList& templateF, const MatrixX3d& targetV,
+                              const PolygonList& targetF, double near, Progress* progress) {
+  int targetCount = 0;
+  const std::vector<int> targetComponent = connectedComponents(targetF, static_cast<int>(targetV.rows()), &targetCount);
+  checkpoint(progress, 0.95, "reading out the target");
+  if (targetCount < 2) return;
+  // Template parts the fit carried: components without a fitted vertex.
+  int templateCount = 0;
+  const std::vector<int> templateComponent = connectedComponents(templateF, static_cast<int>(fit.fitted.rows()), &templateCount);
+  std::vector<std::vector<int>> templateParts(static_cast<size_t>(templateCount));
+  std::vector<char> hasFitted(static_cast<size_t>(templateCount), 0);
+  for (size_t v = 0; v < templateComponent.size(); ++v) {
+    templateParts[static_cast<size_t>(templateComponent[v])].push_back(static_cast<int>(v));
+    if (fit.mask[v]) hasFitted[static_cast<size_t>(templateComponent[v])] = 1;
+  }
+  auto centre = [](const MatrixX3d& V, const std::vector<int>& rows) {
+    Vec3 c = Vec3::Zero();
+    for (int r : rows) c += V.row(r).transpose();
+    return Vec3(c / static_cast<double>(rows.size()));
+  };
+  std::vector<std::vector<int>> targetParts(static_cast<size_t>(targetCount));
+  for (size_t v = 0; v < targetComponent.size(); ++v)
+    targetParts[static_cast<size_t>(targetComponent[v])].push_back(static_cast<int>(v));
+  size_t largest = 0;
+  for (size_t c = 1; c < targetParts.size(); ++c)
+    if (targetParts[c].size() > targetParts[largest].size()) largest = c;
+  MatrixX3i templateT;  // triangulated once, when a part needs it
+  auto partTriangles = [&](int t) {
+    std::vector<Eigen::Index> tris;
+    for (Eigen::Index f = 0; f < templateT.rows(); ++f)
+      if (templateComponent[static_cast<size_t>(templateT(f, 0))] == t) tris.push_back(f);
+    MatrixX3i out(static_cast<Eigen::Index>(tris.size()), 3);
+    for (size_t k = 0; k < tris.size(); ++k) out.row(static_cast<Eigen::Index>(k)) = templateT.row(tris[k]);
+    return out;
+  };
+  for (size_t c = 0; c < targetParts.size(); ++c) {
+    const std::vector<int>& rows = targetParts[c];
+    if (c == largest || rows.empty()) continue;
+    // How near the skin read lies: a component the skin covers, with no template part nearer, is skin.
+    const size_t step = std::max<size_t>(1, rows.size() / 64);
+    int coveredHere = 0;
+    double skinDistance = 0.0;
+    int sampled = 0;
+    for (size_t k = 0; k < rows.size(); ++k) {
+      const int v = rows[k];
+      const SurfacePoint& p = m_points[static_cast<size_t>(v)];
+      Vec3 at = Vec3::Zero();
+      for (int i = 0; i < 3; ++i) at += p.bary(i) * fit.fitted.row(m_triangles(p.face, i)).transpose();
+      const double d = (at - targetV.row(v).transpose()).norm();
+      coveredHere += d <= near;
+      if (k % step == 0) skinDistance += d, ++sampled;
+    }
+    skinDistance /= std::max(sampled, 1);
+    const bool skin = 2 * coveredHere >= static_cast<int>(rows.size());
+    const Vec3 g = centre(targetV, rows);
+    double radius = 0.0;
+    for (int v : rows) radius = std::max(radius, (targetV.row(v).transpose() - g).norm());
+    // The template part at its place: among the parts whose fitted centre is within the component's
+    // radius plus 2 % of the diagonal, the one whose surface lies nearest the component's vertices
+    // (overlapping parts, such as layered lashes, are told apart by their surfaces).
+    if (templateT.rows() == 0) templateT = templateF.triangulate();
+    int best = -1;
+    double bestDistance = std::numeric_limits<double>::infinity();
+    for (int t = 0; t < templateCount; ++t) {
+      if (hasFitted[static_cast<size_t>(t)]) continue;
+      if ((centre(fit.fitted, templateParts[static_cast<size_t>(t)]) - g).norm() > radius + 0.02 * fit.targetDiagonal) continue;
+      const MatrixX3i tris = partTriangles(t);
+      double d = 0.0;
+      int count = 0;
+      if (tris.rows() > 0) {
+        const TriangleIndex index(fit.fitted, tris);
+        for (size_t k = 0; k < rows.size(); k += step, ++count)
+          d += index.closestPoint(targetV.row(rows[k]).transpose()).distance;
+      } else {
+        for (size_t k = 0; k < rows.size(); k += step, ++count)
+          d += (centre(fit.fitted, templateParts[static_cast<size_t>(t)]) - targetV.row(rows[k]).transpose()).norm();
+      }
+      d /= std::max(count, 1);
+      if (d < bestDistance) {
+        bestDistance = d;
+        best = t;
+      }
+    }
+    if (best < 0 || bestDistance > skinDistance) {
+      m_unmatched += !skin;
+      continue;
+    }
+    Part part{templateParts[static_cast<size_t>(best)], rows, {}, {}};
+    // The part's own surface, for the motion a rigid one leaves.
+    part.triangles = partTriangles(best);
+    if (part.triangles.rows() > 0) {
+      const TriangleIndex index(fit.fitted, part.triangles);
+      part.points.reserve(rows.size());
+      for (int v : rows) part.points.push_back(index.closestPoint(targetV.row(v).transpose()).point);
+    }
+    m_parts.push_back(std::move(part));
+  }
+  if (!m_parts.empty()) {
+    m_fitted = fit.fitted;
+    m_targetV = targetV;
+  }
+}
+
+MatrixX3d TargetReadout::apply(const MatrixX3d& fittedDeltas) const {
+  if (fittedDeltas.rows() < m_triangles.maxCoeff() + 1 || (!m_parts.empty() && fittedDeltas.rows() != m_fitted.rows()))
+    throw InvalidInput("target readout: the offsets do not match the fitted template");
+  MatrixX3d out(static_cast<Eigen::Index>(m_points.size()), 3);
+  for (size_t j = 0; j < m_points.size(); ++j) {
+    const SurfacePoint& p = m_points[j];
+    Vec3 d = Vec3::Zero();
+    for (int k = 0; k < 3; ++k) d += p.bary(k) * fittedDeltas.row(m_triangles(p.face, k)).transpose();
+    out.row(static_cast<Eigen::Index>(j)) = m_weight[j] * d.transpose();
+  }
+  // Separate parts: the rigid motion of their template part where it explains the motion, else the
+  // part read at each vertex's closest point.
+  for (const Part& part : m_parts) {
+    const auto n = static_cast<Eigen::Index>(part.templateRows.size());
+    MatrixX3d from(n, 3), to(n, 3);
+    for (Eigen::Index k = 0; k < n; ++k) {
+      const int v = part.templateRows[static_cast<size_t>(k)];
+      from.row(k) = m_fitted.row(v);
+      to.row(k) = m_fitted.row(v) + fittedDeltas.row(v);
+    }
+    const double motion = (to - from).squaredNorm();
+    if (motion == 0.0) {
+      for (int v : part.targetRows) out.row(v).setZero();
+      continue;
+    }
+    Similarity s;
+    try {
+      AlignOptions rigid;
+      rigid.allowScale = false;
+      s = alignSimilarity(from, to, rigid).transform;
+    } catch (const InvalidInput&) {  // a point or a line: moved along
+      s.translation = (to.colwise().mean() - from.colwise().mean()).transpose();
+    }
+    // The rigid motion, carried to the component's own vertices, plus what it leaves of the part's
+    // motion, read at each vertex's closest point: an eyeball's turn stays a turn at any size, the lower
+    // half of the gums follows the jaw.
+    const MatrixX3d left = to - s.apply(from);  // per template row of the part
+    // A motion the rigid one explains to within rigidTolerance is taken as rigid (the delta copy's local
+    // size ratio leaves a trace of shear on a turning eyeball).
+    const bool rigidOnly = left.squaredNorm() <= m_options.rigidTolerance * m_options.rigidTolerance * motion;
+    std::vector<int> rowOf;
+    if (!part.points.empty() && !rigidOnly) {
+      rowOf.assign(static_cast<size_t>(m_fitted.rows()), -1);
+      for (Eigen::Index k = 0; k < n; ++k)
+        rowOf[static_cast<size_t>(part.templateRows[static_cast<size_t>(k)])] = static_cast<int>(k);
+    }
+    for (size_t k = 0; k < part.targetRows.size(); ++k) {
+      const int v = part.targetRows[k];
+      const Vec3 x = m_targetV.row(v).transpose();
+      Vec3 d = s.apply(x) - x;
+      if (!rowOf.empty()) {
+        const SurfacePoint& p = part.points[k];
+        for (int c = 0; c < 3; ++c) d += p.bary(c) * left.row(rowOf[static_cast<size_t>(part.triangles(p.face, c))]).transpose();
+      }
+      out.row(v) = d.transpose();
+    }
+  }
+  return out;
+}
+
+}  // namespace mien

@@ -1,0 +1,105 @@
+#pragma once
+/// \file Expressions on the target's own topology: each target vertex reads the fitted template's
+/// offsets at its place on the fitted surface (see docs in README, *Expression transfer*).
+///
+/// - **Skin.** A target vertex reads the fitted surface at its closest point, the offsets of that
+///   triangle's corners blended by barycentric weight. The surface read is every triangle of the
+///   template components the fit placed (with the parts the mask left to the refine's shape term, such
+///   as lids behind lashes and the sockets), so a target equal to the template reads every vertex back.
+/// - **Openings** (openings.h). The eyes and the mouth are found on the fitted template and on the
+///   target from their landmarks, and every vertex near one gets its side. A target vertex never reads
+///   a triangle lying wholly on the other side of its opening: the lower lid reads the lower lid, the
+///   lower lip the lower lip, though the other is nearer. An opening found on only one of the two
+///   meshes is reported and read as before there.
+/// - **Facing.** Where the closest point faces the other way (across a closed mouth, the upper lip's
+///   underside is nearest the lower lip's top), the vertex reads the nearest fitted triangle facing its
+///   way instead.
+/// - **Cover.** Target regions the template does not reach (shoulders, the back of a bust) fade to no
+///   motion between `coverNear` and `coverFar` of the target's diagonal.
+/// - **Separate parts** (eyeballs, teeth, gums, tongue joined into one OBJ with the skin): a connected
+///   component other than the largest, less than half covered by the skin read, follows the template
+///   part the fit carried at its place (its fitted centre within the component's radius plus 2 % of
+///   the diagonal) whose surface lies nearest the component. Per expression, the component moves by the
+///   rotation and translation that best carry the template part onto its expression, plus what that
+///   leaves of the part's motion (unless that is under `rigidTolerance` of it), read at each vertex's
+///   closest point on the part: an eyeball's look
+///   stays a turn whatever the eyeball's size, and the lower half of gums and teeth in one piece
+///   follows the jaw. Components with no such part read the skin.
+
+#include "core/base/progress.h"
+#include "core/mesh/polygons.h"
+#include "core/transfer/fit.h"
+#include "core/transfer/openings.h"
+
+#include <string>
+#include <vector>
+
+namespace mien {
+
+struct ReadoutOptions {
+  double coverNear = 0.01;      ///< full motion within this distance of the fitted surface, fraction of the target diagonal
+  double coverFar = 0.04;       ///< no motion beyond this one
+  bool openings = true;         ///< keep each side of an eye or the mouth to its own side
+  double openingReach = 0.6;    ///< how far the sides reach, in openings' widths (openings.h)
+  bool wholeComponents = true;  ///< read every triangle of the placed components; false: the fit mask's only
+  double rigidTolerance =
+      0.0;  ///< a separate part's motion within this share of a rigid one is taken as rigid (0: the rest is always read)
+};
+
+/// Per opening: found on both meshes, and how many target vertices it kept to their side.
+struct ReadoutOpening {
+  std::string name;
+  bool onTemplate = false, onTarget = false;
+  bool targetLoop = false;  ///< the target has a boundary loop there (an open eye or mouth)
+  int targetVertices = 0;   ///< target vertices given a side
+  int keptToSide = 0;       ///< of them, vertices whose closest point lay on the other side
+  std::string note;         ///< why it is not paired (a missing landmark), else empty
+};
+
+/// Reads fitted-template offsets onto the target's own vertices. Built once per fit, applied per expression.
+class TargetReadout {
+ public:
+  /// \param targetF the target's polygons (empty: no facing test, no openings, no separate parts)
+  /// \throws InvalidInput for bad options or a fit without triangles; Cancelled
+  TargetReadout(const FitResult& fit, const PolygonList& templateF, const MatrixX3d& targetV, const PolygonList& targetF = {},
+                const ReadoutOptions& options = {}, Progress* progress = nullptr);
+  /// #W by 3 target offsets from #V by 3 fitted-template offsets.
+  [[nodiscard]] MatrixX3d apply(const MatrixX3d& fittedDeltas) const;
+
+  /// Target vertices that get full motion (within coverNear of the fitted surface).
+  [[nodiscard]] int coveredVertices() const { return m_covered; }
+  /// Target vertices that read a facing triangle other than their closest one.
+  [[nodiscard]] int redirectedVertices() const { return m_redirected; }
+  /// Separate target parts that follow a template part, and those without one.
+  [[nodiscard]] int followingParts() const { return static_cast<int>(m_parts.size()); }
+  [[nodiscard]] int unmatchedParts() const { return m_unmatched; }
+  [[nodiscard]] const std::vector<ReadoutOpening>& openings() const { return m_openings; }
+  /// The openings found on the target and on the fitted template (sides per vertex).
+  [[nodiscard]] const OpeningMap& targetOpenings() const { return m_targetOpenings; }
+  [[nodiscard]] const OpeningMap& templateOpenings() const { return m_templateOpenings; }
+
+ private:
+  struct Part {
+    std::vector<int> templateRows;     // the template part's vertices
+    std::vector<int> targetRows;       // the target component's vertices
+    MatrixX3i triangles;               // the template part's triangles
+    std::vector<SurfacePoint> points;  // per target row, on `triangles`
+  };
+  void findParts(const FitResult& fit, const PolygonList& templateF, const MatrixX3d& targetV, const PolygonList& targetF,
+                 double near, Progress* progress);
+
+  ReadoutOptions m_options;
+  MatrixX3d m_fitted;   // the fitted template (for the parts)
+  MatrixX3d m_targetV;  // the target's vertices (for the parts)
+  std::vector<Part> m_parts;
+  int m_unmatched = 0;
+  MatrixX3i m_triangles;               // the triangles read (template vertex ids)
+  std::vector<SurfacePoint> m_points;  // per target vertex, on m_triangles
+  std::vector<double> m_weight;        // per target vertex, the cover fade
+  int m_covered = 0;
+  int m_redirected = 0;
+  OpeningMap m_targetOpenings, m_templateOpenings;
+  std::vector<ReadoutOpening> m_openings;
+};
+
+}  // namespace mien
