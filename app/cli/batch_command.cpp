@@ -395,6 +395,12 @@ int batchStatus(const BatchStatusArgs& args) {
   });
 }
 
+// What batch collect flags in the transfer's self-check: a region's mean read-back difference (% of
+// the head's size), and an eye left more open on the target than on the fitted template (points of
+// % of the neutral opening: a blink that does not close).
+constexpr double kSelfCheckPercent = 0.5;
+constexpr double kEyeOpeningPoints = 15.0;
+
 int batchCollect(const BatchCollectArgs& args) {
   return guarded([&] {
     const json manifest = manifestOf(args.dir);
@@ -426,6 +432,33 @@ int batchCollect(const BatchCollectArgs& args) {
         if (rmsPercent > 2.0) why.push_back("landmark RMS above 2 % of the head's size");
         if (folds > 0) why.push_back(std::to_string(folds) + " fold-overs left");
         if (residual > 2.0) why.push_back("mean residual above 2 % of the head's size");
+        // The self-check of the target's own topology (self_check.h): motion the read-out lost, eyes
+        // that close differently from the fitted template's, lips that pass through each other.
+        json checks = json::array();
+        for (const auto& e : tr.value("expressions", json::array())) {
+          if (!e.contains("self_check")) continue;
+          const json& c = e["self_check"];
+          const std::string name = e.value("name", std::string());
+          double worst = 0.0;
+          std::string where;
+          for (const auto& [region, f] : c["regions"].items())
+            if (f.value("mean_percent", 0.0) > worst) worst = f.value("mean_percent", 0.0), where = region;
+          checks.push_back({{"name", name}, {"worst_region", where}, {"worst_region_mean_percent", worst}});
+          if (worst > kSelfCheckPercent)
+            why.push_back(name + ": the target's result differs from the fitted template's by " + std::to_string(worst) +
+                          " % of the head's size in the " + where + " (self-check above " + std::to_string(kSelfCheckPercent) +
+                          " %)");
+          for (const char* side : {"L", "R"}) {
+            const double a = c["eye_opening_percent"].value(side, -1.0), b = c["template_eye_opening_percent"].value(side, -1.0);
+            if (a >= 0.0 && b >= 0.0 && a - b > kEyeOpeningPoints)
+              why.push_back(name + ": eye " + side + " opens to " + std::to_string(static_cast<int>(std::lround(a))) +
+                            " % on the target, " + std::to_string(static_cast<int>(std::lround(b))) +
+                            " % on the fitted template");
+          }
+          if (const int crossed = c.value("lip_crossings", 0); crossed > 0)
+            why.push_back(name + ": the lips pass through each other at " + std::to_string(crossed) + " points");
+        }
+        row["quality"]["self_check"] = checks;
         if (d.contains("rig")) {
           const json& rg = d["rig"];
           int unweighted = 0, facial = 0;

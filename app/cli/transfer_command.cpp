@@ -10,6 +10,7 @@
 #include "core/transfer/copy_expressions.h"
 #include "core/transfer/expression_clip.h"
 #include "core/transfer/fit.h"
+#include "core/transfer/self_check.h"
 #include "core/transfer/target_readout.h"
 
 #include <nlohmann/json.hpp>
@@ -77,6 +78,7 @@ nlohmann::json readoutReport(const TargetReadout& readout) {
                         {"on_template", o.onTemplate},
                         {"on_target", o.onTarget},
                         {"target_has_boundary_loop", o.targetLoop},
+                        {"template_has_boundary_loop", o.templateLoop},
                         {"target_vertices_with_a_side", o.targetVertices},
                         {"target_vertices_kept_to_their_side", o.keptToSide},
                         {"note", o.note}});
@@ -85,6 +87,21 @@ nlohmann::json readoutReport(const TargetReadout& readout) {
           {"parts_following_a_template_part", readout.followingParts()},
           {"parts_reading_the_skin", readout.unmatchedParts()},
           {"openings", openings}};
+}
+
+// The self-check of one expression (self_check.h): read-back difference per region, worst vertices,
+// contact figures (-1 where the opening is not there).
+nlohmann::json selfCheckReport(const SelfCheckFigures& f) {
+  nlohmann::json regions = nlohmann::json::object();
+  for (int k = 0; k < kRegionCount; ++k)
+    regions[selfCheckRegionName(k)] = {{"mean_percent", f.meanPercent[k]}, {"max_percent", f.maxPercent[k]}};
+  return {{"regions", regions},
+          {"worst_template_vertices", f.worst},
+          {"eye_opening_percent", {{"L", f.eyeOpeningL}, {"R", f.eyeOpeningR}}},
+          {"template_eye_opening_percent", {{"L", f.templateEyeOpeningL}, {"R", f.templateEyeOpeningR}}},
+          {"lip_gap", f.lipGap},
+          {"template_lip_gap", f.templateLipGap},
+          {"lip_crossings", f.lipCrossings}};
 }
 
 }  // namespace
@@ -192,6 +209,8 @@ int transfer(const TransferArgs& args) {
     if (onTarget)
       readout =
           std::make_unique<TargetReadout>(r, tmpl.faces, target.positions, target.faces, ReadoutOptions{}, readoutProgress.get());
+    std::unique_ptr<SelfCheck> selfCheck;
+    if (onTarget) selfCheck = std::make_unique<SelfCheck>(r, tmpl.faces, target.positions, target.faces, *readout);
     std::unique_ptr<DeformationTransfer> gradients;
     if (args.method == "deformation") gradients = std::make_unique<DeformationTransfer>(r, tmpl.faces);
     const double readoutSeconds = seconds(readoutStart);
@@ -203,7 +222,12 @@ int transfer(const TransferArgs& args) {
       const auto t = std::chrono::steady_clock::now();
       MatrixX3d d =
           gradients ? gradients->apply(expressions[e].deltas) : copyExpressionDelta(r, tmpl.faces, expressions[e].deltas);
-      if (onTarget) d = readout->apply(d);
+      nlohmann::json check;
+      if (onTarget) {
+        const MatrixX3d onTemplate = std::move(d);
+        d = readout->apply(onTemplate);
+        check = selfCheckReport((*selfCheck)(onTemplate, d));
+      }
       if (onTarget && args.clean) {  // back onto every vertex of the target file
         MatrixX3d full = MatrixX3d::Zero(targetScene.meshes.front().vertexCount(), 3);
         for (size_t k = 0; k < targetKept.size(); ++k) full.row(targetKept[k]) = d.row(static_cast<Eigen::Index>(k));
@@ -211,6 +235,7 @@ int transfer(const TransferArgs& args) {
       }
       copied.push_back({expressions[e].name, std::move(d)});
       perExpression.push_back({{"name", expressions[e].name}, {"seconds", seconds(t)}});
+      if (!check.is_null()) perExpression.back()["self_check"] = std::move(check);
     }
     // Same-named targets of the target are replaced; its own weight animations keep their meaning.
     setMorphTargets(out, 0, std::move(copied));

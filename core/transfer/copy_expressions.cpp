@@ -21,15 +21,26 @@ MatrixX3d copyExpressionDelta(const FitResult& fit, const PolygonList& templateF
   MatrixX3d out = fit.alignment.transform.applyToVectors(templateDeltas);
   if (!options.scaleLocally) return out;
   const FaceMesh mesh(fit.aligned, templateF);
+  // The local size ratio of each vertex's one-ring, then the median over the vertex and its
+  // neighbours: a one-ring the fit squashed or stretched (inside a socket, at a fold it untangled)
+  // does not scale the expression there alone.
+  std::vector<double> ratio(static_cast<size_t>(n), 1.0);
 #pragma omp parallel for schedule(dynamic, 512)
   for (Eigen::Index v = 0; v < n; ++v) {
-    if (out.row(v).squaredNorm() == 0.0) continue;
     double a = 0.0, b = 0.0;
     for (int u : mesh.oneRing(static_cast<int>(v))) {
       a += (fit.fitted.row(u) - fit.fitted.row(v)).norm();
       b += (fit.aligned.row(u) - fit.aligned.row(v)).norm();
     }
-    if (b > 0.0) out.row(v) *= std::clamp(a / b, options.minRatio, options.maxRatio);
+    if (b > 0.0) ratio[static_cast<size_t>(v)] = a / b;
+  }
+#pragma omp parallel for schedule(dynamic, 512)
+  for (Eigen::Index v = 0; v < n; ++v) {
+    if (out.row(v).squaredNorm() == 0.0) continue;
+    std::vector<double> around{ratio[static_cast<size_t>(v)]};
+    for (int u : mesh.oneRing(static_cast<int>(v))) around.push_back(ratio[static_cast<size_t>(u)]);
+    std::nth_element(around.begin(), around.begin() + static_cast<std::ptrdiff_t>(around.size() / 2), around.end());
+    out.row(v) *= std::clamp(around[around.size() / 2], options.minRatio, options.maxRatio);
   }
   return out;
 }

@@ -4,7 +4,8 @@
 ///
 /// `Delta`: each template vertex's offset, turned by the alignment's rotation and scaled by the
 /// alignment's scale times the local size ratio around the vertex (mean one-ring edge length of the
-/// fitted mesh over the aligned template's), so a smaller nose gets a smaller sneer. This is the
+/// fitted mesh over the aligned template's, the median of it over the vertex and its neighbours,
+/// clamped to [minRatio, maxRatio]), so a smaller nose gets a smaller sneer. This is the
 /// seed's "proportional" application, made local.
 ///
 /// `DeformationTransfer` (Sumner & Popović 2004, in the edge form of Botsch et al. 2006): each template
@@ -29,8 +30,8 @@ namespace mien {
 
 struct CopyOptions {
   bool scaleLocally = true;  ///< the local size ratio; false: the alignment's scale only
-  double minRatio = 0.25;    ///< clamp of the local ratio
-  double maxRatio = 4.0;
+  double minRatio = 0.5;     ///< clamp of the local ratio
+  double maxRatio = 2.0;
 };
 
 /// The offsets (#V by 3) that give the fitted template an expression.

@@ -148,6 +148,7 @@ OpeningMap findOpenings(const MatrixX3d& V, const PolygonList& F, const std::vec
     if (auto p = parsePoint68(l.name)) by68.emplace(p->index, l.vertex);
   }
   const std::vector<std::vector<int>> loops = boundaryLoops(F, n);
+  const std::vector<int> component = connectedComponents(F, n);  // a loop must be on the corners' piece
 
   // Vertex adjacency with edge lengths, for the distances along the surface.
   std::vector<std::vector<int>> adjacent(static_cast<size_t>(n));
@@ -214,8 +215,9 @@ OpeningMap findOpenings(const MatrixX3d& V, const PolygonList& F, const std::vec
         o.lowerGap = il;
       }
     }
-    // A boundary loop that passes by both corners and is not much larger than the opening.
-    const double tolerance = 0.25 * o.width;
+    // A boundary loop around the opening, on the corners' own piece: its middle near the corners'
+    // middle, its size about the opening's, within half the width of each corner (corners may be
+    // marked a little outside a coarse hole). It is split at its vertices nearest the corners.
     double bestScore = std::numeric_limits<double>::infinity();
     const std::vector<int>* bestLoop = nullptr;
     size_t atA = 0, atB = 0;
@@ -229,8 +231,11 @@ OpeningMap findOpenings(const MatrixX3d& V, const PolygonList& F, const std::vec
         if (double d = (p - a).norm(); d < da) da = d, ia = k;
         if (double d = (p - b).norm(); d < db) db = d, ib = k;
       }
-      if (da > tolerance || db > tolerance || ia == ib || box.diagonal() > 3.0 * o.width) continue;
-      if (da + db < bestScore) bestScore = da + db, bestLoop = &loop, atA = ia, atB = ib;
+      const double offCentre = (centroid(V, loop) - o.centre).norm();
+      if (offCentre > 0.5 * o.width || da > 0.5 * o.width || db > 0.5 * o.width || ia == ib || box.diagonal() > 2.0 * o.width ||
+          box.diagonal() < 0.2 * o.width || component[static_cast<size_t>(loop[0])] != component[static_cast<size_t>(o.cornerA)])
+        continue;
+      if (offCentre < bestScore) bestScore = offCentre, bestLoop = &loop, atA = ia, atB = ib;
     }
     if (bestLoop) {
       const auto& loop = *bestLoop;

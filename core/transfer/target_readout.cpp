@@ -4,15 +4,79 @@
 #include "core/mesh/normals.h"
 #include "core/spatial/point_index.h"
 #include "core/spatial/triangle_index.h"
+#include "core/transfer/self_check.h"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <map>
 #include <memory>
 
 namespace mien {
 
 namespace {
+
+// The lower arc's point nearest `p`: segment index and parameter along it.
+struct OnArc {
+  size_t segment = 0;
+  double t = 0.0;
+  Vec3 point = Vec3::Zero();
+};
+OnArc nearestOnArc(const std::vector<int>& arc, const MatrixX3d& V, const Vec3& p) {
+  OnArc best;
+  double d = std::numeric_limits<double>::infinity();
+  for (size_t m = 0; m + 1 < arc.size(); ++m) {
+    const Vec3 a = V.row(arc[m]).transpose(), b = V.row(arc[m + 1]).transpose();
+    const double t = std::clamp((p - a).dot(b - a) / std::max((b - a).squaredNorm(), 1e-300), 0.0, 1.0);
+    const Vec3 c = a + t * (b - a);
+    if ((c - p).norm() < d) {
+      d = (c - p).norm();
+      best = {m, t, c};
+    }
+  }
+  return best;
+}
+
+// Each vertex's share of a polyline's length from its start.
+std::vector<double> shares(const std::vector<int>& arc, const MatrixX3d& V) {
+  std::vector<double> out(arc.size(), 0.0);
+  for (size_t k = 1; k < arc.size(); ++k) out[k] = out[k - 1] + (V.row(arc[k]) - V.row(arc[k - 1])).norm();
+  for (double& x : out) x /= std::max(out.back(), 1e-300);
+  return out;
+}
+
+// Heights of an opening's upper-arc vertices over its lower arc, along `up`, on `V` (+ `offsets` when given).
+std::vector<double> heights(const Opening& o, const MatrixX3d& V, const MatrixX3d* offsets, const Vec3& up) {
+  MatrixX3d posed(static_cast<Eigen::Index>(o.upperArc.size() + o.lowerArc.size()), 3);
+  std::vector<int> lower(o.lowerArc.size());
+  for (size_t k = 0; k < o.upperArc.size(); ++k) {
+    posed.row(static_cast<Eigen::Index>(k)) = V.row(o.upperArc[k]);
+    if (offsets) posed.row(static_cast<Eigen::Index>(k)) += offsets->row(o.upperArc[k]);
+  }
+  for (size_t k = 0; k < o.lowerArc.size(); ++k) {
+    const auto r = static_cast<Eigen::Index>(o.upperArc.size() + k);
+    posed.row(r) = V.row(o.lowerArc[k]);
+    if (offsets) posed.row(r) += offsets->row(o.lowerArc[k]);
+    lower[k] = static_cast<int>(r);
+  }
+  std::vector<double> out(o.upperArc.size());
+  for (size_t k = 0; k < o.upperArc.size(); ++k) {
+    const Vec3 p = posed.row(static_cast<Eigen::Index>(k)).transpose();
+    out[k] = (p - nearestOnArc(lower, posed, p).point).dot(up);
+  }
+  return out;
+}
+
+// The value at share `t` of a polyline whose vertices sit at `along` (increasing).
+double atShare(const std::vector<double>& along, const std::vector<double>& values, double t) {
+  const auto it = std::lower_bound(along.begin(), along.end(), t);
+  if (it == along.begin()) return values.front();
+  if (it == along.end()) return values.back();
+  const size_t k = static_cast<size_t>(it - along.begin());
+  const double span = along[k] - along[k - 1];
+  const double s = span > 0.0 ? (t - along[k - 1]) / span : 0.0;
+  return (1.0 - s) * values[k - 1] + s * values[k];
+}
 
 OpeningSide otherSide(OpeningSide s) {
   return s == OpeningSide::Upper ? OpeningSide::Lower : s == OpeningSide::Lower ? OpeningSide::Upper : OpeningSide::None;
@@ -85,6 +149,7 @@ TargetReadout::TargetReadout(const FitResult& fit, const PolygonList& templateF,
       for (const std::string& m : m_targetOpenings.missing)
         if (m.rfind(spec.name + ":", 0) == 0) r.note = "target " + m.substr(spec.name.size() + 2);
       if (b >= 0) r.targetLoop = !m_targetOpenings.openings[static_cast<size_t>(b)].upperArc.empty();
+      if (a >= 0) r.templateLoop = !m_templateOpenings.openings[static_cast<size_t>(a)].upperArc.empty();
       if (a >= 0 && b >= 0) {
         for (Eigen::Index j = 0; j < w; ++j)
           if (m_targetOpenings.opening[static_cast<size_t>(j)] == b &&
@@ -219,7 +284,108 @@ TargetReadout::TargetReadout(const FitResult& fit, const PolygonList& templateF,
       r.keptToSide += kept[static_cast<size_t>(j)] && pairedOpening[static_cast<size_t>(j)] == a;
   }
   if (withTarget) findParts(fit, templateF, targetV, targetF, near, progress);
+  // The seal: for each paired opening with a hole on the target, the margins' rest heights and the
+  // spread of a correction into each side.
+  if (options.seal && withTarget && options.openings) {
+    m_up = faceUp(m_targetOpenings);
+    for (size_t b = 0; b < m_targetOpenings.openings.size(); ++b) {
+      const Opening& o = m_targetOpenings.openings[b];
+      if (o.upperArc.size() < 3 || o.lowerArc.size() < 2 || m_templateOpenings.find(o.name) < 0) continue;
+      Seal seal;
+      seal.opening = static_cast<int>(b);
+      seal.restHeight = heights(o, targetV, nullptr, m_up);
+      seal.along = shares(o.upperArc, targetV);
+      if (const int a = m_templateOpenings.find(o.name); a >= 0) {
+        const Opening& t = m_templateOpenings.openings[static_cast<size_t>(a)];
+        if (t.upperArc.size() >= 3 && t.lowerArc.size() >= 2) {
+          seal.templateOpening = a;
+          seal.templateRest = heights(t, fit.fitted, nullptr, m_up);
+          seal.templateAlong = shares(t.upperArc, fit.fitted);
+        }
+      }
+      const double sigma = o.width / 7.0;
+      for (Eigen::Index j = 0; j < w; ++j) {
+        if (m_targetOpenings.opening[static_cast<size_t>(j)] != static_cast<std::int8_t>(b)) continue;
+        const OpeningSide side = m_targetOpenings.side[static_cast<size_t>(j)];
+        const std::vector<int>& arc = side == OpeningSide::Upper ? o.upperArc : o.lowerArc;
+        Seal::Spread spread{static_cast<int>(j), {}};
+        for (int a : arc) {
+          const double d = (targetV.row(j) - targetV.row(a)).norm();
+          if (d < 3.0 * sigma) spread.from.emplace_back(a, std::exp(-(d / sigma) * (d / sigma)));
+        }
+        if (!spread.from.empty()) seal.spread.push_back(std::move(spread));
+      }
+      m_seals.push_back(std::move(seal));
+    }
+    m_targetV = targetV;
+    if (!m_seals.empty()) m_fitted = fit.fitted;
+  }
   checkpoint(progress, 1.0, "reading out the target");
+}
+
+void TargetReadout::sealOpenings(MatrixX3d& out, const MatrixX3d& fittedDeltas) const {
+  for (const Seal& seal : m_seals) {
+    const Opening& o = m_targetOpenings.openings[static_cast<size_t>(seal.opening)];
+    // How far the margins may pass each other: as far as at rest, or as the template's own do.
+    std::vector<double> allowed(o.upperArc.size());
+    std::vector<double> templatePosed;
+    if (seal.templateOpening >= 0)
+      templatePosed =
+          heights(m_templateOpenings.openings[static_cast<size_t>(seal.templateOpening)], m_fitted, &fittedDeltas, m_up);
+    for (size_t k = 0; k < allowed.size(); ++k) {
+      allowed[k] = std::min(seal.restHeight[k], 0.0);
+      if (!templatePosed.empty()) {
+        const double rest = atShare(seal.templateAlong, seal.templateRest, seal.along[k]);
+        const double posed = atShare(seal.templateAlong, templatePosed, seal.along[k]);
+        allowed[k] += std::min(0.0, posed - std::min(rest, 0.0));
+      }
+    }
+    // The margins posed: upper arc, then lower arc, as rows of a small matrix.
+    const size_t nu = o.upperArc.size(), nl = o.lowerArc.size();
+    MatrixX3d posed(static_cast<Eigen::Index>(nu + nl), 3);
+    std::vector<int> lower(nl);
+    auto pose = [&] {
+      for (size_t k = 0; k < nu; ++k)
+        posed.row(static_cast<Eigen::Index>(k)) = m_targetV.row(o.upperArc[k]) + out.row(o.upperArc[k]);
+      for (size_t k = 0; k < nl; ++k)
+        posed.row(static_cast<Eigen::Index>(nu + k)) = m_targetV.row(o.lowerArc[k]) + out.row(o.lowerArc[k]);
+    };
+    for (size_t k = 0; k < nl; ++k) lower[k] = static_cast<int>(nu + k);
+    pose();
+    std::map<int, double> correction;  // arc vertex -> move along up
+    for (size_t k = 1; k + 1 < nu; ++k) {
+      const Vec3 p = posed.row(static_cast<Eigen::Index>(k)).transpose();
+      const OnArc at = nearestOnArc(lower, posed, p);
+      const double h = (p - at.point).dot(m_up);
+      if (h >= allowed[k]) continue;
+      const double half = 0.5 * (allowed[k] - h);
+      double& up = correction[o.upperArc[k]];
+      up = std::max(up, half);
+      double& a = correction[o.lowerArc[at.segment]];
+      a = std::min(a, -half * (1.0 - at.t));
+      double& b = correction[o.lowerArc[at.segment + 1]];
+      b = std::min(b, -half * at.t);
+    }
+    if (correction.empty()) continue;
+    // Spread into each side: a weighted mean of the nearby margin corrections, fading with distance.
+    for (const Seal::Spread& s : seal.spread) {
+      double sum = 0.0, total = 0.0, nearest = 0.0;
+      for (const auto& [a, weight] : s.from) {
+        const auto it = correction.find(a);
+        sum += weight * (it == correction.end() ? 0.0 : it->second);
+        total += weight;
+        nearest = std::max(nearest, weight);
+      }
+      if (total > 0.0) out.row(s.vertex) += (nearest * sum / total) * m_up.transpose();
+    }
+    // What the spread left of a crossing, the upper margin takes up itself: the margins meet.
+    pose();
+    for (size_t k = 1; k + 1 < nu; ++k) {
+      const Vec3 p = posed.row(static_cast<Eigen::Index>(k)).transpose();
+      const double h = (p - nearestOnArc(lower, posed, p).point).dot(m_up);
+      if (h < allowed[k]) out.row(o.upperArc[k]) += (allowed[k] - h) * m_up.transpose();
+    }
+  }
 }
 
 void TargetReadout::findParts(const FitResult& fit, const PolygonList& templateF, const MatrixX3d& targetV,
@@ -335,6 +501,7 @@ MatrixX3d TargetReadout::apply(const MatrixX3d& fittedDeltas) const {
     for (int k = 0; k < 3; ++k) d += p.bary(k) * fittedDeltas.row(m_triangles(p.face, k)).transpose();
     out.row(static_cast<Eigen::Index>(j)) = m_weight[j] * d.transpose();
   }
+  sealOpenings(out, fittedDeltas);
   // Separate parts: the rigid motion of their template part where it explains the motion, else the
   // part read at each vertex's closest point.
   for (const Part& part : m_parts) {

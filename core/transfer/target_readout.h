@@ -11,6 +11,11 @@
 ///   a triangle lying wholly on the other side of its opening: the lower lid reads the lower lid, the
 ///   lower lip the lower lip, though the other is nearer. An opening found on only one of the two
 ///   meshes is reported and read as before there.
+/// - **Seal.** Where the target has a hole at an opening (a boundary loop), an expression that would
+///   push its upper margin below its lower one further than the template's own margins go (the
+///   template's lips meet where the target's already touch) stops both margins where they meet: the
+///   two close the crossing halfway each, and the correction fades into each side over a seventh of the
+///   opening's width.
 /// - **Facing.** Where the closest point faces the other way (across a closed mouth, the upper lip's
 ///   underside is nearest the lower lip's top), the vertex reads the nearest fitted triangle facing its
 ///   way instead.
@@ -42,18 +47,20 @@ struct ReadoutOptions {
   bool openings = true;         ///< keep each side of an eye or the mouth to its own side
   double openingReach = 0.6;    ///< how far the sides reach, in openings' widths (openings.h)
   bool wholeComponents = true;  ///< read every triangle of the placed components; false: the fit mask's only
-  double rigidTolerance =
-      0.0;  ///< a separate part's motion within this share of a rigid one is taken as rigid (0: the rest is always read)
+  bool seal = true;             ///< lids and lips of a target opening meet instead of passing through each other
+  /// A separate part's motion within this share of a rigid one is taken as rigid (0: the rest is always read).
+  double rigidTolerance = 0.0;
 };
 
 /// Per opening: found on both meshes, and how many target vertices it kept to their side.
 struct ReadoutOpening {
   std::string name;
   bool onTemplate = false, onTarget = false;
-  bool targetLoop = false;  ///< the target has a boundary loop there (an open eye or mouth)
-  int targetVertices = 0;   ///< target vertices given a side
-  int keptToSide = 0;       ///< of them, vertices whose closest point lay on the other side
-  std::string note;         ///< why it is not paired (a missing landmark), else empty
+  bool targetLoop = false;    ///< the target has a boundary loop there (an open eye or mouth)
+  bool templateLoop = false;  ///< the template has one
+  int targetVertices = 0;     ///< target vertices given a side
+  int keptToSide = 0;         ///< of them, vertices whose closest point lay on the other side
+  std::string note;           ///< why it is not paired (a missing landmark), else empty
 };
 
 /// Reads fitted-template offsets onto the target's own vertices. Built once per fit, applied per expression.
@@ -100,6 +107,24 @@ class TargetReadout {
   int m_redirected = 0;
   OpeningMap m_targetOpenings, m_templateOpenings;
   std::vector<ReadoutOpening> m_openings;
+  // The seal: per target opening with a loop, its margins' rest heights and the vertices a correction
+  // spreads to (each with its nearest margin vertices of its side and their weights).
+  struct Seal {
+    int opening = -1;                  // into m_targetOpenings
+    int templateOpening = -1;          // into m_templateOpenings, when the template has a hole there too
+    std::vector<double> restHeight;    // per upper-arc vertex: its height over the lower arc at rest
+    std::vector<double> along;         // per upper-arc vertex: its share of the arc's length from corner A
+    std::vector<double> templateRest;  // per template upper-arc vertex: its height at rest
+    std::vector<double> templateAlong;
+    struct Spread {
+      int vertex;
+      std::vector<std::pair<int, double>> from;  // (arc vertex, weight)
+    };
+    std::vector<Spread> spread;
+  };
+  void sealOpenings(MatrixX3d& out, const MatrixX3d& fittedDeltas) const;
+  std::vector<Seal> m_seals;
+  Vec3 m_up = Vec3::UnitY();
 };
 
 }  // namespace mien

@@ -488,6 +488,30 @@ TEST(Cli, BatchPlansRunsSkipsFailsCleanlyAndCollects) {
     EXPECT_GT(t["seconds"]["transfer"].get<double>(), 0.0);
   }
   EXPECT_TRUE(report["targets"][2]["needs_look"].get<bool>());
+  // The transfer's self-check per expression; the sample heads pass it. A result whose lips cross and
+  // whose read-out lost motion is flagged with the reasons.
+  for (int i : {0, 1}) {
+    EXPECT_FALSE(report["targets"][i]["needs_look"].get<bool>()) << report["targets"][i]["why"].dump();
+    EXPECT_EQ(report["targets"][i]["quality"]["self_check"].size(), 6u);
+  }
+  {
+    const std::string done = plan + "/tasks/000/out/done.json";
+    auto d = nlohmann::json::parse(std::ifstream(done));
+    auto& c = d["transfer"]["expressions"][0]["self_check"];
+    c["lip_crossings"] = 3;
+    c["regions"]["mouth"]["mean_percent"] = 0.8;
+    c["eye_opening_percent"]["L"] = 60.0;  // the template's closes to 0: the target's blink did not close
+    c["template_eye_opening_percent"]["L"] = 0.0;
+    std::ofstream(done) << d.dump();
+  }
+  ASSERT_EQ(run("batch collect " + q(plan) + " --report " + q(dir.file("report2.json")), dir).code, 0);
+  const auto flagged = nlohmann::json::parse(std::ifstream(dir.file("report2.json")));
+  EXPECT_TRUE(flagged["targets"][0]["needs_look"].get<bool>());
+  const std::string why = flagged["targets"][0]["why"].dump();
+  EXPECT_NE(why.find("lips pass through each other at 3 points"), std::string::npos) << why;
+  EXPECT_NE(why.find("in the mouth (self-check"), std::string::npos) << why;
+  EXPECT_NE(why.find("eye L opens to 60 %"), std::string::npos) << why;
+  EXPECT_FALSE(flagged["targets"][1]["needs_look"].get<bool>());
   // Refusals: no plan folder written for a bad job.
   const std::pair<const char*, std::string> bad[] = {
       {"missing.json", ""},
@@ -553,6 +577,34 @@ TEST(Cli, TransferWritesOneMorphPerExpressionAndAReport) {
   EXPECT_EQ(rep["landmarks"]["paired"], 25);
   EXPECT_EQ(rep["fit"]["rigid_components"], 2);  // the eyeballs
   for (const char* stage : {"align", "field", "map", "refine", "total"}) EXPECT_TRUE(rep["seconds"].contains(stage)) << stage;
+  // The read-out: both eyes and the mouth paired, each kept to its sides; and the self-check per expression.
+  ASSERT_EQ(rep["readout"]["openings"].size(), 3u);
+  for (const auto& o : rep["readout"]["openings"]) {
+    EXPECT_TRUE(o["paired"].get<bool>()) << o["name"];
+    EXPECT_GT(o["target_vertices_with_a_side"].get<int>(), 0) << o["name"];
+  }
+  const auto& check = rep["expressions"][0]["self_check"];
+  for (const char* region : {"eyes", "mouth", "rest"}) {
+    EXPECT_GE(check["regions"][region]["mean_percent"].get<double>(), 0.0) << region;
+    EXPECT_LE(check["regions"][region]["mean_percent"].get<double>(), check["regions"][region]["max_percent"].get<double>());
+  }
+  EXPECT_EQ(check["worst_template_vertices"].size(), 10u);
+  // The expression is the template's neutral: nothing moves, every eye stays open.
+  EXPECT_NEAR(check["eye_opening_percent"]["L"].get<double>(), 100.0, 1e-6);
+  EXPECT_EQ(check["lip_crossings"], 0);
+  // The seed's method: the target split until it has more vertices than the template.
+  const std::string seedReport = dir.file("seed.json");
+  ASSERT_EQ(
+      run(objTemplate + " --expressions " + q(expr) + " --subdivide-target --map nearest --field shepard --refine none --out " +
+              q(dir.file("seed.glb")) + " --report " + q(seedReport),
+          dir)
+          .code,
+      0);
+  const auto seed = nlohmann::json::parse(std::ifstream(seedReport));
+  EXPECT_TRUE(seed["options"]["subdivide_target"].get<bool>());
+  EXPECT_GE(seed["options"]["target_subdivision_levels"].get<int>(), 1);
+  EXPECT_EQ(seed["options"]["shepard_power"].get<double>(), 1.0);
+  EXPECT_EQ(run(objTemplate + " --expressions " + q(expr) + " --shepard-power 0 --out " + q(dir.file("x.glb")), dir).code, 2);
   // From a scene's morph targets, onto the template topology.
   const CliRun t =
       run(common + " --expressions-from " + q(d + "/sample_template.glb") + " --method deformation --refine " +

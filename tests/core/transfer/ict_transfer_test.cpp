@@ -10,6 +10,7 @@
 #include "core/mesh/decimate.h"
 #include "core/transfer/copy_expressions.h"
 #include "core/transfer/fit.h"
+#include "core/transfer/self_check.h"
 #include "core/transfer/target_readout.h"
 #include "tests/support/fixtures.h"
 
@@ -184,6 +185,7 @@ TEST(IctTransfer, OntoFacecap) {
         fitTemplate(d.neutral.positions, d.neutral.faces, d.landmarks, target.positions, target.faces, landmarks.landmarks, o);
     EXPECT_EQ(r.refine.after.count(), 0);
     const TargetReadout readout(r, d.neutral.faces, target.positions, target.faces);
+    const SelfCheck check(r, d.neutral.faces, target.positions, target.faces, readout);
     std::printf(
         "ICT -> facecap (asked %s, result from %s): landmark RMS %.3f cm, %d fitted vertices, fold-overs %d -> %d, residual mean "
         "%.3f %%\n",
@@ -205,11 +207,22 @@ TEST(IctTransfer, OntoFacecap) {
         }
       if (found == 0) continue;
       const MatrixX3d truth = importScene(e.path().string()).scene.meshes[0].positions - target.positions;
-      const MatrixX3d out = readout.apply(copyExpressionDelta(r, d.neutral.faces, delta));
+      const MatrixX3d onTemplate = copyExpressionDelta(r, d.neutral.faces, delta);
+      const MatrixX3d out = readout.apply(onTemplate);
       const double err = (out - truth).rowwise().norm().sum(), motion = truth.rowwise().norm().sum();
       sumErr += err;
       sumMotion += motion;
-      std::printf("  %-14s relative error %5.1f %%\n", name.c_str(), 100 * err / motion);
+      // Contact figures: the transferred shape against facecap's own (self_check.h).
+      const SelfCheckFigures ours = check(onTemplate, out), theirs = check(onTemplate, truth);
+      std::printf(
+          "  %-14s relative error %5.1f %%  eye opening L %5.1f / R %5.1f %% (facecap's own %5.1f / %5.1f)  lip gap %.3f "
+          "(own %.3f) cm  lips crossing %d (own %d)\n",
+          name.c_str(), 100 * err / motion, ours.eyeOpeningL, ours.eyeOpeningR, theirs.eyeOpeningL, theirs.eyeOpeningR,
+          ours.lipGap, theirs.lipGap, ours.lipCrossings, theirs.lipCrossings);
+      if (name.rfind("eyeBlink", 0) == 0) {
+        const bool left = name.back() == 'L';
+        EXPECT_NEAR(left ? ours.eyeOpeningL : ours.eyeOpeningR, left ? theirs.eyeOpeningL : theirs.eyeOpeningR, 10.0) << name;
+      }
     }
     std::printf("  all            relative error %5.1f %%\n", 100 * sumErr / sumMotion);
     EXPECT_GT(sumMotion, 0.0);

@@ -1,5 +1,7 @@
 #include "core/transfer/openings.h"
 
+#include "core/transfer/self_check.h"
+
 #include "core/base/errors.h"
 #include "core/mesh/subdivide.h"
 #include "core/sample/sample_head.h"
@@ -162,6 +164,59 @@ TEST(TargetReadout, TheLowerLidReadsTheLowerLid) {
   ReadoutOptions bad;
   bad.openingReach = 0.0;
   EXPECT_THROW(TargetReadout(r, t.faces, g.positions, g.faces, bad), InvalidInput);
+}
+
+}  // namespace mien
+
+namespace mien {
+
+// The seal: the template's upper lip brought down onto its lower lip (its lips meet, no further); on a
+// target whose lips are nearer each other the same motion would push the upper lip through the lower
+// one. With the seal the target's lips meet instead; without it they cross.
+TEST(TargetReadout, LipsThatMeetOnTheTemplateMeetOnTheTarget) {
+  const SampleHead a = sample(SampleTessellation::Template), b = sample(SampleTessellation::Target);
+  const MeshPart& t = a.scene.meshes[0];
+  // The target's lips brought to a third of their gap: its upper side moves down.
+  MeshPart g = b.scene.meshes[0];
+  {
+    const OpeningMap own = findOpenings(g.positions, g.faces, named(b.landmarks));
+    const int m = own.find("mouth");
+    ASSERT_GE(m, 0);
+    const double gap = openingGap(own.openings[static_cast<size_t>(m)], g.positions);
+    const Vec3 up = faceUp(own);
+    for (int v = 0; v < g.vertexCount(); ++v)
+      if (own.opening[static_cast<size_t>(v)] == m && own.side[static_cast<size_t>(v)] == OpeningSide::Upper)
+        g.positions.row(v) -= (2.0 / 3.0) * gap * up.transpose();
+  }
+  const FitResult r = fitTemplate(t.positions, t.faces, a.landmarks, g.positions, g.faces, b.landmarks);
+  const TargetReadout readout(r, t.faces, g.positions, g.faces);
+  const OpeningMap& onTemplate = readout.templateOpenings();
+  const int m = onTemplate.find("mouth");
+  ASSERT_GE(m, 0);
+  const Opening& mouth = onTemplate.openings[static_cast<size_t>(m)];
+  ASSERT_FALSE(mouth.upperArc.empty());
+  // Close the fitted template's mouth: the upper side moves down by its margins' gap, fading upward.
+  const Vec3 up = faceUp(onTemplate);
+  const double gap = openingGap(mouth, r.fitted);
+  MatrixX3d close = MatrixX3d::Zero(t.vertexCount(), 3);
+  for (int v = 0; v < t.vertexCount(); ++v)
+    if (onTemplate.opening[static_cast<size_t>(v)] == m && onTemplate.side[static_cast<size_t>(v)] == OpeningSide::Upper)
+      close.row(v) = -gap * up.transpose();
+  const double templateCrossing = openingCrossings(mouth, r.fitted, r.fitted + close, up);
+  ReadoutOptions open;
+  open.seal = false;
+  const TargetReadout unsealed(r, t.faces, g.positions, g.faces, open);
+  const OpeningMap& onTarget = readout.targetOpenings();
+  const Opening& targetMouth = onTarget.openings[static_cast<size_t>(onTarget.find("mouth"))];
+  const Vec3 targetUp = faceUp(onTarget);
+  const MatrixX3d sealed = readout.apply(close), crossed = unsealed.apply(close);
+  EXPECT_EQ(templateCrossing, 0);
+  EXPECT_GT(openingCrossings(targetMouth, g.positions, g.positions + crossed, targetUp), 0);
+  EXPECT_EQ(openingCrossings(targetMouth, g.positions, g.positions + sealed, targetUp), 0);
+  // Where nothing crosses, the seal changes nothing.
+  const MatrixX3d& smile = morph(t, "mouthSmile_L").deltas;
+  const MatrixX3d fittedSmile = copyExpressionDelta(r, t.faces, smile);
+  EXPECT_LT((readout.apply(fittedSmile) - unsealed.apply(fittedSmile)).cwiseAbs().maxCoeff(), 1e-12);
 }
 
 }  // namespace mien

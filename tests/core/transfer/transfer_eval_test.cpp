@@ -15,6 +15,7 @@
 #include "core/transfer/copy_expressions.h"
 #include "core/transfer/fit.h"
 #include "core/transfer/openings.h"
+#include "core/transfer/self_check.h"
 #include "core/transfer/target_readout.h"
 #include "tests/support/fixtures.h"
 #include "tests/support/remesh.h"
@@ -110,7 +111,6 @@ class Truth {
 };
 
 enum Region { kEyes, kMouth, kRest, kRegions };
-const char* const kRegionNames[] = {"eyes", "mouth", "rest"};
 
 // Eyes and mouth: within 0.75 of the opening's width of its corners' middle (the target's openings).
 std::vector<int> regions(const MatrixX3d& P, const OpeningMap& openings) {
@@ -147,10 +147,13 @@ std::vector<Pipeline> pipelines() {
   seed.fit.field.shepardPower = 1.0;
   seed.fit.refine.solver = RefineSolver::None;
   seed.nearestRead = true;
+  Pipeline shepard{"shepard field", {}, false, false, false};
+  shepard.fit.field.kernel = FieldKernel::Shepard;
   return {{"default", {}, false, false, false},
           {"default, read-out as before", {}, false, false, true},
           seed,
-          {"deformation", {}, true, false, false}};
+          {"deformation", {}, true, false, false},
+          shepard};
 }
 
 double relativeError(const MatrixX3d& out, const MatrixX3d& truth, const std::vector<int>* region = nullptr, int which = -1) {
@@ -161,26 +164,6 @@ double relativeError(const MatrixX3d& out, const MatrixX3d& truth, const std::ve
     motion += truth.row(i).norm();
   }
   return motion > 0 ? err / motion : 0.0;
-}
-
-// The upper margin passing below the lower one: upper-arc points on the wrong side of the lower arc,
-// along the face's up direction.
-int crossings(const Opening& mouth, const MatrixX3d& posed, const Vec3& up) {
-  if (mouth.upperArc.size() < 3 || mouth.lowerArc.size() < 2) return 0;
-  int count = 0;
-  for (size_t k = 1; k + 1 < mouth.upperArc.size(); ++k) {
-    const Vec3 p = posed.row(mouth.upperArc[k]).transpose();
-    double best = std::numeric_limits<double>::infinity();
-    Vec3 closest = p;
-    for (size_t m = 0; m + 1 < mouth.lowerArc.size(); ++m) {
-      const Vec3 a = posed.row(mouth.lowerArc[m]).transpose(), b = posed.row(mouth.lowerArc[m + 1]).transpose();
-      const double t = std::clamp((p - a).dot(b - a) / std::max((b - a).squaredNorm(), 1e-300), 0.0, 1.0);
-      const Vec3 c = a + t * (b - a);
-      if ((c - p).norm() < best) best = (c - p).norm(), closest = c;
-    }
-    count += (p - closest).dot(up) < -1e-3 * mouth.width;
-  }
-  return count;
 }
 
 struct CaseResult {
@@ -220,11 +203,7 @@ CaseResult evaluate(const Case& c) {
       for (int k : index.nearest(c.V)) nearestFitted.push_back(fittedRows[static_cast<size_t>(k)]);
     }
     const int eyeL = openings.find("eye_L"), eyeR = openings.find("eye_R"), mouth = openings.find("mouth");
-    Vec3 up = Vec3::UnitY();
-    if (eyeL >= 0 && eyeR >= 0 && mouth >= 0)
-      up = (0.5 * (openings.openings[static_cast<size_t>(eyeL)].centre + openings.openings[static_cast<size_t>(eyeR)].centre) -
-            openings.openings[static_cast<size_t>(mouth)].centre)
-               .normalized();
+    const Vec3 up = faceUp(openings);
     auto gap = [&](int o, const MatrixX3d& posed) {
       return o < 0 ? -1.0 : openingGap(openings.openings[static_cast<size_t>(o)], posed);
     };
@@ -252,7 +231,7 @@ CaseResult evaluate(const Case& c) {
       if (mouth >= 0) {
         row.lipGap = gap(mouth, c.V + out);
         row.lipGapTruth = gap(mouth, c.V + gt);
-        row.lipCrossings = crossings(openings.openings[static_cast<size_t>(mouth)], c.V + out, up);
+        row.lipCrossings = openingCrossings(openings.openings[static_cast<size_t>(mouth)], c.V, c.V + out, up);
       }
       result.rows[p.name].emplace_back(name, row);
     }

@@ -1,0 +1,71 @@
+#pragma once
+/// \file A check of a transfer onto the target's own topology that needs no ground truth: the target's
+/// result read back onto the fitted template (each fitted vertex reads the target's offsets at its
+/// closest point on the target), against the fitted template's own result. Where the read-out onto
+/// the target lost motion (a lid that did not follow, a lip that took the other lip's motion), the
+/// two differ there. Per region (eyes, mouth, the rest: within 0.75 of an opening's width of its
+/// corners' middle) the mean and largest difference, % of the target's diagonal, the worst vertices,
+/// and contact figures: each eye's opening after the shape (% of the neutral's) on the target and on
+/// the fitted template, the lips' gap on both, and upper-lip points that pass below the lower lip.
+
+#include "core/mesh/polygons.h"
+#include "core/transfer/fit.h"
+#include "core/transfer/target_readout.h"
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace mien {
+
+class TriangleIndex;
+
+enum SelfCheckRegion { kRegionEyes = 0, kRegionMouth = 1, kRegionRest = 2, kRegionCount = 3 };
+[[nodiscard]] const char* selfCheckRegionName(int region);
+
+struct SelfCheckFigures {
+  double meanPercent[kRegionCount] = {0, 0, 0};  ///< mean read-back difference, % of the diagonal
+  double maxPercent[kRegionCount] = {0, 0, 0};   ///< largest
+  std::vector<int> worst;                        ///< fitted template vertices, largest difference first
+  std::vector<double> perVertex;  ///< #V: difference of each fitted vertex, % of the diagonal (0 outside the fitted part)
+  double eyeOpeningL = -1, eyeOpeningR = -1;                  ///< target, % of its neutral opening (-1: no such opening)
+  double templateEyeOpeningL = -1, templateEyeOpeningR = -1;  ///< the fitted template's own
+  double lipGap = -1, templateLipGap = -1;                    ///< the lips' gap, target's units (-1: no mouth)
+  int lipCrossings = 0;  ///< target upper-lip margin points that passed below the lower lip (openingCrossings)
+};
+
+class SelfCheck {
+ public:
+  /// \param readout the read-out the target's offsets came from (its openings are used)
+  SelfCheck(const FitResult& fit, const PolygonList& templateF, const MatrixX3d& targetV, const PolygonList& targetF,
+            const TargetReadout& readout);
+  ~SelfCheck();
+  SelfCheck(const SelfCheck&) = delete;
+  SelfCheck& operator=(const SelfCheck&) = delete;
+  /// \param fittedOffsets #V by 3, the fitted template's result; targetOffsets #W by 3, the target's
+  /// \param worstCount how many worst vertices to list
+  /// \throws InvalidInput for sizes that do not match
+  [[nodiscard]] SelfCheckFigures operator()(const MatrixX3d& fittedOffsets, const MatrixX3d& targetOffsets,
+                                            int worstCount = 10) const;
+
+ private:
+  const FitResult& m_fit;
+  const MatrixX3d& m_targetV;
+  const TargetReadout& m_readout;
+  MatrixX3i m_targetT;
+  std::vector<int> m_rows;             // the fitted vertices checked
+  std::vector<SurfacePoint> m_points;  // their closest points on the target
+  std::vector<int> m_region;           // per checked vertex
+  Vec3 m_up = Vec3::UnitY();
+};
+
+/// Upper-margin points of an opening with a boundary loop that pass below its lower margin along `up`
+/// on the posed mesh (by more than 2 % of the opening's width) and did not at rest: lips or lids
+/// passing through each other. 0 without a loop.
+[[nodiscard]] int openingCrossings(const Opening& o, const MatrixX3d& rest, const MatrixX3d& posed, const Vec3& up);
+
+/// The face's up direction from its openings: from the mouth's centre toward the eyes' middle (+Y
+/// when they are not all found).
+[[nodiscard]] Vec3 faceUp(const OpeningMap& openings);
+
+}  // namespace mien
