@@ -798,6 +798,32 @@ CHINESE.update({
         "请在骨骼面板中选择一个关节，并在模板视图中显示绑定",
 })
 
+GERMAN.update({
+    "Colour the template by the self-check": "Die Vorlage nach der Selbstprüfung einfärben",
+    "Colour the template by how far the target's result, read back onto the fitted template, differs from the fitted template's own (% of the head's size): where the read-out lost motion":
+        "Die Vorlage danach einfärben, wie weit das Ergebnis des Ziels, auf die angepasste Vorlage zurückgelesen, von dem der angepassten Vorlage abweicht (% der Kopfgröße): wo das Auslesen Bewegung verlor",
+    "The self-check of the selected expression: no ground truth needed": "Die Selbstprüfung des gewählten Ausdrucks: ohne Referenz",
+    "%1: self-check, % of the head's size": "%1: Selbstprüfung, % der Kopfgröße",
+    "Self-check: read back from the target, the result differs from the fitted template's by %1 % (eyes), %2 % (mouth), %3 % (rest) of the head's size on average, %4 % at most.":
+        "Selbstprüfung: vom Ziel zurückgelesen weicht das Ergebnis von dem der angepassten Vorlage im Mittel um %1 % (Augen), %2 % (Mund), %3 % (Rest) der Kopfgröße ab, höchstens um %4 %.",
+    "Eyes open to %1 % and %2 % of the neutral (fitted template: %3 % and %4 %).":
+        "Die Augen öffnen sich zu %1 % und %2 % des neutralen Zustands (angepasste Vorlage: %3 % und %4 %).",
+    "The lips pass through each other at %1 points.": "Die Lippen durchdringen einander an %1 Punkten.",
+})
+
+CHINESE.update({
+    "Colour the template by the self-check": "按自检结果为模板着色",
+    "Colour the template by how far the target's result, read back onto the fitted template, differs from the fitted template's own (% of the head's size): where the read-out lost motion":
+        "按目标结果回读到拟合模板后与拟合模板自身结果的差异为模板着色（头部尺寸的 %）：即读出丢失运动之处",
+    "The self-check of the selected expression: no ground truth needed": "所选表情的自检：无需真值",
+    "%1: self-check, % of the head's size": "%1：自检，头部尺寸的 %",
+    "Self-check: read back from the target, the result differs from the fitted template's by %1 % (eyes), %2 % (mouth), %3 % (rest) of the head's size on average, %4 % at most.":
+        "自检：从目标回读后，结果与拟合模板的结果平均相差头部尺寸的 %1 %（眼部）、%2 %（嘴部）、%3 %（其余），最大 %4 %。",
+    "Eyes open to %1 % and %2 % of the neutral (fitted template: %3 % and %4 %).":
+        "双眼张开到中性状态的 %1 % 和 %2 %（拟合模板：%3 % 和 %4 %）。",
+    "The lips pass through each other at %1 points.": "嘴唇在 %1 个点处相互穿透。",
+})
+
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 FILES = {"mien_de.ts": GERMAN, "mien_zh_CN.ts": CHINESE}

@@ -398,219 +398,219 @@
 <context>
     <name>mien::widgets::CorrespondenceDock</name>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="80" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="82" />
         <source>Correspondence</source>
         <translation>Korrespondenz</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="86" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="88" />
         <source>Closest point</source>
         <translation>Nächster Flächenpunkt</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="86" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="88" />
         <source>Nearest vertex (seed)</source>
         <translation>Nächster Punkt (Vorlage der Arbeit)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="87" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="89" />
         <source>Closest point on the target surface, or the seed's nearest target vertex</source>
         <translation>Nächster Punkt auf der Zieloberfläche oder der nächste Zielpunkt wie in der Arbeit</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="88" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="90" />
         <source>Thin-plate</source>
         <translation>Dünnplatten-Spline</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="88" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="90" />
         <source>Shepard</source>
         <translation>Shepard</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="88" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="90" />
         <source>How landmark motion spreads to the other vertices</source>
         <translation>Wie sich die Bewegung der Landmarken auf die übrigen Punkte verteilt</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="89" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="91" />
         <source>Eigen (fast)</source>
         <translation>Eigen (schnell)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="89" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="91" />
         <source>Ceres (barrier)</source>
         <translation>Ceres (Barriere)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="89" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="91" />
         <source>None</source>
         <translation>Keine</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="90" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="92" />
         <source>Remove fold-overs while keeping the template's shape; Ceres adds a barrier against inverted triangles</source>
         <translation>Überfaltungen entfernen und die Form der Vorlage bewahren; Ceres fügt eine Barriere gegen umgeklappte Dreiecke hinzu</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="91" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="93" />
         <source>Map</source>
         <translation>Abbildung</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="92" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="94" />
         <source>Field</source>
         <translation>Feld</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="93" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="95" />
         <source>Refine</source>
         <translation>Verfeinern</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="95" />
-        <location filename="../widgets/docks/transfer_docks.cpp" line="188" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="97" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="190" />
         <source>Fit</source>
         <translation>Anpassen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="96" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="98" />
         <source>Fit the template to the target: align, displacement field, map, order check, refine (Ctrl+Shift+F)</source>
         <translation>Die Vorlage an das Ziel anpassen: ausrichten, Verschiebungsfeld, abbilden, Reihenfolge prüfen, verfeinern (Strg+Umschalt+F)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="97" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="99" />
         <source>Ctrl+Shift+F</source>
         <translation>Ctrl+Shift+F</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="102" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="104" />
         <source>Show the fitted template in the target view</source>
         <translation>Die angepasste Vorlage in der Zielansicht zeigen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="103" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="105" />
         <source>Colour the target by its distance to the fit</source>
         <translation>Das Ziel nach seinem Abstand zur Anpassung einfärben</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="106" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="108" />
         <source>Colour the template by the fitted part</source>
         <translation>Die Vorlage nach dem angepassten Teil einfärben</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="108" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="110" />
         <source>1 where the template is fitted to the target, 0 where it follows (mouth and eye sockets, separate parts)</source>
         <translation>1, wo die Vorlage an das Ziel angepasst wird, 0, wo sie mitgeführt wird (Mund- und Augenhöhlen, getrennte Teile)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="111" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="113" />
         <source>Exclude Selection</source>
         <translation>Auswahl ausschließen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="112" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="114" />
         <source>Leave the vertices selected on the template (brush: B) out of the fit</source>
         <translation>Die auf der Vorlage ausgewählten Punkte (Pinsel: B) nicht anpassen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="113" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="115" />
         <source>Include Selection</source>
         <translation>Auswahl einschließen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="114" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="116" />
         <source>Fit the vertices selected on the template even where the automatic mask left them out</source>
         <translation>Die auf der Vorlage ausgewählten Punkte anpassen, auch wo die automatische Maske sie ausließ</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="115" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="117" />
         <source>Clear Edits</source>
         <translation>Änderungen verwerfen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="116" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="118" />
         <source>Back to the automatic mask</source>
         <translation>Zurück zur automatischen Maske</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="122" />
-        <location filename="../widgets/docks/transfer_docks.cpp" line="125" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="124" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="127" />
         <source>Select template vertices first (brush select, B, in the template view)</source>
         <translation>Zuerst Punkte der Vorlage auswählen (Pinselauswahl, B, in der Vorlagenansicht)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="130" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="132" />
         <source>Fix by hand: tool C, drag in the target view</source>
         <translation>Von Hand korrigieren: Werkzeug C, in der Zielansicht ziehen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="132" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="134" />
         <source>Clear Pins</source>
         <translation>Nadeln entfernen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="133" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="135" />
         <source>Remove every manual fix and re-fit</source>
         <translation>Alle Korrekturen von Hand entfernen und neu anpassen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="141" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="143" />
         <source>Fold-overs left (click to frame):</source>
         <translation>Verbleibende Überfaltungen (Klick passt ein):</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="176" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="178" />
         <source>Exclude %1 vertices from the fit</source>
         <translation>%1 Punkte von der Anpassung ausschließen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="176" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="178" />
         <source>Include %1 vertices in the fit</source>
         <translation>%1 Punkte in die Anpassung einschließen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="185" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="187" />
         <source>Clear the fit mask edits</source>
         <translation>Änderungen der Anpassungsmaske verwerfen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="194" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="196" />
         <source>Pin vertex %1</source>
         <translation>Punkt %1 festheften</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="200" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="202" />
         <source>Remove the pin of vertex %1</source>
         <translation>Die Nadel von Punkt %1 entfernen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="205" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="207" />
         <source>Clear the pins</source>
         <translation>Die Nadeln entfernen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="213" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="215" />
         <source>Import a template and a target first</source>
         <translation>Zuerst eine Vorlage und ein Ziel importieren</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="237" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="239" />
         <source>Fitting</source>
         <translation>Passe an</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="253" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="255" />
         <source>Fitted: %1 fold-overs before the refine, %2 after</source>
         <translation>Angepasst: %1 Überfaltungen vor dem Verfeinern, %2 danach</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="272" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="274" />
         <source>Not fitted yet. Place landmarks on both meshes (at least four named alike), then Fit.</source>
         <translation>Noch nicht angepasst. Landmarken auf beiden Netzen setzen (mindestens vier gleichnamige), dann Anpassen.</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="281" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="283" />
         <source>%1 landmark pairs, RMS %2 after alignment
 %3 of %4 template vertices fitted, %5 carried rigidly
 fold-overs: %6 before the refine, %7 after (%8)
@@ -623,50 +623,50 @@ Restabstand: Mittel %9 %, Maximum %10 % der Zieldiagonale
 %11 s</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="299" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="301" />
         <source>
 Mask edits: %1 vertices excluded, %2 included</source>
         <translation>
 Maskenänderungen: %1 Punkte ausgeschlossen, %2 eingeschlossen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="59" />
-        <location filename="../widgets/docks/transfer_docks.cpp" line="303" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="61" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="305" />
         <source>fitted part</source>
         <translation>angepasster Teil</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="55" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="57" />
         <source>alignment</source>
         <translation>Ausrichtung</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="57" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="59" />
         <source>displacement field</source>
         <translation>Verschiebungsfeld</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="61" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="63" />
         <source>mapping</source>
         <translation>Abbildung</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="63" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="65" />
         <source>refine</source>
         <translation>Verfeinerung</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="67" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="69" />
         <source>no</source>
         <translation>keiner</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="295" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="297" />
         <source> (re-fit from the %1 stage, the earlier ones reused)</source>
         <translation> (neu angepasst ab der Stufe %1, die früheren wiederverwendet)</translation>
     </message>
     <message numerus="yes">
-        <location filename="../widgets/docks/transfer_docks.cpp" line="296" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="298" />
         <source>
 %n pinned vertices (Fix Correspondence tool, C)</source>
         <translation><numerusform>
@@ -674,19 +674,19 @@ Maskenänderungen: %1 Punkte ausgeschlossen, %2 eingeschlossen</translation>
 %n festgeheftete Punkte (Werkzeug Korrespondenz korrigieren, C)</numerusform></translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="297" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="299" />
         <source>
 Stale: a mesh, a landmark, the mask or a pin changed since. Fit again.</source>
         <translation>
 Veraltet: seitdem hat sich ein Netz, eine Landmarke, die Maske oder eine Nadel geändert. Erneut anpassen.</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="311" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="313" />
         <source>vertex %1</source>
         <translation>Punkt %1</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="333" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="335" />
         <source>distance to the fit (fraction of the diagonal)</source>
         <translation>Abstand zur Anpassung (Anteil der Diagonale)</translation>
     </message>
@@ -3322,103 +3322,138 @@ Navigation: Alt+links oder mittlere Maustaste ziehen dreht, Alt+Mitte oder Umsch
 <context>
     <name>mien::widgets::TransferDock</name>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="340" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="342" />
         <source>Transfer</source>
         <translation>Übertragung</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="347" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="349" />
         <source>Delta (seed)</source>
         <translation>Versatz (wie in der Arbeit)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="347" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="349" />
         <source>Deformation transfer</source>
         <translation>Deformationsübertragung</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="348" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="350" />
         <source>Delta: the template's offsets, turned and scaled locally. Deformation transfer: its triangles' deformations</source>
         <translation>Versatz: die Versätze der Vorlage, lokal gedreht und skaliert. Deformationsübertragung: die Verformungen ihrer Dreiecke</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="349" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="351" />
         <source>Method</source>
         <translation>Verfahren</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="351" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="353" />
         <source>Transfer All Expressions</source>
         <translation>Alle Ausdrücke übertragen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="352" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="354" />
         <source>Copy every blend shape of the template onto the target as the project's result mesh</source>
         <translation>Alle Blendshapes der Vorlage als Ergebnisnetz des Projekts auf das Ziel kopieren</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="355" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="357" />
         <source>The expressions; the weight previews the selected one on both views</source>
         <translation>Die Ausdrücke; das Gewicht zeigt den gewählten in beiden Ansichten</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="360" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="362" />
         <source>Weight of the selected expression on the template and the result</source>
         <translation>Gewicht des gewählten Ausdrucks auf Vorlage und Ergebnis</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="361" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="363" />
         <source>Play</source>
         <translation>Abspielen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="363" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="365" />
         <source>Play neutral -&gt; expression -&gt; neutral</source>
         <translation>Neutral -&gt; Ausdruck -&gt; neutral abspielen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="367" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="369" />
         <source>Colour by motion</source>
         <translation>Nach Bewegung einfärben</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="368" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="370" />
         <source>Colour both meshes by how far each vertex moves in the selected expression</source>
         <translation>Beide Netze danach einfärben, wie weit sich jeder Punkt im gewählten Ausdruck bewegt</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="407" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="372" />
+        <source>Colour the template by the self-check</source>
+        <translation>Die Vorlage nach der Selbstprüfung einfärben</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/transfer_docks.cpp" line="374" />
+        <source>Colour the template by how far the target's result, read back onto the fitted template, differs from the fitted template's own (% of the head's size): where the read-out lost motion</source>
+        <translation>Die Vorlage danach einfärben, wie weit das Ergebnis des Ziels, auf die angepasste Vorlage zurückgelesen, von dem der angepassten Vorlage abweicht (% der Kopfgröße): wo das Auslesen Bewegung verlor</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/transfer_docks.cpp" line="379" />
+        <source>The self-check of the selected expression: no ground truth needed</source>
+        <translation>Die Selbstprüfung des gewählten Ausdrucks: ohne Referenz</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/transfer_docks.cpp" line="419" />
         <source>Result: %1 expressions on the target (export it with File &gt; Export, mesh Result)</source>
         <translation>Ergebnis: %1 Ausdrücke auf dem Ziel (Export über Datei &gt; Exportieren, Netz Ergebnis)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="409" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="421" />
         <source>Fit first, then transfer the expressions</source>
         <translation>Zuerst anpassen, dann die Ausdrücke übertragen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="415" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="427" />
         <source>The fit is missing or stale: Fit in the Correspondence panel first</source>
         <translation>Die Anpassung fehlt oder ist veraltet: zuerst im Bedienfeld Korrespondenz anpassen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="421" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="433" />
         <source>Transferring</source>
         <translation>Übertrage</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="447" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="463" />
         <source>Transferred %1 expressions</source>
         <translation>%1 Ausdrücke übertragen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="450" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="467" />
         <source>Transfer %1 expressions</source>
         <translation>%1 Ausdrücke übertragen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="465" />
-        <location filename="../widgets/docks/transfer_docks.cpp" line="477" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="484" />
+        <source>Self-check: read back from the target, the result differs from the fitted template's by %1 % (eyes), %2 % (mouth), %3 % (rest) of the head's size on average, %4 % at most.</source>
+        <translation>Selbstprüfung: vom Ziel zurückgelesen weicht das Ergebnis von dem der angepassten Vorlage im Mittel um %1 % (Augen), %2 % (Mund), %3 % (Rest) der Kopfgröße ab, höchstens um %4 %.</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/transfer_docks.cpp" line="491" />
+        <source>Eyes open to %1 % and %2 % of the neutral (fitted template: %3 % and %4 %).</source>
+        <translation>Die Augen öffnen sich zu %1 % und %2 % des neutralen Zustands (angepasste Vorlage: %3 % und %4 %).</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/transfer_docks.cpp" line="496" />
+        <source>The lips pass through each other at %1 points.</source>
+        <translation>Die Lippen durchdringen einander an %1 Punkten.</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/transfer_docks.cpp" line="512" />
+        <source>%1: self-check, % of the head's size</source>
+        <translation>%1: Selbstprüfung, % der Kopfgröße</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/transfer_docks.cpp" line="514" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="526" />
         <source>%1: motion</source>
         <translation>%1: Bewegung</translation>
     </message>

@@ -4,6 +4,7 @@
 #include "core/transfer/copy_expressions.h"
 #include "core/transfer/expression_clip.h"
 #include "core/transfer/fit.h"
+#include "core/transfer/self_check.h"
 #include "core/transfer/target_readout.h"
 #include "widgets/document/commands.h"
 #include "widgets/document/document.h"
@@ -368,6 +369,15 @@ TransferDock::TransferDock(Document* doc, SplitView* views, JobRunner run, QWidg
   m_colour = new QCheckBox(tr("Colour by motion"), body);
   m_colour->setToolTip(tr("Colour both meshes by how far each vertex moves in the selected expression"));
   layout->addWidget(m_colour);
+  m_checkColour = new QCheckBox(tr("Colour the template by the self-check"), body);
+  m_checkColour->setToolTip(
+      tr("Colour the template by how far the target's result, read back onto the fitted template, differs from the fitted "
+         "template's own (% of the head's size): where the read-out lost motion"));
+  layout->addWidget(m_checkColour);
+  m_check = new QLabel(body);
+  m_check->setWordWrap(true);
+  m_check->setToolTip(tr("The self-check of the selected expression: no ground truth needed"));
+  layout->addWidget(m_check);
   m_status = new QLabel(body);
   m_status->setWordWrap(true);
   layout->addWidget(m_status);
@@ -376,6 +386,7 @@ TransferDock::TransferDock(Document* doc, SplitView* views, JobRunner run, QWidg
   connect(m_weight, &QSlider::valueChanged, this, [this](int v) { preview(v / 100.0); });
   connect(m_list, &QListWidget::currentRowChanged, this, [this] { preview(m_weight->value() / 100.0); });
   connect(m_colour, &QCheckBox::toggled, this, [this] { preview(m_weight->value() / 100.0); });
+  connect(m_checkColour, &QCheckBox::toggled, this, [this] { preview(m_weight->value() / 100.0); });
   m_timer.setInterval(33);
   connect(&m_timer, &QTimer::timeout, this, [this] {
     m_phase += 0.033 / 2.0;  // two seconds a cycle
@@ -425,6 +436,8 @@ void TransferDock::transferAll() {
     MeshPart& dest = out->meshes.front();
     SubProgress readoutProgress(progress, 0.0, 0.3);
     const TargetReadout readout(*fit.result, tmpl.faces, dest.positions, dest.faces, ReadoutOptions{}, readoutProgress.get());
+    const SelfCheck check(*fit.result, tmpl.faces, dest.positions, dest.faces, readout);
+    auto checks = std::make_shared<std::map<std::string, SelfCheckFigures>>();
     std::unique_ptr<DeformationTransfer> gradients;
     if (deformation) gradients = std::make_unique<DeformationTransfer>(*fit.result, tmpl.faces);
     std::vector<MorphTarget> copied;
@@ -433,7 +446,9 @@ void TransferDock::transferAll() {
                  "copying expressions");
       const MorphTarget& m = tmpl.morphTargets[e];
       MatrixX3d d = gradients ? gradients->apply(m.deltas) : copyExpressionDelta(*fit.result, tmpl.faces, m.deltas);
-      copied.push_back({m.name, readout.apply(d)});
+      MatrixX3d onTarget = readout.apply(d);
+      (*checks)[m.name] = check(d, onTarget);
+      copied.push_back({m.name, std::move(onTarget)});
     }
     // The target's own same-named shapes are replaced, and a clip plays the copied ones in turn
     // (neutral -> expression -> neutral), so the exported result is animated.
@@ -445,13 +460,41 @@ void TransferDock::transferAll() {
     if (!order.empty()) setAnimation(*out, expressionClip(*out, 0, order));
     const int count = static_cast<int>(tmpl.morphTargets.size());
     return JobResult{
-        true, tr("Transferred %1 expressions").arg(count), [this, out, count] {
+        true, tr("Transferred %1 expressions").arg(count), [this, out, count, checks] {
+          m_checks = {out, *checks};
           Project next = m_doc->project();
           next.setMesh({"result", "", true, out});
           m_doc->undoStack()->push(new ProjectCommand(m_doc, std::move(next), tr("Transfer %1 expressions").arg(count)));
           emit transferred(true);
         }};
   });
+}
+
+const SelfCheckFigures* TransferDock::currentCheck() const {
+  const SourceMesh* result = m_doc->project().find("result");
+  if (!result || !m_list->currentItem() || m_checks.result.lock() != result->scene) return nullptr;
+  const auto it = m_checks.byName.find(m_list->currentItem()->text().toStdString());
+  return it == m_checks.byName.end() ? nullptr : &it->second;
+}
+
+QString TransferDock::selfCheckText() const {
+  const SelfCheckFigures* c = currentCheck();
+  if (!c) return {};
+  const double largest = std::max({c->maxPercent[kRegionEyes], c->maxPercent[kRegionMouth], c->maxPercent[kRegionRest]});
+  QString text = tr("Self-check: read back from the target, the result differs from the fitted template's by %1 % (eyes), "
+                    "%2 % (mouth), %3 % (rest) of the head's size on average, %4 % at most.")
+                     .arg(c->meanPercent[kRegionEyes], 0, 'f', 3)
+                     .arg(c->meanPercent[kRegionMouth], 0, 'f', 3)
+                     .arg(c->meanPercent[kRegionRest], 0, 'f', 3)
+                     .arg(largest, 0, 'f', 2);
+  if (c->eyeOpeningL >= 0.0 && c->eyeOpeningR >= 0.0)
+    text += QLatin1Char(' ') + tr("Eyes open to %1 % and %2 % of the neutral (fitted template: %3 % and %4 %).")
+                                   .arg(c->eyeOpeningL, 0, 'f', 0)
+                                   .arg(c->eyeOpeningR, 0, 'f', 0)
+                                   .arg(c->templateEyeOpeningL, 0, 'f', 0)
+                                   .arg(c->templateEyeOpeningR, 0, 'f', 0);
+  if (c->lipCrossings > 0) text += QLatin1Char(' ') + tr("The lips pass through each other at %1 points.").arg(c->lipCrossings);
+  return text;
 }
 
 void TransferDock::preview(double weight) {
@@ -462,7 +505,12 @@ void TransferDock::preview(double weight) {
   Viewport* left = m_views->left();
   left->setScene(*posed(*t->scene, morph, weight), false);
   const QString name = m_list->item(morph)->text();
-  if (m_colour->isChecked())
+  const SelfCheckFigures* check = currentCheck();
+  m_check->setText(selfCheckText());
+  if (m_checkColour->isChecked() && check)
+    left->setScalarField(0, std::vector<float>(check->perVertex.begin(), check->perVertex.end()),
+                         tr("%1: self-check, % of the head's size").arg(name));
+  else if (m_colour->isChecked())
     left->setScalarField(0, motion(t->scene->meshes.front(), morph), tr("%1: motion").arg(name));
   else
     left->setScalarField(-1, {}, {});

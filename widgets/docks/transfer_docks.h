@@ -17,12 +17,14 @@
 /// moves.
 
 #include "core/transfer/refine.h"
+#include "core/transfer/self_check.h"
 #include "widgets/document/job.h"
 
 #include <QDockWidget>
 #include <QTimer>
 
 #include <functional>
+#include <map>
 #include <memory>
 #include <vector>
 
@@ -95,6 +97,9 @@ class TransferDock : public QDockWidget {
   /// Copies every template expression onto the target (in the background); needs a current fit.
   void transferAll();
   [[nodiscard]] QListWidget* expressions() const { return m_list; }
+  /// The self-check line of the selected expression (empty before a transfer).
+  [[nodiscard]] QString selfCheckText() const;
+  [[nodiscard]] QCheckBox* selfCheckColours() const { return m_checkColour; }
   /// Previews the selected expression at a weight in [0, 1] on both views.
   void preview(double weight);
 
@@ -111,7 +116,17 @@ class TransferDock : public QDockWidget {
   QListWidget* m_list;
   QSlider* m_weight;
   QCheckBox* m_colour;
+  QCheckBox* m_checkColour;
+  QLabel* m_check;
   QLabel* m_status;
+  // The self-check of the last transfer (core/transfer/self_check.h), per expression, for the result
+  // scene it was made with; stale once the project's result is another scene.
+  struct Checks {
+    std::weak_ptr<const Scene> result;
+    std::map<std::string, SelfCheckFigures> byName;
+  };
+  Checks m_checks;
+  [[nodiscard]] const SelfCheckFigures* currentCheck() const;
   QTimer m_timer;
   double m_phase = 0.0;
 };

@@ -95,6 +95,8 @@ class Viewport : public QOpenGLWidget {
   void setHighlight(int part, const std::vector<int>& vertices, const std::vector<int>& faces = {});
   /// Colours one part by per-vertex scalars (#V values) with a legend titled `label`; empty clears.
   void setScalarField(int part, std::vector<float> values, const QString& label);
+  /// The legend's title of the colour map shown (empty: none).
+  [[nodiscard]] QString scalarFieldLabel() const { return m_scalarPart >= 0 ? m_scalarLabel : QString(); }
   /// Where a world position lands in widget pixels.
   [[nodiscard]] QPointF project(const Vec3& world) const;
 

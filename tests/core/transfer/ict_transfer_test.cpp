@@ -131,8 +131,11 @@ void compareMethods(const MatrixX3d& identity, const char* title) {
   const Target target = makeTarget(identity, 4000);
   std::printf("%s: template %d vertices -> target %d vertices (decimated skin), %zu expressions\n", title,
               ict().neutral.vertexCount(), static_cast<int>(target.V.rows()), ict().deltas.size());
-  FitOptions seed;
+  FitOptions seed;  // the seed's method: the target split until m > n, nearest vertex, inverse distance (power 1)
+  seed.subdivideTarget = true;
   seed.map.method = MapMethod::NearestVertex;
+  seed.field.kernel = FieldKernel::Shepard;
+  seed.field.shepardPower = 1.0;
   seed.refine.solver = RefineSolver::None;
   FitOptions closest;
   closest.refine.solver = RefineSolver::None;
@@ -142,7 +145,7 @@ void compareMethods(const MatrixX3d& identity, const char* title) {
   ceres.refine.solver = RefineSolver::Ceres;
   const Figures a = measure(target, seed), b = measure(target, closest), c = measure(target, refined),
                 e = measure(target, refined, true);
-  print("nearest vertex (seed), no refine", a);
+  print("the seed: subdivided, nearest vertex", a);
   print("closest point, no refine", b);
   print("closest point + Eigen refine", c);
   print("  + deformation transfer", e);
@@ -150,12 +153,16 @@ void compareMethods(const MatrixX3d& identity, const char* title) {
     const Figures g = measure(target, ceres);
     print("closest point + Ceres refine", g);
     EXPECT_EQ(g.violations, 0);
-    EXPECT_LE(g.relative, 0.5 * a.relative);
+    EXPECT_LT(g.relative, 0.5);
   }
+  // A decimated target keeps its vertices on the identity's, so the seed's nearest vertex of the split
+  // target snaps onto them and is nearly exact there, but leaves the neighbour order broken; the
+  // refine leaves none. transfer_eval_test's remeshed targets are the measure of sliding.
+  EXPECT_GT(a.violations, 0);
   EXPECT_EQ(c.violations, 0);
-  EXPECT_LE(c.relative, 0.5 * a.relative);
-  EXPECT_LE(e.relative, 0.5 * a.relative);
-  EXPECT_LT(c.relative, 1.0);  // better than leaving the face neutral
+  EXPECT_EQ(e.violations, 0);
+  EXPECT_LT(c.relative, 0.5);  // far better than leaving the face neutral (100 %)
+  EXPECT_LT(e.relative, 0.5);
 }
 
 }  // namespace

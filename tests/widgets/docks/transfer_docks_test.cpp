@@ -11,6 +11,7 @@
 #include "widgets/viewport/split_view.h"
 #include "widgets/viewport/viewport.h"
 
+#include <QCheckBox>
 #include <QLabel>
 #include <QListWidget>
 #include <QSignalSpy>
@@ -178,6 +179,17 @@ TEST(TransferDock, TransfersEveryExpressionPreviewsAndExports) {
   EXPECT_GT(moved, 0.5);
   transfer->preview(0.0);
   EXPECT_LT((right->scene().meshes[0].positions - r.positions).cwiseAbs().maxCoeff(), 1e-12);
+  // The self-check of the selected expression: its line, and the template coloured by it.
+  const QString line = transfer->selfCheckText();
+  EXPECT_TRUE(line.contains("(mouth)")) << line.toStdString();
+  transfer->selfCheckColours()->setChecked(true);
+  Viewport* left = w.splitView()->left();
+  EXPECT_TRUE(left->scalarFieldLabel().contains("self-check")) << left->scalarFieldLabel().toStdString();
+  transfer->selfCheckColours()->setChecked(false);
+  // Undone, the result is gone and so is the self-check.
+  w.document()->undoStack()->undo();
+  EXPECT_TRUE(transfer->selfCheckText().isEmpty());
+  w.document()->undoStack()->redo();
 
   // The result exports like any mesh of the project.
   test::TempDir dir;
