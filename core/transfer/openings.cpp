@@ -7,6 +7,7 @@
 #include <limits>
 #include <map>
 #include <queue>
+#include <span>
 
 namespace mien {
 
@@ -108,6 +109,35 @@ std::vector<std::vector<int>> boundaryLoops(const PolygonList& F, int n) {
   return loops;
 }
 
+// Vertex neighbours in compressed rows: the neighbours of v are at [begin[v], begin[v+1]) of `next`.
+struct Adjacency {
+  std::vector<int> begin, next;
+  Adjacency(const PolygonList& F, int n) : begin(static_cast<size_t>(n) + 1, 0) {
+    std::vector<std::pair<int, int>> pairs;
+    pairs.reserve(2 * static_cast<size_t>(F.corners()));
+    for (int f = 0; f < F.size(); ++f) {
+      const auto c = F.face(f);
+      for (size_t k = 0; k < c.size(); ++k) {
+        const int a = c[k], b = c[(k + 1) % c.size()];
+        if (a == b) continue;
+        pairs.emplace_back(a, b);
+        pairs.emplace_back(b, a);
+      }
+    }
+    std::sort(pairs.begin(), pairs.end());
+    pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
+    next.reserve(pairs.size());
+    for (const auto& [a, b] : pairs) {
+      ++begin[static_cast<size_t>(a) + 1];
+      next.push_back(b);
+    }
+    for (size_t v = 0; v < static_cast<size_t>(n); ++v) begin[v + 1] += begin[v];
+  }
+  [[nodiscard]] std::span<const int> of(int v) const {
+    return {next.data() + begin[static_cast<size_t>(v)], static_cast<size_t>(begin[static_cast<size_t>(v) + 1] - begin[static_cast<size_t>(v)])};
+  }
+};
+
 Vec3 centroid(const MatrixX3d& V, const std::vector<int>& rows) {
   Vec3 c = Vec3::Zero();
   for (int r : rows) c += V.row(r).transpose();
@@ -130,7 +160,7 @@ double distanceToPolyline(const Vec3& p, const MatrixX3d& V, const std::vector<i
 }  // namespace
 
 OpeningMap findOpenings(const MatrixX3d& V, const PolygonList& F, const std::vector<std::pair<std::string, int>>& landmarks,
-                        double reach) {
+                        double reach, Progress* progress) {
   const auto n = static_cast<int>(V.rows());
   OpeningMap out;
   out.opening.assign(static_cast<size_t>(n), -1);
@@ -147,24 +177,14 @@ OpeningMap findOpenings(const MatrixX3d& V, const PolygonList& F, const std::vec
     byName.emplace(l.name, l.vertex);
     if (auto p = parsePoint68(l.name)) by68.emplace(p->index, l.vertex);
   }
+  checkpoint(progress, 0.0, "finding the openings");
   const std::vector<std::vector<int>> loops = boundaryLoops(F, n);
   const std::vector<int> component = connectedComponents(F, n);  // a loop must be on the corners' piece
 
-  // Vertex adjacency with edge lengths, for the distances along the surface.
-  std::vector<std::vector<int>> adjacent(static_cast<size_t>(n));
-  for (int f = 0; f < F.size(); ++f) {
-    const auto c = F.face(f);
-    for (size_t k = 0; k < c.size(); ++k) {
-      const int a = c[k], b = c[(k + 1) % c.size()];
-      if (a == b) continue;
-      adjacent[static_cast<size_t>(a)].push_back(b);
-      adjacent[static_cast<size_t>(b)].push_back(a);
-    }
-  }
-  for (auto& a : adjacent) {
-    std::sort(a.begin(), a.end());
-    a.erase(std::unique(a.begin(), a.end()), a.end());
-  }
+  checkpoint(progress, 0.3, "finding the openings");
+  // Vertex adjacency, for the distances along the surface.
+  const Adjacency adjacent(F, n);
+  checkpoint(progress, 0.6, "finding the openings");
   std::vector<double> distance(static_cast<size_t>(n), std::numeric_limits<double>::infinity());
 
   for (const OpeningSpec& spec : faceOpenings()) {
@@ -286,7 +306,7 @@ OpeningMap findOpenings(const MatrixX3d& V, const PolygonList& F, const std::vec
       queue.pop();
       if (d > distance[static_cast<size_t>(v)]) continue;
       const Vec3 p = V.row(v).transpose();
-      for (int u : adjacent[static_cast<size_t>(v)]) {
+      for (int u : adjacent.of(v)) {
         const double du = d + (V.row(u).transpose() - p).norm();
         if (du > limit || du >= distance[static_cast<size_t>(u)]) continue;
         if (distance[static_cast<size_t>(u)] == std::numeric_limits<double>::infinity()) touched.push_back(u);
@@ -305,31 +325,14 @@ OpeningMap findOpenings(const MatrixX3d& V, const PolygonList& F, const std::vec
       distance[static_cast<size_t>(v)] = std::numeric_limits<double>::infinity();
     }
     out.openings.push_back(std::move(o));
+    checkpoint(progress, 0.6 + 0.4 * static_cast<double>(out.openings.size()) / 3.0, "finding the openings");
   }
   return out;
 }
 
 namespace {
-std::vector<std::vector<int>> adjacency(const PolygonList& F, int n) {
-  std::vector<std::vector<int>> adjacent(static_cast<size_t>(n));
-  for (int f = 0; f < F.size(); ++f) {
-    const auto c = F.face(f);
-    for (size_t k = 0; k < c.size(); ++k) {
-      const int a = c[k], b = c[(k + 1) % c.size()];
-      if (a == b) continue;
-      adjacent[static_cast<size_t>(a)].push_back(b);
-      adjacent[static_cast<size_t>(b)].push_back(a);
-    }
-  }
-  for (auto& a : adjacent) {
-    std::sort(a.begin(), a.end());
-    a.erase(std::unique(a.begin(), a.end()), a.end());
-  }
-  return adjacent;
-}
-
 // The shortest path along edges from `from` to `to` (Dijkstra, stopped at `to`); empty when unreachable.
-std::vector<int> shortestPath(const std::vector<std::vector<int>>& adjacent, const MatrixX3d& V, int from, int to,
+std::vector<int> shortestPath(const Adjacency& adjacent, const MatrixX3d& V, int from, int to,
                               std::vector<double>& distance, std::vector<int>& previous) {
   std::vector<int> touched{from};
   using Item = std::pair<double, int>;
@@ -345,7 +348,7 @@ std::vector<int> shortestPath(const std::vector<std::vector<int>>& adjacent, con
       found = true;
       break;
     }
-    for (int u : adjacent[static_cast<size_t>(v)]) {
+    for (int u : adjacent.of(v)) {
       const double du = d + (V.row(u) - V.row(v)).norm();
       if (du >= distance[static_cast<size_t>(u)]) continue;
       if (distance[static_cast<size_t>(u)] == std::numeric_limits<double>::infinity()) touched.push_back(u);
@@ -382,7 +385,7 @@ std::vector<MarginCurve> openingMargins(const MatrixX3d& V, const PolygonList& F
     byName.emplace(l.name, l.vertex);
     if (auto p = parsePoint68(l.name)) by68.emplace(p->index, l.vertex);
   }
-  const std::vector<std::vector<int>> adjacent = adjacency(F, n);
+  const Adjacency adjacent(F, n);
   std::vector<double> distance(static_cast<size_t>(n), std::numeric_limits<double>::infinity());
   std::vector<int> previous(static_cast<size_t>(n), -1);
   std::vector<MarginCurve> out;

@@ -15,6 +15,7 @@
 /// division follows the opening whether it is a hole, a sealed lid line or the lining of a mouth
 /// bag.
 
+#include "core/base/progress.h"
 #include "core/base/types.h"
 #include "core/mesh/polygons.h"
 
@@ -65,9 +66,10 @@ struct OpeningMap {
 /// The openings of a mesh and the side of every vertex near one.
 /// \param landmarks (name, vertex) on this mesh; names of either convention
 /// \param reach how far the sides reach from their points, in openings' widths
-/// \throws InvalidInput for a vertex out of range
+/// \throws InvalidInput for a vertex out of range; Cancelled
 [[nodiscard]] OpeningMap findOpenings(const MatrixX3d& V, const PolygonList& F,
-                                      const std::vector<std::pair<std::string, int>>& landmarks, double reach = 0.6);
+                                      const std::vector<std::pair<std::string, int>>& landmarks, double reach = 0.6,
+                                      Progress* progress = nullptr);
 
 /// A margin (a lid's edge, a lip line) on a mesh: the surface's shortest path through the margin's
 /// landmarks in order (on the rim of a hole or a socket the shortest path keeps to the rim), with the

@@ -133,10 +133,14 @@ TargetReadout::TargetReadout(const FitResult& fit, const PolygonList& templateF,
       }
       onTarget.emplace_back(p.name, v);
     }
-    m_templateOpenings = findOpenings(fit.fitted, templateF, onTemplate, options.openingReach);
-    checkpoint(progress, 0.01, "reading out the target");
-    m_targetOpenings = findOpenings(targetV, targetF, onTarget, options.openingReach);
-    checkpoint(progress, 0.02, "reading out the target");
+    {
+      SubProgress part(progress, 0.0, 0.01);
+      m_templateOpenings = findOpenings(fit.fitted, templateF, onTemplate, options.openingReach, part.get());
+    }
+    {
+      SubProgress part(progress, 0.01, 0.02);
+      m_targetOpenings = findOpenings(targetV, targetF, onTarget, options.openingReach, part.get());
+    }
     sides.resize(m_templateOpenings.openings.size());
     for (const OpeningSpec& spec : faceOpenings()) {
       ReadoutOpening r;
