@@ -178,12 +178,31 @@ OpeningMap findOpenings(const MatrixX3d& V, const PolygonList& F, const std::vec
     if (auto p = parsePoint68(l.name)) by68.emplace(p->index, l.vertex);
   }
   checkpoint(progress, 0.0, "finding the openings");
-  const std::vector<std::vector<int>> loops = boundaryLoops(F, n);
-  const std::vector<int> component = connectedComponents(F, n);  // a loop must be on the corners' piece
-
-  checkpoint(progress, 0.3, "finding the openings");
-  // Vertex adjacency, for the distances along the surface.
-  const Adjacency adjacent(F, n);
+  // Only the faces near an opening matter (the sides reach `reach` widths along the surface, which is
+  // never shorter than straight): the loops, pieces and adjacency are of those, so a million-vertex
+  // head costs what its face costs. Cutting the mesh there adds a loop far from every opening.
+  std::vector<std::pair<Vec3, double>> balls;
+  for (const OpeningSpec& spec : faceOpenings()) {
+    const auto a = byName.find(spec.cornerA), b = byName.find(spec.cornerB);
+    if (a == byName.end() || b == byName.end()) continue;
+    const Vec3 pa = V.row(a->second).transpose(), pb = V.row(b->second).transpose();
+    balls.emplace_back(0.5 * (pa + pb), (reach + 1.5) * (pb - pa).norm());
+  }
+  PolygonList nearF;
+  for (int f = 0; f < F.size(); ++f) {
+    const auto c = F.face(f);
+    const Vec3 p = V.row(c[0]).transpose();
+    for (const auto& [centre, radius] : balls)
+      if ((p - centre).norm() <= radius) {
+        nearF.add(c);
+        break;
+      }
+  }
+  checkpoint(progress, 0.2, "finding the openings");
+  const std::vector<std::vector<int>> loops = boundaryLoops(nearF, n);
+  const std::vector<int> component = connectedComponents(nearF, n);  // a loop must be on the corners' piece
+  checkpoint(progress, 0.4, "finding the openings");
+  const Adjacency adjacent(nearF, n);  // for the distances along the surface
   checkpoint(progress, 0.6, "finding the openings");
   std::vector<double> distance(static_cast<size_t>(n), std::numeric_limits<double>::infinity());
 
