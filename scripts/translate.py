@@ -824,6 +824,18 @@ CHINESE.update({
     "The lips pass through each other at %1 points.": "嘴唇在 %1 个点处相互穿透。",
 })
 
+GERMAN.update({
+    "Affine + Shepard": "Affin + Shepard",
+    "How landmark motion spreads to the other vertices: a thin-plate spline (default), the inverse-distance blend, or the best affine motion plus the inverse-distance blend of the rest":
+        "Wie sich die Bewegung der Landmarken auf die übrigen Punkte verteilt: ein Thin-Plate-Spline (Standard), die Mischung nach inverser Entfernung oder die beste affine Bewegung plus die Mischung des Rests nach inverser Entfernung",
+})
+
+CHINESE.update({
+    "Affine + Shepard": "仿射 + Shepard",
+    "How landmark motion spreads to the other vertices: a thin-plate spline (default), the inverse-distance blend, or the best affine motion plus the inverse-distance blend of the rest":
+        "地标运动如何扩散到其他顶点：薄板样条（默认）、反距离混合，或最佳仿射运动加上其余部分的反距离混合",
+})
+
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 FILES = {"mien_de.ts": GERMAN, "mien_zh_CN.ts": CHINESE}

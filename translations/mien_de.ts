@@ -428,189 +428,184 @@
         <translation>Shepard</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="90" />
-        <source>How landmark motion spreads to the other vertices</source>
-        <translation>Wie sich die Bewegung der Landmarken auf die übrigen Punkte verteilt</translation>
-    </message>
-    <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="91" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="93" />
         <source>Eigen (fast)</source>
         <translation>Eigen (schnell)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="91" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="93" />
         <source>Ceres (barrier)</source>
         <translation>Ceres (Barriere)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="91" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="93" />
         <source>None</source>
         <translation>Keine</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="92" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="94" />
         <source>Remove fold-overs while keeping the template's shape; Ceres adds a barrier against inverted triangles</source>
         <translation>Überfaltungen entfernen und die Form der Vorlage bewahren; Ceres fügt eine Barriere gegen umgeklappte Dreiecke hinzu</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="93" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="95" />
         <source>Map</source>
         <translation>Abbildung</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="94" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="96" />
         <source>Field</source>
         <translation>Feld</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="95" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="97" />
         <source>Refine</source>
         <translation>Verfeinern</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="97" />
-        <location filename="../widgets/docks/transfer_docks.cpp" line="190" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="99" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="192" />
         <source>Fit</source>
         <translation>Anpassen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="98" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="100" />
         <source>Fit the template to the target: align, displacement field, map, order check, refine (Ctrl+Shift+F)</source>
         <translation>Die Vorlage an das Ziel anpassen: ausrichten, Verschiebungsfeld, abbilden, Reihenfolge prüfen, verfeinern (Strg+Umschalt+F)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="99" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="101" />
         <source>Ctrl+Shift+F</source>
         <translation>Ctrl+Shift+F</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="104" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="106" />
         <source>Show the fitted template in the target view</source>
         <translation>Die angepasste Vorlage in der Zielansicht zeigen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="105" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="107" />
         <source>Colour the target by its distance to the fit</source>
         <translation>Das Ziel nach seinem Abstand zur Anpassung einfärben</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="108" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="110" />
         <source>Colour the template by the fitted part</source>
         <translation>Die Vorlage nach dem angepassten Teil einfärben</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="110" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="112" />
         <source>1 where the template is fitted to the target, 0 where it follows (mouth and eye sockets, separate parts)</source>
         <translation>1, wo die Vorlage an das Ziel angepasst wird, 0, wo sie mitgeführt wird (Mund- und Augenhöhlen, getrennte Teile)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="113" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="115" />
         <source>Exclude Selection</source>
         <translation>Auswahl ausschließen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="114" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="116" />
         <source>Leave the vertices selected on the template (brush: B) out of the fit</source>
         <translation>Die auf der Vorlage ausgewählten Punkte (Pinsel: B) nicht anpassen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="115" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="117" />
         <source>Include Selection</source>
         <translation>Auswahl einschließen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="116" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="118" />
         <source>Fit the vertices selected on the template even where the automatic mask left them out</source>
         <translation>Die auf der Vorlage ausgewählten Punkte anpassen, auch wo die automatische Maske sie ausließ</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="117" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="119" />
         <source>Clear Edits</source>
         <translation>Änderungen verwerfen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="118" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="120" />
         <source>Back to the automatic mask</source>
         <translation>Zurück zur automatischen Maske</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="124" />
-        <location filename="../widgets/docks/transfer_docks.cpp" line="127" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="126" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="129" />
         <source>Select template vertices first (brush select, B, in the template view)</source>
         <translation>Zuerst Punkte der Vorlage auswählen (Pinselauswahl, B, in der Vorlagenansicht)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="132" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="134" />
         <source>Fix by hand: tool C, drag in the target view</source>
         <translation>Von Hand korrigieren: Werkzeug C, in der Zielansicht ziehen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="134" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="136" />
         <source>Clear Pins</source>
         <translation>Nadeln entfernen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="135" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="137" />
         <source>Remove every manual fix and re-fit</source>
         <translation>Alle Korrekturen von Hand entfernen und neu anpassen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="143" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="145" />
         <source>Fold-overs left (click to frame):</source>
         <translation>Verbleibende Überfaltungen (Klick passt ein):</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="178" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="180" />
         <source>Exclude %1 vertices from the fit</source>
         <translation>%1 Punkte von der Anpassung ausschließen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="178" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="180" />
         <source>Include %1 vertices in the fit</source>
         <translation>%1 Punkte in die Anpassung einschließen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="187" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="189" />
         <source>Clear the fit mask edits</source>
         <translation>Änderungen der Anpassungsmaske verwerfen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="196" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="198" />
         <source>Pin vertex %1</source>
         <translation>Punkt %1 festheften</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="202" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="204" />
         <source>Remove the pin of vertex %1</source>
         <translation>Die Nadel von Punkt %1 entfernen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="207" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="209" />
         <source>Clear the pins</source>
         <translation>Die Nadeln entfernen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="215" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="217" />
         <source>Import a template and a target first</source>
         <translation>Zuerst eine Vorlage und ein Ziel importieren</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="239" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="243" />
         <source>Fitting</source>
         <translation>Passe an</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="255" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="259" />
         <source>Fitted: %1 fold-overs before the refine, %2 after</source>
         <translation>Angepasst: %1 Überfaltungen vor dem Verfeinern, %2 danach</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="274" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="278" />
         <source>Not fitted yet. Place landmarks on both meshes (at least four named alike), then Fit.</source>
         <translation>Noch nicht angepasst. Landmarken auf beiden Netzen setzen (mindestens vier gleichnamige), dann Anpassen.</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="283" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="287" />
         <source>%1 landmark pairs, RMS %2 after alignment
 %3 of %4 template vertices fitted, %5 carried rigidly
 fold-overs: %6 before the refine, %7 after (%8)
@@ -623,7 +618,7 @@ Restabstand: Mittel %9 %, Maximum %10 % der Zieldiagonale
 %11 s</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="301" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="305" />
         <source>
 Mask edits: %1 vertices excluded, %2 included</source>
         <translation>
@@ -631,7 +626,7 @@ Maskenänderungen: %1 Punkte ausgeschlossen, %2 eingeschlossen</translation>
     </message>
     <message>
         <location filename="../widgets/docks/transfer_docks.cpp" line="61" />
-        <location filename="../widgets/docks/transfer_docks.cpp" line="305" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="309" />
         <source>fitted part</source>
         <translation>angepasster Teil</translation>
     </message>
@@ -661,12 +656,22 @@ Maskenänderungen: %1 Punkte ausgeschlossen, %2 eingeschlossen</translation>
         <translation>keiner</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="297" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="90" />
+        <source>Affine + Shepard</source>
+        <translation>Affin + Shepard</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/transfer_docks.cpp" line="91" />
+        <source>How landmark motion spreads to the other vertices: a thin-plate spline (default), the inverse-distance blend, or the best affine motion plus the inverse-distance blend of the rest</source>
+        <translation>Wie sich die Bewegung der Landmarken auf die übrigen Punkte verteilt: ein Thin-Plate-Spline (Standard), die Mischung nach inverser Entfernung oder die beste affine Bewegung plus die Mischung des Rests nach inverser Entfernung</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/transfer_docks.cpp" line="301" />
         <source> (re-fit from the %1 stage, the earlier ones reused)</source>
         <translation> (neu angepasst ab der Stufe %1, die früheren wiederverwendet)</translation>
     </message>
     <message numerus="yes">
-        <location filename="../widgets/docks/transfer_docks.cpp" line="298" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="302" />
         <source>
 %n pinned vertices (Fix Correspondence tool, C)</source>
         <translation><numerusform>
@@ -674,19 +679,19 @@ Maskenänderungen: %1 Punkte ausgeschlossen, %2 eingeschlossen</translation>
 %n festgeheftete Punkte (Werkzeug Korrespondenz korrigieren, C)</numerusform></translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="299" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="303" />
         <source>
 Stale: a mesh, a landmark, the mask or a pin changed since. Fit again.</source>
         <translation>
 Veraltet: seitdem hat sich ein Netz, eine Landmarke, die Maske oder eine Nadel geändert. Erneut anpassen.</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="313" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="317" />
         <source>vertex %1</source>
         <translation>Punkt %1</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="335" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="339" />
         <source>distance to the fit (fraction of the diagonal)</source>
         <translation>Abstand zur Anpassung (Anteil der Diagonale)</translation>
     </message>
@@ -3322,138 +3327,138 @@ Navigation: Alt+links oder mittlere Maustaste ziehen dreht, Alt+Mitte oder Umsch
 <context>
     <name>mien::widgets::TransferDock</name>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="342" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="346" />
         <source>Transfer</source>
         <translation>Übertragung</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="349" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="353" />
         <source>Delta (seed)</source>
         <translation>Versatz (wie in der Arbeit)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="349" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="353" />
         <source>Deformation transfer</source>
         <translation>Deformationsübertragung</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="350" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="354" />
         <source>Delta: the template's offsets, turned and scaled locally. Deformation transfer: its triangles' deformations</source>
         <translation>Versatz: die Versätze der Vorlage, lokal gedreht und skaliert. Deformationsübertragung: die Verformungen ihrer Dreiecke</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="351" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="355" />
         <source>Method</source>
         <translation>Verfahren</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="353" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="357" />
         <source>Transfer All Expressions</source>
         <translation>Alle Ausdrücke übertragen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="354" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="358" />
         <source>Copy every blend shape of the template onto the target as the project's result mesh</source>
         <translation>Alle Blendshapes der Vorlage als Ergebnisnetz des Projekts auf das Ziel kopieren</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="357" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="361" />
         <source>The expressions; the weight previews the selected one on both views</source>
         <translation>Die Ausdrücke; das Gewicht zeigt den gewählten in beiden Ansichten</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="362" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="366" />
         <source>Weight of the selected expression on the template and the result</source>
         <translation>Gewicht des gewählten Ausdrucks auf Vorlage und Ergebnis</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="363" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="367" />
         <source>Play</source>
         <translation>Abspielen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="365" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="369" />
         <source>Play neutral -&gt; expression -&gt; neutral</source>
         <translation>Neutral -&gt; Ausdruck -&gt; neutral abspielen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="369" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="373" />
         <source>Colour by motion</source>
         <translation>Nach Bewegung einfärben</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="370" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="374" />
         <source>Colour both meshes by how far each vertex moves in the selected expression</source>
         <translation>Beide Netze danach einfärben, wie weit sich jeder Punkt im gewählten Ausdruck bewegt</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="372" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="376" />
         <source>Colour the template by the self-check</source>
         <translation>Die Vorlage nach der Selbstprüfung einfärben</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="374" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="378" />
         <source>Colour the template by how far the target's result, read back onto the fitted template, differs from the fitted template's own (% of the head's size): where the read-out lost motion</source>
         <translation>Die Vorlage danach einfärben, wie weit das Ergebnis des Ziels, auf die angepasste Vorlage zurückgelesen, von dem der angepassten Vorlage abweicht (% der Kopfgröße): wo das Auslesen Bewegung verlor</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="379" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="383" />
         <source>The self-check of the selected expression: no ground truth needed</source>
         <translation>Die Selbstprüfung des gewählten Ausdrucks: ohne Referenz</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="419" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="423" />
         <source>Result: %1 expressions on the target (export it with File &gt; Export, mesh Result)</source>
         <translation>Ergebnis: %1 Ausdrücke auf dem Ziel (Export über Datei &gt; Exportieren, Netz Ergebnis)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="421" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="425" />
         <source>Fit first, then transfer the expressions</source>
         <translation>Zuerst anpassen, dann die Ausdrücke übertragen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="427" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="431" />
         <source>The fit is missing or stale: Fit in the Correspondence panel first</source>
         <translation>Die Anpassung fehlt oder ist veraltet: zuerst im Bedienfeld Korrespondenz anpassen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="433" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="437" />
         <source>Transferring</source>
         <translation>Übertrage</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="463" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="467" />
         <source>Transferred %1 expressions</source>
         <translation>%1 Ausdrücke übertragen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="467" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="471" />
         <source>Transfer %1 expressions</source>
         <translation>%1 Ausdrücke übertragen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="484" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="488" />
         <source>Self-check: read back from the target, the result differs from the fitted template's by %1 % (eyes), %2 % (mouth), %3 % (rest) of the head's size on average, %4 % at most.</source>
         <translation>Selbstprüfung: vom Ziel zurückgelesen weicht das Ergebnis von dem der angepassten Vorlage im Mittel um %1 % (Augen), %2 % (Mund), %3 % (Rest) der Kopfgröße ab, höchstens um %4 %.</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="491" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="495" />
         <source>Eyes open to %1 % and %2 % of the neutral (fitted template: %3 % and %4 %).</source>
         <translation>Die Augen öffnen sich zu %1 % und %2 % des neutralen Zustands (angepasste Vorlage: %3 % und %4 %).</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="496" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="500" />
         <source>The lips pass through each other at %1 points.</source>
         <translation>Die Lippen durchdringen einander an %1 Punkten.</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="512" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="516" />
         <source>%1: self-check, % of the head's size</source>
         <translation>%1: Selbstprüfung, % der Kopfgröße</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="514" />
-        <location filename="../widgets/docks/transfer_docks.cpp" line="526" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="518" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="530" />
         <source>%1: motion</source>
         <translation>%1: Bewegung</translation>
     </message>

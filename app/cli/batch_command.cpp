@@ -169,7 +169,7 @@ int batchPlan(const BatchPlanArgs& args) {
     checkChoice(transferStage, "refine", {"eigen", "ceres", "none"}, path);
     checkChoice(transferStage, "method", {"delta", "deformation"}, path);
     checkChoice(transferStage, "map", {"closest", "nearest"}, path);
-    checkChoice(transferStage, "field", {"thin-plate", "shepard"}, path);
+    checkChoice(transferStage, "field", {"thin-plate", "shepard", "affine-shepard"}, path);
     json rigStage = stages.contains("rig") ? stages["rig"] : json();
     if (!rigStage.is_null()) {
       if (!rigStage.is_object()) throw IoError(path, "stages: \"rig\" must be an object (or left out)");

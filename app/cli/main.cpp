@@ -79,8 +79,11 @@ int main(int argc, char** argv) {
   cTransfer
       ->add_option("--map", t.map, "closest: closest point on the target surface; nearest: nearest target vertex (the seed's)")
       ->check(CLI::IsMember({"closest", "nearest"}));
-  cTransfer->add_option("--field", t.field, "landmark displacement interpolation: thin-plate or shepard (inverse distance)")
-      ->check(CLI::IsMember({"thin-plate", "shepard"}));
+  cTransfer
+      ->add_option("--field", t.field,
+                   "landmark displacement interpolation: thin-plate (default), shepard (inverse distance), or "
+                   "affine-shepard (the best affine motion plus the inverse-distance blend of the rest)")
+      ->check(CLI::IsMember({"thin-plate", "shepard", "affine-shepard"}));
   cTransfer
       ->add_option("--animation", t.animation,
                    "sequence: add a clip playing each expression from neutral and back (linear weights, 1.25 s each); none")

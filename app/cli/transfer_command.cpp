@@ -173,7 +173,9 @@ int transfer(const TransferArgs& args) {
 
     FitOptions fit;
     fit.map.method = args.map == "nearest" ? MapMethod::NearestVertex : MapMethod::ClosestPoint;
-    fit.field.kernel = args.field == "shepard" ? FieldKernel::Shepard : FieldKernel::ThinPlate;
+    fit.field.kernel = args.field == "shepard"          ? FieldKernel::Shepard
+                       : args.field == "affine-shepard" ? FieldKernel::AffineShepard
+                                                        : FieldKernel::ThinPlate;
     fit.field.shepardPower = args.shepardPower;
     fit.subdivideTarget = args.subdivideTarget;
     fit.margins = args.margins;

@@ -3,6 +3,7 @@
 #include "core/base/errors.h"
 
 #include <Eigen/LU>
+#include <Eigen/QR>
 
 #include <algorithm>
 #include <cmath>
@@ -54,9 +55,19 @@ DisplacementField::DisplacementField(const MatrixX3d& centresIn, const MatrixX3d
   const MatrixX3d& centres = m_centres;
   const MatrixX3d& displacements = m_displacements;
   const Eigen::Index n = centres.rows();
-  if (options.kernel == FieldKernel::Shepard) {
+  if (options.kernel == FieldKernel::Shepard || options.kernel == FieldKernel::AffineShepard) {
     if (!(options.shepardPower > 0.0) || !std::isfinite(options.shepardPower))
       throw InvalidInput("displacement field: the Shepard power must be above zero");
+    if (options.kernel == FieldKernel::Shepard) return;
+    if (n < 4) throw InvalidInput("displacement field: the affine Shepard field needs at least 4 landmarks");
+    // The best affine motion [x 1] M = d in least squares, then what it leaves at each landmark.
+    Eigen::MatrixXd P(n, 4);
+    P.leftCols(3) = centres;
+    P.col(3).setOnes();
+    const Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(P);
+    if (qr.rank() < 4) throw InvalidInput("displacement field: the landmarks lie in one plane or coincide");
+    m_affine = qr.solve(Eigen::MatrixXd(displacements));
+    m_residuals = displacements - P * m_affine;
     return;
   }
   if (n < 4) throw InvalidInput("displacement field: the thin-plate kernel needs at least 4 landmarks");
@@ -77,19 +88,25 @@ DisplacementField::DisplacementField(const MatrixX3d& centresIn, const MatrixX3d
   m_weights = lu.solve(b);
 }
 
+Vec3 DisplacementField::shepard(const Vec3& p, const MatrixX3d& values) const {
+  Vec3 sum = Vec3::Zero();
+  double total = 0.0;
+  for (Eigen::Index i = 0; i < m_centres.rows(); ++i) {
+    const double d = (m_centres.row(i).transpose() - p).norm();
+    if (d < 1e-12) return values.row(i).transpose();  // on a landmark: its own value
+    const double w = std::pow(d, -m_options.shepardPower);
+    sum += w * values.row(i).transpose();
+    total += w;
+  }
+  return sum / total;
+}
+
 Vec3 DisplacementField::operator()(const Vec3& p) const {
   const Eigen::Index n = m_centres.rows();
-  if (m_options.kernel == FieldKernel::Shepard) {
-    Vec3 sum = Vec3::Zero();
-    double total = 0.0;
-    for (Eigen::Index i = 0; i < n; ++i) {
-      const double d = (m_centres.row(i).transpose() - p).norm();
-      if (d < 1e-12) return m_displacements.row(i).transpose();  // on a landmark: its own displacement
-      const double w = std::pow(d, -m_options.shepardPower);
-      sum += w * m_displacements.row(i).transpose();
-      total += w;
-    }
-    return sum / total;
+  if (m_options.kernel == FieldKernel::Shepard) return shepard(p, m_displacements);
+  if (m_options.kernel == FieldKernel::AffineShepard) {
+    const Vec3 affine = m_affine.topRows(3).transpose() * p + m_affine.row(3).transpose();
+    return affine + shepard(p, m_residuals);
   }
   Vec3 out = m_weights.row(n + 3).transpose();
   for (int k = 0; k < 3; ++k) out += p(k) * m_weights.row(n + k).transpose();

@@ -7,6 +7,10 @@
 ///  - `Shepard`: normalised inverse-distance weights, W(j,i) = dis(j,i)^-p / Σ_k dis(j,k)^-p
 ///    (p = 1 by default: the seed's distance to the first power, inverted); exact at the landmarks,
 ///    flat ("spotty") around them.
+///  - `AffineShepard`: the affine motion that best carries the landmarks (least squares), plus the
+///    Shepard interpolation of what it leaves at each landmark: exact at the landmarks, any affine
+///    difference reproduced, and near a landmark the motion stays that of its neighbours (no bending
+///    between close landmarks, which slides a lid's edge along the face).
 ///  - `ThinPlate` (default): a radial basis interpolant with the 3-D biharmonic kernel φ(r) = r plus
 ///    an affine term (Bookstein's thin-plate spline in 3-D), solved once with an LU factorisation.
 ///    Exact at the landmarks, smooth, and it reproduces any affine motion exactly, so a template that
@@ -16,7 +20,7 @@
 
 namespace mien {
 
-enum class FieldKernel { Shepard, ThinPlate };
+enum class FieldKernel { Shepard, ThinPlate, AffineShepard };
 
 struct FieldOptions {
   FieldKernel kernel = FieldKernel::ThinPlate;
@@ -42,6 +46,9 @@ class DisplacementField {
   MatrixX3d m_centres, m_displacements;
   FieldOptions m_options;
   Eigen::MatrixXd m_weights;  // thin-plate: (N + 4) by 3, kernel weights then the affine part
+  Eigen::Matrix<double, 4, 3> m_affine = Eigen::Matrix<double, 4, 3>::Zero();  // affine Shepard: [A^T; t^T]
+  MatrixX3d m_residuals;                                                       // affine Shepard: per landmark
+  [[nodiscard]] Vec3 shepard(const Vec3& p, const MatrixX3d& values) const;
 };
 
 /// The displacement of every point (#Q by 3). \throws InvalidInput as DisplacementField

@@ -87,7 +87,9 @@ CorrespondenceDock::CorrespondenceDock(Document* doc, SplitView* views, PinTool*
   auto* form = new QFormLayout;
   m_map = combo(body, {tr("Closest point"), tr("Nearest vertex (seed)")},
                 tr("Closest point on the target surface, or the seed's nearest target vertex"));
-  m_field = combo(body, {tr("Thin-plate"), tr("Shepard")}, tr("How landmark motion spreads to the other vertices"));
+  m_field = combo(body, {tr("Thin-plate"), tr("Shepard"), tr("Affine + Shepard")},
+                  tr("How landmark motion spreads to the other vertices: a thin-plate spline (default), the inverse-distance "
+                     "blend, or the best affine motion plus the inverse-distance blend of the rest"));
   m_refine = combo(body, {tr("Eigen (fast)"), tr("Ceres (barrier)"), tr("None")},
                    tr("Remove fold-overs while keeping the template's shape; Ceres adds a barrier against inverted triangles"));
   form->addRow(tr("Map"), m_map);
@@ -218,7 +220,9 @@ void CorrespondenceDock::runFit(std::vector<FitPin> pins, const QString& undoTex
   }
   FitOptions options;
   options.map.method = m_map->currentIndex() == 1 ? MapMethod::NearestVertex : MapMethod::ClosestPoint;
-  options.field.kernel = m_field->currentIndex() == 1 ? FieldKernel::Shepard : FieldKernel::ThinPlate;
+  options.field.kernel = m_field->currentIndex() == 1   ? FieldKernel::Shepard
+                         : m_field->currentIndex() == 2 ? FieldKernel::AffineShepard
+                                                        : FieldKernel::ThinPlate;
   options.refine.solver = m_refine->currentIndex() == 1   ? RefineSolver::Ceres
                           : m_refine->currentIndex() == 2 ? RefineSolver::None
                                                           : RefineSolver::Eigen;

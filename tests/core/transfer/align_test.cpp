@@ -52,9 +52,9 @@ TEST(Align, RefusesTooFewOrDegenerateLandmarks) {
   EXPECT_THROW(alignSimilarity(bad, bad), InvalidInput);
 }
 
-TEST(DisplacementField, BothKernelsAreExactAtTheLandmarks) {
+TEST(DisplacementField, EveryKernelIsExactAtTheLandmarks) {
   const MatrixX3d c = randomPoints(10, 4), d = randomPoints(10, 5) * 0.1;
-  for (FieldKernel k : {FieldKernel::Shepard, FieldKernel::ThinPlate}) {
+  for (FieldKernel k : {FieldKernel::Shepard, FieldKernel::ThinPlate, FieldKernel::AffineShepard}) {
     FieldOptions o;
     o.kernel = k;
     const MatrixX3d at = interpolateDisplacements(c, d, c, o);
@@ -72,7 +72,20 @@ TEST(DisplacementField, ThinPlateReproducesAffineMotionAndShepardStaysInRange) {
     D.rowwise() += t.transpose();
     return D;
   };
-  EXPECT_LT((interpolateDisplacements(c, affine(c), q) - affine(q)).cwiseAbs().maxCoeff(), 1e-9);
+  for (FieldKernel k : {FieldKernel::ThinPlate, FieldKernel::AffineShepard}) {  // the default reproduces it too
+    FieldOptions o;
+    o.kernel = k;
+    EXPECT_LT((interpolateDisplacements(c, affine(c), q, o) - affine(q)).cwiseAbs().maxCoeff(), 1e-9) << static_cast<int>(k);
+  }
+  // Away from the affine part, the affine Shepard field blends what is left by inverse distance: a
+  // point near one landmark moves nearly as that landmark does.
+  {
+    MatrixX3d d = affine(c);
+    d.row(0) += Vec3(0.2, 0, 0).transpose();
+    const Vec3 near = c.row(0).transpose() + Vec3(1e-4, 0, 0);
+    const Vec3 moved = DisplacementField(c, d)(near);
+    EXPECT_NEAR(moved.x(), d(0, 0), 0.02);
+  }
   FieldOptions shepard;
   shepard.kernel = FieldKernel::Shepard;
   const MatrixX3d d = affine(c);

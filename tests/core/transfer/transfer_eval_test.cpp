@@ -149,11 +149,14 @@ std::vector<Pipeline> pipelines() {
   seed.nearestRead = true;
   Pipeline shepard{"shepard field", {}, false, false, false};
   shepard.fit.field.kernel = FieldKernel::Shepard;
+  Pipeline affine{"affine shepard", {}, false, false, false};
+  affine.fit.field.kernel = FieldKernel::AffineShepard;
   return {{"default", {}, false, false, false},
           {"default, read-out as before", {}, false, false, true},
           seed,
           {"deformation", {}, true, false, false},
-          shepard};
+          shepard,
+          affine};
 }
 
 double relativeError(const MatrixX3d& out, const MatrixX3d& truth, const std::vector<int>* region = nullptr, int which = -1) {
