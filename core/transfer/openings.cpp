@@ -134,7 +134,8 @@ struct Adjacency {
     for (size_t v = 0; v < static_cast<size_t>(n); ++v) begin[v + 1] += begin[v];
   }
   [[nodiscard]] std::span<const int> of(int v) const {
-    return {next.data() + begin[static_cast<size_t>(v)], static_cast<size_t>(begin[static_cast<size_t>(v) + 1] - begin[static_cast<size_t>(v)])};
+    return {next.data() + begin[static_cast<size_t>(v)],
+            static_cast<size_t>(begin[static_cast<size_t>(v) + 1] - begin[static_cast<size_t>(v)])};
   }
 };
 
@@ -351,8 +352,8 @@ OpeningMap findOpenings(const MatrixX3d& V, const PolygonList& F, const std::vec
 
 namespace {
 // The shortest path along edges from `from` to `to` (Dijkstra, stopped at `to`); empty when unreachable.
-std::vector<int> shortestPath(const Adjacency& adjacent, const MatrixX3d& V, int from, int to,
-                              std::vector<double>& distance, std::vector<int>& previous) {
+std::vector<int> shortestPath(const Adjacency& adjacent, const MatrixX3d& V, int from, int to, std::vector<double>& distance,
+                              std::vector<int>& previous) {
   std::vector<int> touched{from};
   using Item = std::pair<double, int>;
   std::priority_queue<Item, std::vector<Item>, std::greater<>> queue;
