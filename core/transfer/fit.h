@@ -44,7 +44,9 @@ struct FitOptions {
   double maskFacing = 0.3;     ///< automatic mask: least cosine between template and target normals
   /// The seed's "subdivide the target model to make m > n" (Lin 2011 §5.4): the target's triangles are
   /// split at their edges' midpoints until it has more vertices than the template, and the template is
-  /// mapped onto that (its surface is the target's own; landmarks by vertex keep their ids).
+  /// mapped onto that (its surface is the target's own; landmarks by vertex keep their ids). The
+  /// result's `map`, `refine.points`, landmark pairs and `targetVertices` then refer to the split target,
+  /// whose first vertices are the target's own.
   bool subdivideTarget = false;
   /// The lid margins and the lip line as contours: each template vertex on one is pinned to the point
   /// at the same place along the target's (openings.h, openingMargins), so a fitted lid's edge lies on
