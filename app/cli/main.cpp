@@ -96,6 +96,8 @@ int main(int argc, char** argv) {
   cTransfer->add_flag("--margins", t.margins,
                       "pin the template's lid margins and lip line to the target's, as contours (needs the lids' and inner "
                       "lips' landmarks)");
+  cTransfer->add_flag("--keep-sides", t.keepSides,
+                      "on the target's topology, never read a triangle lying wholly on the other side of an eye or the mouth");
   cTransfer->add_flag("--clean", t.clean,
                       "remove dangling pieces (components under 2 % of the largest) from both meshes before the fit");
   cTransfer->add_option("--report", t.report, "write a JSON report: per-stage times, landmark RMS, residuals, violations");

@@ -208,9 +208,11 @@ int transfer(const TransferArgs& args) {
     const auto readoutStart = std::chrono::steady_clock::now();
     std::unique_ptr<TargetReadout> readout;
     SubProgress readoutProgress(&progress, 0.6, 0.65);
+    ReadoutOptions readoutOptions;
+    readoutOptions.keepSides = args.keepSides;
     if (onTarget)
       readout =
-          std::make_unique<TargetReadout>(r, tmpl.faces, target.positions, target.faces, ReadoutOptions{}, readoutProgress.get());
+          std::make_unique<TargetReadout>(r, tmpl.faces, target.positions, target.faces, readoutOptions, readoutProgress.get());
     std::unique_ptr<SelfCheck> selfCheck;
     if (onTarget) selfCheck = std::make_unique<SelfCheck>(r, tmpl.faces, target.positions, target.faces, *readout);
     std::unique_ptr<DeformationTransfer> gradients;
@@ -274,6 +276,7 @@ int transfer(const TransferArgs& args) {
           {"target_subdivision_levels", r.subdivisionLevels},
           {"margins", args.margins},
           {"margin_pins", r.marginPins},
+          {"keep_sides", args.keepSides},
           {"refine", r.refine.solver},
           {"method", args.method}}},
         {"clean",

@@ -20,6 +20,7 @@ struct TransferArgs {
   bool subdivideTarget = false;          ///< the seed's "subdivide the target to make m > n" before the map
   double shepardPower = 1.0;             ///< p of the Shepard field's inverse-distance weights
   bool margins = false;                  ///< pin the lid margins and lip line as contours
+  bool keepSides = false;                ///< never read across an eye or the mouth (ReadoutOptions::keepSides)
 };
 
 int transfer(const TransferArgs& args);

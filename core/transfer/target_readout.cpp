@@ -158,9 +158,13 @@ TargetReadout::TargetReadout(const FitResult& fit, const PolygonList& templateF,
         for (Eigen::Index j = 0; j < w; ++j)
           if (m_targetOpenings.opening[static_cast<size_t>(j)] == b &&
               m_targetOpenings.side[static_cast<size_t>(j)] != OpeningSide::None) {
-            pairedOpening[static_cast<size_t>(j)] = a;
+            if (options.keepSides) pairedOpening[static_cast<size_t>(j)] = a;
             ++r.targetVertices;
           }
+        if (!options.keepSides) {
+          m_openings.push_back(std::move(r));
+          continue;
+        }
         // The read surface near the opening, once per side.
         const Opening& o = m_targetOpenings.openings[static_cast<size_t>(b)];
         const double radius = (options.openingReach + 1.0) * o.width;

@@ -42,9 +42,13 @@
 namespace mien {
 
 struct ReadoutOptions {
-  double coverNear = 0.01;      ///< full motion within this distance of the fitted surface, fraction of the target diagonal
-  double coverFar = 0.04;       ///< no motion beyond this one
-  bool openings = true;         ///< keep each side of an eye or the mouth to its own side
+  double coverNear = 0.01;  ///< full motion within this distance of the fitted surface, fraction of the target diagonal
+  double coverFar = 0.04;   ///< no motion beyond this one
+  bool openings = true;     ///< find the eyes and the mouth on both meshes (for the seal, the sides, the self-check)
+  /// Never read a triangle lying wholly on the other side of an opening. Off by default: on the
+  /// README's evaluation it made the read-out a little worse (largest vertex error 8.5 % against 3.7 %
+  /// at 5k), the target's and the template's sides differing where a hole meets a socket.
+  bool keepSides = false;
   double openingReach = 0.6;    ///< how far the sides reach, in openings' widths (openings.h)
   bool wholeComponents = true;  ///< read every triangle of the placed components; false: the fit mask's only
   bool seal = true;             ///< lids and lips of a target opening meet instead of passing through each other

@@ -606,12 +606,13 @@ TEST(Cli, TransferWritesOneMorphPerExpressionAndAReport) {
   EXPECT_EQ(seed["options"]["shepard_power"].get<double>(), 1.0);
   EXPECT_EQ(run(objTemplate + " --expressions " + q(expr) + " --shepard-power 0 --out " + q(dir.file("x.glb")), dir).code, 2);
   const std::string affineReport = dir.file("affine.json");
-  ASSERT_EQ(run(objTemplate + " --expressions " + q(expr) + " --field affine-shepard --out " + q(dir.file("affine.glb")) +
-                    " --report " + q(affineReport),
+  ASSERT_EQ(run(objTemplate + " --expressions " + q(expr) + " --field affine-shepard --keep-sides --out " +
+                    q(dir.file("affine.glb")) + " --report " + q(affineReport),
                 dir)
                 .code,
             0);
   EXPECT_EQ(nlohmann::json::parse(std::ifstream(affineReport))["options"]["field"], "affine-shepard");
+  EXPECT_TRUE(nlohmann::json::parse(std::ifstream(affineReport))["options"]["keep_sides"].get<bool>());
   // From a scene's morph targets, onto the template topology.
   const CliRun t =
       run(common + " --expressions-from " + q(d + "/sample_template.glb") + " --method deformation --refine " +

@@ -226,6 +226,7 @@ TEST(IctTransfer, OntoFacecap) {
           "(own %.3f) cm  lips crossing %d (own %d)\n",
           name.c_str(), 100 * err / motion, ours.eyeOpeningL, ours.eyeOpeningR, theirs.eyeOpeningL, theirs.eyeOpeningR,
           ours.lipGap, theirs.lipGap, ours.lipCrossings, theirs.lipCrossings);
+      EXPECT_EQ(ours.lipCrossings, 0) << name;  // lips that meet, not pass through each other
       if (name.rfind("eyeBlink", 0) == 0) {
         const bool left = name.back() == 'L';
         EXPECT_NEAR(left ? ours.eyeOpeningL : ours.eyeOpeningR, left ? theirs.eyeOpeningL : theirs.eyeOpeningR, 10.0) << name;

@@ -144,13 +144,15 @@ TEST(Fit, TheSeedsSubdividedTargetKeepsTheSurfaceAndTheLandmarks) {
   EXPECT_EQ(readout.apply(MatrixX3d::Zero(t.vertexCount(), 3)).rows(), g.vertexCount());
 }
 
-// Across the sample's open eye, the lower lid of the target reads the lower lid: a blink moves the
-// target's lower-lid landmark no more than the template's own lower lid moves.
+// With keepSides, across the sample's open eye the lower lid of the target reads the lower lid: a
+// blink moves the target's lower-lid landmark no more than the template's own lower lid moves.
 TEST(TargetReadout, TheLowerLidReadsTheLowerLid) {
   const SampleHead a = sample(SampleTessellation::Template), b = sample(SampleTessellation::Target);
   const MeshPart &t = a.scene.meshes[0], &g = b.scene.meshes[0];
   const FitResult r = fitTemplate(t.positions, t.faces, a.landmarks, g.positions, g.faces, b.landmarks);
-  const TargetReadout readout(r, t.faces, g.positions, g.faces);
+  ReadoutOptions sides;
+  sides.keepSides = true;
+  const TargetReadout readout(r, t.faces, g.positions, g.faces, sides);
   int paired = 0;
   for (const ReadoutOpening& o : readout.openings()) paired += o.onTemplate && o.onTarget && o.targetVertices > 0;
   EXPECT_EQ(paired, 3);
@@ -189,7 +191,11 @@ TEST(TargetReadout, LipsThatMeetOnTheTemplateMeetOnTheTarget) {
         g.positions.row(v) -= (2.0 / 3.0) * gap * up.transpose();
   }
   const FitResult r = fitTemplate(t.positions, t.faces, a.landmarks, g.positions, g.faces, b.landmarks);
-  const TargetReadout readout(r, t.faces, g.positions, g.faces);
+  // Each side read from its own side (keepSides), so the target's lips take the template's motion
+  // each from its own lip: the upper lip comes down by the template's gap onto a nearer lower lip.
+  ReadoutOptions sides;
+  sides.keepSides = true;
+  const TargetReadout readout(r, t.faces, g.positions, g.faces, sides);
   const OpeningMap& onTemplate = readout.templateOpenings();
   const int m = onTemplate.find("mouth");
   ASSERT_GE(m, 0);
@@ -203,7 +209,7 @@ TEST(TargetReadout, LipsThatMeetOnTheTemplateMeetOnTheTarget) {
     if (onTemplate.opening[static_cast<size_t>(v)] == m && onTemplate.side[static_cast<size_t>(v)] == OpeningSide::Upper)
       close.row(v) = -gap * up.transpose();
   const double templateCrossing = openingCrossings(mouth, r.fitted, r.fitted + close, up);
-  ReadoutOptions open;
+  ReadoutOptions open = sides;
   open.seal = false;
   const TargetReadout unsealed(r, t.faces, g.positions, g.faces, open);
   const OpeningMap& onTarget = readout.targetOpenings();
