@@ -7,10 +7,10 @@
 ///   template components the fit placed (with the parts the mask left to the refine's shape term, such
 ///   as lids behind lashes and the sockets), so a target equal to the template reads every vertex back.
 /// - **Openings** (openings.h). The eyes and the mouth are found on the fitted template and on the
-///   target from their landmarks, and every vertex near one gets its side. A target vertex never reads
-///   a triangle lying wholly on the other side of its opening: the lower lid reads the lower lid, the
-///   lower lip the lower lip, though the other is nearer. An opening found on only one of the two
-///   meshes is reported and read as before there.
+///   target from their landmarks, and every vertex near one gets its side; they serve the seal and the
+///   self-check. With `keepSides`, a target vertex never reads a triangle lying wholly on the other side
+///   of its opening (the lower lid reads the lower lid though the upper one is nearer). An opening
+///   found on only one of the two meshes is reported and left out there.
 /// - **Seal.** Where the target has a hole at an opening (a boundary loop), an expression that would
 ///   push its upper margin below its lower one further than the template's own margins go (the
 ///   template's lips meet where the target's already touch) stops both margins where they meet: the
@@ -21,15 +21,14 @@
 ///   way instead.
 /// - **Cover.** Target regions the template does not reach (shoulders, the back of a bust) fade to no
 ///   motion between `coverNear` and `coverFar` of the target's diagonal.
-/// - **Separate parts** (eyeballs, teeth, gums, tongue joined into one OBJ with the skin): a connected
-///   component other than the largest, less than half covered by the skin read, follows the template
-///   part the fit carried at its place (its fitted centre within the component's radius plus 2 % of
-///   the diagonal) whose surface lies nearest the component. Per expression, the component moves by the
-///   rotation and translation that best carry the template part onto its expression, plus what that
-///   leaves of the part's motion (unless that is under `rigidTolerance` of it), read at each vertex's
-///   closest point on the part: an eyeball's look
-///   stays a turn whatever the eyeball's size, and the lower half of gums and teeth in one piece
-///   follows the jaw. Components with no such part read the skin.
+/// - **Separate parts** (eyeballs, teeth, gums, tongue, lashes joined into one OBJ with the skin): a
+///   connected component other than the largest follows the template part the fit carried at its place
+///   (its fitted centre within the component's radius plus 2 % of the diagonal) whose surface lies
+///   nearest the component, when that surface lies nearer than the skin read does; otherwise it reads
+///   the skin. Per expression, the component moves by the rotation and translation that best carry the
+///   template part onto its expression, plus what that leaves of the part's motion (unless that is under
+///   `rigidTolerance` of it), read at each vertex's closest point on the part: an eyeball's look stays a
+///   turn whatever the eyeball's size, and the lower half of gums and teeth in one piece follows the jaw.
 
 #include "core/base/progress.h"
 #include "core/mesh/polygons.h"
