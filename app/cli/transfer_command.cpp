@@ -214,7 +214,7 @@ int transfer(const TransferArgs& args) {
       readout =
           std::make_unique<TargetReadout>(r, tmpl.faces, target.positions, target.faces, readoutOptions, readoutProgress.get());
     std::unique_ptr<SelfCheck> selfCheck;
-    if (onTarget) selfCheck = std::make_unique<SelfCheck>(r, tmpl.faces, target.positions, target.faces, *readout);
+    if (onTarget) selfCheck = std::make_unique<SelfCheck>(r, target.positions, target.faces, *readout);
     std::unique_ptr<DeformationTransfer> gradients;
     if (args.method == "deformation") gradients = std::make_unique<DeformationTransfer>(r, tmpl.faces);
     const double readoutSeconds = seconds(readoutStart);
@@ -276,6 +276,7 @@ int transfer(const TransferArgs& args) {
           {"target_subdivision_levels", r.subdivisionLevels},
           {"margins", args.margins},
           {"margin_pins", r.marginPins},
+          {"margins_missing", r.marginsMissing},
           {"keep_sides", args.keepSides},
           {"refine", r.refine.solver},
           {"method", args.method}}},

@@ -145,19 +145,6 @@ Vec3 centroid(const MatrixX3d& V, const std::vector<int>& rows) {
   return rows.empty() ? c : Vec3(c / static_cast<double>(rows.size()));
 }
 
-double distanceToPolyline(const Vec3& p, const MatrixX3d& V, const std::vector<int>& line) {
-  double best = std::numeric_limits<double>::infinity();
-  for (size_t k = 0; k + 1 < line.size(); ++k) {
-    const Vec3 a = V.row(line[k]).transpose(), b = V.row(line[k + 1]).transpose();
-    const Vec3 ab = b - a;
-    const double len2 = ab.squaredNorm();
-    const double t = len2 > 0.0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
-    best = std::min(best, (a + t * ab - p).norm());
-  }
-  if (line.size() == 1) best = (V.row(line[0]).transpose() - p).norm();
-  return best;
-}
-
 }  // namespace
 
 OpeningMap findOpenings(const MatrixX3d& V, const PolygonList& F, const std::vector<std::pair<std::string, int>>& landmarks,
@@ -457,6 +444,64 @@ Vec3 marginPoint(const MarginCurve& curve, const MatrixX3d& V, size_t k, double 
   return V.row(curve.path[b]).transpose();
 }
 
+PolylinePoint nearestOnPolyline(const std::vector<int>& line, const MatrixX3d& V, const Vec3& p) {
+  PolylinePoint best;
+  if (line.size() == 1) best.point = V.row(line[0]).transpose();
+  double d = std::numeric_limits<double>::infinity();
+  for (size_t m = 0; m + 1 < line.size(); ++m) {
+    const Vec3 a = V.row(line[m]).transpose(), b = V.row(line[m + 1]).transpose();
+    const double t = std::clamp((p - a).dot(b - a) / std::max((b - a).squaredNorm(), 1e-300), 0.0, 1.0);
+    const Vec3 c = a + t * (b - a);
+    if ((c - p).norm() < d) {
+      d = (c - p).norm();
+      best = {m, t, c};
+    }
+  }
+  return best;
+}
+
+std::vector<double> marginHeights(const Opening& o, const MatrixX3d& V, const MatrixX3d* offsets, const Vec3& up) {
+  if (o.upperArc.empty() || o.lowerArc.size() < 2) return {};
+  // The two arcs posed, as rows of a small matrix: upper, then lower.
+  MatrixX3d posed(static_cast<Eigen::Index>(o.upperArc.size() + o.lowerArc.size()), 3);
+  std::vector<int> lower(o.lowerArc.size());
+  for (size_t k = 0; k < o.upperArc.size() + o.lowerArc.size(); ++k) {
+    const int v = k < o.upperArc.size() ? o.upperArc[k] : o.lowerArc[k - o.upperArc.size()];
+    posed.row(static_cast<Eigen::Index>(k)) = V.row(v);
+    if (offsets) posed.row(static_cast<Eigen::Index>(k)) += offsets->row(v);
+    if (k >= o.upperArc.size()) lower[k - o.upperArc.size()] = static_cast<int>(k);
+  }
+  std::vector<double> out(o.upperArc.size());
+  for (size_t k = 0; k < o.upperArc.size(); ++k) {
+    const Vec3 p = posed.row(static_cast<Eigen::Index>(k)).transpose();
+    out[k] = (p - nearestOnPolyline(lower, posed, p).point).dot(up);
+  }
+  return out;
+}
+
+int openingCrossings(const Opening& o, const MatrixX3d& rest, const MatrixX3d& posed, const Vec3& up) {
+  if (o.upperArc.size() < 3 || o.lowerArc.size() < 2) return 0;
+  const double tolerance = 0.02 * o.width;
+  const std::vector<double> before = marginHeights(o, rest, nullptr, up), after = marginHeights(o, posed, nullptr, up);
+  int count = 0;
+  for (size_t k = 1; k + 1 < o.upperArc.size(); ++k) count += after[k] < -tolerance && before[k] >= -tolerance;
+  return count;
+}
+
+Vec3 faceUp(const OpeningMap& openings) {
+  const int l = openings.find("eye_L"), r = openings.find("eye_R"), m = openings.find("mouth");
+  if (l < 0 || r < 0 || m < 0) return Vec3::UnitY();
+  const Vec3 eyes = 0.5 * (openings.openings[static_cast<size_t>(l)].centre + openings.openings[static_cast<size_t>(r)].centre);
+  const Vec3 up = eyes - openings.openings[static_cast<size_t>(m)].centre;
+  return up.norm() > 0.0 ? Vec3(up.normalized()) : Vec3::UnitY();
+}
+
+namespace {
+double distanceTo(const std::vector<int>& line, const MatrixX3d& V, const Vec3& p) {
+  return (nearestOnPolyline(line, V, p).point - p).norm();
+}
+}  // namespace
+
 double openingGap(const Opening& o, const MatrixX3d& V) {
   if (!o.upperArc.empty() && o.upperArc.size() >= 3 && o.lowerArc.size() >= 2) {
     // The middle half of the upper arc against the whole lower arc.
@@ -464,7 +509,7 @@ double openingGap(const Opening& o, const MatrixX3d& V) {
     double sum = 0.0;
     int count = 0;
     for (size_t k = m / 4; k <= (3 * m) / 4 && k < m; ++k) {
-      sum += distanceToPolyline(V.row(o.upperArc[k]).transpose(), V, o.lowerArc);
+      sum += distanceTo(o.lowerArc, V, V.row(o.upperArc[k]).transpose());
       ++count;
     }
     return count ? sum / count : 0.0;
@@ -475,7 +520,7 @@ double openingGap(const Opening& o, const MatrixX3d& V) {
   std::sort(lower.begin(), lower.end(),
             [&](int p, int q) { return (V.row(p).transpose() - a).dot(axis) < (V.row(q).transpose() - a).dot(axis); });
   double sum = 0.0;
-  for (int v : o.upperGap) sum += distanceToPolyline(V.row(v).transpose(), V, lower);
+  for (int v : o.upperGap) sum += distanceTo(lower, V, V.row(v).transpose());
   return o.upperGap.empty() ? 0.0 : sum / static_cast<double>(o.upperGap.size());
 }
 

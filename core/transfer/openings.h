@@ -89,6 +89,27 @@ struct MarginCurve {
 /// The point at `t` (0..1 of the length) along the part of `curve` between its landmarks `k` and k+1.
 [[nodiscard]] Vec3 marginPoint(const MarginCurve& curve, const MatrixX3d& V, size_t k, double t);
 
+/// The point of a polyline (rows of `V` in order) nearest `p`: its segment, the parameter along it, the point.
+struct PolylinePoint {
+  size_t segment = 0;
+  double t = 0.0;
+  Vec3 point = Vec3::Zero();
+};
+[[nodiscard]] PolylinePoint nearestOnPolyline(const std::vector<int>& line, const MatrixX3d& V, const Vec3& p);
+
+/// Heights of an opening's upper-arc vertices over its lower arc along `up`, on `V` plus `offsets`
+/// (none when null); empty without a boundary loop.
+[[nodiscard]] std::vector<double> marginHeights(const Opening& o, const MatrixX3d& V, const MatrixX3d* offsets, const Vec3& up);
+
+/// Upper-margin points of an opening with a boundary loop that pass below its lower margin along `up`
+/// on the posed mesh (by more than 2 % of the opening's width) and did not at rest: lips or lids
+/// passing through each other. 0 without a loop.
+[[nodiscard]] int openingCrossings(const Opening& o, const MatrixX3d& rest, const MatrixX3d& posed, const Vec3& up);
+
+/// The face's up direction from its openings: from the mouth's centre toward the eyes' middle (+Y
+/// when they are not all found).
+[[nodiscard]] Vec3 faceUp(const OpeningMap& openings);
+
 /// The gap of an opening on a posed mesh (`V` + offsets): the mean distance from the upper margin
 /// points to the lower ones' polyline (its boundary loop's arcs where it has one, else its margin
 /// landmarks), in the mesh's units.

@@ -20,46 +20,8 @@ const char* selfCheckRegionName(int region) {
   }
 }
 
-namespace {
-// Signed height of an upper-arc point over the lower arc's nearest point, along `up`.
-double heightOverLower(const Opening& o, const MatrixX3d& posed, size_t k, const Vec3& up) {
-  const Vec3 p = posed.row(o.upperArc[k]).transpose();
-  double best = std::numeric_limits<double>::infinity();
-  Vec3 closest = p;
-  for (size_t m = 0; m + 1 < o.lowerArc.size(); ++m) {
-    const Vec3 a = posed.row(o.lowerArc[m]).transpose(), b = posed.row(o.lowerArc[m + 1]).transpose();
-    const double t = std::clamp((p - a).dot(b - a) / std::max((b - a).squaredNorm(), 1e-300), 0.0, 1.0);
-    const Vec3 c = a + t * (b - a);
-    if ((c - p).norm() < best) {
-      best = (c - p).norm();
-      closest = c;
-    }
-  }
-  return (p - closest).dot(up);
-}
-}  // namespace
-
-int openingCrossings(const Opening& o, const MatrixX3d& rest, const MatrixX3d& posed, const Vec3& up) {
-  if (o.upperArc.size() < 3 || o.lowerArc.size() < 2) return 0;
-  const double tolerance = 0.02 * o.width;
-  int count = 0;
-  for (size_t k = 1; k + 1 < o.upperArc.size(); ++k)
-    count += heightOverLower(o, posed, k, up) < -tolerance && heightOverLower(o, rest, k, up) >= -tolerance;
-  return count;
-}
-
-Vec3 faceUp(const OpeningMap& openings) {
-  const int l = openings.find("eye_L"), r = openings.find("eye_R"), m = openings.find("mouth");
-  if (l < 0 || r < 0 || m < 0) return Vec3::UnitY();
-  const Vec3 eyes = 0.5 * (openings.openings[static_cast<size_t>(l)].centre + openings.openings[static_cast<size_t>(r)].centre);
-  const Vec3 up = eyes - openings.openings[static_cast<size_t>(m)].centre;
-  return up.norm() > 0.0 ? Vec3(up.normalized()) : Vec3::UnitY();
-}
-
-SelfCheck::SelfCheck(const FitResult& fit, const PolygonList& templateF, const MatrixX3d& targetV, const PolygonList& targetF,
-                     const TargetReadout& readout)
+SelfCheck::SelfCheck(const FitResult& fit, const MatrixX3d& targetV, const PolygonList& targetF, const TargetReadout& readout)
     : m_fit(fit), m_targetV(targetV), m_readout(readout), m_targetT(targetF.triangulate()) {
-  (void)templateF;
   if (m_targetT.rows() == 0) throw InvalidInput("self-check: the target has no faces");
   const TriangleIndex surface(targetV, m_targetT);
   const OpeningMap& openings = readout.targetOpenings();

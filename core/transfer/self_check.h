@@ -37,8 +37,7 @@ struct SelfCheckFigures {
 class SelfCheck {
  public:
   /// \param readout the read-out the target's offsets came from (its openings are used)
-  SelfCheck(const FitResult& fit, const PolygonList& templateF, const MatrixX3d& targetV, const PolygonList& targetF,
-            const TargetReadout& readout);
+  SelfCheck(const FitResult& fit, const MatrixX3d& targetV, const PolygonList& targetF, const TargetReadout& readout);
   ~SelfCheck();
   SelfCheck(const SelfCheck&) = delete;
   SelfCheck& operator=(const SelfCheck&) = delete;
@@ -58,14 +57,5 @@ class SelfCheck {
   std::vector<int> m_region;           // per checked vertex
   Vec3 m_up = Vec3::UnitY();
 };
-
-/// Upper-margin points of an opening with a boundary loop that pass below its lower margin along `up`
-/// on the posed mesh (by more than 2 % of the opening's width) and did not at rest: lips or lids
-/// passing through each other. 0 without a loop.
-[[nodiscard]] int openingCrossings(const Opening& o, const MatrixX3d& rest, const MatrixX3d& posed, const Vec3& up);
-
-/// The face's up direction from its openings: from the mouth's centre toward the eyes' middle (+Y
-/// when they are not all found).
-[[nodiscard]] Vec3 faceUp(const OpeningMap& openings);
 
 }  // namespace mien

@@ -4,7 +4,6 @@
 #include "core/mesh/normals.h"
 #include "core/spatial/point_index.h"
 #include "core/spatial/triangle_index.h"
-#include "core/transfer/self_check.h"
 
 #include <algorithm>
 #include <cmath>
@@ -16,54 +15,11 @@ namespace mien {
 
 namespace {
 
-// The lower arc's point nearest `p`: segment index and parameter along it.
-struct OnArc {
-  size_t segment = 0;
-  double t = 0.0;
-  Vec3 point = Vec3::Zero();
-};
-OnArc nearestOnArc(const std::vector<int>& arc, const MatrixX3d& V, const Vec3& p) {
-  OnArc best;
-  double d = std::numeric_limits<double>::infinity();
-  for (size_t m = 0; m + 1 < arc.size(); ++m) {
-    const Vec3 a = V.row(arc[m]).transpose(), b = V.row(arc[m + 1]).transpose();
-    const double t = std::clamp((p - a).dot(b - a) / std::max((b - a).squaredNorm(), 1e-300), 0.0, 1.0);
-    const Vec3 c = a + t * (b - a);
-    if ((c - p).norm() < d) {
-      d = (c - p).norm();
-      best = {m, t, c};
-    }
-  }
-  return best;
-}
-
 // Each vertex's share of a polyline's length from its start.
 std::vector<double> shares(const std::vector<int>& arc, const MatrixX3d& V) {
   std::vector<double> out(arc.size(), 0.0);
   for (size_t k = 1; k < arc.size(); ++k) out[k] = out[k - 1] + (V.row(arc[k]) - V.row(arc[k - 1])).norm();
   for (double& x : out) x /= std::max(out.back(), 1e-300);
-  return out;
-}
-
-// Heights of an opening's upper-arc vertices over its lower arc, along `up`, on `V` (+ `offsets` when given).
-std::vector<double> heights(const Opening& o, const MatrixX3d& V, const MatrixX3d* offsets, const Vec3& up) {
-  MatrixX3d posed(static_cast<Eigen::Index>(o.upperArc.size() + o.lowerArc.size()), 3);
-  std::vector<int> lower(o.lowerArc.size());
-  for (size_t k = 0; k < o.upperArc.size(); ++k) {
-    posed.row(static_cast<Eigen::Index>(k)) = V.row(o.upperArc[k]);
-    if (offsets) posed.row(static_cast<Eigen::Index>(k)) += offsets->row(o.upperArc[k]);
-  }
-  for (size_t k = 0; k < o.lowerArc.size(); ++k) {
-    const auto r = static_cast<Eigen::Index>(o.upperArc.size() + k);
-    posed.row(r) = V.row(o.lowerArc[k]);
-    if (offsets) posed.row(r) += offsets->row(o.lowerArc[k]);
-    lower[k] = static_cast<int>(r);
-  }
-  std::vector<double> out(o.upperArc.size());
-  for (size_t k = 0; k < o.upperArc.size(); ++k) {
-    const Vec3 p = posed.row(static_cast<Eigen::Index>(k)).transpose();
-    out[k] = (p - nearestOnArc(lower, posed, p).point).dot(up);
-  }
   return out;
 }
 
@@ -98,6 +54,7 @@ TargetReadout::TargetReadout(const FitResult& fit, const PolygonList& templateF,
   if (!(options.openingReach > 0.0) || !(options.rigidTolerance >= 0.0))
     throw InvalidInput("target readout: needs a positive opening reach and a rigid tolerance of at least 0");
   const auto n = static_cast<int>(fit.fitted.rows());
+  m_templateVertices = fit.fitted.rows();
   // The surface read: the fitted part, or every component the fit placed.
   std::vector<char> read = fit.mask;
   if (options.wholeComponents && !fit.mask.empty()) {
@@ -301,13 +258,13 @@ TargetReadout::TargetReadout(const FitResult& fit, const PolygonList& templateF,
       if (o.upperArc.size() < 3 || o.lowerArc.size() < 2 || m_templateOpenings.find(o.name) < 0) continue;
       Seal seal;
       seal.opening = static_cast<int>(b);
-      seal.restHeight = heights(o, targetV, nullptr, m_up);
+      seal.restHeight = marginHeights(o, targetV, nullptr, m_up);
       seal.along = shares(o.upperArc, targetV);
       if (const int a = m_templateOpenings.find(o.name); a >= 0) {
         const Opening& t = m_templateOpenings.openings[static_cast<size_t>(a)];
         if (t.upperArc.size() >= 3 && t.lowerArc.size() >= 2) {
           seal.templateOpening = a;
-          seal.templateRest = heights(t, fit.fitted, nullptr, m_up);
+          seal.templateRest = marginHeights(t, fit.fitted, nullptr, m_up);
           seal.templateAlong = shares(t.upperArc, fit.fitted);
         }
       }
@@ -339,7 +296,7 @@ void TargetReadout::sealOpenings(MatrixX3d& out, const MatrixX3d& fittedDeltas) 
     std::vector<double> templatePosed;
     if (seal.templateOpening >= 0)
       templatePosed =
-          heights(m_templateOpenings.openings[static_cast<size_t>(seal.templateOpening)], m_fitted, &fittedDeltas, m_up);
+          marginHeights(m_templateOpenings.openings[static_cast<size_t>(seal.templateOpening)], m_fitted, &fittedDeltas, m_up);
     for (size_t k = 0; k < allowed.size(); ++k) {
       allowed[k] = std::min(seal.restHeight[k], 0.0);
       if (!templatePosed.empty()) {
@@ -363,7 +320,7 @@ void TargetReadout::sealOpenings(MatrixX3d& out, const MatrixX3d& fittedDeltas) 
     std::map<int, double> correction;  // arc vertex -> move along up
     for (size_t k = 1; k + 1 < nu; ++k) {
       const Vec3 p = posed.row(static_cast<Eigen::Index>(k)).transpose();
-      const OnArc at = nearestOnArc(lower, posed, p);
+      const PolylinePoint at = nearestOnPolyline(lower, posed, p);
       const double h = (p - at.point).dot(m_up);
       if (h >= allowed[k]) continue;
       const double half = 0.5 * (allowed[k] - h);
@@ -390,7 +347,7 @@ void TargetReadout::sealOpenings(MatrixX3d& out, const MatrixX3d& fittedDeltas) 
     pose();
     for (size_t k = 1; k + 1 < nu; ++k) {
       const Vec3 p = posed.row(static_cast<Eigen::Index>(k)).transpose();
-      const double h = (p - nearestOnArc(lower, posed, p).point).dot(m_up);
+      const double h = (p - nearestOnPolyline(lower, posed, p).point).dot(m_up);
       if (h < allowed[k]) out.row(o.upperArc[k]) += (allowed[k] - h) * m_up.transpose();
     }
   }
@@ -500,7 +457,7 @@ void TargetReadout::findParts(const FitResult& fit, const PolygonList& templateF
 }
 
 MatrixX3d TargetReadout::apply(const MatrixX3d& fittedDeltas) const {
-  if (fittedDeltas.rows() < m_triangles.maxCoeff() + 1 || (!m_parts.empty() && fittedDeltas.rows() != m_fitted.rows()))
+  if (fittedDeltas.rows() != m_templateVertices)
     throw InvalidInput("target readout: the offsets do not match the fitted template");
   MatrixX3d out(static_cast<Eigen::Index>(m_points.size()), 3);
   for (size_t j = 0; j < m_points.size(); ++j) {

@@ -99,8 +99,9 @@ class TargetReadout {
                  double near, Progress* progress);
 
   ReadoutOptions m_options;
-  MatrixX3d m_fitted;   // the fitted template (for the parts)
-  MatrixX3d m_targetV;  // the target's vertices (for the parts)
+  Eigen::Index m_templateVertices = 0;  // rows the offsets must have
+  MatrixX3d m_fitted;                   // the fitted template (for the parts)
+  MatrixX3d m_targetV;                  // the target's vertices (for the parts)
   std::vector<Part> m_parts;
   int m_unmatched = 0;
   MatrixX3i m_triangles;               // the triangles read (template vertex ids)

@@ -440,7 +440,7 @@ void TransferDock::transferAll() {
     MeshPart& dest = out->meshes.front();
     SubProgress readoutProgress(progress, 0.0, 0.3);
     const TargetReadout readout(*fit.result, tmpl.faces, dest.positions, dest.faces, ReadoutOptions{}, readoutProgress.get());
-    const SelfCheck check(*fit.result, tmpl.faces, dest.positions, dest.faces, readout);
+    const SelfCheck check(*fit.result, dest.positions, dest.faces, readout);
     auto checks = std::make_shared<std::map<std::string, SelfCheckFigures>>();
     std::unique_ptr<DeformationTransfer> gradients;
     if (deformation) gradients = std::make_unique<DeformationTransfer>(*fit.result, tmpl.faces);

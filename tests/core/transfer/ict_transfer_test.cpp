@@ -192,7 +192,7 @@ TEST(IctTransfer, OntoFacecap) {
         fitTemplate(d.neutral.positions, d.neutral.faces, d.landmarks, target.positions, target.faces, landmarks.landmarks, o);
     EXPECT_EQ(r.refine.after.count(), 0);
     const TargetReadout readout(r, d.neutral.faces, target.positions, target.faces);
-    const SelfCheck check(r, d.neutral.faces, target.positions, target.faces, readout);
+    const SelfCheck check(r, target.positions, target.faces, readout);
     std::printf(
         "ICT -> facecap (asked %s, result from %s): landmark RMS %.3f cm, %d fitted vertices, fold-overs %d -> %d, residual mean "
         "%.3f %%\n",
