@@ -82,7 +82,10 @@ LandmarkSet landmarksFrom(const json& j, const std::string& path) {
   auto bad = [&](const std::string& why) -> LandmarkSet { throw IoError(path, "damaged project: " + why); };
   if (!j.is_object() || !j.contains("landmarks") || !j["landmarks"].is_array()) return bad("a landmark set is malformed");
   LandmarkSet set;
-  set.schema = j.value("schema", "");
+  if (j.contains("schema")) {
+    if (!j["schema"].is_string()) return bad("a landmark set's schema is not a name");
+    set.schema = j["schema"].get<std::string>();
+  }
   for (const auto& e : j["landmarks"]) {
     if (!e.is_object() || !e.contains("name") || !e["name"].is_string()) return bad("a landmark has no name");
     Landmark l;
@@ -174,7 +177,9 @@ Project loadProject(const std::string& path, Progress* progress) {
     throw IoError(path, "damaged project: not valid JSON");
   }
   checkpoint(progress, 0.05, "reading project");
-  if (!j.is_object() || j.value("format", "") != "mien-project") throw IoError(path, "not a Mien project file");
+  // Members are checked for their type before they are read: the JSON library throws its own
+  // exception for a "format" that is a number, and a damaged file gets a message, not a crash.
+  if (!j.is_object() || !j.contains("format") || j["format"] != "mien-project") throw IoError(path, "not a Mien project file");
   if (!j.contains("version") || !j["version"].is_number_integer()) throw IoError(path, "damaged project: no format version");
   const int version = j["version"].get<int>();
   if (version > kProjectFormatVersion)
