@@ -826,14 +826,17 @@ CHINESE.update({
 
 GERMAN.update({
     "Affine + Shepard": "Affin + Shepard",
-    "How landmark motion spreads to the other vertices: a thin-plate spline (default), the inverse-distance blend, or the best affine motion plus the inverse-distance blend of the rest":
-        "Wie sich die Bewegung der Landmarken auf die übrigen Punkte verteilt: ein Thin-Plate-Spline (Standard), die Mischung nach inverser Entfernung oder die beste affine Bewegung plus die Mischung des Rests nach inverser Entfernung",
+    "How landmark motion spreads to the other vertices: the best affine motion plus the inverse-distance blend of the rest (default: keeps the lids' edges where they belong), a thin-plate spline, or the inverse-distance blend alone":
+        "Wie sich die Bewegung der Landmarken auf die übrigen Punkte verteilt: die beste affine Bewegung plus die Mischung des Rests nach inverser Entfernung (Standard: hält die Lidränder an ihrem Platz), ein Thin-Plate-Spline oder die Mischung nach inverser Entfernung allein",
+    "\nField: thin-plate (the field chosen left %n fold-overs)": ("\nFeld: Thin-Plate (das gewählte Feld ließ %n Überfaltung zurück)",
+                                                                 "\nFeld: Thin-Plate (das gewählte Feld ließ %n Überfaltungen zurück)"),
 })
 
 CHINESE.update({
     "Affine + Shepard": "仿射 + Shepard",
-    "How landmark motion spreads to the other vertices: a thin-plate spline (default), the inverse-distance blend, or the best affine motion plus the inverse-distance blend of the rest":
-        "地标运动如何扩散到其他顶点：薄板样条（默认）、反距离混合，或最佳仿射运动加上其余部分的反距离混合",
+    "How landmark motion spreads to the other vertices: the best affine motion plus the inverse-distance blend of the rest (default: keeps the lids' edges where they belong), a thin-plate spline, or the inverse-distance blend alone":
+        "地标运动如何扩散到其他顶点：最佳仿射运动加上其余部分的反距离混合（默认：让眼睑边缘保持在原位）、薄板样条，或仅反距离混合",
+    "\nField: thin-plate (the field chosen left %n fold-overs)": ("\n场：薄板样条（所选的场留下了 %n 处翻折）",),
 })
 
 

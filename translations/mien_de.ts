@@ -428,184 +428,189 @@
         <translation>Shepard</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="93" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="91" />
+        <source>How landmark motion spreads to the other vertices: the best affine motion plus the inverse-distance blend of the rest (default: keeps the lids' edges where they belong), a thin-plate spline, or the inverse-distance blend alone</source>
+        <translation>Wie sich die Bewegung der Landmarken auf die übrigen Punkte verteilt: die beste affine Bewegung plus die Mischung des Rests nach inverser Entfernung (Standard: hält die Lidränder an ihrem Platz), ein Thin-Plate-Spline oder die Mischung nach inverser Entfernung allein</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/transfer_docks.cpp" line="95" />
         <source>Eigen (fast)</source>
         <translation>Eigen (schnell)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="93" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="95" />
         <source>Ceres (barrier)</source>
         <translation>Ceres (Barriere)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="93" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="95" />
         <source>None</source>
         <translation>Keine</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="94" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="96" />
         <source>Remove fold-overs while keeping the template's shape; Ceres adds a barrier against inverted triangles</source>
         <translation>Überfaltungen entfernen und die Form der Vorlage bewahren; Ceres fügt eine Barriere gegen umgeklappte Dreiecke hinzu</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="95" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="97" />
         <source>Map</source>
         <translation>Abbildung</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="96" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="98" />
         <source>Field</source>
         <translation>Feld</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="97" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="99" />
         <source>Refine</source>
         <translation>Verfeinern</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="99" />
-        <location filename="../widgets/docks/transfer_docks.cpp" line="192" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="101" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="194" />
         <source>Fit</source>
         <translation>Anpassen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="100" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="102" />
         <source>Fit the template to the target: align, displacement field, map, order check, refine (Ctrl+Shift+F)</source>
         <translation>Die Vorlage an das Ziel anpassen: ausrichten, Verschiebungsfeld, abbilden, Reihenfolge prüfen, verfeinern (Strg+Umschalt+F)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="101" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="103" />
         <source>Ctrl+Shift+F</source>
         <translation>Ctrl+Shift+F</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="106" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="108" />
         <source>Show the fitted template in the target view</source>
         <translation>Die angepasste Vorlage in der Zielansicht zeigen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="107" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="109" />
         <source>Colour the target by its distance to the fit</source>
         <translation>Das Ziel nach seinem Abstand zur Anpassung einfärben</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="110" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="112" />
         <source>Colour the template by the fitted part</source>
         <translation>Die Vorlage nach dem angepassten Teil einfärben</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="112" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="114" />
         <source>1 where the template is fitted to the target, 0 where it follows (mouth and eye sockets, separate parts)</source>
         <translation>1, wo die Vorlage an das Ziel angepasst wird, 0, wo sie mitgeführt wird (Mund- und Augenhöhlen, getrennte Teile)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="115" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="117" />
         <source>Exclude Selection</source>
         <translation>Auswahl ausschließen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="116" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="118" />
         <source>Leave the vertices selected on the template (brush: B) out of the fit</source>
         <translation>Die auf der Vorlage ausgewählten Punkte (Pinsel: B) nicht anpassen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="117" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="119" />
         <source>Include Selection</source>
         <translation>Auswahl einschließen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="118" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="120" />
         <source>Fit the vertices selected on the template even where the automatic mask left them out</source>
         <translation>Die auf der Vorlage ausgewählten Punkte anpassen, auch wo die automatische Maske sie ausließ</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="119" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="121" />
         <source>Clear Edits</source>
         <translation>Änderungen verwerfen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="120" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="122" />
         <source>Back to the automatic mask</source>
         <translation>Zurück zur automatischen Maske</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="126" />
-        <location filename="../widgets/docks/transfer_docks.cpp" line="129" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="128" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="131" />
         <source>Select template vertices first (brush select, B, in the template view)</source>
         <translation>Zuerst Punkte der Vorlage auswählen (Pinselauswahl, B, in der Vorlagenansicht)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="134" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="136" />
         <source>Fix by hand: tool C, drag in the target view</source>
         <translation>Von Hand korrigieren: Werkzeug C, in der Zielansicht ziehen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="136" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="138" />
         <source>Clear Pins</source>
         <translation>Nadeln entfernen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="137" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="139" />
         <source>Remove every manual fix and re-fit</source>
         <translation>Alle Korrekturen von Hand entfernen und neu anpassen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="145" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="147" />
         <source>Fold-overs left (click to frame):</source>
         <translation>Verbleibende Überfaltungen (Klick passt ein):</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="180" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="182" />
         <source>Exclude %1 vertices from the fit</source>
         <translation>%1 Punkte von der Anpassung ausschließen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="180" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="182" />
         <source>Include %1 vertices in the fit</source>
         <translation>%1 Punkte in die Anpassung einschließen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="189" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="191" />
         <source>Clear the fit mask edits</source>
         <translation>Änderungen der Anpassungsmaske verwerfen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="198" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="200" />
         <source>Pin vertex %1</source>
         <translation>Punkt %1 festheften</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="204" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="206" />
         <source>Remove the pin of vertex %1</source>
         <translation>Die Nadel von Punkt %1 entfernen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="209" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="211" />
         <source>Clear the pins</source>
         <translation>Die Nadeln entfernen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="217" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="219" />
         <source>Import a template and a target first</source>
         <translation>Zuerst eine Vorlage und ein Ziel importieren</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="243" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="245" />
         <source>Fitting</source>
         <translation>Passe an</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="259" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="261" />
         <source>Fitted: %1 fold-overs before the refine, %2 after</source>
         <translation>Angepasst: %1 Überfaltungen vor dem Verfeinern, %2 danach</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="278" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="280" />
         <source>Not fitted yet. Place landmarks on both meshes (at least four named alike), then Fit.</source>
         <translation>Noch nicht angepasst. Landmarken auf beiden Netzen setzen (mindestens vier gleichnamige), dann Anpassen.</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="287" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="289" />
         <source>%1 landmark pairs, RMS %2 after alignment
 %3 of %4 template vertices fitted, %5 carried rigidly
 fold-overs: %6 before the refine, %7 after (%8)
@@ -617,8 +622,16 @@ residual: mean %9 %, max %10 % of the target's diagonal
 Restabstand: Mittel %9 %, Maximum %10 % der Zieldiagonale
 %11 s</translation>
     </message>
-    <message>
+    <message numerus="yes">
         <location filename="../widgets/docks/transfer_docks.cpp" line="305" />
+        <source>
+Field: thin-plate (the field chosen left %n fold-overs)</source>
+        <translation><numerusform>
+Feld: Thin-Plate (das gewählte Feld ließ %n Überfaltung zurück)</numerusform><numerusform>
+Feld: Thin-Plate (das gewählte Feld ließ %n Überfaltungen zurück)</numerusform></translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/transfer_docks.cpp" line="309" />
         <source>
 Mask edits: %1 vertices excluded, %2 included</source>
         <translation>
@@ -626,7 +639,7 @@ Maskenänderungen: %1 Punkte ausgeschlossen, %2 eingeschlossen</translation>
     </message>
     <message>
         <location filename="../widgets/docks/transfer_docks.cpp" line="61" />
-        <location filename="../widgets/docks/transfer_docks.cpp" line="309" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="313" />
         <source>fitted part</source>
         <translation>angepasster Teil</translation>
     </message>
@@ -661,17 +674,12 @@ Maskenänderungen: %1 Punkte ausgeschlossen, %2 eingeschlossen</translation>
         <translation>Affin + Shepard</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="91" />
-        <source>How landmark motion spreads to the other vertices: a thin-plate spline (default), the inverse-distance blend, or the best affine motion plus the inverse-distance blend of the rest</source>
-        <translation>Wie sich die Bewegung der Landmarken auf die übrigen Punkte verteilt: ein Thin-Plate-Spline (Standard), die Mischung nach inverser Entfernung oder die beste affine Bewegung plus die Mischung des Rests nach inverser Entfernung</translation>
-    </message>
-    <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="301" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="303" />
         <source> (re-fit from the %1 stage, the earlier ones reused)</source>
         <translation> (neu angepasst ab der Stufe %1, die früheren wiederverwendet)</translation>
     </message>
     <message numerus="yes">
-        <location filename="../widgets/docks/transfer_docks.cpp" line="302" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="306" />
         <source>
 %n pinned vertices (Fix Correspondence tool, C)</source>
         <translation><numerusform>
@@ -679,19 +687,19 @@ Maskenänderungen: %1 Punkte ausgeschlossen, %2 eingeschlossen</translation>
 %n festgeheftete Punkte (Werkzeug Korrespondenz korrigieren, C)</numerusform></translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="303" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="307" />
         <source>
 Stale: a mesh, a landmark, the mask or a pin changed since. Fit again.</source>
         <translation>
 Veraltet: seitdem hat sich ein Netz, eine Landmarke, die Maske oder eine Nadel geändert. Erneut anpassen.</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="317" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="321" />
         <source>vertex %1</source>
         <translation>Punkt %1</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="339" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="343" />
         <source>distance to the fit (fraction of the diagonal)</source>
         <translation>Abstand zur Anpassung (Anteil der Diagonale)</translation>
     </message>
@@ -3327,138 +3335,138 @@ Navigation: Alt+links oder mittlere Maustaste ziehen dreht, Alt+Mitte oder Umsch
 <context>
     <name>mien::widgets::TransferDock</name>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="346" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="350" />
         <source>Transfer</source>
         <translation>Übertragung</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="353" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="357" />
         <source>Delta (seed)</source>
         <translation>Versatz (wie in der Arbeit)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="353" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="357" />
         <source>Deformation transfer</source>
         <translation>Deformationsübertragung</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="354" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="358" />
         <source>Delta: the template's offsets, turned and scaled locally. Deformation transfer: its triangles' deformations</source>
         <translation>Versatz: die Versätze der Vorlage, lokal gedreht und skaliert. Deformationsübertragung: die Verformungen ihrer Dreiecke</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="355" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="359" />
         <source>Method</source>
         <translation>Verfahren</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="357" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="361" />
         <source>Transfer All Expressions</source>
         <translation>Alle Ausdrücke übertragen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="358" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="362" />
         <source>Copy every blend shape of the template onto the target as the project's result mesh</source>
         <translation>Alle Blendshapes der Vorlage als Ergebnisnetz des Projekts auf das Ziel kopieren</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="361" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="365" />
         <source>The expressions; the weight previews the selected one on both views</source>
         <translation>Die Ausdrücke; das Gewicht zeigt den gewählten in beiden Ansichten</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="366" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="370" />
         <source>Weight of the selected expression on the template and the result</source>
         <translation>Gewicht des gewählten Ausdrucks auf Vorlage und Ergebnis</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="367" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="371" />
         <source>Play</source>
         <translation>Abspielen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="369" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="373" />
         <source>Play neutral -&gt; expression -&gt; neutral</source>
         <translation>Neutral -&gt; Ausdruck -&gt; neutral abspielen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="373" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="377" />
         <source>Colour by motion</source>
         <translation>Nach Bewegung einfärben</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="374" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="378" />
         <source>Colour both meshes by how far each vertex moves in the selected expression</source>
         <translation>Beide Netze danach einfärben, wie weit sich jeder Punkt im gewählten Ausdruck bewegt</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="376" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="380" />
         <source>Colour the template by the self-check</source>
         <translation>Die Vorlage nach der Selbstprüfung einfärben</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="378" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="382" />
         <source>Colour the template by how far the target's result, read back onto the fitted template, differs from the fitted template's own (% of the head's size): where the read-out lost motion</source>
         <translation>Die Vorlage danach einfärben, wie weit das Ergebnis des Ziels, auf die angepasste Vorlage zurückgelesen, von dem der angepassten Vorlage abweicht (% der Kopfgröße): wo das Auslesen Bewegung verlor</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="383" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="387" />
         <source>The self-check of the selected expression: no ground truth needed</source>
         <translation>Die Selbstprüfung des gewählten Ausdrucks: ohne Referenz</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="423" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="427" />
         <source>Result: %1 expressions on the target (export it with File &gt; Export, mesh Result)</source>
         <translation>Ergebnis: %1 Ausdrücke auf dem Ziel (Export über Datei &gt; Exportieren, Netz Ergebnis)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="425" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="429" />
         <source>Fit first, then transfer the expressions</source>
         <translation>Zuerst anpassen, dann die Ausdrücke übertragen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="431" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="435" />
         <source>The fit is missing or stale: Fit in the Correspondence panel first</source>
         <translation>Die Anpassung fehlt oder ist veraltet: zuerst im Bedienfeld Korrespondenz anpassen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="437" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="441" />
         <source>Transferring</source>
         <translation>Übertrage</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="467" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="471" />
         <source>Transferred %1 expressions</source>
         <translation>%1 Ausdrücke übertragen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="471" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="475" />
         <source>Transfer %1 expressions</source>
         <translation>%1 Ausdrücke übertragen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="488" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="492" />
         <source>Self-check: read back from the target, the result differs from the fitted template's by %1 % (eyes), %2 % (mouth), %3 % (rest) of the head's size on average, %4 % at most.</source>
         <translation>Selbstprüfung: vom Ziel zurückgelesen weicht das Ergebnis von dem der angepassten Vorlage im Mittel um %1 % (Augen), %2 % (Mund), %3 % (Rest) der Kopfgröße ab, höchstens um %4 %.</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="495" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="499" />
         <source>Eyes open to %1 % and %2 % of the neutral (fitted template: %3 % and %4 %).</source>
         <translation>Die Augen öffnen sich zu %1 % und %2 % des neutralen Zustands (angepasste Vorlage: %3 % und %4 %).</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="500" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="504" />
         <source>The lips pass through each other at %1 points.</source>
         <translation>Die Lippen durchdringen einander an %1 Punkten.</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="516" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="520" />
         <source>%1: self-check, % of the head's size</source>
         <translation>%1: Selbstprüfung, % der Kopfgröße</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="518" />
-        <location filename="../widgets/docks/transfer_docks.cpp" line="530" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="522" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="534" />
         <source>%1: motion</source>
         <translation>%1: Bewegung</translation>
     </message>

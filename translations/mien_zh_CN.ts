@@ -428,184 +428,189 @@
         <translation>Shepard</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="93" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="91" />
+        <source>How landmark motion spreads to the other vertices: the best affine motion plus the inverse-distance blend of the rest (default: keeps the lids' edges where they belong), a thin-plate spline, or the inverse-distance blend alone</source>
+        <translation>地标运动如何扩散到其他顶点：最佳仿射运动加上其余部分的反距离混合（默认：让眼睑边缘保持在原位）、薄板样条，或仅反距离混合</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/transfer_docks.cpp" line="95" />
         <source>Eigen (fast)</source>
         <translation>Eigen（快速）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="93" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="95" />
         <source>Ceres (barrier)</source>
         <translation>Ceres（屏障）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="93" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="95" />
         <source>None</source>
         <translation>无</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="94" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="96" />
         <source>Remove fold-overs while keeping the template's shape; Ceres adds a barrier against inverted triangles</source>
         <translation>在保持模板形状的同时消除折叠；Ceres 额外加入防止三角形翻转的屏障</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="95" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="97" />
         <source>Map</source>
         <translation>映射</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="96" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="98" />
         <source>Field</source>
         <translation>位移场</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="97" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="99" />
         <source>Refine</source>
         <translation>优化</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="99" />
-        <location filename="../widgets/docks/transfer_docks.cpp" line="192" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="101" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="194" />
         <source>Fit</source>
         <translation>拟合</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="100" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="102" />
         <source>Fit the template to the target: align, displacement field, map, order check, refine (Ctrl+Shift+F)</source>
         <translation>将模板拟合到目标：对齐、位移场、映射、顺序检查、优化（Ctrl+Shift+F）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="101" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="103" />
         <source>Ctrl+Shift+F</source>
         <translation>Ctrl+Shift+F</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="106" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="108" />
         <source>Show the fitted template in the target view</source>
         <translation>在目标视图中显示拟合后的模板</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="107" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="109" />
         <source>Colour the target by its distance to the fit</source>
         <translation>按到拟合结果的距离为目标着色</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="110" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="112" />
         <source>Colour the template by the fitted part</source>
         <translation>按拟合部分为模板着色</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="112" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="114" />
         <source>1 where the template is fitted to the target, 0 where it follows (mouth and eye sockets, separate parts)</source>
         <translation>1 表示模板拟合到目标的部分，0 表示跟随的部分（口腔、眼窝、独立部件）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="115" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="117" />
         <source>Exclude Selection</source>
         <translation>排除所选</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="116" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="118" />
         <source>Leave the vertices selected on the template (brush: B) out of the fit</source>
         <translation>将模板上所选的顶点（笔刷：B）排除在拟合之外</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="117" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="119" />
         <source>Include Selection</source>
         <translation>包含所选</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="118" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="120" />
         <source>Fit the vertices selected on the template even where the automatic mask left them out</source>
         <translation>即使自动遮罩排除了，也拟合模板上所选的顶点</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="119" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="121" />
         <source>Clear Edits</source>
         <translation>清除修改</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="120" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="122" />
         <source>Back to the automatic mask</source>
         <translation>恢复自动遮罩</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="126" />
-        <location filename="../widgets/docks/transfer_docks.cpp" line="129" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="128" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="131" />
         <source>Select template vertices first (brush select, B, in the template view)</source>
         <translation>请先选择模板顶点（在模板视图中使用笔刷选择，B）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="134" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="136" />
         <source>Fix by hand: tool C, drag in the target view</source>
         <translation>手动修正：工具 C，在目标视图中拖动</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="136" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="138" />
         <source>Clear Pins</source>
         <translation>清除图钉</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="137" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="139" />
         <source>Remove every manual fix and re-fit</source>
         <translation>移除所有手动修正并重新拟合</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="145" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="147" />
         <source>Fold-overs left (click to frame):</source>
         <translation>剩余折叠（点击可框选）：</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="180" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="182" />
         <source>Exclude %1 vertices from the fit</source>
         <translation>从拟合中排除 %1 个顶点</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="180" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="182" />
         <source>Include %1 vertices in the fit</source>
         <translation>将 %1 个顶点纳入拟合</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="189" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="191" />
         <source>Clear the fit mask edits</source>
         <translation>清除拟合遮罩的修改</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="198" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="200" />
         <source>Pin vertex %1</source>
         <translation>固定顶点 %1</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="204" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="206" />
         <source>Remove the pin of vertex %1</source>
         <translation>移除顶点 %1 的图钉</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="209" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="211" />
         <source>Clear the pins</source>
         <translation>清除图钉</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="217" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="219" />
         <source>Import a template and a target first</source>
         <translation>请先导入模板和目标</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="243" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="245" />
         <source>Fitting</source>
         <translation>正在拟合</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="259" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="261" />
         <source>Fitted: %1 fold-overs before the refine, %2 after</source>
         <translation>拟合完成：优化前 %1 处折叠，优化后 %2 处</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="278" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="280" />
         <source>Not fitted yet. Place landmarks on both meshes (at least four named alike), then Fit.</source>
         <translation>尚未拟合。请在两个网格上放置特征点（至少四个同名），然后拟合。</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="287" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="289" />
         <source>%1 landmark pairs, RMS %2 after alignment
 %3 of %4 template vertices fitted, %5 carried rigidly
 fold-overs: %6 before the refine, %7 after (%8)
@@ -617,8 +622,15 @@ residual: mean %9 %, max %10 % of the target's diagonal
 残差：平均 %9 %，最大 %10 %（目标对角线）
 %11 秒</translation>
     </message>
-    <message>
+    <message numerus="yes">
         <location filename="../widgets/docks/transfer_docks.cpp" line="305" />
+        <source>
+Field: thin-plate (the field chosen left %n fold-overs)</source>
+        <translation><numerusform>
+场：薄板样条（所选的场留下了 %n 处翻折）</numerusform></translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/transfer_docks.cpp" line="309" />
         <source>
 Mask edits: %1 vertices excluded, %2 included</source>
         <translation>
@@ -626,7 +638,7 @@ Mask edits: %1 vertices excluded, %2 included</source>
     </message>
     <message>
         <location filename="../widgets/docks/transfer_docks.cpp" line="61" />
-        <location filename="../widgets/docks/transfer_docks.cpp" line="309" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="313" />
         <source>fitted part</source>
         <translation>拟合部分</translation>
     </message>
@@ -661,36 +673,31 @@ Mask edits: %1 vertices excluded, %2 included</source>
         <translation>仿射 + Shepard</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="91" />
-        <source>How landmark motion spreads to the other vertices: a thin-plate spline (default), the inverse-distance blend, or the best affine motion plus the inverse-distance blend of the rest</source>
-        <translation>地标运动如何扩散到其他顶点：薄板样条（默认）、反距离混合，或最佳仿射运动加上其余部分的反距离混合</translation>
-    </message>
-    <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="301" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="303" />
         <source> (re-fit from the %1 stage, the earlier ones reused)</source>
         <translation>（从%1阶段重新拟合，复用之前的阶段）</translation>
     </message>
     <message numerus="yes">
-        <location filename="../widgets/docks/transfer_docks.cpp" line="302" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="306" />
         <source>
 %n pinned vertices (Fix Correspondence tool, C)</source>
         <translation><numerusform>
 %n 个固定顶点（修正对应关系工具，C）</numerusform></translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="303" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="307" />
         <source>
 Stale: a mesh, a landmark, the mask or a pin changed since. Fit again.</source>
         <translation>
 已过期：此后网格、特征点、遮罩或图钉有改动。请重新拟合。</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="317" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="321" />
         <source>vertex %1</source>
         <translation>顶点 %1</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="339" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="343" />
         <source>distance to the fit (fraction of the diagonal)</source>
         <translation>到拟合结果的距离（对角线比例）</translation>
     </message>
@@ -3326,138 +3333,138 @@ Navigation: Alt+left or middle drag orbits, Alt+middle or Shift+middle pans, the
 <context>
     <name>mien::widgets::TransferDock</name>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="346" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="350" />
         <source>Transfer</source>
         <translation>迁移</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="353" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="357" />
         <source>Delta (seed)</source>
         <translation>位移（论文方法）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="353" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="357" />
         <source>Deformation transfer</source>
         <translation>形变迁移</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="354" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="358" />
         <source>Delta: the template's offsets, turned and scaled locally. Deformation transfer: its triangles' deformations</source>
         <translation>位移：模板的偏移，经局部旋转和缩放。形变迁移：模板三角形的形变</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="355" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="359" />
         <source>Method</source>
         <translation>方法</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="357" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="361" />
         <source>Transfer All Expressions</source>
         <translation>迁移全部表情</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="358" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="362" />
         <source>Copy every blend shape of the template onto the target as the project's result mesh</source>
         <translation>将模板的所有混合形状复制到目标，作为项目的结果网格</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="361" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="365" />
         <source>The expressions; the weight previews the selected one on both views</source>
         <translation>表情列表；权重在两个视图中预览所选表情</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="366" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="370" />
         <source>Weight of the selected expression on the template and the result</source>
         <translation>所选表情在模板和结果上的权重</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="367" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="371" />
         <source>Play</source>
         <translation>播放</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="369" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="373" />
         <source>Play neutral -&gt; expression -&gt; neutral</source>
         <translation>播放 中性 -&gt; 表情 -&gt; 中性</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="373" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="377" />
         <source>Colour by motion</source>
         <translation>按运动着色</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="374" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="378" />
         <source>Colour both meshes by how far each vertex moves in the selected expression</source>
         <translation>按所选表情中每个顶点的移动距离为两个网格着色</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="376" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="380" />
         <source>Colour the template by the self-check</source>
         <translation>按自检结果为模板着色</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="378" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="382" />
         <source>Colour the template by how far the target's result, read back onto the fitted template, differs from the fitted template's own (% of the head's size): where the read-out lost motion</source>
         <translation>按目标结果回读到拟合模板后与拟合模板自身结果的差异为模板着色（头部尺寸的 %）：即读出丢失运动之处</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="383" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="387" />
         <source>The self-check of the selected expression: no ground truth needed</source>
         <translation>所选表情的自检：无需真值</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="423" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="427" />
         <source>Result: %1 expressions on the target (export it with File &gt; Export, mesh Result)</source>
         <translation>结果：目标上有 %1 个表情（通过 文件 &gt; 导出，网格选择“结果”导出）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="425" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="429" />
         <source>Fit first, then transfer the expressions</source>
         <translation>请先拟合，再迁移表情</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="431" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="435" />
         <source>The fit is missing or stale: Fit in the Correspondence panel first</source>
         <translation>拟合缺失或已过期：请先在对应关系面板中拟合</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="437" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="441" />
         <source>Transferring</source>
         <translation>正在迁移</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="467" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="471" />
         <source>Transferred %1 expressions</source>
         <translation>已迁移 %1 个表情</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="471" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="475" />
         <source>Transfer %1 expressions</source>
         <translation>迁移 %1 个表情</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="488" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="492" />
         <source>Self-check: read back from the target, the result differs from the fitted template's by %1 % (eyes), %2 % (mouth), %3 % (rest) of the head's size on average, %4 % at most.</source>
         <translation>自检：从目标回读后，结果与拟合模板的结果平均相差头部尺寸的 %1 %（眼部）、%2 %（嘴部）、%3 %（其余），最大 %4 %。</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="495" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="499" />
         <source>Eyes open to %1 % and %2 % of the neutral (fitted template: %3 % and %4 %).</source>
         <translation>双眼张开到中性状态的 %1 % 和 %2 %（拟合模板：%3 % 和 %4 %）。</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="500" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="504" />
         <source>The lips pass through each other at %1 points.</source>
         <translation>嘴唇在 %1 个点处相互穿透。</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="516" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="520" />
         <source>%1: self-check, % of the head's size</source>
         <translation>%1：自检，头部尺寸的 %</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="518" />
-        <location filename="../widgets/docks/transfer_docks.cpp" line="530" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="522" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="534" />
         <source>%1: motion</source>
         <translation>%1：运动</translation>
     </message>

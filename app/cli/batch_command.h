@@ -15,7 +15,7 @@
 ///                   "expressions_from": "template.glb" | "expressions": ["smile.obj", ...]},
 ///      "targets": [{"name": "hero", "mesh": "hero.obj", "landmarks": "hero.json"}, ...],
 ///      "stages": {"transfer": {"topology": "target", "refine": "eigen", "method": "delta", "map": "closest",
-///                              "field": "thin-plate", "clean": false},
+///                              "field": "affine-shepard", "clean": false},
 ///                 "rig": {"bones": 32, "weights": "smooth"},        (omit for no rig)
 ///                 "formats": ["glb", "fbx"]}}
 ///

@@ -81,8 +81,8 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"closest", "nearest"}));
   cTransfer
       ->add_option("--field", t.field,
-                   "landmark displacement interpolation: thin-plate (default), shepard (inverse distance), or "
-                   "affine-shepard (the best affine motion plus the inverse-distance blend of the rest)")
+                   "landmark displacement interpolation: affine-shepard (default: the best affine motion plus the "
+                   "inverse-distance blend of the rest), thin-plate (a 3-D thin-plate spline), or shepard (inverse distance)")
       ->check(CLI::IsMember({"thin-plate", "shepard", "affine-shepard"}));
   cTransfer
       ->add_option("--animation", t.animation,

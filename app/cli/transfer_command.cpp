@@ -173,9 +173,9 @@ int transfer(const TransferArgs& args) {
 
     FitOptions fit;
     fit.map.method = args.map == "nearest" ? MapMethod::NearestVertex : MapMethod::ClosestPoint;
-    fit.field.kernel = args.field == "shepard"          ? FieldKernel::Shepard
-                       : args.field == "affine-shepard" ? FieldKernel::AffineShepard
-                                                        : FieldKernel::ThinPlate;
+    fit.field.kernel = args.field == "shepard"      ? FieldKernel::Shepard
+                       : args.field == "thin-plate" ? FieldKernel::ThinPlate
+                                                    : FieldKernel::AffineShepard;
     fit.field.shepardPower = args.shepardPower;
     fit.subdivideTarget = args.subdivideTarget;
     fit.margins = args.margins;
@@ -271,6 +271,8 @@ int transfer(const TransferArgs& args) {
         {"options",
          {{"map", args.map},
           {"field", args.field},
+          {"field_used", r.fieldFellBack ? "thin-plate" : args.field},
+          {"field_fallback_fold_overs", r.fieldFellBack ? nlohmann::json(r.fieldFallbackFolds) : nlohmann::json(nullptr)},
           {"shepard_power", args.shepardPower},
           {"subdivide_target", args.subdivideTarget},
           {"target_subdivision_levels", r.subdivisionLevels},

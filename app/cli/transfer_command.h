@@ -14,7 +14,7 @@ struct TransferArgs {
   std::string refine = "eigen";          ///< eigen | ceres | none
   std::string method = "delta";          ///< delta | deformation
   std::string map = "closest";           ///< closest | nearest (the seed's nearest vertex)
-  std::string field = "thin-plate";      ///< thin-plate | shepard | affine-shepard
+  std::string field = "affine-shepard";  ///< affine-shepard | thin-plate | shepard
   std::string animation = "sequence";    ///< sequence (a neutral -> expression clip) | none
   bool clean = false;                    ///< remove dangling pieces from both first meshes before the fit
   bool subdivideTarget = false;          ///< the seed's "subdivide the target to make m > n" before the map

@@ -138,10 +138,10 @@ SurfaceHit TriangleIndex::closestPoint(const Vec3& query) const {
   return best;
 }
 
-std::optional<SurfaceHit> TriangleIndex::raycast(const Vec3& origin, const Vec3& direction) const {
+std::optional<SurfaceHit> TriangleIndex::raycast(const Vec3& origin, const Vec3& direction, double maxS) const {
   if (!(direction.squaredNorm() > 0) || !direction.allFinite() || !origin.allFinite()) return std::nullopt;
   const Vec3 inv = direction.cwiseInverse();
-  double bestT = std::numeric_limits<double>::infinity();
+  double bestT = maxS;
   SurfaceHit hit;
   std::vector<int> stack{0};
   while (!stack.empty()) {

@@ -9,6 +9,7 @@
 #include <memory>
 #include <string>
 
+#include <limits>
 #include <optional>
 #include <vector>
 
@@ -29,8 +30,9 @@ class TriangleIndex {
   [[nodiscard]] int triangleCount() const { return static_cast<int>(m_F.rows()); }
   /// The closest point of the surface to `query`.
   [[nodiscard]] SurfaceHit closestPoint(const Vec3& query) const;
-  /// The first hit of the ray `origin + s * direction`, s >= 0, from either side of a triangle.
-  [[nodiscard]] std::optional<SurfaceHit> raycast(const Vec3& origin, const Vec3& direction) const;
+  /// The first hit of the ray `origin + s * direction`, 0 <= s < maxS, from either side of a triangle.
+  [[nodiscard]] std::optional<SurfaceHit> raycast(const Vec3& origin, const Vec3& direction,
+                                                  double maxS = std::numeric_limits<double>::infinity()) const;
   /// Position of a surface point.
   [[nodiscard]] Vec3 position(const SurfacePoint& p) const;
 

@@ -7,14 +7,15 @@
 ///  - `Shepard`: normalised inverse-distance weights, W(j,i) = dis(j,i)^-p / Σ_k dis(j,k)^-p
 ///    (p = 1 by default: the seed's distance to the first power, inverted); exact at the landmarks,
 ///    flat ("spotty") around them.
-///  - `AffineShepard`: the affine motion that best carries the landmarks (least squares), plus the
-///    Shepard interpolation of what it leaves at each landmark: exact at the landmarks, any affine
-///    difference reproduced, and near a landmark the motion stays that of its neighbours (no bending
-///    between close landmarks, which slides a lid's edge along the face).
-///  - `ThinPlate` (default): a radial basis interpolant with the 3-D biharmonic kernel φ(r) = r plus
-///    an affine term (Bookstein's thin-plate spline in 3-D), solved once with an LU factorisation.
-///    Exact at the landmarks, smooth, and it reproduces any affine motion exactly, so a template that
-///    differs from the target by a scale or shear deforms without distortion.
+///  - `AffineShepard` (default): the affine motion that best carries the landmarks (least squares),
+///    plus the Shepard interpolation of what it leaves at each landmark: exact at the landmarks, any
+///    affine difference reproduced, and near a landmark the motion stays that of its neighbours (no
+///    bending between close landmarks, which slides a lid's edge along the face: on the README's
+///    evaluation it halves the blink error of the thin-plate field).
+///  - `ThinPlate`: a radial basis interpolant with the 3-D biharmonic kernel φ(r) = r plus an affine
+///    term (Bookstein's thin-plate spline in 3-D), solved once with an LU factorisation. Exact at the
+///    landmarks, smooth, and it reproduces any affine motion exactly; between close landmarks (the
+///    six round an eye) it bends, and the fitted lid margins slide a millimetre or two.
 
 #include "core/base/types.h"
 
@@ -23,7 +24,7 @@ namespace mien {
 enum class FieldKernel { Shepard, ThinPlate, AffineShepard };
 
 struct FieldOptions {
-  FieldKernel kernel = FieldKernel::ThinPlate;
+  FieldKernel kernel = FieldKernel::AffineShepard;
   double shepardPower = 1.0;    ///< p of the inverse-distance weights, > 0
   double regularization = 0.0;  ///< thin-plate smoothing λ (0 interpolates exactly), in units² of the input
   friend bool operator==(const FieldOptions&, const FieldOptions&) = default;

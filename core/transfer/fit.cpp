@@ -93,9 +93,36 @@ const char* fitStageName(FitStage stage) {
   return "none";
 }
 
+namespace {
+FitResult fitOnce(const MatrixX3d& templateV, const PolygonList& templateF, const std::vector<Landmark>& templateLandmarks,
+                  const MatrixX3d& targetV, const PolygonList& targetF, const std::vector<Landmark>& targetLandmarks,
+                  const FitOptions& options, Progress* progress, const FitResult* previous);
+}  // namespace
+
 FitResult fitTemplate(const MatrixX3d& templateV, const PolygonList& templateF, const std::vector<Landmark>& templateLandmarks,
                       const MatrixX3d& targetV, const PolygonList& targetF, const std::vector<Landmark>& targetLandmarks,
                       const FitOptions& options, Progress* progress, const FitResult* previous) {
+  FitResult r = fitOnce(templateV, templateF, templateLandmarks, targetV, targetF, targetLandmarks, options, progress, previous);
+  // (A split target is fitted by the inner call, which falls back there.)
+  // Without a refine the mapping's fold-overs are what was asked for (the seed's method).
+  if (!options.fieldFallback || options.subdivideTarget || options.field.kernel == FieldKernel::ThinPlate ||
+      options.refine.solver == RefineSolver::None || r.refine.after.count() == 0)
+    return r;
+  FitOptions thinPlate = options;
+  thinPlate.field.kernel = FieldKernel::ThinPlate;
+  thinPlate.fieldFallback = false;
+  FitResult other = fitOnce(templateV, templateF, templateLandmarks, targetV, targetF, targetLandmarks, thinPlate, progress, &r);
+  if (other.refine.after.count() >= r.refine.after.count()) return r;
+  other.fieldFellBack = true;
+  other.fieldFallbackFolds = r.refine.after.count();
+  other.times.total += r.times.total;
+  return other;
+}
+
+namespace {
+FitResult fitOnce(const MatrixX3d& templateV, const PolygonList& templateF, const std::vector<Landmark>& templateLandmarks,
+                  const MatrixX3d& targetV, const PolygonList& targetF, const std::vector<Landmark>& targetLandmarks,
+                  const FitOptions& options, Progress* progress, const FitResult* previous) {
   const auto start = std::chrono::steady_clock::now();
   const Eigen::Index n = templateV.rows();
   if (options.subdivideTarget && n > 0 && !targetF.empty()) {
@@ -346,5 +373,6 @@ FitResult fitTemplate(const MatrixX3d& templateV, const PolygonList& templateF, 
   checkpoint(progress, 1.0, "fitted");
   return r;
 }
+}  // namespace
 
 }  // namespace mien

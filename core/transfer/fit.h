@@ -55,6 +55,11 @@ struct FitOptions {
   /// default: on the README's evaluation (targets cut at the seam of skin and sockets) it closes the
   /// blinks too far and adds fold-overs.
   bool margins = false;
+  /// When the refined result keeps fold-overs with a field other than the thin-plate one, the fit is run again
+  /// with the thin-plate field and the result with fewer fold-overs is kept (`FitResult::fieldFellBack`).
+  /// The affine Shepard field (the default) keeps the lids' edges in place but can leave a fold the
+  /// refine cannot undo where the template's detail meets a coarse target (a nostril, a lip's corner).
+  bool fieldFallback = true;
 };
 
 /// The stages of the fit in order; `FitResult::firstRun` names the first one computed (the ones
@@ -91,6 +96,9 @@ struct FitResult {
   int subdivisionLevels = 0;                ///< times the target was split (options.subdivideTarget)
   int marginPins = 0;                       ///< template vertices pinned along the lid margins and lip lines
   std::vector<std::string> marginsMissing;  ///< margins found on one mesh only ("eye_L upper")
+  /// The result is the thin-plate field's (options.fieldFallback): the field asked for left more fold-overs.
+  bool fieldFellBack = false;
+  int fieldFallbackFolds = 0;  ///< ... how many the field asked for left
 };
 
 /// The fan triangles of `faces` whose three corners are in `mask` (#V flags; empty: all), #T' by 3.

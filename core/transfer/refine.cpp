@@ -8,7 +8,10 @@
 #include "core/mesh/normals.h"
 #include "core/spatial/triangle_index.h"
 
+#include <Eigen/SparseCholesky>
+
 #include <algorithm>
+#include <optional>
 #include <set>
 
 namespace mien {
@@ -39,6 +42,80 @@ MatrixX3d normalsAt(const MatrixX3d& targetNormals, const MatrixX3i& targetF, co
   return out;
 }
 
+// The harmonic layout of each connected region of `move` (fitted, unpinned vertices): every vertex
+// the mean of its neighbours, the region's rim (its neighbours outside it) held, solved exactly
+// (sparse Cholesky). Seen along the region's mean target normal this is Tutte's embedding of the rim,
+// which has no fold-over where the rim is convex. Each solved point goes back onto the target along
+// that normal (the nearer hit in either direction, the closest point where neither hits), so the order
+// seen on the tangent plane is kept.
+template <typename Fitted>
+void harmonicRegions(const FaceMesh& mesh, std::vector<std::vector<int>>& rings, const std::vector<char>& move, Fitted fitted,
+                     const std::vector<char>& pinned, const TriangleIndex& surface, const MatrixX3d& targetNormals,
+                     const MatrixX3i& targetF, MatrixX3d& x, std::vector<SurfacePoint>& points) {
+  const int n = static_cast<int>(x.rows());
+  auto ringOf = [&](int v) -> const std::vector<int>& {
+    auto& ring = rings[static_cast<size_t>(v)];
+    if (ring.empty()) ring = mesh.oneRing(v);
+    return ring;
+  };
+  auto free = [&](int v) { return move[static_cast<size_t>(v)] && fitted(v) && !pinned[static_cast<size_t>(v)]; };
+  std::vector<int> local(static_cast<size_t>(n), -1);
+  for (int seed = 0; seed < n; ++seed) {
+    if (!free(seed) || local[static_cast<size_t>(seed)] != -1) continue;
+    std::vector<int> region{seed};
+    local[static_cast<size_t>(seed)] = 0;
+    for (size_t k = 0; k < region.size(); ++k)
+      for (int u : ringOf(region[k]))
+        if (free(u) && local[static_cast<size_t>(u)] == -1) {
+          local[static_cast<size_t>(u)] = static_cast<int>(region.size());
+          region.push_back(u);
+        }
+    const auto m = static_cast<Eigen::Index>(region.size());
+    std::vector<Eigen::Triplet<double>> entries;
+    MatrixX3d b = MatrixX3d::Zero(m, 3);
+    Vec3 normal = Vec3::Zero();
+    for (Eigen::Index i = 0; i < m; ++i) {
+      const int v = region[static_cast<size_t>(i)];
+      const std::vector<int>& ring = ringOf(v);
+      entries.emplace_back(i, i, static_cast<double>(std::max<size_t>(ring.size(), 1)));
+      for (int u : ring) {
+        if (local[static_cast<size_t>(u)] >= 0)
+          entries.emplace_back(i, local[static_cast<size_t>(u)], -1.0);
+        else
+          b.row(i) += x.row(u);
+      }
+      if (points[static_cast<size_t>(v)].valid())
+        for (int k = 0; k < 3; ++k)
+          normal += points[static_cast<size_t>(v)].bary(k) *
+                    targetNormals.row(targetF(points[static_cast<size_t>(v)].face, k)).transpose();
+    }
+    Eigen::SparseMatrix<double> A(m, m);
+    A.setFromTriplets(entries.begin(), entries.end());
+    Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver(A);
+    const MatrixX3d solved = solver.info() == Eigen::Success ? MatrixX3d(solver.solve(b)) : MatrixX3d();
+    const bool along = normal.norm() > 1e-12;
+    if (along) normal.normalize();
+    for (Eigen::Index i = 0; i < m; ++i) {
+      const int v = region[static_cast<size_t>(i)];
+      local[static_cast<size_t>(v)] = -2;  // done: not in a later region
+      if (solved.rows() != m || !solved.row(i).allFinite()) continue;
+      const Vec3 p = solved.row(i).transpose();
+      // Along the normal, no further than a few times the closest point's distance (a ray that misses
+      // the face would cross the whole head).
+      const SurfaceHit closest = surface.closestPoint(p);
+      std::optional<SurfaceHit> hit;
+      if (along) {
+        const double reach = 4.0 * closest.distance + 1e-9;
+        const auto up = surface.raycast(p, normal, reach), down = surface.raycast(p, -normal, reach);
+        hit = up && (!down || up->distance < down->distance) ? up : down;
+      }
+      const SurfaceHit h = hit ? *hit : closest;
+      x.row(v) = h.position.transpose();
+      points[static_cast<size_t>(v)] = h.point;
+    }
+  }
+}
+
 void projectAndUntangle(const MatrixX3d& deformed, const PolygonList& faces, const std::vector<char>& mask,
                         const MatrixX3i& targetF, const TriangleIndex& surface, const MatrixX3d& targetNormals,
                         const NeighbourOrderCheck& check, MatrixX3d x, const RefineOptions& options, Progress* progress,
@@ -65,42 +142,77 @@ void projectAndUntangle(const MatrixX3d& deformed, const PolygonList& faces, con
   const FaceMesh mesh(deformed, faces);
   r.after = check(x, normalsAt(targetNormals, targetF, r.points));
   std::vector<std::vector<int>> rings(static_cast<size_t>(n));
-  for (int rounds = 0; rounds < options.untangleRounds && r.after.count() > 0; ++rounds) {
-    checkpoint(progress, static_cast<double>(rounds) / std::max(1, options.untangleRounds), "removing fold-overs");
+  auto ringOf = [&](int v) -> const std::vector<int>& {
+    auto& ring = rings[static_cast<size_t>(v)];
+    if (ring.empty()) ring = mesh.oneRing(v);
+    return ring;
+  };
+  auto grown = [&](const std::vector<int>& seeds, int by) {
     std::vector<char> move(static_cast<size_t>(n), 0);
-    for (int v : r.after.violations) move[static_cast<size_t>(v)] = 1;
-    // A fold is often wider than one vertex: the region grows by a ring every few rounds.
-    const int grow = 1 + rounds / 5;
-    for (int g = 0; g < grow; ++g) {
+    for (int v : seeds) move[static_cast<size_t>(v)] = 1;
+    for (int g = 0; g < by; ++g) {
       std::vector<char> next = move;
       for (int v = 0; v < n; ++v) {
         if (!move[static_cast<size_t>(v)]) continue;
-        auto& ring = rings[static_cast<size_t>(v)];
-        if (ring.empty()) ring = mesh.oneRing(v);
-        for (int u : ring)
+        for (int u : ringOf(v))
           if (fitted(u)) next[static_cast<size_t>(u)] = 1;
       }
       move.swap(next);
     }
+    return move;
+  };
+  // The fewest folds seen: a round may add some elsewhere, and the result is the best state.
+  MatrixX3d best = x;
+  std::vector<SurfacePoint> bestPoints = r.points;
+  OrderCheckResult bestReport = r.after;
+  for (int rounds = 0; rounds < options.untangleRounds && r.after.count() > 0; ++rounds) {
+    checkpoint(progress, static_cast<double>(rounds) / std::max(1, options.untangleRounds), "removing fold-overs");
+    // A fold is often wider than one vertex: the region grows by a ring every few rounds.
+    const std::vector<char> move = grown(r.after.violations, 1 + rounds / 5);
     // Each moved vertex goes where its neighbours put it with the template's local shape (the mean of
-    // x_u + d_v - d_u; in later rounds blended toward their plain centroid, which always unfolds), then
-    // back onto the surface.
+    // x_u + d_v - d_u; in later rounds their plain centroid, which always unfolds), then back onto
+    // the surface.
     const double shape = rounds < options.untangleRounds / 2 ? 1.0 : 0.0;
+    MatrixX3d smoothed = x;
+    std::vector<SurfacePoint> smoothedPoints = r.points;
     for (int v = 0; v < n; ++v) {
       if (!move[static_cast<size_t>(v)] || !fitted(v) || pinned[static_cast<size_t>(v)]) continue;
-      auto& ring = rings[static_cast<size_t>(v)];
-      if (ring.empty()) ring = mesh.oneRing(v);
+      const std::vector<int>& ring = ringOf(v);
       if (ring.empty()) continue;
       Vec3 c = Vec3::Zero();
       for (int u : ring) c += (x.row(u) + shape * (deformed.row(v) - deformed.row(u))).transpose();
       c /= static_cast<double>(ring.size());
       const SurfaceHit hit = surface.closestPoint(c);
-      x.row(v) = hit.position.transpose();
-      r.points[static_cast<size_t>(v)] = hit.point;
+      smoothed.row(v) = hit.position.transpose();
+      smoothedPoints[static_cast<size_t>(v)] = hit.point;
     }
-    r.after = check(x, normalsAt(targetNormals, targetF, r.points));
+    OrderCheckResult after = check(smoothed, normalsAt(targetNormals, targetF, smoothedPoints));
+    if (rounds % 2 == 1 || shape == 0.0) {
+      // Also the harmonic layout of small regions round the folds (harmonicRegions); the better of the two goes on.
+      MatrixX3d laid = x;
+      std::vector<SurfacePoint> laidPoints = r.points;
+      harmonicRegions(mesh, rings, grown(r.after.violations, 1 + (rounds % 4)), fitted, pinned, surface, targetNormals, targetF,
+                      laid, laidPoints);
+      OrderCheckResult laidAfter = check(laid, normalsAt(targetNormals, targetF, laidPoints));
+      if (laidAfter.count() < after.count()) {
+        smoothed.swap(laid);
+        smoothedPoints.swap(laidPoints);
+        after = std::move(laidAfter);
+      }
+    }
+    x.swap(smoothed);
+    r.points.swap(smoothedPoints);
+    r.after = std::move(after);
     ++r.untangleRounds;
+    if (r.after.count() < bestReport.count()) {
+      best = x;
+      bestPoints = r.points;
+      bestReport = r.after;
+    }
   }
+  x = std::move(best);
+  r.points = std::move(bestPoints);
+  r.after = std::move(bestReport);
   r.positions = x;
 }
 

@@ -88,8 +88,10 @@ CorrespondenceDock::CorrespondenceDock(Document* doc, SplitView* views, PinTool*
   m_map = combo(body, {tr("Closest point"), tr("Nearest vertex (seed)")},
                 tr("Closest point on the target surface, or the seed's nearest target vertex"));
   m_field = combo(body, {tr("Thin-plate"), tr("Shepard"), tr("Affine + Shepard")},
-                  tr("How landmark motion spreads to the other vertices: a thin-plate spline (default), the inverse-distance "
-                     "blend, or the best affine motion plus the inverse-distance blend of the rest"));
+                  tr("How landmark motion spreads to the other vertices: the best affine motion plus the inverse-distance "
+                     "blend of the rest (default: keeps the lids' edges where they belong), a thin-plate spline, or the "
+                     "inverse-distance blend alone"));
+  m_field->setCurrentIndex(2);
   m_refine = combo(body, {tr("Eigen (fast)"), tr("Ceres (barrier)"), tr("None")},
                    tr("Remove fold-overs while keeping the template's shape; Ceres adds a barrier against inverted triangles"));
   form->addRow(tr("Map"), m_map);
@@ -299,6 +301,7 @@ void CorrespondenceDock::refresh() {
           .arg(r.times.total, 0, 'f', 2);
   if (r.firstRun != FitStage::Align)
     text += tr(" (re-fit from the %1 stage, the earlier ones reused)").arg(stageLabel(r.firstRun));
+  if (r.fieldFellBack) text += tr("\nField: thin-plate (the field chosen left %n fold-overs)", "", r.fieldFallbackFolds);
   if (!p.fitPins.empty()) text += tr("\n%n pinned vertices (Fix Correspondence tool, C)", "", static_cast<int>(p.fitPins.size()));
   if (!p.fitIsCurrent()) text += tr("\nStale: a mesh, a landmark, the mask or a pin changed since. Fit again.");
   if (!p.maskExclude.empty() || !p.maskInclude.empty())

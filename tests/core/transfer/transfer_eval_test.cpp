@@ -137,6 +137,8 @@ struct Pipeline {
   bool deformation = false;
   bool nearestRead = false;   // the target's vertices take their nearest fitted vertex's offset (the seed's way)
   bool previousRead = false;  // the read-out as it was: the fit mask only, no openings, parts moved rigidly
+  bool exactFit = false;      // the fit replaced by the truth: each skin vertex at its own place on the identity
+  bool unscaled = false;      // the copy without the size ratio (the template's offsets turned, not scaled)
 };
 
 std::vector<Pipeline> pipelines() {
@@ -149,14 +151,20 @@ std::vector<Pipeline> pipelines() {
   seed.nearestRead = true;
   Pipeline shepard{"shepard field", {}, false, false, false};
   shepard.fit.field.kernel = FieldKernel::Shepard;
-  Pipeline affine{"affine shepard", {}, false, false, false};
-  affine.fit.field.kernel = FieldKernel::AffineShepard;
+  seed.fit.fieldFallback = false;
+  Pipeline thinPlate{"thin-plate field", {}, false, false, false};
+  thinPlate.fit.field.kernel = FieldKernel::ThinPlate;
+  // What the copy and the read-out lose with no fit error at all: the floor of the method.
+  Pipeline exact{"exact fit", {}, false, false, false, true, false};
+  Pipeline exactUnscaled{"exact fit, unscaled", {}, false, false, false, true, true};
   return {{"default", {}, false, false, false},
           {"default, read-out as before", {}, false, false, true},
           seed,
           {"deformation", {}, true, false, false},
           shepard,
-          affine};
+          thinPlate,
+          exact,
+          exactUnscaled};
 }
 
 double relativeError(const MatrixX3d& out, const MatrixX3d& truth, const std::vector<int>* region = nullptr, int which = -1) {
@@ -180,7 +188,8 @@ CaseResult evaluate(const Case& c) {
   const std::vector<SurfacePoint> targetOnIdentity = truth.locate(c.V);
   CaseResult result;
   for (const Pipeline& p : pipelines()) {
-    const FitResult r = fitTemplate(d.neutral.positions, d.neutral.faces, d.landmarks, c.V, c.F, c.landmarks, p.fit);
+    FitResult r = fitTemplate(d.neutral.positions, d.neutral.faces, d.landmarks, c.V, c.F, c.landmarks, p.fit);
+    if (p.exactFit) r.fitted.topRows(kSkinVertices) = c.identity.topRows(kSkinVertices);
     result.foldOvers[p.name] = r.refine.after.count();
     ReadoutOptions readoutOptions;
     if (p.previousRead) {
@@ -211,7 +220,10 @@ CaseResult evaluate(const Case& c) {
       return o < 0 ? -1.0 : openingGap(openings.openings[static_cast<size_t>(o)], posed);
     };
     for (const auto& [name, delta] : d.deltas) {
-      const MatrixX3d onTemplate = gradients ? gradients->apply(delta) : copyExpressionDelta(r, d.neutral.faces, delta);
+      CopyOptions copy;
+      copy.scaleLocally = !p.unscaled;
+      MatrixX3d onTemplate = gradients ? gradients->apply(delta) : copyExpressionDelta(r, d.neutral.faces, delta, copy);
+      if (p.unscaled) onTemplate /= r.alignment.transform.scale;  // the alignment's turn only
       MatrixX3d out(c.V.rows(), 3);
       if (p.nearestRead)
         for (Eigen::Index j = 0; j < c.V.rows(); ++j) out.row(j) = onTemplate.row(nearestFitted[static_cast<size_t>(j)]);
