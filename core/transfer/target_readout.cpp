@@ -201,11 +201,11 @@ TargetReadout::TargetReadout(const FitResult& fit, const PolygonList& templateF,
           kept[static_cast<size_t>(j)] = 1;
         }
       }
-      if (withTarget) {
+      if (withTarget && options.facing) {
         const Vec3 nrm = targetN.row(j).transpose();
         Vec3 at = Vec3::Zero();
         for (int k = 0; k < 3; ++k) at += hit.point.bary(k) * fittedN.row(m_triangles(hit.point.face, k)).transpose();
-        if (nrm.dot(at) < 0.3 * at.norm()) {
+        if (nrm.dot(at) < options.facingCos * at.norm()) {
           // The nearest read triangle around a nearby vertex that faces this vertex's way (and keeps to its side).
           const KnnResult near16 = fittedIndex->knn(q.transpose(), 16);
           double best = std::numeric_limits<double>::infinity();

@@ -17,8 +17,8 @@
 ///   two close the crossing halfway each, and the correction fades into each side over a seventh of the
 ///   opening's width.
 /// - **Facing.** Where the closest point faces the other way (across a closed mouth, the upper lip's
-///   underside is nearest the lower lip's top), the vertex reads the nearest fitted triangle facing its
-///   way instead.
+///   underside is nearest the lower lip's top; normals more than 107 degrees apart), the vertex reads
+///   the nearest fitted triangle facing its way instead.
 /// - **Cover.** Target regions the template does not reach (shoulders, the back of a bust) fade to no
 ///   motion between `coverNear` and `coverFar` of the target's diagonal.
 /// - **Separate parts** (eyeballs, teeth, gums, tongue, lashes joined into one OBJ with the skin): a
@@ -51,6 +51,14 @@ struct ReadoutOptions {
   double openingReach = 0.6;    ///< how far the sides reach, in openings' widths (openings.h)
   bool wholeComponents = true;  ///< read every triangle of the placed components; false: the fit mask's only
   bool seal = true;             ///< lids and lips of a target opening meet instead of passing through each other
+  /// Facing: a closest point whose fitted normal makes a cosine below `facingCos` with the target
+  /// vertex's normal faces the other way, and the vertex reads the nearest fitted triangle facing its
+  /// way instead. -0.3 (more than 107 degrees apart): across a closed mouth the two lips face each
+  /// other; at the rim of a coarse target's eye hole the target's normal and the fine template lid's
+  /// part by up to 90 degrees, and a redirect there read the lashes and the socket (on the README's
+  /// evaluation the largest vertex error at 5k was 4.1 % of the diagonal with 0.3, 1.3 % with -0.3).
+  bool facing = true;
+  double facingCos = -0.3;
   /// A separate part's motion within this share of a rigid one is taken as rigid (0: the rest is always read).
   double rigidTolerance = 0.0;
 };

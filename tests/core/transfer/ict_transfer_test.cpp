@@ -192,18 +192,21 @@ TEST(IctTransfer, OntoFacecap) {
         fitTemplate(d.neutral.positions, d.neutral.faces, d.landmarks, target.positions, target.faces, landmarks.landmarks, o);
     EXPECT_EQ(r.refine.after.count(), 0);
     // The fall-back to the thin-plate field (FitOptions::fieldFallback) never leaves more fold-overs
-    // than the field asked for alone.
-    FitOptions alone = o;
-    alone.fieldFallback = false;
-    const FitResult single = fitTemplate(d.neutral.positions, d.neutral.faces, d.landmarks, target.positions, target.faces,
-                                         landmarks.landmarks, alone);
-    EXPECT_LE(r.refine.after.count(), single.refine.after.count());
-    EXPECT_EQ(r.fieldFellBack, single.refine.after.count() > 0 && r.refine.after.count() < single.refine.after.count());
-    if (r.fieldFellBack) {
-      EXPECT_EQ(r.fieldFallbackFolds, single.refine.after.count());
+    // than the field asked for alone (checked with the Eigen refine: a Ceres fit takes minutes
+    // under the sanitizers).
+    if (solver == RefineSolver::Eigen) {
+      FitOptions alone = o;
+      alone.fieldFallback = false;
+      const FitResult single = fitTemplate(d.neutral.positions, d.neutral.faces, d.landmarks, target.positions, target.faces,
+                                           landmarks.landmarks, alone);
+      EXPECT_LE(r.refine.after.count(), single.refine.after.count());
+      EXPECT_EQ(r.fieldFellBack, single.refine.after.count() > 0 && r.refine.after.count() < single.refine.after.count());
+      if (r.fieldFellBack) {
+        EXPECT_EQ(r.fieldFallbackFolds, single.refine.after.count());
+      }
+      std::printf("ICT -> facecap: the affine Shepard field alone leaves %d fold-overs; the result is the %s field's\n",
+                  single.refine.after.count(), r.fieldFellBack ? "thin-plate" : "affine Shepard");
     }
-    std::printf("ICT -> facecap: the affine Shepard field alone leaves %d fold-overs; the result is the %s field's\n",
-                single.refine.after.count(), r.fieldFellBack ? "thin-plate" : "affine Shepard");
     const TargetReadout readout(r, d.neutral.faces, target.positions, target.faces);
     const SelfCheck check(r, target.positions, target.faces, readout);
     std::printf(

@@ -226,3 +226,68 @@ TEST(TargetReadout, LipsThatMeetOnTheTemplateMeetOnTheTarget) {
 }
 
 }  // namespace mien
+
+namespace mien {
+
+// Facing: a closed mouth drawn as a U (lower lip, corner, upper lip; the lips' inner sides face each
+// other). On a target whose lips are nearer each other, a vertex of the upper lip lies nearer the
+// template's lower lip than its upper one; it reads the upper lip, which faces its way, and takes the
+// upper lip's motion, not the lower lip's.
+TEST(TargetReadout, ALipFacingAwayIsNotRead) {
+  auto lips = [](double gap) {
+    const int nu = 23, nv = 11;
+    MatrixX3d V(nu * nv, 3);
+    for (int iu = 0; iu < nu; ++iu)
+      for (int iv = 0; iv < nv; ++iv) {
+        Vec3 p;
+        if (iu <= 10)
+          p = Vec3(0.1 * iu, 0.1 * iv, 0.0);  // lower lip
+        else if (iu == 11)
+          p = Vec3(1.0, 0.1 * iv, 0.5 * gap);  // the corner
+        else
+          p = Vec3(1.0 - 0.1 * (iu - 12), 0.1 * iv, gap);  // upper lip
+        V.row(iu * nv + iv) = p.transpose();
+      }
+    MatrixX3i T((nu - 1) * (nv - 1) * 2, 3);
+    int t = 0;
+    for (int iu = 0; iu + 1 < nu; ++iu)
+      for (int iv = 0; iv + 1 < nv; ++iv) {
+        const int a = iu * nv + iv, b = a + nv, c = b + 1, d = a + 1;
+        T.row(t++) = Eigen::RowVector3i(a, b, c);
+        T.row(t++) = Eigen::RowVector3i(a, c, d);
+      }
+    return std::pair<MatrixX3d, PolygonList>(V, PolygonList::fromTriangles(T));
+  };
+  const auto [tV, tF] = lips(0.1);
+  const auto [gV, gF] = lips(0.04);
+  const std::vector<Landmark> marks{
+      {"a", 0, Vec3::Zero()}, {"b", 10 * 11, Vec3::Zero()}, {"c", 22 * 11 + 10, Vec3::Zero()}, {"d", 12 * 11, Vec3::Zero()}};
+  FitOptions o;
+  o.mask.assign(static_cast<size_t>(tV.rows()), 1);
+  const FitResult r = fitTemplate(tV, tF, marks, tV, tF, marks, o);
+  ASSERT_LT((r.fitted - tV).cwiseAbs().maxCoeff(), 1e-9);
+  // The lips slide apart: the lower one along +x, the upper one along -x.
+  MatrixX3d slide = MatrixX3d::Zero(tV.rows(), 3);
+  for (Eigen::Index i = 0; i < tV.rows(); ++i)
+    if (tV(i, 2) < 0.03)
+      slide(i, 0) = 0.2;
+    else if (tV(i, 2) > 0.07)
+      slide(i, 0) = -0.2;
+  ReadoutOptions wide;  // the target's lips lie 0.06 from the template's upper lip: within reach
+  wide.coverNear = 0.1;
+  wide.coverFar = 0.2;
+  ReadoutOptions blind = wide;
+  blind.facing = false;
+  const MatrixX3d out = TargetReadout(r, tF, gV, gF, wide).apply(slide);
+  const MatrixX3d nearest = TargetReadout(r, tF, gV, gF, blind).apply(slide);
+  int upper = 0;
+  for (Eigen::Index i = 0; i < gV.rows(); ++i) {
+    if (gV(i, 2) < 0.03 || gV(i, 0) > 0.6) continue;  // the upper lip, away from the corner
+    ++upper;
+    EXPECT_NEAR(out(i, 0), -0.2, 1e-6) << "vertex " << i;
+    EXPECT_NEAR(nearest(i, 0), 0.2, 1e-6) << "vertex " << i;  // the nearest surface alone: the lower lip
+  }
+  EXPECT_GT(upper, 40);
+}
+
+}  // namespace mien

@@ -137,7 +137,7 @@ struct Pipeline {
   bool deformation = false;
   bool nearestRead = false;   // the target's vertices take their nearest fitted vertex's offset (the seed's way)
   bool previousRead = false;  // the read-out as it was: the fit mask only, no openings, parts moved rigidly
-  bool exactFit = false;      // the fit replaced by the truth: each skin vertex at its own place on the identity
+  bool exactFit = false;      // the fit replaced by the truth: every template vertex at its place on the identity
   bool unscaled = false;      // the copy without the size ratio (the template's offsets turned, not scaled)
 };
 
@@ -189,7 +189,7 @@ CaseResult evaluate(const Case& c) {
   CaseResult result;
   for (const Pipeline& p : pipelines()) {
     FitResult r = fitTemplate(d.neutral.positions, d.neutral.faces, d.landmarks, c.V, c.F, c.landmarks, p.fit);
-    if (p.exactFit) r.fitted.topRows(kSkinVertices) = c.identity.topRows(kSkinVertices);
+    if (p.exactFit) r.fitted = c.identity;  // every part (sockets, lashes, teeth) where it is on the identity
     result.foldOvers[p.name] = r.refine.after.count();
     ReadoutOptions readoutOptions;
     if (p.previousRead) {
