@@ -53,6 +53,8 @@ TargetReadout::TargetReadout(const FitResult& fit, const PolygonList& templateF,
     throw InvalidInput("target readout: needs 0 <= coverNear < coverFar");
   if (!(options.openingReach > 0.0) || !(options.rigidTolerance >= 0.0))
     throw InvalidInput("target readout: needs a positive opening reach and a rigid tolerance of at least 0");
+  if (!(options.facingCos >= -1.0 && options.facingCos <= 1.0))
+    throw InvalidInput("target readout: the facing cosine must lie between -1 and 1");
   const auto n = static_cast<int>(fit.fitted.rows());
   m_templateVertices = fit.fitted.rows();
   // The surface read: the fitted part, or every component the fit placed.

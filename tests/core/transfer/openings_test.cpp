@@ -12,6 +12,8 @@
 
 #include <gtest/gtest.h>
 
+#include <limits>
+
 namespace mien {
 
 namespace {
@@ -166,6 +168,9 @@ TEST(TargetReadout, TheLowerLidReadsTheLowerLid) {
   ReadoutOptions bad;
   bad.openingReach = 0.0;
   EXPECT_THROW(TargetReadout(r, t.faces, g.positions, g.faces, bad), InvalidInput);
+  ReadoutOptions badFacing;
+  badFacing.facingCos = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_THROW(TargetReadout(r, t.faces, g.positions, g.faces, badFacing), InvalidInput);
 }
 
 }  // namespace mien
