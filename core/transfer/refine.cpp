@@ -48,16 +48,11 @@ MatrixX3d normalsAt(const MatrixX3d& targetNormals, const MatrixX3i& targetF, co
 // which has no fold-over where the rim is convex. Each solved point goes back onto the target along
 // that normal (the nearer hit in either direction, the closest point where neither hits), so the order
 // seen on the tangent plane is kept.
-template <typename Fitted>
-void harmonicRegions(const FaceMesh& mesh, std::vector<std::vector<int>>& rings, const std::vector<char>& move, Fitted fitted,
-                     const std::vector<char>& pinned, const TriangleIndex& surface, const MatrixX3d& targetNormals,
-                     const MatrixX3i& targetF, MatrixX3d& x, std::vector<SurfacePoint>& points) {
+template <typename RingOf, typename Fitted>
+void harmonicRegions(RingOf ringOf, const std::vector<char>& move, Fitted fitted, const std::vector<char>& pinned,
+                     const TriangleIndex& surface, const MatrixX3d& targetNormals, const MatrixX3i& targetF, MatrixX3d& x,
+                     std::vector<SurfacePoint>& points) {
   const int n = static_cast<int>(x.rows());
-  auto ringOf = [&](int v) -> const std::vector<int>& {
-    auto& ring = rings[static_cast<size_t>(v)];
-    if (ring.empty()) ring = mesh.oneRing(v);
-    return ring;
-  };
   auto free = [&](int v) { return move[static_cast<size_t>(v)] && fitted(v) && !pinned[static_cast<size_t>(v)]; };
   std::vector<int> local(static_cast<size_t>(n), -1);
   for (int seed = 0; seed < n; ++seed) {
@@ -188,11 +183,12 @@ void projectAndUntangle(const MatrixX3d& deformed, const PolygonList& faces, con
     }
     OrderCheckResult after = check(smoothed, normalsAt(targetNormals, targetF, smoothedPoints));
     if (rounds % 2 == 1 || shape == 0.0) {
-      // Also the harmonic layout of small regions round the folds (harmonicRegions); the better of the two goes on.
+      // Every other round, and every round once the shape is let go: also the harmonic layout of small
+      // regions round the folds (harmonicRegions); the better of the two goes on.
       MatrixX3d laid = x;
       std::vector<SurfacePoint> laidPoints = r.points;
-      harmonicRegions(mesh, rings, grown(r.after.violations, 1 + (rounds % 4)), fitted, pinned, surface, targetNormals, targetF,
-                      laid, laidPoints);
+      harmonicRegions(ringOf, grown(r.after.violations, 1 + (rounds % 4)), fitted, pinned, surface, targetNormals, targetF, laid,
+                      laidPoints);
       OrderCheckResult laidAfter = check(laid, normalsAt(targetNormals, targetF, laidPoints));
       if (laidAfter.count() < after.count()) {
         smoothed.swap(laid);

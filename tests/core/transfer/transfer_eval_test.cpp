@@ -29,6 +29,7 @@
 #include <filesystem>
 #include <map>
 #include <memory>
+#include <optional>
 
 namespace mien {
 
@@ -187,8 +188,17 @@ CaseResult evaluate(const Case& c) {
   const Truth truth(c.identity);
   const std::vector<SurfacePoint> targetOnIdentity = truth.locate(c.V);
   CaseResult result;
+  // Pipelines that differ only after the fit (read-out, copy, exact fit) share the default fit.
+  std::optional<FitResult> defaultFit;
+  const FitOptions defaults;
   for (const Pipeline& p : pipelines()) {
-    FitResult r = fitTemplate(d.neutral.positions, d.neutral.faces, d.landmarks, c.V, c.F, c.landmarks, p.fit);
+    const bool isDefault = p.fit.align == defaults.align && p.fit.field == defaults.field && p.fit.map == defaults.map &&
+                           p.fit.refine == defaults.refine && p.fit.subdivideTarget == defaults.subdivideTarget &&
+                           p.fit.margins == defaults.margins && p.fit.fieldFallback == defaults.fieldFallback;
+    if (isDefault && !defaultFit)
+      defaultFit = fitTemplate(d.neutral.positions, d.neutral.faces, d.landmarks, c.V, c.F, c.landmarks, defaults);
+    FitResult r =
+        isDefault ? *defaultFit : fitTemplate(d.neutral.positions, d.neutral.faces, d.landmarks, c.V, c.F, c.landmarks, p.fit);
     if (p.exactFit) r.fitted = c.identity;  // every part (sockets, lashes, teeth) where it is on the identity
     result.foldOvers[p.name] = r.refine.after.count();
     ReadoutOptions readoutOptions;
