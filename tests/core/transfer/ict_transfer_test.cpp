@@ -13,6 +13,7 @@
 #include "core/transfer/self_check.h"
 #include "core/transfer/target_readout.h"
 #include "tests/support/fixtures.h"
+#include "tests/support/ict_data.h"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -26,34 +27,16 @@ namespace mien {
 
 namespace {
 
-constexpr int kSkinVertices = 11248;  // ICT: face 0-9408, head and neck 9409-11247 (README of the data)
+constexpr int kSkinVertices = test::kIctSkinVertices;
 
-struct Ict {
-  MeshPart neutral;
-  std::vector<Landmark> landmarks;                        // 68 vertex ids
-  std::vector<std::pair<std::string, MatrixX3d>> deltas;  // expression - neutral
-  MatrixX3d identity;                                     // identity000
+struct Ict : test::IctData {
+  MatrixX3d identity;  // identity000
 };
 
 const Ict& ict() {
   static const Ict data = [] {
-    Ict d;
-    d.neutral = importScene(test::sharedData("ict-facekit/generic_neutral_mesh.obj")).scene.meshes[0];
+    Ict d{test::ictData(), {}};
     d.identity = importScene(test::sharedData("ict-facekit/identity000.obj")).scene.meshes[0].positions;
-    const auto j = nlohmann::json::parse(readFile(test::sharedData("ict-facekit/vertex_indices.json")));
-    int k = 0;
-    for (int v : j["idx_to_landmark_verts"]) d.landmarks.push_back({"ict_" + std::to_string(k++), v, Vec3::Zero()});
-    // Every expression file in the folder (the list is not fixed).
-    std::vector<std::string> files;
-    for (const auto& e : std::filesystem::directory_iterator(test::sharedData("ict-facekit"))) {
-      const std::string stem = e.path().stem().string();
-      if (e.path().extension() == ".obj" && stem != "generic_neutral_mesh" && stem.rfind("identity", 0) != 0)
-        files.push_back(e.path().string());
-    }
-    std::sort(files.begin(), files.end());
-    for (const auto& f : files)
-      d.deltas.emplace_back(std::filesystem::path(f).stem().string(),
-                            importScene(f).scene.meshes[0].positions - d.neutral.positions);
     return d;
   }();
   return data;

@@ -18,6 +18,7 @@
 #include "core/transfer/self_check.h"
 #include "core/transfer/target_readout.h"
 #include "tests/support/fixtures.h"
+#include "tests/support/ict_data.h"
 #include "tests/support/remesh.h"
 #include "tests/support/sanitizers.h"
 
@@ -35,42 +36,9 @@ namespace mien {
 
 namespace {
 
-constexpr int kSkinVertices = 11248;  // ICT: face 0-9408, head and neck 9409-11247 (README of the data)
-
-struct Ict {
-  MeshPart neutral;
-  std::vector<Landmark> landmarks;                        // 68 vertex ids
-  std::vector<std::pair<std::string, MatrixX3d>> deltas;  // expression - neutral
-  MatrixX3i skin;                                         // the skin's triangles
-};
-
-const Ict& ict() {
-  static const Ict data = [] {
-    Ict d;
-    d.neutral = importScene(test::sharedData("ict-facekit/generic_neutral_mesh.obj")).scene.meshes[0];
-    const auto j = nlohmann::json::parse(readFile(test::sharedData("ict-facekit/vertex_indices.json")));
-    int k = 0;
-    for (int v : j["idx_to_landmark_verts"]) d.landmarks.push_back({"ict_" + std::to_string(k++), v, Vec3::Zero()});
-    std::vector<std::string> files;  // every expression file in the folder (the list is not fixed)
-    for (const auto& e : std::filesystem::directory_iterator(test::sharedData("ict-facekit"))) {
-      const std::string stem = e.path().stem().string();
-      if (e.path().extension() == ".obj" && stem != "generic_neutral_mesh" && stem.rfind("identity", 0) != 0)
-        files.push_back(e.path().string());
-    }
-    std::sort(files.begin(), files.end());
-    for (const auto& f : files)
-      d.deltas.emplace_back(std::filesystem::path(f).stem().string(),
-                            importScene(f).scene.meshes[0].positions - d.neutral.positions);
-    const MatrixX3i all = d.neutral.faces.triangulate();
-    std::vector<Eigen::Index> keep;
-    for (Eigen::Index f = 0; f < all.rows(); ++f)
-      if (all.row(f).maxCoeff() < kSkinVertices) keep.push_back(f);
-    d.skin.resize(static_cast<Eigen::Index>(keep.size()), 3);
-    for (size_t i = 0; i < keep.size(); ++i) d.skin.row(static_cast<Eigen::Index>(i)) = all.row(keep[i]);
-    return d;
-  }();
-  return data;
-}
+constexpr int kSkinVertices = test::kIctSkinVertices;
+using Ict = test::IctData;
+const Ict& ict() { return test::ictData(); }
 
 // A head of the evaluation: the target mesh and, for the ground truth, where each point lies on the identity.
 struct Case {
