@@ -1514,6 +1514,67 @@ CHINESE.update({
     'jawOpen=1.2, mouthSmile_L=0.8': 'jawOpen=1.2, mouthSmile_L=0.8',
 })
 
+# Replacing a head, the Landmarks panel's Remove and Clear, the place tool's note.
+GERMAN.update({
+    "Remove the selected landmarks from the active view (Delete)": "Die gewählten Landmarken aus der aktiven Ansicht entfernen (Entf)",
+    "Clear": "Leeren",
+    "Remove every landmark of the active view (Undo brings them back)": "Alle Landmarken der aktiven Ansicht entfernen (Rückgängig holt sie zurück)",
+    "%n landmark(s) removed from the %1": ("%n Landmarke von: %1 entfernt", "%n Landmarken von: %1 entfernt"),
+    "%n landmark(s) removed from the %1; Undo brings them back": ("%n Landmarke von: %1 entfernt; Rückgängig holt sie zurück",
+                                                                  "%n Landmarken von: %1 entfernt; Rückgängig holt sie zurück"),
+    "The %1 has no landmarks": "%1: keine Landmarken",
+    "Remove %n landmark(s)": ("%n Landmarke entfernen", "%n Landmarken entfernen"),
+    "Clear the %1's landmarks": "Landmarken leeren: %1",
+    "%1: placed (drag its marker to move it)": "%1: gesetzt (Markierung ziehen, um sie zu verschieben)",
+    "Click to place %1": "Klicken, um %1 zu setzen",
+    "Import of %1 cancelled": "Import von %1 abgebrochen",
+    "the fit": "die Anpassung",
+    "removed what was made from the old head: %1": "aus dem alten Kopf Erzeugtes entfernt: %1",
+    "%n landmark(s), mask edit(s) or pin(s) on vertices the new head lacks dropped": (
+        "%n Landmarke, Maskenänderung oder Nadel an Punkten, die der neue Kopf nicht hat, verworfen",
+        "%n Landmarken, Maskenänderungen oder Nadeln an Punkten, die der neue Kopf nicht hat, verworfen"),
+    "Opened %1; %2 (Undo brings them back)": "%1 geöffnet; %2 (Rückgängig holt sie zurück)",
+    "%n landmark(s)": ("%n Landmarke", "%n Landmarken"),
+    "%n mask edit(s)": ("%n Maskenänderung", "%n Maskenänderungen"),
+    "%n correspondence pin(s)": ("%n Korrespondenznadel", "%n Korrespondenznadeln"),
+    "the detail regions": "die Detailregionen",
+    "the tears": "die Tränen",
+    "Replace the %1": "Ersetzen: %1",
+    "The new %1 numbers its vertices differently from the one it replaces, which has %2.":
+        "Das neue Netz (%1) nummeriert seine Punkte anders als das ersetzte, zu dem gehören: %2.",
+    "Clear starts the new head afresh. Keep holds on to what still names a vertex of the new head (it will mark other places). Either way the fit and the results made from the old head are removed; Undo brings everything back.":
+        "Leeren beginnt den neuen Kopf von vorn. Behalten bewahrt, was noch einen Punkt des neuen Kopfes nennt (es markiert dann andere Stellen). So oder so werden die Anpassung und die aus dem alten Kopf erzeugten Ergebnisse entfernt; Rückgängig holt alles zurück.",
+    "Keep": "Behalten",
+})
+
+CHINESE.update({
+    "Remove the selected landmarks from the active view (Delete)": "从当前视图移除所选特征点（Delete）",
+    "Clear": "清空",
+    "Remove every landmark of the active view (Undo brings them back)": "移除当前视图的全部特征点（撤销可恢复）",
+    "%n landmark(s) removed from the %1": ("已从%1移除 %n 个特征点",),
+    "%n landmark(s) removed from the %1; Undo brings them back": ("已从%1移除 %n 个特征点；撤销可恢复",),
+    "The %1 has no landmarks": "%1没有特征点",
+    "Remove %n landmark(s)": ("移除 %n 个特征点",),
+    "Clear the %1's landmarks": "清空%1的特征点",
+    "%1: placed (drag its marker to move it)": "%1：已放置（拖动标记可移动）",
+    "Click to place %1": "单击放置 %1",
+    "Import of %1 cancelled": "已取消导入 %1",
+    "the fit": "拟合",
+    "removed what was made from the old head: %1": "已移除由旧头部生成的内容：%1",
+    "%n landmark(s), mask edit(s) or pin(s) on vertices the new head lacks dropped": ("已丢弃新头部没有的顶点上的 %n 个特征点、遮罩编辑或固定点",),
+    "Opened %1; %2 (Undo brings them back)": "已打开 %1；%2（撤销可恢复）",
+    "%n landmark(s)": ("%n 个特征点",),
+    "%n mask edit(s)": ("%n 处遮罩编辑",),
+    "%n correspondence pin(s)": ("%n 个对应固定点",),
+    "the detail regions": "细节区域",
+    "the tears": "泪水",
+    "Replace the %1": "替换%1",
+    "The new %1 numbers its vertices differently from the one it replaces, which has %2.": "新的%1与被替换者的顶点编号不同，后者带有：%2。",
+    "Clear starts the new head afresh. Keep holds on to what still names a vertex of the new head (it will mark other places). Either way the fit and the results made from the old head are removed; Undo brings everything back.":
+        "清空：新头部从头开始。保留：保留仍指向新头部顶点的内容（它们会标记别的位置）。无论哪种，拟合和由旧头部生成的结果都会被移除；撤销可恢复一切。",
+    "Keep": "保留",
+})
+
 def main():
     check = "--check" in sys.argv[1:]
     failures = 0

@@ -623,7 +623,7 @@ Restabstand: Mittel %9 %, Maximum %10 % der Zieldiagonale
 %11 s</translation>
     </message>
     <message numerus="yes">
-        <location filename="../widgets/docks/transfer_docks.cpp" line="305" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="304" />
         <source>
 Field: thin-plate (the field chosen left %n fold-overs)</source>
         <translation><numerusform>
@@ -631,7 +631,7 @@ Feld: Thin-Plate (das gewählte Feld ließ %n Überfaltung zurück)</numerusform
 Feld: Thin-Plate (das gewählte Feld ließ %n Überfaltungen zurück)</numerusform></translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="309" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="308" />
         <source>
 Mask edits: %1 vertices excluded, %2 included</source>
         <translation>
@@ -639,7 +639,7 @@ Maskenänderungen: %1 Punkte ausgeschlossen, %2 eingeschlossen</translation>
     </message>
     <message>
         <location filename="../widgets/docks/transfer_docks.cpp" line="61" />
-        <location filename="../widgets/docks/transfer_docks.cpp" line="313" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="312" />
         <source>fitted part</source>
         <translation>angepasster Teil</translation>
     </message>
@@ -679,7 +679,7 @@ Maskenänderungen: %1 Punkte ausgeschlossen, %2 eingeschlossen</translation>
         <translation> (neu angepasst ab der Stufe %1, die früheren wiederverwendet)</translation>
     </message>
     <message numerus="yes">
-        <location filename="../widgets/docks/transfer_docks.cpp" line="306" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="305" />
         <source>
 %n pinned vertices (Fix Correspondence tool, C)</source>
         <translation><numerusform>
@@ -687,19 +687,19 @@ Maskenänderungen: %1 Punkte ausgeschlossen, %2 eingeschlossen</translation>
 %n festgeheftete Punkte (Werkzeug Korrespondenz korrigieren, C)</numerusform></translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="307" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="306" />
         <source>
 Stale: a mesh, a landmark, the mask or a pin changed since. Fit again.</source>
         <translation>
 Veraltet: seitdem hat sich ein Netz, eine Landmarke, die Maske oder eine Nadel geändert. Erneut anpassen.</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="321" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="320" />
         <source>vertex %1</source>
         <translation>Punkt %1</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="343" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="342" />
         <source>distance to the fit (fraction of the diagonal)</source>
         <translation>Abstand zur Anpassung (Anteil der Diagonale)</translation>
     </message>
@@ -1834,154 +1834,189 @@ Veraltet: seitdem hat sich ein Netz, eine Landmarke, die Maske oder eine Nadel g
 <context>
     <name>mien::widgets::LandmarkDock</name>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="59" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="60" />
         <source>Landmarks</source>
         <translation>Landmarken</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="66" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="67" />
         <source>Landmark</source>
         <translation>Landmarke</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="70" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="72" />
         <source>The active landmark is placed by the next click in a view (Place Landmarks tool, L)</source>
         <translation>Die aktive Landmarke wird mit dem nächsten Klick in eine Ansicht gesetzt (Werkzeug Landmarken setzen, L)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="79" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="81" />
         <source>Mirror</source>
         <translation>Spiegeln</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="79" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="81" />
         <source>Place missing landmarks of the active view from their mirror partners</source>
         <translation>Fehlende Landmarken der aktiven Ansicht von ihren Spiegelpartnern setzen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="81" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="83" />
         <source>Suggest</source>
         <translation>Vorschlagen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="81" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="83" />
         <source>Place the active view's missing landmarks from the other mesh, by the alignment of the pairs placed</source>
         <translation>Die fehlenden Landmarken der aktiven Ansicht vom anderen Netz übernehmen, ausgerichtet an den gesetzten Paaren</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="82" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="84" />
         <source>Remove</source>
         <translation>Entfernen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="82" />
-        <source>Remove the active landmark from the active view</source>
-        <translation>Die aktive Landmarke aus der aktiven Ansicht entfernen</translation>
-    </message>
-    <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="85" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="89" />
         <source>Import...</source>
         <translation>Importieren...</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="86" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="90" />
         <source>Read a landmark file (JSON) for the active view's mesh</source>
         <translation>Eine Landmarkendatei (JSON) für das Netz der aktiven Ansicht lesen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="87" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="91" />
         <source>Export...</source>
         <translation>Exportieren...</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="88" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="92" />
         <source>Write the active view's landmarks as JSON</source>
         <translation>Die Landmarken der aktiven Ansicht als JSON schreiben</translation>
     </message>
     <message numerus="yes">
-        <location filename="../widgets/docks/landmark_dock.cpp" line="107" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="111" />
         <source>%n landmark(s) placed from the mirror side</source>
         <translation><numerusform>%n Landmarke von der Spiegelseite gesetzt</numerusform><numerusform>%n Landmarken von der Spiegelseite gesetzt</numerusform></translation>
     </message>
     <message numerus="yes">
-        <location filename="../widgets/docks/landmark_dock.cpp" line="111" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="115" />
         <source>%n landmark(s) suggested from the alignment</source>
         <translation><numerusform>%n Landmarke aus der Ausrichtung vorgeschlagen</numerusform><numerusform>%n Landmarken aus der Ausrichtung vorgeschlagen</numerusform></translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="112" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="116" />
         <source>Place at least three landmarks on both meshes first</source>
         <translation>Zuerst mindestens drei Landmarken auf beiden Netzen setzen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="122" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="164" />
         <source>Remove %1</source>
         <translation>%1 entfernen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="125" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="130" />
         <source>Import landmarks</source>
         <translation>Landmarken importieren</translation>
     </message>
     <message>
+        <location filename="../widgets/docks/landmark_dock.cpp" line="84" />
+        <source>Remove the selected landmarks from the active view (Delete)</source>
+        <translation>Die gewählten Landmarken aus der aktiven Ansicht entfernen (Entf)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/landmark_dock.cpp" line="86" />
+        <source>Clear</source>
+        <translation>Leeren</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/landmark_dock.cpp" line="86" />
+        <source>Remove every landmark of the active view (Undo brings them back)</source>
+        <translation>Alle Landmarken der aktiven Ansicht entfernen (Rückgängig holt sie zurück)</translation>
+    </message>
+    <message numerus="yes">
+        <location filename="../widgets/docks/landmark_dock.cpp" line="120" />
+        <source>%n landmark(s) removed from the %1</source>
+        <translation><numerusform>%n Landmarke von: %1 entfernt</numerusform><numerusform>%n Landmarken von: %1 entfernt</numerusform></translation>
+    </message>
+    <message numerus="yes">
         <location filename="../widgets/docks/landmark_dock.cpp" line="125" />
-        <location filename="../widgets/docks/landmark_dock.cpp" line="133" />
+        <source>%n landmark(s) removed from the %1; Undo brings them back</source>
+        <translation><numerusform>%n Landmarke von: %1 entfernt; Rückgängig holt sie zurück</numerusform><numerusform>%n Landmarken von: %1 entfernt; Rückgängig holt sie zurück</numerusform></translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/landmark_dock.cpp" line="126" />
+        <source>The %1 has no landmarks</source>
+        <translation>%1: keine Landmarken</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/landmark_dock.cpp" line="130" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="138" />
         <source>Landmark files (*.json)</source>
         <translation>Landmarkendateien (*.json)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="128" />
-        <location filename="../widgets/docks/landmark_dock.cpp" line="136" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="133" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="141" />
         <source>Mien</source>
         <translation>Mien</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="131" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="136" />
         <source>Export landmarks</source>
         <translation>Landmarken exportieren</translation>
     </message>
+    <message numerus="yes">
+        <location filename="../widgets/docks/landmark_dock.cpp" line="164" />
+        <source>Remove %n landmark(s)</source>
+        <translation><numerusform>%n Landmarke entfernen</numerusform><numerusform>%n Landmarken entfernen</numerusform></translation>
+    </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="172" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="175" />
+        <source>Clear the %1's landmarks</source>
+        <translation>Landmarken leeren: %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/landmark_dock.cpp" line="208" />
         <source>position</source>
         <translation>Position</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="173" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="209" />
         <source>Placed (vertex %1)</source>
         <translation>Gesetzt (Punkt %1)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="173" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="209" />
         <source>Not placed</source>
         <translation>Nicht gesetzt</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="183" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="219" />
         <source>Template: %1 placed, target: %2 placed</source>
         <translation>Vorlage: %1 gesetzt, Ziel: %2 gesetzt</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="225" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="261" />
         <source>Every landmark is placed on the %1</source>
         <translation>Alle Landmarken sind gesetzt (%1)</translation>
     </message>
     <message numerus="yes">
-        <location filename="../widgets/docks/landmark_dock.cpp" line="240" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="276" />
         <source>Mirror %n landmark(s)</source>
         <translation><numerusform>%n Landmarke spiegeln</numerusform><numerusform>%n Landmarken spiegeln</numerusform></translation>
     </message>
     <message numerus="yes">
-        <location filename="../widgets/docks/landmark_dock.cpp" line="259" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="295" />
         <source>Suggest %n landmark(s)</source>
         <translation><numerusform>%n Landmarke vorschlagen</numerusform><numerusform>%n Landmarken vorschlagen</numerusform></translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="270" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="306" />
         <source>Import landmarks for the %1</source>
         <translation>Landmarken importieren (%1)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="279" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="315" />
         <source>The %1 has no landmarks to export</source>
         <translation>Keine Landmarken zu exportieren (%1)</translation>
     </message>
@@ -1989,22 +2024,32 @@ Veraltet: seitdem hat sich ein Netz, eine Landmarke, die Maske oder eine Nadel g
 <context>
     <name>mien::widgets::LandmarkTool</name>
     <message>
-        <location filename="../widgets/viewport/landmark_tool.cpp" line="15" />
+        <location filename="../widgets/viewport/landmark_tool.cpp" line="16" />
         <source>Place landmarks</source>
         <translation>Landmarken setzen</translation>
     </message>
     <message>
-        <location filename="../widgets/viewport/landmark_tool.cpp" line="18" />
+        <location filename="../widgets/viewport/landmark_tool.cpp" line="19" />
         <source>Choose a landmark in the Landmarks panel, then click the surface</source>
         <translation>Eine Landmarke im Bedienfeld Landmarken wählen, dann auf die Oberfläche klicken</translation>
     </message>
     <message>
-        <location filename="../widgets/viewport/landmark_tool.cpp" line="19" />
+        <location filename="../widgets/viewport/landmark_tool.cpp" line="20" />
         <source>Click to place %1; drag a marker to move it</source>
         <translation>Klicken setzt %1; eine Markierung ziehen verschiebt sie</translation>
     </message>
     <message>
-        <location filename="../widgets/viewport/landmark_tool.cpp" line="54" />
+        <location filename="../widgets/viewport/landmark_tool.cpp" line="31" />
+        <source>%1: placed (drag its marker to move it)</source>
+        <translation>%1: gesetzt (Markierung ziehen, um sie zu verschieben)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/viewport/landmark_tool.cpp" line="31" />
+        <source>Click to place %1</source>
+        <translation>Klicken, um %1 zu setzen</translation>
+    </message>
+    <message>
+        <location filename="../widgets/viewport/landmark_tool.cpp" line="68" />
         <source>Place %1 on the %2</source>
         <translation>%1 setzen (%2)</translation>
     </message>
@@ -2054,7 +2099,7 @@ Veraltet: seitdem hat sich ein Netz, eine Landmarke, die Maske oder eine Nadel g
     <name>mien::widgets::MainWindow</name>
     <message>
         <location filename="../widgets/main_window.cpp" line="108" />
-        <location filename="../widgets/main_window.cpp" line="531" />
+        <location filename="../widgets/main_window.cpp" line="582" />
         <source>Mien</source>
         <translation>Mien</translation>
     </message>
@@ -2070,7 +2115,7 @@ Veraltet: seitdem hat sich ein Netz, eine Landmarke, die Maske oder eine Nadel g
     </message>
     <message>
         <location filename="../widgets/main_window.cpp" line="108" />
-        <location filename="../widgets/main_window.cpp" line="400" />
+        <location filename="../widgets/main_window.cpp" line="401" />
         <source>Cancelled</source>
         <translation>Abgebrochen</translation>
     </message>
@@ -2090,144 +2135,144 @@ Veraltet: seitdem hat sich ein Netz, eine Landmarke, die Maske oder eine Nadel g
         <translation>Jede Änderung am Projekt; ein Klick auf einen Schritt kehrt zu ihm zurück</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="187" />
+        <location filename="../widgets/main_window.cpp" line="188" />
         <source>Main</source>
         <translation>Haupt</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="191" />
+        <location filename="../widgets/main_window.cpp" line="192" />
         <source>&amp;File</source>
         <translation>&amp;Datei</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="192" />
+        <location filename="../widgets/main_window.cpp" line="193" />
         <source>&amp;Open...</source>
         <translation>Ö&amp;ffnen...</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="196" />
+        <location filename="../widgets/main_window.cpp" line="197" />
         <source>Open mesh, scene or project</source>
         <translation>Netz, Szene oder Projekt öffnen</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="197" />
+        <location filename="../widgets/main_window.cpp" line="198" />
         <source>Meshes, scenes and projects</source>
         <translation>Netze, Szenen und Projekte</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="201" />
+        <location filename="../widgets/main_window.cpp" line="202" />
         <source>Open a head mesh or scene (OBJ, glTF, FBX, DAE, PLY, STL, OFF) or a Mien project</source>
         <translation>Ein Kopfnetz oder eine Szene (OBJ, glTF, FBX, DAE, PLY, STL, OFF) oder ein Mien-Projekt öffnen</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="202" />
+        <location filename="../widgets/main_window.cpp" line="203" />
         <source>&amp;Import...</source>
         <translation>&amp;Importieren...</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="203" />
+        <location filename="../widgets/main_window.cpp" line="204" />
         <source>Ctrl+I</source>
         <translation>Ctrl+I</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="204" />
+        <location filename="../widgets/main_window.cpp" line="205" />
         <source>Add a mesh to the project as the template or the target, with its units and up axis</source>
         <translation>Ein Netz als Vorlage oder Ziel zum Projekt hinzufügen, mit seinen Einheiten und seiner Hochachse</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="205" />
+        <location filename="../widgets/main_window.cpp" line="206" />
         <source>Open &amp;Recent</source>
         <translation>&amp;Zuletzt geöffnet</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="207" />
+        <location filename="../widgets/main_window.cpp" line="208" />
         <source>Open &amp;Sample Head</source>
         <translation>&amp;Beispielkopf öffnen</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="210" />
+        <location filename="../widgets/main_window.cpp" line="211" />
         <source>Show the built-in procedural sample head</source>
         <translation>Den eingebauten prozeduralen Beispielkopf zeigen</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="211" />
+        <location filename="../widgets/main_window.cpp" line="212" />
         <source>&amp;Save Project</source>
         <translation>Projekt &amp;speichern</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="213" />
+        <location filename="../widgets/main_window.cpp" line="214" />
         <source>Save the project (.mien): meshes by reference, landmarks and options</source>
         <translation>Das Projekt speichern (.mien): Netze als Verweis, Landmarken und Einstellungen</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="214" />
+        <location filename="../widgets/main_window.cpp" line="215" />
         <source>Save Project &amp;As...</source>
         <translation>Projekt speichern &amp;unter...</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="216" />
-        <location filename="../widgets/main_window.cpp" line="487" />
+        <location filename="../widgets/main_window.cpp" line="217" />
+        <location filename="../widgets/main_window.cpp" line="538" />
         <source>Save project</source>
         <translation>Projekt speichern</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="216" />
-        <location filename="../widgets/main_window.cpp" line="487" />
+        <location filename="../widgets/main_window.cpp" line="217" />
+        <location filename="../widgets/main_window.cpp" line="538" />
         <source>Mien projects (*.mien)</source>
         <translation>Mien-Projekte (*.mien)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="220" />
+        <location filename="../widgets/main_window.cpp" line="221" />
         <source>&amp;Export...</source>
         <translation>&amp;Exportieren...</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="221" />
+        <location filename="../widgets/main_window.cpp" line="222" />
         <source>Ctrl+E</source>
         <translation>Ctrl+E</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="222" />
+        <location filename="../widgets/main_window.cpp" line="223" />
         <source>Write the scene as glTF/GLB, FBX, OBJ, PLY, STL or DAE</source>
         <translation>Die Szene als glTF/GLB, FBX, OBJ, PLY, STL oder DAE schreiben</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="224" />
+        <location filename="../widgets/main_window.cpp" line="225" />
         <source>&amp;Preferences...</source>
         <translation>&amp;Einstellungen...</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="227" />
+        <location filename="../widgets/main_window.cpp" line="228" />
         <source>&amp;Quit</source>
         <translation>&amp;Beenden</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="230" />
+        <location filename="../widgets/main_window.cpp" line="231" />
         <source>&amp;Edit</source>
         <translation>&amp;Bearbeiten</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="231" />
+        <location filename="../widgets/main_window.cpp" line="232" />
         <source>&amp;Undo</source>
         <translation>&amp;Rückgängig</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="233" />
+        <location filename="../widgets/main_window.cpp" line="234" />
         <source>&amp;Redo</source>
         <translation>&amp;Wiederholen</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="238" />
+        <location filename="../widgets/main_window.cpp" line="239" />
         <source>Clear &amp;Selection</source>
         <translation>Auswahl &amp;aufheben</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="241" />
+        <location filename="../widgets/main_window.cpp" line="242" />
         <source>Clear selection</source>
         <translation>Auswahl aufheben</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="245" />
+        <location filename="../widgets/main_window.cpp" line="246" />
         <source>&amp;View</source>
         <translation>&amp;Ansicht</translation>
     </message>
@@ -2387,139 +2432,215 @@ Veraltet: seitdem hat sich ein Netz, eine Landmarke, die Maske oder eine Nadel g
         <translation>Ausdruck &amp;modellieren</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="249" />
+        <location filename="../widgets/main_window.cpp" line="250" />
         <source>&amp;Help</source>
         <translation>&amp;Hilfe</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="250" />
+        <location filename="../widgets/main_window.cpp" line="251" />
         <source>&amp;About Mien</source>
         <translation>Ü&amp;ber Mien</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="251" />
+        <location filename="../widgets/main_window.cpp" line="252" />
         <source>About Mien</source>
         <translation>Über Mien</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="252" />
+        <location filename="../widgets/main_window.cpp" line="253" />
         <source>Mien: facial rigging and expression retargeting.
 Navigation: Alt+left or middle drag orbits, Alt+middle or Shift+middle pans, the wheel or Alt+right zooms, F frames.</source>
         <translation>Mien: Gesichts-Rigging und Übertragung von Ausdrücken.
 Navigation: Alt+links oder mittlere Maustaste ziehen dreht, Alt+Mitte oder Umschalt+Mitte verschiebt, das Mausrad oder Alt+rechts zoomt, F passt ein.</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="292" />
+        <location filename="../widgets/main_window.cpp" line="293" />
         <source>Nothing</source>
         <translation>Nichts</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="298" />
+        <location filename="../widgets/main_window.cpp" line="299" />
         <source>Blend Shape %1</source>
         <translation>Blendshape %1</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="302" />
+        <location filename="../widgets/main_window.cpp" line="303" />
         <source>%1: offset</source>
         <translation>%1: Versatz</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="330" />
+        <location filename="../widgets/main_window.cpp" line="331" />
         <source>%1 meshes, %2 vertices, %3 faces</source>
         <translation>%1 Netze, %2 Punkte, %3 Flächen</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="334" />
+        <location filename="../widgets/main_window.cpp" line="335" />
         <source> | target: %1 vertices, %2 faces</source>
         <translation> | Ziel: %1 Punkte, %2 Flächen</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="349" />
+        <location filename="../widgets/main_window.cpp" line="350" />
         <source>Nothing selected</source>
         <translation>Nichts ausgewählt</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="351" />
+        <location filename="../widgets/main_window.cpp" line="352" />
         <source>Face %1 selected</source>
         <translation>Fläche %1 ausgewählt</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="352" />
+        <location filename="../widgets/main_window.cpp" line="353" />
         <source>%1 faces selected</source>
         <translation>%1 Flächen ausgewählt</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="354" />
+        <location filename="../widgets/main_window.cpp" line="355" />
         <source>Vertex %1 selected</source>
         <translation>Punkt %1 ausgewählt</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="356" />
+        <location filename="../widgets/main_window.cpp" line="357" />
         <source>%1 vertices selected</source>
         <translation>%1 Punkte ausgewählt</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="377" />
+        <location filename="../widgets/main_window.cpp" line="378" />
         <source>Untitled</source>
         <translation>Unbenannt</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="378" />
+        <location filename="../widgets/main_window.cpp" line="379" />
         <source>%1%2 - Mien</source>
         <translation>%1%2 - Mien</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="456" />
+        <location filename="../widgets/main_window.cpp" line="457" />
+        <location filename="../widgets/main_window.cpp" line="458" />
+        <source>Import of %1 cancelled</source>
+        <translation>Import von %1 abgebrochen</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="463" />
         <source>Import %1 as %2</source>
         <translation>%1 als %2 importieren</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="464" />
+        <location filename="../widgets/main_window.cpp" line="467" />
+        <source>the fit</source>
+        <translation>die Anpassung</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="468" />
+        <source>removed what was made from the old head: %1</source>
+        <translation>aus dem alten Kopf Erzeugtes entfernt: %1</translation>
+    </message>
+    <message numerus="yes">
+        <location filename="../widgets/main_window.cpp" line="471" />
+        <source>%n landmark(s), mask edit(s) or pin(s) on vertices the new head lacks dropped</source>
+        <translation><numerusform>%n Landmarke, Maskenänderung oder Nadel an Punkten, die der neue Kopf nicht hat, verworfen</numerusform><numerusform>%n Landmarken, Maskenänderungen oder Nadeln an Punkten, die der neue Kopf nicht hat, verworfen</numerusform></translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="474" />
+        <source>Opened %1; %2 (Undo brings them back)</source>
+        <translation>%1 geöffnet; %2 (Rückgängig holt sie zurück)</translation>
+    </message>
+    <message numerus="yes">
+        <location filename="../widgets/main_window.cpp" line="491" />
+        <source>%n landmark(s)</source>
+        <translation><numerusform>%n Landmarke</numerusform><numerusform>%n Landmarken</numerusform></translation>
+    </message>
+    <message numerus="yes">
+        <location filename="../widgets/main_window.cpp" line="492" />
+        <source>%n mask edit(s)</source>
+        <translation><numerusform>%n Maskenänderung</numerusform><numerusform>%n Maskenänderungen</numerusform></translation>
+    </message>
+    <message numerus="yes">
+        <location filename="../widgets/main_window.cpp" line="493" />
+        <source>%n correspondence pin(s)</source>
+        <translation><numerusform>%n Korrespondenznadel</numerusform><numerusform>%n Korrespondenznadeln</numerusform></translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="494" />
+        <source>the detail regions</source>
+        <translation>die Detailregionen</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="495" />
+        <source>the tears</source>
+        <translation>die Tränen</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="496" />
+        <source>Replace the %1</source>
+        <translation>Ersetzen: %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="497" />
+        <source>The new %1 numbers its vertices differently from the one it replaces, which has %2.</source>
+        <translation>Das neue Netz (%1) nummeriert seine Punkte anders als das ersetzte, zu dem gehören: %2.</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="501" />
+        <source>Clear starts the new head afresh. Keep holds on to what still names a vertex of the new head (it will mark other places). Either way the fit and the results made from the old head are removed; Undo brings everything back.</source>
+        <translation>Leeren beginnt den neuen Kopf von vorn. Behalten bewahrt, was noch einen Punkt des neuen Kopfes nennt (es markiert dann andere Stellen). So oder so werden die Anpassung und die aus dem alten Kopf erzeugten Ergebnisse entfernt; Rückgängig holt alles zurück.</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="504" />
+        <source>Clear</source>
+        <translation>Leeren</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="505" />
+        <source>Keep</source>
+        <translation>Behalten</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="515" />
         <source>Import mesh or scene</source>
         <translation>Netz oder Szene importieren</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="465" />
+        <location filename="../widgets/main_window.cpp" line="516" />
         <source>Meshes and scenes</source>
         <translation>Netze und Szenen</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="512" />
+        <location filename="../widgets/main_window.cpp" line="563" />
         <source>Nothing to export: the project has no %1</source>
         <translation>Nichts zu exportieren: das Projekt hat kein %1</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="524" />
+        <location filename="../widgets/main_window.cpp" line="575" />
         <source>Exported %1 (%2)</source>
         <translation>%1 exportiert (%2)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="531" />
+        <location filename="../widgets/main_window.cpp" line="582" />
         <source>The project has unsaved changes. Discard them?</source>
         <translation>Das Projekt hat ungesicherte Änderungen. Verwerfen?</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="552" />
+        <location filename="../widgets/main_window.cpp" line="603" />
         <source>Restoring</source>
         <translation>Stelle wieder her</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="554" />
+        <location filename="../widgets/main_window.cpp" line="605" />
         <source>Restored the unsaved work</source>
         <translation>Ungesicherte Arbeit wiederhergestellt</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="557" />
+        <location filename="../widgets/main_window.cpp" line="608" />
         <source>Restore unsaved work</source>
         <translation>Ungesicherte Arbeit wiederherstellen</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="558" />
+        <location filename="../widgets/main_window.cpp" line="609" />
         <source>restored work</source>
         <translation>wiederhergestellte Arbeit</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="383" />
+        <location filename="../widgets/main_window.cpp" line="384" />
         <source>Another job is running</source>
         <translation>Ein anderer Auftrag läuft</translation>
     </message>
@@ -2534,63 +2655,64 @@ Navigation: Alt+links oder mittlere Maustaste ziehen dreht, Alt+Mitte oder Umsch
         <translation>Die Auswahl einpassen, oder alles, wenn nichts ausgewählt ist</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="408" />
+        <location filename="../widgets/main_window.cpp" line="409" />
         <source>Building sample</source>
         <translation>Beispiel wird erzeugt</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="423" />
+        <location filename="../widgets/main_window.cpp" line="424" />
         <source>Showing the sample head</source>
         <translation>Zeige den Beispielkopf</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="425" />
+        <location filename="../widgets/main_window.cpp" line="426" />
         <source>sample head</source>
         <translation>Beispielkopf</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="434" />
+        <location filename="../widgets/main_window.cpp" line="435" />
         <source>Opening project</source>
         <translation>Öffne Projekt</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="436" />
-        <location filename="../widgets/main_window.cpp" line="452" />
+        <location filename="../widgets/main_window.cpp" line="437" />
+        <location filename="../widgets/main_window.cpp" line="454" />
+        <location filename="../widgets/main_window.cpp" line="473" />
         <source>Opened %1</source>
         <translation>%1 geöffnet</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="450" />
+        <location filename="../widgets/main_window.cpp" line="451" />
         <source>Importing</source>
         <translation>Importiere</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="474" />
+        <location filename="../widgets/main_window.cpp" line="525" />
         <source>Saving</source>
         <translation>Speichere</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="476" />
+        <location filename="../widgets/main_window.cpp" line="527" />
         <source>Saved %1</source>
         <translation>%1 gespeichert</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="499" />
+        <location filename="../widgets/main_window.cpp" line="550" />
         <source>Nothing to export</source>
         <translation>Nichts zu exportieren</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="502" />
+        <location filename="../widgets/main_window.cpp" line="553" />
         <source>Export scene</source>
         <translation>Szene exportieren</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="503" />
+        <location filename="../widgets/main_window.cpp" line="554" />
         <source>Scene files</source>
         <translation>Szenendateien</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="519" />
+        <location filename="../widgets/main_window.cpp" line="570" />
         <source>Exporting</source>
         <translation>Exportiere</translation>
     </message>
@@ -3335,138 +3457,138 @@ Navigation: Alt+links oder mittlere Maustaste ziehen dreht, Alt+Mitte oder Umsch
 <context>
     <name>mien::widgets::TransferDock</name>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="350" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="349" />
         <source>Transfer</source>
         <translation>Übertragung</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="357" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="356" />
         <source>Delta (seed)</source>
         <translation>Versatz (wie in der Arbeit)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="357" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="356" />
         <source>Deformation transfer</source>
         <translation>Deformationsübertragung</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="358" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="357" />
         <source>Delta: the template's offsets, turned and scaled locally. Deformation transfer: its triangles' deformations</source>
         <translation>Versatz: die Versätze der Vorlage, lokal gedreht und skaliert. Deformationsübertragung: die Verformungen ihrer Dreiecke</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="359" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="358" />
         <source>Method</source>
         <translation>Verfahren</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="361" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="360" />
         <source>Transfer All Expressions</source>
         <translation>Alle Ausdrücke übertragen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="362" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="361" />
         <source>Copy every blend shape of the template onto the target as the project's result mesh</source>
         <translation>Alle Blendshapes der Vorlage als Ergebnisnetz des Projekts auf das Ziel kopieren</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="365" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="364" />
         <source>The expressions; the weight previews the selected one on both views</source>
         <translation>Die Ausdrücke; das Gewicht zeigt den gewählten in beiden Ansichten</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="370" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="369" />
         <source>Weight of the selected expression on the template and the result</source>
         <translation>Gewicht des gewählten Ausdrucks auf Vorlage und Ergebnis</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="371" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="370" />
         <source>Play</source>
         <translation>Abspielen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="373" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="372" />
         <source>Play neutral -&gt; expression -&gt; neutral</source>
         <translation>Neutral -&gt; Ausdruck -&gt; neutral abspielen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="377" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="376" />
         <source>Colour by motion</source>
         <translation>Nach Bewegung einfärben</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="378" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="377" />
         <source>Colour both meshes by how far each vertex moves in the selected expression</source>
         <translation>Beide Netze danach einfärben, wie weit sich jeder Punkt im gewählten Ausdruck bewegt</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="380" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="379" />
         <source>Colour the template by the self-check</source>
         <translation>Die Vorlage nach der Selbstprüfung einfärben</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="382" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="381" />
         <source>Colour the template by how far the target's result, read back onto the fitted template, differs from the fitted template's own (% of the head's size): where the read-out lost motion</source>
         <translation>Die Vorlage danach einfärben, wie weit das Ergebnis des Ziels, auf die angepasste Vorlage zurückgelesen, von dem der angepassten Vorlage abweicht (% der Kopfgröße): wo das Auslesen Bewegung verlor</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="387" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="386" />
         <source>The self-check of the selected expression: no ground truth needed</source>
         <translation>Die Selbstprüfung des gewählten Ausdrucks: ohne Referenz</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="427" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="426" />
         <source>Result: %1 expressions on the target (export it with File &gt; Export, mesh Result)</source>
         <translation>Ergebnis: %1 Ausdrücke auf dem Ziel (Export über Datei &gt; Exportieren, Netz Ergebnis)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="429" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="428" />
         <source>Fit first, then transfer the expressions</source>
         <translation>Zuerst anpassen, dann die Ausdrücke übertragen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="435" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="434" />
         <source>The fit is missing or stale: Fit in the Correspondence panel first</source>
         <translation>Die Anpassung fehlt oder ist veraltet: zuerst im Bedienfeld Korrespondenz anpassen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="441" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="440" />
         <source>Transferring</source>
         <translation>Übertrage</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="471" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="470" />
         <source>Transferred %1 expressions</source>
         <translation>%1 Ausdrücke übertragen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="475" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="474" />
         <source>Transfer %1 expressions</source>
         <translation>%1 Ausdrücke übertragen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="492" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="491" />
         <source>Self-check: read back from the target, the result differs from the fitted template's by %1 % (eyes), %2 % (mouth), %3 % (rest) of the head's size on average, %4 % at most.</source>
         <translation>Selbstprüfung: vom Ziel zurückgelesen weicht das Ergebnis von dem der angepassten Vorlage im Mittel um %1 % (Augen), %2 % (Mund), %3 % (Rest) der Kopfgröße ab, höchstens um %4 %.</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="499" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="498" />
         <source>Eyes open to %1 % and %2 % of the neutral (fitted template: %3 % and %4 %).</source>
         <translation>Die Augen öffnen sich zu %1 % und %2 % des neutralen Zustands (angepasste Vorlage: %3 % und %4 %).</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="504" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="503" />
         <source>The lips pass through each other at %1 points.</source>
         <translation>Die Lippen durchdringen einander an %1 Punkten.</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="520" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="519" />
         <source>%1: self-check, % of the head's size</source>
         <translation>%1: Selbstprüfung, % der Kopfgröße</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="522" />
-        <location filename="../widgets/docks/transfer_docks.cpp" line="534" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="521" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="533" />
         <source>%1: motion</source>
         <translation>%1: Bewegung</translation>
     </message>

@@ -623,14 +623,14 @@ residual: mean %9 %, max %10 % of the target's diagonal
 %11 秒</translation>
     </message>
     <message numerus="yes">
-        <location filename="../widgets/docks/transfer_docks.cpp" line="305" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="304" />
         <source>
 Field: thin-plate (the field chosen left %n fold-overs)</source>
         <translation><numerusform>
 场：薄板样条（所选的场留下了 %n 处翻折）</numerusform></translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="309" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="308" />
         <source>
 Mask edits: %1 vertices excluded, %2 included</source>
         <translation>
@@ -638,7 +638,7 @@ Mask edits: %1 vertices excluded, %2 included</source>
     </message>
     <message>
         <location filename="../widgets/docks/transfer_docks.cpp" line="61" />
-        <location filename="../widgets/docks/transfer_docks.cpp" line="313" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="312" />
         <source>fitted part</source>
         <translation>拟合部分</translation>
     </message>
@@ -678,26 +678,26 @@ Mask edits: %1 vertices excluded, %2 included</source>
         <translation>（从%1阶段重新拟合，复用之前的阶段）</translation>
     </message>
     <message numerus="yes">
-        <location filename="../widgets/docks/transfer_docks.cpp" line="306" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="305" />
         <source>
 %n pinned vertices (Fix Correspondence tool, C)</source>
         <translation><numerusform>
 %n 个固定顶点（修正对应关系工具，C）</numerusform></translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="307" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="306" />
         <source>
 Stale: a mesh, a landmark, the mask or a pin changed since. Fit again.</source>
         <translation>
 已过期：此后网格、特征点、遮罩或图钉有改动。请重新拟合。</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="321" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="320" />
         <source>vertex %1</source>
         <translation>顶点 %1</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="343" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="342" />
         <source>distance to the fit (fraction of the diagonal)</source>
         <translation>到拟合结果的距离（对角线比例）</translation>
     </message>
@@ -1832,154 +1832,189 @@ Stale: a mesh, a landmark, the mask or a pin changed since. Fit again.</source>
 <context>
     <name>mien::widgets::LandmarkDock</name>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="59" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="60" />
         <source>Landmarks</source>
         <translation>特征点</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="66" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="67" />
         <source>Landmark</source>
         <translation>特征点</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="70" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="72" />
         <source>The active landmark is placed by the next click in a view (Place Landmarks tool, L)</source>
         <translation>下一次在视图中点击时放置当前特征点（放置特征点工具，L）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="79" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="81" />
         <source>Mirror</source>
         <translation>镜像</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="79" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="81" />
         <source>Place missing landmarks of the active view from their mirror partners</source>
         <translation>根据镜像对应点为当前视图放置缺失的特征点</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="81" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="83" />
         <source>Suggest</source>
         <translation>建议</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="81" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="83" />
         <source>Place the active view's missing landmarks from the other mesh, by the alignment of the pairs placed</source>
         <translation>根据已放置特征点对的对齐，从另一个网格为当前视图补齐缺失的特征点</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="82" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="84" />
         <source>Remove</source>
         <translation>移除</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="82" />
-        <source>Remove the active landmark from the active view</source>
-        <translation>从当前视图移除当前特征点</translation>
-    </message>
-    <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="85" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="89" />
         <source>Import...</source>
         <translation>导入...</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="86" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="90" />
         <source>Read a landmark file (JSON) for the active view's mesh</source>
         <translation>为当前视图的网格读取特征点文件（JSON）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="87" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="91" />
         <source>Export...</source>
         <translation>导出...</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="88" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="92" />
         <source>Write the active view's landmarks as JSON</source>
         <translation>将当前视图的特征点写为 JSON</translation>
     </message>
     <message numerus="yes">
-        <location filename="../widgets/docks/landmark_dock.cpp" line="107" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="111" />
         <source>%n landmark(s) placed from the mirror side</source>
         <translation><numerusform>已从镜像侧放置 %n 个特征点</numerusform></translation>
     </message>
     <message numerus="yes">
-        <location filename="../widgets/docks/landmark_dock.cpp" line="111" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="115" />
         <source>%n landmark(s) suggested from the alignment</source>
         <translation><numerusform>已根据对齐建议 %n 个特征点</numerusform></translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="112" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="116" />
         <source>Place at least three landmarks on both meshes first</source>
         <translation>请先在两个网格上各放置至少三个特征点</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="122" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="164" />
         <source>Remove %1</source>
         <translation>移除 %1</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="125" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="130" />
         <source>Import landmarks</source>
         <translation>导入特征点</translation>
     </message>
     <message>
+        <location filename="../widgets/docks/landmark_dock.cpp" line="84" />
+        <source>Remove the selected landmarks from the active view (Delete)</source>
+        <translation>从当前视图移除所选特征点（Delete）</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/landmark_dock.cpp" line="86" />
+        <source>Clear</source>
+        <translation>清空</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/landmark_dock.cpp" line="86" />
+        <source>Remove every landmark of the active view (Undo brings them back)</source>
+        <translation>移除当前视图的全部特征点（撤销可恢复）</translation>
+    </message>
+    <message numerus="yes">
+        <location filename="../widgets/docks/landmark_dock.cpp" line="120" />
+        <source>%n landmark(s) removed from the %1</source>
+        <translation><numerusform>已从%1移除 %n 个特征点</numerusform></translation>
+    </message>
+    <message numerus="yes">
         <location filename="../widgets/docks/landmark_dock.cpp" line="125" />
-        <location filename="../widgets/docks/landmark_dock.cpp" line="133" />
+        <source>%n landmark(s) removed from the %1; Undo brings them back</source>
+        <translation><numerusform>已从%1移除 %n 个特征点；撤销可恢复</numerusform></translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/landmark_dock.cpp" line="126" />
+        <source>The %1 has no landmarks</source>
+        <translation>%1没有特征点</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/landmark_dock.cpp" line="130" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="138" />
         <source>Landmark files (*.json)</source>
         <translation>特征点文件 (*.json)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="128" />
-        <location filename="../widgets/docks/landmark_dock.cpp" line="136" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="133" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="141" />
         <source>Mien</source>
         <translation>Mien</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="131" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="136" />
         <source>Export landmarks</source>
         <translation>导出特征点</translation>
     </message>
+    <message numerus="yes">
+        <location filename="../widgets/docks/landmark_dock.cpp" line="164" />
+        <source>Remove %n landmark(s)</source>
+        <translation><numerusform>移除 %n 个特征点</numerusform></translation>
+    </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="172" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="175" />
+        <source>Clear the %1's landmarks</source>
+        <translation>清空%1的特征点</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/landmark_dock.cpp" line="208" />
         <source>position</source>
         <translation>位置</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="173" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="209" />
         <source>Placed (vertex %1)</source>
         <translation>已放置（顶点 %1）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="173" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="209" />
         <source>Not placed</source>
         <translation>未放置</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="183" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="219" />
         <source>Template: %1 placed, target: %2 placed</source>
         <translation>模板：已放置 %1 个，目标：已放置 %2 个</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="225" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="261" />
         <source>Every landmark is placed on the %1</source>
         <translation>%1上的所有特征点均已放置</translation>
     </message>
     <message numerus="yes">
-        <location filename="../widgets/docks/landmark_dock.cpp" line="240" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="276" />
         <source>Mirror %n landmark(s)</source>
         <translation><numerusform>镜像 %n 个特征点</numerusform></translation>
     </message>
     <message numerus="yes">
-        <location filename="../widgets/docks/landmark_dock.cpp" line="259" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="295" />
         <source>Suggest %n landmark(s)</source>
         <translation><numerusform>建议 %n 个特征点</numerusform></translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="270" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="306" />
         <source>Import landmarks for the %1</source>
         <translation>为%1导入特征点</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="279" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="315" />
         <source>The %1 has no landmarks to export</source>
         <translation>%1没有可导出的特征点</translation>
     </message>
@@ -1987,22 +2022,32 @@ Stale: a mesh, a landmark, the mask or a pin changed since. Fit again.</source>
 <context>
     <name>mien::widgets::LandmarkTool</name>
     <message>
-        <location filename="../widgets/viewport/landmark_tool.cpp" line="15" />
+        <location filename="../widgets/viewport/landmark_tool.cpp" line="16" />
         <source>Place landmarks</source>
         <translation>放置特征点</translation>
     </message>
     <message>
-        <location filename="../widgets/viewport/landmark_tool.cpp" line="18" />
+        <location filename="../widgets/viewport/landmark_tool.cpp" line="19" />
         <source>Choose a landmark in the Landmarks panel, then click the surface</source>
         <translation>在特征点面板中选择一个特征点，然后点击表面</translation>
     </message>
     <message>
-        <location filename="../widgets/viewport/landmark_tool.cpp" line="19" />
+        <location filename="../widgets/viewport/landmark_tool.cpp" line="20" />
         <source>Click to place %1; drag a marker to move it</source>
         <translation>点击放置 %1；拖动标记可移动它</translation>
     </message>
     <message>
-        <location filename="../widgets/viewport/landmark_tool.cpp" line="54" />
+        <location filename="../widgets/viewport/landmark_tool.cpp" line="31" />
+        <source>%1: placed (drag its marker to move it)</source>
+        <translation>%1：已放置（拖动标记可移动）</translation>
+    </message>
+    <message>
+        <location filename="../widgets/viewport/landmark_tool.cpp" line="31" />
+        <source>Click to place %1</source>
+        <translation>单击放置 %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/viewport/landmark_tool.cpp" line="68" />
         <source>Place %1 on the %2</source>
         <translation>在%2上放置 %1</translation>
     </message>
@@ -2062,13 +2107,13 @@ Stale: a mesh, a landmark, the mask or a pin changed since. Fit again.</source>
     </message>
     <message>
         <location filename="../widgets/main_window.cpp" line="108" />
-        <location filename="../widgets/main_window.cpp" line="400" />
+        <location filename="../widgets/main_window.cpp" line="401" />
         <source>Cancelled</source>
         <translation>已取消</translation>
     </message>
     <message>
         <location filename="../widgets/main_window.cpp" line="108" />
-        <location filename="../widgets/main_window.cpp" line="531" />
+        <location filename="../widgets/main_window.cpp" line="582" />
         <source>Mien</source>
         <translation>Mien</translation>
     </message>
@@ -2088,342 +2133,419 @@ Stale: a mesh, a landmark, the mask or a pin changed since. Fit again.</source>
         <translation>项目的每一次更改；点击某一步可回到该步</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="187" />
+        <location filename="../widgets/main_window.cpp" line="188" />
         <source>Main</source>
         <translation>主工具栏</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="191" />
+        <location filename="../widgets/main_window.cpp" line="192" />
         <source>&amp;File</source>
         <translation>文件(&amp;F)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="192" />
+        <location filename="../widgets/main_window.cpp" line="193" />
         <source>&amp;Open...</source>
         <translation>打开(&amp;O)...</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="196" />
+        <location filename="../widgets/main_window.cpp" line="197" />
         <source>Open mesh, scene or project</source>
         <translation>打开网格、场景或项目</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="197" />
+        <location filename="../widgets/main_window.cpp" line="198" />
         <source>Meshes, scenes and projects</source>
         <translation>网格、场景和项目</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="201" />
+        <location filename="../widgets/main_window.cpp" line="202" />
         <source>Open a head mesh or scene (OBJ, glTF, FBX, DAE, PLY, STL, OFF) or a Mien project</source>
         <translation>打开头部网格或场景（OBJ、glTF、FBX、DAE、PLY、STL、OFF）或 Mien 项目</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="202" />
+        <location filename="../widgets/main_window.cpp" line="203" />
         <source>&amp;Import...</source>
         <translation>导入(&amp;I)...</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="203" />
+        <location filename="../widgets/main_window.cpp" line="204" />
         <source>Ctrl+I</source>
         <translation>Ctrl+I</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="204" />
+        <location filename="../widgets/main_window.cpp" line="205" />
         <source>Add a mesh to the project as the template or the target, with its units and up axis</source>
         <translation>将网格作为模板或目标加入项目，并指定其单位和向上轴</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="205" />
+        <location filename="../widgets/main_window.cpp" line="206" />
         <source>Open &amp;Recent</source>
         <translation>最近打开(&amp;R)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="207" />
+        <location filename="../widgets/main_window.cpp" line="208" />
         <source>Open &amp;Sample Head</source>
         <translation>打开示例头部(&amp;S)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="210" />
+        <location filename="../widgets/main_window.cpp" line="211" />
         <source>Show the built-in procedural sample head</source>
         <translation>显示内置的程序化示例头部</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="211" />
+        <location filename="../widgets/main_window.cpp" line="212" />
         <source>&amp;Save Project</source>
         <translation>保存项目(&amp;S)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="213" />
+        <location filename="../widgets/main_window.cpp" line="214" />
         <source>Save the project (.mien): meshes by reference, landmarks and options</source>
         <translation>保存项目（.mien）：网格引用、特征点和选项</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="214" />
+        <location filename="../widgets/main_window.cpp" line="215" />
         <source>Save Project &amp;As...</source>
         <translation>项目另存为(&amp;A)...</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="216" />
-        <location filename="../widgets/main_window.cpp" line="487" />
+        <location filename="../widgets/main_window.cpp" line="217" />
+        <location filename="../widgets/main_window.cpp" line="538" />
         <source>Save project</source>
         <translation>保存项目</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="216" />
-        <location filename="../widgets/main_window.cpp" line="487" />
+        <location filename="../widgets/main_window.cpp" line="217" />
+        <location filename="../widgets/main_window.cpp" line="538" />
         <source>Mien projects (*.mien)</source>
         <translation>Mien 项目 (*.mien)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="220" />
+        <location filename="../widgets/main_window.cpp" line="221" />
         <source>&amp;Export...</source>
         <translation>导出(&amp;E)...</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="221" />
+        <location filename="../widgets/main_window.cpp" line="222" />
         <source>Ctrl+E</source>
         <translation>Ctrl+E</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="222" />
+        <location filename="../widgets/main_window.cpp" line="223" />
         <source>Write the scene as glTF/GLB, FBX, OBJ, PLY, STL or DAE</source>
         <translation>将场景写为 glTF/GLB、FBX、OBJ、PLY、STL 或 DAE</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="224" />
+        <location filename="../widgets/main_window.cpp" line="225" />
         <source>&amp;Preferences...</source>
         <translation>首选项(&amp;P)...</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="227" />
+        <location filename="../widgets/main_window.cpp" line="228" />
         <source>&amp;Quit</source>
         <translation>退出(&amp;Q)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="230" />
+        <location filename="../widgets/main_window.cpp" line="231" />
         <source>&amp;Edit</source>
         <translation>编辑(&amp;E)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="231" />
+        <location filename="../widgets/main_window.cpp" line="232" />
         <source>&amp;Undo</source>
         <translation>撤销(&amp;U)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="233" />
+        <location filename="../widgets/main_window.cpp" line="234" />
         <source>&amp;Redo</source>
         <translation>重做(&amp;R)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="238" />
+        <location filename="../widgets/main_window.cpp" line="239" />
         <source>Clear &amp;Selection</source>
         <translation>清除选择(&amp;S)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="241" />
+        <location filename="../widgets/main_window.cpp" line="242" />
         <source>Clear selection</source>
         <translation>清除选择</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="245" />
+        <location filename="../widgets/main_window.cpp" line="246" />
         <source>&amp;View</source>
         <translation>视图(&amp;V)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="249" />
+        <location filename="../widgets/main_window.cpp" line="250" />
         <source>&amp;Help</source>
         <translation>帮助(&amp;H)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="250" />
+        <location filename="../widgets/main_window.cpp" line="251" />
         <source>&amp;About Mien</source>
         <translation>关于 Mien(&amp;A)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="251" />
+        <location filename="../widgets/main_window.cpp" line="252" />
         <source>About Mien</source>
         <translation>关于 Mien</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="252" />
+        <location filename="../widgets/main_window.cpp" line="253" />
         <source>Mien: facial rigging and expression retargeting.
 Navigation: Alt+left or middle drag orbits, Alt+middle or Shift+middle pans, the wheel or Alt+right zooms, F frames.</source>
         <translation>Mien：面部绑定与表情重定向。
 导航：Alt+左键或中键拖动旋转，Alt+中键或 Shift+中键拖动平移，滚轮或 Alt+右键缩放，F 键框选。</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="292" />
+        <location filename="../widgets/main_window.cpp" line="293" />
         <source>Nothing</source>
         <translation>无</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="298" />
+        <location filename="../widgets/main_window.cpp" line="299" />
         <source>Blend Shape %1</source>
         <translation>混合形状 %1</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="302" />
+        <location filename="../widgets/main_window.cpp" line="303" />
         <source>%1: offset</source>
         <translation>%1：偏移</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="330" />
+        <location filename="../widgets/main_window.cpp" line="331" />
         <source>%1 meshes, %2 vertices, %3 faces</source>
         <translation>%1 个网格，%2 个顶点，%3 个面</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="334" />
+        <location filename="../widgets/main_window.cpp" line="335" />
         <source> | target: %1 vertices, %2 faces</source>
         <translation> | 目标：%1 个顶点，%2 个面</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="349" />
+        <location filename="../widgets/main_window.cpp" line="350" />
         <source>Nothing selected</source>
         <translation>未选择任何内容</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="351" />
+        <location filename="../widgets/main_window.cpp" line="352" />
         <source>Face %1 selected</source>
         <translation>已选择面 %1</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="352" />
+        <location filename="../widgets/main_window.cpp" line="353" />
         <source>%1 faces selected</source>
         <translation>已选择 %1 个面</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="354" />
+        <location filename="../widgets/main_window.cpp" line="355" />
         <source>Vertex %1 selected</source>
         <translation>已选择顶点 %1</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="356" />
+        <location filename="../widgets/main_window.cpp" line="357" />
         <source>%1 vertices selected</source>
         <translation>已选择 %1 个顶点</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="377" />
+        <location filename="../widgets/main_window.cpp" line="378" />
         <source>Untitled</source>
         <translation>未命名</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="378" />
+        <location filename="../widgets/main_window.cpp" line="379" />
         <source>%1%2 - Mien</source>
         <translation>%1%2 - Mien</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="383" />
+        <location filename="../widgets/main_window.cpp" line="384" />
         <source>Another job is running</source>
         <translation>另一个任务正在运行</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="408" />
+        <location filename="../widgets/main_window.cpp" line="409" />
         <source>Building sample</source>
         <translation>正在生成示例</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="423" />
+        <location filename="../widgets/main_window.cpp" line="424" />
         <source>Showing the sample head</source>
         <translation>正在显示示例头部</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="425" />
+        <location filename="../widgets/main_window.cpp" line="426" />
         <source>sample head</source>
         <translation>示例头部</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="434" />
+        <location filename="../widgets/main_window.cpp" line="435" />
         <source>Opening project</source>
         <translation>正在打开项目</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="436" />
-        <location filename="../widgets/main_window.cpp" line="452" />
+        <location filename="../widgets/main_window.cpp" line="437" />
+        <location filename="../widgets/main_window.cpp" line="454" />
+        <location filename="../widgets/main_window.cpp" line="473" />
         <source>Opened %1</source>
         <translation>已打开 %1</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="450" />
+        <location filename="../widgets/main_window.cpp" line="451" />
         <source>Importing</source>
         <translation>正在导入</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="456" />
+        <location filename="../widgets/main_window.cpp" line="457" />
+        <location filename="../widgets/main_window.cpp" line="458" />
+        <source>Import of %1 cancelled</source>
+        <translation>已取消导入 %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="463" />
         <source>Import %1 as %2</source>
         <translation>将 %1 导入为%2</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="464" />
+        <location filename="../widgets/main_window.cpp" line="467" />
+        <source>the fit</source>
+        <translation>拟合</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="468" />
+        <source>removed what was made from the old head: %1</source>
+        <translation>已移除由旧头部生成的内容：%1</translation>
+    </message>
+    <message numerus="yes">
+        <location filename="../widgets/main_window.cpp" line="471" />
+        <source>%n landmark(s), mask edit(s) or pin(s) on vertices the new head lacks dropped</source>
+        <translation><numerusform>已丢弃新头部没有的顶点上的 %n 个特征点、遮罩编辑或固定点</numerusform></translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="474" />
+        <source>Opened %1; %2 (Undo brings them back)</source>
+        <translation>已打开 %1；%2（撤销可恢复）</translation>
+    </message>
+    <message numerus="yes">
+        <location filename="../widgets/main_window.cpp" line="491" />
+        <source>%n landmark(s)</source>
+        <translation><numerusform>%n 个特征点</numerusform></translation>
+    </message>
+    <message numerus="yes">
+        <location filename="../widgets/main_window.cpp" line="492" />
+        <source>%n mask edit(s)</source>
+        <translation><numerusform>%n 处遮罩编辑</numerusform></translation>
+    </message>
+    <message numerus="yes">
+        <location filename="../widgets/main_window.cpp" line="493" />
+        <source>%n correspondence pin(s)</source>
+        <translation><numerusform>%n 个对应固定点</numerusform></translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="494" />
+        <source>the detail regions</source>
+        <translation>细节区域</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="495" />
+        <source>the tears</source>
+        <translation>泪水</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="496" />
+        <source>Replace the %1</source>
+        <translation>替换%1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="497" />
+        <source>The new %1 numbers its vertices differently from the one it replaces, which has %2.</source>
+        <translation>新的%1与被替换者的顶点编号不同，后者带有：%2。</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="501" />
+        <source>Clear starts the new head afresh. Keep holds on to what still names a vertex of the new head (it will mark other places). Either way the fit and the results made from the old head are removed; Undo brings everything back.</source>
+        <translation>清空：新头部从头开始。保留：保留仍指向新头部顶点的内容（它们会标记别的位置）。无论哪种，拟合和由旧头部生成的结果都会被移除；撤销可恢复一切。</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="504" />
+        <source>Clear</source>
+        <translation>清空</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="505" />
+        <source>Keep</source>
+        <translation>保留</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="515" />
         <source>Import mesh or scene</source>
         <translation>导入网格或场景</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="465" />
+        <location filename="../widgets/main_window.cpp" line="516" />
         <source>Meshes and scenes</source>
         <translation>网格和场景</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="474" />
+        <location filename="../widgets/main_window.cpp" line="525" />
         <source>Saving</source>
         <translation>正在保存</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="476" />
+        <location filename="../widgets/main_window.cpp" line="527" />
         <source>Saved %1</source>
         <translation>已保存 %1</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="499" />
+        <location filename="../widgets/main_window.cpp" line="550" />
         <source>Nothing to export</source>
         <translation>没有可导出的内容</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="502" />
+        <location filename="../widgets/main_window.cpp" line="553" />
         <source>Export scene</source>
         <translation>导出场景</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="503" />
+        <location filename="../widgets/main_window.cpp" line="554" />
         <source>Scene files</source>
         <translation>场景文件</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="512" />
+        <location filename="../widgets/main_window.cpp" line="563" />
         <source>Nothing to export: the project has no %1</source>
         <translation>没有可导出的内容：项目中没有%1</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="519" />
+        <location filename="../widgets/main_window.cpp" line="570" />
         <source>Exporting</source>
         <translation>正在导出</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="524" />
+        <location filename="../widgets/main_window.cpp" line="575" />
         <source>Exported %1 (%2)</source>
         <translation>已导出 %1（%2）</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="531" />
+        <location filename="../widgets/main_window.cpp" line="582" />
         <source>The project has unsaved changes. Discard them?</source>
         <translation>项目有未保存的更改。要放弃吗？</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="552" />
+        <location filename="../widgets/main_window.cpp" line="603" />
         <source>Restoring</source>
         <translation>正在恢复</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="554" />
+        <location filename="../widgets/main_window.cpp" line="605" />
         <source>Restored the unsaved work</source>
         <translation>已恢复未保存的工作</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="557" />
+        <location filename="../widgets/main_window.cpp" line="608" />
         <source>Restore unsaved work</source>
         <translation>恢复未保存的工作</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="558" />
+        <location filename="../widgets/main_window.cpp" line="609" />
         <source>restored work</source>
         <translation>已恢复的工作</translation>
     </message>
@@ -3333,138 +3455,138 @@ Navigation: Alt+left or middle drag orbits, Alt+middle or Shift+middle pans, the
 <context>
     <name>mien::widgets::TransferDock</name>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="350" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="349" />
         <source>Transfer</source>
         <translation>迁移</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="357" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="356" />
         <source>Delta (seed)</source>
         <translation>位移（论文方法）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="357" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="356" />
         <source>Deformation transfer</source>
         <translation>形变迁移</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="358" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="357" />
         <source>Delta: the template's offsets, turned and scaled locally. Deformation transfer: its triangles' deformations</source>
         <translation>位移：模板的偏移，经局部旋转和缩放。形变迁移：模板三角形的形变</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="359" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="358" />
         <source>Method</source>
         <translation>方法</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="361" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="360" />
         <source>Transfer All Expressions</source>
         <translation>迁移全部表情</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="362" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="361" />
         <source>Copy every blend shape of the template onto the target as the project's result mesh</source>
         <translation>将模板的所有混合形状复制到目标，作为项目的结果网格</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="365" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="364" />
         <source>The expressions; the weight previews the selected one on both views</source>
         <translation>表情列表；权重在两个视图中预览所选表情</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="370" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="369" />
         <source>Weight of the selected expression on the template and the result</source>
         <translation>所选表情在模板和结果上的权重</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="371" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="370" />
         <source>Play</source>
         <translation>播放</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="373" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="372" />
         <source>Play neutral -&gt; expression -&gt; neutral</source>
         <translation>播放 中性 -&gt; 表情 -&gt; 中性</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="377" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="376" />
         <source>Colour by motion</source>
         <translation>按运动着色</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="378" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="377" />
         <source>Colour both meshes by how far each vertex moves in the selected expression</source>
         <translation>按所选表情中每个顶点的移动距离为两个网格着色</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="380" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="379" />
         <source>Colour the template by the self-check</source>
         <translation>按自检结果为模板着色</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="382" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="381" />
         <source>Colour the template by how far the target's result, read back onto the fitted template, differs from the fitted template's own (% of the head's size): where the read-out lost motion</source>
         <translation>按目标结果回读到拟合模板后与拟合模板自身结果的差异为模板着色（头部尺寸的 %）：即读出丢失运动之处</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="387" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="386" />
         <source>The self-check of the selected expression: no ground truth needed</source>
         <translation>所选表情的自检：无需真值</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="427" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="426" />
         <source>Result: %1 expressions on the target (export it with File &gt; Export, mesh Result)</source>
         <translation>结果：目标上有 %1 个表情（通过 文件 &gt; 导出，网格选择“结果”导出）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="429" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="428" />
         <source>Fit first, then transfer the expressions</source>
         <translation>请先拟合，再迁移表情</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="435" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="434" />
         <source>The fit is missing or stale: Fit in the Correspondence panel first</source>
         <translation>拟合缺失或已过期：请先在对应关系面板中拟合</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="441" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="440" />
         <source>Transferring</source>
         <translation>正在迁移</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="471" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="470" />
         <source>Transferred %1 expressions</source>
         <translation>已迁移 %1 个表情</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="475" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="474" />
         <source>Transfer %1 expressions</source>
         <translation>迁移 %1 个表情</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="492" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="491" />
         <source>Self-check: read back from the target, the result differs from the fitted template's by %1 % (eyes), %2 % (mouth), %3 % (rest) of the head's size on average, %4 % at most.</source>
         <translation>自检：从目标回读后，结果与拟合模板的结果平均相差头部尺寸的 %1 %（眼部）、%2 %（嘴部）、%3 %（其余），最大 %4 %。</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="499" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="498" />
         <source>Eyes open to %1 % and %2 % of the neutral (fitted template: %3 % and %4 %).</source>
         <translation>双眼张开到中性状态的 %1 % 和 %2 %（拟合模板：%3 % 和 %4 %）。</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="504" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="503" />
         <source>The lips pass through each other at %1 points.</source>
         <translation>嘴唇在 %1 个点处相互穿透。</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="520" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="519" />
         <source>%1: self-check, % of the head's size</source>
         <translation>%1：自检，头部尺寸的 %</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="522" />
-        <location filename="../widgets/docks/transfer_docks.cpp" line="534" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="521" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="533" />
         <source>%1: motion</source>
         <translation>%1：运动</translation>
     </message>

@@ -148,6 +148,7 @@ void MainWindow::createDocks() {
   m_undoDock->setWidget(view);
   addDockWidget(Qt::RightDockWidgetArea, m_undoDock);
   m_landmarkDock = new LandmarkDock(m_doc, static_cast<LandmarkTool*>(m_tools[4]), m_split, this);
+  connect(static_cast<LandmarkDock*>(m_landmarkDock), &LandmarkDock::placeRequested, this, [this] { setTool(Tool::Landmarks); });
   addDockWidget(Qt::LeftDockWidgetArea, m_landmarkDock);
   const JobRunner run = [this](const QString& label, std::function<JobResult(Progress*)> work) {
     runJob(label, std::move(work));
@@ -449,15 +450,65 @@ void MainWindow::importFile(const QString& path, const ImportSettings& settings)
   const QString name = QFileInfo(path).fileName();
   runJob(tr("Importing"), [this, p, name, settings](Progress* progress) {
     auto scene = std::make_shared<const Scene>(importScene(p, settings.options, progress).scene);
-    return JobResult{true, tr("Opened %1").arg(name), [this, scene, p, name, settings] {
-                       Project next = m_doc->project();
-                       next.setMesh({settings.role, p, settings.embed, scene});
-                       m_doc->undoStack()->push(
-                           new ProjectCommand(m_doc, std::move(next), tr("Import %1 as %2").arg(name, roleLabel(settings.role))));
-                       addRecent(QString::fromStdString(p));
-                       emit sceneLoaded(true, name);
-                     }};
+    return JobResult{
+        true, tr("Opened %1").arg(name), [this, scene, p, name, settings] {
+          const std::optional<Belongings> mode = askBelongings(settings, *scene);
+          if (!mode) {
+            statusBar()->showMessage(tr("Import of %1 cancelled").arg(name), 5000);
+            emit sceneLoaded(false, tr("Import of %1 cancelled").arg(name));
+            return;
+          }
+          const ReplaceOutcome o = replaceMesh(m_doc->project(), {settings.role, p, settings.embed, scene}, *mode);
+          m_doc->undoStack()->push(
+              new ProjectCommand(m_doc, o.project, tr("Import %1 as %2").arg(name, roleLabel(settings.role))));
+          QStringList said;
+          if (!o.removed.empty()) {
+            QStringList what;
+            for (const std::string& r : o.removed) what << (r == "fit" ? tr("the fit") : roleLabel(r));
+            said << tr("removed what was made from the old head: %1").arg(what.join(QStringLiteral(", ")));
+          }
+          if (o.dropped > 0)
+            said << tr("%n landmark(s), mask edit(s) or pin(s) on vertices the new head lacks dropped", nullptr, o.dropped);
+          statusBar()->showMessage(said.isEmpty()
+                                       ? tr("Opened %1").arg(name)
+                                       : tr("Opened %1; %2 (Undo brings them back)").arg(name, said.join(QStringLiteral("; "))),
+                                   10000);
+          addRecent(QString::fromStdString(p));
+          emit sceneLoaded(true, name);
+        }};
   });
+}
+
+std::optional<Belongings> MainWindow::askBelongings(const ImportSettings& settings, const Scene& incoming) {
+  const Project& p = m_doc->project();
+  const SourceMesh* old = p.find(settings.role);
+  const HeadBelongings b = belongingsOf(p, settings.role);
+  const bool work = b.landmarks > 0 || b.maskEdits > 0 || b.pins > 0 || b.detailRegions || b.tears;
+  if (!old || !old->scene || sameVertices(*old->scene, incoming) || !work) return Belongings::Clear;  // nothing to decide
+  if (settings.belongings) return settings.belongings;
+  if (!m_errorDialogs) return Belongings::Clear;
+  QStringList items;
+  if (b.landmarks > 0) items << tr("%n landmark(s)", nullptr, b.landmarks);
+  if (b.maskEdits > 0) items << tr("%n mask edit(s)", nullptr, b.maskEdits);
+  if (b.pins > 0) items << tr("%n correspondence pin(s)", nullptr, b.pins);
+  if (b.detailRegions) items << tr("the detail regions");
+  if (b.tears) items << tr("the tears");
+  QMessageBox box(QMessageBox::Question, tr("Replace the %1").arg(roleLabel(settings.role)),
+                  tr("The new %1 numbers its vertices differently from the one it replaces, which has %2.")
+                      .arg(roleLabel(settings.role), items.join(QStringLiteral(", "))),
+                  QMessageBox::NoButton, this);
+  box.setInformativeText(
+      tr("Clear starts the new head afresh. Keep holds on to what still names a vertex of the new head "
+         "(it will mark other places). Either way the fit and the results made from the old head are "
+         "removed; Undo brings everything back."));
+  QPushButton* clear = box.addButton(tr("Clear"), QMessageBox::AcceptRole);
+  QPushButton* keep = box.addButton(tr("Keep"), QMessageBox::ActionRole);
+  box.addButton(QMessageBox::Cancel);
+  box.setDefaultButton(clear);
+  box.exec();
+  if (box.clickedButton() == clear) return Belongings::Clear;
+  if (box.clickedButton() == keep) return Belongings::Keep;
+  return std::nullopt;
 }
 
 void MainWindow::importAs() {

@@ -14,6 +14,7 @@
 
 #include <functional>
 #include <memory>
+#include <optional>
 
 class QLabel;
 class QProgressBar;
@@ -96,6 +97,8 @@ class MainWindow : public QMainWindow {
   void createDocks();
   void exportAs();
   void importAs();
+  /// What becomes of the belongings of the head an import replaces (asked when it matters); none: cancelled.
+  std::optional<Belongings> askBelongings(const ImportSettings& settings, const Scene& incoming);
   void createViewActions(QMenu* view, QToolBar* tools);
   void createToolActions(QToolBar* tools);
   void updateToolStatus();

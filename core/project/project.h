@@ -57,4 +57,47 @@ struct Project {
   friend bool operator==(const Project&, const Project&) = default;
 };
 
+/// The project options that belong to the template's head: its detail regions and tears (JSON of
+/// core/io/detail_io.h and core/io/tears_io.h), and the head the rig was made from.
+inline constexpr const char* kDetailRegionsOption = "detail.regions";
+inline constexpr const char* kTearsOption = "tears.list";
+inline constexpr const char* kRigSourceOption = "rig.source";
+
+/// What a role's head carries besides its mesh: what would point at the old mesh if it were replaced.
+struct HeadBelongings {
+  int landmarks = 0;                          ///< landmarks on this role
+  int maskEdits = 0;                          ///< template: mask edits
+  int pins = 0;                               ///< template or target: manual correspondence fixes
+  bool fit = false;                           ///< a fit computed from this head
+  bool detailRegions = false, tears = false;  ///< template: the Detail and Tears panels' regions and tears
+  std::vector<std::string> results;           ///< roles of the meshes made from this head ("rig", "result", ...)
+  [[nodiscard]] bool empty() const {
+    return landmarks == 0 && maskEdits == 0 && pins == 0 && !fit && !detailRegions && !tears && results.empty();
+  }
+};
+[[nodiscard]] HeadBelongings belongingsOf(const Project& project, const std::string& role);
+
+/// The two scenes number their vertices alike: the same parts with the same vertex counts (a
+/// re-sculpt of the same mesh, perhaps triangulated otherwise by the tool that wrote it).
+[[nodiscard]] bool sameVertices(const Scene& a, const Scene& b);
+
+/// What happens to a head's belongings when its mesh is replaced by one numbered differently.
+enum class Belongings {
+  Keep,  ///< kept where they still fit: landmarks, mask edits and pins on vertices the new mesh has
+  Clear  ///< every belonging removed
+};
+
+struct ReplaceOutcome {
+  Project project;
+  int dropped = 0;                   ///< (Keep) landmarks, mask edits and pins dropped for vertices the new mesh lacks
+  std::vector<std::string> removed;  ///< results made from the old head and removed ("fit", "rig", "result", ...)
+};
+
+/// The project with `mesh` in place of the mesh of its role (or added). The fit and the meshes made
+/// from the old head (rig, detail, tears, transfer result) are removed in any case: they were computed
+/// from the old one. When the new mesh has the same vertices as the old one, the landmarks, mask
+/// edits, pins, detail regions and tears stay as they are (they name vertices, which still mean the
+/// same); otherwise `mode` says what becomes of them.
+[[nodiscard]] ReplaceOutcome replaceMesh(const Project& project, SourceMesh mesh, Belongings mode);
+
 }  // namespace mien

@@ -11,6 +11,7 @@
 #include "widgets/viewport/tool.h"
 #include "widgets/viewport/viewport.h"
 
+#include <QAbstractButton>
 #include <QFileInfo>
 #include <QLabel>
 #include <QMessageBox>
@@ -19,6 +20,7 @@
 #include <QTest>
 #include <QTimer>
 #include <QTranslator>
+#include <QUndoStack>
 
 #include <gtest/gtest.h>
 
@@ -41,7 +43,79 @@ bool importAndWait(MainWindow& w, const std::string& path, const ImportSettings&
   w.importFile(QString::fromStdString(path), settings);
   return loaded.wait(20000) && loaded.first().at(0).toBool();
 }
+// Clicks the button labelled `text` of the next message box that opens (within 10 s).
+void answerNextBox(const QString& text) {
+  auto* timer = new QTimer(qApp);
+  timer->setInterval(50);
+  QObject::connect(timer, &QTimer::timeout, [timer, text] {
+    for (QWidget* w : QApplication::topLevelWidgets())
+      if (auto* box = qobject_cast<QMessageBox*>(w); box && box->isVisible())
+        for (QAbstractButton* b : box->buttons())
+          if (b->text().remove(QLatin1Char('&')) == text) {
+            timer->stop();
+            timer->deleteLater();
+            b->click();
+            return;
+          }
+  });
+  QTimer::singleShot(10000, timer, [timer] {  // a box with no such button would block the test
+    for (QWidget* w : QApplication::topLevelWidgets())
+      if (auto* box = qobject_cast<QMessageBox*>(w)) box->reject();
+    timer->deleteLater();
+  });
+  timer->start();
+}
+
+int landmarksOn(const MainWindow& w, const std::string& role) {
+  const auto& l = w.document()->project().landmarks;
+  const auto it = l.find(role);
+  return it == l.end() ? 0 : static_cast<int>(it->second.landmarks.size());
+}
 }  // namespace
+
+TEST(Workstation, ANewHeadDoesNotInheritTheOldHeadsLandmarks) {
+  test::TempDir dir;
+  const std::string other = writeHead(dir, "other.glb", SampleTessellation::Target);
+  MainWindow w;
+  w.resize(1280, 720);
+  w.show();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(&w));
+  ASSERT_TRUE(test::openSampleAndWait(w));
+  const int before = landmarksOn(w, "template");
+  ASSERT_GT(before, 10);
+  QUndoStack* undo = w.document()->undoStack();
+  const Project sample = w.document()->project();
+
+  // Cancel: nothing changes, no step.
+  answerNextBox(QStringLiteral("Cancel"));
+  EXPECT_FALSE(importAndWait(w, other, {}));
+  EXPECT_EQ(w.document()->project(), sample);
+  EXPECT_EQ(undo->count(), 0);
+
+  // Clear: the new template starts afresh, the target keeps its own; one step, undone exactly.
+  answerNextBox(MainWindow::tr("Clear"));
+  ASSERT_TRUE(importAndWait(w, other, {}));
+  EXPECT_EQ(landmarksOn(w, "template"), 0);
+  EXPECT_EQ(w.document()->project().landmarks.at("target"), sample.landmarks.at("target"));
+  EXPECT_EQ(undo->count(), 1);
+  undo->undo();
+  EXPECT_EQ(w.document()->project(), sample);
+  undo->redo();
+
+  // The same vertices again (a re-sculpt): nothing is asked, the landmarks stay.
+  undo->undo();
+  const std::string same = dir.file("same.glb");
+  exportScene(*sample.find("template")->scene, same);
+  ASSERT_TRUE(importAndWait(w, same, {}));
+  EXPECT_EQ(landmarksOn(w, "template"), before);
+
+  // Told in the settings (as a script does): no question.
+  ImportSettings keep;
+  keep.belongings = Belongings::Keep;
+  ASSERT_TRUE(importAndWait(w, other, keep));
+  EXPECT_GT(landmarksOn(w, "template"), 0);
+  EXPECT_LE(landmarksOn(w, "template"), before);
+}
 
 TEST(Workstation, TemplateAndTargetSideBySideWithLinkedCameras) {
   test::TempDir dir;

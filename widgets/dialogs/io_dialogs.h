@@ -4,9 +4,11 @@
 /// QSettings); MainWindow runs the work.
 
 #include "core/io/scene_io.h"
+#include "core/project/project.h"
 
 #include <QDialog>
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -20,6 +22,9 @@ struct ImportSettings {
   std::string role = "template";  ///< the project role the mesh takes
   ImportOptions options;          ///< scale and up axis of the file
   bool embed = false;             ///< store the mesh inside the project file instead of referencing it
+  /// What becomes of the landmarks, mask edits, pins, regions and tears of the head it replaces when
+  /// the vertices differ; unset: asked (Clear when no dialogs are shown).
+  std::optional<Belongings> belongings;
 };
 
 struct ExportSettings {

@@ -275,7 +275,7 @@ void BonesDock::autoRig() {
                        m_placementFor = done.get();
                        Project next = m_doc->project();
                        next.setMesh({"rig", "", true, done});
-                       next.options["rig.source"] = sourceRole;
+                       next.options[kRigSourceOption] = sourceRole;
                        m_notes = notes;
                        m_doc->undoStack()->push(new ProjectCommand(
                            m_doc, std::move(next), tr("Auto-rig: %1 joints, %2 facial bones").arg(joints).arg(o.bones)));

@@ -37,7 +37,7 @@ namespace mien::widgets {
 
 namespace {
 constexpr int kDetailEditId = 3;
-const char* const kOption = "detail.regions";
+const char* const kOption = kDetailRegionsOption;
 const PatternKind kKinds[] = {
     PatternKind::ForeheadWrinkles, PatternKind::EyeCornerWrinkles, PatternKind::CheekWrinkles, PatternKind::Frown,
     PatternKind::Dimple,           PatternKind::EyePouch,          PatternKind::Formula};

@@ -15,6 +15,7 @@
 #include <QFileDialog>
 #include <QHBoxLayout>
 #include <QHeaderView>
+#include <QKeySequence>
 #include <QLabel>
 #include <QMessageBox>
 #include <QPushButton>
@@ -67,6 +68,7 @@ LandmarkDock::LandmarkDock(Document* doc, LandmarkTool* tool, SplitView* views, 
   m_list->header()->setSectionResizeMode(0, QHeaderView::ResizeToContents);
   m_list->setMinimumWidth(260);
   m_list->setRootIsDecorated(false);
+  m_list->setSelectionMode(QAbstractItemView::ExtendedSelection);
   m_list->setToolTip(tr("The active landmark is placed by the next click in a view (Place Landmarks tool, L)"));
   layout->addWidget(m_list);
   auto* row = new QHBoxLayout;
@@ -79,7 +81,9 @@ LandmarkDock::LandmarkDock(Document* doc, LandmarkTool* tool, SplitView* views, 
   QPushButton* mirror = button(tr("Mirror"), tr("Place missing landmarks of the active view from their mirror partners"));
   QPushButton* suggest = button(
       tr("Suggest"), tr("Place the active view's missing landmarks from the other mesh, by the alignment of the pairs placed"));
-  QPushButton* remove = button(tr("Remove"), tr("Remove the active landmark from the active view"));
+  QPushButton* remove = button(tr("Remove"), tr("Remove the selected landmarks from the active view (Delete)"));
+  remove->setShortcut(QKeySequence::Delete);
+  QPushButton* clear = button(tr("Clear"), tr("Remove every landmark of the active view (Undo brings them back)"));
   layout->addLayout(row);
   auto* files = new QHBoxLayout;
   auto* importButton = new QPushButton(tr("Import..."), body);
@@ -112,15 +116,16 @@ LandmarkDock::LandmarkDock(Document* doc, LandmarkTool* tool, SplitView* views, 
                             : tr("Place at least three landmarks on both meshes first"));
   });
   connect(remove, &QPushButton::clicked, this, [this] {
-    const std::string role = activeRole(), name = m_tool->active();
-    Project next = m_doc->project();
-    auto it = next.landmarks.find(role);
-    if (it == next.landmarks.end()) return;
-    const size_t before = it->second.landmarks.size();
-    std::erase_if(it->second.landmarks, [&](const Landmark& l) { return l.name == name; });
-    if (it->second.landmarks.size() == before) return;
-    m_doc->undoStack()->push(new ProjectCommand(m_doc, std::move(next), tr("Remove %1").arg(QString::fromStdString(name))));
+    const int n = removeLandmarks(activeRole(), selectedNames());
+    m_status->setText(tr("%n landmark(s) removed from the %1", nullptr, n).arg(roleLabel(activeRole())));
   });
+  connect(clear, &QPushButton::clicked, this, [this] {
+    const int n = clearLandmarks(activeRole());
+    m_status->setText(
+        n > 0 ? tr("%n landmark(s) removed from the %1; Undo brings them back", nullptr, n).arg(roleLabel(activeRole()))
+              : tr("The %1 has no landmarks").arg(roleLabel(activeRole())));
+  });
+  connect(m_list, &QTreeWidget::itemClicked, this, [this] { emit placeRequested(); });
   connect(importButton, &QPushButton::clicked, this, [this] {
     const QString path = QFileDialog::getOpenFileName(this, tr("Import landmarks"), QString(), tr("Landmark files (*.json)"));
     if (path.isEmpty()) return;
@@ -138,6 +143,37 @@ LandmarkDock::LandmarkDock(Document* doc, LandmarkTool* tool, SplitView* views, 
   connect(m_doc, &Document::projectChanged, this, &LandmarkDock::rebuild);
   connect(m_views, &SplitView::activeChanged, this, &LandmarkDock::updateMarkers);
   rebuild();
+}
+
+std::vector<std::string> LandmarkDock::selectedNames() const {
+  std::vector<std::string> out;
+  for (int i = 0; i < m_list->topLevelItemCount(); ++i)  // in the panel's order
+    if (m_list->topLevelItem(i)->isSelected()) out.push_back(m_list->topLevelItem(i)->text(0).toStdString());
+  if (out.empty() && !m_tool->active().empty()) out.push_back(m_tool->active());
+  return out;
+}
+
+int LandmarkDock::removeLandmarks(const std::string& role, const std::vector<std::string>& names) {
+  Project next = m_doc->project();
+  auto it = next.landmarks.find(role);
+  if (it == next.landmarks.end()) return 0;
+  const std::set<std::string> gone(names.begin(), names.end());
+  const int n = static_cast<int>(std::erase_if(it->second.landmarks, [&](const Landmark& l) { return gone.count(l.name) != 0; }));
+  if (n == 0) return 0;
+  const QString text =
+      names.size() == 1 ? tr("Remove %1").arg(QString::fromStdString(names[0])) : tr("Remove %n landmark(s)", nullptr, n);
+  m_doc->undoStack()->push(new ProjectCommand(m_doc, std::move(next), text));
+  return n;
+}
+
+int LandmarkDock::clearLandmarks(const std::string& role) {
+  Project next = m_doc->project();
+  auto it = next.landmarks.find(role);
+  if (it == next.landmarks.end() || it->second.landmarks.empty()) return 0;
+  const int n = static_cast<int>(it->second.landmarks.size());
+  next.landmarks.erase(it);
+  m_doc->undoStack()->push(new ProjectCommand(m_doc, std::move(next), tr("Clear the %1's landmarks").arg(roleLabel(role))));
+  return n;
 }
 
 std::string LandmarkDock::activeRole() const { return m_views->active()->role(); }

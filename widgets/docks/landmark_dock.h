@@ -3,7 +3,9 @@
 /// state on the template and the target, the active one highlighted. Clicking in a view places the
 /// active landmark there (LandmarkTool) and the next unplaced one becomes active. Suggestions fill
 /// missing landmarks from the mirror side or from the alignment of the pairs already placed; landmark
-/// files are imported and exported as JSON. Every change is one undo step.
+/// files are imported and exported as JSON. Choosing a row arms the place tool; rows can be selected
+/// together (Shift, Ctrl) and removed at once, or every landmark of the view cleared. Every change is
+/// one undo step.
 
 #include <QDockWidget>
 
@@ -36,6 +38,16 @@ class LandmarkDock : public QDockWidget {
   QString importFile(const std::string& role, const QString& path);
   /// Writes the role's landmarks. \return an error message or empty
   QString exportFile(const std::string& role, const QString& path) const;
+  /// Removes the named landmarks from the role (one undo step); returns how many were there.
+  int removeLandmarks(const std::string& role, const std::vector<std::string>& names);
+  /// Removes every landmark of the role (one undo step); returns how many.
+  int clearLandmarks(const std::string& role);
+  /// The names of the selected rows.
+  [[nodiscard]] std::vector<std::string> selectedNames() const;
+
+ signals:
+  /// The user chose a landmark row: the place tool should be armed.
+  void placeRequested();
 
  private:
   void rebuild();

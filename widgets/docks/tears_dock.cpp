@@ -33,7 +33,7 @@ namespace mien::widgets {
 
 namespace {
 constexpr int kTearsEditId = 4;
-const char* const kOption = "tears.list";
+const char* const kOption = kTearsOption;
 
 const Animation* clipNamed(const Scene& scene, const std::string& name) {
   for (const Animation& a : scene.animations)

@@ -7,6 +7,7 @@
 #include "widgets/viewport/viewport.h"
 
 #include <QMouseEvent>
+#include <QPainter>
 
 namespace mien::widgets {
 
@@ -17,6 +18,19 @@ QString LandmarkTool::name() const { return tr("Place landmarks"); }
 QString LandmarkTool::hint() const {
   return m_active.empty() ? tr("Choose a landmark in the Landmarks panel, then click the surface")
                           : tr("Click to place %1; drag a marker to move it").arg(QString::fromStdString(m_active));
+}
+
+void LandmarkTool::paintOverlay(Viewport& view, QPainter& painter) {
+  if (m_active.empty() || view.scene().meshes.empty()) return;
+  const auto& sets = m_doc->project().landmarks;
+  const auto it = sets.find(view.role());
+  bool placed = false;
+  if (it != sets.end())
+    for (const Landmark& l : it->second.landmarks) placed = placed || l.name == m_active;
+  const QString name = QString::fromStdString(m_active);
+  const QString text = placed ? tr("%1: placed (drag its marker to move it)").arg(name) : tr("Click to place %1").arg(name);
+  painter.setPen(placed ? QColor(200, 200, 205) : QColor(255, 200, 40));
+  painter.drawText(QPoint(12, 42), text);
 }
 
 void LandmarkTool::setActive(const std::string& name) {

@@ -23,6 +23,8 @@ class LandmarkTool : public ViewportTool {
   void mousePress(Viewport& view, QMouseEvent& e) override;
   void mouseMove(Viewport& view, QMouseEvent& e) override;
   void mouseRelease(Viewport& view, QMouseEvent& e) override;
+  /// Names the active landmark under the view's caption, and whether it is placed on this view's mesh.
+  void paintOverlay(Viewport& view, QPainter& painter) override;
 
  signals:
   /// A landmark was placed by a click (the panel then makes the next unplaced one active).

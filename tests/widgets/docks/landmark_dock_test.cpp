@@ -12,6 +12,8 @@
 #include "widgets/viewport/viewport.h"
 
 #include <QFileInfo>
+#include <QPushButton>
+#include <QTreeWidget>
 #include <QSignalSpy>
 #include <QTest>
 
@@ -158,6 +160,54 @@ TEST(LandmarkDock, ImportRefusesBadFilesAndExportRoundTrips) {
   EXPECT_EQ(back.schema, "mien-face-25");
   // Every schema landmark shows as placed in the template column.
   EXPECT_EQ(f.dock->names().size(), 25u);
+}
+
+}  // namespace mien::widgets
+
+namespace mien::widgets {
+
+TEST(LandmarkDock, ChoosingARowArmsThePlaceToolAndRowsAreRemovedTogether) {
+  Fixture f;
+  Document* doc = f.w.document();
+  Project p = doc->project();
+  p.landmarks["template"] = {"mien-face-25", f.heads.tmpl.landmarks};
+  doc->reset(std::move(p), QString());
+  const int all = static_cast<int>(f.heads.tmpl.landmarks.size());
+  f.w.setTool(MainWindow::Tool::SelectVertices);
+  QTreeWidget* list = f.dock->list();
+  auto rowAt = [&](int i) { return list->visualItemRect(list->topLevelItem(i)).center(); };
+  // A click on a row makes it active and arms the place tool.
+  QTest::mouseClick(list->viewport(), Qt::LeftButton, {}, rowAt(2));
+  EXPECT_EQ(f.w.splitView()->left()->tool(), f.w.tool(MainWindow::Tool::Landmarks));
+  const auto* tool = static_cast<LandmarkTool*>(f.w.tool(MainWindow::Tool::Landmarks));
+  EXPECT_EQ(tool->active(), list->topLevelItem(2)->text(0).toStdString());
+  // Shift+click selects a run of rows; Remove takes them all, in one step.
+  QTest::mouseClick(list->viewport(), Qt::LeftButton, Qt::ShiftModifier, rowAt(5));
+  ASSERT_EQ(f.dock->selectedNames().size(), 4u);
+  const std::vector<std::string> chosen = f.dock->selectedNames();
+  QPushButton* remove = nullptr;
+  QPushButton* clear = nullptr;
+  for (QPushButton* b : f.dock->findChildren<QPushButton*>()) {
+    if (b->text() == LandmarkDock::tr("Remove")) remove = b;
+    if (b->text() == LandmarkDock::tr("Clear")) clear = b;
+  }
+  ASSERT_TRUE(remove && clear);
+  emit f.w.splitView()->left()->activated();  // as a click in it does
+  const int steps = doc->undoStack()->index();
+  QTest::mouseClick(remove, Qt::LeftButton);
+  EXPECT_EQ(doc->undoStack()->index(), steps + 1);
+  for (const std::string& n : chosen) EXPECT_EQ(placed(*doc, "template", n), nullptr) << n;
+  EXPECT_EQ(static_cast<int>(doc->project().landmarks.at("template").landmarks.size()), all - 4);
+  // Clear takes the rest; one Undo brings them back.
+  QTest::mouseClick(clear, Qt::LeftButton);
+  EXPECT_EQ(doc->project().landmarks.count("template"), 0u);
+  EXPECT_EQ(doc->undoStack()->index(), steps + 2);
+  doc->undoStack()->undo();
+  EXPECT_EQ(static_cast<int>(doc->project().landmarks.at("template").landmarks.size()), all - 4);
+  // Clear on a head without landmarks changes nothing.
+  emit f.w.splitView()->right()->activated();
+  QTest::mouseClick(clear, Qt::LeftButton);
+  EXPECT_EQ(doc->undoStack()->index(), steps + 1);
 }
 
 }  // namespace mien::widgets

@@ -1,0 +1,132 @@
+// Replacing a role's mesh: what belonged to the old head is kept when the vertices match, cleared or
+// kept where it fits otherwise, and what was computed from the old head goes.
+#include "core/project/project.h"
+#include "core/sample/sample_head.h"
+
+#include <gtest/gtest.h>
+
+namespace mien {
+
+namespace {
+std::shared_ptr<const Scene> head(int vertices, SampleTessellation t = SampleTessellation::Template) {
+  SampleHeadOptions o;
+  o.vertices = vertices;
+  o.tessellation = t;
+  return std::make_shared<const Scene>(makeSampleHead(o).scene);
+}
+
+// A project after a whole job on the sample: landmarks on both heads, mask edits, pins, regions,
+// tears, a fit, a rig, baked results and a transfer result.
+Project busy() {
+  Project p;
+  p.setMesh({"template", "t.glb", false, head(4000)});
+  p.setMesh({"target", "g.glb", false, head(2000, SampleTessellation::Target)});
+  p.landmarks["template"] = {"mien-face-25",
+                             {{"nose_tip", 3900, Vec3::Zero()}, {"chin", 10, Vec3::Zero()}, {"custom", -1, Vec3(1, 2, 3)}}};
+  p.landmarks["target"] = {"mien-face-25", {{"nose_tip", 5, Vec3::Zero()}}};
+  p.maskExclude = {3, 3950};
+  p.maskInclude = {13};
+  p.fitPins = {{7, Vec3(0.5, -1.25, 3.0)}, {3990, Vec3::Zero()}};
+  p.options[kDetailRegionsOption] = "{}";
+  p.options[kTearsOption] = "{}";
+  p.options["fit.iterations"] = "20";
+  p.fit.result = std::make_shared<const FitResult>();
+  for (const char* r : {"rig", "detail", "tears", "result"}) p.setMesh({r, "", true, head(2000)});
+  p.options[kRigSourceOption] = "template";
+  return p;
+}
+
+bool hasMesh(const Project& p, const char* role) { return p.find(role) != nullptr; }
+}  // namespace
+
+TEST(ReplaceMesh, BelongingsOfEachHead) {
+  const Project p = busy();
+  const HeadBelongings t = belongingsOf(p, "template");
+  EXPECT_EQ(t.landmarks, 3);
+  EXPECT_EQ(t.maskEdits, 3);
+  EXPECT_EQ(t.pins, 2);
+  EXPECT_TRUE(t.fit && t.detailRegions && t.tears);
+  EXPECT_EQ(t.results, (std::vector<std::string>{"rig", "detail", "tears", "result"}));
+  const HeadBelongings g = belongingsOf(p, "target");
+  EXPECT_EQ(g.landmarks, 1);
+  EXPECT_EQ(g.maskEdits, 0);
+  EXPECT_FALSE(g.detailRegions || g.tears);
+  EXPECT_EQ(g.results, (std::vector<std::string>{"result"}));
+  EXPECT_TRUE(belongingsOf(Project{}, "template").empty());
+  EXPECT_TRUE(belongingsOf(p, "rig").empty());
+}
+
+TEST(ReplaceMesh, ANewHeadWithOtherVerticesClearsTheOldHeadsBelongings) {
+  const Project p = busy();
+  const ReplaceOutcome o = replaceMesh(p, {"template", "ict.obj", false, head(2000)}, Belongings::Clear);
+  const Project& q = o.project;
+  EXPECT_EQ(q.find("template")->path, "ict.obj");
+  EXPECT_EQ(q.landmarks.count("template"), 0u);
+  EXPECT_EQ(q.landmarks.at("target").landmarks.size(), 1u);  // the other head's stay
+  EXPECT_TRUE(q.maskExclude.empty() && q.maskInclude.empty() && q.fitPins.empty());
+  EXPECT_EQ(q.options.count(kDetailRegionsOption) + q.options.count(kTearsOption) + q.options.count(kRigSourceOption), 0u);
+  EXPECT_EQ(q.options.at("fit.iterations"), "20");  // settings are not the head's
+  EXPECT_FALSE(q.fit.result);
+  for (const char* r : {"rig", "detail", "tears", "result"}) EXPECT_FALSE(hasMesh(q, r)) << r;
+  EXPECT_TRUE(hasMesh(q, "target"));
+  EXPECT_EQ(o.removed, (std::vector<std::string>{"fit", "rig", "detail", "tears", "result"}));
+  EXPECT_TRUE(belongingsOf(q, "template").empty());
+}
+
+TEST(ReplaceMesh, KeepDropsOnlyWhatNamesVerticesTheNewHeadLacks) {
+  const Project p = busy();
+  const ReplaceOutcome o = replaceMesh(p, {"template", "ict.obj", false, head(2000)}, Belongings::Keep);
+  const Project& q = o.project;
+  const int n = q.find("template")->scene->meshes[0].vertexCount();
+  ASSERT_LT(n, 3900);
+  // nose_tip (3900), one mask edit (3950) and one pin (3990) are past the new head's vertices.
+  EXPECT_EQ(o.dropped, 3);
+  ASSERT_EQ(q.landmarks.at("template").landmarks.size(), 2u);
+  EXPECT_EQ(q.landmarks.at("template").landmarks[0].name, "chin");
+  EXPECT_EQ(q.landmarks.at("template").landmarks[1].name, "custom");  // by position
+  EXPECT_EQ(q.maskExclude, std::vector<int>{3});
+  EXPECT_EQ(q.maskInclude, std::vector<int>{13});
+  ASSERT_EQ(q.fitPins.size(), 1u);
+  EXPECT_EQ(q.fitPins[0].vertex, 7);
+  EXPECT_EQ(q.options.count(kDetailRegionsOption), 1u);
+  EXPECT_FALSE(q.fit.result);
+  EXPECT_FALSE(hasMesh(q, "rig"));
+}
+
+TEST(ReplaceMesh, TheSameVerticesKeepEverythingButWhatWasComputed) {
+  const Project p = busy();
+  auto moved = std::make_shared<Scene>(*p.find("template")->scene);
+  moved->meshes[0].positions *= 1.1;  // a re-sculpt: same numbering
+  ASSERT_TRUE(sameVertices(*moved, *p.find("template")->scene));
+  const ReplaceOutcome o = replaceMesh(p, {"template", "t2.glb", false, moved}, Belongings::Clear);
+  EXPECT_EQ(o.dropped, 0);
+  EXPECT_EQ(o.project.landmarks, p.landmarks);
+  EXPECT_EQ(o.project.maskExclude, p.maskExclude);
+  EXPECT_EQ(o.project.fitPins, p.fitPins);
+  EXPECT_EQ(o.project.options.count(kTearsOption), 1u);
+  EXPECT_FALSE(o.project.fit.result);
+  EXPECT_FALSE(hasMesh(o.project, "result"));
+}
+
+TEST(ReplaceMesh, TheTargetTakesItsOwnOnly) {
+  const Project p = busy();
+  const ReplaceOutcome o =
+      replaceMesh(p, {"target", "facecap.glb", false, head(2500, SampleTessellation::Target)}, Belongings::Clear);
+  EXPECT_EQ(o.project.landmarks.count("target"), 0u);
+  EXPECT_EQ(o.project.landmarks.at("template"), p.landmarks.at("template"));
+  EXPECT_TRUE(o.project.fitPins.empty());  // pins pair template vertices with target points
+  EXPECT_EQ(o.project.maskExclude, p.maskExclude);
+  EXPECT_TRUE(hasMesh(o.project, "rig") && hasMesh(o.project, "detail"));
+  EXPECT_FALSE(hasMesh(o.project, "result"));
+  EXPECT_EQ(o.removed, (std::vector<std::string>{"fit", "result"}));
+}
+
+TEST(ReplaceMesh, ANewRoleIsAdded) {
+  Project p;
+  const ReplaceOutcome o = replaceMesh(p, {"template", "t.glb", false, head(2000)}, Belongings::Clear);
+  ASSERT_TRUE(hasMesh(o.project, "template"));
+  EXPECT_TRUE(o.removed.empty());
+  EXPECT_FALSE(sameVertices(*head(2000), *head(2500)));
+}
+
+}  // namespace mien
