@@ -1575,6 +1575,24 @@ CHINESE.update({
     "Keep": "保留",
 })
 
+# Landmark file formats in the Landmarks panel's Import and Export.
+GERMAN.update({
+    "CSV (*.csv)": "CSV (*.csv)",
+    "ICT-FaceKit vertex indices (*.json)": "ICT-FaceKit-Punktindizes (*.json)",
+    "Landmark files (*.json *.pp *.csv);;Mien or ICT-FaceKit JSON (*.json);;MeshLab picked points (*.pp);;CSV (*.csv)":
+        "Landmarkendateien (*.json *.pp *.csv);;Mien- oder ICT-FaceKit-JSON (*.json);;MeshLab-Punkte (*.pp);;CSV (*.csv)",
+    "MeshLab picked points (*.pp)": "MeshLab-Punkte (*.pp)",
+    "Mien landmarks (*.json)": "Mien-Landmarken (*.json)",
+})
+CHINESE.update({
+    "CSV (*.csv)": "CSV (*.csv)",
+    "ICT-FaceKit vertex indices (*.json)": "ICT-FaceKit 顶点索引 (*.json)",
+    "Landmark files (*.json *.pp *.csv);;Mien or ICT-FaceKit JSON (*.json);;MeshLab picked points (*.pp);;CSV (*.csv)":
+        "特征点文件 (*.json *.pp *.csv);;Mien 或 ICT-FaceKit JSON (*.json);;MeshLab 拾取点 (*.pp);;CSV (*.csv)",
+    "MeshLab picked points (*.pp)": "MeshLab 拾取点 (*.pp)",
+    "Mien landmarks (*.json)": "Mien 特征点 (*.json)",
+})
+
 def main():
     check = "--check" in sys.argv[1:]
     failures = 0

@@ -1909,12 +1909,37 @@ Veraltet: seitdem hat sich ein Netz, eine Landmarke, die Maske oder eine Nadel g
         <translation>Zuerst mindestens drei Landmarken auf beiden Netzen setzen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="164" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="132" />
+        <source>Landmark files (*.json *.pp *.csv);;Mien or ICT-FaceKit JSON (*.json);;MeshLab picked points (*.pp);;CSV (*.csv)</source>
+        <translation>Landmarkendateien (*.json *.pp *.csv);;Mien- oder ICT-FaceKit-JSON (*.json);;MeshLab-Punkte (*.pp);;CSV (*.csv)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/landmark_dock.cpp" line="138" />
+        <source>Mien landmarks (*.json)</source>
+        <translation>Mien-Landmarken (*.json)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/landmark_dock.cpp" line="138" />
+        <source>ICT-FaceKit vertex indices (*.json)</source>
+        <translation>ICT-FaceKit-Punktindizes (*.json)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/landmark_dock.cpp" line="139" />
+        <source>MeshLab picked points (*.pp)</source>
+        <translation>MeshLab-Punkte (*.pp)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/landmark_dock.cpp" line="139" />
+        <source>CSV (*.csv)</source>
+        <translation>CSV (*.csv)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/landmark_dock.cpp" line="173" />
         <source>Remove %1</source>
         <translation>%1 entfernen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="130" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="131" />
         <source>Import landmarks</source>
         <translation>Landmarken importieren</translation>
     </message>
@@ -1949,74 +1974,68 @@ Veraltet: seitdem hat sich ein Netz, eine Landmarke, die Maske oder eine Nadel g
         <translation>%1: keine Landmarken</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="130" />
-        <location filename="../widgets/docks/landmark_dock.cpp" line="138" />
-        <source>Landmark files (*.json)</source>
-        <translation>Landmarkendateien (*.json)</translation>
-    </message>
-    <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="133" />
-        <location filename="../widgets/docks/landmark_dock.cpp" line="141" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="135" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="150" />
         <source>Mien</source>
         <translation>Mien</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="136" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="141" />
         <source>Export landmarks</source>
         <translation>Landmarken exportieren</translation>
     </message>
     <message numerus="yes">
-        <location filename="../widgets/docks/landmark_dock.cpp" line="164" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="173" />
         <source>Remove %n landmark(s)</source>
         <translation><numerusform>%n Landmarke entfernen</numerusform><numerusform>%n Landmarken entfernen</numerusform></translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="175" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="184" />
         <source>Clear the %1's landmarks</source>
         <translation>Landmarken leeren: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="208" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="217" />
         <source>position</source>
         <translation>Position</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="209" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="218" />
         <source>Placed (vertex %1)</source>
         <translation>Gesetzt (Punkt %1)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="209" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="218" />
         <source>Not placed</source>
         <translation>Nicht gesetzt</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="219" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="228" />
         <source>Template: %1 placed, target: %2 placed</source>
         <translation>Vorlage: %1 gesetzt, Ziel: %2 gesetzt</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="261" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="270" />
         <source>Every landmark is placed on the %1</source>
         <translation>Alle Landmarken sind gesetzt (%1)</translation>
     </message>
     <message numerus="yes">
-        <location filename="../widgets/docks/landmark_dock.cpp" line="276" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="285" />
         <source>Mirror %n landmark(s)</source>
         <translation><numerusform>%n Landmarke spiegeln</numerusform><numerusform>%n Landmarken spiegeln</numerusform></translation>
     </message>
     <message numerus="yes">
-        <location filename="../widgets/docks/landmark_dock.cpp" line="295" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="304" />
         <source>Suggest %n landmark(s)</source>
         <translation><numerusform>%n Landmarke vorschlagen</numerusform><numerusform>%n Landmarken vorschlagen</numerusform></translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="306" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="315" />
         <source>Import landmarks for the %1</source>
         <translation>Landmarken importieren (%1)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="315" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="328" />
         <source>The %1 has no landmarks to export</source>
         <translation>Keine Landmarken zu exportieren (%1)</translation>
     </message>

@@ -1907,12 +1907,37 @@ Stale: a mesh, a landmark, the mask or a pin changed since. Fit again.</source>
         <translation>请先在两个网格上各放置至少三个特征点</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="164" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="132" />
+        <source>Landmark files (*.json *.pp *.csv);;Mien or ICT-FaceKit JSON (*.json);;MeshLab picked points (*.pp);;CSV (*.csv)</source>
+        <translation>特征点文件 (*.json *.pp *.csv);;Mien 或 ICT-FaceKit JSON (*.json);;MeshLab 拾取点 (*.pp);;CSV (*.csv)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/landmark_dock.cpp" line="138" />
+        <source>Mien landmarks (*.json)</source>
+        <translation>Mien 特征点 (*.json)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/landmark_dock.cpp" line="138" />
+        <source>ICT-FaceKit vertex indices (*.json)</source>
+        <translation>ICT-FaceKit 顶点索引 (*.json)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/landmark_dock.cpp" line="139" />
+        <source>MeshLab picked points (*.pp)</source>
+        <translation>MeshLab 拾取点 (*.pp)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/landmark_dock.cpp" line="139" />
+        <source>CSV (*.csv)</source>
+        <translation>CSV (*.csv)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/landmark_dock.cpp" line="173" />
         <source>Remove %1</source>
         <translation>移除 %1</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="130" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="131" />
         <source>Import landmarks</source>
         <translation>导入特征点</translation>
     </message>
@@ -1947,74 +1972,68 @@ Stale: a mesh, a landmark, the mask or a pin changed since. Fit again.</source>
         <translation>%1没有特征点</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="130" />
-        <location filename="../widgets/docks/landmark_dock.cpp" line="138" />
-        <source>Landmark files (*.json)</source>
-        <translation>特征点文件 (*.json)</translation>
-    </message>
-    <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="133" />
-        <location filename="../widgets/docks/landmark_dock.cpp" line="141" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="135" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="150" />
         <source>Mien</source>
         <translation>Mien</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="136" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="141" />
         <source>Export landmarks</source>
         <translation>导出特征点</translation>
     </message>
     <message numerus="yes">
-        <location filename="../widgets/docks/landmark_dock.cpp" line="164" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="173" />
         <source>Remove %n landmark(s)</source>
         <translation><numerusform>移除 %n 个特征点</numerusform></translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="175" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="184" />
         <source>Clear the %1's landmarks</source>
         <translation>清空%1的特征点</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="208" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="217" />
         <source>position</source>
         <translation>位置</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="209" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="218" />
         <source>Placed (vertex %1)</source>
         <translation>已放置（顶点 %1）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="209" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="218" />
         <source>Not placed</source>
         <translation>未放置</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="219" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="228" />
         <source>Template: %1 placed, target: %2 placed</source>
         <translation>模板：已放置 %1 个，目标：已放置 %2 个</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="261" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="270" />
         <source>Every landmark is placed on the %1</source>
         <translation>%1上的所有特征点均已放置</translation>
     </message>
     <message numerus="yes">
-        <location filename="../widgets/docks/landmark_dock.cpp" line="276" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="285" />
         <source>Mirror %n landmark(s)</source>
         <translation><numerusform>镜像 %n 个特征点</numerusform></translation>
     </message>
     <message numerus="yes">
-        <location filename="../widgets/docks/landmark_dock.cpp" line="295" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="304" />
         <source>Suggest %n landmark(s)</source>
         <translation><numerusform>建议 %n 个特征点</numerusform></translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="306" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="315" />
         <source>Import landmarks for the %1</source>
         <translation>为%1导入特征点</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="315" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="328" />
         <source>The %1 has no landmarks to export</source>
         <translation>%1没有可导出的特征点</translation>
     </message>

@@ -1,6 +1,12 @@
 #pragma once
-/// \file Landmark files: `{"schema": NAME, "landmarks": [{"name": N, "vertex": I} | {"name": N,
-/// "position": [x, y, z]}]}`. Names pair landmarks across files; names outside a schema are allowed.
+/// \file Landmark files. Mien's own JSON: `{"schema": NAME, "landmarks": [{"name": N, "vertex": I} |
+/// {"name": N, "position": [x, y, z]}]}`. Names pair landmarks across files; names outside a schema
+/// are allowed. Also read and written, in the forms riggers have:
+/// - ICT-FaceKit's `vertex_indices.json` (`{"idx_to_landmark_verts": [68 vertex ids]}`, the 68-point
+///   Multi-PIE order, read as `ict_0` … `ict_67`; core/mesh/landmark_names.h derives Mien's names);
+/// - MeshLab's picked points, `.pp` (XML `<point name= x= y= z= active=>`; inactive points are skipped);
+/// - CSV, `.csv`: `name,x,y,z` or `name,vertex` per row, or any order of those columns under a header
+///   (`name,vertex,x,y,z` as written; an empty vertex cell means by position). `#` starts a comment.
 
 #include "core/mesh/scene.h"
 
@@ -15,13 +21,28 @@ struct LandmarkSet {
   friend bool operator==(const LandmarkSet&, const LandmarkSet&) = default;
 };
 
-/// \throws IoError when the file is missing or malformed (not JSON, wrong types, duplicate names,
-///         negative vertex ids, non-finite positions)
+enum class LandmarkFormat {
+  Mien,        ///< Mien's JSON
+  IctIndices,  ///< ICT-FaceKit's vertex_indices.json
+  MeshLabPp,   ///< MeshLab's picked points
+  Csv
+};
+
+/// The format a path names by its extension (`.pp`, `.csv`; anything else is JSON, Mien's). Reading
+/// tells Mien's JSON from ICT's by their content.
+[[nodiscard]] LandmarkFormat landmarkFormatOf(const std::string& path);
+
+/// \throws IoError when the file is missing or malformed (not JSON, XML or CSV, wrong types, duplicate
+///         names, negative vertex ids, non-finite positions, no landmark at all in a .pp or .csv)
 LandmarkSet loadLandmarks(const std::string& path);
-/// The same from text (`source` names it in errors).
-LandmarkSet parseLandmarks(const std::string& text, const std::string& source);
-/// Writes atomically. Landmarks with a vertex id are written by id, the others by position.
-/// \throws IoError when the path is unwritable
+/// The same from text (`source` names it in errors; `format` as landmarkFormatOf says, JSON forms told apart).
+LandmarkSet parseLandmarks(const std::string& text, const std::string& source, LandmarkFormat format = LandmarkFormat::Mien);
+/// Writes atomically, in the format of the path's extension unless one is given. Landmarks with a
+/// vertex id are written by id where the format can (Mien's JSON, CSV), the others by position; a
+/// MeshLab file holds positions only (a landmark by vertex needs its position, as snapLandmarks fills
+/// it); ICT's form holds exactly the 68 numbered points by vertex.
+/// \throws IoError when the path is unwritable or the set does not fit the format
 void saveLandmarks(const std::string& path, const LandmarkSet& set);
+void saveLandmarks(const std::string& path, const LandmarkSet& set, LandmarkFormat format);
 
 }  // namespace mien

@@ -127,17 +127,26 @@ LandmarkDock::LandmarkDock(Document* doc, LandmarkTool* tool, SplitView* views, 
   });
   connect(m_list, &QTreeWidget::itemClicked, this, [this] { emit placeRequested(); });
   connect(importButton, &QPushButton::clicked, this, [this] {
-    const QString path = QFileDialog::getOpenFileName(this, tr("Import landmarks"), QString(), tr("Landmark files (*.json)"));
+    const QString path = QFileDialog::getOpenFileName(
+        this, tr("Import landmarks"), QString(),
+        tr("Landmark files (*.json *.pp *.csv);;Mien or ICT-FaceKit JSON (*.json);;MeshLab picked points (*.pp);;CSV (*.csv)"));
     if (path.isEmpty()) return;
     const QString error = importFile(activeRole(), path);
     if (!error.isEmpty()) QMessageBox::warning(this, tr("Mien"), error);
   });
   connect(exportButton, &QPushButton::clicked, this, [this] {
+    const QString mien = tr("Mien landmarks (*.json)"), ict = tr("ICT-FaceKit vertex indices (*.json)"),
+                  pp = tr("MeshLab picked points (*.pp)"), csv = tr("CSV (*.csv)");
+    QString filter = mien;
     const QString path = QFileDialog::getSaveFileName(this, tr("Export landmarks"),
                                                       QString::fromStdString(activeRole()) + QStringLiteral("_landmarks.json"),
-                                                      tr("Landmark files (*.json)"));
+                                                      QStringList{mien, ict, pp, csv}.join(QStringLiteral(";;")), &filter);
     if (path.isEmpty()) return;
-    const QString error = exportFile(activeRole(), path);
+    const LandmarkFormat format = filter == ict   ? LandmarkFormat::IctIndices
+                                  : filter == pp  ? LandmarkFormat::MeshLabPp
+                                  : filter == csv ? LandmarkFormat::Csv
+                                                  : landmarkFormatOf(path.toStdString());
+    const QString error = exportFile(activeRole(), path, format);
     if (!error.isEmpty()) QMessageBox::warning(this, tr("Mien"), error);
   });
   connect(m_doc, &Document::projectChanged, this, &LandmarkDock::rebuild);
@@ -311,10 +320,20 @@ QString LandmarkDock::importFile(const std::string& role, const QString& path) {
 }
 
 QString LandmarkDock::exportFile(const std::string& role, const QString& path) const {
+  return exportFile(role, path, landmarkFormatOf(path.toStdString()));
+}
+
+QString LandmarkDock::exportFile(const std::string& role, const QString& path, LandmarkFormat format) const {
   const LandmarkSet* set = setOf(m_doc->project(), role);
   if (!set || set->landmarks.empty()) return tr("The %1 has no landmarks to export").arg(roleLabel(role));
+  LandmarkSet out = *set;
+  // Every landmark with its position on the mesh, for the formats that hold positions.
+  if (const SourceMesh* m = m_doc->project().find(role); m && m->scene && !m->scene->meshes.empty())
+    for (Landmark& l : out.landmarks)
+      if (l.vertex >= 0 && l.vertex < m->scene->meshes[0].vertexCount())
+        l.position = m->scene->meshes[0].positions.row(l.vertex).transpose();
   try {
-    saveLandmarks(path.toStdString(), *set);
+    saveLandmarks(path.toStdString(), out, format);
     return {};
   } catch (const Error& e) {
     return QString::fromStdString(e.what());

@@ -3,9 +3,11 @@
 /// state on the template and the target, the active one highlighted. Clicking in a view places the
 /// active landmark there (LandmarkTool) and the next unplaced one becomes active. Suggestions fill
 /// missing landmarks from the mirror side or from the alignment of the pairs already placed; landmark
-/// files are imported and exported as JSON. Choosing a row arms the place tool; rows can be selected
-/// together (Shift, Ctrl) and removed at once, or every landmark of the view cleared. Every change is
-/// one undo step.
+/// files are imported and exported in Mien's JSON, ICT-FaceKit's vertex_indices.json, MeshLab's .pp
+/// and CSV. Choosing a row arms the place tool; rows can be selected together (Shift, Ctrl) and
+/// removed at once, or every landmark of the view cleared. Every change is one undo step.
+
+#include "core/io/landmarks_io.h"
 
 #include <QDockWidget>
 
@@ -36,8 +38,10 @@ class LandmarkDock : public QDockWidget {
   int suggestFromOther(const std::string& role);
   /// Reads a landmark file as the role's landmarks (one undo step). \return an error message or empty
   QString importFile(const std::string& role, const QString& path);
-  /// Writes the role's landmarks. \return an error message or empty
+  /// Writes the role's landmarks in the format of the path's extension, or the one given (landmarks by
+  /// vertex carry their vertex's position). \return an error message or empty
   QString exportFile(const std::string& role, const QString& path) const;
+  QString exportFile(const std::string& role, const QString& path, LandmarkFormat format) const;
   /// Removes the named landmarks from the role (one undo step); returns how many were there.
   int removeLandmarks(const std::string& role, const std::vector<std::string>& names);
   /// Removes every landmark of the role (one undo step); returns how many.

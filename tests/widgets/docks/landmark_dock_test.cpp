@@ -160,6 +160,22 @@ TEST(LandmarkDock, ImportRefusesBadFilesAndExportRoundTrips) {
   EXPECT_EQ(back.schema, "mien-face-25");
   // Every schema landmark shows as placed in the template column.
   EXPECT_EQ(f.dock->names().size(), 25u);
+
+  // MeshLab's picked points hold positions: each landmark comes back where its vertex is.
+  ASSERT_TRUE(f.dock->exportFile("template", QString::fromStdString(dir.file("out.pp"))).isEmpty());
+  ASSERT_TRUE(f.dock->importFile("target", QString::fromStdString(dir.file("out.pp"))).isEmpty());
+  const MatrixX3d& V = f.heads.tmpl.scene.meshes[0].positions;
+  const LandmarkSet pp = loadLandmarks(dir.file("out.pp"));
+  for (const Landmark& l : pp.landmarks)
+    EXPECT_LT((l.position - V.row(named(f.heads.tmpl.landmarks, l.name)->vertex).transpose()).norm(), 1e-9) << l.name;
+  // CSV keeps the vertices.
+  ASSERT_TRUE(f.dock->exportFile("template", QString::fromStdString(dir.file("out.csv"))).isEmpty());
+  EXPECT_EQ(loadLandmarks(dir.file("out.csv")).landmarks[0].vertex, f.heads.tmpl.landmarks[0].vertex);
+  // The sample's 25 are not ICT's 68: that form is refused with the reason, nothing written.
+  const QString ict =
+      f.dock->exportFile("template", QString::fromStdString(dir.file("vertex_indices.json")), LandmarkFormat::IctIndices);
+  EXPECT_TRUE(ict.contains("68")) << ict.toStdString();
+  EXPECT_FALSE(QFileInfo::exists(QString::fromStdString(dir.file("vertex_indices.json"))));
 }
 
 }  // namespace mien::widgets

@@ -1,0 +1,3 @@
+<PickedPoints>
+ <point x="1" y="nan" z="3" name="nose_tip"/>
+</PickedPoints>
