@@ -1593,6 +1593,16 @@ CHINESE.update({
     "Mien landmarks (*.json)": "Mien 特征点 (*.json)",
 })
 
+# The question before unsaved work is left.
+GERMAN.update({
+    "Save them first, discard them, or go back to the project?": "Zuerst speichern, verwerfen oder zurück zum Projekt?",
+    "The project has unsaved changes.": "Das Projekt hat ungespeicherte Änderungen.",
+})
+CHINESE.update({
+    "Save them first, discard them, or go back to the project?": "先保存、放弃更改，还是返回项目？",
+    "The project has unsaved changes.": "项目有未保存的更改。",
+})
+
 def main():
     check = "--check" in sys.argv[1:]
     failures = 0

@@ -2118,7 +2118,7 @@ Veraltet: seitdem hat sich ein Netz, eine Landmarke, die Maske oder eine Nadel g
     <name>mien::widgets::MainWindow</name>
     <message>
         <location filename="../widgets/main_window.cpp" line="108" />
-        <location filename="../widgets/main_window.cpp" line="582" />
+        <location filename="../widgets/main_window.cpp" line="583" />
         <source>Mien</source>
         <translation>Mien</translation>
     </message>
@@ -2134,7 +2134,7 @@ Veraltet: seitdem hat sich ein Netz, eine Landmarke, die Maske oder eine Nadel g
     </message>
     <message>
         <location filename="../widgets/main_window.cpp" line="108" />
-        <location filename="../widgets/main_window.cpp" line="401" />
+        <location filename="../widgets/main_window.cpp" line="402" />
         <source>Cancelled</source>
         <translation>Abgebrochen</translation>
     </message>
@@ -2179,119 +2179,121 @@ Veraltet: seitdem hat sich ein Netz, eine Landmarke, die Maske oder eine Nadel g
         <translation>Netze, Szenen und Projekte</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="202" />
+        <location filename="../widgets/main_window.cpp" line="203" />
         <source>Open a head mesh or scene (OBJ, glTF, FBX, DAE, PLY, STL, OFF) or a Mien project</source>
         <translation>Ein Kopfnetz oder eine Szene (OBJ, glTF, FBX, DAE, PLY, STL, OFF) oder ein Mien-Projekt öffnen</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="203" />
+        <location filename="../widgets/main_window.cpp" line="204" />
         <source>&amp;Import...</source>
         <translation>&amp;Importieren...</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="204" />
+        <location filename="../widgets/main_window.cpp" line="205" />
         <source>Ctrl+I</source>
         <translation>Ctrl+I</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="205" />
+        <location filename="../widgets/main_window.cpp" line="206" />
         <source>Add a mesh to the project as the template or the target, with its units and up axis</source>
         <translation>Ein Netz als Vorlage oder Ziel zum Projekt hinzufügen, mit seinen Einheiten und seiner Hochachse</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="206" />
+        <location filename="../widgets/main_window.cpp" line="207" />
         <source>Open &amp;Recent</source>
         <translation>&amp;Zuletzt geöffnet</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="208" />
+        <location filename="../widgets/main_window.cpp" line="209" />
         <source>Open &amp;Sample Head</source>
         <translation>&amp;Beispielkopf öffnen</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="211" />
+        <location filename="../widgets/main_window.cpp" line="212" />
         <source>Show the built-in procedural sample head</source>
         <translation>Den eingebauten prozeduralen Beispielkopf zeigen</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="212" />
+        <location filename="../widgets/main_window.cpp" line="213" />
         <source>&amp;Save Project</source>
         <translation>Projekt &amp;speichern</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="214" />
+        <location filename="../widgets/main_window.cpp" line="215" />
         <source>Save the project (.mien): meshes by reference, landmarks and options</source>
         <translation>Das Projekt speichern (.mien): Netze als Verweis, Landmarken und Einstellungen</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="215" />
+        <location filename="../widgets/main_window.cpp" line="216" />
         <source>Save Project &amp;As...</source>
         <translation>Projekt speichern &amp;unter...</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="217" />
-        <location filename="../widgets/main_window.cpp" line="538" />
+        <location filename="../widgets/main_window.cpp" line="218" />
+        <location filename="../widgets/main_window.cpp" line="539" />
+        <location filename="../widgets/main_window.cpp" line="593" />
         <source>Save project</source>
         <translation>Projekt speichern</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="217" />
-        <location filename="../widgets/main_window.cpp" line="538" />
+        <location filename="../widgets/main_window.cpp" line="218" />
+        <location filename="../widgets/main_window.cpp" line="539" />
+        <location filename="../widgets/main_window.cpp" line="593" />
         <source>Mien projects (*.mien)</source>
         <translation>Mien-Projekte (*.mien)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="221" />
+        <location filename="../widgets/main_window.cpp" line="222" />
         <source>&amp;Export...</source>
         <translation>&amp;Exportieren...</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="222" />
+        <location filename="../widgets/main_window.cpp" line="223" />
         <source>Ctrl+E</source>
         <translation>Ctrl+E</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="223" />
+        <location filename="../widgets/main_window.cpp" line="224" />
         <source>Write the scene as glTF/GLB, FBX, OBJ, PLY, STL or DAE</source>
         <translation>Die Szene als glTF/GLB, FBX, OBJ, PLY, STL oder DAE schreiben</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="225" />
+        <location filename="../widgets/main_window.cpp" line="226" />
         <source>&amp;Preferences...</source>
         <translation>&amp;Einstellungen...</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="228" />
+        <location filename="../widgets/main_window.cpp" line="229" />
         <source>&amp;Quit</source>
         <translation>&amp;Beenden</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="231" />
+        <location filename="../widgets/main_window.cpp" line="232" />
         <source>&amp;Edit</source>
         <translation>&amp;Bearbeiten</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="232" />
+        <location filename="../widgets/main_window.cpp" line="233" />
         <source>&amp;Undo</source>
         <translation>&amp;Rückgängig</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="234" />
+        <location filename="../widgets/main_window.cpp" line="235" />
         <source>&amp;Redo</source>
         <translation>&amp;Wiederholen</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="239" />
+        <location filename="../widgets/main_window.cpp" line="240" />
         <source>Clear &amp;Selection</source>
         <translation>Auswahl &amp;aufheben</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="242" />
+        <location filename="../widgets/main_window.cpp" line="243" />
         <source>Clear selection</source>
         <translation>Auswahl aufheben</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="246" />
+        <location filename="../widgets/main_window.cpp" line="247" />
         <source>&amp;View</source>
         <translation>&amp;Ansicht</translation>
     </message>
@@ -2451,215 +2453,220 @@ Veraltet: seitdem hat sich ein Netz, eine Landmarke, die Maske oder eine Nadel g
         <translation>Ausdruck &amp;modellieren</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="250" />
+        <location filename="../widgets/main_window.cpp" line="251" />
         <source>&amp;Help</source>
         <translation>&amp;Hilfe</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="251" />
+        <location filename="../widgets/main_window.cpp" line="252" />
         <source>&amp;About Mien</source>
         <translation>Ü&amp;ber Mien</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="252" />
+        <location filename="../widgets/main_window.cpp" line="253" />
         <source>About Mien</source>
         <translation>Über Mien</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="253" />
+        <location filename="../widgets/main_window.cpp" line="254" />
         <source>Mien: facial rigging and expression retargeting.
 Navigation: Alt+left or middle drag orbits, Alt+middle or Shift+middle pans, the wheel or Alt+right zooms, F frames.</source>
         <translation>Mien: Gesichts-Rigging und Übertragung von Ausdrücken.
 Navigation: Alt+links oder mittlere Maustaste ziehen dreht, Alt+Mitte oder Umschalt+Mitte verschiebt, das Mausrad oder Alt+rechts zoomt, F passt ein.</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="293" />
+        <location filename="../widgets/main_window.cpp" line="294" />
         <source>Nothing</source>
         <translation>Nichts</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="299" />
+        <location filename="../widgets/main_window.cpp" line="300" />
         <source>Blend Shape %1</source>
         <translation>Blendshape %1</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="303" />
+        <location filename="../widgets/main_window.cpp" line="304" />
         <source>%1: offset</source>
         <translation>%1: Versatz</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="331" />
+        <location filename="../widgets/main_window.cpp" line="332" />
         <source>%1 meshes, %2 vertices, %3 faces</source>
         <translation>%1 Netze, %2 Punkte, %3 Flächen</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="335" />
+        <location filename="../widgets/main_window.cpp" line="336" />
         <source> | target: %1 vertices, %2 faces</source>
         <translation> | Ziel: %1 Punkte, %2 Flächen</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="350" />
+        <location filename="../widgets/main_window.cpp" line="351" />
         <source>Nothing selected</source>
         <translation>Nichts ausgewählt</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="352" />
+        <location filename="../widgets/main_window.cpp" line="353" />
         <source>Face %1 selected</source>
         <translation>Fläche %1 ausgewählt</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="353" />
+        <location filename="../widgets/main_window.cpp" line="354" />
         <source>%1 faces selected</source>
         <translation>%1 Flächen ausgewählt</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="355" />
+        <location filename="../widgets/main_window.cpp" line="356" />
         <source>Vertex %1 selected</source>
         <translation>Punkt %1 ausgewählt</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="357" />
+        <location filename="../widgets/main_window.cpp" line="358" />
         <source>%1 vertices selected</source>
         <translation>%1 Punkte ausgewählt</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="378" />
+        <location filename="../widgets/main_window.cpp" line="379" />
         <source>Untitled</source>
         <translation>Unbenannt</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="379" />
+        <location filename="../widgets/main_window.cpp" line="380" />
         <source>%1%2 - Mien</source>
         <translation>%1%2 - Mien</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="457" />
         <location filename="../widgets/main_window.cpp" line="458" />
+        <location filename="../widgets/main_window.cpp" line="459" />
         <source>Import of %1 cancelled</source>
         <translation>Import von %1 abgebrochen</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="463" />
+        <location filename="../widgets/main_window.cpp" line="464" />
         <source>Import %1 as %2</source>
         <translation>%1 als %2 importieren</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="467" />
+        <location filename="../widgets/main_window.cpp" line="468" />
         <source>the fit</source>
         <translation>die Anpassung</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="468" />
+        <location filename="../widgets/main_window.cpp" line="469" />
         <source>removed what was made from the old head: %1</source>
         <translation>aus dem alten Kopf Erzeugtes entfernt: %1</translation>
     </message>
     <message numerus="yes">
-        <location filename="../widgets/main_window.cpp" line="471" />
+        <location filename="../widgets/main_window.cpp" line="472" />
         <source>%n landmark(s), mask edit(s) or pin(s) on vertices the new head lacks dropped</source>
         <translation><numerusform>%n Landmarke, Maskenänderung oder Nadel an Punkten, die der neue Kopf nicht hat, verworfen</numerusform><numerusform>%n Landmarken, Maskenänderungen oder Nadeln an Punkten, die der neue Kopf nicht hat, verworfen</numerusform></translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="474" />
+        <location filename="../widgets/main_window.cpp" line="475" />
         <source>Opened %1; %2 (Undo brings them back)</source>
         <translation>%1 geöffnet; %2 (Rückgängig holt sie zurück)</translation>
     </message>
     <message numerus="yes">
-        <location filename="../widgets/main_window.cpp" line="491" />
+        <location filename="../widgets/main_window.cpp" line="492" />
         <source>%n landmark(s)</source>
         <translation><numerusform>%n Landmarke</numerusform><numerusform>%n Landmarken</numerusform></translation>
     </message>
     <message numerus="yes">
-        <location filename="../widgets/main_window.cpp" line="492" />
+        <location filename="../widgets/main_window.cpp" line="493" />
         <source>%n mask edit(s)</source>
         <translation><numerusform>%n Maskenänderung</numerusform><numerusform>%n Maskenänderungen</numerusform></translation>
     </message>
     <message numerus="yes">
-        <location filename="../widgets/main_window.cpp" line="493" />
+        <location filename="../widgets/main_window.cpp" line="494" />
         <source>%n correspondence pin(s)</source>
         <translation><numerusform>%n Korrespondenznadel</numerusform><numerusform>%n Korrespondenznadeln</numerusform></translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="494" />
+        <location filename="../widgets/main_window.cpp" line="495" />
         <source>the detail regions</source>
         <translation>die Detailregionen</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="495" />
+        <location filename="../widgets/main_window.cpp" line="496" />
         <source>the tears</source>
         <translation>die Tränen</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="496" />
+        <location filename="../widgets/main_window.cpp" line="497" />
         <source>Replace the %1</source>
         <translation>Ersetzen: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="497" />
+        <location filename="../widgets/main_window.cpp" line="498" />
         <source>The new %1 numbers its vertices differently from the one it replaces, which has %2.</source>
         <translation>Das neue Netz (%1) nummeriert seine Punkte anders als das ersetzte, zu dem gehören: %2.</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="501" />
+        <location filename="../widgets/main_window.cpp" line="502" />
         <source>Clear starts the new head afresh. Keep holds on to what still names a vertex of the new head (it will mark other places). Either way the fit and the results made from the old head are removed; Undo brings everything back.</source>
         <translation>Leeren beginnt den neuen Kopf von vorn. Behalten bewahrt, was noch einen Punkt des neuen Kopfes nennt (es markiert dann andere Stellen). So oder so werden die Anpassung und die aus dem alten Kopf erzeugten Ergebnisse entfernt; Rückgängig holt alles zurück.</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="504" />
+        <location filename="../widgets/main_window.cpp" line="505" />
         <source>Clear</source>
         <translation>Leeren</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="505" />
+        <location filename="../widgets/main_window.cpp" line="506" />
         <source>Keep</source>
         <translation>Behalten</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="515" />
+        <location filename="../widgets/main_window.cpp" line="516" />
         <source>Import mesh or scene</source>
         <translation>Netz oder Szene importieren</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="516" />
+        <location filename="../widgets/main_window.cpp" line="517" />
         <source>Meshes and scenes</source>
         <translation>Netze und Szenen</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="563" />
+        <location filename="../widgets/main_window.cpp" line="564" />
         <source>Nothing to export: the project has no %1</source>
         <translation>Nichts zu exportieren: das Projekt hat kein %1</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="575" />
+        <location filename="../widgets/main_window.cpp" line="576" />
         <source>Exported %1 (%2)</source>
         <translation>%1 exportiert (%2)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="582" />
-        <source>The project has unsaved changes. Discard them?</source>
-        <translation>Das Projekt hat ungesicherte Änderungen. Verwerfen?</translation>
+        <location filename="../widgets/main_window.cpp" line="583" />
+        <source>The project has unsaved changes.</source>
+        <translation>Das Projekt hat ungespeicherte Änderungen.</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="603" />
+        <location filename="../widgets/main_window.cpp" line="585" />
+        <source>Save them first, discard them, or go back to the project?</source>
+        <translation>Zuerst speichern, verwerfen oder zurück zum Projekt?</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="620" />
         <source>Restoring</source>
         <translation>Stelle wieder her</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="605" />
+        <location filename="../widgets/main_window.cpp" line="622" />
         <source>Restored the unsaved work</source>
         <translation>Ungesicherte Arbeit wiederhergestellt</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="608" />
+        <location filename="../widgets/main_window.cpp" line="625" />
         <source>Restore unsaved work</source>
         <translation>Ungesicherte Arbeit wiederherstellen</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="609" />
+        <location filename="../widgets/main_window.cpp" line="626" />
         <source>restored work</source>
         <translation>wiederhergestellte Arbeit</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="384" />
+        <location filename="../widgets/main_window.cpp" line="385" />
         <source>Another job is running</source>
         <translation>Ein anderer Auftrag läuft</translation>
     </message>
@@ -2674,64 +2681,64 @@ Navigation: Alt+links oder mittlere Maustaste ziehen dreht, Alt+Mitte oder Umsch
         <translation>Die Auswahl einpassen, oder alles, wenn nichts ausgewählt ist</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="409" />
+        <location filename="../widgets/main_window.cpp" line="410" />
         <source>Building sample</source>
         <translation>Beispiel wird erzeugt</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="424" />
+        <location filename="../widgets/main_window.cpp" line="425" />
         <source>Showing the sample head</source>
         <translation>Zeige den Beispielkopf</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="426" />
+        <location filename="../widgets/main_window.cpp" line="427" />
         <source>sample head</source>
         <translation>Beispielkopf</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="435" />
+        <location filename="../widgets/main_window.cpp" line="436" />
         <source>Opening project</source>
         <translation>Öffne Projekt</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="437" />
-        <location filename="../widgets/main_window.cpp" line="454" />
-        <location filename="../widgets/main_window.cpp" line="473" />
+        <location filename="../widgets/main_window.cpp" line="438" />
+        <location filename="../widgets/main_window.cpp" line="455" />
+        <location filename="../widgets/main_window.cpp" line="474" />
         <source>Opened %1</source>
         <translation>%1 geöffnet</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="451" />
+        <location filename="../widgets/main_window.cpp" line="452" />
         <source>Importing</source>
         <translation>Importiere</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="525" />
+        <location filename="../widgets/main_window.cpp" line="526" />
         <source>Saving</source>
         <translation>Speichere</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="527" />
+        <location filename="../widgets/main_window.cpp" line="528" />
         <source>Saved %1</source>
         <translation>%1 gespeichert</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="550" />
+        <location filename="../widgets/main_window.cpp" line="551" />
         <source>Nothing to export</source>
         <translation>Nichts zu exportieren</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="553" />
+        <location filename="../widgets/main_window.cpp" line="554" />
         <source>Export scene</source>
         <translation>Szene exportieren</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="554" />
+        <location filename="../widgets/main_window.cpp" line="555" />
         <source>Scene files</source>
         <translation>Szenendateien</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="570" />
+        <location filename="../widgets/main_window.cpp" line="571" />
         <source>Exporting</source>
         <translation>Exportiere</translation>
     </message>

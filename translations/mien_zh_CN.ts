@@ -2126,13 +2126,13 @@ Stale: a mesh, a landmark, the mask or a pin changed since. Fit again.</source>
     </message>
     <message>
         <location filename="../widgets/main_window.cpp" line="108" />
-        <location filename="../widgets/main_window.cpp" line="401" />
+        <location filename="../widgets/main_window.cpp" line="402" />
         <source>Cancelled</source>
         <translation>已取消</translation>
     </message>
     <message>
         <location filename="../widgets/main_window.cpp" line="108" />
-        <location filename="../widgets/main_window.cpp" line="582" />
+        <location filename="../widgets/main_window.cpp" line="583" />
         <source>Mien</source>
         <translation>Mien</translation>
     </message>
@@ -2177,394 +2177,401 @@ Stale: a mesh, a landmark, the mask or a pin changed since. Fit again.</source>
         <translation>网格、场景和项目</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="202" />
+        <location filename="../widgets/main_window.cpp" line="203" />
         <source>Open a head mesh or scene (OBJ, glTF, FBX, DAE, PLY, STL, OFF) or a Mien project</source>
         <translation>打开头部网格或场景（OBJ、glTF、FBX、DAE、PLY、STL、OFF）或 Mien 项目</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="203" />
+        <location filename="../widgets/main_window.cpp" line="204" />
         <source>&amp;Import...</source>
         <translation>导入(&amp;I)...</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="204" />
+        <location filename="../widgets/main_window.cpp" line="205" />
         <source>Ctrl+I</source>
         <translation>Ctrl+I</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="205" />
+        <location filename="../widgets/main_window.cpp" line="206" />
         <source>Add a mesh to the project as the template or the target, with its units and up axis</source>
         <translation>将网格作为模板或目标加入项目，并指定其单位和向上轴</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="206" />
+        <location filename="../widgets/main_window.cpp" line="207" />
         <source>Open &amp;Recent</source>
         <translation>最近打开(&amp;R)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="208" />
+        <location filename="../widgets/main_window.cpp" line="209" />
         <source>Open &amp;Sample Head</source>
         <translation>打开示例头部(&amp;S)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="211" />
+        <location filename="../widgets/main_window.cpp" line="212" />
         <source>Show the built-in procedural sample head</source>
         <translation>显示内置的程序化示例头部</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="212" />
+        <location filename="../widgets/main_window.cpp" line="213" />
         <source>&amp;Save Project</source>
         <translation>保存项目(&amp;S)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="214" />
+        <location filename="../widgets/main_window.cpp" line="215" />
         <source>Save the project (.mien): meshes by reference, landmarks and options</source>
         <translation>保存项目（.mien）：网格引用、特征点和选项</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="215" />
+        <location filename="../widgets/main_window.cpp" line="216" />
         <source>Save Project &amp;As...</source>
         <translation>项目另存为(&amp;A)...</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="217" />
-        <location filename="../widgets/main_window.cpp" line="538" />
+        <location filename="../widgets/main_window.cpp" line="218" />
+        <location filename="../widgets/main_window.cpp" line="539" />
+        <location filename="../widgets/main_window.cpp" line="593" />
         <source>Save project</source>
         <translation>保存项目</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="217" />
-        <location filename="../widgets/main_window.cpp" line="538" />
+        <location filename="../widgets/main_window.cpp" line="218" />
+        <location filename="../widgets/main_window.cpp" line="539" />
+        <location filename="../widgets/main_window.cpp" line="593" />
         <source>Mien projects (*.mien)</source>
         <translation>Mien 项目 (*.mien)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="221" />
+        <location filename="../widgets/main_window.cpp" line="222" />
         <source>&amp;Export...</source>
         <translation>导出(&amp;E)...</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="222" />
+        <location filename="../widgets/main_window.cpp" line="223" />
         <source>Ctrl+E</source>
         <translation>Ctrl+E</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="223" />
+        <location filename="../widgets/main_window.cpp" line="224" />
         <source>Write the scene as glTF/GLB, FBX, OBJ, PLY, STL or DAE</source>
         <translation>将场景写为 glTF/GLB、FBX、OBJ、PLY、STL 或 DAE</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="225" />
+        <location filename="../widgets/main_window.cpp" line="226" />
         <source>&amp;Preferences...</source>
         <translation>首选项(&amp;P)...</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="228" />
+        <location filename="../widgets/main_window.cpp" line="229" />
         <source>&amp;Quit</source>
         <translation>退出(&amp;Q)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="231" />
+        <location filename="../widgets/main_window.cpp" line="232" />
         <source>&amp;Edit</source>
         <translation>编辑(&amp;E)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="232" />
+        <location filename="../widgets/main_window.cpp" line="233" />
         <source>&amp;Undo</source>
         <translation>撤销(&amp;U)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="234" />
+        <location filename="../widgets/main_window.cpp" line="235" />
         <source>&amp;Redo</source>
         <translation>重做(&amp;R)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="239" />
+        <location filename="../widgets/main_window.cpp" line="240" />
         <source>Clear &amp;Selection</source>
         <translation>清除选择(&amp;S)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="242" />
+        <location filename="../widgets/main_window.cpp" line="243" />
         <source>Clear selection</source>
         <translation>清除选择</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="246" />
+        <location filename="../widgets/main_window.cpp" line="247" />
         <source>&amp;View</source>
         <translation>视图(&amp;V)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="250" />
+        <location filename="../widgets/main_window.cpp" line="251" />
         <source>&amp;Help</source>
         <translation>帮助(&amp;H)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="251" />
+        <location filename="../widgets/main_window.cpp" line="252" />
         <source>&amp;About Mien</source>
         <translation>关于 Mien(&amp;A)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="252" />
+        <location filename="../widgets/main_window.cpp" line="253" />
         <source>About Mien</source>
         <translation>关于 Mien</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="253" />
+        <location filename="../widgets/main_window.cpp" line="254" />
         <source>Mien: facial rigging and expression retargeting.
 Navigation: Alt+left or middle drag orbits, Alt+middle or Shift+middle pans, the wheel or Alt+right zooms, F frames.</source>
         <translation>Mien：面部绑定与表情重定向。
 导航：Alt+左键或中键拖动旋转，Alt+中键或 Shift+中键拖动平移，滚轮或 Alt+右键缩放，F 键框选。</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="293" />
+        <location filename="../widgets/main_window.cpp" line="294" />
         <source>Nothing</source>
         <translation>无</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="299" />
+        <location filename="../widgets/main_window.cpp" line="300" />
         <source>Blend Shape %1</source>
         <translation>混合形状 %1</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="303" />
+        <location filename="../widgets/main_window.cpp" line="304" />
         <source>%1: offset</source>
         <translation>%1：偏移</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="331" />
+        <location filename="../widgets/main_window.cpp" line="332" />
         <source>%1 meshes, %2 vertices, %3 faces</source>
         <translation>%1 个网格，%2 个顶点，%3 个面</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="335" />
+        <location filename="../widgets/main_window.cpp" line="336" />
         <source> | target: %1 vertices, %2 faces</source>
         <translation> | 目标：%1 个顶点，%2 个面</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="350" />
+        <location filename="../widgets/main_window.cpp" line="351" />
         <source>Nothing selected</source>
         <translation>未选择任何内容</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="352" />
+        <location filename="../widgets/main_window.cpp" line="353" />
         <source>Face %1 selected</source>
         <translation>已选择面 %1</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="353" />
+        <location filename="../widgets/main_window.cpp" line="354" />
         <source>%1 faces selected</source>
         <translation>已选择 %1 个面</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="355" />
+        <location filename="../widgets/main_window.cpp" line="356" />
         <source>Vertex %1 selected</source>
         <translation>已选择顶点 %1</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="357" />
+        <location filename="../widgets/main_window.cpp" line="358" />
         <source>%1 vertices selected</source>
         <translation>已选择 %1 个顶点</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="378" />
+        <location filename="../widgets/main_window.cpp" line="379" />
         <source>Untitled</source>
         <translation>未命名</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="379" />
+        <location filename="../widgets/main_window.cpp" line="380" />
         <source>%1%2 - Mien</source>
         <translation>%1%2 - Mien</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="384" />
+        <location filename="../widgets/main_window.cpp" line="385" />
         <source>Another job is running</source>
         <translation>另一个任务正在运行</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="409" />
+        <location filename="../widgets/main_window.cpp" line="410" />
         <source>Building sample</source>
         <translation>正在生成示例</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="424" />
+        <location filename="../widgets/main_window.cpp" line="425" />
         <source>Showing the sample head</source>
         <translation>正在显示示例头部</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="426" />
+        <location filename="../widgets/main_window.cpp" line="427" />
         <source>sample head</source>
         <translation>示例头部</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="435" />
+        <location filename="../widgets/main_window.cpp" line="436" />
         <source>Opening project</source>
         <translation>正在打开项目</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="437" />
-        <location filename="../widgets/main_window.cpp" line="454" />
-        <location filename="../widgets/main_window.cpp" line="473" />
+        <location filename="../widgets/main_window.cpp" line="438" />
+        <location filename="../widgets/main_window.cpp" line="455" />
+        <location filename="../widgets/main_window.cpp" line="474" />
         <source>Opened %1</source>
         <translation>已打开 %1</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="451" />
+        <location filename="../widgets/main_window.cpp" line="452" />
         <source>Importing</source>
         <translation>正在导入</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="457" />
         <location filename="../widgets/main_window.cpp" line="458" />
+        <location filename="../widgets/main_window.cpp" line="459" />
         <source>Import of %1 cancelled</source>
         <translation>已取消导入 %1</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="463" />
+        <location filename="../widgets/main_window.cpp" line="464" />
         <source>Import %1 as %2</source>
         <translation>将 %1 导入为%2</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="467" />
+        <location filename="../widgets/main_window.cpp" line="468" />
         <source>the fit</source>
         <translation>拟合</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="468" />
+        <location filename="../widgets/main_window.cpp" line="469" />
         <source>removed what was made from the old head: %1</source>
         <translation>已移除由旧头部生成的内容：%1</translation>
     </message>
     <message numerus="yes">
-        <location filename="../widgets/main_window.cpp" line="471" />
+        <location filename="../widgets/main_window.cpp" line="472" />
         <source>%n landmark(s), mask edit(s) or pin(s) on vertices the new head lacks dropped</source>
         <translation><numerusform>已丢弃新头部没有的顶点上的 %n 个特征点、遮罩编辑或固定点</numerusform></translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="474" />
+        <location filename="../widgets/main_window.cpp" line="475" />
         <source>Opened %1; %2 (Undo brings them back)</source>
         <translation>已打开 %1；%2（撤销可恢复）</translation>
     </message>
     <message numerus="yes">
-        <location filename="../widgets/main_window.cpp" line="491" />
+        <location filename="../widgets/main_window.cpp" line="492" />
         <source>%n landmark(s)</source>
         <translation><numerusform>%n 个特征点</numerusform></translation>
     </message>
     <message numerus="yes">
-        <location filename="../widgets/main_window.cpp" line="492" />
+        <location filename="../widgets/main_window.cpp" line="493" />
         <source>%n mask edit(s)</source>
         <translation><numerusform>%n 处遮罩编辑</numerusform></translation>
     </message>
     <message numerus="yes">
-        <location filename="../widgets/main_window.cpp" line="493" />
+        <location filename="../widgets/main_window.cpp" line="494" />
         <source>%n correspondence pin(s)</source>
         <translation><numerusform>%n 个对应固定点</numerusform></translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="494" />
+        <location filename="../widgets/main_window.cpp" line="495" />
         <source>the detail regions</source>
         <translation>细节区域</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="495" />
+        <location filename="../widgets/main_window.cpp" line="496" />
         <source>the tears</source>
         <translation>泪水</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="496" />
+        <location filename="../widgets/main_window.cpp" line="497" />
         <source>Replace the %1</source>
         <translation>替换%1</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="497" />
+        <location filename="../widgets/main_window.cpp" line="498" />
         <source>The new %1 numbers its vertices differently from the one it replaces, which has %2.</source>
         <translation>新的%1与被替换者的顶点编号不同，后者带有：%2。</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="501" />
+        <location filename="../widgets/main_window.cpp" line="502" />
         <source>Clear starts the new head afresh. Keep holds on to what still names a vertex of the new head (it will mark other places). Either way the fit and the results made from the old head are removed; Undo brings everything back.</source>
         <translation>清空：新头部从头开始。保留：保留仍指向新头部顶点的内容（它们会标记别的位置）。无论哪种，拟合和由旧头部生成的结果都会被移除；撤销可恢复一切。</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="504" />
+        <location filename="../widgets/main_window.cpp" line="505" />
         <source>Clear</source>
         <translation>清空</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="505" />
+        <location filename="../widgets/main_window.cpp" line="506" />
         <source>Keep</source>
         <translation>保留</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="515" />
+        <location filename="../widgets/main_window.cpp" line="516" />
         <source>Import mesh or scene</source>
         <translation>导入网格或场景</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="516" />
+        <location filename="../widgets/main_window.cpp" line="517" />
         <source>Meshes and scenes</source>
         <translation>网格和场景</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="525" />
+        <location filename="../widgets/main_window.cpp" line="526" />
         <source>Saving</source>
         <translation>正在保存</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="527" />
+        <location filename="../widgets/main_window.cpp" line="528" />
         <source>Saved %1</source>
         <translation>已保存 %1</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="550" />
+        <location filename="../widgets/main_window.cpp" line="551" />
         <source>Nothing to export</source>
         <translation>没有可导出的内容</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="553" />
+        <location filename="../widgets/main_window.cpp" line="554" />
         <source>Export scene</source>
         <translation>导出场景</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="554" />
+        <location filename="../widgets/main_window.cpp" line="555" />
         <source>Scene files</source>
         <translation>场景文件</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="563" />
+        <location filename="../widgets/main_window.cpp" line="564" />
         <source>Nothing to export: the project has no %1</source>
         <translation>没有可导出的内容：项目中没有%1</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="570" />
+        <location filename="../widgets/main_window.cpp" line="571" />
         <source>Exporting</source>
         <translation>正在导出</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="575" />
+        <location filename="../widgets/main_window.cpp" line="576" />
         <source>Exported %1 (%2)</source>
         <translation>已导出 %1（%2）</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="582" />
-        <source>The project has unsaved changes. Discard them?</source>
-        <translation>项目有未保存的更改。要放弃吗？</translation>
+        <location filename="../widgets/main_window.cpp" line="583" />
+        <source>The project has unsaved changes.</source>
+        <translation>项目有未保存的更改。</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="603" />
+        <location filename="../widgets/main_window.cpp" line="585" />
+        <source>Save them first, discard them, or go back to the project?</source>
+        <translation>先保存、放弃更改，还是返回项目？</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="620" />
         <source>Restoring</source>
         <translation>正在恢复</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="605" />
+        <location filename="../widgets/main_window.cpp" line="622" />
         <source>Restored the unsaved work</source>
         <translation>已恢复未保存的工作</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="608" />
+        <location filename="../widgets/main_window.cpp" line="625" />
         <source>Restore unsaved work</source>
         <translation>恢复未保存的工作</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="609" />
+        <location filename="../widgets/main_window.cpp" line="626" />
         <source>restored work</source>
         <translation>已恢复的工作</translation>
     </message>

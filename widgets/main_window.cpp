@@ -191,7 +191,7 @@ void MainWindow::createActions() {
 
   QMenu* file = menuBar()->addMenu(tr("&File"));
   QAction* open = file->addAction(tr("&Open..."), this, [this] {
-    if (!confirmDiscard()) return;
+    if (!confirmDiscard([this] { m_openAction->trigger(); })) return;
     std::vector<std::string> exts = importFormats();
     exts.push_back("mien");
     const QString path = QFileDialog::getOpenFileName(this, tr("Open mesh, scene or project"), QString(),
@@ -199,6 +199,7 @@ void MainWindow::createActions() {
     if (!path.isEmpty()) openFile(path);
   });
   open->setShortcut(QKeySequence::Open);
+  m_openAction = open;
   open->setStatusTip(tr("Open a head mesh or scene (OBJ, glTF, FBX, DAE, PLY, STL, OFF) or a Mien project"));
   QAction* importAct = file->addAction(tr("&Import..."), this, &MainWindow::importAs);
   importAct->setShortcut(QKeySequence(tr("Ctrl+I")));
@@ -206,7 +207,7 @@ void MainWindow::createActions() {
   m_recentMenu = file->addMenu(tr("Open &Recent"));
   rebuildRecentMenu();
   QAction* sample = file->addAction(tr("Open &Sample Head"), this, [this] {
-    if (confirmDiscard()) openSample();
+    if (confirmDiscard([this] { openSample(); })) openSample();
   });
   sample->setStatusTip(tr("Show the built-in procedural sample head"));
   QAction* saveAct = file->addAction(tr("&Save Project"), this, &MainWindow::save);
@@ -281,7 +282,7 @@ void MainWindow::rebuildRecentMenu() {
   const QStringList recent = QSettings().value(QStringLiteral("files/recent")).toStringList();
   for (const QString& path : recent) {
     QAction* a = m_recentMenu->addAction(QFileInfo(path).fileName(), this, [this, path] {
-      if (confirmDiscard()) openFile(path);
+      if (confirmDiscard([this, path] { openFile(path); })) openFile(path);
     });
     a->setStatusTip(path);
   }
@@ -577,15 +578,31 @@ void MainWindow::exportTo(const QString& path, const ExportSettings& settings) {
   });
 }
 
-bool MainWindow::confirmDiscard() {
+bool MainWindow::confirmDiscard(const std::function<void()>& afterSave) {
   if (!m_doc->isModified()) return true;
-  const auto answer = QMessageBox::question(this, tr("Mien"), tr("The project has unsaved changes. Discard them?"),
-                                            QMessageBox::Discard | QMessageBox::Cancel, QMessageBox::Cancel);
-  return answer == QMessageBox::Discard;
+  QMessageBox box(QMessageBox::Warning, tr("Mien"), tr("The project has unsaved changes."),
+                  QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, this);
+  box.setInformativeText(tr("Save them first, discard them, or go back to the project?"));
+  box.setDefaultButton(QMessageBox::Save);
+  const int answer = box.exec();
+  if (answer == QMessageBox::Discard) return true;
+  if (answer != QMessageBox::Save) return false;
+  // Saving runs in the background; what was asked for goes on once the project is saved.
+  QString path = m_doc->filePath();
+  if (path.isEmpty())
+    path = QFileDialog::getSaveFileName(this, tr("Save project"), QStringLiteral("project.mien"), tr("Mien projects (*.mien)"));
+  if (path.isEmpty()) return false;
+  auto* once = new QObject(this);
+  connect(this, &MainWindow::projectSaved, once, [once, afterSave](bool ok) {
+    once->deleteLater();
+    if (ok && afterSave) afterSave();
+  });
+  saveProjectAs(path);
+  return false;
 }
 
 void MainWindow::closeEvent(QCloseEvent* e) {
-  if (!confirmDiscard()) {
+  if (!confirmDiscard([this] { close(); })) {
     e->ignore();
     return;
   }
@@ -617,7 +634,9 @@ void MainWindow::dragEnterEvent(QDragEnterEvent* e) {
 
 void MainWindow::dropEvent(QDropEvent* e) {
   const auto urls = e->mimeData()->urls();
-  if (!urls.isEmpty() && urls.first().isLocalFile() && confirmDiscard()) openFile(urls.first().toLocalFile());
+  if (urls.isEmpty() || !urls.first().isLocalFile()) return;
+  const QString path = urls.first().toLocalFile();
+  if (confirmDiscard([this, path] { openFile(path); })) openFile(path);
 }
 
 }  // namespace mien::widgets

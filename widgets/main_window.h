@@ -106,7 +106,9 @@ class MainWindow : public QMainWindow {
   void showPrimary();
   void updateTitle();
   void updateSelectionStatus();
-  bool confirmDiscard();
+  /// Unsaved changes: asks Save, Discard or Cancel. True to go on now (nothing to save, or Discard);
+  /// after Save, false, and `afterSave` runs once the background save succeeded.
+  bool confirmDiscard(const std::function<void()>& afterSave);
   void addRecent(const QString& path);
   void rebuildRecentMenu();
 
@@ -139,6 +141,7 @@ class MainWindow : public QMainWindow {
   QPushButton* m_cancel = nullptr;
   QByteArray m_defaultState;
   QMenu* m_recentMenu = nullptr;
+  QAction* m_openAction = nullptr;
   QMenu* m_colourMenu = nullptr;
   void rebuildColourMenu();
   QFutureWatcher<JobResult> m_watcher;

@@ -5,6 +5,7 @@
 #include "tests/support/temp_dir.h"
 #include "tests/widgets/widget_test_support.h"
 #include "widgets/dialogs/preferences_dialog.h"
+#include "widgets/document/commands.h"
 #include "widgets/document/document.h"
 #include "widgets/main_window.h"
 #include "widgets/viewport/split_view.h"
@@ -23,6 +24,8 @@
 #include <QUndoStack>
 
 #include <gtest/gtest.h>
+
+#include <filesystem>
 
 namespace mien::widgets {
 
@@ -115,6 +118,37 @@ TEST(Workstation, ANewHeadDoesNotInheritTheOldHeadsLandmarks) {
   ASSERT_TRUE(importAndWait(w, other, keep));
   EXPECT_GT(landmarksOn(w, "template"), 0);
   EXPECT_LE(landmarksOn(w, "template"), before);
+}
+
+TEST(Workstation, QuittingWithUnsavedWorkOffersSave) {
+  test::TempDir dir;
+  const std::string path = dir.file("job.mien");
+  MainWindow w;
+  w.show();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(&w));
+  ASSERT_TRUE(test::openSampleAndWait(w));
+  Project p = w.document()->project();
+  w.document()->reset(p, QString::fromStdString(path));  // a project that has a file
+  p.landmarks.erase("target");
+  w.document()->undoStack()->push(new ProjectCommand(w.document(), p, QStringLiteral("an edit")));
+  ASSERT_TRUE(w.document()->isModified());
+
+  // Cancel keeps the window and the work.
+  answerNextBox(QStringLiteral("Cancel"));
+  EXPECT_FALSE(w.close());
+  EXPECT_TRUE(w.isVisible());
+  EXPECT_FALSE(std::filesystem::exists(path));
+
+  // Save writes the project, then the window closes.
+  QSignalSpy saved(&w, &MainWindow::projectSaved);
+  answerNextBox(QStringLiteral("Save"));
+  EXPECT_FALSE(w.close());  // not yet: the save runs in the background
+  ASSERT_TRUE(saved.wait(20000));
+  EXPECT_TRUE(saved.first().at(0).toBool());
+  QTest::qWait(50);
+  EXPECT_FALSE(w.isVisible());
+  EXPECT_TRUE(std::filesystem::exists(path));
+  EXPECT_FALSE(w.document()->isModified());
 }
 
 TEST(Workstation, TemplateAndTargetSideBySideWithLinkedCameras) {
