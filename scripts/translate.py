@@ -1603,6 +1603,22 @@ CHINESE.update({
     "The project has unsaved changes.": "项目有未保存的更改。",
 })
 
+# The Transfer panel's Play on the shared Timeline.
+GERMAN.update({
+    "Play the selected expression, neutral to full and back in 2 s, on the Timeline (Space there); Stop returns to the slider's weight":
+        "Den gewählten Ausdruck auf der Zeitleiste abspielen, neutral bis voll und zurück in 2 s (dort Leertaste); Stopp kehrt zum Gewicht des Schiebers zurück",
+    "Nothing to play: the template has no expressions": "Nichts abzuspielen: die Vorlage hat keine Ausdrücke",
+    "Stop": "Stopp",
+    "Transfer: %1": "Übertragung: %1",
+})
+CHINESE.update({
+    "Play the selected expression, neutral to full and back in 2 s, on the Timeline (Space there); Stop returns to the slider's weight":
+        "在时间轴上播放所选表情，2 秒内从中性到完全再回到中性（时间轴上按空格）；停止后回到滑块的权重",
+    "Nothing to play: the template has no expressions": "没有可播放的内容：模板没有表情",
+    "Stop": "停止",
+    "Transfer: %1": "传递：%1",
+})
+
 def main():
     check = "--check" in sys.argv[1:]
     failures = 0

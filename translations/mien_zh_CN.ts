@@ -398,219 +398,219 @@
 <context>
     <name>mien::widgets::CorrespondenceDock</name>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="82" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="83" />
         <source>Correspondence</source>
         <translation>对应关系</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="88" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="89" />
         <source>Closest point</source>
         <translation>最近表面点</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="88" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="89" />
         <source>Nearest vertex (seed)</source>
         <translation>最近顶点（论文方法）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="89" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="90" />
         <source>Closest point on the target surface, or the seed's nearest target vertex</source>
         <translation>目标表面上的最近点，或论文中的最近目标顶点</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="90" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="91" />
         <source>Thin-plate</source>
         <translation>薄板样条</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="90" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="91" />
         <source>Shepard</source>
         <translation>Shepard</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="91" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="92" />
         <source>How landmark motion spreads to the other vertices: the best affine motion plus the inverse-distance blend of the rest (default: keeps the lids' edges where they belong), a thin-plate spline, or the inverse-distance blend alone</source>
         <translation>地标运动如何扩散到其他顶点：最佳仿射运动加上其余部分的反距离混合（默认：让眼睑边缘保持在原位）、薄板样条，或仅反距离混合</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="95" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="96" />
         <source>Eigen (fast)</source>
         <translation>Eigen（快速）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="95" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="96" />
         <source>Ceres (barrier)</source>
         <translation>Ceres（屏障）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="95" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="96" />
         <source>None</source>
         <translation>无</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="96" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="97" />
         <source>Remove fold-overs while keeping the template's shape; Ceres adds a barrier against inverted triangles</source>
         <translation>在保持模板形状的同时消除折叠；Ceres 额外加入防止三角形翻转的屏障</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="97" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="98" />
         <source>Map</source>
         <translation>映射</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="98" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="99" />
         <source>Field</source>
         <translation>位移场</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="99" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="100" />
         <source>Refine</source>
         <translation>优化</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="101" />
-        <location filename="../widgets/docks/transfer_docks.cpp" line="194" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="102" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="195" />
         <source>Fit</source>
         <translation>拟合</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="102" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="103" />
         <source>Fit the template to the target: align, displacement field, map, order check, refine (Ctrl+Shift+F)</source>
         <translation>将模板拟合到目标：对齐、位移场、映射、顺序检查、优化（Ctrl+Shift+F）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="103" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="104" />
         <source>Ctrl+Shift+F</source>
         <translation>Ctrl+Shift+F</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="108" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="109" />
         <source>Show the fitted template in the target view</source>
         <translation>在目标视图中显示拟合后的模板</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="109" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="110" />
         <source>Colour the target by its distance to the fit</source>
         <translation>按到拟合结果的距离为目标着色</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="112" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="113" />
         <source>Colour the template by the fitted part</source>
         <translation>按拟合部分为模板着色</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="114" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="115" />
         <source>1 where the template is fitted to the target, 0 where it follows (mouth and eye sockets, separate parts)</source>
         <translation>1 表示模板拟合到目标的部分，0 表示跟随的部分（口腔、眼窝、独立部件）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="117" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="118" />
         <source>Exclude Selection</source>
         <translation>排除所选</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="118" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="119" />
         <source>Leave the vertices selected on the template (brush: B) out of the fit</source>
         <translation>将模板上所选的顶点（笔刷：B）排除在拟合之外</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="119" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="120" />
         <source>Include Selection</source>
         <translation>包含所选</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="120" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="121" />
         <source>Fit the vertices selected on the template even where the automatic mask left them out</source>
         <translation>即使自动遮罩排除了，也拟合模板上所选的顶点</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="121" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="122" />
         <source>Clear Edits</source>
         <translation>清除修改</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="122" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="123" />
         <source>Back to the automatic mask</source>
         <translation>恢复自动遮罩</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="128" />
-        <location filename="../widgets/docks/transfer_docks.cpp" line="131" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="129" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="132" />
         <source>Select template vertices first (brush select, B, in the template view)</source>
         <translation>请先选择模板顶点（在模板视图中使用笔刷选择，B）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="136" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="137" />
         <source>Fix by hand: tool C, drag in the target view</source>
         <translation>手动修正：工具 C，在目标视图中拖动</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="138" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="139" />
         <source>Clear Pins</source>
         <translation>清除图钉</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="139" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="140" />
         <source>Remove every manual fix and re-fit</source>
         <translation>移除所有手动修正并重新拟合</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="147" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="148" />
         <source>Fold-overs left (click to frame):</source>
         <translation>剩余折叠（点击可框选）：</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="182" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="183" />
         <source>Exclude %1 vertices from the fit</source>
         <translation>从拟合中排除 %1 个顶点</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="182" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="183" />
         <source>Include %1 vertices in the fit</source>
         <translation>将 %1 个顶点纳入拟合</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="191" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="192" />
         <source>Clear the fit mask edits</source>
         <translation>清除拟合遮罩的修改</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="200" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="201" />
         <source>Pin vertex %1</source>
         <translation>固定顶点 %1</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="206" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="207" />
         <source>Remove the pin of vertex %1</source>
         <translation>移除顶点 %1 的图钉</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="211" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="212" />
         <source>Clear the pins</source>
         <translation>清除图钉</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="219" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="220" />
         <source>Import a template and a target first</source>
         <translation>请先导入模板和目标</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="245" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="246" />
         <source>Fitting</source>
         <translation>正在拟合</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="261" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="262" />
         <source>Fitted: %1 fold-overs before the refine, %2 after</source>
         <translation>拟合完成：优化前 %1 处折叠，优化后 %2 处</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="280" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="281" />
         <source>Not fitted yet. Place landmarks on both meshes (at least four named alike), then Fit.</source>
         <translation>尚未拟合。请在两个网格上放置特征点（至少四个同名），然后拟合。</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="289" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="290" />
         <source>%1 landmark pairs, RMS %2 after alignment
 %3 of %4 template vertices fitted, %5 carried rigidly
 fold-overs: %6 before the refine, %7 after (%8)
@@ -623,81 +623,81 @@ residual: mean %9 %, max %10 % of the target's diagonal
 %11 秒</translation>
     </message>
     <message numerus="yes">
-        <location filename="../widgets/docks/transfer_docks.cpp" line="304" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="305" />
         <source>
 Field: thin-plate (the field chosen left %n fold-overs)</source>
         <translation><numerusform>
 场：薄板样条（所选的场留下了 %n 处翻折）</numerusform></translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="308" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="309" />
         <source>
 Mask edits: %1 vertices excluded, %2 included</source>
         <translation>
 遮罩修改：排除 %1 个顶点，包含 %2 个</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="61" />
-        <location filename="../widgets/docks/transfer_docks.cpp" line="312" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="62" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="313" />
         <source>fitted part</source>
         <translation>拟合部分</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="57" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="58" />
         <source>alignment</source>
         <translation>对齐</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="59" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="60" />
         <source>displacement field</source>
         <translation>位移场</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="63" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="64" />
         <source>mapping</source>
         <translation>映射</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="65" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="66" />
         <source>refine</source>
         <translation>优化</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="69" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="70" />
         <source>no</source>
         <translation>无</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="90" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="91" />
         <source>Affine + Shepard</source>
         <translation>仿射 + Shepard</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="303" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="304" />
         <source> (re-fit from the %1 stage, the earlier ones reused)</source>
         <translation>（从%1阶段重新拟合，复用之前的阶段）</translation>
     </message>
     <message numerus="yes">
-        <location filename="../widgets/docks/transfer_docks.cpp" line="305" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="306" />
         <source>
 %n pinned vertices (Fix Correspondence tool, C)</source>
         <translation><numerusform>
 %n 个固定顶点（修正对应关系工具，C）</numerusform></translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="306" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="307" />
         <source>
 Stale: a mesh, a landmark, the mask or a pin changed since. Fit again.</source>
         <translation>
 已过期：此后网格、特征点、遮罩或图钉有改动。请重新拟合。</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="320" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="321" />
         <source>vertex %1</source>
         <translation>顶点 %1</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="342" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="343" />
         <source>distance to the fit (fraction of the diagonal)</source>
         <translation>到拟合结果的距离（对角线比例）</translation>
     </message>
@@ -3481,138 +3481,155 @@ Navigation: Alt+left or middle drag orbits, Alt+middle or Shift+middle pans, the
 <context>
     <name>mien::widgets::TransferDock</name>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="349" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="350" />
         <source>Transfer</source>
         <translation>迁移</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="356" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="357" />
         <source>Delta (seed)</source>
         <translation>位移（论文方法）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="356" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="357" />
         <source>Deformation transfer</source>
         <translation>形变迁移</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="357" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="358" />
         <source>Delta: the template's offsets, turned and scaled locally. Deformation transfer: its triangles' deformations</source>
         <translation>位移：模板的偏移，经局部旋转和缩放。形变迁移：模板三角形的形变</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="358" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="359" />
         <source>Method</source>
         <translation>方法</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="360" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="361" />
         <source>Transfer All Expressions</source>
         <translation>迁移全部表情</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="361" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="362" />
         <source>Copy every blend shape of the template onto the target as the project's result mesh</source>
         <translation>将模板的所有混合形状复制到目标，作为项目的结果网格</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="364" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="365" />
         <source>The expressions; the weight previews the selected one on both views</source>
         <translation>表情列表；权重在两个视图中预览所选表情</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="369" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="370" />
         <source>Weight of the selected expression on the template and the result</source>
         <translation>所选表情在模板和结果上的权重</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="370" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="371" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="454" />
         <source>Play</source>
         <translation>播放</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="372" />
-        <source>Play neutral -&gt; expression -&gt; neutral</source>
-        <translation>播放 中性 -&gt; 表情 -&gt; 中性</translation>
+        <location filename="../widgets/docks/transfer_docks.cpp" line="374" />
+        <source>Play the selected expression, neutral to full and back in 2 s, on the Timeline (Space there); Stop returns to the slider's weight</source>
+        <translation>在时间轴上播放所选表情，2 秒内从中性到完全再回到中性（时间轴上按空格）；停止后回到滑块的权重</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="376" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="379" />
         <source>Colour by motion</source>
         <translation>按运动着色</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="377" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="380" />
         <source>Colour both meshes by how far each vertex moves in the selected expression</source>
         <translation>按所选表情中每个顶点的移动距离为两个网格着色</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="379" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="382" />
         <source>Colour the template by the self-check</source>
         <translation>按自检结果为模板着色</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="381" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="384" />
         <source>Colour the template by how far the target's result, read back onto the fitted template, differs from the fitted template's own (% of the head's size): where the read-out lost motion</source>
         <translation>按目标结果回读到拟合模板后与拟合模板自身结果的差异为模板着色（头部尺寸的 %）：即读出丢失运动之处</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="386" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="389" />
         <source>The self-check of the selected expression: no ground truth needed</source>
         <translation>所选表情的自检：无需真值</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="426" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="399" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="443" />
+        <source>Transfer: %1</source>
+        <translation>传递：%1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/transfer_docks.cpp" line="434" />
+        <source>Nothing to play: the template has no expressions</source>
+        <translation>没有可播放的内容：模板没有表情</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/transfer_docks.cpp" line="441" />
+        <source>Stop</source>
+        <translation>停止</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/transfer_docks.cpp" line="472" />
         <source>Result: %1 expressions on the target (export it with File &gt; Export, mesh Result)</source>
         <translation>结果：目标上有 %1 个表情（通过 文件 &gt; 导出，网格选择“结果”导出）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="428" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="474" />
         <source>Fit first, then transfer the expressions</source>
         <translation>请先拟合，再迁移表情</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="434" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="480" />
         <source>The fit is missing or stale: Fit in the Correspondence panel first</source>
         <translation>拟合缺失或已过期：请先在对应关系面板中拟合</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="440" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="486" />
         <source>Transferring</source>
         <translation>正在迁移</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="470" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="516" />
         <source>Transferred %1 expressions</source>
         <translation>已迁移 %1 个表情</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="474" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="520" />
         <source>Transfer %1 expressions</source>
         <translation>迁移 %1 个表情</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="491" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="537" />
         <source>Self-check: read back from the target, the result differs from the fitted template's by %1 % (eyes), %2 % (mouth), %3 % (rest) of the head's size on average, %4 % at most.</source>
         <translation>自检：从目标回读后，结果与拟合模板的结果平均相差头部尺寸的 %1 %（眼部）、%2 %（嘴部）、%3 %（其余），最大 %4 %。</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="498" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="544" />
         <source>Eyes open to %1 % and %2 % of the neutral (fitted template: %3 % and %4 %).</source>
         <translation>双眼张开到中性状态的 %1 % 和 %2 %（拟合模板：%3 % 和 %4 %）。</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="503" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="549" />
         <source>The lips pass through each other at %1 points.</source>
         <translation>嘴唇在 %1 个点处相互穿透。</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="519" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="565" />
         <source>%1: self-check, % of the head's size</source>
         <translation>%1：自检，头部尺寸的 %</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="521" />
-        <location filename="../widgets/docks/transfer_docks.cpp" line="533" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="567" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="579" />
         <source>%1: motion</source>
         <translation>%1：运动</translation>
     </message>

@@ -153,12 +153,12 @@ void MainWindow::createDocks() {
   const JobRunner run = [this](const QString& label, std::function<JobResult(Progress*)> work) {
     runJob(label, std::move(work));
   };
+  m_timeline = new Timeline(this);
   m_correspondenceDock = new CorrespondenceDock(m_doc, m_split, static_cast<PinTool*>(m_tools[5]), run, this);
   addDockWidget(Qt::LeftDockWidgetArea, m_correspondenceDock);
-  m_transferDock = new TransferDock(m_doc, m_split, run, this);
+  m_transferDock = new TransferDock(m_doc, m_split, m_timeline, run, this);
   addDockWidget(Qt::LeftDockWidgetArea, m_transferDock);
   tabifyDockWidget(m_landmarkDock, m_correspondenceDock);
-  m_timeline = new Timeline(this);
   m_timelineDock = new TimelineDock(m_timeline, this);
   addDockWidget(Qt::BottomDockWidgetArea, m_timelineDock);
   auto* bones = new BonesDock(m_doc, m_split, m_timeline, run, this);

@@ -8,6 +8,7 @@
 #include "core/transfer/target_readout.h"
 #include "widgets/document/commands.h"
 #include "widgets/document/document.h"
+#include "widgets/document/timeline.h"
 #include "widgets/viewport/pin_tool.h"
 #include "widgets/viewport/split_view.h"
 #include "widgets/viewport/viewport.h"
@@ -345,8 +346,8 @@ void CorrespondenceDock::refresh() {
   m_colouring = colour;
 }
 
-TransferDock::TransferDock(Document* doc, SplitView* views, JobRunner run, QWidget* parent)
-    : QDockWidget(tr("Transfer"), parent), m_doc(doc), m_views(views), m_run(std::move(run)) {
+TransferDock::TransferDock(Document* doc, SplitView* views, Timeline* timeline, JobRunner run, QWidget* parent)
+    : QDockWidget(tr("Transfer"), parent), m_doc(doc), m_views(views), m_timeline(timeline), m_run(std::move(run)) {
   setObjectName(QStringLiteral("TransferDock"));
   auto* body = new QWidget(this);
   auto* layout = new QVBoxLayout(body);
@@ -369,7 +370,9 @@ TransferDock::TransferDock(Document* doc, SplitView* views, JobRunner run, QWidg
   m_weight->setToolTip(tr("Weight of the selected expression on the template and the result"));
   m_play = new QPushButton(tr("Play"), body);
   m_play->setCheckable(true);
-  m_play->setToolTip(tr("Play neutral -> expression -> neutral"));
+  m_play->setToolTip(
+      tr("Play the selected expression, neutral to full and back in 2 s, on the Timeline (Space there); "
+         "Stop returns to the slider's weight"));
   row->addWidget(m_weight);
   row->addWidget(m_play);
   layout->addLayout(row);
@@ -391,25 +394,68 @@ TransferDock::TransferDock(Document* doc, SplitView* views, JobRunner run, QWidg
   setWidget(body);
   connect(all, &QPushButton::clicked, this, &TransferDock::transferAll);
   connect(m_weight, &QSlider::valueChanged, this, [this](int v) { preview(v / 100.0); });
-  connect(m_list, &QListWidget::currentRowChanged, this, [this] { preview(m_weight->value() / 100.0); });
+  connect(m_list, &QListWidget::currentRowChanged, this, [this] {
+    if (m_play->isChecked() && m_list->currentItem())
+      m_timeline->claim(this, tr("Transfer: %1").arg(m_list->currentItem()->text()));
+    else
+      preview(m_weight->value() / 100.0);
+  });
   connect(m_colour, &QCheckBox::toggled, this, [this] { preview(m_weight->value() / 100.0); });
   connect(m_checkColour, &QCheckBox::toggled, this, [this] { preview(m_weight->value() / 100.0); });
-  m_timer.setInterval(33);
-  connect(&m_timer, &QTimer::timeout, this, [this] {
-    m_phase += 0.033 / 2.0;  // two seconds a cycle
-    if (m_phase >= 1.0) m_phase -= 1.0;
-    m_weight->setValue(static_cast<int>(std::lround(100.0 * std::sin(std::numbers::pi * m_phase))));
+  connect(m_play, &QPushButton::toggled, this, &TransferDock::setPlaying);
+  connect(m_timeline, &Timeline::timeChanged, this, [this](double t) {
+    if (m_timeline->owner() != this) return;
+    const double d = m_timeline->duration();
+    preview(d > 0.0 ? std::sin(std::numbers::pi * std::clamp(t / d, 0.0, 1.0)) : 0.0);
   });
-  connect(m_play, &QPushButton::toggled, this, [this](bool on) {
-    m_phase = 0.0;
-    if (on)
-      m_timer.start();
-    else
-      m_timer.stop();
+  connect(m_timeline, &Timeline::playingChanged, this, [this](bool on) {
+    if (!on && m_timeline->owner() == this) setPlaying(false);  // the clip ended or the Timeline stopped it
+  });
+  connect(m_timeline, &Timeline::claimed, this, [this](QObject* owner) {
+    if (owner != this && m_play->isChecked()) stopPlaying();
+  });
+  // Leaving the panel stops its preview and gives the view back at the slider's weight.
+  connect(this, &QDockWidget::visibilityChanged, this, [this](bool shown) {
+    if (!shown && m_play->isChecked()) setPlaying(false);
   });
   connect(m_doc, &Document::projectChanged, this, &TransferDock::refresh);
   refresh();
 }
+
+void TransferDock::setPlaying(bool on) {
+  if (on == (m_timeline->owner() == this && m_timeline->playing()) && on == m_play->isChecked()) return;
+  if (!on) {
+    m_timeline->release(this);
+    stopPlaying();
+    return;
+  }
+  if (m_list->currentRow() < 0) {
+    stopPlaying();
+    m_status->setText(tr("Nothing to play: the template has no expressions"));
+    return;
+  }
+  {
+    const QSignalBlocker block(m_play);
+    m_play->setChecked(true);
+  }
+  m_play->setText(tr("Stop"));
+  const double fps = m_timeline->fps();
+  m_timeline->claim(this, tr("Transfer: %1").arg(m_list->currentItem()->text()),
+                    std::max(1, static_cast<int>(std::lround(2.0 * fps))), fps);
+  m_timeline->setTime(0.0);
+  m_timeline->setPlaying(true);
+}
+
+void TransferDock::stopPlaying() {
+  {
+    const QSignalBlocker block(m_play);
+    m_play->setChecked(false);
+  }
+  m_play->setText(tr("Play"));
+  preview(m_weight->value() / 100.0);  // no part-way weight left behind
+}
+
+bool TransferDock::playing() const { return m_play->isChecked(); }
 
 void TransferDock::refresh() {
   const QString current = m_list->currentItem() ? m_list->currentItem()->text() : QString();

@@ -12,16 +12,16 @@
 /// re-run from the refine, one undo step per pin.
 ///
 /// Transfer: copies every template expression onto the target (delta or deformation transfer) as the
-/// project's "result" mesh, one undo step; a weight slider (and Play, neutral -> expression -> neutral)
-/// previews an expression on the template and the result side by side, coloured by how far each vertex
-/// moves.
+/// project's "result" mesh, one undo step; a weight slider previews an expression on the template and
+/// the result side by side, coloured by how far each vertex moves. Play runs the expression neutral ->
+/// full -> neutral on the shared Timeline (its label, its Play/Stop and Space); the button becomes Stop,
+/// and stopping, another panel taking the Timeline or leaving the panel returns to the slider's weight.
 
 #include "core/transfer/refine.h"
 #include "core/transfer/self_check.h"
 #include "widgets/document/job.h"
 
 #include <QDockWidget>
-#include <QTimer>
 
 #include <functional>
 #include <map>
@@ -43,6 +43,7 @@ namespace mien::widgets {
 
 class Document;
 class SplitView;
+class Timeline;
 class PinTool;
 
 class CorrespondenceDock : public QDockWidget {
@@ -93,7 +94,7 @@ class CorrespondenceDock : public QDockWidget {
 class TransferDock : public QDockWidget {
   Q_OBJECT
  public:
-  TransferDock(Document* doc, SplitView* views, JobRunner run, QWidget* parent = nullptr);
+  TransferDock(Document* doc, SplitView* views, Timeline* timeline, JobRunner run, QWidget* parent = nullptr);
   /// Copies every template expression onto the target (in the background); needs a current fit.
   void transferAll();
   [[nodiscard]] QListWidget* expressions() const { return m_list; }
@@ -102,14 +103,21 @@ class TransferDock : public QDockWidget {
   [[nodiscard]] QCheckBox* selfCheckColours() const { return m_checkColour; }
   /// Previews the selected expression at a weight in [0, 1] on both views.
   void preview(double weight);
+  /// Plays the selected expression on the Timeline, or stops (back to the slider's weight).
+  void setPlaying(bool on);
+  [[nodiscard]] bool playing() const;
+  [[nodiscard]] QPushButton* playButton() const { return m_play; }
+  [[nodiscard]] QSlider* weightSlider() const { return m_weight; }
 
  signals:
   void transferred(bool ok);
 
  private:
   void refresh();
+  void stopPlaying();
   Document* m_doc;
   SplitView* m_views;
+  Timeline* m_timeline;
   JobRunner m_run;
   QComboBox* m_method;
   QPushButton* m_play;
@@ -127,8 +135,6 @@ class TransferDock : public QDockWidget {
   };
   Checks m_checks;
   [[nodiscard]] const SelfCheckFigures* currentCheck() const;
-  QTimer m_timer;
-  double m_phase = 0.0;
 };
 
 }  // namespace mien::widgets

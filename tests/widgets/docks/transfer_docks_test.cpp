@@ -7,6 +7,7 @@
 #include "tests/widgets/widget_test_support.h"
 #include "widgets/document/commands.h"
 #include "widgets/document/document.h"
+#include "widgets/document/timeline.h"
 #include "widgets/main_window.h"
 #include "widgets/viewport/split_view.h"
 #include "widgets/viewport/viewport.h"
@@ -14,6 +15,7 @@
 #include <QCheckBox>
 #include <QLabel>
 #include <QListWidget>
+#include <QPushButton>
 #include <QSignalSpy>
 #include <QTest>
 
@@ -203,6 +205,68 @@ TEST(TransferDock, TransfersEveryExpressionPreviewsAndExports) {
   bool animated = false;
   for (const auto& a : back.animations) animated = animated || (a.name == "expressions" && !a.morphChannels.empty());
   EXPECT_TRUE(animated);
+}
+
+}  // namespace mien::widgets
+
+namespace mien::widgets {
+
+TEST(TransferDock, PlayRunsOnTheTimelineAndStopLeavesNoPartWayWeight) {
+  MainWindow w;
+  w.resize(1400, 800);
+  w.show();
+  ASSERT_TRUE(test::openSampleAndWait(w));
+  auto* transfer = w.findChild<TransferDock*>();
+  auto* correspondence = w.findChild<CorrespondenceDock*>();
+  QSignalSpy fitted(correspondence, &CorrespondenceDock::fitted);
+  correspondence->fit();
+  ASSERT_TRUE(fitted.wait(30000));
+  QSignalSpy done(transfer, &TransferDock::transferred);
+  transfer->transferAll();
+  ASSERT_TRUE(done.wait(30000));
+  transfer->show();
+  transfer->raise();
+  const auto items = transfer->expressions()->findItems("jawOpen", Qt::MatchExactly);
+  ASSERT_EQ(items.size(), 1);
+  transfer->expressions()->setCurrentItem(items.first());
+  const MeshPart& rest = w.document()->project().find("result")->scene->meshes[0];
+  Viewport* right = w.splitView()->right();
+  auto offRest = [&] { return (right->scene().meshes[0].positions - rest.positions).rowwise().norm().maxCoeff(); };
+
+  // Play (a real click) takes the Timeline: the button reads Stop, the Timeline names the clip and plays.
+  QTest::mouseClick(transfer->playButton(), Qt::LeftButton);
+  Timeline* timeline = w.timeline();
+  EXPECT_EQ(timeline->owner(), transfer);
+  EXPECT_TRUE(timeline->playing());
+  EXPECT_TRUE(timeline->label().contains("jawOpen")) << timeline->label().toStdString();
+  EXPECT_EQ(transfer->playButton()->text(), TransferDock::tr("Stop"));
+  // Half way through the clip the expression is at full weight.
+  timeline->setPlaying(false);
+  EXPECT_FALSE(transfer->playing());  // the Timeline's Stop stops the panel too
+  EXPECT_LT(offRest(), 1e-12);        // and leaves the slider's weight (0), not a part-way one
+  QTest::mouseClick(transfer->playButton(), Qt::LeftButton);
+  timeline->setTime(timeline->duration() / 2.0);
+  EXPECT_GT(offRest(), 0.5);
+  // Stop in the middle: back to the slider's weight.
+  QTest::mouseClick(transfer->playButton(), Qt::LeftButton);
+  EXPECT_EQ(transfer->playButton()->text(), TransferDock::tr("Play"));
+  EXPECT_NE(timeline->owner(), transfer);
+  EXPECT_LT(offRest(), 1e-12);
+
+  // Another panel taking the Timeline stops this one the same way.
+  QTest::mouseClick(transfer->playButton(), Qt::LeftButton);
+  timeline->setTime(timeline->duration() / 2.0);
+  QObject other;
+  timeline->claim(&other, QStringLiteral("another panel"));
+  EXPECT_FALSE(transfer->playing());
+  EXPECT_LT(offRest(), 1e-12);
+  timeline->release(&other);
+  // So does leaving the panel.
+  QTest::mouseClick(transfer->playButton(), Qt::LeftButton);
+  ASSERT_TRUE(transfer->playing());
+  transfer->hide();
+  EXPECT_FALSE(transfer->playing());
+  EXPECT_FALSE(timeline->playing());
 }
 
 }  // namespace mien::widgets
