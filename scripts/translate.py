@@ -1619,6 +1619,44 @@ CHINESE.update({
     "Transfer: %1": "传递：%1",
 })
 
+# The Correspondence panel's distances in millimetres and fold-overs by region.
+GERMAN.update({
+    " (nothing changed: the previous fit reused)": " (nichts geändert: die vorige Anpassung übernommen)",
+    "%1 landmark pairs, %2 mm apart (RMS) after alignment\n%3 of %4 template vertices fitted, %5 carried rigidly\nfold-overs: %6 before the refine, %7 after (%8)\ndistance to the target: mean %9 mm, max %10 mm (%11 % and %12 % of its size)\n%13 s":
+        "%1 Landmarkenpaare, nach dem Ausrichten %2 mm auseinander (RMS)\n%3 von %4 Vorlagenpunkten angepasst, %5 starr mitgeführt\nÜberfaltungen: %6 vor dem Verfeinern, %7 danach (%8)\nAbstand zum Ziel: Mittel %9 mm, Maximum %10 mm (%11 % und %12 % seiner Größe)\n%13 s",
+    "%1: %n fold-over(s)": ("%1: %n Überfaltung", "%1: %n Überfaltungen"),
+    "Brows": "Brauen",
+    "Colour by the distance (mm)": "Nach dem Abstand färben (mm)",
+    "Colour the target view by the distance between the target and the fitted template, in millimetres, over the part the fit covers; the ramp ends at the 99th percentile":
+        "Die Zielansicht nach dem Abstand zwischen Ziel und angepasster Vorlage färben, in Millimetern, über dem Teil, den die Anpassung abdeckt; die Skala endet beim 99. Perzentil",
+    "Ears": "Ohren",
+    "Elsewhere": "Anderswo",
+    "Jaw line": "Kieferlinie",
+    "Mouth": "Mund",
+    "Nose": "Nase",
+    "fitted template: distance to the target": "angepasste Vorlage: Abstand zum Ziel",
+    "mm": "mm",
+    "target: distance to the fit": "Ziel: Abstand zur Anpassung",
+})
+CHINESE.update({
+    " (nothing changed: the previous fit reused)": "（没有变化：沿用上次拟合）",
+    "%1 landmark pairs, %2 mm apart (RMS) after alignment\n%3 of %4 template vertices fitted, %5 carried rigidly\nfold-overs: %6 before the refine, %7 after (%8)\ndistance to the target: mean %9 mm, max %10 mm (%11 % and %12 % of its size)\n%13 s":
+        "%1 对特征点，对齐后相距 %2 毫米（RMS）\n已拟合 %3/%4 个模板顶点，%5 个部件刚性跟随\n折叠：优化前 %6 处，优化后 %7 处（%8）\n到目标的距离：平均 %9 毫米，最大 %10 毫米（其尺寸的 %11 % 和 %12 %）\n%13 秒",
+    "%1: %n fold-over(s)": ("%1：%n 处折叠",),
+    "Brows": "眉毛",
+    "Colour by the distance (mm)": "按距离着色（毫米）",
+    "Colour the target view by the distance between the target and the fitted template, in millimetres, over the part the fit covers; the ramp ends at the 99th percentile":
+        "按目标与拟合模板之间的距离（毫米）为目标视图着色，仅限拟合覆盖的部分；色阶止于第 99 百分位",
+    "Ears": "耳朵",
+    "Elsewhere": "其他位置",
+    "Jaw line": "下颌线",
+    "Mouth": "嘴",
+    "Nose": "鼻子",
+    "fitted template: distance to the target": "拟合模板：到目标的距离",
+    "mm": "毫米",
+    "target: distance to the fit": "目标：到拟合的距离",
+})
+
 def main():
     check = "--check" in sys.argv[1:]
     failures = 0

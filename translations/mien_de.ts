@@ -398,232 +398,214 @@
 <context>
     <name>mien::widgets::CorrespondenceDock</name>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="83" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="125" />
         <source>Correspondence</source>
         <translation>Korrespondenz</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="89" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="131" />
         <source>Closest point</source>
         <translation>Nächster Flächenpunkt</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="89" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="131" />
         <source>Nearest vertex (seed)</source>
         <translation>Nächster Punkt (Vorlage der Arbeit)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="90" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="132" />
         <source>Closest point on the target surface, or the seed's nearest target vertex</source>
         <translation>Nächster Punkt auf der Zieloberfläche oder der nächste Zielpunkt wie in der Arbeit</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="91" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="133" />
         <source>Thin-plate</source>
         <translation>Dünnplatten-Spline</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="91" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="133" />
         <source>Shepard</source>
         <translation>Shepard</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="92" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="134" />
         <source>How landmark motion spreads to the other vertices: the best affine motion plus the inverse-distance blend of the rest (default: keeps the lids' edges where they belong), a thin-plate spline, or the inverse-distance blend alone</source>
         <translation>Wie sich die Bewegung der Landmarken auf die übrigen Punkte verteilt: die beste affine Bewegung plus die Mischung des Rests nach inverser Entfernung (Standard: hält die Lidränder an ihrem Platz), ein Thin-Plate-Spline oder die Mischung nach inverser Entfernung allein</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="96" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="138" />
         <source>Eigen (fast)</source>
         <translation>Eigen (schnell)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="96" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="138" />
         <source>Ceres (barrier)</source>
         <translation>Ceres (Barriere)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="96" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="138" />
         <source>None</source>
         <translation>Keine</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="97" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="139" />
         <source>Remove fold-overs while keeping the template's shape; Ceres adds a barrier against inverted triangles</source>
         <translation>Überfaltungen entfernen und die Form der Vorlage bewahren; Ceres fügt eine Barriere gegen umgeklappte Dreiecke hinzu</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="98" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="140" />
         <source>Map</source>
         <translation>Abbildung</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="99" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="141" />
         <source>Field</source>
         <translation>Feld</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="100" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="142" />
         <source>Refine</source>
         <translation>Verfeinern</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="102" />
-        <location filename="../widgets/docks/transfer_docks.cpp" line="195" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="144" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="250" />
         <source>Fit</source>
         <translation>Anpassen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="103" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="145" />
         <source>Fit the template to the target: align, displacement field, map, order check, refine (Ctrl+Shift+F)</source>
         <translation>Die Vorlage an das Ziel anpassen: ausrichten, Verschiebungsfeld, abbilden, Reihenfolge prüfen, verfeinern (Strg+Umschalt+F)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="104" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="146" />
         <source>Ctrl+Shift+F</source>
         <translation>Ctrl+Shift+F</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="109" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="151" />
         <source>Show the fitted template in the target view</source>
         <translation>Die angepasste Vorlage in der Zielansicht zeigen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="110" />
-        <source>Colour the target by its distance to the fit</source>
-        <translation>Das Ziel nach seinem Abstand zur Anpassung einfärben</translation>
-    </message>
-    <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="113" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="158" />
         <source>Colour the template by the fitted part</source>
         <translation>Die Vorlage nach dem angepassten Teil einfärben</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="115" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="160" />
         <source>1 where the template is fitted to the target, 0 where it follows (mouth and eye sockets, separate parts)</source>
         <translation>1, wo die Vorlage an das Ziel angepasst wird, 0, wo sie mitgeführt wird (Mund- und Augenhöhlen, getrennte Teile)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="118" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="163" />
         <source>Exclude Selection</source>
         <translation>Auswahl ausschließen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="119" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="164" />
         <source>Leave the vertices selected on the template (brush: B) out of the fit</source>
         <translation>Die auf der Vorlage ausgewählten Punkte (Pinsel: B) nicht anpassen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="120" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="165" />
         <source>Include Selection</source>
         <translation>Auswahl einschließen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="121" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="166" />
         <source>Fit the vertices selected on the template even where the automatic mask left them out</source>
         <translation>Die auf der Vorlage ausgewählten Punkte anpassen, auch wo die automatische Maske sie ausließ</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="122" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="167" />
         <source>Clear Edits</source>
         <translation>Änderungen verwerfen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="123" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="168" />
         <source>Back to the automatic mask</source>
         <translation>Zurück zur automatischen Maske</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="129" />
-        <location filename="../widgets/docks/transfer_docks.cpp" line="132" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="174" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="177" />
         <source>Select template vertices first (brush select, B, in the template view)</source>
         <translation>Zuerst Punkte der Vorlage auswählen (Pinselauswahl, B, in der Vorlagenansicht)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="137" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="182" />
         <source>Fix by hand: tool C, drag in the target view</source>
         <translation>Von Hand korrigieren: Werkzeug C, in der Zielansicht ziehen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="139" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="184" />
         <source>Clear Pins</source>
         <translation>Nadeln entfernen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="140" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="185" />
         <source>Remove every manual fix and re-fit</source>
         <translation>Alle Korrekturen von Hand entfernen und neu anpassen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="148" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="193" />
         <source>Fold-overs left (click to frame):</source>
         <translation>Verbleibende Überfaltungen (Klick passt ein):</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="183" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="238" />
         <source>Exclude %1 vertices from the fit</source>
         <translation>%1 Punkte von der Anpassung ausschließen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="183" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="238" />
         <source>Include %1 vertices in the fit</source>
         <translation>%1 Punkte in die Anpassung einschließen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="192" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="247" />
         <source>Clear the fit mask edits</source>
         <translation>Änderungen der Anpassungsmaske verwerfen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="201" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="256" />
         <source>Pin vertex %1</source>
         <translation>Punkt %1 festheften</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="207" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="262" />
         <source>Remove the pin of vertex %1</source>
         <translation>Die Nadel von Punkt %1 entfernen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="212" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="267" />
         <source>Clear the pins</source>
         <translation>Die Nadeln entfernen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="220" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="275" />
         <source>Import a template and a target first</source>
         <translation>Zuerst eine Vorlage und ein Ziel importieren</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="246" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="301" />
         <source>Fitting</source>
         <translation>Passe an</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="262" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="328" />
         <source>Fitted: %1 fold-overs before the refine, %2 after</source>
         <translation>Angepasst: %1 Überfaltungen vor dem Verfeinern, %2 danach</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="281" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="347" />
         <source>Not fitted yet. Place landmarks on both meshes (at least four named alike), then Fit.</source>
         <translation>Noch nicht angepasst. Landmarken auf beiden Netzen setzen (mindestens vier gleichnamige), dann Anpassen.</translation>
     </message>
-    <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="290" />
-        <source>%1 landmark pairs, RMS %2 after alignment
-%3 of %4 template vertices fitted, %5 carried rigidly
-fold-overs: %6 before the refine, %7 after (%8)
-residual: mean %9 %, max %10 % of the target's diagonal
-%11 s</source>
-        <translation>%1 Landmarkenpaare, RMS %2 nach dem Ausrichten
-%3 von %4 Vorlagenpunkten angepasst, %5 starr mitgeführt
-Überfaltungen: %6 vor dem Verfeinern, %7 danach (%8)
-Restabstand: Mittel %9 %, Maximum %10 % der Zieldiagonale
-%11 s</translation>
-    </message>
     <message numerus="yes">
-        <location filename="../widgets/docks/transfer_docks.cpp" line="305" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="377" />
         <source>
 Field: thin-plate (the field chosen left %n fold-overs)</source>
         <translation><numerusform>
@@ -631,55 +613,131 @@ Feld: Thin-Plate (das gewählte Feld ließ %n Überfaltung zurück)</numerusform
 Feld: Thin-Plate (das gewählte Feld ließ %n Überfaltungen zurück)</numerusform></translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="309" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="381" />
         <source>
 Mask edits: %1 vertices excluded, %2 included</source>
         <translation>
 Maskenänderungen: %1 Punkte ausgeschlossen, %2 eingeschlossen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="62" />
-        <location filename="../widgets/docks/transfer_docks.cpp" line="313" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="68" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="385" />
         <source>fitted part</source>
         <translation>angepasster Teil</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="58" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="64" />
         <source>alignment</source>
         <translation>Ausrichtung</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="60" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="66" />
         <source>displacement field</source>
         <translation>Verschiebungsfeld</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="64" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="70" />
         <source>mapping</source>
         <translation>Abbildung</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="66" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="72" />
         <source>refine</source>
         <translation>Verfeinerung</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="70" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="76" />
         <source>no</source>
         <translation>keiner</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="91" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="82" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="93" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="112" />
+        <source>Elsewhere</source>
+        <translation>Anderswo</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/transfer_docks.cpp" line="96" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="110" />
+        <source>Jaw line</source>
+        <translation>Kieferlinie</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/transfer_docks.cpp" line="97" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="109" />
+        <source>Brows</source>
+        <translation>Brauen</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/transfer_docks.cpp" line="98" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="108" />
+        <source>Nose</source>
+        <translation>Nase</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/transfer_docks.cpp" line="99" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="106" />
+        <source>Right eye</source>
+        <translation>Rechtes Auge</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/transfer_docks.cpp" line="100" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="106" />
+        <source>Left eye</source>
+        <translation>Linkes Auge</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/transfer_docks.cpp" line="101" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="107" />
+        <source>Mouth</source>
+        <translation>Mund</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/transfer_docks.cpp" line="111" />
+        <source>Ears</source>
+        <translation>Ohren</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/transfer_docks.cpp" line="133" />
         <source>Affine + Shepard</source>
         <translation>Affin + Shepard</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="304" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="152" />
+        <source>Colour by the distance (mm)</source>
+        <translation>Nach dem Abstand färben (mm)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/transfer_docks.cpp" line="154" />
+        <source>Colour the target view by the distance between the target and the fitted template, in millimetres, over the part the fit covers; the ramp ends at the 99th percentile</source>
+        <translation>Die Zielansicht nach dem Abstand zwischen Ziel und angepasster Vorlage färben, in Millimetern, über dem Teil, den die Anpassung abdeckt; die Skala endet beim 99. Perzentil</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/transfer_docks.cpp" line="357" />
+        <source>%1 landmark pairs, %2 mm apart (RMS) after alignment
+%3 of %4 template vertices fitted, %5 carried rigidly
+fold-overs: %6 before the refine, %7 after (%8)
+distance to the target: mean %9 mm, max %10 mm (%11 % and %12 % of its size)
+%13 s</source>
+        <translation>%1 Landmarkenpaare, nach dem Ausrichten %2 mm auseinander (RMS)
+%3 von %4 Vorlagenpunkten angepasst, %5 starr mitgeführt
+Überfaltungen: %6 vor dem Verfeinern, %7 danach (%8)
+Abstand zum Ziel: Mittel %9 mm, Maximum %10 mm (%11 % und %12 % seiner Größe)
+%13 s</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/transfer_docks.cpp" line="374" />
         <source> (re-fit from the %1 stage, the earlier ones reused)</source>
         <translation> (neu angepasst ab der Stufe %1, die früheren wiederverwendet)</translation>
     </message>
+    <message>
+        <location filename="../widgets/docks/transfer_docks.cpp" line="376" />
+        <source> (nothing changed: the previous fit reused)</source>
+        <translation> (nichts geändert: die vorige Anpassung übernommen)</translation>
+    </message>
     <message numerus="yes">
-        <location filename="../widgets/docks/transfer_docks.cpp" line="306" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="378" />
         <source>
 %n pinned vertices (Fix Correspondence tool, C)</source>
         <translation><numerusform>
@@ -687,21 +745,36 @@ Maskenänderungen: %1 Punkte ausgeschlossen, %2 eingeschlossen</translation>
 %n festgeheftete Punkte (Werkzeug Korrespondenz korrigieren, C)</numerusform></translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="307" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="379" />
         <source>
 Stale: a mesh, a landmark, the mask or a pin changed since. Fit again.</source>
         <translation>
 Veraltet: seitdem hat sich ein Netz, eine Landmarke, die Maske oder eine Nadel geändert. Erneut anpassen.</translation>
     </message>
+    <message numerus="yes">
+        <location filename="../widgets/docks/transfer_docks.cpp" line="398" />
+        <source>%1: %n fold-over(s)</source>
+        <translation><numerusform>%1: %n Überfaltung</numerusform><numerusform>%1: %n Überfaltungen</numerusform></translation>
+    </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="321" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="404" />
         <source>vertex %1</source>
         <translation>Punkt %1</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="343" />
-        <source>distance to the fit (fraction of the diagonal)</source>
-        <translation>Abstand zur Anpassung (Anteil der Diagonale)</translation>
+        <location filename="../widgets/docks/transfer_docks.cpp" line="436" />
+        <source>fitted template: distance to the target</source>
+        <translation>angepasste Vorlage: Abstand zum Ziel</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/transfer_docks.cpp" line="436" />
+        <source>target: distance to the fit</source>
+        <translation>Ziel: Abstand zur Anpassung</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/transfer_docks.cpp" line="437" />
+        <source>mm</source>
+        <translation>mm</translation>
     </message>
 </context>
 <context>
@@ -3483,155 +3556,155 @@ Navigation: Alt+links oder mittlere Maustaste ziehen dreht, Alt+Mitte oder Umsch
 <context>
     <name>mien::widgets::TransferDock</name>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="350" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="445" />
         <source>Transfer</source>
         <translation>Übertragung</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="357" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="452" />
         <source>Delta (seed)</source>
         <translation>Versatz (wie in der Arbeit)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="357" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="452" />
         <source>Deformation transfer</source>
         <translation>Deformationsübertragung</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="358" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="453" />
         <source>Delta: the template's offsets, turned and scaled locally. Deformation transfer: its triangles' deformations</source>
         <translation>Versatz: die Versätze der Vorlage, lokal gedreht und skaliert. Deformationsübertragung: die Verformungen ihrer Dreiecke</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="359" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="454" />
         <source>Method</source>
         <translation>Verfahren</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="361" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="456" />
         <source>Transfer All Expressions</source>
         <translation>Alle Ausdrücke übertragen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="362" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="457" />
         <source>Copy every blend shape of the template onto the target as the project's result mesh</source>
         <translation>Alle Blendshapes der Vorlage als Ergebnisnetz des Projekts auf das Ziel kopieren</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="365" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="460" />
         <source>The expressions; the weight previews the selected one on both views</source>
         <translation>Die Ausdrücke; das Gewicht zeigt den gewählten in beiden Ansichten</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="370" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="465" />
         <source>Weight of the selected expression on the template and the result</source>
         <translation>Gewicht des gewählten Ausdrucks auf Vorlage und Ergebnis</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="371" />
-        <location filename="../widgets/docks/transfer_docks.cpp" line="454" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="466" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="549" />
         <source>Play</source>
         <translation>Abspielen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="374" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="469" />
         <source>Play the selected expression, neutral to full and back in 2 s, on the Timeline (Space there); Stop returns to the slider's weight</source>
         <translation>Den gewählten Ausdruck auf der Zeitleiste abspielen, neutral bis voll und zurück in 2 s (dort Leertaste); Stopp kehrt zum Gewicht des Schiebers zurück</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="379" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="474" />
         <source>Colour by motion</source>
         <translation>Nach Bewegung einfärben</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="380" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="475" />
         <source>Colour both meshes by how far each vertex moves in the selected expression</source>
         <translation>Beide Netze danach einfärben, wie weit sich jeder Punkt im gewählten Ausdruck bewegt</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="382" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="477" />
         <source>Colour the template by the self-check</source>
         <translation>Die Vorlage nach der Selbstprüfung einfärben</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="384" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="479" />
         <source>Colour the template by how far the target's result, read back onto the fitted template, differs from the fitted template's own (% of the head's size): where the read-out lost motion</source>
         <translation>Die Vorlage danach einfärben, wie weit das Ergebnis des Ziels, auf die angepasste Vorlage zurückgelesen, von dem der angepassten Vorlage abweicht (% der Kopfgröße): wo das Auslesen Bewegung verlor</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="389" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="484" />
         <source>The self-check of the selected expression: no ground truth needed</source>
         <translation>Die Selbstprüfung des gewählten Ausdrucks: ohne Referenz</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="399" />
-        <location filename="../widgets/docks/transfer_docks.cpp" line="443" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="494" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="538" />
         <source>Transfer: %1</source>
         <translation>Übertragung: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="434" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="529" />
         <source>Nothing to play: the template has no expressions</source>
         <translation>Nichts abzuspielen: die Vorlage hat keine Ausdrücke</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="441" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="536" />
         <source>Stop</source>
         <translation>Stopp</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="472" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="567" />
         <source>Result: %1 expressions on the target (export it with File &gt; Export, mesh Result)</source>
         <translation>Ergebnis: %1 Ausdrücke auf dem Ziel (Export über Datei &gt; Exportieren, Netz Ergebnis)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="474" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="569" />
         <source>Fit first, then transfer the expressions</source>
         <translation>Zuerst anpassen, dann die Ausdrücke übertragen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="480" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="575" />
         <source>The fit is missing or stale: Fit in the Correspondence panel first</source>
         <translation>Die Anpassung fehlt oder ist veraltet: zuerst im Bedienfeld Korrespondenz anpassen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="486" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="581" />
         <source>Transferring</source>
         <translation>Übertrage</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="516" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="611" />
         <source>Transferred %1 expressions</source>
         <translation>%1 Ausdrücke übertragen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="520" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="615" />
         <source>Transfer %1 expressions</source>
         <translation>%1 Ausdrücke übertragen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="537" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="632" />
         <source>Self-check: read back from the target, the result differs from the fitted template's by %1 % (eyes), %2 % (mouth), %3 % (rest) of the head's size on average, %4 % at most.</source>
         <translation>Selbstprüfung: vom Ziel zurückgelesen weicht das Ergebnis von dem der angepassten Vorlage im Mittel um %1 % (Augen), %2 % (Mund), %3 % (Rest) der Kopfgröße ab, höchstens um %4 %.</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="544" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="639" />
         <source>Eyes open to %1 % and %2 % of the neutral (fitted template: %3 % and %4 %).</source>
         <translation>Die Augen öffnen sich zu %1 % und %2 % des neutralen Zustands (angepasste Vorlage: %3 % und %4 %).</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="549" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="644" />
         <source>The lips pass through each other at %1 points.</source>
         <translation>Die Lippen durchdringen einander an %1 Punkten.</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="565" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="660" />
         <source>%1: self-check, % of the head's size</source>
         <translation>%1: Selbstprüfung, % der Kopfgröße</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="567" />
-        <location filename="../widgets/docks/transfer_docks.cpp" line="579" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="662" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="674" />
         <source>%1: motion</source>
         <translation>%1: Bewegung</translation>
     </message>
@@ -3639,7 +3712,7 @@ Navigation: Alt+links oder mittlere Maustaste ziehen dreht, Alt+Mitte oder Umsch
 <context>
     <name>mien::widgets::Viewport</name>
     <message>
-        <location filename="../widgets/viewport/viewport.cpp" line="45" />
+        <location filename="../widgets/viewport/viewport.cpp" line="46" />
         <source>Orbit: Alt+left drag or middle drag. Pan: Alt+middle or Shift+middle drag. Zoom: wheel or Alt+right drag. F frames the scene.</source>
         <translation>Drehen: Alt+links oder Mitte ziehen. Verschieben: Alt+Mitte oder Umschalt+Mitte ziehen. Zoomen: Mausrad oder Alt+rechts ziehen. F passt die Szene ein.</translation>
     </message>

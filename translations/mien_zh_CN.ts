@@ -398,308 +398,381 @@
 <context>
     <name>mien::widgets::CorrespondenceDock</name>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="83" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="125" />
         <source>Correspondence</source>
         <translation>对应关系</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="89" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="131" />
         <source>Closest point</source>
         <translation>最近表面点</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="89" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="131" />
         <source>Nearest vertex (seed)</source>
         <translation>最近顶点（论文方法）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="90" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="132" />
         <source>Closest point on the target surface, or the seed's nearest target vertex</source>
         <translation>目标表面上的最近点，或论文中的最近目标顶点</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="91" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="133" />
         <source>Thin-plate</source>
         <translation>薄板样条</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="91" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="133" />
         <source>Shepard</source>
         <translation>Shepard</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="92" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="134" />
         <source>How landmark motion spreads to the other vertices: the best affine motion plus the inverse-distance blend of the rest (default: keeps the lids' edges where they belong), a thin-plate spline, or the inverse-distance blend alone</source>
         <translation>地标运动如何扩散到其他顶点：最佳仿射运动加上其余部分的反距离混合（默认：让眼睑边缘保持在原位）、薄板样条，或仅反距离混合</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="96" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="138" />
         <source>Eigen (fast)</source>
         <translation>Eigen（快速）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="96" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="138" />
         <source>Ceres (barrier)</source>
         <translation>Ceres（屏障）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="96" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="138" />
         <source>None</source>
         <translation>无</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="97" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="139" />
         <source>Remove fold-overs while keeping the template's shape; Ceres adds a barrier against inverted triangles</source>
         <translation>在保持模板形状的同时消除折叠；Ceres 额外加入防止三角形翻转的屏障</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="98" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="140" />
         <source>Map</source>
         <translation>映射</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="99" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="141" />
         <source>Field</source>
         <translation>位移场</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="100" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="142" />
         <source>Refine</source>
         <translation>优化</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="102" />
-        <location filename="../widgets/docks/transfer_docks.cpp" line="195" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="144" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="250" />
         <source>Fit</source>
         <translation>拟合</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="103" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="145" />
         <source>Fit the template to the target: align, displacement field, map, order check, refine (Ctrl+Shift+F)</source>
         <translation>将模板拟合到目标：对齐、位移场、映射、顺序检查、优化（Ctrl+Shift+F）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="104" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="146" />
         <source>Ctrl+Shift+F</source>
         <translation>Ctrl+Shift+F</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="109" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="151" />
         <source>Show the fitted template in the target view</source>
         <translation>在目标视图中显示拟合后的模板</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="110" />
-        <source>Colour the target by its distance to the fit</source>
-        <translation>按到拟合结果的距离为目标着色</translation>
-    </message>
-    <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="113" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="158" />
         <source>Colour the template by the fitted part</source>
         <translation>按拟合部分为模板着色</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="115" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="160" />
         <source>1 where the template is fitted to the target, 0 where it follows (mouth and eye sockets, separate parts)</source>
         <translation>1 表示模板拟合到目标的部分，0 表示跟随的部分（口腔、眼窝、独立部件）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="118" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="163" />
         <source>Exclude Selection</source>
         <translation>排除所选</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="119" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="164" />
         <source>Leave the vertices selected on the template (brush: B) out of the fit</source>
         <translation>将模板上所选的顶点（笔刷：B）排除在拟合之外</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="120" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="165" />
         <source>Include Selection</source>
         <translation>包含所选</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="121" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="166" />
         <source>Fit the vertices selected on the template even where the automatic mask left them out</source>
         <translation>即使自动遮罩排除了，也拟合模板上所选的顶点</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="122" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="167" />
         <source>Clear Edits</source>
         <translation>清除修改</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="123" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="168" />
         <source>Back to the automatic mask</source>
         <translation>恢复自动遮罩</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="129" />
-        <location filename="../widgets/docks/transfer_docks.cpp" line="132" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="174" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="177" />
         <source>Select template vertices first (brush select, B, in the template view)</source>
         <translation>请先选择模板顶点（在模板视图中使用笔刷选择，B）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="137" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="182" />
         <source>Fix by hand: tool C, drag in the target view</source>
         <translation>手动修正：工具 C，在目标视图中拖动</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="139" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="184" />
         <source>Clear Pins</source>
         <translation>清除图钉</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="140" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="185" />
         <source>Remove every manual fix and re-fit</source>
         <translation>移除所有手动修正并重新拟合</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="148" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="193" />
         <source>Fold-overs left (click to frame):</source>
         <translation>剩余折叠（点击可框选）：</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="183" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="238" />
         <source>Exclude %1 vertices from the fit</source>
         <translation>从拟合中排除 %1 个顶点</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="183" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="238" />
         <source>Include %1 vertices in the fit</source>
         <translation>将 %1 个顶点纳入拟合</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="192" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="247" />
         <source>Clear the fit mask edits</source>
         <translation>清除拟合遮罩的修改</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="201" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="256" />
         <source>Pin vertex %1</source>
         <translation>固定顶点 %1</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="207" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="262" />
         <source>Remove the pin of vertex %1</source>
         <translation>移除顶点 %1 的图钉</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="212" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="267" />
         <source>Clear the pins</source>
         <translation>清除图钉</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="220" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="275" />
         <source>Import a template and a target first</source>
         <translation>请先导入模板和目标</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="246" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="301" />
         <source>Fitting</source>
         <translation>正在拟合</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="262" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="328" />
         <source>Fitted: %1 fold-overs before the refine, %2 after</source>
         <translation>拟合完成：优化前 %1 处折叠，优化后 %2 处</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="281" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="347" />
         <source>Not fitted yet. Place landmarks on both meshes (at least four named alike), then Fit.</source>
         <translation>尚未拟合。请在两个网格上放置特征点（至少四个同名），然后拟合。</translation>
     </message>
-    <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="290" />
-        <source>%1 landmark pairs, RMS %2 after alignment
-%3 of %4 template vertices fitted, %5 carried rigidly
-fold-overs: %6 before the refine, %7 after (%8)
-residual: mean %9 %, max %10 % of the target's diagonal
-%11 s</source>
-        <translation>%1 对特征点，对齐后 RMS %2
-已拟合 %3/%4 个模板顶点，%5 个部件刚性跟随
-折叠：优化前 %6 处，优化后 %7 处（%8）
-残差：平均 %9 %，最大 %10 %（目标对角线）
-%11 秒</translation>
-    </message>
     <message numerus="yes">
-        <location filename="../widgets/docks/transfer_docks.cpp" line="305" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="377" />
         <source>
 Field: thin-plate (the field chosen left %n fold-overs)</source>
         <translation><numerusform>
 场：薄板样条（所选的场留下了 %n 处翻折）</numerusform></translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="309" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="381" />
         <source>
 Mask edits: %1 vertices excluded, %2 included</source>
         <translation>
 遮罩修改：排除 %1 个顶点，包含 %2 个</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="62" />
-        <location filename="../widgets/docks/transfer_docks.cpp" line="313" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="68" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="385" />
         <source>fitted part</source>
         <translation>拟合部分</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="58" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="64" />
         <source>alignment</source>
         <translation>对齐</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="60" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="66" />
         <source>displacement field</source>
         <translation>位移场</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="64" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="70" />
         <source>mapping</source>
         <translation>映射</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="66" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="72" />
         <source>refine</source>
         <translation>优化</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="70" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="76" />
         <source>no</source>
         <translation>无</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="91" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="82" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="93" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="112" />
+        <source>Elsewhere</source>
+        <translation>其他位置</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/transfer_docks.cpp" line="96" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="110" />
+        <source>Jaw line</source>
+        <translation>下颌线</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/transfer_docks.cpp" line="97" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="109" />
+        <source>Brows</source>
+        <translation>眉毛</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/transfer_docks.cpp" line="98" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="108" />
+        <source>Nose</source>
+        <translation>鼻子</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/transfer_docks.cpp" line="99" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="106" />
+        <source>Right eye</source>
+        <translation>右眼</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/transfer_docks.cpp" line="100" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="106" />
+        <source>Left eye</source>
+        <translation>左眼</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/transfer_docks.cpp" line="101" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="107" />
+        <source>Mouth</source>
+        <translation>嘴</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/transfer_docks.cpp" line="111" />
+        <source>Ears</source>
+        <translation>耳朵</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/transfer_docks.cpp" line="133" />
         <source>Affine + Shepard</source>
         <translation>仿射 + Shepard</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="304" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="152" />
+        <source>Colour by the distance (mm)</source>
+        <translation>按距离着色（毫米）</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/transfer_docks.cpp" line="154" />
+        <source>Colour the target view by the distance between the target and the fitted template, in millimetres, over the part the fit covers; the ramp ends at the 99th percentile</source>
+        <translation>按目标与拟合模板之间的距离（毫米）为目标视图着色，仅限拟合覆盖的部分；色阶止于第 99 百分位</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/transfer_docks.cpp" line="357" />
+        <source>%1 landmark pairs, %2 mm apart (RMS) after alignment
+%3 of %4 template vertices fitted, %5 carried rigidly
+fold-overs: %6 before the refine, %7 after (%8)
+distance to the target: mean %9 mm, max %10 mm (%11 % and %12 % of its size)
+%13 s</source>
+        <translation>%1 对特征点，对齐后相距 %2 毫米（RMS）
+已拟合 %3/%4 个模板顶点，%5 个部件刚性跟随
+折叠：优化前 %6 处，优化后 %7 处（%8）
+到目标的距离：平均 %9 毫米，最大 %10 毫米（其尺寸的 %11 % 和 %12 %）
+%13 秒</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/transfer_docks.cpp" line="374" />
         <source> (re-fit from the %1 stage, the earlier ones reused)</source>
         <translation>（从%1阶段重新拟合，复用之前的阶段）</translation>
     </message>
+    <message>
+        <location filename="../widgets/docks/transfer_docks.cpp" line="376" />
+        <source> (nothing changed: the previous fit reused)</source>
+        <translation>（没有变化：沿用上次拟合）</translation>
+    </message>
     <message numerus="yes">
-        <location filename="../widgets/docks/transfer_docks.cpp" line="306" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="378" />
         <source>
 %n pinned vertices (Fix Correspondence tool, C)</source>
         <translation><numerusform>
 %n 个固定顶点（修正对应关系工具，C）</numerusform></translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="307" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="379" />
         <source>
 Stale: a mesh, a landmark, the mask or a pin changed since. Fit again.</source>
         <translation>
 已过期：此后网格、特征点、遮罩或图钉有改动。请重新拟合。</translation>
     </message>
+    <message numerus="yes">
+        <location filename="../widgets/docks/transfer_docks.cpp" line="398" />
+        <source>%1: %n fold-over(s)</source>
+        <translation><numerusform>%1：%n 处折叠</numerusform></translation>
+    </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="321" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="404" />
         <source>vertex %1</source>
         <translation>顶点 %1</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="343" />
-        <source>distance to the fit (fraction of the diagonal)</source>
-        <translation>到拟合结果的距离（对角线比例）</translation>
+        <location filename="../widgets/docks/transfer_docks.cpp" line="436" />
+        <source>fitted template: distance to the target</source>
+        <translation>拟合模板：到目标的距离</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/transfer_docks.cpp" line="436" />
+        <source>target: distance to the fit</source>
+        <translation>目标：到拟合的距离</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/transfer_docks.cpp" line="437" />
+        <source>mm</source>
+        <translation>毫米</translation>
     </message>
 </context>
 <context>
@@ -3481,155 +3554,155 @@ Navigation: Alt+left or middle drag orbits, Alt+middle or Shift+middle pans, the
 <context>
     <name>mien::widgets::TransferDock</name>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="350" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="445" />
         <source>Transfer</source>
         <translation>迁移</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="357" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="452" />
         <source>Delta (seed)</source>
         <translation>位移（论文方法）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="357" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="452" />
         <source>Deformation transfer</source>
         <translation>形变迁移</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="358" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="453" />
         <source>Delta: the template's offsets, turned and scaled locally. Deformation transfer: its triangles' deformations</source>
         <translation>位移：模板的偏移，经局部旋转和缩放。形变迁移：模板三角形的形变</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="359" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="454" />
         <source>Method</source>
         <translation>方法</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="361" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="456" />
         <source>Transfer All Expressions</source>
         <translation>迁移全部表情</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="362" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="457" />
         <source>Copy every blend shape of the template onto the target as the project's result mesh</source>
         <translation>将模板的所有混合形状复制到目标，作为项目的结果网格</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="365" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="460" />
         <source>The expressions; the weight previews the selected one on both views</source>
         <translation>表情列表；权重在两个视图中预览所选表情</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="370" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="465" />
         <source>Weight of the selected expression on the template and the result</source>
         <translation>所选表情在模板和结果上的权重</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="371" />
-        <location filename="../widgets/docks/transfer_docks.cpp" line="454" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="466" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="549" />
         <source>Play</source>
         <translation>播放</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="374" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="469" />
         <source>Play the selected expression, neutral to full and back in 2 s, on the Timeline (Space there); Stop returns to the slider's weight</source>
         <translation>在时间轴上播放所选表情，2 秒内从中性到完全再回到中性（时间轴上按空格）；停止后回到滑块的权重</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="379" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="474" />
         <source>Colour by motion</source>
         <translation>按运动着色</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="380" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="475" />
         <source>Colour both meshes by how far each vertex moves in the selected expression</source>
         <translation>按所选表情中每个顶点的移动距离为两个网格着色</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="382" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="477" />
         <source>Colour the template by the self-check</source>
         <translation>按自检结果为模板着色</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="384" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="479" />
         <source>Colour the template by how far the target's result, read back onto the fitted template, differs from the fitted template's own (% of the head's size): where the read-out lost motion</source>
         <translation>按目标结果回读到拟合模板后与拟合模板自身结果的差异为模板着色（头部尺寸的 %）：即读出丢失运动之处</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="389" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="484" />
         <source>The self-check of the selected expression: no ground truth needed</source>
         <translation>所选表情的自检：无需真值</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="399" />
-        <location filename="../widgets/docks/transfer_docks.cpp" line="443" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="494" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="538" />
         <source>Transfer: %1</source>
         <translation>传递：%1</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="434" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="529" />
         <source>Nothing to play: the template has no expressions</source>
         <translation>没有可播放的内容：模板没有表情</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="441" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="536" />
         <source>Stop</source>
         <translation>停止</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="472" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="567" />
         <source>Result: %1 expressions on the target (export it with File &gt; Export, mesh Result)</source>
         <translation>结果：目标上有 %1 个表情（通过 文件 &gt; 导出，网格选择“结果”导出）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="474" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="569" />
         <source>Fit first, then transfer the expressions</source>
         <translation>请先拟合，再迁移表情</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="480" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="575" />
         <source>The fit is missing or stale: Fit in the Correspondence panel first</source>
         <translation>拟合缺失或已过期：请先在对应关系面板中拟合</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="486" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="581" />
         <source>Transferring</source>
         <translation>正在迁移</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="516" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="611" />
         <source>Transferred %1 expressions</source>
         <translation>已迁移 %1 个表情</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="520" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="615" />
         <source>Transfer %1 expressions</source>
         <translation>迁移 %1 个表情</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="537" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="632" />
         <source>Self-check: read back from the target, the result differs from the fitted template's by %1 % (eyes), %2 % (mouth), %3 % (rest) of the head's size on average, %4 % at most.</source>
         <translation>自检：从目标回读后，结果与拟合模板的结果平均相差头部尺寸的 %1 %（眼部）、%2 %（嘴部）、%3 %（其余），最大 %4 %。</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="544" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="639" />
         <source>Eyes open to %1 % and %2 % of the neutral (fitted template: %3 % and %4 %).</source>
         <translation>双眼张开到中性状态的 %1 % 和 %2 %（拟合模板：%3 % 和 %4 %）。</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="549" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="644" />
         <source>The lips pass through each other at %1 points.</source>
         <translation>嘴唇在 %1 个点处相互穿透。</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="565" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="660" />
         <source>%1: self-check, % of the head's size</source>
         <translation>%1：自检，头部尺寸的 %</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="567" />
-        <location filename="../widgets/docks/transfer_docks.cpp" line="579" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="662" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="674" />
         <source>%1: motion</source>
         <translation>%1：运动</translation>
     </message>
@@ -3637,7 +3710,7 @@ Navigation: Alt+left or middle drag orbits, Alt+middle or Shift+middle pans, the
 <context>
     <name>mien::widgets::Viewport</name>
     <message>
-        <location filename="../widgets/viewport/viewport.cpp" line="45" />
+        <location filename="../widgets/viewport/viewport.cpp" line="46" />
         <source>Orbit: Alt+left drag or middle drag. Pan: Alt+middle or Shift+middle drag. Zoom: wheel or Alt+right drag. F frames the scene.</source>
         <translation>旋转：Alt+左键拖动或中键拖动。平移：Alt+中键或 Shift+中键拖动。缩放：滚轮或 Alt+右键拖动。F 键框选场景。</translation>
     </message>

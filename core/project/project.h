@@ -35,7 +35,12 @@ struct Project {
     std::shared_ptr<const FitResult> result;
     std::shared_ptr<const Scene> templateScene, targetScene;
     LandmarkSet templateLandmarks, targetLandmarks;
-    std::vector<float> targetResidual;          ///< per target vertex: distance to the fitted part, fraction of the diagonal
+    /// Per target vertex: distance to the fitted part, fraction of the target's diagonal; -1 where the
+    /// fitted part does not reach (farther than the fit's mask distance: a neck or shoulders it does not cover).
+    std::vector<float> targetResidual;
+    /// Per template vertex: distance of its fitted place to the target's surface, fraction of the
+    /// diagonal; -1 outside the fitted part.
+    std::vector<float> fittedResidual;
     std::vector<int> maskExclude, maskInclude;  ///< the mask edits it was computed with
     std::vector<FitPin> pins;                   ///< the manual fixes it was computed with
     friend bool operator==(const Fit&, const Fit&) = default;

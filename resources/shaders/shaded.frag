@@ -24,6 +24,7 @@ void main() {
   vec3 fill = normalize(vec3(-0.6, -0.2, 0.5));
   float diff = max(dot(n, key), 0.0) * 0.75 + max(dot(n, fill), 0.0) * 0.25;
   float spec = pow(max(dot(n, normalize(key + v)), 0.0), 40.0) * 0.15;
-  vec3 base = uUseScalar ? ramp((vScalar - uRange.x) / max(uRange.y - uRange.x, 1e-20)) : uColor;
+  // A vertex without a value (the sentinel below -1e29) keeps the base colour.
+  vec3 base = uUseScalar && vScalar > -1e29 ? ramp((vScalar - uRange.x) / max(uRange.y - uRange.x, 1e-20)) : uColor;
   fragColor = vec4(base * (0.18 + diff) + vec3(spec), uAlpha);
 }

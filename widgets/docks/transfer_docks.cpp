@@ -1,5 +1,6 @@
 #include "widgets/docks/transfer_docks.h"
 
+#include "core/mesh/landmark_names.h"
 #include "core/spatial/triangle_index.h"
 #include "core/transfer/copy_expressions.h"
 #include "core/transfer/expression_clip.h"
@@ -25,12 +26,17 @@
 #include <QHBoxLayout>
 
 #include <cmath>
+#include <limits>
+#include <map>
 #include <numbers>
 #include <set>
 
 namespace mien::widgets {
 
 namespace {
+// Mien's scene unit is the centimetre (the Import dialog converts the file's units into it).
+constexpr double kMillimetresPerUnit = 10.0;
+
 LandmarkSet landmarksOf(const Project& p, const std::string& role) {
   const auto it = p.landmarks.find(role);
   return it == p.landmarks.end() ? LandmarkSet{} : it->second;
@@ -70,6 +76,42 @@ QString stageLabel(FitStage stage) {
   return CorrespondenceDock::tr("no");
 }
 
+// The region a template vertex lies in, by its nearest landmark: the 68-point convention's ranges, or
+// Mien's names (eye_..., lip_/mouth_..., nose_..., brow_..., jaw_/chin, ear...).
+QString regionOf(const MatrixX3d& V, const std::vector<Landmark>& landmarks, int vertex) {
+  if (vertex < 0 || vertex >= V.rows()) return CorrespondenceDock::tr("Elsewhere");
+  const Landmark* best = nullptr;
+  double bestDistance = std::numeric_limits<double>::infinity();
+  for (const Landmark& l : landmarks) {
+    const Vec3 at = l.vertex >= 0 && l.vertex < V.rows() ? Vec3(V.row(l.vertex).transpose()) : l.position;
+    const double d = (at - V.row(vertex).transpose()).squaredNorm();
+    if (d < bestDistance) {
+      bestDistance = d;
+      best = &l;
+    }
+  }
+  if (!best) return CorrespondenceDock::tr("Elsewhere");
+  if (const auto p = parsePoint68(best->name)) {
+    const int i = p->index;
+    if (i <= 16) return CorrespondenceDock::tr("Jaw line");
+    if (i <= 26) return CorrespondenceDock::tr("Brows");
+    if (i <= 35) return CorrespondenceDock::tr("Nose");
+    if (i <= 41) return CorrespondenceDock::tr("Right eye");
+    if (i <= 47) return CorrespondenceDock::tr("Left eye");
+    return CorrespondenceDock::tr("Mouth");
+  }
+  const std::string& n = best->name;
+  auto has = [&](const char* s) { return n.find(s) != std::string::npos; };
+  const bool left = n.size() > 2 && n.compare(n.size() - 2, 2, "_L") == 0;
+  if (has("eye") || has("lid")) return left ? CorrespondenceDock::tr("Left eye") : CorrespondenceDock::tr("Right eye");
+  if (has("lip") || has("mouth")) return CorrespondenceDock::tr("Mouth");
+  if (has("nose")) return CorrespondenceDock::tr("Nose");
+  if (has("brow")) return CorrespondenceDock::tr("Brows");
+  if (has("jaw") || has("chin")) return CorrespondenceDock::tr("Jaw line");
+  if (has("ear")) return CorrespondenceDock::tr("Ears");
+  return CorrespondenceDock::tr("Elsewhere");
+}
+
 std::vector<float> motion(const MeshPart& m, int morph) {
   std::vector<float> out(static_cast<size_t>(m.vertexCount()), 0.0f);
   if (morph < 0 || morph >= static_cast<int>(m.morphTargets.size())) return out;
@@ -107,7 +149,10 @@ CorrespondenceDock::CorrespondenceDock(Document* doc, SplitView* views, PinTool*
   m_summary->setWordWrap(true);
   layout->addWidget(m_summary);
   m_showFitted = new QCheckBox(tr("Show the fitted template in the target view"), body);
-  m_colour = new QCheckBox(tr("Colour the target by its distance to the fit"), body);
+  m_colour = new QCheckBox(tr("Colour by the distance (mm)"), body);
+  m_colour->setToolTip(
+      tr("Colour the target view by the distance between the target and the fitted template, in millimetres, "
+         "over the part the fit covers; the ramp ends at the 99th percentile"));
   layout->addWidget(m_showFitted);
   layout->addWidget(m_colour);
   m_showMask = new QCheckBox(tr("Colour the template by the fitted part"), body);
@@ -155,11 +200,21 @@ CorrespondenceDock::CorrespondenceDock(Document* doc, SplitView* views, PinTool*
   connect(m_doc, &Document::projectChanged, this, &CorrespondenceDock::refresh);
   connect(m_violations, &QListWidget::currentRowChanged, this, [this](int row) {
     if (row < 0) return;
-    const int vertex = m_violations->item(row)->data(Qt::UserRole).toInt();
+    const QList<int> chosen = m_violations->item(row)->data(Qt::UserRole).value<QList<int>>();
     setShowFitted(true);
     Viewport* v = m_views->right();
-    v->setHighlight(0, {vertex});
-    v->frameSelected();
+    const std::vector<int> vertices(chosen.begin(), chosen.end());
+    v->setHighlight(0, vertices);
+    // Framed with the face round them: at least a sixth of the head across.
+    const MatrixX3d& V = v->scene().meshes.empty() ? MatrixX3d() : v->scene().meshes[0].positions;
+    Box3 b;
+    for (int i : vertices)
+      if (i >= 0 && i < V.rows()) b.extend(V.row(i).transpose());
+    if (b.empty()) return;
+    const double margin = 0.08 * v->scene().bounds().diagonal();
+    b.extend(b.center() + Vec3::Constant(margin));
+    b.extend(b.center() - Vec3::Constant(margin));
+    v->frameBox(b);
   });
   refresh();
 }
@@ -249,14 +304,25 @@ void CorrespondenceDock::runFit(std::vector<FitPin> pins, const QString& undoTex
     auto result =
         std::make_shared<FitResult>(fitTemplate(a.positions, a.faces, inputs.templateLandmarks.landmarks, b.positions, b.faces,
                                                 inputs.targetLandmarks.landmarks, options, progress, previous.get()));
-    // The target's distance to the fitted part, for the colour map.
+    // The colour maps: the target's distance to the fitted part where the part reaches it, and each
+    // fitted vertex's distance to the target.
     const MatrixX3i F = fittedTriangles(a.faces, result->mask);
-    inputs.targetResidual.assign(static_cast<size_t>(b.vertexCount()), 0.0f);
+    const float none = -1.0f;  // not covered (no NaN in the project: it compares unequal to itself)
+    const double diagonal = result->targetDiagonal > 0.0 ? result->targetDiagonal : 1.0;
+    inputs.targetResidual.assign(static_cast<size_t>(b.vertexCount()), none);
+    inputs.fittedResidual.assign(static_cast<size_t>(a.vertexCount()), none);
     if (F.rows() > 0) {
       const TriangleIndex fittedSurface(result->fitted, F);
-      for (Eigen::Index j = 0; j < b.positions.rows(); ++j)
-        inputs.targetResidual[static_cast<size_t>(j)] =
-            static_cast<float>(fittedSurface.closestPoint(b.positions.row(j).transpose()).distance / result->targetDiagonal);
+      const double reach = options.maskDistance;
+      for (Eigen::Index j = 0; j < b.positions.rows(); ++j) {
+        const double d = fittedSurface.closestPoint(b.positions.row(j).transpose()).distance / diagonal;
+        if (d <= reach) inputs.targetResidual[static_cast<size_t>(j)] = static_cast<float>(d);
+      }
+      const TriangleIndex targetSurface(b.positions, b.faces.triangulate());
+      for (Eigen::Index v = 0; v < a.positions.rows(); ++v)
+        if (result->mask.empty() || result->mask[static_cast<size_t>(v)])
+          inputs.fittedResidual[static_cast<size_t>(v)] =
+              static_cast<float>(targetSurface.closestPoint(result->fitted.row(v).transpose()).distance / diagonal);
     }
     inputs.result = result;
     const QString message = tr("Fitted: %1 fold-overs before the refine, %2 after")
@@ -286,22 +352,28 @@ void CorrespondenceDock::refresh() {
     return;
   }
   const FitResult& r = *p.fit.result;
+  const double mm = kMillimetresPerUnit, diag = r.targetDiagonal;
   QString text =
-      tr("%1 landmark pairs, RMS %2 after alignment\n%3 of %4 template vertices fitted, %5 carried rigidly\n"
-         "fold-overs: %6 before the refine, %7 after (%8)\nresidual: mean %9 %, max %10 % of the target's diagonal\n%11 s")
+      tr("%1 landmark pairs, %2 mm apart (RMS) after alignment\n%3 of %4 template vertices fitted, %5 carried rigidly\n"
+         "fold-overs: %6 before the refine, %7 after (%8)\ndistance to the target: mean %9 mm, max %10 mm "
+         "(%11 % and %12 % of its size)\n%13 s")
           .arg(r.landmarks.pairs.size())
-          .arg(r.alignment.rms, 0, 'g', 3)
+          .arg(r.alignment.rms * mm, 0, 'f', 2)
           .arg(r.maskedVertices)
           .arg(r.fitted.rows())
           .arg(r.rigidComponents)
           .arg(r.refine.before.count())
           .arg(r.refine.after.count())
           .arg(QString::fromStdString(r.refine.solver))
-          .arg(100.0 * r.residualMean, 0, 'f', 3)
-          .arg(100.0 * r.residualMax, 0, 'f', 2)
+          .arg(r.residualMean * diag * mm, 0, 'f', 2)
+          .arg(r.residualMax * diag * mm, 0, 'f', 1)
+          .arg(100.0 * r.residualMean, 0, 'f', 2)
+          .arg(100.0 * r.residualMax, 0, 'f', 1)
           .arg(r.times.total, 0, 'f', 2);
-  if (r.firstRun != FitStage::Align)
+  if (r.firstRun != FitStage::Align && r.firstRun != FitStage::None)
     text += tr(" (re-fit from the %1 stage, the earlier ones reused)").arg(stageLabel(r.firstRun));
+  else if (r.firstRun == FitStage::None)
+    text += tr(" (nothing changed: the previous fit reused)");
   if (r.fieldFellBack) text += tr("\nField: thin-plate (the field chosen left %n fold-overs)", "", r.fieldFallbackFolds);
   if (!p.fitPins.empty()) text += tr("\n%n pinned vertices (Fix Correspondence tool, C)", "", static_cast<int>(p.fitPins.size()));
   if (!p.fitIsCurrent()) text += tr("\nStale: a mesh, a landmark, the mask or a pin changed since. Fit again.");
@@ -317,9 +389,21 @@ void CorrespondenceDock::refresh() {
     m_maskShown = false;
   }
   m_summary->setText(text);
-  for (int v : r.refine.after.violations) {
-    auto* item = new QListWidgetItem(tr("vertex %1").arg(v), m_violations);
-    item->setData(Qt::UserRole, v);
+  // Fold-overs by region (the nearest template landmark's), each region a row that frames them all.
+  std::map<QString, std::vector<int>> byRegion;
+  for (int v : r.refine.after.violations)
+    byRegion[regionOf(p.fit.templateScene->meshes.front().positions, p.fit.templateLandmarks.landmarks, v)].push_back(v);
+  for (const auto& [region, vertices] : byRegion) {
+    auto* head =
+        new QListWidgetItem(tr("%1: %n fold-over(s)", nullptr, static_cast<int>(vertices.size())).arg(region), m_violations);
+    QFont bold = head->font();
+    bold.setBold(true);
+    head->setFont(bold);
+    head->setData(Qt::UserRole, QVariant::fromValue(QList<int>(vertices.begin(), vertices.end())));
+    for (int v : vertices) {
+      auto* item = new QListWidgetItem(QStringLiteral("    ") + tr("vertex %1").arg(v), m_violations);
+      item->setData(Qt::UserRole, QVariant::fromValue(QList<int>{v}));
+    }
   }
   // The target view: the target (optionally coloured by the residual) or the fitted template. Scenes
   // are only sent when what is shown changes (a new scene resets the view's highlight).
@@ -338,11 +422,22 @@ void CorrespondenceDock::refresh() {
   }
   m_showingFitted = wantFitted;
   m_shownFit = p.fit.result.get();
-  const bool colour = m_colour->isChecked() && !wantFitted && p.fitIsCurrent();
-  if (colour)
-    right->setScalarField(0, p.fit.targetResidual, tr("distance to the fit (fraction of the diagonal)"));
-  else if (m_colouring)
+  // The distance map, in millimetres, over what the fit covers only, its ramp clamped at the 99th
+  // percentile so that a few far vertices do not wash it out.
+  const bool colour = m_colour->isChecked() && p.fitIsCurrent();
+  if (colour) {
+    const std::vector<float>& frac = wantFitted ? p.fit.fittedResidual : p.fit.targetResidual;
+    std::vector<float> mm(frac.size());
+    const double scale = kMillimetresPerUnit * r.targetDiagonal;
+    for (size_t i = 0; i < frac.size(); ++i)
+      mm[i] = frac[i] < 0.0f ? std::numeric_limits<float>::quiet_NaN() : static_cast<float>(frac[i] * scale);
+    const float hi = std::max(Viewport::percentile(mm, 0.99), 1e-6f);
+    right->setScalarField(0, std::move(mm),
+                          wantFitted ? tr("fitted template: distance to the target") : tr("target: distance to the fit"), 0.0f,
+                          hi, tr("mm"));
+  } else if (m_colouring) {
     right->setScalarField(-1, {}, {});
+  }
   m_colouring = colour;
 }
 

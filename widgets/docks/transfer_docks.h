@@ -4,12 +4,12 @@
 /// Correspondence: one Fit button runs the whole fit (pair landmarks -> align -> displacement field ->
 /// map -> neighbour-order check -> refine) in the background and stores the result in the project as one
 /// undo step. It shows the landmark RMS, the fitted vertex count, the fold-overs before and after the
-/// refine and the residual, says when the fit is stale (a mesh or a landmark changed), colours the
-/// target by the distance to the fitted template, shows the fitted template in the target view on
-/// request, and lists the remaining violations (a click frames one). A re-fit reuses the stages before
-/// the first change (switching the refine solver reruns only the refine). Manual fixes: with the Fix
-/// Correspondence tool (C), a point of the fit dragged in the target view is pinned there and the fit
-/// re-run from the refine, one undo step per pin.
+/// refine and the distances (mm), says when the fit is stale (a mesh or a landmark changed), colours the
+/// target by its distance to the fitted template where the fit reaches it (or the fitted template by
+/// its distance to the target when it is shown instead), in mm with the ramp clamped at the 99th
+/// percentile, and lists the remaining fold-overs by region (a click frames them with the face round). A re-fit reuses the stages
+/// before the first change (switching the refine solver reruns only the refine). Manual fixes: with the Fix Correspondence tool
+/// (C), a point of the fit dragged in the target view is pinned there and the fit re-run from the refine, one undo step per pin.
 ///
 /// Transfer: copies every template expression onto the target (delta or deformation transfer) as the
 /// project's "result" mesh, one undo step; a weight slider previews an expression on the template and
@@ -60,6 +60,8 @@ class CorrespondenceDock : public QDockWidget {
   void clearPins();
   [[nodiscard]] QListWidget* violations() const { return m_violations; }
   [[nodiscard]] QLabel* summary() const { return m_summary; }
+  /// "Colour by the distance": the target (or the fitted template) by its distance to the other, in mm.
+  [[nodiscard]] QCheckBox* distanceColours() const { return m_colour; }
   /// Shows the fitted template in the target view instead of the target.
   void setShowFitted(bool on);
   /// Takes the template vertices selected in the template view out of the fit (`exclude`) or puts

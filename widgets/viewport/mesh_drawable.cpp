@@ -7,6 +7,7 @@
 #include <QOpenGLVersionFunctionsFactory>
 
 #include <algorithm>
+#include <cmath>
 #include <vector>
 
 namespace mien::widgets {
@@ -94,7 +95,11 @@ void MeshDrawable::setScalars(const std::vector<float>& values) {
   if (values.size() == static_cast<size_t>(m_vertexCount) && m_vertexCount > 0) {
     if (!m_scalars.isCreated()) m_scalars.create();
     m_scalars.bind();
-    m_scalars.allocate(values.data(), static_cast<int>(values.size() * sizeof(float)));
+    // No value (NaN) goes to the shader as a sentinel far below any ramp: drawn in the base colour.
+    std::vector<float> upload(values);
+    for (float& v : upload)
+      if (!std::isfinite(v)) v = -1e30f;
+    m_scalars.allocate(upload.data(), static_cast<int>(upload.size() * sizeof(float)));
     f->glEnableVertexAttribArray(2);
     f->glVertexAttribPointer(2, 1, GL_FLOAT, GL_FALSE, sizeof(float), nullptr);
     m_hasScalars = true;

@@ -6,6 +6,7 @@
 #include "widgets/viewport/mesh_drawable.h"
 #include "widgets/viewport/tool.h"
 
+#include <QFontMetrics>
 #include <QKeyEvent>
 #include <QLineF>
 #include <QLinearGradient>
@@ -288,17 +289,37 @@ void Viewport::setShowNormals(bool on) {
   update();
 }
 
-void Viewport::setScalarField(int part, std::vector<float> values, const QString& label) {
+void Viewport::setScalarField(int part, std::vector<float> values, const QString& label, float lo, float hi,
+                              const QString& unit) {
   m_scalarPart = part;
   m_scalars = std::move(values);
   m_scalarLabel = label;
-  if (!m_scalars.empty()) {
-    const auto [lo, hi] = std::minmax_element(m_scalars.begin(), m_scalars.end());
-    m_scalarMin = *lo;
-    m_scalarMax = *hi;
-  }
+  m_scalarUnit = unit;
+  float least = std::numeric_limits<float>::infinity(), greatest = -least;
+  for (float v : m_scalars)
+    if (std::isfinite(v)) {
+      least = std::min(least, v);
+      greatest = std::max(greatest, v);
+    }
+  if (least > greatest) least = greatest = 0.0f;  // nothing to colour
+  m_scalarMin = std::isnan(lo) ? least : lo;
+  m_scalarMax = std::isnan(hi) ? greatest : hi;
+  if (m_scalarMax < m_scalarMin) std::swap(m_scalarMin, m_scalarMax);
+  m_scalarClippedLow = least < m_scalarMin;
+  m_scalarClippedHigh = greatest > m_scalarMax;
   m_scalarsDirty = true;
   update();
+}
+
+float Viewport::percentile(const std::vector<float>& values, double q) {
+  std::vector<float> finite;
+  finite.reserve(values.size());
+  for (float v : values)
+    if (std::isfinite(v)) finite.push_back(v);
+  if (finite.empty()) return 0.0f;
+  const auto k = static_cast<std::ptrdiff_t>(std::clamp(q, 0.0, 1.0) * static_cast<double>(finite.size() - 1));
+  std::nth_element(finite.begin(), finite.begin() + k, finite.end());
+  return finite[static_cast<size_t>(k)];
 }
 
 void Viewport::setShowBones(bool on) {
@@ -322,20 +343,29 @@ void Viewport::paintBones(QPainter& painter) {
 
 void Viewport::paintLegend() {
   if (m_scalars.empty()) return;
+  // A strip along the bottom edge (below the face when it is framed), the ramp left to right.
   QPainter painter(this);
   painter.setRenderHint(QPainter::Antialiasing);
-  const int w = 18, h = std::min(220, height() / 2), x = width() - w - 70, y = height() - h - 30;
-  QLinearGradient g(0, y + h, 0, y);
+  const QFontMetrics fm(painter.font());
+  const int pad = 8, strip = 2 * fm.height() + 3 * pad + 12;
+  painter.fillRect(0, height() - strip, width(), strip, QColor(20, 20, 24, 200));
+  const int barW = std::max(60, std::min(width() - 2 * pad - 2 * fm.horizontalAdvance(QStringLiteral("≥ 0.0000 mm")), 360));
+  const int x = (width() - barW) / 2, y = height() - pad - 12;
+  QLinearGradient g(x, 0, x + barW, 0);
   // The same ramp as the shader.
   g.setColorAt(0.0, QColor::fromRgbF(0.267f, 0.005f, 0.329f));
   g.setColorAt(0.5, QColor::fromRgbF(0.128f, 0.567f, 0.551f));
   g.setColorAt(1.0, QColor::fromRgbF(0.993f, 0.906f, 0.144f));
-  painter.fillRect(x, y, w, h, g);
+  painter.fillRect(x, y, barW, 12, g);
   painter.setPen(QColor(230, 230, 230));
-  painter.drawRect(x, y, w, h);
-  painter.drawText(x + w + 6, y + 10, QString::number(m_scalarMax, 'g', 4));
-  painter.drawText(x + w + 6, y + h, QString::number(m_scalarMin, 'g', 4));
-  painter.drawText(QRect(x - 80, y - 24, w + 140, 20), Qt::AlignCenter, m_scalarLabel);
+  painter.drawRect(x, y, barW, 12);
+  const QString unit = m_scalarUnit.isEmpty() ? QString() : QLatin1Char(' ') + m_scalarUnit;
+  const QString lo = (m_scalarClippedLow ? QStringLiteral("≤ ") : QString()) + QString::number(m_scalarMin, 'g', 3) + unit;
+  const QString hi = (m_scalarClippedHigh ? QStringLiteral("≥ ") : QString()) + QString::number(m_scalarMax, 'g', 3) + unit;
+  painter.drawText(QRect(0, y - 2, x - 6, 16), Qt::AlignRight | Qt::AlignVCenter, lo);
+  painter.drawText(QRect(x + barW + 6, y - 2, width() - x - barW - 6, 16), Qt::AlignLeft | Qt::AlignVCenter, hi);
+  painter.drawText(QRect(pad, y - pad - fm.height() - 2, width() - 2 * pad, fm.height() + 2), Qt::AlignCenter,
+                   fm.elidedText(m_scalarLabel, Qt::ElideMiddle, width() - 2 * pad));
 }
 
 void Viewport::viewFront() {

@@ -14,6 +14,7 @@
 #include <QOpenGLBuffer>
 #include <QOpenGLVertexArrayObject>
 
+#include <limits>
 #include <memory>
 #include <optional>
 #include <vector>
@@ -94,7 +95,17 @@ class Viewport : public QOpenGLWidget {
   /// Marks vertices (points over the surface) and faces (a tint) of one part.
   void setHighlight(int part, const std::vector<int>& vertices, const std::vector<int>& faces = {});
   /// Colours one part by per-vertex scalars (#V values) with a legend titled `label`; empty clears.
-  void setScalarField(int part, std::vector<float> values, const QString& label);
+  /// NaN values are left uncoloured. The ramp spans [lo, hi] (NaN: the least and greatest value);
+  /// values past an end are drawn at that end and the legend says so ("≥ hi"). `unit` follows the
+  /// legend's numbers.
+  void setScalarField(int part, std::vector<float> values, const QString& label,
+                      float lo = std::numeric_limits<float>::quiet_NaN(), float hi = std::numeric_limits<float>::quiet_NaN(),
+                      const QString& unit = {});
+  /// The value below which a share `q` (0..1) of the finite values lie (0 when there are none).
+  [[nodiscard]] static float percentile(const std::vector<float>& values, double q);
+  /// The ramp's ends of the colour map shown.
+  [[nodiscard]] float scalarLow() const { return m_scalarMin; }
+  [[nodiscard]] float scalarHigh() const { return m_scalarMax; }
   /// The legend's title of the colour map shown (empty: none).
   [[nodiscard]] QString scalarFieldLabel() const { return m_scalarPart >= 0 ? m_scalarLabel : QString(); }
   /// Where a world position lands in widget pixels.
@@ -168,6 +179,8 @@ class Viewport : public QOpenGLWidget {
   std::vector<float> m_scalars;
   QString m_scalarLabel;
   float m_scalarMin = 0, m_scalarMax = 1;
+  bool m_scalarClippedLow = false, m_scalarClippedHigh = false;
+  QString m_scalarUnit;
   bool m_scalarsDirty = false;
   void paintLegend();
   void paintBones(QPainter& painter);

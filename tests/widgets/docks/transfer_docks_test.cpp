@@ -270,3 +270,47 @@ TEST(TransferDock, PlayRunsOnTheTimelineAndStopLeavesNoPartWayWeight) {
 }
 
 }  // namespace mien::widgets
+
+namespace mien::widgets {
+
+TEST(CorrespondenceDock, TheDistanceMapIsInMillimetresOverTheFittedPartAndSurvivesARefit) {
+  MainWindow w;
+  w.resize(1280, 720);
+  w.show();
+  ASSERT_TRUE(test::openSampleAndWait(w));
+  auto* dock = w.findChild<CorrespondenceDock*>();
+  QSignalSpy fitted(dock, &CorrespondenceDock::fitted);
+  dock->fit();
+  ASSERT_TRUE(fitted.wait(30000));
+  dock->distanceColours()->setChecked(true);
+  Viewport* right = w.splitView()->right();
+  EXPECT_TRUE(right->scalarFieldLabel().contains("target")) << right->scalarFieldLabel().toStdString();
+  // The ramp ends at the 99th percentile of the covered vertices, in millimetres: the summary's mean
+  // (also in mm) lies inside it.
+  const Project& p = w.document()->project();
+  const FitResult& r = *p.fit.result;
+  const double meanMm = r.residualMean * r.targetDiagonal * 10.0;
+  EXPECT_EQ(right->scalarLow(), 0.0f);
+  EXPECT_GT(right->scalarHigh(), meanMm);
+  EXPECT_LT(right->scalarHigh(), 100.0 * meanMm);
+  EXPECT_TRUE(dock->summary()->text().contains("mm")) << dock->summary()->text().toStdString();
+  // Vertices the fit does not reach carry no value, and are not coloured.
+  int uncovered = 0;
+  for (float v : p.fit.targetResidual) uncovered += v < 0.0f;
+  int covered = static_cast<int>(p.fit.targetResidual.size()) - uncovered;
+  EXPECT_GT(covered, 0);
+  // Shown on the fitted template, the map stays (the fitted vertices' distance to the target).
+  dock->setShowFitted(true);
+  EXPECT_TRUE(right->scalarFieldLabel().contains("fitted")) << right->scalarFieldLabel().toStdString();
+  EXPECT_EQ(p.fit.fittedResidual.size(), static_cast<size_t>(p.find("template")->scene->meshes[0].vertexCount()));
+  dock->setShowFitted(false);
+  // A re-fit (another refine) keeps the box and the colours.
+  dock->fit();
+  ASSERT_TRUE(fitted.wait(30000));
+  EXPECT_TRUE(dock->distanceColours()->isChecked());
+  EXPECT_FALSE(right->scalarFieldLabel().isEmpty());
+  // The summary of a re-fit of nothing changed says so plainly.
+  EXPECT_FALSE(dock->summary()->text().contains("the no stage")) << dock->summary()->text().toStdString();
+}
+
+}  // namespace mien::widgets
