@@ -1657,6 +1657,22 @@ CHINESE.update({
     "target: distance to the fit": "目标：到拟合的距离",
 })
 
+# The toolbars' fixed Undo and Redo, the tools' row.
+GERMAN.update({
+    "Redo %1 (Ctrl+Shift+Z)": "%1 wiederherstellen (Strg+Umschalt+Z)",
+    "Redo": "Wiederherstellen",
+    "Tools": "Werkzeuge",
+    "Undo %1 (Ctrl+Z)": "%1 rückgängig machen (Strg+Z)",
+    "Undo": "Rückgängig",
+})
+CHINESE.update({
+    "Redo %1 (Ctrl+Shift+Z)": "重做 %1（Ctrl+Shift+Z）",
+    "Redo": "重做",
+    "Tools": "工具",
+    "Undo %1 (Ctrl+Z)": "撤销 %1（Ctrl+Z）",
+    "Undo": "撤销",
+})
+
 def main():
     check = "--check" in sys.argv[1:]
     failures = 0

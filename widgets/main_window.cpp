@@ -40,9 +40,12 @@
 #include <QMimeData>
 #include <QProgressBar>
 #include <QPushButton>
+#include <QScrollArea>
 #include <QSettings>
 #include <QStatusBar>
+#include <QTabBar>
 #include <QToolBar>
+#include <QUndoStack>
 #include <QUndoView>
 #include <QtConcurrent>
 
@@ -181,7 +184,36 @@ void MainWindow::createDocks() {
   m_expressionsDock = expressions;
   addDockWidget(Qt::LeftDockWidgetArea, m_expressionsDock);
   tabifyDockWidget(m_tearsDock, m_expressionsDock);
+  // The stage panels scroll rather than hold the window up: a tab group is as tall as its tallest
+  // panel's minimum, and the Detail and Tears panels are taller than a laptop's screen allows.
+  for (QDockWidget* d :
+       {m_landmarkDock, m_correspondenceDock, m_transferDock, m_bonesDock, m_detailDock, m_tearsDock, m_expressionsDock}) {
+    QWidget* body = d->widget();
+    auto* area = new QScrollArea(d);
+    area->setObjectName(d->objectName() + QStringLiteral("Scroll"));
+    area->setWidgetResizable(true);
+    area->setFrameShape(QFrame::NoFrame);
+    area->setHorizontalScrollBarPolicy(Qt::ScrollBarAsNeeded);
+    area->setWidget(body);
+    area->setMinimumWidth(std::min(body->minimumSizeHint().width(), 300));
+    d->setWidget(area);
+  }
+  // Tab labels are never cut short; a bar too narrow for them scrolls. (QMainWindow makes its tab bars
+  // as docks are grouped, so they are set each time a dock moves.)
+  for (QDockWidget* d : docks()) connect(d, &QDockWidget::dockLocationChanged, this, &MainWindow::keepTabLabelsWhole);
   m_landmarkDock->raise();
+}
+
+void MainWindow::keepTabLabelsWhole() {
+  for (QTabBar* bar : findChildren<QTabBar*>(Qt::FindDirectChildrenOnly)) {
+    bar->setElideMode(Qt::ElideNone);
+    bar->setUsesScrollButtons(true);
+  }
+}
+
+void MainWindow::showEvent(QShowEvent* e) {
+  QMainWindow::showEvent(e);
+  keepTabLabelsWhole();
 }
 
 void MainWindow::createActions() {
@@ -246,7 +278,12 @@ void MainWindow::createActions() {
 
   QMenu* view = menuBar()->addMenu(tr("&View"));
   createViewActions(view, tools);
-  createToolActions(tools);
+  // The tools on a row of their own, so that the active one is always in sight.
+  addToolBarBreak();
+  QToolBar* toolRow = addToolBar(tr("Tools"));
+  toolRow->setObjectName(QStringLiteral("ToolsToolBar"));
+  toolRow->setToolButtonStyle(Qt::ToolButtonTextOnly);
+  createToolActions(toolRow);
 
   QMenu* help = menuBar()->addMenu(tr("&Help"));
   help->addAction(tr("&About Mien"), this, [this] {
@@ -262,7 +299,25 @@ void MainWindow::createActions() {
   QAction* first = leading.isEmpty() ? nullptr : leading.first();
   tools->insertActions(first, {open, importAct, saveAct, exp});
   tools->insertSeparator(first);
-  tools->insertActions(first, {undo, redo});
+  // The toolbar's Undo and Redo keep their width: the step they undo is in the tooltip (the Edit
+  // menu's carry it in their text).
+  QUndoStack* stack = m_doc->undoStack();
+  auto fixed = [&](const QString& text, bool undoing) {
+    auto* a = new QAction(text, this);
+    a->setObjectName(undoing ? QStringLiteral("ToolbarUndo") : QStringLiteral("ToolbarRedo"));
+    a->setEnabled(undoing ? stack->canUndo() : stack->canRedo());
+    connect(stack, undoing ? &QUndoStack::canUndoChanged : &QUndoStack::canRedoChanged, a, &QAction::setEnabled);
+    auto tip = [a, text, undoing](const QString& step) {
+      a->setToolTip(step.isEmpty()
+                        ? text
+                        : (undoing ? MainWindow::tr("Undo %1 (Ctrl+Z)") : MainWindow::tr("Redo %1 (Ctrl+Shift+Z)")).arg(step));
+    };
+    tip(undoing ? stack->undoText() : stack->redoText());
+    connect(stack, undoing ? &QUndoStack::undoTextChanged : &QUndoStack::redoTextChanged, a, tip);
+    connect(a, &QAction::triggered, stack, undoing ? &QUndoStack::undo : &QUndoStack::redo);
+    return a;
+  };
+  tools->insertActions(first, {fixed(tr("Undo"), true), fixed(tr("Redo"), false)});
   tools->insertSeparator(first);
 }
 
@@ -580,7 +635,7 @@ void MainWindow::exportTo(const QString& path, const ExportSettings& settings) {
 
 bool MainWindow::confirmDiscard(const std::function<void()>& afterSave) {
   if (!m_doc->isModified()) return true;
-  QMessageBox box(QMessageBox::Warning, tr("Mien"), tr("The project has unsaved changes."),
+  QMessageBox box(QMessageBox::Question, tr("Mien"), tr("The project has unsaved changes."),
                   QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, this);
   box.setInformativeText(tr("Save them first, discard them, or go back to the project?"));
   box.setDefaultButton(QMessageBox::Save);

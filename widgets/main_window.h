@@ -89,12 +89,14 @@ class MainWindow : public QMainWindow {
 
  protected:
   void closeEvent(QCloseEvent* e) override;
+  void showEvent(QShowEvent* e) override;
   void dragEnterEvent(QDragEnterEvent* e) override;
   void dropEvent(QDropEvent* e) override;
 
  private:
   void createActions();
   void createDocks();
+  void keepTabLabelsWhole();
   void exportAs();
   void importAs();
   /// What becomes of the belongings of the head an import replaces (asked when it matters); none: cancelled.

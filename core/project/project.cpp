@@ -75,11 +75,8 @@ HeadBelongings belongingsOf(const Project& p, const std::string& role) {
 }
 
 bool sameVertices(const Scene& a, const Scene& b) {
-  if (a.meshes.size() != b.meshes.size()) return false;
-  for (size_t k = 0; k < a.meshes.size(); ++k) {
-    if (a.meshes[k].vertexCount() != b.meshes[k].vertexCount()) return false;
-  }
-  return true;
+  if (a.meshes.empty() || b.meshes.empty()) return a.meshes.empty() && b.meshes.empty();
+  return a.meshes.front().vertexCount() == b.meshes.front().vertexCount();
 }
 
 ReplaceOutcome replaceMesh(const Project& project, SourceMesh mesh, Belongings mode) {

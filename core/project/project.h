@@ -82,8 +82,9 @@ struct HeadBelongings {
 };
 [[nodiscard]] HeadBelongings belongingsOf(const Project& project, const std::string& role);
 
-/// The two scenes number their vertices alike: the same parts with the same vertex counts (a
-/// re-sculpt of the same mesh, perhaps triangulated otherwise by the tool that wrote it).
+/// The two scenes number their head's vertices alike: their first meshes (the skin, which landmarks,
+/// mask edits, pins, regions and tears name) have the same vertex count. A re-sculpt of the same mesh,
+/// perhaps triangulated otherwise or without the eyeballs, by the tool that wrote it.
 [[nodiscard]] bool sameVertices(const Scene& a, const Scene& b);
 
 /// What happens to a head's belongings when its mesh is replaced by one numbered differently.

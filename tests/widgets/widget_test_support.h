@@ -10,13 +10,14 @@
 namespace mien::test {
 
 /// Keeps accepting warning boxes for 20 s: a failed job opens one whenever it finishes, and a modal box
-/// left open would block the test.
+/// left open would block the test. Questions (Clear or Keep, Save or Discard) are left to the tests
+/// that answer them, since a timer left from one test would answer the next one's.
 inline void closeMessageBoxesSoon() {
   auto* timer = new QTimer(qApp);
   timer->setInterval(100);
   QObject::connect(timer, &QTimer::timeout, [] {
     for (QWidget* w : QApplication::topLevelWidgets())
-      if (auto* box = qobject_cast<QMessageBox*>(w)) box->accept();
+      if (auto* box = qobject_cast<QMessageBox*>(w); box && box->icon() != QMessageBox::Question) box->accept();
   });
   QTimer::singleShot(20000, timer, [timer] { timer->deleteLater(); });
   timer->start();

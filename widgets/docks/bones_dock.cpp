@@ -199,7 +199,7 @@ BonesDock::BonesDock(Document* doc, SplitView* views, Timeline* timeline, JobRun
       playClip(m_clips->currentText());
     } else {
       m_timeline->release(this);
-      m_shownRig = nullptr;
+      m_shownRig.reset();
       refresh();
     }
   });
@@ -213,7 +213,7 @@ BonesDock::BonesDock(Document* doc, SplitView* views, Timeline* timeline, JobRun
     if (owner != this && m_play->isChecked()) {
       const QSignalBlocker block(m_play);
       m_play->setChecked(false);
-      m_shownRig = nullptr;
+      m_shownRig.reset();
       refresh();
     }
   });
@@ -270,13 +270,12 @@ void BonesDock::autoRig() {
     const int joints = static_cast<int>(done->skeleton.joints.size());
     return JobResult{true, tr("Rigged: %1 joints").arg(joints), [this, done, placement, notes, joints, sourceRole, o, heights] {
                        m_dendrogram->setHeights(heights, o.headGroups);
-                       m_dendrogramFor = done.get();
-                       m_placement = placement;
-                       m_placementFor = done.get();
+                       std::erase_if(m_records, [](const RigRecord& r) { return r.rig.expired(); });
+                       if (m_records.size() >= 16) m_records.erase(m_records.begin());
+                       m_records.push_back({done, notes, heights, o.headGroups, placement});
                        Project next = m_doc->project();
                        next.setMesh({"rig", "", true, done});
                        next.options[kRigSourceOption] = sourceRole;
-                       m_notes = notes;
                        m_doc->undoStack()->push(new ProjectCommand(
                            m_doc, std::move(next), tr("Auto-rig: %1 joints, %2 facial bones").arg(joints).arg(o.bones)));
                        emit rigged(true);
@@ -297,12 +296,17 @@ void BonesDock::refresh() {
       left->setScalarField(-1, {}, {});
     }
     m_showing = false;
-    m_shownRig = nullptr;
+    m_shownRig.reset();
     return;
   }
   const Scene& s = *rig->scene;
-  if (m_dendrogramFor != rig->scene.get()) m_dendrogram->setHeights({}, m_headGroups->value());  // another rig (undo)
-  if (m_shownRig != rig->scene.get()) {
+  const RigRecord* record = recordOf(rig->scene);
+  if (!showsRig(rig->scene)) {
+    // Another rig (made, undone to, redone): its own plot, or none for a rig this panel did not make.
+    if (record)
+      m_dendrogram->setHeights(record->heights, record->headGroups);
+    else
+      m_dendrogram->setHeights({}, m_headGroups->value());
     // The hierarchy, with the vertices each joint leads (its strongest influence).
     const std::vector<int> count = leadingJointCounts(s);
     m_joints->clear();
@@ -325,17 +329,24 @@ void BonesDock::refresh() {
   int facial = 0;
   for (const Joint& j : s.skeleton.joints) facial += j.name.rfind("face_", 0) == 0;
   QString text = tr("Rig: %1 joints (%2 facial), %3 clips").arg(s.skeleton.joints.size()).arg(facial).arg(s.animations.size());
-  for (const QString& n : m_notes) text += QStringLiteral("\n") + tr("Note: %1").arg(n);
+  if (record)
+    for (const QString& n : record->notes) text += QStringLiteral("\n") + tr("Note: %1").arg(n);
   m_status->setText(text);
   const bool show = m_show->isChecked();
-  if (show && m_shownRig != rig->scene.get()) left->setScene(s, false);
+  if (show && !showsRig(rig->scene)) left->setScene(s, false);
   if (!show && m_showing) {
     if (const SourceMesh* primary = m_doc->primaryMesh(); primary && primary->scene) left->setScene(*primary->scene, false);
     left->setScalarField(-1, {}, {});
   }
   m_showing = show;
-  m_shownRig = rig->scene.get();
+  m_shownRig = rig->scene;
   if (show) colourBySelectedJoint();
+}
+
+const BonesDock::RigRecord* BonesDock::recordOf(const std::shared_ptr<const Scene>& rig) const {
+  for (const RigRecord& r : m_records)
+    if (rig && r.rig.lock() == rig) return &r;
+  return nullptr;
 }
 
 void BonesDock::colourBySelectedJoint() {
@@ -387,12 +398,13 @@ std::optional<PoseGizmo> BonesDock::gizmo(const Viewport& view) const {
 
 bool BonesDock::previewBoneCount(int bones) {
   const SourceMesh* rig = rigOf(m_doc->project());
-  if (!rig || !rig->scene || !m_placement || m_placementFor != rig->scene.get()) return false;
+  const RigRecord* record = rig ? recordOf(rig->scene) : nullptr;
+  if (!record || !record->placement) return false;
   KMeansOptions quick;
   quick.restarts = 2;  // the release re-rigs with the full 8
   Scene preview;
   try {
-    preview.skeleton = placeFacialBones(*m_placement, bones, quick);
+    preview.skeleton = placeFacialBones(*record->placement, bones, quick);
   } catch (const Error& e) {
     m_status->setText(tr("Cannot place %1 facial bones: %2").arg(bones).arg(QString::fromStdString(e.what())));
     return false;
@@ -401,7 +413,7 @@ bool BonesDock::previewBoneCount(int bones) {
   for (MeshPart& m : preview.meshes) m.skin = {};  // its weights name the old joints
   m_views->left()->setScene(preview, false);
   m_views->left()->setScalarField(-1, {}, {});
-  m_shownRig = nullptr;
+  m_shownRig.reset();
   m_showing = true;
   m_status->setText(tr("%1 facial bones (preview): release the slider to rig").arg(bones));
   return true;
@@ -415,7 +427,7 @@ void BonesDock::showPosed(const std::shared_ptr<const Scene>& scene, const std::
     if (!m.skin.empty()) m.positions = skinPositions(m, posed.skeleton, pose, method);
   Viewport* left = m_views->left();
   left->setScene(posed, false);
-  m_shownRig = nullptr;  // the view shows a pose, not the rig itself
+  m_shownRig.reset();  // the view shows a pose, not the rig itself
   m_showing = true;
   colourBySelectedJoint();
 }

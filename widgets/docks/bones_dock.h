@@ -116,7 +116,6 @@ class BonesDock : public QDockWidget {
   QSlider* m_bones;
   QSpinBox* m_headGroups;
   DendrogramView* m_dendrogram;
-  const void* m_dendrogramFor = nullptr;  // the rig the plot belongs to
   QLabel* m_bonesLabel;
   QDoubleSpinBox* m_eyes;
   QDoubleSpinBox* m_mouth;
@@ -130,12 +129,21 @@ class BonesDock : public QDockWidget {
   QPushButton* m_savePose;
   std::vector<Eigen::Affine3d> m_pose;  // the local pose the turn sliders show (empty: none)
   QLabel* m_status;
-  QStringList m_notes;
   bool m_showing = false;
-  const void* m_shownRig = nullptr;
-  int m_dragStart[3] = {0, 0, 0};                    // the turn sliders when a ring drag started
-  std::shared_ptr<const AutoRigResult> m_placement;  // the grouping behind the rig (no meshes)
-  const void* m_placementFor = nullptr;              // the rig scene it belongs to
+  std::weak_ptr<const Scene> m_shownRig;  // the rig the view and the joint list show (expired: none)
+  int m_dragStart[3] = {0, 0, 0};         // the turn sliders when a ring drag started
+  // What the panel learnt when it made a rig, kept per rig scene (not by its address, which a freed
+  // scene can hand on), so undo and redo between rigs show each one's own notes and plot.
+  struct RigRecord {
+    std::weak_ptr<const Scene> rig;
+    QStringList notes;
+    std::vector<double> heights;  // the depth dendrogram's top merges
+    int headGroups = 0;
+    std::shared_ptr<const AutoRigResult> placement;  // the grouping behind the rig (no meshes)
+  };
+  std::vector<RigRecord> m_records;  // newest last, expired ones dropped
+  [[nodiscard]] const RigRecord* recordOf(const std::shared_ptr<const Scene>& rig) const;
+  [[nodiscard]] bool showsRig(const std::shared_ptr<const Scene>& rig) const { return rig && m_shownRig.lock() == rig; }
 };
 
 }  // namespace mien::widgets

@@ -122,7 +122,7 @@ std::vector<float> motion(const MeshPart& m, int morph) {
 }  // namespace
 
 CorrespondenceDock::CorrespondenceDock(Document* doc, SplitView* views, PinTool* pins, JobRunner run, QWidget* parent)
-    : QDockWidget(tr("Correspondence"), parent), m_doc(doc), m_views(views), m_run(std::move(run)) {
+    : QDockWidget(tr("Fit"), parent), m_doc(doc), m_views(views), m_run(std::move(run)) {
   setObjectName(QStringLiteral("CorrespondenceDock"));
   auto* body = new QWidget(this);
   auto* layout = new QVBoxLayout(body);

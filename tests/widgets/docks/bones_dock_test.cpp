@@ -211,9 +211,21 @@ TEST(BonesDock, TheDendrogramShowsTheDepthMergesAndAClickChoosesTheHeadGroups) {
   ASSERT_TRUE(rigged.wait(30000));
   EXPECT_EQ(w.document()->undoStack()->count(), 2);
   EXPECT_EQ(w.document()->project().find("rig")->scene->skeleton.joints.size(), 40u);
-  // Undo goes back to the first rig, whose plot this is not: the plot is cleared rather than wrong.
+  const std::vector<double> second = dock->dendrogram()->heights();
+  const QString secondStatus = dock->status()->text();
+  // Undo goes back to the first rig: its own plot and notes, exactly as when it was made.
   w.document()->undoStack()->undo();
+  EXPECT_EQ(dock->dendrogram()->heights(), heights);
+  EXPECT_EQ(dock->joints()->topLevelItemCount() > 0, true);
+  // Redo: the second rig's again (the plot was empty here after a redo before).
+  w.document()->undoStack()->redo();
+  EXPECT_EQ(dock->dendrogram()->heights(), second);
+  EXPECT_EQ(dock->status()->text(), secondStatus);
+  // Undo to before any rig: no plot, no notes, no joints.
+  w.document()->undoStack()->setIndex(0);
   EXPECT_TRUE(dock->dendrogram()->heights().empty());
+  EXPECT_EQ(dock->joints()->topLevelItemCount(), 0);
+  EXPECT_FALSE(dock->status()->text().contains("Note"));
 }
 
 }  // namespace mien::widgets

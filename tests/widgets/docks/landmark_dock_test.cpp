@@ -13,9 +13,9 @@
 
 #include <QFileInfo>
 #include <QPushButton>
-#include <QTreeWidget>
 #include <QSignalSpy>
 #include <QTest>
+#include <QTreeWidget>
 
 #include <gtest/gtest.h>
 

@@ -69,9 +69,15 @@ TEST(Viewport, ColourMapLegendXRayAndNormalsChangeThePicture) {
   v.setScalarField(0, magnitude, "jawOpen");
   const QImage coloured = v.grabFramebuffer();
   EXPECT_NE(coloured, plain);
-  // The legend bar sits at the lower right, where the background was.
-  const QColor legendTop = coloured.pixelColor(500 - 70 - 9, 500 - 30 - 200);
-  EXPECT_NE(legendTop, plain.pixelColor(500 - 70 - 9, 500 - 30 - 200));
+  // The legend sits in a strip along the bottom edge, where the background was, and ends in the
+  // ramp's yellow on the right.
+  EXPECT_NE(coloured.pixelColor(5, 495), plain.pixelColor(5, 495));
+  bool yellow = false;
+  for (int x = 250; x < 495; ++x) {
+    const QColor c = coloured.pixelColor(x, 500 - 8 - 6);
+    yellow = yellow || (c.red() > 200 && c.green() > 180 && c.blue() < 90);
+  }
+  EXPECT_TRUE(yellow);
   v.setScalarField(-1, {}, {});
   EXPECT_EQ(v.grabFramebuffer(), plain);
   v.setXRay(true);
