@@ -1673,6 +1673,34 @@ CHINESE.update({
     "Undo": "撤销",
 })
 
+# Shapes from files in the Expressions panel; a transfer with nothing to transfer.
+GERMAN.update({
+    "Add shapes from mesh files: the head in other poses (one file per expression, as ICT-FaceKit ships them, named after the file), or another scene's blend shapes":
+        "Formen aus Netzdateien hinzufügen: der Kopf in anderen Posen (eine Datei je Ausdruck, wie ICT-FaceKit sie liefert, nach der Datei benannt) oder die Blendshapes einer anderen Szene",
+    "%n shape(s) added": ("%n Form hinzugefügt", "%n Formen hinzugefügt"),
+    "Add %n shape(s) from files": ("%n Form aus Dateien hinzufügen", "%n Formen aus Dateien hinzufügen"),
+    "Add shapes from files": "Formen aus Dateien hinzufügen",
+    "From Files...": "Aus Dateien...",
+    "Meshes and scenes (%1)": "Netze und Szenen (%1)",
+    "Refused:": "Abgelehnt:",
+    "The fit is missing or stale: Fit in the Fit panel first": "Die Anpassung fehlt oder ist veraltet: zuerst im Bereich Anpassung anpassen",
+    "The template has no expressions (blend shapes) to transfer: add some in the Expressions panel, or import a template that has them":
+        "Die Vorlage hat keine Ausdrücke (Blendshapes) zum Übertragen: im Bereich Ausdrücke welche hinzufügen oder eine Vorlage mit Ausdrücken importieren",
+})
+CHINESE.update({
+    "Add shapes from mesh files: the head in other poses (one file per expression, as ICT-FaceKit ships them, named after the file), or another scene's blend shapes":
+        "从网格文件添加形状：头部的其他姿态（每个表情一个文件，如 ICT-FaceKit 所提供，以文件名命名），或另一个场景的混合形状",
+    "%n shape(s) added": ("已添加 %n 个形状",),
+    "Add %n shape(s) from files": ("从文件添加 %n 个形状",),
+    "Add shapes from files": "从文件添加形状",
+    "From Files...": "从文件...",
+    "Meshes and scenes (%1)": "网格和场景 (%1)",
+    "Refused:": "已拒绝：",
+    "The fit is missing or stale: Fit in the Fit panel first": "拟合缺失或已过期：请先在拟合面板中拟合",
+    "The template has no expressions (blend shapes) to transfer: add some in the Expressions panel, or import a template that has them":
+        "模板没有可传递的表情（混合形状）：请在表情面板中添加，或导入带有表情的模板",
+})
+
 def main():
     check = "--check" in sys.argv[1:]
     failures = 0

@@ -1372,397 +1372,442 @@ Veraltet: seitdem hat sich ein Netz, eine Landmarke, die Maske oder eine Nadel g
 <context>
     <name>mien::widgets::ExpressionsDock</name>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="73" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="75" />
         <source>Expressions</source>
         <translation>Ausdrücke</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="80" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="82" />
         <source>Shape</source>
         <translation>Form</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="80" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="82" />
         <source>Weight</source>
         <translation>Gewicht</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="86" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="88" />
         <source>The head's blend shapes: double-click a name to rename it; the sliders mix them in the view</source>
         <translation>Die Blendshapes des Kopfes: Doppelklick auf einen Namen benennt um; die Regler mischen sie in der Ansicht</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="95" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="97" />
         <source>Add</source>
         <translation>Hinzufügen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="95" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="97" />
         <source>A new empty shape to sculpt</source>
         <translation>Eine neue leere Form zum Modellieren</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="96" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="98" />
         <source>ARKit-52</source>
         <translation>ARKit-52</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="96" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="98" />
         <source>Add the ARKit blend shapes the head lacks (empty), named as captures and engines expect</source>
         <translation>Die fehlenden ARKit-Blendshapes (leer) hinzufügen, benannt wie Aufnahmen und Engines es erwarten</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="97" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="99" />
         <source>Duplicate</source>
         <translation>Duplizieren</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="97" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="99" />
         <source>A copy of the current shape</source>
         <translation>Eine Kopie der aktuellen Form</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="98" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="100" />
         <source>Delete</source>
         <translation>Löschen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="98" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="100" />
         <source>Delete the current shape (its clip channels and corrective rules go with it)</source>
         <translation>Die aktuelle Form löschen (ihre Clip-Kanäle und Korrekturregeln gehen mit)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="99" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="101" />
         <source>Up</source>
         <translation>Nach oben</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="99" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="101" />
         <source>Move the current shape up the list</source>
         <translation>Die aktuelle Form in der Liste nach oben verschieben</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="100" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="102" />
         <source>Down</source>
         <translation>Nach unten</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="100" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="102" />
         <source>Move the current shape down the list</source>
         <translation>Die aktuelle Form in der Liste nach unten verschieben</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="110" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="107" />
+        <source>From Files...</source>
+        <translation>Aus Dateien...</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/expressions_dock.cpp" line="107" />
+        <source>Add shapes from mesh files: the head in other poses (one file per expression, as ICT-FaceKit ships them, named after the file), or another scene's blend shapes</source>
+        <translation>Formen aus Netzdateien hinzufügen: der Kopf in anderen Posen (eine Datei je Ausdruck, wie ICT-FaceKit sie liefert, nach der Datei benannt) oder die Blendshapes einer anderen Szene</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/expressions_dock.cpp" line="116" />
         <source>Sculpt</source>
         <translation>Modellieren</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="110" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="116" />
         <source>Drag the head in the template view to shape the current shape (tool S)</source>
         <translation>Den Kopf in der Vorlagenansicht ziehen, um die aktuelle Form zu formen (Werkzeug S)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="112" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="118" />
         <source>How far the surface follows a drag, as a fraction of the head's width</source>
         <translation>Wie weit die Oberfläche dem Ziehen folgt, als Anteil der Kopfbreite</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="114" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="120" />
         <source>Radius</source>
         <translation>Radius</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="116" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="122" />
         <source>Smooth (biharmonic)</source>
         <translation>Glatt (biharmonisch)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="116" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="122" />
         <source>Soft (harmonic)</source>
         <translation>Weich (harmonisch)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="117" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="123" />
         <source>Smooth keeps the surface round at the grabbed point; soft falls off faster, with a crease</source>
         <translation>Glatt hält die Oberfläche am gegriffenen Punkt rund; weich fällt schneller ab, mit einer Falte</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="118" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="124" />
         <source>Falloff</source>
         <translation>Abfall</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="119" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="125" />
         <source>Symmetric (mirror across the middle)</source>
         <translation>Symmetrisch (über die Mitte spiegeln)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="121" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="127" />
         <source>Edits on one side are mirrored to the other (by closest point, for heads that are not exactly symmetric)</source>
         <translation>Änderungen auf einer Seite werden auf die andere gespiegelt (nach nächstem Punkt, für nicht exakt symmetrische Köpfe)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="124" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="130" />
         <source>Split L/R</source>
         <translation>L/R teilen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="124" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="130" />
         <source>Replace the current shape by its left and right halves, blended across the middle</source>
         <translation>Die aktuelle Form durch ihre linke und rechte Hälfte ersetzen, über die Mitte überblendet</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="125" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="131" />
         <source>Mirror</source>
         <translation>Spiegeln</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="125" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="131" />
         <source>The current shape on the other side of the face (_L to _R)</source>
         <translation>Die aktuelle Form auf der anderen Gesichtsseite (_L zu _R)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="127" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="133" />
         <source>Corrective</source>
         <translation>Korrektur</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="127" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="133" />
         <source>A shape that turns on when the shapes whose sliders are up are all on: sculpt the fix</source>
         <translation>Eine Form, die angeht, wenn alle Formen mit erhobenem Regler an sind: die Korrektur modellieren</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="133" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="139" />
         <source>Width of the blend across the middle when splitting, as a fraction of the head's width</source>
         <translation>Breite des Übergangs über die Mitte beim Teilen, als Anteil der Kopfbreite</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="135" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="141" />
         <source>Split blend</source>
         <translation>Übergang beim Teilen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="140" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="146" />
         <source>Load Take...</source>
         <translation>Aufnahme laden...</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="141" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="147" />
         <source>A captured performance (CSV of weights, or Live Link Face): its channels drive the shapes of the same names</source>
         <translation>Eine aufgenommene Performance (CSV mit Gewichten oder Live Link Face): ihre Kanäle treiben die gleichnamigen Formen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="142" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="148" />
         <source>Play Take</source>
         <translation>Aufnahme abspielen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="142" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="148" />
         <source>Play the performance in the timeline</source>
         <translation>Die Performance in der Zeitleiste abspielen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="144" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="150" />
         <source>Smoothing of the take's channels (Gaussian sigma, seconds)</source>
         <translation>Glättung der Kanäle der Aufnahme (Gauß-Sigma, Sekunden)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="147" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="153" />
         <source>Smooth (s)</source>
         <translation>Glätten (s)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="150" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="156" />
         <source>jawOpen=1.2, mouthSmile_L=0.8</source>
         <translation>jawOpen=1.2, mouthSmile_L=0.8</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="151" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="157" />
         <source>Scale channels (or shapes) of the take by name: NAME=GAIN, separated by commas</source>
         <translation>Kanäle (oder Formen) der Aufnahme nach Namen skalieren: NAME=FAKTOR, durch Kommas getrennt</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="152" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="158" />
         <source>Gains</source>
         <translation>Verstärkungen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="173" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="171" />
+        <source>Add shapes from files</source>
+        <translation>Formen aus Dateien hinzufügen</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/expressions_dock.cpp" line="172" />
+        <source>Meshes and scenes (%1)</source>
+        <translation>Netze und Szenen (%1)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/expressions_dock.cpp" line="186" />
         <source>Load Take</source>
         <translation>Aufnahme laden</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="173" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="186" />
         <source>Captured performances (*.csv);;All files (*)</source>
         <translation>Aufgenommene Performances (*.csv);;Alle Dateien (*)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="240" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="253" />
         <source>Shapes of %1 (%2)</source>
         <translation>Formen von %1 (%2)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="256" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="269" />
         <source>Corrective: on by %1</source>
         <translation>Korrekturform: an durch %1</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="258" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="271" />
         <source>Follows its drivers</source>
         <translation>Folgt seinen Treibern</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="269" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="282" />
         <source>Open a head with blend shapes (or add some)</source>
         <translation>Einen Kopf mit Blendshapes öffnen (oder welche hinzufügen)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="342" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="355" />
         <source>Add shape %1</source>
         <translation>Form %1 hinzufügen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="358" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="362" />
+        <source>Open a head first</source>
+        <translation>Zuerst einen Kopf öffnen</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/expressions_dock.cpp" line="376" />
+        <source>%1: %2</source>
+        <translation>%1: %2</translation>
+    </message>
+    <message numerus="yes">
+        <location filename="../widgets/docks/expressions_dock.cpp" line="380" />
+        <source>%n shape(s) added</source>
+        <translation><numerusform>%n Form hinzugefügt</numerusform><numerusform>%n Formen hinzugefügt</numerusform></translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/expressions_dock.cpp" line="381" />
+        <source>Refused:</source>
+        <translation>Abgelehnt:</translation>
+    </message>
+    <message numerus="yes">
+        <location filename="../widgets/docks/expressions_dock.cpp" line="386" />
+        <source>Add %n shape(s) from files</source>
+        <translation><numerusform>%n Form aus Dateien hinzufügen</numerusform><numerusform>%n Formen aus Dateien hinzufügen</numerusform></translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/expressions_dock.cpp" line="406" />
         <source>The head has every ARKit shape already</source>
         <translation>Der Kopf hat bereits alle ARKit-Formen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="363" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="411" />
         <source>Add %1 ARKit shapes</source>
         <translation>%1 ARKit-Formen hinzufügen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="364" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="412" />
         <source>Added %1 empty ARKit shapes: sculpt them, or transfer them from a template</source>
         <translation>%1 leere ARKit-Formen hinzugefügt: modellieren oder von einer Vorlage übertragen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="380" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="428" />
         <source>Duplicate shape as %1</source>
         <translation>Form als %1 duplizieren</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="392" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="440" />
         <source>Delete shape %1</source>
         <translation>Form %1 löschen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="403" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="451" />
         <source>Move shape %1</source>
         <translation>Form %1 verschieben</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="424" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="472" />
         <source>Rename shape %1 to %2</source>
         <translation>Form %1 in %2 umbenennen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="448" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="496" />
         <source>%1 is part of the corrective %2: delete that first</source>
         <translation>%1 gehört zur Korrekturform %2: diese zuerst löschen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="457" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="505" />
         <source>The head has %1 or %2 already</source>
         <translation>Der Kopf hat %1 oder %2 bereits</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="481" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="529" />
         <source>Split shape %1</source>
         <translation>Form %1 teilen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="483" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="531" />
         <source>Split %1 into %1_L and %1_R</source>
         <translation>%1 in %1_L und %1_R geteilt</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="496" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="544" />
         <source>Mirror shape to %1</source>
         <translation>Form nach %1 spiegeln</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="498" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="546" />
         <source>%1 replaced by the mirror</source>
         <translation>%1 durch die Spiegelung ersetzt</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="498" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="546" />
         <source>Added %1, the mirror</source>
         <translation>%1 (die Spiegelung) hinzugefügt</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="518" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="566" />
         <source>Raise the sliders of the two (or more) shapes the corrective fixes, then press Corrective</source>
         <translation>Die Regler der zwei (oder mehr) Formen hochziehen, die die Korrektur behebt, dann Korrektur drücken</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="522" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="570" />
         <source>%1 exists: sculpt it with its drivers on</source>
         <translation>%1 existiert: mit eingeschalteten Treibern modellieren</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="530" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="578" />
         <source>Add corrective %1</source>
         <translation>Korrekturform %1 hinzufügen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="532" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="580" />
         <source>%1 turns on with its drivers: sculpt the fix now (they are at 1)</source>
         <translation>%1 schaltet sich mit seinen Treibern ein: jetzt die Korrektur modellieren (sie stehen auf 1)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="541" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="589" />
         <source>Choose (or add) the shape to sculpt</source>
         <translation>Die zu modellierende Form wählen (oder hinzufügen)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="591" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="639" />
         <source>Sculpting %1: %2 grabbed, %3 following</source>
         <translation>Modelliere %1: %2 gegriffen, %3 folgen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="627" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="675" />
         <source>Sculpt %1</source>
         <translation>%1 modellieren</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="647" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="695" />
         <source>Gains take NAME=NUMBER, not '%1'</source>
         <translation>Verstärkungen haben die Form NAME=ZAHL, nicht '%1'</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="655" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="703" />
         <source>Cannot use %1: %2</source>
         <translation>%1 nicht verwendbar: %2</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="660" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="708" />
         <source>Load take %1</source>
         <translation>Aufnahme %1 laden</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="661" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="709" />
         <source>%1: %2 of %3 channels drive shapes, %4 frames over %5 s</source>
         <translation>%1: %2 von %3 Kanälen treiben Formen, %4 Frames über %5 s</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="670" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="718" />
         <source>Not matched: %1</source>
         <translation>Nicht zugeordnet: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="675" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="723" />
         <source>Gains naming nothing: %1</source>
         <translation>Verstärkungen ohne Ziel: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="679" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="727" />
         <source>Did you mean %1 for %2?</source>
         <translation>Meinten Sie %1 für %2?</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="697" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="745" />
         <source>Take</source>
         <translation>Aufnahme</translation>
     </message>
@@ -3685,47 +3730,52 @@ Navigation: Alt+links oder mittlere Maustaste ziehen dreht, Alt+Mitte oder Umsch
     </message>
     <message>
         <location filename="../widgets/docks/transfer_docks.cpp" line="575" />
-        <source>The fit is missing or stale: Fit in the Correspondence panel first</source>
-        <translation>Die Anpassung fehlt oder ist veraltet: zuerst im Bedienfeld Korrespondenz anpassen</translation>
+        <source>The fit is missing or stale: Fit in the Fit panel first</source>
+        <translation>Die Anpassung fehlt oder ist veraltet: zuerst im Bereich Anpassung anpassen</translation>
     </message>
     <message>
         <location filename="../widgets/docks/transfer_docks.cpp" line="581" />
+        <source>The template has no expressions (blend shapes) to transfer: add some in the Expressions panel, or import a template that has them</source>
+        <translation>Die Vorlage hat keine Ausdrücke (Blendshapes) zum Übertragen: im Bereich Ausdrücke welche hinzufügen oder eine Vorlage mit Ausdrücken importieren</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/transfer_docks.cpp" line="588" />
         <source>Transferring</source>
         <translation>Übertrage</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="611" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="618" />
         <source>Transferred %1 expressions</source>
         <translation>%1 Ausdrücke übertragen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="615" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="622" />
         <source>Transfer %1 expressions</source>
         <translation>%1 Ausdrücke übertragen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="632" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="639" />
         <source>Self-check: read back from the target, the result differs from the fitted template's by %1 % (eyes), %2 % (mouth), %3 % (rest) of the head's size on average, %4 % at most.</source>
         <translation>Selbstprüfung: vom Ziel zurückgelesen weicht das Ergebnis von dem der angepassten Vorlage im Mittel um %1 % (Augen), %2 % (Mund), %3 % (Rest) der Kopfgröße ab, höchstens um %4 %.</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="639" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="646" />
         <source>Eyes open to %1 % and %2 % of the neutral (fitted template: %3 % and %4 %).</source>
         <translation>Die Augen öffnen sich zu %1 % und %2 % des neutralen Zustands (angepasste Vorlage: %3 % und %4 %).</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="644" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="651" />
         <source>The lips pass through each other at %1 points.</source>
         <translation>Die Lippen durchdringen einander an %1 Punkten.</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="660" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="667" />
         <source>%1: self-check, % of the head's size</source>
         <translation>%1: Selbstprüfung, % der Kopfgröße</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="662" />
-        <location filename="../widgets/docks/transfer_docks.cpp" line="674" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="669" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="681" />
         <source>%1: motion</source>
         <translation>%1: Bewegung</translation>
     </message>

@@ -1370,397 +1370,442 @@ Stale: a mesh, a landmark, the mask or a pin changed since. Fit again.</source>
 <context>
     <name>mien::widgets::ExpressionsDock</name>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="73" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="75" />
         <source>Expressions</source>
         <translation>表情</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="80" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="82" />
         <source>Shape</source>
         <translation>形状</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="80" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="82" />
         <source>Weight</source>
         <translation>权重</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="86" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="88" />
         <source>The head's blend shapes: double-click a name to rename it; the sliders mix them in the view</source>
         <translation>头部的混合形状：双击名称可重命名；滑块在视图中混合它们</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="95" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="97" />
         <source>Add</source>
         <translation>添加</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="95" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="97" />
         <source>A new empty shape to sculpt</source>
         <translation>一个新的空形状，用于雕刻</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="96" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="98" />
         <source>ARKit-52</source>
         <translation>ARKit-52</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="96" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="98" />
         <source>Add the ARKit blend shapes the head lacks (empty), named as captures and engines expect</source>
         <translation>添加头部缺少的 ARKit 混合形状（空），按捕捉和引擎期望的名称命名</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="97" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="99" />
         <source>Duplicate</source>
         <translation>复制</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="97" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="99" />
         <source>A copy of the current shape</source>
         <translation>当前形状的副本</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="98" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="100" />
         <source>Delete</source>
         <translation>删除</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="98" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="100" />
         <source>Delete the current shape (its clip channels and corrective rules go with it)</source>
         <translation>删除当前形状（其片段通道和修正规则一并删除）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="99" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="101" />
         <source>Up</source>
         <translation>向上</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="99" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="101" />
         <source>Move the current shape up the list</source>
         <translation>将当前形状在列表中上移</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="100" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="102" />
         <source>Down</source>
         <translation>向下</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="100" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="102" />
         <source>Move the current shape down the list</source>
         <translation>将当前形状在列表中下移</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="110" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="107" />
+        <source>From Files...</source>
+        <translation>从文件...</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/expressions_dock.cpp" line="107" />
+        <source>Add shapes from mesh files: the head in other poses (one file per expression, as ICT-FaceKit ships them, named after the file), or another scene's blend shapes</source>
+        <translation>从网格文件添加形状：头部的其他姿态（每个表情一个文件，如 ICT-FaceKit 所提供，以文件名命名），或另一个场景的混合形状</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/expressions_dock.cpp" line="116" />
         <source>Sculpt</source>
         <translation>雕刻</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="110" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="116" />
         <source>Drag the head in the template view to shape the current shape (tool S)</source>
         <translation>在模板视图中拖动头部以塑造当前形状（工具 S）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="112" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="118" />
         <source>How far the surface follows a drag, as a fraction of the head's width</source>
         <translation>拖动时表面跟随的范围（头部宽度的比例）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="114" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="120" />
         <source>Radius</source>
         <translation>半径</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="116" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="122" />
         <source>Smooth (biharmonic)</source>
         <translation>平滑（双调和）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="116" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="122" />
         <source>Soft (harmonic)</source>
         <translation>柔和（调和）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="117" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="123" />
         <source>Smooth keeps the surface round at the grabbed point; soft falls off faster, with a crease</source>
         <translation>平滑使抓取点处的表面保持圆润；柔和衰减更快，会有折痕</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="118" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="124" />
         <source>Falloff</source>
         <translation>衰减</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="119" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="125" />
         <source>Symmetric (mirror across the middle)</source>
         <translation>对称（沿中线镜像）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="121" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="127" />
         <source>Edits on one side are mirrored to the other (by closest point, for heads that are not exactly symmetric)</source>
         <translation>一侧的编辑镜像到另一侧（按最近点，适用于不完全对称的头部）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="124" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="130" />
         <source>Split L/R</source>
         <translation>拆分左/右</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="124" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="130" />
         <source>Replace the current shape by its left and right halves, blended across the middle</source>
         <translation>用左右两半替换当前形状，在中线处过渡</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="125" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="131" />
         <source>Mirror</source>
         <translation>镜像</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="125" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="131" />
         <source>The current shape on the other side of the face (_L to _R)</source>
         <translation>当前形状在脸的另一侧（_L 到 _R）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="127" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="133" />
         <source>Corrective</source>
         <translation>修正</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="127" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="133" />
         <source>A shape that turns on when the shapes whose sliders are up are all on: sculpt the fix</source>
         <translation>当滑块抬起的形状全部开启时才开启的形状：雕刻修正</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="133" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="139" />
         <source>Width of the blend across the middle when splitting, as a fraction of the head's width</source>
         <translation>拆分时中线过渡的宽度（头部宽度的比例）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="135" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="141" />
         <source>Split blend</source>
         <translation>拆分过渡</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="140" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="146" />
         <source>Load Take...</source>
         <translation>加载表演...</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="141" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="147" />
         <source>A captured performance (CSV of weights, or Live Link Face): its channels drive the shapes of the same names</source>
         <translation>捕捉的表演（权重 CSV 或 Live Link Face）：其通道驱动同名的形状</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="142" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="148" />
         <source>Play Take</source>
         <translation>播放表演</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="142" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="148" />
         <source>Play the performance in the timeline</source>
         <translation>在时间轴中播放表演</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="144" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="150" />
         <source>Smoothing of the take's channels (Gaussian sigma, seconds)</source>
         <translation>表演通道的平滑（高斯 sigma，秒）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="147" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="153" />
         <source>Smooth (s)</source>
         <translation>平滑（秒）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="150" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="156" />
         <source>jawOpen=1.2, mouthSmile_L=0.8</source>
         <translation>jawOpen=1.2, mouthSmile_L=0.8</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="151" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="157" />
         <source>Scale channels (or shapes) of the take by name: NAME=GAIN, separated by commas</source>
         <translation>按名称缩放表演的通道（或形状）：名称=增益，以逗号分隔</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="152" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="158" />
         <source>Gains</source>
         <translation>增益</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="173" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="171" />
+        <source>Add shapes from files</source>
+        <translation>从文件添加形状</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/expressions_dock.cpp" line="172" />
+        <source>Meshes and scenes (%1)</source>
+        <translation>网格和场景 (%1)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/expressions_dock.cpp" line="186" />
         <source>Load Take</source>
         <translation>加载表演</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="173" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="186" />
         <source>Captured performances (*.csv);;All files (*)</source>
         <translation>捕捉的表演 (*.csv);;所有文件 (*)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="240" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="253" />
         <source>Shapes of %1 (%2)</source>
         <translation>%1 的形状（%2）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="256" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="269" />
         <source>Corrective: on by %1</source>
         <translation>修正形状：由 %1 开启</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="258" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="271" />
         <source>Follows its drivers</source>
         <translation>跟随其驱动形状</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="269" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="282" />
         <source>Open a head with blend shapes (or add some)</source>
         <translation>打开带有混合形状的头部（或添加一些）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="342" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="355" />
         <source>Add shape %1</source>
         <translation>添加形状 %1</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="358" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="362" />
+        <source>Open a head first</source>
+        <translation>请先打开头部模型</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/expressions_dock.cpp" line="376" />
+        <source>%1: %2</source>
+        <translation>%1：%2</translation>
+    </message>
+    <message numerus="yes">
+        <location filename="../widgets/docks/expressions_dock.cpp" line="380" />
+        <source>%n shape(s) added</source>
+        <translation><numerusform>已添加 %n 个形状</numerusform></translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/expressions_dock.cpp" line="381" />
+        <source>Refused:</source>
+        <translation>已拒绝：</translation>
+    </message>
+    <message numerus="yes">
+        <location filename="../widgets/docks/expressions_dock.cpp" line="386" />
+        <source>Add %n shape(s) from files</source>
+        <translation><numerusform>从文件添加 %n 个形状</numerusform></translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/expressions_dock.cpp" line="406" />
         <source>The head has every ARKit shape already</source>
         <translation>头部已具备所有 ARKit 形状</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="363" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="411" />
         <source>Add %1 ARKit shapes</source>
         <translation>添加 %1 个 ARKit 形状</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="364" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="412" />
         <source>Added %1 empty ARKit shapes: sculpt them, or transfer them from a template</source>
         <translation>已添加 %1 个空的 ARKit 形状：雕刻它们，或从模板传递</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="380" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="428" />
         <source>Duplicate shape as %1</source>
         <translation>复制形状为 %1</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="392" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="440" />
         <source>Delete shape %1</source>
         <translation>删除形状 %1</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="403" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="451" />
         <source>Move shape %1</source>
         <translation>移动形状 %1</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="424" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="472" />
         <source>Rename shape %1 to %2</source>
         <translation>将形状 %1 重命名为 %2</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="448" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="496" />
         <source>%1 is part of the corrective %2: delete that first</source>
         <translation>%1 属于修正形状 %2：请先删除它</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="457" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="505" />
         <source>The head has %1 or %2 already</source>
         <translation>头部已有 %1 或 %2</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="481" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="529" />
         <source>Split shape %1</source>
         <translation>拆分形状 %1</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="483" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="531" />
         <source>Split %1 into %1_L and %1_R</source>
         <translation>已将 %1 拆分为 %1_L 和 %1_R</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="496" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="544" />
         <source>Mirror shape to %1</source>
         <translation>将形状镜像为 %1</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="498" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="546" />
         <source>%1 replaced by the mirror</source>
         <translation>%1 已被镜像替换</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="498" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="546" />
         <source>Added %1, the mirror</source>
         <translation>已添加镜像 %1</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="518" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="566" />
         <source>Raise the sliders of the two (or more) shapes the corrective fixes, then press Corrective</source>
         <translation>抬起修正所针对的两个（或更多）形状的滑块，然后按“修正”</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="522" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="570" />
         <source>%1 exists: sculpt it with its drivers on</source>
         <translation>%1 已存在：在其驱动形状开启时雕刻它</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="530" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="578" />
         <source>Add corrective %1</source>
         <translation>添加修正形状 %1</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="532" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="580" />
         <source>%1 turns on with its drivers: sculpt the fix now (they are at 1)</source>
         <translation>%1 随其驱动形状开启：现在雕刻修正（驱动形状为 1）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="541" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="589" />
         <source>Choose (or add) the shape to sculpt</source>
         <translation>选择（或添加）要雕刻的形状</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="591" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="639" />
         <source>Sculpting %1: %2 grabbed, %3 following</source>
         <translation>正在雕刻 %1：抓取 %2 个，跟随 %3 个</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="627" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="675" />
         <source>Sculpt %1</source>
         <translation>雕刻 %1</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="647" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="695" />
         <source>Gains take NAME=NUMBER, not '%1'</source>
         <translation>增益的格式为 名称=数值，而不是 '%1'</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="655" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="703" />
         <source>Cannot use %1: %2</source>
         <translation>无法使用 %1：%2</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="660" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="708" />
         <source>Load take %1</source>
         <translation>加载表演 %1</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="661" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="709" />
         <source>%1: %2 of %3 channels drive shapes, %4 frames over %5 s</source>
         <translation>%1：%3 个通道中有 %2 个驱动形状，%4 帧，共 %5 秒</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="670" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="718" />
         <source>Not matched: %1</source>
         <translation>未匹配：%1</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="675" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="723" />
         <source>Gains naming nothing: %1</source>
         <translation>未对应任何对象的增益：%1</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="679" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="727" />
         <source>Did you mean %1 for %2?</source>
         <translation>%2 是否指 %1？</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="697" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="745" />
         <source>Take</source>
         <translation>表演</translation>
     </message>
@@ -3683,47 +3728,52 @@ Navigation: Alt+left or middle drag orbits, Alt+middle or Shift+middle pans, the
     </message>
     <message>
         <location filename="../widgets/docks/transfer_docks.cpp" line="575" />
-        <source>The fit is missing or stale: Fit in the Correspondence panel first</source>
-        <translation>拟合缺失或已过期：请先在对应关系面板中拟合</translation>
+        <source>The fit is missing or stale: Fit in the Fit panel first</source>
+        <translation>拟合缺失或已过期：请先在拟合面板中拟合</translation>
     </message>
     <message>
         <location filename="../widgets/docks/transfer_docks.cpp" line="581" />
+        <source>The template has no expressions (blend shapes) to transfer: add some in the Expressions panel, or import a template that has them</source>
+        <translation>模板没有可传递的表情（混合形状）：请在表情面板中添加，或导入带有表情的模板</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/transfer_docks.cpp" line="588" />
         <source>Transferring</source>
         <translation>正在迁移</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="611" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="618" />
         <source>Transferred %1 expressions</source>
         <translation>已迁移 %1 个表情</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="615" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="622" />
         <source>Transfer %1 expressions</source>
         <translation>迁移 %1 个表情</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="632" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="639" />
         <source>Self-check: read back from the target, the result differs from the fitted template's by %1 % (eyes), %2 % (mouth), %3 % (rest) of the head's size on average, %4 % at most.</source>
         <translation>自检：从目标回读后，结果与拟合模板的结果平均相差头部尺寸的 %1 %（眼部）、%2 %（嘴部）、%3 %（其余），最大 %4 %。</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="639" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="646" />
         <source>Eyes open to %1 % and %2 % of the neutral (fitted template: %3 % and %4 %).</source>
         <translation>双眼张开到中性状态的 %1 % 和 %2 %（拟合模板：%3 % 和 %4 %）。</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="644" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="651" />
         <source>The lips pass through each other at %1 points.</source>
         <translation>嘴唇在 %1 个点处相互穿透。</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="660" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="667" />
         <source>%1: self-check, % of the head's size</source>
         <translation>%1：自检，头部尺寸的 %</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="662" />
-        <location filename="../widgets/docks/transfer_docks.cpp" line="674" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="669" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="681" />
         <source>%1: motion</source>
         <translation>%1：运动</translation>
     </message>

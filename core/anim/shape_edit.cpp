@@ -215,3 +215,35 @@ MatrixX3d shapePositions(const MeshPart& mesh, const Eigen::VectorXd& weights) {
 }
 
 }  // namespace mien
+
+namespace mien {
+
+std::vector<MorphTarget> shapesFromFile(const MeshPart& head, const Scene& file, const std::string& name) {
+  if (file.meshes.empty()) throw InvalidInput("'" + name + "' holds no mesh");
+  const MeshPart& m = file.meshes.front();
+  if (m.vertexCount() != head.vertexCount())
+    throw InvalidInput("'" + name + "' has " + std::to_string(m.vertexCount()) + " vertices where the head has " +
+                       std::to_string(head.vertexCount()) + ": a shape file must be the head's mesh in another pose");
+  const double size =
+      head.positions.rows() > 0 ? (head.positions.colwise().maxCoeff() - head.positions.colwise().minCoeff()).norm() : 0.0;
+  auto check = [&](const MatrixX3d& d, const std::string& shape) {
+    if (!d.allFinite()) throw InvalidInput("'" + shape + "' moves vertices by values that are not finite");
+    const double largest = d.rows() > 0 ? d.rowwise().norm().maxCoeff() : 0.0;
+    if (largest > 0.5 * size)
+      throw InvalidInput("'" + shape +
+                         "' moves a vertex by more than half the head's size: another head, or a file in other units");
+    return largest;
+  };
+  std::vector<MorphTarget> out;
+  const MatrixX3d pose = m.positions - head.positions;
+  if (check(pose, name) > 1e-9 * std::max(size, 1e-30)) out.push_back({name, pose});
+  for (const MorphTarget& t : m.morphTargets) {
+    if (t.deltas.rows() != head.vertexCount()) continue;
+    check(t.deltas, t.name);
+    out.push_back(t);
+  }
+  if (out.empty()) throw InvalidInput("'" + name + "' is the head at rest and has no blend shapes: nothing to add");
+  return out;
+}
+
+}  // namespace mien

@@ -35,6 +35,14 @@ struct SplitResult {
 /// The weight of the left half at each vertex (#V, 0 .. 1), as splitShape uses it.
 [[nodiscard]] Eigen::VectorXd leftWeights(const MatrixX3d& V, const SplitOptions& options = {});
 
+/// The shapes a file gives a head: `file` is the head's mesh in another pose (an expression sculpted
+/// or scanned elsewhere, one file per expression as ICT-FaceKit ships them), or the head with blend
+/// shapes of its own. Its first mesh must have the head's vertex count; its blend shapes are taken as
+/// they are, and a pose that differs from the head becomes the shape `name` (its offsets from `head`).
+/// \throws InvalidInput for a file without a mesh, another vertex count, non-finite offsets, offsets
+///         larger than half the head's size (another head, or other units), or nothing that moves
+[[nodiscard]] std::vector<MorphTarget> shapesFromFile(const MeshPart& head, const Scene& file, const std::string& name);
+
 /// The name of a shape's mirror: `_L` <-> `_R`, `Left` <-> `Right` at the end of the name (ARKit and
 /// Live Link spellings); a name with no side gets `_mirror`.
 [[nodiscard]] std::string mirroredName(const std::string& name);

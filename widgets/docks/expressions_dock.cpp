@@ -6,6 +6,7 @@
 #include "core/anim/shape_edit.h"
 #include "core/base/errors.h"
 #include "core/io/performance_io.h"
+#include "core/io/scene_io.h"
 #include "core/rig/skinning.h"
 #include "core/transfer/expression_clip.h"
 #include "widgets/docks/dock_support.h"
@@ -16,6 +17,7 @@
 #include "widgets/viewport/split_view.h"
 #include "widgets/viewport/viewport.h"
 
+#include <QApplication>
 #include <QCheckBox>
 #include <QComboBox>
 #include <QFileDialog>
@@ -101,6 +103,10 @@ ExpressionsDock::ExpressionsDock(Document* doc, SplitView* views, Timeline* time
   listButtons->addWidget(m_add, 0, 0);
   listButtons->addWidget(m_arkit, 0, 1);
   listButtons->addWidget(m_duplicate, 0, 2);
+  m_fromFiles =
+      button(tr("From Files..."), tr("Add shapes from mesh files: the head in other poses (one file per expression, "
+                                     "as ICT-FaceKit ships them, named after the file), or another scene's blend shapes"));
+  listButtons->addWidget(m_fromFiles, 0, 3);
   listButtons->addWidget(m_remove, 1, 0);
   listButtons->addWidget(m_up, 1, 1);
   listButtons->addWidget(m_down, 1, 2);
@@ -159,6 +165,13 @@ ExpressionsDock::ExpressionsDock(Document* doc, SplitView* views, Timeline* time
 
   connect(m_add, &QPushButton::clicked, this, &ExpressionsDock::addShape);
   connect(m_arkit, &QPushButton::clicked, this, &ExpressionsDock::addArkitShapes);
+  connect(m_fromFiles, &QPushButton::clicked, this, [this] {
+    QStringList patterns;
+    for (const std::string& e : importFormats()) patterns << QStringLiteral("*.") + QString::fromStdString(e);
+    const QStringList paths = QFileDialog::getOpenFileNames(this, tr("Add shapes from files"), QString(),
+                                                            tr("Meshes and scenes (%1)").arg(patterns.join(QLatin1Char(' '))));
+    if (!paths.isEmpty()) addShapesFromFiles(paths);
+  });
   connect(m_duplicate, &QPushButton::clicked, this, &ExpressionsDock::duplicateCurrent);
   connect(m_remove, &QPushButton::clicked, this, &ExpressionsDock::removeCurrent);
   connect(m_up, &QPushButton::clicked, this, [this] { moveCurrent(-1); });
@@ -341,6 +354,41 @@ void ExpressionsDock::addShape() {
   const int row = static_cast<int>(next.meshes[0].morphTargets.size()) - 1;
   commit(std::move(next), tr("Add shape %1").arg(QString::fromStdString(name)));
   setCurrent(row);
+}
+
+int ExpressionsDock::addShapesFromFiles(const QStringList& paths) {
+  const SourceMesh* h = head();
+  if (!h) {
+    m_status->setText(tr("Open a head first"));
+    return 0;
+  }
+  QApplication::setOverrideCursor(Qt::WaitCursor);
+  std::vector<MorphTarget> added;
+  QStringList refused;
+  for (const QString& path : paths) {
+    try {
+      const Scene file = importScene(path.toStdString()).scene;
+      for (MorphTarget& t : shapesFromFile(h->scene->meshes[0], file, QFileInfo(path).completeBaseName().toStdString())) {
+        std::erase_if(added, [&](const MorphTarget& a) { return a.name == t.name; });  // the last file of a name wins
+        added.push_back(std::move(t));
+      }
+    } catch (const Error& e) {
+      refused << tr("%1: %2").arg(QFileInfo(path).fileName(), QString::fromStdString(e.what()));
+    }
+  }
+  QApplication::restoreOverrideCursor();
+  QString text = tr("%n shape(s) added", nullptr, static_cast<int>(added.size()));
+  if (!refused.isEmpty()) text += QLatin1Char('\n') + tr("Refused:") + QLatin1Char('\n') + refused.join(QLatin1Char('\n'));
+  if (!added.empty()) {
+    Scene next = *h->scene;
+    const int count = static_cast<int>(added.size());
+    setMorphTargets(next, 0, std::move(added));
+    commit(std::move(next), tr("Add %n shape(s) from files", nullptr, count));
+    m_status->setText(text);
+    return count;
+  }
+  m_status->setText(text);
+  return 0;
 }
 
 void ExpressionsDock::addArkitShapes() {

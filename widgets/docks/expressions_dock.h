@@ -2,7 +2,8 @@
 /// \file The Expressions panel: the blend shapes of the head in the template view, authored and driven.
 ///
 /// - The list: every shape with a weight slider (the view shows the mix live); Add, ARKit-52 (adds the
-///   ARKit shapes the head lacks, empty, to sculpt), Duplicate, Delete, Move Up/Down, and renaming in
+///   ARKit shapes the head lacks, empty, to sculpt), From Files (the head in other poses, one file per
+///   expression, or another scene's blend shapes), Duplicate, Delete, Move Up/Down, and renaming in
 ///   place. Corrective shapes show their drivers and follow them (their slider is the product).
 /// - Sculpt (S): the view's sculpt tool; dragging the head reshapes the current shape by biharmonic
 ///   handle deformation within the radius (core/anim/handle_deform.h), mirrored to the other side when
@@ -60,6 +61,10 @@ class ExpressionsDock : public QDockWidget {
 
   void addShape();
   void addArkitShapes();
+  /// Adds the shapes of mesh files (shapesFromFile: the head in another pose, named after the file,
+  /// or another scene's blend shapes), one undo step for all; a shape of a name the head has replaces
+  /// it. \return how many shapes were added; status() lists the files refused and why.
+  int addShapesFromFiles(const QStringList& paths);
   void duplicateCurrent();
   void removeCurrent();
   void moveCurrent(int by);
@@ -104,6 +109,7 @@ class ExpressionsDock : public QDockWidget {
   SculptTool* m_sculpt;
   QLabel* m_headLabel = nullptr;
   QTableWidget* m_list = nullptr;
+  QPushButton* m_fromFiles = nullptr;
   QPushButton *m_add = nullptr, *m_arkit = nullptr, *m_duplicate = nullptr, *m_remove = nullptr, *m_up = nullptr,
               *m_down = nullptr;
   QPushButton *m_sculptButton = nullptr, *m_split = nullptr, *m_mirror = nullptr, *m_corrective = nullptr;

@@ -572,7 +572,14 @@ void TransferDock::refresh() {
 void TransferDock::transferAll() {
   const Project p = m_doc->project();
   if (!p.fitIsCurrent()) {
-    m_status->setText(tr("The fit is missing or stale: Fit in the Correspondence panel first"));
+    m_status->setText(tr("The fit is missing or stale: Fit in the Fit panel first"));
+    emit transferred(false);
+    return;
+  }
+  if (p.fit.templateScene->meshes.empty() || p.fit.templateScene->meshes.front().morphTargets.empty()) {
+    m_status->setText(
+        tr("The template has no expressions (blend shapes) to transfer: add some in the Expressions panel, "
+           "or import a template that has them"));
     emit transferred(false);
     return;
   }

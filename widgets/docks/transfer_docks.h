@@ -109,6 +109,7 @@ class TransferDock : public QDockWidget {
   void setPlaying(bool on);
   [[nodiscard]] bool playing() const;
   [[nodiscard]] QPushButton* playButton() const { return m_play; }
+  [[nodiscard]] QLabel* status() const { return m_status; }
   [[nodiscard]] QSlider* weightSlider() const { return m_weight; }
 
  signals:

@@ -216,3 +216,57 @@ TEST(ShapeList, RemoveMoveAndRenameKeepClipsAndRulesConsistent) {
 
 }  // namespace
 }  // namespace mien
+
+namespace mien {
+
+TEST(ShapesFromFile, APoseBecomesAShapeAndAFilesOwnShapesComeAsTheyAre) {
+  SampleHeadOptions o;
+  o.rig = false;
+  const MeshPart head = makeSampleHead(o).scene.meshes[0];
+  // ICT's way: the head in another pose, one file per expression.
+  Scene pose;
+  pose.meshes.push_back(head);
+  pose.meshes[0].morphTargets.clear();
+  pose.meshes[0].positions += head.morphTargets[0].deltas;
+  const std::vector<MorphTarget> one = shapesFromFile(head, pose, "jawOpen_scan");
+  ASSERT_EQ(one.size(), 1u);
+  EXPECT_EQ(one[0].name, "jawOpen_scan");
+  EXPECT_LT((one[0].deltas - head.morphTargets[0].deltas).cwiseAbs().maxCoeff(), 1e-12);
+  // Another scene of the head with blend shapes: its shapes, as they are.
+  Scene rest;
+  rest.meshes.push_back(head);
+  const std::vector<MorphTarget> all = shapesFromFile(head, rest, "other");
+  ASSERT_EQ(all.size(), head.morphTargets.size());
+  EXPECT_EQ(all[1].name, head.morphTargets[1].name);
+}
+
+TEST(ShapesFromFile, WhatCannotBeAShapeIsRefusedWithTheReason) {
+  SampleHeadOptions o;
+  o.rig = false;
+  o.expressions = false;
+  const MeshPart head = makeSampleHead(o).scene.meshes[0];
+  auto refused = [&](const Scene& s, const char* why) {
+    try {
+      (void)shapesFromFile(head, s, "f");
+      ADD_FAILURE() << "accepted: " << why;
+    } catch (const InvalidInput& e) {
+      EXPECT_NE(std::string(e.what()).find(why), std::string::npos) << e.what();
+    }
+  };
+  refused(Scene{}, "no mesh");
+  Scene other;
+  o.tessellation = SampleTessellation::Target;
+  other.meshes.push_back(makeSampleHead(o).scene.meshes[0]);
+  refused(other, "vertices where the head has");
+  Scene same;
+  same.meshes.push_back(head);
+  refused(same, "nothing to add");
+  Scene metres = same;
+  metres.meshes[0].positions *= 100.0;  // the head in other units
+  refused(metres, "other units");
+  Scene nan = same;
+  nan.meshes[0].positions(3, 1) = std::nan("");
+  refused(nan, "not finite");
+}
+
+}  // namespace mien

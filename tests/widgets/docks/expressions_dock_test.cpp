@@ -6,8 +6,10 @@
 
 #include "core/anim/shape_edit.h"
 #include "core/io/performance_io.h"
+#include "core/io/scene_io.h"
 #include "core/project/project_file.h"
 #include "core/rig/skinning.h"
+#include "core/sample/sample_head.h"
 #include "core/sample/sample_performance.h"
 #include "tests/support/temp_dir.h"
 #include "tests/widgets/widget_test_support.h"
@@ -262,6 +264,50 @@ TEST(ExpressionsDock, LoadsATakePlaysItAndKeepsItInTheProject) {
   bool found = false;
   for (const Animation& a : back.find("template")->scene->animations) found = found || a.name == "performance";
   EXPECT_TRUE(found);
+}
+
+}  // namespace mien::widgets
+
+namespace mien::widgets {
+
+TEST(ExpressionsDock, ShapesComeFromFilesOfTheHeadInOtherPoses) {
+  MainWindow w;
+  ExpressionsDock* dock = showPanel(w);
+  ASSERT_NE(dock, nullptr);
+  Document* doc = w.document();
+  const MeshPart head = templateHead(doc);
+  const int before = static_cast<int>(head.morphTargets.size());
+  test::TempDir dir;
+  // As ICT-FaceKit ships its expressions: the head in a pose, one OBJ per expression.
+  Scene pose;
+  pose.meshes.push_back(head);
+  pose.meshes[0].morphTargets.clear();
+  pose.meshes[0].skin = {};
+  pose.meshes[0].positions += 0.5 * head.morphTargets[0].deltas;
+  exportScene(pose, dir.file("halfJaw.obj"));
+  // And a file that is not this head.
+  SampleHeadOptions o;
+  o.tessellation = SampleTessellation::Target;
+  exportScene(makeSampleHead(o).scene, dir.file("otherHead.obj"));
+  const int steps = doc->undoStack()->count();
+  EXPECT_EQ(dock->addShapesFromFiles(
+                {QString::fromStdString(dir.file("halfJaw.obj")), QString::fromStdString(dir.file("otherHead.obj"))}),
+            1);
+  EXPECT_EQ(doc->undoStack()->count(), steps + 1);  // one step for the whole batch
+  const int r = row(doc, "halfJaw");
+  ASSERT_GE(r, 0);
+  EXPECT_EQ(static_cast<int>(templateHead(doc).morphTargets.size()), before + 1);
+  EXPECT_LT(
+      (templateHead(doc).morphTargets[static_cast<size_t>(r)].deltas - 0.5 * head.morphTargets[0].deltas).cwiseAbs().maxCoeff(),
+      1e-4);
+  EXPECT_TRUE(dock->status()->text().contains("otherHead.obj")) << dock->status()->text().toStdString();
+  EXPECT_TRUE(dock->status()->text().contains("vertices")) << dock->status()->text().toStdString();
+  // Nothing usable: no step, the reason said.
+  EXPECT_EQ(dock->addShapesFromFiles({QString::fromStdString(dir.file("missing.obj"))}), 0);
+  EXPECT_EQ(doc->undoStack()->count(), steps + 1);
+  EXPECT_TRUE(dock->status()->text().contains("missing.obj"));
+  doc->undoStack()->undo();
+  EXPECT_EQ(row(doc, "halfJaw"), -1);
 }
 
 }  // namespace mien::widgets

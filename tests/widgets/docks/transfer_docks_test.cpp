@@ -314,3 +314,35 @@ TEST(CorrespondenceDock, TheDistanceMapIsInMillimetresOverTheFittedPartAndSurviv
 }
 
 }  // namespace mien::widgets
+
+namespace mien::widgets {
+
+TEST(TransferDock, ATemplateWithoutExpressionsIsToldSoAndNothingIsAdded) {
+  MainWindow w;
+  w.resize(1280, 720);
+  w.show();
+  ASSERT_TRUE(test::openSampleAndWait(w));
+  Project p = w.document()->project();
+  auto bare = std::make_shared<Scene>(*p.find("template")->scene);
+  for (MeshPart& m : bare->meshes) m.morphTargets.clear();
+  p.setMesh({"template", "", true, bare});
+  w.document()->reset(std::move(p), QString());
+  auto* correspondence = w.findChild<CorrespondenceDock*>();
+  QSignalSpy fitted(correspondence, &CorrespondenceDock::fitted);
+  correspondence->fit();
+  ASSERT_TRUE(fitted.wait(30000));
+  auto* transfer = w.findChild<TransferDock*>();
+  QSignalSpy done(transfer, &TransferDock::transferred);
+  const int steps = w.document()->undoStack()->count();
+  transfer->transferAll();
+  ASSERT_EQ(done.count(), 1);
+  EXPECT_FALSE(done.first().at(0).toBool());
+  EXPECT_TRUE(transfer->status()->text().contains("no expressions")) << transfer->status()->text().toStdString();
+  EXPECT_EQ(w.document()->undoStack()->count(), steps);
+  EXPECT_EQ(w.document()->project().find("result"), nullptr);
+  // Play has nothing to play either, and says so.
+  transfer->setPlaying(true);
+  EXPECT_FALSE(transfer->playing());
+}
+
+}  // namespace mien::widgets
