@@ -276,102 +276,102 @@
         <translation>Das ausgewählte Gelenk um die Achse der Szene drehen, in Grad (nur Vorschau)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="157" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="163" />
         <source>Save Pose as Shape</source>
         <translation>Pose als Form speichern</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="159" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="165" />
         <source>Keep the pose of the turn sliders as a blend shape of the rig (for the Expressions panel and export)</source>
         <translation>Die Pose der Drehregler als Blendshape des Rigs behalten (für das Ausdrücke-Fenster und den Export)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="164" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="170" />
         <source>The rig's clips: chew (seed Fig. 4.11-4.12), blink (Fig. 4.13), head turn (Fig. 4.8)</source>
         <translation>Die Clips des Rigs: Kauen (Vorlage Abb. 4.11-4.12), Blinzeln (Abb. 4.13), Kopfdrehung (Abb. 4.8)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="165" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="171" />
         <source>Play Clip</source>
         <translation>Clip abspielen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="167" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="173" />
         <source>Play the clip in the timeline (it loops; the timeline scrubs it)</source>
         <translation>Den Clip in der Zeitleiste abspielen (in Schleife; die Zeitleiste spult ihn)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="453" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="459" />
         <source>Select a joint and turn it first: the pose becomes the shape</source>
         <translation>Zuerst ein Gelenk wählen und drehen: die Pose wird die Form</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="460" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="466" />
         <source>The rig has no skinned mesh</source>
         <translation>Das Rig hat kein gebundenes Netz</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="474" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="480" />
         <source>Save pose as shape %1</source>
         <translation>Pose als Form %1 speichern</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="475" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="481" />
         <source>Saved the pose as the rig's shape %1</source>
         <translation>Pose als Form %1 des Rigs gespeichert</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="489" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="495" />
         <source>Rig clip %1</source>
         <translation>Rig-Clip %1</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="235" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="241" />
         <source>Open or import a head first</source>
         <translation>Zuerst einen Kopf öffnen oder importieren</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="251" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="257" />
         <source>Rigging</source>
         <translation>Riggen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="271" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="277" />
         <source>Rigged: %1 joints</source>
         <translation>Geriggt: %1 Gelenke</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="280" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="286" />
         <source>Auto-rig: %1 joints, %2 facial bones</source>
         <translation>Auto-Rig: %1 Gelenke, %2 Gesichtsknochen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="292" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="298" />
         <source>No rig yet: Auto-Rig places the bones on the mesh of the template view</source>
         <translation>Noch kein Rig: Auto-Rig setzt die Knochen auf das Netz der Vorlagenansicht</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="331" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="337" />
         <source>Rig: %1 joints (%2 facial), %3 clips</source>
         <translation>Rig: %1 Gelenke (%2 im Gesicht), %3 Clips</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="333" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="339" />
         <source>Note: %1</source>
         <translation>Hinweis: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="362" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="368" />
         <source>weight of %1</source>
         <translation>Gewicht von %1</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="409" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="415" />
         <source>Cannot place %1 facial bones: %2</source>
         <translation>%1 Gesichtsknochen lassen sich nicht platzieren: %2</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="418" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="424" />
         <source>%1 facial bones (preview): release the slider to rig</source>
         <translation>%1 Gesichtsknochen (Vorschau): Schieberegler loslassen, um zu riggen</translation>
     </message>
@@ -401,16 +401,6 @@
         <location filename="../widgets/docks/transfer_docks.cpp" line="131" />
         <source>Closest point</source>
         <translation>Nächster Flächenpunkt</translation>
-    </message>
-    <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="131" />
-        <source>Nearest vertex (seed)</source>
-        <translation>Nächster Punkt (Vorlage der Arbeit)</translation>
-    </message>
-    <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="132" />
-        <source>Closest point on the target surface, or the seed's nearest target vertex</source>
-        <translation>Nächster Punkt auf der Zieloberfläche oder der nächste Zielpunkt wie in der Arbeit</translation>
     </message>
     <message>
         <location filename="../widgets/docks/transfer_docks.cpp" line="133" />
@@ -468,6 +458,16 @@
         <location filename="../widgets/docks/transfer_docks.cpp" line="250" />
         <source>Fit</source>
         <translation>Anpassen</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/transfer_docks.cpp" line="131" />
+        <source>Nearest vertex</source>
+        <translation>Nächster Punkt</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/transfer_docks.cpp" line="132" />
+        <source>Closest point on the target surface, or the nearest target vertex (the seed's mapping)</source>
+        <translation>Nächster Punkt der Zielfläche oder der nächste Zielpunkt (die Zuordnung der Dissertation)</translation>
     </message>
     <message>
         <location filename="../widgets/docks/transfer_docks.cpp" line="145" />
@@ -790,8 +790,8 @@ Veraltet: seitdem hat sich ein Netz, eine Landmarke, die Maske oder eine Nadel g
     <name>mien::widgets::DetailDock</name>
     <message>
         <location filename="../widgets/docks/detail_dock.cpp" line="48" />
-        <location filename="../widgets/docks/detail_dock.cpp" line="299" />
-        <location filename="../widgets/docks/detail_dock.cpp" line="548" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="351" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="600" />
         <source>Detail</source>
         <translation>Detail</translation>
     </message>
@@ -937,21 +937,6 @@ Veraltet: seitdem hat sich ein Netz, eine Landmarke, die Maske oder eine Nadel g
         <translation>Eine Formel in x, y, t, alpha, beta, gamma (muparser-Syntax); Eingabe wendet sie an</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="100" />
-        <source>The pattern's alpha</source>
-        <translation>Alpha des Musters</translation>
-    </message>
-    <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="101" />
-        <source>The pattern's beta</source>
-        <translation>Beta des Musters</translation>
-    </message>
-    <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="102" />
-        <source>The pattern's gamma</source>
-        <translation>Gamma des Musters</translation>
-    </message>
-    <message>
         <location filename="../widgets/docks/detail_dock.cpp" line="103" />
         <source>How many of the function's units span the region</source>
         <translation>Wie viele Einheiten der Funktion den Bereich überspannen</translation>
@@ -960,21 +945,6 @@ Veraltet: seitdem hat sich ein Netz, eine Landmarke, die Maske oder eine Nadel g
         <location filename="../widgets/docks/detail_dock.cpp" line="104" />
         <source>Peak offset in thousandths of the mesh's size; negative sinks</source>
         <translation>Größte Verschiebung in Tausendsteln der Netzgröße; negativ senkt ab</translation>
-    </message>
-    <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="105" />
-        <source>Alpha</source>
-        <translation>Alpha</translation>
-    </message>
-    <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="106" />
-        <source>Beta</source>
-        <translation>Beta</translation>
-    </message>
-    <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="107" />
-        <source>Gamma</source>
-        <translation>Gamma</translation>
     </message>
     <message>
         <location filename="../widgets/docks/detail_dock.cpp" line="108" />
@@ -1002,6 +972,21 @@ Veraltet: seitdem hat sich ein Netz, eine Landmarke, die Maske oder eine Nadel g
         <location filename="../widgets/docks/detail_dock.cpp" line="111" />
         <source>Down</source>
         <translation>Nach unten</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="105" />
+        <source>Shape α</source>
+        <translation>Form α</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="106" />
+        <source>Shape β</source>
+        <translation>Form β</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="107" />
+        <source>Shape γ</source>
+        <translation>Form γ</translation>
     </message>
     <message>
         <location filename="../widgets/docks/detail_dock.cpp" line="111" />
@@ -1104,129 +1089,201 @@ Veraltet: seitdem hat sich ein Netz, eine Landmarke, die Maske oder eine Nadel g
         <translation>Backen</translation>
     </message>
     <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="243" />
+        <source>how sharp the folds stand</source>
+        <translation>wie scharf die Falten stehen</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="244" />
+        <source>how many folds cross the brow</source>
+        <translation>wie viele Falten die Stirn kreuzen</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="248" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="254" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="259" />
+        <source>a multiplier (one knob with the amplitude)</source>
+        <translation>ein Faktor (ein Regler mit der Amplitude)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="249" />
+        <source>how fast a line fades beside it (negative: a ridge)</source>
+        <translation>wie schnell eine Linie daneben abklingt (negativ: ein Grat)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="250" />
+        <source>how many lines fan out</source>
+        <translation>wie viele Linien sich auffächern</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="255" />
+        <source>how close the rings are</source>
+        <translation>wie dicht die Ringe liegen</translation>
+    </message>
+    <message>
         <location filename="../widgets/docks/detail_dock.cpp" line="260" />
+        <source>how wide the cross of the frown is at rest</source>
+        <translation>wie breit das Kreuz der Stirnfalte in Ruhe ist</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="267" />
+        <source>how fast the bumps move across</source>
+        <translation>wie schnell die Beulen quer wandern</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="268" />
+        <source>how fast the bumps move up</source>
+        <translation>wie schnell die Beulen hinauf wandern</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="269" />
+        <source>how sharp the bumps are</source>
+        <translation>wie scharf die Beulen sind</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="272" />
+        <source>your formula</source>
+        <translation>Ihrer Formel</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="273" />
+        <source>the formula's own parameter</source>
+        <translation>ein Parameter der eigenen Formel</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="277" />
+        <source>%1 does not appear in %2</source>
+        <translation>%1 kommt in %2 nicht vor</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="277" />
+        <source>%1: %2, in %3</source>
+        <translation>%1: %2, in %3</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="312" />
         <source>Select at least 3 vertices of the template view's head first (Select Vertices or Brush Select)</source>
         <translation>Zuerst mindestens 3 Vertices des Kopfes in der Vorlagenansicht wählen (Vertices wählen oder Pinselauswahl)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="274" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="326" />
         <source>Add detail region</source>
         <translation>Detailbereich hinzufügen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="282" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="334" />
         <source>Open a head first</source>
         <translation>Zuerst einen Kopf öffnen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="290" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="342" />
         <source>Load detail regions</source>
         <translation>Detailbereiche laden</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="316" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="368" />
         <source>Grow detail region</source>
         <translation>Detailbereich erweitern</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="316" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="368" />
         <source>Shrink detail region</source>
         <translation>Detailbereich verkleinern</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="337" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="389" />
         <source>Mirror detail region</source>
         <translation>Detailbereich spiegeln</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="346" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="398" />
         <source>Remove detail region</source>
         <translation>Detailbereich entfernen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="384" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="436" />
         <source>Add detail pattern</source>
         <translation>Detailmuster hinzufügen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="396" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="448" />
         <source>A region keeps at least one pattern: untick it to leave it out, or remove the region</source>
         <translation>Eine Region behält mindestens ein Muster: Haken entfernen, um es auszulassen, oder die Region entfernen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="400" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="452" />
         <source>Remove detail pattern</source>
         <translation>Detailmuster entfernen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="413" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="465" />
         <source>Reorder detail patterns</source>
         <translation>Detailmuster umordnen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="425" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="477" />
         <source>Enable detail pattern</source>
         <translation>Detailmuster einschalten</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="425" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="477" />
         <source>Disable detail pattern</source>
         <translation>Detailmuster ausschalten</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="492" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="544" />
         <source>Not applied: %1</source>
         <translation>Nicht angewendet: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="495" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="547" />
         <source>Edit detail pattern</source>
         <translation>Detailmuster bearbeiten</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="510" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="562" />
         <source>%1: %2, %3 vertices</source>
         <translation>%1: %2, %3 Vertices</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="512" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="564" />
         <source>no pattern on</source>
         <translation>kein Muster an</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="525" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="577" />
         <source>Ramp (up, hold, down)</source>
         <translation>Rampe (auf, halten, ab)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="528" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="580" />
         <source>Blend shape %1</source>
         <translation>Blendshape %1</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="530" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="582" />
         <source>Joint %1</source>
         <translation>Gelenk %1</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="537" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="589" />
         <source>The saved regions do not fit the template view's mesh</source>
         <translation>Die gespeicherten Bereiche passen nicht zum Netz der Vorlagenansicht</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="538" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="590" />
         <source>No regions: select vertices, then Add From Selection</source>
         <translation>Keine Bereiche: Vertices wählen, dann Aus Auswahl hinzufügen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="547" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="599" />
         <source>%1 regions</source>
         <translation>%1 Bereiche</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="380" />
-        <location filename="../widgets/docks/detail_dock.cpp" line="661" />
-        <location filename="../widgets/docks/detail_dock.cpp" line="703" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="432" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="713" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="755" />
         <source>Add a region first</source>
         <translation>Zuerst einen Bereich hinzufügen</translation>
     </message>
@@ -1266,52 +1323,52 @@ Veraltet: seitdem hat sich ein Netz, eine Landmarke, die Maske oder eine Nadel g
         <translation>Bilder (*.png *.exr)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="648" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="700" />
         <source>Move pattern layer</source>
         <translation>Musterebene verschieben</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="649" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="701" />
         <source>Turn pattern layer</source>
         <translation>Musterebene drehen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="650" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="702" />
         <source>Scale pattern layer</source>
         <translation>Musterebene skalieren</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="668" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="720" />
         <source>Detail maps are written as .png or .exr</source>
         <translation>Detail-Maps werden als .png oder .exr geschrieben</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="682" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="734" />
         <source>Baking detail maps</source>
         <translation>Detail-Maps werden gebacken</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="687" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="739" />
         <source>Wrote %1 and %2 (%3 texels square; the displacement's full scale is %4 units)</source>
         <translation>%1 und %2 geschrieben (%3 Texel im Quadrat; voller Ausschlag der Verschiebung: %4 Einheiten)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="713" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="765" />
         <source>Baking detail</source>
         <translation>Details werden gebacken</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="718" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="770" />
         <source>Baked %1 frames</source>
         <translation>%1 Bilder gebacken</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="721" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="773" />
         <source>Bake detail: %1 frames</source>
         <translation>Details backen: %1 Bilder</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="723" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="775" />
         <source>Baked %1 frames; %2 vertices added by subdivision. Export the mesh Detail.</source>
         <translation>%1 Bilder gebacken; %2 Vertices durch Unterteilung hinzugefügt. Das Netz Detail exportieren.</translation>
     </message>
@@ -3208,16 +3265,6 @@ Navigation: Alt+links oder mittlere Maustaste ziehen dreht, Alt+Mitte oder Umsch
         <translation>Dicke des Wassers, in Hundertsteln der Kopfgröße</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="89" />
-        <source>s: the share of the path covered at the start (h = s + c t)</source>
-        <translation>s: der zu Beginn bedeckte Anteil des Pfads (h = s + c t)</translation>
-    </message>
-    <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="90" />
-        <source>c: the share of the path the water covers each second (h = s + c t)</source>
-        <translation>c: der Anteil des Pfads, den das Wasser je Sekunde bedeckt (h = s + c t)</translation>
-    </message>
-    <message>
         <location filename="../widgets/docks/tears_dock.cpp" line="91" />
         <source>Share of the top vertices raised at random, then smoothed by moving least squares</source>
         <translation>Anteil der oberen Vertices, die zufällig angehoben und dann mit Moving Least Squares geglättet werden</translation>
@@ -3243,16 +3290,6 @@ Navigation: Alt+links oder mittlere Maustaste ziehen dreht, Alt+Mitte oder Umsch
         <translation>Dicke (%)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="99" />
-        <source>Start cover s</source>
-        <translation>Anfangsbedeckung s</translation>
-    </message>
-    <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="100" />
-        <source>Speed c (1/s)</source>
-        <translation>Geschwindigkeit c (1/s)</translation>
-    </message>
-    <message>
         <location filename="../widgets/docks/tears_dock.cpp" line="101" />
         <source>Roughness (%)</source>
         <translation>Rauheit (%)</translation>
@@ -3268,24 +3305,9 @@ Navigation: Alt+links oder mittlere Maustaste ziehen dreht, Alt+Mitte oder Umsch
         <translation>Tropfen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="107" />
-        <source>alpha: the drop's width</source>
-        <translation>alpha: die Breite des Tropfens</translation>
-    </message>
-    <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="108" />
-        <source>beta: the drop's height</source>
-        <translation>beta: die Höhe des Tropfens</translation>
-    </message>
-    <message>
         <location filename="../widgets/docks/tears_dock.cpp" line="63" />
         <source>A drop that leaves the eye, runs down the face and falls from the jaw (seed section 3.3.1)</source>
         <translation>Ein Tropfen, der das Auge verlässt, das Gesicht hinabläuft und vom Kiefer fällt (Abschnitt 3.3.1 der Vorlage)</translation>
-    </message>
-    <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="109" />
-        <source>lambda: how fast it runs down and falls</source>
-        <translation>lambda: wie schnell er hinabläuft und fällt</translation>
     </message>
     <message>
         <location filename="../widgets/docks/tears_dock.cpp" line="110" />
@@ -3298,29 +3320,64 @@ Navigation: Alt+links oder mittlere Maustaste ziehen dreht, Alt+Mitte oder Umsch
         <translation>Die Zeit des Tropfens je Sekunde des Clips: wie schnell er sich dehnt und fällt</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="112" />
-        <source>Width alpha</source>
-        <translation>Breite alpha</translation>
-    </message>
-    <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="113" />
-        <source>Height beta</source>
-        <translation>Höhe beta</translation>
-    </message>
-    <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="114" />
-        <source>Fall lambda</source>
-        <translation>Fall lambda</translation>
-    </message>
-    <message>
         <location filename="../widgets/docks/tears_dock.cpp" line="115" />
         <source>Size (%)</source>
         <translation>Größe (%)</translation>
     </message>
     <message>
+        <location filename="../widgets/docks/tears_dock.cpp" line="89" />
+        <source>The share of the path the water covers at the start (the seed's s in h = s + c·t)</source>
+        <translation>Der Anteil des Pfades, den das Wasser zu Beginn bedeckt (s in h = s + c·t)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/tears_dock.cpp" line="90" />
+        <source>The share of the path the water covers each second (the seed's c in h = s + c·t)</source>
+        <translation>Der Anteil des Pfades, den das Wasser je Sekunde bedeckt (c in h = s + c·t)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/tears_dock.cpp" line="99" />
+        <source>Covered at start (share)</source>
+        <translation>Zu Beginn bedeckt (Anteil)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/tears_dock.cpp" line="100" />
+        <source>Speed (share/s)</source>
+        <translation>Geschwindigkeit (Anteil/s)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/tears_dock.cpp" line="107" />
+        <source>The drop's width (the seed's α)</source>
+        <translation>Die Breite des Tropfens (α der Dissertation)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/tears_dock.cpp" line="108" />
+        <source>The drop's height (the seed's β)</source>
+        <translation>Die Höhe des Tropfens (β der Dissertation)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/tears_dock.cpp" line="109" />
+        <source>How fast the drop runs down and falls (the seed's λ)</source>
+        <translation>Wie schnell der Tropfen herabläuft und fällt (λ der Dissertation)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/tears_dock.cpp" line="112" />
+        <source>Width</source>
+        <translation>Breite</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/tears_dock.cpp" line="113" />
+        <source>Height</source>
+        <translation>Höhe</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/tears_dock.cpp" line="114" />
+        <source>Fall speed</source>
+        <translation>Fallgeschwindigkeit</translation>
+    </message>
+    <message>
         <location filename="../widgets/docks/tears_dock.cpp" line="116" />
-        <source>Rate</source>
-        <translation>Rate</translation>
+        <source>Rate (×)</source>
+        <translation>Tempo (×)</translation>
     </message>
     <message>
         <location filename="../widgets/docks/tears_dock.cpp" line="121" />
@@ -3627,19 +3684,19 @@ Navigation: Alt+links oder mittlere Maustaste ziehen dreht, Alt+Mitte oder Umsch
         <translation>Übertragung</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="452" />
-        <source>Delta (seed)</source>
-        <translation>Versatz (wie in der Arbeit)</translation>
-    </message>
-    <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="452" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="451" />
         <source>Deformation transfer</source>
         <translation>Deformationsübertragung</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="453" />
-        <source>Delta: the template's offsets, turned and scaled locally. Deformation transfer: its triangles' deformations</source>
-        <translation>Versatz: die Versätze der Vorlage, lokal gedreht und skaliert. Deformationsübertragung: die Verformungen ihrer Dreiecke</translation>
+        <location filename="../widgets/docks/transfer_docks.cpp" line="451" />
+        <source>Offsets</source>
+        <translation>Versätze</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/transfer_docks.cpp" line="452" />
+        <source>Offsets: the template's vertex offsets, turned and scaled locally (the seed's delta method). Deformation transfer: its triangles' deformations</source>
+        <translation>Versätze: die Punktversätze der Vorlage, örtlich gedreht und skaliert (die Delta-Methode der Dissertation). Deformationsübertragung: die Verformungen ihrer Dreiecke</translation>
     </message>
     <message>
         <location filename="../widgets/docks/transfer_docks.cpp" line="454" />
@@ -3668,7 +3725,7 @@ Navigation: Alt+links oder mittlere Maustaste ziehen dreht, Alt+Mitte oder Umsch
     </message>
     <message>
         <location filename="../widgets/docks/transfer_docks.cpp" line="466" />
-        <location filename="../widgets/docks/transfer_docks.cpp" line="549" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="554" />
         <source>Play</source>
         <translation>Abspielen</translation>
     </message>
@@ -3678,104 +3735,104 @@ Navigation: Alt+links oder mittlere Maustaste ziehen dreht, Alt+Mitte oder Umsch
         <translation>Den gewählten Ausdruck auf der Zeitleiste abspielen, neutral bis voll und zurück in 2 s (dort Leertaste); Stopp kehrt zum Gewicht des Schiebers zurück</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="474" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="479" />
         <source>Colour by motion</source>
         <translation>Nach Bewegung einfärben</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="475" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="480" />
         <source>Colour both meshes by how far each vertex moves in the selected expression</source>
         <translation>Beide Netze danach einfärben, wie weit sich jeder Punkt im gewählten Ausdruck bewegt</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="477" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="482" />
         <source>Colour the template by the self-check</source>
         <translation>Die Vorlage nach der Selbstprüfung einfärben</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="479" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="484" />
         <source>Colour the template by how far the target's result, read back onto the fitted template, differs from the fitted template's own (% of the head's size): where the read-out lost motion</source>
         <translation>Die Vorlage danach einfärben, wie weit das Ergebnis des Ziels, auf die angepasste Vorlage zurückgelesen, von dem der angepassten Vorlage abweicht (% der Kopfgröße): wo das Auslesen Bewegung verlor</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="484" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="489" />
         <source>The self-check of the selected expression: no ground truth needed</source>
         <translation>Die Selbstprüfung des gewählten Ausdrucks: ohne Referenz</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="494" />
-        <location filename="../widgets/docks/transfer_docks.cpp" line="538" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="499" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="543" />
         <source>Transfer: %1</source>
         <translation>Übertragung: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="529" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="534" />
         <source>Nothing to play: the template has no expressions</source>
         <translation>Nichts abzuspielen: die Vorlage hat keine Ausdrücke</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="536" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="541" />
         <source>Stop</source>
         <translation>Stopp</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="567" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="572" />
         <source>Result: %1 expressions on the target (export it with File &gt; Export, mesh Result)</source>
         <translation>Ergebnis: %1 Ausdrücke auf dem Ziel (Export über Datei &gt; Exportieren, Netz Ergebnis)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="569" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="574" />
         <source>Fit first, then transfer the expressions</source>
         <translation>Zuerst anpassen, dann die Ausdrücke übertragen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="575" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="580" />
         <source>The fit is missing or stale: Fit in the Fit panel first</source>
         <translation>Die Anpassung fehlt oder ist veraltet: zuerst im Bereich Anpassung anpassen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="581" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="586" />
         <source>The template has no expressions (blend shapes) to transfer: add some in the Expressions panel, or import a template that has them</source>
         <translation>Die Vorlage hat keine Ausdrücke (Blendshapes) zum Übertragen: im Bereich Ausdrücke welche hinzufügen oder eine Vorlage mit Ausdrücken importieren</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="588" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="593" />
         <source>Transferring</source>
         <translation>Übertrage</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="618" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="623" />
         <source>Transferred %1 expressions</source>
         <translation>%1 Ausdrücke übertragen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="622" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="627" />
         <source>Transfer %1 expressions</source>
         <translation>%1 Ausdrücke übertragen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="639" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="644" />
         <source>Self-check: read back from the target, the result differs from the fitted template's by %1 % (eyes), %2 % (mouth), %3 % (rest) of the head's size on average, %4 % at most.</source>
         <translation>Selbstprüfung: vom Ziel zurückgelesen weicht das Ergebnis von dem der angepassten Vorlage im Mittel um %1 % (Augen), %2 % (Mund), %3 % (Rest) der Kopfgröße ab, höchstens um %4 %.</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="646" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="651" />
         <source>Eyes open to %1 % and %2 % of the neutral (fitted template: %3 % and %4 %).</source>
         <translation>Die Augen öffnen sich zu %1 % und %2 % des neutralen Zustands (angepasste Vorlage: %3 % und %4 %).</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="651" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="656" />
         <source>The lips pass through each other at %1 points.</source>
         <translation>Die Lippen durchdringen einander an %1 Punkten.</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="667" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="672" />
         <source>%1: self-check, % of the head's size</source>
         <translation>%1: Selbstprüfung, % der Kopfgröße</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="669" />
-        <location filename="../widgets/docks/transfer_docks.cpp" line="681" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="674" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="686" />
         <source>%1: motion</source>
         <translation>%1: Bewegung</translation>
     </message>

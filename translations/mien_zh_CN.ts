@@ -276,102 +276,102 @@
         <translation>绕场景坐标轴旋转所选关节，单位为度（仅预览）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="157" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="163" />
         <source>Save Pose as Shape</source>
         <translation>将姿势保存为形状</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="159" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="165" />
         <source>Keep the pose of the turn sliders as a blend shape of the rig (for the Expressions panel and export)</source>
         <translation>将旋转滑块的姿势保存为绑定的混合形状（用于表情面板和导出）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="164" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="170" />
         <source>The rig's clips: chew (seed Fig. 4.11-4.12), blink (Fig. 4.13), head turn (Fig. 4.8)</source>
         <translation>绑定的动画片段：咀嚼（原文图 4.11-4.12）、眨眼（图 4.13）、转头（图 4.8）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="165" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="171" />
         <source>Play Clip</source>
         <translation>播放片段</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="167" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="173" />
         <source>Play the clip in the timeline (it loops; the timeline scrubs it)</source>
         <translation>在时间轴中播放片段（循环；可用时间轴拖动）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="453" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="459" />
         <source>Select a joint and turn it first: the pose becomes the shape</source>
         <translation>请先选择并旋转一个关节：该姿势将成为形状</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="460" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="466" />
         <source>The rig has no skinned mesh</source>
         <translation>绑定没有蒙皮网格</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="474" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="480" />
         <source>Save pose as shape %1</source>
         <translation>将姿势保存为形状 %1</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="475" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="481" />
         <source>Saved the pose as the rig's shape %1</source>
         <translation>已将姿势保存为绑定的形状 %1</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="489" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="495" />
         <source>Rig clip %1</source>
         <translation>绑定片段 %1</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="235" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="241" />
         <source>Open or import a head first</source>
         <translation>请先打开或导入头部模型</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="251" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="257" />
         <source>Rigging</source>
         <translation>正在绑定</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="271" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="277" />
         <source>Rigged: %1 joints</source>
         <translation>已绑定：%1 个关节</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="280" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="286" />
         <source>Auto-rig: %1 joints, %2 facial bones</source>
         <translation>自动绑定：%1 个关节，%2 根面部骨骼</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="292" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="298" />
         <source>No rig yet: Auto-Rig places the bones on the mesh of the template view</source>
         <translation>尚无绑定：自动绑定会在模板视图的网格上放置骨骼</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="331" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="337" />
         <source>Rig: %1 joints (%2 facial), %3 clips</source>
         <translation>绑定：%1 个关节（%2 个面部），%3 个片段</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="333" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="339" />
         <source>Note: %1</source>
         <translation>注意：%1</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="362" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="368" />
         <source>weight of %1</source>
         <translation>%1 的权重</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="409" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="415" />
         <source>Cannot place %1 facial bones: %2</source>
         <translation>无法放置 %1 根面部骨骼：%2</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="418" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="424" />
         <source>%1 facial bones (preview): release the slider to rig</source>
         <translation>%1 根面部骨骼（预览）：松开滑块以绑定</translation>
     </message>
@@ -401,16 +401,6 @@
         <location filename="../widgets/docks/transfer_docks.cpp" line="131" />
         <source>Closest point</source>
         <translation>最近表面点</translation>
-    </message>
-    <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="131" />
-        <source>Nearest vertex (seed)</source>
-        <translation>最近顶点（论文方法）</translation>
-    </message>
-    <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="132" />
-        <source>Closest point on the target surface, or the seed's nearest target vertex</source>
-        <translation>目标表面上的最近点，或论文中的最近目标顶点</translation>
     </message>
     <message>
         <location filename="../widgets/docks/transfer_docks.cpp" line="133" />
@@ -468,6 +458,16 @@
         <location filename="../widgets/docks/transfer_docks.cpp" line="250" />
         <source>Fit</source>
         <translation>拟合</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/transfer_docks.cpp" line="131" />
+        <source>Nearest vertex</source>
+        <translation>最近顶点</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/transfer_docks.cpp" line="132" />
+        <source>Closest point on the target surface, or the nearest target vertex (the seed's mapping)</source>
+        <translation>目标表面上的最近点，或最近的目标顶点（原论文的映射）</translation>
     </message>
     <message>
         <location filename="../widgets/docks/transfer_docks.cpp" line="145" />
@@ -788,8 +788,8 @@ Stale: a mesh, a landmark, the mask or a pin changed since. Fit again.</source>
     <name>mien::widgets::DetailDock</name>
     <message>
         <location filename="../widgets/docks/detail_dock.cpp" line="48" />
-        <location filename="../widgets/docks/detail_dock.cpp" line="299" />
-        <location filename="../widgets/docks/detail_dock.cpp" line="548" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="351" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="600" />
         <source>Detail</source>
         <translation>细节</translation>
     </message>
@@ -935,21 +935,6 @@ Stale: a mesh, a landmark, the mask or a pin changed since. Fit again.</source>
         <translation>关于 x、y、t、alpha、beta、gamma 的公式（muparser 语法）；按回车应用</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="100" />
-        <source>The pattern's alpha</source>
-        <translation>图案的 alpha</translation>
-    </message>
-    <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="101" />
-        <source>The pattern's beta</source>
-        <translation>图案的 beta</translation>
-    </message>
-    <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="102" />
-        <source>The pattern's gamma</source>
-        <translation>图案的 gamma</translation>
-    </message>
-    <message>
         <location filename="../widgets/docks/detail_dock.cpp" line="103" />
         <source>How many of the function's units span the region</source>
         <translation>区域跨越函数的多少个单位</translation>
@@ -958,21 +943,6 @@ Stale: a mesh, a landmark, the mask or a pin changed since. Fit again.</source>
         <location filename="../widgets/docks/detail_dock.cpp" line="104" />
         <source>Peak offset in thousandths of the mesh's size; negative sinks</source>
         <translation>最大偏移，以网格尺寸的千分之一计；负值为下陷</translation>
-    </message>
-    <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="105" />
-        <source>Alpha</source>
-        <translation>Alpha</translation>
-    </message>
-    <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="106" />
-        <source>Beta</source>
-        <translation>Beta</translation>
-    </message>
-    <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="107" />
-        <source>Gamma</source>
-        <translation>Gamma</translation>
     </message>
     <message>
         <location filename="../widgets/docks/detail_dock.cpp" line="108" />
@@ -1000,6 +970,21 @@ Stale: a mesh, a landmark, the mask or a pin changed since. Fit again.</source>
         <location filename="../widgets/docks/detail_dock.cpp" line="111" />
         <source>Down</source>
         <translation>向下</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="105" />
+        <source>Shape α</source>
+        <translation>形状 α</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="106" />
+        <source>Shape β</source>
+        <translation>形状 β</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="107" />
+        <source>Shape γ</source>
+        <translation>形状 γ</translation>
     </message>
     <message>
         <location filename="../widgets/docks/detail_dock.cpp" line="111" />
@@ -1102,129 +1087,201 @@ Stale: a mesh, a landmark, the mask or a pin changed since. Fit again.</source>
         <translation>烘焙</translation>
     </message>
     <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="243" />
+        <source>how sharp the folds stand</source>
+        <translation>皱褶的尖锐程度</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="244" />
+        <source>how many folds cross the brow</source>
+        <translation>横过额头的皱褶数量</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="248" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="254" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="259" />
+        <source>a multiplier (one knob with the amplitude)</source>
+        <translation>乘数（与振幅一起调节）</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="249" />
+        <source>how fast a line fades beside it (negative: a ridge)</source>
+        <translation>线条两侧衰减的快慢（负值：脊）</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="250" />
+        <source>how many lines fan out</source>
+        <translation>呈扇形展开的线条数量</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="255" />
+        <source>how close the rings are</source>
+        <translation>环之间的疏密</translation>
+    </message>
+    <message>
         <location filename="../widgets/docks/detail_dock.cpp" line="260" />
+        <source>how wide the cross of the frown is at rest</source>
+        <translation>静止时皱眉交叉的宽度</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="267" />
+        <source>how fast the bumps move across</source>
+        <translation>凸起横向移动的快慢</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="268" />
+        <source>how fast the bumps move up</source>
+        <translation>凸起向上移动的快慢</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="269" />
+        <source>how sharp the bumps are</source>
+        <translation>凸起的尖锐程度</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="272" />
+        <source>your formula</source>
+        <translation>你的公式</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="273" />
+        <source>the formula's own parameter</source>
+        <translation>公式自身的参数</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="277" />
+        <source>%1 does not appear in %2</source>
+        <translation>%1 不出现在 %2 中</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="277" />
+        <source>%1: %2, in %3</source>
+        <translation>%1：%2，见 %3</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/detail_dock.cpp" line="312" />
         <source>Select at least 3 vertices of the template view's head first (Select Vertices or Brush Select)</source>
         <translation>请先在模板视图的头部选择至少 3 个顶点（选择顶点或画笔选择）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="274" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="326" />
         <source>Add detail region</source>
         <translation>添加细节区域</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="282" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="334" />
         <source>Open a head first</source>
         <translation>请先打开头部模型</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="290" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="342" />
         <source>Load detail regions</source>
         <translation>加载细节区域</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="316" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="368" />
         <source>Grow detail region</source>
         <translation>扩大细节区域</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="316" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="368" />
         <source>Shrink detail region</source>
         <translation>缩小细节区域</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="337" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="389" />
         <source>Mirror detail region</source>
         <translation>镜像细节区域</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="346" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="398" />
         <source>Remove detail region</source>
         <translation>移除细节区域</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="384" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="436" />
         <source>Add detail pattern</source>
         <translation>添加细节图案</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="396" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="448" />
         <source>A region keeps at least one pattern: untick it to leave it out, or remove the region</source>
         <translation>区域至少保留一个图案：取消勾选以略去，或移除该区域</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="400" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="452" />
         <source>Remove detail pattern</source>
         <translation>移除细节图案</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="413" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="465" />
         <source>Reorder detail patterns</source>
         <translation>重新排序细节图案</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="425" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="477" />
         <source>Enable detail pattern</source>
         <translation>启用细节图案</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="425" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="477" />
         <source>Disable detail pattern</source>
         <translation>停用细节图案</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="492" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="544" />
         <source>Not applied: %1</source>
         <translation>未应用：%1</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="495" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="547" />
         <source>Edit detail pattern</source>
         <translation>编辑细节图案</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="510" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="562" />
         <source>%1: %2, %3 vertices</source>
         <translation>%1：%2，%3 个顶点</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="512" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="564" />
         <source>no pattern on</source>
         <translation>无启用的图案</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="525" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="577" />
         <source>Ramp (up, hold, down)</source>
         <translation>斜坡（上升、保持、下降）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="528" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="580" />
         <source>Blend shape %1</source>
         <translation>混合形状 %1</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="530" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="582" />
         <source>Joint %1</source>
         <translation>关节 %1</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="537" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="589" />
         <source>The saved regions do not fit the template view's mesh</source>
         <translation>已保存的区域与模板视图的网格不匹配</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="538" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="590" />
         <source>No regions: select vertices, then Add From Selection</source>
         <translation>没有区域：先选择顶点，再点击“从选择添加”</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="547" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="599" />
         <source>%1 regions</source>
         <translation>%1 个区域</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="380" />
-        <location filename="../widgets/docks/detail_dock.cpp" line="661" />
-        <location filename="../widgets/docks/detail_dock.cpp" line="703" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="432" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="713" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="755" />
         <source>Add a region first</source>
         <translation>请先添加区域</translation>
     </message>
@@ -1264,52 +1321,52 @@ Stale: a mesh, a landmark, the mask or a pin changed since. Fit again.</source>
         <translation>图像 (*.png *.exr)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="648" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="700" />
         <source>Move pattern layer</source>
         <translation>移动图案图层</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="649" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="701" />
         <source>Turn pattern layer</source>
         <translation>旋转图案图层</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="650" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="702" />
         <source>Scale pattern layer</source>
         <translation>缩放图案图层</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="668" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="720" />
         <source>Detail maps are written as .png or .exr</source>
         <translation>细节贴图以 .png 或 .exr 写出</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="682" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="734" />
         <source>Baking detail maps</source>
         <translation>正在烘焙细节贴图</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="687" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="739" />
         <source>Wrote %1 and %2 (%3 texels square; the displacement's full scale is %4 units)</source>
         <translation>已写出 %1 和 %2（%3 纹素见方；置换的满量程为 %4 单位）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="713" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="765" />
         <source>Baking detail</source>
         <translation>正在烘焙细节</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="718" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="770" />
         <source>Baked %1 frames</source>
         <translation>已烘焙 %1 帧</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="721" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="773" />
         <source>Bake detail: %1 frames</source>
         <translation>烘焙细节：%1 帧</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="723" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="775" />
         <source>Baked %1 frames; %2 vertices added by subdivision. Export the mesh Detail.</source>
         <translation>已烘焙 %1 帧；细分增加了 %2 个顶点。请导出“细节”网格。</translation>
     </message>
@@ -3206,16 +3263,6 @@ Navigation: Alt+left or middle drag orbits, Alt+middle or Shift+middle pans, the
         <translation>水层厚度，以头部尺寸的百分之一为单位</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="89" />
-        <source>s: the share of the path covered at the start (h = s + c t)</source>
-        <translation>s：开始时覆盖的路径比例（h = s + c t）</translation>
-    </message>
-    <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="90" />
-        <source>c: the share of the path the water covers each second (h = s + c t)</source>
-        <translation>c：水每秒覆盖的路径比例（h = s + c t）</translation>
-    </message>
-    <message>
         <location filename="../widgets/docks/tears_dock.cpp" line="91" />
         <source>Share of the top vertices raised at random, then smoothed by moving least squares</source>
         <translation>随机抬高的顶面顶点比例，随后用移动最小二乘平滑</translation>
@@ -3241,16 +3288,6 @@ Navigation: Alt+left or middle drag orbits, Alt+middle or Shift+middle pans, the
         <translation>厚度 (%)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="99" />
-        <source>Start cover s</source>
-        <translation>初始覆盖 s</translation>
-    </message>
-    <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="100" />
-        <source>Speed c (1/s)</source>
-        <translation>速度 c (1/s)</translation>
-    </message>
-    <message>
         <location filename="../widgets/docks/tears_dock.cpp" line="101" />
         <source>Roughness (%)</source>
         <translation>粗糙度 (%)</translation>
@@ -3266,24 +3303,9 @@ Navigation: Alt+left or middle drag orbits, Alt+middle or Shift+middle pans, the
         <translation>泪滴</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="107" />
-        <source>alpha: the drop's width</source>
-        <translation>alpha：泪滴的宽度</translation>
-    </message>
-    <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="108" />
-        <source>beta: the drop's height</source>
-        <translation>beta：泪滴的高度</translation>
-    </message>
-    <message>
         <location filename="../widgets/docks/tears_dock.cpp" line="63" />
         <source>A drop that leaves the eye, runs down the face and falls from the jaw (seed section 3.3.1)</source>
         <translation>离开眼睛、沿面部流下并从下颌滴落的泪滴（原文第 3.3.1 节）</translation>
-    </message>
-    <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="109" />
-        <source>lambda: how fast it runs down and falls</source>
-        <translation>lambda：流下和滴落的速度</translation>
     </message>
     <message>
         <location filename="../widgets/docks/tears_dock.cpp" line="110" />
@@ -3296,29 +3318,64 @@ Navigation: Alt+left or middle drag orbits, Alt+middle or Shift+middle pans, the
         <translation>片段每秒对应的泪滴时间：拉长和下落的快慢</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="112" />
-        <source>Width alpha</source>
-        <translation>宽度 alpha</translation>
-    </message>
-    <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="113" />
-        <source>Height beta</source>
-        <translation>高度 beta</translation>
-    </message>
-    <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="114" />
-        <source>Fall lambda</source>
-        <translation>下落 lambda</translation>
-    </message>
-    <message>
         <location filename="../widgets/docks/tears_dock.cpp" line="115" />
         <source>Size (%)</source>
         <translation>大小 (%)</translation>
     </message>
     <message>
+        <location filename="../widgets/docks/tears_dock.cpp" line="89" />
+        <source>The share of the path the water covers at the start (the seed's s in h = s + c·t)</source>
+        <translation>开始时水覆盖路径的比例（h = s + c·t 中的 s）</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/tears_dock.cpp" line="90" />
+        <source>The share of the path the water covers each second (the seed's c in h = s + c·t)</source>
+        <translation>水每秒覆盖路径的比例（h = s + c·t 中的 c）</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/tears_dock.cpp" line="99" />
+        <source>Covered at start (share)</source>
+        <translation>开始时覆盖（比例）</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/tears_dock.cpp" line="100" />
+        <source>Speed (share/s)</source>
+        <translation>速度（比例/秒）</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/tears_dock.cpp" line="107" />
+        <source>The drop's width (the seed's α)</source>
+        <translation>水滴的宽度（原论文的 α）</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/tears_dock.cpp" line="108" />
+        <source>The drop's height (the seed's β)</source>
+        <translation>水滴的高度（原论文的 β）</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/tears_dock.cpp" line="109" />
+        <source>How fast the drop runs down and falls (the seed's λ)</source>
+        <translation>水滴流下和落下的速度（原论文的 λ）</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/tears_dock.cpp" line="112" />
+        <source>Width</source>
+        <translation>宽度</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/tears_dock.cpp" line="113" />
+        <source>Height</source>
+        <translation>高度</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/tears_dock.cpp" line="114" />
+        <source>Fall speed</source>
+        <translation>下落速度</translation>
+    </message>
+    <message>
         <location filename="../widgets/docks/tears_dock.cpp" line="116" />
-        <source>Rate</source>
-        <translation>速率</translation>
+        <source>Rate (×)</source>
+        <translation>速率（×）</translation>
     </message>
     <message>
         <location filename="../widgets/docks/tears_dock.cpp" line="121" />
@@ -3625,19 +3682,19 @@ Navigation: Alt+left or middle drag orbits, Alt+middle or Shift+middle pans, the
         <translation>迁移</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="452" />
-        <source>Delta (seed)</source>
-        <translation>位移（论文方法）</translation>
-    </message>
-    <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="452" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="451" />
         <source>Deformation transfer</source>
         <translation>形变迁移</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="453" />
-        <source>Delta: the template's offsets, turned and scaled locally. Deformation transfer: its triangles' deformations</source>
-        <translation>位移：模板的偏移，经局部旋转和缩放。形变迁移：模板三角形的形变</translation>
+        <location filename="../widgets/docks/transfer_docks.cpp" line="451" />
+        <source>Offsets</source>
+        <translation>偏移</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/transfer_docks.cpp" line="452" />
+        <source>Offsets: the template's vertex offsets, turned and scaled locally (the seed's delta method). Deformation transfer: its triangles' deformations</source>
+        <translation>偏移：模板的顶点偏移，局部旋转和缩放（原论文的 delta 方法）。变形传递：其三角形的变形</translation>
     </message>
     <message>
         <location filename="../widgets/docks/transfer_docks.cpp" line="454" />
@@ -3666,7 +3723,7 @@ Navigation: Alt+left or middle drag orbits, Alt+middle or Shift+middle pans, the
     </message>
     <message>
         <location filename="../widgets/docks/transfer_docks.cpp" line="466" />
-        <location filename="../widgets/docks/transfer_docks.cpp" line="549" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="554" />
         <source>Play</source>
         <translation>播放</translation>
     </message>
@@ -3676,104 +3733,104 @@ Navigation: Alt+left or middle drag orbits, Alt+middle or Shift+middle pans, the
         <translation>在时间轴上播放所选表情，2 秒内从中性到完全再回到中性（时间轴上按空格）；停止后回到滑块的权重</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="474" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="479" />
         <source>Colour by motion</source>
         <translation>按运动着色</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="475" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="480" />
         <source>Colour both meshes by how far each vertex moves in the selected expression</source>
         <translation>按所选表情中每个顶点的移动距离为两个网格着色</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="477" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="482" />
         <source>Colour the template by the self-check</source>
         <translation>按自检结果为模板着色</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="479" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="484" />
         <source>Colour the template by how far the target's result, read back onto the fitted template, differs from the fitted template's own (% of the head's size): where the read-out lost motion</source>
         <translation>按目标结果回读到拟合模板后与拟合模板自身结果的差异为模板着色（头部尺寸的 %）：即读出丢失运动之处</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="484" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="489" />
         <source>The self-check of the selected expression: no ground truth needed</source>
         <translation>所选表情的自检：无需真值</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="494" />
-        <location filename="../widgets/docks/transfer_docks.cpp" line="538" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="499" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="543" />
         <source>Transfer: %1</source>
         <translation>传递：%1</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="529" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="534" />
         <source>Nothing to play: the template has no expressions</source>
         <translation>没有可播放的内容：模板没有表情</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="536" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="541" />
         <source>Stop</source>
         <translation>停止</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="567" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="572" />
         <source>Result: %1 expressions on the target (export it with File &gt; Export, mesh Result)</source>
         <translation>结果：目标上有 %1 个表情（通过 文件 &gt; 导出，网格选择“结果”导出）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="569" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="574" />
         <source>Fit first, then transfer the expressions</source>
         <translation>请先拟合，再迁移表情</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="575" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="580" />
         <source>The fit is missing or stale: Fit in the Fit panel first</source>
         <translation>拟合缺失或已过期：请先在拟合面板中拟合</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="581" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="586" />
         <source>The template has no expressions (blend shapes) to transfer: add some in the Expressions panel, or import a template that has them</source>
         <translation>模板没有可传递的表情（混合形状）：请在表情面板中添加，或导入带有表情的模板</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="588" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="593" />
         <source>Transferring</source>
         <translation>正在迁移</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="618" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="623" />
         <source>Transferred %1 expressions</source>
         <translation>已迁移 %1 个表情</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="622" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="627" />
         <source>Transfer %1 expressions</source>
         <translation>迁移 %1 个表情</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="639" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="644" />
         <source>Self-check: read back from the target, the result differs from the fitted template's by %1 % (eyes), %2 % (mouth), %3 % (rest) of the head's size on average, %4 % at most.</source>
         <translation>自检：从目标回读后，结果与拟合模板的结果平均相差头部尺寸的 %1 %（眼部）、%2 %（嘴部）、%3 %（其余），最大 %4 %。</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="646" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="651" />
         <source>Eyes open to %1 % and %2 % of the neutral (fitted template: %3 % and %4 %).</source>
         <translation>双眼张开到中性状态的 %1 % 和 %2 %（拟合模板：%3 % 和 %4 %）。</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="651" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="656" />
         <source>The lips pass through each other at %1 points.</source>
         <translation>嘴唇在 %1 个点处相互穿透。</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="667" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="672" />
         <source>%1: self-check, % of the head's size</source>
         <translation>%1：自检，头部尺寸的 %</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="669" />
-        <location filename="../widgets/docks/transfer_docks.cpp" line="681" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="674" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="686" />
         <source>%1: motion</source>
         <translation>%1：运动</translation>
     </message>

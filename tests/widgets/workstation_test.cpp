@@ -13,11 +13,14 @@
 #include "widgets/viewport/viewport.h"
 
 #include <QAbstractButton>
+#include <QDockWidget>
 #include <QFileInfo>
 #include <QLabel>
 #include <QMessageBox>
 #include <QSettings>
 #include <QSignalSpy>
+#include <QSlider>
+#include <QTableWidget>
 #include <QTest>
 #include <QTimer>
 #include <QTranslator>
@@ -287,6 +290,38 @@ TEST(Translations, SimplifiedChineseIsBuiltInAndPreferencesChooseTheLanguage) {
   EXPECT_EQ(interfaceLocale().language(), QLocale::German);
   settings.remove("ui/language");
   EXPECT_EQ(interfaceLocale(), QLocale::system());
+}
+
+}  // namespace mien::widgets
+
+namespace mien::widgets {
+
+TEST(Workstation, EverySliderOfThePanelsShowsItsValue) {
+  MainWindow w;
+  w.resize(1280, 720);
+  w.show();
+  ASSERT_TRUE(test::openSampleAndWait(w));
+  int checked = 0;
+  for (QDockWidget* d : w.docks()) {
+    for (QSlider* s : d->findChildren<QSlider*>()) {
+      // The shape list's sliders sit in a table whose rows name them; the Timeline's has its frame box.
+      if (qobject_cast<QTableWidget*>(s->parentWidget()) || s->parentWidget()->inherits("QTableWidget") ||
+          d->objectName() == QStringLiteral("TimelineDock"))
+        continue;
+      if (s->parentWidget() && s->parentWidget()->parentWidget() &&
+          qobject_cast<QTableWidget*>(s->parentWidget()->parentWidget()))
+        continue;
+      const QSignalBlocker block(d);
+      const int v = s->minimum() + (s->maximum() - s->minimum()) / 3 + 1;
+      s->setValue(v);
+      bool shown = false;
+      for (QLabel* l : s->parentWidget()->findChildren<QLabel*>(Qt::FindDirectChildrenOnly))
+        shown = shown || l->text().contains(QString::number(v));
+      EXPECT_TRUE(shown) << d->objectName().toStdString() << ": a slider at " << v << " shows no value";
+      ++checked;
+    }
+  }
+  EXPECT_GE(checked, 5);  // facial bones, three turns, the transfer weight
 }
 
 }  // namespace mien::widgets

@@ -149,7 +149,13 @@ BonesDock::BonesDock(Document* doc, SplitView* views, Timeline* timeline, JobRun
     m_rotate[a] = new QSlider(Qt::Horizontal, body);
     m_rotate[a]->setRange(-60, 60);
     m_rotate[a]->setToolTip(tr("Turn the selected joint about the scene's axis, in degrees (preview only)"));
-    pose->addRow(axes[a], m_rotate[a]);
+    auto* turnRow = new QHBoxLayout;
+    auto* value = new QLabel(QStringLiteral("0°"), body);
+    value->setMinimumWidth(value->fontMetrics().horizontalAdvance(QStringLiteral("-60°")) + 4);
+    connect(m_rotate[a], &QSlider::valueChanged, value, [value](int v) { value->setText(QStringLiteral("%1°").arg(v)); });
+    turnRow->addWidget(m_rotate[a], 1);
+    turnRow->addWidget(value);
+    pose->addRow(axes[a], turnRow);
     connect(m_rotate[a], &QSlider::valueChanged, this,
             [this] { poseSelected(m_rotate[0]->value(), m_rotate[1]->value(), m_rotate[2]->value()); });
   }

@@ -97,14 +97,14 @@ DetailDock::DetailDock(Document* doc, SplitView* views, Timeline* timeline, JobR
   m_formula->setPlaceholderText(QStringLiteral("alpha * sin(beta * sqrt(x^2 + y^2) + t)"));
   m_formula->setToolTip(tr("A formula in x, y, t, alpha, beta, gamma (muparser syntax); Enter applies it"));
   form->addRow(tr("Formula"), m_formula);
-  m_alpha = makeSpin(body, -100, 100, 0.1, 3, tr("The pattern's alpha"));
-  m_beta = makeSpin(body, -100, 100, 0.1, 3, tr("The pattern's beta"));
-  m_gamma = makeSpin(body, -100, 100, 0.1, 3, tr("The pattern's gamma"));
+  m_alpha = makeSpin(body, -100, 100, 0.1, 3, QString());
+  m_beta = makeSpin(body, -100, 100, 0.1, 3, QString());
+  m_gamma = makeSpin(body, -100, 100, 0.1, 3, QString());
   m_extent = makeSpin(body, 0.01, 100, 0.1, 2, tr("How many of the function's units span the region"));
   m_amplitude = makeSpin(body, -5, 5, 0.05, 3, tr("Peak offset in thousandths of the mesh's size; negative sinks"));
-  form->addRow(tr("Alpha"), m_alpha);
-  form->addRow(tr("Beta"), m_beta);
-  form->addRow(tr("Gamma"), m_gamma);
+  form->addRow(tr("Shape α"), m_alpha);
+  form->addRow(tr("Shape β"), m_beta);
+  form->addRow(tr("Shape γ"), m_gamma);
   form->addRow(tr("Extent"), m_extent);
   form->addRow(tr("Amplitude (‰)"), m_amplitude);
   m_motion = new QComboBox(body);
@@ -177,6 +177,8 @@ DetailDock::DetailDock(Document* doc, SplitView* views, Timeline* timeline, JobR
   connect(removePatternButton, &QPushButton::clicked, this, &DetailDock::removePattern);
   connect(upButton, &QPushButton::clicked, this, [this] { movePattern(-1); });
   connect(downButton, &QPushButton::clicked, this, [this] { movePattern(1); });
+  connect(m_pattern, &QComboBox::currentIndexChanged, this, &DetailDock::describeParameters);
+  describeParameters();
   connect(m_pattern, &QComboBox::currentIndexChanged, this, [this] {
     if (m_loading) return;
     // A new kind starts from its own defaults.
@@ -230,6 +232,56 @@ DetailDock::DetailDock(Document* doc, SplitView* views, Timeline* timeline, JobR
     }
   });
   refresh();
+}
+
+void DetailDock::describeParameters() {
+  // The seed's functions (core/detail/pattern.h) with what each parameter does in the one chosen.
+  QString formula, a, b, g;
+  switch (kKinds[std::max(0, m_pattern->currentIndex())]) {
+    case PatternKind::ForeheadWrinkles:
+      formula = QStringLiteral("f = e^(α·|sin((x²+y²) − (t·sin(atan(y/x)) − sin(β·atan(y/x)))²)|)");
+      a = tr("how sharp the folds stand");
+      b = tr("how many folds cross the brow");
+      break;
+    case PatternKind::EyeCornerWrinkles:
+      formula = QStringLiteral("f = α·e^(β·|√(x²+y²) − t·sin(γ·atan(y/x))|)");
+      a = tr("a multiplier (one knob with the amplitude)");
+      b = tr("how fast a line fades beside it (negative: a ridge)");
+      g = tr("how many lines fan out");
+      break;
+    case PatternKind::CheekWrinkles:
+      formula = QStringLiteral("f = α·sin(β·√(x²+y²) + t)");
+      a = tr("a multiplier (one knob with the amplitude)");
+      b = tr("how close the rings are");
+      break;
+    case PatternKind::Frown:
+      formula = QStringLiteral("f = α·sin(x·y / (β + t))");
+      a = tr("a multiplier (one knob with the amplitude)");
+      b = tr("how wide the cross of the frown is at rest");
+      break;
+    case PatternKind::Dimple:
+      formula = QStringLiteral("f = log(x² + y² + t)");
+      break;
+    case PatternKind::EyePouch:
+      formula = QStringLiteral("f = |cos(x + α·t) + cos(y + β·t)|^γ / t");
+      a = tr("how fast the bumps move across");
+      b = tr("how fast the bumps move up");
+      g = tr("how sharp the bumps are");
+      break;
+    case PatternKind::Formula:
+      formula = tr("your formula");
+      a = b = g = tr("the formula's own parameter");
+      break;
+  }
+  auto tip = [&](const QString& symbol, const QString& role) {
+    return role.isEmpty() ? tr("%1 does not appear in %2").arg(symbol, formula) : tr("%1: %2, in %3").arg(symbol, role, formula);
+  };
+  m_alpha->setToolTip(tip(QStringLiteral("α"), a));
+  m_beta->setToolTip(tip(QStringLiteral("β"), b));
+  m_gamma->setToolTip(tip(QStringLiteral("γ"), g));
+  m_alpha->setEnabled(!a.isEmpty());
+  m_beta->setEnabled(!b.isEmpty());
+  m_gamma->setEnabled(!g.isEmpty());
 }
 
 const MeshPart* DetailDock::mesh() const { return headMesh(m_doc->project(), m_views->left()->role()); }

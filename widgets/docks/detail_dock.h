@@ -94,6 +94,7 @@ class DetailDock : public QDockWidget {
   void mapsBaked(bool ok);
 
  private:
+  void describeParameters();
   void refresh();
   void loadControls();
   /// Fills the pattern list from the current region (keeps the current row when it still exists).

@@ -86,8 +86,8 @@ TearsDock::TearsDock(Document* doc, SplitView* views, Timeline* timeline, JobRun
   m_length = makeSpin(body, 0.01, 1, 0.05, 2, tr("How far the path may run down, as a share of the head's height"));
   m_width = makeSpin(body, 0.1, 10, 0.1, 2, tr("Half-width of the path, in hundredths of the head's size"));
   m_thickness = makeSpin(body, 0.01, 2, 0.02, 2, tr("Thickness of the water, in hundredths of the head's size"));
-  m_s = makeSpin(body, 0, 1, 0.05, 2, tr("s: the share of the path covered at the start (h = s + c t)"));
-  m_c = makeSpin(body, 0, 5, 0.05, 2, tr("c: the share of the path the water covers each second (h = s + c t)"));
+  m_s = makeSpin(body, 0, 1, 0.05, 2, tr("The share of the path the water covers at the start (the seed's s in h = s + c·t)"));
+  m_c = makeSpin(body, 0, 5, 0.05, 2, tr("The share of the path the water covers each second (the seed's c in h = s + c·t)"));
   m_rough = makeSpin(body, 0, 100, 5, 0, tr("Share of the top vertices raised at random, then smoothed by moving least squares"));
   m_seed = new QSpinBox(body);
   m_seed->setRange(0, 1000000);
@@ -96,24 +96,24 @@ TearsDock::TearsDock(Document* doc, SplitView* views, Timeline* timeline, JobRun
   shedForm->addRow(tr("Path length"), m_length);
   shedForm->addRow(tr("Width (%)"), m_width);
   shedForm->addRow(tr("Thickness (%)"), m_thickness);
-  shedForm->addRow(tr("Start cover s"), m_s);
-  shedForm->addRow(tr("Speed c (1/s)"), m_c);
+  shedForm->addRow(tr("Covered at start (share)"), m_s);
+  shedForm->addRow(tr("Speed (share/s)"), m_c);
   shedForm->addRow(tr("Roughness (%)"), m_rough);
   shedForm->addRow(tr("Seed"), m_seed);
   layout->addWidget(m_shedGroup);
 
   m_dropGroup = new QGroupBox(tr("Drop"), body);
   auto* dropForm = new QFormLayout(m_dropGroup);
-  m_alpha = makeSpin(body, 0.05, 10, 0.1, 2, tr("alpha: the drop's width"));
-  m_beta = makeSpin(body, 0.05, 10, 0.1, 2, tr("beta: the drop's height"));
-  m_lambda = makeSpin(body, 0, 50, 0.5, 2, tr("lambda: how fast it runs down and falls"));
+  m_alpha = makeSpin(body, 0.05, 10, 0.1, 2, tr("The drop's width (the seed's α)"));
+  m_beta = makeSpin(body, 0.05, 10, 0.1, 2, tr("The drop's height (the seed's β)"));
+  m_lambda = makeSpin(body, 0, 50, 0.5, 2, tr("How fast the drop runs down and falls (the seed's λ)"));
   m_scale = makeSpin(body, 0.01, 5, 0.05, 2, tr("The drop's unit, in hundredths of the head's size"));
   m_rate = makeSpin(body, 0, 10, 0.1, 2, tr("The drop's time per second of the clip: how fast it stretches and falls"));
-  dropForm->addRow(tr("Width alpha"), m_alpha);
-  dropForm->addRow(tr("Height beta"), m_beta);
-  dropForm->addRow(tr("Fall lambda"), m_lambda);
+  dropForm->addRow(tr("Width"), m_alpha);
+  dropForm->addRow(tr("Height"), m_beta);
+  dropForm->addRow(tr("Fall speed"), m_lambda);
   dropForm->addRow(tr("Size (%)"), m_scale);
-  dropForm->addRow(tr("Rate"), m_rate);
+  dropForm->addRow(tr("Rate (×)"), m_rate);
   layout->addWidget(m_dropGroup);
 
   auto* bakeForm = new QFormLayout;

@@ -128,8 +128,8 @@ CorrespondenceDock::CorrespondenceDock(Document* doc, SplitView* views, PinTool*
   auto* layout = new QVBoxLayout(body);
   layout->setContentsMargins(4, 4, 4, 4);
   auto* form = new QFormLayout;
-  m_map = combo(body, {tr("Closest point"), tr("Nearest vertex (seed)")},
-                tr("Closest point on the target surface, or the seed's nearest target vertex"));
+  m_map = combo(body, {tr("Closest point"), tr("Nearest vertex")},
+                tr("Closest point on the target surface, or the nearest target vertex (the seed's mapping)"));
   m_field = combo(body, {tr("Thin-plate"), tr("Shepard"), tr("Affine + Shepard")},
                   tr("How landmark motion spreads to the other vertices: the best affine motion plus the inverse-distance "
                      "blend of the rest (default: keeps the lids' edges where they belong), a thin-plate spline, or the "
@@ -448,9 +448,9 @@ TransferDock::TransferDock(Document* doc, SplitView* views, Timeline* timeline, 
   auto* layout = new QVBoxLayout(body);
   layout->setContentsMargins(4, 4, 4, 4);
   auto* form = new QFormLayout;
-  m_method =
-      combo(body, {tr("Delta (seed)"), tr("Deformation transfer")},
-            tr("Delta: the template's offsets, turned and scaled locally. Deformation transfer: its triangles' deformations"));
+  m_method = combo(body, {tr("Offsets"), tr("Deformation transfer")},
+                   tr("Offsets: the template's vertex offsets, turned and scaled locally (the seed's delta method). Deformation "
+                      "transfer: its triangles' deformations"));
   form->addRow(tr("Method"), m_method);
   layout->addLayout(form);
   auto* all = new QPushButton(tr("Transfer All Expressions"), body);
@@ -468,7 +468,12 @@ TransferDock::TransferDock(Document* doc, SplitView* views, Timeline* timeline, 
   m_play->setToolTip(
       tr("Play the selected expression, neutral to full and back in 2 s, on the Timeline (Space there); "
          "Stop returns to the slider's weight"));
+  auto* weightValue = new QLabel(QStringLiteral("0 %"), body);
+  weightValue->setMinimumWidth(weightValue->fontMetrics().horizontalAdvance(QStringLiteral("100 %")) + 4);
+  connect(m_weight, &QSlider::valueChanged, weightValue,
+          [weightValue](int v) { weightValue->setText(QStringLiteral("%1 %").arg(v)); });
   row->addWidget(m_weight);
+  row->addWidget(weightValue);
   row->addWidget(m_play);
   layout->addLayout(row);
   m_colour = new QCheckBox(tr("Colour by motion"), body);
