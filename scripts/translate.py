@@ -1773,6 +1773,40 @@ CHINESE.update({
     "your formula": "你的公式",
 })
 
+# The Workflow bar.
+GERMAN.update({
+    "Workflow": "Arbeitsablauf",
+    "Rig": "Rig",
+    "Export": "Export",
+    "%n landmark pair(s) on the template and the target": ("%n Landmarkenpaar auf Vorlage und Ziel", "%n Landmarkenpaare auf Vorlage und Ziel"),
+    "Place landmarks named alike on both heads: %1 pairs, %2 needed (Landmarks panel)": "Gleich benannte Landmarken auf beide Köpfe setzen: %1 Paare, %2 nötig (Bereich Landmarken)",
+    "The fit is current": "Die Anpassung ist aktuell",
+    "The fit is stale: a head, landmark, mask or pin changed; Fit again": "Die Anpassung ist veraltet: ein Kopf, eine Landmarke, die Maske oder eine Nadel hat sich geändert; erneut anpassen",
+    "Fit the template to the target (Fit panel, Ctrl+Shift+F)": "Die Vorlage an das Ziel anpassen (Bereich Anpassung, Strg+Umschalt+F)",
+    "The expressions are transferred to the target": "Die Ausdrücke sind auf das Ziel übertragen",
+    "Transfer the template's expressions to the target (Transfer panel)": "Die Ausdrücke der Vorlage auf das Ziel übertragen (Bereich Übertragung)",
+    "The head is rigged": "Der Kopf ist geriggt",
+    "Rig the head with bones (Bones panel, Ctrl+Shift+R)": "Den Kopf mit Knochen riggen (Bereich Knochen, Strg+Umschalt+R)",
+    "Exported since the last change": "Seit der letzten Änderung exportiert",
+    "Export the result or the rig for your DCC tool or engine (Ctrl+E)": "Das Ergebnis oder das Rig für Ihr DCC-Werkzeug oder Ihre Engine exportieren (Strg+E)",
+})
+CHINESE.update({
+    "Workflow": "工作流程",
+    "Rig": "绑定",
+    "Export": "导出",
+    "%n landmark pair(s) on the template and the target": ("模板和目标上有 %n 对特征点",),
+    "Place landmarks named alike on both heads: %1 pairs, %2 needed (Landmarks panel)": "在两个头部放置同名特征点：已有 %1 对，需要 %2 对（特征点面板）",
+    "The fit is current": "拟合是最新的",
+    "The fit is stale: a head, landmark, mask or pin changed; Fit again": "拟合已过期：头部、特征点、遮罩或固定点有变化；请重新拟合",
+    "Fit the template to the target (Fit panel, Ctrl+Shift+F)": "将模板拟合到目标（拟合面板，Ctrl+Shift+F）",
+    "The expressions are transferred to the target": "表情已传递到目标",
+    "Transfer the template's expressions to the target (Transfer panel)": "将模板的表情传递到目标（传递面板）",
+    "The head is rigged": "头部已绑定",
+    "Rig the head with bones (Bones panel, Ctrl+Shift+R)": "用骨骼绑定头部（骨骼面板，Ctrl+Shift+R）",
+    "Exported since the last change": "自上次更改后已导出",
+    "Export the result or the rig for your DCC tool or engine (Ctrl+E)": "为你的 DCC 工具或引擎导出结果或绑定（Ctrl+E）",
+})
+
 def main():
     check = "--check" in sys.argv[1:]
     failures = 0

@@ -40,7 +40,7 @@ mien_test(core_transfer_test SOURCES core/transfer/align_test.cpp core/transfer/
   LIBS mien::transfer mien::sample mien::io LABELS unit)
 mien_test(core_anim_test SOURCES core/anim/handle_deform_test.cpp core/anim/shape_edit_test.cpp core/anim/performance_test.cpp
   LIBS mien::anim mien::sample LABELS unit)
-mien_test(core_project_test SOURCES core/project/project_file_test.cpp core/project/replace_mesh_test.cpp LIBS mien::project mien::sample LABELS unit)
+mien_test(core_project_test SOURCES core/project/project_file_test.cpp core/project/replace_mesh_test.cpp core/project/workflow_test.cpp LIBS mien::project mien::sample LABELS unit)
 # A million-vertex head through every long stage, each cancelled half-way (minutes).
 # COST: the longest tests start first, so the parallel run is not left waiting on them at its end.
 add_executable(large_head_test core/large_head_test.cpp)

@@ -4,6 +4,7 @@
 #include "core/base/errors.h"
 #include "core/io/scene_io.h"
 #include "core/project/project_file.h"
+#include "core/project/workflow.h"
 #include "core/sample/sample_head.h"
 #include "widgets/dialogs/preferences_dialog.h"
 #include "widgets/docks/bones_dock.h"
@@ -204,6 +205,74 @@ void MainWindow::createDocks() {
   m_landmarkDock->raise();
 }
 
+void MainWindow::createWorkflowBar() {
+  QToolBar* bar = addToolBar(tr("Workflow"));
+  bar->setObjectName(QStringLiteral("WorkflowToolBar"));
+  bar->setToolButtonStyle(Qt::ToolButtonTextOnly);
+  QDockWidget* panels[] = {m_landmarkDock, m_correspondenceDock, m_transferDock, m_bonesDock, nullptr};
+  for (int i = 0; i < 5; ++i) {
+    auto* a = bar->addAction(QString());
+    a->setObjectName(QStringLiteral("WorkflowStep%1").arg(i + 1));
+    QDockWidget* panel = panels[i];
+    connect(a, &QAction::triggered, this, [this, panel] {
+      if (!panel) {
+        exportAs();
+        return;
+      }
+      panel->show();
+      panel->raise();
+    });
+    m_workflow[i] = a;
+  }
+  connect(m_doc, &Document::projectChanged, this, &MainWindow::updateWorkflow);
+  connect(m_doc->undoStack(), &QUndoStack::indexChanged, this, &MainWindow::updateWorkflow);
+  connect(this, &MainWindow::exported, this, [this](bool ok) {
+    if (ok) m_exportedAt = m_doc->undoStack()->index();
+    updateWorkflow();
+  });
+  updateWorkflow();
+}
+
+void MainWindow::updateWorkflow() {
+  const Project& p = m_doc->project();
+  const WorkflowState w = workflowState(p, m_exportedAt == m_doc->undoStack()->index() && m_exportedAt >= 0);
+  const QString names[] = {tr("Landmarks"), tr("Fit"), tr("Transfer"), tr("Rig"), tr("Export")};
+  const WorkflowStep next = w.next();
+  for (int i = 0; i < 5; ++i) {
+    const WorkflowStepState& s = w.steps[static_cast<size_t>(i)];
+    const bool isNext = s.step == next && !s.done;
+    const QString mark = s.done ? QStringLiteral("✓ ") : isNext ? QStringLiteral("▶ ") : QString();
+    m_workflow[i]->setText(QStringLiteral("%1%2 %3").arg(mark).arg(i + 1).arg(names[i]));
+    QString why;
+    switch (s.step) {
+      case WorkflowStep::Landmarks:
+        why = s.done ? tr("%n landmark pair(s) on the template and the target", nullptr, s.pairs)
+                     : tr("Place landmarks named alike on both heads: %1 pairs, %2 needed (Landmarks panel)")
+                           .arg(s.pairs)
+                           .arg(kLandmarkPairsToFit);
+        break;
+      case WorkflowStep::Fit:
+        why = s.done         ? tr("The fit is current")
+              : p.fit.result ? tr("The fit is stale: a head, landmark, mask or pin changed; Fit again")
+                             : tr("Fit the template to the target (Fit panel, Ctrl+Shift+F)");
+        break;
+      case WorkflowStep::Transfer:
+        why = s.done ? tr("The expressions are transferred to the target")
+                     : tr("Transfer the template's expressions to the target (Transfer panel)");
+        break;
+      case WorkflowStep::Rig:
+        why = s.done ? tr("The head is rigged") : tr("Rig the head with bones (Bones panel, Ctrl+Shift+R)");
+        break;
+      case WorkflowStep::Export:
+        why = s.done ? tr("Exported since the last change")
+                     : tr("Export the result or the rig for your DCC tool or engine (Ctrl+E)");
+        break;
+    }
+    m_workflow[i]->setToolTip(why);
+    m_workflow[i]->setStatusTip(why);
+  }
+}
+
 void MainWindow::keepTabLabelsWhole() {
   for (QTabBar* bar : findChildren<QTabBar*>(Qt::FindDirectChildrenOnly)) {
     bar->setElideMode(Qt::ElideNone);
@@ -278,6 +347,7 @@ void MainWindow::createActions() {
 
   QMenu* view = menuBar()->addMenu(tr("&View"));
   createViewActions(view, tools);
+  createWorkflowBar();
   // The tools on a row of their own, so that the active one is always in sight.
   addToolBarBreak();
   QToolBar* toolRow = addToolBar(tr("Tools"));

@@ -67,6 +67,8 @@ class MainWindow : public QMainWindow {
   using JobResult = widgets::JobResult;
   /// Runs `work` off the GUI thread with the status bar's progress and Cancel; one job at a time.
   void runJob(const QString& label, std::function<JobResult(Progress*)> work);
+  /// The Workflow bar's steps (landmarks, fit, transfer, rig, export), for tests.
+  [[nodiscard]] QAction* workflowStep(int i) const { return i >= 0 && i < 5 ? m_workflow[i] : nullptr; }
   /// Restores the default dock layout.
   void resetLayout();
   /// Autosave of this window's document (recovery file, interval).
@@ -97,6 +99,9 @@ class MainWindow : public QMainWindow {
   void createActions();
   void createDocks();
   void keepTabLabelsWhole();
+  void createWorkflowBar();
+  /// The Workflow bar: each step ticked when done, the next one marked, its tooltip what it needs.
+  void updateWorkflow();
   void exportAs();
   void importAs();
   /// What becomes of the belongings of the head an import replaces (asked when it matters); none: cancelled.
@@ -144,6 +149,8 @@ class MainWindow : public QMainWindow {
   QByteArray m_defaultState;
   QMenu* m_recentMenu = nullptr;
   QAction* m_openAction = nullptr;
+  QAction* m_workflow[5] = {};
+  int m_exportedAt = -1;  // the undo index the last successful export was made at
   QMenu* m_colourMenu = nullptr;
   void rebuildColourMenu();
   QFutureWatcher<JobResult> m_watcher;

@@ -68,7 +68,7 @@ void MainWindow::createViewActions(QMenu* view, QToolBar* tools) {
   view->addSeparator();
   QMenu* panels = view->addMenu(tr("&Panels"));
   for (QDockWidget* d : {static_cast<QDockWidget*>(m_sceneDock), m_undoDock, m_landmarkDock, m_correspondenceDock, m_transferDock,
-                         m_bonesDock, m_detailDock, m_tearsDock, m_timelineDock})
+                         m_bonesDock, m_detailDock, m_tearsDock, m_expressionsDock, m_timelineDock})
     panels->addAction(d->toggleViewAction());
   view->addAction(tr("&Reset Layout"), this, &MainWindow::resetLayout);
   tools->addAction(frame);

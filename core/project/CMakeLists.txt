@@ -1,4 +1,4 @@
 mien_core_module(project
-  SOURCES project.cpp project_file.cpp
+  SOURCES project.cpp project_file.cpp workflow.cpp
   DEPS mien::io mien::transfer
   PRIVATE_DEPS nlohmann_json::nlohmann_json)

@@ -5,6 +5,7 @@
 #include "tests/support/temp_dir.h"
 #include "tests/widgets/widget_test_support.h"
 #include "widgets/dialogs/preferences_dialog.h"
+#include "widgets/docks/transfer_docks.h"
 #include "widgets/document/commands.h"
 #include "widgets/document/document.h"
 #include "widgets/main_window.h"
@@ -23,6 +24,7 @@
 #include <QTableWidget>
 #include <QTest>
 #include <QTimer>
+#include <QToolButton>
 #include <QTranslator>
 #include <QUndoStack>
 
@@ -322,6 +324,52 @@ TEST(Workstation, EverySliderOfThePanelsShowsItsValue) {
     }
   }
   EXPECT_GE(checked, 5);  // facial bones, three turns, the transfer weight
+}
+
+}  // namespace mien::widgets
+
+namespace mien::widgets {
+
+TEST(Workstation, TheWorkflowBarTicksEachStepAndLeadsToItsPanel) {
+  MainWindow w;
+  w.resize(1280, 720);
+  w.show();
+  ASSERT_TRUE(test::openSampleAndWait(w));
+  auto text = [&](int i) { return w.workflowStep(i)->text(); };
+  EXPECT_TRUE(text(0).startsWith(QStringLiteral("✓"))) << text(0).toStdString();  // the sample's landmarks
+  EXPECT_TRUE(text(1).startsWith(QStringLiteral("▶"))) << text(1).toStdString();  // the fit is next
+  EXPECT_TRUE(w.workflowStep(1)->toolTip().contains("Fit")) << w.workflowStep(1)->toolTip().toStdString();
+  // Clicking a step brings its panel to the front.
+  auto* transfer = w.findChild<TransferDock*>();
+  auto* fit = w.findChild<CorrespondenceDock*>();
+  QToolButton* fitButton = nullptr;
+  for (QToolButton* b : w.findChildren<QToolButton*>())
+    if (b->defaultAction() == w.workflowStep(1)) fitButton = b;
+  ASSERT_NE(fitButton, nullptr);
+  QTest::mouseClick(fitButton, Qt::LeftButton);
+  QCoreApplication::processEvents();
+  EXPECT_FALSE(fit->visibleRegion().isEmpty());
+  QSignalSpy fitted(fit, &CorrespondenceDock::fitted);
+  fit->fit();
+  ASSERT_TRUE(fitted.wait(30000));
+  EXPECT_TRUE(text(1).startsWith(QStringLiteral("✓")));
+  EXPECT_TRUE(text(2).startsWith(QStringLiteral("▶")));
+  QSignalSpy done(transfer, &TransferDock::transferred);
+  transfer->transferAll();
+  ASSERT_TRUE(done.wait(30000));
+  EXPECT_TRUE(text(2).startsWith(QStringLiteral("✓")));
+  EXPECT_TRUE(text(3).startsWith(QStringLiteral("▶")));
+  // Undo goes back along it.
+  w.document()->undoStack()->undo();
+  EXPECT_TRUE(text(2).startsWith(QStringLiteral("▶")));
+  // An export ticks the last step until the next change.
+  test::TempDir dir;
+  QSignalSpy exported(&w, &MainWindow::exported);
+  w.exportTo(QString::fromStdString(dir.file("head.glb")), {});
+  ASSERT_TRUE(exported.wait(20000));
+  EXPECT_TRUE(text(4).startsWith(QStringLiteral("✓"))) << text(4).toStdString();
+  w.document()->undoStack()->redo();
+  EXPECT_FALSE(text(4).startsWith(QStringLiteral("✓")));
 }
 
 }  // namespace mien::widgets
