@@ -19,6 +19,7 @@
 #include <QLabel>
 #include <QMessageBox>
 #include <QPushButton>
+#include <QShortcut>
 #include <QTreeWidget>
 #include <QVBoxLayout>
 
@@ -82,7 +83,9 @@ LandmarkDock::LandmarkDock(Document* doc, LandmarkTool* tool, SplitView* views, 
   QPushButton* suggest = button(
       tr("Suggest"), tr("Place the active view's missing landmarks from the other mesh, by the alignment of the pairs placed"));
   QPushButton* remove = button(tr("Remove"), tr("Remove the selected landmarks from the active view (Delete)"));
-  remove->setShortcut(QKeySequence::Delete);
+  // Delete removes them while the list has the focus (not from anywhere in the window).
+  auto* del = new QShortcut(QKeySequence::Delete, m_list, nullptr, nullptr, Qt::WidgetWithChildrenShortcut);
+  connect(del, &QShortcut::activated, remove, &QPushButton::click);
   QPushButton* clear = button(tr("Clear"), tr("Remove every landmark of the active view (Undo brings them back)"));
   layout->addLayout(row);
   auto* files = new QHBoxLayout;

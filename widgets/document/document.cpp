@@ -7,6 +7,9 @@ Document::Document(QObject* parent) : QObject(parent) {
 }
 
 Document::~Document() {
+  // The undo stack clears itself as it goes and says so (indexChanged, cleanChanged, ...); whoever
+  // listens may be half destroyed by now (the window that owns this document).
+  m_undo.blockSignals(true);
   m_undo.disconnect(this);
   blockSignals(true);
 }

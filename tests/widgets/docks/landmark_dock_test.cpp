@@ -224,6 +224,19 @@ TEST(LandmarkDock, ChoosingARowArmsThePlaceToolAndRowsAreRemovedTogether) {
   emit f.w.splitView()->right()->activated();
   QTest::mouseClick(clear, Qt::LeftButton);
   EXPECT_EQ(doc->undoStack()->index(), steps + 1);
+  // Delete in the list removes the selected rows; pressed in a view, it removes nothing.
+  emit f.w.splitView()->left()->activated();
+  f.w.activateWindow();
+  ASSERT_TRUE(QTest::qWaitForWindowActive(&f.w));
+  const int left = static_cast<int>(doc->project().landmarks.at("template").landmarks.size());
+  f.w.splitView()->left()->setFocus();
+  QTest::keyClick(f.w.splitView()->left(), Qt::Key_Delete);
+  EXPECT_EQ(static_cast<int>(doc->project().landmarks.at("template").landmarks.size()), left);
+  QTest::mouseClick(list->viewport(), Qt::LeftButton, {}, rowAt(0));
+  emit f.w.splitView()->left()->activated();
+  list->setFocus();
+  QTest::keyClick(list, Qt::Key_Delete);
+  EXPECT_EQ(static_cast<int>(doc->project().landmarks.at("template").landmarks.size()), left - 1);
 }
 
 }  // namespace mien::widgets
