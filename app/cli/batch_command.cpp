@@ -464,7 +464,7 @@ int batchCollect(const BatchCollectArgs& args) {
           int unweighted = 0, facial = 0;
           for (const auto& w : rg.value("weights", json::array())) unweighted += w.value("unweighted", 0);
           for (const auto& b : rg.value("bones", json::array()))
-            if (b.value("name", "").rfind("face_", 0) == 0) ++facial;
+            if (b.value("facial", false)) ++facial;
           row["quality"]["bones"] = rg.value("bones", json::array()).size();
           row["quality"]["facial_bones"] = facial;
           row["quality"]["unweighted_vertices"] = unweighted;

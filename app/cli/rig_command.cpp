@@ -12,6 +12,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
+
 #include <chrono>
 #include <sstream>
 
@@ -158,6 +160,7 @@ int rig(const RigArgs& args) {
            {"parent", joint.parent >= 0 ? nlohmann::json(r.scene.skeleton.joints[static_cast<size_t>(joint.parent)].name)
                                         : nlohmann::json(nullptr)},
            {"position", {at.x(), at.y(), at.z()}},
+           {"facial", std::find(r.facialJoints.begin(), r.facialJoints.end(), static_cast<int>(j)) != r.facialJoints.end()},
            {"vertices", counts[j]}});
     }
     nlohmann::json weights = nlohmann::json::array();

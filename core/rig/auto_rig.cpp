@@ -24,6 +24,7 @@ class Marks {
     for (const Landmark& l : landmarks)
       m_at[l.name] = l.vertex >= 0 && l.vertex < V.rows() ? Vec3(V.row(l.vertex).transpose()) : l.position;
   }
+  [[nodiscard]] const std::map<std::string, Vec3>& all() const { return m_at; }
   [[nodiscard]] std::optional<Vec3> get(const std::string& name) const {
     const auto it = m_at.find(name);
     return it == m_at.end() ? std::nullopt : std::optional<Vec3>(it->second);
@@ -100,19 +101,84 @@ struct Piece {
   std::vector<int> vertices;
 };
 
-// Facial joints face_00.. at the centres, children of the head joint, or of the jaw below the rig's
-// jaw height; appended to the skeleton. Returns their indices.
+// The region of the face a point lies in, by its nearest landmark (mien-face-25 names), and its side:
+// "brow", "lid", "nose", "mouth", "lip_upper", "lip_lower", "chin", "jawline", "ear"; "face" without
+// a landmark of those names.
+std::string regionOfLandmark(const std::string& name) {
+  auto starts = [&](const char* p) { return name.rfind(p, 0) == 0; };
+  if (starts("brow")) return "brow";
+  if (starts("eye")) return "lid";
+  if (starts("nose")) return "nose";
+  if (starts("mouth")) return "mouth";
+  if (starts("lip_upper")) return "lip_upper";
+  if (starts("lip_lower")) return "lip_lower";
+  if (starts("chin")) return "chin";
+  if (starts("jaw")) return "jawline";
+  if (starts("ear")) return "ear";
+  return "";
+}
+
+// Names for the facial joints at `centres`: the region of the nearest landmark, the side (_L on the
+// subject's left, +side; none near the middle) and a number from the top down, as riggers name them
+// (brow_L_1, lid_R_2, lip_upper_1, chin_1). Without landmarks of Mien's names: face_00, face_01, ...
+std::vector<std::string> facialJointNames(const Eigen::MatrixXd& centres, const AutoRigResult& r) {
+  std::vector<std::pair<std::string, Vec3>> marks;
+  for (const auto& [name, at] : r.landmarkPoints)
+    if (!regionOfLandmark(name).empty()) marks.emplace_back(name, at);
+  std::vector<std::string> out(static_cast<size_t>(centres.rows()));
+  if (marks.empty()) {
+    for (Eigen::Index g = 0; g < centres.rows(); ++g) {
+      char name[32];
+      std::snprintf(name, sizeof name, "face_%02d", static_cast<int>(g));
+      out[static_cast<size_t>(g)] = name;
+    }
+    return out;
+  }
+  const Vec3 side = r.up.cross(r.front).normalized();
+  double lo = std::numeric_limits<double>::infinity(), hi = -lo, middle = 0.0;
+  for (const auto& m : marks) {
+    const double x = m.second.dot(side);
+    lo = std::min(lo, x);
+    hi = std::max(hi, x);
+    middle += x;
+  }
+  middle /= static_cast<double>(marks.size());
+  const double centreBand = 0.06 * std::max(hi - lo, 1e-12);
+  std::map<std::string, std::vector<std::pair<double, Eigen::Index>>> groups;  // by region and side, with heights
+  for (Eigen::Index g = 0; g < centres.rows(); ++g) {
+    const Vec3 at = centres.row(g).transpose();
+    size_t best = 0;
+    double bestDistance = std::numeric_limits<double>::infinity();
+    for (size_t k = 0; k < marks.size(); ++k)
+      if (const double d = (marks[k].second - at).squaredNorm(); d < bestDistance) {
+        bestDistance = d;
+        best = k;
+      }
+    const double x = at.dot(side) - middle;
+    const std::string key = regionOfLandmark(marks[best].first) + (std::abs(x) < centreBand ? std::string()
+                                                                   : x > 0.0                ? "_L"
+                                                                                            : "_R");
+    groups[key].emplace_back(-(at - r.heightOrigin).dot(r.up), g);
+  }
+  for (auto& [key, members] : groups) {
+    std::sort(members.begin(), members.end());
+    for (size_t i = 0; i < members.size(); ++i) out[static_cast<size_t>(members[i].second)] = key + "_" + std::to_string(i + 1);
+  }
+  return out;
+}
+
+// Facial joints at the centres (named by facialJointNames), children of the head joint, or of the jaw
+// below the rig's jaw height; appended to the skeleton. Returns their indices.
 std::vector<int> appendFacialJoints(Skeleton& skeleton, const Eigen::MatrixXd& centres, const AutoRigResult& r) {
   const std::vector<Affine3> bind = skeleton.globalBind();
+  const std::vector<std::string> names = facialJointNames(centres, r);
   std::vector<int> added;
   for (Eigen::Index g = 0; g < centres.rows(); ++g) {
     const Vec3 at = centres.row(g).transpose();
     const bool lower = r.jawJoint >= 0 && (at - r.heightOrigin).dot(r.up) < r.jawHeight;
     const int parent = lower ? r.jawJoint : r.headJoint;
     Joint j;
-    char name[32];
-    std::snprintf(name, sizeof name, "face_%02d", static_cast<int>(g));
-    j.name = name;
+    j.name = names[static_cast<size_t>(g)];
     j.parent = parent;
     j.translation = bind[static_cast<size_t>(parent)].inverse() * at;
     skeleton.joints.push_back(j);
@@ -122,6 +188,14 @@ std::vector<int> appendFacialJoints(Skeleton& skeleton, const Eigen::MatrixXd& c
 }
 
 }  // namespace
+
+int facialJointCount(const Skeleton& skeleton) {
+  int n = 0;
+  for (const Joint& j : skeleton.joints)
+    n += j.name != "root" && j.name != "neck" && j.name != "head" && j.name != "head_end" && j.name != "jaw" &&
+         j.name != "jaw_end" && j.name != "eye_L" && j.name != "eye_R";
+  return n;
+}
 
 Skeleton placeFacialBones(const AutoRigResult& rig, int bones, KMeansOptions kmeans, Progress* progress) {
   const auto n = static_cast<int>(rig.facialPoints.rows());
@@ -156,6 +230,7 @@ AutoRigResult autoRig(const Scene& input, const std::vector<Landmark>& landmarks
   const MatrixX3d& V = skin.positions;
   const Eigen::Index nv = V.rows();
   const Marks marks(landmarks, V);
+  for (const auto& [name, at] : marks.all()) r.landmarkPoints.emplace_back(name, at);
 
   // The skin: the largest connected piece of the first mesh; the rest are parts.
   int componentCount = 0;

@@ -89,8 +89,14 @@ struct AutoRigResult {
   double jawHeight = -std::numeric_limits<double>::infinity();  ///< facial bones below it hang on the jaw
   std::vector<BoundPart> parts;                                 ///< every piece that is not the skin
   std::vector<std::string> notes;                               ///< what could not be placed, and why
+  /// The landmarks the rig was placed by (name, position on the skin), which name the facial joints.
+  std::vector<std::pair<std::string, Vec3>> landmarkPoints;
   double seconds = 0.0;
 };
+
+/// The joints Auto-Rig adds to the face: every joint but root, neck, head, head_end, jaw, jaw_end,
+/// eye_L and eye_R.
+[[nodiscard]] int facialJointCount(const Skeleton& skeleton);
 
 /// \param scene the head; the first mesh is the skin \param landmarks on the first mesh (may be empty)
 /// \throws InvalidInput for a scene without faces, a bone count below 1 or above the mask's vertices,

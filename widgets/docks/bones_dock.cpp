@@ -332,8 +332,7 @@ void BonesDock::refresh() {
     for (const Animation& a : s.animations) m_clips->addItem(QString::fromStdString(a.name));
     if (const int i = m_clips->findText(clip); i >= 0) m_clips->setCurrentIndex(i);
   }
-  int facial = 0;
-  for (const Joint& j : s.skeleton.joints) facial += j.name.rfind("face_", 0) == 0;
+  const int facial = facialJointCount(s.skeleton);
   QString text = tr("Rig: %1 joints (%2 facial), %3 clips").arg(s.skeleton.joints.size()).arg(facial).arg(s.animations.size());
   if (record)
     for (const QString& n : record->notes) text += QStringLiteral("\n") + tr("Note: %1").arg(n);

@@ -10,7 +10,10 @@
 
 #include <Eigen/Geometry>
 #include <iostream>
+#include <map>
 #include <numeric>
+#include <regex>
+#include <set>
 
 namespace mien {
 
@@ -312,6 +315,51 @@ TEST(Skinning, DualQuaternionsAgreeWithLinearBlendingForRigidPartsAndKeepTwisted
   const double dq = skinPositions(m, two, p, SkinningMethod::DualQuaternion).row(0).norm();
   EXPECT_LT(lbs, 0.2);
   EXPECT_NEAR(dq, 1.0, 1e-9);
+}
+
+}  // namespace mien
+
+namespace mien {
+
+TEST(AutoRig, FacialBonesAreNamedByRegionSideAndOrder) {
+  const SampleHead head = plainSample();
+  const AutoRigResult r = autoRig(head.scene, head.landmarks);
+  const Skeleton& sk = r.scene.skeleton;
+  EXPECT_EQ(facialJointCount(sk), static_cast<int>(r.facialJoints.size()));
+  std::set<std::string> names;
+  std::map<std::string, int> perRegion;
+  const std::regex form("(brow|lid|nose|mouth|lip_upper|lip_lower|chin|jawline|ear)(_L|_R)?_([0-9]+)");
+  for (int j : r.facialJoints) {
+    const Joint& joint = sk.joints[static_cast<size_t>(j)];
+    std::smatch m;
+    ASSERT_TRUE(std::regex_match(joint.name, m, form)) << joint.name;
+    EXPECT_TRUE(names.insert(joint.name).second) << joint.name << " twice";
+    ++perRegion[m[1].str() + m[2].str()];
+    // On the subject's left (+X here) for _L, the right for _R.
+    const Vec3 at = sk.globalBind()[static_cast<size_t>(j)].translation();
+    if (m[2] == "_L") {
+      EXPECT_GT(at.x(), 0.0) << joint.name;
+    }
+    if (m[2] == "_R") {
+      EXPECT_LT(at.x(), 0.0) << joint.name;
+    }
+  }
+  // The sample is symmetric: brows on both sides, lips in the middle, numbered from 1 without gaps.
+  EXPECT_GT(perRegion["brow_L"], 0);
+  EXPECT_GT(perRegion["brow_R"], 0);
+  for (const auto& [region, count] : perRegion)
+    for (int i = 1; i <= count; ++i) EXPECT_TRUE(names.count(region + "_" + std::to_string(i))) << region << " " << i;
+  // Numbered from the top down within a region.
+  const auto bind = sk.globalBind();
+  for (const auto& [region, count] : perRegion)
+    for (int i = 1; i < count; ++i) {
+      const double a = bind[static_cast<size_t>(sk.find(region + "_" + std::to_string(i)))].translation().y();
+      const double b = bind[static_cast<size_t>(sk.find(region + "_" + std::to_string(i + 1)))].translation().y();
+      EXPECT_GE(a, b - 1e-12) << region << " " << i;
+    }
+  // Without landmarks the bones are numbered.
+  const AutoRigResult plain = autoRig(head.scene, {});
+  EXPECT_GE(plain.scene.skeleton.find("face_00"), 0);
 }
 
 }  // namespace mien
