@@ -101,9 +101,8 @@ struct Piece {
   std::vector<int> vertices;
 };
 
-// The region of the face a point lies in, by its nearest landmark (mien-face-25 names), and its side:
-// "brow", "lid", "nose", "mouth", "lip_upper", "lip_lower", "chin", "jawline", "ear"; "face" without
-// a landmark of those names.
+// The region of the face a landmark names (mien-face-25 names): "brow", "lid", "nose", "mouth",
+// "lip_upper", "lip_lower", "chin", "jawline", "ear"; empty for other names.
 std::string regionOfLandmark(const std::string& name) {
   auto starts = [&](const char* p) { return name.rfind(p, 0) == 0; };
   if (starts("brow")) return "brow";
@@ -118,9 +117,10 @@ std::string regionOfLandmark(const std::string& name) {
   return "";
 }
 
-// Names for the facial joints at `centres`: the region of the nearest landmark, the side (_L on the
-// subject's left, +side; none near the middle) and a number from the top down, as riggers name them
-// (brow_L_1, lid_R_2, lip_upper_1, chin_1). Without landmarks of Mien's names: face_00, face_01, ...
+// Names for the facial joints at `centres`: the region of the nearest landmark (or the forehead above
+// the brows, a cheek beside the nose wings between the lower lids and the mouth corners), the side (_L
+// on the subject's left, +side; none near the middle) and a number from the top down, as riggers name
+// them (brow_L_1, cheek_R_2, lip_upper_1, chin_1). Without landmarks of Mien's names: face_00, ...
 std::vector<std::string> facialJointNames(const Eigen::MatrixXd& centres, const AutoRigResult& r) {
   std::vector<std::pair<std::string, Vec3>> marks;
   for (const auto& [name, at] : r.landmarkPoints)
@@ -144,6 +144,17 @@ std::vector<std::string> facialJointNames(const Eigen::MatrixXd& centres, const 
   }
   middle /= static_cast<double>(marks.size());
   const double centreBand = 0.06 * std::max(hi - lo, 1e-12);
+  // The forehead above the brows, the cheeks beside the nose between the eyes and the mouth.
+  auto height = [&](const Vec3& p) { return (p - r.heightOrigin).dot(r.up); };
+  double browTop = -std::numeric_limits<double>::infinity(), lidLow = browTop, mouthTop = browTop, wingOut = 0.0;
+  for (const auto& [name, at] : marks) {
+    const std::string region = regionOfLandmark(name);
+    if (region == "brow") browTop = std::max(browTop, height(at));
+    if (name.rfind("eyelid_lower", 0) == 0) lidLow = std::max(lidLow, height(at));
+    if (name.rfind("mouth_corner", 0) == 0) mouthTop = std::max(mouthTop, height(at));
+    if (name.rfind("nose_wing", 0) == 0) wingOut = std::max(wingOut, std::abs(at.dot(side) - middle));
+  }
+  const double band = 0.15 * std::max(hi - lo, 1e-12);
   std::map<std::string, std::vector<std::pair<double, Eigen::Index>>> groups;  // by region and side, with heights
   for (Eigen::Index g = 0; g < centres.rows(); ++g) {
     const Vec3 at = centres.row(g).transpose();
@@ -155,9 +166,13 @@ std::vector<std::string> facialJointNames(const Eigen::MatrixXd& centres, const 
         best = k;
       }
     const double x = at.dot(side) - middle;
-    const std::string key = regionOfLandmark(marks[best].first) + (std::abs(x) < centreBand ? std::string()
-                                                                   : x > 0.0                ? "_L"
-                                                                                            : "_R");
+    std::string region = regionOfLandmark(marks[best].first);
+    const double h = height(at);
+    if (region == "brow" && std::isfinite(browTop) && h > browTop + band) region = "forehead";
+    if ((region == "nose" || region == "mouth" || region == "lid" || region == "jawline") && wingOut > 0.0 &&
+        std::abs(x) > 1.3 * wingOut && std::isfinite(lidLow) && std::isfinite(mouthTop) && h < lidLow && h > mouthTop)
+      region = "cheek";
+    const std::string key = region + (std::abs(x) < centreBand ? std::string() : x > 0.0 ? "_L" : "_R");
     groups[key].emplace_back(-(at - r.heightOrigin).dot(r.up), g);
   }
   for (auto& [key, members] : groups) {

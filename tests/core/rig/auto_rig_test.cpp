@@ -328,7 +328,7 @@ TEST(AutoRig, FacialBonesAreNamedByRegionSideAndOrder) {
   EXPECT_EQ(facialJointCount(sk), static_cast<int>(r.facialJoints.size()));
   std::set<std::string> names;
   std::map<std::string, int> perRegion;
-  const std::regex form("(brow|lid|nose|mouth|lip_upper|lip_lower|chin|jawline|ear)(_L|_R)?_([0-9]+)");
+  const std::regex form("(forehead|brow|lid|cheek|nose|mouth|lip_upper|lip_lower|chin|jawline|ear)(_L|_R)?_([0-9]+)");
   for (int j : r.facialJoints) {
     const Joint& joint = sk.joints[static_cast<size_t>(j)];
     std::smatch m;
@@ -347,6 +347,8 @@ TEST(AutoRig, FacialBonesAreNamedByRegionSideAndOrder) {
   // The sample is symmetric: brows on both sides, lips in the middle, numbered from 1 without gaps.
   EXPECT_GT(perRegion["brow_L"], 0);
   EXPECT_GT(perRegion["brow_R"], 0);
+  EXPECT_EQ(perRegion["cheek_L"], perRegion["cheek_R"]);
+  EXPECT_GT(perRegion["forehead"] + perRegion["forehead_L"] + perRegion["forehead_R"], 0);
   for (const auto& [region, count] : perRegion)
     for (int i = 1; i <= count; ++i) EXPECT_TRUE(names.count(region + "_" + std::to_string(i))) << region << " " << i;
   // Numbered from the top down within a region.
