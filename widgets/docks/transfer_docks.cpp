@@ -621,7 +621,9 @@ void TransferDock::transferAll() {
     const int count = static_cast<int>(tmpl.morphTargets.size());
     return JobResult{
         true, tr("Transferred %1 expressions").arg(count), [this, out, count, checks] {
-          m_checks = {out, *checks};
+          std::erase_if(m_checks, [](const Checks& c) { return c.result.expired(); });
+          if (m_checks.size() >= 16) m_checks.erase(m_checks.begin());
+          m_checks.push_back({out, *checks});
           Project next = m_doc->project();
           next.setMesh({"result", "", true, out});
           m_doc->undoStack()->push(new ProjectCommand(m_doc, std::move(next), tr("Transfer %1 expressions").arg(count)));
@@ -632,9 +634,13 @@ void TransferDock::transferAll() {
 
 const SelfCheckFigures* TransferDock::currentCheck() const {
   const SourceMesh* result = m_doc->project().find("result");
-  if (!result || !m_list->currentItem() || m_checks.result.lock() != result->scene) return nullptr;
-  const auto it = m_checks.byName.find(m_list->currentItem()->text().toStdString());
-  return it == m_checks.byName.end() ? nullptr : &it->second;
+  if (!result || !result->scene || !m_list->currentItem()) return nullptr;
+  for (const Checks& c : m_checks)
+    if (c.result.lock() == result->scene) {
+      const auto it = c.byName.find(m_list->currentItem()->text().toStdString());
+      return it == c.byName.end() ? nullptr : &it->second;
+    }
+  return nullptr;
 }
 
 QString TransferDock::selfCheckText() const {

@@ -130,13 +130,13 @@ class TransferDock : public QDockWidget {
   QCheckBox* m_checkColour;
   QLabel* m_check;
   QLabel* m_status;
-  // The self-check of the last transfer (core/transfer/self_check.h), per expression, for the result
-  // scene it was made with; stale once the project's result is another scene.
+  // The self-checks of the transfers made (core/transfer/self_check.h), per expression, each for the
+  // result scene it was made with, so that undo and redo between results show each one's own.
   struct Checks {
     std::weak_ptr<const Scene> result;
     std::map<std::string, SelfCheckFigures> byName;
   };
-  Checks m_checks;
+  std::vector<Checks> m_checks;  // newest last, expired ones dropped
   [[nodiscard]] const SelfCheckFigures* currentCheck() const;
 };
 

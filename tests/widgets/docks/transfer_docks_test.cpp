@@ -13,6 +13,7 @@
 #include "widgets/viewport/viewport.h"
 
 #include <QCheckBox>
+#include <QComboBox>
 #include <QLabel>
 #include <QListWidget>
 #include <QPushButton>
@@ -192,6 +193,18 @@ TEST(TransferDock, TransfersEveryExpressionPreviewsAndExports) {
   w.document()->undoStack()->undo();
   EXPECT_TRUE(transfer->selfCheckText().isEmpty());
   w.document()->undoStack()->redo();
+  EXPECT_EQ(transfer->selfCheckText(), line);
+  // A second transfer (deformation transfer); undo goes back to the first result and its own check.
+  transfer->findChild<QComboBox*>()->setCurrentIndex(1);
+  transfer->transferAll();
+  ASSERT_TRUE(done.wait(30000));
+  const QString second = transfer->selfCheckText();
+  EXPECT_FALSE(second.isEmpty());
+  w.document()->undoStack()->undo();
+  EXPECT_EQ(transfer->selfCheckText(), line);
+  w.document()->undoStack()->redo();
+  EXPECT_EQ(transfer->selfCheckText(), second);
+  transfer->findChild<QComboBox*>()->setCurrentIndex(0);
 
   // The result exports like any mesh of the project.
   test::TempDir dir;
