@@ -1807,6 +1807,16 @@ CHINESE.update({
     "Export the result or the rig for your DCC tool or engine (Ctrl+E)": "为你的 DCC 工具或引擎导出结果或绑定（Ctrl+E）",
 })
 
+# The GUI's --panel option.
+GERMAN.update({
+    "Bring this panel to the front (landmarks, fit, transfer, bones, detail, tears, expressions)":
+        "Diesen Bereich nach vorn holen (landmarks, fit, transfer, bones, detail, tears, expressions)",
+})
+CHINESE.update({
+    "Bring this panel to the front (landmarks, fit, transfer, bones, detail, tears, expressions)":
+        "将此面板置于前面（landmarks、fit、transfer、bones、detail、tears、expressions）",
+})
+
 def main():
     check = "--check" in sys.argv[1:]
     failures = 0

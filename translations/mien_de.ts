@@ -3,132 +3,137 @@
 <context>
     <name>main</name>
     <message>
-        <location filename="../app/gui/main.cpp" line="54" />
+        <location filename="../app/gui/main.cpp" line="55" />
         <source>Facial rigging and expression retargeting workstation</source>
         <translation>Arbeitsplatz für Gesichts-Rigging und die Übertragung von Ausdrücken</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="57" />
+        <location filename="../app/gui/main.cpp" line="58" />
         <source>Mesh or scene file to open</source>
         <translation>Zu öffnende Netz- oder Szenendatei</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="58" />
+        <location filename="../app/gui/main.cpp" line="59" />
         <source>Open the built-in sample head</source>
         <translation>Den eingebauten Beispielkopf öffnen</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="60" />
+        <location filename="../app/gui/main.cpp" line="61" />
         <source>Save a picture of the window once the scene is shown, then quit</source>
         <translation>Ein Bild des Fensters speichern, sobald die Szene gezeigt ist, dann beenden</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="62" />
+        <location filename="../app/gui/main.cpp" line="63" />
         <source>Start with the wireframe overlay</source>
         <translation>Mit dem Drahtgitter beginnen</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="65" />
+        <location filename="../app/gui/main.cpp" line="66" />
+        <source>Bring this panel to the front (landmarks, fit, transfer, bones, detail, tears, expressions)</source>
+        <translation>Diesen Bereich nach vorn holen (landmarks, fit, transfer, bones, detail, tears, expressions)</translation>
+    </message>
+    <message>
+        <location filename="../app/gui/main.cpp" line="71" />
         <source>Fit, transfer every expression and preview this one on the template and the result</source>
         <translation>Anpassen, alle Ausdrücke übertragen und diesen auf Vorlage und Ergebnis zeigen</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="68" />
+        <location filename="../app/gui/main.cpp" line="74" />
         <source>Start with the Place Landmarks tool</source>
         <translation>Mit dem Werkzeug Landmarken setzen beginnen</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="71" />
+        <location filename="../app/gui/main.cpp" line="77" />
         <source>Draw N orbiting frames at rest and N while navigating, print both mean frame times, then quit</source>
         <translation>N kreisende Bilder in Ruhe und N beim Navigieren zeichnen, beide mittleren Bildzeiten ausgeben, dann beenden</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="74" />
+        <location filename="../app/gui/main.cpp" line="80" />
         <source>Mesh, scene or project file to open</source>
         <translation>Zu öffnende Netz-, Szenen- oder Projektdatei</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="76" />
+        <location filename="../app/gui/main.cpp" line="82" />
         <source>Window size, e.g. 1600x1000</source>
         <translation>Fenstergröße, z. B. 1600x1000</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="78" />
+        <location filename="../app/gui/main.cpp" line="84" />
         <source>Start from the front, side or top view</source>
         <translation>Mit der Vorder-, Seiten- oder Draufsicht beginnen</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="81" />
+        <location filename="../app/gui/main.cpp" line="87" />
         <source>Rig the head automatically and show the rig</source>
         <translation>Den Kopf automatisch riggen und das Rig zeigen</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="83" />
+        <location filename="../app/gui/main.cpp" line="89" />
         <source>With --auto-rig: select this joint and the Pose Bones tool</source>
         <translation>Mit --auto-rig: dieses Gelenk und das Werkzeug Knochen posieren wählen</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="86" />
+        <location filename="../app/gui/main.cpp" line="92" />
         <source>Load detail regions (JSON) onto the head and show them</source>
         <translation>Detailbereiche (JSON) auf den Kopf laden und zeigen</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="89" />
+        <location filename="../app/gui/main.cpp" line="95" />
         <source>With --detail: the time of the clip to show, in seconds</source>
         <translation>Mit --detail: der zu zeigende Zeitpunkt des Clips, in Sekunden</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="92" />
+        <location filename="../app/gui/main.cpp" line="98" />
         <source>With --detail: show the first region's pattern layer gizmo</source>
         <translation>Mit --detail: das Ebenen-Gizmo der ersten Region zeigen</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="95" />
+        <location filename="../app/gui/main.cpp" line="101" />
         <source>Add a shedding tear and a drop at the head's left eye and show them, framed</source>
         <translation>Eine laufende Träne und einen Tropfen am linken Auge des Kopfes hinzufügen und gerahmt zeigen</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="97" />
+        <location filename="../app/gui/main.cpp" line="103" />
         <source>Load tears (JSON) onto the head and show them, framed</source>
         <translation>Tränen (JSON) auf den Kopf laden und gerahmt zeigen</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="100" />
+        <location filename="../app/gui/main.cpp" line="106" />
         <source>With --tears: the time of the clip to show, in seconds</source>
         <translation>Mit --tears: der zu zeigende Zeitpunkt des Clips, in Sekunden</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="103" />
+        <location filename="../app/gui/main.cpp" line="109" />
         <source>Show the Expressions panel with the head's shapes</source>
         <translation>Das Ausdrücke-Fenster mit den Formen des Kopfes zeigen</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="105" />
+        <location filename="../app/gui/main.cpp" line="111" />
         <source>Drive the head's shapes with a captured take (CSV) and show it</source>
         <translation>Die Formen des Kopfes mit einer aufgenommenen Performance (CSV) antreiben und zeigen</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="108" />
+        <location filename="../app/gui/main.cpp" line="114" />
         <source>With --take: the time of the take to show, in seconds</source>
         <translation>Mit --take: der zu zeigende Zeitpunkt der Aufnahme, in Sekunden</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="112" />
+        <location filename="../app/gui/main.cpp" line="118" />
         <source>Save the project to this file once the scene is shown (rigged with --auto-rig), then quit</source>
         <translation>Das Projekt in diese Datei speichern, sobald die Szene gezeigt wird (mit --auto-rig geriggt), dann beenden</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="117" />
+        <location filename="../app/gui/main.cpp" line="123" />
         <source>Export the template to this file once the scene is shown (and saved with --save-as), then quit</source>
         <translation>Die Vorlage in diese Datei exportieren, sobald die Szene gezeigt wird (und mit --save-as gespeichert ist), dann beenden</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="145" />
+        <location filename="../app/gui/main.cpp" line="151" />
         <source>Mien</source>
         <translation>Mien</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="146" />
+        <location filename="../app/gui/main.cpp" line="152" />
         <source>Mien did not close cleanly last time. Restore the unsaved work?</source>
         <translation>Mien wurde zuletzt nicht sauber beendet. Die ungesicherte Arbeit wiederherstellen?</translation>
     </message>
@@ -301,27 +306,27 @@
         <translation>Den Clip in der Zeitleiste abspielen (in Schleife; die Zeitleiste spult ihn)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="459" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="458" />
         <source>Select a joint and turn it first: the pose becomes the shape</source>
         <translation>Zuerst ein Gelenk wählen und drehen: die Pose wird die Form</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="466" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="465" />
         <source>The rig has no skinned mesh</source>
         <translation>Das Rig hat kein gebundenes Netz</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="480" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="479" />
         <source>Save pose as shape %1</source>
         <translation>Pose als Form %1 speichern</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="481" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="480" />
         <source>Saved the pose as the rig's shape %1</source>
         <translation>Pose als Form %1 des Rigs gespeichert</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="495" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="494" />
         <source>Rig clip %1</source>
         <translation>Rig-Clip %1</translation>
     </message>
@@ -351,27 +356,27 @@
         <translation>Noch kein Rig: Auto-Rig setzt die Knochen auf das Netz der Vorlagenansicht</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="337" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="336" />
         <source>Rig: %1 joints (%2 facial), %3 clips</source>
         <translation>Rig: %1 Gelenke (%2 im Gesicht), %3 Clips</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="339" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="338" />
         <source>Note: %1</source>
         <translation>Hinweis: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="368" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="367" />
         <source>weight of %1</source>
         <translation>Gewicht von %1</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="415" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="414" />
         <source>Cannot place %1 facial bones: %2</source>
         <translation>%1 Gesichtsknochen lassen sich nicht platzieren: %2</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="424" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="423" />
         <source>%1 facial bones (preview): release the slider to rig</source>
         <translation>%1 Gesichtsknochen (Vorschau): Schieberegler loslassen, um zu riggen</translation>
     </message>
@@ -2005,208 +2010,208 @@ Veraltet: seitdem hat sich ein Netz, eine Landmarke, die Maske oder eine Nadel g
 <context>
     <name>mien::widgets::LandmarkDock</name>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="60" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="61" />
         <source>Landmarks</source>
         <translation>Landmarken</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="67" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="68" />
         <source>Landmark</source>
         <translation>Landmarke</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="72" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="73" />
         <source>The active landmark is placed by the next click in a view (Place Landmarks tool, L)</source>
         <translation>Die aktive Landmarke wird mit dem nächsten Klick in eine Ansicht gesetzt (Werkzeug Landmarken setzen, L)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="81" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="82" />
         <source>Mirror</source>
         <translation>Spiegeln</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="81" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="82" />
         <source>Place missing landmarks of the active view from their mirror partners</source>
         <translation>Fehlende Landmarken der aktiven Ansicht von ihren Spiegelpartnern setzen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="83" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="84" />
         <source>Suggest</source>
         <translation>Vorschlagen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="83" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="84" />
         <source>Place the active view's missing landmarks from the other mesh, by the alignment of the pairs placed</source>
         <translation>Die fehlenden Landmarken der aktiven Ansicht vom anderen Netz übernehmen, ausgerichtet an den gesetzten Paaren</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="84" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="85" />
         <source>Remove</source>
         <translation>Entfernen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="89" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="92" />
         <source>Import...</source>
         <translation>Importieren...</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="90" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="93" />
         <source>Read a landmark file (JSON) for the active view's mesh</source>
         <translation>Eine Landmarkendatei (JSON) für das Netz der aktiven Ansicht lesen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="91" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="94" />
         <source>Export...</source>
         <translation>Exportieren...</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="92" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="95" />
         <source>Write the active view's landmarks as JSON</source>
         <translation>Die Landmarken der aktiven Ansicht als JSON schreiben</translation>
     </message>
     <message numerus="yes">
-        <location filename="../widgets/docks/landmark_dock.cpp" line="111" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="114" />
         <source>%n landmark(s) placed from the mirror side</source>
         <translation><numerusform>%n Landmarke von der Spiegelseite gesetzt</numerusform><numerusform>%n Landmarken von der Spiegelseite gesetzt</numerusform></translation>
     </message>
     <message numerus="yes">
-        <location filename="../widgets/docks/landmark_dock.cpp" line="115" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="118" />
         <source>%n landmark(s) suggested from the alignment</source>
         <translation><numerusform>%n Landmarke aus der Ausrichtung vorgeschlagen</numerusform><numerusform>%n Landmarken aus der Ausrichtung vorgeschlagen</numerusform></translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="116" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="119" />
         <source>Place at least three landmarks on both meshes first</source>
         <translation>Zuerst mindestens drei Landmarken auf beiden Netzen setzen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="132" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="135" />
         <source>Landmark files (*.json *.pp *.csv);;Mien or ICT-FaceKit JSON (*.json);;MeshLab picked points (*.pp);;CSV (*.csv)</source>
         <translation>Landmarkendateien (*.json *.pp *.csv);;Mien- oder ICT-FaceKit-JSON (*.json);;MeshLab-Punkte (*.pp);;CSV (*.csv)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="138" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="141" />
         <source>Mien landmarks (*.json)</source>
         <translation>Mien-Landmarken (*.json)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="138" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="141" />
         <source>ICT-FaceKit vertex indices (*.json)</source>
         <translation>ICT-FaceKit-Punktindizes (*.json)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="139" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="142" />
         <source>MeshLab picked points (*.pp)</source>
         <translation>MeshLab-Punkte (*.pp)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="139" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="142" />
         <source>CSV (*.csv)</source>
         <translation>CSV (*.csv)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="173" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="176" />
         <source>Remove %1</source>
         <translation>%1 entfernen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="131" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="134" />
         <source>Import landmarks</source>
         <translation>Landmarken importieren</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="84" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="85" />
         <source>Remove the selected landmarks from the active view (Delete)</source>
         <translation>Die gewählten Landmarken aus der aktiven Ansicht entfernen (Entf)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="86" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="89" />
         <source>Clear</source>
         <translation>Leeren</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="86" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="89" />
         <source>Remove every landmark of the active view (Undo brings them back)</source>
         <translation>Alle Landmarken der aktiven Ansicht entfernen (Rückgängig holt sie zurück)</translation>
     </message>
     <message numerus="yes">
-        <location filename="../widgets/docks/landmark_dock.cpp" line="120" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="123" />
         <source>%n landmark(s) removed from the %1</source>
         <translation><numerusform>%n Landmarke von: %1 entfernt</numerusform><numerusform>%n Landmarken von: %1 entfernt</numerusform></translation>
     </message>
     <message numerus="yes">
-        <location filename="../widgets/docks/landmark_dock.cpp" line="125" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="128" />
         <source>%n landmark(s) removed from the %1; Undo brings them back</source>
         <translation><numerusform>%n Landmarke von: %1 entfernt; Rückgängig holt sie zurück</numerusform><numerusform>%n Landmarken von: %1 entfernt; Rückgängig holt sie zurück</numerusform></translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="126" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="129" />
         <source>The %1 has no landmarks</source>
         <translation>%1: keine Landmarken</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="135" />
-        <location filename="../widgets/docks/landmark_dock.cpp" line="150" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="138" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="153" />
         <source>Mien</source>
         <translation>Mien</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="141" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="144" />
         <source>Export landmarks</source>
         <translation>Landmarken exportieren</translation>
     </message>
     <message numerus="yes">
-        <location filename="../widgets/docks/landmark_dock.cpp" line="173" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="176" />
         <source>Remove %n landmark(s)</source>
         <translation><numerusform>%n Landmarke entfernen</numerusform><numerusform>%n Landmarken entfernen</numerusform></translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="184" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="187" />
         <source>Clear the %1's landmarks</source>
         <translation>Landmarken leeren: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="217" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="220" />
         <source>position</source>
         <translation>Position</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="218" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="221" />
         <source>Placed (vertex %1)</source>
         <translation>Gesetzt (Punkt %1)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="218" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="221" />
         <source>Not placed</source>
         <translation>Nicht gesetzt</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="228" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="231" />
         <source>Template: %1 placed, target: %2 placed</source>
         <translation>Vorlage: %1 gesetzt, Ziel: %2 gesetzt</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="270" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="273" />
         <source>Every landmark is placed on the %1</source>
         <translation>Alle Landmarken sind gesetzt (%1)</translation>
     </message>
     <message numerus="yes">
-        <location filename="../widgets/docks/landmark_dock.cpp" line="285" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="288" />
         <source>Mirror %n landmark(s)</source>
         <translation><numerusform>%n Landmarke spiegeln</numerusform><numerusform>%n Landmarken spiegeln</numerusform></translation>
     </message>
     <message numerus="yes">
-        <location filename="../widgets/docks/landmark_dock.cpp" line="304" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="307" />
         <source>Suggest %n landmark(s)</source>
         <translation><numerusform>%n Landmarke vorschlagen</numerusform><numerusform>%n Landmarken vorschlagen</numerusform></translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="315" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="318" />
         <source>Import landmarks for the %1</source>
         <translation>Landmarken importieren (%1)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="328" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="331" />
         <source>The %1 has no landmarks to export</source>
         <translation>Keine Landmarken zu exportieren (%1)</translation>
     </message>
@@ -3891,33 +3896,33 @@ Navigation: Alt+links oder mittlere Maustaste ziehen dreht, Alt+Mitte oder Umsch
         <translation>%1 Ausdrücke übertragen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="627" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="629" />
         <source>Transfer %1 expressions</source>
         <translation>%1 Ausdrücke übertragen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="644" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="650" />
         <source>Self-check: read back from the target, the result differs from the fitted template's by %1 % (eyes), %2 % (mouth), %3 % (rest) of the head's size on average, %4 % at most.</source>
         <translation>Selbstprüfung: vom Ziel zurückgelesen weicht das Ergebnis von dem der angepassten Vorlage im Mittel um %1 % (Augen), %2 % (Mund), %3 % (Rest) der Kopfgröße ab, höchstens um %4 %.</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="651" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="657" />
         <source>Eyes open to %1 % and %2 % of the neutral (fitted template: %3 % and %4 %).</source>
         <translation>Die Augen öffnen sich zu %1 % und %2 % des neutralen Zustands (angepasste Vorlage: %3 % und %4 %).</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="656" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="662" />
         <source>The lips pass through each other at %1 points.</source>
         <translation>Die Lippen durchdringen einander an %1 Punkten.</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="672" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="678" />
         <source>%1: self-check, % of the head's size</source>
         <translation>%1: Selbstprüfung, % der Kopfgröße</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="674" />
-        <location filename="../widgets/docks/transfer_docks.cpp" line="686" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="680" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="692" />
         <source>%1: motion</source>
         <translation>%1: Bewegung</translation>
     </message>

@@ -3,132 +3,137 @@
 <context>
     <name>main</name>
     <message>
-        <location filename="../app/gui/main.cpp" line="54" />
+        <location filename="../app/gui/main.cpp" line="55" />
         <source>Facial rigging and expression retargeting workstation</source>
         <translation>面部绑定与表情重定向工作站</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="57" />
+        <location filename="../app/gui/main.cpp" line="58" />
         <source>Mesh or scene file to open</source>
         <translation>要打开的网格或场景文件</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="58" />
+        <location filename="../app/gui/main.cpp" line="59" />
         <source>Open the built-in sample head</source>
         <translation>打开内置示例头部</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="60" />
+        <location filename="../app/gui/main.cpp" line="61" />
         <source>Save a picture of the window once the scene is shown, then quit</source>
         <translation>场景显示后保存窗口截图，然后退出</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="62" />
+        <location filename="../app/gui/main.cpp" line="63" />
         <source>Start with the wireframe overlay</source>
         <translation>启动时显示线框叠加</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="65" />
+        <location filename="../app/gui/main.cpp" line="66" />
+        <source>Bring this panel to the front (landmarks, fit, transfer, bones, detail, tears, expressions)</source>
+        <translation>将此面板置于前面（landmarks、fit、transfer、bones、detail、tears、expressions）</translation>
+    </message>
+    <message>
+        <location filename="../app/gui/main.cpp" line="71" />
         <source>Fit, transfer every expression and preview this one on the template and the result</source>
         <translation>拟合、迁移全部表情，并在模板和结果上预览此表情</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="68" />
+        <location filename="../app/gui/main.cpp" line="74" />
         <source>Start with the Place Landmarks tool</source>
         <translation>启动时使用放置特征点工具</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="71" />
+        <location filename="../app/gui/main.cpp" line="77" />
         <source>Draw N orbiting frames at rest and N while navigating, print both mean frame times, then quit</source>
         <translation>静止时和导航时各绘制 N 帧环绕画面，输出两者的平均帧时间，然后退出</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="74" />
+        <location filename="../app/gui/main.cpp" line="80" />
         <source>Mesh, scene or project file to open</source>
         <translation>要打开的网格、场景或项目文件</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="76" />
+        <location filename="../app/gui/main.cpp" line="82" />
         <source>Window size, e.g. 1600x1000</source>
         <translation>窗口大小，例如 1600x1000</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="78" />
+        <location filename="../app/gui/main.cpp" line="84" />
         <source>Start from the front, side or top view</source>
         <translation>从正视、侧视或顶视开始</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="81" />
+        <location filename="../app/gui/main.cpp" line="87" />
         <source>Rig the head automatically and show the rig</source>
         <translation>自动绑定头部并显示绑定</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="83" />
+        <location filename="../app/gui/main.cpp" line="89" />
         <source>With --auto-rig: select this joint and the Pose Bones tool</source>
         <translation>配合 --auto-rig：选中此关节并启用“摆放骨骼”工具</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="86" />
+        <location filename="../app/gui/main.cpp" line="92" />
         <source>Load detail regions (JSON) onto the head and show them</source>
         <translation>将细节区域（JSON）加载到头部并显示</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="89" />
+        <location filename="../app/gui/main.cpp" line="95" />
         <source>With --detail: the time of the clip to show, in seconds</source>
         <translation>配合 --detail：要显示的片段时间（秒）</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="92" />
+        <location filename="../app/gui/main.cpp" line="98" />
         <source>With --detail: show the first region's pattern layer gizmo</source>
         <translation>与 --detail 一起：显示第一个区域的图案图层控件</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="95" />
+        <location filename="../app/gui/main.cpp" line="101" />
         <source>Add a shedding tear and a drop at the head's left eye and show them, framed</source>
         <translation>在头部左眼添加一条流淌的泪水和一滴泪滴并居中显示</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="97" />
+        <location filename="../app/gui/main.cpp" line="103" />
         <source>Load tears (JSON) onto the head and show them, framed</source>
         <translation>将泪水（JSON）加载到头部并居中显示</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="100" />
+        <location filename="../app/gui/main.cpp" line="106" />
         <source>With --tears: the time of the clip to show, in seconds</source>
         <translation>与 --tears 一起：要显示的片段时间（秒）</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="103" />
+        <location filename="../app/gui/main.cpp" line="109" />
         <source>Show the Expressions panel with the head's shapes</source>
         <translation>显示带有头部形状的表情面板</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="105" />
+        <location filename="../app/gui/main.cpp" line="111" />
         <source>Drive the head's shapes with a captured take (CSV) and show it</source>
         <translation>用捕捉的表演（CSV）驱动头部的形状并显示</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="108" />
+        <location filename="../app/gui/main.cpp" line="114" />
         <source>With --take: the time of the take to show, in seconds</source>
         <translation>与 --take 一起使用：要显示的表演时间（秒）</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="112" />
+        <location filename="../app/gui/main.cpp" line="118" />
         <source>Save the project to this file once the scene is shown (rigged with --auto-rig), then quit</source>
         <translation>场景显示后（使用 --auto-rig 时绑定后）将项目保存到此文件，然后退出</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="117" />
+        <location filename="../app/gui/main.cpp" line="123" />
         <source>Export the template to this file once the scene is shown (and saved with --save-as), then quit</source>
         <translation>场景显示后（使用 --save-as 时保存后）将模板导出到此文件，然后退出</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="145" />
+        <location filename="../app/gui/main.cpp" line="151" />
         <source>Mien</source>
         <translation>Mien</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="146" />
+        <location filename="../app/gui/main.cpp" line="152" />
         <source>Mien did not close cleanly last time. Restore the unsaved work?</source>
         <translation>Mien 上次未正常关闭。是否恢复未保存的工作？</translation>
     </message>
@@ -301,27 +306,27 @@
         <translation>在时间轴中播放片段（循环；可用时间轴拖动）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="459" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="458" />
         <source>Select a joint and turn it first: the pose becomes the shape</source>
         <translation>请先选择并旋转一个关节：该姿势将成为形状</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="466" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="465" />
         <source>The rig has no skinned mesh</source>
         <translation>绑定没有蒙皮网格</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="480" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="479" />
         <source>Save pose as shape %1</source>
         <translation>将姿势保存为形状 %1</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="481" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="480" />
         <source>Saved the pose as the rig's shape %1</source>
         <translation>已将姿势保存为绑定的形状 %1</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="495" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="494" />
         <source>Rig clip %1</source>
         <translation>绑定片段 %1</translation>
     </message>
@@ -351,27 +356,27 @@
         <translation>尚无绑定：自动绑定会在模板视图的网格上放置骨骼</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="337" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="336" />
         <source>Rig: %1 joints (%2 facial), %3 clips</source>
         <translation>绑定：%1 个关节（%2 个面部），%3 个片段</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="339" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="338" />
         <source>Note: %1</source>
         <translation>注意：%1</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="368" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="367" />
         <source>weight of %1</source>
         <translation>%1 的权重</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="415" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="414" />
         <source>Cannot place %1 facial bones: %2</source>
         <translation>无法放置 %1 根面部骨骼：%2</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="424" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="423" />
         <source>%1 facial bones (preview): release the slider to rig</source>
         <translation>%1 根面部骨骼（预览）：松开滑块以绑定</translation>
     </message>
@@ -2003,208 +2008,208 @@ Stale: a mesh, a landmark, the mask or a pin changed since. Fit again.</source>
 <context>
     <name>mien::widgets::LandmarkDock</name>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="60" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="61" />
         <source>Landmarks</source>
         <translation>特征点</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="67" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="68" />
         <source>Landmark</source>
         <translation>特征点</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="72" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="73" />
         <source>The active landmark is placed by the next click in a view (Place Landmarks tool, L)</source>
         <translation>下一次在视图中点击时放置当前特征点（放置特征点工具，L）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="81" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="82" />
         <source>Mirror</source>
         <translation>镜像</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="81" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="82" />
         <source>Place missing landmarks of the active view from their mirror partners</source>
         <translation>根据镜像对应点为当前视图放置缺失的特征点</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="83" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="84" />
         <source>Suggest</source>
         <translation>建议</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="83" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="84" />
         <source>Place the active view's missing landmarks from the other mesh, by the alignment of the pairs placed</source>
         <translation>根据已放置特征点对的对齐，从另一个网格为当前视图补齐缺失的特征点</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="84" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="85" />
         <source>Remove</source>
         <translation>移除</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="89" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="92" />
         <source>Import...</source>
         <translation>导入...</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="90" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="93" />
         <source>Read a landmark file (JSON) for the active view's mesh</source>
         <translation>为当前视图的网格读取特征点文件（JSON）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="91" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="94" />
         <source>Export...</source>
         <translation>导出...</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="92" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="95" />
         <source>Write the active view's landmarks as JSON</source>
         <translation>将当前视图的特征点写为 JSON</translation>
     </message>
     <message numerus="yes">
-        <location filename="../widgets/docks/landmark_dock.cpp" line="111" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="114" />
         <source>%n landmark(s) placed from the mirror side</source>
         <translation><numerusform>已从镜像侧放置 %n 个特征点</numerusform></translation>
     </message>
     <message numerus="yes">
-        <location filename="../widgets/docks/landmark_dock.cpp" line="115" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="118" />
         <source>%n landmark(s) suggested from the alignment</source>
         <translation><numerusform>已根据对齐建议 %n 个特征点</numerusform></translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="116" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="119" />
         <source>Place at least three landmarks on both meshes first</source>
         <translation>请先在两个网格上各放置至少三个特征点</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="132" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="135" />
         <source>Landmark files (*.json *.pp *.csv);;Mien or ICT-FaceKit JSON (*.json);;MeshLab picked points (*.pp);;CSV (*.csv)</source>
         <translation>特征点文件 (*.json *.pp *.csv);;Mien 或 ICT-FaceKit JSON (*.json);;MeshLab 拾取点 (*.pp);;CSV (*.csv)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="138" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="141" />
         <source>Mien landmarks (*.json)</source>
         <translation>Mien 特征点 (*.json)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="138" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="141" />
         <source>ICT-FaceKit vertex indices (*.json)</source>
         <translation>ICT-FaceKit 顶点索引 (*.json)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="139" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="142" />
         <source>MeshLab picked points (*.pp)</source>
         <translation>MeshLab 拾取点 (*.pp)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="139" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="142" />
         <source>CSV (*.csv)</source>
         <translation>CSV (*.csv)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="173" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="176" />
         <source>Remove %1</source>
         <translation>移除 %1</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="131" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="134" />
         <source>Import landmarks</source>
         <translation>导入特征点</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="84" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="85" />
         <source>Remove the selected landmarks from the active view (Delete)</source>
         <translation>从当前视图移除所选特征点（Delete）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="86" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="89" />
         <source>Clear</source>
         <translation>清空</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="86" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="89" />
         <source>Remove every landmark of the active view (Undo brings them back)</source>
         <translation>移除当前视图的全部特征点（撤销可恢复）</translation>
     </message>
     <message numerus="yes">
-        <location filename="../widgets/docks/landmark_dock.cpp" line="120" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="123" />
         <source>%n landmark(s) removed from the %1</source>
         <translation><numerusform>已从%1移除 %n 个特征点</numerusform></translation>
     </message>
     <message numerus="yes">
-        <location filename="../widgets/docks/landmark_dock.cpp" line="125" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="128" />
         <source>%n landmark(s) removed from the %1; Undo brings them back</source>
         <translation><numerusform>已从%1移除 %n 个特征点；撤销可恢复</numerusform></translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="126" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="129" />
         <source>The %1 has no landmarks</source>
         <translation>%1没有特征点</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="135" />
-        <location filename="../widgets/docks/landmark_dock.cpp" line="150" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="138" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="153" />
         <source>Mien</source>
         <translation>Mien</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="141" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="144" />
         <source>Export landmarks</source>
         <translation>导出特征点</translation>
     </message>
     <message numerus="yes">
-        <location filename="../widgets/docks/landmark_dock.cpp" line="173" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="176" />
         <source>Remove %n landmark(s)</source>
         <translation><numerusform>移除 %n 个特征点</numerusform></translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="184" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="187" />
         <source>Clear the %1's landmarks</source>
         <translation>清空%1的特征点</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="217" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="220" />
         <source>position</source>
         <translation>位置</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="218" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="221" />
         <source>Placed (vertex %1)</source>
         <translation>已放置（顶点 %1）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="218" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="221" />
         <source>Not placed</source>
         <translation>未放置</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="228" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="231" />
         <source>Template: %1 placed, target: %2 placed</source>
         <translation>模板：已放置 %1 个，目标：已放置 %2 个</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="270" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="273" />
         <source>Every landmark is placed on the %1</source>
         <translation>%1上的所有特征点均已放置</translation>
     </message>
     <message numerus="yes">
-        <location filename="../widgets/docks/landmark_dock.cpp" line="285" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="288" />
         <source>Mirror %n landmark(s)</source>
         <translation><numerusform>镜像 %n 个特征点</numerusform></translation>
     </message>
     <message numerus="yes">
-        <location filename="../widgets/docks/landmark_dock.cpp" line="304" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="307" />
         <source>Suggest %n landmark(s)</source>
         <translation><numerusform>建议 %n 个特征点</numerusform></translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="315" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="318" />
         <source>Import landmarks for the %1</source>
         <translation>为%1导入特征点</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="328" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="331" />
         <source>The %1 has no landmarks to export</source>
         <translation>%1没有可导出的特征点</translation>
     </message>
@@ -3889,33 +3894,33 @@ Navigation: Alt+left or middle drag orbits, Alt+middle or Shift+middle pans, the
         <translation>已迁移 %1 个表情</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="627" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="629" />
         <source>Transfer %1 expressions</source>
         <translation>迁移 %1 个表情</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="644" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="650" />
         <source>Self-check: read back from the target, the result differs from the fitted template's by %1 % (eyes), %2 % (mouth), %3 % (rest) of the head's size on average, %4 % at most.</source>
         <translation>自检：从目标回读后，结果与拟合模板的结果平均相差头部尺寸的 %1 %（眼部）、%2 %（嘴部）、%3 %（其余），最大 %4 %。</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="651" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="657" />
         <source>Eyes open to %1 % and %2 % of the neutral (fitted template: %3 % and %4 %).</source>
         <translation>双眼张开到中性状态的 %1 % 和 %2 %（拟合模板：%3 % 和 %4 %）。</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="656" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="662" />
         <source>The lips pass through each other at %1 points.</source>
         <translation>嘴唇在 %1 个点处相互穿透。</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="672" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="678" />
         <source>%1: self-check, % of the head's size</source>
         <translation>%1：自检，头部尺寸的 %</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="674" />
-        <location filename="../widgets/docks/transfer_docks.cpp" line="686" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="680" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="692" />
         <source>%1: motion</source>
         <translation>%1：运动</translation>
     </message>

@@ -13,6 +13,7 @@
 
 #include <QApplication>
 #include <QCommandLineParser>
+#include <QDockWidget>
 #include <QLabel>
 #include <QLibraryInfo>
 #include <QListWidget>
@@ -60,6 +61,11 @@ int main(int argc, char** argv) {
                           QApplication::translate("main", "Save a picture of the window once the scene is shown, then quit"),
                           QStringLiteral("png"));
   QCommandLineOption wire(QStringLiteral("wireframe"), QApplication::translate("main", "Start with the wireframe overlay"));
+  QCommandLineOption panelOption(
+      QStringLiteral("panel"),
+      QApplication::translate("main",
+                              "Bring this panel to the front (landmarks, fit, transfer, bones, detail, tears, expressions)"),
+      QStringLiteral("name"));
   QCommandLineOption previewOption(
       QStringLiteral("preview"),
       QApplication::translate("main", "Fit, transfer every expression and preview this one on the template and the result"),
@@ -122,7 +128,7 @@ int main(int argc, char** argv) {
   parser.addOptions({sample,        open,        shot,        size,      wire,       landmarksTool,
                      previewOption, frames,      viewOption,  rigOption, poseOption, detailOption,
                      detailTime,    layerOption, tearsOption, tearsFile, tearsTime,  expressionsOption,
-                     takeFile,      takeTime});
+                     takeFile,      takeTime,    panelOption});
   parser.process(app);
 
   mien::widgets::MainWindow window;
@@ -272,6 +278,28 @@ int main(int argc, char** argv) {
       expressions->setPlaying(true);
       window.timeline()->setPlaying(false);
       window.timeline()->setTime(at);
+    });
+  }
+
+  if (parser.isSet(panelOption)) {
+    // By the panel's object name: LandmarkDock, CorrespondenceDock (the Fit panel), TransferDock, ...
+    const QString want = parser.value(panelOption).toLower();
+    const QString objectName =
+        want == QStringLiteral("fit") ? QStringLiteral("correspondencedock") : want + QStringLiteral("dock");
+    QDockWidget* panel = nullptr;
+    for (QDockWidget* d : window.docks())
+      if (d->objectName().toLower() == objectName ||
+          (want == QStringLiteral("landmarks") && d->objectName() == QStringLiteral("LandmarkDock")))
+        panel = d;
+    if (!panel) {
+      std::fprintf(stderr, "mien: no panel '%s' (landmarks, fit, transfer, bones, detail, tears, expressions)\n",
+                   want.toLocal8Bit().constData());
+      return 2;
+    }
+    QObject::connect(&window, &mien::widgets::MainWindow::sceneLoaded, panel, [panel](bool ok) {
+      if (!ok) return;
+      panel->show();
+      panel->raise();
     });
   }
 

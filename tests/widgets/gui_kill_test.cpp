@@ -14,6 +14,7 @@
 
 #include <QElapsedTimer>
 #include <QFileInfo>
+#include <QImage>
 #include <QProcess>
 #include <QSignalSpy>
 #include <QTest>
@@ -337,6 +338,31 @@ TEST(ScriptedRun, SaveAsAndExportFailuresExitWithCode3AndWriteNothing) {
     EXPECT_NE(err.find("folder does not exist"), std::string::npos) << err;
     EXPECT_FALSE(std::filesystem::exists(dir.file("missing"))) << args.join(' ').toStdString();
   }
+}
+
+}  // namespace mien::widgets
+
+namespace mien::widgets {
+
+TEST(ScriptedRun, PanelBringsAPanelForwardForTheScreenshotAndAnUnknownOneIsRefused) {
+  test::TempDir dir;
+  const QProcessEnvironment env = childEnvironment(dir);
+  QProcess bad;
+  bad.setProcessEnvironment(env);
+  bad.start(QStringLiteral(MIEN_GUI),
+            {"--sample", "--panel", "nosuch", "--screenshot", QString::fromStdString(dir.file("x.png"))});
+  ASSERT_TRUE(bad.waitForFinished(120000));
+  EXPECT_EQ(bad.exitCode(), 2);
+  EXPECT_NE(bad.readAllStandardError().toStdString().find("no panel 'nosuch'"), std::string::npos);
+  EXPECT_FALSE(std::filesystem::exists(dir.file("x.png")));
+  QProcess good;
+  good.setProcessEnvironment(env);
+  good.start(QStringLiteral(MIEN_GUI),
+             {"--sample", "--panel", "fit", "--size", "1280x720", "--screenshot", QString::fromStdString(dir.file("fit.png"))});
+  ASSERT_TRUE(good.waitForFinished(120000));
+  EXPECT_EQ(good.exitCode(), 0) << good.readAllStandardError().toStdString();
+  const QImage shot(QString::fromStdString(dir.file("fit.png")));
+  EXPECT_EQ(shot.size(), QSize(1280, 720));  // the window fits the size asked for
 }
 
 }  // namespace mien::widgets
