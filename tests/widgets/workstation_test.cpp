@@ -5,6 +5,7 @@
 #include "tests/support/temp_dir.h"
 #include "tests/widgets/widget_test_support.h"
 #include "widgets/dialogs/preferences_dialog.h"
+#include "widgets/docks/expressions_dock.h"
 #include "widgets/docks/transfer_docks.h"
 #include "widgets/document/commands.h"
 #include "widgets/document/document.h"
@@ -324,6 +325,16 @@ TEST(Workstation, EverySliderOfThePanelsShowsItsValue) {
     }
   }
   EXPECT_GE(checked, 5);  // facial bones, three turns, the transfer weight
+  // The shape list's sliders: the row's % column.
+  auto* expressions = w.findChild<ExpressionsDock*>();
+  ASSERT_NE(expressions, nullptr);
+  QTableWidget* table = expressions->list();
+  ASSERT_GT(table->rowCount(), 0);
+  auto* slider = qobject_cast<QSlider*>(table->cellWidget(0, 1));
+  ASSERT_NE(slider, nullptr);
+  slider->setValue(37);
+  EXPECT_EQ(table->item(0, 2)->text(), QStringLiteral("37"));
+  EXPECT_EQ(table->horizontalHeaderItem(2)->text(), QStringLiteral("%"));
 }
 
 }  // namespace mien::widgets

@@ -78,10 +78,11 @@ ExpressionsDock::ExpressionsDock(Document* doc, SplitView* views, Timeline* time
   auto* layout = new QVBoxLayout(body);
   m_headLabel = new QLabel(body);
   layout->addWidget(m_headLabel);
-  m_list = new QTableWidget(0, 2, body);
-  m_list->setHorizontalHeaderLabels({tr("Shape"), tr("Weight")});
+  m_list = new QTableWidget(0, 3, body);
+  m_list->setHorizontalHeaderLabels({tr("Shape"), tr("Weight"), QStringLiteral("%")});
   m_list->horizontalHeader()->setSectionResizeMode(0, QHeaderView::Stretch);
   m_list->horizontalHeader()->setSectionResizeMode(1, QHeaderView::Stretch);
+  m_list->horizontalHeader()->setSectionResizeMode(2, QHeaderView::ResizeToContents);
   m_list->verticalHeader()->hide();
   m_list->setSelectionBehavior(QAbstractItemView::SelectRows);
   m_list->setSelectionMode(QAbstractItemView::SingleSelection);
@@ -272,7 +273,12 @@ void ExpressionsDock::refresh() {
       }
       m_list->setItem(i, 0, item);
       m_list->setCellWidget(i, 1, slider);
-      connect(slider, &QSlider::valueChanged, this, [this, name](int v) {
+      auto* value = new QTableWidgetItem(QString::number(slider->value()));
+      value->setFlags(Qt::ItemIsEnabled);  // not editable: the slider sets it
+      value->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
+      m_list->setItem(i, 2, value);
+      connect(slider, &QSlider::valueChanged, this, [this, name, value](int v) {
+        value->setText(QString::number(v));
         m_weights[name] = v / 100.0;
         showMix();
       });
@@ -766,6 +772,12 @@ void ExpressionsDock::showTakeAt(double seconds) {
     if (auto* slider = qobject_cast<QSlider*>(m_list->cellWidget(i, 1))) {
       const QSignalBlocker block(slider);
       slider->setValue(static_cast<int>(std::lround(100.0 * std::clamp(w(i), 0.0, 1.0))));
+      if (QTableWidgetItem* value = m_list->item(i, 2)) {
+        const bool was = m_refreshing;
+        m_refreshing = true;  // not a rename
+        value->setText(QString::number(slider->value()));
+        m_refreshing = was;
+      }
     }
 }
 
