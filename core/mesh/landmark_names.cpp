@@ -97,4 +97,36 @@ std::vector<Landmark> withFaceLandmarks(const std::vector<Landmark>& marks, cons
   return out;
 }
 
+FaceRegion faceRegionOf(const std::string& name) {
+  if (const auto p = parsePoint68(name)) {
+    // The jaw line runs from the subject's right (0) to the left (16), the brows and eyes right first,
+    // the lips round from the right corner (48 outer, 60 inner).
+    const int i = p->index;
+    auto side = [](bool right, bool left) { return right ? -1 : left ? 1 : 0; };
+    if (i == 8) return {"chin", 0};
+    if (i <= 16) return {"jawline", side(i<8, i> 8)};
+    if (i <= 26) return {"brow", side(i <= 21, true)};
+    if (i <= 35) return {"nose", side(i == 31 || i == 32, i == 34 || i == 35)};
+    if (i <= 47) return {"lid", side(i <= 41, true)};
+    if (i == 48 || i == 60) return {"mouth", -1};
+    if (i == 54 || i == 64) return {"mouth", 1};
+    if ((i >= 49 && i <= 53) || (i >= 61 && i <= 63)) return {"lip_upper", 0};
+    return {"lip_lower", 0};
+  }
+  auto starts = [&](const char* p) { return name.rfind(p, 0) == 0; };
+  const bool left = name.size() > 2 && name.compare(name.size() - 2, 2, "_L") == 0;
+  const bool right = name.size() > 2 && name.compare(name.size() - 2, 2, "_R") == 0;
+  const int side = left ? 1 : right ? -1 : 0;
+  if (starts("brow")) return {"brow", side};
+  if (starts("eye")) return {"lid", side};
+  if (starts("nose")) return {"nose", side};
+  if (starts("mouth")) return {"mouth", side};
+  if (starts("lip_upper")) return {"lip_upper", 0};
+  if (starts("lip_lower")) return {"lip_lower", 0};
+  if (starts("chin")) return {"chin", 0};
+  if (starts("jaw")) return {"jawline", side};
+  if (starts("ear")) return {"ear", side};
+  return {};
+}
+
 }  // namespace mien

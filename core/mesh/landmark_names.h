@@ -25,6 +25,15 @@ struct Point68 {
 };
 std::optional<Point68> parsePoint68(const std::string& name);
 
+/// The part of the face a landmark's name places it in, for Mien's names and the 68-point ones.
+struct FaceRegion {
+  /// "brow", "lid", "nose", "mouth" (its corners), "lip_upper", "lip_lower", "chin", "jawline", "ear";
+  /// empty for a name of neither convention
+  std::string region;
+  int side = 0;  ///< +1 the subject's left (`_L`, 68-point 22-26, 42-47, ...), -1 the right, 0 the middle or unknown
+};
+[[nodiscard]] FaceRegion faceRegionOf(const std::string& landmarkName);
+
 /// `marks` plus the `mien-face-25` landmarks derived from the 68-point ones, for the names `marks` does
 /// not already have and whose source points are present. Unchanged when `marks` holds no 68-point set
 /// (fewer than 34 of the 68 indices under one prefix, so a few numbered marks are not taken for one); a

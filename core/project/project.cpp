@@ -32,10 +32,6 @@ bool Project::fitIsCurrent() const {
          maskExclude == fit.maskExclude && maskInclude == fit.maskInclude && fitPins == fit.pins;
 }
 
-}  // namespace mien
-
-namespace mien {
-
 namespace {
 // The meshes made from a head: the rig from the head it names, the baked detail and tears from the
 // template, the transfer result from both template and target.

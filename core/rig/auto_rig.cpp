@@ -1,6 +1,7 @@
 #include "core/rig/auto_rig.h"
 
 #include "core/base/errors.h"
+#include "core/mesh/landmark_names.h"
 #include "core/spatial/point_index.h"
 #include "core/spatial/triangle_index.h"
 
@@ -101,21 +102,7 @@ struct Piece {
   std::vector<int> vertices;
 };
 
-// The region of the face a landmark names (mien-face-25 names): "brow", "lid", "nose", "mouth",
-// "lip_upper", "lip_lower", "chin", "jawline", "ear"; empty for other names.
-std::string regionOfLandmark(const std::string& name) {
-  auto starts = [&](const char* p) { return name.rfind(p, 0) == 0; };
-  if (starts("brow")) return "brow";
-  if (starts("eye")) return "lid";
-  if (starts("nose")) return "nose";
-  if (starts("mouth")) return "mouth";
-  if (starts("lip_upper")) return "lip_upper";
-  if (starts("lip_lower")) return "lip_lower";
-  if (starts("chin")) return "chin";
-  if (starts("jaw")) return "jawline";
-  if (starts("ear")) return "ear";
-  return "";
-}
+std::string regionOfLandmark(const std::string& name) { return faceRegionOf(name).region; }
 
 // Names for the facial joints at `centres`: the region of the nearest landmark (or the forehead above
 // the brows, a cheek beside the nose wings between the lower lids and the mouth corners), the side (_L

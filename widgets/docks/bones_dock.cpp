@@ -276,9 +276,7 @@ void BonesDock::autoRig() {
     const int joints = static_cast<int>(done->skeleton.joints.size());
     return JobResult{true, tr("Rigged: %1 joints").arg(joints), [this, done, placement, notes, joints, sourceRole, o, heights] {
                        m_dendrogram->setHeights(heights, o.headGroups);
-                       std::erase_if(m_records, [](const RigRecord& r) { return r.rig.expired(); });
-                       if (m_records.size() >= 16) m_records.erase(m_records.begin());
-                       m_records.push_back({done, notes, heights, o.headGroups, placement});
+                       m_records.add(done, {notes, heights, o.headGroups, placement});
                        Project next = m_doc->project();
                        next.setMesh({"rig", "", true, done});
                        next.options[kRigSourceOption] = sourceRole;
@@ -306,7 +304,7 @@ void BonesDock::refresh() {
     return;
   }
   const Scene& s = *rig->scene;
-  const RigRecord* record = recordOf(rig->scene);
+  const RigRecord* record = m_records.find(rig->scene);
   if (!showsRig(rig->scene)) {
     // Another rig (made, undone to, redone): its own plot, or none for a rig this panel did not make.
     if (record)
@@ -346,12 +344,6 @@ void BonesDock::refresh() {
   m_showing = show;
   m_shownRig = rig->scene;
   if (show) colourBySelectedJoint();
-}
-
-const BonesDock::RigRecord* BonesDock::recordOf(const std::shared_ptr<const Scene>& rig) const {
-  for (const RigRecord& r : m_records)
-    if (rig && r.rig.lock() == rig) return &r;
-  return nullptr;
 }
 
 void BonesDock::colourBySelectedJoint() {
@@ -403,7 +395,7 @@ std::optional<PoseGizmo> BonesDock::gizmo(const Viewport& view) const {
 
 bool BonesDock::previewBoneCount(int bones) {
   const SourceMesh* rig = rigOf(m_doc->project());
-  const RigRecord* record = rig ? recordOf(rig->scene) : nullptr;
+  const RigRecord* record = rig ? m_records.find(rig->scene) : nullptr;
   if (!record || !record->placement) return false;
   KMeansOptions quick;
   quick.restarts = 2;  // the release re-rigs with the full 8

@@ -10,6 +10,7 @@
 /// head turn) play in the view. Notes say what the rig could not place and why.
 
 #include "core/base/types.h"
+#include "widgets/docks/dock_support.h"
 #include "widgets/document/job.h"
 
 #include <QDockWidget>
@@ -132,17 +133,14 @@ class BonesDock : public QDockWidget {
   bool m_showing = false;
   std::weak_ptr<const Scene> m_shownRig;  // the rig the view and the joint list show (expired: none)
   int m_dragStart[3] = {0, 0, 0};         // the turn sliders when a ring drag started
-  // What the panel learnt when it made a rig, kept per rig scene (not by its address, which a freed
-  // scene can hand on), so undo and redo between rigs show each one's own notes and plot.
+  // What the panel learnt when it made a rig, per rig scene (undo and redo between rigs).
   struct RigRecord {
-    std::weak_ptr<const Scene> rig;
     QStringList notes;
     std::vector<double> heights;  // the depth dendrogram's top merges
     int headGroups = 0;
     std::shared_ptr<const AutoRigResult> placement;  // the grouping behind the rig (no meshes)
   };
-  std::vector<RigRecord> m_records;  // newest last, expired ones dropped
-  [[nodiscard]] const RigRecord* recordOf(const std::shared_ptr<const Scene>& rig) const;
+  PerScene<RigRecord> m_records;
   [[nodiscard]] bool showsRig(const std::shared_ptr<const Scene>& rig) const { return rig && m_shownRig.lock() == rig; }
 };
 

@@ -10,7 +10,10 @@
 #include <QString>
 #include <QUndoStack>
 
+#include <memory>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace mien::widgets {
 
@@ -38,6 +41,30 @@ inline const MeshPart* headMesh(const Project& p, const std::string& shown) {
   if (!s || !s->scene || s->scene->meshes.empty()) return nullptr;
   return &s->scene->meshes.front();
 }
+
+/// What a panel learnt while making a scene of the project (a rig's notes, a transfer's self-check),
+/// kept per scene: by the scene itself, not its address (which a freed scene can hand on), so undo
+/// and redo between results show each one's own. The newest few are kept.
+template <class T>
+class PerScene {
+ public:
+  void add(const std::shared_ptr<const Scene>& scene, T value) {
+    std::erase_if(m_records, [](const auto& r) { return r.first.expired(); });
+    if (m_records.size() >= kKept) m_records.erase(m_records.begin());
+    m_records.emplace_back(scene, std::move(value));
+  }
+  /// What was kept for `scene`, or null.
+  [[nodiscard]] const T* find(const std::shared_ptr<const Scene>& scene) const {
+    if (!scene) return nullptr;
+    for (const auto& [s, value] : m_records)
+      if (s.lock() == scene) return &value;
+    return nullptr;
+  }
+
+ private:
+  static constexpr size_t kKept = 16;
+  std::vector<std::pair<std::weak_ptr<const Scene>, T>> m_records;  // newest last
+};
 
 /// Edits of one project option (a panel's JSON: detail regions, tears) as undo steps; a run of edits to
 /// one field (a spin box held down) merges into one step.

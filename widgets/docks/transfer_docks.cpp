@@ -76,8 +76,7 @@ QString stageLabel(FitStage stage) {
   return CorrespondenceDock::tr("no");
 }
 
-// The region a template vertex lies in, by its nearest landmark: the 68-point convention's ranges, or
-// Mien's names (eye_..., lip_/mouth_..., nose_..., brow_..., jaw_/chin, ear...).
+// The region a template vertex lies in, by its nearest landmark (faceRegionOf).
 QString regionOf(const MatrixX3d& V, const std::vector<Landmark>& landmarks, int vertex) {
   if (vertex < 0 || vertex >= V.rows()) return CorrespondenceDock::tr("Elsewhere");
   const Landmark* best = nullptr;
@@ -91,24 +90,13 @@ QString regionOf(const MatrixX3d& V, const std::vector<Landmark>& landmarks, int
     }
   }
   if (!best) return CorrespondenceDock::tr("Elsewhere");
-  if (const auto p = parsePoint68(best->name)) {
-    const int i = p->index;
-    if (i <= 16) return CorrespondenceDock::tr("Jaw line");
-    if (i <= 26) return CorrespondenceDock::tr("Brows");
-    if (i <= 35) return CorrespondenceDock::tr("Nose");
-    if (i <= 41) return CorrespondenceDock::tr("Right eye");
-    if (i <= 47) return CorrespondenceDock::tr("Left eye");
-    return CorrespondenceDock::tr("Mouth");
-  }
-  const std::string& n = best->name;
-  auto has = [&](const char* s) { return n.find(s) != std::string::npos; };
-  const bool left = n.size() > 2 && n.compare(n.size() - 2, 2, "_L") == 0;
-  if (has("eye") || has("lid")) return left ? CorrespondenceDock::tr("Left eye") : CorrespondenceDock::tr("Right eye");
-  if (has("lip") || has("mouth")) return CorrespondenceDock::tr("Mouth");
-  if (has("nose")) return CorrespondenceDock::tr("Nose");
-  if (has("brow")) return CorrespondenceDock::tr("Brows");
-  if (has("jaw") || has("chin")) return CorrespondenceDock::tr("Jaw line");
-  if (has("ear")) return CorrespondenceDock::tr("Ears");
+  const FaceRegion r = faceRegionOf(best->name);
+  if (r.region == "lid") return r.side > 0 ? CorrespondenceDock::tr("Left eye") : CorrespondenceDock::tr("Right eye");
+  if (r.region == "mouth" || r.region == "lip_upper" || r.region == "lip_lower") return CorrespondenceDock::tr("Mouth");
+  if (r.region == "nose") return CorrespondenceDock::tr("Nose");
+  if (r.region == "brow") return CorrespondenceDock::tr("Brows");
+  if (r.region == "jawline" || r.region == "chin") return CorrespondenceDock::tr("Jaw line");
+  if (r.region == "ear") return CorrespondenceDock::tr("Ears");
   return CorrespondenceDock::tr("Elsewhere");
 }
 
@@ -621,9 +609,7 @@ void TransferDock::transferAll() {
     const int count = static_cast<int>(tmpl.morphTargets.size());
     return JobResult{
         true, tr("Transferred %1 expressions").arg(count), [this, out, count, checks] {
-          std::erase_if(m_checks, [](const Checks& c) { return c.result.expired(); });
-          if (m_checks.size() >= 16) m_checks.erase(m_checks.begin());
-          m_checks.push_back({out, *checks});
+          m_checks.add(out, *checks);
           Project next = m_doc->project();
           next.setMesh({"result", "", true, out});
           m_doc->undoStack()->push(new ProjectCommand(m_doc, std::move(next), tr("Transfer %1 expressions").arg(count)));
@@ -635,12 +621,10 @@ void TransferDock::transferAll() {
 const SelfCheckFigures* TransferDock::currentCheck() const {
   const SourceMesh* result = m_doc->project().find("result");
   if (!result || !result->scene || !m_list->currentItem()) return nullptr;
-  for (const Checks& c : m_checks)
-    if (c.result.lock() == result->scene) {
-      const auto it = c.byName.find(m_list->currentItem()->text().toStdString());
-      return it == c.byName.end() ? nullptr : &it->second;
-    }
-  return nullptr;
+  const auto* byName = m_checks.find(result->scene);
+  if (!byName) return nullptr;
+  const auto it = byName->find(m_list->currentItem()->text().toStdString());
+  return it == byName->end() ? nullptr : &it->second;
 }
 
 QString TransferDock::selfCheckText() const {

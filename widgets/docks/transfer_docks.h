@@ -19,6 +19,7 @@
 
 #include "core/transfer/refine.h"
 #include "core/transfer/self_check.h"
+#include "widgets/docks/dock_support.h"
 #include "widgets/document/job.h"
 
 #include <QDockWidget>
@@ -130,13 +131,8 @@ class TransferDock : public QDockWidget {
   QCheckBox* m_checkColour;
   QLabel* m_check;
   QLabel* m_status;
-  // The self-checks of the transfers made (core/transfer/self_check.h), per expression, each for the
-  // result scene it was made with, so that undo and redo between results show each one's own.
-  struct Checks {
-    std::weak_ptr<const Scene> result;
-    std::map<std::string, SelfCheckFigures> byName;
-  };
-  std::vector<Checks> m_checks;  // newest last, expired ones dropped
+  // The self-checks of the transfers made (core/transfer/self_check.h), by expression, per result scene.
+  PerScene<std::map<std::string, SelfCheckFigures>> m_checks;
   [[nodiscard]] const SelfCheckFigures* currentCheck() const;
 };
 

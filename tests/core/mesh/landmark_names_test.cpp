@@ -83,3 +83,27 @@ TEST(LandmarkNames, KeepsNamedMarksAndLeavesOtherSetsAlone) {
 }
 
 }  // namespace mien
+
+namespace mien {
+
+TEST(FaceRegion, BothConventionsNameTheSameParts) {
+  EXPECT_EQ(faceRegionOf("brow_inner_L").region, "brow");
+  EXPECT_EQ(faceRegionOf("brow_inner_L").side, 1);
+  EXPECT_EQ(faceRegionOf("eyelid_upper_R").region, "lid");
+  EXPECT_EQ(faceRegionOf("eyelid_upper_R").side, -1);
+  EXPECT_EQ(faceRegionOf("lip_lower").region, "lip_lower");
+  EXPECT_EQ(faceRegionOf("jaw_angle_L").region, "jawline");
+  EXPECT_EQ(faceRegionOf("custom").region, "");
+  // 68 points: the subject's right first.
+  EXPECT_EQ(faceRegionOf("ict_8").region, "chin");
+  EXPECT_EQ(faceRegionOf("ict_2").side, -1);
+  EXPECT_EQ(faceRegionOf("ict_19").region, "brow");
+  EXPECT_EQ(faceRegionOf("ict_19").side, -1);
+  EXPECT_EQ(faceRegionOf("ict_44").region, "lid");
+  EXPECT_EQ(faceRegionOf("ict_44").side, 1);
+  EXPECT_EQ(faceRegionOf("ict_54").region, "mouth");
+  EXPECT_EQ(faceRegionOf("ict_62").region, "lip_upper");
+  EXPECT_EQ(faceRegionOf("ict_57").region, "lip_lower");
+}
+
+}  // namespace mien
