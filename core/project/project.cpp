@@ -19,6 +19,18 @@ void Project::setMesh(SourceMesh mesh) {
   meshes.push_back(std::move(mesh));
 }
 
+const Project::RigReport* Project::currentRigReport() const {
+  const SourceMesh* r = find("rig");
+  return r && r->scene && rigReport.rig == r->scene ? &rigReport : nullptr;
+}
+
+const SelfCheckFigures* Project::currentCheck(const std::string& name) const {
+  const SourceMesh* r = find("result");
+  if (!r || !r->scene || transferReport.result != r->scene || !transferReport.checks) return nullptr;
+  const auto it = transferReport.checks->find(name);
+  return it == transferReport.checks->end() ? nullptr : &it->second;
+}
+
 bool Project::fitIsCurrent() const {
   if (!fit.result) return false;
   const SourceMesh* t = find("template");
@@ -27,7 +39,7 @@ bool Project::fitIsCurrent() const {
     const auto it = landmarks.find(role);
     return it == landmarks.end() ? LandmarkSet{} : it->second;
   };
-  return t && g && t->scene == fit.templateScene && g->scene == fit.targetScene &&
+  return t && g && sameNeutral(t->scene, fit.templateScene) && sameNeutral(g->scene, fit.targetScene) &&
          landmarksOf("template") == fit.templateLandmarks && landmarksOf("target") == fit.targetLandmarks &&
          maskExclude == fit.maskExclude && maskInclude == fit.maskInclude && fitPins == fit.pins;
 }
@@ -70,6 +82,14 @@ HeadBelongings belongingsOf(const Project& p, const std::string& role) {
   return b;
 }
 
+bool sameNeutral(const std::shared_ptr<const Scene>& a, const std::shared_ptr<const Scene>& b) {
+  if (a == b) return true;
+  if (!a || !b || a->meshes.empty() || b->meshes.empty()) return false;
+  const MeshPart& x = a->meshes.front();
+  const MeshPart& y = b->meshes.front();
+  return x.positions.rows() == y.positions.rows() && x.positions == y.positions && x.faces == y.faces;
+}
+
 bool sameVertices(const Scene& a, const Scene& b) {
   if (a.meshes.empty() || b.meshes.empty()) return a.meshes.empty() && b.meshes.empty();
   return a.meshes.front().vertexCount() == b.meshes.front().vertexCount();
@@ -90,7 +110,11 @@ ReplaceOutcome replaceMesh(const Project& project, SourceMesh mesh, Belongings m
     std::erase_if(p.meshes, [&](const SourceMesh& m) { return m.role == r; });
     out.removed.push_back(r);
   }
-  if (std::find(b.results.begin(), b.results.end(), "rig") != b.results.end()) p.options.erase(kRigSourceOption);
+  if (std::find(b.results.begin(), b.results.end(), "rig") != b.results.end()) {
+    p.options.erase(kRigSourceOption);
+    p.rigReport = {};
+  }
+  if (std::find(b.results.begin(), b.results.end(), "result") != b.results.end()) p.transferReport = {};
   p.setMesh(std::move(mesh));
   if (!old || same) return out;
   const SourceMesh* now = p.find(role);

@@ -7,6 +7,7 @@
 #include "core/io/landmarks_io.h"
 #include "core/mesh/scene.h"
 #include "core/transfer/fit.h"
+#include "core/transfer/self_check.h"
 
 #include <map>
 #include <memory>
@@ -14,6 +15,8 @@
 #include <vector>
 
 namespace mien {
+
+struct AutoRigResult;  // core/rig/auto_rig.h
 
 struct SourceMesh {
   std::string role;                    ///< "template", "target", or a studio's own name
@@ -46,12 +49,36 @@ struct Project {
     friend bool operator==(const Fit&, const Fit&) = default;
   };
   Fit fit;
+  /// What Auto-Rig learnt making the project's rig, beyond the rig itself: the grouping behind it (which
+  /// re-places the facial bones live), its notes and the top of its depth dendrogram. Held with the rig
+  /// it describes, so undo and redo carry it and one made for another rig is told apart. Not saved in
+  /// project files: Auto-Rig recomputes it in a second.
+  struct RigReport {
+    std::shared_ptr<const Scene> rig;                ///< the "rig" mesh it describes
+    std::shared_ptr<const AutoRigResult> placement;  ///< without meshes (the skeleton only); notes in it
+    std::vector<double> mergeHeights;                ///< the depth dendrogram's merge heights, k = 1 groups first
+    int headGroups = 0;                              ///< the cut it was made with
+    friend bool operator==(const RigReport&, const RigReport&) = default;
+  };
+  RigReport rigReport;
+  /// The self-check of the last transfer (core/transfer/self_check.h), by expression, held with the
+  /// result it describes. Not saved in project files.
+  struct TransferReport {
+    std::shared_ptr<const Scene> result;  ///< the "result" mesh it describes
+    std::shared_ptr<const std::map<std::string, SelfCheckFigures>> checks;
+    friend bool operator==(const TransferReport&, const TransferReport&) = default;
+  };
+  TransferReport transferReport;
+  /// The rig report when it describes the project's current rig, else null.
+  [[nodiscard]] const RigReport* currentRigReport() const;
+  /// The self-check of the current result's expression `name`, or null.
+  [[nodiscard]] const SelfCheckFigures* currentCheck(const std::string& name) const;
   /// The user's edits of the template's fit mask (template vertex ids), saved with the project.
   std::vector<int> maskExclude, maskInclude;
   /// The user's manual fixes of the correspondence (a template vertex dragged to a target point), saved.
   std::vector<FitPin> fitPins;
-  /// True when a fit exists and was computed from the current template, target, landmarks, mask edits
-  /// and pins.
+  /// True when a fit exists and was computed from the current template and target (their neutral heads:
+  /// sameNeutral), landmarks, mask edits and pins.
   [[nodiscard]] bool fitIsCurrent() const;
 
   /// The mesh with this role, or null.
@@ -86,6 +113,10 @@ struct HeadBelongings {
 /// mask edits, pins, regions and tears name) have the same vertex count. A re-sculpt of the same mesh,
 /// perhaps triangulated otherwise or without the eyeballs, by the tool that wrote it.
 [[nodiscard]] bool sameVertices(const Scene& a, const Scene& b);
+/// The two scenes hold the same neutral head: their first meshes have the same positions and faces
+/// (their blend shapes, skins and other pieces may differ). A fit of one holds for the other, so adding
+/// an expression to a fitted head needs no new fit.
+[[nodiscard]] bool sameNeutral(const std::shared_ptr<const Scene>& a, const std::shared_ptr<const Scene>& b);
 
 /// What happens to a head's belongings when its mesh is replaced by one numbered differently.
 enum class Belongings {

@@ -135,8 +135,7 @@ BonesDock::BonesDock(Document* doc, SplitView* views, Timeline* timeline, JobRun
   m_show = new QCheckBox(tr("Show the rig in the template view"), body);
   m_show->setChecked(true);
   layout->addWidget(m_show);
-  m_status = new QLabel(body);
-  m_status->setWordWrap(true);
+  m_status = new StatusLine(body);
   layout->addWidget(m_status);
   m_joints = new QTreeWidget(body);
   m_joints->setHeaderLabels({tr("Joint"), tr("Vertices")});
@@ -263,8 +262,6 @@ void BonesDock::autoRig() {
         r.notes.push_back(std::string("clip left out: ") + e.what());
       }
     }
-    QStringList notes;
-    for (const auto& n : r.notes) notes << QString::fromStdString(n);
     // The top of the depth dendrogram: the merge leaving k groups is merge #points - k.
     std::vector<double> heights;
     const auto& merges = r.depthGroups.merges;
@@ -274,11 +271,10 @@ void BonesDock::autoRig() {
     r.scene.skeleton = done->skeleton;  // what placeFacialBones needs of the rig, without its meshes
     auto placement = std::make_shared<const AutoRigResult>(std::move(r));
     const int joints = static_cast<int>(done->skeleton.joints.size());
-    return JobResult{true, tr("Rigged: %1 joints").arg(joints), [this, done, placement, notes, joints, sourceRole, o, heights] {
-                       m_dendrogram->setHeights(heights, o.headGroups);
-                       m_records.add(done, {notes, heights, o.headGroups, placement});
+    return JobResult{true, tr("Rigged: %1 joints").arg(joints), [this, done, placement, joints, sourceRole, o, heights] {
                        Project next = m_doc->project();
                        next.setMesh({"rig", "", true, done});
+                       next.rigReport = {done, placement, heights, o.headGroups};
                        next.options[kRigSourceOption] = sourceRole;
                        m_doc->undoStack()->push(new ProjectCommand(
                            m_doc, std::move(next), tr("Auto-rig: %1 joints, %2 facial bones").arg(joints).arg(o.bones)));
@@ -293,7 +289,7 @@ void BonesDock::refresh() {
   if (!rig || !rig->scene) {
     m_joints->clear();
     m_clips->clear();
-    m_status->setText(tr("No rig yet: Auto-Rig places the bones on the mesh of the template view"));
+    m_status->setSummary(tr("No rig yet: Auto-Rig places the bones on the mesh of the template view"));
     m_dendrogram->setHeights({}, m_headGroups->value());
     if (m_showing) {
       if (const SourceMesh* primary = m_doc->primaryMesh(); primary && primary->scene) left->setScene(*primary->scene, false);
@@ -304,11 +300,11 @@ void BonesDock::refresh() {
     return;
   }
   const Scene& s = *rig->scene;
-  const RigRecord* record = m_records.find(rig->scene);
+  const Project::RigReport* record = m_doc->project().currentRigReport();
   if (!showsRig(rig->scene)) {
     // Another rig (made, undone to, redone): its own plot, or none for a rig this panel did not make.
     if (record)
-      m_dendrogram->setHeights(record->heights, record->headGroups);
+      m_dendrogram->setHeights(record->mergeHeights, record->headGroups);
     else
       m_dendrogram->setHeights({}, m_headGroups->value());
     // The hierarchy, with the vertices each joint leads (its strongest influence).
@@ -332,9 +328,10 @@ void BonesDock::refresh() {
   }
   const int facial = facialJointCount(s.skeleton);
   QString text = tr("Rig: %1 joints (%2 facial), %3 clips").arg(s.skeleton.joints.size()).arg(facial).arg(s.animations.size());
-  if (record)
-    for (const QString& n : record->notes) text += QStringLiteral("\n") + tr("Note: %1").arg(n);
-  m_status->setText(text);
+  if (record && record->placement)
+    for (const std::string& n : record->placement->notes)
+      text += QStringLiteral("\n") + tr("Note: %1").arg(QString::fromStdString(n));
+  m_status->setSummary(text);
   const bool show = m_show->isChecked();
   if (show && !showsRig(rig->scene)) left->setScene(s, false);
   if (!show && m_showing) {
@@ -395,7 +392,7 @@ std::optional<PoseGizmo> BonesDock::gizmo(const Viewport& view) const {
 
 bool BonesDock::previewBoneCount(int bones) {
   const SourceMesh* rig = rigOf(m_doc->project());
-  const RigRecord* record = rig ? m_records.find(rig->scene) : nullptr;
+  const Project::RigReport* record = rig ? m_doc->project().currentRigReport() : nullptr;
   if (!record || !record->placement) return false;
   KMeansOptions quick;
   quick.restarts = 2;  // the release re-rigs with the full 8

@@ -77,7 +77,7 @@ class BonesDock : public QDockWidget {
   void setBoneCount(int bones);
   [[nodiscard]] int boneCount() const;
   [[nodiscard]] QTreeWidget* joints() const { return m_joints; }
-  [[nodiscard]] QLabel* status() const { return m_status; }
+  [[nodiscard]] StatusLine* status() const { return m_status; }
   [[nodiscard]] DendrogramView* dendrogram() const { return m_dendrogram; }
   /// The number of depth groups of the head (the dendrogram's cut); re-rigs when a rig exists.
   void setHeadGroups(int groups);
@@ -129,18 +129,10 @@ class BonesDock : public QDockWidget {
   QPushButton* m_play;
   QPushButton* m_savePose;
   std::vector<Eigen::Affine3d> m_pose;  // the local pose the turn sliders show (empty: none)
-  QLabel* m_status;
+  StatusLine* m_status;
   bool m_showing = false;
   std::weak_ptr<const Scene> m_shownRig;  // the rig the view and the joint list show (expired: none)
   int m_dragStart[3] = {0, 0, 0};         // the turn sliders when a ring drag started
-  // What the panel learnt when it made a rig, per rig scene (undo and redo between rigs).
-  struct RigRecord {
-    QStringList notes;
-    std::vector<double> heights;  // the depth dendrogram's top merges
-    int headGroups = 0;
-    std::shared_ptr<const AutoRigResult> placement;  // the grouping behind the rig (no meshes)
-  };
-  PerScene<RigRecord> m_records;
   [[nodiscard]] bool showsRig(const std::shared_ptr<const Scene>& rig) const { return rig && m_shownRig.lock() == rig; }
 };
 

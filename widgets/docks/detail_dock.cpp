@@ -148,8 +148,7 @@ DetailDock::DetailDock(Document* doc, SplitView* views, Timeline* timeline, JobR
   bakeRow->addWidget(bakeButton);
   bakeRow->addWidget(mapsButton);
   layout->addLayout(bakeRow);
-  m_status = new QLabel(body);
-  m_status->setWordWrap(true);
+  m_status = new StatusLine(body);
   layout->addWidget(m_status);
   layout->addStretch(1);
   setWidget(body);
@@ -586,8 +585,8 @@ void DetailDock::refresh() {
   }
   if (all.empty()) {
     const bool stale = p.options.count(kOption) > 0;
-    m_status->setText(stale ? tr("The saved regions do not fit the template view's mesh")
-                            : tr("No regions: select vertices, then Add From Selection"));
+    m_status->setSummary(stale ? tr("The saved regions do not fit the template view's mesh")
+                               : tr("No regions: select vertices, then Add From Selection"));
     m_timeline->release(this);
     if (m_previewing) {
       if (const SourceMesh* primary = m_doc->primaryMesh(); primary && primary->scene)
@@ -596,7 +595,7 @@ void DetailDock::refresh() {
     }
     return;
   }
-  m_status->setText(tr("%1 regions").arg(all.size()));
+  m_status->setSummary(tr("%1 regions").arg(all.size()));
   if (m_shown && m_timeline->owner() != this) m_timeline->claim(this, tr("Detail"));
   showAt(m_timeline->time());
 }
@@ -663,7 +662,7 @@ void DetailDock::setLayerTool(LayerTool* tool) {
     if (&view != m_views->left()) return std::nullopt;
     return layerGizmo();
   });
-  connect(tool, &LayerTool::refused, m_status, &QLabel::setText);
+  connect(tool, &LayerTool::refused, this, [this](const QString& why) { m_status->setText(why); });
   connect(m_list, &QListWidget::currentRowChanged, tool, &ViewportTool::changed);
   connect(tool, &LayerTool::started, this, [this](LayerTool::Mode) {
     const std::vector<DetailRegion> all = regions();

@@ -84,7 +84,7 @@ class DetailDock : public QDockWidget {
   [[nodiscard]] QDoubleSpinBox* layerScaleBox() const { return m_size; }
   [[nodiscard]] QDoubleSpinBox* falloffBox() const { return m_falloff; }
   [[nodiscard]] QLineEdit* formulaEdit() const { return m_formula; }
-  [[nodiscard]] QLabel* status() const { return m_status; }
+  [[nodiscard]] StatusLine* status() const { return m_status; }
   [[nodiscard]] QComboBox* driverBox() const { return m_driver; }
   /// The panel is on screen (not closed, not behind another tab): its preview owns the template view.
   [[nodiscard]] bool shown() const { return m_shown; }
@@ -119,7 +119,7 @@ class DetailDock : public QDockWidget {
   QComboBox* m_motion;
   QSpinBox* m_levels;
   QComboBox* m_driver;  // what drives the intensity: the ramp, a blend shape, or "joint:NAME"
-  QLabel* m_status;
+  StatusLine* m_status;
   bool m_loading = false;
   bool m_previewing = false;
   bool m_shown = false;  // the panel is on screen: not closed, not behind another tab

@@ -7,6 +7,7 @@
 #include "widgets/document/document.h"
 
 #include <QDoubleSpinBox>
+#include <QLabel>
 #include <QString>
 #include <QUndoStack>
 
@@ -42,28 +43,31 @@ inline const MeshPart* headMesh(const Project& p, const std::string& shown) {
   return &s->scene->meshes.front();
 }
 
-/// What a panel learnt while making a scene of the project (a rig's notes, a transfer's self-check),
-/// kept per scene: by the scene itself, not its address (which a freed scene can hand on), so undo
-/// and redo between results show each one's own. The newest few are kept.
-template <class T>
-class PerScene {
+/// A panel's status line: a summary of what the document holds for the panel (setSummary, kept true
+/// by the panel's refresh) and, under it, what the last action did or why it did nothing (setText).
+/// The summary follows the document like the rest of the panel; the message is the panel's report
+/// of an event, which a panel opened later has not seen.
+class StatusLine : public QLabel {
  public:
-  void add(const std::shared_ptr<const Scene>& scene, T value) {
-    std::erase_if(m_records, [](const auto& r) { return r.first.expired(); });
-    if (m_records.size() >= kKept) m_records.erase(m_records.begin());
-    m_records.emplace_back(scene, std::move(value));
+  explicit StatusLine(QWidget* parent) : QLabel(parent) { setWordWrap(true); }
+  void setSummary(const QString& summary) {
+    m_summary = summary;
+    show();
   }
-  /// What was kept for `scene`, or null.
-  [[nodiscard]] const T* find(const std::shared_ptr<const Scene>& scene) const {
-    if (!scene) return nullptr;
-    for (const auto& [s, value] : m_records)
-      if (s.lock() == scene) return &value;
-    return nullptr;
+  /// The last action's message (empty: none).
+  void setText(const QString& message) {
+    m_message = message;
+    show();
   }
+  [[nodiscard]] const QString& summary() const { return m_summary; }
+  [[nodiscard]] const QString& message() const { return m_message; }
 
  private:
-  static constexpr size_t kKept = 16;
-  std::vector<std::pair<std::weak_ptr<const Scene>, T>> m_records;  // newest last
+  void show() {
+    QLabel::setText(m_summary.isEmpty() || m_message.isEmpty() ? m_summary + m_message
+                                                               : m_summary + QStringLiteral("\n") + m_message);
+  }
+  QString m_summary, m_message;
 };
 
 /// Edits of one project option (a panel's JSON: detail regions, tears) as undo steps; a run of edits to

@@ -159,8 +159,7 @@ ExpressionsDock::ExpressionsDock(Document* doc, SplitView* views, Timeline* time
   take->addWidget(new QLabel(tr("Gains"), body), 2, 0);
   take->addWidget(m_gains, 2, 1);
   layout->addLayout(take);
-  m_status = new QLabel(body);
-  m_status->setWordWrap(true);
+  m_status = new StatusLine(body);
   layout->addWidget(m_status);
   setWidget(body);
 
@@ -205,7 +204,7 @@ ExpressionsDock::ExpressionsDock(Document* doc, SplitView* views, Timeline* time
     connect(m_sculpt, &SculptTool::started, this, [this](int, int vertex) { beginSculpt(vertex); });
     connect(m_sculpt, &SculptTool::dragged, this, &ExpressionsDock::dragSculpt);
     connect(m_sculpt, &SculptTool::finished, this, &ExpressionsDock::endSculpt);
-    connect(m_sculpt, &SculptTool::refused, m_status, &QLabel::setText);
+    connect(m_sculpt, &SculptTool::refused, this, [this](const QString& why) { m_status->setText(why); });
   }
   connect(m_doc, &Document::projectChanged, this, &ExpressionsDock::refresh);
   refresh();

@@ -15,6 +15,7 @@
 /// Every edit is an undo step; the head is then kept inside the project file.
 
 #include "core/mesh/scene.h"
+#include "widgets/docks/dock_support.h"
 
 #include <QDockWidget>
 
@@ -51,7 +52,7 @@ class ExpressionsDock : public QDockWidget {
   ~ExpressionsDock() override;
 
   [[nodiscard]] QTableWidget* list() const { return m_list; }
-  [[nodiscard]] QLabel* status() const { return m_status; }
+  [[nodiscard]] StatusLine* status() const { return m_status; }
   /// The shape chosen in the list, or -1.
   [[nodiscard]] int current() const;
   void setCurrent(int shape);
@@ -118,7 +119,7 @@ class ExpressionsDock : public QDockWidget {
   QCheckBox* m_symmetric = nullptr;
   QLineEdit* m_gains = nullptr;
   QComboBox* m_order = nullptr;
-  QLabel* m_status = nullptr;
+  StatusLine* m_status = nullptr;
   std::map<std::string, double> m_weights;  // preview weight by shape name
   std::unique_ptr<Drag> m_drag;
   std::shared_ptr<const Scene> m_mirrorFor;

@@ -96,8 +96,7 @@ LandmarkDock::LandmarkDock(Document* doc, LandmarkTool* tool, SplitView* views, 
   files->addWidget(importButton);
   files->addWidget(exportButton);
   layout->addLayout(files);
-  m_status = new QLabel(body);
-  m_status->setWordWrap(true);
+  m_status = new StatusLine(body);
   layout->addWidget(m_status);
   setWidget(body);
 
@@ -228,7 +227,7 @@ void LandmarkDock::rebuild() {
     m_list->setCurrentItem(current);
     m_tool->setActive(current->text(0).toStdString());
   }
-  m_status->setText(tr("Template: %1 placed, target: %2 placed").arg(placed[0]).arg(placed[1]));
+  m_status->setSummary(tr("Template: %1 placed, target: %2 placed").arg(placed[0]).arg(placed[1]));
   m_rebuilding = false;
   updateMarkers();
 }

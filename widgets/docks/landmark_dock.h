@@ -8,6 +8,7 @@
 /// removed at once, or every landmark of the view cleared. Every change is one undo step.
 
 #include "core/io/landmarks_io.h"
+#include "widgets/docks/dock_support.h"
 
 #include <QDockWidget>
 
@@ -62,7 +63,7 @@ class LandmarkDock : public QDockWidget {
   LandmarkTool* m_tool;
   SplitView* m_views;
   QTreeWidget* m_list;
-  QLabel* m_status;
+  StatusLine* m_status;
   bool m_rebuilding = false;
 };
 

@@ -133,8 +133,7 @@ TearsDock::TearsDock(Document* doc, SplitView* views, Timeline* timeline, JobRun
   bakeRow->addWidget(loadButton);
   bakeRow->addWidget(saveButton);
   layout->addLayout(bakeRow);
-  m_status = new QLabel(body);
-  m_status->setWordWrap(true);
+  m_status = new StatusLine(body);
   layout->addWidget(m_status);
   layout->addStretch(1);
   setWidget(body);
@@ -416,12 +415,13 @@ void TearsDock::refresh() {
     m_loading = false;
   }
   if (all.empty()) {
-    m_status->setText(p.options.count(kOption) ? tr("The saved tears do not fit the template view's mesh")
-                                               : tr("No tears: choose an eye, then Add Shedding Tear or Add Drop"));
+    m_status->setSummary(p.options.count(kOption) ? tr("The saved tears do not fit the template view's mesh")
+                                                  : tr("No tears: choose an eye, then Add Shedding Tear or Add Drop"));
     m_timeline->release(this);
     if (m_previewing) giveViewBack();
     return;
   }
+  m_status->setSummary(tr("%n tear(s)", nullptr, static_cast<int>(all.size())));
   if (m_shown && m_timeline->owner() != this) m_timeline->claim(this, tr("Tears"));
   showAt(m_timeline->time());
 }

@@ -74,7 +74,7 @@ class TearsDock : public QDockWidget {
   [[nodiscard]] QDoubleSpinBox* speedBox() const { return m_c; }
   [[nodiscard]] QDoubleSpinBox* thicknessBox() const { return m_thickness; }
   [[nodiscard]] QDoubleSpinBox* dropSizeBox() const { return m_scale; }
-  [[nodiscard]] QLabel* status() const { return m_status; }
+  [[nodiscard]] StatusLine* status() const { return m_status; }
   [[nodiscard]] bool shown() const { return m_shown; }
   /// How many tears were built (not just re-timed) for the preview so far.
   [[nodiscard]] int builds() const { return m_builds; }
@@ -102,7 +102,7 @@ class TearsDock : public QDockWidget {
   QDoubleSpinBox *m_length, *m_width, *m_thickness, *m_s, *m_c, *m_rough;
   QSpinBox* m_seed;
   QDoubleSpinBox *m_alpha, *m_beta, *m_lambda, *m_scale, *m_rate;
-  QLabel* m_status;
+  StatusLine* m_status;
   bool m_loading = false;
   bool m_previewing = false;
   bool m_shown = false;

@@ -277,7 +277,8 @@ void CorrespondenceDock::runFit(std::vector<FitPin> pins, const QString& undoTex
   options.refine.pins = pins;
   // The last fit of these very meshes: its unchanged stages are reused.
   std::shared_ptr<const FitResult> previous;
-  if (p.fit.result && p.fit.templateScene == t->scene && p.fit.targetScene == g->scene) previous = p.fit.result;
+  if (p.fit.result && sameNeutral(p.fit.templateScene, t->scene) && sameNeutral(p.fit.targetScene, g->scene))
+    previous = p.fit.result;
   Project::Fit inputs;
   inputs.pins = pins;
   inputs.maskExclude = p.maskExclude;
@@ -476,8 +477,7 @@ TransferDock::TransferDock(Document* doc, SplitView* views, Timeline* timeline, 
   m_check->setWordWrap(true);
   m_check->setToolTip(tr("The self-check of the selected expression: no ground truth needed"));
   layout->addWidget(m_check);
-  m_status = new QLabel(body);
-  m_status->setWordWrap(true);
+  m_status = new StatusLine(body);
   layout->addWidget(m_status);
   setWidget(body);
   connect(all, &QPushButton::clicked, this, &TransferDock::transferAll);
@@ -557,9 +557,16 @@ void TransferDock::refresh() {
   else if (m_list->count() > 0)
     m_list->setCurrentRow(0);
   const SourceMesh* result = m_doc->project().find("result");
-  m_status->setText(result ? tr("Result: %1 expressions on the target (export it with File > Export, mesh Result)")
-                                 .arg(result->scene->meshes.front().morphTargets.size())
-                           : tr("Fit first, then transfer the expressions"));
+  if (!result && m_showingResult) {
+    // The result went (undone, or its head replaced): the target view shows the target again.
+    m_showingResult = false;
+    const SourceMesh* target = m_doc->project().find("target");
+    m_views->right()->setScene(target && target->scene ? *target->scene : Scene{}, false);
+    m_views->right()->setScalarField(-1, {}, {});
+  }
+  m_status->setSummary(result ? tr("Result: %1 expressions on the target (export it with File > Export, mesh Result)")
+                                    .arg(result->scene->meshes.front().morphTargets.size())
+                              : tr("Fit first, then transfer the expressions"));
 }
 
 void TransferDock::transferAll() {
@@ -569,7 +576,10 @@ void TransferDock::transferAll() {
     emit transferred(false);
     return;
   }
-  if (p.fit.templateScene->meshes.empty() || p.fit.templateScene->meshes.front().morphTargets.empty()) {
+  // The heads as they are now: the fit holds for them (Project::fitIsCurrent), and shapes added since
+  // it are transferred too.
+  const std::shared_ptr<const Scene> templateScene = p.find("template")->scene, targetScene = p.find("target")->scene;
+  if (templateScene->meshes.empty() || templateScene->meshes.front().morphTargets.empty()) {
     m_status->setText(
         tr("The template has no expressions (blend shapes) to transfer: add some in the Expressions panel, "
            "or import a template that has them"));
@@ -578,9 +588,9 @@ void TransferDock::transferAll() {
   }
   const bool deformation = m_method->currentIndex() == 1;
   const Project::Fit fit = p.fit;
-  m_run(tr("Transferring"), [this, fit, deformation](Progress* progress) {
-    const MeshPart& tmpl = fit.templateScene->meshes.front();
-    auto out = std::make_shared<Scene>(*fit.targetScene);
+  m_run(tr("Transferring"), [this, fit, deformation, templateScene, targetScene](Progress* progress) {
+    const MeshPart& tmpl = templateScene->meshes.front();
+    auto out = std::make_shared<Scene>(*targetScene);
     MeshPart& dest = out->meshes.front();
     SubProgress readoutProgress(progress, 0.0, 0.3);
     const TargetReadout readout(*fit.result, tmpl.faces, dest.positions, dest.faces, ReadoutOptions{}, readoutProgress.get());
@@ -609,9 +619,9 @@ void TransferDock::transferAll() {
     const int count = static_cast<int>(tmpl.morphTargets.size());
     return JobResult{
         true, tr("Transferred %1 expressions").arg(count), [this, out, count, checks] {
-          m_checks.add(out, *checks);
           Project next = m_doc->project();
           next.setMesh({"result", "", true, out});
+          next.transferReport = {out, checks};
           m_doc->undoStack()->push(new ProjectCommand(m_doc, std::move(next), tr("Transfer %1 expressions").arg(count)));
           emit transferred(true);
         }};
@@ -619,12 +629,8 @@ void TransferDock::transferAll() {
 }
 
 const SelfCheckFigures* TransferDock::currentCheck() const {
-  const SourceMesh* result = m_doc->project().find("result");
-  if (!result || !result->scene || !m_list->currentItem()) return nullptr;
-  const auto* byName = m_checks.find(result->scene);
-  if (!byName) return nullptr;
-  const auto it = byName->find(m_list->currentItem()->text().toStdString());
-  return it == byName->end() ? nullptr : &it->second;
+  if (!m_list->currentItem()) return nullptr;
+  return m_doc->project().currentCheck(m_list->currentItem()->text().toStdString());
 }
 
 QString TransferDock::selfCheckText() const {
@@ -672,6 +678,7 @@ void TransferDock::preview(double weight) {
       if (QString::fromStdString(targets[i].name) == name) r = static_cast<int>(i);
     Viewport* right = m_views->right();
     right->setScene(*posed(*result->scene, r, weight), false);
+    m_showingResult = true;
     if (m_colour->isChecked())
       right->setScalarField(0, motion(result->scene->meshes.front(), r), tr("%1: motion").arg(name));
     else

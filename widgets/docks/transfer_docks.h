@@ -110,7 +110,7 @@ class TransferDock : public QDockWidget {
   void setPlaying(bool on);
   [[nodiscard]] bool playing() const;
   [[nodiscard]] QPushButton* playButton() const { return m_play; }
-  [[nodiscard]] QLabel* status() const { return m_status; }
+  [[nodiscard]] StatusLine* status() const { return m_status; }
   [[nodiscard]] QSlider* weightSlider() const { return m_weight; }
 
  signals:
@@ -130,9 +130,9 @@ class TransferDock : public QDockWidget {
   QCheckBox* m_colour;
   QCheckBox* m_checkColour;
   QLabel* m_check;
-  QLabel* m_status;
-  // The self-checks of the transfers made (core/transfer/self_check.h), by expression, per result scene.
-  PerScene<std::map<std::string, SelfCheckFigures>> m_checks;
+  StatusLine* m_status;
+  bool m_showingResult = false;  // the target view shows the result (posed), not the target itself
+  // The self-check of the current result's chosen expression (Project::transferReport), or null.
   [[nodiscard]] const SelfCheckFigures* currentCheck() const;
 };
 

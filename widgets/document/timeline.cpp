@@ -32,8 +32,12 @@ void Timeline::release(QObject* owner) {
   setPlaying(false);
   m_owner = nullptr;
   m_label.clear();
+  // Back to rest, as a window opened now shows it: nothing to play, at the start.
+  m_frames = kRestFrames;
+  m_fps = kRestFps;
   emit rangeChanged();
   emit claimed(nullptr);
+  setTime(0.0);
 }
 
 void Timeline::setTime(double seconds) {

@@ -35,7 +35,8 @@ class Timeline : public QObject {
   /// Gives the timeline to `owner` with its clip (`frames` at `fps`; either <= 0 keeps the current one).
   /// The time is kept when it still lies in the clip.
   void claim(QObject* owner, const QString& label, int frames = 0, double fps = 0.0);
-  /// `owner` gives the timeline back (playback stops); nothing happens when another owns it.
+  /// `owner` gives the timeline back: playback stops and it returns to rest (1 s at 24 fps, at the
+  /// start). Nothing happens when another owns it.
   void release(QObject* owner);
   /// Clamped to [0, duration()].
   void setTime(double seconds);
@@ -62,9 +63,11 @@ class Timeline : public QObject {
   void claimed(QObject* owner);
 
  private:
+  static constexpr int kRestFrames = 24;  // the range with nothing to play (1 s)
+  static constexpr double kRestFps = 24.0;
   double m_time = 0.0;
-  int m_frames = 24;
-  double m_fps = 24.0;
+  int m_frames = kRestFrames;
+  double m_fps = kRestFps;
   bool m_loop = true;
   QPointer<QObject> m_owner;
   QString m_label;

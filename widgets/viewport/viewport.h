@@ -83,6 +83,7 @@ class Viewport : public QOpenGLWidget {
   [[nodiscard]] const std::string& role() const { return m_role; }
   /// A caption drawn in the top-left corner ("Template").
   void setCaption(const QString& caption);
+  [[nodiscard]] const QString& caption() const { return m_caption; }
   /// Markers drawn over the surface (always visible), with labels.
   void setMarkers(std::vector<ViewportMarker> markers);
   [[nodiscard]] const std::vector<ViewportMarker>& markers() const { return m_markers; }
@@ -94,6 +95,9 @@ class Viewport : public QOpenGLWidget {
   [[nodiscard]] ViewportTool* tool() const { return m_tool; }
   /// Marks vertices (points over the surface) and faces (a tint) of one part.
   void setHighlight(int part, const std::vector<int>& vertices, const std::vector<int>& faces = {});
+  [[nodiscard]] int highlightPart() const { return m_highlightPart; }
+  [[nodiscard]] const std::vector<int>& highlightedVertices() const { return m_highlight; }
+  [[nodiscard]] const std::vector<int>& highlightedFaces() const { return m_highlightFaces; }
   /// Colours one part by per-vertex scalars (#V values) with a legend titled `label`; empty clears.
   /// NaN values are left uncoloured. The ramp spans [lo, hi] (NaN: the least and greatest value);
   /// values past an end are drawn at that end and the legend says so ("≥ hi"). `unit` follows the
@@ -108,6 +112,9 @@ class Viewport : public QOpenGLWidget {
   [[nodiscard]] float scalarHigh() const { return m_scalarMax; }
   /// The legend's title of the colour map shown (empty: none).
   [[nodiscard]] QString scalarFieldLabel() const { return m_scalarPart >= 0 ? m_scalarLabel : QString(); }
+  /// The coloured part (-1: none) and its values.
+  [[nodiscard]] int scalarPart() const { return m_scalarPart; }
+  [[nodiscard]] const std::vector<float>& scalarValues() const { return m_scalars; }
   /// Where a world position lands in widget pixels.
   [[nodiscard]] QPointF project(const Vec3& world) const;
 

@@ -130,3 +130,47 @@ TEST(ReplaceMesh, ANewRoleIsAdded) {
 }
 
 }  // namespace mien
+
+namespace mien {
+
+// A fit holds while the neutral heads stay: adding a blend shape to the fitted template keeps it
+// current; moving one vertex, or another head, makes it stale. Reports are told apart by their mesh.
+TEST(FitCurrency, ShapesAddedToAFittedHeadKeepTheFitCurrent) {
+  Project p = busy();
+  p.fit.templateScene = p.find("template")->scene;
+  p.fit.targetScene = p.find("target")->scene;
+  p.fit.templateLandmarks = p.landmarks.at("template");
+  p.fit.targetLandmarks = p.landmarks.at("target");
+  p.fit.maskExclude = p.maskExclude;
+  p.fit.maskInclude = p.maskInclude;
+  p.fit.pins = p.fitPins;
+  ASSERT_TRUE(p.fitIsCurrent());
+  Scene shaped = *p.find("template")->scene;
+  shaped.meshes[0].morphTargets.push_back({"smile", MatrixX3d::Constant(shaped.meshes[0].vertexCount(), 3, 0.1)});
+  Project withShape = p;
+  withShape.setMesh({"template", "t.glb", false, std::make_shared<const Scene>(shaped)});
+  EXPECT_TRUE(withShape.fitIsCurrent());
+  Scene moved = *p.find("target")->scene;
+  moved.meshes[0].positions(0, 0) += 1e-3;
+  Project withMove = p;
+  withMove.setMesh({"target", "g.glb", false, std::make_shared<const Scene>(moved)});
+  EXPECT_FALSE(withMove.fitIsCurrent());
+  EXPECT_FALSE(sameNeutral(p.find("template")->scene, nullptr));
+  EXPECT_FALSE(sameNeutral(p.find("template")->scene, p.find("target")->scene));
+
+  // The rig report describes the rig it was made with, and no other.
+  p.rigReport.rig = p.find("rig")->scene;
+  EXPECT_EQ(p.currentRigReport(), &p.rigReport);
+  p.setMesh({"rig", "", true, head(2000)});
+  EXPECT_EQ(p.currentRigReport(), nullptr);
+  p.transferReport.result = p.find("result")->scene;
+  p.transferReport.checks = std::make_shared<const std::map<std::string, SelfCheckFigures>>(
+      std::map<std::string, SelfCheckFigures>{{"smile", SelfCheckFigures{}}});
+  EXPECT_NE(p.currentCheck("smile"), nullptr);
+  EXPECT_EQ(p.currentCheck("frown"), nullptr);
+  const ReplaceOutcome out = replaceMesh(p, {"template", "n.glb", false, head(3000)}, Belongings::Clear);
+  EXPECT_EQ(out.project.transferReport, Project::TransferReport{});
+  EXPECT_EQ(out.project.rigReport, Project::RigReport{});
+}
+
+}  // namespace mien
