@@ -1817,6 +1817,14 @@ CHINESE.update({
         "将此面板置于前面（landmarks、fit、transfer、bones、detail、tears、expressions）",
 })
 
+GERMAN.update({
+    "%n tear(s)": ("%n Träne", "%n Tränen"),
+})
+CHINESE.update({
+    "%n tear(s)": ("%n 道泪水",),
+})
+
+
 def main():
     check = "--check" in sys.argv[1:]
     failures = 0

@@ -246,137 +246,137 @@
         <translation>Das Rig in der Vorlagenansicht zeigen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="142" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="141" />
         <source>Joint</source>
         <translation>Gelenk</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="142" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="141" />
         <source>Vertices</source>
         <translation>Punkte</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="144" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="143" />
         <source>The joint hierarchy; select a joint to see its weights and pose it</source>
         <translation>Die Gelenkhierarchie; ein Gelenk auswählen, um seine Gewichte zu sehen und es zu posieren</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="147" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="146" />
         <source>Turn X</source>
         <translation>Drehen X</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="147" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="146" />
         <source>Turn Y</source>
         <translation>Drehen Y</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="147" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="146" />
         <source>Turn Z</source>
         <translation>Drehen Z</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="151" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="150" />
         <source>Turn the selected joint about the scene's axis, in degrees (preview only)</source>
         <translation>Das ausgewählte Gelenk um die Achse der Szene drehen, in Grad (nur Vorschau)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="163" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="162" />
         <source>Save Pose as Shape</source>
         <translation>Pose als Form speichern</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="165" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="164" />
         <source>Keep the pose of the turn sliders as a blend shape of the rig (for the Expressions panel and export)</source>
         <translation>Die Pose der Drehregler als Blendshape des Rigs behalten (für das Ausdrücke-Fenster und den Export)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="170" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="169" />
         <source>The rig's clips: chew (seed Fig. 4.11-4.12), blink (Fig. 4.13), head turn (Fig. 4.8)</source>
         <translation>Die Clips des Rigs: Kauen (Vorlage Abb. 4.11-4.12), Blinzeln (Abb. 4.13), Kopfdrehung (Abb. 4.8)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="171" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="170" />
         <source>Play Clip</source>
         <translation>Clip abspielen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="173" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="172" />
         <source>Play the clip in the timeline (it loops; the timeline scrubs it)</source>
         <translation>Den Clip in der Zeitleiste abspielen (in Schleife; die Zeitleiste spult ihn)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="458" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="447" />
         <source>Select a joint and turn it first: the pose becomes the shape</source>
         <translation>Zuerst ein Gelenk wählen und drehen: die Pose wird die Form</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="465" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="454" />
         <source>The rig has no skinned mesh</source>
         <translation>Das Rig hat kein gebundenes Netz</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="479" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="468" />
         <source>Save pose as shape %1</source>
         <translation>Pose als Form %1 speichern</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="480" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="469" />
         <source>Saved the pose as the rig's shape %1</source>
         <translation>Pose als Form %1 des Rigs gespeichert</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="494" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="483" />
         <source>Rig clip %1</source>
         <translation>Rig-Clip %1</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="241" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="240" />
         <source>Open or import a head first</source>
         <translation>Zuerst einen Kopf öffnen oder importieren</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="257" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="256" />
         <source>Rigging</source>
         <translation>Riggen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="277" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="274" />
         <source>Rigged: %1 joints</source>
         <translation>Geriggt: %1 Gelenke</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="286" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="280" />
         <source>Auto-rig: %1 joints, %2 facial bones</source>
         <translation>Auto-Rig: %1 Gelenke, %2 Gesichtsknochen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="298" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="292" />
         <source>No rig yet: Auto-Rig places the bones on the mesh of the template view</source>
         <translation>Noch kein Rig: Auto-Rig setzt die Knochen auf das Netz der Vorlagenansicht</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="336" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="330" />
         <source>Rig: %1 joints (%2 facial), %3 clips</source>
         <translation>Rig: %1 Gelenke (%2 im Gesicht), %3 Clips</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="338" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="333" />
         <source>Note: %1</source>
         <translation>Hinweis: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="367" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="356" />
         <source>weight of %1</source>
         <translation>Gewicht von %1</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="414" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="403" />
         <source>Cannot place %1 facial bones: %2</source>
         <translation>%1 Gesichtsknochen lassen sich nicht platzieren: %2</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="423" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="412" />
         <source>%1 facial bones (preview): release the slider to rig</source>
         <translation>%1 Gesichtsknochen (Vorschau): Schieberegler loslassen, um zu riggen</translation>
     </message>
@@ -403,210 +403,210 @@
 <context>
     <name>mien::widgets::CorrespondenceDock</name>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="131" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="119" />
         <source>Closest point</source>
         <translation>Nächster Flächenpunkt</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="133" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="121" />
         <source>Thin-plate</source>
         <translation>Dünnplatten-Spline</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="133" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="121" />
         <source>Shepard</source>
         <translation>Shepard</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="134" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="122" />
         <source>How landmark motion spreads to the other vertices: the best affine motion plus the inverse-distance blend of the rest (default: keeps the lids' edges where they belong), a thin-plate spline, or the inverse-distance blend alone</source>
         <translation>Wie sich die Bewegung der Landmarken auf die übrigen Punkte verteilt: die beste affine Bewegung plus die Mischung des Rests nach inverser Entfernung (Standard: hält die Lidränder an ihrem Platz), ein Thin-Plate-Spline oder die Mischung nach inverser Entfernung allein</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="138" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="126" />
         <source>Eigen (fast)</source>
         <translation>Eigen (schnell)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="138" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="126" />
         <source>Ceres (barrier)</source>
         <translation>Ceres (Barriere)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="138" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="126" />
         <source>None</source>
         <translation>Keine</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="139" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="127" />
         <source>Remove fold-overs while keeping the template's shape; Ceres adds a barrier against inverted triangles</source>
         <translation>Überfaltungen entfernen und die Form der Vorlage bewahren; Ceres fügt eine Barriere gegen umgeklappte Dreiecke hinzu</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="140" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="128" />
         <source>Map</source>
         <translation>Abbildung</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="141" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="129" />
         <source>Field</source>
         <translation>Feld</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="142" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="130" />
         <source>Refine</source>
         <translation>Verfeinern</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="125" />
-        <location filename="../widgets/docks/transfer_docks.cpp" line="144" />
-        <location filename="../widgets/docks/transfer_docks.cpp" line="250" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="113" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="132" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="238" />
         <source>Fit</source>
         <translation>Anpassen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="131" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="119" />
         <source>Nearest vertex</source>
         <translation>Nächster Punkt</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="132" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="120" />
         <source>Closest point on the target surface, or the nearest target vertex (the seed's mapping)</source>
         <translation>Nächster Punkt der Zielfläche oder der nächste Zielpunkt (die Zuordnung der Dissertation)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="145" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="133" />
         <source>Fit the template to the target: align, displacement field, map, order check, refine (Ctrl+Shift+F)</source>
         <translation>Die Vorlage an das Ziel anpassen: ausrichten, Verschiebungsfeld, abbilden, Reihenfolge prüfen, verfeinern (Strg+Umschalt+F)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="146" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="134" />
         <source>Ctrl+Shift+F</source>
         <translation>Ctrl+Shift+F</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="151" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="139" />
         <source>Show the fitted template in the target view</source>
         <translation>Die angepasste Vorlage in der Zielansicht zeigen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="158" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="146" />
         <source>Colour the template by the fitted part</source>
         <translation>Die Vorlage nach dem angepassten Teil einfärben</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="160" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="148" />
         <source>1 where the template is fitted to the target, 0 where it follows (mouth and eye sockets, separate parts)</source>
         <translation>1, wo die Vorlage an das Ziel angepasst wird, 0, wo sie mitgeführt wird (Mund- und Augenhöhlen, getrennte Teile)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="163" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="151" />
         <source>Exclude Selection</source>
         <translation>Auswahl ausschließen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="164" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="152" />
         <source>Leave the vertices selected on the template (brush: B) out of the fit</source>
         <translation>Die auf der Vorlage ausgewählten Punkte (Pinsel: B) nicht anpassen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="165" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="153" />
         <source>Include Selection</source>
         <translation>Auswahl einschließen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="166" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="154" />
         <source>Fit the vertices selected on the template even where the automatic mask left them out</source>
         <translation>Die auf der Vorlage ausgewählten Punkte anpassen, auch wo die automatische Maske sie ausließ</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="167" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="155" />
         <source>Clear Edits</source>
         <translation>Änderungen verwerfen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="168" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="156" />
         <source>Back to the automatic mask</source>
         <translation>Zurück zur automatischen Maske</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="174" />
-        <location filename="../widgets/docks/transfer_docks.cpp" line="177" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="162" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="165" />
         <source>Select template vertices first (brush select, B, in the template view)</source>
         <translation>Zuerst Punkte der Vorlage auswählen (Pinselauswahl, B, in der Vorlagenansicht)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="182" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="170" />
         <source>Fix by hand: tool C, drag in the target view</source>
         <translation>Von Hand korrigieren: Werkzeug C, in der Zielansicht ziehen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="184" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="172" />
         <source>Clear Pins</source>
         <translation>Nadeln entfernen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="185" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="173" />
         <source>Remove every manual fix and re-fit</source>
         <translation>Alle Korrekturen von Hand entfernen und neu anpassen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="193" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="181" />
         <source>Fold-overs left (click to frame):</source>
         <translation>Verbleibende Überfaltungen (Klick passt ein):</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="238" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="226" />
         <source>Exclude %1 vertices from the fit</source>
         <translation>%1 Punkte von der Anpassung ausschließen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="238" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="226" />
         <source>Include %1 vertices in the fit</source>
         <translation>%1 Punkte in die Anpassung einschließen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="247" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="235" />
         <source>Clear the fit mask edits</source>
         <translation>Änderungen der Anpassungsmaske verwerfen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="256" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="244" />
         <source>Pin vertex %1</source>
         <translation>Punkt %1 festheften</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="262" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="250" />
         <source>Remove the pin of vertex %1</source>
         <translation>Die Nadel von Punkt %1 entfernen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="267" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="255" />
         <source>Clear the pins</source>
         <translation>Die Nadeln entfernen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="275" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="263" />
         <source>Import a template and a target first</source>
         <translation>Zuerst eine Vorlage und ein Ziel importieren</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="301" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="290" />
         <source>Fitting</source>
         <translation>Passe an</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="328" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="317" />
         <source>Fitted: %1 fold-overs before the refine, %2 after</source>
         <translation>Angepasst: %1 Überfaltungen vor dem Verfeinern, %2 danach</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="347" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="336" />
         <source>Not fitted yet. Place landmarks on both meshes (at least four named alike), then Fit.</source>
         <translation>Noch nicht angepasst. Landmarken auf beiden Netzen setzen (mindestens vier gleichnamige), dann Anpassen.</translation>
     </message>
     <message numerus="yes">
-        <location filename="../widgets/docks/transfer_docks.cpp" line="377" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="366" />
         <source>
 Field: thin-plate (the field chosen left %n fold-overs)</source>
         <translation><numerusform>
@@ -614,7 +614,7 @@ Feld: Thin-Plate (das gewählte Feld ließ %n Überfaltung zurück)</numerusform
 Feld: Thin-Plate (das gewählte Feld ließ %n Überfaltungen zurück)</numerusform></translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="381" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="370" />
         <source>
 Mask edits: %1 vertices excluded, %2 included</source>
         <translation>
@@ -622,7 +622,7 @@ Maskenänderungen: %1 Punkte ausgeschlossen, %2 eingeschlossen</translation>
     </message>
     <message>
         <location filename="../widgets/docks/transfer_docks.cpp" line="68" />
-        <location filename="../widgets/docks/transfer_docks.cpp" line="385" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="374" />
         <source>fitted part</source>
         <translation>angepasster Teil</translation>
     </message>
@@ -652,70 +652,64 @@ Maskenänderungen: %1 Punkte ausgeschlossen, %2 eingeschlossen</translation>
         <translation>keiner</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="82" />
-        <location filename="../widgets/docks/transfer_docks.cpp" line="93" />
-        <location filename="../widgets/docks/transfer_docks.cpp" line="112" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="81" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="92" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="100" />
         <source>Elsewhere</source>
         <translation>Anderswo</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="96" />
-        <location filename="../widgets/docks/transfer_docks.cpp" line="110" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="98" />
         <source>Jaw line</source>
         <translation>Kieferlinie</translation>
     </message>
     <message>
         <location filename="../widgets/docks/transfer_docks.cpp" line="97" />
-        <location filename="../widgets/docks/transfer_docks.cpp" line="109" />
         <source>Brows</source>
         <translation>Brauen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="98" />
-        <location filename="../widgets/docks/transfer_docks.cpp" line="108" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="96" />
         <source>Nose</source>
         <translation>Nase</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="99" />
-        <location filename="../widgets/docks/transfer_docks.cpp" line="106" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="94" />
         <source>Right eye</source>
         <translation>Rechtes Auge</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="100" />
-        <location filename="../widgets/docks/transfer_docks.cpp" line="106" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="94" />
         <source>Left eye</source>
         <translation>Linkes Auge</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="101" />
-        <location filename="../widgets/docks/transfer_docks.cpp" line="107" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="95" />
         <source>Mouth</source>
         <translation>Mund</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="111" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="99" />
         <source>Ears</source>
         <translation>Ohren</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="133" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="121" />
         <source>Affine + Shepard</source>
         <translation>Affin + Shepard</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="152" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="140" />
         <source>Colour by the distance (mm)</source>
         <translation>Nach dem Abstand färben (mm)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="154" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="142" />
         <source>Colour the target view by the distance between the target and the fitted template, in millimetres, over the part the fit covers; the ramp ends at the 99th percentile</source>
         <translation>Die Zielansicht nach dem Abstand zwischen Ziel und angepasster Vorlage färben, in Millimetern, über dem Teil, den die Anpassung abdeckt; die Skala endet beim 99. Perzentil</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="357" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="346" />
         <source>%1 landmark pairs, %2 mm apart (RMS) after alignment
 %3 of %4 template vertices fitted, %5 carried rigidly
 fold-overs: %6 before the refine, %7 after (%8)
@@ -728,17 +722,17 @@ Abstand zum Ziel: Mittel %9 mm, Maximum %10 mm (%11 % und %12 % seiner Größe)
 %13 s</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="374" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="363" />
         <source> (re-fit from the %1 stage, the earlier ones reused)</source>
         <translation> (neu angepasst ab der Stufe %1, die früheren wiederverwendet)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="376" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="365" />
         <source> (nothing changed: the previous fit reused)</source>
         <translation> (nichts geändert: die vorige Anpassung übernommen)</translation>
     </message>
     <message numerus="yes">
-        <location filename="../widgets/docks/transfer_docks.cpp" line="378" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="367" />
         <source>
 %n pinned vertices (Fix Correspondence tool, C)</source>
         <translation><numerusform>
@@ -746,34 +740,34 @@ Abstand zum Ziel: Mittel %9 mm, Maximum %10 mm (%11 % und %12 % seiner Größe)
 %n festgeheftete Punkte (Werkzeug Korrespondenz korrigieren, C)</numerusform></translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="379" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="368" />
         <source>
 Stale: a mesh, a landmark, the mask or a pin changed since. Fit again.</source>
         <translation>
 Veraltet: seitdem hat sich ein Netz, eine Landmarke, die Maske oder eine Nadel geändert. Erneut anpassen.</translation>
     </message>
     <message numerus="yes">
-        <location filename="../widgets/docks/transfer_docks.cpp" line="398" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="387" />
         <source>%1: %n fold-over(s)</source>
         <translation><numerusform>%1: %n Überfaltung</numerusform><numerusform>%1: %n Überfaltungen</numerusform></translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="404" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="393" />
         <source>vertex %1</source>
         <translation>Punkt %1</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="436" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="425" />
         <source>fitted template: distance to the target</source>
         <translation>angepasste Vorlage: Abstand zum Ziel</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="436" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="425" />
         <source>target: distance to the fit</source>
         <translation>Ziel: Abstand zur Anpassung</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="437" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="426" />
         <source>mm</source>
         <translation>mm</translation>
     </message>
@@ -795,8 +789,8 @@ Veraltet: seitdem hat sich ein Netz, eine Landmarke, die Maske oder eine Nadel g
     <name>mien::widgets::DetailDock</name>
     <message>
         <location filename="../widgets/docks/detail_dock.cpp" line="48" />
-        <location filename="../widgets/docks/detail_dock.cpp" line="351" />
-        <location filename="../widgets/docks/detail_dock.cpp" line="600" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="350" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="599" />
         <source>Detail</source>
         <translation>Detail</translation>
     </message>
@@ -1094,201 +1088,201 @@ Veraltet: seitdem hat sich ein Netz, eine Landmarke, die Maske oder eine Nadel g
         <translation>Backen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="243" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="242" />
         <source>how sharp the folds stand</source>
         <translation>wie scharf die Falten stehen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="244" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="243" />
         <source>how many folds cross the brow</source>
         <translation>wie viele Falten die Stirn kreuzen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="248" />
-        <location filename="../widgets/docks/detail_dock.cpp" line="254" />
-        <location filename="../widgets/docks/detail_dock.cpp" line="259" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="247" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="253" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="258" />
         <source>a multiplier (one knob with the amplitude)</source>
         <translation>ein Faktor (ein Regler mit der Amplitude)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="249" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="248" />
         <source>how fast a line fades beside it (negative: a ridge)</source>
         <translation>wie schnell eine Linie daneben abklingt (negativ: ein Grat)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="250" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="249" />
         <source>how many lines fan out</source>
         <translation>wie viele Linien sich auffächern</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="255" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="254" />
         <source>how close the rings are</source>
         <translation>wie dicht die Ringe liegen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="260" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="259" />
         <source>how wide the cross of the frown is at rest</source>
         <translation>wie breit das Kreuz der Stirnfalte in Ruhe ist</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="267" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="266" />
         <source>how fast the bumps move across</source>
         <translation>wie schnell die Beulen quer wandern</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="268" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="267" />
         <source>how fast the bumps move up</source>
         <translation>wie schnell die Beulen hinauf wandern</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="269" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="268" />
         <source>how sharp the bumps are</source>
         <translation>wie scharf die Beulen sind</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="272" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="271" />
         <source>your formula</source>
         <translation>Ihrer Formel</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="273" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="272" />
         <source>the formula's own parameter</source>
         <translation>ein Parameter der eigenen Formel</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="277" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="276" />
         <source>%1 does not appear in %2</source>
         <translation>%1 kommt in %2 nicht vor</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="277" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="276" />
         <source>%1: %2, in %3</source>
         <translation>%1: %2, in %3</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="312" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="311" />
         <source>Select at least 3 vertices of the template view's head first (Select Vertices or Brush Select)</source>
         <translation>Zuerst mindestens 3 Vertices des Kopfes in der Vorlagenansicht wählen (Vertices wählen oder Pinselauswahl)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="326" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="325" />
         <source>Add detail region</source>
         <translation>Detailbereich hinzufügen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="334" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="333" />
         <source>Open a head first</source>
         <translation>Zuerst einen Kopf öffnen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="342" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="341" />
         <source>Load detail regions</source>
         <translation>Detailbereiche laden</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="368" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="367" />
         <source>Grow detail region</source>
         <translation>Detailbereich erweitern</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="368" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="367" />
         <source>Shrink detail region</source>
         <translation>Detailbereich verkleinern</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="389" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="388" />
         <source>Mirror detail region</source>
         <translation>Detailbereich spiegeln</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="398" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="397" />
         <source>Remove detail region</source>
         <translation>Detailbereich entfernen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="436" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="435" />
         <source>Add detail pattern</source>
         <translation>Detailmuster hinzufügen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="448" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="447" />
         <source>A region keeps at least one pattern: untick it to leave it out, or remove the region</source>
         <translation>Eine Region behält mindestens ein Muster: Haken entfernen, um es auszulassen, oder die Region entfernen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="452" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="451" />
         <source>Remove detail pattern</source>
         <translation>Detailmuster entfernen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="465" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="464" />
         <source>Reorder detail patterns</source>
         <translation>Detailmuster umordnen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="477" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="476" />
         <source>Enable detail pattern</source>
         <translation>Detailmuster einschalten</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="477" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="476" />
         <source>Disable detail pattern</source>
         <translation>Detailmuster ausschalten</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="544" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="543" />
         <source>Not applied: %1</source>
         <translation>Nicht angewendet: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="547" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="546" />
         <source>Edit detail pattern</source>
         <translation>Detailmuster bearbeiten</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="562" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="561" />
         <source>%1: %2, %3 vertices</source>
         <translation>%1: %2, %3 Vertices</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="564" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="563" />
         <source>no pattern on</source>
         <translation>kein Muster an</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="577" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="576" />
         <source>Ramp (up, hold, down)</source>
         <translation>Rampe (auf, halten, ab)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="580" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="579" />
         <source>Blend shape %1</source>
         <translation>Blendshape %1</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="582" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="581" />
         <source>Joint %1</source>
         <translation>Gelenk %1</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="589" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="588" />
         <source>The saved regions do not fit the template view's mesh</source>
         <translation>Die gespeicherten Bereiche passen nicht zum Netz der Vorlagenansicht</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="590" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="589" />
         <source>No regions: select vertices, then Add From Selection</source>
         <translation>Keine Bereiche: Vertices wählen, dann Aus Auswahl hinzufügen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="599" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="598" />
         <source>%1 regions</source>
         <translation>%1 Bereiche</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="432" />
-        <location filename="../widgets/docks/detail_dock.cpp" line="713" />
-        <location filename="../widgets/docks/detail_dock.cpp" line="755" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="431" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="712" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="754" />
         <source>Add a region first</source>
         <translation>Zuerst einen Bereich hinzufügen</translation>
     </message>
@@ -1318,62 +1312,62 @@ Veraltet: seitdem hat sich ein Netz, eine Landmarke, die Maske oder eine Nadel g
         <translation>Die Muster zur Zeit der Zeitleiste in eine Normal-Map und eine Displacement-Map (PNG oder EXR) backen, für die Faltenmaps der Engines</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="164" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="163" />
         <source>Bake detail maps</source>
         <translation>Detail-Maps backen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="165" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="164" />
         <source>Images (*.png *.exr)</source>
         <translation>Bilder (*.png *.exr)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="700" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="699" />
         <source>Move pattern layer</source>
         <translation>Musterebene verschieben</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="701" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="700" />
         <source>Turn pattern layer</source>
         <translation>Musterebene drehen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="702" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="701" />
         <source>Scale pattern layer</source>
         <translation>Musterebene skalieren</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="720" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="719" />
         <source>Detail maps are written as .png or .exr</source>
         <translation>Detail-Maps werden als .png oder .exr geschrieben</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="734" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="733" />
         <source>Baking detail maps</source>
         <translation>Detail-Maps werden gebacken</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="739" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="738" />
         <source>Wrote %1 and %2 (%3 texels square; the displacement's full scale is %4 units)</source>
         <translation>%1 und %2 geschrieben (%3 Texel im Quadrat; voller Ausschlag der Verschiebung: %4 Einheiten)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="765" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="764" />
         <source>Baking detail</source>
         <translation>Details werden gebacken</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="770" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="769" />
         <source>Baked %1 frames</source>
         <translation>%1 Bilder gebacken</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="773" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="772" />
         <source>Bake detail: %1 frames</source>
         <translation>Details backen: %1 Bilder</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="775" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="774" />
         <source>Baked %1 frames; %2 vertices added by subdivision. Export the mesh Detail.</source>
         <translation>%1 Bilder gebacken; %2 Vertices durch Unterteilung hinzugefügt. Das Netz Detail exportieren.</translation>
     </message>
@@ -1449,212 +1443,212 @@ Veraltet: seitdem hat sich ein Netz, eine Landmarke, die Maske oder eine Nadel g
         <translation>Gewicht</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="88" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="89" />
         <source>The head's blend shapes: double-click a name to rename it; the sliders mix them in the view</source>
         <translation>Die Blendshapes des Kopfes: Doppelklick auf einen Namen benennt um; die Regler mischen sie in der Ansicht</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="97" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="98" />
         <source>Add</source>
         <translation>Hinzufügen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="97" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="98" />
         <source>A new empty shape to sculpt</source>
         <translation>Eine neue leere Form zum Modellieren</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="98" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="99" />
         <source>ARKit-52</source>
         <translation>ARKit-52</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="98" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="99" />
         <source>Add the ARKit blend shapes the head lacks (empty), named as captures and engines expect</source>
         <translation>Die fehlenden ARKit-Blendshapes (leer) hinzufügen, benannt wie Aufnahmen und Engines es erwarten</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="99" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="100" />
         <source>Duplicate</source>
         <translation>Duplizieren</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="99" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="100" />
         <source>A copy of the current shape</source>
         <translation>Eine Kopie der aktuellen Form</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="100" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="101" />
         <source>Delete</source>
         <translation>Löschen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="100" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="101" />
         <source>Delete the current shape (its clip channels and corrective rules go with it)</source>
         <translation>Die aktuelle Form löschen (ihre Clip-Kanäle und Korrekturregeln gehen mit)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="101" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="102" />
         <source>Up</source>
         <translation>Nach oben</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="101" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="102" />
         <source>Move the current shape up the list</source>
         <translation>Die aktuelle Form in der Liste nach oben verschieben</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="102" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="103" />
         <source>Down</source>
         <translation>Nach unten</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="102" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="103" />
         <source>Move the current shape down the list</source>
         <translation>Die aktuelle Form in der Liste nach unten verschieben</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="107" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="108" />
         <source>From Files...</source>
         <translation>Aus Dateien...</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="107" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="108" />
         <source>Add shapes from mesh files: the head in other poses (one file per expression, as ICT-FaceKit ships them, named after the file), or another scene's blend shapes</source>
         <translation>Formen aus Netzdateien hinzufügen: der Kopf in anderen Posen (eine Datei je Ausdruck, wie ICT-FaceKit sie liefert, nach der Datei benannt) oder die Blendshapes einer anderen Szene</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="116" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="117" />
         <source>Sculpt</source>
         <translation>Modellieren</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="116" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="117" />
         <source>Drag the head in the template view to shape the current shape (tool S)</source>
         <translation>Den Kopf in der Vorlagenansicht ziehen, um die aktuelle Form zu formen (Werkzeug S)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="118" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="119" />
         <source>How far the surface follows a drag, as a fraction of the head's width</source>
         <translation>Wie weit die Oberfläche dem Ziehen folgt, als Anteil der Kopfbreite</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="120" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="121" />
         <source>Radius</source>
         <translation>Radius</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="122" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="123" />
         <source>Smooth (biharmonic)</source>
         <translation>Glatt (biharmonisch)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="122" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="123" />
         <source>Soft (harmonic)</source>
         <translation>Weich (harmonisch)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="123" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="124" />
         <source>Smooth keeps the surface round at the grabbed point; soft falls off faster, with a crease</source>
         <translation>Glatt hält die Oberfläche am gegriffenen Punkt rund; weich fällt schneller ab, mit einer Falte</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="124" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="125" />
         <source>Falloff</source>
         <translation>Abfall</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="125" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="126" />
         <source>Symmetric (mirror across the middle)</source>
         <translation>Symmetrisch (über die Mitte spiegeln)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="127" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="128" />
         <source>Edits on one side are mirrored to the other (by closest point, for heads that are not exactly symmetric)</source>
         <translation>Änderungen auf einer Seite werden auf die andere gespiegelt (nach nächstem Punkt, für nicht exakt symmetrische Köpfe)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="130" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="131" />
         <source>Split L/R</source>
         <translation>L/R teilen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="130" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="131" />
         <source>Replace the current shape by its left and right halves, blended across the middle</source>
         <translation>Die aktuelle Form durch ihre linke und rechte Hälfte ersetzen, über die Mitte überblendet</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="131" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="132" />
         <source>Mirror</source>
         <translation>Spiegeln</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="131" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="132" />
         <source>The current shape on the other side of the face (_L to _R)</source>
         <translation>Die aktuelle Form auf der anderen Gesichtsseite (_L zu _R)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="133" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="134" />
         <source>Corrective</source>
         <translation>Korrektur</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="133" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="134" />
         <source>A shape that turns on when the shapes whose sliders are up are all on: sculpt the fix</source>
         <translation>Eine Form, die angeht, wenn alle Formen mit erhobenem Regler an sind: die Korrektur modellieren</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="139" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="140" />
         <source>Width of the blend across the middle when splitting, as a fraction of the head's width</source>
         <translation>Breite des Übergangs über die Mitte beim Teilen, als Anteil der Kopfbreite</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="141" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="142" />
         <source>Split blend</source>
         <translation>Übergang beim Teilen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="146" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="147" />
         <source>Load Take...</source>
         <translation>Aufnahme laden...</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="147" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="148" />
         <source>A captured performance (CSV of weights, or Live Link Face): its channels drive the shapes of the same names</source>
         <translation>Eine aufgenommene Performance (CSV mit Gewichten oder Live Link Face): ihre Kanäle treiben die gleichnamigen Formen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="148" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="149" />
         <source>Play Take</source>
         <translation>Aufnahme abspielen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="148" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="149" />
         <source>Play the performance in the timeline</source>
         <translation>Die Performance in der Zeitleiste abspielen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="150" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="151" />
         <source>Smoothing of the take's channels (Gaussian sigma, seconds)</source>
         <translation>Glättung der Kanäle der Aufnahme (Gauß-Sigma, Sekunden)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="153" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="154" />
         <source>Smooth (s)</source>
         <translation>Glätten (s)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="156" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="157" />
         <source>jawOpen=1.2, mouthSmile_L=0.8</source>
         <translation>jawOpen=1.2, mouthSmile_L=0.8</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="157" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="158" />
         <source>Scale channels (or shapes) of the take by name: NAME=GAIN, separated by commas</source>
         <translation>Kanäle (oder Formen) der Aufnahme nach Namen skalieren: NAME=FAKTOR, durch Kommas getrennt</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="158" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="159" />
         <source>Gains</source>
         <translation>Verstärkungen</translation>
     </message>
@@ -1694,182 +1688,182 @@ Veraltet: seitdem hat sich ein Netz, eine Landmarke, die Maske oder eine Nadel g
         <translation>Folgt seinen Treibern</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="282" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="287" />
         <source>Open a head with blend shapes (or add some)</source>
         <translation>Einen Kopf mit Blendshapes öffnen (oder welche hinzufügen)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="355" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="360" />
         <source>Add shape %1</source>
         <translation>Form %1 hinzufügen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="362" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="367" />
         <source>Open a head first</source>
         <translation>Zuerst einen Kopf öffnen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="376" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="381" />
         <source>%1: %2</source>
         <translation>%1: %2</translation>
     </message>
     <message numerus="yes">
-        <location filename="../widgets/docks/expressions_dock.cpp" line="380" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="385" />
         <source>%n shape(s) added</source>
         <translation><numerusform>%n Form hinzugefügt</numerusform><numerusform>%n Formen hinzugefügt</numerusform></translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="381" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="386" />
         <source>Refused:</source>
         <translation>Abgelehnt:</translation>
     </message>
     <message numerus="yes">
-        <location filename="../widgets/docks/expressions_dock.cpp" line="386" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="391" />
         <source>Add %n shape(s) from files</source>
         <translation><numerusform>%n Form aus Dateien hinzufügen</numerusform><numerusform>%n Formen aus Dateien hinzufügen</numerusform></translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="406" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="411" />
         <source>The head has every ARKit shape already</source>
         <translation>Der Kopf hat bereits alle ARKit-Formen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="411" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="416" />
         <source>Add %1 ARKit shapes</source>
         <translation>%1 ARKit-Formen hinzufügen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="412" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="417" />
         <source>Added %1 empty ARKit shapes: sculpt them, or transfer them from a template</source>
         <translation>%1 leere ARKit-Formen hinzugefügt: modellieren oder von einer Vorlage übertragen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="428" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="433" />
         <source>Duplicate shape as %1</source>
         <translation>Form als %1 duplizieren</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="440" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="445" />
         <source>Delete shape %1</source>
         <translation>Form %1 löschen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="451" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="456" />
         <source>Move shape %1</source>
         <translation>Form %1 verschieben</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="472" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="477" />
         <source>Rename shape %1 to %2</source>
         <translation>Form %1 in %2 umbenennen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="496" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="501" />
         <source>%1 is part of the corrective %2: delete that first</source>
         <translation>%1 gehört zur Korrekturform %2: diese zuerst löschen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="505" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="510" />
         <source>The head has %1 or %2 already</source>
         <translation>Der Kopf hat %1 oder %2 bereits</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="529" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="534" />
         <source>Split shape %1</source>
         <translation>Form %1 teilen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="531" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="536" />
         <source>Split %1 into %1_L and %1_R</source>
         <translation>%1 in %1_L und %1_R geteilt</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="544" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="549" />
         <source>Mirror shape to %1</source>
         <translation>Form nach %1 spiegeln</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="546" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="551" />
         <source>%1 replaced by the mirror</source>
         <translation>%1 durch die Spiegelung ersetzt</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="546" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="551" />
         <source>Added %1, the mirror</source>
         <translation>%1 (die Spiegelung) hinzugefügt</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="566" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="571" />
         <source>Raise the sliders of the two (or more) shapes the corrective fixes, then press Corrective</source>
         <translation>Die Regler der zwei (oder mehr) Formen hochziehen, die die Korrektur behebt, dann Korrektur drücken</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="570" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="575" />
         <source>%1 exists: sculpt it with its drivers on</source>
         <translation>%1 existiert: mit eingeschalteten Treibern modellieren</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="578" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="583" />
         <source>Add corrective %1</source>
         <translation>Korrekturform %1 hinzufügen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="580" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="585" />
         <source>%1 turns on with its drivers: sculpt the fix now (they are at 1)</source>
         <translation>%1 schaltet sich mit seinen Treibern ein: jetzt die Korrektur modellieren (sie stehen auf 1)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="589" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="594" />
         <source>Choose (or add) the shape to sculpt</source>
         <translation>Die zu modellierende Form wählen (oder hinzufügen)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="639" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="644" />
         <source>Sculpting %1: %2 grabbed, %3 following</source>
         <translation>Modelliere %1: %2 gegriffen, %3 folgen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="675" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="680" />
         <source>Sculpt %1</source>
         <translation>%1 modellieren</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="695" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="700" />
         <source>Gains take NAME=NUMBER, not '%1'</source>
         <translation>Verstärkungen haben die Form NAME=ZAHL, nicht '%1'</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="703" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="708" />
         <source>Cannot use %1: %2</source>
         <translation>%1 nicht verwendbar: %2</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="708" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="713" />
         <source>Load take %1</source>
         <translation>Aufnahme %1 laden</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="709" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="714" />
         <source>%1: %2 of %3 channels drive shapes, %4 frames over %5 s</source>
         <translation>%1: %2 von %3 Kanälen treiben Formen, %4 Frames über %5 s</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="718" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="723" />
         <source>Not matched: %1</source>
         <translation>Nicht zugeordnet: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="723" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="728" />
         <source>Gains naming nothing: %1</source>
         <translation>Verstärkungen ohne Ziel: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="727" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="732" />
         <source>Did you mean %1 for %2?</source>
         <translation>Meinten Sie %1 für %2?</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="745" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="750" />
         <source>Take</source>
         <translation>Aufnahme</translation>
     </message>
@@ -2070,52 +2064,52 @@ Veraltet: seitdem hat sich ein Netz, eine Landmarke, die Maske oder eine Nadel g
         <translation>Die Landmarken der aktiven Ansicht als JSON schreiben</translation>
     </message>
     <message numerus="yes">
-        <location filename="../widgets/docks/landmark_dock.cpp" line="114" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="113" />
         <source>%n landmark(s) placed from the mirror side</source>
         <translation><numerusform>%n Landmarke von der Spiegelseite gesetzt</numerusform><numerusform>%n Landmarken von der Spiegelseite gesetzt</numerusform></translation>
     </message>
     <message numerus="yes">
-        <location filename="../widgets/docks/landmark_dock.cpp" line="118" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="117" />
         <source>%n landmark(s) suggested from the alignment</source>
         <translation><numerusform>%n Landmarke aus der Ausrichtung vorgeschlagen</numerusform><numerusform>%n Landmarken aus der Ausrichtung vorgeschlagen</numerusform></translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="119" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="118" />
         <source>Place at least three landmarks on both meshes first</source>
         <translation>Zuerst mindestens drei Landmarken auf beiden Netzen setzen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="135" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="134" />
         <source>Landmark files (*.json *.pp *.csv);;Mien or ICT-FaceKit JSON (*.json);;MeshLab picked points (*.pp);;CSV (*.csv)</source>
         <translation>Landmarkendateien (*.json *.pp *.csv);;Mien- oder ICT-FaceKit-JSON (*.json);;MeshLab-Punkte (*.pp);;CSV (*.csv)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="141" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="140" />
         <source>Mien landmarks (*.json)</source>
         <translation>Mien-Landmarken (*.json)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="141" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="140" />
         <source>ICT-FaceKit vertex indices (*.json)</source>
         <translation>ICT-FaceKit-Punktindizes (*.json)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="142" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="141" />
         <source>MeshLab picked points (*.pp)</source>
         <translation>MeshLab-Punkte (*.pp)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="142" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="141" />
         <source>CSV (*.csv)</source>
         <translation>CSV (*.csv)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="176" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="175" />
         <source>Remove %1</source>
         <translation>%1 entfernen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="134" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="133" />
         <source>Import landmarks</source>
         <translation>Landmarken importieren</translation>
     </message>
@@ -2135,83 +2129,83 @@ Veraltet: seitdem hat sich ein Netz, eine Landmarke, die Maske oder eine Nadel g
         <translation>Alle Landmarken der aktiven Ansicht entfernen (Rückgängig holt sie zurück)</translation>
     </message>
     <message numerus="yes">
-        <location filename="../widgets/docks/landmark_dock.cpp" line="123" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="122" />
         <source>%n landmark(s) removed from the %1</source>
         <translation><numerusform>%n Landmarke von: %1 entfernt</numerusform><numerusform>%n Landmarken von: %1 entfernt</numerusform></translation>
     </message>
     <message numerus="yes">
-        <location filename="../widgets/docks/landmark_dock.cpp" line="128" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="127" />
         <source>%n landmark(s) removed from the %1; Undo brings them back</source>
         <translation><numerusform>%n Landmarke von: %1 entfernt; Rückgängig holt sie zurück</numerusform><numerusform>%n Landmarken von: %1 entfernt; Rückgängig holt sie zurück</numerusform></translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="129" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="128" />
         <source>The %1 has no landmarks</source>
         <translation>%1: keine Landmarken</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="138" />
-        <location filename="../widgets/docks/landmark_dock.cpp" line="153" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="137" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="152" />
         <source>Mien</source>
         <translation>Mien</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="144" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="143" />
         <source>Export landmarks</source>
         <translation>Landmarken exportieren</translation>
     </message>
     <message numerus="yes">
-        <location filename="../widgets/docks/landmark_dock.cpp" line="176" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="175" />
         <source>Remove %n landmark(s)</source>
         <translation><numerusform>%n Landmarke entfernen</numerusform><numerusform>%n Landmarken entfernen</numerusform></translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="187" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="186" />
         <source>Clear the %1's landmarks</source>
         <translation>Landmarken leeren: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="220" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="219" />
         <source>position</source>
         <translation>Position</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="221" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="220" />
         <source>Placed (vertex %1)</source>
         <translation>Gesetzt (Punkt %1)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="221" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="220" />
         <source>Not placed</source>
         <translation>Nicht gesetzt</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="231" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="230" />
         <source>Template: %1 placed, target: %2 placed</source>
         <translation>Vorlage: %1 gesetzt, Ziel: %2 gesetzt</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="273" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="272" />
         <source>Every landmark is placed on the %1</source>
         <translation>Alle Landmarken sind gesetzt (%1)</translation>
     </message>
     <message numerus="yes">
-        <location filename="../widgets/docks/landmark_dock.cpp" line="288" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="287" />
         <source>Mirror %n landmark(s)</source>
         <translation><numerusform>%n Landmarke spiegeln</numerusform><numerusform>%n Landmarken spiegeln</numerusform></translation>
     </message>
     <message numerus="yes">
-        <location filename="../widgets/docks/landmark_dock.cpp" line="307" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="306" />
         <source>Suggest %n landmark(s)</source>
         <translation><numerusform>%n Landmarke vorschlagen</numerusform><numerusform>%n Landmarken vorschlagen</numerusform></translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="318" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="317" />
         <source>Import landmarks for the %1</source>
         <translation>Landmarken importieren (%1)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="331" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="330" />
         <source>The %1 has no landmarks to export</source>
         <translation>Keine Landmarken zu exportieren (%1)</translation>
     </message>
@@ -3510,142 +3504,147 @@ Navigation: Alt+links oder mittlere Maustaste ziehen dreht, Alt+Mitte oder Umsch
         <translation>Die Tränen in eine Datei schreiben, für mien-cli tears --tears</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="150" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="149" />
         <location filename="../widgets/docks/tears_dock.cpp" line="483" />
         <source>Load tears</source>
         <translation>Tränen laden</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="150" />
-        <location filename="../widgets/docks/tears_dock.cpp" line="155" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="149" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="154" />
         <source>Tear files (*.json)</source>
         <translation>Tränendateien (*.json)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="155" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="154" />
         <source>Save tears</source>
         <translation>Tränen speichern</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="178" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="177" />
         <source>Tears on %1</source>
         <translation>Tränen auf %1</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="237" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="236" />
         <location filename="../widgets/docks/tears_dock.cpp" line="474" />
         <source>Open a head first</source>
         <translation>Zuerst einen Kopf öffnen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="253" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="252" />
         <source>the selected vertex</source>
         <translation>dem ausgewählten Vertex</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="256" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="255" />
         <source>Place the eyelid_lower_%1 landmark (or eye_outer_%1), or select a vertex to start from</source>
         <translation>Setzen Sie das Landmark eyelid_lower_%1 (oder eye_outer_%1) oder wählen Sie einen Start-Vertex</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="272" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="271" />
         <source>No tear from %1: %2</source>
         <translation>Keine Träne von %1: %2</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="276" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="275" />
         <source>Add shedding tear</source>
         <translation>Laufende Träne hinzufügen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="276" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="275" />
         <source>Add drop</source>
         <translation>Tropfen hinzufügen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="278" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="277" />
         <source>%1 starts at %2</source>
         <translation>%1 beginnt bei %2</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="287" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="286" />
         <source>Remove tear</source>
         <translation>Träne entfernen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="295" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="294" />
         <source>Select a tear and a vertex of the template view's head</source>
         <translation>Wählen Sie eine Träne und einen Vertex des Kopfes in der Vorlagenansicht</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="300" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="299" />
         <source>Move tear start</source>
         <translation>Tränenstart verschieben</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="311" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="310" />
         <source>Select a shedding tear first (a drop falls; it has no path)</source>
         <translation>Wählen Sie zuerst eine laufende Träne (ein Tropfen fällt; er hat keinen Pfad)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="315" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="314" />
         <source>Paint the path first: select at least 3 vertices of the head (brush or lasso)</source>
         <translation>Malen Sie zuerst den Pfad: wählen Sie mindestens 3 Vertices des Kopfes (Pinsel oder Lasso)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="327" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="326" />
         <source>Not a path: %1</source>
         <translation>Kein Pfad: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="331" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="330" />
         <source>Paint tear path</source>
         <translation>Tränenpfad malen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="341" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="340" />
         <source>Trace tear path</source>
         <translation>Tränenpfad verfolgen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="387" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="386" />
         <source>Edit tear: %1</source>
         <translation>Träne bearbeiten: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="398" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="397" />
         <source>%1: %2 from vertex %3%4</source>
         <translation>%1: %2 ab Vertex %3%4</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="399" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="398" />
         <source>shedding</source>
         <translation>laufend</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="399" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="398" />
         <source>drop</source>
         <translation>Tropfen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="401" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="400" />
         <source>, painted path</source>
         <translation>, gemalter Pfad</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="410" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="409" />
         <source>Rest shape (a clip of their own)</source>
         <translation>Ruheform (ein eigener Clip)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="419" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="418" />
         <source>The saved tears do not fit the template view's mesh</source>
         <translation>Die gespeicherten Tränen passen nicht zum Mesh der Vorlagenansicht</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="420" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="419" />
         <source>No tears: choose an eye, then Add Shedding Tear or Add Drop</source>
         <translation>Keine Tränen: wählen Sie ein Auge, dann Laufende Träne hinzufügen oder Tropfen hinzufügen</translation>
+    </message>
+    <message numerus="yes">
+        <location filename="../widgets/docks/tears_dock.cpp" line="424" />
+        <source>%n tear(s)</source>
+        <translation><numerusform>%n Träne</numerusform><numerusform>%n Tränen</numerusform></translation>
     </message>
     <message>
         <location filename="../widgets/docks/tears_dock.cpp" line="458" />
@@ -3769,160 +3768,160 @@ Navigation: Alt+links oder mittlere Maustaste ziehen dreht, Alt+Mitte oder Umsch
 <context>
     <name>mien::widgets::TransferDock</name>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="445" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="434" />
         <source>Transfer</source>
         <translation>Übertragung</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="451" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="440" />
         <source>Deformation transfer</source>
         <translation>Deformationsübertragung</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="451" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="440" />
         <source>Offsets</source>
         <translation>Versätze</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="452" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="441" />
         <source>Offsets: the template's vertex offsets, turned and scaled locally (the seed's delta method). Deformation transfer: its triangles' deformations</source>
         <translation>Versätze: die Punktversätze der Vorlage, örtlich gedreht und skaliert (die Delta-Methode der Dissertation). Deformationsübertragung: die Verformungen ihrer Dreiecke</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="454" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="443" />
         <source>Method</source>
         <translation>Verfahren</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="456" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="445" />
         <source>Transfer All Expressions</source>
         <translation>Alle Ausdrücke übertragen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="457" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="446" />
         <source>Copy every blend shape of the template onto the target as the project's result mesh</source>
         <translation>Alle Blendshapes der Vorlage als Ergebnisnetz des Projekts auf das Ziel kopieren</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="460" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="449" />
         <source>The expressions; the weight previews the selected one on both views</source>
         <translation>Die Ausdrücke; das Gewicht zeigt den gewählten in beiden Ansichten</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="465" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="454" />
         <source>Weight of the selected expression on the template and the result</source>
         <translation>Gewicht des gewählten Ausdrucks auf Vorlage und Ergebnis</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="466" />
-        <location filename="../widgets/docks/transfer_docks.cpp" line="554" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="455" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="542" />
         <source>Play</source>
         <translation>Abspielen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="469" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="458" />
         <source>Play the selected expression, neutral to full and back in 2 s, on the Timeline (Space there); Stop returns to the slider's weight</source>
         <translation>Den gewählten Ausdruck auf der Zeitleiste abspielen, neutral bis voll und zurück in 2 s (dort Leertaste); Stopp kehrt zum Gewicht des Schiebers zurück</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="479" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="468" />
         <source>Colour by motion</source>
         <translation>Nach Bewegung einfärben</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="480" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="469" />
         <source>Colour both meshes by how far each vertex moves in the selected expression</source>
         <translation>Beide Netze danach einfärben, wie weit sich jeder Punkt im gewählten Ausdruck bewegt</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="482" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="471" />
         <source>Colour the template by the self-check</source>
         <translation>Die Vorlage nach der Selbstprüfung einfärben</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="484" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="473" />
         <source>Colour the template by how far the target's result, read back onto the fitted template, differs from the fitted template's own (% of the head's size): where the read-out lost motion</source>
         <translation>Die Vorlage danach einfärben, wie weit das Ergebnis des Ziels, auf die angepasste Vorlage zurückgelesen, von dem der angepassten Vorlage abweicht (% der Kopfgröße): wo das Auslesen Bewegung verlor</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="489" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="478" />
         <source>The self-check of the selected expression: no ground truth needed</source>
         <translation>Die Selbstprüfung des gewählten Ausdrucks: ohne Referenz</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="499" />
-        <location filename="../widgets/docks/transfer_docks.cpp" line="543" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="487" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="531" />
         <source>Transfer: %1</source>
         <translation>Übertragung: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="534" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="522" />
         <source>Nothing to play: the template has no expressions</source>
         <translation>Nichts abzuspielen: die Vorlage hat keine Ausdrücke</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="541" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="529" />
         <source>Stop</source>
         <translation>Stopp</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="572" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="567" />
         <source>Result: %1 expressions on the target (export it with File &gt; Export, mesh Result)</source>
         <translation>Ergebnis: %1 Ausdrücke auf dem Ziel (Export über Datei &gt; Exportieren, Netz Ergebnis)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="574" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="569" />
         <source>Fit first, then transfer the expressions</source>
         <translation>Zuerst anpassen, dann die Ausdrücke übertragen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="580" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="575" />
         <source>The fit is missing or stale: Fit in the Fit panel first</source>
         <translation>Die Anpassung fehlt oder ist veraltet: zuerst im Bereich Anpassung anpassen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="586" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="584" />
         <source>The template has no expressions (blend shapes) to transfer: add some in the Expressions panel, or import a template that has them</source>
         <translation>Die Vorlage hat keine Ausdrücke (Blendshapes) zum Übertragen: im Bereich Ausdrücke welche hinzufügen oder eine Vorlage mit Ausdrücken importieren</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="593" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="591" />
         <source>Transferring</source>
         <translation>Übertrage</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="623" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="621" />
         <source>Transferred %1 expressions</source>
         <translation>%1 Ausdrücke übertragen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="629" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="625" />
         <source>Transfer %1 expressions</source>
         <translation>%1 Ausdrücke übertragen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="650" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="640" />
         <source>Self-check: read back from the target, the result differs from the fitted template's by %1 % (eyes), %2 % (mouth), %3 % (rest) of the head's size on average, %4 % at most.</source>
         <translation>Selbstprüfung: vom Ziel zurückgelesen weicht das Ergebnis von dem der angepassten Vorlage im Mittel um %1 % (Augen), %2 % (Mund), %3 % (Rest) der Kopfgröße ab, höchstens um %4 %.</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="657" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="647" />
         <source>Eyes open to %1 % and %2 % of the neutral (fitted template: %3 % and %4 %).</source>
         <translation>Die Augen öffnen sich zu %1 % und %2 % des neutralen Zustands (angepasste Vorlage: %3 % und %4 %).</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="662" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="652" />
         <source>The lips pass through each other at %1 points.</source>
         <translation>Die Lippen durchdringen einander an %1 Punkten.</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="678" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="668" />
         <source>%1: self-check, % of the head's size</source>
         <translation>%1: Selbstprüfung, % der Kopfgröße</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="680" />
-        <location filename="../widgets/docks/transfer_docks.cpp" line="692" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="670" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="683" />
         <source>%1: motion</source>
         <translation>%1: Bewegung</translation>
     </message>

@@ -246,137 +246,137 @@
         <translation>在模板视图中显示绑定</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="142" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="141" />
         <source>Joint</source>
         <translation>关节</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="142" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="141" />
         <source>Vertices</source>
         <translation>顶点</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="144" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="143" />
         <source>The joint hierarchy; select a joint to see its weights and pose it</source>
         <translation>关节层级；选择一个关节以查看其权重并摆姿势</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="147" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="146" />
         <source>Turn X</source>
         <translation>绕 X 旋转</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="147" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="146" />
         <source>Turn Y</source>
         <translation>绕 Y 旋转</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="147" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="146" />
         <source>Turn Z</source>
         <translation>绕 Z 旋转</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="151" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="150" />
         <source>Turn the selected joint about the scene's axis, in degrees (preview only)</source>
         <translation>绕场景坐标轴旋转所选关节，单位为度（仅预览）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="163" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="162" />
         <source>Save Pose as Shape</source>
         <translation>将姿势保存为形状</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="165" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="164" />
         <source>Keep the pose of the turn sliders as a blend shape of the rig (for the Expressions panel and export)</source>
         <translation>将旋转滑块的姿势保存为绑定的混合形状（用于表情面板和导出）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="170" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="169" />
         <source>The rig's clips: chew (seed Fig. 4.11-4.12), blink (Fig. 4.13), head turn (Fig. 4.8)</source>
         <translation>绑定的动画片段：咀嚼（原文图 4.11-4.12）、眨眼（图 4.13）、转头（图 4.8）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="171" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="170" />
         <source>Play Clip</source>
         <translation>播放片段</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="173" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="172" />
         <source>Play the clip in the timeline (it loops; the timeline scrubs it)</source>
         <translation>在时间轴中播放片段（循环；可用时间轴拖动）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="458" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="447" />
         <source>Select a joint and turn it first: the pose becomes the shape</source>
         <translation>请先选择并旋转一个关节：该姿势将成为形状</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="465" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="454" />
         <source>The rig has no skinned mesh</source>
         <translation>绑定没有蒙皮网格</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="479" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="468" />
         <source>Save pose as shape %1</source>
         <translation>将姿势保存为形状 %1</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="480" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="469" />
         <source>Saved the pose as the rig's shape %1</source>
         <translation>已将姿势保存为绑定的形状 %1</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="494" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="483" />
         <source>Rig clip %1</source>
         <translation>绑定片段 %1</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="241" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="240" />
         <source>Open or import a head first</source>
         <translation>请先打开或导入头部模型</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="257" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="256" />
         <source>Rigging</source>
         <translation>正在绑定</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="277" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="274" />
         <source>Rigged: %1 joints</source>
         <translation>已绑定：%1 个关节</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="286" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="280" />
         <source>Auto-rig: %1 joints, %2 facial bones</source>
         <translation>自动绑定：%1 个关节，%2 根面部骨骼</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="298" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="292" />
         <source>No rig yet: Auto-Rig places the bones on the mesh of the template view</source>
         <translation>尚无绑定：自动绑定会在模板视图的网格上放置骨骼</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="336" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="330" />
         <source>Rig: %1 joints (%2 facial), %3 clips</source>
         <translation>绑定：%1 个关节（%2 个面部），%3 个片段</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="338" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="333" />
         <source>Note: %1</source>
         <translation>注意：%1</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="367" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="356" />
         <source>weight of %1</source>
         <translation>%1 的权重</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="414" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="403" />
         <source>Cannot place %1 facial bones: %2</source>
         <translation>无法放置 %1 根面部骨骼：%2</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="423" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="412" />
         <source>%1 facial bones (preview): release the slider to rig</source>
         <translation>%1 根面部骨骼（预览）：松开滑块以绑定</translation>
     </message>
@@ -403,217 +403,217 @@
 <context>
     <name>mien::widgets::CorrespondenceDock</name>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="131" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="119" />
         <source>Closest point</source>
         <translation>最近表面点</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="133" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="121" />
         <source>Thin-plate</source>
         <translation>薄板样条</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="133" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="121" />
         <source>Shepard</source>
         <translation>Shepard</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="134" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="122" />
         <source>How landmark motion spreads to the other vertices: the best affine motion plus the inverse-distance blend of the rest (default: keeps the lids' edges where they belong), a thin-plate spline, or the inverse-distance blend alone</source>
         <translation>地标运动如何扩散到其他顶点：最佳仿射运动加上其余部分的反距离混合（默认：让眼睑边缘保持在原位）、薄板样条，或仅反距离混合</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="138" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="126" />
         <source>Eigen (fast)</source>
         <translation>Eigen（快速）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="138" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="126" />
         <source>Ceres (barrier)</source>
         <translation>Ceres（屏障）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="138" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="126" />
         <source>None</source>
         <translation>无</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="139" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="127" />
         <source>Remove fold-overs while keeping the template's shape; Ceres adds a barrier against inverted triangles</source>
         <translation>在保持模板形状的同时消除折叠；Ceres 额外加入防止三角形翻转的屏障</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="140" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="128" />
         <source>Map</source>
         <translation>映射</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="141" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="129" />
         <source>Field</source>
         <translation>位移场</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="142" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="130" />
         <source>Refine</source>
         <translation>优化</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="125" />
-        <location filename="../widgets/docks/transfer_docks.cpp" line="144" />
-        <location filename="../widgets/docks/transfer_docks.cpp" line="250" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="113" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="132" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="238" />
         <source>Fit</source>
         <translation>拟合</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="131" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="119" />
         <source>Nearest vertex</source>
         <translation>最近顶点</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="132" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="120" />
         <source>Closest point on the target surface, or the nearest target vertex (the seed's mapping)</source>
         <translation>目标表面上的最近点，或最近的目标顶点（原论文的映射）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="145" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="133" />
         <source>Fit the template to the target: align, displacement field, map, order check, refine (Ctrl+Shift+F)</source>
         <translation>将模板拟合到目标：对齐、位移场、映射、顺序检查、优化（Ctrl+Shift+F）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="146" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="134" />
         <source>Ctrl+Shift+F</source>
         <translation>Ctrl+Shift+F</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="151" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="139" />
         <source>Show the fitted template in the target view</source>
         <translation>在目标视图中显示拟合后的模板</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="158" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="146" />
         <source>Colour the template by the fitted part</source>
         <translation>按拟合部分为模板着色</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="160" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="148" />
         <source>1 where the template is fitted to the target, 0 where it follows (mouth and eye sockets, separate parts)</source>
         <translation>1 表示模板拟合到目标的部分，0 表示跟随的部分（口腔、眼窝、独立部件）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="163" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="151" />
         <source>Exclude Selection</source>
         <translation>排除所选</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="164" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="152" />
         <source>Leave the vertices selected on the template (brush: B) out of the fit</source>
         <translation>将模板上所选的顶点（笔刷：B）排除在拟合之外</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="165" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="153" />
         <source>Include Selection</source>
         <translation>包含所选</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="166" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="154" />
         <source>Fit the vertices selected on the template even where the automatic mask left them out</source>
         <translation>即使自动遮罩排除了，也拟合模板上所选的顶点</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="167" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="155" />
         <source>Clear Edits</source>
         <translation>清除修改</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="168" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="156" />
         <source>Back to the automatic mask</source>
         <translation>恢复自动遮罩</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="174" />
-        <location filename="../widgets/docks/transfer_docks.cpp" line="177" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="162" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="165" />
         <source>Select template vertices first (brush select, B, in the template view)</source>
         <translation>请先选择模板顶点（在模板视图中使用笔刷选择，B）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="182" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="170" />
         <source>Fix by hand: tool C, drag in the target view</source>
         <translation>手动修正：工具 C，在目标视图中拖动</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="184" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="172" />
         <source>Clear Pins</source>
         <translation>清除图钉</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="185" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="173" />
         <source>Remove every manual fix and re-fit</source>
         <translation>移除所有手动修正并重新拟合</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="193" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="181" />
         <source>Fold-overs left (click to frame):</source>
         <translation>剩余折叠（点击可框选）：</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="238" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="226" />
         <source>Exclude %1 vertices from the fit</source>
         <translation>从拟合中排除 %1 个顶点</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="238" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="226" />
         <source>Include %1 vertices in the fit</source>
         <translation>将 %1 个顶点纳入拟合</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="247" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="235" />
         <source>Clear the fit mask edits</source>
         <translation>清除拟合遮罩的修改</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="256" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="244" />
         <source>Pin vertex %1</source>
         <translation>固定顶点 %1</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="262" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="250" />
         <source>Remove the pin of vertex %1</source>
         <translation>移除顶点 %1 的图钉</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="267" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="255" />
         <source>Clear the pins</source>
         <translation>清除图钉</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="275" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="263" />
         <source>Import a template and a target first</source>
         <translation>请先导入模板和目标</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="301" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="290" />
         <source>Fitting</source>
         <translation>正在拟合</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="328" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="317" />
         <source>Fitted: %1 fold-overs before the refine, %2 after</source>
         <translation>拟合完成：优化前 %1 处折叠，优化后 %2 处</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="347" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="336" />
         <source>Not fitted yet. Place landmarks on both meshes (at least four named alike), then Fit.</source>
         <translation>尚未拟合。请在两个网格上放置特征点（至少四个同名），然后拟合。</translation>
     </message>
     <message numerus="yes">
-        <location filename="../widgets/docks/transfer_docks.cpp" line="377" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="366" />
         <source>
 Field: thin-plate (the field chosen left %n fold-overs)</source>
         <translation><numerusform>
 场：薄板样条（所选的场留下了 %n 处翻折）</numerusform></translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="381" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="370" />
         <source>
 Mask edits: %1 vertices excluded, %2 included</source>
         <translation>
@@ -621,7 +621,7 @@ Mask edits: %1 vertices excluded, %2 included</source>
     </message>
     <message>
         <location filename="../widgets/docks/transfer_docks.cpp" line="68" />
-        <location filename="../widgets/docks/transfer_docks.cpp" line="385" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="374" />
         <source>fitted part</source>
         <translation>拟合部分</translation>
     </message>
@@ -651,70 +651,64 @@ Mask edits: %1 vertices excluded, %2 included</source>
         <translation>无</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="82" />
-        <location filename="../widgets/docks/transfer_docks.cpp" line="93" />
-        <location filename="../widgets/docks/transfer_docks.cpp" line="112" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="81" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="92" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="100" />
         <source>Elsewhere</source>
         <translation>其他位置</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="96" />
-        <location filename="../widgets/docks/transfer_docks.cpp" line="110" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="98" />
         <source>Jaw line</source>
         <translation>下颌线</translation>
     </message>
     <message>
         <location filename="../widgets/docks/transfer_docks.cpp" line="97" />
-        <location filename="../widgets/docks/transfer_docks.cpp" line="109" />
         <source>Brows</source>
         <translation>眉毛</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="98" />
-        <location filename="../widgets/docks/transfer_docks.cpp" line="108" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="96" />
         <source>Nose</source>
         <translation>鼻子</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="99" />
-        <location filename="../widgets/docks/transfer_docks.cpp" line="106" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="94" />
         <source>Right eye</source>
         <translation>右眼</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="100" />
-        <location filename="../widgets/docks/transfer_docks.cpp" line="106" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="94" />
         <source>Left eye</source>
         <translation>左眼</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="101" />
-        <location filename="../widgets/docks/transfer_docks.cpp" line="107" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="95" />
         <source>Mouth</source>
         <translation>嘴</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="111" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="99" />
         <source>Ears</source>
         <translation>耳朵</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="133" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="121" />
         <source>Affine + Shepard</source>
         <translation>仿射 + Shepard</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="152" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="140" />
         <source>Colour by the distance (mm)</source>
         <translation>按距离着色（毫米）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="154" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="142" />
         <source>Colour the target view by the distance between the target and the fitted template, in millimetres, over the part the fit covers; the ramp ends at the 99th percentile</source>
         <translation>按目标与拟合模板之间的距离（毫米）为目标视图着色，仅限拟合覆盖的部分；色阶止于第 99 百分位</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="357" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="346" />
         <source>%1 landmark pairs, %2 mm apart (RMS) after alignment
 %3 of %4 template vertices fitted, %5 carried rigidly
 fold-overs: %6 before the refine, %7 after (%8)
@@ -727,51 +721,51 @@ distance to the target: mean %9 mm, max %10 mm (%11 % and %12 % of its size)
 %13 秒</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="374" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="363" />
         <source> (re-fit from the %1 stage, the earlier ones reused)</source>
         <translation>（从%1阶段重新拟合，复用之前的阶段）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="376" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="365" />
         <source> (nothing changed: the previous fit reused)</source>
         <translation>（没有变化：沿用上次拟合）</translation>
     </message>
     <message numerus="yes">
-        <location filename="../widgets/docks/transfer_docks.cpp" line="378" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="367" />
         <source>
 %n pinned vertices (Fix Correspondence tool, C)</source>
         <translation><numerusform>
 %n 个固定顶点（修正对应关系工具，C）</numerusform></translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="379" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="368" />
         <source>
 Stale: a mesh, a landmark, the mask or a pin changed since. Fit again.</source>
         <translation>
 已过期：此后网格、特征点、遮罩或图钉有改动。请重新拟合。</translation>
     </message>
     <message numerus="yes">
-        <location filename="../widgets/docks/transfer_docks.cpp" line="398" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="387" />
         <source>%1: %n fold-over(s)</source>
         <translation><numerusform>%1：%n 处折叠</numerusform></translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="404" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="393" />
         <source>vertex %1</source>
         <translation>顶点 %1</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="436" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="425" />
         <source>fitted template: distance to the target</source>
         <translation>拟合模板：到目标的距离</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="436" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="425" />
         <source>target: distance to the fit</source>
         <translation>目标：到拟合的距离</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="437" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="426" />
         <source>mm</source>
         <translation>毫米</translation>
     </message>
@@ -793,8 +787,8 @@ Stale: a mesh, a landmark, the mask or a pin changed since. Fit again.</source>
     <name>mien::widgets::DetailDock</name>
     <message>
         <location filename="../widgets/docks/detail_dock.cpp" line="48" />
-        <location filename="../widgets/docks/detail_dock.cpp" line="351" />
-        <location filename="../widgets/docks/detail_dock.cpp" line="600" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="350" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="599" />
         <source>Detail</source>
         <translation>细节</translation>
     </message>
@@ -1092,201 +1086,201 @@ Stale: a mesh, a landmark, the mask or a pin changed since. Fit again.</source>
         <translation>烘焙</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="243" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="242" />
         <source>how sharp the folds stand</source>
         <translation>皱褶的尖锐程度</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="244" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="243" />
         <source>how many folds cross the brow</source>
         <translation>横过额头的皱褶数量</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="248" />
-        <location filename="../widgets/docks/detail_dock.cpp" line="254" />
-        <location filename="../widgets/docks/detail_dock.cpp" line="259" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="247" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="253" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="258" />
         <source>a multiplier (one knob with the amplitude)</source>
         <translation>乘数（与振幅一起调节）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="249" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="248" />
         <source>how fast a line fades beside it (negative: a ridge)</source>
         <translation>线条两侧衰减的快慢（负值：脊）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="250" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="249" />
         <source>how many lines fan out</source>
         <translation>呈扇形展开的线条数量</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="255" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="254" />
         <source>how close the rings are</source>
         <translation>环之间的疏密</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="260" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="259" />
         <source>how wide the cross of the frown is at rest</source>
         <translation>静止时皱眉交叉的宽度</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="267" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="266" />
         <source>how fast the bumps move across</source>
         <translation>凸起横向移动的快慢</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="268" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="267" />
         <source>how fast the bumps move up</source>
         <translation>凸起向上移动的快慢</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="269" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="268" />
         <source>how sharp the bumps are</source>
         <translation>凸起的尖锐程度</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="272" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="271" />
         <source>your formula</source>
         <translation>你的公式</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="273" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="272" />
         <source>the formula's own parameter</source>
         <translation>公式自身的参数</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="277" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="276" />
         <source>%1 does not appear in %2</source>
         <translation>%1 不出现在 %2 中</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="277" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="276" />
         <source>%1: %2, in %3</source>
         <translation>%1：%2，见 %3</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="312" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="311" />
         <source>Select at least 3 vertices of the template view's head first (Select Vertices or Brush Select)</source>
         <translation>请先在模板视图的头部选择至少 3 个顶点（选择顶点或画笔选择）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="326" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="325" />
         <source>Add detail region</source>
         <translation>添加细节区域</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="334" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="333" />
         <source>Open a head first</source>
         <translation>请先打开头部模型</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="342" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="341" />
         <source>Load detail regions</source>
         <translation>加载细节区域</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="368" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="367" />
         <source>Grow detail region</source>
         <translation>扩大细节区域</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="368" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="367" />
         <source>Shrink detail region</source>
         <translation>缩小细节区域</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="389" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="388" />
         <source>Mirror detail region</source>
         <translation>镜像细节区域</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="398" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="397" />
         <source>Remove detail region</source>
         <translation>移除细节区域</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="436" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="435" />
         <source>Add detail pattern</source>
         <translation>添加细节图案</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="448" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="447" />
         <source>A region keeps at least one pattern: untick it to leave it out, or remove the region</source>
         <translation>区域至少保留一个图案：取消勾选以略去，或移除该区域</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="452" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="451" />
         <source>Remove detail pattern</source>
         <translation>移除细节图案</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="465" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="464" />
         <source>Reorder detail patterns</source>
         <translation>重新排序细节图案</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="477" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="476" />
         <source>Enable detail pattern</source>
         <translation>启用细节图案</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="477" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="476" />
         <source>Disable detail pattern</source>
         <translation>停用细节图案</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="544" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="543" />
         <source>Not applied: %1</source>
         <translation>未应用：%1</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="547" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="546" />
         <source>Edit detail pattern</source>
         <translation>编辑细节图案</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="562" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="561" />
         <source>%1: %2, %3 vertices</source>
         <translation>%1：%2，%3 个顶点</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="564" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="563" />
         <source>no pattern on</source>
         <translation>无启用的图案</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="577" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="576" />
         <source>Ramp (up, hold, down)</source>
         <translation>斜坡（上升、保持、下降）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="580" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="579" />
         <source>Blend shape %1</source>
         <translation>混合形状 %1</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="582" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="581" />
         <source>Joint %1</source>
         <translation>关节 %1</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="589" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="588" />
         <source>The saved regions do not fit the template view's mesh</source>
         <translation>已保存的区域与模板视图的网格不匹配</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="590" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="589" />
         <source>No regions: select vertices, then Add From Selection</source>
         <translation>没有区域：先选择顶点，再点击“从选择添加”</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="599" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="598" />
         <source>%1 regions</source>
         <translation>%1 个区域</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="432" />
-        <location filename="../widgets/docks/detail_dock.cpp" line="713" />
-        <location filename="../widgets/docks/detail_dock.cpp" line="755" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="431" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="712" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="754" />
         <source>Add a region first</source>
         <translation>请先添加区域</translation>
     </message>
@@ -1316,62 +1310,62 @@ Stale: a mesh, a landmark, the mask or a pin changed since. Fit again.</source>
         <translation>将时间轴当前时刻的图案烘焙为法线贴图和置换贴图（PNG 或 EXR），用于引擎的皱纹贴图</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="164" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="163" />
         <source>Bake detail maps</source>
         <translation>烘焙细节贴图</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="165" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="164" />
         <source>Images (*.png *.exr)</source>
         <translation>图像 (*.png *.exr)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="700" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="699" />
         <source>Move pattern layer</source>
         <translation>移动图案图层</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="701" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="700" />
         <source>Turn pattern layer</source>
         <translation>旋转图案图层</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="702" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="701" />
         <source>Scale pattern layer</source>
         <translation>缩放图案图层</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="720" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="719" />
         <source>Detail maps are written as .png or .exr</source>
         <translation>细节贴图以 .png 或 .exr 写出</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="734" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="733" />
         <source>Baking detail maps</source>
         <translation>正在烘焙细节贴图</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="739" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="738" />
         <source>Wrote %1 and %2 (%3 texels square; the displacement's full scale is %4 units)</source>
         <translation>已写出 %1 和 %2（%3 纹素见方；置换的满量程为 %4 单位）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="765" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="764" />
         <source>Baking detail</source>
         <translation>正在烘焙细节</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="770" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="769" />
         <source>Baked %1 frames</source>
         <translation>已烘焙 %1 帧</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="773" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="772" />
         <source>Bake detail: %1 frames</source>
         <translation>烘焙细节：%1 帧</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="775" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="774" />
         <source>Baked %1 frames; %2 vertices added by subdivision. Export the mesh Detail.</source>
         <translation>已烘焙 %1 帧；细分增加了 %2 个顶点。请导出“细节”网格。</translation>
     </message>
@@ -1447,212 +1441,212 @@ Stale: a mesh, a landmark, the mask or a pin changed since. Fit again.</source>
         <translation>权重</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="88" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="89" />
         <source>The head's blend shapes: double-click a name to rename it; the sliders mix them in the view</source>
         <translation>头部的混合形状：双击名称可重命名；滑块在视图中混合它们</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="97" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="98" />
         <source>Add</source>
         <translation>添加</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="97" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="98" />
         <source>A new empty shape to sculpt</source>
         <translation>一个新的空形状，用于雕刻</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="98" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="99" />
         <source>ARKit-52</source>
         <translation>ARKit-52</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="98" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="99" />
         <source>Add the ARKit blend shapes the head lacks (empty), named as captures and engines expect</source>
         <translation>添加头部缺少的 ARKit 混合形状（空），按捕捉和引擎期望的名称命名</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="99" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="100" />
         <source>Duplicate</source>
         <translation>复制</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="99" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="100" />
         <source>A copy of the current shape</source>
         <translation>当前形状的副本</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="100" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="101" />
         <source>Delete</source>
         <translation>删除</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="100" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="101" />
         <source>Delete the current shape (its clip channels and corrective rules go with it)</source>
         <translation>删除当前形状（其片段通道和修正规则一并删除）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="101" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="102" />
         <source>Up</source>
         <translation>向上</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="101" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="102" />
         <source>Move the current shape up the list</source>
         <translation>将当前形状在列表中上移</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="102" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="103" />
         <source>Down</source>
         <translation>向下</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="102" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="103" />
         <source>Move the current shape down the list</source>
         <translation>将当前形状在列表中下移</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="107" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="108" />
         <source>From Files...</source>
         <translation>从文件...</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="107" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="108" />
         <source>Add shapes from mesh files: the head in other poses (one file per expression, as ICT-FaceKit ships them, named after the file), or another scene's blend shapes</source>
         <translation>从网格文件添加形状：头部的其他姿态（每个表情一个文件，如 ICT-FaceKit 所提供，以文件名命名），或另一个场景的混合形状</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="116" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="117" />
         <source>Sculpt</source>
         <translation>雕刻</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="116" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="117" />
         <source>Drag the head in the template view to shape the current shape (tool S)</source>
         <translation>在模板视图中拖动头部以塑造当前形状（工具 S）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="118" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="119" />
         <source>How far the surface follows a drag, as a fraction of the head's width</source>
         <translation>拖动时表面跟随的范围（头部宽度的比例）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="120" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="121" />
         <source>Radius</source>
         <translation>半径</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="122" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="123" />
         <source>Smooth (biharmonic)</source>
         <translation>平滑（双调和）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="122" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="123" />
         <source>Soft (harmonic)</source>
         <translation>柔和（调和）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="123" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="124" />
         <source>Smooth keeps the surface round at the grabbed point; soft falls off faster, with a crease</source>
         <translation>平滑使抓取点处的表面保持圆润；柔和衰减更快，会有折痕</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="124" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="125" />
         <source>Falloff</source>
         <translation>衰减</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="125" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="126" />
         <source>Symmetric (mirror across the middle)</source>
         <translation>对称（沿中线镜像）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="127" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="128" />
         <source>Edits on one side are mirrored to the other (by closest point, for heads that are not exactly symmetric)</source>
         <translation>一侧的编辑镜像到另一侧（按最近点，适用于不完全对称的头部）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="130" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="131" />
         <source>Split L/R</source>
         <translation>拆分左/右</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="130" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="131" />
         <source>Replace the current shape by its left and right halves, blended across the middle</source>
         <translation>用左右两半替换当前形状，在中线处过渡</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="131" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="132" />
         <source>Mirror</source>
         <translation>镜像</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="131" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="132" />
         <source>The current shape on the other side of the face (_L to _R)</source>
         <translation>当前形状在脸的另一侧（_L 到 _R）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="133" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="134" />
         <source>Corrective</source>
         <translation>修正</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="133" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="134" />
         <source>A shape that turns on when the shapes whose sliders are up are all on: sculpt the fix</source>
         <translation>当滑块抬起的形状全部开启时才开启的形状：雕刻修正</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="139" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="140" />
         <source>Width of the blend across the middle when splitting, as a fraction of the head's width</source>
         <translation>拆分时中线过渡的宽度（头部宽度的比例）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="141" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="142" />
         <source>Split blend</source>
         <translation>拆分过渡</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="146" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="147" />
         <source>Load Take...</source>
         <translation>加载表演...</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="147" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="148" />
         <source>A captured performance (CSV of weights, or Live Link Face): its channels drive the shapes of the same names</source>
         <translation>捕捉的表演（权重 CSV 或 Live Link Face）：其通道驱动同名的形状</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="148" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="149" />
         <source>Play Take</source>
         <translation>播放表演</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="148" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="149" />
         <source>Play the performance in the timeline</source>
         <translation>在时间轴中播放表演</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="150" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="151" />
         <source>Smoothing of the take's channels (Gaussian sigma, seconds)</source>
         <translation>表演通道的平滑（高斯 sigma，秒）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="153" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="154" />
         <source>Smooth (s)</source>
         <translation>平滑（秒）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="156" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="157" />
         <source>jawOpen=1.2, mouthSmile_L=0.8</source>
         <translation>jawOpen=1.2, mouthSmile_L=0.8</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="157" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="158" />
         <source>Scale channels (or shapes) of the take by name: NAME=GAIN, separated by commas</source>
         <translation>按名称缩放表演的通道（或形状）：名称=增益，以逗号分隔</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="158" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="159" />
         <source>Gains</source>
         <translation>增益</translation>
     </message>
@@ -1692,182 +1686,182 @@ Stale: a mesh, a landmark, the mask or a pin changed since. Fit again.</source>
         <translation>跟随其驱动形状</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="282" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="287" />
         <source>Open a head with blend shapes (or add some)</source>
         <translation>打开带有混合形状的头部（或添加一些）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="355" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="360" />
         <source>Add shape %1</source>
         <translation>添加形状 %1</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="362" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="367" />
         <source>Open a head first</source>
         <translation>请先打开头部模型</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="376" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="381" />
         <source>%1: %2</source>
         <translation>%1：%2</translation>
     </message>
     <message numerus="yes">
-        <location filename="../widgets/docks/expressions_dock.cpp" line="380" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="385" />
         <source>%n shape(s) added</source>
         <translation><numerusform>已添加 %n 个形状</numerusform></translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="381" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="386" />
         <source>Refused:</source>
         <translation>已拒绝：</translation>
     </message>
     <message numerus="yes">
-        <location filename="../widgets/docks/expressions_dock.cpp" line="386" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="391" />
         <source>Add %n shape(s) from files</source>
         <translation><numerusform>从文件添加 %n 个形状</numerusform></translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="406" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="411" />
         <source>The head has every ARKit shape already</source>
         <translation>头部已具备所有 ARKit 形状</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="411" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="416" />
         <source>Add %1 ARKit shapes</source>
         <translation>添加 %1 个 ARKit 形状</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="412" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="417" />
         <source>Added %1 empty ARKit shapes: sculpt them, or transfer them from a template</source>
         <translation>已添加 %1 个空的 ARKit 形状：雕刻它们，或从模板传递</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="428" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="433" />
         <source>Duplicate shape as %1</source>
         <translation>复制形状为 %1</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="440" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="445" />
         <source>Delete shape %1</source>
         <translation>删除形状 %1</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="451" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="456" />
         <source>Move shape %1</source>
         <translation>移动形状 %1</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="472" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="477" />
         <source>Rename shape %1 to %2</source>
         <translation>将形状 %1 重命名为 %2</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="496" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="501" />
         <source>%1 is part of the corrective %2: delete that first</source>
         <translation>%1 属于修正形状 %2：请先删除它</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="505" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="510" />
         <source>The head has %1 or %2 already</source>
         <translation>头部已有 %1 或 %2</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="529" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="534" />
         <source>Split shape %1</source>
         <translation>拆分形状 %1</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="531" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="536" />
         <source>Split %1 into %1_L and %1_R</source>
         <translation>已将 %1 拆分为 %1_L 和 %1_R</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="544" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="549" />
         <source>Mirror shape to %1</source>
         <translation>将形状镜像为 %1</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="546" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="551" />
         <source>%1 replaced by the mirror</source>
         <translation>%1 已被镜像替换</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="546" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="551" />
         <source>Added %1, the mirror</source>
         <translation>已添加镜像 %1</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="566" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="571" />
         <source>Raise the sliders of the two (or more) shapes the corrective fixes, then press Corrective</source>
         <translation>抬起修正所针对的两个（或更多）形状的滑块，然后按“修正”</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="570" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="575" />
         <source>%1 exists: sculpt it with its drivers on</source>
         <translation>%1 已存在：在其驱动形状开启时雕刻它</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="578" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="583" />
         <source>Add corrective %1</source>
         <translation>添加修正形状 %1</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="580" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="585" />
         <source>%1 turns on with its drivers: sculpt the fix now (they are at 1)</source>
         <translation>%1 随其驱动形状开启：现在雕刻修正（驱动形状为 1）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="589" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="594" />
         <source>Choose (or add) the shape to sculpt</source>
         <translation>选择（或添加）要雕刻的形状</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="639" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="644" />
         <source>Sculpting %1: %2 grabbed, %3 following</source>
         <translation>正在雕刻 %1：抓取 %2 个，跟随 %3 个</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="675" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="680" />
         <source>Sculpt %1</source>
         <translation>雕刻 %1</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="695" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="700" />
         <source>Gains take NAME=NUMBER, not '%1'</source>
         <translation>增益的格式为 名称=数值，而不是 '%1'</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="703" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="708" />
         <source>Cannot use %1: %2</source>
         <translation>无法使用 %1：%2</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="708" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="713" />
         <source>Load take %1</source>
         <translation>加载表演 %1</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="709" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="714" />
         <source>%1: %2 of %3 channels drive shapes, %4 frames over %5 s</source>
         <translation>%1：%3 个通道中有 %2 个驱动形状，%4 帧，共 %5 秒</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="718" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="723" />
         <source>Not matched: %1</source>
         <translation>未匹配：%1</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="723" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="728" />
         <source>Gains naming nothing: %1</source>
         <translation>未对应任何对象的增益：%1</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="727" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="732" />
         <source>Did you mean %1 for %2?</source>
         <translation>%2 是否指 %1？</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="745" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="750" />
         <source>Take</source>
         <translation>表演</translation>
     </message>
@@ -2068,52 +2062,52 @@ Stale: a mesh, a landmark, the mask or a pin changed since. Fit again.</source>
         <translation>将当前视图的特征点写为 JSON</translation>
     </message>
     <message numerus="yes">
-        <location filename="../widgets/docks/landmark_dock.cpp" line="114" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="113" />
         <source>%n landmark(s) placed from the mirror side</source>
         <translation><numerusform>已从镜像侧放置 %n 个特征点</numerusform></translation>
     </message>
     <message numerus="yes">
-        <location filename="../widgets/docks/landmark_dock.cpp" line="118" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="117" />
         <source>%n landmark(s) suggested from the alignment</source>
         <translation><numerusform>已根据对齐建议 %n 个特征点</numerusform></translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="119" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="118" />
         <source>Place at least three landmarks on both meshes first</source>
         <translation>请先在两个网格上各放置至少三个特征点</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="135" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="134" />
         <source>Landmark files (*.json *.pp *.csv);;Mien or ICT-FaceKit JSON (*.json);;MeshLab picked points (*.pp);;CSV (*.csv)</source>
         <translation>特征点文件 (*.json *.pp *.csv);;Mien 或 ICT-FaceKit JSON (*.json);;MeshLab 拾取点 (*.pp);;CSV (*.csv)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="141" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="140" />
         <source>Mien landmarks (*.json)</source>
         <translation>Mien 特征点 (*.json)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="141" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="140" />
         <source>ICT-FaceKit vertex indices (*.json)</source>
         <translation>ICT-FaceKit 顶点索引 (*.json)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="142" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="141" />
         <source>MeshLab picked points (*.pp)</source>
         <translation>MeshLab 拾取点 (*.pp)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="142" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="141" />
         <source>CSV (*.csv)</source>
         <translation>CSV (*.csv)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="176" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="175" />
         <source>Remove %1</source>
         <translation>移除 %1</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="134" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="133" />
         <source>Import landmarks</source>
         <translation>导入特征点</translation>
     </message>
@@ -2133,83 +2127,83 @@ Stale: a mesh, a landmark, the mask or a pin changed since. Fit again.</source>
         <translation>移除当前视图的全部特征点（撤销可恢复）</translation>
     </message>
     <message numerus="yes">
-        <location filename="../widgets/docks/landmark_dock.cpp" line="123" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="122" />
         <source>%n landmark(s) removed from the %1</source>
         <translation><numerusform>已从%1移除 %n 个特征点</numerusform></translation>
     </message>
     <message numerus="yes">
-        <location filename="../widgets/docks/landmark_dock.cpp" line="128" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="127" />
         <source>%n landmark(s) removed from the %1; Undo brings them back</source>
         <translation><numerusform>已从%1移除 %n 个特征点；撤销可恢复</numerusform></translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="129" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="128" />
         <source>The %1 has no landmarks</source>
         <translation>%1没有特征点</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="138" />
-        <location filename="../widgets/docks/landmark_dock.cpp" line="153" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="137" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="152" />
         <source>Mien</source>
         <translation>Mien</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="144" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="143" />
         <source>Export landmarks</source>
         <translation>导出特征点</translation>
     </message>
     <message numerus="yes">
-        <location filename="../widgets/docks/landmark_dock.cpp" line="176" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="175" />
         <source>Remove %n landmark(s)</source>
         <translation><numerusform>移除 %n 个特征点</numerusform></translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="187" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="186" />
         <source>Clear the %1's landmarks</source>
         <translation>清空%1的特征点</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="220" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="219" />
         <source>position</source>
         <translation>位置</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="221" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="220" />
         <source>Placed (vertex %1)</source>
         <translation>已放置（顶点 %1）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="221" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="220" />
         <source>Not placed</source>
         <translation>未放置</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="231" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="230" />
         <source>Template: %1 placed, target: %2 placed</source>
         <translation>模板：已放置 %1 个，目标：已放置 %2 个</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="273" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="272" />
         <source>Every landmark is placed on the %1</source>
         <translation>%1上的所有特征点均已放置</translation>
     </message>
     <message numerus="yes">
-        <location filename="../widgets/docks/landmark_dock.cpp" line="288" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="287" />
         <source>Mirror %n landmark(s)</source>
         <translation><numerusform>镜像 %n 个特征点</numerusform></translation>
     </message>
     <message numerus="yes">
-        <location filename="../widgets/docks/landmark_dock.cpp" line="307" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="306" />
         <source>Suggest %n landmark(s)</source>
         <translation><numerusform>建议 %n 个特征点</numerusform></translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="318" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="317" />
         <source>Import landmarks for the %1</source>
         <translation>为%1导入特征点</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="331" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="330" />
         <source>The %1 has no landmarks to export</source>
         <translation>%1没有可导出的特征点</translation>
     </message>
@@ -3508,142 +3502,147 @@ Navigation: Alt+left or middle drag orbits, Alt+middle or Shift+middle pans, the
         <translation>将泪水写入文件，供 mien-cli tears --tears 使用</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="150" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="149" />
         <location filename="../widgets/docks/tears_dock.cpp" line="483" />
         <source>Load tears</source>
         <translation>加载泪水</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="150" />
-        <location filename="../widgets/docks/tears_dock.cpp" line="155" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="149" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="154" />
         <source>Tear files (*.json)</source>
         <translation>泪水文件 (*.json)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="155" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="154" />
         <source>Save tears</source>
         <translation>保存泪水</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="178" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="177" />
         <source>Tears on %1</source>
         <translation>%1 上的泪水</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="237" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="236" />
         <location filename="../widgets/docks/tears_dock.cpp" line="474" />
         <source>Open a head first</source>
         <translation>请先打开头部模型</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="253" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="252" />
         <source>the selected vertex</source>
         <translation>选中的顶点</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="256" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="255" />
         <source>Place the eyelid_lower_%1 landmark (or eye_outer_%1), or select a vertex to start from</source>
         <translation>请放置特征点 eyelid_lower_%1（或 eye_outer_%1），或选择一个起始顶点</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="272" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="271" />
         <source>No tear from %1: %2</source>
         <translation>无法从 %1 生成泪水：%2</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="276" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="275" />
         <source>Add shedding tear</source>
         <translation>添加流淌泪水</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="276" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="275" />
         <source>Add drop</source>
         <translation>添加泪滴</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="278" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="277" />
         <source>%1 starts at %2</source>
         <translation>%1 从 %2 开始</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="287" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="286" />
         <source>Remove tear</source>
         <translation>移除泪水</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="295" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="294" />
         <source>Select a tear and a vertex of the template view's head</source>
         <translation>请选择一条泪水和模板视图头部的一个顶点</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="300" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="299" />
         <source>Move tear start</source>
         <translation>移动泪水起点</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="311" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="310" />
         <source>Select a shedding tear first (a drop falls; it has no path)</source>
         <translation>请先选择一条流淌泪水（泪滴是下落的，没有路径）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="315" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="314" />
         <source>Paint the path first: select at least 3 vertices of the head (brush or lasso)</source>
         <translation>请先绘制路径：至少选择头部的 3 个顶点（画笔或套索）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="327" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="326" />
         <source>Not a path: %1</source>
         <translation>不是有效路径：%1</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="331" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="330" />
         <source>Paint tear path</source>
         <translation>绘制泪水路径</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="341" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="340" />
         <source>Trace tear path</source>
         <translation>追踪泪水路径</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="387" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="386" />
         <source>Edit tear: %1</source>
         <translation>编辑泪水：%1</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="398" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="397" />
         <source>%1: %2 from vertex %3%4</source>
         <translation>%1：%2，起点顶点 %3%4</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="399" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="398" />
         <source>shedding</source>
         <translation>流淌</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="399" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="398" />
         <source>drop</source>
         <translation>泪滴</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="401" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="400" />
         <source>, painted path</source>
         <translation>，绘制路径</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="410" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="409" />
         <source>Rest shape (a clip of their own)</source>
         <translation>静止形状（单独的片段）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="419" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="418" />
         <source>The saved tears do not fit the template view's mesh</source>
         <translation>保存的泪水与模板视图的网格不匹配</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="420" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="419" />
         <source>No tears: choose an eye, then Add Shedding Tear or Add Drop</source>
         <translation>没有泪水：选择一只眼睛，然后点击“添加流淌泪水”或“添加泪滴”</translation>
+    </message>
+    <message numerus="yes">
+        <location filename="../widgets/docks/tears_dock.cpp" line="424" />
+        <source>%n tear(s)</source>
+        <translation><numerusform>%n 道泪水</numerusform></translation>
     </message>
     <message>
         <location filename="../widgets/docks/tears_dock.cpp" line="458" />
@@ -3767,160 +3766,160 @@ Navigation: Alt+left or middle drag orbits, Alt+middle or Shift+middle pans, the
 <context>
     <name>mien::widgets::TransferDock</name>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="445" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="434" />
         <source>Transfer</source>
         <translation>迁移</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="451" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="440" />
         <source>Deformation transfer</source>
         <translation>形变迁移</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="451" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="440" />
         <source>Offsets</source>
         <translation>偏移</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="452" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="441" />
         <source>Offsets: the template's vertex offsets, turned and scaled locally (the seed's delta method). Deformation transfer: its triangles' deformations</source>
         <translation>偏移：模板的顶点偏移，局部旋转和缩放（原论文的 delta 方法）。变形传递：其三角形的变形</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="454" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="443" />
         <source>Method</source>
         <translation>方法</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="456" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="445" />
         <source>Transfer All Expressions</source>
         <translation>迁移全部表情</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="457" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="446" />
         <source>Copy every blend shape of the template onto the target as the project's result mesh</source>
         <translation>将模板的所有混合形状复制到目标，作为项目的结果网格</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="460" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="449" />
         <source>The expressions; the weight previews the selected one on both views</source>
         <translation>表情列表；权重在两个视图中预览所选表情</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="465" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="454" />
         <source>Weight of the selected expression on the template and the result</source>
         <translation>所选表情在模板和结果上的权重</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="466" />
-        <location filename="../widgets/docks/transfer_docks.cpp" line="554" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="455" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="542" />
         <source>Play</source>
         <translation>播放</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="469" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="458" />
         <source>Play the selected expression, neutral to full and back in 2 s, on the Timeline (Space there); Stop returns to the slider's weight</source>
         <translation>在时间轴上播放所选表情，2 秒内从中性到完全再回到中性（时间轴上按空格）；停止后回到滑块的权重</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="479" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="468" />
         <source>Colour by motion</source>
         <translation>按运动着色</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="480" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="469" />
         <source>Colour both meshes by how far each vertex moves in the selected expression</source>
         <translation>按所选表情中每个顶点的移动距离为两个网格着色</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="482" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="471" />
         <source>Colour the template by the self-check</source>
         <translation>按自检结果为模板着色</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="484" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="473" />
         <source>Colour the template by how far the target's result, read back onto the fitted template, differs from the fitted template's own (% of the head's size): where the read-out lost motion</source>
         <translation>按目标结果回读到拟合模板后与拟合模板自身结果的差异为模板着色（头部尺寸的 %）：即读出丢失运动之处</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="489" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="478" />
         <source>The self-check of the selected expression: no ground truth needed</source>
         <translation>所选表情的自检：无需真值</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="499" />
-        <location filename="../widgets/docks/transfer_docks.cpp" line="543" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="487" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="531" />
         <source>Transfer: %1</source>
         <translation>传递：%1</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="534" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="522" />
         <source>Nothing to play: the template has no expressions</source>
         <translation>没有可播放的内容：模板没有表情</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="541" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="529" />
         <source>Stop</source>
         <translation>停止</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="572" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="567" />
         <source>Result: %1 expressions on the target (export it with File &gt; Export, mesh Result)</source>
         <translation>结果：目标上有 %1 个表情（通过 文件 &gt; 导出，网格选择“结果”导出）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="574" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="569" />
         <source>Fit first, then transfer the expressions</source>
         <translation>请先拟合，再迁移表情</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="580" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="575" />
         <source>The fit is missing or stale: Fit in the Fit panel first</source>
         <translation>拟合缺失或已过期：请先在拟合面板中拟合</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="586" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="584" />
         <source>The template has no expressions (blend shapes) to transfer: add some in the Expressions panel, or import a template that has them</source>
         <translation>模板没有可传递的表情（混合形状）：请在表情面板中添加，或导入带有表情的模板</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="593" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="591" />
         <source>Transferring</source>
         <translation>正在迁移</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="623" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="621" />
         <source>Transferred %1 expressions</source>
         <translation>已迁移 %1 个表情</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="629" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="625" />
         <source>Transfer %1 expressions</source>
         <translation>迁移 %1 个表情</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="650" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="640" />
         <source>Self-check: read back from the target, the result differs from the fitted template's by %1 % (eyes), %2 % (mouth), %3 % (rest) of the head's size on average, %4 % at most.</source>
         <translation>自检：从目标回读后，结果与拟合模板的结果平均相差头部尺寸的 %1 %（眼部）、%2 %（嘴部）、%3 %（其余），最大 %4 %。</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="657" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="647" />
         <source>Eyes open to %1 % and %2 % of the neutral (fitted template: %3 % and %4 %).</source>
         <translation>双眼张开到中性状态的 %1 % 和 %2 %（拟合模板：%3 % 和 %4 %）。</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="662" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="652" />
         <source>The lips pass through each other at %1 points.</source>
         <translation>嘴唇在 %1 个点处相互穿透。</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="678" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="668" />
         <source>%1: self-check, % of the head's size</source>
         <translation>%1：自检，头部尺寸的 %</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="680" />
-        <location filename="../widgets/docks/transfer_docks.cpp" line="692" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="670" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="683" />
         <source>%1: motion</source>
         <translation>%1：运动</translation>
     </message>
