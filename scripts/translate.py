@@ -1825,6 +1825,18 @@ CHINESE.update({
 })
 
 
+GERMAN.update({
+    "%L1 vertices": "%L1 Punkte",
+    "%L1 vertices, %L2 faces": "%L1 Punkte, %L2 Flächen",
+    "clip, %1 s": "Clip, %1 s",
+})
+CHINESE.update({
+    "%L1 vertices": "%L1 个顶点",
+    "%L1 vertices, %L2 faces": "%L1 个顶点，%L2 个面",
+    "clip, %1 s": "动画片段，%1 秒",
+})
+
+
 def main():
     check = "--check" in sys.argv[1:]
     failures = 0

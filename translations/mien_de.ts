@@ -3141,28 +3141,28 @@ Navigation: Alt+links oder mittlere Maustaste ziehen dreht, Alt+Mitte oder Umsch
     </message>
     <message>
         <location filename="../widgets/docks/scene_dock.cpp" line="32" />
-        <source>%1 vertices, %2 faces</source>
-        <translation>%1 Punkte, %2 Flächen</translation>
+        <source>%L1 vertices</source>
+        <translation>%L1 Punkte</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/scene_dock.cpp" line="34" />
+        <location filename="../widgets/docks/scene_dock.cpp" line="33" />
+        <source>%L1 vertices, %L2 faces</source>
+        <translation>%L1 Punkte, %L2 Flächen</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/scene_dock.cpp" line="44" />
+        <source>clip, %1 s</source>
+        <translation>Clip, %1 s</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/scene_dock.cpp" line="35" />
         <source>Blend shapes</source>
         <translation>Blendshapes</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/scene_dock.cpp" line="39" />
+        <location filename="../widgets/docks/scene_dock.cpp" line="40" />
         <source>Bones</source>
         <translation>Knochen</translation>
-    </message>
-    <message>
-        <location filename="../widgets/docks/scene_dock.cpp" line="44" />
-        <source>Animation %1</source>
-        <translation>Animation %1</translation>
-    </message>
-    <message>
-        <location filename="../widgets/docks/scene_dock.cpp" line="44" />
-        <source>%1 s</source>
-        <translation>%1 s</translation>
     </message>
 </context>
 <context>

@@ -3139,28 +3139,28 @@ Navigation: Alt+left or middle drag orbits, Alt+middle or Shift+middle pans, the
     </message>
     <message>
         <location filename="../widgets/docks/scene_dock.cpp" line="32" />
-        <source>%1 vertices, %2 faces</source>
-        <translation>%1 个顶点，%2 个面</translation>
+        <source>%L1 vertices</source>
+        <translation>%L1 个顶点</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/scene_dock.cpp" line="34" />
+        <location filename="../widgets/docks/scene_dock.cpp" line="33" />
+        <source>%L1 vertices, %L2 faces</source>
+        <translation>%L1 个顶点，%L2 个面</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/scene_dock.cpp" line="44" />
+        <source>clip, %1 s</source>
+        <translation>动画片段，%1 秒</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/scene_dock.cpp" line="35" />
         <source>Blend shapes</source>
         <translation>混合形状</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/scene_dock.cpp" line="39" />
+        <location filename="../widgets/docks/scene_dock.cpp" line="40" />
         <source>Bones</source>
         <translation>骨骼</translation>
-    </message>
-    <message>
-        <location filename="../widgets/docks/scene_dock.cpp" line="44" />
-        <source>Animation %1</source>
-        <translation>动画 %1</translation>
-    </message>
-    <message>
-        <location filename="../widgets/docks/scene_dock.cpp" line="44" />
-        <source>%1 s</source>
-        <translation>%1 秒</translation>
     </message>
 </context>
 <context>

@@ -200,7 +200,7 @@ int main(int argc, char** argv) {
       }
       transfer->raise();
       transfer->expressions()->setCurrentItem(items.first());
-      transfer->preview(1.0);
+      transfer->weightSlider()->setValue(100);  // the slider says what the views show
     });
   }
 
@@ -296,11 +296,19 @@ int main(int argc, char** argv) {
                    want.toLocal8Bit().constData());
       return 2;
     }
-    QObject::connect(&window, &mien::widgets::MainWindow::sceneLoaded, panel, [panel](bool ok) {
-      if (!ok) return;
+    // Once the scene is shown, and again when the other options' jobs are done (--preview raises the
+    // Transfer panel): the panel asked for is the one in front.
+    const auto bringForward = [panel] {
       panel->show();
       panel->raise();
+    };
+    QObject::connect(&window, &mien::widgets::MainWindow::sceneLoaded, panel, [bringForward](bool ok) {
+      if (ok) bringForward();
     });
+    if (auto* transfer = window.findChild<mien::widgets::TransferDock*>(); parser.isSet(previewOption))
+      QObject::connect(transfer, &mien::widgets::TransferDock::transferred, panel, bringForward);
+    if (auto* bones = window.findChild<mien::widgets::BonesDock*>(); parser.isSet(rigOption))
+      QObject::connect(bones, &mien::widgets::BonesDock::rigged, panel, bringForward);
   }
 
   if (parser.isSet(shot) || parser.isSet(frames)) {

@@ -106,8 +106,8 @@ inline QStringList viewState(const widgets::Viewport& v) {
 }
 
 /// What a panel (or any widget) shows: a line for each visible widget under `root`, in the order the
-/// widgets were made. Left out: scroll positions, the selected rows and the active landmark (the
-/// user's, not the document's) and a status line's message (its report of the last action).
+/// widgets were made. Left out: scroll positions, the selected and current rows and the active
+/// landmark (the user's choices, not the document's) and a status line's message (its report of the last action).
 inline QStringList shownState(const QWidget& root) {
   QStringList out;
   for (const QWidget* w : root.findChildren<QWidget*>()) {
@@ -136,7 +136,7 @@ inline QStringList shownState(const QWidget& root) {
       if (!qobject_cast<const QAbstractSpinBox*>(w->parentWidget()) && !qobject_cast<const QComboBox*>(w->parentWidget()))
         out << name + QStringLiteral(": ") + e->text() + off;
     } else if (const auto* lw = qobject_cast<const QListWidget*>(w)) {
-      out << name + QStringLiteral(": %1 rows, current %2").arg(lw->count()).arg(lw->currentRow()) + off;
+      out << name + QStringLiteral(": %1 rows").arg(lw->count()) + off;  // the current row is the user's choice
       for (int k = 0; k < lw->count(); ++k) {
         const QListWidgetItem* it = lw->item(k);
         out << QStringLiteral("  ") + it->text() +

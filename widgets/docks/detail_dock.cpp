@@ -18,6 +18,7 @@
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QFormLayout>
+#include <QGridLayout>
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QLineEdit>
@@ -58,7 +59,7 @@ DetailDock::DetailDock(Document* doc, SplitView* views, Timeline* timeline, JobR
   m_list->setToolTip(tr("Regions of the template view's mesh, each with its pattern layer"));
   m_list->setMaximumHeight(110);
   layout->addWidget(m_list);
-  auto* regionRow = new QHBoxLayout;
+  auto* regionRow = new QGridLayout;  // two rows: the panel fits beside the views at 1280 x 720
   auto* add = new QPushButton(tr("Add From Selection"), body);
   add->setToolTip(tr("A region of the selected vertices (select them with the vertex or brush tools)"));
   auto* grow = new QPushButton(tr("Grow"), body);
@@ -69,7 +70,11 @@ DetailDock::DetailDock(Document* doc, SplitView* views, Timeline* timeline, JobR
   mirror->setToolTip(tr("Add the region reflected across the middle of the mesh (left to right)"));
   auto* remove = new QPushButton(tr("Remove"), body);
   remove->setToolTip(tr("Remove the region"));
-  for (QPushButton* b : {add, grow, shrink, mirror, remove}) regionRow->addWidget(b);
+  regionRow->addWidget(add, 0, 0, 1, 2);
+  regionRow->addWidget(remove, 0, 2);
+  regionRow->addWidget(grow, 1, 0);
+  regionRow->addWidget(shrink, 1, 1);
+  regionRow->addWidget(mirror, 1, 2);
   layout->addLayout(regionRow);
   m_patterns = new QListWidget(body);
   m_patterns->setToolTip(tr("The region's patterns, summed (P = p1 + p2 + ...); untick one to leave it out"));

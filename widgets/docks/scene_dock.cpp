@@ -28,8 +28,9 @@ void SceneDock::rebuild() {
                                      mesh.embedded ? tr("embedded") : QFileInfo(QString::fromStdString(mesh.path)).fileName()});
     if (!mesh.scene) continue;
     for (const auto& part : mesh.scene->meshes) {
-      auto* p = new QTreeWidgetItem(
-          role, {QString::fromStdString(part.name), tr("%1 vertices, %2 faces").arg(part.vertexCount()).arg(part.faces.size())});
+      // Short enough for the panel at 1280 x 720; the faces are in the tooltip.
+      auto* p = new QTreeWidgetItem(role, {QString::fromStdString(part.name), tr("%L1 vertices").arg(part.vertexCount())});
+      p->setToolTip(1, tr("%L1 vertices, %L2 faces").arg(part.vertexCount()).arg(part.faces.size()));
       if (!part.morphTargets.empty()) {
         auto* shapes = new QTreeWidgetItem(p, {tr("Blend shapes"), QString::number(part.morphTargets.size())});
         for (const auto& t : part.morphTargets) new QTreeWidgetItem(shapes, {QString::fromStdString(t.name)});
@@ -40,8 +41,7 @@ void SceneDock::rebuild() {
       for (const auto& j : mesh.scene->skeleton.joints) new QTreeWidgetItem(bones, {QString::fromStdString(j.name)});
     }
     for (const auto& a : mesh.scene->animations)
-      new QTreeWidgetItem(role,
-                          {tr("Animation %1").arg(QString::fromStdString(a.name)), tr("%1 s").arg(a.duration(), 0, 'f', 2)});
+      new QTreeWidgetItem(role, {QString::fromStdString(a.name), tr("clip, %1 s").arg(a.duration(), 0, 'f', 2)});
     role->setExpanded(true);
   }
 }

@@ -9,6 +9,8 @@
 #include <QMouseEvent>
 #include <QPainter>
 
+#include <algorithm>
+
 namespace mien::widgets {
 
 LandmarkTool::LandmarkTool(Document* doc, QObject* parent) : ViewportTool(parent), m_doc(doc) {}
@@ -30,7 +32,9 @@ void LandmarkTool::paintOverlay(Viewport& view, QPainter& painter) {
   const QString name = QString::fromStdString(m_active);
   const QString text = placed ? tr("%1: placed (drag its marker to move it)").arg(name) : tr("Click to place %1").arg(name);
   painter.setPen(placed ? QColor(200, 200, 205) : QColor(255, 200, 40));
-  painter.drawText(QPoint(12, 42), text);
+  // Under the caption, wrapped to the view: a narrow split view shows it whole on two lines.
+  const QRect room(12, 30, std::max(40, view.width() - 24), 3 * painter.fontMetrics().height());
+  painter.drawText(room, Qt::AlignLeft | Qt::AlignTop | Qt::TextWordWrap, text);
 }
 
 void LandmarkTool::setActive(const std::string& name) {
