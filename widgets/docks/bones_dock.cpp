@@ -222,6 +222,10 @@ BonesDock::BonesDock(Document* doc, SplitView* views, Timeline* timeline, JobRun
       refresh();
     }
   });
+  // Leaving the panel stops its clip and shows the rig at rest.
+  connect(this, &QDockWidget::visibilityChanged, this, [this](bool shown) {
+    if (!shown && m_play->isChecked()) m_play->setChecked(false);
+  });
   connect(m_doc, &Document::projectChanged, this, &BonesDock::refresh);
   refresh();
 }

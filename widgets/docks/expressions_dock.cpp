@@ -199,6 +199,10 @@ ExpressionsDock::ExpressionsDock(Document* doc, SplitView* views, Timeline* time
       m_play->setChecked(false);
     }
   });
+  // Leaving the panel stops the take and shows the shapes' own weights.
+  connect(this, &QDockWidget::visibilityChanged, this, [this](bool shown) {
+    if (!shown && m_play->isChecked()) setPlaying(false);
+  });
   if (m_sculpt) {
     m_sculpt->setView(m_views->left());
     connect(m_sculpt, &SculptTool::started, this, [this](int, int vertex) { beginSculpt(vertex); });

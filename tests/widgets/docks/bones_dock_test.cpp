@@ -13,6 +13,7 @@
 #include "widgets/viewport/viewport.h"
 
 #include <QApplication>
+#include <QDockWidget>
 #include <QLabel>
 #include <QMouseEvent>
 #include <QSignalSpy>
@@ -91,6 +92,21 @@ TEST(BonesDock, AutoRigIsOneUndoStepAndThePanelPosesAndPlaysTheRig) {
   timeline->setTime(0.75);
   EXPECT_GT((left->scene().meshes[0].positions - atStart).rowwise().norm().maxCoeff(), 1.0);
   timeline->release(dock);
+  // Leaving the panel stops a clip and shows the rig at rest.
+  dock->show();
+  dock->raise();
+  QCoreApplication::processEvents();
+  dock->playClip("head_turn");
+  timeline->setPlaying(false);
+  timeline->setTime(0.75);
+  ASSERT_EQ(timeline->owner(), dock);
+  for (QDockWidget* other : w.docks())
+    if (other->objectName() == QLatin1String("LandmarkDock")) other->raise();
+  QCoreApplication::processEvents();
+  EXPECT_NE(timeline->owner(), dock);
+  EXPECT_LT((left->scene().meshes[0].positions - rest).cwiseAbs().maxCoeff(), 1e-9);
+  dock->raise();
+  QCoreApplication::processEvents();
   // Dragging the slider re-places the facial bones live in the view, without a rig or an undo step;
   // releasing it re-rigs.
   QSlider* slider = dock->boneSlider();

@@ -20,6 +20,7 @@
 #include "widgets/viewport/split_view.h"
 #include "widgets/viewport/viewport.h"
 
+#include <QDockWidget>
 #include <QLabel>
 #include <QSlider>
 #include <QTableWidget>
@@ -257,6 +258,17 @@ TEST(ExpressionsDock, LoadsATakePlaysItAndKeepsItInTheProject) {
   EXPECT_LT((left->scene().meshes[0].positions - animatedPositions(scene, 0, *clip, 1.0)).cwiseAbs().maxCoeff(), 1e-9);
   dock->setPlaying(false);
   EXPECT_NE(w.timeline()->owner(), dock);
+  // Leaving the panel stops the take and gives the Timeline back.
+  dock->show();
+  dock->raise();
+  QCoreApplication::processEvents();
+  dock->setPlaying(true);
+  ASSERT_EQ(w.timeline()->owner(), dock);
+  for (QDockWidget* other : w.docks())
+    if (other != dock && other->objectName() == QLatin1String("LandmarkDock")) other->raise();
+  QCoreApplication::processEvents();
+  EXPECT_NE(w.timeline()->owner(), dock);
+  EXPECT_FALSE(w.timeline()->playing());
   // Saved and read back: the head is embedded with its shapes and the take.
   const std::string path = dir.file("p.mien");
   saveProject(path, doc->project());
