@@ -1837,6 +1837,16 @@ CHINESE.update({
 })
 
 
+GERMAN.update({
+    "Clear starts the new head afresh. Keep moves each of them to the new head's vertex nearest its old place (for a re-topology or re-sculpt of the same head, where it was); what has no vertex near goes. Either way the fit and the results made from the old head are removed; Undo brings everything back.":
+        "Leeren beginnt den neuen Kopf von vorn. Behalten setzt jedes davon auf den Punkt des neuen Kopfes, der seinem alten Ort am nächsten liegt (für eine neue Topologie oder ein Nachmodellieren desselben Kopfes an derselben Stelle); was keinen Punkt in der Nähe hat, entfällt. In beiden Fällen werden die Anpassung und die aus dem alten Kopf gemachten Ergebnisse entfernt; Rückgängig bringt alles zurück.",
+})
+CHINESE.update({
+    "Clear starts the new head afresh. Keep moves each of them to the new head's vertex nearest its old place (for a re-topology or re-sculpt of the same head, where it was); what has no vertex near goes. Either way the fit and the results made from the old head are removed; Undo brings everything back.":
+        "“清空”让新头部从头开始。“保留”把每一项移到新头部上离其原位置最近的顶点（适用于同一头部在原位置的重新拓扑或重新雕刻）；附近没有顶点的项将被去掉。无论哪种方式，拟合以及由旧头部生成的结果都会被移除；撤销可恢复一切。",
+})
+
+
 def main():
     check = "--check" in sys.argv[1:]
     failures = 0

@@ -306,77 +306,77 @@
         <translation>Den Clip in der Zeitleiste abspielen (in Schleife; die Zeitleiste spult ihn)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="447" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="451" />
         <source>Select a joint and turn it first: the pose becomes the shape</source>
         <translation>Zuerst ein Gelenk wählen und drehen: die Pose wird die Form</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="454" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="458" />
         <source>The rig has no skinned mesh</source>
         <translation>Das Rig hat kein gebundenes Netz</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="468" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="472" />
         <source>Save pose as shape %1</source>
         <translation>Pose als Form %1 speichern</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="469" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="473" />
         <source>Saved the pose as the rig's shape %1</source>
         <translation>Pose als Form %1 des Rigs gespeichert</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="483" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="487" />
         <source>Rig clip %1</source>
         <translation>Rig-Clip %1</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="240" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="244" />
         <source>Open or import a head first</source>
         <translation>Zuerst einen Kopf öffnen oder importieren</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="256" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="260" />
         <source>Rigging</source>
         <translation>Riggen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="274" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="278" />
         <source>Rigged: %1 joints</source>
         <translation>Geriggt: %1 Gelenke</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="280" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="284" />
         <source>Auto-rig: %1 joints, %2 facial bones</source>
         <translation>Auto-Rig: %1 Gelenke, %2 Gesichtsknochen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="292" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="296" />
         <source>No rig yet: Auto-Rig places the bones on the mesh of the template view</source>
         <translation>Noch kein Rig: Auto-Rig setzt die Knochen auf das Netz der Vorlagenansicht</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="330" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="334" />
         <source>Rig: %1 joints (%2 facial), %3 clips</source>
         <translation>Rig: %1 Gelenke (%2 im Gesicht), %3 Clips</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="333" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="337" />
         <source>Note: %1</source>
         <translation>Hinweis: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="356" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="360" />
         <source>weight of %1</source>
         <translation>Gewicht von %1</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="403" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="407" />
         <source>Cannot place %1 facial bones: %2</source>
         <translation>%1 Gesichtsknochen lassen sich nicht platzieren: %2</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="412" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="416" />
         <source>%1 facial bones (preview): release the slider to rig</source>
         <translation>%1 Gesichtsknochen (Vorschau): Schieberegler loslassen, um zu riggen</translation>
     </message>
@@ -788,586 +788,586 @@ Veraltet: seitdem hat sich ein Netz, eine Landmarke, die Maske oder eine Nadel g
 <context>
     <name>mien::widgets::DetailDock</name>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="48" />
-        <location filename="../widgets/docks/detail_dock.cpp" line="350" />
-        <location filename="../widgets/docks/detail_dock.cpp" line="599" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="49" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="355" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="604" />
         <source>Detail</source>
         <translation>Detail</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="58" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="59" />
         <source>Regions of the template view's mesh, each with its pattern layer</source>
         <translation>Bereiche des Netzes der Vorlagenansicht, jeder mit seiner Musterebene</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="62" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="63" />
         <source>Add From Selection</source>
         <translation>Aus Auswahl hinzufügen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="63" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="64" />
         <source>A region of the selected vertices (select them with the vertex or brush tools)</source>
         <translation>Ein Bereich aus den gewählten Vertices (mit den Vertex- oder Pinselwerkzeugen wählen)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="64" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="65" />
         <source>Grow</source>
         <translation>Erweitern</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="65" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="66" />
         <source>Add a ring of neighbours to the region</source>
         <translation>Dem Bereich einen Ring von Nachbarn hinzufügen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="66" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="67" />
         <source>Shrink</source>
         <translation>Verkleinern</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="67" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="68" />
         <source>Take the border ring off the region</source>
         <translation>Den Randring vom Bereich entfernen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="68" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="69" />
         <source>Mirror</source>
         <translation>Spiegeln</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="69" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="70" />
         <source>Add the region reflected across the middle of the mesh (left to right)</source>
         <translation>Den an der Mitte des Netzes gespiegelten Bereich hinzufügen (links nach rechts)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="70" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="71" />
         <source>Remove</source>
         <translation>Entfernen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="71" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="72" />
         <source>Remove the region</source>
         <translation>Den Bereich entfernen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="75" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="80" />
         <source>The region's patterns, summed (P = p1 + p2 + ...); untick one to leave it out</source>
         <translation>Die Muster der Region, summiert (P = p1 + p2 + ...); Haken entfernen, um eines auszulassen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="79" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="84" />
         <source>Add Pattern</source>
         <translation>Muster hinzufügen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="80" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="85" />
         <source>Add a pattern to the region</source>
         <translation>Der Region ein Muster hinzufügen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="81" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="86" />
         <source>Remove Pattern</source>
         <translation>Muster entfernen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="82" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="87" />
         <source>Remove the selected pattern from the region</source>
         <translation>Das gewählte Muster aus der Region entfernen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="84" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="89" />
         <source>Move the selected pattern up the list</source>
         <translation>Das gewählte Muster in der Liste nach oben</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="86" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="91" />
         <source>Move the selected pattern down the list</source>
         <translation>Das gewählte Muster in der Liste nach unten</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="92" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="97" />
         <source>Forehead wrinkles</source>
         <translation>Stirnfalten</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="92" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="97" />
         <source>Eye-corner wrinkles</source>
         <translation>Augenwinkelfalten</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="92" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="97" />
         <source>Cheek wrinkles</source>
         <translation>Wangenfalten</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="92" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="97" />
         <source>Frown</source>
         <translation>Stirnrunzeln</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="92" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="97" />
         <source>Dimple</source>
         <translation>Grübchen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="93" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="98" />
         <source>Eye pouch</source>
         <translation>Tränensack</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="93" />
-        <location filename="../widgets/docks/detail_dock.cpp" line="99" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="98" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="104" />
         <source>Formula</source>
         <translation>Formel</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="94" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="99" />
         <source>The seed's pattern functions (section 2.3.1), or your own formula</source>
         <translation>Die Musterfunktionen der Vorlage (Abschnitt 2.3.1) oder eine eigene Formel</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="95" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="100" />
         <source>Pattern</source>
         <translation>Muster</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="98" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="103" />
         <source>A formula in x, y, t, alpha, beta, gamma (muparser syntax); Enter applies it</source>
         <translation>Eine Formel in x, y, t, alpha, beta, gamma (muparser-Syntax); Eingabe wendet sie an</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="103" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="108" />
         <source>How many of the function's units span the region</source>
         <translation>Wie viele Einheiten der Funktion den Bereich überspannen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="104" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="109" />
         <source>Peak offset in thousandths of the mesh's size; negative sinks</source>
         <translation>Größte Verschiebung in Tausendsteln der Netzgröße; negativ senkt ab</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="108" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="113" />
         <source>Extent</source>
         <translation>Ausdehnung</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="109" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="114" />
         <source>Amplitude (‰)</source>
         <translation>Amplitude (‰)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="111" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="116" />
         <source>None</source>
         <translation>Keine</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="83" />
-        <location filename="../widgets/docks/detail_dock.cpp" line="111" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="88" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="116" />
         <source>Up</source>
         <translation>Nach oben</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="85" />
-        <location filename="../widgets/docks/detail_dock.cpp" line="111" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="90" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="116" />
         <source>Down</source>
         <translation>Nach unten</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="105" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="110" />
         <source>Shape α</source>
         <translation>Form α</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="106" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="111" />
         <source>Shape β</source>
         <translation>Form β</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="107" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="112" />
         <source>Shape γ</source>
         <translation>Form γ</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="111" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="116" />
         <source>Left</source>
         <translation>Nach links</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="111" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="116" />
         <source>Right</source>
         <translation>Nach rechts</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="111" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="116" />
         <source>From the centre</source>
         <translation>Von der Mitte aus</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="112" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="117" />
         <source>How the pattern appears as the expression grows, and is erased in reverse (seed Fig. 2.3)</source>
         <translation>Wie das Muster erscheint, während der Ausdruck wächst, und rückwärts gelöscht wird (Abb. 2.3)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="113" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="118" />
         <source>Motion</source>
         <translation>Bewegung</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="114" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="119" />
         <source>Share of the region's vertices that move in each period (seed section 2.3.2)</source>
         <translation>Anteil der Vertices des Bereichs, die sich in jeder Periode bewegen (Abschnitt 2.3.2)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="115" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="120" />
         <source>Valid vertices (%)</source>
         <translation>Gültige Vertices (%)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="116" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="121" />
         <source>Turns the pattern layer about the region's normal, in degrees</source>
         <translation>Dreht die Musterebene um die Normale des Bereichs, in Grad</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="117" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="122" />
         <source>Moves the pattern layer across the region</source>
         <translation>Verschiebt die Musterebene quer über den Bereich</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="118" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="123" />
         <source>Moves the pattern layer up or down the region</source>
         <translation>Verschiebt die Musterebene im Bereich nach oben oder unten</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="119" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="124" />
         <source>Scales the pattern layer about its centre (1: fitted to the region)</source>
         <translation>Skaliert die Musterebene um ihre Mitte (1: an die Region angepasst)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="121" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="126" />
         <source>How far in from the border the patterns fade in, as a share of the region's depth</source>
         <translation>Wie weit vom Rand her die Muster einblenden, als Anteil der Tiefe der Region</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="122" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="127" />
         <source>Layer rotation</source>
         <translation>Ebenendrehung</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="123" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="128" />
         <source>Layer offset X</source>
         <translation>Ebenenversatz X</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="124" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="129" />
         <source>Layer offset Y</source>
         <translation>Ebenenversatz Y</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="133" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="138" />
         <source>Local subdivision of the regions when baking (each level about 4 times the faces)</source>
         <translation>Örtliche Unterteilung der Bereiche beim Backen (jede Stufe etwa die vierfache Flächenzahl)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="136" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="141" />
         <source>What drives the intensity: a ramp up and down, a blend shape's weight or a joint's turn in the head's first clip</source>
         <translation>Was die Stärke steuert: eine Rampe auf und ab, das Gewicht einer Blendshape oder die Drehung eines Gelenks im ersten Clip des Kopfes</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="137" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="142" />
         <source>Driven by</source>
         <translation>Gesteuert durch</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="138" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="143" />
         <source>Subdivision</source>
         <translation>Unterteilung</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="140" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="145" />
         <source>Bake</source>
         <translation>Backen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="242" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="247" />
         <source>how sharp the folds stand</source>
         <translation>wie scharf die Falten stehen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="243" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="248" />
         <source>how many folds cross the brow</source>
         <translation>wie viele Falten die Stirn kreuzen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="247" />
-        <location filename="../widgets/docks/detail_dock.cpp" line="253" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="252" />
         <location filename="../widgets/docks/detail_dock.cpp" line="258" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="263" />
         <source>a multiplier (one knob with the amplitude)</source>
         <translation>ein Faktor (ein Regler mit der Amplitude)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="248" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="253" />
         <source>how fast a line fades beside it (negative: a ridge)</source>
         <translation>wie schnell eine Linie daneben abklingt (negativ: ein Grat)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="249" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="254" />
         <source>how many lines fan out</source>
         <translation>wie viele Linien sich auffächern</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="254" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="259" />
         <source>how close the rings are</source>
         <translation>wie dicht die Ringe liegen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="259" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="264" />
         <source>how wide the cross of the frown is at rest</source>
         <translation>wie breit das Kreuz der Stirnfalte in Ruhe ist</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="266" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="271" />
         <source>how fast the bumps move across</source>
         <translation>wie schnell die Beulen quer wandern</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="267" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="272" />
         <source>how fast the bumps move up</source>
         <translation>wie schnell die Beulen hinauf wandern</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="268" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="273" />
         <source>how sharp the bumps are</source>
         <translation>wie scharf die Beulen sind</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="271" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="276" />
         <source>your formula</source>
         <translation>Ihrer Formel</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="272" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="277" />
         <source>the formula's own parameter</source>
         <translation>ein Parameter der eigenen Formel</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="276" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="281" />
         <source>%1 does not appear in %2</source>
         <translation>%1 kommt in %2 nicht vor</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="276" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="281" />
         <source>%1: %2, in %3</source>
         <translation>%1: %2, in %3</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="311" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="316" />
         <source>Select at least 3 vertices of the template view's head first (Select Vertices or Brush Select)</source>
         <translation>Zuerst mindestens 3 Vertices des Kopfes in der Vorlagenansicht wählen (Vertices wählen oder Pinselauswahl)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="325" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="330" />
         <source>Add detail region</source>
         <translation>Detailbereich hinzufügen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="333" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="338" />
         <source>Open a head first</source>
         <translation>Zuerst einen Kopf öffnen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="341" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="346" />
         <source>Load detail regions</source>
         <translation>Detailbereiche laden</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="367" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="372" />
         <source>Grow detail region</source>
         <translation>Detailbereich erweitern</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="367" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="372" />
         <source>Shrink detail region</source>
         <translation>Detailbereich verkleinern</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="388" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="393" />
         <source>Mirror detail region</source>
         <translation>Detailbereich spiegeln</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="397" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="402" />
         <source>Remove detail region</source>
         <translation>Detailbereich entfernen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="435" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="440" />
         <source>Add detail pattern</source>
         <translation>Detailmuster hinzufügen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="447" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="452" />
         <source>A region keeps at least one pattern: untick it to leave it out, or remove the region</source>
         <translation>Eine Region behält mindestens ein Muster: Haken entfernen, um es auszulassen, oder die Region entfernen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="451" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="456" />
         <source>Remove detail pattern</source>
         <translation>Detailmuster entfernen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="464" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="469" />
         <source>Reorder detail patterns</source>
         <translation>Detailmuster umordnen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="476" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="481" />
         <source>Enable detail pattern</source>
         <translation>Detailmuster einschalten</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="476" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="481" />
         <source>Disable detail pattern</source>
         <translation>Detailmuster ausschalten</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="543" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="548" />
         <source>Not applied: %1</source>
         <translation>Nicht angewendet: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="546" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="551" />
         <source>Edit detail pattern</source>
         <translation>Detailmuster bearbeiten</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="561" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="566" />
         <source>%1: %2, %3 vertices</source>
         <translation>%1: %2, %3 Vertices</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="563" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="568" />
         <source>no pattern on</source>
         <translation>kein Muster an</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="576" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="581" />
         <source>Ramp (up, hold, down)</source>
         <translation>Rampe (auf, halten, ab)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="579" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="584" />
         <source>Blend shape %1</source>
         <translation>Blendshape %1</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="581" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="586" />
         <source>Joint %1</source>
         <translation>Gelenk %1</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="588" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="593" />
         <source>The saved regions do not fit the template view's mesh</source>
         <translation>Die gespeicherten Bereiche passen nicht zum Netz der Vorlagenansicht</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="589" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="594" />
         <source>No regions: select vertices, then Add From Selection</source>
         <translation>Keine Bereiche: Vertices wählen, dann Aus Auswahl hinzufügen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="598" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="603" />
         <source>%1 regions</source>
         <translation>%1 Bereiche</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="431" />
-        <location filename="../widgets/docks/detail_dock.cpp" line="712" />
-        <location filename="../widgets/docks/detail_dock.cpp" line="754" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="436" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="717" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="759" />
         <source>Add a region first</source>
         <translation>Zuerst einen Bereich hinzufügen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="125" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="130" />
         <source>Layer scale</source>
         <translation>Ebenengröße</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="126" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="131" />
         <source>Border falloff</source>
         <translation>Randabfall</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="142" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="147" />
         <source>Subdivide the regions and bake the timeline's frames into morph targets: the project's Detail mesh</source>
         <translation>Regionen unterteilen und die Frames der Zeitleiste in Morph-Ziele backen: das Detail-Netz des Projekts</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="143" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="148" />
         <source>Bake Maps...</source>
         <translation>Maps backen...</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="145" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="150" />
         <source>Bake the patterns at the timeline's time into a normal map and a displacement map (PNG or EXR) for engines' wrinkle maps</source>
         <translation>Die Muster zur Zeit der Zeitleiste in eine Normal-Map und eine Displacement-Map (PNG oder EXR) backen, für die Faltenmaps der Engines</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="163" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="168" />
         <source>Bake detail maps</source>
         <translation>Detail-Maps backen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="164" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="169" />
         <source>Images (*.png *.exr)</source>
         <translation>Bilder (*.png *.exr)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="699" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="704" />
         <source>Move pattern layer</source>
         <translation>Musterebene verschieben</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="700" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="705" />
         <source>Turn pattern layer</source>
         <translation>Musterebene drehen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="701" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="706" />
         <source>Scale pattern layer</source>
         <translation>Musterebene skalieren</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="719" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="724" />
         <source>Detail maps are written as .png or .exr</source>
         <translation>Detail-Maps werden als .png oder .exr geschrieben</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="733" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="738" />
         <source>Baking detail maps</source>
         <translation>Detail-Maps werden gebacken</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="738" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="743" />
         <source>Wrote %1 and %2 (%3 texels square; the displacement's full scale is %4 units)</source>
         <translation>%1 und %2 geschrieben (%3 Texel im Quadrat; voller Ausschlag der Verschiebung: %4 Einheiten)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="764" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="769" />
         <source>Baking detail</source>
         <translation>Details werden gebacken</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="769" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="774" />
         <source>Baked %1 frames</source>
         <translation>%1 Bilder gebacken</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="772" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="777" />
         <source>Bake detail: %1 frames</source>
         <translation>Details backen: %1 Bilder</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="774" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="779" />
         <source>Baked %1 frames; %2 vertices added by subdivision. Export the mesh Detail.</source>
         <translation>%1 Bilder gebacken; %2 Vertices durch Unterteilung hinzugefügt. Das Netz Detail exportieren.</translation>
     </message>
@@ -1673,197 +1673,197 @@ Veraltet: seitdem hat sich ein Netz, eine Landmarke, die Maske oder eine Nadel g
         <translation>Aufgenommene Performances (*.csv);;Alle Dateien (*)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="253" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="257" />
         <source>Shapes of %1 (%2)</source>
         <translation>Formen von %1 (%2)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="269" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="273" />
         <source>Corrective: on by %1</source>
         <translation>Korrekturform: an durch %1</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="271" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="275" />
         <source>Follows its drivers</source>
         <translation>Folgt seinen Treibern</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="287" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="291" />
         <source>Open a head with blend shapes (or add some)</source>
         <translation>Einen Kopf mit Blendshapes öffnen (oder welche hinzufügen)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="360" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="364" />
         <source>Add shape %1</source>
         <translation>Form %1 hinzufügen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="367" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="371" />
         <source>Open a head first</source>
         <translation>Zuerst einen Kopf öffnen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="381" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="385" />
         <source>%1: %2</source>
         <translation>%1: %2</translation>
     </message>
     <message numerus="yes">
-        <location filename="../widgets/docks/expressions_dock.cpp" line="385" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="389" />
         <source>%n shape(s) added</source>
         <translation><numerusform>%n Form hinzugefügt</numerusform><numerusform>%n Formen hinzugefügt</numerusform></translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="386" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="390" />
         <source>Refused:</source>
         <translation>Abgelehnt:</translation>
     </message>
     <message numerus="yes">
-        <location filename="../widgets/docks/expressions_dock.cpp" line="391" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="395" />
         <source>Add %n shape(s) from files</source>
         <translation><numerusform>%n Form aus Dateien hinzufügen</numerusform><numerusform>%n Formen aus Dateien hinzufügen</numerusform></translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="411" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="415" />
         <source>The head has every ARKit shape already</source>
         <translation>Der Kopf hat bereits alle ARKit-Formen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="416" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="420" />
         <source>Add %1 ARKit shapes</source>
         <translation>%1 ARKit-Formen hinzufügen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="417" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="421" />
         <source>Added %1 empty ARKit shapes: sculpt them, or transfer them from a template</source>
         <translation>%1 leere ARKit-Formen hinzugefügt: modellieren oder von einer Vorlage übertragen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="433" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="437" />
         <source>Duplicate shape as %1</source>
         <translation>Form als %1 duplizieren</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="445" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="449" />
         <source>Delete shape %1</source>
         <translation>Form %1 löschen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="456" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="460" />
         <source>Move shape %1</source>
         <translation>Form %1 verschieben</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="477" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="481" />
         <source>Rename shape %1 to %2</source>
         <translation>Form %1 in %2 umbenennen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="501" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="505" />
         <source>%1 is part of the corrective %2: delete that first</source>
         <translation>%1 gehört zur Korrekturform %2: diese zuerst löschen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="510" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="514" />
         <source>The head has %1 or %2 already</source>
         <translation>Der Kopf hat %1 oder %2 bereits</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="534" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="538" />
         <source>Split shape %1</source>
         <translation>Form %1 teilen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="536" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="540" />
         <source>Split %1 into %1_L and %1_R</source>
         <translation>%1 in %1_L und %1_R geteilt</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="549" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="553" />
         <source>Mirror shape to %1</source>
         <translation>Form nach %1 spiegeln</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="551" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="555" />
         <source>%1 replaced by the mirror</source>
         <translation>%1 durch die Spiegelung ersetzt</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="551" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="555" />
         <source>Added %1, the mirror</source>
         <translation>%1 (die Spiegelung) hinzugefügt</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="571" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="575" />
         <source>Raise the sliders of the two (or more) shapes the corrective fixes, then press Corrective</source>
         <translation>Die Regler der zwei (oder mehr) Formen hochziehen, die die Korrektur behebt, dann Korrektur drücken</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="575" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="579" />
         <source>%1 exists: sculpt it with its drivers on</source>
         <translation>%1 existiert: mit eingeschalteten Treibern modellieren</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="583" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="587" />
         <source>Add corrective %1</source>
         <translation>Korrekturform %1 hinzufügen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="585" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="589" />
         <source>%1 turns on with its drivers: sculpt the fix now (they are at 1)</source>
         <translation>%1 schaltet sich mit seinen Treibern ein: jetzt die Korrektur modellieren (sie stehen auf 1)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="594" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="598" />
         <source>Choose (or add) the shape to sculpt</source>
         <translation>Die zu modellierende Form wählen (oder hinzufügen)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="644" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="648" />
         <source>Sculpting %1: %2 grabbed, %3 following</source>
         <translation>Modelliere %1: %2 gegriffen, %3 folgen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="680" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="684" />
         <source>Sculpt %1</source>
         <translation>%1 modellieren</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="700" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="704" />
         <source>Gains take NAME=NUMBER, not '%1'</source>
         <translation>Verstärkungen haben die Form NAME=ZAHL, nicht '%1'</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="708" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="712" />
         <source>Cannot use %1: %2</source>
         <translation>%1 nicht verwendbar: %2</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="713" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="717" />
         <source>Load take %1</source>
         <translation>Aufnahme %1 laden</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="714" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="718" />
         <source>%1: %2 of %3 channels drive shapes, %4 frames over %5 s</source>
         <translation>%1: %2 von %3 Kanälen treiben Formen, %4 Frames über %5 s</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="723" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="727" />
         <source>Not matched: %1</source>
         <translation>Nicht zugeordnet: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="728" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="732" />
         <source>Gains naming nothing: %1</source>
         <translation>Verstärkungen ohne Ziel: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="732" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="736" />
         <source>Did you mean %1 for %2?</source>
         <translation>Meinten Sie %1 für %2?</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="750" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="754" />
         <source>Take</source>
         <translation>Aufnahme</translation>
     </message>
@@ -2213,32 +2213,32 @@ Veraltet: seitdem hat sich ein Netz, eine Landmarke, die Maske oder eine Nadel g
 <context>
     <name>mien::widgets::LandmarkTool</name>
     <message>
-        <location filename="../widgets/viewport/landmark_tool.cpp" line="16" />
+        <location filename="../widgets/viewport/landmark_tool.cpp" line="18" />
         <source>Place landmarks</source>
         <translation>Landmarken setzen</translation>
     </message>
     <message>
-        <location filename="../widgets/viewport/landmark_tool.cpp" line="19" />
+        <location filename="../widgets/viewport/landmark_tool.cpp" line="21" />
         <source>Choose a landmark in the Landmarks panel, then click the surface</source>
         <translation>Eine Landmarke im Bedienfeld Landmarken wählen, dann auf die Oberfläche klicken</translation>
     </message>
     <message>
-        <location filename="../widgets/viewport/landmark_tool.cpp" line="20" />
+        <location filename="../widgets/viewport/landmark_tool.cpp" line="22" />
         <source>Click to place %1; drag a marker to move it</source>
         <translation>Klicken setzt %1; eine Markierung ziehen verschiebt sie</translation>
     </message>
     <message>
-        <location filename="../widgets/viewport/landmark_tool.cpp" line="31" />
+        <location filename="../widgets/viewport/landmark_tool.cpp" line="33" />
         <source>%1: placed (drag its marker to move it)</source>
         <translation>%1: gesetzt (Markierung ziehen, um sie zu verschieben)</translation>
     </message>
     <message>
-        <location filename="../widgets/viewport/landmark_tool.cpp" line="31" />
+        <location filename="../widgets/viewport/landmark_tool.cpp" line="33" />
         <source>Click to place %1</source>
         <translation>Klicken, um %1 zu setzen</translation>
     </message>
     <message>
-        <location filename="../widgets/viewport/landmark_tool.cpp" line="68" />
+        <location filename="../widgets/viewport/landmark_tool.cpp" line="72" />
         <source>Place %1 on the %2</source>
         <translation>%1 setzen (%2)</translation>
     </message>
@@ -2288,7 +2288,7 @@ Veraltet: seitdem hat sich ein Netz, eine Landmarke, die Maske oder eine Nadel g
     <name>mien::widgets::MainWindow</name>
     <message>
         <location filename="../widgets/main_window.cpp" line="112" />
-        <location filename="../widgets/main_window.cpp" line="708" />
+        <location filename="../widgets/main_window.cpp" line="709" />
         <source>Mien</source>
         <translation>Mien</translation>
     </message>
@@ -2485,15 +2485,15 @@ Veraltet: seitdem hat sich ein Netz, eine Landmarke, die Maske oder eine Nadel g
     </message>
     <message>
         <location filename="../widgets/main_window.cpp" line="319" />
-        <location filename="../widgets/main_window.cpp" line="664" />
-        <location filename="../widgets/main_window.cpp" line="718" />
+        <location filename="../widgets/main_window.cpp" line="665" />
+        <location filename="../widgets/main_window.cpp" line="719" />
         <source>Save project</source>
         <translation>Projekt speichern</translation>
     </message>
     <message>
         <location filename="../widgets/main_window.cpp" line="319" />
-        <location filename="../widgets/main_window.cpp" line="664" />
-        <location filename="../widgets/main_window.cpp" line="718" />
+        <location filename="../widgets/main_window.cpp" line="665" />
+        <location filename="../widgets/main_window.cpp" line="719" />
         <source>Mien projects (*.mien)</source>
         <translation>Mien-Projekte (*.mien)</translation>
     </message>
@@ -2881,67 +2881,62 @@ Navigation: Alt+links oder mittlere Maustaste ziehen dreht, Alt+Mitte oder Umsch
         <translation>Das neue Netz (%1) nummeriert seine Punkte anders als das ersetzte, zu dem gehören: %2.</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="627" />
-        <source>Clear starts the new head afresh. Keep holds on to what still names a vertex of the new head (it will mark other places). Either way the fit and the results made from the old head are removed; Undo brings everything back.</source>
-        <translation>Leeren beginnt den neuen Kopf von vorn. Behalten bewahrt, was noch einen Punkt des neuen Kopfes nennt (es markiert dann andere Stellen). So oder so werden die Anpassung und die aus dem alten Kopf erzeugten Ergebnisse entfernt; Rückgängig holt alles zurück.</translation>
-    </message>
-    <message>
-        <location filename="../widgets/main_window.cpp" line="630" />
+        <location filename="../widgets/main_window.cpp" line="631" />
         <source>Clear</source>
         <translation>Leeren</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="631" />
+        <location filename="../widgets/main_window.cpp" line="632" />
         <source>Keep</source>
         <translation>Behalten</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="641" />
+        <location filename="../widgets/main_window.cpp" line="642" />
         <source>Import mesh or scene</source>
         <translation>Netz oder Szene importieren</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="642" />
+        <location filename="../widgets/main_window.cpp" line="643" />
         <source>Meshes and scenes</source>
         <translation>Netze und Szenen</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="689" />
+        <location filename="../widgets/main_window.cpp" line="690" />
         <source>Nothing to export: the project has no %1</source>
         <translation>Nichts zu exportieren: das Projekt hat kein %1</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="701" />
+        <location filename="../widgets/main_window.cpp" line="702" />
         <source>Exported %1 (%2)</source>
         <translation>%1 exportiert (%2)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="708" />
+        <location filename="../widgets/main_window.cpp" line="709" />
         <source>The project has unsaved changes.</source>
         <translation>Das Projekt hat ungespeicherte Änderungen.</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="710" />
+        <location filename="../widgets/main_window.cpp" line="711" />
         <source>Save them first, discard them, or go back to the project?</source>
         <translation>Zuerst speichern, verwerfen oder zurück zum Projekt?</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="745" />
+        <location filename="../widgets/main_window.cpp" line="746" />
         <source>Restoring</source>
         <translation>Stelle wieder her</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="747" />
+        <location filename="../widgets/main_window.cpp" line="748" />
         <source>Restored the unsaved work</source>
         <translation>Ungesicherte Arbeit wiederhergestellt</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="750" />
+        <location filename="../widgets/main_window.cpp" line="751" />
         <source>Restore unsaved work</source>
         <translation>Ungesicherte Arbeit wiederherstellen</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="751" />
+        <location filename="../widgets/main_window.cpp" line="752" />
         <source>restored work</source>
         <translation>wiederhergestellte Arbeit</translation>
     </message>
@@ -2993,32 +2988,37 @@ Navigation: Alt+links oder mittlere Maustaste ziehen dreht, Alt+Mitte oder Umsch
         <translation>Importiere</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="651" />
+        <location filename="../widgets/main_window.cpp" line="627" />
+        <source>Clear starts the new head afresh. Keep moves each of them to the new head's vertex nearest its old place (for a re-topology or re-sculpt of the same head, where it was); what has no vertex near goes. Either way the fit and the results made from the old head are removed; Undo brings everything back.</source>
+        <translation>Leeren beginnt den neuen Kopf von vorn. Behalten setzt jedes davon auf den Punkt des neuen Kopfes, der seinem alten Ort am nächsten liegt (für eine neue Topologie oder ein Nachmodellieren desselben Kopfes an derselben Stelle); was keinen Punkt in der Nähe hat, entfällt. In beiden Fällen werden die Anpassung und die aus dem alten Kopf gemachten Ergebnisse entfernt; Rückgängig bringt alles zurück.</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="652" />
         <source>Saving</source>
         <translation>Speichere</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="653" />
+        <location filename="../widgets/main_window.cpp" line="654" />
         <source>Saved %1</source>
         <translation>%1 gespeichert</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="676" />
+        <location filename="../widgets/main_window.cpp" line="677" />
         <source>Nothing to export</source>
         <translation>Nichts zu exportieren</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="679" />
+        <location filename="../widgets/main_window.cpp" line="680" />
         <source>Export scene</source>
         <translation>Szene exportieren</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="680" />
+        <location filename="../widgets/main_window.cpp" line="681" />
         <source>Scene files</source>
         <translation>Szenendateien</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="696" />
+        <location filename="../widgets/main_window.cpp" line="697" />
         <source>Exporting</source>
         <translation>Exportiere</translation>
     </message>

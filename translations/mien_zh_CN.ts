@@ -306,77 +306,77 @@
         <translation>在时间轴中播放片段（循环；可用时间轴拖动）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="447" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="451" />
         <source>Select a joint and turn it first: the pose becomes the shape</source>
         <translation>请先选择并旋转一个关节：该姿势将成为形状</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="454" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="458" />
         <source>The rig has no skinned mesh</source>
         <translation>绑定没有蒙皮网格</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="468" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="472" />
         <source>Save pose as shape %1</source>
         <translation>将姿势保存为形状 %1</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="469" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="473" />
         <source>Saved the pose as the rig's shape %1</source>
         <translation>已将姿势保存为绑定的形状 %1</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="483" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="487" />
         <source>Rig clip %1</source>
         <translation>绑定片段 %1</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="240" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="244" />
         <source>Open or import a head first</source>
         <translation>请先打开或导入头部模型</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="256" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="260" />
         <source>Rigging</source>
         <translation>正在绑定</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="274" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="278" />
         <source>Rigged: %1 joints</source>
         <translation>已绑定：%1 个关节</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="280" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="284" />
         <source>Auto-rig: %1 joints, %2 facial bones</source>
         <translation>自动绑定：%1 个关节，%2 根面部骨骼</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="292" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="296" />
         <source>No rig yet: Auto-Rig places the bones on the mesh of the template view</source>
         <translation>尚无绑定：自动绑定会在模板视图的网格上放置骨骼</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="330" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="334" />
         <source>Rig: %1 joints (%2 facial), %3 clips</source>
         <translation>绑定：%1 个关节（%2 个面部），%3 个片段</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="333" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="337" />
         <source>Note: %1</source>
         <translation>注意：%1</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="356" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="360" />
         <source>weight of %1</source>
         <translation>%1 的权重</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="403" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="407" />
         <source>Cannot place %1 facial bones: %2</source>
         <translation>无法放置 %1 根面部骨骼：%2</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="412" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="416" />
         <source>%1 facial bones (preview): release the slider to rig</source>
         <translation>%1 根面部骨骼（预览）：松开滑块以绑定</translation>
     </message>
@@ -786,586 +786,586 @@ Stale: a mesh, a landmark, the mask or a pin changed since. Fit again.</source>
 <context>
     <name>mien::widgets::DetailDock</name>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="48" />
-        <location filename="../widgets/docks/detail_dock.cpp" line="350" />
-        <location filename="../widgets/docks/detail_dock.cpp" line="599" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="49" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="355" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="604" />
         <source>Detail</source>
         <translation>细节</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="58" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="59" />
         <source>Regions of the template view's mesh, each with its pattern layer</source>
         <translation>模板视图网格上的区域，每个区域带有其图案层</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="62" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="63" />
         <source>Add From Selection</source>
         <translation>从选择添加</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="63" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="64" />
         <source>A region of the selected vertices (select them with the vertex or brush tools)</source>
         <translation>由所选顶点组成的区域（用顶点或画笔工具选择）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="64" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="65" />
         <source>Grow</source>
         <translation>扩大</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="65" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="66" />
         <source>Add a ring of neighbours to the region</source>
         <translation>为区域添加一圈相邻顶点</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="66" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="67" />
         <source>Shrink</source>
         <translation>缩小</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="67" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="68" />
         <source>Take the border ring off the region</source>
         <translation>去掉区域的边界一圈</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="68" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="69" />
         <source>Mirror</source>
         <translation>镜像</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="69" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="70" />
         <source>Add the region reflected across the middle of the mesh (left to right)</source>
         <translation>添加沿网格中线镜像的区域（从左到右）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="70" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="71" />
         <source>Remove</source>
         <translation>移除</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="71" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="72" />
         <source>Remove the region</source>
         <translation>移除该区域</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="75" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="80" />
         <source>The region's patterns, summed (P = p1 + p2 + ...); untick one to leave it out</source>
         <translation>区域的图案，相加（P = p1 + p2 + ...）；取消勾选即可略去</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="79" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="84" />
         <source>Add Pattern</source>
         <translation>添加图案</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="80" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="85" />
         <source>Add a pattern to the region</source>
         <translation>为区域添加图案</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="81" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="86" />
         <source>Remove Pattern</source>
         <translation>移除图案</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="82" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="87" />
         <source>Remove the selected pattern from the region</source>
         <translation>从区域中移除所选图案</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="84" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="89" />
         <source>Move the selected pattern up the list</source>
         <translation>将所选图案在列表中上移</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="86" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="91" />
         <source>Move the selected pattern down the list</source>
         <translation>将所选图案在列表中下移</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="92" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="97" />
         <source>Forehead wrinkles</source>
         <translation>额头皱纹</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="92" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="97" />
         <source>Eye-corner wrinkles</source>
         <translation>眼角皱纹</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="92" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="97" />
         <source>Cheek wrinkles</source>
         <translation>脸颊皱纹</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="92" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="97" />
         <source>Frown</source>
         <translation>皱眉</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="92" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="97" />
         <source>Dimple</source>
         <translation>酒窝</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="93" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="98" />
         <source>Eye pouch</source>
         <translation>眼袋</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="93" />
-        <location filename="../widgets/docks/detail_dock.cpp" line="99" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="98" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="104" />
         <source>Formula</source>
         <translation>公式</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="94" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="99" />
         <source>The seed's pattern functions (section 2.3.1), or your own formula</source>
         <translation>论文中的图案函数（第 2.3.1 节），或您自己的公式</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="95" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="100" />
         <source>Pattern</source>
         <translation>图案</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="98" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="103" />
         <source>A formula in x, y, t, alpha, beta, gamma (muparser syntax); Enter applies it</source>
         <translation>关于 x、y、t、alpha、beta、gamma 的公式（muparser 语法）；按回车应用</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="103" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="108" />
         <source>How many of the function's units span the region</source>
         <translation>区域跨越函数的多少个单位</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="104" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="109" />
         <source>Peak offset in thousandths of the mesh's size; negative sinks</source>
         <translation>最大偏移，以网格尺寸的千分之一计；负值为下陷</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="108" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="113" />
         <source>Extent</source>
         <translation>范围</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="109" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="114" />
         <source>Amplitude (‰)</source>
         <translation>幅度（‰）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="111" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="116" />
         <source>None</source>
         <translation>无</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="83" />
-        <location filename="../widgets/docks/detail_dock.cpp" line="111" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="88" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="116" />
         <source>Up</source>
         <translation>向上</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="85" />
-        <location filename="../widgets/docks/detail_dock.cpp" line="111" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="90" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="116" />
         <source>Down</source>
         <translation>向下</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="105" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="110" />
         <source>Shape α</source>
         <translation>形状 α</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="106" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="111" />
         <source>Shape β</source>
         <translation>形状 β</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="107" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="112" />
         <source>Shape γ</source>
         <translation>形状 γ</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="111" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="116" />
         <source>Left</source>
         <translation>向左</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="111" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="116" />
         <source>Right</source>
         <translation>向右</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="111" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="116" />
         <source>From the centre</source>
         <translation>从中心向外</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="112" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="117" />
         <source>How the pattern appears as the expression grows, and is erased in reverse (seed Fig. 2.3)</source>
         <translation>表情增强时图案如何出现，并反向消除（论文图 2.3）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="113" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="118" />
         <source>Motion</source>
         <translation>运动</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="114" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="119" />
         <source>Share of the region's vertices that move in each period (seed section 2.3.2)</source>
         <translation>每个周期中区域内移动的顶点比例（论文第 2.3.2 节）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="115" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="120" />
         <source>Valid vertices (%)</source>
         <translation>有效顶点（%）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="116" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="121" />
         <source>Turns the pattern layer about the region's normal, in degrees</source>
         <translation>绕区域法线旋转图案层（度）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="117" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="122" />
         <source>Moves the pattern layer across the region</source>
         <translation>在区域内横向移动图案层</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="118" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="123" />
         <source>Moves the pattern layer up or down the region</source>
         <translation>在区域内上下移动图案层</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="119" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="124" />
         <source>Scales the pattern layer about its centre (1: fitted to the region)</source>
         <translation>以中心缩放图案图层（1：适配区域）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="121" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="126" />
         <source>How far in from the border the patterns fade in, as a share of the region's depth</source>
         <translation>图案从边界向内淡入的距离，占区域深度的比例</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="122" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="127" />
         <source>Layer rotation</source>
         <translation>图层旋转</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="123" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="128" />
         <source>Layer offset X</source>
         <translation>图层偏移 X</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="124" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="129" />
         <source>Layer offset Y</source>
         <translation>图层偏移 Y</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="133" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="138" />
         <source>Local subdivision of the regions when baking (each level about 4 times the faces)</source>
         <translation>烘焙时对区域进行局部细分（每级约为 4 倍面数）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="136" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="141" />
         <source>What drives the intensity: a ramp up and down, a blend shape's weight or a joint's turn in the head's first clip</source>
         <translation>驱动强度的方式：上升再下降的斜坡、混合形状的权重，或头部第一个片段中关节的旋转</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="137" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="142" />
         <source>Driven by</source>
         <translation>驱动方式</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="138" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="143" />
         <source>Subdivision</source>
         <translation>细分</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="140" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="145" />
         <source>Bake</source>
         <translation>烘焙</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="242" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="247" />
         <source>how sharp the folds stand</source>
         <translation>皱褶的尖锐程度</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="243" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="248" />
         <source>how many folds cross the brow</source>
         <translation>横过额头的皱褶数量</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="247" />
-        <location filename="../widgets/docks/detail_dock.cpp" line="253" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="252" />
         <location filename="../widgets/docks/detail_dock.cpp" line="258" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="263" />
         <source>a multiplier (one knob with the amplitude)</source>
         <translation>乘数（与振幅一起调节）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="248" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="253" />
         <source>how fast a line fades beside it (negative: a ridge)</source>
         <translation>线条两侧衰减的快慢（负值：脊）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="249" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="254" />
         <source>how many lines fan out</source>
         <translation>呈扇形展开的线条数量</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="254" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="259" />
         <source>how close the rings are</source>
         <translation>环之间的疏密</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="259" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="264" />
         <source>how wide the cross of the frown is at rest</source>
         <translation>静止时皱眉交叉的宽度</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="266" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="271" />
         <source>how fast the bumps move across</source>
         <translation>凸起横向移动的快慢</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="267" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="272" />
         <source>how fast the bumps move up</source>
         <translation>凸起向上移动的快慢</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="268" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="273" />
         <source>how sharp the bumps are</source>
         <translation>凸起的尖锐程度</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="271" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="276" />
         <source>your formula</source>
         <translation>你的公式</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="272" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="277" />
         <source>the formula's own parameter</source>
         <translation>公式自身的参数</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="276" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="281" />
         <source>%1 does not appear in %2</source>
         <translation>%1 不出现在 %2 中</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="276" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="281" />
         <source>%1: %2, in %3</source>
         <translation>%1：%2，见 %3</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="311" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="316" />
         <source>Select at least 3 vertices of the template view's head first (Select Vertices or Brush Select)</source>
         <translation>请先在模板视图的头部选择至少 3 个顶点（选择顶点或画笔选择）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="325" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="330" />
         <source>Add detail region</source>
         <translation>添加细节区域</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="333" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="338" />
         <source>Open a head first</source>
         <translation>请先打开头部模型</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="341" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="346" />
         <source>Load detail regions</source>
         <translation>加载细节区域</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="367" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="372" />
         <source>Grow detail region</source>
         <translation>扩大细节区域</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="367" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="372" />
         <source>Shrink detail region</source>
         <translation>缩小细节区域</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="388" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="393" />
         <source>Mirror detail region</source>
         <translation>镜像细节区域</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="397" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="402" />
         <source>Remove detail region</source>
         <translation>移除细节区域</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="435" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="440" />
         <source>Add detail pattern</source>
         <translation>添加细节图案</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="447" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="452" />
         <source>A region keeps at least one pattern: untick it to leave it out, or remove the region</source>
         <translation>区域至少保留一个图案：取消勾选以略去，或移除该区域</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="451" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="456" />
         <source>Remove detail pattern</source>
         <translation>移除细节图案</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="464" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="469" />
         <source>Reorder detail patterns</source>
         <translation>重新排序细节图案</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="476" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="481" />
         <source>Enable detail pattern</source>
         <translation>启用细节图案</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="476" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="481" />
         <source>Disable detail pattern</source>
         <translation>停用细节图案</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="543" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="548" />
         <source>Not applied: %1</source>
         <translation>未应用：%1</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="546" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="551" />
         <source>Edit detail pattern</source>
         <translation>编辑细节图案</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="561" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="566" />
         <source>%1: %2, %3 vertices</source>
         <translation>%1：%2，%3 个顶点</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="563" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="568" />
         <source>no pattern on</source>
         <translation>无启用的图案</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="576" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="581" />
         <source>Ramp (up, hold, down)</source>
         <translation>斜坡（上升、保持、下降）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="579" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="584" />
         <source>Blend shape %1</source>
         <translation>混合形状 %1</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="581" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="586" />
         <source>Joint %1</source>
         <translation>关节 %1</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="588" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="593" />
         <source>The saved regions do not fit the template view's mesh</source>
         <translation>已保存的区域与模板视图的网格不匹配</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="589" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="594" />
         <source>No regions: select vertices, then Add From Selection</source>
         <translation>没有区域：先选择顶点，再点击“从选择添加”</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="598" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="603" />
         <source>%1 regions</source>
         <translation>%1 个区域</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="431" />
-        <location filename="../widgets/docks/detail_dock.cpp" line="712" />
-        <location filename="../widgets/docks/detail_dock.cpp" line="754" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="436" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="717" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="759" />
         <source>Add a region first</source>
         <translation>请先添加区域</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="125" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="130" />
         <source>Layer scale</source>
         <translation>图层缩放</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="126" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="131" />
         <source>Border falloff</source>
         <translation>边界衰减</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="142" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="147" />
         <source>Subdivide the regions and bake the timeline's frames into morph targets: the project's Detail mesh</source>
         <translation>细分区域并将时间轴的各帧烘焙为变形目标：项目的“细节”网格</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="143" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="148" />
         <source>Bake Maps...</source>
         <translation>烘焙贴图...</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="145" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="150" />
         <source>Bake the patterns at the timeline's time into a normal map and a displacement map (PNG or EXR) for engines' wrinkle maps</source>
         <translation>将时间轴当前时刻的图案烘焙为法线贴图和置换贴图（PNG 或 EXR），用于引擎的皱纹贴图</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="163" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="168" />
         <source>Bake detail maps</source>
         <translation>烘焙细节贴图</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="164" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="169" />
         <source>Images (*.png *.exr)</source>
         <translation>图像 (*.png *.exr)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="699" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="704" />
         <source>Move pattern layer</source>
         <translation>移动图案图层</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="700" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="705" />
         <source>Turn pattern layer</source>
         <translation>旋转图案图层</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="701" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="706" />
         <source>Scale pattern layer</source>
         <translation>缩放图案图层</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="719" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="724" />
         <source>Detail maps are written as .png or .exr</source>
         <translation>细节贴图以 .png 或 .exr 写出</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="733" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="738" />
         <source>Baking detail maps</source>
         <translation>正在烘焙细节贴图</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="738" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="743" />
         <source>Wrote %1 and %2 (%3 texels square; the displacement's full scale is %4 units)</source>
         <translation>已写出 %1 和 %2（%3 纹素见方；置换的满量程为 %4 单位）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="764" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="769" />
         <source>Baking detail</source>
         <translation>正在烘焙细节</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="769" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="774" />
         <source>Baked %1 frames</source>
         <translation>已烘焙 %1 帧</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="772" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="777" />
         <source>Bake detail: %1 frames</source>
         <translation>烘焙细节：%1 帧</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/detail_dock.cpp" line="774" />
+        <location filename="../widgets/docks/detail_dock.cpp" line="779" />
         <source>Baked %1 frames; %2 vertices added by subdivision. Export the mesh Detail.</source>
         <translation>已烘焙 %1 帧；细分增加了 %2 个顶点。请导出“细节”网格。</translation>
     </message>
@@ -1671,197 +1671,197 @@ Stale: a mesh, a landmark, the mask or a pin changed since. Fit again.</source>
         <translation>捕捉的表演 (*.csv);;所有文件 (*)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="253" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="257" />
         <source>Shapes of %1 (%2)</source>
         <translation>%1 的形状（%2）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="269" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="273" />
         <source>Corrective: on by %1</source>
         <translation>修正形状：由 %1 开启</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="271" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="275" />
         <source>Follows its drivers</source>
         <translation>跟随其驱动形状</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="287" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="291" />
         <source>Open a head with blend shapes (or add some)</source>
         <translation>打开带有混合形状的头部（或添加一些）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="360" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="364" />
         <source>Add shape %1</source>
         <translation>添加形状 %1</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="367" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="371" />
         <source>Open a head first</source>
         <translation>请先打开头部模型</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="381" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="385" />
         <source>%1: %2</source>
         <translation>%1：%2</translation>
     </message>
     <message numerus="yes">
-        <location filename="../widgets/docks/expressions_dock.cpp" line="385" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="389" />
         <source>%n shape(s) added</source>
         <translation><numerusform>已添加 %n 个形状</numerusform></translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="386" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="390" />
         <source>Refused:</source>
         <translation>已拒绝：</translation>
     </message>
     <message numerus="yes">
-        <location filename="../widgets/docks/expressions_dock.cpp" line="391" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="395" />
         <source>Add %n shape(s) from files</source>
         <translation><numerusform>从文件添加 %n 个形状</numerusform></translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="411" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="415" />
         <source>The head has every ARKit shape already</source>
         <translation>头部已具备所有 ARKit 形状</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="416" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="420" />
         <source>Add %1 ARKit shapes</source>
         <translation>添加 %1 个 ARKit 形状</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="417" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="421" />
         <source>Added %1 empty ARKit shapes: sculpt them, or transfer them from a template</source>
         <translation>已添加 %1 个空的 ARKit 形状：雕刻它们，或从模板传递</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="433" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="437" />
         <source>Duplicate shape as %1</source>
         <translation>复制形状为 %1</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="445" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="449" />
         <source>Delete shape %1</source>
         <translation>删除形状 %1</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="456" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="460" />
         <source>Move shape %1</source>
         <translation>移动形状 %1</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="477" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="481" />
         <source>Rename shape %1 to %2</source>
         <translation>将形状 %1 重命名为 %2</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="501" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="505" />
         <source>%1 is part of the corrective %2: delete that first</source>
         <translation>%1 属于修正形状 %2：请先删除它</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="510" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="514" />
         <source>The head has %1 or %2 already</source>
         <translation>头部已有 %1 或 %2</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="534" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="538" />
         <source>Split shape %1</source>
         <translation>拆分形状 %1</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="536" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="540" />
         <source>Split %1 into %1_L and %1_R</source>
         <translation>已将 %1 拆分为 %1_L 和 %1_R</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="549" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="553" />
         <source>Mirror shape to %1</source>
         <translation>将形状镜像为 %1</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="551" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="555" />
         <source>%1 replaced by the mirror</source>
         <translation>%1 已被镜像替换</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="551" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="555" />
         <source>Added %1, the mirror</source>
         <translation>已添加镜像 %1</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="571" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="575" />
         <source>Raise the sliders of the two (or more) shapes the corrective fixes, then press Corrective</source>
         <translation>抬起修正所针对的两个（或更多）形状的滑块，然后按“修正”</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="575" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="579" />
         <source>%1 exists: sculpt it with its drivers on</source>
         <translation>%1 已存在：在其驱动形状开启时雕刻它</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="583" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="587" />
         <source>Add corrective %1</source>
         <translation>添加修正形状 %1</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="585" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="589" />
         <source>%1 turns on with its drivers: sculpt the fix now (they are at 1)</source>
         <translation>%1 随其驱动形状开启：现在雕刻修正（驱动形状为 1）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="594" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="598" />
         <source>Choose (or add) the shape to sculpt</source>
         <translation>选择（或添加）要雕刻的形状</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="644" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="648" />
         <source>Sculpting %1: %2 grabbed, %3 following</source>
         <translation>正在雕刻 %1：抓取 %2 个，跟随 %3 个</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="680" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="684" />
         <source>Sculpt %1</source>
         <translation>雕刻 %1</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="700" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="704" />
         <source>Gains take NAME=NUMBER, not '%1'</source>
         <translation>增益的格式为 名称=数值，而不是 '%1'</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="708" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="712" />
         <source>Cannot use %1: %2</source>
         <translation>无法使用 %1：%2</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="713" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="717" />
         <source>Load take %1</source>
         <translation>加载表演 %1</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="714" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="718" />
         <source>%1: %2 of %3 channels drive shapes, %4 frames over %5 s</source>
         <translation>%1：%3 个通道中有 %2 个驱动形状，%4 帧，共 %5 秒</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="723" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="727" />
         <source>Not matched: %1</source>
         <translation>未匹配：%1</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="728" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="732" />
         <source>Gains naming nothing: %1</source>
         <translation>未对应任何对象的增益：%1</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="732" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="736" />
         <source>Did you mean %1 for %2?</source>
         <translation>%2 是否指 %1？</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/expressions_dock.cpp" line="750" />
+        <location filename="../widgets/docks/expressions_dock.cpp" line="754" />
         <source>Take</source>
         <translation>表演</translation>
     </message>
@@ -2211,32 +2211,32 @@ Stale: a mesh, a landmark, the mask or a pin changed since. Fit again.</source>
 <context>
     <name>mien::widgets::LandmarkTool</name>
     <message>
-        <location filename="../widgets/viewport/landmark_tool.cpp" line="16" />
+        <location filename="../widgets/viewport/landmark_tool.cpp" line="18" />
         <source>Place landmarks</source>
         <translation>放置特征点</translation>
     </message>
     <message>
-        <location filename="../widgets/viewport/landmark_tool.cpp" line="19" />
+        <location filename="../widgets/viewport/landmark_tool.cpp" line="21" />
         <source>Choose a landmark in the Landmarks panel, then click the surface</source>
         <translation>在特征点面板中选择一个特征点，然后点击表面</translation>
     </message>
     <message>
-        <location filename="../widgets/viewport/landmark_tool.cpp" line="20" />
+        <location filename="../widgets/viewport/landmark_tool.cpp" line="22" />
         <source>Click to place %1; drag a marker to move it</source>
         <translation>点击放置 %1；拖动标记可移动它</translation>
     </message>
     <message>
-        <location filename="../widgets/viewport/landmark_tool.cpp" line="31" />
+        <location filename="../widgets/viewport/landmark_tool.cpp" line="33" />
         <source>%1: placed (drag its marker to move it)</source>
         <translation>%1：已放置（拖动标记可移动）</translation>
     </message>
     <message>
-        <location filename="../widgets/viewport/landmark_tool.cpp" line="31" />
+        <location filename="../widgets/viewport/landmark_tool.cpp" line="33" />
         <source>Click to place %1</source>
         <translation>单击放置 %1</translation>
     </message>
     <message>
-        <location filename="../widgets/viewport/landmark_tool.cpp" line="68" />
+        <location filename="../widgets/viewport/landmark_tool.cpp" line="72" />
         <source>Place %1 on the %2</source>
         <translation>在%2上放置 %1</translation>
     </message>
@@ -2302,7 +2302,7 @@ Stale: a mesh, a landmark, the mask or a pin changed since. Fit again.</source>
     </message>
     <message>
         <location filename="../widgets/main_window.cpp" line="112" />
-        <location filename="../widgets/main_window.cpp" line="708" />
+        <location filename="../widgets/main_window.cpp" line="709" />
         <source>Mien</source>
         <translation>Mien</translation>
     </message>
@@ -2483,15 +2483,15 @@ Stale: a mesh, a landmark, the mask or a pin changed since. Fit again.</source>
     </message>
     <message>
         <location filename="../widgets/main_window.cpp" line="319" />
-        <location filename="../widgets/main_window.cpp" line="664" />
-        <location filename="../widgets/main_window.cpp" line="718" />
+        <location filename="../widgets/main_window.cpp" line="665" />
+        <location filename="../widgets/main_window.cpp" line="719" />
         <source>Save project</source>
         <translation>保存项目</translation>
     </message>
     <message>
         <location filename="../widgets/main_window.cpp" line="319" />
-        <location filename="../widgets/main_window.cpp" line="664" />
-        <location filename="../widgets/main_window.cpp" line="718" />
+        <location filename="../widgets/main_window.cpp" line="665" />
+        <location filename="../widgets/main_window.cpp" line="719" />
         <source>Mien projects (*.mien)</source>
         <translation>Mien 项目 (*.mien)</translation>
     </message>
@@ -2762,96 +2762,96 @@ Navigation: Alt+left or middle drag orbits, Alt+middle or Shift+middle pans, the
     </message>
     <message>
         <location filename="../widgets/main_window.cpp" line="627" />
-        <source>Clear starts the new head afresh. Keep holds on to what still names a vertex of the new head (it will mark other places). Either way the fit and the results made from the old head are removed; Undo brings everything back.</source>
-        <translation>清空：新头部从头开始。保留：保留仍指向新头部顶点的内容（它们会标记别的位置）。无论哪种，拟合和由旧头部生成的结果都会被移除；撤销可恢复一切。</translation>
+        <source>Clear starts the new head afresh. Keep moves each of them to the new head's vertex nearest its old place (for a re-topology or re-sculpt of the same head, where it was); what has no vertex near goes. Either way the fit and the results made from the old head are removed; Undo brings everything back.</source>
+        <translation>“清空”让新头部从头开始。“保留”把每一项移到新头部上离其原位置最近的顶点（适用于同一头部在原位置的重新拓扑或重新雕刻）；附近没有顶点的项将被去掉。无论哪种方式，拟合以及由旧头部生成的结果都会被移除；撤销可恢复一切。</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="630" />
+        <location filename="../widgets/main_window.cpp" line="631" />
         <source>Clear</source>
         <translation>清空</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="631" />
+        <location filename="../widgets/main_window.cpp" line="632" />
         <source>Keep</source>
         <translation>保留</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="641" />
+        <location filename="../widgets/main_window.cpp" line="642" />
         <source>Import mesh or scene</source>
         <translation>导入网格或场景</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="642" />
+        <location filename="../widgets/main_window.cpp" line="643" />
         <source>Meshes and scenes</source>
         <translation>网格和场景</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="651" />
+        <location filename="../widgets/main_window.cpp" line="652" />
         <source>Saving</source>
         <translation>正在保存</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="653" />
+        <location filename="../widgets/main_window.cpp" line="654" />
         <source>Saved %1</source>
         <translation>已保存 %1</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="676" />
+        <location filename="../widgets/main_window.cpp" line="677" />
         <source>Nothing to export</source>
         <translation>没有可导出的内容</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="679" />
+        <location filename="../widgets/main_window.cpp" line="680" />
         <source>Export scene</source>
         <translation>导出场景</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="680" />
+        <location filename="../widgets/main_window.cpp" line="681" />
         <source>Scene files</source>
         <translation>场景文件</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="689" />
+        <location filename="../widgets/main_window.cpp" line="690" />
         <source>Nothing to export: the project has no %1</source>
         <translation>没有可导出的内容：项目中没有%1</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="696" />
+        <location filename="../widgets/main_window.cpp" line="697" />
         <source>Exporting</source>
         <translation>正在导出</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="701" />
+        <location filename="../widgets/main_window.cpp" line="702" />
         <source>Exported %1 (%2)</source>
         <translation>已导出 %1（%2）</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="708" />
+        <location filename="../widgets/main_window.cpp" line="709" />
         <source>The project has unsaved changes.</source>
         <translation>项目有未保存的更改。</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="710" />
+        <location filename="../widgets/main_window.cpp" line="711" />
         <source>Save them first, discard them, or go back to the project?</source>
         <translation>先保存、放弃更改，还是返回项目？</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="745" />
+        <location filename="../widgets/main_window.cpp" line="746" />
         <source>Restoring</source>
         <translation>正在恢复</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="747" />
+        <location filename="../widgets/main_window.cpp" line="748" />
         <source>Restored the unsaved work</source>
         <translation>已恢复未保存的工作</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="750" />
+        <location filename="../widgets/main_window.cpp" line="751" />
         <source>Restore unsaved work</source>
         <translation>恢复未保存的工作</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="751" />
+        <location filename="../widgets/main_window.cpp" line="752" />
         <source>restored work</source>
         <translation>已恢复的工作</translation>
     </message>

@@ -624,9 +624,10 @@ std::optional<Belongings> MainWindow::askBelongings(const ImportSettings& settin
                       .arg(roleLabel(settings.role), items.join(QStringLiteral(", "))),
                   QMessageBox::NoButton, this);
   box.setInformativeText(
-      tr("Clear starts the new head afresh. Keep holds on to what still names a vertex of the new head "
-         "(it will mark other places). Either way the fit and the results made from the old head are "
-         "removed; Undo brings everything back."));
+      tr("Clear starts the new head afresh. Keep moves each of them to the new head's vertex nearest its old "
+         "place (for a re-topology or re-sculpt of the same head, where it was); what has no vertex near "
+         "goes. Either way the fit and the results made from the old head are removed; Undo brings "
+         "everything back."));
   QPushButton* clear = box.addButton(tr("Clear"), QMessageBox::AcceptRole);
   QPushButton* keep = box.addButton(tr("Keep"), QMessageBox::ActionRole);
   box.addButton(QMessageBox::Cancel);

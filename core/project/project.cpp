@@ -1,6 +1,12 @@
 #include "core/project/project.h"
 
+#include "core/base/errors.h"
+#include "core/io/detail_io.h"
+#include "core/io/tears_io.h"
+#include "core/spatial/point_index.h"
+
 #include <algorithm>
+#include <optional>
 
 namespace mien {
 
@@ -131,14 +137,93 @@ ReplaceOutcome replaceMesh(const Project& project, SourceMesh mesh, Belongings m
     if (role == "template" || role == "target") p.fitPins.clear();
     return out;
   }
-  // Keep: what names a vertex the new mesh lacks goes; landmarks given by position stay.
-  if (auto it = p.landmarks.find(role); it != p.landmarks.end())
-    out.dropped += static_cast<int>(
-        std::erase_if(it->second.landmarks, [&](const Landmark& l) { return l.vertex >= 0 && !inRange(l.vertex, n); }));
+  // Keep: each belonging moves to the new head's vertex nearest its old place, or goes when none is
+  // within reach; landmarks given by position stay as they are.
+  const MatrixX3d& before = old->scene && !old->scene->meshes.empty() ? old->scene->meshes[0].positions : MatrixX3d();
+  const MeshPart* after = n > 0 ? &now->scene->meshes[0] : nullptr;
+  std::optional<PointIndex> index;
+  if (after) index.emplace(after->positions);
+  const double reach =
+      after ? kKeepReach * (after->positions.colwise().maxCoeff() - after->positions.colwise().minCoeff()).norm() : 0.0;
+  const auto moved = [&](int v) {
+    if (!index || !inRange(v, static_cast<int>(before.rows()))) return -1;
+    double d = 0.0;
+    const int w = index->nearest(before.row(v).transpose(), &d);
+    return d <= reach ? w : -1;
+  };
+  const auto movedAll = [&](std::vector<int>& vertices) {
+    std::vector<int> kept;
+    for (int v : vertices)
+      if (const int w = moved(v); w >= 0)
+        kept.push_back(w);
+      else
+        ++out.dropped;
+    std::sort(kept.begin(), kept.end());  // two old vertices may share the nearest new one
+    kept.erase(std::unique(kept.begin(), kept.end()), kept.end());
+    vertices = std::move(kept);
+  };
+  if (auto it = p.landmarks.find(role); it != p.landmarks.end()) {
+    std::vector<Landmark> kept;
+    for (Landmark l : it->second.landmarks) {
+      if (l.vertex >= 0) {
+        l.vertex = moved(l.vertex);
+        if (l.vertex < 0) {
+          ++out.dropped;
+          continue;
+        }
+        l.position = after->positions.row(l.vertex).transpose();
+      }
+      kept.push_back(std::move(l));
+    }
+    it->second.landmarks = std::move(kept);
+  }
   if (role == "template") {
-    out.dropped += static_cast<int>(std::erase_if(p.maskExclude, [&](int v) { return !inRange(v, n); }));
-    out.dropped += static_cast<int>(std::erase_if(p.maskInclude, [&](int v) { return !inRange(v, n); }));
-    out.dropped += static_cast<int>(std::erase_if(p.fitPins, [&](const FitPin& f) { return !inRange(f.vertex, n); }));
+    movedAll(p.maskExclude);
+    movedAll(p.maskInclude);
+  }
+  if (role == "template" || role == "target") {
+    for (FitPin& f : p.fitPins) f.vertex = moved(f.vertex);
+    out.dropped += static_cast<int>(std::erase_if(p.fitPins, [](const FitPin& f) { return f.vertex < 0; }));
+  }
+  if (role == "template" && old->scene && !old->scene->meshes.empty()) {
+    const MeshPart& oldSkin = old->scene->meshes[0];
+    if (auto it = p.options.find(kDetailRegionsOption); it != p.options.end()) {
+      try {
+        std::vector<DetailRegion> regions = parseDetailRegions(it->second, "detail regions", oldSkin);
+        for (DetailRegion& r : regions) movedAll(r.region.vertices);  // each vertex without a counterpart counts
+        std::erase_if(regions, [](const DetailRegion& r) { return r.region.vertices.empty(); });
+        if (regions.empty())
+          p.options.erase(it);
+        else
+          it->second = detailRegionsJson(regions);
+      } catch (const Error&) {  // regions that did not fit the old head either: nothing to move
+        p.options.erase(it);
+        ++out.dropped;
+      }
+    }
+    if (auto it = p.options.find(kTearsOption); it != p.options.end()) {
+      try {
+        std::vector<TearSpec> tears = parseTearSpecs(it->second, "tears", oldSkin);
+        std::vector<TearSpec> kept;
+        for (TearSpec& t : tears) {
+          t.start = moved(t.start);
+          if (t.start < 0) {  // a tear without its start goes whole
+            ++out.dropped;
+            continue;
+          }
+          if (!t.painted.empty()) movedAll(t.painted);
+          kept.push_back(std::move(t));
+        }
+        tears = std::move(kept);
+        if (tears.empty())
+          p.options.erase(it);
+        else
+          it->second = tearSpecsJson(tears);
+      } catch (const Error&) {
+        p.options.erase(it);
+        ++out.dropped;
+      }
+    }
   }
   return out;
 }

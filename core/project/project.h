@@ -119,14 +119,19 @@ struct HeadBelongings {
 [[nodiscard]] bool sameNeutral(const std::shared_ptr<const Scene>& a, const std::shared_ptr<const Scene>& b);
 
 /// What happens to a head's belongings when its mesh is replaced by one numbered differently.
+/// How near the new head a kept belonging's old place must lie, as a share of its diagonal.
+inline constexpr double kKeepReach = 0.02;
 enum class Belongings {
-  Keep,  ///< kept where they still fit: landmarks, mask edits and pins on vertices the new mesh has
+  /// Moved to the new head: each landmark, mask edit, pin, detail region vertex and tear goes to the new
+  /// head's vertex nearest its old place (a re-topology or re-sculpt of the head where it was); one with
+  /// no vertex within kKeepReach of the new head's diagonal goes.
+  Keep,
   Clear  ///< every belonging removed
 };
 
 struct ReplaceOutcome {
   Project project;
-  int dropped = 0;                   ///< (Keep) landmarks, mask edits and pins dropped for vertices the new mesh lacks
+  int dropped = 0;  ///< (Keep) landmarks, mask edits, pins, region vertices and tears with no counterpart on the new head
   std::vector<std::string> removed;  ///< results made from the old head and removed ("fit", "rig", "result", ...)
 };
 

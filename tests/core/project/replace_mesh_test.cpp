@@ -1,7 +1,11 @@
 // Replacing a role's mesh: what belonged to the old head is kept when the vertices match, cleared or
 // kept where it fits otherwise, and what was computed from the old head goes.
 #include "core/project/project.h"
+
+#include "core/io/detail_io.h"
+#include "core/io/tears_io.h"
 #include "core/sample/sample_head.h"
+#include "core/spatial/point_index.h"
 
 #include <gtest/gtest.h>
 
@@ -73,24 +77,68 @@ TEST(ReplaceMesh, ANewHeadWithOtherVerticesClearsTheOldHeadsBelongings) {
   EXPECT_TRUE(belongingsOf(q, "template").empty());
 }
 
-TEST(ReplaceMesh, KeepDropsOnlyWhatNamesVerticesTheNewHeadLacks) {
-  const Project p = busy();
-  const ReplaceOutcome o = replaceMesh(p, {"template", "ict.obj", false, head(2000)}, Belongings::Keep);
+// Keep on a re-topology of the same head (the sample at 3,000 vertices for 4,000): each landmark,
+// mask edit, pin, region vertex and tear goes to the new head's vertex nearest its old place.
+TEST(ReplaceMesh, KeepMovesEachBelongingToTheNearestVertexOfTheNewHead) {
+  Project p = busy();
+  const MeshPart oldSkin = p.find("template")->scene->meshes[0];
+  ASSERT_GT(oldSkin.vertexCount(), 3950);
+  p.fitPins[1].vertex = 3950;  // on the old head (busy()'s 3990 lies past its 3,989 vertices)
+  DetailRegion region;
+  region.region = {"patch", {100, 101, 102, 3900}};
+  p.options[kDetailRegionsOption] = detailRegionsJson({region});
+  TearSpec tear;
+  tear.start = 3900;
+  tear.painted = {3900, 3901, 3902};
+  p.options[kTearsOption] = tearSpecsJson({tear});
+  const auto retopo = head(3000);
+  const MeshPart& now = retopo->meshes[0];
+  const PointIndex index(now.positions);
+  const auto nearest = [&](int v) { return index.nearest(Vec3(oldSkin.positions.row(v).transpose())); };
+  const auto nearestAll = [&](std::vector<int> vs) {
+    for (int& v : vs) v = nearest(v);
+    std::sort(vs.begin(), vs.end());
+    vs.erase(std::unique(vs.begin(), vs.end()), vs.end());
+    return vs;
+  };
+
+  const ReplaceOutcome o = replaceMesh(p, {"template", "retopo.glb", false, retopo}, Belongings::Keep);
   const Project& q = o.project;
-  const int n = q.find("template")->scene->meshes[0].vertexCount();
-  ASSERT_LT(n, 3900);
-  // nose_tip (3900), one mask edit (3950) and one pin (3990) are past the new head's vertices.
-  EXPECT_EQ(o.dropped, 3);
-  ASSERT_EQ(q.landmarks.at("template").landmarks.size(), 2u);
-  EXPECT_EQ(q.landmarks.at("template").landmarks[0].name, "chin");
-  EXPECT_EQ(q.landmarks.at("template").landmarks[1].name, "custom");  // by position
-  EXPECT_EQ(q.maskExclude, std::vector<int>{3});
-  EXPECT_EQ(q.maskInclude, std::vector<int>{13});
-  ASSERT_EQ(q.fitPins.size(), 1u);
-  EXPECT_EQ(q.fitPins[0].vertex, 7);
-  EXPECT_EQ(q.options.count(kDetailRegionsOption), 1u);
+  EXPECT_EQ(o.dropped, 0);
+  const auto& marks = q.landmarks.at("template").landmarks;
+  ASSERT_EQ(marks.size(), 3u);
+  EXPECT_EQ(marks[0].name, "nose_tip");
+  EXPECT_EQ(marks[0].vertex, nearest(3900));
+  EXPECT_TRUE(marks[0].position.isApprox(now.positions.row(marks[0].vertex).transpose()));
+  EXPECT_EQ(marks[1].vertex, nearest(10));
+  EXPECT_EQ(marks[2].vertex, -1);  // by position: as it was
+  EXPECT_EQ(marks[2].position, Vec3(1, 2, 3));
+  EXPECT_EQ(q.maskExclude, nearestAll({3, 3950}));
+  EXPECT_EQ(q.maskInclude, nearestAll({13}));
+  ASSERT_EQ(q.fitPins.size(), 2u);
+  EXPECT_EQ(q.fitPins[0].vertex, nearest(7));
+  EXPECT_EQ(q.fitPins[0].position, p.fitPins[0].position);  // a point of the target: unchanged
+  EXPECT_EQ(q.fitPins[1].vertex, nearest(3950));
+  const auto regions = parseDetailRegions(q.options.at(kDetailRegionsOption), "kept", now);
+  ASSERT_EQ(regions.size(), 1u);
+  EXPECT_EQ(regions[0].region.vertices, nearestAll({100, 101, 102, 3900}));
+  const auto tears = parseTearSpecs(q.options.at(kTearsOption), "kept", now);
+  ASSERT_EQ(tears.size(), 1u);
+  EXPECT_EQ(tears[0].start, nearest(3900));
+  EXPECT_EQ(tears[0].painted, nearestAll({3900, 3901, 3902}));
   EXPECT_FALSE(q.fit.result);
   EXPECT_FALSE(hasMesh(q, "rig"));
+
+  // A head somewhere else (another character, not moved onto this one): nothing given by vertex
+  // has a counterpart within reach, so it all goes; a landmark given by position stays.
+  auto elsewhere = std::make_shared<Scene>(*retopo);
+  elsewhere->meshes[0].positions.rowwise() += Eigen::RowVector3d(500.0, 0.0, 0.0);
+  const ReplaceOutcome far = replaceMesh(p, {"template", "other.glb", false, elsewhere}, Belongings::Keep);
+  EXPECT_EQ(far.project.landmarks.at("template").landmarks.size(), 1u);
+  EXPECT_TRUE(far.project.maskExclude.empty() && far.project.maskInclude.empty() && far.project.fitPins.empty());
+  EXPECT_EQ(far.project.options.count(kDetailRegionsOption), 0u);
+  EXPECT_EQ(far.project.options.count(kTearsOption), 0u);
+  EXPECT_EQ(far.dropped, 2 + 3 + 2 + 4 + 1);  // landmarks, mask edits, pins, the region's vertices, the tear
 }
 
 TEST(ReplaceMesh, TheSameVerticesKeepEverythingButWhatWasComputed) {
