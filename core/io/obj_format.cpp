@@ -8,10 +8,13 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <map>
 #include <sstream>
+#include <string>
+#include <utility>
 
 namespace mien::detail {
 
@@ -29,13 +32,28 @@ struct Cursor {
   }
 };
 
+// A number as written; one too small for a normal double (a denormal, or below even that: 1e-400) is
+// read as its nearest value, one too large as infinity (the caller refuses non-finite numbers).
 bool parseDouble(Cursor& c, double& out) {
   c.skipSpace();
   if (c.p < c.end && *c.p == '+') ++c.p;  // from_chars refuses a leading '+'
   const auto r = std::from_chars(c.p, c.end, out);
+  if (r.ec == std::errc::result_out_of_range) {
+    const std::string text(c.p, r.ptr);
+    out = std::strtod(text.c_str(), nullptr);  // the nearest double: 0, a denormal or +-HUGE_VAL
+    c.p = r.ptr;
+    return true;
+  }
   if (r.ec != std::errc()) return false;
   c.p = r.ptr;
   return true;
+}
+
+// Where a line ends when its last character (before spaces and a CR) is a backslash, which continues
+// it on the next line; null when it does not.
+const char* continuation(const char* begin, const char* end) {
+  while (end > begin && (end[-1] == '\r' || end[-1] == ' ' || end[-1] == '\t')) --end;
+  return end > begin && end[-1] == '\\' ? end - 1 : nullptr;
 }
 
 bool parseInt(Cursor& c, long& out) {
@@ -70,15 +88,34 @@ ImportResult readObj(const std::string& path, std::string_view bytes, const Impo
   int ignored = 0;
   const char* p = bytes.data();
   const char* end = p + bytes.size();
+  if (bytes.size() >= 3 && std::memcmp(p, "\xEF\xBB\xBF", 3) == 0) p += 3;  // a UTF-8 byte-order mark
   auto bad = [&](const std::string& what) { throw IoError(path, "line " + std::to_string(lineNo) + ": " + what); };
-  while (p < end) {
-    const char* lineEnd = static_cast<const char*>(std::memchr(p, '\n', static_cast<size_t>(end - p)));
-    if (!lineEnd) lineEnd = end;
+  std::string joined;  // a line continued over several (a backslash at the end of each but the last)
+  const auto nextLine = [&](const char*& from) {
+    const char* e = static_cast<const char*>(std::memchr(from, '\n', static_cast<size_t>(end - from)));
+    if (!e) e = end;
+    const char* b = from;
+    from = e < end ? e + 1 : end;
     ++lineNo;
+    return std::pair{b, e};
+  };
+  while (p < end) {
+    auto [lineBegin, lineEnd] = nextLine(p);
     if ((lineNo & 0xffff) == 0)
       checkpoint(progress, static_cast<double>(p - bytes.data()) / static_cast<double>(bytes.size()), "parsing OBJ");
-    Cursor c{p, lineEnd};
-    p = lineEnd + 1;
+    if (const char* cut = continuation(lineBegin, lineEnd)) {
+      joined.assign(lineBegin, cut);
+      while (p < end) {
+        const auto [b, e] = nextLine(p);
+        joined += ' ';
+        const char* more = continuation(b, e);
+        joined.append(b, more ? more : e);
+        if (!more) break;
+      }
+      lineBegin = joined.data();
+      lineEnd = joined.data() + joined.size();
+    }
+    Cursor c{lineBegin, lineEnd};
     c.skipSpace();
     if (c.p >= c.end || *c.p == '#') continue;
     const char* kw = c.p;
@@ -87,6 +124,7 @@ ImportResult readObj(const std::string& path, std::string_view bytes, const Impo
     if (key == "v") {
       double x = 0, y = 0, z = 0;
       if (!parseDouble(c, x) || !parseDouble(c, y) || !parseDouble(c, z)) bad("vertex needs three numbers");
+      if (!std::isfinite(x) || !std::isfinite(y) || !std::isfinite(z)) bad("vertex coordinate is not a finite number");
       pos.insert(pos.end(), {x, y, z});
       if (pos.size() / 3 > static_cast<size_t>(options.maxVertices))
         throw IoError(path, "more than the limit of " + std::to_string(options.maxVertices) + " vertices");
@@ -94,10 +132,12 @@ ImportResult readObj(const std::string& path, std::string_view bytes, const Impo
       double u = 0, v = 0;
       if (!parseDouble(c, u)) bad("texture coordinate needs a number");
       parseDouble(c, v);
+      if (!std::isfinite(u) || !std::isfinite(v)) bad("texture coordinate is not a finite number");
       uv.insert(uv.end(), {u, v});
     } else if (key == "vn") {
       double x = 0, y = 0, z = 0;
       if (!parseDouble(c, x) || !parseDouble(c, y) || !parseDouble(c, z)) bad("normal needs three numbers");
+      if (!std::isfinite(x) || !std::isfinite(y) || !std::isfinite(z)) bad("normal is not a finite number");
       nrm.insert(nrm.end(), {x, y, z});
     } else if (key == "f") {
       face.clear();

@@ -81,3 +81,48 @@ TEST(ObjFormat, WarnsAboutWhatItCannotHold) {
 }
 
 }  // namespace mien
+
+namespace mien {
+
+// Valid OBJ the way other tools write it: a UTF-8 byte-order mark, lines continued with a backslash,
+// numbers too small for a normal double (denormals, and below) read as their nearest value.
+TEST(ObjFormat, ByteOrderMarkContinuationsAndDenormalsAreRead) {
+  test::TempDir dir;
+  const std::string p = dir.file("unusual.obj");
+  test::writeText(p,
+                  "\xEF\xBB\xBFv 0 0 0\r\nv 1 0 \\\n 0\nv 0 1 4.9e-324\nv 1 1 1e-400\n"
+                  "f 1 2 \\\r\n  3 \\\n 4\n");
+  const ImportResult r = importScene(p);
+  const MeshPart& m = r.scene.meshes.at(0);
+  ASSERT_EQ(m.vertexCount(), 4);  // the first vertex is not lost to the mark
+  EXPECT_EQ(m.positions.row(1), Eigen::RowVector3d(1, 0, 0));
+  EXPECT_GT(m.positions(2, 2), 0.0);  // the smallest denormal, as written
+  EXPECT_LT(m.positions(2, 2), 1e-300);
+  EXPECT_EQ(m.positions(3, 2), 0.0);
+  ASSERT_EQ(m.faces.size(), 1);
+  EXPECT_EQ(m.faces.faceSize(0), 4);  // one face over three lines
+  EXPECT_EQ(m.faces.face(0)[3], 3);
+}
+
+// A number past the range of a double, or NaN anywhere (positions, texture coordinates, normals), is
+// refused with its line.
+TEST(ObjFormat, NumbersThatAreNotFiniteNameTheirLine) {
+  test::TempDir dir;
+  const std::string p = dir.file("inf.obj");
+  const std::pair<const char*, const char*> cases[] = {
+      {"v 0 0 0\nv 1e400 0 0\nv 0 1 0\nf 1 2 3\n", "line 2: vertex coordinate is not a finite number"},
+      {"v 0 0 0\nv 1 0 0\nv 0 1 0\nvt nan 0\nf 1/1 2/1 3/1\n", "line 4: texture coordinate is not a finite number"},
+      {"v 0 0 0\nv 1 0 0\nv 0 1 0\nvn 0 -inf 0\nf 1//1 2//1 3//1\n", "line 4: normal is not a finite number"},
+  };
+  for (const auto& [text, message] : cases) {
+    test::writeText(p, text);
+    try {
+      (void)importScene(p);
+      ADD_FAILURE() << "accepted: " << text;
+    } catch (const IoError& e) {
+      EXPECT_NE(std::string(e.what()).find(message), std::string::npos) << e.what();
+    }
+  }
+}
+
+}  // namespace mien
