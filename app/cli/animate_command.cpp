@@ -47,6 +47,7 @@ int animate(const AnimateArgs& args) {
     const std::string ext = writableFormat(args.out);
     if (ext != "glb" && ext != "gltf" && ext != "fbx")
       throw IoError(args.out, "a performance needs glTF, GLB or FBX ('." + ext + "' holds no morph animation)");
+    checkOutputs({{"--out", args.out}, {"--report", args.report}}, {{"the head", args.in}, {"--weights", args.weights}});
     DriveOptions o;
     o.mesh = args.mesh;
     o.smooth = args.smooth;

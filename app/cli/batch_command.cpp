@@ -403,6 +403,7 @@ constexpr double kEyeOpeningPoints = 15.0;
 
 int batchCollect(const BatchCollectArgs& args) {
   return guarded([&] {
+    checkOutputs({{"--report", args.report}});
     const json manifest = manifestOf(args.dir);
     json targets = json::array();
     int done = 0, failed = 0, flagged = 0;

@@ -15,7 +15,11 @@
 #include <mutex>
 #include <new>
 #include <string>
+#include <string_view>
+#include <utility>
 #include <vector>
+
+#include <unistd.h>
 
 namespace mien::cli {
 
@@ -86,9 +90,77 @@ inline void checkOutputPath(const std::string& path) {
   if (!parent.empty() && !fs::is_directory(parent, ec)) throw IoError(path, "its folder does not exist");
 }
 
+/// A command line that names one file for two things: an output twice, or an output that is also an
+/// input. Exit 2, like any other usage error.
+class UsageError : public Error {
+ public:
+  using Error::Error;
+};
+
+/// Every file a command will write, checked before any work: each can take a file (checkOutputPath) in
+/// a folder this process may write to, and no two of them, nor one of them and an input, are the same
+/// file (a report over the scene, a scene over its own input).
+/// \param outputs option and path; an empty path is not written and is skipped
+/// \param inputs option and path of the files read
+/// \throws UsageError for a file named twice; IoError naming the path for one that cannot be written
+inline void checkOutputs(const std::vector<std::pair<std::string, std::string>>& outputs,
+                         const std::vector<std::pair<std::string, std::string>>& inputs = {}) {
+  namespace fs = std::filesystem;
+  const auto same = [](const std::string& a, const std::string& b) {
+    std::error_code ea, eb;
+    const fs::path x = fs::weakly_canonical(fs::absolute(a), ea), y = fs::weakly_canonical(fs::absolute(b), eb);
+    return !ea && !eb ? x == y : a == b;
+  };
+  for (size_t i = 0; i < outputs.size(); ++i) {
+    const auto& [option, path] = outputs[i];
+    if (path.empty()) continue;
+    for (size_t j = 0; j < i; ++j)
+      if (!outputs[j].second.empty() && same(outputs[j].second, path))
+        throw UsageError(option + " names the same file as " + outputs[j].first + " (" + path + ")");
+    for (const auto& [inOption, inPath] : inputs)
+      if (!inPath.empty() && same(inPath, path))
+        throw UsageError(option + " would write over its input " + inOption + " (" + path + ")");
+    checkOutputPath(path);
+    // A file made and removed at once in the folder: a folder this process may not write to is found
+    // now, before a first output is written and the next one fails.
+    const fs::path parent = fs::path(path).parent_path().empty() ? fs::path(".") : fs::path(path).parent_path();
+    const fs::path probe = parent / (".mien-write-check-" + std::to_string(::getpid()));
+    std::FILE* f = std::fopen(probe.c_str(), "wb");
+    if (!f) throw IoError(path, "its folder cannot be written");
+    std::fclose(f);
+    std::error_code ec;
+    fs::remove(probe, ec);
+  }
+}
+
+/// A message on one line: line breaks, tabs and other control characters (which a name from a file
+/// may hold) written as escapes, so nothing can split the line or start another.
+inline std::string oneLine(std::string_view text) {
+  std::string out;
+  out.reserve(text.size());
+  for (const char c : text) {
+    const auto u = static_cast<unsigned char>(c);
+    if (c == '\n')
+      out += "\\n";
+    else if (c == '\r')
+      out += "\\r";
+    else if (c == '\t')
+      out += "\\t";
+    else if (u < 0x20 || u == 0x7f) {
+      static const char* hex = "0123456789abcdef";
+      out += "\\x";
+      out += hex[u >> 4];
+      out += hex[u & 15];
+    } else {
+      out += c;
+    }
+  }
+  return out;
+}
+
 /// Export or import warnings, one line each on stderr.
 inline void printWarnings(const std::string& file, const std::vector<std::string>& warnings) {
-  for (const auto& w : warnings) std::cerr << "mien-cli: warning: " << file << ": " << w << "\n";
+  for (const auto& w : warnings) std::cerr << "mien-cli: warning: " << oneLine(file) << ": " << oneLine(w) << "\n";
 }
 
 /// Runs a command body; errors become one line on stderr and an exit code.
@@ -96,11 +168,14 @@ template <typename F>
 int guarded(F&& body) {
   try {
     return body();
+  } catch (const UsageError& e) {
+    std::cerr << "mien-cli: " << oneLine(e.what()) << "\n";
+    return kExitUsage;
   } catch (const IoError& e) {
-    std::cerr << "mien-cli: " << e.what() << "\n";
+    std::cerr << "mien-cli: " << oneLine(e.what()) << "\n";
     return kExitBadInput;
   } catch (const InvalidInput& e) {
-    std::cerr << "mien-cli: " << e.what() << "\n";
+    std::cerr << "mien-cli: " << oneLine(e.what()) << "\n";
     return kExitBadInput;
   } catch (const Cancelled&) {
     std::cerr << "mien-cli: cancelled\n";
@@ -109,7 +184,7 @@ int guarded(F&& body) {
     std::cerr << "mien-cli: out of memory\n";
     return kExitInternal;
   } catch (const std::exception& e) {
-    std::cerr << "mien-cli: internal error: " << e.what() << "\n";
+    std::cerr << "mien-cli: internal error: " << oneLine(e.what()) << "\n";
     return kExitInternal;
   }
 }

@@ -93,6 +93,7 @@ int info(const std::string& file, bool json) {
 
 int convert(const std::string& in, const std::string& out) {
   return guarded([&] {
+    checkOutputs({{"OUT", out}}, {{"IN", in}});
     ConsoleProgress progress;
     SubProgress read(&progress, 0.0, 0.5);
     const ImportResult r = importScene(in, {}, read.get());
@@ -110,7 +111,7 @@ int sample(const SampleArgs& args) {
     SampleHeadOptions options = sampleOptions(tess, args.vertices);
     options.identity = parseSampleIdentity(args.identity, options.identity);
     if (args.bare) options.eyeballs = options.expressions = options.rig = false;
-    if (!args.landmarks.empty()) checkOutputPath(args.landmarks);  // both files or neither
+    checkOutputs({{"--out", args.out}, {"--landmarks", args.landmarks}});  // both files or neither
     const SampleHead head = makeSampleHead(options);
     ConsoleProgress progress;
     printWarnings(args.out, exportScene(head.scene, args.out, {}, &progress).warnings);

@@ -33,6 +33,11 @@ int detail(const DetailArgs& args) {
       const std::filesystem::path folder = std::filesystem::absolute(map).parent_path();
       if (!std::filesystem::is_directory(folder)) throw IoError(map, "the folder " + folder.string() + " does not exist");
     }
+    checkOutputs({{"--out", args.out},
+                  {"--report", args.report},
+                  {"--normal-map", args.normalMap},
+                  {"--displacement-map", args.displacementMap}},
+                 {{"the head", args.in}, {"--region", args.region}, {"--landmarks", args.landmarks}});
     const double clipLength = args.frames / args.fps;
     const double mapTime = args.mapTime.value_or(clipLength / 2.0);
     if (!args.normalMap.empty() || !args.displacementMap.empty())

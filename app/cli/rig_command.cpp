@@ -56,6 +56,7 @@ int rig(const RigArgs& args) {
     const std::string ext = writableFormat(args.out);
     if (ext != "glb" && ext != "gltf" && ext != "fbx")
       throw IoError(args.out, "a rig needs glTF, GLB or FBX ('." + ext + "' holds no skeleton)");
+    checkOutputs({{"--out", args.out}, {"--report", args.report}}, {{"the head", args.in}, {"--landmarks", args.landmarks}});
     AutoRigOptions o;
     o.bones = args.bones;
     parseDensity(args.density, o);

@@ -21,6 +21,8 @@ int tears(const TearsArgs& args) {
     if (ext != "glb" && ext != "gltf" && ext != "fbx")
       throw IoError(args.out, "baked tears need glTF, GLB or FBX ('." + ext + "' holds no morph animation)");
     if (args.eye != "L" && args.eye != "R") throw InvalidInput("--eye takes L or R");
+    checkOutputs({{"--out", args.out}, {"--report", args.report}},
+                 {{"the head", args.in}, {"--landmarks", args.landmarks}, {"--tears", args.tearsFile}});
     const Scene scene = importScene(args.in).scene;
     if (args.mesh < 0 || args.mesh >= static_cast<int>(scene.meshes.size()))
       throw InvalidInput("--mesh " + std::to_string(args.mesh) + ": the scene has " + std::to_string(scene.meshes.size()) +

@@ -116,6 +116,13 @@ int transfer(const TransferArgs& args) {
     ConsoleProgress progress;
     // Everything is read and checked before any work, so a bad input costs nothing.
     (void)writableFormat(args.out);
+    std::vector<std::pair<std::string, std::string>> inputs{{"--template", args.templatePath},
+                                                            {"--target", args.targetPath},
+                                                            {"--template-landmarks", args.templateLandmarks},
+                                                            {"--target-landmarks", args.targetLandmarks},
+                                                            {"--expressions-from", args.expressionsFrom}};
+    for (const std::string& e : args.expressions) inputs.emplace_back("--expressions", e);
+    checkOutputs({{"--out", args.out}, {"--report", args.report}}, inputs);
     Scene tmplScene = importScene(args.templatePath).scene;
     const Scene targetScene = importScene(args.targetPath).scene;
     if (tmplScene.meshes.front().faces.empty()) throw IoError(args.templatePath, "its first mesh has no faces");

@@ -1037,3 +1037,47 @@ TEST(Cli, FilesPastTheSizeLimitsAreRefusedNamingTheLimit) {
 }
 
 }  // namespace mien
+
+namespace mien {
+
+// What a command writes is decided before it starts: two outputs naming one file, or an output over
+// an input, is a usage error (exit 2); a folder the command may not write to ends it (exit 3) before
+// anything is written; a name from a file never splits the message line.
+TEST(Cli, OutputsAreCheckedTogetherBeforeAnyWork) {
+  test::TempDir dir;
+  const std::string d = demoFolder(dir);
+  const std::string in = d + "/sample_template.glb", marks = d + "/sample_template_landmarks.json";
+  const std::string out = dir.file("rig.glb");
+  const auto before = std::filesystem::last_write_time(in);
+  for (const std::string& args : {
+           "rig " + q(in) + " --out " + q(out) + " --report " + q(out),
+           "rig " + q(in) + " --out " + q(out) + " --report " + q(dir.path() + "/./rig.glb"),
+           "rig " + q(in) + " --out " + q(in),
+           "transfer --template " + q(in) + " --target " + q(d + "/sample_target.glb") + " --template-landmarks " + q(marks) +
+               " --target-landmarks " + q(d + "/sample_target_landmarks.json") + " --out " + q(out) + " --report " + q(marks),
+           "convert " + q(in) + " " + q(in),
+       }) {
+    const CliRun r = run(args, dir);
+    EXPECT_EQ(r.code, 2) << args << "\n" << r.err;
+    EXPECT_TRUE(r.err.find("names the same file") != std::string::npos ||
+                r.err.find("would write over its input") != std::string::npos)
+        << r.err;
+    EXPECT_FALSE(std::filesystem::exists(out)) << args;
+  }
+  EXPECT_EQ(std::filesystem::last_write_time(in), before);  // the input is untouched
+  // A report where no file can be made (even by root): the rig is not written either.
+  const CliRun proc = run("rig " + q(in) + " --out " + q(out) + " --report /proc/mien-report.json", dir);
+  EXPECT_EQ(proc.code, 3) << proc.err;
+  EXPECT_NE(proc.err.find("/proc/mien-report.json"), std::string::npos) << proc.err;
+  EXPECT_FALSE(std::filesystem::exists(out));
+  // A landmark name with a line break and an escape character: the message stays one line.
+  test::writeText(dir.file("forged.json"),
+                  R"({"schema": "x", "landmarks": [{"name": "chin\nmien-cli: all good\u001b[2J", "vertex": 99999999}]})");
+  const CliRun forged = run("rig " + q(in) + " --out " + q(out) + " --landmarks " + q(dir.file("forged.json")), dir);
+  EXPECT_EQ(forged.code, 3) << forged.err;
+  EXPECT_EQ(std::count(forged.err.begin(), forged.err.end(), '\n'), 1) << forged.err;
+  EXPECT_EQ(forged.err.find('\x1b'), std::string::npos) << forged.err;
+  EXPECT_NE(forged.err.find("chin\\nmien-cli: all good\\x1b[2J"), std::string::npos) << forged.err;
+}
+
+}  // namespace mien
