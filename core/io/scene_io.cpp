@@ -9,6 +9,8 @@
 #include <cctype>
 #include <cmath>
 #include <filesystem>
+#include <limits>
+#include <sstream>
 
 namespace mien {
 
@@ -34,6 +36,82 @@ MatrixX3d smoothNormals(const MatrixX3d& V, const PolygonList& F) { return verte
 }  // namespace detail
 
 namespace {
+
+// The first number of the scene that a file cannot hold: every value written (as 32-bit floats by
+// glTF and FBX) must be finite and within float range, and a joint's bind must be invertible.
+// Empty when every one can be written.
+std::string unwritableNumber(const Scene& scene) {
+  constexpr double kMax = std::numeric_limits<float>::max();
+  const auto bad = [](double v) { return !std::isfinite(v) || std::abs(v) > kMax; };
+  const auto show = [](double v) {
+    std::ostringstream o;
+    o << v;
+    return o.str();
+  };
+  const auto firstBad = [&](const auto& matrix, const std::string& what, const char* row) -> std::string {
+    for (Eigen::Index r = 0; r < matrix.rows(); ++r)
+      for (Eigen::Index c = 0; c < matrix.cols(); ++c)
+        if (bad(static_cast<double>(matrix(r, c))))
+          return what + ", " + row + " " + std::to_string(r) + ": " + show(static_cast<double>(matrix(r, c))) +
+                 " is not a finite 32-bit number";
+    return {};
+  };
+  const auto firstBadList = [&](const auto& values, const std::string& what, const char* item) -> std::string {
+    for (size_t k = 0; k < values.size(); ++k)
+      if (bad(static_cast<double>(values[k])))
+        return what + ", " + item + " " + std::to_string(k) + ": " + show(static_cast<double>(values[k])) +
+               " is not a finite 32-bit number";
+    return {};
+  };
+  for (const MeshPart& m : scene.meshes) {
+    const std::string mesh = "mesh '" + m.name + "'";
+    for (const std::string& p :
+         {firstBad(m.positions, mesh + " positions", "vertex"), firstBad(m.cornerUVs, mesh + " UVs", "corner"),
+          firstBad(m.cornerNormals, mesh + " normals", "corner"), firstBadList(m.skin.weights, mesh + " skin weights", "weight")})
+      if (!p.empty()) return p;
+    for (const MorphTarget& t : m.morphTargets)
+      if (std::string p = firstBad(t.deltas, mesh + " morph target '" + t.name + "'", "vertex"); !p.empty()) return p;
+    const Material& mat = m.material;
+    for (double v : {mat.baseColor[0], mat.baseColor[1], mat.baseColor[2], mat.baseColor[3], mat.metallic, mat.roughness,
+                     mat.transmission, mat.ior})
+      if (bad(v)) return mesh + " material '" + mat.name + "': " + show(v) + " is not a finite 32-bit number";
+  }
+  for (const Joint& j : scene.skeleton.joints) {
+    const std::string joint = "joint '" + j.name + "'";
+    for (double v : {j.translation.x(), j.translation.y(), j.translation.z(), j.rotation.w(), j.rotation.x(), j.rotation.y(),
+                     j.rotation.z(), j.scale.x(), j.scale.y(), j.scale.z()})
+      if (bad(v)) return joint + " bind: " + show(v) + " is not a finite 32-bit number";
+    if (j.rotation.norm() == 0.0) return joint + " bind: the rotation is zero (no rotation at all)";
+    if (j.scale.cwiseAbs().minCoeff() < 1e-12)
+      return joint + " bind: a scale of " + show(j.scale.cwiseAbs().minCoeff()) +
+             " cannot be inverted (the inverse bind matrix would be infinite)";
+  }
+  for (const Animation& a : scene.animations) {
+    const std::string clip = "animation '" + a.name + "'";
+    for (const JointChannel& c : a.jointChannels) {
+      const std::string ch = clip + " joint " + std::to_string(c.joint);
+      if (std::string p = firstBadList(c.times, ch + " times", "key"); !p.empty()) return p;
+      for (size_t k = 0; k < c.translations.size(); ++k)
+        for (int i = 0; i < 3; ++i)
+          if (bad(c.translations[k][i]))
+            return ch + " translation, key " + std::to_string(k) + ": " + show(c.translations[k][i]) +
+                   " is not a finite 32-bit number";
+      for (size_t k = 0; k < c.rotations.size(); ++k)
+        for (double v : {c.rotations[k].w(), c.rotations[k].x(), c.rotations[k].y(), c.rotations[k].z()})
+          if (bad(v)) return ch + " rotation, key " + std::to_string(k) + ": " + show(v) + " is not a finite 32-bit number";
+      for (size_t k = 0; k < c.scales.size(); ++k)
+        for (int i = 0; i < 3; ++i)
+          if (bad(c.scales[k][i]))
+            return ch + " scale, key " + std::to_string(k) + ": " + show(c.scales[k][i]) + " is not a finite 32-bit number";
+    }
+    for (const MorphChannel& c : a.morphChannels) {
+      const std::string ch = clip + " morph weights of mesh " + std::to_string(c.mesh);
+      if (std::string p = firstBadList(c.times, ch + " times", "key"); !p.empty()) return p;
+      if (std::string p = firstBad(c.weights, ch, "key"); !p.empty()) return p;
+    }
+  }
+  return {};
+}
 
 void checkImported(const std::string& path, ImportResult& r, const ImportOptions& options) {
   if (r.scene.meshes.empty()) throw IoError(path, "contains no mesh");
@@ -100,8 +178,7 @@ std::string encodeScene(const Scene& scene, const std::string& format, ExportRes
     throw IoError("." + format, "cannot write this format");
   validateScene(scene);
   if (scene.totalVertices() == 0) throw InvalidInput("scene: nothing to export (no vertices)");
-  for (const auto& m : scene.meshes)
-    if (!m.positions.allFinite()) throw InvalidInput("scene: mesh '" + m.name + "' has NaN or infinite coordinates");
+  if (const std::string problem = unwritableNumber(scene); !problem.empty()) throw InvalidInput("scene: " + problem);
   checkpoint(progress, 0.0, "encoding");
   if (options.scale != 1.0 || options.upAxis != UpAxis::Y) {
     Scene converted = scene;
@@ -180,6 +257,9 @@ ExportResult exportScene(const Scene& scene, const std::string& path, const Expo
   const std::string ext = fileExtension(path);
   if (std::find(exportFormats().begin(), exportFormats().end(), ext) == exportFormats().end())
     throw IoError(path, ext.empty() ? "has no file extension to tell the format to write" : "cannot write format '." + ext + "'");
+  // Named with the file it was to be written to; nothing is written.
+  if (const std::string problem = unwritableNumber(scene); !problem.empty())
+    throw InvalidInput(path + ": cannot be written: " + problem);
   ExportResult result;
   SubProgress sub(progress, 0.0, 0.9);
   const std::string bytes = encodeScene(scene, ext, result, options, sub.get());

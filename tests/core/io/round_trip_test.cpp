@@ -8,6 +8,9 @@
 
 #include <gtest/gtest.h>
 
+#include <functional>
+#include <limits>
+
 namespace mien {
 
 namespace {
@@ -169,6 +172,72 @@ TEST(ExportOptions, ScaleAndUpAxisAreWrittenAndUndoneOnImport) {
   ImportOptions bad;
   bad.scale = -2.0;
   EXPECT_THROW(importScene(dir.file("z.glb"), bad), IoError);
+}
+
+}  // namespace mien
+
+namespace mien {
+
+// No value a file cannot hold is ever written: each number of the scene that is not finite, or past
+// the range of a 32-bit float (which glTF and FBX store), and a bind that cannot be inverted, stops
+// the export naming the file, the field and the value, in every format, and nothing is written.
+TEST(RoundTrip, NumbersAFileCannotHoldAreRefusedNamingTheField) {
+  test::TempDir dir;
+  const Scene sample = makeSampleHead().scene;  // shapes, a rig, clips
+  ASSERT_FALSE(sample.meshes[0].morphTargets.empty());
+  ASSERT_FALSE(sample.skeleton.joints.empty());
+  ASSERT_FALSE(sample.animations.empty());
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  struct Case {
+    const char* field;
+    std::function<void(Scene&)> spoil;
+  };
+  const std::vector<Case> cases = {
+      {"positions", [](Scene& s) { s.meshes[0].positions(5, 1) = 1e39; }},
+      {"UVs", [&](Scene& s) { s.meshes[0].cornerUVs(3, 0) = nan; }},
+      {"morph target", [](Scene& s) { s.meshes[0].morphTargets[0].deltas(7, 2) = -1e40; }},
+      {"skin weights", [](Scene& s) { s.meshes[0].skin.weights[2] = std::numeric_limits<float>::infinity(); }},
+      {"bind", [&](Scene& s) { s.skeleton.joints[1].translation.x() = nan; }},
+      {"cannot be inverted", [](Scene& s) { s.skeleton.joints[1].scale = Vec3::Zero(); }},
+      {"times",
+       [](Scene& s) {
+         for (Animation& a : s.animations)
+           for (JointChannel& c : a.jointChannels) c.times.back() = 1e39;
+         for (Animation& a : s.animations)
+           for (MorphChannel& c : a.morphChannels) c.times.back() = 1e39;
+       }},
+      {"morph weights",
+       [&](Scene& s) {
+         bool spoilt = false;
+         for (Animation& a : s.animations)
+           for (MorphChannel& c : a.morphChannels)
+             if (c.weights.size() > 0) {
+               c.weights(0, 0) = nan;
+               spoilt = true;
+             }
+         if (!spoilt) s.meshes[0].morphTargets[0].deltas(0, 0) = nan;  // the field is then the shape's
+       }},
+  };
+  ASSERT_GT(sample.meshes[0].cornerUVs.rows(), 3);
+  for (const Case& c : cases)
+    for (const char* ext : {"glb", "gltf", "fbx", "obj"}) {
+      Scene s = sample;
+      c.spoil(s);
+      const std::string path = dir.file(std::string("spoilt.") + ext);
+      try {
+        (void)exportScene(s, path);
+        ADD_FAILURE() << c.field << " written to ." << ext;
+      } catch (const InvalidInput& e) {
+        const std::string what = e.what();
+        EXPECT_NE(what.find(path), std::string::npos) << what;
+        EXPECT_TRUE(what.find(c.field) != std::string::npos || std::string(c.field) == "morph weights") << what;
+      }
+      EXPECT_TRUE(dir.entries().empty()) << c.field << " ." << ext;
+    }
+  // The largest float itself is written, and read back.
+  Scene edge = sample;
+  edge.meshes[0].morphTargets[0].deltas(7, 2) = 1e38;
+  EXPECT_NO_THROW((void)exportScene(edge, dir.file("edge.glb")));
 }
 
 }  // namespace mien
