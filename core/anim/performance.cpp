@@ -144,8 +144,12 @@ DriveResult drivePerformance(const Scene& scene, const Performance& take, const 
   std::vector<double> keyTimes;
   Eigen::MatrixXd keys;
   if (options.fps > 0.0) {
-    const auto n = static_cast<Eigen::Index>(std::floor(take.duration() * options.fps + 1e-9)) + 1;
-    if (n > 10'000'000) throw InvalidInput("performance: too many keys at that rate");
+    // Counted in double first: a take of 1e19 s would not fit an integer.
+    const double count = std::floor(take.duration() * options.fps + 1e-9) + 1.0;
+    if (!(count <= 10'000'000.0))
+      throw InvalidInput("performance: " + std::to_string(take.duration()) + " s at " + std::to_string(options.fps) +
+                         " fps is more than the limit of 10,000,000 keys");
+    const auto n = static_cast<Eigen::Index>(count);
     keys.resize(n, nc);
     for (Eigen::Index k = 0; k < n; ++k) {
       const double t = take.times.front() + static_cast<double>(k) / options.fps;

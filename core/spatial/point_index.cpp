@@ -5,6 +5,7 @@
 #include <flann/flann.hpp>
 
 #include <cmath>
+#include <sstream>
 
 namespace mien {
 
@@ -20,9 +21,25 @@ struct PointIndex::Impl {
   }
 };
 
+namespace {
+// Squared distances must stay finite: a coordinate past 1e150 (a region's centre at 1e300) would make
+// every distance infinite, and the search would find nothing.
+constexpr double kFarthest = 1e150;
+
+void checkQuery(const Vec3& q) {
+  if (!q.allFinite() || q.cwiseAbs().maxCoeff() > kFarthest) {
+    std::ostringstream o;
+    o << "point index: the query point (" << q.x() << ", " << q.y() << ", " << q.z()
+      << ") is not finite or too far away to measure distances to";
+    throw InvalidInput(o.str());
+  }
+}
+}  // namespace
+
 PointIndex::PointIndex(const MatrixX3d& points, const PointIndexOptions& options) : m_impl(std::make_unique<Impl>()) {
   if (points.rows() == 0) throw InvalidInput("point index: empty point set");
   if (!points.allFinite()) throw InvalidInput("point index: non-finite coordinates");
+  if (points.cwiseAbs().maxCoeff() > kFarthest) throw InvalidInput("point index: coordinates too large to measure distances");
   m_impl->points = points;
   m_impl->threads = options.threads;
   flann::Matrix<double> data(m_impl->points.data(), static_cast<size_t>(points.rows()), 3);
@@ -38,6 +55,7 @@ PointIndex& PointIndex::operator=(PointIndex&&) noexcept = default;
 int PointIndex::size() const { return static_cast<int>(m_impl->points.rows()); }
 
 int PointIndex::nearest(const Vec3& query, double* distance) const {
+  checkQuery(query);
   double q[3] = {query.x(), query.y(), query.z()};
   int idx = -1;
   double d2 = 0.0;
@@ -47,6 +65,7 @@ int PointIndex::nearest(const Vec3& query, double* distance) const {
   flann::SearchParams p = m_impl->params();
   p.cores = 1;
   m_impl->index->knnSearch(qm, im, dm, 1, p);
+  if (idx < 0 || idx >= size()) throw InvalidInput("point index: no point found for the query");
   if (distance) *distance = std::sqrt(d2);
   return idx;
 }
@@ -63,17 +82,21 @@ KnnResult PointIndex::knn(const MatrixX3d& queries, int k) const {
   r.indices.resize(queries.rows(), k);
   r.distances.resize(queries.rows(), k);
   if (queries.rows() == 0) return r;
+  for (Eigen::Index q = 0; q < queries.rows(); ++q) checkQuery(queries.row(q).transpose());
   // FLANN's matrix type wants a mutable pointer but only reads the queries: no copy is needed.
   flann::Matrix<double> qm(const_cast<double*>(queries.data()), static_cast<size_t>(queries.rows()), 3);
   flann::Matrix<int> im(r.indices.data(), static_cast<size_t>(queries.rows()), static_cast<size_t>(k));
   flann::Matrix<double> dm(r.distances.data(), static_cast<size_t>(queries.rows()), static_cast<size_t>(k));
   m_impl->index->knnSearch(qm, im, dm, static_cast<size_t>(k), m_impl->params());
+  if (r.indices.size() > 0 && (r.indices.minCoeff() < 0 || r.indices.maxCoeff() >= size()))
+    throw InvalidInput("point index: no point found for a query");
   r.distances = r.distances.cwiseSqrt();
   return r;
 }
 
 std::vector<int> PointIndex::radius(const Vec3& query, double radius, std::vector<double>* distances) const {
   if (!(radius >= 0.0) || !std::isfinite(radius)) throw InvalidInput("point index: radius must be finite and non-negative");
+  checkQuery(query);
   double q[3] = {query.x(), query.y(), query.z()};
   flann::Matrix<double> qm(q, 1, 3);
   std::vector<std::vector<int>> idx;

@@ -168,6 +168,18 @@ TEST(Performance, RefusesBadTakesAndOptions) {
   o = {};
   o.gains = {{"jawOpen", std::numeric_limits<double>::infinity()}};
   EXPECT_THROW((void)drivePerformance(scene, take({"jawOpen"}, 5), o), InvalidInput);
+  // A take spanning 1e19 s, resampled at 1 fps: past the key limit, said so (the count does not fit
+  // an integer; it once was cast to one).
+  Performance endless = take({"jawOpen"}, 2);
+  endless.times[1] = 1e19;
+  o = {};
+  o.fps = 1.0;
+  try {
+    (void)drivePerformance(scene, endless, o);
+    ADD_FAILURE() << "a 1e19 s take was resampled";
+  } catch (const InvalidInput& e) {
+    EXPECT_NE(std::string(e.what()).find("limit of 10,000,000 keys"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace

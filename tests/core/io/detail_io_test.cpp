@@ -77,6 +77,9 @@ TEST(DetailIo, BadFieldsAreRefusedNamingTheFile) {
       {R"({"regions": [{"centre": [0.5, 0.5, 0], "radius": 0.3, "patterns": [{"pattern": "smile"}]}]})", "smile"},
       {R"({"regions": [{"vertices": [1, 2, 99999]}]})", "99999"},
       {R"({"regions": [{"centre": [0.5, 0.5, 0], "radius": 0.3,)", "regions.json"},
+      // Balls far beyond the head: refused, not a search that finds nothing and crashes.
+      {R"({"regions": [{"centre": [1e300, 0, 0], "radius": 1}]})", "too far"},
+      {R"({"regions": [{"centre": [1e154, 1e154, 0], "radius": 1e300}]})", "too far"},
   };
   for (const auto& [text, says] : bad) {
     try {

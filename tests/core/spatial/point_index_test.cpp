@@ -70,6 +70,13 @@ TEST(PointIndex, RejectsBadInput) {
   const PointIndex ok(randomPoints(10, 7));
   EXPECT_THROW((void)ok.radius(Vec3::Zero(), -1.0), InvalidInput);
   EXPECT_TRUE(ok.nearest(MatrixX3d(0, 3)).empty());
+  // A query whose squared distances would overflow, or not a number: refused, never index -1.
+  for (const Vec3& far : {Vec3(1e300, 0, 0), Vec3(0, -1e200, 0), Vec3(std::nan(""), 0, 0)}) {
+    EXPECT_THROW((void)ok.nearest(far), InvalidInput);
+    EXPECT_THROW((void)ok.radius(far, 1.0), InvalidInput);
+    EXPECT_THROW((void)ok.knn(MatrixX3d(far.transpose()), 2), InvalidInput);
+  }
+  EXPECT_THROW(PointIndex{randomPoints(5, 8) * 1e160}, InvalidInput);
 }
 
 }  // namespace mien
