@@ -1,5 +1,5 @@
-// FBX, COLLADA, PLY, STL and OFF through Assimp. Assimp is used only in this file (DESIGN.md: Assimp
-// stays inside core/io). Faces are not triangulated (quads stay quads); identical vertices are joined
+// ASCII FBX, COLLADA, PLY and STL through Assimp. Assimp is used only in this file (it stays inside
+// core/io). Faces are not triangulated (quads stay quads); identical vertices are joined
 // so that a triangle soup (STL) becomes a connected mesh.
 #include "core/base/errors.h"
 #include "core/io/formats.h"
@@ -204,45 +204,6 @@ void checkPly(const std::string& path, const std::string& bytes, long long maxVe
   }
 }
 
-// The same for OFF: Assimp allocates what the header's vertex and face counts say before reading any.
-void checkOffHeader(const std::string& path, const std::string& bytes, long long maxVertices) {
-  // Read as Assimp reads it: comment lines ('#' to the line's end) may come first, then the magic with
-  // its optional prefixes (ST, C, N, 4, n), then the counts. ("#OFF" on the first line is a comment:
-  // Assimp then took the next numbers for counts, found by fuzzing.)
-  std::string head = bytes.substr(0, 4096);
-  for (size_t i = 0; i < head.size(); ++i)  // comments run to the line's end
-    if (head[i] == '#')
-      while (i < head.size() && head[i] != '\n') head[i++] = ' ';
-  const auto at = [&head](size_t i) { return i < head.size() ? head[i] : '\0'; };
-  size_t i = head.find_first_not_of(" \t\r\n");
-  if (i == std::string::npos) i = head.size();
-  if (at(i) == 'S' && at(i + 1) == 'T') i += 2;
-  if (at(i) == 'C') ++i;
-  if (at(i) == 'N') ++i;
-  if (at(i) == '4') ++i;
-  const bool dimension = at(i) == 'n';
-  if (dimension) ++i;
-  if (head.compare(i, 3, "OFF") != 0) throw IoError(path, "not an OFF file (no 'OFF' magic)");
-  head.erase(0, i + 3);
-  if (dimension) {  // "nOFF" is followed by the number of coordinates
-    std::istringstream dims(head);
-    long long d = 0;
-    if (!(dims >> d) || d < 1 || d > 3) throw IoError(path, "OFF header has no coordinate count from 1 to 3");
-    head.erase(0, static_cast<size_t>(dims.tellg()));
-  }
-  std::istringstream counts(head);
-  long long nv = -1, nf = -1;
-  counts >> nv >> nf;
-  if (!counts || nv < 0 || nf < 0) throw IoError(path, "OFF header has no vertex and face counts");
-  if (nv > maxVertices)
-    throw IoError(
-        path, "OFF header declares " + std::to_string(nv) + " vertices, more than the limit of " + std::to_string(maxVertices));
-  // At least "0 0 0\n" per vertex and "1 0\n" per face.
-  if (static_cast<double>(nv) * 6 + static_cast<double>(nf) * 4 > static_cast<double>(bytes.size()) + 16)
-    throw IoError(path, "OFF header declares " + std::to_string(nv) + " vertices and " + std::to_string(nf) +
-                            " faces, more than the file holds (truncated or corrupt)");
-}
-
 // COLLADA: Assimp sizes its tables from the index lists (<p>, <vcount>, <v>) without checking them
 // against the sources, so one stray number allocates gigabytes (and it fails on empty data arrays, below). Index lists hold whole
 // numbers only, and no index can exceed the document's size (every element it refers to takes at least a byte).
@@ -364,7 +325,6 @@ ImportResult readWithAssimp(const std::string& path, const std::string& bytes, c
   importer.SetPropertyBool(AI_CONFIG_IMPORT_FBX_PRESERVE_PIVOTS, false);
   const std::string ext = fileExtension(path);
   if (ext == "ply") checkPly(path, bytes, options.maxVertices);
-  if (ext == "off") checkOffHeader(path, bytes, options.maxVertices);
   if (ext == "stl") checkStlCount(path, bytes, options.maxVertices);
   if (ext == "dae") checkCollada(path, bytes);
   const unsigned flags = aiProcess_JoinIdenticalVertices | aiProcess_ValidateDataStructure;

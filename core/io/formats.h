@@ -10,6 +10,8 @@
 namespace mien::detail {
 
 ImportResult readObj(const std::string& path, std::string_view bytes, const ImportOptions& options, Progress* progress);
+/// OFF read by Mien (off_format.cpp): every face checked against the file's vertices.
+ImportResult readOff(const std::string& path, std::string_view bytes, const ImportOptions& options, Progress* progress);
 std::string writeObj(const Scene& scene, const ExportOptions& options, ExportResult& result);
 
 ImportResult readGltf(const std::string& path, const std::string& bytes, bool binary, const ImportOptions& options,

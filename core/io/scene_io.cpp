@@ -143,6 +143,9 @@ ImportResult decodeScene(const std::string& bytes, const std::string& format, co
   if (format == "obj") {
     SubProgress sub(progress, 0.1, 0.95);
     r = detail::readObj(name, bytes, options, sub.get());
+  } else if (format == "off") {
+    SubProgress sub(progress, 0.1, 0.95);
+    r = detail::readOff(name, bytes, options, sub.get());
   } else if (format == "gltf" || format == "glb") {
     SubProgress sub(progress, 0.1, 0.95);
     r = detail::readGltf(name, bytes, format == "glb", options, sub.get());
