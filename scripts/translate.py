@@ -1847,6 +1847,20 @@ CHINESE.update({
 })
 
 
+GERMAN.update({
+    "Warning: the landmarks fit only mirrored (%1 % apart mirrored, %2 % as they are): one head is mirrored, or its left and right landmarks are swapped":
+        "Warnung: Die Landmarken passen nur gespiegelt (%1 % Abstand gespiegelt, %2 % so wie sie sind): Ein Kopf ist gespiegelt, oder seine linken und rechten Landmarken sind vertauscht",
+    "Warning: the landmarks are %1 % of the target's size apart after alignment: some are misplaced or name other points on the two heads":
+        "Warnung: Die Landmarken liegen nach der Ausrichtung %1 % der Zielgröße auseinander: Einige sind falsch gesetzt oder benennen auf den beiden Köpfen verschiedene Punkte",
+})
+CHINESE.update({
+    "Warning: the landmarks fit only mirrored (%1 % apart mirrored, %2 % as they are): one head is mirrored, or its left and right landmarks are swapped":
+        "警告：特征点只有镜像后才吻合（镜像后相距 %1 %，原样相距 %2 %）：某个头部被镜像了，或其左右特征点对调了",
+    "Warning: the landmarks are %1 % of the target's size apart after alignment: some are misplaced or name other points on the two heads":
+        "警告：对齐后特征点相距目标尺寸的 %1 %：有些特征点放错了，或在两个头部上指的是不同的点",
+})
+
+
 def main():
     check = "--check" in sys.argv[1:]
     failures = 0

@@ -605,8 +605,18 @@
         <source>Not fitted yet. Place landmarks on both meshes (at least four named alike), then Fit.</source>
         <translation>Noch nicht angepasst. Landmarken auf beiden Netzen setzen (mindestens vier gleichnamige), dann Anpassen.</translation>
     </message>
+    <message>
+        <location filename="../widgets/docks/transfer_docks.cpp" line="363" />
+        <source>Warning: the landmarks fit only mirrored (%1 % apart mirrored, %2 % as they are): one head is mirrored, or its left and right landmarks are swapped</source>
+        <translation>Warnung: Die Landmarken passen nur gespiegelt (%1 % Abstand gespiegelt, %2 % so wie sie sind): Ein Kopf ist gespiegelt, oder seine linken und rechten Landmarken sind vertauscht</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/transfer_docks.cpp" line="368" />
+        <source>Warning: the landmarks are %1 % of the target's size apart after alignment: some are misplaced or name other points on the two heads</source>
+        <translation>Warnung: Die Landmarken liegen nach der Ausrichtung %1 % der Zielgröße auseinander: Einige sind falsch gesetzt oder benennen auf den beiden Köpfen verschiedene Punkte</translation>
+    </message>
     <message numerus="yes">
-        <location filename="../widgets/docks/transfer_docks.cpp" line="366" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="375" />
         <source>
 Field: thin-plate (the field chosen left %n fold-overs)</source>
         <translation><numerusform>
@@ -614,7 +624,7 @@ Feld: Thin-Plate (das gewählte Feld ließ %n Überfaltung zurück)</numerusform
 Feld: Thin-Plate (das gewählte Feld ließ %n Überfaltungen zurück)</numerusform></translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="370" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="379" />
         <source>
 Mask edits: %1 vertices excluded, %2 included</source>
         <translation>
@@ -622,7 +632,7 @@ Maskenänderungen: %1 Punkte ausgeschlossen, %2 eingeschlossen</translation>
     </message>
     <message>
         <location filename="../widgets/docks/transfer_docks.cpp" line="68" />
-        <location filename="../widgets/docks/transfer_docks.cpp" line="374" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="383" />
         <source>fitted part</source>
         <translation>angepasster Teil</translation>
     </message>
@@ -722,17 +732,17 @@ Abstand zum Ziel: Mittel %9 mm, Maximum %10 mm (%11 % und %12 % seiner Größe)
 %13 s</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="363" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="372" />
         <source> (re-fit from the %1 stage, the earlier ones reused)</source>
         <translation> (neu angepasst ab der Stufe %1, die früheren wiederverwendet)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="365" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="374" />
         <source> (nothing changed: the previous fit reused)</source>
         <translation> (nichts geändert: die vorige Anpassung übernommen)</translation>
     </message>
     <message numerus="yes">
-        <location filename="../widgets/docks/transfer_docks.cpp" line="367" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="376" />
         <source>
 %n pinned vertices (Fix Correspondence tool, C)</source>
         <translation><numerusform>
@@ -740,34 +750,34 @@ Abstand zum Ziel: Mittel %9 mm, Maximum %10 mm (%11 % und %12 % seiner Größe)
 %n festgeheftete Punkte (Werkzeug Korrespondenz korrigieren, C)</numerusform></translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="368" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="377" />
         <source>
 Stale: a mesh, a landmark, the mask or a pin changed since. Fit again.</source>
         <translation>
 Veraltet: seitdem hat sich ein Netz, eine Landmarke, die Maske oder eine Nadel geändert. Erneut anpassen.</translation>
     </message>
     <message numerus="yes">
-        <location filename="../widgets/docks/transfer_docks.cpp" line="387" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="396" />
         <source>%1: %n fold-over(s)</source>
         <translation><numerusform>%1: %n Überfaltung</numerusform><numerusform>%1: %n Überfaltungen</numerusform></translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="393" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="402" />
         <source>vertex %1</source>
         <translation>Punkt %1</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="425" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="434" />
         <source>fitted template: distance to the target</source>
         <translation>angepasste Vorlage: Abstand zum Ziel</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="425" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="434" />
         <source>target: distance to the fit</source>
         <translation>Ziel: Abstand zur Anpassung</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="426" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="435" />
         <source>mm</source>
         <translation>mm</translation>
     </message>
@@ -3768,160 +3778,160 @@ Navigation: Alt+links oder mittlere Maustaste ziehen dreht, Alt+Mitte oder Umsch
 <context>
     <name>mien::widgets::TransferDock</name>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="434" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="443" />
         <source>Transfer</source>
         <translation>Übertragung</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="440" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="449" />
         <source>Deformation transfer</source>
         <translation>Deformationsübertragung</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="440" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="449" />
         <source>Offsets</source>
         <translation>Versätze</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="441" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="450" />
         <source>Offsets: the template's vertex offsets, turned and scaled locally (the seed's delta method). Deformation transfer: its triangles' deformations</source>
         <translation>Versätze: die Punktversätze der Vorlage, örtlich gedreht und skaliert (die Delta-Methode der Dissertation). Deformationsübertragung: die Verformungen ihrer Dreiecke</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="443" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="452" />
         <source>Method</source>
         <translation>Verfahren</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="445" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="454" />
         <source>Transfer All Expressions</source>
         <translation>Alle Ausdrücke übertragen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="446" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="455" />
         <source>Copy every blend shape of the template onto the target as the project's result mesh</source>
         <translation>Alle Blendshapes der Vorlage als Ergebnisnetz des Projekts auf das Ziel kopieren</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="449" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="458" />
         <source>The expressions; the weight previews the selected one on both views</source>
         <translation>Die Ausdrücke; das Gewicht zeigt den gewählten in beiden Ansichten</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="454" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="463" />
         <source>Weight of the selected expression on the template and the result</source>
         <translation>Gewicht des gewählten Ausdrucks auf Vorlage und Ergebnis</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="455" />
-        <location filename="../widgets/docks/transfer_docks.cpp" line="542" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="464" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="551" />
         <source>Play</source>
         <translation>Abspielen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="458" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="467" />
         <source>Play the selected expression, neutral to full and back in 2 s, on the Timeline (Space there); Stop returns to the slider's weight</source>
         <translation>Den gewählten Ausdruck auf der Zeitleiste abspielen, neutral bis voll und zurück in 2 s (dort Leertaste); Stopp kehrt zum Gewicht des Schiebers zurück</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="468" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="477" />
         <source>Colour by motion</source>
         <translation>Nach Bewegung einfärben</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="469" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="478" />
         <source>Colour both meshes by how far each vertex moves in the selected expression</source>
         <translation>Beide Netze danach einfärben, wie weit sich jeder Punkt im gewählten Ausdruck bewegt</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="471" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="480" />
         <source>Colour the template by the self-check</source>
         <translation>Die Vorlage nach der Selbstprüfung einfärben</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="473" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="482" />
         <source>Colour the template by how far the target's result, read back onto the fitted template, differs from the fitted template's own (% of the head's size): where the read-out lost motion</source>
         <translation>Die Vorlage danach einfärben, wie weit das Ergebnis des Ziels, auf die angepasste Vorlage zurückgelesen, von dem der angepassten Vorlage abweicht (% der Kopfgröße): wo das Auslesen Bewegung verlor</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="478" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="487" />
         <source>The self-check of the selected expression: no ground truth needed</source>
         <translation>Die Selbstprüfung des gewählten Ausdrucks: ohne Referenz</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="487" />
-        <location filename="../widgets/docks/transfer_docks.cpp" line="531" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="496" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="540" />
         <source>Transfer: %1</source>
         <translation>Übertragung: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="522" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="531" />
         <source>Nothing to play: the template has no expressions</source>
         <translation>Nichts abzuspielen: die Vorlage hat keine Ausdrücke</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="529" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="538" />
         <source>Stop</source>
         <translation>Stopp</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="567" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="576" />
         <source>Result: %1 expressions on the target (export it with File &gt; Export, mesh Result)</source>
         <translation>Ergebnis: %1 Ausdrücke auf dem Ziel (Export über Datei &gt; Exportieren, Netz Ergebnis)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="569" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="578" />
         <source>Fit first, then transfer the expressions</source>
         <translation>Zuerst anpassen, dann die Ausdrücke übertragen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="575" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="584" />
         <source>The fit is missing or stale: Fit in the Fit panel first</source>
         <translation>Die Anpassung fehlt oder ist veraltet: zuerst im Bereich Anpassung anpassen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="584" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="593" />
         <source>The template has no expressions (blend shapes) to transfer: add some in the Expressions panel, or import a template that has them</source>
         <translation>Die Vorlage hat keine Ausdrücke (Blendshapes) zum Übertragen: im Bereich Ausdrücke welche hinzufügen oder eine Vorlage mit Ausdrücken importieren</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="591" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="600" />
         <source>Transferring</source>
         <translation>Übertrage</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="621" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="630" />
         <source>Transferred %1 expressions</source>
         <translation>%1 Ausdrücke übertragen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="625" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="634" />
         <source>Transfer %1 expressions</source>
         <translation>%1 Ausdrücke übertragen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="640" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="649" />
         <source>Self-check: read back from the target, the result differs from the fitted template's by %1 % (eyes), %2 % (mouth), %3 % (rest) of the head's size on average, %4 % at most.</source>
         <translation>Selbstprüfung: vom Ziel zurückgelesen weicht das Ergebnis von dem der angepassten Vorlage im Mittel um %1 % (Augen), %2 % (Mund), %3 % (Rest) der Kopfgröße ab, höchstens um %4 %.</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="647" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="656" />
         <source>Eyes open to %1 % and %2 % of the neutral (fitted template: %3 % and %4 %).</source>
         <translation>Die Augen öffnen sich zu %1 % und %2 % des neutralen Zustands (angepasste Vorlage: %3 % und %4 %).</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="652" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="661" />
         <source>The lips pass through each other at %1 points.</source>
         <translation>Die Lippen durchdringen einander an %1 Punkten.</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="668" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="677" />
         <source>%1: self-check, % of the head's size</source>
         <translation>%1: Selbstprüfung, % der Kopfgröße</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="670" />
-        <location filename="../widgets/docks/transfer_docks.cpp" line="683" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="679" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="692" />
         <source>%1: motion</source>
         <translation>%1: Bewegung</translation>
     </message>

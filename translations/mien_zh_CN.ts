@@ -605,15 +605,25 @@
         <source>Not fitted yet. Place landmarks on both meshes (at least four named alike), then Fit.</source>
         <translation>尚未拟合。请在两个网格上放置特征点（至少四个同名），然后拟合。</translation>
     </message>
+    <message>
+        <location filename="../widgets/docks/transfer_docks.cpp" line="363" />
+        <source>Warning: the landmarks fit only mirrored (%1 % apart mirrored, %2 % as they are): one head is mirrored, or its left and right landmarks are swapped</source>
+        <translation>警告：特征点只有镜像后才吻合（镜像后相距 %1 %，原样相距 %2 %）：某个头部被镜像了，或其左右特征点对调了</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/transfer_docks.cpp" line="368" />
+        <source>Warning: the landmarks are %1 % of the target's size apart after alignment: some are misplaced or name other points on the two heads</source>
+        <translation>警告：对齐后特征点相距目标尺寸的 %1 %：有些特征点放错了，或在两个头部上指的是不同的点</translation>
+    </message>
     <message numerus="yes">
-        <location filename="../widgets/docks/transfer_docks.cpp" line="366" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="375" />
         <source>
 Field: thin-plate (the field chosen left %n fold-overs)</source>
         <translation><numerusform>
 场：薄板样条（所选的场留下了 %n 处翻折）</numerusform></translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="370" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="379" />
         <source>
 Mask edits: %1 vertices excluded, %2 included</source>
         <translation>
@@ -621,7 +631,7 @@ Mask edits: %1 vertices excluded, %2 included</source>
     </message>
     <message>
         <location filename="../widgets/docks/transfer_docks.cpp" line="68" />
-        <location filename="../widgets/docks/transfer_docks.cpp" line="374" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="383" />
         <source>fitted part</source>
         <translation>拟合部分</translation>
     </message>
@@ -721,51 +731,51 @@ distance to the target: mean %9 mm, max %10 mm (%11 % and %12 % of its size)
 %13 秒</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="363" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="372" />
         <source> (re-fit from the %1 stage, the earlier ones reused)</source>
         <translation>（从%1阶段重新拟合，复用之前的阶段）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="365" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="374" />
         <source> (nothing changed: the previous fit reused)</source>
         <translation>（没有变化：沿用上次拟合）</translation>
     </message>
     <message numerus="yes">
-        <location filename="../widgets/docks/transfer_docks.cpp" line="367" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="376" />
         <source>
 %n pinned vertices (Fix Correspondence tool, C)</source>
         <translation><numerusform>
 %n 个固定顶点（修正对应关系工具，C）</numerusform></translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="368" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="377" />
         <source>
 Stale: a mesh, a landmark, the mask or a pin changed since. Fit again.</source>
         <translation>
 已过期：此后网格、特征点、遮罩或图钉有改动。请重新拟合。</translation>
     </message>
     <message numerus="yes">
-        <location filename="../widgets/docks/transfer_docks.cpp" line="387" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="396" />
         <source>%1: %n fold-over(s)</source>
         <translation><numerusform>%1：%n 处折叠</numerusform></translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="393" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="402" />
         <source>vertex %1</source>
         <translation>顶点 %1</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="425" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="434" />
         <source>fitted template: distance to the target</source>
         <translation>拟合模板：到目标的距离</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="425" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="434" />
         <source>target: distance to the fit</source>
         <translation>目标：到拟合的距离</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="426" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="435" />
         <source>mm</source>
         <translation>毫米</translation>
     </message>
@@ -3766,160 +3776,160 @@ Navigation: Alt+left or middle drag orbits, Alt+middle or Shift+middle pans, the
 <context>
     <name>mien::widgets::TransferDock</name>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="434" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="443" />
         <source>Transfer</source>
         <translation>迁移</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="440" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="449" />
         <source>Deformation transfer</source>
         <translation>形变迁移</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="440" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="449" />
         <source>Offsets</source>
         <translation>偏移</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="441" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="450" />
         <source>Offsets: the template's vertex offsets, turned and scaled locally (the seed's delta method). Deformation transfer: its triangles' deformations</source>
         <translation>偏移：模板的顶点偏移，局部旋转和缩放（原论文的 delta 方法）。变形传递：其三角形的变形</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="443" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="452" />
         <source>Method</source>
         <translation>方法</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="445" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="454" />
         <source>Transfer All Expressions</source>
         <translation>迁移全部表情</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="446" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="455" />
         <source>Copy every blend shape of the template onto the target as the project's result mesh</source>
         <translation>将模板的所有混合形状复制到目标，作为项目的结果网格</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="449" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="458" />
         <source>The expressions; the weight previews the selected one on both views</source>
         <translation>表情列表；权重在两个视图中预览所选表情</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="454" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="463" />
         <source>Weight of the selected expression on the template and the result</source>
         <translation>所选表情在模板和结果上的权重</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="455" />
-        <location filename="../widgets/docks/transfer_docks.cpp" line="542" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="464" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="551" />
         <source>Play</source>
         <translation>播放</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="458" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="467" />
         <source>Play the selected expression, neutral to full and back in 2 s, on the Timeline (Space there); Stop returns to the slider's weight</source>
         <translation>在时间轴上播放所选表情，2 秒内从中性到完全再回到中性（时间轴上按空格）；停止后回到滑块的权重</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="468" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="477" />
         <source>Colour by motion</source>
         <translation>按运动着色</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="469" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="478" />
         <source>Colour both meshes by how far each vertex moves in the selected expression</source>
         <translation>按所选表情中每个顶点的移动距离为两个网格着色</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="471" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="480" />
         <source>Colour the template by the self-check</source>
         <translation>按自检结果为模板着色</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="473" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="482" />
         <source>Colour the template by how far the target's result, read back onto the fitted template, differs from the fitted template's own (% of the head's size): where the read-out lost motion</source>
         <translation>按目标结果回读到拟合模板后与拟合模板自身结果的差异为模板着色（头部尺寸的 %）：即读出丢失运动之处</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="478" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="487" />
         <source>The self-check of the selected expression: no ground truth needed</source>
         <translation>所选表情的自检：无需真值</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="487" />
-        <location filename="../widgets/docks/transfer_docks.cpp" line="531" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="496" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="540" />
         <source>Transfer: %1</source>
         <translation>传递：%1</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="522" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="531" />
         <source>Nothing to play: the template has no expressions</source>
         <translation>没有可播放的内容：模板没有表情</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="529" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="538" />
         <source>Stop</source>
         <translation>停止</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="567" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="576" />
         <source>Result: %1 expressions on the target (export it with File &gt; Export, mesh Result)</source>
         <translation>结果：目标上有 %1 个表情（通过 文件 &gt; 导出，网格选择“结果”导出）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="569" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="578" />
         <source>Fit first, then transfer the expressions</source>
         <translation>请先拟合，再迁移表情</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="575" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="584" />
         <source>The fit is missing or stale: Fit in the Fit panel first</source>
         <translation>拟合缺失或已过期：请先在拟合面板中拟合</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="584" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="593" />
         <source>The template has no expressions (blend shapes) to transfer: add some in the Expressions panel, or import a template that has them</source>
         <translation>模板没有可传递的表情（混合形状）：请在表情面板中添加，或导入带有表情的模板</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="591" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="600" />
         <source>Transferring</source>
         <translation>正在迁移</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="621" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="630" />
         <source>Transferred %1 expressions</source>
         <translation>已迁移 %1 个表情</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="625" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="634" />
         <source>Transfer %1 expressions</source>
         <translation>迁移 %1 个表情</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="640" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="649" />
         <source>Self-check: read back from the target, the result differs from the fitted template's by %1 % (eyes), %2 % (mouth), %3 % (rest) of the head's size on average, %4 % at most.</source>
         <translation>自检：从目标回读后，结果与拟合模板的结果平均相差头部尺寸的 %1 %（眼部）、%2 %（嘴部）、%3 %（其余），最大 %4 %。</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="647" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="656" />
         <source>Eyes open to %1 % and %2 % of the neutral (fitted template: %3 % and %4 %).</source>
         <translation>双眼张开到中性状态的 %1 % 和 %2 %（拟合模板：%3 % 和 %4 %）。</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="652" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="661" />
         <source>The lips pass through each other at %1 points.</source>
         <translation>嘴唇在 %1 个点处相互穿透。</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="668" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="677" />
         <source>%1: self-check, % of the head's size</source>
         <translation>%1：自检，头部尺寸的 %</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/transfer_docks.cpp" line="670" />
-        <location filename="../widgets/docks/transfer_docks.cpp" line="683" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="679" />
+        <location filename="../widgets/docks/transfer_docks.cpp" line="692" />
         <source>%1: motion</source>
         <translation>%1：运动</translation>
     </message>

@@ -197,6 +197,11 @@ int transfer(const TransferArgs& args) {
     } catch (const InvalidInput& e) {
       throw InvalidInput(std::string(e.what()) + " (" + args.templateLandmarks + ", " + args.targetLandmarks + ")");
     }
+    // A reflection between the landmark sets cannot be fitted: refused. A large residual is a warning.
+    const std::string alignment = alignmentProblem(r.alignment, r.targetDiagonal);
+    if (r.alignment.mirrored)
+      throw InvalidInput("transfer: " + alignment + " (" + args.templateLandmarks + ", " + args.targetLandmarks + ")");
+    if (!alignment.empty()) std::cerr << "mien-cli: warning: " << oneLine(alignment) << "\n";
 
     // The expressions, on the chosen topology.
     const bool onTarget = args.topology == "target";
@@ -297,7 +302,9 @@ int transfer(const TransferArgs& args) {
           {"only_in_target", r.landmarks.onlyInTarget},
           {"rms_after_alignment", r.alignment.rms},
           {"rms_after_alignment_percent_of_diagonal", pct * r.alignment.rms / r.targetDiagonal},
-          {"scale", r.alignment.transform.scale}}},
+          {"scale", r.alignment.transform.scale},
+          {"rms_mirrored_percent_of_diagonal", pct * r.alignment.mirroredRms / r.targetDiagonal},
+          {"warning", alignment.empty() ? nlohmann::json(nullptr) : nlohmann::json(alignment)}}},
         {"fit",
          {{"masked_vertices", r.maskedVertices},
           {"rigid_components", r.rigidComponents},

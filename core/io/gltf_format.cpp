@@ -8,12 +8,16 @@
 // root (the glTF spec ignores their parent transforms), next to the joint hierarchy.
 #include "core/base/errors.h"
 #include "core/base/progress.h"
+#include "core/io/atomic_file.h"
 #include "core/io/formats.h"
 
 #include <tiny_gltf.h>
+#include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 #include <filesystem>
 #include <map>
@@ -541,19 +545,122 @@ Affine3 nodeLocal(const tinygltf::Node& n) {
 
 }  // namespace
 
+namespace {
+
+// "%20" and the like in a URI, decoded (glTF URIs are percent-encoded).
+std::string percentDecoded(const std::string& uri) {
+  std::string out;
+  for (size_t i = 0; i < uri.size(); ++i) {
+    if (uri[i] == '%' && i + 2 < uri.size() && std::isxdigit(static_cast<unsigned char>(uri[i + 1])) &&
+        std::isxdigit(static_cast<unsigned char>(uri[i + 2]))) {
+      out += static_cast<char>(std::stoi(uri.substr(i + 1, 2), nullptr, 16));
+      i += 2;
+    } else {
+      out += uri[i];
+    }
+  }
+  return out;
+}
+
+void appendU32(std::string& out, std::uint32_t v) {
+  for (int k = 0; k < 4; ++k) out += static_cast<char>((v >> (8 * k)) & 0xffu);
+}
+
+// A .gltf whose buffers are files beside it ("glTF Separate", as Blender and most tools write it),
+// made into the GLB it stands for: the external buffers joined into the binary chunk, each buffer
+// view moved to its place there, so that the glTF reader touches no file itself. Only files in the
+// glTF's folder or below it are read, each within the size limit; an external image is not read
+// (Mien keeps no textures). Empty when the glTF names no external buffer.
+std::string gltfWithBuffersBeside(const std::string& path, const std::string& text, const ImportOptions& options) {
+  nlohmann::json j = nlohmann::json::parse(text, nullptr, false);
+  if (j.is_discarded() || !j.is_object() || !j.contains("buffers") || !j["buffers"].is_array()) return {};
+  const auto isExternal = [](const nlohmann::json& b) {
+    return b.is_object() && b.contains("uri") && b["uri"].is_string() && b["uri"].get<std::string>().rfind("data:", 0) != 0;
+  };
+  nlohmann::json& buffers = j["buffers"];
+  if (std::none_of(buffers.begin(), buffers.end(), isExternal)) return {};
+  std::error_code ec;
+  const std::filesystem::path folder = std::filesystem::weakly_canonical(std::filesystem::absolute(path).parent_path(), ec);
+  if (ec) throw IoError(path, "its folder cannot be found for the buffers it names");
+  std::string blob;
+  std::vector<long long> newIndex(buffers.size(), -1), base(buffers.size(), 0);
+  nlohmann::json kept = nlohmann::json::array({nlohmann::json::object()});  // [0]: the binary chunk
+  for (size_t i = 0; i < buffers.size(); ++i) {
+    const nlohmann::json& b = buffers[i];
+    if (!isExternal(b)) {
+      newIndex[i] = static_cast<long long>(kept.size());
+      kept.push_back(b);
+      continue;
+    }
+    const std::string uri = b["uri"].get<std::string>();
+    const std::string named = "buffer " + std::to_string(i) + " ('" + uri + "')";
+    const std::filesystem::path file = std::filesystem::weakly_canonical(folder / percentDecoded(uri), ec);
+    const auto rel = file.lexically_relative(folder);
+    if (ec || rel.empty() || *rel.begin() == "..") throw IoError(path, named + " lies outside the glTF's folder");
+    std::string bytes;
+    try {
+      bytes = readFile(file.string(), options.maxFileBytes);
+    } catch (const IoError& e) {
+      throw IoError(path, named + ": " + e.what());
+    }
+    const long long length =
+        b.contains("byteLength") && b["byteLength"].is_number_integer() ? b["byteLength"].get<long long>() : -1;
+    if (length < 0 || static_cast<unsigned long long>(length) > bytes.size())
+      throw IoError(path, named + " is shorter than its byteLength");
+    while (blob.size() % 4 != 0) blob += '\0';
+    base[i] = static_cast<long long>(blob.size());
+    blob.append(bytes, 0, static_cast<size_t>(length));
+    newIndex[i] = 0;
+    if (blob.size() > 0xfffffff0u) throw IoError(path, "its buffers are too large for one glTF binary chunk");
+  }
+  while (blob.size() % 4 != 0) blob += '\0';
+  kept[0]["byteLength"] = blob.size();
+  buffers = std::move(kept);
+  if (j.contains("bufferViews") && j["bufferViews"].is_array())
+    for (nlohmann::json& v : j["bufferViews"]) {
+      if (!v.is_object() || !v.contains("buffer") || !v["buffer"].is_number_integer()) continue;  // the reader says why
+      const long long b = v["buffer"].get<long long>();
+      if (b < 0 || b >= static_cast<long long>(newIndex.size())) continue;
+      v["buffer"] = newIndex[static_cast<size_t>(b)];
+      if (newIndex[static_cast<size_t>(b)] == 0)
+        v["byteOffset"] =
+            base[static_cast<size_t>(b)] +
+            (v.contains("byteOffset") && v["byteOffset"].is_number_integer() ? v["byteOffset"].get<long long>() : 0);
+    }
+  if (j.contains("images") && j["images"].is_array())
+    for (nlohmann::json& im : j["images"])
+      if (isExternal(im)) im["uri"] = "data:image/png;base64,AA==";  // not read: Mien keeps no textures
+  std::string json = j.dump();
+  while (json.size() % 4 != 0) json += ' ';
+  std::string glb = "glTF";
+  appendU32(glb, 2);
+  appendU32(glb, static_cast<std::uint32_t>(12 + 8 + json.size() + 8 + blob.size()));
+  appendU32(glb, static_cast<std::uint32_t>(json.size()));
+  appendU32(glb, 0x4E4F534Au);  // "JSON"
+  glb += json;
+  appendU32(glb, static_cast<std::uint32_t>(blob.size()));
+  appendU32(glb, 0x004E4942u);  // "BIN"
+  glb += blob;
+  return glb;
+}
+
+}  // namespace
+
 ImportResult readGltf(const std::string& path, const std::string& bytes, bool binary, const ImportOptions& options,
                       Progress* progress) {
-  (void)options;
   tinygltf::TinyGLTF loader;
   loader.SetImageLoader(skipImages, nullptr);
   tinygltf::Model model;
   std::string err, warn;
   if (bytes.size() > 0xffffffffu) throw IoError(path, "file is too large for glTF");
   const std::string baseDir = std::filesystem::path(path).parent_path().string();
+  const std::string packed = binary ? std::string() : gltfWithBuffersBeside(path, bytes, options);
   const bool ok =
-      binary ? loader.LoadBinaryFromMemory(&model, &err, &warn, reinterpret_cast<const unsigned char*>(bytes.data()),
-                                           static_cast<unsigned int>(bytes.size()), baseDir)
-             : loader.LoadASCIIFromString(&model, &err, &warn, bytes.data(), static_cast<unsigned int>(bytes.size()), baseDir);
+      !packed.empty() ? loader.LoadBinaryFromMemory(&model, &err, &warn, reinterpret_cast<const unsigned char*>(packed.data()),
+                                                    static_cast<unsigned int>(packed.size()), baseDir)
+      : binary        ? loader.LoadBinaryFromMemory(&model, &err, &warn, reinterpret_cast<const unsigned char*>(bytes.data()),
+                                                    static_cast<unsigned int>(bytes.size()), baseDir)
+               : loader.LoadASCIIFromString(&model, &err, &warn, bytes.data(), static_cast<unsigned int>(bytes.size()), baseDir);
   if (!ok) {
     std::string first = err.substr(0, err.find('\n'));
     throw IoError(path, "not a valid glTF file (" + (first.empty() ? std::string("parse error") : first) + ")");
@@ -618,6 +725,29 @@ ImportResult readGltf(const std::string& path, const std::string& bytes, bool bi
     j.setLocal(local);
     jointOf[static_cast<size_t>(n)] = static_cast<int>(result.scene.skeleton.joints.size());
     result.scene.skeleton.joints.push_back(j);
+  }
+
+  // What the meshes will take, before any is read: each node instancing a mesh reads it again, and
+  // shapes that share one accessor are small in the file and large read.
+  {
+    long long vertices = 0, offsets = 0;
+    for (int n : order) {
+      const auto& node = model.nodes[static_cast<size_t>(n)];
+      if (node.mesh < 0 || static_cast<size_t>(node.mesh) >= model.meshes.size()) continue;
+      for (const auto& prim : model.meshes[static_cast<size_t>(node.mesh)].primitives) {
+        const auto it = prim.attributes.find("POSITION");
+        if (it == prim.attributes.end() || it->second < 0 || static_cast<size_t>(it->second) >= model.accessors.size()) continue;
+        const auto count = static_cast<long long>(model.accessors[static_cast<size_t>(it->second)].count);
+        vertices += count;
+        offsets += count * static_cast<long long>(prim.targets.size());
+        if (vertices > options.maxVertices)
+          throw IoError(path, "its mesh nodes hold more than the limit of " + std::to_string(options.maxVertices) +
+                                  " vertices in all (a mesh counts once for each node that uses it)");
+        if (offsets > options.maxShapeOffsets)
+          throw IoError(path, "its blend shapes hold more than the limit of " + std::to_string(options.maxShapeOffsets) +
+                                  " vertex offsets in all (vertices times shapes)");
+      }
+    }
   }
 
   // Meshes: one MeshPart per mesh node; primitives are concatenated.

@@ -19,8 +19,11 @@ namespace mien {
 struct ImportOptions {
   /// Largest file accepted, in bytes (a clear error beyond it).
   std::size_t maxFileBytes = std::size_t{2} << 30;
-  /// Largest total vertex count accepted.
+  /// Largest total vertex count accepted (every instance of a mesh counted).
   int maxVertices = 20'000'000;
+  /// Largest total of blend-shape offsets accepted (vertices times shapes, over every mesh): 250
+  /// million, 6 GB as read. A file whose shapes share one accessor is small on disk and huge read.
+  long long maxShapeOffsets = 250'000'000;
   /// Uniform scale applied after reading (100 reads a file in metres as centimetres).
   double scale = 1.0;
   /// The file's up axis; Z-up files are turned to Mien's +Y up.

@@ -6,6 +6,7 @@
 #include <Eigen/SVD>
 
 #include <cmath>
+#include <cstdio>
 
 namespace mien {
 
@@ -16,6 +17,22 @@ MatrixX3d Similarity::apply(const MatrixX3d& P) const {
 }
 
 MatrixX3d Similarity::applyToVectors(const MatrixX3d& D) const { return D * (scale * rotation).transpose(); }
+
+std::string alignmentProblem(const AlignResult& a, double targetDiagonal) {
+  const auto percent = [&](double d) {
+    const double p = targetDiagonal > 0.0 ? 100.0 * d / targetDiagonal : 0.0;
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.1f %%", p);
+    return std::string(buf);
+  };
+  if (a.mirrored)
+    return "the landmarks fit only mirrored (" + percent(a.mirroredRms) + " of the target's size apart mirrored, " +
+           percent(a.rms) + " as they are): one head is mirrored, or its left and right landmarks are swapped";
+  if (targetDiagonal > 0.0 && a.rms > kAlignmentWarnShare * targetDiagonal)
+    return "the landmarks are " + percent(a.rms) + " of the target's size apart after alignment: some are misplaced or " +
+           "name other points on the two heads";
+  return {};
+}
 
 AlignResult alignSimilarity(const MatrixX3d& from, const MatrixX3d& to, const AlignOptions& options) {
   if (from.rows() != to.rows()) throw InvalidInput("align: the two landmark lists differ in length");
@@ -42,6 +59,17 @@ AlignResult alignSimilarity(const MatrixX3d& from, const MatrixX3d& to, const Al
     sum += d * d;
   }
   r.rms = std::sqrt(sum / static_cast<double>(from.rows()));
+  // The same for the mirror image: a reflection is outside what a similarity can do.
+  MatrixX3d mirror = from;
+  mirror.col(0) *= -1.0;
+  const Eigen::Matrix4d M = Eigen::umeyama(mirror.transpose(), to.transpose(), options.allowScale);
+  double mirrorSum = 0.0;
+  for (Eigen::Index i = 0; i < mirror.rows(); ++i)
+    mirrorSum +=
+        (M.topLeftCorner<3, 3>() * mirror.row(i).transpose() + M.topRightCorner<3, 1>() - to.row(i).transpose()).squaredNorm();
+  r.mirroredRms = std::sqrt(mirrorSum / static_cast<double>(from.rows()));
+  const double spread = std::sqrt((to.rowwise() - to.colwise().mean()).rowwise().squaredNorm().mean());
+  r.mirrored = r.mirroredRms < 0.5 * r.rms && r.rms > 1e-6 * spread;
   return r;
 }
 

@@ -1081,3 +1081,38 @@ TEST(Cli, OutputsAreCheckedTogetherBeforeAnyWork) {
 }
 
 }  // namespace mien
+
+namespace mien {
+
+// The target as its mirror image (x negated, winding turned), with the same landmark ids: its left
+// landmarks now sit on the right. No rotation aligns that; transfer refuses with the reason and
+// writes nothing, where it once went on with exit 0 and a residual of 8.8 % of the head's size.
+TEST(Cli, TransferRefusesAMirroredTarget) {
+  test::TempDir dir;
+  const std::string d = demoFolder(dir);
+  Scene target = importScene(d + "/sample_target.glb").scene;
+  for (MeshPart& m : target.meshes) {
+    m.positions.col(0) *= -1.0;
+    PolygonList turned;
+    for (int f = 0; f < m.faces.size(); ++f) {
+      const auto face = m.faces.face(f);
+      turned.add(std::vector<int>(face.rbegin(), face.rend()));
+    }
+    m.faces = std::move(turned);
+    m.cornerNormals.resize(0, 3);
+    m.cornerUVs.resize(0, 2);
+  }
+  exportScene(target, dir.file("mirrored.glb"));
+  const std::string out = dir.file("never.glb");
+  const CliRun r = run("transfer --template " + q(d + "/sample_template.glb") + " --target " + q(dir.file("mirrored.glb")) +
+                           " --template-landmarks " + q(d + "/sample_template_landmarks.json") + " --target-landmarks " +
+                           q(d + "/sample_target_landmarks.json") + " --out " + q(out) + " --report " + q(dir.file("r.json")) +
+                           " --expressions-from " + q(d + "/sample_template.glb"),
+                       dir);
+  EXPECT_EQ(r.code, 3) << r.err;
+  EXPECT_NE(r.err.find("fit only mirrored"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(out));
+  EXPECT_FALSE(std::filesystem::exists(dir.file("r.json")));
+}
+
+}  // namespace mien

@@ -98,6 +98,7 @@ void clickInNextBox(const QString& text) {
             return;
           }
   });
+  QTimer::singleShot(20000, timer, [timer] { timer->deleteLater(); });  // no box came: it answers no later one
   timer->start();
 }
 

@@ -359,6 +359,15 @@ void CorrespondenceDock::refresh() {
           .arg(100.0 * r.residualMean, 0, 'f', 2)
           .arg(100.0 * r.residualMax, 0, 'f', 1)
           .arg(r.times.total, 0, 'f', 2);
+  if (r.alignment.mirrored)
+    text += QStringLiteral("\n") + tr("Warning: the landmarks fit only mirrored (%1 % apart mirrored, %2 % as they are): "
+                                      "one head is mirrored, or its left and right landmarks are swapped")
+                                       .arg(100.0 * r.alignment.mirroredRms / diag, 0, 'f', 1)
+                                       .arg(100.0 * r.alignment.rms / diag, 0, 'f', 1);
+  else if (r.alignment.rms > kAlignmentWarnShare * diag)
+    text += QStringLiteral("\n") + tr("Warning: the landmarks are %1 % of the target's size apart after alignment: "
+                                      "some are misplaced or name other points on the two heads")
+                                       .arg(100.0 * r.alignment.rms / diag, 0, 'f', 1);
   if (r.firstRun != FitStage::Align && r.firstRun != FitStage::None)
     text += tr(" (re-fit from the %1 stage, the earlier ones reused)").arg(stageLabel(r.firstRun));
   else if (r.firstRun == FitStage::None)

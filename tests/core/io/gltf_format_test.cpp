@@ -8,6 +8,8 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
+
 namespace mien {
 
 namespace {
@@ -177,6 +179,92 @@ TEST(GltfFormat, CorruptFilesGiveClearErrors) {
   EXPECT_THROW(importScene(dir.file("empty.gltf")), IoError);
   writeFileAtomic(dir.file("junk.gltf"), "this is not json");
   EXPECT_THROW(importScene(dir.file("junk.gltf")), IoError);
+}
+
+}  // namespace mien
+
+namespace mien {
+
+namespace {
+// A one-triangle .gltf whose positions are in an external buffer file `uri`.
+std::string triangleGltf(const std::string& uri) {
+  return R"({"asset": {"version": "2.0"}, "scene": 0, "scenes": [{"nodes": [0]}], "nodes": [{"mesh": 0}],
+    "meshes": [{"primitives": [{"attributes": {"POSITION": 0}}]}],
+    "buffers": [{"uri": ")" +
+         uri + R"(", "byteLength": 36}], "bufferViews": [{"buffer": 0, "byteLength": 36}],
+    "accessors": [{"bufferView": 0, "componentType": 5126, "count": 3, "type": "VEC3", "min": [0, 0, 0], "max": [1, 1, 0]}]})";
+}
+}  // namespace
+
+// A .gltf with its buffer in a .bin beside it (as Blender and most tools write "glTF Separate") is
+// read; a buffer outside the glTF's folder, or missing, is refused naming it.
+TEST(GltfFormat, BuffersInFilesBesideTheGltfAreRead) {
+  test::TempDir dir;
+  const float tri[9] = {0, 0, 0, 1, 0, 0, 0, 1, 0};
+  std::filesystem::create_directories(dir.file("scene"));
+  writeFileAtomic(dir.file("scene/tri.bin"), std::string(reinterpret_cast<const char*>(tri), sizeof tri));
+  writeFileAtomic(dir.file("scene/tri.gltf"), triangleGltf("tri.bin"));
+  const Scene s = importScene(dir.file("scene/tri.gltf")).scene;
+  ASSERT_EQ(s.meshes.size(), 1u);
+  EXPECT_EQ(s.meshes[0].vertexCount(), 3);
+  EXPECT_EQ(s.meshes[0].positions.row(1), Eigen::RowVector3d(1, 0, 0));
+  writeFileAtomic(dir.file("outside.bin"), std::string(reinterpret_cast<const char*>(tri), sizeof tri));
+  for (const std::string& uri : {std::string("../outside.bin"), std::string("missing.bin")}) {
+    writeFileAtomic(dir.file("scene/bad.gltf"), triangleGltf(uri));
+    try {
+      (void)importScene(dir.file("scene/bad.gltf"));
+      ADD_FAILURE() << "read a buffer at " << uri;
+    } catch (const IoError& e) {
+      EXPECT_NE(std::string(e.what()).find("bad.gltf"), std::string::npos) << e.what();
+    }
+  }
+}
+
+}  // namespace mien
+
+namespace mien {
+
+namespace {
+// A .gltf of one triangle drawn by `nodes` nodes, with `shapes` blend shapes that all share the
+// triangle's own accessor: a few hundred bytes however large it reads.
+std::string instancedGltf(int nodes, int shapes) {
+  std::string targets, nodeList, children;
+  for (int t = 0; t < shapes; ++t) targets += std::string(t ? "," : "") + R"({"POSITION": 0})";
+  for (int n = 0; n < nodes; ++n) {
+    nodeList += std::string(n ? "," : "") + R"({"mesh": 0})";
+    children += std::string(n ? "," : "") + std::to_string(n);
+  }
+  return R"({"asset": {"version": "2.0"}, "scene": 0, "scenes": [{"nodes": [)" + children + R"(]}], "nodes": [)" + nodeList +
+         R"(], "meshes": [{"primitives": [{"attributes": {"POSITION": 0}, "targets": [)" + targets +
+         R"(]}]}], "buffers": [{"uri": "data:application/octet-stream;base64,AAAAAAAAAAAAAAAAAACAPwAAAAAAAAAAAAAAAAAAgD8AAAAA",
+    "byteLength": 36}], "bufferViews": [{"buffer": 0, "byteLength": 36}],
+    "accessors": [{"bufferView": 0, "componentType": 5126, "count": 3, "type": "VEC3", "min": [0, 0, 0], "max": [1, 1, 0]}]})";
+}
+}  // namespace
+
+// What a file will take is counted before it is read: a mesh used by many nodes counts once per
+// node against the vertex limit, and shapes sharing one accessor count in full against the shape
+// limit; one step past either is refused naming it, at the limit it is read.
+TEST(GltfFormat, InstancesAndSharedShapeAccessorsCountAgainstTheLimits) {
+  test::TempDir dir;
+  ImportOptions o;
+  o.maxVertices = 30;
+  o.maxShapeOffsets = 300;
+  writeFileAtomic(dir.file("ten.gltf"), instancedGltf(10, 10));  // 30 vertices, 300 offsets: at the limits
+  const Scene atLimit = importScene(dir.file("ten.gltf"), o).scene;
+  EXPECT_EQ(atLimit.totalVertices(), 30);
+  const auto expectRefused = [&](const std::string& file, const std::string& says) {
+    try {
+      (void)importScene(dir.file(file), o);
+      ADD_FAILURE() << file << " was read past the limit";
+    } catch (const IoError& e) {
+      EXPECT_NE(std::string(e.what()).find(says), std::string::npos) << e.what();
+    }
+  };
+  writeFileAtomic(dir.file("eleven.gltf"), instancedGltf(11, 1));  // 33 instanced vertices
+  expectRefused("eleven.gltf", "limit of 30 vertices");
+  writeFileAtomic(dir.file("shapes.gltf"), instancedGltf(1, 101));  // 303 shape offsets
+  expectRefused("shapes.gltf", "limit of 300 vertex offsets");
 }
 
 }  // namespace mien

@@ -40,6 +40,37 @@ TEST(Align, RecoversAKnownSimilarityExactly) {
   EXPECT_GT(alignSimilarity(from, s.apply(from), rigid).rms, 1.0);
 }
 
+// A target that is the template's mirror image (left and right swapped), as the same landmark ids
+// on a mirrored head give, is told apart: no rotation fits it, its mirror does. The sample's own
+// landmarks, and a fit off by a little, are not taken for it.
+TEST(Align, AMirroredTargetIsToldApart) {
+  const MatrixX3d from = randomPoints(25, 11);
+  Similarity s;
+  s.scale = 1.3;
+  s.rotation = Eigen::AngleAxisd(0.4, Vec3(0, 1, 0)).toRotationMatrix();
+  s.translation = Vec3(1, 2, 3);
+  MatrixX3d mirrored = s.apply(from);
+  mirrored.col(0) *= -1.0;
+  const AlignResult m = alignSimilarity(from, mirrored);
+  EXPECT_TRUE(m.mirrored);
+  EXPECT_LT(m.mirroredRms, 1e-9);
+  const std::string why = alignmentProblem(m, 10.0);
+  EXPECT_NE(why.find("only mirrored"), std::string::npos) << why;
+  // The same points, a little off: aligned, no problem.
+  MatrixX3d near = s.apply(from);
+  near += 1e-3 * randomPoints(25, 12);
+  const AlignResult ok = alignSimilarity(from, near);
+  EXPECT_FALSE(ok.mirrored);
+  EXPECT_EQ(alignmentProblem(ok, 10.0), "");
+  // Far off (other points named alike): a warning past 5 % of the diagonal.
+  const AlignResult off = alignSimilarity(from, randomPoints(25, 13));
+  EXPECT_NE(alignmentProblem(off, 1.0), "");
+  // Points on the midplane only look the same mirrored: not taken for a reflection.
+  MatrixX3d mid = randomPoints(6, 14);
+  mid.col(0).setZero();
+  EXPECT_FALSE(alignSimilarity(mid, s.apply(mid)).mirrored);
+}
+
 TEST(Align, RefusesTooFewOrDegenerateLandmarks) {
   const MatrixX3d p = randomPoints(2, 2);
   EXPECT_THROW(alignSimilarity(p, p), InvalidInput);
