@@ -3515,7 +3515,7 @@ Navigation: Alt+links oder mittlere Maustaste ziehen dreht, Alt+Mitte oder Umsch
     </message>
     <message>
         <location filename="../widgets/docks/tears_dock.cpp" line="149" />
-        <location filename="../widgets/docks/tears_dock.cpp" line="483" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="485" />
         <source>Load tears</source>
         <translation>Tränen laden</translation>
     </message>
@@ -3537,7 +3537,7 @@ Navigation: Alt+links oder mittlere Maustaste ziehen dreht, Alt+Mitte oder Umsch
     </message>
     <message>
         <location filename="../widgets/docks/tears_dock.cpp" line="236" />
-        <location filename="../widgets/docks/tears_dock.cpp" line="474" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="476" />
         <source>Open a head first</source>
         <translation>Zuerst einen Kopf öffnen</translation>
     </message>
@@ -3662,37 +3662,32 @@ Navigation: Alt+links oder mittlere Maustaste ziehen dreht, Alt+Mitte oder Umsch
         <translation>%1: %2</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="468" />
-        <source>%1 tears at %2 s</source>
-        <translation>%1 Tränen bei %2 s</translation>
-    </message>
-    <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="499" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="501" />
         <source>Wrote %1</source>
         <translation>%1 geschrieben</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="550" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="552" />
         <source>Add a tear first</source>
         <translation>Fügen Sie zuerst eine Träne hinzu</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="559" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="561" />
         <source>Baking tears</source>
         <translation>Tränen werden gebacken</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="564" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="566" />
         <source>Baked %1 frames of tears</source>
         <translation>%1 Frames Tränen gebacken</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="567" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="569" />
         <source>Bake tears: %1 frames</source>
         <translation>Tränen backen: %1 Frames</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="568" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="570" />
         <source>Baked %1 frames. Export the mesh Tears.</source>
         <translation>%1 Frames gebacken. Exportieren Sie das Mesh Tränen.</translation>
     </message>

@@ -3513,7 +3513,7 @@ Navigation: Alt+left or middle drag orbits, Alt+middle or Shift+middle pans, the
     </message>
     <message>
         <location filename="../widgets/docks/tears_dock.cpp" line="149" />
-        <location filename="../widgets/docks/tears_dock.cpp" line="483" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="485" />
         <source>Load tears</source>
         <translation>加载泪水</translation>
     </message>
@@ -3535,7 +3535,7 @@ Navigation: Alt+left or middle drag orbits, Alt+middle or Shift+middle pans, the
     </message>
     <message>
         <location filename="../widgets/docks/tears_dock.cpp" line="236" />
-        <location filename="../widgets/docks/tears_dock.cpp" line="474" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="476" />
         <source>Open a head first</source>
         <translation>请先打开头部模型</translation>
     </message>
@@ -3660,37 +3660,32 @@ Navigation: Alt+left or middle drag orbits, Alt+middle or Shift+middle pans, the
         <translation>%1：%2</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="468" />
-        <source>%1 tears at %2 s</source>
-        <translation>%1 条泪水，位于 %2 秒</translation>
-    </message>
-    <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="499" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="501" />
         <source>Wrote %1</source>
         <translation>已写入 %1</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="550" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="552" />
         <source>Add a tear first</source>
         <translation>请先添加泪水</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="559" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="561" />
         <source>Baking tears</source>
         <translation>正在烘焙泪水</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="564" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="566" />
         <source>Baked %1 frames of tears</source>
         <translation>已烘焙 %1 帧泪水</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="567" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="569" />
         <source>Bake tears: %1 frames</source>
         <translation>烘焙泪水：%1 帧</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/tears_dock.cpp" line="568" />
+        <location filename="../widgets/docks/tears_dock.cpp" line="570" />
         <source>Baked %1 frames. Export the mesh Tears.</source>
         <translation>已烘焙 %1 帧。请导出“泪水”网格。</translation>
     </message>

@@ -109,6 +109,7 @@ TEST(RandomActions, ThePanelsFollowTheDocumentThroughAnything) {
   w.resize(1280, 720);
   w.show();
   ASSERT_TRUE(QTest::qWaitForWindowExposed(&w));
+  w.resetLayout();  // the default panels, whatever layout another test saved
   ASSERT_TRUE(test::openSampleAndWait(w));
   closeDialogsSoon();
   const Project first = w.document()->project();
@@ -237,6 +238,7 @@ TEST(RandomActions, ThePanelsFollowTheDocumentThroughAnything) {
       fresh.setErrorDialogs(false);
       fresh.resize(w.size());
       fresh.show();
+      fresh.resetLayout();
       fresh.document()->reset(w.document()->project(), {});
       Selection selection = w.document()->selection();
       fresh.document()->swapSelection(selection);

@@ -465,7 +465,9 @@ void TearsDock::showAt(double seconds) {
   m_views->left()->setScene(shown, false);
   m_views->left()->setHighlight(0, marked);
   m_previewing = true;
-  m_status->setSummary(problems.isEmpty() ? tr("%1 tears at %2 s").arg(all.size()).arg(seconds, 0, 'f', 2) : problems.join('\n'));
+  // The count is the summary (refresh); what the preview could not build is its message. The time is
+  // on the Timeline.
+  m_status->setText(problems.join('\n'));
 }
 
 bool TearsDock::loadTearsFile(const QString& path) {
