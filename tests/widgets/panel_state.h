@@ -23,11 +23,13 @@
 #include <QStringList>
 #include <QTabBar>
 #include <QTableWidget>
+#include <QTest>
 #include <QToolBar>
 #include <QTreeWidget>
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <string>
 #include <utility>
 #include <vector>
@@ -221,6 +223,38 @@ inline std::string stateDifference(const WindowState& shown, const WindowState& 
     }
   }
   return out;
+}
+
+/// The panels in front in their tab groups, by object name.
+inline QStringList panelsInFront(const widgets::MainWindow& w) {
+  QStringList out;
+  for (const QDockWidget* d : w.findChildren<QDockWidget*>())
+    if (d->isVisible() && !d->visibleRegion().isEmpty()) out << d->objectName();
+  return out;
+}
+
+/// A window opened afresh on the document of `shown` (its project and selection), in the default
+/// layout with the same panels in front, at the same size, its events processed.
+inline std::unique_ptr<widgets::MainWindow> freshWindowOn(widgets::MainWindow& shown) {
+  auto fresh = std::make_unique<widgets::MainWindow>();
+  fresh->setErrorDialogs(false);
+  fresh->resize(shown.size());
+  fresh->show();
+  (void)QTest::qWaitForWindowExposed(fresh.get());
+  fresh->resetLayout();  // not a layout another test saved
+  fresh->document()->reset(shown.document()->project(), {});
+  widgets::Selection selection = shown.document()->selection();
+  fresh->document()->swapSelection(selection);
+  for (const QString& name : panelsInFront(shown))
+    if (auto* d = fresh->findChild<QDockWidget*>(name)) {
+      d->show();
+      d->raise();
+    }
+  for (int k = 0; k < 5; ++k) {
+    QCoreApplication::processEvents();
+    QTest::qWait(20);
+  }
+  return fresh;
 }
 
 }  // namespace mien::test

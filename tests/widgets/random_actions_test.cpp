@@ -234,16 +234,8 @@ TEST(RandomActions, ThePanelsFollowTheDocumentThroughAnything) {
       if (auto* d = qobject_cast<QDialog*>(QApplication::activeModalWidget())) d->reject();
       QTest::qWait(30);
       const QStringList shown = listed(w);
-      MainWindow fresh;
-      fresh.setErrorDialogs(false);
-      fresh.resize(w.size());
-      fresh.show();
-      fresh.resetLayout();
-      fresh.document()->reset(w.document()->project(), {});
-      Selection selection = w.document()->selection();
-      fresh.document()->swapSelection(selection);
-      QTest::qWait(30);
-      const QStringList other = listed(fresh);
+      const std::unique_ptr<MainWindow> fresh = test::freshWindowOn(w);
+      const QStringList other = listed(*fresh);
       ++checks;
       if (shown != other) {
         std::string diff;

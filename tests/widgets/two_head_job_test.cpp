@@ -43,64 +43,16 @@ void settle() {
   }
 }
 
-// The panel in front in its tab group, by object name (empty: none shown).
-QStringList panelsInFront(const MainWindow& w) {
-  QStringList out;
-  for (const QDockWidget* d : w.findChildren<QDockWidget*>())
-    if (d->isVisible() && !d->visibleRegion().isEmpty()) out << d->objectName();
-  return out;
-}
-
-// A window opened afresh on the same document (its project and selection), with the same panels in
-// front, at the same size.
-std::unique_ptr<MainWindow> freshWindowOn(MainWindow& shown) {
-  auto fresh = std::make_unique<MainWindow>();
-  fresh->setErrorDialogs(false);
-  fresh->resize(shown.size());
-  fresh->show();
-  EXPECT_TRUE(QTest::qWaitForWindowExposed(fresh.get()));
-  fresh->resetLayout();  // not a layout another test saved
-  fresh->document()->reset(shown.document()->project(), {});
-  Selection selection = shown.document()->selection();
-  fresh->document()->swapSelection(selection);
-  for (const QString& name : panelsInFront(shown))
-    if (auto* d = fresh->findChild<QDockWidget*>(name)) {
-      d->show();
-      d->raise();
-    }
-  settle();
-  return fresh;
-}
-
 // Each panel and view of `shown` against a fresh window on its document.
 void expectAsFresh(MainWindow& shown, const std::string& step) {
   settle();
   const test::WindowState now = test::windowState(shown);
-  const std::unique_ptr<MainWindow> fresh = freshWindowOn(shown);
+  const std::unique_ptr<MainWindow> fresh = test::freshWindowOn(shown);
   const std::string difference = test::stateDifference(now, test::windowState(*fresh));
   EXPECT_TRUE(difference.empty()) << "after " << step << ", what differs from a fresh window:\n" << difference;
   fresh.get()->hide();
   shown.activateWindow();
   (void)QTest::qWaitForWindowActive(&shown);
-}
-
-// Clicks (with the mouse) the button labelled `text` of the next message box that opens.
-void clickInNextBox(const QString& text) {
-  auto* timer = new QTimer(qApp);
-  timer->setInterval(50);
-  QObject::connect(timer, &QTimer::timeout, [timer, text] {
-    for (QWidget* w : QApplication::topLevelWidgets())
-      if (auto* box = qobject_cast<QMessageBox*>(w); box && box->isVisible())
-        for (QAbstractButton* b : box->buttons())
-          if (b->text().remove(QLatin1Char('&')) == text) {
-            timer->stop();
-            timer->deleteLater();
-            QTest::mouseClick(b, Qt::LeftButton);
-            return;
-          }
-  });
-  QTimer::singleShot(20000, timer, [timer] { timer->deleteLater(); });  // no box came: it answers no later one
-  timer->start();
 }
 
 QPushButton* buttonOf(QWidget* panel, const QString& text) {
@@ -192,7 +144,7 @@ TEST(RealData, TwoHeadJobLeavesEveryPanelAsAFreshOneWouldShowIt) {
   for (const auto& [role, file] : {std::pair<std::string, std::string>{"template", "ict-facekit/generic_neutral_mesh.obj"},
                                    {"target", "facecap/facecap_head_neutral.obj"}}) {
     QSignalSpy loaded(&w, &MainWindow::sceneLoaded);
-    clickInNextBox(MainWindow::tr("Clear"));
+    test::answerNextBox(MainWindow::tr("Clear"));
     ImportSettings settings;
     settings.role = role;
     w.importFile(QString::fromStdString(test::sharedData(file)), settings);

@@ -2,10 +2,14 @@
 // Helpers shared by the widget tests.
 #include "widgets/main_window.h"
 
+#include <QAbstractButton>
 #include <QApplication>
 #include <QMessageBox>
 #include <QSignalSpy>
+#include <QTest>
 #include <QTimer>
+
+#include <memory>
 
 namespace mien::test {
 
@@ -20,6 +24,33 @@ inline void closeMessageBoxesSoon() {
       if (auto* box = qobject_cast<QMessageBox*>(w); box && box->icon() != QMessageBox::Question) box->accept();
   });
   QTimer::singleShot(20000, timer, [timer] { timer->deleteLater(); });
+  timer->start();
+}
+
+/// Clicks, with the mouse, the button labelled `text` (without its '&') of the next message box that
+/// opens within 20 s. If none comes, every box still open then is rejected, so a box without such a
+/// button cannot block the test, and the helper answers no later box.
+inline void answerNextBox(const QString& text) {
+  auto* timer = new QTimer(qApp);
+  timer->setInterval(50);
+  auto answered = std::make_shared<bool>(false);
+  QObject::connect(timer, &QTimer::timeout, [timer, text, answered] {
+    for (QWidget* w : QApplication::topLevelWidgets())
+      if (auto* box = qobject_cast<QMessageBox*>(w); box && box->isVisible())
+        for (QAbstractButton* b : box->buttons())
+          if (b->text().remove(QLatin1Char('&')) == text) {
+            *answered = true;
+            timer->stop();
+            QTest::mouseClick(b, Qt::LeftButton);
+            return;
+          }
+  });
+  QTimer::singleShot(20000, timer, [timer, answered] {
+    if (!*answered)
+      for (QWidget* w : QApplication::topLevelWidgets())
+        if (auto* box = qobject_cast<QMessageBox*>(w)) box->reject();
+    timer->deleteLater();
+  });
   timer->start();
 }
 

@@ -52,29 +52,6 @@ bool importAndWait(MainWindow& w, const std::string& path, const ImportSettings&
   w.importFile(QString::fromStdString(path), settings);
   return loaded.wait(20000) && loaded.first().at(0).toBool();
 }
-// Clicks the button labelled `text` of the next message box that opens (within 10 s).
-void answerNextBox(const QString& text) {
-  auto* timer = new QTimer(qApp);
-  timer->setInterval(50);
-  QObject::connect(timer, &QTimer::timeout, [timer, text] {
-    for (QWidget* w : QApplication::topLevelWidgets())
-      if (auto* box = qobject_cast<QMessageBox*>(w); box && box->isVisible())
-        for (QAbstractButton* b : box->buttons())
-          if (b->text().remove(QLatin1Char('&')) == text) {
-            timer->stop();
-            timer->deleteLater();
-            b->click();
-            return;
-          }
-  });
-  QTimer::singleShot(10000, timer, [timer] {  // a box with no such button would block the test
-    for (QWidget* w : QApplication::topLevelWidgets())
-      if (auto* box = qobject_cast<QMessageBox*>(w)) box->reject();
-    timer->deleteLater();
-  });
-  timer->start();
-}
-
 int landmarksOn(const MainWindow& w, const std::string& role) {
   const auto& l = w.document()->project().landmarks;
   const auto it = l.find(role);
@@ -96,13 +73,13 @@ TEST(Workstation, ANewHeadDoesNotInheritTheOldHeadsLandmarks) {
   const Project sample = w.document()->project();
 
   // Cancel: nothing changes, no step.
-  answerNextBox(QStringLiteral("Cancel"));
+  test::answerNextBox(QStringLiteral("Cancel"));
   EXPECT_FALSE(importAndWait(w, other, {}));
   EXPECT_EQ(w.document()->project(), sample);
   EXPECT_EQ(undo->count(), 0);
 
   // Clear: the new template starts afresh, the target keeps its own; one step, undone exactly.
-  answerNextBox(MainWindow::tr("Clear"));
+  test::answerNextBox(MainWindow::tr("Clear"));
   ASSERT_TRUE(importAndWait(w, other, {}));
   EXPECT_EQ(landmarksOn(w, "template"), 0);
   EXPECT_EQ(w.document()->project().landmarks.at("target"), sample.landmarks.at("target"));
@@ -140,14 +117,14 @@ TEST(Workstation, QuittingWithUnsavedWorkOffersSave) {
   ASSERT_TRUE(w.document()->isModified());
 
   // Cancel keeps the window and the work.
-  answerNextBox(QStringLiteral("Cancel"));
+  test::answerNextBox(QStringLiteral("Cancel"));
   EXPECT_FALSE(w.close());
   EXPECT_TRUE(w.isVisible());
   EXPECT_FALSE(std::filesystem::exists(path));
 
   // Save writes the project, then the window closes.
   QSignalSpy saved(&w, &MainWindow::projectSaved);
-  answerNextBox(QStringLiteral("Save"));
+  test::answerNextBox(QStringLiteral("Save"));
   EXPECT_FALSE(w.close());  // not yet: the save runs in the background
   ASSERT_TRUE(saved.wait(20000));
   EXPECT_TRUE(saved.first().at(0).toBool());
