@@ -1,4 +1,4 @@
-# One static library per module, linked one way (DESIGN.md):
+# One static library per module, linked one way (docs/architecture.md, Layers):
 # base <- mesh <- spatial <- {transfer, rig, detail <- tears} <- anim <- sample <- io <- project
 function(mien_core_module name)
   cmake_parse_arguments(M "" "" "SOURCES;DEPS;PRIVATE_DEPS" ${ARGN})

@@ -82,6 +82,7 @@ int animate(const AnimateArgs& args) {
     const DriveReport& rep = driven.report;
     setAnimation(scene, std::move(driven.clip));
     SubProgress writing(&progress, 0.6, 1.0);
+    AtomicWriteGroup outputs;  // the scene and the report together, or neither
     const ExportResult written = exportScene(scene, args.out, {}, writing.get());
     nlohmann::json matched = nlohmann::json::array();
     for (const auto& m : rep.matched) matched.push_back({{"channel", m.channel}, {"shapes", m.shapes}});
@@ -106,6 +107,7 @@ int animate(const AnimateArgs& args) {
                                    {"warnings", written.warnings},
                                    {"seconds", std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()}};
     if (!args.report.empty()) writeFileAtomic(args.report, report.dump(2) + "\n");
+    outputs.commit();
     std::cout << "Performance " << args.weights << " (" << take.layout << ", " << take.take.frames() << " frames) on " << args.in
               << ": " << rep.matched.size() << " of " << take.take.channels.size() << " channels drive shapes; " << rep.frames
               << " keys over " << rep.duration << " s in clip '" << args.clip << "'; wrote " << args.out << "\n";

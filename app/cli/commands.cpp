@@ -114,8 +114,11 @@ int sample(const SampleArgs& args) {
     checkOutputs({{"--out", args.out}, {"--landmarks", args.landmarks}});  // both files or neither
     const SampleHead head = makeSampleHead(options);
     ConsoleProgress progress;
-    printWarnings(args.out, exportScene(head.scene, args.out, {}, &progress).warnings);
+    AtomicWriteGroup outputs;  // the head and its landmarks together, or neither
+    const ExportResult written = exportScene(head.scene, args.out, {}, &progress);
     if (!args.landmarks.empty()) saveLandmarks(args.landmarks, {"mien-face-25", head.landmarks});
+    outputs.commit();
+    printWarnings(args.out, written.warnings);
     return kExitOk;
   });
 }

@@ -135,9 +135,11 @@ int detail(const DetailArgs& args) {
                 << maps.patternTexels << " under the patterns (peak " << maps.peak << ")\n";
     };
     if (args.out.empty()) {
+      AtomicWriteGroup outputs;  // the maps and the report together, or none
       writeMaps();
       if (!args.report.empty())
         writeFileAtomic(args.report, nlohmann::json{{"input", args.in}, {"maps", mapReport}}.dump(2) + "\n");
+      outputs.commit();
       return kExitOk;
     }
     DetailBakeOptions b;
@@ -151,6 +153,7 @@ int detail(const DetailArgs& args) {
     const DetailBakeResult r = bakeDetail(scene, regions, b, bakeProgress.get());
     const double bakeSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - bakeStart).count();
     checkpoint(&progress, 0.85, "writing");
+    AtomicWriteGroup outputs;  // the scene, the maps and the report together, or none
     writeMaps();
     const ExportResult written = exportScene(r.scene, args.out);
     nlohmann::json regionReport = nlohmann::json::array();
@@ -189,6 +192,7 @@ int detail(const DetailArgs& args) {
         {"seconds",
          {{"bake", bakeSeconds}, {"total", std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()}}}};
     if (!args.report.empty()) writeFileAtomic(args.report, report.dump(2) + "\n");
+    outputs.commit();
     std::cout << "Detail on " << args.in << ": " << regions.size() << " regions, " << r.addedVertices
               << " vertices added by subdivision, " << args.frames << " frames baked (peak offset " << r.peakOffset << "); wrote "
               << args.out << "\n";

@@ -2,6 +2,7 @@
 // and error messages come from a maintained library instead of hand-written option code.
 #include "app/cli/animate_command.h"
 #include "app/cli/batch_command.h"
+#include "app/cli/cli_support.h"
 #include "app/cli/commands.h"
 #include "app/cli/detail_command.h"
 #include "app/cli/rig_command.h"
@@ -12,7 +13,25 @@
 
 #include <CLI/CLI.hpp>
 
+#include <cmath>
+#include <cstdlib>
 #include <iostream>
+
+namespace {
+// Every floating-point option, of every command, refuses a value that is not a finite number:
+// CLI::Range lets NaN through, and inf or 1e400 pass an open bound.
+void requireFiniteNumbers(CLI::App& app) {
+  const CLI::Validator finite(
+      [](std::string& text) {
+        const double v = std::strtod(text.c_str(), nullptr);
+        return std::isfinite(v) ? std::string() : "Value " + text + " is not a finite number";
+      },
+      "");
+  for (CLI::Option* o : app.get_options())
+    if (o->get_type_name().rfind("FLOAT", 0) == 0) o->check(finite);
+  for (CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; })) requireFiniteNumbers(*sub);
+}
+}  // namespace
 
 int main(int argc, char** argv) {
   using namespace mien::cli;
@@ -29,7 +48,7 @@ int main(int argc, char** argv) {
 
   auto* cConvert = app.add_subcommand("convert", "Convert a scene file; the formats come from the extensions");
   cConvert->add_option("IN", in, "input file")->required();
-  cConvert->add_option("OUT", out, "output file (glb, gltf, obj, ply, stl, dae)")->required();
+  cConvert->add_option("OUT", out, "output file (glb, gltf, fbx, obj, ply, stl, dae)")->required();
 
   SampleArgs sampleArgs;
   auto* cSample = app.add_subcommand("sample", "Write the built-in procedural sample head");
@@ -237,11 +256,14 @@ int main(int argc, char** argv) {
   cCollect->add_option("dir", bc.dir, "the plan folder")->required();
   cCollect->add_option("--report", bc.report, "the report (JSON)")->required();
 
+  requireFiniteNumbers(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    const int code = app.exit(e);
-    return code == 0 ? kExitOk : kExitUsage;
+    if (e.get_exit_code() == 0) return app.exit(e) == 0 ? kExitOk : kExitUsage;  // --help, --version
+    // One line, as every other refusal: what was wrong, and where the options are listed.
+    std::cerr << "mien-cli: usage: " << oneLine(e.what()) << " (mien-cli [COMMAND] --help lists the options)\n";
+    return kExitUsage;
   }
   if (*cInfo) return info(file, json);
   if (*cConvert) return convert(in, out);

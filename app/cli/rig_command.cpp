@@ -148,6 +148,7 @@ int rig(const RigArgs& args) {
     checkpoint(&progress, 0.85, "writing");
     ExportOptions eo;
     eo.dualQuaternionSkinning = args.skinning == "dq";
+    AtomicWriteGroup outputs;  // the rig, the report and the info together, or none
     const ExportResult written = exportScene(r.scene, args.out, eo);
 
     const auto bind = r.scene.skeleton.globalBind();
@@ -216,6 +217,7 @@ int rig(const RigArgs& args) {
       rigged.format = "rig";
       writeFileAtomic(args.info, sceneInfoJson(args.out, rigged) + "\n");
     }
+    outputs.commit();
     std::cout << "Rigged " << args.in << ": " << r.scene.skeleton.joints.size() << " joints (" << r.facialJoints.size()
               << " facial), " << (args.weights == "rigid" ? "rigid" : "smooth") << " weights, at most " << maxInfluences
               << " influences, " << unweighted << " unweighted vertices, " << r.parts.size() << " separate parts bound, "

@@ -84,6 +84,7 @@ int tears(const TearsArgs& args) {
                         {"start", t.start},
                         {"painted", !t.painted.empty()}});
     checkpoint(&progress, 0.85, "writing");
+    AtomicWriteGroup outputs;  // the scene and the report together, or neither
     const ExportResult written = exportScene(r.scene, args.out);
     const nlohmann::json report = {
         {"input", args.in},
@@ -106,6 +107,7 @@ int tears(const TearsArgs& args) {
           {"per_frame", r.frameSeconds},
           {"total", std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()}}}};
     if (!args.report.empty()) writeFileAtomic(args.report, report.dump(2) + "\n");
+    outputs.commit();
     std::cout << "Tears on " << args.in << " from " << from << ": " << specs.size()
               << (specs.size() == 1 ? " tear, " : " tears, ") << r.frames << " frames; wrote " << args.out << "\n";
     printWarnings(args.out, written.warnings);

@@ -267,6 +267,7 @@ int transfer(const TransferArgs& args) {
     }
     checkpoint(&progress, 0.9, "writing");
     const auto writeStart = std::chrono::steady_clock::now();
+    AtomicWriteGroup outputs;  // the scene and the report together, or neither
     exportScene(out, args.out);
     const double writeSeconds = seconds(writeStart);
 
@@ -329,6 +330,7 @@ int transfer(const TransferArgs& args) {
         {"expressions", perExpression}};
     if (readout) report["readout"] = readoutReport(*readout);
     if (!args.report.empty()) writeFileAtomic(args.report, report.dump(2) + "\n");
+    outputs.commit();
     std::cout << "Transferred " << expressions.size() << " expressions onto " << args.out << " (" << args.topology
               << " topology): landmark RMS " << r.alignment.rms << ", violations " << r.refine.before.count() << " -> "
               << r.refine.after.count() << ", residual mean " << pct * r.residualMean << " % of the diagonal, " << seconds(start)

@@ -1,5 +1,5 @@
 #pragma once
-/// \file The seeded random number generator every randomised algorithm takes (DESIGN.md style 8).
+/// \file The seeded random number generator every randomised algorithm takes (docs/architecture.md, Contracts).
 
 #include <cstdint>
 #include <random>

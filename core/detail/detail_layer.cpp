@@ -1,6 +1,7 @@
 #include "core/detail/detail_layer.h"
 
 #include "core/base/errors.h"
+#include "core/base/limits.h"
 #include "core/base/rng.h"
 #include "core/detail/subdivide_region.h"
 #include "core/mesh/normals.h"
@@ -331,6 +332,10 @@ PreparedDetail prepareDetail(const MeshPart& input, const std::vector<DetailRegi
   std::sort(all.vertices.begin(), all.vertices.end());
   all.vertices.erase(std::unique(all.vertices.begin(), all.vertices.end()), all.vertices.end());
   out.subdividedVertices = all.vertices;
+  // Each level about quadruples the region's vertices.
+  limits::check("detail", "the vertices after " + std::to_string(levels) + " subdivision levels",
+                input.vertexCount() + static_cast<long long>(all.vertices.size()) * ((1LL << (2 * levels)) - 1),
+                limits::kSubdividedVertices);
   if (levels == 0) {
     out.mesh = input;
   } else {
@@ -367,6 +372,10 @@ DetailBakeResult bakeDetail(const Scene& scene, const std::vector<DetailRegion>&
   const double duration = options.frames / options.fps;
   std::vector<MorphTarget> targets = mesh.morphTargets;
   const size_t own = targets.size();
+  limits::check("detail", "the vertex offsets of " + std::to_string(options.frames) + " frames",
+                static_cast<long long>(options.frames + static_cast<int>(own)) * mesh.vertexCount(), limits::kBakedOffsets);
+  limits::check("detail", "the morph-weight keys of " + std::to_string(options.frames) + " frames",
+                static_cast<long long>(options.frames) * (options.frames + static_cast<long long>(own)), limits::kWeightKeys);
   for (int f = 0; f < options.frames; ++f) {
     checkpoint(progress, 0.3 + 0.7 * f / options.frames, "detail frames");
     const double seconds = f / options.fps;

@@ -350,6 +350,7 @@ ImportResult readWithAssimp(const std::string& path, const std::string& bytes, c
       const auto it = nodeByName.find(bone->mName.C_Str());
       if (it == nodeByName.end()) throw IoError(path, std::string("bone '") + bone->mName.C_Str() + "' has no node");
       boneNodes.insert(it->second);
+      bindGlobal.emplace(it->second, toAffine(bone->mOffsetMatrix).inverse());  // the first mesh's bind
     }
   std::vector<int> jointOf(nodes.size(), -1);
   for (size_t i = 0; i < nodes.size(); ++i) {
@@ -359,9 +360,19 @@ ImportResult readWithAssimp(const std::string& path, const std::string& bytes, c
     int p = nodes[i].parent;
     while (p >= 0 && jointOf[static_cast<size_t>(p)] < 0) p = nodes[static_cast<size_t>(p)].parent;
     j.parent = p >= 0 ? jointOf[static_cast<size_t>(p)] : -1;
-    j.setLocal(p >= 0 ? Affine3(nodes[static_cast<size_t>(p)].global.inverse() * nodes[i].global) : nodes[i].global);
     jointOf[i] = static_cast<int>(result.scene.skeleton.joints.size());
     result.scene.skeleton.joints.push_back(j);
+  }
+  {  // the bones' offset matrices are the bind, the nodes the pose
+    std::vector<Affine3> pose;
+    std::vector<std::optional<Affine3>> bind;
+    for (size_t i = 0; i < nodes.size(); ++i)
+      if (jointOf[i] >= 0) {
+        pose.push_back(nodes[i].global);
+        const auto it = bindGlobal.find(static_cast<int>(i));
+        bind.push_back(it != bindGlobal.end() ? std::optional<Affine3>(it->second) : std::nullopt);
+      }
+    restFromBind(path, result, pose, bind);
   }
 
   // Meshes, placed by their nodes (a mesh used by several nodes appears once per node).

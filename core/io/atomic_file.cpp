@@ -9,6 +9,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <stdexcept>
 #include <vector>
 
 #include <fcntl.h>
@@ -20,7 +21,40 @@ namespace mien {
 
 namespace {
 std::string errnoText() { return std::strerror(errno); }
+thread_local AtomicWriteGroup* t_group = nullptr;  // the group open on this thread
+
+void syncFolder(const std::filesystem::path& dir) {  // makes a rename in it durable
+  const int dfd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY);
+  if (dfd >= 0) {
+    ::fsync(dfd);
+    ::close(dfd);
+  }
+}
 }  // namespace
+
+AtomicWriteGroup::AtomicWriteGroup() {
+  if (t_group) throw std::logic_error("AtomicWriteGroup: groups do not nest");
+  t_group = this;
+}
+
+AtomicWriteGroup::~AtomicWriteGroup() {
+  if (t_group == this) t_group = nullptr;
+  for (const Staged& s : m_staged) ::unlink(s.temporary.c_str());
+}
+
+void AtomicWriteGroup::commit() {
+  if (t_group == this) t_group = nullptr;
+  while (!m_staged.empty()) {
+    const Staged s = m_staged.front();
+    if (::rename(s.temporary.c_str(), s.path.c_str()) != 0) {
+      const std::string why = errnoText();
+      throw IoError(s.path, "cannot replace the file (" + why + ")");  // the destructor removes the rest
+    }
+    m_staged.erase(m_staged.begin());
+    const std::filesystem::path dir = std::filesystem::path(s.path).parent_path();
+    syncFolder(dir.empty() ? std::filesystem::path(".") : dir);
+  }
+}
 
 void writeFileAtomic(const std::string& path, std::string_view bytes, Progress* progress) {
   namespace fs = std::filesystem;
@@ -103,17 +137,23 @@ void writeFileAtomic(const std::string& path, std::string_view bytes, Progress* 
     ::unlink(tmp.c_str());
     throw IoError(path, "close failed (" + errnoText() + ")");
   }
+  if (t_group) {  // renamed with the group's other outputs at its commit
+    auto& staged = t_group->m_staged;
+    for (auto it = staged.begin(); it != staged.end(); ++it)
+      if (it->path == path) {
+        ::unlink(it->temporary.c_str());
+        staged.erase(it);
+        break;
+      }
+    staged.push_back({tmp, path});
+    return;
+  }
   if (::rename(tmp.c_str(), path.c_str()) != 0) {
     const std::string why = errnoText();
     ::unlink(tmp.c_str());
     throw IoError(path, "cannot replace the file (" + why + ")");
   }
-  // Make the rename itself durable.
-  const int dfd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY);
-  if (dfd >= 0) {
-    ::fsync(dfd);
-    ::close(dfd);
-  }
+  syncFolder(dir);
 }
 
 std::string readFile(const std::string& path, std::size_t maxBytes, Progress* progress) {

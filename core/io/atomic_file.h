@@ -9,6 +9,7 @@
 
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace mien {
 
@@ -17,6 +18,29 @@ namespace mien {
 /// cancel after it is too late and the write completes.
 /// \throws IoError when the folder is missing or unwritable, or the disk is full; Cancelled
 void writeFileAtomic(const std::string& path, std::string_view bytes, Progress* progress = nullptr);
+
+/// The outputs of one command, written together or not at all. While a group is open on a thread,
+/// writeFileAtomic on that thread leaves each file flushed to disk under its temporary name, and
+/// commit() renames them all into place; a group closed without a commit (an error or a cancel
+/// between two outputs) removes them, so none of the outputs appears and every previous file stays.
+/// Groups do not nest. A file written twice in a group is written once, with the last bytes.
+class AtomicWriteGroup {
+ public:
+  AtomicWriteGroup();
+  ~AtomicWriteGroup();
+  AtomicWriteGroup(const AtomicWriteGroup&) = delete;
+  AtomicWriteGroup& operator=(const AtomicWriteGroup&) = delete;
+  /// Puts every file written in the group in its place.
+  /// \throws IoError when a rename fails (the files not yet renamed are removed)
+  void commit();
+
+ private:
+  struct Staged {
+    std::string temporary, path;
+  };
+  std::vector<Staged> m_staged;
+  friend void writeFileAtomic(const std::string& path, std::string_view bytes, Progress* progress);
+};
 
 /// Reads a whole file (in 8 MiB pieces, checking `progress` for Cancel between them).
 /// \param maxBytes files larger than this are refused (a clear error instead of exhausting memory)

@@ -293,4 +293,28 @@ std::list<Node> parseBinary(const std::string& path, std::string_view bytes, int
   return parser.records(at, bytes.size(), 0);
 }
 
+std::string encodeBinary(const std::list<Node>& top, Progress* progress, double fraction) {
+  Encoder e(progress, fraction);
+  size_t arrays = 0;
+  for (const Node& n : top) arrays += n.arrayBytes();
+  e.reserve(arrays + (size_t{1} << 20));  // and a megabyte for the records themselves (it grows if they need more)
+  const char magic[] = "Kaydara FBX Binary  \x00\x1a\x00";
+  e.pod(magic, sizeof magic - 1);
+  e.put<std::uint32_t>(7400);
+  for (const Node& n : top) e.node(n, false);
+  e.terminator();
+  const unsigned char footId[16] = {0xfa, 0xbc, 0xab, 0x09, 0xd0, 0xc8, 0xd4, 0x66,
+                                    0xb1, 0x76, 0xfb, 0x83, 0x1c, 0xf7, 0x26, 0x7e};
+  e.pod(footId, 16);
+  e.put<std::uint32_t>(0);
+  const size_t pad = ((e.tell() + 15) & ~size_t{15}) - e.tell();
+  e.bytes().append(pad == 0 ? 16 : pad, '\0');
+  e.put<std::uint32_t>(7400);
+  e.bytes().append(120, '\0');
+  const unsigned char footMagic[16] = {0xf8, 0x5a, 0x8c, 0x6a, 0xde, 0xf5, 0xd9, 0x7e,
+                                       0xec, 0xe9, 0x0c, 0xe3, 0x75, 0x8f, 0x29, 0x0b};
+  e.pod(footMagic, 16);
+  return std::move(e.bytes());
+}
+
 }  // namespace mien::detail::fbx

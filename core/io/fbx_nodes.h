@@ -86,6 +86,9 @@ class Encoder {
   double m_fraction = 0.0;
 };
 
+/// A binary FBX 7.4 file of these top-level records: header, records, footer.
+std::string encodeBinary(const std::list<Node>& top, Progress* progress = nullptr, double fraction = 0.0);
+
 /// Parses a binary FBX file into its top-level records.
 /// \param version receives the file's version (7100..7700)
 /// \throws IoError naming `path` for a file that is not binary FBX or is truncated or corrupt

@@ -20,6 +20,8 @@
 #include <cmath>
 #include <map>
 #include <set>
+#include <tuple>
+#include <variant>
 
 namespace mien::detail {
 
@@ -98,13 +100,17 @@ struct Link {
 class FbxScene {
  public:
   FbxScene(const std::string& path, const std::list<Node>& top) : m_path(path) {
+    std::set<std::tuple<std::int64_t, std::int64_t, std::string>> seen;  // a connection repeated is one
     for (const auto& n : top) {
       if (n.name == "Objects")
-        for (const auto& o : n.children) m_objects[o.id(0)] = Object{&o, o.name, plainName(o.text(1)), o.text(2)};
+        for (const auto& o : n.children)
+          if (!m_objects.emplace(o.id(0), Object{&o, o.name, plainName(o.text(1)), o.text(2)}).second)
+            fail("two objects (" + m_objects.at(o.id(0)).kind + " and " + o.name + ") share the id " + std::to_string(o.id(0)));
       if (n.name == "Connections")
         for (const auto& c : n.children) {
           if (c.name != "C" || c.props.size() < 3) continue;
           const std::int64_t child = c.id(1), parent = c.id(2);
+          if (!seen.emplace(child, parent, c.text(3)).second) continue;
           m_parents[child].push_back({parent, c.text(3)});
           m_children[parent].push_back({child, c.text(3)});
         }
@@ -112,8 +118,9 @@ class FbxScene {
     }
   }
 
-  ImportResult read() {
+  ImportResult read(const ImportOptions& options) {
     ImportResult result;
+    checkSize(options);
     buildSkeleton(result);
     for (const auto& [id, o] : m_objects)
       if (o.kind == "Geometry" && o.type == "Mesh")
@@ -125,6 +132,32 @@ class FbxScene {
 
  private:
   [[noreturn]] void fail(const std::string& why) const { throw IoError(m_path, why); }
+
+  // What the meshes will take, before any is read: a geometry counts once for each model that uses
+  // it, with its blend shapes (each a full set of offsets as read).
+  void checkSize(const ImportOptions& options) const {
+    long long vertices = 0, offsets = 0;
+    for (const auto& [id, o] : m_objects) {
+      if (o.kind != "Geometry" || o.type != "Mesh") continue;
+      const Node* v = o.node->child("Vertices");
+      long long nv = 0;
+      if (v && !v->props.empty())
+        if (const auto* a = std::get_if<Node::Array>(&v->props[0]))
+          nv = static_cast<long long>(std::visit([](const auto& x) { return x.size(); }, *a)) / 3;
+      long long shapes = 0;
+      for (std::int64_t bs : childrenOfKind(id, "Deformer", "BlendShape"))
+        shapes += static_cast<long long>(childrenOfKind(bs, "Deformer", "BlendShapeChannel").size());
+      const auto uses = static_cast<long long>(parentsOfKind(id, "Model").size());
+      vertices += uses * nv;
+      offsets += uses * nv * shapes;
+      if (vertices > options.maxVertices)
+        fail("its models hold more than the limit of " + std::to_string(options.maxVertices) +
+             " vertices in all (a geometry counts once for each model that uses it)");
+      if (offsets > options.maxShapeOffsets)
+        fail("its blend shapes hold more than the limit of " + std::to_string(options.maxShapeOffsets) +
+             " vertex offsets in all (vertices times shapes)");
+    }
+  }
 
   const Object* object(std::int64_t id) const {
     const auto it = m_objects.find(id);
@@ -237,7 +270,9 @@ class FbxScene {
     std::vector<std::pair<int, std::int64_t>> order;
     for (std::int64_t j : joints) order.emplace_back(depth(j), j);
     std::sort(order.begin(), order.end());
-    std::vector<Affine3> global;
+    // The bind is the clusters' TransformLink; the models' Lcl transforms are the pose.
+    std::vector<Affine3> pose;
+    std::vector<std::optional<Affine3>> bindOf;
     for (const auto& [d, m] : order) {
       Joint j;
       j.name = object(m)->name;
@@ -245,13 +280,12 @@ class FbxScene {
       std::set<std::int64_t> seen;
       while (p != 0 && !m_jointIndex.count(p) && seen.insert(p).second) p = parentModel(p);
       j.parent = p != 0 && m_jointIndex.count(p) ? m_jointIndex.at(p) : -1;
-      const Affine3 g = bind.count(m) ? bind.at(m) : worldTransform(m);
-      const Affine3 local = j.parent >= 0 ? Affine3(global[static_cast<size_t>(j.parent)].inverse() * g) : g;
-      j.setLocal(local);
       m_jointIndex[m] = static_cast<int>(result.scene.skeleton.joints.size());
-      global.push_back(g);
+      pose.push_back(worldTransform(m));
+      bindOf.push_back(bind.count(m) ? std::optional<Affine3>(bind.at(m)) : std::nullopt);
       result.scene.skeleton.joints.push_back(j);
     }
+    restFromBind(m_path, result, pose, bindOf);
   }
 
   void readMesh(std::int64_t geometryId, std::int64_t model, ImportResult& result) {
@@ -300,12 +334,12 @@ class FbxScene {
                                 " polygons with fewer than 3 corners were skipped");
     const Mat3 nrm = place.linear().inverse().transpose();
     part.cornerNormals =
-        cornerAttribute<3>(g, "LayerElementNormal", "Normals", "NormalsIndex", part, cornerOfPvi, polygonOfCorner);
+        cornerAttribute<3>(g, "LayerElementNormal", "Normals", "NormalsIndex", part, cornerOfPvi, polygonOfCorner, result);
     for (Eigen::Index k = 0; k < part.cornerNormals.rows(); ++k) {
       Vec3 n = nrm * Vec3(part.cornerNormals.row(k).transpose());
       part.cornerNormals.row(k) = (n.norm() > 0 ? Vec3(n.normalized()) : Vec3(0, 1, 0)).transpose();
     }
-    const MatrixX3d uv3 = cornerAttribute<2>(g, "LayerElementUV", "UV", "UVIndex", part, cornerOfPvi, polygonOfCorner);
+    const MatrixX3d uv3 = cornerAttribute<2>(g, "LayerElementUV", "UV", "UVIndex", part, cornerOfPvi, polygonOfCorner, result);
     if (uv3.rows() > 0) part.cornerUVs = uv3.leftCols<2>();
     readBlendShapes(geometryId, place, part, result);
     readSkin(geometryId, part);
@@ -339,12 +373,15 @@ class FbxScene {
   }
 
   // A per-corner attribute from a layer element in any of FBX's mappings; #corners by 3 (unused
-  // columns zero), or empty when the layer is missing or malformed.
+  // columns zero), or empty when the layer is missing or its mapping unknown (with a warning).
+  // \throws IoError for an index or element past the end of the layer's data
   template <int N>
   MatrixX3d cornerAttribute(const Node& g, const char* layer, const char* values, const char* indexName, const MeshPart& part,
-                            const std::vector<int>& cornerOfPvi, const std::vector<int>& polygonOfCorner) const {
+                            const std::vector<int>& cornerOfPvi, const std::vector<int>& polygonOfCorner,
+                            ImportResult& result) const {
     const Node* l = g.child(layer);
     if (!l) return {};
+    const std::string what = "mesh '" + part.name + "': its " + layer + " layer";
     const std::vector<double> data = l->doubles(values);
     const std::vector<std::int64_t> index = l->integers(indexName);
     const std::string mapping = l->child("MappingInformationType") ? l->child("MappingInformationType")->text(0) : "";
@@ -352,15 +389,20 @@ class FbxScene {
     const bool indexed = reference == "IndexToDirect" || reference == "Index";
     const size_t count = data.size() / N;
     MatrixX3d out = MatrixX3d::Zero(part.faces.corners(), 3);
+    if (data.size() % N != 0)
+      fail(what + " has " + std::to_string(data.size()) + " numbers, not a multiple of " + std::to_string(N));
     auto fetch = [&](size_t element, Eigen::Index corner) {
       size_t e = element;
       if (indexed) {
-        if (element >= index.size() || index[element] < 0) return false;
+        if (element >= index.size())
+          fail(what + " has " + std::to_string(index.size()) + " indices, too few for element " + std::to_string(element));
+        if (index[element] < 0 || static_cast<size_t>(index[element]) >= count)
+          fail(what + " has index " + std::to_string(index[element]) + " past the end of its " + std::to_string(count) +
+               " values");
         e = static_cast<size_t>(index[element]);
       }
-      if (e >= count) return false;
+      if (e >= count) fail(what + " has " + std::to_string(count) + " values, too few for element " + std::to_string(e));
       for (int k = 0; k < N; ++k) out(corner, k) = data[e * N + static_cast<size_t>(k)];
-      return true;
     };
     for (size_t k = 0; k < cornerOfPvi.size(); ++k) {
       const int c = cornerOfPvi[k];
@@ -374,9 +416,11 @@ class FbxScene {
         element = static_cast<size_t>(polygonOfCorner[static_cast<size_t>(c)]);
       else if (mapping == "AllSame")
         element = 0;
-      else
+      else {
+        result.warnings.push_back(what + " has the mapping '" + mapping + "', which Mien does not read; it was skipped");
         return {};
-      if (!fetch(element, c)) return {};
+      }
+      fetch(element, c);
     }
     return out;
   }
@@ -578,7 +622,7 @@ ImportResult readFbx(const std::string& path, const std::string& bytes, const Im
   }
   int version = 0;
   const std::list<Node> top = fbx::parseBinary(path, bytes, version);
-  return FbxScene(path, top).read();
+  return FbxScene(path, top).read(options);
 }
 
 }  // namespace mien::detail

@@ -4,6 +4,7 @@
 #include "core/io/scene_io.h"
 
 #include <algorithm>
+#include <optional>
 #include <string_view>
 #include <vector>
 
@@ -47,6 +48,15 @@ std::vector<T> resample(const std::vector<double>& times, const std::vector<T>& 
   }
   return out;
 }
+
+/// Sets the skeleton's rest pose to the file's bind pose (Mien skins from the rest), bind_pose.cpp.
+/// `poseGlobal` is each joint's joint-to-scene transform as the file's nodes pose it, `bindGlobal`
+/// the inverse of the joint's inverse bind matrix where the file gives one; a joint without one
+/// keeps its pose relative to its parent. Where the pose is away from the bind it is kept as the
+/// one-key clip "pose", with a warning. Joints must have their names and parents set.
+/// \throws IoError when a transform is not finite or a bind matrix is not invertible
+void restFromBind(const std::string& path, ImportResult& result, const std::vector<Affine3>& poseGlobal,
+                  const std::vector<std::optional<Affine3>>& bindGlobal);
 
 /// Smooth per-vertex normals (area-weighted) of a polygon mesh, #V by 3.
 MatrixX3d smoothNormals(const MatrixX3d& V, const PolygonList& F);

@@ -440,28 +440,60 @@ bool skipImages(tinygltf::Image*, const int, std::string*, std::string*, int, in
   return true;  // Mien does not use textures; leave images undecoded
 }
 
+// The component types an accessor may have for a use, as the glTF 2.0 specification lists them
+// and the Khronos validator checks: a bit per type (BYTE .. FLOAT), plain and normalized apart.
+struct Layout {
+  unsigned plain = 0;
+  unsigned normalized = 0;
+  bool strided = true;  ///< false for indices, whose buffer view may not have a byte stride
+};
+constexpr unsigned kind(int componentType) { return 1u << (componentType - TINYGLTF_COMPONENT_TYPE_BYTE); }
+constexpr unsigned kByte = kind(TINYGLTF_COMPONENT_TYPE_BYTE), kUByte = kind(TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE),
+                   kShort = kind(TINYGLTF_COMPONENT_TYPE_SHORT), kUShort = kind(TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT),
+                   kUInt = kind(TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT), kFloat = kind(TINYGLTF_COMPONENT_TYPE_FLOAT);
+constexpr Layout kFloatOnly{kFloat, 0};
+constexpr Layout kIndices{kUByte | kUShort | kUInt, 0, false};
+constexpr Layout kJoints{kUByte | kUShort, 0};
+constexpr Layout kUnitFloats{kFloat, kUByte | kUShort};                         // texture coordinates, weights
+constexpr Layout kSignedUnitFloats{kFloat, kByte | kUByte | kShort | kUShort};  // rotations, morph weights
+// KHR_mesh_quantization: positions, normals, shape offsets and texture coordinates in integers too.
+constexpr Layout kQuantized{kFloat | kByte | kUByte | kShort | kUShort, kByte | kUByte | kShort | kUShort};
+constexpr Layout kAny{kByte | kUByte | kShort | kUShort | kUInt | kFloat, kByte | kUByte | kShort | kUShort};
+
 class AccessorReader {
  public:
-  AccessorReader(const tinygltf::Model& model, const std::string& path) : m_model(model), m_path(path) {}
+  AccessorReader(const tinygltf::Model& model, const std::string& path) : m_model(model), m_path(path) {
+    const auto& used = model.extensionsUsed;
+    m_quantized = std::find(used.begin(), used.end(), "KHR_mesh_quantization") != used.end();
+  }
 
-  // All elements of an accessor as doubles, `components` per element (sparse accessors included).
-  std::vector<double> read(int index, int expectComponents) const {
+  /// Positions, normals and shape offsets: float, or integers with KHR_mesh_quantization.
+  Layout geometry() const { return m_quantized ? kQuantized : kFloatOnly; }
+  Layout texcoords() const { return m_quantized ? kQuantized : kUnitFloats; }
+
+  // All elements of an accessor as doubles, `components` per element (sparse accessors included),
+  // its component type one that `layout` allows.
+  std::vector<double> read(int index, int expectComponents, const Layout& layout) const {
     if (index < 0 || index >= static_cast<int>(m_model.accessors.size())) fail("refers to a missing accessor");
     const auto& a = m_model.accessors[static_cast<size_t>(index)];
+    const std::string name = "accessor " + std::to_string(index);
     const int comps = tinygltf::GetNumComponentsInType(static_cast<uint32_t>(a.type));
-    if (comps != expectComponents) fail("accessor " + std::to_string(index) + " has the wrong element type");
+    if (comps != expectComponents) fail(name + " has the wrong element type");
     const int csize = tinygltf::GetComponentSizeInBytes(static_cast<uint32_t>(a.componentType));
-    if (csize <= 0) fail("accessor " + std::to_string(index) + " has an unknown component type");
-    if (a.count > (std::size_t{1} << 28)) fail("accessor " + std::to_string(index) + " is implausibly large");
+    if (csize <= 0) fail(name + " has an unknown component type");
+    checkType(name, a.componentType, a.normalized, layout);
+    if (a.count > (std::size_t{1} << 28)) fail(name + " is implausibly large");
     std::vector<double> out(a.count * static_cast<size_t>(comps), 0.0);
-    if (a.bufferView >= 0) readView(a.bufferView, a.byteOffset, a.count, comps, a.componentType, a.normalized, out.data());
+    if (a.bufferView >= 0)
+      readView(name, a.bufferView, a.byteOffset, a.count, comps, a.componentType, a.normalized, layout.strided, out.data());
     if (a.sparse.isSparse) {
       const auto n = static_cast<size_t>(a.sparse.count);
       std::vector<double> idx(n), val(n * static_cast<size_t>(comps));
-      readView(a.sparse.indices.bufferView, static_cast<size_t>(a.sparse.indices.byteOffset), n, 1,
-               a.sparse.indices.componentType, false, idx.data());
-      readView(a.sparse.values.bufferView, static_cast<size_t>(a.sparse.values.byteOffset), n, comps, a.componentType,
-               a.normalized, val.data());
+      checkType(name + "'s sparse indices", a.sparse.indices.componentType, false, kIndices);
+      readView(name + "'s sparse indices", a.sparse.indices.bufferView, static_cast<size_t>(a.sparse.indices.byteOffset), n, 1,
+               a.sparse.indices.componentType, false, false, idx.data());
+      readView(name + "'s sparse values", a.sparse.values.bufferView, static_cast<size_t>(a.sparse.values.byteOffset), n, comps,
+               a.componentType, a.normalized, false, val.data());
       for (size_t i = 0; i < n; ++i) {
         const auto e = static_cast<size_t>(idx[i]);
         if (e >= a.count) fail("sparse accessor index out of range");
@@ -477,19 +509,45 @@ class AccessorReader {
   [[noreturn]] void fail(const std::string& what) const { throw IoError(m_path, what); }
 
  private:
-  void readView(int viewIndex, size_t offset, size_t count, int comps, int ctype, bool normalized, double* out) const {
-    if (viewIndex < 0 || viewIndex >= static_cast<int>(m_model.bufferViews.size())) fail("refers to a missing buffer view");
+  bool m_quantized = false;
+  void checkType(const std::string& name, int ctype, bool normalized, const Layout& layout) const {
+    const unsigned k = ctype >= TINYGLTF_COMPONENT_TYPE_BYTE && ctype <= TINYGLTF_COMPONENT_TYPE_FLOAT ? kind(ctype) : 0;
+    if (normalized && !(k & (kByte | kUByte | kShort | kUShort)))
+      fail(name + " is normalized, which only byte and short components may be");
+    if (!(k & (normalized ? layout.normalized : layout.plain)))
+      fail(name + " has component type " + std::to_string(ctype) + (normalized ? " (normalized)" : "") +
+           ", which glTF does not allow for its use");
+  }
+
+  // Reads `count` elements of a buffer view, its layout checked as the Khronos validator does: the
+  // stride a multiple of 4 from 4 to 252 and no shorter than an element (and absent for indices),
+  // each element aligned to its component size, all inside the view and its buffer.
+  void readView(const std::string& name, int viewIndex, size_t offset, size_t count, int comps, int ctype, bool normalized,
+                bool strided, double* out) const {
+    if (viewIndex < 0 || viewIndex >= static_cast<int>(m_model.bufferViews.size()))
+      fail(name + " refers to a missing buffer view");
     const auto& view = m_model.bufferViews[static_cast<size_t>(viewIndex)];
-    if (view.buffer < 0 || view.buffer >= static_cast<int>(m_model.buffers.size())) fail("refers to a missing buffer");
+    if (view.buffer < 0 || view.buffer >= static_cast<int>(m_model.buffers.size())) fail(name + " refers to a missing buffer");
     const auto& buf = m_model.buffers[static_cast<size_t>(view.buffer)].data;
     const int csize = tinygltf::GetComponentSizeInBytes(static_cast<uint32_t>(ctype));
     const size_t elem = static_cast<size_t>(csize * comps);
+    if (view.byteStride != 0) {
+      if (!strided) fail(name + " is read from a buffer view with a byte stride, which indices may not have");
+      if (view.byteStride < 4 || view.byteStride > 252 || view.byteStride % 4 != 0)
+        fail(name + "'s buffer view has a byte stride of " + std::to_string(view.byteStride) +
+             ", not a multiple of 4 from 4 to 252");
+      if (view.byteStride < elem)
+        fail(name + "'s buffer view has a byte stride of " + std::to_string(view.byteStride) + ", shorter than its " +
+             std::to_string(elem) + "-byte elements");
+    }
+    if (offset % static_cast<size_t>(csize) != 0 || (view.byteOffset + offset) % static_cast<size_t>(csize) != 0)
+      fail(name + " starts at a byte offset that is not a multiple of its " + std::to_string(csize) + "-byte components");
     const size_t stride = view.byteStride ? view.byteStride : elem;
     if (count == 0) return;
     const size_t begin = view.byteOffset + offset;
     const size_t last = begin + stride * (count - 1) + elem;
     if (last > buf.size() || offset + stride * (count - 1) + elem > view.byteLength)
-      fail("accessor reads past the end of its buffer");
+      fail(name + " reads past the end of its buffer view or buffer");
     for (size_t i = 0; i < count; ++i) {
       const unsigned char* p = buf.data() + begin + i * stride;
       for (int c = 0; c < comps; ++c)
@@ -720,11 +778,39 @@ ImportResult readGltf(const std::string& path, const std::string& bytes, bool bi
     int p = parent[static_cast<size_t>(n)];
     while (p >= 0 && jointOf[static_cast<size_t>(p)] < 0) p = parent[static_cast<size_t>(p)];
     j.parent = p >= 0 ? jointOf[static_cast<size_t>(p)] : -1;
-    const Affine3 local = p >= 0 ? Affine3(global[static_cast<size_t>(p)].inverse() * global[static_cast<size_t>(n)])
-                                 : global[static_cast<size_t>(n)];
-    j.setLocal(local);
     jointOf[static_cast<size_t>(n)] = static_cast<int>(result.scene.skeleton.joints.size());
     result.scene.skeleton.joints.push_back(j);
+  }
+  // The bind is the skins' inverse bind matrices (identity where a skin gives none, as the format
+  // says); the nodes' transforms are the pose. The first skin that names a joint sets its bind.
+  {
+    const size_t nj = result.scene.skeleton.joints.size();
+    std::vector<Affine3> pose(nj);
+    std::vector<std::optional<Affine3>> bind(nj);
+    for (size_t n = 0; n < nNodes; ++n)
+      if (jointOf[n] >= 0) pose[static_cast<size_t>(jointOf[n])] = global[n];
+    bool disagree = false;
+    for (const auto& skin : model.skins) {
+      std::vector<double> ibm;
+      if (skin.inverseBindMatrices >= 0) {
+        ibm = reader.read(skin.inverseBindMatrices, 16, kFloatOnly);
+        if (ibm.size() < 16 * skin.joints.size()) throw IoError(path, "a skin has fewer inverse bind matrices than joints");
+      }
+      for (size_t k = 0; k < skin.joints.size(); ++k) {
+        Affine3 inverse = Affine3::Identity();
+        if (!ibm.empty())
+          for (int c = 0; c < 4; ++c)
+            for (int r = 0; r < 4; ++r) inverse.matrix()(r, c) = ibm[16 * k + static_cast<size_t>(c * 4 + r)];
+        const Affine3 b(inverse.matrix().inverse());
+        auto& slot = bind[static_cast<size_t>(jointOf[static_cast<size_t>(skin.joints[k])])];
+        if (!slot)
+          slot = b;
+        else
+          disagree |= !slot->matrix().isApprox(b.matrix(), 1e-6);
+      }
+    }
+    if (disagree) result.warnings.push_back("skins disagree on a joint's bind; the first skin's is kept");
+    detail::restFromBind(path, result, pose, bind);
   }
 
   // What the meshes will take, before any is read: each node instancing a mesh reads it again, and
@@ -800,25 +886,25 @@ ImportResult readGltf(const std::string& path, const std::string& bytes, bool bi
       }
       const auto pit = prim.attributes.find("POSITION");
       if (pit == prim.attributes.end()) throw IoError(path, "mesh '" + part.name + "' has a primitive without positions");
-      const auto p = reader.read(pit->second, 3);
+      const auto p = reader.read(pit->second, 3, reader.geometry());
       const size_t nv = p.size() / 3;
       P.insert(P.end(), p.begin(), p.end());
-      auto attr = [&](const char* name, int comps, std::vector<double>& dst, bool& has) {
+      auto attr = [&](const char* name, int comps, const Layout& layout, std::vector<double>& dst, bool& has) {
         const auto it = prim.attributes.find(name);
         if (it == prim.attributes.end() || !has) {
           has = false;
           return;
         }
-        const auto v = reader.read(it->second, comps);
+        const auto v = reader.read(it->second, comps, layout);
         if (v.size() != nv * static_cast<size_t>(comps))
           throw IoError(path, std::string("attribute ") + name + " has the wrong count");
         dst.insert(dst.end(), v.begin(), v.end());
       };
-      attr("NORMAL", 3, N, hasN);
-      attr("TEXCOORD_0", 2, UV, hasUV);
-      attr("JOINTS_0", 4, J, hasSkin);
-      attr("WEIGHTS_0", 4, W, hasSkin);
-      attr(kVertexIdAttribute, 1, ID, hasId);
+      attr("NORMAL", 3, reader.geometry(), N, hasN);
+      attr("TEXCOORD_0", 2, reader.texcoords(), UV, hasUV);
+      attr("JOINTS_0", 4, kJoints, J, hasSkin);
+      attr("WEIGHTS_0", 4, kUnitFloats, W, hasSkin);
+      attr(kVertexIdAttribute, 1, kAny, ID, hasId);
       if (firstPrim) {
         targetCount = prim.targets.size();
         T.resize(targetCount);
@@ -828,13 +914,14 @@ ImportResult readGltf(const std::string& path, const std::string& bytes, bool bi
       for (size_t t = 0; t < targetCount; ++t) {
         step(0.1, "reading morph targets");
         const auto it = prim.targets[t].find("POSITION");
-        std::vector<double> d = it != prim.targets[t].end() ? reader.read(it->second, 3) : std::vector<double>(nv * 3, 0.0);
+        std::vector<double> d =
+            it != prim.targets[t].end() ? reader.read(it->second, 3, reader.geometry()) : std::vector<double>(nv * 3, 0.0);
         if (d.size() != nv * 3) throw IoError(path, "morph target has the wrong vertex count");
         T[t].insert(T[t].end(), d.begin(), d.end());
       }
       firstPrim = false;
       if (prim.indices >= 0) {
-        const auto idx = reader.read(prim.indices, 1);
+        const auto idx = reader.read(prim.indices, 1, kIndices);
         if (idx.size() % 3 != 0) throw IoError(path, "triangle index count is not a multiple of 3");
         for (double i : idx) {
           if (!(i >= 0 && i < static_cast<double>(nv))) throw IoError(path, "triangle index out of range");
@@ -976,12 +1063,13 @@ ImportResult readGltf(const std::string& path, const std::string& bytes, bool bi
         throw IoError(path, "animation '" + anim.name + "' has a channel with a missing sampler or node");
       const auto& smp = ga.samplers[static_cast<size_t>(ch.sampler)];
       PathKeys k;
-      k.times = reader.read(smp.input, 1);
+      k.times = reader.read(smp.input, 1, kFloatOnly);
       for (size_t i = 0; i < k.times.size(); ++i)
         if (!std::isfinite(k.times[i]) || (i > 0 && !(k.times[i] > k.times[i - 1])))
           throw IoError(path, "animation '" + anim.name + "' has key times that are not increasing");
       const int comps = ch.target_path == "rotation" ? 4 : ch.target_path == "weights" ? 1 : 3;
-      k.values = reader.read(smp.output, comps);
+      k.values = reader.read(smp.output, comps,
+                             ch.target_path == "rotation" || ch.target_path == "weights" ? kSignedUnitFloats : kFloatOnly);
       const size_t perKey = k.times.empty() ? 0 : k.values.size() / k.times.size();
       const bool cubic = smp.interpolation == "CUBICSPLINE";
       if (k.times.empty() || k.values.size() % k.times.size() != 0)

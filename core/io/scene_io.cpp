@@ -35,14 +35,10 @@ namespace detail {
 MatrixX3d smoothNormals(const MatrixX3d& V, const PolygonList& F) { return vertexNormals(V, F, Vec3(0, 1, 0)); }
 }  // namespace detail
 
-namespace {
-
-// The first number of the scene that a file cannot hold: every value written (as 32-bit floats by
-// glTF and FBX) must be finite and within float range, and a joint's bind must be invertible.
-// Empty when every one can be written.
-std::string unwritableNumber(const Scene& scene) {
+std::string firstBadNumber(const Scene& scene, bool floatRange) {
   constexpr double kMax = std::numeric_limits<float>::max();
-  const auto bad = [](double v) { return !std::isfinite(v) || std::abs(v) > kMax; };
+  const auto bad = [floatRange](double v) { return !std::isfinite(v) || (floatRange && std::abs(v) > kMax); };
+  const std::string notFinite = floatRange ? " is not a finite 32-bit number" : " is not a finite number";
   const auto show = [](double v) {
     std::ostringstream o;
     o << v;
@@ -53,14 +49,14 @@ std::string unwritableNumber(const Scene& scene) {
       for (Eigen::Index c = 0; c < matrix.cols(); ++c)
         if (bad(static_cast<double>(matrix(r, c))))
           return what + ", " + row + " " + std::to_string(r) + ": " + show(static_cast<double>(matrix(r, c))) +
-                 " is not a finite 32-bit number";
+                 notFinite;
     return {};
   };
   const auto firstBadList = [&](const auto& values, const std::string& what, const char* item) -> std::string {
     for (size_t k = 0; k < values.size(); ++k)
       if (bad(static_cast<double>(values[k])))
         return what + ", " + item + " " + std::to_string(k) + ": " + show(static_cast<double>(values[k])) +
-               " is not a finite 32-bit number";
+               notFinite;
     return {};
   };
   for (const MeshPart& m : scene.meshes) {
@@ -74,13 +70,13 @@ std::string unwritableNumber(const Scene& scene) {
     const Material& mat = m.material;
     for (double v : {mat.baseColor[0], mat.baseColor[1], mat.baseColor[2], mat.baseColor[3], mat.metallic, mat.roughness,
                      mat.transmission, mat.ior})
-      if (bad(v)) return mesh + " material '" + mat.name + "': " + show(v) + " is not a finite 32-bit number";
+      if (bad(v)) return mesh + " material '" + mat.name + "': " + show(v) + notFinite;
   }
   for (const Joint& j : scene.skeleton.joints) {
     const std::string joint = "joint '" + j.name + "'";
     for (double v : {j.translation.x(), j.translation.y(), j.translation.z(), j.rotation.w(), j.rotation.x(), j.rotation.y(),
                      j.rotation.z(), j.scale.x(), j.scale.y(), j.scale.z()})
-      if (bad(v)) return joint + " bind: " + show(v) + " is not a finite 32-bit number";
+      if (bad(v)) return joint + " bind: " + show(v) + notFinite;
     if (j.rotation.norm() == 0.0) return joint + " bind: the rotation is zero (no rotation at all)";
     if (j.scale.cwiseAbs().minCoeff() < 1e-12)
       return joint + " bind: a scale of " + show(j.scale.cwiseAbs().minCoeff()) +
@@ -95,14 +91,14 @@ std::string unwritableNumber(const Scene& scene) {
         for (int i = 0; i < 3; ++i)
           if (bad(c.translations[k][i]))
             return ch + " translation, key " + std::to_string(k) + ": " + show(c.translations[k][i]) +
-                   " is not a finite 32-bit number";
+                   notFinite;
       for (size_t k = 0; k < c.rotations.size(); ++k)
         for (double v : {c.rotations[k].w(), c.rotations[k].x(), c.rotations[k].y(), c.rotations[k].z()})
-          if (bad(v)) return ch + " rotation, key " + std::to_string(k) + ": " + show(v) + " is not a finite 32-bit number";
+          if (bad(v)) return ch + " rotation, key " + std::to_string(k) + ": " + show(v) + notFinite;
       for (size_t k = 0; k < c.scales.size(); ++k)
         for (int i = 0; i < 3; ++i)
           if (bad(c.scales[k][i]))
-            return ch + " scale, key " + std::to_string(k) + ": " + show(c.scales[k][i]) + " is not a finite 32-bit number";
+            return ch + " scale, key " + std::to_string(k) + ": " + show(c.scales[k][i]) + notFinite;
     }
     for (const MorphChannel& c : a.morphChannels) {
       const std::string ch = clip + " morph weights of mesh " + std::to_string(c.mesh);
@@ -113,13 +109,21 @@ std::string unwritableNumber(const Scene& scene) {
   return {};
 }
 
+namespace {
+
 void checkImported(const std::string& path, ImportResult& r, const ImportOptions& options) {
   if (r.scene.meshes.empty()) throw IoError(path, "contains no mesh");
   long total = 0;
-  for (const auto& m : r.scene.meshes) {
+  for (auto& m : r.scene.meshes) {
     total += m.vertexCount();
     if (!m.positions.allFinite()) throw IoError(path, "mesh '" + m.name + "' has NaN or infinite coordinates");
+    if (!m.cornerNormals.allFinite()) {  // derived data: made again from the surface
+      m.cornerNormals.resize(0, 3);
+      r.warnings.push_back("mesh '" + m.name + "': normals that are not finite were dropped (smooth ones are made)");
+    }
   }
+  // Every other number the scene holds, checked where the reader hands it on.
+  if (const std::string problem = firstBadNumber(r.scene); !problem.empty()) throw IoError(path, problem);
   if (total == 0) throw IoError(path, "contains no vertices");
   if (total > options.maxVertices)
     throw IoError(path,
@@ -181,7 +185,7 @@ std::string encodeScene(const Scene& scene, const std::string& format, ExportRes
     throw IoError("." + format, "cannot write this format");
   validateScene(scene);
   if (scene.totalVertices() == 0) throw InvalidInput("scene: nothing to export (no vertices)");
-  if (const std::string problem = unwritableNumber(scene); !problem.empty()) throw InvalidInput("scene: " + problem);
+  if (const std::string problem = firstBadNumber(scene, true); !problem.empty()) throw InvalidInput("scene: " + problem);
   checkpoint(progress, 0.0, "encoding");
   if (options.scale != 1.0 || options.upAxis != UpAxis::Y) {
     Scene converted = scene;
@@ -261,7 +265,7 @@ ExportResult exportScene(const Scene& scene, const std::string& path, const Expo
   if (std::find(exportFormats().begin(), exportFormats().end(), ext) == exportFormats().end())
     throw IoError(path, ext.empty() ? "has no file extension to tell the format to write" : "cannot write format '." + ext + "'");
   // Named with the file it was to be written to; nothing is written.
-  if (const std::string problem = unwritableNumber(scene); !problem.empty())
+  if (const std::string problem = firstBadNumber(scene, true); !problem.empty())
     throw InvalidInput(path + ": cannot be written: " + problem);
   ExportResult result;
   SubProgress sub(progress, 0.0, 0.9);

@@ -4,8 +4,12 @@
 ///   .obj          Mien's reader (polygons, per-corner UVs and normals; `v` line i = vertex i)
 ///   .gltf .glb    tinygltf (skins, named morph targets, joint and morph-weight animation;
 ///                 files Mien wrote are welded back to their source vertices)
-///   .fbx .dae .ply .stl .off   Assimp
-/// Writers: .gltf/.glb (tinygltf), .obj (Mien), .ply/.stl/.dae (Assimp). Every write is atomic.
+///   .fbx          Mien's reader for binary FBX 7.x (skin clusters, blend shapes, animation stacks);
+///                 ASCII FBX through Assimp
+///   .off          Mien's reader (OFF, COFF, NOFF, STOFF, nOFF of dimension 3)
+///   .dae .ply .stl  Assimp
+/// Writers: .gltf/.glb (tinygltf), .fbx (Mien, binary 7.4), .obj (Mien), .ply/.stl/.dae (Assimp).
+/// Every write is atomic. Formats and what each keeps: docs/formats.md.
 
 #include "core/base/progress.h"
 #include "core/mesh/scene.h"
@@ -35,6 +39,12 @@ struct ImportResult {
   std::string format;                 ///< "obj", "gltf", "glb", "fbx", ...
   std::vector<std::string> warnings;  ///< what was read but could not be kept (unsupported parts)
 };
+
+/// The first number of `scene` that is not finite, or with `floatRange` also beyond the range of a
+/// 32-bit float (what glTF and FBX hold), or a joint bind that cannot be inverted, described with
+/// its place ("mesh 'head' UVs, corner 12: nan is not a finite number"); empty when there is none.
+/// Every reader's scene is checked (finite) and every writer's (float range) before it writes.
+[[nodiscard]] std::string firstBadNumber(const Scene& scene, bool floatRange = false);
 
 /// Reads a scene file.
 /// \throws IoError for a missing, unreadable, empty or malformed file, an unknown extension, or a

@@ -1,6 +1,7 @@
 #include "core/io/tears_io.h"
 
 #include "core/base/errors.h"
+#include "core/base/limits.h"
 #include "core/io/atomic_file.h"
 #include "core/io/json_reader.h"
 
@@ -102,6 +103,8 @@ std::vector<TearSpec> parseTearSpecs(const std::string& text, const std::string&
   }
   if (!j.is_object() || !j.contains("tears") || !j["tears"].is_array()) r.bad("expected an object with a \"tears\" array");
   std::vector<TearSpec> out;
+  if (j["tears"].size() > static_cast<size_t>(limits::kTears))
+    r.bad(std::to_string(j["tears"].size()) + " tears are more than the limit of " + std::to_string(limits::kTears));
   for (size_t i = 0; i < j["tears"].size(); ++i) out.push_back(readTear(r, j["tears"][i], i, skin));
   return out;
 }

@@ -1,6 +1,7 @@
 #include "core/tears/tear_bake.h"
 
 #include "core/base/errors.h"
+#include "core/base/limits.h"
 #include "core/mesh/normals.h"
 #include "core/rig/skinning.h"
 
@@ -198,6 +199,16 @@ TearBakeResult bakeTears(const Scene& scene, const std::vector<TearSpec>& tears,
       throw InvalidInput("tears: the name '" + name + "_fall' is taken");
   }
   const MeshPart& skin = scene.meshes[static_cast<size_t>(o.mesh)];
+  // What the bake will hold, counted as far as it is known before the work: the tears' weight keys
+  // (each tear one shape per frame) and the followed skin now, each tear's offsets once its first
+  // frame gives its vertex count, before its other frames are made.
+  limits::check("tears", "the tears", static_cast<long long>(tears.size()), limits::kTears);
+  limits::check("tears",
+                "the morph-weight keys of " + std::to_string(tears.size()) + " tears of " + std::to_string(frames) + " frames",
+                static_cast<long long>(tears.size()) * frames * frames, limits::kWeightKeys);
+  long long offsets = follow ? static_cast<long long>(frames) * skin.vertexCount() : 0;
+  limits::check("tears", "the skin's vertex positions over " + std::to_string(frames) + " frames", offsets,
+                limits::kBakedOffsets);
 
   TearBakeResult out;
   out.scene = scene;
@@ -254,6 +265,13 @@ TearBakeResult bakeTears(const Scene& scene, const std::vector<TearSpec>& tears,
         place.push_back(tear.dropPlace(times[static_cast<size_t>(f)], skinFrame(f)));
       }
       frameTime += Clock::now() - t0;
+      if (f == 0) {
+        offsets += static_cast<long long>(frames) * m.vertexCount();
+        limits::check("tears",
+                      "the vertex offsets of " + std::to_string(k + 1) + " tears over " + std::to_string(frames) + " frames",
+                      offsets, limits::kBakedOffsets);
+        shapes.reserve(static_cast<size_t>(frames));
+      }
       shapes.push_back(m.positions);
       if (f == 0) first = std::move(m);
     }

@@ -8,7 +8,7 @@ mien_core_module(transfer
   DEPS mien::spatial
   PRIVATE_DEPS nlohmann_json::nlohmann_json OpenMP::OpenMP_CXX)
 target_include_directories(mien_core_transfer PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
-# Ceres lives in one file (DESIGN.md): the refine's Ceres solve, built when Ceres was found.
+# Ceres lives in one file (docs/architecture.md, Layers): the refine's Ceres solve, built when Ceres was found.
 if(MIEN_HAVE_CERES)
   target_sources(mien_core_transfer PRIVATE refine_ceres.cpp)
   target_link_libraries(mien_core_transfer PRIVATE Ceres::ceres)

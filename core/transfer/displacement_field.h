@@ -10,8 +10,8 @@
 ///  - `AffineShepard` (default): the affine motion that best carries the landmarks (least squares),
 ///    plus the Shepard interpolation of what it leaves at each landmark: exact at the landmarks, any
 ///    affine difference reproduced, and near a landmark the motion stays that of its neighbours (no
-///    bending between close landmarks, which slides a lid's edge along the face: on the README's
-///    evaluation it halves the blink error of the thin-plate field).
+///    bending between close landmarks, which slides a lid's edge along the face: in the
+///    evaluation of docs/transfer.md it halves the blink error of the thin-plate field).
 ///  - `ThinPlate`: a radial basis interpolant with the 3-D biharmonic kernel φ(r) = r plus an affine
 ///    term (Bookstein's thin-plate spline in 3-D), solved once with an LU factorisation. Exact at the
 ///    landmarks, smooth, and it reproduces any affine motion exactly; between close landmarks (the

@@ -52,7 +52,7 @@ struct FitOptions {
   /// at the same place along the target's (openings.h, openingMargins), so a fitted lid's edge lies on
   /// the target's lid's edge, not a few millimetres up the other lid. Needs the openings' landmarks on
   /// both meshes (the lids' and inner lips' of a 68-point set, or the mien-face-25 eye names). Off by
-  /// default: on the README's evaluation (targets cut at the seam of skin and sockets) it closes the
+  /// default: on the evaluation of docs/transfer.md (targets cut at the seam of skin and sockets) it closes the
   /// blinks too far and adds fold-overs.
   bool margins = false;
   /// When the refined result keeps fold-overs with a field other than the thin-plate one, the fit is run again

@@ -44,8 +44,8 @@ enum class RefineSolver {
 };
 
 struct RefineOptions {
-  /// Eigen by default: the fastest (about 0.5 s onto a 27k-vertex ICT head); Ceres is slower (about
-  /// 6 s) and a little more accurate (see the README's figures).
+  /// Eigen by default: the fastest (0.9 s for a fit and twelve expressions onto a 27k-vertex ICT
+  /// head); Ceres is slower (about 6 s) and a little more accurate (docs/performance.md).
   RefineSolver solver = RefineSolver::Eigen;
   int iterations = 8;          ///< closest-point / solve rounds
   double shapeWeight = 4.0;    ///< w_shape at the first round; relaxed to shapeWeight / 8 at the last

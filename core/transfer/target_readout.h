@@ -1,6 +1,6 @@
 #pragma once
 /// \file Expressions on the target's own topology: each target vertex reads the fitted template's
-/// offsets at its place on the fitted surface (see docs in README, *Expression transfer*).
+/// offsets at its place on the fitted surface (docs/transfer.md).
 ///
 /// - **Skin.** A target vertex reads the fitted surface at its closest point, the offsets of that
 ///   triangle's corners blended by barycentric weight. The surface read is every triangle of the
@@ -44,9 +44,9 @@ struct ReadoutOptions {
   double coverNear = 0.01;  ///< full motion within this distance of the fitted surface, fraction of the target diagonal
   double coverFar = 0.04;   ///< no motion beyond this one
   bool openings = true;     ///< find the eyes and the mouth on both meshes (for the seal, the sides, the self-check)
-  /// Never read a triangle lying wholly on the other side of an opening. Off by default: on the
-  /// README's evaluation it made the read-out a little worse (largest vertex error 8.5 % against 3.7 %
-  /// at 5k), the target's and the template's sides differing where a hole meets a socket.
+  /// Never read a triangle lying wholly on the other side of an opening. Off by default: in the
+  /// evaluation of docs/transfer.md it made the read-out a little worse (largest vertex error 8.5 %
+  /// against 3.7 % at 5k), the target's and the template's sides differing where a hole meets a socket.
   bool keepSides = false;
   double openingReach = 0.6;    ///< how far the sides reach, in openings' widths (openings.h)
   bool wholeComponents = true;  ///< read every triangle of the placed components; false: the fit mask's only
@@ -55,8 +55,8 @@ struct ReadoutOptions {
   /// vertex's normal faces the other way, and the vertex reads the nearest fitted triangle facing its
   /// way instead. -0.3 (more than 107 degrees apart): across a closed mouth the two lips face each
   /// other; at the rim of a coarse target's eye hole the target's normal and the fine template lid's
-  /// part by up to 90 degrees, and a redirect there read the lashes and the socket (on the README's
-  /// evaluation the largest vertex error at 5k was 4.1 % of the diagonal with 0.3, 1.3 % with -0.3).
+  /// part by up to 90 degrees, and a redirect there read the lashes and the socket (in the evaluation of
+  /// docs/transfer.md the largest vertex error at 5k was 4.1 % of the diagonal with 0.3, 1.3 % with -0.3).
   bool facing = true;
   double facingCos = -0.3;
   /// A separate part's motion within this share of a rigid one is taken as rigid (0: the rest is always read).

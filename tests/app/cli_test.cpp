@@ -3,6 +3,7 @@
 #include "core/base/rng.h"
 #include "core/io/atomic_file.h"
 #include "core/io/scene_io.h"
+#include "tests/app/cli_run.h"
 #include "tests/support/fixtures.h"
 #include "tests/support/temp_dir.h"
 
@@ -29,31 +30,11 @@
 
 namespace mien {
 
+using test::CliRun;
+using test::q;
+using test::run;
+
 namespace {
-struct CliRun {
-  int code = -1;
-  std::string out, err;
-};
-
-// `wrapper` goes before the program (e.g. "timeout 120 ": a hang then exits 124).
-CliRun run(const std::string& args, const test::TempDir& dir, const std::string& wrapper = "") {
-  const std::string errFile = dir.file(".stderr");
-  const std::string cmd = wrapper + std::string(MIEN_CLI) + " " + args + " 2>" + errFile;
-  CliRun r;
-  FILE* p = ::popen(cmd.c_str(), "r");
-  std::array<char, 4096> buf{};
-  size_t n;
-  while ((n = std::fread(buf.data(), 1, buf.size(), p)) > 0) r.out.append(buf.data(), n);
-  const int status = ::pclose(p);
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-  FILE* e = std::fopen(errFile.c_str(), "r");
-  while ((n = std::fread(buf.data(), 1, buf.size(), e)) > 0) r.err.append(buf.data(), n);
-  std::fclose(e);
-  std::filesystem::remove(errFile);
-  return r;
-}
-std::string q(const std::string& s) { return "'" + s + "'"; }
-
 // Starts mien-cli with `args` (its output thrown away), kills it outright (SIGKILL) after `after` and
 // reaps it. True when the signal ended it, false when it had finished first.
 bool killCliAfter(const std::vector<std::string>& args, std::chrono::duration<double> after) {
@@ -179,6 +160,10 @@ TEST(Cli, UsageErrorsExitTwo) {
   EXPECT_EQ(run("info", dir).code, 2);
   EXPECT_EQ(run("sample --out x.glb --variant banana", dir).code, 2);
   EXPECT_EQ(run("sample --out x.glb --vertices 5", dir).code, 2);
+  const CliRun range = run("sample --out x.glb --vertices nan", dir);  // one line naming the option
+  EXPECT_EQ(range.code, 2);
+  EXPECT_EQ(range.err.rfind("mien-cli: usage: --vertices", 0), 0u) << range.err;
+  EXPECT_EQ(std::count(range.err.begin(), range.err.end(), '\n'), 1) << range.err;
   EXPECT_EQ(run("--help", dir).code, 0);
   const CliRun version = run("--version", dir);
   EXPECT_EQ(version.code, 0);

@@ -3,7 +3,7 @@
 // project save and load. For each stage: its time, and the longest stretch between two progress
 // checkpoints (Cancel is honoured at a checkpoint, so that stretch is the longest a Cancel can wait);
 // then the stage again, cancelled a third of the way in: it must stop with Cancelled and leave no file behind.
-// Figures are printed (the README quotes them), not asserted: tests never time anything. Built with the
+// Figures are printed (docs/testing.md quotes them), not asserted: tests never time anything. Built with the
 // sanitizers (scripts/test), the head has 250,000 vertices: every stage runs the same code, several
 // times slower, and the plain build (scripts/test --plain) takes the million.
 #include "core/base/errors.h"

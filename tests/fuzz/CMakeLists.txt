@@ -17,6 +17,16 @@ foreach(f ${_fuzz_formats})
   mien_fuzz_target(import_${f})
   target_compile_definitions(fuzz_import_${f} PRIVATE MIEN_FUZZ_FORMAT="${f}")
 endforeach()
+# Structure-aware: GLB mutated as JSON, FBX as a node tree (structure_targets.cpp).
+foreach(f glb fbx)
+  add_executable(fuzz_structure_${f} structure_targets.cpp)
+  target_link_libraries(fuzz_structure_${f} PRIVATE mien::io mien_warnings)
+  target_include_directories(fuzz_structure_${f} PRIVATE ${PROJECT_SOURCE_DIR})
+  target_link_options(fuzz_structure_${f} PRIVATE -fsanitize=fuzzer)
+  string(TOUPPER ${f} _up)
+  target_compile_definitions(fuzz_structure_${f} PRIVATE MIEN_FUZZ_STRUCTURE_${_up}=1)
+  set(MIEN_FUZZ_TARGETS ${MIEN_FUZZ_TARGETS} fuzz_structure_${f} CACHE INTERNAL "")
+endforeach()
 add_custom_target(fuzz_all DEPENDS ${MIEN_FUZZ_TARGETS})
 
 # A short run of every target in the test suite (label `fuzz`): seeds made once by a fixture, each

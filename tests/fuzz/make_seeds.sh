@@ -63,6 +63,8 @@ for f in obj gltf glb fbx dae ply stl; do
   fi
   seed "import_$f" "$seeds/sample_head.$f" "$seeds/grid.$f" "$src"/tests/data/bad/*."$f" "$seeds"/demo/*."$f"
 done
+seed structure_glb "$seeds"/import_glb/*
+seed structure_fbx "$seeds"/import_fbx/*
 seed import_obj "$data/mediapipe-canonical/canonical_face_model.obj"
 seed import_off "$src"/tests/data/bad/*.off
 printf 'OFF\n4 2 0\n0 0 0\n1 0 0\n0 1 0\n1 1 0\n3 0 1 2\n4 1 3 2 0\n' > "$seeds/import_off/quad.off"

@@ -26,7 +26,7 @@ namespace mien::widgets {
 
 // A static head to a posable rig in a file, in three actions: open the ICT-FaceKit neutral (26,719
 // vertices, eyeballs, teeth and lashes as separate pieces), Auto-Rig, export GLB. The time is printed
-// (the README's figure), not asserted.
+// (the figure in docs/user-guide.md), not asserted.
 TEST(RealData, AStaticHeadBecomesAnExportedRigInThreeActions) {
   MainWindow w;
   w.resize(1400, 800);

@@ -346,3 +346,57 @@ TEST(DetailBake, IntensityFollowsABlendShapeWeightOrAJointTurn) {
 }
 
 }  // namespace mien
+
+namespace mien {
+
+namespace {
+// A flat grid of rows × columns vertices, one unit apart.
+Scene gridScene(int rows, int cols) {
+  Scene s;
+  MeshPart m;
+  m.name = "grid";
+  m.positions.resize(rows * cols, 3);
+  for (int r = 0; r < rows; ++r)
+    for (int c = 0; c < cols; ++c) m.positions.row(r * cols + c) << c, r, 0;
+  for (int r = 0; r + 1 < rows; ++r)
+    for (int c = 0; c + 1 < cols; ++c) m.faces.add({r * cols + c, r * cols + c + 1, (r + 1) * cols + c + 1, (r + 1) * cols + c});
+  s.meshes.push_back(std::move(m));
+  return s;
+}
+}  // namespace
+
+// A bake's size is counted before its work: frames times vertices past 50 million offsets, frames
+// times shapes past 25 million weight keys, or a subdivision past 20 million vertices are refused
+// naming the limit; at each limit the work begins (here it is cancelled at its first step).
+TEST(DetailBake, OffsetsWeightKeysAndSubdivisionPastTheLimitsAreRefusedBeforeTheWork) {
+  const auto expect = [](const Scene& scene, int frames, int levels, const char* says, int regionVertices = 200) {
+    DetailRegion all;
+    all.region.name = "all";
+    for (int v = 0; v < std::min(scene.meshes[0].vertexCount(), regionVertices); ++v) all.region.vertices.push_back(v);
+    all.patterns.push_back(DetailPattern{});
+    DetailBakeOptions b;
+    b.frames = frames;
+    b.levels = levels;
+    Progress stop;
+    stop.cancel();
+    try {
+      (void)bakeDetail(scene, {all}, b, &stop);
+      ADD_FAILURE() << "baked " << frames << " frames";
+    } catch (const Cancelled&) {
+      EXPECT_EQ(says, nullptr) << frames << " frames of " << scene.meshes[0].vertexCount() << " vertices were not refused";
+    } catch (const InvalidInput& e) {
+      ASSERT_NE(says, nullptr) << e.what();
+      EXPECT_NE(std::string(e.what()).find(says), std::string::npos) << e.what();
+    }
+  };
+  const Scene atOffsets = gridScene(100, 125);  // 12,500 vertices × 4,000 frames: 50 million offsets
+  expect(atOffsets, 4000, 0, nullptr);
+  expect(gridScene(3, 4167), 4000, 0, "limit of 50000000");  // 12,501 vertices
+  const Scene small = gridScene(20, 20);
+  expect(small, 5000, 0, nullptr);  // 25 million weight keys
+  expect(small, 5001, 0, "limit of 25000000");
+  // 78,400 vertices, all in the region, at 4 levels: 78,400 × 256 = 20,070,400 vertices.
+  expect(gridScene(280, 280), 1, 4, "limit of 20000000", 78400);
+}
+
+}  // namespace mien

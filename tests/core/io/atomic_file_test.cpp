@@ -67,4 +67,35 @@ TEST(AtomicFile, ReadFileErrors) {
   EXPECT_EQ(readFile(dir.file("big"), 100).size(), 100u);
 }
 
+// The outputs of a command appear together or not at all: a failure between two outputs leaves
+// every previous file as it was and no temporary file; a commit puts all in place.
+TEST(AtomicFile, AGroupWritesEveryOutputOrNone) {
+  test::TempDir dir;
+  writeFileAtomic(dir.file("scene.glb"), "old scene");
+  try {
+    AtomicWriteGroup outputs;
+    writeFileAtomic(dir.file("scene.glb"), "new scene");
+    writeFileAtomic(dir.file("report.json"), "report");
+    EXPECT_EQ(readFile(dir.file("scene.glb")), "old scene");  // nothing in place before the commit
+    writeFileAtomic(dir.file("missing/map.png"), "map");      // the third output fails
+    outputs.commit();
+    ADD_FAILURE() << "wrote into a missing folder";
+  } catch (const IoError&) {
+  }
+  EXPECT_EQ(readFile(dir.file("scene.glb")), "old scene");
+  EXPECT_EQ(dir.entries(), std::vector<std::string>{"scene.glb"});
+  {
+    AtomicWriteGroup outputs;
+    writeFileAtomic(dir.file("scene.glb"), "first");
+    writeFileAtomic(dir.file("scene.glb"), "new scene");  // written twice: the last bytes, once
+    writeFileAtomic(dir.file("report.json"), "report");
+    outputs.commit();
+  }
+  EXPECT_EQ(readFile(dir.file("scene.glb")), "new scene");
+  EXPECT_EQ(readFile(dir.file("report.json")), "report");
+  EXPECT_EQ(dir.entries(), (std::vector<std::string>{"report.json", "scene.glb"}));
+  writeFileAtomic(dir.file("after.txt"), "outside any group");  // written at once again
+  EXPECT_EQ(readFile(dir.file("after.txt")), "outside any group");
+}
+
 }  // namespace mien

@@ -1,4 +1,6 @@
+#include "core/base/errors.h"
 #include "core/io/atomic_file.h"
+#include "core/io/fbx_nodes.h"
 #include "core/io/scene_io.h"
 #include "core/sample/sample_head.h"
 #include "core/spatial/point_index.h"
@@ -168,6 +170,123 @@ TEST(FbxFormat, RiggedColumnBindPoseSurvives) {
   const int tip = r.skeleton.find("tip");
   ASSERT_GE(tip, 0);
   EXPECT_TRUE(r.skeleton.globalBind()[static_cast<size_t>(tip)].translation().isApprox(Vec3(0, 4, 0), 1e-6));
+}
+
+}  // namespace mien
+
+namespace mien {
+
+namespace {
+using detail::fbx::Node;
+
+Node* findRecord(std::list<Node>& nodes, const std::string& name) {
+  for (Node& n : nodes)
+    if (n.name == name) return &n;
+  return nullptr;
+}
+// The first object record of `kind` whose name starts with `name`.
+Node* findObject(std::list<Node>& top, const std::string& kind, const std::string& name = "") {
+  for (Node& o : findRecord(top, "Objects")->children)
+    if (o.name == kind && o.text(1).rfind(name, 0) == 0) return &o;
+  return nullptr;
+}
+std::list<Node> parsed(const std::string& file) {
+  int version = 0;
+  return detail::fbx::parseBinary(file, readFile(file), version);
+}
+void expectRefused(const std::string& file, const std::string& says, const ImportOptions& o = {}) {
+  try {
+    (void)importScene(file, o);
+    ADD_FAILURE() << file << " was read; it should say '" << says << "'";
+  } catch (const IoError& e) {
+    EXPECT_NE(std::string(e.what()).find(says), std::string::npos) << e.what();
+  }
+}
+}  // namespace
+
+// A connection repeated counts once; a geometry used by many models counts once for each against
+// the vertex limit, before anything is read.
+TEST(FbxFormat, RepeatedConnectionsAndSharedGeometriesAreCountedBeforeReading) {
+  test::TempDir dir;
+  exportScene(test::riggedColumn(), dir.file("c.fbx"));
+  std::list<Node> top = parsed(dir.file("c.fbx"));
+  Node& connections = *findRecord(top, "Connections");
+  const std::int64_t geometry = findObject(top, "Geometry")->id(0);
+  const std::int64_t model = findObject(top, "Model", "column")->id(0);
+  for (int k = 0; k < 5000; ++k) connections.add("C", std::string("OO"), geometry, model);
+  writeFileAtomic(dir.file("repeated.fbx"), detail::fbx::encodeBinary(top));
+  const Scene s = importScene(dir.file("repeated.fbx")).scene;
+  ASSERT_EQ(s.meshes.size(), 1u);
+  EXPECT_EQ(s.meshes[0].morphTargets.size(), 1u);
+  // Ten more models share the geometry: 11 × 14 vertices, over a limit of 150.
+  Node& objects = *findRecord(top, "Objects");
+  for (std::int64_t k = 0; k < 10; ++k) {
+    objects.add("Model", std::int64_t{900000 + k}, std::string("copy\x00\x01Model", 12), std::string("Mesh"));
+    connections.add("C", std::string("OO"), geometry, std::int64_t{900000 + k});
+  }
+  writeFileAtomic(dir.file("shared.fbx"), detail::fbx::encodeBinary(top));
+  ImportOptions o;
+  o.maxVertices = 150;
+  expectRefused(dir.file("shared.fbx"), "limit of 150 vertices", o);
+  o.maxVertices = 154;  // at the limit it is read
+  EXPECT_EQ(importScene(dir.file("shared.fbx"), o).scene.meshes.size(), 11u);
+  o.maxShapeOffsets = 153;  // 154 offsets of the one shape
+  expectRefused(dir.file("shared.fbx"), "limit of 153 vertex offsets", o);
+}
+
+// What a reader used to drop in silence is refused with the reason: a UV index past the end of the
+// UVs, and two objects sharing one id.
+TEST(FbxFormat, UvIndicesPastTheEndAndSharedIdsAreRefused) {
+  test::TempDir dir;
+  Scene s = test::riggedColumn();
+  s.meshes[0].cornerUVs = Eigen::MatrixX2d::Constant(s.meshes[0].faces.corners(), 2, 0.5);
+  exportScene(s, dir.file("c.fbx"));
+  {
+    std::list<Node> top = parsed(dir.file("c.fbx"));
+    Node* uv = nullptr;
+    for (Node& c : findObject(top, "Geometry")->children)
+      if (c.name == "LayerElementUV") uv = &c;
+    ASSERT_NE(uv, nullptr);
+    for (Node& c : uv->children)
+      if (c.name == "UVIndex") std::get<std::vector<std::int32_t>>(std::get<Node::Array>(c.props[0]))[3] = 100000;
+    writeFileAtomic(dir.file("uv.fbx"), detail::fbx::encodeBinary(top));
+    expectRefused(dir.file("uv.fbx"), "past the end");
+  }
+  {
+    std::list<Node> top = parsed(dir.file("c.fbx"));
+    findObject(top, "Model", "column")->props[0] = findObject(top, "Geometry")->id(0);
+    writeFileAtomic(dir.file("ids.fbx"), detail::fbx::encodeBinary(top));
+    expectRefused(dir.file("ids.fbx"), "share the id");
+  }
+}
+
+// A skin bound in one pose and saved in another keeps its bind (the clusters' TransformLink): the
+// rest pose is the bind and the saved pose comes back as the one-key clip "pose".
+TEST(FbxFormat, TheBindOfTheClustersIsKeptAndTheSavedPoseIsAClip) {
+  test::TempDir dir;
+  Scene s = test::riggedColumn();
+  s.animations.clear();
+  exportScene(s, dir.file("c.fbx"));
+  std::list<Node> top = parsed(dir.file("c.fbx"));
+  Node* tip = findObject(top, "Model", "tip");
+  ASSERT_NE(tip, nullptr);
+  bool moved = false;
+  for (Node& p70 : tip->children)
+    if (p70.name == "Properties70")
+      for (Node& p : p70.children)
+        if (p.text(0) == "Lcl Translation") {
+          p.props[5] = 3.0;  // y: saved 3 above its parent instead of 2
+          moved = true;
+        }
+  ASSERT_TRUE(moved);
+  writeFileAtomic(dir.file("posed.fbx"), detail::fbx::encodeBinary(top));
+  const ImportResult r = importScene(dir.file("posed.fbx"));
+  const int t = r.scene.skeleton.find("tip");
+  ASSERT_GE(t, 0);
+  EXPECT_TRUE(r.scene.skeleton.globalBind()[static_cast<size_t>(t)].translation().isApprox(Vec3(0, 4, 0), 1e-6));
+  ASSERT_EQ(r.scene.animations.size(), 1u);
+  EXPECT_EQ(r.scene.animations[0].name, "pose");
+  EXPECT_TRUE(r.scene.animations[0].jointChannels.at(static_cast<size_t>(t)).translations.at(0).isApprox(Vec3(0, 3, 0), 1e-6));
 }
 
 }  // namespace mien

@@ -8,6 +8,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cstring>
 #include <filesystem>
 
 namespace mien {
@@ -265,6 +266,142 @@ TEST(GltfFormat, InstancesAndSharedShapeAccessorsCountAgainstTheLimits) {
   expectRefused("eleven.gltf", "limit of 30 vertices");
   writeFileAtomic(dir.file("shapes.gltf"), instancedGltf(1, 101));  // 303 shape offsets
   expectRefused("shapes.gltf", "limit of 300 vertex offsets");
+}
+
+}  // namespace mien
+
+namespace mien {
+
+namespace {
+// A .gltf of one triangle with `accessorExtra` merged into its position accessor, `viewExtra` into
+// its buffer view, and indices given by `indices` (an accessor, or empty for none).
+std::string layoutGltf(const std::string& viewExtra, const std::string& accessorExtra, const std::string& indices = "") {
+  return R"({"asset": {"version": "2.0"}, "scene": 0, "scenes": [{"nodes": [0]}], "nodes": [{"mesh": 0}],
+    "meshes": [{"primitives": [{"attributes": {"POSITION": 0})" +
+         std::string(indices.empty() ? "" : R"(, "indices": 1)") + R"(}]}],
+    "buffers": [{"uri": "tri.bin", "byteLength": 96}],
+    "bufferViews": [{"buffer": 0, "byteLength": 84)" +
+         viewExtra + R"(}, {"buffer": 0, "byteOffset": 84, "byteLength": 12}],
+    "accessors": [{"bufferView": 0, "componentType": 5126, "count": 3, "type": "VEC3", "min": [0, 0, 0], "max": [1, 1, 0])" +
+         accessorExtra + "}" + (indices.empty() ? "" : ", " + indices) + "]}";
+}
+}  // namespace
+
+// A buffer layout the Khronos validator refuses is refused with the accessor and the reason, not
+// read as garbage: a stride shorter than an element, not a multiple of 4 or past 252, a stride on
+// indices, a misaligned offset, indices or key times of a type glTF does not allow for them.
+TEST(GltfFormat, LayoutsAreCheckedAsStrictlyAsTheKhronosValidator) {
+  test::TempDir dir;
+  std::string bin(96, '\0');
+  const float tri[9] = {0, 0, 0, 1, 0, 0, 0, 1, 0};
+  std::memcpy(bin.data(), tri, sizeof tri);
+  const std::uint32_t idx[3] = {0, 1, 2};
+  std::memcpy(bin.data() + 84, idx, sizeof idx);
+  writeFileAtomic(dir.file("tri.bin"), bin);
+  const std::string uintIndices = R"({"bufferView": 1, "componentType": 5125, "count": 3, "type": "SCALAR"})";
+  writeFileAtomic(dir.file("good.gltf"), layoutGltf(R"(, "byteStride": 12)", "", uintIndices));
+  EXPECT_EQ(importScene(dir.file("good.gltf")).scene.meshes.at(0).faces.size(), 1);
+  const std::vector<std::pair<std::string, std::string>> bad = {
+      {layoutGltf(R"(, "byteStride": 8)", ""), "shorter than its 12-byte elements"},
+      {layoutGltf(R"(, "byteStride": 14)", ""), "tride"},  // tinygltf's own check ("byteStride") or Mien's
+      {layoutGltf(R"(, "byteStride": 256)", ""), "tride"},
+      {layoutGltf("", R"(, "byteOffset": 2)"), "not a multiple of its 4-byte components"},
+      {layoutGltf("", "", R"({"bufferView": 1, "componentType": 5126, "count": 3, "type": "SCALAR"})"), "component type 5126"},
+      {layoutGltf("", "", R"({"bufferView": 1, "componentType": 5125, "count": 3, "type": "SCALAR", "normalized": true})"),
+       "normalized"},
+      {layoutGltf("", R"(, "normalized": true)"), "normalized"},
+  };
+  for (const auto& [text, says] : bad) {
+    writeFileAtomic(dir.file("bad.gltf"), text);
+    try {
+      (void)importScene(dir.file("bad.gltf"));
+      ADD_FAILURE() << "read a layout that should say '" << says << "':\n" << text;
+    } catch (const IoError& e) {
+      EXPECT_NE(std::string(e.what()).find(says), std::string::npos) << e.what();
+    }
+  }
+  // An index buffer view with a stride.
+  std::string strided = layoutGltf("", "", uintIndices);
+  strided.replace(strided.find(R"("byteOffset": 84, "byteLength": 12)"), 34,
+                  R"("byteOffset": 84, "byteLength": 12, "byteStride": 4)");
+  writeFileAtomic(dir.file("strided.gltf"), strided);
+  EXPECT_THROW((void)importScene(dir.file("strided.gltf")), IoError);
+}
+
+namespace {
+// A two-joint skinned triangle whose child joint's node sits at (0, 1, 0) while its inverse bind
+// matrix puts its bind at (0, 2, 0): a file saved in a pose.
+std::string posedGltf() {
+  return R"({"asset": {"version": "2.0"}, "scene": 0, "scenes": [{"nodes": [0, 2]}],
+    "nodes": [{"name": "root", "children": [1]}, {"name": "child", "translation": [0, 1, 0]}, {"mesh": 0, "skin": 0}],
+    "skins": [{"joints": [0, 1], "inverseBindMatrices": 3}],
+    "meshes": [{"primitives": [{"attributes": {"POSITION": 0, "JOINTS_0": 1, "WEIGHTS_0": 2}}]}],
+    "buffers": [{"uri": "posed.bin", "byteLength": 236}],
+    "bufferViews": [{"buffer": 0, "byteLength": 36}, {"buffer": 0, "byteOffset": 36, "byteLength": 24},
+                    {"buffer": 0, "byteOffset": 60, "byteLength": 48}, {"buffer": 0, "byteOffset": 108, "byteLength": 128}],
+    "accessors": [{"bufferView": 0, "componentType": 5126, "count": 3, "type": "VEC3", "min": [0, 0, 0], "max": [1, 2, 0]},
+                  {"bufferView": 1, "componentType": 5123, "count": 3, "type": "VEC4"},
+                  {"bufferView": 2, "componentType": 5126, "count": 3, "type": "VEC4"},
+                  {"bufferView": 3, "componentType": 5126, "count": 2, "type": "MAT4"}]})";
+}
+std::string posedBin() {
+  std::string bin(236, '\0');
+  const float pos[9] = {0, 0, 0, 1, 0, 0, 0, 2, 0};
+  const std::uint16_t joints[12] = {0, 0, 0, 0, 0, 0, 0, 0, 1, 0, 0, 0};
+  const float weights[12] = {1, 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0};
+  float ibm[32] = {};
+  for (int m = 0; m < 2; ++m)
+    for (int d = 0; d < 4; ++d) ibm[16 * m + 5 * d] = 1;
+  ibm[16 + 13] = -2;  // the child's bind at y = 2 (column-major: the translation is elements 12..14)
+  std::memcpy(bin.data(), pos, sizeof pos);
+  std::memcpy(bin.data() + 36, joints, sizeof joints);
+  std::memcpy(bin.data() + 60, weights, sizeof weights);
+  std::memcpy(bin.data() + 108, ibm, sizeof ibm);
+  return bin;
+}
+}  // namespace
+
+// A file whose joints are posed away from their inverse bind matrices keeps its binds: the rest
+// pose is the bind, the file's pose comes back as the one-key clip "pose", and an export writes
+// the same inverse bind matrices.
+TEST(GltfFormat, InverseBindMatricesAreKeptAndThePoseIsAClip) {
+  test::TempDir dir;
+  writeFileAtomic(dir.file("posed.bin"), posedBin());
+  writeFileAtomic(dir.file("posed.gltf"), posedGltf());
+  const ImportResult r = importScene(dir.file("posed.gltf"));
+  const int child = r.scene.skeleton.find("child");
+  ASSERT_GE(child, 0);
+  EXPECT_TRUE(r.scene.skeleton.globalBind()[static_cast<size_t>(child)].translation().isApprox(Vec3(0, 2, 0), 1e-6));
+  ASSERT_EQ(r.scene.animations.size(), 1u);
+  EXPECT_EQ(r.scene.animations[0].name, "pose");
+  bool warned = false;
+  for (const auto& w : r.warnings) warned |= w.find("posed away from their bind") != std::string::npos;
+  EXPECT_TRUE(warned);
+  const JointChannel* c = nullptr;
+  for (const auto& ch : r.scene.animations[0].jointChannels)
+    if (ch.joint == child) c = &ch;
+  ASSERT_NE(c, nullptr);
+  EXPECT_TRUE(c->translations.at(0).isApprox(Vec3(0, 1, 0), 1e-6));
+  for (const char* ext : {"glb", "fbx"}) {
+    const std::string out = dir.file(std::string("again.") + ext);
+    exportScene(r.scene, out);
+    const Scene back = importScene(out).scene;
+    EXPECT_TRUE(
+        back.skeleton.globalBind()[static_cast<size_t>(back.skeleton.find("child"))].translation().isApprox(Vec3(0, 2, 0), 1e-6))
+        << ext;
+    ASSERT_FALSE(back.animations.empty()) << ext;
+    EXPECT_EQ(back.animations[0].name, "pose") << ext;
+  }
+  // A bind matrix that cannot be inverted is refused naming the joint.
+  std::string singular = posedBin();
+  std::memset(singular.data() + 108 + 64, 0, 64);
+  writeFileAtomic(dir.file("posed.bin"), singular);
+  try {
+    (void)importScene(dir.file("posed.gltf"));
+    ADD_FAILURE() << "read a singular inverse bind matrix";
+  } catch (const IoError& e) {
+    EXPECT_NE(std::string(e.what()).find("'child'"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace mien

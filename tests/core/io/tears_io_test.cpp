@@ -88,3 +88,23 @@ TEST(TearsIo, MalformedFilesAreRefusedNamingTheFile) {
 }
 
 }  // namespace mien
+
+namespace mien {
+
+// A tear file holds at most limits::kTears tears: one more is refused naming the limit.
+TEST(TearsIo, MoreTearsThanTheLimitAreRefused) {
+  const auto file = [](int n) {
+    std::string text = R"({"tears": [)";
+    for (int k = 0; k < n; ++k) text += std::string(k ? "," : "") + R"({"kind": "drip", "start": 3})";
+    return text + "]}";
+  };
+  EXPECT_EQ(parseTearSpecs(file(1000), "t.json", skin()).size(), 1000u);
+  try {
+    (void)parseTearSpecs(file(1001), "t.json", skin());
+    ADD_FAILURE() << "read 1001 tears";
+  } catch (const IoError& e) {
+    EXPECT_NE(std::string(e.what()).find("limit of 1000"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace mien

@@ -194,3 +194,41 @@ TEST(TearBake, SeveralTearsEachGetAMeshAndBadInputIsRefused) {
 }
 
 }  // namespace mien
+
+namespace mien {
+
+// The bake's size is counted before its work: more tears than the limit, or more weight keys (tears
+// times frames squared, one shape per frame each) are refused naming the limit; at each limit the
+// work begins (here it is cancelled at its first step).
+TEST(TearBake, TearsAndFramesPastTheLimitsAreRefusedBeforeTheWork) {
+  const Scene& scene = head().scene;
+  TearSpec one;
+  one.start = landmark("eyelid_lower_L");
+  const auto tearsOf = [&](int n) {
+    std::vector<TearSpec> out(static_cast<size_t>(n), one);
+    for (int k = 0; k < n; ++k) out[static_cast<size_t>(k)].name = "tear" + std::to_string(k);
+    return out;
+  };
+  const auto expect = [&](const std::vector<TearSpec>& tears, int frames, const char* says) {
+    TearBakeSettings s;
+    s.frames = frames;
+    Progress stop;
+    stop.cancel();
+    try {
+      (void)bakeTears(scene, tears, s, &stop);
+      ADD_FAILURE() << "baked " << tears.size() << " tears of " << frames << " frames";
+    } catch (const Cancelled&) {
+      EXPECT_EQ(says, nullptr) << tears.size() << " tears of " << frames << " frames were not refused";
+    } catch (const InvalidInput& e) {
+      ASSERT_NE(says, nullptr) << e.what();
+      EXPECT_NE(std::string(e.what()).find(says), std::string::npos) << e.what();
+    }
+  };
+  expect(tearsOf(1000), 1, nullptr);
+  expect(tearsOf(1001), 1, "limit of 1000");
+  expect(tearsOf(1), 5000, nullptr);  // 25 million weight keys
+  expect(tearsOf(1), 5001, "limit of 25000000");
+  expect(tearsOf(4), 2501, "limit of 25000000");
+}
+
+}  // namespace mien
