@@ -173,9 +173,9 @@ int batchPlan(const BatchPlanArgs& args) {
     json rigStage = stages.contains("rig") ? stages["rig"] : json();
     if (!rigStage.is_null()) {
       if (!rigStage.is_object()) throw IoError(path, "stages: \"rig\" must be an object (or left out)");
-      if (rigStage.contains("bones") &&
-          (!rigStage["bones"].is_number_integer() || rigStage["bones"].get<int>() < 0 || rigStage["bones"].get<int>() > 512))
-        throw IoError(path, "stages: rig \"bones\" must be a whole number from 0 to 512");
+      if (rigStage.contains("bones") && (!rigStage["bones"].is_number_integer() || rigStage["bones"].get<std::int64_t>() < 1 ||
+                                         rigStage["bones"].get<std::int64_t>() > 2000))  // as mien-cli rig --bones
+        throw IoError(path, "stages: rig \"bones\" must be a whole number from 1 to 2000");
       checkChoice(rigStage, "weights", {"smooth", "rigid"}, path);
     }
     json formats = stages.value("formats", json::array({"glb"}));

@@ -32,14 +32,16 @@ void restFromBind(const std::string& path, ImportResult& result, const std::vect
     joints[i].setLocal(p >= 0 ? Affine3(bind[static_cast<size_t>(p)].inverse() * bind[i]) : bind[i]);
     extent = std::max({extent, bind[i].translation().norm(), poseGlobal[i].translation().norm()});
   }
-  // The file's pose, where it is away from the bind, is kept as a clip of one key.
-  const double tol = 1e-6 * std::max(extent, 1e-9);
+  // The file's pose, where it is away from the bind, is kept as a clip of one key. Within 1e-4 (of the
+  // skeleton's extent for translations) it is the bind: 32-bit matrices inverted and composed along a
+  // deep chain differ from the nodes' values by far less, a pose a rigger saved by far more.
+  const double tol = 1e-4 * std::max(extent, 1e-9);
   Animation pose;
   pose.name = "pose";
   int away = 0;
   for (size_t i = 0; i < n; ++i) {
     const Affine3 rest = joints[i].local();
-    const bool moved = (rest.linear() - poseLocal[i].linear()).cwiseAbs().maxCoeff() > 1e-6 ||
+    const bool moved = (rest.linear() - poseLocal[i].linear()).cwiseAbs().maxCoeff() > 1e-4 ||
                        (rest.translation() - poseLocal[i].translation()).norm() > tol;
     away += moved ? 1 : 0;
     JointChannel c;

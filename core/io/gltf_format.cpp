@@ -180,11 +180,24 @@ std::string writeGltf(const Scene& scene, bool binary, const ExportOptions& opti
     if (!j.scale.isOnes()) n.scale = {j.scale.x(), j.scale.y(), j.scale.z()};
     b.model.nodes.push_back(n);
   }
+  std::vector<int> roots;
   for (size_t i = 0; i < joints.size(); ++i) {
     if (joints[i].parent >= 0)
       b.model.nodes[static_cast<size_t>(joints[i].parent)].children.push_back(static_cast<int>(i));
     else
-      gscene.nodes.push_back(static_cast<int>(i));
+      roots.push_back(static_cast<int>(i));
+  }
+  // A skin's joints need one common root: several root joints go under a plain node, the skeleton.
+  int skeletonNode = roots.empty() ? -1 : roots.front();
+  if (roots.size() > 1) {
+    tinygltf::Node top;
+    top.name = "skeleton";
+    top.children = roots;
+    skeletonNode = static_cast<int>(b.model.nodes.size());
+    b.model.nodes.push_back(top);
+    gscene.nodes.push_back(skeletonNode);
+  } else if (!roots.empty()) {
+    gscene.nodes.push_back(roots.front());
   }
   int skinIndex = -1;
   if (!joints.empty()) {
@@ -199,11 +212,7 @@ std::string writeGltf(const Scene& scene, bool binary, const ExportOptions& opti
         for (int r = 0; r < 4; ++r) ibm.push_back(static_cast<float>(inv(r, c)));  // column-major
     }
     skin.inverseBindMatrices = b.addAccessor(ibm, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_MAT4, 16, 0, false);
-    for (size_t i = 0; i < joints.size(); ++i)
-      if (joints[i].parent < 0) {
-        skin.skeleton = static_cast<int>(i);
-        break;
-      }
+    skin.skeleton = skeletonNode;
     b.model.skins.push_back(skin);
     skinIndex = 0;
   }
@@ -713,12 +722,17 @@ ImportResult readGltf(const std::string& path, const std::string& bytes, bool bi
   if (bytes.size() > 0xffffffffu) throw IoError(path, "file is too large for glTF");
   const std::string baseDir = std::filesystem::path(path).parent_path().string();
   const std::string packed = binary ? std::string() : gltfWithBuffersBeside(path, bytes, options);
-  const bool ok =
-      !packed.empty() ? loader.LoadBinaryFromMemory(&model, &err, &warn, reinterpret_cast<const unsigned char*>(packed.data()),
-                                                    static_cast<unsigned int>(packed.size()), baseDir)
-      : binary        ? loader.LoadBinaryFromMemory(&model, &err, &warn, reinterpret_cast<const unsigned char*>(bytes.data()),
-                                                    static_cast<unsigned int>(bytes.size()), baseDir)
-               : loader.LoadASCIIFromString(&model, &err, &warn, bytes.data(), static_cast<unsigned int>(bytes.size()), baseDir);
+  bool ok = false;
+  try {  // tinygltf throws the standard library's exceptions on some broken files (a scene index past "scenes")
+    ok = !packed.empty() ? loader.LoadBinaryFromMemory(&model, &err, &warn, reinterpret_cast<const unsigned char*>(packed.data()),
+                                                       static_cast<unsigned int>(packed.size()), baseDir)
+         : binary
+             ? loader.LoadBinaryFromMemory(&model, &err, &warn, reinterpret_cast<const unsigned char*>(bytes.data()),
+                                           static_cast<unsigned int>(bytes.size()), baseDir)
+             : loader.LoadASCIIFromString(&model, &err, &warn, bytes.data(), static_cast<unsigned int>(bytes.size()), baseDir);
+  } catch (const std::exception& e) {
+    throw IoError(path, std::string("not a valid glTF file (") + e.what() + ")");
+  }
   if (!ok) {
     std::string first = err.substr(0, err.find('\n'));
     throw IoError(path, "not a valid glTF file (" + (first.empty() ? std::string("parse error") : first) + ")");

@@ -108,7 +108,7 @@ PerformanceFile parsePerformance(const std::string& text, const std::string& sou
          std::string(header.front()) + "'");
   }
   if (header.size() <= skip) fail("no weight columns after the time");
-  if (header.size() - skip > kMaxChannels) fail("more than 4096 channels");
+  if (header.size() - skip > kMaxChannels) fail(std::to_string(header.size() - skip) + " channels, more than the limit of 4096");
   std::set<std::string> seen;
   for (size_t c = skip; c < header.size(); ++c) {
     if (header[c].empty()) fail("column " + std::to_string(c + 1) + " has no name");

@@ -328,6 +328,88 @@ std::vector<CorpusFile> writeCorpus(const std::string& dir, const CorpusBase& ba
       add(name("take", "csv"), joinLines(rows), InputKind::Take, std::string(time ? "take time" : "take weight") + cls);
     }
   }
+  // Valid files in unusual forms.
+  const auto valid = [&](const std::string& file, const std::string& bytes, const std::string& what) {
+    add(file, bytes, InputKind::Scene, what);
+    out.back().valid = true;
+  };
+  {
+    std::string crlf = "\xEF\xBB\xBF";
+    for (const std::string& l : splitLines(obj)) crlf += l + "\r\n";
+    valid("valid_bom_crlf.obj", crlf, "obj with a byte-order mark and CRLF line ends");
+    std::vector<std::string> lines = splitLines(obj);
+    for (std::string& l : lines)
+      if (l.rfind("v ", 0) == 0 || l.rfind("f ", 0) == 0) l.insert(l.find(' ', 2), " \\\n ");
+    valid("valid_continued.obj", joinLines(lines), "obj with every v and f line continued");
+    std::string offComments = "# a comment\n" + offText;
+    offComments.insert(offComments.find('\n', offComments.find("OFF")) + 1, "\n# counts next\n");
+    valid("valid_comments.off", offComments, "off with comments and blank lines");
+    Glb g = splitGlb(glb);
+    json j = json::parse(g.json);
+    j["buffers"][0]["uri"] = "valid_separate.bin";
+    writeFileAtomic(dir + "/valid_separate.bin", g.bin);
+    valid("valid_separate.gltf", j.dump(1), "gltf with its buffer in a .bin beside it");
+  }
+  // Each way a small file multiplies what Mien would hold, pushed past its limit.
+  const auto past = [&](const std::string& file, const std::string& bytes, InputKind kind, const std::string& what) {
+    add(file, bytes, kind, what);
+    out.back().pastLimit = true;
+  };
+  {
+    Glb g = splitGlb(glb);
+    json j = json::parse(g.json);
+    const long long nv = j["accessors"][j["meshes"][0]["primitives"][0]["attributes"]["POSITION"].get<size_t>()]["count"];
+    json instanced = j;
+    for (long long k = 0; k <= 20'000'000 / nv; ++k) {  // a node per instance, each in the scene
+      instanced["scenes"][0]["nodes"].push_back(instanced["nodes"].size());
+      instanced["nodes"].push_back({{"mesh", 0}});
+    }
+    past("limit_instances.glb", packGlb({instanced.dump(), g.bin}), InputKind::Scene, "glb mesh instances past 20 M vertices");
+    json shapes = j;
+    json& prim = shapes["meshes"][0]["primitives"][0];
+    const json one = {{"POSITION", prim["attributes"]["POSITION"]}};
+    prim["targets"] = json::array();
+    for (long long k = 0; k <= 250'000'000 / nv; ++k) prim["targets"].push_back(one);
+    shapes["meshes"][0].erase("weights");
+    past("limit_shapes.glb", packGlb({shapes.dump(), g.bin}), InputKind::Scene, "glb shapes on one accessor past 250 M offsets");
+  }
+  {
+    int version = 0;
+    std::list<Node> top = detail::fbx::parseBinary("corpus.fbx", fbx, version);
+    Node *objects = nullptr, *connections = nullptr, *geometry = nullptr;
+    for (Node& n : top) {
+      if (n.name == "Objects") objects = &n;
+      if (n.name == "Connections") connections = &n;
+    }
+    for (Node& o : objects->children)
+      if (o.name == "Geometry" && o.text(2) == "Mesh" && !geometry) geometry = &o;
+    const auto nv = static_cast<long long>(head.meshes[0].vertexCount());
+    const std::int64_t id = geometry->id(0);
+    for (long long k = 0; k <= 20'000'000 / nv; ++k) {
+      objects->add("Model", std::int64_t{7'000'000'000} + k, std::string("copy\x00\x01Model", 12), std::string("Mesh"));
+      connections->add("C", std::string("OO"), id, std::int64_t{7'000'000'000} + k);
+    }
+    past("limit_models.fbx", detail::fbx::encodeBinary(top), InputKind::Scene, "fbx models of one geometry past 20 M vertices");
+  }
+  {
+    json t = json::parse(tears);
+    const json first = t["tears"][0];
+    t["tears"] = json::array();
+    for (int k = 0; k <= 1000; ++k) {
+      json one = first;
+      one["name"] = "tear" + std::to_string(k);
+      t["tears"].push_back(one);
+    }
+    past("limit_tears.json", t.dump(), InputKind::Tears, "1001 tears");
+    std::vector<std::string> rows = splitLines(take);
+    past("limit_keys.csv", joinLines({rows[0], rows[1], "400000" + rows[1].substr(rows[1].find(','))}), InputKind::Take,
+         "a take resampled past 10 M keys");
+    std::string wide = "time_s";
+    for (int k = 0; k <= 4096; ++k) wide += ",channel" + std::to_string(k);
+    wide += "\n0";
+    for (int k = 0; k <= 4096; ++k) wide += ",0";
+    past("limit_channels.csv", wide + "\n", InputKind::Take, "a take of 4097 channels");
+  }
   for (const NumberClass* c : binary) {
     const std::string cls = std::string(" = ") + c->name + " (float)";
     std::string what;

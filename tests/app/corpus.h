@@ -24,7 +24,9 @@ enum class InputKind { Scene, Landmarks, Regions, Tears, Take, Job };
 struct CorpusFile {
   std::string path;  ///< the variant written
   InputKind kind = InputKind::Scene;
-  std::string what;  ///< format, field and class, e.g. "obj vt u = nan"
+  std::string what;        ///< format, field and class, e.g. "obj vt u = nan"
+  bool pastLimit = false;  ///< a structure grown one way past a documented limit: to be refused naming it
+  bool valid = false;      ///< a valid file in an unusual form: to be read
 };
 
 /// The valid files the variants come from (written by writeBase).
@@ -37,7 +39,11 @@ struct CorpusBase {
   std::string job;        ///< a batch job file (paths absolute)
 };
 
-/// Writes every variant into `dir` (created), one file each, the places picked by `seed`.
+/// Writes every variant into `dir` (created), one file each, the places picked by `seed`: every class
+/// of number in every field, and each way a file can multiply what it holds (instances, shapes on one
+/// accessor, models of one geometry, tears, take keys and channels) pushed past its limit, and the
+/// valid but unusual forms of each text format (byte-order mark, CRLF, line continuations, buffers in
+/// files beside a .gltf).
 std::vector<CorpusFile> writeCorpus(const std::string& dir, const CorpusBase& base, std::uint64_t seed);
 
 }  // namespace mien::test

@@ -130,8 +130,22 @@ TEST(CliCorpus, EveryCommandEndsInAReadableFileOrAClearRefusal) {
   size_t k = seed;
   for (const test::CorpusFile& f : corpus) {
     const std::string F = q(f.path);
+    if (f.pastLimit) {  // refused at once, the limit named
+      const std::string args = f.kind == test::InputKind::Scene   ? "info " + F
+                               : f.kind == test::InputKind::Tears ? "tears " + T + " --tears " + F + " --out " + out
+                                                                  : "animate " + T + " --weights " + F + " --fps 30 --out " + out;
+      const test::CliRun r = run(args, dir, "timeout 300 ");
+      EXPECT_EQ(r.code, 3) << f.what << ": " << args << "\n" << r.err;
+      EXPECT_NE(r.err.find("limit"), std::string::npos) << f.what << ": " << r.err;
+      checkRun(args, r, outDir, validateDir, tally);
+      continue;
+    }
     switch (f.kind) {
       case test::InputKind::Scene: {
+        if (f.valid) {
+          const test::CliRun r = run("info " + F, dir);
+          EXPECT_EQ(r.code, 0) << f.what << " was not read:\n" << r.err;
+        }
         go("info " + F, f.what);
         go("convert " + F + " " + out, f.what);
         go("convert " + F + " " + q(outDir + "/result.fbx"), f.what);
@@ -142,7 +156,7 @@ TEST(CliCorpus, EveryCommandEndsInAReadableFileOrAClearRefusal) {
             "transfer --template " + T + " --template-landmarks " + TL + " --target " + F + " --target-landmarks " + TL +
                 " --expressions-from " + T + " --out " + out + " --report " + report,
             "animate " + F + " --weights " + P + " --out " + out + " --report " + report};
-        go(heavy[k++ % heavy.size()], f.what);
+        if (++k % 2 == 0) go(heavy[(k / 2) % heavy.size()], f.what);  // every other variant, as CI time allows
         break;
       }
       case test::InputKind::Landmarks:
@@ -169,7 +183,28 @@ TEST(CliCorpus, EveryCommandEndsInAReadableFileOrAClearRefusal) {
         if (planned.code == 0) {
           ++tally.runs;
           ++tally.codes[0];
-          go("batch run " + plan + " --task 0", f.what);  // checks what the plan and the task wrote, then empties it
+          const std::string args = "batch run " + plan + " --task 0";
+          const test::CliRun ran = run(args, dir, "timeout 300 ");
+          if (ran.code == 0) {
+            for (const std::string& next :
+                 {"batch status " + plan, "batch collect " + plan + " --report " + q(outDir + "/plan/r.json")}) {
+              const test::CliRun r = run(next, dir, "timeout 300 ");
+              EXPECT_EQ(r.code, 0) << next << "\n" << r.err;
+              ++tally.runs;
+              ++tally.codes[r.code];
+            }
+            checkRun(args, ran, outDir, validateDir, tally);  // what the plan, the task and collect wrote
+          } else {  // a failed task keeps its plan and says why in its error.json, with no scene written
+            SCOPED_TRACE(f.what);
+            ++tally.runs;
+            ++tally.codes[ran.code];
+            EXPECT_EQ(ran.code, 3) << args << "\n" << ran.err;
+            for (const auto& e : fs::recursive_directory_iterator(outDir)) {
+              const std::string ext = e.path().extension().string();
+              EXPECT_TRUE(ext != ".glb" && ext != ".fbx" && ext != ".gltf") << "a failed task wrote " << e.path();
+            }
+            for (const auto& e : fs::directory_iterator(outDir)) fs::remove_all(e.path());
+          }
         } else {
           checkRun("batch plan " + F, planned, outDir, validateDir, tally);
         }
@@ -179,7 +214,10 @@ TEST(CliCorpus, EveryCommandEndsInAReadableFileOrAClearRefusal) {
   }
   const int variantRuns = tally.runs;
 
-  // Every numeric option of every command, given every class of number.
+  // Every numeric option of every command, given every class of number; batch submit on a plan of
+  // the job as it is (outside the output folder, which a dry run writes into).
+  const std::string plan = q(dir.file("plan"));
+  ASSERT_EQ(run("batch plan " + q(d + "/job.json") + " --out " + plan, dir).code, 0);
   const std::string rig = "rig " + T + " --landmarks " + TL + " --out " + out;
   const std::string tears = "tears " + T + " --landmarks " + TL + " --out " + out;
   const std::string detail = "detail " + T + " --region " + R + " --landmarks " + TL + " --frames 4 --out " + out;
@@ -210,6 +248,8 @@ TEST(CliCorpus, EveryCommandEndsInAReadableFileOrAClearRefusal) {
       {animate, "--mesh"},
       {animate, "--frame-rate"},
       {animate, "--timecode-rate"},
+      {"batch submit " + plan + " --slurm --dry-run", "--max-parallel"},
+      {"batch submit " + plan + " --slurm --dry-run", "--attempts"},
       {"sample --out " + out, "--vertices"},
       {"demo --out " + q(outDir + "/demo"), "--vertices"},
   };

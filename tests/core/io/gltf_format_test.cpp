@@ -6,6 +6,8 @@
 #include "tests/support/fixtures.h"
 #include "tests/support/temp_dir.h"
 
+#include <nlohmann/json.hpp>
+
 #include <gtest/gtest.h>
 
 #include <cstring>
@@ -402,6 +404,32 @@ TEST(GltfFormat, InverseBindMatricesAreKeptAndThePoseIsAClip) {
   } catch (const IoError& e) {
     EXPECT_NE(std::string(e.what()).find("'child'"), std::string::npos) << e.what();
   }
+}
+
+}  // namespace mien
+
+namespace mien {
+
+// glTF wants one common root for a skin's joints: a skeleton of several roots is written under a
+// plain node, the skin's skeleton, which reading leaves out.
+TEST(GltfFormat, SeveralRootJointsGetACommonRoot) {
+  test::TempDir dir;
+  Scene s = test::riggedColumn();
+  s.skeleton.joints.push_back({"prop", -1, Vec3(1, 0, 0)});
+  exportScene(s, dir.file("roots.glb"));
+  const std::string glb = readFile(dir.file("roots.glb"));
+  std::uint32_t length = 0;
+  std::memcpy(&length, glb.data() + 12, 4);
+  const nlohmann::json j = nlohmann::json::parse(glb.substr(20, length));
+  const int skeleton = j["skins"][0]["skeleton"];
+  EXPECT_EQ(j["nodes"][skeleton]["name"], "skeleton");
+  EXPECT_EQ(j["nodes"][skeleton]["children"], (nlohmann::json{0, 3}));
+  EXPECT_EQ(j["scenes"][0]["nodes"][0], skeleton);
+  const Scene back = importScene(dir.file("roots.glb")).scene;
+  ASSERT_EQ(back.skeleton.joints.size(), 4u);
+  EXPECT_EQ(back.skeleton.joints[3].name, "prop");
+  EXPECT_EQ(back.skeleton.joints[3].parent, -1);
+  EXPECT_TRUE(back.skeleton.globalBind()[3].translation().isApprox(Vec3(1, 0, 0), 1e-6));
 }
 
 }  // namespace mien
