@@ -48,15 +48,13 @@ std::string firstBadNumber(const Scene& scene, bool floatRange) {
     for (Eigen::Index r = 0; r < matrix.rows(); ++r)
       for (Eigen::Index c = 0; c < matrix.cols(); ++c)
         if (bad(static_cast<double>(matrix(r, c))))
-          return what + ", " + row + " " + std::to_string(r) + ": " + show(static_cast<double>(matrix(r, c))) +
-                 notFinite;
+          return what + ", " + row + " " + std::to_string(r) + ": " + show(static_cast<double>(matrix(r, c))) + notFinite;
     return {};
   };
   const auto firstBadList = [&](const auto& values, const std::string& what, const char* item) -> std::string {
     for (size_t k = 0; k < values.size(); ++k)
       if (bad(static_cast<double>(values[k])))
-        return what + ", " + item + " " + std::to_string(k) + ": " + show(static_cast<double>(values[k])) +
-               notFinite;
+        return what + ", " + item + " " + std::to_string(k) + ": " + show(static_cast<double>(values[k])) + notFinite;
     return {};
   };
   for (const MeshPart& m : scene.meshes) {
@@ -90,15 +88,13 @@ std::string firstBadNumber(const Scene& scene, bool floatRange) {
       for (size_t k = 0; k < c.translations.size(); ++k)
         for (int i = 0; i < 3; ++i)
           if (bad(c.translations[k][i]))
-            return ch + " translation, key " + std::to_string(k) + ": " + show(c.translations[k][i]) +
-                   notFinite;
+            return ch + " translation, key " + std::to_string(k) + ": " + show(c.translations[k][i]) + notFinite;
       for (size_t k = 0; k < c.rotations.size(); ++k)
         for (double v : {c.rotations[k].w(), c.rotations[k].x(), c.rotations[k].y(), c.rotations[k].z()})
           if (bad(v)) return ch + " rotation, key " + std::to_string(k) + ": " + show(v) + notFinite;
       for (size_t k = 0; k < c.scales.size(); ++k)
         for (int i = 0; i < 3; ++i)
-          if (bad(c.scales[k][i]))
-            return ch + " scale, key " + std::to_string(k) + ": " + show(c.scales[k][i]) + notFinite;
+          if (bad(c.scales[k][i])) return ch + " scale, key " + std::to_string(k) + ": " + show(c.scales[k][i]) + notFinite;
     }
     for (const MorphChannel& c : a.morphChannels) {
       const std::string ch = clip + " morph weights of mesh " + std::to_string(c.mesh);

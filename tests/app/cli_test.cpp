@@ -1011,7 +1011,8 @@ TEST(Cli, FilesPastTheSizeLimitsAreRefusedNamingTheLimit) {
       {"animate " + T + " --weights " + take + " --out " + q(out), "64 MiB"},
       {"tears " + T + " --tears " + tears + " --out " + q(out), "64 MiB"},
       {"detail " + T + " --region " + regions + " --landmarks " + TL + " --out " + q(out), "256 MiB"},
-      {"info " + project, "4096 MiB"}};
+      {"info " + project, "4096 MiB"},
+      {"batch plan " + sparse("huge_job.json", 256 * MiB + 1) + " --out " + q(dir.file("plan")), "256 MiB"}};
   for (const auto& [cmd, limit] : cases) {
     const CliRun r = run(cmd, dir);
     EXPECT_EQ(r.code, 3) << cmd << "\n" << r.err;

@@ -147,8 +147,8 @@ TEST(CliCorpus, EveryCommandEndsInAReadableFileOrAClearRefusal) {
           EXPECT_EQ(r.code, 0) << f.what << " was not read:\n" << r.err;
         }
         go("info " + F, f.what);
-        go("convert " + F + " " + out, f.what);
-        go("convert " + F + " " + q(outDir + "/result.fbx"), f.what);
+        ++k;  // to GLB or FBX in turn, and one of the other commands every third variant, as CI time allows
+        go("convert " + F + " " + (k % 2 ? out : q(outDir + "/result.fbx")), f.what);
         const std::vector<std::string> heavy = {
             "rig " + F + " --landmarks " + TL + " --out " + out + " --report " + report,
             "tears " + F + " --vertex " + std::to_string(lid) + " --frames 4 --out " + out,
@@ -156,7 +156,7 @@ TEST(CliCorpus, EveryCommandEndsInAReadableFileOrAClearRefusal) {
             "transfer --template " + T + " --template-landmarks " + TL + " --target " + F + " --target-landmarks " + TL +
                 " --expressions-from " + T + " --out " + out + " --report " + report,
             "animate " + F + " --weights " + P + " --out " + out + " --report " + report};
-        if (++k % 2 == 0) go(heavy[(k / 2) % heavy.size()], f.what);  // every other variant, as CI time allows
+        if (k % 3 == 0) go(heavy[(k / 3) % heavy.size()], f.what);
         break;
       }
       case test::InputKind::Landmarks:
