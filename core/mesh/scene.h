@@ -37,9 +37,6 @@ struct SkinWeights {
   [[nodiscard]] bool empty() const { return offsets.empty(); }
 };
 
-/// One mesh of a scene. Vertex i is the file's i-th vertex where the format defines one (OBJ `v`
-/// lines, PLY/OFF vertex records, glTF written by Mien); attributes that may differ per face corner
-/// (UVs, split normals) are stored per corner of `faces`.
 /// A mesh part's surface, metallic-roughness PBR as glTF has it, with transmission and index of
 /// refraction (KHR_materials_transmission, KHR_materials_ior) for water. A part without a material
 /// (empty name) gets the DCC tool's default.
@@ -52,6 +49,9 @@ struct Material {
   [[nodiscard]] bool empty() const { return name.empty(); }
 };
 
+/// One mesh of a scene. Vertex i is the file's i-th vertex where the format defines one (OBJ `v`
+/// lines, PLY/OFF vertex records, glTF written by Mien); attributes that may differ per face corner
+/// (UVs, split normals) are stored per corner of `faces`.
 struct MeshPart {
   std::string name;
   MatrixX3d positions;      ///< #V by 3 in bind pose

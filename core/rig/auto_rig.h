@@ -18,8 +18,8 @@
 /// `chin` landmark, else the lower middle group's mean).
 ///
 /// Facial bones (§4.3.2, Fig. 4.6-4.8): k-means on the facial mask with `bones` groups, bones at the
-/// centroids. Density: the eye and mouth regions (from the landmarks: within 0.3 of the eye distance of
-/// an eye's centre, or of the segment between the mouth corners) weigh `eyeDensity` / `mouthDensity`
+/// centroids. Density: the eye and mouth regions (from the landmarks: within 0.35 of the eye distance
+/// of an eye's centre, or within 0.3 of it of the segment between the mouth corners) weigh `eyeDensity` / `mouthDensity`
 /// times as much, so they get more, smaller groups. Facial bones are children of the head bone, or of
 /// the jaw when they lie below the mouth, so turning the head turns the face (Fig. 4.8) and opening the
 /// jaw carries the chin.
