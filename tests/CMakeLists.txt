@@ -66,8 +66,8 @@ if(MIEN_HAVE_SHARED_DATA)
 endif()
 
 # The command-line tool, run as a user would (exit codes, messages, no partial files).
-add_executable(cli_test app/cli_test.cpp app/corpus_test.cpp app/corpus.cpp)
-target_link_libraries(cli_test PRIVATE mien_test_support GTest::gtest_main mien_warnings)
+add_executable(cli_test app/cli_test.cpp app/corpus_test.cpp app/corpus.cpp app/demo_golden_test.cpp)
+target_link_libraries(cli_test PRIVATE mien_test_support GTest::gtest_main mien_warnings nlohmann_json::nlohmann_json)
 find_program(NODE_EXECUTABLE node)  # the Khronos validator of the corpus test (scripts/install-deps --test)
 if(NOT NODE_EXECUTABLE)
   set(NODE_EXECUTABLE "")
@@ -77,6 +77,8 @@ target_compile_definitions(cli_test PRIVATE MIEN_CLI="$<TARGET_FILE:mien-cli>" M
   MIEN_VALIDATOR_DIR="${PROJECT_SOURCE_DIR}/.tools/node_modules/gltf-validator")
 add_dependencies(cli_test mien-cli)
 gtest_discover_tests(cli_test TEST_FILTER "Cli.*" DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "cli")
+# The demo's outputs against the kept fingerprint (tests/data/golden): behaviour unchanged by a refactor.
+gtest_discover_tests(cli_test TEST_FILTER "DemoGolden.*" DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "cli")
 gtest_discover_tests(cli_test TEST_FILTER "CliSlow.*" DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "slow" COST 500)
 gtest_discover_tests(cli_test TEST_FILTER "CliCorpus.*" DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "cli;corpus" COST 800)
 
