@@ -122,6 +122,19 @@ if(MIEN_BUILD_GUI)
 endif()
 add_subdirectory(app)
 
+# The API reference of core/ (docs/architecture.md, "API reference"): `--target docs`. The test
+# docs_api builds it with documentation errors as failures (Doxygen from scripts/install-deps --test).
+find_package(Doxygen QUIET)
+set(MIEN_DOCS_OUT "${CMAKE_CURRENT_BINARY_DIR}/docs/api")
+foreach(_werror NO YES)
+  set(MIEN_DOCS_WARN_AS_ERROR ${_werror})
+  configure_file(docs/Doxyfile.in docs/Doxyfile_werror_${_werror} @ONLY)
+endforeach()
+if(DOXYGEN_FOUND)
+  add_custom_target(docs COMMAND Doxygen::doxygen ${CMAKE_CURRENT_BINARY_DIR}/docs/Doxyfile_werror_NO
+    COMMENT "Mien: the API reference in ${MIEN_DOCS_OUT}/html/index.html" VERBATIM)
+endif()
+
 if(MIEN_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

@@ -120,3 +120,17 @@ else()
   add_test(NAME style_clang_format COMMAND sh -c "echo 'clang-format not found: run scripts/install-deps --test' >&2; exit 1")
 endif()
 set_tests_properties(style_clang_format PROPERTIES LABELS style)
+# No function over 100 lines in core/, app/ or widgets/ but those still listed in
+# scripts/function_size_allow.txt, which may only shrink (counted as clang-tidy's
+# readability-function-size counts).
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_test(NAME style_function_size COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/function_size.py --check)
+set_tests_properties(style_function_size PROPERTIES LABELS style)
+# The API reference builds without a documentation error (a \param naming no parameter, a broken
+# reference): the header comments stay true to the declarations.
+if(DOXYGEN_FOUND)
+  add_test(NAME docs_api COMMAND Doxygen::doxygen ${PROJECT_BINARY_DIR}/docs/Doxyfile_werror_YES)
+else()
+  add_test(NAME docs_api COMMAND sh -c "echo 'doxygen not found: run scripts/install-deps --test' >&2; exit 1")
+endif()
+set_tests_properties(docs_api PROPERTIES LABELS style)

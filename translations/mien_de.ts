@@ -141,242 +141,257 @@
 <context>
     <name>mien::widgets::BonesDock</name>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="84" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="85" />
         <source>Bones</source>
         <translation>Knochen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="94" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="129" />
         <source>Facial bones: k-means groups on the facial mask (seed §4.3.2); releasing the slider re-rigs</source>
         <translation>Gesichtsknochen: k-Means-Gruppen auf der Gesichtsmaske (Vorlage §4.3.2); Loslassen des Reglers riggt neu</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="99" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="134" />
         <source>Facial bones</source>
         <translation>Gesichtsknochen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="112" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="147" />
         <source>Depth groups of the head (seed: 3): the front one is the facial mask, the back one the back of the head</source>
         <translation>Tiefengruppen des Kopfes (Vorlage: 3): die vorderste ist die Gesichtsmaske, die hinterste der Hinterkopf</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="113" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="148" />
         <source>Head groups</source>
         <translation>Kopfgruppen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="114" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="149" />
         <source>How much denser the bones are around the eyes (1: like the rest of the face)</source>
         <translation>Wie viel dichter die Knochen um die Augen liegen (1: wie im übrigen Gesicht)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="115" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="150" />
         <source>How much denser the bones are around the mouth (1: like the rest of the face)</source>
         <translation>Wie viel dichter die Knochen um den Mund liegen (1: wie im übrigen Gesicht)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="116" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="151" />
         <source>Eye density</source>
         <translation>Dichte an den Augen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="117" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="152" />
         <source>Mouth density</source>
         <translation>Dichte am Mund</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="119" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="154" />
         <source>Smooth (bone heat)</source>
         <translation>Weich (Bone Heat)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="119" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="154" />
         <source>Rigid (seed)</source>
         <translation>Starr (Vorlage)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="121" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="156" />
         <source>Smooth: bone heat, at most 4 influences. Rigid: each vertex follows one bone, as the seed groups them</source>
         <translation>Weich: Bone Heat, höchstens 4 Einflüsse. Starr: jeder Punkt folgt einem Knochen, wie die Vorlage gruppiert</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="122" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="157" />
         <source>Weights</source>
         <translation>Gewichte</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="124" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="159" />
         <source>Linear blend</source>
         <translation>Linear</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="124" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="159" />
         <source>Dual quaternion</source>
         <translation>Duale Quaternionen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="125" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="160" />
         <source>How the preview deforms the mesh; dual quaternions keep volume under twist</source>
         <translation>Wie die Vorschau das Netz verformt; duale Quaternionen erhalten das Volumen bei Verdrehung</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="126" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="161" />
         <source>Skinning</source>
         <translation>Skinning</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="130" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="93" />
         <source>Auto-Rig</source>
         <translation>Auto-Rig</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="132" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="95" />
         <source>Place head, neck, jaw, eye and facial bones on the mesh of the template view and weight it (Ctrl+Shift+R)</source>
         <translation>Kopf-, Hals-, Kiefer-, Augen- und Gesichtsknochen auf das Netz der Vorlagenansicht setzen und gewichten (Strg+Umschalt+R)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="133" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="96" />
         <source>Ctrl+Shift+R</source>
         <translation>Ctrl+Shift+R</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="135" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="98" />
         <source>Show the rig in the template view</source>
         <translation>Das Rig in der Vorlagenansicht zeigen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="141" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="104" />
         <source>Joint</source>
         <translation>Gelenk</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="141" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="104" />
         <source>Vertices</source>
         <translation>Punkte</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="143" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="106" />
         <source>The joint hierarchy; select a joint to see its weights and pose it</source>
         <translation>Die Gelenkhierarchie; ein Gelenk auswählen, um seine Gewichte zu sehen und es zu posieren</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="146" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="162" />
+        <source>Fit bone poses to the blend shapes</source>
+        <translation>Knochenposen an die Blendshapes anpassen</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/bones_dock.cpp" line="164" />
+        <source>Also fit a bone pose to each blend shape of the head (how much of each shape the bones reproduce) and play them in turn as the clip "shapes"; a head without blend shapes rigs without it</source>
+        <translation>Zusätzlich an jede Blendshape des Kopfes eine Knochenpose anpassen (wie viel jeder Form die Knochen wiedergeben) und sie nacheinander als Clip „shapes“ abspielen; ein Kopf ohne Blendshapes wird ohne dies geriggt</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/bones_dock.cpp" line="172" />
         <source>Turn X</source>
         <translation>Drehen X</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="146" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="172" />
         <source>Turn Y</source>
         <translation>Drehen Y</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="146" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="172" />
         <source>Turn Z</source>
         <translation>Drehen Z</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="150" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="176" />
         <source>Turn the selected joint about the scene's axis, in degrees (preview only)</source>
         <translation>Das ausgewählte Gelenk um die Achse der Szene drehen, in Grad (nur Vorschau)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="162" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="187" />
         <source>Save Pose as Shape</source>
         <translation>Pose als Form speichern</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="164" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="189" />
         <source>Keep the pose of the turn sliders as a blend shape of the rig (for the Expressions panel and export)</source>
         <translation>Die Pose der Drehregler als Blendshape des Rigs behalten (für das Ausdrücke-Fenster und den Export)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="169" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="111" />
         <source>The rig's clips: chew (seed Fig. 4.11-4.12), blink (Fig. 4.13), head turn (Fig. 4.8)</source>
         <translation>Die Clips des Rigs: Kauen (Vorlage Abb. 4.11-4.12), Blinzeln (Abb. 4.13), Kopfdrehung (Abb. 4.8)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="170" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="112" />
         <source>Play Clip</source>
         <translation>Clip abspielen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="172" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="114" />
         <source>Play the clip in the timeline (it loops; the timeline scrubs it)</source>
         <translation>Den Clip in der Zeitleiste abspielen (in Schleife; die Zeitleiste spult ihn)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="451" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="478" />
         <source>Select a joint and turn it first: the pose becomes the shape</source>
         <translation>Zuerst ein Gelenk wählen und drehen: die Pose wird die Form</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="458" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="485" />
         <source>The rig has no skinned mesh</source>
         <translation>Das Rig hat kein gebundenes Netz</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="472" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="499" />
         <source>Save pose as shape %1</source>
         <translation>Pose als Form %1 speichern</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="473" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="500" />
         <source>Saved the pose as the rig's shape %1</source>
         <translation>Pose als Form %1 des Rigs gespeichert</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="487" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="514" />
         <source>Rig clip %1</source>
         <translation>Rig-Clip %1</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="244" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="261" />
         <source>Open or import a head first</source>
         <translation>Zuerst einen Kopf öffnen oder importieren</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="260" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="280" />
         <source>Rigging</source>
         <translation>Riggen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="278" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="291" />
+        <source>; bones fitted to %1 shapes, RMS error %2 % of the shape's motion on average, %3 % at most</source>
+        <translation>; Knochen an %1 Formen angepasst, RMS-Fehler im Mittel %2 % der Bewegung der Form, höchstens %3 %</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/bones_dock.cpp" line="305" />
         <source>Rigged: %1 joints</source>
         <translation>Geriggt: %1 Gelenke</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="284" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="311" />
         <source>Auto-rig: %1 joints, %2 facial bones</source>
         <translation>Auto-Rig: %1 Gelenke, %2 Gesichtsknochen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="296" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="323" />
         <source>No rig yet: Auto-Rig places the bones on the mesh of the template view</source>
         <translation>Noch kein Rig: Auto-Rig setzt die Knochen auf das Netz der Vorlagenansicht</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="334" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="361" />
         <source>Rig: %1 joints (%2 facial), %3 clips</source>
         <translation>Rig: %1 Gelenke (%2 im Gesicht), %3 Clips</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="337" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="364" />
         <source>Note: %1</source>
         <translation>Hinweis: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="360" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="387" />
         <source>weight of %1</source>
         <translation>Gewicht von %1</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="407" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="434" />
         <source>Cannot place %1 facial bones: %2</source>
         <translation>%1 Gesichtsknochen lassen sich nicht platzieren: %2</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="416" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="443" />
         <source>%1 facial bones (preview): release the slider to rig</source>
         <translation>%1 Gesichtsknochen (Vorschau): Schieberegler loslassen, um zu riggen</translation>
     </message>
@@ -785,12 +800,12 @@ Veraltet: seitdem hat sich ein Netz, eine Landmarke, die Maske oder eine Nadel g
 <context>
     <name>mien::widgets::DendrogramView</name>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="46" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="47" />
         <source>Depth grouping of the head (seed §4.3.1): the height of each merge, by the groups it leaves; click a bar to choose the group count</source>
         <translation>Tiefengruppierung des Kopfes (Vorlage §4.3.1): die Höhe jeder Vereinigung nach den Gruppen, die sie übrig lässt; ein Klick auf einen Balken wählt die Gruppenzahl</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="61" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="62" />
         <source>dendrogram after Auto-Rig</source>
         <translation>Dendrogramm nach Auto-Rig</translation>
     </message>

@@ -141,242 +141,257 @@
 <context>
     <name>mien::widgets::BonesDock</name>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="84" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="85" />
         <source>Bones</source>
         <translation>骨骼</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="94" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="129" />
         <source>Facial bones: k-means groups on the facial mask (seed §4.3.2); releasing the slider re-rigs</source>
         <translation>面部骨骼：面部遮罩上的 k 均值分组（原文 §4.3.2）；松开滑块即重新绑定</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="99" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="134" />
         <source>Facial bones</source>
         <translation>面部骨骼</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="112" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="147" />
         <source>Depth groups of the head (seed: 3): the front one is the facial mask, the back one the back of the head</source>
         <translation>头部的深度分组（原文：3）：最前一组为面部遮罩，最后一组为后脑</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="113" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="148" />
         <source>Head groups</source>
         <translation>头部分组</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="114" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="149" />
         <source>How much denser the bones are around the eyes (1: like the rest of the face)</source>
         <translation>眼部周围骨骼的加密倍数（1：与面部其他部分相同）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="115" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="150" />
         <source>How much denser the bones are around the mouth (1: like the rest of the face)</source>
         <translation>嘴部周围骨骼的加密倍数（1：与面部其他部分相同）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="116" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="151" />
         <source>Eye density</source>
         <translation>眼部密度</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="117" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="152" />
         <source>Mouth density</source>
         <translation>嘴部密度</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="119" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="154" />
         <source>Smooth (bone heat)</source>
         <translation>平滑（骨骼热扩散）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="119" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="154" />
         <source>Rigid (seed)</source>
         <translation>刚性（原文）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="121" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="156" />
         <source>Smooth: bone heat, at most 4 influences. Rigid: each vertex follows one bone, as the seed groups them</source>
         <translation>平滑：骨骼热扩散，最多 4 个影响。刚性：每个顶点跟随一根骨骼，按原文分组</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="122" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="157" />
         <source>Weights</source>
         <translation>权重</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="124" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="159" />
         <source>Linear blend</source>
         <translation>线性混合</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="124" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="159" />
         <source>Dual quaternion</source>
         <translation>对偶四元数</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="125" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="160" />
         <source>How the preview deforms the mesh; dual quaternions keep volume under twist</source>
         <translation>预览如何变形网格；对偶四元数在扭转时保持体积</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="126" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="161" />
         <source>Skinning</source>
         <translation>蒙皮</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="130" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="93" />
         <source>Auto-Rig</source>
         <translation>自动绑定</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="132" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="95" />
         <source>Place head, neck, jaw, eye and facial bones on the mesh of the template view and weight it (Ctrl+Shift+R)</source>
         <translation>在模板视图的网格上放置头、颈、下颌、眼和面部骨骼并计算权重（Ctrl+Shift+R）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="133" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="96" />
         <source>Ctrl+Shift+R</source>
         <translation>Ctrl+Shift+R</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="135" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="98" />
         <source>Show the rig in the template view</source>
         <translation>在模板视图中显示绑定</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="141" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="104" />
         <source>Joint</source>
         <translation>关节</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="141" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="104" />
         <source>Vertices</source>
         <translation>顶点</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="143" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="106" />
         <source>The joint hierarchy; select a joint to see its weights and pose it</source>
         <translation>关节层级；选择一个关节以查看其权重并摆姿势</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="146" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="162" />
+        <source>Fit bone poses to the blend shapes</source>
+        <translation>将骨骼姿势拟合到混合形状</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/bones_dock.cpp" line="164" />
+        <source>Also fit a bone pose to each blend shape of the head (how much of each shape the bones reproduce) and play them in turn as the clip "shapes"; a head without blend shapes rigs without it</source>
+        <translation>同时为头部的每个混合形状拟合一个骨骼姿势（骨骼能重现每个形状的多少），并以剪辑“shapes”依次播放；没有混合形状的头部不做此步绑定</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/bones_dock.cpp" line="172" />
         <source>Turn X</source>
         <translation>绕 X 旋转</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="146" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="172" />
         <source>Turn Y</source>
         <translation>绕 Y 旋转</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="146" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="172" />
         <source>Turn Z</source>
         <translation>绕 Z 旋转</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="150" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="176" />
         <source>Turn the selected joint about the scene's axis, in degrees (preview only)</source>
         <translation>绕场景坐标轴旋转所选关节，单位为度（仅预览）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="162" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="187" />
         <source>Save Pose as Shape</source>
         <translation>将姿势保存为形状</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="164" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="189" />
         <source>Keep the pose of the turn sliders as a blend shape of the rig (for the Expressions panel and export)</source>
         <translation>将旋转滑块的姿势保存为绑定的混合形状（用于表情面板和导出）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="169" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="111" />
         <source>The rig's clips: chew (seed Fig. 4.11-4.12), blink (Fig. 4.13), head turn (Fig. 4.8)</source>
         <translation>绑定的动画片段：咀嚼（原文图 4.11-4.12）、眨眼（图 4.13）、转头（图 4.8）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="170" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="112" />
         <source>Play Clip</source>
         <translation>播放片段</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="172" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="114" />
         <source>Play the clip in the timeline (it loops; the timeline scrubs it)</source>
         <translation>在时间轴中播放片段（循环；可用时间轴拖动）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="451" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="478" />
         <source>Select a joint and turn it first: the pose becomes the shape</source>
         <translation>请先选择并旋转一个关节：该姿势将成为形状</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="458" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="485" />
         <source>The rig has no skinned mesh</source>
         <translation>绑定没有蒙皮网格</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="472" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="499" />
         <source>Save pose as shape %1</source>
         <translation>将姿势保存为形状 %1</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="473" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="500" />
         <source>Saved the pose as the rig's shape %1</source>
         <translation>已将姿势保存为绑定的形状 %1</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="487" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="514" />
         <source>Rig clip %1</source>
         <translation>绑定片段 %1</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="244" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="261" />
         <source>Open or import a head first</source>
         <translation>请先打开或导入头部模型</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="260" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="280" />
         <source>Rigging</source>
         <translation>正在绑定</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="278" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="291" />
+        <source>; bones fitted to %1 shapes, RMS error %2 % of the shape's motion on average, %3 % at most</source>
+        <translation>；骨骼已拟合到 %1 个形状，RMS 误差平均为形状运动的 %2 %，最多 %3 %</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/bones_dock.cpp" line="305" />
         <source>Rigged: %1 joints</source>
         <translation>已绑定：%1 个关节</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="284" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="311" />
         <source>Auto-rig: %1 joints, %2 facial bones</source>
         <translation>自动绑定：%1 个关节，%2 根面部骨骼</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="296" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="323" />
         <source>No rig yet: Auto-Rig places the bones on the mesh of the template view</source>
         <translation>尚无绑定：自动绑定会在模板视图的网格上放置骨骼</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="334" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="361" />
         <source>Rig: %1 joints (%2 facial), %3 clips</source>
         <translation>绑定：%1 个关节（%2 个面部），%3 个片段</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="337" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="364" />
         <source>Note: %1</source>
         <translation>注意：%1</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="360" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="387" />
         <source>weight of %1</source>
         <translation>%1 的权重</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="407" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="434" />
         <source>Cannot place %1 facial bones: %2</source>
         <translation>无法放置 %1 根面部骨骼：%2</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="416" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="443" />
         <source>%1 facial bones (preview): release the slider to rig</source>
         <translation>%1 根面部骨骼（预览）：松开滑块以绑定</translation>
     </message>
@@ -783,12 +798,12 @@ Stale: a mesh, a landmark, the mask or a pin changed since. Fit again.</source>
 <context>
     <name>mien::widgets::DendrogramView</name>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="46" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="47" />
         <source>Depth grouping of the head (seed §4.3.1): the height of each merge, by the groups it leaves; click a bar to choose the group count</source>
         <translation>头部的深度分组（原文 §4.3.1）：每次合并的高度，按合并后剩余的组数排列；点击柱形选择组数</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="61" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="62" />
         <source>dendrogram after Auto-Rig</source>
         <translation>自动绑定后显示树状图</translation>
     </message>

@@ -1,5 +1,6 @@
 #pragma once
-/// \file The workstation's main window: menus, toolbar, the viewport, dockable panels (Scene, Undo
+/// \file
+/// The workstation's main window: menus, toolbar, the viewport, dockable panels (Scene, Undo
 /// History), a status bar with counts, selection and job progress. Import, export, project load and
 /// save run off the GUI thread with progress and Cancel; only their results reach the Document, as
 /// undo commands. The dock layout is saved and restored with QSettings.

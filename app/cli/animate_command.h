@@ -1,5 +1,6 @@
 #pragma once
-/// \file `mien-cli animate`: drive a head's blend shapes with a captured performance (CSV of per-frame
+/// \file
+/// `mien-cli animate`: drive a head's blend shapes with a captured performance (CSV of per-frame
 /// weights, or Live Link Face) and write it as a morph-weight clip (core/anim/performance.h).
 
 #include <string>

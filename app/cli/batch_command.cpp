@@ -1,5 +1,6 @@
 #include "app/cli/batch_command.h"
 
+#include "app/cli/choices.h"
 #include "app/cli/cli_support.h"
 #include "app/cli/rig_command.h"
 #include "app/cli/transfer_command.h"
@@ -165,18 +166,18 @@ int batchPlan(const BatchPlanArgs& args) {
     const json stages = job.value("stages", json::object());
     if (!stages.is_object()) throw IoError(path, "\"stages\" must be an object");
     const json transferStage = stages.value("transfer", json::object());
-    checkChoice(transferStage, "topology", {"target", "template"}, path);
-    checkChoice(transferStage, "refine", {"eigen", "ceres", "none"}, path);
-    checkChoice(transferStage, "method", {"delta", "deformation"}, path);
-    checkChoice(transferStage, "map", {"closest", "nearest"}, path);
-    checkChoice(transferStage, "field", {"thin-plate", "shepard", "affine-shepard"}, path);
+    checkChoice(transferStage, "topology", wordsOf(topologyChoices()), path);
+    checkChoice(transferStage, "refine", wordsOf(refineChoices()), path);
+    checkChoice(transferStage, "method", wordsOf(methodChoices()), path);
+    checkChoice(transferStage, "map", wordsOf(mapChoices()), path);
+    checkChoice(transferStage, "field", wordsOf(fieldChoices()), path);
     json rigStage = stages.contains("rig") ? stages["rig"] : json();
     if (!rigStage.is_null()) {
       if (!rigStage.is_object()) throw IoError(path, "stages: \"rig\" must be an object (or left out)");
       if (rigStage.contains("bones") && (!rigStage["bones"].is_number_integer() || rigStage["bones"].get<std::int64_t>() < 1 ||
                                          rigStage["bones"].get<std::int64_t>() > 2000))  // as mien-cli rig --bones
         throw IoError(path, "stages: rig \"bones\" must be a whole number from 1 to 2000");
-      checkChoice(rigStage, "weights", {"smooth", "rigid"}, path);
+      checkChoice(rigStage, "weights", wordsOf(weightModeChoices()), path);
     }
     json formats = stages.value("formats", json::array({"glb"}));
     if (!formats.is_array() || formats.empty()) throw IoError(path, "stages: \"formats\" must list glb, gltf or fbx");
@@ -231,21 +232,67 @@ int batchPlan(const BatchPlanArgs& args) {
   });
 }
 
+namespace {
+
+// The task of `batch run`: --task, or the Slurm array's task id.
+int taskIndex(const BatchRunArgs& args, const json& manifest) {
+  int index = -1;
+  if (args.task) {
+    index = *args.task;
+  } else if (const char* id = std::getenv("SLURM_ARRAY_TASK_ID")) {
+    index = std::atoi(id);
+  } else {
+    throw InvalidInput("batch run: give --task I (or run it in a Slurm array job)");
+  }
+  const int count = static_cast<int>(manifest["tasks"].size());
+  if (index < 0 || index >= count)
+    throw InvalidInput("batch run: task " + std::to_string(index) + " is not in the plan (0-" + std::to_string(count - 1) + ")");
+  return index;
+}
+
+// A task's transfer, as `mien-cli transfer` arguments writing into `work`.
+TransferArgs transferArgsOf(const json& task, const fs::path& work, const std::string& name) {
+  TransferArgs t;
+  const json& tmpl = task["template"];
+  t.templatePath = tmpl["mesh"];
+  t.templateLandmarks = tmpl["landmarks"];
+  if (tmpl.contains("expressions"))
+    for (const auto& e : tmpl["expressions"]) t.expressions.push_back(e.get<std::string>());
+  else
+    t.expressionsFrom = tmpl["expressions_from"];
+  t.targetPath = task["target"]["mesh"];
+  t.targetLandmarks = task["target"]["landmarks"];
+  const json& ts = task["transfer"];
+  auto word = [&](const char* key, const char* otherwise) { return ts.value(key, std::string(otherwise)); };
+  t.topology = choiceOf(topologyChoices(), word("topology", "target"), "transfer \"topology\"");
+  t.refine = choiceOf(refineChoices(), word("refine", "eigen"), "transfer \"refine\"");
+  t.method = choiceOf(methodChoices(), word("method", "delta"), "transfer \"method\"");
+  t.map = choiceOf(mapChoices(), word("map", "closest"), "transfer \"map\"");
+  t.field = choiceOf(fieldChoices(), word("field", "affine-shepard"), "transfer \"field\"");
+  t.clean = ts.value("clean", false);
+  t.out = (work / (name + "_transferred.glb")).string();
+  t.report = (work / "transfer_report.json").string();
+  return t;
+}
+
+// A task's rig of the transferred head, as `mien-cli rig` arguments writing into `work`.
+RigArgs rigArgsOf(const json& task, const TransferArgs& t, const fs::path& work, const std::string& name) {
+  RigArgs r;
+  r.in = t.out;
+  r.landmarks = t.targetLandmarks;
+  r.bones = task["rig"].value("bones", r.bones);
+  r.weights = choiceOf(weightModeChoices(), task["rig"].value("weights", std::string("smooth")), "rig \"weights\"");
+  r.out = (work / (name + "_rig.glb")).string();
+  r.report = (work / "rig_report.json").string();
+  return r;
+}
+
+}  // namespace
+
 int batchRun(const BatchRunArgs& args) {
   return guarded([&] {
     const json manifest = manifestOf(args.dir);
-    int index = -1;
-    if (args.task) {
-      index = *args.task;
-    } else if (const char* id = std::getenv("SLURM_ARRAY_TASK_ID")) {
-      index = std::atoi(id);
-    } else {
-      throw InvalidInput("batch run: give --task I (or run it in a Slurm array job)");
-    }
-    const int count = static_cast<int>(manifest["tasks"].size());
-    if (index < 0 || index >= count)
-      throw InvalidInput("batch run: task " + std::to_string(index) + " is not in the plan (0-" + std::to_string(count - 1) +
-                         ")");
+    const int index = taskIndex(args, manifest);
     const std::string dir = taskDir(args.dir, index);
     const json task = readJson((fs::path(dir) / "task.json").string());
     const std::string name = task.value("name", "");
@@ -279,25 +326,7 @@ int batchRun(const BatchRunArgs& args) {
       return code == kExitOk ? kExitInternal : code;
     };
     // Transfer.
-    TransferArgs t;
-    const json& tmpl = task["template"];
-    t.templatePath = tmpl["mesh"];
-    t.templateLandmarks = tmpl["landmarks"];
-    if (tmpl.contains("expressions"))
-      for (const auto& e : tmpl["expressions"]) t.expressions.push_back(e.get<std::string>());
-    else
-      t.expressionsFrom = tmpl["expressions_from"];
-    t.targetPath = task["target"]["mesh"];
-    t.targetLandmarks = task["target"]["landmarks"];
-    const json& ts = task["transfer"];
-    t.topology = ts.value("topology", t.topology);
-    t.refine = ts.value("refine", t.refine);
-    t.method = ts.value("method", t.method);
-    t.map = ts.value("map", t.map);
-    t.field = ts.value("field", t.field);
-    t.clean = ts.value("clean", false);
-    t.out = (work / (name + "_transferred.glb")).string();
-    t.report = (work / "transfer_report.json").string();
+    const TransferArgs t = transferArgsOf(task, work, name);
     std::string error;
     double seconds = 0.0;
     if (const int code = stage(log, "transfer", error, seconds, [&] { return transfer(t); }); code != kExitOk)
@@ -307,13 +336,7 @@ int batchRun(const BatchRunArgs& args) {
     std::string result = t.out;
     // Rig.
     if (!task["rig"].is_null()) {
-      RigArgs r;
-      r.in = t.out;
-      r.landmarks = t.targetLandmarks;
-      r.bones = task["rig"].value("bones", r.bones);
-      r.weights = task["rig"].value("weights", r.weights);
-      r.out = (work / (name + "_rig.glb")).string();
-      r.report = (work / "rig_report.json").string();
+      const RigArgs r = rigArgsOf(task, t, work, name);
       if (const int code = stage(log, "rig", error, seconds, [&] { return rig(r); }); code != kExitOk)
         return fail("rig", code, error);
       done["seconds"]["rig"] = seconds;

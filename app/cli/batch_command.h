@@ -1,5 +1,6 @@
 #pragma once
-/// \file `mien-cli batch`: retargeting a crowd as independent tasks any scheduler can run.
+/// \file
+/// `mien-cli batch`: retargeting a crowd as independent tasks any scheduler can run.
 ///
 /// A job file names the template (mesh, landmarks, expressions), the target heads (each with its
 /// landmarks) and the stages; `plan` writes one self-contained task per target and a manifest; `run`
@@ -46,6 +47,7 @@ struct BatchSubmitArgs {
   int maxParallel = 0;    ///< array tasks at a time (0: no limit)
   int attempts = 2;       ///< runs of a task within its array job before it counts as failed
   bool dryRun = false;    ///< write the script, print the command, submit nothing
+  bool slurm = false;     ///< --slurm: the scheduler to submit to (required: Slurm is the one Mien submits to)
 };
 struct BatchCollectArgs {
   std::string dir, report;

@@ -1,5 +1,6 @@
 #pragma once
-/// \file What the mien-cli commands share: console progress and the mapping of errors to exit codes.
+/// \file
+/// What the mien-cli commands share: console progress and the mapping of errors to exit codes.
 
 #include "app/cli/commands.h"
 #include "core/base/errors.h"

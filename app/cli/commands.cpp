@@ -42,7 +42,8 @@ SampleHeadOptions sampleOptions(SampleTessellation tess, int vertices) {
 
 namespace {
 
-// A project's summary: its meshes by role (with what each holds), landmark sets, options and fit edits.
+// A project's summary: its meshes by role (with what each holds), landmark sets, options, fit edits,
+// detail regions and tears.
 std::string projectInfo(const std::string& file, const Project& p, bool asJson) {
   nlohmann::json j{{"file", file}, {"format", "mien-project"}, {"meshes", nlohmann::json::array()}};
   for (const SourceMesh& m : p.meshes) {
@@ -63,6 +64,9 @@ std::string projectInfo(const std::string& file, const Project& p, bool asJson) 
   j["options"] = p.options;
   j["fitPins"] = p.fitPins.size();
   j["maskEdits"] = p.maskExclude.size() + p.maskInclude.size();
+  j["detailRegions"] = p.detailRegions ? p.detailRegions->size() : 0;
+  j["tears"] = p.tears ? p.tears->size() : 0;
+  if (!p.rigSource.empty()) j["rigSource"] = p.rigSource;
   if (asJson) return j.dump(1) + "\n";
   std::ostringstream out;
   out << file << " (Mien project)\n";
@@ -72,7 +76,8 @@ std::string projectInfo(const std::string& file, const Project& p, bool asJson) 
         << " bones\n";
   for (const auto& [role, n] : j["landmarks"].items()) out << "  landmarks on " << role << ": " << n.get<size_t>() << "\n";
   out << "  options: " << p.options.size() << ", fit pins: " << p.fitPins.size()
-      << ", mask edits: " << j["maskEdits"].get<size_t>() << "\n";
+      << ", mask edits: " << j["maskEdits"].get<size_t>() << ", detail regions: " << j["detailRegions"].get<size_t>()
+      << ", tears: " << j["tears"].get<size_t>() << "\n";
   return out.str();
 }
 
@@ -107,7 +112,7 @@ int convert(const std::string& in, const std::string& out) {
 
 int sample(const SampleArgs& args) {
   return guarded([&] {
-    const auto tess = args.variant == "target" ? SampleTessellation::Target : SampleTessellation::Template;
+    const SampleTessellation tess = args.variant;
     SampleHeadOptions options = sampleOptions(tess, args.vertices);
     options.identity = parseSampleIdentity(args.identity, options.identity);
     if (args.bare) options.eyeballs = options.expressions = options.rig = false;

@@ -1,6 +1,9 @@
 #pragma once
-/// \file The mien-cli commands. Each returns the process exit code:
+/// \file
+/// The mien-cli commands. Each returns the process exit code:
 /// 0 ok, 2 usage, 3 bad input (missing, unreadable, empty or malformed file; invalid mesh), 4 internal.
+
+#include "core/sample/sample_head.h"
 
 #include <string>
 
@@ -13,7 +16,7 @@ constexpr int kExitInternal = 4;
 
 struct SampleArgs {
   std::string out;
-  std::string variant = "template";
+  SampleTessellation variant = SampleTessellation::Template;  ///< --variant template (quads) or target
   int vertices = 6000;
   std::string identity;   ///< NAME=FACTOR,... over the variant's own identity
   std::string landmarks;  ///< when set, the landmark JSON is written there too

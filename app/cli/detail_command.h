@@ -1,20 +1,26 @@
 #pragma once
-/// \file `mien-cli detail`: animated detail patterns on regions of a head (core/detail), baked into
+/// \file
+/// `mien-cli detail`: animated detail patterns on regions of a head (core/detail), baked into
 /// morph targets with a morph-weight clip, and/or into a normal and a displacement map at one moment
 /// (core/detail/detail_map.h) for engines.
+
+#include <CLI/CLI.hpp>
 
 #include <optional>
 #include <string>
 
 namespace mien::cli {
 
+/// How the command line's pattern appears as the expression grows: still, sweeping one way, or radial.
+enum class DetailMotion { None, Up, Down, Left, Right, Radial };
+
 struct DetailArgs {
   std::string in, out, region, landmarks, report;
   std::string pattern;  ///< a built-in pattern for regions without patterns of their own
   std::string formula;  ///< or a formula in x, y, t, alpha, beta, gamma
   std::optional<double> alpha, beta, gamma, extent;
-  double amplitude = 0.003;     ///< fraction of the mesh's bounding-box diagonal
-  std::string motion = "none";  ///< none | up | down | left | right | radial
+  double amplitude = 0.003;  ///< fraction of the mesh's bounding-box diagonal
+  DetailMotion motion = DetailMotion::None;
   int frames = 24;
   double fps = 24.0;
   std::optional<double> validPercent;
@@ -30,6 +36,8 @@ struct DetailArgs {
   int udim = 1001;                ///< the UV tile of the maps
 };
 
+/// Adds the `detail` subcommand, its options filling `args`.
+CLI::App* addDetailCommand(CLI::App& app, DetailArgs& args);
 int detail(const DetailArgs& args);
 
 }  // namespace mien::cli

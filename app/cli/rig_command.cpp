@@ -1,25 +1,33 @@
 #include "app/cli/rig_command.h"
 
+#include "app/cli/choices.h"
 #include "app/cli/cli_support.h"
 #include "core/io/atomic_file.h"
 #include "core/io/landmarks_io.h"
 #include "core/io/scene_info.h"
 #include "core/io/scene_io.h"
 #include "core/mesh/landmark_names.h"
-#include "core/rig/auto_rig.h"
-#include "core/rig/fit_bones.h"
-#include "core/rig/rig_clips.h"
+#include "core/rig/rig_stage.h"
 
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
-
 #include <chrono>
 #include <sstream>
 
 namespace mien::cli {
 
 namespace {
+
+using nlohmann::json;
+
+const Choices<bool> kSkinnings = {{"lbs", false}, {"dq", true}};
+const Choices<RigAnimation> kAnimations = {{"all", RigAnimation::All},
+                                           {"none", RigAnimation::None},
+                                           {"chew", RigAnimation::Chew},
+                                           {"blink", RigAnimation::Blink},
+                                           {"turn", RigAnimation::Turn}};
+const Choices<UpAxis> kUpAxes = {{"y", UpAxis::Y}, {"z", UpAxis::Z}};
 
 // "eyes=2,mouth=3" -> the options' densities.
 void parseDensity(const std::string& text, AutoRigOptions& o) {
@@ -47,7 +55,163 @@ void parseDensity(const std::string& text, AutoRigOptions& o) {
   }
 }
 
+RigStageOptions stageOptions(const RigArgs& args) {
+  RigStageOptions o;
+  o.rig.bones = args.bones;
+  parseDensity(args.density, o.rig);
+  o.rig.weights = args.weights;
+  o.rig.up = args.up;
+  o.rig.kmeans.seed = args.seed;
+  switch (args.animation) {
+    case RigAnimation::All:
+      break;  // every clip the rig can play
+    case RigAnimation::None:
+      o.clips.clear();
+      break;
+    case RigAnimation::Chew:
+      o.clips = {RigClip::Chew};
+      break;
+    case RigAnimation::Blink:
+      o.clips = {RigClip::Blink};
+      break;
+    case RigAnimation::Turn:
+      o.clips = {RigClip::HeadTurn};
+      break;
+  }
+  o.skipImpossibleClips = args.animation == RigAnimation::All;
+  o.fitShapes = args.fitShapes;
+  return o;
+}
+
+// The head's landmarks; a 68-point (Multi-PIE / iBUG) file also names the rig's landmarks.
+std::vector<Landmark> rigLandmarks(const RigArgs& args, const MeshPart& skin) {
+  std::vector<Landmark> marks = withFaceLandmarks(landmarksFor(args.landmarks, skin), skin.positions);
+  if (!args.landmarks.empty() && !namesRigLandmarks(marks))
+    throw IoError(args.landmarks,
+                  "names none of the landmarks the rig uses (the mien-face-25 eye corners and lids, mouth corners, lips, "
+                  "nose tip, chin, or the 68-point Multi-PIE set)");
+  return marks;
+}
+
+json bonesReport(const AutoRigResult& r) {
+  const auto bind = r.scene.skeleton.globalBind();
+  const std::vector<int> counts = leadingJointCounts(r.scene);
+  const auto& joints = r.scene.skeleton.joints;
+  json bones = json::array();
+  for (size_t j = 0; j < joints.size(); ++j) {
+    const Joint& joint = joints[j];
+    const Vec3 at = bind[j].translation();
+    bones.push_back(
+        {{"name", joint.name},
+         {"parent", joint.parent >= 0 ? json(joints[static_cast<size_t>(joint.parent)].name) : json(nullptr)},
+         {"position", {at.x(), at.y(), at.z()}},
+         {"facial", std::find(r.facialJoints.begin(), r.facialJoints.end(), static_cast<int>(j)) != r.facialJoints.end()},
+         {"vertices", counts[j]}});
+  }
+  return bones;
+}
+
+json weightsReport(const Scene& scene) {
+  json weights = json::array();
+  for (const MeshPart& m : scene.meshes) {
+    const WeightStats s = weightStats(m.skin, m.vertexCount());
+    weights.push_back({{"mesh", m.name},
+                       {"vertices", s.vertices},
+                       {"max_influences", s.maxInfluences},
+                       {"unweighted", s.unweighted},
+                       {"min_sum", s.minSum},
+                       {"max_sum", s.maxSum}});
+  }
+  return weights;
+}
+
+json rigReport(const RigArgs& args, const RigStageOptions& o, const RigStageResult& stage, const ExportResult& written,
+               double totalSeconds) {
+  const AutoRigResult& r = stage.rig;
+  json parts = json::array();
+  for (const BoundPart& p : r.parts)
+    parts.push_back(
+        {{"mesh", r.scene.meshes[static_cast<size_t>(p.mesh)].name}, {"vertices", p.vertices}, {"bound_to", p.binding}});
+  json clips = json::array();
+  for (const Animation* a : stage.rigClips())
+    clips.push_back({{"name", a->name}, {"seconds", a->duration()}, {"channels", a->channelCount()}});
+  json shapeFit = json::array();
+  for (const ShapeFit& f : stage.shapeFit)
+    shapeFit.push_back(
+        {{"name", f.name}, {"rms", f.rms}, {"motion_rms", f.motionRms}, {"relative", f.relative()}, {"max", f.maxError}});
+  return {{"input", args.in},
+          {"output", args.out},
+          {"options",
+           {{"bones", args.bones},
+            {"eye_density", o.rig.eyeDensity},
+            {"mouth_density", o.rig.mouthDensity},
+            {"weights", nameOf(weightModeChoices(), args.weights)},
+            {"skinning", nameOf(kSkinnings, args.dualQuaternion)},
+            {"seed", args.seed}}},
+          {"frame",
+           {{"from_landmarks", r.frameFromLandmarks},
+            {"up", {r.up.x(), r.up.y(), r.up.z()}},
+            {"front", {r.front.x(), r.front.y(), r.front.z()}}}},
+          {"bones", bonesReport(r)},
+          {"facial_kmeans",
+           {{"iterations", r.facial.iterations},
+            {"converged", r.facial.converged},
+            {"error", r.facial.error},
+            {"restart", r.facial.restart}}},
+          {"weights", weightsReport(r.scene)},
+          {"islands", parts},
+          {"clips", clips},
+          {"shape_fit", shapeFit},
+          {"notes", r.notes},
+          {"warnings", written.warnings},
+          {"seconds", {{"rig", r.seconds}, {"total", totalSeconds}}}};
+}
+
+void printSummary(const RigArgs& args, const RigStageResult& stage, const ExportResult& written) {
+  const AutoRigResult& r = stage.rig;
+  int unweighted = 0, maxInfluences = 0;
+  for (const MeshPart& m : r.scene.meshes) {
+    const WeightStats s = weightStats(m.skin, m.vertexCount());
+    unweighted += s.unweighted;
+    maxInfluences = std::max(maxInfluences, s.maxInfluences);
+  }
+  const std::size_t clips = stage.rigClips().size();
+  std::cout << "Rigged " << args.in << ": " << r.scene.skeleton.joints.size() << " joints (" << r.facialJoints.size()
+            << " facial), " << nameOf(weightModeChoices(), args.weights) << " weights, at most " << maxInfluences
+            << " influences, " << unweighted << " unweighted vertices, " << r.parts.size() << " separate parts bound, " << clips
+            << " clips; wrote " << args.out << "\n";
+  for (const auto& n : r.notes) std::cerr << "mien-cli: note: " << n << "\n";
+  for (const auto& w : written.warnings) std::cerr << "mien-cli: warning: " << w << "\n";
+}
+
 }  // namespace
+
+const std::vector<std::pair<std::string, WeightMode>>& weightModeChoices() {
+  static const Choices<WeightMode> choices = {{"smooth", WeightMode::Smooth}, {"rigid", WeightMode::Rigid}};
+  return choices;
+}
+
+CLI::App* addRigCommand(CLI::App& app, RigArgs& args) {
+  auto* c = app.add_subcommand("rig", "Place head, neck, jaw, eye and facial bones on a static head, weight and export it");
+  c->add_option("in", args.in, "the head (its first mesh is the skin)")->required();
+  c->add_option("--out", args.out, "the rig: glb, gltf or fbx")->required();
+  c->add_option("--landmarks", args.landmarks, "landmark JSON on the head: the frame, eyes, jaw and denser regions come from it");
+  c->add_option("--bones", args.bones, "facial bones (k-means groups on the facial mask)")->check(CLI::Range(1, 2000));
+  c->add_option("--density", args.density, "relative bone density of regions, e.g. eyes=2,mouth=2 (default both 2)");
+  addChoice(c, "--weights", args.weights, weightModeChoices(),
+            "smooth: bone heat, at most 4 influences; rigid: the seed's one bone per vertex");
+  addChoice(c, "--skinning", args.dualQuaternion, kSkinnings,
+            "lbs: linear blend skinning; dq: dual quaternions (written to FBX; glTF is linear)");
+  addChoice(c, "--animation", args.animation, kAnimations,
+            "clips to add: chew, blink, turn, all (those the rig can play) or none");
+  addChoice(c, "--up", args.up, kUpAxes, "the head's up axis when the landmarks do not give it");
+  c->add_option("--seed", args.seed, "seed of the k-means restarts");
+  c->add_flag("--fit-shapes", args.fitShapes,
+              "fit bone poses to the head's blend shapes: the RMS error per shape in the report, a clip 'shapes' playing them");
+  c->add_option("--report", args.report,
+                "write a JSON report: bones with parents, positions and vertex counts, weights, islands, timings");
+  return c;
+}
 
 int rig(const RigArgs& args) {
   return guarded([&] {
@@ -57,173 +221,27 @@ int rig(const RigArgs& args) {
     if (ext != "glb" && ext != "gltf" && ext != "fbx")
       throw IoError(args.out, "a rig needs glTF, GLB or FBX ('." + ext + "' holds no skeleton)");
     checkOutputs({{"--out", args.out}, {"--report", args.report}}, {{"the head", args.in}, {"--landmarks", args.landmarks}});
-    AutoRigOptions o;
-    o.bones = args.bones;
-    parseDensity(args.density, o);
-    o.weights = args.weights == "rigid" ? WeightMode::Rigid : WeightMode::Smooth;
-    o.up = args.up == "z" ? UpAxis::Z : UpAxis::Y;
-    o.kmeans.seed = args.seed;
+    const RigStageOptions o = stageOptions(args);
     const Scene scene = importScene(args.in).scene;
-    // A 68-point (Multi-PIE / iBUG) file also names the rig's landmarks.
-    const std::vector<Landmark> marks =
-        withFaceLandmarks(landmarksFor(args.landmarks, scene.meshes.front()), scene.meshes.front().positions);
-    if (!args.landmarks.empty()) {
-      // A file given for the rig must name something the rig places bones by.
-      static const char* const used[] = {"eye_inner_L",    "eye_inner_R",
-                                         "eye_outer_L",    "eye_outer_R",
-                                         "eyelid_upper_L", "eyelid_upper_R",
-                                         "eyelid_lower_L", "eyelid_lower_R",
-                                         "mouth_corner_L", "mouth_corner_R",
-                                         "lip_upper",      "lip_lower",
-                                         "nose_tip",       "chin"};
-      const bool any = std::any_of(marks.begin(), marks.end(), [](const Landmark& l) {
-        return std::find(std::begin(used), std::end(used), l.name) != std::end(used);
-      });
-      if (!any)
-        throw IoError(args.landmarks,
-                      "names none of the landmarks the rig uses (the mien-face-25 eye corners and lids, mouth corners, lips, "
-                      "nose tip, chin, or the 68-point Multi-PIE set)");
-    }
-    SubProgress rigProgress(&progress, 0.0, 0.8);
-    AutoRigResult r = autoRig(scene, marks, o, rigProgress.get());
-    // The clips.
-    std::vector<RigClip> clips;
-    if (args.animation == "chew" || args.animation == "all") clips.push_back(RigClip::Chew);
-    if (args.animation == "blink" || args.animation == "all") clips.push_back(RigClip::Blink);
-    if (args.animation == "turn" || args.animation == "all") clips.push_back(RigClip::HeadTurn);
-    nlohmann::json clipReport = nlohmann::json::array();
-    for (RigClip c : clips) {
-      try {
-        Animation a = rigClip(r, marks, c);
-        clipReport.push_back({{"name", a.name}, {"seconds", a.duration()}, {"channels", a.channelCount()}});
-        r.scene.animations.push_back(std::move(a));
-      } catch (const InvalidInput& e) {
-        if (args.animation != "all") throw;
-        r.notes.push_back(std::string("clip left out: ") + e.what());
-      }
-    }
-    // Bone poses fitted to the blend shapes, reported and played in turn by a clip "shapes".
-    nlohmann::json shapeFit = nlohmann::json::array();
-    if (args.fitShapes) {
-      const MeshPart& skin = r.scene.meshes.front();
-      if (skin.morphTargets.empty()) throw InvalidInput("--fit-shapes: the head's first mesh has no blend shapes");
-      Animation clip;
-      clip.name = "shapes";
-      const auto& joints = r.scene.skeleton.joints;
-      std::vector<JointChannel> channels(joints.size());
-      for (size_t j = 0; j < joints.size(); ++j) channels[j].joint = static_cast<int>(j);
-      auto key = [&](double t, const std::vector<Affine3>& local) {
-        for (size_t j = 0; j < joints.size(); ++j) {
-          Vec3 tr, sc;
-          Quat q;
-          decomposeTransform(local[j], tr, q, sc);
-          channels[j].times.push_back(t);
-          channels[j].translations.push_back(tr);
-          channels[j].rotations.push_back(q);
-        }
-      };
-      const std::vector<Affine3> bind = [&] {
-        std::vector<Affine3> out;
-        for (const Joint& j : joints) out.push_back(j.local());
-        return out;
-      }();
-      double t = 0.0;
-      key(t, bind);
-      for (size_t s = 0; s < skin.morphTargets.size(); ++s) {
-        checkpoint(&progress, 0.8 + 0.05 * static_cast<double>(s) / static_cast<double>(skin.morphTargets.size()),
-                   "fitting bones to shapes");
-        const BoneFitResult f = fitBonesToShape(skin, r.scene.skeleton, skin.morphTargets[s].deltas);
-        shapeFit.push_back({{"name", skin.morphTargets[s].name},
-                            {"rms", f.rms},
-                            {"motion_rms", f.motionRms},
-                            {"relative", f.motionRms > 0 ? f.rms / f.motionRms : 0.0},
-                            {"max", f.maxError}});
-        key(t + 0.5, f.local);
-        t += 1.0;
-        key(t, bind);
-      }
-      for (JointChannel& c : channels) clip.jointChannels.push_back(std::move(c));
-      r.scene.animations.push_back(std::move(clip));
-    }
+    if (args.fitShapes && scene.meshes.front().morphTargets.empty())
+      throw InvalidInput("--fit-shapes: the head's first mesh has no blend shapes");
+    const std::vector<Landmark> marks = rigLandmarks(args, scene.meshes.front());
+    const RigStageResult stage = runRigStage(scene, marks, o, &progress);
     checkpoint(&progress, 0.85, "writing");
     ExportOptions eo;
-    eo.dualQuaternionSkinning = args.skinning == "dq";
+    eo.dualQuaternionSkinning = args.dualQuaternion;
     AtomicWriteGroup outputs;  // the rig, the report and the info together, or none
-    const ExportResult written = exportScene(r.scene, args.out, eo);
-
-    const auto bind = r.scene.skeleton.globalBind();
-    const std::vector<int> counts = leadingJointCounts(r.scene);
-    nlohmann::json bones = nlohmann::json::array();
-    for (size_t j = 0; j < r.scene.skeleton.joints.size(); ++j) {
-      const Joint& joint = r.scene.skeleton.joints[j];
-      const Vec3 at = bind[j].translation();
-      bones.push_back(
-          {{"name", joint.name},
-           {"parent", joint.parent >= 0 ? nlohmann::json(r.scene.skeleton.joints[static_cast<size_t>(joint.parent)].name)
-                                        : nlohmann::json(nullptr)},
-           {"position", {at.x(), at.y(), at.z()}},
-           {"facial", std::find(r.facialJoints.begin(), r.facialJoints.end(), static_cast<int>(j)) != r.facialJoints.end()},
-           {"vertices", counts[j]}});
-    }
-    nlohmann::json weights = nlohmann::json::array();
-    int unweighted = 0, maxInfluences = 0;
-    for (const MeshPart& m : r.scene.meshes) {
-      const WeightStats s = weightStats(m.skin, m.vertexCount());
-      unweighted += s.unweighted;
-      maxInfluences = std::max(maxInfluences, s.maxInfluences);
-      weights.push_back({{"mesh", m.name},
-                         {"vertices", s.vertices},
-                         {"max_influences", s.maxInfluences},
-                         {"unweighted", s.unweighted},
-                         {"min_sum", s.minSum},
-                         {"max_sum", s.maxSum}});
-    }
-    nlohmann::json parts = nlohmann::json::array();
-    for (const BoundPart& p : r.parts)
-      parts.push_back(
-          {{"mesh", r.scene.meshes[static_cast<size_t>(p.mesh)].name}, {"vertices", p.vertices}, {"bound_to", p.binding}});
-    const nlohmann::json report = {
-        {"input", args.in},
-        {"output", args.out},
-        {"options",
-         {{"bones", args.bones},
-          {"eye_density", o.eyeDensity},
-          {"mouth_density", o.mouthDensity},
-          {"weights", args.weights},
-          {"skinning", args.skinning},
-          {"seed", args.seed}}},
-        {"frame",
-         {{"from_landmarks", r.frameFromLandmarks},
-          {"up", {r.up.x(), r.up.y(), r.up.z()}},
-          {"front", {r.front.x(), r.front.y(), r.front.z()}}}},
-        {"bones", bones},
-        {"facial_kmeans",
-         {{"iterations", r.facial.iterations},
-          {"converged", r.facial.converged},
-          {"error", r.facial.error},
-          {"restart", r.facial.restart}}},
-        {"weights", weights},
-        {"islands", parts},
-        {"clips", clipReport},
-        {"shape_fit", shapeFit},
-        {"notes", r.notes},
-        {"warnings", written.warnings},
-        {"seconds",
-         {{"rig", r.seconds}, {"total", std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()}}}};
-    if (!args.report.empty()) writeFileAtomic(args.report, report.dump(2) + "\n");
+    const ExportResult written = exportScene(stage.rig.scene, args.out, eo);
+    const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    if (!args.report.empty()) writeFileAtomic(args.report, rigReport(args, o, stage, written, total).dump(2) + "\n");
     if (!args.info.empty()) {
       ImportResult rigged;
-      rigged.scene = r.scene;
+      rigged.scene = stage.rig.scene;
       rigged.format = "rig";
       writeFileAtomic(args.info, sceneInfoJson(args.out, rigged) + "\n");
     }
     outputs.commit();
-    std::cout << "Rigged " << args.in << ": " << r.scene.skeleton.joints.size() << " joints (" << r.facialJoints.size()
-              << " facial), " << (args.weights == "rigid" ? "rigid" : "smooth") << " weights, at most " << maxInfluences
-              << " influences, " << unweighted << " unweighted vertices, " << r.parts.size() << " separate parts bound, "
-              << clipReport.size() << " clips; wrote " << args.out << "\n";
-    for (const auto& n : r.notes) std::cerr << "mien-cli: note: " << n << "\n";
-    for (const auto& w : written.warnings) std::cerr << "mien-cli: warning: " << w << "\n";
+    printSummary(args, stage, written);
     return kExitOk;
   });
 }

@@ -1,5 +1,6 @@
 #include "app/cli/tears_command.h"
 
+#include "app/cli/choices.h"
 #include "app/cli/cli_support.h"
 #include "core/io/atomic_file.h"
 #include "core/io/landmarks_io.h"
@@ -12,6 +13,34 @@
 #include <chrono>
 
 namespace mien::cli {
+
+namespace {
+const Choices<TearKinds> kKinds = {{"both", TearKinds::Both}, {"drip", TearKinds::Drip}, {"shed", TearKinds::Shed}};
+const Choices<UpAxis> kUpAxes = {{"y", UpAxis::Y}, {"z", UpAxis::Z}};
+const Choices<DropMotion> kDropMotions = {{"joint", DropMotion::Joint}, {"baked", DropMotion::Baked}};
+}  // namespace
+
+CLI::App* addTearsCommand(CLI::App& app, TearsArgs& args) {
+  auto* cTears = app.add_subcommand("tears", "A dripping and a shedding tear from an eye of a head, baked to morph targets");
+  cTears->add_option("in", args.in, "the head")->required();
+  cTears->add_option("--out", args.out, "the result: glb, gltf or fbx")->required();
+  cTears->add_option("--eye", args.eye, "which eye: L or R")->check(CLI::IsMember({"L", "R"}));
+  addChoice(cTears, "--kind", args.kind, kKinds, "drip, shed or both");
+  cTears->add_option("--landmarks", args.landmarks, "landmarks of the head (eyelid_lower_L/R or eye_outer_L/R)");
+  cTears->add_option("--vertex", args.vertex, "start at this vertex instead of the eye's landmark");
+  cTears->add_option("--tears", args.tearsFile, "the tears from a JSON file (kinds, starts, painted paths, parameters)");
+  cTears->add_option("--frames", args.frames, "baked frames (default 48, or the followed clip's length)")
+      ->check(CLI::Range(1, 10000));
+  cTears->add_option("--fps", args.fps, "frames per second")->check(CLI::Range(0.1, 1000.0));
+  cTears->add_option("--seed", args.seed, "seed of the roughness");
+  cTears->add_option("--mesh", args.mesh, "which mesh of the scene is the skin (default the first)");
+  addChoice(cTears, "--up", args.up, kUpAxes, "the head's up axis");
+  cTears->add_option("--follow", args.follow, "a clip of the head: the tears stay on the skin as it plays and join it");
+  addChoice(cTears, "--drop-motion", args.dropMotion, kDropMotions,
+            "the drop's fall: a joint's motion (node motion) or baked in its shapes");
+  cTears->add_option("--report", args.report, "write a JSON report: start, meshes, path, timings");
+  return cTears;
+}
 
 int tears(const TearsArgs& args) {
   return guarded([&] {
@@ -54,17 +83,16 @@ int tears(const TearsArgs& args) {
         throw InvalidInput(args.landmarks + ": no eyelid_lower_" + args.eye + " or eye_outer_" + args.eye +
                            " landmark by vertex");
     }
-    if (args.dropMotion != "joint" && args.dropMotion != "baked") throw InvalidInput("--drop-motion takes joint or baked");
     TearBakeOptions o;
     o.settings.mesh = args.mesh;
     o.settings.frames = args.frames ? *args.frames : args.follow.empty() ? 48 : 0;  // following: the clip's length
     o.settings.fps = args.fps;
     o.settings.follow = args.follow;
-    o.settings.dropMotion = args.dropMotion == "baked" ? DropMotion::Baked : DropMotion::Joint;
-    o.drip = args.kind != "shed";
-    o.shed = args.kind != "drip";
+    o.settings.dropMotion = args.dropMotion;
+    o.drip = args.kind != TearKinds::Shed;
+    o.shed = args.kind != TearKinds::Drip;
     o.side = args.eye;
-    o.shedTear.shedShape.up = args.up == "z" ? Vec3::UnitZ() : Vec3::UnitY();
+    o.shedTear.shedShape.up = args.up == UpAxis::Z ? Vec3::UnitZ() : Vec3::UnitY();
     if (args.seed) o.shedTear.shedShape.seed = *args.seed;
     SubProgress bakeProgress(&progress, 0.0, 0.85);
     const std::vector<TearSpec> specs = fromFile.empty() ? tearsAt(vertex, o) : fromFile;
@@ -92,7 +120,7 @@ int tears(const TearsArgs& args) {
         {"start", {{"from", from}, {"vertex", vertex}}},
         {"frames", r.frames},
         {"clip", args.follow.empty() ? "tears" : args.follow},
-        {"drop_motion", args.dropMotion},
+        {"drop_motion", nameOf(kDropMotions, args.dropMotion)},
         {"fps", args.fps},
         {"tears", listed},
         {"drip", {{"vertices", r.dripVertices}}},

@@ -104,187 +104,193 @@ nlohmann::json selfCheckReport(const SelfCheckFigures& f) {
           {"lip_crossings", f.lipCrossings}};
 }
 
-}  // namespace
+// The inputs, read and checked before any work, so a bad input costs nothing.
+struct TransferInputs {
+  Scene templateScene, targetScene;
+  Scene targetClean;            // the target less its dangling pieces (--clean), else the target
+  std::vector<int> targetKept;  // cleaned target vertex -> file vertex (--clean)
+  LandmarkSet templateMarks, targetMarks;
+  std::vector<Expression> expressions;
+  int removedTemplate = 0, removedTarget = 0;
+};
 
-int transfer(const TransferArgs& args) {
-  if (args.refine == "ceres" && !MIEN_HAVE_CERES) {
-    std::cerr << "mien-cli: --refine ceres: this build of Mien has no Ceres (configure with -DMIEN_WITH_CERES=ON)\n";
-    return kExitUsage;
+// --clean (seed §5.4: "pre-defined models have extra dangling mesh pieces"): small pieces are taken
+// off one first mesh; the landmarks follow. Returns the removed count and the new -> old vertex map.
+std::pair<int, std::vector<int>> cleanHead(MeshPart& m, LandmarkSet& marks, const std::string& file) {
+  CleanupOptions c;
+  c.weldDuplicates = false;
+  c.removeDegenerate = false;
+  const CleanupResult r = cleanMesh(m.positions, m.faces, c);
+  for (Landmark& l : marks.landmarks) {
+    if (l.vertex < 0 || l.vertex >= m.vertexCount()) continue;
+    if (r.oldToNew[static_cast<size_t>(l.vertex)] < 0)
+      throw InvalidInput("transfer: landmark '" + l.name + "' of " + file + " lies on a dangling piece that --clean removes");
+    l.vertex = r.oldToNew[static_cast<size_t>(l.vertex)];
   }
-  return guarded([&] {
-    const auto start = std::chrono::steady_clock::now();
-    ConsoleProgress progress;
-    // Everything is read and checked before any work, so a bad input costs nothing.
-    (void)writableFormat(args.out);
-    std::vector<std::pair<std::string, std::string>> inputs{{"--template", args.templatePath},
-                                                            {"--target", args.targetPath},
-                                                            {"--template-landmarks", args.templateLandmarks},
-                                                            {"--target-landmarks", args.targetLandmarks},
-                                                            {"--expressions-from", args.expressionsFrom}};
-    for (const std::string& e : args.expressions) inputs.emplace_back("--expressions", e);
-    checkOutputs({{"--out", args.out}, {"--report", args.report}}, inputs);
-    Scene tmplScene = importScene(args.templatePath).scene;
-    const Scene targetScene = importScene(args.targetPath).scene;
-    if (tmplScene.meshes.front().faces.empty()) throw IoError(args.templatePath, "its first mesh has no faces");
-    if (targetScene.meshes.front().faces.empty()) throw IoError(args.targetPath, "its first mesh has no faces");
-    LandmarkSet a = loadLandmarks(args.templateLandmarks), b = loadLandmarks(args.targetLandmarks);
-    checkLandmarkFile(args.templateLandmarks, a, tmplScene.meshes.front());
-    checkLandmarkFile(args.targetLandmarks, b, targetScene.meshes.front());
-    std::vector<Expression> expressions = readExpressions(args, tmplScene.meshes.front());
-    // --clean (seed §5.4: "pre-defined models have extra dangling mesh pieces"): small pieces are taken
-    // off both first meshes before the fit; the index maps carry landmarks and expressions over, and the
-    // result back onto every vertex of the target file (the removed ones do not move).
-    Scene targetClean = targetScene;
-    std::vector<int> targetKept;  // cleaned target vertex -> file vertex
-    int removedTemplate = 0, removedTarget = 0;
-    if (args.clean) {
-      CleanupOptions c;
-      c.weldDuplicates = false;
-      c.removeDegenerate = false;
-      auto clean = [&](MeshPart& m, LandmarkSet& marks, const std::string& file) {
-        const CleanupResult r = cleanMesh(m.positions, m.faces, c);
-        for (Landmark& l : marks.landmarks) {
-          if (l.vertex < 0 || l.vertex >= m.vertexCount()) continue;
-          if (r.oldToNew[static_cast<size_t>(l.vertex)] < 0)
-            throw InvalidInput("transfer: landmark '" + l.name + "' of " + file +
-                               " lies on a dangling piece that --clean removes");
-          l.vertex = r.oldToNew[static_cast<size_t>(l.vertex)];
-        }
-        MeshPart out;
-        out.name = m.name;
-        out.positions = r.positions;
-        out.faces = r.faces;
-        for (const MorphTarget& t : m.morphTargets) {
-          MatrixX3d d(static_cast<Eigen::Index>(r.newToOld.size()), 3);
-          for (size_t k = 0; k < r.newToOld.size(); ++k) d.row(static_cast<Eigen::Index>(k)) = t.deltas.row(r.newToOld[k]);
-          out.morphTargets.push_back({t.name, d});
-        }
-        const int removed = m.vertexCount() - out.vertexCount();
-        m = std::move(out);
-        return std::make_pair(removed, r.newToOld);
-      };
-      const auto [tRemoved, tMap] = clean(tmplScene.meshes.front(), a, args.templateLandmarks);
-      removedTemplate = tRemoved;
-      for (Expression& e : expressions) {
-        MatrixX3d d(static_cast<Eigen::Index>(tMap.size()), 3);
-        for (size_t k = 0; k < tMap.size(); ++k) d.row(static_cast<Eigen::Index>(k)) = e.deltas.row(tMap[k]);
-        e.deltas = std::move(d);
-      }
-      const auto [gRemoved, gMap] = clean(targetClean.meshes.front(), b, args.targetLandmarks);
-      removedTarget = gRemoved;
-      targetKept = gMap;
-    }
-    const MeshPart& tmpl = tmplScene.meshes.front();
-    const MeshPart& target = targetClean.meshes.front();
-    const double readSeconds = seconds(start);
+  MeshPart out;
+  out.name = m.name;
+  out.positions = r.positions;
+  out.faces = r.faces;
+  for (const MorphTarget& t : m.morphTargets) {
+    MatrixX3d d(static_cast<Eigen::Index>(r.newToOld.size()), 3);
+    for (size_t k = 0; k < r.newToOld.size(); ++k) d.row(static_cast<Eigen::Index>(k)) = t.deltas.row(r.newToOld[k]);
+    out.morphTargets.push_back({t.name, d});
+  }
+  const int removed = m.vertexCount() - out.vertexCount();
+  m = std::move(out);
+  return {removed, r.newToOld};
+}
 
-    FitOptions fit;
-    fit.map.method = args.map == "nearest" ? MapMethod::NearestVertex : MapMethod::ClosestPoint;
-    fit.field.kernel = args.field == "shepard"      ? FieldKernel::Shepard
-                       : args.field == "thin-plate" ? FieldKernel::ThinPlate
-                                                    : FieldKernel::AffineShepard;
-    fit.field.shepardPower = args.shepardPower;
-    fit.subdivideTarget = args.subdivideTarget;
-    fit.margins = args.margins;
-    fit.refine.solver = args.refine == "none"    ? RefineSolver::None
-                        : args.refine == "ceres" ? RefineSolver::Ceres
-                                                 : RefineSolver::Eigen;
-    SubProgress fitProgress(&progress, 0.0, 0.6);
-    FitResult r;
-    try {
-      r = fitTemplate(tmpl.positions, tmpl.faces, a.landmarks, target.positions, target.faces, b.landmarks, fit,
-                      fitProgress.get());
-    } catch (const InvalidInput& e) {
-      throw InvalidInput(std::string(e.what()) + " (" + args.templateLandmarks + ", " + args.targetLandmarks + ")");
+TransferInputs readInputs(const TransferArgs& args) {
+  (void)writableFormat(args.out);
+  std::vector<std::pair<std::string, std::string>> inputs{{"--template", args.templatePath},
+                                                          {"--target", args.targetPath},
+                                                          {"--template-landmarks", args.templateLandmarks},
+                                                          {"--target-landmarks", args.targetLandmarks},
+                                                          {"--expressions-from", args.expressionsFrom}};
+  for (const std::string& e : args.expressions) inputs.emplace_back("--expressions", e);
+  checkOutputs({{"--out", args.out}, {"--report", args.report}}, inputs);
+  TransferInputs in;
+  in.templateScene = importScene(args.templatePath).scene;
+  in.targetScene = importScene(args.targetPath).scene;
+  if (in.templateScene.meshes.front().faces.empty()) throw IoError(args.templatePath, "its first mesh has no faces");
+  if (in.targetScene.meshes.front().faces.empty()) throw IoError(args.targetPath, "its first mesh has no faces");
+  in.templateMarks = loadLandmarks(args.templateLandmarks);
+  in.targetMarks = loadLandmarks(args.targetLandmarks);
+  checkLandmarkFile(args.templateLandmarks, in.templateMarks, in.templateScene.meshes.front());
+  checkLandmarkFile(args.targetLandmarks, in.targetMarks, in.targetScene.meshes.front());
+  in.expressions = readExpressions(args, in.templateScene.meshes.front());
+  // The index maps carry landmarks and expressions over, and the result back onto every vertex of
+  // the target file (the removed ones do not move).
+  in.targetClean = in.targetScene;
+  if (args.clean) {
+    const auto [tRemoved, tMap] = cleanHead(in.templateScene.meshes.front(), in.templateMarks, args.templateLandmarks);
+    in.removedTemplate = tRemoved;
+    for (Expression& e : in.expressions) {
+      MatrixX3d d(static_cast<Eigen::Index>(tMap.size()), 3);
+      for (size_t k = 0; k < tMap.size(); ++k) d.row(static_cast<Eigen::Index>(k)) = e.deltas.row(tMap[k]);
+      e.deltas = std::move(d);
     }
-    // A reflection between the landmark sets cannot be fitted: refused. A large residual is a warning.
-    const std::string alignment = alignmentProblem(r.alignment, r.targetDiagonal);
-    if (r.alignment.mirrored)
-      throw InvalidInput("transfer: " + alignment + " (" + args.templateLandmarks + ", " + args.targetLandmarks + ")");
-    if (!alignment.empty()) std::cerr << "mien-cli: warning: " << oneLine(alignment) << "\n";
+    const auto [gRemoved, gMap] = cleanHead(in.targetClean.meshes.front(), in.targetMarks, args.targetLandmarks);
+    in.removedTarget = gRemoved;
+    in.targetKept = gMap;
+  }
+  return in;
+}
 
-    // The expressions, on the chosen topology.
-    const bool onTarget = args.topology == "target";
-    Scene out;
+FitOptions fitOptions(const TransferArgs& args) {
+  FitOptions fit;
+  fit.map.method = args.map;
+  fit.field.kernel = args.field;
+  fit.field.shepardPower = args.shepardPower;
+  fit.subdivideTarget = args.subdivideTarget;
+  fit.margins = args.margins;
+  fit.refine.solver = args.refine;
+  return fit;
+}
+
+// The fit; a reflection between the landmark sets cannot be fitted and is refused, a large residual
+// is a warning (`alignment` says which).
+FitResult fitInputs(const TransferArgs& args, const TransferInputs& in, std::string& alignment, Progress* progress) {
+  const MeshPart& tmpl = in.templateScene.meshes.front();
+  const MeshPart& target = in.targetClean.meshes.front();
+  SubProgress fitProgress(progress, 0.0, 0.6);
+  FitResult r;
+  try {
+    r = fitTemplate(tmpl.positions, tmpl.faces, in.templateMarks.landmarks, target.positions, target.faces,
+                    in.targetMarks.landmarks, fitOptions(args), fitProgress.get());
+  } catch (const InvalidInput& e) {
+    throw InvalidInput(std::string(e.what()) + " (" + args.templateLandmarks + ", " + args.targetLandmarks + ")");
+  }
+  alignment = alignmentProblem(r.alignment, r.targetDiagonal);
+  if (r.alignment.mirrored)
+    throw InvalidInput("transfer: " + alignment + " (" + args.templateLandmarks + ", " + args.targetLandmarks + ")");
+  if (!alignment.empty()) std::cerr << "mien-cli: warning: " << oneLine(alignment) << "\n";
+  return r;
+}
+
+// The scene the expressions go on: the target file's, or the fitted template alone.
+Scene destination(const TransferArgs& args, const TransferInputs& in, const FitResult& r) {
+  if (args.topology == TransferTopology::Target) return in.targetScene;
+  MeshPart fitted = in.templateScene.meshes.front();
+  fitted.positions = r.fitted;
+  fitted.cornerNormals.resize(0, 3);  // the shape changed: normals are computed on export
+  fitted.morphTargets.clear();
+  fitted.skin = {};
+  Scene out;
+  out.meshes.push_back(std::move(fitted));
+  return out;
+}
+
+// The expressions copied onto the destination's first mesh, with their times and self-checks.
+struct Copied {
+  std::vector<MorphTarget> targets;
+  nlohmann::json perExpression = nlohmann::json::array();
+  std::unique_ptr<TargetReadout> readout;
+  double setupSeconds = 0.0;
+};
+
+Copied copyExpressions(const TransferArgs& args, const TransferInputs& in, const FitResult& r, Progress* progress) {
+  const MeshPart& tmpl = in.templateScene.meshes.front();
+  const MeshPart& target = in.targetClean.meshes.front();
+  const bool onTarget = args.topology == TransferTopology::Target;
+  Copied c;
+  const auto setupStart = std::chrono::steady_clock::now();
+  SubProgress readoutProgress(progress, 0.6, 0.65);
+  ReadoutOptions readoutOptions;
+  readoutOptions.keepSides = args.keepSides;
+  if (onTarget)
+    c.readout =
+        std::make_unique<TargetReadout>(r, tmpl.faces, target.positions, target.faces, readoutOptions, readoutProgress.get());
+  std::unique_ptr<SelfCheck> selfCheck;
+  if (onTarget) selfCheck = std::make_unique<SelfCheck>(r, target.positions, target.faces, *c.readout);
+  std::unique_ptr<DeformationTransfer> gradients;
+  if (args.method == TransferMethod::Deformation) gradients = std::make_unique<DeformationTransfer>(r, tmpl.faces);
+  c.setupSeconds = seconds(setupStart);
+  const auto& expressions = in.expressions;
+  for (size_t e = 0; e < expressions.size(); ++e) {
+    checkpoint(progress, 0.65 + 0.25 * static_cast<double>(e) / static_cast<double>(expressions.size()), "copying expressions");
+    const auto t = std::chrono::steady_clock::now();
+    MatrixX3d d = gradients ? gradients->apply(expressions[e].deltas) : copyExpressionDelta(r, tmpl.faces, expressions[e].deltas);
+    nlohmann::json check;
     if (onTarget) {
-      out = targetScene;
-    } else {
-      MeshPart fitted = tmpl;
-      fitted.positions = r.fitted;
-      fitted.cornerNormals.resize(0, 3);  // the shape changed: normals are computed on export
-      fitted.morphTargets.clear();
-      fitted.skin = {};
-      out.meshes.push_back(std::move(fitted));
+      const MatrixX3d onTemplate = std::move(d);
+      d = c.readout->apply(onTemplate);
+      check = selfCheckReport((*selfCheck)(onTemplate, d));
     }
-    MeshPart& dest = out.meshes.front();
-    const auto readoutStart = std::chrono::steady_clock::now();
-    std::unique_ptr<TargetReadout> readout;
-    SubProgress readoutProgress(&progress, 0.6, 0.65);
-    ReadoutOptions readoutOptions;
-    readoutOptions.keepSides = args.keepSides;
-    if (onTarget)
-      readout =
-          std::make_unique<TargetReadout>(r, tmpl.faces, target.positions, target.faces, readoutOptions, readoutProgress.get());
-    std::unique_ptr<SelfCheck> selfCheck;
-    if (onTarget) selfCheck = std::make_unique<SelfCheck>(r, target.positions, target.faces, *readout);
-    std::unique_ptr<DeformationTransfer> gradients;
-    if (args.method == "deformation") gradients = std::make_unique<DeformationTransfer>(r, tmpl.faces);
-    const double readoutSeconds = seconds(readoutStart);
-    nlohmann::json perExpression = nlohmann::json::array();
-    std::vector<MorphTarget> copied;
-    for (size_t e = 0; e < expressions.size(); ++e) {
-      checkpoint(&progress, 0.65 + 0.25 * static_cast<double>(e) / static_cast<double>(expressions.size()),
-                 "copying expressions");
-      const auto t = std::chrono::steady_clock::now();
-      MatrixX3d d =
-          gradients ? gradients->apply(expressions[e].deltas) : copyExpressionDelta(r, tmpl.faces, expressions[e].deltas);
-      nlohmann::json check;
-      if (onTarget) {
-        const MatrixX3d onTemplate = std::move(d);
-        d = readout->apply(onTemplate);
-        check = selfCheckReport((*selfCheck)(onTemplate, d));
-      }
-      if (onTarget && args.clean) {  // back onto every vertex of the target file
-        MatrixX3d full = MatrixX3d::Zero(targetScene.meshes.front().vertexCount(), 3);
-        for (size_t k = 0; k < targetKept.size(); ++k) full.row(targetKept[k]) = d.row(static_cast<Eigen::Index>(k));
-        d = std::move(full);
-      }
-      copied.push_back({expressions[e].name, std::move(d)});
-      perExpression.push_back({{"name", expressions[e].name}, {"seconds", seconds(t)}});
-      if (!check.is_null()) perExpression.back()["self_check"] = std::move(check);
+    if (onTarget && args.clean) {  // back onto every vertex of the target file
+      MatrixX3d full = MatrixX3d::Zero(in.targetScene.meshes.front().vertexCount(), 3);
+      for (size_t k = 0; k < in.targetKept.size(); ++k) full.row(in.targetKept[k]) = d.row(static_cast<Eigen::Index>(k));
+      d = std::move(full);
     }
-    // Same-named targets of the target are replaced; its own weight animations keep their meaning.
-    setMorphTargets(out, 0, std::move(copied));
-    double clipSeconds = 0.0;
-    if (args.animation == "sequence") {
-      std::vector<int> order;
-      for (const Expression& e : expressions)
-        for (size_t m = 0; m < dest.morphTargets.size(); ++m)
-          if (dest.morphTargets[m].name == e.name) order.push_back(static_cast<int>(m));
-      Animation clip = expressionClip(out, 0, order);
-      clipSeconds = clip.duration();
-      setAnimation(out, std::move(clip));
-    }
-    checkpoint(&progress, 0.9, "writing");
-    const auto writeStart = std::chrono::steady_clock::now();
-    AtomicWriteGroup outputs;  // the scene and the report together, or neither
-    exportScene(out, args.out);
-    const double writeSeconds = seconds(writeStart);
+    c.targets.push_back({expressions[e].name, std::move(d)});
+    c.perExpression.push_back({{"name", expressions[e].name}, {"seconds", seconds(t)}});
+    if (!check.is_null()) c.perExpression.back()["self_check"] = std::move(check);
+  }
+  return c;
+}
 
-    const double pct = 100.0;
-    nlohmann::json report = {
-        {"template", {{"file", args.templatePath}, {"vertices", tmpl.vertexCount()}, {"faces", tmpl.faces.size()}}},
-        {"target", {{"file", args.targetPath}, {"vertices", target.vertexCount()}, {"faces", target.faces.size()}}},
-        {"output",
-         {{"file", args.out},
-          {"topology", args.topology},
-          {"expressions", expressions.size()},
-          {"animation", args.animation == "sequence" ? nlohmann::json{{"name", "expressions"}, {"seconds", clipSeconds}}
-                                                     : nlohmann::json(nullptr)}}},
-        {"options",
-         {{"map", args.map},
-          {"field", args.field},
-          {"field_used", r.fieldFellBack ? "thin-plate" : args.field},
+// The clip playing each expression from neutral and back, in the order given; its length in seconds.
+double addSequence(Scene& out, const std::vector<Expression>& expressions) {
+  const MeshPart& dest = out.meshes.front();
+  std::vector<int> order;
+  for (const Expression& e : expressions)
+    for (size_t m = 0; m < dest.morphTargets.size(); ++m)
+      if (dest.morphTargets[m].name == e.name) order.push_back(static_cast<int>(m));
+  Animation clip = expressionClip(out, 0, order);
+  const double length = clip.duration();
+  setAnimation(out, std::move(clip));
+  return length;
+}
+
+struct Timings {
+  double read = 0.0, setup = 0.0, write = 0.0, total = 0.0, clip = 0.0;
+};
+
+nlohmann::json optionsReport(const TransferArgs& args, const FitResult& r) {
+  return {{"map", nameOf(mapChoices(), args.map)},
+          {"field", nameOf(fieldChoices(), args.field)},
+          {"field_used", r.fieldFellBack ? "thin-plate" : nameOf(fieldChoices(), args.field)},
           {"field_fallback_fold_overs", r.fieldFellBack ? nlohmann::json(r.fieldFallbackFolds) : nlohmann::json(nullptr)},
           {"shepard_power", args.shepardPower},
           {"subdivide_target", args.subdivideTarget},
@@ -294,52 +300,173 @@ int transfer(const TransferArgs& args) {
           {"margins_missing", r.marginsMissing},
           {"keep_sides", args.keepSides},
           {"refine", r.refine.solver},
-          {"method", args.method}}},
-        {"clean",
-         {{"requested", args.clean}, {"template_vertices_removed", removedTemplate}, {"target_vertices_removed", removedTarget}}},
-        {"landmarks",
-         {{"paired", r.landmarks.pairs.size()},
-          {"only_in_template", r.landmarks.onlyInTemplate},
-          {"only_in_target", r.landmarks.onlyInTarget},
-          {"rms_after_alignment", r.alignment.rms},
-          {"rms_after_alignment_percent_of_diagonal", pct * r.alignment.rms / r.targetDiagonal},
-          {"scale", r.alignment.transform.scale},
-          {"rms_mirrored_percent_of_diagonal", pct * r.alignment.mirroredRms / r.targetDiagonal},
-          {"warning", alignment.empty() ? nlohmann::json(nullptr) : nlohmann::json(alignment)}}},
-        {"fit",
-         {{"masked_vertices", r.maskedVertices},
-          {"rigid_components", r.rigidComponents},
-          {"map_distance_mean_percent", pct * r.map.meanDistance / r.targetDiagonal},
-          {"residual_mean_percent", pct * r.residualMean},
-          {"residual_max_percent", pct * r.residualMax},
-          {"violations_before_refine", r.refine.before.count()},
-          {"violations_after_refine", r.refine.after.count()},
-          {"flipped_triangles_after_refine", r.refine.after.flippedTriangles.size()},
-          {"untangle_rounds", r.refine.untangleRounds}}},
-        {"seconds",
-         {{"read", readSeconds},
-          {"pair", r.times.pair},
-          {"align", r.times.align},
-          {"field", r.times.field},
-          {"map", r.times.map},
-          {"refine", r.times.refine},
-          {"fit_total", r.times.total},
-          {"target_readout_and_transfer_setup", readoutSeconds},
-          {"write", writeSeconds},
-          {"total", seconds(start)}}},
-        {"expressions", perExpression}};
-    if (readout) report["readout"] = readoutReport(*readout);
-    if (!args.report.empty()) writeFileAtomic(args.report, report.dump(2) + "\n");
+          {"method", nameOf(methodChoices(), args.method)}};
+}
+
+nlohmann::json fitReport(const FitResult& r, const std::string& alignment) {
+  const double pct = 100.0;
+  return {{"landmarks",
+           {{"paired", r.landmarks.pairs.size()},
+            {"only_in_template", r.landmarks.onlyInTemplate},
+            {"only_in_target", r.landmarks.onlyInTarget},
+            {"rms_after_alignment", r.alignment.rms},
+            {"rms_after_alignment_percent_of_diagonal", pct * r.alignment.rms / r.targetDiagonal},
+            {"scale", r.alignment.transform.scale},
+            {"rms_mirrored_percent_of_diagonal", pct * r.alignment.mirroredRms / r.targetDiagonal},
+            {"warning", alignment.empty() ? nlohmann::json(nullptr) : nlohmann::json(alignment)}}},
+          {"fit",
+           {{"masked_vertices", r.maskedVertices},
+            {"rigid_components", r.rigidComponents},
+            {"map_distance_mean_percent", pct * r.map.meanDistance / r.targetDiagonal},
+            {"residual_mean_percent", pct * r.residualMean},
+            {"residual_max_percent", pct * r.residualMax},
+            {"violations_before_refine", r.refine.before.count()},
+            {"violations_after_refine", r.refine.after.count()},
+            {"flipped_triangles_after_refine", r.refine.after.flippedTriangles.size()},
+            {"untangle_rounds", r.refine.untangleRounds}}}};
+}
+
+nlohmann::json transferReport(const TransferArgs& args, const TransferInputs& in, const FitResult& r, const Copied& c,
+                              const std::string& alignment, const Timings& t) {
+  const MeshPart& tmpl = in.templateScene.meshes.front();
+  const MeshPart& target = in.targetClean.meshes.front();
+  nlohmann::json report = {
+      {"template", {{"file", args.templatePath}, {"vertices", tmpl.vertexCount()}, {"faces", tmpl.faces.size()}}},
+      {"target", {{"file", args.targetPath}, {"vertices", target.vertexCount()}, {"faces", target.faces.size()}}},
+      {"output",
+       {{"file", args.out},
+        {"topology", nameOf(topologyChoices(), args.topology)},
+        {"expressions", in.expressions.size()},
+        {"animation", args.sequence ? nlohmann::json{{"name", "expressions"}, {"seconds", t.clip}} : nlohmann::json(nullptr)}}},
+      {"options", optionsReport(args, r)},
+      {"clean",
+       {{"requested", args.clean},
+        {"template_vertices_removed", in.removedTemplate},
+        {"target_vertices_removed", in.removedTarget}}},
+      {"seconds",
+       {{"read", t.read},
+        {"pair", r.times.pair},
+        {"align", r.times.align},
+        {"field", r.times.field},
+        {"map", r.times.map},
+        {"refine", r.times.refine},
+        {"fit_total", r.times.total},
+        {"target_readout_and_transfer_setup", t.setup},
+        {"write", t.write},
+        {"total", t.total}}},
+      {"expressions", c.perExpression}};
+  report.update(fitReport(r, alignment));
+  if (c.readout) report["readout"] = readoutReport(*c.readout);
+  return report;
+}
+
+}  // namespace
+
+const Choices<TransferTopology>& topologyChoices() {
+  static const Choices<TransferTopology> c = {{"target", TransferTopology::Target}, {"template", TransferTopology::Template}};
+  return c;
+}
+const Choices<RefineSolver>& refineChoices() {
+  static const Choices<RefineSolver> c = {
+      {"eigen", RefineSolver::Eigen}, {"ceres", RefineSolver::Ceres}, {"none", RefineSolver::None}};
+  return c;
+}
+const Choices<TransferMethod>& methodChoices() {
+  static const Choices<TransferMethod> c = {{"delta", TransferMethod::Delta}, {"deformation", TransferMethod::Deformation}};
+  return c;
+}
+const Choices<MapMethod>& mapChoices() {
+  static const Choices<MapMethod> c = {{"closest", MapMethod::ClosestPoint}, {"nearest", MapMethod::NearestVertex}};
+  return c;
+}
+const Choices<FieldKernel>& fieldChoices() {
+  static const Choices<FieldKernel> c = {
+      {"affine-shepard", FieldKernel::AffineShepard}, {"thin-plate", FieldKernel::ThinPlate}, {"shepard", FieldKernel::Shepard}};
+  return c;
+}
+
+const Choices<bool> kSequenceChoices = {{"sequence", true}, {"none", false}};
+
+CLI::App* addTransferCommand(CLI::App& app, TransferArgs& t) {
+  auto* cTransfer =
+      app.add_subcommand("transfer", "Fit the template to the target from landmarks and copy the template's expressions onto it");
+  cTransfer->add_option("--template", t.templatePath, "template mesh (its first mesh is fitted)")->required();
+  cTransfer->add_option("--target", t.targetPath, "target head")->required();
+  cTransfer->add_option("--template-landmarks", t.templateLandmarks, "landmark JSON for the template")->required();
+  cTransfer->add_option("--target-landmarks", t.targetLandmarks, "landmark JSON for the target")->required();
+  auto* exprFiles = cTransfer->add_option(
+      "--expressions", t.expressions,
+      "expression meshes: absolute positions on the template's topology, named after the file (less a prefix shared with the "
+      "template's file name: facecap_head_jawOpen beside facecap_head_neutral is jawOpen)");
+  auto* exprFrom = cTransfer->add_option("--expressions-from", t.expressionsFrom,
+                                         "a scene whose first mesh carries the expressions as morph targets");
+  exprFiles->excludes(exprFrom);
+  cTransfer->add_option("--out", t.out, "output scene (glb, gltf, fbx, ...): one morph target per expression")->required();
+  addChoice(cTransfer, "--topology", t.topology, topologyChoices(),
+            "target: the target's own mesh gets the expressions; template: the fitted template");
+  addChoice(cTransfer, "--refine", t.refine, refineChoices(),
+            "eigen: remove fold-overs while keeping the template's shape (fast); ceres: the same with a barrier "
+            "against inverted triangles (slower, a little more accurate); none: keep the mapping");
+  addChoice(cTransfer, "--method", t.method, methodChoices(),
+            "delta: offsets turned and scaled locally (the seed's); deformation: deformation transfer (Sumner & Popovic)");
+  addChoice(cTransfer, "--map", t.map, mapChoices(),
+            "closest: closest point on the target surface; nearest: nearest target vertex (the seed's)");
+  addChoice(cTransfer, "--field", t.field, fieldChoices(),
+            "landmark displacement interpolation: affine-shepard (default: the best affine motion plus the "
+            "inverse-distance blend of the rest), thin-plate (a 3-D thin-plate spline), or shepard (inverse distance)");
+  addChoice(cTransfer, "--animation", t.sequence, kSequenceChoices,
+            "sequence: add a clip playing each expression from neutral and back (linear weights, 1.25 s each); none");
+  cTransfer->add_option("--shepard-power", t.shepardPower, "p of --field shepard's inverse-distance weights (1: the seed's)")
+      ->check(CLI::PositiveNumber);
+  cTransfer->add_flag("--subdivide-target", t.subdivideTarget,
+                      "split the target's triangles at their midpoints until it has more vertices than the template, before the "
+                      "map (the seed's m > n; with --map nearest --field shepard it is the seed's method)");
+  cTransfer->add_flag("--margins", t.margins,
+                      "pin the template's lid margins and lip line to the target's, as contours (needs the lids' and inner "
+                      "lips' landmarks)");
+  cTransfer->add_flag("--keep-sides", t.keepSides,
+                      "on the target's topology, never read a triangle lying wholly on the other side of an eye or the mouth");
+  cTransfer->add_flag("--clean", t.clean,
+                      "remove dangling pieces (components under 2 % of the largest) from both meshes before the fit");
+  cTransfer->add_option("--report", t.report, "write a JSON report: per-stage times, landmark RMS, residuals, violations");
+  return cTransfer;
+}
+
+int transfer(const TransferArgs& args) {
+  if (args.refine == RefineSolver::Ceres && !MIEN_HAVE_CERES) {
+    std::cerr << "mien-cli: --refine ceres: this build of Mien has no Ceres (configure with -DMIEN_WITH_CERES=ON)\n";
+    return kExitUsage;
+  }
+  return guarded([&] {
+    const auto start = std::chrono::steady_clock::now();
+    ConsoleProgress progress;
+    const TransferInputs in = readInputs(args);
+    Timings t;
+    t.read = seconds(start);
+    std::string alignment;
+    const FitResult r = fitInputs(args, in, alignment, &progress);
+    Scene out = destination(args, in, r);
+    Copied c = copyExpressions(args, in, r, &progress);
+    t.setup = c.setupSeconds;
+    // Same-named targets of the target are replaced; its own weight animations keep their meaning.
+    setMorphTargets(out, 0, std::move(c.targets));
+    if (args.sequence) t.clip = addSequence(out, in.expressions);
+    checkpoint(&progress, 0.9, "writing");
+    const auto writeStart = std::chrono::steady_clock::now();
+    AtomicWriteGroup outputs;  // the scene and the report together, or neither
+    exportScene(out, args.out);
+    t.write = seconds(writeStart);
+    t.total = seconds(start);
+    if (!args.report.empty()) writeFileAtomic(args.report, transferReport(args, in, r, c, alignment, t).dump(2) + "\n");
     outputs.commit();
-    std::cout << "Transferred " << expressions.size() << " expressions onto " << args.out << " (" << args.topology
-              << " topology): landmark RMS " << r.alignment.rms << ", violations " << r.refine.before.count() << " -> "
-              << r.refine.after.count() << ", residual mean " << pct * r.residualMean << " % of the diagonal, " << seconds(start)
-              << " s\n";
+    std::cout << "Transferred " << in.expressions.size() << " expressions onto " << args.out << " ("
+              << nameOf(topologyChoices(), args.topology) << " topology): landmark RMS " << r.alignment.rms << ", violations "
+              << r.refine.before.count() << " -> " << r.refine.after.count() << ", residual mean " << 100.0 * r.residualMean
+              << " % of the diagonal, " << seconds(start) << " s\n";
     if (!r.landmarks.onlyInTemplate.empty() || !r.landmarks.onlyInTarget.empty())
       std::cerr << "mien-cli: warning: " << r.landmarks.onlyInTemplate.size() << " template and "
                 << r.landmarks.onlyInTarget.size() << " target landmarks have no partner of the same name\n";
     return kExitOk;
   });
 }
-
 }  // namespace mien::cli

@@ -1,28 +1,51 @@
 #pragma once
-/// \file `mien-cli transfer`: fit the template to the target from landmark files and copy expressions.
+/// \file
+/// `mien-cli transfer`: fit the template to the target from landmark files and copy expressions
+/// (docs/cli.md, "transfer"; docs/transfer.md).
+
+#include "app/cli/choices.h"
+#include "core/transfer/displacement_field.h"
+#include "core/transfer/map_to_target.h"
+#include "core/transfer/refine.h"
+
+#include <CLI/CLI.hpp>
 
 #include <string>
 #include <vector>
 
 namespace mien::cli {
 
+/// Which mesh gets the expressions: the target's own, or the template fitted to the target.
+enum class TransferTopology { Target, Template };
+/// How an expression is copied: the seed's local offsets, or deformation transfer.
+enum class TransferMethod { Delta, Deformation };
+
 struct TransferArgs {
   std::string templatePath, targetPath, templateLandmarks, targetLandmarks, out, report;
   std::vector<std::string> expressions;  ///< files of absolute positions on the template's topology
   std::string expressionsFrom;           ///< or a scene whose first mesh carries the morph targets
-  std::string topology = "target";       ///< target | template
-  std::string refine = "eigen";          ///< eigen | ceres | none
-  std::string method = "delta";          ///< delta | deformation
-  std::string map = "closest";           ///< closest | nearest (the seed's nearest vertex)
-  std::string field = "affine-shepard";  ///< affine-shepard | thin-plate | shepard
-  std::string animation = "sequence";    ///< sequence (a neutral -> expression clip) | none
-  bool clean = false;                    ///< remove dangling pieces from both first meshes before the fit
-  bool subdivideTarget = false;          ///< the seed's "subdivide the target to make m > n" before the map
-  double shepardPower = 1.0;             ///< p of the Shepard field's inverse-distance weights
-  bool margins = false;                  ///< pin the lid margins and lip line as contours
-  bool keepSides = false;                ///< never read across an eye or the mouth (ReadoutOptions::keepSides)
+  TransferTopology topology = TransferTopology::Target;
+  RefineSolver refine = RefineSolver::Eigen;
+  TransferMethod method = TransferMethod::Delta;
+  MapMethod map = MapMethod::ClosestPoint;  ///< NearestVertex: the seed's nearest vertex
+  FieldKernel field = FieldKernel::AffineShepard;
+  bool sequence = true;          ///< --animation sequence: a neutral -> expression clip (none: no clip)
+  bool clean = false;            ///< remove dangling pieces from both first meshes before the fit
+  bool subdivideTarget = false;  ///< the seed's "subdivide the target to make m > n" before the map
+  double shepardPower = 1.0;     ///< p of the Shepard field's inverse-distance weights
+  bool margins = false;          ///< pin the lid margins and lip line as contours
+  bool keepSides = false;        ///< never read across an eye or the mouth (ReadoutOptions::keepSides)
 };
 
+/// The words of the options (also a job file's transfer stage), one table each.
+const Choices<TransferTopology>& topologyChoices();
+const Choices<RefineSolver>& refineChoices();
+const Choices<TransferMethod>& methodChoices();
+const Choices<MapMethod>& mapChoices();
+const Choices<FieldKernel>& fieldChoices();
+
+/// Adds the `transfer` subcommand, its options filling `args`.
+CLI::App* addTransferCommand(CLI::App& app, TransferArgs& args);
 int transfer(const TransferArgs& args);
 
 }  // namespace mien::cli

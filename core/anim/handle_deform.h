@@ -1,5 +1,6 @@
 #pragma once
-/// \file Handle deformation for authoring expressions on a neutral face (Lin 2011 §2.3: "we
+/// \file
+/// Handle deformation for authoring expressions on a neutral face (Lin 2011 §2.3: "we
 /// interactively deform the face ... to generate expressions"; §5.4). The rigger picks handle vertices,
 /// marks what must stay (fixed vertices, or everything outside a region), drags the handles, and the
 /// surface between follows smoothly.
@@ -47,7 +48,7 @@ struct HandleDeformOptions {
 /// The factorised system for one choice of handles, fixed vertices and region.
 class HandleDeformer {
  public:
-  /// \param V #V by 3 rest positions (the neutral face) \param F its faces
+  /// \param V \#V by 3 rest positions (the neutral face) \param F its faces
   /// \param handles vertex ids the rigger drags (at least one, distinct)
   /// \param fixed vertex ids that must not move (may be empty; a handle listed here stays a handle)
   /// \throws InvalidInput for no handles, an id out of range, a duplicate handle, non-finite positions;
@@ -61,8 +62,8 @@ class HandleDeformer {
   [[nodiscard]] const std::vector<int>& handles() const { return m_handles; }
   /// Vertices the solve moves (free and reachable from a handle), increasing.
   [[nodiscard]] const std::vector<int>& freeVertices() const { return m_free; }
-  /// Displacements of every vertex (#V by 3) that bring the handles to `targets`.
-  /// \param targets #handles by 3 positions of the handles, in the order given
+  /// Displacements of every vertex (\#V by 3) that bring the handles to `targets`.
+  /// \param targets \#handles by 3 positions of the handles, in the order given
   /// \throws InvalidInput for a wrong row count or non-finite targets
   [[nodiscard]] MatrixX3d displacements(const MatrixX3d& targets) const;
 
@@ -81,7 +82,7 @@ class HandleDeformer {
                                           const HandleDeformOptions& options = {}, Progress* progress = nullptr);
 
 /// The best rigid motion (rotation and translation, no scale) taking points `from` to `to` in least
-/// squares (Umeyama 1991), #N by 3 each. Fewer than three points, or points on a line, give the best
+/// squares (Umeyama 1991), \#N by 3 each. Fewer than three points, or points on a line, give the best
 /// translation only.
 [[nodiscard]] Affine3 bestRigidMotion(const MatrixX3d& from, const MatrixX3d& to);
 

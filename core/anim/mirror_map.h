@@ -1,5 +1,6 @@
 #pragma once
-/// \file The left/right mirror map of a face: for every vertex, the point of the surface where its
+/// \file
+/// The left/right mirror map of a face: for every vertex, the point of the surface where its
 /// mirror image lies. Real heads are never exactly symmetric (scans, sculpts, asymmetric topology),
 /// so the map is by closest point on the mirrored surface, not by vertex pairing; on an exactly
 /// symmetric mesh it pairs vertices exactly. The mirror plane is x = c (the subject's left is +X):
@@ -26,13 +27,13 @@ struct MirrorMap {
   std::vector<double> distance;     ///< per vertex: how far the mirror image is from the surface
   double meanEdge = 0.0;            ///< of the mesh, for judging `distance`
   MatrixX3i triangles;              ///< the triangulation `image` refers to
-  /// A per-vertex field (#V by 3) read at the mirror image of vertex v (barycentric interpolation).
+  /// A per-vertex field (\#V by 3) read at the mirror image of vertex v (barycentric interpolation).
   [[nodiscard]] Vec3 sample(const MatrixX3d& field, int v) const;
   /// Mirrors a position or an offset about the plane (offsets: set `offset`, which ignores planeX).
   [[nodiscard]] Vec3 reflect(const Vec3& p, bool offset = false) const;
 };
 
-/// \param V #V by 3 \param F faces (at least one triangle after triangulation)
+/// \param V \#V by 3 \param F faces (at least one triangle after triangulation)
 /// \throws InvalidInput for an empty mesh or non-finite positions
 [[nodiscard]] MirrorMap mirrorMap(const MatrixX3d& V, const PolygonList& F, const MirrorOptions& options = {});
 

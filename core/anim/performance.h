@@ -1,5 +1,6 @@
 #pragma once
-/// \file Driving blend shapes with a captured performance (Lin 2011 ch. 6, future work: "drive the
+/// \file
+/// Driving blend shapes with a captured performance (Lin 2011 ch. 6, future work: "drive the
 /// transferred faces with motion-capture data"): per-frame weights of named channels, mapped by name
 /// onto a mesh's morph targets, optionally smoothed and scaled, and written as a morph-weight clip that
 /// every DCC tool and engine plays.
@@ -26,7 +27,7 @@ namespace mien {
 struct Performance {
   std::vector<std::string> channels;  ///< channel names, as in the file
   std::vector<double> times;          ///< seconds, increasing, one per frame
-  Eigen::MatrixXd weights;            ///< #frames by #channels
+  Eigen::MatrixXd weights;            ///< \#frames by \#channels
   [[nodiscard]] int frames() const { return static_cast<int>(times.size()); }
   [[nodiscard]] double duration() const { return times.empty() ? 0.0 : times.back() - times.front(); }
 };

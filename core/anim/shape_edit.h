@@ -1,5 +1,6 @@
 #pragma once
-/// \file Blend-shape editing as riggers do it: split a symmetric shape into left and right halves,
+/// \file
+/// Blend-shape editing as riggers do it: split a symmetric shape into left and right halves,
 /// mirror a shape to the other side, save a bone pose as a shape, build corrective (combination)
 /// shapes, and evaluate a mesh under morph weights with its combinations.
 ///
@@ -28,11 +29,11 @@ struct SplitResult {
 
 /// Splits a shape into its left and right halves. The halves sum exactly to the shape (the right half
 /// is the shape less the left), so weights 1/1 give the original back.
-/// \param V #V by 3 base positions
+/// \param V \#V by 3 base positions
 /// \throws InvalidInput for a shape of the wrong vertex count, a negative or non-finite falloff
 [[nodiscard]] SplitResult splitShape(const MatrixX3d& V, const MorphTarget& shape, const SplitOptions& options = {});
 
-/// The weight of the left half at each vertex (#V, 0 .. 1), as splitShape uses it.
+/// The weight of the left half at each vertex (\#V, 0 .. 1), as splitShape uses it.
 [[nodiscard]] Eigen::VectorXd leftWeights(const MatrixX3d& V, const SplitOptions& options = {});
 
 /// The shapes a file gives a head: `file` is the head's mesh in another pose (an expression sculpted
@@ -62,16 +63,16 @@ struct SplitResult {
 /// A corrective shape: the offsets that, added to its drivers at weight 1, give the sculpted positions.
 /// Registers the combination on the mesh (replacing one of the same target name) and adds or replaces
 /// the morph target; clips that key the mesh get its column, at the product of the drivers' weights.
-/// \param sculpted #V by 3: the face as it should look with every driver at 1
+/// \param sculpted \#V by 3: the face as it should look with every driver at 1
 /// \throws InvalidInput for fewer than two drivers, a driver that is not a shape of the mesh (or is the
 ///         corrective itself), sculpted positions of the wrong size or not finite
 void addCorrectiveShape(Scene& scene, int mesh, const std::string& name, const std::vector<std::string>& drivers,
                         const MatrixX3d& sculpted);
 
 /// Fills the weights of a mesh's combination targets with the products of their drivers' weights.
-/// \param weights one per morph target of the mesh (#targets), changed in place
+/// \param weights one per morph target of the mesh (\#targets), changed in place
 void applyCombinations(const MeshPart& mesh, Eigen::Ref<Eigen::VectorXd> weights);
-/// The same for every row of a weight table (#keys by #targets).
+/// The same for every row of a weight table (\#keys by \#targets).
 void applyCombinations(const MeshPart& mesh, Eigen::MatrixXd& weights);
 
 /// Base positions plus weighted offsets, with the combinations' weights applied first.

@@ -1,5 +1,6 @@
 #pragma once
-/// \file The error types every core module throws for broken preconditions (docs/architecture.md, Contracts).
+/// \file
+/// The error types every core module throws for broken preconditions (docs/architecture.md, Contracts).
 /// Messages are one line of structured English: "<what>: <problem>".
 
 #include <stdexcept>

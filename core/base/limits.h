@@ -1,5 +1,6 @@
 #pragma once
-/// \file What a bake may make, counted from its inputs before the memory is taken, so a request past
+/// \file
+/// What a bake may make, counted from its inputs before the memory is taken, so a request past
 /// a limit is refused at once with the count and the limit instead of exhausting the machine. The
 /// table of every limit is docs/limits.md.
 

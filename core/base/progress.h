@@ -1,5 +1,6 @@
 #pragma once
-/// \file Progress reporting and cancellation for long work. Every algorithm takes a
+/// \file
+/// Progress reporting and cancellation for long work. Every algorithm takes a
 /// `Progress*` that may be null; `checkpoint()` is the one call sites use.
 
 #include <atomic>

@@ -1,5 +1,6 @@
 #pragma once
-/// \file The seeded random number generator every randomised algorithm takes (docs/architecture.md, Contracts).
+/// \file
+/// The seeded random number generator every randomised algorithm takes (docs/architecture.md, Contracts).
 
 #include <cstdint>
 #include <random>

@@ -1,5 +1,6 @@
 #pragma once
-/// \file Shared numeric types. Matrices are row-per-element: `V` is #V by 3, `F` is #F by 3.
+/// \file
+/// Shared numeric types. Matrices are row-per-element: `V` is \#V by 3, `F` is \#F by 3.
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
@@ -17,11 +18,11 @@ using Mat3 = Eigen::Matrix3d;
 using Mat4 = Eigen::Matrix4d;
 using Affine3 = Eigen::Affine3d;
 
-/// Row-per-vertex positions or directions: #V by 3.
+/// Row-per-vertex positions or directions: \#V by 3.
 using MatrixX3d = Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor>;
-/// Row-per-element 2-D data (UVs): #N by 2.
+/// Row-per-element 2-D data (UVs): \#N by 2.
 using MatrixX2d = Eigen::Matrix<double, Eigen::Dynamic, 2, Eigen::RowMajor>;
-/// Row-per-triangle vertex indices: #F by 3.
+/// Row-per-triangle vertex indices: \#F by 3.
 using MatrixX3i = Eigen::Matrix<int, Eigen::Dynamic, 3, Eigen::RowMajor>;
 
 /// Axis-aligned bounding box. Empty when min > max.

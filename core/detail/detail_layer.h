@@ -1,5 +1,6 @@
 #pragma once
-/// \file A region's pattern layer and its animation (Lin 2011 §2.3.1-2.3.2).
+/// \file
+/// A region's pattern layer and its animation (Lin 2011 §2.3.1-2.3.2).
 ///
 /// Layer: a 2-D frame on the region's tangent plane (the area-weighted mean normal of the region),
 /// centred at the region's centroid or a chosen point, its y axis the projection of `up`, turned by
@@ -128,7 +129,7 @@ class DetailEvaluator {
                                             int* recomputed = nullptr) const;
   /// The same at a constant intensity.
   [[nodiscard]] std::vector<double> offsets(double seconds, double duration, double intensity) const;
-  /// The mesh's positions with offsets (from offsets()) applied (#V by 3; vertices outside the region unchanged).
+  /// The mesh's positions with offsets (from offsets()) applied (\#V by 3; vertices outside the region unchanged).
   [[nodiscard]] MatrixX3d displaced(const MatrixX3d& rest, const std::vector<double>& offsets) const;
   [[nodiscard]] MatrixX3d displaced(const MatrixX3d& rest, double seconds, double duration, double intensity) const;
 

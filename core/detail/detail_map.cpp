@@ -15,10 +15,15 @@ struct Texel {
   float h = 0.0f;       // displacement
   [[nodiscard]] double weight(int k) const { return k < 2 ? w[k] : 1.0 - static_cast<double>(w[0]) - w[1]; }
 };
-}  // namespace
 
-DetailMaps bakeDetailMaps(const MeshPart& mesh, const std::vector<DetailRegion>& regions, const DetailMapOptions& o,
-                          Progress* progress) {
+// The prepared mesh's triangles as the map sees them: their corners, and each one's length in space
+// per unit of u and of v (for the normals).
+struct MapTriangles {
+  MatrixX3i tris, corner;
+  std::vector<double> perU, perV;
+};
+
+void checkMapOptions(const MeshPart& mesh, const DetailMapOptions& o) {
   if (o.size < 16 || o.size > 8192) throw InvalidInput("detail map: the size must be 16 to 8192 texels");
   if (!(o.duration > 0.0) || !std::isfinite(o.duration)) throw InvalidInput("detail map: the clip's duration must be positive");
   if (!(o.time >= 0.0) || o.time > o.duration)
@@ -28,25 +33,12 @@ DetailMaps bakeDetailMaps(const MeshPart& mesh, const std::vector<DetailRegion>&
   if (o.udim < 1001 || o.udim > 1100) throw InvalidInput("detail map: the UDIM tile must be 1001 to 1100");
   if (mesh.cornerUVs.rows() != mesh.faces.corners() || mesh.faces.corners() == 0)
     throw InvalidInput("detail map: mesh '" + mesh.name + "' has no UVs to bake into");
-  // Still pictures have no null vertices: every vertex is valid.
-  std::vector<DetailRegion> still = regions;
-  for (DetailRegion& r : still) r.options.validPercent = 100.0;
-  SubProgress prepProgress(progress, 0.0, 0.3);
-  const PreparedDetail prepared = prepareDetail(mesh, still, o.levels, prepProgress.get());
-  const MeshPart& m = prepared.mesh;
-  checkpoint(progress, 0.3, "rasterising");
+}
 
-  const int n = o.size;
-  const size_t texels = static_cast<size_t>(n) * static_cast<size_t>(n);
-  std::vector<Texel> map(texels);
-  DetailMaps out;
-  out.size = n;
-  out.covered.assign(texels, 0);
-  MatrixX3i corner;
-  const MatrixX3i tris = m.faces.triangulate(nullptr, &corner);
-  std::vector<double> perU(static_cast<size_t>(tris.rows()), 0.0), perV(static_cast<size_t>(tris.rows()), 0.0);
-  // Only the pieces of the mesh the regions lie on: heads often share the UV square between the skin
-  // and other pieces (the mouth's inside, the eyes), which would otherwise paint over the skin.
+// Only the pieces of the mesh the regions lie on: heads often share the UV square between the skin
+// and other pieces (the mouth's inside, the eyes), which would otherwise paint over the skin. Per
+// vertex: whether its piece holds a region.
+std::vector<char> verticesOfBakedPieces(const MeshPart& m, const MatrixX3i& tris, const PreparedDetail& prepared) {
   std::vector<int> piece(static_cast<size_t>(m.vertexCount()));
   for (size_t v = 0; v < piece.size(); ++v) piece[v] = static_cast<int>(v);
   const auto root = [&piece](int v) {
@@ -62,16 +54,64 @@ DetailMaps bakeDetailMaps(const MeshPart& mesh, const std::vector<DetailRegion>&
   std::vector<char> baked(static_cast<size_t>(m.vertexCount()), 0);  // by piece root
   for (const DetailEvaluator& e : prepared.evaluators)
     for (int v : e.region().vertices) baked[static_cast<size_t>(root(v))] = 1;
+  std::vector<char> out(static_cast<size_t>(m.vertexCount()), 0);
+  for (int v = 0; v < m.vertexCount(); ++v) out[static_cast<size_t>(v)] = baked[static_cast<size_t>(root(v))];
+  return out;
+}
+
+// One triangle's texels: texel centres (i + ½, j + ½) with u = x / n and v = 1 − y / n.
+void rasteriseTriangle(Eigen::Index t, const Eigen::Vector2d (&uv)[3], int n, std::vector<Texel>& map, DetailMaps& out) {
+  double xs[3], ys[3];
+  for (int k = 0; k < 3; ++k) {
+    xs[k] = uv[k].x() * n;
+    ys[k] = (1.0 - uv[k].y()) * n;
+  }
+  const int x0 = std::max(0, static_cast<int>(std::floor(std::min({xs[0], xs[1], xs[2]}) - 0.5)));
+  const int x1 = std::min(n - 1, static_cast<int>(std::ceil(std::max({xs[0], xs[1], xs[2]}) - 0.5)));
+  const int y0 = std::max(0, static_cast<int>(std::floor(std::min({ys[0], ys[1], ys[2]}) - 0.5)));
+  const int y1 = std::min(n - 1, static_cast<int>(std::ceil(std::max({ys[0], ys[1], ys[2]}) - 0.5)));
+  const double area = (xs[1] - xs[0]) * (ys[2] - ys[0]) - (xs[2] - xs[0]) * (ys[1] - ys[0]);
+  for (int y = y0; y <= y1; ++y)
+    for (int x = x0; x <= x1; ++x) {
+      const double px = x + 0.5, py = y + 0.5;
+      const double w0 = ((xs[1] - px) * (ys[2] - py) - (xs[2] - px) * (ys[1] - py)) / area;
+      const double w1 = ((xs[2] - px) * (ys[0] - py) - (xs[0] - px) * (ys[2] - py)) / area;
+      const double w2 = 1.0 - w0 - w1;
+      constexpr double kEdge = -1e-9;  // texel centres on a shared edge belong to both triangles
+      if (w0 < kEdge || w1 < kEdge || w2 < kEdge) continue;
+      const size_t at = static_cast<size_t>(y) * static_cast<size_t>(n) + static_cast<size_t>(x);
+      constexpr double kInside = 1e-6;  // strictly inside both: the UVs overlap
+      if (out.covered[at] && std::min({w0, w1, w2}) > kInside) {
+        const Texel& was = map[at];
+        if (std::min({was.weight(0), was.weight(1), was.weight(2)}) > kInside) ++out.overlapTexels;
+      }
+      Texel& tx = map[at];
+      tx.tri = static_cast<int>(t);
+      tx.w[0] = static_cast<float>(w0);
+      tx.w[1] = static_cast<float>(w1);
+      out.covered[at] = 1;
+    }
+}
+
+// The triangles of the baked pieces inside the chosen UDIM tile, drawn into the map.
+MapTriangles rasterise(const MeshPart& m, const PreparedDetail& prepared, const DetailMapOptions& o, std::vector<Texel>& map,
+                       DetailMaps& out, Progress* progress) {
+  MapTriangles mt;
+  mt.tris = m.faces.triangulate(nullptr, &mt.corner);
+  const MatrixX3i& tris = mt.tris;
+  mt.perU.assign(static_cast<size_t>(tris.rows()), 0.0);
+  mt.perV.assign(static_cast<size_t>(tris.rows()), 0.0);
+  const std::vector<char> baked = verticesOfBakedPieces(m, tris, prepared);
   const Eigen::Vector2d tile((o.udim - 1001) % 10, (o.udim - 1001) / 10);
   constexpr double kTileSlack = 1e-6;
   for (Eigen::Index t = 0; t < tris.rows(); ++t) {
     if ((t & 4095) == 0) checkpoint(progress, 0.3 + 0.3 * static_cast<double>(t) / static_cast<double>(tris.rows()));
-    if (!baked[static_cast<size_t>(root(tris(t, 0)))]) continue;  // a piece without a region
+    if (!baked[static_cast<size_t>(tris(t, 0))]) continue;  // a piece without a region
     Eigen::Vector2d uv[3];
     Vec3 p[3];
     bool inTile = true;
     for (int k = 0; k < 3; ++k) {
-      uv[k] = m.cornerUVs.row(corner(t, k)).transpose() - tile;
+      uv[k] = m.cornerUVs.row(mt.corner(t, k)).transpose() - tile;
       p[k] = m.positions.row(tris(t, k)).transpose();
       inTile = inTile && uv[k].x() >= -kTileSlack && uv[k].x() <= 1.0 + kTileSlack && uv[k].y() >= -kTileSlack &&
                uv[k].y() <= 1.0 + kTileSlack;
@@ -81,45 +121,18 @@ DetailMaps bakeDetailMaps(const MeshPart& mesh, const std::vector<DetailRegion>&
     const double det = d1.x() * d2.y() - d2.x() * d1.y();
     if (std::abs(det) < 1e-14 || !std::isfinite(det)) continue;  // no area in UV space
     const Vec3 e1 = p[1] - p[0], e2 = p[2] - p[0];
-    perU[static_cast<size_t>(t)] = ((e1 * d2.y() - e2 * d1.y()) / det).norm();
-    perV[static_cast<size_t>(t)] = ((e2 * d1.x() - e1 * d2.x()) / det).norm();
-    // Texel centres (i + ½, j + ½) with u = x / n and v = 1 − y / n.
-    double xs[3], ys[3];
-    for (int k = 0; k < 3; ++k) {
-      xs[k] = uv[k].x() * n;
-      ys[k] = (1.0 - uv[k].y()) * n;
-    }
-    const int x0 = std::max(0, static_cast<int>(std::floor(std::min({xs[0], xs[1], xs[2]}) - 0.5)));
-    const int x1 = std::min(n - 1, static_cast<int>(std::ceil(std::max({xs[0], xs[1], xs[2]}) - 0.5)));
-    const int y0 = std::max(0, static_cast<int>(std::floor(std::min({ys[0], ys[1], ys[2]}) - 0.5)));
-    const int y1 = std::min(n - 1, static_cast<int>(std::ceil(std::max({ys[0], ys[1], ys[2]}) - 0.5)));
-    const double area = (xs[1] - xs[0]) * (ys[2] - ys[0]) - (xs[2] - xs[0]) * (ys[1] - ys[0]);
-    for (int y = y0; y <= y1; ++y)
-      for (int x = x0; x <= x1; ++x) {
-        const double px = x + 0.5, py = y + 0.5;
-        const double w0 = ((xs[1] - px) * (ys[2] - py) - (xs[2] - px) * (ys[1] - py)) / area;
-        const double w1 = ((xs[2] - px) * (ys[0] - py) - (xs[0] - px) * (ys[2] - py)) / area;
-        const double w2 = 1.0 - w0 - w1;
-        constexpr double kEdge = -1e-9;  // texel centres on a shared edge belong to both triangles
-        if (w0 < kEdge || w1 < kEdge || w2 < kEdge) continue;
-        const size_t at = static_cast<size_t>(y) * static_cast<size_t>(n) + static_cast<size_t>(x);
-        constexpr double kInside = 1e-6;  // strictly inside both: the UVs overlap
-        if (out.covered[at] && std::min({w0, w1, w2}) > kInside) {
-          const Texel& was = map[at];
-          if (std::min({was.weight(0), was.weight(1), was.weight(2)}) > kInside) ++out.overlapTexels;
-        }
-        Texel& tx = map[at];
-        tx.tri = static_cast<int>(t);
-        tx.w[0] = static_cast<float>(w0);
-        tx.w[1] = static_cast<float>(w1);
-        out.covered[at] = 1;
-      }
+    mt.perU[static_cast<size_t>(t)] = ((e1 * d2.y() - e2 * d1.y()) / det).norm();
+    mt.perV[static_cast<size_t>(t)] = ((e2 * d1.x() - e1 * d2.x()) / det).norm();
+    rasteriseTriangle(t, uv, o.size, map, out);
   }
-  checkpoint(progress, 0.6, "patterns");
+  return mt;
+}
 
-  // Each region's patterns at the texels of the triangles inside it, evaluated there (not interpolated
-  // from the vertices, so wrinkles finer than the triangles stay sharp); triangles across its border take
-  // the vertices' offsets interpolated (they lie where the damping has brought them to zero).
+// Each region's patterns at the texels of the triangles inside it, evaluated there (not interpolated
+// from the vertices, so wrinkles finer than the triangles stay sharp); triangles across its border take
+// the vertices' offsets interpolated (they lie where the damping has brought them to zero).
+void evaluatePatterns(const MeshPart& m, const PreparedDetail& prepared, const MatrixX3i& tris, const DetailMapOptions& o,
+                      std::vector<Texel>& map) {
   for (const DetailEvaluator& e : prepared.evaluators) {
     std::vector<int> local(static_cast<size_t>(m.vertexCount()), -1);
     for (size_t i = 0; i < e.region().vertices.size(); ++i)
@@ -128,7 +141,7 @@ DetailMaps bakeDetailMaps(const MeshPart& mesh, const std::vector<DetailRegion>&
     LayerSamples samples;
     samples.delay.resize(static_cast<size_t>(e.patternCount()));
     std::vector<size_t> sampled;
-    for (size_t at = 0; at < texels; ++at) {
+    for (size_t at = 0; at < map.size(); ++at) {
       Texel& tx = map[at];
       if (tx.tri < 0) continue;
       int c[3];
@@ -156,9 +169,12 @@ DetailMaps bakeDetailMaps(const MeshPart& mesh, const std::vector<DetailRegion>&
     const std::vector<double> values = e.sampleOffsets(samples, o.time, o.duration, o.intensity);
     for (size_t j = 0; j < sampled.size(); ++j) map[sampled[j]].h += static_cast<float>(values[j]);
   }
-  checkpoint(progress, 0.8, "normals");
+}
 
-  // Normals from central differences of the displacement over covered texels.
+// Normals from central differences of the displacement over covered texels.
+void normalsFromDisplacement(const std::vector<Texel>& map, const MapTriangles& mt, const DetailMapOptions& o, DetailMaps& out) {
+  const int n = o.size;
+  const size_t texels = map.size();
   out.displacement.assign(texels, 0.0f);
   out.normal.assign(texels * 3, 0.0f);
   for (size_t i = 0; i < texels; ++i) out.normal[3 * i + 2] = 1.0f;
@@ -184,16 +200,18 @@ DetailMaps bakeDetailMaps(const MeshPart& mesh, const std::vector<DetailRegion>&
       };
       const double du = derivative(hAt(x - 1, y), hAt(x + 1, y));
       const double dv = derivative(hAt(x, y + 1), hAt(x, y - 1));  // v grows up the image
-      const double pu = perU[static_cast<size_t>(c->tri)], pv = perV[static_cast<size_t>(c->tri)];
+      const double pu = mt.perU[static_cast<size_t>(c->tri)], pv = mt.perV[static_cast<size_t>(c->tri)];
       Vec3 nt(pu > 0.0 ? -du / pu : 0.0, pv > 0.0 ? -dv / pv : 0.0, 1.0);
       nt.normalize();
       if (o.flipGreen) nt.y() = -nt.y();
       for (int k = 0; k < 3; ++k) out.normal[3 * at + static_cast<size_t>(k)] = static_cast<float>(nt[k]);
     }
-  checkpoint(progress, 0.9, "padding");
+}
 
-  // Padding: each ring of uncovered texels around the filled ones takes the mean of its filled
-  // neighbours; only the ring is visited, so the cost follows the islands' outlines, not the map.
+// Padding: each ring of uncovered texels around the filled ones takes the mean of its filled
+// neighbours; only the ring is visited, so the cost follows the islands' outlines, not the map.
+void pad(int padding, int n, DetailMaps& out) {
+  const size_t texels = static_cast<size_t>(n) * static_cast<size_t>(n);
   std::vector<std::uint8_t> filled = out.covered;
   const auto index = [n](int x, int y) { return static_cast<size_t>(y) * static_cast<size_t>(n) + static_cast<size_t>(x); };
   std::vector<size_t> ring;
@@ -211,7 +229,7 @@ DetailMaps bakeDetailMaps(const MeshPart& mesh, const std::vector<DetailRegion>&
         }
       }
   };
-  if (o.padding > 0)
+  if (padding > 0)
     for (int y = 0; y < n; ++y)
       for (int x = 0; x < n; ++x) {
         const size_t at = index(x, y);
@@ -223,7 +241,7 @@ DetailMaps bakeDetailMaps(const MeshPart& mesh, const std::vector<DetailRegion>&
                           !filled[at + static_cast<size_t>(n) - 1] || !filled[at + static_cast<size_t>(n) + 1];
         if (edge) enqueueAround(at);
       }
-  for (int step = 0; step < o.padding && !ring.empty(); ++step) {
+  for (int step = 0; step < padding && !ring.empty(); ++step) {
     for (const size_t at : ring) {
       const int x = static_cast<int>(at % static_cast<size_t>(n)), y = static_cast<int>(at / static_cast<size_t>(n));
       double d = 0.0;
@@ -246,9 +264,34 @@ DetailMaps bakeDetailMaps(const MeshPart& mesh, const std::vector<DetailRegion>&
     const std::vector<size_t> done = std::move(ring);
     ring.clear();
     for (const size_t at : done) filled[at] = 1;
-    if (step + 1 < o.padding)
+    if (step + 1 < padding)
       for (const size_t at : done) enqueueAround(at);
   }
+}
+}  // namespace
+
+DetailMaps bakeDetailMaps(const MeshPart& mesh, const std::vector<DetailRegion>& regions, const DetailMapOptions& o,
+                          Progress* progress) {
+  checkMapOptions(mesh, o);
+  // Still pictures have no null vertices: every vertex is valid.
+  std::vector<DetailRegion> still = regions;
+  for (DetailRegion& r : still) r.options.validPercent = 100.0;
+  SubProgress prepProgress(progress, 0.0, 0.3);
+  const PreparedDetail prepared = prepareDetail(mesh, still, o.levels, prepProgress.get());
+  const MeshPart& m = prepared.mesh;
+  checkpoint(progress, 0.3, "rasterising");
+  const size_t texels = static_cast<size_t>(o.size) * static_cast<size_t>(o.size);
+  std::vector<Texel> map(texels);
+  DetailMaps out;
+  out.size = o.size;
+  out.covered.assign(texels, 0);
+  const MapTriangles triangles = rasterise(m, prepared, o, map, out, progress);
+  checkpoint(progress, 0.6, "patterns");
+  evaluatePatterns(m, prepared, triangles.tris, o, map);
+  checkpoint(progress, 0.8, "normals");
+  normalsFromDisplacement(map, triangles, o, out);
+  checkpoint(progress, 0.9, "padding");
+  pad(o.padding, o.size, out);
   checkpoint(progress, 1.0, "done");
   return out;
 }

@@ -1,5 +1,6 @@
 #pragma once
-/// \file Detail maps for engines: the regions' patterns at one moment, baked into the mesh's UV space as
+/// \file
+/// Detail maps for engines: the regions' patterns at one moment, baked into the mesh's UV space as
 /// a displacement map and a tangent-space normal map (engine wrinkle maps blend such a map in by an
 /// expression's weight, instead of playing morph targets).
 ///

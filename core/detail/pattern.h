@@ -1,5 +1,6 @@
 #pragma once
-/// \file The seed's pattern functions (Lin 2011 §2.3.1): height fields z = f(x, y, t) over a pattern
+/// \file
+/// The seed's pattern functions (Lin 2011 §2.3.1): height fields z = f(x, y, t) over a pattern
 /// layer, written p = f − z in the seed. The six built-in ones exactly as printed, with α, β, γ:
 ///
 /// | kind | f(x, y, t) |

@@ -1,5 +1,6 @@
 #pragma once
-/// \file The built-in patterns over many points at once, in float, with Eigen's vectorised sin, cos,
+/// \file
+/// The built-in patterns over many points at once, in float, with Eigen's vectorised sin, cos,
 /// exp, log and sqrt and a vectorisable arctangent (odd minimax polynomial on [0, 1], |error| < 1e-5
 /// rad, with atan(z) = π/2 − atan(1/z) above 1 and the printed form's limits at x = 0). Compiled three
 /// times: for the baseline instruction set, AVX2 + FMA and AVX-512, chosen at run time (patternKernel).

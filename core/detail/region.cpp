@@ -49,15 +49,19 @@ std::vector<std::vector<int>> vertexNeighbours(const PolygonList& faces, int ver
   return n;
 }
 
-VertexRegion checkedRegion(const MeshPart& mesh, VertexRegion region) {
+VertexRegion checkedRegion(int vertexCount, VertexRegion region) {
   std::sort(region.vertices.begin(), region.vertices.end());
   region.vertices.erase(std::unique(region.vertices.begin(), region.vertices.end()), region.vertices.end());
   if (region.vertices.empty()) throw InvalidInput("region '" + region.name + "' has no vertices");
-  if (region.vertices.front() < 0 || region.vertices.back() >= mesh.vertexCount())
+  if (region.vertices.front() < 0 || region.vertices.back() >= vertexCount)
     throw InvalidInput("region '" + region.name + "': vertex index " +
                        std::to_string(region.vertices.front() < 0 ? region.vertices.front() : region.vertices.back()) +
-                       " is outside the mesh's " + std::to_string(mesh.vertexCount()) + " vertices");
+                       " is outside the mesh's " + std::to_string(vertexCount) + " vertices");
   return region;
+}
+
+VertexRegion checkedRegion(const MeshPart& mesh, VertexRegion region) {
+  return checkedRegion(mesh.vertexCount(), std::move(region));
 }
 
 VertexRegion regionAround(const MeshPart& mesh, const Vec3& centre, double radius, const std::string& name) {

@@ -1,5 +1,6 @@
 #pragma once
-/// \file Named vertex regions of a mesh (the seed's "selected region", Lin 2011 §2.3): made from a
+/// \file
+/// Named vertex regions of a mesh (the seed's "selected region", Lin 2011 §2.3): made from a
 /// ball around a point, grown, shrunk and mirrored; their border and the distance to it along the
 /// surface, which the damping uses.
 
@@ -20,6 +21,8 @@ struct VertexRegion {
 
 /// Sorts and de-duplicates; \throws InvalidInput for an empty region or an index outside the mesh
 [[nodiscard]] VertexRegion checkedRegion(const MeshPart& mesh, VertexRegion region);
+/// The same against a vertex count alone (regions kept by their vertices, without the mesh).
+[[nodiscard]] VertexRegion checkedRegion(int vertexCount, VertexRegion region);
 
 /// The vertices within `radius` of `centre` that are connected, inside the ball, to the vertex nearest
 /// the centre (so a ball on the cheek does not take the lip across the mouth).

@@ -1,5 +1,6 @@
 #pragma once
-/// \file Local subdivision of a region (Lin 2011 §2.3: "subdivide the vertices to make the meshes fine
+/// \file
+/// Local subdivision of a region (Lin 2011 §2.3: "subdivide the vertices to make the meshes fine
 /// enough"): each level splits every face whose corners are all in the region 1-to-4 (a triangle into
 /// four, an n-gon into n quads around its centre), with new vertices at edge midpoints and face
 /// centres, so the surface keeps its shape exactly. Faces outside that share a split edge get the
@@ -24,9 +25,9 @@
 namespace mien {
 
 struct RegionSubdivision {
-  MeshPart mesh;        ///< vertices 0..#V0-1 are the input's, unchanged
+  MeshPart mesh;        ///< vertices 0..\#V0-1 are the input's, unchanged
   VertexRegion region;  ///< the refined region: its input vertices and every vertex added inside it
-  Eigen::SparseMatrix<double, Eigen::RowMajor> parents;  ///< #V by #V0, rows summing to 1
+  Eigen::SparseMatrix<double, Eigen::RowMajor> parents;  ///< \#V by \#V0, rows summing to 1
   int refinedFaces = 0;                                  ///< region faces split (over all levels)
   int closureFaces = 0;                                  ///< faces outside re-triangulated around a new midpoint
 };

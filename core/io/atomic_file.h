@@ -1,5 +1,6 @@
 #pragma once
-/// \file Atomic file writes: the bytes go to a temporary file beside the target, are flushed to disk,
+/// \file
+/// Atomic file writes: the bytes go to a temporary file beside the target, are flushed to disk,
 /// and replace the target by rename. A failed or cancelled write leaves the previous file untouched
 /// and no partial file behind; a writer killed outright (SIGKILL, power loss) leaves the previous file
 /// whole, and its temporary file (`.NAME.tmp-PID-XXXXXX`, named after the writer's process) is removed

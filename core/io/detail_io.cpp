@@ -70,7 +70,8 @@ DetailPattern readPattern(const Reader& r, const json& o, const std::string& whe
   return p;
 }
 
-DetailRegion readRegion(const Reader& r, const json& o, size_t index, const MeshPart& mesh,
+// `mesh` may be null for regions by their vertices alone, checked against `vertexCount`.
+DetailRegion readRegion(const Reader& r, const json& o, size_t index, const MeshPart* mesh, int vertexCount,
                         const std::vector<Landmark>& landmarks) {
   if (!o.is_object()) r.bad("region " + std::to_string(index) + " must be an object");
   DetailRegion d;
@@ -83,7 +84,9 @@ DetailRegion readRegion(const Reader& r, const json& o, size_t index, const Mesh
         if (!v.is_number_integer()) r.bad(where + ": vertices must be integers");
         d.region.vertices.push_back(v.get<int>());
       }
-      d.region = checkedRegion(mesh, d.region);
+      d.region = checkedRegion(vertexCount, d.region);
+    } else if (o.contains("radius") && !mesh) {
+      r.bad(where + ": a ball needs its mesh; kept regions are given by their vertices");
     } else if (o.contains("radius")) {
       const double radius = r.number(o, "radius", 0.0, where);
       Vec3 centre;
@@ -98,12 +101,13 @@ DetailRegion readRegion(const Reader& r, const json& o, size_t index, const Mesh
           r.bad(where + ": no landmark '" + name + "'" +
                 (landmarks.empty() ? std::string(" (give the landmarks file)")
                                    : " among the " + std::to_string(landmarks.size()) + " landmarks given"));
-        centre = l->vertex >= 0 && l->vertex < mesh.vertexCount() ? Vec3(mesh.positions.row(l->vertex).transpose()) : l->position;
+        centre =
+            l->vertex >= 0 && l->vertex < mesh->vertexCount() ? Vec3(mesh->positions.row(l->vertex).transpose()) : l->position;
         if (o.contains("offset")) centre += r.vec3(o["offset"], where + ": \"offset\"");
       } else {
         r.bad(where + ": a ball needs \"centre\" or \"landmark\"");
       }
-      d.region = regionAround(mesh, centre, radius, d.region.name);
+      d.region = regionAround(*mesh, centre, radius, d.region.name);
     } else {
       r.bad(where + ": needs \"vertices\", or \"radius\" with \"centre\" or \"landmark\"");
     }
@@ -138,8 +142,9 @@ DetailRegion readRegion(const Reader& r, const json& o, size_t index, const Mesh
 }
 }  // namespace
 
-std::vector<DetailRegion> parseDetailRegions(const std::string& text, const std::string& source, const MeshPart& mesh,
-                                             const std::vector<Landmark>& landmarks) {
+namespace {
+std::vector<DetailRegion> parseRegions(const std::string& text, const std::string& source, const MeshPart* mesh, int vertexCount,
+                                       const std::vector<Landmark>& landmarks) {
   const Reader r{source};
   json j;
   try {
@@ -150,13 +155,24 @@ std::vector<DetailRegion> parseDetailRegions(const std::string& text, const std:
   std::vector<DetailRegion> out;
   if (j.is_object() && j.contains("regions")) {
     if (!j["regions"].is_array() || j["regions"].empty()) r.bad("\"regions\" must be a non-empty array");
-    for (size_t i = 0; i < j["regions"].size(); ++i) out.push_back(readRegion(r, j["regions"][i], i, mesh, landmarks));
+    for (size_t i = 0; i < j["regions"].size(); ++i)
+      out.push_back(readRegion(r, j["regions"][i], i, mesh, vertexCount, landmarks));
   } else if (j.is_object()) {
-    out.push_back(readRegion(r, j, 0, mesh, landmarks));
+    out.push_back(readRegion(r, j, 0, mesh, vertexCount, landmarks));
   } else {
     r.bad("expected an object with a \"regions\" array, or one region");
   }
   return out;
+}
+}  // namespace
+
+std::vector<DetailRegion> parseDetailRegions(const std::string& text, const std::string& source, const MeshPart& mesh,
+                                             const std::vector<Landmark>& landmarks) {
+  return parseRegions(text, source, &mesh, mesh.vertexCount(), landmarks);
+}
+
+std::vector<DetailRegion> parseDetailRegions(const std::string& text, const std::string& source, int vertexCount) {
+  return parseRegions(text, source, nullptr, vertexCount, {});
 }
 
 std::vector<DetailRegion> loadDetailRegions(const std::string& path, const MeshPart& mesh,

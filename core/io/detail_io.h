@@ -1,5 +1,6 @@
 #pragma once
-/// \file Detail files: the regions of a mesh with their pattern layers (core/detail), as JSON.
+/// \file
+/// Detail files: the regions of a mesh with their pattern layers (core/detail), as JSON.
 ///
 /// ```
 /// {"regions": [{
@@ -33,6 +34,10 @@ namespace mien {
 /// The same from text (`source` names it in errors).
 [[nodiscard]] std::vector<DetailRegion> parseDetailRegions(const std::string& text, const std::string& source,
                                                            const MeshPart& mesh, const std::vector<Landmark>& landmarks = {});
+/// Regions by their vertices alone (as `detailRegionsJson` writes them), each vertex below
+/// `vertexCount`: what a project keeps, read without its mesh. \throws IoError naming `source`, as above,
+/// and for a region given as a ball
+[[nodiscard]] std::vector<DetailRegion> parseDetailRegions(const std::string& text, const std::string& source, int vertexCount);
 /// JSON text of the regions (by vertices).
 [[nodiscard]] std::string detailRegionsJson(const std::vector<DetailRegion>& regions);
 /// Writes atomically. \throws IoError when the path is unwritable

@@ -1,5 +1,6 @@
 #pragma once
-/// \file Core-internal: the node-record container of binary FBX files (7.x), written by
+/// \file
+/// Core-internal: the node-record container of binary FBX files (7.x), written by
 /// fbx_format.cpp and parsed by fbx_reader.cpp. A file is a list of named records, each with typed
 /// properties (scalars, strings, raw bytes, arrays) and nested records.
 

@@ -1,5 +1,6 @@
 #pragma once
-/// \file Core-internal entry points of the per-format readers and writers behind scene_io.h.
+/// \file
+/// Core-internal entry points of the per-format readers and writers behind scene_io.h.
 
 #include "core/io/scene_io.h"
 
@@ -58,7 +59,7 @@ std::vector<T> resample(const std::vector<double>& times, const std::vector<T>& 
 void restFromBind(const std::string& path, ImportResult& result, const std::vector<Affine3>& poseGlobal,
                   const std::vector<std::optional<Affine3>>& bindGlobal);
 
-/// Smooth per-vertex normals (area-weighted) of a polygon mesh, #V by 3.
+/// Smooth per-vertex normals (area-weighted) of a polygon mesh, \#V by 3.
 MatrixX3d smoothNormals(const MatrixX3d& V, const PolygonList& F);
 
 }  // namespace mien::detail

@@ -155,21 +155,9 @@ void appendVec3(std::vector<float>& out, const Vec3& v) {
   out.push_back(static_cast<float>(v.z()));
 }
 
-}  // namespace
-
-std::string writeGltf(const Scene& scene, bool binary, const ExportOptions& options, Progress* progress, ExportResult& result) {
-  (void)result;
-  GltfBuilder b;
-  // Reserve the binary buffer once (upper bound: every corner its own glTF vertex), so the large
-  // arrays are not copied again and again as the buffer grows.
-  size_t estimate = 0;
-  for (const auto& m : scene.meshes)
-    estimate += static_cast<size_t>(m.faces.corners()) * (4 * (3 + 3 + 2 + 1 + 4 + 3 * m.morphTargets.size()) + 8 + 4);
-  b.model.buffers[0].data.reserve(estimate + (std::size_t{1} << 16));
-  tinygltf::Scene gscene;
-  gscene.name = "Scene";
-
-  // Joints first, so a joint's node index is its joint index.
+// Joints first, so a joint's node index is its joint index; a skin's joints need one common root:
+// several root joints go under a plain node, the skeleton. Returns the skin's index, or -1.
+int writeSkeleton(const Scene& scene, GltfBuilder& b, tinygltf::Scene& gscene) {
   const auto& joints = scene.skeleton.joints;
   for (const auto& j : joints) {
     tinygltf::Node n;
@@ -187,7 +175,6 @@ std::string writeGltf(const Scene& scene, bool binary, const ExportOptions& opti
     else
       roots.push_back(static_cast<int>(i));
   }
-  // A skin's joints need one common root: several root joints go under a plain node, the skeleton.
   int skeletonNode = roots.empty() ? -1 : roots.front();
   if (roots.size() > 1) {
     tinygltf::Node top;
@@ -199,231 +186,260 @@ std::string writeGltf(const Scene& scene, bool binary, const ExportOptions& opti
   } else if (!roots.empty()) {
     gscene.nodes.push_back(roots.front());
   }
-  int skinIndex = -1;
-  if (!joints.empty()) {
-    tinygltf::Skin skin;
-    skin.name = "skin";
-    const auto global = scene.skeleton.globalBind();
-    std::vector<float> ibm;
-    for (size_t i = 0; i < joints.size(); ++i) {
-      skin.joints.push_back(static_cast<int>(i));
-      const Mat4 inv = global[i].inverse().matrix();
-      for (int c = 0; c < 4; ++c)
-        for (int r = 0; r < 4; ++r) ibm.push_back(static_cast<float>(inv(r, c)));  // column-major
-    }
-    skin.inverseBindMatrices = b.addAccessor(ibm, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_MAT4, 16, 0, false);
-    skin.skeleton = skeletonNode;
-    b.model.skins.push_back(skin);
-    skinIndex = 0;
+  if (joints.empty()) return -1;
+  tinygltf::Skin skin;
+  skin.name = "skin";
+  const auto global = scene.skeleton.globalBind();
+  std::vector<float> ibm;
+  for (size_t i = 0; i < joints.size(); ++i) {
+    skin.joints.push_back(static_cast<int>(i));
+    const Mat4 inv = global[i].inverse().matrix();
+    for (int c = 0; c < 4; ++c)
+      for (int r = 0; r < 4; ++r) ibm.push_back(static_cast<float>(inv(r, c)));  // column-major
   }
+  skin.inverseBindMatrices = b.addAccessor(ibm, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_MAT4, 16, 0, false);
+  skin.skeleton = skeletonNode;
+  b.model.skins.push_back(skin);
+  return 0;
+}
 
+// Positions, normals (the corners' or smooth ones), UVs and the source vertex ids of the split vertices.
+void writeVertexAttributes(const MeshPart& m, const SplitMesh& s, const ExportOptions& options, bool uvs,
+                           const MatrixX3d& cornerN, const MatrixX3d& smooth, GltfBuilder& b, tinygltf::Primitive& prim) {
+  std::vector<float> pos, nrm, uv, ids;
+  for (size_t i = 0; i < s.source.size(); ++i) {
+    appendVec3(pos, m.positions.row(s.source[i]).transpose());
+    if (options.normals) {
+      const Vec3 n = cornerN.rows() > 0 ? Vec3(cornerN.row(s.corner[i]).transpose()) : Vec3(smooth.row(s.source[i]).transpose());
+      appendVec3(nrm, n.norm() > 0 ? Vec3(n.normalized()) : Vec3(0, 1, 0));
+    }
+    if (uvs) {
+      uv.push_back(static_cast<float>(m.cornerUVs(s.corner[i], 0)));
+      uv.push_back(static_cast<float>(1.0 - m.cornerUVs(s.corner[i], 1)));  // glTF's v runs downwards
+    }
+    ids.push_back(static_cast<float>(s.source[i]));
+  }
+  prim.attributes["POSITION"] =
+      b.addAccessor(pos, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3, 3, TINYGLTF_TARGET_ARRAY_BUFFER, true);
+  if (options.normals)
+    prim.attributes["NORMAL"] =
+        b.addAccessor(nrm, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3, 3, TINYGLTF_TARGET_ARRAY_BUFFER, false);
+  if (uvs)
+    prim.attributes["TEXCOORD_0"] =
+        b.addAccessor(uv, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC2, 2, TINYGLTF_TARGET_ARRAY_BUFFER, false);
+  if (options.sourceVertexIds)
+    prim.attributes[kVertexIdAttribute] =
+        b.addAccessor(ids, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_SCALAR, 1, TINYGLTF_TARGET_ARRAY_BUFFER, false);
+}
+
+// The four largest influences of each split vertex, normalised; an unweighted one follows the root.
+void writeSkinWeights(const MeshPart& m, const SplitMesh& s, GltfBuilder& b, tinygltf::Primitive& prim) {
+  std::vector<std::uint16_t> js;
+  std::vector<float> ws;
+  const int fallback = b.model.skins[0].skeleton;
+  std::vector<std::pair<float, int>> inf;
+  for (int src : s.source) {
+    inf.clear();
+    for (int k = m.skin.offsets[static_cast<size_t>(src)]; k < m.skin.offsets[static_cast<size_t>(src) + 1]; ++k)
+      if (m.skin.weights[static_cast<size_t>(k)] > 0)
+        inf.emplace_back(m.skin.weights[static_cast<size_t>(k)], m.skin.joints[static_cast<size_t>(k)]);
+    std::sort(inf.begin(), inf.end(),
+              [](auto& a, auto& c) { return a.first > c.first || (a.first == c.first && a.second < c.second); });
+    if (inf.size() > 4) inf.resize(4);
+    float sum = 0;
+    for (auto& [w, j] : inf) sum += w;
+    if (inf.empty() || !(sum > 0)) {
+      inf.assign(1, {1.0f, std::max(0, fallback)});
+      sum = 1;
+    }
+    for (size_t k = 0; k < 4; ++k) {
+      js.push_back(static_cast<std::uint16_t>(k < inf.size() ? inf[k].second : 0));
+      ws.push_back(k < inf.size() ? inf[k].first / sum : 0.0f);
+    }
+  }
+  prim.attributes["JOINTS_0"] =
+      b.addAccessor(js, TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT, TINYGLTF_TYPE_VEC4, 4, TINYGLTF_TARGET_ARRAY_BUFFER, false);
+  prim.attributes["WEIGHTS_0"] =
+      b.addAccessor(ws, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC4, 4, TINYGLTF_TARGET_ARRAY_BUFFER, false);
+}
+
+// Parts with the same material share one glTF material. The material of part `mi`, or -1.
+int writeMaterial(const Scene& scene, size_t mi, std::vector<int>& materialOf, GltfBuilder& b) {
+  const MeshPart& m = scene.meshes[mi];
+  for (size_t k = 0; k < mi; ++k) {
+    const Material& o = scene.meshes[k].material;
+    if (!o.empty() && o.name == m.material.name && o.baseColor == m.material.baseColor && o.metallic == m.material.metallic &&
+        o.roughness == m.material.roughness && o.transmission == m.material.transmission && o.ior == m.material.ior &&
+        materialOf[k] >= 0)
+      return materialOf[mi] = materialOf[k];
+  }
+  if (m.material.empty()) return -1;
+  tinygltf::Material mat;
+  mat.name = m.material.name;
+  const Eigen::Vector4d& c = m.material.baseColor;
+  mat.pbrMetallicRoughness.baseColorFactor = {c[0], c[1], c[2], c[3]};
+  mat.pbrMetallicRoughness.metallicFactor = m.material.metallic;
+  mat.pbrMetallicRoughness.roughnessFactor = m.material.roughness;
+  if (c[3] < 1.0) mat.alphaMode = "BLEND";
+  const auto use = [&b](const std::string& ext) {
+    if (std::find(b.model.extensionsUsed.begin(), b.model.extensionsUsed.end(), ext) == b.model.extensionsUsed.end())
+      b.model.extensionsUsed.push_back(ext);
+  };
+  if (m.material.transmission > 0.0) {
+    tinygltf::Value::Object t;
+    t["transmissionFactor"] = tinygltf::Value(m.material.transmission);
+    mat.extensions["KHR_materials_transmission"] = tinygltf::Value(t);
+    use("KHR_materials_transmission");
+  }
+  if (m.material.ior != 1.5) {
+    tinygltf::Value::Object t;
+    t["ior"] = tinygltf::Value(m.material.ior);
+    mat.extensions["KHR_materials_ior"] = tinygltf::Value(t);
+    use("KHR_materials_ior");
+  }
+  b.model.materials.push_back(mat);
+  return materialOf[mi] = static_cast<int>(b.model.materials.size()) - 1;
+}
+
+// The morph targets' names and Mien's corrective-shape rules, in the mesh's extras.
+tinygltf::Value meshExtras(const MeshPart& m, const tinygltf::Value::Array& names) {
+  tinygltf::Value::Object extras;
+  extras["targetNames"] = tinygltf::Value(names);
+  if (!m.combinations.empty()) {
+    tinygltf::Value::Array combos;
+    for (const MorphCombination& c : m.combinations) {
+      tinygltf::Value::Object o;
+      o["target"] = tinygltf::Value(c.target);
+      tinygltf::Value::Array drivers;
+      for (const std::string& d : c.drivers) drivers.emplace_back(d);
+      o["drivers"] = tinygltf::Value(drivers);
+      combos.emplace_back(o);
+    }
+    extras["mienCombinations"] = tinygltf::Value(combos);
+  }
+  return tinygltf::Value(extras);
+}
+
+// One part as a mesh of one primitive and its node; returns the node, or -1 for a part without faces.
+int writeMesh(const Scene& scene, size_t mi, const ExportOptions& options, int skinIndex, std::vector<int>& materialOf,
+              GltfBuilder& b, Progress* progress) {
+  // A checkpoint between the steps of each mesh (each a fraction of a second on a million vertices).
+  const double at = static_cast<double>(mi) / static_cast<double>(scene.meshes.size());
+  checkpoint(progress, at, "encoding glTF");
+  const MeshPart& m = scene.meshes[mi];
+  if (m.faces.empty()) return -1;
+  const bool uvs = options.uvs && m.cornerUVs.rows() == m.faces.corners();
+  MatrixX3d cornerN;
+  if (options.normals) cornerN = m.cornerNormals;
+  const SplitMesh s = splitByCorner(m, uvs, cornerN);
+  checkpoint(progress, at, "encoding glTF");
+  const MatrixX3d smooth = options.normals && cornerN.rows() == 0 ? smoothNormals(m.positions, m.faces) : MatrixX3d();
+  checkpoint(progress, at, "encoding glTF");
+  tinygltf::Primitive prim;
+  prim.mode = TINYGLTF_MODE_TRIANGLES;
+  writeVertexAttributes(m, s, options, uvs, cornerN, smooth, b, prim);
+  checkpoint(progress, at, "encoding glTF");
+  const bool skinned = !m.skin.empty() && skinIndex >= 0;
+  if (skinned) writeSkinWeights(m, s, b, prim);
+  checkpoint(progress, at, "encoding glTF");
+  prim.indices = b.addAccessor(s.indices, TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT, TINYGLTF_TYPE_SCALAR, 1,
+                               TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER, false);
+  tinygltf::Mesh mesh;
+  mesh.name = m.name;
+  tinygltf::Value::Array names;
+  for (const auto& t : m.morphTargets) {
+    checkpoint(progress, at, "encoding glTF");
+    std::vector<float> d;
+    for (int src : s.source) appendVec3(d, t.deltas.row(src).transpose());
+    prim.targets.push_back({{"POSITION", b.addAccessor(d, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3, 3,
+                                                       TINYGLTF_TARGET_ARRAY_BUFFER, true)}});
+    names.emplace_back(t.name);
+    mesh.weights.push_back(0.0);
+  }
+  if (const int material = writeMaterial(scene, mi, materialOf, b); material >= 0) prim.material = material;
+  mesh.primitives.push_back(prim);
+  if (!names.empty()) mesh.extras = meshExtras(m, names);
+  b.model.meshes.push_back(mesh);
+  tinygltf::Node node;
+  node.name = m.name;
+  node.mesh = static_cast<int>(b.model.meshes.size()) - 1;
+  if (skinned) node.skin = skinIndex;
+  b.model.nodes.push_back(node);
+  return static_cast<int>(b.model.nodes.size()) - 1;
+}
+
+// A clip: a linear sampler per joint path and per mesh's morph weights.
+void writeAnimation(const Animation& anim, const std::vector<int>& meshNode, GltfBuilder& b) {
+  tinygltf::Animation ga;
+  ga.name = anim.name;
+  auto addSampler = [&](const std::vector<double>& times, const std::vector<float>& values, int type, int comps) {
+    std::vector<float> t(times.begin(), times.end());
+    tinygltf::AnimationSampler smp;
+    smp.input = b.addAccessor(t, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_SCALAR, 1, 0, true);
+    smp.output = b.addAccessor(values, TINYGLTF_COMPONENT_TYPE_FLOAT, type, comps, 0, false);
+    smp.interpolation = "LINEAR";
+    ga.samplers.push_back(smp);
+    return static_cast<int>(ga.samplers.size()) - 1;
+  };
+  auto addChannel = [&](int sampler, int node, const char* path) {
+    tinygltf::AnimationChannel ch;
+    ch.sampler = sampler;
+    ch.target_node = node;
+    ch.target_path = path;
+    ga.channels.push_back(ch);
+  };
+  for (const auto& c : anim.jointChannels) {
+    if (c.times.empty()) continue;
+    if (!c.translations.empty()) {
+      std::vector<float> v;
+      for (const auto& x : c.translations) appendVec3(v, x);
+      addChannel(addSampler(c.times, v, TINYGLTF_TYPE_VEC3, 3), c.joint, "translation");
+    }
+    if (!c.rotations.empty()) {
+      std::vector<float> v;
+      for (const auto& q0 : c.rotations) {
+        const Quat q = q0.normalized();
+        for (double x : {q.x(), q.y(), q.z(), q.w()}) v.push_back(static_cast<float>(x));
+      }
+      addChannel(addSampler(c.times, v, TINYGLTF_TYPE_VEC4, 4), c.joint, "rotation");
+    }
+    if (!c.scales.empty()) {
+      std::vector<float> v;
+      for (const auto& x : c.scales) appendVec3(v, x);
+      addChannel(addSampler(c.times, v, TINYGLTF_TYPE_VEC3, 3), c.joint, "scale");
+    }
+  }
+  for (const auto& c : anim.morphChannels) {
+    if (c.times.empty() || meshNode[static_cast<size_t>(c.mesh)] < 0 || c.weights.cols() == 0) continue;
+    std::vector<float> v;
+    for (Eigen::Index k = 0; k < c.weights.rows(); ++k)
+      for (Eigen::Index t = 0; t < c.weights.cols(); ++t) v.push_back(static_cast<float>(c.weights(k, t)));
+    addChannel(addSampler(c.times, v, TINYGLTF_TYPE_SCALAR, 1), meshNode[static_cast<size_t>(c.mesh)], "weights");
+  }
+  if (!ga.channels.empty()) b.model.animations.push_back(ga);
+}
+
+}  // namespace
+
+std::string writeGltf(const Scene& scene, bool binary, const ExportOptions& options, Progress* progress, ExportResult& result) {
+  (void)result;
+  GltfBuilder b;
+  // Reserve the binary buffer once (upper bound: every corner its own glTF vertex), so the large
+  // arrays are not copied again and again as the buffer grows.
+  size_t estimate = 0;
+  for (const auto& m : scene.meshes)
+    estimate += static_cast<size_t>(m.faces.corners()) * (4 * (3 + 3 + 2 + 1 + 4 + 3 * m.morphTargets.size()) + 8 + 4);
+  b.model.buffers[0].data.reserve(estimate + (std::size_t{1} << 16));
+  tinygltf::Scene gscene;
+  gscene.name = "Scene";
+  const int skinIndex = writeSkeleton(scene, b, gscene);
   std::vector<int> meshNode(scene.meshes.size(), -1);
   std::vector<int> materialOf(scene.meshes.size(), -1);
   for (size_t mi = 0; mi < scene.meshes.size(); ++mi) {
-    // A checkpoint between the steps of each mesh (each a fraction of a second on a million vertices).
-    const double at = static_cast<double>(mi) / static_cast<double>(scene.meshes.size());
-    checkpoint(progress, at, "encoding glTF");
-    const MeshPart& m = scene.meshes[mi];
-    if (m.faces.empty()) continue;
-    const bool uvs = options.uvs && m.cornerUVs.rows() == m.faces.corners();
-    MatrixX3d cornerN;
-    if (options.normals) cornerN = m.cornerNormals;
-    const SplitMesh s = splitByCorner(m, uvs, cornerN);
-    checkpoint(progress, at, "encoding glTF");
-    const MatrixX3d smooth = options.normals && cornerN.rows() == 0 ? smoothNormals(m.positions, m.faces) : MatrixX3d();
-    checkpoint(progress, at, "encoding glTF");
-
-    tinygltf::Primitive prim;
-    prim.mode = TINYGLTF_MODE_TRIANGLES;
-    std::vector<float> pos, nrm, uv, ids;
-    for (size_t i = 0; i < s.source.size(); ++i) {
-      appendVec3(pos, m.positions.row(s.source[i]).transpose());
-      if (options.normals) {
-        const Vec3 n =
-            cornerN.rows() > 0 ? Vec3(cornerN.row(s.corner[i]).transpose()) : Vec3(smooth.row(s.source[i]).transpose());
-        appendVec3(nrm, n.norm() > 0 ? Vec3(n.normalized()) : Vec3(0, 1, 0));
-      }
-      if (uvs) {
-        uv.push_back(static_cast<float>(m.cornerUVs(s.corner[i], 0)));
-        uv.push_back(static_cast<float>(1.0 - m.cornerUVs(s.corner[i], 1)));  // glTF's v runs downwards
-      }
-      ids.push_back(static_cast<float>(s.source[i]));
-    }
-    prim.attributes["POSITION"] =
-        b.addAccessor(pos, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3, 3, TINYGLTF_TARGET_ARRAY_BUFFER, true);
-    if (options.normals)
-      prim.attributes["NORMAL"] =
-          b.addAccessor(nrm, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3, 3, TINYGLTF_TARGET_ARRAY_BUFFER, false);
-    if (uvs)
-      prim.attributes["TEXCOORD_0"] =
-          b.addAccessor(uv, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC2, 2, TINYGLTF_TARGET_ARRAY_BUFFER, false);
-    if (options.sourceVertexIds)
-      prim.attributes[kVertexIdAttribute] =
-          b.addAccessor(ids, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_SCALAR, 1, TINYGLTF_TARGET_ARRAY_BUFFER, false);
-    checkpoint(progress, at, "encoding glTF");
-    if (!m.skin.empty() && skinIndex >= 0) {
-      std::vector<std::uint16_t> js;
-      std::vector<float> ws;
-      const int fallback = b.model.skins[0].skeleton;  // unweighted vertices follow the root joint
-      std::vector<std::pair<float, int>> inf;
-      for (int src : s.source) {
-        inf.clear();
-        for (int k = m.skin.offsets[static_cast<size_t>(src)]; k < m.skin.offsets[static_cast<size_t>(src) + 1]; ++k)
-          if (m.skin.weights[static_cast<size_t>(k)] > 0)
-            inf.emplace_back(m.skin.weights[static_cast<size_t>(k)], m.skin.joints[static_cast<size_t>(k)]);
-        std::sort(inf.begin(), inf.end(),
-                  [](auto& a, auto& c) { return a.first > c.first || (a.first == c.first && a.second < c.second); });
-        if (inf.size() > 4) inf.resize(4);
-        float sum = 0;
-        for (auto& [w, j] : inf) sum += w;
-        if (inf.empty() || !(sum > 0)) {
-          inf.assign(1, {1.0f, std::max(0, fallback)});
-          sum = 1;
-        }
-        for (size_t k = 0; k < 4; ++k) {
-          js.push_back(static_cast<std::uint16_t>(k < inf.size() ? inf[k].second : 0));
-          ws.push_back(k < inf.size() ? inf[k].first / sum : 0.0f);
-        }
-      }
-      prim.attributes["JOINTS_0"] =
-          b.addAccessor(js, TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT, TINYGLTF_TYPE_VEC4, 4, TINYGLTF_TARGET_ARRAY_BUFFER, false);
-      prim.attributes["WEIGHTS_0"] =
-          b.addAccessor(ws, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC4, 4, TINYGLTF_TARGET_ARRAY_BUFFER, false);
-    }
-    checkpoint(progress, at, "encoding glTF");
-    prim.indices = b.addAccessor(s.indices, TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT, TINYGLTF_TYPE_SCALAR, 1,
-                                 TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER, false);
-
-    tinygltf::Mesh mesh;
-    mesh.name = m.name;
-    tinygltf::Value::Array names;
-    for (const auto& t : m.morphTargets) {
-      checkpoint(progress, at, "encoding glTF");
-      std::vector<float> d;
-      for (int src : s.source) appendVec3(d, t.deltas.row(src).transpose());
-      prim.targets.push_back({{"POSITION", b.addAccessor(d, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3, 3,
-                                                         TINYGLTF_TARGET_ARRAY_BUFFER, true)}});
-      names.emplace_back(t.name);
-      mesh.weights.push_back(0.0);
-    }
-    // Parts with the same material share one glTF material.
-    int shared = -1;
-    for (size_t k = 0; k < mi && shared < 0; ++k) {
-      const Material& o = scene.meshes[k].material;
-      if (!o.empty() && o.name == m.material.name && o.baseColor == m.material.baseColor && o.metallic == m.material.metallic &&
-          o.roughness == m.material.roughness && o.transmission == m.material.transmission && o.ior == m.material.ior)
-        shared = materialOf[k];
-    }
-    if (shared >= 0) {
-      prim.material = shared;
-      materialOf[mi] = shared;
-    } else if (!m.material.empty()) {
-      tinygltf::Material mat;
-      mat.name = m.material.name;
-      const Eigen::Vector4d& c = m.material.baseColor;
-      mat.pbrMetallicRoughness.baseColorFactor = {c[0], c[1], c[2], c[3]};
-      mat.pbrMetallicRoughness.metallicFactor = m.material.metallic;
-      mat.pbrMetallicRoughness.roughnessFactor = m.material.roughness;
-      if (c[3] < 1.0) mat.alphaMode = "BLEND";
-      const auto use = [&b](const std::string& ext) {
-        if (std::find(b.model.extensionsUsed.begin(), b.model.extensionsUsed.end(), ext) == b.model.extensionsUsed.end())
-          b.model.extensionsUsed.push_back(ext);
-      };
-      if (m.material.transmission > 0.0) {
-        tinygltf::Value::Object t;
-        t["transmissionFactor"] = tinygltf::Value(m.material.transmission);
-        mat.extensions["KHR_materials_transmission"] = tinygltf::Value(t);
-        use("KHR_materials_transmission");
-      }
-      if (m.material.ior != 1.5) {
-        tinygltf::Value::Object t;
-        t["ior"] = tinygltf::Value(m.material.ior);
-        mat.extensions["KHR_materials_ior"] = tinygltf::Value(t);
-        use("KHR_materials_ior");
-      }
-      b.model.materials.push_back(mat);
-      prim.material = static_cast<int>(b.model.materials.size()) - 1;
-      materialOf[mi] = prim.material;
-    }
-    mesh.primitives.push_back(prim);
-    if (!names.empty()) {
-      tinygltf::Value::Object extras;
-      extras["targetNames"] = tinygltf::Value(names);
-      if (!m.combinations.empty()) {
-        tinygltf::Value::Array combos;
-        for (const MorphCombination& c : m.combinations) {
-          tinygltf::Value::Object o;
-          o["target"] = tinygltf::Value(c.target);
-          tinygltf::Value::Array drivers;
-          for (const std::string& d : c.drivers) drivers.emplace_back(d);
-          o["drivers"] = tinygltf::Value(drivers);
-          combos.emplace_back(o);
-        }
-        extras["mienCombinations"] = tinygltf::Value(combos);
-      }
-      mesh.extras = tinygltf::Value(extras);
-    }
-    b.model.meshes.push_back(mesh);
-
-    tinygltf::Node node;
-    node.name = m.name;
-    node.mesh = static_cast<int>(b.model.meshes.size()) - 1;
-    if (!m.skin.empty() && skinIndex >= 0) node.skin = skinIndex;
-    b.model.nodes.push_back(node);
-    meshNode[mi] = static_cast<int>(b.model.nodes.size()) - 1;
-    gscene.nodes.push_back(meshNode[mi]);
+    meshNode[mi] = writeMesh(scene, mi, options, skinIndex, materialOf, b, progress);
+    if (meshNode[mi] >= 0) gscene.nodes.push_back(meshNode[mi]);
   }
-
-  for (const auto& anim : scene.animations) {
-    tinygltf::Animation ga;
-    ga.name = anim.name;
-    auto addSampler = [&](const std::vector<double>& times, const std::vector<float>& values, int type, int comps) {
-      std::vector<float> t(times.begin(), times.end());
-      tinygltf::AnimationSampler smp;
-      smp.input = b.addAccessor(t, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_SCALAR, 1, 0, true);
-      smp.output = b.addAccessor(values, TINYGLTF_COMPONENT_TYPE_FLOAT, type, comps, 0, false);
-      smp.interpolation = "LINEAR";
-      ga.samplers.push_back(smp);
-      return static_cast<int>(ga.samplers.size()) - 1;
-    };
-    auto addChannel = [&](int sampler, int node, const char* path) {
-      tinygltf::AnimationChannel ch;
-      ch.sampler = sampler;
-      ch.target_node = node;
-      ch.target_path = path;
-      ga.channels.push_back(ch);
-    };
-    for (const auto& c : anim.jointChannels) {
-      if (c.times.empty()) continue;
-      if (!c.translations.empty()) {
-        std::vector<float> v;
-        for (const auto& x : c.translations) appendVec3(v, x);
-        addChannel(addSampler(c.times, v, TINYGLTF_TYPE_VEC3, 3), c.joint, "translation");
-      }
-      if (!c.rotations.empty()) {
-        std::vector<float> v;
-        for (const auto& q0 : c.rotations) {
-          const Quat q = q0.normalized();
-          for (double x : {q.x(), q.y(), q.z(), q.w()}) v.push_back(static_cast<float>(x));
-        }
-        addChannel(addSampler(c.times, v, TINYGLTF_TYPE_VEC4, 4), c.joint, "rotation");
-      }
-      if (!c.scales.empty()) {
-        std::vector<float> v;
-        for (const auto& x : c.scales) appendVec3(v, x);
-        addChannel(addSampler(c.times, v, TINYGLTF_TYPE_VEC3, 3), c.joint, "scale");
-      }
-    }
-    for (const auto& c : anim.morphChannels) {
-      if (c.times.empty() || meshNode[static_cast<size_t>(c.mesh)] < 0 || c.weights.cols() == 0) continue;
-      std::vector<float> v;
-      for (Eigen::Index k = 0; k < c.weights.rows(); ++k)
-        for (Eigen::Index t = 0; t < c.weights.cols(); ++t) v.push_back(static_cast<float>(c.weights(k, t)));
-      addChannel(addSampler(c.times, v, TINYGLTF_TYPE_SCALAR, 1), meshNode[static_cast<size_t>(c.mesh)], "weights");
-    }
-    if (!ga.channels.empty()) b.model.animations.push_back(ga);
-  }
-
+  for (const auto& anim : scene.animations) writeAnimation(anim, meshNode, b);
   b.model.scenes.push_back(gscene);
   b.model.defaultScene = 0;
   if (b.model.buffers[0].data.empty()) b.model.buffers.clear();
@@ -711,6 +727,493 @@ std::string gltfWithBuffersBeside(const std::string& path, const std::string& te
   return glb;
 }
 
+// Reads a parsed glTF model into a scene, step by step (the comment heading each function); each
+// step fills the members the later ones use.
+class GltfSceneReader {
+ public:
+  GltfSceneReader(const tinygltf::Model& model, const std::string& path, const ImportOptions& options, Progress* progress)
+      : m_model(model),
+        m_path(path),
+        m_options(options),
+        m_progress(progress),
+        m_reader(model, path),
+        m_nodes(model.nodes.size()) {
+    for (const auto& node : model.nodes) m_meshNodes += node.mesh >= 0 ? 1 : 0;
+  }
+
+  ImportResult read() {
+    hierarchy();
+    skeleton();
+    binds();
+    checkSizes();
+    m_partsOfNode.assign(m_nodes, {});
+    for (int n : m_order) readMeshNode(n);
+    for (const auto& ga : m_model.animations) readAnimation(ga);
+    return std::move(m_result);
+  }
+
+ private:
+  // Per glTF vertex of a mesh node's primitives, concatenated.
+  struct Attributes {
+    std::vector<double> P, N, UV, W, J, ID;
+    std::vector<std::vector<double>> T;
+    std::vector<int> corners;
+    bool hasN = true, hasUV = true, hasSkin = false, hasId = true;
+    size_t base = 0;
+    size_t targetCount = 0;
+  };
+  // The source vertices Mien recorded (or one per glTF vertex), and each one's first glTF vertex.
+  struct Welding {
+    std::vector<int> toSource, rep;
+    int sourceCount = 0;
+  };
+  struct PathKeys {
+    std::vector<double> times;
+    std::vector<double> values;
+  };
+
+  // Checkpoints between the steps of each mesh (a fraction of a second apart on a million vertices).
+  void step(double within, const char* stage) const {
+    checkpoint(
+        m_progress,
+        0.3 + 0.65 * (static_cast<double>(m_meshNodesDone) + within) / static_cast<double>(std::max<size_t>(m_meshNodes, 1)),
+        stage);
+  }
+
+  // Node hierarchy, global transforms, parent-before-child order from the scene roots.
+  void hierarchy() {
+    m_parent.assign(m_nodes, -1);
+    for (size_t i = 0; i < m_nodes; ++i)
+      for (int c : m_model.nodes[i].children) {
+        if (c < 0 || static_cast<size_t>(c) >= m_nodes || m_parent[static_cast<size_t>(c)] >= 0 || c == static_cast<int>(i))
+          throw IoError(m_path, "node hierarchy is broken (a child is missing, shared or cyclic)");
+        m_parent[static_cast<size_t>(c)] = static_cast<int>(i);
+      }
+    m_global.assign(m_nodes, Affine3::Identity());
+    std::vector<int> stack;
+    for (size_t i = m_nodes; i-- > 0;)
+      if (m_parent[i] < 0) stack.push_back(static_cast<int>(i));
+    while (!stack.empty()) {
+      const int n = stack.back();
+      stack.pop_back();
+      m_order.push_back(n);
+      const auto& node = m_model.nodes[static_cast<size_t>(n)];
+      const int p = m_parent[static_cast<size_t>(n)];
+      m_global[static_cast<size_t>(n)] = (p >= 0 ? m_global[static_cast<size_t>(p)] : Affine3::Identity()) * nodeLocal(node);
+      for (auto it = node.children.rbegin(); it != node.children.rend(); ++it) stack.push_back(*it);
+    }
+    if (m_order.size() != m_nodes) throw IoError(m_path, "node hierarchy has a cycle");
+  }
+
+  // Skeleton: every node used as a joint by any skin.
+  void skeleton() {
+    m_jointOf.assign(m_nodes, -1);
+    std::set<int> jointNodes;
+    for (const auto& skin : m_model.skins)
+      for (int j : skin.joints) {
+        if (j < 0 || static_cast<size_t>(j) >= m_nodes) throw IoError(m_path, "skin refers to a missing joint node");
+        jointNodes.insert(j);
+      }
+    auto& joints = m_result.scene.skeleton.joints;
+    for (int n : m_order) {
+      if (!jointNodes.count(n)) continue;
+      const auto& node = m_model.nodes[static_cast<size_t>(n)];
+      Joint j;
+      j.name = node.name.empty() ? "joint" + std::to_string(n) : node.name;
+      int p = m_parent[static_cast<size_t>(n)];
+      while (p >= 0 && m_jointOf[static_cast<size_t>(p)] < 0) p = m_parent[static_cast<size_t>(p)];
+      j.parent = p >= 0 ? m_jointOf[static_cast<size_t>(p)] : -1;
+      m_jointOf[static_cast<size_t>(n)] = static_cast<int>(joints.size());
+      joints.push_back(j);
+    }
+  }
+
+  // The bind is the skins' inverse bind matrices (identity where a skin gives none, as the format
+  // says); the nodes' transforms are the pose. The first skin that names a joint sets its bind.
+  void binds() {
+    const size_t nj = m_result.scene.skeleton.joints.size();
+    std::vector<Affine3> pose(nj);
+    std::vector<std::optional<Affine3>> bind(nj);
+    for (size_t n = 0; n < m_nodes; ++n)
+      if (m_jointOf[n] >= 0) pose[static_cast<size_t>(m_jointOf[n])] = m_global[n];
+    bool disagree = false;
+    for (const auto& skin : m_model.skins) {
+      std::vector<double> ibm;
+      if (skin.inverseBindMatrices >= 0) {
+        ibm = m_reader.read(skin.inverseBindMatrices, 16, kFloatOnly);
+        if (ibm.size() < 16 * skin.joints.size()) throw IoError(m_path, "a skin has fewer inverse bind matrices than joints");
+      }
+      for (size_t k = 0; k < skin.joints.size(); ++k) {
+        Affine3 inverse = Affine3::Identity();
+        if (!ibm.empty())
+          for (int c = 0; c < 4; ++c)
+            for (int r = 0; r < 4; ++r) inverse.matrix()(r, c) = ibm[16 * k + static_cast<size_t>(c * 4 + r)];
+        const Affine3 b(inverse.matrix().inverse());
+        auto& slot = bind[static_cast<size_t>(m_jointOf[static_cast<size_t>(skin.joints[k])])];
+        if (!slot)
+          slot = b;
+        else
+          disagree |= !slot->matrix().isApprox(b.matrix(), 1e-6);
+      }
+    }
+    if (disagree) m_result.warnings.push_back("skins disagree on a joint's bind; the first skin's is kept");
+    detail::restFromBind(m_path, m_result, pose, bind);
+  }
+
+  // What the meshes will take, before any is read: each node instancing a mesh reads it again, and
+  // shapes that share one accessor are small in the file and large read.
+  void checkSizes() const {
+    long long vertices = 0, offsets = 0;
+    for (int n : m_order) {
+      const auto& node = m_model.nodes[static_cast<size_t>(n)];
+      if (node.mesh < 0 || static_cast<size_t>(node.mesh) >= m_model.meshes.size()) continue;
+      for (const auto& prim : m_model.meshes[static_cast<size_t>(node.mesh)].primitives) {
+        const auto it = prim.attributes.find("POSITION");
+        if (it == prim.attributes.end() || it->second < 0 || static_cast<size_t>(it->second) >= m_model.accessors.size())
+          continue;
+        const auto count = static_cast<long long>(m_model.accessors[static_cast<size_t>(it->second)].count);
+        vertices += count;
+        offsets += count * static_cast<long long>(prim.targets.size());
+        if (vertices > m_options.maxVertices)
+          throw IoError(m_path, "its mesh nodes hold more than the limit of " + std::to_string(m_options.maxVertices) +
+                                    " vertices in all (a mesh counts once for each node that uses it)");
+        if (offsets > m_options.maxShapeOffsets)
+          throw IoError(m_path, "its blend shapes hold more than the limit of " + std::to_string(m_options.maxShapeOffsets) +
+                                    " vertex offsets in all (vertices times shapes)");
+      }
+    }
+  }
+
+  // The first primitive's material stands for the part's.
+  void readMaterial(int index, Material& out) const {
+    const tinygltf::Material& mat = m_model.materials[static_cast<size_t>(index)];
+    out.name = mat.name.empty() ? "material" + std::to_string(index) : mat.name;
+    const auto& c = mat.pbrMetallicRoughness.baseColorFactor;
+    if (c.size() == 4) out.baseColor = Eigen::Vector4d(c[0], c[1], c[2], c[3]);
+    out.metallic = mat.pbrMetallicRoughness.metallicFactor;
+    out.roughness = mat.pbrMetallicRoughness.roughnessFactor;
+    if (const auto t = mat.extensions.find("KHR_materials_transmission");
+        t != mat.extensions.end() && t->second.Has("transmissionFactor"))
+      out.transmission = t->second.Get("transmissionFactor").GetNumberAsDouble();
+    if (const auto t = mat.extensions.find("KHR_materials_ior"); t != mat.extensions.end() && t->second.Has("ior"))
+      out.ior = t->second.Get("ior").GetNumberAsDouble();
+  }
+
+  // One triangle primitive's attributes, morph targets and corners, appended.
+  void readPrimitive(const tinygltf::Primitive& prim, const std::string& name, bool first, Attributes& a) const {
+    const auto pit = prim.attributes.find("POSITION");
+    if (pit == prim.attributes.end()) throw IoError(m_path, "mesh '" + name + "' has a primitive without positions");
+    const auto p = m_reader.read(pit->second, 3, m_reader.geometry());
+    const size_t nv = p.size() / 3;
+    a.P.insert(a.P.end(), p.begin(), p.end());
+    auto attr = [&](const char* attribute, int comps, const Layout& layout, std::vector<double>& dst, bool& has) {
+      const auto it = prim.attributes.find(attribute);
+      if (it == prim.attributes.end() || !has) {
+        has = false;
+        return;
+      }
+      const auto v = m_reader.read(it->second, comps, layout);
+      if (v.size() != nv * static_cast<size_t>(comps))
+        throw IoError(m_path, std::string("attribute ") + attribute + " has the wrong count");
+      dst.insert(dst.end(), v.begin(), v.end());
+    };
+    attr("NORMAL", 3, m_reader.geometry(), a.N, a.hasN);
+    attr("TEXCOORD_0", 2, m_reader.texcoords(), a.UV, a.hasUV);
+    attr("JOINTS_0", 4, kJoints, a.J, a.hasSkin);
+    attr("WEIGHTS_0", 4, kUnitFloats, a.W, a.hasSkin);
+    attr(kVertexIdAttribute, 1, kAny, a.ID, a.hasId);
+    if (first) {
+      a.targetCount = prim.targets.size();
+      a.T.resize(a.targetCount);
+    } else if (prim.targets.size() != a.targetCount) {
+      throw IoError(m_path, "mesh '" + name + "' has primitives with different morph target counts");
+    }
+    for (size_t t = 0; t < a.targetCount; ++t) {
+      step(0.1, "reading morph targets");
+      const auto it = prim.targets[t].find("POSITION");
+      std::vector<double> d =
+          it != prim.targets[t].end() ? m_reader.read(it->second, 3, m_reader.geometry()) : std::vector<double>(nv * 3, 0.0);
+      if (d.size() != nv * 3) throw IoError(m_path, "morph target has the wrong vertex count");
+      a.T[t].insert(a.T[t].end(), d.begin(), d.end());
+    }
+    if (prim.indices >= 0) {
+      const auto idx = m_reader.read(prim.indices, 1, kIndices);
+      if (idx.size() % 3 != 0) throw IoError(m_path, "triangle index count is not a multiple of 3");
+      for (double i : idx) {
+        if (!(i >= 0 && i < static_cast<double>(nv))) throw IoError(m_path, "triangle index out of range");
+        a.corners.push_back(static_cast<int>(a.base + static_cast<size_t>(i)));
+      }
+    } else {
+      if (nv % 3 != 0) throw IoError(m_path, "unindexed triangle list with a vertex count not a multiple of 3");
+      for (size_t i = 0; i < nv; ++i) a.corners.push_back(static_cast<int>(a.base + i));
+    }
+    a.base += nv;
+  }
+
+  // Weld the split vertices back onto the source vertices Mien recorded, when present and sane.
+  Welding weld(Attributes& a, const std::string& name) {
+    Welding w;
+    w.toSource.resize(a.base);
+    w.sourceCount = static_cast<int>(a.base);
+    if (a.hasId) {
+      double maxId = -1;
+      bool sane = true;
+      for (double id : a.ID) {
+        sane &= id >= 0 && id == std::floor(id) && id < static_cast<double>(a.base);
+        maxId = std::max(maxId, id);
+      }
+      if (sane) {
+        w.sourceCount = static_cast<int>(maxId) + 1;
+        std::vector<char> seen(static_cast<size_t>(w.sourceCount), 0);
+        for (size_t i = 0; i < a.base; ++i) {
+          w.toSource[i] = static_cast<int>(a.ID[i]);
+          seen[static_cast<size_t>(w.toSource[i])] = 1;
+        }
+        if (std::find(seen.begin(), seen.end(), 0) != seen.end()) sane = false;
+      }
+      if (!sane) {
+        m_result.warnings.push_back("mesh '" + name + "': ignored a malformed " + kVertexIdAttribute + " attribute");
+        w.sourceCount = static_cast<int>(a.base);
+      }
+      a.hasId = sane;
+    }
+    if (!a.hasId) std::iota(w.toSource.begin(), w.toSource.end(), 0);
+    w.rep.assign(static_cast<size_t>(w.sourceCount), -1);  // first glTF vertex of each source vertex
+    for (size_t i = 0; i < a.base; ++i)
+      if (w.rep[static_cast<size_t>(w.toSource[i])] < 0) w.rep[static_cast<size_t>(w.toSource[i])] = static_cast<int>(i);
+    return w;
+  }
+
+  // Positions, faces, corner UVs and normals and morph targets of the welded vertices.
+  void assemble(const Attributes& a, const Welding& w, const Affine3& xf, MeshPart& part,
+                const std::vector<std::string>& targetNames) const {
+    const Mat3 nxf = xf.linear().inverse().transpose();
+    part.positions.resize(w.sourceCount, 3);
+    for (int v = 0; v < w.sourceCount; ++v) {
+      const auto r = static_cast<size_t>(w.rep[static_cast<size_t>(v)]);
+      part.positions.row(v) = (xf * Vec3(a.P[3 * r], a.P[3 * r + 1], a.P[3 * r + 2])).transpose();
+    }
+    const auto& corners = a.corners;
+    part.faces.reserve(static_cast<int>(corners.size() / 3), static_cast<int>(corners.size()));
+    for (size_t k = 0; k < corners.size(); k += 3)
+      part.faces.add({w.toSource[static_cast<size_t>(corners[k])], w.toSource[static_cast<size_t>(corners[k + 1])],
+                      w.toSource[static_cast<size_t>(corners[k + 2])]});
+    const auto nc = static_cast<Eigen::Index>(corners.size());
+    if (a.hasUV) {
+      part.cornerUVs.resize(nc, 2);
+      for (Eigen::Index k = 0; k < nc; ++k) {
+        const auto g = static_cast<size_t>(corners[static_cast<size_t>(k)]);
+        part.cornerUVs.row(k) << a.UV[2 * g], 1.0 - a.UV[2 * g + 1];
+      }
+    }
+    if (a.hasN) {
+      part.cornerNormals.resize(nc, 3);
+      for (Eigen::Index k = 0; k < nc; ++k) {
+        const auto g = static_cast<size_t>(corners[static_cast<size_t>(k)]);
+        Vec3 nn = nxf * Vec3(a.N[3 * g], a.N[3 * g + 1], a.N[3 * g + 2]);
+        part.cornerNormals.row(k) = (nn.norm() > 0 ? Vec3(nn.normalized()) : Vec3(0, 1, 0)).transpose();
+      }
+    }
+    for (size_t t = 0; t < a.targetCount; ++t) {
+      step(0.7, "reading morph targets");
+      MorphTarget mt;
+      mt.name = t < targetNames.size() ? targetNames[t] : "target" + std::to_string(t);
+      mt.deltas.resize(w.sourceCount, 3);
+      for (int v = 0; v < w.sourceCount; ++v) {
+        const auto r = static_cast<size_t>(w.rep[static_cast<size_t>(v)]);
+        mt.deltas.row(v) = (xf.linear() * Vec3(a.T[t][3 * r], a.T[t][3 * r + 1], a.T[t][3 * r + 2])).transpose();
+      }
+      part.morphTargets.push_back(std::move(mt));
+    }
+  }
+
+  // Corrective shapes written by Mien; a rule that names shapes the mesh lacks is dropped with a warning.
+  void readCombinations(const tinygltf::Mesh& gmesh, MeshPart& part) {
+    if (!gmesh.extras.Has("mienCombinations") || !gmesh.extras.Get("mienCombinations").IsArray()) return;
+    const auto& combos = gmesh.extras.Get("mienCombinations");
+    for (size_t i = 0; i < combos.ArrayLen(); ++i) {
+      const auto& o = combos.Get(static_cast<int>(i));
+      MorphCombination c;
+      if (o.Has("target") && o.Get("target").IsString()) c.target = o.Get("target").Get<std::string>();
+      if (o.Has("drivers") && o.Get("drivers").IsArray())
+        for (size_t k = 0; k < o.Get("drivers").ArrayLen(); ++k)
+          if (o.Get("drivers").Get(static_cast<int>(k)).IsString())
+            c.drivers.push_back(o.Get("drivers").Get(static_cast<int>(k)).Get<std::string>());
+      auto named = [&](const std::string& n) {
+        return std::any_of(part.morphTargets.begin(), part.morphTargets.end(), [&](const MorphTarget& t) { return t.name == n; });
+      };
+      const bool ok =
+          named(c.target) && c.drivers.size() >= 2 &&
+          std::all_of(c.drivers.begin(), c.drivers.end(), [&](const std::string& d) { return d != c.target && named(d); });
+      if (ok)
+        part.combinations.push_back(std::move(c));
+      else
+        m_result.warnings.push_back("mesh '" + part.name + "': a corrective-shape rule names missing shapes; it was dropped");
+    }
+  }
+
+  void readSkin(const Attributes& a, const Welding& w, const tinygltf::Skin& skin, MeshPart& part) const {
+    step(0.9, "reading skin weights");
+    part.skin.offsets.push_back(0);
+    for (int v = 0; v < w.sourceCount; ++v) {
+      const auto r = static_cast<size_t>(w.rep[static_cast<size_t>(v)]);
+      for (size_t k = 0; k < 4; ++k) {
+        const double weight = a.W[4 * r + k];
+        if (!(weight > 0)) continue;
+        const auto ji = static_cast<size_t>(a.J[4 * r + k]);
+        if (ji >= skin.joints.size()) throw IoError(m_path, "skin weight refers to a missing joint");
+        part.skin.joints.push_back(m_jointOf[static_cast<size_t>(skin.joints[ji])]);
+        part.skin.weights.push_back(static_cast<float>(weight));
+      }
+      part.skin.offsets.push_back(static_cast<int>(part.skin.joints.size()));
+    }
+  }
+
+  // Meshes: one MeshPart per mesh node; primitives are concatenated.
+  void readMeshNode(int n) {
+    const auto& node = m_model.nodes[static_cast<size_t>(n)];
+    if (node.mesh < 0) return;
+    if (static_cast<size_t>(node.mesh) >= m_model.meshes.size()) throw IoError(m_path, "node refers to a missing mesh");
+    const auto& gmesh = m_model.meshes[static_cast<size_t>(node.mesh)];
+    const tinygltf::Skin* skin = node.skin >= 0 && static_cast<size_t>(node.skin) < m_model.skins.size()
+                                     ? &m_model.skins[static_cast<size_t>(node.skin)]
+                                     : nullptr;
+    const Affine3 xf = skin ? Affine3::Identity() : m_global[static_cast<size_t>(n)];
+    MeshPart part;
+    part.name = !gmesh.name.empty() ? gmesh.name : (!node.name.empty() ? node.name : "mesh" + std::to_string(node.mesh));
+    std::vector<std::string> targetNames;
+    if (gmesh.extras.Has("targetNames") && gmesh.extras.Get("targetNames").IsArray())
+      for (size_t i = 0; i < gmesh.extras.Get("targetNames").ArrayLen(); ++i) {
+        const auto& v = gmesh.extras.Get("targetNames").Get(static_cast<int>(i));
+        targetNames.push_back(v.IsString() ? v.Get<std::string>() : "target" + std::to_string(i));
+      }
+    Attributes a;
+    a.hasSkin = skin != nullptr;
+    bool firstPrim = true;
+    for (const auto& prim : gmesh.primitives) {
+      step(0.0, "reading meshes");
+      if (prim.material >= 0 && static_cast<size_t>(prim.material) < m_model.materials.size() && part.material.empty())
+        readMaterial(prim.material, part.material);
+      if (prim.mode != TINYGLTF_MODE_TRIANGLES && prim.mode != -1) {
+        m_result.warnings.push_back("mesh '" + part.name + "': a primitive that is not triangles was skipped");
+        continue;
+      }
+      readPrimitive(prim, part.name, firstPrim, a);
+      firstPrim = false;
+    }
+    if (a.base == 0) return;
+    step(0.4, "welding");
+    const Welding w = weld(a, part.name);
+    assemble(a, w, xf, part, targetNames);
+    readCombinations(gmesh, part);
+    if (a.hasSkin && !a.J.empty()) readSkin(a, w, *skin, part);
+    m_partsOfNode[static_cast<size_t>(n)].push_back(static_cast<int>(m_result.scene.meshes.size()));
+    m_result.scene.meshes.push_back(std::move(part));
+    ++m_meshNodesDone;
+  }
+
+  // One sampler's keys: increasing times, and the values (cubic splines without their tangents).
+  PathKeys readKeys(const tinygltf::Animation& ga, const tinygltf::AnimationChannel& ch, const std::string& name,
+                    int comps) const {
+    const auto& smp = ga.samplers[static_cast<size_t>(ch.sampler)];
+    PathKeys k;
+    k.times = m_reader.read(smp.input, 1, kFloatOnly);
+    for (size_t i = 0; i < k.times.size(); ++i)
+      if (!std::isfinite(k.times[i]) || (i > 0 && !(k.times[i] > k.times[i - 1])))
+        throw IoError(m_path, "animation '" + name + "' has key times that are not increasing");
+    k.values = m_reader.read(smp.output, comps,
+                             ch.target_path == "rotation" || ch.target_path == "weights" ? kSignedUnitFloats : kFloatOnly);
+    const size_t perKey = k.times.empty() ? 0 : k.values.size() / k.times.size();
+    if (k.times.empty() || k.values.size() % k.times.size() != 0)
+      throw IoError(m_path, "animation sampler has mismatched input and output counts");
+    if (smp.interpolation == "CUBICSPLINE") {  // keep the values, drop the tangents
+      std::vector<double> v;
+      const size_t third = perKey / 3;
+      for (size_t i = 0; i < k.times.size(); ++i)
+        v.insert(v.end(), k.values.begin() + static_cast<long>(i * perKey + third),
+                 k.values.begin() + static_cast<long>(i * perKey + 2 * third));
+      k.values = std::move(v);
+    }
+    return k;
+  }
+
+  // Morph-weight keys for every part of the channel's node.
+  void readMorphChannel(int node, const PathKeys& k, Animation& anim) const {
+    for (int partIndex : m_partsOfNode[static_cast<size_t>(node)]) {
+      const auto targets = static_cast<Eigen::Index>(m_result.scene.meshes[static_cast<size_t>(partIndex)].morphTargets.size());
+      if (targets == 0 || static_cast<Eigen::Index>(k.values.size()) != targets * static_cast<Eigen::Index>(k.times.size()))
+        throw IoError(m_path, "animation '" + anim.name + "' has morph weights that do not match the mesh's targets");
+      MorphChannel mc;
+      mc.mesh = partIndex;
+      mc.times = k.times;
+      mc.weights = Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(
+          k.values.data(), static_cast<Eigen::Index>(k.times.size()), targets);
+      anim.morphChannels.push_back(std::move(mc));
+    }
+  }
+
+  // A joint's paths merged into one channel, resampled onto the union of their key times.
+  static JointChannel mergePaths(int joint, std::map<std::string, PathKeys>& paths) {
+    JointChannel jc;
+    jc.joint = joint;
+    std::set<double> all;
+    for (auto& [name, k] : paths) all.insert(k.times.begin(), k.times.end());
+    jc.times.assign(all.begin(), all.end());
+    for (auto& [name, k] : paths) {
+      if (name == "rotation") {
+        std::vector<Quat> q;
+        for (size_t i = 0; i < k.times.size(); ++i)
+          q.emplace_back(k.values[4 * i + 3], k.values[4 * i], k.values[4 * i + 1], k.values[4 * i + 2]);
+        jc.rotations = resample(k.times, q, jc.times, [](const Quat& a, const Quat& c, double f) { return a.slerp(f, c); });
+      } else {
+        std::vector<Vec3> v;
+        for (size_t i = 0; i < k.times.size(); ++i) v.emplace_back(k.values[3 * i], k.values[3 * i + 1], k.values[3 * i + 2]);
+        auto r = resample(k.times, v, jc.times, [](const Vec3& a, const Vec3& c, double f) -> Vec3 { return a + f * (c - a); });
+        (name == "translation" ? jc.translations : jc.scales) = std::move(r);
+      }
+    }
+    return jc;
+  }
+
+  // Animations: joint TRS channels merged per joint (resampled onto the union of key times where the
+  // paths were keyed apart), morph-weight channels per mesh.
+  void readAnimation(const tinygltf::Animation& ga) {
+    Animation anim;
+    anim.name = ga.name.empty() ? "animation" + std::to_string(m_result.scene.animations.size()) : ga.name;
+    std::map<int, std::map<std::string, PathKeys>> jointPaths;
+    for (const auto& ch : ga.channels) {
+      if (ch.sampler < 0 || static_cast<size_t>(ch.sampler) >= ga.samplers.size() || ch.target_node < 0 ||
+          static_cast<size_t>(ch.target_node) >= m_nodes)
+        throw IoError(m_path, "animation '" + anim.name + "' has a channel with a missing sampler or node");
+      const int comps = ch.target_path == "rotation" ? 4 : ch.target_path == "weights" ? 1 : 3;
+      PathKeys k = readKeys(ga, ch, anim.name, comps);
+      if (ch.target_path == "weights") {
+        readMorphChannel(ch.target_node, k, anim);
+      } else if (m_jointOf[static_cast<size_t>(ch.target_node)] >= 0) {
+        if (k.values.size() != k.times.size() * static_cast<size_t>(comps))
+          throw IoError(m_path, "animation sampler output has the wrong size");
+        jointPaths[m_jointOf[static_cast<size_t>(ch.target_node)]][ch.target_path] = std::move(k);
+      } else {
+        m_result.warnings.push_back("animation '" + anim.name + "': a channel on a node that is not a joint was skipped");
+      }
+    }
+    for (auto& [joint, paths] : jointPaths) anim.jointChannels.push_back(mergePaths(joint, paths));
+    if (anim.channelCount() > 0) m_result.scene.animations.push_back(std::move(anim));
+  }
+
+  const tinygltf::Model& m_model;
+  const std::string& m_path;
+  const ImportOptions& m_options;
+  Progress* m_progress;
+  const AccessorReader m_reader;
+  const size_t m_nodes;
+  size_t m_meshNodes = 0, m_meshNodesDone = 0;
+  ImportResult m_result;
+  std::vector<int> m_parent, m_order, m_jointOf;
+  std::vector<Affine3> m_global;
+  std::vector<std::vector<int>> m_partsOfNode;
+};
+
 }  // namespace
 
 ImportResult readGltf(const std::string& path, const std::string& bytes, bool binary, const ImportOptions& options,
@@ -737,408 +1240,8 @@ ImportResult readGltf(const std::string& path, const std::string& bytes, bool bi
     std::string first = err.substr(0, err.find('\n'));
     throw IoError(path, "not a valid glTF file (" + (first.empty() ? std::string("parse error") : first) + ")");
   }
-  // Checkpoints between the steps of each mesh (a fraction of a second apart on a million vertices).
   checkpoint(progress, 0.3, "reading meshes");
-  size_t meshNodesDone = 0, meshNodes = 0;
-  for (const auto& node : model.nodes) meshNodes += node.mesh >= 0 ? 1 : 0;
-  const auto step = [&](double within, const char* stage) {
-    checkpoint(progress,
-               0.3 + 0.65 * (static_cast<double>(meshNodesDone) + within) / static_cast<double>(std::max<size_t>(meshNodes, 1)),
-               stage);
-  };
-  ImportResult result;
-  const AccessorReader reader(model, path);
-  const auto nNodes = model.nodes.size();
-
-  // Node hierarchy, global transforms, parent-before-child order from the scene roots.
-  std::vector<int> parent(nNodes, -1);
-  for (size_t i = 0; i < nNodes; ++i)
-    for (int c : model.nodes[i].children) {
-      if (c < 0 || static_cast<size_t>(c) >= nNodes || parent[static_cast<size_t>(c)] >= 0 || c == static_cast<int>(i))
-        throw IoError(path, "node hierarchy is broken (a child is missing, shared or cyclic)");
-      parent[static_cast<size_t>(c)] = static_cast<int>(i);
-    }
-  std::vector<int> order;
-  std::vector<Affine3> global(nNodes, Affine3::Identity());
-  std::vector<int> stack;
-  for (size_t i = nNodes; i-- > 0;)
-    if (parent[i] < 0) stack.push_back(static_cast<int>(i));
-  while (!stack.empty()) {
-    const int n = stack.back();
-    stack.pop_back();
-    order.push_back(n);
-    const auto& node = model.nodes[static_cast<size_t>(n)];
-    global[static_cast<size_t>(n)] =
-        (parent[static_cast<size_t>(n)] >= 0 ? global[static_cast<size_t>(parent[static_cast<size_t>(n)])]
-                                             : Affine3::Identity()) *
-        nodeLocal(node);
-    for (auto it = node.children.rbegin(); it != node.children.rend(); ++it) stack.push_back(*it);
-  }
-  if (order.size() != nNodes) throw IoError(path, "node hierarchy has a cycle");
-
-  // Skeleton: every node used as a joint by any skin.
-  std::vector<int> jointOf(nNodes, -1);
-  std::set<int> jointNodes;
-  for (const auto& skin : model.skins)
-    for (int j : skin.joints) {
-      if (j < 0 || static_cast<size_t>(j) >= nNodes) throw IoError(path, "skin refers to a missing joint node");
-      jointNodes.insert(j);
-    }
-  for (int n : order) {
-    if (!jointNodes.count(n)) continue;
-    Joint j;
-    j.name =
-        model.nodes[static_cast<size_t>(n)].name.empty() ? "joint" + std::to_string(n) : model.nodes[static_cast<size_t>(n)].name;
-    int p = parent[static_cast<size_t>(n)];
-    while (p >= 0 && jointOf[static_cast<size_t>(p)] < 0) p = parent[static_cast<size_t>(p)];
-    j.parent = p >= 0 ? jointOf[static_cast<size_t>(p)] : -1;
-    jointOf[static_cast<size_t>(n)] = static_cast<int>(result.scene.skeleton.joints.size());
-    result.scene.skeleton.joints.push_back(j);
-  }
-  // The bind is the skins' inverse bind matrices (identity where a skin gives none, as the format
-  // says); the nodes' transforms are the pose. The first skin that names a joint sets its bind.
-  {
-    const size_t nj = result.scene.skeleton.joints.size();
-    std::vector<Affine3> pose(nj);
-    std::vector<std::optional<Affine3>> bind(nj);
-    for (size_t n = 0; n < nNodes; ++n)
-      if (jointOf[n] >= 0) pose[static_cast<size_t>(jointOf[n])] = global[n];
-    bool disagree = false;
-    for (const auto& skin : model.skins) {
-      std::vector<double> ibm;
-      if (skin.inverseBindMatrices >= 0) {
-        ibm = reader.read(skin.inverseBindMatrices, 16, kFloatOnly);
-        if (ibm.size() < 16 * skin.joints.size()) throw IoError(path, "a skin has fewer inverse bind matrices than joints");
-      }
-      for (size_t k = 0; k < skin.joints.size(); ++k) {
-        Affine3 inverse = Affine3::Identity();
-        if (!ibm.empty())
-          for (int c = 0; c < 4; ++c)
-            for (int r = 0; r < 4; ++r) inverse.matrix()(r, c) = ibm[16 * k + static_cast<size_t>(c * 4 + r)];
-        const Affine3 b(inverse.matrix().inverse());
-        auto& slot = bind[static_cast<size_t>(jointOf[static_cast<size_t>(skin.joints[k])])];
-        if (!slot)
-          slot = b;
-        else
-          disagree |= !slot->matrix().isApprox(b.matrix(), 1e-6);
-      }
-    }
-    if (disagree) result.warnings.push_back("skins disagree on a joint's bind; the first skin's is kept");
-    detail::restFromBind(path, result, pose, bind);
-  }
-
-  // What the meshes will take, before any is read: each node instancing a mesh reads it again, and
-  // shapes that share one accessor are small in the file and large read.
-  {
-    long long vertices = 0, offsets = 0;
-    for (int n : order) {
-      const auto& node = model.nodes[static_cast<size_t>(n)];
-      if (node.mesh < 0 || static_cast<size_t>(node.mesh) >= model.meshes.size()) continue;
-      for (const auto& prim : model.meshes[static_cast<size_t>(node.mesh)].primitives) {
-        const auto it = prim.attributes.find("POSITION");
-        if (it == prim.attributes.end() || it->second < 0 || static_cast<size_t>(it->second) >= model.accessors.size()) continue;
-        const auto count = static_cast<long long>(model.accessors[static_cast<size_t>(it->second)].count);
-        vertices += count;
-        offsets += count * static_cast<long long>(prim.targets.size());
-        if (vertices > options.maxVertices)
-          throw IoError(path, "its mesh nodes hold more than the limit of " + std::to_string(options.maxVertices) +
-                                  " vertices in all (a mesh counts once for each node that uses it)");
-        if (offsets > options.maxShapeOffsets)
-          throw IoError(path, "its blend shapes hold more than the limit of " + std::to_string(options.maxShapeOffsets) +
-                                  " vertex offsets in all (vertices times shapes)");
-      }
-    }
-  }
-
-  // Meshes: one MeshPart per mesh node; primitives are concatenated.
-  std::vector<std::vector<int>> partsOfNode(nNodes);
-  for (int n : order) {
-    const auto& node = model.nodes[static_cast<size_t>(n)];
-    if (node.mesh < 0) continue;
-    if (static_cast<size_t>(node.mesh) >= model.meshes.size()) throw IoError(path, "node refers to a missing mesh");
-    const auto& gmesh = model.meshes[static_cast<size_t>(node.mesh)];
-    const tinygltf::Skin* skin = node.skin >= 0 && static_cast<size_t>(node.skin) < model.skins.size()
-                                     ? &model.skins[static_cast<size_t>(node.skin)]
-                                     : nullptr;
-    const Affine3 xf = skin ? Affine3::Identity() : global[static_cast<size_t>(n)];
-    const Mat3 nxf = xf.linear().inverse().transpose();
-    MeshPart part;
-    part.name = !gmesh.name.empty() ? gmesh.name : (!node.name.empty() ? node.name : "mesh" + std::to_string(node.mesh));
-    std::vector<std::string> targetNames;
-    if (gmesh.extras.Has("targetNames") && gmesh.extras.Get("targetNames").IsArray())
-      for (size_t i = 0; i < gmesh.extras.Get("targetNames").ArrayLen(); ++i) {
-        const auto& v = gmesh.extras.Get("targetNames").Get(static_cast<int>(i));
-        targetNames.push_back(v.IsString() ? v.Get<std::string>() : "target" + std::to_string(i));
-      }
-    std::vector<double> P, N, UV, W, J, ID;
-    std::vector<std::vector<double>> T;
-    std::vector<int> corners;
-    bool hasN = true, hasUV = true, hasSkin = skin != nullptr, hasId = true;
-    size_t base = 0;
-    size_t targetCount = 0;
-    bool firstPrim = true;
-    for (const auto& prim : gmesh.primitives) {
-      step(0.0, "reading meshes");
-      if (prim.material >= 0 && static_cast<size_t>(prim.material) < model.materials.size() && part.material.empty()) {
-        // The first primitive's material stands for the part's.
-        const tinygltf::Material& mat = model.materials[static_cast<size_t>(prim.material)];
-        Material& out = part.material;
-        out.name = mat.name.empty() ? "material" + std::to_string(prim.material) : mat.name;
-        const auto& c = mat.pbrMetallicRoughness.baseColorFactor;
-        if (c.size() == 4) out.baseColor = Eigen::Vector4d(c[0], c[1], c[2], c[3]);
-        out.metallic = mat.pbrMetallicRoughness.metallicFactor;
-        out.roughness = mat.pbrMetallicRoughness.roughnessFactor;
-        if (const auto t = mat.extensions.find("KHR_materials_transmission");
-            t != mat.extensions.end() && t->second.Has("transmissionFactor"))
-          out.transmission = t->second.Get("transmissionFactor").GetNumberAsDouble();
-        if (const auto t = mat.extensions.find("KHR_materials_ior"); t != mat.extensions.end() && t->second.Has("ior"))
-          out.ior = t->second.Get("ior").GetNumberAsDouble();
-      }
-      if (prim.mode != TINYGLTF_MODE_TRIANGLES && prim.mode != -1) {
-        result.warnings.push_back("mesh '" + part.name + "': a primitive that is not triangles was skipped");
-        continue;
-      }
-      const auto pit = prim.attributes.find("POSITION");
-      if (pit == prim.attributes.end()) throw IoError(path, "mesh '" + part.name + "' has a primitive without positions");
-      const auto p = reader.read(pit->second, 3, reader.geometry());
-      const size_t nv = p.size() / 3;
-      P.insert(P.end(), p.begin(), p.end());
-      auto attr = [&](const char* name, int comps, const Layout& layout, std::vector<double>& dst, bool& has) {
-        const auto it = prim.attributes.find(name);
-        if (it == prim.attributes.end() || !has) {
-          has = false;
-          return;
-        }
-        const auto v = reader.read(it->second, comps, layout);
-        if (v.size() != nv * static_cast<size_t>(comps))
-          throw IoError(path, std::string("attribute ") + name + " has the wrong count");
-        dst.insert(dst.end(), v.begin(), v.end());
-      };
-      attr("NORMAL", 3, reader.geometry(), N, hasN);
-      attr("TEXCOORD_0", 2, reader.texcoords(), UV, hasUV);
-      attr("JOINTS_0", 4, kJoints, J, hasSkin);
-      attr("WEIGHTS_0", 4, kUnitFloats, W, hasSkin);
-      attr(kVertexIdAttribute, 1, kAny, ID, hasId);
-      if (firstPrim) {
-        targetCount = prim.targets.size();
-        T.resize(targetCount);
-      } else if (prim.targets.size() != targetCount) {
-        throw IoError(path, "mesh '" + part.name + "' has primitives with different morph target counts");
-      }
-      for (size_t t = 0; t < targetCount; ++t) {
-        step(0.1, "reading morph targets");
-        const auto it = prim.targets[t].find("POSITION");
-        std::vector<double> d =
-            it != prim.targets[t].end() ? reader.read(it->second, 3, reader.geometry()) : std::vector<double>(nv * 3, 0.0);
-        if (d.size() != nv * 3) throw IoError(path, "morph target has the wrong vertex count");
-        T[t].insert(T[t].end(), d.begin(), d.end());
-      }
-      firstPrim = false;
-      if (prim.indices >= 0) {
-        const auto idx = reader.read(prim.indices, 1, kIndices);
-        if (idx.size() % 3 != 0) throw IoError(path, "triangle index count is not a multiple of 3");
-        for (double i : idx) {
-          if (!(i >= 0 && i < static_cast<double>(nv))) throw IoError(path, "triangle index out of range");
-          corners.push_back(static_cast<int>(base + static_cast<size_t>(i)));
-        }
-      } else {
-        if (nv % 3 != 0) throw IoError(path, "unindexed triangle list with a vertex count not a multiple of 3");
-        for (size_t i = 0; i < nv; ++i) corners.push_back(static_cast<int>(base + i));
-      }
-      base += nv;
-    }
-    if (base == 0) continue;
-
-    // Weld the split vertices back onto the source vertices Mien recorded, when present and sane.
-    step(0.4, "welding");
-    std::vector<int> toSource(base);
-    int sourceCount = static_cast<int>(base);
-    if (hasId) {
-      double maxId = -1;
-      bool sane = true;
-      for (double id : ID) {
-        sane &= id >= 0 && id == std::floor(id) && id < static_cast<double>(base);
-        maxId = std::max(maxId, id);
-      }
-      if (sane) {
-        sourceCount = static_cast<int>(maxId) + 1;
-        std::vector<char> seen(static_cast<size_t>(sourceCount), 0);
-        for (size_t i = 0; i < base; ++i) {
-          toSource[i] = static_cast<int>(ID[i]);
-          seen[static_cast<size_t>(toSource[i])] = 1;
-        }
-        if (std::find(seen.begin(), seen.end(), 0) != seen.end()) sane = false;
-      }
-      if (!sane) {
-        result.warnings.push_back("mesh '" + part.name + "': ignored a malformed " + kVertexIdAttribute + " attribute");
-        sourceCount = static_cast<int>(base);
-      }
-      hasId = sane;
-    }
-    if (!hasId) std::iota(toSource.begin(), toSource.end(), 0);
-    std::vector<int> rep(static_cast<size_t>(sourceCount), -1);  // first glTF vertex of each source vertex
-    for (size_t i = 0; i < base; ++i)
-      if (rep[static_cast<size_t>(toSource[i])] < 0) rep[static_cast<size_t>(toSource[i])] = static_cast<int>(i);
-
-    part.positions.resize(sourceCount, 3);
-    for (int v = 0; v < sourceCount; ++v) {
-      const auto r = static_cast<size_t>(rep[static_cast<size_t>(v)]);
-      part.positions.row(v) = (xf * Vec3(P[3 * r], P[3 * r + 1], P[3 * r + 2])).transpose();
-    }
-    part.faces.reserve(static_cast<int>(corners.size() / 3), static_cast<int>(corners.size()));
-    for (size_t k = 0; k < corners.size(); k += 3)
-      part.faces.add({toSource[static_cast<size_t>(corners[k])], toSource[static_cast<size_t>(corners[k + 1])],
-                      toSource[static_cast<size_t>(corners[k + 2])]});
-    const auto nc = static_cast<Eigen::Index>(corners.size());
-    if (hasUV) {
-      part.cornerUVs.resize(nc, 2);
-      for (Eigen::Index k = 0; k < nc; ++k) {
-        const auto g = static_cast<size_t>(corners[static_cast<size_t>(k)]);
-        part.cornerUVs.row(k) << UV[2 * g], 1.0 - UV[2 * g + 1];
-      }
-    }
-    if (hasN) {
-      part.cornerNormals.resize(nc, 3);
-      for (Eigen::Index k = 0; k < nc; ++k) {
-        const auto g = static_cast<size_t>(corners[static_cast<size_t>(k)]);
-        Vec3 nn = nxf * Vec3(N[3 * g], N[3 * g + 1], N[3 * g + 2]);
-        part.cornerNormals.row(k) = (nn.norm() > 0 ? Vec3(nn.normalized()) : Vec3(0, 1, 0)).transpose();
-      }
-    }
-    for (size_t t = 0; t < targetCount; ++t) {
-      step(0.7, "reading morph targets");
-      MorphTarget mt;
-      mt.name = t < targetNames.size() ? targetNames[t] : "target" + std::to_string(t);
-      mt.deltas.resize(sourceCount, 3);
-      for (int v = 0; v < sourceCount; ++v) {
-        const auto r = static_cast<size_t>(rep[static_cast<size_t>(v)]);
-        mt.deltas.row(v) = (xf.linear() * Vec3(T[t][3 * r], T[t][3 * r + 1], T[t][3 * r + 2])).transpose();
-      }
-      part.morphTargets.push_back(std::move(mt));
-    }
-    // Corrective shapes written by Mien; a rule that names shapes the mesh lacks is dropped with a warning.
-    if (gmesh.extras.Has("mienCombinations") && gmesh.extras.Get("mienCombinations").IsArray()) {
-      const auto& combos = gmesh.extras.Get("mienCombinations");
-      for (size_t i = 0; i < combos.ArrayLen(); ++i) {
-        const auto& o = combos.Get(static_cast<int>(i));
-        MorphCombination c;
-        if (o.Has("target") && o.Get("target").IsString()) c.target = o.Get("target").Get<std::string>();
-        if (o.Has("drivers") && o.Get("drivers").IsArray())
-          for (size_t k = 0; k < o.Get("drivers").ArrayLen(); ++k)
-            if (o.Get("drivers").Get(static_cast<int>(k)).IsString())
-              c.drivers.push_back(o.Get("drivers").Get(static_cast<int>(k)).Get<std::string>());
-        auto named = [&](const std::string& n) {
-          return std::any_of(part.morphTargets.begin(), part.morphTargets.end(),
-                             [&](const MorphTarget& t) { return t.name == n; });
-        };
-        const bool ok =
-            named(c.target) && c.drivers.size() >= 2 &&
-            std::all_of(c.drivers.begin(), c.drivers.end(), [&](const std::string& d) { return d != c.target && named(d); });
-        if (ok)
-          part.combinations.push_back(std::move(c));
-        else
-          result.warnings.push_back("mesh '" + part.name + "': a corrective-shape rule names missing shapes; it was dropped");
-      }
-    }
-    if (hasSkin && !J.empty()) {
-      step(0.9, "reading skin weights");
-      part.skin.offsets.push_back(0);
-      for (int v = 0; v < sourceCount; ++v) {
-        const auto r = static_cast<size_t>(rep[static_cast<size_t>(v)]);
-        for (size_t k = 0; k < 4; ++k) {
-          const double w = W[4 * r + k];
-          if (!(w > 0)) continue;
-          const auto ji = static_cast<size_t>(J[4 * r + k]);
-          if (ji >= skin->joints.size()) throw IoError(path, "skin weight refers to a missing joint");
-          part.skin.joints.push_back(jointOf[static_cast<size_t>(skin->joints[ji])]);
-          part.skin.weights.push_back(static_cast<float>(w));
-        }
-        part.skin.offsets.push_back(static_cast<int>(part.skin.joints.size()));
-      }
-    }
-    partsOfNode[static_cast<size_t>(n)].push_back(static_cast<int>(result.scene.meshes.size()));
-    result.scene.meshes.push_back(std::move(part));
-    ++meshNodesDone;
-  }
-
-  // Animations: joint TRS channels merged per joint (resampled onto the union of key times where the
-  // paths were keyed apart), morph-weight channels per mesh.
-  for (const auto& ga : model.animations) {
-    Animation anim;
-    anim.name = ga.name.empty() ? "animation" + std::to_string(result.scene.animations.size()) : ga.name;
-    struct PathKeys {
-      std::vector<double> times;
-      std::vector<double> values;
-    };
-    std::map<int, std::map<std::string, PathKeys>> jointPaths;
-    for (const auto& ch : ga.channels) {
-      if (ch.sampler < 0 || static_cast<size_t>(ch.sampler) >= ga.samplers.size() || ch.target_node < 0 ||
-          static_cast<size_t>(ch.target_node) >= nNodes)
-        throw IoError(path, "animation '" + anim.name + "' has a channel with a missing sampler or node");
-      const auto& smp = ga.samplers[static_cast<size_t>(ch.sampler)];
-      PathKeys k;
-      k.times = reader.read(smp.input, 1, kFloatOnly);
-      for (size_t i = 0; i < k.times.size(); ++i)
-        if (!std::isfinite(k.times[i]) || (i > 0 && !(k.times[i] > k.times[i - 1])))
-          throw IoError(path, "animation '" + anim.name + "' has key times that are not increasing");
-      const int comps = ch.target_path == "rotation" ? 4 : ch.target_path == "weights" ? 1 : 3;
-      k.values = reader.read(smp.output, comps,
-                             ch.target_path == "rotation" || ch.target_path == "weights" ? kSignedUnitFloats : kFloatOnly);
-      const size_t perKey = k.times.empty() ? 0 : k.values.size() / k.times.size();
-      const bool cubic = smp.interpolation == "CUBICSPLINE";
-      if (k.times.empty() || k.values.size() % k.times.size() != 0)
-        throw IoError(path, "animation sampler has mismatched input and output counts");
-      if (cubic) {  // keep the values, drop the tangents
-        std::vector<double> v;
-        const size_t third = perKey / 3;
-        for (size_t i = 0; i < k.times.size(); ++i)
-          v.insert(v.end(), k.values.begin() + static_cast<long>(i * perKey + third),
-                   k.values.begin() + static_cast<long>(i * perKey + 2 * third));
-        k.values = std::move(v);
-      }
-      if (ch.target_path == "weights") {
-        for (int partIndex : partsOfNode[static_cast<size_t>(ch.target_node)]) {
-          const auto targets = static_cast<Eigen::Index>(result.scene.meshes[static_cast<size_t>(partIndex)].morphTargets.size());
-          if (targets == 0 || static_cast<Eigen::Index>(k.values.size()) != targets * static_cast<Eigen::Index>(k.times.size()))
-            throw IoError(path, "animation '" + anim.name + "' has morph weights that do not match the mesh's targets");
-          MorphChannel mc;
-          mc.mesh = partIndex;
-          mc.times = k.times;
-          mc.weights = Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(
-              k.values.data(), static_cast<Eigen::Index>(k.times.size()), targets);
-          anim.morphChannels.push_back(std::move(mc));
-        }
-      } else if (jointOf[static_cast<size_t>(ch.target_node)] >= 0) {
-        if (k.values.size() != k.times.size() * static_cast<size_t>(comps))
-          throw IoError(path, "animation sampler output has the wrong size");
-        jointPaths[jointOf[static_cast<size_t>(ch.target_node)]][ch.target_path] = std::move(k);
-      } else {
-        result.warnings.push_back("animation '" + anim.name + "': a channel on a node that is not a joint was skipped");
-      }
-    }
-    for (auto& [joint, paths] : jointPaths) {
-      JointChannel jc;
-      jc.joint = joint;
-      std::set<double> all;
-      for (auto& [name, k] : paths) all.insert(k.times.begin(), k.times.end());
-      jc.times.assign(all.begin(), all.end());
-      for (auto& [name, k] : paths) {
-        if (name == "rotation") {
-          std::vector<Quat> q;
-          for (size_t i = 0; i < k.times.size(); ++i)
-            q.emplace_back(k.values[4 * i + 3], k.values[4 * i], k.values[4 * i + 1], k.values[4 * i + 2]);
-          jc.rotations = resample(k.times, q, jc.times, [](const Quat& a, const Quat& c, double f) { return a.slerp(f, c); });
-        } else {
-          std::vector<Vec3> v;
-          for (size_t i = 0; i < k.times.size(); ++i) v.emplace_back(k.values[3 * i], k.values[3 * i + 1], k.values[3 * i + 2]);
-          auto r = resample(k.times, v, jc.times, [](const Vec3& a, const Vec3& c, double f) -> Vec3 { return a + f * (c - a); });
-          (name == "translation" ? jc.translations : jc.scales) = std::move(r);
-        }
-      }
-      anim.jointChannels.push_back(std::move(jc));
-    }
-    if (anim.channelCount() > 0) result.scene.animations.push_back(std::move(anim));
-  }
+  ImportResult result = GltfSceneReader(model, path, options, progress).read();
   if (!warn.empty()) result.warnings.push_back(warn.substr(0, warn.find('\n')));
   return result;
 }

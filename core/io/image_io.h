@@ -1,5 +1,6 @@
 #pragma once
-/// \file Detail maps (core/detail/detail_map.h) as image files, written atomically.
+/// \file
+/// Detail maps (core/detail/detail_map.h) as image files, written atomically.
 ///
 /// By the file's extension:
 /// - `.png`: a displacement map is 16-bit grey, 32768 at rest and ±32767 at ± `scale` world units

@@ -1,5 +1,6 @@
 #pragma once
-/// \file Reading the fields of Mien's JSON files (detail regions, tears) with errors that name the file
+/// \file
+/// Reading the fields of Mien's JSON files (detail regions, tears) with errors that name the file
 /// and the field: a shared helper of core/io's readers, not a public interface.
 
 #include "core/base/errors.h"

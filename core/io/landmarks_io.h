@@ -1,5 +1,6 @@
 #pragma once
-/// \file Landmark files. Mien's own JSON: `{"schema": NAME, "landmarks": [{"name": N, "vertex": I} |
+/// \file
+/// Landmark files. Mien's own JSON: `{"schema": NAME, "landmarks": [{"name": N, "vertex": I} |
 /// {"name": N, "position": [x, y, z]}]}`. Names pair landmarks across files; names outside a schema
 /// are allowed. Also read and written, in the forms riggers have:
 /// - ICT-FaceKit's `vertex_indices.json` (`{"idx_to_landmark_verts": [68 vertex ids]}`, the 68-point

@@ -1,5 +1,6 @@
 #pragma once
-/// \file Captured performances as CSV, in the two layouts face-capture tools write:
+/// \file
+/// Captured performances as CSV, in the two layouts face-capture tools write:
 ///
 /// - **Per-frame weights with a time column** (Face Cap, the facecap sample, most exporters): a header
 ///   `time_s,browInnerUp,browDown_L,...` and one row per frame; the time column may be called `time`,

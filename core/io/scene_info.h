@@ -1,5 +1,6 @@
 #pragma once
-/// \file A summary of a scene for people and scripts: `mien-cli info` prints it, the GUI shows it.
+/// \file
+/// A summary of a scene for people and scripts: `mien-cli info` prints it, the GUI shows it.
 
 #include "core/io/scene_io.h"
 #include "core/mesh/cleanup.h"

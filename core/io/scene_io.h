@@ -1,5 +1,6 @@
 #pragma once
-/// \file Reading and writing scene files. The format comes from the file extension
+/// \file
+/// Reading and writing scene files. The format comes from the file extension
 /// (case-insensitive). Readers per format (chosen so vertex i is the file's i-th vertex):
 ///   .obj          Mien's reader (polygons, per-corner UVs and normals; `v` line i = vertex i)
 ///   .gltf .glb    tinygltf (skins, named morph targets, joint and morph-weight animation;

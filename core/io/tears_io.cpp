@@ -16,7 +16,7 @@ using nlohmann::json;
 
 using json_fields::Reader;
 
-TearSpec readTear(const Reader& r, const json& o, size_t index, const MeshPart& skin) {
+TearSpec readTear(const Reader& r, const json& o, size_t index, int vertexCount) {
   const std::string where = "tear " + std::to_string(index + 1);
   if (!o.is_object()) r.bad(where + " must be an object");
   TearSpec t;
@@ -38,13 +38,13 @@ TearSpec readTear(const Reader& r, const json& o, size_t index, const MeshPart& 
   }
   if (!o.contains("start")) r.bad(where + ": needs a \"start\" vertex");
   t.start = r.integer(o, "start", -1, where);
-  if (t.start < 0 || t.start >= skin.vertexCount())
-    r.bad(where + ": the start vertex " + std::to_string(t.start) + " is outside the mesh (" +
-          std::to_string(skin.vertexCount()) + " vertices)");
+  if (t.start < 0 || t.start >= vertexCount)
+    r.bad(where + ": the start vertex " + std::to_string(t.start) + " is outside the mesh (" + std::to_string(vertexCount) +
+          " vertices)");
   if (o.contains("painted")) {
     if (!o["painted"].is_array()) r.bad(where + ": \"painted\" must be an array of vertex indices");
     for (const json& v : o["painted"]) {
-      if (!v.is_number_integer() || v.get<long long>() < 0 || v.get<long long>() >= skin.vertexCount())
+      if (!v.is_number_integer() || v.get<long long>() < 0 || v.get<long long>() >= vertexCount)
         r.bad(where + ": a painted vertex is not a vertex of the mesh");
       t.painted.push_back(v.get<int>());
     }
@@ -94,6 +94,10 @@ TearSpec readTear(const Reader& r, const json& o, size_t index, const MeshPart& 
 }  // namespace
 
 std::vector<TearSpec> parseTearSpecs(const std::string& text, const std::string& source, const MeshPart& skin) {
+  return parseTearSpecs(text, source, skin.vertexCount());
+}
+
+std::vector<TearSpec> parseTearSpecs(const std::string& text, const std::string& source, int vertexCount) {
   const Reader r{source};
   json j;
   try {
@@ -105,7 +109,7 @@ std::vector<TearSpec> parseTearSpecs(const std::string& text, const std::string&
   std::vector<TearSpec> out;
   if (j["tears"].size() > static_cast<size_t>(limits::kTears))
     r.bad(std::to_string(j["tears"].size()) + " tears are more than the limit of " + std::to_string(limits::kTears));
-  for (size_t i = 0; i < j["tears"].size(); ++i) out.push_back(readTear(r, j["tears"][i], i, skin));
+  for (size_t i = 0; i < j["tears"].size(); ++i) out.push_back(readTear(r, j["tears"][i], i, vertexCount));
   return out;
 }
 

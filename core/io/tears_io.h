@@ -1,5 +1,6 @@
 #pragma once
-/// \file Tear files: the tears of a head (core/tears/tear_bake.h) as JSON, as the Tears panel keeps them
+/// \file
+/// Tear files: the tears of a head (core/tears/tear_bake.h) as JSON, as the Tears panel keeps them
 /// in the project and `mien-cli tears --tears` reads them.
 ///
 /// ```
@@ -27,6 +28,8 @@ namespace mien {
 /// \throws IoError naming the source for malformed JSON, an unknown kind, a missing or out-of-range
 ///         start, painted vertices outside the skin, or non-finite numbers
 [[nodiscard]] std::vector<TearSpec> parseTearSpecs(const std::string& text, const std::string& source, const MeshPart& skin);
+/// The same against a vertex count alone: what a project keeps, read without its mesh.
+[[nodiscard]] std::vector<TearSpec> parseTearSpecs(const std::string& text, const std::string& source, int vertexCount);
 /// The same from a file.
 [[nodiscard]] std::vector<TearSpec> loadTearSpecs(const std::string& path, const MeshPart& skin);
 /// JSON text of the tears (every field written).

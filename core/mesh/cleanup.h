@@ -1,5 +1,6 @@
 #pragma once
-/// \file Mesh inspection and cleanup: dangling pieces (Lin 2011 §5.4: "pre-defined models have
+/// \file
+/// Mesh inspection and cleanup: dangling pieces (Lin 2011 §5.4: "pre-defined models have
 /// extra dangling mesh pieces"), exact duplicate vertices, degenerate faces, non-manifold edges,
 /// NaN/Inf coordinates. Inspection never changes the mesh; cleanup returns a new one with index maps.
 
@@ -39,15 +40,15 @@ struct CleanupReport {
 };
 
 /// Inspects a mesh. Never throws on bad geometry: that is what it reports.
-/// \param V #V by 3 positions \param F polygons (indices must be in range)
+/// \param V \#V by 3 positions \param F polygons (indices must be in range)
 /// \throws InvalidInput only when a face index is out of range
 CleanupReport inspectMesh(const MatrixX3d& V, const PolygonList& F, const CleanupOptions& options = {});
 
 struct CleanupResult {
-  MatrixX3d positions;         ///< cleaned #V' by 3
+  MatrixX3d positions;         ///< cleaned \#V' by 3
   PolygonList faces;           ///< cleaned faces
-  std::vector<int> newToOld;   ///< #V': source vertex of every kept vertex
-  std::vector<int> oldToNew;   ///< #V: new index of every source vertex, -1 when removed
+  std::vector<int> newToOld;   ///< \#V': source vertex of every kept vertex
+  std::vector<int> oldToNew;   ///< \#V: new index of every source vertex, -1 when removed
   std::vector<int> keptFaces;  ///< source face of every kept face
   CleanupReport before;        ///< report of the input
 };

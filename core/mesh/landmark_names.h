@@ -1,5 +1,6 @@
 #pragma once
-/// \file Landmark naming conventions. Mien's own landmark set, `mien-face-25` (the sample heads' and the
+/// \file
+/// Landmark naming conventions. Mien's own landmark set, `mien-face-25` (the sample heads' and the
 /// rig's names: eye corners and lids, mouth corners, lips, nose, brows, jaw angles, earlobes), and the
 /// 68-point Multi-PIE / iBUG convention most face trackers and datasets use (ICT-FaceKit's
 /// `vertex_indices.json`, dlib, 300-W): points 0–16 the jaw line from the subject's right to left, 17–26 the

@@ -1,5 +1,6 @@
 #pragma once
-/// \file The cotangent Laplacian and the lumped mass of a triangle mesh (Pinkall & Polthier 1993;
+/// \file
+/// The cotangent Laplacian and the lumped mass of a triangle mesh (Pinkall & Polthier 1993;
 /// Meyer et al. 2003), the discrete operators behind surface editing, smoothing and heat weights.
 ///
 /// `L` is the positive semi-definite stiffness: `L(i,j) = -(cot a_ij + cot b_ij) / 2` for an edge
@@ -21,13 +22,13 @@ struct LaplacianOptions {
   double maxCotangent = 1e5;
 };
 
-/// \param V #V by 3 positions \param F #F by 3 triangles (indices in range)
-/// \returns #V by #V symmetric stiffness with zero row sums
+/// \param V \#V by 3 positions \param F \#F by 3 triangles (indices in range)
+/// \returns \#V by \#V symmetric stiffness with zero row sums
 /// \throws InvalidInput for an index out of range or a non-finite position
 [[nodiscard]] Eigen::SparseMatrix<double> cotanLaplacian(const MatrixX3d& V, const MatrixX3i& F,
                                                          const LaplacianOptions& options = {});
 
-/// A third of the area of the triangles around each vertex (#V). Vertices without area (isolated, or
+/// A third of the area of the triangles around each vertex (\#V). Vertices without area (isolated, or
 /// only on degenerate triangles) get the mean over the others, so `M` is always invertible.
 /// \throws InvalidInput as cotanLaplacian
 [[nodiscard]] Eigen::VectorXd lumpedMass(const MatrixX3d& V, const MatrixX3i& F);

@@ -1,5 +1,6 @@
 #pragma once
-/// \file Core-internal access to the OpenMesh structure behind a FaceMesh, for algorithms that use
+/// \file
+/// Core-internal access to the OpenMesh structure behind a FaceMesh, for algorithms that use
 /// OpenMesh's own tools (subdivision, decimation). Never include this outside core/.
 
 #include "core/mesh/face_mesh.h"

@@ -1,5 +1,6 @@
 #pragma once
-/// \file Polygon lists in compressed form: the user's topology (quads, n-gons) kept as is.
+/// \file
+/// Polygon lists in compressed form: the user's topology (quads, n-gons) kept as is.
 
 #include "core/base/types.h"
 
@@ -9,11 +10,11 @@
 
 namespace mien {
 
-/// Faces as a compressed list: face f has the vertices `indices[offsets[f] .. offsets[f+1])`,
+/// Faces as a compressed list: face f has the vertices `indices[offsets[f]]` to `indices[offsets[f + 1] - 1]`,
 /// counter-clockwise seen from outside. Corner c (an index into `indices`) is the unit that
 /// per-corner attributes (UVs, split normals) are stored against.
 struct PolygonList {
-  std::vector<int> offsets{0};  ///< #F+1 offsets into `indices`, first 0
+  std::vector<int> offsets{0};  ///< \#F+1 offsets into `indices`, first 0
   std::vector<int> indices;     ///< vertex index of every corner
 
   [[nodiscard]] int size() const { return static_cast<int>(offsets.size()) - 1; }
@@ -27,9 +28,9 @@ struct PolygonList {
 
   /// All faces are triangles.
   [[nodiscard]] bool triangular() const;
-  /// Fan triangulation (a polygon of n corners gives n-2 triangles), #T by 3.
-  /// \param triToFace if given, receives the source face of every triangle (#T)
-  /// \param triToCorner if given, receives the source corner of every triangle corner (#T by 3)
+  /// Fan triangulation (a polygon of n corners gives n-2 triangles), \#T by 3.
+  /// \param triToFace if given, receives the source face of every triangle (\#T)
+  /// \param triToCorner if given, receives the source corner of every triangle corner (\#T by 3)
   [[nodiscard]] MatrixX3i triangulate(std::vector<int>* triToFace = nullptr, MatrixX3i* triToCorner = nullptr) const;
   /// Wraps a triangle matrix.
   static PolygonList fromTriangles(const MatrixX3i& F);

@@ -1,5 +1,6 @@
 #pragma once
-/// \file The in-memory content of a scene file: meshes with their morph targets and skin
+/// \file
+/// The in-memory content of a scene file: meshes with their morph targets and skin
 /// weights, one skeleton, and animations. Plain data; `core/io` reads and writes it, the
 /// algorithm modules consume and produce it. Conventions: +Y up, the face looks along +Z,
 /// the subject's left is +X; positions are in the file's units (Mien's samples use cm).
@@ -16,7 +17,7 @@ namespace mien {
 /// A blend shape: per-vertex offsets from the base positions.
 struct MorphTarget {
   std::string name;
-  MatrixX3d deltas;  ///< #V by 3, added to the base positions at weight 1
+  MatrixX3d deltas;  ///< \#V by 3, added to the base positions at weight 1
 };
 
 /// A corrective (combination) shape: morph target `target` is on by the product of the weights of its
@@ -31,7 +32,7 @@ struct MorphCombination {
 
 /// Per-vertex joint influences, compressed: vertex v has `joints/weights[offsets[v] .. offsets[v+1])`.
 struct SkinWeights {
-  std::vector<int> offsets;    ///< #V+1, empty when the mesh is not skinned
+  std::vector<int> offsets;    ///< \#V+1, empty when the mesh is not skinned
   std::vector<int> joints;     ///< joint index into Scene::skeleton
   std::vector<float> weights;  ///< influence weights; normalised to sum 1 per vertex on export
   [[nodiscard]] bool empty() const { return offsets.empty(); }
@@ -54,10 +55,10 @@ struct Material {
 /// (UVs, split normals) are stored per corner of `faces`.
 struct MeshPart {
   std::string name;
-  MatrixX3d positions;      ///< #V by 3 in bind pose
+  MatrixX3d positions;      ///< \#V by 3 in bind pose
   PolygonList faces;        ///< polygons over `positions`
-  MatrixX2d cornerUVs;      ///< #corners by 2, or empty
-  MatrixX3d cornerNormals;  ///< #corners by 3 unit normals, or empty (then computed on export)
+  MatrixX2d cornerUVs;      ///< \#corners by 2, or empty
+  MatrixX3d cornerNormals;  ///< \#corners by 3 unit normals, or empty (then computed on export)
   std::vector<MorphTarget> morphTargets;
   std::vector<MorphCombination> combinations;  ///< corrective shapes among `morphTargets`
   SkinWeights skin;
@@ -103,7 +104,7 @@ struct JointChannel {
 struct MorphChannel {
   int mesh = -1;
   std::vector<double> times;  ///< seconds, increasing
-  Eigen::MatrixXd weights;    ///< #times by #morph targets of the mesh
+  Eigen::MatrixXd weights;    ///< \#times by \#morph targets of the mesh
 };
 
 struct Animation {

@@ -1,5 +1,6 @@
 #pragma once
-/// \file Linear subdivision of a triangle mesh: every triangle into four at its edges' midpoints, the
+/// \file
+/// Linear subdivision of a triangle mesh: every triangle into four at its edges' midpoints, the
 /// surface unchanged. The seed subdivides the target "to make m > n" before mapping the template's
 /// vertices onto its vertices (Lin 2011 §5.4).
 

@@ -1,5 +1,6 @@
 #pragma once
-/// \file Unit and axis conversion of a whole scene: a uniform scale and a rotation applied to every
+/// \file
+/// Unit and axis conversion of a whole scene: a uniform scale and a rotation applied to every
 /// mesh, morph target, normal, joint and animation key, so that a file authored in metres with +Z up
 /// reads as Mien's centimetres with +Y up (and back on export). Joints are conjugated (J' = S J S⁻¹),
 /// so the skeleton carries no scale and skinning gives the same pose, transformed.

@@ -6,6 +6,7 @@
 #include "core/spatial/point_index.h"
 
 #include <algorithm>
+#include <functional>
 #include <optional>
 
 namespace mien {
@@ -56,8 +57,7 @@ namespace {
 std::vector<std::string> resultsOf(const Project& p, const std::string& role) {
   std::vector<std::string> out;
   auto has = [&](const char* r) { return p.find(r) != nullptr; };
-  const auto src = p.options.find(kRigSourceOption);
-  const std::string rigSource = src == p.options.end() ? std::string("template") : src->second;
+  const std::string rigSource = p.rigSource.empty() ? std::string("template") : p.rigSource;
   if (has("rig") && rigSource == role) out.emplace_back("rig");
   if (role == "template") {
     if (has("detail")) out.emplace_back("detail");
@@ -68,7 +68,57 @@ std::vector<std::string> resultsOf(const Project& p, const std::string& role) {
 }
 
 bool inRange(int v, int n) { return v >= 0 && v < n; }
+
+// Keep: the template's detail regions and tears moved to the new head (`moved`: a vertex's new
+// vertex or -1; `movedAll`: a list's, counting those without one in `dropped`).
+void keepStageState(Project& p, const MeshPart& oldSkin, const std::function<int(int)>& moved,
+                    const std::function<void(std::vector<int>&)>& movedAll, int& dropped) {
+  if (p.detailRegions) {
+    if (regionsFit(*p.detailRegions, oldSkin)) {
+      std::vector<DetailRegion> regions = *p.detailRegions;
+      for (DetailRegion& r : regions) movedAll(r.region.vertices);  // each vertex without a counterpart counts
+      std::erase_if(regions, [](const DetailRegion& r) { return r.region.vertices.empty(); });
+      p.detailRegions = regions.empty() ? nullptr : std::make_shared<const std::vector<DetailRegion>>(std::move(regions));
+    } else {  // regions that did not fit the old head either: nothing to move
+      p.detailRegions.reset();
+      ++dropped;
+    }
+  }
+  if (p.tears) {
+    if (tearsFit(*p.tears, oldSkin)) {
+      std::vector<TearSpec> kept;
+      for (TearSpec t : *p.tears) {
+        t.start = moved(t.start);
+        if (t.start < 0) {  // a tear without its start goes whole
+          ++dropped;
+          continue;
+        }
+        if (!t.painted.empty()) movedAll(t.painted);
+        kept.push_back(std::move(t));
+      }
+      p.tears = kept.empty() ? nullptr : std::make_shared<const std::vector<TearSpec>>(std::move(kept));
+    } else {
+      p.tears.reset();
+      ++dropped;
+    }
+  }
+}
+
 }  // namespace
+
+bool regionsFit(const std::vector<DetailRegion>& regions, const MeshPart& head) {
+  const int n = head.vertexCount();
+  return std::all_of(regions.begin(), regions.end(), [n](const DetailRegion& r) {
+    return std::all_of(r.region.vertices.begin(), r.region.vertices.end(), [n](int v) { return inRange(v, n); });
+  });
+}
+
+bool tearsFit(const std::vector<TearSpec>& tears, const MeshPart& head) {
+  const int n = head.vertexCount();
+  return std::all_of(tears.begin(), tears.end(), [n](const TearSpec& t) {
+    return inRange(t.start, n) && std::all_of(t.painted.begin(), t.painted.end(), [n](int v) { return inRange(v, n); });
+  });
+}
 
 HeadBelongings belongingsOf(const Project& p, const std::string& role) {
   HeadBelongings b;
@@ -77,8 +127,8 @@ HeadBelongings belongingsOf(const Project& p, const std::string& role) {
   const bool fitted = role == "template" || role == "target";
   if (role == "template") {
     b.maskEdits = static_cast<int>(p.maskExclude.size() + p.maskInclude.size());
-    b.detailRegions = p.options.count(kDetailRegionsOption) != 0;
-    b.tears = p.options.count(kTearsOption) != 0;
+    b.detailRegions = p.detailRegions != nullptr;
+    b.tears = p.tears != nullptr;
   }
   if (fitted) {
     b.pins = static_cast<int>(p.fitPins.size());
@@ -117,7 +167,7 @@ ReplaceOutcome replaceMesh(const Project& project, SourceMesh mesh, Belongings m
     out.removed.push_back(r);
   }
   if (std::find(b.results.begin(), b.results.end(), "rig") != b.results.end()) {
-    p.options.erase(kRigSourceOption);
+    p.rigSource.clear();
     p.rigReport = {};
   }
   if (std::find(b.results.begin(), b.results.end(), "result") != b.results.end()) p.transferReport = {};
@@ -131,8 +181,8 @@ ReplaceOutcome replaceMesh(const Project& project, SourceMesh mesh, Belongings m
     if (role == "template") {
       p.maskExclude.clear();
       p.maskInclude.clear();
-      p.options.erase(kDetailRegionsOption);
-      p.options.erase(kTearsOption);
+      p.detailRegions.reset();
+      p.tears.reset();
     }
     if (role == "template" || role == "target") p.fitPins.clear();
     return out;
@@ -185,46 +235,8 @@ ReplaceOutcome replaceMesh(const Project& project, SourceMesh mesh, Belongings m
     for (FitPin& f : p.fitPins) f.vertex = moved(f.vertex);
     out.dropped += static_cast<int>(std::erase_if(p.fitPins, [](const FitPin& f) { return f.vertex < 0; }));
   }
-  if (role == "template" && old->scene && !old->scene->meshes.empty()) {
-    const MeshPart& oldSkin = old->scene->meshes[0];
-    if (auto it = p.options.find(kDetailRegionsOption); it != p.options.end()) {
-      try {
-        std::vector<DetailRegion> regions = parseDetailRegions(it->second, "detail regions", oldSkin);
-        for (DetailRegion& r : regions) movedAll(r.region.vertices);  // each vertex without a counterpart counts
-        std::erase_if(regions, [](const DetailRegion& r) { return r.region.vertices.empty(); });
-        if (regions.empty())
-          p.options.erase(it);
-        else
-          it->second = detailRegionsJson(regions);
-      } catch (const Error&) {  // regions that did not fit the old head either: nothing to move
-        p.options.erase(it);
-        ++out.dropped;
-      }
-    }
-    if (auto it = p.options.find(kTearsOption); it != p.options.end()) {
-      try {
-        std::vector<TearSpec> tears = parseTearSpecs(it->second, "tears", oldSkin);
-        std::vector<TearSpec> kept;
-        for (TearSpec& t : tears) {
-          t.start = moved(t.start);
-          if (t.start < 0) {  // a tear without its start goes whole
-            ++out.dropped;
-            continue;
-          }
-          if (!t.painted.empty()) movedAll(t.painted);
-          kept.push_back(std::move(t));
-        }
-        tears = std::move(kept);
-        if (tears.empty())
-          p.options.erase(it);
-        else
-          it->second = tearSpecsJson(tears);
-      } catch (const Error&) {
-        p.options.erase(it);
-        ++out.dropped;
-      }
-    }
-  }
+  if (role == "template" && old->scene && !old->scene->meshes.empty())
+    keepStageState(p, old->scene->meshes[0], moved, movedAll, out.dropped);
   return out;
 }
 

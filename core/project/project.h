@@ -1,11 +1,15 @@
 #pragma once
-/// \file The project: what a rigger works on, as immutable artifacts shared between undo states.
+/// \file
+/// The project: what a rigger works on, as immutable artifacts shared between undo states.
 /// Meshes are referenced by path (or embedded), each with a role ("template", "target", ...);
-/// landmarks are kept per role; stage options are named values. Feature stages add their results
-/// here as they land.
+/// landmarks are kept per role; what the stages keep (detail regions, tears, the rig's head, the fit
+/// mask and pins) as typed values, read and written by core/project alone (docs/architecture.md,
+/// "Contracts").
 
+#include "core/detail/detail_layer.h"
 #include "core/io/landmarks_io.h"
 #include "core/mesh/scene.h"
+#include "core/tears/tear_bake.h"
 #include "core/transfer/fit.h"
 #include "core/transfer/self_check.h"
 
@@ -31,7 +35,15 @@ struct SourceMesh {
 struct Project {
   std::vector<SourceMesh> meshes;
   std::map<std::string, LandmarkSet> landmarks;  ///< by mesh role
-  std::map<std::string, std::string> options;    ///< stage options by name ("fit.iterations" = "20")
+  /// Plain named values kept for other tools ("fit.iterations" = "20"); Mien's own state is typed below.
+  std::map<std::string, std::string> options;
+  /// The template head's detail regions (the Detail panel's), by vertex of its first mesh; null: none.
+  /// Shared and never changed in place, so undo steps share them and a cache can hold them.
+  std::shared_ptr<const std::vector<DetailRegion>> detailRegions;
+  /// The template head's tears (the Tears panel's), by vertex of its first mesh; null: none.
+  std::shared_ptr<const std::vector<TearSpec>> tears;
+  /// The role of the head the "rig" mesh was made from (empty: the template).
+  std::string rigSource;
   /// The last fit of the template to the target, with the inputs it was computed from (so a change of
   /// mesh or landmarks shows it is stale). Not saved in project files: Fit recomputes it in a second.
   struct Fit {
@@ -89,11 +101,11 @@ struct Project {
   friend bool operator==(const Project&, const Project&) = default;
 };
 
-/// The project options that belong to the template's head: its detail regions and tears (JSON of
-/// core/io/detail_io.h and core/io/tears_io.h), and the head the rig was made from.
-inline constexpr const char* kDetailRegionsOption = "detail.regions";
-inline constexpr const char* kTearsOption = "tears.list";
-inline constexpr const char* kRigSourceOption = "rig.source";
+/// True when every vertex the regions name is a vertex of `head` (they were made on it, or on a head
+/// numbered alike).
+[[nodiscard]] bool regionsFit(const std::vector<DetailRegion>& regions, const MeshPart& head);
+/// True when every tear's start and painted vertices are vertices of `head`.
+[[nodiscard]] bool tearsFit(const std::vector<TearSpec>& tears, const MeshPart& head);
 
 /// What a role's head carries besides its mesh: what would point at the old mesh if it were replaced.
 struct HeadBelongings {

@@ -2,7 +2,9 @@
 
 #include "core/base/errors.h"
 #include "core/io/atomic_file.h"
+#include "core/io/detail_io.h"
 #include "core/io/scene_io.h"
+#include "core/io/tears_io.h"
 
 #include <nlohmann/json.hpp>
 
@@ -11,6 +13,7 @@
 #include <filesystem>
 #include <limits>
 #include <memory>
+#include <optional>
 
 namespace mien {
 
@@ -118,6 +121,82 @@ std::string storedPath(const std::string& meshPath, const fs::path& projectDir) 
   return abs.generic_string();
 }
 
+// The stages' state: detail regions, tears and the rig's head (version 1 kept them as text among
+// the options, "detail.regions", "tears.list" and "rig.source"), and the other options.
+void readStageState(const json& j, const std::string& path, Project& p) {
+  if (j.contains("options")) {
+    if (!j["options"].is_object()) throw IoError(path, "damaged project: \"options\" is not an object");
+    for (const auto& [k, v] : j["options"].items()) {
+      if (!v.is_string()) throw IoError(path, "damaged project: option '" + k + "' is not a string");
+      p.options[k] = v.get<std::string>();
+    }
+  }
+  auto text = [&](const char* key, const char* legacy) -> std::optional<std::string> {
+    std::optional<std::string> out;
+    if (const auto it = p.options.find(legacy); it != p.options.end()) {
+      out = it->second;
+      p.options.erase(it);
+    }
+    if (j.contains(key)) out = j[key].dump();
+    return out;
+  };
+  // Kept by their vertices, read without the mesh: the panels show them only on a head they fit.
+  constexpr int kAnyVertex = std::numeric_limits<int>::max();
+  if (const auto regions = text("detail_regions", "detail.regions")) {
+    try {
+      p.detailRegions = std::make_shared<const std::vector<DetailRegion>>(
+          parseDetailRegions(*regions, "the project's detail regions", kAnyVertex));
+    } catch (const IoError& e) {
+      throw IoError(path, std::string("damaged project: ") + e.what());
+    }
+  }
+  if (const auto tears = text("tears", "tears.list")) {
+    try {
+      p.tears = std::make_shared<const std::vector<TearSpec>>(parseTearSpecs(*tears, "the project's tears", kAnyVertex));
+    } catch (const IoError& e) {
+      throw IoError(path, std::string("damaged project: ") + e.what());
+    }
+  }
+  if (const auto it = p.options.find("rig.source"); it != p.options.end()) {
+    p.rigSource = it->second;
+    p.options.erase(it);
+  }
+  if (j.contains("rig_source")) {
+    if (!j["rig_source"].is_string()) throw IoError(path, "damaged project: \"rig_source\" is not a role");
+    p.rigSource = j["rig_source"].get<std::string>();
+  }
+}
+
+// One entry of "meshes": a referenced file, read, or an embedded GLB, decoded.
+SourceMesh readMesh(const json& e, const std::string& path, const fs::path& dir, SubProgress& sub) {
+  if (!e.is_object() || !e.contains("role") || !e["role"].is_string()) throw IoError(path, "damaged project: a mesh has no role");
+  SourceMesh m;
+  m.role = e["role"].get<std::string>();
+  if (e.contains("path")) {
+    if (!e["path"].is_string()) throw IoError(path, "damaged project: mesh '" + m.role + "' has a bad path");
+    const fs::path stored(e["path"].get<std::string>());
+    m.path = (stored.is_absolute() ? stored : dir / stored).lexically_normal().string();
+  }
+  if (e.contains("embedded")) {
+    std::string bytes;
+    if (e["embedded"] != "glb" || !e.contains("data") || !e["data"].is_string() ||
+        !base64Decode(e["data"].get_ref<const std::string&>(), bytes, sub.get()))
+      throw IoError(path, "damaged project: embedded mesh '" + m.role + "' is malformed");
+    sub.report(0.05, "reading project");
+    m.embedded = true;
+    m.scene = std::make_shared<const Scene>(decodeScene(bytes, "glb", path + " (embedded " + m.role + ")", {}, sub.get()).scene);
+  } else if (!m.path.empty()) {
+    try {
+      m.scene = std::make_shared<const Scene>(importScene(m.path, {}, sub.get()).scene);
+    } catch (const IoError& err) {
+      throw IoError(path, "referenced mesh '" + m.role + "' cannot be read: " + err.what());
+    }
+  } else {
+    throw IoError(path, "damaged project: mesh '" + m.role + "' is neither referenced nor embedded");
+  }
+  return m;
+}
+
 }  // namespace
 
 void saveProject(const std::string& path, const Project& project, Progress* progress) {
@@ -146,6 +225,9 @@ void saveProject(const std::string& path, const Project& project, Progress* prog
     j["meshes"].push_back(std::move(e));
   }
   for (const auto& [role, set] : project.landmarks) j["landmarks"][role] = landmarksJson(set);
+  if (project.detailRegions) j["detail_regions"] = json::parse(detailRegionsJson(*project.detailRegions));
+  if (project.tears) j["tears"] = json::parse(tearSpecsJson(*project.tears));
+  if (!project.rigSource.empty()) j["rig_source"] = project.rigSource;
   if (!project.fitPins.empty()) {
     json pins = json::array();
     for (const FitPin& pin : project.fitPins) {
@@ -196,47 +278,13 @@ Project loadProject(const std::string& path, Progress* progress) {
   for (size_t i = 0; i < meshes.size(); ++i) {
     SubProgress sub(progress, 0.05 + 0.9 * static_cast<double>(i) / static_cast<double>(meshes.size()),
                     0.05 + 0.9 * static_cast<double>(i + 1) / static_cast<double>(meshes.size()));
-    const json& e = meshes[i];
-    if (!e.is_object() || !e.contains("role") || !e["role"].is_string())
-      throw IoError(path, "damaged project: a mesh has no role");
-    SourceMesh m;
-    m.role = e["role"].get<std::string>();
-    if (e.contains("path")) {
-      if (!e["path"].is_string()) throw IoError(path, "damaged project: mesh '" + m.role + "' has a bad path");
-      const fs::path stored(e["path"].get<std::string>());
-      m.path = (stored.is_absolute() ? stored : dir / stored).lexically_normal().string();
-    }
-    if (e.contains("embedded")) {
-      std::string bytes;
-      if (e["embedded"] != "glb" || !e.contains("data") || !e["data"].is_string() ||
-          !base64Decode(e["data"].get_ref<const std::string&>(), bytes, sub.get()))
-        throw IoError(path, "damaged project: embedded mesh '" + m.role + "' is malformed");
-      sub.report(0.05, "reading project");
-      m.embedded = true;
-      m.scene =
-          std::make_shared<const Scene>(decodeScene(bytes, "glb", path + " (embedded " + m.role + ")", {}, sub.get()).scene);
-    } else if (!m.path.empty()) {
-      try {
-        m.scene = std::make_shared<const Scene>(importScene(m.path, {}, sub.get()).scene);
-      } catch (const IoError& err) {
-        throw IoError(path, "referenced mesh '" + m.role + "' cannot be read: " + err.what());
-      }
-    } else {
-      throw IoError(path, "damaged project: mesh '" + m.role + "' is neither referenced nor embedded");
-    }
-    p.meshes.push_back(std::move(m));
+    p.meshes.push_back(readMesh(meshes[i], path, dir, sub));
   }
   if (j.contains("landmarks")) {
     if (!j["landmarks"].is_object()) throw IoError(path, "damaged project: \"landmarks\" is not an object");
     for (const auto& [role, set] : j["landmarks"].items()) p.landmarks[role] = landmarksFrom(set, path);
   }
-  if (j.contains("options")) {
-    if (!j["options"].is_object()) throw IoError(path, "damaged project: \"options\" is not an object");
-    for (const auto& [k, v] : j["options"].items()) {
-      if (!v.is_string()) throw IoError(path, "damaged project: option '" + k + "' is not a string");
-      p.options[k] = v.get<std::string>();
-    }
-  }
+  readStageState(j, path, p);
   if (j.contains("fit_mask")) {
     const json& m = j["fit_mask"];
     auto ids = [&](const char* key, std::vector<int>& out) {

@@ -1,5 +1,6 @@
 #pragma once
-/// \file Project files (`.mien`): JSON, versioned.
+/// \file
+/// Project files (`.mien`): JSON, versioned.
 ///
 ///     {"format": "mien-project", "version": 1,
 ///      "meshes": [{"role": "template", "path": "heads/ict.obj"} |
@@ -18,7 +19,9 @@
 namespace mien {
 
 /// The newest project format version this build reads and writes.
-constexpr int kProjectFormatVersion = 1;
+/// 2: detail regions, tears and the rig's head as members of their own (1 kept them as JSON text
+/// among the options; read still).
+constexpr int kProjectFormatVersion = 2;
 
 /// Writes the project (embedded meshes as GLB inside the file).
 /// \throws IoError when the path is unwritable; InvalidInput for an embedded mesh with no scene

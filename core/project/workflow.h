@@ -1,5 +1,6 @@
 #pragma once
-/// \file The order of work on a project (landmarks, fit, transfer, rig, export) and how far a project
+/// \file
+/// The order of work on a project (landmarks, fit, transfer, rig, export) and how far a project
 /// has come along it: what the workstation's Workflow bar shows, done steps ticked and the next one
 /// marked.
 

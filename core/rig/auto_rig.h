@@ -1,5 +1,6 @@
 #pragma once
-/// \file One-click rig of a static head (Lin 2011 §4.3), with what the seed leaves to the rigger.
+/// \file
+/// One-click rig of a static head (Lin 2011 §4.3), with what the seed leaves to the rigger.
 ///
 /// Frame: width x, height y (up), depth z (front). Up and front come from the landmarks when the eyes
 /// and the mouth are marked (up: mouth -> eyes; front: head centre -> nose tip, made orthogonal), else

@@ -1,5 +1,6 @@
 #pragma once
-/// \file Grouping vertices (Lin 2011 §4.3): average-linkage agglomerative grouping with its whole merge
+/// \file
+/// Grouping vertices (Lin 2011 §4.3): average-linkage agglomerative grouping with its whole merge
 /// history, and k-means.
 ///
 /// Average linkage (§4.3.1): the distance of two groups is the mean distance over all pairs of their

@@ -1,5 +1,6 @@
 #pragma once
-/// \file Bones fitted to blend shapes (beyond the seed): the joint poses that make the skinned mesh
+/// \file
+/// Bones fitted to blend shapes (beyond the seed): the joint poses that make the skinned mesh
 /// reproduce a shape, so a face rigged with bones can play the expressions a template came with, and
 /// the rigger sees how many bones a face needs.
 ///
@@ -31,7 +32,7 @@ struct BoneFitResult {
   double maxError = 0.0;
 };
 
-/// \param mesh a skinned mesh (weights on `skeleton`) in bind pose \param deltas #V by 3, the shape
+/// \param mesh a skinned mesh (weights on `skeleton`) in bind pose \param deltas \#V by 3, the shape
 /// \throws InvalidInput for a mesh without weights, a size mismatch or non-finite offsets
 [[nodiscard]] BoneFitResult fitBonesToShape(const MeshPart& mesh, const Skeleton& skeleton, const MatrixX3d& deltas,
                                             const BoneFitOptions& options = {});

@@ -1,5 +1,6 @@
 #pragma once
-/// \file Clips that show what an automatic rig does, after the seed's figures (Lin 2011 §4.3): jaw
+/// \file
+/// Clips that show what an automatic rig does, after the seed's figures (Lin 2011 §4.3): jaw
 /// open and chewing (Fig. 4.11-4.12), eyes closing (Fig. 4.13), and a head turn (Fig. 4.8 b). Keys at
 /// 30 fps on the rig's joints, in the rig's own frame (up, front), so they play in any DCC tool.
 ///

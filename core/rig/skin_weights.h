@@ -1,5 +1,6 @@
 #pragma once
-/// \file Skin weights for a placed rig.
+/// \file
+/// Skin weights for a placed rig.
 ///
 /// Rigid (Lin 2011 §4.3: each bone controls the vertices of its group): one influence of weight 1 per
 /// vertex.
@@ -43,7 +44,7 @@ struct HeatOptions {
   double minWeight = 1e-3;  ///< smaller weights are dropped before normalising
 };
 
-/// \param V #V by 3 \param F #T by 3 triangles over V \param bones at least one
+/// \param V \#V by 3 \param F \#T by 3 triangles over V \param bones at least one
 /// \throws InvalidInput for no bones, bad sizes or a face index out of range; SolverFailure; Cancelled
 [[nodiscard]] SkinWeights heatWeights(const MatrixX3d& V, const MatrixX3i& F, const std::vector<BoneSegment>& bones,
                                       const HeatOptions& options = {}, Progress* progress = nullptr);

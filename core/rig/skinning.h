@@ -1,5 +1,6 @@
 #pragma once
-/// \file Posing a skinned mesh: joint poses from local transforms or an animation clip, and the two
+/// \file
+/// Posing a skinned mesh: joint poses from local transforms or an animation clip, and the two
 /// skinning methods riggers expect: linear blend skinning (LBS, what glTF and FBX viewers do) and
 /// dual-quaternion skinning (Kavan et al. 2007: no candy-wrapper collapse under twist; rigid parts of
 /// the transforms only, as in Maya's and Blender's implementations, so scale keys are ignored by it).
@@ -35,7 +36,7 @@ enum class SkinningMethod { Linear, DualQuaternion };
 [[nodiscard]] MatrixX3d animatedPositions(const Scene& scene, int mesh, const Animation& clip, double t,
                                           SkinningMethod method = SkinningMethod::Linear);
 
-/// The morph weights (#targets of the mesh) the clip keys for mesh `mesh` at time t, as
+/// The morph weights (\#targets of the mesh) the clip keys for mesh `mesh` at time t, as
 /// animatedPositions applies them. \throws InvalidInput for a mesh out of range
 [[nodiscard]] Eigen::VectorXd morphWeightsAt(const Scene& scene, int mesh, const Animation& clip, double t);
 

@@ -1,5 +1,6 @@
 #pragma once
-/// \file The built-in sample head: a procedural head in the spirit of Parke's parametric face
+/// \file
+/// The built-in sample head: a procedural head in the spirit of Parke's parametric face
 /// (Parke 1974; Lin 2011 §1.1). A profile of revolution (cranium, face, jaw, neck) with an elliptic
 /// cross-section carries the facial features as smooth height fields; eye and mouth openings are cut,
 /// separate eyeballs sit in the sockets, and the expressions are analytic displacement fields. No asset

@@ -1,5 +1,6 @@
 #pragma once
-/// \file Nearest-vertex search over a point set, backed by a FLANN k-d tree (exact search).
+/// \file
+/// Nearest-vertex search over a point set, backed by a FLANN k-d tree (exact search).
 /// Batches run on all cores through FLANN's own OpenMP split, in query order, so queries that
 /// come in mesh order keep their cache locality.
 
@@ -17,13 +18,13 @@ struct PointIndexOptions {
 
 /// k nearest neighbours of a batch: row q holds the k nearest points of query q, nearest first.
 struct KnnResult {
-  Eigen::Matrix<int, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> indices;       ///< #Q by k
-  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> distances;  ///< #Q by k, Euclidean
+  Eigen::Matrix<int, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> indices;       ///< \#Q by k
+  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> distances;  ///< \#Q by k, Euclidean
 };
 
 class PointIndex {
  public:
-  /// \param points #P by 3, copied; at least one point, all finite
+  /// \param points \#P by 3, copied; at least one point, all finite
   /// \throws InvalidInput for an empty or non-finite point set
   explicit PointIndex(const MatrixX3d& points, const PointIndexOptions& options = {});
   ~PointIndex();
@@ -35,8 +36,8 @@ class PointIndex {
   [[nodiscard]] int size() const;
   /// Index of the nearest point.
   [[nodiscard]] int nearest(const Vec3& query, double* distance = nullptr) const;
-  /// Nearest point of every query (#Q), in parallel.
-  /// \param distances if given, receives the Euclidean distances (#Q)
+  /// Nearest point of every query (\#Q), in parallel.
+  /// \param distances if given, receives the Euclidean distances (\#Q)
   [[nodiscard]] std::vector<int> nearest(const MatrixX3d& queries, std::vector<double>* distances = nullptr) const;
   /// k nearest of every query; k is clamped to the point count.
   [[nodiscard]] KnnResult knn(const MatrixX3d& queries, int k) const;

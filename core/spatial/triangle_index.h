@@ -1,5 +1,6 @@
 #pragma once
-/// \file Closest point on a triangulated surface and ray picking, on a bounding-volume hierarchy.
+/// \file
+/// Closest point on a triangulated surface and ray picking, on a bounding-volume hierarchy.
 /// FLANN indexes points only; a triangle query needs boxes around triangles, so this is a compact
 /// median-split BVH (the structure libigl's AABB and pmp's TriangleKdTree use).
 
@@ -23,7 +24,7 @@ struct SurfaceHit {
 
 class TriangleIndex {
  public:
-  /// \param V #V by 3 \param F #F by 3 triangles (at least one; indices in range; finite positions)
+  /// \param V \#V by 3 \param F \#F by 3 triangles (at least one; indices in range; finite positions)
   /// \throws InvalidInput otherwise
   TriangleIndex(const MatrixX3d& V, const MatrixX3i& F);
 

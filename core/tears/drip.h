@@ -1,5 +1,6 @@
 #pragma once
-/// \file The dripping tear (Lin 2011 §3.3.1): a teardrop that changes shape as it falls,
+/// \file
+/// The dripping tear (Lin 2011 §3.3.1): a teardrop that changes shape as it falls,
 ///
 ///   x = α sin u cos v / (t cos u),   y = α sin u sin v / (t cos u),   z = β t cos u + λ t,
 ///

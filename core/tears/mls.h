@@ -1,5 +1,6 @@
 #pragma once
-/// \file Moving least squares, as Lin 2011 §3.3.2 (step four) gives it: the value at a point x is the
+/// \file
+/// Moving least squares, as Lin 2011 §3.3.2 (step four) gives it: the value at a point x is the
 /// polynomial of total degree r in d variables that best fits the samples (p_i, f_i) under the weights
 /// w_i = w(‖x − p_i‖), w(θ) = 1 / (θ² + ε²), evaluated at x:
 ///
@@ -29,8 +30,8 @@ struct MlsOptions {
 
 class MovingLeastSquares {
  public:
-  /// \param points #P by d (d = 1, 2 or 3) \param values #P
-  /// \throws InvalidInput for no points, d outside 1..3, a value count other than #P, non-finite input
+  /// \param points \#P by d (d = 1, 2 or 3) \param values \#P
+  /// \throws InvalidInput for no points, d outside 1..3, a value count other than \#P, non-finite input
   ///         or options out of range
   MovingLeastSquares(const Eigen::MatrixXd& points, const Eigen::VectorXd& values, const MlsOptions& options = {});
   ~MovingLeastSquares();
@@ -39,7 +40,7 @@ class MovingLeastSquares {
 
   /// f at one point (d values).
   [[nodiscard]] double operator()(const Eigen::VectorXd& x) const;
-  /// f at every row of `queries` (#Q by d).
+  /// f at every row of `queries` (\#Q by d).
   [[nodiscard]] Eigen::VectorXd evaluate(const Eigen::MatrixXd& queries) const;
   /// The number of monomials of total degree ≤ r in d variables: (d + r)! / (d! r!).
   [[nodiscard]] static int basisSize(int dimensions, int degree);

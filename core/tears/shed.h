@@ -1,5 +1,6 @@
 #pragma once
-/// \file The shedding tear (Lin 2011 §3.3.2): a thin body of water that runs down the skin, built in the
+/// \file
+/// The shedding tear (Lin 2011 §3.3.2): a thin body of water that runs down the skin, built in the
 /// seed's five steps and animated by the height it covers, h = s + c·t.
 ///
 /// 1. **Path**: from the start vertex (an eye corner or the lower lid) the steepest way down the surface,
@@ -94,7 +95,7 @@ struct ShedTear {
 [[nodiscard]] double coveredDrop(const ShedOptions& options, double seconds);
 
 /// The closed tear body with `covered` (0..1) of the path's drop covered, on the skin as `skinPositions`
-/// place it (the rest shape or a deformed one; #V of the skin by 3). Vertices 0..n−1 lie on the base,
+/// place it (the rest shape or a deformed one; \#V of the skin by 3). Vertices 0..n−1 lie on the base,
 /// n..2n−1 on the top. \throws InvalidInput for skin positions of another vertex count
 [[nodiscard]] MeshPart shedTearMesh(const ShedTear& tear, const MatrixX3d& skinPositions, double covered);
 

@@ -1,5 +1,6 @@
 #pragma once
-/// \file Tears on a head: each tear a `TearSpec` (a dripping tear, core/tears/drip.h, emitted at a start
+/// \file
+/// Tears on a head: each tear a `TearSpec` (a dripping tear, core/tears/drip.h, emitted at a start
 /// vertex, an eye's lower lid or corner, and falling away from the skin; or a shedding tear,
 /// core/tears/shed.h, running down from it along a traced or painted path), animated by a
 /// `TearAnimator` (the panel's live preview) and baked for export by `bakeTears`: each tear its own
@@ -73,7 +74,7 @@ class TearAnimator {
   /// \throws InvalidInput for a bad start vertex, painted region or parameters (the tear's own checks)
   TearAnimator(const MeshPart& skin, const TearSpec& spec);
   /// The tear at `seconds` on the skin as `skinPositions` place it (the rest shape or a deformed one;
-  /// #V of the skin by 3), named and with the water material. With `withTravel` false a drop is left
+  /// \#V of the skin by 3), named and with the water material. With `withTravel` false a drop is left
   /// where it was emitted (its travel is node motion: dropPlace()).
   [[nodiscard]] MeshPart at(double seconds, const MatrixX3d& skinPositions, bool withTravel = true) const;
   /// How far a drop has travelled at `seconds` (world; the printed λ·t); 0 for a shedding tear.

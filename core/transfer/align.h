@@ -1,5 +1,6 @@
 #pragma once
-/// \file Similarity alignment from landmark pairs (Lin 2011 §5.4: "resize the template ... then
+/// \file
+/// Similarity alignment from landmark pairs (Lin 2011 §5.4: "resize the template ... then
 /// superpose [it] on the target according to correspondence between features"): the rotation,
 /// uniform scale and translation minimising the squared landmark distances (Umeyama 1991, Eigen's
 /// `umeyama`).
@@ -17,7 +18,7 @@ struct Similarity {
   Mat3 rotation = Mat3::Identity();
   Vec3 translation = Vec3::Zero();
   [[nodiscard]] Vec3 apply(const Vec3& p) const { return scale * (rotation * p) + translation; }
-  /// Every row of a #N by 3 matrix.
+  /// Every row of a \#N by 3 matrix.
   [[nodiscard]] MatrixX3d apply(const MatrixX3d& P) const;
   /// Vectors (offsets, blend-shape deltas): scale and rotation only.
   [[nodiscard]] MatrixX3d applyToVectors(const MatrixX3d& D) const;
@@ -49,7 +50,7 @@ inline constexpr double kAlignmentWarnShare = 0.05;
 /// the target's diagonal. \param targetDiagonal the target's bounding-box diagonal
 [[nodiscard]] std::string alignmentProblem(const AlignResult& alignment, double targetDiagonal);
 
-/// \param from #N by 3 (template landmarks) \param to #N by 3 (target landmarks), N >= 3
+/// \param from \#N by 3 (template landmarks) \param to \#N by 3 (target landmarks), N >= 3
 /// \throws InvalidInput for fewer than 3 pairs, different counts, non-finite values, or points that
 ///         do not span a plane (all coincident or collinear)
 AlignResult alignSimilarity(const MatrixX3d& from, const MatrixX3d& to, const AlignOptions& options = {});

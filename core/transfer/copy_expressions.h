@@ -1,5 +1,6 @@
 #pragma once
-/// \file Copying expressions onto the fitted target (Lin 2011 §5.4: "we proportionally apply the
+/// \file
+/// Copying expressions onto the fitted target (Lin 2011 §5.4: "we proportionally apply the
 /// motion data to the newly generated mesh").
 ///
 /// `Delta`: each template vertex's offset, turned by the alignment's rotation and scaled by the
@@ -34,8 +35,8 @@ struct CopyOptions {
   double maxRatio = 2.0;
 };
 
-/// The offsets (#V by 3) that give the fitted template an expression.
-/// \param templateDeltas #V by 3 expression - neutral on the template, in its own frame
+/// The offsets (\#V by 3) that give the fitted template an expression.
+/// \param templateDeltas \#V by 3 expression - neutral on the template, in its own frame
 /// \throws InvalidInput for a size that does not match the fit
 MatrixX3d copyExpressionDelta(const FitResult& fit, const PolygonList& templateF, const MatrixX3d& templateDeltas,
                               const CopyOptions& options = {});
@@ -53,7 +54,7 @@ class DeformationTransfer {
   ~DeformationTransfer();
   DeformationTransfer(const DeformationTransfer&) = delete;
   DeformationTransfer& operator=(const DeformationTransfer&) = delete;
-  /// The offsets (#V by 3) that give the fitted template the expression `templateDeltas` (#V by 3, template frame).
+  /// The offsets (\#V by 3) that give the fitted template the expression `templateDeltas` (\#V by 3, template frame).
   /// \throws InvalidInput for a size mismatch or non-finite offsets; SolverFailure
   [[nodiscard]] MatrixX3d apply(const MatrixX3d& templateDeltas) const;
 

@@ -1,5 +1,6 @@
 #pragma once
-/// \file The landmark displacement field (Lin 2011 §5.4): template landmarks P_i move to the target
+/// \file
+/// The landmark displacement field (Lin 2011 §5.4): template landmarks P_i move to the target
 /// landmarks F_i by D_i = F_i - P_i, and every other vertex moves by an interpolation of the D_i.
 ///
 /// The seed prints the weight W(j,i) = dis(j,i) / Σ dis(j,i), which grows with distance (a far
@@ -33,14 +34,14 @@ struct FieldOptions {
 /// An interpolated displacement field, built once from the landmarks and evaluated anywhere.
 class DisplacementField {
  public:
-  /// \param centres #N by 3 landmark positions (template) \param displacements #N by 3 (target - template)
+  /// \param centres \#N by 3 landmark positions (template) \param displacements \#N by 3 (target - template)
   /// \throws InvalidInput for no landmarks, different counts, non-finite values, a bad power, or
   ///         (thin-plate) fewer than 4 distinct landmarks or landmarks all in one plane. Landmarks on the
   ///         same point (two names snapped to one vertex of a coarse mesh) count as one, with their
   ///         mean displacement.
   DisplacementField(const MatrixX3d& centres, const MatrixX3d& displacements, const FieldOptions& options = {});
   [[nodiscard]] Vec3 operator()(const Vec3& p) const;
-  /// Every row of a #Q by 3 matrix, in parallel.
+  /// Every row of a \#Q by 3 matrix, in parallel.
   [[nodiscard]] MatrixX3d evaluate(const MatrixX3d& points) const;
 
  private:
@@ -52,7 +53,7 @@ class DisplacementField {
   [[nodiscard]] Vec3 shepard(const Vec3& p, const MatrixX3d& values) const;
 };
 
-/// The displacement of every point (#Q by 3). \throws InvalidInput as DisplacementField
+/// The displacement of every point (\#Q by 3). \throws InvalidInput as DisplacementField
 MatrixX3d interpolateDisplacements(const MatrixX3d& centres, const MatrixX3d& displacements, const MatrixX3d& points,
                                    const FieldOptions& options = {});
 

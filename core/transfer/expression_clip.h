@@ -1,5 +1,6 @@
 #pragma once
-/// \file Neutral -> expression sequences as an animation clip (Lin 2011 §5.4: "we transform one
+/// \file
+/// Neutral -> expression sequences as an animation clip (Lin 2011 §5.4: "we transform one
 /// (neutral face) expression into another facial expression ... by interpolating the positions of
 /// vertices on a vertex-by-vertex basis"). The vertex-by-vertex linear interpolation between the neutral
 /// face and an expression is a morph target's weight going linearly from 0 to 1, so the clip is a

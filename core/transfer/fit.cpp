@@ -120,26 +120,29 @@ FitResult fitTemplate(const MatrixX3d& templateV, const PolygonList& templateF, 
 }
 
 namespace {
-FitResult fitOnce(const MatrixX3d& templateV, const PolygonList& templateF, const std::vector<Landmark>& templateLandmarks,
-                  const MatrixX3d& targetV, const PolygonList& targetF, const std::vector<Landmark>& targetLandmarks,
-                  const FitOptions& options, Progress* progress, const FitResult* previous) {
-  const auto start = std::chrono::steady_clock::now();
+
+// The fit onto the target split until it has more vertices than the template (the seed's m > n);
+// the result names the target it was asked for.
+FitResult fitSubdivided(const MatrixX3d& templateV, const PolygonList& templateF, const std::vector<Landmark>& templateLandmarks,
+                        const MatrixX3d& targetV, const PolygonList& targetF, const std::vector<Landmark>& targetLandmarks,
+                        const FitOptions& options, Progress* progress, const FitResult* previous,
+                        std::chrono::steady_clock::time_point start) {
+  checkpoint(progress, 0.0, "subdividing the target");
+  const SubdividedMesh split = subdivideUntil(targetV, targetF.triangulate(), templateV.rows());
+  FitOptions inner = options;
+  inner.subdivideTarget = false;
+  const bool reusable = previous && previous->options.subdivideTarget && previous->targetVertices == split.positions.rows();
+  FitResult r = fitTemplate(templateV, templateF, templateLandmarks, split.positions, PolygonList::fromTriangles(split.triangles),
+                            targetLandmarks, inner, progress, reusable ? previous : nullptr);
+  r.options.subdivideTarget = true;
+  r.subdivisionLevels = split.levels;
+  r.times.total = secondsSince(start);
+  return r;
+}
+
+void checkFitInputs(const MatrixX3d& templateV, const PolygonList& templateF, const MatrixX3d& targetV,
+                    const PolygonList& targetF, const FitOptions& options) {
   const Eigen::Index n = templateV.rows();
-  if (options.subdivideTarget && n > 0 && !targetF.empty()) {
-    // The fit onto the split target; the result names the target it was asked for.
-    checkpoint(progress, 0.0, "subdividing the target");
-    const SubdividedMesh split = subdivideUntil(targetV, targetF.triangulate(), n);
-    FitOptions inner = options;
-    inner.subdivideTarget = false;
-    const bool reusable = previous && previous->options.subdivideTarget && previous->targetVertices == split.positions.rows();
-    FitResult r =
-        fitTemplate(templateV, templateF, templateLandmarks, split.positions, PolygonList::fromTriangles(split.triangles),
-                    targetLandmarks, inner, progress, reusable ? previous : nullptr);
-    r.options.subdivideTarget = true;
-    r.subdivisionLevels = split.levels;
-    r.times.total = secondsSince(start);
-    return r;
-  }
   if (n == 0 || templateF.empty()) throw InvalidInput("fit: the template has no faces");
   if (targetV.rows() == 0 || targetF.empty()) throw InvalidInput("fit: the target has no faces");
   if (!options.mask.empty() && static_cast<Eigen::Index>(options.mask.size()) != n)
@@ -147,170 +150,96 @@ FitResult fitOnce(const MatrixX3d& templateV, const PolygonList& templateF, cons
   for (const FitPin& pin : options.refine.pins)
     if (pin.vertex < 0 || pin.vertex >= n)
       throw InvalidInput("fit: a pin names vertex " + std::to_string(pin.vertex) + ", out of range");
-  const MatrixX3i templateT = templateF.triangulate(), targetT = targetF.triangulate();
-  // Which stages can be taken from the previous result: each needs its own inputs and every earlier
-  // stage unchanged.
-  const bool same = previous && previous->fitted.rows() == n && previous->targetVertices == targetV.rows() &&
-                    previous->templateLandmarks == templateLandmarks && previous->targetLandmarks == targetLandmarks;
-  const FitOptions* was = same ? &previous->options : nullptr;
-  const bool keepAlign = was && was->align == options.align;
-  const bool keepField = keepAlign && was->field == options.field;
-  const bool keepMask = keepField && was->mask == options.mask && was->maskExclude == options.maskExclude &&
-                        was->maskInclude == options.maskInclude && was->maskDistance == options.maskDistance &&
-                        was->maskFacing == options.maskFacing && was->margins == options.margins;
-  FitResult r;
-  r.options = options;
-  r.templateLandmarks = templateLandmarks;
-  r.targetLandmarks = targetLandmarks;
-  r.targetVertices = targetV.rows();
-  {
-    Box3 b;
-    for (Eigen::Index i = 0; i < targetV.rows(); ++i) b.extend(targetV.row(i).transpose());
-    r.targetDiagonal = b.diagonal();
-  }
+}
 
+// Pairing and the similarity from the template's landmarks to the target's.
+void alignStage(const MatrixX3d& templateV, const MatrixX3i& templateT, const MatrixX3d& targetV, const MatrixX3i& targetT,
+                const FitOptions& options, FitResult& r, Progress* progress) {
   auto t = std::chrono::steady_clock::now();
-  r.firstRun = FitStage::None;
-  auto run = [&r](FitStage s) {
-    if (r.firstRun == FitStage::None) r.firstRun = s;
-  };
-  // The target's surface index, built once (cancellably: about a second for a million triangles) for
-  // the fitted part, the map and the refine.
-  std::shared_ptr<const TriangleIndex> targetIndex;
-  auto targetSurfaceIndex = [&](double fraction, const std::string& stage) -> const TriangleIndex& {
-    if (!targetIndex) targetIndex = buildTriangleIndex(targetV, targetT, progress, fraction, stage);
-    return *targetIndex;
-  };
-  if (keepAlign) {
-    r.landmarks = previous->landmarks;
-    r.alignment = previous->alignment;
-    r.aligned = previous->aligned;
-  } else {
-    run(FitStage::Align);
-    checkpoint(progress, 0.0, "pairing landmarks");
-    r.landmarks = pairLandmarks(templateLandmarks, templateV, templateT, targetLandmarks, targetV, targetT);
-    if (r.landmarks.pairs.size() < 3)
-      throw InvalidInput("fit: needs at least 3 landmarks named alike on the template and the target, found " +
-                         std::to_string(r.landmarks.pairs.size()));
-    r.times.pair = secondsSince(t);
+  checkpoint(progress, 0.0, "pairing landmarks");
+  r.landmarks = pairLandmarks(r.templateLandmarks, templateV, templateT, r.targetLandmarks, targetV, targetT);
+  if (r.landmarks.pairs.size() < 3)
+    throw InvalidInput("fit: needs at least 3 landmarks named alike on the template and the target, found " +
+                       std::to_string(r.landmarks.pairs.size()));
+  r.times.pair = secondsSince(t);
+  t = std::chrono::steady_clock::now();
+  checkpoint(progress, 0.05, "aligning");
+  r.alignment = alignSimilarity(r.landmarks.templatePositions(), r.landmarks.targetPositions(), options.align);
+  r.aligned = r.alignment.transform.apply(templateV);
+  r.times.align = secondsSince(t);
+}
 
-    t = std::chrono::steady_clock::now();
-    checkpoint(progress, 0.05, "aligning");
-    r.alignment = alignSimilarity(r.landmarks.templatePositions(), r.landmarks.targetPositions(), options.align);
-    r.aligned = r.alignment.transform.apply(templateV);
-    r.times.align = secondsSince(t);
-  }
+// The landmarks' remaining displacements carried over the aligned template.
+void fieldStage(const FitOptions& options, FitResult& r, Progress* progress) {
+  const auto t = std::chrono::steady_clock::now();
+  checkpoint(progress, 0.1, "displacement field");
+  const MatrixX3d alignedLandmarks = r.alignment.transform.apply(r.landmarks.templatePositions());
+  const DisplacementField field(alignedLandmarks, r.landmarks.targetPositions() - alignedLandmarks, options.field);
+  r.deformed = r.aligned + field.evaluate(r.aligned);
+  r.times.field = secondsSince(t);
+}
 
-  if (keepField) {
-    r.deformed = previous->deformed;
-  } else {
-    run(FitStage::Field);
-    t = std::chrono::steady_clock::now();
-    checkpoint(progress, 0.1, "displacement field");
-    const MatrixX3d alignedLandmarks = r.alignment.transform.apply(r.landmarks.templatePositions());
-    const DisplacementField field(alignedLandmarks, r.landmarks.targetPositions() - alignedLandmarks, options.field);
-    r.deformed = r.aligned + field.evaluate(r.aligned);
-    r.times.field = secondsSince(t);
-  }
-
-  // The fitted part.
-  const FaceMesh templateMesh(templateV, templateF);
-  int componentCount = 0;
-  const std::vector<int> component = templateMesh.connectedComponents(&componentCount);
-  if (keepMask) {
-    r.mask = previous->baseMask;
-  } else if (!options.mask.empty()) {
-    run(FitStage::Mask);
-    r.mask = options.mask;
-  } else {
-    run(FitStage::Mask);
-    const TriangleIndex& targetSurface = targetSurfaceIndex(0.15, "finding the fitted part");
-    std::set<int> withLandmark;
-    for (const auto& p : r.landmarks.pairs) withLandmark.insert(component[static_cast<size_t>(p.templateVertex)]);
-    const MatrixX3d templateNormals = vertexNormals(r.deformed, templateF, Vec3(0, 0, 1));
-    const MatrixX3d targetNormals = vertexNormals(targetV, targetF, Vec3(0, 0, 1));
-    checkpoint(progress, 0.17, "finding the fitted part");
-    r.mask.assign(static_cast<size_t>(n), 0);
-    const double limit = options.maskDistance * r.targetDiagonal;
-    // Visibility: a vertex whose outward normal runs into the template itself (inside the mouth, the
-    // eye sockets) cannot be on a surface the target shows.
-    const TriangleIndex self(r.deformed, templateT);
-    const double lift = 1e-3 * r.targetDiagonal, reach = 0.1 * r.targetDiagonal;
+// The fitted part: template vertices of a piece with a landmark that lie near the target, facing as
+// it does, and visible (a vertex whose outward normal runs into the template itself, inside the
+// mouth or the eye sockets, cannot be on a surface the target shows). Landmarks always fit.
+std::vector<char> fittedPart(const PolygonList& templateF, const MatrixX3i& templateT, const MatrixX3d& targetV,
+                             const PolygonList& targetF, const MatrixX3i& targetT, const std::vector<int>& component,
+                             const TriangleIndex& targetSurface, const FitOptions& options, const FitResult& r,
+                             Progress* progress) {
+  const Eigen::Index n = r.deformed.rows();
+  std::set<int> withLandmark;
+  for (const auto& p : r.landmarks.pairs) withLandmark.insert(component[static_cast<size_t>(p.templateVertex)]);
+  const MatrixX3d templateNormals = vertexNormals(r.deformed, templateF, Vec3(0, 0, 1));
+  const MatrixX3d targetNormals = vertexNormals(targetV, targetF, Vec3(0, 0, 1));
+  checkpoint(progress, 0.17, "finding the fitted part");
+  std::vector<char> mask(static_cast<size_t>(n), 0);
+  const double limit = options.maskDistance * r.targetDiagonal;
+  const TriangleIndex self(r.deformed, templateT);
+  const double lift = 1e-3 * r.targetDiagonal, reach = 0.1 * r.targetDiagonal;
 #pragma omp parallel for schedule(dynamic, 256)
-    for (Eigen::Index i = 0; i < n; ++i) {
-      if (!withLandmark.count(component[static_cast<size_t>(i)])) continue;
-      const SurfaceHit hit = targetSurface.closestPoint(r.deformed.row(i).transpose());
-      if (hit.distance > limit) continue;
-      Vec3 tn = Vec3::Zero();
-      for (int k = 0; k < 3; ++k) tn += hit.point.bary(k) * targetNormals.row(targetT(hit.point.face, k)).transpose();
-      const Vec3 nrm = templateNormals.row(i).transpose();
-      if (tn.normalized().dot(nrm) < options.maskFacing) continue;
-      const auto blocked = self.raycast(r.deformed.row(i).transpose() + lift * nrm, nrm);
-      if (blocked && blocked->distance < reach) continue;
-      r.mask[static_cast<size_t>(i)] = 1;
-    }
-    for (const auto& p : r.landmarks.pairs) r.mask[static_cast<size_t>(p.templateVertex)] = 1;  // landmarks always fit
+  for (Eigen::Index i = 0; i < n; ++i) {
+    if (!withLandmark.count(component[static_cast<size_t>(i)])) continue;
+    const SurfaceHit hit = targetSurface.closestPoint(r.deformed.row(i).transpose());
+    if (hit.distance > limit) continue;
+    Vec3 tn = Vec3::Zero();
+    for (int k = 0; k < 3; ++k) tn += hit.point.bary(k) * targetNormals.row(targetT(hit.point.face, k)).transpose();
+    const Vec3 nrm = templateNormals.row(i).transpose();
+    if (tn.normalized().dot(nrm) < options.maskFacing) continue;
+    const auto blocked = self.raycast(r.deformed.row(i).transpose() + lift * nrm, nrm);
+    if (blocked && blocked->distance < reach) continue;
+    mask[static_cast<size_t>(i)] = 1;
   }
-  if (!keepMask) {
-    for (int v : options.maskExclude)
-      if (v >= 0 && v < n) r.mask[static_cast<size_t>(v)] = 0;
-    for (int v : options.maskInclude)
-      if (v >= 0 && v < n) r.mask[static_cast<size_t>(v)] = 1;
-  }
-  r.baseMask = r.mask;
-  RefineOptions refineOptions = options.refine;
-  if (options.margins) addMarginPins(templateV, templateF, targetV, targetF, r, refineOptions.pins);
-  for (const FitPin& pin : refineOptions.pins) r.mask[static_cast<size_t>(pin.vertex)] = 1;  // a pinned vertex is fitted
-  for (char m : r.mask) r.maskedVertices += m != 0;
-  if (r.maskedVertices == 0) throw InvalidInput("fit: no template vertex lies on the target (check the landmarks)");
+  for (const auto& p : r.landmarks.pairs) mask[static_cast<size_t>(p.templateVertex)] = 1;
+  return mask;
+}
 
-  const bool keepMap = keepMask && r.mask == previous->mask && was->map == options.map;
-  const bool keepRefine = keepMap && was->refine == options.refine;
-  if (keepRefine) {  // nothing changed
-    FitResult same = *previous;
-    same.firstRun = FitStage::None;
-    same.times = {};
-    same.times.total = secondsSince(start);
-    return same;
+// Only the fitted part is mapped; the rest keeps its deformed position as the refine's start.
+void mapStage(const MatrixX3d& targetV, const MatrixX3i& targetT, const TriangleIndex& surface, const FitOptions& options,
+              FitResult& r, Progress* progress) {
+  const Eigen::Index n = r.deformed.rows();
+  std::vector<Eigen::Index> rows;
+  for (Eigen::Index i = 0; i < n; ++i)
+    if (r.mask[static_cast<size_t>(i)]) rows.push_back(i);
+  MatrixX3d q(static_cast<Eigen::Index>(rows.size()), 3);
+  for (size_t k = 0; k < rows.size(); ++k) q.row(static_cast<Eigen::Index>(k)) = r.deformed.row(rows[k]);
+  SubProgress mapProgress(progress, 0.2, 0.3);
+  const MapResult part = mapToTarget(q, targetV, targetT, surface, options.map, mapProgress.get());
+  r.map.positions = r.deformed;
+  r.map.points.assign(static_cast<size_t>(n), {});
+  r.map.nearestVertex.assign(static_cast<size_t>(n), -1);
+  for (size_t k = 0; k < rows.size(); ++k) {
+    r.map.positions.row(rows[k]) = part.positions.row(static_cast<Eigen::Index>(k));
+    r.map.points[static_cast<size_t>(rows[k])] = part.points[k];
+    r.map.nearestVertex[static_cast<size_t>(rows[k])] = part.nearestVertex[k];
   }
-  t = std::chrono::steady_clock::now();
-  checkpoint(progress, 0.2, "mapping onto the target");
-  // Only the fitted part is mapped; the rest keeps its deformed position as the refine's start.
-  if (keepMap) {
-    r.map = previous->map;
-  } else {
-    run(FitStage::Map);
-    std::vector<Eigen::Index> rows;
-    for (Eigen::Index i = 0; i < n; ++i)
-      if (r.mask[static_cast<size_t>(i)]) rows.push_back(i);
-    MatrixX3d q(static_cast<Eigen::Index>(rows.size()), 3);
-    for (size_t k = 0; k < rows.size(); ++k) q.row(static_cast<Eigen::Index>(k)) = r.deformed.row(rows[k]);
-    SubProgress mapProgress(progress, 0.2, 0.3);
-    const TriangleIndex& surface = targetSurfaceIndex(0.2, "mapping onto the target");
-    const MapResult part = mapToTarget(q, targetV, targetT, surface, options.map, mapProgress.get());
-    r.map.positions = r.deformed;
-    r.map.points.assign(static_cast<size_t>(n), {});
-    r.map.nearestVertex.assign(static_cast<size_t>(n), -1);
-    for (size_t k = 0; k < rows.size(); ++k) {
-      r.map.positions.row(rows[k]) = part.positions.row(static_cast<Eigen::Index>(k));
-      r.map.points[static_cast<size_t>(rows[k])] = part.points[k];
-      r.map.nearestVertex[static_cast<size_t>(rows[k])] = part.nearestVertex[k];
-    }
-    r.map.meanDistance = part.meanDistance;
-    r.map.maxDistance = part.maxDistance;
-  }
-  r.times.map = secondsSince(t);
+  r.map.meanDistance = part.meanDistance;
+  r.map.maxDistance = part.maxDistance;
+}
 
-  run(FitStage::Refine);
-  t = std::chrono::steady_clock::now();
-  SubProgress refineProgress(progress, 0.3, 0.9);
-  r.refine = refineCorrespondence(r.deformed, templateF, r.map.positions, r.mask, targetV, targetT,
-                                  targetSurfaceIndex(0.3, "refining the fit"), refineOptions, refineProgress.get());
-  r.fitted = r.refine.positions;
-  r.times.refine = secondsSince(t);
-
-  // Components without a fitted vertex follow rigidly.
-  checkpoint(progress, 0.9, "carrying the other parts");
+// Components without a fitted vertex follow rigidly: the similarity taking them to where the
+// nearest fitted vertices' corrections carry them.
+void carryOtherParts(const std::vector<int>& component, int componentCount, FitResult& r) {
+  const Eigen::Index n = r.deformed.rows();
   std::vector<int> fittedCount(static_cast<size_t>(componentCount), 0);
   for (Eigen::Index i = 0; i < n; ++i)
     fittedCount[static_cast<size_t>(component[static_cast<size_t>(i)])] += r.mask[static_cast<size_t>(i)] != 0;
@@ -349,30 +278,149 @@ FitResult fitOnce(const MatrixX3d& templateV, const PolygonList& templateF, cons
       r.fitted.row(rows[k]) = s.apply(Vec3(source.row(static_cast<Eigen::Index>(k)).transpose())).transpose();
     ++r.rigidComponents;
   }
+}
 
-  // Residual: how well the fitted part covers the target near it.
-  {
-    const MatrixX3i F = fittedTriangles(templateF, r.mask);
-    if (F.rows() > 0) {
-      const TriangleIndex fittedSurface(r.fitted, F);
-      const double near = options.maskDistance * r.targetDiagonal;
-      double sum = 0.0;
-      long count = 0;
-      for (Eigen::Index j = 0; j < targetV.rows(); ++j) {
-        const double d = fittedSurface.closestPoint(targetV.row(j).transpose()).distance;
-        if (d > near) continue;  // target regions the template does not cover (shoulders, the back of a bust)
-        sum += d;
-        ++count;
-        r.residualMax = std::max(r.residualMax, d);
-      }
-      r.residualMean = count > 0 ? sum / static_cast<double>(count) / r.targetDiagonal : 0.0;
-      r.residualMax /= r.targetDiagonal;
-    }
+// Residual: how well the fitted part covers the target near it.
+void residual(const PolygonList& templateF, const MatrixX3d& targetV, const FitOptions& options, FitResult& r) {
+  const MatrixX3i F = fittedTriangles(templateF, r.mask);
+  if (F.rows() == 0) return;
+  const TriangleIndex fittedSurface(r.fitted, F);
+  const double near = options.maskDistance * r.targetDiagonal;
+  double sum = 0.0;
+  long count = 0;
+  for (Eigen::Index j = 0; j < targetV.rows(); ++j) {
+    const double d = fittedSurface.closestPoint(targetV.row(j).transpose()).distance;
+    if (d > near) continue;  // target regions the template does not cover (shoulders, the back of a bust)
+    sum += d;
+    ++count;
+    r.residualMax = std::max(r.residualMax, d);
   }
+  r.residualMean = count > 0 ? sum / static_cast<double>(count) / r.targetDiagonal : 0.0;
+  r.residualMax /= r.targetDiagonal;
+}
+
+FitResult newResult(const FitOptions& options, const std::vector<Landmark>& templateLandmarks,
+                    const std::vector<Landmark>& targetLandmarks, const MatrixX3d& targetV) {
+  FitResult r;
+  r.options = options;
+  r.templateLandmarks = templateLandmarks;
+  r.targetLandmarks = targetLandmarks;
+  r.targetVertices = targetV.rows();
+  Box3 b;
+  for (Eigen::Index i = 0; i < targetV.rows(); ++i) b.extend(targetV.row(i).transpose());
+  r.targetDiagonal = b.diagonal();
+  r.firstRun = FitStage::None;
+  return r;
+}
+
+// The user's mask edits: vertices left out of the fitted part, and vertices added to it.
+void applyMaskEdits(const FitOptions& options, std::vector<char>& mask) {
+  const auto n = static_cast<int>(mask.size());
+  for (int v : options.maskExclude)
+    if (v >= 0 && v < n) mask[static_cast<size_t>(v)] = 0;
+  for (int v : options.maskInclude)
+    if (v >= 0 && v < n) mask[static_cast<size_t>(v)] = 1;
+}
+
+FitResult fitOnce(const MatrixX3d& templateV, const PolygonList& templateF, const std::vector<Landmark>& templateLandmarks,
+                  const MatrixX3d& targetV, const PolygonList& targetF, const std::vector<Landmark>& targetLandmarks,
+                  const FitOptions& options, Progress* progress, const FitResult* previous) {
+  const auto start = std::chrono::steady_clock::now();
+  const Eigen::Index n = templateV.rows();
+  if (options.subdivideTarget && n > 0 && !targetF.empty())
+    return fitSubdivided(templateV, templateF, templateLandmarks, targetV, targetF, targetLandmarks, options, progress, previous,
+                         start);
+  checkFitInputs(templateV, templateF, targetV, targetF, options);
+  const MatrixX3i templateT = templateF.triangulate(), targetT = targetF.triangulate();
+  // Which stages can be taken from the previous result: each needs its own inputs and every earlier
+  // stage unchanged.
+  const bool same = previous && previous->fitted.rows() == n && previous->targetVertices == targetV.rows() &&
+                    previous->templateLandmarks == templateLandmarks && previous->targetLandmarks == targetLandmarks;
+  const FitOptions* was = same ? &previous->options : nullptr;
+  const bool keepAlign = was && was->align == options.align;
+  const bool keepField = keepAlign && was->field == options.field;
+  const bool keepMask = keepField && was->mask == options.mask && was->maskExclude == options.maskExclude &&
+                        was->maskInclude == options.maskInclude && was->maskDistance == options.maskDistance &&
+                        was->maskFacing == options.maskFacing && was->margins == options.margins;
+  FitResult r = newResult(options, templateLandmarks, targetLandmarks, targetV);
+  auto run = [&r](FitStage s) {
+    if (r.firstRun == FitStage::None) r.firstRun = s;
+  };
+  // The target's surface index, built once (cancellably: about a second for a million triangles) for
+  // the fitted part, the map and the refine.
+  std::shared_ptr<const TriangleIndex> targetIndex;
+  auto targetSurfaceIndex = [&](double fraction, const std::string& stage) -> const TriangleIndex& {
+    if (!targetIndex) targetIndex = buildTriangleIndex(targetV, targetT, progress, fraction, stage);
+    return *targetIndex;
+  };
+  if (keepAlign) {
+    r.landmarks = previous->landmarks;
+    r.alignment = previous->alignment;
+    r.aligned = previous->aligned;
+  } else {
+    run(FitStage::Align);
+    alignStage(templateV, templateT, targetV, targetT, options, r, progress);
+  }
+  if (keepField) {
+    r.deformed = previous->deformed;
+  } else {
+    run(FitStage::Field);
+    fieldStage(options, r, progress);
+  }
+  // The fitted part.
+  const FaceMesh templateMesh(templateV, templateF);
+  int componentCount = 0;
+  const std::vector<int> component = templateMesh.connectedComponents(&componentCount);
+  if (keepMask) {
+    r.mask = previous->baseMask;
+  } else {
+    run(FitStage::Mask);
+    r.mask = !options.mask.empty() ? options.mask
+                                   : fittedPart(templateF, templateT, targetV, targetF, targetT, component,
+                                                targetSurfaceIndex(0.15, "finding the fitted part"), options, r, progress);
+    applyMaskEdits(options, r.mask);
+  }
+  r.baseMask = r.mask;
+  RefineOptions refineOptions = options.refine;
+  if (options.margins) addMarginPins(templateV, templateF, targetV, targetF, r, refineOptions.pins);
+  for (const FitPin& pin : refineOptions.pins) r.mask[static_cast<size_t>(pin.vertex)] = 1;  // a pinned vertex is fitted
+  for (char m : r.mask) r.maskedVertices += m != 0;
+  if (r.maskedVertices == 0) throw InvalidInput("fit: no template vertex lies on the target (check the landmarks)");
+
+  const bool keepMap = keepMask && r.mask == previous->mask && was->map == options.map;
+  const bool keepRefine = keepMap && was->refine == options.refine;
+  if (keepRefine) {  // nothing changed
+    FitResult unchanged = *previous;
+    unchanged.firstRun = FitStage::None;
+    unchanged.times = {};
+    unchanged.times.total = secondsSince(start);
+    return unchanged;
+  }
+  auto t = std::chrono::steady_clock::now();
+  checkpoint(progress, 0.2, "mapping onto the target");
+  if (keepMap) {
+    r.map = previous->map;
+  } else {
+    run(FitStage::Map);
+    mapStage(targetV, targetT, targetSurfaceIndex(0.2, "mapping onto the target"), options, r, progress);
+  }
+  r.times.map = secondsSince(t);
+
+  run(FitStage::Refine);
+  t = std::chrono::steady_clock::now();
+  SubProgress refineProgress(progress, 0.3, 0.9);
+  r.refine = refineCorrespondence(r.deformed, templateF, r.map.positions, r.mask, targetV, targetT,
+                                  targetSurfaceIndex(0.3, "refining the fit"), refineOptions, refineProgress.get());
+  r.fitted = r.refine.positions;
+  r.times.refine = secondsSince(t);
+  checkpoint(progress, 0.9, "carrying the other parts");
+  carryOtherParts(component, componentCount, r);
+  residual(templateF, targetV, options, r);
   r.times.total = secondsSince(start);
   checkpoint(progress, 1.0, "fitted");
   return r;
 }
+
 }  // namespace
 
 }  // namespace mien

@@ -1,5 +1,6 @@
 #pragma once
-/// \file Fitting the template to the target: Lin 2011 §5.4's "new mesh representation" (the template's
+/// \file
+/// Fitting the template to the target: Lin 2011 §5.4's "new mesh representation" (the template's
 /// topology with the target's shape). Stages, each a function of its own header: pair landmarks ->
 /// align (similarity) -> displacement field -> map onto the target -> neighbour-order check -> refine.
 ///
@@ -75,12 +76,12 @@ struct FitTimes {
 struct FitResult {
   PairedLandmarks landmarks;
   AlignResult alignment;   ///< template -> target similarity, landmark RMS
-  MatrixX3d aligned;       ///< #V by 3: the template after the similarity
-  MatrixX3d deformed;      ///< #V by 3: after the displacement field (landmarks on the target's)
+  MatrixX3d aligned;       ///< \#V by 3: the template after the similarity
+  MatrixX3d deformed;      ///< \#V by 3: after the displacement field (landmarks on the target's)
   MapResult map;           ///< the deformed template mapped onto the target
   RefineResult refine;     ///< violations before/after, solver
-  MatrixX3d fitted;        ///< #V by 3: the result, template topology, target shape
-  std::vector<char> mask;  ///< #V: the fitted part
+  MatrixX3d fitted;        ///< \#V by 3: the result, template topology, target shape
+  std::vector<char> mask;  ///< \#V: the fitted part
   int maskedVertices = 0;
   int rigidComponents = 0;      ///< components carried rigidly
   double targetDiagonal = 0.0;  ///< bounding-box diagonal of the target, the unit of the residuals
@@ -101,10 +102,10 @@ struct FitResult {
   int fieldFallbackFolds = 0;  ///< ... how many the field asked for left
 };
 
-/// The fan triangles of `faces` whose three corners are in `mask` (#V flags; empty: all), #T' by 3.
+/// The fan triangles of `faces` whose three corners are in `mask` (\#V flags; empty: all), \#T' by 3.
 [[nodiscard]] MatrixX3i fittedTriangles(const PolygonList& faces, const std::vector<char>& mask);
 
-/// \param templateV #V by 3, templateF its polygons, templateLandmarks on it; likewise the target
+/// \param templateV \#V by 3, templateF its polygons, templateLandmarks on it; likewise the target
 /// \param previous a fit of the same template and target meshes (the caller's to guarantee; vertex
 ///        counts are checked), whose unchanged stages are reused; null: everything is computed
 /// \throws InvalidInput for fewer than 3 (thin-plate: 4) paired landmarks or inconsistent input;

@@ -1,5 +1,6 @@
 #pragma once
-/// \file Landmark schemas: the named feature points a face is marked with, their order (the order the
+/// \file
+/// Landmark schemas: the named feature points a face is marked with, their order (the order the
 /// landmark dock asks for them) and their mirror partners. The built-in schema, `mien-face-25`, is
 /// `resources/landmarks/mien-face-25.json`, compiled in: the feature points of Lin 2011 §5.4 (eye
 /// corners, eyelids, mouth corners, lip extremes, nose tip, wings and bridge) plus brows, chin, jaw

@@ -1,5 +1,6 @@
 #pragma once
-/// \file Mapping the deformed template onto the target (Lin 2011 §5.4). The seed maps every template
+/// \file
+/// Mapping the deformed template onto the target (Lin 2011 §5.4). The seed maps every template
 /// vertex to its nearest target vertex (W_i = V_j, j = argmin |V_i - V_j|), which needs a subdivided
 /// target to be accurate and collapses neighbours onto one vertex on a coarse one. The default here
 /// is the closest point of the target surface, which needs no subdivision.
@@ -22,14 +23,14 @@ struct MapOptions {
 };
 
 struct MapResult {
-  MatrixX3d positions;               ///< #V by 3, on the target
-  std::vector<SurfacePoint> points;  ///< #V: where each lies on the target's triangles
-  std::vector<int> nearestVertex;    ///< #V: the target vertex (NearestVertex), else -1
+  MatrixX3d positions;               ///< \#V by 3, on the target
+  std::vector<SurfacePoint> points;  ///< \#V: where each lies on the target's triangles
+  std::vector<int> nearestVertex;    ///< \#V: the target vertex (NearestVertex), else -1
   double meanDistance = 0.0;         ///< mean distance moved onto the target
   double maxDistance = 0.0;
 };
 
-/// \param points #V by 3 (the deformed template) \param targetV #W by 3 \param targetF #T by 3 triangles
+/// \param points \#V by 3 (the deformed template) \param targetV \#W by 3 \param targetF \#T by 3 triangles
 /// \throws InvalidInput for an empty target or non-finite input; Cancelled
 MapResult mapToTarget(const MatrixX3d& points, const MatrixX3d& targetV, const MatrixX3i& targetF, const MapOptions& options = {},
                       Progress* progress = nullptr);

@@ -1,5 +1,6 @@
 #pragma once
-/// \file The neighbour-order constraint of Lin 2011 §5.4 (Fig. 5.4): a mapped vertex w_i must keep the
+/// \file
+/// The neighbour-order constraint of Lin 2011 §5.4 (Fig. 5.4): a mapped vertex w_i must keep the
 /// cyclic order of its template neighbours around it, seen on the target surface. Neighbours that
 /// land on the same point are allowed (the seed: "if w7 and w8 overlap, then there is no problem").
 ///
@@ -17,7 +18,7 @@
 namespace mien {
 
 struct OrderCheckOptions {
-  /// Vertices to check (#V flags, nonzero = check); empty checks all. Triangles are checked when all
+  /// Vertices to check (\#V flags, nonzero = check); empty checks all. Triangles are checked when all
   /// their corners are.
   std::vector<char> mask;
   /// Neighbours closer than this to w_v, relative to the mean mapped edge length, count as overlapping.
@@ -36,10 +37,10 @@ struct OrderCheckResult {
 /// callers that check many mapped positions of one template (the refine's untangling rounds).
 class NeighbourOrderCheck {
  public:
-  /// \param templateV #V by 3 template positions (for its one-rings) \param faces template polygons
+  /// \param templateV \#V by 3 template positions (for its one-rings) \param faces template polygons
   /// \throws InvalidInput for a mask of the wrong size
   NeighbourOrderCheck(const MatrixX3d& templateV, const PolygonList& faces, const OrderCheckOptions& options = {});
-  /// \param mapped #V by 3 mapped positions \param normals #V by 3 target surface normals at the mapped points
+  /// \param mapped \#V by 3 mapped positions \param normals \#V by 3 target surface normals at the mapped points
   /// \throws InvalidInput for mismatched sizes or non-finite values
   [[nodiscard]] OrderCheckResult operator()(const MatrixX3d& mapped, const MatrixX3d& normals) const;
 

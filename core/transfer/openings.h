@@ -1,5 +1,6 @@
 #pragma once
-/// \file The face's openings (both eyes and the mouth) and the two sides of each: upper and lower
+/// \file
+/// The face's openings (both eyes and the mouth) and the two sides of each: upper and lower
 /// lid, upper and lower lip. A lid margin sits a few millimetres from the other lid; a read-out by
 /// closest point crosses the opening there and gives the lower lid the upper lid's blink. Knowing
 /// the sides lets every stage keep each side to its own side.

@@ -1,5 +1,6 @@
 #pragma once
-/// \file Landmarks of the template and the target paired by name. A landmark given by vertex reads
+/// \file
+/// Landmarks of the template and the target paired by name. A landmark given by vertex reads
 /// that vertex; one given by position snaps to the closest point of its mesh's surface (and the
 /// nearest corner becomes its vertex).
 
@@ -28,7 +29,7 @@ struct PairedLandmarks {
 };
 
 /// Pairs landmarks by name.
-/// \param templateV, templateF the template mesh (#V by 3, #F by 3 triangles); likewise the target
+/// \param templateV, templateF the template mesh (\#V by 3, \#F by 3 triangles); likewise the target
 /// \throws InvalidInput for a vertex id out of range, a non-finite position, a name used twice in one
 ///         list, or a mesh without triangles
 PairedLandmarks pairLandmarks(const std::vector<Landmark>& templateLandmarks, const MatrixX3d& templateV,

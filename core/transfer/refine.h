@@ -1,5 +1,6 @@
 #pragma once
-/// \file Refining the correspondence: the mapped template is pulled onto the target surface while it
+/// \file
+/// Refining the correspondence: the mapped template is pulled onto the target surface while it
 /// keeps the template's local shape, and every fold-over (neighbour-order violation, see
 /// neighbour_order.h) is removed.
 ///
@@ -57,8 +58,8 @@ struct RefineOptions {
 };
 
 struct RefineResult {
-  MatrixX3d positions;               ///< #V by 3; masked vertices lie on the target
-  std::vector<SurfacePoint> points;  ///< #V: target surface point of each masked vertex (invalid outside the mask)
+  MatrixX3d positions;               ///< \#V by 3; masked vertices lie on the target
+  std::vector<SurfacePoint> points;  ///< \#V: target surface point of each masked vertex (invalid outside the mask)
   OrderCheckResult before;           ///< violations of the mapped positions given
   OrderCheckResult after;            ///< violations of the result
   int iterations = 0;                ///< solve rounds done
@@ -69,9 +70,9 @@ struct RefineResult {
                        ///< that mapping; never with pins, which the mapping does not honour)
 };
 
-/// \param deformed #V by 3 template after alignment and displacement field \param faces template polygons
-/// \param mapped #V by 3 initial positions on the target \param mask #V flags of the fitted part (empty: all)
-/// \param targetV, targetF the target (#W by 3, #T by 3 triangles)
+/// \param deformed \#V by 3 template after alignment and displacement field \param faces template polygons
+/// \param mapped \#V by 3 initial positions on the target \param mask \#V flags of the fitted part (empty: all)
+/// \param targetV, targetF the target (\#W by 3, \#T by 3 triangles)
 /// \throws InvalidInput for inconsistent sizes, a pin on a vertex out of range or outside the mask, or a
 ///         non-finite pin; SolverFailure when the linear system cannot be solved or
 ///         Ceres is asked for without being built in; Cancelled
@@ -98,7 +99,7 @@ MatrixX3d solveEigen(const MatrixX3d& deformed, const PolygonList& faces, const 
                      const TriangleIndex& surface, const RefineOptions& options, Progress* progress, int& iterations);
 MatrixX3d solveCeres(const MatrixX3d& deformed, const PolygonList& faces, const MatrixX3d& mapped, const std::vector<char>& mask,
                      const TriangleIndex& surface, const RefineOptions& options, Progress* progress, int& iterations);
-/// Interpolated target normals (#W by 3 vertex normals given) at surface points.
+/// Interpolated target normals (\#W by 3 vertex normals given) at surface points.
 MatrixX3d normalsAt(const MatrixX3d& targetNormals, const MatrixX3i& targetF, const std::vector<SurfacePoint>& points);
 /// Projects the fitted part of `x` onto the target and untangles remaining fold-overs; fills
 /// `r.positions`, `r.points`, `r.after` and `r.untangleRounds`.

@@ -1,5 +1,6 @@
 #pragma once
-/// \file A check of a transfer onto the target's own topology that needs no ground truth: the target's
+/// \file
+/// A check of a transfer onto the target's own topology that needs no ground truth: the target's
 /// result read back onto the fitted template (each fitted vertex reads the target's offsets at its
 /// closest point on the target), against the fitted template's own result. Where the read-out onto
 /// the target lost motion (a lid that did not follow, a lip that took the other lip's motion), the
@@ -27,7 +28,7 @@ struct SelfCheckFigures {
   double meanPercent[kRegionCount] = {0, 0, 0};  ///< mean read-back difference, % of the diagonal
   double maxPercent[kRegionCount] = {0, 0, 0};   ///< largest
   std::vector<int> worst;                        ///< fitted template vertices, largest difference first
-  std::vector<double> perVertex;  ///< #V: difference of each fitted vertex, % of the diagonal (0 outside the fitted part)
+  std::vector<double> perVertex;  ///< \#V: difference of each fitted vertex, % of the diagonal (0 outside the fitted part)
   double eyeOpeningL = -1, eyeOpeningR = -1;                  ///< target, % of its neutral opening (-1: no such opening)
   double templateEyeOpeningL = -1, templateEyeOpeningR = -1;  ///< the fitted template's own
   double lipGap = -1, templateLipGap = -1;                    ///< the lips' gap, target's units (-1: no mouth)
@@ -41,7 +42,7 @@ class SelfCheck {
   ~SelfCheck();
   SelfCheck(const SelfCheck&) = delete;
   SelfCheck& operator=(const SelfCheck&) = delete;
-  /// \param fittedOffsets #V by 3, the fitted template's result; targetOffsets #W by 3, the target's
+  /// \param fittedOffsets \#V by 3, the fitted template's result; targetOffsets \#W by 3, the target's
   /// \param worstCount how many worst vertices to list
   /// \throws InvalidInput for sizes that do not match
   [[nodiscard]] SelfCheckFigures operator()(const MatrixX3d& fittedOffsets, const MatrixX3d& targetOffsets,

@@ -1,5 +1,6 @@
 #pragma once
-/// \file Landmark suggestions for the landmark panel: positions for the landmarks still missing on one
+/// \file
+/// Landmark suggestions for the landmark panel: positions for the landmarks still missing on one
 /// mesh, from the landmarks already placed.
 ///  - From the alignment: once three or more landmarks are named alike on both meshes, the rest of
 ///    the other mesh's landmarks are carried over by the similarity that superposes the pairs, and

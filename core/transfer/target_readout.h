@@ -1,5 +1,6 @@
 #pragma once
-/// \file Expressions on the target's own topology: each target vertex reads the fitted template's
+/// \file
+/// Expressions on the target's own topology: each target vertex reads the fitted template's
 /// offsets at its place on the fitted surface (docs/transfer.md).
 ///
 /// - **Skin.** A target vertex reads the fitted surface at its closest point, the offsets of that
@@ -81,7 +82,7 @@ class TargetReadout {
   /// \throws InvalidInput for bad options or a fit without triangles; Cancelled
   TargetReadout(const FitResult& fit, const PolygonList& templateF, const MatrixX3d& targetV, const PolygonList& targetF = {},
                 const ReadoutOptions& options = {}, Progress* progress = nullptr);
-  /// #W by 3 target offsets from #V by 3 fitted-template offsets.
+  /// \#W by 3 target offsets from \#V by 3 fitted-template offsets.
   [[nodiscard]] MatrixX3d apply(const MatrixX3d& fittedDeltas) const;
 
   /// Target vertices that get full motion (within coverNear of the fitted surface).

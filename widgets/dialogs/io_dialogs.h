@@ -1,5 +1,6 @@
 #pragma once
-/// \file The import and export option dialogs over core/io: which role a mesh takes, the file's units
+/// \file
+/// The import and export option dialogs over core/io: which role a mesh takes, the file's units
 /// and up axis, embedding, and the attributes to write. They only gather settings (remembered in
 /// QSettings); MainWindow runs the work.
 

@@ -1,5 +1,6 @@
 #pragma once
-/// \file Preferences: the interface language (following the system unless chosen here; applied at the
+/// \file
+/// Preferences: the interface language (following the system unless chosen here; applied at the
 /// next start) and the autosave interval. Stored with QSettings.
 
 #include <QDialog>

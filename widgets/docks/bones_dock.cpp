@@ -5,6 +5,7 @@
 #include "core/mesh/landmark_names.h"
 #include "core/rig/auto_rig.h"
 #include "core/rig/rig_clips.h"
+#include "core/rig/rig_stage.h"
 #include "core/rig/skinning.h"
 #include "widgets/document/commands.h"
 #include "widgets/document/document.h"
@@ -86,6 +87,40 @@ BonesDock::BonesDock(Document* doc, SplitView* views, Timeline* timeline, JobRun
   auto* body = new QWidget(this);
   auto* layout = new QVBoxLayout(body);
   layout->setContentsMargins(4, 4, 4, 4);
+  layout->addLayout(rigOptions(body));
+  m_dendrogram = new DendrogramView(body);
+  layout->addWidget(m_dendrogram);
+  auto* rig = new QPushButton(tr("Auto-Rig"), body);
+  rig->setToolTip(
+      tr("Place head, neck, jaw, eye and facial bones on the mesh of the template view and weight it (Ctrl+Shift+R)"));
+  rig->setShortcut(QKeySequence(tr("Ctrl+Shift+R")));
+  layout->addWidget(rig);
+  m_show = new QCheckBox(tr("Show the rig in the template view"), body);
+  m_show->setChecked(true);
+  layout->addWidget(m_show);
+  m_status = new StatusLine(body);
+  layout->addWidget(m_status);
+  m_joints = new QTreeWidget(body);
+  m_joints->setHeaderLabels({tr("Joint"), tr("Vertices")});
+  m_joints->header()->setSectionResizeMode(0, QHeaderView::ResizeToContents);
+  m_joints->setToolTip(tr("The joint hierarchy; select a joint to see its weights and pose it"));
+  layout->addWidget(m_joints, 1);
+  layout->addLayout(poseControls(body));
+  auto* clipRow = new QHBoxLayout;
+  m_clips = new QComboBox(body);
+  m_clips->setToolTip(tr("The rig's clips: chew (seed Fig. 4.11-4.12), blink (Fig. 4.13), head turn (Fig. 4.8)"));
+  m_play = new QPushButton(tr("Play Clip"), body);
+  m_play->setCheckable(true);
+  m_play->setToolTip(tr("Play the clip in the timeline (it loops; the timeline scrubs it)"));
+  clipRow->addWidget(m_clips, 1);
+  clipRow->addWidget(m_play);
+  layout->addLayout(clipRow);
+  setWidget(body);
+  connectControls(rig);
+  refresh();
+}
+
+QFormLayout* BonesDock::rigOptions(QWidget* body) {
   auto* form = new QFormLayout;
   auto* bonesRow = new QHBoxLayout;
   m_bones = new QSlider(Qt::Horizontal, body);
@@ -124,24 +159,15 @@ BonesDock::BonesDock(Document* doc, SplitView* views, Timeline* timeline, JobRun
   m_skinning->addItems({tr("Linear blend"), tr("Dual quaternion")});
   m_skinning->setToolTip(tr("How the preview deforms the mesh; dual quaternions keep volume under twist"));
   form->addRow(tr("Skinning"), m_skinning);
-  layout->addLayout(form);
-  m_dendrogram = new DendrogramView(body);
-  layout->addWidget(m_dendrogram);
-  auto* rig = new QPushButton(tr("Auto-Rig"), body);
-  rig->setToolTip(
-      tr("Place head, neck, jaw, eye and facial bones on the mesh of the template view and weight it (Ctrl+Shift+R)"));
-  rig->setShortcut(QKeySequence(tr("Ctrl+Shift+R")));
-  layout->addWidget(rig);
-  m_show = new QCheckBox(tr("Show the rig in the template view"), body);
-  m_show->setChecked(true);
-  layout->addWidget(m_show);
-  m_status = new StatusLine(body);
-  layout->addWidget(m_status);
-  m_joints = new QTreeWidget(body);
-  m_joints->setHeaderLabels({tr("Joint"), tr("Vertices")});
-  m_joints->header()->setSectionResizeMode(0, QHeaderView::ResizeToContents);
-  m_joints->setToolTip(tr("The joint hierarchy; select a joint to see its weights and pose it"));
-  layout->addWidget(m_joints, 1);
+  m_fitShapes = new QCheckBox(tr("Fit bone poses to the blend shapes"), body);
+  m_fitShapes->setToolTip(
+      tr("Also fit a bone pose to each blend shape of the head (how much of each shape the bones "
+         "reproduce) and play them in turn as the clip \"shapes\"; a head without blend shapes rigs without it"));
+  form->addRow(QString(), m_fitShapes);
+  return form;
+}
+
+QFormLayout* BonesDock::poseControls(QWidget* body) {
   auto* pose = new QFormLayout;
   const QString axes[3] = {tr("Turn X"), tr("Turn Y"), tr("Turn Z")};
   for (int a = 0; a < 3; ++a) {
@@ -158,23 +184,15 @@ BonesDock::BonesDock(Document* doc, SplitView* views, Timeline* timeline, JobRun
     connect(m_rotate[a], &QSlider::valueChanged, this,
             [this] { poseSelected(m_rotate[0]->value(), m_rotate[1]->value(), m_rotate[2]->value()); });
   }
-  layout->addLayout(pose);
   m_savePose = new QPushButton(tr("Save Pose as Shape"), body);
   m_savePose->setToolTip(
       tr("Keep the pose of the turn sliders as a blend shape of the rig (for the Expressions panel and export)"));
-  layout->addWidget(m_savePose);
+  pose->addRow(m_savePose);
   connect(m_savePose, &QPushButton::clicked, this, [this] { savePoseAsShape(); });
-  auto* clipRow = new QHBoxLayout;
-  m_clips = new QComboBox(body);
-  m_clips->setToolTip(tr("The rig's clips: chew (seed Fig. 4.11-4.12), blink (Fig. 4.13), head turn (Fig. 4.8)"));
-  m_play = new QPushButton(tr("Play Clip"), body);
-  m_play->setCheckable(true);
-  m_play->setToolTip(tr("Play the clip in the timeline (it loops; the timeline scrubs it)"));
-  clipRow->addWidget(m_clips, 1);
-  clipRow->addWidget(m_play);
-  layout->addLayout(clipRow);
-  setWidget(body);
+  return pose;
+}
 
+void BonesDock::connectControls(QPushButton* rig) {
   connect(rig, &QPushButton::clicked, this, &BonesDock::autoRig);
   connect(m_bones, &QSlider::valueChanged, this, [this](int v) {
     m_bonesLabel->setText(QString::number(v));
@@ -227,7 +245,6 @@ BonesDock::BonesDock(Document* doc, SplitView* views, Timeline* timeline, JobRun
     if (!shown && m_play->isChecked()) m_play->setChecked(false);
   });
   connect(m_doc, &Document::projectChanged, this, &BonesDock::refresh);
-  refresh();
 }
 
 int BonesDock::boneCount() const { return m_bones->value(); }
@@ -257,14 +274,24 @@ void BonesDock::autoRig() {
   const std::vector<Landmark> marks = withFaceLandmarks(it == p.landmarks.end() ? std::vector<Landmark>{} : it->second.landmarks,
                                                         scene->meshes.front().positions);
   const std::string sourceRole = source->role;
-  m_run(tr("Rigging"), [this, scene, marks, o, sourceRole](Progress* progress) {
-    AutoRigResult r = mien::autoRig(*scene, marks, o, progress);
-    for (RigClip c : {RigClip::Chew, RigClip::Blink, RigClip::HeadTurn}) {
-      try {
-        r.scene.animations.push_back(rigClip(r, marks, c));
-      } catch (const InvalidInput& e) {
-        r.notes.push_back(std::string("clip left out: ") + e.what());
+  RigStageOptions stage;
+  stage.rig = o;
+  stage.fitShapes = m_fitShapes->isChecked() && !scene->meshes.front().morphTargets.empty();
+  m_run(tr("Rigging"), [this, scene, marks, stage, sourceRole](Progress* progress) {
+    RigStageResult staged = runRigStage(*scene, marks, stage, progress);
+    AutoRigResult r = std::move(staged.rig);
+    const AutoRigOptions& o = stage.rig;
+    QString fitted;
+    if (!staged.shapeFit.empty()) {
+      double worst = 0.0, sum = 0.0;
+      for (const ShapeFit& f : staged.shapeFit) {
+        worst = std::max(worst, f.relative());
+        sum += f.relative();
       }
+      fitted = tr("; bones fitted to %1 shapes, RMS error %2 % of the shape's motion on average, %3 % at most")
+                   .arg(staged.shapeFit.size())
+                   .arg(100.0 * sum / static_cast<double>(staged.shapeFit.size()), 0, 'f', 1)
+                   .arg(100.0 * worst, 0, 'f', 1);
     }
     // The top of the depth dendrogram: the merge leaving k groups is merge #points - k.
     std::vector<double> heights;
@@ -275,11 +302,11 @@ void BonesDock::autoRig() {
     r.scene.skeleton = done->skeleton;  // what placeFacialBones needs of the rig, without its meshes
     auto placement = std::make_shared<const AutoRigResult>(std::move(r));
     const int joints = static_cast<int>(done->skeleton.joints.size());
-    return JobResult{true, tr("Rigged: %1 joints").arg(joints), [this, done, placement, joints, sourceRole, o, heights] {
+    return JobResult{true, tr("Rigged: %1 joints").arg(joints) + fitted, [this, done, placement, joints, sourceRole, o, heights] {
                        Project next = m_doc->project();
                        next.setMesh({"rig", "", true, done});
                        next.rigReport = {done, placement, heights, o.headGroups};
-                       next.options[kRigSourceOption] = sourceRole;
+                       next.rigSource = sourceRole;
                        m_doc->undoStack()->push(new ProjectCommand(
                            m_doc, std::move(next), tr("Auto-rig: %1 joints, %2 facial bones").arg(joints).arg(o.bones)));
                        emit rigged(true);

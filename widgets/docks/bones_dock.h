@@ -1,5 +1,6 @@
 #pragma once
-/// \file The Bones panel: the automatic rig of the mesh in the template view (core/rig/auto_rig.h).
+/// \file
+/// The Bones panel: the automatic rig of the mesh in the template view (core/rig/auto_rig.h).
 ///
 /// Auto-Rig (one click, in the background, one undo step) rigs the left view's mesh with the panel's
 /// facial bone count, eye and mouth densities and weight mode, using that mesh's landmarks, and keeps
@@ -22,6 +23,7 @@
 #include <vector>
 
 class QCheckBox;
+class QFormLayout;
 class QComboBox;
 class QDoubleSpinBox;
 class QLabel;
@@ -107,6 +109,9 @@ class BonesDock : public QDockWidget {
   void rigged(bool ok);
 
  private:
+  QFormLayout* rigOptions(QWidget* body);
+  QFormLayout* poseControls(QWidget* body);
+  void connectControls(QPushButton* rig);
   void refresh();
   void showPosed(const std::shared_ptr<const Scene>& scene, const std::vector<Eigen::Affine3d>& local);
   void colourBySelectedJoint();
@@ -123,6 +128,7 @@ class BonesDock : public QDockWidget {
   QComboBox* m_weights;
   QComboBox* m_skinning;
   QCheckBox* m_show;
+  QCheckBox* m_fitShapes;
   QTreeWidget* m_joints;
   QSlider* m_rotate[3];
   QComboBox* m_clips;

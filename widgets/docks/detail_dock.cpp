@@ -38,7 +38,6 @@ namespace mien::widgets {
 
 namespace {
 constexpr int kDetailEditId = 3;
-const char* const kOption = kDetailRegionsOption;
 const PatternKind kKinds[] = {
     PatternKind::ForeheadWrinkles, PatternKind::EyeCornerWrinkles, PatternKind::CheekWrinkles, PatternKind::Frown,
     PatternKind::Dimple,           PatternKind::EyePouch,          PatternKind::Formula};
@@ -51,7 +50,7 @@ DetailDock::DetailDock(Document* doc, SplitView* views, Timeline* timeline, JobR
       m_views(views),
       m_timeline(timeline),
       m_run(std::move(run)),
-      m_edits(doc, kOption, kDetailEditId) {
+      m_edits(doc, kDetailEditId) {
   setObjectName(QStringLiteral("DetailDock"));
   auto* body = new QWidget(this);
   auto* layout = new QVBoxLayout(body);
@@ -294,18 +293,18 @@ double DetailDock::duration() const { return m_timeline->duration(); }
 
 std::vector<DetailRegion> DetailDock::regions() const {
   const Project& p = m_doc->project();
-  const auto it = p.options.find(kOption);
   const MeshPart* m = mesh();
-  if (it == p.options.end() || !m) return {};
-  try {
-    return parseDetailRegions(it->second, "the project's detail regions", *m);
-  } catch (const Error&) {
-    return {};  // regions of another mesh (the template was replaced): the status says so
-  }
+  // Regions of another mesh (the template was replaced) are not shown: the status says so.
+  if (!p.detailRegions || !m || !regionsFit(*p.detailRegions, *m)) return {};
+  return *p.detailRegions;
 }
 
 void DetailDock::setRegions(const std::vector<DetailRegion>& regions, const QString& text, const QString& field) {
-  m_edits.set(regions.empty() ? std::string() : detailRegionsJson(regions), text, field);
+  m_edits.set(
+      [&regions](Project& p) {
+        p.detailRegions = regions.empty() ? nullptr : std::make_shared<const std::vector<DetailRegion>>(regions);
+      },
+      text, field);
 }
 
 bool DetailDock::addRegionFromSelection() {
@@ -589,7 +588,7 @@ void DetailDock::refresh() {
     m_driver->setCurrentIndex(keep >= 0 ? keep : 0);
   }
   if (all.empty()) {
-    const bool stale = p.options.count(kOption) > 0;
+    const bool stale = p.detailRegions != nullptr;
     m_status->setSummary(stale ? tr("The saved regions do not fit the template view's mesh")
                                : tr("No regions: select vertices, then Add From Selection"));
     m_timeline->release(this);
@@ -609,24 +608,25 @@ void DetailDock::showAt(double seconds) {
   if (!m_shown || m_timeline->owner() != this) return;  // another panel has the template view
   const Project& p = m_doc->project();
   const SourceMesh* s = p.find(headRole(p, m_views->left()->role()));
-  const auto it = p.options.find(kOption);
-  if (!s || !s->scene || s->scene->meshes.empty() || it == p.options.end()) return;
-  // The regions subdivided as the bake will (cached until the regions, the levels or the mesh change).
-  const std::string key = it->second + "#" + std::to_string(m_levels->value());
-  if (key != m_cachedKey || m_cachedScene != s->scene.get()) {
+  if (!s || !s->scene || s->scene->meshes.empty() || !p.detailRegions) return;
+  if (!regionsFit(*p.detailRegions, s->scene->meshes.front())) return;  // the status says they do not fit
+  // The regions subdivided as the bake will, cached until the regions, the levels or the mesh change
+  // (known by the objects themselves: a freed head's address may come back, a weak pointer knows).
+  const bool sameHead = m_cachedScene.lock() == s->scene;
+  if (m_cachedRegions.lock() != p.detailRegions || m_cachedLevels != m_levels->value() || !sameHead) {
     // Edits of patterns and options keep the subdivision; other regions or another mesh make it anew.
-    std::unique_ptr<PreparedDetail> previous = m_cachedScene == s->scene.get() ? std::move(m_prepared) : nullptr;
+    std::unique_ptr<PreparedDetail> previous = sameHead ? std::move(m_prepared) : nullptr;
     m_prepared.reset();
     try {
-      m_prepared = std::make_unique<PreparedDetail>(prepareDetail(
-          s->scene->meshes.front(), parseDetailRegions(it->second, "the project's detail regions", s->scene->meshes.front()),
-          m_levels->value(), nullptr, previous.get()));
+      m_prepared = std::make_unique<PreparedDetail>(
+          prepareDetail(s->scene->meshes.front(), *p.detailRegions, m_levels->value(), nullptr, previous.get()));
     } catch (const Error& e) {
       m_status->setText(QString::fromStdString(e.what()));
       return;
     }
-    m_cachedKey = key;
-    m_cachedScene = s->scene.get();
+    m_cachedRegions = p.detailRegions;
+    m_cachedLevels = m_levels->value();
+    m_cachedScene = s->scene;
   }
   Scene shown = *s->scene;
   MeshPart& m = shown.meshes.front();

@@ -1,5 +1,6 @@
 #pragma once
-/// \file The Detail panel (Lin 2011 ch. 2): regions of the template view's mesh with their animated
+/// \file
+/// The Detail panel (Lin 2011 ch. 2): regions of the template view's mesh with their animated
 /// pattern layers, previewed live in that view, baked into morph targets.
 ///
 /// A region is made from the current vertex selection (Add From Selection; select with the vertex, brush
@@ -123,11 +124,12 @@ class DetailDock : public QDockWidget {
   bool m_loading = false;
   bool m_previewing = false;
   bool m_shown = false;  // the panel is on screen: not closed, not behind another tab
-  OptionEdits m_edits;
+  ProjectEdits m_edits;
   PatternLayer m_dragStart;  // the layer as it was when the gizmo's drag began
   // The live preview: evaluators over the template mesh, rebuilt when the regions change.
-  std::string m_cachedKey;
-  const void* m_cachedScene = nullptr;
+  std::weak_ptr<const std::vector<DetailRegion>> m_cachedRegions;  // what m_prepared was made of (expired: none)
+  int m_cachedLevels = -1;
+  std::weak_ptr<const Scene> m_cachedScene;  // the head m_prepared was made on (expired: none)
   std::unique_ptr<PreparedDetail> m_prepared;
 };
 

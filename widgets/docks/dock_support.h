@@ -1,5 +1,6 @@
 #pragma once
-/// \file What the panels that edit the template view's head share: a spin box set up the same way, the
+/// \file
+/// What the panels that edit the template view's head share: a spin box set up the same way, the
 /// head a view shows, and the undo steps of a panel's project option.
 
 #include "core/project/project.h"
@@ -11,6 +12,7 @@
 #include <QString>
 #include <QUndoStack>
 
+#include <functional>
 #include <memory>
 #include <string>
 #include <utility>
@@ -43,6 +45,13 @@ inline const MeshPart* headMesh(const Project& p, const std::string& shown) {
   return &s->scene->meshes.front();
 }
 
+/// That head's scene (its first mesh is the head), or null when there is none.
+inline std::shared_ptr<const Scene> headScene(const Project& p, const std::string& shown) {
+  const SourceMesh* s = p.find(headRole(p, shown));
+  if (!s || !s->scene || s->scene->meshes.empty()) return nullptr;
+  return s->scene;
+}
+
 /// A panel's status line: a summary of what the document holds for the panel (setSummary, kept true
 /// by the panel's refresh) and, under it, what the last action did or why it did nothing (setText).
 /// The summary follows the document like the rest of the panel; the message is the panel's report
@@ -70,19 +79,16 @@ class StatusLine : public QLabel {
   QString m_summary, m_message;
 };
 
-/// Edits of one project option (a panel's JSON: detail regions, tears) as undo steps; a run of edits to
-/// one field (a spin box held down) merges into one step.
-class OptionEdits {
+/// Edits of what a panel keeps in the project (the detail regions, the tears) as undo steps; a run of
+/// edits to one field (a spin box held down) merges into one step.
+class ProjectEdits {
  public:
-  OptionEdits(Document* doc, std::string option, int mergeId) : m_doc(doc), m_option(std::move(option)), m_mergeId(mergeId) {}
-  /// Sets the option to `json` (empty removes it) as the undo step `text`; a non-empty `field` merges
+  ProjectEdits(Document* doc, int mergeId) : m_doc(doc), m_mergeId(mergeId) {}
+  /// Applies `change` to the document's project as the undo step `text`; a non-empty `field` merges
   /// with the previous edit of the same field when nothing came between.
-  void set(const std::string& json, const QString& text, const QString& field = {}) {
+  void set(const std::function<void(Project&)>& change, const QString& text, const QString& field = {}) {
     Project next = m_doc->project();
-    if (json.empty())
-      next.options.erase(m_option);
-    else
-      next.options[m_option] = json;
+    change(next);
     QUndoStack* undo = m_doc->undoStack();
     const bool continuing = !field.isEmpty() && field == m_lastField && undo->index() == m_lastIndex;
     undo->push(new ProjectCommand(m_doc, std::move(next), text, field.isEmpty() ? -1 : m_mergeId, continuing));
@@ -91,11 +97,9 @@ class OptionEdits {
   }
   /// The next edit starts a step of its own, even of the same field.
   void breakRun() { m_lastField.clear(); }
-  [[nodiscard]] const std::string& option() const { return m_option; }
 
  private:
   Document* m_doc;
-  std::string m_option;
   int m_mergeId;
   QString m_lastField;
   int m_lastIndex = -1;

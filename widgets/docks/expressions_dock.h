@@ -1,5 +1,6 @@
 #pragma once
-/// \file The Expressions panel: the blend shapes of the head in the template view, authored and driven.
+/// \file
+/// The Expressions panel: the blend shapes of the head in the template view, authored and driven.
 ///
 /// - The list: every shape with a weight slider (the view shows the mix live); Add, ARKit-52 (adds the
 ///   ARKit shapes the head lacks, empty, to sculpt), From Files (the head in other poses, one file per

@@ -1,5 +1,6 @@
 #pragma once
-/// \file The Landmarks panel: the schema's landmarks (then any others the project holds) with their
+/// \file
+/// The Landmarks panel: the schema's landmarks (then any others the project holds) with their
 /// state on the template and the target, the active one highlighted. Clicking in a view places the
 /// active landmark there (LandmarkTool) and the next unplaced one becomes active. Suggestions fill
 /// missing landmarks from the mirror side or from the alignment of the pairs already placed; landmark

@@ -1,5 +1,6 @@
 #pragma once
-/// \file The Scene dock: the project's meshes by role, with their parts, morph targets, bones and
+/// \file
+/// The Scene dock: the project's meshes by role, with their parts, morph targets, bones and
 /// animations, as a tree.
 
 #include <QDockWidget>

@@ -33,7 +33,6 @@ namespace mien::widgets {
 
 namespace {
 constexpr int kTearsEditId = 4;
-const char* const kOption = kTearsOption;
 
 const Animation* clipNamed(const Scene& scene, const std::string& name) {
   for (const Animation& a : scene.animations)
@@ -48,7 +47,7 @@ TearsDock::TearsDock(Document* doc, SplitView* views, Timeline* timeline, JobRun
       m_views(views),
       m_timeline(timeline),
       m_run(std::move(run)),
-      m_edits(doc, kOption, kTearsEditId) {
+      m_edits(doc, kTearsEditId) {
   setObjectName(QStringLiteral("TearsDock"));
   auto* body = new QWidget(this);
   auto* layout = new QVBoxLayout(body);
@@ -216,18 +215,15 @@ int TearsDock::selectedVertex() const {
 
 std::vector<TearSpec> TearsDock::tears() const {
   const Project& p = m_doc->project();
-  const auto it = p.options.find(kOption);
   const MeshPart* m = mesh();
-  if (it == p.options.end() || !m) return {};
-  try {
-    return parseTearSpecs(it->second, "the project's tears", *m);
-  } catch (const Error&) {
-    return {};  // tears of another mesh (the template was replaced): the status says so
-  }
+  // Tears of another mesh (the template was replaced) are not shown: the status says so.
+  if (!p.tears || !m || !tearsFit(*p.tears, *m)) return {};
+  return *p.tears;
 }
 
 void TearsDock::setTears(const std::vector<TearSpec>& tears, const QString& text, const QString& field) {
-  m_edits.set(tears.empty() ? std::string() : tearSpecsJson(tears), text, field);
+  m_edits.set([&tears](Project& p) { p.tears = tears.empty() ? nullptr : std::make_shared<const std::vector<TearSpec>>(tears); },
+              text, field);
 }
 
 bool TearsDock::addTear(TearKind kind) {
@@ -266,7 +262,7 @@ bool TearsDock::addTear(TearKind kind) {
   const std::string base = t.meshName();
   for (int k = 2; taken.count(t.meshName()); ++k) t.name = base + "_" + std::to_string(k);
   try {
-    (void)built(t, *m);
+    (void)built(t, headScene(m_doc->project(), m_views->left()->role()));
   } catch (const Error& e) {
     m_status->setText(tr("No tear from %1: %2").arg(from, QString::fromStdString(e.what())));
     return false;
@@ -321,7 +317,7 @@ bool TearsDock::pathFromSelection() {
   t.start = *std::max_element(t.painted.begin(), t.painted.end(),
                               [&](int a, int b) { return m->positions.row(a).dot(up) < m->positions.row(b).dot(up); });
   try {
-    (void)built(t, *m);
+    (void)built(t, headScene(m_doc->project(), m_views->left()->role()));
   } catch (const Error& e) {
     m_status->setText(tr("Not a path: %1").arg(QString::fromStdString(e.what())));
     return false;
@@ -415,8 +411,8 @@ void TearsDock::refresh() {
     m_loading = false;
   }
   if (all.empty()) {
-    m_status->setSummary(p.options.count(kOption) ? tr("The saved tears do not fit the template view's mesh")
-                                                  : tr("No tears: choose an eye, then Add Shedding Tear or Add Drop"));
+    m_status->setSummary(p.tears ? tr("The saved tears do not fit the template view's mesh")
+                                 : tr("No tears: choose an eye, then Add Shedding Tear or Add Drop"));
     m_timeline->release(this);
     if (m_previewing) giveViewBack();
     return;
@@ -452,7 +448,7 @@ void TearsDock::showAt(double seconds) {
     const TearSpec& spec = all[k];
     std::shared_ptr<TearAnimator> tear;
     try {
-      tear = built(spec, s->scene->meshes.front());
+      tear = built(spec, s->scene);
       shown.meshes.push_back(tear->at(seconds, skin));
     } catch (const Error& e) {
       problems << tr("%1: %2").arg(QString::fromStdString(spec.meshName()), QString::fromStdString(e.what()));
@@ -502,11 +498,14 @@ bool TearsDock::saveTearsFile(const QString& path) {
   return true;
 }
 
-std::shared_ptr<TearAnimator> TearsDock::built(const TearSpec& spec, const MeshPart& skin) {
-  if (m_cachedSkin != &skin) {  // another head: nothing built before fits it
+std::shared_ptr<TearAnimator> TearsDock::built(const TearSpec& spec, const std::shared_ptr<const Scene>& head) {
+  // Another head (or the one built on is gone): nothing built before fits it. The weak pointer tells a
+  // new scene from a freed one at the same address.
+  if (m_cachedHead.lock() != head) {
     m_cache.clear();
-    m_cachedSkin = &skin;
+    m_cachedHead = head;
   }
+  const MeshPart& skin = head->meshes.front();
   const std::string key = tearSpecsJson({TearAnimator::withoutTiming(spec)});
   std::shared_ptr<TearAnimator>& tear = m_cache[key];
   if (!tear) {
@@ -532,7 +531,7 @@ void TearsDock::frameCurrent() {
   const MeshPart& skin = s->scene->meshes.front();
   Box3 box;
   try {
-    const std::shared_ptr<TearAnimator> tear = built(all[static_cast<size_t>(i)], skin);
+    const std::shared_ptr<TearAnimator> tear = built(all[static_cast<size_t>(i)], s->scene);
     for (const double t : {0.0, 0.5 * m_timeline->duration(), m_timeline->duration()}) {
       const MeshPart m = tear->at(t, skin.positions);
       for (Eigen::Index v = 0; v < m.vertexCount(); ++v) box.extend(m.positions.row(v).transpose());

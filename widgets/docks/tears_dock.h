@@ -1,5 +1,6 @@
 #pragma once
-/// \file The Tears panel (Lin 2011 ch. 3): dripping and shedding tears on the template view's head,
+/// \file
+/// The Tears panel (Lin 2011 ch. 3): dripping and shedding tears on the template view's head,
 /// previewed live in that view, baked for export.
 ///
 /// Add Shedding Tear and Add Drop put a tear at the chosen eye: it starts at the eye's lower-lid
@@ -106,13 +107,13 @@ class TearsDock : public QDockWidget {
   bool m_loading = false;
   bool m_previewing = false;
   bool m_shown = false;
-  OptionEdits m_edits;
+  ProjectEdits m_edits;
   int m_builds = 0;
   /// The tear of `spec` on `skin`, built once (keyed by its JSON without timing) and re-timed.
   /// \throws Error when it cannot be built
-  std::shared_ptr<TearAnimator> built(const TearSpec& spec, const MeshPart& skin);
+  std::shared_ptr<TearAnimator> built(const TearSpec& spec, const std::shared_ptr<const Scene>& head);
   std::map<std::string, std::shared_ptr<TearAnimator>> m_cache;  // the live preview's built tears, for one skin
-  const void* m_cachedSkin = nullptr;
+  std::weak_ptr<const Scene> m_cachedHead;                       // the head m_cache was built on (expired: none)
 };
 
 }  // namespace mien::widgets

@@ -1,5 +1,6 @@
 #pragma once
-/// \file The Timeline panel: the controls of the shared clock (widgets/document/timeline.h). Play or
+/// \file
+/// The Timeline panel: the controls of the shared clock (widgets/document/timeline.h). Play or
 /// pause (Space anywhere in the window), to the start (Home), a frame back or on (comma, period), a
 /// scrub bar over the clip's frames, the current frame, the clip's length in frames, its frame rate
 /// and Loop; the label says which panel's clip is playing.

@@ -406,7 +406,7 @@ void CorrespondenceDock::refresh() {
   // The target view: the target (optionally coloured by the residual) or the fitted template. Scenes
   // are only sent when what is shown changes (a new scene resets the view's highlight).
   const bool wantFitted = m_showFitted->isChecked() && p.fitIsCurrent();
-  if (wantFitted && (!m_showingFitted || m_shownFit != p.fit.result.get())) {
+  if (wantFitted && (!m_showingFitted || m_shownFit.lock() != p.fit.result)) {
     Scene fitted;
     MeshPart part = p.fit.templateScene->meshes.front();
     part.positions = r.fitted;
@@ -419,7 +419,7 @@ void CorrespondenceDock::refresh() {
     right->setScene(*target->scene, false);
   }
   m_showingFitted = wantFitted;
-  m_shownFit = p.fit.result.get();
+  m_shownFit = p.fit.result;
   // The distance map, in millimetres, over what the fit covers only, its ramp clamped at the 99th
   // percentile so that a few far vertices do not wash it out.
   const bool colour = m_colour->isChecked() && p.fitIsCurrent();

@@ -1,5 +1,6 @@
 #pragma once
-/// \file The Correspondence and Transfer panels.
+/// \file
+/// The Correspondence and Transfer panels.
 ///
 /// Correspondence: one Fit button runs the whole fit (pair landmarks -> align -> displacement field ->
 /// map -> neighbour-order check -> refine) in the background and stores the result in the project as one
@@ -88,10 +89,10 @@ class CorrespondenceDock : public QDockWidget {
   QCheckBox* m_showMask;
   QLabel* m_summary;
   QListWidget* m_violations;
-  bool m_showingFitted = false;  // the target view shows the fitted template
-  bool m_colouring = false;      // the target view shows this panel's colour map
-  bool m_maskShown = false;      // the template view shows the fitted part
-  const void* m_shownFit = nullptr;
+  bool m_showingFitted = false;               // the target view shows the fitted template
+  bool m_colouring = false;                   // the target view shows this panel's colour map
+  bool m_maskShown = false;                   // the template view shows the fitted part
+  std::weak_ptr<const FitResult> m_shownFit;  // the fit the target view shows (expired: none)
 };
 
 class TransferDock : public QDockWidget {

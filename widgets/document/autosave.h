@@ -1,5 +1,6 @@
 #pragma once
-/// \file Autosave: while the document has unsaved changes, the project is written to a recovery file
+/// \file
+/// Autosave: while the document has unsaved changes, the project is written to a recovery file
 /// every interval (60 s by default), off the GUI thread. A clean save or a clean exit removes the
 /// file; if it is still there at the next start, the last run ended without either, and its work
 /// can be restored.

@@ -1,5 +1,6 @@
 #pragma once
-/// \file Undo commands. Each holds the state to swap in; redo and undo exchange it with the
+/// \file
+/// Undo commands. Each holds the state to swap in; redo and undo exchange it with the
 /// Document's, so a command never computes and undo-then-redo restores an equal project.
 
 #include "widgets/document/document.h"

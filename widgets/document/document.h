@@ -1,5 +1,6 @@
 #pragma once
-/// \file The Document: the Project being edited, the selection, the undo stack and the file it was
+/// \file
+/// The Document: the Project being edited, the selection, the undo stack and the file it was
 /// read from. State changes only through commands on the undo stack (commands.h), which swap state
 /// and never compute; views listen to the change signals.
 

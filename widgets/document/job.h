@@ -1,5 +1,6 @@
 #pragma once
-/// \file Background jobs: the work runs off the GUI thread with progress and Cancel (MainWindow runs
+/// \file
+/// Background jobs: the work runs off the GUI thread with progress and Cancel (MainWindow runs
 /// them, one at a time); only its result reaches the Document, applied on the GUI thread.
 
 #include "core/base/progress.h"

@@ -1,5 +1,6 @@
 #pragma once
-/// \file The workstation's one clock: the time every animated preview (detail patterns, rig clips,
+/// \file
+/// The workstation's one clock: the time every animated preview (detail patterns, rig clips,
 /// tears) is shown at, with the clip's length in frames and its frame rate, play/pause and loop.
 ///
 /// Panels share it: a panel that wants to animate the view takes the timeline (claim) with its clip's

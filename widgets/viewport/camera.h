@@ -1,5 +1,6 @@
 #pragma once
-/// \file The orbit camera of the viewport: a target, a distance and two angles, perspective or
+/// \file
+/// The orbit camera of the viewport: a target, a distance and two angles, perspective or
 /// orthographic. Plain value type so tools and tests can reason about it without GL.
 
 #include <QMatrix4x4>

@@ -1,5 +1,6 @@
 #pragma once
-/// \file Placing landmarks: a click puts the active landmark where the surface is hit (snapped to the
+/// \file
+/// Placing landmarks: a click puts the active landmark where the surface is hit (snapped to the
 /// nearest vertex of the first mesh of the view's role); pressing on a marker and dragging moves that
 /// landmark over the surface, the whole drag one undo step.
 

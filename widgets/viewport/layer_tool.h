@@ -1,5 +1,6 @@
 #pragma once
-/// \file The pattern layer's gizmo (Lin 2011 §2.3: "moving the layer refines the location"): the
+/// \file
+/// The pattern layer's gizmo (Lin 2011 §2.3: "moving the layer refines the location"): the
 /// Detail panel's current region shows its layer as a square on the skin (red x, green y axis) with a
 /// ring around it and a handle at each corner. Drag inside the square to move the layer, drag the ring
 /// to turn it about the region's normal, drag a corner to scale it; Shift+drag turns and Ctrl+drag

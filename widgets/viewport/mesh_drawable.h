@@ -1,5 +1,6 @@
 #pragma once
-/// \file GPU buffers of one mesh: positions, normals and triangle indices. Created and freed while
+/// \file
+/// GPU buffers of one mesh: positions, normals and triangle indices. Created and freed while
 /// the viewport's GL context is current.
 
 #include "core/mesh/scene.h"

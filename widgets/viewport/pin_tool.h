@@ -1,5 +1,6 @@
 #pragma once
-/// \file Fixing the correspondence by hand: in the target view, press on the surface to grab the
+/// \file
+/// Fixing the correspondence by hand: in the target view, press on the surface to grab the
 /// fitted template vertex nearest the point under the pointer, drag it over the surface, and release
 /// to pin it there (the Correspondence panel re-fits with the pin, one undo step). Ctrl+click a pin to
 /// remove it. Pins and the dragged vertex are drawn over the view.

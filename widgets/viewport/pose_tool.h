@@ -1,5 +1,6 @@
 #pragma once
-/// \file Posing by hand: three rings around the joint selected in the Bones panel, one per turn
+/// \file
+/// Posing by hand: three rings around the joint selected in the Bones panel, one per turn
 /// slider (red X, green Y, blue Z). Drag a ring to turn the joint about that ring's axis; the panel's
 /// slider follows, and the preview deforms as it does from the slider.
 ///

@@ -1,5 +1,6 @@
 #pragma once
-/// \file Sculpting an expression by handles (core/anim/handle_deform.h), driven by the Expressions panel:
+/// \file
+/// Sculpting an expression by handles (core/anim/handle_deform.h), driven by the Expressions panel:
 /// press on the head to grab the vertex under the pointer (or, when it is selected, all the selected
 /// vertices) and drag: the grabbed vertices follow the pointer in the view plane and the surface within
 /// the panel's radius follows smoothly; release to keep the edit (one undo step). The radius is drawn

@@ -1,5 +1,6 @@
 #pragma once
-/// \file Selection tools: click-select of vertices or faces, a screen-space brush that paints a
+/// \file
+/// Selection tools: click-select of vertices or faces, a screen-space brush that paints a
 /// vertex selection over the surface facing the camera, and a lasso. They push SelectionCommands on the Document
 /// (a brush stroke merges into one undo step) for the role of the viewport they are used in.
 

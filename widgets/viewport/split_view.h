@@ -1,5 +1,6 @@
 #pragma once
-/// \file Two viewports side by side, template | target, in a splitter, with an optional linked
+/// \file
+/// Two viewports side by side, template | target, in a splitter, with an optional linked
 /// camera: navigating one moves the other the same way (both meshes are in one frame after
 /// alignment, so the same view shows the same part of the face). One of them is active: view
 /// commands (frame, canonical views) go to it.

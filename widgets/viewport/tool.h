@@ -1,5 +1,6 @@
 #pragma once
-/// \file The viewport's active tool. Navigation (Alt + mouse, middle mouse, the wheel) always belongs to
+/// \file
+/// The viewport's active tool. Navigation (Alt + mouse, middle mouse, the wheel) always belongs to
 /// the viewport; every other mouse and key event goes to the one active tool, so selection, landmark
 /// picking, painting and posing live in their own classes and the viewport stays small.
 

@@ -1,5 +1,6 @@
 #pragma once
-/// \file The 3-D viewport: shaded meshes with an optional wireframe overlay, Maya-style (Alt + mouse)
+/// \file
+/// The 3-D viewport: shaded meshes with an optional wireframe overlay, Maya-style (Alt + mouse)
 /// and Blender-style (middle mouse) navigation, framing and canonical views. GL objects are made in
 /// initializeGL() and freed when the context is about to be destroyed.
 

@@ -29,9 +29,53 @@ Project sampleProject(const test::TempDir& dir) {
   p.maskExclude = {3, 5, 8};
   p.maskInclude = {13};
   p.fitPins = {{7, Vec3(0.5, -1.25, 3.0)}, {11, Vec3(0.0, 2.0, -0.125)}};
+  DetailRegion region;
+  region.region = {"brow", {20, 21, 22, 40}};
+  region.patterns.push_back({});
+  region.patterns.back().params.alpha = 2.5;
+  p.detailRegions = std::make_shared<const std::vector<DetailRegion>>(std::vector<DetailRegion>{region});
+  TearSpec tear;
+  tear.kind = TearKind::Drip;
+  tear.start = 30;
+  tear.painted = {30, 31};
+  p.tears = std::make_shared<const std::vector<TearSpec>>(std::vector<TearSpec>{tear});
+  p.rigSource = "target";
   return p;
 }
 }  // namespace
+
+// Version 1 kept the regions, tears and rig head as JSON text among the options: read into their
+// members, the options left with the plain values, and saved again as version 2.
+TEST(ProjectFile, AVersionOneProjectReadsItsOptionsIntoTypedState) {
+  test::TempDir dir;
+  const std::string text = R"({"format": "mien-project", "version": 1, "meshes": [],
+    "options": {"fit.iterations": "20",
+                "detail.regions": "{\"regions\": [{\"name\": \"cheek\", \"vertices\": [4, 5, 6]}]}",
+                "tears.list": "{\"tears\": [{\"kind\": \"shed\", \"start\": 9}]}",
+                "rig.source": "target"}})";
+  writeFileAtomic(dir.file("old.mien"), text);
+  const Project p = loadProject(dir.file("old.mien"));
+  EXPECT_EQ(p.options, (std::map<std::string, std::string>{{"fit.iterations", "20"}}));
+  ASSERT_TRUE(p.detailRegions && p.tears);
+  EXPECT_EQ(p.detailRegions->front().region.vertices, (std::vector<int>{4, 5, 6}));
+  EXPECT_EQ(p.tears->front().start, 9);
+  EXPECT_EQ(p.rigSource, "target");
+  saveProject(dir.file("new.mien"), p);
+  const std::string saved = readFile(dir.file("new.mien"), 1 << 20);
+  EXPECT_NE(saved.find("\"version\": 2"), std::string::npos);
+  EXPECT_NE(saved.find("\"detail_regions\""), std::string::npos);
+  EXPECT_EQ(saved.find("detail.regions"), std::string::npos);
+  // Damaged state is refused with the file named, not dropped.
+  writeFileAtomic(dir.file("bad.mien"),
+                  R"({"format": "mien-project", "version": 2, "meshes": [], "tears": {"tears": [{"kind": "shed"}]}})");
+  try {
+    (void)loadProject(dir.file("bad.mien"));
+    FAIL() << "a tear without a start was read";
+  } catch (const IoError& e) {
+    EXPECT_NE(std::string(e.what()).find("bad.mien"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("start"), std::string::npos) << e.what();
+  }
+}
 
 TEST(ProjectFile, SaveLoadRoundTrip) {
   test::TempDir dir;
@@ -55,6 +99,18 @@ TEST(ProjectFile, SaveLoadRoundTrip) {
       if (l.vertex >= 0) l.position.setZero();
   EXPECT_EQ(q.landmarks, expected);
   EXPECT_EQ(q.options, p.options);
+  // The stages' state comes back typed: regions with their patterns, tears, the rig's head.
+  ASSERT_TRUE(q.detailRegions && q.tears);
+  ASSERT_EQ(q.detailRegions->size(), 1u);
+  EXPECT_EQ(q.detailRegions->front().region.name, "brow");
+  EXPECT_EQ(q.detailRegions->front().region.vertices, (std::vector<int>{20, 21, 22, 40}));
+  ASSERT_EQ(q.detailRegions->front().patterns.size(), 1u);
+  EXPECT_EQ(q.detailRegions->front().patterns.front().params.alpha, 2.5);
+  ASSERT_EQ(q.tears->size(), 1u);
+  EXPECT_EQ(q.tears->front().kind, TearKind::Drip);
+  EXPECT_EQ(q.tears->front().start, 30);
+  EXPECT_EQ(q.tears->front().painted, (std::vector<int>{30, 31}));
+  EXPECT_EQ(q.rigSource, "target");
   EXPECT_EQ(q.maskExclude, p.maskExclude);
   EXPECT_EQ(q.maskInclude, p.maskInclude);
   EXPECT_EQ(q.fitPins, p.fitPins);

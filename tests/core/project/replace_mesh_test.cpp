@@ -31,12 +31,16 @@ Project busy() {
   p.maskExclude = {3, 3950};
   p.maskInclude = {13};
   p.fitPins = {{7, Vec3(0.5, -1.25, 3.0)}, {3990, Vec3::Zero()}};
-  p.options[kDetailRegionsOption] = "{}";
-  p.options[kTearsOption] = "{}";
+  DetailRegion region;
+  region.region = {"patch", {1, 2, 3}};
+  p.detailRegions = std::make_shared<const std::vector<DetailRegion>>(std::vector<DetailRegion>{region});
+  TearSpec tear;
+  tear.start = 5;
+  p.tears = std::make_shared<const std::vector<TearSpec>>(std::vector<TearSpec>{tear});
   p.options["fit.iterations"] = "20";
   p.fit.result = std::make_shared<const FitResult>();
   for (const char* r : {"rig", "detail", "tears", "result"}) p.setMesh({r, "", true, head(2000)});
-  p.options[kRigSourceOption] = "template";
+  p.rigSource = "template";
   return p;
 }
 
@@ -68,7 +72,8 @@ TEST(ReplaceMesh, ANewHeadWithOtherVerticesClearsTheOldHeadsBelongings) {
   EXPECT_EQ(q.landmarks.count("template"), 0u);
   EXPECT_EQ(q.landmarks.at("target").landmarks.size(), 1u);  // the other head's stay
   EXPECT_TRUE(q.maskExclude.empty() && q.maskInclude.empty() && q.fitPins.empty());
-  EXPECT_EQ(q.options.count(kDetailRegionsOption) + q.options.count(kTearsOption) + q.options.count(kRigSourceOption), 0u);
+  EXPECT_FALSE(q.detailRegions || q.tears);
+  EXPECT_TRUE(q.rigSource.empty());
   EXPECT_EQ(q.options.at("fit.iterations"), "20");  // settings are not the head's
   EXPECT_FALSE(q.fit.result);
   for (const char* r : {"rig", "detail", "tears", "result"}) EXPECT_FALSE(hasMesh(q, r)) << r;
@@ -86,11 +91,11 @@ TEST(ReplaceMesh, KeepMovesEachBelongingToTheNearestVertexOfTheNewHead) {
   p.fitPins[1].vertex = 3950;  // on the old head (busy()'s 3990 lies past its 3,989 vertices)
   DetailRegion region;
   region.region = {"patch", {100, 101, 102, 3900}};
-  p.options[kDetailRegionsOption] = detailRegionsJson({region});
+  p.detailRegions = std::make_shared<const std::vector<DetailRegion>>(std::vector<DetailRegion>{region});
   TearSpec tear;
   tear.start = 3900;
   tear.painted = {3900, 3901, 3902};
-  p.options[kTearsOption] = tearSpecsJson({tear});
+  p.tears = std::make_shared<const std::vector<TearSpec>>(std::vector<TearSpec>{tear});
   const auto retopo = head(3000);
   const MeshPart& now = retopo->meshes[0];
   const PointIndex index(now.positions);
@@ -119,10 +124,12 @@ TEST(ReplaceMesh, KeepMovesEachBelongingToTheNearestVertexOfTheNewHead) {
   EXPECT_EQ(q.fitPins[0].vertex, nearest(7));
   EXPECT_EQ(q.fitPins[0].position, p.fitPins[0].position);  // a point of the target: unchanged
   EXPECT_EQ(q.fitPins[1].vertex, nearest(3950));
-  const auto regions = parseDetailRegions(q.options.at(kDetailRegionsOption), "kept", now);
+  ASSERT_TRUE(q.detailRegions && q.tears);
+  EXPECT_TRUE(regionsFit(*q.detailRegions, now) && tearsFit(*q.tears, now));
+  const std::vector<DetailRegion>& regions = *q.detailRegions;
   ASSERT_EQ(regions.size(), 1u);
   EXPECT_EQ(regions[0].region.vertices, nearestAll({100, 101, 102, 3900}));
-  const auto tears = parseTearSpecs(q.options.at(kTearsOption), "kept", now);
+  const std::vector<TearSpec>& tears = *q.tears;
   ASSERT_EQ(tears.size(), 1u);
   EXPECT_EQ(tears[0].start, nearest(3900));
   EXPECT_EQ(tears[0].painted, nearestAll({3900, 3901, 3902}));
@@ -136,8 +143,8 @@ TEST(ReplaceMesh, KeepMovesEachBelongingToTheNearestVertexOfTheNewHead) {
   const ReplaceOutcome far = replaceMesh(p, {"template", "other.glb", false, elsewhere}, Belongings::Keep);
   EXPECT_EQ(far.project.landmarks.at("template").landmarks.size(), 1u);
   EXPECT_TRUE(far.project.maskExclude.empty() && far.project.maskInclude.empty() && far.project.fitPins.empty());
-  EXPECT_EQ(far.project.options.count(kDetailRegionsOption), 0u);
-  EXPECT_EQ(far.project.options.count(kTearsOption), 0u);
+  EXPECT_FALSE(far.project.detailRegions);
+  EXPECT_FALSE(far.project.tears);
   EXPECT_EQ(far.dropped, 2 + 3 + 2 + 4 + 1);  // landmarks, mask edits, pins, the region's vertices, the tear
 }
 
@@ -151,7 +158,8 @@ TEST(ReplaceMesh, TheSameVerticesKeepEverythingButWhatWasComputed) {
   EXPECT_EQ(o.project.landmarks, p.landmarks);
   EXPECT_EQ(o.project.maskExclude, p.maskExclude);
   EXPECT_EQ(o.project.fitPins, p.fitPins);
-  EXPECT_EQ(o.project.options.count(kTearsOption), 1u);
+  EXPECT_EQ(o.project.tears, p.tears);  // the very same list
+  EXPECT_EQ(o.project.detailRegions, p.detailRegions);
   EXPECT_FALSE(o.project.fit.result);
   EXPECT_FALSE(hasMesh(o.project, "result"));
 }
