@@ -289,7 +289,30 @@ void MainWindow::createActions() {
   QToolBar* tools = addToolBar(tr("Main"));
   tools->setObjectName(QStringLiteral("MainToolBar"));
   tools->setToolButtonStyle(Qt::ToolButtonTextOnly);
+  const QList<QAction*> fileActions = createFileMenu();
+  createEditMenu();
+  QMenu* view = menuBar()->addMenu(tr("&View"));
+  createViewActions(view, tools);
+  createWorkflowBar();
+  // The tools on a row of their own, so that the active one is always in sight.
+  addToolBarBreak();
+  QToolBar* toolRow = addToolBar(tr("Tools"));
+  toolRow->setObjectName(QStringLiteral("ToolsToolBar"));
+  toolRow->setToolButtonStyle(Qt::ToolButtonTextOnly);
+  createToolActions(toolRow);
 
+  createHelpMenu();
+  const QList<QAction*> leading = tools->actions();
+  QAction* first = leading.isEmpty() ? nullptr : leading.first();
+  tools->insertActions(first, fileActions);
+  tools->insertSeparator(first);
+  tools->insertActions(first, {undoButton(true), undoButton(false)});
+  tools->insertSeparator(first);
+}
+
+// File: open, import, recent, sample, save, export, preferences, quit. Returns the actions the
+// toolbar shows (open, import, save, export).
+QList<QAction*> MainWindow::createFileMenu() {
   QMenu* file = menuBar()->addMenu(tr("&File"));
   QAction* open = file->addAction(tr("&Open..."), this, [this] {
     if (!confirmDiscard([this] { m_openAction->trigger(); })) return;
@@ -330,6 +353,11 @@ void MainWindow::createActions() {
   QAction* quit = file->addAction(tr("&Quit"), this, &QWidget::close);
   quit->setShortcut(QKeySequence::Quit);
 
+  return {open, importAct, saveAct, exp};
+}
+
+// Edit: undo, redo, clear the selection.
+void MainWindow::createEditMenu() {
   QMenu* edit = menuBar()->addMenu(tr("&Edit"));
   QAction* undo = m_doc->undoStack()->createUndoAction(this, tr("&Undo"));
   undo->setShortcut(QKeySequence::Undo);
@@ -344,17 +372,10 @@ void MainWindow::createActions() {
                       m_doc->undoStack()->push(new SelectionCommand(m_doc, {}, false, tr("Clear selection")));
                   })
       ->setShortcut(QKeySequence(Qt::Key_Escape));
+}
 
-  QMenu* view = menuBar()->addMenu(tr("&View"));
-  createViewActions(view, tools);
-  createWorkflowBar();
-  // The tools on a row of their own, so that the active one is always in sight.
-  addToolBarBreak();
-  QToolBar* toolRow = addToolBar(tr("Tools"));
-  toolRow->setObjectName(QStringLiteral("ToolsToolBar"));
-  toolRow->setToolButtonStyle(Qt::ToolButtonTextOnly);
-  createToolActions(toolRow);
-
+// Help: about Mien, with the navigation and the libraries' versions.
+void MainWindow::createHelpMenu() {
   QMenu* help = menuBar()->addMenu(tr("&Help"));
   help->addAction(tr("&About Mien"), this, [this] {
     QMessageBox::about(this, tr("About Mien"),
@@ -364,31 +385,26 @@ void MainWindow::createActions() {
                            QStringLiteral("\n\nMien " MIEN_VERSION_STRING "\n" MIEN_LIBRARIES_STRING ", Qt ") +
                            QString::fromLatin1(qVersion()));
   });
+}
 
-  const QList<QAction*> leading = tools->actions();
-  QAction* first = leading.isEmpty() ? nullptr : leading.first();
-  tools->insertActions(first, {open, importAct, saveAct, exp});
-  tools->insertSeparator(first);
-  // The toolbar's Undo and Redo keep their width: the step they undo is in the tooltip (the Edit
-  // menu's carry it in their text).
+// The toolbar's Undo and Redo keep their width: the step they undo is in the tooltip (the Edit
+// menu's carry it in their text).
+QAction* MainWindow::undoButton(bool undoing) {
   QUndoStack* stack = m_doc->undoStack();
-  auto fixed = [&](const QString& text, bool undoing) {
-    auto* a = new QAction(text, this);
-    a->setObjectName(undoing ? QStringLiteral("ToolbarUndo") : QStringLiteral("ToolbarRedo"));
-    a->setEnabled(undoing ? stack->canUndo() : stack->canRedo());
-    connect(stack, undoing ? &QUndoStack::canUndoChanged : &QUndoStack::canRedoChanged, a, &QAction::setEnabled);
-    auto tip = [a, text, undoing](const QString& step) {
-      a->setToolTip(step.isEmpty()
-                        ? text
-                        : (undoing ? MainWindow::tr("Undo %1 (Ctrl+Z)") : MainWindow::tr("Redo %1 (Ctrl+Shift+Z)")).arg(step));
-    };
-    tip(undoing ? stack->undoText() : stack->redoText());
-    connect(stack, undoing ? &QUndoStack::undoTextChanged : &QUndoStack::redoTextChanged, a, tip);
-    connect(a, &QAction::triggered, stack, undoing ? &QUndoStack::undo : &QUndoStack::redo);
-    return a;
+  const QString text = undoing ? tr("Undo") : tr("Redo");
+  auto* a = new QAction(text, this);
+  a->setObjectName(undoing ? QStringLiteral("ToolbarUndo") : QStringLiteral("ToolbarRedo"));
+  a->setEnabled(undoing ? stack->canUndo() : stack->canRedo());
+  connect(stack, undoing ? &QUndoStack::canUndoChanged : &QUndoStack::canRedoChanged, a, &QAction::setEnabled);
+  auto tip = [a, text, undoing](const QString& step) {
+    a->setToolTip(step.isEmpty()
+                      ? text
+                      : (undoing ? MainWindow::tr("Undo %1 (Ctrl+Z)") : MainWindow::tr("Redo %1 (Ctrl+Shift+Z)")).arg(step));
   };
-  tools->insertActions(first, {fixed(tr("Undo"), true), fixed(tr("Redo"), false)});
-  tools->insertSeparator(first);
+  tip(undoing ? stack->undoText() : stack->redoText());
+  connect(stack, undoing ? &QUndoStack::undoTextChanged : &QUndoStack::redoTextChanged, a, tip);
+  connect(a, &QAction::triggered, stack, undoing ? &QUndoStack::undo : &QUndoStack::redo);
+  return a;
 }
 
 void MainWindow::addRecent(const QString& path) {

@@ -98,6 +98,10 @@ class MainWindow : public QMainWindow {
 
  private:
   void createActions();
+  QList<QAction*> createFileMenu();
+  void createEditMenu();
+  void createHelpMenu();
+  QAction* undoButton(bool undoing);
   void createDocks();
   void keepTabLabelsWhole();
   void createWorkflowBar();

@@ -29,139 +29,119 @@
 
 #include <cstdio>
 
-int main(int argc, char** argv) {
-  // --help and --version need no window: answer them without a display too.
+namespace {
+
+// The workstation's command-line options.
+struct Options {
+  QCommandLineOption sample{QStringLiteral("sample"), QApplication::translate("main", "Open the built-in sample head")};
+  QCommandLineOption shot{QStringLiteral("screenshot"),
+                          QApplication::translate("main", "Save a picture of the window once the scene is shown, then quit"),
+                          QStringLiteral("png")};
+  QCommandLineOption wire{QStringLiteral("wireframe"), QApplication::translate("main", "Start with the wireframe overlay")};
+  QCommandLineOption panelOption{
+      QStringLiteral("panel"),
+      QApplication::translate("main",
+                              "Bring this panel to the front (landmarks, fit, transfer, bones, detail, tears, expressions)"),
+      QStringLiteral("name")};
+  QCommandLineOption previewOption{
+      QStringLiteral("preview"),
+      QApplication::translate("main", "Fit, transfer every expression and preview this one on the template and the result"),
+      QStringLiteral("expression")};
+  QCommandLineOption landmarksTool{QStringLiteral("landmarks"),
+                                   QApplication::translate("main", "Start with the Place Landmarks tool")};
+  QCommandLineOption frames{
+      QStringLiteral("frame-stats"),
+      QApplication::translate("main",
+                              "Draw N orbiting frames at rest and N while navigating, print both mean frame times, then quit"),
+      QStringLiteral("n")};
+  QCommandLineOption open{QStringLiteral("open"), QApplication::translate("main", "Mesh, scene or project file to open"),
+                          QStringLiteral("file")};
+  QCommandLineOption size{QStringLiteral("size"), QApplication::translate("main", "Window size, e.g. 1600x1000"),
+                          QStringLiteral("WxH")};
+  QCommandLineOption viewOption{QStringLiteral("view"), QApplication::translate("main", "Start from the front, side or top view"),
+                                QStringLiteral("front|side|top")};
+  QCommandLineOption rigOption{QStringLiteral("auto-rig"),
+                               QApplication::translate("main", "Rig the head automatically and show the rig")};
+  QCommandLineOption poseOption{QStringLiteral("pose"),
+                                QApplication::translate("main", "With --auto-rig: select this joint and the Pose Bones tool"),
+                                QStringLiteral("joint")};
+  QCommandLineOption detailOption{QStringLiteral("detail"),
+                                  QApplication::translate("main", "Load detail regions (JSON) onto the head and show them"),
+                                  QStringLiteral("file")};
+  QCommandLineOption detailTime{QStringLiteral("detail-time"),
+                                QApplication::translate("main", "With --detail: the time of the clip to show, in seconds"),
+                                QStringLiteral("seconds")};
+  QCommandLineOption layerOption{QStringLiteral("layer-gizmo"),
+                                 QApplication::translate("main", "With --detail: show the first region's pattern layer gizmo")};
+  QCommandLineOption tearsOption{
+      QStringLiteral("tears"),
+      QApplication::translate("main", "Add a shedding tear and a drop at the head's left eye and show them, framed")};
+  QCommandLineOption tearsFile{QStringLiteral("tears-file"),
+                               QApplication::translate("main", "Load tears (JSON) onto the head and show them, framed"),
+                               QStringLiteral("file")};
+  QCommandLineOption tearsTime{QStringLiteral("tears-time"),
+                               QApplication::translate("main", "With --tears: the time of the clip to show, in seconds"),
+                               QStringLiteral("seconds")};
+  QCommandLineOption expressionsOption{QStringLiteral("expressions"),
+                                       QApplication::translate("main", "Show the Expressions panel with the head's shapes")};
+  QCommandLineOption takeFile{QStringLiteral("take"),
+                              QApplication::translate("main", "Drive the head's shapes with a captured take (CSV) and show it"),
+                              QStringLiteral("file")};
+  QCommandLineOption takeTime{QStringLiteral("take-time"),
+                              QApplication::translate("main", "With --take: the time of the take to show, in seconds"),
+                              QStringLiteral("seconds")};
+  QCommandLineOption saveAsOption{
+      QStringLiteral("save-as"),
+      QApplication::translate("main",
+                              "Save the project to this file once the scene is shown (rigged with --auto-rig), then quit"),
+      QStringLiteral("file")};
+  QCommandLineOption exportOption{
+      QStringLiteral("export"),
+      QApplication::translate("main",
+                              "Export the template to this file once the scene is shown (and saved with --save-as), then quit"),
+      QStringLiteral("file")};
+};
+
+// --help and --version need no window: answer them without a display too.
+void answerWithoutDisplay(int argc, char** argv) {
   const bool noDisplay = qEnvironmentVariableIsEmpty("DISPLAY") && qEnvironmentVariableIsEmpty("WAYLAND_DISPLAY");
   for (int i = 1; i < argc && noDisplay && qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM"); ++i) {
     const QByteArray a(argv[i]);
     if (a == "--help" || a == "-h" || a == "--version" || a == "-v") qputenv("QT_QPA_PLATFORM", "offscreen");
   }
-  QApplication app(argc, argv);
-  QApplication::setApplicationName(QStringLiteral("Mien"));
-  QApplication::setOrganizationName(QStringLiteral("Mien"));
-  QApplication::setApplicationVersion(QStringLiteral(MIEN_VERSION_STRING));
+}
 
-  // The language chosen in Preferences, else the system's.
+// The language chosen in Preferences, else the system's.
+void installTranslations(QTranslator& qtTranslator, QTranslator& mienTranslator) {
   const QLocale locale = mien::widgets::interfaceLocale();
   QLocale::setDefault(locale);
-  QTranslator qtTranslator, mienTranslator;
   if (qtTranslator.load(locale, QStringLiteral("qtbase"), QStringLiteral("_"),
                         QLibraryInfo::path(QLibraryInfo::TranslationsPath)))
     QApplication::installTranslator(&qtTranslator);
   if (mienTranslator.load(locale, QStringLiteral("mien"), QStringLiteral("_"), QStringLiteral(":/i18n")))
     QApplication::installTranslator(&mienTranslator);
+}
 
-  QCommandLineParser parser;
+void describe(QCommandLineParser& parser, const Options& o) {
   parser.setApplicationDescription(QApplication::translate("main", "Facial rigging and expression retargeting workstation"));
   parser.addHelpOption();
   parser.addVersionOption();
   parser.addPositionalArgument(QStringLiteral("file"), QApplication::translate("main", "Mesh or scene file to open"));
-  QCommandLineOption sample(QStringLiteral("sample"), QApplication::translate("main", "Open the built-in sample head"));
-  QCommandLineOption shot(QStringLiteral("screenshot"),
-                          QApplication::translate("main", "Save a picture of the window once the scene is shown, then quit"),
-                          QStringLiteral("png"));
-  QCommandLineOption wire(QStringLiteral("wireframe"), QApplication::translate("main", "Start with the wireframe overlay"));
-  QCommandLineOption panelOption(
-      QStringLiteral("panel"),
-      QApplication::translate("main",
-                              "Bring this panel to the front (landmarks, fit, transfer, bones, detail, tears, expressions)"),
-      QStringLiteral("name"));
-  QCommandLineOption previewOption(
-      QStringLiteral("preview"),
-      QApplication::translate("main", "Fit, transfer every expression and preview this one on the template and the result"),
-      QStringLiteral("expression"));
-  QCommandLineOption landmarksTool(QStringLiteral("landmarks"),
-                                   QApplication::translate("main", "Start with the Place Landmarks tool"));
-  QCommandLineOption frames(
-      QStringLiteral("frame-stats"),
-      QApplication::translate("main",
-                              "Draw N orbiting frames at rest and N while navigating, print both mean frame times, then quit"),
-      QStringLiteral("n"));
-  QCommandLineOption open(QStringLiteral("open"), QApplication::translate("main", "Mesh, scene or project file to open"),
-                          QStringLiteral("file"));
-  QCommandLineOption size(QStringLiteral("size"), QApplication::translate("main", "Window size, e.g. 1600x1000"),
-                          QStringLiteral("WxH"));
-  QCommandLineOption viewOption(QStringLiteral("view"), QApplication::translate("main", "Start from the front, side or top view"),
-                                QStringLiteral("front|side|top"));
-  QCommandLineOption rigOption(QStringLiteral("auto-rig"),
-                               QApplication::translate("main", "Rig the head automatically and show the rig"));
-  QCommandLineOption poseOption(QStringLiteral("pose"),
-                                QApplication::translate("main", "With --auto-rig: select this joint and the Pose Bones tool"),
-                                QStringLiteral("joint"));
-  QCommandLineOption detailOption(QStringLiteral("detail"),
-                                  QApplication::translate("main", "Load detail regions (JSON) onto the head and show them"),
-                                  QStringLiteral("file"));
-  QCommandLineOption detailTime(QStringLiteral("detail-time"),
-                                QApplication::translate("main", "With --detail: the time of the clip to show, in seconds"),
-                                QStringLiteral("seconds"));
-  QCommandLineOption layerOption(QStringLiteral("layer-gizmo"),
-                                 QApplication::translate("main", "With --detail: show the first region's pattern layer gizmo"));
-  QCommandLineOption tearsOption(
-      QStringLiteral("tears"),
-      QApplication::translate("main", "Add a shedding tear and a drop at the head's left eye and show them, framed"));
-  QCommandLineOption tearsFile(QStringLiteral("tears-file"),
-                               QApplication::translate("main", "Load tears (JSON) onto the head and show them, framed"),
-                               QStringLiteral("file"));
-  QCommandLineOption tearsTime(QStringLiteral("tears-time"),
-                               QApplication::translate("main", "With --tears: the time of the clip to show, in seconds"),
-                               QStringLiteral("seconds"));
-  QCommandLineOption expressionsOption(QStringLiteral("expressions"),
-                                       QApplication::translate("main", "Show the Expressions panel with the head's shapes"));
-  QCommandLineOption takeFile(QStringLiteral("take"),
-                              QApplication::translate("main", "Drive the head's shapes with a captured take (CSV) and show it"),
-                              QStringLiteral("file"));
-  QCommandLineOption takeTime(QStringLiteral("take-time"),
-                              QApplication::translate("main", "With --take: the time of the take to show, in seconds"),
-                              QStringLiteral("seconds"));
-  QCommandLineOption saveAsOption(
-      QStringLiteral("save-as"),
-      QApplication::translate("main",
-                              "Save the project to this file once the scene is shown (rigged with --auto-rig), then quit"),
-      QStringLiteral("file"));
-  QCommandLineOption exportOption(
-      QStringLiteral("export"),
-      QApplication::translate("main",
-                              "Export the template to this file once the scene is shown (and saved with --save-as), then quit"),
-      QStringLiteral("file"));
-  parser.addOption(saveAsOption);
-  parser.addOption(exportOption);
-  parser.addOptions({sample,        open,        shot,        size,      wire,       landmarksTool,
-                     previewOption, frames,      viewOption,  rigOption, poseOption, detailOption,
-                     detailTime,    layerOption, tearsOption, tearsFile, tearsTime,  expressionsOption,
-                     takeFile,      takeTime,    panelOption});
-  parser.process(app);
+  parser.addOption(o.saveAsOption);
+  parser.addOption(o.exportOption);
+  parser.addOptions({o.sample,        o.open,        o.shot,        o.size,      o.wire,       o.landmarksTool,
+                     o.previewOption, o.frames,      o.viewOption,  o.rigOption, o.poseOption, o.detailOption,
+                     o.detailTime,    o.layerOption, o.tearsOption, o.tearsFile, o.tearsTime,  o.expressionsOption,
+                     o.takeFile,      o.takeTime,    o.panelOption});
+}
 
-  mien::widgets::MainWindow window;
-  if (parser.isSet(size)) {
-    const QStringList wh = parser.value(size).split(QLatin1Char('x'));
-    if (wh.size() != 2 || wh[0].toInt() < 200 || wh[1].toInt() < 200) {
-      std::fprintf(stderr, "mien: --size takes WxH, each at least 200\n");
-      return 2;
-    }
-    window.resize(wh[0].toInt(), wh[1].toInt());
-  }
-  window.show();
-  if (parser.isSet(wire)) window.setWireframe(true);
-  if (parser.isSet(landmarksTool)) window.setTool(mien::widgets::MainWindow::Tool::Landmarks);
-  // A recovery file left by a run of Mien that did not end cleanly: offer it back first.
-  const bool scripted = parser.isSet(saveAsOption) || parser.isSet(exportOption);
-  if (scripted) window.setErrorDialogs(false);  // a scripted run reports on stderr, never waits on a dialog
-  if (window.recoveryAvailable() && !parser.isSet(shot) && !parser.isSet(frames) && !scripted) {
-    const auto answer =
-        QMessageBox::question(&window, QApplication::translate("main", "Mien"),
-                              QApplication::translate("main", "Mien did not close cleanly last time. Restore the unsaved work?"),
-                              QMessageBox::Yes | QMessageBox::No, QMessageBox::Yes);
-    if (answer == QMessageBox::Yes) {
-      window.restoreRecovery();
-      return QApplication::exec();
-    }
-    window.autosave()->discard();
-  }
-  if (parser.isSet(viewOption)) {
-    const QString v = parser.value(viewOption);
+// --view: the starting view, once the scene is shown; false for a word it does not take.
+bool wireView(mien::widgets::MainWindow& window, const QCommandLineParser& parser, const Options& o) {
+  if (parser.isSet(o.viewOption)) {
+    const QString v = parser.value(o.viewOption);
     if (v != QLatin1String("front") && v != QLatin1String("side") && v != QLatin1String("top")) {
       std::fprintf(stderr, "mien: --view takes front, side or top\n");
-      return 2;
+      return false;
     }
     QObject::connect(&window, &mien::widgets::MainWindow::sceneLoaded, &window, [&window, v](bool ok) {
       if (!ok) return;
@@ -173,18 +153,15 @@ int main(int argc, char** argv) {
         window.viewport()->viewFront();
     });
   }
-  QStringList files = parser.positionalArguments();
-  if (parser.isSet(open)) files.prepend(parser.value(open));
-  if (!files.isEmpty())
-    window.openFile(files.first());
-  else
-    window.openSample();  // the sample is the default scene, with or without --sample
+  return true;
+}
 
+void wirePreview(mien::widgets::MainWindow& window, const QCommandLineParser& parser, const Options& o) {
   // --preview: fit, transfer, then show the expression (each step waits for the one before).
-  if (parser.isSet(previewOption)) {
+  if (parser.isSet(o.previewOption)) {
     auto* correspondence = window.findChild<mien::widgets::CorrespondenceDock*>();
     auto* transfer = window.findChild<mien::widgets::TransferDock*>();
-    const QString expression = parser.value(previewOption);
+    const QString expression = parser.value(o.previewOption);
     QObject::connect(&window, &mien::widgets::MainWindow::sceneLoaded, correspondence, [correspondence](bool ok) {
       if (ok) correspondence->fit();
     });
@@ -203,16 +180,19 @@ int main(int argc, char** argv) {
       transfer->weightSlider()->setValue(100);  // the slider says what the views show
     });
   }
+}
 
-  if (parser.isSet(rigOption)) {
+// --auto-rig, and --pose: the rig once the scene is shown, then the joint with the Pose Bones tool.
+void wireRig(mien::widgets::MainWindow& window, const QCommandLineParser& parser, const Options& o) {
+  if (parser.isSet(o.rigOption)) {
     auto* bones = window.findChild<mien::widgets::BonesDock*>();
     QObject::connect(&window, &mien::widgets::MainWindow::sceneLoaded, bones, [bones](bool ok) {
       if (!ok) return;
       bones->raise();
       bones->autoRig();
     });
-    if (parser.isSet(poseOption)) {
-      const QString joint = parser.value(poseOption);
+    if (parser.isSet(o.poseOption)) {
+      const QString joint = parser.value(o.poseOption);
       QObject::connect(bones, &mien::widgets::BonesDock::rigged, bones, [bones, joint, &window](bool ok) {
         const auto items = bones->joints()->findItems(joint, Qt::MatchExactly | Qt::MatchRecursive);
         if (!ok || items.isEmpty()) {
@@ -224,12 +204,15 @@ int main(int argc, char** argv) {
       });
     }
   }
+}
 
-  if (parser.isSet(detailOption)) {
+// --detail: the regions loaded onto the head once it is shown.
+void wireDetail(mien::widgets::MainWindow& window, const QCommandLineParser& parser, const Options& o) {
+  if (parser.isSet(o.detailOption)) {
     auto* detail = window.findChild<mien::widgets::DetailDock*>();
-    const QString file = parser.value(detailOption);
-    const double at = parser.isSet(detailTime) ? parser.value(detailTime).toDouble() : 0.5;
-    const bool gizmo = parser.isSet(layerOption);
+    const QString file = parser.value(o.detailOption);
+    const double at = parser.isSet(o.detailTime) ? parser.value(o.detailTime).toDouble() : 0.5;
+    const bool gizmo = parser.isSet(o.layerOption);
     QObject::connect(&window, &mien::widgets::MainWindow::sceneLoaded, detail, [&window, detail, file, at, gizmo](bool ok) {
       if (!ok) return;
       detail->raise();
@@ -241,11 +224,14 @@ int main(int argc, char** argv) {
       if (gizmo) window.setTool(mien::widgets::MainWindow::Tool::Layer);
     });
   }
+}
 
-  if (parser.isSet(tearsOption) || parser.isSet(tearsFile)) {
+// --tears or --tears-file: tears added or loaded, shown at --tears-time and framed.
+void wireTears(mien::widgets::MainWindow& window, const QCommandLineParser& parser, const Options& o) {
+  if (parser.isSet(o.tearsOption) || parser.isSet(o.tearsFile)) {
     auto* tears = window.findChild<mien::widgets::TearsDock*>();
-    const double at = parser.isSet(tearsTime) ? parser.value(tearsTime).toDouble() : 1.0;
-    const QString file = parser.value(tearsFile);
+    const double at = parser.isSet(o.tearsTime) ? parser.value(o.tearsTime).toDouble() : 1.0;
+    const QString file = parser.value(o.tearsFile);
     QObject::connect(&window, &mien::widgets::MainWindow::sceneLoaded, tears, [&window, tears, at, file](bool ok) {
       if (!ok) return;
       tears->raise();
@@ -262,11 +248,14 @@ int main(int argc, char** argv) {
       tears->frameCurrent();
     });
   }
+}
 
-  if (parser.isSet(expressionsOption) || parser.isSet(takeFile)) {
+// --expressions, --take: the Expressions panel, playing the take from --take-time.
+void wireExpressions(mien::widgets::MainWindow& window, const QCommandLineParser& parser, const Options& o) {
+  if (parser.isSet(o.expressionsOption) || parser.isSet(o.takeFile)) {
     auto* expressions = window.findChild<mien::widgets::ExpressionsDock*>();
-    const double at = parser.isSet(takeTime) ? parser.value(takeTime).toDouble() : 0.0;
-    const QString file = parser.value(takeFile);
+    const double at = parser.isSet(o.takeTime) ? parser.value(o.takeTime).toDouble() : 0.0;
+    const QString file = parser.value(o.takeFile);
     QObject::connect(&window, &mien::widgets::MainWindow::sceneLoaded, expressions, [&window, expressions, at, file](bool ok) {
       if (!ok) return;
       expressions->raise();
@@ -280,10 +269,13 @@ int main(int argc, char** argv) {
       window.timeline()->setTime(at);
     });
   }
+}
 
-  if (parser.isSet(panelOption)) {
+// --panel: the panel in front; false for a name that is none.
+bool wirePanel(mien::widgets::MainWindow& window, const QCommandLineParser& parser, const Options& o) {
+  if (parser.isSet(o.panelOption)) {
     // By the panel's object name: LandmarkDock, CorrespondenceDock (the Fit panel), TransferDock, ...
-    const QString want = parser.value(panelOption).toLower();
+    const QString want = parser.value(o.panelOption).toLower();
     const QString objectName =
         want == QStringLiteral("fit") ? QStringLiteral("correspondencedock") : want + QStringLiteral("dock");
     QDockWidget* panel = nullptr;
@@ -294,7 +286,7 @@ int main(int argc, char** argv) {
     if (!panel) {
       std::fprintf(stderr, "mien: no panel '%s' (landmarks, fit, transfer, bones, detail, tears, expressions)\n",
                    want.toLocal8Bit().constData());
-      return 2;
+      return false;
     }
     // Once the scene is shown, and again when the other options' jobs are done (--preview raises the
     // Transfer panel): the panel asked for is the one in front.
@@ -305,20 +297,24 @@ int main(int argc, char** argv) {
     QObject::connect(&window, &mien::widgets::MainWindow::sceneLoaded, panel, [bringForward](bool ok) {
       if (ok) bringForward();
     });
-    if (auto* transfer = window.findChild<mien::widgets::TransferDock*>(); parser.isSet(previewOption))
+    if (auto* transfer = window.findChild<mien::widgets::TransferDock*>(); parser.isSet(o.previewOption))
       QObject::connect(transfer, &mien::widgets::TransferDock::transferred, panel, bringForward);
-    if (auto* bones = window.findChild<mien::widgets::BonesDock*>(); parser.isSet(rigOption))
+    if (auto* bones = window.findChild<mien::widgets::BonesDock*>(); parser.isSet(o.rigOption))
       QObject::connect(bones, &mien::widgets::BonesDock::rigged, panel, bringForward);
   }
+  return true;
+}
 
-  if (parser.isSet(shot) || parser.isSet(frames)) {
-    const QString shotPath = parser.value(shot);
-    const int frameCount = parser.isSet(frames) ? parser.value(frames).toInt() : 0;
+// --screenshot, --frame-stats: once the scene (or the preview, or the rig) is shown.
+void wireScreenshot(mien::widgets::MainWindow& window, const QCommandLineParser& parser, const Options& o) {
+  if (parser.isSet(o.shot) || parser.isSet(o.frames)) {
+    const QString shotPath = parser.value(o.shot);
+    const int frameCount = parser.isSet(o.frames) ? parser.value(o.frames).toInt() : 0;
     // The picture is taken once the scene is shown, or, with --preview, once the expression is.
     QObject* ready = &window;
-    if (parser.isSet(previewOption))
+    if (parser.isSet(o.previewOption))
       ready = window.findChild<mien::widgets::TransferDock*>();
-    else if (parser.isSet(rigOption))
+    else if (parser.isSet(o.rigOption))
       ready = window.findChild<mien::widgets::BonesDock*>();
     auto start = [&window, shotPath, frameCount](bool ok, const QString& message) {
       if (!ok) {
@@ -370,60 +366,117 @@ int main(int argc, char** argv) {
                        });
       viewport->update();
     };
-    if (parser.isSet(previewOption))
+    if (parser.isSet(o.previewOption))
       QObject::connect(
           window.findChild<mien::widgets::TransferDock*>(), &mien::widgets::TransferDock::transferred, ready,
           [start](bool ok) { QTimer::singleShot(0, [start, ok] { start(ok, QStringLiteral("the transfer failed")); }); });
-    else if (parser.isSet(rigOption))
+    else if (parser.isSet(o.rigOption))
       QObject::connect(window.findChild<mien::widgets::BonesDock*>(), &mien::widgets::BonesDock::rigged, ready,
                        [start](bool ok) { QTimer::singleShot(0, [start, ok] { start(ok, QStringLiteral("the rig failed")); }); });
     else
       QObject::connect(&window, &mien::widgets::MainWindow::sceneLoaded, ready, start);
   }
-  // --save-as, then --export: each through the same background jobs as File > Save As and File > Export,
-  // announced on stderr as it starts and as it ends; the exit code says whether both worked.
-  if (scripted) {
-    const QString savePath = parser.value(saveAsOption), exportPath = parser.value(exportOption);
-    QObject* ready = &window;
-    if (parser.isSet(rigOption)) ready = window.findChild<mien::widgets::BonesDock*>();
-    auto fail = [](const QString& message) {
-      std::fprintf(stderr, "mien: %s\n", message.toLocal8Bit().constData());
-      QApplication::exit(3);
-    };
-    auto exportNow = [&window, exportPath, fail] {
-      if (exportPath.isEmpty()) {
-        QApplication::exit(0);
-        return;
-      }
-      QObject::connect(&window, &mien::widgets::MainWindow::exported, &window, [fail](bool ok, const QString& message) {
-        if (!ok) return fail(message);
-        std::fprintf(stderr, "mien: %s\n", message.toLocal8Bit().constData());
-        QApplication::exit(0);
-      });
-      std::fprintf(stderr, "mien: exporting %s\n", exportPath.toLocal8Bit().constData());
-      window.exportTo(exportPath, mien::widgets::ExportSettings{});
-    };
-    auto begin = [&window, savePath, exportNow, fail](bool ok, const QString& message) {
+}
+
+// --save-as, then --export: each through the same background jobs as File > Save As and File > Export,
+// announced on stderr as it starts and as it ends; the exit code says whether both worked.
+void wireScripted(mien::widgets::MainWindow& window, const QCommandLineParser& parser, const Options& o) {
+  const QString savePath = parser.value(o.saveAsOption), exportPath = parser.value(o.exportOption);
+  QObject* ready = &window;
+  if (parser.isSet(o.rigOption)) ready = window.findChild<mien::widgets::BonesDock*>();
+  auto fail = [](const QString& message) {
+    std::fprintf(stderr, "mien: %s\n", message.toLocal8Bit().constData());
+    QApplication::exit(3);
+  };
+  auto exportNow = [&window, exportPath, fail] {
+    if (exportPath.isEmpty()) {
+      QApplication::exit(0);
+      return;
+    }
+    QObject::connect(&window, &mien::widgets::MainWindow::exported, &window, [fail](bool ok, const QString& message) {
       if (!ok) return fail(message);
-      if (savePath.isEmpty()) return exportNow();
-      QObject::connect(&window, &mien::widgets::MainWindow::projectSaved, &window,
-                       [savePath, exportNow, fail](bool saved, const QString& what) {
-                         if (!saved) return fail(what);
-                         std::fprintf(stderr, "mien: saved %s\n", savePath.toLocal8Bit().constData());
-                         exportNow();
-                       });
-      std::fprintf(stderr, "mien: saving %s\n", savePath.toLocal8Bit().constData());
-      window.saveProjectAs(savePath);
-    };
-    // Queued: the job that emitted the signal has finished before the next one starts.
-    auto later = [begin](bool ok, const QString& message) {
-      QTimer::singleShot(0, [begin, ok, message] { begin(ok, message); });
-    };
-    if (parser.isSet(rigOption))
-      QObject::connect(window.findChild<mien::widgets::BonesDock*>(), &mien::widgets::BonesDock::rigged, ready,
-                       [later](bool ok) { later(ok, QStringLiteral("the rig failed")); });
-    else
-      QObject::connect(&window, &mien::widgets::MainWindow::sceneLoaded, ready, later);
+      std::fprintf(stderr, "mien: %s\n", message.toLocal8Bit().constData());
+      QApplication::exit(0);
+    });
+    std::fprintf(stderr, "mien: exporting %s\n", exportPath.toLocal8Bit().constData());
+    window.exportTo(exportPath, mien::widgets::ExportSettings{});
+  };
+  auto begin = [&window, savePath, exportNow, fail](bool ok, const QString& message) {
+    if (!ok) return fail(message);
+    if (savePath.isEmpty()) return exportNow();
+    QObject::connect(&window, &mien::widgets::MainWindow::projectSaved, &window,
+                     [savePath, exportNow, fail](bool saved, const QString& what) {
+                       if (!saved) return fail(what);
+                       std::fprintf(stderr, "mien: saved %s\n", savePath.toLocal8Bit().constData());
+                       exportNow();
+                     });
+    std::fprintf(stderr, "mien: saving %s\n", savePath.toLocal8Bit().constData());
+    window.saveProjectAs(savePath);
+  };
+  // Queued: the job that emitted the signal has finished before the next one starts.
+  auto later = [begin](bool ok, const QString& message) { QTimer::singleShot(0, [begin, ok, message] { begin(ok, message); }); };
+  if (parser.isSet(o.rigOption))
+    QObject::connect(window.findChild<mien::widgets::BonesDock*>(), &mien::widgets::BonesDock::rigged, ready,
+                     [later](bool ok) { later(ok, QStringLiteral("the rig failed")); });
+  else
+    QObject::connect(&window, &mien::widgets::MainWindow::sceneLoaded, ready, later);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  answerWithoutDisplay(argc, argv);
+  QApplication app(argc, argv);
+  QApplication::setApplicationName(QStringLiteral("Mien"));
+  QApplication::setOrganizationName(QStringLiteral("Mien"));
+  QApplication::setApplicationVersion(QStringLiteral(MIEN_VERSION_STRING));
+  QTranslator qtTranslator, mienTranslator;
+  installTranslations(qtTranslator, mienTranslator);
+  QCommandLineParser parser;
+  const Options o;
+  describe(parser, o);
+  parser.process(app);
+
+  mien::widgets::MainWindow window;
+  if (parser.isSet(o.size)) {
+    const QStringList wh = parser.value(o.size).split(QLatin1Char('x'));
+    if (wh.size() != 2 || wh[0].toInt() < 200 || wh[1].toInt() < 200) {
+      std::fprintf(stderr, "mien: --size takes WxH, each at least 200\n");
+      return 2;
+    }
+    window.resize(wh[0].toInt(), wh[1].toInt());
   }
+  window.show();
+  if (parser.isSet(o.wire)) window.setWireframe(true);
+  if (parser.isSet(o.landmarksTool)) window.setTool(mien::widgets::MainWindow::Tool::Landmarks);
+  // A recovery file left by a run of Mien that did not end cleanly: offer it back first.
+  const bool scripted = parser.isSet(o.saveAsOption) || parser.isSet(o.exportOption);
+  if (scripted) window.setErrorDialogs(false);  // a scripted run reports on stderr, never waits on a dialog
+  if (window.recoveryAvailable() && !parser.isSet(o.shot) && !parser.isSet(o.frames) && !scripted) {
+    const auto answer =
+        QMessageBox::question(&window, QApplication::translate("main", "Mien"),
+                              QApplication::translate("main", "Mien did not close cleanly last time. Restore the unsaved work?"),
+                              QMessageBox::Yes | QMessageBox::No, QMessageBox::Yes);
+    if (answer == QMessageBox::Yes) {
+      window.restoreRecovery();
+      return QApplication::exec();
+    }
+    window.autosave()->discard();
+  }
+  if (!wireView(window, parser, o)) return 2;
+  QStringList files = parser.positionalArguments();
+  if (parser.isSet(o.open)) files.prepend(parser.value(o.open));
+  if (!files.isEmpty())
+    window.openFile(files.first());
+  else
+    window.openSample();  // the sample is the default scene, with or without --sample
+  wirePreview(window, parser, o);
+  wireRig(window, parser, o);
+  wireDetail(window, parser, o);
+  wireTears(window, parser, o);
+  wireExpressions(window, parser, o);
+  if (!wirePanel(window, parser, o)) return 2;
+  wireScreenshot(window, parser, o);
+  if (scripted) wireScripted(window, parser, o);
   return QApplication::exec();
 }

@@ -23,6 +23,32 @@ HandleDeformer::~HandleDeformer() = default;
 HandleDeformer::HandleDeformer(HandleDeformer&&) noexcept = default;
 HandleDeformer& HandleDeformer::operator=(HandleDeformer&&) noexcept = default;
 
+namespace {
+// Per vertex: reached from a handle through free candidates (kind 0) over the mesh's edges.
+std::vector<char> reachedFromHandles(const MatrixX3i& T, int n, const std::vector<int>& handles, const std::vector<char>& kind) {
+  std::vector<std::vector<int>> adjacency(static_cast<size_t>(n));
+  for (Eigen::Index t = 0; t < T.rows(); ++t)
+    for (int k = 0; k < 3; ++k) {
+      const int a = T(t, k), b = T(t, (k + 1) % 3);
+      adjacency[static_cast<size_t>(a)].push_back(b);
+      adjacency[static_cast<size_t>(b)].push_back(a);
+    }
+  std::vector<char> reached(static_cast<size_t>(n), 0);
+  std::deque<int> queue(handles.begin(), handles.end());
+  for (int h : handles) reached[static_cast<size_t>(h)] = 1;
+  while (!queue.empty()) {
+    const int v = queue.front();
+    queue.pop_front();
+    for (int w : adjacency[static_cast<size_t>(v)])
+      if (!reached[static_cast<size_t>(w)] && kind[static_cast<size_t>(w)] == 0) {
+        reached[static_cast<size_t>(w)] = 1;
+        queue.push_back(w);
+      }
+  }
+  return reached;
+}
+}  // namespace
+
 HandleDeformer::HandleDeformer(const MatrixX3d& V, const PolygonList& F, std::vector<int> handles, const std::vector<int>& fixed,
                                const HandleDeformOptions& options, Progress* progress)
     : m_V(V), m_handles(std::move(handles)), m_solver(std::make_unique<Solver>()) {
@@ -65,25 +91,7 @@ HandleDeformer::HandleDeformer(const MatrixX3d& V, const PolygonList& F, std::ve
     K = L;
   }
   // The free vertices: candidates reachable from a handle through candidates (over mesh edges).
-  std::vector<std::vector<int>> adjacency(static_cast<size_t>(n));
-  for (Eigen::Index t = 0; t < T.rows(); ++t)
-    for (int k = 0; k < 3; ++k) {
-      const int a = T(t, k), b = T(t, (k + 1) % 3);
-      adjacency[static_cast<size_t>(a)].push_back(b);
-      adjacency[static_cast<size_t>(b)].push_back(a);
-    }
-  std::vector<char> reached(static_cast<size_t>(n), 0);
-  std::deque<int> queue(m_handles.begin(), m_handles.end());
-  for (int h : m_handles) reached[static_cast<size_t>(h)] = 1;
-  while (!queue.empty()) {
-    const int v = queue.front();
-    queue.pop_front();
-    for (int w : adjacency[static_cast<size_t>(v)])
-      if (!reached[static_cast<size_t>(w)] && kind[static_cast<size_t>(w)] == 0) {
-        reached[static_cast<size_t>(w)] = 1;
-        queue.push_back(w);
-      }
-  }
+  const std::vector<char> reached = reachedFromHandles(T, n, m_handles, kind);
   std::vector<int> freeIndex(static_cast<size_t>(n), -1);
   for (int v = 0; v < n; ++v)
     if (reached[static_cast<size_t>(v)] && kind[static_cast<size_t>(v)] == 0) {

@@ -106,7 +106,9 @@ std::string normalisedShapeName(const std::string& name) {
   return out;
 }
 
-DriveResult drivePerformance(const Scene& scene, const Performance& take, const DriveOptions& options) {
+namespace {
+
+void checkTake(const Performance& take, const DriveOptions& options) {
   const auto frames = static_cast<Eigen::Index>(take.times.size());
   const auto nc = static_cast<Eigen::Index>(take.channels.size());
   if (frames == 0) throw InvalidInput("performance: the take has no frames");
@@ -125,7 +127,10 @@ DriveResult drivePerformance(const Scene& scene, const Performance& take, const 
     throw InvalidInput("performance: the key rate must be between 0 (the take's frames) and 1000 fps");
   for (const auto& [name, g] : options.gains)
     if (!std::isfinite(g)) throw InvalidInput("performance: the gain of '" + name + "' is not finite");
+}
 
+// The meshes the take drives: the one asked for, or every one with blend shapes.
+std::vector<int> drivenMeshes(const Scene& scene, const DriveOptions& options) {
   std::vector<int> meshes;
   if (options.mesh >= 0) {
     if (options.mesh >= static_cast<int>(scene.meshes.size()))
@@ -139,9 +144,13 @@ DriveResult drivePerformance(const Scene& scene, const Performance& take, const 
     if (meshes.empty()) throw InvalidInput("performance: the scene has no blend shapes to drive");
   }
 
-  // The keys: the take's own frames, or resampled; smoothing first, on the captured samples.
+  return meshes;
+}
+
+// The keys: the take's own frames, or resampled at options.fps; smoothing first, on the captured samples.
+Eigen::MatrixXd keysOf(const Performance& take, const DriveOptions& options, std::vector<double>& keyTimes) {
+  const auto nc = static_cast<Eigen::Index>(take.channels.size());
   Eigen::MatrixXd source = options.smooth > 0.0 ? smoothed(take.times, take.weights, options.smooth) : take.weights;
-  std::vector<double> keyTimes;
   Eigen::MatrixXd keys;
   if (options.fps > 0.0) {
     // Counted in double first: a take of 1e19 s would not fit an integer.
@@ -160,6 +169,38 @@ DriveResult drivePerformance(const Scene& scene, const Performance& take, const 
     keys = std::move(source);
     for (double t : take.times) keyTimes.push_back(t - take.times.front());
   }
+
+  return keys;
+}
+
+// The nearest spelling of `channel` among the undriven shapes, when it is close (a typo, not another
+// shape); empty when there is none.
+std::string nearMiss(const std::string& channel, const std::set<std::string>& undriven) {
+  const std::string& name = channel;
+  const std::string key = normalisedShapeName(name);
+  std::string best;
+  int bestDistance = 1 << 30;
+  for (const std::string& s : undriven) {
+    if (sideOf(s) != sideOf(name)) continue;  // the other side's shape is not a misspelling
+    const int d = editDistance(key, normalisedShapeName(s));
+    if (d < bestDistance) {
+      bestDistance = d;
+      best = s;
+    }
+  }
+  return !best.empty() && bestDistance <= std::max<int>(1, static_cast<int>(key.size()) / 5) ? best : std::string();
+}
+
+}  // namespace
+
+DriveResult drivePerformance(const Scene& scene, const Performance& take, const DriveOptions& options) {
+  const auto nc = static_cast<Eigen::Index>(take.channels.size());
+  checkTake(take, options);
+  const std::vector<int> meshes = drivenMeshes(scene, options);
+
+  // The keys: the take's own frames, or resampled; smoothing first, on the captured samples.
+  std::vector<double> keyTimes;
+  const Eigen::MatrixXd keys = keysOf(take, options, keyTimes);
 
   // Gains, by normalised channel or shape name.
   std::map<std::string, double> gains;
@@ -230,19 +271,7 @@ DriveResult drivePerformance(const Scene& scene, const Performance& take, const 
       continue;
     }
     report.unmatchedChannels.push_back(name);
-    // The nearest spelling among the undriven shapes, when it is close (a typo, not another shape).
-    const std::string key = normalisedShapeName(name);
-    std::string best;
-    int bestDistance = 1 << 30;
-    for (const std::string& s : undriven) {
-      if (sideOf(s) != sideOf(name)) continue;  // the other side's shape is not a misspelling
-      const int d = editDistance(key, normalisedShapeName(s));
-      if (d < bestDistance) {
-        bestDistance = d;
-        best = s;
-      }
-    }
-    if (!best.empty() && bestDistance <= std::max<int>(1, static_cast<int>(key.size()) / 5)) report.nearMisses[name] = best;
+    if (const std::string best = nearMiss(name, undriven); !best.empty()) report.nearMisses[name] = best;
   }
   if (report.matched.empty())
     throw InvalidInput("performance: no channel of the take names a blend shape of the scene (first channel '" +

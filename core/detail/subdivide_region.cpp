@@ -36,6 +36,87 @@ struct Corner {
   int vertex;
   std::vector<std::pair<int, double>> of;  // (corner of the source face, weight)
 };
+// The faces wholly in the region, and how many.
+std::vector<char> regionFaces(const PolygonList& faces, const std::vector<char>& in, int& count) {
+  std::vector<char> regionFace(static_cast<size_t>(faces.size()), 0);
+  count = 0;
+  for (int f = 0; f < faces.size(); ++f) {
+    const auto face = faces.face(f);
+    regionFace[static_cast<size_t>(f)] =
+        std::all_of(face.begin(), face.end(), [&](int v) { return in[static_cast<size_t>(v)] != 0; });
+    count += regionFace[static_cast<size_t>(f)];
+  }
+  return regionFace;
+}
+
+// A midpoint on every edge of a region face (a new vertex, in the region), by edge.
+std::map<std::uint64_t, int> splitEdges(const PolygonList& faces, const std::vector<char>& regionFace, std::vector<Row>& rows,
+                                        std::vector<char>& in) {
+  std::map<std::uint64_t, int> midpoint;
+  for (int f = 0; f < faces.size(); ++f) {
+    if (!regionFace[static_cast<size_t>(f)]) continue;
+    const auto face = faces.face(f);
+    for (size_t c = 0; c < face.size(); ++c) {
+      const int a = face[c], b = face[(c + 1) % face.size()];
+      if (midpoint.count(edgeKey(a, b))) continue;
+      rows.push_back(blend(rows[static_cast<size_t>(a)], rows[static_cast<size_t>(b)], 0.5, 0.5));
+      in.push_back(1);
+      midpoint[edgeKey(a, b)] = static_cast<int>(rows.size()) - 1;
+    }
+  }
+  return midpoint;
+}
+
+// Each new vertex as a blend of the input's.
+Eigen::SparseMatrix<double, Eigen::RowMajor> parentsOf(const std::vector<Row>& rows, int inputVertices) {
+  std::vector<Eigen::Triplet<double>> triplets;
+  for (size_t v = 0; v < rows.size(); ++v)
+    for (const auto& [i, w] : rows[v]) triplets.emplace_back(static_cast<int>(v), i, w);
+  Eigen::SparseMatrix<double, Eigen::RowMajor> parents(static_cast<Eigen::Index>(rows.size()), inputVertices);
+  parents.setFromTriplets(triplets.begin(), triplets.end());
+  return parents;
+}
+
+// Skin weights through the parents: each new vertex's four largest joints, normalised.
+SkinWeights subdividedSkin(const SkinWeights& skin, const Eigen::SparseMatrix<double, Eigen::RowMajor>& parents) {
+  SkinWeights out;
+  const Eigen::Index nv = parents.rows();
+  out.offsets.push_back(0);
+  for (Eigen::Index v = 0; v < nv; ++v) {
+    std::map<int, double> joint;
+    for (Eigen::SparseMatrix<double, Eigen::RowMajor>::InnerIterator it(parents, v); it; ++it)
+      for (int k = skin.offsets[static_cast<size_t>(it.col())]; k < skin.offsets[static_cast<size_t>(it.col()) + 1]; ++k)
+        joint[skin.joints[static_cast<size_t>(k)]] += it.value() * skin.weights[static_cast<size_t>(k)];
+    std::vector<std::pair<double, int>> ranked;
+    for (const auto& [j, w] : joint) ranked.emplace_back(-w, j);
+    std::sort(ranked.begin(), ranked.end());
+    if (ranked.size() > 4) ranked.resize(4);
+    double sum = 0.0;
+    for (const auto& r : ranked) sum -= r.first;
+    for (const auto& [w, j] : ranked) {
+      out.joints.push_back(j);
+      out.weights.push_back(static_cast<float>(sum > 0.0 ? -w / sum : 1.0 / static_cast<double>(ranked.size())));
+    }
+    out.offsets.push_back(static_cast<int>(out.joints.size()));
+  }
+  return out;
+}
+// The input's mesh through the parents: positions, morph targets and skin weights, on `faces` with
+// their corners' UVs (when the input has UVs).
+MeshPart subdividedMesh(const MeshPart& input, const Eigen::SparseMatrix<double, Eigen::RowMajor>& parents, PolygonList faces,
+                        const std::vector<Eigen::Vector2d>* uv) {
+  MeshPart m;
+  m.name = input.name;
+  m.positions = parents * input.positions;
+  m.faces = std::move(faces);
+  if (uv) {
+    m.cornerUVs.resize(static_cast<Eigen::Index>(uv->size()), 2);
+    for (size_t c = 0; c < uv->size(); ++c) m.cornerUVs.row(static_cast<Eigen::Index>(c)) = (*uv)[c].transpose();
+  }
+  for (const MorphTarget& t : input.morphTargets) m.morphTargets.push_back({t.name, parents * t.deltas});
+  if (!input.skin.empty()) m.skin = subdividedSkin(input.skin, parents);
+  return m;
+}
 }  // namespace
 
 RegionSubdivision subdivideRegion(const MeshPart& input, const VertexRegion& region, int levels, Progress* progress) {
@@ -54,31 +135,16 @@ RegionSubdivision subdivideRegion(const MeshPart& input, const VertexRegion& reg
   RegionSubdivision out;
   for (int level = 0; level < levels; ++level) {
     checkpoint(progress, static_cast<double>(level) / levels, "subdivision");
-    std::vector<char> regionFace(static_cast<size_t>(faces.size()), 0);
     int count = 0;
-    for (int f = 0; f < faces.size(); ++f) {
-      const auto face = faces.face(f);
-      regionFace[static_cast<size_t>(f)] =
-          std::all_of(face.begin(), face.end(), [&](int v) { return in[static_cast<size_t>(v)] != 0; });
-      count += regionFace[static_cast<size_t>(f)];
-    }
+    const std::vector<char> regionFace = regionFaces(faces, in, count);
     if (count == 0) throw InvalidInput("region '" + checked.name + "' holds no whole face to subdivide");
     out.refinedFaces += count;
-    std::map<std::uint64_t, int> midpoint;
     auto addVertex = [&](Row r) {
       rows.push_back(std::move(r));
       in.push_back(1);
       return static_cast<int>(rows.size()) - 1;
     };
-    for (int f = 0; f < faces.size(); ++f) {
-      if (!regionFace[static_cast<size_t>(f)]) continue;
-      const auto face = faces.face(f);
-      for (size_t c = 0; c < face.size(); ++c) {
-        const int a = face[c], b = face[(c + 1) % face.size()];
-        if (!midpoint.count(edgeKey(a, b)))
-          midpoint[edgeKey(a, b)] = addVertex(blend(rows[static_cast<size_t>(a)], rows[static_cast<size_t>(b)], 0.5, 0.5));
-      }
-    }
+    const std::map<std::uint64_t, int> midpoint = splitEdges(faces, regionFace, rows, in);
     PolygonList next;
     std::vector<Eigen::Vector2d> nextUV;
     auto emit = [&](const std::vector<Corner>& corners, int f) {
@@ -144,41 +210,8 @@ RegionSubdivision subdivideRegion(const MeshPart& input, const VertexRegion& reg
   checkpoint(progress, 1.0, "subdivision");
   // The result: positions, morph targets and weights through the parents.
   const auto nv = static_cast<Eigen::Index>(rows.size());
-  std::vector<Eigen::Triplet<double>> triplets;
-  for (size_t v = 0; v < rows.size(); ++v)
-    for (const auto& [i, w] : rows[v]) triplets.emplace_back(static_cast<int>(v), i, w);
-  out.parents.resize(nv, v0);
-  out.parents.setFromTriplets(triplets.begin(), triplets.end());
-  MeshPart& m = out.mesh;
-  m.name = input.name;
-  m.positions = out.parents * input.positions;
-  m.faces = std::move(faces);
-  if (uvs) {
-    m.cornerUVs.resize(static_cast<Eigen::Index>(uv.size()), 2);
-    for (size_t c = 0; c < uv.size(); ++c) m.cornerUVs.row(static_cast<Eigen::Index>(c)) = uv[c].transpose();
-  }
-  for (const MorphTarget& t : input.morphTargets) m.morphTargets.push_back({t.name, out.parents * t.deltas});
-  if (!input.skin.empty()) {
-    m.skin.offsets.push_back(0);
-    for (Eigen::Index v = 0; v < nv; ++v) {
-      std::map<int, double> joint;
-      for (Eigen::SparseMatrix<double, Eigen::RowMajor>::InnerIterator it(out.parents, v); it; ++it)
-        for (int k = input.skin.offsets[static_cast<size_t>(it.col())]; k < input.skin.offsets[static_cast<size_t>(it.col()) + 1];
-             ++k)
-          joint[input.skin.joints[static_cast<size_t>(k)]] += it.value() * input.skin.weights[static_cast<size_t>(k)];
-      std::vector<std::pair<double, int>> ranked;
-      for (const auto& [j, w] : joint) ranked.emplace_back(-w, j);
-      std::sort(ranked.begin(), ranked.end());
-      if (ranked.size() > 4) ranked.resize(4);
-      double sum = 0.0;
-      for (const auto& r : ranked) sum -= r.first;
-      for (const auto& [w, j] : ranked) {
-        m.skin.joints.push_back(j);
-        m.skin.weights.push_back(static_cast<float>(sum > 0.0 ? -w / sum : 1.0 / static_cast<double>(ranked.size())));
-      }
-      m.skin.offsets.push_back(static_cast<int>(m.skin.joints.size()));
-    }
-  }
+  out.parents = parentsOf(rows, v0);
+  out.mesh = subdividedMesh(input, out.parents, std::move(faces), uvs ? &uv : nullptr);
   out.region.name = checked.name;
   for (Eigen::Index v = 0; v < nv; ++v)
     if (in[static_cast<size_t>(v)]) out.region.vertices.push_back(static_cast<int>(v));

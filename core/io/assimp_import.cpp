@@ -49,14 +49,26 @@ void collect(const aiNode* n, int parent, const Affine3& parentGlobal, std::vect
   for (unsigned i = 0; i < n->mNumChildren; ++i) collect(n->mChildren[i], me, g, out);
 }
 
-// Assimp trusts a PLY file: it loops over the header's element counts even when the file is far
-// shorter, and indexes its vertex arrays with the faces' indices unchecked (a corrupt index list
-// crashed it). So the file is walked here first, as Assimp will read it: the header's elements and
-// properties, then every element's values (ASCII numbers, or binary of the declared types and byte
-// order), with every face index checked against the vertex count. Nothing is built; any mismatch is
-// a clear error.
-void checkPly(const std::string& path, const std::string& bytes, long long maxVertices) {
-  // end_header on a line of its own (Assimp spun on one at the end of a property line).
+struct PlyProperty {
+  std::string name;
+  int size = 0, countSize = 0;  // countSize > 0: a list
+  bool isFloat = false, countSigned = false, isSigned = false;
+};
+struct PlyElement {
+  std::string name;
+  long long count = 0;
+  std::vector<PlyProperty> properties;
+};
+struct PlyHeader {
+  size_t end = 0;  // where "end_header" starts
+  std::string format;
+  std::vector<PlyElement> elements;
+};
+
+// end_header on a line of its own (Assimp spun on one at the end of a property line); the header's
+// format, elements and properties.
+PlyHeader readPlyHeader(const std::string& path, const std::string& bytes) {
+  PlyHeader h;
   size_t end = std::string::npos;
   for (size_t at = bytes.find("\nend_header"); at != std::string::npos; at = bytes.find("\nend_header", at + 1)) {
     size_t after = at + 11;
@@ -68,16 +80,6 @@ void checkPly(const std::string& path, const std::string& bytes, long long maxVe
   }
   if (bytes.rfind("ply", 0) != 0 || end == std::string::npos)
     throw IoError(path, "not a PLY file (no 'ply' magic or no end_header line)");
-  struct Property {
-    std::string name;
-    int size = 0, countSize = 0;  // countSize > 0: a list
-    bool isFloat = false, countSigned = false, isSigned = false;
-  };
-  struct Element {
-    std::string name;
-    long long count = 0;
-    std::vector<Property> properties;
-  };
   const std::map<std::string, std::pair<int, char>> types{
       // size, kind: i signed, u unsigned, f float
       {"char", {1, 'i'}},  {"uchar", {1, 'u'}},   {"int8", {1, 'i'}},   {"uint8", {1, 'u'}},
@@ -91,7 +93,7 @@ void checkPly(const std::string& path, const std::string& bytes, long long maxVe
   };
   std::istringstream header(bytes.substr(0, end));
   std::string line, format;
-  std::vector<Element> elements;
+  std::vector<PlyElement> elements;
   while (std::getline(header, line)) {
     std::istringstream l(line);
     std::string word;
@@ -101,13 +103,13 @@ void checkPly(const std::string& path, const std::string& bytes, long long maxVe
     } else if (word.empty() || word == "ply" || word == "comment" || word == "obj_info") {
       continue;
     } else if (word == "element") {
-      Element e;
+      PlyElement e;
       l >> e.name >> e.count;
       if (!l || e.count < 0) throw IoError(path, "PLY header has a malformed element line");
       elements.push_back(e);
     } else if (word == "property") {
       if (elements.empty()) throw IoError(path, "PLY header has a property before any element");
-      Property p;
+      PlyProperty p;
       l >> word;
       if (word == "list") {
         std::string countType, valueType;
@@ -131,20 +133,43 @@ void checkPly(const std::string& path, const std::string& bytes, long long maxVe
       throw IoError(path, "PLY header has a line that is not a header line");  // Assimp spun on these
     }
   }
+  h.end = end;
+  h.format = format;
+  h.elements = std::move(elements);
+  return h;
+}
+
+// The vertex count the header declares, checked: vertices with x, y and z, under the limit.
+long long plyVertexCount(const std::vector<PlyElement>& elements, const std::string& path, long long maxVertices) {
   long long vertices = 0;
-  for (const Element& e : elements) {
+  for (const PlyElement& e : elements) {
     if (e.count > 0 && e.properties.empty())
       throw IoError(path, "PLY element '" + e.name + "' has no properties");  // Assimp spun on these
     if (e.name != "vertex") continue;
     vertices = e.count;
     for (const char* axis : {"x", "y", "z"})
-      if (std::none_of(e.properties.begin(), e.properties.end(), [&](const Property& q) { return q.name == axis; }))
+      if (std::none_of(e.properties.begin(), e.properties.end(), [&](const PlyProperty& q) { return q.name == axis; }))
         throw IoError(path, std::string("PLY vertices have no ") + axis + " property");
   }
   if (vertices <= 0) throw IoError(path, "PLY header declares no vertices");
   if (vertices > maxVertices)
     throw IoError(path, "PLY header declares " + std::to_string(vertices) + " vertices, more than the limit of " +
                             std::to_string(maxVertices));
+  return vertices;
+}
+
+// Assimp trusts a PLY file: it loops over the header's element counts even when the file is far
+// shorter, and indexes its vertex arrays with the faces' indices unchecked (a corrupt index list
+// crashed it). So the file is walked here first, as Assimp will read it: the header's elements and
+// properties, then every element's values (ASCII numbers, or binary of the declared types and byte
+// order), with every face index checked against the vertex count. Nothing is built; any mismatch is
+// a clear error.
+void checkPly(const std::string& path, const std::string& bytes, long long maxVertices) {
+  const PlyHeader h = readPlyHeader(path, bytes);
+  const std::vector<PlyElement>& elements = h.elements;
+  const size_t end = h.end;
+  const std::string& format = h.format;
+  const long long vertices = plyVertexCount(elements, path, maxVertices);
   const bool ascii = format == "ascii", big = format == "binary_big_endian";
   if (!ascii && !big && format != "binary_little_endian")
     throw IoError(path, "PLY header has an unknown format '" + format + "'");
@@ -183,10 +208,10 @@ void checkPly(const std::string& path, const std::string& bytes, long long maxVe
     if (isSigned && size < 8 && (raw[size - 1] & 0x80)) u |= ~std::uint64_t{0} << (8 * size);  // sign-extend
     return isSigned ? static_cast<double>(static_cast<std::int64_t>(u)) : static_cast<double>(u);
   };
-  for (const Element& e : elements) {
+  for (const PlyElement& e : elements) {
     const bool faces = e.name == "face";
     for (long long i = 0; i < e.count; ++i)
-      for (const Property& prop : e.properties) {
+      for (const PlyProperty& prop : e.properties) {
         if (prop.countSize == 0) {
           (void)next(prop.size, prop.isFloat, prop.isSigned);
           continue;
@@ -318,6 +343,202 @@ void checkStlCount(const std::string& path, const std::string& bytes, long long 
                             " corners), more than the limit of " + std::to_string(maxVertices) + " vertices");
 }
 
+// Skeleton: the nodes named by bones, each parented to its nearest bone ancestor; the bones' offset
+// matrices are the bind, the nodes the pose. Returns the joint of each node (-1 for none).
+std::vector<int> readSkeleton(const aiScene* s, const std::vector<NodeInfo>& nodes, const std::map<std::string, int>& nodeByName,
+                              const std::string& path, ImportResult& result) {
+  std::set<int> boneNodes;
+  std::map<int, Affine3> bindGlobal;  // from the bones' offset matrices when given
+  for (unsigned m = 0; m < s->mNumMeshes; ++m)
+    for (unsigned b = 0; b < s->mMeshes[m]->mNumBones; ++b) {
+      const aiBone* bone = s->mMeshes[m]->mBones[b];
+      const auto it = nodeByName.find(bone->mName.C_Str());
+      if (it == nodeByName.end()) throw IoError(path, std::string("bone '") + bone->mName.C_Str() + "' has no node");
+      boneNodes.insert(it->second);
+      bindGlobal.emplace(it->second, toAffine(bone->mOffsetMatrix).inverse());  // the first mesh's bind
+    }
+  std::vector<int> jointOf(nodes.size(), -1);
+  for (size_t i = 0; i < nodes.size(); ++i) {
+    if (!boneNodes.count(static_cast<int>(i))) continue;
+    Joint j;
+    j.name = nodes[i].node->mName.C_Str();
+    int p = nodes[i].parent;
+    while (p >= 0 && jointOf[static_cast<size_t>(p)] < 0) p = nodes[static_cast<size_t>(p)].parent;
+    j.parent = p >= 0 ? jointOf[static_cast<size_t>(p)] : -1;
+    jointOf[i] = static_cast<int>(result.scene.skeleton.joints.size());
+    result.scene.skeleton.joints.push_back(j);
+  }
+  {
+    std::vector<Affine3> pose;
+    std::vector<std::optional<Affine3>> bind;
+    for (size_t i = 0; i < nodes.size(); ++i)
+      if (jointOf[i] >= 0) {
+        pose.push_back(nodes[i].global);
+        const auto it = bindGlobal.find(static_cast<int>(i));
+        bind.push_back(it != bindGlobal.end() ? std::optional<Affine3>(it->second) : std::nullopt);
+      }
+    restFromBind(path, result, pose, bind);
+  }
+
+  return jointOf;
+}
+
+// One mesh as placed by one node (a skinned mesh stays in its bind space).
+MeshPart readMesh(const aiMesh* am, const NodeInfo& info, const std::vector<int>& jointOf,
+                  const std::map<std::string, int>& nodeByName, ImportResult& result) {
+  const bool skinned = am->mNumBones > 0;
+  const Affine3 xf = skinned ? Affine3::Identity() : info.global;
+  const Mat3 nxf = xf.linear().inverse().transpose();
+  MeshPart part;
+  part.name = am->mName.length ? am->mName.C_Str() : info.node->mName.C_Str();
+  const auto nv = static_cast<Eigen::Index>(am->mNumVertices);
+  part.positions.resize(nv, 3);
+  for (Eigen::Index v = 0; v < nv; ++v) {
+    const aiVector3D& p = am->mVertices[v];
+    part.positions.row(v) = (xf * Vec3(p.x, p.y, p.z)).transpose();
+  }
+  int dropped = 0;
+  for (unsigned f = 0; f < am->mNumFaces; ++f) {
+    const aiFace& face = am->mFaces[f];
+    if (face.mNumIndices < 3) {
+      ++dropped;
+      continue;
+    }
+    std::vector<int> c(face.mIndices, face.mIndices + face.mNumIndices);
+    part.faces.add(c);
+  }
+  if (dropped)
+    result.warnings.push_back("mesh '" + part.name + "': " + std::to_string(dropped) + " points or lines were skipped");
+  const auto nc = static_cast<Eigen::Index>(part.faces.corners());
+  if (am->HasTextureCoords(0)) {
+    part.cornerUVs.resize(nc, 2);
+    for (Eigen::Index c = 0; c < nc; ++c) {
+      const aiVector3D& t = am->mTextureCoords[0][part.faces.indices[static_cast<size_t>(c)]];
+      part.cornerUVs.row(c) << t.x, t.y;
+    }
+  }
+  if (am->HasNormals()) {
+    part.cornerNormals.resize(nc, 3);
+    for (Eigen::Index c = 0; c < nc; ++c) {
+      const aiVector3D& n = am->mNormals[part.faces.indices[static_cast<size_t>(c)]];
+      Vec3 nn = nxf * Vec3(n.x, n.y, n.z);
+      if (!nn.allFinite() || nn.norm() == 0) nn = Vec3(0, 1, 0);
+      part.cornerNormals.row(c) = nn.normalized().transpose();
+    }
+  }
+  for (unsigned a = 0; a < am->mNumAnimMeshes; ++a) {
+    const aiAnimMesh* anim = am->mAnimMeshes[a];
+    if (!anim->mVertices || anim->mNumVertices != am->mNumVertices) continue;
+    MorphTarget t;
+    t.name = anim->mName.length ? anim->mName.C_Str() : "target" + std::to_string(a);
+    t.deltas.resize(nv, 3);
+    for (Eigen::Index v = 0; v < nv; ++v) {
+      const aiVector3D& p = anim->mVertices[v];
+      t.deltas.row(v) = (xf * Vec3(p.x, p.y, p.z)).transpose() - part.positions.row(v);
+    }
+    part.morphTargets.push_back(std::move(t));
+  }
+  if (skinned) {
+    std::vector<std::vector<std::pair<int, float>>> inf(static_cast<size_t>(nv));
+    for (unsigned b = 0; b < am->mNumBones; ++b) {
+      const aiBone* bone = am->mBones[b];
+      const int joint = jointOf[static_cast<size_t>(nodeByName.at(bone->mName.C_Str()))];
+      for (unsigned w = 0; w < bone->mNumWeights; ++w) {
+        const aiVertexWeight& vw = bone->mWeights[w];
+        if (vw.mVertexId < am->mNumVertices && vw.mWeight > 0) inf[vw.mVertexId].emplace_back(joint, vw.mWeight);
+      }
+    }
+    part.skin.offsets.push_back(0);
+    for (const auto& list : inf) {
+      for (const auto& [j, w] : list) {
+        part.skin.joints.push_back(j);
+        part.skin.weights.push_back(w);
+      }
+      part.skin.offsets.push_back(static_cast<int>(part.skin.joints.size()));
+    }
+  }
+  return part;
+}
+
+// STL stores a normal per facet, so Assimp's join keeps the corners apart: weld on position alone.
+void weldStl(ImportResult& result) {
+  for (auto& part : result.scene.meshes) {
+    CleanupOptions weld;
+    weld.removeDangling = weld.removeDegenerate = weld.removeUnused = false;
+    CleanupResult c = cleanMesh(part.positions, part.faces, weld);
+    if (c.keptFaces.size() != static_cast<size_t>(part.faces.size())) continue;  // non-finite data: leave as read
+    part.positions = std::move(c.positions);
+    part.faces = std::move(c.faces);
+  }
+}
+
+// A node's keys, resampled onto the union of its translation, rotation and scale key times.
+std::optional<JointChannel> readJointChannel(const aiNodeAnim* ch, double tps, const std::string& animName,
+                                             const std::map<std::string, int>& nodeByName, const std::vector<int>& jointOf,
+                                             const std::string& path) {
+  const auto it = nodeByName.find(ch->mNodeName.C_Str());
+  if (it == nodeByName.end() || jointOf[static_cast<size_t>(it->second)] < 0) return std::nullopt;
+  JointChannel jc;
+  jc.joint = jointOf[static_cast<size_t>(it->second)];
+  std::set<double> all;
+  std::vector<double> tt, tr, ts;
+  std::vector<Vec3> vt, vs;
+  std::vector<Quat> vr;
+  for (unsigned k = 0; k < ch->mNumPositionKeys; ++k) {
+    tt.push_back(ch->mPositionKeys[k].mTime / tps);
+    const auto& v = ch->mPositionKeys[k].mValue;
+    vt.emplace_back(v.x, v.y, v.z);
+  }
+  for (unsigned k = 0; k < ch->mNumRotationKeys; ++k) {
+    tr.push_back(ch->mRotationKeys[k].mTime / tps);
+    const auto& q = ch->mRotationKeys[k].mValue;
+    vr.emplace_back(q.w, q.x, q.y, q.z);
+  }
+  for (unsigned k = 0; k < ch->mNumScalingKeys; ++k) {
+    ts.push_back(ch->mScalingKeys[k].mTime / tps);
+    const auto& v = ch->mScalingKeys[k].mValue;
+    vs.emplace_back(v.x, v.y, v.z);
+  }
+  for (auto* t : {&tt, &tr, &ts})
+    for (size_t i = 1; i < t->size(); ++i)
+      if (!((*t)[i] > (*t)[i - 1])) throw IoError(path, "animation '" + animName + "' has key times that are not increasing");
+  all.insert(tt.begin(), tt.end());
+  all.insert(tr.begin(), tr.end());
+  all.insert(ts.begin(), ts.end());
+  if (all.empty()) return std::nullopt;
+  jc.times.assign(all.begin(), all.end());
+  auto lerp = [](const Vec3& x, const Vec3& y, double f) -> Vec3 { return x + f * (y - x); };
+  if (!vt.empty()) jc.translations = resample(tt, vt, jc.times, lerp);
+  if (!vr.empty())
+    jc.rotations = resample(tr, vr, jc.times, [](const Quat& x, const Quat& y, double f) { return x.slerp(f, y); });
+  if (!vs.empty()) jc.scales = resample(ts, vs, jc.times, lerp);
+  return jc;
+}
+
+// A morph channel, for every part of the mesh (or node) it names.
+void readMorphChannel(const aiMeshMorphAnim* ch, double tps, const aiScene* s,
+                      const std::map<unsigned, std::vector<int>>& partsOfMesh, const ImportResult& result, Animation& anim) {
+  // Assimp names a morph channel after the node or mesh it drives, optionally with a "*index" suffix.
+  std::string name = ch->mName.C_Str();
+  name = name.substr(0, name.find('*'));
+  for (const auto& [mi, parts] : partsOfMesh)
+    for (int part : parts) {
+      const auto& mesh = result.scene.meshes[static_cast<size_t>(part)];
+      if (mesh.name != name && std::string(s->mMeshes[mi]->mName.C_Str()) != name) continue;
+      const auto targets = static_cast<Eigen::Index>(mesh.morphTargets.size());
+      if (targets == 0 || ch->mNumKeys == 0) continue;
+      MorphChannel mc;
+      mc.mesh = part;
+      mc.weights = Eigen::MatrixXd::Zero(ch->mNumKeys, targets);
+      for (unsigned k = 0; k < ch->mNumKeys; ++k) {
+        mc.times.push_back(ch->mKeys[k].mTime / tps);
+        for (unsigned v = 0; v < ch->mKeys[k].mNumValuesAndWeights; ++v)
+          if (ch->mKeys[k].mValues[v] < targets) mc.weights(k, ch->mKeys[k].mValues[v]) = ch->mKeys[k].mWeights[v];
+      }
+      anim.morphChannels.push_back(std::move(mc));
+    }
+}
+
 }  // namespace
 
 ImportResult readWithAssimp(const std::string& path, const std::string& bytes, const ImportOptions& options) {
@@ -341,39 +562,7 @@ ImportResult readWithAssimp(const std::string& path, const std::string& bytes, c
   std::map<std::string, int> nodeByName;
   for (size_t i = 0; i < nodes.size(); ++i) nodeByName.emplace(nodes[i].node->mName.C_Str(), static_cast<int>(i));
 
-  // Skeleton: the nodes named by bones, each parented to its nearest bone ancestor.
-  std::set<int> boneNodes;
-  std::map<int, Affine3> bindGlobal;  // from the bones' offset matrices when given
-  for (unsigned m = 0; m < s->mNumMeshes; ++m)
-    for (unsigned b = 0; b < s->mMeshes[m]->mNumBones; ++b) {
-      const aiBone* bone = s->mMeshes[m]->mBones[b];
-      const auto it = nodeByName.find(bone->mName.C_Str());
-      if (it == nodeByName.end()) throw IoError(path, std::string("bone '") + bone->mName.C_Str() + "' has no node");
-      boneNodes.insert(it->second);
-      bindGlobal.emplace(it->second, toAffine(bone->mOffsetMatrix).inverse());  // the first mesh's bind
-    }
-  std::vector<int> jointOf(nodes.size(), -1);
-  for (size_t i = 0; i < nodes.size(); ++i) {
-    if (!boneNodes.count(static_cast<int>(i))) continue;
-    Joint j;
-    j.name = nodes[i].node->mName.C_Str();
-    int p = nodes[i].parent;
-    while (p >= 0 && jointOf[static_cast<size_t>(p)] < 0) p = nodes[static_cast<size_t>(p)].parent;
-    j.parent = p >= 0 ? jointOf[static_cast<size_t>(p)] : -1;
-    jointOf[i] = static_cast<int>(result.scene.skeleton.joints.size());
-    result.scene.skeleton.joints.push_back(j);
-  }
-  {  // the bones' offset matrices are the bind, the nodes the pose
-    std::vector<Affine3> pose;
-    std::vector<std::optional<Affine3>> bind;
-    for (size_t i = 0; i < nodes.size(); ++i)
-      if (jointOf[i] >= 0) {
-        pose.push_back(nodes[i].global);
-        const auto it = bindGlobal.find(static_cast<int>(i));
-        bind.push_back(it != bindGlobal.end() ? std::optional<Affine3>(it->second) : std::nullopt);
-      }
-    restFromBind(path, result, pose, bind);
-  }
+  const std::vector<int> jointOf = readSkeleton(s, nodes, nodeByName, path, result);
 
   // Meshes, placed by their nodes (a mesh used by several nodes appears once per node).
   std::map<unsigned, std::vector<int>> partsOfMesh;
@@ -381,162 +570,21 @@ ImportResult readWithAssimp(const std::string& path, const std::string& bytes, c
     for (unsigned k = 0; k < info.node->mNumMeshes; ++k) {
       const unsigned mi = info.node->mMeshes[k];
       if (mi >= s->mNumMeshes) throw IoError(path, "node refers to a missing mesh");
-      const aiMesh* am = s->mMeshes[mi];
-      const bool skinned = am->mNumBones > 0;
-      const Affine3 xf = skinned ? Affine3::Identity() : info.global;
-      const Mat3 nxf = xf.linear().inverse().transpose();
-      MeshPart part;
-      part.name = am->mName.length ? am->mName.C_Str() : info.node->mName.C_Str();
-      const auto nv = static_cast<Eigen::Index>(am->mNumVertices);
-      part.positions.resize(nv, 3);
-      for (Eigen::Index v = 0; v < nv; ++v) {
-        const aiVector3D& p = am->mVertices[v];
-        part.positions.row(v) = (xf * Vec3(p.x, p.y, p.z)).transpose();
-      }
-      int dropped = 0;
-      for (unsigned f = 0; f < am->mNumFaces; ++f) {
-        const aiFace& face = am->mFaces[f];
-        if (face.mNumIndices < 3) {
-          ++dropped;
-          continue;
-        }
-        std::vector<int> c(face.mIndices, face.mIndices + face.mNumIndices);
-        part.faces.add(c);
-      }
-      if (dropped)
-        result.warnings.push_back("mesh '" + part.name + "': " + std::to_string(dropped) + " points or lines were skipped");
-      const auto nc = static_cast<Eigen::Index>(part.faces.corners());
-      if (am->HasTextureCoords(0)) {
-        part.cornerUVs.resize(nc, 2);
-        for (Eigen::Index c = 0; c < nc; ++c) {
-          const aiVector3D& t = am->mTextureCoords[0][part.faces.indices[static_cast<size_t>(c)]];
-          part.cornerUVs.row(c) << t.x, t.y;
-        }
-      }
-      if (am->HasNormals()) {
-        part.cornerNormals.resize(nc, 3);
-        for (Eigen::Index c = 0; c < nc; ++c) {
-          const aiVector3D& n = am->mNormals[part.faces.indices[static_cast<size_t>(c)]];
-          Vec3 nn = nxf * Vec3(n.x, n.y, n.z);
-          if (!nn.allFinite() || nn.norm() == 0) nn = Vec3(0, 1, 0);
-          part.cornerNormals.row(c) = nn.normalized().transpose();
-        }
-      }
-      for (unsigned a = 0; a < am->mNumAnimMeshes; ++a) {
-        const aiAnimMesh* anim = am->mAnimMeshes[a];
-        if (!anim->mVertices || anim->mNumVertices != am->mNumVertices) continue;
-        MorphTarget t;
-        t.name = anim->mName.length ? anim->mName.C_Str() : "target" + std::to_string(a);
-        t.deltas.resize(nv, 3);
-        for (Eigen::Index v = 0; v < nv; ++v) {
-          const aiVector3D& p = anim->mVertices[v];
-          t.deltas.row(v) = (xf * Vec3(p.x, p.y, p.z)).transpose() - part.positions.row(v);
-        }
-        part.morphTargets.push_back(std::move(t));
-      }
-      if (skinned) {
-        std::vector<std::vector<std::pair<int, float>>> inf(static_cast<size_t>(nv));
-        for (unsigned b = 0; b < am->mNumBones; ++b) {
-          const aiBone* bone = am->mBones[b];
-          const int joint = jointOf[static_cast<size_t>(nodeByName.at(bone->mName.C_Str()))];
-          for (unsigned w = 0; w < bone->mNumWeights; ++w) {
-            const aiVertexWeight& vw = bone->mWeights[w];
-            if (vw.mVertexId < am->mNumVertices && vw.mWeight > 0) inf[vw.mVertexId].emplace_back(joint, vw.mWeight);
-          }
-        }
-        part.skin.offsets.push_back(0);
-        for (const auto& list : inf) {
-          for (const auto& [j, w] : list) {
-            part.skin.joints.push_back(j);
-            part.skin.weights.push_back(w);
-          }
-          part.skin.offsets.push_back(static_cast<int>(part.skin.joints.size()));
-        }
-      }
       partsOfMesh[mi].push_back(static_cast<int>(result.scene.meshes.size()));
-      result.scene.meshes.push_back(std::move(part));
+      result.scene.meshes.push_back(readMesh(s->mMeshes[mi], info, jointOf, nodeByName, result));
     }
   }
-
-  // STL stores a normal per facet, so Assimp's join keeps the corners apart: weld on position alone.
-  if (ext == "stl")
-    for (auto& part : result.scene.meshes) {
-      CleanupOptions weld;
-      weld.removeDangling = weld.removeDegenerate = weld.removeUnused = false;
-      CleanupResult c = cleanMesh(part.positions, part.faces, weld);
-      if (c.keptFaces.size() != static_cast<size_t>(part.faces.size())) continue;  // non-finite data: leave as read
-      part.positions = std::move(c.positions);
-      part.faces = std::move(c.faces);
-    }
-
+  if (ext == "stl") weldStl(result);
   for (unsigned a = 0; a < s->mNumAnimations; ++a) {
     const aiAnimation* aa = s->mAnimations[a];
     const double tps = aa->mTicksPerSecond > 0 ? aa->mTicksPerSecond : 25.0;
     Animation anim;
     anim.name = aa->mName.length ? aa->mName.C_Str() : "animation" + std::to_string(a);
-    for (unsigned c = 0; c < aa->mNumChannels; ++c) {
-      const aiNodeAnim* ch = aa->mChannels[c];
-      const auto it = nodeByName.find(ch->mNodeName.C_Str());
-      if (it == nodeByName.end() || jointOf[static_cast<size_t>(it->second)] < 0) continue;
-      JointChannel jc;
-      jc.joint = jointOf[static_cast<size_t>(it->second)];
-      std::set<double> all;
-      std::vector<double> tt, tr, ts;
-      std::vector<Vec3> vt, vs;
-      std::vector<Quat> vr;
-      for (unsigned k = 0; k < ch->mNumPositionKeys; ++k) {
-        tt.push_back(ch->mPositionKeys[k].mTime / tps);
-        const auto& v = ch->mPositionKeys[k].mValue;
-        vt.emplace_back(v.x, v.y, v.z);
-      }
-      for (unsigned k = 0; k < ch->mNumRotationKeys; ++k) {
-        tr.push_back(ch->mRotationKeys[k].mTime / tps);
-        const auto& q = ch->mRotationKeys[k].mValue;
-        vr.emplace_back(q.w, q.x, q.y, q.z);
-      }
-      for (unsigned k = 0; k < ch->mNumScalingKeys; ++k) {
-        ts.push_back(ch->mScalingKeys[k].mTime / tps);
-        const auto& v = ch->mScalingKeys[k].mValue;
-        vs.emplace_back(v.x, v.y, v.z);
-      }
-      for (auto* t : {&tt, &tr, &ts})
-        for (size_t i = 1; i < t->size(); ++i)
-          if (!((*t)[i] > (*t)[i - 1]))
-            throw IoError(path, "animation '" + anim.name + "' has key times that are not increasing");
-      all.insert(tt.begin(), tt.end());
-      all.insert(tr.begin(), tr.end());
-      all.insert(ts.begin(), ts.end());
-      if (all.empty()) continue;
-      jc.times.assign(all.begin(), all.end());
-      auto lerp = [](const Vec3& x, const Vec3& y, double f) -> Vec3 { return x + f * (y - x); };
-      if (!vt.empty()) jc.translations = resample(tt, vt, jc.times, lerp);
-      if (!vr.empty())
-        jc.rotations = resample(tr, vr, jc.times, [](const Quat& x, const Quat& y, double f) { return x.slerp(f, y); });
-      if (!vs.empty()) jc.scales = resample(ts, vs, jc.times, lerp);
-      anim.jointChannels.push_back(std::move(jc));
-    }
-    for (unsigned c = 0; c < aa->mNumMorphMeshChannels; ++c) {
-      const aiMeshMorphAnim* ch = aa->mMorphMeshChannels[c];
-      // Assimp names a morph channel after the node or mesh it drives, optionally with a "*index" suffix.
-      std::string name = ch->mName.C_Str();
-      name = name.substr(0, name.find('*'));
-      for (const auto& [mi, parts] : partsOfMesh)
-        for (int part : parts) {
-          const auto& mesh = result.scene.meshes[static_cast<size_t>(part)];
-          if (mesh.name != name && std::string(s->mMeshes[mi]->mName.C_Str()) != name) continue;
-          const auto targets = static_cast<Eigen::Index>(mesh.morphTargets.size());
-          if (targets == 0 || ch->mNumKeys == 0) continue;
-          MorphChannel mc;
-          mc.mesh = part;
-          mc.weights = Eigen::MatrixXd::Zero(ch->mNumKeys, targets);
-          for (unsigned k = 0; k < ch->mNumKeys; ++k) {
-            mc.times.push_back(ch->mKeys[k].mTime / tps);
-            for (unsigned v = 0; v < ch->mKeys[k].mNumValuesAndWeights; ++v)
-              if (ch->mKeys[k].mValues[v] < targets) mc.weights(k, ch->mKeys[k].mValues[v]) = ch->mKeys[k].mWeights[v];
-          }
-          anim.morphChannels.push_back(std::move(mc));
-        }
-    }
+    for (unsigned c = 0; c < aa->mNumChannels; ++c)
+      if (auto jc = readJointChannel(aa->mChannels[c], tps, anim.name, nodeByName, jointOf, path))
+        anim.jointChannels.push_back(std::move(*jc));
+    for (unsigned c = 0; c < aa->mNumMorphMeshChannels; ++c)
+      readMorphChannel(aa->mMorphMeshChannels[c], tps, s, partsOfMesh, result, anim);
     if (anim.channelCount() > 0) result.scene.animations.push_back(std::move(anim));
   }
   return result;

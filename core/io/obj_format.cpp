@@ -76,16 +76,114 @@ bool resolve(long idx, long count, long& out) {
 
 }  // namespace
 
-ImportResult readObj(const std::string& path, std::string_view bytes, const ImportOptions& options, Progress* progress) {
-  ImportResult result;
+namespace {
+
+// What the lines of an OBJ file give, as they are read.
+struct ObjData {
   MeshPart mesh;
-  mesh.name = std::filesystem::path(path).stem().string();
   std::vector<double> pos, uv, nrm;
   std::vector<long> cornerUv, cornerNrm;
   bool anyUv = false, anyNrm = false;
   std::vector<int> face;
-  long lineNo = 0;
   int ignored = 0;
+};
+
+// One "f" line: each corner's vertex, and its texture coordinate and normal when given.
+template <class Bad>
+void readFace(Cursor& c, ObjData& d, const Bad& bad) {
+  d.face.clear();
+  while (!c.atEnd()) {
+    long vi = 0, ti = 0, ni = 0, r = 0;
+    if (!parseInt(c, vi)) bad("face corner is not an index");
+    if (!resolve(vi, static_cast<long>(d.pos.size() / 3), r))
+      bad("face refers to vertex " + std::to_string(vi) + " which does not exist");
+    d.face.push_back(static_cast<int>(r));
+    long tr = -1, nr = -1;
+    if (c.p < c.end && *c.p == '/') {
+      ++c.p;
+      if (c.p < c.end && *c.p != '/') {
+        if (!parseInt(c, ti) || !resolve(ti, static_cast<long>(d.uv.size() / 2), tr))
+          bad("face refers to a missing texture coordinate");
+        d.anyUv = true;
+      }
+      if (c.p < c.end && *c.p == '/') {
+        ++c.p;
+        if (!parseInt(c, ni) || !resolve(ni, static_cast<long>(d.nrm.size() / 3), nr)) bad("face refers to a missing normal");
+        d.anyNrm = true;
+      }
+    }
+    if (c.p < c.end && *c.p != ' ' && *c.p != '\t' && *c.p != '\r') bad("malformed face corner");
+    d.cornerUv.push_back(tr);
+    d.cornerNrm.push_back(nr);
+  }
+  if (d.face.size() < 3) bad("face has fewer than 3 corners");
+  d.mesh.faces.add(d.face);
+}
+
+// One line, its keyword already read into `key`.
+template <class Bad>
+void readLine(std::string_view key, Cursor& c, ObjData& d, const std::string& path, const ImportOptions& options,
+              const Bad& bad) {
+  if (key == "v") {
+    double x = 0, y = 0, z = 0;
+    if (!parseDouble(c, x) || !parseDouble(c, y) || !parseDouble(c, z)) bad("vertex needs three numbers");
+    if (!std::isfinite(x) || !std::isfinite(y) || !std::isfinite(z)) bad("vertex coordinate is not a finite number");
+    d.pos.insert(d.pos.end(), {x, y, z});
+    if (d.pos.size() / 3 > static_cast<size_t>(options.maxVertices))
+      throw IoError(path, "more than the limit of " + std::to_string(options.maxVertices) + " vertices");
+  } else if (key == "vt") {
+    double u = 0, v = 0;
+    if (!parseDouble(c, u)) bad("texture coordinate needs a number");
+    parseDouble(c, v);
+    if (!std::isfinite(u) || !std::isfinite(v)) bad("texture coordinate is not a finite number");
+    d.uv.insert(d.uv.end(), {u, v});
+  } else if (key == "vn") {
+    double x = 0, y = 0, z = 0;
+    if (!parseDouble(c, x) || !parseDouble(c, y) || !parseDouble(c, z)) bad("normal needs three numbers");
+    if (!std::isfinite(x) || !std::isfinite(y) || !std::isfinite(z)) bad("normal is not a finite number");
+    d.nrm.insert(d.nrm.end(), {x, y, z});
+  } else if (key == "f") {
+    readFace(c, d, bad);
+  } else if (key == "o" || key == "g" || key == "s" || key == "usemtl" || key == "mtllib") {
+    // Groups, smoothing and materials do not change geometry; Mien keeps one mesh per OBJ.
+  } else {
+    ++d.ignored;  // lines, points, curves and what Mien does not know
+  }
+}
+
+// The corners' UVs and normals (a corner without a normal takes the smooth one).
+void cornerAttributes(ObjData& d) {
+  MeshPart& mesh = d.mesh;
+  const auto corners = static_cast<Eigen::Index>(d.cornerUv.size());
+  if (d.anyUv) {
+    mesh.cornerUVs = MatrixX2d::Zero(corners, 2);
+    for (Eigen::Index k = 0; k < corners; ++k)
+      if (d.cornerUv[static_cast<size_t>(k)] >= 0)
+        mesh.cornerUVs.row(k) << d.uv[2 * static_cast<size_t>(d.cornerUv[static_cast<size_t>(k)])],
+            d.uv[2 * static_cast<size_t>(d.cornerUv[static_cast<size_t>(k)]) + 1];
+  }
+  if (d.anyNrm) {
+    const MatrixX3d smooth = smoothNormals(mesh.positions, mesh.faces);
+    mesh.cornerNormals.resize(corners, 3);
+    for (Eigen::Index k = 0; k < corners; ++k) {
+      const long n = d.cornerNrm[static_cast<size_t>(k)];
+      if (n >= 0) {
+        Vec3 v(d.nrm[3 * static_cast<size_t>(n)], d.nrm[3 * static_cast<size_t>(n) + 1], d.nrm[3 * static_cast<size_t>(n) + 2]);
+        mesh.cornerNormals.row(k) = (v.norm() > 0 ? Vec3(v.normalized()) : Vec3(0, 1, 0)).transpose();
+      } else {
+        mesh.cornerNormals.row(k) = smooth.row(mesh.faces.indices[static_cast<size_t>(k)]);
+      }
+    }
+  }
+}
+
+}  // namespace
+
+ImportResult readObj(const std::string& path, std::string_view bytes, const ImportOptions& options, Progress* progress) {
+  ImportResult result;
+  ObjData d;
+  d.mesh.name = std::filesystem::path(path).stem().string();
+  long lineNo = 0;
   const char* p = bytes.data();
   const char* end = p + bytes.size();
   if (bytes.size() >= 3 && std::memcmp(p, "\xEF\xBB\xBF", 3) == 0) p += 3;  // a UTF-8 byte-order mark
@@ -120,88 +218,15 @@ ImportResult readObj(const std::string& path, std::string_view bytes, const Impo
     if (c.p >= c.end || *c.p == '#') continue;
     const char* kw = c.p;
     while (c.p < c.end && *c.p != ' ' && *c.p != '\t' && *c.p != '\r') ++c.p;
-    const std::string_view key(kw, static_cast<size_t>(c.p - kw));
-    if (key == "v") {
-      double x = 0, y = 0, z = 0;
-      if (!parseDouble(c, x) || !parseDouble(c, y) || !parseDouble(c, z)) bad("vertex needs three numbers");
-      if (!std::isfinite(x) || !std::isfinite(y) || !std::isfinite(z)) bad("vertex coordinate is not a finite number");
-      pos.insert(pos.end(), {x, y, z});
-      if (pos.size() / 3 > static_cast<size_t>(options.maxVertices))
-        throw IoError(path, "more than the limit of " + std::to_string(options.maxVertices) + " vertices");
-    } else if (key == "vt") {
-      double u = 0, v = 0;
-      if (!parseDouble(c, u)) bad("texture coordinate needs a number");
-      parseDouble(c, v);
-      if (!std::isfinite(u) || !std::isfinite(v)) bad("texture coordinate is not a finite number");
-      uv.insert(uv.end(), {u, v});
-    } else if (key == "vn") {
-      double x = 0, y = 0, z = 0;
-      if (!parseDouble(c, x) || !parseDouble(c, y) || !parseDouble(c, z)) bad("normal needs three numbers");
-      if (!std::isfinite(x) || !std::isfinite(y) || !std::isfinite(z)) bad("normal is not a finite number");
-      nrm.insert(nrm.end(), {x, y, z});
-    } else if (key == "f") {
-      face.clear();
-      while (!c.atEnd()) {
-        long vi = 0, ti = 0, ni = 0, r = 0;
-        if (!parseInt(c, vi)) bad("face corner is not an index");
-        if (!resolve(vi, static_cast<long>(pos.size() / 3), r))
-          bad("face refers to vertex " + std::to_string(vi) + " which does not exist");
-        face.push_back(static_cast<int>(r));
-        long tr = -1, nr = -1;
-        if (c.p < c.end && *c.p == '/') {
-          ++c.p;
-          if (c.p < c.end && *c.p != '/') {
-            if (!parseInt(c, ti) || !resolve(ti, static_cast<long>(uv.size() / 2), tr))
-              bad("face refers to a missing texture coordinate");
-            anyUv = true;
-          }
-          if (c.p < c.end && *c.p == '/') {
-            ++c.p;
-            if (!parseInt(c, ni) || !resolve(ni, static_cast<long>(nrm.size() / 3), nr)) bad("face refers to a missing normal");
-            anyNrm = true;
-          }
-        }
-        if (c.p < c.end && *c.p != ' ' && *c.p != '\t' && *c.p != '\r') bad("malformed face corner");
-        cornerUv.push_back(tr);
-        cornerNrm.push_back(nr);
-      }
-      if (face.size() < 3) bad("face has fewer than 3 corners");
-      mesh.faces.add(face);
-    } else if (key == "o" || key == "g" || key == "s" || key == "usemtl" || key == "mtllib") {
-      // Groups, smoothing and materials do not change geometry; Mien keeps one mesh per OBJ.
-    } else if (key == "l" || key == "p") {
-      ++ignored;
-    } else {
-      ++ignored;
-    }
+    readLine(std::string_view(kw, static_cast<size_t>(c.p - kw)), c, d, path, options, bad);
   }
-  if (pos.empty()) throw IoError(path, "contains no vertices");
-  if (mesh.faces.empty()) throw IoError(path, "contains no faces");
-  mesh.positions = Eigen::Map<const MatrixX3d>(pos.data(), static_cast<Eigen::Index>(pos.size() / 3), 3);
-  const auto corners = static_cast<Eigen::Index>(cornerUv.size());
-  if (anyUv) {
-    mesh.cornerUVs = MatrixX2d::Zero(corners, 2);
-    for (Eigen::Index k = 0; k < corners; ++k)
-      if (cornerUv[static_cast<size_t>(k)] >= 0)
-        mesh.cornerUVs.row(k) << uv[2 * static_cast<size_t>(cornerUv[static_cast<size_t>(k)])],
-            uv[2 * static_cast<size_t>(cornerUv[static_cast<size_t>(k)]) + 1];
-  }
-  if (anyNrm) {
-    const MatrixX3d smooth = smoothNormals(mesh.positions, mesh.faces);
-    mesh.cornerNormals.resize(corners, 3);
-    for (Eigen::Index k = 0; k < corners; ++k) {
-      const long n = cornerNrm[static_cast<size_t>(k)];
-      if (n >= 0) {
-        Vec3 v(nrm[3 * static_cast<size_t>(n)], nrm[3 * static_cast<size_t>(n) + 1], nrm[3 * static_cast<size_t>(n) + 2]);
-        mesh.cornerNormals.row(k) = (v.norm() > 0 ? Vec3(v.normalized()) : Vec3(0, 1, 0)).transpose();
-      } else {
-        mesh.cornerNormals.row(k) = smooth.row(mesh.faces.indices[static_cast<size_t>(k)]);
-      }
-    }
-  }
-  if (ignored > 0)
-    result.warnings.push_back(std::to_string(ignored) + " OBJ lines of unsupported kinds (lines, points, curves) were ignored");
-  result.scene.meshes.push_back(std::move(mesh));
+  if (d.pos.empty()) throw IoError(path, "contains no vertices");
+  if (d.mesh.faces.empty()) throw IoError(path, "contains no faces");
+  d.mesh.positions = Eigen::Map<const MatrixX3d>(d.pos.data(), static_cast<Eigen::Index>(d.pos.size() / 3), 3);
+  cornerAttributes(d);
+  if (d.ignored > 0)
+    result.warnings.push_back(std::to_string(d.ignored) + " OBJ lines of unsupported kinds (lines, points, curves) were ignored");
+  result.scene.meshes.push_back(std::move(d.mesh));
   return result;
 }
 

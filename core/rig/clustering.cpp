@@ -408,36 +408,78 @@ Eigen::MatrixXd kmeansInitialCentres(const Eigen::MatrixXd& points, int k, const
   return initialCentres(points, k, pointDensity(points, options), options.seed, restart);
 }
 
-KMeansResult kmeansFrom(const Eigen::MatrixXd& points, const Eigen::MatrixXd& initial, int maxIterations,
-                        const std::vector<double>& weights, Progress* progress) {
-  const auto n = static_cast<int>(points.rows());
-  const auto k = static_cast<int>(initial.rows());
-  const auto d = static_cast<int>(points.cols());
-  if (k == 0 || initial.cols() != points.cols())
-    throw InvalidInput("k-means: the centres must be given in the points' dimension");
-  if (!weights.empty() && static_cast<int>(weights.size()) != n) throw InvalidInput("k-means: one weight per point is needed");
-  // Row-major copies: the loops below walk points and centres one row at a time.
+namespace {
+
+// Lloyd's iterations with Hamerly's bounds: per point an upper bound on the distance to its centre
+// and a lower bound on the distance to every other, so most points skip the distance computations.
+class Hamerly {
+ public:
   using RowMajor = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
-  const RowMajor X = points;
-  RowMajor C = initial;
-  const double* x = X.data();
-  auto weight = [&](int i) { return weights.empty() ? 1.0 : weights[static_cast<size_t>(i)]; };
-  auto dist2 = [d](const double* a, const double* b) {
+  Hamerly(const Eigen::MatrixXd& points, const Eigen::MatrixXd& initial, const std::vector<double>& weights)
+      : m_points(points),
+        m_centres(initial),
+        m_weights(weights),
+        m_n(static_cast<int>(points.rows())),
+        m_k(static_cast<int>(initial.rows())),
+        m_d(static_cast<int>(points.cols())) {
+    m_result.labels.assign(static_cast<size_t>(m_n), 0);
+    m_upper.resize(static_cast<size_t>(m_n));
+    m_lower.resize(static_cast<size_t>(m_n));
+    for (int i = 0; i < m_n; ++i) assignFully(i);
+  }
+
+  KMeansResult run(int maxIterations, Progress* progress) {
+    std::vector<double> moved(static_cast<size_t>(m_k));
+    for (int it = 0; it < maxIterations; ++it) {
+      checkpoint(progress, static_cast<double>(it) / std::max(1, maxIterations), "m_k-means");
+      RowMajor next = newCentres();
+      double maxMove = 0.0, secondMove = 0.0;
+      int maxMover = -1;
+      for (int c = 0; c < m_k; ++c) {
+        moved[static_cast<size_t>(c)] = std::sqrt(dist2(next.data() + static_cast<ptrdiff_t>(c) * m_d, centre(c)));
+        if (moved[static_cast<size_t>(c)] > maxMove) {
+          secondMove = maxMove;
+          maxMove = moved[static_cast<size_t>(c)];
+          maxMover = c;
+        } else if (moved[static_cast<size_t>(c)] > secondMove) {
+          secondMove = moved[static_cast<size_t>(c)];
+        }
+      }
+      m_centres = std::move(next);
+      m_result.errorHistory.push_back(error());
+      m_result.iterations = it + 1;
+      if (reassign(moved, maxMover, maxMove, secondMove) == 0) {
+        m_result.converged = true;
+        break;
+      }
+    }
+    m_result.centres = m_centres;
+    m_result.error = error();
+    return std::move(m_result);
+  }
+
+ private:
+  [[nodiscard]] double weight(int i) const { return m_weights.empty() ? 1.0 : m_weights[static_cast<size_t>(i)]; }
+  [[nodiscard]] double dist2(const double* a, const double* b) const {
     double s = 0.0;
-    for (int j = 0; j < d; ++j) s += (a[j] - b[j]) * (a[j] - b[j]);
+    for (int j = 0; j < m_d; ++j) s += (a[j] - b[j]) * (a[j] - b[j]);
     return s;
-  };
-  KMeansResult r;
-  std::vector<int>& label = r.labels;
-  label.assign(static_cast<size_t>(n), 0);
-  std::vector<double> upper(static_cast<size_t>(n)), lower(static_cast<size_t>(n));
+  }
+  [[nodiscard]] const double* point(int i) const { return m_points.data() + static_cast<ptrdiff_t>(i) * m_d; }
+  [[nodiscard]] const double* centre(int c) const { return m_centres.data() + static_cast<ptrdiff_t>(c) * m_d; }
+  [[nodiscard]] double error() const {
+    double e = 0.0;
+    for (int i = 0; i < m_n; ++i) e += weight(i) * dist2(point(i), centre(m_result.labels[static_cast<size_t>(i)]));
+    return e;
+  }
+
   // A point's exact nearest and second nearest centre.
-  auto assignFully = [&](int i) {
-    const double* p = x + static_cast<ptrdiff_t>(i) * d;
+  void assignFully(int i) {
+    const double* p = point(i);
     double d1 = std::numeric_limits<double>::infinity(), d2 = d1;
     int best = 0;
-    for (int c = 0; c < k; ++c) {
-      const double e = dist2(p, C.data() + static_cast<ptrdiff_t>(c) * d);
+    for (int c = 0; c < m_k; ++c) {
+      const double e = dist2(p, centre(c));
       if (e < d1) {
         d2 = d1;
         d1 = e;
@@ -446,104 +488,95 @@ KMeansResult kmeansFrom(const Eigen::MatrixXd& points, const Eigen::MatrixXd& in
         d2 = e;
       }
     }
-    r.distanceEvaluations += k;
-    label[static_cast<size_t>(i)] = best;
-    upper[static_cast<size_t>(i)] = std::sqrt(d1);
-    lower[static_cast<size_t>(i)] = std::sqrt(d2);
-  };
-  for (int i = 0; i < n; ++i) assignFully(i);
-  RowMajor sums(k, d);
-  std::vector<double> mass(static_cast<size_t>(k));
-  std::vector<double> half(static_cast<size_t>(k)), moved(static_cast<size_t>(k));
-  auto error = [&] {
-    double e = 0.0;
-    for (int i = 0; i < n; ++i)
-      e += weight(i) *
-           dist2(x + static_cast<ptrdiff_t>(i) * d, C.data() + static_cast<ptrdiff_t>(label[static_cast<size_t>(i)]) * d);
-    return e;
-  };
-  for (int it = 0; it < maxIterations; ++it) {
-    checkpoint(progress, static_cast<double>(it) / std::max(1, maxIterations), "k-means");
-    // New centres: weighted means of their groups.
-    sums.setZero();
-    std::fill(mass.begin(), mass.end(), 0.0);
-    for (int i = 0; i < n; ++i) {
+    m_result.distanceEvaluations += m_k;
+    m_result.labels[static_cast<size_t>(i)] = best;
+    m_upper[static_cast<size_t>(i)] = std::sqrt(d1);
+    m_lower[static_cast<size_t>(i)] = std::sqrt(d2);
+  }
+
+  // New centres: weighted means of their groups; an empty group takes the point farthest from its
+  // centre (which only lowers the error).
+  RowMajor newCentres() {
+    std::vector<int>& label = m_result.labels;
+    RowMajor sums = RowMajor::Zero(m_k, m_d);
+    std::vector<double> mass(static_cast<size_t>(m_k), 0.0);
+    for (int i = 0; i < m_n; ++i) {
       const int c = label[static_cast<size_t>(i)];
       const double w = weight(i);
-      double* s = sums.data() + static_cast<ptrdiff_t>(c) * d;
-      const double* p = x + static_cast<ptrdiff_t>(i) * d;
-      for (int j = 0; j < d; ++j) s[j] += w * p[j];
+      double* s = sums.data() + static_cast<ptrdiff_t>(c) * m_d;
+      const double* p = point(i);
+      for (int j = 0; j < m_d; ++j) s[j] += w * p[j];
       mass[static_cast<size_t>(c)] += w;
     }
-    RowMajor next = C;
-    for (int c = 0; c < k; ++c)
+    RowMajor next = m_centres;
+    for (int c = 0; c < m_k; ++c)
       if (mass[static_cast<size_t>(c)] > 0.0) next.row(c) = sums.row(c) / mass[static_cast<size_t>(c)];
-    // An empty group takes the point farthest from its centre (which only lowers the error).
-    for (int c = 0; c < k; ++c) {
+    for (int c = 0; c < m_k; ++c) {
       if (mass[static_cast<size_t>(c)] > 0.0) continue;
       int far = 0;
       double worst = -1.0;
-      for (int i = 0; i < n; ++i) {
-        const double e = weight(i) * dist2(x + static_cast<ptrdiff_t>(i) * d,
-                                           next.data() + static_cast<ptrdiff_t>(label[static_cast<size_t>(i)]) * d);
+      for (int i = 0; i < m_n; ++i) {
+        const double e = weight(i) * dist2(point(i), next.data() + static_cast<ptrdiff_t>(label[static_cast<size_t>(i)]) * m_d);
         if (e > worst) {
           worst = e;
           far = i;
         }
       }
-      next.row(c) = X.row(far);
+      next.row(c) = m_points.row(far);
       label[static_cast<size_t>(far)] = c;
       mass[static_cast<size_t>(c)] = weight(far);
-      upper[static_cast<size_t>(far)] = 0.0;  // at its centre now; the bound to the others is unknown
-      lower[static_cast<size_t>(far)] = 0.0;
+      m_upper[static_cast<size_t>(far)] = 0.0;  // at its centre now; the bound to the others is unknown
+      m_lower[static_cast<size_t>(far)] = 0.0;
     }
-    double maxMove = 0.0, secondMove = 0.0;
-    int maxMover = -1;
-    for (int c = 0; c < k; ++c) {
-      moved[static_cast<size_t>(c)] =
-          std::sqrt(dist2(next.data() + static_cast<ptrdiff_t>(c) * d, C.data() + static_cast<ptrdiff_t>(c) * d));
-      if (moved[static_cast<size_t>(c)] > maxMove) {
-        secondMove = maxMove;
-        maxMove = moved[static_cast<size_t>(c)];
-        maxMover = c;
-      } else if (moved[static_cast<size_t>(c)] > secondMove) {
-        secondMove = moved[static_cast<size_t>(c)];
-      }
-    }
-    C = std::move(next);
-    r.errorHistory.push_back(error());
-    r.iterations = it + 1;
-    // Hamerly: bounds follow the centres' motion; half the distance to the nearest other centre.
-    for (int c = 0; c < k; ++c) {
+    return next;
+  }
+
+  // Hamerly: bounds follow the centres' motion; half the distance to the nearest other centre. The
+  // points whose bounds no longer prove their centre are assigned again; returns how many changed.
+  int reassign(const std::vector<double>& moved, int maxMover, double maxMove, double secondMove) {
+    std::vector<double> half(static_cast<size_t>(m_k));
+    for (int c = 0; c < m_k; ++c) {
       double nearest = std::numeric_limits<double>::infinity();
-      for (int o = 0; o < k; ++o)
-        if (o != c)
-          nearest = std::min(nearest, dist2(C.data() + static_cast<ptrdiff_t>(c) * d, C.data() + static_cast<ptrdiff_t>(o) * d));
+      for (int o = 0; o < m_k; ++o)
+        if (o != c) nearest = std::min(nearest, dist2(centre(c), centre(o)));
       half[static_cast<size_t>(c)] = 0.5 * std::sqrt(nearest);
     }
     int changed = 0;
-    for (int i = 0; i < n; ++i) {
-      const int a = label[static_cast<size_t>(i)];
-      double& u = upper[static_cast<size_t>(i)];
-      double& l = lower[static_cast<size_t>(i)];
+    for (int i = 0; i < m_n; ++i) {
+      const int a = m_result.labels[static_cast<size_t>(i)];
+      double& u = m_upper[static_cast<size_t>(i)];
+      double& l = m_lower[static_cast<size_t>(i)];
       u += moved[static_cast<size_t>(a)];
       l -= a == maxMover ? secondMove : maxMove;
       const double bound = std::max(half[static_cast<size_t>(a)], l);
       if (u <= bound) continue;
-      u = std::sqrt(dist2(x + static_cast<ptrdiff_t>(i) * d, C.data() + static_cast<ptrdiff_t>(a) * d));
-      ++r.distanceEvaluations;
+      u = std::sqrt(dist2(point(i), centre(a)));
+      ++m_result.distanceEvaluations;
       if (u <= bound) continue;
       assignFully(i);
-      changed += label[static_cast<size_t>(i)] != a;
+      changed += m_result.labels[static_cast<size_t>(i)] != a;
     }
-    if (changed == 0) {
-      r.converged = true;
-      break;
-    }
+    return changed;
   }
-  r.centres = C;
-  r.error = error();
-  return r;
+
+  const RowMajor m_points;  // row-major copies: the loops walk points and centres one row at a time
+  RowMajor m_centres;
+  const std::vector<double>& m_weights;
+  const int m_n, m_k, m_d;
+  KMeansResult m_result;
+  std::vector<double> m_upper, m_lower;
+};
+
+}  // namespace
+
+KMeansResult kmeansFrom(const Eigen::MatrixXd& points, const Eigen::MatrixXd& initial, int maxIterations,
+                        const std::vector<double>& weights, Progress* progress) {
+  const auto n = static_cast<int>(points.rows());
+  const auto k = static_cast<int>(initial.rows());
+  if (k == 0 || initial.cols() != points.cols())
+    throw InvalidInput("k-means: the centres must be given in the points' dimension");
+  if (!weights.empty() && static_cast<int>(weights.size()) != n) throw InvalidInput("k-means: one weight per point is needed");
+  return Hamerly(points, initial, weights).run(maxIterations, progress);
 }
 
 KMeansResult kmeans(const Eigen::MatrixXd& points, int k, const KMeansOptions& options, Progress* progress) {

@@ -9,25 +9,21 @@
 
 namespace mien {
 
-BoneFitResult fitBonesToShape(const MeshPart& mesh, const Skeleton& skeleton, const MatrixX3d& deltas,
-                              const BoneFitOptions& options) {
-  const int n = mesh.vertexCount();
-  const auto b = static_cast<int>(skeleton.joints.size());
-  const SkinWeights& w = mesh.skin;
-  if (w.empty() || static_cast<int>(w.offsets.size()) != n + 1) throw InvalidInput("bone fit: the mesh has no skin weights");
-  if (deltas.rows() != n) throw InvalidInput("bone fit: one offset per vertex is needed");
-  if (!deltas.allFinite()) throw InvalidInput("bone fit: the offsets are not all finite");
-  if (b == 0) throw InvalidInput("bone fit: the skeleton has no joints");
-  for (int j : w.joints)
-    if (j < 0 || j >= b) throw InvalidInput("bone fit: a weight names a joint out of range");
-  const MatrixX3d target = mesh.positions + deltas;
-  auto weightOf = [&](int k) { return static_cast<double>(w.weights[static_cast<size_t>(k)]); };
-  double weightSum = 0.0;
-  for (float x : w.weights) weightSum += x;
-  const double scale = (weightSum > 0 ? weightSum / b : 1.0) * (mesh.positions.rowwise().squaredNorm().mean() + 1.0);
-  using Pose = std::pair<std::vector<Mat3>, std::vector<Vec3>>;
+namespace {
+
+using Pose = std::pair<std::vector<Mat3>, std::vector<Vec3>>;  // per joint: skinning rotation and translation
+
+// The least-squares problems of one shape: its skinned mesh, weights and target positions.
+struct PoseFit {
+  const MeshPart& mesh;
+  const SkinWeights& w;
+  const MatrixX3d target;
+  const int n, b;
+
+  [[nodiscard]] double weightOf(int k) const { return static_cast<double>(w.weights[static_cast<size_t>(k)]); }
+
   // Translations with the rotations fixed: Σ_v |Σ_j w (R_j x + t_j) - y|² over t, a b-by-b system.
-  auto translations = [&](std::vector<Mat3> rotation, double lambda) {
+  [[nodiscard]] Pose translations(std::vector<Mat3> rotation, double lambda) const {
     Eigen::MatrixXd M = Eigen::MatrixXd::Identity(b, b) * lambda;
     Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(b, 3);
     for (int v = 0; v < n; ++v) {
@@ -48,10 +44,11 @@ BoneFitResult fitBonesToShape(const MeshPart& mesh, const Skeleton& skeleton, co
     if (t.allFinite())
       for (int j = 0; j < b; ++j) out[static_cast<size_t>(j)] = t.row(j).transpose();
     return Pose{std::move(rotation), std::move(out)};
-  };
+  }
+
   // Affine skinning transforms by least squares (pulled toward the identity with weight lambda), each
   // projected to its nearest rotation, then the translations again.
-  auto rigidFromAffine = [&](double lambda) {
+  [[nodiscard]] Pose rigidFromAffine(double lambda) const {
     Eigen::MatrixXd N = Eigen::MatrixXd::Zero(4 * b, 4 * b);
     Eigen::MatrixXd R = Eigen::MatrixXd::Zero(4 * b, 3);
     for (int v = 0; v < n; ++v) {
@@ -79,8 +76,9 @@ BoneFitResult fitBonesToShape(const MeshPart& mesh, const Skeleton& skeleton, co
       rotation[static_cast<size_t>(j)] = u * svd.matrixV().transpose();
     }
     return translations(rotation, lambda);
-  };
-  auto error = [&](const Pose& p) {
+  }
+
+  [[nodiscard]] double error(const Pose& p) const {
     double e = 0.0;
     for (int v = 0; v < n; ++v) {
       const Vec3 x = mesh.positions.row(v).transpose();
@@ -92,39 +90,26 @@ BoneFitResult fitBonesToShape(const MeshPart& mesh, const Skeleton& skeleton, co
       e += (y - target.row(v).transpose()).squaredNorm();
     }
     return e;
-  };
-  // Candidates, the best kept: no motion, translations only, and rigid-from-affine at two pulls
-  // (a weak one recovers poses the rig itself can make exactly; a stronger one keeps joints with few
-  // vertices from turning wildly on shapes bones cannot make).
-  Pose best{std::vector<Mat3>(static_cast<size_t>(b), Mat3::Identity()), std::vector<Vec3>(static_cast<size_t>(b), Vec3::Zero())};
-  double bestError = error(best);
-  for (Pose candidate :
-       {translations(best.first, options.identityWeight * scale), rigidFromAffine(options.identityWeight * scale),
-        rigidFromAffine(options.strongIdentityWeight * scale)}) {
-    const double e = error(candidate);
-    if (e < bestError) {
-      bestError = e;
-      best = std::move(candidate);
-    }
   }
-  const std::vector<Mat3>& rotation = best.first;
-  const std::vector<Vec3>& translation = best.second;
-  // Skinning transforms -> posed globals -> locals under the bind hierarchy.
+};
+
+// Skinning transforms -> posed globals -> locals under the bind hierarchy, kept a pure rotation and
+// translation (bind scale is 1 in Mien's rigs).
+std::vector<Affine3> localPose(const Skeleton& skeleton, const Pose& pose) {
+  const auto b = static_cast<int>(skeleton.joints.size());
   const std::vector<Affine3> bind = skeleton.globalBind();
   std::vector<Affine3> global(static_cast<size_t>(b));
   for (int j = 0; j < b; ++j) {
     Affine3 s = Affine3::Identity();
-    s.linear() = rotation[static_cast<size_t>(j)];
-    s.translation() = translation[static_cast<size_t>(j)];
+    s.linear() = pose.first[static_cast<size_t>(j)];
+    s.translation() = pose.second[static_cast<size_t>(j)];
     global[static_cast<size_t>(j)] = s * bind[static_cast<size_t>(j)];
   }
-  BoneFitResult r;
-  r.local.resize(static_cast<size_t>(b));
+  std::vector<Affine3> local(static_cast<size_t>(b));
   for (int j = 0; j < b; ++j) {
     const int p = skeleton.joints[static_cast<size_t>(j)].parent;
     Affine3 l = p >= 0 ? Affine3(global[static_cast<size_t>(p)].inverse() * global[static_cast<size_t>(j)])
                        : global[static_cast<size_t>(j)];
-    // Keep it a pure rotation and translation (bind scale is 1 in Mien's rigs).
     Vec3 t;
     Quat q;
     Vec3 sc;
@@ -132,10 +117,46 @@ BoneFitResult fitBonesToShape(const MeshPart& mesh, const Skeleton& skeleton, co
     Affine3 clean = Affine3::Identity();
     clean.translate(t);
     clean.rotate(q.normalized());
-    r.local[static_cast<size_t>(j)] = clean;
+    local[static_cast<size_t>(j)] = clean;
   }
+  return local;
+}
+
+}  // namespace
+
+BoneFitResult fitBonesToShape(const MeshPart& mesh, const Skeleton& skeleton, const MatrixX3d& deltas,
+                              const BoneFitOptions& options) {
+  const int n = mesh.vertexCount();
+  const auto b = static_cast<int>(skeleton.joints.size());
+  const SkinWeights& w = mesh.skin;
+  if (w.empty() || static_cast<int>(w.offsets.size()) != n + 1) throw InvalidInput("bone fit: the mesh has no skin weights");
+  if (deltas.rows() != n) throw InvalidInput("bone fit: one offset per vertex is needed");
+  if (!deltas.allFinite()) throw InvalidInput("bone fit: the offsets are not all finite");
+  if (b == 0) throw InvalidInput("bone fit: the skeleton has no joints");
+  for (int j : w.joints)
+    if (j < 0 || j >= b) throw InvalidInput("bone fit: a weight names a joint out of range");
+  const PoseFit fit{mesh, w, mesh.positions + deltas, n, b};
+  double weightSum = 0.0;
+  for (float x : w.weights) weightSum += x;
+  const double scale = (weightSum > 0 ? weightSum / b : 1.0) * (mesh.positions.rowwise().squaredNorm().mean() + 1.0);
+  // Candidates, the best kept: no motion, translations only, and rigid-from-affine at two pulls
+  // (a weak one recovers poses the rig itself can make exactly; a stronger one keeps joints with few
+  // vertices from turning wildly on shapes bones cannot make).
+  Pose best{std::vector<Mat3>(static_cast<size_t>(b), Mat3::Identity()), std::vector<Vec3>(static_cast<size_t>(b), Vec3::Zero())};
+  double bestError = fit.error(best);
+  for (Pose candidate :
+       {fit.translations(best.first, options.identityWeight * scale), fit.rigidFromAffine(options.identityWeight * scale),
+        fit.rigidFromAffine(options.strongIdentityWeight * scale)}) {
+    const double e = fit.error(candidate);
+    if (e < bestError) {
+      bestError = e;
+      best = std::move(candidate);
+    }
+  }
+  BoneFitResult r;
+  r.local = localPose(skeleton, best);
   const MatrixX3d posed = skinPositions(mesh, skeleton, globalPose(skeleton, r.local));
-  const Eigen::VectorXd err = (posed - target).rowwise().norm();
+  const Eigen::VectorXd err = (posed - fit.target).rowwise().norm();
   r.rms = std::sqrt(err.squaredNorm() / std::max(1, n));
   r.maxError = err.size() > 0 ? err.maxCoeff() : 0.0;
   r.motionRms = std::sqrt(deltas.rowwise().squaredNorm().sum() / std::max(1, n));

@@ -64,6 +64,42 @@ std::shared_ptr<const HeatFactor> factorise(const SparseMatrix& A, HeatSolver so
   return f;
 }
 
+// Per vertex, the kept influences: one joint's segments added up, those under the minimum share
+// dropped, normalised to sum 1, largest first.
+SkinWeights keptInfluences(std::vector<std::vector<std::pair<float, int>>>& best, const std::vector<int>& nearest,
+                           const std::vector<BoneSegment>& bones, const HeatOptions& options) {
+  const auto n = static_cast<Eigen::Index>(best.size());
+  SkinWeights out;
+  out.offsets.assign(1, 0);
+  for (Eigen::Index v = 0; v < n; ++v) {
+    auto& list = best[static_cast<size_t>(v)];
+    // Influences of one joint (a joint with several segments) add up.
+    std::sort(list.begin(), list.end(), [](const auto& x, const auto& y) { return x.second < y.second; });
+    std::vector<std::pair<float, int>> merged;
+    for (const auto& e : list) {
+      if (!merged.empty() && merged.back().second == e.second)
+        merged.back().first += e.first;
+      else
+        merged.push_back(e);
+    }
+    const float total = std::accumulate(merged.begin(), merged.end(), 0.0f, [](float s, const auto& e) { return s + e.first; });
+    std::erase_if(merged, [&](const auto& e) { return !(e.first > static_cast<float>(options.minWeight) * total); });
+    float sum = 0.0f;
+    for (const auto& e : merged) sum += e.first;
+    if (merged.empty() || !(sum > 0.0f)) {  // cannot happen with H > 0, but never leave a vertex out
+      merged = {{1.0f, bones[static_cast<size_t>(nearest[static_cast<size_t>(v)])].joint}};
+      sum = 1.0f;
+    }
+    std::sort(merged.begin(), merged.end(), [](const auto& x, const auto& y) { return x.first > y.first; });
+    for (const auto& e : merged) {
+      out.joints.push_back(e.second);
+      out.weights.push_back(e.first / sum);
+    }
+    out.offsets.push_back(static_cast<int>(out.joints.size()));
+  }
+  return out;
+}
+
 }  // namespace
 
 SkinWeights heatWeights(const MatrixX3d& V, const MatrixX3i& F, const std::vector<BoneSegment>& bones, const HeatOptions& options,
@@ -149,35 +185,7 @@ SkinWeights heatWeights(const MatrixX3d& V, const MatrixX3i& F, const std::vecto
       }
     }
   }
-  SkinWeights out;
-  out.offsets.assign(1, 0);
-  for (Eigen::Index v = 0; v < n; ++v) {
-    auto& list = best[static_cast<size_t>(v)];
-    // Influences of one joint (a joint with several segments) add up.
-    std::sort(list.begin(), list.end(), [](const auto& x, const auto& y) { return x.second < y.second; });
-    std::vector<std::pair<float, int>> merged;
-    for (const auto& e : list) {
-      if (!merged.empty() && merged.back().second == e.second)
-        merged.back().first += e.first;
-      else
-        merged.push_back(e);
-    }
-    const float total = std::accumulate(merged.begin(), merged.end(), 0.0f, [](float s, const auto& e) { return s + e.first; });
-    std::erase_if(merged, [&](const auto& e) { return !(e.first > static_cast<float>(options.minWeight) * total); });
-    float sum = 0.0f;
-    for (const auto& e : merged) sum += e.first;
-    if (merged.empty() || !(sum > 0.0f)) {  // cannot happen with H > 0, but never leave a vertex out
-      merged = {{1.0f, bones[static_cast<size_t>(nearest[static_cast<size_t>(v)])].joint}};
-      sum = 1.0f;
-    }
-    std::sort(merged.begin(), merged.end(), [](const auto& x, const auto& y) { return x.first > y.first; });
-    for (const auto& e : merged) {
-      out.joints.push_back(e.second);
-      out.weights.push_back(e.first / sum);
-    }
-    out.offsets.push_back(static_cast<int>(out.joints.size()));
-  }
-  return out;
+  return keptInfluences(best, nearest, bones, options);
 }
 
 SkinWeights rigidWeights(const std::vector<int>& jointOfVertex) {

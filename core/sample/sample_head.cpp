@@ -440,6 +440,69 @@ void addSampleRig(Scene& scene, const std::vector<double>& jaw, const std::vecto
   scene.animations.push_back(std::move(clip));
 }
 
+// Cylindrical UVs of face f; a face across the seam at the back takes u past 1 so it is not stretched.
+void faceUVs(const Tessellation& tess, const PolygonList& kept, int f, MatrixX2d& cornerUVs) {
+  const auto face = kept.face(f);
+  const int base = kept.offsets[static_cast<size_t>(f)];
+  double umin = 1, umax = 0, usum = 0;
+  int crown = -1;
+  for (size_t k = 0; k < face.size(); ++k) {
+    const GridVertex& g = tess.params[static_cast<size_t>(face[k])];
+    if (g.s == 0.0) {
+      crown = static_cast<int>(k);
+      continue;
+    }
+    const double u = (g.phi + kPi) / (2 * kPi);
+    umin = std::min(umin, u);
+    umax = std::max(umax, u);
+  }
+  for (size_t k = 0; k < face.size(); ++k) {
+    const GridVertex& g = tess.params[static_cast<size_t>(face[k])];
+    double u = (g.phi + kPi) / (2 * kPi);
+    if (umax - umin > 0.5 && u < 0.5) u += 1.0;
+    cornerUVs.row(base + static_cast<int>(k)) << u, 1.0 - g.s;
+    if (static_cast<int>(k) != crown) usum += u;
+  }
+  if (crown >= 0) cornerUVs(base + crown, 0) = usum / static_cast<double>(face.size() - 1);
+}
+
+// Landmarks: the analytic feature points, snapped to the nearest skin vertex.
+std::vector<Landmark> sampleLandmarks(const HeadShape& shape, const MatrixX3d& positions) {
+  std::vector<Landmark> landmarks;
+  const double ex = shape.eyeX(), mw = shape.mouthHalfWidth();
+  auto snap = [&](const std::string& name, const Vec3& p) {
+    Eigen::Index best = 0;
+    (positions.rowwise() - p.transpose()).rowwise().squaredNorm().minCoeff(&best);
+    landmarks.push_back({name, static_cast<int>(best), positions.row(best).transpose()});
+  };
+  for (double side : {1.0, -1.0}) {
+    const std::string s = side > 0 ? "_L" : "_R";
+    snap("eye_inner" + s, shape.facePoint(side * (ex - kEyeHalfWidth), kEyeY));
+    snap("eye_outer" + s, shape.facePoint(side * (ex + kEyeHalfWidth), kEyeY));
+    snap("eyelid_upper" + s, shape.facePoint(side * ex, kEyeY + kEyeHalfHeight));
+    snap("eyelid_lower" + s, shape.facePoint(side * ex, kEyeY - kEyeHalfHeight));
+  }
+  snap("mouth_corner_L", shape.facePoint(mw, kMouthY));
+  snap("mouth_corner_R", shape.facePoint(-mw, kMouthY));
+  snap("lip_upper", shape.facePoint(0, kMouthY + 1.1));
+  snap("lip_lower", shape.facePoint(0, kMouthY - 1.15));
+  snap("nose_tip", shape.facePoint(0, -1.3));
+  snap("nose_wing_L", shape.facePoint(1.55, -1.5));
+  snap("nose_wing_R", shape.facePoint(-1.55, -1.5));
+  snap("nose_bridge", shape.facePoint(0, kEyeY));
+  snap("chin", shape.facePoint(0, -8.1));
+  snap("brow_inner_L", shape.facePoint(1.5, 5.3));
+  snap("brow_inner_R", shape.facePoint(-1.5, 5.3));
+  snap("brow_outer_L", shape.facePoint(ex + 1.9, 5.0));
+  snap("brow_outer_R", shape.facePoint(-(ex + 1.9), 5.0));
+  snap("jaw_angle_L", shape.facePoint(5.4, -6.6));
+  snap("jaw_angle_R", shape.facePoint(-5.4, -6.6));
+  snap("earlobe_L", shape.earPoint(1.0, -2.6));
+  snap("earlobe_R", shape.earPoint(-1.0, -2.6));
+
+  return landmarks;
+}
+
 }  // namespace
 
 const std::vector<std::string>& sampleLandmarkNames() {
@@ -497,29 +560,7 @@ SampleHead makeSampleHead(const SampleHeadOptions& options) {
     corners.clear();
     for (int v : kept.face(f)) corners.push_back(remap[static_cast<size_t>(v)]);
     skin.faces.add(corners);
-    // Cylindrical UVs; a face across the seam at the back takes u past 1 so it is not stretched.
-    const auto face = kept.face(f);
-    const int base = kept.offsets[static_cast<size_t>(f)];
-    double umin = 1, umax = 0, usum = 0;
-    int crown = -1;
-    for (size_t k = 0; k < face.size(); ++k) {
-      const GridVertex& g = tess.params[static_cast<size_t>(face[k])];
-      if (g.s == 0.0) {
-        crown = static_cast<int>(k);
-        continue;
-      }
-      const double u = (g.phi + kPi) / (2 * kPi);
-      umin = std::min(umin, u);
-      umax = std::max(umax, u);
-    }
-    for (size_t k = 0; k < face.size(); ++k) {
-      const GridVertex& g = tess.params[static_cast<size_t>(face[k])];
-      double u = (g.phi + kPi) / (2 * kPi);
-      if (umax - umin > 0.5 && u < 0.5) u += 1.0;
-      skin.cornerUVs.row(base + static_cast<int>(k)) << u, 1.0 - g.s;
-      if (static_cast<int>(k) != crown) usum += u;
-    }
-    if (crown >= 0) skin.cornerUVs(base + crown, 0) = usum / static_cast<double>(face.size() - 1);
+    faceUVs(tess, kept, f, skin.cornerUVs);
   }
 
   if (options.expressions)
@@ -527,37 +568,8 @@ SampleHead makeSampleHead(const SampleHeadOptions& options) {
       skin.morphTargets.push_back({name, expressionDeltas(name, skin.positions, hc, shape)});
 
   SampleHead head;
-  // Landmarks: the analytic feature points, snapped to the nearest skin vertex.
-  const double ex = shape.eyeX(), mw = shape.mouthHalfWidth();
-  auto snap = [&](const std::string& name, const Vec3& p) {
-    Eigen::Index best = 0;
-    (skin.positions.rowwise() - p.transpose()).rowwise().squaredNorm().minCoeff(&best);
-    head.landmarks.push_back({name, static_cast<int>(best), skin.positions.row(best).transpose()});
-  };
-  for (double side : {1.0, -1.0}) {
-    const std::string s = side > 0 ? "_L" : "_R";
-    snap("eye_inner" + s, shape.facePoint(side * (ex - kEyeHalfWidth), kEyeY));
-    snap("eye_outer" + s, shape.facePoint(side * (ex + kEyeHalfWidth), kEyeY));
-    snap("eyelid_upper" + s, shape.facePoint(side * ex, kEyeY + kEyeHalfHeight));
-    snap("eyelid_lower" + s, shape.facePoint(side * ex, kEyeY - kEyeHalfHeight));
-  }
-  snap("mouth_corner_L", shape.facePoint(mw, kMouthY));
-  snap("mouth_corner_R", shape.facePoint(-mw, kMouthY));
-  snap("lip_upper", shape.facePoint(0, kMouthY + 1.1));
-  snap("lip_lower", shape.facePoint(0, kMouthY - 1.15));
-  snap("nose_tip", shape.facePoint(0, -1.3));
-  snap("nose_wing_L", shape.facePoint(1.55, -1.5));
-  snap("nose_wing_R", shape.facePoint(-1.55, -1.5));
-  snap("nose_bridge", shape.facePoint(0, kEyeY));
-  snap("chin", shape.facePoint(0, -8.1));
-  snap("brow_inner_L", shape.facePoint(1.5, 5.3));
-  snap("brow_inner_R", shape.facePoint(-1.5, 5.3));
-  snap("brow_outer_L", shape.facePoint(ex + 1.9, 5.0));
-  snap("brow_outer_R", shape.facePoint(-(ex + 1.9), 5.0));
-  snap("jaw_angle_L", shape.facePoint(5.4, -6.6));
-  snap("jaw_angle_R", shape.facePoint(-5.4, -6.6));
-  snap("earlobe_L", shape.earPoint(1.0, -2.6));
-  snap("earlobe_R", shape.earPoint(-1.0, -2.6));
+  head.landmarks = sampleLandmarks(shape, skin.positions);
+  const double ex = shape.eyeX();
 
   std::vector<double> jaw(hc.size());
   for (size_t i = 0; i < hc.size(); ++i) jaw[i] = jawWeight(shape, hc[i], skin.positions.row(static_cast<Eigen::Index>(i)));

@@ -91,6 +91,58 @@ double polylineDistance(const MeshPart& skin, const std::vector<int>& path, cons
 }
 
 // `trim`: keep of the subdivided region the faces with a corner inside the (tapered) strip.
+// Each base vertex sits on the skin's own triangles: the subdivision's face centres of curved quads
+// would lie under or over them, so every vertex is taken to the closest point of the skin and kept
+// there as that triangle's barycentric blend (which follows the skin however it deforms).
+void pinToSkin(const MeshPart& skin, const MatrixX3d& subdivided, const std::vector<int>& global, ShedTear& tear) {
+  const auto n = static_cast<Eigen::Index>(global.size());
+  const MatrixX3i skinTriangles = skin.faces.triangulate();
+  const TriangleIndex surface(skin.positions, skinTriangles);
+  std::vector<Eigen::Triplet<double>> entries;
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const SurfaceHit hit = surface.closestPoint(subdivided.row(global[static_cast<size_t>(i)]).transpose());
+    tear.base.positions.row(i) = hit.position.transpose();
+    for (int k = 0; k < 3; ++k)
+      if (hit.point.bary[k] != 0.0)
+        entries.emplace_back(static_cast<int>(i), skinTriangles(hit.point.face, k), hit.point.bary[k]);
+  }
+  tear.parents.resize(n, skin.vertexCount());
+  tear.parents.setFromTriplets(entries.begin(), entries.end());
+}
+
+// Step 4: roughness, raised at random top vertices and smoothed by moving least squares over the
+// base's best-fit plane.
+void roughen(const ShedOptions& o, const std::map<std::pair<int, int>, int>& directed, ShedTear& tear) {
+  const auto n = static_cast<Eigen::Index>(tear.base.vertexCount());
+  Rng rng(o.seed);
+  std::vector<int> order(static_cast<size_t>(n));
+  std::iota(order.begin(), order.end(), 0);
+  for (size_t i = order.size(); i > 1; --i) std::swap(order[i - 1], order[static_cast<size_t>(rng.index(i))]);
+  const auto raisedCount = static_cast<size_t>(std::lround(o.roughPercent / 100.0 * static_cast<double>(n)));
+  tear.raised.assign(static_cast<size_t>(n), 0);
+  Eigen::VectorXd raise = Eigen::VectorXd::Zero(n);
+  for (size_t k = 0; k < raisedCount; ++k) {
+    tear.raised[static_cast<size_t>(order[k])] = 1;
+    raise[order[k]] = rng.uniform() * o.roughHeight * tear.thickness;
+  }
+  tear.roughness.assign(static_cast<size_t>(n), 0.0);
+  if (raisedCount > 0 && n >= 3) {
+    const Vec3 centre = tear.base.positions.colwise().mean().transpose();
+    const MatrixX3d centred = tear.base.positions.rowwise() - centre.transpose();
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> pca(centred.transpose() * centred);
+    Eigen::MatrixXd plane(n, 2);
+    plane.col(0) = centred * pca.eigenvectors().col(2);
+    plane.col(1) = centred * pca.eigenvectors().col(1);
+    double edges = 0.0;
+    for (const auto& [e, count] : directed)
+      edges += (tear.base.positions.row(e.first) - tear.base.positions.row(e.second)).norm();
+    const double meanEdge = edges / static_cast<double>(directed.size());
+    const MovingLeastSquares mls(plane, raise, {o.mlsDegree, o.mlsEpsilon * meanEdge, o.mlsNeighbours});
+    const Eigen::VectorXd smooth = mls.evaluate(plane);
+    for (Eigen::Index i = 0; i < n; ++i) tear.roughness[static_cast<size_t>(i)] = std::max(0.0, smooth[i]);  // never sinks
+  }
+}
+
 ShedTear build(const MeshPart& skin, std::vector<int> path, VertexRegion region, const ShedOptions& o, bool trim) {
   const Vec3 up = o.up.normalized();
   const double diagonal = (skin.positions.colwise().maxCoeff() - skin.positions.colwise().minCoeff()).norm();
@@ -152,21 +204,7 @@ ShedTear build(const MeshPart& skin, std::vector<int> path, VertexRegion region,
   tear.base.name = "tear_base";
   tear.base.faces = std::move(faces);
   tear.base.positions.resize(n, 3);
-  // Each base vertex sits on the skin's own triangles: the subdivision's face centres of curved quads
-  // would lie under or over them, so every vertex is taken to the closest point of the skin and kept
-  // there as that triangle's barycentric blend (which follows the skin however it deforms).
-  const MatrixX3i skinTriangles = skin.faces.triangulate();
-  const TriangleIndex surface(skin.positions, skinTriangles);
-  std::vector<Eigen::Triplet<double>> entries;
-  for (Eigen::Index i = 0; i < n; ++i) {
-    const SurfaceHit hit = surface.closestPoint(s.mesh.positions.row(global[static_cast<size_t>(i)]).transpose());
-    tear.base.positions.row(i) = hit.position.transpose();
-    for (int k = 0; k < 3; ++k)
-      if (hit.point.bary[k] != 0.0)
-        entries.emplace_back(static_cast<int>(i), skinTriangles(hit.point.face, k), hit.point.bary[k]);
-  }
-  tear.parents.resize(n, skin.vertexCount());
-  tear.parents.setFromTriplets(entries.begin(), entries.end());
+  pinToSkin(skin, s.mesh.positions, global, tear);
   tear.region = region;
   for (int v : tear.path)  // the skin's own vertices keep their index through the subdivision
     if (local[static_cast<size_t>(v)] >= 0) tear.pathBase.push_back(local[static_cast<size_t>(v)]);
@@ -185,35 +223,7 @@ ShedTear build(const MeshPart& skin, std::vector<int> path, VertexRegion region,
     if (!directed.count({e.second, e.first})) tear.outline.push_back(e);
   tear.rim.assign(static_cast<size_t>(n), 1.0);
   for (const auto& [a, c] : tear.outline) tear.rim[static_cast<size_t>(a)] = tear.rim[static_cast<size_t>(c)] = 1.0 / 3.0;
-  // Step 4: roughness, raised at random top vertices and smoothed by moving least squares over the
-  // base's best-fit plane.
-  Rng rng(o.seed);
-  std::vector<int> order(static_cast<size_t>(n));
-  std::iota(order.begin(), order.end(), 0);
-  for (size_t i = order.size(); i > 1; --i) std::swap(order[i - 1], order[static_cast<size_t>(rng.index(i))]);
-  const auto raisedCount = static_cast<size_t>(std::lround(o.roughPercent / 100.0 * static_cast<double>(n)));
-  tear.raised.assign(static_cast<size_t>(n), 0);
-  Eigen::VectorXd raise = Eigen::VectorXd::Zero(n);
-  for (size_t k = 0; k < raisedCount; ++k) {
-    tear.raised[static_cast<size_t>(order[k])] = 1;
-    raise[order[k]] = rng.uniform() * o.roughHeight * tear.thickness;
-  }
-  tear.roughness.assign(static_cast<size_t>(n), 0.0);
-  if (raisedCount > 0 && n >= 3) {
-    const Vec3 centre = tear.base.positions.colwise().mean().transpose();
-    const MatrixX3d centred = tear.base.positions.rowwise() - centre.transpose();
-    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> pca(centred.transpose() * centred);
-    Eigen::MatrixXd plane(n, 2);
-    plane.col(0) = centred * pca.eigenvectors().col(2);
-    plane.col(1) = centred * pca.eigenvectors().col(1);
-    double edges = 0.0;
-    for (const auto& [e, count] : directed)
-      edges += (tear.base.positions.row(e.first) - tear.base.positions.row(e.second)).norm();
-    const double meanEdge = edges / static_cast<double>(directed.size());
-    const MovingLeastSquares mls(plane, raise, {o.mlsDegree, o.mlsEpsilon * meanEdge, o.mlsNeighbours});
-    const Eigen::VectorXd smooth = mls.evaluate(plane);
-    for (Eigen::Index i = 0; i < n; ++i) tear.roughness[static_cast<size_t>(i)] = std::max(0.0, smooth[i]);  // never sinks
-  }
+  roughen(o, directed, tear);
   return tear;
 }
 }  // namespace

@@ -168,26 +168,22 @@ MeshPart TearAnimator::at(double seconds, const MatrixX3d& skinPositions, bool w
   return out;
 }
 
-TearBakeResult bakeTears(const Scene& scene, const std::vector<TearSpec>& tears, const TearBakeSettings& o, Progress* progress) {
-  if (tears.empty()) throw InvalidInput("tears: no tear to bake");
-  if (o.mesh < 0 || o.mesh >= static_cast<int>(scene.meshes.size()))
-    throw InvalidInput("tears: mesh " + std::to_string(o.mesh) + " is not in the scene (" + std::to_string(scene.meshes.size()) +
-                       " meshes)");
-  if (!(o.fps > 0.0) || !std::isfinite(o.fps) || o.fps > 1000.0) throw InvalidInput("tears: the frame rate must be in (0, 1000]");
-  const Animation* follow = nullptr;
-  int followIndex = -1;
-  if (!o.follow.empty()) {
-    for (size_t a = 0; a < scene.animations.size(); ++a)
-      if (scene.animations[a].name == o.follow) {
-        follow = &scene.animations[a];
-        followIndex = static_cast<int>(a);
-      }
-    if (!follow) throw InvalidInput("tears: the scene has no clip '" + o.follow + "' to follow");
-    if (!clipMovesMesh(scene, o.mesh, *follow))
-      throw InvalidInput("tears: the clip '" + o.follow + "' does not move the skin (mesh " + std::to_string(o.mesh) + ")");
-  }
-  const int frames = o.frames > 0 ? o.frames : follow ? static_cast<int>(std::ceil(follow->duration() * o.fps - 1e-9)) + 1 : 0;
-  if (frames < 1 || frames > 10000) throw InvalidInput("tears: 1 to 10000 frames");
+namespace {
+
+// The clip the tears follow (its index in the scene), or -1 for none.
+int followedClip(const Scene& scene, const TearBakeSettings& o) {
+  if (o.follow.empty()) return -1;
+  int index = -1;
+  for (size_t a = 0; a < scene.animations.size(); ++a)
+    if (scene.animations[a].name == o.follow) index = static_cast<int>(a);
+  if (index < 0) throw InvalidInput("tears: the scene has no clip '" + o.follow + "' to follow");
+  if (!clipMovesMesh(scene, o.mesh, scene.animations[static_cast<size_t>(index)]))
+    throw InvalidInput("tears: the clip '" + o.follow + "' does not move the skin (mesh " + std::to_string(o.mesh) + ")");
+  return index;
+}
+
+// Every tear's mesh (and a drop's joint) needs a name no mesh or joint of the head has.
+void checkNames(const Scene& scene, const std::vector<TearSpec>& tears, const TearBakeSettings& o) {
   std::set<std::string> names;
   for (const MeshPart& m : scene.meshes) names.insert(m.name);
   for (const Joint& j : scene.skeleton.joints) names.insert(j.name);
@@ -198,6 +194,71 @@ TearBakeResult bakeTears(const Scene& scene, const std::vector<TearSpec>& tears,
     if (t.kind == TearKind::Drip && o.dropMotion == DropMotion::Joint && !names.insert(name + "_fall").second)
       throw InvalidInput("tears: the name '" + name + "_fall' is taken");
   }
+}
+
+// The head's root joint (the drops' joints go under it): its bind transform, then per frame.
+struct RootFrames {
+  int joint = -1;
+  std::vector<Affine3> at;  // the bind, then one per frame
+};
+
+RootFrames rootFrames(const Scene& scene, const Animation* follow, const std::vector<double>& times) {
+  RootFrames r;
+  for (size_t j = 0; j < scene.skeleton.joints.size(); ++j)
+    if (scene.skeleton.joints[j].parent < 0) r.joint = r.joint < 0 ? static_cast<int>(j) : -2;
+  if (r.joint == -2) r.joint = -1;  // several roots already: the drops are roots too
+  if (r.joint < 0) return r;
+  const auto root = static_cast<size_t>(r.joint);
+  r.at.push_back(scene.skeleton.globalBind()[root]);
+  for (double t : times)
+    r.at.push_back(follow ? globalPose(scene.skeleton, sampleClip(scene.skeleton, *follow, t))[root] : r.at.front());
+  return r;
+}
+
+// A drop's fall as a joint: the drop's mesh bound to it, keyed at `place` per frame.
+void addFallJoint(const std::string& name, const RootFrames& root, const Vec3& origin0, const std::vector<Vec3>& place,
+                  const std::vector<double>& times, Scene& scene, MeshPart& first, Animation& clip) {
+  // Under the head's root joint when it has one (glTF wants one root per skin), keyed so that the
+  // drop's place in the world is `place` whatever the root does.
+  Joint j;
+  j.name = name;
+  j.parent = root.joint;
+  const Affine3 rootBind = root.joint >= 0 ? root.at.front() : Affine3::Identity();
+  j.setLocal(rootBind.inverse() * Eigen::Translation3d(origin0));
+  scene.skeleton.joints.push_back(j);
+  const int index = static_cast<int>(scene.skeleton.joints.size()) - 1;
+  first.skin.offsets.resize(static_cast<size_t>(first.vertexCount()) + 1);
+  for (int v = 0; v <= first.vertexCount(); ++v) first.skin.offsets[static_cast<size_t>(v)] = v;
+  first.skin.joints.assign(static_cast<size_t>(first.vertexCount()), index);
+  first.skin.weights.assign(static_cast<size_t>(first.vertexCount()), 1.0f);
+  JointChannel ch;
+  ch.joint = index;
+  ch.times = times;
+  for (size_t f = 0; f < times.size(); ++f) {
+    const Affine3 parent = root.joint >= 0 ? root.at[static_cast<size_t>(f + 1)] : Affine3::Identity();
+    Vec3 tr, sc;
+    Quat q;
+    decomposeTransform(parent.inverse() * Eigen::Translation3d(place[f]), tr, q, sc);
+    ch.translations.push_back(tr);
+    ch.rotations.push_back(q);
+    ch.scales.push_back(sc);
+  }
+  clip.jointChannels.push_back(std::move(ch));
+}
+
+}  // namespace
+
+TearBakeResult bakeTears(const Scene& scene, const std::vector<TearSpec>& tears, const TearBakeSettings& o, Progress* progress) {
+  if (tears.empty()) throw InvalidInput("tears: no tear to bake");
+  if (o.mesh < 0 || o.mesh >= static_cast<int>(scene.meshes.size()))
+    throw InvalidInput("tears: mesh " + std::to_string(o.mesh) + " is not in the scene (" + std::to_string(scene.meshes.size()) +
+                       " meshes)");
+  if (!(o.fps > 0.0) || !std::isfinite(o.fps) || o.fps > 1000.0) throw InvalidInput("tears: the frame rate must be in (0, 1000]");
+  const int followIndex = followedClip(scene, o);
+  const Animation* follow = followIndex >= 0 ? &scene.animations[static_cast<size_t>(followIndex)] : nullptr;
+  const int frames = o.frames > 0 ? o.frames : follow ? static_cast<int>(std::ceil(follow->duration() * o.fps - 1e-9)) + 1 : 0;
+  if (frames < 1 || frames > 10000) throw InvalidInput("tears: 1 to 10000 frames");
+  checkNames(scene, tears, o);
   const MeshPart& skin = scene.meshes[static_cast<size_t>(o.mesh)];
   // What the bake will hold, counted as far as it is known before the work: the tears' weight keys
   // (each tear one shape per frame) and the followed skin now, each tear's offsets once its first
@@ -226,19 +287,7 @@ TearBakeResult bakeTears(const Scene& scene, const std::vector<TearSpec>& tears,
   }
   auto skinFrame = [&](int f) -> const MatrixX3d& { return follow ? skinAt[static_cast<size_t>(f)] : skin.positions; };
 
-  // The head's root joint (the drops' joints go under it): its bind transform, then per frame.
-  int root = -1;
-  for (size_t j = 0; j < scene.skeleton.joints.size(); ++j)
-    if (scene.skeleton.joints[j].parent < 0) root = root < 0 ? static_cast<int>(j) : -2;
-  if (root == -2) root = -1;  // several roots already: the drops are roots too
-  std::vector<Affine3> rootAt;
-  if (root >= 0) {
-    rootAt.push_back(scene.skeleton.globalBind()[static_cast<size_t>(root)]);
-    for (int f = 0; f < frames; ++f)
-      rootAt.push_back(follow ? globalPose(scene.skeleton, sampleClip(scene.skeleton, *follow,
-                                                                      times[static_cast<size_t>(f)]))[static_cast<size_t>(root)]
-                              : rootAt.front());
-  }
+  const RootFrames root = rootFrames(scene, follow, times);
   Animation own;
   own.name = "tears";
   Animation& clip = follow ? out.scene.animations[static_cast<size_t>(followIndex)] : own;
@@ -282,34 +331,7 @@ TearBakeResult bakeTears(const Scene& scene, const std::vector<TearSpec>& tears,
     } else {
       out.dripVertices += first.vertexCount();
     }
-    if (jointFall) {
-      // Under the head's root joint when it has one (glTF wants one root per skin), keyed so that the
-      // drop's place in the world is `place` whatever the root does.
-      Joint j;
-      j.name = spec.meshName() + "_fall";
-      j.parent = root;
-      const Affine3 rootBind = root >= 0 ? rootAt.front() : Affine3::Identity();
-      j.setLocal(rootBind.inverse() * Eigen::Translation3d(origin0));
-      out.scene.skeleton.joints.push_back(j);
-      const int index = static_cast<int>(out.scene.skeleton.joints.size()) - 1;
-      first.skin.offsets.resize(static_cast<size_t>(first.vertexCount()) + 1);
-      for (int v = 0; v <= first.vertexCount(); ++v) first.skin.offsets[static_cast<size_t>(v)] = v;
-      first.skin.joints.assign(static_cast<size_t>(first.vertexCount()), index);
-      first.skin.weights.assign(static_cast<size_t>(first.vertexCount()), 1.0f);
-      JointChannel ch;
-      ch.joint = index;
-      ch.times = times;
-      for (int f = 0; f < frames; ++f) {
-        const Affine3 parent = root >= 0 ? rootAt[static_cast<size_t>(f + 1)] : Affine3::Identity();
-        Vec3 tr, sc;
-        Quat q;
-        decomposeTransform(parent.inverse() * Eigen::Translation3d(place[static_cast<size_t>(f)]), tr, q, sc);
-        ch.translations.push_back(tr);
-        ch.rotations.push_back(q);
-        ch.scales.push_back(sc);
-      }
-      clip.jointChannels.push_back(std::move(ch));
-    }
+    if (jointFall) addFallJoint(spec.meshName() + "_fall", root, origin0, place, times, out.scene, first, clip);
     addBaked(out.scene, std::move(first), shapes, times, clip);
   }
   if (!std::isfinite(out.baseLift)) out.baseLift = 0.0;

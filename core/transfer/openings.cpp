@@ -145,6 +145,169 @@ Vec3 centroid(const MatrixX3d& V, const std::vector<int>& rows) {
   return rows.empty() ? c : Vec3(c / static_cast<double>(rows.size()));
 }
 
+using LandmarkVertices = std::map<std::string, int>;
+
+// Only the faces near an opening matter (the sides reach `reach` widths along the surface, which is
+// never shorter than straight): the loops, pieces and adjacency are of those, so a million-vertex
+// head costs what its face costs. Cutting the mesh there adds a loop far from every opening.
+PolygonList facesNearOpenings(const MatrixX3d& V, const PolygonList& F, const LandmarkVertices& byName, double reach) {
+  std::vector<std::pair<Vec3, double>> balls;
+  for (const OpeningSpec& spec : faceOpenings()) {
+    const auto a = byName.find(spec.cornerA), b = byName.find(spec.cornerB);
+    if (a == byName.end() || b == byName.end()) continue;
+    const Vec3 pa = V.row(a->second).transpose(), pb = V.row(b->second).transpose();
+    balls.emplace_back(0.5 * (pa + pb), (reach + 1.5) * (pb - pa).norm());
+  }
+  PolygonList nearF;
+  for (int f = 0; f < F.size(); ++f) {
+    const auto c = F.face(f);
+    const Vec3 p = V.row(c[0]).transpose();
+    for (const auto& [centre, radius] : balls)
+      if ((p - centre).norm() <= radius) {
+        nearF.add(c);
+        break;
+      }
+  }
+  return nearF;
+}
+
+// An opening's corners and its sides' seed points from the landmarks (either convention); the name of
+// a landmark it lacks, or empty.
+std::string seedOpening(const OpeningSpec& spec, const LandmarkVertices& byName, const std::map<int, int>& by68, Opening& o) {
+  auto vertexOf = [&](const std::string& name) {
+    const auto it = byName.find(name);
+    return it == byName.end() ? -1 : it->second;
+  };
+  o.name = spec.name;
+  o.cornerA = vertexOf(spec.cornerA);
+  o.cornerB = vertexOf(spec.cornerB);
+  std::string lacking;
+  if (o.cornerA < 0) lacking = spec.cornerA;
+  if (o.cornerB < 0) lacking = spec.cornerB;
+  for (const std::string& s : spec.upper)
+    if (int v = vertexOf(s); v >= 0) o.upperSeeds.push_back(v);
+  for (const std::string& s : spec.lower)
+    if (int v = vertexOf(s); v >= 0) o.lowerSeeds.push_back(v);
+  auto add68 = [&](const std::vector<int>& ids, std::vector<int>& into) {
+    for (int i : ids)
+      if (auto it = by68.find(i); it != by68.end() && std::find(into.begin(), into.end(), it->second) == into.end())
+        into.push_back(it->second);
+  };
+  add68(spec.upper68, o.upperSeeds);
+  add68(spec.lower68, o.lowerSeeds);
+  if (o.upperSeeds.empty()) lacking = spec.upper.front();
+  if (o.lowerSeeds.empty()) lacking = spec.lower.front();
+  // Margin points for the gap: the inner margin's where the convention has them, else the sides' points.
+  o.upperGap = o.upperSeeds;
+  o.lowerGap = o.lowerSeeds;
+  std::vector<int> iu, il;
+  add68(spec.innerUpper68, iu);
+  add68(spec.innerLower68, il);
+  if (!iu.empty() && !il.empty()) {
+    o.upperGap = iu;
+    o.lowerGap = il;
+  }
+  return lacking;
+}
+
+// A boundary loop around the opening, on the corners' own piece: its middle near the corners'
+// middle, its size about the opening's, within half the width of each corner (corners may be
+// marked a little outside a coarse hole). It is split at its vertices nearest the corners.
+void splitLoop(const MatrixX3d& V, const std::vector<std::vector<int>>& loops, const std::vector<int>& component, Opening& o) {
+  const Vec3 a = V.row(o.cornerA).transpose(), b = V.row(o.cornerB).transpose();
+  double bestScore = std::numeric_limits<double>::infinity();
+  const std::vector<int>* bestLoop = nullptr;
+  size_t atA = 0, atB = 0;
+  for (const auto& loop : loops) {
+    double da = std::numeric_limits<double>::infinity(), db = da;
+    size_t ia = 0, ib = 0;
+    Box3 box;
+    for (size_t k = 0; k < loop.size(); ++k) {
+      const Vec3 p = V.row(loop[k]).transpose();
+      box.extend(p);
+      if (double d = (p - a).norm(); d < da) da = d, ia = k;
+      if (double d = (p - b).norm(); d < db) db = d, ib = k;
+    }
+    const double offCentre = (centroid(V, loop) - o.centre).norm();
+    if (offCentre > 0.5 * o.width || da > 0.5 * o.width || db > 0.5 * o.width || ia == ib || box.diagonal() > 2.0 * o.width ||
+        box.diagonal() < 0.2 * o.width || component[static_cast<size_t>(loop[0])] != component[static_cast<size_t>(o.cornerA)])
+      continue;
+    if (offCentre < bestScore) bestScore = offCentre, bestLoop = &loop, atA = ia, atB = ib;
+  }
+  if (bestLoop) {
+    const auto& loop = *bestLoop;
+    const size_t m = loop.size();
+    std::vector<int> first, second;  // A -> B one way round, and the other
+    for (size_t k = atA;; k = (k + 1) % m) {
+      first.push_back(loop[k]);
+      if (k == atB) break;
+    }
+    for (size_t k = atA;; k = (k + m - 1) % m) {
+      second.push_back(loop[k]);
+      if (k == atB) break;
+    }
+    const Vec3 up = centroid(V, o.upperSeeds), down = centroid(V, o.lowerSeeds);
+    auto leaning = [&](const std::vector<int>& arc) {  // < 0: nearer the upper side's points
+      double s = 0.0;
+      for (int v : arc) s += (V.row(v).transpose() - up).norm() - (V.row(v).transpose() - down).norm();
+      return s / static_cast<double>(arc.size());
+    };
+    const bool firstUp = leaning(first) < leaning(second);
+    o.upperArc = firstUp ? first : second;
+    o.lowerArc = firstUp ? second : first;
+    // The corners belong to both sides; the arcs' inner vertices join the seeds.
+    for (size_t k = 1; k + 1 < o.upperArc.size(); ++k) o.upperSeeds.push_back(o.upperArc[k]);
+    for (size_t k = 1; k + 1 < o.lowerArc.size(); ++k) o.lowerSeeds.push_back(o.lowerArc[k]);
+  }
+}
+
+// The sides grow along the surface from their seeds (one Dijkstra, each vertex taking its nearest
+// seed's side), as far as `reach` widths. `distance` is all infinite on entry and on return.
+void growSides(const MatrixX3d& V, const Adjacency& adjacent, const Opening& o, double reach, std::vector<double>& distance,
+               OpeningMap& out) {
+  const auto n = static_cast<int>(V.rows());
+  const double limit = reach * o.width;
+  const auto index = static_cast<std::int8_t>(out.openings.size());
+  std::vector<int> touched;
+  using Item = std::pair<double, int>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<>> queue;
+  std::vector<OpeningSide> label(static_cast<size_t>(n), OpeningSide::None);
+  auto seed = [&](const std::vector<int>& rows, OpeningSide s) {
+    for (int v : rows) {
+      if (distance[static_cast<size_t>(v)] == 0.0) continue;  // on both sides: the first keeps it
+      distance[static_cast<size_t>(v)] = 0.0;
+      label[static_cast<size_t>(v)] = s;
+      touched.push_back(v);
+      queue.emplace(0.0, v);
+    }
+  };
+  seed(o.upperSeeds, OpeningSide::Upper);
+  seed(o.lowerSeeds, OpeningSide::Lower);
+  while (!queue.empty()) {
+    const auto [d, v] = queue.top();
+    queue.pop();
+    if (d > distance[static_cast<size_t>(v)]) continue;
+    const Vec3 p = V.row(v).transpose();
+    for (int u : adjacent.of(v)) {
+      const double du = d + (V.row(u).transpose() - p).norm();
+      if (du > limit || du >= distance[static_cast<size_t>(u)]) continue;
+      if (distance[static_cast<size_t>(u)] == std::numeric_limits<double>::infinity()) touched.push_back(u);
+      distance[static_cast<size_t>(u)] = du;
+      label[static_cast<size_t>(u)] = label[static_cast<size_t>(v)];
+      queue.emplace(du, u);
+    }
+  }
+  for (int v : touched) {
+    // A vertex two openings reach (a lid beside the nose's side is far from the mouth) keeps the
+    // first opening's side.
+    if (out.opening[static_cast<size_t>(v)] < 0) {
+      out.opening[static_cast<size_t>(v)] = index;
+      out.side[static_cast<size_t>(v)] = label[static_cast<size_t>(v)];
+    }
+    distance[static_cast<size_t>(v)] = std::numeric_limits<double>::infinity();
+  }
+}
+
 }  // namespace
 
 OpeningMap findOpenings(const MatrixX3d& V, const PolygonList& F, const std::vector<std::pair<std::string, int>>& landmarks,
@@ -166,26 +329,7 @@ OpeningMap findOpenings(const MatrixX3d& V, const PolygonList& F, const std::vec
     if (auto p = parsePoint68(l.name)) by68.emplace(p->index, l.vertex);
   }
   checkpoint(progress, 0.0, "finding the openings");
-  // Only the faces near an opening matter (the sides reach `reach` widths along the surface, which is
-  // never shorter than straight): the loops, pieces and adjacency are of those, so a million-vertex
-  // head costs what its face costs. Cutting the mesh there adds a loop far from every opening.
-  std::vector<std::pair<Vec3, double>> balls;
-  for (const OpeningSpec& spec : faceOpenings()) {
-    const auto a = byName.find(spec.cornerA), b = byName.find(spec.cornerB);
-    if (a == byName.end() || b == byName.end()) continue;
-    const Vec3 pa = V.row(a->second).transpose(), pb = V.row(b->second).transpose();
-    balls.emplace_back(0.5 * (pa + pb), (reach + 1.5) * (pb - pa).norm());
-  }
-  PolygonList nearF;
-  for (int f = 0; f < F.size(); ++f) {
-    const auto c = F.face(f);
-    const Vec3 p = V.row(c[0]).transpose();
-    for (const auto& [centre, radius] : balls)
-      if ((p - centre).norm() <= radius) {
-        nearF.add(c);
-        break;
-      }
-  }
+  const PolygonList nearF = facesNearOpenings(V, F, byName, reach);
   checkpoint(progress, 0.2, "finding the openings");
   const std::vector<std::vector<int>> loops = boundaryLoops(nearF, n);
   const std::vector<int> component = connectedComponents(nearF, n);  // a loop must be on the corners' piece
@@ -195,31 +339,8 @@ OpeningMap findOpenings(const MatrixX3d& V, const PolygonList& F, const std::vec
   std::vector<double> distance(static_cast<size_t>(n), std::numeric_limits<double>::infinity());
 
   for (const OpeningSpec& spec : faceOpenings()) {
-    auto vertexOf = [&](const std::string& name) {
-      const auto it = byName.find(name);
-      return it == byName.end() ? -1 : it->second;
-    };
     Opening o;
-    o.name = spec.name;
-    o.cornerA = vertexOf(spec.cornerA);
-    o.cornerB = vertexOf(spec.cornerB);
-    std::string lacking;
-    if (o.cornerA < 0) lacking = spec.cornerA;
-    if (o.cornerB < 0) lacking = spec.cornerB;
-    for (const std::string& s : spec.upper)
-      if (int v = vertexOf(s); v >= 0) o.upperSeeds.push_back(v);
-    for (const std::string& s : spec.lower)
-      if (int v = vertexOf(s); v >= 0) o.lowerSeeds.push_back(v);
-    auto add68 = [&](const std::vector<int>& ids, std::vector<int>& into) {
-      for (int i : ids)
-        if (auto it = by68.find(i); it != by68.end() && std::find(into.begin(), into.end(), it->second) == into.end())
-          into.push_back(it->second);
-    };
-    add68(spec.upper68, o.upperSeeds);
-    add68(spec.lower68, o.lowerSeeds);
-    if (o.upperSeeds.empty()) lacking = spec.upper.front();
-    if (o.lowerSeeds.empty()) lacking = spec.lower.front();
-    if (!lacking.empty()) {
+    if (const std::string lacking = seedOpening(spec, byName, by68, o); !lacking.empty()) {
       out.missing.push_back(spec.name + ": no landmark '" + lacking + "'");
       continue;
     }
@@ -230,107 +351,8 @@ OpeningMap findOpenings(const MatrixX3d& V, const PolygonList& F, const std::vec
       out.missing.push_back(spec.name + ": its corners are on one point");
       continue;
     }
-    // Margin points for the gap: the inner margin's where the convention has them, else the sides' points.
-    o.upperGap = o.upperSeeds;
-    o.lowerGap = o.lowerSeeds;
-    {
-      std::vector<int> iu, il;
-      add68(spec.innerUpper68, iu);
-      add68(spec.innerLower68, il);
-      if (!iu.empty() && !il.empty()) {
-        o.upperGap = iu;
-        o.lowerGap = il;
-      }
-    }
-    // A boundary loop around the opening, on the corners' own piece: its middle near the corners'
-    // middle, its size about the opening's, within half the width of each corner (corners may be
-    // marked a little outside a coarse hole). It is split at its vertices nearest the corners.
-    double bestScore = std::numeric_limits<double>::infinity();
-    const std::vector<int>* bestLoop = nullptr;
-    size_t atA = 0, atB = 0;
-    for (const auto& loop : loops) {
-      double da = std::numeric_limits<double>::infinity(), db = da;
-      size_t ia = 0, ib = 0;
-      Box3 box;
-      for (size_t k = 0; k < loop.size(); ++k) {
-        const Vec3 p = V.row(loop[k]).transpose();
-        box.extend(p);
-        if (double d = (p - a).norm(); d < da) da = d, ia = k;
-        if (double d = (p - b).norm(); d < db) db = d, ib = k;
-      }
-      const double offCentre = (centroid(V, loop) - o.centre).norm();
-      if (offCentre > 0.5 * o.width || da > 0.5 * o.width || db > 0.5 * o.width || ia == ib || box.diagonal() > 2.0 * o.width ||
-          box.diagonal() < 0.2 * o.width || component[static_cast<size_t>(loop[0])] != component[static_cast<size_t>(o.cornerA)])
-        continue;
-      if (offCentre < bestScore) bestScore = offCentre, bestLoop = &loop, atA = ia, atB = ib;
-    }
-    if (bestLoop) {
-      const auto& loop = *bestLoop;
-      const size_t m = loop.size();
-      std::vector<int> first, second;  // A -> B one way round, and the other
-      for (size_t k = atA;; k = (k + 1) % m) {
-        first.push_back(loop[k]);
-        if (k == atB) break;
-      }
-      for (size_t k = atA;; k = (k + m - 1) % m) {
-        second.push_back(loop[k]);
-        if (k == atB) break;
-      }
-      const Vec3 up = centroid(V, o.upperSeeds), down = centroid(V, o.lowerSeeds);
-      auto leaning = [&](const std::vector<int>& arc) {  // < 0: nearer the upper side's points
-        double s = 0.0;
-        for (int v : arc) s += (V.row(v).transpose() - up).norm() - (V.row(v).transpose() - down).norm();
-        return s / static_cast<double>(arc.size());
-      };
-      const bool firstUp = leaning(first) < leaning(second);
-      o.upperArc = firstUp ? first : second;
-      o.lowerArc = firstUp ? second : first;
-      // The corners belong to both sides; the arcs' inner vertices join the seeds.
-      for (size_t k = 1; k + 1 < o.upperArc.size(); ++k) o.upperSeeds.push_back(o.upperArc[k]);
-      for (size_t k = 1; k + 1 < o.lowerArc.size(); ++k) o.lowerSeeds.push_back(o.lowerArc[k]);
-    }
-    // The sides grow along the surface from their seeds (one Dijkstra, each vertex taking its nearest
-    // seed's side), as far as `reach` widths.
-    const double limit = reach * o.width;
-    const auto index = static_cast<std::int8_t>(out.openings.size());
-    std::vector<int> touched;
-    using Item = std::pair<double, int>;
-    std::priority_queue<Item, std::vector<Item>, std::greater<>> queue;
-    std::vector<OpeningSide> label(static_cast<size_t>(n), OpeningSide::None);
-    auto seed = [&](const std::vector<int>& rows, OpeningSide s) {
-      for (int v : rows) {
-        if (distance[static_cast<size_t>(v)] == 0.0) continue;  // on both sides: the first keeps it
-        distance[static_cast<size_t>(v)] = 0.0;
-        label[static_cast<size_t>(v)] = s;
-        touched.push_back(v);
-        queue.emplace(0.0, v);
-      }
-    };
-    seed(o.upperSeeds, OpeningSide::Upper);
-    seed(o.lowerSeeds, OpeningSide::Lower);
-    while (!queue.empty()) {
-      const auto [d, v] = queue.top();
-      queue.pop();
-      if (d > distance[static_cast<size_t>(v)]) continue;
-      const Vec3 p = V.row(v).transpose();
-      for (int u : adjacent.of(v)) {
-        const double du = d + (V.row(u).transpose() - p).norm();
-        if (du > limit || du >= distance[static_cast<size_t>(u)]) continue;
-        if (distance[static_cast<size_t>(u)] == std::numeric_limits<double>::infinity()) touched.push_back(u);
-        distance[static_cast<size_t>(u)] = du;
-        label[static_cast<size_t>(u)] = label[static_cast<size_t>(v)];
-        queue.emplace(du, u);
-      }
-    }
-    for (int v : touched) {
-      // A vertex two openings reach (a lid beside the nose's side is far from the mouth) keeps the
-      // first opening's side.
-      if (out.opening[static_cast<size_t>(v)] < 0) {
-        out.opening[static_cast<size_t>(v)] = index;
-        out.side[static_cast<size_t>(v)] = label[static_cast<size_t>(v)];
-      }
-      distance[static_cast<size_t>(v)] = std::numeric_limits<double>::infinity();
-    }
+    splitLoop(V, loops, component, o);
+    growSides(V, adjacent, o, reach, distance, out);
     out.openings.push_back(std::move(o));
     checkpoint(progress, 0.6 + 0.4 * static_cast<double>(out.openings.size()) / 3.0, "finding the openings");
   }

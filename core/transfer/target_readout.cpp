@@ -38,13 +38,22 @@ OpeningSide otherSide(OpeningSide s) {
   return s == OpeningSide::Upper ? OpeningSide::Lower : s == OpeningSide::Lower ? OpeningSide::Upper : OpeningSide::None;
 }
 
+}  // namespace
+
 // The read surface near one opening for one side: the triangles that do not lie wholly on the other side.
-struct SideIndex {
+struct TargetReadout::SideIndex {
   std::vector<int> rows;  // into the read triangles
   std::unique_ptr<TriangleIndex> index;
 };
 
-}  // namespace
+// For the facing test: target and fitted normals, the read triangles around each vertex, and an
+// index of the fitted vertices.
+struct TargetReadout::Facing {
+  MatrixX3d targetN, fittedN;
+  std::vector<std::vector<int>> around;
+  std::vector<int> fittedRows;
+  std::unique_ptr<PointIndex> fittedIndex;
+};
 
 TargetReadout::TargetReadout(const FitResult& fit, const PolygonList& templateF, const MatrixX3d& targetV,
                              const PolygonList& targetF, const ReadoutOptions& options, Progress* progress)
@@ -55,11 +64,36 @@ TargetReadout::TargetReadout(const FitResult& fit, const PolygonList& templateF,
     throw InvalidInput("target readout: needs a positive opening reach and a rigid tolerance of at least 0");
   if (!(options.facingCos >= -1.0 && options.facingCos <= 1.0))
     throw InvalidInput("target readout: the facing cosine must lie between -1 and 1");
-  const auto n = static_cast<int>(fit.fitted.rows());
   m_templateVertices = fit.fitted.rows();
-  // The surface read: the fitted part, or every component the fit placed.
+  readSurface(fit, templateF);
+  checkpoint(progress, 0.0, "reading out the target");
+  const Eigen::Index w = targetV.rows();
+  m_points.assign(static_cast<size_t>(w), {});
+  m_weight.assign(static_cast<size_t>(w), 0.0);
+  const double near = options.coverNear * fit.targetDiagonal;
+  const bool withTarget = !targetF.empty();
+  // Openings on both meshes, paired by name; per target vertex, the template opening it keeps to.
+  std::vector<int> pairedOpening(static_cast<size_t>(w), -1);
+  std::vector<std::vector<SideIndex>> sides;  // [template opening][0 upper, 1 lower]
+  if (options.openings && withTarget) pairOpenings(fit, templateF, targetV, targetF, pairedOpening, sides, progress);
+  std::vector<char> kept(static_cast<size_t>(w), 0);
+  readVertices(fit, targetV, targetF, pairedOpening, sides, kept, progress);
+  checkpoint(progress, 0.9, "reading out the target");
+  for (ReadoutOpening& r : m_openings) {
+    const int a = m_templateOpenings.find(r.name);
+    for (Eigen::Index j = 0; j < w; ++j)
+      r.keptToSide += kept[static_cast<size_t>(j)] && pairedOpening[static_cast<size_t>(j)] == a;
+  }
+  if (withTarget) findParts(fit, templateF, targetV, targetF, near, progress);
+  if (options.seal && withTarget && options.openings) buildSeals(fit, targetV);
+  checkpoint(progress, 1.0, "reading out the target");
+}
+
+// The surface read: the fitted part, or every component the fit placed.
+void TargetReadout::readSurface(const FitResult& fit, const PolygonList& templateF) {
+  const auto n = static_cast<int>(fit.fitted.rows());
   std::vector<char> read = fit.mask;
-  if (options.wholeComponents && !fit.mask.empty()) {
+  if (m_options.wholeComponents && !fit.mask.empty()) {
     int count = 0;
     const std::vector<int> component = connectedComponents(templateF, n, &count);
     std::vector<char> placed(static_cast<size_t>(count), 0);
@@ -69,120 +103,152 @@ TargetReadout::TargetReadout(const FitResult& fit, const PolygonList& templateF,
   }
   m_triangles = fittedTriangles(templateF, read);
   if (m_triangles.rows() == 0) throw InvalidInput("target readout: the fit has no fitted triangles");
-  checkpoint(progress, 0.0, "reading out the target");
+}
+
+// The read surface near template opening `a` (paired with the target's `o`), once per side.
+void TargetReadout::sideIndexes(const FitResult& fit, int a, const Opening& o, std::vector<SideIndex>& out) const {
+  const double radius = (m_options.openingReach + 1.0) * o.width;
+  for (int s = 0; s < 2; ++s) {
+    const OpeningSide other = s == 0 ? OpeningSide::Lower : OpeningSide::Upper;
+    SideIndex& side = out.emplace_back();
+    for (Eigen::Index f = 0; f < m_triangles.rows(); ++f) {
+      bool across = true;
+      Vec3 c = Vec3::Zero();
+      for (int k = 0; k < 3; ++k) {
+        const int v = m_triangles(f, k);
+        across = across && m_templateOpenings.opening[static_cast<size_t>(v)] == a &&
+                 m_templateOpenings.side[static_cast<size_t>(v)] == other;
+        c += fit.fitted.row(v).transpose() / 3.0;
+      }
+      if (!across && (c - o.centre).norm() <= radius) side.rows.push_back(static_cast<int>(f));
+    }
+    if (!side.rows.empty()) {
+      MatrixX3i sub(static_cast<Eigen::Index>(side.rows.size()), 3);
+      for (size_t k = 0; k < side.rows.size(); ++k) sub.row(static_cast<Eigen::Index>(k)) = m_triangles.row(side.rows[k]);
+      side.index = std::make_unique<TriangleIndex>(fit.fitted, sub);
+    }
+  }
+}
+
+// Openings on both meshes, paired by name; per target vertex, the template opening it keeps to.
+void TargetReadout::pairOpenings(const FitResult& fit, const PolygonList& templateF, const MatrixX3d& targetV,
+                                 const PolygonList& targetF, std::vector<int>& pairedOpening,
+                                 std::vector<std::vector<SideIndex>>& sides, Progress* progress) {
+  const Eigen::Index w = targetV.rows();
+  std::vector<std::pair<std::string, int>> onTemplate, onTarget;
+  for (const LandmarkPair& p : fit.landmarks.pairs) {
+    onTemplate.emplace_back(p.name, p.templateVertex);
+    int v = p.targetVertex;
+    if (v < 0 || v >= w) {  // a vertex of the split target (FitOptions::subdivideTarget): its nearest own vertex
+      Eigen::Index nearest = 0;
+      (targetV.rowwise() - p.targetPosition.transpose()).rowwise().squaredNorm().minCoeff(&nearest);
+      v = static_cast<int>(nearest);
+    }
+    onTarget.emplace_back(p.name, v);
+  }
+  {
+    SubProgress part(progress, 0.0, 0.01);
+    m_templateOpenings = findOpenings(fit.fitted, templateF, onTemplate, m_options.openingReach, part.get());
+  }
+  {
+    SubProgress part(progress, 0.01, 0.02);
+    m_targetOpenings = findOpenings(targetV, targetF, onTarget, m_options.openingReach, part.get());
+  }
+  sides.resize(m_templateOpenings.openings.size());
+  for (const OpeningSpec& spec : faceOpenings()) {
+    ReadoutOpening r;
+    r.name = spec.name;
+    const int a = m_templateOpenings.find(spec.name), b = m_targetOpenings.find(spec.name);
+    r.onTemplate = a >= 0;
+    r.onTarget = b >= 0;
+    for (const std::string& m : m_templateOpenings.missing)
+      if (m.rfind(spec.name + ":", 0) == 0) r.note = "template " + m.substr(spec.name.size() + 2);
+    for (const std::string& m : m_targetOpenings.missing)
+      if (m.rfind(spec.name + ":", 0) == 0) r.note = "target " + m.substr(spec.name.size() + 2);
+    if (b >= 0) r.targetLoop = !m_targetOpenings.openings[static_cast<size_t>(b)].upperArc.empty();
+    if (a >= 0) r.templateLoop = !m_templateOpenings.openings[static_cast<size_t>(a)].upperArc.empty();
+    if (a >= 0 && b >= 0) {
+      for (Eigen::Index j = 0; j < w; ++j)
+        if (m_targetOpenings.opening[static_cast<size_t>(j)] == b &&
+            m_targetOpenings.side[static_cast<size_t>(j)] != OpeningSide::None) {
+          if (m_options.keepSides) pairedOpening[static_cast<size_t>(j)] = a;
+          ++r.targetVertices;
+        }
+      if (m_options.keepSides)
+        sideIndexes(fit, a, m_targetOpenings.openings[static_cast<size_t>(b)], sides[static_cast<size_t>(a)]);
+    }
+    m_openings.push_back(std::move(r));
+  }
+}
+
+// A triangle lies wholly on the other side of template opening `a` from a target vertex of side `s`.
+bool TargetReadout::acrossOpening(Eigen::Index f, int a, OpeningSide s) const {
+  if (a < 0) return false;
+  const OpeningSide other = otherSide(s);
+  for (int k = 0; k < 3; ++k) {
+    const int v = m_triangles(f, k);
+    if (m_templateOpenings.opening[static_cast<size_t>(v)] != a || m_templateOpenings.side[static_cast<size_t>(v)] != other)
+      return false;
+  }
+  return true;
+}
+
+std::unique_ptr<TargetReadout::Facing> TargetReadout::facing(const FitResult& fit, const MatrixX3d& targetV,
+                                                             const PolygonList& targetF, Progress* progress) const {
+  auto f = std::make_unique<Facing>();
+  const auto n = static_cast<int>(fit.fitted.rows());
+  f->targetN = vertexNormals(targetV, targetF, Vec3(0, 0, 1));
+  checkpoint(progress, 0.03, "reading out the target");
+  f->fittedN = vertexNormals(fit.fitted, PolygonList::fromTriangles(m_triangles), Vec3(0, 0, 1));
+  f->around.resize(static_cast<size_t>(n));
+  for (Eigen::Index t = 0; t < m_triangles.rows(); ++t)
+    for (int k = 0; k < 3; ++k) f->around[static_cast<size_t>(m_triangles(t, k))].push_back(static_cast<int>(t));
+  for (int v = 0; v < n; ++v)
+    if (!f->around[static_cast<size_t>(v)].empty()) f->fittedRows.push_back(v);
+  MatrixX3d P(static_cast<Eigen::Index>(f->fittedRows.size()), 3);
+  for (size_t k = 0; k < f->fittedRows.size(); ++k) P.row(static_cast<Eigen::Index>(k)) = fit.fitted.row(f->fittedRows[k]);
+  f->fittedIndex = std::make_unique<PointIndex>(P);
+  return f;
+}
+
+// The nearest read triangle around a nearby vertex that faces the target vertex's way (and keeps to
+// its side of opening `a`); an invalid point when there is none.
+SurfaceHit TargetReadout::facingHit(const FitResult& fit, const Facing& f, const Vec3& q, const Vec3& nrm, int a,
+                                    OpeningSide s) const {
+  const KnnResult near16 = f.fittedIndex->knn(q.transpose(), 16);
+  double best = std::numeric_limits<double>::infinity();
+  SurfaceHit found;
+  for (Eigen::Index c = 0; c < near16.indices.cols(); ++c) {
+    const int v = f.fittedRows[static_cast<size_t>(near16.indices(0, c))];
+    if (f.fittedN.row(v).dot(nrm) < 0.5) continue;
+    for (int t : f.around[static_cast<size_t>(v)]) {
+      if (acrossOpening(t, a, s)) continue;
+      Vec3 bary;
+      const Vec3 p =
+          closestPointOnTriangle(q, fit.fitted.row(m_triangles(t, 0)).transpose(), fit.fitted.row(m_triangles(t, 1)).transpose(),
+                                 fit.fitted.row(m_triangles(t, 2)).transpose(), bary);
+      const double d = (p - q).norm();
+      if (d < best) {
+        best = d;
+        found.point = {t, bary};
+        found.position = p;
+        found.distance = d;
+      }
+    }
+  }
+  return found;
+}
+
+// Each target vertex's point on the read surface, kept to its side of a paired opening and, with the
+// facing test, to a triangle facing its way; its cover weight.
+void TargetReadout::readVertices(const FitResult& fit, const MatrixX3d& targetV, const PolygonList& targetF,
+                                 const std::vector<int>& pairedOpening, const std::vector<std::vector<SideIndex>>& sides,
+                                 std::vector<char>& kept, Progress* progress) {
   const TriangleIndex surface(fit.fitted, m_triangles);
   const Eigen::Index w = targetV.rows();
-  m_points.assign(static_cast<size_t>(w), {});
-  m_weight.assign(static_cast<size_t>(w), 0.0);
-  const double near = options.coverNear * fit.targetDiagonal, far = options.coverFar * fit.targetDiagonal;
-  const bool withTarget = !targetF.empty();
-
-  // Openings on both meshes, paired by name; per target vertex, the template opening it keeps to.
-  std::vector<int> pairedOpening(static_cast<size_t>(w), -1);
-  std::vector<std::vector<SideIndex>> sides;  // [template opening][0 upper, 1 lower]
-  if (options.openings && withTarget) {
-    std::vector<std::pair<std::string, int>> onTemplate, onTarget;
-    for (const LandmarkPair& p : fit.landmarks.pairs) {
-      onTemplate.emplace_back(p.name, p.templateVertex);
-      int v = p.targetVertex;
-      if (v < 0 || v >= w) {  // a vertex of the split target (FitOptions::subdivideTarget): its nearest own vertex
-        Eigen::Index nearest = 0;
-        (targetV.rowwise() - p.targetPosition.transpose()).rowwise().squaredNorm().minCoeff(&nearest);
-        v = static_cast<int>(nearest);
-      }
-      onTarget.emplace_back(p.name, v);
-    }
-    {
-      SubProgress part(progress, 0.0, 0.01);
-      m_templateOpenings = findOpenings(fit.fitted, templateF, onTemplate, options.openingReach, part.get());
-    }
-    {
-      SubProgress part(progress, 0.01, 0.02);
-      m_targetOpenings = findOpenings(targetV, targetF, onTarget, options.openingReach, part.get());
-    }
-    sides.resize(m_templateOpenings.openings.size());
-    for (const OpeningSpec& spec : faceOpenings()) {
-      ReadoutOpening r;
-      r.name = spec.name;
-      const int a = m_templateOpenings.find(spec.name), b = m_targetOpenings.find(spec.name);
-      r.onTemplate = a >= 0;
-      r.onTarget = b >= 0;
-      for (const std::string& m : m_templateOpenings.missing)
-        if (m.rfind(spec.name + ":", 0) == 0) r.note = "template " + m.substr(spec.name.size() + 2);
-      for (const std::string& m : m_targetOpenings.missing)
-        if (m.rfind(spec.name + ":", 0) == 0) r.note = "target " + m.substr(spec.name.size() + 2);
-      if (b >= 0) r.targetLoop = !m_targetOpenings.openings[static_cast<size_t>(b)].upperArc.empty();
-      if (a >= 0) r.templateLoop = !m_templateOpenings.openings[static_cast<size_t>(a)].upperArc.empty();
-      if (a >= 0 && b >= 0) {
-        for (Eigen::Index j = 0; j < w; ++j)
-          if (m_targetOpenings.opening[static_cast<size_t>(j)] == b &&
-              m_targetOpenings.side[static_cast<size_t>(j)] != OpeningSide::None) {
-            if (options.keepSides) pairedOpening[static_cast<size_t>(j)] = a;
-            ++r.targetVertices;
-          }
-        if (!options.keepSides) {
-          m_openings.push_back(std::move(r));
-          continue;
-        }
-        // The read surface near the opening, once per side.
-        const Opening& o = m_targetOpenings.openings[static_cast<size_t>(b)];
-        const double radius = (options.openingReach + 1.0) * o.width;
-        for (int s = 0; s < 2; ++s) {
-          const OpeningSide other = s == 0 ? OpeningSide::Lower : OpeningSide::Upper;
-          SideIndex& side = sides[static_cast<size_t>(a)].emplace_back();
-          for (Eigen::Index f = 0; f < m_triangles.rows(); ++f) {
-            bool across = true;
-            Vec3 c = Vec3::Zero();
-            for (int k = 0; k < 3; ++k) {
-              const int v = m_triangles(f, k);
-              across = across && m_templateOpenings.opening[static_cast<size_t>(v)] == a &&
-                       m_templateOpenings.side[static_cast<size_t>(v)] == other;
-              c += fit.fitted.row(v).transpose() / 3.0;
-            }
-            if (!across && (c - o.centre).norm() <= radius) side.rows.push_back(static_cast<int>(f));
-          }
-          if (!side.rows.empty()) {
-            MatrixX3i sub(static_cast<Eigen::Index>(side.rows.size()), 3);
-            for (size_t k = 0; k < side.rows.size(); ++k) sub.row(static_cast<Eigen::Index>(k)) = m_triangles.row(side.rows[k]);
-            side.index = std::make_unique<TriangleIndex>(fit.fitted, sub);
-          }
-        }
-      }
-      m_openings.push_back(std::move(r));
-    }
-  }
-  // A triangle lies wholly on the other side of template opening `a` from a target vertex of side `s`.
-  auto across = [&](Eigen::Index f, int a, OpeningSide s) {
-    if (a < 0) return false;
-    const OpeningSide other = otherSide(s);
-    for (int k = 0; k < 3; ++k) {
-      const int v = m_triangles(f, k);
-      if (m_templateOpenings.opening[static_cast<size_t>(v)] != a || m_templateOpenings.side[static_cast<size_t>(v)] != other)
-        return false;
-    }
-    return true;
-  };
-
-  // For the facing test: target and fitted normals, the read triangles around each vertex, and an
-  // index of the fitted vertices.
-  MatrixX3d targetN, fittedN;
-  std::vector<std::vector<int>> around;
-  std::vector<int> fittedRows;
-  std::unique_ptr<PointIndex> fittedIndex;
-  if (withTarget) {
-    targetN = vertexNormals(targetV, targetF, Vec3(0, 0, 1));
-    checkpoint(progress, 0.03, "reading out the target");
-    fittedN = vertexNormals(fit.fitted, PolygonList::fromTriangles(m_triangles), Vec3(0, 0, 1));
-    around.resize(static_cast<size_t>(n));
-    for (Eigen::Index f = 0; f < m_triangles.rows(); ++f)
-      for (int k = 0; k < 3; ++k) around[static_cast<size_t>(m_triangles(f, k))].push_back(static_cast<int>(f));
-    for (int v = 0; v < n; ++v)
-      if (!around[static_cast<size_t>(v)].empty()) fittedRows.push_back(v);
-    MatrixX3d P(static_cast<Eigen::Index>(fittedRows.size()), 3);
-    for (size_t k = 0; k < fittedRows.size(); ++k) P.row(static_cast<Eigen::Index>(k)) = fit.fitted.row(fittedRows[k]);
-    fittedIndex = std::make_unique<PointIndex>(P);
-  }
-  std::vector<char> kept(static_cast<size_t>(w), 0);
+  const double near = m_options.coverNear * fit.targetDiagonal, far = m_options.coverFar * fit.targetDiagonal;
+  const bool facingTest = !targetF.empty() && m_options.facing;
+  const std::unique_ptr<Facing> f = targetF.empty() ? nullptr : facing(fit, targetV, targetF, progress);
   int covered = 0, redirected = 0;
   // In blocks, with a checkpoint between them (Cancel is honoured there, a fraction of a second apart).
   constexpr Eigen::Index kBlock = 1 << 16;
@@ -195,7 +261,7 @@ TargetReadout::TargetReadout(const FitResult& fit, const PolygonList& templateF,
       SurfaceHit hit = surface.closestPoint(q);
       const int a = pairedOpening[static_cast<size_t>(j)];
       const OpeningSide s = a >= 0 ? m_targetOpenings.side[static_cast<size_t>(j)] : OpeningSide::None;
-      if (a >= 0 && across(hit.point.face, a, s)) {
+      if (a >= 0 && acrossOpening(hit.point.face, a, s)) {
         const SideIndex& side = sides[static_cast<size_t>(a)][s == OpeningSide::Upper ? 0 : 1];
         if (side.index) {
           hit = side.index->closestPoint(q);
@@ -203,33 +269,12 @@ TargetReadout::TargetReadout(const FitResult& fit, const PolygonList& templateF,
           kept[static_cast<size_t>(j)] = 1;
         }
       }
-      if (withTarget && options.facing) {
-        const Vec3 nrm = targetN.row(j).transpose();
+      if (facingTest) {
+        const Vec3 nrm = f->targetN.row(j).transpose();
         Vec3 at = Vec3::Zero();
-        for (int k = 0; k < 3; ++k) at += hit.point.bary(k) * fittedN.row(m_triangles(hit.point.face, k)).transpose();
-        if (nrm.dot(at) < options.facingCos * at.norm()) {
-          // The nearest read triangle around a nearby vertex that faces this vertex's way (and keeps to its side).
-          const KnnResult near16 = fittedIndex->knn(q.transpose(), 16);
-          double best = std::numeric_limits<double>::infinity();
-          SurfaceHit found;
-          for (Eigen::Index c = 0; c < near16.indices.cols(); ++c) {
-            const int v = fittedRows[static_cast<size_t>(near16.indices(0, c))];
-            if (fittedN.row(v).dot(nrm) < 0.5) continue;
-            for (int f : around[static_cast<size_t>(v)]) {
-              if (across(f, a, s)) continue;
-              Vec3 bary;
-              const Vec3 p = closestPointOnTriangle(q, fit.fitted.row(m_triangles(f, 0)).transpose(),
-                                                    fit.fitted.row(m_triangles(f, 1)).transpose(),
-                                                    fit.fitted.row(m_triangles(f, 2)).transpose(), bary);
-              const double d = (p - q).norm();
-              if (d < best) {
-                best = d;
-                found.point = {f, bary};
-                found.position = p;
-                found.distance = d;
-              }
-            }
-          }
+        for (int k = 0; k < 3; ++k) at += hit.point.bary(k) * f->fittedN.row(m_triangles(hit.point.face, k)).transpose();
+        if (nrm.dot(at) < m_options.facingCos * at.norm()) {
+          const SurfaceHit found = facingHit(fit, *f, q, nrm, a, s);
           if (found.point.valid()) {
             hit = found;
             ++redirected;
@@ -242,52 +287,45 @@ TargetReadout::TargetReadout(const FitResult& fit, const PolygonList& templateF,
       covered += hit.distance <= near;
     }
   }
-  checkpoint(progress, 0.9, "reading out the target");
   m_covered = covered;
   m_redirected = redirected;
-  for (ReadoutOpening& r : m_openings) {
-    const int a = m_templateOpenings.find(r.name);
-    for (Eigen::Index j = 0; j < w; ++j)
-      r.keptToSide += kept[static_cast<size_t>(j)] && pairedOpening[static_cast<size_t>(j)] == a;
-  }
-  if (withTarget) findParts(fit, templateF, targetV, targetF, near, progress);
-  // The seal: for each paired opening with a hole on the target, the margins' rest heights and the
-  // spread of a correction into each side.
-  if (options.seal && withTarget && options.openings) {
-    m_up = faceUp(m_targetOpenings);
-    for (size_t b = 0; b < m_targetOpenings.openings.size(); ++b) {
-      const Opening& o = m_targetOpenings.openings[b];
-      if (o.upperArc.size() < 3 || o.lowerArc.size() < 2 || m_templateOpenings.find(o.name) < 0) continue;
-      Seal seal;
-      seal.opening = static_cast<int>(b);
-      seal.restHeight = marginHeights(o, targetV, nullptr, m_up);
-      seal.along = shares(o.upperArc, targetV);
-      if (const int a = m_templateOpenings.find(o.name); a >= 0) {
-        const Opening& t = m_templateOpenings.openings[static_cast<size_t>(a)];
-        if (t.upperArc.size() >= 3 && t.lowerArc.size() >= 2) {
-          seal.templateOpening = a;
-          seal.templateRest = marginHeights(t, fit.fitted, nullptr, m_up);
-          seal.templateAlong = shares(t.upperArc, fit.fitted);
-        }
+}
+
+// The seal: for each paired opening with a hole on the target, the margins' rest heights and the
+// spread of a correction into each side.
+void TargetReadout::buildSeals(const FitResult& fit, const MatrixX3d& targetV) {
+  m_up = faceUp(m_targetOpenings);
+  for (size_t b = 0; b < m_targetOpenings.openings.size(); ++b) {
+    const Opening& o = m_targetOpenings.openings[b];
+    if (o.upperArc.size() < 3 || o.lowerArc.size() < 2 || m_templateOpenings.find(o.name) < 0) continue;
+    Seal seal;
+    seal.opening = static_cast<int>(b);
+    seal.restHeight = marginHeights(o, targetV, nullptr, m_up);
+    seal.along = shares(o.upperArc, targetV);
+    if (const int a = m_templateOpenings.find(o.name); a >= 0) {
+      const Opening& t = m_templateOpenings.openings[static_cast<size_t>(a)];
+      if (t.upperArc.size() >= 3 && t.lowerArc.size() >= 2) {
+        seal.templateOpening = a;
+        seal.templateRest = marginHeights(t, fit.fitted, nullptr, m_up);
+        seal.templateAlong = shares(t.upperArc, fit.fitted);
       }
-      const double sigma = o.width / 7.0;
-      for (Eigen::Index j = 0; j < w; ++j) {
-        if (m_targetOpenings.opening[static_cast<size_t>(j)] != static_cast<std::int8_t>(b)) continue;
-        const OpeningSide side = m_targetOpenings.side[static_cast<size_t>(j)];
-        const std::vector<int>& arc = side == OpeningSide::Upper ? o.upperArc : o.lowerArc;
-        Seal::Spread spread{static_cast<int>(j), {}};
-        for (int a : arc) {
-          const double d = (targetV.row(j) - targetV.row(a)).norm();
-          if (d < 3.0 * sigma) spread.from.emplace_back(a, std::exp(-(d / sigma) * (d / sigma)));
-        }
-        if (!spread.from.empty()) seal.spread.push_back(std::move(spread));
-      }
-      m_seals.push_back(std::move(seal));
     }
-    m_targetV = targetV;
-    if (!m_seals.empty()) m_fitted = fit.fitted;
+    const double sigma = o.width / 7.0;
+    for (Eigen::Index j = 0; j < targetV.rows(); ++j) {
+      if (m_targetOpenings.opening[static_cast<size_t>(j)] != static_cast<std::int8_t>(b)) continue;
+      const OpeningSide side = m_targetOpenings.side[static_cast<size_t>(j)];
+      const std::vector<int>& arc = side == OpeningSide::Upper ? o.upperArc : o.lowerArc;
+      Seal::Spread spread{static_cast<int>(j), {}};
+      for (int a : arc) {
+        const double d = (targetV.row(j) - targetV.row(a)).norm();
+        if (d < 3.0 * sigma) spread.from.emplace_back(a, std::exp(-(d / sigma) * (d / sigma)));
+      }
+      if (!spread.from.empty()) seal.spread.push_back(std::move(spread));
+    }
+    m_seals.push_back(std::move(seal));
   }
-  checkpoint(progress, 1.0, "reading out the target");
+  m_targetV = targetV;
+  if (!m_seals.empty()) m_fitted = fit.fitted;
 }
 
 void TargetReadout::sealOpenings(MatrixX3d& out, const MatrixX3d& fittedDeltas) const {

@@ -33,9 +33,11 @@
 
 #include "core/base/progress.h"
 #include "core/mesh/polygons.h"
+#include "core/spatial/triangle_index.h"
 #include "core/transfer/fit.h"
 #include "core/transfer/openings.h"
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -106,6 +108,21 @@ class TargetReadout {
   };
   void findParts(const FitResult& fit, const PolygonList& templateF, const MatrixX3d& targetV, const PolygonList& targetF,
                  double near, Progress* progress);
+  struct SideIndex;  // the read surface near an opening for one side
+  struct Facing;     // what the facing test needs
+  void readSurface(const FitResult& fit, const PolygonList& templateF);
+  void sideIndexes(const FitResult& fit, int a, const Opening& o, std::vector<SideIndex>& out) const;
+  void pairOpenings(const FitResult& fit, const PolygonList& templateF, const MatrixX3d& targetV, const PolygonList& targetF,
+                    std::vector<int>& pairedOpening, std::vector<std::vector<SideIndex>>& sides, Progress* progress);
+  [[nodiscard]] bool acrossOpening(Eigen::Index f, int a, OpeningSide s) const;
+  [[nodiscard]] std::unique_ptr<Facing> facing(const FitResult& fit, const MatrixX3d& targetV, const PolygonList& targetF,
+                                               Progress* progress) const;
+  [[nodiscard]] SurfaceHit facingHit(const FitResult& fit, const Facing& f, const Vec3& q, const Vec3& nrm, int a,
+                                     OpeningSide s) const;
+  void readVertices(const FitResult& fit, const MatrixX3d& targetV, const PolygonList& targetF,
+                    const std::vector<int>& pairedOpening, const std::vector<std::vector<SideIndex>>& sides,
+                    std::vector<char>& kept, Progress* progress);
+  void buildSeals(const FitResult& fit, const MatrixX3d& targetV);
 
   ReadoutOptions m_options;
   Eigen::Index m_templateVertices = 0;  // rows the offsets must have

@@ -54,10 +54,26 @@ DetailDock::DetailDock(Document* doc, SplitView* views, Timeline* timeline, JobR
   setObjectName(QStringLiteral("DetailDock"));
   auto* body = new QWidget(this);
   auto* layout = new QVBoxLayout(body);
-  m_list = new QListWidget(body);
+  layout->addWidget(m_list = new QListWidget(body));
+  layout->addLayout(regionButtons(body));
+  layout->addWidget(m_patterns = new QListWidget(body));
+  layout->addLayout(patternButtons(body));
+  layout->addLayout(patternForm(body));
+  layout->addLayout(clipForm(body));
+  layout->addLayout(bakeButtons(body));
+  m_status = new StatusLine(body);
+  layout->addWidget(m_status);
+  layout->addStretch(1);
+  setWidget(body);
+
+  connectControls();
+  refresh();
+}
+
+// The region list's buttons: add from the selection, remove, grow, shrink, mirror.
+QGridLayout* DetailDock::regionButtons(QWidget* body) {
   m_list->setToolTip(tr("Regions of the template view's mesh, each with its pattern layer"));
   m_list->setMaximumHeight(110);
-  layout->addWidget(m_list);
   auto* regionRow = new QGridLayout;  // two rows: the panel fits beside the views at 1280 x 720
   auto* add = new QPushButton(tr("Add From Selection"), body);
   add->setToolTip(tr("A region of the selected vertices (select them with the vertex or brush tools)"));
@@ -74,11 +90,18 @@ DetailDock::DetailDock(Document* doc, SplitView* views, Timeline* timeline, JobR
   regionRow->addWidget(grow, 1, 0);
   regionRow->addWidget(shrink, 1, 1);
   regionRow->addWidget(mirror, 1, 2);
-  layout->addLayout(regionRow);
-  m_patterns = new QListWidget(body);
+  connect(add, &QPushButton::clicked, this, &DetailDock::addRegionFromSelection);
+  connect(grow, &QPushButton::clicked, this, [this] { growCurrent(1); });
+  connect(shrink, &QPushButton::clicked, this, [this] { growCurrent(-1); });
+  connect(mirror, &QPushButton::clicked, this, &DetailDock::mirrorCurrent);
+  connect(remove, &QPushButton::clicked, this, &DetailDock::removeCurrent);
+  return regionRow;
+}
+
+// The region's pattern list's buttons: add, remove, up, down.
+QHBoxLayout* DetailDock::patternButtons(QWidget* body) {
   m_patterns->setToolTip(tr("The region's patterns, summed (P = p1 + p2 + ...); untick one to leave it out"));
   m_patterns->setMaximumHeight(80);
-  layout->addWidget(m_patterns);
   auto* patternRow = new QHBoxLayout;
   auto* addPatternButton = new QPushButton(tr("Add Pattern"), body);
   addPatternButton->setToolTip(tr("Add a pattern to the region"));
@@ -89,8 +112,16 @@ DetailDock::DetailDock(Document* doc, SplitView* views, Timeline* timeline, JobR
   auto* downButton = new QPushButton(tr("Down"), body);
   downButton->setToolTip(tr("Move the selected pattern down the list"));
   for (QPushButton* b : {addPatternButton, removePatternButton, upButton, downButton}) patternRow->addWidget(b);
-  layout->addLayout(patternRow);
 
+  connect(addPatternButton, &QPushButton::clicked, this, &DetailDock::addPattern);
+  connect(removePatternButton, &QPushButton::clicked, this, &DetailDock::removePattern);
+  connect(upButton, &QPushButton::clicked, this, [this] { movePattern(-1); });
+  connect(downButton, &QPushButton::clicked, this, [this] { movePattern(1); });
+  return patternRow;
+}
+
+// The selected pattern's kind, formula and parameters, and the region's layer.
+QFormLayout* DetailDock::patternForm(QWidget* body) {
   auto* form = new QFormLayout;
   m_pattern = new QComboBox(body);
   m_pattern->addItems({tr("Forehead wrinkles"), tr("Eye-corner wrinkles"), tr("Cheek wrinkles"), tr("Frown"), tr("Dimple"),
@@ -128,8 +159,12 @@ DetailDock::DetailDock(Document* doc, SplitView* views, Timeline* timeline, JobR
   form->addRow(tr("Layer offset Y"), m_offsetY);
   form->addRow(tr("Layer scale"), m_size);
   form->addRow(tr("Border falloff"), m_falloff);
-  layout->addLayout(form);
 
+  return form;
+}
+
+// What drives the clip, and the subdivision of the bake.
+QFormLayout* DetailDock::clipForm(QWidget* body) {
   auto* clip = new QFormLayout;
   m_levels = new QSpinBox(body);
   m_levels->setRange(0, 4);
@@ -140,7 +175,11 @@ DetailDock::DetailDock(Document* doc, SplitView* views, Timeline* timeline, JobR
       tr("What drives the intensity: a ramp up and down, a blend shape's weight or a joint's turn in the head's first clip"));
   clip->addRow(tr("Driven by"), m_driver);
   clip->addRow(tr("Subdivision"), m_levels);
-  layout->addLayout(clip);
+  return clip;
+}
+
+// Bake, Bake Maps...
+QHBoxLayout* DetailDock::bakeButtons(QWidget* body) {
   auto* bakeButton = new QPushButton(tr("Bake"), body);
   bakeButton->setToolTip(
       tr("Subdivide the regions and bake the timeline's frames into morph targets: the project's Detail mesh"));
@@ -151,23 +190,17 @@ DetailDock::DetailDock(Document* doc, SplitView* views, Timeline* timeline, JobR
   auto* bakeRow = new QHBoxLayout;
   bakeRow->addWidget(bakeButton);
   bakeRow->addWidget(mapsButton);
-  layout->addLayout(bakeRow);
-  m_status = new StatusLine(body);
-  layout->addWidget(m_status);
-  layout->addStretch(1);
-  setWidget(body);
-
-  connect(add, &QPushButton::clicked, this, &DetailDock::addRegionFromSelection);
-  connect(grow, &QPushButton::clicked, this, [this] { growCurrent(1); });
-  connect(shrink, &QPushButton::clicked, this, [this] { growCurrent(-1); });
-  connect(mirror, &QPushButton::clicked, this, &DetailDock::mirrorCurrent);
-  connect(remove, &QPushButton::clicked, this, &DetailDock::removeCurrent);
   connect(bakeButton, &QPushButton::clicked, this, &DetailDock::bake);
   connect(mapsButton, &QPushButton::clicked, this, [this] {
     const QString path = QFileDialog::getSaveFileName(this, tr("Bake detail maps"), QStringLiteral("detail_normal.png"),
                                                       tr("Images (*.png *.exr)"));
     if (!path.isEmpty()) bakeMaps(path);
   });
+  return bakeRow;
+}
+
+// The connections of the lists, the pattern controls, the timeline and the document.
+void DetailDock::connectControls() {
   connect(m_list, &QListWidget::currentRowChanged, this, [this] {
     loadPatterns();
     loadControls();
@@ -176,10 +209,6 @@ DetailDock::DetailDock(Document* doc, SplitView* views, Timeline* timeline, JobR
   connect(m_patterns, &QListWidget::itemChanged, this, [this](QListWidgetItem* item) {
     if (!m_loading) setPatternEnabled(m_patterns->row(item), item->checkState() == Qt::Checked);
   });
-  connect(addPatternButton, &QPushButton::clicked, this, &DetailDock::addPattern);
-  connect(removePatternButton, &QPushButton::clicked, this, &DetailDock::removePattern);
-  connect(upButton, &QPushButton::clicked, this, [this] { movePattern(-1); });
-  connect(downButton, &QPushButton::clicked, this, [this] { movePattern(1); });
   connect(m_pattern, &QComboBox::currentIndexChanged, this, &DetailDock::describeParameters);
   describeParameters();
   connect(m_pattern, &QComboBox::currentIndexChanged, this, [this] {
@@ -234,7 +263,6 @@ DetailDock::DetailDock(Document* doc, SplitView* views, Timeline* timeline, JobR
       m_previewing = false;
     }
   });
-  refresh();
 }
 
 void DetailDock::describeParameters() {

@@ -29,6 +29,9 @@
 
 class QCheckBox;
 class QComboBox;
+class QFormLayout;
+class QGridLayout;
+class QHBoxLayout;
 class QDoubleSpinBox;
 class QLabel;
 class QLineEdit;
@@ -95,6 +98,12 @@ class DetailDock : public QDockWidget {
   void mapsBaked(bool ok);
 
  private:
+  QGridLayout* regionButtons(QWidget* body);
+  QHBoxLayout* patternButtons(QWidget* body);
+  QFormLayout* patternForm(QWidget* body);
+  QFormLayout* clipForm(QWidget* body);
+  QHBoxLayout* bakeButtons(QWidget* body);
+  void connectControls();
   void describeParameters();
   void refresh();
   void loadControls();

@@ -71,6 +71,14 @@ struct ExpressionsDock::Drag {
   std::vector<char> middle;    // per handle: on the mirror plane (moves in it)
 };
 
+namespace {
+QPushButton* makeButton(QWidget* body, const QString& text, const QString& tip) {
+  auto* b = new QPushButton(text, body);
+  b->setToolTip(tip);
+  return b;
+}
+}  // namespace
+
 ExpressionsDock::ExpressionsDock(Document* doc, SplitView* views, Timeline* timeline, SculptTool* sculpt, QWidget* parent)
     : QDockWidget(tr("Expressions"), parent), m_doc(doc), m_views(views), m_timeline(timeline), m_sculpt(sculpt) {
   setObjectName(QStringLiteral("ExpressionsDock"));
@@ -89,32 +97,45 @@ ExpressionsDock::ExpressionsDock(Document* doc, SplitView* views, Timeline* time
   m_list->setToolTip(tr("The head's blend shapes: double-click a name to rename it; the sliders mix them in the view"));
   layout->addWidget(m_list, 1);
 
-  auto button = [body](const QString& text, const QString& tip) {
-    auto* b = new QPushButton(text, body);
-    b->setToolTip(tip);
-    return b;
-  };
+  layout->addLayout(shapeButtons(body));
+  layout->addLayout(authoring(body));
+  layout->addLayout(takeControls(body));
+  m_status = new StatusLine(body);
+  layout->addWidget(m_status);
+  setWidget(body);
+
+  connectControls();
+  refresh();
+}
+
+// Add, ARKit-52, Duplicate, From Files..., Delete, Up, Down.
+QGridLayout* ExpressionsDock::shapeButtons(QWidget* body) {
   auto* listButtons = new QGridLayout;
-  m_add = button(tr("Add"), tr("A new empty shape to sculpt"));
-  m_arkit = button(tr("ARKit-52"), tr("Add the ARKit blend shapes the head lacks (empty), named as captures and engines expect"));
-  m_duplicate = button(tr("Duplicate"), tr("A copy of the current shape"));
-  m_remove = button(tr("Delete"), tr("Delete the current shape (its clip channels and corrective rules go with it)"));
-  m_up = button(tr("Up"), tr("Move the current shape up the list"));
-  m_down = button(tr("Down"), tr("Move the current shape down the list"));
+  m_add = makeButton(body, tr("Add"), tr("A new empty shape to sculpt"));
+  m_arkit = makeButton(body, tr("ARKit-52"),
+                       tr("Add the ARKit blend shapes the head lacks (empty), named as captures and engines expect"));
+  m_duplicate = makeButton(body, tr("Duplicate"), tr("A copy of the current shape"));
+  m_remove = makeButton(body, tr("Delete"), tr("Delete the current shape (its clip channels and corrective rules go with it)"));
+  m_up = makeButton(body, tr("Up"), tr("Move the current shape up the list"));
+  m_down = makeButton(body, tr("Down"), tr("Move the current shape down the list"));
   listButtons->addWidget(m_add, 0, 0);
   listButtons->addWidget(m_arkit, 0, 1);
   listButtons->addWidget(m_duplicate, 0, 2);
-  m_fromFiles =
-      button(tr("From Files..."), tr("Add shapes from mesh files: the head in other poses (one file per expression, "
-                                     "as ICT-FaceKit ships them, named after the file), or another scene's blend shapes"));
+  m_fromFiles = makeButton(body, tr("From Files..."),
+                           tr("Add shapes from mesh files: the head in other poses (one file per expression, "
+                              "as ICT-FaceKit ships them, named after the file), or another scene's blend shapes"));
   listButtons->addWidget(m_fromFiles, 0, 3);
   listButtons->addWidget(m_remove, 1, 0);
   listButtons->addWidget(m_up, 1, 1);
   listButtons->addWidget(m_down, 1, 2);
-  layout->addLayout(listButtons);
 
+  return listButtons;
+}
+
+// Sculpt with its radius, falloff and symmetry; Split L/R, Mirror, Corrective.
+QFormLayout* ExpressionsDock::authoring(QWidget* body) {
   auto* author = new QFormLayout;
-  m_sculptButton = button(tr("Sculpt"), tr("Drag the head in the template view to shape the current shape (tool S)"));
+  m_sculptButton = makeButton(body, tr("Sculpt"), tr("Drag the head in the template view to shape the current shape (tool S)"));
   author->addRow(m_sculptButton);
   m_radius = makeSpin(body, 0.01, 1.0, 0.01, 2, tr("How far the surface follows a drag, as a fraction of the head's width"));
   m_radius->setValue(0.2);
@@ -128,10 +149,11 @@ ExpressionsDock::ExpressionsDock(Document* doc, SplitView* views, Timeline* time
       tr("Edits on one side are mirrored to the other (by closest point, for heads that are not exactly symmetric)"));
   author->addRow(m_symmetric);
   auto* edits = new QGridLayout;
-  m_split = button(tr("Split L/R"), tr("Replace the current shape by its left and right halves, blended across the middle"));
-  m_mirror = button(tr("Mirror"), tr("The current shape on the other side of the face (_L to _R)"));
-  m_corrective =
-      button(tr("Corrective"), tr("A shape that turns on when the shapes whose sliders are up are all on: sculpt the fix"));
+  m_split =
+      makeButton(body, tr("Split L/R"), tr("Replace the current shape by its left and right halves, blended across the middle"));
+  m_mirror = makeButton(body, tr("Mirror"), tr("The current shape on the other side of the face (_L to _R)"));
+  m_corrective = makeButton(body, tr("Corrective"),
+                            tr("A shape that turns on when the shapes whose sliders are up are all on: sculpt the fix"));
   edits->addWidget(m_split, 0, 0);
   edits->addWidget(m_mirror, 0, 1);
   edits->addWidget(m_corrective, 0, 2);
@@ -140,13 +162,17 @@ ExpressionsDock::ExpressionsDock(Document* doc, SplitView* views, Timeline* time
                        tr("Width of the blend across the middle when splitting, as a fraction of the head's width"));
   m_falloff->setValue(0.1);
   author->addRow(tr("Split blend"), m_falloff);
-  layout->addLayout(author);
 
+  return author;
+}
+
+// A captured take: load, play, smoothing and gains.
+QGridLayout* ExpressionsDock::takeControls(QWidget* body) {
   auto* take = new QGridLayout;
-  m_loadTake =
-      button(tr("Load Take..."),
-             tr("A captured performance (CSV of weights, or Live Link Face): its channels drive the shapes of the same names"));
-  m_play = button(tr("Play Take"), tr("Play the performance in the timeline"));
+  m_loadTake = makeButton(
+      body, tr("Load Take..."),
+      tr("A captured performance (CSV of weights, or Live Link Face): its channels drive the shapes of the same names"));
+  m_play = makeButton(body, tr("Play Take"), tr("Play the performance in the timeline"));
   m_play->setCheckable(true);
   m_smooth = makeSpin(body, 0.0, 1.0, 0.01, 2, tr("Smoothing of the take's channels (Gaussian sigma, seconds)"));
   take->addWidget(m_loadTake, 0, 0);
@@ -158,11 +184,11 @@ ExpressionsDock::ExpressionsDock(Document* doc, SplitView* views, Timeline* time
   m_gains->setToolTip(tr("Scale channels (or shapes) of the take by name: NAME=GAIN, separated by commas"));
   take->addWidget(new QLabel(tr("Gains"), body), 2, 0);
   take->addWidget(m_gains, 2, 1);
-  layout->addLayout(take);
-  m_status = new StatusLine(body);
-  layout->addWidget(m_status);
-  setWidget(body);
+  return take;
+}
 
+// The connections of the buttons, the list, the timeline, the sculpt tool and the document.
+void ExpressionsDock::connectControls() {
   connect(m_add, &QPushButton::clicked, this, &ExpressionsDock::addShape);
   connect(m_arkit, &QPushButton::clicked, this, &ExpressionsDock::addArkitShapes);
   connect(m_fromFiles, &QPushButton::clicked, this, [this] {
@@ -211,7 +237,6 @@ ExpressionsDock::ExpressionsDock(Document* doc, SplitView* views, Timeline* time
     connect(m_sculpt, &SculptTool::refused, this, [this](const QString& why) { m_status->setText(why); });
   }
   connect(m_doc, &Document::projectChanged, this, &ExpressionsDock::refresh);
-  refresh();
 }
 
 ExpressionsDock::~ExpressionsDock() = default;

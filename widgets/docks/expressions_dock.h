@@ -28,6 +28,8 @@
 class QCheckBox;
 class QComboBox;
 class QDoubleSpinBox;
+class QFormLayout;
+class QGridLayout;
 class QLabel;
 class QLineEdit;
 class QPushButton;
@@ -97,6 +99,10 @@ class ExpressionsDock : public QDockWidget {
   void sculptToolWanted(bool on);
 
  private:
+  QGridLayout* shapeButtons(QWidget* body);
+  QFormLayout* authoring(QWidget* body);
+  QGridLayout* takeControls(QWidget* body);
+  void connectControls();
   struct Drag;
   [[nodiscard]] const SourceMesh* head() const;
   void refresh();

@@ -51,6 +51,27 @@ TearsDock::TearsDock(Document* doc, SplitView* views, Timeline* timeline, JobRun
   setObjectName(QStringLiteral("TearsDock"));
   auto* body = new QWidget(this);
   auto* layout = new QVBoxLayout(body);
+  layout->addLayout(addButtons(body));
+  m_list = new QListWidget(body);
+  m_list->setToolTip(tr("The tears of the template view's head"));
+  m_list->setMaximumHeight(100);
+  layout->addWidget(m_list);
+  layout->addLayout(pathButtons(body));
+  layout->addWidget(shedControls(body));
+  layout->addWidget(dropControls(body));
+  layout->addLayout(followForm(body));
+  layout->addLayout(bakeButtons(body));
+  m_status = new StatusLine(body);
+  layout->addWidget(m_status);
+  layout->addStretch(1);
+  setWidget(body);
+
+  connectControls();
+  refresh();
+}
+
+// The eye new tears start from, Add Shedding Tear, Add Drop.
+QHBoxLayout* TearsDock::addButtons(QWidget* body) {
   auto* addRow = new QHBoxLayout;
   m_eye = new QComboBox(body);
   m_eye->addItem(tr("Left eye"), QStringLiteral("L"));
@@ -63,11 +84,13 @@ TearsDock::TearsDock(Document* doc, SplitView* views, Timeline* timeline, JobRun
   addRow->addWidget(m_eye);
   addRow->addWidget(addShed);
   addRow->addWidget(addDrop);
-  layout->addLayout(addRow);
-  m_list = new QListWidget(body);
-  m_list->setToolTip(tr("The tears of the template view's head"));
-  m_list->setMaximumHeight(100);
-  layout->addWidget(m_list);
+  connect(addShed, &QPushButton::clicked, this, [this] { addTear(TearKind::Shed); });
+  connect(addDrop, &QPushButton::clicked, this, [this] { addTear(TearKind::Drip); });
+  return addRow;
+}
+
+// The current tear's start and path: from the selection, traced, or removed.
+QHBoxLayout* TearsDock::pathButtons(QWidget* body) {
   auto* pathRow = new QHBoxLayout;
   auto* startButton = new QPushButton(tr("Start From Selection"), body);
   startButton->setToolTip(tr("Move the tear's start to the first selected vertex (its path is traced down from there)"));
@@ -78,8 +101,16 @@ TearsDock::TearsDock(Document* doc, SplitView* views, Timeline* timeline, JobRun
   auto* removeButton = new QPushButton(tr("Remove"), body);
   removeButton->setToolTip(tr("Remove the tear"));
   for (QPushButton* b : {startButton, pathButton, traceButton, removeButton}) pathRow->addWidget(b);
-  layout->addLayout(pathRow);
 
+  connect(startButton, &QPushButton::clicked, this, &TearsDock::startFromSelection);
+  connect(pathButton, &QPushButton::clicked, this, &TearsDock::pathFromSelection);
+  connect(traceButton, &QPushButton::clicked, this, &TearsDock::tracePath);
+  connect(removeButton, &QPushButton::clicked, this, &TearsDock::removeCurrent);
+  return pathRow;
+}
+
+// A shedding tear's path and water (seed section 3.3.2).
+QGroupBox* TearsDock::shedControls(QWidget* body) {
   m_shedGroup = new QGroupBox(tr("Shedding tear"), body);
   auto* shedForm = new QFormLayout(m_shedGroup);
   m_length = makeSpin(body, 0.01, 1, 0.05, 2, tr("How far the path may run down, as a share of the head's height"));
@@ -99,8 +130,12 @@ TearsDock::TearsDock(Document* doc, SplitView* views, Timeline* timeline, JobRun
   shedForm->addRow(tr("Speed (share/s)"), m_c);
   shedForm->addRow(tr("Roughness (%)"), m_rough);
   shedForm->addRow(tr("Seed"), m_seed);
-  layout->addWidget(m_shedGroup);
 
+  return m_shedGroup;
+}
+
+// A drop's shape and fall (seed section 3.3.1).
+QGroupBox* TearsDock::dropControls(QWidget* body) {
   m_dropGroup = new QGroupBox(tr("Drop"), body);
   auto* dropForm = new QFormLayout(m_dropGroup);
   m_alpha = makeSpin(body, 0.05, 10, 0.1, 2, tr("The drop's width (the seed's α)"));
@@ -113,13 +148,21 @@ TearsDock::TearsDock(Document* doc, SplitView* views, Timeline* timeline, JobRun
   dropForm->addRow(tr("Fall speed"), m_lambda);
   dropForm->addRow(tr("Size (%)"), m_scale);
   dropForm->addRow(tr("Rate (×)"), m_rate);
-  layout->addWidget(m_dropGroup);
 
+  return m_dropGroup;
+}
+
+// The clip the tears follow.
+QFormLayout* TearsDock::followForm(QWidget* body) {
   auto* bakeForm = new QFormLayout;
   m_follow = new QComboBox(body);
   m_follow->setToolTip(tr("A clip of the head the tears stay on as it plays (they join it when baked), or the rest shape"));
   bakeForm->addRow(tr("Follow"), m_follow);
-  layout->addLayout(bakeForm);
+  return bakeForm;
+}
+
+// Bake, Load..., Save...
+QHBoxLayout* TearsDock::bakeButtons(QWidget* body) {
   auto* bakeButton = new QPushButton(tr("Bake"), body);
   bakeButton->setToolTip(
       tr("Bake the timeline's frames into morph targets (the drop's fall on a joint): the project's Tears mesh"));
@@ -131,18 +174,6 @@ TearsDock::TearsDock(Document* doc, SplitView* views, Timeline* timeline, JobRun
   bakeRow->addWidget(bakeButton);
   bakeRow->addWidget(loadButton);
   bakeRow->addWidget(saveButton);
-  layout->addLayout(bakeRow);
-  m_status = new StatusLine(body);
-  layout->addWidget(m_status);
-  layout->addStretch(1);
-  setWidget(body);
-
-  connect(addShed, &QPushButton::clicked, this, [this] { addTear(TearKind::Shed); });
-  connect(addDrop, &QPushButton::clicked, this, [this] { addTear(TearKind::Drip); });
-  connect(startButton, &QPushButton::clicked, this, &TearsDock::startFromSelection);
-  connect(pathButton, &QPushButton::clicked, this, &TearsDock::pathFromSelection);
-  connect(traceButton, &QPushButton::clicked, this, &TearsDock::tracePath);
-  connect(removeButton, &QPushButton::clicked, this, &TearsDock::removeCurrent);
   connect(bakeButton, &QPushButton::clicked, this, &TearsDock::bake);
   connect(loadButton, &QPushButton::clicked, this, [this] {
     const QString path = QFileDialog::getOpenFileName(this, tr("Load tears"), QString(), tr("Tear files (*.json)"));
@@ -153,6 +184,11 @@ TearsDock::TearsDock(Document* doc, SplitView* views, Timeline* timeline, JobRun
         QFileDialog::getSaveFileName(this, tr("Save tears"), QStringLiteral("tears.json"), tr("Tear files (*.json)"));
     if (!path.isEmpty()) saveTearsFile(path);
   });
+  return bakeRow;
+}
+
+// The connections of the list, the controls, the timeline and the document.
+void TearsDock::connectControls() {
   connect(m_list, &QListWidget::currentRowChanged, this, [this] {
     loadControls();
     showAt(m_timeline->time());  // the current tear's path is marked
@@ -193,7 +229,6 @@ TearsDock::TearsDock(Document* doc, SplitView* views, Timeline* timeline, JobRun
       giveViewBack();
     }
   });
-  refresh();
 }
 
 void TearsDock::giveViewBack() {

@@ -30,6 +30,8 @@
 #include <vector>
 
 class QComboBox;
+class QFormLayout;
+class QHBoxLayout;
 class QDoubleSpinBox;
 class QGroupBox;
 class QLabel;
@@ -84,6 +86,13 @@ class TearsDock : public QDockWidget {
   void baked(bool ok);
 
  private:
+  QHBoxLayout* addButtons(QWidget* body);
+  QHBoxLayout* pathButtons(QWidget* body);
+  QGroupBox* shedControls(QWidget* body);
+  QGroupBox* dropControls(QWidget* body);
+  QFormLayout* followForm(QWidget* body);
+  QHBoxLayout* bakeButtons(QWidget* body);
+  void connectControls();
   void refresh();
   void loadControls();
   void storeControls(const QString& field);

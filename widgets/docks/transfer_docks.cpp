@@ -341,6 +341,57 @@ void CorrespondenceDock::refresh() {
     return;
   }
   const FitResult& r = *p.fit.result;
+  const QString text = summaryText(p);
+  Viewport* left = m_views->left();
+  if (m_showMask->isChecked() && p.fitIsCurrent()) {
+    std::vector<float> mask(r.mask.begin(), r.mask.end());
+    left->setScalarField(0, std::move(mask), tr("fitted part"));
+    m_maskShown = true;
+  } else if (m_maskShown) {
+    left->setScalarField(-1, {}, {});
+    m_maskShown = false;
+  }
+  m_summary->setText(text);
+  listFoldOvers(p);
+  // The target view: the target (optionally coloured by the residual) or the fitted template. Scenes
+  // are only sent when what is shown changes (a new scene resets the view's highlight).
+  const bool wantFitted = m_showFitted->isChecked() && p.fitIsCurrent();
+  if (wantFitted && (!m_showingFitted || m_shownFit.lock() != p.fit.result)) {
+    Scene fitted;
+    MeshPart part = p.fit.templateScene->meshes.front();
+    part.positions = r.fitted;
+    part.morphTargets.clear();
+    part.skin = {};
+    part.cornerNormals.resize(0, 3);
+    fitted.meshes.push_back(std::move(part));
+    right->setScene(fitted, false);
+  } else if (!wantFitted && m_showingFitted && target && target->scene) {
+    right->setScene(*target->scene, false);
+  }
+  m_showingFitted = wantFitted;
+  m_shownFit = p.fit.result;
+  // The distance map, in millimetres, over what the fit covers only, its ramp clamped at the 99th
+  // percentile so that a few far vertices do not wash it out.
+  const bool colour = m_colour->isChecked() && p.fitIsCurrent();
+  if (colour) {
+    const std::vector<float>& frac = wantFitted ? p.fit.fittedResidual : p.fit.targetResidual;
+    std::vector<float> mm(frac.size());
+    const double scale = kMillimetresPerUnit * r.targetDiagonal;
+    for (size_t i = 0; i < frac.size(); ++i)
+      mm[i] = frac[i] < 0.0f ? std::numeric_limits<float>::quiet_NaN() : static_cast<float>(frac[i] * scale);
+    const float hi = std::max(Viewport::percentile(mm, 0.99), 1e-6f);
+    right->setScalarField(0, std::move(mm),
+                          wantFitted ? tr("fitted template: distance to the target") : tr("target: distance to the fit"), 0.0f,
+                          hi, tr("mm"));
+  } else if (m_colouring) {
+    right->setScalarField(-1, {}, {});
+  }
+  m_colouring = colour;
+}
+
+// The fit's figures, its warnings and what is stale, for the summary line.
+QString CorrespondenceDock::summaryText(const Project& p) const {
+  const FitResult& r = *p.fit.result;
   const double mm = kMillimetresPerUnit, diag = r.targetDiagonal;
   QString text =
       tr("%1 landmark pairs, %2 mm apart (RMS) after alignment\n%3 of %4 template vertices fitted, %5 carried rigidly\n"
@@ -377,17 +428,12 @@ void CorrespondenceDock::refresh() {
   if (!p.fitIsCurrent()) text += tr("\nStale: a mesh, a landmark, the mask or a pin changed since. Fit again.");
   if (!p.maskExclude.empty() || !p.maskInclude.empty())
     text += tr("\nMask edits: %1 vertices excluded, %2 included").arg(p.maskExclude.size()).arg(p.maskInclude.size());
-  Viewport* left = m_views->left();
-  if (m_showMask->isChecked() && p.fitIsCurrent()) {
-    std::vector<float> mask(r.mask.begin(), r.mask.end());
-    left->setScalarField(0, std::move(mask), tr("fitted part"));
-    m_maskShown = true;
-  } else if (m_maskShown) {
-    left->setScalarField(-1, {}, {});
-    m_maskShown = false;
-  }
-  m_summary->setText(text);
-  // Fold-overs by region (the nearest template landmark's), each region a row that frames them all.
+  return text;
+}
+
+// Fold-overs by region (the nearest template landmark's), each region a row that frames them all.
+void CorrespondenceDock::listFoldOvers(const Project& p) {
+  const FitResult& r = *p.fit.result;
   std::map<QString, std::vector<int>> byRegion;
   for (int v : r.refine.after.violations)
     byRegion[regionOf(p.fit.templateScene->meshes.front().positions, p.fit.templateLandmarks.landmarks, v)].push_back(v);
@@ -403,40 +449,6 @@ void CorrespondenceDock::refresh() {
       item->setData(Qt::UserRole, QVariant::fromValue(QList<int>{v}));
     }
   }
-  // The target view: the target (optionally coloured by the residual) or the fitted template. Scenes
-  // are only sent when what is shown changes (a new scene resets the view's highlight).
-  const bool wantFitted = m_showFitted->isChecked() && p.fitIsCurrent();
-  if (wantFitted && (!m_showingFitted || m_shownFit.lock() != p.fit.result)) {
-    Scene fitted;
-    MeshPart part = p.fit.templateScene->meshes.front();
-    part.positions = r.fitted;
-    part.morphTargets.clear();
-    part.skin = {};
-    part.cornerNormals.resize(0, 3);
-    fitted.meshes.push_back(std::move(part));
-    right->setScene(fitted, false);
-  } else if (!wantFitted && m_showingFitted && target && target->scene) {
-    right->setScene(*target->scene, false);
-  }
-  m_showingFitted = wantFitted;
-  m_shownFit = p.fit.result;
-  // The distance map, in millimetres, over what the fit covers only, its ramp clamped at the 99th
-  // percentile so that a few far vertices do not wash it out.
-  const bool colour = m_colour->isChecked() && p.fitIsCurrent();
-  if (colour) {
-    const std::vector<float>& frac = wantFitted ? p.fit.fittedResidual : p.fit.targetResidual;
-    std::vector<float> mm(frac.size());
-    const double scale = kMillimetresPerUnit * r.targetDiagonal;
-    for (size_t i = 0; i < frac.size(); ++i)
-      mm[i] = frac[i] < 0.0f ? std::numeric_limits<float>::quiet_NaN() : static_cast<float>(frac[i] * scale);
-    const float hi = std::max(Viewport::percentile(mm, 0.99), 1e-6f);
-    right->setScalarField(0, std::move(mm),
-                          wantFitted ? tr("fitted template: distance to the target") : tr("target: distance to the fit"), 0.0f,
-                          hi, tr("mm"));
-  } else if (m_colouring) {
-    right->setScalarField(-1, {}, {});
-  }
-  m_colouring = colour;
 }
 
 TransferDock::TransferDock(Document* doc, SplitView* views, Timeline* timeline, JobRunner run, QWidget* parent)

@@ -38,8 +38,9 @@ class QPushButton;
 class QSlider;
 
 namespace mien {
+struct Project;
 struct Scene;
-}
+}  // namespace mien
 
 namespace mien::widgets {
 
@@ -76,6 +77,8 @@ class CorrespondenceDock : public QDockWidget {
   void fitted(bool ok);
 
  private:
+  [[nodiscard]] QString summaryText(const Project& p) const;
+  void listFoldOvers(const Project& p);
   void refresh();
   void runFit(std::vector<FitPin> pins, const QString& undoText);
   Document* m_doc;

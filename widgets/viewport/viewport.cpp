@@ -536,6 +536,30 @@ void Viewport::paintGL() {
     m_flat->setUniformValue("uColor", QVector3D(0.35f, 0.65f, 1.0f));
     for (size_t i = 0; i < m_drawables.size(); ++i) m_drawables[i]->drawNormals(m_normalLengths[i]);
   }
+  paintSelection(view, proj);
+  f->glFinish();  // so the frame time measures the drawing, not just its submission
+  paintLegend();
+  if (!m_caption.isEmpty() || m_tool || !m_markers.empty() || (m_showBones && !m_scene.skeleton.empty())) {
+    QPainter painter(this);
+    if (m_showBones) paintBones(painter);
+    paintMarkers(painter);
+    if (!m_caption.isEmpty()) {
+      painter.setPen(QColor(200, 200, 205));
+      QFont font = painter.font();
+      font.setBold(true);
+      painter.setFont(font);
+      painter.drawText(QPoint(12, 22), m_caption);
+    }
+    if (m_tool) m_tool->paintOverlay(*this, painter);
+  }
+  m_frameMs.push_back(static_cast<double>(m_frameTimer.nsecsElapsed()) / 1e6);
+  if (m_frameMs.size() > 60) m_frameMs.erase(m_frameMs.begin());
+  emit frameDrawn();
+}
+
+// The selection over the surface: picked faces tinted, picked vertices as points seen through it.
+void Viewport::paintSelection(const QMatrix4x4& view, const QMatrix4x4& proj) {
+  auto* f = gl();
   if (m_highlightDirty) uploadHighlight();
   if (m_faceVertexCount > 0) {
     m_flat->bind();
@@ -565,24 +589,6 @@ void Viewport::paintGL() {
     m_pointsVao.release();
     f->glEnable(GL_DEPTH_TEST);
   }
-  f->glFinish();  // so the frame time measures the drawing, not just its submission
-  paintLegend();
-  if (!m_caption.isEmpty() || m_tool || !m_markers.empty() || (m_showBones && !m_scene.skeleton.empty())) {
-    QPainter painter(this);
-    if (m_showBones) paintBones(painter);
-    paintMarkers(painter);
-    if (!m_caption.isEmpty()) {
-      painter.setPen(QColor(200, 200, 205));
-      QFont font = painter.font();
-      font.setBold(true);
-      painter.setFont(font);
-      painter.drawText(QPoint(12, 22), m_caption);
-    }
-    if (m_tool) m_tool->paintOverlay(*this, painter);
-  }
-  m_frameMs.push_back(static_cast<double>(m_frameTimer.nsecsElapsed()) / 1e6);
-  if (m_frameMs.size() > 60) m_frameMs.erase(m_frameMs.begin());
-  emit frameDrawn();
 }
 
 void Viewport::paintTransparent(const QMatrix4x4& view, const QMatrix4x4& projection) {

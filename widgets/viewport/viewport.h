@@ -176,6 +176,7 @@ class Viewport : public QOpenGLWidget {
   std::unique_ptr<QOpenGLShaderProgram> m_water;
   /// The transparent parts (water), after the opaque ones: far to near, each back faces then front
   /// faces, testing depth against the skin without writing it.
+  void paintSelection(const QMatrix4x4& view, const QMatrix4x4& proj);
   void paintTransparent(const QMatrix4x4& view, const QMatrix4x4& projection);
   Camera m_camera;
   bool m_wireframe = false;
