@@ -794,20 +794,18 @@ void DetailDock::bake() {
   o.fps = m_timeline->fps();
   o.driver = m_driver->currentData().toString().toStdString();
   const std::shared_ptr<const Scene> scene = s->scene;
-  m_run(tr("Baking detail"), [this, scene, all, o](Progress* progress) {
-    DetailBakeResult r = bakeDetail(*scene, all, o, progress);
-    auto done = std::make_shared<const Scene>(std::move(r.scene));
-    const int added = r.addedVertices;
-    return JobResult{
-        true, tr("Baked %1 frames").arg(o.frames), [this, done, added, o] {
-          Project next = m_doc->project();
-          next.setMesh({"detail", "", true, done});
-          m_doc->undoStack()->push(new ProjectCommand(m_doc, std::move(next), tr("Bake detail: %1 frames").arg(o.frames)));
-          m_status->setText(
-              tr("Baked %1 frames; %2 vertices added by subdivision. Export the mesh Detail.").arg(o.frames).arg(added));
-          emit baked(true);
-        }};
-  });
+  runBake(
+      m_run, m_doc, tr("Baking detail"), "detail",
+      [scene, all, o](Progress* progress) {
+        DetailBakeResult r = bakeDetail(*scene, all, o, progress);
+        return BakeOutcome{
+            std::move(r.scene), tr("Baked %1 frames").arg(o.frames), tr("Bake detail: %1 frames").arg(o.frames),
+            tr("Baked %1 frames; %2 vertices added by subdivision. Export the mesh Detail.").arg(o.frames).arg(r.addedVertices)};
+      },
+      [this](const QString& status) {
+        m_status->setText(status);
+        emit baked(true);
+      });
 }
 
 }  // namespace mien::widgets

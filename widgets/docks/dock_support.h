@@ -6,6 +6,7 @@
 #include "core/project/project.h"
 #include "widgets/document/commands.h"
 #include "widgets/document/document.h"
+#include "widgets/document/job.h"
 
 #include <QDoubleSpinBox>
 #include <QLabel>
@@ -78,6 +79,29 @@ class StatusLine : public QLabel {
   }
   QString m_summary, m_message;
 };
+
+/// What a bake made: the scene, and the texts of the job's message, its undo step and the panel's status.
+struct BakeOutcome {
+  Scene scene;
+  QString message, undoText, status;
+};
+
+/// The bake of the Detail and Tears panels: `bake` makes the scene in the background; once it is done
+/// the scene becomes the project's mesh `role` (embedded) in one undo step, and `finished` gets the
+/// status text. A failure or Cancel is the job runner's to report, and changes nothing.
+inline void runBake(const JobRunner& run, Document* doc, const QString& title, const std::string& role,
+                    std::function<BakeOutcome(Progress*)> bake, std::function<void(const QString& status)> finished) {
+  run(title, [doc, role, bake = std::move(bake), finished = std::move(finished)](Progress* progress) {
+    BakeOutcome b = bake(progress);
+    auto done = std::make_shared<const Scene>(std::move(b.scene));
+    return JobResult{true, b.message, [doc, role, done, undo = b.undoText, status = b.status, finished] {
+                       Project next = doc->project();
+                       next.setMesh({role, "", true, done});
+                       doc->undoStack()->push(new ProjectCommand(doc, std::move(next), undo));
+                       finished(status);
+                     }};
+  });
+}
 
 /// Edits of what a panel keeps in the project (the detail regions, the tears) as undo steps; a run of
 /// edits to one field (a spin box held down) merges into one step.

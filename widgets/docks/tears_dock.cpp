@@ -592,19 +592,18 @@ void TearsDock::bake() {
   o.fps = m_timeline->fps();
   o.follow = m_follow->currentData().toString().toStdString();
   const std::shared_ptr<const Scene> scene = s->scene;
-  m_run(tr("Baking tears"), [this, scene, all, o](Progress* progress) {
-    TearBakeResult r = bakeTears(*scene, all, o, progress);
-    auto done = std::make_shared<const Scene>(std::move(r.scene));
-    const int frames = r.frames;
-    return JobResult{
-        true, tr("Baked %1 frames of tears").arg(frames), [this, done, frames] {
-          Project next = m_doc->project();
-          next.setMesh({"tears", "", true, done});
-          m_doc->undoStack()->push(new ProjectCommand(m_doc, std::move(next), tr("Bake tears: %1 frames").arg(frames)));
-          m_status->setText(tr("Baked %1 frames. Export the mesh Tears.").arg(frames));
-          emit baked(true);
-        }};
-  });
+  runBake(
+      m_run, m_doc, tr("Baking tears"), "tears",
+      [scene, all, o](Progress* progress) {
+        TearBakeResult r = bakeTears(*scene, all, o, progress);
+        const int frames = r.frames;
+        return BakeOutcome{std::move(r.scene), tr("Baked %1 frames of tears").arg(frames),
+                           tr("Bake tears: %1 frames").arg(frames), tr("Baked %1 frames. Export the mesh Tears.").arg(frames)};
+      },
+      [this](const QString& status) {
+        m_status->setText(status);
+        emit baked(true);
+      });
 }
 
 }  // namespace mien::widgets
