@@ -191,6 +191,17 @@ int demoRig(const std::string& dir, const TransferArgs& t, std::vector<std::stri
   return kExitOk;
 }
 
+// A written GLB again as `base`.fbx, with the summary (`base`_info.json) the checks of the FBX compare with.
+void alsoAsFbx(const std::string& glb, const std::string& dir, const std::string& base, std::vector<std::string>& written) {
+  const ImportResult baked = importScene(glb);
+  const std::string fbx = (fs::path(dir) / (base + ".fbx")).string();
+  exportScene(baked.scene, fbx);
+  written.push_back(fbx);
+  const std::string info = (fs::path(dir) / (base + "_info.json")).string();
+  writeFileAtomic(info, sceneInfoJson(glb, baked) + "\n");
+  written.push_back(info);
+}
+
 // Detail patterns on the template (seed ch. 2): forehead wrinkles sweeping up, a frown between the
 // brows and dimples beside the mouth corners, from a region file placed by the landmarks (sizes
 // relative to the head, so it works at any --vertices).
@@ -236,12 +247,7 @@ int demoDetail(const std::string& dir, const TransferArgs& t, std::vector<std::s
   written.push_back(dt.normalMap);
   written.push_back(dt.report);
   // As FBX too, with the summary its checks compare against.
-  ImportResult baked = importScene(dt.out);
-  const std::string fbx = (fs::path(dir) / "sample_detail.fbx").string();
-  exportScene(baked.scene, fbx);
-  written.push_back(fbx);
-  writeFileAtomic((fs::path(dir) / "sample_detail_info.json").string(), sceneInfoJson(dt.out, baked) + "\n");
-  written.push_back((fs::path(dir) / "sample_detail_info.json").string());
+  alsoAsFbx(dt.out, dir, "sample_detail", written);
   return kExitOk;
 }
 
@@ -257,12 +263,7 @@ int demoTears(const std::string& dir, const TransferArgs& t, std::vector<std::st
   if (const int code = tears(tr); code != kExitOk) return code;
   written.push_back(tr.out);
   written.push_back(tr.report);
-  ImportResult baked = importScene(tr.out);
-  const std::string fbx = (fs::path(dir) / "sample_tears.fbx").string();
-  exportScene(baked.scene, fbx);
-  written.push_back(fbx);
-  writeFileAtomic((fs::path(dir) / "sample_tears_info.json").string(), sceneInfoJson(tr.out, baked) + "\n");
-  written.push_back((fs::path(dir) / "sample_tears_info.json").string());
+  alsoAsFbx(tr.out, dir, "sample_tears", written);
   return kExitOk;
 }
 

@@ -111,11 +111,18 @@ json bonesReport(const AutoRigResult& r) {
   return bones;
 }
 
-json weightsReport(const Scene& scene) {
+// Per mesh of the rig, its weights' statistics.
+std::vector<WeightStats> weightStatsOf(const Scene& scene) {
+  std::vector<WeightStats> stats;
+  for (const MeshPart& m : scene.meshes) stats.push_back(weightStats(m.skin, m.vertexCount()));
+  return stats;
+}
+
+json weightsReport(const Scene& scene, const std::vector<WeightStats>& stats) {
   json weights = json::array();
-  for (const MeshPart& m : scene.meshes) {
-    const WeightStats s = weightStats(m.skin, m.vertexCount());
-    weights.push_back({{"mesh", m.name},
+  for (size_t i = 0; i < scene.meshes.size(); ++i) {
+    const WeightStats& s = stats[i];
+    weights.push_back({{"mesh", scene.meshes[i].name},
                        {"vertices", s.vertices},
                        {"max_influences", s.maxInfluences},
                        {"unweighted", s.unweighted},
@@ -125,8 +132,8 @@ json weightsReport(const Scene& scene) {
   return weights;
 }
 
-json rigReport(const RigArgs& args, const RigStageOptions& o, const RigStageResult& stage, const ExportResult& written,
-               double totalSeconds) {
+json rigReport(const RigArgs& args, const RigStageOptions& o, const RigStageResult& stage, const std::vector<WeightStats>& stats,
+               const ExportResult& written, double totalSeconds) {
   const AutoRigResult& r = stage.rig;
   json parts = json::array();
   for (const BoundPart& p : r.parts)
@@ -158,7 +165,7 @@ json rigReport(const RigArgs& args, const RigStageOptions& o, const RigStageResu
             {"converged", r.facial.converged},
             {"error", r.facial.error},
             {"restart", r.facial.restart}}},
-          {"weights", weightsReport(r.scene)},
+          {"weights", weightsReport(r.scene, stats)},
           {"islands", parts},
           {"clips", clips},
           {"shape_fit", shapeFit},
@@ -167,11 +174,11 @@ json rigReport(const RigArgs& args, const RigStageOptions& o, const RigStageResu
           {"seconds", {{"rig", r.seconds}, {"total", totalSeconds}}}};
 }
 
-void printSummary(const RigArgs& args, const RigStageResult& stage, const ExportResult& written) {
+void printSummary(const RigArgs& args, const RigStageResult& stage, const std::vector<WeightStats>& stats,
+                  const ExportResult& written) {
   const AutoRigResult& r = stage.rig;
   int unweighted = 0, maxInfluences = 0;
-  for (const MeshPart& m : r.scene.meshes) {
-    const WeightStats s = weightStats(m.skin, m.vertexCount());
+  for (const WeightStats& s : stats) {
     unweighted += s.unweighted;
     maxInfluences = std::max(maxInfluences, s.maxInfluences);
   }
@@ -233,7 +240,8 @@ int rig(const RigArgs& args) {
     AtomicWriteGroup outputs;  // the rig, the report and the info together, or none
     const ExportResult written = exportScene(stage.rig.scene, args.out, eo);
     const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    if (!args.report.empty()) writeFileAtomic(args.report, rigReport(args, o, stage, written, total).dump(2) + "\n");
+    const std::vector<WeightStats> stats = weightStatsOf(stage.rig.scene);
+    if (!args.report.empty()) writeFileAtomic(args.report, rigReport(args, o, stage, stats, written, total).dump(2) + "\n");
     if (!args.info.empty()) {
       ImportResult rigged;
       rigged.scene = stage.rig.scene;
@@ -241,7 +249,7 @@ int rig(const RigArgs& args) {
       writeFileAtomic(args.info, sceneInfoJson(args.out, rigged) + "\n");
     }
     outputs.commit();
-    printSummary(args, stage, written);
+    printSummary(args, stage, stats, written);
     return kExitOk;
   });
 }

@@ -3,8 +3,8 @@
 // reduced to a fingerprint (see docs/testing.md, "Kept outputs"), compared to 1e-6.
 //
 // After a change that is meant to alter the results, write the fingerprint again with
-//   MIEN_WRITE_GOLDEN=tests/data/golden/demo_2000.json ctest -R DemoGolden
-// and say in the commit why the numbers moved.
+//   MIEN_WRITE_GOLDEN=$PWD/tests/data/golden/demo_2000.json ctest -R DemoGolden
+// (the test then compares with the file it wrote) and say in the commit why the numbers moved.
 #include "core/io/scene_io.h"
 #include "tests/app/cli_run.h"
 
@@ -147,10 +147,12 @@ TEST(DemoGolden, TheDemoWritesTheKeptGeometryAndAnimation) {
   ASSERT_FALSE(files.empty());
   for (const auto& f : files) now[f.filename().string()] = fingerprint(importScene(f.string()).scene);
 
-  const std::string keptPath = std::string(MIEN_TEST_DATA) + "/golden/demo_2000.json";
+  // MIEN_WRITE_GOLDEN writes the fingerprint there first; the comparison below then reads that file
+  // back, so a written fingerprint is checked to hold what the demo wrote.
+  std::string keptPath = std::string(MIEN_TEST_DATA) + "/golden/demo_2000.json";
   if (const char* write = std::getenv("MIEN_WRITE_GOLDEN")) {
     std::ofstream(write) << now.dump() << "\n";
-    GTEST_SKIP() << "wrote " << write;
+    keptPath = write;
   }
   std::ifstream in(keptPath);
   ASSERT_TRUE(in) << keptPath;
