@@ -1,26 +1,9 @@
 #pragma once
 /// \file
-/// Handle deformation for authoring expressions on a neutral face (Lin 2011 §2.3: "we
-/// interactively deform the face ... to generate expressions"; §5.4). The rigger picks handle vertices,
-/// marks what must stay (fixed vertices, or everything outside a region), drags the handles, and the
-/// surface between follows smoothly.
-///
-/// The method is biharmonic (or harmonic) editing of the displacement (Botsch & Sorkine, "On linear
-/// variational surface deformation methods", 2008): the displacement d minimises ∫ |Δd|² (biharmonic:
-/// C¹ at the handles, the default) or ∫ |∇d|² (harmonic), with d prescribed on the handles and zero on the
-/// fixed vertices. With the cotangent Laplacian L and lumped mass M the system is
-/// `K_ff d_f = -K_fc d_c`, `K = L M⁻¹ L` (or `K = L`); `K_ff` depends only on which vertices are constrained,
-/// so it is factorised once when the handles are chosen and every drag is two sparse triangular solves.
-///
-/// Linear methods cannot rotate: dragging every handle by one rotation would shear the surface in
-/// between. So the best rigid motion of the boundary conditions (the handles and the fixed vertices the
-/// free ones touch through K, in least squares, Kabsch/Umeyama) is taken out first, applied to the free
-/// vertices exactly, and only the non-rigid rest is solved for. A rigid motion of all handles is then
-/// reproduced exactly; with a fixed region around a small handle that motion is close to the identity
-/// and the edit is plain biharmonic editing.
-///
-/// Vertices that cannot be reached from a handle through free vertices (other pieces: eyeballs, teeth)
-/// never move.
+/// Handle deformation for authoring expressions: biharmonic (or harmonic) editing of the displacement,
+/// factorised once per choice of handles, with the rigid part of the drag taken out and applied exactly.
+/// Seed: Lin 2011 §2.3 and §5.4 (expressions made by deforming the neutral face by hand).
+/// Method, choices and figures: docs/expressions.md ("Authoring expressions").
 
 #include "core/base/progress.h"
 #include "core/base/types.h"
@@ -40,8 +23,8 @@ struct HandleDeformOptions {
   DeformOrder order = DeformOrder::Biharmonic;
   /// The vertices allowed to move (a region of interest); empty: every vertex that is not fixed.
   std::vector<int> region;
-  /// Take out the best rigid motion of the boundary conditions before the linear solve (see the file
-  /// comment). Off: pure linear editing.
+  /// Take out the best rigid motion of the boundary conditions before the linear solve
+  /// (docs/expressions.md). Off: pure linear editing.
   bool keepRigid = true;
 };
 

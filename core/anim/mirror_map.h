@@ -1,11 +1,8 @@
 #pragma once
 /// \file
-/// The left/right mirror map of a face: for every vertex, the point of the surface where its
-/// mirror image lies. Real heads are never exactly symmetric (scans, sculpts, asymmetric topology),
-/// so the map is by closest point on the mirrored surface, not by vertex pairing; on an exactly
-/// symmetric mesh it pairs vertices exactly. The mirror plane is x = c (the subject's left is +X):
-/// `c` is found by alternating "pair every vertex with the vertex nearest its mirror image" and "put
-/// the plane halfway between the pairs" (a one-parameter ICP), starting from the box centre.
+/// The left/right mirror map of a face: for every vertex, the point of the surface where its mirror
+/// image lies, about a plane x = c found by a one-parameter ICP.
+/// Method, choices and figures: docs/expressions.md ("Authoring expressions": mirror map).
 
 #include "core/base/types.h"
 #include "core/mesh/polygons.h"
@@ -15,7 +12,7 @@
 namespace mien {
 
 struct MirrorOptions {
-  /// The plane's x; NaN: estimate it (see the file comment).
+  /// The plane's x; NaN: estimate it (docs/expressions.md).
   double planeX = std::numeric_limits<double>::quiet_NaN();
   int planeIterations = 5;  ///< ICP rounds when estimating the plane
 };

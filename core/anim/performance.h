@@ -1,19 +1,9 @@
 #pragma once
 /// \file
-/// Driving blend shapes with a captured performance (Lin 2011 ch. 6, future work: "drive the
-/// transferred faces with motion-capture data"): per-frame weights of named channels, mapped by name
-/// onto a mesh's morph targets, optionally smoothed and scaled, and written as a morph-weight clip that
-/// every DCC tool and engine plays.
-///
-/// Names are matched case-insensitively after normalising the two spellings of ARKit's names
-/// (`eyeBlink_L` as in glTF captures and ICT-FaceKit, `EyeBlinkLeft` as in Live Link Face and the
-/// ARKit API): `_`, `-`, spaces and a namespace prefix (`blendShape1.`, `head:`) are dropped, and a
-/// final `_L`/`_R`/`Left`/`Right` is kept apart as the side (so ARKit's `mouthLeft` and Live Link's
-/// `MouthLeft` meet, and `mouthRollUpper` is not `mouthRollUppe_R`). A channel with no shape of its name drives a `_L`/`_R` pair
-/// when the mesh has both (a capture's `browInnerUp` drives ICT's `browInnerUp_L` and `_R`). A channel
-/// that matches nothing is reported, with the shape whose name it most nearly spells when there is one
-/// (a misspelling is reported, never guessed). Combination (corrective) shapes get the product of their
-/// drivers' weights.
+/// Driving blend shapes with a captured performance: per-frame weights of named channels mapped by name
+/// onto a mesh's morph targets, optionally smoothed and scaled, as a morph-weight clip.
+/// Seed: Lin 2011 ch. 6 (future work: driving the transferred faces with motion-capture data).
+/// Method, choices and figures: docs/expressions.md ("Driving the shapes with a captured performance").
 
 #include "core/mesh/scene.h"
 
@@ -72,7 +62,8 @@ struct DriveResult {
 /// ARKit's order (eyes, jaw, mouth, brows, cheeks, nose, tongue).
 [[nodiscard]] const std::vector<std::string>& arkitShapeNames();
 
-/// The normalised form names are compared in (see the file comment).
+/// The normalised form names are compared in: no namespace prefix, `_`, `-` or spaces, lower case,
+/// the side (`_L`/`_R`/`Left`/`Right`) kept apart as `_l` or `_r` (docs/expressions.md).
 [[nodiscard]] std::string normalisedShapeName(const std::string& name);
 
 }  // namespace mien

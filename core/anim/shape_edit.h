@@ -1,10 +1,8 @@
 #pragma once
 /// \file
-/// Blend-shape editing as riggers do it: split a symmetric shape into left and right halves,
-/// mirror a shape to the other side, save a bone pose as a shape, build corrective (combination)
-/// shapes, and evaluate a mesh under morph weights with its combinations.
-///
-/// Sides follow the data's convention: the subject's left (`_L`) is +X.
+/// Blend-shape editing as riggers do it: split a shape into left and right halves, mirror it, take
+/// shapes from files or bone poses, build corrective (combination) shapes, and evaluate morph weights.
+/// Method, choices and figures: docs/expressions.md ("Authoring expressions": shape edits).
 
 #include "core/anim/mirror_map.h"
 #include "core/mesh/scene.h"
@@ -36,10 +34,8 @@ struct SplitResult {
 /// The weight of the left half at each vertex (\#V, 0 .. 1), as splitShape uses it.
 [[nodiscard]] Eigen::VectorXd leftWeights(const MatrixX3d& V, const SplitOptions& options = {});
 
-/// The shapes a file gives a head: `file` is the head's mesh in another pose (an expression sculpted
-/// or scanned elsewhere, one file per expression as ICT-FaceKit ships them), or the head with blend
-/// shapes of its own. Its first mesh must have the head's vertex count; its blend shapes are taken as
-/// they are, and a pose that differs from the head becomes the shape `name` (its offsets from `head`).
+/// The shapes a file gives a head: the blend shapes of the file's first mesh (of the head's vertex
+/// count), and its pose, where it differs from `head`, as the shape `name` (docs/expressions.md).
 /// \throws InvalidInput for a file without a mesh, another vertex count, non-finite offsets, offsets
 ///         larger than half the head's size (another head, or other units), or nothing that moves
 [[nodiscard]] std::vector<MorphTarget> shapesFromFile(const MeshPart& head, const Scene& file, const std::string& name);
@@ -61,8 +57,8 @@ struct SplitResult {
                                         const std::string& name);
 
 /// A corrective shape: the offsets that, added to its drivers at weight 1, give the sculpted positions.
-/// Registers the combination on the mesh (replacing one of the same target name) and adds or replaces
-/// the morph target; clips that key the mesh get its column, at the product of the drivers' weights.
+/// Registers the combination and adds (or replaces) the morph target; clips that key the mesh key it at
+/// the product of the drivers' weights.
 /// \param sculpted \#V by 3: the face as it should look with every driver at 1
 /// \throws InvalidInput for fewer than two drivers, a driver that is not a shape of the mesh (or is the
 ///         corrective itself), sculpted positions of the wrong size or not finite

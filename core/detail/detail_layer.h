@@ -1,25 +1,9 @@
 #pragma once
 /// \file
-/// A region's pattern layer and its animation (Lin 2011 §2.3.1-2.3.2).
-///
-/// Layer: a 2-D frame on the region's tangent plane (the area-weighted mean normal of the region),
-/// centred at the region's centroid or a chosen point, its y axis the projection of `up`, turned by
-/// `rotation` degrees about the normal and scaled so the region spans −1..1 on each axis (or by
-/// chosen world sizes): "moving the layer refines the location". A vertex at (x, y) moves along its
-/// rest normal by the sum of the layer's patterns, each `amplitude × bbox diagonal × (f − rest) / K`
-/// (pattern.h), times
-/// - the damping: smoothstep of the distance along the surface to the region's border over
-///   `dampingWidth` × the largest such distance, so every pattern is 0 on the border and grows
-///   smoothly inside it (no seam, no crease);
-/// - the reveal of the pattern's motion (Fig. 2.3, 2.5): with intensity s from 0 to 1 a pattern
-///   appears from its start (a line across the layer, or a point) and sweeps along its direction;
-///   as s falls back it is erased from the far end back to the start. Each vertex's delay is its
-///   place along the sweep, 0..1; it shows smoothstep((s·(1 + spread) − delay) / spread) of the
-///   pattern;
-/// - validity (§2.3.2): of the region's N vertices only n = N × validPercent / 100 are computed in
-///   each animation period, chosen by the seed's systematic sampling (validVertices), re-chosen every
-///   period; the others ("null") are not computed and keep the offset of the last period they were
-///   valid in, so the pattern changes patchily over time instead of flickering to rest and back.
+/// A region's pattern layer and its animation (damping, motion sweep, valid vertices), and the bake of
+/// the regions' patterns into morph targets with a clip.
+/// Seed: Lin 2011 §2.3.1 (pattern layer, damping, motion) and §2.3.2 (valid vertices).
+/// Method, choices and figures: docs/detail.md ("The method, step by step", steps 3-7).
 
 #include "core/base/progress.h"
 #include "core/detail/pattern.h"
@@ -77,12 +61,10 @@ struct DetailRegion {
   DetailOptions options;
 };
 
-/// The seed's systematic sampling (§2.3.2): n = round(N × percent / 100) of N list positions; k = N / n,
-/// k_r = r·k; r distinct random whole starts in [0, k_r), then each start + k_r, + 2 k_r, ... (rounded
-/// down) up to N. Every whole window [j·k_r, (j+1)·k_r) holds r of them; a last, partial window may
-/// hold fewer, so the count is n within r. Seeded by (seed, period): the same period gives the
-/// same choice. \returns sorted list positions \throws InvalidInput for N < 1, percent outside (0, 100],
-/// r < 1
+/// The seed's systematic sampling (§2.3.2; docs/detail.md, step 7): round(`count` × `percent` / 100) of
+/// `count` list positions (within `repeats`), the same choice for the same (`seed`, `period`).
+/// \returns sorted list positions \throws InvalidInput for `count` < 1, `percent` outside (0, 100],
+/// `repeats` < 1
 [[nodiscard]] std::vector<int> validVertices(int count, double percent, int repeats, std::uint64_t seed, std::int64_t period);
 
 /// Where a region's layer lies: the layer's centre (before its offset), the unit axes of its x and y
@@ -117,7 +99,7 @@ class DetailEvaluator {
   [[nodiscard]] const std::vector<double>& delay(int pattern) const { return m_delay[static_cast<size_t>(pattern)]; }
   [[nodiscard]] int patternCount() const { return static_cast<int>(m_patterns.size()); }
   /// The offsets along the normal at arbitrary points (every point valid), as offsets() gives them at
-  /// the vertices. 	hrows InvalidInput when the samples' arrays differ in length or miss a pattern's delays
+  /// the vertices. \throws InvalidInput when the samples' arrays differ in length or miss a pattern's delays
   [[nodiscard]] std::vector<double> sampleOffsets(const LayerSamples& points, double seconds, double duration,
                                                   double intensity) const;
   /// The offset along the normal of every region vertex (region order) at clip time `seconds` of a clip

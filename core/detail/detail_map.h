@@ -1,24 +1,8 @@
 #pragma once
 /// \file
-/// Detail maps for engines: the regions' patterns at one moment, baked into the mesh's UV space as
-/// a displacement map and a tangent-space normal map (engine wrinkle maps blend such a map in by an
-/// expression's weight, instead of playing morph targets).
-///
-/// The regions are prepared as for the morph-target bake (locally subdivided, `levels`), every vertex
-/// valid (a still picture has no null vertices), and their offsets along the normal at clip time `time`
-/// (of a clip `duration` long) at full intensity are interpolated over each triangle's UVs: the
-/// displacement map holds that offset in world units. The normal map is the displaced surface's normal
-/// in each texel's tangent frame: with h the displacement, T = ∂P/∂u and B = ∂P/∂v the triangle's UV
-/// derivatives, n = normalize(−(∂h/∂u)/|T|, −(∂h/∂v)/|B|, 1), the derivatives of h by central differences
-/// over the map (one-sided beside uncovered texels). Green is +v (the OpenGL convention of glTF,
-/// Blender and Unity; Unreal's DirectX convention flips green: `flipGreen`). Rows run from v = 1 at the
-/// top of the image to v = 0 (UVs with v up, as OBJ, Blender and Mien store them). One UV tile is baked
-/// (`udim`, the 0–1 square by default): only triangles with all three corners in it, so the other
-/// tiles of a UDIM layout (eyes, teeth) and triangles across tiles do not paint over it; and only the
-/// connected pieces of the mesh that hold a region (the skin, not an eyeball sharing its UV square).
-/// "covered" marks those pieces' texels. Texels no triangle
-/// covers are filled from their covered neighbours for `padding` texels (so mip-maps and filtering do
-/// not pull in the background) and are flat beyond.
+/// Detail maps for engines: the regions' patterns at one moment baked into the mesh's UV space as a
+/// displacement map and a tangent-space normal map (beyond the seed).
+/// Method, choices and figures: docs/detail.md ("The method, step by step", step 8).
 
 #include "core/detail/detail_layer.h"
 

@@ -1,42 +1,9 @@
 #pragma once
 /// \file
-/// The seed's pattern functions (Lin 2011 §2.3.1): height fields z = f(x, y, t) over a pattern
-/// layer, written p = f − z in the seed. The six built-in ones exactly as printed, with α, β, γ:
-///
-/// | kind | f(x, y, t) |
-/// |---|---|
-/// | ForeheadWrinkles | e^(α·│sin((x²+y²) − (t·sin(atan(y/x)) − sin(β·atan(y/x)))²)│) |
-/// | EyeCornerWrinkles | α·e^(β·│√(x²+y²) − t·sin(γ·atan(y/x))│) |
-/// | CheekWrinkles | α·sin(β·√(x²+y²) + t) |
-/// | Frown | α·sin(x·y / (β + t)) |
-/// | Dimple | log(x² + y² + t) |
-/// | EyePouch | │cos(x + α·t) + cos(y + β·t)│^γ / t |
-///
-/// and any user formula in x, y, t, alpha, beta, gamma and named parameters (muparser syntax: + − * /
-/// ^, sin cos tan asin acos atan sinh cosh tanh exp log (natural) ln log10 log2 sqrt abs sign rint,
-/// min max sum avg, _pi _e).
-///
-/// Domain guards (where the printed formula is undefined), the same for formulas through the
-/// functions `atan`, `log` and `ln`, and for the one division of the eye pouch:
-/// - atan(y/x) at x = 0 is its limit, ±π/2 by the sign of y, and 0 at the origin (atan, not atan2:
-///   the printed range (−π/2, π/2) makes the patterns symmetric about the layer's y axis);
-/// - log and ln of a value ≤ 1e-9 are log(1e-9) (the dimple at its centre at t = 0);
-/// - the eye pouch's 1/t uses max(t, 1e-3);
-/// - the frown's x·y / (β + t) uses β + t pushed away from 0 to ±1e-9.
-///
-/// Scale: the seed draws its functions over a few of their own units (Fig. 2.1-2.11), so a layer's
-/// unit square (the region's extent) spans `extent` units of x and y: 3 for the forehead (rings of
-/// sin(x² + y²) that cross the brow as folds), 1.5 for the eye corner (petals: crow's feet), 1 for
-/// the cheek (its β = 18 gives the rings), 3 for the frown (the cross of sin(x·y)), 2 for the dimple
-/// and 4 for the eye pouch (a few bumps); 1 for formulas.
-///
-/// Normalisation: the printed functions have very different ranges (e^α grows fast; log and 1/t are
-/// unbounded), so a layer displaces by `amplitude × (f − rest) / K`: `rest` is the level of the flat
-/// skin (1 for the forehead's e^0, log(extent² + t) for the dimple, whose rim is then the layer's unit
-/// circle, 0 otherwise, and for formulas), and K the largest │f − rest│ over the layer's unit disk at
-/// t = 1, computed once per parameter set on a 65 × 65 grid (1 when that is 0). A multiplier such as
-/// the cheek's α is therefore one knob with the amplitude; parameters inside the functions (β, γ, and
-/// the forehead's α) keep their shaping effect, and t keeps its effect over time.
+/// The pattern functions: the seed's six height fields z = f(x, y, t) exactly as printed, with domain
+/// guards, and muparser formulas, each normalised over the layer's unit disk.
+/// Seed: Lin 2011 §2.3.1 (pattern functions).
+/// Method, choices and figures: docs/detail.md ("The method, step by step", step 4).
 
 #include <map>
 #include <memory>
@@ -65,7 +32,7 @@ struct PatternParams {
 /// unit disk covers the region).
 [[nodiscard]] PatternParams defaultParams(PatternKind kind);
 
-/// The printed f(x, y, t) of a built-in pattern, with the domain guards above.
+/// The printed f(x, y, t) of a built-in pattern, with the domain guards (docs/detail.md).
 /// \throws InvalidInput for PatternKind::Formula (use PatternFunction)
 [[nodiscard]] double patternValue(PatternKind kind, const PatternParams& p, double x, double y, double t);
 
@@ -74,7 +41,7 @@ struct PatternParams {
 class PatternFunction {
  public:
   /// \throws InvalidInput for a formula that does not parse, names unknown variables, or is not
-  ///         finite at the layer's centre at t = 1 (the message says where and why)
+  ///         finite anywhere on the layer's unit disk at t = 1 (the message says where and why)
   PatternFunction(PatternKind kind, PatternParams params, const std::string& formula = {});
   [[nodiscard]] PatternKind kind() const { return m_kind; }
   [[nodiscard]] const PatternParams& params() const { return m_params; }

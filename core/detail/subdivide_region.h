@@ -1,21 +1,9 @@
 #pragma once
 /// \file
-/// Local subdivision of a region (Lin 2011 §2.3: "subdivide the vertices to make the meshes fine
-/// enough"): each level splits every face whose corners are all in the region 1-to-4 (a triangle into
-/// four, an n-gon into n quads around its centre), with new vertices at edge midpoints and face
-/// centres, so the surface keeps its shape exactly. Faces outside that share a split edge get the
-/// edge's midpoint as a corner and are triangulated as a fan from their first new corner (never a
-/// degenerate triangle), so the result has no T-junctions and no cracks; every other face and every
-/// vertex outside the region are left as they were, with their indices.
-///
-/// Every vertex is a fixed blend of the input's vertices (`parents`), so morph targets, skin weights
-/// (the blend of the parents' weights, the 4 largest kept, normalised) and anything per vertex carry
-/// over; corner UVs are blended from the face they come from. Corner normals are dropped (they are
-/// recomputed on export).
-///
-/// OpenMesh's subdividers refine whole meshes (Loop, √3, Catmull-Clark) or triangle meshes only
-/// (adaptive composite), without a record of parents; this one is region-limited, keeps quads and
-/// keeps the parents.
+/// Crack-free local subdivision of a region, 1-to-4 per level, every vertex a fixed blend of its parents
+/// so morph targets, skin weights and UVs carry over.
+/// Seed: Lin 2011 §2.3 ("subdivide the vertices to make the meshes fine enough").
+/// Method, choices and figures: docs/detail.md ("The method, step by step", step 2).
 
 #include "core/base/progress.h"
 #include "core/detail/region.h"

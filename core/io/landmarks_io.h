@@ -1,13 +1,8 @@
 #pragma once
 /// \file
-/// Landmark files. Mien's own JSON: `{"schema": NAME, "landmarks": [{"name": N, "vertex": I} |
-/// {"name": N, "position": [x, y, z]}]}`. Names pair landmarks across files; names outside a schema
-/// are allowed. Also read and written, in the forms riggers have:
-/// - ICT-FaceKit's `vertex_indices.json` (`{"idx_to_landmark_verts": [68 vertex ids]}`, the 68-point
-///   Multi-PIE order, read as `ict_0` … `ict_67`; core/mesh/landmark_names.h derives Mien's names);
-/// - MeshLab's picked points, `.pp` (XML `<point name= x= y= z= active=>`; inactive points are skipped);
-/// - CSV, `.csv`: `name,x,y,z` or `name,vertex` per row, or any order of those columns under a header
-///   (`name,vertex,x,y,z` as written; an empty vertex cell means by position). `#` starts a comment.
+/// Landmark files: Mien's JSON, ICT-FaceKit's `vertex_indices.json`, MeshLab's picked points and CSV,
+/// read and written.
+/// Forms and names: docs/formats.md ("Landmark files").
 
 #include "core/mesh/scene.h"
 

@@ -1,17 +1,8 @@
 #pragma once
 /// \file
-/// Captured performances as CSV, in the two layouts face-capture tools write:
-///
-/// - **Per-frame weights with a time column** (Face Cap, the facecap sample, most exporters): a header
-///   `time_s,browInnerUp,browDown_L,...` and one row per frame; the time column may be called `time`,
-///   `time_s`, `seconds`, `timestamp` (seconds) or `frame` (frame numbers, at `frameRate`).
-/// - **Epic's Live Link Face**: `Timecode,BlendshapeCount,EyeBlinkLeft,...` with SMPTE-style timecodes
-///   `HH:MM:SS:FF` or `HH:MM:SS:FF.fff` (FF frames at `timecodeRate`, with a sub-frame fraction); the
-///   count column is skipped. Its head and eye rotation columns (`HeadYaw`, `LeftEyePitch`, ...) are
-///   read as channels like the others and match no blend shape, so the report lists them.
-///
-/// Rows whose time equals the previous row's (a capture that stalled) are dropped and counted; times
-/// that go back are an error.
+/// Captured performances as CSV, in the two layouts face-capture tools write (per-frame weights with a
+/// time column, and Epic's Live Link Face).
+/// Layouts and name matching: docs/expressions.md ("Driving the shapes with a captured performance").
 
 #include "core/anim/performance.h"
 

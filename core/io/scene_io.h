@@ -1,16 +1,8 @@
 #pragma once
 /// \file
-/// Reading and writing scene files. The format comes from the file extension
-/// (case-insensitive). Readers per format (chosen so vertex i is the file's i-th vertex):
-///   .obj          Mien's reader (polygons, per-corner UVs and normals; `v` line i = vertex i)
-///   .gltf .glb    tinygltf (skins, named morph targets, joint and morph-weight animation;
-///                 files Mien wrote are welded back to their source vertices)
-///   .fbx          Mien's reader for binary FBX 7.x (skin clusters, blend shapes, animation stacks);
-///                 ASCII FBX through Assimp
-///   .off          Mien's reader (OFF, COFF, NOFF, STOFF, nOFF of dimension 3)
-///   .dae .ply .stl  Assimp
-/// Writers: .gltf/.glb (tinygltf), .fbx (Mien, binary 7.4), .obj (Mien), .ply/.stl/.dae (Assimp).
-/// Every write is atomic. Formats and what each keeps: docs/formats.md.
+/// Reading and writing scene files, the format chosen by the file's extension (case-insensitive); every
+/// write is atomic.
+/// Readers, writers and what each format keeps: docs/formats.md ("Scene files").
 
 #include "core/base/progress.h"
 #include "core/mesh/scene.h"

@@ -1,21 +1,7 @@
 #pragma once
 /// \file
-/// Tear files: the tears of a head (core/tears/tear_bake.h) as JSON, as the Tears panel keeps them
-/// in the project and `mien-cli tears --tears` reads them.
-///
-/// ```
-/// {"tears": [{
-///    "name": "tear_shed_L", "kind": "shed" | "drip", "side": "L", "start": 1234,
-///    "painted": [12, 13, ...],                                   (a shedding tear's painted path; omit to trace it)
-///    "drop": {"alpha": 1, "beta": 1, "lambda": 6, "scale": 0.006, "t0": 0.8, "rate": 1},
-///    "shed": {"length": 0.3, "width": 0.01, "taper": 0.25, "thickness": 0.0012, "levels": 2, "clearance": 0.05,
-///             "head_length": 0.12, "head_bulge": 1.2, "rough_percent": 20, "rough_height": 0.6,
-///             "mls_degree": 2, "mls_epsilon": 1.5, "mls_neighbours": 16, "s": 0, "c": 0.5, "seed": 1,
-///             "up": [0, 1, 0]}
-/// }]}
-/// ```
-/// Omitted fields take the defaults of core/tears. The ranges of the shape parameters are checked when a
-/// tear is built (TearAnimator), with the tear's own message.
+/// Tear files: the tears of a head (core/tears/tear_bake.h), as JSON.
+/// Fields, defaults and an example: docs/formats.md ("Tear files").
 
 #include "core/tears/tear_bake.h"
 

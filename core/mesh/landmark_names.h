@@ -1,15 +1,8 @@
 #pragma once
 /// \file
-/// Landmark naming conventions. Mien's own landmark set, `mien-face-25` (the sample heads' and the
-/// rig's names: eye corners and lids, mouth corners, lips, nose, brows, jaw angles, earlobes), and the
-/// 68-point Multi-PIE / iBUG convention most face trackers and datasets use (ICT-FaceKit's
-/// `vertex_indices.json`, dlib, 300-W): points 0–16 the jaw line from the subject's right to left, 17–26 the
-/// brows, 27–35 the nose, 36–47 the eyes, 48–67 the lips. Landmarks named `<prefix>_<n>` or `<n>`
-/// (n = 0…67, one prefix throughout, e.g. `ict_36`) are read in that convention; the `mien-face-25`
-/// names the rig places its bones by are added from them, so a head marked for a tracker rigs without
-/// being marked again. The jaw line's ends (points 0 and 16, where it meets the ear) stand for the
-/// earlobes. Where the convention has two points for one of Mien's (an eyelid's middle), the
-/// one nearer the eye's centre is taken, keeping every derived landmark on a vertex.
+/// Landmark naming conventions: Mien's `mien-face-25` and the 68-point Multi-PIE / iBUG convention of
+/// face trackers, with the `mien-face-25` names the rig places its bones by derived from a 68-point set.
+/// Conventions and the points used: docs/rig.md ("Landmarks").
 
 #include "core/mesh/scene.h"
 

@@ -1,12 +1,8 @@
 #pragma once
 /// \file
-/// The cotangent Laplacian and the lumped mass of a triangle mesh (Pinkall & Polthier 1993;
-/// Meyer et al. 2003), the discrete operators behind surface editing, smoothing and heat weights.
-///
-/// `L` is the positive semi-definite stiffness: `L(i,j) = -(cot a_ij + cot b_ij) / 2` for an edge
-/// ij (a and b the angles opposite it), `L(i,i) = -sum_j L(i,j)`. `M` is diagonal: a third of the area
-/// of the triangles around each vertex. `M^-1 L x` approximates `-Δx` (for positions: twice the mean
-/// curvature normal).
+/// The cotangent Laplacian and the lumped mass of a triangle mesh (Pinkall & Polthier 1993; Meyer et
+/// al. 2003), the operators behind surface editing and the bone-heat weights.
+/// Definitions: docs/expressions.md ("Authoring expressions": the operators).
 
 #include "core/base/types.h"
 

@@ -1,9 +1,8 @@
 #pragma once
 /// \file
-/// The in-memory content of a scene file: meshes with their morph targets and skin
-/// weights, one skeleton, and animations. Plain data; `core/io` reads and writes it, the
-/// algorithm modules consume and produce it. Conventions: +Y up, the face looks along +Z,
-/// the subject's left is +X; positions are in the file's units (Mien's samples use cm).
+/// The in-memory content of a scene file, as plain data: meshes with their morph targets and skin
+/// weights, one skeleton, and animations; `core/io` reads and writes it, the method modules use it.
+/// Conventions (axes, units) and formats: docs/formats.md ("Conventions").
 
 #include "core/base/types.h"
 #include "core/mesh/polygons.h"
@@ -51,7 +50,7 @@ struct Material {
 };
 
 /// One mesh of a scene. Vertex i is the file's i-th vertex where the format defines one (OBJ `v`
-/// lines, PLY/OFF vertex records, glTF written by Mien); attributes that may differ per face corner
+/// lines, binary FBX control points, PLY/OFF vertex records, glTF written by Mien); attributes that may differ per face corner
 /// (UVs, split normals) are stored per corner of `faces`.
 struct MeshPart {
   std::string name;

@@ -1,15 +1,7 @@
 #pragma once
 /// \file
-/// Project files (`.mien`): JSON, versioned.
-///
-///     {"format": "mien-project", "version": 1,
-///      "meshes": [{"role": "template", "path": "heads/ict.obj"} |
-///                 {"role": "target", "embedded": "glb", "data": "<base64 GLB>"}],
-///      "landmarks": {"template": {"schema": ..., "landmarks": [...]}},
-///      "options": {"name": "value"}}
-///
-/// Referenced paths are stored relative to the project file when they lie below its folder, so a
-/// project folder can be moved as a whole. Saving is atomic.
+/// Project files (`.mien`): JSON, versioned, saved atomically, meshes referenced or embedded.
+/// Fields and versions: docs/formats.md ("Project files (`.mien`)").
 
 #include "core/base/progress.h"
 #include "core/project/project.h"

@@ -1,43 +1,9 @@
 #pragma once
 /// \file
-/// One-click rig of a static head (Lin 2011 §4.3), with what the seed leaves to the rigger.
-///
-/// Frame: width x, height y (up), depth z (front). Up and front come from the landmarks when the eyes
-/// and the mouth are marked (up: mouth -> eyes; front: head centre -> nose tip, made orthogonal), else
-/// from the scene's up axis (+Y up looks along +Z; +Z up looks along -Y, as Blender's files do).
-///
-/// Head and neck (§4.3.1, Fig. 4.2-4.3): the skin's vertices are grouped along the depth axis by
-/// average linkage into three groups: facial mask (front), middle, back (or into `headGroups` groups,
-/// read off the dendrogram: the front one is the mask, the back one the back, those between the
-/// middle). The middle group is grouped
-/// again, along the height axis, into two. The head bone runs from where the two meet up through the
-/// mean of the upper middle group to the top of the head; the neck bone runs through the mean of the
-/// lower middle group along the neck's direction (its principal axis, turned up; `up` when the part is
-/// not elongated, as on a head without a neck), from the bottom of that group to where the head bone
-/// starts, so the two connect.
-/// The seed's facial mask "excludes the neck vertices": here the front group above the chin (the
-/// `chin` landmark, else the lower middle group's mean).
-///
-/// Facial bones (§4.3.2, Fig. 4.6-4.8): k-means on the facial mask with `bones` groups, bones at the
-/// centroids. Density: the eye and mouth regions (from the landmarks: within 0.35 of the eye distance
-/// of an eye's centre, or within 0.3 of it of the segment between the mouth corners) weigh `eyeDensity` / `mouthDensity`
-/// times as much, so they get more, smaller groups. Facial bones are children of the head bone, or of
-/// the jaw when they lie below the mouth, so turning the head turns the face (Fig. 4.8) and opening the
-/// jaw carries the chin.
-///
-/// Eyes and jaw (beyond the seed's text): a bone at the centre of each eyeball (separate parts near
-/// each eye's landmarks that a least-squares sphere fits within 5 % of its radius and that are balls,
-/// at least 1.2 radii wide every way, unlike lashes: eyeball and cornea; the bone at the centre of the
-/// largest); the jaw pivot between the ear and the jaw angle (70 % from the
-/// jaw angles toward the earlobes, on the midline), the jaw bone from there to the chin. Without the
-/// landmarks, there are no eye or jaw bones, and the result says so.
-///
-/// Weights: the skin (the largest connected piece of the first mesh) gets rigid weights (each facial
-/// mask vertex to its group's bone, every other vertex to the nearest of neck, head and jaw) or smooth
-/// bone-heat weights over the neck, head, jaw and facial bones (skin_weights.h). Every other piece is
-/// bound explicitly and listed: eyeballs to their eye bone, pieces near the skin (lashes, brows) copy
-/// the weights of their nearest skin vertex, the rest rigidly to the jaw (below the mouth: lower teeth)
-/// or the head.
+/// One-click rig of a static head: frame, head and neck bones, k-means facial bones, eye and jaw
+/// bones, skin weights on every piece.
+/// Seed: Lin 2011 §4.3 (automatic bones; §4.3.1 head and neck, §4.3.2 facial bones).
+/// Method, choices and figures: docs/rig.md ("The method, step by step").
 
 #include "core/base/progress.h"
 #include "core/mesh/scene.h"

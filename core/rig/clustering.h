@@ -1,33 +1,9 @@
 #pragma once
 /// \file
-/// Grouping vertices (Lin 2011 §4.3): average-linkage agglomerative grouping with its whole merge
-/// history, and k-means.
-///
-/// Average linkage (§4.3.1): the distance of two groups is the mean distance over all pairs of their
-/// members, d_avg(Ci, Cj) = 1/(ni nj) Σ Σ |v - v'|. Starting from single points, the two closest groups
-/// merge until one is left; the merges (a dendrogram, heights non-decreasing) are returned, so the group
-/// count is chosen afterwards ("go back to see the operation of each merge to choose the group
-/// number"). Three entry points, all exact:
-///  - a distance matrix (the seed's Table 4.1): nearest-neighbour chain over a copy, O(n²) time and memory;
-///  - points in any dimension: the same over the pair distances, O(n²) time and n²/2 doubles of memory
-///    (1.6 GB at 20,000 points, as fastcluster), or n²/2 floats with `singlePrecision` (half of it;
-///    heights then agree to about 1e-5 relative, but near-ties may merge in another order and change
-///    the upper tree). Refused above `maxPoints` (30,000 by default); group larger sets along one axis
-///    or with k-means;
-///  - values on one axis (the seed groups the head along its depth): there, groups are always intervals
-///    of the sorted values and the average distance of two disjoint intervals is the difference of their
-///    means, so only neighbouring intervals can be closest (d(A, C) = d(A, B) + d(B, C) for A < B < C)
-///    and an indexed heap over neighbouring pairs gives the exact dendrogram in O(n log n).
-/// Ties merge the pair found first (lowest positions); merges are listed in height order with SciPy's
-/// labelling (points are 0..n-1, the group made by merge i is n + i), so results compare one to one
-/// with SciPy and fastcluster.
-///
-/// k-means (§4.3.2): initial centres from dense regions and well separated (the first is the densest
-/// point, each next one maximises density × squared distance to the chosen centres; restarts after the
-/// first draw in proportion to it, as k-means++ does), then Lloyd iterations until no point changes
-/// group, with Hamerly's bounds so most points skip most distance computations (the same result as
-/// plain Lloyd). Several restarts; the lowest squared error E = Σ w |v - μ|² wins. Optional per-point
-/// weights (denser bones where the weight is higher). Deterministic for a seed.
+/// Grouping points: average-linkage agglomerative grouping with its whole merge history (exact, in
+/// O(n log n) on one axis), and weighted k-means with Hamerly's bounds.
+/// Seed: Lin 2011 §4.3.1 (average linkage, Table 4.1) and §4.3.2 (k-means).
+/// Method, choices and figures: docs/rig.md ("Average linkage and k-means").
 
 #include "core/base/progress.h"
 #include "core/base/types.h"

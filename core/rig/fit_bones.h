@@ -1,18 +1,8 @@
 #pragma once
 /// \file
-/// Bones fitted to blend shapes (beyond the seed): the joint poses that make the skinned mesh
-/// reproduce a shape, so a face rigged with bones can play the expressions a template came with, and
-/// the rigger sees how many bones a face needs.
-///
-/// With linear blend skinning, x'_v = Σ_j w_vj S_j x_v, where S_j = G_j B_j⁻¹ is joint j's skinning
-/// transform. For a target shape x_v + d_v this is linear in the S_j: one least-squares solve gives
-/// affine S_j (a small dense system, 12 unknowns per joint, with a weak pull toward the identity so
-/// joints that move nothing stay put). Joints keep no shear or scale in glTF and FBX, so each S_j is
-/// then projected to the nearest rotation (SVD) and the translations solved again with the rotations
-/// fixed (as in skinning decomposition, Le & Deng 2012, with the weights given). That is done with a
-/// weak and a stronger pull toward the identity, and a translations-only solve is tried too; the
-/// candidate with the lowest error wins, so the result is never worse than not moving. The poses become
-/// local joint transforms (translation and rotation) under the bind hierarchy.
+/// Bones fitted to blend shapes (beyond the seed): the joint poses (rotation and translation) that make
+/// the skinned mesh reproduce a shape.
+/// Method, choices and figures: docs/rig.md ("Bones fitted to blend shapes (`--fit-shapes`, beyond the seed)").
 
 #include "core/mesh/scene.h"
 
@@ -22,7 +12,7 @@ namespace mien {
 
 struct BoneFitOptions {
   double identityWeight = 1e-8;        ///< weak pull of every joint toward not moving (joints that move nothing stay put)
-  double strongIdentityWeight = 1e-4;  ///< the second, stronger pull tried (see the file comment)
+  double strongIdentityWeight = 1e-4;  ///< the second, stronger pull tried (docs/rig.md, "Bones fitted to blend shapes")
 };
 
 struct BoneFitResult {

@@ -1,22 +1,9 @@
 #pragma once
 /// \file
-/// Skin weights for a placed rig.
-///
-/// Rigid (Lin 2011 §4.3: each bone controls the vertices of its group): one influence of weight 1 per
-/// vertex.
-///
-/// Smooth: bone heat (Baran & Popović 2007, "Automatic rigging and animation of 3D characters"): for
-/// each bone i, solve (L + M H) w_i = M H p_i, where L is the cotangent Laplacian (negative cotangents
-/// clamped to 0, so the system stays an M-matrix on poor triangles), M the lumped vertex areas,
-/// H_vv = 1 / d(v)² with d(v) the distance to the nearest bone, and p_i(v) = 1 where bone i is the
-/// nearest. One sparse factorisation serves every bone: CHOLMOD's supernodal Cholesky (SuiteSparse,
-/// through Eigen's CholmodSupport; A is symmetric positive definite since H > 0), the bones solved
-/// eight at a time. It was Eigen's SimplicialLDLT: measured in bench_rig, the supernodal factor is
-/// faster and grows more slowly with the head; SimplicialLDLT stays as the fallback when rounding
-/// leaves a pivot that is not positive, and as the benchmark's comparison. Without Baran's
-/// visibility test every vertex has a nearest bone, so every connected piece gets weights (Blender's
-/// bone heat leaves islands unweighted when that test fails). Then at most `maxInfluences` largest
-/// weights are kept, tiny ones dropped, and the rest normalised to sum 1.
+/// Skin weights for a placed rig: rigid (one bone per vertex) or smooth bone heat (Baran & Popović
+/// 2007) with one sparse factorisation for every bone.
+/// Seed: Lin 2011 §4.3 (each bone controls the vertices of its group: the rigid weights).
+/// Method, choices and figures: docs/rig.md ("Bone-heat weights").
 
 #include "core/base/progress.h"
 #include "core/base/types.h"

@@ -1,11 +1,8 @@
 #pragma once
 /// \file
-/// The built-in sample head: a procedural head in the spirit of Parke's parametric face
-/// (Parke 1974; Lin 2011 §1.1). A profile of revolution (cranium, face, jaw, neck) with an elliptic
-/// cross-section carries the facial features as smooth height fields; eye and mouth openings are cut,
-/// separate eyeballs sit in the sockets, and the expressions are analytic displacement fields. No asset
-/// file is involved, so any resolution and identity can be made. Units are cm; +Y up, face toward +Z,
-/// the subject's left is +X (the conventions of ICT-FaceKit and ARKit captures).
+/// The built-in sample head: a procedural head in the spirit of Parke's parametric face (Parke 1974;
+/// Lin 2011 §1.1), with eyeballs, openings, 25 landmarks, six expressions and a small rig.
+/// Method and choices: docs/cli.md ("The built-in sample head").
 
 #include "core/mesh/scene.h"
 

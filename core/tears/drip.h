@@ -1,21 +1,9 @@
 #pragma once
 /// \file
-/// The dripping tear (Lin 2011 §3.3.1): a teardrop that changes shape as it falls,
-///
-///   x = α sin u cos v / (t cos u),   y = α sin u sin v / (t cos u),   z = β t cos u + λ t,
-///
-/// α and β its size, λ its speed, t the time; z points the way the drop falls (down the face's up axis).
-///
-/// Read as printed, the surface is a funnel: radius (α/t)·tan u, its tip (u = 0) at z = (β + λ) t, the
-/// lowest point, widening upward without bound as u → π/2 (cos u = 0), and the same funnel mirrored for
-/// u in (π/2, π]: it is not a closed drop. What is chosen here (the seed's Fig. 3.1 shows closed drops):
-/// the printed sheet for u in [0, uMax] (uMax < π/2, default 1 rad) is the drop's leading, lower part,
-/// round at its tip; above its rim a surface of revolution closes it, its profile a cubic Hermite curve
-/// tangent to the sheet at the rim (no crease) and level at the top pole (no point), rising as high as the
-/// rim is wide. As t grows the printed radius shrinks as 1/t and the sheet's height grows as t: the drop
-/// starts wide and round and stretches as it falls (Fig. 3.1, left to right). t = 0 is singular
-/// (infinite radius): times below `minT` are taken as `minT`. The mesh is closed and consistently
-/// oriented (normals out), one vertex at each pole.
+/// The dripping tear: the seed's teardrop x = α sin u cos v / (t cos u), y = α sin u sin v / (t cos u),
+/// z = β t cos u + λ t, closed above its rim, as a mesh at time t.
+/// Seed: Lin 2011 §3.3.1 (the dripping tear).
+/// Method, choices and figures: docs/tears.md ("The method": dripping tear).
 
 #include "core/mesh/scene.h"
 

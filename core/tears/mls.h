@@ -1,19 +1,9 @@
 #pragma once
 /// \file
-/// Moving least squares, as Lin 2011 §3.3.2 (step four) gives it: the value at a point x is the
-/// polynomial of total degree r in d variables that best fits the samples (p_i, f_i) under the weights
-/// w_i = w(‖x − p_i‖), w(θ) = 1 / (θ² + ε²), evaluated at x:
-///
-///   f(x) = bᵀ(x) A⁻¹ Σ w_i b(p_i) f_i,   A = Σ w_i b(p_i) bᵀ(p_i),
-///
-/// b the m = (d + r)! / (d! r!) monomials. ε = 0 makes w singular at a sample, so the fit interpolates
-/// (at a sample point the value is that sample's). The basis is centred at x (b(p − x)), which spans the
-/// same polynomials and keeps A well conditioned; f(x) is then the constant coefficient. A is solved by
-/// Eigen's LDLT. Where A is singular (fewer samples around x than the degree needs, or samples on a line)
-/// the degree drops until it is not, down to the weighted mean; `fallbacks()` counts those points.
-///
-/// Evaluated at a point, the fit uses its k nearest samples (FLANN; all of them when k = 0), so large
-/// sample sets cost O(k·m²) a point. A polynomial of degree ≤ r is reproduced exactly, whatever ε and k.
+/// Moving least squares: at each point the polynomial of total degree r that best fits the nearest
+/// samples under the weights 1 / (θ² + ε²), evaluated there.
+/// Seed: Lin 2011 §3.3.2 (step four, the tear's roughness).
+/// Method, choices and figures: docs/tears.md ("The method": moving least squares).
 
 #include "core/base/types.h"
 

@@ -1,35 +1,9 @@
 #pragma once
 /// \file
-/// The shedding tear (Lin 2011 §3.3.2): a thin body of water that runs down the skin, built in the
-/// seed's five steps and animated by the height it covers, h = s + c·t.
-///
-/// 1. **Path**: from the start vertex (an eye corner or the lower lid) the steepest way down the surface,
-///    vertex to vertex (each step to the neighbour lowest along the up axis), until no neighbour is lower
-///    (the jaw's edge, the chin) or the path has dropped `length` of the mesh's height; the skin within
-///    `width` of that polyline (connected to it), and at least the faces around the path's vertices, is
-///    the path region; or a painted region is given. The
-///    region's faces are extracted and subdivided (`levels`, core/detail/subdivide_region.h): the base
-///    surface. A traced path's base keeps, of the subdivided faces, those with a corner within the
-///    strip's half-width of the polyline: so on a coarse mesh the tear is a subdivided face or two wide,
-///    not a whole ring of the skin's faces, and it tapers: a third of `width` at the start (the tear
-///    leaves the lid thin), widening to all of it over `taper` of the path's drop. Every base vertex is then put on the skin's
-///    own triangles (the closest point: a curved quad's centre lies off them) and kept as that triangle's barycentric blend
-///    (`parents`), so the base lies on the skin and follows it when it deforms (blend shapes, bones).
-/// 2. **Body**: a top surface over the base at `thickness` along the base's normals, joined to it by walls
-///    along the base's outline: one closed, consistently oriented object. On the outline the top comes
-///    down to a third of the height (a water film thins toward its edge), so the walls are low and the
-///    roughness does not saw the silhouette. The base is lifted `clearance`
-///    (of the thickness) off the skin, so the tear never enters it.
-/// 3. **Head**: at the front of the covered part the body swells into a bead (`headBulge` thicknesses
-///    more, over `headLength` of the path's drop, a sin² profile: the extruded and smoothed head of
-///    Fig. 3.4), and its front edge rounds down to the base.
-/// 4. **Roughness**: `roughPercent` of the top vertices, chosen at random (seeded), are raised by up to
-///    `roughHeight` thicknesses (never lowered), and the raise is smoothed over the top surface by moving
-///    least squares (core/tears/mls.h: degree `mlsDegree`, w = 1/(θ² + ε²) with ε = `mlsEpsilon` mean
-///    base edges, over the base's best-fit plane) and clamped at 0, so it still never sinks.
-/// 5. **Animation**: the part of the body within the covered drop h = s + c·t (fractions of the path's
-///    drop, t in seconds) below the start is water; what lies below the front is folded into the front's
-///    centre on the skin (zero area, invisible), so the tear flows down revealing the body as it goes.
+/// The shedding tear: a thin closed body of water built down the skin in the seed's five steps (path,
+/// body, head, roughness, animation): the part within the covered height h = s + c·t is water.
+/// Seed: Lin 2011 §3.3.2 (the shedding tear).
+/// Method, choices and figures: docs/tears.md ("The method": shedding tear).
 
 #include "core/detail/region.h"
 #include "core/tears/mls.h"

@@ -1,37 +1,9 @@
 #pragma once
 /// \file
-/// Tears on a head: each tear a `TearSpec` (a dripping tear, core/tears/drip.h, emitted at a start
-/// vertex, an eye's lower lid or corner, and falling away from the skin; or a shedding tear,
-/// core/tears/shed.h, running down from it along a traced or painted path), animated by a
-/// `TearAnimator` (the panel's live preview) and baked for export by `bakeTears`: each tear its own
-/// mesh (`tear_drop_L`, `tear_shed_L`) with one morph target per frame played by the clip's morph
-/// weights (as engines and DCC tools play baked shapes).
-///
-/// Sizes are relative to the head: the drop's α and β are in `dropScale` × the skin's bounding-box
-/// diagonal, its fall (λ) as well; the drop's time t runs from `dropT0` by `dropRate` a second. The
-/// shedding tear's covered drop is h = s + c·t over the clip.
-///
-/// **Where the drop goes**: the printed z = β t cos u + λ t moves every point of the drop by the same
-/// λ t, a translation: its travel, straight down. The seed's drop "falls quickly to the ground rather
-/// than slowly down the skin"; but from the lower lid a straight fall would pass through the cheek,
-/// which bulges out below the eye. So the fall line is kept in front of the skin: at each depth the drop
-/// stands out from the start (along the start's normal, made level) by the most the skin within a
-/// drop's width of its line stands out down to that depth, plus a drop's half-width. It slides over the
-/// cheek while the cheek bulges, then falls free in front of the face and never moves back in; quick by
-/// default (λ = 30: about a third of the head's size a second).
-///
-/// **The drop's travel as node motion**: with `DropMotion::Joint` it is carried by a joint of its own
-/// (`tear_drop_L_fall`, under the head's root joint when the head has one, keyed in translation; the drop
-/// is skinned to it with weight 1) and the morph targets hold only the change of shape, as a
-/// hand-animated drop would be set up. glTF writes that joint as a node with a translation channel.
-/// `DropMotion::Baked` leaves the travel in the morph targets (a mesh with no skin: simplest to import
-/// anywhere).
-///
-/// **Following the head**: with `follow` naming a clip of the scene that moves the skin (its morph
-/// weights or its bones, core/rig/skinning.h), the tears are baked on the skin as that clip places it,
-/// frame by frame, over the clip's length, and their channels join that clip, so both play together; the
-/// drop hangs from its start vertex where the skin has moved it (and falls from there). Without it the
-/// tears sit on the skin's rest shape in a clip of their own, `tears`.
+/// Tears on a head: each tear a `TearSpec` (a dripping or a shedding tear from a skin vertex), animated
+/// by a `TearAnimator` and baked by `bakeTears` into a mesh per tear with one morph target per frame.
+/// Seed: Lin 2011 §3.3 (tears).
+/// Method, choices and figures: docs/tears.md ("The method", "From the command line").
 
 #include "core/base/progress.h"
 #include "core/tears/drip.h"
@@ -55,7 +27,7 @@ struct TearSpec {
   std::vector<int> painted;  ///< a shedding tear's painted path region (skin vertices); empty: traced down from `start`
   DripOptions dripShape = [] {
     DripOptions d;
-    d.lambda = 30.0;  // quick: about a third of the head's size a second
+    d.lambda = 30.0;  // quick: 0.18 of the head's diagonal a second
     return d;
   }();  ///< α, β, λ in dropScale units; rings and segments
   double dropScale = 0.006;

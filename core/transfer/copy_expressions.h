@@ -1,25 +1,9 @@
 #pragma once
 /// \file
-/// Copying expressions onto the fitted target (Lin 2011 §5.4: "we proportionally apply the
-/// motion data to the newly generated mesh").
-///
-/// `Delta`: each template vertex's offset, turned by the alignment's rotation and scaled by the
-/// alignment's scale times the local size ratio around the vertex (mean one-ring edge length of the
-/// fitted mesh over the aligned template's, the median of it over the vertex and its neighbours,
-/// clamped to [minRatio, maxRatio]), so a smaller nose gets a smaller sneer. This is the
-/// seed's "proportional" application, made local.
-///
-/// `DeformationTransfer` (Sumner & Popović 2004, in the edge form of Botsch et al. 2006): each template
-/// triangle's deformation gradient Q_t (neutral -> expression, with the usual fourth vertex along the
-/// normal) is applied to the fitted triangle's edges, and the fitted vertices solve, in the least-squares
-/// sense and weighted by area, for edges x_b - x_a = Q_t (f_b - f_a). The system depends only on the
-/// fitted mesh and the region the expression moves: the sparsity pattern is analysed once (Eigen
-/// SimplicialLDLT) and each expression is one factorisation and solve. Local rotations and scale come
-/// out of the gradients, so no size ratio is needed. Vertices the expression leaves in place are held
-/// (as Sumner & Popović fix the unmoved region) and the moving ones are pulled weakly toward the delta
-/// copy, which fixes the free translation.
-///
-/// Reading the offsets onto the target's own topology is target_readout.h.
+/// Copying expressions onto the fitted template: the delta copy scaled by the local size ratio, or
+/// deformation transfer (Sumner & Popović 2004); target_readout.h reads them onto the target's topology.
+/// Seed: Lin 2011 §5.4 ("we proportionally apply the motion data to the newly generated mesh").
+/// Method, choices and figures: docs/transfer.md ("The method, step by step", step 8).
 
 #include "core/mesh/polygons.h"
 #include "core/transfer/fit.h"

@@ -1,22 +1,9 @@
 #pragma once
 /// \file
-/// The landmark displacement field (Lin 2011 §5.4): template landmarks P_i move to the target
-/// landmarks F_i by D_i = F_i - P_i, and every other vertex moves by an interpolation of the D_i.
-///
-/// The seed prints the weight W(j,i) = dis(j,i) / Σ dis(j,i), which grows with distance (a far
-/// landmark would pull hardest). Its intent is the opposite, and that is what is implemented:
-///  - `Shepard`: normalised inverse-distance weights, W(j,i) = dis(j,i)^-p / Σ_k dis(j,k)^-p
-///    (p = 1 by default: the seed's distance to the first power, inverted); exact at the landmarks,
-///    flat ("spotty") around them.
-///  - `AffineShepard` (default): the affine motion that best carries the landmarks (least squares),
-///    plus the Shepard interpolation of what it leaves at each landmark: exact at the landmarks, any
-///    affine difference reproduced, and near a landmark the motion stays that of its neighbours (no
-///    bending between close landmarks, which slides a lid's edge along the face: in the
-///    evaluation of docs/transfer.md it halves the blink error of the thin-plate field).
-///  - `ThinPlate`: a radial basis interpolant with the 3-D biharmonic kernel φ(r) = r plus an affine
-///    term (Bookstein's thin-plate spline in 3-D), solved once with an LU factorisation. Exact at the
-///    landmarks, smooth, and it reproduces any affine motion exactly; between close landmarks (the
-///    six round an eye) it bends, and the fitted lid margins slide a millimetre or two.
+/// The landmark displacement field: every vertex moves by an interpolation of the landmarks' motion
+/// (Shepard, affine Shepard or thin-plate spline).
+/// Seed: Lin 2011 §5.4 (the displacement field; the printed weight inverted, as the seed intends).
+/// Method, choices and figures: docs/transfer.md ("The method, step by step", step 3).
 
 #include "core/base/types.h"
 

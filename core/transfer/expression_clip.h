@@ -1,11 +1,8 @@
 #pragma once
 /// \file
-/// Neutral -> expression sequences as an animation clip (Lin 2011 §5.4: "we transform one
-/// (neutral face) expression into another facial expression ... by interpolating the positions of
-/// vertices on a vertex-by-vertex basis"). The vertex-by-vertex linear interpolation between the neutral
-/// face and an expression is a morph target's weight going linearly from 0 to 1, so the clip is a
-/// morph-weight animation: every DCC tool and engine plays it, and it stays editable (glTF LINEAR keys,
-/// FBX linear curves).
+/// Neutral -> expression sequences as a morph-weight animation clip.
+/// Seed: Lin 2011 §5.4 (interpolating the vertices' positions from the neutral face to an expression).
+/// Method, choices and figures: docs/transfer.md ("The method, step by step", step 9).
 
 #include "core/mesh/scene.h"
 

@@ -1,22 +1,9 @@
 #pragma once
 /// \file
-/// Fitting the template to the target: Lin 2011 §5.4's "new mesh representation" (the template's
-/// topology with the target's shape). Stages, each a function of its own header: pair landmarks ->
-/// align (similarity) -> displacement field -> map onto the target -> neighbour-order check -> refine.
-///
-/// Parts: real templates carry pieces a target lacks (mouth socket, eye sockets, eyeballs, teeth,
-/// lashes). Only the fitted part (the mask) is mapped onto the target. By default the mask is found
-/// automatically: vertices of the template components that hold a landmark, lying within
-/// `maskDistance` of the target after the displacement field, facing the same way as the target
-/// surface there, and visible: a ray along the vertex normal does not run into the template itself
-/// within a tenth of the target's diagonal (which leaves out the mouth and eye sockets). Masked-out vertices joined to the fitted
-/// part follow it through the refine's shape term; components with no fitted vertex (eyeballs, teeth) follow rigidly: each gets
-/// the similarity that best carries it onto where its nearest fitted vertices moved.
-///
-/// Manual fixes: `options.refine.pins` put template vertices at chosen target points (they join the
-/// mask). Re-fitting: given the previous result of the same template and target, `fitTemplate` reruns
-/// only the stages after the first one whose inputs changed (landmarks and the options of each stage are
-/// compared), so adding a pin or switching the refine solver costs one refine.
+/// Fitting the template to the target: pair landmarks, align, displacement field, fit mask, map,
+/// neighbour-order check and refine, with re-fits that rerun only the changed stages.
+/// Seed: Lin 2011 §5.4 (the "new mesh representation": the template's topology, the target's shape).
+/// Method, choices and figures: docs/transfer.md ("The method, step by step", steps 1-7).
 
 #include "core/base/progress.h"
 #include "core/mesh/polygons.h"
@@ -43,23 +30,17 @@ struct FitOptions {
   std::vector<int> maskExclude, maskInclude;
   double maskDistance = 0.04;  ///< automatic mask: largest distance to the target, fraction of its bounding-box diagonal
   double maskFacing = 0.3;     ///< automatic mask: least cosine between template and target normals
-  /// The seed's "subdivide the target model to make m > n" (Lin 2011 §5.4): the target's triangles are
-  /// split at their edges' midpoints until it has more vertices than the template, and the template is
-  /// mapped onto that (its surface is the target's own; landmarks by vertex keep their ids). The
-  /// result's `map`, `refine.points`, landmark pairs and `targetVertices` then refer to the split target,
-  /// whose first vertices are the target's own.
+  /// The seed's "subdivide the target model to make m > n" (Lin 2011 §5.4): the template is mapped onto
+  /// the target split at its edges' midpoints until it has more vertices. The result's `map`,
+  /// `refine.points`, landmark pairs and `targetVertices` then refer to the split target, whose first
+  /// vertices are the target's own.
   bool subdivideTarget = false;
   /// The lid margins and the lip line as contours: each template vertex on one is pinned to the point
-  /// at the same place along the target's (openings.h, openingMargins), so a fitted lid's edge lies on
-  /// the target's lid's edge, not a few millimetres up the other lid. Needs the openings' landmarks on
-  /// both meshes (the lids' and inner lips' of a 68-point set, or the mien-face-25 eye names). Off by
-  /// default: on the evaluation of docs/transfer.md (targets cut at the seam of skin and sockets) it closes the
-  /// blinks too far and adds fold-overs.
+  /// at the same place along the target's (openingMargins). Needs the openings' landmarks on both
+  /// meshes. Off by default: it closes blinks too far on the evaluation of docs/transfer.md.
   bool margins = false;
   /// When the refined result keeps fold-overs with a field other than the thin-plate one, the fit is run again
   /// with the thin-plate field and the result with fewer fold-overs is kept (`FitResult::fieldFellBack`).
-  /// The affine Shepard field (the default) keeps the lids' edges in place but can leave a fold the
-  /// refine cannot undo where the template's detail meets a coarse target (a nostril, a lip's corner).
   bool fieldFallback = true;
 };
 

@@ -1,14 +1,9 @@
 #pragma once
 /// \file
-/// The neighbour-order constraint of Lin 2011 §5.4 (Fig. 5.4): a mapped vertex w_i must keep the
-/// cyclic order of its template neighbours around it, seen on the target surface. Neighbours that
-/// land on the same point are allowed (the seed: "if w7 and w8 overlap, then there is no problem").
-///
-/// Two tests, on the template's topology with the mapped positions:
-///  - order: the template neighbours of v, projected onto the target's tangent plane at w_v, must turn
-///    around it in the template's (counter-clockwise) order, once for an interior vertex;
-///  - orientation: every (fan) triangle's normal must agree with the target surface normal.
-/// A vertex that fails either is a violation (a fold-over).
+/// The neighbour-order check: the fold-overs of a mapped template (neighbours turning the wrong way
+/// on the target's tangent plane, or triangles facing against the target).
+/// Seed: Lin 2011 §5.4 (the neighbour-order constraint, Fig. 5.4).
+/// Method, choices and figures: docs/transfer.md ("The method, step by step", step 6).
 
 #include "core/base/types.h"
 #include "core/mesh/polygons.h"

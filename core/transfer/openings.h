@@ -1,20 +1,8 @@
 #pragma once
 /// \file
-/// The face's openings (both eyes and the mouth) and the two sides of each: upper and lower
-/// lid, upper and lower lip. A lid margin sits a few millimetres from the other lid; a read-out by
-/// closest point crosses the opening there and gives the lower lid the upper lid's blink. Knowing
-/// the sides lets every stage keep each side to its own side.
-///
-/// An opening is named by landmarks: its two corners, and points of its upper and of its lower side
-/// (`mien-face-25`: eye_inner_L, eye_outer_L, eyelid_upper_L, eyelid_lower_L; the mouth corners,
-/// lip_upper, lip_lower; a 68-point Multi-PIE set adds its lid and inner-lip points, e.g. `ict_61`).
-/// Where a boundary loop of the mesh passes by both corners (an eye or mouth hole), it is split at
-/// the corners into two arcs, and each arc joins the side whose points it is nearer. Then every
-/// vertex within `reach` × the opening's width (corner to corner) of the side points, measured
-/// along the surface, takes the side it is nearer along the surface. Along the surface, the way
-/// from one lid to the other runs round a corner (or through a socket behind the lids), so the
-/// division follows the opening whether it is a hole, a sealed lid line or the lining of a mouth
-/// bag.
+/// The face's openings (both eyes and the mouth) found from landmarks (beyond the seed): the upper and
+/// lower side of every vertex near one, the margins as curves, the gap and crossings of a posed opening.
+/// Method, choices and figures: docs/transfer.md ("The method, step by step", step 8: openings).
 
 #include "core/base/progress.h"
 #include "core/base/types.h"
@@ -83,7 +71,7 @@ struct MarginCurve {
 };
 
 /// The margins of every opening whose landmarks are all there (names of either convention).
-/// 	hrows InvalidInput for a vertex out of range
+/// \throws InvalidInput for a vertex out of range
 [[nodiscard]] std::vector<MarginCurve> openingMargins(const MatrixX3d& V, const PolygonList& F,
                                                       const std::vector<std::pair<std::string, int>>& landmarks);
 

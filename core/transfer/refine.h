@@ -1,22 +1,8 @@
 #pragma once
 /// \file
-/// Refining the correspondence: the mapped template is pulled onto the target surface while it
-/// keeps the template's local shape, and every fold-over (neighbour-order violation, see
-/// neighbour_order.h) is removed.
-///
-/// Energy over the fitted positions x (template topology):
-///   E(x) = w_shape Σ_edges |(x_i - x_j) - (d_i - d_j)|²  +  Σ_i m_i |x_i - c_i(x)|²  +  w_anchor Σ_(i unmasked) |x_i - d_i|²
-/// with d the deformed template (after the displacement field), c_i(x) the closest target point of
-/// x_i, and m_i = 1 on the fitted part (the mask). Both solvers alternate closest points with a solve
-/// and relax the shape weight over the iterations, as in non-rigid ICP:
-///  - Eigen (refine_eigen.cpp): the energy above is quadratic per round: one sparse SimplicialLDLT solve.
-///  - Ceres (refine_ceres.cpp): the data term is point-to-plane (the fit may slide along the target),
-///    and every fitted triangle gets a barrier residual that grows as its area along the target normal
-///    falls below a fifth of the template's, so triangles are kept from inverting during the solve
-///    (Levenberg-Marquardt, sparse normal Cholesky).
-/// Then the fitted part is projected onto the surface. Remaining fold-overs are
-/// untangled by moving each violating vertex (and its ring) to the centroid of its neighbours and
-/// projecting again, until none is left or the round limit is reached; the result says which.
+/// Refining the correspondence (beyond the seed): the mapped template pulled onto the target surface
+/// while it keeps the template's local shape (Eigen or Ceres solver), then every fold-over untangled.
+/// Method, choices and figures: docs/transfer.md ("The method, step by step", step 7).
 
 #include "core/base/progress.h"
 #include "core/base/types.h"

@@ -1,13 +1,8 @@
 #pragma once
 /// \file
-/// A check of a transfer onto the target's own topology that needs no ground truth: the target's
-/// result read back onto the fitted template (each fitted vertex reads the target's offsets at its
-/// closest point on the target), against the fitted template's own result. Where the read-out onto
-/// the target lost motion (a lid that did not follow, a lip that took the other lip's motion), the
-/// two differ there. Per region (eyes, mouth, the rest: within 0.75 of an opening's width of its
-/// corners' middle) the mean and largest difference, % of the target's diagonal, the worst vertices,
-/// and contact figures: each eye's opening after the shape (% of the neutral's) on the target and on
-/// the fitted template, the lips' gap on both, and upper-lip points that pass below the lower lip.
+/// A check of a transfer onto the target's own topology without ground truth: the target's result read
+/// back onto the fitted template, per region, with the eyes' and lips' contact figures.
+/// Method, choices and figures: docs/transfer.md ("The self-check").
 
 #include "core/mesh/polygons.h"
 #include "core/transfer/fit.h"

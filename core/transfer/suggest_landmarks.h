@@ -1,14 +1,8 @@
 #pragma once
 /// \file
-/// Landmark suggestions for the landmark panel: positions for the landmarks still missing on one
-/// mesh, from the landmarks already placed.
-///  - From the alignment: once three or more landmarks are named alike on both meshes, the rest of
-///    the other mesh's landmarks are carried over by the similarity that superposes the pairs, and
-///    snapped to this mesh's surface.
-///  - From the mirror: a landmark whose mirror partner (per the schema) is placed gets the partner's
-///    position reflected across the face's midplane x = c (the subject's left is +X), snapped to the
-///    surface. c is the mean x of the placed midline landmarks, else of the placed mirror pairs'
-///    midpoints, else the centre of the mesh's bounds.
+/// Landmark suggestions for the Landmarks panel: the landmarks still missing on one mesh, placed by the
+/// alignment of those already shared or by their mirror partners.
+/// Method, choices and figures: docs/transfer.md ("The method, step by step", step 1).
 
 #include "core/mesh/scene.h"
 #include "core/transfer/landmark_schema.h"

@@ -1,35 +1,8 @@
 #pragma once
 /// \file
-/// Expressions on the target's own topology: each target vertex reads the fitted template's
-/// offsets at its place on the fitted surface (docs/transfer.md).
-///
-/// - **Skin.** A target vertex reads the fitted surface at its closest point, the offsets of that
-///   triangle's corners blended by barycentric weight. The surface read is every triangle of the
-///   template components the fit placed (with the parts the mask left to the refine's shape term, such
-///   as lids behind lashes and the sockets), so a target equal to the template reads every vertex back.
-/// - **Openings** (openings.h). The eyes and the mouth are found on the fitted template and on the
-///   target from their landmarks, and every vertex near one gets its side; they serve the seal and the
-///   self-check. With `keepSides`, a target vertex never reads a triangle lying wholly on the other side
-///   of its opening (the lower lid reads the lower lid though the upper one is nearer). An opening
-///   found on only one of the two meshes is reported and left out there.
-/// - **Seal.** Where the target has a hole at an opening (a boundary loop), an expression that would
-///   push its upper margin below its lower one further than the template's own margins go (the
-///   template's lips meet where the target's already touch) stops both margins where they meet: the
-///   two close the crossing halfway each, and the correction fades into each side over a seventh of the
-///   opening's width.
-/// - **Facing.** Where the closest point faces the other way (across a closed mouth, the upper lip's
-///   underside is nearest the lower lip's top; normals more than 107 degrees apart), the vertex reads
-///   the nearest fitted triangle facing its way instead.
-/// - **Cover.** Target regions the template does not reach (shoulders, the back of a bust) fade to no
-///   motion between `coverNear` and `coverFar` of the target's diagonal.
-/// - **Separate parts** (eyeballs, teeth, gums, tongue, lashes joined into one OBJ with the skin): a
-///   connected component other than the largest follows the template part the fit carried at its place
-///   (its fitted centre within the component's radius plus 2 % of the diagonal) whose surface lies
-///   nearest the component, when that surface lies nearer than the skin read does; otherwise it reads
-///   the skin. Per expression, the component moves by the rotation and translation that best carry the
-///   template part onto its expression, plus what that leaves of the part's motion (unless that is under
-///   `rigidTolerance` of it), read at each vertex's closest point on the part: an eyeball's look stays a
-///   turn whatever the eyeball's size, and the lower half of gums and teeth in one piece follows the jaw.
+/// Expressions on the target's own topology (beyond the seed, which copies onto the fitted template):
+/// each target vertex reads the fitted template's offsets at its place on the fitted surface.
+/// Method, choices and figures: docs/transfer.md ("The method, step by step", step 8).
 
 #include "core/base/progress.h"
 #include "core/mesh/polygons.h"
@@ -47,19 +20,15 @@ struct ReadoutOptions {
   double coverNear = 0.01;  ///< full motion within this distance of the fitted surface, fraction of the target diagonal
   double coverFar = 0.04;   ///< no motion beyond this one
   bool openings = true;     ///< find the eyes and the mouth on both meshes (for the seal, the sides, the self-check)
-  /// Never read a triangle lying wholly on the other side of an opening. Off by default: in the
-  /// evaluation of docs/transfer.md it made the read-out a little worse (largest vertex error 8.5 %
-  /// against 3.7 % at 5k), the target's and the template's sides differing where a hole meets a socket.
+  /// Never read a triangle lying wholly on the other side of an opening. Off by default: it made the
+  /// read-out a little worse on the evaluation of docs/transfer.md.
   bool keepSides = false;
   double openingReach = 0.6;    ///< how far the sides reach, in openings' widths (openings.h)
   bool wholeComponents = true;  ///< read every triangle of the placed components; false: the fit mask's only
   bool seal = true;             ///< lids and lips of a target opening meet instead of passing through each other
   /// Facing: a closest point whose fitted normal makes a cosine below `facingCos` with the target
   /// vertex's normal faces the other way, and the vertex reads the nearest fitted triangle facing its
-  /// way instead. -0.3 (more than 107 degrees apart): across a closed mouth the two lips face each
-  /// other; at the rim of a coarse target's eye hole the target's normal and the fine template lid's
-  /// part by up to 90 degrees, and a redirect there read the lashes and the socket (in the evaluation of
-  /// docs/transfer.md the largest vertex error at 5k was 4.1 % of the diagonal with 0.3, 1.3 % with -0.3).
+  /// way instead. -0.3: more than 107 degrees apart, as the two lips of a closed mouth (docs/transfer.md).
   bool facing = true;
   double facingCos = -0.3;
   /// A separate part's motion within this share of a rigid one is taken as rigid (0: the rest is always read).
