@@ -37,6 +37,7 @@ mien_test(core_detail_test SOURCES core/detail/pattern_test.cpp core/detail/deta
   LIBS mien::detail mien::sample LABELS unit)
 mien_test(core_transfer_test SOURCES core/transfer/align_test.cpp core/transfer/fit_test.cpp
   core/transfer/expression_clip_test.cpp core/transfer/displacement_field_test.cpp core/transfer/openings_test.cpp
+  core/transfer/transfer_stage_test.cpp
   LIBS mien::transfer mien::sample mien::io LABELS unit)
 mien_test(core_anim_test SOURCES core/anim/handle_deform_test.cpp core/anim/shape_edit_test.cpp core/anim/performance_test.cpp
   LIBS mien::anim mien::sample LABELS unit)
@@ -126,6 +127,14 @@ set_tests_properties(style_clang_format PROPERTIES LABELS style)
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 add_test(NAME style_function_size COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/function_size.py --check)
 set_tests_properties(style_function_size PROPERTIES LABELS style)
+# The checked-in .clang-tidy set over core/, app/ and widgets/ (scripts/tidy.py): any finding fails.
+find_program(CLANG_TIDY_EXECUTABLE NAMES clang-tidy-14 clang-tidy)
+if(CLANG_TIDY_EXECUTABLE)
+  add_test(NAME style_clang_tidy COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/tidy.py --build ${PROJECT_BINARY_DIR} --jobs 2)
+else()
+  add_test(NAME style_clang_tidy COMMAND sh -c "echo 'clang-tidy not found: run scripts/install-deps --test' >&2; exit 1")
+endif()
+set_tests_properties(style_clang_tidy PROPERTIES LABELS slow PROCESSORS 2)
 # The API reference builds without a documentation error (a \param naming no parameter, a broken
 # reference): the header comments stay true to the declarations.
 if(DOXYGEN_FOUND)

@@ -2,6 +2,7 @@
 
 #include "app/cli/cli_support.h"
 #include "core/anim/performance.h"
+#include "core/base/stopwatch.h"
 #include "core/io/atomic_file.h"
 #include "core/io/performance_io.h"
 #include "core/io/scene_io.h"
@@ -105,7 +106,7 @@ int animate(const AnimateArgs& args) {
                                    {"combination_shapes", rep.combinationShapes},
                                    {"unused_gains", rep.unusedGains},
                                    {"warnings", written.warnings},
-                                   {"seconds", std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()}};
+                                   {"seconds", secondsSince(start)}};
     if (!args.report.empty()) writeFileAtomic(args.report, report.dump(2) + "\n");
     outputs.commit();
     std::cout << "Performance " << args.weights << " (" << take.layout << ", " << take.take.frames() << " frames) on " << args.in

@@ -4,6 +4,7 @@
 #include "app/cli/cli_support.h"
 #include "app/cli/rig_command.h"
 #include "app/cli/transfer_command.h"
+#include "core/base/stopwatch.h"
 #include "core/io/atomic_file.h"
 #include "core/io/landmarks_io.h"
 #include "core/io/scene_io.h"
@@ -58,7 +59,7 @@ std::string existing(const fs::path& base, const std::string& name, const std::s
   return p.string();
 }
 
-void checkChoice(const json& o, const char* key, std::set<std::string> allowed, const std::string& path) {
+void checkChoice(const json& o, const char* key, const std::set<std::string>& allowed, const std::string& path) {
   if (!o.contains(key)) return;
   if (!o[key].is_string() || !allowed.count(o[key].get<std::string>()))
     throw IoError(path, std::string("stages: bad value of \"") + key + "\"");
@@ -117,7 +118,7 @@ int stage(std::ofstream& log, const std::string& name, std::string& error, doubl
     std::cerr.rdbuf(err);
     throw;
   }
-  seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  seconds = secondsSince(start);
   std::cout.rdbuf(out);
   std::cerr.rdbuf(err);
   log << errs.str();
@@ -361,7 +362,7 @@ int batchRun(const BatchRunArgs& args) {
       return fail("export", code, error);
     done["seconds"]["export"] = seconds;
     done["outputs"] = outputs;
-    done["seconds"]["total"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    done["seconds"]["total"] = secondsSince(start);
     writeFileAtomic((work / "done.json").string(), done.dump(2) + "\n");
     // Into place in one step: a task is done exactly when out/done.json exists.
     fs::remove_all(out, ec);

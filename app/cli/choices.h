@@ -5,6 +5,7 @@
 /// One table per option, so the three agree.
 
 #include "core/base/errors.h"
+#include "core/mesh/transform_scene.h"
 
 #include <CLI/CLI.hpp>
 
@@ -65,6 +66,12 @@ std::string nameOf(const Choices<E>& choices, E value) {
   for (const auto& [w, e] : choices)
     if (e == value) return w;
   return "?";
+}
+
+/// `--up` of the commands that take a head's up axis.
+inline const Choices<UpAxis>& upAxisChoices() {
+  static const Choices<UpAxis> c = {{"y", UpAxis::Y}, {"z", UpAxis::Z}};
+  return c;
 }
 
 }  // namespace mien::cli

@@ -74,7 +74,7 @@ inline std::vector<Landmark> landmarksFor(const std::string& path, const MeshPar
 /// The extension of an output path, checked against the formats Mien writes.
 /// \throws IoError naming the path when Mien cannot write that format
 inline std::string writableFormat(const std::string& path) {
-  const std::string ext = fileExtension(path);
+  std::string ext = fileExtension(path);
   if (std::find(exportFormats().begin(), exportFormats().end(), ext) == exportFormats().end())
     throw IoError(path, "cannot write format '." + ext + "'");
   return ext;

@@ -2,6 +2,7 @@
 
 #include "app/cli/choices.h"
 #include "app/cli/cli_support.h"
+#include "core/base/stopwatch.h"
 #include "core/io/atomic_file.h"
 #include "core/io/detail_io.h"
 #include "core/io/image_io.h"
@@ -23,10 +24,6 @@ using nlohmann::json;
 const Choices<DetailMotion> kMotions = {{"none", DetailMotion::None},   {"up", DetailMotion::Up},
                                         {"down", DetailMotion::Down},   {"left", DetailMotion::Left},
                                         {"right", DetailMotion::Right}, {"radial", DetailMotion::Radial}};
-
-double since(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
 
 // Every output checked before any work: formats, folders, collisions with the inputs.
 void checkDetailOutputs(const DetailArgs& args) {
@@ -128,7 +125,7 @@ Maps bakeMaps(const DetailArgs& args, const MeshPart& mesh, const std::vector<De
   SubProgress mapProgress(progress, 0.0, args.out.empty() ? 0.9 : 0.3);
   const auto mapStart = std::chrono::steady_clock::now();
   m.maps = bakeDetailMaps(mesh, regions, mo, mapProgress.get());
-  m.seconds = since(mapStart);
+  m.seconds = secondsSince(mapStart);
   if (m.maps.patternTexels == 0)
     std::cerr << "mien-cli: note: the patterns cover no texel of the maps at " << mapTime
               << " s (no UVs under the regions, or the pattern is at rest then)\n";
@@ -257,7 +254,7 @@ int detail(const DetailArgs& args) {
     SubProgress bakeProgress(&progress, maps.maps.size > 0 ? 0.3 : 0.0, 0.85);
     const auto bakeStart = std::chrono::steady_clock::now();
     const DetailBakeResult r = bakeDetail(scene, regions, b, bakeProgress.get());
-    const double bakeSeconds = since(bakeStart);
+    const double bakeSeconds = secondsSince(bakeStart);
     checkpoint(&progress, 0.85, "writing");
     AtomicWriteGroup outputs;  // the scene, the maps and the report together, or none
     maps.write(args);
@@ -275,7 +272,7 @@ int detail(const DetailArgs& args) {
                          {"notes", r.notes},
                          {"maps", maps.report},
                          {"warnings", written.warnings},
-                         {"seconds", {{"bake", bakeSeconds}, {"total", since(start)}}}};
+                         {"seconds", {{"bake", bakeSeconds}, {"total", secondsSince(start)}}}};
     if (!args.report.empty()) writeFileAtomic(args.report, report.dump(2) + "\n");
     outputs.commit();
     std::cout << "Detail on " << args.in << ": " << regions.size() << " regions, " << r.addedVertices

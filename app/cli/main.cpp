@@ -187,9 +187,7 @@ void addBatch(CLI::App& app, Commands& commands) {
   commands.push_back({cSubmit, [bsubArgs] { return batchSubmit(*bsubArgs); }});
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
+int run(int argc, char** argv) {
   CLI::App app{"Mien " MIEN_VERSION_STRING " - facial rigging and expression retargeting, headless"};
   app.require_subcommand(1);
   app.set_version_flag("--version", std::string("Mien " MIEN_VERSION_STRING " (" MIEN_LIBRARIES_STRING ")"));
@@ -208,4 +206,18 @@ int main(int argc, char** argv) {
   for (const Command& c : commands)
     if (*c.app) return c.run();
   return kExitUsage;
+}
+
+}  // namespace
+
+// Each command turns its own failures into an exit code; what escapes them is a fault of Mien.
+int main(int argc, char** argv) {
+  try {
+    return run(argc, argv);
+  } catch (const std::exception& e) {
+    std::cerr << "mien-cli: internal error: " << oneLine(e.what()) << "\n";
+  } catch (...) {
+    std::cerr << "mien-cli: internal error\n";
+  }
+  return kExitInternal;
 }

@@ -2,6 +2,7 @@
 
 #include "app/cli/choices.h"
 #include "app/cli/cli_support.h"
+#include "core/base/stopwatch.h"
 #include "core/io/atomic_file.h"
 #include "core/io/landmarks_io.h"
 #include "core/io/scene_info.h"
@@ -27,7 +28,6 @@ const Choices<RigAnimation> kAnimations = {{"all", RigAnimation::All},
                                            {"chew", RigAnimation::Chew},
                                            {"blink", RigAnimation::Blink},
                                            {"turn", RigAnimation::Turn}};
-const Choices<UpAxis> kUpAxes = {{"y", UpAxis::Y}, {"z", UpAxis::Z}};
 
 // "eyes=2,mouth=3" -> the options' densities.
 void parseDensity(const std::string& text, AutoRigOptions& o) {
@@ -211,7 +211,7 @@ CLI::App* addRigCommand(CLI::App& app, RigArgs& args) {
             "lbs: linear blend skinning; dq: dual quaternions (written to FBX; glTF is linear)");
   addChoice(c, "--animation", args.animation, kAnimations,
             "clips to add: chew, blink, turn, all (those the rig can play) or none");
-  addChoice(c, "--up", args.up, kUpAxes, "the head's up axis when the landmarks do not give it");
+  addChoice(c, "--up", args.up, upAxisChoices(), "the head's up axis when the landmarks do not give it");
   c->add_option("--seed", args.seed, "seed of the k-means restarts");
   c->add_flag("--fit-shapes", args.fitShapes,
               "fit bone poses to the head's blend shapes: the RMS error per shape in the report, a clip 'shapes' playing them");
@@ -239,7 +239,7 @@ int rig(const RigArgs& args) {
     eo.dualQuaternionSkinning = args.dualQuaternion;
     AtomicWriteGroup outputs;  // the rig, the report and the info together, or none
     const ExportResult written = exportScene(stage.rig.scene, args.out, eo);
-    const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const double total = secondsSince(start);
     const std::vector<WeightStats> stats = weightStatsOf(stage.rig.scene);
     if (!args.report.empty()) writeFileAtomic(args.report, rigReport(args, o, stage, stats, written, total).dump(2) + "\n");
     if (!args.info.empty()) {

@@ -2,6 +2,7 @@
 
 #include "app/cli/choices.h"
 #include "app/cli/cli_support.h"
+#include "core/base/stopwatch.h"
 #include "core/io/atomic_file.h"
 #include "core/io/landmarks_io.h"
 #include "core/io/scene_io.h"
@@ -16,7 +17,6 @@ namespace mien::cli {
 
 namespace {
 const Choices<TearKinds> kKinds = {{"both", TearKinds::Both}, {"drip", TearKinds::Drip}, {"shed", TearKinds::Shed}};
-const Choices<UpAxis> kUpAxes = {{"y", UpAxis::Y}, {"z", UpAxis::Z}};
 const Choices<DropMotion> kDropMotions = {{"joint", DropMotion::Joint}, {"baked", DropMotion::Baked}};
 }  // namespace
 
@@ -34,7 +34,7 @@ CLI::App* addTearsCommand(CLI::App& app, TearsArgs& args) {
   cTears->add_option("--fps", args.fps, "frames per second")->check(CLI::Range(0.1, 1000.0));
   cTears->add_option("--seed", args.seed, "seed of the roughness");
   cTears->add_option("--mesh", args.mesh, "which mesh of the scene is the skin (default the first)");
-  addChoice(cTears, "--up", args.up, kUpAxes, "the head's up axis");
+  addChoice(cTears, "--up", args.up, upAxisChoices(), "the head's up axis");
   cTears->add_option("--follow", args.follow, "a clip of the head: the tears stay on the skin as it plays and join it");
   addChoice(cTears, "--drop-motion", args.dropMotion, kDropMotions,
             "the drop's fall: a joint's motion (node motion) or baked in its shapes");
@@ -130,10 +130,7 @@ int tears(const TearsArgs& args) {
           {"base_lift", r.baseLift},
           {"covered", {{"s", o.shedTear.shedShape.s}, {"c", o.shedTear.shedShape.c}}}}},
         {"warnings", written.warnings},
-        {"seconds",
-         {{"build", r.buildSeconds},
-          {"per_frame", r.frameSeconds},
-          {"total", std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()}}}};
+        {"seconds", {{"build", r.buildSeconds}, {"per_frame", r.frameSeconds}, {"total", secondsSince(start)}}}};
     if (!args.report.empty()) writeFileAtomic(args.report, report.dump(2) + "\n");
     outputs.commit();
     std::cout << "Tears on " << args.in << " from " << from << ": " << specs.size()

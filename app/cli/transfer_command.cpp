@@ -3,40 +3,29 @@
 #include "app/cli/cli_support.h"
 #include "core/base/build_config.h"
 #include "core/base/errors.h"
+#include "core/base/stopwatch.h"
 #include "core/io/atomic_file.h"
 #include "core/io/landmarks_io.h"
 #include "core/io/scene_io.h"
 #include "core/mesh/cleanup.h"
-#include "core/transfer/copy_expressions.h"
-#include "core/transfer/expression_clip.h"
 #include "core/transfer/fit.h"
-#include "core/transfer/self_check.h"
-#include "core/transfer/target_readout.h"
 
 #include <nlohmann/json.hpp>
 
 #include <chrono>
 #include <filesystem>
 #include <iostream>
+#include <optional>
 
 namespace mien::cli {
 
 namespace {
 
-struct Expression {
-  std::string name;
-  MatrixX3d deltas;  // on the template's first mesh
-};
-
-double seconds(std::chrono::steady_clock::time_point since) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
-}
-
 // The expression's name from its file: the stem, less the prefix that it shares with the template's
 // file up to an underscore ("facecap_head_jawOpen.obj" beside "facecap_head_neutral.obj" is
 // "jawOpen"), so the shapes carry the names captures and engines use.
 std::string expressionName(const std::string& path, const std::string& templatePath) {
-  const std::string stem = std::filesystem::path(path).stem().string();
+  std::string stem = std::filesystem::path(path).stem().string();
   const std::string base = std::filesystem::path(templatePath).stem().string();
   size_t common = 0;
   while (common < stem.size() && common < base.size() && stem[common] == base[common]) ++common;
@@ -45,8 +34,8 @@ std::string expressionName(const std::string& path, const std::string& templateP
   return stem.substr(cut + 1);
 }
 
-std::vector<Expression> readExpressions(const TransferArgs& args, const MeshPart& tmpl) {
-  std::vector<Expression> out;
+std::vector<MorphTarget> readExpressions(const TransferArgs& args, const MeshPart& tmpl) {
+  std::vector<MorphTarget> out;  // offsets on the template's first mesh
   for (const std::string& path : args.expressions) {
     const Scene s = importScene(path).scene;
     const MeshPart& m = s.meshes.front();
@@ -107,12 +96,16 @@ nlohmann::json selfCheckReport(const SelfCheckFigures& f) {
 // The inputs, read and checked before any work, so a bad input costs nothing.
 struct TransferInputs {
   Scene templateScene, targetScene;
-  Scene targetClean;            // the target less its dangling pieces (--clean), else the target
-  std::vector<int> targetKept;  // cleaned target vertex -> file vertex (--clean)
+  std::optional<FittedTarget> cleanTarget;  // the target less its dangling pieces (--clean)
   LandmarkSet templateMarks, targetMarks;
-  std::vector<Expression> expressions;
+  std::vector<MorphTarget> expressions;  // offsets on the template's first mesh
   int removedTemplate = 0, removedTarget = 0;
 };
+
+// The target's first mesh as the fit sees it.
+const MeshPart& fittedTarget(const TransferInputs& in) {
+  return in.cleanTarget ? in.cleanTarget->mesh : in.targetScene.meshes.front();
+}
 
 // --clean (seed §5.4: "pre-defined models have extra dangling mesh pieces"): small pieces are taken
 // off one first mesh; the landmarks follow. Returns the removed count and the new -> old vertex map.
@@ -162,18 +155,19 @@ TransferInputs readInputs(const TransferArgs& args) {
   in.expressions = readExpressions(args, in.templateScene.meshes.front());
   // The index maps carry landmarks and expressions over, and the result back onto every vertex of
   // the target file (the removed ones do not move).
-  in.targetClean = in.targetScene;
   if (args.clean) {
     const auto [tRemoved, tMap] = cleanHead(in.templateScene.meshes.front(), in.templateMarks, args.templateLandmarks);
     in.removedTemplate = tRemoved;
-    for (Expression& e : in.expressions) {
+    for (MorphTarget& e : in.expressions) {
       MatrixX3d d(static_cast<Eigen::Index>(tMap.size()), 3);
       for (size_t k = 0; k < tMap.size(); ++k) d.row(static_cast<Eigen::Index>(k)) = e.deltas.row(tMap[k]);
       e.deltas = std::move(d);
     }
-    const auto [gRemoved, gMap] = cleanHead(in.targetClean.meshes.front(), in.targetMarks, args.targetLandmarks);
+    FittedTarget cleaned{in.targetScene.meshes.front(), {}};
+    const auto [gRemoved, gMap] = cleanHead(cleaned.mesh, in.targetMarks, args.targetLandmarks);
     in.removedTarget = gRemoved;
-    in.targetKept = gMap;
+    cleaned.sceneVertex = gMap;
+    in.cleanTarget = std::move(cleaned);
   }
   return in;
 }
@@ -193,7 +187,7 @@ FitOptions fitOptions(const TransferArgs& args) {
 // is a warning (`alignment` says which).
 FitResult fitInputs(const TransferArgs& args, const TransferInputs& in, std::string& alignment, Progress* progress) {
   const MeshPart& tmpl = in.templateScene.meshes.front();
-  const MeshPart& target = in.targetClean.meshes.front();
+  const MeshPart& target = fittedTarget(in);
   SubProgress fitProgress(progress, 0.0, 0.6);
   FitResult r;
   try {
@@ -207,80 +201,6 @@ FitResult fitInputs(const TransferArgs& args, const TransferInputs& in, std::str
     throw InvalidInput("transfer: " + alignment + " (" + args.templateLandmarks + ", " + args.targetLandmarks + ")");
   if (!alignment.empty()) std::cerr << "mien-cli: warning: " << oneLine(alignment) << "\n";
   return r;
-}
-
-// The scene the expressions go on: the target file's, or the fitted template alone.
-Scene destination(const TransferArgs& args, const TransferInputs& in, const FitResult& r) {
-  if (args.topology == TransferTopology::Target) return in.targetScene;
-  MeshPart fitted = in.templateScene.meshes.front();
-  fitted.positions = r.fitted;
-  fitted.cornerNormals.resize(0, 3);  // the shape changed: normals are computed on export
-  fitted.morphTargets.clear();
-  fitted.skin = {};
-  Scene out;
-  out.meshes.push_back(std::move(fitted));
-  return out;
-}
-
-// The expressions copied onto the destination's first mesh, with their times and self-checks.
-struct Copied {
-  std::vector<MorphTarget> targets;
-  nlohmann::json perExpression = nlohmann::json::array();
-  std::unique_ptr<TargetReadout> readout;
-  double setupSeconds = 0.0;
-};
-
-Copied copyExpressions(const TransferArgs& args, const TransferInputs& in, const FitResult& r, Progress* progress) {
-  const MeshPart& tmpl = in.templateScene.meshes.front();
-  const MeshPart& target = in.targetClean.meshes.front();
-  const bool onTarget = args.topology == TransferTopology::Target;
-  Copied c;
-  const auto setupStart = std::chrono::steady_clock::now();
-  SubProgress readoutProgress(progress, 0.6, 0.65);
-  ReadoutOptions readoutOptions;
-  readoutOptions.keepSides = args.keepSides;
-  if (onTarget)
-    c.readout =
-        std::make_unique<TargetReadout>(r, tmpl.faces, target.positions, target.faces, readoutOptions, readoutProgress.get());
-  std::unique_ptr<SelfCheck> selfCheck;
-  if (onTarget) selfCheck = std::make_unique<SelfCheck>(r, target.positions, target.faces, *c.readout);
-  std::unique_ptr<DeformationTransfer> gradients;
-  if (args.method == TransferMethod::Deformation) gradients = std::make_unique<DeformationTransfer>(r, tmpl.faces);
-  c.setupSeconds = seconds(setupStart);
-  const auto& expressions = in.expressions;
-  for (size_t e = 0; e < expressions.size(); ++e) {
-    checkpoint(progress, 0.65 + 0.25 * static_cast<double>(e) / static_cast<double>(expressions.size()), "copying expressions");
-    const auto t = std::chrono::steady_clock::now();
-    MatrixX3d d = gradients ? gradients->apply(expressions[e].deltas) : copyExpressionDelta(r, tmpl.faces, expressions[e].deltas);
-    nlohmann::json check;
-    if (onTarget) {
-      const MatrixX3d onTemplate = std::move(d);
-      d = c.readout->apply(onTemplate);
-      check = selfCheckReport((*selfCheck)(onTemplate, d));
-    }
-    if (onTarget && args.clean) {  // back onto every vertex of the target file
-      MatrixX3d full = MatrixX3d::Zero(in.targetScene.meshes.front().vertexCount(), 3);
-      for (size_t k = 0; k < in.targetKept.size(); ++k) full.row(in.targetKept[k]) = d.row(static_cast<Eigen::Index>(k));
-      d = std::move(full);
-    }
-    c.targets.push_back({expressions[e].name, std::move(d)});
-    c.perExpression.push_back({{"name", expressions[e].name}, {"seconds", seconds(t)}});
-    if (!check.is_null()) c.perExpression.back()["self_check"] = std::move(check);
-  }
-  return c;
-}
-
-// The clip playing each expression from neutral and back, in the order given; its length in seconds.
-double addSequence(Scene& out, const std::vector<Expression>& expressions) {
-  const MeshPart& dest = out.meshes.front();
-  std::vector<int> order;
-  for (const Expression& e : expressions)
-    for (size_t m = 0; m < dest.morphTargets.size(); ++m)
-      if (dest.morphTargets[m].name == e.name) order.push_back(static_cast<int>(m));
-  Animation clip = expressionClip(out, 0, order);
-  const double length = clip.duration();
-  setAnimation(out, std::move(clip));
-  return length;
 }
 
 struct Timings {
@@ -326,10 +246,19 @@ nlohmann::json fitReport(const FitResult& r, const std::string& alignment) {
             {"untangle_rounds", r.refine.untangleRounds}}}};
 }
 
-nlohmann::json transferReport(const TransferArgs& args, const TransferInputs& in, const FitResult& r, const Copied& c,
+nlohmann::json expressionsReport(const CopyStageResult& c) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const CopiedExpression& e : c.expressions) {
+    out.push_back({{"name", e.name}, {"seconds", e.seconds}});
+    if (e.check) out.back()["self_check"] = selfCheckReport(*e.check);
+  }
+  return out;
+}
+
+nlohmann::json transferReport(const TransferArgs& args, const TransferInputs& in, const FitResult& r, const CopyStageResult& c,
                               const std::string& alignment, const Timings& t) {
   const MeshPart& tmpl = in.templateScene.meshes.front();
-  const MeshPart& target = in.targetClean.meshes.front();
+  const MeshPart& target = fittedTarget(in);
   nlohmann::json report = {
       {"template", {{"file", args.templatePath}, {"vertices", tmpl.vertexCount()}, {"faces", tmpl.faces.size()}}},
       {"target", {{"file", args.targetPath}, {"vertices", target.vertexCount()}, {"faces", target.faces.size()}}},
@@ -354,7 +283,7 @@ nlohmann::json transferReport(const TransferArgs& args, const TransferInputs& in
         {"target_readout_and_transfer_setup", t.setup},
         {"write", t.write},
         {"total", t.total}}},
-      {"expressions", c.perExpression}};
+      {"expressions", expressionsReport(c)}};
   report.update(fitReport(r, alignment));
   if (c.readout) report["readout"] = readoutReport(*c.readout);
   return report;
@@ -442,27 +371,31 @@ int transfer(const TransferArgs& args) {
     ConsoleProgress progress;
     const TransferInputs in = readInputs(args);
     Timings t;
-    t.read = seconds(start);
+    t.read = secondsSince(start);
     std::string alignment;
     const FitResult r = fitInputs(args, in, alignment, &progress);
-    Scene out = destination(args, in, r);
-    Copied c = copyExpressions(args, in, r, &progress);
+    SubProgress copyProgress(&progress, 0.6, 0.9);
+    CopyStageOptions copy;
+    copy.topology = args.topology;
+    copy.method = args.method;
+    copy.readout.keepSides = args.keepSides;
+    copy.clip = args.sequence;
+    const CopyStageResult c = runCopyStage(r, in.templateScene.meshes.front(), in.expressions, in.targetScene, copy,
+                                           copyProgress.get(), in.cleanTarget ? &*in.cleanTarget : nullptr);
     t.setup = c.setupSeconds;
-    // Same-named targets of the target are replaced; its own weight animations keep their meaning.
-    setMorphTargets(out, 0, std::move(c.targets));
-    if (args.sequence) t.clip = addSequence(out, in.expressions);
+    t.clip = c.clipSeconds;
     checkpoint(&progress, 0.9, "writing");
     const auto writeStart = std::chrono::steady_clock::now();
     AtomicWriteGroup outputs;  // the scene and the report together, or neither
-    exportScene(out, args.out);
-    t.write = seconds(writeStart);
-    t.total = seconds(start);
+    exportScene(c.scene, args.out);
+    t.write = secondsSince(writeStart);
+    t.total = secondsSince(start);
     if (!args.report.empty()) writeFileAtomic(args.report, transferReport(args, in, r, c, alignment, t).dump(2) + "\n");
     outputs.commit();
     std::cout << "Transferred " << in.expressions.size() << " expressions onto " << args.out << " ("
               << nameOf(topologyChoices(), args.topology) << " topology): landmark RMS " << r.alignment.rms << ", violations "
               << r.refine.before.count() << " -> " << r.refine.after.count() << ", residual mean " << 100.0 * r.residualMean
-              << " % of the diagonal, " << seconds(start) << " s\n";
+              << " % of the diagonal, " << secondsSince(start) << " s\n";
     if (!r.landmarks.onlyInTemplate.empty() || !r.landmarks.onlyInTarget.empty())
       std::cerr << "mien-cli: warning: " << r.landmarks.onlyInTemplate.size() << " template and "
                 << r.landmarks.onlyInTarget.size() << " target landmarks have no partner of the same name\n";

@@ -7,6 +7,7 @@
 #include "core/transfer/displacement_field.h"
 #include "core/transfer/map_to_target.h"
 #include "core/transfer/refine.h"
+#include "core/transfer/transfer_stage.h"
 
 #include <CLI/CLI.hpp>
 
@@ -14,11 +15,6 @@
 #include <vector>
 
 namespace mien::cli {
-
-/// Which mesh gets the expressions: the target's own, or the template fitted to the target.
-enum class TransferTopology { Target, Template };
-/// How an expression is copied: the seed's local offsets, or deformation transfer.
-enum class TransferMethod { Delta, Deformation };
 
 struct TransferArgs {
   std::string templatePath, targetPath, templateLandmarks, targetLandmarks, out, report;

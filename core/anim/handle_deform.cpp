@@ -190,7 +190,7 @@ Affine3 bestRigidMotion(const MatrixX3d& from, const MatrixX3d& to) {
   const Mat3 H = P.transpose() * Q;
   // Points on a line (or one point repeated) leave the rotation about the line undetermined.
   const Eigen::JacobiSVD<Mat3> spread(P.transpose() * P);
-  const Eigen::Vector3d s = spread.singularValues();
+  const Eigen::Vector3d& s = spread.singularValues();
   if (!(s(0) > 0.0) || s(1) <= 1e-12 * s(0)) return a;
   const Eigen::JacobiSVD<Mat3> svd(H, Eigen::ComputeFullU | Eigen::ComputeFullV);
   Mat3 D = Mat3::Identity();

@@ -12,10 +12,6 @@ namespace mien {
 
 namespace {
 
-bool endsWith(const std::string& s, const std::string& suffix) {
-  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
-}
-
 int editDistance(const std::string& a, const std::string& b) {
   std::vector<int> row(b.size() + 1);
   for (size_t j = 0; j <= b.size(); ++j) row[j] = static_cast<int>(j);
@@ -34,9 +30,9 @@ int editDistance(const std::string& a, const std::string& b) {
 // 'L', 'R' or 0 from a name's side suffix, in either spelling.
 char sideOf(const std::string& name) {
   for (const char* l : {"_L", "_l", "Left", "left"})
-    if (endsWith(name, l)) return 'L';
+    if (name.ends_with(l)) return 'L';
   for (const char* r : {"_R", "_r", "Right", "right"})
-    if (endsWith(name, r)) return 'R';
+    if (name.ends_with(r)) return 'R';
   return 0;
 }
 
@@ -94,7 +90,7 @@ std::string normalisedShapeName(const std::string& name) {
   const char side = sideOf(s);
   if (side) {
     for (const char* suffix : {"_L", "_l", "Left", "left", "_R", "_r", "Right", "right"})
-      if (endsWith(s, suffix) && s.size() > std::string(suffix).size()) {
+      if (s.ends_with(suffix) && s.size() > std::string(suffix).size()) {
         s.resize(s.size() - std::string(suffix).size());
         break;
       }

@@ -8,13 +8,7 @@
 
 namespace mien {
 
-namespace {
-
-bool endsWith(const std::string& s, const std::string& suffix) {
-  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
-}
-
-}  // namespace
+namespace {}  // namespace
 
 int findMorphTarget(const MeshPart& mesh, const std::string& name) {
   for (size_t i = 0; i < mesh.morphTargets.size(); ++i)
@@ -58,8 +52,8 @@ SplitResult splitShape(const MatrixX3d& V, const MorphTarget& shape, const Split
 std::string mirroredName(const std::string& name) {
   const std::pair<const char*, const char*> sides[] = {{"_L", "_R"}, {"_l", "_r"}, {"Left", "Right"}, {"left", "right"}};
   for (const auto& [a, b] : sides) {
-    if (endsWith(name, a)) return name.substr(0, name.size() - std::string(a).size()) + b;
-    if (endsWith(name, b)) return name.substr(0, name.size() - std::string(b).size()) + a;
+    if (name.ends_with(a)) return name.substr(0, name.size() - std::string(a).size()) + b;
+    if (name.ends_with(b)) return name.substr(0, name.size() - std::string(b).size()) + a;
   }
   return name + "_mirror";
 }

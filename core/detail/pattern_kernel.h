@@ -22,11 +22,12 @@ void patternKernelAvx512(PatternKind kind, const PatternParams& p, const double*
                          double* out);
 /// The kernels' arctangent of z (any float; ±inf gives ±π/2), branch-free so loops vectorise.
 inline float fastAtan(float z) {
-  constexpr float c1 = 0.99997726f, c3 = -0.33262347f, c5 = 0.19354346f, c7 = -0.11643287f, c9 = 0.05265332f, c11 = -0.01172120f;
+  constexpr float kC1 = 0.99997726f, kC3 = -0.33262347f, kC5 = 0.19354346f, kC7 = -0.11643287f, kC9 = 0.05265332f,
+                  kC11 = -0.01172120f;
   const float a = std::fabs(z);
   const bool big = a > 1.0f;
   const float w = big ? 1.0f / a : a, w2 = w * w;
-  const float q = w * (c1 + w2 * (c3 + w2 * (c5 + w2 * (c7 + w2 * (c9 + w2 * c11)))));
+  const float q = w * (kC1 + w2 * (kC3 + w2 * (kC5 + w2 * (kC7 + w2 * (kC9 + w2 * kC11)))));
   const float r = big ? std::numbers::pi_v<float> / 2 - q : q;
   return z < 0.0f ? -r : r;
 }

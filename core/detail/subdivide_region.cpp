@@ -88,6 +88,7 @@ SkinWeights subdividedSkin(const SkinWeights& skin, const Eigen::SparseMatrix<do
       for (int k = skin.offsets[static_cast<size_t>(it.col())]; k < skin.offsets[static_cast<size_t>(it.col()) + 1]; ++k)
         joint[skin.joints[static_cast<size_t>(k)]] += it.value() * skin.weights[static_cast<size_t>(k)];
     std::vector<std::pair<double, int>> ranked;
+    ranked.reserve(joint.size());
     for (const auto& [j, w] : joint) ranked.emplace_back(-w, j);
     std::sort(ranked.begin(), ranked.end());
     if (ranked.size() > 4) ranked.resize(4);
@@ -149,13 +150,14 @@ RegionSubdivision subdivideRegion(const MeshPart& input, const VertexRegion& reg
     std::vector<Eigen::Vector2d> nextUV;
     auto emit = [&](const std::vector<Corner>& corners, int f) {
       std::vector<int> vs;
+      vs.reserve(corners.size());
       for (const Corner& c : corners) vs.push_back(c.vertex);
       next.add(std::span<const int>(vs.data(), vs.size()));
       if (!uvs) return;
       const int base = faces.offsets[static_cast<size_t>(f)];
       for (const Corner& c : corners) {
         Eigen::Vector2d t = Eigen::Vector2d::Zero();
-        for (const auto& [k, w] : c.of) t += w * uv[static_cast<size_t>(base + k)];
+        for (const auto& [k, w] : c.of) t += w * uv[static_cast<size_t>(base) + static_cast<size_t>(k)];
         nextUV.push_back(t);
       }
     };

@@ -21,7 +21,7 @@ namespace mien {
 
 namespace {
 std::string errnoText() { return std::strerror(errno); }
-thread_local AtomicWriteGroup* t_group = nullptr;  // the group open on this thread
+thread_local AtomicWriteGroup* openGroup = nullptr;  // the group open on this thread
 
 void syncFolder(const std::filesystem::path& dir) {  // makes a rename in it durable
   const int dfd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY);
@@ -33,17 +33,17 @@ void syncFolder(const std::filesystem::path& dir) {  // makes a rename in it dur
 }  // namespace
 
 AtomicWriteGroup::AtomicWriteGroup() {
-  if (t_group) throw std::logic_error("AtomicWriteGroup: groups do not nest");
-  t_group = this;
+  if (openGroup) throw std::logic_error("AtomicWriteGroup: groups do not nest");
+  openGroup = this;
 }
 
 AtomicWriteGroup::~AtomicWriteGroup() {
-  if (t_group == this) t_group = nullptr;
+  if (openGroup == this) openGroup = nullptr;
   for (const Staged& s : m_staged) ::unlink(s.temporary.c_str());
 }
 
 void AtomicWriteGroup::commit() {
-  if (t_group == this) t_group = nullptr;
+  if (openGroup == this) openGroup = nullptr;
   while (!m_staged.empty()) {
     const Staged s = m_staged.front();
     if (::rename(s.temporary.c_str(), s.path.c_str()) != 0) {
@@ -137,8 +137,8 @@ void writeFileAtomic(const std::string& path, std::string_view bytes, Progress* 
     ::unlink(tmp.c_str());
     throw IoError(path, "close failed (" + errnoText() + ")");
   }
-  if (t_group) {  // renamed with the group's other outputs at its commit
-    auto& staged = t_group->m_staged;
+  if (openGroup) {  // renamed with the group's other outputs at its commit
+    auto& staged = openGroup->m_staged;
     for (auto it = staged.begin(); it != staged.end(); ++it)
       if (it->path == path) {
         ::unlink(it->temporary.c_str());

@@ -18,6 +18,7 @@
 #include <cmath>
 #include <cstring>
 #include <map>
+#include <numbers>
 
 namespace mien::detail {
 
@@ -25,8 +26,6 @@ namespace {
 
 using fbx::Node;
 using fbx::Raw;
-
-constexpr double kPi = 3.14159265358979323846;
 
 // ---------------------------------------------------------------------------------- FBX objects
 
@@ -58,7 +57,7 @@ void pNumberA(Node& p, const char* name, double v) {
 std::vector<double> matrixColumnMajor(const Affine3& a) {
   std::vector<double> m(16);
   for (int c = 0; c < 4; ++c)
-    for (int r = 0; r < 4; ++r) m[static_cast<size_t>(c * 4 + r)] = a.matrix()(r, c);
+    for (int r = 0; r < 4; ++r) m[static_cast<size_t>(c) * 4 + static_cast<size_t>(r)] = a.matrix()(r, c);
   return m;
 }
 
@@ -67,10 +66,11 @@ std::vector<double> matrixColumnMajor(const Affine3& a) {
 Vec3 eulerXYZ(const Quat& q, const Vec3& previous) {
   const Vec3 zyx = q.normalized().toRotationMatrix().eulerAngles(2, 1, 0);
   const Vec3 a(zyx[2], zyx[1], zyx[0]);
-  const Vec3 b(a.x() + kPi, kPi - a.y(), a.z() + kPi);
+  const Vec3 b(a.x() + std::numbers::pi, std::numbers::pi - a.y(), a.z() + std::numbers::pi);
   auto unwrap = [&](Vec3 v) {
-    for (int k = 0; k < 3; ++k) v[k] += 2 * kPi * std::round((previous[k] * kPi / 180.0 - v[k]) / (2 * kPi));
-    return Vec3(v * 180.0 / kPi);
+    for (int k = 0; k < 3; ++k)
+      v[k] += 2 * std::numbers::pi * std::round((previous[k] * std::numbers::pi / 180.0 - v[k]) / (2 * std::numbers::pi));
+    return Vec3(v * 180.0 / std::numbers::pi);
   };
   const Vec3 ua = unwrap(a), ub = unwrap(b);
   return (ua - previous).squaredNorm() <= (ub - previous).squaredNorm() ? ua : ub;
@@ -417,6 +417,7 @@ class FbxDocument {
     c.add("Default", values.empty() ? 0.0 : static_cast<double>(values.front()));
     c.add("KeyVer", std::int32_t{4008});
     std::vector<std::int64_t> kt;
+    kt.reserve(times.size());
     for (double t : times) kt.push_back(static_cast<std::int64_t>(std::llround(t * fbx::kKtimePerSecond)));
     c.add("KeyTime", Node::Array(std::move(kt)));
     c.add("KeyValueFloat", Node::Array(values));
@@ -441,6 +442,7 @@ class FbxDocument {
     for (int k = 0; k < 3; ++k) {
       pNumberA(p, axes[k], values.front()[k]);
       std::vector<float> v;
+      v.reserve(values.size());
       for (const auto& x : values) v.push_back(static_cast<float>(x[k]));
       curve(cn, axes[k], times, v);
     }

@@ -81,7 +81,7 @@ Affine3 fromColumnMajor(const std::vector<double>& m) {
   Affine3 a = Affine3::Identity();
   if (m.size() != 16) return a;
   for (int c = 0; c < 4; ++c)
-    for (int r = 0; r < 4; ++r) a.matrix()(r, c) = m[static_cast<size_t>(c * 4 + r)];
+    for (int r = 0; r < 4; ++r) a.matrix()(r, c) = m[static_cast<size_t>(c) * 4 + static_cast<size_t>(r)];
   return a;
 }
 
@@ -268,6 +268,7 @@ class FbxScene {
       return d;
     };
     std::vector<std::pair<int, std::int64_t>> order;
+    order.reserve(joints.size());
     for (std::int64_t j : joints) order.emplace_back(depth(j), j);
     std::sort(order.begin(), order.end());
     // The bind is the clusters' TransformLink; the models' Lcl transforms are the pose.

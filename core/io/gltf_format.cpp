@@ -555,7 +555,7 @@ class AccessorReader {
     if (view.buffer < 0 || view.buffer >= static_cast<int>(m_model.buffers.size())) fail(name + " refers to a missing buffer");
     const auto& buf = m_model.buffers[static_cast<size_t>(view.buffer)].data;
     const int csize = tinygltf::GetComponentSizeInBytes(static_cast<uint32_t>(ctype));
-    const size_t elem = static_cast<size_t>(csize * comps);
+    const size_t elem = static_cast<size_t>(csize) * static_cast<size_t>(comps);
     if (view.byteStride != 0) {
       if (!strided) fail(name + " is read from a buffer view with a byte stride, which indices may not have");
       if (view.byteStride < 4 || view.byteStride > 252 || view.byteStride % 4 != 0)
@@ -576,7 +576,8 @@ class AccessorReader {
     for (size_t i = 0; i < count; ++i) {
       const unsigned char* p = buf.data() + begin + i * stride;
       for (int c = 0; c < comps; ++c)
-        out[i * static_cast<size_t>(comps) + static_cast<size_t>(c)] = component(p + c * csize, ctype, normalized);
+        out[i * static_cast<size_t>(comps) + static_cast<size_t>(c)] =
+            component(p + static_cast<ptrdiff_t>(c) * csize, ctype, normalized);
     }
   }
 
@@ -616,7 +617,7 @@ Affine3 nodeLocal(const tinygltf::Node& n) {
   if (n.matrix.size() == 16) {
     Mat4 m;
     for (int c = 0; c < 4; ++c)
-      for (int r = 0; r < 4; ++r) m(r, c) = n.matrix[static_cast<size_t>(c * 4 + r)];
+      for (int r = 0; r < 4; ++r) m(r, c) = n.matrix[static_cast<size_t>(c) * 4 + static_cast<size_t>(r)];
     a.matrix() = m;
     return a;
   }
@@ -847,7 +848,8 @@ class GltfSceneReader {
         Affine3 inverse = Affine3::Identity();
         if (!ibm.empty())
           for (int c = 0; c < 4; ++c)
-            for (int r = 0; r < 4; ++r) inverse.matrix()(r, c) = ibm[16 * k + static_cast<size_t>(c * 4 + r)];
+            for (int r = 0; r < 4; ++r)
+              inverse.matrix()(r, c) = ibm[16 * k + static_cast<size_t>(c) * 4 + static_cast<size_t>(r)];
         const Affine3 b(inverse.matrix().inverse());
         auto& slot = bind[static_cast<size_t>(m_jointOf[static_cast<size_t>(skin.joints[k])])];
         if (!slot)

@@ -1,6 +1,7 @@
 #include "core/rig/auto_rig.h"
 
 #include "core/base/errors.h"
+#include "core/base/stopwatch.h"
 #include "core/mesh/landmark_names.h"
 #include "core/spatial/point_index.h"
 #include "core/spatial/triangle_index.h"
@@ -696,7 +697,7 @@ AutoRigResult autoRig(const Scene& input, const std::vector<Landmark>& landmarks
   std::erase_if(r.scene.animations, [](const Animation& a) { return a.channelCount() == 0; });
   if (!input.skeleton.empty()) r.notes.push_back("the scene's own skeleton was replaced");
   validateScene(r.scene);
-  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  r.seconds = secondsSince(start);
   checkpoint(progress, 1.0, "rigged");
   return r;
 }

@@ -21,6 +21,8 @@ struct PoseFit {
   const int n, b;
 
   [[nodiscard]] double weightOf(int k) const { return static_cast<double>(w.weights[static_cast<size_t>(k)]); }
+  // The first row of joint j's block in the affine system (four rows a joint).
+  [[nodiscard]] static Eigen::Index block(int j) { return 4 * static_cast<Eigen::Index>(j); }
 
   // Translations with the rotations fixed: Σ_v |Σ_j w (R_j x + t_j) - y|² over t, a b-by-b system.
   [[nodiscard]] Pose translations(std::vector<Mat3> rotation, double lambda) const {
@@ -49,27 +51,27 @@ struct PoseFit {
   // Affine skinning transforms by least squares (pulled toward the identity with weight lambda), each
   // projected to its nearest rotation, then the translations again.
   [[nodiscard]] Pose rigidFromAffine(double lambda) const {
-    Eigen::MatrixXd N = Eigen::MatrixXd::Zero(4 * b, 4 * b);
-    Eigen::MatrixXd R = Eigen::MatrixXd::Zero(4 * b, 3);
+    Eigen::MatrixXd N = Eigen::MatrixXd::Zero(block(b), block(b));
+    Eigen::MatrixXd R = Eigen::MatrixXd::Zero(block(b), 3);
     for (int v = 0; v < n; ++v) {
       const Eigen::Vector4d h(mesh.positions(v, 0), mesh.positions(v, 1), mesh.positions(v, 2), 1.0);
       const int begin = w.offsets[static_cast<size_t>(v)], end = w.offsets[static_cast<size_t>(v) + 1];
       for (int k = begin; k < end; ++k) {
         const int j = w.joints[static_cast<size_t>(k)];
-        R.middleRows(4 * j, 4) += weightOf(k) * h * target.row(v);
+        R.middleRows(block(j), 4) += weightOf(k) * h * target.row(v);
         for (int l = begin; l < end; ++l)
-          N.block(4 * j, 4 * w.joints[static_cast<size_t>(l)], 4, 4) += weightOf(k) * weightOf(l) * h * h.transpose();
+          N.block(block(j), block(w.joints[static_cast<size_t>(l)]), 4, 4) += weightOf(k) * weightOf(l) * h * h.transpose();
       }
     }
     for (int j = 0; j < b; ++j) {
-      N.block(4 * j, 4 * j, 4, 4).diagonal().array() += lambda;
-      R.block(4 * j, 0, 3, 3) += lambda * Eigen::Matrix3d::Identity();
+      N.block(block(j), block(j), 4, 4).diagonal().array() += lambda;
+      R.block(block(j), 0, 3, 3) += lambda * Eigen::Matrix3d::Identity();
     }
     const Eigen::MatrixXd X = N.ldlt().solve(R);
     std::vector<Mat3> rotation(static_cast<size_t>(b), Mat3::Identity());
     if (!X.allFinite()) return translations(rotation, lambda);
     for (int j = 0; j < b; ++j) {
-      const Mat3 a = X.block(4 * j, 0, 3, 3).transpose();
+      const Mat3 a = X.block(block(j), 0, 3, 3).transpose();
       const Eigen::JacobiSVD<Mat3> svd(a, Eigen::ComputeFullU | Eigen::ComputeFullV);
       Mat3 u = svd.matrixU();
       if ((u * svd.matrixV().transpose()).determinant() < 0) u.col(2) = -u.col(2);

@@ -6,12 +6,11 @@
 #include <array>
 #include <charconv>
 #include <cmath>
+#include <numbers>
 
 namespace mien {
 
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 // Profile of the head from the crown (index 0) to the open bottom of the neck: height y and the
 // semi-axes of the elliptic cross-section (x, front z, back z), in cm. Chosen against average adult
@@ -39,7 +38,7 @@ constexpr std::array<ProfileKey, 14> kProfile{{
 // Feature layout in canonical face coordinates (X across the face, Y up), cm.
 constexpr double kEyeX = 3.2, kEyeY = 3.4, kEyeHalfWidth = 1.35, kEyeHalfHeight = 0.5;
 constexpr double kMouthY = -4.8, kMouthHalfWidth = 2.4;
-constexpr double kEarY = 1.2, kEarPhi = kPi / 2 + 0.12, kEarHalfWidth = 1.5, kEarHalfHeight = 3.0;
+constexpr double kEarY = 1.2, kEarPhi = std::numbers::pi / 2 + 0.12, kEarHalfWidth = 1.5, kEarHalfHeight = 3.0;
 constexpr double kEyeballRadius = 1.2;
 
 double smoothstep(double e0, double e1, double x) {
@@ -217,7 +216,7 @@ Tessellation tessellate(SampleTessellation scheme, int targetVertices) {
   for (int i = 1; i <= rows; ++i) {
     const double s = static_cast<double>(i) / rows;
     const double offset = stagger && (i % 2 == 0) ? 0.5 : 0.0;
-    for (int j = 0; j < cols; ++j) t.params.push_back({s, -kPi + 2 * kPi * (j + offset) / cols});
+    for (int j = 0; j < cols; ++j) t.params.push_back({s, -std::numbers::pi + 2 * std::numbers::pi * (j + offset) / cols});
   }
   auto v = [&](int i, int j) { return 1 + (i - 1) * cols + ((j % cols) + cols) % cols; };
   t.faces.reserve(2 * rows * cols, 6 * rows * cols);
@@ -319,7 +318,7 @@ MatrixX3d expressionDeltas(const std::string& name, const MatrixX3d& V, const st
     if (name == "jawOpen") {
       const double w = jawWeight(shape, h, p);
       const Vec3 hinge = jawHinge(id);
-      const Eigen::AngleAxisd rot(kJawOpenDegrees * kPi / 180.0, Vec3::UnitX());
+      const Eigen::AngleAxisd rot(kJawOpenDegrees * std::numbers::pi / 180.0, Vec3::UnitX());
       d = w * (rot * (p - hinge) + hinge - p);
     } else if (name == "mouthSmile_L" || name == "mouthSmile_R") {
       const double side = name.back() == 'L' ? 1.0 : -1.0;
@@ -351,9 +350,9 @@ MeshPart makeEyeball(const std::string& name, const Vec3& center, double radius,
   m.positions.resize(2 + (stacks - 1) * slices, 3);
   m.positions.row(0) = (center + Vec3(0, 0, radius)).transpose();
   for (int i = 1; i < stacks; ++i) {
-    const double th = kPi * i / stacks;
+    const double th = std::numbers::pi * i / stacks;
     for (int j = 0; j < slices; ++j) {
-      const double ph = 2 * kPi * j / slices;
+      const double ph = 2 * std::numbers::pi * j / slices;
       m.positions.row(1 + (i - 1) * slices + j) =
           (center + radius * Vec3(std::sin(th) * std::cos(ph), std::sin(th) * std::sin(ph), std::cos(th))).transpose();
     }
@@ -403,7 +402,7 @@ void addSampleRig(Scene& scene, const std::vector<double>& jaw, const std::vecto
   }
   if (withEyes)
     for (int e = 0; e < 2; ++e) {
-      MeshPart& eye = scene.meshes[static_cast<size_t>(1 + e)];
+      MeshPart& eye = scene.meshes[1 + static_cast<size_t>(e)];
       eye.skin.offsets.resize(static_cast<size_t>(eye.vertexCount()) + 1);
       for (int v = 0; v <= eye.vertexCount(); ++v) eye.skin.offsets[static_cast<size_t>(v)] = v;
       eye.skin.joints.assign(static_cast<size_t>(eye.vertexCount()), e == 0 ? kEyeL : kEyeR);
@@ -419,12 +418,12 @@ void addSampleRig(Scene& scene, const std::vector<double>& jaw, const std::vecto
   morph.weights = Eigen::MatrixXd::Zero(kFrames, static_cast<Eigen::Index>(skin.morphTargets.size()));
   for (int f = 0; f < kFrames; ++f) {
     const double t = f / 30.0;
-    const double nod = 0.12 * std::sin(2 * kPi * t / 2.0), turn = 0.25 * std::sin(kPi * t / 2.0);
+    const double nod = 0.12 * std::sin(2 * std::numbers::pi * t / 2.0), turn = 0.25 * std::sin(std::numbers::pi * t / 2.0);
     headCh.times.push_back(t);
     headCh.rotations.push_back(Quat(Eigen::AngleAxisd(turn, Vec3::UnitY()) * Eigen::AngleAxisd(nod, Vec3::UnitX())));
     jawCh.times.push_back(t);
     const double open = smoothstep(0.2, 0.6, t) * (1 - smoothstep(1.2, 1.6, t));
-    jawCh.rotations.push_back(Quat(Eigen::AngleAxisd(open * kJawOpenDegrees * kPi / 180.0, Vec3::UnitX())));
+    jawCh.rotations.push_back(Quat(Eigen::AngleAxisd(open * kJawOpenDegrees * std::numbers::pi / 180.0, Vec3::UnitX())));
     morph.times.push_back(t);
     for (size_t k = 0; k < skin.morphTargets.size(); ++k) {
       const std::string& n = skin.morphTargets[k].name;
@@ -452,13 +451,13 @@ void faceUVs(const Tessellation& tess, const PolygonList& kept, int f, MatrixX2d
       crown = static_cast<int>(k);
       continue;
     }
-    const double u = (g.phi + kPi) / (2 * kPi);
+    const double u = (g.phi + std::numbers::pi) / (2 * std::numbers::pi);
     umin = std::min(umin, u);
     umax = std::max(umax, u);
   }
   for (size_t k = 0; k < face.size(); ++k) {
     const GridVertex& g = tess.params[static_cast<size_t>(face[k])];
-    double u = (g.phi + kPi) / (2 * kPi);
+    double u = (g.phi + std::numbers::pi) / (2 * std::numbers::pi);
     if (umax - umin > 0.5 && u < 0.5) u += 1.0;
     cornerUVs.row(base + static_cast<int>(k)) << u, 1.0 - g.s;
     if (static_cast<int>(k) != crown) usum += u;

@@ -3,19 +3,18 @@
 #include "core/base/errors.h"
 
 #include <cmath>
+#include <numbers>
 
 namespace mien {
 
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 // 0 before `start`, a raised-cosine rise over `rise` seconds, held, and back down by `end`.
 double pulse(double t, double start, double rise, double end) {
   if (t <= start || t >= end) return 0.0;
   const double up = std::min(1.0, (t - start) / rise), down = std::min(1.0, (end - t) / rise);
   const double a = std::min(up, down);
-  return 0.5 - 0.5 * std::cos(kPi * a);
+  return 0.5 - 0.5 * std::cos(std::numbers::pi * a);
 }
 
 }  // namespace

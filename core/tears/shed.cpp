@@ -143,7 +143,7 @@ void roughen(const ShedOptions& o, const std::map<std::pair<int, int>, int>& dir
   }
 }
 
-ShedTear build(const MeshPart& skin, std::vector<int> path, VertexRegion region, const ShedOptions& o, bool trim) {
+ShedTear build(const MeshPart& skin, std::vector<int> path, const VertexRegion& region, const ShedOptions& o, bool trim) {
   const Vec3 up = o.up.normalized();
   const double diagonal = (skin.positions.colwise().maxCoeff() - skin.positions.colwise().minCoeff()).norm();
   ShedTear tear;
@@ -272,7 +272,7 @@ ShedTear buildShedTear(const MeshPart& skin, int start, const ShedOptions& o) {
       }
   }
   std::sort(region.vertices.begin(), region.vertices.end());
-  return build(skin, std::move(path), std::move(region), o, true);
+  return build(skin, std::move(path), region, o, true);
 }
 
 ShedTear buildShedTear(const MeshPart& skin, const VertexRegion& painted, const ShedOptions& o) {

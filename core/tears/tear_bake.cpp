@@ -133,7 +133,7 @@ double TearAnimator::travel(double seconds) const {
 
 Vec3 TearAnimator::dropPlace(double seconds, const MatrixX3d& skinPositions) const {
   if (skinPositions.rows() <= m_spec.start) throw InvalidInput("tears: skin positions of another mesh");
-  const Vec3 start = skinPositions.row(m_spec.start).transpose();
+  Vec3 start = skinPositions.row(m_spec.start).transpose();
   if (m_spec.kind != TearKind::Drip) return start;
   // Down by its travel; out by the most the skin stands out above its bottom (a drop's width lower).
   const double fallen = travel(seconds);

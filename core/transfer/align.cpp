@@ -42,7 +42,7 @@ AlignResult alignSimilarity(const MatrixX3d& from, const MatrixX3d& to, const Al
   auto rank2 = [](const MatrixX3d& P) {
     const MatrixX3d c = P.rowwise() - P.colwise().mean();
     const Eigen::JacobiSVD<MatrixX3d> svd(c);
-    const auto s = svd.singularValues();
+    const auto& s = svd.singularValues();
     return s(0) > 0.0 && s(1) > 1e-9 * s(0);
   };
   if (!rank2(from) || !rank2(to)) throw InvalidInput("align: the landmarks are coincident or on one line");

@@ -1,6 +1,7 @@
 #include "core/transfer/fit.h"
 
 #include "core/base/errors.h"
+#include "core/base/stopwatch.h"
 #include "core/mesh/face_mesh.h"
 #include "core/mesh/normals.h"
 #include "core/mesh/subdivide.h"
@@ -13,11 +14,7 @@
 
 namespace mien {
 
-namespace {
-double secondsSince(std::chrono::steady_clock::time_point t) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
-}
-}  // namespace
+namespace {}  // namespace
 
 MatrixX3i fittedTriangles(const PolygonList& faces, const std::vector<char>& mask) {
   const MatrixX3i T = faces.triangulate();

@@ -59,7 +59,7 @@ void checkRun(const std::string& cmd, const test::CliRun& r, const std::string& 
     ++tally.outputs;
     if (ext == ".json") {
       try {
-        (void)nlohmann::json::parse(readFile(path));
+        EXPECT_FALSE(nlohmann::json::parse(readFile(path)).is_discarded()) << cmd;
       } catch (const std::exception& x) {
         ADD_FAILURE() << "the report is not JSON (" << x.what() << "): " << cmd;
       }
@@ -257,7 +257,9 @@ TEST(CliCorpus, EveryCommandEndsInAReadableFileOrAClearRefusal) {
     for (const test::NumberClass& c : test::numberClasses()) {
       const int before = tally.codes[0];
       go(command + " " + option + " " + c.text, option + " " + c.name);
-      if (!std::isfinite(c.value)) EXPECT_EQ(tally.codes[0], before) << option << " took " << c.text << ": " << command;
+      if (!std::isfinite(c.value)) {
+        EXPECT_EQ(tally.codes[0], before) << option << " took " << c.text << ": " << command;
+      }
     }
 
   // Every glTF file written, through the Khronos validator at once.

@@ -2,11 +2,10 @@
 
 #include "core/mesh/landmark_names.h"
 #include "core/spatial/triangle_index.h"
-#include "core/transfer/copy_expressions.h"
-#include "core/transfer/expression_clip.h"
 #include "core/transfer/fit.h"
 #include "core/transfer/self_check.h"
 #include "core/transfer/target_readout.h"
+#include "core/transfer/transfer_stage.h"
 #include "widgets/document/commands.h"
 #include "widgets/document/document.h"
 #include "widgets/document/timeline.h"
@@ -241,13 +240,13 @@ void CorrespondenceDock::pin(int vertex, const Vec3& position) {
   std::vector<FitPin> pins = m_doc->project().fitPins;
   std::erase_if(pins, [&](const FitPin& p) { return p.vertex == vertex; });
   pins.push_back({vertex, position});
-  runFit(std::move(pins), tr("Pin vertex %1").arg(vertex));
+  runFit(pins, tr("Pin vertex %1").arg(vertex));
 }
 
 void CorrespondenceDock::unpin(int vertex) {
   std::vector<FitPin> pins = m_doc->project().fitPins;
   if (std::erase_if(pins, [&](const FitPin& p) { return p.vertex == vertex; }) == 0) return;
-  runFit(std::move(pins), tr("Remove the pin of vertex %1").arg(vertex));
+  runFit(pins, tr("Remove the pin of vertex %1").arg(vertex));
 }
 
 void CorrespondenceDock::clearPins() {
@@ -255,7 +254,7 @@ void CorrespondenceDock::clearPins() {
   runFit({}, tr("Clear the pins"));
 }
 
-void CorrespondenceDock::runFit(std::vector<FitPin> pins, const QString& undoText) {
+void CorrespondenceDock::runFit(const std::vector<FitPin>& pins, const QString& undoText) {
   const Project p = m_doc->project();
   const SourceMesh* t = p.find("template");
   const SourceMesh* g = p.find("target");
@@ -611,32 +610,15 @@ void TransferDock::transferAll() {
   const Project::Fit fit = p.fit;
   m_run(tr("Transferring"), [this, fit, deformation, templateScene, targetScene](Progress* progress) {
     const MeshPart& tmpl = templateScene->meshes.front();
-    auto out = std::make_shared<Scene>(*targetScene);
-    MeshPart& dest = out->meshes.front();
-    SubProgress readoutProgress(progress, 0.0, 0.3);
-    const TargetReadout readout(*fit.result, tmpl.faces, dest.positions, dest.faces, ReadoutOptions{}, readoutProgress.get());
-    const SelfCheck check(*fit.result, dest.positions, dest.faces, readout);
-    auto checks = std::make_shared<std::map<std::string, SelfCheckFigures>>();
-    std::unique_ptr<DeformationTransfer> gradients;
-    if (deformation) gradients = std::make_unique<DeformationTransfer>(*fit.result, tmpl.faces);
-    std::vector<MorphTarget> copied;
-    for (size_t e = 0; e < tmpl.morphTargets.size(); ++e) {
-      checkpoint(progress, 0.3 + 0.7 * static_cast<double>(e) / static_cast<double>(tmpl.morphTargets.size()),
-                 "copying expressions");
-      const MorphTarget& m = tmpl.morphTargets[e];
-      MatrixX3d d = gradients ? gradients->apply(m.deltas) : copyExpressionDelta(*fit.result, tmpl.faces, m.deltas);
-      MatrixX3d onTarget = readout.apply(d);
-      (*checks)[m.name] = check(d, onTarget);
-      copied.push_back({m.name, std::move(onTarget)});
-    }
+    CopyStageOptions options;
+    options.method = deformation ? TransferMethod::Deformation : TransferMethod::Delta;
     // The target's own same-named shapes are replaced, and a clip plays the copied ones in turn
     // (neutral -> expression -> neutral), so the exported result is animated.
-    setMorphTargets(*out, 0, std::move(copied));
-    std::vector<int> order;
-    for (const MorphTarget& m : tmpl.morphTargets)
-      for (size_t k = 0; k < dest.morphTargets.size(); ++k)
-        if (dest.morphTargets[k].name == m.name) order.push_back(static_cast<int>(k));
-    if (!order.empty()) setAnimation(*out, expressionClip(*out, 0, order));
+    CopyStageResult copied = runCopyStage(*fit.result, tmpl, tmpl.morphTargets, *targetScene, options, progress);
+    auto out = std::make_shared<Scene>(std::move(copied.scene));
+    auto checks = std::make_shared<std::map<std::string, SelfCheckFigures>>();
+    for (const CopiedExpression& e : copied.expressions)
+      if (e.check) (*checks)[e.name] = *e.check;
     const int count = static_cast<int>(tmpl.morphTargets.size());
     return JobResult{
         true, tr("Transferred %1 expressions").arg(count), [this, out, count, checks] {

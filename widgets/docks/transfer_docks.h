@@ -80,7 +80,7 @@ class CorrespondenceDock : public QDockWidget {
   [[nodiscard]] QString summaryText(const Project& p) const;
   void listFoldOvers(const Project& p);
   void refresh();
-  void runFit(std::vector<FitPin> pins, const QString& undoText);
+  void runFit(const std::vector<FitPin>& pins, const QString& undoText);
   Document* m_doc;
   SplitView* m_views;
   JobRunner m_run;

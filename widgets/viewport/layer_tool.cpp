@@ -12,8 +12,7 @@
 namespace mien::widgets {
 
 namespace {
-constexpr int kRingPoints = 72;
-constexpr double kPickPixels = 7.0;
+constexpr int kLayerRingPoints = 72;
 constexpr double kRingRadius = 1.35;  // of the square's larger half-extent
 
 }  // namespace
@@ -43,8 +42,8 @@ std::vector<QPointF> LayerTool::ringOnScreen(const Viewport& view) const {
   if (!g) return out;
   const double r = kRingRadius * std::max(g->axisX.norm(), g->axisY.norm());
   const Vec3 u = g->axisX.normalized(), v = g->axisY.normalized();
-  for (int i = 0; i <= kRingPoints; ++i) {
-    const double a = 2.0 * std::numbers::pi * i / kRingPoints;
+  for (int i = 0; i <= kLayerRingPoints; ++i) {
+    const double a = 2.0 * std::numbers::pi * i / kLayerRingPoints;
     out.push_back(view.project(g->centre + r * (std::cos(a) * u + std::sin(a) * v)));
   }
   return out;
@@ -158,8 +157,8 @@ void LayerTool::paintOverlay(Viewport& view, QPainter& painter) {
   const double r = kRingRadius * std::max(g->axisX.norm(), g->axisY.norm());
   const Vec3 u = g->axisX.normalized(), v = g->axisY.normalized();
   QPolygonF ring;
-  for (int i = 0; i <= kRingPoints; ++i) {
-    const double a = 2.0 * std::numbers::pi * i / kRingPoints;
+  for (int i = 0; i <= kLayerRingPoints; ++i) {
+    const double a = 2.0 * std::numbers::pi * i / kLayerRingPoints;
     ring << view.project(g->centre + r * (std::cos(a) * u + std::sin(a) * v));
   }
   painter.setBrush(Qt::NoBrush);

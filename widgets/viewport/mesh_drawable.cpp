@@ -12,16 +12,19 @@
 
 namespace mien::widgets {
 
-namespace {
 QOpenGLFunctions_3_3_Core* gl() {
   return QOpenGLVersionFunctionsFactory::get<QOpenGLFunctions_3_3_Core>(QOpenGLContext::currentContext());
 }
+
+namespace {
 // Attributes 0 (position) and 1 (normal) from the bound buffer of interleaved x y z nx ny nz floats.
 void positionNormalLayout(QOpenGLFunctions_3_3_Core* f) {
   f->glEnableVertexAttribArray(0);
   f->glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), nullptr);
   f->glEnableVertexAttribArray(1);
-  f->glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), reinterpret_cast<void*>(3 * sizeof(float)));
+  // OpenGL takes the offset into the bound buffer as a pointer.
+  f->glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float),
+                           reinterpret_cast<void*>(3 * sizeof(float)));  // NOLINT(performance-no-int-to-ptr)
 }
 }  // namespace
 
@@ -116,7 +119,7 @@ void MeshDrawable::drawNormals(float length) {
     std::vector<float> lines;
     lines.reserve(static_cast<size_t>(m_vertexCount) * 12);
     for (int v = 0; v < m_vertexCount; ++v) {
-      const float* pn = m_positionsNormals.data() + 6 * v;
+      const float* pn = m_positionsNormals.data() + 6 * static_cast<ptrdiff_t>(v);
       lines.insert(lines.end(), {pn[0], pn[1], pn[2], pn[3], pn[4], pn[5]});
       lines.insert(lines.end(), {pn[0] + length * pn[3], pn[1] + length * pn[4], pn[2] + length * pn[5], pn[3], pn[4], pn[5]});
     }

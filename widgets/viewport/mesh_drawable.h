@@ -9,7 +9,12 @@
 #include <QOpenGLVertexArrayObject>
 #include <QVector3D>
 
+class QOpenGLFunctions_3_3_Core;
+
 namespace mien::widgets {
+
+/// The OpenGL 3.3 core functions of the current context (the viewports draw with them).
+QOpenGLFunctions_3_3_Core* gl();
 
 class MeshDrawable {
  public:

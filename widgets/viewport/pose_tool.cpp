@@ -12,8 +12,7 @@
 namespace mien::widgets {
 
 namespace {
-constexpr int kRingPoints = 64;
-constexpr double kPickPixels = 7.0;
+constexpr int kPoseRingPoints = 64;
 const QColor kRingColours[3] = {QColor(230, 70, 60), QColor(80, 200, 80), QColor(70, 130, 240)};
 
 // Two unit vectors spanning the plane normal to `axis`.
@@ -38,8 +37,8 @@ std::vector<QPointF> PoseTool::ringOnScreen(const Viewport& view, int ring) cons
   if (!g || ring < 0 || ring > 2) return out;
   Vec3 u, v;
   planeOf(g->axes[static_cast<size_t>(ring)], u, v);
-  for (int i = 0; i <= kRingPoints; ++i) {
-    const double a = 2.0 * std::numbers::pi * i / kRingPoints;
+  for (int i = 0; i <= kPoseRingPoints; ++i) {
+    const double a = 2.0 * std::numbers::pi * i / kPoseRingPoints;
     out.push_back(view.project(g->centre + g->radius * (std::cos(a) * u + std::sin(a) * v)));
   }
   return out;

@@ -19,6 +19,9 @@ namespace mien::widgets {
 
 class Viewport;
 
+/// How near, in pixels, the pointer must come to a drawn handle (a ring, an outline) to take it.
+constexpr double kPickPixels = 7.0;
+
 /// Pixels from `p` to the segment a–b (for picking drawn handles: rings, outlines).
 inline double distanceToSegment(const QPointF& p, const QPointF& a, const QPointF& b) {
   const QPointF ab = b - a;

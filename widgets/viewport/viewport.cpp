@@ -26,9 +26,6 @@
 namespace mien::widgets {
 
 namespace {
-QOpenGLFunctions_3_3_Core* gl() {
-  return QOpenGLVersionFunctionsFactory::get<QOpenGLFunctions_3_3_Core>(QOpenGLContext::currentContext());
-}
 const QVector3D kPalette[] = {{0.80f, 0.70f, 0.62f}, {0.92f, 0.92f, 0.95f}, {0.92f, 0.92f, 0.95f}, {0.55f, 0.65f, 0.80f}};
 }  // namespace
 
