@@ -49,11 +49,13 @@ def checked_sources(build, only):
         entries = json.load(f)
     wanted = {os.path.realpath(p) for p in only}
     groups = {}
+    seen = set()
     for entry in entries:
         path = os.path.realpath(os.path.join(entry["directory"], entry["file"]))
         rel = os.path.relpath(path, ROOT)
-        if rel.split(os.sep)[0] not in CHECKED or (wanted and path not in wanted):
-            continue
+        if rel.split(os.sep)[0] not in CHECKED or (wanted and path not in wanted) or path in seen:
+            continue  # a source built by several targets (one per instruction set) is checked once
+        seen.add(path)
         target, args = target_of(entry)
         groups.setdefault(target, []).append((path, args, entry["directory"]))
     return groups
