@@ -5,11 +5,14 @@
 
 DIR is a configured build tree with compile_commands.json (default build-sanitize, the clang 14 tree
 of scripts/test). The sources of one target are checked together, as one translation unit that
-includes them in turn (at most --batch files each, default 30), so the headers they share are parsed and matched
-once instead of once per file: about half the time of one clang-tidy run per file, with the
-same findings. A batch that does not compile as one unit (two files defining the same internal name)
-is checked file by file instead. --per-file checks every file on its own; FILE arguments restrict the
-run to those sources. Warnings are printed once each, sorted, as FILE:LINE:COL: warning: TEXT [check].
+includes them in turn (at most --batch files each, default 30), so the headers they share are parsed
+and matched once instead of once per file (the 26 sources of widgets/ take half as long as one unit
+as they do as three; the whole run about 6 minutes of CPU). A source's file-scope `using`
+declarations and macros then reach the sources after it in its unit, which could hide or add a
+finding there; --per-file checks without that. A batch that does not compile as one unit (two files
+defining the same internal name) is checked file by file instead. --per-file checks every file on
+its own; FILE arguments restrict the run to those sources. Warnings are printed once each, sorted,
+as FILE:LINE:COL: warning: TEXT [check].
 """
 import argparse
 import concurrent.futures
@@ -99,22 +102,25 @@ def run_unit(tidy, work, name, sources, directory, args):
         capture_output=True, text=True)
     if TIMES:
         print("%6.1f s  %s (%d sources)" % (time.monotonic() - started, name, len(sources)), file=sys.stderr)
+    # Warnings count in the checked sources only (not in the unit file, nor in a library's header);
+    # an error anywhere means the unit did not compile, and says where.
     found = []
-    compiled = True
+    errors = []
     for line in (result.stdout + result.stderr).splitlines():
         match = DIAGNOSTIC.match(line)
         if not match:
             continue
         path, row, col, kind, text = match.groups()
         rel = os.path.relpath(path, ROOT)
-        if rel.split(os.sep)[0] not in CHECKED:
-            continue  # the unit file itself (it includes sources)
-        if kind == "error" and "clang-diagnostic-error" in text:
-            compiled = False
-        found.append((rel, int(row), int(col), kind, text))
-    if result.returncode != 0 and not found:
-        compiled = False
-    return found, compiled
+        if kind == "error":
+            errors.append((rel, int(row), int(col), kind, text))
+        elif rel.split(os.sep)[0] in CHECKED:
+            found.append((rel, int(row), int(col), kind, text))
+    if result.returncode != 0 and not errors:
+        output = (result.stderr or result.stdout).strip().splitlines()
+        errors.append((name, 0, 0, "error", "clang-tidy failed (exit %d): %s" % (result.returncode,
+                                                                                 output[-1] if output else "no output")))
+    return found, errors
 
 
 def main():
@@ -146,13 +152,15 @@ def main():
 
     def check(unit):
         name, chunk = unit
-        found, compiled = run_unit(tidy, work, name, [p for p, _, _ in chunk], chunk[0][2], chunk[0][1])
-        if compiled or len(chunk) == 1:
-            return found, [], len(chunk)
-        # Two sources of the batch clash as one unit: check each on its own.
+        found, errors = run_unit(tidy, work, name, [p for p, _, _ in chunk], chunk[0][2], chunk[0][1])
+        if not errors or len(chunk) == 1:
+            return found + errors, [], len(chunk)
+        # Two sources of the batch clash as one unit: check each on its own; a source that does not
+        # compile alone is a finding.
         alone = []
         for i, (path, args, directory) in enumerate(chunk):
-            alone += run_unit(tidy, work, "%s_alone%d" % (name, i), [path], directory, args)[0]
+            own, own_errors = run_unit(tidy, work, "%s_alone%d" % (name, i), [path], directory, args)
+            alone += own + own_errors
         return alone, [name], len(chunk)
 
     with concurrent.futures.ThreadPoolExecutor(max_workers=max(1, opts.jobs)) as pool:

@@ -8,8 +8,6 @@
 
 namespace mien {
 
-namespace {}  // namespace
-
 int findMorphTarget(const MeshPart& mesh, const std::string& name) {
   for (size_t i = 0; i < mesh.morphTargets.size(); ++i)
     if (mesh.morphTargets[i].name == name) return static_cast<int>(i);

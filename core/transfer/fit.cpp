@@ -14,8 +14,6 @@
 
 namespace mien {
 
-namespace {}  // namespace
-
 MatrixX3i fittedTriangles(const PolygonList& faces, const std::vector<char>& mask) {
   const MatrixX3i T = faces.triangulate();
   auto in = [&](int v) { return mask.empty() || mask[static_cast<size_t>(v)] != 0; };

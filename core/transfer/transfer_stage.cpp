@@ -52,6 +52,12 @@ CopyStageResult runCopyStage(const FitResult& fit, const MeshPart& templateMesh,
                              const Scene& target, const CopyStageOptions& options, Progress* progress,
                              const FittedTarget* fitted) {
   if (target.meshes.empty()) throw InvalidInput("transfer: the target scene has no mesh");
+  if (fitted) {
+    const int n = target.meshes.front().vertexCount();
+    bool inside = static_cast<int>(fitted->sceneVertex.size()) == fitted->mesh.vertexCount();
+    for (int v : fitted->sceneVertex) inside = inside && v >= 0 && v < n;
+    if (!inside) throw InvalidInput("transfer: the fitted target's vertex map does not fit the target scene's first mesh");
+  }
   const MeshPart& onto = fitted ? fitted->mesh : target.meshes.front();
   const bool onTarget = options.topology == TransferTopology::Target;
   CopyStageResult out;

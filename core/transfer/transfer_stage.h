@@ -61,7 +61,8 @@ struct CopyStageResult {
 /// \param templateMesh the template's first mesh as fitted (its faces, and the mesh the template
 ///        topology's result starts from)
 /// \param target the target scene; `fitted`, when given, is its first mesh as the fit saw it
-/// \throws InvalidInput for offsets that do not match the template; SolverFailure; Cancelled
+/// \throws InvalidInput for offsets that do not match the template, a target without mesh, or a
+///         `fitted` map that does not fit the target; SolverFailure; Cancelled
 [[nodiscard]] CopyStageResult runCopyStage(const FitResult& fit, const MeshPart& templateMesh,
                                            const std::vector<MorphTarget>& expressions, const Scene& target,
                                            const CopyStageOptions& options, Progress* progress,

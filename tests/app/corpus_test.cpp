@@ -59,7 +59,8 @@ void checkRun(const std::string& cmd, const test::CliRun& r, const std::string& 
     ++tally.outputs;
     if (ext == ".json") {
       try {
-        EXPECT_FALSE(nlohmann::json::parse(readFile(path)).is_discarded()) << cmd;
+        EXPECT_TRUE(nlohmann::json::parse(readFile(path)).is_structured())
+            << "a JSON output that is neither object nor array: " << cmd;
       } catch (const std::exception& x) {
         ADD_FAILURE() << "the report is not JSON (" << x.what() << "): " << cmd;
       }

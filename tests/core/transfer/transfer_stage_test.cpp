@@ -118,6 +118,12 @@ TEST(CopyStage, RefusesATargetWithoutMeshAndShapesOfAnotherTopology) {
   EXPECT_THROW((void)runCopyStage(f.fit, tmpl, firstShapes(tmpl, 1), Scene{}, {}, nullptr), InvalidInput);
   const std::vector<MorphTarget> wrong = {{"wrong", MatrixX3d::Zero(5, 3)}};
   EXPECT_THROW((void)runCopyStage(f.fit, tmpl, wrong, f.target.scene, {}, nullptr), InvalidInput);
+  // A cleaned target whose map names a vertex the scene does not have, or misses one.
+  FittedTarget cleaned{f.target.scene.meshes[0], {}};
+  for (int v = 0; v < cleaned.mesh.vertexCount(); ++v) cleaned.sceneVertex.push_back(v + 1);
+  EXPECT_THROW((void)runCopyStage(f.fit, tmpl, firstShapes(tmpl, 1), f.target.scene, {}, nullptr, &cleaned), InvalidInput);
+  cleaned.sceneVertex.pop_back();
+  EXPECT_THROW((void)runCopyStage(f.fit, tmpl, firstShapes(tmpl, 1), f.target.scene, {}, nullptr, &cleaned), InvalidInput);
 }
 
 }  // namespace mien
