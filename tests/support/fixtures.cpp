@@ -122,6 +122,13 @@ const SampleHead& sampleHead() {
   return h;
 }
 
+SampleHead unriggedSample(SampleTessellation t, SampleHeadOptions options) {
+  options.tessellation = t;
+  options.rig = false;
+  if (t == SampleTessellation::Target) options.identity = sampleTargetIdentity();
+  return makeSampleHead(options);
+}
+
 int sampleLandmark(const std::string& name) {
   for (const Landmark& l : sampleHead().landmarks)
     if (l.name == name) return l.vertex;

@@ -21,6 +21,9 @@ double signedVolume(const MeshPart& m);
 Scene riggedColumn();
 /// The built-in sample head at its default options, made once.
 const SampleHead& sampleHead();
+/// The sample head of tessellation `t` without its rig, from `options` (the target's identity for
+/// the target tessellation), as the transfer tests use it.
+SampleHead unriggedSample(SampleTessellation t, SampleHeadOptions options = {});
 /// The vertex of a landmark of sampleHead() by name, or -1.
 int sampleLandmark(const std::string& name);
 /// Path of a real mesh in ../shared/data (the test is only registered when it exists).

@@ -22,11 +22,8 @@ namespace mien {
 namespace {
 SampleHead sample(SampleTessellation t, bool expressions = true) {
   SampleHeadOptions o;
-  o.tessellation = t;
-  o.rig = false;
   o.expressions = expressions;
-  if (t == SampleTessellation::Target) o.identity = sampleTargetIdentity();
-  return makeSampleHead(o);
+  return test::unriggedSample(t, o);
 }
 const MorphTarget* morph(const MeshPart& m, const std::string& name) {
   for (const auto& t : m.morphTargets)

@@ -19,11 +19,8 @@ namespace mien {
 namespace {
 SampleHead sample(SampleTessellation t) {
   SampleHeadOptions o;
-  o.tessellation = t;
-  o.rig = false;
   o.eyeballs = false;
-  if (t == SampleTessellation::Target) o.identity = sampleTargetIdentity();
-  return makeSampleHead(o);
+  return test::unriggedSample(t, o);
 }
 std::vector<std::pair<std::string, int>> named(const std::vector<Landmark>& marks) {
   std::vector<std::pair<std::string, int>> out;

@@ -3,6 +3,7 @@
 #include "core/base/errors.h"
 #include "core/sample/sample_head.h"
 #include "core/transfer/copy_expressions.h"
+#include "tests/support/fixtures.h"
 
 #include <gtest/gtest.h>
 
@@ -10,18 +11,10 @@ namespace mien {
 
 namespace {
 
-SampleHead sample(SampleTessellation t) {
-  SampleHeadOptions o;
-  o.tessellation = t;
-  o.rig = false;
-  if (t == SampleTessellation::Target) o.identity = sampleTargetIdentity();
-  return makeSampleHead(o);
-}
-
 // The sample template fitted to the sample target once for every test here.
 struct Fitted {
-  SampleHead tmpl = sample(SampleTessellation::Template);
-  SampleHead target = sample(SampleTessellation::Target);
+  SampleHead tmpl = test::unriggedSample(SampleTessellation::Template);
+  SampleHead target = test::unriggedSample(SampleTessellation::Target);
   FitResult fit = fitTemplate(tmpl.scene.meshes[0].positions, tmpl.scene.meshes[0].faces, tmpl.landmarks,
                               target.scene.meshes[0].positions, target.scene.meshes[0].faces, target.landmarks);
 };
