@@ -37,7 +37,7 @@ mien_test(core_detail_test SOURCES core/detail/pattern_test.cpp core/detail/deta
   LIBS mien::detail mien::sample LABELS unit)
 mien_test(core_transfer_test SOURCES core/transfer/align_test.cpp core/transfer/fit_test.cpp
   core/transfer/expression_clip_test.cpp core/transfer/displacement_field_test.cpp core/transfer/openings_test.cpp
-  core/transfer/transfer_stage_test.cpp
+  core/transfer/transfer_stage_test.cpp core/transfer/auto_landmarks_test.cpp
   LIBS mien::transfer mien::sample mien::io LABELS unit)
 mien_test(core_anim_test SOURCES core/anim/handle_deform_test.cpp core/anim/shape_edit_test.cpp core/anim/performance_test.cpp
   LIBS mien::anim mien::sample LABELS unit)
@@ -64,6 +64,10 @@ if(MIEN_HAVE_SHARED_DATA)
   mien_test(transfer_eval_test SOURCES core/transfer/transfer_eval_test.cpp LIBS mien::transfer mien_test_remesh
     nlohmann_json::nlohmann_json LABELS "real-data")
   target_compile_definitions(transfer_eval_test PRIVATE MIEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  # Automatic landmarks on remeshed, posed and scaled ICT identities, the exaggerated identity and facecap.
+  mien_test(auto_landmarks_eval_test SOURCES core/transfer/auto_landmarks_eval_test.cpp LIBS mien::transfer mien_test_remesh
+    nlohmann_json::nlohmann_json LABELS "real-data")
+  target_compile_definitions(auto_landmarks_eval_test PRIVATE MIEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()
 
 # The command-line tool, run as a user would (exit codes, messages, no partial files).

@@ -1,6 +1,7 @@
 #include "core/mesh/landmark_names.h"
 
 #include <algorithm>
+#include <array>
 #include <charconv>
 #include <map>
 #include <set>
@@ -54,6 +55,25 @@ std::optional<Point68> parsePoint68(const std::string& name) {
   const auto [end, err] = std::from_chars(digits.data(), digits.data() + digits.size(), n);
   if (err != std::errc() || end != digits.data() + digits.size() || n < 0 || n > 67) return std::nullopt;
   return Point68{us == std::string::npos ? std::string() : name.substr(0, us), n};
+}
+
+std::string mirrorLandmarkName(const std::string& name) {
+  // The 68-point convention's pairs (Multi-PIE / iBUG numbering, the subject's right first).
+  static constexpr std::array<std::pair<int, int>, 29> kPairs{
+      {{0, 16},  {1, 15},  {2, 14},  {3, 13},  {4, 12},  {5, 11},  {6, 10},  {7, 9},   {17, 26}, {18, 25},
+       {19, 24}, {20, 23}, {21, 22}, {31, 35}, {32, 34}, {36, 45}, {37, 44}, {38, 43}, {39, 42}, {40, 47},
+       {41, 46}, {48, 54}, {49, 53}, {50, 52}, {55, 59}, {56, 58}, {60, 64}, {61, 63}, {65, 67}}};
+  if (const auto p = parsePoint68(name)) {
+    for (const auto& [a, b] : kPairs)
+      if (p->index == a || p->index == b) {
+        const int other = p->index == a ? b : a;
+        return p->prefix.empty() ? std::to_string(other) : p->prefix + "_" + std::to_string(other);
+      }
+    return {};
+  }
+  if (name.size() > 2 && name.ends_with("_L")) return name.substr(0, name.size() - 2) + "_R";
+  if (name.size() > 2 && name.ends_with("_R")) return name.substr(0, name.size() - 2) + "_L";
+  return {};
 }
 
 std::vector<Landmark> withFaceLandmarks(const std::vector<Landmark>& marks, const MatrixX3d& positions) {

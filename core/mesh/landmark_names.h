@@ -28,6 +28,11 @@ struct FaceRegion {
 };
 [[nodiscard]] FaceRegion faceRegionOf(const std::string& landmarkName);
 
+/// The name of a landmark's mirror partner on the other side of the face: the 68-point convention's
+/// (`ict_36` <-> `ict_45`, the prefix kept) and the `_L` / `_R` suffix of Mien's names (and of any
+/// name so spelt). Empty on the midline (`ict_30`, `nose_tip`) and for names of neither form.
+[[nodiscard]] std::string mirrorLandmarkName(const std::string& landmarkName);
+
 /// `marks` plus the `mien-face-25` landmarks derived from the 68-point ones, for the names `marks` does
 /// not already have and whose source points are present. Unchanged when `marks` holds no 68-point set
 /// (fewer than 34 of the 68 indices under one prefix, so a few numbered marks are not taken for one); a

@@ -111,4 +111,49 @@ std::vector<int> PointIndex::radius(const Vec3& query, double radius, std::vecto
   return idx[0];
 }
 
+struct FeatureIndex::Impl {
+  Matrix points;
+  std::unique_ptr<flann::Index<flann::L2_Simple<double>>> index;
+  int threads = 0;
+};
+
+FeatureIndex::FeatureIndex(const Matrix& points, const PointIndexOptions& options) : m_impl(std::make_unique<Impl>()) {
+  if (points.rows() == 0 || points.cols() == 0) throw InvalidInput("feature index: empty point set");
+  if (!points.allFinite()) throw InvalidInput("feature index: non-finite coordinates");
+  if (points.cwiseAbs().maxCoeff() > kFarthest) throw InvalidInput("feature index: coordinates too large to measure distances");
+  m_impl->points = points;
+  m_impl->threads = options.threads;
+  flann::Matrix<double> data(m_impl->points.data(), static_cast<size_t>(points.rows()), static_cast<size_t>(points.cols()));
+  m_impl->index = std::make_unique<flann::Index<flann::L2_Simple<double>>>(
+      data, flann::KDTreeSingleIndexParams(std::max(1, options.leafSize), true));
+  m_impl->index->buildIndex();
+}
+
+FeatureIndex::~FeatureIndex() = default;
+FeatureIndex::FeatureIndex(FeatureIndex&&) noexcept = default;
+FeatureIndex& FeatureIndex::operator=(FeatureIndex&&) noexcept = default;
+
+int FeatureIndex::size() const { return static_cast<int>(m_impl->points.rows()); }
+int FeatureIndex::dimension() const { return static_cast<int>(m_impl->points.cols()); }
+
+std::vector<int> FeatureIndex::nearest(const Matrix& queries) const {
+  if (queries.rows() == 0) return {};
+  if (queries.cols() != m_impl->points.cols())
+    throw InvalidInput("feature index: the queries have another dimension than the points");
+  if (!queries.allFinite() || queries.cwiseAbs().maxCoeff() > kFarthest)
+    throw InvalidInput("feature index: a query is not finite or too far away to measure distances to");
+  std::vector<int> idx(static_cast<size_t>(queries.rows()), -1);
+  std::vector<double> d2(idx.size(), 0.0);
+  flann::Matrix<double> qm(const_cast<double*>(queries.data()), static_cast<size_t>(queries.rows()),
+                           static_cast<size_t>(queries.cols()));
+  flann::Matrix<int> im(idx.data(), idx.size(), 1);
+  flann::Matrix<double> dm(d2.data(), d2.size(), 1);
+  flann::SearchParams p(flann::FLANN_CHECKS_UNLIMITED, 0.0f, true);
+  p.cores = m_impl->threads;
+  m_impl->index->knnSearch(qm, im, dm, 1, p);
+  for (int i : idx)
+    if (i < 0 || i >= size()) throw InvalidInput("feature index: no point found for a query");
+  return idx;
+}
+
 }  // namespace mien

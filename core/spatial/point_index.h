@@ -49,4 +49,29 @@ class PointIndex {
   std::unique_ptr<Impl> m_impl;
 };
 
+/// Nearest-neighbour search over points of any dimension (rows of a matrix), on a FLANN k-d tree
+/// (exact search): a point and its normal scaled by a length, for instance, so that the nearest
+/// sample is near in position and in orientation.
+class FeatureIndex {
+ public:
+  using Matrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+  /// \param points \#P by D, copied; at least one point, all finite
+  /// \throws InvalidInput for an empty, zero-dimensional or non-finite point set
+  explicit FeatureIndex(const Matrix& points, const PointIndexOptions& options = {});
+  ~FeatureIndex();
+  FeatureIndex(FeatureIndex&&) noexcept;
+  FeatureIndex& operator=(FeatureIndex&&) noexcept;
+  FeatureIndex(const FeatureIndex&) = delete;
+  FeatureIndex& operator=(const FeatureIndex&) = delete;
+  [[nodiscard]] int size() const;
+  [[nodiscard]] int dimension() const;
+  /// The nearest point of every query row (\#Q by D), in parallel.
+  /// \throws InvalidInput for a query of another dimension or with non-finite values
+  [[nodiscard]] std::vector<int> nearest(const Matrix& queries) const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> m_impl;
+};
+
 }  // namespace mien

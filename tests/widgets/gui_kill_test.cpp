@@ -143,7 +143,11 @@ struct Trials {
   int finished = 0;  // the new file was in place
 };
 
-// 50 runs of `args`, killed at random moments: every other run anywhere from `marker` to the run's end,
+// Runs of `args` per kind of write: 50, or 24 in the sanitized tree, where each run of `mien` takes
+// several seconds.
+constexpr int kTrials = test::kSanitized ? 24 : 50;
+
+// kTrials runs of `args`, killed at random moments: every other run anywhere from `marker` to the run's end,
 // the others a few milliseconds into the write itself (once its temporary file appears). After each,
 // `isNew` reads the file (the previous or the new one, never anything else) and says which it is.
 Trials killTrials(const QStringList& args, const QProcessEnvironment& env, const QString& marker, const std::string& target,
@@ -153,7 +157,7 @@ Trials killTrials(const QStringList& args, const QProcessEnvironment& env, const
   writeFileAtomic(target, previousBytes);
   Rng rng(seed);
   Trials t;
-  for (int trial = 0; trial < 50 && span > 0; ++trial) {
+  for (int trial = 0; trial < kTrials && span > 0; ++trial) {
     const int before = temporaryFiles(target);
     const bool inWrite = trial % 2 == 1;
     t.killed += killAfterMarker(args, env, marker, inWrite ? rng.uniform(0.0, 0.004) : rng.uniform(0.0, span),
@@ -231,9 +235,9 @@ TEST(GuiSlow, KilledSavesAndExportsNeverLeaveAPartialFile) {
             << " finished; exports: " << exports.killed << " killed, " << exports.midWrite << " mid-write, " << exports.finished
             << " finished\n";
   // Most trials were killed on the way, many while the file was being written.
-  EXPECT_GT(saves.killed + exports.killed, 70);
-  EXPECT_GT(saves.midWrite, 10);
-  EXPECT_GT(exports.midWrite, 10);
+  EXPECT_GT(saves.killed + exports.killed, 2 * kTrials * 7 / 10);
+  EXPECT_GT(saves.midWrite, kTrials / 5);
+  EXPECT_GT(exports.midWrite, kTrials / 5);
   // The next write of each file cleans up what the killed ones left.
   ASSERT_GT(
       timeAfterMarker({"--sample", "--save-as", QString::fromStdString(project), "--export", QString::fromStdString(exported)},
