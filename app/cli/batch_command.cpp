@@ -2,6 +2,7 @@
 
 #include "app/cli/choices.h"
 #include "app/cli/cli_support.h"
+#include "app/cli/landmarks_command.h"
 #include "app/cli/rig_command.h"
 #include "app/cli/transfer_command.h"
 #include "core/base/stopwatch.h"
@@ -203,11 +204,13 @@ int batchPlan(const BatchPlanArgs& args) {
                    {"template", tmpl},
                    {"target",
                     {{"mesh", existing(base, member(g, "mesh", where, path), path)},
-                     {"landmarks", existing(base, member(g, "landmarks", where, path), path)}}},
+                     {"landmarks", member(g, "landmarks", where, path) == kAutoLandmarks
+                                       ? std::string(kAutoLandmarks)
+                                       : existing(base, member(g, "landmarks", where, path), path)}}},
                    {"transfer", transferStage},
                    {"rig", rigStage},
                    {"formats", formats}};
-      (void)loadLandmarks(task["target"]["landmarks"].get<std::string>());
+      if (task["target"]["landmarks"] != kAutoLandmarks) (void)loadLandmarks(task["target"]["landmarks"].get<std::string>());
       tasks.push_back(task);
     }
     // The folder: new, or empty.
@@ -273,6 +276,7 @@ TransferArgs transferArgsOf(const json& task, const fs::path& work, const std::s
   t.clean = ts.value("clean", false);
   t.out = (work / (name + "_transferred.glb")).string();
   t.report = (work / "transfer_report.json").string();
+  if (t.targetLandmarks == kAutoLandmarks) t.saveTargetLandmarks = (work / "target_landmarks.json").string();  // for the rig
   return t;
 }
 
@@ -280,7 +284,7 @@ TransferArgs transferArgsOf(const json& task, const fs::path& work, const std::s
 RigArgs rigArgsOf(const json& task, const TransferArgs& t, const fs::path& work, const std::string& name) {
   RigArgs r;
   r.in = t.out;
-  r.landmarks = t.targetLandmarks;
+  r.landmarks = t.saveTargetLandmarks.empty() ? t.targetLandmarks : t.saveTargetLandmarks;
   r.bones = task["rig"].value("bones", r.bones);
   r.weights = choiceOf(weightModeChoices(), task["rig"].value("weights", std::string("smooth")), "rig \"weights\"");
   r.out = (work / (name + "_rig.glb")).string();
@@ -425,6 +429,27 @@ int batchStatus(const BatchStatusArgs& args) {
 constexpr double kSelfCheckPercent = 0.5;
 constexpr double kEyeOpeningPoints = 15.0;
 
+namespace {
+
+// Automatic target landmarks: how many need a look; a doubtful pose or a third of them flagged is a
+// reason to look at the target.
+void autoLandmarkQuality(const json& transferReport, json& row, json& why) {
+  const json a = transferReport.value("target_landmarks", json::object());
+  if (!a.value("automatic", false)) return;
+  json names = json::array();
+  for (const auto& f : a.value("flagged", json::array())) names.push_back(f.value("name", std::string()));
+  row["quality"]["automatic_landmarks"] = {{"placed", a.value("placed", 0)},
+                                           {"flagged", a.value("flagged_count", 0)},
+                                           {"doubtful_first", names},
+                                           {"pose_score", a.value("pose_score", 0.0)}};
+  if (a.value("pose_score", 1.0) < 0.45) why.push_back("the automatic landmarks' pose is uncertain");
+  if (3 * a.value("flagged_count", 0) > a.value("placed", 0))
+    why.push_back(std::to_string(a.value("flagged_count", 0)) + " of " + std::to_string(a.value("placed", 0)) +
+                  " automatic landmarks need a look");
+}
+
+}  // namespace
+
 int batchCollect(const BatchCollectArgs& args) {
   return guarded([&] {
     checkOutputs({{"--report", args.report}});
@@ -457,6 +482,7 @@ int batchCollect(const BatchCollectArgs& args) {
         if (rmsPercent > 2.0) why.push_back("landmark RMS above 2 % of the head's size");
         if (folds > 0) why.push_back(std::to_string(folds) + " fold-overs left");
         if (residual > 2.0) why.push_back("mean residual above 2 % of the head's size");
+        autoLandmarkQuality(tr, row, why);
         // The self-check of the target's own topology (self_check.h): motion the read-out lost, eyes
         // that close differently from the fitted template's, lips that pass through each other.
         json checks = json::array();

@@ -6,6 +6,7 @@
 #include "app/cli/cli_support.h"
 #include "app/cli/commands.h"
 #include "app/cli/detail_command.h"
+#include "app/cli/landmarks_command.h"
 #include "app/cli/rig_command.h"
 #include "app/cli/tears_command.h"
 #include "app/cli/transfer_command.h"
@@ -111,6 +112,11 @@ void addRig(CLI::App& app, Commands& commands) {
   commands.push_back({addRigCommand(app, *args), [args] { return rig(*args); }});
 }
 
+void addLandmarks(CLI::App& app, Commands& commands) {
+  auto args = std::make_shared<LandmarksArgs>();
+  commands.push_back({addLandmarksCommand(app, *args), [args] { return landmarks(*args); }});
+}
+
 void addTears(CLI::App& app, Commands& commands) {
   auto args = std::make_shared<TearsArgs>();
   commands.push_back({addTearsCommand(app, *args), [args] { return tears(*args); }});
@@ -192,7 +198,8 @@ int run(int argc, char** argv) {
   app.require_subcommand(1);
   app.set_version_flag("--version", std::string("Mien " MIEN_VERSION_STRING " (" MIEN_LIBRARIES_STRING ")"));
   Commands commands;
-  for (auto add : {addInfo, addConvert, addSample, addDemo, addTransfer, addRig, addTears, addDetail, addAnimate, addBatch})
+  for (auto add :
+       {addInfo, addConvert, addSample, addDemo, addLandmarks, addTransfer, addRig, addTears, addDetail, addAnimate, addBatch})
     add(app, commands);
   requireFiniteNumbers(app);
   try {

@@ -1,6 +1,7 @@
 #include "app/cli/transfer_command.h"
 
 #include "app/cli/cli_support.h"
+#include "app/cli/landmarks_command.h"
 #include "core/base/build_config.h"
 #include "core/base/errors.h"
 #include "core/base/stopwatch.h"
@@ -98,7 +99,8 @@ struct TransferInputs {
   Scene templateScene, targetScene;
   std::optional<FittedTarget> cleanTarget;  // the target less its dangling pieces (--clean)
   LandmarkSet templateMarks, targetMarks;
-  std::vector<MorphTarget> expressions;  // offsets on the template's first mesh
+  std::optional<AutoLandmarkResult> autoMarks;  // --target-landmarks auto: how they were placed
+  std::vector<MorphTarget> expressions;         // offsets on the template's first mesh
   int removedTemplate = 0, removedTarget = 0;
 };
 
@@ -134,24 +136,35 @@ std::pair<int, std::vector<int>> cleanHead(MeshPart& m, LandmarkSet& marks, cons
   return {removed, r.newToOld};
 }
 
-TransferInputs readInputs(const TransferArgs& args) {
+TransferInputs readInputs(const TransferArgs& args, Progress* progress) {
   (void)writableFormat(args.out);
-  std::vector<std::pair<std::string, std::string>> inputs{{"--template", args.templatePath},
-                                                          {"--target", args.targetPath},
-                                                          {"--template-landmarks", args.templateLandmarks},
-                                                          {"--target-landmarks", args.targetLandmarks},
-                                                          {"--expressions-from", args.expressionsFrom}};
+  const bool automatic = args.targetLandmarks == kAutoLandmarks;
+  std::vector<std::pair<std::string, std::string>> inputs{
+      {"--template", args.templatePath},
+      {"--target", args.targetPath},
+      {"--template-landmarks", args.templateLandmarks},
+      {"--target-landmarks", automatic ? std::string() : args.targetLandmarks},
+      {"--expressions-from", args.expressionsFrom}};
   for (const std::string& e : args.expressions) inputs.emplace_back("--expressions", e);
-  checkOutputs({{"--out", args.out}, {"--report", args.report}}, inputs);
+  checkOutputs({{"--out", args.out}, {"--report", args.report}, {"--save-target-landmarks", args.saveTargetLandmarks}}, inputs);
   TransferInputs in;
   in.templateScene = importScene(args.templatePath).scene;
   in.targetScene = importScene(args.targetPath).scene;
   if (in.templateScene.meshes.front().faces.empty()) throw IoError(args.templatePath, "its first mesh has no faces");
   if (in.targetScene.meshes.front().faces.empty()) throw IoError(args.targetPath, "its first mesh has no faces");
   in.templateMarks = loadLandmarks(args.templateLandmarks);
-  in.targetMarks = loadLandmarks(args.targetLandmarks);
   checkLandmarkFile(args.templateLandmarks, in.templateMarks, in.templateScene.meshes.front());
-  checkLandmarkFile(args.targetLandmarks, in.targetMarks, in.targetScene.meshes.front());
+  if (automatic) {
+    try {
+      in.autoMarks = placeLandmarks(args.templatePath, args.templateLandmarks, in.targetScene.meshes.front(), 1, progress);
+    } catch (const InvalidInput& e) {
+      throw InvalidInput("--target-landmarks auto: " + args.targetPath + ": " + e.what());
+    }
+    in.targetMarks = LandmarkSet("automatic", in.autoMarks->landmarks);
+  } else {
+    in.targetMarks = loadLandmarks(args.targetLandmarks);
+    checkLandmarkFile(args.targetLandmarks, in.targetMarks, in.targetScene.meshes.front());
+  }
   in.expressions = readExpressions(args, in.templateScene.meshes.front());
   // The index maps carry landmarks and expressions over, and the result back onto every vertex of
   // the target file (the removed ones do not move).
@@ -285,6 +298,8 @@ nlohmann::json transferReport(const TransferArgs& args, const TransferInputs& in
         {"total", t.total}}},
       {"expressions", expressionsReport(c)}};
   report.update(fitReport(r, alignment));
+  report["target_landmarks"] =
+      in.autoMarks ? autoLandmarkReport(*in.autoMarks) : nlohmann::json{{"automatic", false}, {"file", args.targetLandmarks}};
   if (c.readout) report["readout"] = readoutReport(*c.readout);
   return report;
 }
@@ -322,7 +337,9 @@ CLI::App* addTransferCommand(CLI::App& app, TransferArgs& t) {
   cTransfer->add_option("--template", t.templatePath, "template mesh (its first mesh is fitted)")->required();
   cTransfer->add_option("--target", t.targetPath, "target head")->required();
   cTransfer->add_option("--template-landmarks", t.templateLandmarks, "landmark JSON for the template")->required();
-  cTransfer->add_option("--target-landmarks", t.targetLandmarks, "landmark JSON for the target")->required();
+  cTransfer
+      ->add_option("--target-landmarks", t.targetLandmarks, "landmark JSON for the target, or auto: placed from the template's")
+      ->required();
   auto* exprFiles = cTransfer->add_option(
       "--expressions", t.expressions,
       "expression meshes: absolute positions on the template's topology, named after the file (less a prefix shared with the "
@@ -357,6 +374,8 @@ CLI::App* addTransferCommand(CLI::App& app, TransferArgs& t) {
                       "on the target's topology, never read a triangle lying wholly on the other side of an eye or the mouth");
   cTransfer->add_flag("--clean", t.clean,
                       "remove dangling pieces (components under 2 % of the largest) from both meshes before the fit");
+  cTransfer->add_option("--save-target-landmarks", t.saveTargetLandmarks,
+                        "write the target's landmarks (with --target-landmarks auto: as placed, with a confidence each)");
   cTransfer->add_option("--report", t.report, "write a JSON report: per-stage times, landmark RMS, residuals, violations");
   return cTransfer;
 }
@@ -369,7 +388,7 @@ int transfer(const TransferArgs& args) {
   return guarded([&] {
     const auto start = std::chrono::steady_clock::now();
     ConsoleProgress progress;
-    const TransferInputs in = readInputs(args);
+    const TransferInputs in = readInputs(args, &progress);
     Timings t;
     t.read = secondsSince(start);
     std::string alignment;
@@ -388,6 +407,12 @@ int transfer(const TransferArgs& args) {
     const auto writeStart = std::chrono::steady_clock::now();
     AtomicWriteGroup outputs;  // the scene and the report together, or neither
     exportScene(c.scene, args.out);
+    if (!args.saveTargetLandmarks.empty()) {
+      LandmarkSet placed = in.targetMarks;
+      if (in.autoMarks)
+        for (const LandmarkConfidence& lc : in.autoMarks->confidence) placed.confidence.push_back(lc.confidence);
+      saveLandmarks(args.saveTargetLandmarks, placed, LandmarkFormat::Mien);
+    }
     t.write = secondsSince(writeStart);
     t.total = secondsSince(start);
     if (!args.report.empty()) writeFileAtomic(args.report, transferReport(args, in, r, c, alignment, t).dump(2) + "\n");
@@ -396,6 +421,7 @@ int transfer(const TransferArgs& args) {
               << nameOf(topologyChoices(), args.topology) << " topology): landmark RMS " << r.alignment.rms << ", violations "
               << r.refine.before.count() << " -> " << r.refine.after.count() << ", residual mean " << 100.0 * r.residualMean
               << " % of the diagonal, " << secondsSince(start) << " s\n";
+    if (in.autoMarks) printAutoLandmarks(*in.autoMarks);
     if (!r.landmarks.onlyInTemplate.empty() || !r.landmarks.onlyInTarget.empty())
       std::cerr << "mien-cli: warning: " << r.landmarks.onlyInTemplate.size() << " template and "
                 << r.landmarks.onlyInTarget.size() << " target landmarks have no partner of the same name\n";

@@ -25,12 +25,13 @@ struct TransferArgs {
   TransferMethod method = TransferMethod::Delta;
   MapMethod map = MapMethod::ClosestPoint;  ///< NearestVertex: the seed's nearest vertex
   FieldKernel field = FieldKernel::AffineShepard;
-  bool sequence = true;          ///< --animation sequence: a neutral -> expression clip (none: no clip)
-  bool clean = false;            ///< remove dangling pieces from both first meshes before the fit
-  bool subdivideTarget = false;  ///< the seed's "subdivide the target to make m > n" before the map
-  double shepardPower = 1.0;     ///< p of the Shepard field's inverse-distance weights
-  bool margins = false;          ///< pin the lid margins and lip line as contours
-  bool keepSides = false;        ///< never read across an eye or the mouth (ReadoutOptions::keepSides)
+  bool sequence = true;             ///< --animation sequence: a neutral -> expression clip (none: no clip)
+  bool clean = false;               ///< remove dangling pieces from both first meshes before the fit
+  bool subdivideTarget = false;     ///< the seed's "subdivide the target to make m > n" before the map
+  double shepardPower = 1.0;        ///< p of the Shepard field's inverse-distance weights
+  bool margins = false;             ///< pin the lid margins and lip line as contours
+  bool keepSides = false;           ///< never read across an eye or the mouth (ReadoutOptions::keepSides)
+  std::string saveTargetLandmarks;  ///< write the target's landmarks here (the automatic ones, with confidences)
 };
 
 /// The words of the options (also a job file's transfer stage), one table each.

@@ -204,8 +204,16 @@ LandmarkSet parseMienJson(const std::string& text, const std::string& path) {
       }
       if (!l.position.allFinite()) bad("landmark '" + l.name + "' position is not finite");
     }
+    if (e.contains("confidence")) {
+      const auto& c = e["confidence"];
+      if (!c.is_number() || !(c.get<double>() >= 0.0 && c.get<double>() <= 1.0))
+        bad("landmark '" + l.name + "' has a confidence that is not a number from 0 to 1");
+      set.confidence.resize(set.landmarks.size(), 1.0);
+      set.confidence.push_back(c.get<double>());
+    }
     set.landmarks.push_back(l);
   }
+  if (!set.confidence.empty()) set.confidence.resize(set.landmarks.size(), 1.0);
   return set;
 }
 
@@ -219,6 +227,7 @@ std::string mienJson(const LandmarkSet& set) {
       e["vertex"] = l.vertex;
     else
       e["position"] = {l.position.x(), l.position.y(), l.position.z()};
+    if (set.confidence.size() == set.landmarks.size()) e["confidence"] = set.confidence[j["landmarks"].size()];
     j["landmarks"].push_back(e);
   }
   return j.dump(2) + "\n";

@@ -7,13 +7,20 @@
 #include "core/mesh/scene.h"
 
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace mien {
 
 struct LandmarkSet {
+  LandmarkSet() = default;
+  LandmarkSet(std::string schemaName, std::vector<Landmark> marks, std::vector<double> confidences = {})
+      : schema(std::move(schemaName)), landmarks(std::move(marks)), confidence(std::move(confidences)) {}
   std::string schema;  ///< e.g. "mien-face-25"; free text
   std::vector<Landmark> landmarks;
+  /// Per landmark, 0 to 1, for placed ones (automatic landmarks: core/transfer/auto_landmarks.h); empty
+  /// when the file gives none, and a landmark without one is read as 1. Mien's JSON only.
+  std::vector<double> confidence;
   friend bool operator==(const LandmarkSet&, const LandmarkSet&) = default;
 };
 

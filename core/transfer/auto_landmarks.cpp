@@ -226,6 +226,11 @@ std::shared_ptr<const AutoLandmarkTemplate> prepareAutoLandmarks(const MatrixX3d
   t->coarse = coarsen(*t, options.coarseCell * t->faceSize, coarse.get());
   SubProgress stiff(progress, 0.8, 1.0);
   if (options.agreement) t->stiff = coarsen(*t, options.stiffCell * t->faceSize, stiff.get());
+  const RegistrationSurface own(t->surfaceV, t->surfaceT, 0.0);
+  for (size_t k = 0; k < t->landmarks.size(); ++k) {
+    t->restSnap.push_back((at(t->coarse.V, t->coarse.T, t->coarse.landmarks[k]) - t->landmarks[k].position).norm());
+    t->restBoundary.push_back(own.boundaryDistance(t->landmarks[k].position));
+  }
   t->seconds = secondsSince(start);
   return t;
 }
@@ -358,7 +363,8 @@ void judge(const AutoLandmarkResult& r, std::vector<LandmarkConfidence>& out, bo
       worst = std::max(worst, ratio);
       if (ratio > 1.0) c.reasons.emplace_back(s.reason);
     }
-    const double edge = c.boundary / lim.boundary;
+    // Near the target's open boundary, and much nearer than the template's is to it there.
+    const double edge = std::max(c.boundary / lim.boundary, c.boundary / (0.5 * c.templateBoundary));
     if (edge < 1.0) c.reasons.emplace_back("the target's surface ends near it");
     worst = std::max(worst, edge > 0.0 ? 1.0 / edge : std::numeric_limits<double>::infinity());
     if (uncertainPose) {
@@ -430,8 +436,9 @@ AutoLandmarkResult autoLandmarks(const AutoLandmarkTemplate& t, const MatrixX3d&
   for (size_t k = 0; k < t.landmarks.size(); ++k) {
     auto& c = r.confidence[k];
     c.mirror = mirror[k] / t.faceSize;
-    c.snap = (main.carried[k] - main.snapped[k]).norm() / t.faceSize;
+    c.snap = std::max(0.0, (main.carried[k] - main.snapped[k]).norm() - t.restSnap[k]) / t.faceSize;
     c.boundary = surface.boundaryDistance(main.snapped[k]) / t.faceSize;
+    c.templateBoundary = t.restBoundary[k] / t.faceSize;
     r.landmarks.push_back({t.landmarks[k].name, -1, r.pose.apply(main.snapped[k])});
   }
   judge(r, r.confidence, agreement, std::any_of(t.mirror.begin(), t.mirror.end(), [](int m) { return m >= 0; }));

@@ -52,6 +52,10 @@ struct AutoLandmarkTemplate {
     std::vector<SurfacePoint> landmarks;  ///< each landmark embedded in the coarse mesh
   };
   Coarse coarse, stiff;
+  /// Per landmark, on the template itself: how far its place in the coarse mesh is from it, and how
+  /// far the registration surface's open boundary is (a landmark on an opening's rim is near one on
+  /// every head: only a boundary much nearer on the target is doubtful).
+  std::vector<double> restSnap, restBoundary;
   AutoLandmarkOptions options;
   double seconds = 0.0;
 };
@@ -74,8 +78,9 @@ struct LandmarkConfidence {
   double stretch = 0.0;              ///< 90th percentile of |log edge-length ratio| around it (dimensionless)
   double agreement = 0.0;            ///< distance to where the stiffer fit puts it (0 when not run)
   double mirror = 0.0;               ///< distance of its mirror partner's reflection to it (0 without a partner)
-  double snap = 0.0;                 ///< distance the fitted point moved to reach the target's surface
+  double snap = 0.0;                 ///< how much further the fitted point moved to reach the target than on the template itself
   double boundary = 0.0;             ///< distance to the target's open boundary (infinity when closed)
+  double templateBoundary = 0.0;     ///< the same on the template (infinity when closed)
 };
 
 struct AutoLandmarkTimes {

@@ -1102,3 +1102,136 @@ TEST(Cli, TransferRefusesAMirroredTarget) {
 }
 
 }  // namespace mien
+
+namespace mien {
+
+// `mien-cli landmarks`: the sample target's landmarks placed from the template's, written with a
+// confidence each, and the report listing the doubtful ones first; the same seed, the same file.
+TEST(Cli, LandmarksPlacesATargetsLandmarksWithAConfidenceEach) {
+  test::TempDir dir;
+  const std::string d = demoFolder(dir);
+  const std::string cmd = "landmarks " + q(d + "/sample_target.obj") + " --template " + q(d + "/sample_template.glb") +
+                          " --template-landmarks " + q(d + "/sample_template_landmarks.json");
+  const CliRun r = run(cmd + " --out " + q(dir.file("auto.json")) + " --report " + q(dir.file("r.json")), dir);
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("Placed 25 landmarks"), std::string::npos) << r.out;
+  const auto placed = nlohmann::json::parse(std::ifstream(dir.file("auto.json")));
+  ASSERT_EQ(placed["landmarks"].size(), 25u);
+  for (const auto& l : placed["landmarks"]) {
+    EXPECT_TRUE(l.contains("position"));
+    EXPECT_GE(l["confidence"].get<double>(), 0.0);
+    EXPECT_LE(l["confidence"].get<double>(), 1.0);
+  }
+  const auto rep = nlohmann::json::parse(std::ifstream(dir.file("r.json")));
+  EXPECT_TRUE(rep["automatic"].get<bool>());
+  EXPECT_GT(rep["pose_score"].get<double>(), 0.5);
+  ASSERT_EQ(rep["landmarks"].size(), 25u);
+  double last = -1.0;
+  for (const auto& f : rep["flagged"]) {  // the least confident first, each with its reasons
+    EXPECT_GE(f["confidence"].get<double>(), last);
+    last = f["confidence"].get<double>();
+    EXPECT_FALSE(f["reasons"].empty());
+  }
+  EXPECT_EQ(rep["flagged_count"], rep["flagged"].size());
+  // The same seed gives the same file.
+  ASSERT_EQ(run(cmd + " --out " + q(dir.file("again.json")), dir).code, 0);
+  EXPECT_EQ(readFile(dir.file("auto.json")), readFile(dir.file("again.json")));
+}
+
+// What is not a head gets exit 3, a reason, and no file: a flat plate, an empty file, a template
+// landmark file with too few landmarks.
+TEST(Cli, LandmarksRefusesWhatIsNotAHeadAndWritesNothing) {
+  test::TempDir dir;
+  const std::string d = demoFolder(dir);
+  std::string plate = "";
+  for (int i = 0; i < 20; ++i)
+    for (int j = 0; j < 20; ++j) plate += "v " + std::to_string(i) + " " + std::to_string(j) + " 0\n";
+  for (int i = 0; i + 1 < 20; ++i)
+    for (int j = 0; j + 1 < 20; ++j)
+      plate += "f " + std::to_string(i * 20 + j + 1) + " " + std::to_string((i + 1) * 20 + j + 1) + " " +
+               std::to_string((i + 1) * 20 + j + 2) + " " + std::to_string(i * 20 + j + 2) + "\n";
+  test::writeText(dir.file("plate.obj"), plate);
+  test::writeText(dir.file("empty.obj"), "");
+  test::writeText(dir.file("three.json"),
+                  R"({"landmarks": [{"name": "a", "vertex": 1}, {"name": "b", "vertex": 2}, {"name": "c", "vertex": 3}]})");
+  const std::string T = " --template " + q(d + "/sample_template.glb");
+  const std::string TL = " --template-landmarks " + q(d + "/sample_template_landmarks.json");
+  const std::vector<std::pair<std::string, std::string>> cases{
+      {"landmarks " + q(dir.file("plate.obj")) + T + TL, "does not look like a head"},
+      {"landmarks " + q(dir.file("empty.obj")) + T + TL, "empty.obj"},
+      {"landmarks " + q(d + "/sample_target.obj") + T + " --template-landmarks " + q(dir.file("three.json")), "at least 4"}};
+  for (const auto& [args, why] : cases) {
+    const CliRun r = run(args + " --out " + q(dir.file("out.json")) + " --report " + q(dir.file("r.json")), dir);
+    EXPECT_EQ(r.code, 3) << args << ": " << r.err;
+    EXPECT_NE(r.err.find(why), std::string::npos) << r.err;
+    EXPECT_FALSE(std::filesystem::exists(dir.file("out.json")));
+    EXPECT_FALSE(std::filesystem::exists(dir.file("r.json")));
+  }
+}
+
+// `transfer --target-landmarks auto`: the report says the landmarks were automatic and lists the
+// doubtful ones; --save-target-landmarks writes them; a plate as the target is refused.
+TEST(Cli, TransferTakesAutomaticTargetLandmarks) {
+  test::TempDir dir;
+  const std::string d = demoFolder(dir);
+  const std::string common = "transfer --template " + q(d + "/sample_template.glb") + " --template-landmarks " +
+                             q(d + "/sample_template_landmarks.json") + " --expressions-from " + q(d + "/sample_template.glb");
+  const CliRun r =
+      run(common + " --target " + q(d + "/sample_target.obj") + " --target-landmarks auto --out " + q(dir.file("out.glb")) +
+              " --report " + q(dir.file("r.json")) + " --save-target-landmarks " + q(dir.file("placed.json")),
+          dir);
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.err.find("placed automatically"), std::string::npos) << r.err;
+  const auto rep = nlohmann::json::parse(std::ifstream(dir.file("r.json")));
+  EXPECT_TRUE(rep["target_landmarks"]["automatic"].get<bool>());
+  EXPECT_EQ(rep["target_landmarks"]["placed"], 25);
+  EXPECT_EQ(rep["landmarks"]["paired"], 25);
+  const auto placed = nlohmann::json::parse(std::ifstream(dir.file("placed.json")));
+  EXPECT_EQ(placed["landmarks"].size(), 25u);
+  EXPECT_TRUE(placed["landmarks"][0].contains("confidence"));
+  const CliRun t =
+      run(common + " --target " + q(d + "/sample_target.obj") + " --target-landmarks " + q(d + "/sample_target_landmarks.json") +
+              " --out " + q(dir.file("t.glb")) + " --report " + q(dir.file("t.json")),
+          dir);
+  ASSERT_EQ(t.code, 0) << t.err;
+  EXPECT_FALSE(nlohmann::json::parse(std::ifstream(dir.file("t.json")))["target_landmarks"]["automatic"].get<bool>());
+  std::string plate;
+  for (int i = 0; i < 10; ++i)
+    for (int j = 0; j < 10; ++j) plate += "v " + std::to_string(i) + " " + std::to_string(j) + " 0\n";
+  for (int i = 0; i + 1 < 10; ++i)
+    for (int j = 0; j + 1 < 10; ++j)
+      plate += "f " + std::to_string(i * 10 + j + 1) + " " + std::to_string((i + 1) * 10 + j + 1) + " " +
+               std::to_string((i + 1) * 10 + j + 2) + "\n";
+  test::writeText(dir.file("plate.obj"), plate);
+  const CliRun p =
+      run(common + " --target " + q(dir.file("plate.obj")) + " --target-landmarks auto --out " + q(dir.file("p.glb")), dir);
+  EXPECT_EQ(p.code, 3) << p.err;
+  EXPECT_NE(p.err.find("does not look like a head"), std::string::npos) << p.err;
+  EXPECT_FALSE(std::filesystem::exists(dir.file("p.glb")));
+}
+
+// A batch target without a landmark file ("landmarks": "auto"): the transfer places them, the rig uses
+// them, and collect reports how many need a look.
+TEST(Cli, BatchTargetsWithoutLandmarkFilesRunEndToEnd) {
+  test::TempDir dir;
+  const std::string a = demoFolder(dir);
+  const nlohmann::json job = {
+      {"format", "mien-batch"},
+      {"version", 1},
+      {"template", {{"mesh", a + "/sample_template.glb"}, {"landmarks", a + "/sample_template_landmarks.json"}}},
+      {"targets", {{{"name", "unmarked"}, {"mesh", a + "/sample_target.obj"}, {"landmarks", "auto"}}}},
+      {"stages", {{"rig", {{"bones", 16}}}, {"formats", {"glb"}}}}};
+  test::writeText(dir.file("job.json"), job.dump());
+  const std::string plan = dir.file("plan");
+  ASSERT_EQ(run("batch plan " + q(dir.file("job.json")) + " --out " + q(plan), dir).code, 0);
+  const CliRun ran = run("batch run " + q(plan) + " --task 0", dir);
+  ASSERT_EQ(ran.code, 0) << ran.err;
+  EXPECT_TRUE(std::filesystem::exists(plan + "/tasks/000/out/target_landmarks.json"));
+  const auto done = nlohmann::json::parse(std::ifstream(plan + "/tasks/000/out/done.json"));
+  EXPECT_TRUE(done["transfer"]["target_landmarks"]["automatic"].get<bool>());
+  ASSERT_EQ(run("batch collect " + q(plan) + " --report " + q(dir.file("c.json")), dir).code, 0);
+  const auto c = nlohmann::json::parse(std::ifstream(dir.file("c.json")));
+  EXPECT_EQ(c["targets"][0]["quality"]["automatic_landmarks"]["placed"], 25);
+}
+
+}  // namespace mien

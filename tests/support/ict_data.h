@@ -6,6 +6,7 @@
 #include "core/io/atomic_file.h"
 #include "core/io/scene_io.h"
 #include "core/mesh/scene.h"
+#include "core/spatial/triangle_index.h"
 #include "tests/support/fixtures.h"
 
 #include <nlohmann/json.hpp>
@@ -56,5 +57,29 @@ inline const IctData& ictData() {
   }();
   return data;
 }
+
+/// The ground truth of an expression at points on an identity's skin: each point's closest point on the
+/// skin, and the expression's offset (ICT's model is linear: identity + (expression - neutral)) blended there.
+class SkinTruth {
+ public:
+  explicit SkinTruth(const MatrixX3d& identity) : m_index(identity.topRows(kIctSkinVertices), ictData().skin) {}
+  [[nodiscard]] std::vector<SurfacePoint> locate(const MatrixX3d& P) const {
+    std::vector<SurfacePoint> out(static_cast<size_t>(P.rows()));
+    for (Eigen::Index i = 0; i < P.rows(); ++i) out[static_cast<size_t>(i)] = m_index.closestPoint(P.row(i).transpose()).point;
+    return out;
+  }
+  static MatrixX3d at(const std::vector<SurfacePoint>& points, const MatrixX3d& delta) {
+    MatrixX3d out(static_cast<Eigen::Index>(points.size()), 3);
+    for (size_t i = 0; i < points.size(); ++i) {
+      Vec3 d = Vec3::Zero();
+      for (int k = 0; k < 3; ++k) d += points[i].bary(k) * delta.row(ictData().skin(points[i].face, k)).transpose();
+      out.row(static_cast<Eigen::Index>(i)) = d.transpose();
+    }
+    return out;
+  }
+
+ private:
+  TriangleIndex m_index;
+};
 
 }  // namespace mien::test

@@ -23,6 +23,21 @@ TEST(LandmarksIo, RoundTripByVertexAndPosition) {
   EXPECT_EQ(r.landmarks[1].position, Vec3(1, 2, 3));
 }
 
+TEST(LandmarksIo, ConfidencesRoundTripAndALandmarkWithoutOneIsCertain) {
+  test::TempDir dir;
+  LandmarkSet set{"auto", {{"a", -1, Vec3(1, 2, 3)}, {"b", 7, Vec3::Zero()}}, {0.25, 0.9}};
+  saveLandmarks(dir.file("l.json"), set);
+  EXPECT_EQ(loadLandmarks(dir.file("l.json")), set);
+  writeFileAtomic(dir.file("m.json"),
+                  R"({"landmarks": [{"name": "a", "vertex": 1}, {"name": "b", "vertex": 2, "confidence": 0.5}]})");
+  EXPECT_EQ(loadLandmarks(dir.file("m.json")).confidence, (std::vector<double>{1.0, 0.5}));
+  for (const char* bad : {"1.5", "-0.1", "\"high\"", "null"}) {
+    writeFileAtomic(dir.file("bad.json"),
+                    std::string(R"({"landmarks": [{"name": "a", "vertex": 1, "confidence": )") + bad + "}]}");
+    EXPECT_THROW((void)loadLandmarks(dir.file("bad.json")), IoError) << bad;
+  }
+}
+
 TEST(LandmarksIo, MalformedFilesAreRefused) {
   test::TempDir dir;
   const char* cases[] = {

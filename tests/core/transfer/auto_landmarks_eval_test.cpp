@@ -10,6 +10,8 @@
 #include "core/io/landmarks_io.h"
 #include "core/io/scene_io.h"
 #include "core/transfer/auto_landmarks.h"
+#include "core/transfer/fit.h"
+#include "core/transfer/transfer_stage.h"
 #include "tests/support/fixtures.h"
 #include "tests/support/ict_data.h"
 #include "tests/support/remesh.h"
@@ -178,6 +180,63 @@ TEST(AutoLandmarksEval, IctIdentitiesInEveryPoseAndScale) {
   if (tally.wrong > 0) {
     EXPECT_GT(static_cast<double>(tally.wrongFlagged) / std::max(1, tally.flagged),
               static_cast<double>(tally.wrong - tally.wrongFlagged) / std::max(1, tally.landmarks - tally.flagged));
+  }
+}
+
+namespace {
+
+// Every ICT expression copied onto `t` (unposed) with the given target landmarks, the shapes of the
+// target's first mesh in the order of ict().deltas.
+std::vector<MatrixX3d> transferred(const Target& t, const std::vector<Landmark>& marks) {
+  const FitResult fit = fitTemplate(ict().neutral.positions, ict().neutral.faces, ict().landmarks, t.V, t.F, marks);
+  std::vector<MorphTarget> expressions;
+  for (const auto& [name, delta] : ict().deltas) expressions.push_back({name, delta});
+  Scene target;
+  target.meshes.push_back({});
+  target.meshes[0].name = "head";
+  target.meshes[0].positions = t.V;
+  target.meshes[0].faces = t.F;
+  CopyStageOptions o;
+  o.clip = false;
+  const CopyStageResult c = runCopyStage(fit, ict().neutral, expressions, target, o, nullptr);
+  std::vector<MatrixX3d> out;
+  for (const MorphTarget& m : c.scene.meshes[0].morphTargets) out.push_back(m.deltas);
+  return out;
+}
+
+// Σ|a - b| / Σ|b| over every vertex of every shape.
+double relative(const std::vector<MatrixX3d>& a, const std::vector<MatrixX3d>& b) {
+  double err = 0.0, size = 0.0;
+  for (size_t e = 0; e < a.size() && e < b.size(); ++e) {
+    err += (a[e] - b[e]).rowwise().norm().sum();
+    size += b[e].rowwise().norm().sum();
+  }
+  return size > 0.0 ? err / size : 0.0;
+}
+
+}  // namespace
+
+// `transfer` with automatic target landmarks against the same run with the true ones: each one's
+// relative error against ICT's ground truth, and how far the two results are apart.
+TEST(AutoLandmarksEval, TransferWithAutomaticLandmarksAgainstTrueOnes) {
+  std::printf(
+      "| head | error with true landmarks %% | error with automatic %% | ratio | automatic run against true run %% |\n"
+      "|---|---|---|---|---|\n");
+  const int identities = test::kSanitized ? 2 : 6;
+  for (int k = 0; k < identities; ++k) {
+    const MatrixX3d id = identity(k);
+    const Target t = remeshed("identity " + std::to_string(k), id, 9000 + 1000 * k, false);
+    const AutoLandmarkResult placed = autoLandmarks(*ictTemplate(), t.V, t.F);
+    const test::SkinTruth truth(id);
+    const std::vector<SurfacePoint> on = truth.locate(t.V);
+    std::vector<MatrixX3d> gt;
+    for (const auto& [name, delta] : ict().deltas) gt.push_back(test::SkinTruth::at(on, delta));
+    const std::vector<MatrixX3d> withTrue = transferred(t, t.truth), withAuto = transferred(t, placed.landmarks);
+    const double eTrue = relative(withTrue, gt), eAuto = relative(withAuto, gt), apart = relative(withAuto, withTrue);
+    std::printf("| %s | %.2f | %.2f | %.2f | %.2f |\n", t.name.c_str(), 100 * eTrue, 100 * eAuto, eAuto / eTrue, 100 * apart);
+    std::fflush(stdout);
+    // The automatic run's result is within 10 % (relative error) of the run with the true landmarks.
+    EXPECT_LE(apart, 0.10) << t.name;
   }
 }
 

@@ -56,28 +56,7 @@ Case remeshed(const std::string& name, const MatrixX3d& identity, int vertices) 
   return c;
 }
 
-// The expression offsets at points on the identity's skin: each point's closest point, blended.
-class Truth {
- public:
-  explicit Truth(const MatrixX3d& identity) : m_index(identity.topRows(kSkinVertices), ict().skin) {}
-  [[nodiscard]] std::vector<SurfacePoint> locate(const MatrixX3d& P) const {
-    std::vector<SurfacePoint> out(static_cast<size_t>(P.rows()));
-    for (Eigen::Index i = 0; i < P.rows(); ++i) out[static_cast<size_t>(i)] = m_index.closestPoint(P.row(i).transpose()).point;
-    return out;
-  }
-  static MatrixX3d at(const std::vector<SurfacePoint>& points, const MatrixX3d& delta) {
-    MatrixX3d out(static_cast<Eigen::Index>(points.size()), 3);
-    for (size_t i = 0; i < points.size(); ++i) {
-      Vec3 d = Vec3::Zero();
-      for (int k = 0; k < 3; ++k) d += points[i].bary(k) * delta.row(ict().skin(points[i].face, k)).transpose();
-      out.row(static_cast<Eigen::Index>(i)) = d.transpose();
-    }
-    return out;
-  }
-
- private:
-  TriangleIndex m_index;
-};
+using Truth = test::SkinTruth;
 
 enum Region { kEyes, kMouth, kRest, kRegions };
 
