@@ -151,12 +151,12 @@ void MainWindow::createDocks() {
   view->setToolTip(tr("Every change to the project; click a step to go back to it"));
   m_undoDock->setWidget(view);
   addDockWidget(Qt::RightDockWidgetArea, m_undoDock);
-  m_landmarkDock = new LandmarkDock(m_doc, static_cast<LandmarkTool*>(m_tools[4]), m_split, this);
-  connect(static_cast<LandmarkDock*>(m_landmarkDock), &LandmarkDock::placeRequested, this, [this] { setTool(Tool::Landmarks); });
-  addDockWidget(Qt::LeftDockWidgetArea, m_landmarkDock);
   const JobRunner run = [this](const QString& label, std::function<JobResult(Progress*)> work) {
     runJob(label, std::move(work));
   };
+  m_landmarkDock = new LandmarkDock(m_doc, static_cast<LandmarkTool*>(m_tools[4]), m_split, run, this);
+  connect(static_cast<LandmarkDock*>(m_landmarkDock), &LandmarkDock::placeRequested, this, [this] { setTool(Tool::Landmarks); });
+  addDockWidget(Qt::LeftDockWidgetArea, m_landmarkDock);
   m_timeline = new Timeline(this);
   m_correspondenceDock = new CorrespondenceDock(m_doc, m_split, static_cast<PinTool*>(m_tools[5]), run, this);
   addDockWidget(Qt::LeftDockWidgetArea, m_correspondenceDock);

@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <numeric>
 
 namespace mien::cli {
@@ -152,8 +153,8 @@ int landmarks(const LandmarksArgs& args) {
     outputs.commit();
     const std::vector<size_t> flagged = doubtful(r);
     std::cout << "Placed " << r.landmarks.size() << " landmarks on " << args.target << " (the pose covers "
-              << static_cast<int>(100.0 * r.poseScore + 0.5) << " %); " << flagged.size()
-              << (flagged.size() == 1 ? " needs" : " need") << " a look";
+              << std::lround(100.0 * r.poseScore) << " %); " << flagged.size() << (flagged.size() == 1 ? " needs" : " need")
+              << " a look";
     for (size_t i = 0; i < flagged.size() && i < 5; ++i)
       std::cout << (i == 0 ? ": " : ", ") << r.landmarks[flagged[i]].name << " (" << r.confidence[flagged[i]].reasons.front()
                 << ")";

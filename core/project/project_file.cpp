@@ -76,6 +76,7 @@ json landmarksJson(const LandmarkSet& set) {
       e["vertex"] = l.vertex;
     else
       e["position"] = {l.position.x(), l.position.y(), l.position.z()};
+    if (set.confidence.size() == set.landmarks.size()) e["confidence"] = set.confidence[j["landmarks"].size()];
     j["landmarks"].push_back(e);
   }
   return j;
@@ -107,8 +108,15 @@ LandmarkSet landmarksFrom(const json& j, const std::string& path) {
     } else {
       return bad("landmark '" + l.name + "' has neither vertex nor position");
     }
+    if (e.contains("confidence")) {  // automatic landmarks (0-1); one without is certain
+      if (!e["confidence"].is_number() || !(e["confidence"].get<double>() >= 0.0 && e["confidence"].get<double>() <= 1.0))
+        return bad("landmark '" + l.name + "' has a confidence that is not from 0 to 1");
+      set.confidence.resize(set.landmarks.size(), 1.0);
+      set.confidence.push_back(e["confidence"].get<double>());
+    }
     set.landmarks.push_back(l);
   }
+  if (!set.confidence.empty()) set.confidence.resize(set.landmarks.size(), 1.0);
   return set;
 }
 

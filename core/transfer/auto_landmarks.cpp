@@ -1,6 +1,7 @@
 #include "core/transfer/auto_landmarks.h"
 
 #include "core/base/errors.h"
+#include "core/base/statistics.h"
 #include "core/base/stopwatch.h"
 #include "core/mesh/decimate.h"
 #include "core/mesh/landmark_names.h"
@@ -26,24 +27,10 @@ using Clock = std::chrono::steady_clock;
 MatrixX3i checkedTriangles(const MatrixX3d& V, const PolygonList& F, const std::string& what) {
   if (V.rows() == 0 || F.empty()) throw InvalidInput(what + " has no faces");
   if (!V.allFinite()) throw InvalidInput(what + " has non-finite vertex positions");
-  const MatrixX3i T = F.triangulate();
+  MatrixX3i T = F.triangulate();
   if (T.rows() == 0) throw InvalidInput(what + " has no triangles");
   if (T.minCoeff() < 0 || T.maxCoeff() >= V.rows()) throw InvalidInput(what + " has a face index out of range");
   return T;
-}
-
-double median(std::vector<double> v) {
-  if (v.empty()) return 0.0;
-  const auto k = v.size() / 2;
-  std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(k), v.end());
-  return v[k];
-}
-
-double quantile(std::vector<double> v, double q) {
-  if (v.empty()) return 0.0;
-  const auto k = static_cast<size_t>(q * static_cast<double>(v.size() - 1));
-  std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(k), v.end());
-  return v[k];
 }
 
 // Vertices that can be seen from outside the whole mesh: of five rays (the normal and four tilted by
@@ -262,6 +249,7 @@ std::vector<double> mirrorDistances(const std::vector<Vec3>& X, const std::vecto
         mids.push_back(0.5 * (X[static_cast<size_t>(pairs[k].first)] + X[static_cast<size_t>(pairs[k].second)]).dot(p.normal));
     p.offset = median(mids);
     std::vector<double> r;
+    r.reserve(pairs.size());
     for (const auto& [a, b] : pairs) r.push_back((p.reflect(X[static_cast<size_t>(a)]) - X[static_cast<size_t>(b)]).norm());
     const double limit = 2.5 * median(r) + 1e-12;
     for (size_t k = 0; k < pairs.size(); ++k) in[k] = r[k] <= limit ? 1 : 0;
@@ -280,6 +268,8 @@ Fitted fit(const AutoLandmarkTemplate::Coarse& c, const RegistrationSurface& sur
            Progress* progress) {
   Fitted f;
   f.positions = registerNonrigid(c.V, c.T, surface, o, progress).positions;
+  f.carried.reserve(c.landmarks.size());
+  f.snapped.reserve(c.landmarks.size());
   for (const SurfacePoint& p : c.landmarks) {
     f.carried.push_back(at(f.positions, c.T, p));
     f.snapped.push_back(surface.closest(f.carried.back()).position);
@@ -335,6 +325,7 @@ void judge(const AutoLandmarkResult& r, std::vector<LandmarkConfidence>& out, bo
   const Limits lim;
   const auto limitOf = [&](double LandmarkConfidence::*signal, double floor) {
     std::vector<double> v;
+    v.reserve(out.size());
     for (const auto& c : out) v.push_back(c.*signal);
     return std::max(floor, lim.relative * median(v));
   };

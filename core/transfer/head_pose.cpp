@@ -1,6 +1,7 @@
 #include "core/transfer/head_pose.h"
 
 #include "core/base/errors.h"
+#include "core/base/statistics.h"
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/SVD>
@@ -28,13 +29,6 @@ double trimmedMean(std::vector<double>& values, double share) {
   double sum = 0.0;
   for (size_t i = 0; i < keep; ++i) sum += values[i];
   return sum / static_cast<double>(keep);
-}
-
-double quantile(std::vector<double> values, double q) {
-  if (values.empty()) return 0.0;
-  const auto k = static_cast<size_t>(std::clamp(q, 0.0, 1.0) * static_cast<double>(values.size() - 1));
-  std::nth_element(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(k), values.end());
-  return values[k];
 }
 
 // Unit vectors spread over the hemisphere z > 0 (the Fibonacci lattice).

@@ -1,11 +1,16 @@
 // Fit + expression transfer: the template fitted to a target and every expression copied onto the
 // target's own vertices, as `mien-cli transfer` does. Sample heads always; the ICT-FaceKit template
 // (26,719 vertices, 12 expressions) onto an ICT identity (26,719 vertices) when ../shared/data exists.
+// Automatic landmarks on that identity, turned Z-up and scaled to millimetres: the template's
+// preparation (once per template) and the placement (per target), beside Suggest, the panel's
+// alignment of three clicked landmarks, which is what a user does without them.
 #include "core/io/atomic_file.h"
 #include "core/io/scene_io.h"
 #include "core/sample/sample_head.h"
+#include "core/transfer/auto_landmarks.h"
 #include "core/transfer/copy_expressions.h"
 #include "core/transfer/fit.h"
+#include "core/transfer/suggest_landmarks.h"
 #include "core/transfer/target_readout.h"
 
 #include "core/transfer/refine.h"
@@ -13,7 +18,10 @@
 #include <benchmark/benchmark.h>
 #include <nlohmann/json.hpp>
 
+#include <Eigen/Geometry>
+
 #include <filesystem>
+#include <numbers>
 
 namespace {
 
@@ -110,6 +118,77 @@ BENCHMARK(BM_IctTransfer)
     ->Args({1, 0})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
+
+struct AutoCase {
+  mien::MeshPart tmpl, target;
+  std::vector<mien::Landmark> tmplLandmarks, targetLandmarks;
+};
+
+const AutoCase* autoCase() {
+  const std::string dir = std::string(MIEN_SHARED_DATA) + "/ict-facekit";
+  if (!std::filesystem::exists(dir + "/generic_neutral_mesh.obj")) return nullptr;
+  static const AutoCase c = [&] {
+    AutoCase k;
+    k.tmpl = mien::importScene(dir + "/generic_neutral_mesh.obj").scene.meshes[0];
+    k.target = mien::importScene(dir + "/identity000.obj").scene.meshes[0];
+    mien::Similarity pose;  // Z-up, millimetres
+    pose.rotation = Eigen::AngleAxisd(std::numbers::pi / 2, mien::Vec3::UnitX()).toRotationMatrix();
+    pose.scale = 10.0;
+    k.target.positions = pose.apply(k.target.positions);
+    const auto j = nlohmann::json::parse(mien::readFile(dir + "/vertex_indices.json"));
+    int n = 0;
+    for (int v : j["idx_to_landmark_verts"]) {
+      const std::string name = "ict_" + std::to_string(n++);
+      k.tmplLandmarks.push_back({name, v, mien::Vec3::Zero()});
+      k.targetLandmarks.push_back({name, v, mien::Vec3::Zero()});
+    }
+    return k;
+  }();
+  return &c;
+}
+
+void BM_AutoLandmarksPrepare(benchmark::State& state) {
+  const AutoCase* c = autoCase();
+  if (!c) {
+    state.SkipWithError("../shared/data/ict-facekit is not here");
+    return;
+  }
+  for (auto _ : state) benchmark::DoNotOptimize(mien::prepareAutoLandmarks(c->tmpl.positions, c->tmpl.faces, c->tmplLandmarks));
+}
+BENCHMARK(BM_AutoLandmarksPrepare)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// The placement on the 26,719-vertex identity; counters: the stages' seconds and the flagged landmarks.
+void BM_AutoLandmarks(benchmark::State& state) {
+  const AutoCase* c = autoCase();
+  if (!c) {
+    state.SkipWithError("../shared/data/ict-facekit is not here");
+    return;
+  }
+  static const auto prepared = mien::prepareAutoLandmarks(c->tmpl.positions, c->tmpl.faces, c->tmplLandmarks);
+  mien::AutoLandmarkResult r;
+  for (auto _ : state) r = mien::autoLandmarks(*prepared, c->target.positions, c->target.faces);
+  state.counters["mirror_plane_s"] = r.times.symmetry;
+  state.counters["pose_s"] = r.times.pose;
+  state.counters["registration_s"] = r.times.nonrigid;
+  state.counters["confidence_s"] = r.times.confidence;
+  state.counters["flagged"] = r.flaggedCount();
+  state.counters["target_vertices"] = static_cast<double>(c->target.positions.rows());
+}
+BENCHMARK(BM_AutoLandmarks)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// Suggest: the 65 other landmarks placed from three clicked ones (eye corners and the nose tip).
+void BM_SuggestFromThreeClicks(benchmark::State& state) {
+  const AutoCase* c = autoCase();
+  if (!c) {
+    state.SkipWithError("../shared/data/ict-facekit is not here");
+    return;
+  }
+  const std::vector<mien::Landmark> clicked{c->targetLandmarks[36], c->targetLandmarks[45], c->targetLandmarks[30]};
+  const mien::MatrixX3i T = c->target.faces.triangulate(), S = c->tmpl.faces.triangulate();
+  for (auto _ : state)
+    benchmark::DoNotOptimize(mien::suggestFromAlignment(clicked, c->target.positions, T, c->tmplLandmarks, c->tmpl.positions, S));
+}
+BENCHMARK(BM_SuggestFromThreeClicks)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace
 

@@ -2,6 +2,7 @@
 
 #include "core/base/errors.h"
 #include "core/io/landmarks_io.h"
+#include "core/transfer/auto_landmarks.h"
 #include "core/transfer/landmark_schema.h"
 #include "core/transfer/pair_landmarks.h"
 #include "core/transfer/suggest_landmarks.h"
@@ -24,6 +25,7 @@
 #include <QVBoxLayout>
 
 #include <algorithm>
+#include <cmath>
 #include <set>
 
 namespace mien::widgets {
@@ -43,6 +45,23 @@ const Landmark* findLandmark(const LandmarkSet* set, const std::string& name) {
   return nullptr;
 }
 
+// The confidence of a placed landmark: 1 unless placed automatically.
+double confidenceOf(const LandmarkSet* set, const std::string& name) {
+  if (!set || set->confidence.size() != set->landmarks.size()) return 1.0;
+  for (size_t k = 0; k < set->landmarks.size(); ++k)
+    if (set->landmarks[k].name == name) return set->confidence[k];
+  return 1.0;
+}
+
+// Landmarks under this confidence are the doubtful ones (AutoLandmarkResult: flagged below 0.5).
+constexpr double kDoubtful = 0.5;
+
+// Appends landmarks placed by the user (certain), keeping the confidences in step.
+void appendCertain(LandmarkSet& set, const std::vector<Landmark>& added) {
+  if (!set.confidence.empty()) set.confidence.resize(set.landmarks.size() + added.size(), 1.0);
+  set.landmarks.insert(set.landmarks.end(), added.begin(), added.end());
+}
+
 // The first mesh of a role, as the landmark functions want it.
 struct Surface {
   MatrixX3d V;
@@ -57,8 +76,8 @@ bool surfaceOf(const Project& p, const std::string& role, Surface& s) {
 }
 }  // namespace
 
-LandmarkDock::LandmarkDock(Document* doc, LandmarkTool* tool, SplitView* views, QWidget* parent)
-    : QDockWidget(tr("Landmarks"), parent), m_doc(doc), m_tool(tool), m_views(views) {
+LandmarkDock::LandmarkDock(Document* doc, LandmarkTool* tool, SplitView* views, JobRunner run, QWidget* parent)
+    : QDockWidget(tr("Landmarks"), parent), m_doc(doc), m_tool(tool), m_views(views), m_run(std::move(run)) {
   setObjectName(QStringLiteral("LandmarkDock"));
   auto* body = new QWidget(this);
   auto* layout = new QVBoxLayout(body);
@@ -79,6 +98,10 @@ LandmarkDock::LandmarkDock(Document* doc, LandmarkTool* tool, SplitView* views, 
     row->addWidget(b);
     return b;
   };
+  QPushButton* automatic = button(tr("Auto"), tr("Place every missing landmark of the active view automatically from the other "
+                                                 "mesh's, in the background; the doubtful ones are marked and listed first "
+                                                 "(Ctrl+Shift+L)"));
+  automatic->setShortcut(QKeySequence(tr("Ctrl+Shift+L")));
   QPushButton* mirror = button(tr("Mirror"), tr("Place missing landmarks of the active view from their mirror partners"));
   QPushButton* suggest = button(
       tr("Suggest"), tr("Place the active view's missing landmarks from the other mesh, by the alignment of the pairs placed"));
@@ -108,6 +131,7 @@ LandmarkDock::LandmarkDock(Document* doc, LandmarkTool* tool, SplitView* views, 
   connect(m_tool, &LandmarkTool::placed, this,
           [this](const QString& role, const QString& name) { advanceAfter(role.toStdString(), name.toStdString()); });
   connect(m_tool, &LandmarkTool::grabbed, this, [this](const QString&, const QString& name) { setActive(name.toStdString()); });
+  connect(automatic, &QPushButton::clicked, this, [this] { autoPlace(activeRole()); });
   connect(mirror, &QPushButton::clicked, this, [this] {
     const int n = suggestMirror(activeRole());
     m_status->setText(tr("%n landmark(s) placed from the mirror side", nullptr, n));
@@ -127,7 +151,10 @@ LandmarkDock::LandmarkDock(Document* doc, LandmarkTool* tool, SplitView* views, 
         n > 0 ? tr("%n landmark(s) removed from the %1; Undo brings them back", nullptr, n).arg(roleLabel(activeRole()))
               : tr("The %1 has no landmarks").arg(roleLabel(activeRole())));
   });
-  connect(m_list, &QTreeWidget::itemClicked, this, [this] { emit placeRequested(); });
+  connect(m_list, &QTreeWidget::itemClicked, this, [this](QTreeWidgetItem* item) {
+    if (item) frameIfPlacedAutomatically(item->text(0).toStdString());
+    emit placeRequested();
+  });
   connect(importButton, &QPushButton::clicked, this, [this] {
     const QString path = QFileDialog::getOpenFileName(
         this, tr("Import landmarks"), QString(),
@@ -169,7 +196,14 @@ int LandmarkDock::removeLandmarks(const std::string& role, const std::vector<std
   auto it = next.landmarks.find(role);
   if (it == next.landmarks.end()) return 0;
   const std::set<std::string> gone(names.begin(), names.end());
-  const int n = static_cast<int>(std::erase_if(it->second.landmarks, [&](const Landmark& l) { return gone.count(l.name) != 0; }));
+  LandmarkSet& set = it->second;
+  if (set.confidence.size() == set.landmarks.size()) {
+    std::vector<double> kept;
+    for (size_t k = 0; k < set.landmarks.size(); ++k)
+      if (!gone.count(set.landmarks[k].name)) kept.push_back(set.confidence[k]);
+    set.confidence = std::move(kept);
+  }
+  const int n = static_cast<int>(std::erase_if(set.landmarks, [&](const Landmark& l) { return gone.count(l.name) != 0; }));
   if (n == 0) return 0;
   const QString text =
       names.size() == 1 ? tr("Remove %1").arg(QString::fromStdString(names[0])) : tr("Remove %n landmark(s)", nullptr, n);
@@ -208,16 +242,29 @@ void LandmarkDock::rebuild() {
   const Project& p = m_doc->project();
   int placed[2] = {0, 0};
   QTreeWidgetItem* current = nullptr;
-  for (const std::string& name : names()) {
+  for (const std::string& name : listOrder()) {
     auto* item = new QTreeWidgetItem(m_list);
     item->setText(0, QString::fromStdString(name));
     const int schemaIndex = builtinLandmarkSchema().find(name);
     if (schemaIndex >= 0)
       item->setToolTip(0, QString::fromStdString(builtinLandmarkSchema().entries[static_cast<size_t>(schemaIndex)].description));
     for (int r = 0; r < 2; ++r) {
-      const Landmark* l = findLandmark(setOf(p, kRoles[r]), name);
-      item->setText(1 + r, l ? (l->vertex >= 0 ? QString::number(l->vertex) : tr("position")) : QStringLiteral("–"));
-      item->setToolTip(1 + r, l ? tr("Placed (vertex %1)").arg(l->vertex) : tr("Not placed"));
+      const LandmarkSet* set = setOf(p, kRoles[r]);
+      const Landmark* l = findLandmark(set, name);
+      const double confidence = confidenceOf(set, name);
+      const QString where = l ? (l->vertex >= 0 ? QString::number(l->vertex) : tr("position")) : QStringLiteral("–");
+      if (l && confidence < 1.0) {
+        const auto pct = static_cast<int>(std::lround(100.0 * confidence));
+        item->setText(1 + r, tr("%1 (%2 %)").arg(where).arg(pct));
+        const QString why = doubt(kRoles[r], name);
+        item->setToolTip(1 + r, confidence < kDoubtful
+                                    ? tr("Placed automatically, %1 % sure: needs a look (%2)").arg(pct).arg(why)
+                                    : tr("Placed automatically, %1 % sure").arg(pct));
+        if (confidence < kDoubtful) item->setForeground(1 + r, QColor(230, 90, 60));
+      } else {
+        item->setText(1 + r, where);
+        item->setToolTip(1 + r, l ? tr("Placed (vertex %1)").arg(l->vertex) : tr("Not placed"));
+      }
       placed[r] += l != nullptr;
     }
     if (name == active) current = item;
@@ -244,11 +291,51 @@ void LandmarkDock::updateMarkers() {
         if (shown && l.vertex >= 0 && l.vertex < mesh->scene->meshes[0].vertexCount())
           at = mesh->scene->meshes[0].positions.row(l.vertex).transpose();
         const bool active = l.name == m_tool->active();
-        markers.push_back({at, QString::fromStdString(l.name), active ? QColor(255, 200, 40) : QColor(80, 200, 255), active});
+        const QColor colour = active                                ? QColor(255, 200, 40)
+                              : confidenceOf(s, l.name) < kDoubtful ? QColor(235, 80, 60)
+                                                                    : QColor(80, 200, 255);
+        markers.push_back({at, QString::fromStdString(l.name), colour, active});
       }
     }
     v->setMarkers(std::move(markers));
   }
+}
+
+std::vector<std::string> LandmarkDock::listOrder() const {
+  // The active view's doubtful landmarks first, the least sure at the top; then the panel's order.
+  std::vector<std::string> order = names();
+  const LandmarkSet* set = setOf(m_doc->project(), activeRole());
+  std::vector<std::pair<double, std::string>> doubtful;
+  for (const std::string& n : order)
+    if (findLandmark(set, n) && confidenceOf(set, n) < kDoubtful) doubtful.emplace_back(confidenceOf(set, n), n);
+  if (doubtful.empty()) return order;
+  std::stable_sort(doubtful.begin(), doubtful.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  std::vector<std::string> out;
+  out.reserve(order.size());
+  for (const auto& d : doubtful) out.push_back(d.second);
+  for (const std::string& n : order)
+    if (std::none_of(doubtful.begin(), doubtful.end(), [&](const auto& d) { return d.second == n; })) out.push_back(n);
+  return out;
+}
+
+void LandmarkDock::frameIfPlacedAutomatically(const std::string& name) {
+  const LandmarkSet* set = setOf(m_doc->project(), activeRole());
+  const Landmark* l = findLandmark(set, name);
+  if (!l || confidenceOf(set, name) >= 1.0) return;
+  Vec3 at = l->position;
+  const Scene& scene = m_views->active()->scene();
+  if (l->vertex >= 0 && !scene.meshes.empty() && l->vertex < scene.meshes[0].vertexCount())
+    at = scene.meshes[0].positions.row(l->vertex).transpose();
+  Box3 box;
+  box.extend(at);
+  m_views->active()->frameBox(box);  // a tenth of the scene around it
+}
+
+QString LandmarkDock::doubt(const std::string& role, const std::string& name) const {
+  const auto r = m_doubts.find(role);
+  if (r == m_doubts.end()) return {};
+  const auto n = r->second.find(name);
+  return n == r->second.end() ? QString() : n->second;
 }
 
 void LandmarkDock::setActive(const std::string& name) {
@@ -282,7 +369,7 @@ int LandmarkDock::suggestMirror(const std::string& role) {
   Project next = m_doc->project();
   LandmarkSet& target = next.landmarks[role];
   if (target.schema.empty()) target.schema = builtinLandmarkSchema().name;
-  target.landmarks.insert(target.landmarks.end(), added.begin(), added.end());
+  appendCertain(target, added);
   m_doc->undoStack()->push(
       new ProjectCommand(m_doc, std::move(next), tr("Mirror %n landmark(s)", nullptr, static_cast<int>(added.size()))));
   return static_cast<int>(added.size());
@@ -301,10 +388,66 @@ int LandmarkDock::suggestFromOther(const std::string& role) {
   Project next = m_doc->project();
   LandmarkSet& target = next.landmarks[role];
   if (target.schema.empty()) target.schema = theirs->schema;
-  target.landmarks.insert(target.landmarks.end(), added.begin(), added.end());
+  appendCertain(target, added);
   m_doc->undoStack()->push(
       new ProjectCommand(m_doc, std::move(next), tr("Suggest %n landmark(s)", nullptr, static_cast<int>(added.size()))));
   return static_cast<int>(added.size());
+}
+
+bool LandmarkDock::autoPlace(const std::string& role) {
+  const std::string other = role == "template" ? "target" : "template";
+  const Project& p = m_doc->project();
+  const SourceMesh* here = p.find(role);
+  const SourceMesh* there = p.find(other);
+  const LandmarkSet* theirs = setOf(p, other);
+  if (!here || !here->scene || here->scene->meshes.empty() || here->scene->meshes[0].faces.empty()) {
+    m_status->setText(tr("Open a %1 first").arg(roleLabel(role)));
+    return false;
+  }
+  if (!there || !there->scene || there->scene->meshes.empty() || !theirs || theirs->landmarks.size() < 4) {
+    m_status->setText(tr("Place or import at least 4 landmarks on the %1 first: Auto places the %2's from them")
+                          .arg(roleLabel(other), roleLabel(role)));
+    return false;
+  }
+  // The job owns what it reads: the scenes are shared and never changed in place.
+  const std::shared_ptr<const Scene> source = there->scene, destination = here->scene;
+  const std::vector<Landmark> marks = theirs->landmarks;
+  m_run(tr("Placing landmarks"), [this, role, source, destination, marks](Progress* progress) {
+    const MeshPart& a = source->meshes[0];
+    const MeshPart& b = destination->meshes[0];
+    SubProgress preparing(progress, 0.0, 0.2), placing(progress, 0.2, 1.0);
+    const auto prepared = prepareAutoLandmarks(a.positions, a.faces, marks, {}, preparing.get());
+    const auto result = std::make_shared<const AutoLandmarkResult>(autoLandmarks(*prepared, b.positions, b.faces, placing.get()));
+    const int doubtful = result->flaggedCount();
+    const QString message = tr("%n landmark(s) placed automatically", nullptr, static_cast<int>(result->landmarks.size())) +
+                            QStringLiteral(", ") + tr("%n need(s) a look", nullptr, doubtful);
+    return JobResult{true, message, [this, role, destination, result, message] {
+                       const SourceMesh* now = m_doc->project().find(role);
+                       if (!now || now->scene != destination) return;  // the mesh changed meanwhile
+                       Project next = m_doc->project();
+                       LandmarkSet& set = next.landmarks[role];
+                       if (set.schema.empty()) set.schema = "automatic";
+                       set.confidence.resize(set.landmarks.size(), 1.0);
+                       std::map<std::string, QString> doubts;
+                       int added = 0;
+                       for (size_t k = 0; k < result->landmarks.size(); ++k) {
+                         const Landmark& l = result->landmarks[k];
+                         if (findLandmark(&set, l.name)) continue;  // the user's own stay
+                         set.landmarks.push_back(l);
+                         set.confidence.push_back(result->confidence[k].confidence);
+                         QStringList why;
+                         for (const std::string& r : result->confidence[k].reasons) why << QString::fromStdString(r);
+                         if (result->confidence[k].flagged) doubts[l.name] = why.join(QStringLiteral("; "));
+                         ++added;
+                       }
+                       m_status->setText(message);
+                       if (added == 0) return;
+                       m_doubts[role] = std::move(doubts);
+                       m_doc->undoStack()->push(
+                           new ProjectCommand(m_doc, std::move(next), tr("Place %n landmark(s) automatically", nullptr, added)));
+                     }};
+  });
+  return true;
 }
 
 QString LandmarkDock::importFile(const std::string& role, const QString& path) {

@@ -61,14 +61,20 @@ bool LandmarkTool::moveTo(Viewport& view, const QPoint& pixel, const std::string
   if (set.schema.empty()) set.schema = builtinLandmarkSchema().name;
   const Vec3 position = view.scene().meshes[0].positions.row(vertex).transpose();
   bool found = false;
-  for (Landmark& l : set.landmarks)
-    if (l.name == name) {
-      if (l.vertex == vertex) return true;  // no change
-      l.vertex = vertex;
-      l.position = position;
-      found = true;
-    }
-  if (!found) set.landmarks.push_back({name, vertex, position});
+  const bool confidences = set.confidence.size() == set.landmarks.size() && !set.confidence.empty();
+  for (size_t k = 0; k < set.landmarks.size(); ++k) {
+    Landmark& l = set.landmarks[k];
+    if (l.name != name) continue;
+    if (l.vertex == vertex) return true;  // no change
+    l.vertex = vertex;
+    l.position = position;
+    if (confidences) set.confidence[k] = 1.0;  // moved by hand: no longer in doubt
+    found = true;
+  }
+  if (!found) {
+    set.landmarks.push_back({name, vertex, position});
+    if (confidences) set.confidence.push_back(1.0);
+  }
   const QString text = tr("Place %1 on the %2").arg(QString::fromStdString(name), roleLabel(view.role()));
   m_doc->undoStack()->push(new ProjectCommand(m_doc, std::move(next), text, ProjectCommand::kLandmarkDragId, continuing));
   return true;

@@ -19,6 +19,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 namespace mien::widgets {
 
 namespace {
@@ -237,6 +239,85 @@ TEST(LandmarkDock, ChoosingARowArmsThePlaceToolAndRowsAreRemovedTogether) {
   list->setFocus();
   QTest::keyClick(list, Qt::Key_Delete);
   EXPECT_EQ(static_cast<int>(doc->project().landmarks.at("template").landmarks.size()), left - 1);
+}
+
+}  // namespace mien::widgets
+
+namespace mien::widgets {
+
+// Auto: the target's landmarks placed from the template's in the background, one undo step, each with
+// a confidence; the doubtful ones coloured and listed first; a click on one frames it, and a click on
+// the surface then moves it and takes the doubt away. Without the template's landmarks it says why.
+TEST(LandmarkDock, AutoPlacesEveryMissingLandmarkInTheBackground) {
+  Fixture f;
+  Viewport* right = f.w.splitView()->right();
+  right->setFocus();
+  QCoreApplication::processEvents();
+  EXPECT_FALSE(f.dock->autoPlace("target"));  // the template has no landmarks yet
+  test::TempDir dir;
+  saveLandmarks(dir.file("t.json"), {"mien-face-25", f.heads.tmpl.landmarks});
+  EXPECT_TRUE(f.dock->importFile("template", QString::fromStdString(dir.file("t.json"))).isEmpty());
+  // One landmark the rigger placed stays as it is.
+  f.dock->setActive("nose_tip");
+  QTest::mouseClick(right, Qt::LeftButton, {}, f.at(right, f.heads.target, "nose_tip"));
+  const Vec3 clicked = placed(*f.w.document(), "target", "nose_tip")->position;
+  const int steps = f.w.document()->undoStack()->count();
+  ASSERT_TRUE(f.dock->autoPlace("target"));
+  const auto targetMarks = [&] {  // the project's, as it is now
+    const auto& m = f.w.document()->project().landmarks;
+    return m.count("target") ? m.at("target") : LandmarkSet();
+  };
+  ASSERT_TRUE(QTest::qWaitFor([&] { return targetMarks().landmarks.size() == 25; }, 120000));
+  EXPECT_EQ(f.w.document()->undoStack()->count(), steps + 1);
+  const LandmarkSet set = targetMarks();
+  ASSERT_EQ(set.confidence.size(), 25u);
+  EXPECT_EQ(placed(*f.w.document(), "target", "nose_tip")->position, clicked);
+  const double diag = f.heads.target.scene.bounds().diagonal();
+  for (size_t k = 0; k < set.landmarks.size(); ++k) {
+    EXPECT_LT((set.landmarks[k].position - named(f.heads.target.landmarks, set.landmarks[k].name)->position).norm(), 0.05 * diag)
+        << set.landmarks[k].name;
+    EXPECT_GE(set.confidence[k], 0.0);
+    EXPECT_LE(set.confidence[k], 1.0);
+  }
+  // The least sure first in the list, marked in the target's column and red in the view.
+  size_t least = 0;
+  for (size_t k = 1; k < set.confidence.size(); ++k)
+    if (set.confidence[k] < set.confidence[least]) least = k;
+  const std::string doubtful = set.landmarks[least].name;
+  // On the sample target some are doubtful (the eye corners: the openings' rims are shallower than
+  // the template's).
+  ASSERT_LT(set.confidence[least], 0.5);
+  {
+    QTreeWidgetItem* top = f.dock->list()->topLevelItem(0);
+    EXPECT_EQ(top->text(0).toStdString(), doubtful);
+    EXPECT_NE(top->text(2).indexOf('%'), -1) << top->text(2).toStdString();
+    EXPECT_FALSE(f.dock->doubt("target", doubtful).isEmpty());
+    bool red = false;
+    for (const ViewportMarker& m : right->markers())
+      red = red || (m.label.toStdString() == doubtful && m.color == QColor(235, 80, 60));
+    EXPECT_TRUE(red);
+    // A click on its row frames it in the view.
+    const QVector3D before = right->camera().target();
+    QTest::mouseClick(f.dock->list()->viewport(), Qt::LeftButton, {}, f.dock->list()->visualItemRect(top).center());
+    EXPECT_NE(right->camera().target(), before);
+    right->viewFront();
+    right->frameAll();
+    // A click on the surface moves it: placed by hand, it is sure.
+    f.dock->setActive(doubtful);
+    // Beside its marker (a click on the marker grabs it), toward the nose: on the face.
+    const QPoint mark = f.at(right, f.heads.target, doubtful.c_str()), nose = f.at(right, f.heads.target, "nose_tip");
+    const QPointF towards = QPointF(nose - mark) / std::max(1.0, std::hypot(nose.x() - mark.x(), nose.y() - mark.y()));
+    QTest::mouseClick(right, Qt::LeftButton, {}, mark + (20.0 * towards).toPoint());
+    const LandmarkSet after = targetMarks();
+    for (size_t k = 0; k < after.landmarks.size(); ++k)
+      if (after.landmarks[k].name == doubtful) {
+        EXPECT_EQ(after.confidence[k], 1.0);
+        EXPECT_NE(after.landmarks[k].position, set.landmarks[least].position);
+      }
+  }
+  // One undo step takes the automatic ones away again.
+  while (f.w.document()->undoStack()->index() > steps) f.w.document()->undoStack()->undo();
+  EXPECT_EQ(targetMarks().landmarks.size(), 1u);
 }
 
 }  // namespace mien::widgets
