@@ -846,6 +846,42 @@ CHINESE.update({
 })
 
 
+# Automatic landmarks (the Landmarks panel's Auto).
+GERMAN.update({
+    "Auto": "Automatisch",
+    "Place every missing landmark of the active view automatically from the other mesh's, in the background; the doubtful ones are marked and listed first (Ctrl+Shift+L)":
+        "Jede fehlende Landmarke der aktiven Ansicht automatisch von denen des anderen Netzes setzen, im Hintergrund; die zweifelhaften werden markiert und zuerst aufgeführt (Strg+Umschalt+L)",
+    "Ctrl+Shift+L": "Ctrl+Shift+L",
+    "%1 (%2 %)": "%1 (%2 %)",
+    "Placed automatically, %1 % sure: needs a look (%2)": "Automatisch gesetzt, zu %1 % sicher: bitte prüfen (%2)",
+    "Placed automatically, %1 % sure": "Automatisch gesetzt, zu %1 % sicher",
+    "Open a %1 first": "Zuerst eine %1 öffnen",
+    "Place or import at least 4 landmarks on the %1 first: Auto places the %2's from them":
+        "Zuerst mindestens 4 Landmarken auf %1 setzen oder importieren: Automatisch setzt die von %2 aus ihnen",
+    "Placing landmarks": "Landmarken werden gesetzt",
+    "%n landmark(s) placed automatically": ("%n Landmarke automatisch gesetzt", "%n Landmarken automatisch gesetzt"),
+    "%n need(s) a look": ("%n sollte geprüft werden", "%n sollten geprüft werden"),
+    "Place %n landmark(s) automatically": ("%n Landmarke automatisch setzen", "%n Landmarken automatisch setzen"),
+})
+
+CHINESE.update({
+    "Auto": "自动",
+    "Place every missing landmark of the active view automatically from the other mesh's, in the background; the doubtful ones are marked and listed first (Ctrl+Shift+L)":
+        "在后台根据另一网格的特征点自动放置当前视图缺少的所有特征点；可疑的会被标出并排在最前（Ctrl+Shift+L）",
+    "Ctrl+Shift+L": "Ctrl+Shift+L",
+    "%1 (%2 %)": "%1（%2 %）",
+    "Placed automatically, %1 % sure: needs a look (%2)": "自动放置，可信度 %1 %：需要检查（%2）",
+    "Placed automatically, %1 % sure": "自动放置，可信度 %1 %",
+    "Open a %1 first": "请先打开%1",
+    "Place or import at least 4 landmarks on the %1 first: Auto places the %2's from them":
+        "请先在%1上放置或导入至少 4 个特征点：自动功能据此放置%2的特征点",
+    "Placing landmarks": "正在放置特征点",
+    "%n landmark(s) placed automatically": ("已自动放置 %n 个特征点",),
+    "%n need(s) a look": ("%n 个需要检查",),
+    "Place %n landmark(s) automatically": ("自动放置 %n 个特征点",),
+})
+
+
 HERE = os.path.dirname(os.path.abspath(__file__))
 FILES = {"mien_de.ts": GERMAN, "mien_zh_CN.ts": CHINESE}
 
