@@ -93,6 +93,7 @@ nlohmann::json autoLandmarkReport(const AutoLandmarkResult& r) {
           {"placed", r.landmarks.size()},
           {"pose_score", r.poseScore},
           {"second_pose_score", r.secondPoseScore},
+          {"landmark_motion", r.landmarkMotion},
           {"flagged_count", flagged.size()},
           {"flagged", flagged},
           {"warnings", r.warnings},

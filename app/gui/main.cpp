@@ -7,8 +7,10 @@
 #include "widgets/docks/tears_dock.h"
 #include "widgets/docks/transfer_docks.h"
 #include "widgets/document/autosave.h"
+#include "widgets/document/document.h"
 #include "widgets/document/timeline.h"
 #include "widgets/main_window.h"
+#include "widgets/viewport/split_view.h"
 #include "widgets/viewport/viewport.h"
 
 #include <QApplication>
@@ -49,6 +51,8 @@ struct Options {
       QStringLiteral("expression")};
   QCommandLineOption landmarksTool{QStringLiteral("landmarks"),
                                    QApplication::translate("main", "Start with the Place Landmarks tool")};
+  QCommandLineOption frameLandmarks{QStringLiteral("frame-landmarks"),
+                                    QApplication::translate("main", "Frame each view on its mesh's landmarks")};
   QCommandLineOption frames{
       QStringLiteral("frame-stats"),
       QApplication::translate("main",
@@ -129,10 +133,10 @@ void describe(QCommandLineParser& parser, const Options& o) {
   parser.addPositionalArgument(QStringLiteral("file"), QApplication::translate("main", "Mesh or scene file to open"));
   parser.addOption(o.saveAsOption);
   parser.addOption(o.exportOption);
-  parser.addOptions({o.sample,        o.open,        o.shot,        o.size,      o.wire,       o.landmarksTool,
-                     o.previewOption, o.frames,      o.viewOption,  o.rigOption, o.poseOption, o.detailOption,
-                     o.detailTime,    o.layerOption, o.tearsOption, o.tearsFile, o.tearsTime,  o.expressionsOption,
-                     o.takeFile,      o.takeTime,    o.panelOption});
+  parser.addOptions({o.sample,        o.open,        o.shot,        o.size,          o.wire,       o.landmarksTool,
+                     o.previewOption, o.frames,      o.viewOption,  o.rigOption,     o.poseOption, o.detailOption,
+                     o.detailTime,    o.layerOption, o.tearsOption, o.tearsFile,     o.tearsTime,  o.expressionsOption,
+                     o.takeFile,      o.takeTime,    o.panelOption, o.frameLandmarks});
 }
 
 // --view: the starting view, once the scene is shown; false for a word it does not take.
@@ -154,6 +158,30 @@ bool wireView(mien::widgets::MainWindow& window, const QCommandLineParser& parse
     });
   }
   return true;
+}
+
+// --frame-landmarks: each view framed on the landmarks of its mesh, once the scene is shown (after --view).
+void wireFrameLandmarks(mien::widgets::MainWindow& window, const QCommandLineParser& parser, const Options& o) {
+  if (!parser.isSet(o.frameLandmarks)) return;
+  QObject::connect(&window, &mien::widgets::MainWindow::sceneLoaded, &window, [&window](bool ok) {
+    if (!ok) return;
+    const mien::Project& p = window.document()->project();
+    window.splitView()->setLinked(false);  // each its own camera: the heads may differ in size and place
+    for (mien::widgets::Viewport* v : window.splitView()->viewports()) {
+      const auto it = p.landmarks.find(v->role());
+      if (it == p.landmarks.end() || v->scene().meshes.empty()) continue;
+      const mien::MeshPart& skin = v->scene().meshes[0];
+      mien::Box3 box;
+      for (const mien::Landmark& l : it->second.landmarks)
+        box.extend(l.vertex >= 0 && l.vertex < skin.vertexCount() ? mien::Vec3(skin.positions.row(l.vertex).transpose())
+                                                                  : l.position);
+      if (box.empty()) continue;
+      const mien::Vec3 margin = 0.15 * box.size();  // the face around them
+      box.extend(box.max + margin);
+      box.extend(box.min - margin);
+      v->frameBox(box);
+    }
+  });
 }
 
 void wirePreview(mien::widgets::MainWindow& window, const QCommandLineParser& parser, const Options& o) {
@@ -464,6 +492,7 @@ int main(int argc, char** argv) {
     window.autosave()->discard();
   }
   if (!wireView(window, parser, o)) return 2;
+  wireFrameLandmarks(window, parser, o);
   QStringList files = parser.positionalArguments();
   if (parser.isSet(o.open)) files.prepend(parser.value(o.open));
   if (!files.isEmpty())

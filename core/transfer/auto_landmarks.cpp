@@ -395,7 +395,8 @@ AutoLandmarkResult autoLandmarks(const AutoLandmarkTemplate& t, const MatrixX3d&
   if (poses.empty() || poses.front().score < o.minPoseScore) {
     std::ostringstream m;
     m << "the target does not look like a head the template can be laid on: the best pose covers "
-      << (poses.empty() ? 0.0 : 100.0 * poses.front().score) << " % (at least " << 100.0 * o.minPoseScore << " % is needed)";
+      << std::lround(poses.empty() ? 0.0 : 100.0 * poses.front().score) << " % (at least " << std::lround(100.0 * o.minPoseScore)
+      << " % is needed)";
     throw InvalidInput(m.str());
   }
   r.pose = poses.front().pose;
@@ -423,6 +424,16 @@ AutoLandmarkResult autoLandmarks(const AutoLandmarkTemplate& t, const MatrixX3d&
       r.confidence[k].agreement = (other.snapped[k] - main.snapped[k]).norm() / t.faceSize;
   }
   localSignals(t, main, surface, r.confidence);
+  double motion = 0.0;
+  for (size_t k = 0; k < t.landmarks.size(); ++k) motion += (main.carried[k] - t.landmarks[k].position).squaredNorm();
+  r.landmarkMotion = std::sqrt(motion / static_cast<double>(t.landmarks.size())) / t.faceSize;
+  if (r.landmarkMotion > o.maxLandmarkMotion) {
+    std::ostringstream m;
+    m << "the target does not have the template's features: fitting the template moved its landmarks by "
+      << std::lround(100.0 * r.landmarkMotion) << " % of the face's size on average (at most "
+      << std::lround(100.0 * o.maxLandmarkMotion) << " % is a head)";
+    throw InvalidInput(m.str());
+  }
   const std::vector<double> mirror = mirrorDistances(main.snapped, t.mirror);
   for (size_t k = 0; k < t.landmarks.size(); ++k) {
     auto& c = r.confidence[k];

@@ -35,6 +35,10 @@ struct AutoLandmarkOptions {
   /// A pose scoring under this (0-1: how well template and target cover each other) means the target
   /// is not a head, or not one the template can be laid on: the landmarks are refused.
   double minPoseScore = 0.3;
+  /// A fit that moves the landmarks further than this on average (RMS, face sizes) found a surface
+  /// without the template's features (a sphere, a box): refused. Heads of other identities and
+  /// scanners move them 0.04-0.12.
+  double maxLandmarkMotion = 0.2;
 };
 
 /// The template, prepared once for any number of targets.
@@ -93,8 +97,10 @@ struct AutoLandmarkResult {
   Similarity pose;                             ///< template -> target
   double poseScore = 0.0;                      ///< 0-1
   double secondPoseScore = 0.0;                ///< the best distinct other pose's (0: none)
-  Plane symmetry;                              ///< the target's mirror plane (target units)
-  std::vector<std::string> warnings;           ///< about the whole head
+  /// RMS distance the non-rigid fit moved the landmarks from where the pose put them, in face sizes
+  double landmarkMotion = 0.0;
+  Plane symmetry;                     ///< the target's mirror plane (target units)
+  std::vector<std::string> warnings;  ///< about the whole head
   AutoLandmarkTimes times;
   [[nodiscard]] int flaggedCount() const;
 };

@@ -1138,8 +1138,8 @@ TEST(Cli, LandmarksPlacesATargetsLandmarksWithAConfidenceEach) {
   EXPECT_EQ(readFile(dir.file("auto.json")), readFile(dir.file("again.json")));
 }
 
-// What is not a head gets exit 3, a reason, and no file: a flat plate, an empty file, a template
-// landmark file with too few landmarks.
+// What is not a head gets exit 3, a reason, and no file: a flat plate, a hand, an empty file, a
+// template landmark file with too few landmarks.
 TEST(Cli, LandmarksRefusesWhatIsNotAHeadAndWritesNothing) {
   test::TempDir dir;
   const std::string d = demoFolder(dir);
@@ -1152,12 +1152,29 @@ TEST(Cli, LandmarksRefusesWhatIsNotAHeadAndWritesNothing) {
                std::to_string((i + 1) * 20 + j + 2) + " " + std::to_string(i * 20 + j + 2) + "\n";
   test::writeText(dir.file("plate.obj"), plate);
   test::writeText(dir.file("empty.obj"), "");
+  // A hand: a palm and five fingers (boxes).
+  std::string hand;
+  int base = 0;
+  for (const auto& [x0, y0, x1, y1] : std::vector<std::array<double, 4>>{
+           {0, 0, 8, 10}, {0.2, 10, 1.8, 17}, {2.2, 10, 3.8, 18}, {4.2, 10, 5.8, 17.5}, {6.2, 10, 7.8, 16}, {-4, 2, 0, 4}}) {
+    for (const double x : {x0, x1})
+      for (const double y : {y0, y1})
+        for (const double z : {0.0, 2.0})
+          hand += "v " + std::to_string(x) + " " + std::to_string(y) + " " + std::to_string(z) + "\n";
+    for (const auto& f :
+         std::vector<std::array<int, 4>>{{0, 1, 3, 2}, {4, 6, 7, 5}, {0, 4, 5, 1}, {2, 3, 7, 6}, {0, 2, 6, 4}, {1, 5, 7, 3}})
+      hand += "f " + std::to_string(base + f[0] + 1) + " " + std::to_string(base + f[1] + 1) + " " +
+              std::to_string(base + f[2] + 1) + " " + std::to_string(base + f[3] + 1) + "\n";
+    base += 8;
+  }
+  test::writeText(dir.file("hand.obj"), hand);
   test::writeText(dir.file("three.json"),
                   R"({"landmarks": [{"name": "a", "vertex": 1}, {"name": "b", "vertex": 2}, {"name": "c", "vertex": 3}]})");
   const std::string T = " --template " + q(d + "/sample_template.glb");
   const std::string TL = " --template-landmarks " + q(d + "/sample_template_landmarks.json");
   const std::vector<std::pair<std::string, std::string>> cases{
       {"landmarks " + q(dir.file("plate.obj")) + T + TL, "does not look like a head"},
+      {"landmarks " + q(dir.file("hand.obj")) + T + TL, "does not look like a head"},
       {"landmarks " + q(dir.file("empty.obj")) + T + TL, "empty.obj"},
       {"landmarks " + q(d + "/sample_target.obj") + T + " --template-landmarks " + q(dir.file("three.json")), "at least 4"}};
   for (const auto& [args, why] : cases) {

@@ -302,12 +302,17 @@ void LandmarkDock::updateMarkers() {
 }
 
 std::vector<std::string> LandmarkDock::listOrder() const {
-  // The active view's doubtful landmarks first, the least sure at the top; then the panel's order.
+  // The doubtful landmarks first (of either mesh), the least sure at the top; then the panel's order.
   std::vector<std::string> order = names();
-  const LandmarkSet* set = setOf(m_doc->project(), activeRole());
   std::vector<std::pair<double, std::string>> doubtful;
-  for (const std::string& n : order)
-    if (findLandmark(set, n) && confidenceOf(set, n) < kDoubtful) doubtful.emplace_back(confidenceOf(set, n), n);
+  for (const std::string& n : order) {
+    double least = 1.0;
+    for (const char* role : kRoles) {
+      const LandmarkSet* set = setOf(m_doc->project(), role);
+      if (findLandmark(set, n)) least = std::min(least, confidenceOf(set, n));
+    }
+    if (least < kDoubtful) doubtful.emplace_back(least, n);
+  }
   if (doubtful.empty()) return order;
   std::stable_sort(doubtful.begin(), doubtful.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
   std::vector<std::string> out;

@@ -139,9 +139,9 @@ double evaluate(const Target& t, const Pose& p, Tally& tally, double* largestUnf
     tally.farUnflagged += mm > 5.0 && !flagged ? 1 : 0;
   }
   const double mean = sum / static_cast<double>(std::max<size_t>(1, r.landmarks.size()));
-  std::printf("| %-26s | %-16s | %5.2f | %5.2f | %5.3f | %5.3f | %2d | %5.2f | %4.2f |\n", t.name.c_str(), p.name.c_str(), mean,
-              worst, 100.0 * mean / (t.mmPerUnit * diagonal), 100.0 * worst / (t.mmPerUnit * diagonal), r.flaggedCount(),
-              r.times.total, r.poseScore);
+  std::printf("| %-26s | %-16s | %5.2f | %5.2f | %5.3f | %5.3f | %2d | %5.2f | %4.2f | %5.3f |\n", t.name.c_str(), p.name.c_str(),
+              mean, worst, 100.0 * mean / (t.mmPerUnit * diagonal), 100.0 * worst / (t.mmPerUnit * diagonal), r.flaggedCount(),
+              r.times.total, r.poseScore, r.landmarkMotion);
   std::fflush(stdout);
   if (largestUnflagged) *largestUnflagged = worstUnflagged;
   return mean;

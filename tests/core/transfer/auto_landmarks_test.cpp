@@ -82,6 +82,26 @@ double faceSizeOf(const std::vector<Landmark>& marks) {
   return std::sqrt(s / static_cast<double>(marks.size()));
 }
 
+// A UV sphere of the sample head's size: smooth and closed, it covers a head's outline but has none of
+// its features.
+Head sphere(double radius) {
+  Head h;
+  constexpr int kRings = 30, kSegments = 60;
+  h.V.resize((kRings + 1) * kSegments, 3);
+  for (int i = 0; i <= kRings; ++i)
+    for (int j = 0; j < kSegments; ++j) {
+      const double th = std::numbers::pi * i / kRings, ph = 2.0 * std::numbers::pi * j / kSegments;
+      h.V.row(i * kSegments + j) =
+          radius * Vec3(std::sin(th) * std::cos(ph), std::cos(th), std::sin(th) * std::sin(ph)).transpose();
+    }
+  for (int i = 0; i < kRings; ++i)
+    for (int j = 0; j < kSegments; ++j) {
+      const int a = i * kSegments + j, b = i * kSegments + (j + 1) % kSegments;
+      h.F.add({a, a + kSegments, b + kSegments, b});
+    }
+  return h;
+}
+
 Head plate(int n, double size) {
   Head h;
   h.V.resize(n * n, 3);
@@ -183,13 +203,21 @@ TEST(AutoLandmarks, TheSameSeedGivesTheSameLandmarks) {
   EXPECT_LT(worst, 0.05);
 }
 
-TEST(AutoLandmarks, APlateAnEmptyMeshAndNonFinitePositionsAreRefused) {
+TEST(AutoLandmarks, APlateASphereAnEmptyMeshAndNonFinitePositionsAreRefused) {
   const Head p = plate(30, 0.3);
   try {
     (void)autoLandmarks(*prepared(), p.V, p.F);
     ADD_FAILURE() << "a plate got landmarks";
   } catch (const InvalidInput& e) {
     EXPECT_NE(std::string(e.what()).find("does not look like a head"), std::string::npos) << e.what();
+  }
+  // A sphere is laid on well enough, but the fit must flatten the nose and fill the sockets.
+  const double radius = 0.5 * sampleTemplate().V.colwise().maxCoeff().maxCoeff();
+  try {
+    (void)autoLandmarks(*prepared(), sphere(radius).V, sphere(radius).F);
+    ADD_FAILURE() << "a sphere got landmarks";
+  } catch (const InvalidInput& e) {
+    EXPECT_NE(std::string(e.what()).find("does not have the template's features"), std::string::npos) << e.what();
   }
   EXPECT_THROW((void)autoLandmarks(*prepared(), MatrixX3d(), PolygonList()), InvalidInput);
   Head bad = sampleTemplate();
