@@ -24,16 +24,18 @@
 
 namespace mien::cli {
 
-// Prints progress on stderr once work has taken more than a second.
+// Prints progress on stderr once work has taken more than a second, when stderr is a terminal (a log
+// or a pipe gets the messages only, one line each).
 class ConsoleProgress : public Progress {
  public:
-  ConsoleProgress() : m_start(std::chrono::steady_clock::now()) {}
+  ConsoleProgress() : m_start(std::chrono::steady_clock::now()), m_terminal(::isatty(2) != 0) {}
   ~ConsoleProgress() override {
     if (m_shown) std::fputs("\n", stderr);
   }
   ConsoleProgress(const ConsoleProgress&) = delete;
   ConsoleProgress& operator=(const ConsoleProgress&) = delete;
   void report(double fraction, const std::string& stage) override {
+    if (!m_terminal) return;
     const std::lock_guard lock(m_mutex);
     const auto elapsed = std::chrono::steady_clock::now() - m_start;
     if (elapsed < std::chrono::seconds(1)) return;
@@ -48,6 +50,7 @@ class ConsoleProgress : public Progress {
 
  private:
   std::chrono::steady_clock::time_point m_start;
+  bool m_terminal;
   std::mutex m_mutex;
   int m_last = -1;
   std::string m_stage;

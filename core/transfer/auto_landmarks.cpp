@@ -196,7 +196,9 @@ std::shared_ptr<const AutoLandmarkTemplate> prepareAutoLandmarks(const MatrixX3d
   MatrixX3d L(static_cast<Eigen::Index>(t->landmarks.size()), 3);
   for (size_t i = 0; i < t->landmarks.size(); ++i) L.row(static_cast<Eigen::Index>(i)) = t->landmarks[i].position.transpose();
   t->faceSize = std::sqrt((L.rowwise() - L.colwise().mean()).rowwise().squaredNorm().mean());
-  if (!(t->faceSize > 0.0)) throw InvalidInput("automatic landmarks: the template's landmarks are all at one point");
+  const double diagonal = (templateV.colwise().maxCoeff() - templateV.colwise().minCoeff()).norm();
+  if (!(t->faceSize > 0.01 * diagonal))
+    throw InvalidInput("automatic landmarks: the template's landmarks lie within 1 % of its size of each other: they do not mark a face");
   SubProgress surface(progress, 0.0, 0.4);
   registrationSurface(templateV, T, templateF, landmarkVertices, *t, surface.get());
   Rng rng(options.seed);

@@ -274,8 +274,8 @@ std::string demoFolder(const test::TempDir& dir) {
 
 // The malformed-input corpus (tests/data/bad): every file through every command that takes it exits 3
 // within two minutes with one line naming the file, and leaves nothing in the output folder. Meshes go
-// through info, convert, rig, tears, detail and transfer (as the target); landmarks/ through transfer
-// (either side), rig, tears and detail; regions/ through detail (morph targets, and maps); tears/
+// through info, convert, rig, tears, detail, transfer and landmarks (as the target); landmarks/ through transfer
+// (either side), rig, tears, detail and landmarks (the template's); regions/ through detail (morph targets, and maps); tears/
 // through tears; projects/ through info.
 TEST(Cli, EveryMalformedFileIsRefusedByEveryCommandThatTakesIt) {
   test::TempDir dir;
@@ -291,14 +291,16 @@ TEST(Cli, EveryMalformedFileIsRefusedByEveryCommandThatTakesIt) {
   const std::string region = q(dir.file("region.json")), atLandmark = q(dir.file("at_landmark.json"));
   std::map<std::string, std::function<std::vector<std::string>(const std::string&)>> commands;
   commands[""] = [&](const std::string& f) {
-    return std::vector<std::string>{"info " + f,
-                                    "convert " + f + " " + out,
-                                    "rig " + f + " --out " + out,
-                                    "tears " + f + " --vertex 0 --out " + out,
-                                    "detail " + f + " --region " + region + " --pattern cheek --out " + out,
-                                    "transfer --template " + T + " --template-landmarks " + TL + " --target " + f +
-                                        " --target-landmarks " + GL + " --expressions-from " + T + " --out " + out,
-                                    "animate " + f + " --weights " + P + " --out " + out};
+    return std::vector<std::string>{
+        "info " + f,
+        "convert " + f + " " + out,
+        "rig " + f + " --out " + out,
+        "tears " + f + " --vertex 0 --out " + out,
+        "detail " + f + " --region " + region + " --pattern cheek --out " + out,
+        "transfer --template " + T + " --template-landmarks " + TL + " --target " + f + " --target-landmarks " + GL +
+            " --expressions-from " + T + " --out " + out,
+        "animate " + f + " --weights " + P + " --out " + out,
+        "landmarks " + f + " --template " + T + " --template-landmarks " + TL + " --out " + q(outDir + "/l.json")};
   };
   commands["performance"] = [&](const std::string& f) {
     return std::vector<std::string>{"animate " + T + " --weights " + f + " --out " + out};
@@ -309,8 +311,10 @@ TEST(Cli, EveryMalformedFileIsRefusedByEveryCommandThatTakesIt) {
             " --expressions-from " + T + " --out " + out,
         "transfer --template " + T + " --template-landmarks " + TL + " --target " + G + " --target-landmarks " + f +
             " --expressions-from " + T + " --out " + out,
-        "rig " + T + " --landmarks " + f + " --out " + out, "tears " + T + " --landmarks " + f + " --out " + out,
-        "detail " + T + " --region " + atLandmark + " --landmarks " + f + " --pattern cheek --out " + out};
+        "rig " + T + " --landmarks " + f + " --out " + out,
+        "tears " + T + " --landmarks " + f + " --out " + out,
+        "detail " + T + " --region " + atLandmark + " --landmarks " + f + " --pattern cheek --out " + out,
+        "landmarks " + G + " --template " + T + " --template-landmarks " + f + " --out " + q(outDir + "/l.json")};
   };
   commands["regions"] = [&](const std::string& f) {
     return std::vector<std::string>{
