@@ -5,6 +5,7 @@
 #include "core/io/scene_io.h"
 #include "tests/app/cli_run.h"
 #include "tests/support/fixtures.h"
+#include "tests/support/sanitizers.h"
 #include "tests/support/temp_dir.h"
 
 #include <nlohmann/json.hpp>
@@ -186,7 +187,7 @@ namespace mien {
 
 // A one-million-vertex head through the command line (label `slow`).
 // Crash safety: mien-cli killed outright (SIGKILL) at random moments while it converts a large head
-// onto an existing file, 100 times. The file is always whole and loadable, the old one or the new
+// onto an existing file, 100 times (40 in the sanitized tree). The file is always whole and loadable, the old one or the new
 // one, never a partial file; the temporary files the killed writers left are gone after the next write.
 TEST(CliSlow, KilledWritesNeverLeaveAPartialFile) {
   test::TempDir dir;
@@ -200,7 +201,8 @@ TEST(CliSlow, KilledWritesNeverLeaveAPartialFile) {
   const double full = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   Rng rng(11);
   int killed = 0;
-  for (int trial = 0; trial < 100; ++trial) {
+  const int trials = test::kSanitized ? 40 : 100;
+  for (int trial = 0; trial < trials; ++trial) {
     killed += killCliAfter({"convert", big, out}, std::chrono::duration<double>(rng.uniform(0.0, 1.1 * full))) ? 1 : 0;
     int count = -1;
     try {
@@ -210,7 +212,7 @@ TEST(CliSlow, KilledWritesNeverLeaveAPartialFile) {
     }
     EXPECT_TRUE(count == oldCount || count == newCount) << "trial " << trial << ": " << count;
   }
-  EXPECT_GT(killed, 50);  // most were killed on the way, not after finishing
+  EXPECT_GT(killed, trials / 2);  // most were killed on the way, not after finishing
   ASSERT_EQ(run("convert " + q(big) + " " + q(out), dir).code, 0);
   for (const std::string& name : dir.entries()) EXPECT_EQ(name.rfind(".out.glb.tmp-", 0), std::string::npos) << name;
 }

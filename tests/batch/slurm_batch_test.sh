@@ -1,8 +1,8 @@
 #!/bin/sh
 # Batch retargeting on a real single-node Slurm (label `slurm`): this script starts munge, slurmctld and
 # slurmd with a private minimal configuration in a temporary folder (nothing of the machine's own
-# Slurm or munge is touched), plans nine targets (eight sample heads of varied identity and tessellation
-# and one truncated mesh), submits them as one job array with `mien-cli batch submit --slurm`, kills one task
+# Slurm or munge is touched), plans nine targets (eight sample heads of varied identity and tessellation,
+# two of them with no landmark file, and one truncated mesh), submits them as one job array with `mien-cli batch submit --slurm`, kills one task
 # outright on its way, and checks: the eight good ones finish (the killed one on its second attempt),
 # the broken one fails cleanly with its error and no result, a second submit sends only the failed one,
 # and the report has every target. Prints the throughput (tasks per minute).
@@ -85,7 +85,7 @@ done
 [ "$up" = 1 ] || fail "the Slurm node did not come up"
 
 # Nine targets: eight sample heads of varied identity and tessellation (both variants, 2,000 to 5,500
-# vertices, each with other proportions), and a truncated mesh.
+# vertices, each with other proportions; two without landmark files), and a truncated mesh.
 job="$T/job"
 mkdir -p "$job"
 "$cli" sample --out "$job/template.glb" --landmarks "$job/template_landmarks.json" --vertices 2500 > /dev/null ||
@@ -98,7 +98,10 @@ for spec in 2000:target:headWidth=0.9,chin=1.2 2500:template:noseLength=1.3 3000
   rest=${spec#*:}
   "$cli" sample --out "$job/s$v.obj" --landmarks "$job/s${v}_landmarks.json" --variant "${rest%%:*}" --vertices "$v" \
     --bare --identity "${rest#*:}" > /dev/null || fail "sample $spec"
-  targets="$targets{\"name\": \"sample_$v\", \"mesh\": \"s$v.obj\", \"landmarks\": \"s${v}_landmarks.json\"},"
+  # Two targets come without a landmark file: their landmarks are placed automatically.
+  marks="s${v}_landmarks.json"
+  case $v in 3000 | 5000) marks=auto ;; esac
+  targets="$targets{\"name\": \"sample_$v\", \"mesh\": \"s$v.obj\", \"landmarks\": \"$marks\"},"
 done
 head -c 3000 "$job/s2000.obj" > "$job/broken.obj"
 cat > "$job/job.json" <<JOB
@@ -150,6 +153,9 @@ r = json.load(open(sys.argv[1]))
 assert r["done"] == 8 and r["failed"] == 1, r
 for t in r["targets"][:8]:
     assert t["quality"]["paired_landmarks"] == 25 and t["quality"]["fold_overs"] == 0, t
+for i in (2, 6):  # the targets without landmark files
+    assert r["targets"][i]["quality"]["automatic_landmarks"]["placed"] == 25, r["targets"][i]
+assert "automatic_landmarks" not in r["targets"][0]["quality"], r["targets"][0]
 assert r["targets"][8]["needs_look"], r["targets"][8]
 PY
 echo "Slurm batch: 8 targets done and 1 failed cleanly in ${seconds} s with 2 tasks at a time on $(nproc) cores:" \

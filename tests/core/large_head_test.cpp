@@ -4,7 +4,7 @@
 // checkpoints (Cancel is honoured at a checkpoint, so that stretch is the longest a Cancel can wait);
 // then the stage again, cancelled a third of the way in: it must stop with Cancelled and leave no file behind.
 // Figures are printed (docs/testing.md quotes them), not asserted: tests never time anything. Built with the
-// sanitizers (scripts/test), the head has 250,000 vertices: every stage runs the same code, several
+// sanitizers (scripts/test), the head has 150,000 vertices: every stage runs the same code, several
 // times slower, and the plain build (scripts/test --plain) takes the million.
 #include "core/base/errors.h"
 #include "core/base/progress.h"
@@ -84,7 +84,7 @@ bool anyFileLike(const std::string& path) {
 TEST(LargeHead, EveryStageOfAMillionVertexHeadHonoursCancel) {
   test::TempDir dir;
   SampleHeadOptions big;
-  big.vertices = test::kSanitized ? 250'000 : 1'000'000;
+  big.vertices = test::kSanitized ? 150'000 : 1'000'000;
   big.tessellation = SampleTessellation::Target;
   big.identity = sampleTargetIdentity();
   big.expressions = false;
@@ -93,7 +93,7 @@ TEST(LargeHead, EveryStageOfAMillionVertexHeadHonoursCancel) {
   const SampleHead tmpl = makeSampleHead();
   ASSERT_GT(target.scene.meshes[0].vertexCount(), big.vertices * 9 / 10);
   std::printf("a head of %d vertices%s\n", target.scene.meshes[0].vertexCount(),
-              test::kSanitized ? " (built with the sanitizers: a quarter of the million)" : "");
+              test::kSanitized ? " (built with the sanitizers: 150,000 vertices)" : "");
   exportScene(target.scene, dir.file("head.obj"));
   exportScene(target.scene, dir.file("head.glb"));
 

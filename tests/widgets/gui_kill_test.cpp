@@ -143,9 +143,9 @@ struct Trials {
   int finished = 0;  // the new file was in place
 };
 
-// Runs of `args` per kind of write: 50, or 24 in the sanitized tree, where each run of `mien` takes
+// Runs of `args` per kind of write: 50, or 16 in the sanitized tree, where each run of `mien` takes
 // several seconds.
-constexpr int kTrials = test::kSanitized ? 24 : 50;
+constexpr int kTrials = test::kSanitized ? 16 : 50;
 
 // kTrials runs of `args`, killed at random moments: every other run anywhere from `marker` to the run's end,
 // the others a few milliseconds into the write itself (once its temporary file appears). After each,

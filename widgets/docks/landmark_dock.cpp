@@ -155,6 +155,13 @@ LandmarkDock::LandmarkDock(Document* doc, LandmarkTool* tool, SplitView* views, 
     if (item) frameIfPlacedAutomatically(item->text(0).toStdString());
     emit placeRequested();
   });
+  connectFiles(importButton, exportButton);
+  connect(m_doc, &Document::projectChanged, this, &LandmarkDock::rebuild);
+  connect(m_views, &SplitView::activeChanged, this, &LandmarkDock::updateMarkers);
+  rebuild();
+}
+
+void LandmarkDock::connectFiles(QPushButton* importButton, QPushButton* exportButton) {
   connect(importButton, &QPushButton::clicked, this, [this] {
     const QString path = QFileDialog::getOpenFileName(
         this, tr("Import landmarks"), QString(),
@@ -178,9 +185,6 @@ LandmarkDock::LandmarkDock(Document* doc, LandmarkTool* tool, SplitView* views, 
     const QString error = exportFile(activeRole(), path, format);
     if (!error.isEmpty()) QMessageBox::warning(this, tr("Mien"), error);
   });
-  connect(m_doc, &Document::projectChanged, this, &LandmarkDock::rebuild);
-  connect(m_views, &SplitView::activeChanged, this, &LandmarkDock::updateMarkers);
-  rebuild();
 }
 
 std::vector<std::string> LandmarkDock::selectedNames() const {

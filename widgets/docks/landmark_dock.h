@@ -22,6 +22,7 @@
 #include <vector>
 
 class QLabel;
+class QPushButton;
 class QTreeWidget;
 class QTreeWidgetItem;
 
@@ -73,6 +74,7 @@ class LandmarkDock : public QDockWidget {
   [[nodiscard]] std::string activeRole() const;
   [[nodiscard]] std::vector<std::string> listOrder() const;
   void frameIfPlacedAutomatically(const std::string& name);
+  void connectFiles(QPushButton* importButton, QPushButton* exportButton);
   Document* m_doc;
   LandmarkTool* m_tool;
   SplitView* m_views;

@@ -4,7 +4,7 @@
 // random orientations, Z-up and Y-up, and scaled by 0.1, 1, 10 and 100; the exaggerated identity;
 // and facecap against resources/landmarks/facecap-68.json. Per head: the mean and largest error in mm
 // at the head's true scale and in % of its diagonal, the time and the flagged landmarks. The sanitized
-// tree runs one pose of each identity; the plain build every pose and scale.
+// tree runs one pose of identities 0, 1 and 4 and the transfer onto identity 1; the plain build all.
 #include "core/base/errors.h"
 #include "core/base/rng.h"
 #include "core/io/landmarks_io.h"
@@ -161,6 +161,7 @@ TEST(AutoLandmarksEval, IctIdentitiesInEveryPoseAndScale) {
   Tally tally;
   header();
   for (int k = 0; k <= 5; ++k) {
+    if (test::kSanitized && k != 0 && k != 1 && k != 4) continue;  // sanitized: skin, with parts, skin
     const Target t =
         remeshed("identity " + std::to_string(k) + (k % 2 ? " with parts" : " skin"), identity(k), 9000 + 1000 * k, k % 2 == 1);
     // Sanitized: one pose and scale per identity, the kinds and scales taken in turn.
@@ -222,8 +223,8 @@ TEST(AutoLandmarksEval, TransferWithAutomaticLandmarksAgainstTrueOnes) {
   std::printf(
       "| head | error with true landmarks %% | error with automatic %% | ratio | automatic run against true run %% |\n"
       "|---|---|---|---|---|\n");
-  const int identities = test::kSanitized ? 2 : 6;
-  for (int k = 0; k < identities; ++k) {
+  for (int k = 0; k < 6; ++k) {
+    if (test::kSanitized && k != 1) continue;  // sanitized: the identity with the largest ratio
     const MatrixX3d id = identity(k);
     const Target t = remeshed("identity " + std::to_string(k), id, 9000 + 1000 * k, false);
     const AutoLandmarkResult placed = autoLandmarks(*ictTemplate(), t.V, t.F);

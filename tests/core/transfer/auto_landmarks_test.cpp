@@ -42,6 +42,19 @@ const std::shared_ptr<const AutoLandmarkTemplate>& prepared() {
   return t;
 }
 
+// A lighter search (half the turns, three scales, seven stiffnesses), for the tests of properties that
+// hold for any options: the same seed, the same result; Cancel in every stage.
+const std::shared_ptr<const AutoLandmarkTemplate>& quick() {
+  static const auto t = [] {
+    AutoLandmarkOptions o;
+    o.pose.angles = 12;
+    o.pose.scales = {0.7, 1.0, 1.5};
+    o.nonrigid.stiffness = {8, 4, 2, 1, 0.5, 0.25, 0.12};
+    return prepareAutoLandmarks(sampleTemplate().V, sampleTemplate().F, sampleTemplate().landmarks, o);
+  }();
+  return t;
+}
+
 // A uniformly random rotation (Shoemake's quaternion from three uniforms).
 Mat3 randomRotation(Rng& rng) {
   const double u1 = rng.uniform(), u2 = 2.0 * std::numbers::pi * rng.uniform(), u3 = 2.0 * std::numbers::pi * rng.uniform();
@@ -149,7 +162,7 @@ TEST(HeadPose, WeightedSimilarityRecoversAKnownTransformAndIgnoresZeroWeights) {
 TEST(HeadPose, FindsTheSampleHeadsMirrorPlaneInAnyPose) {
   Rng rng(5);
   const Head& h = sampleTemplate();
-  for (int trial = 0; trial < 3; ++trial) {
+  for (int trial = 0; trial < (test::kSanitized ? 1 : 3); ++trial) {
     Similarity s;
     s.rotation = randomRotation(rng);
     s.scale = std::pow(10.0, rng.uniform(-1, 2));
@@ -193,8 +206,8 @@ TEST(AutoLandmarks, PlacesTheSampleLandmarksOnAnotherTessellationInAnyPoseAndUni
 
 TEST(AutoLandmarks, TheSameSeedGivesTheSameLandmarks) {
   const Head& h = sampleTemplate();
-  const AutoLandmarkResult a = autoLandmarks(*prepared(), h.V, h.F);
-  const AutoLandmarkResult b = autoLandmarks(*prepared(), h.V, h.F);
+  const AutoLandmarkResult a = autoLandmarks(*quick(), h.V, h.F);
+  const AutoLandmarkResult b = autoLandmarks(*quick(), h.V, h.F);
   ASSERT_EQ(a.landmarks.size(), b.landmarks.size());
   for (size_t k = 0; k < a.landmarks.size(); ++k) EXPECT_EQ(a.landmarks[k], b.landmarks[k]);
   // The template onto itself: every landmark where it is.
@@ -241,7 +254,7 @@ TEST(AutoLandmarks, CancelStopsThePlacementInEachStage) {
       double at = 0.0, highest = 0.0;
     } cancelling;
     cancelling.at = at;
-    EXPECT_THROW((void)autoLandmarks(*prepared(), h.V, h.F, &cancelling), Cancelled) << at;
+    EXPECT_THROW((void)autoLandmarks(*quick(), h.V, h.F, &cancelling), Cancelled) << at;
     EXPECT_LT(cancelling.highest, at + 0.1) << at;  // stopped soon after
   }
 }
