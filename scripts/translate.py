@@ -862,6 +862,7 @@ GERMAN.update({
     "%n landmark(s) placed automatically": ("%n Landmarke automatisch gesetzt", "%n Landmarken automatisch gesetzt"),
     "%n need(s) a look": ("%n sollte geprüft werden", "%n sollten geprüft werden"),
     "Place %n landmark(s) automatically": ("%n Landmarke automatisch setzen", "%n Landmarken automatisch setzen"),
+    "Frame each view on its mesh's landmarks": "Jede Ansicht auf die Landmarken ihres Netzes einpassen",
 })
 
 CHINESE.update({
@@ -879,6 +880,7 @@ CHINESE.update({
     "%n landmark(s) placed automatically": ("已自动放置 %n 个特征点",),
     "%n need(s) a look": ("%n 个需要检查",),
     "Place %n landmark(s) automatically": ("自动放置 %n 个特征点",),
+    "Frame each view on its mesh's landmarks": "将每个视图对准其网格的特征点",
 })
 
 

@@ -3,137 +3,142 @@
 <context>
     <name>main</name>
     <message>
-        <location filename="../app/gui/main.cpp" line="126" />
+        <location filename="../app/gui/main.cpp" line="130" />
         <source>Facial rigging and expression retargeting workstation</source>
         <translation>Arbeitsplatz für Gesichts-Rigging und die Übertragung von Ausdrücken</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="129" />
+        <location filename="../app/gui/main.cpp" line="133" />
         <source>Mesh or scene file to open</source>
         <translation>Zu öffnende Netz- oder Szenendatei</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="36" />
+        <location filename="../app/gui/main.cpp" line="38" />
         <source>Open the built-in sample head</source>
         <translation>Den eingebauten Beispielkopf öffnen</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="38" />
+        <location filename="../app/gui/main.cpp" line="40" />
         <source>Save a picture of the window once the scene is shown, then quit</source>
         <translation>Ein Bild des Fensters speichern, sobald die Szene gezeigt ist, dann beenden</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="40" />
+        <location filename="../app/gui/main.cpp" line="42" />
         <source>Start with the wireframe overlay</source>
         <translation>Mit dem Drahtgitter beginnen</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="43" />
+        <location filename="../app/gui/main.cpp" line="45" />
         <source>Bring this panel to the front (landmarks, fit, transfer, bones, detail, tears, expressions)</source>
         <translation>Diesen Bereich nach vorn holen (landmarks, fit, transfer, bones, detail, tears, expressions)</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="48" />
+        <location filename="../app/gui/main.cpp" line="50" />
         <source>Fit, transfer every expression and preview this one on the template and the result</source>
         <translation>Anpassen, alle Ausdrücke übertragen und diesen auf Vorlage und Ergebnis zeigen</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="51" />
+        <location filename="../app/gui/main.cpp" line="53" />
         <source>Start with the Place Landmarks tool</source>
         <translation>Mit dem Werkzeug Landmarken setzen beginnen</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="54" />
+        <location filename="../app/gui/main.cpp" line="55" />
+        <source>Frame each view on its mesh's landmarks</source>
+        <translation>Jede Ansicht auf die Landmarken ihres Netzes einpassen</translation>
+    </message>
+    <message>
+        <location filename="../app/gui/main.cpp" line="58" />
         <source>Draw N orbiting frames at rest and N while navigating, print both mean frame times, then quit</source>
         <translation>N kreisende Bilder in Ruhe und N beim Navigieren zeichnen, beide mittleren Bildzeiten ausgeben, dann beenden</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="57" />
+        <location filename="../app/gui/main.cpp" line="61" />
         <source>Mesh, scene or project file to open</source>
         <translation>Zu öffnende Netz-, Szenen- oder Projektdatei</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="59" />
+        <location filename="../app/gui/main.cpp" line="63" />
         <source>Window size, e.g. 1600x1000</source>
         <translation>Fenstergröße, z. B. 1600x1000</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="61" />
+        <location filename="../app/gui/main.cpp" line="65" />
         <source>Start from the front, side or top view</source>
         <translation>Mit der Vorder-, Seiten- oder Draufsicht beginnen</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="64" />
+        <location filename="../app/gui/main.cpp" line="68" />
         <source>Rig the head automatically and show the rig</source>
         <translation>Den Kopf automatisch riggen und das Rig zeigen</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="66" />
+        <location filename="../app/gui/main.cpp" line="70" />
         <source>With --auto-rig: select this joint and the Pose Bones tool</source>
         <translation>Mit --auto-rig: dieses Gelenk und das Werkzeug Knochen posieren wählen</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="69" />
+        <location filename="../app/gui/main.cpp" line="73" />
         <source>Load detail regions (JSON) onto the head and show them</source>
         <translation>Detailbereiche (JSON) auf den Kopf laden und zeigen</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="72" />
+        <location filename="../app/gui/main.cpp" line="76" />
         <source>With --detail: the time of the clip to show, in seconds</source>
         <translation>Mit --detail: der zu zeigende Zeitpunkt des Clips, in Sekunden</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="75" />
+        <location filename="../app/gui/main.cpp" line="79" />
         <source>With --detail: show the first region's pattern layer gizmo</source>
         <translation>Mit --detail: das Ebenen-Gizmo der ersten Region zeigen</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="78" />
+        <location filename="../app/gui/main.cpp" line="82" />
         <source>Add a shedding tear and a drop at the head's left eye and show them, framed</source>
         <translation>Eine laufende Träne und einen Tropfen am linken Auge des Kopfes hinzufügen und gerahmt zeigen</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="80" />
+        <location filename="../app/gui/main.cpp" line="84" />
         <source>Load tears (JSON) onto the head and show them, framed</source>
         <translation>Tränen (JSON) auf den Kopf laden und gerahmt zeigen</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="83" />
+        <location filename="../app/gui/main.cpp" line="87" />
         <source>With --tears: the time of the clip to show, in seconds</source>
         <translation>Mit --tears: der zu zeigende Zeitpunkt des Clips, in Sekunden</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="86" />
+        <location filename="../app/gui/main.cpp" line="90" />
         <source>Show the Expressions panel with the head's shapes</source>
         <translation>Das Ausdrücke-Fenster mit den Formen des Kopfes zeigen</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="88" />
+        <location filename="../app/gui/main.cpp" line="92" />
         <source>Drive the head's shapes with a captured take (CSV) and show it</source>
         <translation>Die Formen des Kopfes mit einer aufgenommenen Performance (CSV) antreiben und zeigen</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="91" />
+        <location filename="../app/gui/main.cpp" line="95" />
         <source>With --take: the time of the take to show, in seconds</source>
         <translation>Mit --take: der zu zeigende Zeitpunkt der Aufnahme, in Sekunden</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="95" />
+        <location filename="../app/gui/main.cpp" line="99" />
         <source>Save the project to this file once the scene is shown (rigged with --auto-rig), then quit</source>
         <translation>Das Projekt in diese Datei speichern, sobald die Szene gezeigt wird (mit --auto-rig geriggt), dann beenden</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="100" />
+        <location filename="../app/gui/main.cpp" line="104" />
         <source>Export the template to this file once the scene is shown (and saved with --save-as), then quit</source>
         <translation>Die Vorlage in diese Datei exportieren, sobald die Szene gezeigt wird (und mit --save-as gespeichert ist), dann beenden</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="457" />
+        <location filename="../app/gui/main.cpp" line="485" />
         <source>Mien</source>
         <translation>Mien</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="458" />
+        <location filename="../app/gui/main.cpp" line="486" />
         <source>Mien did not close cleanly last time. Restore the unsaved work?</source>
         <translation>Mien wurde zuletzt nicht sauber beendet. Die ungesicherte Arbeit wiederherstellen?</translation>
     </message>
@@ -2119,37 +2124,37 @@ Veraltet: seitdem hat sich ein Netz, eine Landmarke, die Maske oder eine Nadel g
         <translation>Zuerst mindestens drei Landmarken auf beiden Netzen setzen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="161" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="168" />
         <source>Landmark files (*.json *.pp *.csv);;Mien or ICT-FaceKit JSON (*.json);;MeshLab picked points (*.pp);;CSV (*.csv)</source>
         <translation>Landmarkendateien (*.json *.pp *.csv);;Mien- oder ICT-FaceKit-JSON (*.json);;MeshLab-Punkte (*.pp);;CSV (*.csv)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="167" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="174" />
         <source>Mien landmarks (*.json)</source>
         <translation>Mien-Landmarken (*.json)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="167" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="174" />
         <source>ICT-FaceKit vertex indices (*.json)</source>
         <translation>ICT-FaceKit-Punktindizes (*.json)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="168" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="175" />
         <source>MeshLab picked points (*.pp)</source>
         <translation>MeshLab-Punkte (*.pp)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="168" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="175" />
         <source>CSV (*.csv)</source>
         <translation>CSV (*.csv)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="209" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="213" />
         <source>Remove %1</source>
         <translation>%1 entfernen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="160" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="167" />
         <source>Import landmarks</source>
         <translation>Landmarken importieren</translation>
     </message>
@@ -2184,113 +2189,113 @@ Veraltet: seitdem hat sich ein Netz, eine Landmarke, die Maske oder eine Nadel g
         <translation>%1: keine Landmarken</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="164" />
-        <location filename="../widgets/docks/landmark_dock.cpp" line="179" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="171" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="186" />
         <source>Mien</source>
         <translation>Mien</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="170" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="177" />
         <source>Export landmarks</source>
         <translation>Landmarken exportieren</translation>
     </message>
     <message numerus="yes">
-        <location filename="../widgets/docks/landmark_dock.cpp" line="209" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="213" />
         <source>Remove %n landmark(s)</source>
         <translation><numerusform>%n Landmarke entfernen</numerusform><numerusform>%n Landmarken entfernen</numerusform></translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="220" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="224" />
         <source>Clear the %1's landmarks</source>
         <translation>Landmarken leeren: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="255" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="259" />
         <source>position</source>
         <translation>Position</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="258" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="262" />
         <source>%1 (%2 %)</source>
         <translation>%1 (%2 %)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="261" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="265" />
         <source>Placed automatically, %1 % sure: needs a look (%2)</source>
         <translation>Automatisch gesetzt, zu %1 % sicher: bitte prüfen (%2)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="262" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="266" />
         <source>Placed automatically, %1 % sure</source>
         <translation>Automatisch gesetzt, zu %1 % sicher</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="266" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="270" />
         <source>Placed (vertex %1)</source>
         <translation>Gesetzt (Punkt %1)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="266" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="270" />
         <source>Not placed</source>
         <translation>Nicht gesetzt</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="277" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="281" />
         <source>Template: %1 placed, target: %2 placed</source>
         <translation>Vorlage: %1 gesetzt, Ziel: %2 gesetzt</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="359" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="368" />
         <source>Every landmark is placed on the %1</source>
         <translation>Alle Landmarken sind gesetzt (%1)</translation>
     </message>
     <message numerus="yes">
-        <location filename="../widgets/docks/landmark_dock.cpp" line="374" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="383" />
         <source>Mirror %n landmark(s)</source>
         <translation><numerusform>%n Landmarke spiegeln</numerusform><numerusform>%n Landmarken spiegeln</numerusform></translation>
     </message>
     <message numerus="yes">
-        <location filename="../widgets/docks/landmark_dock.cpp" line="393" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="402" />
         <source>Suggest %n landmark(s)</source>
         <translation><numerusform>%n Landmarke vorschlagen</numerusform><numerusform>%n Landmarken vorschlagen</numerusform></translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="404" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="413" />
         <source>Open a %1 first</source>
         <translation>Zuerst eine %1 öffnen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="408" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="417" />
         <source>Place or import at least 4 landmarks on the %1 first: Auto places the %2's from them</source>
         <translation>Zuerst mindestens 4 Landmarken auf %1 setzen oder importieren: Automatisch setzt die von %2 aus ihnen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="415" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="424" />
         <source>Placing landmarks</source>
         <translation>Landmarken werden gesetzt</translation>
     </message>
     <message numerus="yes">
-        <location filename="../widgets/docks/landmark_dock.cpp" line="422" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="431" />
         <source>%n landmark(s) placed automatically</source>
         <translation><numerusform>%n Landmarke automatisch gesetzt</numerusform><numerusform>%n Landmarken automatisch gesetzt</numerusform></translation>
     </message>
     <message numerus="yes">
-        <location filename="../widgets/docks/landmark_dock.cpp" line="423" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="432" />
         <source>%n need(s) a look</source>
         <translation><numerusform>%n sollte geprüft werden</numerusform><numerusform>%n sollten geprüft werden</numerusform></translation>
     </message>
     <message numerus="yes">
-        <location filename="../widgets/docks/landmark_dock.cpp" line="447" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="456" />
         <source>Place %n landmark(s) automatically</source>
         <translation><numerusform>%n Landmarke automatisch setzen</numerusform><numerusform>%n Landmarken automatisch setzen</numerusform></translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="460" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="469" />
         <source>Import landmarks for the %1</source>
         <translation>Landmarken importieren (%1)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="473" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="482" />
         <source>The %1 has no landmarks to export</source>
         <translation>Keine Landmarken zu exportieren (%1)</translation>
     </message>

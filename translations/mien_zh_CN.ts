@@ -3,137 +3,142 @@
 <context>
     <name>main</name>
     <message>
-        <location filename="../app/gui/main.cpp" line="126" />
+        <location filename="../app/gui/main.cpp" line="130" />
         <source>Facial rigging and expression retargeting workstation</source>
         <translation>面部绑定与表情重定向工作站</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="129" />
+        <location filename="../app/gui/main.cpp" line="133" />
         <source>Mesh or scene file to open</source>
         <translation>要打开的网格或场景文件</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="36" />
+        <location filename="../app/gui/main.cpp" line="38" />
         <source>Open the built-in sample head</source>
         <translation>打开内置示例头部</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="38" />
+        <location filename="../app/gui/main.cpp" line="40" />
         <source>Save a picture of the window once the scene is shown, then quit</source>
         <translation>场景显示后保存窗口截图，然后退出</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="40" />
+        <location filename="../app/gui/main.cpp" line="42" />
         <source>Start with the wireframe overlay</source>
         <translation>启动时显示线框叠加</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="43" />
+        <location filename="../app/gui/main.cpp" line="45" />
         <source>Bring this panel to the front (landmarks, fit, transfer, bones, detail, tears, expressions)</source>
         <translation>将此面板置于前面（landmarks、fit、transfer、bones、detail、tears、expressions）</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="48" />
+        <location filename="../app/gui/main.cpp" line="50" />
         <source>Fit, transfer every expression and preview this one on the template and the result</source>
         <translation>拟合、迁移全部表情，并在模板和结果上预览此表情</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="51" />
+        <location filename="../app/gui/main.cpp" line="53" />
         <source>Start with the Place Landmarks tool</source>
         <translation>启动时使用放置特征点工具</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="54" />
+        <location filename="../app/gui/main.cpp" line="55" />
+        <source>Frame each view on its mesh's landmarks</source>
+        <translation>将每个视图对准其网格的特征点</translation>
+    </message>
+    <message>
+        <location filename="../app/gui/main.cpp" line="58" />
         <source>Draw N orbiting frames at rest and N while navigating, print both mean frame times, then quit</source>
         <translation>静止时和导航时各绘制 N 帧环绕画面，输出两者的平均帧时间，然后退出</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="57" />
+        <location filename="../app/gui/main.cpp" line="61" />
         <source>Mesh, scene or project file to open</source>
         <translation>要打开的网格、场景或项目文件</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="59" />
+        <location filename="../app/gui/main.cpp" line="63" />
         <source>Window size, e.g. 1600x1000</source>
         <translation>窗口大小，例如 1600x1000</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="61" />
+        <location filename="../app/gui/main.cpp" line="65" />
         <source>Start from the front, side or top view</source>
         <translation>从正视、侧视或顶视开始</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="64" />
+        <location filename="../app/gui/main.cpp" line="68" />
         <source>Rig the head automatically and show the rig</source>
         <translation>自动绑定头部并显示绑定</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="66" />
+        <location filename="../app/gui/main.cpp" line="70" />
         <source>With --auto-rig: select this joint and the Pose Bones tool</source>
         <translation>配合 --auto-rig：选中此关节并启用“摆放骨骼”工具</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="69" />
+        <location filename="../app/gui/main.cpp" line="73" />
         <source>Load detail regions (JSON) onto the head and show them</source>
         <translation>将细节区域（JSON）加载到头部并显示</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="72" />
+        <location filename="../app/gui/main.cpp" line="76" />
         <source>With --detail: the time of the clip to show, in seconds</source>
         <translation>配合 --detail：要显示的片段时间（秒）</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="75" />
+        <location filename="../app/gui/main.cpp" line="79" />
         <source>With --detail: show the first region's pattern layer gizmo</source>
         <translation>与 --detail 一起：显示第一个区域的图案图层控件</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="78" />
+        <location filename="../app/gui/main.cpp" line="82" />
         <source>Add a shedding tear and a drop at the head's left eye and show them, framed</source>
         <translation>在头部左眼添加一条流淌的泪水和一滴泪滴并居中显示</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="80" />
+        <location filename="../app/gui/main.cpp" line="84" />
         <source>Load tears (JSON) onto the head and show them, framed</source>
         <translation>将泪水（JSON）加载到头部并居中显示</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="83" />
+        <location filename="../app/gui/main.cpp" line="87" />
         <source>With --tears: the time of the clip to show, in seconds</source>
         <translation>与 --tears 一起：要显示的片段时间（秒）</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="86" />
+        <location filename="../app/gui/main.cpp" line="90" />
         <source>Show the Expressions panel with the head's shapes</source>
         <translation>显示带有头部形状的表情面板</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="88" />
+        <location filename="../app/gui/main.cpp" line="92" />
         <source>Drive the head's shapes with a captured take (CSV) and show it</source>
         <translation>用捕捉的表演（CSV）驱动头部的形状并显示</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="91" />
+        <location filename="../app/gui/main.cpp" line="95" />
         <source>With --take: the time of the take to show, in seconds</source>
         <translation>与 --take 一起使用：要显示的表演时间（秒）</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="95" />
+        <location filename="../app/gui/main.cpp" line="99" />
         <source>Save the project to this file once the scene is shown (rigged with --auto-rig), then quit</source>
         <translation>场景显示后（使用 --auto-rig 时绑定后）将项目保存到此文件，然后退出</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="100" />
+        <location filename="../app/gui/main.cpp" line="104" />
         <source>Export the template to this file once the scene is shown (and saved with --save-as), then quit</source>
         <translation>场景显示后（使用 --save-as 时保存后）将模板导出到此文件，然后退出</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="457" />
+        <location filename="../app/gui/main.cpp" line="485" />
         <source>Mien</source>
         <translation>Mien</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="458" />
+        <location filename="../app/gui/main.cpp" line="486" />
         <source>Mien did not close cleanly last time. Restore the unsaved work?</source>
         <translation>Mien 上次未正常关闭。是否恢复未保存的工作？</translation>
     </message>
@@ -2117,37 +2122,37 @@ Stale: a mesh, a landmark, the mask or a pin changed since. Fit again.</source>
         <translation>请先在两个网格上各放置至少三个特征点</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="161" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="168" />
         <source>Landmark files (*.json *.pp *.csv);;Mien or ICT-FaceKit JSON (*.json);;MeshLab picked points (*.pp);;CSV (*.csv)</source>
         <translation>特征点文件 (*.json *.pp *.csv);;Mien 或 ICT-FaceKit JSON (*.json);;MeshLab 拾取点 (*.pp);;CSV (*.csv)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="167" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="174" />
         <source>Mien landmarks (*.json)</source>
         <translation>Mien 特征点 (*.json)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="167" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="174" />
         <source>ICT-FaceKit vertex indices (*.json)</source>
         <translation>ICT-FaceKit 顶点索引 (*.json)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="168" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="175" />
         <source>MeshLab picked points (*.pp)</source>
         <translation>MeshLab 拾取点 (*.pp)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="168" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="175" />
         <source>CSV (*.csv)</source>
         <translation>CSV (*.csv)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="209" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="213" />
         <source>Remove %1</source>
         <translation>移除 %1</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="160" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="167" />
         <source>Import landmarks</source>
         <translation>导入特征点</translation>
     </message>
@@ -2182,113 +2187,113 @@ Stale: a mesh, a landmark, the mask or a pin changed since. Fit again.</source>
         <translation>%1没有特征点</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="164" />
-        <location filename="../widgets/docks/landmark_dock.cpp" line="179" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="171" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="186" />
         <source>Mien</source>
         <translation>Mien</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="170" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="177" />
         <source>Export landmarks</source>
         <translation>导出特征点</translation>
     </message>
     <message numerus="yes">
-        <location filename="../widgets/docks/landmark_dock.cpp" line="209" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="213" />
         <source>Remove %n landmark(s)</source>
         <translation><numerusform>移除 %n 个特征点</numerusform></translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="220" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="224" />
         <source>Clear the %1's landmarks</source>
         <translation>清空%1的特征点</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="255" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="259" />
         <source>position</source>
         <translation>位置</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="258" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="262" />
         <source>%1 (%2 %)</source>
         <translation>%1（%2 %）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="261" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="265" />
         <source>Placed automatically, %1 % sure: needs a look (%2)</source>
         <translation>自动放置，可信度 %1 %：需要检查（%2）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="262" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="266" />
         <source>Placed automatically, %1 % sure</source>
         <translation>自动放置，可信度 %1 %</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="266" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="270" />
         <source>Placed (vertex %1)</source>
         <translation>已放置（顶点 %1）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="266" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="270" />
         <source>Not placed</source>
         <translation>未放置</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="277" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="281" />
         <source>Template: %1 placed, target: %2 placed</source>
         <translation>模板：已放置 %1 个，目标：已放置 %2 个</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="359" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="368" />
         <source>Every landmark is placed on the %1</source>
         <translation>%1上的所有特征点均已放置</translation>
     </message>
     <message numerus="yes">
-        <location filename="../widgets/docks/landmark_dock.cpp" line="374" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="383" />
         <source>Mirror %n landmark(s)</source>
         <translation><numerusform>镜像 %n 个特征点</numerusform></translation>
     </message>
     <message numerus="yes">
-        <location filename="../widgets/docks/landmark_dock.cpp" line="393" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="402" />
         <source>Suggest %n landmark(s)</source>
         <translation><numerusform>建议 %n 个特征点</numerusform></translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="404" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="413" />
         <source>Open a %1 first</source>
         <translation>请先打开%1</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="408" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="417" />
         <source>Place or import at least 4 landmarks on the %1 first: Auto places the %2's from them</source>
         <translation>请先在%1上放置或导入至少 4 个特征点：自动功能据此放置%2的特征点</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="415" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="424" />
         <source>Placing landmarks</source>
         <translation>正在放置特征点</translation>
     </message>
     <message numerus="yes">
-        <location filename="../widgets/docks/landmark_dock.cpp" line="422" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="431" />
         <source>%n landmark(s) placed automatically</source>
         <translation><numerusform>已自动放置 %n 个特征点</numerusform></translation>
     </message>
     <message numerus="yes">
-        <location filename="../widgets/docks/landmark_dock.cpp" line="423" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="432" />
         <source>%n need(s) a look</source>
         <translation><numerusform>%n 个需要检查</numerusform></translation>
     </message>
     <message numerus="yes">
-        <location filename="../widgets/docks/landmark_dock.cpp" line="447" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="456" />
         <source>Place %n landmark(s) automatically</source>
         <translation><numerusform>自动放置 %n 个特征点</numerusform></translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="460" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="469" />
         <source>Import landmarks for the %1</source>
         <translation>为%1导入特征点</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="473" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="482" />
         <source>The %1 has no landmarks to export</source>
         <translation>%1没有可导出的特征点</translation>
     </message>

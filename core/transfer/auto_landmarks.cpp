@@ -198,7 +198,8 @@ std::shared_ptr<const AutoLandmarkTemplate> prepareAutoLandmarks(const MatrixX3d
   t->faceSize = std::sqrt((L.rowwise() - L.colwise().mean()).rowwise().squaredNorm().mean());
   const double diagonal = (templateV.colwise().maxCoeff() - templateV.colwise().minCoeff()).norm();
   if (!(t->faceSize > 0.01 * diagonal))
-    throw InvalidInput("automatic landmarks: the template's landmarks lie within 1 % of its size of each other: they do not mark a face");
+    throw InvalidInput(
+        "automatic landmarks: the template's landmarks lie within 1 % of its size of each other: they do not mark a face");
   SubProgress surface(progress, 0.0, 0.4);
   registrationSurface(templateV, T, templateF, landmarkVertices, *t, surface.get());
   Rng rng(options.seed);
