@@ -102,7 +102,7 @@ nlohmann::json autoLandmarkReport(const AutoLandmarkResult& r) {
 
 void printAutoLandmarks(const AutoLandmarkResult& r) {
   const std::vector<size_t> flagged = doubtful(r);
-  std::cerr << "mien-cli: the target's " << r.landmarks.size() << " landmarks were placed automatically; " << flagged.size()
+  std::cerr << "mien-cli: the head's " << r.landmarks.size() << " landmarks were placed automatically; " << flagged.size()
             << (flagged.size() == 1 ? " needs" : " need") << " a look";
   for (size_t i = 0; i < flagged.size(); ++i) std::cerr << (i == 0 ? ": " : ", ") << r.landmarks[flagged[i]].name;
   std::cerr << "\n";

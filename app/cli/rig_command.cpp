@@ -2,6 +2,7 @@
 
 #include "app/cli/choices.h"
 #include "app/cli/cli_support.h"
+#include "app/cli/landmarks_command.h"
 #include "core/base/stopwatch.h"
 #include "core/io/atomic_file.h"
 #include "core/io/landmarks_io.h"
@@ -14,6 +15,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <optional>
 #include <sstream>
 
 namespace mien::cli {
@@ -83,8 +85,22 @@ RigStageOptions stageOptions(const RigArgs& args) {
   return o;
 }
 
-// The head's landmarks; a 68-point (Multi-PIE / iBUG) file also names the rig's landmarks.
-std::vector<Landmark> rigLandmarks(const RigArgs& args, const MeshPart& skin) {
+// The head's landmarks; a 68-point (Multi-PIE / iBUG) file also names the rig's landmarks. With
+// `--landmarks auto` they are placed from the template's (`placed` receives how).
+std::vector<Landmark> rigLandmarks(const RigArgs& args, const MeshPart& skin, std::optional<AutoLandmarkResult>& placed,
+                                   Progress* progress) {
+  if (args.landmarks == kAutoLandmarks) {
+    try {
+      placed = placeLandmarks(args.templatePath, args.templateLandmarks, skin, 1, progress);
+    } catch (const InvalidInput& e) {
+      throw InvalidInput("--landmarks auto: " + args.in + ": " + e.what());
+    }
+    std::vector<Landmark> marks = withFaceLandmarks(placed->landmarks, skin.positions);
+    if (!namesRigLandmarks(marks))
+      throw IoError(args.templateLandmarks,
+                    "names none of the landmarks the rig uses (the mien-face-25 names or the 68-point set)");
+    return marks;
+  }
   std::vector<Landmark> marks = withFaceLandmarks(landmarksFor(args.landmarks, skin), skin.positions);
   if (!args.landmarks.empty() && !namesRigLandmarks(marks))
     throw IoError(args.landmarks,
@@ -202,7 +218,11 @@ CLI::App* addRigCommand(CLI::App& app, RigArgs& args) {
   auto* c = app.add_subcommand("rig", "Place head, neck, jaw, eye and facial bones on a static head, weight and export it");
   c->add_option("in", args.in, "the head (its first mesh is the skin)")->required();
   c->add_option("--out", args.out, "the rig: glb, gltf or fbx")->required();
-  c->add_option("--landmarks", args.landmarks, "landmark JSON on the head: the frame, eyes, jaw and denser regions come from it");
+  c->add_option(
+      "--landmarks", args.landmarks,
+      "landmark JSON on the head: the frame, eyes, jaw and denser regions come from it; auto: placed from --template's");
+  c->add_option("--template", args.templatePath, "with --landmarks auto: the head the landmarks are placed from");
+  c->add_option("--template-landmarks", args.templateLandmarks, "with --landmarks auto: that head's landmark file");
   c->add_option("--bones", args.bones, "facial bones (k-means groups on the facial mask)")->check(CLI::Range(1, 2000));
   c->add_option("--density", args.density, "relative bone density of regions, e.g. eyes=2,mouth=2 (default both 2)");
   addChoice(c, "--weights", args.weights, weightModeChoices(),
@@ -227,13 +247,23 @@ int rig(const RigArgs& args) {
     const std::string ext = writableFormat(args.out);
     if (ext != "glb" && ext != "gltf" && ext != "fbx")
       throw IoError(args.out, "a rig needs glTF, GLB or FBX ('." + ext + "' holds no skeleton)");
-    checkOutputs({{"--out", args.out}, {"--report", args.report}}, {{"the head", args.in}, {"--landmarks", args.landmarks}});
+    const bool automatic = args.landmarks == kAutoLandmarks;
+    if (automatic && (args.templatePath.empty() || args.templateLandmarks.empty()))
+      throw UsageError("--landmarks auto needs --template and --template-landmarks to place them from");
+    if (!automatic && (!args.templatePath.empty() || !args.templateLandmarks.empty()))
+      throw UsageError("--template and --template-landmarks go with --landmarks auto");
+    checkOutputs({{"--out", args.out}, {"--report", args.report}}, {{"the head", args.in},
+                                                                    {"--landmarks", automatic ? std::string() : args.landmarks},
+                                                                    {"--template", args.templatePath},
+                                                                    {"--template-landmarks", args.templateLandmarks}});
     const RigStageOptions o = stageOptions(args);
     const Scene scene = importScene(args.in).scene;
     if (args.fitShapes && scene.meshes.front().morphTargets.empty())
       throw InvalidInput("--fit-shapes: the head's first mesh has no blend shapes");
-    const std::vector<Landmark> marks = rigLandmarks(args, scene.meshes.front());
-    const RigStageResult stage = runRigStage(scene, marks, o, &progress);
+    std::optional<AutoLandmarkResult> placed;
+    SubProgress placing(&progress, 0.0, automatic ? 0.3 : 0.0), rigging(&progress, automatic ? 0.3 : 0.0, 1.0);
+    const std::vector<Landmark> marks = rigLandmarks(args, scene.meshes.front(), placed, placing.get());
+    const RigStageResult stage = runRigStage(scene, marks, o, rigging.get());
     checkpoint(&progress, 0.85, "writing");
     ExportOptions eo;
     eo.dualQuaternionSkinning = args.dualQuaternion;
@@ -241,7 +271,11 @@ int rig(const RigArgs& args) {
     const ExportResult written = exportScene(stage.rig.scene, args.out, eo);
     const double total = secondsSince(start);
     const std::vector<WeightStats> stats = weightStatsOf(stage.rig.scene);
-    if (!args.report.empty()) writeFileAtomic(args.report, rigReport(args, o, stage, stats, written, total).dump(2) + "\n");
+    if (!args.report.empty()) {
+      json report = rigReport(args, o, stage, stats, written, total);
+      report["head_landmarks"] = placed ? autoLandmarkReport(*placed) : json{{"automatic", false}, {"file", args.landmarks}};
+      writeFileAtomic(args.report, report.dump(2) + "\n");
+    }
     if (!args.info.empty()) {
       ImportResult rigged;
       rigged.scene = stage.rig.scene;
@@ -250,6 +284,7 @@ int rig(const RigArgs& args) {
     }
     outputs.commit();
     printSummary(args, stage, stats, written);
+    if (placed) printAutoLandmarks(*placed);
     return kExitOk;
   });
 }

@@ -16,6 +16,8 @@ enum class RigAnimation { All, None, Chew, Blink, Turn };
 
 struct RigArgs {
   std::string in, out, landmarks, report;
+  /// With `--landmarks auto`: the template and its landmarks they are placed from.
+  std::string templatePath, templateLandmarks;
   int bones = 32;
   std::string density;  ///< "eyes=2,mouth=2"
   WeightMode weights = WeightMode::Smooth;

@@ -1257,4 +1257,22 @@ TEST(Cli, BatchTargetsWithoutLandmarkFilesRunEndToEnd) {
   EXPECT_EQ(c["targets"][0]["quality"]["automatic_landmarks"]["placed"], 25);
 }
 
+// `rig --landmarks auto`: the head's landmarks placed from a template's; the report says so. Without
+// the template it is a usage error.
+TEST(Cli, RigTakesAutomaticLandmarks) {
+  test::TempDir dir;
+  const std::string d = demoFolder(dir);
+  const std::string head = q(d + "/sample_target.obj"), out = " --out " + q(dir.file("rig.glb"));
+  const CliRun r =
+      run("rig " + head + " --landmarks auto --template " + q(d + "/sample_template.glb") + " --template-landmarks " +
+              q(d + "/sample_template_landmarks.json") + out + " --report " + q(dir.file("r.json")),
+          dir);
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto rep = nlohmann::json::parse(std::ifstream(dir.file("r.json")));
+  EXPECT_TRUE(rep["head_landmarks"]["automatic"].get<bool>());
+  EXPECT_EQ(rep["head_landmarks"]["placed"], 25);
+  EXPECT_EQ(run("rig " + head + " --landmarks auto" + out, dir).code, 2);
+  EXPECT_EQ(run("rig " + head + " --template " + q(d + "/sample_template.glb") + out, dir).code, 2);
+}
+
 }  // namespace mien
