@@ -184,7 +184,7 @@ TEST(AutoLandmarks, PlacesTheSampleLandmarksOnAnotherTessellationInAnyPoseAndUni
   const std::vector<std::pair<const char*, double>> poses{
       {"as is", 1.0}, {"Z up, metres", 0.01}, {"random, millimetres", 10.0}, {"random, x100", 100.0}};
   for (const auto& [name, scale] : poses) {
-    if (test::kSanitized && scale < 10.0) continue;  // slow there: the random poses only
+    if (test::kSanitized && scale < 100.0) continue;  // slow there: one random pose
     Similarity s;
     s.scale = scale;
     if (std::string(name) == "Z up, metres")
