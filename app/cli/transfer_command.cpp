@@ -161,6 +161,7 @@ TransferInputs readInputs(const TransferArgs& args, Progress* progress) {
       throw InvalidInput("--target-landmarks auto: " + args.targetPath + ": " + e.what());
     }
     in.targetMarks = LandmarkSet("automatic", in.autoMarks->landmarks);
+    for (const LandmarkConfidence& c : in.autoMarks->confidence) in.targetMarks.confidence.push_back(c.confidence);
   } else {
     in.targetMarks = loadLandmarks(args.targetLandmarks);
     checkLandmarkFile(args.targetLandmarks, in.targetMarks, in.targetScene.meshes.front());
@@ -407,12 +408,7 @@ int transfer(const TransferArgs& args) {
     const auto writeStart = std::chrono::steady_clock::now();
     AtomicWriteGroup outputs;  // the scene and the report together, or neither
     exportScene(c.scene, args.out);
-    if (!args.saveTargetLandmarks.empty()) {
-      LandmarkSet placed = in.targetMarks;
-      if (in.autoMarks)
-        for (const LandmarkConfidence& lc : in.autoMarks->confidence) placed.confidence.push_back(lc.confidence);
-      saveLandmarks(args.saveTargetLandmarks, placed, LandmarkFormat::Mien);
-    }
+    if (!args.saveTargetLandmarks.empty()) saveLandmarks(args.saveTargetLandmarks, in.targetMarks, LandmarkFormat::Mien);
     t.write = secondsSince(writeStart);
     t.total = secondsSince(start);
     if (!args.report.empty()) writeFileAtomic(args.report, transferReport(args, in, r, c, alignment, t).dump(2) + "\n");

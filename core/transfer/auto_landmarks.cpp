@@ -104,17 +104,10 @@ void registrationSurface(const MatrixX3d& V, const MatrixX3i& T, const PolygonLi
     for (int k = 0; k < 3; ++k) t.surfaceT(static_cast<Eigen::Index>(r), k) = newIndex[static_cast<size_t>(T(rows[r], k))];
 }
 
-double area(const MatrixX3d& V, const MatrixX3i& T) {
-  double a = 0.0;
-  for (Eigen::Index f = 0; f < T.rows(); ++f)
-    a += 0.5 * (V.row(T(f, 1)) - V.row(T(f, 0))).cross(V.row(T(f, 2)) - V.row(T(f, 0))).norm();
-  return a;
-}
-
 // The registration surface reduced to about one vertex per cell² of area, with the landmarks embedded.
 AutoLandmarkTemplate::Coarse coarsen(const AutoLandmarkTemplate& t, double cell, Progress* progress) {
   const auto wanted =
-      static_cast<int>(std::clamp(area(t.surfaceV, t.surfaceT) / (cell * cell), 200.0, static_cast<double>(t.surfaceV.rows())));
+      static_cast<int>(std::clamp(t.cloud.samples.area / (cell * cell), 200.0, static_cast<double>(t.surfaceV.rows())));
   AutoLandmarkTemplate::Coarse c;
   if (wanted >= t.surfaceV.rows()) {
     c.V = t.surfaceV;
@@ -216,10 +209,14 @@ std::shared_ptr<const AutoLandmarkTemplate> prepareAutoLandmarks(const MatrixX3d
   t->coarse = coarsen(*t, options.coarseCell * t->faceSize, coarse.get());
   SubProgress stiff(progress, 0.8, 1.0);
   if (options.agreement) t->stiff = coarsen(*t, options.stiffCell * t->faceSize, stiff.get());
-  const RegistrationSurface own(t->surfaceV, t->surfaceT, 0.0);
+  const auto open = openEdges(t->surfaceT);
+  const std::unique_ptr<PointIndex> boundary =
+      open.empty() ? nullptr : std::make_unique<PointIndex>(pointsAlong(t->surfaceV, open));
   for (size_t k = 0; k < t->landmarks.size(); ++k) {
     t->restSnap.push_back((at(t->coarse.V, t->coarse.T, t->coarse.landmarks[k]) - t->landmarks[k].position).norm());
-    t->restBoundary.push_back(own.boundaryDistance(t->landmarks[k].position));
+    double d = std::numeric_limits<double>::infinity();
+    if (boundary) (void)boundary->nearest(t->landmarks[k].position, &d);
+    t->restBoundary.push_back(d);
   }
   t->seconds = secondsSince(start);
   return t;
@@ -415,6 +412,16 @@ AutoLandmarkResult autoLandmarks(const AutoLandmarkTemplate& t, const MatrixX3d&
   SubProgress registering(progress, 0.45, 0.85);
   const Fitted main = fit(t.coarse, surface, o.nonrigid, registering.get());
   r.times.nonrigid = secondsSince(mark);
+  double motion = 0.0;
+  for (size_t k = 0; k < t.landmarks.size(); ++k) motion += (main.carried[k] - t.landmarks[k].position).squaredNorm();
+  r.landmarkMotion = std::sqrt(motion / static_cast<double>(t.landmarks.size())) / t.faceSize;
+  if (r.landmarkMotion > o.maxLandmarkMotion) {
+    std::ostringstream m;
+    m << "the target does not have the template's features: fitting the template moved its landmarks by "
+      << std::lround(100.0 * r.landmarkMotion) << " % of the face's size on average (at most "
+      << std::lround(100.0 * o.maxLandmarkMotion) << " % is a head)";
+    throw InvalidInput(m.str());
+  }
   mark = Clock::now();
   r.confidence.resize(t.landmarks.size());
   const bool agreement = o.agreement && !t.stiff.landmarks.empty();
@@ -427,16 +434,6 @@ AutoLandmarkResult autoLandmarks(const AutoLandmarkTemplate& t, const MatrixX3d&
       r.confidence[k].agreement = (other.snapped[k] - main.snapped[k]).norm() / t.faceSize;
   }
   localSignals(t, main, surface, r.confidence);
-  double motion = 0.0;
-  for (size_t k = 0; k < t.landmarks.size(); ++k) motion += (main.carried[k] - t.landmarks[k].position).squaredNorm();
-  r.landmarkMotion = std::sqrt(motion / static_cast<double>(t.landmarks.size())) / t.faceSize;
-  if (r.landmarkMotion > o.maxLandmarkMotion) {
-    std::ostringstream m;
-    m << "the target does not have the template's features: fitting the template moved its landmarks by "
-      << std::lround(100.0 * r.landmarkMotion) << " % of the face's size on average (at most "
-      << std::lround(100.0 * o.maxLandmarkMotion) << " % is a head)";
-    throw InvalidInput(m.str());
-  }
   const std::vector<double> mirror = mirrorDistances(main.snapped, t.mirror);
   for (size_t k = 0; k < t.landmarks.size(); ++k) {
     auto& c = r.confidence[k];

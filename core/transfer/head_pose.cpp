@@ -118,27 +118,6 @@ Plane refineReflection(const MatrixX3d& X, const MatrixX3d& N, const PointIndex&
   return plane;
 }
 
-// Boundary edges (used by one triangle) of T, as pairs of vertex ids.
-std::vector<std::pair<int, int>> openEdges(const MatrixX3i& T) {
-  std::unordered_map<std::uint64_t, int> count;
-  count.reserve(static_cast<size_t>(T.rows()) * 3);
-  const auto key = [](int a, int b) {
-    return (static_cast<std::uint64_t>(std::min(a, b)) << 32) | static_cast<std::uint32_t>(std::max(a, b));
-  };
-  for (Eigen::Index f = 0; f < T.rows(); ++f)
-    for (int k = 0; k < 3; ++k) ++count[key(T(f, k), T(f, (k + 1) % 3))];
-  std::vector<std::pair<int, int>> out;
-  for (const auto& [k, c] : count)
-    if (c == 1) out.emplace_back(static_cast<int>(k >> 32), static_cast<int>(k & 0xffffffffU));
-  std::sort(out.begin(), out.end());  // the map's order is not fixed: keep the result deterministic
-  return out;
-}
-
-struct IcpState {
-  Similarity pose;
-  double score = 0.0;
-};
-
 // The first `n` rows of `points` under `pose`.
 MatrixX3d posedRows(const MatrixX3d& points, Eigen::Index n, const Similarity& pose) {
   MatrixX3d Y = (points.topRows(n) * (pose.scale * pose.rotation).transpose()).rowwise() + pose.translation.transpose();
@@ -223,13 +202,39 @@ std::vector<Similarity> starts(const HeadCloud& templ, const Plane& templatePlan
   return out;
 }
 
-bool distinct(const Similarity& a, const std::vector<IcpState>& kept, double rotation, double scale) {
-  return std::all_of(kept.begin(), kept.end(), [&](const IcpState& k) {
+bool distinct(const Similarity& a, const std::vector<PoseCandidate>& kept, double rotation, double scale) {
+  return std::all_of(kept.begin(), kept.end(), [&](const PoseCandidate& k) {
     return (a.rotation - k.pose.rotation).norm() > rotation || std::abs(a.scale / k.pose.scale - 1.0) > scale;
   });
 }
 
 }  // namespace
+
+std::vector<std::pair<int, int>> openEdges(const MatrixX3i& T) {
+  std::unordered_map<std::uint64_t, int> count;
+  count.reserve(static_cast<size_t>(T.rows()) * 3);
+  const auto key = [](int a, int b) {
+    return (static_cast<std::uint64_t>(std::min(a, b)) << 32) | static_cast<std::uint32_t>(std::max(a, b));
+  };
+  for (Eigen::Index f = 0; f < T.rows(); ++f)
+    for (int k = 0; k < 3; ++k) ++count[key(T(f, k), T(f, (k + 1) % 3))];
+  std::vector<std::pair<int, int>> out;
+  for (const auto& [k, c] : count)
+    if (c == 1) out.emplace_back(static_cast<int>(k >> 32), static_cast<int>(k & 0xffffffffU));
+  std::sort(out.begin(), out.end());  // the map's order is not fixed: keep the result deterministic
+  return out;
+}
+
+MatrixX3d pointsAlong(const MatrixX3d& V, const std::vector<std::pair<int, int>>& edges) {
+  constexpr int kPerEdge = 5;
+  MatrixX3d out(static_cast<Eigen::Index>(edges.size()) * kPerEdge, 3);
+  for (size_t e = 0; e < edges.size(); ++e)
+    for (int k = 0; k < kPerEdge; ++k) {
+      const double t = k / static_cast<double>(kPerEdge - 1);
+      out.row(static_cast<Eigen::Index>(e) * kPerEdge + k) = (1.0 - t) * V.row(edges[e].first) + t * V.row(edges[e].second);
+    }
+  return out;
+}
 
 SurfaceSamples sampleSurface(const MatrixX3d& V, const MatrixX3i& T, int count, Rng& rng) {
   if (count < 1) throw InvalidInput("surface samples: the count must be at least 1");
@@ -246,6 +251,7 @@ SurfaceSamples sampleSurface(const MatrixX3d& V, const MatrixX3i& T, int count, 
   }
   if (!(total > 0.0) || !std::isfinite(total)) throw InvalidInput("the mesh's triangles have no area");
   SurfaceSamples s;
+  s.area = total;
   s.points.resize(count, 3);
   s.normals.resize(count, 3);
   s.triangles.resize(static_cast<size_t>(count));
@@ -335,18 +341,9 @@ HeadCloud makeHeadCloud(const MatrixX3d& V, const MatrixX3i& T, int count, Rng& 
   h.nearBoundary.assign(static_cast<size_t>(count), 0);
   const auto open = openEdges(T);
   if (open.empty()) return h;
-  MatrixX3d along(static_cast<Eigen::Index>(open.size()) * 5, 3);
-  for (size_t e = 0; e < open.size(); ++e)
-    for (int k = 0; k < 5; ++k) {
-      const double t = k / 4.0;
-      along.row(static_cast<Eigen::Index>(e) * 5 + k) = (1.0 - t) * V.row(open[e].first) + t * V.row(open[e].second);
-    }
-  double area = 0.0;
-  for (Eigen::Index f = 0; f < T.rows(); ++f)
-    area += 0.5 * (V.row(T(f, 1)) - V.row(T(f, 0))).cross(V.row(T(f, 2)) - V.row(T(f, 0))).norm();
-  const double spacing = std::sqrt(area / count);
+  const double spacing = std::sqrt(h.samples.area / count);
   std::vector<double> d;
-  (void)PointIndex(along).nearest(h.samples.points, &d);
+  (void)PointIndex(pointsAlong(V, open)).nearest(h.samples.points, &d);
   for (int i = 0; i < count; ++i) h.nearBoundary[static_cast<size_t>(i)] = d[static_cast<size_t>(i)] < 1.5 * spacing ? 1 : 0;
   return h;
 }
@@ -391,7 +388,7 @@ std::vector<PoseCandidate> alignHeads(const HeadCloud& templ, const Plane& templ
                                       const HeadCloud& target, const Plane& targetPlane, const PoseOptions& options,
                                       Progress* progress) {
   const std::vector<Similarity> begin = starts(templ, templatePlane, target, targetPlane, options);
-  std::vector<IcpState> first(begin.size());
+  std::vector<PoseCandidate> first(begin.size());
   const auto count = static_cast<std::ptrdiff_t>(begin.size());
   constexpr std::ptrdiff_t kChunk = 16;  // starts between two checkpoints
   for (std::ptrdiff_t lo = 0; lo < count; lo += kChunk) {
@@ -404,9 +401,9 @@ std::vector<PoseCandidate> alignHeads(const HeadCloud& templ, const Plane& templ
       first[u].score = poseScore(templ, faceSize, target, first[u].pose, options.coarseSamples, 4 * options.coarseSamples);
     }
   }
-  std::stable_sort(first.begin(), first.end(), [](const IcpState& a, const IcpState& b) { return a.score > b.score; });
-  std::vector<IcpState> kept;
-  for (const IcpState& s : first) {
+  std::stable_sort(first.begin(), first.end(), [](const PoseCandidate& a, const PoseCandidate& b) { return a.score > b.score; });
+  std::vector<PoseCandidate> kept;
+  for (const PoseCandidate& s : first) {
     if (distinct(s.pose, kept, 0.3, std::numeric_limits<double>::infinity())) kept.push_back(s);
     if (static_cast<int>(kept.size()) == options.kept) break;
   }
@@ -419,14 +416,11 @@ std::vector<PoseCandidate> alignHeads(const HeadCloud& templ, const Plane& templ
     s.score = poseScore(templ, faceSize, target, s.pose);
   }
   checkpoint(progress, 1.0, "finding the head's pose");
-  std::stable_sort(kept.begin(), kept.end(), [](const IcpState& a, const IcpState& b) { return a.score > b.score; });
-  std::vector<IcpState> out;
-  for (const IcpState& s : kept)
+  std::stable_sort(kept.begin(), kept.end(), [](const PoseCandidate& a, const PoseCandidate& b) { return a.score > b.score; });
+  std::vector<PoseCandidate> out;
+  for (const PoseCandidate& s : kept)
     if (distinct(s.pose, out, 0.1, 0.05)) out.push_back(s);
-  std::vector<PoseCandidate> result;
-  result.reserve(out.size());
-  for (const IcpState& s : out) result.push_back({s.pose, s.score});
-  return result;
+  return out;
 }
 
 }  // namespace mien

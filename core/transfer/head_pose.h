@@ -10,6 +10,7 @@
 #include "core/transfer/align.h"
 
 #include <memory>
+#include <utility>
 #include <vector>
 
 namespace mien {
@@ -19,12 +20,18 @@ struct SurfaceSamples {
   MatrixX3d points;
   MatrixX3d normals;           ///< unit, outwards
   std::vector<int> triangles;  ///< the triangle each point lies on
+  double area = 0.0;           ///< of the whole surface sampled
 };
 
 /// `count` area-weighted random points on the triangles `T` of `V`. The normals are turned outwards
 /// when the winding points into the head (the points' offsets from their centroid point against them
 /// on the whole). \throws InvalidInput when the triangles have no area or count < 1
 SurfaceSamples sampleSurface(const MatrixX3d& V, const MatrixX3i& T, int count, Rng& rng);
+
+/// The open edges of the triangles `T` (used by one triangle), sorted, as pairs of vertex ids.
+std::vector<std::pair<int, int>> openEdges(const MatrixX3i& T);
+/// Five points along each edge (its ends included), for the distance to a mesh's open boundary.
+MatrixX3d pointsAlong(const MatrixX3d& V, const std::vector<std::pair<int, int>>& edges);
 
 /// The plane normal · x = offset (unit normal).
 struct Plane {

@@ -2,6 +2,7 @@
 
 #include "core/base/errors.h"
 #include "core/mesh/normals.h"
+#include "core/transfer/head_pose.h"
 #include "core/transfer/refine.h"
 
 #include <Eigen/SparseCholesky>
@@ -9,7 +10,6 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <unordered_map>
 
 namespace mien {
 
@@ -58,26 +58,13 @@ RegistrationSurface::RegistrationSurface(const MatrixX3d& V, const MatrixX3i& T,
       m_sampleTriangle[static_cast<size_t>(r)] = static_cast<int>(f);
     }
   m_features = std::make_unique<FeatureIndex>(features);
-  std::unordered_map<std::uint64_t, int> uses;
-  for (Eigen::Index f = 0; f < T.rows(); ++f)
-    for (int k = 0; k < 3; ++k) ++uses[edgeKey(T(f, k), T(f, (k + 1) % 3))];
   m_openVertex.assign(static_cast<size_t>(V.rows()), 0);
-  std::vector<Vec3> along;
-  for (const auto& [key, count] : uses)
-    if (count == 1) {
-      m_openEdges.insert(key);
-      const auto a = static_cast<Eigen::Index>(key >> 32), b = static_cast<Eigen::Index>(key & 0xffffffffU);
-      m_openVertex[static_cast<size_t>(a)] = m_openVertex[static_cast<size_t>(b)] = 1;
-      for (int s = 0; s < 4; ++s) along.emplace_back(V.row(a).transpose() + (s / 4.0) * (V.row(b) - V.row(a)).transpose());
-    }
-  if (!along.empty()) {
-    std::sort(along.begin(), along.end(), [](const Vec3& x, const Vec3& y) {
-      return std::lexicographical_compare(x.data(), x.data() + 3, y.data(), y.data() + 3);
-    });
-    MatrixX3d B(static_cast<Eigen::Index>(along.size()), 3);
-    for (size_t i = 0; i < along.size(); ++i) B.row(static_cast<Eigen::Index>(i)) = along[i].transpose();
-    m_boundary = std::make_unique<PointIndex>(B);
+  const auto open = openEdges(T);
+  for (const auto& [a, b] : open) {
+    m_openEdges.insert(edgeKey(a, b));
+    m_openVertex[static_cast<size_t>(a)] = m_openVertex[static_cast<size_t>(b)] = 1;
   }
+  if (!open.empty()) m_boundary = std::make_unique<PointIndex>(pointsAlong(V, open));
 }
 
 bool RegistrationSurface::onBoundary(int triangle, const Vec3& bary) const {

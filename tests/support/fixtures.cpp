@@ -1,6 +1,9 @@
 #include "tests/support/fixtures.h"
 
+#include <Eigen/Geometry>
+
 #include <cmath>
+#include <numbers>
 
 namespace mien::test {
 
@@ -136,5 +139,12 @@ int sampleLandmark(const std::string& name) {
 }
 
 std::string testData(const std::string& relative) { return std::string(MIEN_TEST_DATA) + "/" + relative; }
+
+Mat3 randomRotation(Rng& rng) {
+  const double u1 = rng.uniform(), u2 = 2.0 * std::numbers::pi * rng.uniform(), u3 = 2.0 * std::numbers::pi * rng.uniform();
+  const Quat q(std::sqrt(u1) * std::cos(u3), std::sqrt(1 - u1) * std::sin(u2), std::sqrt(1 - u1) * std::cos(u2),
+               std::sqrt(u1) * std::sin(u3));
+  return q.normalized().toRotationMatrix();
+}
 
 }  // namespace mien::test

@@ -1,6 +1,7 @@
 #pragma once
 /// \file Procedural test meshes and helpers shared by the tests.
 
+#include "core/base/rng.h"
 #include "core/mesh/scene.h"
 #include "core/sample/sample_head.h"
 
@@ -30,5 +31,8 @@ int sampleLandmark(const std::string& name);
 std::string sharedData(const std::string& relative);
 /// Path of a file in tests/data.
 std::string testData(const std::string& relative);
+
+/// A uniformly random rotation (Shoemake's quaternion from three uniforms).
+Mat3 randomRotation(Rng& rng);
 
 }  // namespace mien::test

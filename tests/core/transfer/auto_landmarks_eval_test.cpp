@@ -69,13 +69,6 @@ Target remeshed(const std::string& name, const MatrixX3d& V, int vertices, bool 
   return t;
 }
 
-Mat3 randomRotation(Rng& rng) {
-  const double u1 = rng.uniform(), u2 = 2.0 * std::numbers::pi * rng.uniform(), u3 = 2.0 * std::numbers::pi * rng.uniform();
-  const Quat q(std::sqrt(u1) * std::cos(u3), std::sqrt(1 - u1) * std::sin(u2), std::sqrt(1 - u1) * std::cos(u2),
-               std::sqrt(u1) * std::sin(u3));
-  return q.normalized().toRotationMatrix();
-}
-
 struct Pose {
   std::string name;
   Similarity s;
@@ -86,7 +79,7 @@ Pose pose(int kind, double scale, Rng& rng) {
   p.s.scale = scale;
   if (kind == 0) {
     p.name = "random";
-    p.s.rotation = randomRotation(rng);
+    p.s.rotation = test::randomRotation(rng);
   } else if (kind == 1) {
     p.name = "Z-up";
     p.s.rotation = Eigen::AngleAxisd(std::numbers::pi / 2, Vec3::UnitX()).toRotationMatrix();

@@ -55,14 +55,6 @@ const std::shared_ptr<const AutoLandmarkTemplate>& quick() {
   return t;
 }
 
-// A uniformly random rotation (Shoemake's quaternion from three uniforms).
-Mat3 randomRotation(Rng& rng) {
-  const double u1 = rng.uniform(), u2 = 2.0 * std::numbers::pi * rng.uniform(), u3 = 2.0 * std::numbers::pi * rng.uniform();
-  const Quat q(std::sqrt(u1) * std::cos(u3), std::sqrt(1 - u1) * std::sin(u2), std::sqrt(1 - u1) * std::cos(u2),
-               std::sqrt(u1) * std::sin(u3));
-  return q.normalized().toRotationMatrix();
-}
-
 Head posed(const Head& h, const Similarity& s) {
   Head out = h;
   out.V = s.apply(h.V);
@@ -144,7 +136,7 @@ TEST(HeadPose, WeightedSimilarityRecoversAKnownTransformAndIgnoresZeroWeights) {
   for (Eigen::Index i = 0; i < A.rows(); ++i)
     A.row(i) = Vec3(rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1)).transpose();
   Similarity truth;
-  truth.rotation = randomRotation(rng);
+  truth.rotation = test::randomRotation(rng);
   truth.scale = 2.5;
   truth.translation = Vec3(1, -2, 3);
   MatrixX3d B = truth.apply(A);
@@ -164,7 +156,7 @@ TEST(HeadPose, FindsTheSampleHeadsMirrorPlaneInAnyPose) {
   const Head& h = sampleTemplate();
   for (int trial = 0; trial < (test::kSanitized ? 1 : 3); ++trial) {
     Similarity s;
-    s.rotation = randomRotation(rng);
+    s.rotation = test::randomRotation(rng);
     s.scale = std::pow(10.0, rng.uniform(-1, 2));
     const Head p = posed(h, s);
     Rng samples(1);
@@ -189,7 +181,7 @@ TEST(AutoLandmarks, PlacesTheSampleLandmarksOnAnotherTessellationInAnyPoseAndUni
     s.scale = scale;
     if (std::string(name) == "Z up, metres")
       s.rotation = Eigen::AngleAxisd(std::numbers::pi / 2, Vec3::UnitX()).toRotationMatrix();
-    if (std::string(name).starts_with("random")) s.rotation = randomRotation(rng);
+    if (std::string(name).starts_with("random")) s.rotation = test::randomRotation(rng);
     s.translation = Vec3(rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1)) * 30.0 * scale;
     const Head p = posed(target, s);
     const AutoLandmarkResult r = autoLandmarks(*prepared(), p.V, p.F);
