@@ -863,6 +863,8 @@ GERMAN.update({
     "%n need(s) a look": ("%n sollte geprüft werden", "%n sollten geprüft werden"),
     "Place %n landmark(s) automatically": ("%n Landmarke automatisch setzen", "%n Landmarken automatisch setzen"),
     "Frame each view on its mesh's landmarks": "Jede Ansicht auf die Landmarken ihres Netzes einpassen",
+    "The mouth looks open: the template is fitted with its mouth as it is, so the lips, chin and jaw line need a look":
+        "Der Mund wirkt geöffnet: die Vorlage wird mit ihrem Mund angepasst, wie er ist; Lippen, Kinn und Kieferlinie bitte prüfen",
 })
 
 CHINESE.update({
@@ -881,6 +883,8 @@ CHINESE.update({
     "%n need(s) a look": ("%n 个需要检查",),
     "Place %n landmark(s) automatically": ("自动放置 %n 个特征点",),
     "Frame each view on its mesh's landmarks": "将每个视图对准其网格的特征点",
+    "The mouth looks open: the template is fitted with its mouth as it is, so the lips, chin and jaw line need a look":
+        "嘴看起来是张开的：模板按其嘴的原样拟合，因此需要检查嘴唇、下巴和下颌线",
 })
 
 

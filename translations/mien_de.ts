@@ -2284,18 +2284,23 @@ Veraltet: seitdem hat sich ein Netz, eine Landmarke, die Maske oder eine Nadel g
         <source>%n need(s) a look</source>
         <translation><numerusform>%n sollte geprüft werden</numerusform><numerusform>%n sollten geprüft werden</numerusform></translation>
     </message>
+    <message>
+        <location filename="../widgets/docks/landmark_dock.cpp" line="434" />
+        <source>The mouth looks open: the template is fitted with its mouth as it is, so the lips, chin and jaw line need a look</source>
+        <translation>Der Mund wirkt geöffnet: die Vorlage wird mit ihrem Mund angepasst, wie er ist; Lippen, Kinn und Kieferlinie bitte prüfen</translation>
+    </message>
     <message numerus="yes">
-        <location filename="../widgets/docks/landmark_dock.cpp" line="456" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="459" />
         <source>Place %n landmark(s) automatically</source>
         <translation><numerusform>%n Landmarke automatisch setzen</numerusform><numerusform>%n Landmarken automatisch setzen</numerusform></translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="469" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="472" />
         <source>Import landmarks for the %1</source>
         <translation>Landmarken importieren (%1)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="482" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="485" />
         <source>The %1 has no landmarks to export</source>
         <translation>Keine Landmarken zu exportieren (%1)</translation>
     </message>

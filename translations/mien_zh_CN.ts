@@ -2282,18 +2282,23 @@ Stale: a mesh, a landmark, the mask or a pin changed since. Fit again.</source>
         <source>%n need(s) a look</source>
         <translation><numerusform>%n 个需要检查</numerusform></translation>
     </message>
+    <message>
+        <location filename="../widgets/docks/landmark_dock.cpp" line="434" />
+        <source>The mouth looks open: the template is fitted with its mouth as it is, so the lips, chin and jaw line need a look</source>
+        <translation>嘴看起来是张开的：模板按其嘴的原样拟合，因此需要检查嘴唇、下巴和下颌线</translation>
+    </message>
     <message numerus="yes">
-        <location filename="../widgets/docks/landmark_dock.cpp" line="456" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="459" />
         <source>Place %n landmark(s) automatically</source>
         <translation><numerusform>自动放置 %n 个特征点</numerusform></translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="469" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="472" />
         <source>Import landmarks for the %1</source>
         <translation>为%1导入特征点</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/landmark_dock.cpp" line="482" />
+        <location filename="../widgets/docks/landmark_dock.cpp" line="485" />
         <source>The %1 has no landmarks to export</source>
         <translation>%1没有可导出的特征点</translation>
     </message>

@@ -94,6 +94,7 @@ nlohmann::json autoLandmarkReport(const AutoLandmarkResult& r) {
           {"pose_score", r.poseScore},
           {"second_pose_score", r.secondPoseScore},
           {"landmark_motion", r.landmarkMotion},
+          {"mouth", {{"open", r.mouth.open}, {"inner_lip_gap", r.mouth.gap}, {"template_inner_lip_gap", r.mouth.templateGap}}},
           {"flagged_count", flagged.size()},
           {"flagged", flagged},
           {"warnings", r.warnings},

@@ -367,7 +367,50 @@ void judge(const AutoLandmarkResult& r, std::vector<LandmarkConfidence>& out, bo
   }
 }
 
+// The landmarks an open mouth moves: the lips and their corners, the chin and the jaw line.
+bool inMouthRegion(const std::string& name) {
+  const std::string region = faceRegionOf(name).region;
+  return region == "mouth" || region == "lip_upper" || region == "lip_lower" || region == "chin" || region == "jawline";
+}
+
+// The inner lips' gap in inner mouth widths (68-point 61-67, 62-66, 63-65 over 60-64), or -1.
+double innerLipGap(const std::vector<Landmark>& marks) {
+  std::map<int, Vec3> at;
+  for (const Landmark& l : marks)
+    if (const auto p = parsePoint68(l.name); p && p->index >= 60 && p->index <= 67) at[p->index] = l.position;
+  if (at.size() != 8) return -1.0;
+  const double width = (at[60] - at[64]).norm();
+  if (!(width > 0.0)) return -1.0;
+  return ((at[61] - at[67]).norm() + (at[62] - at[66]).norm() + (at[63] - at[65]).norm()) / (3.0 * width);
+}
+
+// Flags the lips', chin's and jaw line's landmarks of an open mouth, and warns.
+void sayMouth(AutoLandmarkResult& r) {
+  const MouthCheck& m = r.mouth;
+  if (!m.open) return;
+  const auto percent = [](double share) { return std::to_string(std::lround(100.0 * share)) + " %"; };
+  r.warnings.push_back("the mouth looks open (the inner lips are " + percent(m.gap) + " of the mouth's width apart, " +
+                       percent(m.templateGap) +
+                       " on the template): the template is fitted with its mouth as it is, so the lips, chin and jaw "
+                       "line need a look; a closed-mouth scan of the head places them best");
+  for (size_t k = 0; k < r.landmarks.size(); ++k) {
+    if (!inMouthRegion(r.landmarks[k].name)) continue;
+    LandmarkConfidence& c = r.confidence[k];
+    c.reasons.emplace_back("the target's mouth looks open");
+    c.flagged = true;
+    c.confidence = std::min(c.confidence, 0.3);
+  }
+}
+
 }  // namespace
+
+MouthCheck checkMouth(const std::vector<Landmark>& templateLandmarks, const std::vector<Landmark>& placed) {
+  MouthCheck m;
+  m.gap = innerLipGap(placed);
+  m.templateGap = innerLipGap(templateLandmarks);
+  m.open = m.gap >= 0.0 && m.templateGap >= 0.0 && m.gap - m.templateGap > kMouthOpenGap;
+  return m;
+}
 
 AutoLandmarkResult autoLandmarks(const AutoLandmarkTemplate& t, const MatrixX3d& targetV, const PolygonList& targetF,
                                  Progress* progress) {
@@ -444,6 +487,8 @@ AutoLandmarkResult autoLandmarks(const AutoLandmarkTemplate& t, const MatrixX3d&
     r.landmarks.push_back({t.landmarks[k].name, -1, r.pose.apply(main.snapped[k])});
   }
   judge(r, r.confidence, agreement, std::any_of(t.mirror.begin(), t.mirror.end(), [](int m) { return m >= 0; }));
+  r.mouth = checkMouth(t.landmarks, r.landmarks);
+  sayMouth(r);
   if (r.poseScore < 0.45)
     r.warnings.push_back("the head's pose is uncertain: the best pose covers only " +
                          std::to_string(static_cast<int>(100.0 * r.poseScore)) + " %");

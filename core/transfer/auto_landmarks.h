@@ -87,6 +87,23 @@ struct LandmarkConfidence {
   double templateBoundary = 0.0;     ///< the same on the template (infinity when closed)
 };
 
+/// What the placed landmarks say of the target's mouth. The template is fitted as it is, so a target
+/// whose mouth is open gets the lips, chin and jaw line of a closed mouth laid on it: those landmarks
+/// are flagged and the result warns. Posed closed lips (a pucker, a smile) are not told apart.
+struct MouthCheck {
+  /// The inner lips' mean gap in mouth widths (inner corner to corner), on the target and on the
+  /// template; -1 when the landmarks have no 68-point inner lips (60-67).
+  double gap = -1.0, templateGap = -1.0;
+  bool open = false;  ///< the gap is wider than the template's by more than kMouthOpenGap
+};
+/// An open mouth: the inner lips further apart than the template's by this share of the mouth's width
+/// (closed neutral heads of other identities and topologies differ by at most 0.02; a jaw 40 % open
+/// by 0.2). Method and figures: docs/landmarks.md ("An open mouth").
+inline constexpr double kMouthOpenGap = 0.1;
+
+/// The mouth check of `placed` (names as `templateLandmarks`) against the template.
+[[nodiscard]] MouthCheck checkMouth(const std::vector<Landmark>& templateLandmarks, const std::vector<Landmark>& placed);
+
 struct AutoLandmarkTimes {
   double samples = 0, symmetry = 0, pose = 0, nonrigid = 0, confidence = 0, total = 0;  ///< seconds
 };
@@ -100,6 +117,7 @@ struct AutoLandmarkResult {
   /// RMS distance the non-rigid fit moved the landmarks from where the pose put them, in face sizes
   double landmarkMotion = 0.0;
   Plane symmetry;                     ///< the target's mirror plane (target units)
+  MouthCheck mouth;                   ///< an open mouth, flagged and warned about
   std::vector<std::string> warnings;  ///< about the whole head
   AutoLandmarkTimes times;
   [[nodiscard]] int flaggedCount() const;

@@ -1131,6 +1131,8 @@ TEST(Cli, LandmarksPlacesATargetsLandmarksWithAConfidenceEach) {
   const auto rep = nlohmann::json::parse(std::ifstream(dir.file("r.json")));
   EXPECT_TRUE(rep["automatic"].get<bool>());
   EXPECT_GT(rep["pose_score"].get<double>(), 0.5);
+  EXPECT_FALSE(rep["mouth"]["open"].get<bool>());
+  EXPECT_EQ(rep["mouth"]["inner_lip_gap"].get<double>(), -1.0);  // Mien's 25 names have no inner lips
   ASSERT_EQ(rep["landmarks"].size(), 25u);
   double last = -1.0;
   for (const auto& f : rep["flagged"]) {  // the least confident first, each with its reasons

@@ -428,8 +428,11 @@ bool LandmarkDock::autoPlace(const std::string& role) {
     const auto prepared = prepareAutoLandmarks(a.positions, a.faces, marks, {}, preparing.get());
     const auto result = std::make_shared<const AutoLandmarkResult>(autoLandmarks(*prepared, b.positions, b.faces, placing.get()));
     const int doubtful = result->flaggedCount();
-    const QString message = tr("%n landmark(s) placed automatically", nullptr, static_cast<int>(result->landmarks.size())) +
-                            QStringLiteral(", ") + tr("%n need(s) a look", nullptr, doubtful);
+    QString message = tr("%n landmark(s) placed automatically", nullptr, static_cast<int>(result->landmarks.size())) +
+                      QStringLiteral(", ") + tr("%n need(s) a look", nullptr, doubtful);
+    if (result->mouth.open)
+      message += QStringLiteral(". ") + tr("The mouth looks open: the template is fitted with its mouth as it is, so the "
+                                           "lips, chin and jaw line need a look");
     return JobResult{true, message, [this, role, destination, result, message] {
                        const SourceMesh* now = m_doc->project().find(role);
                        if (!now || now->scene != destination) return;  // the mesh changed meanwhile

@@ -38,6 +38,7 @@ struct Target {
   PolygonList F;
   std::vector<Landmark> truth;  // by position
   double mmPerUnit = 10.0;      // ICT is in centimetres
+  bool openMouth = false;
 };
 
 const std::shared_ptr<const AutoLandmarkTemplate>& ictTemplate() {
@@ -109,6 +110,7 @@ double evaluate(const Target& t, const Pose& p, Tally& tally, double* largestUnf
   const MatrixX3d V = p.s.apply(t.V);
   const AutoLandmarkResult r = autoLandmarks(*ictTemplate(), V, t.F);
   const double diagonal = (t.V.colwise().maxCoeff() - t.V.colwise().minCoeff()).norm();
+  EXPECT_EQ(r.mouth.open, t.openMouth) << t.name << ": inner lip gap " << r.mouth.gap;
   double sum = 0.0, worst = 0.0, worstUnflagged = 0.0;
   EXPECT_EQ(r.landmarks.size(), t.truth.size());
   for (size_t k = 0; k < r.landmarks.size() && k < t.truth.size(); ++k) {
@@ -232,6 +234,43 @@ TEST(AutoLandmarksEval, TransferWithAutomaticLandmarksAgainstTrueOnes) {
     // The automatic run's result is within 10 % (relative error) of the run with the true landmarks.
     EXPECT_LE(apart, 0.10) << t.name;
   }
+}
+
+// Targets with an open mouth: ICT identities with jawOpen (at 40 % and in full), re-tessellated, and
+// facecap's own jawOpen. The result says so, and on ICT every landmark more than 5 mm off is flagged
+// (the lips, chin and jaw line of a closed mouth are laid on them).
+TEST(AutoLandmarksEval, AnOpenMouthIsSaid) {
+  const auto delta = [](const std::string& name) -> const MatrixX3d& {
+    for (const auto& [n, d] : ict().deltas)
+      if (n == name) return d;
+    throw InvalidInput("no ICT expression " + name);
+  };
+  Rng rng(11);
+  Tally tally;
+  header();
+  struct Case {
+    int identity;
+    const char* expression;
+    double weight;
+  };
+  for (const Case& c : std::vector<Case>{{1, "jawOpen", 0.4}, {3, "jawOpen", 1.0}, {4, "jawOpen", 0.25}}) {
+    if (test::kSanitized && c.identity != 1) continue;  // sanitized: one case
+    Target t =
+        remeshed("identity " + std::to_string(c.identity) + " " + c.expression + " " + std::to_string(c.weight).substr(0, 4),
+                 identity(c.identity) + c.weight * delta(c.expression), 10000, false);
+    t.openMouth = true;
+    double unflagged = 0.0;
+    (void)evaluate(t, pose(0, 1.0, rng), tally, &unflagged);
+    EXPECT_LE(unflagged, 5.0) << t.name;
+  }
+  if (!test::kSanitized) {
+    const MeshPart head = importScene(test::sharedData("facecap/facecap_head_jawOpen.obj")).scene.meshes[0];
+    Target f{"facecap jawOpen", head.positions, head.faces, {}, 10.0, true};
+    for (const Landmark& l : loadLandmarks(std::string(MIEN_SOURCE_DIR) + "/resources/landmarks/facecap-68.json").landmarks)
+      f.truth.push_back({l.name, -1, head.positions.row(l.vertex).transpose()});
+    (void)evaluate(f, pose(1, 1.0, rng), tally);
+  }
+  tally.print();
 }
 
 TEST(AutoLandmarksEval, ExaggeratedIdentityAndFacecap) {

@@ -193,6 +193,7 @@ TEST(AutoLandmarks, PlacesTheSampleLandmarksOnAnotherTessellationInAnyPoseAndUni
     EXPECT_LT(mean, 0.06) << name;
     EXPECT_LT(worst, 0.12) << name;
     EXPECT_NEAR(r.pose.scale, scale, 0.1 * scale) << name;
+    EXPECT_FALSE(r.mouth.open) << name << ": a closed mouth";
   }
 }
 
@@ -249,6 +250,48 @@ TEST(AutoLandmarks, CancelStopsThePlacementInEachStage) {
     EXPECT_THROW((void)autoLandmarks(*quick(), h.V, h.F, &cancelling), Cancelled) << at;
     EXPECT_LT(cancelling.highest, at + 0.1) << at;  // stopped soon after
   }
+}
+
+}  // namespace mien
+
+namespace mien {
+namespace {
+
+// A 68-point set (ict_0 .. ict_67) of points on a grid, with the inner lips (61-63 over 65-67)
+// `gap` mouth widths apart and the inner corners 60, 64 one unit apart.
+std::vector<Landmark> points68(double gap) {
+  std::vector<Landmark> out;
+  for (int k = 0; k < 68; ++k) out.push_back({"ict_" + std::to_string(k), -1, Vec3(k % 9, k / 9, 0.3 * (k % 4))});
+  const auto at = [&](int k, double x, double y) { out[static_cast<size_t>(k)].position = Vec3(x, y, 5.0); };
+  at(60, 0.0, 0.0);
+  at(64, 1.0, 0.0);
+  for (int i = 0; i < 3; ++i) {
+    at(61 + i, 0.25 * (i + 1), 0.5 * gap);
+    at(67 - i, 0.25 * (i + 1), -0.5 * gap);
+  }
+  return out;
+}
+
+}  // namespace
+
+TEST(AutoLandmarks, TheMouthCheckSaysAnOpenMouth) {
+  const std::vector<Landmark> templ = points68(0.02);
+  for (auto& [gap, open] : std::vector<std::pair<double, bool>>{{0.02, false}, {0.1, false}, {0.25, true}}) {
+    const MouthCheck m = checkMouth(templ, points68(gap));
+    EXPECT_NEAR(m.gap, gap, 1e-12);
+    EXPECT_NEAR(m.templateGap, 0.02, 1e-12);
+    EXPECT_EQ(m.open, open) << gap;
+  }
+  // Without inner lips (Mien's 25 names) there is no gap to measure, and it is not taken for open.
+  const Head& h = sampleTemplate();
+  const MouthCheck named = checkMouth(h.landmarks, h.landmarks);
+  EXPECT_EQ(named.gap, -1.0);
+  EXPECT_FALSE(named.open);
+  // Coincident inner corners are no gap either.
+  std::vector<Landmark> folded = points68(0.3);
+  folded[64].position = folded[60].position;
+  EXPECT_EQ(checkMouth(templ, folded).gap, -1.0);
+  EXPECT_FALSE(checkMouth(templ, folded).open);
 }
 
 }  // namespace mien
