@@ -8,6 +8,8 @@
 #include "core/io/landmarks_io.h"
 #include "core/io/scene_io.h"
 
+#include <nlohmann/json.hpp>
+
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -165,6 +167,21 @@ inline std::string oneLine(std::string_view text) {
 /// Export or import warnings, one line each on stderr.
 inline void printWarnings(const std::string& file, const std::vector<std::string>& warnings) {
   for (const auto& w : warnings) std::cerr << "mien-cli: warning: " << oneLine(file) << ": " << oneLine(w) << "\n";
+}
+
+/// A written file for a report: its size, and every morph target's bytes, share of the file and
+/// encoding (docs/formats.md, "Sparse morph targets").
+inline nlohmann::json writtenReport(const ExportResult& w) {
+  nlohmann::json shapes = nlohmann::json::array();
+  for (const ShapeBytes& s : w.shapes)
+    shapes.push_back({{"mesh", s.mesh},
+                      {"name", s.name},
+                      {"bytes", s.bytes},
+                      {"share", w.bytes > 0 ? static_cast<double>(s.bytes) / static_cast<double>(w.bytes) : 0.0},
+                      {"sparse", s.sparse},
+                      {"moved_vertices", s.moved},
+                      {"vertices", s.vertices}});
+  return {{"bytes", w.bytes}, {"shapes", shapes}};
 }
 
 /// Runs a command body; errors become one line on stderr and an exit code.

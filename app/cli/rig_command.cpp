@@ -187,6 +187,7 @@ json rigReport(const RigArgs& args, const RigStageOptions& o, const RigStageResu
           {"shape_fit", shapeFit},
           {"notes", r.notes},
           {"warnings", written.warnings},
+          {"written", writtenReport(written)},
           {"seconds", {{"rig", r.seconds}, {"total", totalSeconds}}}};
 }
 
@@ -233,6 +234,8 @@ CLI::App* addRigCommand(CLI::App& app, RigArgs& args) {
             "clips to add: chew, blink, turn, all (those the rig can play) or none");
   addChoice(c, "--up", args.up, upAxisChoices(), "the head's up axis when the landmarks do not give it");
   c->add_option("--seed", args.seed, "seed of the k-means restarts");
+  c->add_flag("--dense-morphs", args.denseMorphs,
+              "glTF: write every morph target dense, for a reader without sparse accessors (default: sparse where smaller)");
   c->add_flag("--fit-shapes", args.fitShapes,
               "fit bone poses to the head's blend shapes: the RMS error per shape in the report, a clip 'shapes' playing them");
   c->add_option("--report", args.report,
@@ -267,6 +270,7 @@ int rig(const RigArgs& args) {
     checkpoint(&progress, 0.85, "writing");
     ExportOptions eo;
     eo.dualQuaternionSkinning = args.dualQuaternion;
+    eo.sparseMorphs = !args.denseMorphs;
     AtomicWriteGroup outputs;  // the rig, the report and the info together, or none
     const ExportResult written = exportScene(stage.rig.scene, args.out, eo);
     const double total = secondsSince(start);

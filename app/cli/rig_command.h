@@ -22,6 +22,7 @@ struct RigArgs {
   std::string density;  ///< "eyes=2,mouth=2"
   WeightMode weights = WeightMode::Smooth;
   bool dualQuaternion = false;  ///< --skinning dq (FBX asks for dual-quaternion skinning)
+  bool denseMorphs = false;     ///< glTF: every morph target dense (ExportOptions::sparseMorphs off)
   RigAnimation animation = RigAnimation::All;
   UpAxis up = UpAxis::Y;  ///< when the landmarks do not give the frame
   unsigned long long seed = 1;

@@ -270,7 +270,7 @@ nlohmann::json expressionsReport(const CopyStageResult& c) {
 }
 
 nlohmann::json transferReport(const TransferArgs& args, const TransferInputs& in, const FitResult& r, const CopyStageResult& c,
-                              const std::string& alignment, const Timings& t) {
+                              const std::string& alignment, const Timings& t, const ExportResult& written) {
   const MeshPart& tmpl = in.templateScene.meshes.front();
   const MeshPart& target = fittedTarget(in);
   nlohmann::json report = {
@@ -280,6 +280,7 @@ nlohmann::json transferReport(const TransferArgs& args, const TransferInputs& in
        {{"file", args.out},
         {"topology", nameOf(topologyChoices(), args.topology)},
         {"expressions", in.expressions.size()},
+        {"written", writtenReport(written)},
         {"animation", args.sequence ? nlohmann::json{{"name", "expressions"}, {"seconds", t.clip}} : nlohmann::json(nullptr)}}},
       {"options", optionsReport(args, r)},
       {"clean",
@@ -377,6 +378,9 @@ CLI::App* addTransferCommand(CLI::App& app, TransferArgs& t) {
                       "remove dangling pieces (components under 2 % of the largest) from both meshes before the fit");
   cTransfer->add_option("--save-target-landmarks", t.saveTargetLandmarks,
                         "write the target's landmarks (with --target-landmarks auto: as placed, with a confidence each)");
+  cTransfer->add_flag("--dense-morphs", t.denseMorphs,
+                      "glTF: write every morph target dense, for a reader without sparse accessors (default: sparse where "
+                      "smaller)");
   cTransfer->add_option("--report", t.report, "write a JSON report: per-stage times, landmark RMS, residuals, violations");
   return cTransfer;
 }
@@ -407,11 +411,13 @@ int transfer(const TransferArgs& args) {
     checkpoint(&progress, 0.9, "writing");
     const auto writeStart = std::chrono::steady_clock::now();
     AtomicWriteGroup outputs;  // the scene and the report together, or neither
-    exportScene(c.scene, args.out);
+    ExportOptions eo;
+    eo.sparseMorphs = !args.denseMorphs;
+    const ExportResult written = exportScene(c.scene, args.out, eo);
     if (!args.saveTargetLandmarks.empty()) saveLandmarks(args.saveTargetLandmarks, in.targetMarks, LandmarkFormat::Mien);
     t.write = secondsSince(writeStart);
     t.total = secondsSince(start);
-    if (!args.report.empty()) writeFileAtomic(args.report, transferReport(args, in, r, c, alignment, t).dump(2) + "\n");
+    if (!args.report.empty()) writeFileAtomic(args.report, transferReport(args, in, r, c, alignment, t, written).dump(2) + "\n");
     outputs.commit();
     std::cout << "Transferred " << in.expressions.size() << " expressions onto " << args.out << " ("
               << nameOf(topologyChoices(), args.topology) << " topology): landmark RMS " << r.alignment.rms << ", violations "

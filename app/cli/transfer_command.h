@@ -32,6 +32,7 @@ struct TransferArgs {
   bool margins = false;             ///< pin the lid margins and lip line as contours
   bool keepSides = false;           ///< never read across an eye or the mouth (ReadoutOptions::keepSides)
   std::string saveTargetLandmarks;  ///< write the target's landmarks here (the automatic ones, with confidences)
+  bool denseMorphs = false;         ///< glTF: every morph target dense (ExportOptions::sparseMorphs off)
 };
 
 /// The words of the options (also a job file's transfer stage), one table each.

@@ -80,6 +80,37 @@ class GltfBuilder {
     model.accessors.push_back(a);
     return static_cast<int>(model.accessors.size()) - 1;
   }
+
+  // A VEC3 float accessor of `count` elements, zero but for `values` (3 per index) at `indices`
+  // (ascending, at least one): glTF's sparse accessor without a base view.
+  int addSparseVec3(size_t count, const std::vector<std::uint32_t>& indices, const std::vector<float>& values) {
+    tinygltf::Accessor a;
+    a.bufferView = -1;
+    a.componentType = TINYGLTF_COMPONENT_TYPE_FLOAT;
+    a.type = TINYGLTF_TYPE_VEC3;
+    a.count = count;
+    a.minValues.assign(3, indices.size() < count ? 0.0 : std::numeric_limits<double>::infinity());
+    a.maxValues.assign(3, indices.size() < count ? 0.0 : -std::numeric_limits<double>::infinity());
+    for (size_t i = 0; i < values.size(); ++i) {
+      a.minValues[i % 3] = std::min(a.minValues[i % 3], static_cast<double>(values[i]));
+      a.maxValues[i % 3] = std::max(a.maxValues[i % 3], static_cast<double>(values[i]));
+    }
+    a.sparse.isSparse = true;
+    a.sparse.count = static_cast<int>(indices.size());
+    if (count <= 65536) {  // the smallest index type that holds them (0 .. count - 1)
+      std::vector<std::uint16_t> small(indices.begin(), indices.end());
+      a.sparse.indices.bufferView = addView(small.data(), small.size() * sizeof(std::uint16_t), 0);
+      a.sparse.indices.componentType = TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT;
+    } else {
+      a.sparse.indices.bufferView = addView(indices.data(), indices.size() * sizeof(std::uint32_t), 0);
+      a.sparse.indices.componentType = TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT;
+    }
+    a.sparse.indices.byteOffset = 0;
+    a.sparse.values.bufferView = addView(values.data(), values.size() * sizeof(float), 0);
+    a.sparse.values.byteOffset = 0;
+    model.accessors.push_back(a);
+    return static_cast<int>(model.accessors.size()) - 1;
+  }
 };
 
 // An output stream buffer that appends to a reserved string: no growth copies, and the result is
@@ -320,9 +351,39 @@ tinygltf::Value meshExtras(const MeshPart& m, const tinygltf::Value::Array& name
   return tinygltf::Value(extras);
 }
 
+// A morph target's offsets per split vertex: sparse when that is smaller (an index of 2 or 4 bytes
+// and 12 of offset per moved vertex against 12 per vertex), dense otherwise; its size in `result`.
+int writeMorphTarget(const MeshPart& m, const MorphTarget& t, const SplitMesh& s, bool sparse, double still, GltfBuilder& b,
+                     ExportResult& result) {
+  const size_t n = s.source.size();
+  std::vector<std::uint32_t> moved;
+  std::vector<float> values;
+  if (sparse)
+    for (size_t i = 0; i < n; ++i)
+      if (t.deltas.row(s.source[i]).norm() > still) {
+        moved.push_back(static_cast<std::uint32_t>(i));
+        appendVec3(values, t.deltas.row(s.source[i]).transpose());
+      }
+  const long long indexBytes = n <= 65536 ? 2 : 4;
+  const long long sparseBytes = static_cast<long long>(moved.size()) * (indexBytes + 12);
+  const long long denseBytes = static_cast<long long>(n) * 12;
+  ShapeBytes size{m.name, t.name, denseBytes, static_cast<int>(n), static_cast<int>(n), false};
+  int accessor = -1;
+  if (sparse && !moved.empty() && sparseBytes < denseBytes) {
+    accessor = b.addSparseVec3(n, moved, values);
+    size = {m.name, t.name, sparseBytes, static_cast<int>(moved.size()), static_cast<int>(n), true};
+  } else {
+    std::vector<float> d;
+    for (int src : s.source) appendVec3(d, t.deltas.row(src).transpose());
+    accessor = b.addAccessor(d, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3, 3, TINYGLTF_TARGET_ARRAY_BUFFER, true);
+  }
+  result.shapes.push_back(size);
+  return accessor;
+}
+
 // One part as a mesh of one primitive and its node; returns the node, or -1 for a part without faces.
 int writeMesh(const Scene& scene, size_t mi, const ExportOptions& options, int skinIndex, std::vector<int>& materialOf,
-              GltfBuilder& b, Progress* progress) {
+              GltfBuilder& b, Progress* progress, ExportResult& result) {
   // A checkpoint between the steps of each mesh (each a fraction of a second on a million vertices).
   const double at = static_cast<double>(mi) / static_cast<double>(scene.meshes.size());
   checkpoint(progress, at, "encoding glTF");
@@ -342,17 +403,21 @@ int writeMesh(const Scene& scene, size_t mi, const ExportOptions& options, int s
   const bool skinned = !m.skin.empty() && skinIndex >= 0;
   if (skinned) writeSkinWeights(m, s, b, prim);
   checkpoint(progress, at, "encoding glTF");
-  prim.indices = b.addAccessor(s.indices, TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT, TINYGLTF_TYPE_SCALAR, 1,
-                               TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER, false);
+  if (s.source.size() < 65535) {  // 16-bit indices when they fit (65535 itself is reserved: glTF 2.0, 3.7.2.1)
+    const std::vector<std::uint16_t> small(s.indices.begin(), s.indices.end());
+    prim.indices = b.addAccessor(small, TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT, TINYGLTF_TYPE_SCALAR, 1,
+                                 TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER, false);
+  } else {
+    prim.indices = b.addAccessor(s.indices, TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT, TINYGLTF_TYPE_SCALAR, 1,
+                                 TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER, false);
+  }
   tinygltf::Mesh mesh;
   mesh.name = m.name;
   tinygltf::Value::Array names;
+  const double still = options.morphTolerance * (m.positions.colwise().maxCoeff() - m.positions.colwise().minCoeff()).norm();
   for (const auto& t : m.morphTargets) {
     checkpoint(progress, at, "encoding glTF");
-    std::vector<float> d;
-    for (int src : s.source) appendVec3(d, t.deltas.row(src).transpose());
-    prim.targets.push_back({{"POSITION", b.addAccessor(d, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3, 3,
-                                                       TINYGLTF_TARGET_ARRAY_BUFFER, true)}});
+    prim.targets.push_back({{"POSITION", writeMorphTarget(m, t, s, options.sparseMorphs, still, b, result)}});
     names.emplace_back(t.name);
     mesh.weights.push_back(0.0);
   }
@@ -422,7 +487,6 @@ void writeAnimation(const Animation& anim, const std::vector<int>& meshNode, Glt
 }  // namespace
 
 std::string writeGltf(const Scene& scene, bool binary, const ExportOptions& options, Progress* progress, ExportResult& result) {
-  (void)result;
   GltfBuilder b;
   // Reserve the binary buffer once (upper bound: every corner its own glTF vertex), so the large
   // arrays are not copied again and again as the buffer grows.
@@ -436,7 +500,7 @@ std::string writeGltf(const Scene& scene, bool binary, const ExportOptions& opti
   std::vector<int> meshNode(scene.meshes.size(), -1);
   std::vector<int> materialOf(scene.meshes.size(), -1);
   for (size_t mi = 0; mi < scene.meshes.size(); ++mi) {
-    meshNode[mi] = writeMesh(scene, mi, options, skinIndex, materialOf, b, progress);
+    meshNode[mi] = writeMesh(scene, mi, options, skinIndex, materialOf, b, progress, result);
     if (meshNode[mi] >= 0) gscene.nodes.push_back(meshNode[mi]);
   }
   for (const auto& anim : scene.animations) writeAnimation(anim, meshNode, b);

@@ -266,6 +266,7 @@ ExportResult exportScene(const Scene& scene, const std::string& path, const Expo
   ExportResult result;
   SubProgress sub(progress, 0.0, 0.9);
   const std::string bytes = encodeScene(scene, ext, result, options, sub.get());
+  result.bytes = static_cast<long long>(bytes.size());
   checkpoint(progress, 0.9, "writing");
   SubProgress writing(progress, 0.9, 1.0);
   writeFileAtomic(path, bytes, writing.get());

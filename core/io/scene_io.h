@@ -53,10 +53,30 @@ struct ExportOptions {
   /// FBX: the skin deformer asks for dual-quaternion skinning (Maya, MotionBuilder and Blender honour
   /// it); glTF defines linear skinning only, so a glTF file gets a warning instead.
   bool dualQuaternionSkinning = false;
+  /// glTF: each morph target as a sparse accessor (glTF 2.0 `accessor.sparse`: the moved vertices'
+  /// indices and offsets only) whenever that is smaller than the dense one; false writes every offset.
+  bool sparseMorphs = true;
+  /// glTF, sparse morph targets: a vertex counts as moved when its offset is longer than this share
+  /// of the mesh's bounding-box diagonal; the others are written as 0. 1e-6 is 0.3 µm on a 30 cm
+  /// head, far under what a render or a rig shows, and leaves out the fit's numerical dust (a
+  /// transferred shape moves nearly every vertex by something: lossless, 0, makes ICT's transfer
+  /// 1.2 times smaller instead of 1.8, docs/formats.md).
+  double morphTolerance = 1e-6;
+};
+
+/// What one morph target takes in a written file.
+struct ShapeBytes {
+  std::string mesh, name;
+  long long bytes = 0;  ///< its offsets (and, when sparse, their indices), in bytes
+  int moved = 0;        ///< vertices written (the file's own vertices: split at UV seams)
+  int vertices = 0;     ///< the file's vertices of its mesh
+  bool sparse = false;
 };
 
 struct ExportResult {
   std::vector<std::string> warnings;  ///< what the format could not hold (e.g. morph targets in OBJ)
+  long long bytes = 0;                ///< the file's size
+  std::vector<ShapeBytes> shapes;     ///< glTF: every morph target's share of it
 };
 
 /// Writes a scene file atomically.

@@ -625,6 +625,37 @@ TEST(Cli, TransferWritesOneMorphPerExpressionAndAReport) {
   EXPECT_TRUE(std::filesystem::exists(d + "/sample_target_transferred.glb"));
 }
 
+// The report says the file's size and each shape's share; morph targets are sparse where that is
+// smaller, and --dense-morphs writes them all dense (a larger file, the same shapes).
+TEST(Cli, TransferReportsEachShapesBytesAndWritesDenseOnRequest) {
+  test::TempDir dir;
+  const std::string d = demoFolder(dir);
+  const std::string common = "transfer --template " + q(d + "/sample_template.glb") + " --template-landmarks " +
+                             q(d + "/sample_template_landmarks.json") + " --target " + q(d + "/sample_target.obj") +
+                             " --target-landmarks " + q(d + "/sample_target_landmarks.json") + " --expressions-from " +
+                             q(d + "/sample_template.glb");
+  nlohmann::json written[2];
+  for (int dense = 0; dense < 2; ++dense) {
+    const std::string out = dir.file(dense ? "dense.glb" : "sparse.glb"), report = dir.file(dense ? "d.json" : "s.json");
+    const CliRun r = run(common + " --out " + q(out) + " --report " + q(report) + (dense ? " --dense-morphs" : ""), dir);
+    ASSERT_EQ(r.code, 0) << r.err;
+    written[dense] = nlohmann::json::parse(std::ifstream(report))["output"]["written"];
+    EXPECT_EQ(written[dense]["bytes"].get<long long>(), static_cast<long long>(std::filesystem::file_size(out)));
+    ASSERT_EQ(written[dense]["shapes"].size(), 6u);
+    double share = 0.0;
+    for (const auto& s : written[dense]["shapes"]) {
+      EXPECT_EQ(s["sparse"].get<bool>(), dense == 0) << s["name"];  // the sample's expressions each move part of the head
+      EXPECT_LE(s["moved_vertices"].get<int>(), s["vertices"].get<int>());
+      share += s["share"].get<double>();
+    }
+    EXPECT_GT(share, 0.0);
+    EXPECT_LT(share, 1.0);
+    const auto info = nlohmann::json::parse(run("info --json " + q(out), dir).out);
+    EXPECT_EQ(info["meshes"][0]["morphTargets"].size(), 6u);
+  }
+  EXPECT_LT(written[0]["bytes"].get<long long>(), written[1]["bytes"].get<long long>());
+}
+
 TEST(Cli, TransferCleanTakesDanglingPiecesOffAndKeepsTheTargetsVertices) {
   test::TempDir dir;
   const std::string d = demoFolder(dir);
@@ -711,6 +742,8 @@ TEST(Cli, RigWritesABonedWeightedAnimatedHeadAndAReport) {
   }
   EXPECT_EQ(rep["islands"].size(), 2u);  // the eyeballs of the OBJ, bound to the eye bones
   EXPECT_EQ(rep["islands"][0]["bound_to"], "eye_L");
+  EXPECT_EQ(rep["written"]["bytes"].get<long long>(), static_cast<long long>(std::filesystem::file_size(dir.file("rig.glb"))));
+  EXPECT_TRUE(rep["written"]["shapes"].empty());  // an OBJ template brings no shapes
   EXPECT_EQ(rep["clips"].size(), 3u);
   // Without landmarks: a rig all the same, with the notes saying what is missing, and only the clip it can play.
   const CliRun bare =

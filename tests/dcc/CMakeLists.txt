@@ -17,6 +17,15 @@ if(MIEN_HAVE_SHARED_DATA)
   list(APPEND GLTF_FILES ${DCC_DIR}/ict_facecap_take.glb)
   list(APPEND FBX_FILES ${DCC_DIR}/ict_facecap_take.fbx)
 endif()
+# Each transferred head again with sparse and with dense morph targets (the ICT one needs the shared data).
+set(SPARSE_PAIRS ${DCC_DIR}/sample_transferred_sparse.glb ${DCC_DIR}/sample_transferred_dense.glb)
+if(MIEN_HAVE_SHARED_DATA)
+  string(APPEND make_files " && sh '${CMAKE_CURRENT_SOURCE_DIR}/make_sparse_files.sh' ${cli} '${DCC_DIR}' '${MIEN_SHARED_DATA}'")
+  list(APPEND SPARSE_PAIRS ${DCC_DIR}/ict_transferred_sparse.glb ${DCC_DIR}/ict_transferred_dense.glb)
+else()
+  string(APPEND make_files " && sh '${CMAKE_CURRENT_SOURCE_DIR}/make_sparse_files.sh' ${cli} '${DCC_DIR}'")
+endif()
+list(APPEND GLTF_FILES ${SPARSE_PAIRS})
 add_test(NAME dcc_make_files COMMAND sh -c "${make_files}")
 set_tests_properties(dcc_make_files PROPERTIES FIXTURES_SETUP dcc_files LABELS dcc)
 
@@ -38,6 +47,10 @@ find_program(BLENDER_EXECUTABLE blender)
 find_program(SYSTEM_PYTHON python3)
 mien_tool_test(dcc_blender_import "${BLENDER_EXECUTABLE}" "blender not found: run scripts/install-deps --test"
   ${SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_blender.py ${BLENDER_EXECUTABLE} ${GLTF_FILES} ${FBX_FILES})
+
+# Sparse morph targets read by Blender's importer as the dense file's, and smaller.
+mien_tool_test(dcc_blender_sparse_morphs "${BLENDER_EXECUTABLE}" "blender not found: run scripts/install-deps --test"
+  ${SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_blender_sparse.py ${BLENDER_EXECUTABLE} ${SPARSE_PAIRS})
 
 # The reverse direction: FBX written by Blender's exporter, read by Mien.
 mien_tool_test(dcc_blender_fbx_to_mien "${BLENDER_EXECUTABLE}" "blender not found: run scripts/install-deps --test"

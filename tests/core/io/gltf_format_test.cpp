@@ -433,3 +433,68 @@ TEST(GltfFormat, SeveralRootJointsGetACommonRoot) {
 }
 
 }  // namespace mien
+
+namespace mien {
+
+// Morph targets that leave most vertices still are written sparse (the moved vertices' indices and
+// offsets), read back as they were, and take less room; a target moving every vertex stays dense, and
+// one moving none is written dense too (a sparse accessor needs at least one element).
+TEST(GltfFormat, MorphTargetsAreSparseWhereThatIsSmallerAndReadBackTheSame) {
+  test::TempDir dir;
+  Scene scene = makeSampleHead().scene;
+  scene.animations.clear();  // its morph-weight keys are for the sample's own targets
+  MeshPart& head = scene.meshes[0];
+  ASSERT_GE(head.morphTargets.size(), 2u);
+  const double diagonal = scene.bounds().diagonal();
+  MorphTarget everywhere{"everywhere", MatrixX3d::Constant(head.vertexCount(), 3, 0.01 * diagonal)};
+  MorphTarget nowhere{"nowhere", MatrixX3d::Zero(head.vertexCount(), 3)};
+  MorphTarget faint{"faint", MatrixX3d::Zero(head.vertexCount(), 3)};
+  faint.deltas.row(0) = Vec3(0.1, 0, 0).transpose() * diagonal;
+  faint.deltas.row(1) = Vec3(0.1, 0, 0).transpose() * (0.5e-6 * diagonal);  // under the tolerance: written as 0
+  head.morphTargets.push_back(everywhere);
+  head.morphTargets.push_back(nowhere);
+  head.morphTargets.push_back(faint);
+  ExportOptions dense;
+  dense.sparseMorphs = false;
+  const ExportResult s = exportScene(scene, dir.file("sparse.glb"));
+  const ExportResult d = exportScene(scene, dir.file("dense.glb"), dense);
+  EXPECT_EQ(s.bytes, static_cast<long long>(std::filesystem::file_size(dir.file("sparse.glb"))));
+  EXPECT_LT(s.bytes, d.bytes);
+  ASSERT_EQ(s.shapes.size(), head.morphTargets.size());
+  ASSERT_EQ(d.shapes.size(), head.morphTargets.size());
+  long long shapeBytes = 0;
+  for (size_t k = 0; k < s.shapes.size(); ++k) {
+    const ShapeBytes& b = s.shapes[k];
+    EXPECT_EQ(b.name, head.morphTargets[k].name);
+    EXPECT_EQ(b.mesh, head.name);
+    EXPECT_FALSE(d.shapes[k].sparse);
+    EXPECT_EQ(d.shapes[k].bytes, 12LL * d.shapes[k].vertices);
+    EXPECT_LE(b.bytes, d.shapes[k].bytes) << b.name;
+    shapeBytes += b.bytes;
+  }
+  EXPECT_LT(shapeBytes, s.bytes);
+  const auto shape = [&](const std::string& name) {
+    for (const ShapeBytes& b : s.shapes)
+      if (b.name == name) return b;
+    return ShapeBytes{};
+  };
+  EXPECT_FALSE(shape("everywhere").sparse);
+  EXPECT_FALSE(shape("nowhere").sparse);
+  EXPECT_TRUE(shape("faint").sparse);
+  // Vertex 0 and its copies at UV seams (a pole: one per corner): a 2-byte index and 12 bytes each.
+  EXPECT_GE(shape("faint").moved, 1);
+  EXPECT_LT(shape("faint").moved, shape("faint").vertices / 20);
+  EXPECT_EQ(shape("faint").bytes, 14LL * shape("faint").moved);
+  EXPECT_TRUE(shape(head.morphTargets[0].name).sparse);  // the sample's own expressions move part of the head
+  // Read back: Mien's reader and the same offsets as the dense file's.
+  const Scene a = importScene(dir.file("sparse.glb")).scene, b = importScene(dir.file("dense.glb")).scene;
+  ASSERT_EQ(a.meshes[0].morphTargets.size(), head.morphTargets.size());
+  for (size_t k = 0; k < head.morphTargets.size(); ++k) {
+    const MatrixX3d& back = a.meshes[0].morphTargets[k].deltas;
+    EXPECT_LE((back - b.meshes[0].morphTargets[k].deltas).cwiseAbs().maxCoeff(), 1e-6 * diagonal) << k;
+    EXPECT_LE((back - head.morphTargets[k].deltas).cwiseAbs().maxCoeff(), 1e-6 * diagonal) << k;
+  }
+  EXPECT_EQ(a.meshes[0].morphTargets.back().deltas.row(1).norm(), 0.0);  // the faint vertex stayed still
+}
+
+}  // namespace mien
