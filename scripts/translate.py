@@ -122,7 +122,10 @@ GERMAN = {
     "Scene files": "Szenendateien",
     "Exporting": "Exportiere",
     "Exported %1": "%1 exportiert",
-    "Exported %1 (%2)": "%1 exportiert (%2)",
+    "Exported %1 (%2; %3 kB)": "%1 exportiert (%2; %3 kB)",
+    "Sparse blend shapes (glTF)": "Dünn besetzte Blendshapes (glTF)",
+    "Write each blend shape as the vertices it moves, where that makes the file smaller; off writes every vertex's offset, for a reader without sparse accessors":
+        "Jedes Blendshape als die Vertices schreiben, die es bewegt, wo das die Datei kleiner macht; aus schreibt den Versatz jedes Vertex, für Leser ohne dünn besetzte Accessors",
     "Orbit: Alt+left drag or middle drag. Pan: Alt+middle or Shift+middle drag. Zoom: wheel or Alt+right drag. F frames the scene.":
         "Drehen: Alt+links oder Mitte ziehen. Verschieben: Alt+Mitte oder Umschalt+Mitte ziehen. Zoomen: Mausrad oder Alt+rechts ziehen. F passt die Szene ein.",
 }
@@ -324,7 +327,10 @@ CHINESE = {
     "Scene files": "场景文件",
     "Nothing to export: the project has no %1": "没有可导出的内容：项目中没有%1",
     "Exporting": "正在导出",
-    "Exported %1 (%2)": "已导出 %1（%2）",
+    "Exported %1 (%2; %3 kB)": "已导出 %1（%2；%3 kB）",
+    "Sparse blend shapes (glTF)": "稀疏混合形状（glTF）",
+    "Write each blend shape as the vertices it moves, where that makes the file smaller; off writes every vertex's offset, for a reader without sparse accessors":
+        "在能使文件更小时，只写出每个混合形状移动的顶点；关闭时写出每个顶点的偏移，供不支持稀疏访问器的读取器使用",
     "The project has unsaved changes. Discard them?": "项目有未保存的更改。要放弃吗？",
     "Restoring": "正在恢复",
     "Restored the unsaved work": "已恢复未保存的工作",

@@ -1445,12 +1445,22 @@ Veraltet: seitdem hat sich ein Netz, eine Landmarke, die Maske oder eine Nadel g
         <translation>Das Attribut _MIEN_VERTEX: damit verschweißt Mien die UV-Nähte der Datei wieder zu den ursprünglichen Punkten</translation>
     </message>
     <message>
-        <location filename="../widgets/dialogs/io_dialogs.cpp" line="144" />
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="136" />
+        <source>Sparse blend shapes (glTF)</source>
+        <translation>Dünn besetzte Blendshapes (glTF)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="138" />
+        <source>Write each blend shape as the vertices it moves, where that makes the file smaller; off writes every vertex's offset, for a reader without sparse accessors</source>
+        <translation>Jedes Blendshape als die Vertices schreiben, die es bewegt, wo das die Datei kleiner macht; aus schreibt den Versatz jedes Vertex, für Leser ohne dünn besetzte Accessors</translation>
+    </message>
+    <message>
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="150" />
         <source>Write</source>
         <translation>Schreiben</translation>
     </message>
     <message>
-        <location filename="../widgets/dialogs/io_dialogs.cpp" line="147" />
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="154" />
         <source>The file is read back after writing and the result is reported.</source>
         <translation>Die Datei wird nach dem Schreiben zurückgelesen und das Ergebnis gemeldet.</translation>
     </message>
@@ -2382,268 +2392,273 @@ Veraltet: seitdem hat sich ein Netz, eine Landmarke, die Maske oder eine Nadel g
 <context>
     <name>mien::widgets::MainWindow</name>
     <message>
-        <location filename="../widgets/main_window.cpp" line="112" />
-        <location filename="../widgets/main_window.cpp" line="725" />
+        <location filename="../widgets/main_window.cpp" line="113" />
+        <location filename="../widgets/main_window.cpp" line="728" />
         <source>Mien</source>
         <translation>Mien</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="98" />
+        <location filename="../widgets/main_window.cpp" line="99" />
         <source>Cancel</source>
         <translation>Abbrechen</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="99" />
+        <location filename="../widgets/main_window.cpp" line="100" />
         <source>Stop the running job; the project stays as it was</source>
         <translation>Laufenden Auftrag anhalten; das Projekt bleibt unverändert</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="112" />
-        <location filename="../widgets/main_window.cpp" line="543" />
+        <location filename="../widgets/main_window.cpp" line="113" />
+        <location filename="../widgets/main_window.cpp" line="544" />
         <source>Cancelled</source>
         <translation>Abgebrochen</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="147" />
+        <location filename="../widgets/main_window.cpp" line="148" />
         <source>Undo History</source>
         <translation>Verlauf</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="150" />
+        <location filename="../widgets/main_window.cpp" line="151" />
         <source>&lt;start&gt;</source>
         <translation>&lt;Anfang&gt;</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="151" />
+        <location filename="../widgets/main_window.cpp" line="152" />
         <source>Every change to the project; click a step to go back to it</source>
         <translation>Jede Änderung am Projekt; ein Klick auf einen Schritt kehrt zu ihm zurück</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="209" />
+        <location filename="../widgets/main_window.cpp" line="210" />
         <source>Workflow</source>
         <translation>Arbeitsablauf</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="239" />
+        <location filename="../widgets/main_window.cpp" line="240" />
         <source>Landmarks</source>
         <translation>Landmarken</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="239" />
+        <location filename="../widgets/main_window.cpp" line="240" />
         <source>Fit</source>
         <translation>Anpassen</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="239" />
+        <location filename="../widgets/main_window.cpp" line="240" />
         <source>Transfer</source>
         <translation>Übertragung</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="239" />
+        <location filename="../widgets/main_window.cpp" line="240" />
         <source>Rig</source>
         <translation>Rig</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="239" />
+        <location filename="../widgets/main_window.cpp" line="240" />
         <source>Export</source>
         <translation>Export</translation>
     </message>
     <message numerus="yes">
-        <location filename="../widgets/main_window.cpp" line="249" />
+        <location filename="../widgets/main_window.cpp" line="250" />
         <source>%n landmark pair(s) on the template and the target</source>
         <translation><numerusform>%n Landmarkenpaar auf Vorlage und Ziel</numerusform><numerusform>%n Landmarkenpaare auf Vorlage und Ziel</numerusform></translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="250" />
+        <location filename="../widgets/main_window.cpp" line="251" />
         <source>Place landmarks named alike on both heads: %1 pairs, %2 needed (Landmarks panel)</source>
         <translation>Gleich benannte Landmarken auf beide Köpfe setzen: %1 Paare, %2 nötig (Bereich Landmarken)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="255" />
+        <location filename="../widgets/main_window.cpp" line="256" />
         <source>The fit is current</source>
         <translation>Die Anpassung ist aktuell</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="256" />
+        <location filename="../widgets/main_window.cpp" line="257" />
         <source>The fit is stale: a head, landmark, mask or pin changed; Fit again</source>
         <translation>Die Anpassung ist veraltet: ein Kopf, eine Landmarke, die Maske oder eine Nadel hat sich geändert; erneut anpassen</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="257" />
+        <location filename="../widgets/main_window.cpp" line="258" />
         <source>Fit the template to the target (Fit panel, Ctrl+Shift+F)</source>
         <translation>Die Vorlage an das Ziel anpassen (Bereich Anpassung, Strg+Umschalt+F)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="260" />
+        <location filename="../widgets/main_window.cpp" line="261" />
         <source>The expressions are transferred to the target</source>
         <translation>Die Ausdrücke sind auf das Ziel übertragen</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="261" />
+        <location filename="../widgets/main_window.cpp" line="262" />
         <source>Transfer the template's expressions to the target (Transfer panel)</source>
         <translation>Die Ausdrücke der Vorlage auf das Ziel übertragen (Bereich Übertragung)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="264" />
+        <location filename="../widgets/main_window.cpp" line="265" />
         <source>The head is rigged</source>
         <translation>Der Kopf ist geriggt</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="264" />
+        <location filename="../widgets/main_window.cpp" line="265" />
         <source>Rig the head with bones (Bones panel, Ctrl+Shift+R)</source>
         <translation>Den Kopf mit Knochen riggen (Bereich Knochen, Strg+Umschalt+R)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="267" />
+        <location filename="../widgets/main_window.cpp" line="268" />
         <source>Exported since the last change</source>
         <translation>Seit der letzten Änderung exportiert</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="268" />
+        <location filename="../widgets/main_window.cpp" line="269" />
         <source>Export the result or the rig for your DCC tool or engine (Ctrl+E)</source>
         <translation>Das Ergebnis oder das Rig für Ihr DCC-Werkzeug oder Ihre Engine exportieren (Strg+E)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="289" />
+        <location filename="../widgets/main_window.cpp" line="290" />
         <source>Main</source>
         <translation>Haupt</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="316" />
+        <location filename="../widgets/main_window.cpp" line="317" />
         <source>&amp;File</source>
         <translation>&amp;Datei</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="317" />
+        <location filename="../widgets/main_window.cpp" line="318" />
         <source>&amp;Open...</source>
         <translation>Ö&amp;ffnen...</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="321" />
+        <location filename="../widgets/main_window.cpp" line="322" />
         <source>Open mesh, scene or project</source>
         <translation>Netz, Szene oder Projekt öffnen</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="322" />
+        <location filename="../widgets/main_window.cpp" line="323" />
         <source>Meshes, scenes and projects</source>
         <translation>Netze, Szenen und Projekte</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="327" />
+        <location filename="../widgets/main_window.cpp" line="328" />
         <source>Open a head mesh or scene (OBJ, glTF, FBX, DAE, PLY, STL, OFF) or a Mien project</source>
         <translation>Ein Kopfnetz oder eine Szene (OBJ, glTF, FBX, DAE, PLY, STL, OFF) oder ein Mien-Projekt öffnen</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="328" />
+        <location filename="../widgets/main_window.cpp" line="329" />
         <source>&amp;Import...</source>
         <translation>&amp;Importieren...</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="329" />
+        <location filename="../widgets/main_window.cpp" line="330" />
         <source>Ctrl+I</source>
         <translation>Ctrl+I</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="330" />
+        <location filename="../widgets/main_window.cpp" line="331" />
         <source>Add a mesh to the project as the template or the target, with its units and up axis</source>
         <translation>Ein Netz als Vorlage oder Ziel zum Projekt hinzufügen, mit seinen Einheiten und seiner Hochachse</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="331" />
+        <location filename="../widgets/main_window.cpp" line="332" />
         <source>Open &amp;Recent</source>
         <translation>&amp;Zuletzt geöffnet</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="333" />
+        <location filename="../widgets/main_window.cpp" line="334" />
         <source>Open &amp;Sample Head</source>
         <translation>&amp;Beispielkopf öffnen</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="336" />
+        <location filename="../widgets/main_window.cpp" line="337" />
         <source>Show the built-in procedural sample head</source>
         <translation>Den eingebauten prozeduralen Beispielkopf zeigen</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="337" />
+        <location filename="../widgets/main_window.cpp" line="338" />
         <source>&amp;Save Project</source>
         <translation>Projekt &amp;speichern</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="339" />
+        <location filename="../widgets/main_window.cpp" line="340" />
         <source>Save the project (.mien): meshes by reference, landmarks and options</source>
         <translation>Das Projekt speichern (.mien): Netze als Verweis, Landmarken und Einstellungen</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="340" />
+        <location filename="../widgets/main_window.cpp" line="341" />
         <source>Save Project &amp;As...</source>
         <translation>Projekt speichern &amp;unter...</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="342" />
-        <location filename="../widgets/main_window.cpp" line="681" />
-        <location filename="../widgets/main_window.cpp" line="735" />
+        <location filename="../widgets/main_window.cpp" line="343" />
+        <location filename="../widgets/main_window.cpp" line="682" />
+        <location filename="../widgets/main_window.cpp" line="738" />
         <source>Save project</source>
         <translation>Projekt speichern</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="342" />
-        <location filename="../widgets/main_window.cpp" line="681" />
-        <location filename="../widgets/main_window.cpp" line="735" />
+        <location filename="../widgets/main_window.cpp" line="343" />
+        <location filename="../widgets/main_window.cpp" line="682" />
+        <location filename="../widgets/main_window.cpp" line="738" />
         <source>Mien projects (*.mien)</source>
         <translation>Mien-Projekte (*.mien)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="346" />
+        <location filename="../widgets/main_window.cpp" line="347" />
         <source>&amp;Export...</source>
         <translation>&amp;Exportieren...</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="347" />
+        <location filename="../widgets/main_window.cpp" line="348" />
         <source>Ctrl+E</source>
         <translation>Ctrl+E</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="348" />
+        <location filename="../widgets/main_window.cpp" line="349" />
         <source>Write the scene as glTF/GLB, FBX, OBJ, PLY, STL or DAE</source>
         <translation>Die Szene als glTF/GLB, FBX, OBJ, PLY, STL oder DAE schreiben</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="350" />
+        <location filename="../widgets/main_window.cpp" line="351" />
         <source>&amp;Preferences...</source>
         <translation>&amp;Einstellungen...</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="353" />
+        <location filename="../widgets/main_window.cpp" line="354" />
         <source>&amp;Quit</source>
         <translation>&amp;Beenden</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="361" />
+        <location filename="../widgets/main_window.cpp" line="362" />
         <source>&amp;Edit</source>
         <translation>&amp;Bearbeiten</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="362" />
+        <location filename="../widgets/main_window.cpp" line="363" />
         <source>&amp;Undo</source>
         <translation>&amp;Rückgängig</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="364" />
+        <location filename="../widgets/main_window.cpp" line="365" />
         <source>&amp;Redo</source>
         <translation>&amp;Wiederholen</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="369" />
+        <location filename="../widgets/main_window.cpp" line="370" />
         <source>Clear &amp;Selection</source>
         <translation>Auswahl &amp;aufheben</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="372" />
+        <location filename="../widgets/main_window.cpp" line="373" />
         <source>Clear selection</source>
         <translation>Auswahl aufheben</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="294" />
+        <location filename="../widgets/main_window.cpp" line="719" />
+        <source>Exported %1 (%2; %3 kB)</source>
+        <translation>%1 exportiert (%2; %3 kB)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="295" />
         <source>&amp;View</source>
         <translation>&amp;Ansicht</translation>
     </message>
@@ -2803,240 +2818,235 @@ Veraltet: seitdem hat sich ein Netz, eine Landmarke, die Maske oder eine Nadel g
         <translation>Ausdruck &amp;modellieren</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="299" />
+        <location filename="../widgets/main_window.cpp" line="300" />
         <source>Tools</source>
         <translation>Werkzeuge</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="379" />
+        <location filename="../widgets/main_window.cpp" line="380" />
         <source>&amp;Help</source>
         <translation>&amp;Hilfe</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="380" />
+        <location filename="../widgets/main_window.cpp" line="381" />
         <source>&amp;About Mien</source>
         <translation>Ü&amp;ber Mien</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="381" />
+        <location filename="../widgets/main_window.cpp" line="382" />
         <source>About Mien</source>
         <translation>Über Mien</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="382" />
+        <location filename="../widgets/main_window.cpp" line="383" />
         <source>Mien: facial rigging and expression retargeting.
 Navigation: Alt+left or middle drag orbits, Alt+middle or Shift+middle pans, the wheel or Alt+right zooms, F frames.</source>
         <translation>Mien: Gesichts-Rigging und Übertragung von Ausdrücken.
 Navigation: Alt+links oder mittlere Maustaste ziehen dreht, Alt+Mitte oder Umschalt+Mitte verschiebt, das Mausrad oder Alt+rechts zoomt, F passt ein.</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="402" />
+        <location filename="../widgets/main_window.cpp" line="403" />
         <source>Undo %1 (Ctrl+Z)</source>
         <translation>%1 rückgängig machen (Strg+Z)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="402" />
+        <location filename="../widgets/main_window.cpp" line="403" />
         <source>Redo %1 (Ctrl+Shift+Z)</source>
         <translation>%1 wiederherstellen (Strg+Umschalt+Z)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="394" />
+        <location filename="../widgets/main_window.cpp" line="395" />
         <source>Undo</source>
         <translation>Rückgängig</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="394" />
+        <location filename="../widgets/main_window.cpp" line="395" />
         <source>Redo</source>
         <translation>Wiederherstellen</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="435" />
+        <location filename="../widgets/main_window.cpp" line="436" />
         <source>Nothing</source>
         <translation>Nichts</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="441" />
+        <location filename="../widgets/main_window.cpp" line="442" />
         <source>Blend Shape %1</source>
         <translation>Blendshape %1</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="445" />
+        <location filename="../widgets/main_window.cpp" line="446" />
         <source>%1: offset</source>
         <translation>%1: Versatz</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="473" />
+        <location filename="../widgets/main_window.cpp" line="474" />
         <source>%1 meshes, %2 vertices, %3 faces</source>
         <translation>%1 Netze, %2 Punkte, %3 Flächen</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="477" />
+        <location filename="../widgets/main_window.cpp" line="478" />
         <source> | target: %1 vertices, %2 faces</source>
         <translation> | Ziel: %1 Punkte, %2 Flächen</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="492" />
+        <location filename="../widgets/main_window.cpp" line="493" />
         <source>Nothing selected</source>
         <translation>Nichts ausgewählt</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="494" />
+        <location filename="../widgets/main_window.cpp" line="495" />
         <source>Face %1 selected</source>
         <translation>Fläche %1 ausgewählt</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="495" />
+        <location filename="../widgets/main_window.cpp" line="496" />
         <source>%1 faces selected</source>
         <translation>%1 Flächen ausgewählt</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="497" />
+        <location filename="../widgets/main_window.cpp" line="498" />
         <source>Vertex %1 selected</source>
         <translation>Punkt %1 ausgewählt</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="499" />
+        <location filename="../widgets/main_window.cpp" line="500" />
         <source>%1 vertices selected</source>
         <translation>%1 Punkte ausgewählt</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="520" />
+        <location filename="../widgets/main_window.cpp" line="521" />
         <source>Untitled</source>
         <translation>Unbenannt</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="521" />
+        <location filename="../widgets/main_window.cpp" line="522" />
         <source>%1%2 - Mien</source>
         <translation>%1%2 - Mien</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="599" />
         <location filename="../widgets/main_window.cpp" line="600" />
+        <location filename="../widgets/main_window.cpp" line="601" />
         <source>Import of %1 cancelled</source>
         <translation>Import von %1 abgebrochen</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="605" />
+        <location filename="../widgets/main_window.cpp" line="606" />
         <source>Import %1 as %2</source>
         <translation>%1 als %2 importieren</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="609" />
+        <location filename="../widgets/main_window.cpp" line="610" />
         <source>the fit</source>
         <translation>die Anpassung</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="610" />
+        <location filename="../widgets/main_window.cpp" line="611" />
         <source>removed what was made from the old head: %1</source>
         <translation>aus dem alten Kopf Erzeugtes entfernt: %1</translation>
     </message>
     <message numerus="yes">
-        <location filename="../widgets/main_window.cpp" line="613" />
+        <location filename="../widgets/main_window.cpp" line="614" />
         <source>%n landmark(s), mask edit(s) or pin(s) on vertices the new head lacks dropped</source>
         <translation><numerusform>%n Landmarke, Maskenänderung oder Nadel an Punkten, die der neue Kopf nicht hat, verworfen</numerusform><numerusform>%n Landmarken, Maskenänderungen oder Nadeln an Punkten, die der neue Kopf nicht hat, verworfen</numerusform></translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="616" />
+        <location filename="../widgets/main_window.cpp" line="617" />
         <source>Opened %1; %2 (Undo brings them back)</source>
         <translation>%1 geöffnet; %2 (Rückgängig holt sie zurück)</translation>
     </message>
     <message numerus="yes">
-        <location filename="../widgets/main_window.cpp" line="633" />
+        <location filename="../widgets/main_window.cpp" line="634" />
         <source>%n landmark(s)</source>
         <translation><numerusform>%n Landmarke</numerusform><numerusform>%n Landmarken</numerusform></translation>
     </message>
     <message numerus="yes">
-        <location filename="../widgets/main_window.cpp" line="634" />
+        <location filename="../widgets/main_window.cpp" line="635" />
         <source>%n mask edit(s)</source>
         <translation><numerusform>%n Maskenänderung</numerusform><numerusform>%n Maskenänderungen</numerusform></translation>
     </message>
     <message numerus="yes">
-        <location filename="../widgets/main_window.cpp" line="635" />
+        <location filename="../widgets/main_window.cpp" line="636" />
         <source>%n correspondence pin(s)</source>
         <translation><numerusform>%n Korrespondenznadel</numerusform><numerusform>%n Korrespondenznadeln</numerusform></translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="636" />
+        <location filename="../widgets/main_window.cpp" line="637" />
         <source>the detail regions</source>
         <translation>die Detailregionen</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="637" />
+        <location filename="../widgets/main_window.cpp" line="638" />
         <source>the tears</source>
         <translation>die Tränen</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="638" />
+        <location filename="../widgets/main_window.cpp" line="639" />
         <source>Replace the %1</source>
         <translation>Ersetzen: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="639" />
+        <location filename="../widgets/main_window.cpp" line="640" />
         <source>The new %1 numbers its vertices differently from the one it replaces, which has %2.</source>
         <translation>Das neue Netz (%1) nummeriert seine Punkte anders als das ersetzte, zu dem gehören: %2.</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="647" />
+        <location filename="../widgets/main_window.cpp" line="648" />
         <source>Clear</source>
         <translation>Leeren</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="648" />
+        <location filename="../widgets/main_window.cpp" line="649" />
         <source>Keep</source>
         <translation>Behalten</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="658" />
+        <location filename="../widgets/main_window.cpp" line="659" />
         <source>Import mesh or scene</source>
         <translation>Netz oder Szene importieren</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="659" />
+        <location filename="../widgets/main_window.cpp" line="660" />
         <source>Meshes and scenes</source>
         <translation>Netze und Szenen</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="706" />
+        <location filename="../widgets/main_window.cpp" line="707" />
         <source>Nothing to export: the project has no %1</source>
         <translation>Nichts zu exportieren: das Projekt hat kein %1</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="718" />
-        <source>Exported %1 (%2)</source>
-        <translation>%1 exportiert (%2)</translation>
-    </message>
-    <message>
-        <location filename="../widgets/main_window.cpp" line="725" />
+        <location filename="../widgets/main_window.cpp" line="728" />
         <source>The project has unsaved changes.</source>
         <translation>Das Projekt hat ungespeicherte Änderungen.</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="727" />
+        <location filename="../widgets/main_window.cpp" line="730" />
         <source>Save them first, discard them, or go back to the project?</source>
         <translation>Zuerst speichern, verwerfen oder zurück zum Projekt?</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="762" />
+        <location filename="../widgets/main_window.cpp" line="765" />
         <source>Restoring</source>
         <translation>Stelle wieder her</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="764" />
+        <location filename="../widgets/main_window.cpp" line="767" />
         <source>Restored the unsaved work</source>
         <translation>Ungesicherte Arbeit wiederhergestellt</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="767" />
+        <location filename="../widgets/main_window.cpp" line="770" />
         <source>Restore unsaved work</source>
         <translation>Ungesicherte Arbeit wiederherstellen</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="768" />
+        <location filename="../widgets/main_window.cpp" line="771" />
         <source>restored work</source>
         <translation>wiederhergestellte Arbeit</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="526" />
+        <location filename="../widgets/main_window.cpp" line="527" />
         <source>Another job is running</source>
         <translation>Ein anderer Auftrag läuft</translation>
     </message>
@@ -3051,69 +3061,69 @@ Navigation: Alt+links oder mittlere Maustaste ziehen dreht, Alt+Mitte oder Umsch
         <translation>Die Auswahl einpassen, oder alles, wenn nichts ausgewählt ist</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="551" />
+        <location filename="../widgets/main_window.cpp" line="552" />
         <source>Building sample</source>
         <translation>Beispiel wird erzeugt</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="566" />
+        <location filename="../widgets/main_window.cpp" line="567" />
         <source>Showing the sample head</source>
         <translation>Zeige den Beispielkopf</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="568" />
+        <location filename="../widgets/main_window.cpp" line="569" />
         <source>sample head</source>
         <translation>Beispielkopf</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="577" />
+        <location filename="../widgets/main_window.cpp" line="578" />
         <source>Opening project</source>
         <translation>Öffne Projekt</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="579" />
-        <location filename="../widgets/main_window.cpp" line="596" />
-        <location filename="../widgets/main_window.cpp" line="615" />
+        <location filename="../widgets/main_window.cpp" line="580" />
+        <location filename="../widgets/main_window.cpp" line="597" />
+        <location filename="../widgets/main_window.cpp" line="616" />
         <source>Opened %1</source>
         <translation>%1 geöffnet</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="593" />
+        <location filename="../widgets/main_window.cpp" line="594" />
         <source>Importing</source>
         <translation>Importiere</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="643" />
+        <location filename="../widgets/main_window.cpp" line="644" />
         <source>Clear starts the new head afresh. Keep moves each of them to the new head's vertex nearest its old place (for a re-topology or re-sculpt of the same head, where it was); what has no vertex near goes. Either way the fit and the results made from the old head are removed; Undo brings everything back.</source>
         <translation>Leeren beginnt den neuen Kopf von vorn. Behalten setzt jedes davon auf den Punkt des neuen Kopfes, der seinem alten Ort am nächsten liegt (für eine neue Topologie oder ein Nachmodellieren desselben Kopfes an derselben Stelle); was keinen Punkt in der Nähe hat, entfällt. In beiden Fällen werden die Anpassung und die aus dem alten Kopf gemachten Ergebnisse entfernt; Rückgängig bringt alles zurück.</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="668" />
+        <location filename="../widgets/main_window.cpp" line="669" />
         <source>Saving</source>
         <translation>Speichere</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="670" />
+        <location filename="../widgets/main_window.cpp" line="671" />
         <source>Saved %1</source>
         <translation>%1 gespeichert</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="693" />
+        <location filename="../widgets/main_window.cpp" line="694" />
         <source>Nothing to export</source>
         <translation>Nichts zu exportieren</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="696" />
+        <location filename="../widgets/main_window.cpp" line="697" />
         <source>Export scene</source>
         <translation>Szene exportieren</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="697" />
+        <location filename="../widgets/main_window.cpp" line="698" />
         <source>Scene files</source>
         <translation>Szenendateien</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="713" />
+        <location filename="../widgets/main_window.cpp" line="714" />
         <source>Exporting</source>
         <translation>Exportiere</translation>
     </message>

@@ -1443,12 +1443,22 @@ Stale: a mesh, a landmark, the mask or a pin changed since. Fit again.</source>
         <translation>_MIEN_VERTEX 属性：使 Mien 能把文件中的 UV 接缝焊接回原始顶点</translation>
     </message>
     <message>
-        <location filename="../widgets/dialogs/io_dialogs.cpp" line="144" />
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="136" />
+        <source>Sparse blend shapes (glTF)</source>
+        <translation>稀疏混合形状（glTF）</translation>
+    </message>
+    <message>
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="138" />
+        <source>Write each blend shape as the vertices it moves, where that makes the file smaller; off writes every vertex's offset, for a reader without sparse accessors</source>
+        <translation>在能使文件更小时，只写出每个混合形状移动的顶点；关闭时写出每个顶点的偏移，供不支持稀疏访问器的读取器使用</translation>
+    </message>
+    <message>
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="150" />
         <source>Write</source>
         <translation>写入</translation>
     </message>
     <message>
-        <location filename="../widgets/dialogs/io_dialogs.cpp" line="147" />
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="154" />
         <source>The file is read back after writing and the result is reported.</source>
         <translation>写入后会重新读取文件并报告结果。</translation>
     </message>
@@ -2380,573 +2390,573 @@ Stale: a mesh, a landmark, the mask or a pin changed since. Fit again.</source>
 <context>
     <name>mien::widgets::MainWindow</name>
     <message>
-        <location filename="../widgets/main_window.cpp" line="98" />
+        <location filename="../widgets/main_window.cpp" line="99" />
         <source>Cancel</source>
         <translation>取消</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="99" />
+        <location filename="../widgets/main_window.cpp" line="100" />
         <source>Stop the running job; the project stays as it was</source>
         <translation>停止正在运行的任务；项目保持原样</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="112" />
-        <location filename="../widgets/main_window.cpp" line="543" />
+        <location filename="../widgets/main_window.cpp" line="113" />
+        <location filename="../widgets/main_window.cpp" line="544" />
         <source>Cancelled</source>
         <translation>已取消</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="112" />
-        <location filename="../widgets/main_window.cpp" line="725" />
+        <location filename="../widgets/main_window.cpp" line="113" />
+        <location filename="../widgets/main_window.cpp" line="728" />
         <source>Mien</source>
         <translation>Mien</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="147" />
+        <location filename="../widgets/main_window.cpp" line="148" />
         <source>Undo History</source>
         <translation>撤销历史</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="150" />
+        <location filename="../widgets/main_window.cpp" line="151" />
         <source>&lt;start&gt;</source>
         <translation>&lt;开始&gt;</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="151" />
+        <location filename="../widgets/main_window.cpp" line="152" />
         <source>Every change to the project; click a step to go back to it</source>
         <translation>项目的每一次更改；点击某一步可回到该步</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="209" />
+        <location filename="../widgets/main_window.cpp" line="210" />
         <source>Workflow</source>
         <translation>工作流程</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="239" />
+        <location filename="../widgets/main_window.cpp" line="240" />
         <source>Landmarks</source>
         <translation>特征点</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="239" />
+        <location filename="../widgets/main_window.cpp" line="240" />
         <source>Fit</source>
         <translation>拟合</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="239" />
+        <location filename="../widgets/main_window.cpp" line="240" />
         <source>Transfer</source>
         <translation>迁移</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="239" />
+        <location filename="../widgets/main_window.cpp" line="240" />
         <source>Rig</source>
         <translation>绑定</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="239" />
+        <location filename="../widgets/main_window.cpp" line="240" />
         <source>Export</source>
         <translation>导出</translation>
     </message>
     <message numerus="yes">
-        <location filename="../widgets/main_window.cpp" line="249" />
+        <location filename="../widgets/main_window.cpp" line="250" />
         <source>%n landmark pair(s) on the template and the target</source>
         <translation><numerusform>模板和目标上有 %n 对特征点</numerusform></translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="250" />
+        <location filename="../widgets/main_window.cpp" line="251" />
         <source>Place landmarks named alike on both heads: %1 pairs, %2 needed (Landmarks panel)</source>
         <translation>在两个头部放置同名特征点：已有 %1 对，需要 %2 对（特征点面板）</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="255" />
+        <location filename="../widgets/main_window.cpp" line="256" />
         <source>The fit is current</source>
         <translation>拟合是最新的</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="256" />
+        <location filename="../widgets/main_window.cpp" line="257" />
         <source>The fit is stale: a head, landmark, mask or pin changed; Fit again</source>
         <translation>拟合已过期：头部、特征点、遮罩或固定点有变化；请重新拟合</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="257" />
+        <location filename="../widgets/main_window.cpp" line="258" />
         <source>Fit the template to the target (Fit panel, Ctrl+Shift+F)</source>
         <translation>将模板拟合到目标（拟合面板，Ctrl+Shift+F）</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="260" />
+        <location filename="../widgets/main_window.cpp" line="261" />
         <source>The expressions are transferred to the target</source>
         <translation>表情已传递到目标</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="261" />
+        <location filename="../widgets/main_window.cpp" line="262" />
         <source>Transfer the template's expressions to the target (Transfer panel)</source>
         <translation>将模板的表情传递到目标（传递面板）</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="264" />
+        <location filename="../widgets/main_window.cpp" line="265" />
         <source>The head is rigged</source>
         <translation>头部已绑定</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="264" />
+        <location filename="../widgets/main_window.cpp" line="265" />
         <source>Rig the head with bones (Bones panel, Ctrl+Shift+R)</source>
         <translation>用骨骼绑定头部（骨骼面板，Ctrl+Shift+R）</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="267" />
+        <location filename="../widgets/main_window.cpp" line="268" />
         <source>Exported since the last change</source>
         <translation>自上次更改后已导出</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="268" />
+        <location filename="../widgets/main_window.cpp" line="269" />
         <source>Export the result or the rig for your DCC tool or engine (Ctrl+E)</source>
         <translation>为你的 DCC 工具或引擎导出结果或绑定（Ctrl+E）</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="289" />
+        <location filename="../widgets/main_window.cpp" line="290" />
         <source>Main</source>
         <translation>主工具栏</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="316" />
+        <location filename="../widgets/main_window.cpp" line="317" />
         <source>&amp;File</source>
         <translation>文件(&amp;F)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="317" />
+        <location filename="../widgets/main_window.cpp" line="318" />
         <source>&amp;Open...</source>
         <translation>打开(&amp;O)...</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="321" />
+        <location filename="../widgets/main_window.cpp" line="322" />
         <source>Open mesh, scene or project</source>
         <translation>打开网格、场景或项目</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="322" />
+        <location filename="../widgets/main_window.cpp" line="323" />
         <source>Meshes, scenes and projects</source>
         <translation>网格、场景和项目</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="327" />
+        <location filename="../widgets/main_window.cpp" line="328" />
         <source>Open a head mesh or scene (OBJ, glTF, FBX, DAE, PLY, STL, OFF) or a Mien project</source>
         <translation>打开头部网格或场景（OBJ、glTF、FBX、DAE、PLY、STL、OFF）或 Mien 项目</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="328" />
+        <location filename="../widgets/main_window.cpp" line="329" />
         <source>&amp;Import...</source>
         <translation>导入(&amp;I)...</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="329" />
+        <location filename="../widgets/main_window.cpp" line="330" />
         <source>Ctrl+I</source>
         <translation>Ctrl+I</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="330" />
+        <location filename="../widgets/main_window.cpp" line="331" />
         <source>Add a mesh to the project as the template or the target, with its units and up axis</source>
         <translation>将网格作为模板或目标加入项目，并指定其单位和向上轴</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="331" />
+        <location filename="../widgets/main_window.cpp" line="332" />
         <source>Open &amp;Recent</source>
         <translation>最近打开(&amp;R)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="333" />
+        <location filename="../widgets/main_window.cpp" line="334" />
         <source>Open &amp;Sample Head</source>
         <translation>打开示例头部(&amp;S)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="336" />
+        <location filename="../widgets/main_window.cpp" line="337" />
         <source>Show the built-in procedural sample head</source>
         <translation>显示内置的程序化示例头部</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="337" />
+        <location filename="../widgets/main_window.cpp" line="338" />
         <source>&amp;Save Project</source>
         <translation>保存项目(&amp;S)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="339" />
+        <location filename="../widgets/main_window.cpp" line="340" />
         <source>Save the project (.mien): meshes by reference, landmarks and options</source>
         <translation>保存项目（.mien）：网格引用、特征点和选项</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="340" />
+        <location filename="../widgets/main_window.cpp" line="341" />
         <source>Save Project &amp;As...</source>
         <translation>项目另存为(&amp;A)...</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="342" />
-        <location filename="../widgets/main_window.cpp" line="681" />
-        <location filename="../widgets/main_window.cpp" line="735" />
+        <location filename="../widgets/main_window.cpp" line="343" />
+        <location filename="../widgets/main_window.cpp" line="682" />
+        <location filename="../widgets/main_window.cpp" line="738" />
         <source>Save project</source>
         <translation>保存项目</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="342" />
-        <location filename="../widgets/main_window.cpp" line="681" />
-        <location filename="../widgets/main_window.cpp" line="735" />
+        <location filename="../widgets/main_window.cpp" line="343" />
+        <location filename="../widgets/main_window.cpp" line="682" />
+        <location filename="../widgets/main_window.cpp" line="738" />
         <source>Mien projects (*.mien)</source>
         <translation>Mien 项目 (*.mien)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="346" />
+        <location filename="../widgets/main_window.cpp" line="347" />
         <source>&amp;Export...</source>
         <translation>导出(&amp;E)...</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="347" />
+        <location filename="../widgets/main_window.cpp" line="348" />
         <source>Ctrl+E</source>
         <translation>Ctrl+E</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="348" />
+        <location filename="../widgets/main_window.cpp" line="349" />
         <source>Write the scene as glTF/GLB, FBX, OBJ, PLY, STL or DAE</source>
         <translation>将场景写为 glTF/GLB、FBX、OBJ、PLY、STL 或 DAE</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="350" />
+        <location filename="../widgets/main_window.cpp" line="351" />
         <source>&amp;Preferences...</source>
         <translation>首选项(&amp;P)...</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="353" />
+        <location filename="../widgets/main_window.cpp" line="354" />
         <source>&amp;Quit</source>
         <translation>退出(&amp;Q)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="361" />
+        <location filename="../widgets/main_window.cpp" line="362" />
         <source>&amp;Edit</source>
         <translation>编辑(&amp;E)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="362" />
+        <location filename="../widgets/main_window.cpp" line="363" />
         <source>&amp;Undo</source>
         <translation>撤销(&amp;U)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="364" />
+        <location filename="../widgets/main_window.cpp" line="365" />
         <source>&amp;Redo</source>
         <translation>重做(&amp;R)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="369" />
+        <location filename="../widgets/main_window.cpp" line="370" />
         <source>Clear &amp;Selection</source>
         <translation>清除选择(&amp;S)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="372" />
+        <location filename="../widgets/main_window.cpp" line="373" />
         <source>Clear selection</source>
         <translation>清除选择</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="294" />
+        <location filename="../widgets/main_window.cpp" line="719" />
+        <source>Exported %1 (%2; %3 kB)</source>
+        <translation>已导出 %1（%2；%3 kB）</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="295" />
         <source>&amp;View</source>
         <translation>视图(&amp;V)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="299" />
+        <location filename="../widgets/main_window.cpp" line="300" />
         <source>Tools</source>
         <translation>工具</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="379" />
+        <location filename="../widgets/main_window.cpp" line="380" />
         <source>&amp;Help</source>
         <translation>帮助(&amp;H)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="380" />
+        <location filename="../widgets/main_window.cpp" line="381" />
         <source>&amp;About Mien</source>
         <translation>关于 Mien(&amp;A)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="381" />
+        <location filename="../widgets/main_window.cpp" line="382" />
         <source>About Mien</source>
         <translation>关于 Mien</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="382" />
+        <location filename="../widgets/main_window.cpp" line="383" />
         <source>Mien: facial rigging and expression retargeting.
 Navigation: Alt+left or middle drag orbits, Alt+middle or Shift+middle pans, the wheel or Alt+right zooms, F frames.</source>
         <translation>Mien：面部绑定与表情重定向。
 导航：Alt+左键或中键拖动旋转，Alt+中键或 Shift+中键拖动平移，滚轮或 Alt+右键缩放，F 键框选。</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="402" />
+        <location filename="../widgets/main_window.cpp" line="403" />
         <source>Undo %1 (Ctrl+Z)</source>
         <translation>撤销 %1（Ctrl+Z）</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="402" />
+        <location filename="../widgets/main_window.cpp" line="403" />
         <source>Redo %1 (Ctrl+Shift+Z)</source>
         <translation>重做 %1（Ctrl+Shift+Z）</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="394" />
+        <location filename="../widgets/main_window.cpp" line="395" />
         <source>Undo</source>
         <translation>撤销</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="394" />
+        <location filename="../widgets/main_window.cpp" line="395" />
         <source>Redo</source>
         <translation>重做</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="435" />
+        <location filename="../widgets/main_window.cpp" line="436" />
         <source>Nothing</source>
         <translation>无</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="441" />
+        <location filename="../widgets/main_window.cpp" line="442" />
         <source>Blend Shape %1</source>
         <translation>混合形状 %1</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="445" />
+        <location filename="../widgets/main_window.cpp" line="446" />
         <source>%1: offset</source>
         <translation>%1：偏移</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="473" />
+        <location filename="../widgets/main_window.cpp" line="474" />
         <source>%1 meshes, %2 vertices, %3 faces</source>
         <translation>%1 个网格，%2 个顶点，%3 个面</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="477" />
+        <location filename="../widgets/main_window.cpp" line="478" />
         <source> | target: %1 vertices, %2 faces</source>
         <translation> | 目标：%1 个顶点，%2 个面</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="492" />
+        <location filename="../widgets/main_window.cpp" line="493" />
         <source>Nothing selected</source>
         <translation>未选择任何内容</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="494" />
+        <location filename="../widgets/main_window.cpp" line="495" />
         <source>Face %1 selected</source>
         <translation>已选择面 %1</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="495" />
+        <location filename="../widgets/main_window.cpp" line="496" />
         <source>%1 faces selected</source>
         <translation>已选择 %1 个面</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="497" />
+        <location filename="../widgets/main_window.cpp" line="498" />
         <source>Vertex %1 selected</source>
         <translation>已选择顶点 %1</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="499" />
+        <location filename="../widgets/main_window.cpp" line="500" />
         <source>%1 vertices selected</source>
         <translation>已选择 %1 个顶点</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="520" />
+        <location filename="../widgets/main_window.cpp" line="521" />
         <source>Untitled</source>
         <translation>未命名</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="521" />
+        <location filename="../widgets/main_window.cpp" line="522" />
         <source>%1%2 - Mien</source>
         <translation>%1%2 - Mien</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="526" />
+        <location filename="../widgets/main_window.cpp" line="527" />
         <source>Another job is running</source>
         <translation>另一个任务正在运行</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="551" />
+        <location filename="../widgets/main_window.cpp" line="552" />
         <source>Building sample</source>
         <translation>正在生成示例</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="566" />
+        <location filename="../widgets/main_window.cpp" line="567" />
         <source>Showing the sample head</source>
         <translation>正在显示示例头部</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="568" />
+        <location filename="../widgets/main_window.cpp" line="569" />
         <source>sample head</source>
         <translation>示例头部</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="577" />
+        <location filename="../widgets/main_window.cpp" line="578" />
         <source>Opening project</source>
         <translation>正在打开项目</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="579" />
-        <location filename="../widgets/main_window.cpp" line="596" />
-        <location filename="../widgets/main_window.cpp" line="615" />
+        <location filename="../widgets/main_window.cpp" line="580" />
+        <location filename="../widgets/main_window.cpp" line="597" />
+        <location filename="../widgets/main_window.cpp" line="616" />
         <source>Opened %1</source>
         <translation>已打开 %1</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="593" />
+        <location filename="../widgets/main_window.cpp" line="594" />
         <source>Importing</source>
         <translation>正在导入</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="599" />
         <location filename="../widgets/main_window.cpp" line="600" />
+        <location filename="../widgets/main_window.cpp" line="601" />
         <source>Import of %1 cancelled</source>
         <translation>已取消导入 %1</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="605" />
+        <location filename="../widgets/main_window.cpp" line="606" />
         <source>Import %1 as %2</source>
         <translation>将 %1 导入为%2</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="609" />
+        <location filename="../widgets/main_window.cpp" line="610" />
         <source>the fit</source>
         <translation>拟合</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="610" />
+        <location filename="../widgets/main_window.cpp" line="611" />
         <source>removed what was made from the old head: %1</source>
         <translation>已移除由旧头部生成的内容：%1</translation>
     </message>
     <message numerus="yes">
-        <location filename="../widgets/main_window.cpp" line="613" />
+        <location filename="../widgets/main_window.cpp" line="614" />
         <source>%n landmark(s), mask edit(s) or pin(s) on vertices the new head lacks dropped</source>
         <translation><numerusform>已丢弃新头部没有的顶点上的 %n 个特征点、遮罩编辑或固定点</numerusform></translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="616" />
+        <location filename="../widgets/main_window.cpp" line="617" />
         <source>Opened %1; %2 (Undo brings them back)</source>
         <translation>已打开 %1；%2（撤销可恢复）</translation>
     </message>
     <message numerus="yes">
-        <location filename="../widgets/main_window.cpp" line="633" />
+        <location filename="../widgets/main_window.cpp" line="634" />
         <source>%n landmark(s)</source>
         <translation><numerusform>%n 个特征点</numerusform></translation>
     </message>
     <message numerus="yes">
-        <location filename="../widgets/main_window.cpp" line="634" />
+        <location filename="../widgets/main_window.cpp" line="635" />
         <source>%n mask edit(s)</source>
         <translation><numerusform>%n 处遮罩编辑</numerusform></translation>
     </message>
     <message numerus="yes">
-        <location filename="../widgets/main_window.cpp" line="635" />
+        <location filename="../widgets/main_window.cpp" line="636" />
         <source>%n correspondence pin(s)</source>
         <translation><numerusform>%n 个对应固定点</numerusform></translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="636" />
+        <location filename="../widgets/main_window.cpp" line="637" />
         <source>the detail regions</source>
         <translation>细节区域</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="637" />
+        <location filename="../widgets/main_window.cpp" line="638" />
         <source>the tears</source>
         <translation>泪水</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="638" />
+        <location filename="../widgets/main_window.cpp" line="639" />
         <source>Replace the %1</source>
         <translation>替换%1</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="639" />
+        <location filename="../widgets/main_window.cpp" line="640" />
         <source>The new %1 numbers its vertices differently from the one it replaces, which has %2.</source>
         <translation>新的%1与被替换者的顶点编号不同，后者带有：%2。</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="643" />
+        <location filename="../widgets/main_window.cpp" line="644" />
         <source>Clear starts the new head afresh. Keep moves each of them to the new head's vertex nearest its old place (for a re-topology or re-sculpt of the same head, where it was); what has no vertex near goes. Either way the fit and the results made from the old head are removed; Undo brings everything back.</source>
         <translation>“清空”让新头部从头开始。“保留”把每一项移到新头部上离其原位置最近的顶点（适用于同一头部在原位置的重新拓扑或重新雕刻）；附近没有顶点的项将被去掉。无论哪种方式，拟合以及由旧头部生成的结果都会被移除；撤销可恢复一切。</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="647" />
+        <location filename="../widgets/main_window.cpp" line="648" />
         <source>Clear</source>
         <translation>清空</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="648" />
+        <location filename="../widgets/main_window.cpp" line="649" />
         <source>Keep</source>
         <translation>保留</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="658" />
+        <location filename="../widgets/main_window.cpp" line="659" />
         <source>Import mesh or scene</source>
         <translation>导入网格或场景</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="659" />
+        <location filename="../widgets/main_window.cpp" line="660" />
         <source>Meshes and scenes</source>
         <translation>网格和场景</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="668" />
+        <location filename="../widgets/main_window.cpp" line="669" />
         <source>Saving</source>
         <translation>正在保存</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="670" />
+        <location filename="../widgets/main_window.cpp" line="671" />
         <source>Saved %1</source>
         <translation>已保存 %1</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="693" />
+        <location filename="../widgets/main_window.cpp" line="694" />
         <source>Nothing to export</source>
         <translation>没有可导出的内容</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="696" />
+        <location filename="../widgets/main_window.cpp" line="697" />
         <source>Export scene</source>
         <translation>导出场景</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="697" />
+        <location filename="../widgets/main_window.cpp" line="698" />
         <source>Scene files</source>
         <translation>场景文件</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="706" />
+        <location filename="../widgets/main_window.cpp" line="707" />
         <source>Nothing to export: the project has no %1</source>
         <translation>没有可导出的内容：项目中没有%1</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="713" />
+        <location filename="../widgets/main_window.cpp" line="714" />
         <source>Exporting</source>
         <translation>正在导出</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="718" />
-        <source>Exported %1 (%2)</source>
-        <translation>已导出 %1（%2）</translation>
-    </message>
-    <message>
-        <location filename="../widgets/main_window.cpp" line="725" />
+        <location filename="../widgets/main_window.cpp" line="728" />
         <source>The project has unsaved changes.</source>
         <translation>项目有未保存的更改。</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="727" />
+        <location filename="../widgets/main_window.cpp" line="730" />
         <source>Save them first, discard them, or go back to the project?</source>
         <translation>先保存、放弃更改，还是返回项目？</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="762" />
+        <location filename="../widgets/main_window.cpp" line="765" />
         <source>Restoring</source>
         <translation>正在恢复</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="764" />
+        <location filename="../widgets/main_window.cpp" line="767" />
         <source>Restored the unsaved work</source>
         <translation>已恢复未保存的工作</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="767" />
+        <location filename="../widgets/main_window.cpp" line="770" />
         <source>Restore unsaved work</source>
         <translation>恢复未保存的工作</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="768" />
+        <location filename="../widgets/main_window.cpp" line="771" />
         <source>restored work</source>
         <translation>已恢复的工作</translation>
     </message>

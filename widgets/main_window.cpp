@@ -36,6 +36,7 @@
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QLabel>
+#include <QLocale>
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QMimeData>
@@ -711,11 +712,13 @@ void MainWindow::exportTo(const QString& path, const ExportSettings& settings) {
   const std::shared_ptr<const Scene> scene = mesh->scene;
   const std::string p = path.toStdString();
   runJob(tr("Exporting"), [this, scene, p, path, settings](Progress* progress) {
-    exportScene(*scene, p, settings.options, progress);
+    const ExportResult written = exportScene(*scene, p, settings.options, progress);
     // Read the file back, as the DCC tool will, and say what came back.
     const ExportCheck check = checkExport(*scene, p, settings.options);
     if (!check.ok) throw IoError(p, "exported, but " + check.summary);
-    const QString message = MainWindow::tr("Exported %1 (%2)").arg(path, QString::fromStdString(check.summary));
+    const QString message = MainWindow::tr("Exported %1 (%2; %3 kB)")
+                                .arg(path, QString::fromStdString(check.summary),
+                                     QLocale().toString(static_cast<double>(written.bytes) / 1000.0, 'f', 0));
     return JobResult{true, message, [this, message] { emit exported(true, message); }};
   });
 }

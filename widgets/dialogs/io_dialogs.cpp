@@ -133,6 +133,10 @@ ExportDialog::ExportDialog(const QString& path, const std::vector<std::string>& 
   m_uvs->setToolTip(tr("Write texture coordinates when the mesh has them"));
   m_vertexIds = new QCheckBox(tr("Source vertex ids (glTF)"), this);
   m_vertexIds->setToolTip(tr("The _MIEN_VERTEX attribute: lets Mien weld the file's UV seams back to the original vertices"));
+  m_sparse = new QCheckBox(tr("Sparse blend shapes (glTF)"), this);
+  m_sparse->setToolTip(
+      tr("Write each blend shape as the vertices it moves, where that makes the file smaller; off writes "
+         "every vertex's offset, for a reader without sparse accessors"));
   const bool gltf = ext == QLatin1String("glb") || ext == QLatin1String("gltf");
   const bool geometryOnly = ext == QLatin1String("stl");
   QSettings settings;
@@ -140,10 +144,13 @@ ExportDialog::ExportDialog(const QString& path, const std::vector<std::string>& 
   m_uvs->setChecked(settings.value(QStringLiteral("export/uvs"), true).toBool());
   m_vertexIds->setChecked(gltf && settings.value(QStringLiteral("export/vertexIds"), true).toBool());
   m_vertexIds->setEnabled(gltf);
+  m_sparse->setChecked(gltf && settings.value(QStringLiteral("export/sparseMorphs"), true).toBool());
+  m_sparse->setEnabled(gltf);
   m_uvs->setEnabled(!geometryOnly);
   form->addRow(tr("Write"), m_normals);
   form->addRow(QString(), m_uvs);
   form->addRow(QString(), m_vertexIds);
+  form->addRow(QString(), m_sparse);
   auto* note = new QLabel(tr("The file is read back after writing and the result is reported."), this);
   note->setWordWrap(true);
   form->addRow(note);
@@ -158,6 +165,7 @@ ExportSettings ExportDialog::settings() const {
   s.options.normals = m_normals->isChecked();
   s.options.uvs = m_uvs->isChecked();
   s.options.sourceVertexIds = m_vertexIds->isChecked();
+  s.options.sparseMorphs = m_sparse->isChecked();
   return s;
 }
 
@@ -167,6 +175,7 @@ void ExportDialog::accept() {
   settings.setValue(QStringLiteral("export/normals"), m_normals->isChecked());
   settings.setValue(QStringLiteral("export/uvs"), m_uvs->isChecked());
   if (m_vertexIds->isEnabled()) settings.setValue(QStringLiteral("export/vertexIds"), m_vertexIds->isChecked());
+  if (m_sparse->isEnabled()) settings.setValue(QStringLiteral("export/sparseMorphs"), m_sparse->isChecked());
   QDialog::accept();
 }
 

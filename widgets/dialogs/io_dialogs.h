@@ -65,6 +65,7 @@ class ExportDialog : public QDialog {
   QCheckBox* m_normals;
   QCheckBox* m_uvs;
   QCheckBox* m_vertexIds;
+  QCheckBox* m_sparse;
 };
 
 /// The user-facing name of a role ("Template", "Target").

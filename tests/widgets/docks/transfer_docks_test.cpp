@@ -16,11 +16,14 @@
 #include <QComboBox>
 #include <QLabel>
 #include <QListWidget>
+#include <QLocale>
 #include <QPushButton>
 #include <QSignalSpy>
 #include <QTest>
 
 #include <gtest/gtest.h>
+
+#include <filesystem>
 
 namespace mien::widgets {
 
@@ -214,10 +217,22 @@ TEST(TransferDock, TransfersEveryExpressionPreviewsAndExports) {
   w.exportTo(QString::fromStdString(dir.file("result.glb")), settings);
   ASSERT_TRUE(exported.wait(20000));
   EXPECT_TRUE(exported.first().at(0).toBool()) << exported.first().at(1).toString().toStdString();
+  // The message says the file's size.
+  const QString size =
+      QLocale().toString(static_cast<double>(std::filesystem::file_size(dir.file("result.glb"))) / 1000.0, 'f', 0);
+  EXPECT_TRUE(exported.first().at(1).toString().contains(size + QStringLiteral(" kB")))
+      << exported.first().at(1).toString().toStdString();
   const Scene back = importScene(dir.file("result.glb")).scene;
   bool animated = false;
   for (const auto& a : back.animations) animated = animated || (a.name == "expressions" && !a.morphChannels.empty());
   EXPECT_TRUE(animated);
+  // Dense blend shapes on request: a larger file, the same shapes.
+  settings.options.sparseMorphs = false;
+  w.exportTo(QString::fromStdString(dir.file("dense.glb")), settings);
+  ASSERT_TRUE(exported.wait(20000));
+  EXPECT_TRUE(exported.last().at(0).toBool()) << exported.last().at(1).toString().toStdString();
+  EXPECT_GT(std::filesystem::file_size(dir.file("dense.glb")), std::filesystem::file_size(dir.file("result.glb")));
+  EXPECT_EQ(importScene(dir.file("dense.glb")).scene.meshes[0].morphTargets.size(), back.meshes[0].morphTargets.size());
 }
 
 }  // namespace mien::widgets
