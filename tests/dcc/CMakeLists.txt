@@ -43,6 +43,15 @@ set(VALIDATOR_DIR ${PROJECT_SOURCE_DIR}/.tools/node_modules/gltf-validator)
 mien_tool_test(dcc_gltf_validator "${NODE_EXECUTABLE}" "node not found: run scripts/install-deps --test"
   ${NODE_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/validate_gltf.mjs ${VALIDATOR_DIR} ${GLTF_FILES})
 
+# A web client: three.js's GLTFLoader in headless Chromium loads every GLB, with its morph targets,
+# skins and clips, and plays each clip; the sparse files' offsets are the dense files'.
+find_program(CHROMIUM_EXECUTABLE chromium-headless-shell)
+set(GLB_FILES ${GLTF_FILES})
+list(FILTER GLB_FILES INCLUDE REGEX "\\.glb$")
+mien_tool_test(dcc_threejs "${CHROMIUM_EXECUTABLE}" "chromium-headless-shell not found: run scripts/install-deps --test"
+  ${NODE_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/three_check.mjs ${PROJECT_SOURCE_DIR}/.tools/node_modules/three
+  ${CHROMIUM_EXECUTABLE} $<TARGET_FILE:mien-cli> ${GLB_FILES})
+
 find_program(BLENDER_EXECUTABLE blender)
 find_program(SYSTEM_PYTHON python3)
 mien_tool_test(dcc_blender_import "${BLENDER_EXECUTABLE}" "blender not found: run scripts/install-deps --test"
