@@ -6,7 +6,7 @@
 //   node three_check.mjs THREE_DIR CHROMIUM MIEN_CLI FILE.glb...
 // THREE_DIR is the npm package `three` (scripts/install-deps --test puts it in .tools/node_modules).
 import { createServer } from 'node:http';
-import { readFileSync, existsSync } from 'node:fs';
+import { readFileSync, existsSync, rmSync } from 'node:fs';
 import { execFileSync, spawn } from 'node:child_process';
 import path from 'node:path';
 
@@ -106,6 +106,8 @@ const server = createServer((req, res) => {
 });
 
 let browser = null;
+const profile = path.join(process.env.TMPDIR || '/tmp', `mien-three-${process.pid}`);  // Chromium's, removed at the end
+process.on('exit', () => rmSync(profile, { recursive: true, force: true }));
 const timer = setTimeout(() => { console.error('FAIL: the page did not report within 300 s'); browser && browser.kill(); process.exit(1); }, 300000);
 
 function finish({ results, errors }) {
@@ -169,8 +171,8 @@ function finish({ results, errors }) {
 
 server.listen(0, '127.0.0.1', () => {
   const url = `http://127.0.0.1:${server.address().port}/`;
-  browser = spawn(chromium, ['--headless', '--no-sandbox', '--disable-gpu', '--no-first-run', '--user-data-dir=' +
-    path.join(process.env.TMPDIR || '/tmp', `mien-three-${process.pid}`), url], { stdio: ['ignore', 'ignore', 'pipe'] });
+  browser = spawn(chromium, ['--headless', '--no-sandbox', '--disable-gpu', '--no-first-run', '--user-data-dir=' + profile, url],
+    { stdio: ['ignore', 'ignore', 'pipe'] });
   let log = '';
   browser.stderr.on('data', (d) => { log += d; });
   browser.on('exit', (code) => {
