@@ -129,10 +129,7 @@ int landmarks(const LandmarksArgs& args) {
         throw InvalidInput(args.target + ": " + e.what());
       }
     }();
-    LandmarkSet set;
-    set.schema = "automatic";
-    set.landmarks = r.landmarks;
-    for (const LandmarkConfidence& c : r.confidence) set.confidence.push_back(c.confidence);
+    const LandmarkSet set("automatic", r.landmarks, r.confidences());
     nlohmann::json report = autoLandmarkReport(r);
     report["target"] = args.target;
     report["mesh"] = head.name;

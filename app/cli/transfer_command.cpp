@@ -160,8 +160,7 @@ TransferInputs readInputs(const TransferArgs& args, Progress* progress) {
     } catch (const InvalidInput& e) {
       throw InvalidInput("--target-landmarks auto: " + args.targetPath + ": " + e.what());
     }
-    in.targetMarks = LandmarkSet("automatic", in.autoMarks->landmarks);
-    for (const LandmarkConfidence& c : in.autoMarks->confidence) in.targetMarks.confidence.push_back(c.confidence);
+    in.targetMarks = LandmarkSet("automatic", in.autoMarks->landmarks, in.autoMarks->confidences());
   } else {
     in.targetMarks = loadLandmarks(args.targetLandmarks);
     checkLandmarkFile(args.targetLandmarks, in.targetMarks, in.targetScene.meshes.front());

@@ -161,6 +161,13 @@ int AutoLandmarkResult::flaggedCount() const {
       std::count_if(confidence.begin(), confidence.end(), [](const LandmarkConfidence& c) { return c.flagged; }));
 }
 
+std::vector<double> AutoLandmarkResult::confidences() const {
+  std::vector<double> out;
+  out.reserve(confidence.size());
+  for (const LandmarkConfidence& c : confidence) out.push_back(c.confidence);
+  return out;
+}
+
 std::shared_ptr<const AutoLandmarkTemplate> prepareAutoLandmarks(const MatrixX3d& templateV, const PolygonList& templateF,
                                                                  const std::vector<Landmark>& templateLandmarks,
                                                                  const AutoLandmarkOptions& options, Progress* progress) {

@@ -121,6 +121,8 @@ struct AutoLandmarkResult {
   std::vector<std::string> warnings;  ///< about the whole head
   AutoLandmarkTimes times;
   [[nodiscard]] int flaggedCount() const;
+  /// Each landmark's confidence, in order (LandmarkSet::confidence).
+  [[nodiscard]] std::vector<double> confidences() const;
 };
 
 /// Landmarks of `targetV`, `targetF` placed from the prepared template.
