@@ -3,142 +3,152 @@
 <context>
     <name>main</name>
     <message>
-        <location filename="../app/gui/main.cpp" line="130" />
+        <location filename="../app/gui/main.cpp" line="137" />
         <source>Facial rigging and expression retargeting workstation</source>
         <translation>Arbeitsplatz für Gesichts-Rigging und die Übertragung von Ausdrücken</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="133" />
+        <location filename="../app/gui/main.cpp" line="140" />
         <source>Mesh or scene file to open</source>
         <translation>Zu öffnende Netz- oder Szenendatei</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="38" />
+        <location filename="../app/gui/main.cpp" line="39" />
         <source>Open the built-in sample head</source>
         <translation>Den eingebauten Beispielkopf öffnen</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="40" />
+        <location filename="../app/gui/main.cpp" line="41" />
         <source>Save a picture of the window once the scene is shown, then quit</source>
         <translation>Ein Bild des Fensters speichern, sobald die Szene gezeigt ist, dann beenden</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="42" />
+        <location filename="../app/gui/main.cpp" line="45" />
+        <source>With --screenshot: the 3D view's own picture, without the rest of the window</source>
+        <translation>Mit --screenshot: nur das Bild der 3D-Ansicht, ohne den Rest des Fensters</translation>
+    </message>
+    <message>
+        <location filename="../app/gui/main.cpp" line="47" />
+        <source>Show the scene's first clip at this time, in seconds, paused</source>
+        <translation>Den ersten Clip der Szene zu dieser Zeit zeigen, in Sekunden, angehalten</translation>
+    </message>
+    <message>
+        <location filename="../app/gui/main.cpp" line="49" />
         <source>Start with the wireframe overlay</source>
         <translation>Mit dem Drahtgitter beginnen</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="45" />
+        <location filename="../app/gui/main.cpp" line="52" />
         <source>Bring this panel to the front (landmarks, fit, transfer, bones, detail, tears, expressions)</source>
         <translation>Diesen Bereich nach vorn holen (landmarks, fit, transfer, bones, detail, tears, expressions)</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="50" />
+        <location filename="../app/gui/main.cpp" line="57" />
         <source>Fit, transfer every expression and preview this one on the template and the result</source>
         <translation>Anpassen, alle Ausdrücke übertragen und diesen auf Vorlage und Ergebnis zeigen</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="53" />
+        <location filename="../app/gui/main.cpp" line="60" />
         <source>Start with the Place Landmarks tool</source>
         <translation>Mit dem Werkzeug Landmarken setzen beginnen</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="55" />
+        <location filename="../app/gui/main.cpp" line="62" />
         <source>Frame each view on its mesh's landmarks</source>
         <translation>Jede Ansicht auf die Landmarken ihres Netzes einpassen</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="58" />
+        <location filename="../app/gui/main.cpp" line="65" />
         <source>Draw N orbiting frames at rest and N while navigating, print both mean frame times, then quit</source>
         <translation>N kreisende Bilder in Ruhe und N beim Navigieren zeichnen, beide mittleren Bildzeiten ausgeben, dann beenden</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="61" />
+        <location filename="../app/gui/main.cpp" line="68" />
         <source>Mesh, scene or project file to open</source>
         <translation>Zu öffnende Netz-, Szenen- oder Projektdatei</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="63" />
+        <location filename="../app/gui/main.cpp" line="70" />
         <source>Window size, e.g. 1600x1000</source>
         <translation>Fenstergröße, z. B. 1600x1000</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="65" />
+        <location filename="../app/gui/main.cpp" line="72" />
         <source>Start from the front, side or top view</source>
         <translation>Mit der Vorder-, Seiten- oder Draufsicht beginnen</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="68" />
+        <location filename="../app/gui/main.cpp" line="75" />
         <source>Rig the head automatically and show the rig</source>
         <translation>Den Kopf automatisch riggen und das Rig zeigen</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="70" />
+        <location filename="../app/gui/main.cpp" line="77" />
         <source>With --auto-rig: select this joint and the Pose Bones tool</source>
         <translation>Mit --auto-rig: dieses Gelenk und das Werkzeug Knochen posieren wählen</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="73" />
+        <location filename="../app/gui/main.cpp" line="80" />
         <source>Load detail regions (JSON) onto the head and show them</source>
         <translation>Detailbereiche (JSON) auf den Kopf laden und zeigen</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="76" />
+        <location filename="../app/gui/main.cpp" line="83" />
         <source>With --detail: the time of the clip to show, in seconds</source>
         <translation>Mit --detail: der zu zeigende Zeitpunkt des Clips, in Sekunden</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="79" />
+        <location filename="../app/gui/main.cpp" line="86" />
         <source>With --detail: show the first region's pattern layer gizmo</source>
         <translation>Mit --detail: das Ebenen-Gizmo der ersten Region zeigen</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="82" />
+        <location filename="../app/gui/main.cpp" line="89" />
         <source>Add a shedding tear and a drop at the head's left eye and show them, framed</source>
         <translation>Eine laufende Träne und einen Tropfen am linken Auge des Kopfes hinzufügen und gerahmt zeigen</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="84" />
+        <location filename="../app/gui/main.cpp" line="91" />
         <source>Load tears (JSON) onto the head and show them, framed</source>
         <translation>Tränen (JSON) auf den Kopf laden und gerahmt zeigen</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="87" />
+        <location filename="../app/gui/main.cpp" line="94" />
         <source>With --tears: the time of the clip to show, in seconds</source>
         <translation>Mit --tears: der zu zeigende Zeitpunkt des Clips, in Sekunden</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="90" />
+        <location filename="../app/gui/main.cpp" line="97" />
         <source>Show the Expressions panel with the head's shapes</source>
         <translation>Das Ausdrücke-Fenster mit den Formen des Kopfes zeigen</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="92" />
+        <location filename="../app/gui/main.cpp" line="99" />
         <source>Drive the head's shapes with a captured take (CSV) and show it</source>
         <translation>Die Formen des Kopfes mit einer aufgenommenen Performance (CSV) antreiben und zeigen</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="95" />
+        <location filename="../app/gui/main.cpp" line="102" />
         <source>With --take: the time of the take to show, in seconds</source>
         <translation>Mit --take: der zu zeigende Zeitpunkt der Aufnahme, in Sekunden</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="99" />
+        <location filename="../app/gui/main.cpp" line="106" />
         <source>Save the project to this file once the scene is shown (rigged with --auto-rig), then quit</source>
         <translation>Das Projekt in diese Datei speichern, sobald die Szene gezeigt wird (mit --auto-rig geriggt), dann beenden</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="104" />
+        <location filename="../app/gui/main.cpp" line="111" />
         <source>Export the template to this file once the scene is shown (and saved with --save-as), then quit</source>
         <translation>Die Vorlage in diese Datei exportieren, sobald die Szene gezeigt wird (und mit --save-as gespeichert ist), dann beenden</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="485" />
+        <location filename="../app/gui/main.cpp" line="512" />
         <source>Mien</source>
         <translation>Mien</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="486" />
+        <location filename="../app/gui/main.cpp" line="513" />
         <source>Mien did not close cleanly last time. Restore the unsaved work?</source>
         <translation>Mien wurde zuletzt nicht sauber beendet. Die ungesicherte Arbeit wiederherstellen?</translation>
     </message>
@@ -1405,62 +1415,152 @@ Veraltet: seitdem hat sich ein Netz, eine Landmarke, die Maske oder eine Nadel g
 <context>
     <name>mien::widgets::ExportDialog</name>
     <message>
-        <location filename="../widgets/dialogs/io_dialogs.cpp" line="123" />
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="126" />
         <source>Export %1</source>
         <translation>%1 exportieren</translation>
     </message>
     <message>
-        <location filename="../widgets/dialogs/io_dialogs.cpp" line="128" />
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="131" />
         <source>Mesh</source>
         <translation>Netz</translation>
     </message>
     <message>
-        <location filename="../widgets/dialogs/io_dialogs.cpp" line="130" />
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="135" />
+        <source>None: the settings below</source>
+        <translation>Keine: die Einstellungen unten</translation>
+    </message>
+    <message>
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="139" />
+        <source>%1 (.%2): %3</source>
+        <translation>%1 (.%2): %3</translation>
+    </message>
+    <message>
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="146" />
+        <source>Writes .%1 files: choose a .%1 file name to use it</source>
+        <translation>Schreibt .%1-Dateien: einen .%1-Dateinamen wählen, um es zu nutzen</translation>
+    </message>
+    <message>
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="150" />
+        <source>Units, axes, influences, names and blend-shape data as the client expects (docs/formats.md, Presets)</source>
+        <translation>Einheiten, Achsen, Einflüsse, Namen und Blendshape-Daten, wie das Zielprogramm sie erwartet (docs/formats.md, Presets)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="151" />
+        <source>Preset</source>
+        <translation>Voreinstellung</translation>
+    </message>
+    <message>
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="153" />
         <source>Normals</source>
         <translation>Normalen</translation>
     </message>
     <message>
-        <location filename="../widgets/dialogs/io_dialogs.cpp" line="131" />
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="154" />
         <source>Write vertex normals (smooth ones are computed when the mesh has none)</source>
         <translation>Punktnormalen schreiben (glatte werden berechnet, wenn das Netz keine hat)</translation>
     </message>
     <message>
-        <location filename="../widgets/dialogs/io_dialogs.cpp" line="132" />
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="155" />
         <source>UVs</source>
         <translation>UVs</translation>
     </message>
     <message>
-        <location filename="../widgets/dialogs/io_dialogs.cpp" line="133" />
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="156" />
         <source>Write texture coordinates when the mesh has them</source>
         <translation>Texturkoordinaten schreiben, wenn das Netz welche hat</translation>
     </message>
     <message>
-        <location filename="../widgets/dialogs/io_dialogs.cpp" line="134" />
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="157" />
         <source>Source vertex ids (glTF)</source>
         <translation>Quellpunkt-Nummern (glTF)</translation>
     </message>
     <message>
-        <location filename="../widgets/dialogs/io_dialogs.cpp" line="135" />
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="158" />
         <source>The _MIEN_VERTEX attribute: lets Mien weld the file's UV seams back to the original vertices</source>
         <translation>Das Attribut _MIEN_VERTEX: damit verschweißt Mien die UV-Nähte der Datei wieder zu den ursprünglichen Punkten</translation>
     </message>
     <message>
-        <location filename="../widgets/dialogs/io_dialogs.cpp" line="136" />
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="159" />
         <source>Sparse blend shapes (glTF)</source>
         <translation>Dünn besetzte Blendshapes (glTF)</translation>
     </message>
     <message>
-        <location filename="../widgets/dialogs/io_dialogs.cpp" line="138" />
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="161" />
         <source>Write each blend shape as the vertices it moves, where that makes the file smaller; off writes every vertex's offset, for a reader without sparse accessors</source>
         <translation>Jedes Blendshape als die Vertices schreiben, die es bewegt, wo das die Datei kleiner macht; aus schreibt den Versatz jedes Vertex, für Leser ohne dünn besetzte Accessors</translation>
     </message>
     <message>
-        <location filename="../widgets/dialogs/io_dialogs.cpp" line="150" />
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="163" />
+        <source>Blend-shape normals</source>
+        <translation>Blendshape-Normalen</translation>
+    </message>
+    <message>
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="165" />
+        <source>Each blend shape's normal offsets too, so shapes shade as they move</source>
+        <translation>Auch die Normalenversätze jedes Blendshapes, damit Shapes beim Bewegen richtig schattiert werden</translation>
+    </message>
+    <message>
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="166" />
+        <source>Quantize (glTF, KHR_mesh_quantization)</source>
+        <translation>Quantisieren (glTF, KHR_mesh_quantization)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="169" />
+        <source>16-bit positions and offsets, 8-bit normals: about half the size, within 1/65,534 of the head's width; skinned meshes keep float positions</source>
+        <translation>16-Bit-Positionen und -Versätze, 8-Bit-Normalen: etwa die halbe Größe, auf 1/65.534 der Kopfbreite genau; geskinnte Netze behalten Gleitkomma-Positionen</translation>
+    </message>
+    <message>
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="173" />
+        <source>4 (Unity, Godot, three.js)</source>
+        <translation>4 (Unity, Godot, three.js)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="174" />
+        <source>8 (Unreal, Blender)</source>
+        <translation>8 (Unreal, Blender)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="175" />
+        <source>Every one (FBX; glTF writes 4)</source>
+        <translation>Alle (FBX; glTF schreibt 4)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="176" />
+        <source>Bones per vertex: the strongest are kept and their weights renormalised</source>
+        <translation>Knochen pro Vertex: die stärksten bleiben, ihre Gewichte werden neu normiert</translation>
+    </message>
+    <message>
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="177" />
+        <source>Engine-safe names</source>
+        <translation>Engine-taugliche Namen</translation>
+    </message>
+    <message>
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="180" />
+        <source>Only ASCII letters, digits, _ and - in names, and no mesh named like a bone; ARKit names pass unchanged</source>
+        <translation>Nur ASCII-Buchstaben, Ziffern, _ und - in Namen, und kein Netz heißt wie ein Knochen; ARKit-Namen bleiben unverändert</translation>
+    </message>
+    <message>
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="182" />
+        <source>Triangulate (FBX)</source>
+        <translation>Triangulieren (FBX)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="184" />
+        <source>Write Mien's triangles, so the engine shades and deforms the triangles Mien showed</source>
+        <translation>Mien's Dreiecke schreiben, damit die Engine die Dreiecke schattiert und verformt, die Mien gezeigt hat</translation>
+    </message>
+    <message>
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="205" />
         <source>Write</source>
         <translation>Schreiben</translation>
     </message>
     <message>
-        <location filename="../widgets/dialogs/io_dialogs.cpp" line="154" />
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="213" />
+        <source>Influences</source>
+        <translation>Einflüsse</translation>
+    </message>
+    <message>
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="220" />
         <source>The file is read back after writing and the result is reported.</source>
         <translation>Die Datei wird nach dem Schreiben zurückgelesen und das Ergebnis gemeldet.</translation>
     </message>
@@ -1911,132 +2011,132 @@ Veraltet: seitdem hat sich ein Netz, eine Landmarke, die Maske oder eine Nadel g
 <context>
     <name>mien::widgets::ImportDialog</name>
     <message>
-        <location filename="../widgets/dialogs/io_dialogs.cpp" line="22" />
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="25" />
         <source>Centimetres</source>
         <translation>Zentimeter</translation>
     </message>
     <message>
-        <location filename="../widgets/dialogs/io_dialogs.cpp" line="23" />
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="26" />
         <source>Metres</source>
         <translation>Meter</translation>
     </message>
     <message>
-        <location filename="../widgets/dialogs/io_dialogs.cpp" line="24" />
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="27" />
         <source>Millimetres</source>
         <translation>Millimeter</translation>
     </message>
     <message>
-        <location filename="../widgets/dialogs/io_dialogs.cpp" line="25" />
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="28" />
         <source>Inches</source>
         <translation>Zoll</translation>
     </message>
     <message>
-        <location filename="../widgets/dialogs/io_dialogs.cpp" line="26" />
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="29" />
         <source>Custom</source>
         <translation>Eigener Wert</translation>
     </message>
     <message>
-        <location filename="../widgets/dialogs/io_dialogs.cpp" line="38" />
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="41" />
         <source>Every coordinate is multiplied by this on writing</source>
         <translation>Jede Koordinate wird beim Schreiben damit multipliziert</translation>
     </message>
     <message>
-        <location filename="../widgets/dialogs/io_dialogs.cpp" line="39" />
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="42" />
         <source>Every coordinate is multiplied by this on reading</source>
         <translation>Jede Koordinate wird beim Lesen damit multipliziert</translation>
     </message>
     <message>
-        <location filename="../widgets/dialogs/io_dialogs.cpp" line="46" />
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="49" />
         <source>Y up (Maya, Unity, glTF)</source>
         <translation>Y oben (Maya, Unity, glTF)</translation>
     </message>
     <message>
-        <location filename="../widgets/dialogs/io_dialogs.cpp" line="47" />
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="50" />
         <source>Z up (Blender, 3ds Max, Unreal)</source>
         <translation>Z oben (Blender, 3ds Max, Unreal)</translation>
     </message>
     <message>
-        <location filename="../widgets/dialogs/io_dialogs.cpp" line="48" />
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="51" />
         <source>The up axis the file gets</source>
         <translation>Die Hochachse, die die Datei bekommt</translation>
     </message>
     <message>
-        <location filename="../widgets/dialogs/io_dialogs.cpp" line="48" />
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="51" />
         <source>The up axis the file was made with</source>
         <translation>Die Hochachse, mit der die Datei erstellt wurde</translation>
     </message>
     <message>
-        <location filename="../widgets/dialogs/io_dialogs.cpp" line="55" />
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="58" />
         <source>Write in</source>
         <translation>Schreiben in</translation>
     </message>
     <message>
-        <location filename="../widgets/dialogs/io_dialogs.cpp" line="55" />
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="58" />
         <source>File units</source>
         <translation>Einheiten der Datei</translation>
     </message>
     <message>
-        <location filename="../widgets/dialogs/io_dialogs.cpp" line="56" />
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="59" />
         <source>Scale</source>
         <translation>Maßstab</translation>
     </message>
     <message>
-        <location filename="../widgets/dialogs/io_dialogs.cpp" line="57" />
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="60" />
         <source>Up axis</source>
         <translation>Hochachse</translation>
     </message>
     <message>
-        <location filename="../widgets/dialogs/io_dialogs.cpp" line="78" />
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="81" />
         <source>Template</source>
         <translation>Vorlage</translation>
     </message>
     <message>
-        <location filename="../widgets/dialogs/io_dialogs.cpp" line="79" />
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="82" />
         <source>Target</source>
         <translation>Ziel</translation>
     </message>
     <message>
-        <location filename="../widgets/dialogs/io_dialogs.cpp" line="80" />
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="83" />
         <source>Result (target with the transferred expressions)</source>
         <translation>Ergebnis (Ziel mit den übertragenen Ausdrücken)</translation>
     </message>
     <message>
-        <location filename="../widgets/dialogs/io_dialogs.cpp" line="81" />
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="84" />
         <source>Rig (the automatic rig, with its clips)</source>
         <translation>Rig (das automatische Rig mit seinen Clips)</translation>
     </message>
     <message>
-        <location filename="../widgets/dialogs/io_dialogs.cpp" line="82" />
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="85" />
         <source>Detail (the baked detail patterns, one morph target per frame)</source>
         <translation>Detail (die gebackenen Detailmuster, ein Morph-Target pro Bild)</translation>
     </message>
     <message>
-        <location filename="../widgets/dialogs/io_dialogs.cpp" line="83" />
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="86" />
         <source>Tears (the head with its baked tears)</source>
         <translation>Tränen (der Kopf mit seinen gebackenen Tränen)</translation>
     </message>
     <message>
-        <location filename="../widgets/dialogs/io_dialogs.cpp" line="88" />
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="91" />
         <source>Import %1</source>
         <translation>%1 importieren</translation>
     </message>
     <message>
-        <location filename="../widgets/dialogs/io_dialogs.cpp" line="93" />
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="96" />
         <source>Template: the face with the expressions to copy. Target: the new character head.</source>
         <translation>Vorlage: das Gesicht mit den zu kopierenden Ausdrücken. Ziel: der neue Charakterkopf.</translation>
     </message>
     <message>
-        <location filename="../widgets/dialogs/io_dialogs.cpp" line="94" />
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="97" />
         <source>Import as</source>
         <translation>Importieren als</translation>
     </message>
     <message>
-        <location filename="../widgets/dialogs/io_dialogs.cpp" line="96" />
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="99" />
         <source>Embed in the project file</source>
         <translation>In die Projektdatei einbetten</translation>
     </message>
     <message>
-        <location filename="../widgets/dialogs/io_dialogs.cpp" line="97" />
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="100" />
         <source>Store the mesh inside the .mien file instead of a reference to this file</source>
         <translation>Das Netz in der .mien-Datei speichern statt eines Verweises auf diese Datei</translation>
     </message>

@@ -3,142 +3,152 @@
 <context>
     <name>main</name>
     <message>
-        <location filename="../app/gui/main.cpp" line="130" />
+        <location filename="../app/gui/main.cpp" line="137" />
         <source>Facial rigging and expression retargeting workstation</source>
         <translation>面部绑定与表情重定向工作站</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="133" />
+        <location filename="../app/gui/main.cpp" line="140" />
         <source>Mesh or scene file to open</source>
         <translation>要打开的网格或场景文件</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="38" />
+        <location filename="../app/gui/main.cpp" line="39" />
         <source>Open the built-in sample head</source>
         <translation>打开内置示例头部</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="40" />
+        <location filename="../app/gui/main.cpp" line="41" />
         <source>Save a picture of the window once the scene is shown, then quit</source>
         <translation>场景显示后保存窗口截图，然后退出</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="42" />
+        <location filename="../app/gui/main.cpp" line="45" />
+        <source>With --screenshot: the 3D view's own picture, without the rest of the window</source>
+        <translation>与 --screenshot 一起使用：只保存 3D 视图本身的画面，不含窗口其余部分</translation>
+    </message>
+    <message>
+        <location filename="../app/gui/main.cpp" line="47" />
+        <source>Show the scene's first clip at this time, in seconds, paused</source>
+        <translation>暂停显示场景第一个剪辑在此时刻（秒）的画面</translation>
+    </message>
+    <message>
+        <location filename="../app/gui/main.cpp" line="49" />
         <source>Start with the wireframe overlay</source>
         <translation>启动时显示线框叠加</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="45" />
+        <location filename="../app/gui/main.cpp" line="52" />
         <source>Bring this panel to the front (landmarks, fit, transfer, bones, detail, tears, expressions)</source>
         <translation>将此面板置于前面（landmarks、fit、transfer、bones、detail、tears、expressions）</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="50" />
+        <location filename="../app/gui/main.cpp" line="57" />
         <source>Fit, transfer every expression and preview this one on the template and the result</source>
         <translation>拟合、迁移全部表情，并在模板和结果上预览此表情</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="53" />
+        <location filename="../app/gui/main.cpp" line="60" />
         <source>Start with the Place Landmarks tool</source>
         <translation>启动时使用放置特征点工具</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="55" />
+        <location filename="../app/gui/main.cpp" line="62" />
         <source>Frame each view on its mesh's landmarks</source>
         <translation>将每个视图对准其网格的特征点</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="58" />
+        <location filename="../app/gui/main.cpp" line="65" />
         <source>Draw N orbiting frames at rest and N while navigating, print both mean frame times, then quit</source>
         <translation>静止时和导航时各绘制 N 帧环绕画面，输出两者的平均帧时间，然后退出</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="61" />
+        <location filename="../app/gui/main.cpp" line="68" />
         <source>Mesh, scene or project file to open</source>
         <translation>要打开的网格、场景或项目文件</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="63" />
+        <location filename="../app/gui/main.cpp" line="70" />
         <source>Window size, e.g. 1600x1000</source>
         <translation>窗口大小，例如 1600x1000</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="65" />
+        <location filename="../app/gui/main.cpp" line="72" />
         <source>Start from the front, side or top view</source>
         <translation>从正视、侧视或顶视开始</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="68" />
+        <location filename="../app/gui/main.cpp" line="75" />
         <source>Rig the head automatically and show the rig</source>
         <translation>自动绑定头部并显示绑定</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="70" />
+        <location filename="../app/gui/main.cpp" line="77" />
         <source>With --auto-rig: select this joint and the Pose Bones tool</source>
         <translation>配合 --auto-rig：选中此关节并启用“摆放骨骼”工具</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="73" />
+        <location filename="../app/gui/main.cpp" line="80" />
         <source>Load detail regions (JSON) onto the head and show them</source>
         <translation>将细节区域（JSON）加载到头部并显示</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="76" />
+        <location filename="../app/gui/main.cpp" line="83" />
         <source>With --detail: the time of the clip to show, in seconds</source>
         <translation>配合 --detail：要显示的片段时间（秒）</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="79" />
+        <location filename="../app/gui/main.cpp" line="86" />
         <source>With --detail: show the first region's pattern layer gizmo</source>
         <translation>与 --detail 一起：显示第一个区域的图案图层控件</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="82" />
+        <location filename="../app/gui/main.cpp" line="89" />
         <source>Add a shedding tear and a drop at the head's left eye and show them, framed</source>
         <translation>在头部左眼添加一条流淌的泪水和一滴泪滴并居中显示</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="84" />
+        <location filename="../app/gui/main.cpp" line="91" />
         <source>Load tears (JSON) onto the head and show them, framed</source>
         <translation>将泪水（JSON）加载到头部并居中显示</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="87" />
+        <location filename="../app/gui/main.cpp" line="94" />
         <source>With --tears: the time of the clip to show, in seconds</source>
         <translation>与 --tears 一起：要显示的片段时间（秒）</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="90" />
+        <location filename="../app/gui/main.cpp" line="97" />
         <source>Show the Expressions panel with the head's shapes</source>
         <translation>显示带有头部形状的表情面板</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="92" />
+        <location filename="../app/gui/main.cpp" line="99" />
         <source>Drive the head's shapes with a captured take (CSV) and show it</source>
         <translation>用捕捉的表演（CSV）驱动头部的形状并显示</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="95" />
+        <location filename="../app/gui/main.cpp" line="102" />
         <source>With --take: the time of the take to show, in seconds</source>
         <translation>与 --take 一起使用：要显示的表演时间（秒）</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="99" />
+        <location filename="../app/gui/main.cpp" line="106" />
         <source>Save the project to this file once the scene is shown (rigged with --auto-rig), then quit</source>
         <translation>场景显示后（使用 --auto-rig 时绑定后）将项目保存到此文件，然后退出</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="104" />
+        <location filename="../app/gui/main.cpp" line="111" />
         <source>Export the template to this file once the scene is shown (and saved with --save-as), then quit</source>
         <translation>场景显示后（使用 --save-as 时保存后）将模板导出到此文件，然后退出</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="485" />
+        <location filename="../app/gui/main.cpp" line="512" />
         <source>Mien</source>
         <translation>Mien</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="486" />
+        <location filename="../app/gui/main.cpp" line="513" />
         <source>Mien did not close cleanly last time. Restore the unsaved work?</source>
         <translation>Mien 上次未正常关闭。是否恢复未保存的工作？</translation>
     </message>
@@ -1403,62 +1413,152 @@ Stale: a mesh, a landmark, the mask or a pin changed since. Fit again.</source>
 <context>
     <name>mien::widgets::ExportDialog</name>
     <message>
-        <location filename="../widgets/dialogs/io_dialogs.cpp" line="123" />
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="126" />
         <source>Export %1</source>
         <translation>导出 %1</translation>
     </message>
     <message>
-        <location filename="../widgets/dialogs/io_dialogs.cpp" line="128" />
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="131" />
         <source>Mesh</source>
         <translation>网格</translation>
     </message>
     <message>
-        <location filename="../widgets/dialogs/io_dialogs.cpp" line="130" />
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="135" />
+        <source>None: the settings below</source>
+        <translation>无：使用下方设置</translation>
+    </message>
+    <message>
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="139" />
+        <source>%1 (.%2): %3</source>
+        <translation>%1（.%2）：%3</translation>
+    </message>
+    <message>
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="146" />
+        <source>Writes .%1 files: choose a .%1 file name to use it</source>
+        <translation>写出 .%1 文件：请选择 .%1 文件名以使用它</translation>
+    </message>
+    <message>
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="150" />
+        <source>Units, axes, influences, names and blend-shape data as the client expects (docs/formats.md, Presets)</source>
+        <translation>按目标程序的要求设置单位、坐标轴、影响数、名称和混合形状数据（docs/formats.md，预设）</translation>
+    </message>
+    <message>
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="151" />
+        <source>Preset</source>
+        <translation>预设</translation>
+    </message>
+    <message>
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="153" />
         <source>Normals</source>
         <translation>法线</translation>
     </message>
     <message>
-        <location filename="../widgets/dialogs/io_dialogs.cpp" line="131" />
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="154" />
         <source>Write vertex normals (smooth ones are computed when the mesh has none)</source>
         <translation>写入顶点法线（网格没有法线时计算平滑法线）</translation>
     </message>
     <message>
-        <location filename="../widgets/dialogs/io_dialogs.cpp" line="132" />
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="155" />
         <source>UVs</source>
         <translation>UV</translation>
     </message>
     <message>
-        <location filename="../widgets/dialogs/io_dialogs.cpp" line="133" />
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="156" />
         <source>Write texture coordinates when the mesh has them</source>
         <translation>网格有纹理坐标时写入</translation>
     </message>
     <message>
-        <location filename="../widgets/dialogs/io_dialogs.cpp" line="134" />
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="157" />
         <source>Source vertex ids (glTF)</source>
         <translation>源顶点编号（glTF）</translation>
     </message>
     <message>
-        <location filename="../widgets/dialogs/io_dialogs.cpp" line="135" />
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="158" />
         <source>The _MIEN_VERTEX attribute: lets Mien weld the file's UV seams back to the original vertices</source>
         <translation>_MIEN_VERTEX 属性：使 Mien 能把文件中的 UV 接缝焊接回原始顶点</translation>
     </message>
     <message>
-        <location filename="../widgets/dialogs/io_dialogs.cpp" line="136" />
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="159" />
         <source>Sparse blend shapes (glTF)</source>
         <translation>稀疏混合形状（glTF）</translation>
     </message>
     <message>
-        <location filename="../widgets/dialogs/io_dialogs.cpp" line="138" />
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="161" />
         <source>Write each blend shape as the vertices it moves, where that makes the file smaller; off writes every vertex's offset, for a reader without sparse accessors</source>
         <translation>在能使文件更小时，只写出每个混合形状移动的顶点；关闭时写出每个顶点的偏移，供不支持稀疏访问器的读取器使用</translation>
     </message>
     <message>
-        <location filename="../widgets/dialogs/io_dialogs.cpp" line="150" />
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="163" />
+        <source>Blend-shape normals</source>
+        <translation>混合形状法线</translation>
+    </message>
+    <message>
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="165" />
+        <source>Each blend shape's normal offsets too, so shapes shade as they move</source>
+        <translation>同时写出每个混合形状的法线偏移，使形状在变形时着色正确</translation>
+    </message>
+    <message>
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="166" />
+        <source>Quantize (glTF, KHR_mesh_quantization)</source>
+        <translation>量化（glTF，KHR_mesh_quantization）</translation>
+    </message>
+    <message>
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="169" />
+        <source>16-bit positions and offsets, 8-bit normals: about half the size, within 1/65,534 of the head's width; skinned meshes keep float positions</source>
+        <translation>16 位位置和偏移、8 位法线：大小约减半，精度为头部宽度的 1/65,534；蒙皮网格保留浮点位置</translation>
+    </message>
+    <message>
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="173" />
+        <source>4 (Unity, Godot, three.js)</source>
+        <translation>4（Unity、Godot、three.js）</translation>
+    </message>
+    <message>
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="174" />
+        <source>8 (Unreal, Blender)</source>
+        <translation>8（Unreal、Blender）</translation>
+    </message>
+    <message>
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="175" />
+        <source>Every one (FBX; glTF writes 4)</source>
+        <translation>全部（FBX；glTF 写 4 个）</translation>
+    </message>
+    <message>
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="176" />
+        <source>Bones per vertex: the strongest are kept and their weights renormalised</source>
+        <translation>每个顶点的骨骼数：保留最强的并重新归一化其权重</translation>
+    </message>
+    <message>
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="177" />
+        <source>Engine-safe names</source>
+        <translation>引擎安全的名称</translation>
+    </message>
+    <message>
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="180" />
+        <source>Only ASCII letters, digits, _ and - in names, and no mesh named like a bone; ARKit names pass unchanged</source>
+        <translation>名称中只含 ASCII 字母、数字、_ 和 -，且网格不与骨骼同名；ARKit 名称保持不变</translation>
+    </message>
+    <message>
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="182" />
+        <source>Triangulate (FBX)</source>
+        <translation>三角化（FBX）</translation>
+    </message>
+    <message>
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="184" />
+        <source>Write Mien's triangles, so the engine shades and deforms the triangles Mien showed</source>
+        <translation>写出 Mien 的三角形，使引擎着色和变形的正是 Mien 显示的三角形</translation>
+    </message>
+    <message>
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="205" />
         <source>Write</source>
         <translation>写入</translation>
     </message>
     <message>
-        <location filename="../widgets/dialogs/io_dialogs.cpp" line="154" />
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="213" />
+        <source>Influences</source>
+        <translation>影响数</translation>
+    </message>
+    <message>
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="220" />
         <source>The file is read back after writing and the result is reported.</source>
         <translation>写入后会重新读取文件并报告结果。</translation>
     </message>
@@ -1909,132 +2009,132 @@ Stale: a mesh, a landmark, the mask or a pin changed since. Fit again.</source>
 <context>
     <name>mien::widgets::ImportDialog</name>
     <message>
-        <location filename="../widgets/dialogs/io_dialogs.cpp" line="22" />
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="25" />
         <source>Centimetres</source>
         <translation>厘米</translation>
     </message>
     <message>
-        <location filename="../widgets/dialogs/io_dialogs.cpp" line="23" />
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="26" />
         <source>Metres</source>
         <translation>米</translation>
     </message>
     <message>
-        <location filename="../widgets/dialogs/io_dialogs.cpp" line="24" />
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="27" />
         <source>Millimetres</source>
         <translation>毫米</translation>
     </message>
     <message>
-        <location filename="../widgets/dialogs/io_dialogs.cpp" line="25" />
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="28" />
         <source>Inches</source>
         <translation>英寸</translation>
     </message>
     <message>
-        <location filename="../widgets/dialogs/io_dialogs.cpp" line="26" />
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="29" />
         <source>Custom</source>
         <translation>自定义</translation>
     </message>
     <message>
-        <location filename="../widgets/dialogs/io_dialogs.cpp" line="38" />
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="41" />
         <source>Every coordinate is multiplied by this on writing</source>
         <translation>写入时每个坐标都乘以此值</translation>
     </message>
     <message>
-        <location filename="../widgets/dialogs/io_dialogs.cpp" line="39" />
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="42" />
         <source>Every coordinate is multiplied by this on reading</source>
         <translation>读取时每个坐标都乘以此值</translation>
     </message>
     <message>
-        <location filename="../widgets/dialogs/io_dialogs.cpp" line="46" />
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="49" />
         <source>Y up (Maya, Unity, glTF)</source>
         <translation>Y 轴向上（Maya、Unity、glTF）</translation>
     </message>
     <message>
-        <location filename="../widgets/dialogs/io_dialogs.cpp" line="47" />
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="50" />
         <source>Z up (Blender, 3ds Max, Unreal)</source>
         <translation>Z 轴向上（Blender、3ds Max、Unreal）</translation>
     </message>
     <message>
-        <location filename="../widgets/dialogs/io_dialogs.cpp" line="48" />
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="51" />
         <source>The up axis the file gets</source>
         <translation>文件使用的向上轴</translation>
     </message>
     <message>
-        <location filename="../widgets/dialogs/io_dialogs.cpp" line="48" />
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="51" />
         <source>The up axis the file was made with</source>
         <translation>制作文件时使用的向上轴</translation>
     </message>
     <message>
-        <location filename="../widgets/dialogs/io_dialogs.cpp" line="55" />
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="58" />
         <source>Write in</source>
         <translation>写入单位</translation>
     </message>
     <message>
-        <location filename="../widgets/dialogs/io_dialogs.cpp" line="55" />
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="58" />
         <source>File units</source>
         <translation>文件单位</translation>
     </message>
     <message>
-        <location filename="../widgets/dialogs/io_dialogs.cpp" line="56" />
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="59" />
         <source>Scale</source>
         <translation>缩放</translation>
     </message>
     <message>
-        <location filename="../widgets/dialogs/io_dialogs.cpp" line="57" />
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="60" />
         <source>Up axis</source>
         <translation>向上轴</translation>
     </message>
     <message>
-        <location filename="../widgets/dialogs/io_dialogs.cpp" line="78" />
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="81" />
         <source>Template</source>
         <translation>模板</translation>
     </message>
     <message>
-        <location filename="../widgets/dialogs/io_dialogs.cpp" line="79" />
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="82" />
         <source>Target</source>
         <translation>目标</translation>
     </message>
     <message>
-        <location filename="../widgets/dialogs/io_dialogs.cpp" line="80" />
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="83" />
         <source>Result (target with the transferred expressions)</source>
         <translation>结果（带有迁移表情的目标）</translation>
     </message>
     <message>
-        <location filename="../widgets/dialogs/io_dialogs.cpp" line="81" />
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="84" />
         <source>Rig (the automatic rig, with its clips)</source>
         <translation>绑定（自动绑定及其动画片段）</translation>
     </message>
     <message>
-        <location filename="../widgets/dialogs/io_dialogs.cpp" line="82" />
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="85" />
         <source>Detail (the baked detail patterns, one morph target per frame)</source>
         <translation>细节（烘焙的细节图案，每帧一个变形目标）</translation>
     </message>
     <message>
-        <location filename="../widgets/dialogs/io_dialogs.cpp" line="83" />
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="86" />
         <source>Tears (the head with its baked tears)</source>
         <translation>泪水（带有烘焙泪水的头部）</translation>
     </message>
     <message>
-        <location filename="../widgets/dialogs/io_dialogs.cpp" line="88" />
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="91" />
         <source>Import %1</source>
         <translation>导入 %1</translation>
     </message>
     <message>
-        <location filename="../widgets/dialogs/io_dialogs.cpp" line="93" />
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="96" />
         <source>Template: the face with the expressions to copy. Target: the new character head.</source>
         <translation>模板：带有待复制表情的面部。目标：新的角色头部。</translation>
     </message>
     <message>
-        <location filename="../widgets/dialogs/io_dialogs.cpp" line="94" />
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="97" />
         <source>Import as</source>
         <translation>导入为</translation>
     </message>
     <message>
-        <location filename="../widgets/dialogs/io_dialogs.cpp" line="96" />
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="99" />
         <source>Embed in the project file</source>
         <translation>嵌入项目文件</translation>
     </message>
     <message>
-        <location filename="../widgets/dialogs/io_dialogs.cpp" line="97" />
+        <location filename="../widgets/dialogs/io_dialogs.cpp" line="100" />
         <source>Store the mesh inside the .mien file instead of a reference to this file</source>
         <translation>将网格存入 .mien 文件，而不是引用此文件</translation>
     </message>

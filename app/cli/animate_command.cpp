@@ -49,6 +49,7 @@ int animate(const AnimateArgs& args) {
     if (ext != "glb" && ext != "gltf" && ext != "fbx")
       throw IoError(args.out, "a performance needs glTF, GLB or FBX ('." + ext + "' holds no morph animation)");
     checkOutputs({{"--out", args.out}, {"--report", args.report}}, {{"the head", args.in}, {"--weights", args.weights}});
+    const ExportOptions eo = presetExportOptions(args.preset, args.out);
     DriveOptions o;
     o.mesh = args.mesh;
     o.smooth = args.smooth;
@@ -84,7 +85,7 @@ int animate(const AnimateArgs& args) {
     setAnimation(scene, std::move(driven.clip));
     SubProgress writing(&progress, 0.6, 1.0);
     AtomicWriteGroup outputs;  // the scene and the report together, or neither
-    const ExportResult written = exportScene(scene, args.out, {}, writing.get());
+    const ExportResult written = exportScene(scene, args.out, eo, writing.get());
     nlohmann::json matched = nlohmann::json::array();
     for (const auto& m : rep.matched) matched.push_back({{"channel", m.channel}, {"shapes", m.shapes}});
     const nlohmann::json report = {{"input", args.in},

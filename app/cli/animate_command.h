@@ -5,11 +5,13 @@
 
 #include <string>
 #include <vector>
+#include "app/cli/commands.h"
 
 namespace mien::cli {
 
 struct AnimateArgs {
   std::string in, weights, out, report;
+  PresetChoice preset;             ///< --preset: a client's export options (export_preset.h)
   double fps = 0.0;                ///< key rate; 0: one key per captured frame
   double smooth = 0.0;             ///< Gaussian sigma in seconds
   std::vector<std::string> gains;  ///< NAME=GAIN

@@ -5,6 +5,7 @@
 /// One table per option, so the three agree.
 
 #include "core/base/errors.h"
+#include "core/io/export_preset.h"
 #include "core/mesh/transform_scene.h"
 
 #include <CLI/CLI.hpp>
@@ -72,6 +73,27 @@ std::string nameOf(const Choices<E>& choices, E value) {
 inline const Choices<UpAxis>& upAxisChoices() {
   static const Choices<UpAxis> c = {{"y", UpAxis::Y}, {"z", UpAxis::Z}};
   return c;
+}
+
+/// `--preset NAME` (names checked when parsing) and `--morph-normals` / `--no-morph-normals` of the
+/// commands that write a scene file, into a PresetChoice's `name` and `morphNormals`.
+template <class Choice>
+void addPresetOption(CLI::App* command, Choice& preset) {
+  std::vector<std::string> names;
+  for (const ExportPreset& p : exportPresets()) names.push_back(p.name);
+  command
+      ->add_option("--preset", preset.name,
+                   "write for a client: " + exportPresetNames() +
+                       " (its format, units, axes, influences, names, shape normals, sparse and quantized data; "
+                       "docs/formats.md, Presets)")
+      ->check(CLI::IsMember(names));
+  auto* on = command->add_flag_callback(
+      "--morph-normals", [&preset] { preset.morphNormals = true; },
+      "write each blend shape's normal offsets too, whatever the preset says");
+  auto* off = command->add_flag_callback(
+      "--no-morph-normals", [&preset] { preset.morphNormals = false; },
+      "leave the blend shapes' normal offsets out, whatever the preset says");
+  on->excludes(off);
 }
 
 }  // namespace mien::cli

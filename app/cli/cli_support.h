@@ -5,6 +5,7 @@
 #include "app/cli/commands.h"
 #include "core/base/errors.h"
 #include "core/base/progress.h"
+#include "core/io/export_preset.h"
 #include "core/io/landmarks_io.h"
 #include "core/io/scene_io.h"
 
@@ -181,7 +182,20 @@ inline nlohmann::json writtenReport(const ExportResult& w) {
                       {"sparse", s.sparse},
                       {"moved_vertices", s.moved},
                       {"vertices", s.vertices}});
-  return {{"bytes", w.bytes}, {"shapes", shapes}};
+  return {{"bytes", w.bytes}, {"shapes", shapes}, {"warnings", w.warnings}};
+}
+
+/// The export options of `--preset` for `out`, the defaults without one; checked before any work.
+/// \throws UsageError for an unknown preset or an extension that is not the preset's format
+inline ExportOptions presetExportOptions(const PresetChoice& preset, const std::string& out) {
+  ExportOptions o;
+  try {
+    if (!preset.name.empty()) o = presetOptionsFor(preset.name, out);
+  } catch (const InvalidInput& e) {
+    throw UsageError(std::string("--preset: ") + e.what());
+  }
+  if (preset.morphNormals) o.morphNormals = *preset.morphNormals;
+  return o;
 }
 
 /// Runs a command body; errors become one line on stderr and an exit code.

@@ -96,15 +96,16 @@ int info(const std::string& file, bool json) {
   });
 }
 
-int convert(const std::string& in, const std::string& out) {
+int convert(const std::string& in, const std::string& out, const PresetChoice& preset) {
   return guarded([&] {
     checkOutputs({{"OUT", out}}, {{"IN", in}});
+    const ExportOptions eo = presetExportOptions(preset, out);
     ConsoleProgress progress;
     SubProgress read(&progress, 0.0, 0.5);
     const ImportResult r = importScene(in, {}, read.get());
     printWarnings(in, r.warnings);
     SubProgress write(&progress, 0.5, 1.0);
-    const ExportResult w = exportScene(r.scene, out, {}, write.get());
+    const ExportResult w = exportScene(r.scene, out, eo, write.get());
     printWarnings(out, w.warnings);
     return kExitOk;
   });
@@ -117,10 +118,11 @@ int sample(const SampleArgs& args) {
     options.identity = parseSampleIdentity(args.identity, options.identity);
     if (args.bare) options.eyeballs = options.expressions = options.rig = false;
     checkOutputs({{"--out", args.out}, {"--landmarks", args.landmarks}});  // both files or neither
+    const ExportOptions eo = presetExportOptions(args.preset, args.out);
     const SampleHead head = makeSampleHead(options);
     ConsoleProgress progress;
     AtomicWriteGroup outputs;  // the head and its landmarks together, or neither
-    const ExportResult written = exportScene(head.scene, args.out, {}, &progress);
+    const ExportResult written = exportScene(head.scene, args.out, eo, &progress);
     if (!args.landmarks.empty()) saveLandmarks(args.landmarks, {"mien-face-25", head.landmarks});
     outputs.commit();
     printWarnings(args.out, written.warnings);

@@ -46,6 +46,7 @@ void checkDetailOutputs(const DetailArgs& args) {
                 {"--normal-map", args.normalMap},
                 {"--displacement-map", args.displacementMap}},
                {{"the head", args.in}, {"--region", args.region}, {"--landmarks", args.landmarks}});
+  if (!args.out.empty()) (void)presetExportOptions(args.preset, args.out);  // a preset for another format stops here
 }
 
 bool wantsMaps(const DetailArgs& args) { return !args.normalMap.empty() || !args.displacementMap.empty(); }
@@ -186,6 +187,7 @@ CLI::App* addDetailCommand(CLI::App& app, DetailArgs& d) {
   cDetail->add_option("--region", d.region, "the regions (JSON: vertices, or a ball at a point or landmark; optional patterns)")
       ->required();
   cDetail->add_option("--out", d.out, "the result: glb, gltf or fbx (morph targets and a clip)");
+  addPresetOption(cDetail, d.preset);
   cDetail->add_option("--normal-map", d.normalMap, "a tangent-space normal map of the patterns at --map-time (png or exr)");
   cDetail->add_option("--displacement-map", d.displacementMap, "a displacement map of the patterns at --map-time (png or exr)");
   cDetail->add_option("--map-size", d.mapSize, "texels per side of the maps")->check(CLI::Range(16, 8192));
@@ -258,7 +260,7 @@ int detail(const DetailArgs& args) {
     checkpoint(&progress, 0.85, "writing");
     AtomicWriteGroup outputs;  // the scene, the maps and the report together, or none
     maps.write(args);
-    const ExportResult written = exportScene(r.scene, args.out);
+    const ExportResult written = exportScene(r.scene, args.out, presetExportOptions(args.preset, args.out));
     const auto [minValid, maxValid] = std::minmax_element(r.validPerFrame.begin(), r.validPerFrame.end());
     const json report = {{"input", args.in},
                          {"output", args.out},

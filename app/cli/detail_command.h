@@ -5,6 +5,7 @@
 /// (core/detail/detail_map.h) for engines.
 
 #include <CLI/CLI.hpp>
+#include "app/cli/commands.h"
 
 #include <optional>
 #include <string>
@@ -16,6 +17,7 @@ enum class DetailMotion { None, Up, Down, Left, Right, Radial };
 
 struct DetailArgs {
   std::string in, out, region, landmarks, report;
+  PresetChoice preset;  ///< --preset: a client's export options (export_preset.h)
   std::string pattern;  ///< a built-in pattern for regions without patterns of their own
   std::string formula;  ///< or a formula in x, y, t, alpha, beta, gamma
   std::optional<double> alpha, beta, gamma, extent;

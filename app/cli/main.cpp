@@ -52,6 +52,7 @@ struct InfoArgs {
 };
 struct ConvertArgs {
   std::string in, out;
+  PresetChoice preset;
 };
 
 void addInfo(CLI::App& app, Commands& commands) {
@@ -68,7 +69,8 @@ void addConvert(CLI::App& app, Commands& commands) {
   auto* cConvert = app.add_subcommand("convert", "Convert a scene file; the formats come from the extensions");
   cConvert->add_option("IN", args->in, "input file")->required();
   cConvert->add_option("OUT", args->out, "output file (glb, gltf, fbx, obj, ply, stl, dae)")->required();
-  commands.push_back({cConvert, [args] { return convert(args->in, args->out); }});
+  addPresetOption(cConvert, args->preset);
+  commands.push_back({cConvert, [args] { return convert(args->in, args->out, args->preset); }});
 }
 
 const Choices<mien::SampleTessellation> kVariants = {{"template", mien::SampleTessellation::Template},
@@ -86,6 +88,7 @@ void addSample(CLI::App& app, Commands& commands) {
                       "mouthWidth, jawWidth, chin; 0.5 to 2, over the variant's own)");
   cSample->add_option("--landmarks", sampleArgs.landmarks, "also write the head's 25 landmarks to this JSON file");
   cSample->add_flag("--bare", sampleArgs.bare, "the skin alone: no eyeballs, expressions or rig");
+  addPresetOption(cSample, sampleArgs.preset);
   commands.push_back({cSample, [args] { return sample(*args); }});
 }
 
@@ -136,6 +139,7 @@ void addAnimate(CLI::App& app, Commands& commands) {
   cAnimate->add_option("--weights", an.weights, "the take: CSV with a time column and ARKit-named weights, or Live Link Face CSV")
       ->required();
   cAnimate->add_option("--out", an.out, "the result: glb, gltf or fbx, with the take as a morph-weight clip")->required();
+  addPresetOption(cAnimate, an.preset);
   cAnimate->add_option("--fps", an.fps, "resample the keys at this rate (default: one key per captured frame)")
       ->check(CLI::Range(1.0, 1000.0));
   cAnimate->add_option("--smooth", an.smooth, "Gaussian smoothing of every channel, sigma in seconds (e.g. 0.03)")

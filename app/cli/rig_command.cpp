@@ -234,6 +234,7 @@ CLI::App* addRigCommand(CLI::App& app, RigArgs& args) {
             "clips to add: chew, blink, turn, all (those the rig can play) or none");
   addChoice(c, "--up", args.up, upAxisChoices(), "the head's up axis when the landmarks do not give it");
   c->add_option("--seed", args.seed, "seed of the k-means restarts");
+  addPresetOption(c, args.preset);
   c->add_flag("--dense-morphs", args.denseMorphs,
               "glTF: write every morph target dense, for a reader without sparse accessors (default: sparse where smaller)");
   c->add_flag("--fit-shapes", args.fitShapes,
@@ -259,6 +260,7 @@ int rig(const RigArgs& args) {
                                                                     {"--landmarks", automatic ? std::string() : args.landmarks},
                                                                     {"--template", args.templatePath},
                                                                     {"--template-landmarks", args.templateLandmarks}});
+    ExportOptions eo = presetExportOptions(args.preset, args.out);
     const RigStageOptions o = stageOptions(args);
     const Scene scene = importScene(args.in).scene;
     if (args.fitShapes && scene.meshes.front().morphTargets.empty())
@@ -268,9 +270,8 @@ int rig(const RigArgs& args) {
     const std::vector<Landmark> marks = rigLandmarks(args, scene.meshes.front(), placed, placing.get());
     const RigStageResult stage = runRigStage(scene, marks, o, rigging.get());
     checkpoint(&progress, 0.85, "writing");
-    ExportOptions eo;
     eo.dualQuaternionSkinning = args.dualQuaternion;
-    eo.sparseMorphs = !args.denseMorphs;
+    eo.sparseMorphs = eo.sparseMorphs && !args.denseMorphs;
     AtomicWriteGroup outputs;  // the rig, the report and the info together, or none
     const ExportResult written = exportScene(stage.rig.scene, args.out, eo);
     const double total = secondsSince(start);

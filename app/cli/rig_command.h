@@ -3,6 +3,7 @@
 /// `mien-cli rig`: the rig stage (core/rig/rig_stage.h) on a head file, exported with its
 /// clips and a report (docs/cli.md, "rig").
 
+#include "app/cli/commands.h"
 #include "core/rig/auto_rig.h"
 
 #include <CLI/CLI.hpp>
@@ -22,6 +23,7 @@ struct RigArgs {
   std::string density;  ///< "eyes=2,mouth=2"
   WeightMode weights = WeightMode::Smooth;
   bool dualQuaternion = false;  ///< --skinning dq (FBX asks for dual-quaternion skinning)
+  PresetChoice preset;          ///< --preset: a client's export options (export_preset.h)
   bool denseMorphs = false;     ///< glTF: every morph target dense (ExportOptions::sparseMorphs off)
   RigAnimation animation = RigAnimation::All;
   UpAxis up = UpAxis::Y;  ///< when the landmarks do not give the frame

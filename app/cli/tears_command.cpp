@@ -38,6 +38,7 @@ CLI::App* addTearsCommand(CLI::App& app, TearsArgs& args) {
   cTears->add_option("--follow", args.follow, "a clip of the head: the tears stay on the skin as it plays and join it");
   addChoice(cTears, "--drop-motion", args.dropMotion, kDropMotions,
             "the drop's fall: a joint's motion (node motion) or baked in its shapes");
+  addPresetOption(cTears, args.preset);
   cTears->add_option("--report", args.report, "write a JSON report: start, meshes, path, timings");
   return cTears;
 }
@@ -52,6 +53,7 @@ int tears(const TearsArgs& args) {
     if (args.eye != "L" && args.eye != "R") throw InvalidInput("--eye takes L or R");
     checkOutputs({{"--out", args.out}, {"--report", args.report}},
                  {{"the head", args.in}, {"--landmarks", args.landmarks}, {"--tears", args.tearsFile}});
+    const ExportOptions eo = presetExportOptions(args.preset, args.out);
     const Scene scene = importScene(args.in).scene;
     if (args.mesh < 0 || args.mesh >= static_cast<int>(scene.meshes.size()))
       throw InvalidInput("--mesh " + std::to_string(args.mesh) + ": the scene has " + std::to_string(scene.meshes.size()) +
@@ -113,7 +115,7 @@ int tears(const TearsArgs& args) {
                         {"painted", !t.painted.empty()}});
     checkpoint(&progress, 0.85, "writing");
     AtomicWriteGroup outputs;  // the scene and the report together, or neither
-    const ExportResult written = exportScene(r.scene, args.out);
+    const ExportResult written = exportScene(r.scene, args.out, eo);
     const nlohmann::json report = {
         {"input", args.in},
         {"output", args.out},

@@ -3,6 +3,7 @@
 /// `mien-cli tears`: a dripping and a shedding tear (core/tears) from an eye of a head, baked into
 /// morph targets with a clip `tears` (or joining a clip of the head they follow).
 
+#include "app/cli/commands.h"
 #include "core/mesh/transform_scene.h"
 #include "core/tears/tear_bake.h"
 
@@ -18,6 +19,7 @@ enum class TearKinds { Both, Drip, Shed };
 
 struct TearsArgs {
   std::string in, out, landmarks, report;
+  PresetChoice preset;    ///< --preset: a client's export options (export_preset.h)
   std::string tearsFile;  ///< tears from a JSON file (core/io/tears_io.h) instead of one eye's
   std::string eye = "L";  ///< L or R: starts at eyelid_lower_<eye> (or eye_outer_<eye>)
   TearKinds kind = TearKinds::Both;

@@ -147,6 +147,7 @@ TransferInputs readInputs(const TransferArgs& args, Progress* progress) {
       {"--expressions-from", args.expressionsFrom}};
   for (const std::string& e : args.expressions) inputs.emplace_back("--expressions", e);
   checkOutputs({{"--out", args.out}, {"--report", args.report}, {"--save-target-landmarks", args.saveTargetLandmarks}}, inputs);
+  (void)presetExportOptions(args.preset, args.out);  // a preset for another format stops here
   TransferInputs in;
   in.templateScene = importScene(args.templatePath).scene;
   in.targetScene = importScene(args.targetPath).scene;
@@ -377,6 +378,7 @@ CLI::App* addTransferCommand(CLI::App& app, TransferArgs& t) {
                       "remove dangling pieces (components under 2 % of the largest) from both meshes before the fit");
   cTransfer->add_option("--save-target-landmarks", t.saveTargetLandmarks,
                         "write the target's landmarks (with --target-landmarks auto: as placed, with a confidence each)");
+  addPresetOption(cTransfer, t.preset);
   cTransfer->add_flag("--dense-morphs", t.denseMorphs,
                       "glTF: write every morph target dense, for a reader without sparse accessors (default: sparse where "
                       "smaller)");
@@ -410,9 +412,10 @@ int transfer(const TransferArgs& args) {
     checkpoint(&progress, 0.9, "writing");
     const auto writeStart = std::chrono::steady_clock::now();
     AtomicWriteGroup outputs;  // the scene and the report together, or neither
-    ExportOptions eo;
-    eo.sparseMorphs = !args.denseMorphs;
+    ExportOptions eo = presetExportOptions(args.preset, args.out);
+    eo.sparseMorphs = eo.sparseMorphs && !args.denseMorphs;
     const ExportResult written = exportScene(c.scene, args.out, eo);
+    printWarnings(args.out, written.warnings);
     if (!args.saveTargetLandmarks.empty()) saveLandmarks(args.saveTargetLandmarks, in.targetMarks, LandmarkFormat::Mien);
     t.write = secondsSince(writeStart);
     t.total = secondsSince(start);

@@ -4,6 +4,7 @@
 /// (docs/cli.md, "transfer"; docs/transfer.md).
 
 #include "app/cli/choices.h"
+#include "app/cli/commands.h"
 #include "core/transfer/displacement_field.h"
 #include "core/transfer/map_to_target.h"
 #include "core/transfer/refine.h"
@@ -32,6 +33,7 @@ struct TransferArgs {
   bool margins = false;             ///< pin the lid margins and lip line as contours
   bool keepSides = false;           ///< never read across an eye or the mouth (ReadoutOptions::keepSides)
   std::string saveTargetLandmarks;  ///< write the target's landmarks here (the automatic ones, with confidences)
+  PresetChoice preset;              ///< --preset: a client's export options (export_preset.h)
   bool denseMorphs = false;         ///< glTF: every morph target dense (ExportOptions::sparseMorphs off)
 };
 

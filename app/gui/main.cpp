@@ -1,5 +1,6 @@
 // mien: the workstation. Wiring only: application, translations, command line, the main window.
 #include "core/base/build_config.h"
+#include "core/rig/skinning.h"
 #include "widgets/dialogs/preferences_dialog.h"
 #include "widgets/docks/bones_dock.h"
 #include "widgets/docks/detail_dock.h"
@@ -39,6 +40,12 @@ struct Options {
   QCommandLineOption shot{QStringLiteral("screenshot"),
                           QApplication::translate("main", "Save a picture of the window once the scene is shown, then quit"),
                           QStringLiteral("png")};
+  QCommandLineOption viewportOnly{
+      QStringLiteral("viewport-only"),
+      QApplication::translate("main", "With --screenshot: the 3D view's own picture, without the rest of the window")};
+  QCommandLineOption clipTime{QStringLiteral("time"),
+                              QApplication::translate("main", "Show the scene's first clip at this time, in seconds, paused"),
+                              QStringLiteral("seconds")};
   QCommandLineOption wire{QStringLiteral("wireframe"), QApplication::translate("main", "Start with the wireframe overlay")};
   QCommandLineOption panelOption{
       QStringLiteral("panel"),
@@ -133,10 +140,10 @@ void describe(QCommandLineParser& parser, const Options& o) {
   parser.addPositionalArgument(QStringLiteral("file"), QApplication::translate("main", "Mesh or scene file to open"));
   parser.addOption(o.saveAsOption);
   parser.addOption(o.exportOption);
-  parser.addOptions({o.sample,        o.open,        o.shot,        o.size,          o.wire,       o.landmarksTool,
-                     o.previewOption, o.frames,      o.viewOption,  o.rigOption,     o.poseOption, o.detailOption,
-                     o.detailTime,    o.layerOption, o.tearsOption, o.tearsFile,     o.tearsTime,  o.expressionsOption,
-                     o.takeFile,      o.takeTime,    o.panelOption, o.frameLandmarks});
+  parser.addOptions({o.sample,        o.open,        o.shot,        o.size,           o.wire,         o.landmarksTool,
+                     o.previewOption, o.frames,      o.viewOption,  o.rigOption,      o.poseOption,   o.detailOption,
+                     o.detailTime,    o.layerOption, o.tearsOption, o.tearsFile,      o.tearsTime,    o.expressionsOption,
+                     o.takeFile,      o.takeTime,    o.panelOption, o.frameLandmarks, o.viewportOnly, o.clipTime});
 }
 
 // --view: the starting view, once the scene is shown; false for a word it does not take.
@@ -333,10 +340,29 @@ bool wirePanel(mien::widgets::MainWindow& window, const QCommandLineParser& pars
   return true;
 }
 
+// --time: the scene's clip paused at a time, once the scene is shown.
+void wireClipTime(mien::widgets::MainWindow& window, const QCommandLineParser& parser, const Options& o) {
+  if (!parser.isSet(o.clipTime)) return;
+  const double at = parser.value(o.clipTime).toDouble();
+  QObject::connect(&window, &mien::widgets::MainWindow::sceneLoaded, &window, [&window, at](bool ok) {
+    if (!ok) return;
+    window.timeline()->setPlaying(false);
+    window.timeline()->setTime(at);
+    // The first clip's pose at that time, as a DCC tool plays it: morph weights, then the skin.
+    mien::Scene posed = window.viewport()->scene();
+    if (posed.animations.empty()) return;
+    for (size_t i = 0; i < posed.meshes.size(); ++i)
+      posed.meshes[i].positions =
+          mien::animatedPositions(window.viewport()->scene(), static_cast<int>(i), posed.animations.front(), at);
+    window.viewport()->setScene(posed, false);
+  });
+}
+
 // --screenshot, --frame-stats: once the scene (or the preview, or the rig) is shown.
 void wireScreenshot(mien::widgets::MainWindow& window, const QCommandLineParser& parser, const Options& o) {
   if (parser.isSet(o.shot) || parser.isSet(o.frames)) {
     const QString shotPath = parser.value(o.shot);
+    const bool viewportOnly = parser.isSet(o.viewportOnly);
     const int frameCount = parser.isSet(o.frames) ? parser.value(o.frames).toInt() : 0;
     // The picture is taken once the scene is shown, or, with --preview, once the expression is.
     QObject* ready = &window;
@@ -344,7 +370,7 @@ void wireScreenshot(mien::widgets::MainWindow& window, const QCommandLineParser&
       ready = window.findChild<mien::widgets::TransferDock*>();
     else if (parser.isSet(o.rigOption))
       ready = window.findChild<mien::widgets::BonesDock*>();
-    auto start = [&window, shotPath, frameCount](bool ok, const QString& message) {
+    auto start = [&window, shotPath, frameCount, viewportOnly](bool ok, const QString& message) {
       if (!ok) {
         std::fprintf(stderr, "mien: %s\n", message.toLocal8Bit().constData());
         QApplication::exit(3);
@@ -354,7 +380,7 @@ void wireScreenshot(mien::widgets::MainWindow& window, const QCommandLineParser&
       auto remaining = std::make_shared<int>(std::max(frameCount, 2));
       auto navigating = std::make_shared<bool>(false);
       QObject::connect(viewport, &mien::widgets::Viewport::frameDrawn, viewport,
-                       [&window, shotPath, frameCount, viewport, remaining, navigating] {
+                       [&window, shotPath, frameCount, viewportOnly, viewport, remaining, navigating] {
                          if (--*remaining > 0) {
                            viewport->camera().orbit(0.02f, 0.0f);
                            QTimer::singleShot(0, viewport, [viewport] { viewport->update(); });
@@ -375,10 +401,11 @@ void wireScreenshot(mien::widgets::MainWindow& window, const QCommandLineParser&
                          }
                          QObject::disconnect(viewport, &mien::widgets::Viewport::frameDrawn, viewport, nullptr);
                          // Grab after this paint has finished: grabbing inside it would repaint recursively.
-                         QTimer::singleShot(0, &window, [&window, shotPath] {
-                           // The window, with each viewport's own rendering (its overlays included) drawn over it.
-                           QPixmap shot = window.grab();
-                           {
+                         QTimer::singleShot(0, &window, [&window, shotPath, viewportOnly] {
+                           // The window, with each viewport's own rendering (its overlays included) drawn over it;
+                           // or the main viewport's rendering alone.
+                           QPixmap shot = viewportOnly ? QPixmap::fromImage(window.viewport()->grabFramebuffer()) : window.grab();
+                           if (!viewportOnly) {
                              QPainter painter(&shot);
                              for (auto* v : window.findChildren<mien::widgets::Viewport*>())
                                if (v->isVisible())
@@ -504,6 +531,7 @@ int main(int argc, char** argv) {
   wireDetail(window, parser, o);
   wireTears(window, parser, o);
   wireExpressions(window, parser, o);
+  wireClipTime(window, parser, o);
   if (!wirePanel(window, parser, o)) return 2;
   wireScreenshot(window, parser, o);
   if (scripted) wireScripted(window, parser, o);

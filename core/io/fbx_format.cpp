@@ -5,11 +5,12 @@
 // skinned, blend-shaped, animated mesh (Geometry, Model, LimbNode, Skin/Cluster, BlendShape/Channel/
 // Shape, BindPose, AnimationStack/Layer/CurveNode/Curve) and their Connections.
 //
-// Axes and units are declared in GlobalSettings: Y up, Z front, X right-handed, 1 unit = 1 cm
-// (UnitScaleFactor 1), as Mien's data are. Polygons are written as they are (quads stay quads) with
-// the control points in vertex order, so vertex i of the mesh is control point i of the file.
-// Rotations are written as XYZ Euler angles in degrees (FBX's default rotation order), unwrapped
-// along animation curves so no key flips by 360 degrees.
+// Axes and units are declared in GlobalSettings as the file has them: Y up, Z front, X right-handed
+// (Maya's), or Z up and -Y front (3ds Max's) for ExportOptions::upAxis Z; UnitScaleFactor is the
+// centimetres per unit (1, as Mien's data are, unless ExportOptions::scale changed it). Polygons are written as they are (quads
+// stay quads) with the control points in vertex order, so vertex i of the mesh is control point i of the file. Rotations are
+// written as XYZ Euler angles in degrees (FBX's default rotation order), unwrapped along animation curves so no key flips by 360
+// degrees.
 #include "core/base/errors.h"
 #include "core/io/fbx_nodes.h"
 #include "core/io/formats.h"
@@ -78,8 +79,8 @@ Vec3 eulerXYZ(const Quat& q, const Vec3& previous) {
 
 class FbxDocument {
  public:
-  FbxDocument(const Scene& scene, bool dualQuaternion, Progress* progress)
-      : m_scene(scene), m_dualQuaternion(dualQuaternion), m_progress(progress) {}
+  FbxDocument(const Scene& scene, const FbxSettings& settings, Progress* progress)
+      : m_scene(scene), m_settings(settings), m_progress(progress) {}
 
   std::string encode(ExportResult& result) {
     (void)result;
@@ -189,16 +190,18 @@ class FbxDocument {
     Node& gs = root.add("GlobalSettings");
     gs.add("Version", std::int32_t{1000});
     Node& p = p70(gs);
-    pInt(p, "UpAxis", 1);
+    // Y up: Maya's axes (front +Z). Z up: 3ds Max's (front -Y), where Mien's Y-to-Z turn puts the face.
+    const bool zUp = m_settings.upAxis == UpAxis::Z;
+    pInt(p, "UpAxis", zUp ? 2 : 1);
     pInt(p, "UpAxisSign", 1);
-    pInt(p, "FrontAxis", 2);
-    pInt(p, "FrontAxisSign", 1);
+    pInt(p, "FrontAxis", zUp ? 1 : 2);
+    pInt(p, "FrontAxisSign", zUp ? -1 : 1);
     pInt(p, "CoordAxis", 0);
     pInt(p, "CoordAxisSign", 1);
-    pInt(p, "OriginalUpAxis", 1);
+    pInt(p, "OriginalUpAxis", zUp ? 2 : 1);
     pInt(p, "OriginalUpAxisSign", 1);
-    pDouble(p, "UnitScaleFactor", 1.0);
-    pDouble(p, "OriginalUnitScaleFactor", 1.0);
+    pDouble(p, "UnitScaleFactor", m_settings.unitScaleFactor);
+    pDouble(p, "OriginalUnitScaleFactor", m_settings.unitScaleFactor);
     pEnum(p, "TimeMode", 6);  // 30 frames per second
     pDouble(p, "CustomFrameRate", 30.0);
     double end = 0;
@@ -339,22 +342,16 @@ class FbxDocument {
     Node& s = m_objects->add("Deformer", skin, objectName(mesh.name, "Deformer"), std::string("Skin"));
     s.add("Version", std::int32_t{101});
     s.add("Link_DeformAcuracy", 50.0);
-    s.add("SkinningType", std::string(m_dualQuaternion ? "DualQuaternion" : "Linear"));
+    s.add("SkinningType", std::string(m_settings.dualQuaternion ? "DualQuaternion" : "Linear"));
     connect(skin, geometry);
     const auto nj = jointModel.size();
     std::vector<std::vector<std::int32_t>> idx(nj);
     std::vector<std::vector<double>> w(nj);
-    for (int v = 0; v < mesh.vertexCount(); ++v) {
-      double sum = 0;
-      for (int k = mesh.skin.offsets[static_cast<size_t>(v)]; k < mesh.skin.offsets[static_cast<size_t>(v) + 1]; ++k)
-        sum += mesh.skin.weights[static_cast<size_t>(k)];
-      if (!(sum > 0)) continue;
-      for (int k = mesh.skin.offsets[static_cast<size_t>(v)]; k < mesh.skin.offsets[static_cast<size_t>(v) + 1]; ++k) {
-        const auto j = static_cast<size_t>(mesh.skin.joints[static_cast<size_t>(k)]);
-        idx[j].push_back(v);
-        w[j].push_back(mesh.skin.weights[static_cast<size_t>(k)] / sum);
+    for (int v = 0; v < mesh.vertexCount(); ++v)
+      for (const auto& [weight, joint] : strongestInfluences(mesh.skin, v, m_settings.maxInfluences)) {
+        idx[static_cast<size_t>(joint)].push_back(v);
+        w[static_cast<size_t>(joint)].push_back(weight);
       }
-    }
     for (size_t j = 0; j < nj; ++j) {
       if (idx[j].empty()) continue;
       checkpoint(m_progress, 0.4, "encoding FBX skin");
@@ -379,6 +376,7 @@ class FbxDocument {
         .add("Version", std::int32_t{100});
     connect(bs, geometry);
     std::vector<std::int64_t> channels;
+    const MatrixX3d neutral = m_settings.morphNormals ? smoothNormals(mesh.positions, mesh.faces) : MatrixX3d();
     for (const auto& t : mesh.morphTargets) {
       checkpoint(m_progress, 0.4, "encoding FBX shapes");
       const std::int64_t ch = next();
@@ -388,24 +386,28 @@ class FbxDocument {
       c.add("FullWeights", Node::Array(std::vector<double>{100.0}));
       connect(ch, bs);
       channels.push_back(ch);
+      // The vertices the shape moves or turns the normal of, with both offsets (shape normals are
+      // offsets from the neutral's, like the positions; Assimp reads a shape only with them).
+      const MatrixX3d dn = m_settings.morphNormals ? morphNormalDeltas(mesh, t, neutral) : MatrixX3d();
       std::vector<std::int32_t> idx;
-      std::vector<double> d;
+      std::vector<double> d, nd;
       for (Eigen::Index v = 0; v < t.deltas.rows(); ++v)
-        if (t.deltas.row(v).squaredNorm() > 0) {
+        if (t.deltas.row(v).squaredNorm() > 0 || (dn.rows() > 0 && dn.row(v).squaredNorm() > 1e-12)) {
           idx.push_back(static_cast<std::int32_t>(v));
           d.insert(d.end(), {t.deltas(v, 0), t.deltas(v, 1), t.deltas(v, 2)});
+          if (dn.rows() > 0) nd.insert(nd.end(), {dn(v, 0), dn(v, 1), dn(v, 2)});
         }
       if (idx.empty()) {  // an empty shape still needs one entry to be read as a shape
         idx.push_back(0);
         d.insert(d.end(), {0.0, 0.0, 0.0});
       }
+      if (nd.size() != d.size()) nd.assign(d.size(), 0.0);
       const std::int64_t shape = next();
       Node& s = m_objects->add("Geometry", shape, objectName(t.name, "Geometry"), std::string("Shape"));
       s.add("Version", std::int32_t{100});
-      const size_t n = d.size();
       s.add("Indexes", Node::Array(std::move(idx)));
       s.add("Vertices", Node::Array(std::move(d)));
-      s.add("Normals", Node::Array(std::vector<double>(n, 0.0)));  // Assimp reads a shape only with normal deltas
+      s.add("Normals", Node::Array(std::move(nd)));
       connect(shape, ch);
     }
     return channels;
@@ -488,7 +490,7 @@ class FbxDocument {
   }
 
   const Scene& m_scene;
-  bool m_dualQuaternion = false;
+  FbxSettings m_settings;
   Progress* m_progress = nullptr;
   Node* m_objects = nullptr;
   Node* m_connections = nullptr;
@@ -497,8 +499,8 @@ class FbxDocument {
 
 }  // namespace
 
-std::string writeFbx(const Scene& scene, ExportResult& result, bool dualQuaternion, Progress* progress) {
-  return FbxDocument(scene, dualQuaternion, progress).encode(result);
+std::string writeFbx(const Scene& scene, ExportResult& result, const FbxSettings& settings, Progress* progress) {
+  return FbxDocument(scene, settings, progress).encode(result);
 }
 
 }  // namespace mien::detail

@@ -23,8 +23,30 @@ std::string writeGltf(const Scene& scene, bool binary, const ExportOptions& opti
 /// Binary FBX 7.x read by Mien, ASCII FBX through Assimp (fbx_reader.cpp).
 ImportResult readFbx(const std::string& path, const std::string& bytes, const ImportOptions& options);
 
+/// What an FBX file declares and holds beyond the scene (the scene is already in the file's units and axes).
+struct FbxSettings {
+  bool dualQuaternion = false;
+  UpAxis upAxis = UpAxis::Y;     ///< declared in GlobalSettings
+  double unitScaleFactor = 1.0;  ///< centimetres per file unit, declared in GlobalSettings
+  bool morphNormals = false;     ///< each shape's normal offsets (zero otherwise)
+  int maxInfluences = 0;         ///< joints kept per vertex (0: every one)
+};
+
 /// Binary FBX 7.4 (fbx_format.cpp).
-std::string writeFbx(const Scene& scene, ExportResult& result, bool dualQuaternion = false, Progress* progress = nullptr);
+std::string writeFbx(const Scene& scene, ExportResult& result, const FbxSettings& settings = {}, Progress* progress = nullptr);
+
+/// Export's preparation of a scene for its client (export_preset.cpp): names engines take, Mien's
+/// triangles instead of polygons, a warning for meshes past a morph target limit.
+void useEngineNames(Scene& scene, std::vector<std::string>& warnings);
+void triangulateScene(Scene& scene);
+void warnMorphLimit(const Scene& scene, int maxMorphTargets, std::vector<std::string>& warnings);
+
+/// Each vertex's `maxInfluences` largest weights (all of them for 0 or fewer), in decreasing order,
+/// summing to 1; an unweighted vertex gets none.
+std::vector<std::pair<double, int>> strongestInfluences(const SkinWeights& skin, int vertex, int maxInfluences);
+
+/// Normal offsets of a shape: the smooth normals of the shaped mesh less the neutral's, per vertex.
+MatrixX3d morphNormalDeltas(const MeshPart& mesh, const MorphTarget& target, const MatrixX3d& neutralNormals);
 
 ImportResult readWithAssimp(const std::string& path, const std::string& bytes, const ImportOptions& options);
 std::string writeWithAssimp(const Scene& scene, const std::string& format, ExportResult& result);

@@ -15,6 +15,7 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <array>
 #include <cctype>
 #include <cmath>
 #include <cstdint>
@@ -81,19 +82,43 @@ class GltfBuilder {
     return static_cast<int>(model.accessors.size()) - 1;
   }
 
-  // A VEC3 float accessor of `count` elements, zero but for `values` (3 per index) at `indices`
+  // A VEC3 accessor of `values` (3 per element, of type T); elements under 4 bytes long are padded
+  // to 4-byte boundaries with a byte stride, as glTF asks of vertex attributes.
+  template <typename T>
+  int addVec3(const std::vector<T>& values, int componentType, bool normalized, bool withBounds) {
+    const size_t n = values.size() / 3, size = 3 * sizeof(T), stride = (size + 3) / 4 * 4;
+    std::vector<unsigned char> bytes(n * stride, 0);
+    for (size_t i = 0; i < n; ++i) std::memcpy(&bytes[i * stride], &values[3 * i], size);
+    tinygltf::Accessor a;
+    a.bufferView = addView(bytes.data(), bytes.size(), TINYGLTF_TARGET_ARRAY_BUFFER);
+    if (stride != size) model.bufferViews.back().byteStride = static_cast<int>(stride);
+    a.componentType = componentType;
+    a.type = TINYGLTF_TYPE_VEC3;
+    a.count = n;
+    a.normalized = normalized;
+    if (withBounds && n > 0) bounds(values, n, a);
+    model.accessors.push_back(a);
+    return static_cast<int>(model.accessors.size()) - 1;
+  }
+
+  // A VEC3 accessor of `count` elements, zero but for `values` (3 per index, of type T) at `indices`
   // (ascending, at least one): glTF's sparse accessor without a base view.
-  int addSparseVec3(size_t count, const std::vector<std::uint32_t>& indices, const std::vector<float>& values) {
+  template <typename T>
+  int addSparseVec3(size_t count, const std::vector<std::uint32_t>& indices, const std::vector<T>& values, int componentType,
+                    bool normalized, bool withBounds) {
     tinygltf::Accessor a;
     a.bufferView = -1;
-    a.componentType = TINYGLTF_COMPONENT_TYPE_FLOAT;
+    a.componentType = componentType;
     a.type = TINYGLTF_TYPE_VEC3;
     a.count = count;
-    a.minValues.assign(3, indices.size() < count ? 0.0 : std::numeric_limits<double>::infinity());
-    a.maxValues.assign(3, indices.size() < count ? 0.0 : -std::numeric_limits<double>::infinity());
-    for (size_t i = 0; i < values.size(); ++i) {
-      a.minValues[i % 3] = std::min(a.minValues[i % 3], static_cast<double>(values[i]));
-      a.maxValues[i % 3] = std::max(a.maxValues[i % 3], static_cast<double>(values[i]));
+    a.normalized = normalized;
+    if (withBounds) {
+      bounds(values, indices.size(), a);
+      if (indices.size() < count)  // the elements left out are 0
+        for (int c = 0; c < 3; ++c) {
+          a.minValues[static_cast<size_t>(c)] = std::min(a.minValues[static_cast<size_t>(c)], 0.0);
+          a.maxValues[static_cast<size_t>(c)] = std::max(a.maxValues[static_cast<size_t>(c)], 0.0);
+        }
     }
     a.sparse.isSparse = true;
     a.sparse.count = static_cast<int>(indices.size());
@@ -106,10 +131,29 @@ class GltfBuilder {
       a.sparse.indices.componentType = TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT;
     }
     a.sparse.indices.byteOffset = 0;
-    a.sparse.values.bufferView = addView(values.data(), values.size() * sizeof(float), 0);
+    a.sparse.values.bufferView = addView(values.data(), values.size() * sizeof(T), 0);
     a.sparse.values.byteOffset = 0;
     model.accessors.push_back(a);
     return static_cast<int>(model.accessors.size()) - 1;
+  }
+
+  void use(const std::string& extension, bool required) {
+    if (std::find(model.extensionsUsed.begin(), model.extensionsUsed.end(), extension) == model.extensionsUsed.end())
+      model.extensionsUsed.push_back(extension);
+    if (required &&
+        std::find(model.extensionsRequired.begin(), model.extensionsRequired.end(), extension) == model.extensionsRequired.end())
+      model.extensionsRequired.push_back(extension);
+  }
+
+ private:
+  template <typename T>
+  static void bounds(const std::vector<T>& values, size_t n, tinygltf::Accessor& a) {
+    a.minValues.assign(3, std::numeric_limits<double>::infinity());
+    a.maxValues.assign(3, -std::numeric_limits<double>::infinity());
+    for (size_t i = 0; i < 3 * n; ++i) {
+      a.minValues[i % 3] = std::min(a.minValues[i % 3], static_cast<double>(values[i]));
+      a.maxValues[i % 3] = std::max(a.maxValues[i % 3], static_cast<double>(values[i]));
+    }
   }
 };
 
@@ -234,64 +278,127 @@ int writeSkeleton(const Scene& scene, GltfBuilder& b, tinygltf::Scene& gscene) {
   return 0;
 }
 
+// KHR_mesh_quantization of an unskinned mesh: positions and shape offsets as 16-bit integers, the
+// node's translation and uniform scale turning them back. One step is 1/65534 of the widest extent
+// (or of twice the largest offset, should a shape reach further).
+struct Quantizer {
+  bool on = false;
+  Vec3 offset = Vec3::Zero();
+  double step = 1.0;
+  std::int16_t operator()(double v, int axis) const { return toInt16((v - offset[axis]) / step); }
+  std::int16_t delta(double v) const { return toInt16(v / step); }
+  static std::int16_t toInt16(double x) { return static_cast<std::int16_t>(std::clamp(std::lround(x), -32767L, 32767L)); }
+};
+
+Quantizer quantizerFor(const MeshPart& m, bool on) {
+  Quantizer q;
+  if (!on || m.positions.rows() == 0) return q;
+  q.on = true;
+  const Vec3 lo = m.positions.colwise().minCoeff().transpose(), hi = m.positions.colwise().maxCoeff().transpose();
+  q.offset = 0.5 * (lo + hi);
+  double reach = 0.5 * (hi - lo).maxCoeff();
+  for (const auto& t : m.morphTargets)
+    if (t.deltas.rows() > 0) reach = std::max(reach, t.deltas.cwiseAbs().maxCoeff());
+  q.step = reach > 0 ? reach / 32767.0 : 1.0;
+  return q;
+}
+
+std::int8_t toInt8Unit(double x) { return static_cast<std::int8_t>(std::clamp(std::lround(x * 127.0), -127L, 127L)); }
+
 // Positions, normals (the corners' or smooth ones), UVs and the source vertex ids of the split vertices.
-void writeVertexAttributes(const MeshPart& m, const SplitMesh& s, const ExportOptions& options, bool uvs,
+void writeVertexAttributes(const MeshPart& m, const SplitMesh& s, const ExportOptions& options, bool uvs, const Quantizer& q,
                            const MatrixX3d& cornerN, const MatrixX3d& smooth, GltfBuilder& b, tinygltf::Primitive& prim) {
   std::vector<float> pos, nrm, uv, ids;
+  std::vector<std::int16_t> qpos;
+  std::vector<std::int8_t> qnrm;
+  bool unitUVs = true;
   for (size_t i = 0; i < s.source.size(); ++i) {
-    appendVec3(pos, m.positions.row(s.source[i]).transpose());
+    const auto row = m.positions.row(s.source[i]);
+    if (q.on)
+      for (int k = 0; k < 3; ++k) qpos.push_back(q(row[k], k));
+    else
+      appendVec3(pos, row.transpose());
     if (options.normals) {
       const Vec3 n = cornerN.rows() > 0 ? Vec3(cornerN.row(s.corner[i]).transpose()) : Vec3(smooth.row(s.source[i]).transpose());
-      appendVec3(nrm, n.norm() > 0 ? Vec3(n.normalized()) : Vec3(0, 1, 0));
+      const Vec3 unit = n.norm() > 0 ? Vec3(n.normalized()) : Vec3(0, 1, 0);
+      if (options.quantize)
+        for (int k = 0; k < 3; ++k) qnrm.push_back(toInt8Unit(unit[k]));
+      else
+        appendVec3(nrm, unit);
     }
     if (uvs) {
       uv.push_back(static_cast<float>(m.cornerUVs(s.corner[i], 0)));
       uv.push_back(static_cast<float>(1.0 - m.cornerUVs(s.corner[i], 1)));  // glTF's v runs downwards
+      unitUVs = unitUVs && uv[uv.size() - 2] >= 0 && uv[uv.size() - 2] <= 1 && uv.back() >= 0 && uv.back() <= 1;
     }
     ids.push_back(static_cast<float>(s.source[i]));
   }
   prim.attributes["POSITION"] =
-      b.addAccessor(pos, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3, 3, TINYGLTF_TARGET_ARRAY_BUFFER, true);
+      q.on ? b.addVec3(qpos, TINYGLTF_COMPONENT_TYPE_SHORT, false, true)
+           : b.addAccessor(pos, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3, 3, TINYGLTF_TARGET_ARRAY_BUFFER, true);
   if (options.normals)
-    prim.attributes["NORMAL"] =
-        b.addAccessor(nrm, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3, 3, TINYGLTF_TARGET_ARRAY_BUFFER, false);
-  if (uvs)
+    prim.attributes["NORMAL"] = options.quantize ? b.addVec3(qnrm, TINYGLTF_COMPONENT_TYPE_BYTE, true, false)
+                                                 : b.addAccessor(nrm, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3, 3,
+                                                                 TINYGLTF_TARGET_ARRAY_BUFFER, false);
+  if (uvs && options.quantize && unitUVs) {  // 16-bit fractions; UVs outside [0, 1] (UDIM tiles) stay float
+    std::vector<std::uint16_t> quv;
+    for (float x : uv) quv.push_back(static_cast<std::uint16_t>(std::lround(static_cast<double>(x) * 65535.0)));
+    prim.attributes["TEXCOORD_0"] = b.addAccessor(quv, TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT, TINYGLTF_TYPE_VEC2, 2,
+                                                  TINYGLTF_TARGET_ARRAY_BUFFER, false, true);
+  } else if (uvs) {
     prim.attributes["TEXCOORD_0"] =
         b.addAccessor(uv, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC2, 2, TINYGLTF_TARGET_ARRAY_BUFFER, false);
+  }
   if (options.sourceVertexIds)
     prim.attributes[kVertexIdAttribute] =
         b.addAccessor(ids, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_SCALAR, 1, TINYGLTF_TARGET_ARRAY_BUFFER, false);
 }
 
-// The four largest influences of each split vertex, normalised; an unweighted one follows the root.
-void writeSkinWeights(const MeshPart& m, const SplitMesh& s, GltfBuilder& b, tinygltf::Primitive& prim) {
-  std::vector<std::uint16_t> js;
-  std::vector<float> ws;
-  const int fallback = b.model.skins[0].skeleton;
-  std::vector<std::pair<float, int>> inf;
-  for (int src : s.source) {
-    inf.clear();
-    for (int k = m.skin.offsets[static_cast<size_t>(src)]; k < m.skin.offsets[static_cast<size_t>(src) + 1]; ++k)
-      if (m.skin.weights[static_cast<size_t>(k)] > 0)
-        inf.emplace_back(m.skin.weights[static_cast<size_t>(k)], m.skin.joints[static_cast<size_t>(k)]);
-    std::sort(inf.begin(), inf.end(),
-              [](auto& a, auto& c) { return a.first > c.first || (a.first == c.first && a.second < c.second); });
-    if (inf.size() > 4) inf.resize(4);
-    float sum = 0;
-    for (auto& [w, j] : inf) sum += w;
-    if (inf.empty() || !(sum > 0)) {
-      inf.assign(1, {1.0f, std::max(0, fallback)});
-      sum = 1;
-    }
-    for (size_t k = 0; k < 4; ++k) {
-      js.push_back(static_cast<std::uint16_t>(k < inf.size() ? inf[k].second : 0));
-      ws.push_back(k < inf.size() ? inf[k].first / sum : 0.0f);
-    }
+// The largest influences of each split vertex (4, or 8 in two sets when asked and used), normalised;
+// an unweighted one follows the root. Quantized: 16-bit weights summing to exactly 65535.
+void writeSkinWeights(const MeshPart& m, const SplitMesh& s, const ExportOptions& options, GltfBuilder& b,
+                      tinygltf::Primitive& prim) {
+  const int fallback = std::max(0, b.model.skins[0].skeleton);
+  const int most = options.maxInfluences == 8 ? 8 : 4;
+  std::vector<std::vector<std::pair<double, int>>> inf(s.source.size());
+  size_t used = 0;
+  for (size_t i = 0; i < s.source.size(); ++i) {
+    inf[i] = strongestInfluences(m.skin, s.source[i], most);
+    if (inf[i].empty()) inf[i].assign(1, {1.0, fallback});
+    used = std::max(used, inf[i].size());
   }
-  prim.attributes["JOINTS_0"] =
-      b.addAccessor(js, TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT, TINYGLTF_TYPE_VEC4, 4, TINYGLTF_TARGET_ARRAY_BUFFER, false);
-  prim.attributes["WEIGHTS_0"] =
-      b.addAccessor(ws, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC4, 4, TINYGLTF_TARGET_ARRAY_BUFFER, false);
+  const size_t sets = used > 4 ? 2 : 1;
+  for (size_t set = 0; set < sets; ++set) {
+    std::vector<std::uint16_t> js, qw;
+    std::vector<float> ws;
+    for (const auto& vi : inf) {
+      // 16-bit fractions of every influence, the rounding's remainder on the strongest.
+      std::array<long long, 8> fraction{};
+      long long rest = 65535;
+      for (size_t k = 0; k < vi.size(); ++k) rest -= fraction[k] = std::lround(vi[k].first * 65535.0);
+      fraction[0] += rest;
+      for (size_t k = 4 * set; k < 4 * set + 4; ++k) {
+        const bool has = k < vi.size();
+        js.push_back(static_cast<std::uint16_t>(has ? vi[k].second : 0));
+        ws.push_back(has ? static_cast<float>(vi[k].first) : 0.0f);
+        qw.push_back(static_cast<std::uint16_t>(has ? fraction[k] : 0));
+      }
+    }
+    const std::string n = std::to_string(set);
+    if (options.quantize && b.model.skins[0].joints.size() <= 256) {  // joint indices in a byte each
+      const std::vector<std::uint8_t> small(js.begin(), js.end());
+      prim.attributes["JOINTS_" + n] =
+          b.addAccessor(small, TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE, TINYGLTF_TYPE_VEC4, 4, TINYGLTF_TARGET_ARRAY_BUFFER, false);
+    } else {
+      prim.attributes["JOINTS_" + n] =
+          b.addAccessor(js, TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT, TINYGLTF_TYPE_VEC4, 4, TINYGLTF_TARGET_ARRAY_BUFFER, false);
+    }
+    prim.attributes["WEIGHTS_" + n] =
+        options.quantize
+            ? b.addAccessor(qw, TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT, TINYGLTF_TYPE_VEC4, 4, TINYGLTF_TARGET_ARRAY_BUFFER,
+                            false, true)
+            : b.addAccessor(ws, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC4, 4, TINYGLTF_TARGET_ARRAY_BUFFER, false);
+  }
 }
 
 // Parts with the same material share one glTF material. The material of part `mi`, or -1.
@@ -351,34 +458,77 @@ tinygltf::Value meshExtras(const MeshPart& m, const tinygltf::Value::Array& name
   return tinygltf::Value(extras);
 }
 
-// A morph target's offsets per split vertex: sparse when that is smaller (an index of 2 or 4 bytes
-// and 12 of offset per moved vertex against 12 per vertex), dense otherwise; its size in `result`.
-int writeMorphTarget(const MeshPart& m, const MorphTarget& t, const SplitMesh& s, bool sparse, double still, GltfBuilder& b,
-                     ExportResult& result) {
+// One attribute of a morph target, its offsets per split vertex as T (float, or the quantized
+// integer `encode` makes): sparse when that is smaller (an index of 2 or 4 bytes and the offset per
+// moved vertex, against the offset padded to 4 bytes per vertex), dense otherwise.
+struct Offsets {
+  int accessor = -1;
+  bool sparse = false;
+  int moved = 0;
+  long long bytes = 0;
+};
+
+template <typename T, typename Encode>
+Offsets writeOffsets(const SplitMesh& s, const MatrixX3d& offsets, bool sparse, double still, int componentType, bool normalized,
+                     bool bounds, Encode encode, GltfBuilder& b) {
   const size_t n = s.source.size();
   std::vector<std::uint32_t> moved;
-  std::vector<float> values;
-  if (sparse)
-    for (size_t i = 0; i < n; ++i)
-      if (t.deltas.row(s.source[i]).norm() > still) {
-        moved.push_back(static_cast<std::uint32_t>(i));
-        appendVec3(values, t.deltas.row(s.source[i]).transpose());
-      }
-  const long long indexBytes = n <= 65536 ? 2 : 4;
-  const long long sparseBytes = static_cast<long long>(moved.size()) * (indexBytes + 12);
-  const long long denseBytes = static_cast<long long>(n) * 12;
-  ShapeBytes size{m.name, t.name, denseBytes, static_cast<int>(n), static_cast<int>(n), false};
-  int accessor = -1;
-  if (sparse && !moved.empty() && sparseBytes < denseBytes) {
-    accessor = b.addSparseVec3(n, moved, values);
-    size = {m.name, t.name, sparseBytes, static_cast<int>(moved.size()), static_cast<int>(n), true};
-  } else {
-    std::vector<float> d;
-    for (int src : s.source) appendVec3(d, t.deltas.row(src).transpose());
-    accessor = b.addAccessor(d, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3, 3, TINYGLTF_TARGET_ARRAY_BUFFER, true);
+  std::vector<T> values, all;
+  all.reserve(3 * n);
+  for (size_t i = 0; i < n; ++i) {
+    const Vec3 d = offsets.row(s.source[i]).transpose();
+    const std::array<T, 3> e = encode(d);
+    all.insert(all.end(), e.begin(), e.end());
+    if (sparse && d.norm() > still && (e[0] != T{} || e[1] != T{} || e[2] != T{})) {
+      moved.push_back(static_cast<std::uint32_t>(i));
+      values.insert(values.end(), e.begin(), e.end());
+    }
   }
-  result.shapes.push_back(size);
-  return accessor;
+  const long long indexBytes = n <= 65536 ? 2 : 4;
+  const auto element = static_cast<long long>(3 * sizeof(T));
+  const long long sparseBytes = static_cast<long long>(moved.size()) * (indexBytes + element);
+  const long long denseBytes = static_cast<long long>(n) * ((element + 3) / 4 * 4);
+  if (sparse && !moved.empty() && sparseBytes < denseBytes)
+    return {b.addSparseVec3(n, moved, values, componentType, normalized, bounds), true, static_cast<int>(moved.size()),
+            sparseBytes};
+  return {b.addVec3(all, componentType, normalized, bounds), false, static_cast<int>(n), denseBytes};
+}
+
+// A morph target's positions (and, when asked, normals) as offsets; its size in `result`.
+std::map<std::string, int> writeMorphTarget(const MeshPart& m, const MorphTarget& t, const SplitMesh& s,
+                                            const ExportOptions& options, const Quantizer& q, double still,
+                                            const MatrixX3d& neutral, GltfBuilder& b, ExportResult& result) {
+  std::map<std::string, int> target;
+  const auto asFloat = [](const Vec3& d) {
+    return std::array<float, 3>{static_cast<float>(d.x()), static_cast<float>(d.y()), static_cast<float>(d.z())};
+  };
+  const Offsets p = q.on ? writeOffsets<std::int16_t>(
+                               s, t.deltas, options.sparseMorphs, still, TINYGLTF_COMPONENT_TYPE_SHORT, false, true,
+                               [&q](const Vec3& d) {
+                                 return std::array<std::int16_t, 3>{q.delta(d.x()), q.delta(d.y()), q.delta(d.z())};
+                               },
+                               b)
+                         : writeOffsets<float>(s, t.deltas, options.sparseMorphs, still, TINYGLTF_COMPONENT_TYPE_FLOAT, false,
+                                               true, asFloat, b);
+  target["POSITION"] = p.accessor;
+  long long bytes = p.bytes;
+  if (options.morphNormals && options.normals) {
+    // Normal offsets under 1e-4 (0.006 degrees) count as still; 8-bit ones are still when they round to 0.
+    const MatrixX3d dn = morphNormalDeltas(m, t, neutral);
+    const Offsets n =
+        options.quantize
+            ? writeOffsets<std::int8_t>(
+                  s, dn, options.sparseMorphs, 1e-4, TINYGLTF_COMPONENT_TYPE_BYTE, true, false,
+                  [](const Vec3& d) {
+                    return std::array<std::int8_t, 3>{toInt8Unit(d.x()), toInt8Unit(d.y()), toInt8Unit(d.z())};
+                  },
+                  b)
+            : writeOffsets<float>(s, dn, options.sparseMorphs, 1e-4, TINYGLTF_COMPONENT_TYPE_FLOAT, false, false, asFloat, b);
+    target["NORMAL"] = n.accessor;
+    bytes += n.bytes;
+  }
+  result.shapes.push_back({m.name, t.name, bytes, p.moved, static_cast<int>(s.source.size()), p.sparse});
+  return target;
 }
 
 // One part as a mesh of one primitive and its node; returns the node, or -1 for a part without faces.
@@ -398,10 +548,14 @@ int writeMesh(const Scene& scene, size_t mi, const ExportOptions& options, int s
   checkpoint(progress, at, "encoding glTF");
   tinygltf::Primitive prim;
   prim.mode = TINYGLTF_MODE_TRIANGLES;
-  writeVertexAttributes(m, s, options, uvs, cornerN, smooth, b, prim);
-  checkpoint(progress, at, "encoding glTF");
   const bool skinned = !m.skin.empty() && skinIndex >= 0;
-  if (skinned) writeSkinWeights(m, s, b, prim);
+  // glTF ignores a skinned mesh node's transform, which would carry the dequantization: skinned
+  // meshes keep float positions.
+  const Quantizer q = quantizerFor(m, options.quantize && !skinned);
+  if (options.quantize) b.use("KHR_mesh_quantization", true);
+  writeVertexAttributes(m, s, options, uvs, q, cornerN, smooth, b, prim);
+  checkpoint(progress, at, "encoding glTF");
+  if (skinned) writeSkinWeights(m, s, options, b, prim);
   checkpoint(progress, at, "encoding glTF");
   if (s.source.size() < 65535) {  // 16-bit indices when they fit (65535 itself is reserved: glTF 2.0, 3.7.2.1)
     const std::vector<std::uint16_t> small(s.indices.begin(), s.indices.end());
@@ -415,9 +569,11 @@ int writeMesh(const Scene& scene, size_t mi, const ExportOptions& options, int s
   mesh.name = m.name;
   tinygltf::Value::Array names;
   const double still = options.morphTolerance * (m.positions.colwise().maxCoeff() - m.positions.colwise().minCoeff()).norm();
+  const MatrixX3d neutral =
+      options.morphNormals && options.normals && !m.morphTargets.empty() ? smoothNormals(m.positions, m.faces) : MatrixX3d();
   for (const auto& t : m.morphTargets) {
     checkpoint(progress, at, "encoding glTF");
-    prim.targets.push_back({{"POSITION", writeMorphTarget(m, t, s, options.sparseMorphs, still, b, result)}});
+    prim.targets.push_back(writeMorphTarget(m, t, s, options, q, still, neutral, b, result));
     names.emplace_back(t.name);
     mesh.weights.push_back(0.0);
   }
@@ -429,6 +585,10 @@ int writeMesh(const Scene& scene, size_t mi, const ExportOptions& options, int s
   node.name = m.name;
   node.mesh = static_cast<int>(b.model.meshes.size()) - 1;
   if (skinned) node.skin = skinIndex;
+  if (q.on) {
+    node.translation = {q.offset.x(), q.offset.y(), q.offset.z()};
+    node.scale = {q.step, q.step, q.step};
+  }
   b.model.nodes.push_back(node);
   return static_cast<int>(b.model.nodes.size()) - 1;
 }
@@ -820,10 +980,10 @@ class GltfSceneReader {
  private:
   // Per glTF vertex of a mesh node's primitives, concatenated.
   struct Attributes {
-    std::vector<double> P, N, UV, W, J, ID;
+    std::vector<double> P, N, UV, W, J, W1, J1, ID;
     std::vector<std::vector<double>> T;
     std::vector<int> corners;
-    bool hasN = true, hasUV = true, hasSkin = false, hasId = true;
+    bool hasN = true, hasUV = true, hasSkin = false, hasSkin1 = false, hasId = true;
     size_t base = 0;
     size_t targetCount = 0;
   };
@@ -987,6 +1147,8 @@ class GltfSceneReader {
     attr("TEXCOORD_0", 2, m_reader.texcoords(), a.UV, a.hasUV);
     attr("JOINTS_0", 4, kJoints, a.J, a.hasSkin);
     attr("WEIGHTS_0", 4, kUnitFloats, a.W, a.hasSkin);
+    attr("JOINTS_1", 4, kJoints, a.J1, a.hasSkin1);  // a second set: 8 influences
+    attr("WEIGHTS_1", 4, kUnitFloats, a.W1, a.hasSkin1);
     attr(kVertexIdAttribute, 1, kAny, a.ID, a.hasId);
     if (first) {
       a.targetCount = prim.targets.size();
@@ -1123,10 +1285,11 @@ class GltfSceneReader {
     part.skin.offsets.push_back(0);
     for (int v = 0; v < w.sourceCount; ++v) {
       const auto r = static_cast<size_t>(w.rep[static_cast<size_t>(v)]);
-      for (size_t k = 0; k < 4; ++k) {
-        const double weight = a.W[4 * r + k];
+      const bool second = a.hasSkin1 && a.J1.size() == a.J.size() && a.W1.size() == a.W.size();
+      for (size_t k = 0; k < (second ? 8 : 4); ++k) {
+        const double weight = k < 4 ? a.W[4 * r + k] : a.W1[4 * r + k - 4];
         if (!(weight > 0)) continue;
-        const auto ji = static_cast<size_t>(a.J[4 * r + k]);
+        const auto ji = static_cast<size_t>(k < 4 ? a.J[4 * r + k] : a.J1[4 * r + k - 4]);
         if (ji >= skin.joints.size()) throw IoError(m_path, "skin weight refers to a missing joint");
         part.skin.joints.push_back(m_jointOf[static_cast<size_t>(skin.joints[ji])]);
         part.skin.weights.push_back(static_cast<float>(weight));
@@ -1154,7 +1317,7 @@ class GltfSceneReader {
         targetNames.push_back(v.IsString() ? v.Get<std::string>() : "target" + std::to_string(i));
       }
     Attributes a;
-    a.hasSkin = skin != nullptr;
+    a.hasSkin = a.hasSkin1 = skin != nullptr;
     bool firstPrim = true;
     for (const auto& prim : gmesh.primitives) {
       step(0.0, "reading meshes");

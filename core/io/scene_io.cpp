@@ -10,6 +10,7 @@
 #include <cmath>
 #include <filesystem>
 #include <limits>
+#include <optional>
 #include <sstream>
 
 namespace mien {
@@ -183,20 +184,29 @@ std::string encodeScene(const Scene& scene, const std::string& format, ExportRes
   if (scene.totalVertices() == 0) throw InvalidInput("scene: nothing to export (no vertices)");
   if (const std::string problem = firstBadNumber(scene, true); !problem.empty()) throw InvalidInput("scene: " + problem);
   checkpoint(progress, 0.0, "encoding");
-  if (options.scale != 1.0 || options.upAxis != UpAxis::Y) {
-    Scene converted = scene;
-    transformScene(converted, options.scale, upAxisRotation(UpAxis::Y, options.upAxis));
-    ExportOptions plain = options;
-    plain.scale = 1.0;
-    plain.upAxis = UpAxis::Y;
-    return encodeScene(converted, format, result, plain, progress);
-  }
-  if (format == "obj") return detail::writeObj(scene, options, result);
-  if (format == "fbx") return detail::writeFbx(scene, result, options.dualQuaternionSkinning, progress);
+  // The client's units, axes, names and triangles on a copy; the writers see a scene ready to write.
+  const bool transform = options.scale != 1.0 || options.upAxis != UpAxis::Y;
+  const bool triangulate = options.triangulate && format == "fbx";
+  std::optional<Scene> prepared;
+  if (transform || triangulate || options.engineNames) prepared = scene;
+  if (transform) transformScene(*prepared, options.scale, upAxisRotation(UpAxis::Y, options.upAxis));
+  if (triangulate) detail::triangulateScene(*prepared);
+  if (options.engineNames) detail::useEngineNames(*prepared, result.warnings);
+  const Scene& s = prepared ? *prepared : scene;
+  detail::warnMorphLimit(s, options.maxMorphTargets, result.warnings);
+  ExportOptions plain = options;
+  plain.scale = 1.0;
+  plain.upAxis = UpAxis::Y;
+  if (format == "obj") return detail::writeObj(s, plain, result);
+  if (format == "fbx")
+    return detail::writeFbx(
+        s, result,
+        {options.dualQuaternionSkinning, options.upAxis, 1.0 / options.scale, options.morphNormals, options.maxInfluences},
+        progress);
   if (options.dualQuaternionSkinning)
     result.warnings.push_back("." + format + " defines linear skinning only: dual-quaternion skinning is not written");
-  if (format == "glb" || format == "gltf") return detail::writeGltf(scene, format == "glb", options, progress, result);
-  return detail::writeWithAssimp(scene, format, result);
+  if (format == "glb" || format == "gltf") return detail::writeGltf(s, format == "glb", plain, progress, result);
+  return detail::writeWithAssimp(s, format, result);
 }
 
 ExportCheck checkExport(const Scene& written, const std::string& path, const ExportOptions& options) {
@@ -205,15 +215,25 @@ ExportCheck checkExport(const Scene& written, const std::string& path, const Exp
   try {
     ImportOptions undo;
     undo.scale = 1.0 / options.scale;
-    undo.upAxis = options.upAxis;
+    // FBX declares its axes, and the reader turns them into Mien's.
+    undo.upAxis = fileExtension(path) == "fbx" ? UpAxis::Y : options.upAxis;
     back = importScene(path, undo);
   } catch (const Error& e) {
     check.summary = std::string("cannot read the file back: ") + e.what();
     return check;
   }
   const std::string ext = fileExtension(path);
-  const bool identity = ext == "glb" || ext == "gltf" || ext == "fbx" || ext == "ply";
-  const double tol = 1e-5 * std::max(written.bounds().diagonal(), 1e-300);
+  const bool gltf = ext == "glb" || ext == "gltf";
+  // glTF without Mien's source vertex ids comes back split at its UV seams: compared by its bounds.
+  const bool welded = !gltf || options.sourceVertexIds;
+  const bool identity = (gltf && welded) || ext == "fbx" || ext == "ply";
+  // 16-bit positions (KHR_mesh_quantization) are within half a step, 1/65534 of the widest extent.
+  const double tol = (gltf && options.quantize ? 5e-5 : 1e-5) * std::max(written.bounds().diagonal(), 1e-300);
+  const auto boundsOf = [](const MatrixX3d& positions) {
+    Box3 box;
+    for (Eigen::Index v = 0; v < positions.rows(); ++v) box.extend(positions.row(v).transpose());
+    return box;
+  };
   std::vector<std::string> problems;
   int shapes = 0;
   if (ext == "obj" || ext == "stl" || ext == "ply" || ext == "dae") {
@@ -231,7 +251,11 @@ ExportCheck checkExport(const Scene& written, const std::string& path, const Exp
       for (size_t i = 0; i < written.meshes.size(); ++i) {
         const MeshPart& a = written.meshes[i];
         const MeshPart& b = back.scene.meshes[i];
-        if (b.vertexCount() != a.vertexCount()) {
+        if (!welded) {
+          const Box3 wa = boundsOf(a.positions), wb = boundsOf(b.positions);
+          if (b.vertexCount() < a.vertexCount() || (wa.min - wb.min).norm() > tol || (wa.max - wb.max).norm() > tol)
+            problems.push_back("mesh '" + a.name + "': its vertices moved");
+        } else if (b.vertexCount() != a.vertexCount()) {
           problems.push_back("mesh '" + a.name + "': " + std::to_string(b.vertexCount()) + " vertices read back, " +
                              std::to_string(a.vertexCount()) + " written");
           continue;

@@ -62,6 +62,25 @@ struct ExportOptions {
   /// transferred shape moves nearly every vertex by something: lossless, 0, makes ICT's transfer
   /// 1.2 times smaller instead of 1.8, docs/formats.md).
   double morphTolerance = 1e-6;
+  /// Joints kept per vertex, the largest, renormalised: 4 (glTF's JOINTS_0 alone; what Unity, Godot
+  /// and three.js skin with) or 8 (a second JOINTS_1/WEIGHTS_1 set in glTF; Unreal, Blender). 0 keeps
+  /// each format's own: 4 in glTF, every influence in FBX.
+  int maxInfluences = 0;
+  /// Each morph target's normal offsets too (glTF target NORMAL, FBX shape Normals): blend shapes
+  /// shade as they move instead of with the neutral's normals.
+  bool morphNormals = false;
+  /// glTF: KHR_mesh_quantization. Positions and shape offsets of unskinned meshes as 16-bit integers
+  /// under the node's scale and offset, normals as 8-bit, UVs in [0, 1] and skin weights as 16-bit and
+  /// 8-bit fractions. Skinned meshes keep float positions (docs/formats.md, "Presets").
+  bool quantize = false;
+  /// FBX: polygons written as Mien's triangles, so an engine shades and deforms the triangles Mien
+  /// showed (glTF is always triangles).
+  bool triangulate = false;
+  /// Names an engine takes as they are: only ASCII letters, digits, `_` and `-`, and no mesh named
+  /// like a bone (engines rename clashing nodes). ARKit's names pass unchanged.
+  bool engineNames = false;
+  /// A mesh with more morph targets than this gets a warning (0: no limit).
+  int maxMorphTargets = 0;
 };
 
 /// What one morph target takes in a written file.

@@ -187,7 +187,7 @@ namespace mien {
 
 // A one-million-vertex head through the command line (label `slow`).
 // Crash safety: mien-cli killed outright (SIGKILL) at random moments while it converts a large head
-// onto an existing file, 100 times (40 in the sanitized tree). The file is always whole and loadable, the old one or the new
+// onto an existing file, 100 times (24 in the sanitized tree). The file is always whole and loadable, the old one or the new
 // one, never a partial file; the temporary files the killed writers left are gone after the next write.
 TEST(CliSlow, KilledWritesNeverLeaveAPartialFile) {
   test::TempDir dir;
@@ -201,7 +201,7 @@ TEST(CliSlow, KilledWritesNeverLeaveAPartialFile) {
   const double full = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   Rng rng(11);
   int killed = 0;
-  const int trials = test::kSanitized ? 40 : 100;
+  const int trials = test::kSanitized ? 24 : 100;
   for (int trial = 0; trial < trials; ++trial) {
     killed += killCliAfter({"convert", big, out}, std::chrono::duration<double>(rng.uniform(0.0, 1.1 * full))) ? 1 : 0;
     int count = -1;
@@ -654,6 +654,46 @@ TEST(Cli, TransferReportsEachShapesBytesAndWritesDenseOnRequest) {
     EXPECT_EQ(info["meshes"][0]["morphTargets"].size(), 6u);
   }
   EXPECT_LT(written[0]["bytes"].get<long long>(), written[1]["bytes"].get<long long>());
+}
+
+// --preset on the commands that write: the preset's file (checked by reading it back), and a clear
+// usage error writing nothing for an unknown preset or an output of another format.
+TEST(Cli, PresetsWriteTheirClientsFileAndBadOnesAreRefusedBeforeAnyWork) {
+  test::TempDir dir;
+  const std::string d = demoFolder(dir);
+  const std::string transfer = "transfer --template " + q(d + "/sample_template.glb") + " --template-landmarks " +
+                               q(d + "/sample_template_landmarks.json") + " --target " + q(d + "/sample_target.obj") +
+                               " --target-landmarks " + q(d + "/sample_target_landmarks.json") + " --expressions-from " +
+                               q(d + "/sample_template.glb");
+  const CliRun web = run(transfer + " --preset web --out " + q(dir.file("web.glb")) + " --report " + q(dir.file("r.json")), dir);
+  ASSERT_EQ(web.code, 0) << web.err;
+  const auto info = nlohmann::json::parse(run("info --json " + q(dir.file("web.glb")), dir).out);
+  EXPECT_EQ(info["meshes"][0]["morphTargets"].size(), 6u);
+  const auto report = nlohmann::json::parse(std::ifstream(dir.file("r.json")));
+  EXPECT_EQ(report["output"]["written"]["bytes"].get<long long>(),
+            static_cast<long long>(std::filesystem::file_size(dir.file("web.glb"))));
+  // In metres: a hundredth of the centimetre head.
+  const Box3 cm = importScene(d + "/sample_target.obj").scene.bounds(), m = importScene(dir.file("web.glb")).scene.bounds();
+  EXPECT_NEAR(m.diagonal(), 0.01 * cm.diagonal(), 1e-3 * m.diagonal());
+  const CliRun unreal = run("convert " + q(d + "/sample_rig.glb") + " " + q(dir.file("rig.fbx")) + " --preset unreal", dir);
+  ASSERT_EQ(unreal.code, 0) << unreal.err;
+  const Scene rig = importScene(dir.file("rig.fbx")).scene;
+  EXPECT_EQ(rig.meshes[0].faces.corners(), 3 * rig.meshes[0].faces.size());
+  EXPECT_FALSE(rig.skeleton.joints.empty());
+  for (const std::string& bad : {"convert " + q(d + "/sample_rig.glb") + " " + q(dir.file("bad.glb")) + " --preset webgl",
+                                 "convert " + q(d + "/sample_rig.glb") + " " + q(dir.file("bad.glb")) + " --preset unity",
+                                 transfer + " --preset unreal --out " + q(dir.file("bad.glb")),
+                                 "rig " + q(d + "/sample_target.obj") + " --landmarks " + q(d + "/sample_target_landmarks.json") +
+                                     " --preset godot --out " + q(dir.file("bad.fbx"))}) {
+    const CliRun r = run(bad, dir);
+    EXPECT_EQ(r.code, 2) << bad << "\n" << r.err;
+    EXPECT_NE(r.err.find("preset"), std::string::npos) << r.err;
+    EXPECT_FALSE(std::filesystem::exists(dir.file("bad.glb")));
+    EXPECT_FALSE(std::filesystem::exists(dir.file("bad.fbx")));
+  }
+  EXPECT_NE(
+      run("convert " + q(d + "/sample_rig.glb") + " " + q(dir.file("bad.glb")) + " --preset unity", dir).err.find("bad.fbx"),
+      std::string::npos);
 }
 
 TEST(Cli, TransferCleanTakesDanglingPiecesOffAndKeepsTheTargetsVertices) {

@@ -26,6 +26,24 @@ else()
   string(APPEND make_files " && sh '${CMAKE_CURRENT_SOURCE_DIR}/make_sparse_files.sh' ${cli} '${DCC_DIR}'")
 endif()
 list(APPEND GLTF_FILES ${SPARSE_PAIRS})
+# The demo's rig in every export preset, and the transferred heads for the web (make_preset_files.sh).
+string(APPEND make_files " && sh '${CMAKE_CURRENT_SOURCE_DIR}/make_preset_files.sh' ${cli} '${DCC_DIR}'")
+set(PRESET_GLTF ${DCC_DIR}/sample_rig_web.glb ${DCC_DIR}/sample_rig_godot.glb ${DCC_DIR}/sample_rig_blender.glb
+  ${DCC_DIR}/sample_transferred_web.glb)
+if(MIEN_HAVE_SHARED_DATA)
+  list(APPEND PRESET_GLTF ${DCC_DIR}/ict_transferred_web.glb)
+endif()
+list(APPEND GLTF_FILES ${PRESET_GLTF})
+list(APPEND FBX_FILES ${DCC_DIR}/sample_rig_unreal.fbx ${DCC_DIR}/sample_rig_unity.fbx)
+# The files are the demo's GLBs (and the transferred ICT head) written with --preset godot: Godot
+# before 4.1 misreads sparse accessors (docs/formats.md, Presets).
+set(GODOT_FILES)
+foreach(name sample_template sample_target sample_target_transferred sample_rig sample_detail sample_tears sample_target_performance)
+  list(APPEND GODOT_FILES ${DCC_DIR}/godot/${name}.glb)
+endforeach()
+if(MIEN_HAVE_SHARED_DATA)
+  list(APPEND GODOT_FILES ${DCC_DIR}/godot/ict_transferred_sparse.glb)
+endif()
 add_test(NAME dcc_make_files COMMAND sh -c "${make_files}")
 set_tests_properties(dcc_make_files PROPERTIES FIXTURES_SETUP dcc_files LABELS dcc)
 
@@ -41,7 +59,7 @@ endfunction()
 find_program(NODE_EXECUTABLE node)
 set(VALIDATOR_DIR ${PROJECT_SOURCE_DIR}/.tools/node_modules/gltf-validator)
 mien_tool_test(dcc_gltf_validator "${NODE_EXECUTABLE}" "node not found: run scripts/install-deps --test"
-  ${NODE_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/validate_gltf.mjs ${VALIDATOR_DIR} ${GLTF_FILES})
+  ${NODE_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/validate_gltf.mjs ${VALIDATOR_DIR} ${GLTF_FILES} ${GODOT_FILES})
 
 # A web client: three.js's GLTFLoader in headless Chromium loads every GLB, with its morph targets,
 # skins and clips, and plays each clip; the sparse files' offsets are the dense files'.
@@ -52,8 +70,31 @@ mien_tool_test(dcc_threejs "${CHROMIUM_EXECUTABLE}" "chromium-headless-shell not
   ${NODE_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/three_check.mjs ${PROJECT_SOURCE_DIR}/.tools/node_modules/three
   ${CHROMIUM_EXECUTABLE} $<TARGET_FILE:mien-cli> ${GLB_FILES})
 
-find_program(BLENDER_EXECUTABLE blender)
+# Frames: three.js draws each file's first clip at fixed times with the camera of Mien's viewport, and
+# `mien --time T --screenshot --viewport-only` the same poses; their silhouettes must match
+# (compare_frames.py: IoU at least 0.99, and nearer the same time's than the rest pose's).
 find_program(SYSTEM_PYTHON python3)
+set(FRAME_CASES "sample_target_transferred.glb side 0 0.6 1.75" "sample_tears.glb front 0 1.0" "sample_rig.glb front 0 1.0")
+if(MIEN_HAVE_SHARED_DATA)
+  list(APPEND FRAME_CASES "ict_transferred_sparse.glb side 0 8.1")  # at 8.1 s: jawOpen
+endif()
+foreach(case ${FRAME_CASES})
+  string(REPLACE " " ";" args "${case}")
+  list(POP_FRONT args file view)
+  string(REGEX REPLACE "\\.glb$" "" stem "${file}")
+  mien_tool_test(dcc_threejs_frames_${stem} "${CHROMIUM_EXECUTABLE}" "chromium-headless-shell not found: run scripts/install-deps --test"
+    ${SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/compare_frames.py $<TARGET_FILE:mien> $<TARGET_FILE:mien-cli> ${NODE_EXECUTABLE}
+    ${PROJECT_SOURCE_DIR}/.tools/node_modules/three ${CHROMIUM_EXECUTABLE} ${DCC_DIR}/${file} ${view} 0.99 ${args})
+endforeach()
+
+find_program(BLENDER_EXECUTABLE blender)
+
+# A real engine: Godot 3's glTF importer (headless editor) imports every GLB; a script it runs finds
+# each blend shape, bone and clip, and plays the clips.
+find_program(GODOT_EXECUTABLE godot3-server)
+mien_tool_test(dcc_godot "${GODOT_EXECUTABLE}" "godot3-server not found: run scripts/install-deps --test"
+  ${SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_godot.py ${GODOT_EXECUTABLE} $<TARGET_FILE:mien-cli> ${GODOT_FILES})
+
 mien_tool_test(dcc_blender_import "${BLENDER_EXECUTABLE}" "blender not found: run scripts/install-deps --test"
   ${SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_blender.py ${BLENDER_EXECUTABLE} ${GLTF_FILES} ${FBX_FILES})
 

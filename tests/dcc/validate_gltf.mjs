@@ -1,5 +1,5 @@
 // Runs the Khronos glTF validator on each file given; prints every error and warning and exits 1 when
-// any file has an error. Usage: node validate_gltf.mjs VALIDATOR_DIR FILE...
+// any file has an error or a warning. Usage: node validate_gltf.mjs VALIDATOR_DIR FILE...
 import { readFileSync } from 'node:fs';
 import { createRequire } from 'node:module';
 import path from 'node:path';
@@ -27,6 +27,6 @@ for (const file of files) {
   const { numErrors, numWarnings, numInfos, messages } = report.issues;
   console.log(`${path.basename(file)}: ${numErrors} errors, ${numWarnings} warnings, ${numInfos} infos`);
   for (const m of messages) if (m.severity <= 1) console.log(`  [${m.severity === 0 ? 'error' : 'warning'}] ${m.code} ${m.pointer ?? ''}: ${m.message}`);
-  if (numErrors > 0) failed = true;
+  if (numErrors > 0 || numWarnings > 0) failed = true;
 }
 process.exit(failed ? 1 : 0);

@@ -1,7 +1,7 @@
 # Widget tests. `gl` tests need a display: scripts/test runs ctest under xvfb-run.
 add_executable(widgets_test viewport/viewport_test.cpp viewport/selection_tools_test.cpp main_window_test.cpp
   workstation_test.cpp docks/landmark_dock_test.cpp docks/transfer_docks_test.cpp docks/bones_dock_test.cpp docks/detail_dock_test.cpp docks/tears_dock_test.cpp docks/expressions_dock_test.cpp document/autosave_test.cpp
-  gui_kill_test.cpp real_data_test.cpp two_head_job_test.cpp random_actions_test.cpp)
+  gui_kill_test.cpp real_data_test.cpp two_head_job_test.cpp random_actions_test.cpp export_dialog_test.cpp)
 target_link_libraries(widgets_test PRIVATE mien_widgets mien_test_support GTest::gtest Qt6::Test mien_warnings)
 target_sources(widgets_test PRIVATE qt_main.cpp)
 set_target_properties(widgets_test PROPERTIES AUTOMOC ON)

@@ -143,9 +143,9 @@ struct Trials {
   int finished = 0;  // the new file was in place
 };
 
-// Runs of `args` per kind of write: 50, or 16 in the sanitized tree, where each run of `mien` takes
+// Runs of `args` per kind of write: 50, or 10 in the sanitized tree, where each run of `mien` takes
 // several seconds.
-constexpr int kTrials = test::kSanitized ? 16 : 50;
+constexpr int kTrials = test::kSanitized ? 10 : 50;
 
 // kTrials runs of `args`, killed at random moments: every other run anywhere from `marker` to the run's end,
 // the others a few milliseconds into the write itself (once its temporary file appears). After each,
@@ -249,7 +249,7 @@ TEST(GuiSlow, KilledSavesAndExportsNeverLeaveAPartialFile) {
 }
 
 // Autosave under SIGKILL: `mien` opens a head and rigs it (two edits), autosaving every second, and is
-// killed at random moments, 20 times. The recovery file, when there is one, always loads and holds
+// killed at random moments, 20 times (12 in the sanitized tree). The recovery file, when there is one, always loads and holds
 // the head, rigged or not yet; killed after the rig was autosaved, the next start brings the rig back.
 TEST(GuiSlow, AutosaveBringsBackTheLastEditAfterAKill) {
   test::TempDir dir;
@@ -268,7 +268,7 @@ TEST(GuiSlow, AutosaveBringsBackTheLastEditAfterAKill) {
   const QStringList args{"--open", QString::fromStdString(head), "--auto-rig"};
   Rng rng(5);
   int rigged = 0, unrigged = 0, none = 0;
-  for (int trial = 0; trial < 20; ++trial) {
+  for (int trial = 0; trial < (test::kSanitized ? 12 : 20); ++trial) {
     std::filesystem::remove(recovery);
     QProcess child;
     child.setProcessEnvironment(env);

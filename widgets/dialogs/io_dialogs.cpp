@@ -9,6 +9,9 @@
 #include <QFormLayout>
 #include <QLabel>
 #include <QSettings>
+#include <QStandardItemModel>
+
+#include "core/io/export_preset.h"
 
 namespace mien::widgets {
 
@@ -126,6 +129,26 @@ ExportDialog::ExportDialog(const QString& path, const std::vector<std::string>& 
   m_role = new QComboBox(this);
   for (const auto& r : roles) m_role->addItem(roleLabel(r), QString::fromStdString(r));
   form->addRow(tr("Mesh"), m_role);
+  // A preset fills in the rows below; one for another format is listed, but greyed out.
+  m_preset = new QComboBox(this);
+  m_preset->setObjectName(QStringLiteral("preset"));
+  m_preset->addItem(tr("None: the settings below"), -1);
+  for (size_t i = 0; i < exportPresets().size(); ++i) {
+    const ExportPreset& p = exportPresets()[i];
+    m_preset->addItem(
+        tr("%1 (.%2): %3")
+            .arg(QString::fromStdString(p.name), QString::fromStdString(p.format), QString::fromStdString(p.client)),
+        static_cast<int>(i));
+    if (QString::fromStdString(p.format) != ext)
+      if (auto* model = qobject_cast<QStandardItemModel*>(m_preset->model())) {
+        QStandardItem* item = model->item(m_preset->count() - 1);
+        item->setEnabled(false);
+        item->setToolTip(tr("Writes .%1 files: choose a .%1 file name to use it").arg(QString::fromStdString(p.format)));
+      }
+  }
+  m_preset->setToolTip(
+      tr("Units, axes, influences, names and blend-shape data as the client expects (docs/formats.md, Presets)"));
+  form->addRow(tr("Preset"), m_preset);
   addUnitRows(this, form, m_units, m_scale, m_up, QStringLiteral("export"), true);
   m_normals = new QCheckBox(tr("Normals"), this);
   m_normals->setToolTip(tr("Write vertex normals (smooth ones are computed when the mesh has none)"));
@@ -137,7 +160,30 @@ ExportDialog::ExportDialog(const QString& path, const std::vector<std::string>& 
   m_sparse->setToolTip(
       tr("Write each blend shape as the vertices it moves, where that makes the file smaller; off writes "
          "every vertex's offset, for a reader without sparse accessors"));
+  m_morphNormals = new QCheckBox(tr("Blend-shape normals"), this);
+  m_morphNormals->setObjectName(QStringLiteral("morphNormals"));
+  m_morphNormals->setToolTip(tr("Each blend shape's normal offsets too, so shapes shade as they move"));
+  m_quantize = new QCheckBox(tr("Quantize (glTF, KHR_mesh_quantization)"), this);
+  m_quantize->setObjectName(QStringLiteral("quantize"));
+  m_quantize->setToolTip(
+      tr("16-bit positions and offsets, 8-bit normals: about half the size, within 1/65,534 of "
+         "the head's width; skinned meshes keep float positions"));
+  m_influences = new QComboBox(this);
+  m_influences->setObjectName(QStringLiteral("influences"));
+  m_influences->addItem(tr("4 (Unity, Godot, three.js)"), 4);
+  m_influences->addItem(tr("8 (Unreal, Blender)"), 8);
+  m_influences->addItem(tr("Every one (FBX; glTF writes 4)"), 0);
+  m_influences->setToolTip(tr("Bones per vertex: the strongest are kept and their weights renormalised"));
+  m_engineNames = new QCheckBox(tr("Engine-safe names"), this);
+  m_engineNames->setObjectName(QStringLiteral("engineNames"));
+  m_engineNames->setToolTip(
+      tr("Only ASCII letters, digits, _ and - in names, and no mesh named like a bone; ARKit "
+         "names pass unchanged"));
+  m_triangulate = new QCheckBox(tr("Triangulate (FBX)"), this);
+  m_triangulate->setObjectName(QStringLiteral("triangulate"));
+  m_triangulate->setToolTip(tr("Write Mien's triangles, so the engine shades and deforms the triangles Mien showed"));
   const bool gltf = ext == QLatin1String("glb") || ext == QLatin1String("gltf");
+  const bool fbx = ext == QLatin1String("fbx");
   const bool geometryOnly = ext == QLatin1String("stl");
   QSettings settings;
   m_normals->setChecked(settings.value(QStringLiteral("export/normals"), true).toBool());
@@ -147,10 +193,30 @@ ExportDialog::ExportDialog(const QString& path, const std::vector<std::string>& 
   m_sparse->setChecked(gltf && settings.value(QStringLiteral("export/sparseMorphs"), true).toBool());
   m_sparse->setEnabled(gltf);
   m_uvs->setEnabled(!geometryOnly);
+  m_morphNormals->setChecked(settings.value(QStringLiteral("export/morphNormals"), false).toBool());
+  m_morphNormals->setEnabled(gltf || fbx);
+  m_quantize->setChecked(gltf && settings.value(QStringLiteral("export/quantize"), false).toBool());
+  m_quantize->setEnabled(gltf);
+  m_influences->setCurrentIndex(std::clamp(settings.value(QStringLiteral("export/influences"), 2).toInt(), 0, 2));
+  m_influences->setEnabled(gltf || fbx);
+  m_engineNames->setChecked(settings.value(QStringLiteral("export/engineNames"), false).toBool());
+  m_triangulate->setChecked(fbx && settings.value(QStringLiteral("export/triangulate"), false).toBool());
+  m_triangulate->setEnabled(fbx);
   form->addRow(tr("Write"), m_normals);
   form->addRow(QString(), m_uvs);
   form->addRow(QString(), m_vertexIds);
   form->addRow(QString(), m_sparse);
+  form->addRow(QString(), m_morphNormals);
+  form->addRow(QString(), m_quantize);
+  form->addRow(QString(), m_engineNames);
+  form->addRow(QString(), m_triangulate);
+  form->addRow(tr("Influences"), m_influences);
+  const int preset = settings.value(QStringLiteral("export/preset"), 0).toInt();
+  if (preset > 0 && preset < m_preset->count() &&
+      m_preset->model()->flags(m_preset->model()->index(preset, 0)) & Qt::ItemIsEnabled)
+    m_preset->setCurrentIndex(preset);
+  applyPreset(m_preset->currentIndex());
+  connect(m_preset, &QComboBox::currentIndexChanged, this, &ExportDialog::applyPreset);
   auto* note = new QLabel(tr("The file is read back after writing and the result is reported."), this);
   note->setWordWrap(true);
   form->addRow(note);
@@ -166,7 +232,36 @@ ExportSettings ExportDialog::settings() const {
   s.options.uvs = m_uvs->isChecked();
   s.options.sourceVertexIds = m_vertexIds->isChecked();
   s.options.sparseMorphs = m_sparse->isChecked();
+  s.options.morphNormals = m_morphNormals->isChecked();
+  s.options.quantize = m_quantize->isChecked();
+  s.options.maxInfluences = m_influences->currentData().toInt();
+  s.options.engineNames = m_engineNames->isChecked();
+  s.options.triangulate = m_triangulate->isChecked();
+  s.options.maxMorphTargets = m_morphLimit;
   return s;
+}
+
+void ExportDialog::applyPreset(int index) {
+  const int i = m_preset->itemData(index).toInt();
+  m_morphLimit = 0;
+  if (i < 0 || static_cast<size_t>(i) >= exportPresets().size()) return;
+  const ExportOptions& o = exportPresets()[static_cast<size_t>(i)].options;
+  int unit = m_units->count() - 1;  // custom, unless a named unit gives the preset's scale
+  for (int u = 0; u < m_units->count(); ++u)
+    if (const double f = m_units->itemData(u).toDouble(); f > 0 && std::abs(1.0 / f - o.scale) < 1e-12 * o.scale) unit = u;
+  m_units->setCurrentIndex(unit);
+  m_scale->setValue(o.scale);
+  m_up->setCurrentIndex(o.upAxis == UpAxis::Z ? 1 : 0);
+  m_normals->setChecked(o.normals);
+  m_uvs->setChecked(o.uvs && m_uvs->isEnabled());
+  m_vertexIds->setChecked(o.sourceVertexIds && m_vertexIds->isEnabled());
+  m_sparse->setChecked(o.sparseMorphs && m_sparse->isEnabled());
+  m_morphNormals->setChecked(o.morphNormals);
+  m_quantize->setChecked(o.quantize && m_quantize->isEnabled());
+  m_influences->setCurrentIndex(std::max(0, m_influences->findData(o.maxInfluences)));
+  m_engineNames->setChecked(o.engineNames);
+  m_triangulate->setChecked(o.triangulate && m_triangulate->isEnabled());
+  m_morphLimit = o.maxMorphTargets;
 }
 
 void ExportDialog::accept() {
@@ -176,6 +271,12 @@ void ExportDialog::accept() {
   settings.setValue(QStringLiteral("export/uvs"), m_uvs->isChecked());
   if (m_vertexIds->isEnabled()) settings.setValue(QStringLiteral("export/vertexIds"), m_vertexIds->isChecked());
   if (m_sparse->isEnabled()) settings.setValue(QStringLiteral("export/sparseMorphs"), m_sparse->isChecked());
+  if (m_quantize->isEnabled()) settings.setValue(QStringLiteral("export/quantize"), m_quantize->isChecked());
+  if (m_triangulate->isEnabled()) settings.setValue(QStringLiteral("export/triangulate"), m_triangulate->isChecked());
+  settings.setValue(QStringLiteral("export/morphNormals"), m_morphNormals->isChecked());
+  settings.setValue(QStringLiteral("export/influences"), m_influences->currentIndex());
+  settings.setValue(QStringLiteral("export/engineNames"), m_engineNames->isChecked());
+  settings.setValue(QStringLiteral("export/preset"), m_preset->currentIndex());
   QDialog::accept();
 }
 

@@ -66,6 +66,14 @@ class ExportDialog : public QDialog {
   QCheckBox* m_uvs;
   QCheckBox* m_vertexIds;
   QCheckBox* m_sparse;
+  QComboBox* m_preset;
+  QCheckBox* m_morphNormals;
+  QCheckBox* m_quantize;
+  QComboBox* m_influences;
+  QCheckBox* m_engineNames;
+  QCheckBox* m_triangulate;
+  int m_morphLimit = 0;  ///< the chosen preset's morph target limit
+  void applyPreset(int index);
 };
 
 /// The user-facing name of a role ("Template", "Target").

@@ -156,15 +156,17 @@ TEST(ExportOptions, ScaleAndUpAxisAreWrittenAndUndoneOnImport) {
   for (const char* ext : {"glb", "fbx", "obj"}) {
     const std::string p = dir.file(std::string("z.") + ext);
     exportScene(s, p, out);
-    // As written: a tenth of a metre tall head lying along Z.
+    // As written: a tenth of a metre tall head lying along Z. FBX declares its axes (3ds Max's: Z up,
+    // -Y front) and reads back upright.
+    const bool fbx = std::string(ext) == "fbx";
     const Box3 raw = importScene(p).scene.bounds();
     const Box3 orig = s.bounds();
-    EXPECT_NEAR(raw.max.z() - raw.min.z(), 0.01 * (orig.max.y() - orig.min.y()), 1e-6) << ext;
+    EXPECT_NEAR(fbx ? raw.max.y() - raw.min.y() : raw.max.z() - raw.min.z(), 0.01 * (orig.max.y() - orig.min.y()), 1e-6) << ext;
     EXPECT_TRUE(checkExport(s, p, out).ok) << ext << ": " << checkExport(s, p, out).summary;
     EXPECT_FALSE(checkExport(s, p).ok) << ext;  // read without undoing the options, it differs
     ImportOptions in;
     in.scale = 100.0;
-    in.upAxis = UpAxis::Z;
+    in.upAxis = fbx ? UpAxis::Y : UpAxis::Z;
     const Scene back = importScene(p, in).scene;
     EXPECT_LT((back.bounds().min - orig.min).norm(), 1e-4 * orig.diagonal()) << ext;
     EXPECT_LT((back.bounds().max - orig.max).norm(), 1e-4 * orig.diagonal()) << ext;
