@@ -288,6 +288,14 @@ class FbxDocument {
     ln.add("MappingInformationType", std::string("ByPolygonVertex"));
     ln.add("ReferenceInformationType", std::string("Direct"));
     ln.add("Normals", Node::Array(std::move(n)));
+    // Smoothing groups, as Maya writes them (Unreal warns about a file without): every polygon in
+    // group 1; hard edges are in the per-corner normals above.
+    Node& ls = g.add("LayerElementSmoothing", std::int32_t{0});
+    ls.add("Version", std::int32_t{102});
+    ls.add("Name", std::string(""));
+    ls.add("MappingInformationType", std::string("ByPolygon"));
+    ls.add("ReferenceInformationType", std::string("Direct"));
+    ls.add("Smoothing", Node::Array(std::vector<std::int32_t>(static_cast<size_t>(mesh.faces.size()), 1)));
     checkpoint(m_progress, 0.3, "encoding FBX geometry");
     const bool uvs = mesh.cornerUVs.rows() == mesh.faces.corners() && mesh.faces.corners() > 0;
     if (uvs) {
@@ -324,6 +332,9 @@ class FbxDocument {
     Node& le = layer.add("LayerElement");
     le.add("Type", std::string("LayerElementNormal"));
     le.add("TypedIndex", std::int32_t{0});
+    Node& lsm = layer.add("LayerElement");
+    lsm.add("Type", std::string("LayerElementSmoothing"));
+    lsm.add("TypedIndex", std::int32_t{0});
     if (uvs) {
       Node& lu = layer.add("LayerElement");
       lu.add("Type", std::string("LayerElementUV"));

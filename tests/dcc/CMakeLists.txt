@@ -74,7 +74,8 @@ mien_tool_test(dcc_threejs "${CHROMIUM_EXECUTABLE}" "chromium-headless-shell not
 # `mien --time T --screenshot --viewport-only` the same poses; their silhouettes must match
 # (compare_frames.py: IoU at least 0.99, and nearer the same time's than the rest pose's).
 find_program(SYSTEM_PYTHON python3)
-set(FRAME_CASES "sample_target_transferred.glb side 0 0.6 1.75" "sample_tears.glb front 0 1.0" "sample_rig.glb front 0 1.0")
+set(FRAME_CASES "sample_template.glb front 0 1.0" "sample_target.glb front 0 1.0" "sample_target_transferred.glb side 0 0.6"
+  "sample_rig.glb front 0 1.0" "sample_detail.glb front 0 0.5" "sample_tears.glb front 0 1.0" "sample_target_performance.glb side 0 2.0")
 if(MIEN_HAVE_SHARED_DATA)
   list(APPEND FRAME_CASES "ict_transferred_sparse.glb side 0 8.1")  # at 8.1 s: jawOpen
 endif()

@@ -230,6 +230,10 @@ TEST(ExportPreset, UnrealAndUnityAreTrianglesWithShapeNormalsInCentimetres) {
       if (o2.text(2) == "Mesh") {
         const auto pvi = o2.integers("PolygonVertexIndex");
         for (size_t k = 0; k < pvi.size(); ++k) ASSERT_EQ(pvi[k] < 0, k % 3 == 2) << name << ": not triangles";
+        // Smoothing groups, one per polygon (Unreal warns about a file without them).
+        const Node* smoothing = record(o2.children, "LayerElementSmoothing");
+        ASSERT_NE(smoothing, nullptr) << name;
+        EXPECT_EQ(smoothing->integers("Smoothing").size(), pvi.size() / 3) << name;
       } else if (o2.text(2) == "Shape") {
         for (double n : o2.doubles("Normals")) sawShapeNormals |= n != 0.0;
       }
