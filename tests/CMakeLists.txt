@@ -27,7 +27,7 @@ find_package(OpenEXR CONFIG REQUIRED)  # the image tests read the maps back
 find_package(PNG REQUIRED)
 mien_test(core_io_test SOURCES core/io/atomic_file_test.cpp core/io/obj_format_test.cpp core/io/off_format_test.cpp core/io/gltf_format_test.cpp core/io/fbx_format_test.cpp
   core/io/assimp_import_test.cpp core/io/round_trip_test.cpp core/io/landmarks_io_test.cpp core/io/bad_input_test.cpp core/io/detail_io_test.cpp core/io/tears_io_test.cpp core/io/performance_io_test.cpp core/io/image_io_test.cpp core/io/export_preset_test.cpp
-  LIBS mien::spatial OpenEXR::OpenEXR PNG::PNG LABELS unit)
+  LIBS mien::spatial OpenEXR::OpenEXR PNG::PNG assimp::assimp LABELS unit)
 
 mien_test(core_rig_test SOURCES core/rig/clustering_test.cpp core/rig/auto_rig_test.cpp core/rig/fit_bones_test.cpp
   core/rig/skin_weights_test.cpp LIBS mien::rig mien::sample LABELS unit)

@@ -7,6 +7,9 @@
 #include "tests/support/fixtures.h"
 #include "tests/support/temp_dir.h"
 
+#include <assimp/Importer.hpp>
+#include <assimp/postprocess.h>
+#include <assimp/scene.h>
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -244,6 +247,30 @@ TEST(ExportPreset, UnrealAndUnityAreTrianglesWithShapeNormalsInCentimetres) {
     EXPECT_EQ(back.meshes[0].vertexCount(), s.meshes[0].vertexCount());
     EXPECT_EQ(back.meshes[0].faces.corners(), 3 * back.meshes[0].faces.size());
     EXPECT_TRUE(checkExport(s, file, o).ok) << name << ": " << checkExport(s, file, o).summary;
+  }
+}
+
+// The engine presets' FBX read by Assimp (what many engine pipelines and converters use): every mesh
+// with its vertices, its blend shapes by name with their normals, its bones and the clips.
+TEST(ExportPreset, AssimpReadsTheEnginePresetsFbx) {
+  test::TempDir dir;
+  Scene s = test::riggedColumn();
+  s.meshes[0].morphTargets[0].name = "jawOpen";
+  for (const char* name : {"unreal", "unity"}) {
+    const std::string file = dir.file(std::string(name) + ".fbx");
+    exportScene(s, file, presetOptionsFor(name, file));
+    Assimp::Importer importer;
+    const aiScene* read = importer.ReadFile(file, aiProcess_ValidateDataStructure);
+    ASSERT_NE(read, nullptr) << name << ": " << importer.GetErrorString();
+    ASSERT_EQ(read->mNumMeshes, 1u) << name;
+    const aiMesh* mesh = read->mMeshes[0];
+    EXPECT_EQ(mesh->mNumFaces, static_cast<unsigned>(s.meshes[0].faces.triangulate().rows())) << name;
+    for (unsigned f = 0; f < mesh->mNumFaces; ++f) ASSERT_EQ(mesh->mFaces[f].mNumIndices, 3u) << name;
+    ASSERT_EQ(mesh->mNumAnimMeshes, 1u) << name;
+    EXPECT_STREQ(mesh->mAnimMeshes[0]->mName.C_Str(), "jawOpen") << name;
+    EXPECT_NE(mesh->mAnimMeshes[0]->mNormals, nullptr) << name;
+    EXPECT_EQ(mesh->mNumBones, 3u) << name;
+    EXPECT_GE(read->mNumAnimations, 1u) << name;
   }
 }
 
