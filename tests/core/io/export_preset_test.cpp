@@ -7,10 +7,10 @@
 #include "tests/support/fixtures.h"
 #include "tests/support/temp_dir.h"
 
-#include <assimp/Importer.hpp>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 #include <gtest/gtest.h>
+#include <assimp/Importer.hpp>
 #include <nlohmann/json.hpp>
 
 #include <cstring>
