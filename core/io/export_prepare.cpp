@@ -24,7 +24,7 @@ std::string engineName(const std::string& name, const char* fallback) {
 std::string uniqueName(const std::string& name, const std::string& suffix, std::set<std::string>& taken) {
   if (taken.insert(name).second) return name;
   for (int k = 1;; ++k) {
-    const std::string candidate = name + suffix + (k == 1 ? "" : std::to_string(k));
+    std::string candidate = name + suffix + (k == 1 ? "" : std::to_string(k));
     if (taken.insert(candidate).second) return candidate;
   }
 }

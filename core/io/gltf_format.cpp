@@ -342,6 +342,7 @@ void writeVertexAttributes(const MeshPart& m, const SplitMesh& s, const ExportOp
                                                                  TINYGLTF_TARGET_ARRAY_BUFFER, false);
   if (uvs && options.quantize && unitUVs) {  // 16-bit fractions; UVs outside [0, 1] (UDIM tiles) stay float
     std::vector<std::uint16_t> quv;
+    quv.reserve(uv.size());
     for (float x : uv) quv.push_back(static_cast<std::uint16_t>(std::lround(static_cast<double>(x) * 65535.0)));
     prim.attributes["TEXCOORD_0"] = b.addAccessor(quv, TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT, TINYGLTF_TYPE_VEC2, 2,
                                                   TINYGLTF_TARGET_ARRAY_BUFFER, false, true);
@@ -485,7 +486,7 @@ Offsets writeOffsets(const SplitMesh& s, const MatrixX3d& offsets, bool sparse, 
     }
   }
   const long long indexBytes = n <= 65536 ? 2 : 4;
-  const auto element = static_cast<long long>(3 * sizeof(T));
+  const long long element = 3LL * static_cast<long long>(sizeof(T));
   const long long sparseBytes = static_cast<long long>(moved.size()) * (indexBytes + element);
   const long long denseBytes = static_cast<long long>(n) * ((element + 3) / 4 * 4);
   if (sparse && !moved.empty() && sparseBytes < denseBytes)

@@ -77,7 +77,10 @@ centre = [(a + b) / 2 for a, b in zip(lo, hi)]
 radius = info["bounds"]["diagonal"] / 2
 failures = []
 with tempfile.TemporaryDirectory() as tmp:
-    env = dict(os.environ, HOME=tmp, XDG_CONFIG_HOME=tmp)
+    # Mien's settings in the scratch folder; in the sanitized tree no leak check of `mien`: the GL driver
+    # (Mesa) is unloaded at exit holding allocations LeakSanitizer cannot attribute (as tests/widgets do).
+    asan = os.environ.get("ASAN_OPTIONS", "")
+    env = dict(os.environ, XDG_CONFIG_HOME=tmp, ASAN_OPTIONS=(asan + ":" if asan else "") + "detect_leaks=0")
     for i, t in enumerate(times):
         shot = os.path.join(tmp, "mien_%d.png" % i)
         run = subprocess.run([mien, "--open", glb, "--time", t, "--view", view, "--size", "1000x700", "--screenshot", shot,

@@ -14,6 +14,7 @@
 #include "core/transfer/target_readout.h"
 #include "tests/support/fixtures.h"
 #include "tests/support/ict_data.h"
+#include "tests/support/sanitizers.h"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -169,6 +170,9 @@ TEST(IctTransfer, OntoFacecap) {
   ASSERT_EQ(landmarks.landmarks.size(), 68u);
   for (RefineSolver solver : {RefineSolver::Eigen, RefineSolver::Ceres}) {
     if (solver == RefineSolver::Ceres && !MIEN_HAVE_CERES) continue;
+    // The Ceres fit of this head takes about four minutes under the sanitizers: there the Ceres
+    // refine is left to the solver tests (FitSolver.*), and the plain build runs it here.
+    if (solver == RefineSolver::Ceres && test::kSanitized) continue;
     FitOptions o;
     o.refine.solver = solver;
     const FitResult r =
