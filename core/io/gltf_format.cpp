@@ -420,21 +420,17 @@ int writeMaterial(const Scene& scene, size_t mi, std::vector<int>& materialOf, G
   mat.pbrMetallicRoughness.metallicFactor = m.material.metallic;
   mat.pbrMetallicRoughness.roughnessFactor = m.material.roughness;
   if (c[3] < 1.0) mat.alphaMode = "BLEND";
-  const auto use = [&b](const std::string& ext) {
-    if (std::find(b.model.extensionsUsed.begin(), b.model.extensionsUsed.end(), ext) == b.model.extensionsUsed.end())
-      b.model.extensionsUsed.push_back(ext);
-  };
   if (m.material.transmission > 0.0) {
     tinygltf::Value::Object t;
     t["transmissionFactor"] = tinygltf::Value(m.material.transmission);
     mat.extensions["KHR_materials_transmission"] = tinygltf::Value(t);
-    use("KHR_materials_transmission");
+    b.use("KHR_materials_transmission", false);
   }
   if (m.material.ior != 1.5) {
     tinygltf::Value::Object t;
     t["ior"] = tinygltf::Value(m.material.ior);
     mat.extensions["KHR_materials_ior"] = tinygltf::Value(t);
-    use("KHR_materials_ior");
+    b.use("KHR_materials_ior", false);
   }
   b.model.materials.push_back(mat);
   return materialOf[mi] = static_cast<int>(b.model.materials.size()) - 1;

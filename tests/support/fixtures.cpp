@@ -71,6 +71,22 @@ MeshPart uvSphere(int stacks, int slices, double r) {
   return m;
 }
 
+Scene riggedColumnWithSevenInfluences() {
+  Scene s = riggedColumn();
+  for (int j = 3; j < 7; ++j) s.skeleton.joints.push_back({"extra" + std::to_string(j), 0, Vec3(0, 1, 0)});
+  auto& skin = s.meshes[0].skin;
+  skin = {};
+  skin.offsets.push_back(0);
+  for (int v = 0; v < s.meshes[0].vertexCount(); ++v) {
+    for (int j = 0; j < 7; ++j) {
+      skin.joints.push_back(j);
+      skin.weights.push_back(static_cast<float>(j + 1));
+    }
+    skin.offsets.push_back(static_cast<int>(skin.joints.size()));
+  }
+  return s;
+}
+
 Scene riggedColumn() {
   Scene s;
   MeshPart m;

@@ -20,6 +20,8 @@ double signedVolume(const MeshPart& m);
 /// A small skinned, animated scene: a 3-joint chain bending a quad column, one morph target and an
 /// animation of both the joints and the morph weight.
 Scene riggedColumn();
+/// riggedColumn() with seven joints (four more under the root) weighting every vertex, joint j by j + 1.
+Scene riggedColumnWithSevenInfluences();
 /// The built-in sample head at its default options, made once.
 const SampleHead& sampleHead();
 /// The sample head of tessellation `t` without its rig, from `options` (the target's identity for

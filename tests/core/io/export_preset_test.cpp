@@ -40,23 +40,6 @@ Scene unriggedHead() {
   return s;
 }
 
-// The rigged column with seven influences per vertex (weights 1 .. 7 of joints 0 .. 6).
-Scene sevenInfluences() {
-  Scene s = test::riggedColumn();
-  for (int j = 3; j < 7; ++j) s.skeleton.joints.push_back({"extra" + std::to_string(j), 0, Vec3(0, 1, 0)});
-  auto& skin = s.meshes[0].skin;
-  skin = {};
-  skin.offsets.push_back(0);
-  for (int v = 0; v < s.meshes[0].vertexCount(); ++v) {
-    for (int j = 0; j < 7; ++j) {
-      skin.joints.push_back(j);
-      skin.weights.push_back(static_cast<float>(j + 1));
-    }
-    skin.offsets.push_back(static_cast<int>(skin.joints.size()));
-  }
-  return s;
-}
-
 using detail::fbx::Node;
 const Node* record(const std::list<Node>& nodes, const std::string& name) {
   for (const Node& n : nodes)
@@ -156,7 +139,7 @@ TEST(ExportPreset, WebKeepsSkinnedPositionsFloatAndWeightsSumToOne) {
 // unreal and blender keep 8 influences (glTF: a second JOINTS/WEIGHTS set), unity, godot and web 4.
 TEST(ExportPreset, InfluencesPerVertexAreThePresets) {
   test::TempDir dir;
-  const Scene s = sevenInfluences();
+  const Scene s = test::riggedColumnWithSevenInfluences();
   for (const ExportPreset& p : exportPresets()) {
     const std::string file = dir.file(p.name + "." + p.format);
     exportScene(s, file, p.options);

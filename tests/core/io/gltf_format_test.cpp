@@ -140,18 +140,7 @@ TEST(GltfFormat, SkinAndAnimationsRoundTrip) {
 
 TEST(GltfFormat, MoreThanFourInfluencesAreCutToTheStrongestAndNormalised) {
   test::TempDir dir;
-  Scene s = test::riggedColumn();
-  for (int j = 3; j < 7; ++j) s.skeleton.joints.push_back({"extra" + std::to_string(j), 0, Vec3(0, 1, 0)});
-  auto& skin = s.meshes[0].skin;
-  skin = {};
-  skin.offsets.push_back(0);
-  for (int v = 0; v < s.meshes[0].vertexCount(); ++v) {
-    for (int j = 0; j < 7; ++j) {
-      skin.joints.push_back(j);
-      skin.weights.push_back(static_cast<float>(j + 1));
-    }
-    skin.offsets.push_back(static_cast<int>(skin.joints.size()));
-  }
+  const Scene s = test::riggedColumnWithSevenInfluences();
   exportScene(s, dir.file("w.glb"));
   const auto r = importScene(dir.file("w.glb")).scene.meshes[0].skin;
   EXPECT_EQ(r.offsets[1] - r.offsets[0], 4);
