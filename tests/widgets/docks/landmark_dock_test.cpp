@@ -304,10 +304,17 @@ TEST(LandmarkDock, AutoPlacesEveryMissingLandmarkInTheBackground) {
     right->frameAll();
     // A click on the surface moves it: placed by hand, it is sure.
     f.dock->setActive(doubtful);
-    // Beside its marker (a click on the marker grabs it), toward the nose: on the face.
+    // Beside its marker toward the nose, the first pixel on the face clear of every marker (a click
+    // on a marker grabs it), whatever size the view has.
     const QPoint mark = f.at(right, f.heads.target, doubtful.c_str()), nose = f.at(right, f.heads.target, "nose_tip");
     const QPointF towards = QPointF(nose - mark) / std::max(1.0, std::hypot(nose.x() - mark.x(), nose.y() - mark.y()));
-    QTest::mouseClick(right, Qt::LeftButton, {}, mark + (20.0 * towards).toPoint());
+    QPoint beside;
+    for (double step = 10.0; step < 80.0 && beside.isNull(); step += 1.0) {
+      const QPoint p = mark + (step * towards).toPoint();
+      if (right->markerAt(p) < 0 && right->pickSurface(p)) beside = p;
+    }
+    ASSERT_FALSE(beside.isNull());
+    QTest::mouseClick(right, Qt::LeftButton, {}, beside);
     const LandmarkSet after = targetMarks();
     for (size_t k = 0; k < after.landmarks.size(); ++k)
       if (after.landmarks[k].name == doubtful) {

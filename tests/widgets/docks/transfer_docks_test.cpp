@@ -23,6 +23,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 
 namespace mien::widgets {
@@ -106,14 +108,19 @@ TEST(CorrespondenceDock, DraggingAPointOfTheFitPinsItAndReFitsFromTheRefine) {
   QCoreApplication::processEvents();
   const int steps = w.document()->undoStack()->count();
   const auto before = w.document()->project().fit.result;
-  // Drag from the middle of the face 30 pixels up, in real mouse events.
+  // Drag from the middle of the face up by 2 % of the head's size (however many pixels that is in
+  // this view), in real mouse events.
+  const auto pressed = right->pickSurface(centre);
+  ASSERT_TRUE(pressed);
+  const int up =
+      std::max(6, static_cast<int>(std::lround(0.02 * before->targetDiagonal / right->worldPerPixel(pressed->position))));
   QTest::mousePress(right, Qt::LeftButton, {}, centre);
   for (int i = 1; i <= 6; ++i) {
-    const QPoint p = centre - QPoint(0, 5 * i);
+    const QPoint p = centre - QPoint(0, up * i / 6);
     QMouseEvent move(QEvent::MouseMove, QPointF(p), right->mapToGlobal(QPointF(p)), Qt::NoButton, Qt::LeftButton, {});
     QApplication::sendEvent(right, &move);
   }
-  QTest::mouseRelease(right, Qt::LeftButton, {}, centre - QPoint(0, 30));
+  QTest::mouseRelease(right, Qt::LeftButton, {}, centre - QPoint(0, up));
   ASSERT_TRUE(fitted.wait(30000));
   const Project& p = w.document()->project();
   ASSERT_EQ(p.fitPins.size(), 1u);
