@@ -32,13 +32,28 @@ if(MIEN_SANITIZE)
   message(STATUS "Mien: sanitizers ${MIEN_SANITIZE}")
 endif()
 # libFuzzer targets under tests/fuzz (clang only; scripts/fuzz sets this up).
-option(MIEN_FUZZ "Build the libFuzzer targets (needs clang; every target gets fuzzer coverage instrumentation)" OFF)
+option(MIEN_FUZZ "Build the libFuzzer targets (needs clang; the code they explore gets fuzzer coverage instrumentation)" OFF)
 if(MIEN_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
     message(FATAL_ERROR "MIEN_FUZZ needs clang (libFuzzer): configure with -DCMAKE_CXX_COMPILER=clang++-14")
   endif()
-  add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
+# mien_fuzz_coverage(TARGET [SOURCES ...]): with MIEN_FUZZ, builds the target (or only those of its
+# sources) with libFuzzer's coverage instrumentation. Only the code the fuzz targets explore gets it
+# (the readers and parsers: core/base, io, project and the parts of core/mesh and core/detail they
+# call): the instrumented comparisons make numeric code about three times slower, and every test of
+# the sanitized tree would pay that for no coverage the fuzzers use (docs/testing.md, "Fuzzing").
+function(mien_fuzz_coverage target)
+  cmake_parse_arguments(F "" "" "SOURCES" ${ARGN})
+  if(NOT MIEN_FUZZ)
+    return()
+  endif()
+  if(F_SOURCES)
+    set_source_files_properties(${F_SOURCES} TARGET_DIRECTORY ${target} PROPERTIES COMPILE_OPTIONS -fsanitize=fuzzer-no-link)
+  else()
+    target_compile_options(${target} PRIVATE -fsanitize=fuzzer-no-link)
+  endif()
+endfunction()
 
 # Build speed: MIEN_DEBUG_INFO=lines keeps only line tables in RelWithDebInfo builds (enough for
 # backtraces and sanitizer reports; a third less compile time on this code, heavy in Eigen templates).

@@ -8,12 +8,18 @@ target_compile_definitions(mien_test_support PUBLIC
   MIEN_SHARED_DATA="${MIEN_SHARED_DATA}"
   MIEN_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 
-# mien_test(NAME SOURCES ... [LIBS ...] [LABELS ...])
+# mien_test(NAME SOURCES ... [LIBS ...] [LABELS ...] [COST C])
+# COST: ctest starts the tests of highest cost first. On a clean clone it has no timings of earlier
+# runs and would otherwise start them in the order they are listed, leaving the longest (listed
+# last) to run on alone at the end; the costs given are about each test's seconds in the sanitized tree.
 function(mien_test name)
-  cmake_parse_arguments(T "" "" "SOURCES;LIBS;LABELS" ${ARGN})
+  cmake_parse_arguments(T "" "COST" "SOURCES;LIBS;LABELS" ${ARGN})
+  if(NOT T_COST)
+    set(T_COST 0)
+  endif()
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE mien_test_support GTest::gtest_main mien_warnings ${T_LIBS})
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${T_LABELS}")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${T_LABELS}" COST ${T_COST})
 endfunction()
 
 mien_test(core_base_test SOURCES core/base/progress_test.cpp LABELS unit)
@@ -43,18 +49,17 @@ mien_test(core_anim_test SOURCES core/anim/handle_deform_test.cpp core/anim/shap
   LIBS mien::anim mien::sample LABELS unit)
 mien_test(core_project_test SOURCES core/project/project_file_test.cpp core/project/replace_mesh_test.cpp core/project/workflow_test.cpp LIBS mien::project mien::sample LABELS unit)
 # A million-vertex head through every long stage, each cancelled half-way (minutes).
-# COST: the longest tests start first, so the parallel run is not left waiting on them at its end.
 add_executable(large_head_test core/large_head_test.cpp)
 target_link_libraries(large_head_test PRIVATE mien_test_support GTest::gtest_main mien_warnings mien::project mien::rig
   mien::transfer)
-gtest_discover_tests(large_head_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "slow" COST 1000 TIMEOUT 900)
+gtest_discover_tests(large_head_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "slow" COST 50 TIMEOUT 900)
 
 if(MIEN_HAVE_SHARED_DATA)
   mien_test(real_mesh_test SOURCES core/io/real_mesh_test.cpp LIBS mien::spatial LABELS real-data)
   mien_test(real_rig_test SOURCES core/rig/real_rig_test.cpp LIBS mien::rig mien::io nlohmann_json::nlohmann_json LABELS real-data)
   mien_test(real_performance_test SOURCES core/anim/real_performance_test.cpp LIBS mien::anim mien::io LABELS real-data)
   mien_test(ict_transfer_test SOURCES core/transfer/ict_transfer_test.cpp LIBS mien::transfer nlohmann_json::nlohmann_json
-    LABELS real-data)
+    LABELS real-data COST 100)
   target_compile_definitions(ict_transfer_test PRIVATE MIEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   # The evaluation of expression transfer on remeshed heads (CGAL's isotropic remeshing, tests only).
   find_package(CGAL 5.5 REQUIRED)
@@ -62,11 +67,11 @@ if(MIEN_HAVE_SHARED_DATA)
   target_include_directories(mien_test_remesh PUBLIC ${PROJECT_SOURCE_DIR})
   target_link_libraries(mien_test_remesh PUBLIC mien::base PRIVATE CGAL::CGAL)
   mien_test(transfer_eval_test SOURCES core/transfer/transfer_eval_test.cpp LIBS mien::transfer mien_test_remesh
-    nlohmann_json::nlohmann_json LABELS "real-data")
+    nlohmann_json::nlohmann_json LABELS "real-data" COST 150)
   target_compile_definitions(transfer_eval_test PRIVATE MIEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   # Automatic landmarks on remeshed, posed and scaled ICT identities, the exaggerated identity and facecap.
   mien_test(auto_landmarks_eval_test SOURCES core/transfer/auto_landmarks_eval_test.cpp LIBS mien::transfer mien_test_remesh
-    nlohmann_json::nlohmann_json LABELS "real-data")
+    nlohmann_json::nlohmann_json LABELS "real-data" COST 60)
   target_compile_definitions(auto_landmarks_eval_test PRIVATE MIEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()
 
@@ -84,8 +89,8 @@ add_dependencies(cli_test mien-cli)
 gtest_discover_tests(cli_test TEST_FILTER "Cli.*" DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "cli")
 # The demo's outputs against the kept fingerprint (tests/data/golden): behaviour unchanged by a refactor.
 gtest_discover_tests(cli_test TEST_FILTER "DemoGolden.*" DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "cli")
-gtest_discover_tests(cli_test TEST_FILTER "CliSlow.*" DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "slow" COST 500)
-gtest_discover_tests(cli_test TEST_FILTER "CliCorpus.*" DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "cli;corpus" COST 800)
+gtest_discover_tests(cli_test TEST_FILTER "CliSlow.*" DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "slow" COST 20)
+gtest_discover_tests(cli_test TEST_FILTER "CliCorpus.*" DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "cli;corpus" COST 90)
 
 add_subdirectory(dcc)
 
@@ -98,7 +103,7 @@ else()
   message(WARNING "Mien: slurm_batch runs the sample heads only: the ICT-FaceKit identities need ${MIEN_SHARED_DATA}")
   add_test(NAME slurm_batch COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/batch/slurm_batch_test.sh $<TARGET_FILE:mien-cli>)
 endif()
-set_tests_properties(slurm_batch PROPERTIES LABELS "slurm;cli" TIMEOUT 900 RUN_SERIAL TRUE)
+set_tests_properties(slurm_batch PROPERTIES LABELS "slurm;cli" TIMEOUT 900 RUN_SERIAL TRUE COST 80)
 if(MIEN_BUILD_GUI)
   find_package(Qt6 6.4 REQUIRED COMPONENTS Test LinguistTools)
   add_subdirectory(widgets)
@@ -138,7 +143,7 @@ if(CLANG_TIDY_EXECUTABLE)
 else()
   add_test(NAME style_clang_tidy COMMAND sh -c "echo 'clang-tidy not found: run scripts/install-deps --test' >&2; exit 1")
 endif()
-set_tests_properties(style_clang_tidy PROPERTIES LABELS slow PROCESSORS 2)
+set_tests_properties(style_clang_tidy PROPERTIES LABELS slow PROCESSORS 2 COST 240)
 # The API reference builds without a documentation error (a \param naming no parameter, a broken
 # reference): the header comments stay true to the declarations.
 if(DOXYGEN_FOUND)

@@ -3,3 +3,4 @@ mien_core_module(base
   SOURCES errors.cpp progress.cpp
   DEPS Eigen3::Eigen Threads::Threads)
 target_include_directories(mien_core_base PUBLIC ${CMAKE_CURRENT_BINARY_DIR}/generated)
+mien_fuzz_coverage(mien_core_base)

@@ -4,6 +4,8 @@ mien_core_module(detail
   SOURCES pattern.cpp pattern_dispatch.cpp region.cpp subdivide_region.cpp detail_layer.cpp detail_map.cpp
   DEPS mien::spatial
   PRIVATE_DEPS muparser::muparser OpenMP::OpenMP_CXX)
+# The formula and region readers (not the pattern kernel).
+mien_fuzz_coverage(mien_core_detail SOURCES pattern.cpp region.cpp)
 # The pattern kernel three times: the baseline instruction set, AVX2 + FMA and AVX-512, chosen at run time.
 add_library(mien_detail_kernel_baseline OBJECT pattern_kernel.cpp)
 target_compile_definitions(mien_detail_kernel_baseline PRIVATE MIEN_KERNEL_NAME=patternKernelBaseline)

@@ -3,3 +3,5 @@ mien_core_module(mesh
   DEPS mien::base OpenMeshCore
   PRIVATE_DEPS OpenMeshTools)
 target_compile_definitions(mien_core_mesh PUBLIC _USE_MATH_DEFINES)
+# What the readers call: polygons, normals, clean-up, scene checks and landmark names.
+mien_fuzz_coverage(mien_core_mesh SOURCES polygons.cpp normals.cpp cleanup.cpp scene.cpp landmark_names.cpp)

@@ -45,7 +45,7 @@ if(MIEN_HAVE_SHARED_DATA)
   list(APPEND GODOT_FILES ${DCC_DIR}/godot/ict_transferred_sparse.glb)
 endif()
 add_test(NAME dcc_make_files COMMAND sh -c "${make_files}")
-set_tests_properties(dcc_make_files PROPERTIES FIXTURES_SETUP dcc_files LABELS dcc)
+set_tests_properties(dcc_make_files PROPERTIES FIXTURES_SETUP dcc_files LABELS dcc COST 80)  # early: 16 tests wait on it
 
 function(mien_tool_test name program hint)
   if(program)
@@ -98,10 +98,17 @@ mien_tool_test(dcc_godot "${GODOT_EXECUTABLE}" "godot3-server not found: run scr
 
 mien_tool_test(dcc_blender_import "${BLENDER_EXECUTABLE}" "blender not found: run scripts/install-deps --test"
   ${SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_blender.py ${BLENDER_EXECUTABLE} ${GLTF_FILES} ${FBX_FILES})
+set_tests_properties(dcc_blender_import PROPERTIES COST 70)
 
 # Sparse morph targets read by Blender's importer as the dense file's, and smaller.
 mien_tool_test(dcc_blender_sparse_morphs "${BLENDER_EXECUTABLE}" "blender not found: run scripts/install-deps --test"
   ${SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_blender_sparse.py ${BLENDER_EXECUTABLE} ${SPARSE_PAIRS})
+
+# The Unreal and Unity presets' FBX imported into Blender with the importer options those engines'
+# users set: upright, to scale, smooth with custom normals, every shape, bone and clip, the influences.
+mien_tool_test(dcc_blender_engine_fbx "${BLENDER_EXECUTABLE}" "blender not found: run scripts/install-deps --test"
+  ${SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_blender_engine_fbx.py ${BLENDER_EXECUTABLE}
+  unreal=${DCC_DIR}/sample_rig_unreal.fbx unity=${DCC_DIR}/sample_rig_unity.fbx)
 
 # The reverse direction: FBX written by Blender's exporter, read by Mien.
 mien_tool_test(dcc_blender_fbx_to_mien "${BLENDER_EXECUTABLE}" "blender not found: run scripts/install-deps --test"

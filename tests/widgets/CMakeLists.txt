@@ -10,11 +10,11 @@ add_dependencies(widgets_test mien)
 gtest_discover_tests(widgets_test TEST_FILTER "-RealData.*:GuiSlow.*" DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "gl" TIMEOUT 300
   ENVIRONMENT "QT_QPA_PLATFORM=xcb")
 # mien itself killed at random while it saves, exports and autosaves (minutes).
-gtest_discover_tests(widgets_test TEST_FILTER "GuiSlow.*" DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "slow" TIMEOUT 900 COST 1000
+gtest_discover_tests(widgets_test TEST_FILTER "GuiSlow.*" DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "slow" TIMEOUT 900 COST 60
   ENVIRONMENT "QT_QPA_PLATFORM=xcb")
 if(MIEN_HAVE_SHARED_DATA)  # the real heads of ../shared/data
   gtest_discover_tests(widgets_test TEST_FILTER "RealData.*" DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "real-data" TIMEOUT 300
-    ENVIRONMENT "QT_QPA_PLATFORM=xcb")
+    ENVIRONMENT "QT_QPA_PLATFORM=xcb" COST 200)  # COST: tests/CMakeLists.txt, mien_test
 endif()
 
 # Document, commands and camera need no display: they run on the offscreen platform.

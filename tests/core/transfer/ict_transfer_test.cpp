@@ -111,7 +111,8 @@ void print(const char* label, const Figures& f) {
       label, 100 * f.relative, 100 * f.mean, 100 * f.p95, 100 * f.max, f.violations, f.masked, f.seconds);
 }
 
-void compareMethods(const MatrixX3d& identity, const char* title) {
+// `withCeres`: also the Ceres refine (minutes under the sanitizers, where one head has it).
+void compareMethods(const MatrixX3d& identity, const char* title, bool withCeres = true) {
   const Target target = makeTarget(identity, 4000);
   std::printf("%s: template %d vertices -> target %d vertices (decimated skin), %zu expressions\n", title,
               ict().neutral.vertexCount(), static_cast<int>(target.V.rows()), ict().deltas.size());
@@ -133,7 +134,7 @@ void compareMethods(const MatrixX3d& identity, const char* title) {
   print("closest point, no refine", b);
   print("closest point + Eigen refine", c);
   print("  + deformation transfer", e);
-  if (MIEN_HAVE_CERES) {
+  if (MIEN_HAVE_CERES && withCeres) {
     const Figures g = measure(target, ceres);
     print("closest point + Ceres refine", g);
     EXPECT_EQ(g.violations, 0);
@@ -155,7 +156,8 @@ TEST(IctTransfer, OntoADecimatedIdentity) { compareMethods(ict().identity, "ICT 
 
 TEST(IctTransfer, OntoAnExaggeratedIdentity) {
   const MatrixX3d exaggerated = ict().neutral.positions + 2.5 * (ict().identity - ict().neutral.positions);
-  compareMethods(exaggerated, "ICT neutral + 2.5 x (identity000 - neutral)");
+  // The sanitized tree checks the Ceres refine on the decimated identity only (OntoADecimatedIdentity).
+  compareMethods(exaggerated, "ICT neutral + 2.5 x (identity000 - neutral)", !test::kSanitized);
 }
 
 // ICT -> facecap (a different artist head, 2,694 vertices, no neck). Its landmark ids

@@ -316,10 +316,19 @@ void expectBars(const Case& c, const CaseResult& result) {
   EXPECT_LT(mean("default", false), mean("default, read-out as before", false)) << c.name;
 }
 
+namespace {
+// The sanitized tree remeshes each head once (identity000 to 15,000 vertices, the exaggerated one to
+// 5,000): there each case takes most of a minute.
+std::vector<int> remeshSizes(bool exaggerated) {
+  if (test::kSanitized) return {exaggerated ? 5000 : 15000};
+  return {5000, 15000};
+}
+}  // namespace
+
 TEST(TransferEval, RemeshedIdentities) {
   const Ict& d = ict();
   for (const auto& [name, identity] : identities()) {
-    for (int vertices : {5000, 15000}) {
+    for (int vertices : remeshSizes(false)) {
       const Case c = remeshed(name + " remeshed " + std::to_string(vertices), identity, vertices);
       const CaseResult result = evaluate(c);
       print(c, result);
@@ -329,7 +338,7 @@ TEST(TransferEval, RemeshedIdentities) {
   const MatrixX3d exaggerated =
       d.neutral.positions +
       2.5 * (importScene(test::sharedData("ict-facekit/identity000.obj")).scene.meshes[0].positions - d.neutral.positions);
-  for (int vertices : {5000, 15000}) {
+  for (int vertices : remeshSizes(true)) {
     const Case c = remeshed("exaggerated identity000 remeshed " + std::to_string(vertices), exaggerated, vertices);
     const CaseResult result = evaluate(c);
     print(c, result);
