@@ -11,6 +11,7 @@
 #include <new>
 #include <numeric>
 #include <type_traits>
+#include <utility>
 
 #ifdef __linux__
 #include <sys/mman.h>
@@ -29,7 +30,10 @@ struct RawMerge {
 // Puts chain-order merges in height order (stable: a merge that uses another's group never comes
 // before it, as average linkage is reducible) and names the groups as SciPy does.
 Dendrogram labelled(int n, std::vector<RawMerge> raw) {
-  std::stable_sort(raw.begin(), raw.end(), [](const RawMerge& x, const RawMerge& y) { return x.height < y.height; });
+  const auto lower = [](const RawMerge& x, const RawMerge& y) { return x.height < y.height; };
+  // The one-axis grouping finds its merges in height order already (mostly: not where rounding lowers
+  // a new pair's distance under the last one's).
+  if (!std::is_sorted(raw.begin(), raw.end(), lower)) std::stable_sort(raw.begin(), raw.end(), lower);
   std::vector<int> parent(static_cast<size_t>(n)), label(static_cast<size_t>(n)), size(static_cast<size_t>(n), 1);
   std::iota(parent.begin(), parent.end(), 0);
   std::iota(label.begin(), label.end(), 0);
@@ -232,103 +236,134 @@ Dendrogram averageLinkagePoints(const Eigen::MatrixXd& points, const LinkageOpti
   return nnChain(n, d, progress);
 }
 
+namespace {
+
+// The neighbouring pairs of averageLinkage1D: a 4-ary min-heap of (distance, left interval) with the
+// keys kept in the entries, so a sift compares memory it has already read; ties go to the leftmost
+// pair. `slot` finds a pair's entry for the two updates of each merge.
+class PairHeap {
+ public:
+  explicit PairHeap(int n) : m_slot(static_cast<size_t>(n), -1) { m_heap.reserve(static_cast<size_t>(n)); }
+  [[nodiscard]] bool empty() const { return m_heap.empty(); }
+  [[nodiscard]] int top() const { return m_heap.front().id; }
+  [[nodiscard]] double topKey() const { return m_heap.front().key; }
+  // Entries added in position order before heapify() (the first keys).
+  void append(int id, double key) {
+    m_slot[static_cast<size_t>(id)] = static_cast<int>(m_heap.size());
+    m_heap.push_back({key, id});
+  }
+  void heapify() {
+    for (size_t at = m_heap.size() / 4 + 1; at-- > 0;)
+      if (at < m_heap.size()) down(at);
+  }
+  void set(int id, double key) {
+    const int at = m_slot[static_cast<size_t>(id)];
+    if (at < 0) {
+      append(id, key);
+      up(m_heap.size() - 1);
+      return;
+    }
+    const double was = m_heap[static_cast<size_t>(at)].key;
+    m_heap[static_cast<size_t>(at)].key = key;
+    if (key < was)
+      up(static_cast<size_t>(at));
+    else
+      down(static_cast<size_t>(at));
+  }
+  void remove(int id) {
+    const int at = m_slot[static_cast<size_t>(id)];
+    if (at < 0) return;
+    m_slot[static_cast<size_t>(id)] = -1;
+    const Entry last = m_heap.back();
+    m_heap.pop_back();
+    if (last.id == id) return;
+    place(static_cast<size_t>(at), last);
+    up(static_cast<size_t>(at));
+    down(static_cast<size_t>(m_slot[static_cast<size_t>(last.id)]));
+  }
+
+ private:
+  struct Entry {
+    double key;
+    int id;
+  };
+  static bool less(const Entry& a, const Entry& b) { return a.key != b.key ? a.key < b.key : a.id < b.id; }
+  void place(size_t at, const Entry& e) {
+    m_heap[at] = e;
+    m_slot[static_cast<size_t>(e.id)] = static_cast<int>(at);
+  }
+  void up(size_t at) {
+    const Entry e = m_heap[at];
+    while (at > 0 && less(e, m_heap[(at - 1) / 4])) {
+      place(at, m_heap[(at - 1) / 4]);
+      at = (at - 1) / 4;
+    }
+    place(at, e);
+  }
+  void down(size_t at) {
+    const Entry e = m_heap[at];
+    const size_t n = m_heap.size();
+    for (;;) {
+      const size_t first = 4 * at + 1;
+      if (first >= n) break;
+      size_t best = first;
+      const size_t stop = std::min(first + 4, n);
+      for (size_t c = first + 1; c < stop; ++c)
+        if (less(m_heap[c], m_heap[best])) best = c;
+      if (!less(m_heap[best], e)) break;
+      place(at, m_heap[best]);
+      at = best;
+    }
+    place(at, e);
+  }
+  std::vector<Entry> m_heap;
+  std::vector<int> m_slot;
+};
+
+}  // namespace
+
 Dendrogram averageLinkage1D(const std::vector<double>& values, Progress* progress) {
   const auto n = static_cast<int>(values.size());
   if (n == 0) throw InvalidInput("average linkage: no values");
   for (double v : values)
     if (!std::isfinite(v)) throw InvalidInput("average linkage: the values are not all finite");
-  std::vector<int> order(static_cast<size_t>(n));
-  std::iota(order.begin(), order.end(), 0);
-  std::stable_sort(order.begin(), order.end(),
-                   [&](int a, int b) { return values[static_cast<size_t>(a)] < values[static_cast<size_t>(b)]; });
+  // The values in order, equal ones by index (a stable sort, without its indirection).
+  std::vector<std::pair<double, int>> sorted(static_cast<size_t>(n));
+  for (int i = 0; i < n; ++i) sorted[static_cast<size_t>(i)] = {values[static_cast<size_t>(i)], i};
+  std::sort(sorted.begin(), sorted.end());
   // Intervals of the sorted order, as a linked list; each knows its sum, count and a representative point.
   std::vector<int> left(static_cast<size_t>(n)), right(static_cast<size_t>(n)), count(static_cast<size_t>(n), 1);
   std::vector<double> sum(static_cast<size_t>(n));
   for (int i = 0; i < n; ++i) {
     left[static_cast<size_t>(i)] = i - 1;
     right[static_cast<size_t>(i)] = i + 1 < n ? i + 1 : -1;
-    sum[static_cast<size_t>(i)] = values[static_cast<size_t>(order[static_cast<size_t>(i)])];
+    sum[static_cast<size_t>(i)] = sorted[static_cast<size_t>(i)].first;
   }
   auto mean = [&](int i) { return sum[static_cast<size_t>(i)] / count[static_cast<size_t>(i)]; };
-  // An indexed binary heap of neighbouring pairs, keyed by (distance, position of the left interval),
-  // one entry per interval that has a right neighbour: a merge updates two keys in place.
-  std::vector<double> key(static_cast<size_t>(n), 0.0);
-  std::vector<int> heap, slot(static_cast<size_t>(n), -1);
-  auto less = [&](int a, int b) {
-    return key[static_cast<size_t>(a)] != key[static_cast<size_t>(b)] ? key[static_cast<size_t>(a)] < key[static_cast<size_t>(b)]
-                                                                      : a < b;
-  };
-  auto place = [&](size_t at, int id) {
-    heap[at] = id;
-    slot[static_cast<size_t>(id)] = static_cast<int>(at);
-  };
-  auto up = [&](size_t at) {
-    const int id = heap[at];
-    while (at > 0 && less(id, heap[(at - 1) / 2])) {
-      place(at, heap[(at - 1) / 2]);
-      at = (at - 1) / 2;
-    }
-    place(at, id);
-  };
-  auto down = [&](size_t at) {
-    const int id = heap[at];
-    for (;;) {
-      size_t child = 2 * at + 1;
-      if (child >= heap.size()) break;
-      if (child + 1 < heap.size() && less(heap[child + 1], heap[child])) ++child;
-      if (!less(heap[child], id)) break;
-      place(at, heap[child]);
-      at = child;
-    }
-    place(at, id);
-  };
-  auto update = [&](int i) {  // i's key changed, or i is new
-    key[static_cast<size_t>(i)] = mean(right[static_cast<size_t>(i)]) - mean(i);
-    if (slot[static_cast<size_t>(i)] < 0) {
-      heap.push_back(i);
-      up(heap.size() - 1);
-      return;
-    }
-    up(static_cast<size_t>(slot[static_cast<size_t>(i)]));
-    down(static_cast<size_t>(slot[static_cast<size_t>(i)]));
-  };
-  auto remove = [&](int i) {
-    const int at = slot[static_cast<size_t>(i)];
-    if (at < 0) return;
-    slot[static_cast<size_t>(i)] = -1;
-    const int last = heap.back();
-    heap.pop_back();
-    if (last == i) return;
-    place(static_cast<size_t>(at), last);
-    up(static_cast<size_t>(at));
-    down(static_cast<size_t>(slot[static_cast<size_t>(last)]));
-  };
-  heap.reserve(static_cast<size_t>(n));
-  for (int i = 0; i + 1 < n; ++i) {
-    key[static_cast<size_t>(i)] = mean(i + 1) - mean(i);
-    heap.push_back(i);
-    slot[static_cast<size_t>(i)] = i;
-  }
-  for (size_t at = heap.size() / 2; at-- > 0;) down(at);
+  auto gap = [&](int i) { return mean(right[static_cast<size_t>(i)]) - mean(i); };
+  // One pair per interval that has a right neighbour, keyed by (distance, its left interval's position).
+  PairHeap heap(n);
+  for (int i = 0; i + 1 < n; ++i) heap.append(i, gap(i));
+  heap.heapify();
   std::vector<RawMerge> raw;
   raw.reserve(static_cast<size_t>(n - 1));
   while (!heap.empty()) {
     if ((raw.size() & 0xffff) == 0)
       checkpoint(progress, static_cast<double>(raw.size()) / static_cast<double>(n), "grouping the head");
-    const int i = heap.front();
+    const int i = heap.top();
     const int j = right[static_cast<size_t>(i)];
-    raw.push_back({order[static_cast<size_t>(i)], order[static_cast<size_t>(j)], std::max(0.0, key[static_cast<size_t>(i)])});
+    raw.push_back({sorted[static_cast<size_t>(i)].second, sorted[static_cast<size_t>(j)].second, std::max(0.0, heap.topKey())});
     sum[static_cast<size_t>(i)] += sum[static_cast<size_t>(j)];
     count[static_cast<size_t>(i)] += count[static_cast<size_t>(j)];
-    remove(j);
+    heap.remove(j);
     right[static_cast<size_t>(i)] = right[static_cast<size_t>(j)];
     if (right[static_cast<size_t>(i)] >= 0) {
       left[static_cast<size_t>(right[static_cast<size_t>(i)])] = i;
-      update(i);
+      heap.set(i, gap(i));
     } else {
-      remove(i);
+      heap.remove(i);
     }
-    if (left[static_cast<size_t>(i)] >= 0) update(left[static_cast<size_t>(i)]);
+    if (left[static_cast<size_t>(i)] >= 0) heap.set(left[static_cast<size_t>(i)], gap(left[static_cast<size_t>(i)]));
   }
   return labelled(n, std::move(raw));
 }

@@ -155,6 +155,13 @@ TEST(AverageLinkage, OneAxisGivesTheExactDendrogramOfTheGeneralMethod) {
   EXPECT_EQ(same.merges[0].a, 0);
   EXPECT_EQ(same.merges[0].b, 2);
   EXPECT_EQ(averageLinkage1D({3.0}).merges.size(), 0u);
+  // Equal distances: the leftmost pair first (evenly spaced depths, as a grid-like mesh has).
+  const Dendrogram even = averageLinkage1D({3.0, 0.0, 2.0, 1.0});
+  ASSERT_EQ(even.merges.size(), 3u);
+  EXPECT_EQ(std::make_pair(even.merges[0].a, even.merges[0].b), std::make_pair(1, 3));  // 0 and 1
+  EXPECT_EQ(std::make_pair(even.merges[1].a, even.merges[1].b), std::make_pair(0, 2));  // 2 and 3
+  EXPECT_EQ(even.merges[1].height, 1.0);
+  EXPECT_EQ(even.merges[2].height, 2.0);
 }
 
 TEST(AverageLinkage, OneAxisScalesToAWholeHead) {
