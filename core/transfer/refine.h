@@ -32,7 +32,7 @@ enum class RefineSolver {
 
 struct RefineOptions {
   /// Eigen by default: the fastest (0.9 s for a fit and twelve expressions onto a 27k-vertex ICT
-  /// head); Ceres is slower (about 6 s) and a little more accurate (docs/performance.md).
+  /// head); Ceres takes about twice as long and is a little more accurate (docs/transfer.md, "Speed").
   RefineSolver solver = RefineSolver::Eigen;
   int iterations = 8;          ///< closest-point / solve rounds
   double shapeWeight = 4.0;    ///< w_shape at the first round; relaxed to shapeWeight / 8 at the last

@@ -7,6 +7,8 @@
 
 #include <ceres/ceres.h>
 
+#include <Eigen/SparseCholesky>
+
 #include <cmath>
 
 namespace mien::detail {
@@ -54,28 +56,106 @@ struct BarrierCost {
 
 }  // namespace
 
+namespace {
+
+// The vertices the polish moves: the fitted ones and `rings` rings of neighbours around them (the
+// rest keep the Eigen refine's positions, which the shape term already settled given the fitted ones).
+std::vector<char> polishBand(Eigen::Index n, const std::vector<std::pair<int, int>>& edges, const std::vector<char>& mask,
+                             int rings) {
+  std::vector<char> band(static_cast<size_t>(n), 1);
+  if (mask.empty()) return band;
+  band = mask;
+  for (int r = 0; r < rings; ++r) {
+    std::vector<char> grown = band;
+    for (const auto& [a, b] : edges) {
+      if (band[static_cast<size_t>(a)]) grown[static_cast<size_t>(b)] = 1;
+      if (band[static_cast<size_t>(b)]) grown[static_cast<size_t>(a)] = 1;
+    }
+    band = std::move(grown);
+  }
+  return band;
+}
+
+// The vertices outside the band where the shape and anchor terms alone put them with the band held:
+// min w Σ_edges |(x_i - x_j) - (d_i - d_j)|² + w_anchor Σ |x_i - d_i|² over those vertices, as the
+// Eigen refine's last round would (one sparse solve, three right-hand sides).
+void continueOutside(const MatrixX3d& deformed, const std::vector<std::pair<int, int>>& edges, const std::vector<char>& band,
+                     double w, double anchorWeight, MatrixX3d& x) {
+  const auto n = static_cast<Eigen::Index>(band.size());
+  std::vector<int> index(static_cast<size_t>(n), -1);
+  int free = 0;
+  for (Eigen::Index i = 0; i < n; ++i)
+    if (!band[static_cast<size_t>(i)]) index[static_cast<size_t>(i)] = free++;
+  if (free == 0) return;
+  std::vector<Eigen::Triplet<double>> at;
+  MatrixX3d rhs = MatrixX3d::Zero(free, 3);
+  for (Eigen::Index i = 0; i < n; ++i)
+    if (const int k = index[static_cast<size_t>(i)]; k >= 0) {
+      at.emplace_back(k, k, anchorWeight);
+      rhs.row(k) = anchorWeight * deformed.row(i);
+    }
+  for (const auto& [a, b] : edges) {
+    const int ka = index[static_cast<size_t>(a)], kb = index[static_cast<size_t>(b)];
+    if (ka < 0 && kb < 0) continue;
+    const Eigen::RowVector3d rest = deformed.row(a) - deformed.row(b);
+    // w |x_a - x_b - rest|²: each free end's row gains w (x_own - x_other - ±rest).
+    if (ka >= 0) {
+      at.emplace_back(ka, ka, w);
+      rhs.row(ka) += w * rest;
+      if (kb >= 0)
+        at.emplace_back(ka, kb, -w);
+      else
+        rhs.row(ka) += w * x.row(b);
+    }
+    if (kb >= 0) {
+      at.emplace_back(kb, kb, w);
+      rhs.row(kb) -= w * rest;
+      if (ka >= 0)
+        at.emplace_back(kb, ka, -w);
+      else
+        rhs.row(kb) += w * x.row(a);
+    }
+  }
+  Eigen::SparseMatrix<double> A(free, free);
+  A.setFromTriplets(at.begin(), at.end());
+  const Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver(A);
+  if (solver.info() != Eigen::Success) throw SolverFailure("refine (Ceres): the part outside the fit could not be solved");
+  const MatrixX3d y = solver.solve(rhs);
+  if (solver.info() != Eigen::Success || !y.allFinite()) throw SolverFailure("refine (Ceres): the part outside the fit failed");
+  for (Eigen::Index i = 0; i < n; ++i)
+    if (const int k = index[static_cast<size_t>(i)]; k >= 0) x.row(i) = y.row(k);
+}
+
+}  // namespace
+
 MatrixX3d solveCeres(const MatrixX3d& deformed, const PolygonList& faces, const MatrixX3d& mapped, const std::vector<char>& mask,
                      const TriangleIndex& surface, const RefineOptions& options, Progress* progress, int& iterations) {
   const Eigen::Index n = deformed.rows();
   auto fitted = [&](Eigen::Index i) { return mask.empty() || mask[static_cast<size_t>(i)] != 0; };
+  // Ceres wants contiguous parameter blocks of 3: a column-major copy would not be, so use a row-major one.
+  MatrixX3d x = mapped;
   const auto edges = uniqueEdges(faces);
   const MatrixX3i T = faces.triangulate();
   const MatrixX3d templateNormals = vertexNormals(deformed, faces, Vec3(0, 0, 1));
-  // Ceres wants contiguous parameter blocks of 3: a column-major copy would not be, so use a row-major one.
-  MatrixX3d x = mapped;
-  // Levenberg-Marquardt follows the nonlinear terms within a round, so fewer closest-point rounds
-  // than the Eigen solve's are needed: a third of them.
-  const int rounds = std::max(1, (options.iterations + 2) / 3);
+  const std::vector<char> band = polishBand(n, edges, mask, 2);
+  auto moves = [&](Eigen::Index i) { return band[static_cast<size_t>(i)] != 0; };
   std::vector<const FitPin*> pinOf(static_cast<size_t>(n), nullptr);
   for (const FitPin& pin : options.pins) pinOf[static_cast<size_t>(pin.vertex)] = &pin;
+  // Levenberg-Marquardt follows the nonlinear terms within a round, so fewer closest-point rounds
+  // than the Eigen solve's are needed: a quarter of them, 3 iterations each (more changed nothing
+  // measurable on ICT and the sample heads: docs/transfer.md, "Speed"). Only the fitted vertices and a band of two
+  // rings around them are solved for (on ICT a third of the head, the rest of whose residuals only
+  // carry the shape along); the rest follow the band afterwards (continueOutside).
+  const int rounds = std::max(1, (options.iterations + 2) / 4);
   for (int it = 0; it < rounds; ++it) {
     checkpoint(progress, static_cast<double>(it) / rounds, "refining the fit (Ceres)");
     const double t = rounds > 1 ? static_cast<double>(it) / (rounds - 1) : 1.0;
-    const double w = options.shapeWeight * std::pow(1.0 / 8.0, t);
+    const double sw = std::sqrt(options.shapeWeight * std::pow(1.0 / 8.0, t));
     ceres::Problem::Options po;
     po.cost_function_ownership = ceres::TAKE_OWNERSHIP;
     ceres::Problem problem(po);
     for (Eigen::Index i = 0; i < n; ++i) {
+      if (!moves(i)) continue;
       double* xi = x.row(i).data();
       problem.AddParameterBlock(xi, 3);
       if (const FitPin* pin = pinOf[static_cast<size_t>(i)]) {
@@ -84,9 +164,9 @@ MatrixX3d solveCeres(const MatrixX3d& deformed, const PolygonList& faces, const 
                                  nullptr, xi);
       } else if (fitted(i)) {
         const SurfaceHit hit = surface.closestPoint(x.row(i).transpose());
-        Vec3 normal = templateNormals.row(i).transpose();
-        problem.AddResidualBlock(new ceres::AutoDiffCostFunction<DataCost, 4, 3>(new DataCost{hit.position, normal, 0.2}),
-                                 nullptr, xi);
+        problem.AddResidualBlock(
+            new ceres::AutoDiffCostFunction<DataCost, 4, 3>(new DataCost{hit.position, templateNormals.row(i).transpose(), 0.2}),
+            nullptr, xi);
       } else {
         const double s = std::sqrt(options.anchorWeight);
         problem.AddResidualBlock(
@@ -94,11 +174,18 @@ MatrixX3d solveCeres(const MatrixX3d& deformed, const PolygonList& faces, const 
             xi);
       }
     }
-    const double sw = std::sqrt(w);
-    for (const auto& [a, b] : edges)
+    // Edges from a moving vertex to a still one hold the band's rim to the rest (a constant block).
+    for (const auto& [a, b] : edges) {
+      if (!moves(a) && !moves(b)) continue;
+      for (int v : {a, b})
+        if (!moves(v) && !problem.HasParameterBlock(x.row(v).data())) {
+          problem.AddParameterBlock(x.row(v).data(), 3);
+          problem.SetParameterBlockConstant(x.row(v).data());
+        }
       problem.AddResidualBlock(
           new ceres::AutoDiffCostFunction<ShapeCost, 3, 3, 3>(new ShapeCost{(deformed.row(a) - deformed.row(b)).transpose(), sw}),
           nullptr, x.row(a).data(), x.row(b).data());
+    }
     for (Eigen::Index f = 0; f < T.rows(); ++f) {
       const int a = T(f, 0), b = T(f, 1), c = T(f, 2);
       if (!fitted(a) || !fitted(b) || !fitted(c)) continue;
@@ -110,9 +197,11 @@ MatrixX3d solveCeres(const MatrixX3d& deformed, const PolygonList& faces, const 
           nullptr, x.row(a).data(), x.row(b).data(), x.row(c).data());
     }
     ceres::Solver::Options so;
-    so.linear_solver_type = ceres::SPARSE_NORMAL_CHOLESKY;
-    so.max_num_iterations = 6;
-    so.num_threads = 2;
+    so.linear_solver_type = ceres::CGNR;
+    so.preconditioner_type = ceres::JACOBI;
+    so.max_linear_solver_iterations = 30;
+    so.max_num_iterations = 3;
+    so.num_threads = 1;
     so.logging_type = ceres::SILENT;
     ceres::Solver::Summary summary;
     ceres::Solve(so, &problem, &summary);
@@ -120,6 +209,7 @@ MatrixX3d solveCeres(const MatrixX3d& deformed, const PolygonList& faces, const 
       throw SolverFailure("refine (Ceres): no usable solution: " + summary.message);
     ++iterations;
   }
+  continueOutside(deformed, edges, band, options.shapeWeight / 8.0, options.anchorWeight, x);
   return x;
 }
 

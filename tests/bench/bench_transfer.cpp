@@ -35,9 +35,11 @@ struct Case {
 void run(benchmark::State& state, const Case& c) {
   mien::FitOptions options;
   options.refine.solver = state.range(0) == 1 ? mien::RefineSolver::Ceres : mien::RefineSolver::Eigen;
+  double refineSeconds = 0.0;
   for (auto _ : state) {
     const mien::FitResult r = mien::fitTemplate(c.tmpl.positions, c.tmpl.faces, c.tmplLandmarks, c.target.positions,
                                                 c.target.faces, c.targetLandmarks, options);
+    refineSeconds += r.times.refine;
     const mien::TargetReadout readout(r, c.tmpl.faces, c.target.positions, c.target.faces);
     if (state.range(1) == 1) {
       const mien::DeformationTransfer gradients(r, c.tmpl.faces);
@@ -46,6 +48,8 @@ void run(benchmark::State& state, const Case& c) {
       for (const auto& d : c.deltas) benchmark::DoNotOptimize(readout.apply(mien::copyExpressionDelta(r, c.tmpl.faces, d)));
     }
   }
+  // The refine stage alone (the solver this benchmark compares), in ms per fit.
+  state.counters["refine_ms"] = 1000.0 * refineSeconds / static_cast<double>(state.iterations());
   state.counters["template_vertices"] = static_cast<double>(c.tmpl.vertexCount());
   state.counters["target_vertices"] = static_cast<double>(c.target.vertexCount());
   state.counters["expressions"] = static_cast<double>(c.deltas.size());
