@@ -22,7 +22,7 @@ function(mien_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${T_LABELS}" COST ${T_COST})
 endfunction()
 
-mien_test(core_base_test SOURCES core/base/progress_test.cpp LABELS unit)
+mien_test(core_base_test SOURCES core/base/progress_test.cpp core/base/parallel_test.cpp LABELS unit)
 mien_test(core_mesh_test SOURCES core/mesh/polygons_test.cpp core/mesh/face_mesh_test.cpp core/mesh/cleanup_test.cpp
   core/mesh/scene_test.cpp core/mesh/vertex_clustering_test.cpp core/mesh/transform_scene_test.cpp
   core/mesh/landmark_names_test.cpp LIBS mien::sample LABELS unit)

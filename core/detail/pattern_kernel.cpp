@@ -1,6 +1,8 @@
 // Compiled once per instruction set: MIEN_KERNEL_NAME names this copy's entry point.
 #include "core/detail/pattern_kernel.h"
 
+#include "core/base/parallel.h"
+
 #include <Eigen/Core>
 
 #include <algorithm>
@@ -24,14 +26,13 @@ inline void atanRatio(const float* y, const float* x, float* out, int n) {
     out[i] = (x[i] == 0.0f && y[i] == 0.0f) ? 0.0f : r;
   }
 }
-}  // namespace
 
-void MIEN_KERNEL_NAME(PatternKind kind, const PatternParams& p, const double* u, const double* v, int n, double t, double* out) {
+// Blocks [first, last) of the points: each is kBlock points in float.
+void evaluateBlocks(PatternKind kind, const PatternParams& p, const double* u, const double* v, int n, double t, double* out,
+                    int first, int last) {
   const auto a = static_cast<float>(p.alpha), b = static_cast<float>(p.beta), g = static_cast<float>(p.gamma);
   const auto e = static_cast<float>(p.extent), tf = static_cast<float>(t);
-  const int blocks = (n + kBlock - 1) / kBlock;
-#pragma omp parallel for schedule(static) if (n > 20000)
-  for (int k = 0; k < blocks; ++k) {
+  for (int k = first; k < last; ++k) {
     const int begin = k * kBlock, m = std::min(kBlock, n - begin);
     Block x = Block::Zero(), y = Block::Zero(), f;
     for (int i = 0; i < m; ++i) {
@@ -74,6 +75,19 @@ void MIEN_KERNEL_NAME(PatternKind kind, const PatternParams& p, const double* u,
     }
     for (int i = 0; i < m; ++i) out[begin + i] = static_cast<double>(f[i]);
   }
+}
+
+}  // namespace
+
+void MIEN_KERNEL_NAME(PatternKind kind, const PatternParams& p, const double* u, const double* v, int n, double t, double* out) {
+  const int blocks = (n + kBlock - 1) / kBlock;
+  // Above 20,000 points on every core in chunks of 8 blocks (4,096 points, about 20 µs): a core another
+  // process holds then takes fewer of them instead of holding the others up (core/base/parallel.h).
+  if (n <= 20000) {
+    evaluateBlocks(kind, p, u, v, n, t, out, 0, blocks);
+    return;
+  }
+  parallelFor(blocks, 8, [&](int first, int last) { evaluateBlocks(kind, p, u, v, n, t, out, first, last); });
 }
 
 }  // namespace mien::detail_kernel

@@ -10,10 +10,12 @@
 
 #include <benchmark/benchmark.h>
 
+#include <atomic>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
+#include <thread>
 
 namespace {
 
@@ -54,6 +56,21 @@ void BM_ForeheadPattern(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations() * kPoints);
 }
 BENCHMARK(BM_ForeheadPattern)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// The same with a busy loop on another thread for the whole run: a machine where another program
+// holds a core. The loop must not be slower than the one-thread run (MIEN_THREADS=1) beside the
+// same busy loop (tests/bench/compare_patterns.py runs both).
+void BM_ForeheadPatternBesideABusyCore(benchmark::State& state) {
+  std::atomic<bool> stop{false};
+  std::thread busy([&] {
+    volatile double sink = 0.0;
+    while (!stop.load(std::memory_order_relaxed)) sink = sink + 1.0;
+  });
+  BM_ForeheadPattern(state);
+  stop = true;
+  busy.join();
+}
+BENCHMARK(BM_ForeheadPatternBesideABusyCore)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 // The same as a formula typed by the user (muparser, one point at a time).
 void BM_ForeheadFormula(benchmark::State& state) {

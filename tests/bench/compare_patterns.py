@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """Mien's forehead pattern (seed §2.3.1) against numpy evaluating the same formula on the same 100k
 layer points, in one run: numpy in float32 and float64 on one thread, Mien on one thread and on all
-cores (OMP_NUM_THREADS). Needs Debian's python3-numpy.
+cores (MIEN_THREADS), each also beside a busy loop on another thread (a core another program holds).
+Needs Debian's python3-numpy.
 
 Usage: compare_patterns.py build/tests/bench/bench_detail"""
 import json
@@ -14,11 +15,12 @@ import time
 import numpy as np
 
 
-def mien_ms(bench, dump, threads):
+def mien_ms(bench, dump, threads, busy=False):
     env = dict(os.environ, MIEN_BENCH_DUMP=dump)
     if threads:
-        env["OMP_NUM_THREADS"] = str(threads)
-    out = subprocess.run([bench, "--benchmark_filter=BM_ForeheadPattern", "--benchmark_format=json",
+        env["MIEN_THREADS"] = str(threads)
+    name = "BM_ForeheadPatternBesideABusyCore" if busy else "BM_ForeheadPattern"
+    out = subprocess.run([bench, "--benchmark_filter=^%s/" % name, "--benchmark_format=json",
                           "--benchmark_repetitions=5", "--benchmark_report_aggregates_only=true"],
                          env=env, check=True, capture_output=True, text=True).stdout
     for b in json.loads(out)["benchmarks"]:
@@ -52,6 +54,8 @@ def main():
     with tempfile.TemporaryDirectory() as dump:
         one = mien_ms(bench, dump, 1)
         every = mien_ms(bench, dump, 0)
+        one_busy = mien_ms(bench, dump, 1, True)
+        every_busy = mien_ms(bench, dump, 0, True)
         pts = np.loadtxt(os.path.join(dump, "pattern_points.csv"), delimiter=",")
     n = len(pts)
     f32 = numpy_ms(pts[:, 0], pts[:, 1], np.float32)
@@ -62,6 +66,10 @@ def main():
     rate = lambda ms: n / ms / 1e3
     print("| %.1f (%.2f ms) | %.1f (%.2f ms) | %.1f (%.2f ms) | %.1f (%.2f ms) |"
           % (rate(one), one, rate(every), every, rate(f32), f32, rate(f64), f64))
+    print("beside a busy core:")
+    print("| Mien, one thread | Mien, all cores |")
+    print("|---|---|")
+    print("| %.1f (%.2f ms) | %.1f (%.2f ms) |" % (rate(one_busy), one_busy, rate(every_busy), every_busy))
 
 
 if __name__ == "__main__":
