@@ -11,7 +11,8 @@ target_compile_definitions(mien_test_support PUBLIC
 # mien_test(NAME SOURCES ... [LIBS ...] [LABELS ...] [COST C])
 # COST: ctest starts the tests of highest cost first. On a clean clone it has no timings of earlier
 # runs and would otherwise start them in the order they are listed, leaving the longest (listed
-# last) to run on alone at the end; the costs given are about each test's seconds in the sanitized tree.
+# last) to run on alone at the end; the costs given are about each test case's seconds in the
+# sanitized tree (gtest_discover_tests gives the COST to every case it finds).
 function(mien_test name)
   cmake_parse_arguments(T "" "COST" "SOURCES;LIBS;LABELS" ${ARGN})
   if(NOT T_COST)

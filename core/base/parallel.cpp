@@ -3,11 +3,13 @@
 #include <algorithm>
 #include <atomic>
 #include <condition_variable>
+#include <cstdint>
 #include <cstdlib>
 #include <exception>
 #include <memory>
 #include <mutex>
 #include <string>
+#include <system_error>
 #include <thread>
 #include <vector>
 
@@ -32,8 +34,14 @@ class Pool {
     int threads = static_cast<int>(std::thread::hardware_concurrency());
     if (const char* env = std::getenv("MIEN_THREADS")) threads = std::atoi(env);
     threads = std::clamp(threads, 1, 64);
-    m_threads = threads;
-    for (int i = 1; i < threads; ++i) m_helpers.emplace_back([this] { helperLoop(); });
+    for (int i = 1; i < threads; ++i) {
+      try {
+        m_helpers.emplace_back([this] { helperLoop(); });
+      } catch (const std::system_error&) {
+        break;  // no more threads to be had (a process limit): the loops use those there are
+      }
+    }
+    m_threads = 1 + static_cast<int>(m_helpers.size());
   }
   ~Pool() {
     {
@@ -74,8 +82,8 @@ class Pool {
       if (k >= job.chunks) break;
       if (!job.failed.load()) {
         try {
-          const int begin = k * job.grain;
-          (*job.body)(begin, std::min(job.n, begin + job.grain));
+          const std::int64_t begin = static_cast<std::int64_t>(k) * job.grain;
+          (*job.body)(static_cast<int>(begin), static_cast<int>(std::min<std::int64_t>(job.n, begin + job.grain)));
         } catch (...) {
           const std::lock_guard lock(m_mutex);
           if (!job.failed.exchange(true)) job.error = std::current_exception();
@@ -113,13 +121,16 @@ class Pool {
   bool m_stop = false;
 };
 
+// Made once and never destroyed: a loop run from another static's destructor, or from a thread
+// still working when main returns, finds it whole (its helpers sleep until the process ends).
 Pool& pool() {
-  static Pool p;
-  return p;
+  static Pool* const p = new Pool;
+  return *p;
 }
 
 void runAlone(int n, int grain, const std::function<void(int, int)>& body) {
-  for (int begin = 0; begin < n; begin += grain) body(begin, std::min(n, begin + grain));
+  for (std::int64_t begin = 0; begin < n; begin += grain)
+    body(static_cast<int>(begin), static_cast<int>(std::min<std::int64_t>(n, begin + grain)));
 }
 
 }  // namespace
@@ -142,7 +153,7 @@ void parallelFor(int n, int grain, const std::function<void(int begin, int end)>
   job->body = &body;
   job->n = n;
   job->grain = grain;
-  job->chunks = (n + grain - 1) / grain;
+  job->chunks = static_cast<int>((static_cast<std::int64_t>(n) + grain - 1) / grain);
   pool().run(job);
   if (job->error) std::rethrow_exception(job->error);
 }

@@ -1,10 +1,11 @@
 #pragma once
 /// \file
-/// A parallel loop that is never slower than running the loop on the calling thread: the caller works
-/// through the chunks itself, and helper threads (a pool, one per further core) take chunks only
-/// once they are running. When another process holds a core, its helper arrives late or not at all
-/// and the caller does the rest; it waits only for chunks a helper has already begun. OpenMP's
-/// static loops instead wait at their end for every thread, the one on the busy core too.
+/// A parallel loop that a busy core does not hold up: the caller works through the chunks itself,
+/// and helper threads (a pool, one per further core) take chunks only once they are running. When
+/// another process holds a core, its helper arrives late or not at all and the caller does the rest;
+/// it waits only for a chunk a helper has already begun (at worst one chunk's time, more if the
+/// helper is pre-empted inside it). OpenMP's static loops instead wait at their end for every thread,
+/// the one on the busy core too.
 /// docs/performance.md ("Parallel loops on a busy machine") has the measurements.
 
 #include <functional>

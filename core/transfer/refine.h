@@ -31,7 +31,7 @@ enum class RefineSolver {
 };
 
 struct RefineOptions {
-  /// Eigen by default: the fastest (0.9 s for a fit and twelve expressions onto a 27k-vertex ICT
+  /// Eigen by default: the fastest (1.0 s for a fit and twelve expressions onto a 27k-vertex ICT
   /// head); Ceres takes about twice as long and is a little more accurate (docs/transfer.md, "Speed").
   RefineSolver solver = RefineSolver::Eigen;
   int iterations = 8;          ///< closest-point / solve rounds

@@ -58,10 +58,11 @@ struct BarrierCost {
 
 namespace {
 
-// The vertices the polish moves: the fitted ones and `rings` rings of neighbours around them (the
-// rest keep the Eigen refine's positions, which the shape term already settled given the fitted ones).
-std::vector<char> polishBand(Eigen::Index n, const std::vector<std::pair<int, int>>& edges, const std::vector<char>& mask,
-                             int rings) {
+// The vertices the Ceres solve moves: the fitted ones and `rings` rings of neighbours around them.
+// The rest are held at their mapped positions during the rounds and placed afterwards by
+// continueOutside (one pass: the band does not see them move).
+std::vector<char> solveBand(Eigen::Index n, const std::vector<std::pair<int, int>>& edges, const std::vector<char>& mask,
+                            int rings) {
   std::vector<char> band(static_cast<size_t>(n), 1);
   if (mask.empty()) return band;
   band = mask;
@@ -137,7 +138,7 @@ MatrixX3d solveCeres(const MatrixX3d& deformed, const PolygonList& faces, const 
   const auto edges = uniqueEdges(faces);
   const MatrixX3i T = faces.triangulate();
   const MatrixX3d templateNormals = vertexNormals(deformed, faces, Vec3(0, 0, 1));
-  const std::vector<char> band = polishBand(n, edges, mask, 2);
+  const std::vector<char> band = solveBand(n, edges, mask, 2);
   auto moves = [&](Eigen::Index i) { return band[static_cast<size_t>(i)] != 0; };
   std::vector<const FitPin*> pinOf(static_cast<size_t>(n), nullptr);
   for (const FitPin& pin : options.pins) pinOf[static_cast<size_t>(pin.vertex)] = &pin;

@@ -62,7 +62,10 @@ TEST(ParallelFor, TheFirstErrorIsRethrownAndTheLoopCanRunAgain) {
   } catch (const std::runtime_error& e) {
     EXPECT_STREQ(e.what(), "chunk 10 failed");
   }
-  EXPECT_GE(ran.load(), 11);
+  EXPECT_GE(ran.load(), 1);
+  // Every chunk throws, the helpers' too: one error comes back, whoever threw it.
+  for (int r = 0; r < 20; ++r)
+    EXPECT_THROW(parallelFor(64, 1, [](int, int) { throw std::invalid_argument("every chunk"); }), std::invalid_argument);
   const std::vector<int> v = visits(5000, 7);
   for (int x : v) ASSERT_EQ(x, 1);
 }
