@@ -31,9 +31,21 @@ const mien::SampleHead& bigHead() {
   return head;
 }
 
-// n vertices of the sample head's skin, a fixed random choice.
+// The sample head at 120,000 vertices, for the point sets past the 30,000-vertex head's.
+const mien::SampleHead& hugeHead() {
+  static const mien::SampleHead head = [] {
+    mien::SampleHeadOptions o;
+    o.vertices = 120000;
+    o.rig = false;
+    o.expressions = false;
+    return mien::makeSampleHead(o);
+  }();
+  return head;
+}
+
+// n vertices of the sample head's skin, a fixed random choice (of the 120,000-vertex head past 25,000).
 Eigen::MatrixXd points(int n) {
-  const mien::MatrixX3d& V = bigHead().scene.meshes[0].positions;
+  const mien::MatrixX3d& V = (n <= 25000 ? bigHead() : hugeHead()).scene.meshes[0].positions;
   std::vector<int> order(static_cast<size_t>(V.rows()));
   for (size_t i = 0; i < order.size(); ++i) order[i] = static_cast<int>(i);
   mien::Rng rng(42);
@@ -75,7 +87,7 @@ void BM_KMeansIterations(benchmark::State& state) {
   dump("kmeans_centres_" + std::to_string(n) + ".csv", C);
   dump("kmeans_result_" + std::to_string(n) + ".csv", Eigen::RowVector2d(r.iterations, r.error));
 }
-BENCHMARK(BM_KMeansIterations)->Arg(2000)->Arg(10000)->Arg(20000)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_KMeansIterations)->Arg(2000)->Arg(10000)->Arg(20000)->Arg(50000)->Arg(100000)->Unit(benchmark::kMillisecond);
 
 void BM_AverageLinkagePoints(benchmark::State& state) {
   const auto n = static_cast<int>(state.range(0));
