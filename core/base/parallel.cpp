@@ -43,14 +43,7 @@ class Pool {
     }
     m_threads = 1 + static_cast<int>(m_helpers.size());
   }
-  ~Pool() {
-    {
-      const std::lock_guard lock(m_mutex);
-      m_stop = true;
-    }
-    m_wake.notify_all();
-    for (std::thread& t : m_helpers) t.join();
-  }
+  ~Pool() = delete;  // never destroyed (pool())
   Pool(const Pool&) = delete;
   Pool& operator=(const Pool&) = delete;
 
@@ -103,8 +96,7 @@ class Pool {
       std::shared_ptr<Job> job;
       {
         std::unique_lock lock(m_mutex);
-        m_wake.wait(lock, [&] { return m_stop || m_generation != seen; });
-        if (m_stop) return;
+        m_wake.wait(lock, [&] { return m_generation != seen; });
         seen = m_generation;
         job = m_job;
       }
@@ -118,7 +110,6 @@ class Pool {
   std::condition_variable m_wake, m_finished;
   std::shared_ptr<Job> m_job;
   long long m_generation = 0;
-  bool m_stop = false;
 };
 
 // Made once and never destroyed: a loop run from another static's destructor, or from a thread

@@ -253,16 +253,12 @@ class PairHeap {
     m_heap.push_back({key, id});
   }
   void heapify() {
-    for (size_t at = m_heap.size() / 4 + 1; at-- > 0;)
-      if (at < m_heap.size()) down(at);
+    if (m_heap.size() < 2) return;
+    for (size_t at = (m_heap.size() - 2) / 4 + 1; at-- > 0;) down(at);  // from the last parent up
   }
+  // A new key for a pair in the heap (a merge changes the two pairs beside it).
   void set(int id, double key) {
     const int at = m_slot[static_cast<size_t>(id)];
-    if (at < 0) {
-      append(id, key);
-      up(m_heap.size() - 1);
-      return;
-    }
     const double was = m_heap[static_cast<size_t>(at)].key;
     m_heap[static_cast<size_t>(at)].key = key;
     if (key < was)

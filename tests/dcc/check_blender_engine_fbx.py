@@ -10,12 +10,15 @@ compared with what Mien wrote (STEM_info.json, `mien-cli info --json` of the sam
 - no vertex with more bone influences than the preset allows (4 for Unity, 8 for Unreal).
 
 Usage: check_blender_engine_fbx.py BLENDER unreal=FILE.fbx unity=FILE.fbx
-Run inside Blender by itself (blender -b --python THIS -- PRESET IN.fbx OUT.json)."""
+Blender runs blender_dump.py with the preset's importer options."""
 import json
 import os
 import subprocess
 import sys
 import tempfile
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from check_blender import HERE, blender_env  # noqa: E402
 
 # Blender's FBX importer options per preset. Both read the file's own axes and unit (manual
 # orientation off; the importer always applies the unit) and its normals as custom normals, with the animation.
@@ -31,43 +34,13 @@ IMPORT_OPTIONS = {
 MAX_INFLUENCES = {"unreal": 8, "unity": 4}
 
 
-def dump_in_blender(preset, src, dst):
-    import bpy
-    from mathutils import Vector
-
-    bpy.ops.wm.read_factory_settings(use_empty=True)
-    bpy.ops.import_scene.fbx(filepath=src, **IMPORT_OPTIONS[preset])
-    out = {"meshes": {}, "bones": 0, "actions": [], "fps": bpy.context.scene.render.fps}
-    for obj in bpy.context.scene.objects:
-        if obj.type == "ARMATURE":
-            out["bones"] += len(obj.data.bones)
-        if obj.type != "MESH":
-            continue
-        me = obj.data
-        world = [obj.matrix_world @ Vector(v.co) for v in me.vertices]
-        lo = [min(p[k] for p in world) for k in range(3)]
-        hi = [max(p[k] for p in world) for k in range(3)]
-        out["meshes"][me.name] = {
-            "min": lo, "max": hi,
-            "smooth": all(p.use_smooth for p in me.polygons),
-            "customNormals": bool(me.has_custom_normals),
-            "shapeKeys": [k.name for k in me.shape_keys.key_blocks[1:]] if me.shape_keys else [],
-            "maxInfluences": max((sum(1 for g in v.groups if g.weight > 0.0) for v in me.vertices), default=0),
-        }
-    out["actions"] = [list(a.frame_range) for a in bpy.data.actions]
-    with open(dst, "w") as f:
-        json.dump(out, f)
-
-
 def check(blender, preset, path):
-    sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-    from check_blender import blender_env
-
     name = os.path.basename(path)
     info = json.load(open(os.path.splitext(path)[0] + "_info.json"))
     with tempfile.TemporaryDirectory() as tmp:
         out = os.path.join(tmp, "dump.json")
-        run = subprocess.run([blender, "-b", "--factory-startup", "--python", os.path.abspath(__file__), "--", preset, path, out],
+        run = subprocess.run([blender, "-b", "--factory-startup", "--python", os.path.join(HERE, "blender_dump.py"), "--",
+                              "--fbx-options", json.dumps(IMPORT_OPTIONS[preset]), path, out],
                              stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, timeout=600, env=blender_env())
         if run.returncode != 0 or not os.path.exists(out):
             return ["%s: Blender failed to import it with the %s options:\n%s" % (name, preset, run.stdout[-3000:])]
@@ -108,7 +81,7 @@ def check(blender, preset, path):
         if not got["actions"]:
             failures.append("%s: Blender imported no animation" % name)
         else:
-            span = max(a[1] for a in got["actions"]) - min(a[0] for a in got["actions"])
+            span = max(a["frameRange"][1] for a in got["actions"]) - min(a["frameRange"][0] for a in got["actions"])
             if abs(span - duration * got["fps"]) > 1.01:
                 failures.append("%s: the clip spans %.1f frames in Blender, %.1f in the file" % (name, span, duration * got["fps"]))
     print("%s (%s options): %d meshes, %d bones, %d actions, extent %s m" % (
@@ -117,10 +90,6 @@ def check(blender, preset, path):
 
 
 def main():
-    if "--" in sys.argv:  # inside Blender
-        preset, src, dst = sys.argv[sys.argv.index("--") + 1:][:3]
-        dump_in_blender(preset, src, dst)
-        return 0
     blender, pairs = sys.argv[1], sys.argv[2:]
     failures = []
     for pair in pairs:
