@@ -829,7 +829,10 @@ CHINESE.update({
 GERMAN.update({
     "With --auto-rig: select this joint and the Pose Bones tool": "Mit --auto-rig: dieses Gelenk und das Werkzeug Knochen posieren wählen",
     "Cannot place %1 facial bones: %2": "%1 Gesichtsknochen lassen sich nicht platzieren: %2",
-    "%1 facial bones (preview): release the slider to rig": "%1 Gesichtsknochen (Vorschau): Schieberegler loslassen, um zu riggen",
+    "%1 facial bones (preview, %2 ms): release the slider to rig": "%1 Gesichtsknochen (Vorschau, %2 ms): Schieberegler loslassen, um zu riggen",
+    "%1 facial bones (preview, %2 ms): weighing them in the background": "%1 Gesichtsknochen (Vorschau, %2 ms): Gewichte werden im Hintergrund berechnet",
+    "Cannot place %1 facial bones: the facial mask has %2 vertices": "%1 Gesichtsknochen lassen sich nicht platzieren: die Gesichtsmaske hat %2 Vertices",
+    "%1 (starting again with the newest settings)": "%1 (beginnt neu mit den neuesten Einstellungen)",
     "&Pose Bones": "Knochen &posieren",
     "Pose bones": "Knochen posieren",
     "Select a joint in the Bones panel, then drag a ring around it to turn it (red X, green Y, blue Z)":
@@ -841,7 +844,10 @@ GERMAN.update({
 CHINESE.update({
     "With --auto-rig: select this joint and the Pose Bones tool": "配合 --auto-rig：选中此关节并启用“摆放骨骼”工具",
     "Cannot place %1 facial bones: %2": "无法放置 %1 根面部骨骼：%2",
-    "%1 facial bones (preview): release the slider to rig": "%1 根面部骨骼（预览）：松开滑块以绑定",
+    "%1 facial bones (preview, %2 ms): release the slider to rig": "%1 根面部骨骼（预览，%2 毫秒）：松开滑块以绑定",
+    "%1 facial bones (preview, %2 ms): weighing them in the background": "%1 根面部骨骼（预览，%2 毫秒）：正在后台计算权重",
+    "Cannot place %1 facial bones: the facial mask has %2 vertices": "无法放置 %1 根面部骨骼：面部遮罩只有 %2 个顶点",
+    "%1 (starting again with the newest settings)": "%1（以最新设置重新开始）",
     "&Pose Bones": "摆放骨骼(&P)",
     "Pose bones": "摆放骨骼",
     "Select a joint in the Bones panel, then drag a ring around it to turn it (red X, green Y, blue Z)":

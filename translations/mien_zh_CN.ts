@@ -156,259 +156,269 @@
 <context>
     <name>mien::widgets::BonesDock</name>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="85" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="86" />
         <source>Bones</source>
         <translation>骨骼</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="129" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="136" />
         <source>Facial bones: k-means groups on the facial mask (seed §4.3.2); releasing the slider re-rigs</source>
         <translation>面部骨骼：面部遮罩上的 k 均值分组（原文 §4.3.2）；松开滑块即重新绑定</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="134" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="141" />
         <source>Facial bones</source>
         <translation>面部骨骼</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="147" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="154" />
         <source>Depth groups of the head (seed: 3): the front one is the facial mask, the back one the back of the head</source>
         <translation>头部的深度分组（原文：3）：最前一组为面部遮罩，最后一组为后脑</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="148" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="155" />
         <source>Head groups</source>
         <translation>头部分组</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="149" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="156" />
         <source>How much denser the bones are around the eyes (1: like the rest of the face)</source>
         <translation>眼部周围骨骼的加密倍数（1：与面部其他部分相同）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="150" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="157" />
         <source>How much denser the bones are around the mouth (1: like the rest of the face)</source>
         <translation>嘴部周围骨骼的加密倍数（1：与面部其他部分相同）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="151" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="158" />
         <source>Eye density</source>
         <translation>眼部密度</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="152" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="159" />
         <source>Mouth density</source>
         <translation>嘴部密度</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="154" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="161" />
         <source>Smooth (bone heat)</source>
         <translation>平滑（骨骼热扩散）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="154" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="161" />
         <source>Rigid (seed)</source>
         <translation>刚性（原文）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="156" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="163" />
         <source>Smooth: bone heat, at most 4 influences. Rigid: each vertex follows one bone, as the seed groups them</source>
         <translation>平滑：骨骼热扩散，最多 4 个影响。刚性：每个顶点跟随一根骨骼，按原文分组</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="157" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="164" />
         <source>Weights</source>
         <translation>权重</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="159" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="166" />
         <source>Linear blend</source>
         <translation>线性混合</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="159" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="166" />
         <source>Dual quaternion</source>
         <translation>对偶四元数</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="160" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="167" />
         <source>How the preview deforms the mesh; dual quaternions keep volume under twist</source>
         <translation>预览如何变形网格；对偶四元数在扭转时保持体积</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="161" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="168" />
         <source>Skinning</source>
         <translation>蒙皮</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="93" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="100" />
         <source>Auto-Rig</source>
         <translation>自动绑定</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="95" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="102" />
         <source>Place head, neck, jaw, eye and facial bones on the mesh of the template view and weight it (Ctrl+Shift+R)</source>
         <translation>在模板视图的网格上放置头、颈、下颌、眼和面部骨骼并计算权重（Ctrl+Shift+R）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="96" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="103" />
         <source>Ctrl+Shift+R</source>
         <translation>Ctrl+Shift+R</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="98" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="105" />
         <source>Show the rig in the template view</source>
         <translation>在模板视图中显示绑定</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="104" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="111" />
         <source>Joint</source>
         <translation>关节</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="104" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="111" />
         <source>Vertices</source>
         <translation>顶点</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="106" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="113" />
         <source>The joint hierarchy; select a joint to see its weights and pose it</source>
         <translation>关节层级；选择一个关节以查看其权重并摆姿势</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="162" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="169" />
         <source>Fit bone poses to the blend shapes</source>
         <translation>将骨骼姿势拟合到混合形状</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="164" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="171" />
         <source>Also fit a bone pose to each blend shape of the head (how much of each shape the bones reproduce) and play them in turn as the clip "shapes"; a head without blend shapes rigs without it</source>
         <translation>同时为头部的每个混合形状拟合一个骨骼姿势（骨骼能重现每个形状的多少），并以剪辑“shapes”依次播放；没有混合形状的头部不做此步绑定</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="172" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="179" />
         <source>Turn X</source>
         <translation>绕 X 旋转</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="172" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="179" />
         <source>Turn Y</source>
         <translation>绕 Y 旋转</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="172" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="179" />
         <source>Turn Z</source>
         <translation>绕 Z 旋转</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="176" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="183" />
         <source>Turn the selected joint about the scene's axis, in degrees (preview only)</source>
         <translation>绕场景坐标轴旋转所选关节，单位为度（仅预览）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="187" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="194" />
         <source>Save Pose as Shape</source>
         <translation>将姿势保存为形状</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="189" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="196" />
         <source>Keep the pose of the turn sliders as a blend shape of the rig (for the Expressions panel and export)</source>
         <translation>将旋转滑块的姿势保存为绑定的混合形状（用于表情面板和导出）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="111" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="118" />
         <source>The rig's clips: chew (seed Fig. 4.11-4.12), blink (Fig. 4.13), head turn (Fig. 4.8)</source>
         <translation>绑定的动画片段：咀嚼（原文图 4.11-4.12）、眨眼（图 4.13）、转头（图 4.8）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="112" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="119" />
         <source>Play Clip</source>
         <translation>播放片段</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="114" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="121" />
         <source>Play the clip in the timeline (it loops; the timeline scrubs it)</source>
         <translation>在时间轴中播放片段（循环；可用时间轴拖动）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="478" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="533" />
+        <source>%1 facial bones (preview, %2 ms): release the slider to rig</source>
+        <translation>%1 根面部骨骼（预览，%2 毫秒）：松开滑块以绑定</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/bones_dock.cpp" line="534" />
+        <source>%1 facial bones (preview, %2 ms): weighing them in the background</source>
+        <translation>%1 根面部骨骼（预览，%2 毫秒）：正在后台计算权重</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/bones_dock.cpp" line="573" />
         <source>Select a joint and turn it first: the pose becomes the shape</source>
         <translation>请先选择并旋转一个关节：该姿势将成为形状</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="485" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="580" />
         <source>The rig has no skinned mesh</source>
         <translation>绑定没有蒙皮网格</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="499" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="594" />
         <source>Save pose as shape %1</source>
         <translation>将姿势保存为形状 %1</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="500" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="595" />
         <source>Saved the pose as the rig's shape %1</source>
         <translation>已将姿势保存为绑定的形状 %1</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="514" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="609" />
         <source>Rig clip %1</source>
         <translation>绑定片段 %1</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="261" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="283" />
         <source>Open or import a head first</source>
         <translation>请先打开或导入头部模型</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="280" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="302" />
         <source>Rigging</source>
         <translation>正在绑定</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="291" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="313" />
         <source>; bones fitted to %1 shapes, RMS error %2 % of the shape's motion on average, %3 % at most</source>
         <translation>；骨骼已拟合到 %1 个形状，RMS 误差平均为形状运动的 %2 %，最多 %3 %</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="305" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="327" />
         <source>Rigged: %1 joints</source>
         <translation>已绑定：%1 个关节</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="311" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="333" />
         <source>Auto-rig: %1 joints, %2 facial bones</source>
         <translation>自动绑定：%1 个关节，%2 根面部骨骼</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="323" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="345" />
         <source>No rig yet: Auto-Rig places the bones on the mesh of the template view</source>
         <translation>尚无绑定：自动绑定会在模板视图的网格上放置骨骼</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="361" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="385" />
         <source>Rig: %1 joints (%2 facial), %3 clips</source>
         <translation>绑定：%1 个关节（%2 个面部），%3 个片段</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="364" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="388" />
         <source>Note: %1</source>
         <translation>注意：%1</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="387" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="417" />
         <source>weight of %1</source>
         <translation>%1 的权重</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="434" />
-        <source>Cannot place %1 facial bones: %2</source>
-        <translation>无法放置 %1 根面部骨骼：%2</translation>
+        <location filename="../widgets/docks/bones_dock.cpp" line="470" />
+        <source>Cannot place %1 facial bones: the facial mask has %2 vertices</source>
+        <translation>无法放置 %1 根面部骨骼：面部遮罩只有 %2 个顶点</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="443" />
-        <source>%1 facial bones (preview): release the slider to rig</source>
-        <translation>%1 根面部骨骼（预览）：松开滑块以绑定</translation>
+        <location filename="../widgets/docks/bones_dock.cpp" line="513" />
+        <source>Cannot place %1 facial bones: %2</source>
+        <translation>无法放置 %1 根面部骨骼：%2</translation>
     </message>
 </context>
 <context>
@@ -813,12 +823,12 @@ Stale: a mesh, a landmark, the mask or a pin changed since. Fit again.</source>
 <context>
     <name>mien::widgets::DendrogramView</name>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="47" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="48" />
         <source>Depth grouping of the head (seed §4.3.1): the height of each merge, by the groups it leaves; click a bar to choose the group count</source>
         <translation>头部的深度分组（原文 §4.3.1）：每次合并的高度，按合并后剩余的组数排列；点击柱形选择组数</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="62" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="63" />
         <source>dendrogram after Auto-Rig</source>
         <translation>自动绑定后显示树状图</translation>
     </message>
@@ -2490,573 +2500,578 @@ Stale: a mesh, a landmark, the mask or a pin changed since. Fit again.</source>
 <context>
     <name>mien::widgets::MainWindow</name>
     <message>
-        <location filename="../widgets/main_window.cpp" line="99" />
+        <location filename="../widgets/main_window.cpp" line="125" />
         <source>Cancel</source>
         <translation>取消</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="100" />
+        <location filename="../widgets/main_window.cpp" line="126" />
         <source>Stop the running job; the project stays as it was</source>
         <translation>停止正在运行的任务；项目保持原样</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="113" />
-        <location filename="../widgets/main_window.cpp" line="544" />
+        <location filename="../widgets/main_window.cpp" line="145" />
+        <location filename="../widgets/main_window.cpp" line="587" />
         <source>Cancelled</source>
         <translation>已取消</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="113" />
-        <location filename="../widgets/main_window.cpp" line="728" />
+        <location filename="../widgets/main_window.cpp" line="145" />
+        <location filename="../widgets/main_window.cpp" line="771" />
         <source>Mien</source>
         <translation>Mien</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="148" />
+        <location filename="../widgets/main_window.cpp" line="180" />
         <source>Undo History</source>
         <translation>撤销历史</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="151" />
+        <location filename="../widgets/main_window.cpp" line="183" />
         <source>&lt;start&gt;</source>
         <translation>&lt;开始&gt;</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="152" />
+        <location filename="../widgets/main_window.cpp" line="184" />
         <source>Every change to the project; click a step to go back to it</source>
         <translation>项目的每一次更改；点击某一步可回到该步</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="210" />
+        <location filename="../widgets/main_window.cpp" line="245" />
         <source>Workflow</source>
         <translation>工作流程</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="240" />
+        <location filename="../widgets/main_window.cpp" line="275" />
         <source>Landmarks</source>
         <translation>特征点</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="240" />
+        <location filename="../widgets/main_window.cpp" line="275" />
         <source>Fit</source>
         <translation>拟合</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="240" />
+        <location filename="../widgets/main_window.cpp" line="275" />
         <source>Transfer</source>
         <translation>迁移</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="240" />
+        <location filename="../widgets/main_window.cpp" line="275" />
         <source>Rig</source>
         <translation>绑定</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="240" />
+        <location filename="../widgets/main_window.cpp" line="275" />
         <source>Export</source>
         <translation>导出</translation>
     </message>
     <message numerus="yes">
-        <location filename="../widgets/main_window.cpp" line="250" />
+        <location filename="../widgets/main_window.cpp" line="285" />
         <source>%n landmark pair(s) on the template and the target</source>
         <translation><numerusform>模板和目标上有 %n 对特征点</numerusform></translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="251" />
+        <location filename="../widgets/main_window.cpp" line="286" />
         <source>Place landmarks named alike on both heads: %1 pairs, %2 needed (Landmarks panel)</source>
         <translation>在两个头部放置同名特征点：已有 %1 对，需要 %2 对（特征点面板）</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="256" />
+        <location filename="../widgets/main_window.cpp" line="291" />
         <source>The fit is current</source>
         <translation>拟合是最新的</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="257" />
+        <location filename="../widgets/main_window.cpp" line="292" />
         <source>The fit is stale: a head, landmark, mask or pin changed; Fit again</source>
         <translation>拟合已过期：头部、特征点、遮罩或固定点有变化；请重新拟合</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="258" />
+        <location filename="../widgets/main_window.cpp" line="293" />
         <source>Fit the template to the target (Fit panel, Ctrl+Shift+F)</source>
         <translation>将模板拟合到目标（拟合面板，Ctrl+Shift+F）</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="261" />
+        <location filename="../widgets/main_window.cpp" line="296" />
         <source>The expressions are transferred to the target</source>
         <translation>表情已传递到目标</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="262" />
+        <location filename="../widgets/main_window.cpp" line="297" />
         <source>Transfer the template's expressions to the target (Transfer panel)</source>
         <translation>将模板的表情传递到目标（传递面板）</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="265" />
+        <location filename="../widgets/main_window.cpp" line="300" />
         <source>The head is rigged</source>
         <translation>头部已绑定</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="265" />
+        <location filename="../widgets/main_window.cpp" line="300" />
         <source>Rig the head with bones (Bones panel, Ctrl+Shift+R)</source>
         <translation>用骨骼绑定头部（骨骼面板，Ctrl+Shift+R）</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="268" />
+        <location filename="../widgets/main_window.cpp" line="303" />
         <source>Exported since the last change</source>
         <translation>自上次更改后已导出</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="269" />
+        <location filename="../widgets/main_window.cpp" line="304" />
         <source>Export the result or the rig for your DCC tool or engine (Ctrl+E)</source>
         <translation>为你的 DCC 工具或引擎导出结果或绑定（Ctrl+E）</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="290" />
+        <location filename="../widgets/main_window.cpp" line="325" />
         <source>Main</source>
         <translation>主工具栏</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="317" />
+        <location filename="../widgets/main_window.cpp" line="352" />
         <source>&amp;File</source>
         <translation>文件(&amp;F)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="318" />
+        <location filename="../widgets/main_window.cpp" line="353" />
         <source>&amp;Open...</source>
         <translation>打开(&amp;O)...</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="322" />
+        <location filename="../widgets/main_window.cpp" line="357" />
         <source>Open mesh, scene or project</source>
         <translation>打开网格、场景或项目</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="323" />
+        <location filename="../widgets/main_window.cpp" line="358" />
         <source>Meshes, scenes and projects</source>
         <translation>网格、场景和项目</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="328" />
+        <location filename="../widgets/main_window.cpp" line="363" />
         <source>Open a head mesh or scene (OBJ, glTF, FBX, DAE, PLY, STL, OFF) or a Mien project</source>
         <translation>打开头部网格或场景（OBJ、glTF、FBX、DAE、PLY、STL、OFF）或 Mien 项目</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="329" />
+        <location filename="../widgets/main_window.cpp" line="364" />
         <source>&amp;Import...</source>
         <translation>导入(&amp;I)...</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="330" />
+        <location filename="../widgets/main_window.cpp" line="365" />
         <source>Ctrl+I</source>
         <translation>Ctrl+I</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="331" />
+        <location filename="../widgets/main_window.cpp" line="366" />
         <source>Add a mesh to the project as the template or the target, with its units and up axis</source>
         <translation>将网格作为模板或目标加入项目，并指定其单位和向上轴</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="332" />
+        <location filename="../widgets/main_window.cpp" line="367" />
         <source>Open &amp;Recent</source>
         <translation>最近打开(&amp;R)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="334" />
+        <location filename="../widgets/main_window.cpp" line="369" />
         <source>Open &amp;Sample Head</source>
         <translation>打开示例头部(&amp;S)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="337" />
+        <location filename="../widgets/main_window.cpp" line="372" />
         <source>Show the built-in procedural sample head</source>
         <translation>显示内置的程序化示例头部</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="338" />
+        <location filename="../widgets/main_window.cpp" line="373" />
         <source>&amp;Save Project</source>
         <translation>保存项目(&amp;S)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="340" />
+        <location filename="../widgets/main_window.cpp" line="375" />
         <source>Save the project (.mien): meshes by reference, landmarks and options</source>
         <translation>保存项目（.mien）：网格引用、特征点和选项</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="341" />
+        <location filename="../widgets/main_window.cpp" line="376" />
         <source>Save Project &amp;As...</source>
         <translation>项目另存为(&amp;A)...</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="343" />
-        <location filename="../widgets/main_window.cpp" line="682" />
-        <location filename="../widgets/main_window.cpp" line="738" />
+        <location filename="../widgets/main_window.cpp" line="378" />
+        <location filename="../widgets/main_window.cpp" line="725" />
+        <location filename="../widgets/main_window.cpp" line="781" />
         <source>Save project</source>
         <translation>保存项目</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="343" />
-        <location filename="../widgets/main_window.cpp" line="682" />
-        <location filename="../widgets/main_window.cpp" line="738" />
+        <location filename="../widgets/main_window.cpp" line="378" />
+        <location filename="../widgets/main_window.cpp" line="725" />
+        <location filename="../widgets/main_window.cpp" line="781" />
         <source>Mien projects (*.mien)</source>
         <translation>Mien 项目 (*.mien)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="347" />
+        <location filename="../widgets/main_window.cpp" line="382" />
         <source>&amp;Export...</source>
         <translation>导出(&amp;E)...</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="348" />
+        <location filename="../widgets/main_window.cpp" line="383" />
         <source>Ctrl+E</source>
         <translation>Ctrl+E</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="349" />
+        <location filename="../widgets/main_window.cpp" line="384" />
         <source>Write the scene as glTF/GLB, FBX, OBJ, PLY, STL or DAE</source>
         <translation>将场景写为 glTF/GLB、FBX、OBJ、PLY、STL 或 DAE</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="351" />
+        <location filename="../widgets/main_window.cpp" line="386" />
         <source>&amp;Preferences...</source>
         <translation>首选项(&amp;P)...</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="354" />
+        <location filename="../widgets/main_window.cpp" line="389" />
         <source>&amp;Quit</source>
         <translation>退出(&amp;Q)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="362" />
+        <location filename="../widgets/main_window.cpp" line="397" />
         <source>&amp;Edit</source>
         <translation>编辑(&amp;E)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="363" />
+        <location filename="../widgets/main_window.cpp" line="398" />
         <source>&amp;Undo</source>
         <translation>撤销(&amp;U)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="365" />
+        <location filename="../widgets/main_window.cpp" line="400" />
         <source>&amp;Redo</source>
         <translation>重做(&amp;R)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="370" />
+        <location filename="../widgets/main_window.cpp" line="405" />
         <source>Clear &amp;Selection</source>
         <translation>清除选择(&amp;S)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="373" />
+        <location filename="../widgets/main_window.cpp" line="408" />
         <source>Clear selection</source>
         <translation>清除选择</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="719" />
+        <location filename="../widgets/main_window.cpp" line="565" />
+        <source>%1 (starting again with the newest settings)</source>
+        <translation>%1（以最新设置重新开始）</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="762" />
         <source>Exported %1 (%2; %3 kB)</source>
         <translation>已导出 %1（%2；%3 kB）</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="295" />
+        <location filename="../widgets/main_window.cpp" line="330" />
         <source>&amp;View</source>
         <translation>视图(&amp;V)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="300" />
+        <location filename="../widgets/main_window.cpp" line="335" />
         <source>Tools</source>
         <translation>工具</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="380" />
+        <location filename="../widgets/main_window.cpp" line="415" />
         <source>&amp;Help</source>
         <translation>帮助(&amp;H)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="381" />
+        <location filename="../widgets/main_window.cpp" line="416" />
         <source>&amp;About Mien</source>
         <translation>关于 Mien(&amp;A)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="382" />
+        <location filename="../widgets/main_window.cpp" line="417" />
         <source>About Mien</source>
         <translation>关于 Mien</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="383" />
+        <location filename="../widgets/main_window.cpp" line="418" />
         <source>Mien: facial rigging and expression retargeting.
 Navigation: Alt+left or middle drag orbits, Alt+middle or Shift+middle pans, the wheel or Alt+right zooms, F frames.</source>
         <translation>Mien：面部绑定与表情重定向。
 导航：Alt+左键或中键拖动旋转，Alt+中键或 Shift+中键拖动平移，滚轮或 Alt+右键缩放，F 键框选。</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="403" />
+        <location filename="../widgets/main_window.cpp" line="438" />
         <source>Undo %1 (Ctrl+Z)</source>
         <translation>撤销 %1（Ctrl+Z）</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="403" />
+        <location filename="../widgets/main_window.cpp" line="438" />
         <source>Redo %1 (Ctrl+Shift+Z)</source>
         <translation>重做 %1（Ctrl+Shift+Z）</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="395" />
+        <location filename="../widgets/main_window.cpp" line="430" />
         <source>Undo</source>
         <translation>撤销</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="395" />
+        <location filename="../widgets/main_window.cpp" line="430" />
         <source>Redo</source>
         <translation>重做</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="436" />
+        <location filename="../widgets/main_window.cpp" line="471" />
         <source>Nothing</source>
         <translation>无</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="442" />
+        <location filename="../widgets/main_window.cpp" line="477" />
         <source>Blend Shape %1</source>
         <translation>混合形状 %1</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="446" />
+        <location filename="../widgets/main_window.cpp" line="481" />
         <source>%1: offset</source>
         <translation>%1：偏移</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="474" />
+        <location filename="../widgets/main_window.cpp" line="509" />
         <source>%1 meshes, %2 vertices, %3 faces</source>
         <translation>%1 个网格，%2 个顶点，%3 个面</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="478" />
+        <location filename="../widgets/main_window.cpp" line="513" />
         <source> | target: %1 vertices, %2 faces</source>
         <translation> | 目标：%1 个顶点，%2 个面</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="493" />
+        <location filename="../widgets/main_window.cpp" line="528" />
         <source>Nothing selected</source>
         <translation>未选择任何内容</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="495" />
+        <location filename="../widgets/main_window.cpp" line="530" />
         <source>Face %1 selected</source>
         <translation>已选择面 %1</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="496" />
+        <location filename="../widgets/main_window.cpp" line="531" />
         <source>%1 faces selected</source>
         <translation>已选择 %1 个面</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="498" />
+        <location filename="../widgets/main_window.cpp" line="533" />
         <source>Vertex %1 selected</source>
         <translation>已选择顶点 %1</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="500" />
+        <location filename="../widgets/main_window.cpp" line="535" />
         <source>%1 vertices selected</source>
         <translation>已选择 %1 个顶点</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="521" />
+        <location filename="../widgets/main_window.cpp" line="556" />
         <source>Untitled</source>
         <translation>未命名</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="522" />
+        <location filename="../widgets/main_window.cpp" line="557" />
         <source>%1%2 - Mien</source>
         <translation>%1%2 - Mien</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="527" />
+        <location filename="../widgets/main_window.cpp" line="568" />
         <source>Another job is running</source>
         <translation>另一个任务正在运行</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="552" />
+        <location filename="../widgets/main_window.cpp" line="595" />
         <source>Building sample</source>
         <translation>正在生成示例</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="567" />
+        <location filename="../widgets/main_window.cpp" line="610" />
         <source>Showing the sample head</source>
         <translation>正在显示示例头部</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="569" />
+        <location filename="../widgets/main_window.cpp" line="612" />
         <source>sample head</source>
         <translation>示例头部</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="578" />
+        <location filename="../widgets/main_window.cpp" line="621" />
         <source>Opening project</source>
         <translation>正在打开项目</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="580" />
-        <location filename="../widgets/main_window.cpp" line="597" />
-        <location filename="../widgets/main_window.cpp" line="616" />
+        <location filename="../widgets/main_window.cpp" line="623" />
+        <location filename="../widgets/main_window.cpp" line="640" />
+        <location filename="../widgets/main_window.cpp" line="659" />
         <source>Opened %1</source>
         <translation>已打开 %1</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="594" />
+        <location filename="../widgets/main_window.cpp" line="637" />
         <source>Importing</source>
         <translation>正在导入</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="600" />
-        <location filename="../widgets/main_window.cpp" line="601" />
+        <location filename="../widgets/main_window.cpp" line="643" />
+        <location filename="../widgets/main_window.cpp" line="644" />
         <source>Import of %1 cancelled</source>
         <translation>已取消导入 %1</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="606" />
+        <location filename="../widgets/main_window.cpp" line="649" />
         <source>Import %1 as %2</source>
         <translation>将 %1 导入为%2</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="610" />
+        <location filename="../widgets/main_window.cpp" line="653" />
         <source>the fit</source>
         <translation>拟合</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="611" />
+        <location filename="../widgets/main_window.cpp" line="654" />
         <source>removed what was made from the old head: %1</source>
         <translation>已移除由旧头部生成的内容：%1</translation>
     </message>
     <message numerus="yes">
-        <location filename="../widgets/main_window.cpp" line="614" />
+        <location filename="../widgets/main_window.cpp" line="657" />
         <source>%n landmark(s), mask edit(s) or pin(s) on vertices the new head lacks dropped</source>
         <translation><numerusform>已丢弃新头部没有的顶点上的 %n 个特征点、遮罩编辑或固定点</numerusform></translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="617" />
+        <location filename="../widgets/main_window.cpp" line="660" />
         <source>Opened %1; %2 (Undo brings them back)</source>
         <translation>已打开 %1；%2（撤销可恢复）</translation>
     </message>
     <message numerus="yes">
-        <location filename="../widgets/main_window.cpp" line="634" />
+        <location filename="../widgets/main_window.cpp" line="677" />
         <source>%n landmark(s)</source>
         <translation><numerusform>%n 个特征点</numerusform></translation>
     </message>
     <message numerus="yes">
-        <location filename="../widgets/main_window.cpp" line="635" />
+        <location filename="../widgets/main_window.cpp" line="678" />
         <source>%n mask edit(s)</source>
         <translation><numerusform>%n 处遮罩编辑</numerusform></translation>
     </message>
     <message numerus="yes">
-        <location filename="../widgets/main_window.cpp" line="636" />
+        <location filename="../widgets/main_window.cpp" line="679" />
         <source>%n correspondence pin(s)</source>
         <translation><numerusform>%n 个对应固定点</numerusform></translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="637" />
+        <location filename="../widgets/main_window.cpp" line="680" />
         <source>the detail regions</source>
         <translation>细节区域</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="638" />
+        <location filename="../widgets/main_window.cpp" line="681" />
         <source>the tears</source>
         <translation>泪水</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="639" />
+        <location filename="../widgets/main_window.cpp" line="682" />
         <source>Replace the %1</source>
         <translation>替换%1</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="640" />
+        <location filename="../widgets/main_window.cpp" line="683" />
         <source>The new %1 numbers its vertices differently from the one it replaces, which has %2.</source>
         <translation>新的%1与被替换者的顶点编号不同，后者带有：%2。</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="644" />
+        <location filename="../widgets/main_window.cpp" line="687" />
         <source>Clear starts the new head afresh. Keep moves each of them to the new head's vertex nearest its old place (for a re-topology or re-sculpt of the same head, where it was); what has no vertex near goes. Either way the fit and the results made from the old head are removed; Undo brings everything back.</source>
         <translation>“清空”让新头部从头开始。“保留”把每一项移到新头部上离其原位置最近的顶点（适用于同一头部在原位置的重新拓扑或重新雕刻）；附近没有顶点的项将被去掉。无论哪种方式，拟合以及由旧头部生成的结果都会被移除；撤销可恢复一切。</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="648" />
+        <location filename="../widgets/main_window.cpp" line="691" />
         <source>Clear</source>
         <translation>清空</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="649" />
+        <location filename="../widgets/main_window.cpp" line="692" />
         <source>Keep</source>
         <translation>保留</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="659" />
+        <location filename="../widgets/main_window.cpp" line="702" />
         <source>Import mesh or scene</source>
         <translation>导入网格或场景</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="660" />
+        <location filename="../widgets/main_window.cpp" line="703" />
         <source>Meshes and scenes</source>
         <translation>网格和场景</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="669" />
+        <location filename="../widgets/main_window.cpp" line="712" />
         <source>Saving</source>
         <translation>正在保存</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="671" />
+        <location filename="../widgets/main_window.cpp" line="714" />
         <source>Saved %1</source>
         <translation>已保存 %1</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="694" />
+        <location filename="../widgets/main_window.cpp" line="737" />
         <source>Nothing to export</source>
         <translation>没有可导出的内容</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="697" />
+        <location filename="../widgets/main_window.cpp" line="740" />
         <source>Export scene</source>
         <translation>导出场景</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="698" />
+        <location filename="../widgets/main_window.cpp" line="741" />
         <source>Scene files</source>
         <translation>场景文件</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="707" />
+        <location filename="../widgets/main_window.cpp" line="750" />
         <source>Nothing to export: the project has no %1</source>
         <translation>没有可导出的内容：项目中没有%1</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="714" />
+        <location filename="../widgets/main_window.cpp" line="757" />
         <source>Exporting</source>
         <translation>正在导出</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="728" />
+        <location filename="../widgets/main_window.cpp" line="771" />
         <source>The project has unsaved changes.</source>
         <translation>项目有未保存的更改。</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="730" />
+        <location filename="../widgets/main_window.cpp" line="773" />
         <source>Save them first, discard them, or go back to the project?</source>
         <translation>先保存、放弃更改，还是返回项目？</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="765" />
+        <location filename="../widgets/main_window.cpp" line="808" />
         <source>Restoring</source>
         <translation>正在恢复</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="767" />
+        <location filename="../widgets/main_window.cpp" line="810" />
         <source>Restored the unsaved work</source>
         <translation>已恢复未保存的工作</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="770" />
+        <location filename="../widgets/main_window.cpp" line="813" />
         <source>Restore unsaved work</source>
         <translation>恢复未保存的工作</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="771" />
+        <location filename="../widgets/main_window.cpp" line="814" />
         <source>restored work</source>
         <translation>已恢复的工作</translation>
     </message>

@@ -51,7 +51,33 @@
 #include <QUndoView>
 #include <QtConcurrent>
 
+#include <algorithm>
+#include <cstdlib>
+
+#ifdef __linux__
+#include <sys/resource.h>
+#include <sys/syscall.h>
+#include <unistd.h>
+#endif
+
 namespace mien::widgets {
+
+namespace {
+// Jobs run below the GUI thread (the job pool's threads run nothing else): on a machine whose cores
+// are all taken, the view and its GL drawing keep their turns while a job computes, and the job has
+// the cores whenever the view is idle. MIEN_JOB_NICE=N sets the nice value (default 10; 0 leaves
+// the jobs level with the view, as the test suite runs them beside other tests). On Linux a
+// thread's nice value is its own, and the threads it starts inherit it.
+void runBelowTheView() {
+#ifdef __linux__
+  static const int nice = [] {
+    const char* env = std::getenv("MIEN_JOB_NICE");
+    return env ? std::clamp(std::atoi(env), 0, 19) : 10;
+  }();
+  if (nice > 0) setpriority(PRIO_PROCESS, static_cast<id_t>(syscall(SYS_gettid)), nice);
+#endif
+}
+}  // namespace
 
 namespace {
 QString formatFilter(const std::vector<std::string>& exts, const QString& label) {
@@ -109,6 +135,12 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     m_progressBar->hide();
     m_cancel->hide();
     m_progress.reset();
+    if (m_queuedJob) {  // the job gave way to a newer one of its kind: its result is dropped
+      QueuedJob next = std::move(*m_queuedJob);
+      m_queuedJob.reset();
+      runJob(next.label, std::move(next.work));
+      return;
+    }
     statusBar()->showMessage(r.message, 10000);
     if (!r.ok && r.message != tr("Cancelled") && m_errorDialogs) QMessageBox::warning(this, tr("Mien"), r.message);
     if (r.ok && r.apply) r.apply();
@@ -167,6 +199,9 @@ void MainWindow::createDocks() {
   m_timelineDock = new TimelineDock(m_timeline, this);
   addDockWidget(Qt::BottomDockWidgetArea, m_timelineDock);
   auto* bones = new BonesDock(m_doc, m_split, m_timeline, run, this);
+  bones->setReplacingRunner([this](const QString& label, std::function<JobResult(Progress*)> work) {
+    runJob(label, std::move(work), JobPolicy::Replace);
+  });
   bones->setPoseTool(static_cast<PoseTool*>(m_tools[6]));
   m_bonesDock = bones;
   addDockWidget(Qt::LeftDockWidgetArea, m_bonesDock);
@@ -522,11 +557,18 @@ void MainWindow::updateTitle() {
   setWindowTitle(tr("%1%2 - Mien").arg(name, m_doc->isModified() ? QStringLiteral("*") : QString()));
 }
 
-void MainWindow::runJob(const QString& label, std::function<JobResult(Progress*)> work) {
+void MainWindow::runJob(const QString& label, std::function<JobResult(Progress*)> work, JobPolicy policy) {
   if (busy()) {
+    if (policy == JobPolicy::Replace && label == m_jobLabel && m_progress) {
+      m_queuedJob = QueuedJob{label, std::move(work)};
+      m_progress->cancel();
+      m_progressBar->setFormat(tr("%1 (starting again with the newest settings)").arg(label) + QStringLiteral(" %p%"));
+      return;
+    }
     statusBar()->showMessage(tr("Another job is running"), 5000);
     return;
   }
+  m_jobLabel = label;
   QProgressBar* bar = m_progressBar;
   m_progress = std::make_unique<Progress>([bar](double f, const std::string&) {
     QMetaObject::invokeMethod(
@@ -537,7 +579,8 @@ void MainWindow::runJob(const QString& label, std::function<JobResult(Progress*)
   m_progressBar->show();
   m_cancel->show();
   Progress* progress = m_progress.get();
-  m_watcher.setFuture(QtConcurrent::run([work = std::move(work), progress] {
+  m_watcher.setFuture(QtConcurrent::run(&m_jobPool, [work = std::move(work), progress] {
+    runBelowTheView();
     try {
       return work(progress);
     } catch (const Cancelled&) {

@@ -12,6 +12,7 @@
 
 #include <QFutureWatcher>
 #include <QMainWindow>
+#include <QThreadPool>
 
 #include <functional>
 #include <memory>
@@ -66,8 +67,9 @@ class MainWindow : public QMainWindow {
   /// True while a job runs.
   [[nodiscard]] bool busy() const;
   using JobResult = widgets::JobResult;
-  /// Runs `work` off the GUI thread with the status bar's progress and Cancel; one job at a time.
-  void runJob(const QString& label, std::function<JobResult(Progress*)> work);
+  /// Runs `work` off the GUI thread with the status bar's progress and Cancel; one job at a time
+  /// (`policy`: what happens when one is running).
+  void runJob(const QString& label, std::function<JobResult(Progress*)> work, JobPolicy policy = JobPolicy::Refuse);
   /// The Workflow bar's steps (landmarks, fit, transfer, rig, export), for tests.
   [[nodiscard]] QAction* workflowStep(int i) const { return i >= 0 && i < 5 ? m_workflow[i] : nullptr; }
   /// Restores the default dock layout.
@@ -158,8 +160,15 @@ class MainWindow : public QMainWindow {
   int m_exportedAt = -1;  // the undo index the last successful export was made at
   QMenu* m_colourMenu = nullptr;
   void rebuildColourMenu();
+  QThreadPool m_jobPool;  // the jobs' threads (below the GUI thread: runJob)
   QFutureWatcher<JobResult> m_watcher;
   std::unique_ptr<Progress> m_progress;
+  QString m_jobLabel;  // of the running job
+  struct QueuedJob {
+    QString label;
+    std::function<JobResult(Progress*)> work;
+  };
+  std::optional<QueuedJob> m_queuedJob;  // replaces the running job once it has stopped
 };
 
 }  // namespace mien::widgets

@@ -1,6 +1,7 @@
 #include "core/anim/mirror_map.h"
 
 #include "core/base/errors.h"
+#include "core/base/parallel.h"
 #include "core/spatial/point_index.h"
 #include "core/spatial/triangle_index.h"
 
@@ -47,12 +48,13 @@ MirrorMap mirrorMap(const MatrixX3d& V, const PolygonList& F, const MirrorOption
   const TriangleIndex surface(V, m.triangles);
   m.image.resize(static_cast<size_t>(V.rows()));
   m.distance.resize(static_cast<size_t>(V.rows()));
-#pragma omp parallel for schedule(static)
-  for (Eigen::Index v = 0; v < V.rows(); ++v) {
-    const SurfaceHit hit = surface.closestPoint(R.row(v).transpose());
-    m.image[static_cast<size_t>(v)] = hit.point;
-    m.distance[static_cast<size_t>(v)] = hit.distance;
-  }
+  parallelFor(static_cast<int>(V.rows()), 1024, [&](int from, int to) {
+    for (Eigen::Index v = from; v < to; ++v) {
+      const SurfaceHit hit = surface.closestPoint(R.row(v).transpose());
+      m.image[static_cast<size_t>(v)] = hit.point;
+      m.distance[static_cast<size_t>(v)] = hit.distance;
+    }
+  });
   double edges = 0.0;
   for (Eigen::Index t = 0; t < m.triangles.rows(); ++t) edges += (V.row(m.triangles(t, 1)) - V.row(m.triangles(t, 0))).norm();
   m.meanEdge = edges / static_cast<double>(m.triangles.rows());

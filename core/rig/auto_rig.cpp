@@ -409,6 +409,9 @@ void facialBones(const MatrixX3d& V, const std::vector<int>& mask, const FaceMar
     r.notes.push_back("uniform bone density: no eye or mouth landmarks to find the denser regions");
   r.facialPoints = maskPoints;
   r.facialDensity = km.weights;
+  r.facialStartDensity = kmeansStartDensity(maskPoints, km);  // kept for placeFacialBones
+  r.facialStartNeighbours = km.densityNeighbours;
+  km.startDensity = r.facialStartDensity;
   SubProgress kmProgress(progress, 0.15, 0.35);
   r.facial = kmeans(maskPoints, options.bones, km, kmProgress.get());
   r.facialGroup.assign(static_cast<size_t>(V.rows()), -1);
@@ -656,6 +659,8 @@ Skeleton placeFacialBones(const AutoRigResult& rig, int bones, KMeansOptions kme
     throw InvalidInput("facial bones: " + std::to_string(bones) + " bones for a facial mask of " + std::to_string(n) +
                        " vertices");
   kmeans.weights = rig.facialDensity;
+  if (kmeans.startDensity.empty() && kmeans.densityNeighbours == rig.facialStartNeighbours)
+    kmeans.startDensity = rig.facialStartDensity;  // the same points, weights and neighbours: measured once, by the rig
   const KMeansResult groups = mien::kmeans(rig.facialPoints, bones, kmeans, progress);
   Skeleton s = rig.scene.skeleton;
   int keep = static_cast<int>(s.joints.size());

@@ -52,6 +52,8 @@ struct AutoRigResult {
   std::vector<int> facialJoints;                                ///< joint of each k-means group (the last joints of the skeleton)
   Eigen::MatrixXd facialPoints;                                 ///< the facial mask's vertices (rows), as k-means saw them
   std::vector<double> facialDensity;                            ///< their k-means weights (the region densities)
+  std::vector<double> facialStartDensity;                       ///< their k-means start density (kmeansStartDensity)
+  int facialStartNeighbours = 0;                                ///< the neighbours that density was measured over
   Vec3 heightOrigin = Vec3::Zero();                             ///< heights are (p - heightOrigin)·up
   double jawHeight = -std::numeric_limits<double>::infinity();  ///< facial bones below it hang on the jaw
   std::vector<BoundPart> parts;                                 ///< every piece that is not the skin

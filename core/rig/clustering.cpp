@@ -1,10 +1,12 @@
 #include "core/rig/clustering.h"
 
 #include "core/base/errors.h"
+#include "core/base/parallel.h"
 #include "core/base/rng.h"
 #include "core/spatial/point_index.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstdlib>
 #include <limits>
@@ -214,17 +216,18 @@ Dendrogram averageLinkagePoints(const Eigen::MatrixXd& points, const LinkageOpti
   auto fill = [&](auto& d) {
     const auto dim = static_cast<int>(X.cols());
     const double* x = X.data();
-#pragma omp parallel for schedule(dynamic, 64)
-    for (int i = 0; i < n; ++i) {
-      auto* row = d.row(i);
-      const double* p = x + static_cast<ptrdiff_t>(i) * dim;
-      for (int j = i + 1; j < n; ++j) {
-        const double* q = x + static_cast<ptrdiff_t>(j) * dim;
-        double s2 = 0.0;
-        for (int c = 0; c < dim; ++c) s2 += (p[c] - q[c]) * (p[c] - q[c]);
-        row[j] = static_cast<std::remove_reference_t<decltype(*row)>>(std::sqrt(s2));
+    parallelFor(static_cast<int>(n), 64, [&](int from, int to) {
+      for (int i = from; i < to; ++i) {
+        auto* row = d.row(i);
+        const double* p = x + static_cast<ptrdiff_t>(i) * dim;
+        for (int j = i + 1; j < n; ++j) {
+          const double* q = x + static_cast<ptrdiff_t>(j) * dim;
+          double s2 = 0.0;
+          for (int c = 0; c < dim; ++c) s2 += (p[c] - q[c]) * (p[c] - q[c]);
+          row[j] = static_cast<std::remove_reference_t<decltype(*row)>>(std::sqrt(s2));
+        }
       }
-    }
+    });
   };
   if (options.singlePrecision) {
     Condensed<float> d(n);
@@ -396,6 +399,16 @@ std::vector<double> pointDensity(const Eigen::MatrixXd& points, const KMeansOpti
   return density;
 }
 
+// The density given, or computed.
+std::vector<double> startDensity(const Eigen::MatrixXd& points, const KMeansOptions& options) {
+  if (options.startDensity.empty()) return pointDensity(points, options);
+  if (options.startDensity.size() != static_cast<size_t>(points.rows()))
+    throw InvalidInput("k-means: one start density per point is needed");
+  for (double d : options.startDensity)
+    if (!(d >= 0.0) || !std::isfinite(d)) throw InvalidInput("k-means: start densities must be finite and not negative");
+  return options.startDensity;
+}
+
 Eigen::MatrixXd initialCentres(const Eigen::MatrixXd& points, int k, const std::vector<double>& density, std::uint64_t seed,
                                int restart) {
   const auto n = static_cast<int>(points.rows());
@@ -434,9 +447,15 @@ void checkK(const Eigen::MatrixXd& points, int k, const KMeansOptions& options) 
 
 }  // namespace
 
+std::vector<double> kmeansStartDensity(const Eigen::MatrixXd& points, const KMeansOptions& options) {
+  if (!options.weights.empty() && options.weights.size() != static_cast<size_t>(points.rows()))
+    throw InvalidInput("k-means: one weight per point is needed");
+  return pointDensity(points, options);
+}
+
 Eigen::MatrixXd kmeansInitialCentres(const Eigen::MatrixXd& points, int k, const KMeansOptions& options, int restart) {
   checkK(points, k, options);
-  return initialCentres(points, k, pointDensity(points, options), options.seed, restart);
+  return initialCentres(points, k, startDensity(points, options), options.seed, restart);
 }
 
 namespace {
@@ -456,13 +475,14 @@ class Hamerly {
     m_result.labels.assign(static_cast<size_t>(m_n), 0);
     m_upper.resize(static_cast<size_t>(m_n));
     m_lower.resize(static_cast<size_t>(m_n));
+    splitCentres();
     for (int i = 0; i < m_n; ++i) assignFully(i);
   }
 
   KMeansResult run(int maxIterations, Progress* progress) {
     std::vector<double> moved(static_cast<size_t>(m_k));
     for (int it = 0; it < maxIterations; ++it) {
-      checkpoint(progress, static_cast<double>(it) / std::max(1, maxIterations), "m_k-means");
+      checkpoint(progress, static_cast<double>(it) / std::max(1, maxIterations), "k-means");
       RowMajor next = newCentres();
       double maxMove = 0.0, secondMove = 0.0;
       int maxMover = -1;
@@ -477,6 +497,7 @@ class Hamerly {
         }
       }
       m_centres = std::move(next);
+      splitCentres();
       m_result.errorHistory.push_back(error());
       m_result.iterations = it + 1;
       if (reassign(moved, maxMover, maxMove, secondMove) == 0) {
@@ -504,13 +525,24 @@ class Hamerly {
     return e;
   }
 
+  // The centres by coordinate, for points in 3-D: one point's distances to every centre in a few
+  // vector operations, the same sums in the same order as dist2.
+  void splitCentres() {
+    if (m_d != 3) return;
+    m_byAxis = m_centres;
+    m_toCentre.resize(m_k);
+  }
+
   // A point's exact nearest and second nearest centre.
   void assignFully(int i) {
     const double* p = point(i);
+    if (m_d == 3)
+      m_toCentre = (m_byAxis.col(0).array() - p[0]).square() + (m_byAxis.col(1).array() - p[1]).square() +
+                   (m_byAxis.col(2).array() - p[2]).square();
     double d1 = std::numeric_limits<double>::infinity(), d2 = d1;
     int best = 0;
     for (int c = 0; c < m_k; ++c) {
-      const double e = dist2(p, centre(c));
+      const double e = m_d == 3 ? m_toCentre[c] : dist2(p, centre(c));
       if (e < d1) {
         d2 = d1;
         d1 = e;
@@ -596,6 +628,34 @@ class Hamerly {
   const int m_n, m_k, m_d;
   KMeansResult m_result;
   std::vector<double> m_upper, m_lower;
+  Eigen::Matrix<double, Eigen::Dynamic, 3> m_byAxis;  // 3-D only: column a holds every centre's coordinate a
+  Eigen::ArrayXd m_toCentre;                          // 3-D only: one point's squared distances
+};
+
+// Progress of restarts running side by side: the parent sees the mean of their fractions, and a
+// cancel reaches every one.
+class RestartProgress {
+ public:
+  RestartProgress(Progress* parent, int runs) : m_parent(parent), m_done(static_cast<size_t>(runs)) {}
+  class Run : public Progress {
+   public:
+    Run(RestartProgress& all, int run) : m_all(all), m_run(static_cast<size_t>(run)) {}
+    void report(double fraction, const std::string& stage) override {
+      m_all.m_done[m_run].store(std::clamp(fraction, 0.0, 1.0), std::memory_order_relaxed);
+      double sum = 0.0;
+      for (const auto& d : m_all.m_done) sum += d.load(std::memory_order_relaxed);
+      m_all.m_parent->report(sum / static_cast<double>(m_all.m_done.size()), stage);
+      if (m_all.m_parent->cancelled()) cancel();
+    }
+
+   private:
+    RestartProgress& m_all;
+    size_t m_run;
+  };
+
+ private:
+  Progress* m_parent;
+  std::vector<std::atomic<double>> m_done;
 };
 
 }  // namespace
@@ -617,16 +677,24 @@ KMeansResult kmeans(const Eigen::MatrixXd& points, int k, const KMeansOptions& o
   if (options.restarts < 1 || options.maxIterations < 1)
     throw InvalidInput("k-means: needs at least one restart and one iteration");
   checkK(points, k, options);
-  const std::vector<double> density = pointDensity(points, options);  // once for every restart
-  KMeansResult best;
-  for (int run = 0; run < options.restarts; ++run) {
-    SubProgress sub(progress, static_cast<double>(run) / options.restarts, static_cast<double>(run + 1) / options.restarts);
-    KMeansResult r = kmeansFrom(points, initialCentres(points, k, density, options.seed, run), options.maxIterations,
-                                options.weights, sub.get());
-    r.restart = run;
-    if (run == 0 || r.error < best.error) best = std::move(r);
-  }
-  return best;
+  const std::vector<double> density = startDensity(points, options);  // once for every restart
+  // The restarts are independent: they run side by side (parallelFor), and the kept one is the
+  // lowest error, the earliest restart on a tie, as one after the other would keep.
+  std::vector<KMeansResult> runs(static_cast<size_t>(options.restarts));
+  RestartProgress shared(progress, options.restarts);
+  parallelFor(options.restarts, 1, [&](int from, int to) {
+    for (int run = from; run < to; ++run) {
+      RestartProgress::Run sub(shared, run);
+      KMeansResult& r = runs[static_cast<size_t>(run)];
+      r = kmeansFrom(points, initialCentres(points, k, density, options.seed, run), options.maxIterations, options.weights,
+                     progress ? &sub : nullptr);
+      r.restart = run;
+    }
+  });
+  size_t best = 0;
+  for (size_t run = 1; run < runs.size(); ++run)
+    if (runs[run].error < runs[best].error) best = run;
+  return std::move(runs[best]);
 }
 
 }  // namespace mien

@@ -56,6 +56,9 @@ struct KMeansOptions {
   std::uint64_t seed = 1;       ///< for the restarts' initial centres
   std::vector<double> weights;  ///< per point, > 0 (empty: all 1)
   int densityNeighbours = 16;   ///< density of a point: inverse mean distance to this many neighbours
+  /// Per point, the density the initial centres are chosen by, when already known (kmeansStartDensity
+  /// of the same points and options: k-means of several k on one point set); empty: computed.
+  std::vector<double> startDensity;
 };
 
 struct KMeansResult {
@@ -73,6 +76,10 @@ struct KMeansResult {
 /// \throws InvalidInput for a bad k, bad weights or non-finite points; Cancelled
 [[nodiscard]] KMeansResult kmeans(const Eigen::MatrixXd& points, int k, const KMeansOptions& options = {},
                                   Progress* progress = nullptr);
+
+/// The density of each point (times its weight) that the initial centres are chosen by.
+/// \throws InvalidInput for bad weights
+[[nodiscard]] std::vector<double> kmeansStartDensity(const Eigen::MatrixXd& points, const KMeansOptions& options = {});
 
 /// The initial centres of restart `restart` (0: deterministic densest-and-farthest; others: drawn).
 [[nodiscard]] Eigen::MatrixXd kmeansInitialCentres(const Eigen::MatrixXd& points, int k, const KMeansOptions& options = {},

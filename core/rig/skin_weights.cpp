@@ -1,6 +1,7 @@
 #include "core/rig/skin_weights.h"
 
 #include "core/base/errors.h"
+#include "core/base/parallel.h"
 #include "core/mesh/laplacian.h"
 
 #include <Eigen/CholmodSupport>
@@ -125,21 +126,22 @@ SkinWeights heatWeights(const MatrixX3d& V, const MatrixX3i& F, const std::vecto
   std::vector<int> nearest(static_cast<size_t>(n), 0);
   Eigen::VectorXd heat(n);
   const double floor = std::max(1e-3 * meanEdge, 1e-12);
-#pragma omp parallel for schedule(static)
-  for (Eigen::Index v = 0; v < n; ++v) {
-    const Vec3 p = V.row(v).transpose();
-    double best = std::numeric_limits<double>::infinity();
-    for (size_t b = 0; b < bones.size(); ++b) {
-      const double d = bones[b].distance(p);
-      if (d < best) {
-        best = d;
-        nearest[static_cast<size_t>(v)] = static_cast<int>(b);
+  parallelFor(static_cast<int>(n), 1024, [&](int from, int to) {
+    for (Eigen::Index v = from; v < to; ++v) {
+      const Vec3 p = V.row(v).transpose();
+      double best = std::numeric_limits<double>::infinity();
+      for (size_t b = 0; b < bones.size(); ++b) {
+        const double d = bones[b].distance(p);
+        if (d < best) {
+          best = d;
+          nearest[static_cast<size_t>(v)] = static_cast<int>(b);
+        }
       }
+      const double d = std::max(best, floor);
+      // Vertices without area (isolated) still get heat, so they are never left out.
+      heat(v) = std::max(area(v), floor * floor) / (d * d);
     }
-    const double d = std::max(best, floor);
-    // Vertices without area (isolated) still get heat, so they are never left out.
-    heat(v) = std::max(area(v), floor * floor) / (d * d);
-  }
+  });
   checkpoint(progress, 0.015, "bone heat: the surface");
   // A = stiffness + diag(H): a sparse sum (a vertex in no triangle has no diagonal entry to add to).
   Eigen::SparseMatrix<double> H(n, n);

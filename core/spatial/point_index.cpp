@@ -1,6 +1,7 @@
 #include "core/spatial/point_index.h"
 
 #include "core/base/errors.h"
+#include "core/base/parallel.h"
 
 #include <flann/flann.hpp>
 
@@ -9,19 +10,25 @@
 
 namespace mien {
 
+namespace {
+// Exact search on the calling thread: batches split themselves (parallelFor).
+flann::SearchParams searchParams() {
+  flann::SearchParams p(flann::FLANN_CHECKS_UNLIMITED, 0.0f, true);
+  p.cores = 1;
+  return p;
+}
+}  // namespace
+
 struct PointIndex::Impl {
   MatrixX3d points;  // FLANN keeps a pointer to its dataset matrix: the storage lives here
   std::unique_ptr<flann::Index<flann::L2_Simple<double>>> index;
   int threads = 0;
-
-  flann::SearchParams params() const {
-    flann::SearchParams p(flann::FLANN_CHECKS_UNLIMITED, 0.0f, true);
-    p.cores = threads;  // 0 = as many as OpenMP offers
-    return p;
-  }
 };
 
 namespace {
+// Queries per chunk of a batch: enough that a chunk's work (about 0.5 ms) dwarfs claiming it.
+constexpr int kQueriesPerChunk = 1024;
+
 // Squared distances must stay finite: a coordinate past 1e150 (a region's centre at 1e300) would make
 // every distance infinite, and the search would find nothing.
 constexpr double kFarthest = 1e150;
@@ -62,9 +69,7 @@ int PointIndex::nearest(const Vec3& query, double* distance) const {
   flann::Matrix<double> qm(q, 1, 3);
   flann::Matrix<int> im(&idx, 1, 1);
   flann::Matrix<double> dm(&d2, 1, 1);
-  flann::SearchParams p = m_impl->params();
-  p.cores = 1;
-  m_impl->index->knnSearch(qm, im, dm, 1, p);
+  m_impl->index->knnSearch(qm, im, dm, 1, searchParams());
   if (idx < 0 || idx >= size()) throw InvalidInput("point index: no point found for the query");
   if (distance) *distance = std::sqrt(d2);
   return idx;
@@ -83,11 +88,21 @@ KnnResult PointIndex::knn(const MatrixX3d& queries, int k) const {
   r.distances.resize(queries.rows(), k);
   if (queries.rows() == 0) return r;
   for (Eigen::Index q = 0; q < queries.rows(); ++q) checkQuery(queries.row(q).transpose());
-  // FLANN's matrix type wants a mutable pointer but only reads the queries: no copy is needed.
-  flann::Matrix<double> qm(const_cast<double*>(queries.data()), static_cast<size_t>(queries.rows()), 3);
-  flann::Matrix<int> im(r.indices.data(), static_cast<size_t>(queries.rows()), static_cast<size_t>(k));
-  flann::Matrix<double> dm(r.distances.data(), static_cast<size_t>(queries.rows()), static_cast<size_t>(k));
-  m_impl->index->knnSearch(qm, im, dm, static_cast<size_t>(k), m_impl->params());
+  // Chunks of queries in their order (parallelFor: a busy core does not hold the batch up), each
+  // one FLANN search on one thread. FLANN's matrix type wants a mutable pointer but only reads the
+  // queries: no copy is needed.
+  const auto searchRows = [&](int begin, int end) {
+    const auto rows = static_cast<size_t>(end - begin);
+    flann::Matrix<double> qm(const_cast<double*>(queries.row(begin).data()), rows, 3);
+    flann::Matrix<int> im(r.indices.row(begin).data(), rows, static_cast<size_t>(k));
+    flann::Matrix<double> dm(r.distances.row(begin).data(), rows, static_cast<size_t>(k));
+    m_impl->index->knnSearch(qm, im, dm, static_cast<size_t>(k), searchParams());
+  };
+  const auto n = static_cast<int>(queries.rows());
+  if (m_impl->threads == 1)
+    searchRows(0, n);
+  else
+    parallelFor(n, kQueriesPerChunk, searchRows);
   if (r.indices.size() > 0 && (r.indices.minCoeff() < 0 || r.indices.maxCoeff() >= size()))
     throw InvalidInput("point index: no point found for a query");
   r.distances = r.distances.cwiseSqrt();
@@ -101,9 +116,7 @@ std::vector<int> PointIndex::radius(const Vec3& query, double radius, std::vecto
   flann::Matrix<double> qm(q, 1, 3);
   std::vector<std::vector<int>> idx;
   std::vector<std::vector<double>> d2;
-  flann::SearchParams p = m_impl->params();
-  p.cores = 1;
-  m_impl->index->radiusSearch(qm, idx, d2, static_cast<float>(radius * radius), p);
+  m_impl->index->radiusSearch(qm, idx, d2, static_cast<float>(radius * radius), searchParams());
   if (distances) {
     distances->clear();
     for (double v : d2[0]) distances->push_back(std::sqrt(v));
@@ -144,13 +157,19 @@ std::vector<int> FeatureIndex::nearest(const Matrix& queries) const {
     throw InvalidInput("feature index: a query is not finite or too far away to measure distances to");
   std::vector<int> idx(static_cast<size_t>(queries.rows()), -1);
   std::vector<double> d2(idx.size(), 0.0);
-  flann::Matrix<double> qm(const_cast<double*>(queries.data()), static_cast<size_t>(queries.rows()),
-                           static_cast<size_t>(queries.cols()));
-  flann::Matrix<int> im(idx.data(), idx.size(), 1);
-  flann::Matrix<double> dm(d2.data(), d2.size(), 1);
-  flann::SearchParams p(flann::FLANN_CHECKS_UNLIMITED, 0.0f, true);
-  p.cores = m_impl->threads;
-  m_impl->index->knnSearch(qm, im, dm, 1, p);
+  const auto cols = static_cast<size_t>(queries.cols());
+  const auto searchRows = [&](int begin, int end) {
+    const auto rows = static_cast<size_t>(end - begin);
+    flann::Matrix<double> qm(const_cast<double*>(queries.row(begin).data()), rows, cols);
+    flann::Matrix<int> im(idx.data() + begin, rows, 1);
+    flann::Matrix<double> dm(d2.data() + begin, rows, 1);
+    m_impl->index->knnSearch(qm, im, dm, 1, searchParams());
+  };
+  const auto n = static_cast<int>(queries.rows());
+  if (m_impl->threads == 1)
+    searchRows(0, n);
+  else
+    parallelFor(n, kQueriesPerChunk, searchRows);
   for (int i : idx)
     if (i < 0 || i >= size()) throw InvalidInput("feature index: no point found for a query");
   return idx;

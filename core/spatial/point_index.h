@@ -1,8 +1,9 @@
 #pragma once
 /// \file
 /// Nearest-vertex search over a point set, backed by a FLANN k-d tree (exact search).
-/// Batches run on all cores through FLANN's own OpenMP split, in query order, so queries that
-/// come in mesh order keep their cache locality.
+/// Batches run in chunks of consecutive queries on parallelFor (core/base/parallel.h: the calling
+/// thread and the idle cores, so a busy core does not hold a batch up), so queries that come in
+/// mesh order keep their cache locality.
 
 #include "core/base/types.h"
 
@@ -13,7 +14,7 @@ namespace mien {
 
 struct PointIndexOptions {
   int leafSize = 12;  ///< points per k-d tree leaf
-  int threads = 0;    ///< threads for batch queries; 0 = all cores
+  int threads = 0;    ///< batch queries: 1 = on the calling thread alone; otherwise parallelFor's threads
 };
 
 /// k nearest neighbours of a batch: row q holds the k nearest points of query q, nearest first.

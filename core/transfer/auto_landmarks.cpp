@@ -1,6 +1,7 @@
 #include "core/transfer/auto_landmarks.h"
 
 #include "core/base/errors.h"
+#include "core/base/parallel.h"
 #include "core/base/statistics.h"
 #include "core/base/stopwatch.h"
 #include "core/mesh/decimate.h"
@@ -52,21 +53,22 @@ std::vector<char> visibleFromOutside(const MatrixX3d& V, const MatrixX3i& T, con
   for (size_t k = 0; k < all.size(); k += stride) tested.push_back(all[k]);
   const auto surface = buildTriangleIndex(V, T, progress, 0.0, "preparing the template");
   std::vector<char> free(tested.size(), 0);
-#pragma omp parallel for schedule(dynamic, 64)
-  for (std::ptrdiff_t k = 0; k < static_cast<std::ptrdiff_t>(tested.size()); ++k) {
-    const Vec3 n = N.row(tested[static_cast<size_t>(k)]).transpose();
-    if (n.norm() < 0.5) continue;
-    Vec3 a = n.cross(Vec3(0.31, 0.55, 0.77));
-    if (a.norm() < 1e-6) a = n.cross(Vec3::UnitX());
-    a.normalize();
-    const Vec3 b = n.cross(a);
-    const Vec3 origin = V.row(tested[static_cast<size_t>(k)]).transpose() + 1e-4 * diagonal * n;
-    for (const Vec3& d : {n, Vec3(n + 0.577 * a), Vec3(n - 0.577 * a), Vec3(n + 0.577 * b), Vec3(n - 0.577 * b)})
-      if (!surface->raycast(origin, d.normalized(), 10.0 * diagonal)) {
-        free[static_cast<size_t>(k)] = 1;
-        break;
-      }
-  }
+  parallelFor(static_cast<int>(tested.size()), 64, [&](int from, int to) {
+    for (std::ptrdiff_t k = from; k < to; ++k) {
+      const Vec3 n = N.row(tested[static_cast<size_t>(k)]).transpose();
+      if (n.norm() < 0.5) continue;
+      Vec3 a = n.cross(Vec3(0.31, 0.55, 0.77));
+      if (a.norm() < 1e-6) a = n.cross(Vec3::UnitX());
+      a.normalize();
+      const Vec3 b = n.cross(a);
+      const Vec3 origin = V.row(tested[static_cast<size_t>(k)]).transpose() + 1e-4 * diagonal * n;
+      for (const Vec3& d : {n, Vec3(n + 0.577 * a), Vec3(n - 0.577 * a), Vec3(n + 0.577 * b), Vec3(n - 0.577 * b)})
+        if (!surface->raycast(origin, d.normalized(), 10.0 * diagonal)) {
+          free[static_cast<size_t>(k)] = 1;
+          break;
+        }
+    }
+  });
   MatrixX3d at(static_cast<Eigen::Index>(tested.size()), 3);
   for (size_t k = 0; k < tested.size(); ++k) at.row(static_cast<Eigen::Index>(k)) = V.row(tested[k]);
   const PointIndex index(at);
@@ -291,9 +293,10 @@ void localSignals(const AutoLandmarkTemplate& t, const Fitted& main, const Regis
   const auto& c = t.coarse;
   const double f = t.faceSize;
   std::vector<double> distance(static_cast<size_t>(c.V.rows()));
-#pragma omp parallel for schedule(static, 256)
-  for (Eigen::Index i = 0; i < c.V.rows(); ++i)
-    distance[static_cast<size_t>(i)] = surface.closest(main.positions.row(i).transpose()).distance;
+  parallelFor(static_cast<int>(c.V.rows()), 256, [&](int from, int to) {
+    for (Eigen::Index i = from; i < to; ++i)
+      distance[static_cast<size_t>(i)] = surface.closest(main.positions.row(i).transpose()).distance;
+  });
   const PointIndex rest(c.V);
   std::vector<std::pair<int, int>> edges;
   for (Eigen::Index r = 0; r < c.T.rows(); ++r)

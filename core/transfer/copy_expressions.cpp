@@ -1,6 +1,7 @@
 #include "core/transfer/copy_expressions.h"
 
 #include "core/base/errors.h"
+#include "core/base/parallel.h"
 #include "core/mesh/face_mesh.h"
 #include "core/mesh/normals.h"
 #include "core/spatial/point_index.h"
@@ -25,23 +26,25 @@ MatrixX3d copyExpressionDelta(const FitResult& fit, const PolygonList& templateF
   // neighbours: a one-ring the fit squashed or stretched (inside a socket, at a fold it untangled)
   // does not scale the expression there alone.
   std::vector<double> ratio(static_cast<size_t>(n), 1.0);
-#pragma omp parallel for schedule(dynamic, 512)
-  for (Eigen::Index v = 0; v < n; ++v) {
-    double a = 0.0, b = 0.0;
-    for (int u : mesh.oneRing(static_cast<int>(v))) {
-      a += (fit.fitted.row(u) - fit.fitted.row(v)).norm();
-      b += (fit.aligned.row(u) - fit.aligned.row(v)).norm();
+  parallelFor(static_cast<int>(n), 512, [&](int from, int to) {
+    for (Eigen::Index v = from; v < to; ++v) {
+      double a = 0.0, b = 0.0;
+      for (int u : mesh.oneRing(static_cast<int>(v))) {
+        a += (fit.fitted.row(u) - fit.fitted.row(v)).norm();
+        b += (fit.aligned.row(u) - fit.aligned.row(v)).norm();
+      }
+      if (b > 0.0) ratio[static_cast<size_t>(v)] = a / b;
     }
-    if (b > 0.0) ratio[static_cast<size_t>(v)] = a / b;
-  }
-#pragma omp parallel for schedule(dynamic, 512)
-  for (Eigen::Index v = 0; v < n; ++v) {
-    if (out.row(v).squaredNorm() == 0.0) continue;
-    std::vector<double> around{ratio[static_cast<size_t>(v)]};
-    for (int u : mesh.oneRing(static_cast<int>(v))) around.push_back(ratio[static_cast<size_t>(u)]);
-    std::nth_element(around.begin(), around.begin() + static_cast<std::ptrdiff_t>(around.size() / 2), around.end());
-    out.row(v) *= std::clamp(around[around.size() / 2], options.minRatio, options.maxRatio);
-  }
+  });
+  parallelFor(static_cast<int>(n), 512, [&](int from, int to) {
+    for (Eigen::Index v = from; v < to; ++v) {
+      if (out.row(v).squaredNorm() == 0.0) continue;
+      std::vector<double> around{ratio[static_cast<size_t>(v)]};
+      for (int u : mesh.oneRing(static_cast<int>(v))) around.push_back(ratio[static_cast<size_t>(u)]);
+      std::nth_element(around.begin(), around.begin() + static_cast<std::ptrdiff_t>(around.size() / 2), around.end());
+      out.row(v) *= std::clamp(around[around.size() / 2], options.minRatio, options.maxRatio);
+    }
+  });
   return out;
 }
 
@@ -127,16 +130,17 @@ MatrixX3d DeformationTransfer::apply(const MatrixX3d& templateDeltas) const {
   // The expression in the aligned frame (deformation gradients do not see the scale).
   const MatrixX3d moved = fit.aligned + fit.alignment.transform.applyToVectors(templateDeltas);
   MatrixX3d rhs = MatrixX3d::Zero(2 * t, 3);
-#pragma omp parallel for schedule(static)
-  for (Eigen::Index f = 0; f < t; ++f) {
-    if (d.weight[static_cast<size_t>(f)] <= 0.0) continue;
-    const int a = d.triangles(f, 0), b = d.triangles(f, 1), c = d.triangles(f, 2);
-    const Mat3 q = frame(moved.row(a).transpose(), moved.row(b).transpose(), moved.row(c).transpose()) *
-                   d.sourceFrameInverse[static_cast<size_t>(f)];
-    const double w = std::sqrt(d.weight[static_cast<size_t>(f)]);
-    rhs.row(2 * f) = w * (q * (fit.fitted.row(b) - fit.fitted.row(a)).transpose()).transpose();
-    rhs.row(2 * f + 1) = w * (q * (fit.fitted.row(c) - fit.fitted.row(a)).transpose()).transpose();
-  }
+  parallelFor(static_cast<int>(t), 1024, [&](int from, int to) {
+    for (Eigen::Index f = from; f < to; ++f) {
+      if (d.weight[static_cast<size_t>(f)] <= 0.0) continue;
+      const int a = d.triangles(f, 0), b = d.triangles(f, 1), c = d.triangles(f, 2);
+      const Mat3 q = frame(moved.row(a).transpose(), moved.row(b).transpose(), moved.row(c).transpose()) *
+                     d.sourceFrameInverse[static_cast<size_t>(f)];
+      const double w = std::sqrt(d.weight[static_cast<size_t>(f)]);
+      rhs.row(2 * f) = w * (q * (fit.fitted.row(b) - fit.fitted.row(a)).transpose()).transpose();
+      rhs.row(2 * f + 1) = w * (q * (fit.fitted.row(c) - fit.fitted.row(a)).transpose()).transpose();
+    }
+  });
   // Anchors: vertices the expression leaves in place are held (as deformation transfer fixes the
   // unmoved region), the moving ones are pulled weakly toward the delta copy, which fixes the free
   // translation. The factorisation follows the anchors, on the pattern analysed once.

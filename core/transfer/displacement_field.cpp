@@ -1,6 +1,7 @@
 #include "core/transfer/displacement_field.h"
 
 #include "core/base/errors.h"
+#include "core/base/parallel.h"
 
 #include <Eigen/LU>
 #include <Eigen/QR>
@@ -116,8 +117,9 @@ Vec3 DisplacementField::operator()(const Vec3& p) const {
 
 MatrixX3d DisplacementField::evaluate(const MatrixX3d& points) const {
   MatrixX3d out(points.rows(), 3);
-#pragma omp parallel for schedule(static)
-  for (Eigen::Index i = 0; i < points.rows(); ++i) out.row(i) = (*this)(points.row(i).transpose()).transpose();
+  parallelFor(static_cast<int>(points.rows()), 256, [&](int from, int to) {
+    for (Eigen::Index i = from; i < to; ++i) out.row(i) = (*this)(points.row(i).transpose()).transpose();
+  });
   return out;
 }
 

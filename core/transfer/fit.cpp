@@ -1,6 +1,7 @@
 #include "core/transfer/fit.h"
 
 #include "core/base/errors.h"
+#include "core/base/parallel.h"
 #include "core/base/stopwatch.h"
 #include "core/mesh/face_mesh.h"
 #include "core/mesh/normals.h"
@@ -191,19 +192,20 @@ std::vector<char> fittedPart(const PolygonList& templateF, const MatrixX3i& temp
   const double limit = options.maskDistance * r.targetDiagonal;
   const TriangleIndex self(r.deformed, templateT);
   const double lift = 1e-3 * r.targetDiagonal, reach = 0.1 * r.targetDiagonal;
-#pragma omp parallel for schedule(dynamic, 256)
-  for (Eigen::Index i = 0; i < n; ++i) {
-    if (!withLandmark.count(component[static_cast<size_t>(i)])) continue;
-    const SurfaceHit hit = targetSurface.closestPoint(r.deformed.row(i).transpose());
-    if (hit.distance > limit) continue;
-    Vec3 tn = Vec3::Zero();
-    for (int k = 0; k < 3; ++k) tn += hit.point.bary(k) * targetNormals.row(targetT(hit.point.face, k)).transpose();
-    const Vec3 nrm = templateNormals.row(i).transpose();
-    if (tn.normalized().dot(nrm) < options.maskFacing) continue;
-    const auto blocked = self.raycast(r.deformed.row(i).transpose() + lift * nrm, nrm);
-    if (blocked && blocked->distance < reach) continue;
-    mask[static_cast<size_t>(i)] = 1;
-  }
+  parallelFor(static_cast<int>(n), 256, [&](int from, int to) {
+    for (Eigen::Index i = from; i < to; ++i) {
+      if (!withLandmark.count(component[static_cast<size_t>(i)])) continue;
+      const SurfaceHit hit = targetSurface.closestPoint(r.deformed.row(i).transpose());
+      if (hit.distance > limit) continue;
+      Vec3 tn = Vec3::Zero();
+      for (int k = 0; k < 3; ++k) tn += hit.point.bary(k) * targetNormals.row(targetT(hit.point.face, k)).transpose();
+      const Vec3 nrm = templateNormals.row(i).transpose();
+      if (tn.normalized().dot(nrm) < options.maskFacing) continue;
+      const auto blocked = self.raycast(r.deformed.row(i).transpose() + lift * nrm, nrm);
+      if (blocked && blocked->distance < reach) continue;
+      mask[static_cast<size_t>(i)] = 1;
+    }
+  });
   for (const auto& p : r.landmarks.pairs) mask[static_cast<size_t>(p.templateVertex)] = 1;
   return mask;
 }

@@ -1,6 +1,7 @@
 #include "core/transfer/head_pose.h"
 
 #include "core/base/errors.h"
+#include "core/base/parallel.h"
 #include "core/base/statistics.h"
 
 #include <Eigen/Eigenvalues>
@@ -394,12 +395,13 @@ std::vector<PoseCandidate> alignHeads(const HeadCloud& templ, const Plane& templ
   for (std::ptrdiff_t lo = 0; lo < count; lo += kChunk) {
     checkpoint(progress, 0.7 * static_cast<double>(lo) / static_cast<double>(count), "finding the head's pose");
     const std::ptrdiff_t hi = std::min(count, lo + kChunk);
-#pragma omp parallel for schedule(dynamic, 1)
-    for (std::ptrdiff_t k = lo; k < hi; ++k) {
-      const auto u = static_cast<size_t>(k);
-      first[u].pose = icp(templ, target, begin[u], options.coarseSamples, options.coarseIterations);
-      first[u].score = poseScore(templ, faceSize, target, first[u].pose, options.coarseSamples, 4 * options.coarseSamples);
-    }
+    parallelFor(static_cast<int>(hi - lo), 1, [&](int from, int to) {
+      for (std::ptrdiff_t k = lo + from; k < lo + to; ++k) {
+        const auto u = static_cast<size_t>(k);
+        first[u].pose = icp(templ, target, begin[u], options.coarseSamples, options.coarseIterations);
+        first[u].score = poseScore(templ, faceSize, target, first[u].pose, options.coarseSamples, 4 * options.coarseSamples);
+      }
+    });
   }
   std::stable_sort(first.begin(), first.end(), [](const PoseCandidate& a, const PoseCandidate& b) { return a.score > b.score; });
   std::vector<PoseCandidate> kept;
@@ -409,12 +411,13 @@ std::vector<PoseCandidate> alignHeads(const HeadCloud& templ, const Plane& templ
   }
   const auto n = static_cast<std::ptrdiff_t>(kept.size());
   checkpoint(progress, 0.7, "finding the head's pose");
-#pragma omp parallel for schedule(dynamic, 1)
-  for (std::ptrdiff_t k = 0; k < n; ++k) {
-    auto& s = kept[static_cast<size_t>(k)];
-    s.pose = icp(templ, target, s.pose, static_cast<int>(templ.samples.points.rows()), options.iterations);
-    s.score = poseScore(templ, faceSize, target, s.pose);
-  }
+  parallelFor(static_cast<int>(n), 1, [&](int from, int to) {
+    for (std::ptrdiff_t k = from; k < to; ++k) {
+      auto& s = kept[static_cast<size_t>(k)];
+      s.pose = icp(templ, target, s.pose, static_cast<int>(templ.samples.points.rows()), options.iterations);
+      s.score = poseScore(templ, faceSize, target, s.pose);
+    }
+  });
   checkpoint(progress, 1.0, "finding the head's pose");
   std::stable_sort(kept.begin(), kept.end(), [](const PoseCandidate& a, const PoseCandidate& b) { return a.score > b.score; });
   std::vector<PoseCandidate> out;

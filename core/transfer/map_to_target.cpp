@@ -1,6 +1,7 @@
 #include "core/transfer/map_to_target.h"
 
 #include "core/base/errors.h"
+#include "core/base/parallel.h"
 #include "core/spatial/point_index.h"
 #include "core/spatial/triangle_index.h"
 
@@ -44,12 +45,13 @@ MapResult mapToTarget(const MatrixX3d& points, const MatrixX3d& targetV, const M
       r.points[static_cast<size_t>(i)] = atVertex[static_cast<size_t>(j)];
     }
   } else {
-#pragma omp parallel for schedule(dynamic, 256)
-    for (Eigen::Index i = 0; i < n; ++i) {
-      const SurfaceHit hit = surface.closestPoint(points.row(i).transpose());
-      r.positions.row(i) = hit.position.transpose();
-      r.points[static_cast<size_t>(i)] = hit.point;
-    }
+    parallelFor(static_cast<int>(n), 256, [&](int from, int to) {
+      for (Eigen::Index i = from; i < to; ++i) {
+        const SurfaceHit hit = surface.closestPoint(points.row(i).transpose());
+        r.positions.row(i) = hit.position.transpose();
+        r.points[static_cast<size_t>(i)] = hit.point;
+      }
+    });
   }
   checkpoint(progress, 0.9, "mapping onto the target");
   double sum = 0.0;

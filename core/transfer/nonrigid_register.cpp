@@ -1,6 +1,7 @@
 #include "core/transfer/nonrigid_register.h"
 
 #include "core/base/errors.h"
+#include "core/base/parallel.h"
 #include "core/mesh/normals.h"
 #include "core/transfer/head_pose.h"
 #include "core/transfer/refine.h"
@@ -88,20 +89,21 @@ std::vector<RegistrationSurface::Match> RegistrationSurface::match(const MatrixX
   q.rightCols<3>() = m_normalWeight * normals;
   const std::vector<int> nearest = m_features->nearest(q);
   std::vector<Match> out(static_cast<size_t>(points.rows()));
-#pragma omp parallel for schedule(static, 256)
-  for (Eigen::Index i = 0; i < points.rows(); ++i) {
-    const auto u = static_cast<size_t>(i);
-    const int t = m_sampleTriangle[static_cast<size_t>(nearest[u])];
-    Vec3 bary;
-    const Vec3 p = points.row(i).transpose();
-    out[u].point = closestPointOnTriangle(p, m_V.row(m_T(t, 0)).transpose(), m_V.row(m_T(t, 1)).transpose(),
-                                          m_V.row(m_T(t, 2)).transpose(), bary);
-    Vec3 n = Vec3::Zero();
-    for (int c = 0; c < 3; ++c) n += bary(c) * m_normals.row(m_T(t, c)).transpose();
-    out[u].normal = n.norm() > 0.0 ? Vec3(n.normalized()) : n;
-    out[u].distance = (out[u].point - p).norm();
-    out[u].boundary = onBoundary(t, bary);
-  }
+  parallelFor(static_cast<int>(points.rows()), 256, [&](int from, int to) {
+    for (Eigen::Index i = from; i < to; ++i) {
+      const auto u = static_cast<size_t>(i);
+      const int t = m_sampleTriangle[static_cast<size_t>(nearest[u])];
+      Vec3 bary;
+      const Vec3 p = points.row(i).transpose();
+      out[u].point = closestPointOnTriangle(p, m_V.row(m_T(t, 0)).transpose(), m_V.row(m_T(t, 1)).transpose(),
+                                            m_V.row(m_T(t, 2)).transpose(), bary);
+      Vec3 n = Vec3::Zero();
+      for (int c = 0; c < 3; ++c) n += bary(c) * m_normals.row(m_T(t, c)).transpose();
+      out[u].normal = n.norm() > 0.0 ? Vec3(n.normalized()) : n;
+      out[u].distance = (out[u].point - p).norm();
+      out[u].boundary = onBoundary(t, bary);
+    }
+  });
   return out;
 }
 

@@ -4,6 +4,7 @@
 
 #include "core/base/build_config.h"
 #include "core/base/errors.h"
+#include "core/base/parallel.h"
 #include "core/mesh/face_mesh.h"
 #include "core/mesh/normals.h"
 #include "core/spatial/triangle_index.h"
@@ -118,13 +119,14 @@ void projectAndUntangle(const MatrixX3d& deformed, const PolygonList& faces, con
   const Eigen::Index n = deformed.rows();
   auto fitted = [&](Eigen::Index i) { return mask.empty() || mask[static_cast<size_t>(i)] != 0; };
   r.points.assign(static_cast<size_t>(n), {});
-#pragma omp parallel for schedule(dynamic, 256)
-  for (Eigen::Index i = 0; i < n; ++i) {
-    if (!fitted(i)) continue;
-    const SurfaceHit hit = surface.closestPoint(x.row(i).transpose());
-    x.row(i) = hit.position.transpose();
-    r.points[static_cast<size_t>(i)] = hit.point;
-  }
+  parallelFor(static_cast<int>(n), 256, [&](int from, int to) {
+    for (Eigen::Index i = from; i < to; ++i) {
+      if (!fitted(i)) continue;
+      const SurfaceHit hit = surface.closestPoint(x.row(i).transpose());
+      x.row(i) = hit.position.transpose();
+      r.points[static_cast<size_t>(i)] = hit.point;
+    }
+  });
   // Pins (already on the target) are exact and stay where they are.
   std::vector<char> pinned(static_cast<size_t>(n), 0);
   for (const FitPin& pin : options.pins) {

@@ -1,4 +1,5 @@
 #include "core/base/errors.h"
+#include "core/base/parallel.h"
 #include "core/mesh/face_mesh.h"
 #include "core/mesh/normals.h"
 #include "core/spatial/triangle_index.h"
@@ -34,13 +35,14 @@ MatrixX3d solveEigen(const MatrixX3d& deformed, const PolygonList& faces, const 
   MatrixX3d x = mapped;
   MatrixX3d closest(n, 3);
   auto project = [&](const MatrixX3d& pts) {
-#pragma omp parallel for schedule(dynamic, 256)
-    for (Eigen::Index i = 0; i < n; ++i) {
-      if (fitted(i))
-        closest.row(i) = surface.closestPoint(pts.row(i).transpose()).position.transpose();
-      else
-        closest.row(i) = deformed.row(i);
-    }
+    parallelFor(static_cast<int>(n), 256, [&](int from, int to) {
+      for (Eigen::Index i = from; i < to; ++i) {
+        if (fitted(i))
+          closest.row(i) = surface.closestPoint(pts.row(i).transpose()).position.transpose();
+        else
+          closest.row(i) = deformed.row(i);
+      }
+    });
     for (const FitPin& pin : options.pins) closest.row(pin.vertex) = pin.position.transpose();
   };
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver;

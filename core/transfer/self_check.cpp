@@ -1,6 +1,7 @@
 #include "core/transfer/self_check.h"
 
 #include "core/base/errors.h"
+#include "core/base/parallel.h"
 #include "core/spatial/triangle_index.h"
 
 #include <algorithm>
@@ -29,13 +30,14 @@ SelfCheck::SelfCheck(const FitResult& fit, const MatrixX3d& targetV, const Polyg
     if (fit.mask[i]) m_rows.push_back(static_cast<int>(i));
   m_points.resize(m_rows.size());
   m_region.assign(m_rows.size(), kRegionRest);
-#pragma omp parallel for schedule(dynamic, 256)
-  for (size_t k = 0; k < m_rows.size(); ++k) {
-    const Vec3 p = fit.fitted.row(m_rows[k]).transpose();
-    m_points[k] = surface.closestPoint(p).point;
-    for (const Opening& o : openings.openings)
-      if ((p - o.centre).norm() <= 0.75 * o.width) m_region[k] = o.name == "mouth" ? kRegionMouth : kRegionEyes;
-  }
+  parallelFor(static_cast<int>(m_rows.size()), 256, [&](int from, int to) {
+    for (auto k = static_cast<size_t>(from); k < static_cast<size_t>(to); ++k) {
+      const Vec3 p = fit.fitted.row(m_rows[k]).transpose();
+      m_points[k] = surface.closestPoint(p).point;
+      for (const Opening& o : openings.openings)
+        if ((p - o.centre).norm() <= 0.75 * o.width) m_region[k] = o.name == "mouth" ? kRegionMouth : kRegionEyes;
+    }
+  });
   m_up = faceUp(openings);
 }
 

@@ -1,11 +1,13 @@
 #include "core/transfer/target_readout.h"
 
 #include "core/base/errors.h"
+#include "core/base/parallel.h"
 #include "core/mesh/normals.h"
 #include "core/spatial/point_index.h"
 #include "core/spatial/triangle_index.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <limits>
 #include <map>
@@ -249,43 +251,47 @@ void TargetReadout::readVertices(const FitResult& fit, const MatrixX3d& targetV,
   const double near = m_options.coverNear * fit.targetDiagonal, far = m_options.coverFar * fit.targetDiagonal;
   const bool facingTest = !targetF.empty() && m_options.facing;
   const std::unique_ptr<Facing> f = targetF.empty() ? nullptr : facing(fit, targetV, targetF, progress);
-  int covered = 0, redirected = 0;
+  std::atomic<int> covered{0}, redirected{0};
   // In blocks, with a checkpoint between them (Cancel is honoured there, a fraction of a second apart).
   constexpr Eigen::Index kBlock = 1 << 16;
   for (Eigen::Index begin = 0; begin < w; begin += kBlock) {
     checkpoint(progress, 0.05 + 0.85 * static_cast<double>(begin) / static_cast<double>(w), "reading out the target");
     const Eigen::Index end = std::min(w, begin + kBlock);
-#pragma omp parallel for schedule(dynamic, 256) reduction(+ : covered, redirected)
-    for (Eigen::Index j = begin; j < end; ++j) {
-      const Vec3 q = targetV.row(j).transpose();
-      SurfaceHit hit = surface.closestPoint(q);
-      const int a = pairedOpening[static_cast<size_t>(j)];
-      const OpeningSide s = a >= 0 ? m_targetOpenings.side[static_cast<size_t>(j)] : OpeningSide::None;
-      if (a >= 0 && acrossOpening(hit.point.face, a, s)) {
-        const SideIndex& side = sides[static_cast<size_t>(a)][s == OpeningSide::Upper ? 0 : 1];
-        if (side.index) {
-          hit = side.index->closestPoint(q);
-          hit.point.face = side.rows[static_cast<size_t>(hit.point.face)];
-          kept[static_cast<size_t>(j)] = 1;
-        }
-      }
-      if (facingTest) {
-        const Vec3 nrm = f->targetN.row(j).transpose();
-        Vec3 at = Vec3::Zero();
-        for (int k = 0; k < 3; ++k) at += hit.point.bary(k) * f->fittedN.row(m_triangles(hit.point.face, k)).transpose();
-        if (nrm.dot(at) < m_options.facingCos * at.norm()) {
-          const SurfaceHit found = facingHit(fit, *f, q, nrm, a, s);
-          if (found.point.valid()) {
-            hit = found;
-            ++redirected;
+    parallelFor(static_cast<int>(end - begin), 256, [&](int from, int to) {
+      int chunkCovered = 0, chunkRedirected = 0;
+      for (Eigen::Index j = begin + from; j < begin + to; ++j) {
+        const Vec3 q = targetV.row(j).transpose();
+        SurfaceHit hit = surface.closestPoint(q);
+        const int a = pairedOpening[static_cast<size_t>(j)];
+        const OpeningSide s = a >= 0 ? m_targetOpenings.side[static_cast<size_t>(j)] : OpeningSide::None;
+        if (a >= 0 && acrossOpening(hit.point.face, a, s)) {
+          const SideIndex& side = sides[static_cast<size_t>(a)][s == OpeningSide::Upper ? 0 : 1];
+          if (side.index) {
+            hit = side.index->closestPoint(q);
+            hit.point.face = side.rows[static_cast<size_t>(hit.point.face)];
+            kept[static_cast<size_t>(j)] = 1;
           }
         }
+        if (facingTest) {
+          const Vec3 nrm = f->targetN.row(j).transpose();
+          Vec3 at = Vec3::Zero();
+          for (int k = 0; k < 3; ++k) at += hit.point.bary(k) * f->fittedN.row(m_triangles(hit.point.face, k)).transpose();
+          if (nrm.dot(at) < m_options.facingCos * at.norm()) {
+            const SurfaceHit found = facingHit(fit, *f, q, nrm, a, s);
+            if (found.point.valid()) {
+              hit = found;
+              ++chunkRedirected;
+            }
+          }
+        }
+        m_points[static_cast<size_t>(j)] = hit.point;
+        const double t = std::clamp((hit.distance - near) / (far - near), 0.0, 1.0);
+        m_weight[static_cast<size_t>(j)] = 1.0 - t * t * (3.0 - 2.0 * t);
+        chunkCovered += hit.distance <= near;
       }
-      m_points[static_cast<size_t>(j)] = hit.point;
-      const double t = std::clamp((hit.distance - near) / (far - near), 0.0, 1.0);
-      m_weight[static_cast<size_t>(j)] = 1.0 - t * t * (3.0 - 2.0 * t);
-      covered += hit.distance <= near;
-    }
+      covered += chunkCovered;
+      redirected += chunkRedirected;
+    });
   }
   m_covered = covered;
   m_redirected = redirected;

@@ -8,14 +8,14 @@
 #include "core/mesh/normals.h"
 #include "core/sample/sample_head.h"
 
+#include "tests/bench/busy_core.h"
+
 #include <benchmark/benchmark.h>
 
-#include <atomic>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
-#include <thread>
 
 namespace {
 
@@ -61,14 +61,8 @@ BENCHMARK(BM_ForeheadPattern)->Unit(benchmark::kMillisecond)->UseRealTime();
 // holds a core. The loop must not be slower than the one-thread run (MIEN_THREADS=1) beside the
 // same busy loop (tests/bench/compare_patterns.py runs both).
 void BM_ForeheadPatternBesideABusyCore(benchmark::State& state) {
-  std::atomic<bool> stop{false};
-  std::thread busy([&] {
-    volatile double sink = 0.0;
-    while (!stop.load(std::memory_order_relaxed)) sink = sink + 1.0;
-  });
+  const mien::bench::BusyCore busy;
   BM_ForeheadPattern(state);
-  stop = true;
-  busy.join();
 }
 BENCHMARK(BM_ForeheadPatternBesideABusyCore)->Unit(benchmark::kMillisecond)->UseRealTime();
 

@@ -12,6 +12,8 @@
 #include "core/sample/sample_head.h"
 #include "tests/support/ict_landmarks.h"
 
+#include "tests/bench/busy_core.h"
+
 #include <benchmark/benchmark.h>
 
 #include <cstdlib>
@@ -164,13 +166,19 @@ BENCHMARK(BM_HeatWeights)
     ->Iterations(1);
 
 // The density slider: new facial bones on the facial mask (placeFacialBones: k-means with the region
-// densities and `restarts` restarts; the panel uses 2 while the slider moves, 8 on release), no
-// weights. On the sample head, and on the ICT-FaceKit neutral (26,719 vertices) when ../shared is here.
+// densities and `restarts` restarts; the panel previews from the first start, 1, and the re-rig on
+// release keeps the best of 8), no weights. On the sample head, and on the ICT-FaceKit neutral (26,719 vertices) when ../shared
+// is here.
 void placeBones(benchmark::State& state, const mien::AutoRigResult& r) {
   mien::KMeansOptions km;
   km.restarts = static_cast<int>(state.range(1));
   for (auto _ : state) benchmark::DoNotOptimize(mien::placeFacialBones(r, static_cast<int>(state.range(0)), km).joints.size());
   state.counters["mask_vertices"] = static_cast<double>(r.facialPoints.rows());
+  km.weights = r.facialDensity;  // as placeFacialBones runs it: the kept restart's iterations
+  const mien::KMeansResult kept = mien::kmeans(r.facialPoints, static_cast<int>(state.range(0)), km);
+  state.counters["iterations"] = kept.iterations;
+  state.counters["distances_per_point_iteration"] =
+      static_cast<double>(kept.distanceEvaluations) / static_cast<double>(r.facialPoints.rows() * kept.iterations);
 }
 void BM_FacialBonesReplace(benchmark::State& state) {
   static const mien::AutoRigResult r = mien::autoRig(bigHead().scene, bigHead().landmarks);
@@ -178,8 +186,9 @@ void BM_FacialBonesReplace(benchmark::State& state) {
 }
 BENCHMARK(BM_FacialBonesReplace)
     ->ArgNames({"bones", "restarts"})
-    ->ArgsProduct({{16, 32, 64}, {2, 8}})
-    ->Unit(benchmark::kMillisecond);
+    ->ArgsProduct({{16, 32, 64}, {1, 8}})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 void BM_IctFacialBonesReplace(benchmark::State& state) {
   const std::string dir = std::string(MIEN_SHARED_DATA) + "/ict-facekit";
@@ -194,8 +203,21 @@ void BM_IctFacialBonesReplace(benchmark::State& state) {
 }
 BENCHMARK(BM_IctFacialBonesReplace)
     ->ArgNames({"bones", "restarts"})
-    ->ArgsProduct({{16, 32, 64}, {2, 8}})
-    ->Unit(benchmark::kMillisecond);
+    ->ArgsProduct({{16, 32, 64}, {1, 8}})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+
+// The restarts run side by side (parallelFor): beside a busy core they must not take longer than
+// one after the other (MIEN_THREADS=1) beside it.
+void BM_IctFacialBonesReplaceBesideABusyCore(benchmark::State& state) {
+  const mien::bench::BusyCore busy;
+  BM_IctFacialBonesReplace(state);
+}
+BENCHMARK(BM_IctFacialBonesReplaceBesideABusyCore)
+    ->ArgNames({"bones", "restarts"})
+    ->ArgsProduct({{32, 64}, {8}})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 }  // namespace
 

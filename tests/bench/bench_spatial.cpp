@@ -1,10 +1,12 @@
 // Nearest-vertex mapping: 100k query points onto 400k target points, both sample heads in mesh order
 // (the target variant queried against the template), as the correspondence stage does it. Mien's FLANN
-// index on all cores against nanoflann (Debian's libnanoflann-dev) single-threaded on the same points,
-// in the same binary. The closing lines print both throughputs and the ratio.
+// index on all cores (and beside a busy core, against one thread beside it) against nanoflann (Debian's libnanoflann-dev)
+// single-threaded on the same points, in the same binary. The closing lines print both throughputs and the ratio.
 #include "core/sample/sample_head.h"
 #include "core/spatial/point_index.h"
 #include "core/spatial/triangle_index.h"
+
+#include "tests/bench/busy_core.h"
 
 #include <benchmark/benchmark.h>
 #include <nanoflann.hpp>
@@ -70,6 +72,19 @@ void BM_MienPointIndexOneThread(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations() * q.rows());
 }
 BENCHMARK(BM_MienPointIndexOneThread)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// Both beside a busy core: the batch on every thread must not be slower than on one.
+void BM_MienPointIndexBesideABusyCore(benchmark::State& state) {
+  const mien::bench::BusyCore busy;
+  BM_MienPointIndex(state);
+}
+BENCHMARK(BM_MienPointIndexBesideABusyCore)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+void BM_MienPointIndexOneThreadBesideABusyCore(benchmark::State& state) {
+  const mien::bench::BusyCore busy;
+  BM_MienPointIndexOneThread(state);
+}
+BENCHMARK(BM_MienPointIndexOneThreadBesideABusyCore)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 void BM_NanoflannOneThread(benchmark::State& state) {
   const Cloud cloud{targetPoints()};

@@ -19,6 +19,11 @@
 
 #include <gtest/gtest.h>
 
+#include <atomic>
+#include <chrono>
+#include <thread>
+#include <vector>
+
 namespace mien::widgets {
 
 namespace {
@@ -150,6 +155,43 @@ TEST(MainWindow, SavesAndReopensAProject) {
   ASSERT_NE(other.document()->primaryMesh(), nullptr);
   EXPECT_EQ(other.document()->primaryMesh()->scene->totalVertices(), s.totalVertices());
   EXPECT_EQ(other.document()->undoStack()->count(), 0);
+}
+
+}  // namespace mien::widgets
+
+namespace mien::widgets {
+
+// A job run with JobPolicy::Replace while one of its label runs cancels that one and runs once it has
+// stopped, the newest of several waiting; the cancelled one's result is dropped. A job of another
+// label is refused, as every job is under the default policy.
+TEST(MainWindow, ANewerJobOfTheSameLabelReplacesTheRunningOne) {
+  MainWindow w;
+  std::atomic<int> started{0};
+  std::vector<int> applied;
+  const auto job = [&](int id) {
+    return [&started, &applied, id](Progress* progress) {
+      ++started;
+      for (;;) {  // until cancelled, or 0.3 s for the last one
+        checkpoint(progress, 0.5, "waiting");
+        if (id == 3) {
+          std::this_thread::sleep_for(std::chrono::milliseconds(300));
+          break;
+        }
+        std::this_thread::sleep_for(std::chrono::milliseconds(5));
+      }
+      return JobResult{true, QStringLiteral("done"), [&applied, id] { applied.push_back(id); }};
+    };
+  };
+  w.runJob(QStringLiteral("Rigging"), job(1), JobPolicy::Replace);
+  ASSERT_TRUE(w.busy());
+  ASSERT_TRUE(QTest::qWaitFor([&] { return started.load() == 1; }, 5000));
+  w.runJob(QStringLiteral("Rigging"), job(2), JobPolicy::Replace);  // waits, then is replaced by 3
+  w.runJob(QStringLiteral("Rigging"), job(3), JobPolicy::Replace);
+  w.runJob(QStringLiteral("Exporting"), job(4), JobPolicy::Replace);  // another kind: refused
+  w.runJob(QStringLiteral("Rigging"), job(5));                        // the default: refused
+  ASSERT_TRUE(QTest::qWaitFor([&] { return !w.busy() && !applied.empty(); }, 10000));
+  EXPECT_EQ(applied, std::vector<int>{3});
+  EXPECT_EQ(started.load(), 2);  // 1, cancelled, and 3
 }
 
 }  // namespace mien::widgets

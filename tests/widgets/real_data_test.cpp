@@ -1,6 +1,7 @@
 // Widget tests on the real heads of ../shared/data (registered only when it is here, label real-data).
 #include <QTableWidget>
 #include "core/io/scene_io.h"
+#include "core/rig/auto_rig.h"
 #include "tests/core/rig/rig_test_support.h"
 #include "tests/support/fixtures.h"
 #include "tests/support/ict_landmarks.h"
@@ -8,19 +9,26 @@
 #include "tests/widgets/widget_test_support.h"
 #include "widgets/docks/bones_dock.h"
 #include "widgets/docks/expressions_dock.h"
+#include "widgets/document/commands.h"
 #include "widgets/document/document.h"
 #include "widgets/main_window.h"
 #include "widgets/viewport/split_view.h"
 #include "widgets/viewport/viewport.h"
 
 #include <QElapsedTimer>
+#include <QEventLoop>
 #include <QSignalSpy>
+#include <QSlider>
+#include <QTest>
+#include <QTimer>
 #include <QUndoStack>
 
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <functional>
 #include <iostream>
+#include <map>
 
 namespace mien::widgets {
 
@@ -113,6 +121,91 @@ TEST(RealData, SculptingTheIctHeadIsInteractive) {
   EXPECT_LT((d.row(corner) - Eigen::RowVector3d(0.4, 0.6, 0.0)).norm(), 1e-9);
   EXPECT_GT(d(twin, 1), 0.3);  // the other corner follows, mirrored
   EXPECT_LT(d(twin, 0), -0.2);
+}
+
+// The Bones panel's density slider on the ICT head (26,719 vertices, its 68 landmarks; 8,481-vertex
+// facial mask): while it moves, each value's bones reach the view off the GUI thread; released, the
+// final bones show before the weights, which follow in the background while the view keeps drawing.
+// The times (from the value's request to its bones drawn) are printed for docs/rig.md, not asserted.
+TEST(RealData, TheDensitySliderShowsTheIctHeadsNewBonesWhileItsWeightsFollow) {
+  MainWindow w;
+  w.resize(1400, 800);
+  w.show();
+  QSignalSpy loaded(&w, &MainWindow::sceneLoaded);
+  w.openFile(QString::fromStdString(test::sharedData("ict-facekit/generic_neutral_mesh.obj")));
+  ASSERT_TRUE(loaded.wait(60000));
+  Project p = w.document()->project();
+  p.landmarks["template"].landmarks = test::ictLandmarks(test::sharedData("ict-facekit/vertex_indices.json"));
+  w.document()->undoStack()->push(new ProjectCommand(w.document(), std::move(p), QStringLiteral("ICT landmarks")));
+  auto* dock = w.findChild<BonesDock*>();
+  ASSERT_NE(dock, nullptr);
+  dock->raise();
+  QSignalSpy rigged(dock, &BonesDock::rigged);
+  dock->autoRig();
+  ASSERT_TRUE(rigged.wait(60000));
+  ASSERT_TRUE(rigged.first().at(0).toBool());
+  Viewport* left = w.findChild<SplitView*>()->left();
+  const auto facial = [&] { return facialJointCount(left->scene().skeleton); };
+  // Times are taken in the signals' handlers (the first frame drawn with the bones asked), the event
+  // loop running freely meanwhile.
+  QElapsedTimer clock;
+  int want = 0;
+  double drawnMs = -1.0;
+  std::vector<double> frames;  // when each frame was drawn
+  QObject::connect(left, &Viewport::frameDrawn, [&] {
+    frames.push_back(clock.nsecsElapsed() / 1e6);
+    if (drawnMs < 0.0 && facial() == want) drawnMs = frames.back();
+  });
+  const auto waitUntil = [](const std::function<bool()>& done, const auto* sender, auto signal) {
+    QEventLoop loop;
+    QObject::connect(sender, signal, &loop, [&] {
+      if (done()) loop.quit();
+    });
+    QTimer::singleShot(30000, &loop, &QEventLoop::quit);
+    if (!done()) loop.exec();
+    return done();
+  };
+  QSlider* slider = dock->boneSlider();
+  slider->setSliderDown(true);
+  std::map<int, double> movingMs;
+  for (int bones : {16, 24, 32, 48, 64}) {
+    want = bones;
+    drawnMs = -1.0;
+    clock.start();
+    slider->setValue(bones);
+    ASSERT_TRUE(waitUntil([&] { return drawnMs >= 0.0; }, left, &Viewport::frameDrawn)) << bones;
+    movingMs[bones] = drawnMs;
+  }
+  // Released at 40: the bones drawn at once, the weights in the background while the view is
+  // orbited (a frame asked every 16 ms): the longest time between two frames drawn meanwhile.
+  rigged.clear();
+  want = 40;
+  drawnMs = -1.0;
+  frames.clear();
+  clock.start();
+  slider->setValue(40);
+  slider->setSliderDown(false);
+  EXPECT_TRUE(w.busy());
+  QTimer orbit;
+  orbit.setInterval(16);
+  QObject::connect(&orbit, &QTimer::timeout, [&] {
+    left->camera().orbit(2.0f, 0.0f);
+    left->update();
+  });
+  orbit.start();
+  ASSERT_TRUE(waitUntil([&] { return !rigged.isEmpty(); }, dock, &BonesDock::rigged));
+  const double riggedMs = clock.nsecsElapsed() / 1e6;
+  orbit.stop();
+  ASSERT_TRUE(rigged.first().at(0).toBool());
+  EXPECT_GE(drawnMs, 0.0);  // the 40 bones were drawn before the rig came in
+  EXPECT_EQ(facialJointCount(w.document()->project().find("rig")->scene->skeleton), 40);
+  ASSERT_GE(frames.size(), 2u);
+  double longest = 0.0;
+  for (size_t k = 1; k < frames.size(); ++k) longest = std::max(longest, frames[k] - frames[k - 1]);
+  std::cout << "ICT density slider, moving (value to its bones drawn):";
+  for (const auto& [bones, ms] : movingMs) std::cout << " " << bones << " bones " << ms << " ms;";
+  std::cout << " released at 40: bones drawn " << drawnMs << " ms, the rig with weights " << riggedMs << " ms, " << frames.size()
+            << " frames drawn meanwhile while orbiting, the longest gap " << longest << " ms\n";
 }
 
 }  // namespace mien::widgets

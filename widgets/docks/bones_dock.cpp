@@ -28,6 +28,7 @@
 #include <QSpinBox>
 #include <QTreeWidget>
 #include <QVBoxLayout>
+#include <QtConcurrent>
 
 #include <Eigen/Geometry>
 
@@ -82,7 +83,13 @@ void DendrogramView::mousePressEvent(QMouseEvent* e) {
 }
 
 BonesDock::BonesDock(Document* doc, SplitView* views, Timeline* timeline, JobRunner run, QWidget* parent)
-    : QDockWidget(tr("Bones"), parent), m_doc(doc), m_views(views), m_timeline(timeline), m_run(std::move(run)) {
+    : QDockWidget(tr("Bones"), parent),
+      m_doc(doc),
+      m_views(views),
+      m_timeline(timeline),
+      m_run(run),
+      m_rerun(std::move(run)),
+      m_placer(new QFutureWatcher<std::shared_ptr<const Placed>>(this)) {
   setObjectName(QStringLiteral("BonesDock"));
   auto* body = new QWidget(this);
   auto* layout = new QVBoxLayout(body);
@@ -194,16 +201,31 @@ QFormLayout* BonesDock::poseControls(QWidget* body) {
 
 void BonesDock::connectControls(QPushButton* rig) {
   connect(rig, &QPushButton::clicked, this, &BonesDock::autoRig);
+  // Moving: previews; released, or a key or a click on the groove: the preview and the re-rig at once.
   connect(m_bones, &QSlider::valueChanged, this, [this](int v) {
     m_bonesLabel->setText(QString::number(v));
     if (!rigOf(m_doc->project())) return;
-    if (m_bones->isSliderDown())
+    if (m_bones->isSliderDown()) {
       previewBoneCount(v);
-    else
-      autoRig();  // keyboard and clicks on the groove
+    } else {
+      previewBoneCount(v);
+      autoRig();
+    }
   });
   connect(m_bones, &QSlider::sliderReleased, this, [this] {
-    if (rigOf(m_doc->project())) autoRig();
+    if (!rigOf(m_doc->project())) return;
+    if (m_askedBones != m_bones->value()) previewBoneCount(m_bones->value());
+    autoRig();
+  });
+  connect(m_placer, &QFutureWatcher<std::shared_ptr<const Placed>>::finished, this, [this] {
+    const std::shared_ptr<const Placed> placed = m_placer->result();
+    m_placementRunning = false;
+    if (m_queuedPlacement) {
+      const int bones = *m_queuedPlacement;
+      m_queuedPlacement.reset();
+      startPlacement(bones);  // the newer request; this result is shown meanwhile
+    }
+    if (placed) showPlacement(*placed);
   });
   connect(m_show, &QCheckBox::toggled, this, &BonesDock::refresh);
   connect(m_headGroups, &QSpinBox::valueChanged, this, [this] {
@@ -277,7 +299,7 @@ void BonesDock::autoRig() {
   RigStageOptions stage;
   stage.rig = o;
   stage.fitShapes = m_fitShapes->isChecked() && !scene->meshes.front().morphTargets.empty();
-  m_run(tr("Rigging"), [this, scene, marks, stage, sourceRole](Progress* progress) {
+  m_rerun(tr("Rigging"), [this, scene, marks, stage, sourceRole](Progress* progress) {
     RigStageResult staged = runRigStage(*scene, marks, stage, progress);
     AutoRigResult r = std::move(staged.rig);
     const AutoRigOptions& o = stage.rig;
@@ -328,6 +350,8 @@ void BonesDock::refresh() {
     }
     m_showing = false;
     m_shownRig.reset();
+    m_previewOf.reset();
+    m_askedBones = 0;
     return;
   }
   const Scene& s = *rig->scene;
@@ -364,10 +388,16 @@ void BonesDock::refresh() {
       text += QStringLiteral("\n") + tr("Note: %1").arg(QString::fromStdString(n));
   m_status->setSummary(text);
   const bool show = m_show->isChecked();
-  if (show && !showsRig(rig->scene)) left->setScene(s, false);
+  if (show && !showsRig(rig->scene)) {
+    left->setScene(s, false);
+    m_previewOf.reset();
+    m_askedBones = 0;
+  }
   if (!show && m_showing) {
     if (const SourceMesh* primary = m_doc->primaryMesh(); primary && primary->scene) left->setScene(*primary->scene, false);
     left->setScalarField(-1, {}, {});
+    m_previewOf.reset();
+    m_askedBones = 0;
   }
   m_showing = show;
   m_shownRig = rig->scene;
@@ -421,27 +451,90 @@ std::optional<PoseGizmo> BonesDock::gizmo(const Viewport& view) const {
   return g;
 }
 
+// A placement of the facial bones, made off the GUI thread for the rig `rig`.
+struct BonesDock::Placed {
+  int bones = 0;
+  std::shared_ptr<const Scene> rig;
+  Skeleton skeleton;
+  QString error;
+};
+
+bool BonesDock::placing() const { return m_placementRunning || m_queuedPlacement.has_value(); }
+
 bool BonesDock::previewBoneCount(int bones) {
   const SourceMesh* rig = rigOf(m_doc->project());
   const Project::RigReport* record = rig ? m_doc->project().currentRigReport() : nullptr;
   if (!record || !record->placement) return false;
-  KMeansOptions quick;
-  quick.restarts = 2;  // the release re-rigs with the full 8
-  Scene preview;
-  try {
-    preview.skeleton = placeFacialBones(*record->placement, bones, quick);
-  } catch (const Error& e) {
-    m_status->setText(tr("Cannot place %1 facial bones: %2").arg(bones).arg(QString::fromStdString(e.what())));
+  const auto mask = static_cast<int>(record->placement->facialPoints.rows());
+  if (bones < 1 || bones > mask) {
+    m_status->setText(tr("Cannot place %1 facial bones: the facial mask has %2 vertices").arg(bones).arg(mask));
     return false;
   }
-  preview.meshes = rig->scene->meshes;
-  for (MeshPart& m : preview.meshes) m.skin = {};  // its weights name the old joints
-  m_views->left()->setScene(preview, false);
-  m_views->left()->setScalarField(-1, {}, {});
-  m_shownRig.reset();
-  m_showing = true;
-  m_status->setText(tr("%1 facial bones (preview): release the slider to rig").arg(bones));
+  m_asked.start();
+  m_askedBones = bones;
+  if (m_placementRunning)
+    m_queuedPlacement = bones;  // replaces an older request still waiting
+  else
+    startPlacement(bones);
   return true;
+}
+
+void BonesDock::startPlacement(int bones) {
+  const SourceMesh* rig = rigOf(m_doc->project());
+  const Project::RigReport* record = rig ? m_doc->project().currentRigReport() : nullptr;
+  if (!record || !record->placement) return;
+  // The first restart alone (the densest-and-farthest start, drawn from nothing random): the rig
+  // keeps the best of its restarts, which is this placement whenever the first is best.
+  KMeansOptions kmeans;
+  kmeans.restarts = 1;
+  m_placementRunning = true;
+  m_placer->setFuture(QtConcurrent::run([placement = record->placement, scene = rig->scene, bones, kmeans] {
+    auto placed = std::make_shared<Placed>();
+    placed->bones = bones;
+    placed->rig = scene;
+    try {
+      placed->skeleton = placeFacialBones(*placement, bones, kmeans);
+    } catch (const std::exception& e) {
+      placed->error = QString::fromStdString(e.what());
+    }
+    return std::shared_ptr<const Placed>(std::move(placed));
+  }));
+}
+
+void BonesDock::showPlacement(const Placed& placed) {
+  const SourceMesh* rig = rigOf(m_doc->project());
+  const bool newest = !placing();
+  if (!rig || rig->scene != placed.rig) {
+    // A re-rig came in meanwhile: a slider still held asks its value of the new rig.
+    if (rig && newest && m_bones->isSliderDown()) previewBoneCount(m_bones->value());
+    return;
+  }
+  if (!placed.error.isEmpty()) {
+    m_status->setText(tr("Cannot place %1 facial bones: %2").arg(placed.bones).arg(placed.error));
+    return;
+  }
+  Viewport* left = m_views->left();
+  if (showsRig(rig->scene) || m_previewOf.lock() == rig->scene) {
+    left->setSkeleton(placed.skeleton);  // the same meshes: the bones alone change
+  } else {
+    Scene preview;
+    preview.skeleton = placed.skeleton;
+    preview.meshes = rig->scene->meshes;
+    for (MeshPart& m : preview.meshes) m.skin = {};  // its weights name the old joints
+    left->setScene(preview, false);
+  }
+  left->setScalarField(-1, {}, {});
+  m_shownRig.reset();
+  m_previewOf = rig->scene;
+  m_showing = true;
+  if (newest) m_lastPlacementMs = static_cast<double>(m_asked.nsecsElapsed()) / 1e6;
+  m_status->setText(
+      m_bones->isSliderDown()
+          ? tr("%1 facial bones (preview, %2 ms): release the slider to rig").arg(placed.bones).arg(m_lastPlacementMs, 0, 'f', 0)
+          : tr("%1 facial bones (preview, %2 ms): weighing them in the background")
+                .arg(placed.bones)
+                .arg(m_lastPlacementMs, 0, 'f', 0));
+  emit bonesShown(placed.bones);
 }
 
 void BonesDock::showPosed(const std::shared_ptr<const Scene>& scene, const std::vector<Eigen::Affine3d>& local) {
@@ -453,6 +546,8 @@ void BonesDock::showPosed(const std::shared_ptr<const Scene>& scene, const std::
   Viewport* left = m_views->left();
   left->setScene(posed, false);
   m_shownRig.reset();  // the view shows a pose, not the rig itself
+  m_previewOf.reset();
+  m_askedBones = 0;
   m_showing = true;
   colourBySelectedJoint();
 }

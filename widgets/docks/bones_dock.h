@@ -5,16 +5,21 @@
 /// Auto-Rig (one click, in the background, one undo step) rigs the left view's mesh with the panel's
 /// facial bone count, eye and mouth densities and weight mode, using that mesh's landmarks, and keeps
 /// the result as the project's "rig" mesh (File > Export, mesh Rig). While the bone-count slider
-/// moves, the facial bones are re-placed live in the view (k-means only, two restarts: under 100 ms
-/// on a 27k-vertex head); releasing it re-rigs with weights. The panel lists the joint hierarchy; selecting a joint colours the
-/// rig by its weights, and three sliders turn it (linear or dual-quaternion skinning) as a preview; the rig's clips (chew, blink,
-/// head turn) play in the view. Notes say what the rig could not place and why.
+/// moves, the facial bones are re-placed live in the view (k-means from its first start, off the GUI
+/// thread, the latest value winning); releasing it re-rigs with weights in the background (a re-rig
+/// still running gives way to the newer one) while the view keeps the new bones.
+/// Measured times: docs/rig.md ("The density slider"). The panel lists the joint hierarchy;
+/// selecting a joint colours the rig by its weights, and three sliders turn it (linear or
+/// dual-quaternion skinning) as a preview; the rig's clips (chew, blink, head turn) play in the view.
+/// Notes say what the rig could not place and why.
 
 #include "core/base/types.h"
 #include "widgets/docks/dock_support.h"
 #include "widgets/document/job.h"
 
 #include <QDockWidget>
+#include <QElapsedTimer>
+#include <QFutureWatcher>
 
 #include <QStringList>
 
@@ -95,9 +100,19 @@ class BonesDock : public QDockWidget {
   /// Takes the shared timeline with the clip's length and plays it from the start (Play Clip).
   void playClip(const QString& name);
 
-  /// The live step of the bone-count slider: the rig with `bones` facial bones placed anew (no
-  /// weights) in the view. False when there is no rig of this panel's to re-place.
+  /// The live step of the bone-count slider: the rig's facial bones placed anew for `bones` (k-means
+  /// from its first start, no weights) off the GUI thread; the view shows them when they are ready
+  /// (bonesShown), the latest request winning over those asked while one ran. The release also
+  /// re-rigs in the background (a re-rig still running gives way to it). False, with the reason in
+  /// status() for a count that does not fit the facial mask, when there is nothing to place.
   bool previewBoneCount(int bones);
+  /// Milliseconds from the request of the bones last shown to their showing (0: none yet).
+  [[nodiscard]] double lastPlacementMs() const { return m_lastPlacementMs; }
+  /// Whether bones asked of previewBoneCount are still being placed.
+  [[nodiscard]] bool placing() const;
+  /// The runner for re-rigs: a newer one cancels the one running (the main window's, by default
+  /// the runner given at construction).
+  void setReplacingRunner(JobRunner run) { m_rerun = std::move(run); }
   [[nodiscard]] QSlider* boneSlider() const { return m_bones; }
   [[nodiscard]] QSlider* turnSlider(int axis) const { return m_rotate[axis]; }
   /// Tools > Pose Bones: its rings sit on the selected joint and drive the turn sliders.
@@ -107,6 +122,8 @@ class BonesDock : public QDockWidget {
 
  signals:
   void rigged(bool ok);
+  /// Previewed facial bones are in the view: `facial` of them.
+  void bonesShown(int facial);
 
  private:
   QFormLayout* rigOptions(QWidget* body);
@@ -115,10 +132,21 @@ class BonesDock : public QDockWidget {
   void refresh();
   void showPosed(const std::shared_ptr<const Scene>& scene, const std::vector<Eigen::Affine3d>& local);
   void colourBySelectedJoint();
+  struct Placed;
+  void startPlacement(int bones);
+  void showPlacement(const Placed& placed);
   Document* m_doc;
   SplitView* m_views;
   Timeline* m_timeline;
   JobRunner m_run;
+  JobRunner m_rerun;
+  QFutureWatcher<std::shared_ptr<const Placed>>* m_placer;
+  bool m_placementRunning = false;       // until its result is handled
+  std::optional<int> m_queuedPlacement;  // bones asked while a placement ran
+  QElapsedTimer m_asked;                 // since the latest placement was asked
+  double m_lastPlacementMs = 0.0;
+  int m_askedBones = 0;                    // of the preview last asked (0: the view shows none)
+  std::weak_ptr<const Scene> m_previewOf;  // the rig whose meshes the view shows with previewed bones
   QSlider* m_bones;
   QSpinBox* m_headGroups;
   DendrogramView* m_dendrogram;

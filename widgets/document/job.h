@@ -18,6 +18,11 @@ struct JobResult {
   std::function<void()> apply;  ///< runs on the GUI thread when the job succeeded
 };
 
+/// What a new job does when one is running: it is refused, or (Replace) a running job of the same
+/// label is cancelled and the new one runs once it has stopped (a slider's latest value wins; of
+/// several waiting, the newest).
+enum class JobPolicy { Refuse, Replace };
+
 /// Starts a job: a label for the progress bar, and the work.
 using JobRunner = std::function<void(const QString& label, std::function<JobResult(Progress*)> work)>;
 

@@ -63,18 +63,43 @@ void Viewport::releaseGL() {
   m_water.reset();
 }
 
+namespace {
+// Whether two scenes' meshes draw and pick the same: what the drawables and pick indices are made of.
+bool sameSurfaces(const Scene& a, const Scene& b) {
+  if (a.meshes.size() != b.meshes.size()) return false;
+  for (size_t i = 0; i < a.meshes.size(); ++i) {
+    const MeshPart &x = a.meshes[i], &y = b.meshes[i];
+    const Material &p = x.material, &q = y.material;
+    if (x.positions.rows() != y.positions.rows() || x.positions != y.positions || !(x.faces == y.faces) || p.name != q.name ||
+        p.baseColor != q.baseColor || p.transmission != q.transmission || p.ior != q.ior)
+      return false;
+  }
+  return true;
+}
+}  // namespace
+
 void Viewport::setScene(const Scene& scene, bool frame) {
+  // A scene whose meshes are the ones drawn (a re-rig, new weights or bones) keeps their buffers.
+  const bool same = !m_sceneDirty && sameSurfaces(m_scene, scene);
   m_scene = scene;
-  m_sceneDirty = true;
-  m_pickIndex.clear();
-  m_pickIndex.resize(m_scene.meshes.size());
-  m_pickTriangles.assign(m_scene.meshes.size(), {});
-  m_pickTriFace.assign(m_scene.meshes.size(), {});
-  m_vertexNormals.assign(m_scene.meshes.size(), {});
+  if (!same) {
+    m_sceneDirty = true;
+    m_pickIndex.clear();
+    m_pickIndex.resize(m_scene.meshes.size());
+    m_pickTriangles.assign(m_scene.meshes.size(), {});
+    m_pickTriFace.assign(m_scene.meshes.size(), {});
+    m_vertexNormals.assign(m_scene.meshes.size(), {});
+  }
   m_highlight.clear();
   m_highlightFaces.clear();
   m_highlightDirty = true;
   if (frame) frameAll();
+  update();
+}
+
+void Viewport::setSkeleton(const Skeleton& skeleton) {
+  m_scene.skeleton = skeleton;
+  for (MeshPart& m : m_scene.meshes) m.skin = {};
   update();
 }
 

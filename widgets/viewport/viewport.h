@@ -58,6 +58,9 @@ class Viewport : public QOpenGLWidget {
 
   /// Shows a scene (copied); frames it when `frame` is true.
   void setScene(const Scene& scene, bool frame = true);
+  /// Replaces only the scene's skeleton (the meshes, their buffers and the camera stay), dropping the
+  /// meshes' skin weights, which name the old joints: new bones drawn at once, with no mesh upload.
+  void setSkeleton(const Skeleton& skeleton);
   [[nodiscard]] const Scene& scene() const { return m_scene; }
   Camera& camera() { return m_camera; }
   [[nodiscard]] const Camera& camera() const { return m_camera; }

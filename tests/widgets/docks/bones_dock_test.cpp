@@ -107,29 +107,51 @@ TEST(BonesDock, AutoRigIsOneUndoStepAndThePanelPosesAndPlaysTheRig) {
   EXPECT_LT((left->scene().meshes[0].positions - rest).cwiseAbs().maxCoeff(), 1e-9);
   dock->raise();
   QCoreApplication::processEvents();
-  // Dragging the slider re-places the facial bones live in the view, without a rig or an undo step;
-  // releasing it re-rigs.
+  // Dragging the slider re-places the facial bones live in the view, off the GUI thread, without a
+  // rig or an undo step; releasing it re-rigs in the background, the new bones in the view meanwhile.
   QSlider* slider = dock->boneSlider();
+  const auto placed = [&] { return QTest::qWaitFor([&] { return !dock->placing(); }, 20000); };
   slider->setSliderDown(true);
   slider->setValue(20);
+  ASSERT_TRUE(placed());
   EXPECT_EQ(left->scene().skeleton.joints.size(), 28u);
-  slider->setValue(50);
+  EXPECT_EQ(left->scene().meshes[0].vertexCount(), rig->scene->meshes[0].vertexCount());
+  EXPECT_GT(dock->lastPlacementMs(), 0.0);
+  // Values asked faster than they are placed: the latest wins, the ones between are skipped.
+  QSignalSpy shown(dock, &BonesDock::bonesShown);
+  for (int v = 21; v <= 50; ++v) slider->setValue(v);
+  ASSERT_TRUE(placed());
   EXPECT_EQ(left->scene().skeleton.joints.size(), 58u);
+  ASSERT_GE(shown.count(), 1);
+  EXPECT_LT(shown.count(), 30);
+  EXPECT_EQ(shown.last().at(0).toInt(), 50);
   EXPECT_TRUE(dock->status()->text().contains("preview"));
   EXPECT_EQ(w.document()->undoStack()->index(), 1);  // the rig; the preview is no step (the pose shape was undone)
   EXPECT_EQ(w.document()->project().find("rig")->scene->skeleton.joints.size(), 40u);
   EXPECT_FALSE(dock->previewBoneCount(0));  // refused with the reason, the view left as it was
   EXPECT_TRUE(dock->status()->text().contains("Cannot place 0"));
   EXPECT_EQ(left->scene().skeleton.joints.size(), 58u);
-  slider->setValue(12);
+  // Released at 16: the re-rig runs in the background, the view shows the 16 bones meanwhile; then
+  // at once released at 12: the project ends with the 12-bone rig (a re-rig still running gives way
+  // to the newer one: MainWindow's test).
+  slider->setValue(16);
   slider->setSliderDown(false);  // the release
-  ASSERT_TRUE(rigged.wait(30000));
-  // Fewer bones from the slider re-rig, as a second undo step; undo brings the first rig back.
-  rigged.clear();
-  EXPECT_EQ(w.document()->project().find("rig")->scene->skeleton.joints.size(), 20u);
-  EXPECT_EQ(w.document()->undoStack()->count(), 2);
-  w.document()->undoStack()->undo();
-  EXPECT_EQ(w.document()->project().find("rig")->scene->skeleton.joints.size(), 40u);
+  EXPECT_TRUE(w.busy());
+  ASSERT_TRUE(placed());
+  EXPECT_EQ(left->scene().skeleton.joints.size(), 24u);  // before the weights
+  EXPECT_TRUE(dock->status()->text().contains("weighing"));
+  slider->setSliderDown(true);
+  slider->setValue(12);
+  slider->setSliderDown(false);
+  const auto rigJoints = [&] { return w.document()->project().find("rig")->scene->skeleton.joints.size(); };
+  ASSERT_TRUE(QTest::qWaitFor([&] { return !w.busy() && !dock->placing() && rigJoints() == 20u; }, 30000));
+  EXPECT_EQ(left->scene().skeleton.joints.size(), 20u);
+  EXPECT_FALSE(left->scene().meshes[0].skin.empty());  // the rig itself, weighted
+  // The re-rigs are undo steps after the first rig; undo goes back to it.
+  EXPECT_GE(w.document()->undoStack()->count(), 2);
+  EXPECT_LE(w.document()->undoStack()->count(), 3);
+  w.document()->undoStack()->setIndex(1);
+  EXPECT_EQ(rigJoints(), 40u);
   // The rig exports like any mesh of the project, with its bones and clips.
   test::TempDir dir;
   QSignalSpy exported(&w, &MainWindow::exported);
