@@ -161,247 +161,247 @@
         <translation>Knochen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="136" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="135" />
         <source>Facial bones: k-means groups on the facial mask (seed §4.3.2); releasing the slider re-rigs</source>
         <translation>Gesichtsknochen: k-Means-Gruppen auf der Gesichtsmaske (Vorlage §4.3.2); Loslassen des Reglers riggt neu</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="141" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="140" />
         <source>Facial bones</source>
         <translation>Gesichtsknochen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="154" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="153" />
         <source>Depth groups of the head (seed: 3): the front one is the facial mask, the back one the back of the head</source>
         <translation>Tiefengruppen des Kopfes (Vorlage: 3): die vorderste ist die Gesichtsmaske, die hinterste der Hinterkopf</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="155" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="154" />
         <source>Head groups</source>
         <translation>Kopfgruppen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="156" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="155" />
         <source>How much denser the bones are around the eyes (1: like the rest of the face)</source>
         <translation>Wie viel dichter die Knochen um die Augen liegen (1: wie im übrigen Gesicht)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="157" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="156" />
         <source>How much denser the bones are around the mouth (1: like the rest of the face)</source>
         <translation>Wie viel dichter die Knochen um den Mund liegen (1: wie im übrigen Gesicht)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="158" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="157" />
         <source>Eye density</source>
         <translation>Dichte an den Augen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="159" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="158" />
         <source>Mouth density</source>
         <translation>Dichte am Mund</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="161" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="160" />
         <source>Smooth (bone heat)</source>
         <translation>Weich (Bone Heat)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="161" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="160" />
         <source>Rigid (seed)</source>
         <translation>Starr (Vorlage)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="163" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="162" />
         <source>Smooth: bone heat, at most 4 influences. Rigid: each vertex follows one bone, as the seed groups them</source>
         <translation>Weich: Bone Heat, höchstens 4 Einflüsse. Starr: jeder Punkt folgt einem Knochen, wie die Vorlage gruppiert</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="164" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="163" />
         <source>Weights</source>
         <translation>Gewichte</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="166" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="165" />
         <source>Linear blend</source>
         <translation>Linear</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="166" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="165" />
         <source>Dual quaternion</source>
         <translation>Duale Quaternionen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="167" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="166" />
         <source>How the preview deforms the mesh; dual quaternions keep volume under twist</source>
         <translation>Wie die Vorschau das Netz verformt; duale Quaternionen erhalten das Volumen bei Verdrehung</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="168" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="167" />
         <source>Skinning</source>
         <translation>Skinning</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="100" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="539" />
+        <source>%1 facial bones (preview, %2 ms)</source>
+        <translation>%1 Gesichtsknochen (Vorschau, %2 ms)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/bones_dock.cpp" line="99" />
         <source>Auto-Rig</source>
         <translation>Auto-Rig</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="102" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="101" />
         <source>Place head, neck, jaw, eye and facial bones on the mesh of the template view and weight it (Ctrl+Shift+R)</source>
         <translation>Kopf-, Hals-, Kiefer-, Augen- und Gesichtsknochen auf das Netz der Vorlagenansicht setzen und gewichten (Strg+Umschalt+R)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="103" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="102" />
         <source>Ctrl+Shift+R</source>
         <translation>Ctrl+Shift+R</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="105" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="104" />
         <source>Show the rig in the template view</source>
         <translation>Das Rig in der Vorlagenansicht zeigen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="111" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="110" />
         <source>Joint</source>
         <translation>Gelenk</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="111" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="110" />
         <source>Vertices</source>
         <translation>Punkte</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="113" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="112" />
         <source>The joint hierarchy; select a joint to see its weights and pose it</source>
         <translation>Die Gelenkhierarchie; ein Gelenk auswählen, um seine Gewichte zu sehen und es zu posieren</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="169" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="168" />
         <source>Fit bone poses to the blend shapes</source>
         <translation>Knochenposen an die Blendshapes anpassen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="171" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="170" />
         <source>Also fit a bone pose to each blend shape of the head (how much of each shape the bones reproduce) and play them in turn as the clip "shapes"; a head without blend shapes rigs without it</source>
         <translation>Zusätzlich an jede Blendshape des Kopfes eine Knochenpose anpassen (wie viel jeder Form die Knochen wiedergeben) und sie nacheinander als Clip „shapes“ abspielen; ein Kopf ohne Blendshapes wird ohne dies geriggt</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="179" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="178" />
         <source>Turn X</source>
         <translation>Drehen X</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="179" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="178" />
         <source>Turn Y</source>
         <translation>Drehen Y</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="179" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="178" />
         <source>Turn Z</source>
         <translation>Drehen Z</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="183" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="182" />
         <source>Turn the selected joint about the scene's axis, in degrees (preview only)</source>
         <translation>Das ausgewählte Gelenk um die Achse der Szene drehen, in Grad (nur Vorschau)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="194" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="193" />
         <source>Save Pose as Shape</source>
         <translation>Pose als Form speichern</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="196" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="195" />
         <source>Keep the pose of the turn sliders as a blend shape of the rig (for the Expressions panel and export)</source>
         <translation>Die Pose der Drehregler als Blendshape des Rigs behalten (für das Ausdrücke-Fenster und den Export)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="118" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="117" />
         <source>The rig's clips: chew (seed Fig. 4.11-4.12), blink (Fig. 4.13), head turn (Fig. 4.8)</source>
         <translation>Die Clips des Rigs: Kauen (Vorlage Abb. 4.11-4.12), Blinzeln (Abb. 4.13), Kopfdrehung (Abb. 4.8)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="119" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="118" />
         <source>Play Clip</source>
         <translation>Clip abspielen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="121" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="120" />
         <source>Play the clip in the timeline (it loops; the timeline scrubs it)</source>
         <translation>Den Clip in der Zeitleiste abspielen (in Schleife; die Zeitleiste spult ihn)</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="533" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="538" />
         <source>%1 facial bones (preview, %2 ms): release the slider to rig</source>
         <translation>%1 Gesichtsknochen (Vorschau, %2 ms): Schieberegler loslassen, um zu riggen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="534" />
-        <source>%1 facial bones (preview, %2 ms): weighing them in the background</source>
-        <translation>%1 Gesichtsknochen (Vorschau, %2 ms): Gewichte werden im Hintergrund berechnet</translation>
-    </message>
-    <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="573" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="576" />
         <source>Select a joint and turn it first: the pose becomes the shape</source>
         <translation>Zuerst ein Gelenk wählen und drehen: die Pose wird die Form</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="580" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="583" />
         <source>The rig has no skinned mesh</source>
         <translation>Das Rig hat kein gebundenes Netz</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="594" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="597" />
         <source>Save pose as shape %1</source>
         <translation>Pose als Form %1 speichern</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="595" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="598" />
         <source>Saved the pose as the rig's shape %1</source>
         <translation>Pose als Form %1 des Rigs gespeichert</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="609" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="612" />
         <source>Rig clip %1</source>
         <translation>Rig-Clip %1</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="283" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="282" />
         <source>Open or import a head first</source>
         <translation>Zuerst einen Kopf öffnen oder importieren</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="302" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="301" />
         <source>Rigging</source>
         <translation>Riggen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="313" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="312" />
         <source>; bones fitted to %1 shapes, RMS error %2 % of the shape's motion on average, %3 % at most</source>
         <translation>; Knochen an %1 Formen angepasst, RMS-Fehler im Mittel %2 % der Bewegung der Form, höchstens %3 %</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="327" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="326" />
         <source>Rigged: %1 joints</source>
         <translation>Geriggt: %1 Gelenke</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="333" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="332" />
         <source>Auto-rig: %1 joints, %2 facial bones</source>
         <translation>Auto-Rig: %1 Gelenke, %2 Gesichtsknochen</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="345" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="344" />
         <source>No rig yet: Auto-Rig places the bones on the mesh of the template view</source>
         <translation>Noch kein Rig: Auto-Rig setzt die Knochen auf das Netz der Vorlagenansicht</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="385" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="384" />
         <source>Rig: %1 joints (%2 facial), %3 clips</source>
         <translation>Rig: %1 Gelenke (%2 im Gesicht), %3 Clips</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="388" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="387" />
         <source>Note: %1</source>
         <translation>Hinweis: %1</translation>
     </message>
@@ -2502,278 +2502,278 @@ Veraltet: seitdem hat sich ein Netz, eine Landmarke, die Maske oder eine Nadel g
 <context>
     <name>mien::widgets::MainWindow</name>
     <message>
-        <location filename="../widgets/main_window.cpp" line="145" />
-        <location filename="../widgets/main_window.cpp" line="771" />
+        <location filename="../widgets/main_window.cpp" line="147" />
+        <location filename="../widgets/main_window.cpp" line="775" />
         <source>Mien</source>
         <translation>Mien</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="125" />
+        <location filename="../widgets/main_window.cpp" line="126" />
         <source>Cancel</source>
         <translation>Abbrechen</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="126" />
+        <location filename="../widgets/main_window.cpp" line="127" />
         <source>Stop the running job; the project stays as it was</source>
         <translation>Laufenden Auftrag anhalten; das Projekt bleibt unverändert</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="145" />
-        <location filename="../widgets/main_window.cpp" line="587" />
+        <location filename="../widgets/main_window.cpp" line="147" />
+        <location filename="../widgets/main_window.cpp" line="591" />
         <source>Cancelled</source>
         <translation>Abgebrochen</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="180" />
+        <location filename="../widgets/main_window.cpp" line="184" />
         <source>Undo History</source>
         <translation>Verlauf</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="183" />
+        <location filename="../widgets/main_window.cpp" line="187" />
         <source>&lt;start&gt;</source>
         <translation>&lt;Anfang&gt;</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="184" />
+        <location filename="../widgets/main_window.cpp" line="188" />
         <source>Every change to the project; click a step to go back to it</source>
         <translation>Jede Änderung am Projekt; ein Klick auf einen Schritt kehrt zu ihm zurück</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="245" />
+        <location filename="../widgets/main_window.cpp" line="249" />
         <source>Workflow</source>
         <translation>Arbeitsablauf</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="275" />
+        <location filename="../widgets/main_window.cpp" line="279" />
         <source>Landmarks</source>
         <translation>Landmarken</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="275" />
+        <location filename="../widgets/main_window.cpp" line="279" />
         <source>Fit</source>
         <translation>Anpassen</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="275" />
+        <location filename="../widgets/main_window.cpp" line="279" />
         <source>Transfer</source>
         <translation>Übertragung</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="275" />
+        <location filename="../widgets/main_window.cpp" line="279" />
         <source>Rig</source>
         <translation>Rig</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="275" />
+        <location filename="../widgets/main_window.cpp" line="279" />
         <source>Export</source>
         <translation>Export</translation>
     </message>
     <message numerus="yes">
-        <location filename="../widgets/main_window.cpp" line="285" />
+        <location filename="../widgets/main_window.cpp" line="289" />
         <source>%n landmark pair(s) on the template and the target</source>
         <translation><numerusform>%n Landmarkenpaar auf Vorlage und Ziel</numerusform><numerusform>%n Landmarkenpaare auf Vorlage und Ziel</numerusform></translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="286" />
+        <location filename="../widgets/main_window.cpp" line="290" />
         <source>Place landmarks named alike on both heads: %1 pairs, %2 needed (Landmarks panel)</source>
         <translation>Gleich benannte Landmarken auf beide Köpfe setzen: %1 Paare, %2 nötig (Bereich Landmarken)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="291" />
+        <location filename="../widgets/main_window.cpp" line="295" />
         <source>The fit is current</source>
         <translation>Die Anpassung ist aktuell</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="292" />
+        <location filename="../widgets/main_window.cpp" line="296" />
         <source>The fit is stale: a head, landmark, mask or pin changed; Fit again</source>
         <translation>Die Anpassung ist veraltet: ein Kopf, eine Landmarke, die Maske oder eine Nadel hat sich geändert; erneut anpassen</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="293" />
+        <location filename="../widgets/main_window.cpp" line="297" />
         <source>Fit the template to the target (Fit panel, Ctrl+Shift+F)</source>
         <translation>Die Vorlage an das Ziel anpassen (Bereich Anpassung, Strg+Umschalt+F)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="296" />
+        <location filename="../widgets/main_window.cpp" line="300" />
         <source>The expressions are transferred to the target</source>
         <translation>Die Ausdrücke sind auf das Ziel übertragen</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="297" />
+        <location filename="../widgets/main_window.cpp" line="301" />
         <source>Transfer the template's expressions to the target (Transfer panel)</source>
         <translation>Die Ausdrücke der Vorlage auf das Ziel übertragen (Bereich Übertragung)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="300" />
+        <location filename="../widgets/main_window.cpp" line="304" />
         <source>The head is rigged</source>
         <translation>Der Kopf ist geriggt</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="300" />
+        <location filename="../widgets/main_window.cpp" line="304" />
         <source>Rig the head with bones (Bones panel, Ctrl+Shift+R)</source>
         <translation>Den Kopf mit Knochen riggen (Bereich Knochen, Strg+Umschalt+R)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="303" />
+        <location filename="../widgets/main_window.cpp" line="307" />
         <source>Exported since the last change</source>
         <translation>Seit der letzten Änderung exportiert</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="304" />
+        <location filename="../widgets/main_window.cpp" line="308" />
         <source>Export the result or the rig for your DCC tool or engine (Ctrl+E)</source>
         <translation>Das Ergebnis oder das Rig für Ihr DCC-Werkzeug oder Ihre Engine exportieren (Strg+E)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="325" />
+        <location filename="../widgets/main_window.cpp" line="329" />
         <source>Main</source>
         <translation>Haupt</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="352" />
+        <location filename="../widgets/main_window.cpp" line="356" />
         <source>&amp;File</source>
         <translation>&amp;Datei</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="353" />
+        <location filename="../widgets/main_window.cpp" line="357" />
         <source>&amp;Open...</source>
         <translation>Ö&amp;ffnen...</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="357" />
+        <location filename="../widgets/main_window.cpp" line="361" />
         <source>Open mesh, scene or project</source>
         <translation>Netz, Szene oder Projekt öffnen</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="358" />
+        <location filename="../widgets/main_window.cpp" line="362" />
         <source>Meshes, scenes and projects</source>
         <translation>Netze, Szenen und Projekte</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="363" />
+        <location filename="../widgets/main_window.cpp" line="367" />
         <source>Open a head mesh or scene (OBJ, glTF, FBX, DAE, PLY, STL, OFF) or a Mien project</source>
         <translation>Ein Kopfnetz oder eine Szene (OBJ, glTF, FBX, DAE, PLY, STL, OFF) oder ein Mien-Projekt öffnen</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="364" />
+        <location filename="../widgets/main_window.cpp" line="368" />
         <source>&amp;Import...</source>
         <translation>&amp;Importieren...</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="365" />
+        <location filename="../widgets/main_window.cpp" line="369" />
         <source>Ctrl+I</source>
         <translation>Ctrl+I</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="366" />
+        <location filename="../widgets/main_window.cpp" line="370" />
         <source>Add a mesh to the project as the template or the target, with its units and up axis</source>
         <translation>Ein Netz als Vorlage oder Ziel zum Projekt hinzufügen, mit seinen Einheiten und seiner Hochachse</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="367" />
+        <location filename="../widgets/main_window.cpp" line="371" />
         <source>Open &amp;Recent</source>
         <translation>&amp;Zuletzt geöffnet</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="369" />
+        <location filename="../widgets/main_window.cpp" line="373" />
         <source>Open &amp;Sample Head</source>
         <translation>&amp;Beispielkopf öffnen</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="372" />
+        <location filename="../widgets/main_window.cpp" line="376" />
         <source>Show the built-in procedural sample head</source>
         <translation>Den eingebauten prozeduralen Beispielkopf zeigen</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="373" />
+        <location filename="../widgets/main_window.cpp" line="377" />
         <source>&amp;Save Project</source>
         <translation>Projekt &amp;speichern</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="375" />
+        <location filename="../widgets/main_window.cpp" line="379" />
         <source>Save the project (.mien): meshes by reference, landmarks and options</source>
         <translation>Das Projekt speichern (.mien): Netze als Verweis, Landmarken und Einstellungen</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="376" />
+        <location filename="../widgets/main_window.cpp" line="380" />
         <source>Save Project &amp;As...</source>
         <translation>Projekt speichern &amp;unter...</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="378" />
-        <location filename="../widgets/main_window.cpp" line="725" />
-        <location filename="../widgets/main_window.cpp" line="781" />
+        <location filename="../widgets/main_window.cpp" line="382" />
+        <location filename="../widgets/main_window.cpp" line="729" />
+        <location filename="../widgets/main_window.cpp" line="785" />
         <source>Save project</source>
         <translation>Projekt speichern</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="378" />
-        <location filename="../widgets/main_window.cpp" line="725" />
-        <location filename="../widgets/main_window.cpp" line="781" />
+        <location filename="../widgets/main_window.cpp" line="382" />
+        <location filename="../widgets/main_window.cpp" line="729" />
+        <location filename="../widgets/main_window.cpp" line="785" />
         <source>Mien projects (*.mien)</source>
         <translation>Mien-Projekte (*.mien)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="382" />
+        <location filename="../widgets/main_window.cpp" line="386" />
         <source>&amp;Export...</source>
         <translation>&amp;Exportieren...</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="383" />
+        <location filename="../widgets/main_window.cpp" line="387" />
         <source>Ctrl+E</source>
         <translation>Ctrl+E</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="384" />
+        <location filename="../widgets/main_window.cpp" line="388" />
         <source>Write the scene as glTF/GLB, FBX, OBJ, PLY, STL or DAE</source>
         <translation>Die Szene als glTF/GLB, FBX, OBJ, PLY, STL oder DAE schreiben</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="386" />
+        <location filename="../widgets/main_window.cpp" line="390" />
         <source>&amp;Preferences...</source>
         <translation>&amp;Einstellungen...</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="389" />
+        <location filename="../widgets/main_window.cpp" line="393" />
         <source>&amp;Quit</source>
         <translation>&amp;Beenden</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="397" />
+        <location filename="../widgets/main_window.cpp" line="401" />
         <source>&amp;Edit</source>
         <translation>&amp;Bearbeiten</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="398" />
+        <location filename="../widgets/main_window.cpp" line="402" />
         <source>&amp;Undo</source>
         <translation>&amp;Rückgängig</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="400" />
+        <location filename="../widgets/main_window.cpp" line="404" />
         <source>&amp;Redo</source>
         <translation>&amp;Wiederholen</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="405" />
+        <location filename="../widgets/main_window.cpp" line="409" />
         <source>Clear &amp;Selection</source>
         <translation>Auswahl &amp;aufheben</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="408" />
+        <location filename="../widgets/main_window.cpp" line="412" />
         <source>Clear selection</source>
         <translation>Auswahl aufheben</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="565" />
+        <location filename="../widgets/main_window.cpp" line="569" />
         <source>%1 (starting again with the newest settings)</source>
         <translation>%1 (beginnt neu mit den neuesten Einstellungen)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="762" />
+        <location filename="../widgets/main_window.cpp" line="766" />
         <source>Exported %1 (%2; %3 kB)</source>
         <translation>%1 exportiert (%2; %3 kB)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="330" />
+        <location filename="../widgets/main_window.cpp" line="334" />
         <source>&amp;View</source>
         <translation>&amp;Ansicht</translation>
     </message>
@@ -2933,235 +2933,235 @@ Veraltet: seitdem hat sich ein Netz, eine Landmarke, die Maske oder eine Nadel g
         <translation>Ausdruck &amp;modellieren</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="335" />
+        <location filename="../widgets/main_window.cpp" line="339" />
         <source>Tools</source>
         <translation>Werkzeuge</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="415" />
+        <location filename="../widgets/main_window.cpp" line="419" />
         <source>&amp;Help</source>
         <translation>&amp;Hilfe</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="416" />
+        <location filename="../widgets/main_window.cpp" line="420" />
         <source>&amp;About Mien</source>
         <translation>Ü&amp;ber Mien</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="417" />
+        <location filename="../widgets/main_window.cpp" line="421" />
         <source>About Mien</source>
         <translation>Über Mien</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="418" />
+        <location filename="../widgets/main_window.cpp" line="422" />
         <source>Mien: facial rigging and expression retargeting.
 Navigation: Alt+left or middle drag orbits, Alt+middle or Shift+middle pans, the wheel or Alt+right zooms, F frames.</source>
         <translation>Mien: Gesichts-Rigging und Übertragung von Ausdrücken.
 Navigation: Alt+links oder mittlere Maustaste ziehen dreht, Alt+Mitte oder Umschalt+Mitte verschiebt, das Mausrad oder Alt+rechts zoomt, F passt ein.</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="438" />
+        <location filename="../widgets/main_window.cpp" line="442" />
         <source>Undo %1 (Ctrl+Z)</source>
         <translation>%1 rückgängig machen (Strg+Z)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="438" />
+        <location filename="../widgets/main_window.cpp" line="442" />
         <source>Redo %1 (Ctrl+Shift+Z)</source>
         <translation>%1 wiederherstellen (Strg+Umschalt+Z)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="430" />
+        <location filename="../widgets/main_window.cpp" line="434" />
         <source>Undo</source>
         <translation>Rückgängig</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="430" />
+        <location filename="../widgets/main_window.cpp" line="434" />
         <source>Redo</source>
         <translation>Wiederherstellen</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="471" />
+        <location filename="../widgets/main_window.cpp" line="475" />
         <source>Nothing</source>
         <translation>Nichts</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="477" />
+        <location filename="../widgets/main_window.cpp" line="481" />
         <source>Blend Shape %1</source>
         <translation>Blendshape %1</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="481" />
+        <location filename="../widgets/main_window.cpp" line="485" />
         <source>%1: offset</source>
         <translation>%1: Versatz</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="509" />
+        <location filename="../widgets/main_window.cpp" line="513" />
         <source>%1 meshes, %2 vertices, %3 faces</source>
         <translation>%1 Netze, %2 Punkte, %3 Flächen</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="513" />
+        <location filename="../widgets/main_window.cpp" line="517" />
         <source> | target: %1 vertices, %2 faces</source>
         <translation> | Ziel: %1 Punkte, %2 Flächen</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="528" />
+        <location filename="../widgets/main_window.cpp" line="532" />
         <source>Nothing selected</source>
         <translation>Nichts ausgewählt</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="530" />
+        <location filename="../widgets/main_window.cpp" line="534" />
         <source>Face %1 selected</source>
         <translation>Fläche %1 ausgewählt</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="531" />
+        <location filename="../widgets/main_window.cpp" line="535" />
         <source>%1 faces selected</source>
         <translation>%1 Flächen ausgewählt</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="533" />
+        <location filename="../widgets/main_window.cpp" line="537" />
         <source>Vertex %1 selected</source>
         <translation>Punkt %1 ausgewählt</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="535" />
+        <location filename="../widgets/main_window.cpp" line="539" />
         <source>%1 vertices selected</source>
         <translation>%1 Punkte ausgewählt</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="556" />
+        <location filename="../widgets/main_window.cpp" line="560" />
         <source>Untitled</source>
         <translation>Unbenannt</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="557" />
+        <location filename="../widgets/main_window.cpp" line="561" />
         <source>%1%2 - Mien</source>
         <translation>%1%2 - Mien</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="643" />
-        <location filename="../widgets/main_window.cpp" line="644" />
+        <location filename="../widgets/main_window.cpp" line="647" />
+        <location filename="../widgets/main_window.cpp" line="648" />
         <source>Import of %1 cancelled</source>
         <translation>Import von %1 abgebrochen</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="649" />
+        <location filename="../widgets/main_window.cpp" line="653" />
         <source>Import %1 as %2</source>
         <translation>%1 als %2 importieren</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="653" />
+        <location filename="../widgets/main_window.cpp" line="657" />
         <source>the fit</source>
         <translation>die Anpassung</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="654" />
+        <location filename="../widgets/main_window.cpp" line="658" />
         <source>removed what was made from the old head: %1</source>
         <translation>aus dem alten Kopf Erzeugtes entfernt: %1</translation>
     </message>
     <message numerus="yes">
-        <location filename="../widgets/main_window.cpp" line="657" />
+        <location filename="../widgets/main_window.cpp" line="661" />
         <source>%n landmark(s), mask edit(s) or pin(s) on vertices the new head lacks dropped</source>
         <translation><numerusform>%n Landmarke, Maskenänderung oder Nadel an Punkten, die der neue Kopf nicht hat, verworfen</numerusform><numerusform>%n Landmarken, Maskenänderungen oder Nadeln an Punkten, die der neue Kopf nicht hat, verworfen</numerusform></translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="660" />
+        <location filename="../widgets/main_window.cpp" line="664" />
         <source>Opened %1; %2 (Undo brings them back)</source>
         <translation>%1 geöffnet; %2 (Rückgängig holt sie zurück)</translation>
     </message>
     <message numerus="yes">
-        <location filename="../widgets/main_window.cpp" line="677" />
+        <location filename="../widgets/main_window.cpp" line="681" />
         <source>%n landmark(s)</source>
         <translation><numerusform>%n Landmarke</numerusform><numerusform>%n Landmarken</numerusform></translation>
     </message>
     <message numerus="yes">
-        <location filename="../widgets/main_window.cpp" line="678" />
+        <location filename="../widgets/main_window.cpp" line="682" />
         <source>%n mask edit(s)</source>
         <translation><numerusform>%n Maskenänderung</numerusform><numerusform>%n Maskenänderungen</numerusform></translation>
     </message>
     <message numerus="yes">
-        <location filename="../widgets/main_window.cpp" line="679" />
+        <location filename="../widgets/main_window.cpp" line="683" />
         <source>%n correspondence pin(s)</source>
         <translation><numerusform>%n Korrespondenznadel</numerusform><numerusform>%n Korrespondenznadeln</numerusform></translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="680" />
+        <location filename="../widgets/main_window.cpp" line="684" />
         <source>the detail regions</source>
         <translation>die Detailregionen</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="681" />
+        <location filename="../widgets/main_window.cpp" line="685" />
         <source>the tears</source>
         <translation>die Tränen</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="682" />
+        <location filename="../widgets/main_window.cpp" line="686" />
         <source>Replace the %1</source>
         <translation>Ersetzen: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="683" />
+        <location filename="../widgets/main_window.cpp" line="687" />
         <source>The new %1 numbers its vertices differently from the one it replaces, which has %2.</source>
         <translation>Das neue Netz (%1) nummeriert seine Punkte anders als das ersetzte, zu dem gehören: %2.</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="691" />
+        <location filename="../widgets/main_window.cpp" line="695" />
         <source>Clear</source>
         <translation>Leeren</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="692" />
+        <location filename="../widgets/main_window.cpp" line="696" />
         <source>Keep</source>
         <translation>Behalten</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="702" />
+        <location filename="../widgets/main_window.cpp" line="706" />
         <source>Import mesh or scene</source>
         <translation>Netz oder Szene importieren</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="703" />
+        <location filename="../widgets/main_window.cpp" line="707" />
         <source>Meshes and scenes</source>
         <translation>Netze und Szenen</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="750" />
+        <location filename="../widgets/main_window.cpp" line="754" />
         <source>Nothing to export: the project has no %1</source>
         <translation>Nichts zu exportieren: das Projekt hat kein %1</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="771" />
+        <location filename="../widgets/main_window.cpp" line="775" />
         <source>The project has unsaved changes.</source>
         <translation>Das Projekt hat ungespeicherte Änderungen.</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="773" />
+        <location filename="../widgets/main_window.cpp" line="777" />
         <source>Save them first, discard them, or go back to the project?</source>
         <translation>Zuerst speichern, verwerfen oder zurück zum Projekt?</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="808" />
+        <location filename="../widgets/main_window.cpp" line="812" />
         <source>Restoring</source>
         <translation>Stelle wieder her</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="810" />
+        <location filename="../widgets/main_window.cpp" line="814" />
         <source>Restored the unsaved work</source>
         <translation>Ungesicherte Arbeit wiederhergestellt</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="813" />
+        <location filename="../widgets/main_window.cpp" line="817" />
         <source>Restore unsaved work</source>
         <translation>Ungesicherte Arbeit wiederherstellen</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="814" />
+        <location filename="../widgets/main_window.cpp" line="818" />
         <source>restored work</source>
         <translation>wiederhergestellte Arbeit</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="568" />
+        <location filename="../widgets/main_window.cpp" line="572" />
         <source>Another job is running</source>
         <translation>Ein anderer Auftrag läuft</translation>
     </message>
@@ -3176,69 +3176,69 @@ Navigation: Alt+links oder mittlere Maustaste ziehen dreht, Alt+Mitte oder Umsch
         <translation>Die Auswahl einpassen, oder alles, wenn nichts ausgewählt ist</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="595" />
+        <location filename="../widgets/main_window.cpp" line="599" />
         <source>Building sample</source>
         <translation>Beispiel wird erzeugt</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="610" />
+        <location filename="../widgets/main_window.cpp" line="614" />
         <source>Showing the sample head</source>
         <translation>Zeige den Beispielkopf</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="612" />
+        <location filename="../widgets/main_window.cpp" line="616" />
         <source>sample head</source>
         <translation>Beispielkopf</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="621" />
+        <location filename="../widgets/main_window.cpp" line="625" />
         <source>Opening project</source>
         <translation>Öffne Projekt</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="623" />
-        <location filename="../widgets/main_window.cpp" line="640" />
-        <location filename="../widgets/main_window.cpp" line="659" />
+        <location filename="../widgets/main_window.cpp" line="627" />
+        <location filename="../widgets/main_window.cpp" line="644" />
+        <location filename="../widgets/main_window.cpp" line="663" />
         <source>Opened %1</source>
         <translation>%1 geöffnet</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="637" />
+        <location filename="../widgets/main_window.cpp" line="641" />
         <source>Importing</source>
         <translation>Importiere</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="687" />
+        <location filename="../widgets/main_window.cpp" line="691" />
         <source>Clear starts the new head afresh. Keep moves each of them to the new head's vertex nearest its old place (for a re-topology or re-sculpt of the same head, where it was); what has no vertex near goes. Either way the fit and the results made from the old head are removed; Undo brings everything back.</source>
         <translation>Leeren beginnt den neuen Kopf von vorn. Behalten setzt jedes davon auf den Punkt des neuen Kopfes, der seinem alten Ort am nächsten liegt (für eine neue Topologie oder ein Nachmodellieren desselben Kopfes an derselben Stelle); was keinen Punkt in der Nähe hat, entfällt. In beiden Fällen werden die Anpassung und die aus dem alten Kopf gemachten Ergebnisse entfernt; Rückgängig bringt alles zurück.</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="712" />
+        <location filename="../widgets/main_window.cpp" line="716" />
         <source>Saving</source>
         <translation>Speichere</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="714" />
+        <location filename="../widgets/main_window.cpp" line="718" />
         <source>Saved %1</source>
         <translation>%1 gespeichert</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="737" />
+        <location filename="../widgets/main_window.cpp" line="741" />
         <source>Nothing to export</source>
         <translation>Nichts zu exportieren</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="740" />
+        <location filename="../widgets/main_window.cpp" line="744" />
         <source>Export scene</source>
         <translation>Szene exportieren</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="741" />
+        <location filename="../widgets/main_window.cpp" line="745" />
         <source>Scene files</source>
         <translation>Szenendateien</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="757" />
+        <location filename="../widgets/main_window.cpp" line="761" />
         <source>Exporting</source>
         <translation>Exportiere</translation>
     </message>

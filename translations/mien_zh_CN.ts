@@ -161,247 +161,247 @@
         <translation>骨骼</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="136" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="135" />
         <source>Facial bones: k-means groups on the facial mask (seed §4.3.2); releasing the slider re-rigs</source>
         <translation>面部骨骼：面部遮罩上的 k 均值分组（原文 §4.3.2）；松开滑块即重新绑定</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="141" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="140" />
         <source>Facial bones</source>
         <translation>面部骨骼</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="154" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="153" />
         <source>Depth groups of the head (seed: 3): the front one is the facial mask, the back one the back of the head</source>
         <translation>头部的深度分组（原文：3）：最前一组为面部遮罩，最后一组为后脑</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="155" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="154" />
         <source>Head groups</source>
         <translation>头部分组</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="156" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="155" />
         <source>How much denser the bones are around the eyes (1: like the rest of the face)</source>
         <translation>眼部周围骨骼的加密倍数（1：与面部其他部分相同）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="157" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="156" />
         <source>How much denser the bones are around the mouth (1: like the rest of the face)</source>
         <translation>嘴部周围骨骼的加密倍数（1：与面部其他部分相同）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="158" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="157" />
         <source>Eye density</source>
         <translation>眼部密度</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="159" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="158" />
         <source>Mouth density</source>
         <translation>嘴部密度</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="161" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="160" />
         <source>Smooth (bone heat)</source>
         <translation>平滑（骨骼热扩散）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="161" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="160" />
         <source>Rigid (seed)</source>
         <translation>刚性（原文）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="163" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="162" />
         <source>Smooth: bone heat, at most 4 influences. Rigid: each vertex follows one bone, as the seed groups them</source>
         <translation>平滑：骨骼热扩散，最多 4 个影响。刚性：每个顶点跟随一根骨骼，按原文分组</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="164" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="163" />
         <source>Weights</source>
         <translation>权重</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="166" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="165" />
         <source>Linear blend</source>
         <translation>线性混合</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="166" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="165" />
         <source>Dual quaternion</source>
         <translation>对偶四元数</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="167" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="166" />
         <source>How the preview deforms the mesh; dual quaternions keep volume under twist</source>
         <translation>预览如何变形网格；对偶四元数在扭转时保持体积</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="168" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="167" />
         <source>Skinning</source>
         <translation>蒙皮</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="100" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="539" />
+        <source>%1 facial bones (preview, %2 ms)</source>
+        <translation>%1 根面部骨骼（预览，%2 毫秒）</translation>
+    </message>
+    <message>
+        <location filename="../widgets/docks/bones_dock.cpp" line="99" />
         <source>Auto-Rig</source>
         <translation>自动绑定</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="102" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="101" />
         <source>Place head, neck, jaw, eye and facial bones on the mesh of the template view and weight it (Ctrl+Shift+R)</source>
         <translation>在模板视图的网格上放置头、颈、下颌、眼和面部骨骼并计算权重（Ctrl+Shift+R）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="103" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="102" />
         <source>Ctrl+Shift+R</source>
         <translation>Ctrl+Shift+R</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="105" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="104" />
         <source>Show the rig in the template view</source>
         <translation>在模板视图中显示绑定</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="111" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="110" />
         <source>Joint</source>
         <translation>关节</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="111" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="110" />
         <source>Vertices</source>
         <translation>顶点</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="113" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="112" />
         <source>The joint hierarchy; select a joint to see its weights and pose it</source>
         <translation>关节层级；选择一个关节以查看其权重并摆姿势</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="169" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="168" />
         <source>Fit bone poses to the blend shapes</source>
         <translation>将骨骼姿势拟合到混合形状</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="171" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="170" />
         <source>Also fit a bone pose to each blend shape of the head (how much of each shape the bones reproduce) and play them in turn as the clip "shapes"; a head without blend shapes rigs without it</source>
         <translation>同时为头部的每个混合形状拟合一个骨骼姿势（骨骼能重现每个形状的多少），并以剪辑“shapes”依次播放；没有混合形状的头部不做此步绑定</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="179" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="178" />
         <source>Turn X</source>
         <translation>绕 X 旋转</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="179" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="178" />
         <source>Turn Y</source>
         <translation>绕 Y 旋转</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="179" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="178" />
         <source>Turn Z</source>
         <translation>绕 Z 旋转</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="183" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="182" />
         <source>Turn the selected joint about the scene's axis, in degrees (preview only)</source>
         <translation>绕场景坐标轴旋转所选关节，单位为度（仅预览）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="194" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="193" />
         <source>Save Pose as Shape</source>
         <translation>将姿势保存为形状</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="196" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="195" />
         <source>Keep the pose of the turn sliders as a blend shape of the rig (for the Expressions panel and export)</source>
         <translation>将旋转滑块的姿势保存为绑定的混合形状（用于表情面板和导出）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="118" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="117" />
         <source>The rig's clips: chew (seed Fig. 4.11-4.12), blink (Fig. 4.13), head turn (Fig. 4.8)</source>
         <translation>绑定的动画片段：咀嚼（原文图 4.11-4.12）、眨眼（图 4.13）、转头（图 4.8）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="119" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="118" />
         <source>Play Clip</source>
         <translation>播放片段</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="121" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="120" />
         <source>Play the clip in the timeline (it loops; the timeline scrubs it)</source>
         <translation>在时间轴中播放片段（循环；可用时间轴拖动）</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="533" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="538" />
         <source>%1 facial bones (preview, %2 ms): release the slider to rig</source>
         <translation>%1 根面部骨骼（预览，%2 毫秒）：松开滑块以绑定</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="534" />
-        <source>%1 facial bones (preview, %2 ms): weighing them in the background</source>
-        <translation>%1 根面部骨骼（预览，%2 毫秒）：正在后台计算权重</translation>
-    </message>
-    <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="573" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="576" />
         <source>Select a joint and turn it first: the pose becomes the shape</source>
         <translation>请先选择并旋转一个关节：该姿势将成为形状</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="580" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="583" />
         <source>The rig has no skinned mesh</source>
         <translation>绑定没有蒙皮网格</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="594" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="597" />
         <source>Save pose as shape %1</source>
         <translation>将姿势保存为形状 %1</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="595" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="598" />
         <source>Saved the pose as the rig's shape %1</source>
         <translation>已将姿势保存为绑定的形状 %1</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="609" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="612" />
         <source>Rig clip %1</source>
         <translation>绑定片段 %1</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="283" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="282" />
         <source>Open or import a head first</source>
         <translation>请先打开或导入头部模型</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="302" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="301" />
         <source>Rigging</source>
         <translation>正在绑定</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="313" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="312" />
         <source>; bones fitted to %1 shapes, RMS error %2 % of the shape's motion on average, %3 % at most</source>
         <translation>；骨骼已拟合到 %1 个形状，RMS 误差平均为形状运动的 %2 %，最多 %3 %</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="327" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="326" />
         <source>Rigged: %1 joints</source>
         <translation>已绑定：%1 个关节</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="333" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="332" />
         <source>Auto-rig: %1 joints, %2 facial bones</source>
         <translation>自动绑定：%1 个关节，%2 根面部骨骼</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="345" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="344" />
         <source>No rig yet: Auto-Rig places the bones on the mesh of the template view</source>
         <translation>尚无绑定：自动绑定会在模板视图的网格上放置骨骼</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="385" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="384" />
         <source>Rig: %1 joints (%2 facial), %3 clips</source>
         <translation>绑定：%1 个关节（%2 个面部），%3 个片段</translation>
     </message>
     <message>
-        <location filename="../widgets/docks/bones_dock.cpp" line="388" />
+        <location filename="../widgets/docks/bones_dock.cpp" line="387" />
         <source>Note: %1</source>
         <translation>注意：%1</translation>
     </message>
@@ -2500,578 +2500,578 @@ Stale: a mesh, a landmark, the mask or a pin changed since. Fit again.</source>
 <context>
     <name>mien::widgets::MainWindow</name>
     <message>
-        <location filename="../widgets/main_window.cpp" line="125" />
+        <location filename="../widgets/main_window.cpp" line="126" />
         <source>Cancel</source>
         <translation>取消</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="126" />
+        <location filename="../widgets/main_window.cpp" line="127" />
         <source>Stop the running job; the project stays as it was</source>
         <translation>停止正在运行的任务；项目保持原样</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="145" />
-        <location filename="../widgets/main_window.cpp" line="587" />
+        <location filename="../widgets/main_window.cpp" line="147" />
+        <location filename="../widgets/main_window.cpp" line="591" />
         <source>Cancelled</source>
         <translation>已取消</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="145" />
-        <location filename="../widgets/main_window.cpp" line="771" />
+        <location filename="../widgets/main_window.cpp" line="147" />
+        <location filename="../widgets/main_window.cpp" line="775" />
         <source>Mien</source>
         <translation>Mien</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="180" />
+        <location filename="../widgets/main_window.cpp" line="184" />
         <source>Undo History</source>
         <translation>撤销历史</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="183" />
+        <location filename="../widgets/main_window.cpp" line="187" />
         <source>&lt;start&gt;</source>
         <translation>&lt;开始&gt;</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="184" />
+        <location filename="../widgets/main_window.cpp" line="188" />
         <source>Every change to the project; click a step to go back to it</source>
         <translation>项目的每一次更改；点击某一步可回到该步</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="245" />
+        <location filename="../widgets/main_window.cpp" line="249" />
         <source>Workflow</source>
         <translation>工作流程</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="275" />
+        <location filename="../widgets/main_window.cpp" line="279" />
         <source>Landmarks</source>
         <translation>特征点</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="275" />
+        <location filename="../widgets/main_window.cpp" line="279" />
         <source>Fit</source>
         <translation>拟合</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="275" />
+        <location filename="../widgets/main_window.cpp" line="279" />
         <source>Transfer</source>
         <translation>迁移</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="275" />
+        <location filename="../widgets/main_window.cpp" line="279" />
         <source>Rig</source>
         <translation>绑定</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="275" />
+        <location filename="../widgets/main_window.cpp" line="279" />
         <source>Export</source>
         <translation>导出</translation>
     </message>
     <message numerus="yes">
-        <location filename="../widgets/main_window.cpp" line="285" />
+        <location filename="../widgets/main_window.cpp" line="289" />
         <source>%n landmark pair(s) on the template and the target</source>
         <translation><numerusform>模板和目标上有 %n 对特征点</numerusform></translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="286" />
+        <location filename="../widgets/main_window.cpp" line="290" />
         <source>Place landmarks named alike on both heads: %1 pairs, %2 needed (Landmarks panel)</source>
         <translation>在两个头部放置同名特征点：已有 %1 对，需要 %2 对（特征点面板）</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="291" />
+        <location filename="../widgets/main_window.cpp" line="295" />
         <source>The fit is current</source>
         <translation>拟合是最新的</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="292" />
+        <location filename="../widgets/main_window.cpp" line="296" />
         <source>The fit is stale: a head, landmark, mask or pin changed; Fit again</source>
         <translation>拟合已过期：头部、特征点、遮罩或固定点有变化；请重新拟合</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="293" />
+        <location filename="../widgets/main_window.cpp" line="297" />
         <source>Fit the template to the target (Fit panel, Ctrl+Shift+F)</source>
         <translation>将模板拟合到目标（拟合面板，Ctrl+Shift+F）</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="296" />
+        <location filename="../widgets/main_window.cpp" line="300" />
         <source>The expressions are transferred to the target</source>
         <translation>表情已传递到目标</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="297" />
+        <location filename="../widgets/main_window.cpp" line="301" />
         <source>Transfer the template's expressions to the target (Transfer panel)</source>
         <translation>将模板的表情传递到目标（传递面板）</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="300" />
+        <location filename="../widgets/main_window.cpp" line="304" />
         <source>The head is rigged</source>
         <translation>头部已绑定</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="300" />
+        <location filename="../widgets/main_window.cpp" line="304" />
         <source>Rig the head with bones (Bones panel, Ctrl+Shift+R)</source>
         <translation>用骨骼绑定头部（骨骼面板，Ctrl+Shift+R）</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="303" />
+        <location filename="../widgets/main_window.cpp" line="307" />
         <source>Exported since the last change</source>
         <translation>自上次更改后已导出</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="304" />
+        <location filename="../widgets/main_window.cpp" line="308" />
         <source>Export the result or the rig for your DCC tool or engine (Ctrl+E)</source>
         <translation>为你的 DCC 工具或引擎导出结果或绑定（Ctrl+E）</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="325" />
+        <location filename="../widgets/main_window.cpp" line="329" />
         <source>Main</source>
         <translation>主工具栏</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="352" />
+        <location filename="../widgets/main_window.cpp" line="356" />
         <source>&amp;File</source>
         <translation>文件(&amp;F)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="353" />
+        <location filename="../widgets/main_window.cpp" line="357" />
         <source>&amp;Open...</source>
         <translation>打开(&amp;O)...</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="357" />
+        <location filename="../widgets/main_window.cpp" line="361" />
         <source>Open mesh, scene or project</source>
         <translation>打开网格、场景或项目</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="358" />
+        <location filename="../widgets/main_window.cpp" line="362" />
         <source>Meshes, scenes and projects</source>
         <translation>网格、场景和项目</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="363" />
+        <location filename="../widgets/main_window.cpp" line="367" />
         <source>Open a head mesh or scene (OBJ, glTF, FBX, DAE, PLY, STL, OFF) or a Mien project</source>
         <translation>打开头部网格或场景（OBJ、glTF、FBX、DAE、PLY、STL、OFF）或 Mien 项目</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="364" />
+        <location filename="../widgets/main_window.cpp" line="368" />
         <source>&amp;Import...</source>
         <translation>导入(&amp;I)...</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="365" />
+        <location filename="../widgets/main_window.cpp" line="369" />
         <source>Ctrl+I</source>
         <translation>Ctrl+I</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="366" />
+        <location filename="../widgets/main_window.cpp" line="370" />
         <source>Add a mesh to the project as the template or the target, with its units and up axis</source>
         <translation>将网格作为模板或目标加入项目，并指定其单位和向上轴</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="367" />
+        <location filename="../widgets/main_window.cpp" line="371" />
         <source>Open &amp;Recent</source>
         <translation>最近打开(&amp;R)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="369" />
+        <location filename="../widgets/main_window.cpp" line="373" />
         <source>Open &amp;Sample Head</source>
         <translation>打开示例头部(&amp;S)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="372" />
+        <location filename="../widgets/main_window.cpp" line="376" />
         <source>Show the built-in procedural sample head</source>
         <translation>显示内置的程序化示例头部</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="373" />
+        <location filename="../widgets/main_window.cpp" line="377" />
         <source>&amp;Save Project</source>
         <translation>保存项目(&amp;S)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="375" />
+        <location filename="../widgets/main_window.cpp" line="379" />
         <source>Save the project (.mien): meshes by reference, landmarks and options</source>
         <translation>保存项目（.mien）：网格引用、特征点和选项</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="376" />
+        <location filename="../widgets/main_window.cpp" line="380" />
         <source>Save Project &amp;As...</source>
         <translation>项目另存为(&amp;A)...</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="378" />
-        <location filename="../widgets/main_window.cpp" line="725" />
-        <location filename="../widgets/main_window.cpp" line="781" />
+        <location filename="../widgets/main_window.cpp" line="382" />
+        <location filename="../widgets/main_window.cpp" line="729" />
+        <location filename="../widgets/main_window.cpp" line="785" />
         <source>Save project</source>
         <translation>保存项目</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="378" />
-        <location filename="../widgets/main_window.cpp" line="725" />
-        <location filename="../widgets/main_window.cpp" line="781" />
+        <location filename="../widgets/main_window.cpp" line="382" />
+        <location filename="../widgets/main_window.cpp" line="729" />
+        <location filename="../widgets/main_window.cpp" line="785" />
         <source>Mien projects (*.mien)</source>
         <translation>Mien 项目 (*.mien)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="382" />
+        <location filename="../widgets/main_window.cpp" line="386" />
         <source>&amp;Export...</source>
         <translation>导出(&amp;E)...</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="383" />
+        <location filename="../widgets/main_window.cpp" line="387" />
         <source>Ctrl+E</source>
         <translation>Ctrl+E</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="384" />
+        <location filename="../widgets/main_window.cpp" line="388" />
         <source>Write the scene as glTF/GLB, FBX, OBJ, PLY, STL or DAE</source>
         <translation>将场景写为 glTF/GLB、FBX、OBJ、PLY、STL 或 DAE</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="386" />
+        <location filename="../widgets/main_window.cpp" line="390" />
         <source>&amp;Preferences...</source>
         <translation>首选项(&amp;P)...</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="389" />
+        <location filename="../widgets/main_window.cpp" line="393" />
         <source>&amp;Quit</source>
         <translation>退出(&amp;Q)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="397" />
+        <location filename="../widgets/main_window.cpp" line="401" />
         <source>&amp;Edit</source>
         <translation>编辑(&amp;E)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="398" />
+        <location filename="../widgets/main_window.cpp" line="402" />
         <source>&amp;Undo</source>
         <translation>撤销(&amp;U)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="400" />
+        <location filename="../widgets/main_window.cpp" line="404" />
         <source>&amp;Redo</source>
         <translation>重做(&amp;R)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="405" />
+        <location filename="../widgets/main_window.cpp" line="409" />
         <source>Clear &amp;Selection</source>
         <translation>清除选择(&amp;S)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="408" />
+        <location filename="../widgets/main_window.cpp" line="412" />
         <source>Clear selection</source>
         <translation>清除选择</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="565" />
+        <location filename="../widgets/main_window.cpp" line="569" />
         <source>%1 (starting again with the newest settings)</source>
         <translation>%1（以最新设置重新开始）</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="762" />
+        <location filename="../widgets/main_window.cpp" line="766" />
         <source>Exported %1 (%2; %3 kB)</source>
         <translation>已导出 %1（%2；%3 kB）</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="330" />
+        <location filename="../widgets/main_window.cpp" line="334" />
         <source>&amp;View</source>
         <translation>视图(&amp;V)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="335" />
+        <location filename="../widgets/main_window.cpp" line="339" />
         <source>Tools</source>
         <translation>工具</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="415" />
+        <location filename="../widgets/main_window.cpp" line="419" />
         <source>&amp;Help</source>
         <translation>帮助(&amp;H)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="416" />
+        <location filename="../widgets/main_window.cpp" line="420" />
         <source>&amp;About Mien</source>
         <translation>关于 Mien(&amp;A)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="417" />
+        <location filename="../widgets/main_window.cpp" line="421" />
         <source>About Mien</source>
         <translation>关于 Mien</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="418" />
+        <location filename="../widgets/main_window.cpp" line="422" />
         <source>Mien: facial rigging and expression retargeting.
 Navigation: Alt+left or middle drag orbits, Alt+middle or Shift+middle pans, the wheel or Alt+right zooms, F frames.</source>
         <translation>Mien：面部绑定与表情重定向。
 导航：Alt+左键或中键拖动旋转，Alt+中键或 Shift+中键拖动平移，滚轮或 Alt+右键缩放，F 键框选。</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="438" />
+        <location filename="../widgets/main_window.cpp" line="442" />
         <source>Undo %1 (Ctrl+Z)</source>
         <translation>撤销 %1（Ctrl+Z）</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="438" />
+        <location filename="../widgets/main_window.cpp" line="442" />
         <source>Redo %1 (Ctrl+Shift+Z)</source>
         <translation>重做 %1（Ctrl+Shift+Z）</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="430" />
+        <location filename="../widgets/main_window.cpp" line="434" />
         <source>Undo</source>
         <translation>撤销</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="430" />
+        <location filename="../widgets/main_window.cpp" line="434" />
         <source>Redo</source>
         <translation>重做</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="471" />
+        <location filename="../widgets/main_window.cpp" line="475" />
         <source>Nothing</source>
         <translation>无</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="477" />
+        <location filename="../widgets/main_window.cpp" line="481" />
         <source>Blend Shape %1</source>
         <translation>混合形状 %1</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="481" />
+        <location filename="../widgets/main_window.cpp" line="485" />
         <source>%1: offset</source>
         <translation>%1：偏移</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="509" />
+        <location filename="../widgets/main_window.cpp" line="513" />
         <source>%1 meshes, %2 vertices, %3 faces</source>
         <translation>%1 个网格，%2 个顶点，%3 个面</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="513" />
+        <location filename="../widgets/main_window.cpp" line="517" />
         <source> | target: %1 vertices, %2 faces</source>
         <translation> | 目标：%1 个顶点，%2 个面</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="528" />
+        <location filename="../widgets/main_window.cpp" line="532" />
         <source>Nothing selected</source>
         <translation>未选择任何内容</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="530" />
+        <location filename="../widgets/main_window.cpp" line="534" />
         <source>Face %1 selected</source>
         <translation>已选择面 %1</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="531" />
+        <location filename="../widgets/main_window.cpp" line="535" />
         <source>%1 faces selected</source>
         <translation>已选择 %1 个面</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="533" />
+        <location filename="../widgets/main_window.cpp" line="537" />
         <source>Vertex %1 selected</source>
         <translation>已选择顶点 %1</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="535" />
+        <location filename="../widgets/main_window.cpp" line="539" />
         <source>%1 vertices selected</source>
         <translation>已选择 %1 个顶点</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="556" />
+        <location filename="../widgets/main_window.cpp" line="560" />
         <source>Untitled</source>
         <translation>未命名</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="557" />
+        <location filename="../widgets/main_window.cpp" line="561" />
         <source>%1%2 - Mien</source>
         <translation>%1%2 - Mien</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="568" />
+        <location filename="../widgets/main_window.cpp" line="572" />
         <source>Another job is running</source>
         <translation>另一个任务正在运行</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="595" />
+        <location filename="../widgets/main_window.cpp" line="599" />
         <source>Building sample</source>
         <translation>正在生成示例</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="610" />
+        <location filename="../widgets/main_window.cpp" line="614" />
         <source>Showing the sample head</source>
         <translation>正在显示示例头部</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="612" />
+        <location filename="../widgets/main_window.cpp" line="616" />
         <source>sample head</source>
         <translation>示例头部</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="621" />
+        <location filename="../widgets/main_window.cpp" line="625" />
         <source>Opening project</source>
         <translation>正在打开项目</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="623" />
-        <location filename="../widgets/main_window.cpp" line="640" />
-        <location filename="../widgets/main_window.cpp" line="659" />
+        <location filename="../widgets/main_window.cpp" line="627" />
+        <location filename="../widgets/main_window.cpp" line="644" />
+        <location filename="../widgets/main_window.cpp" line="663" />
         <source>Opened %1</source>
         <translation>已打开 %1</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="637" />
+        <location filename="../widgets/main_window.cpp" line="641" />
         <source>Importing</source>
         <translation>正在导入</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="643" />
-        <location filename="../widgets/main_window.cpp" line="644" />
+        <location filename="../widgets/main_window.cpp" line="647" />
+        <location filename="../widgets/main_window.cpp" line="648" />
         <source>Import of %1 cancelled</source>
         <translation>已取消导入 %1</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="649" />
+        <location filename="../widgets/main_window.cpp" line="653" />
         <source>Import %1 as %2</source>
         <translation>将 %1 导入为%2</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="653" />
+        <location filename="../widgets/main_window.cpp" line="657" />
         <source>the fit</source>
         <translation>拟合</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="654" />
+        <location filename="../widgets/main_window.cpp" line="658" />
         <source>removed what was made from the old head: %1</source>
         <translation>已移除由旧头部生成的内容：%1</translation>
     </message>
     <message numerus="yes">
-        <location filename="../widgets/main_window.cpp" line="657" />
+        <location filename="../widgets/main_window.cpp" line="661" />
         <source>%n landmark(s), mask edit(s) or pin(s) on vertices the new head lacks dropped</source>
         <translation><numerusform>已丢弃新头部没有的顶点上的 %n 个特征点、遮罩编辑或固定点</numerusform></translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="660" />
+        <location filename="../widgets/main_window.cpp" line="664" />
         <source>Opened %1; %2 (Undo brings them back)</source>
         <translation>已打开 %1；%2（撤销可恢复）</translation>
     </message>
     <message numerus="yes">
-        <location filename="../widgets/main_window.cpp" line="677" />
+        <location filename="../widgets/main_window.cpp" line="681" />
         <source>%n landmark(s)</source>
         <translation><numerusform>%n 个特征点</numerusform></translation>
     </message>
     <message numerus="yes">
-        <location filename="../widgets/main_window.cpp" line="678" />
+        <location filename="../widgets/main_window.cpp" line="682" />
         <source>%n mask edit(s)</source>
         <translation><numerusform>%n 处遮罩编辑</numerusform></translation>
     </message>
     <message numerus="yes">
-        <location filename="../widgets/main_window.cpp" line="679" />
+        <location filename="../widgets/main_window.cpp" line="683" />
         <source>%n correspondence pin(s)</source>
         <translation><numerusform>%n 个对应固定点</numerusform></translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="680" />
+        <location filename="../widgets/main_window.cpp" line="684" />
         <source>the detail regions</source>
         <translation>细节区域</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="681" />
+        <location filename="../widgets/main_window.cpp" line="685" />
         <source>the tears</source>
         <translation>泪水</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="682" />
+        <location filename="../widgets/main_window.cpp" line="686" />
         <source>Replace the %1</source>
         <translation>替换%1</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="683" />
+        <location filename="../widgets/main_window.cpp" line="687" />
         <source>The new %1 numbers its vertices differently from the one it replaces, which has %2.</source>
         <translation>新的%1与被替换者的顶点编号不同，后者带有：%2。</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="687" />
+        <location filename="../widgets/main_window.cpp" line="691" />
         <source>Clear starts the new head afresh. Keep moves each of them to the new head's vertex nearest its old place (for a re-topology or re-sculpt of the same head, where it was); what has no vertex near goes. Either way the fit and the results made from the old head are removed; Undo brings everything back.</source>
         <translation>“清空”让新头部从头开始。“保留”把每一项移到新头部上离其原位置最近的顶点（适用于同一头部在原位置的重新拓扑或重新雕刻）；附近没有顶点的项将被去掉。无论哪种方式，拟合以及由旧头部生成的结果都会被移除；撤销可恢复一切。</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="691" />
+        <location filename="../widgets/main_window.cpp" line="695" />
         <source>Clear</source>
         <translation>清空</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="692" />
+        <location filename="../widgets/main_window.cpp" line="696" />
         <source>Keep</source>
         <translation>保留</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="702" />
+        <location filename="../widgets/main_window.cpp" line="706" />
         <source>Import mesh or scene</source>
         <translation>导入网格或场景</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="703" />
+        <location filename="../widgets/main_window.cpp" line="707" />
         <source>Meshes and scenes</source>
         <translation>网格和场景</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="712" />
+        <location filename="../widgets/main_window.cpp" line="716" />
         <source>Saving</source>
         <translation>正在保存</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="714" />
+        <location filename="../widgets/main_window.cpp" line="718" />
         <source>Saved %1</source>
         <translation>已保存 %1</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="737" />
+        <location filename="../widgets/main_window.cpp" line="741" />
         <source>Nothing to export</source>
         <translation>没有可导出的内容</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="740" />
+        <location filename="../widgets/main_window.cpp" line="744" />
         <source>Export scene</source>
         <translation>导出场景</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="741" />
+        <location filename="../widgets/main_window.cpp" line="745" />
         <source>Scene files</source>
         <translation>场景文件</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="750" />
+        <location filename="../widgets/main_window.cpp" line="754" />
         <source>Nothing to export: the project has no %1</source>
         <translation>没有可导出的内容：项目中没有%1</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="757" />
+        <location filename="../widgets/main_window.cpp" line="761" />
         <source>Exporting</source>
         <translation>正在导出</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="771" />
+        <location filename="../widgets/main_window.cpp" line="775" />
         <source>The project has unsaved changes.</source>
         <translation>项目有未保存的更改。</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="773" />
+        <location filename="../widgets/main_window.cpp" line="777" />
         <source>Save them first, discard them, or go back to the project?</source>
         <translation>先保存、放弃更改，还是返回项目？</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="808" />
+        <location filename="../widgets/main_window.cpp" line="812" />
         <source>Restoring</source>
         <translation>正在恢复</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="810" />
+        <location filename="../widgets/main_window.cpp" line="814" />
         <source>Restored the unsaved work</source>
         <translation>已恢复未保存的工作</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="813" />
+        <location filename="../widgets/main_window.cpp" line="817" />
         <source>Restore unsaved work</source>
         <translation>恢复未保存的工作</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="814" />
+        <location filename="../widgets/main_window.cpp" line="818" />
         <source>restored work</source>
         <translation>已恢复的工作</translation>
     </message>

@@ -63,11 +63,12 @@
 namespace mien::widgets {
 
 namespace {
-// Jobs run below the GUI thread (the job pool's threads run nothing else): on a machine whose cores
-// are all taken, the view and its GL drawing keep their turns while a job computes, and the job has
-// the cores whenever the view is idle. MIEN_JOB_NICE=N sets the nice value (default 10; 0 leaves
-// the jobs level with the view, as the test suite runs them beside other tests). On Linux a
-// thread's nice value is its own, and the threads it starts inherit it.
+// A job's own thread runs below the GUI thread (the job pool's threads run nothing else): on a
+// machine whose cores are all taken, the view and its GL drawing keep their turns while a job
+// computes, and the job has the cores whenever the view is idle. MIEN_JOB_NICE=N sets the nice value
+// (default 10; 0 leaves the jobs level with the view, as the test suite runs them beside other
+// tests). On Linux a thread's nice value is its own, and the threads it starts inherit it; the
+// parallelFor helpers keep the value of the thread that first started them.
 void runBelowTheView() {
 #ifdef __linux__
   static const int nice = [] {
@@ -128,6 +129,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   statusBar()->addPermanentWidget(m_progressBar);
   statusBar()->addPermanentWidget(m_cancel);
   connect(m_cancel, &QPushButton::clicked, this, [this] {
+    m_queuedJob.reset();  // Cancel stops the job and the one waiting to replace it
     if (m_progress) m_progress->cancel();
   });
   connect(&m_watcher, &QFutureWatcher<JobResult>::finished, this, [this] {
@@ -172,7 +174,9 @@ MainWindow::~MainWindow() {
 
 QList<QDockWidget*> MainWindow::docks() const { return findChildren<QDockWidget*>(); }
 
-bool MainWindow::busy() const { return m_watcher.isRunning(); }
+// Until its result is handled (the watcher's `finished`): a job started in between would take the
+// watcher from the one that ended, and that one's result would never be applied.
+bool MainWindow::busy() const { return m_progress != nullptr; }
 
 void MainWindow::createDocks() {
   m_sceneDock = new SceneDock(m_doc, this);

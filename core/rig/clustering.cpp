@@ -644,7 +644,12 @@ class RestartProgress {
       m_all.m_done[m_run].store(std::clamp(fraction, 0.0, 1.0), std::memory_order_relaxed);
       double sum = 0.0;
       for (const auto& d : m_all.m_done) sum += d.load(std::memory_order_relaxed);
-      m_all.m_parent->report(sum / static_cast<double>(m_all.m_done.size()), stage);
+      // Only forward: two restarts reporting at once must not move the parent's fraction back.
+      const double mean = sum / static_cast<double>(m_all.m_done.size());
+      double shown = m_all.m_shown.load(std::memory_order_relaxed);
+      while (mean > shown && !m_all.m_shown.compare_exchange_weak(shown, mean, std::memory_order_relaxed)) {
+      }
+      if (mean > shown) m_all.m_parent->report(mean, stage);
       if (m_all.m_parent->cancelled()) cancel();
     }
 
@@ -656,6 +661,7 @@ class RestartProgress {
  private:
   Progress* m_parent;
   std::vector<std::atomic<double>> m_done;
+  std::atomic<double> m_shown{0.0};  // the largest fraction reported to the parent
 };
 
 }  // namespace

@@ -11,6 +11,7 @@ target_compile_definitions(bench_io PRIVATE MIEN_SHARED_DATA="${MIEN_SHARED_DATA
 add_executable(bench_transfer bench_transfer.cpp)
 target_link_libraries(bench_transfer PRIVATE mien::transfer mien::io mien::sample nlohmann_json::nlohmann_json benchmark::benchmark mien_warnings)
 target_compile_definitions(bench_transfer PRIVATE MIEN_SHARED_DATA="${MIEN_SHARED_DATA}")
+target_include_directories(bench_transfer PRIVATE ${PROJECT_SOURCE_DIR})
 add_executable(bench_rig bench_rig.cpp)
 target_link_libraries(bench_rig PRIVATE mien::rig mien::io mien::sample nlohmann_json::nlohmann_json benchmark::benchmark mien_warnings)
 target_include_directories(bench_rig PRIVATE ${PROJECT_SOURCE_DIR})

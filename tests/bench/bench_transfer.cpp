@@ -15,6 +15,8 @@
 
 #include "core/transfer/refine.h"
 
+#include "tests/bench/busy_core.h"
+
 #include <benchmark/benchmark.h>
 #include <nlohmann/json.hpp>
 
@@ -120,6 +122,18 @@ BENCHMARK(BM_IctTransfer)
     ->Args({0, 0})
     ->Args({0, 1})
     ->Args({1, 0})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+
+// The same (Eigen refine, delta copy) beside a busy core: its parallel loops (closest points, the
+// read-out, the copies) must not take longer than on one thread (MIEN_THREADS=1) beside it.
+void BM_IctTransferBesideABusyCore(benchmark::State& state) {
+  const mien::bench::BusyCore busy;
+  BM_IctTransfer(state);
+}
+BENCHMARK(BM_IctTransferBesideABusyCore)
+    ->ArgNames({"ceres", "deformation"})
+    ->Args({0, 0})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 

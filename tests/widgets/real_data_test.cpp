@@ -152,7 +152,8 @@ TEST(RealData, TheDensitySliderShowsTheIctHeadsNewBonesWhileItsWeightsFollow) {
   int want = 0;
   double drawnMs = -1.0;
   std::vector<double> frames;  // when each frame was drawn
-  QObject::connect(left, &Viewport::frameDrawn, [&] {
+  const QObject scope;         // ends the connections below before the values they write
+  QObject::connect(left, &Viewport::frameDrawn, &scope, [&] {
     frames.push_back(clock.nsecsElapsed() / 1e6);
     if (drawnMs < 0.0 && facial() == want) drawnMs = frames.back();
   });

@@ -87,7 +87,6 @@ BonesDock::BonesDock(Document* doc, SplitView* views, Timeline* timeline, JobRun
       m_doc(doc),
       m_views(views),
       m_timeline(timeline),
-      m_run(run),
       m_rerun(std::move(run)),
       m_placer(new QFutureWatcher<std::shared_ptr<const Placed>>(this)) {
   setObjectName(QStringLiteral("BonesDock"));
@@ -390,6 +389,7 @@ void BonesDock::refresh() {
   const bool show = m_show->isChecked();
   if (show && !showsRig(rig->scene)) {
     left->setScene(s, false);
+    m_viewGeneration = left->sceneGeneration();
     m_previewOf.reset();
     m_askedBones = 0;
   }
@@ -514,8 +514,11 @@ void BonesDock::showPlacement(const Placed& placed) {
     return;
   }
   Viewport* left = m_views->left();
-  if (showsRig(rig->scene) || m_previewOf.lock() == rig->scene) {
-    left->setSkeleton(placed.skeleton);  // the same meshes: the bones alone change
+  // The bones alone change when the view still shows this rig's meshes as this panel left them
+  // (another panel may have shown something else since).
+  const bool ours = left->sceneGeneration() == m_viewGeneration;
+  if (ours && (showsRig(rig->scene) || m_previewOf.lock() == rig->scene)) {
+    left->setSkeleton(placed.skeleton);
   } else {
     Scene preview;
     preview.skeleton = placed.skeleton;
@@ -524,16 +527,16 @@ void BonesDock::showPlacement(const Placed& placed) {
     left->setScene(preview, false);
   }
   left->setScalarField(-1, {}, {});
+  m_viewGeneration = left->sceneGeneration();
   m_shownRig.reset();
   m_previewOf = rig->scene;
   m_showing = true;
   if (newest) m_lastPlacementMs = static_cast<double>(m_asked.nsecsElapsed()) / 1e6;
+  // Released, the re-rig's progress (or why it could not start) is in the status bar.
   m_status->setText(
       m_bones->isSliderDown()
           ? tr("%1 facial bones (preview, %2 ms): release the slider to rig").arg(placed.bones).arg(m_lastPlacementMs, 0, 'f', 0)
-          : tr("%1 facial bones (preview, %2 ms): weighing them in the background")
-                .arg(placed.bones)
-                .arg(m_lastPlacementMs, 0, 'f', 0));
+          : tr("%1 facial bones (preview, %2 ms)").arg(placed.bones).arg(m_lastPlacementMs, 0, 'f', 0));
   emit bonesShown(placed.bones);
 }
 

@@ -110,8 +110,8 @@ class BonesDock : public QDockWidget {
   [[nodiscard]] double lastPlacementMs() const { return m_lastPlacementMs; }
   /// Whether bones asked of previewBoneCount are still being placed.
   [[nodiscard]] bool placing() const;
-  /// The runner for re-rigs: a newer one cancels the one running (the main window's, by default
-  /// the runner given at construction).
+  /// The runner for rigs: a newer one cancels the one running (the main window's; by default the
+  /// runner given at construction).
   void setReplacingRunner(JobRunner run) { m_rerun = std::move(run); }
   [[nodiscard]] QSlider* boneSlider() const { return m_bones; }
   [[nodiscard]] QSlider* turnSlider(int axis) const { return m_rotate[axis]; }
@@ -138,15 +138,15 @@ class BonesDock : public QDockWidget {
   Document* m_doc;
   SplitView* m_views;
   Timeline* m_timeline;
-  JobRunner m_run;
-  JobRunner m_rerun;
+  JobRunner m_rerun;  // every rig of this panel: a newer one replaces one still running
   QFutureWatcher<std::shared_ptr<const Placed>>* m_placer;
   bool m_placementRunning = false;       // until its result is handled
   std::optional<int> m_queuedPlacement;  // bones asked while a placement ran
   QElapsedTimer m_asked;                 // since the latest placement was asked
   double m_lastPlacementMs = 0.0;
-  int m_askedBones = 0;                    // of the preview last asked (0: the view shows none)
-  std::weak_ptr<const Scene> m_previewOf;  // the rig whose meshes the view shows with previewed bones
+  int m_askedBones = 0;                     // of the preview last asked (0: the view shows none)
+  std::weak_ptr<const Scene> m_previewOf;   // the rig whose meshes the view shows with previewed bones
+  unsigned long long m_viewGeneration = 0;  // the view's scene generation when this panel last set it
   QSlider* m_bones;
   QSpinBox* m_headGroups;
   DendrogramView* m_dendrogram;

@@ -82,6 +82,7 @@ void Viewport::setScene(const Scene& scene, bool frame) {
   // A scene whose meshes are the ones drawn (a re-rig, new weights or bones) keeps their buffers.
   const bool same = !m_sceneDirty && sameSurfaces(m_scene, scene);
   m_scene = scene;
+  ++m_sceneGeneration;
   if (!same) {
     m_sceneDirty = true;
     m_pickIndex.clear();
@@ -99,6 +100,7 @@ void Viewport::setScene(const Scene& scene, bool frame) {
 
 void Viewport::setSkeleton(const Skeleton& skeleton) {
   m_scene.skeleton = skeleton;
+  ++m_sceneGeneration;
   for (MeshPart& m : m_scene.meshes) m.skin = {};
   update();
 }

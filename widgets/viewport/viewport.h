@@ -61,6 +61,8 @@ class Viewport : public QOpenGLWidget {
   /// Replaces only the scene's skeleton (the meshes, their buffers and the camera stay), dropping the
   /// meshes' skin weights, which name the old joints: new bones drawn at once, with no mesh upload.
   void setSkeleton(const Skeleton& skeleton);
+  /// Counts setScene and setSkeleton calls: a panel that set the scene knows whether it still shows it.
+  [[nodiscard]] unsigned long long sceneGeneration() const { return m_sceneGeneration; }
   [[nodiscard]] const Scene& scene() const { return m_scene; }
   Camera& camera() { return m_camera; }
   [[nodiscard]] const Camera& camera() const { return m_camera; }
@@ -186,6 +188,7 @@ class Viewport : public QOpenGLWidget {
   bool m_xray = false;
   bool m_showNormals = false;
   bool m_showBones = true;
+  unsigned long long m_sceneGeneration = 0;
   std::vector<float> m_normalLengths;  // mean edge length per drawable
   int m_scalarPart = -1;
   std::vector<float> m_scalars;

@@ -138,8 +138,8 @@ TEST(BonesDock, AutoRigIsOneUndoStepAndThePanelPosesAndPlaysTheRig) {
   slider->setSliderDown(false);  // the release
   EXPECT_TRUE(w.busy());
   ASSERT_TRUE(placed());
-  EXPECT_EQ(left->scene().skeleton.joints.size(), 24u);  // before the weights
-  EXPECT_TRUE(dock->status()->text().contains("weighing"));
+  EXPECT_EQ(left->scene().skeleton.joints.size(), 24u);  // the preview's (or the rig's, if it came in first)
+  EXPECT_TRUE(dock->status()->text().contains("facial bones"));
   slider->setSliderDown(true);
   slider->setValue(12);
   slider->setSliderDown(false);
