@@ -32,6 +32,18 @@
 
 namespace mien::widgets {
 
+namespace {
+// Opens the ICT-FaceKit neutral in a shown window; false (with the reason) when it did not load.
+::testing::AssertionResult openIct(MainWindow& w) {
+  w.resize(1400, 800);
+  w.show();
+  QSignalSpy loaded(&w, &MainWindow::sceneLoaded);
+  w.openFile(QString::fromStdString(test::sharedData("ict-facekit/generic_neutral_mesh.obj")));
+  if (!loaded.wait(60000)) return ::testing::AssertionFailure() << "the ICT head did not load within 60 s";
+  return ::testing::AssertionSuccess();
+}
+}  // namespace
+
 // A static head to a posable rig in a file, in three actions: open the ICT-FaceKit neutral (26,719
 // vertices, eyeballs, teeth and lashes as separate pieces), Auto-Rig, export GLB. The time is printed
 // (the figure in docs/user-guide.md), not asserted.
@@ -81,11 +93,7 @@ TEST(RealData, AStaticHeadBecomesAnExportedRigInThreeActions) {
 // and printed (tests never assert a time; bench_anim has the solve alone).
 TEST(RealData, SculptingTheIctHeadIsInteractive) {
   MainWindow w;
-  w.resize(1400, 800);
-  w.show();
-  QSignalSpy loaded(&w, &MainWindow::sceneLoaded);
-  w.openFile(QString::fromStdString(test::sharedData("ict-facekit/generic_neutral_mesh.obj")));
-  ASSERT_TRUE(loaded.wait(60000));
+  ASSERT_TRUE(openIct(w));
   auto* dock = w.findChild<ExpressionsDock*>();
   ASSERT_NE(dock, nullptr);
   dock->raise();
@@ -125,15 +133,12 @@ TEST(RealData, SculptingTheIctHeadIsInteractive) {
 
 // The Bones panel's density slider on the ICT head (26,719 vertices, its 68 landmarks; 8,481-vertex
 // facial mask): while it moves, each value's bones reach the view off the GUI thread; released, the
-// final bones show before the weights, which follow in the background while the view keeps drawing.
-// The times (from the value's request to its bones drawn) are printed for docs/rig.md, not asserted.
+// released value's previewed bones show before the re-rig's weights, which follow in the background
+// while the view keeps drawing. The times (from the value's request to its bones drawn) are printed
+// for docs/rig.md, not asserted.
 TEST(RealData, TheDensitySliderShowsTheIctHeadsNewBonesWhileItsWeightsFollow) {
   MainWindow w;
-  w.resize(1400, 800);
-  w.show();
-  QSignalSpy loaded(&w, &MainWindow::sceneLoaded);
-  w.openFile(QString::fromStdString(test::sharedData("ict-facekit/generic_neutral_mesh.obj")));
-  ASSERT_TRUE(loaded.wait(60000));
+  ASSERT_TRUE(openIct(w));
   Project p = w.document()->project();
   p.landmarks["template"].landmarks = test::ictLandmarks(test::sharedData("ict-facekit/vertex_indices.json"));
   w.document()->undoStack()->push(new ProjectCommand(w.document(), std::move(p), QStringLiteral("ICT landmarks")));
